@@ -1,0 +1,41 @@
+# Each target creates .venv when missing. PYTHON may be overridden (python3.11 or newer).
+PYTHON ?= python3
+VENV := .venv
+BIN := $(VENV)/bin
+SCENARIO ?= scenarios/paper-four-docks.yaml
+
+.PHONY: demo test test-slow bench reports clean
+
+$(BIN)/python:
+	$(PYTHON) -m venv $(VENV)
+	$(BIN)/python -m pip install --upgrade pip >/dev/null
+
+$(VENV)/.installed: $(BIN)/python pyproject.toml
+	$(BIN)/python -m pip install -e . >/dev/null
+	touch $@
+
+$(VENV)/.installed-test: $(BIN)/python pyproject.toml
+	$(BIN)/python -m pip install -e '.[test]' >/dev/null
+	touch $@
+
+demo: $(VENV)/.installed
+	$(BIN)/robotraffic loads $(SCENARIO) --out reports/demo
+	@echo "report written to reports/demo/summary.md"
+
+test: $(VENV)/.installed-test
+	$(BIN)/python -m pytest
+
+test-slow: $(VENV)/.installed-test
+	$(BIN)/python -m pytest -m slow
+
+bench: $(VENV)/.installed-test
+	$(BIN)/python benchmarks/bench_loads.py
+
+reports: $(VENV)/.installed
+	for f in scenarios/*.yaml; do \
+	  n=$$(basename $$f .yaml); \
+	  $(BIN)/robotraffic loads $$f --out reports/$$n || exit 1; \
+	done
+
+clean:
+	rm -rf $(VENV) build src/*.egg-info .pytest_cache

@@ -1,0 +1,145 @@
+"""The ``robotraffic`` command line (typer). DESIGN §4.
+
+Exit codes: 0 success, 2 bad input (one line ``robotraffic: error: FILE: FIELD.PATH: what is
+wrong``, no traceback), 1 internal error (set ``ROBOTRAFFIC_DEBUG=1`` for the traceback).
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import sys
+import time
+import traceback
+from pathlib import Path
+from typing import Annotated, Optional
+
+import click
+import typer
+from rich.console import Console
+from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
+
+from .errors import BudgetExceeded, ScenarioError
+from .scenario import Scenario, load_scenario, scenario_schema
+
+app = typer.Typer(
+    add_completion=False,
+    no_args_is_help=True,
+    help="Traffic loads, fleet simulation and position error of mobile robots.",
+    pretty_exceptions_enable=False,
+)
+err = Console(stderr=True)
+out = Console()
+
+
+class _BadInput(Exception):
+    def __init__(self, line: str):
+        self.line = line
+
+
+def _load(path: Path) -> Scenario:
+    return load_scenario(path)
+
+
+def _default_out(scenario: Scenario) -> Path:
+    return Path("reports") / scenario.name
+
+
+def _progress() -> Progress:
+    return Progress(
+        TextColumn("[progress.description]{task.description}"), BarColumn(), TextColumn("{task.completed}/{task.total}"),
+        TimeElapsedColumn(), console=err, transient=True,
+    )
+
+
+def _budget(file: Path, section: str, exc: BudgetExceeded) -> _BadInput:
+    return _BadInput(f"{file}: {section}: {exc}")
+
+
+@app.command()
+def check(scenario: Annotated[Path, typer.Argument(help="scenario YAML file")]) -> None:
+    """Validate a scenario file and print a summary."""
+    sc = _load(scenario)
+    net = sc.network
+    docks = sum(1 for n in net.nodes if n.kind == "dock")
+    out.print(f"[bold]{scenario}[/bold]: valid scenario '{sc.name}' (seed {sc.seed})")
+    out.print(f"  network: {len(net.nodes)} nodes ({docks} docks), {len(net.edges)} road sections, "
+              f"{len(net.obstacles)} obstacles, {len(net.landmarks)} landmarks")
+    pairs = sc.od_pairs()
+    out.print(f"  demand: {len(pairs)} origin-destination pairs"
+              + ("" if sc.demand else " (every ordered pair of docks, equal shares)"))
+    out.print(f"  loads: rule {sc.loads.rule}, method {sc.loads.method}")
+    sim = sc.simulation
+    stop = f"{sim.trips} trips" if sim.trips else f"{sim.effective_duration:g} s"
+    out.print(f"  simulation: {sim.mode} mode, {stop}, routing {sim.routing}")
+    if sc.robot is not None:
+        out.print(f"  robot: error model {sc.robot.error_model}, fix {sc.robot.fix}")
+    if sc.localization is not None:
+        out.print(f"  localization: {len(sc.localization.paths)} path studies")
+
+
+@app.command()
+def schema() -> None:
+    """Print the JSON Schema of the scenario format."""
+    sys.stdout.write(json.dumps(scenario_schema(), indent=2) + "\n")
+
+
+@app.command()
+def loads(
+    scenario: Annotated[Path, typer.Argument(help="scenario YAML file")],
+    out_dir: Annotated[Optional[Path], typer.Option("--out", help="report folder (default reports/<name>)")] = None,
+    no_figures: Annotated[bool, typer.Option("--no-figures", help="skip the PNG figures")] = False,
+) -> None:
+    """Analytic loads ξ only: per-pair and demand-weighted node and section loads."""
+    from .loads import analytic_loads
+    from .network import RoadNetwork
+    from .report import write_loads_report
+
+    sc = _load(scenario)
+    net = RoadNetwork(sc)
+    pairs = sc.od_pairs()
+    t0 = time.monotonic()
+    with _progress() as prog:
+        task = prog.add_task("analytic loads", total=len(pairs))
+        try:
+            res = analytic_loads(sc, net, progress=lambda done, total, pair: prog.update(task, completed=done))
+        except BudgetExceeded as exc:
+            raise _budget(scenario, "loads", exc) from None
+    dest = out_dir or _default_out(sc)
+    write_loads_report(dest, sc, net, res, scenario_file=str(scenario), argv=sys.argv[1:], figures=not no_figures)
+    out.print(f"loads ({res.rule}) for {len(pairs)} pairs in {time.monotonic() - t0:.2f} s -> {dest}/summary.md")
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Console entry point; returns the exit code."""
+    args = sys.argv[1:] if argv is None else argv
+    try:
+        app(args=args, prog_name="robotraffic", standalone_mode=False)
+    except ScenarioError as exc:
+        err.print(f"robotraffic: error: {exc.one_line()}", markup=False, highlight=False, soft_wrap=True)
+        return 2
+    except _BadInput as exc:
+        err.print(f"robotraffic: error: {exc.line}", markup=False, highlight=False, soft_wrap=True)
+        return 2
+    except click.exceptions.Exit as exc:
+        return exc.exit_code
+    except click.exceptions.Abort:
+        err.print("robotraffic: interrupted", markup=False)
+        return 130
+    except click.ClickException as exc:
+        exc.show()
+        return exc.exit_code
+    except KeyboardInterrupt:
+        err.print("robotraffic: interrupted", markup=False)
+        return 130
+    except Exception as exc:  # noqa: BLE001 - the last line of defence
+        if os.environ.get("ROBOTRAFFIC_DEBUG"):
+            traceback.print_exc()
+        msg = " ".join(str(exc).split()) or type(exc).__name__
+        err.print(f"robotraffic: internal error: {type(exc).__name__}: {msg}", markup=False, highlight=False)
+        return 1
+    return 0
+
+
+if __name__ == "__main__":  # pragma: no cover
+    sys.exit(main())

@@ -1,0 +1,159 @@
+"""Exact loads of the simple rules by enumerating merged partial trips.
+
+Partial trips that reach the same state — same node and same used set (edge-simple:
+road sections; node-simple: visited nodes) — have the same future, so their probabilities
+are summed and the state is expanded once. Every step adds one bit to the mask, so the
+states form layers by trip length and the whole computation is a forward sweep over
+layers, each layer one batch of numpy operations.
+
+At a state (u, U) the choice rule of the paper (§2) gives each admissible arc e = (u, x)
+the weight 1/d with d = l(e) + ssw(x, t) on the network without U ∪ {e}, and
+
+    p(u, x) = (1/d(u, x)) / Σ_j (1/d(u, j)),   x with ssw = ∞ getting p = 0.
+
+Pruning: states whose probability is below ``eps`` are dropped; the dropped mass is
+``bound``, and since every ξ is a probability that a dropped partial trip could raise by
+at most its own mass, ξ_eps ≤ ξ ≤ ξ_eps + bound holds for every node and section.
+"""
+
+from __future__ import annotations
+
+import time
+
+import numpy as np
+
+from ..errors import BudgetExceeded
+from ..network import RoadNetwork
+from .kernel import batch_ssw, has_bit, rule_arrays, set_bit
+from .result import ODLoads
+
+__all__ = ["exact_simple_loads"]
+
+
+def exact_simple_loads(
+    net: RoadNetwork,
+    origin: str,
+    destination: str,
+    rule: str = "edge-simple",
+    *,
+    eps: float = 0.0,
+    max_states: int = 3_000_000,
+    deadline: float | None = None,
+    share: float = 1.0,
+) -> ODLoads:
+    """ξ of one origin-destination pair under ``edge-simple`` or ``node-simple``, exactly.
+
+    Parameters
+    ----------
+    net : RoadNetwork
+    origin, destination : str
+        Node ids.
+    rule : {"edge-simple", "node-simple"}
+    eps : float
+        Drop merged partial trips whose probability is below ``eps`` (0: exact).
+    max_states : int
+        Work budget: raise :class:`BudgetExceeded` once more states than this were expanded.
+    deadline : float, optional
+        ``time.monotonic()`` value after which to raise :class:`BudgetExceeded`.
+
+    Returns
+    -------
+    ODLoads
+        With ``trips_enumerated`` (distinct complete trips), ``states`` and ``bound``.
+    """
+    s, t = net.index[origin], net.index[destination]
+    ra = rule_arrays(net, rule, t)
+    n, m, w_words = net.n_nodes, net.n_arcs, ra.words
+    visits = np.zeros(n)
+    first = np.zeros(n)
+    trav = np.zeros(m)
+    masks = np.zeros((1, w_words), dtype=np.uint64)
+    if rule == "node-simple":
+        masks = set_bit(masks, np.array([s]))
+    nodes = np.array([s], dtype=np.int64)
+    mass = np.array([1.0])
+    count = np.array([1.0])
+    visits[s] += 1.0
+    first[s] = 1.0
+    states = 0
+    trips = 0.0
+    bound = 0.0
+    while len(nodes):
+        states += len(nodes)
+        if states > max_states:
+            raise BudgetExceeded(
+                f"exact loads ({rule}, {origin}->{destination}) need more than limits.max_states="
+                f"{max_states} states; set loads.eps > 0 to prune, or loads.method: monte-carlo"
+            )
+        if deadline is not None and time.monotonic() > deadline:
+            raise BudgetExceeded(
+                f"exact loads ({rule}, {origin}->{destination}) ran past limits.loads_seconds; "
+                "set loads.eps > 0 to prune, or loads.method: monte-carlo"
+            )
+        # candidate arcs of every state
+        par_parts, arc_parts = [], []
+        order = np.argsort(nodes, kind="stable")
+        sorted_nodes = nodes[order]
+        uniq, starts = np.unique(sorted_nodes, return_index=True)
+        ends = np.append(starts[1:], len(order))
+        for u, a0, a1 in zip(uniq, starts, ends):
+            idx = order[a0:a1]
+            sub = masks[idx]
+            for a in ra.out_arcs[u]:
+                free = ~has_bit(sub, ra.arc_bit[a])
+                if free.any():
+                    par_parts.append(idx[free])
+                    arc_parts.append(np.full(int(free.sum()), a, dtype=np.int64))
+        if not par_parts:  # cannot happen with finite ssw, but never loop forever
+            break
+        par = np.concatenate(par_parts)
+        arc = np.concatenate(arc_parts)
+        x = ra.head[arc]
+        cmask = set_bit(masks[par], ra.arc_bit[arc])
+        # merge identical children before computing their shortest ways
+        key = np.concatenate([cmask, x[:, None].astype(np.uint64)], axis=1)
+        kview = np.ascontiguousarray(key).view(np.dtype((np.void, key.dtype.itemsize * key.shape[1]))).ravel()
+        ukeys, first_idx, inv = np.unique(kview, return_index=True, return_inverse=True)
+        h_u = batch_ssw(ra, cmask[first_idx], x[first_idx])
+        d = ra.weight[arc] + h_u[inv]
+        ok = np.isfinite(d)
+        inv_d = np.where(ok, 1.0 / np.where(ok, d, 1.0), 0.0)
+        tot = np.bincount(par, inv_d, minlength=len(nodes))
+        p = inv_d / tot[par]
+        cmass = mass[par] * p
+        trav += np.bincount(arc, cmass, minlength=m)
+        visits += np.bincount(x, cmass, minlength=n)
+        if rule == "edge-simple":
+            seen = (masks[par] & ra.incidence[x]).any(axis=1) | (x == s)
+            newly = ~seen
+        else:
+            newly = np.ones(len(x), dtype=bool)
+        first += np.bincount(x[newly], cmass[newly], minlength=n)
+        done = ok & (x == t)
+        trips += float(count[par[done]].sum())
+        # next layer: merged non-target children with a way on
+        go = ok & (x != t)
+        nk = len(ukeys)
+        nmass = np.bincount(inv[go], cmass[go], minlength=nk)
+        ncount = np.bincount(inv[go], count[par[go]], minlength=nk)
+        alive = np.zeros(nk, dtype=bool)
+        alive[inv[go]] = True
+        if eps > 0:
+            pruned = alive & (nmass < eps)
+            bound += float(nmass[pruned].sum())
+            alive &= ~pruned
+        keep = np.flatnonzero(alive)
+        src = first_idx[keep]
+        masks = cmask[src]
+        nodes = x[src]
+        mass = nmass[keep]
+        count = ncount[keep]
+    node_xi = first.copy()
+    node_xi[s] = 1.0
+    node_xi[t] = 1.0
+    visits[t] = 1.0
+    return ODLoads(
+        origin=origin, destination=destination, share=share, rule=rule, method="exact",
+        node_xi=node_xi, node_visits=visits, arc_traversals=trav,
+        trips_enumerated=int(round(trips)), states=states, bound=bound,
+    )

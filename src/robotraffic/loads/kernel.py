@@ -1,0 +1,158 @@
+"""Vectorised building blocks of the choice rule for the simple rules.
+
+A partial trip of the ``edge-simple`` rule is the state (node u, set U of used road
+sections); of the ``node-simple`` rule (node u, set V of visited nodes). Both sets are bit
+masks stored as ``(S, W)`` arrays of uint64 words. Each arc carries one *bit*: its section
+(edge-simple) or its head node (node-simple). An arc is admissible from a state iff its bit
+is not in the mask, taking it sets the bit, and the shortest way ssw(x, t) of the choice rule
+is computed on the arcs whose bit is not in the child's mask.
+
+The shortest ways of many states at once are computed by a batched Ford (Bellman-Ford)
+relaxation over numpy arrays: one row per node, one column per state, every arc relaxed per
+sweep in the order of its head's distance to the target, until nothing changes.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..network import RoadNetwork
+
+__all__ = ["RuleArrays", "rule_arrays", "batch_ssw", "set_bit", "has_bit"]
+
+
+@dataclass(frozen=True)
+class RuleArrays:
+    """Arc arrays and bit layout of one simple rule towards one target."""
+
+    rule: str
+    n: int
+    tail: np.ndarray
+    head: np.ndarray
+    weight: np.ndarray
+    arc_bit: np.ndarray  # bit index of each arc
+    words: int  # uint64 words per mask
+    target: int
+    h0: np.ndarray  # distances to target on the whole network
+    sweep_order: np.ndarray  # arcs by h0[head] ascending
+    out_arcs: list[np.ndarray]
+    incidence: np.ndarray  # (n, words) sections incident to each node (edge-simple)
+    tree_mask: np.ndarray  # (n, words) bits of one whole-network shortest way from each node
+
+
+def rule_arrays(net: RoadNetwork, rule: str, target: int) -> RuleArrays:
+    """Bit layout and distance tables of ``rule`` (edge-simple or node-simple) towards ``target``."""
+    if rule == "edge-simple":
+        arc_bit = net.arc_section.copy()
+        nbits = net.n_sections
+    elif rule == "node-simple":
+        arc_bit = net.head.copy()
+        nbits = net.n_nodes
+    else:  # pragma: no cover - guarded by callers
+        raise ValueError(rule)
+    words = max(1, (nbits + 63) // 64)
+    h0, nxt = net.distances_to(target, predecessors=True)
+    order = np.argsort(h0[net.head], kind="stable")
+    inc = np.zeros((net.n_nodes, words), dtype=np.uint64)
+    for sec in net.sections:
+        for node in (sec.u, sec.v):
+            inc[node, sec.index // 64] |= np.uint64(1) << np.uint64(sec.index % 64)
+    tree = np.zeros((net.n_nodes, words), dtype=np.uint64)
+    for x in np.argsort(h0, kind="stable"):
+        y = nxt[x]
+        if x == target or y < 0:
+            continue
+        bit = int(arc_bit[net.arc_of[(int(x), int(y))]])
+        tree[x] = tree[y]
+        tree[x, bit // 64] |= np.uint64(1) << np.uint64(bit % 64)
+    return RuleArrays(
+        rule=rule, n=net.n_nodes, tail=net.tail, head=net.head, weight=net.weight,
+        arc_bit=arc_bit, words=words, target=target, h0=h0, sweep_order=order,
+        out_arcs=net.out_arcs, incidence=inc, tree_mask=tree,
+    )
+
+
+def has_bit(masks: np.ndarray, bit: int) -> np.ndarray:
+    """Boolean (S,): whether each mask in ``masks`` (S, W) has ``bit`` set."""
+    word, b = divmod(int(bit), 64)
+    return ((masks[:, word] >> np.uint64(b)) & np.uint64(1)).astype(bool)
+
+
+def set_bit(masks: np.ndarray, bits: np.ndarray) -> np.ndarray:
+    """Copy of ``masks`` (S, W) with ``bits[i]`` set in row i."""
+    out = masks.copy()
+    words = bits // 64
+    vals = np.left_shift(np.uint64(1), (bits % 64).astype(np.uint64))
+    out[np.arange(len(bits)), words] |= vals
+    return out
+
+
+def batch_ssw(ra: RuleArrays, masks: np.ndarray, sources: np.ndarray) -> np.ndarray:
+    """ssw(x_i, t) on the arcs not blocked by mask i, for every i at once.
+
+    Parameters
+    ----------
+    ra : RuleArrays
+    masks : ndarray (C, W) uint64
+        Blocked bits of each query (an arc is blocked when its bit is set).
+    sources : ndarray (C,) int
+        Start node x_i of each query.
+
+    Returns
+    -------
+    ndarray (C,)
+        Shortest-way weight from x_i to the target, ``inf`` when there is none.
+
+    Notes
+    -----
+    A query whose start node's whole-network shortest way is not blocked needs no search:
+    removing arcs only lengthens ways, so ``h0[x]`` is its answer. The rest are solved by a
+    batched Ford relaxation, ``D[v] = min(D[v], l(e) + D[w])`` over every unblocked arc
+    e = (v, w), with ``D[t] = 0``, swept until a fixed point.
+    """
+    c = len(sources)
+    out = np.empty(c)
+    if c == 0:
+        return out
+    t = ra.target
+    # fast path: the whole-network shortest way from the start is not blocked
+    free = ~(masks & ra.tree_mask[sources]).any(axis=1) & np.isfinite(ra.h0[sources])
+    out[free] = ra.h0[sources[free]]
+    todo = np.flatnonzero(~free)
+    if len(todo) == 0:
+        return out
+    m_sub = masks[todo]
+    blocked = np.empty((len(ra.tail), len(todo)), dtype=bool)
+    for a in range(len(ra.tail)):
+        blocked[a] = has_bit(m_sub, ra.arc_bit[a])
+    out[todo] = _ford_columns(ra, blocked, sources[todo])
+    return out
+
+
+def _ford_columns(ra: RuleArrays, blocked: np.ndarray, sources: np.ndarray) -> np.ndarray:
+    n, c = ra.n, blocked.shape[1]
+    dist = np.full((n, c), np.inf)
+    dist[ra.target] = 0.0
+    cols = np.arange(c)
+    active = cols
+    d, blk = dist, blocked
+    order = ra.sweep_order
+    tail, head, weight = ra.tail, ra.head, ra.weight
+    while True:
+        before = d.copy()
+        for a in order:
+            cand = d[head[a]] + weight[a]
+            cand[blk[a]] = np.inf
+            np.minimum(d[tail[a]], cand, out=d[tail[a]])
+        changed = np.flatnonzero((d != before).any(axis=0))
+        if d is not dist:
+            dist[:, active] = d
+        if len(changed) == 0:
+            break
+        if len(changed) < 0.5 * d.shape[1]:
+            active = active[changed]
+            d = dist[:, active]
+            blk = blocked[:, active]
+    return dist[sources, cols]

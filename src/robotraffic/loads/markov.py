@@ -1,0 +1,272 @@
+"""Exact loads of the memoryless rules as absorbing Markov chains (scipy.sparse).
+
+``unrestricted``: nothing is excluded, so the choice at node u does not depend on the past:
+a chain on nodes. ``no-backtrack``: only the section just used is excluded (U = {last
+section}): a chain on arcs (the arc a robot arrived by), plus one start state at the origin.
+In both, arc e = (u, x) gets d = l(e) + ssw(x, t) on the network without U ∪ {e} and
+p ∝ 1/d (§2). The destination absorbs.
+
+With Q the transitions between states and N = (I - Q)⁻¹ the fundamental matrix,
+
+* expected visits of state j from the start s: ``N[s, j]`` (one sparse solve, Nᵀ e_s);
+* expected traversals of arc e: the visits of the state that leaves by e (node chain:
+  ``N[s, u] · p(u, x)``) or the visits of the arc state itself (arc chain);
+* visit probability of node v, whose states form the set B: the first-entry
+  probabilities f satisfy ``N[s, B] = fᵀ N[B, B]``, and ξ_v = Σ f. For the node chain
+  B = {v} and this is the classical ξ_v = N[s, v] / N[v, v].
+
+The blocks N[B, B] need columns of N; they are computed by blocked solves with one LU
+factorisation (SuperLU), so the cost is one factorisation plus one triangular solve pair per
+state that can be visited.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+
+import numpy as np
+import scipy.sparse as sp
+import scipy.sparse.linalg as spla
+
+from ..errors import BudgetExceeded
+from ..network import RoadNetwork
+from .result import ODLoads
+
+__all__ = ["markov_loads", "ChainModel", "chain_model", "SswOracle"]
+
+
+class SswOracle:
+    """ssw(x, t) on the network without a small set of sections, with reuse.
+
+    The whole-network distances h0 and one shortest-way tree towards t are computed once.
+    For a removed set S, ``h0[x]`` is still the answer when x has an arc (x, y) on a shortest
+    way, outside S, from which the tree way of y avoids S (a tree way contains a section
+    exactly when y lies in the subtree below it: an Euler-tour interval test). Otherwise a
+    Dijkstra on the network without S is run, cached per S.
+    """
+
+    def __init__(self, net: RoadNetwork, target: int):
+        self.net = net
+        self.t = target
+        self.h0, nxt = net.distances_to(target, predecessors=True)
+        n = net.n_nodes
+        children: list[list[int]] = [[] for _ in range(n)]
+        self.tree_child_of_section: dict[int, int] = {}
+        for x in range(n):
+            y = int(nxt[x])
+            if x != target and y >= 0:
+                children[y].append(x)
+                self.tree_child_of_section[int(net.arc_section[net.arc_of[(x, y)]])] = x
+        self.tin = np.full(n, -1, dtype=np.int64)
+        self.tout = np.full(n, -1, dtype=np.int64)
+        clock = 0
+        stack = [(target, 0)]
+        while stack:
+            v, i = stack.pop()
+            if i == 0:
+                self.tin[v] = clock
+                clock += 1
+            if i < len(children[v]):
+                stack.append((v, i + 1))
+                stack.append((children[v][i], 0))
+            else:
+                self.tout[v] = clock
+        self._cache: dict[frozenset[int], np.ndarray] = {}
+        self.recomputed = 0
+        h0 = self.h0
+        # tight out-arcs of each node: (head, section, arc weight)
+        self.tight: list[list[tuple[int, int, float]]] = [[] for _ in range(n)]
+        for a in range(net.n_arcs):
+            x, y = int(net.tail[a]), int(net.head[a])
+            if math.isfinite(h0[y]) and net.weight[a] + h0[y] <= h0[x] * (1 + 1e-12) + 1e-12:
+                self.tight[x].append((y, int(net.arc_section[a]), float(net.weight[a])))
+
+    def _tree_way_avoids(self, y: int, removed: frozenset[int]) -> bool:
+        if self.tin[y] < 0:
+            return False
+        for sec in removed:
+            c = self.tree_child_of_section.get(sec)
+            if c is not None and self.tin[c] <= self.tin[y] < self.tout[c]:
+                return False
+        return True
+
+    def __call__(self, x: int, removed: frozenset[int]) -> float:
+        if x == self.t:
+            return 0.0
+        for y, sec, w in self.tight[x]:
+            if sec not in removed and self._tree_way_avoids(y, removed):
+                return w + float(self.h0[y])
+        dist = self._cache.get(removed)
+        if dist is None:
+            dist = self.net.distances_to(self.t, removed)
+            self._cache[removed] = dist
+            self.recomputed += 1
+        return float(dist[x])
+
+
+class ChainModel:
+    """An absorbing chain of one memoryless rule towards one destination.
+
+    Attributes
+    ----------
+    n_states : int
+    state_node : ndarray (n_states,)
+        Node a state stands at (node chain: itself; arc chain: the arc's head; start: origin).
+    rows, cols, probs : ndarrays
+        Transitions state -> state with their probabilities; ``arc`` the arc each one takes.
+    start : int
+        Start state.
+    """
+
+    def __init__(self, n_states, state_node, rows, cols, probs, arc, start, absorbing):
+        self.n_states = n_states
+        self.state_node = state_node
+        self.rows, self.cols, self.probs, self.arc = rows, cols, probs, arc
+        self.start = start
+        self.absorbing = absorbing
+
+
+def _choice(oracle: SswOracle, net: RoadNetwork, u: int, exclude: int | None) -> tuple[list[int], list[float]]:
+    """Arcs out of u (not of section ``exclude``) and their choice probabilities."""
+    arcs, inv = [], []
+    for a in net.out_arcs[u]:
+        sec = int(net.arc_section[a])
+        if sec == exclude:
+            continue
+        removed = frozenset((sec,) if exclude is None else (sec, exclude))
+        d = float(net.weight[a]) + oracle(int(net.head[a]), removed)
+        if math.isfinite(d):
+            arcs.append(int(a))
+            inv.append(1.0 / d)
+    total = sum(inv)
+    return arcs, [v / total for v in inv]
+
+
+def chain_model(net: RoadNetwork, origin: int, target: int, rule: str, oracle: SswOracle | None = None) -> ChainModel:
+    """Transition structure of ``unrestricted`` (states = nodes) or ``no-backtrack`` (states = arcs + start)."""
+    oracle = oracle or SswOracle(net, target)
+    rows: list[int] = []
+    cols: list[int] = []
+    probs: list[float] = []
+    arcs_taken: list[int] = []
+    n, m = net.n_nodes, net.n_arcs
+    if rule == "unrestricted":
+        for u in range(n):
+            if u == target:
+                continue
+            arcs, ps = _choice(oracle, net, u, None)
+            for a, p in zip(arcs, ps):
+                rows.append(u); cols.append(int(net.head[a])); probs.append(p); arcs_taken.append(a)
+        state_node = np.arange(n)
+        start = origin
+        absorbing = np.zeros(n, dtype=bool)
+        absorbing[target] = True
+        n_states = n
+    elif rule == "no-backtrack":
+        start = m
+        n_states = m + 1
+        state_node = np.append(net.head, origin)
+        absorbing = np.append(net.head == target, False)
+        # reachable arc states only: breadth-first from the start
+        seen = np.zeros(n_states, dtype=bool)
+        seen[start] = True
+        frontier = [start]
+        while frontier:
+            nxt_frontier = []
+            for st in frontier:
+                if st == start:
+                    u, excl = origin, None
+                else:
+                    u, excl = int(net.head[st]), int(net.arc_section[st])
+                    if u == target:
+                        continue
+                arcs, ps = _choice(oracle, net, u, excl)
+                for a, p in zip(arcs, ps):
+                    rows.append(st); cols.append(a); probs.append(p); arcs_taken.append(a)
+                    if not seen[a]:
+                        seen[a] = True
+                        nxt_frontier.append(a)
+            frontier = nxt_frontier
+    else:  # pragma: no cover
+        raise ValueError(rule)
+    return ChainModel(
+        n_states, np.asarray(state_node, dtype=np.int64), np.array(rows, dtype=np.int64),
+        np.array(cols, dtype=np.int64), np.array(probs), np.array(arcs_taken, dtype=np.int64), start, absorbing,
+    )
+
+
+def markov_loads(
+    net: RoadNetwork,
+    origin: str,
+    destination: str,
+    rule: str,
+    *,
+    share: float = 1.0,
+    block: int = 256,
+    deadline: float | None = None,
+) -> ODLoads:
+    """ξ, expected visits and expected traversals of a memoryless rule, exactly.
+
+    Parameters
+    ----------
+    rule : {"unrestricted", "no-backtrack"}
+    block : int
+        Columns of N solved at once when computing visit probabilities.
+
+    Returns
+    -------
+    ODLoads
+        ``states`` is the number of chain states; ``bound`` is 0 (nothing is pruned).
+    """
+    s, t = net.index[origin], net.index[destination]
+    chain = chain_model(net, s, t, rule)
+    k = chain.n_states
+    q = sp.csr_matrix((chain.probs, (chain.rows, chain.cols)), shape=(k, k))
+    a_mat = (sp.identity(k, format="csc") - q.tocsc()).tocsc()
+    lu = spla.splu(a_mat)
+    e = np.zeros(k)
+    e[chain.start] = 1.0
+    y = lu.solve(e, trans="T")  # y[j] = N[start, j], expected visits of state j
+    y[np.abs(y) < 1e-300] = 0.0
+    n, m = net.n_nodes, net.n_arcs
+    trav = np.bincount(chain.arc, y[chain.rows] * chain.probs, minlength=m)
+    visits = np.zeros(n)
+    np.add.at(visits, chain.state_node, y)
+    # visit probabilities: states grouped by node
+    xi = np.zeros(n)
+    groups: dict[int, list[int]] = {}
+    for st in np.flatnonzero(y > 0):
+        v = int(chain.state_node[st])
+        if v in (s, t) or st == chain.start:
+            continue
+        groups.setdefault(v, []).append(int(st))
+    need = sorted(st for g in groups.values() for st in g)
+    entries: dict[int, np.ndarray] = {}
+    group_rows = {v: np.array(g) for v, g in groups.items()}
+    node_of_state = chain.state_node
+    for b0 in range(0, len(need), block):
+        if deadline is not None and time.monotonic() > deadline:
+            raise BudgetExceeded(
+                f"exact loads ({rule}, {origin}->{destination}) ran past limits.loads_seconds; "
+                "use loads.method: monte-carlo"
+            )
+        cols = need[b0 : b0 + block]
+        rhs = np.zeros((k, len(cols)))
+        rhs[cols, np.arange(len(cols))] = 1.0
+        sol = lu.solve(rhs)  # columns of N
+        for j, st in enumerate(cols):
+            entries[st] = sol[group_rows[int(node_of_state[st])], j]
+    for v, g in groups.items():
+        nbb = np.column_stack([entries[st] for st in g])  # N[B, B]; column j = N[B, g[j]]
+        f = np.linalg.solve(nbb.T, y[g])
+        xi[v] = float(f.sum())
+    xi[s] = 1.0
+    xi[t] = 1.0
+    visits[t] = 1.0
+    np.clip(xi, 0.0, 1.0, out=xi)
+    return ODLoads(
+        origin=origin, destination=destination, share=share, rule=rule, method="exact",
+        node_xi=xi, node_visits=visits, arc_traversals=trav, trips_enumerated=None,
+        states=int(k), bound=0.0, note="absorbing Markov chain (sparse LU)",
+    )

@@ -1,0 +1,213 @@
+"""Monte Carlo loads: sampled trips under any rule, with standard errors.
+
+Trips are sampled in batches, all trips of a batch advancing one step at a time (lock-step),
+so each step is a handful of numpy operations however many trips there are. Under the
+simple rules the choice at each step is the paper's rule evaluated on the trip's own used
+set (the shortest ways of all distinct (node, used set) children of a step are computed in
+one batched Ford relaxation); under the memoryless rules the transition table of the chain
+is built once and sampled.
+
+Estimates per node and arc: mean over trips of the visit indicator (ξ), of the visit count
+and of the traversal count, each with standard error σ̂/√N.
+"""
+
+from __future__ import annotations
+
+import time
+
+import numpy as np
+
+from ..errors import BudgetExceeded
+from ..network import RoadNetwork
+from .kernel import batch_ssw, has_bit, rule_arrays, set_bit
+from .markov import chain_model
+from .result import ODLoads
+
+__all__ = ["monte_carlo_loads"]
+
+
+class _Acc:
+    """Sums and sums of squares of per-trip counts."""
+
+    def __init__(self, n: int, m: int):
+        self.vis_ind = np.zeros(n)
+        self.vis = np.zeros(n)
+        self.vis2 = np.zeros(n)
+        self.arc = np.zeros(m)
+        self.arc2 = np.zeros(m)
+        self.trips = 0
+
+    def add(self, visits: np.ndarray, arcs: np.ndarray) -> None:
+        v = visits.astype(float)
+        a = arcs.astype(float)
+        self.vis_ind += (v > 0).sum(axis=0)
+        self.vis += v.sum(axis=0)
+        self.vis2 += (v * v).sum(axis=0)
+        self.arc += a.sum(axis=0)
+        self.arc2 += (a * a).sum(axis=0)
+        self.trips += len(v)
+
+    def result(self):
+        n = self.trips
+
+        def mean_se(s1, s2):
+            mean = s1 / n
+            var = np.maximum(s2 / n - mean * mean, 0.0) * n / max(n - 1, 1)
+            return mean, np.sqrt(var / n)
+
+        xi, xi_se = mean_se(self.vis_ind, self.vis_ind)
+        visits, visits_se = mean_se(self.vis, self.vis2)
+        arcs, arcs_se = mean_se(self.arc, self.arc2)
+        return xi, xi_se, visits, visits_se, arcs, arcs_se
+
+
+def _pick(par: np.ndarray, p: np.ndarray, u: np.ndarray, n_groups: int) -> np.ndarray:
+    """Index (into par/p, sorted by par) of the child drawn for each group with uniform u."""
+    starts = np.searchsorted(par, np.arange(n_groups))
+    sizes = np.bincount(par, minlength=n_groups)
+    cs = np.cumsum(p)
+    base = np.where(starts > 0, cs[np.maximum(starts - 1, 0)], 0.0)
+    within = cs - base[par]
+    before = within < u[par]
+    offset = np.minimum(np.bincount(par, before, minlength=n_groups).astype(np.int64), sizes - 1)
+    return starts + offset
+
+
+def monte_carlo_loads(
+    net: RoadNetwork,
+    origin: str,
+    destination: str,
+    rule: str,
+    *,
+    samples: int,
+    seed: np.random.SeedSequence | int,
+    share: float = 1.0,
+    max_steps: int = 100_000,
+    deadline: float | None = None,
+    batch: int | None = None,
+) -> ODLoads:
+    """ξ by sampling ``samples`` trips from ``origin`` to ``destination``.
+
+    Parameters
+    ----------
+    seed : SeedSequence or int
+        The random stream; the same seed gives the same estimates.
+    max_steps : int
+        A trip longer than this raises :class:`BudgetExceeded` (memoryless rules can wander).
+
+    Returns
+    -------
+    ODLoads
+        ``method == "monte-carlo"``, with ``*_se`` standard errors, ``trips_enumerated`` the
+        number of sampled trips and ``states`` the number of sampled steps.
+    """
+    rng = np.random.default_rng(seed)
+    s, t = net.index[origin], net.index[destination]
+    n, m = net.n_nodes, net.n_arcs
+    if batch is None:
+        batch = int(max(256, min(20_000, 4_000_000 // (n + m))))
+    acc = _Acc(n, m)
+    steps_total = 0
+    if rule in ("edge-simple", "node-simple"):
+        ra = rule_arrays(net, rule, t)
+        step_fn = None
+    else:
+        chain = chain_model(net, s, t, rule)
+        order = np.lexsort((chain.cols, chain.rows))
+        c_rows, c_cols, c_p, c_arc = chain.rows[order], chain.cols[order], chain.probs[order], chain.arc[order]
+        cum = np.cumsum(c_p)
+        row_start = np.searchsorted(c_rows, np.arange(chain.n_states))
+        row_end = np.searchsorted(c_rows, np.arange(chain.n_states), side="right")
+        base = np.where(row_start > 0, cum[np.maximum(row_start - 1, 0)], 0.0)
+        within = cum - base[c_rows]
+        last = row_end - 1
+        has_rows = row_end > row_start
+        within[last[has_rows]] = 1.0
+        keyed = c_rows + within  # strictly increasing within a row, row r spans (r, r+1]
+        step_fn = True
+    done_trips = 0
+    while done_trips < samples:
+        b = min(batch, samples - done_trips)
+        visits = np.zeros((b, n), dtype=np.int32)
+        arcs = np.zeros((b, m), dtype=np.int32)
+        visits[:, s] = 1
+        node = np.full(b, s, dtype=np.int64)
+        alive = np.arange(b)
+        if step_fn is None:
+            masks = np.zeros((b, ra.words), dtype=np.uint64)
+            if rule == "node-simple":
+                masks = set_bit(masks, np.full(b, s))
+        else:
+            state = np.full(b, chain.start, dtype=np.int64)
+        steps = 0
+        while len(alive):
+            steps += 1
+            if steps > max_steps:
+                raise BudgetExceeded(
+                    f"a sampled trip ({rule}, {origin}->{destination}) exceeded limits.max_steps={max_steps} steps"
+                )
+            if deadline is not None and time.monotonic() > deadline:
+                raise BudgetExceeded(
+                    f"monte-carlo loads ({rule}, {origin}->{destination}) ran past limits.loads_seconds; "
+                    "lower loads.samples"
+                )
+            u = rng.random(len(alive))
+            if step_fn is None:
+                chosen_arc = _simple_step(ra, node[alive], masks[alive], u)
+                masks[alive] = set_bit(masks[alive], ra.arc_bit[chosen_arc])
+            else:
+                st = state[alive]
+                j = np.searchsorted(keyed, st + u, side="right")
+                chosen_arc = c_arc[j]
+                state[alive] = c_cols[j]
+            x = net.head[chosen_arc]
+            visits[alive, x] += 1
+            arcs[alive, chosen_arc] += 1
+            node[alive] = x
+            steps_total += len(alive)
+            alive = alive[x != t]
+        acc.add(visits, arcs)
+        done_trips += b
+    xi, xi_se, vis, vis_se, trav, trav_se = acc.result()
+    xi[s] = xi[t] = 1.0
+    xi_se[s] = xi_se[t] = 0.0
+    return ODLoads(
+        origin=origin, destination=destination, share=share, rule=rule, method="monte-carlo",
+        node_xi=xi, node_visits=vis, arc_traversals=trav, trips_enumerated=int(samples),
+        states=int(steps_total), bound=None, node_xi_se=xi_se, node_visits_se=vis_se,
+        arc_traversals_se=trav_se,
+    )
+
+
+def _simple_step(ra, nodes: np.ndarray, masks: np.ndarray, u: np.ndarray) -> np.ndarray:
+    """One step of the simple rules for a batch of trips: the arc each trip takes."""
+    par_parts, arc_parts = [], []
+    order = np.argsort(nodes, kind="stable")
+    uniq, starts = np.unique(nodes[order], return_index=True)
+    ends = np.append(starts[1:], len(order))
+    for v, a0, a1 in zip(uniq, starts, ends):
+        idx = order[a0:a1]
+        sub = masks[idx]
+        for a in ra.out_arcs[v]:
+            free = ~has_bit(sub, ra.arc_bit[a])
+            if free.any():
+                par_parts.append(idx[free])
+                arc_parts.append(np.full(int(free.sum()), a, dtype=np.int64))
+    par = np.concatenate(par_parts)
+    arc = np.concatenate(arc_parts)
+    srt = np.lexsort((arc, par))
+    par, arc = par[srt], arc[srt]
+    x = ra.head[arc]
+    cmask = set_bit(masks[par], ra.arc_bit[arc])
+    key = np.concatenate([cmask, x[:, None].astype(np.uint64)], axis=1)
+    kview = np.ascontiguousarray(key).view(np.dtype((np.void, key.dtype.itemsize * key.shape[1]))).ravel()
+    _, first_idx, inv = np.unique(kview, return_index=True, return_inverse=True)
+    h = batch_ssw(ra, cmask[first_idx], x[first_idx])[inv]
+    d = ra.weight[arc] + h
+    ok = np.isfinite(d)
+    inv_d = np.where(ok, 1.0 / np.where(ok, d, 1.0), 0.0)
+    tot = np.bincount(par, inv_d, minlength=len(nodes))
+    p = inv_d / tot[par]
+    par, arc, p = par[ok], arc[ok], p[ok]  # never draw a child without a way on
+    pick = _pick(par, p, u, len(nodes))
+    return arc[pick]

@@ -1,0 +1,71 @@
+"""Result records of the analytic loads ξ."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+__all__ = ["ODLoads", "LoadsResult"]
+
+
+@dataclass
+class ODLoads:
+    """Loads of the trips from one origin to one destination.
+
+    Attributes
+    ----------
+    node_xi : ndarray (n_nodes,)
+        ξ_u, probability that a trip visits node u (origin and destination: 1).
+    node_visits : ndarray (n_nodes,)
+        Expected number of visits per trip (the origin counts its start as one visit).
+    arc_traversals : ndarray (n_arcs,)
+        Expected traversals per trip of each arc (section direction); a probability
+        under the simple rules.
+    trips_enumerated : int or None
+        Exact enumeration: complete trips with positive probability (merged states still
+        count every distinct trip); Monte Carlo: sampled trips.
+    states : int
+        Exact: states (node, used set) expanded; Markov: transient chain states; Monte Carlo: steps.
+    bound : float or None
+        Exact enumeration: probability mass pruned by ``eps``, so ξ_eps ≤ ξ ≤ ξ_eps + bound.
+    node_xi_se, node_visits_se, arc_traversals_se : ndarray or None
+        Monte Carlo standard errors (σ/√N).
+    note : str
+        Why this method was used (``method: auto`` explains its choice here).
+    """
+
+    origin: str
+    destination: str
+    share: float
+    rule: str
+    method: str
+    node_xi: np.ndarray
+    node_visits: np.ndarray
+    arc_traversals: np.ndarray
+    trips_enumerated: int | None = None
+    states: int = 0
+    bound: float | None = None
+    node_xi_se: np.ndarray | None = None
+    node_visits_se: np.ndarray | None = None
+    arc_traversals_se: np.ndarray | None = None
+    note: str = ""
+
+
+@dataclass
+class LoadsResult:
+    """Per-pair loads and their demand-weighted totals (Σ share · ξ)."""
+
+    rule: str
+    per_od: list[ODLoads]
+    node_xi: np.ndarray
+    node_visits: np.ndarray
+    arc_traversals: np.ndarray
+    seconds: float = 0.0
+    notes: list[str] = field(default_factory=list)
+
+    @property
+    def bound(self) -> float | None:
+        """Largest pruned mass over the pairs (exact), or None where none was exact."""
+        bounds = [od.bound for od in self.per_od if od.bound is not None]
+        return max(bounds) if bounds else None

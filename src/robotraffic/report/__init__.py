@@ -1,0 +1,155 @@
+"""Report folders: CSV tables, ``summary.md``, ``manifest.json`` and figures (DESIGN §5)."""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import platform
+from importlib import metadata
+from pathlib import Path
+
+import numpy as np
+
+from ..loads import LoadsResult
+from ..network import RoadNetwork
+from ..scenario import Scenario
+from .csvio import fmt
+from .folder import atomic_folder
+from .loads_tables import section_loads, write_loads_csvs
+
+__all__ = ["write_loads_report", "atomic_folder", "manifest"]
+
+_PACKAGES = ("robotraffic", "numpy", "scipy", "networkx", "pandas", "matplotlib", "pydantic", "simpy", "PyYAML")
+
+
+def manifest(scenario_file: str | None, scenario: Scenario, argv: list[str], timings: dict[str, float]) -> dict:
+    """What produced a report: scenario hash, seed, versions, command line, wall-clock timings."""
+    sha = None
+    if scenario_file is not None and Path(scenario_file).is_file():
+        sha = hashlib.sha256(Path(scenario_file).read_bytes()).hexdigest()
+    versions = {}
+    for pkg in _PACKAGES:
+        try:
+            versions[pkg] = metadata.version(pkg)
+        except metadata.PackageNotFoundError:
+            versions[pkg] = None
+    return {
+        "scenario": scenario_file,
+        "scenario_sha256": sha,
+        "name": scenario.name,
+        "seed": scenario.seed,
+        "python": platform.python_version(),
+        "versions": versions,
+        "command": argv,
+        "timings_seconds": {k: round(v, 4) for k, v in timings.items()},
+    }
+
+
+def _top(names: list[str], values: np.ndarray, k: int = 8) -> list[tuple[str, float]]:
+    order = sorted(range(len(names)), key=lambda i: (-values[i], names[i]))
+    return [(names[i], float(values[i])) for i in order[:k]]
+
+
+def loads_markdown(scenario: Scenario, net: RoadNetwork, res: LoadsResult, figure: str | None) -> str:
+    """The loads part of ``summary.md``."""
+    fwd, bwd = section_loads(net, res.arc_traversals)
+    sec_xi = fwd + bwd
+    crossing_ids = [nid for nid, k in zip(net.node_ids, net.kind) if k != "dock"]
+    cross_idx = [net.index[c] for c in crossing_ids]
+    lines = [
+        "## Analytic loads",
+        "",
+        f"Rule **{res.rule}** (DESIGN §3): at each node a trip picks an admissible road section e = (u, x) "
+        "with probability p ∝ 1/d, d = l(e) + ssw(x, t) on the network without the sections it may not use. "
+        "ξ of a node is the probability that a trip visits it; ξ of a section is the expected number "
+        "of passes per trip. Totals weight each origin-destination pair by its demand share.",
+        "",
+        "| origin | destination | share | method | trips | states | bound | note |",
+        "|---|---|---:|---|---:|---:|---:|---|",
+    ]
+    for od in res.per_od:
+        lines.append(
+            f"| {od.origin} | {od.destination} | {fmt(round(od.share, 6))} | {od.method} | "
+            f"{fmt(od.trips_enumerated)} | {od.states} | {fmt(od.bound) or '—'} | {od.note} |"
+        )
+    mc = [od for od in res.per_od if od.node_xi_se is not None]
+    if mc:
+        worst = max(float(np.max(od.node_xi_se)) for od in mc)
+        lines += ["", f"Monte Carlo pairs: largest standard error of a node ξ is {worst:.2g} (σ/√N)."]
+    b = res.bound
+    if b:
+        lines += ["", f"Pruning with eps = {scenario.loads.eps:g} dropped at most {b:.3g} probability per pair: "
+                  "every exact ξ lies in [ξ, ξ + bound]."]
+    lines += ["", "### Most loaded crossings and waypoints", "", "| node | ξ (visit probability) | expected visits |", "|---|---:|---:|"]
+    for nid, v in _top(crossing_ids, res.node_xi[cross_idx]) if crossing_ids else []:
+        lines.append(f"| {nid} | {v:.4f} | {res.node_visits[net.index[nid]]:.4f} |")
+    lines += ["", "### Most loaded road sections", "", "| section | from | to | ξ forward | ξ backward | ξ |", "|---|---|---|---:|---:|---:|"]
+    sec_names = [s.id for s in net.sections]
+    for sid, v in _top(sec_names, sec_xi):
+        s = net.sections[net.section_index[sid]]
+        lines.append(
+            f"| {sid} | {net.node_ids[s.u]} | {net.node_ids[s.v]} | {fwd[s.index]:.4f} | {bwd[s.index]:.4f} | {v:.4f} |"
+        )
+    if figure:
+        lines += [
+            "",
+            f"![Load map]({figure})",
+            "",
+            "*Load map: thicker, brighter sections and larger nodes carry more traffic; "
+            "look for the crossings where the load concentrates — landmarks belong there first (§2).*",
+        ]
+    lines += [
+        "",
+        "Files: `node_loads.csv`, `edge_loads.csv` (totals), `node_loads_by_od.csv`, "
+        "`edge_loads_by_od.csv` (per pair), `loads_meta.csv` (method, states, bound).",
+    ]
+    return "\n".join(lines)
+
+
+def write_loads_report(
+    dest: str | Path,
+    scenario: Scenario,
+    net: RoadNetwork,
+    res: LoadsResult,
+    *,
+    scenario_file: str | None,
+    argv: list[str],
+    figures: bool = True,
+) -> Path:
+    """Write the ``robotraffic loads`` report folder atomically and return its path."""
+    dest = Path(dest)
+    with atomic_folder(dest) as tmp:
+        write_loads_csvs(tmp, net, res)
+        fig_rel = None
+        if figures:
+            from .figures import loads_map
+
+            (tmp / "figures").mkdir()
+            fwd, bwd = section_loads(net, res.arc_traversals)
+            fig_rel = "figures/loads_map.png"
+            loads_map(tmp / fig_rel, scenario, net, res.node_xi, fwd + bwd,
+                      f"{scenario.name}: loads ξ, rule {res.rule}")
+        pairs = len(res.per_od)
+        reproduce = " ".join(["robotraffic", *argv]) if argv else "robotraffic loads SCENARIO"
+        text = "\n".join(
+            [
+                f"# {scenario.name}",
+                "",
+                f"Network: {net.n_nodes} nodes ({sum(k == 'dock' for k in net.kind)} docks), "
+                f"{net.n_sections} road sections, {pairs} origin-destination pair{'s' if pairs != 1 else ''}; "
+                f"seed {scenario.seed}.",
+                "",
+                loads_markdown(scenario, net, res, fig_rel),
+                "",
+                "## Reproduce",
+                "",
+                f"`{reproduce}`",
+                "",
+            ]
+        )
+        (tmp / "summary.md").write_text(text, encoding="utf-8")
+        (tmp / "manifest.json").write_text(
+            json.dumps(manifest(scenario_file, scenario, argv, {"loads": res.seconds}), indent=2) + "\n",
+            encoding="utf-8",
+        )
+    return dest

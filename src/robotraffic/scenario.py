@@ -1,0 +1,526 @@
+"""Scenario files: YAML in, frozen pydantic models out.
+
+A scenario file is loaded with :func:`yaml.safe_load` (after a guard against alias bombs),
+validated by the pydantic models below (unknown keys are errors) and then cross-checked
+(node references, duplicates, reachability of every demand pair). Everything below this
+boundary trusts its input. The format is documented in ``README.md`` and DESIGN §2;
+``robotraffic schema`` prints it as JSON Schema.
+
+Units: metres, seconds, metres per second, radians.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+from collections.abc import Mapping
+from pathlib import Path
+from typing import Annotated, Any, Literal
+
+import yaml
+from pydantic import (
+    BaseModel,
+    BeforeValidator,
+    ConfigDict,
+    Field,
+    ValidationError,
+    model_validator,
+)
+
+from .errors import ScenarioError
+
+__all__ = [
+    "Scenario",
+    "Node",
+    "Edge",
+    "Network",
+    "Demand",
+    "LoadsConfig",
+    "SimulationConfig",
+    "RobotConfig",
+    "LocalizationConfig",
+    "Limits",
+    "load_scenario",
+    "parse_scenario",
+    "scenario_schema",
+    "MAX_FILE_BYTES",
+    "MAX_YAML_NODES",
+]
+
+MAX_FILE_BYTES = 20 * 1024 * 1024
+"""Scenario files larger than this are refused (20 MiB)."""
+MAX_YAML_NODES = 2_000_000
+"""Refuse YAML documents whose alias-expanded size exceeds this many nodes."""
+
+
+def _as_id(v: Any) -> Any:
+    # YAML reads `id: 1` as an int; ids are strings. Booleans are not ids.
+    if isinstance(v, bool):
+        raise ValueError("must be a string id, not a boolean")
+    if isinstance(v, int):
+        return str(v)
+    if isinstance(v, str):
+        if not v or any(c.isspace() for c in v):
+            raise ValueError(f"id {v!r} must be non-empty and contain no whitespace")
+    return v
+
+
+Id = Annotated[str, BeforeValidator(_as_id)]
+Finite = Annotated[float, Field(allow_inf_nan=False)]
+PosFinite = Annotated[float, Field(gt=0, allow_inf_nan=False)]
+NonNegFinite = Annotated[float, Field(ge=0, allow_inf_nan=False)]
+Point = tuple[Finite, Finite]
+
+
+class _Model(BaseModel):
+    model_config = ConfigDict(extra="forbid", frozen=True, populate_by_name=True)
+
+
+class Node(_Model):
+    """A docking node, crossing or waypoint at (x, y) metres."""
+
+    id: Id
+    x: Finite
+    y: Finite
+    kind: Literal["dock", "crossing", "waypoint"] = "crossing"
+    capacity: Annotated[int, Field(ge=1)] | None = Field(
+        default=None, description="robots at once; crossing default 1, dock and waypoint unlimited"
+    )
+
+    @property
+    def effective_capacity(self) -> int | None:
+        """Robots at once; ``None`` means unlimited."""
+        if self.capacity is not None:
+            return self.capacity
+        return 1 if self.kind == "crossing" else None
+
+
+class DirectedWeight(_Model):
+    forward: PosFinite
+    backward: PosFinite
+
+
+class Edge(_Model):
+    """A road section between two nodes; two-way unless ``oneway``."""
+
+    from_: Id = Field(alias="from")
+    to: Id
+    id: Id | None = None
+    length: PosFinite | None = Field(default=None, description="metres; default Euclidean")
+    weight: PosFinite | DirectedWeight | None = Field(
+        default=None, description="routing weight l(e); default = length, both ways"
+    )
+    speed_limit: PosFinite | None = Field(default=None, description="m/s")
+    lanes: Annotated[int, Field(ge=1)] = 1
+    width: PosFinite | None = Field(default=None, description="metres")
+    priority: int = Field(default=0, description="higher enters a crossing first")
+    oneway: bool = False
+    single_lane: bool = Field(default=False, description="both directions share one lane")
+
+    @property
+    def section_id(self) -> str:
+        return self.id if self.id is not None else f"{self.from_}-{self.to}"
+
+
+class Landmark(_Model):
+    id: Id
+    x: Finite
+    y: Finite
+
+
+class Network(_Model):
+    nodes: Annotated[list[Node], Field(min_length=2)]
+    edges: Annotated[list[Edge], Field(min_length=1)]
+    obstacles: list[Annotated[list[Point], Field(min_length=3)]] = []
+    landmarks: list[Landmark] = []
+
+
+class Demand(_Model):
+    """Origin-destination share; shares are normalised to sum 1."""
+
+    from_: Id = Field(alias="from")
+    to: Id
+    share: NonNegFinite = 1.0
+
+
+class LoadsConfig(_Model):
+    rule: Literal["edge-simple", "node-simple", "no-backtrack", "unrestricted"] = "edge-simple"
+    method: Literal["auto", "exact", "monte-carlo"] = "auto"
+    eps: Annotated[float, Field(ge=0, lt=1, allow_inf_nan=False)] = 0.0
+    samples: Annotated[int, Field(ge=1)] = 100_000
+
+
+class FleetConfig(_Model):
+    robots: Annotated[int, Field(ge=1)] = 1
+    start: Literal["spread"] | list[Id] = "spread"
+    backlog: bool = False
+
+
+class SimulationConfig(_Model):
+    mode: Literal["open", "fleet"] = "open"
+    duration: PosFinite | None = Field(default=None, description="simulated seconds")
+    trips: Annotated[int, Field(ge=1)] | None = Field(default=None, description="stop after N trips")
+    warmup: NonNegFinite = 0.0
+    arrival_rate: PosFinite = 0.05
+    fleet: FleetConfig = FleetConfig()
+    speed: PosFinite = 1.0
+    crossing_time: NonNegFinite = 1.0
+    dwell: NonNegFinite = 10.0
+    routing: Literal["shortest-unless-occupied", "statistical", "shortest"] = "shortest-unless-occupied"
+    replications: Annotated[int, Field(ge=1)] = 1
+
+    @model_validator(mode="after")
+    def _one_stop_rule(self) -> SimulationConfig:
+        if self.duration is not None and self.trips is not None:
+            raise ValueError("give either duration or trips, not both")
+        return self
+
+    @property
+    def effective_duration(self) -> float | None:
+        if self.duration is None and self.trips is None:
+            return 3600.0
+        return self.duration
+
+
+class OdometryNoise(_Model):
+    k_left: NonNegFinite = 1.0e-4
+    k_right: NonNegFinite = 1.0e-4
+
+
+class Systematic(_Model):
+    diameter_ratio: PosFinite = 1.0
+    wheel_base_ratio: PosFinite = 1.0
+
+
+class RangeSensor(_Model):
+    sigma: PosFinite = 0.02
+    max_range: PosFinite = 30.0
+    period: PosFinite = 1.0
+
+
+class RobotConfig(_Model):
+    wheel_diameter: PosFinite = 0.15
+    gear_ratio: PosFinite = 1.0
+    encoder_pulses: Annotated[int, Field(ge=1)] = 2048
+    wheel_base: PosFinite = 0.5
+    odometry_noise: OdometryNoise = OdometryNoise()
+    systematic: Systematic = Systematic()
+    range_sensor: RangeSensor = RangeSensor()
+    error_model: Literal["odometry", "paper"] = "odometry"
+    fix: Literal["ekf", "reset"] = "ekf"
+
+
+class Tolerance(_Model):
+    across: PosFinite = 0.10
+    along: PosFinite | None = None
+
+
+class PathSpec(_Model):
+    id: Id
+    control_points: Annotated[list[Point], Field(min_length=2)]
+    speed: PosFinite = 1.0
+    period: PosFinite | None = None
+    trigger: bool = False
+
+
+class MapMatrix(_Model):
+    cell: PosFinite = 0.05
+    samples: Annotated[int, Field(ge=1)] = 2000
+
+
+class LocalizationConfig(_Model):
+    tolerance: Tolerance = Tolerance()
+    paths: list[PathSpec] = []
+    map_matrix: MapMatrix = MapMatrix()
+
+
+class Limits(_Model):
+    """Work budgets; each names the setting to raise in its error message."""
+
+    max_states: Annotated[int, Field(ge=1)] = Field(
+        default=3_000_000, description="exact enumeration: states (node, used set) at most"
+    )
+    auto_exact_states: Annotated[int, Field(ge=1)] = Field(
+        default=400_000, description="method auto: exact below this many states, else monte-carlo"
+    )
+    max_samples: Annotated[int, Field(ge=1)] = Field(
+        default=20_000_000, description="monte-carlo: sampled trips at most"
+    )
+    max_steps: Annotated[int, Field(ge=1)] = Field(
+        default=100_000, description="monte-carlo: steps of one sampled trip at most"
+    )
+    loads_seconds: PosFinite = Field(default=900.0, description="analytic loads: wall-clock seconds at most")
+
+
+class Scenario(_Model):
+    """A whole scenario file (DESIGN §2)."""
+
+    name: Id = "scenario"
+    seed: Annotated[int, Field(ge=0)] = 0
+    network: Network
+    demand: list[Demand] = Field(
+        default=[], description="origin-destination shares; default: every ordered pair of docks, equal"
+    )
+    loads: LoadsConfig = LoadsConfig()
+    simulation: SimulationConfig = SimulationConfig()
+    robot: RobotConfig | None = None
+    localization: LocalizationConfig | None = None
+    limits: Limits = Limits()
+
+    def od_pairs(self) -> list[tuple[str, str, float]]:
+        """Demand as (origin, destination, normalised share), merged per pair, in file order.
+
+        Without a ``demand`` list every ordered pair of distinct docks gets an equal share.
+        """
+        if self.demand:
+            merged: dict[tuple[str, str], float] = {}
+            for d in self.demand:
+                merged[(d.from_, d.to)] = merged.get((d.from_, d.to), 0.0) + d.share
+        else:
+            docks = [n.id for n in self.network.nodes if n.kind == "dock"]
+            merged = {(a, b): 1.0 for a in docks for b in docks if a != b}
+        total = sum(merged.values())
+        return [(a, b, s / total) for (a, b), s in merged.items() if s > 0]
+
+
+# --------------------------------------------------------------------------- loading
+
+
+def _yaml_expanded_size(node: yaml.Node, limit: int) -> int:
+    """Number of YAML nodes after alias expansion, counted without expanding (memoised)."""
+    memo: dict[int, int] = {}
+
+    def size(n: yaml.Node) -> int:
+        key = id(n)
+        if key in memo:
+            return memo[key]
+        memo[key] = 1  # cycle guard; recursive aliases are refused by the constructor anyway
+        if isinstance(n, yaml.SequenceNode):
+            total = 1 + sum(size(c) for c in n.value)
+        elif isinstance(n, yaml.MappingNode):
+            total = 1 + sum(size(k) + size(v) for k, v in n.value)
+        else:
+            total = 1
+        total = min(total, limit + 1)
+        memo[key] = total
+        return total
+
+    return size(node)
+
+
+def _read_document(text: str, file: str) -> Any:
+    try:
+        root = yaml.compose(text, Loader=yaml.SafeLoader)
+    except yaml.YAMLError as exc:
+        mark = getattr(exc, "problem_mark", None)
+        where = f" at line {mark.line + 1}, column {mark.column + 1}" if mark else ""
+        problem = getattr(exc, "problem", None) or str(exc).splitlines()[0]
+        raise ScenarioError(f"not valid YAML{where}: {problem}", file=file) from None
+    if root is None:
+        raise ScenarioError("the file is empty; a scenario is a YAML mapping with a network", file=file)
+    if _yaml_expanded_size(root, MAX_YAML_NODES) > MAX_YAML_NODES:
+        raise ScenarioError(
+            f"the document expands to more than {MAX_YAML_NODES} YAML nodes (alias bomb?); refused",
+            file=file,
+        )
+    try:
+        return yaml.safe_load(text)
+    except (yaml.YAMLError, RecursionError) as exc:
+        raise ScenarioError(f"not valid YAML: {str(exc).splitlines()[0]}", file=file) from None
+
+
+def _pydantic_error(exc: ValidationError, file: str) -> ScenarioError:
+    err = exc.errors(include_url=False)[0]
+    loc = [p for p in err["loc"] if not (isinstance(p, str) and p in _UNION_TAGS)]
+    msg = err["msg"]
+    if err["type"] == "extra_forbidden":
+        msg = "unknown key"
+    elif err["type"] == "missing":
+        msg = "required key is missing"
+    more = len(exc.errors()) - 1
+    if more:
+        msg += f" (and {more} more problem{'s' if more > 1 else ''})"
+    return ScenarioError(msg, path=loc, file=file)
+
+
+# pydantic names union branches in error locations; they mean nothing to a user
+_UNION_TAGS = {"float", "DirectedWeight", "list[str]", "str", "int", "constrained-float"}
+
+
+def parse_scenario(data: Any, file: str = "<scenario>") -> Scenario:
+    """Validate a decoded document (a mapping) into a :class:`Scenario`.
+
+    Raises
+    ------
+    ScenarioError
+        With the field path of the first problem.
+    """
+    if not isinstance(data, Mapping):
+        kind = type(data).__name__
+        raise ScenarioError(f"a scenario must be a YAML mapping, not a {kind}", file=file)
+    try:
+        scenario = Scenario.model_validate(data)
+    except ValidationError as exc:
+        raise _pydantic_error(exc, file) from None
+    except RecursionError:
+        raise ScenarioError("the document is nested too deeply", file=file) from None
+    try:
+        _cross_check(scenario)
+    except ScenarioError as exc:
+        exc.file = file
+        raise
+    return scenario
+
+
+def load_scenario(path: str | os.PathLike[str]) -> Scenario:
+    """Read, validate and cross-check a scenario file.
+
+    Parameters
+    ----------
+    path : path-like
+        A YAML scenario file (DESIGN §2).
+
+    Returns
+    -------
+    Scenario
+        Frozen, validated models.
+
+    Raises
+    ------
+    ScenarioError
+        One line naming the file, the field path and what is wrong.
+    """
+    file = str(path)
+    p = Path(path)
+    try:
+        size = p.stat().st_size
+        if p.is_dir():
+            raise ScenarioError("is a directory, not a scenario file", file=file)
+        if size > MAX_FILE_BYTES:
+            raise ScenarioError(f"file is {size} bytes; scenario files are limited to {MAX_FILE_BYTES}", file=file)
+        raw = p.read_bytes()
+    except FileNotFoundError:
+        raise ScenarioError("no such file", file=file) from None
+    except PermissionError:
+        raise ScenarioError("permission denied", file=file) from None
+    except OSError as exc:
+        raise ScenarioError(f"cannot read: {exc.strerror or exc}", file=file) from None
+    if b"\x00" in raw:
+        raise ScenarioError("binary data, not a YAML text file", file=file)
+    try:
+        text = raw.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        raise ScenarioError(f"not UTF-8 text (byte {exc.start})", file=file) from None
+    return parse_scenario(_read_document(text, file), file=file)
+
+
+# --------------------------------------------------------------------------- cross-checks
+
+
+def _cross_check(sc: Scenario) -> None:
+    """Checks that span fields: references, duplicates, geometry, reachability."""
+    net = sc.network
+    nodes: dict[str, Node] = {}
+    for i, n in enumerate(net.nodes):
+        if n.id in nodes:
+            raise ScenarioError(f"duplicate node id {n.id!r}", ("network", "nodes", i, "id"))
+        nodes[n.id] = n
+    section_ids: dict[str, int] = {}
+    pairs: dict[frozenset[str], int] = {}
+    for i, e in enumerate(net.edges):
+        for key, ref in (("from", e.from_), ("to", e.to)):
+            if ref not in nodes:
+                raise ScenarioError(f"unknown node {ref!r}", ("network", "edges", i, key))
+        if e.from_ == e.to:
+            raise ScenarioError(f"self-loop at node {e.from_!r}", ("network", "edges", i))
+        sid = e.section_id
+        if sid in section_ids:
+            raise ScenarioError(
+                f"duplicate section id {sid!r} (also network.edges.{section_ids[sid]})",
+                ("network", "edges", i, "id" if e.id is not None else "from"),
+            )
+        section_ids[sid] = i
+        pair = frozenset((e.from_, e.to))
+        if pair in pairs:
+            raise ScenarioError(
+                f"a second road section between {e.from_!r} and {e.to!r} (first: network.edges.{pairs[pair]});"
+                " give each parallel lane as `lanes` on one section",
+                ("network", "edges", i),
+            )
+        pairs[pair] = i
+        if e.length is None:
+            a, b = nodes[e.from_], nodes[e.to]
+            if math.hypot(a.x - b.x, a.y - b.y) <= 0:
+                raise ScenarioError(
+                    f"nodes {e.from_!r} and {e.to!r} share a position, so the default length is 0; give a length",
+                    ("network", "edges", i, "length"),
+                )
+        if e.oneway and e.single_lane:
+            raise ScenarioError("a oneway section cannot also be single_lane", ("network", "edges", i, "single_lane"))
+        if e.oneway and isinstance(e.weight, DirectedWeight):
+            raise ScenarioError(
+                "a oneway section has no backward weight; give a single number",
+                ("network", "edges", i, "weight"),
+            )
+    lm_ids: set[str] = set()
+    for i, lm in enumerate(net.landmarks):
+        if lm.id in lm_ids:
+            raise ScenarioError(f"duplicate landmark id {lm.id!r}", ("network", "landmarks", i, "id"))
+        lm_ids.add(lm.id)
+    for i, d in enumerate(sc.demand):
+        for key, ref in (("from", d.from_), ("to", d.to)):
+            if ref not in nodes:
+                raise ScenarioError(f"unknown node {ref!r}", ("demand", i, key))
+            if nodes[ref].kind != "dock":
+                raise ScenarioError(
+                    f"node {ref!r} is a {nodes[ref].kind}, demand runs between docks", ("demand", i, key)
+                )
+        if d.from_ == d.to:
+            raise ScenarioError(f"origin and destination are both {d.from_!r}", ("demand", i))
+    if sc.demand and sum(d.share for d in sc.demand) <= 0:
+        raise ScenarioError("shares sum to 0; at least one share must be positive", ("demand",))
+    if not sc.demand and sum(1 for n in net.nodes if n.kind == "dock") < 2:
+        raise ScenarioError("no demand given and fewer than two docks to spread it over", ("demand",))
+    if isinstance(sc.simulation.fleet.start, list):
+        for i, ref in enumerate(sc.simulation.fleet.start):
+            if ref not in nodes:
+                raise ScenarioError(f"unknown node {ref!r}", ("simulation", "fleet", "start", i))
+    if sc.simulation.trips is None and sc.simulation.warmup >= (sc.simulation.effective_duration or math.inf):
+        raise ScenarioError("warmup must be shorter than duration", ("simulation", "warmup"))
+    if sc.localization is not None:
+        seen: set[str] = set()
+        for i, p in enumerate(sc.localization.paths):
+            if p.id in seen:
+                raise ScenarioError(f"duplicate path id {p.id!r}", ("localization", "paths", i, "id"))
+            seen.add(p.id)
+    _check_reachability(sc)
+
+
+def _check_reachability(sc: Scenario) -> None:
+    import networkx as nx
+
+    g = nx.DiGraph()
+    g.add_nodes_from(n.id for n in sc.network.nodes)
+    for e in sc.network.edges:
+        g.add_edge(e.from_, e.to)
+        if not e.oneway:
+            g.add_edge(e.to, e.from_)
+    demand = sc.demand or []
+    for i, d in enumerate(demand):
+        if not nx.has_path(g, d.from_, d.to):
+            raise ScenarioError(f"{d.to!r} cannot be reached from {d.from_!r}", ("demand", i))
+    if not demand:
+        for a, b, _ in sc.od_pairs():
+            if not nx.has_path(g, a, b):
+                raise ScenarioError(
+                    f"no demand given, and dock {b!r} cannot be reached from dock {a!r}; give a demand list",
+                    ("demand",),
+                )
+
+
+def scenario_schema() -> dict[str, Any]:
+    """JSON Schema of the scenario format (by alias: ``from``, not ``from_``)."""
+    schema = Scenario.model_json_schema(by_alias=True)
+    schema["$schema"] = "https://json-schema.org/draft/2020-12/schema"
+    schema["title"] = "robotraffic scenario"
+    return schema

@@ -1,0 +1,44 @@
+"""Small helpers shared by the tests."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from robotraffic.loads import od_loads
+from robotraffic.network import RoadNetwork
+from robotraffic.scenario import parse_scenario
+
+
+def doc(nodes, edges, demand=None, **extra):
+    """A scenario document from compact node tuples (id, x, y[, kind]) and edge dicts."""
+    ns = []
+    for n in nodes:
+        d = {"id": n[0], "x": n[1], "y": n[2]}
+        if len(n) > 3:
+            d["kind"] = n[3]
+        ns.append(d)
+    out = {"name": "t", "network": {"nodes": ns, "edges": edges}}
+    if demand is not None:
+        out["demand"] = demand
+    out.update(extra)
+    return out
+
+
+def engine(document, s, t, rule, method="exact", **kw):
+    sc = parse_scenario(document)
+    net = RoadNetwork(sc)
+    return net, od_loads(net, s, t, rule=rule, method=method, **kw)
+
+
+def arc_dict(net, trav):
+    return {(net.node_ids[net.tail[a]], net.node_ids[net.head[a]]): float(trav[a]) for a in range(net.n_arcs)}
+
+
+def node_dict(net, values):
+    return {nid: float(values[i]) for i, nid in enumerate(net.node_ids)}
+
+
+def assert_close_dicts(a, b, tol):
+    assert a.keys() == b.keys()
+    bad = {k: (a[k], b[k]) for k in a if not np.isclose(a[k], b[k], rtol=0, atol=tol)}
+    assert not bad, bad
