@@ -14,7 +14,6 @@ import traceback
 from pathlib import Path
 from typing import Annotated, Optional
 
-import click
 import typer
 from rich.console import Console
 from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
@@ -121,18 +120,20 @@ def main(argv: list[str] | None = None) -> int:
     except _BadInput as exc:
         err.print(f"robotraffic: error: {exc.line}", markup=False, highlight=False, soft_wrap=True)
         return 2
-    except click.exceptions.Exit as exc:
-        return exc.exit_code
-    except click.exceptions.Abort:
-        err.print("robotraffic: interrupted", markup=False)
-        return 130
-    except click.ClickException as exc:
-        exc.show()
-        return exc.exit_code
     except KeyboardInterrupt:
         err.print("robotraffic: interrupted", markup=False)
         return 130
     except Exception as exc:  # noqa: BLE001 - the last line of defence
+        # click's (typer's vendored click's) own exceptions: usage errors, --help exits, aborts
+        name = type(exc).__name__
+        if name == "Exit":
+            return int(getattr(exc, "exit_code", 0))
+        if name == "Abort":
+            err.print("robotraffic: interrupted", markup=False)
+            return 130
+        if hasattr(exc, "show") and hasattr(exc, "exit_code"):
+            exc.show()
+            return int(exc.exit_code)
         if os.environ.get("ROBOTRAFFIC_DEBUG"):
             traceback.print_exc()
         msg = " ".join(str(exc).split()) or type(exc).__name__

@@ -329,22 +329,51 @@ def _read_document(text: str, file: str) -> Any:
         raise ScenarioError(f"not valid YAML: {str(exc).splitlines()[0]}", file=file) from None
 
 
+def _is_union_tag(part: Any) -> bool:
+    """pydantic names union branches in error locations; they mean nothing to a user."""
+    if not isinstance(part, str):
+        return False
+    if any(c in part for c in "[](),-='"):
+        return True
+    return part in {"float", "int", "str", "bool"} or part in {c.__name__ for c in _all_models()}
+
+
+def _all_models() -> list[type]:
+    out, todo = [], [_Model]
+    while todo:
+        c = todo.pop()
+        out.append(c)
+        todo.extend(c.__subclasses__())
+    return out
+
+
 def _pydantic_error(exc: ValidationError, file: str) -> ScenarioError:
-    err = exc.errors(include_url=False)[0]
-    loc = [p for p in err["loc"] if not (isinstance(p, str) and p in _UNION_TAGS)]
+    errors = exc.errors(include_url=False)
+
+    def field_loc(err) -> tuple:
+        return tuple(p for p in err["loc"] if not _is_union_tag(p))
+
+    def union_parent(err) -> tuple:
+        loc = []
+        for p in err["loc"]:
+            if _is_union_tag(p):
+                break
+            loc.append(p)
+        return tuple(loc)
+
+    # among the branches of a union, the deepest error is the one the author meant
+    first_parent = union_parent(errors[0])
+    branch = [e for e in errors if union_parent(e) == first_parent]
+    err = max(branch, key=lambda e: len(e["loc"]))
     msg = err["msg"]
     if err["type"] == "extra_forbidden":
         msg = "unknown key"
     elif err["type"] == "missing":
         msg = "required key is missing"
-    more = len(exc.errors()) - 1
+    more = len({union_parent(e) for e in errors}) - 1
     if more:
         msg += f" (and {more} more problem{'s' if more > 1 else ''})"
-    return ScenarioError(msg, path=loc, file=file)
-
-
-# pydantic names union branches in error locations; they mean nothing to a user
-_UNION_TAGS = {"float", "DirectedWeight", "list[str]", "str", "int", "constrained-float"}
+    return ScenarioError(msg, path=field_loc(err), file=file)
 
 
 def parse_scenario(data: Any, file: str = "<scenario>") -> Scenario:

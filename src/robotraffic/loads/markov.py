@@ -224,7 +224,7 @@ def markov_loads(
     k = chain.n_states
     q = sp.csr_matrix((chain.probs, (chain.rows, chain.cols)), shape=(k, k))
     a_mat = (sp.identity(k, format="csc") - q.tocsc()).tocsc()
-    lu = spla.splu(a_mat)
+    lu = spla.splu(a_mat, permc_spec="MMD_ATA")
     e = np.zeros(k)
     e[chain.start] = 1.0
     y = lu.solve(e, trans="T")  # y[j] = N[start, j], expected visits of state j
