@@ -184,3 +184,17 @@ def test_random_small_graphs_match_oracles(seed, rule):
     assert_close_dicts(node_dict(net, r.node_xi), xi, 1e-9)
     assert_close_dicts(node_dict(net, r.node_visits), visits, 1e-9)
     assert_close_dicts(arc_dict(net, r.arc_traversals), trav, 1e-9)
+
+
+@pytest.mark.parametrize("rule", ["no-backtrack", "unrestricted"])
+def test_both_block_methods_agree_with_the_dense_oracle(rule):
+    from robotraffic.loads.markov import markov_loads
+
+    document = grid_document(6, 5, docks=[(0, 1), (5, 3)])
+    net, _ = engine(document, "r0c1", "r5c3", rule)
+    xi, visits, trav = dense_chain(document, "r0c1", "r5c3", rule)
+    for method in ("levels", "columns"):
+        r = markov_loads(net, "r0c1", "r5c3", rule, blocks_method=method, block=7)
+        assert_close_dicts(node_dict(net, r.node_xi), xi, 1e-10)
+        assert_close_dicts(node_dict(net, r.node_visits), visits, 1e-10)
+        assert_close_dicts(arc_dict(net, r.arc_traversals), trav, 1e-10)

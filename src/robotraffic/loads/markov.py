@@ -15,9 +15,11 @@ With Q the transitions between states and N = (I - Q)⁻¹ the fundamental matri
   probabilities f satisfy ``N[s, B] = fᵀ N[B, B]``, and ξ_v = Σ f. For the node chain
   B = {v} and this is the classical ξ_v = N[s, v] / N[v, v].
 
-The blocks N[B, B] need columns of N; they are computed by blocked solves with one LU
-factorisation (SuperLU), so the cost is one factorisation plus one triangular solve pair per
-state that can be visited.
+The blocks N[B, B] are diagonal blocks of an inverse. Ordered by the breadth-first level of
+their node, the states make I - Q block tridiagonal, and a forward-backward recursion (the
+"recursive Green's function" method) gives every diagonal block in Σ b³ operations for level
+sizes b: about a second for a 100 × 100 grid. Where levels are too wide, columns of N are
+solved with the LU factors instead (see :func:`diagonal_blocks`).
 """
 
 from __future__ import annotations
@@ -205,6 +207,7 @@ def markov_loads(
     share: float = 1.0,
     block: int = 256,
     deadline: float | None = None,
+    blocks_method: str | None = None,
 ) -> ODLoads:
     """ξ, expected visits and expected traversals of a memoryless rule, exactly.
 
@@ -212,7 +215,9 @@ def markov_loads(
     ----------
     rule : {"unrestricted", "no-backtrack"}
     block : int
-        Columns of N solved at once when computing visit probabilities.
+        Columns of N solved at once when computing visit probabilities by column solves.
+    blocks_method : {None, "levels", "columns"}
+        Force one of the two methods of :func:`diagonal_blocks` (default: the cheaper).
 
     Returns
     -------
@@ -233,33 +238,20 @@ def markov_loads(
     trav = np.bincount(chain.arc, y[chain.rows] * chain.probs, minlength=m)
     visits = np.zeros(n)
     np.add.at(visits, chain.state_node, y)
-    # visit probabilities: states grouped by node
-    xi = np.zeros(n)
+    # visit probabilities: states grouped by node, N[B, B] per group
     groups: dict[int, list[int]] = {}
     for st in np.flatnonzero(y > 0):
         v = int(chain.state_node[st])
         if v in (s, t) or st == chain.start:
             continue
         groups.setdefault(v, []).append(int(st))
-    need = sorted(st for g in groups.values() for st in g)
-    entries: dict[int, np.ndarray] = {}
-    group_rows = {v: np.array(g) for v, g in groups.items()}
-    node_of_state = chain.state_node
-    for b0 in range(0, len(need), block):
-        if deadline is not None and time.monotonic() > deadline:
-            raise BudgetExceeded(
-                f"exact loads ({rule}, {origin}->{destination}) ran past limits.loads_seconds; "
-                "use loads.method: monte-carlo"
-            )
-        cols = need[b0 : b0 + block]
-        rhs = np.zeros((k, len(cols)))
-        rhs[cols, np.arange(len(cols))] = 1.0
-        sol = lu.solve(rhs)  # columns of N
-        for j, st in enumerate(cols):
-            entries[st] = sol[group_rows[int(node_of_state[st])], j]
+    blocks = diagonal_blocks(
+        net, chain, a_mat, lu, groups, s, block=block, deadline=deadline,
+        what=f"{rule}, {origin}->{destination}", force=blocks_method,
+    )
+    xi = np.zeros(n)
     for v, g in groups.items():
-        nbb = np.column_stack([entries[st] for st in g])  # N[B, B]; column j = N[B, g[j]]
-        f = np.linalg.solve(nbb.T, y[g])
+        f = np.linalg.solve(blocks[v].T, y[g])  # N[s, B] = f^T N[B, B]
         xi[v] = float(f.sum())
     xi[s] = 1.0
     xi[t] = 1.0
@@ -270,3 +262,111 @@ def markov_loads(
         node_xi=xi, node_visits=visits, arc_traversals=trav, trips_enumerated=None,
         states=int(k), bound=0.0, note="absorbing Markov chain (sparse LU)",
     )
+
+
+def _levels(net: RoadNetwork, origin: int) -> np.ndarray:
+    """Breadth-first level of every node from ``origin`` over sections in either direction (-1: unreachable)."""
+    level = np.full(net.n_nodes, -1, dtype=np.int64)
+    level[origin] = 0
+    adj: list[list[int]] = [[] for _ in range(net.n_nodes)]
+    for sec in net.sections:
+        adj[sec.u].append(sec.v)
+        adj[sec.v].append(sec.u)
+    frontier = [origin]
+    while frontier:
+        nxt = []
+        for u in frontier:
+            for x in adj[u]:
+                if level[x] < 0:
+                    level[x] = level[u] + 1
+                    nxt.append(x)
+        frontier = nxt
+    return level
+
+
+def diagonal_blocks(
+    net: RoadNetwork,
+    chain: ChainModel,
+    a_mat: sp.csc_matrix,
+    lu,
+    groups: dict[int, list[int]],
+    origin: int,
+    *,
+    block: int = 256,
+    deadline: float | None = None,
+    what: str = "",
+    force: str | None = None,
+) -> dict[int, np.ndarray]:
+    """N[B, B] for each group B of states (the states standing at one node).
+
+    Two exact methods, the cheaper one chosen by an operation count:
+
+    * **block-tridiagonal recursion** (recursive Green's functions): ordering the states by
+      the breadth-first level of their node makes I - Q block tridiagonal, because a move
+      changes the level by at most one, and every group lies inside one level. With
+      g_1 = A_11⁻¹, g_i = (A_ii - A_{i,i-1} g_{i-1} A_{i-1,i})⁻¹ forwards and
+      G_LL = g_L, G_ii = g_i + g_i A_{i,i+1} G_{i+1,i+1} A_{i+1,i} g_i backwards, the
+      diagonal blocks G_ii of N = A⁻¹ cost Σ b_i³ for level sizes b_i.
+    * **column solves** with the LU factors, one per state in a group, for networks whose
+      levels are too wide (a star, a dense hall).
+    """
+    k = chain.n_states
+    level = _levels(net, origin)[chain.state_node]
+    need = sorted(st for g in groups.values() for st in g)
+    sizes = np.bincount(level[level >= 0]) if (level >= 0).any() else np.zeros(0, dtype=np.int64)
+    rgf_cost = float((sizes.astype(float) ** 3).sum()) * 4
+    col_cost = float(len(need)) * 2.0 * (lu.L.nnz + lu.U.nnz)
+    out: dict[int, np.ndarray] = {}
+    use_levels = rgf_cost < col_cost and sizes.max(initial=0) <= 4000
+    if force is not None:
+        use_levels = force == "levels"
+    if need and use_levels:
+        keep = np.flatnonzero(level >= 0)
+        order = keep[np.lexsort((keep, level[keep]))]
+        lv = level[order]
+        bounds = np.searchsorted(lv, np.arange(lv.max() + 2))
+        ap = a_mat.tocsr()[order][:, order].tocsr()
+        pos = np.empty(k, dtype=np.int64)
+        pos[order] = np.arange(len(order))
+        n_lv = len(bounds) - 1
+
+        def blk(i, j):  # sparse block of the level ordering
+            return ap[bounds[i]:bounds[i + 1], bounds[j]:bounds[j + 1]]
+
+        g: list[np.ndarray] = []
+        for i in range(n_lv):
+            if deadline is not None and time.monotonic() > deadline:
+                raise BudgetExceeded(f"exact loads ({what}) ran past limits.loads_seconds; use loads.method: monte-carlo")
+            a_ii = blk(i, i).toarray()
+            if i > 0:
+                a_ii -= blk(i, i - 1) @ (blk(i - 1, i).T @ g[i - 1].T).T
+            g.append(np.linalg.inv(a_ii))
+        by_level: dict[int, list[int]] = {}
+        for v, grp in groups.items():
+            by_level.setdefault(int(level[grp[0]]), []).append(v)
+        big_g = g[n_lv - 1]
+        for i in range(n_lv - 1, -1, -1):
+            if i < n_lv - 1:
+                gi = g[i]
+                left = (blk(i, i + 1).T @ gi.T).T  # g_i A_{i,i+1}
+                right = blk(i + 1, i) @ gi  # A_{i+1,i} g_i
+                big_g = gi + left @ (big_g @ right)
+            for v in by_level.get(i, ()):
+                loc = pos[np.array(groups[v])] - bounds[i]
+                out[v] = big_g[np.ix_(loc, loc)]
+            g[i] = None  # type: ignore[call-overload]  # free as we go
+        return out
+    group_rows = {v: np.array(grp) for v, grp in groups.items()}
+    entries: dict[int, np.ndarray] = {}
+    for b0 in range(0, len(need), block):
+        if deadline is not None and time.monotonic() > deadline:
+            raise BudgetExceeded(f"exact loads ({what}) ran past limits.loads_seconds; use loads.method: monte-carlo")
+        cols = need[b0 : b0 + block]
+        rhs = np.zeros((k, len(cols)))
+        rhs[cols, np.arange(len(cols))] = 1.0
+        sol = lu.solve(rhs)  # columns of N
+        for j, st in enumerate(cols):
+            entries[st] = sol[group_rows[int(chain.state_node[st])], j]
+    for v, grp in groups.items():
+        out[v] = np.column_stack([entries[st] for st in grp])  # column j = N[B, grp[j]]
+    return out
