@@ -82,8 +82,9 @@ def exact_simple_loads(
         states += len(nodes)
         if states > max_states:
             raise BudgetExceeded(
-                f"exact loads ({rule}, {origin}->{destination}) need more than limits.max_states="
-                f"{max_states} states; set loads.eps > 0 to prune, or loads.method: monte-carlo"
+                f"exact loads ({rule}, {origin}->{destination}) are out of reach: more than "
+                f"limits.max_states={max_states} partial-trip states (node, used set) to expand; "
+                "set loads.eps > 0 to prune, or loads.method: monte-carlo"
             )
         if deadline is not None and time.monotonic() > deadline:
             raise BudgetExceeded(
