@@ -109,6 +109,63 @@ def loads(
     out.print(f"loads ({res.rule}) for {len(pairs)} pairs in {time.monotonic() - t0:.2f} s -> {dest}/summary.md")
 
 
+@app.command()
+def run(
+    scenario: Annotated[Path, typer.Argument(help="scenario YAML file")],
+    out_dir: Annotated[Optional[Path], typer.Option("--out", help="report folder (default reports/<name>)")] = None,
+    seed: Annotated[Optional[int], typer.Option("--seed", help="override the scenario's seed")] = None,
+    replications: Annotated[Optional[int], typer.Option("--replications", min=1, help="override simulation.replications")] = None,
+    workers: Annotated[int, typer.Option("--workers", min=1, help="processes for the replications")] = 1,
+    no_figures: Annotated[bool, typer.Option("--no-figures", help="skip the PNG figures")] = False,
+) -> None:
+    """Analytic loads, the fleet simulation and the validation of one against the other."""
+    from .loads import analytic_loads
+    from .network import RoadNetwork
+    from .report import write_report
+    from .sim import run_replications
+    from .validation import validate
+
+    sc = _load(scenario)
+    if seed is not None:
+        sc = sc.model_copy(update={"seed": seed})
+    if replications is not None:
+        sc = sc.model_copy(update={"simulation": sc.simulation.model_copy(update={"replications": replications})})
+    net = RoadNetwork(sc)
+    timings: dict[str, float] = {}
+    t0 = time.monotonic()
+    with _progress() as prog:
+        task = prog.add_task("analytic loads", total=len(sc.od_pairs()))
+        try:
+            res = analytic_loads(sc, net, progress=lambda done, total, pair: prog.update(task, completed=done))
+        except BudgetExceeded as exc:
+            raise _budget(scenario, "loads", exc) from None
+        timings["loads"] = time.monotonic() - t0
+        reps = sc.simulation.replications
+        end = sc.simulation.effective_duration
+        sim_task = prog.add_task("simulation", total=reps * (end or 1))
+
+        def advance(rep: int, now: float) -> None:
+            prog.update(sim_task, completed=rep * (end or 1) + (now if end else 1))
+
+        t1 = time.monotonic()
+        results = run_replications(sc, net, workers=workers, progress=advance)
+        timings["simulation"] = time.monotonic() - t1
+        t2 = time.monotonic()
+        try:
+            val = validate(sc, net, results, res)
+        except BudgetExceeded as exc:
+            raise _budget(scenario, "loads", exc) from None
+        timings["validation"] = time.monotonic() - t2
+    dest = out_dir or _default_out(sc)
+    write_report(dest, sc, net, res, scenario_file=str(scenario), argv=sys.argv[1:], figures=not no_figures,
+                 sim_results=results, validation=val, timings=timings)
+    for res_i in results:
+        for w in res_i.warnings:
+            err.print(f"robotraffic: warning: {w}", markup=False, highlight=False)
+    done = sum(1 for r in results for t in r.trips if t[7] is not None)
+    out.print(f"{done} trips simulated, validation {val.verdict}, in {time.monotonic() - t0:.1f} s -> {dest}/summary.md")
+
+
 def main(argv: list[str] | None = None) -> int:
     """Console entry point; returns the exit code."""
     args = sys.argv[1:] if argv is None else argv

@@ -22,7 +22,7 @@ from ..scenario import Scenario
 from .exact import exact_simple_loads
 from .markov import markov_loads
 from .montecarlo import monte_carlo_loads
-from .result import LoadsResult, ODLoads
+from .result import LoadsResult, ODLoads, section_loads
 
 __all__ = [
     "analytic_loads",
@@ -32,6 +32,7 @@ __all__ = [
     "monte_carlo_loads",
     "LoadsResult",
     "ODLoads",
+    "section_loads",
     "SIMPLE_RULES",
     "MEMORYLESS_RULES",
     "loads_seed",

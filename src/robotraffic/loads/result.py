@@ -6,7 +6,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-__all__ = ["ODLoads", "LoadsResult"]
+__all__ = ["ODLoads", "LoadsResult", "section_loads"]
 
 
 @dataclass
@@ -69,3 +69,13 @@ class LoadsResult:
         """Largest pruned mass over the pairs (exact), or None where none was exact."""
         bounds = [od.bound for od in self.per_od if od.bound is not None]
         return max(bounds) if bounds else None
+
+
+def section_loads(net, arc_traversals: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Per road section: expected traversals forward (``from``→``to``) and backward."""
+    fwd = np.zeros(net.n_sections)
+    bwd = np.zeros(net.n_sections)
+    f = net.arc_forward
+    np.add.at(fwd, net.arc_section[f], arc_traversals[f])
+    np.add.at(bwd, net.arc_section[~f], arc_traversals[~f])
+    return fwd, bwd

@@ -10,14 +10,14 @@ from pathlib import Path
 
 import numpy as np
 
-from ..loads import LoadsResult
+from ..loads import LoadsResult, section_loads
 from ..network import RoadNetwork
 from ..scenario import Scenario
 from .csvio import fmt
 from .folder import atomic_folder
-from .loads_tables import section_loads, write_loads_csvs
+from .loads_tables import write_loads_csvs
 
-__all__ = ["write_loads_report", "atomic_folder", "manifest"]
+__all__ = ["write_report", "write_loads_report", "atomic_folder", "manifest"]
 
 _PACKAGES = ("robotraffic", "numpy", "scipy", "networkx", "pandas", "matplotlib", "pydantic", "simpy", "PyYAML")
 
@@ -106,7 +106,7 @@ def loads_markdown(scenario: Scenario, net: RoadNetwork, res: LoadsResult, figur
     return "\n".join(lines)
 
 
-def write_loads_report(
+def write_report(
     dest: str | Path,
     scenario: Scenario,
     net: RoadNetwork,
@@ -115,41 +115,52 @@ def write_loads_report(
     scenario_file: str | None,
     argv: list[str],
     figures: bool = True,
+    sim_results: list | None = None,
+    validation=None,
+    timings: dict[str, float] | None = None,
 ) -> Path:
-    """Write the ``robotraffic loads`` report folder atomically and return its path."""
+    """Write a report folder atomically: loads always, simulation and validation when given."""
     dest = Path(dest)
+    timings = dict(timings or {"loads": res.seconds})
     with atomic_folder(dest) as tmp:
         write_loads_csvs(tmp, net, res)
-        fig_rel = None
+        figs: dict[str, str] = {}
         if figures:
-            from .figures import loads_map
+            from .figures import loads_map, validation_scatter
 
             (tmp / "figures").mkdir()
             fwd, bwd = section_loads(net, res.arc_traversals)
-            fig_rel = "figures/loads_map.png"
-            loads_map(tmp / fig_rel, scenario, net, res.node_xi, fwd + bwd,
+            figs["loads"] = "figures/loads_map.png"
+            loads_map(tmp / figs["loads"], scenario, net, res.node_xi, fwd + bwd,
                       f"{scenario.name}: loads ξ, rule {res.rule}")
-        pairs = len(res.per_od)
+            if validation is not None and validation.rows:
+                figs["validation"] = "figures/validation_scatter.png"
+                validation_scatter(tmp / figs["validation"], validation.rows,
+                                   f"{scenario.name}: simulated vs analytic ({scenario.simulation.routing})")
+        parts = [
+            f"# {scenario.name}",
+            "",
+            f"Network: {net.n_nodes} nodes ({sum(k == 'dock' for k in net.kind)} docks), "
+            f"{net.n_sections} road sections, {len(res.per_od)} origin-destination pair"
+            f"{'s' if len(res.per_od) != 1 else ''}; seed {scenario.seed}.",
+            "",
+            loads_markdown(scenario, net, res, figs.get("loads")),
+            "",
+        ]
+        if sim_results is not None:
+            from .sim_tables import sim_markdown, write_sim_csvs
+
+            write_sim_csvs(tmp, net, sim_results, validation)
+            parts += [sim_markdown(scenario, net, sim_results, validation, figs), ""]
         reproduce = " ".join(["robotraffic", *argv]) if argv else "robotraffic loads SCENARIO"
-        text = "\n".join(
-            [
-                f"# {scenario.name}",
-                "",
-                f"Network: {net.n_nodes} nodes ({sum(k == 'dock' for k in net.kind)} docks), "
-                f"{net.n_sections} road sections, {pairs} origin-destination pair{'s' if pairs != 1 else ''}; "
-                f"seed {scenario.seed}.",
-                "",
-                loads_markdown(scenario, net, res, fig_rel),
-                "",
-                "## Reproduce",
-                "",
-                f"`{reproduce}`",
-                "",
-            ]
-        )
-        (tmp / "summary.md").write_text(text, encoding="utf-8")
+        parts += ["## Reproduce", "", f"`{reproduce}` (seed {scenario.seed})", ""]
+        (tmp / "summary.md").write_text("\n".join(parts), encoding="utf-8")
         (tmp / "manifest.json").write_text(
-            json.dumps(manifest(scenario_file, scenario, argv, {"loads": res.seconds}), indent=2) + "\n",
-            encoding="utf-8",
+            json.dumps(manifest(scenario_file, scenario, argv, timings), indent=2) + "\n", encoding="utf-8"
         )
     return dest
+
+
+def write_loads_report(dest, scenario, net, res, *, scenario_file, argv, figures=True) -> Path:
+    """The ``robotraffic loads`` report: :func:`write_report` without simulation."""
+    return write_report(dest, scenario, net, res, scenario_file=scenario_file, argv=argv, figures=figures)

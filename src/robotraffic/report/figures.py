@@ -70,3 +70,30 @@ def loads_map(
     fig.tight_layout()
     fig.savefig(path)
     plt.close(fig)
+
+
+def validation_scatter(path: Path, rows: list[tuple], title: str) -> None:
+    """Empirical fraction against analytic ξ with Wilson interval bars, nodes and sections."""
+    fig, ax = plt.subplots(figsize=(6.0, 5.6), dpi=110)
+    for etype, marker, colour in (("node", "o", "tab:blue"), ("section", "s", "tab:orange")):
+        sel = [r for r in rows if r[2] == etype]
+        if not sel:
+            continue
+        x = np.array([r[4] for r in sel])
+        y = np.array([r[5] for r in sel])
+        lo = np.array([r[7] for r in sel])
+        hi = np.array([r[8] for r in sel])
+        bad = np.array([not r[10] for r in sel])
+        ax.errorbar(x, y, yerr=[np.maximum(y - lo, 0), np.maximum(hi - y, 0)], fmt=marker, ms=4,
+                    color=colour, alpha=0.7, label=f"{etype}s", elinewidth=0.8)
+        if bad.any():
+            ax.scatter(x[bad], y[bad], s=70, facecolors="none", edgecolors="red", zorder=3)
+    top = max(1.0, max((max(r[4], r[8]) for r in rows), default=1.0))
+    ax.plot([0, top], [0, top], color="0.4", lw=1, ls="--", label="empirical = analytic")
+    ax.set_xlabel("analytic ξ (probability per trip)")
+    ax.set_ylabel("simulated fraction of trips")
+    ax.set_title(title, fontsize=10)
+    ax.legend(fontsize=8, loc="upper left")
+    fig.tight_layout()
+    fig.savefig(path)
+    plt.close(fig)

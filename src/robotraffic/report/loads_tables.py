@@ -6,27 +6,17 @@ from pathlib import Path
 
 import numpy as np
 
-from ..loads import LoadsResult
+from ..loads import LoadsResult, section_loads
 from ..network import RoadNetwork
 from .csvio import write_csv
 
-__all__ = ["section_loads", "write_loads_csvs", "NODE_COLUMNS", "EDGE_COLUMNS", "META_COLUMNS"]
+__all__ = ["write_loads_csvs", "NODE_COLUMNS", "EDGE_COLUMNS", "META_COLUMNS"]
 
 NODE_COLUMNS = ["node", "kind", "xi", "visits"]
 NODE_OD_COLUMNS = ["origin", "destination", "share", "node", "xi", "visits"]
 EDGE_COLUMNS = ["edge", "from", "to", "xi_forward", "xi_backward", "xi"]
 EDGE_OD_COLUMNS = ["origin", "destination", "share", "edge", "from", "to", "xi_forward", "xi_backward", "xi"]
 META_COLUMNS = ["origin", "destination", "rule", "method", "trips_enumerated", "states", "bound"]
-
-
-def section_loads(net: RoadNetwork, arc_traversals: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Per section: expected traversals forward (``from``→``to``) and backward."""
-    fwd = np.zeros(net.n_sections)
-    bwd = np.zeros(net.n_sections)
-    f = net.arc_forward
-    np.add.at(fwd, net.arc_section[f], arc_traversals[f])
-    np.add.at(bwd, net.arc_section[~f], arc_traversals[~f])
-    return fwd, bwd
 
 
 def _edge_rows(net: RoadNetwork, trav: np.ndarray, prefix: tuple = ()):

@@ -1,0 +1,122 @@
+"""Simulation CSVs of DESIGN §5 (trips, occupancy, deadlocks, validation) and their summary."""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import numpy as np
+
+from ..network import RoadNetwork
+from ..sim.engine import TRIP_COLUMNS, SimResult
+from ..validation import VALIDATION_COLUMNS, Validation
+from .csvio import write_csv
+
+__all__ = ["write_sim_csvs", "pooled_occupancy", "sim_markdown", "OCCUPANCY_COLUMNS", "DEADLOCK_COLUMNS"]
+
+OCCUPANCY_COLUMNS = ["element_type", "element", "busy_fraction", "throughput_per_hour", "mean_wait"]
+DEADLOCK_COLUMNS = ["time", "replication", "robots", "resources", "resolution"]
+
+
+def _trip_rows(net: RoadNetwork, results: list[SimResult]):
+    recs = sorted((r for res in results for r in res.trips), key=lambda r: (r[1], r[0]))
+    ids = net.node_ids
+    for r in recs:
+        yield (*r[:4], ids[r[4]], ids[r[5]], r[6], r[7], r[8], r[9], r[10], " ".join(ids[v] for v in r[11]))
+
+
+def pooled_occupancy(results: list[SimResult]) -> list[tuple]:
+    """Occupancy rows averaged over replications (waits weighted by entries)."""
+    acc: dict[tuple[str, str], list[float]] = {}
+    order: list[tuple[str, str]] = []
+    for res in results:
+        for etype, name, busy, thr, wait in res.occupancy:
+            key = (etype, name)
+            if key not in acc:
+                acc[key] = [0.0, 0.0, 0.0, 0]
+                order.append(key)
+            a = acc[key]
+            a[0] += busy
+            a[1] += thr
+            a[2] += wait * thr
+            a[3] += 1
+    rows = []
+    for key in order:
+        busy, thr, wsum, k = acc[key]
+        rows.append((key[0], key[1], busy / k, thr / k, wsum / thr if thr > 0 else 0.0))
+    return rows
+
+
+def write_sim_csvs(folder: Path, net: RoadNetwork, results: list[SimResult], validation: Validation) -> None:
+    write_csv(folder / "trips.csv", TRIP_COLUMNS, _trip_rows(net, results))
+    write_csv(folder / "occupancy.csv", OCCUPANCY_COLUMNS, pooled_occupancy(results))
+    write_csv(folder / "deadlocks.csv", DEADLOCK_COLUMNS,
+              sorted((d for res in results for d in res.deadlocks), key=lambda d: (d[1], d[0])))
+    write_csv(folder / "validation.csv", VALIDATION_COLUMNS, validation.rows)
+
+
+def sim_markdown(scenario, net: RoadNetwork, results: list[SimResult], validation: Validation,
+                 figures: dict[str, str]) -> str:
+    cfg = scenario.simulation
+    trips = [r for res in results for r in res.trips]
+    done = [r for r in trips if r[7] is not None and r[6] >= cfg.warmup]
+    unfinished = sum(1 for r in trips if r[7] is None)
+    dur = [r[7] - r[6] for r in done]
+    waits = [r[9] for r in done]
+    span = sum(max(res.end_time - cfg.warmup, 0.0) for res in results)
+    lines = [
+        "## Simulation",
+        "",
+        f"{cfg.mode} mode, routing **{cfg.routing}**, {len(results)} replication(s), "
+        f"{'%g s simulated each' % cfg.effective_duration if cfg.effective_duration else '%d trips' % (cfg.trips or 0)}"
+        f" (warm-up {cfg.warmup:g} s excluded), speed {cfg.speed:g} m/s, crossing time {cfg.crossing_time:g} s.",
+        "",
+        "| measure | value |",
+        "|---|---:|",
+        f"| trips completed after warm-up | {len(done)} |",
+        f"| trips still under way at the end | {unfinished} |",
+        f"| throughput | {3600 * len(done) / span if span > 0 else 0:.1f} trips/h |",
+        f"| mean trip time | {np.mean(dur) if dur else math.nan:.1f} s |",
+        f"| mean wait per trip | {np.mean(waits) if waits else math.nan:.2f} s |",
+        f"| 95th percentile wait | {np.percentile(waits, 95) if waits else math.nan:.2f} s |",
+        f"| hops (section traversals) | {sum(res.hops for res in results)} |",
+        f"| deadlocks | {sum(len(res.deadlocks) for res in results)} |",
+        "",
+    ]
+    warnings = [w for res in results for w in res.warnings]
+    if warnings:
+        lines += ["**Warning:** " + "; ".join(warnings), ""]
+    occ = [r for r in pooled_occupancy(results) if r[0] in ("node", "section") and not math.isnan(r[2])]
+    occ.sort(key=lambda r: (-r[2], r[1]))
+    lines += ["### Busiest places", "", "| type | element | busy fraction | passes/h | mean wait [s] |", "|---|---|---:|---:|---:|"]
+    for r in occ[:8]:
+        lines.append(f"| {r[0]} | {r[1]} | {r[2]:.3f} | {r[3]:.1f} | {r[4]:.2f} |")
+    lines += [
+        "",
+        "Busy fraction: mean number of robots present divided by capacity (for docks and waypoints "
+        "without a capacity: the mean number present).",
+        "",
+        "## Validation: simulated against analytic loads",
+        "",
+    ]
+    if validation.pairs == 0:
+        lines.append(f"No origin-destination pair completed {validation.min_trips} trips; nothing to compare.")
+    else:
+        lines.append(
+            f"{validation.pairs} pair(s) with at least {validation.min_trips} trips; "
+            f"{len(validation.rows)} node and section loads compared (exact binomial tests, Holm-corrected, 5 %). "
+            f"Verdict: **{validation.verdict}** ({validation.disagreeing} disagreeing)."
+        )
+        if cfg.routing == "statistical":
+            lines.append("Under `statistical` routing the robots follow the paper's rule, so the loads must agree.")
+        else:
+            lines.append(
+                f"Under `{cfg.routing}` routing the table measures how far congestion-driven traffic departs "
+                "from the paper's statistical model: a result, not an error."
+            )
+    if "validation" in figures:
+        lines += ["", f"![Validation]({figures['validation']})", "",
+                  "*Empirical visit fractions against analytic ξ, 95 % Wilson intervals; points off the "
+                  "diagonal are where the simulated traffic departs from the model.*"]
+    lines += ["", "Files: `trips.csv`, `occupancy.csv`, `deadlocks.csv`, `validation.csv`."]
+    return "\n".join(lines)

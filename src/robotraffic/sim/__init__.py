@@ -1,0 +1,64 @@
+"""Multi-robot discrete-event simulation (SimPy): trips, capacities, routing, deadlocks."""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+
+from ..network import RoadNetwork
+from ..scenario import Scenario
+from .engine import TRIP_COLUMNS, FleetSimulation, SimResult, simulation_seeds
+from .routing import POLICIES, SswCache
+
+__all__ = ["simulate", "run_replications", "FleetSimulation", "SimResult", "TRIP_COLUMNS", "POLICIES", "simulation_seeds"]
+
+
+def simulate(
+    scenario: Scenario,
+    net: RoadNetwork | None = None,
+    *,
+    replications: int | None = None,
+    progress: Callable[[int, float], None] | None = None,
+) -> list[SimResult]:
+    """Run every replication of the scenario's simulation; one :class:`SimResult` each.
+
+    Replication r draws its random streams (arrivals, routing, sensor) from
+    ``SeedSequence(seed)``, so its results do not depend on how many are run or where.
+    ``progress(r, simulated_time)`` is called as the run advances.
+    """
+    net = net or RoadNetwork(scenario)
+    n = replications or scenario.simulation.replications
+    cache = SswCache(net)
+    out = []
+    for r in range(n):
+        sim = FleetSimulation(scenario, net, replication=r, cache=cache)
+        cb = None if progress is None else (lambda t, r=r: progress(r, t))
+        out.append(sim.run(progress=cb))
+    return out
+
+
+def _one(args) -> SimResult:
+    scenario, r = args
+    net = RoadNetwork(scenario)
+    return FleetSimulation(scenario, net, replication=r).run()
+
+
+def run_replications(
+    scenario: Scenario,
+    net: RoadNetwork,
+    *,
+    workers: int = 1,
+    progress: Callable[[int, float], None] | None = None,
+) -> list[SimResult]:
+    """All replications, in ``workers`` processes when more than one (same results either way)."""
+    n = scenario.simulation.replications
+    if workers <= 1 or n <= 1:
+        return simulate(scenario, net, progress=progress)
+    from concurrent.futures import ProcessPoolExecutor
+
+    with ProcessPoolExecutor(max_workers=min(workers, n)) as pool:
+        results = []
+        for r, res in enumerate(pool.map(_one, [(scenario, r) for r in range(n)])):
+            results.append(res)
+            if progress is not None:
+                progress(r, scenario.simulation.effective_duration or 1.0)
+    return results
