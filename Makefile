@@ -19,7 +19,7 @@ $(VENV)/.installed-test: $(BIN)/python pyproject.toml
 	touch $@
 
 demo: $(VENV)/.installed
-	$(BIN)/robotraffic loads $(SCENARIO) --out reports/demo
+	$(BIN)/robotraffic run $(SCENARIO) --out reports/demo
 	@echo "report written to reports/demo/summary.md"
 
 test: $(VENV)/.installed-test
@@ -30,11 +30,12 @@ test-slow: $(VENV)/.installed-test
 
 bench: $(VENV)/.installed-test
 	$(BIN)/python benchmarks/bench_loads.py
+	$(BIN)/python benchmarks/bench_sim.py
 
 reports: $(VENV)/.installed
 	for f in scenarios/*.yaml; do \
 	  n=$$(basename $$f .yaml); \
-	  $(BIN)/robotraffic loads $$f --out reports/$$n || exit 1; \
+	  $(BIN)/robotraffic run $$f --out reports/$$n || exit 1; \
 	done
 
 clean:

@@ -100,7 +100,7 @@ def test_ring_deadlock_is_detected_and_ends_the_run_cleanly(tmp_path, capsys):
     res = simulate(sc)[0]
     assert res.halted and len(res.deadlocks) == 1
     time_, rep, robots, resources, resolution = res.deadlocks[0]
-    assert resolution.startswith("unresolved") and time_ < 5000
+    assert resolution.startswith("unresolved") and time_ < 5000, res.deadlocks
     assert len(robots.split()) >= 4 and "c0-c1" in resources
     # the command still writes the report, warns, and exits 0
     p = tmp_path / "ring.yaml"
@@ -195,3 +195,36 @@ def test_fleet_mode_trip_kinds_and_arrival_sequence_independent_of_fleet_size():
     seq3 = [(r[4], r[5]) for r in sorted(res3.trips, key=lambda r: r[0]) if r[3] == "loaded"]
     seq6 = [(r[4], r[5]) for r in sorted(res6.trips, key=lambda r: r[0]) if r[3] == "loaded"]
     assert sorted(seq3[:20]) == sorted(seq6[:20]) or seq3[:10] == seq6[:10]
+
+
+def test_crossing_serves_the_higher_priority_approach_first():
+    d = doc(
+        [("M", -20, 0, "dock"), ("S", 0, -20, "dock"), ("x", 0, 0), ("T", 20, 0, "dock")],
+        [
+            {"from": "M", "to": "x", "priority": 1, "lanes": 9},
+            {"from": "S", "to": "x", "lanes": 9},
+            {"from": "x", "to": "T", "lanes": 9},
+        ],
+        demand=[{"from": "M", "to": "T"}, {"from": "S", "to": "T"}],
+        simulation={"mode": "open", "duration": 40_000, "arrival_rate": 0.12, "crossing_time": 5.0},
+    )
+    res = simulate(parse_scenario(d))[0]
+    assert not res.deadlocks
+    occ = {(r[0], r[1]): r for r in res.occupancy}
+    main_wait = occ[("approach", "M-x>x")][4]
+    side_wait = occ[("approach", "S-x>x")][4]
+    assert occ[("node", "x")][2] == pytest.approx(0.12 * 5.0, abs=0.05)  # utilisation of the crossing
+    assert main_wait < 0.6 * side_wait, (main_wait, side_wait)
+    # non-preemptive priority M/D/1 (Cobham): W_k = W0 / ((1 - σ_{k-1})(1 - σ_k)), W0 = Σ λ_i E[S²]/2
+    lam, s = 0.06, 5.0
+    w0 = 2 * lam * s * s / 2
+    w_main = w0 / (1 - lam * s)
+    w_side = w0 / ((1 - lam * s) * (1 - 2 * lam * s))
+    # every wait of a trip here is at crossing x (sections have spare lanes): batch means, 4σ
+    net = RoadNetwork(parse_scenario(d))
+    for origin, expected in (("M", w_main), ("S", w_side)):
+        waits = np.array([r[9] for r in sorted(res.trips, key=lambda r: r[6])
+                          if r[4] == net.index[origin] and r[7] is not None])
+        means = np.array([b.mean() for b in np.array_split(waits, 20)])
+        se = means.std(ddof=1) / math.sqrt(len(means))
+        assert abs(waits.mean() - expected) < 4 * se, (origin, waits.mean(), expected, se)

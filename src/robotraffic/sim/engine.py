@@ -52,7 +52,9 @@ class _Halt(Exception):
 
 
 class Robot:
-    __slots__ = ("id", "token", "wait_since", "event", "waiting_on", "wait_ctx", "node", "reroutes", "idle", "task")
+    __slots__ = (
+        "id", "token", "wait_since", "event", "waiting_on", "wait_ctx", "node", "reroutes", "idle", "task", "reset_used",
+    )
 
     def __init__(self, rid: int, node: int):
         self.id = rid
@@ -63,6 +65,7 @@ class Robot:
         self.wait_ctx = None  # (u, t, used, cands) when waiting at a node for a section
         self.node = node
         self.reroutes = 0
+        self.reset_used = False
         self.idle = True
         self.task = None
 
@@ -211,28 +214,48 @@ class FleetSimulation:
             raise _Halt(resolution)
 
     def _resolve(self, members: list[Robot], dead: set[Robot]) -> str:
-        for q in members:
-            if q.wait_ctx is None:
-                continue  # waiting at the end of a section for the node ahead: cannot turn
-            u, t, used, cands = q.wait_ctx
-            options = []
-            for a, d in cands:
-                slot = self.arc_slot[a]
-                if slot.admits(self.arc_dir[a]) or any(h not in dead for h in slot.holders):
-                    options.append((d, a))
-            if not options:
-                continue
-            _, a = min(options)
+        """Re-route one robot of a deadlock; the text says how (or that nothing could move).
+
+        First choice: a robot waiting at a node takes another *admissible* section (the
+        trip's edge-simple restriction kept) whose slot is free or held by a robot outside
+        the deadlock. Otherwise a robot backs out through any section of its node with such
+        a slot (an operator's move: the trip then restarts its used set from that section).
+        Robots waiting at the end of a section for the node ahead cannot turn.
+        """
+        def usable(a: int) -> bool:
             slot = self.arc_slot[a]
-            q.token += 1  # withdraws every queued request of q (they are now stale)
-            q.reroutes += 1
-            if slot.try_take(q, self.arc_dir[a]):
-                q.granted(slot, a)
-            else:
-                q.waiting_on = [slot]
-                slot.enqueue(q, self.arc_dir[a], 0, q.token, a)
-            return f"rerouted robot {q.id} at {self.net.node_ids[u]} to {self.net.sections[int(self.net.arc_section[a])].id}"
-        return "unresolved: no robot of the deadlock has another admissible section; run ended"
+            return slot.admits(self.arc_dir[a]) or any(h not in dead for h in slot.holders)
+
+        for restricted in (True, False):
+            for q in members:
+                if q.wait_ctx is None:
+                    continue
+                u, t, used, cands = q.wait_ctx
+                if restricted:
+                    options = [(d, a) for a, d in cands if usable(a)]
+                else:
+                    options = []
+                    for a, x, bit, w in self.cache.out[u]:
+                        if usable(a):
+                            d = w + self.cache.ssw(x, t, bit)
+                            if d < math.inf:
+                                options.append((d, a))
+                if not options:
+                    continue
+                _, a = min(options)
+                slot = self.arc_slot[a]
+                q.token += 1  # withdraws every queued request of q (they are now stale)
+                q.reroutes += 1
+                q.reset_used = not restricted
+                if slot.try_take(q, self.arc_dir[a]):
+                    q.granted(slot, a)
+                else:
+                    q.waiting_on = [slot]
+                    slot.enqueue(q, self.arc_dir[a], 0, q.token, a)
+                how = "rerouted" if restricted else "backed out"
+                sec = self.net.sections[int(self.net.arc_section[a])].id
+                return f"{how} robot {q.id} at {self.net.node_ids[u]} to {sec}"
+        return "unresolved: no robot of the deadlock can move to a free section; run ended"
 
     # ------------------------------------------------------------------ driving
     def _drive(self, robot: Robot, s: int, t: int, kind: str):
@@ -275,6 +298,9 @@ class FleetSimulation:
                     robot, [(self.arc_slot[a], self.arc_dir[a], 0, a) for a in wait_arcs], (u, t, used, cands)
                 )
                 wait += env.now - t0
+                if robot.reset_used:  # backed out of a deadlock: the trip's used set restarts
+                    robot.reset_used = False
+                    used = 0
             if ns is not None:
                 ns.release(robot)
             presence[u].release(robot)

@@ -1,0 +1,122 @@
+"""Simulation benchmark: the cost of a robot hop against bare SimPy, and a large fleet.
+
+Run with ``.venv/bin/python benchmarks/bench_sim.py [--quick]`` (``make bench`` runs it).
+
+1. Hop cost. The same pattern — request the next section, travel it, request the next
+   crossing, pass it — written in bare SimPy with ``simpy.Resource`` (a baseline with no
+   routing, no records, no deadlock detection) and run by the engine with its full routing
+   (the paper's choice rule with cached distance tables), deadlock detection and records.
+   Target: engine ≤ 3 × bare per hop.
+2. 200 robots for 8 simulated hours on a 20 × 20 grid in fleet mode (backlog): target under
+   90 s. Memory: resident size at 1/4 and at the end of the run; records are one tuple per
+   trip, so it grows with trips, not with events.
+"""
+
+from __future__ import annotations
+
+import argparse
+import time
+
+import numpy as np
+import simpy
+
+from robotraffic.generators import grid_document
+from robotraffic.network import RoadNetwork
+from robotraffic.scenario import parse_scenario
+from robotraffic.sim import FleetSimulation
+
+
+def rss_bytes() -> int:
+    """Resident set size of this process (Linux /proc), 0 where unavailable."""
+    try:
+        with open("/proc/self/statm") as fh:
+            return int(fh.read().split()[1]) * 4096
+    except OSError:
+        return 0
+
+
+def grid_fleet(k: int, robots: int, duration: float, docks=None, spacing: float = 6.0):
+    docks = docks or [(0, 0), (0, k - 1), (k - 1, 0), (k - 1, k - 1), (0, k // 2), (k - 1, k // 2), (k // 2, 0), (k // 2, k - 1)]
+    d = grid_document(k, k, spacing=spacing, docks=docks, demand=[(a, b, 1.0) for a in docks for b in docks if a != b])
+    d["simulation"] = {
+        "mode": "fleet", "duration": duration, "fleet": {"robots": robots, "backlog": True}, "dwell": 10.0,
+        "crossing_time": 1.0, "speed": 1.0,
+    }
+    return parse_scenario(d)
+
+
+def bare_simpy_hops(net: RoadNetwork, robots: int, hops_each: int, crossing_time: float, speed: float, seed: int = 1):
+    """Bare SimPy: robots walk random arc sequences through Resources; returns (seconds, hops)."""
+    env = simpy.Environment()
+    arc_res = [simpy.Resource(env, capacity=1) for _ in range(net.n_arcs)]
+    node_res = [simpy.Resource(env, capacity=1) for _ in range(net.n_nodes)]
+    rng = np.random.default_rng(seed)
+    travel = net.length / speed
+    count = [0]
+
+    def walk(start):
+        u = start
+        for _ in range(hops_each):
+            outs = net.out_arcs[u]
+            a = int(outs[rng.integers(len(outs))])
+            with arc_res[a].request() as req:
+                yield req
+                yield env.timeout(travel[a])
+                x = int(net.head[a])
+                nreq = node_res[x].request()
+                yield nreq
+            yield env.timeout(crossing_time)
+            node_res[x].release(nreq)
+            count[0] += 1
+            u = x
+
+    starts = rng.choice(net.n_nodes, size=robots, replace=False)
+    for s in starts:
+        env.process(walk(int(s)))
+    t0 = time.perf_counter()
+    env.run()
+    return time.perf_counter() - t0, count[0]
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--quick", action="store_true")
+    args = ap.parse_args()
+    print("robotraffic simulation benchmark")
+    # 1. hop cost, light traffic so that both sides do the uncongested pattern
+    sc = grid_fleet(10, 20, 4 * 3600.0 if not args.quick else 3600.0, spacing=10.0)
+    net = RoadNetwork(sc)
+    sim = FleetSimulation(sc, net)
+    t0 = time.perf_counter()
+    sim.run()
+    t_engine = time.perf_counter() - t0
+    hops = sim.result.hops
+    t_bare, hops_bare = bare_simpy_hops(net, 20, max(hops // 20, 1), 1.0, 1.0)
+    per_e, per_b = t_engine / hops * 1e6, t_bare / hops_bare * 1e6
+    print(f"hop cost: engine {per_e:6.1f} us/hop ({hops} hops), bare SimPy {per_b:6.1f} us/hop "
+          f"({hops_bare} hops): ratio x{per_e / per_b:.2f} (target <= 3)")
+    # 2. the large fleet
+    duration = 8 * 3600.0 if not args.quick else 1800.0
+    sc = grid_fleet(20, 200, duration)
+    net = RoadNetwork(sc)
+    sim = FleetSimulation(sc, net)
+    marks = []
+
+    def progress(now):
+        if not marks and now >= duration / 4:
+            marks.append(rss_bytes())
+
+    t0 = time.perf_counter()
+    res = sim.run(progress=progress)
+    wall = time.perf_counter() - t0
+    mem_end = rss_bytes()
+    print(f"20x20 grid, 200 robots, {duration / 3600:g} h fleet mode: {wall:.1f} s wall, {res.hops} hops "
+          f"({wall / max(res.hops, 1) * 1e6:.1f} us/hop), {len(res.trips)} trips, {len(res.deadlocks)} deadlocks "
+          f"resolved, halted={res.halted} (target < 90 s for 8 h)")
+    if marks:
+        print(f"resident memory: {marks[0] / 1e6:.1f} MB at 1/4 of the run, {mem_end / 1e6:.1f} MB at the end "
+              f"({(mem_end - marks[0]) / max(len(res.trips), 1):.0f} bytes per further trip record)")
+
+
+if __name__ == "__main__":
+    main()
