@@ -10,6 +10,8 @@ from .errors import BudgetExceeded, ScenarioError
 from .loads import LoadsResult, ODLoads, analytic_loads
 from .network import RoadNetwork
 from .scenario import Scenario, load_scenario, parse_scenario
+from .sim import SimResult, simulate
+from .validation import validate
 
 __version__ = "0.1.0"
 
@@ -21,6 +23,9 @@ __all__ = [
     "analytic_loads",
     "LoadsResult",
     "ODLoads",
+    "simulate",
+    "SimResult",
+    "validate",
     "ScenarioError",
     "BudgetExceeded",
     "__version__",
