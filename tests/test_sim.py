@@ -191,10 +191,10 @@ def test_fleet_mode_trip_kinds_and_arrival_sequence_independent_of_fleet_size():
             assert a[5] == b[4] and b[6] >= a[7]
     d["simulation"]["fleet"]["robots"] = 6
     res6 = simulate(parse_scenario(d))[0]
-    # the task sequence is drawn from its own stream: loaded trips cover the same OD pairs in order
-    seq3 = [(r[4], r[5]) for r in sorted(res3.trips, key=lambda r: r[0]) if r[3] == "loaded"]
-    seq6 = [(r[4], r[5]) for r in sorted(res6.trips, key=lambda r: r[0]) if r[3] == "loaded"]
-    assert sorted(seq3[:20]) == sorted(seq6[:20]) or seq3[:10] == seq6[:10]
+    # tasks come from their own random stream: the same times and pairs whatever the fleet size
+    assert len(res3.arrivals) > 30
+    assert res3.arrivals == res6.arrivals
+    assert res3.trips != res6.trips  # while the fleet itself behaves differently
 
 
 def test_crossing_serves_the_higher_priority_approach_first():

@@ -88,6 +88,7 @@ class SimResult:
     trips: list[tuple] = field(default_factory=list)
     occupancy: list[tuple] = field(default_factory=list)
     deadlocks: list[tuple] = field(default_factory=list)
+    arrivals: list[tuple[float, int, int]] = field(default_factory=list)  # (time, origin, destination) of trips / tasks
     empirical: dict[tuple[str, str], dict] = field(default_factory=dict)
     hops: int = 0
     halted: bool = False
@@ -383,6 +384,7 @@ class FleetSimulation:
         while n_max is None or n < n_max:
             yield env.timeout(self.rng_arrivals.exponential(1.0 / rate))
             s, t = self._draw_pair()
+            self.result.arrivals.append((env.now, s, t))
             n += 1
             robot = Robot(n, s)
             env.process(self._open_trip(robot, s, t))
@@ -414,7 +416,9 @@ class FleetSimulation:
         if self._n_tasks is not None and self._task_count >= self._n_tasks:
             return None
         self._task_count += 1
-        return self._draw_pair()
+        task = self._draw_pair()
+        self.result.arrivals.append((self.env.now, *task))
+        return task
 
     def _fleet_arrivals(self):
         env = self.env
