@@ -1,0 +1,114 @@
+"""Landmark visibility and selection (§3.2, §3.3).
+
+A landmark is visible from a position when it is within ``max_range`` and the line of sight
+does not pass through the interior of an obstacle polygon (touching a polygon, as a landmark
+on an obstacle's corner does, is allowed). Of the visible landmarks the robot measures the
+*pair* whose fix leaves the smallest across-track standard deviation; with one visible it
+makes a single-range update; with none it keeps dead reckoning.
+"""
+
+from __future__ import annotations
+
+import itertools
+import math
+
+import numpy as np
+from shapely import prepared
+from shapely.geometry import LineString, Polygon
+
+from .fixes import ekf_range_update, two_range_fix
+
+__all__ = ["Visibility", "across_sigma", "best_update"]
+
+
+class Visibility:
+    """Line-of-sight tests against obstacle polygons, with prepared geometries."""
+
+    def __init__(self, landmarks: np.ndarray, obstacles: list, max_range: float):
+        self.landmarks = np.asarray(landmarks, dtype=float).reshape(-1, 2)
+        self.max_range = max_range
+        self.polys = [Polygon(p) for p in obstacles]
+        self._prep = [prepared.prep(p) for p in self.polys]
+
+    def visible(self, p) -> np.ndarray:
+        """Indices of the landmarks visible from position p, nearest first."""
+        p = np.asarray(p, dtype=float)
+        if len(self.landmarks) == 0:
+            return np.zeros(0, dtype=np.int64)
+        dist = np.linalg.norm(self.landmarks - p, axis=1)
+        out = []
+        for i in np.argsort(dist, kind="stable"):
+            if dist[i] > self.max_range or dist[i] < 1e-9:
+                continue
+            if self.polys:
+                line = LineString([tuple(p), tuple(self.landmarks[i])])
+                blocked = False
+                for poly, prep in zip(self.polys, self._prep):
+                    if prep.intersects(line) and not line.touches(poly):
+                        blocked = True
+                        break
+                if blocked:
+                    continue
+            out.append(int(i))
+        return np.array(out, dtype=np.int64)
+
+
+def across_sigma(cov: np.ndarray, heading: float) -> float:
+    """σ perpendicular to the course: √(nᵀ P_xy n), n = (−sin Φ, cos Φ)."""
+    n = np.array([-math.sin(heading), math.cos(heading)])
+    return math.sqrt(max(float(n @ cov[:2, :2] @ n), 0.0))
+
+
+def along_sigma(cov: np.ndarray, heading: float) -> float:
+    """σ along the course: √(tᵀ P_xy t), t = (cos Φ, sin Φ)."""
+    t = np.array([math.cos(heading), math.sin(heading)])
+    return math.sqrt(max(float(t @ cov[:2, :2] @ t), 0.0))
+
+
+def best_update(pose: np.ndarray, cov: np.ndarray, heading: float, vis: Visibility, sigma: float,
+                fix: str = "ekf", max_pairs: int = 45):
+    """The measurement the robot makes: the visible pair with the smallest across σ after it.
+
+    Returns
+    -------
+    (cov_after, landmarks_used, jacobian)
+        ``landmarks_used`` is a tuple of landmark indices (empty: no fix). ``jacobian`` is the
+        pair (K, H) of the update for error propagation, or ("reset", H⁻¹) for a reset, or None.
+    """
+    idx = vis.visible(pose[:2])
+    if len(idx) == 0:
+        return cov, (), None
+    best = None
+    pairs = list(itertools.combinations(idx[:10], 2))[:max_pairs] if len(idx) >= 2 else [(idx[0],)]
+    for pair in pairs:
+        lms = vis.landmarks[list(pair)]
+        ranges = np.linalg.norm(lms - pose[:2], axis=1)
+        if fix == "reset" and len(pair) == 2:
+            res = two_range_fix(lms[0], lms[1], ranges[0], ranges[1], sigma, near=pose[:2])
+            if not res.ok:
+                continue
+            new = np.zeros((3, 3))
+            new[:2, :2] = res.covariance
+            new[2, 2] = cov[2, 2]
+            h = (pose[None, :2] - lms) / ranges[:, None]
+            jac = ("reset", np.linalg.inv(h))
+        else:
+            _, new = ekf_range_update(pose, cov, lms, ranges, sigma)
+            h = np.zeros((len(pair), 3))
+            h[:, :2] = (pose[None, :2] - lms) / ranges[:, None]
+            s = h @ cov @ h.T + sigma**2 * np.eye(len(pair))
+            gain = np.linalg.solve(s, h @ cov).T
+            jac = (gain, h)
+        score = across_sigma(new, heading)
+        if best is None or score < best[0] - 1e-15:
+            best = (score, new, tuple(int(i) for i in pair), jac)
+    if best is None:  # only degenerate pairs: fall back to the nearest landmark alone
+        lm = vis.landmarks[[idx[0]]]
+        rng = np.linalg.norm(lm - pose[:2], axis=1)
+        _, new = ekf_range_update(pose, cov, lm, rng, sigma)
+        h = np.zeros((1, 3))
+        h[0, :2] = (pose[:2] - lm[0]) / rng[0]
+        s = h @ cov @ h.T + sigma**2
+        gain = np.linalg.solve(s, h @ cov).T
+        return new, (int(idx[0]),), (gain, h)
+    return best[1], best[2], best[3]

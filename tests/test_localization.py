@@ -1,0 +1,198 @@
+"""Position error against closed forms and Monte Carlo (independent code paths)."""
+
+import math
+
+import numpy as np
+import pytest
+
+from robotraffic.localization import (
+    PathStudy, PlannedPath, Visibility, conversion_factor, ekf_range_update, integrate_odometry,
+    map_matrix, paper_growth, propagate_covariance, speed_limit, straight_covariance, two_range_fix,
+)
+from robotraffic.scenario import RobotConfig
+
+GEOM = dict(wheel_diameter=0.15, gear_ratio=1.0, encoder_pulses=2048, wheel_base=0.5)
+
+
+def test_encoder_integration_straight_and_conversion_factor():
+    c = conversion_factor(0.15, 2.0, 1000)
+    assert c == pytest.approx(math.pi * 0.15 / 2000)
+    p = integrate_odometry([1.0, 2.0, math.pi / 2], [100] * 10, [100] * 10, **GEOM)
+    step = math.pi * 0.15 / 2048 * 100
+    assert p.shape == (11, 3)
+    assert np.allclose(p[-1], [1.0, 2.0 + 10 * step, math.pi / 2])
+
+
+def test_encoder_integration_uses_the_new_heading():
+    # one step turning right wheel only: dphi = dW/d, and x uses cos of the *new* heading
+    p = integrate_odometry([0, 0, 0], [0], [2048], **GEOM)
+    dw = math.pi * 0.15
+    assert p[1, 2] == pytest.approx(dw / 0.5)
+    assert p[1, 0] == pytest.approx(dw / 2 * math.cos(dw / 0.5))
+    assert p[1, 1] == pytest.approx(dw / 2 * math.sin(dw / 0.5))
+
+
+def test_diameter_ratio_bends_a_straight_run_into_a_circle():
+    # equal pulses, E_d = D_R/D_L = 1.01: the true path is an arc of radius (d/2)(D_R+D_L)/(D_R-D_L)
+    ed, n = 1.01, 20000
+    p = integrate_odometry([0, 0, 0], [10] * n, [10] * n, **GEOM, diameter_ratio=ed)
+    d_l, d_r = 2 * 0.15 / (ed + 1), 2 * 0.15 / (1 / ed + 1)
+    radius = 0.5 / 2 * (d_r + d_l) / (d_r - d_l)
+    theta = p[-1, 2]
+    assert theta > 0  # bends left: the right wheel is larger
+    assert p[-1, 0] == pytest.approx(radius * math.sin(theta), rel=1e-3)
+    assert p[-1, 1] == pytest.approx(radius * (1 - math.cos(theta)), rel=1e-3)
+
+
+def test_straight_line_covariance_closed_forms():
+    k, d, s_total, n = 1e-4, 0.5, 10.0, 4000
+    xs = np.linspace(0, s_total, n + 1)
+    poses = np.column_stack([xs, np.zeros_like(xs), np.zeros_like(xs)])
+    cov = propagate_covariance(np.zeros((3, 3)), poses, wheel_base=d, k_left=k, k_right=k)[-1]
+    q = 2 * k / d**2
+    assert cov[1, 1] == pytest.approx(q * s_total**3 / 3, rel=2e-3)
+    assert cov[1, 2] == pytest.approx(q * s_total**2 / 2, rel=2e-3)
+    assert cov[2, 2] == pytest.approx(q * s_total, rel=1e-9)
+    assert cov[0, 0] == pytest.approx(2 * k * s_total / 4, rel=1e-9)
+    closed = straight_covariance(np.zeros((3, 3)), 0.0, s_total, wheel_base=d, k_left=k, k_right=k)
+    assert np.allclose(closed, cov, rtol=2e-3, atol=1e-12)
+    # rotated heading: the same covariance in the rotated frame
+    rot = straight_covariance(np.zeros((3, 3)), math.pi / 2, s_total, wheel_base=d, k_left=k, k_right=k)
+    assert rot[0, 0] == pytest.approx(closed[1, 1]) and rot[1, 1] == pytest.approx(closed[0, 0])
+
+
+def test_first_order_model_against_monte_carlo_of_the_nonlinear_odometry():
+    """Across track the first-order model holds; along track it understates the Monte Carlo."""
+    rng = np.random.default_rng(3)
+    k, d, s_total, n, runs = 1e-4, 0.5, 10.0, 400, 4000
+    ds = s_total / n
+    wl = ds + rng.standard_normal((runs, n)) * math.sqrt(k * ds)
+    wr = ds + rng.standard_normal((runs, n)) * math.sqrt(k * ds)
+    phi = np.cumsum((wr - wl) / d, axis=1)
+    x = np.sum((wl + wr) / 2 * np.cos(phi), axis=1)
+    y = np.sum((wl + wr) / 2 * np.sin(phi), axis=1)
+    q = 2 * k / d**2
+    var_y, var_x = y.var(ddof=1), x.var(ddof=1)
+    se_rel = math.sqrt(2 / (runs - 1))  # relative standard error of a sample variance (normal data)
+    assert var_y == pytest.approx(q * s_total**3 / 3, rel=4 * se_rel + 0.05)
+    ratio = var_x / (2 * k * s_total / 4)
+    assert 1.5 < ratio < 3.0  # documented limit: about 2x at 10 m (docs/localization.md)
+
+
+def test_two_range_fix_gdop_and_covariance_against_noisy_solves():
+    l1, l2, truth, sigma = np.array([0.0, 0.0]), np.array([10.0, 0.0]), np.array([4.0, 6.0]), 0.02
+    r1, r2 = np.linalg.norm(truth - l1), np.linalg.norm(truth - l2)
+    fix = two_range_fix(l1, l2, r1, r2, sigma, near=truth)
+    assert np.allclose(fix.position, truth)
+    u1, u2 = (truth - l1) / r1, (truth - l2) / r2
+    sin_g = abs(u1[0] * u2[1] - u1[1] * u2[0])
+    assert fix.gdop == pytest.approx(math.sqrt(2) / sin_g)
+    rng = np.random.default_rng(5)
+    sols = []
+    for e1, e2 in rng.standard_normal((20_000, 2)) * sigma:
+        f = two_range_fix(l1, l2, r1 + e1, r2 + e2, sigma, near=truth)
+        sols.append(f.position)
+    emp = np.cov(np.array(sols).T)
+    se = math.sqrt(2 / 20_000)
+    for i in range(2):
+        assert emp[i, i] == pytest.approx(fix.covariance[i, i], rel=5 * se + 0.01)
+    assert emp[0, 1] == pytest.approx(fix.covariance[0, 1], abs=5 * se * math.sqrt(emp[0, 0] * emp[1, 1]) + 1e-9)
+    ann = two_range_fix(l1, l2, r1, r2, sigma, near=truth, method="annulus")
+    assert np.allclose(ann.covariance, fix.covariance, rtol=1e-2)
+
+
+def test_degenerate_geometry_gives_no_fix():
+    # robot in line with both landmarks
+    f = two_range_fix([0, 0], [10, 0], 15.0, 5.0, 0.02)
+    assert not f.ok and math.isinf(f.gdop)
+    # circles that do not meet
+    f = two_range_fix([0, 0], [10, 0], 3.0, 3.0, 0.02)
+    assert not f.ok and "intersect" in f.reason
+    # two landmarks far apart and the robot between them: tangent circles
+    f = two_range_fix([0, 0], [10, 0], 4.0, 6.0, 0.02)
+    assert not f.ok and math.isinf(f.gdop)
+
+
+def test_ekf_update_equals_the_information_form():
+    rng = np.random.default_rng(2)
+    a = rng.standard_normal((3, 3))
+    prior = a @ a.T * 0.01 + np.eye(3) * 1e-3
+    pose = np.array([3.0, 4.0, 0.3])
+    lms = np.array([[0.0, 0.0], [8.0, 1.0], [2.0, 9.0]])
+    sigma = 0.05
+    ranges = np.linalg.norm(lms - pose[:2], axis=1) + np.array([0.01, -0.02, 0.0])
+    new_pose, new_cov = ekf_range_update(pose, prior, lms, ranges, sigma)
+    h = np.zeros((3, 3))
+    h[:, :2] = (pose[:2] - lms) / np.linalg.norm(pose[:2] - lms, axis=1)[:, None]
+    info = np.linalg.inv(np.linalg.inv(prior) + h.T @ h / sigma**2)
+    assert np.allclose(new_cov, info, rtol=1e-9, atol=1e-15)
+    innov = ranges - np.linalg.norm(pose[:2] - lms, axis=1)
+    assert np.allclose(new_pose, pose + info @ h.T @ innov / sigma**2)
+
+
+def test_visibility_obstacles_and_corners():
+    vis = Visibility(np.array([[5.0, 5.0], [10.0, 0.0], [2.0, 2.0]]), [[[4, 4], [6, 4], [6, 6], [4, 6]]], max_range=9.0)
+    seen = vis.visible([0.0, 0.0])
+    assert 2 in seen  # in the open
+    assert 1 not in seen  # out of range (10 m > 9 m)
+    # the square's far corner (6, 6) behind its own body is hidden; its near corner is visible
+    vis2 = Visibility(np.array([[6.0, 6.0], [4.0, 4.0]]), [[[4, 4], [6, 4], [6, 6], [4, 6]]], max_range=30)
+    assert list(vis2.visible([0.0, 0.0])) == [1]
+
+
+def robot(**kw):
+    return RobotConfig(**kw)
+
+
+def test_paper_model_keeps_the_ellipse_shape():
+    p0 = np.array([[4e-4, 1e-4, 0], [1e-4, 1e-4, 0], [0, 0, 1e-5]])
+    p = paper_growth(p0, [0.0, 2.0, 5.0], k_left=1e-4, k_right=1e-4, wheel_base=0.5)
+    ratios = p[:, :2, :2] / p0[:2, :2]
+    assert np.allclose(ratios[1], ratios[1][0, 0]) and np.allclose(ratios[2], ratios[2][0, 0])
+    sig = np.sqrt(np.trace(p[:, :2, :2], axis1=1, axis2=2) / 2)
+    gamma = math.sqrt(2e-4 / 4)
+    assert np.allclose(np.diff(sig) / np.diff([0.0, 2.0, 5.0]), gamma)  # linear in distance
+
+
+def study(**robot_kw):
+    path = PlannedPath([[0, 0], [10, 1], [20, 0]])
+    lms = [[10, 3], [10, -3]]
+    obs = [[[8, 3], [12, 3], [12, 6], [8, 6]], [[8, -3], [12, -3], [12, -6], [8, -6]]]
+    return PathStudy(path, robot(**robot_kw), lms, obs)
+
+
+def test_path_study_rows_events_and_fix_spacing():
+    st = study()
+    res = st.run(1.0, 1.0)
+    events = [r[-1] for r in res.rows]
+    assert {"predict", "fix"} <= set(events)
+    fixes = [r for r in res.rows if r[-1] == "fix"]
+    s_fix = np.array([r[1] for r in fixes])
+    assert np.allclose(np.diff(s_fix), 1.0, atol=1e-6)  # one fix per second at 1 m/s
+    # between fixes sigma across grows, at a fix it drops
+    pre = [r for r in res.rows if r[-1] == "predict"]
+    assert max(r[8] for r in pre) > min(r[8] for r in fixes)
+
+
+def test_slowing_down_shrinks_the_error_and_the_speed_limit_is_monotone():
+    st = study(range_sensor={"sigma": 0.02, "max_range": 30, "period": 2.0})
+    fast, slow = st.run(2.0).max_across, st.run(0.5).max_across
+    assert slow < fast
+    tols = [0.02, 0.04, 0.08, 0.16]
+    limits = [speed_limit(st, t) for t in tols]
+    assert all(a <= b + 1e-9 for a, b in zip(limits, limits[1:])), limits
+    v = limits[1]
+    if 0 < v < 10:
+        assert st.run(v).max_across <= tols[1] + 1e-12
+        assert st.run(v * 1.05).max_across > tols[1]
+
+
+def test_map_matrix_is_a_frequency_along_the_path():
+    st = study()
+    freq, (x0, x1, y0, y1) = map_matrix(st, 1.0, 1.0, cell=0.05, samples=300, rng=np.random.default_rng(1))
+    assert freq.min() >= 0 and freq.max() <= 1
+    # every trajectory crosses the column of cells at x = 15 m exactly once or more: sum >= 1
+    col = int((15.0 - x0) / 0.05)
+    assert freq[:, col].sum() >= 1.0 - 1e-9
+    # far from the path nobody passes
+    assert freq[0, :].max() == 0 and freq[-1, :].max() == 0
