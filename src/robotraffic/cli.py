@@ -110,6 +110,31 @@ def loads(
 
 
 @app.command()
+def uncertainty(
+    scenario: Annotated[Path, typer.Argument(help="scenario YAML file")],
+    out_dir: Annotated[Optional[Path], typer.Option("--out", help="report folder (default reports/<name>)")] = None,
+    no_figures: Annotated[bool, typer.Option("--no-figures", help="skip the PNG figures")] = False,
+) -> None:
+    """Path studies of §3 only: σ along the paths, map matrices, speed limits."""
+    from .localization.study import run_studies
+    from .network import RoadNetwork
+    from .report import write_report
+
+    sc = _load(scenario)
+    if sc.localization is None or not sc.localization.paths:
+        raise _BadInput(f"{scenario}: localization.paths: no path studies in this scenario")
+    net = RoadNetwork(sc)
+    t0 = time.monotonic()
+    with _progress() as prog:
+        prog.add_task("path studies", total=None)
+        studies = run_studies(sc, net)
+    dest = out_dir or _default_out(sc)
+    write_report(dest, sc, net, None, scenario_file=str(scenario), argv=sys.argv[1:], figures=not no_figures,
+                 studies=studies, timings={"localization": time.monotonic() - t0})
+    out.print(f"{len(studies.results)} path studies in {time.monotonic() - t0:.1f} s -> {dest}/summary.md")
+
+
+@app.command()
 def run(
     scenario: Annotated[Path, typer.Argument(help="scenario YAML file")],
     out_dir: Annotated[Optional[Path], typer.Option("--out", help="report folder (default reports/<name>)")] = None,
@@ -156,9 +181,17 @@ def run(
         except BudgetExceeded as exc:
             raise _budget(scenario, "loads", exc) from None
         timings["validation"] = time.monotonic() - t2
+        studies = None
+        if sc.localization is not None:
+            from .localization.study import run_studies
+
+            prog.add_task("path studies", total=None)
+            t3 = time.monotonic()
+            studies = run_studies(sc, net)
+            timings["localization"] = time.monotonic() - t3
     dest = out_dir or _default_out(sc)
     write_report(dest, sc, net, res, scenario_file=str(scenario), argv=sys.argv[1:], figures=not no_figures,
-                 sim_results=results, validation=val, timings=timings)
+                 sim_results=results, validation=val, studies=studies, timings=timings)
     for res_i in results:
         for w in res_i.warnings:
             err.print(f"robotraffic: warning: {w}", markup=False, highlight=False)

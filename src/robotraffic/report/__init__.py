@@ -110,29 +110,32 @@ def write_report(
     dest: str | Path,
     scenario: Scenario,
     net: RoadNetwork,
-    res: LoadsResult,
+    res: LoadsResult | None,
     *,
     scenario_file: str | None,
     argv: list[str],
     figures: bool = True,
     sim_results: list | None = None,
     validation=None,
+    studies=None,
     timings: dict[str, float] | None = None,
 ) -> Path:
     """Write a report folder atomically: loads always, simulation and validation when given."""
     dest = Path(dest)
-    timings = dict(timings or {"loads": res.seconds})
+    timings = dict(timings or ({"loads": res.seconds} if res is not None else {}))
     with atomic_folder(dest) as tmp:
-        write_loads_csvs(tmp, net, res)
+        if res is not None:
+            write_loads_csvs(tmp, net, res)
         figs: dict[str, str] = {}
         if figures:
             from .figures import loads_map, validation_scatter
 
             (tmp / "figures").mkdir()
-            fwd, bwd = section_loads(net, res.arc_traversals)
-            figs["loads"] = "figures/loads_map.png"
-            loads_map(tmp / figs["loads"], scenario, net, res.node_xi, fwd + bwd,
-                      f"{scenario.name}: loads ξ, rule {res.rule}")
+            if res is not None:
+                fwd, bwd = section_loads(net, res.arc_traversals)
+                figs["loads"] = "figures/loads_map.png"
+                loads_map(tmp / figs["loads"], scenario, net, res.node_xi, fwd + bwd,
+                          f"{scenario.name}: loads ξ, rule {res.rule}")
             if validation is not None and validation.rows:
                 figs["validation"] = "figures/validation_scatter.png"
                 validation_scatter(tmp / figs["validation"], validation.rows,
@@ -141,17 +144,24 @@ def write_report(
             f"# {scenario.name}",
             "",
             f"Network: {net.n_nodes} nodes ({sum(k == 'dock' for k in net.kind)} docks), "
-            f"{net.n_sections} road sections, {len(res.per_od)} origin-destination pair"
-            f"{'s' if len(res.per_od) != 1 else ''}; seed {scenario.seed}.",
-            "",
-            loads_markdown(scenario, net, res, figs.get("loads")),
+            f"{net.n_sections} road sections; seed {scenario.seed}.",
             "",
         ]
+        if res is not None:
+            parts += [loads_markdown(scenario, net, res, figs.get("loads")), ""]
         if sim_results is not None:
             from .sim_tables import sim_markdown, write_sim_csvs
 
             write_sim_csvs(tmp, net, sim_results, validation)
             parts += [sim_markdown(scenario, net, sim_results, validation, figs), ""]
+        if studies is not None and studies.results:
+            from .loc_tables import loc_markdown, write_loc_csvs, write_loc_figures
+
+            write_loc_csvs(tmp, studies)
+            loc_figs = {}
+            if figures:
+                loc_figs = write_loc_figures(tmp, scenario, studies)
+            parts += [loc_markdown(scenario, studies, loc_figs), ""]
         reproduce = " ".join(["robotraffic", *argv]) if argv else "robotraffic loads SCENARIO"
         parts += ["## Reproduce", "", f"`{reproduce}` (seed {scenario.seed})", ""]
         (tmp / "summary.md").write_text("\n".join(parts), encoding="utf-8")

@@ -97,3 +97,79 @@ def validation_scatter(path: Path, rows: list[tuple], title: str) -> None:
     fig.tight_layout()
     fig.savefig(path)
     plt.close(fig)
+
+
+def _world(ax, scenario, path_xy=None):
+    for poly in scenario.network.obstacles:
+        ax.add_patch(Polygon(np.array(poly), closed=True, facecolor="0.85", edgecolor="0.5", zorder=0))
+    if scenario.network.landmarks:
+        lm = np.array([[m.x, m.y] for m in scenario.network.landmarks])
+        ax.scatter(lm[:, 0], lm[:, 1], marker="*", s=140, c="tab:red", zorder=4, label="landmark")
+    if path_xy is not None:
+        ax.plot(path_xy[:, 0], path_xy[:, 1], color="0.3", lw=1, ls="--", label="planned path", zorder=1)
+
+
+def ellipses(path: Path, scenario, study, path_xy: np.ndarray, title: str, scale: float = 3.0) -> None:
+    """3σ position ellipses at the measurement points, before and after each fix (Fig. 7)."""
+    from matplotlib.patches import Ellipse
+
+    fig, ax = plt.subplots(figsize=(8, 4.8), dpi=110)
+    _world(ax, scenario, path_xy)
+    rows = study.rows
+    span = float(np.ptp(path_xy, axis=0).max()) or 1.0
+    biggest = max((max(r[4], r[5]) for r in rows), default=0.0) * scale
+    exaggerate = max(1, int(round(span / 40 / biggest))) if biggest > 0 else 1
+    for i, r in enumerate(rows):
+        if r[-1] == "predict" and not (i + 1 < len(rows) and rows[i + 1][-1] in ("fix", "no-fix")):
+            continue
+        t, s, x, y, sx, sy, cxy = r[:7]
+        cov = np.array([[sx * sx, cxy], [cxy, sy * sy]])
+        vals, vecs = np.linalg.eigh(cov)
+        ang = np.degrees(np.arctan2(vecs[1, 1], vecs[0, 1]))
+        w, h = 2 * scale * exaggerate * np.sqrt(np.maximum(vals[::-1], 0))
+        colour = "tab:orange" if r[-1] == "predict" else "tab:blue"
+        ax.add_patch(Ellipse((x, y), w, h, angle=ang, fill=False, lw=0.8, color=colour))
+    mag = f", drawn {exaggerate}x" if exaggerate > 1 else ""
+    ax.plot([], [], color="tab:orange", label=f"{scale:g}σ before a fix{mag}")
+    ax.plot([], [], color="tab:blue", label=f"{scale:g}σ after a fix{mag}")
+    ax.set_xlabel("x [m]")
+    ax.set_ylabel("y [m]")
+    ax.set_aspect("equal", adjustable="datalim")
+    ax.set_title(title, fontsize=10)
+    ax.legend(fontsize=8, loc="best")
+    fig.tight_layout()
+    fig.savefig(path)
+    plt.close(fig)
+
+
+def sigma_profile(path: Path, runs: list, labels: list[str], tolerance: float, title: str) -> None:
+    """σ across (solid) and along (dotted) the course against distance (Figs. 8 and 9)."""
+    fig, ax = plt.subplots(figsize=(8, 4.2), dpi=110)
+    for run, label, colour in zip(runs, labels, ("tab:blue", "tab:green", "tab:purple", "tab:brown")):
+        s = np.array([r[1] for r in run.rows])
+        ax.plot(s, [r[8] for r in run.rows], color=colour, lw=1.2, label=f"across, {label}")
+        ax.plot(s, [r[7] for r in run.rows], color=colour, lw=0.8, ls=":", label=f"along, {label}")
+    ax.axhline(tolerance, color="tab:red", lw=1, ls="--", label=f"tolerance across {tolerance:g} m")
+    ax.set_xlabel("distance along the path s [m]")
+    ax.set_ylabel("standard deviation [m]")
+    ax.set_title(title, fontsize=10)
+    ax.legend(fontsize=7, loc="upper right", ncol=2)
+    fig.tight_layout()
+    fig.savefig(path)
+    plt.close(fig)
+
+
+def map_matrix_image(path: Path, scenario, freq: np.ndarray, extent, path_xy: np.ndarray, title: str) -> None:
+    """The map matrix: probability that a realised trajectory crosses each cell."""
+    fig, ax = plt.subplots(figsize=(8, 4.2), dpi=110)
+    im = ax.imshow(np.ma.masked_equal(freq, 0.0), origin="lower", extent=extent, cmap="magma_r",
+                   vmin=0, vmax=max(float(freq.max()), 1e-12), aspect="equal", interpolation="nearest")
+    _world(ax, scenario, path_xy)
+    cb = fig.colorbar(im, ax=ax, shrink=0.8)
+    cb.set_label("probability of crossing the cell")
+    ax.set_xlabel("x [m]")
+    ax.set_ylabel("y [m]")
+    ax.set_title(title, fontsize=10)
+    fig.tight_layout()
+    fig.savefig(path)
+    plt.close(fig)

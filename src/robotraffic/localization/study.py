@@ -1,0 +1,75 @@
+"""The path studies of a scenario (``localization:``): rows, speed limits, map matrices."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from ..network import RoadNetwork
+from ..scenario import RobotConfig, Scenario
+from .paths import PathStudy, PlannedPath, StudyResult, map_matrix, speed_limit
+
+__all__ = ["run_studies", "Studies", "localization_seed", "UNCERTAINTY_COLUMNS", "SPEED_LIMIT_COLUMNS"]
+
+UNCERTAINTY_COLUMNS = ["path", "t", "s", "x", "y", "sigma_x", "sigma_y", "cov_xy", "sigma_along", "sigma_across", "event"]
+SPEED_LIMIT_COLUMNS = ["element_type", "element", "tolerance", "period", "v_max"]
+STREAM_LOCALIZATION = 2
+
+
+def localization_seed(seed: int) -> np.random.SeedSequence:
+    """The path studies' Monte Carlo stream (child 2 of the scenario seed)."""
+    return np.random.SeedSequence(seed).spawn(STREAM_LOCALIZATION + 1)[STREAM_LOCALIZATION]
+
+
+@dataclass
+class Studies:
+    robot: RobotConfig
+    results: list[StudyResult] = field(default_factory=list)
+    slow: dict[str, list[StudyResult]] = field(default_factory=dict)  # path -> runs at lower speeds
+    maps: dict[str, tuple[np.ndarray, tuple]] = field(default_factory=dict)
+    speed_limits: list[tuple] = field(default_factory=list)
+    paths: dict[str, PlannedPath] = field(default_factory=dict)
+
+    def uncertainty_rows(self):
+        for res in self.results:
+            for r in res.rows:
+                yield (res.path, *r)
+
+
+def run_studies(scenario: Scenario, net: RoadNetwork | None = None, *, sections: bool = True,
+                maps: bool = True) -> Studies:
+    """Every path study of the scenario, the map matrices and the speed limits.
+
+    Speed limits: per path and (with ``sections``) per road section, the largest speed whose σ
+    across stays below ``localization.tolerance.across`` with the sensor period.
+    """
+    loc = scenario.localization
+    robot = scenario.robot or RobotConfig()
+    out = Studies(robot=robot)
+    if loc is None:
+        return out
+    lms = np.array([[m.x, m.y] for m in scenario.network.landmarks], dtype=float).reshape(-1, 2)
+    obstacles = scenario.network.obstacles
+    tol = loc.tolerance.across
+    seeds = localization_seed(scenario.seed).spawn(max(len(loc.paths), 1))
+    for i, spec in enumerate(loc.paths):
+        path = PlannedPath(spec.control_points)
+        out.paths[spec.id] = path
+        st = PathStudy(path, robot, lms, obstacles, name=spec.id)
+        period = spec.period or robot.range_sensor.period
+        res = st.run(spec.speed, period, tolerance=tol, trigger=spec.trigger)
+        out.results.append(res)
+        out.slow[spec.id] = [st.run(spec.speed * f, period, record=True) for f in (0.5, 0.25)]
+        if maps:
+            out.maps[spec.id] = map_matrix(
+                st, spec.speed, period, cell=loc.map_matrix.cell, samples=loc.map_matrix.samples,
+                rng=np.random.default_rng(seeds[i]),
+            )
+        out.speed_limits.append(("path", spec.id, tol, period, speed_limit(st, tol, period)))
+    if sections and net is not None and len(lms):
+        period = robot.range_sensor.period
+        for sec in net.sections:
+            st = PathStudy(PlannedPath([net.xy[sec.u], net.xy[sec.v]]), robot, lms, obstacles, name=sec.id)
+            out.speed_limits.append(("section", sec.id, tol, period, speed_limit(st, tol, period)))
+    return out

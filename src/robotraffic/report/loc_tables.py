@@ -1,0 +1,90 @@
+"""Position-error CSVs (uncertainty.csv, speed_limits.csv, fix_points.csv) and their summary."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+from ..localization.study import SPEED_LIMIT_COLUMNS, UNCERTAINTY_COLUMNS, Studies
+from .csvio import write_csv
+
+__all__ = ["write_loc_csvs", "loc_markdown", "write_loc_figures"]
+
+
+def write_loc_csvs(folder: Path, studies: Studies) -> None:
+    write_csv(folder / "uncertainty.csv", UNCERTAINTY_COLUMNS, studies.uncertainty_rows())
+    write_csv(folder / "speed_limits.csv", SPEED_LIMIT_COLUMNS, studies.speed_limits)
+    write_csv(folder / "fix_points.csv", ["path", "s", "x", "y"],
+              ((res.path, *f) for res in studies.results for f in res.fixes))
+
+
+def write_loc_figures(folder: Path, scenario, studies: Studies) -> dict[str, list[tuple[str, str]]]:
+    """Figures per path; returns path id -> [(file, caption)]."""
+    from .figures import ellipses, map_matrix_image, sigma_profile
+
+    tol = scenario.localization.tolerance.across
+    out: dict[str, list[tuple[str, str]]] = {}
+    for res in studies.results:
+        pid = res.path
+        xy, _ = studies.paths[pid].at(np.linspace(0, studies.paths[pid].length, 400))
+        figs = []
+        f = f"figures/ellipses_{pid}.png"
+        ellipses(folder / f, scenario, res, xy, f"{pid}: 3σ ellipses at the measurement points ({res.speed:g} m/s)")
+        figs.append((f, "Ellipses before (orange) and after (blue) each fix: look where they widen across the course."))
+        f = f"figures/sigma_{pid}.png"
+        sigma_profile(folder / f, [res], [f"{res.speed:g} m/s"], tol, f"{pid}: σ against distance (dead reckoning between fixes)")
+        figs.append((f, "Dead reckoning grows the error between fixes; compare σ across with the tolerance line."))
+        slow = studies.slow.get(pid, [])
+        if slow:
+            f = f"figures/slowing_{pid}.png"
+            sigma_profile(folder / f, [res, *slow], [f"{r.speed:g} m/s" for r in (res, *slow)], tol,
+                          f"{pid}: effect of slowing down (fix every {res.period:g} s)")
+            figs.append((f, "Slower driving puts the fixes closer together and keeps σ across lower (Fig. 9)."))
+        if pid in studies.maps:
+            freq, extent = studies.maps[pid]
+            f = f"figures/map_matrix_{pid}.png"
+            map_matrix_image(folder / f, scenario, freq, extent, xy, f"{pid}: map matrix")
+            figs.append((f, "Where the realised trajectories run: a wide band means a large position error."))
+        out[pid] = figs
+    return out
+
+
+def loc_markdown(scenario, studies: Studies, figures: dict[str, list[tuple[str, str]]]) -> str:
+    loc = scenario.localization
+    rb = studies.robot
+    lines = [
+        "## Position error along the planned paths",
+        "",
+        f"Error model **{rb.error_model}**, fix **{rb.fix}**; two ranges (σ = {rb.range_sensor.sigma:g} m, "
+        f"within {rb.range_sensor.max_range:g} m, line of sight) every {rb.range_sensor.period:g} s; "
+        f"odometry noise k = {rb.odometry_noise.k_left:g} / {rb.odometry_noise.k_right:g} m²/m, "
+        f"wheel base {rb.wheel_base:g} m. Tolerance across the course: {loc.tolerance.across:g} m (1σ).",
+        "",
+        "| path | length [m] | speed [m/s] | fixes | max σ across [m] | max σ along [m] | share of the path over tolerance | v_max [m/s] |",
+        "|---|---:|---:|---:|---:|---:|---:|---:|",
+    ]
+    vmax = {(r[0], r[1]): r[4] for r in studies.speed_limits}
+    for res in studies.results:
+        rows = res.rows
+        s = np.array([r[1] for r in rows])
+        across = np.array([r[8] for r in rows])
+        along = np.array([r[7] for r in rows])
+        over = float(np.mean(across > loc.tolerance.across)) if len(rows) else 0.0
+        lines.append(
+            f"| {res.path} | {studies.paths[res.path].length:.1f} | {res.speed:g} | {len(res.fixes)} | "
+            f"{across.max():.4f} | {along.max():.4f} | {over:.1%} | {vmax.get(('path', res.path), float('nan')):.3f} |"
+        )
+        del s
+    secs = [r for r in studies.speed_limits if r[0] == "section"]
+    if secs:
+        worst = sorted(secs, key=lambda r: (r[4], r[1]))[:8]
+        lines += ["", "Slowest speed limits on road sections (largest speed keeping σ across under the tolerance):",
+                  "", "| section | v_max [m/s] |", "|---|---:|"]
+        lines += [f"| {r[1]} | {r[4]:.3f} |" for r in worst]
+    for pid, figs in figures.items():
+        for f, caption in figs:
+            lines += ["", f"![{pid}]({f})", "", f"*{caption}*"]
+    lines += ["", "Files: `uncertainty.csv` (dense σ along the paths, `event` = predict / fix / no-fix), "
+              "`speed_limits.csv`, `fix_points.csv`."]
+    return "\n".join(lines)
