@@ -35,13 +35,20 @@ def rss_bytes() -> int:
         return 0
 
 
-def grid_fleet(k: int, robots: int, duration: float, docks=None, spacing: float = 6.0):
+def grid_fleet(k: int, robots: int, duration: float, docks=None, spacing: float = 6.0, robot: bool = False):
     docks = docks or [(0, 0), (0, k - 1), (k - 1, 0), (k - 1, k - 1), (0, k // 2), (k - 1, k // 2), (k // 2, 0), (k // 2, k - 1)]
-    d = grid_document(k, k, spacing=spacing, docks=docks, demand=[(a, b, 1.0) for a in docks for b in docks if a != b])
+    d = grid_document(k, k, spacing=spacing, docks=docks, demand=[(a, b, 1.0) for a in docks for b in docks if a != b],
+                      width=1.5)
     d["simulation"] = {
         "mode": "fleet", "duration": duration, "fleet": {"robots": robots, "backlog": True}, "dwell": 10.0,
         "crossing_time": 1.0, "speed": 1.0,
     }
+    if robot:  # a landmark every 4 aisles, and every robot carrying its error state
+        d["network"]["landmarks"] = [
+            {"id": f"L{i}_{j}", "x": i * 4 * spacing + spacing / 2, "y": j * 4 * spacing + spacing / 2}
+            for i in range(k // 4 + 1) for j in range(k // 4 + 1)
+        ]
+        d["robot"] = {}
     return parse_scenario(d)
 
 
@@ -113,6 +120,17 @@ def main() -> None:
     print(f"20x20 grid, 200 robots, {duration / 3600:g} h fleet mode: {wall:.1f} s wall, {res.hops} hops "
           f"({wall / max(res.hops, 1) * 1e6:.1f} us/hop), {len(res.trips)} trips, {len(res.deadlocks)} deadlocks "
           f"resolved, halted={res.halted} (target < 90 s for 8 h)")
+    # 3. the same fleet with every robot carrying its position-error state
+    sc = grid_fleet(20, 200, duration, robot=True)
+    net = RoadNetwork(sc)
+    from robotraffic.sim import simulate
+
+    t0 = time.perf_counter()
+    res_e = simulate(sc, net)[0]
+    wall_e = time.perf_counter() - t0
+    print(f"  with the per-robot error state: {wall_e:.1f} s wall, of which error states {res_e.error_seconds:.1f} s "
+          f"= {res_e.error_seconds / max(wall_e - res_e.error_seconds, 1e-9):.0%} of the simulation (target < 30 %); "
+          f"mean NEES {res_e.position_errors.nees_mean:.2f} (3 if consistent)")
     if marks:
         print(f"resident memory: {marks[0] / 1e6:.1f} MB at 1/4 of the run, {mem_end / 1e6:.1f} MB at the end "
               f"({(mem_end - marks[0]) / max(len(res.trips), 1):.0f} bytes per further trip record)")

@@ -196,3 +196,56 @@ def test_map_matrix_is_a_frequency_along_the_path():
     assert freq[:, col].sum() >= 1.0 - 1e-9
     # far from the path nobody passes
     assert freq[0, :].max() == 0 and freq[-1, :].max() == 0
+
+
+def _fleet_doc(landmarks, robots=1, duration=200.0, width=1.0):
+    from helpers import doc
+
+    return doc(
+        [("A", 0, 0, "dock"), ("B", 30, 0, "dock")],
+        [{"from": "A", "to": "B", "width": width, "lanes": 50}],
+        demand=[{"from": "A", "to": "B"}, {"from": "B", "to": "A"}],
+        simulation={"mode": "fleet", "duration": duration, "fleet": {"robots": robots, "backlog": True}, "dwell": 0.0},
+        robot={"range_sensor": {"sigma": 0.02, "max_range": 40, "period": 1.0}},
+    ), landmarks
+
+
+def _fleet_run(landmarks, **kw):
+    from robotraffic.network import RoadNetwork
+    from robotraffic.scenario import parse_scenario
+    from robotraffic.sim import simulate
+
+    d, lms = _fleet_doc(landmarks, **kw)
+    d["network"]["landmarks"] = lms
+    sc = parse_scenario(d)
+    return sc, simulate(sc, RoadNetwork(sc))[0]
+
+
+def test_fleet_error_without_landmarks_follows_the_straight_closed_form():
+    sc, res = _fleet_run([], robots=1, duration=40.0)
+    pe = {r[1]: r for r in res.position_errors.rows}
+    # one pass A->B (30 m) from the initial covariance, no fixes possible
+    p0 = np.diag([0.02**2, 0.02**2, math.radians(0.5) ** 2])
+    end = straight_covariance(p0, 0.0, 30.0, wheel_base=0.5, k_left=1e-4, k_right=1e-4)
+    assert pe["A-B"][2] >= 1
+    assert pe["A-B"][4] == pytest.approx(math.sqrt(end[1, 1]), rel=1e-9)
+
+
+def test_fleet_error_state_is_consistent_nees_and_fixes_bound_the_error():
+    lms = [{"id": f"L{i}", "x": x, "y": y} for i, (x, y) in enumerate([(5, 4), (15, -4), (25, 4), (10, -4), (20, 4)])]
+    sc, res = _fleet_run(lms, robots=200, duration=300.0)
+    stats = res.position_errors
+    last = stats.nees_last
+    assert len(last) == 200
+    # NEES of independent robots is chi-square with 3 degrees of freedom: mean 3, var 6; 4σ
+    assert abs(last.mean() - 3.0) < 4 * math.sqrt(6 / len(last))
+    pe = {r[1]: r for r in stats.rows}
+    no_fix = math.sqrt(straight_covariance(np.zeros((3, 3)), 0.0, 30.0, wheel_base=0.5, k_left=1e-4, k_right=1e-4)[1, 1])
+    assert pe["A-B"][4] < 0.05 * no_fix  # fixes every second keep σ across a few centimetres (no fix: 2.7 m)
+    assert pe["A-B"][5] == 0.0  # 3σ never reaches half the 1 m width
+
+
+def test_fleet_p_violation_with_a_narrow_section():
+    sc, res = _fleet_run([], robots=3, duration=200.0, width=0.05)
+    pe = {r[1]: r for r in res.position_errors.rows}
+    assert pe["A-B"][5] == 1.0  # without fixes 3σ across exceeds 2.5 cm on every pass

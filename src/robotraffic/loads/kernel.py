@@ -116,7 +116,6 @@ def batch_ssw(ra: RuleArrays, masks: np.ndarray, sources: np.ndarray) -> np.ndar
     out = np.empty(c)
     if c == 0:
         return out
-    t = ra.target
     # fast path: the whole-network shortest way from the start is not blocked
     free = ~(masks & ra.tree_mask[sources]).any(axis=1) & np.isfinite(ra.h0[sources])
     out[free] = ra.h0[sources[free]]

@@ -13,6 +13,7 @@ import itertools
 import math
 
 import numpy as np
+import shapely
 from shapely import prepared
 from shapely.geometry import LineString, Polygon
 
@@ -51,6 +52,22 @@ class Visibility:
                     continue
             out.append(int(i))
         return np.array(out, dtype=np.int64)
+
+    def visible_matrix(self, pts: np.ndarray) -> np.ndarray:
+        """Boolean (n, m): landmark j visible from point i (vectorised with shapely 2)."""
+        pts = np.asarray(pts, dtype=float).reshape(-1, 2)
+        lms = self.landmarks
+        dist = np.linalg.norm(pts[:, None, :] - lms[None, :, :], axis=2)
+        vis = (dist <= self.max_range) & (dist > 1e-9)
+        if self.polys and vis.any():
+            ii, jj = np.nonzero(vis)
+            coords = np.stack([pts[ii], lms[jj]], axis=1)
+            lines = shapely.linestrings(coords)
+            blocked = np.zeros(len(ii), dtype=bool)
+            for poly in self.polys:
+                blocked |= shapely.intersects(lines, poly) & ~shapely.touches(lines, poly)
+            vis[ii[blocked], jj[blocked]] = False
+        return vis
 
 
 def across_sigma(cov: np.ndarray, heading: float) -> float:

@@ -47,12 +47,37 @@ def pooled_occupancy(results: list[SimResult]) -> list[tuple]:
     return rows
 
 
+def pooled_position_errors(results: list[SimResult]) -> list[tuple] | None:
+    """Per-element error statistics pooled over replications (weighted by passes)."""
+    stats = [r.position_errors for r in results if r.position_errors is not None]
+    if not stats:
+        return None
+    out = []
+    for rows in zip(*(s.rows for s in stats)):
+        etype, name = rows[0][0], rows[0][1]
+        n = sum(r[2] for r in rows)
+
+        def wmean(col):
+            vals = [(r[col], r[2]) for r in rows if r[2] and not math.isnan(r[col])]
+            w = sum(k for _, k in vals)
+            return sum(v * k for v, k in vals) / w if w else math.nan
+
+        mx = max((r[4] for r in rows if r[2]), default=math.nan)
+        out.append((etype, name, n, wmean(3), mx, wmean(5), wmean(6)))
+    return out
+
+
 def write_sim_csvs(folder: Path, net: RoadNetwork, results: list[SimResult], validation: Validation) -> None:
     write_csv(folder / "trips.csv", TRIP_COLUMNS, _trip_rows(net, results))
     write_csv(folder / "occupancy.csv", OCCUPANCY_COLUMNS, pooled_occupancy(results))
     write_csv(folder / "deadlocks.csv", DEADLOCK_COLUMNS,
               sorted((d for res in results for d in res.deadlocks), key=lambda d: (d[1], d[0])))
     write_csv(folder / "validation.csv", VALIDATION_COLUMNS, validation.rows)
+    pe = pooled_position_errors(results)
+    if pe is not None:
+        from ..localization.fleet import POSITION_ERROR_COLUMNS
+
+        write_csv(folder / "position_error.csv", POSITION_ERROR_COLUMNS, pe)
 
 
 def sim_markdown(scenario, net: RoadNetwork, results: list[SimResult], validation: Validation,
@@ -96,6 +121,25 @@ def sim_markdown(scenario, net: RoadNetwork, results: list[SimResult], validatio
         "Busy fraction: mean number of robots present divided by capacity (for docks and waypoints "
         "without a capacity: the mean number present).",
         "",
+    ]
+    pe = pooled_position_errors(results)
+    if pe is not None:
+        nees = [r.position_errors.nees_mean for r in results if r.position_errors is not None]
+        secs = sorted((r for r in pe if r[0] == "section" and r[2]), key=lambda r: (-r[4], r[1]))
+        lines += [
+            "### Position error of the robots",
+            "",
+            f"Every robot carries its dead-reckoning plus landmark-fix error state (`position_error.csv`). "
+            f"Mean NEES over all passes: {np.mean(nees):.2f} (a consistent filter gives 3).",
+            "",
+            "| section | passes | mean σ across [m] | max σ across [m] | p_violation (3σ > width/2) |",
+            "|---|---:|---:|---:|---:|",
+        ]
+        for r in secs[:8]:
+            pv = "—" if math.isnan(r[5]) else f"{r[5]:.3f}"
+            lines.append(f"| {r[1]} | {r[2]} | {r[3]:.4f} | {r[4]:.4f} | {pv} |")
+        lines.append("")
+    lines += [
         "## Validation: simulated against analytic loads",
         "",
     ]

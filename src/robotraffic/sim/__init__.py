@@ -30,16 +30,33 @@ def simulate(
     cache = SswCache(net)
     out = []
     for r in range(n):
-        sim = FleetSimulation(scenario, net, replication=r, cache=cache)
-        cb = None if progress is None else (lambda t, r=r: progress(r, t))
-        out.append(sim.run(progress=cb))
+        out.append(_run_one(scenario, net, r, cache, None if progress is None else (lambda t, r=r: progress(r, t))))
     return out
+
+
+def _run_one(scenario: Scenario, net: RoadNetwork, r: int, cache=None, progress=None) -> SimResult:
+    """One replication; with a ``robot:`` section every robot carries a position-error state."""
+    log = None
+    if scenario.robot is not None:
+        from ..localization.fleet import FleetErrorLog
+
+        log = FleetErrorLog()
+    sim = FleetSimulation(scenario, net, replication=r, cache=cache, on_traverse=log)
+    res = sim.run(progress=progress)
+    if log is not None:
+        import time
+
+        from ..localization.fleet import fleet_position_errors
+
+        t0 = time.perf_counter()
+        res.position_errors = fleet_position_errors(scenario, net, log, sim.rng_sensor)
+        res.error_seconds = time.perf_counter() - t0
+    return res
 
 
 def _one(args) -> SimResult:
     scenario, r = args
-    net = RoadNetwork(scenario)
-    return FleetSimulation(scenario, net, replication=r).run()
+    return _run_one(scenario, RoadNetwork(scenario), r)
 
 
 def run_replications(

@@ -94,6 +94,8 @@ class SimResult:
     halted: bool = False
     end_time: float = 0.0
     warnings: list[str] = field(default_factory=list)
+    position_errors: object = None  # localization.fleet.ErrorStats when the scenario has a robot
+    error_seconds: float = 0.0
 
 
 class FleetSimulation:
