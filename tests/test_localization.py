@@ -249,3 +249,42 @@ def test_fleet_p_violation_with_a_narrow_section():
     sc, res = _fleet_run([], robots=3, duration=200.0, width=0.05)
     pe = {r[1]: r for r in res.position_errors.rows}
     assert pe["A-B"][5] == 1.0  # without fixes 3σ across exceeds 2.5 cm on every pass
+
+
+def test_visibility_point_and_matrix_forms_agree():
+    rng = np.random.default_rng(4)
+    lms = rng.uniform(0, 20, (12, 2))
+    obstacles = [[[5, 5], [9, 5], [9, 9], [5, 9]], [[12, 2], [15, 2], [15, 6]]]
+    vis = Visibility(lms, obstacles, max_range=14.0)
+    pts = rng.uniform(0, 20, (60, 2))
+    mat = vis.visible_matrix(pts)
+    for i, p in enumerate(pts):
+        assert set(vis.visible(p)) == set(np.flatnonzero(mat[i]))
+    assert 0 < mat.mean() < 1
+
+
+def test_uncertainty_and_run_reports(tmp_path, capsys):
+    from conftest import SCENARIOS
+    from robotraffic.cli import main
+
+    sc = SCENARIOS / "paper-constriction.yaml"
+    assert main(["uncertainty", str(sc), "--out", str(tmp_path / "u")]) == 0
+    u = tmp_path / "u"
+    import pandas as pd
+
+    unc = pd.read_csv(u / "uncertainty.csv")
+    assert list(unc.columns) == ["path", "t", "s", "x", "y", "sigma_x", "sigma_y", "cov_xy", "sigma_along",
+                                 "sigma_across", "event"]
+    assert set(unc.event) == {"predict", "fix"}
+    lim = pd.read_csv(u / "speed_limits.csv")
+    assert list(lim.columns) == ["element_type", "element", "tolerance", "period", "v_max"]
+    assert set(lim.element_type) == {"path", "section"} and (lim.v_max > 0).all()
+    text = (u / "summary.md").read_text()
+    for fig in ("ellipses", "sigma", "slowing", "map_matrix"):
+        assert f"figures/{fig}_constriction.png" in text and (u / "figures" / f"{fig}_constriction.png").exists()
+    assert main(["run", str(sc), "--out", str(tmp_path / "r"), "--no-figures"]) == 0
+    pe = pd.read_csv(tmp_path / "r" / "position_error.csv")
+    assert list(pe.columns) == ["element_type", "element", "passes", "sigma_across_mean", "sigma_across_max",
+                                "p_violation", "nees_mean"]
+    assert (tmp_path / "r" / "uncertainty.csv").read_bytes() == (u / "uncertainty.csv").read_bytes()
+    capsys.readouterr()
