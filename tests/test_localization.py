@@ -104,10 +104,11 @@ def test_two_range_fix_gdop_and_covariance_against_noisy_solves():
 def test_degenerate_geometry_gives_no_fix():
     # robot in line with both landmarks
     f = two_range_fix([0, 0], [10, 0], 15.0, 5.0, 0.02)
-    assert not f.ok and math.isinf(f.gdop)
+    assert not f.ok and math.isinf(f.gdop) and np.allclose(f.position, [15, 0], atol=1e-6)
+    assert np.isinf(f.covariance).all() and f.covariance.shape == (2, 2)
     # circles that do not meet
     f = two_range_fix([0, 0], [10, 0], 3.0, 3.0, 0.02)
-    assert not f.ok and "intersect" in f.reason
+    assert not f.ok and "intersect" in f.reason and np.isnan(f.position).all() and f.solutions.shape == (0, 2)
     # two landmarks far apart and the robot between them: tangent circles
     f = two_range_fix([0, 0], [10, 0], 4.0, 6.0, 0.02)
     assert not f.ok and math.isinf(f.gdop)

@@ -24,17 +24,22 @@ __all__ = ["FixResult", "circle_intersections", "two_range_fix", "ekf_range_upda
 
 @dataclass(frozen=True)
 class FixResult:
-    """Outcome of a two-range fix. ``position`` is None when there is no fix (see ``reason``)."""
+    """Outcome of a two-range fix.
 
-    position: np.ndarray | None
+    ``position`` is always shape (2,): the chosen intersection, or NaN when the circles do not
+    meet. Where there is no usable fix (``ok`` False, see ``reason``) ``gdop`` is inf and
+    ``covariance`` is a 2 × 2 array of inf.
+    """
+
+    position: np.ndarray
     solutions: np.ndarray  # (0, 2) or (2, 2)
-    covariance: np.ndarray | None
+    covariance: np.ndarray
     gdop: float
     reason: str = ""
 
     @property
     def ok(self) -> bool:
-        return self.position is not None
+        return not self.reason
 
 
 def circle_intersections(c1, r1: float, c2, r2: float, tol: float = 1e-12) -> np.ndarray:
@@ -80,20 +85,21 @@ def two_range_fix(landmark1, landmark2, r1: float, r2: float, sigma: float, near
         ``gdop`` is inf and ``position`` None where there is no fix.
     """
     sols = circle_intersections(landmark1, r1, landmark2, r2)
+    no_cov = np.full((2, 2), math.inf)
     if len(sols) == 0:
-        return FixResult(None, sols, None, math.inf, "circles do not intersect")
+        return FixResult(np.full(2, math.nan), sols, no_cov, math.inf, "circles do not intersect")
     if near is not None:
         near = np.asarray(near, dtype=float)
         sols = sols[np.argsort(np.linalg.norm(sols - near, axis=1), kind="stable")]
     p = sols[0]
     lms = np.array([landmark1, landmark2], dtype=float)
     if np.any(np.linalg.norm(p - lms, axis=1) < 1e-12):
-        return FixResult(None, sols, None, math.inf, "robot at a landmark")
+        return FixResult(p, sols, no_cov, math.inf, "robot at a landmark")
     h = _geometry(p, lms)
     sin_g = abs(h[0, 0] * h[1, 1] - h[0, 1] * h[1, 0])
     if sin_g < min_sin:
         reason = "circles are tangent" if np.allclose(sols[0], sols[1]) else "landmarks in line with the robot"
-        return FixResult(None, sols, None, math.inf, reason)
+        return FixResult(p, sols, no_cov, math.inf, reason)
     info_inv = np.linalg.inv(h.T @ h)
     gdop = math.sqrt(float(np.trace(info_inv)))
     if method == "linear":
@@ -104,7 +110,7 @@ def two_range_fix(landmark1, landmark2, r1: float, r2: float, sigma: float, near
             for db in (-k * sigma, k * sigma):
                 cs = circle_intersections(landmark1, r1 + da, landmark2, r2 + db)
                 if len(cs) == 0:
-                    return FixResult(None, sols, None, math.inf, "an annulus corner does not exist")
+                    return FixResult(p, sols, no_cov, math.inf, "an annulus corner does not exist")
                 corners.append(cs[np.argmin(np.linalg.norm(cs - p, axis=1))])
         dev = np.array(corners) - p
         cov = dev.T @ dev / (4.0 * k * k)
