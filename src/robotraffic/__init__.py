@@ -11,6 +11,7 @@ from .loads import LoadsResult, ODLoads, analytic_loads
 from .network import RoadNetwork
 from .scenario import Scenario, load_scenario, parse_scenario
 from .sim import SimResult, simulate
+from .sweep import sweep
 from .validation import validate
 
 __version__ = "0.1.0"
@@ -26,6 +27,7 @@ __all__ = [
     "simulate",
     "SimResult",
     "validate",
+    "sweep",
     "ScenarioError",
     "BudgetExceeded",
     "__version__",

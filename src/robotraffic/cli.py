@@ -173,7 +173,10 @@ def run(
             prog.update(sim_task, completed=rep * (end or 1) + (now if end else 1))
 
         t1 = time.monotonic()
-        results = run_replications(sc, net, workers=workers, progress=advance)
+        try:
+            results = run_replications(sc, net, workers=workers, progress=advance)
+        except BudgetExceeded as exc:
+            raise _budget(scenario, "simulation", exc) from None
         timings["simulation"] = time.monotonic() - t1
         t2 = time.monotonic()
         try:
@@ -197,6 +200,61 @@ def run(
             err.print(f"robotraffic: warning: {w}", markup=False, highlight=False)
     done = sum(1 for r in results for t in r.trips if t[7] is not None)
     out.print(f"{done} trips simulated, validation {val.verdict}, in {time.monotonic() - t0:.1f} s -> {dest}/summary.md")
+
+
+@app.command(name="sweep")
+def sweep_cmd(
+    scenario: Annotated[Path, typer.Argument(help="scenario YAML file")],
+    set_: Annotated[list[str], typer.Option("--set", help="KEY=V1,V2,... (dotted scenario key); repeat for a grid")],
+    replications: Annotated[Optional[int], typer.Option("--replications", min=1, help="per point")] = None,
+    workers: Annotated[int, typer.Option("--workers", min=1, help="processes (local) or LocalCluster workers")] = 1,
+    executor: Annotated[str, typer.Option("--executor", help="local | dask")] = "local",
+    scheduler: Annotated[Optional[str], typer.Option("--scheduler", help="dask scheduler address, e.g. tcp://host:8786")] = None,
+    warmup: Annotated[str, typer.Option("--warmup", help="fixed (the scenario's warmup) | mser5")] = "fixed",
+    target_halfwidth: Annotated[Optional[float], typer.Option("--target-halfwidth", help="add replications until the 95 % interval of --metric is at most ± this")] = None,
+    metric: Annotated[str, typer.Option("--metric", help="metric for --target-halfwidth")] = "mean_wait",
+    max_replications: Annotated[int, typer.Option("--max-replications", min=2)] = 100,
+    out_dir: Annotated[Optional[Path], typer.Option("--out", help="report folder (default reports/<name>-sweep)")] = None,
+    no_figures: Annotated[bool, typer.Option("--no-figures", help="skip the PNG figures")] = False,
+) -> None:
+    """Replications over the factorial grid of --set values; sweep.csv and sweep_summary.csv."""
+    from .report.sweep_report import write_sweep_report
+    from .sweep import parse_set, sweep
+
+    sc = _load(scenario)
+    if executor not in ("local", "dask"):
+        raise _BadInput(f"{scenario}: --executor: must be local or dask, not {executor!r}")
+    if executor == "dask":
+        try:
+            import distributed  # noqa: F401
+        except ImportError:
+            raise _BadInput(f"{scenario}: --executor: dask is not installed; pip install 'robotraffic[dask]'") from None
+    try:
+        grid = dict(parse_set(s) for s in set_)
+    except ScenarioError as exc:
+        exc.file = str(scenario)
+        raise
+    t0 = time.monotonic()
+    with _progress() as prog:
+        task = prog.add_task("sweep", total=None)
+        try:
+            res = sweep(sc, grid, replications, executor=executor, workers=workers, scheduler=scheduler,
+                        warmup=warmup, target_halfwidth=target_halfwidth, target_metric=metric,
+                        max_replications=max_replications, file=str(scenario),
+                        progress=lambda done, total: prog.update(task, completed=done, total=total))
+        except ScenarioError as exc:
+            exc.file = str(scenario)
+            raise
+    dest = out_dir or Path("reports") / f"{sc.name}-sweep"
+    write_sweep_report(dest, sc, res, argv=sys.argv[1:], figures=not no_figures, wall_seconds=time.monotonic() - t0,
+                       executor=executor, workers=workers)
+    for f in res.failures.to_dict("records"):
+        what = ", ".join(f"{k}={v}" for k, v in f.items())
+        err.print(f"robotraffic: warning: run failed: {what}", markup=False, highlight=False)
+    out.print(f"{len(res.runs)} runs, {len(res.failures)} failed, in {time.monotonic() - t0:.1f} s -> {dest}/summary.md")
+    if res.interrupted:
+        err.print("robotraffic: interrupted; the finished runs are in sweep.csv", markup=False)
+        raise typer.Exit(130)
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -250,6 +250,9 @@ class Limits(_Model):
         default=100_000, description="monte-carlo: steps of one sampled trip at most"
     )
     loads_seconds: PosFinite = Field(default=900.0, description="analytic loads: wall-clock seconds at most")
+    max_hops: Annotated[int, Field(ge=1)] = Field(
+        default=50_000_000, description="simulation: section traversals per replication at most"
+    )
 
 
 class Scenario(_Model):

@@ -24,6 +24,7 @@ from dataclasses import dataclass, field
 import numpy as np
 import simpy
 
+from ..errors import BudgetExceeded
 from ..network import RoadNetwork
 from ..scenario import Scenario
 from .resources import Slot
@@ -166,6 +167,7 @@ class FleetSimulation:
         self._robots: list[Robot] = []
         self._tasks: list[tuple[int, int]] = []
         self._task_count = 0
+        self._max_hops = scenario.limits.max_hops
 
     # ------------------------------------------------------------------ slots
     def _arc_free(self, a: int) -> bool:
@@ -328,6 +330,11 @@ class FleetSimulation:
             self.arc_slot[arc].release(robot)
             presence[x]._take(robot, -1, env.now)
             self.result.hops += 1
+            if self.result.hops > self._max_hops:
+                raise BudgetExceeded(
+                    f"the simulation exceeded limits.max_hops={self._max_hops} section traversals in replication "
+                    f"{self.replication}; shorten simulation.duration or raise the limit"
+                )
             used |= self.arc_bit[arc]
             length += self.arc_len[arc]
             path.append(x)

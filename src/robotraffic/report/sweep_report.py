@@ -1,0 +1,106 @@
+"""Sweep report: sweep.csv, sweep_summary.csv, sweep_failures.csv, sweep_timings.csv, figures."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from ..sweep import METRICS, SweepResult
+from .csvio import write_csv
+from .folder import atomic_folder
+
+__all__ = ["write_sweep_report"]
+
+PLOTTED = ["throughput_per_hour", "mean_wait", "mean_trip_time", "deadlocks", "sigma_across_max", "p_violation"]
+UNITS = {"throughput_per_hour": "trips/h", "mean_wait": "s", "mean_trip_time": "s", "deadlocks": "per run",
+         "sigma_across_max": "m", "p_violation": "fraction", "p95_wait": "s"}
+
+
+def _frame_rows(df: pd.DataFrame):
+    for row in df.itertuples(index=False):
+        yield tuple(None if (isinstance(v, float) and np.isnan(v)) else v for v in row)
+
+
+def _figure(path: Path, summary: pd.DataFrame, keys: list[str], metric: str) -> None:
+    from .figures import plt
+
+    x_key = keys[0]
+    fig, ax = plt.subplots(figsize=(6.5, 4.2), dpi=110)
+    groups = summary.groupby(keys[1:], sort=True) if len(keys) > 1 else [((), summary)]
+    for label, grp in groups:
+        grp = grp.sort_values(x_key)
+        y = grp[f"{metric}_mean"].to_numpy(dtype=float)
+        lo = grp[f"{metric}_ci_low"].to_numpy(dtype=float)
+        hi = grp[f"{metric}_ci_high"].to_numpy(dtype=float)
+        yerr = np.vstack([np.nan_to_num(y - lo), np.nan_to_num(hi - y)])
+        name = ", ".join(f"{k}={v}" for k, v in zip(keys[1:], label if isinstance(label, tuple) else (label,)))
+        ax.errorbar(grp[x_key].astype(str) if grp[x_key].dtype == object else grp[x_key], y, yerr=yerr,
+                    marker="o", capsize=3, label=name or None)
+    ax.set_xlabel(x_key)
+    ax.set_ylabel(f"{metric} [{UNITS.get(metric, '')}]")
+    ax.set_title(f"{metric}: mean and 95 % t-interval over replications", fontsize=10)
+    if len(keys) > 1:
+        ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path)
+    plt.close(fig)
+
+
+def write_sweep_report(dest: str | Path, scenario, result: SweepResult, *, argv: list[str], figures: bool = True,
+                       wall_seconds: float = 0.0, executor: str = "local", workers: int = 1) -> Path:
+    dest = Path(dest)
+    keys = result.keys
+    with atomic_folder(dest) as tmp:
+        write_csv(tmp / "sweep.csv", list(result.runs.columns), _frame_rows(result.runs))
+        if len(result.summary):
+            write_csv(tmp / "sweep_summary.csv", list(result.summary.columns), _frame_rows(result.summary))
+        else:
+            write_csv(tmp / "sweep_summary.csv", ["point", *keys], [])
+        write_csv(tmp / "sweep_failures.csv", list(result.failures.columns), _frame_rows(result.failures))
+        write_csv(tmp / "sweep_timings.csv", list(result.timings.columns), _frame_rows(result.timings))
+        parts = []
+        for k in keys:
+            vals = sorted(result.runs[k].unique(), key=str) if len(result.runs) else []
+            parts.append(k + " ∈ {" + ", ".join(map(str, vals)) + "}")
+        lines = [
+            f"# Sweep of {scenario.name}",
+            "",
+            f"Grid: {' × '.join(parts) or '—'}; {len(result.runs)} runs completed, {len(result.failures)} failed"
+            + (" — **interrupted**: the finished runs are kept" if result.interrupted else "") + ".",
+            f"Executor {executor}, {workers} worker(s); wall clock {wall_seconds:.1f} s (timings in `sweep_timings.csv`).",
+            "",
+            "Replication r of every point uses the same random streams (common random numbers), spawned "
+            "from the scenario seed, so the results do not depend on the order or the executor.",
+            "",
+        ]
+        if len(result.summary):
+            lines += ["| point | " + " | ".join(keys) + " | replications | mean wait [s] (95 % CI) | throughput [trips/h] |",
+                      "|---|" + "---|" * len(keys) + "---:|---:|---:|"]
+            for d in result.summary.to_dict("records"):
+                lines.append(
+                    f"| {d['point']} | " + " | ".join(str(d[k]) for k in keys) + f" | {d['replications']} | "
+                    f"{d['mean_wait_mean']:.2f} ({d['mean_wait_ci_low']:.2f}, {d['mean_wait_ci_high']:.2f}) | "
+                    f"{d['throughput_per_hour_mean']:.1f} |"
+                )
+        if len(result.failures):
+            lines += ["", "Failed runs (parameters, replication, seed, error):", ""]
+            for d in result.failures.to_dict("records"):
+                lines.append("- " + ", ".join(f"{k}={v}" for k, v in d.items()))
+        if figures and len(result.summary) and keys:
+            (tmp / "figures").mkdir()
+            for m in PLOTTED:
+                if result.summary[f"{m}_mean"].notna().any():
+                    f = f"figures/sweep_{m}.png"
+                    _figure(tmp / f, result.summary, keys, m)
+                    lines += ["", f"![{m}]({f})", "",
+                              f"*{m} against {keys[0]}, with 95 % intervals: look for where it bends.*"]
+        lines += ["", "## Reproduce", "", f"`robotraffic {' '.join(argv)}`", ""]
+        (tmp / "summary.md").write_text("\n".join(lines), encoding="utf-8")
+        (tmp / "manifest.json").write_text(json.dumps({
+            "scenario": scenario.name, "seed": scenario.seed, "command": argv, "metrics": METRICS,
+            "wall_seconds": round(wall_seconds, 3), "executor": executor, "workers": workers,
+        }, indent=2) + "\n", encoding="utf-8")
+    return dest

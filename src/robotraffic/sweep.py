@@ -1,0 +1,363 @@
+"""Replications and parameter sweeps, locally or on a Dask cluster.
+
+A sweep is the full factorial grid of ``--set KEY=V1,V2,...`` values (dotted keys into the
+scenario, each point validated like the file itself) times ``replications``. Replication r of
+every point uses the random streams of replication r of the scenario seed
+(``SeedSequence(seed)``, see :func:`robotraffic.sim.simulation_seeds`): results depend neither
+on the order of the runs, nor on the number of workers, nor on the executor — and points are
+compared under common random numbers.
+
+Each run is an independent task returning headline metrics. Per point the summary gives the
+mean, the standard deviation and the 95 % Student-t interval x̄ ± t_{0.975, n−1} s/√n of every
+metric; a single replication gets a batch-means interval for the waits instead (20 batches of
+the trip sequence). Warm-up: the scenario's fixed ``warmup``, or MSER-5 (White 1997): the
+truncation d of the sequence of batch means of 5 minimising
+MSER(d) = Σ_{i>d} (Y_i − Ȳ_d)² / (n − d)², searched over the first half.
+"""
+
+from __future__ import annotations
+
+import itertools
+import math
+import time
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+import pandas as pd
+import yaml
+from scipy import stats
+
+from .errors import ScenarioError
+from .scenario import Scenario, parse_scenario
+
+__all__ = [
+    "sweep", "parse_set", "expand_grid", "run_point", "summarise", "t_interval", "mser5", "batch_means_interval",
+    "SweepResult", "METRICS",
+]
+
+METRICS = [
+    "trips", "unfinished", "throughput_per_hour", "mean_trip_time", "mean_wait", "p95_wait", "deadlocks",
+    "halted", "sigma_across_max", "p_violation",
+]
+
+
+def parse_set(text: str) -> tuple[str, list[Any]]:
+    """``KEY=V1,V2`` → (key, [values]); values are read as YAML scalars (numbers, booleans, strings)."""
+    if "=" not in text:
+        raise ScenarioError(f"--set {text!r}: expected KEY=V1,V2,...", ("--set",))
+    key, _, vals = text.partition("=")
+    key = key.strip()
+    if not key or not vals.strip():
+        raise ScenarioError(f"--set {text!r}: expected KEY=V1,V2,...", ("--set",))
+    values = [yaml.safe_load(v.strip()) for v in vals.split(",")]
+    return key, values
+
+
+def _apply(doc: dict, key: str, value: Any) -> None:
+    parts = key.split(".")
+    node = doc
+    for i, part in enumerate(parts[:-1]):
+        if isinstance(node, list):
+            node = node[int(part)]
+            continue
+        if node.get(part) is None:
+            node[part] = {}
+        node = node[part]
+        if not isinstance(node, (dict, list)):
+            raise ScenarioError(f"cannot set {key}: {'.'.join(parts[: i + 1])} is not a mapping", tuple(parts))
+    last = parts[-1]
+    if isinstance(node, list):
+        node[int(last)] = value
+    else:
+        node[last] = value
+
+
+def expand_grid(scenario: Scenario, grid: dict[str, list[Any]], file: str = "<scenario>") -> list[tuple[dict, dict]]:
+    """Every point of the factorial grid as (parameters, validated scenario document)."""
+    base = scenario.model_dump(by_alias=True, exclude_none=True)
+    keys = list(grid)
+    points = []
+    for values in itertools.product(*(grid[k] for k in keys)):
+        params = dict(zip(keys, values))
+        doc = yaml.safe_load(yaml.safe_dump(base))  # a deep copy in plain types
+        for k, v in params.items():
+            try:
+                _apply(doc, k, v)
+            except (IndexError, ValueError, TypeError) as exc:
+                raise ScenarioError(f"cannot set {k}={v!r}: {exc}", tuple(k.split("."))) from None
+        parse_scenario(doc, file=file)  # validate now: a bad value is bad input, not a failed run
+        points.append((params, doc))
+    return points
+
+
+def mser5(values: np.ndarray) -> int:
+    """MSER-5 truncation point (number of leading observations to delete)."""
+    y = np.asarray(values, dtype=float)
+    nb = len(y) // 5
+    if nb < 4:
+        return 0
+    b = y[: nb * 5].reshape(nb, 5).mean(axis=1)
+    best_d, best = 0, math.inf
+    for d in range(nb // 2):
+        tail = b[d:]
+        score = float(((tail - tail.mean()) ** 2).sum()) / (len(tail) ** 2)
+        if score < best:
+            best, best_d = score, d
+    return best_d * 5
+
+
+def batch_means_interval(values: np.ndarray, batches: int = 20, level: float = 0.95) -> tuple[float, float]:
+    """Batch-means confidence interval of the mean of a (correlated) sequence."""
+    y = np.asarray(values, dtype=float)
+    if len(y) < 2 * batches:
+        return math.nan, math.nan
+    means = np.array([b.mean() for b in np.array_split(y, batches)])
+    return t_interval(means, level)
+
+
+def t_interval(x: np.ndarray, level: float = 0.95) -> tuple[float, float]:
+    """Student-t interval of the mean of independent observations."""
+    x = np.asarray(x, dtype=float)
+    x = x[~np.isnan(x)]
+    n = len(x)
+    if n < 2:
+        return math.nan, math.nan
+    half = stats.t.ppf(0.5 + level / 2, n - 1) * x.std(ddof=1) / math.sqrt(n)
+    return float(x.mean() - half), float(x.mean() + half)
+
+
+def run_point(doc: dict, replication: int, warmup: str = "fixed") -> dict[str, Any]:
+    """One run (point document, replication index) → headline metrics. Top level: picklable."""
+    from .network import RoadNetwork
+    from .sim import _run_one
+
+    sc = parse_scenario(doc)
+    net = RoadNetwork(sc)
+    t0 = time.perf_counter()
+    res = _run_one(sc, net, replication)
+    cfg = sc.simulation
+    trips = sorted(res.trips, key=lambda r: r[6])
+    done = [r for r in trips if r[7] is not None]
+    start = cfg.warmup
+    if warmup == "mser5" and done:
+        cut = mser5(np.array([r[9] for r in done]))
+        start = max(start, done[cut][6]) if cut < len(done) else start
+    kept = [r for r in done if r[6] >= start]
+    waits = np.array([r[9] for r in kept])
+    durations = np.array([r[7] - r[6] for r in kept])
+    span = max(res.end_time - start, 1e-12)
+    out: dict[str, Any] = {
+        "trips": len(kept),
+        "unfinished": sum(1 for r in trips if r[7] is None),
+        "throughput_per_hour": 3600.0 * len(kept) / span,
+        "mean_trip_time": float(durations.mean()) if len(kept) else math.nan,
+        "mean_wait": float(waits.mean()) if len(kept) else math.nan,
+        "p95_wait": float(np.percentile(waits, 95)) if len(kept) else math.nan,
+        "deadlocks": len(res.deadlocks),
+        "halted": int(res.halted),
+        "sigma_across_max": math.nan,
+        "p_violation": math.nan,
+        "_waits": waits,
+        "_seconds": time.perf_counter() - t0,
+    }
+    pe = res.position_errors
+    if pe is not None:
+        secs = [r for r in pe.rows if r[0] == "section" and r[2]]
+        out["sigma_across_max"] = max((r[4] for r in secs), default=math.nan)
+        pv = [(r[5], r[2]) for r in secs if not math.isnan(r[5])]
+        out["p_violation"] = sum(v * n for v, n in pv) / sum(n for _, n in pv) if pv else math.nan
+    return out
+
+
+@dataclass
+class SweepResult:
+    """``runs``: one row per run; ``summary``: one row per point; ``failures`` and ``timings``."""
+
+    runs: pd.DataFrame
+    summary: pd.DataFrame
+    failures: pd.DataFrame
+    timings: pd.DataFrame
+    keys: list[str] = field(default_factory=list)
+    interrupted: bool = False
+
+
+def summarise(runs: pd.DataFrame, keys: list[str], waits: dict[tuple[int, int], np.ndarray] | None = None,
+              level: float = 0.95) -> pd.DataFrame:
+    """Per point: n, mean, std and t-interval of every metric (batch means when n = 1)."""
+    rows = []
+    for point, grp in runs.groupby("point", sort=True):
+        row: dict[str, Any] = {"point": point, **{k: grp[k].iloc[0] for k in keys}, "replications": len(grp)}
+        for m in METRICS:
+            x = grp[m].to_numpy(dtype=float)
+            ok = x[~np.isnan(x)]
+            row[f"{m}_mean"] = float(ok.mean()) if len(ok) else math.nan
+            row[f"{m}_std"] = float(ok.std(ddof=1)) if len(ok) > 1 else math.nan
+            lo, hi = t_interval(ok, level)
+            if len(ok) == 1 and m == "mean_wait" and waits is not None:
+                rep = int(grp["replication"].iloc[0])
+                lo, hi = batch_means_interval(waits.get((int(point), rep), np.zeros(0)), level=level)
+            row[f"{m}_ci_low"], row[f"{m}_ci_high"] = lo, hi
+        rows.append(row)
+    return pd.DataFrame(rows)
+
+
+def _executor_map(tasks, executor: str, workers: int, scheduler: str | None, on_done: Callable):
+    """Run tasks (key, fn, args) and call on_done(key, result or exception) as they complete."""
+    if executor == "dask":
+        from distributed import Client, LocalCluster, as_completed
+
+        cluster = None
+        if scheduler:
+            client = Client(scheduler)
+        else:
+            cluster = LocalCluster(n_workers=max(workers, 1), threads_per_worker=1, processes=True,
+                                   dashboard_address=None)
+            client = Client(cluster)
+        try:
+            futures = {client.submit(fn, *args, pure=False): key for key, fn, args in tasks}
+            try:
+                for fut in as_completed(list(futures)):
+                    key = futures[fut]
+                    try:
+                        on_done(key, fut.result())
+                    except Exception as exc:  # noqa: BLE001 - a failed run is reported, the rest go on
+                        on_done(key, exc)
+            except KeyboardInterrupt:
+                client.cancel(list(futures))
+                raise
+        finally:
+            client.close()
+            if cluster is not None:
+                cluster.close()
+        return
+    if workers <= 1:
+        for key, fn, args in tasks:
+            try:
+                res = fn(*args)
+            except Exception as exc:  # noqa: BLE001
+                res = exc
+            on_done(key, res)
+        return
+    from concurrent.futures import ProcessPoolExecutor, as_completed
+
+    pool = ProcessPoolExecutor(max_workers=workers)
+    try:
+        futures = {pool.submit(fn, *args): key for key, fn, args in tasks}
+        for fut in as_completed(futures):
+            key = futures[fut]
+            try:
+                res = fut.result()
+            except Exception as exc:  # noqa: BLE001
+                res = exc
+            on_done(key, res)
+    except KeyboardInterrupt:
+        for f in futures:
+            f.cancel()
+        pool.shutdown(wait=False, cancel_futures=True)
+        raise
+    pool.shutdown(wait=True)
+
+
+def sweep(
+    scenario: Scenario,
+    grid: dict[str, list[Any]],
+    replications: int | None = None,
+    *,
+    executor: str = "local",
+    workers: int = 1,
+    scheduler: str | None = None,
+    warmup: str = "fixed",
+    target_halfwidth: float | None = None,
+    target_metric: str = "mean_wait",
+    max_replications: int = 100,
+    progress: Callable[[int, int], None] | None = None,
+    file: str = "<scenario>",
+) -> SweepResult:
+    """Run the factorial grid × replications; returns runs, per-point summary, failures, timings.
+
+    Parameters
+    ----------
+    grid : dict
+        Dotted scenario keys → lists of values (``{"simulation.fleet.robots": [4, 8]}``).
+    replications : int, optional
+        Per point (default ``simulation.replications``).
+    executor : {"local", "dask"}
+        ``local``: this process (``workers=1``) or a process pool; ``dask``: the scheduler at
+        ``scheduler``, or a ``distributed.LocalCluster`` of ``workers`` processes.
+    warmup : {"fixed", "mser5"}
+    target_halfwidth : float, optional
+        Keep adding replications (doubling, up to ``max_replications``) to every point whose
+        t-interval of ``target_metric`` is wider than ± this value.
+
+    A run that raises is recorded in ``failures`` with its parameters and replication; the
+    others complete. On KeyboardInterrupt the finished runs are returned with
+    ``interrupted=True``.
+
+    Examples
+    --------
+    >>> from robotraffic import load_scenario          # doctest: +SKIP
+    >>> res = sweep(load_scenario("scenarios/paper-four-docks.yaml"),
+    ...             {"simulation.arrival_rate": [0.01, 0.02]}, replications=3)  # doctest: +SKIP
+    """
+    if warmup not in ("fixed", "mser5"):
+        raise ScenarioError(f"warmup must be fixed or mser5, not {warmup!r}", ("--warmup",))
+    if target_metric not in METRICS:
+        raise ScenarioError(f"unknown metric {target_metric!r}; one of {', '.join(METRICS)}", ("--metric",))
+    points = expand_grid(scenario, grid, file=file)
+    keys = list(grid)
+    n_rep = replications or scenario.simulation.replications
+    rows: dict[tuple[int, int], dict] = {}
+    failures: list[dict] = []
+    timings: list[dict] = []
+    waits: dict[tuple[int, int], np.ndarray] = {}
+    interrupted = False
+    done_count = [0]
+
+    def run_batch(wanted: list[tuple[int, int]]) -> None:
+        tasks = [((p, r), run_point, (points[p][1], r, warmup)) for p, r in wanted]
+        total = len(tasks)
+
+        def on_done(key, res):
+            p, r = key
+            params = points[p][0]
+            if isinstance(res, BaseException):
+                failures.append({"point": p, **params, "replication": r, "seed": scenario.seed,
+                                 "error": f"{type(res).__name__}: {' '.join(str(res).split())}"})
+            else:
+                waits[key] = res.pop("_waits")
+                timings.append({"point": p, "replication": r, "seconds": res.pop("_seconds")})
+                rows[key] = {"point": p, **params, "replication": r, **res}
+            done_count[0] += 1
+            if progress is not None:
+                progress(done_count[0], total)
+
+        _executor_map(tasks, executor, workers, scheduler, on_done)
+
+    try:
+        run_batch([(p, r) for p in range(len(points)) for r in range(n_rep)])
+        reps = {p: n_rep for p in range(len(points))}
+        while target_halfwidth is not None:
+            more = []
+            for p in range(len(points)):
+                x = [rows[(p, r)][target_metric] for r in range(reps[p]) if (p, r) in rows]
+                lo, hi = t_interval(np.array(x, dtype=float))
+                wide = math.isnan(lo) or (hi - lo) / 2 > target_halfwidth
+                if wide and reps[p] < max_replications:
+                    new = min(max_replications, 2 * reps[p])
+                    more += [(p, r) for r in range(reps[p], new)]
+                    reps[p] = new
+            if not more:
+                break
+            run_batch(more)
+    except KeyboardInterrupt:
+        interrupted = True
+    runs = pd.DataFrame([rows[k] for k in sorted(rows)], columns=["point", *keys, "replication", *METRICS])
+    summary = summarise(runs, keys, waits) if len(runs) else pd.DataFrame()
+    fail_df = pd.DataFrame(failures, columns=["point", *keys, "replication", "seed", "error"])
+    fail_df = fail_df.sort_values(["point", "replication"]).reset_index(drop=True) if len(fail_df) else fail_df
+    time_df = pd.DataFrame(sorted(timings, key=lambda t: (t["point"], t["replication"])),
+                           columns=["point", "replication", "seconds"])
+    return SweepResult(runs=runs, summary=summary, failures=fail_df, timings=time_df, keys=keys,
+                       interrupted=interrupted)

@@ -1,0 +1,158 @@
+"""Sweeps: executor independence, failures, intervals, MSER-5, a real Dask scheduler."""
+
+import math
+import os
+import socket
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+import yaml
+
+from conftest import SCENARIOS
+from helpers import doc
+from robotraffic.cli import main
+from robotraffic.scenario import load_scenario, parse_scenario
+from robotraffic.sweep import mser5, sweep, t_interval
+
+PAPER = SCENARIOS / "paper-four-docks.yaml"
+ARGS = ["--set", "simulation.arrival_rate=0.01,0.03", "--set", "simulation.fleet.robots=2,4",
+        "--replications", "3", "--no-figures"]
+
+
+def fleet_file(tmp_path):
+    d = yaml.safe_load(PAPER.read_text())
+    d["simulation"] = {"mode": "fleet", "duration": 1200, "fleet": {"robots": 2}, "dwell": 5}
+    p = tmp_path / "fleet.yaml"
+    p.write_text(yaml.safe_dump(d))
+    return p
+
+
+def test_sweep_csv_is_identical_for_1_and_2_workers_and_dask(tmp_path, capsys):
+    f = fleet_file(tmp_path)
+    for name, extra in (("w1", []), ("w2", ["--workers", "2"]), ("dask", ["--executor", "dask", "--workers", "2"])):
+        assert main(["sweep", str(f), *ARGS, *extra, "--out", str(tmp_path / name)]) == 0, capsys.readouterr().err
+    ref = (tmp_path / "w1" / "sweep.csv").read_bytes()
+    assert ref.count(b"\n") == 1 + 4 * 3
+    for name in ("w2", "dask"):
+        assert (tmp_path / name / "sweep.csv").read_bytes() == ref
+        assert (tmp_path / name / "sweep_summary.csv").read_bytes() == (tmp_path / "w1" / "sweep_summary.csv").read_bytes()
+    capsys.readouterr()
+
+
+def _free_port():
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+def test_sweep_through_a_real_dask_scheduler_and_worker(tmp_path, capsys):
+    dask = Path(sys.executable).parent / "dask"
+    port = _free_port()
+    addr = f"tcp://127.0.0.1:{port}"
+    env = {**os.environ, "DASK_DISTRIBUTED__WORKER__DAEMON": "False"}
+    sched = subprocess.Popen([dask, "scheduler", "--host", "127.0.0.1", "--port", str(port), "--no-dashboard"],
+                             stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, env=env)
+    worker = None
+    try:
+        deadline = time.time() + 60
+        while time.time() < deadline:
+            try:
+                socket.create_connection(("127.0.0.1", port), timeout=1).close()
+                break
+            except OSError:
+                time.sleep(0.3)
+        worker = subprocess.Popen([dask, "worker", addr, "--nthreads", "1", "--nworkers", "1", "--no-dashboard"],
+                                  stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, env=env)
+        f = fleet_file(tmp_path)
+        assert main(["sweep", str(f), *ARGS, "--executor", "dask", "--scheduler", addr, "--out", str(tmp_path / "d")]) == 0
+        assert main(["sweep", str(f), *ARGS, "--out", str(tmp_path / "l")]) == 0
+        assert (tmp_path / "d" / "sweep.csv").read_bytes() == (tmp_path / "l" / "sweep.csv").read_bytes()
+    finally:
+        for p in (worker, sched):
+            if p is not None:
+                p.terminate()
+                try:
+                    p.wait(timeout=20)
+                except subprocess.TimeoutExpired:
+                    p.kill()
+    capsys.readouterr()
+
+
+def test_a_failing_run_does_not_sink_the_sweep(tmp_path, capsys):
+    f = fleet_file(tmp_path)
+    code = main(["sweep", str(f), "--set", "limits.max_hops=1,1000000", "--replications", "2", "--no-figures",
+                 "--out", str(tmp_path / "s")])
+    err = capsys.readouterr().err
+    assert code == 0 and "run failed" in err and "max_hops" in err
+    runs = (tmp_path / "s" / "sweep.csv").read_text().splitlines()
+    fails = (tmp_path / "s" / "sweep_failures.csv").read_text().splitlines()
+    assert len(runs) == 1 + 2 and len(fails) == 1 + 2
+    assert fails[0] == "point,limits.max_hops,replication,seed,error"
+    assert all(line.startswith("0,1,") for line in fails[1:])
+
+
+def test_bad_set_keys_are_bad_input(tmp_path, capsys):
+    for arg, frag in (("simulation.speed=-1", "simulation.speed"), ("simulation.sped=1", "simulation.sped"),
+                      ("nothing", "--set")):
+        code = main(["sweep", str(PAPER), "--set", arg, "--out", str(tmp_path / "x")])
+        err = capsys.readouterr().err.strip().splitlines()
+        assert code == 2 and len(err) == 1 and frag in err[0] and err[0].startswith("robotraffic: error:"), err
+    assert not (tmp_path / "x").exists()
+
+
+def md1(lam=0.05, duration=3000.0, warmup=300.0, seed=0):
+    return parse_scenario(doc(
+        [("A", 0, 0, "dock"), ("B", 10, 0, "dock")], [{"from": "A", "to": "B"}],
+        demand=[{"from": "A", "to": "B"}], seed=seed,
+        simulation={"mode": "open", "duration": duration, "warmup": warmup, "arrival_rate": lam},
+    ))
+
+
+def coverage(n_intervals, reps, duration):
+    wq = 0.5 * 10 / (2 * 0.5)  # M/D/1, rho = 0.5, D = 10 s: Pollaczek-Khinchine 5 s
+    hits = 0
+    for seed in range(n_intervals):
+        res = sweep(md1(duration=duration, seed=seed), {"simulation.speed": [1.0]}, reps)
+        lo, hi = res.summary.loc[0, "mean_wait_ci_low"], res.summary.loc[0, "mean_wait_ci_high"]
+        hits += lo <= wq <= hi
+    return hits / n_intervals
+
+
+def test_t_interval_covers_the_md1_mean_wait():
+    # 40 intervals of 8 replications: coverage ~ 0.95, binomial σ = sqrt(.95 .05 / 40) = 0.034; 4σ below
+    assert coverage(40, 8, 6000.0) >= 0.95 - 4 * math.sqrt(0.95 * 0.05 / 40)
+
+
+@pytest.mark.slow
+def test_t_interval_coverage_long():
+    # 200 intervals: σ = 0.015; both sides
+    c = coverage(200, 10, 20000.0)
+    assert abs(c - 0.95) <= 4 * math.sqrt(0.95 * 0.05 / 200)
+
+
+def test_t_interval_and_mser5_by_hand():
+    lo, hi = t_interval(np.array([1.0, 2.0, 3.0]))
+    assert (lo + hi) / 2 == pytest.approx(2.0) and (hi - lo) / 2 == pytest.approx(4.302652729911275 / math.sqrt(3))
+    rng = np.random.default_rng(0)
+    y = np.concatenate([np.linspace(20, 0, 200), np.zeros(1800)]) + rng.standard_normal(2000)
+    cut = mser5(y)
+    assert 120 <= cut <= 400  # removes the initial transient, not the steady state
+
+
+def test_target_halfwidth_adds_replications():
+    res = sweep(md1(duration=3000.0), {"simulation.speed": [1.0]}, 2, target_halfwidth=1.0, max_replications=32)
+    s = res.summary.iloc[0]
+    assert s["replications"] > 2
+    assert (s["mean_wait_ci_high"] - s["mean_wait_ci_low"]) / 2 <= 1.0 or s["replications"] == 32
+
+
+def test_python_api_returns_dataframes():
+    import robotraffic
+
+    res = robotraffic.sweep(load_scenario(PAPER), {"simulation.arrival_rate": [0.01, 0.02]}, replications=2)
+    assert list(res.runs["simulation.arrival_rate"]) == [0.01, 0.01, 0.02, 0.02]
+    assert res.summary.shape[0] == 2 and "mean_wait_ci_low" in res.summary
