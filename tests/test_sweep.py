@@ -156,3 +156,27 @@ def test_python_api_returns_dataframes():
     res = robotraffic.sweep(load_scenario(PAPER), {"simulation.arrival_rate": [0.01, 0.02]}, replications=2)
     assert list(res.runs["simulation.arrival_rate"]) == [0.01, 0.01, 0.02, 0.02]
     assert res.summary.shape[0] == 2 and "mean_wait_ci_low" in res.summary
+
+
+@pytest.mark.parametrize("sig", ["SIGINT", "SIGTERM"])
+def test_interrupting_a_sweep_keeps_the_finished_runs(tmp_path, sig):
+    import signal
+
+    exe = Path(sys.executable).parent / "robotraffic"
+    out = tmp_path / "s"
+    proc = subprocess.Popen(
+        [exe, "sweep", str(PAPER), "--set", "simulation.duration=40000,60000", "--set",
+         "simulation.arrival_rate=0.1,0.2,0.3", "--replications", "40", "--workers", "2", "--no-figures",
+         "--out", str(out)],
+        stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+    )
+    time.sleep(6)
+    proc.send_signal(getattr(signal, sig))
+    _, err = proc.communicate(timeout=120)
+    assert proc.returncode == 130, err
+    assert "interrupted" in err and "Traceback" not in err
+    rows = (out / "sweep.csv").read_text().splitlines()
+    assert rows[0].startswith("point,simulation.duration,simulation.arrival_rate,replication")
+    assert 1 <= len(rows) - 1 < 240
+    assert "interrupted" in (out / "summary.md").read_text()
+    assert [p.name for p in tmp_path.iterdir()] == ["s"]  # no temporary folder left behind

@@ -36,6 +36,11 @@ class _BadInput(Exception):
         self.line = line
 
 
+class _ExitCode(Exception):
+    def __init__(self, code: int):
+        self.code = code
+
+
 def _load(path: Path) -> Scenario:
     return load_scenario(path)
 
@@ -254,12 +259,30 @@ def sweep_cmd(
     out.print(f"{len(res.runs)} runs, {len(res.failures)} failed, in {time.monotonic() - t0:.1f} s -> {dest}/summary.md")
     if res.interrupted:
         err.print("robotraffic: interrupted; the finished runs are in sweep.csv", markup=False)
-        raise typer.Exit(130)
+        raise _ExitCode(130)
+
+
+def _terminate_as_interrupt() -> None:
+    """SIGTERM stops a run like Ctrl-C: reports are atomic, so nothing half written is left."""
+    import signal
+    import threading
+
+    if threading.current_thread() is not threading.main_thread():
+        return
+
+    def handler(signum, frame):  # noqa: ARG001
+        raise KeyboardInterrupt
+
+    try:
+        signal.signal(signal.SIGTERM, handler)
+    except (ValueError, OSError):  # pragma: no cover - not in the main thread of the main interpreter
+        pass
 
 
 def main(argv: list[str] | None = None) -> int:
     """Console entry point; returns the exit code."""
     args = sys.argv[1:] if argv is None else argv
+    _terminate_as_interrupt()
     try:
         app(args=args, prog_name="robotraffic", standalone_mode=False)
     except ScenarioError as exc:
@@ -268,14 +291,17 @@ def main(argv: list[str] | None = None) -> int:
     except _BadInput as exc:
         err.print(f"robotraffic: error: {exc.line}", markup=False, highlight=False, soft_wrap=True)
         return 2
+    except _ExitCode as exc:
+        return exc.code
     except KeyboardInterrupt:
-        err.print("robotraffic: interrupted", markup=False)
+        err.print("robotraffic: interrupted; nothing was written", markup=False)
         return 130
     except Exception as exc:  # noqa: BLE001 - the last line of defence
         # click's (typer's vendored click's) own exceptions: usage errors, --help exits, aborts
         name = type(exc).__name__
         if name == "Exit":
-            return int(getattr(exc, "exit_code", 0))
+            code = getattr(exc, "exit_code", None)
+            return int(code if code is not None else (exc.args[0] if exc.args else 0))
         if name == "Abort":
             err.print("robotraffic: interrupted", markup=False)
             return 130

@@ -203,6 +203,14 @@ def summarise(runs: pd.DataFrame, keys: list[str], waits: dict[tuple[int, int], 
     return pd.DataFrame(rows)
 
 
+def _ignore_interrupts() -> None:
+    """Worker processes leave Ctrl-C and SIGTERM to the parent, which stops the sweep cleanly."""
+    import signal
+
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    signal.signal(signal.SIGTERM, signal.SIG_DFL)
+
+
 def _executor_map(tasks, executor: str, workers: int, scheduler: str | None, on_done: Callable):
     """Run tasks (key, fn, args) and call on_done(key, result or exception) as they complete."""
     if executor == "dask":
@@ -242,7 +250,7 @@ def _executor_map(tasks, executor: str, workers: int, scheduler: str | None, on_
         return
     from concurrent.futures import ProcessPoolExecutor, as_completed
 
-    pool = ProcessPoolExecutor(max_workers=workers)
+    pool = ProcessPoolExecutor(max_workers=workers, initializer=_ignore_interrupts)
     try:
         futures = {pool.submit(fn, *args): key for key, fn, args in tasks}
         for fut in as_completed(futures):
