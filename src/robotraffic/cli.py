@@ -132,7 +132,10 @@ def uncertainty(
     t0 = time.monotonic()
     with _progress() as prog:
         prog.add_task("path studies", total=None)
-        studies = run_studies(sc, net)
+        try:
+            studies = run_studies(sc, net)
+        except BudgetExceeded as exc:
+            raise _budget(scenario, "localization", exc) from None
     dest = out_dir or _default_out(sc)
     write_report(dest, sc, net, None, scenario_file=str(scenario), argv=sys.argv[1:], figures=not no_figures,
                  studies=studies, timings={"localization": time.monotonic() - t0})
@@ -195,7 +198,10 @@ def run(
 
             prog.add_task("path studies", total=None)
             t3 = time.monotonic()
-            studies = run_studies(sc, net)
+            try:
+                studies = run_studies(sc, net)
+            except BudgetExceeded as exc:
+                raise _budget(scenario, "localization", exc) from None
             timings["localization"] = time.monotonic() - t3
     dest = out_dir or _default_out(sc)
     write_report(dest, sc, net, res, scenario_file=str(scenario), argv=sys.argv[1:], figures=not no_figures,
@@ -284,7 +290,12 @@ def main(argv: list[str] | None = None) -> int:
     args = sys.argv[1:] if argv is None else argv
     _terminate_as_interrupt()
     try:
-        app(args=args, prog_name="robotraffic", standalone_mode=False)
+        rv = app(args=args, prog_name="robotraffic", standalone_mode=False)
+        if rv == 130:  # typer turns Ctrl-C (and our SIGTERM) into an exit code 130
+            err.print("robotraffic: interrupted; nothing was written", markup=False)
+            return 130
+        if isinstance(rv, int) and not isinstance(rv, bool):
+            return rv
     except ScenarioError as exc:
         err.print(f"robotraffic: error: {exc.one_line()}", markup=False, highlight=False, soft_wrap=True)
         return 2

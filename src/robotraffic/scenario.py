@@ -253,6 +253,12 @@ class Limits(_Model):
     max_hops: Annotated[int, Field(ge=1)] = Field(
         default=50_000_000, description="simulation: section traversals per replication at most"
     )
+    max_study_steps: Annotated[int, Field(ge=1)] = Field(
+        default=2_000_000, description="path studies: covariance samples per path at most"
+    )
+    max_map_points: Annotated[int, Field(ge=1)] = Field(
+        default=200_000_000, description="map matrix: samples x trajectory points at most"
+    )
 
 
 class Scenario(_Model):

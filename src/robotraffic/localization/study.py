@@ -6,6 +6,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from ..errors import BudgetExceeded
 from ..network import RoadNetwork
 from ..scenario import RobotConfig, Scenario
 from .paths import PathStudy, PlannedPath, StudyResult, map_matrix, speed_limit
@@ -53,11 +54,26 @@ def run_studies(scenario: Scenario, net: RoadNetwork | None = None, *, sections:
     obstacles = scenario.network.obstacles
     tol = loc.tolerance.across
     seeds = localization_seed(scenario.seed).spawn(max(len(loc.paths), 1))
+    lim = scenario.limits
     for i, spec in enumerate(loc.paths):
         path = PlannedPath(spec.control_points)
         out.paths[spec.id] = path
         st = PathStudy(path, robot, lms, obstacles, name=spec.id)
         period = spec.period or robot.range_sensor.period
+        # the slowest study (a quarter of the speed) samples every min(step, v T / 4) metres
+        steps = path.length / min(st.step, spec.speed * 0.25 * period / 4)
+        if steps > lim.max_study_steps:
+            raise BudgetExceeded(
+                f"localization.paths.{i}: the study of {spec.id!r} needs about {steps:.0f} covariance samples, "
+                f"more than limits.max_study_steps={lim.max_study_steps}; shorten the path or raise the limit"
+            )
+        points = loc.map_matrix.samples * path.length / min(st.step, spec.speed * period / 4)
+        if maps and points > lim.max_map_points:
+            raise BudgetExceeded(
+                f"localization.map_matrix.samples: the map matrix of {spec.id!r} needs about {points:.2g} "
+                f"trajectory points, more than limits.max_map_points={lim.max_map_points}; lower "
+                "localization.map_matrix.samples"
+            )
         res = st.run(spec.speed, period, tolerance=tol, trigger=spec.trigger)
         out.results.append(res)
         out.slow[spec.id] = [st.run(spec.speed * f, period, record=True) for f in (0.5, 0.25)]

@@ -173,6 +173,18 @@ class FleetSimulation:
     def _arc_free(self, a: int) -> bool:
         return self.arc_slot[a].is_free(self.arc_dir[a])
 
+    def robot_places(self) -> dict[int, list[str]]:
+        """Where every robot is right now: the node presences and section slots that list it."""
+        places: dict[int, list[str]] = {}
+        seen: set[int] = set()
+        for slot in [*self.node_presence, *self.arc_slot]:
+            if id(slot) in seen:
+                continue
+            seen.add(id(slot))
+            for robot in slot.holders:
+                places.setdefault(robot.id, []).append(slot.name)
+        return places
+
     def check_invariants(self) -> list[str]:
         """Violated invariants right now (capacity, direction locks); empty when all hold."""
         bad = []
