@@ -149,6 +149,7 @@ def run(
     seed: Annotated[Optional[int], typer.Option("--seed", help="override the scenario's seed")] = None,
     replications: Annotated[Optional[int], typer.Option("--replications", min=1, help="override simulation.replications")] = None,
     workers: Annotated[int, typer.Option("--workers", min=1, help="processes for the replications")] = 1,
+    overlay: Annotated[Optional[Path], typer.Option("--overlay", help="speed-limit overlay (speed_limits_overlay.yaml)")] = None,
     no_figures: Annotated[bool, typer.Option("--no-figures", help="skip the PNG figures")] = False,
 ) -> None:
     """Analytic loads, the fleet simulation and the validation of one against the other."""
@@ -159,6 +160,10 @@ def run(
     from .validation import validate
 
     sc = _load(scenario)
+    if overlay is not None:
+        from .scenario import apply_overlay
+
+        sc = apply_overlay(sc, overlay, file=str(scenario))
     if seed is not None:
         sc = sc.model_copy(update={"seed": seed})
     if replications is not None:
@@ -203,9 +208,14 @@ def run(
             except BudgetExceeded as exc:
                 raise _budget(scenario, "localization", exc) from None
             timings["localization"] = time.monotonic() - t3
+        from .planning import critical_points
+
+        t4 = time.monotonic()
+        critical = critical_points(sc, net, res)
+        timings["planning"] = time.monotonic() - t4
     dest = out_dir or _default_out(sc)
     write_report(dest, sc, net, res, scenario_file=str(scenario), argv=sys.argv[1:], figures=not no_figures,
-                 sim_results=results, validation=val, studies=studies, timings=timings)
+                 sim_results=results, validation=val, studies=studies, critical=critical, timings=timings)
     for res_i in results:
         for w in res_i.warnings:
             err.print(f"robotraffic: warning: {w}", markup=False, highlight=False)

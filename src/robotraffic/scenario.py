@@ -43,6 +43,7 @@ __all__ = [
     "load_scenario",
     "parse_scenario",
     "scenario_schema",
+    "apply_overlay",
     "MAX_FILE_BYTES",
     "MAX_YAML_NODES",
 ]
@@ -562,3 +563,31 @@ def scenario_schema() -> dict[str, Any]:
     schema["$schema"] = "https://json-schema.org/draft/2020-12/schema"
     schema["title"] = "robotraffic scenario"
     return schema
+
+
+def apply_overlay(scenario: Scenario, path: str | os.PathLike[str], file: str = "<scenario>") -> Scenario:
+    """Apply a speed-limit overlay file ``{speed_limits: {section_id: m/s}}`` to a scenario.
+
+    Each listed section gets speed_limit = min(its own limit, the overlay's value).
+    """
+    ofile = str(path)
+    p = Path(path)
+    try:
+        text = p.read_bytes().decode("utf-8")
+    except FileNotFoundError:
+        raise ScenarioError("no such file", file=ofile) from None
+    except (OSError, UnicodeDecodeError) as exc:
+        raise ScenarioError(f"cannot read: {exc}", file=ofile) from None
+    data = _read_document(text, ofile)
+    if not isinstance(data, Mapping) or set(data) != {"speed_limits"} or not isinstance(data["speed_limits"], Mapping):
+        raise ScenarioError("an overlay is a mapping with the one key speed_limits: {section: m/s}", file=ofile)
+    doc = scenario.model_dump(by_alias=True, exclude_none=True)
+    by_id = {Edge.model_validate(e).section_id: e for e in doc["network"]["edges"]}
+    for sid, v in data["speed_limits"].items():
+        if str(sid) not in by_id:
+            raise ScenarioError(f"unknown section {sid!r} in {file}", ("speed_limits", str(sid)), file=ofile)
+        if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v) or v <= 0:
+            raise ScenarioError("must be a positive number of m/s", ("speed_limits", str(sid)), file=ofile)
+        e = by_id[str(sid)]
+        e["speed_limit"] = min(float(v), e.get("speed_limit", math.inf))
+    return parse_scenario(doc, file=file)

@@ -118,6 +118,7 @@ def write_report(
     sim_results: list | None = None,
     validation=None,
     studies=None,
+    critical=None,
     timings: dict[str, float] | None = None,
 ) -> Path:
     """Write a report folder atomically: loads always, simulation and validation when given."""
@@ -162,6 +163,11 @@ def write_report(
             if figures:
                 loc_figs = write_loc_figures(tmp, scenario, studies)
             parts += [loc_markdown(scenario, studies, loc_figs), ""]
+        if critical is not None:
+            from .plan_tables import plan_markdown, write_plan_files
+
+            write_plan_files(tmp, critical)
+            parts += [plan_markdown(critical), ""]
         reproduce = " ".join(["robotraffic", *argv]) if argv else "robotraffic loads SCENARIO"
         parts += ["## Reproduce", "", f"`{reproduce}` (seed {scenario.seed})", ""]
         (tmp / "summary.md").write_text("\n".join(parts), encoding="utf-8")

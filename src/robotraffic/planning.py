@@ -1,0 +1,195 @@
+"""Planning (§2 end, §3.3): critical points, speed limits per section, landmark placement.
+
+**Violation probability of an element.** A robot drives each road section straight at its
+speed, min(simulation.speed, speed_limit), measuring every sensor period; its across-track
+error is Gaussian with the σ across of the section study (:class:`PathStudy`, starting from a
+fix-sized covariance). The section is violated where the error exceeds half its ``width``
+(or ``localization.tolerance.across`` × 3 where no width is given — a 3σ corridor):
+
+    p_violation = max over the section of 2 (1 − Φ(w/2 / σ_across(s))).
+
+A crossing takes the largest p_violation at the ends of its sections.
+
+**Critical points** rank nodes and sections by traffic load × violation probability,
+score = ξ · p_violation, with ξ the demand-weighted analytic load (visit probability of a
+node, passes per trip of a section), and say what to do: cap the speed (the largest speed
+whose 3σ across stays within the half width, by bisection), or add a landmark where even
+slowing down does not help (below ``MIN_USEFUL_SPEED``).
+
+**Landmark placement** chooses up to K of the candidate sites greedily, each time the one that
+lowers the load-weighted violation Σ ξ_e p_e the most, re-evaluating only the best
+candidates first (lazy greedy). The objective is not submodular in general (a pair of
+landmarks can do what neither does alone), so the greedy choice carries no approximation
+guarantee; each step is an exact evaluation, so the objective never increases.
+"""
+
+from __future__ import annotations
+
+import heapq
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.stats import norm
+
+from .loads import LoadsResult, section_loads
+from .localization.paths import PathStudy, PlannedPath, speed_limit
+from .network import RoadNetwork
+from .scenario import RobotConfig, Scenario
+
+__all__ = ["ElementRisk", "section_risks", "critical_points", "speed_overlay", "candidate_sites", "plan_landmarks",
+           "CRITICAL_COLUMNS", "MIN_USEFUL_SPEED"]
+
+CRITICAL_COLUMNS = ["element_type", "element", "xi", "p_violation", "score", "recommendation"]
+MIN_USEFUL_SPEED = 0.2  # m/s: below this a speed cap is no remedy, a landmark is
+
+
+@dataclass
+class ElementRisk:
+    sigma_max: float
+    half_width: float
+    p_violation: float
+    speed: float
+
+
+def _half_width(scenario: Scenario, width: float | None) -> float:
+    if width is not None:
+        return width / 2
+    tol = scenario.localization.tolerance.across if scenario.localization else 0.10
+    return 3 * tol
+
+
+def _p_violation(sigma: np.ndarray, half_width: float) -> float:
+    sigma = np.maximum(np.asarray(sigma, dtype=float), 1e-12)
+    return float(np.max(2 * norm.sf(half_width / sigma)))
+
+
+def section_risks(scenario: Scenario, net: RoadNetwork, landmarks: np.ndarray | None = None) -> list[ElementRisk]:
+    """Per section: max σ across, half width, violation probability at the driving speed."""
+    robot = scenario.robot or RobotConfig()
+    lms = (np.array([[m.x, m.y] for m in scenario.network.landmarks], dtype=float).reshape(-1, 2)
+           if landmarks is None else np.asarray(landmarks, dtype=float).reshape(-1, 2))
+    out = []
+    for sec in net.sections:
+        v = min(scenario.simulation.speed, sec.speed_limit or math.inf)
+        st = PathStudy(PlannedPath([net.xy[sec.u], net.xy[sec.v]]), robot, lms, scenario.network.obstacles,
+                       step=0.1, name=sec.id)
+        res = st.run(v, robot.range_sensor.period, record=True)
+        sig = np.array([r[8] for r in res.rows])
+        hw = _half_width(scenario, sec.width)
+        out.append(ElementRisk(float(sig.max()), hw, _p_violation(sig, hw), v))
+    return out
+
+
+def _node_risks(net: RoadNetwork, risks: list[ElementRisk]) -> np.ndarray:
+    p = np.zeros(net.n_nodes)
+    for sec, r in zip(net.sections, risks):
+        p[sec.u] = max(p[sec.u], r.p_violation)
+        p[sec.v] = max(p[sec.v], r.p_violation)
+    return p
+
+
+def critical_points(scenario: Scenario, net: RoadNetwork, loads: LoadsResult, risks: list[ElementRisk] | None = None,
+                    *, advise: int = 10, threshold: float = 1e-3) -> list[tuple]:
+    """Rows of ``critical_points.csv``, most critical first; recommendations for the top ``advise``."""
+    risks = risks if risks is not None else section_risks(scenario, net)
+    fwd, bwd = section_loads(net, loads.arc_traversals)
+    sec_xi = fwd + bwd
+    node_p = _node_risks(net, risks)
+    rows = []
+    for sec, r in zip(net.sections, risks):
+        rows.append(["section", sec.id, float(sec_xi[sec.index]), r.p_violation, float(sec_xi[sec.index]) * r.p_violation])
+    for i, nid in enumerate(net.node_ids):
+        if net.kind[i] == "dock":
+            continue
+        rows.append(["node", nid, float(loads.node_xi[i]), float(node_p[i]), float(loads.node_xi[i] * node_p[i])])
+    rows.sort(key=lambda r: (-r[4], r[0], r[1]))
+    robot = scenario.robot or RobotConfig()
+    lms = np.array([[m.x, m.y] for m in scenario.network.landmarks], dtype=float).reshape(-1, 2)
+    out = []
+    for k, row in enumerate(rows):
+        etype, name, xi, p, score = row
+        if p < threshold:
+            text = f"no action: violation probability {p:.1e} at the current speed"
+        elif k >= advise:
+            text = "review: critical, but below the top ranks"
+        elif etype == "section":
+            sec = net.sections[net.section_index[name]]
+            r = risks[sec.index]
+            st = PathStudy(PlannedPath([net.xy[sec.u], net.xy[sec.v]]), robot, lms, scenario.network.obstacles,
+                           step=0.1, name=name)
+            vmax = speed_limit(st, r.half_width / 3, robot.range_sensor.period, v_high=max(r.speed, 0.05))
+            if vmax >= MIN_USEFUL_SPEED:
+                text = f"cap speed on {name} at {math.floor(vmax * 100) / 100:.2f} m/s (3σ across within {r.half_width:g} m)"
+            else:
+                mid = (net.xy[sec.u] + net.xy[sec.v]) / 2
+                text = f"add a landmark near section {name} (around x={mid[0]:.1f} m, y={mid[1]:.1f} m): slowing down does not help"
+        else:
+            i = net.index[name]
+            text = f"add a landmark near crossing {name} (x={net.xy[i, 0]:.1f} m, y={net.xy[i, 1]:.1f} m)"
+        out.append((etype, name, xi, p, score, text))
+    return out
+
+
+def speed_overlay(rows: list[tuple]) -> dict:
+    """The speed caps of critical-point rows as a scenario overlay: {"speed_limits": {section: v}}."""
+    caps = {}
+    for etype, name, _xi, _p, _s, text in rows:
+        if etype == "section" and text.startswith("cap speed"):
+            caps[name] = float(text.split(" at ")[1].split(" m/s")[0])
+    return {"speed_limits": caps}
+
+
+def candidate_sites(scenario: Scenario, net: RoadNetwork, kinds: list[str], spacing: float = 5.0) -> np.ndarray:
+    """Candidate landmark positions: obstacle corners, crossings (offset 1 m off the aisle), a grid."""
+    pts = []
+    if "corners" in kinds:
+        for poly in scenario.network.obstacles:
+            pts.extend(poly)
+    if "crossings" in kinds:
+        for i, k in enumerate(net.kind):
+            if k == "crossing":
+                pts.append((net.xy[i, 0] + 1.0, net.xy[i, 1] + 1.0))
+    if "grid" in kinds:
+        lo, hi = net.xy.min(axis=0) - spacing, net.xy.max(axis=0) + spacing
+        for x in np.arange(lo[0], hi[0] + 1e-9, spacing):
+            for y in np.arange(lo[1], hi[1] + 1e-9, spacing):
+                pts.append((float(x), float(y)))
+    arr = np.unique(np.round(np.array(pts, dtype=float).reshape(-1, 2), 6), axis=0)
+    return arr
+
+
+def _objective(scenario, net, sec_xi, landmarks) -> float:
+    risks = section_risks(scenario, net, landmarks)
+    return float(sum(x * r.p_violation for x, r in zip(sec_xi, risks)))
+
+
+def plan_landmarks(scenario: Scenario, net: RoadNetwork, loads: LoadsResult, candidates: np.ndarray, budget: int):
+    """Greedy (lazy) choice of up to ``budget`` sites; returns (chosen sites, objective before, after, trace)."""
+    fwd, bwd = section_loads(net, loads.arc_traversals)
+    sec_xi = fwd + bwd
+    current = np.array([[m.x, m.y] for m in scenario.network.landmarks], dtype=float).reshape(-1, 2)
+    base = _objective(scenario, net, sec_xi, current)
+    value = base
+    chosen: list[np.ndarray] = []
+    # lazy greedy: stale upper bounds of each candidate's gain, refreshed only at the top
+    heap = [(-math.inf, i) for i in range(len(candidates))]
+    heapq.heapify(heap)
+    trace = []
+    while len(chosen) < budget and heap:
+        best = None
+        while heap:
+            neg_gain, i = heapq.heappop(heap)
+            lms = np.vstack([current, *chosen, candidates[i][None]]) if (len(current) or chosen) else candidates[i][None]
+            gain = value - _objective(scenario, net, sec_xi, lms)
+            if not heap or gain >= -heap[0][0] - 1e-15:
+                best = (gain, i)
+                break
+            heapq.heappush(heap, (-gain, i))
+        if best is None or best[0] <= 0:
+            break
+        gain, i = best
+        chosen.append(candidates[i])
+        value -= gain
+        trace.append((len(chosen), float(candidates[i][0]), float(candidates[i][1]), value))
+    return np.array(chosen).reshape(-1, 2), base, value, trace

@@ -1,0 +1,40 @@
+"""critical_points.csv, the speed-limit overlay and the planning part of summary.md."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import yaml
+
+from ..planning import CRITICAL_COLUMNS, speed_overlay
+from .csvio import write_csv
+
+__all__ = ["write_plan_files", "plan_markdown"]
+
+
+def write_plan_files(folder: Path, rows: list[tuple]) -> None:
+    write_csv(folder / "critical_points.csv", CRITICAL_COLUMNS, rows)
+    overlay = speed_overlay(rows)
+    (folder / "speed_limits_overlay.yaml").write_text(
+        "# Speed caps from the critical points; apply with: robotraffic run SCENARIO --overlay THIS_FILE\n"
+        + yaml.safe_dump(overlay, sort_keys=True), encoding="utf-8")
+
+
+def plan_markdown(rows: list[tuple], k: int = 10) -> str:
+    lines = [
+        "## Critical points and recommendations",
+        "",
+        "Nodes and sections ranked by traffic load ξ × probability that the across-track position error "
+        "exceeds half the section width (or 3 × the tolerance) at the driving speed. Landmarks belong where "
+        "the load is high and the error large (§2, §3.3).",
+        "",
+        "| rank | type | element | ξ | p_violation | score | recommendation |",
+        "|---:|---|---|---:|---:|---:|---|",
+    ]
+    for i, r in enumerate(rows[:k], 1):
+        lines.append(f"| {i} | {r[0]} | {r[1]} | {r[2]:.4f} | {r[3]:.2e} | {r[4]:.2e} | {r[5]} |")
+    caps = speed_overlay(rows)["speed_limits"]
+    lines += ["", f"{len(caps)} speed cap(s) written to `speed_limits_overlay.yaml`; "
+              "`robotraffic run SCENARIO --overlay speed_limits_overlay.yaml` measures their cost in throughput.",
+              "", "File: `critical_points.csv`."]
+    return "\n".join(lines)
