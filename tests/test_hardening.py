@@ -1,13 +1,11 @@
 """Hardening: fuzzed scenario files, interrupted runs, budgets, invariants under load."""
 
-import math
 import signal
 import subprocess
 import sys
 import time
 from pathlib import Path
 
-import numpy as np
 import pytest
 import yaml
 from hypothesis import HealthCheck, given, settings

@@ -278,6 +278,64 @@ def sweep_cmd(
         raise _ExitCode(130)
 
 
+@app.command(name="plan-landmarks")
+def plan_landmarks_cmd(
+    scenario: Annotated[Path, typer.Argument(help="scenario YAML file")],
+    budget: Annotated[int, typer.Option("--budget", min=1, help="landmarks to add at most")] = 3,
+    candidates: Annotated[str, typer.Option("--candidates", help="comma list of corners, crossings, grid")] = "corners,crossings",
+    grid_spacing: Annotated[float, typer.Option("--grid-spacing", min=0.1, help="metres between grid candidates")] = 5.0,
+    out_dir: Annotated[Optional[Path], typer.Option("--out", help="report folder (default reports/<name>-landmarks)")] = None,
+    no_figures: Annotated[bool, typer.Option("--no-figures", help="skip the PNG figures")] = False,
+) -> None:
+    """Choose up to --budget landmark sites that lower the load-weighted violation probability."""
+    from .loads import analytic_loads
+    from .network import RoadNetwork
+    from .planning import candidate_sites, critical_points, plan_landmarks
+    from .report.landmark_report import write_landmark_report
+
+    sc = _load(scenario)
+    kinds = [k.strip() for k in candidates.split(",") if k.strip()]
+    bad = [k for k in kinds if k not in ("corners", "crossings", "grid")]
+    if bad or not kinds:
+        raise _BadInput(f"{scenario}: --candidates: use corners, crossings and/or grid, not {','.join(bad) or '(nothing)'}")
+    net = RoadNetwork(sc)
+    t0 = time.monotonic()
+    with _progress() as prog:
+        prog.add_task("landmark plan", total=None)
+        try:
+            res = analytic_loads(sc, net)
+        except BudgetExceeded as exc:
+            raise _budget(scenario, "loads", exc) from None
+        sites = candidate_sites(sc, net, kinds, grid_spacing)
+        if len(sites) == 0:
+            raise _BadInput(f"{scenario}: --candidates: no candidate sites of kind {candidates}")
+        chosen, before, after, trace = plan_landmarks(sc, net, res, sites, budget)
+        doc = sc.model_dump(by_alias=True, exclude_none=True)
+        taken = {lm["id"] for lm in doc["network"].get("landmarks", [])}
+        new = []
+        for x, y in chosen:
+            k = len(new) + 1
+            while f"P{k}" in taken:
+                k += 1
+            taken.add(f"P{k}")
+            new.append({"id": f"P{k}", "x": float(x), "y": float(y)})
+        doc["network"]["landmarks"] = [*doc["network"].get("landmarks", []), *new]
+        planned = parse_scenario_doc(doc, str(scenario))
+        crit_before = critical_points(sc, net, res)
+        crit_after = critical_points(planned, RoadNetwork(planned), res)
+    dest = out_dir or Path("reports") / f"{sc.name}-landmarks"
+    write_landmark_report(dest, sc, planned, net, res, new, before, after, trace, crit_before, crit_after,
+                          argv=sys.argv[1:], figures=not no_figures)
+    out.print(f"{len(new)} landmark(s) chosen from {len(sites)} sites: load-weighted violation {before:.3g} -> {after:.3g} "
+              f"in {time.monotonic() - t0:.1f} s -> {dest}/summary.md")
+
+
+def parse_scenario_doc(doc: dict, file: str) -> Scenario:
+    from .scenario import parse_scenario
+
+    return parse_scenario(doc, file=file)
+
+
 def _terminate_as_interrupt() -> None:
     """SIGTERM stops a run like Ctrl-C: reports are atomic, so nothing half written is left."""
     import signal

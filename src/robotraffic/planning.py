@@ -73,7 +73,7 @@ def section_risks(scenario: Scenario, net: RoadNetwork, landmarks: np.ndarray | 
     for sec in net.sections:
         v = min(scenario.simulation.speed, sec.speed_limit or math.inf)
         st = PathStudy(PlannedPath([net.xy[sec.u], net.xy[sec.v]]), robot, lms, scenario.network.obstacles,
-                       step=0.1, name=sec.id)
+                       step=0.25, name=sec.id)
         res = st.run(v, robot.range_sensor.period, record=True)
         sig = np.array([r[8] for r in res.rows])
         hw = _half_width(scenario, sec.width)
@@ -117,7 +117,7 @@ def critical_points(scenario: Scenario, net: RoadNetwork, loads: LoadsResult, ri
             sec = net.sections[net.section_index[name]]
             r = risks[sec.index]
             st = PathStudy(PlannedPath([net.xy[sec.u], net.xy[sec.v]]), robot, lms, scenario.network.obstacles,
-                           step=0.1, name=name)
+                           step=0.25, name=name)
             vmax = speed_limit(st, r.half_width / 3, robot.range_sensor.period, v_high=max(r.speed, 0.05))
             if vmax >= MIN_USEFUL_SPEED:
                 text = f"cap speed on {name} at {math.floor(vmax * 100) / 100:.2f} m/s (3σ across within {r.half_width:g} m)"
@@ -159,37 +159,64 @@ def candidate_sites(scenario: Scenario, net: RoadNetwork, kinds: list[str], spac
     return arr
 
 
-def _objective(scenario, net, sec_xi, landmarks) -> float:
-    risks = section_risks(scenario, net, landmarks)
-    return float(sum(x * r.p_violation for x, r in zip(sec_xi, risks)))
+def _segment_distance(p: np.ndarray, a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Distance from point p to each segment a_i b_i."""
+    ab = b - a
+    t = np.clip(((p - a) * ab).sum(axis=1) / np.maximum((ab * ab).sum(axis=1), 1e-12), 0.0, 1.0)
+    return np.linalg.norm(a + t[:, None] * ab - p, axis=1)
 
 
 def plan_landmarks(scenario: Scenario, net: RoadNetwork, loads: LoadsResult, candidates: np.ndarray, budget: int):
-    """Greedy (lazy) choice of up to ``budget`` sites; returns (chosen sites, objective before, after, trace)."""
+    """Greedy (lazy) choice of up to ``budget`` sites; returns (chosen sites, objective before, after, trace).
+
+    Objective: Σ_e ξ_e · p_violation,e over the loaded road sections. A candidate only changes
+    the sections within the sensor's ``max_range`` of it, so only those are re-studied.
+    """
+    robot = scenario.robot or RobotConfig()
     fwd, bwd = section_loads(net, loads.arc_traversals)
     sec_xi = fwd + bwd
+    loaded = [s for s in net.sections if sec_xi[s.index] > 0]
+    a = np.array([net.xy[s.u] for s in loaded]).reshape(-1, 2)
+    b = np.array([net.xy[s.v] for s in loaded]).reshape(-1, 2)
     current = np.array([[m.x, m.y] for m in scenario.network.landmarks], dtype=float).reshape(-1, 2)
-    base = _objective(scenario, net, sec_xi, current)
+
+    def risk(sec, lms) -> float:
+        v = min(scenario.simulation.speed, sec.speed_limit or math.inf)
+        st = PathStudy(PlannedPath([net.xy[sec.u], net.xy[sec.v]]), robot, lms, scenario.network.obstacles,
+                       step=0.25, name=sec.id)
+        sig = np.array([r[8] for r in st.run(v, robot.range_sensor.period).rows])
+        return _p_violation(sig, _half_width(scenario, sec.width))
+
+    p_now = np.array([risk(sec, current) for sec in loaded])
+    xi = np.array([sec_xi[sec.index] for sec in loaded])
+    base = float((xi * p_now).sum())
     value = base
     chosen: list[np.ndarray] = []
-    # lazy greedy: stale upper bounds of each candidate's gain, refreshed only at the top
-    heap = [(-math.inf, i) for i in range(len(candidates))]
+    near = [np.flatnonzero(_segment_distance(c, a, b) <= robot.range_sensor.max_range) for c in candidates]
+
+    def gain_of(i: int, lms: np.ndarray) -> tuple[float, np.ndarray]:
+        idx = near[i]
+        new = np.array([risk(loaded[j], lms) for j in idx])
+        return float((xi[idx] * (p_now[idx] - new)).sum()), new
+
+    heap = [(-math.inf, i) for i in range(len(candidates)) if len(near[i])]
     heapq.heapify(heap)
     trace = []
     while len(chosen) < budget and heap:
         best = None
         while heap:
-            neg_gain, i = heapq.heappop(heap)
-            lms = np.vstack([current, *chosen, candidates[i][None]]) if (len(current) or chosen) else candidates[i][None]
-            gain = value - _objective(scenario, net, sec_xi, lms)
+            _, i = heapq.heappop(heap)
+            lms = np.vstack([current, *chosen, candidates[i][None]])
+            gain, new = gain_of(i, lms)
             if not heap or gain >= -heap[0][0] - 1e-15:
-                best = (gain, i)
+                best = (gain, i, new)
                 break
             heapq.heappush(heap, (-gain, i))
         if best is None or best[0] <= 0:
             break
-        gain, i = best
+        gain, i, new = best
         chosen.append(candidates[i])
-        value -= gain
+        p_now[near[i]] = new
+        value = float((xi * p_now).sum())
         trace.append((len(chosen), float(candidates[i][0]), float(candidates[i][1]), value))
     return np.array(chosen).reshape(-1, 2), base, value, trace

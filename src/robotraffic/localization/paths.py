@@ -24,7 +24,7 @@ from scipy.interpolate import make_interp_spline
 from ..scenario import RobotConfig
 from .fixes import reset_fix  # noqa: F401  (re-exported for users of this module)
 from .landmarks import Visibility, across_sigma, along_sigma, best_update
-from .odometry import paper_growth, propagate_covariance, wheel_diameters
+from .odometry import paper_growth, propagate_covariance, straight_covariance, wheel_diameters
 
 __all__ = ["PlannedPath", "PathStudy", "StudyResult", "speed_limit", "map_matrix"]
 
@@ -120,7 +120,12 @@ class PathStudy:
         for i in range(len(s_grid)):
             s = s_grid[i]
             if i > 0:
-                if rb.error_model == "odometry":
+                if rb.error_model == "odometry" and abs(poses[i, 2] - poses[i - 1, 2]) < 1e-12:
+                    # straight: the closed form composes exactly, so straight runs carry no step error
+                    ds = float(np.hypot(*(poses[i, :2] - poses[i - 1, :2])))
+                    cov = straight_covariance(cov, float(poses[i, 2]), ds, wheel_base=rb.wheel_base,
+                                              k_left=k_l, k_right=k_r)
+                elif rb.error_model == "odometry":
                     cov = propagate_covariance(cov, poses[i - 1 : i + 1], wheel_base=rb.wheel_base, k_left=k_l, k_right=k_r)[1]
                 else:
                     cov = paper_growth(cov_fix, s - s_fix, k_left=k_l, k_right=k_r, wheel_base=rb.wheel_base)

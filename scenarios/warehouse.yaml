@@ -1,0 +1,362 @@
+# A warehouse: a 10 x 10 grid of aisles (5 m apart, 1.2 m wide), three production docks on the
+# west wall feeding three shipping docks on the east wall, 30 robots in fleet mode. It shows the
+# whole loop: loads, simulation, every robot's position error, critical points; run
+# `robotraffic plan-landmarks scenarios/warehouse.yaml --budget 3` for the landmark plan.
+name: warehouse
+seed: 2026
+network:
+  nodes:
+    - {id: r0c0, x: 0, y: 0}
+    - {id: r0c1, x: 5, y: 0}
+    - {id: r0c2, x: 10, y: 0}
+    - {id: r0c3, x: 15, y: 0}
+    - {id: r0c4, x: 20, y: 0}
+    - {id: r0c5, x: 25, y: 0}
+    - {id: r0c6, x: 30, y: 0}
+    - {id: r0c7, x: 35, y: 0}
+    - {id: r0c8, x: 40, y: 0}
+    - {id: r0c9, x: 45, y: 0}
+    - {id: r1c0, x: 0, y: 5}
+    - {id: r1c1, x: 5, y: 5}
+    - {id: r1c2, x: 10, y: 5}
+    - {id: r1c3, x: 15, y: 5}
+    - {id: r1c4, x: 20, y: 5}
+    - {id: r1c5, x: 25, y: 5}
+    - {id: r1c6, x: 30, y: 5}
+    - {id: r1c7, x: 35, y: 5}
+    - {id: r1c8, x: 40, y: 5}
+    - {id: r1c9, x: 45, y: 5}
+    - {id: r2c0, x: 0, y: 10}
+    - {id: r2c1, x: 5, y: 10}
+    - {id: r2c2, x: 10, y: 10}
+    - {id: r2c3, x: 15, y: 10}
+    - {id: r2c4, x: 20, y: 10}
+    - {id: r2c5, x: 25, y: 10}
+    - {id: r2c6, x: 30, y: 10}
+    - {id: r2c7, x: 35, y: 10}
+    - {id: r2c8, x: 40, y: 10}
+    - {id: r2c9, x: 45, y: 10}
+    - {id: r3c0, x: 0, y: 15}
+    - {id: r3c1, x: 5, y: 15}
+    - {id: r3c2, x: 10, y: 15}
+    - {id: r3c3, x: 15, y: 15}
+    - {id: r3c4, x: 20, y: 15}
+    - {id: r3c5, x: 25, y: 15}
+    - {id: r3c6, x: 30, y: 15}
+    - {id: r3c7, x: 35, y: 15}
+    - {id: r3c8, x: 40, y: 15}
+    - {id: r3c9, x: 45, y: 15}
+    - {id: r4c0, x: 0, y: 20}
+    - {id: r4c1, x: 5, y: 20}
+    - {id: r4c2, x: 10, y: 20}
+    - {id: r4c3, x: 15, y: 20}
+    - {id: r4c4, x: 20, y: 20}
+    - {id: r4c5, x: 25, y: 20}
+    - {id: r4c6, x: 30, y: 20}
+    - {id: r4c7, x: 35, y: 20}
+    - {id: r4c8, x: 40, y: 20}
+    - {id: r4c9, x: 45, y: 20}
+    - {id: r5c0, x: 0, y: 25}
+    - {id: r5c1, x: 5, y: 25}
+    - {id: r5c2, x: 10, y: 25}
+    - {id: r5c3, x: 15, y: 25}
+    - {id: r5c4, x: 20, y: 25}
+    - {id: r5c5, x: 25, y: 25}
+    - {id: r5c6, x: 30, y: 25}
+    - {id: r5c7, x: 35, y: 25}
+    - {id: r5c8, x: 40, y: 25}
+    - {id: r5c9, x: 45, y: 25}
+    - {id: r6c0, x: 0, y: 30}
+    - {id: r6c1, x: 5, y: 30}
+    - {id: r6c2, x: 10, y: 30}
+    - {id: r6c3, x: 15, y: 30}
+    - {id: r6c4, x: 20, y: 30}
+    - {id: r6c5, x: 25, y: 30}
+    - {id: r6c6, x: 30, y: 30}
+    - {id: r6c7, x: 35, y: 30}
+    - {id: r6c8, x: 40, y: 30}
+    - {id: r6c9, x: 45, y: 30}
+    - {id: r7c0, x: 0, y: 35}
+    - {id: r7c1, x: 5, y: 35}
+    - {id: r7c2, x: 10, y: 35}
+    - {id: r7c3, x: 15, y: 35}
+    - {id: r7c4, x: 20, y: 35}
+    - {id: r7c5, x: 25, y: 35}
+    - {id: r7c6, x: 30, y: 35}
+    - {id: r7c7, x: 35, y: 35}
+    - {id: r7c8, x: 40, y: 35}
+    - {id: r7c9, x: 45, y: 35}
+    - {id: r8c0, x: 0, y: 40}
+    - {id: r8c1, x: 5, y: 40}
+    - {id: r8c2, x: 10, y: 40}
+    - {id: r8c3, x: 15, y: 40}
+    - {id: r8c4, x: 20, y: 40}
+    - {id: r8c5, x: 25, y: 40}
+    - {id: r8c6, x: 30, y: 40}
+    - {id: r8c7, x: 35, y: 40}
+    - {id: r8c8, x: 40, y: 40}
+    - {id: r8c9, x: 45, y: 40}
+    - {id: r9c0, x: 0, y: 45}
+    - {id: r9c1, x: 5, y: 45}
+    - {id: r9c2, x: 10, y: 45}
+    - {id: r9c3, x: 15, y: 45}
+    - {id: r9c4, x: 20, y: 45}
+    - {id: r9c5, x: 25, y: 45}
+    - {id: r9c6, x: 30, y: 45}
+    - {id: r9c7, x: 35, y: 45}
+    - {id: r9c8, x: 40, y: 45}
+    - {id: r9c9, x: 45, y: 45}
+    - {id: W1, x: -5, y: 10, kind: dock}
+    - {id: W2, x: -5, y: 25, kind: dock}
+    - {id: W3, x: -5, y: 40, kind: dock}
+    - {id: E1, x: 50, y: 10, kind: dock}
+    - {id: E2, x: 50, y: 25, kind: dock}
+    - {id: E3, x: 50, y: 40, kind: dock}
+  edges:
+    - {from: r0c0, to: r0c1, width: 1.2}
+    - {from: r0c0, to: r1c0, width: 1.2}
+    - {from: r0c1, to: r0c2, width: 1.2}
+    - {from: r0c1, to: r1c1, width: 1.2}
+    - {from: r0c2, to: r0c3, width: 1.2}
+    - {from: r0c2, to: r1c2, width: 1.2}
+    - {from: r0c3, to: r0c4, width: 1.2}
+    - {from: r0c3, to: r1c3, width: 1.2}
+    - {from: r0c4, to: r0c5, width: 1.2}
+    - {from: r0c4, to: r1c4, width: 1.2}
+    - {from: r0c5, to: r0c6, width: 1.2}
+    - {from: r0c5, to: r1c5, width: 1.2}
+    - {from: r0c6, to: r0c7, width: 1.2}
+    - {from: r0c6, to: r1c6, width: 1.2}
+    - {from: r0c7, to: r0c8, width: 1.2}
+    - {from: r0c7, to: r1c7, width: 1.2}
+    - {from: r0c8, to: r0c9, width: 1.2}
+    - {from: r0c8, to: r1c8, width: 1.2}
+    - {from: r0c9, to: r1c9, width: 1.2}
+    - {from: r1c0, to: r1c1, width: 1.2}
+    - {from: r1c0, to: r2c0, width: 1.2}
+    - {from: r1c1, to: r1c2, width: 1.2}
+    - {from: r1c1, to: r2c1, width: 1.2}
+    - {from: r1c2, to: r1c3, width: 1.2}
+    - {from: r1c2, to: r2c2, width: 1.2}
+    - {from: r1c3, to: r1c4, width: 1.2}
+    - {from: r1c3, to: r2c3, width: 1.2}
+    - {from: r1c4, to: r1c5, width: 1.2}
+    - {from: r1c4, to: r2c4, width: 1.2}
+    - {from: r1c5, to: r1c6, width: 1.2}
+    - {from: r1c5, to: r2c5, width: 1.2}
+    - {from: r1c6, to: r1c7, width: 1.2}
+    - {from: r1c6, to: r2c6, width: 1.2}
+    - {from: r1c7, to: r1c8, width: 1.2}
+    - {from: r1c7, to: r2c7, width: 1.2}
+    - {from: r1c8, to: r1c9, width: 1.2}
+    - {from: r1c8, to: r2c8, width: 1.2}
+    - {from: r1c9, to: r2c9, width: 1.2}
+    - {from: r2c0, to: r2c1, width: 1.2}
+    - {from: r2c0, to: r3c0, width: 1.2}
+    - {from: r2c1, to: r2c2, width: 1.2}
+    - {from: r2c1, to: r3c1, width: 1.2}
+    - {from: r2c2, to: r2c3, width: 1.2}
+    - {from: r2c2, to: r3c2, width: 1.2}
+    - {from: r2c3, to: r2c4, width: 1.2}
+    - {from: r2c3, to: r3c3, width: 1.2}
+    - {from: r2c4, to: r2c5, width: 1.2}
+    - {from: r2c4, to: r3c4, width: 1.2}
+    - {from: r2c5, to: r2c6, width: 1.2}
+    - {from: r2c5, to: r3c5, width: 1.2}
+    - {from: r2c6, to: r2c7, width: 1.2}
+    - {from: r2c6, to: r3c6, width: 1.2}
+    - {from: r2c7, to: r2c8, width: 1.2}
+    - {from: r2c7, to: r3c7, width: 1.2}
+    - {from: r2c8, to: r2c9, width: 1.2}
+    - {from: r2c8, to: r3c8, width: 1.2}
+    - {from: r2c9, to: r3c9, width: 1.2}
+    - {from: r3c0, to: r3c1, width: 1.2}
+    - {from: r3c0, to: r4c0, width: 1.2}
+    - {from: r3c1, to: r3c2, width: 1.2}
+    - {from: r3c1, to: r4c1, width: 1.2}
+    - {from: r3c2, to: r3c3, width: 1.2}
+    - {from: r3c2, to: r4c2, width: 1.2}
+    - {from: r3c3, to: r3c4, width: 1.2}
+    - {from: r3c3, to: r4c3, width: 1.2}
+    - {from: r3c4, to: r3c5, width: 1.2}
+    - {from: r3c4, to: r4c4, width: 1.2}
+    - {from: r3c5, to: r3c6, width: 1.2}
+    - {from: r3c5, to: r4c5, width: 1.2}
+    - {from: r3c6, to: r3c7, width: 1.2}
+    - {from: r3c6, to: r4c6, width: 1.2}
+    - {from: r3c7, to: r3c8, width: 1.2}
+    - {from: r3c7, to: r4c7, width: 1.2}
+    - {from: r3c8, to: r3c9, width: 1.2}
+    - {from: r3c8, to: r4c8, width: 1.2}
+    - {from: r3c9, to: r4c9, width: 1.2}
+    - {from: r4c0, to: r4c1, width: 1.2}
+    - {from: r4c0, to: r5c0, width: 1.2}
+    - {from: r4c1, to: r4c2, width: 1.2}
+    - {from: r4c1, to: r5c1, width: 1.2}
+    - {from: r4c2, to: r4c3, width: 1.2}
+    - {from: r4c2, to: r5c2, width: 1.2}
+    - {from: r4c3, to: r4c4, width: 1.2}
+    - {from: r4c3, to: r5c3, width: 1.2}
+    - {from: r4c4, to: r4c5, width: 1.2}
+    - {from: r4c4, to: r5c4, width: 1.2}
+    - {from: r4c5, to: r4c6, width: 1.2}
+    - {from: r4c5, to: r5c5, width: 1.2}
+    - {from: r4c6, to: r4c7, width: 1.2}
+    - {from: r4c6, to: r5c6, width: 1.2}
+    - {from: r4c7, to: r4c8, width: 1.2}
+    - {from: r4c7, to: r5c7, width: 1.2}
+    - {from: r4c8, to: r4c9, width: 1.2}
+    - {from: r4c8, to: r5c8, width: 1.2}
+    - {from: r4c9, to: r5c9, width: 1.2}
+    - {from: r5c0, to: r5c1, width: 1.2}
+    - {from: r5c0, to: r6c0, width: 1.2}
+    - {from: r5c1, to: r5c2, width: 1.2}
+    - {from: r5c1, to: r6c1, width: 1.2}
+    - {from: r5c2, to: r5c3, width: 1.2}
+    - {from: r5c2, to: r6c2, width: 1.2}
+    - {from: r5c3, to: r5c4, width: 1.2}
+    - {from: r5c3, to: r6c3, width: 1.2}
+    - {from: r5c4, to: r5c5, width: 1.2}
+    - {from: r5c4, to: r6c4, width: 1.2}
+    - {from: r5c5, to: r5c6, width: 1.2}
+    - {from: r5c5, to: r6c5, width: 1.2}
+    - {from: r5c6, to: r5c7, width: 1.2}
+    - {from: r5c6, to: r6c6, width: 1.2}
+    - {from: r5c7, to: r5c8, width: 1.2}
+    - {from: r5c7, to: r6c7, width: 1.2}
+    - {from: r5c8, to: r5c9, width: 1.2}
+    - {from: r5c8, to: r6c8, width: 1.2}
+    - {from: r5c9, to: r6c9, width: 1.2}
+    - {from: r6c0, to: r6c1, width: 1.2}
+    - {from: r6c0, to: r7c0, width: 1.2}
+    - {from: r6c1, to: r6c2, width: 1.2}
+    - {from: r6c1, to: r7c1, width: 1.2}
+    - {from: r6c2, to: r6c3, width: 1.2}
+    - {from: r6c2, to: r7c2, width: 1.2}
+    - {from: r6c3, to: r6c4, width: 1.2}
+    - {from: r6c3, to: r7c3, width: 1.2}
+    - {from: r6c4, to: r6c5, width: 1.2}
+    - {from: r6c4, to: r7c4, width: 1.2}
+    - {from: r6c5, to: r6c6, width: 1.2}
+    - {from: r6c5, to: r7c5, width: 1.2}
+    - {from: r6c6, to: r6c7, width: 1.2}
+    - {from: r6c6, to: r7c6, width: 1.2}
+    - {from: r6c7, to: r6c8, width: 1.2}
+    - {from: r6c7, to: r7c7, width: 1.2}
+    - {from: r6c8, to: r6c9, width: 1.2}
+    - {from: r6c8, to: r7c8, width: 1.2}
+    - {from: r6c9, to: r7c9, width: 1.2}
+    - {from: r7c0, to: r7c1, width: 1.2}
+    - {from: r7c0, to: r8c0, width: 1.2}
+    - {from: r7c1, to: r7c2, width: 1.2}
+    - {from: r7c1, to: r8c1, width: 1.2}
+    - {from: r7c2, to: r7c3, width: 1.2}
+    - {from: r7c2, to: r8c2, width: 1.2}
+    - {from: r7c3, to: r7c4, width: 1.2}
+    - {from: r7c3, to: r8c3, width: 1.2}
+    - {from: r7c4, to: r7c5, width: 1.2}
+    - {from: r7c4, to: r8c4, width: 1.2}
+    - {from: r7c5, to: r7c6, width: 1.2}
+    - {from: r7c5, to: r8c5, width: 1.2}
+    - {from: r7c6, to: r7c7, width: 1.2}
+    - {from: r7c6, to: r8c6, width: 1.2}
+    - {from: r7c7, to: r7c8, width: 1.2}
+    - {from: r7c7, to: r8c7, width: 1.2}
+    - {from: r7c8, to: r7c9, width: 1.2}
+    - {from: r7c8, to: r8c8, width: 1.2}
+    - {from: r7c9, to: r8c9, width: 1.2}
+    - {from: r8c0, to: r8c1, width: 1.2}
+    - {from: r8c0, to: r9c0, width: 1.2}
+    - {from: r8c1, to: r8c2, width: 1.2}
+    - {from: r8c1, to: r9c1, width: 1.2}
+    - {from: r8c2, to: r8c3, width: 1.2}
+    - {from: r8c2, to: r9c2, width: 1.2}
+    - {from: r8c3, to: r8c4, width: 1.2}
+    - {from: r8c3, to: r9c3, width: 1.2}
+    - {from: r8c4, to: r8c5, width: 1.2}
+    - {from: r8c4, to: r9c4, width: 1.2}
+    - {from: r8c5, to: r8c6, width: 1.2}
+    - {from: r8c5, to: r9c5, width: 1.2}
+    - {from: r8c6, to: r8c7, width: 1.2}
+    - {from: r8c6, to: r9c6, width: 1.2}
+    - {from: r8c7, to: r8c8, width: 1.2}
+    - {from: r8c7, to: r9c7, width: 1.2}
+    - {from: r8c8, to: r8c9, width: 1.2}
+    - {from: r8c8, to: r9c8, width: 1.2}
+    - {from: r8c9, to: r9c9, width: 1.2}
+    - {from: r9c0, to: r9c1, width: 1.2}
+    - {from: r9c1, to: r9c2, width: 1.2}
+    - {from: r9c2, to: r9c3, width: 1.2}
+    - {from: r9c3, to: r9c4, width: 1.2}
+    - {from: r9c4, to: r9c5, width: 1.2}
+    - {from: r9c5, to: r9c6, width: 1.2}
+    - {from: r9c6, to: r9c7, width: 1.2}
+    - {from: r9c7, to: r9c8, width: 1.2}
+    - {from: r9c8, to: r9c9, width: 1.2}
+    - {from: W1, to: r2c0, width: 1.2}
+    - {from: W2, to: r5c0, width: 1.2}
+    - {from: W3, to: r8c0, width: 1.2}
+    - {from: E1, to: r2c9, width: 1.2}
+    - {from: E2, to: r5c9, width: 1.2}
+    - {from: E3, to: r8c9, width: 1.2}
+  obstacles:
+    - [[0.8, 0.8], [4.2, 0.8], [4.2, 4.2], [0.8, 4.2]]
+    - [[15.8, 0.8], [19.2, 0.8], [19.2, 4.2], [15.8, 4.2]]
+    - [[30.8, 0.8], [34.2, 0.8], [34.2, 4.2], [30.8, 4.2]]
+    - [[0.8, 5.8], [4.2, 5.8], [4.2, 9.2], [0.8, 9.2]]
+    - [[15.8, 5.8], [19.2, 5.8], [19.2, 9.2], [15.8, 9.2]]
+    - [[30.8, 5.8], [34.2, 5.8], [34.2, 9.2], [30.8, 9.2]]
+    - [[0.8, 10.8], [4.2, 10.8], [4.2, 14.2], [0.8, 14.2]]
+    - [[15.8, 10.8], [19.2, 10.8], [19.2, 14.2], [15.8, 14.2]]
+    - [[30.8, 10.8], [34.2, 10.8], [34.2, 14.2], [30.8, 14.2]]
+    - [[0.8, 15.8], [4.2, 15.8], [4.2, 19.2], [0.8, 19.2]]
+    - [[15.8, 15.8], [19.2, 15.8], [19.2, 19.2], [15.8, 19.2]]
+    - [[30.8, 15.8], [34.2, 15.8], [34.2, 19.2], [30.8, 19.2]]
+    - [[0.8, 20.8], [4.2, 20.8], [4.2, 24.2], [0.8, 24.2]]
+    - [[15.8, 20.8], [19.2, 20.8], [19.2, 24.2], [15.8, 24.2]]
+    - [[30.8, 20.8], [34.2, 20.8], [34.2, 24.2], [30.8, 24.2]]
+    - [[0.8, 25.8], [4.2, 25.8], [4.2, 29.2], [0.8, 29.2]]
+    - [[15.8, 25.8], [19.2, 25.8], [19.2, 29.2], [15.8, 29.2]]
+    - [[30.8, 25.8], [34.2, 25.8], [34.2, 29.2], [30.8, 29.2]]
+    - [[0.8, 30.8], [4.2, 30.8], [4.2, 34.2], [0.8, 34.2]]
+    - [[15.8, 30.8], [19.2, 30.8], [19.2, 34.2], [15.8, 34.2]]
+    - [[30.8, 30.8], [34.2, 30.8], [34.2, 34.2], [30.8, 34.2]]
+    - [[0.8, 35.8], [4.2, 35.8], [4.2, 39.2], [0.8, 39.2]]
+    - [[15.8, 35.8], [19.2, 35.8], [19.2, 39.2], [15.8, 39.2]]
+    - [[30.8, 35.8], [34.2, 35.8], [34.2, 39.2], [30.8, 39.2]]
+    - [[0.8, 40.8], [4.2, 40.8], [4.2, 44.2], [0.8, 44.2]]
+    - [[15.8, 40.8], [19.2, 40.8], [19.2, 44.2], [15.8, 44.2]]
+    - [[30.8, 40.8], [34.2, 40.8], [34.2, 44.2], [30.8, 44.2]]
+  landmarks:
+    - {id: L1, x: 12.5, y: 12.5}
+    - {id: L2, x: 32.5, y: 32.5}
+    - {id: L3, x: 12.5, y: 32.5}
+demand:
+  - {from: W1, to: E1, share: 1}
+  - {from: W1, to: E2, share: 1}
+  - {from: W1, to: E3, share: 1}
+  - {from: W2, to: E1, share: 1}
+  - {from: W2, to: E2, share: 1}
+  - {from: W2, to: E3, share: 1}
+  - {from: W3, to: E1, share: 1}
+  - {from: W3, to: E2, share: 1}
+  - {from: W3, to: E3, share: 1}
+loads: {rule: no-backtrack, method: exact}
+simulation:
+  mode: fleet
+  duration: 3600
+  warmup: 300
+  arrival_rate: 0.05
+  fleet: {robots: 30, backlog: false}
+  speed: 1.0
+  crossing_time: 1.0
+  dwell: 15
+  routing: shortest-unless-occupied
+robot:
+  odometry_noise: {k_left: 2.0e-4, k_right: 2.0e-4}
+  range_sensor: {sigma: 0.02, max_range: 15, period: 1.0}
+localization:
+  tolerance: {across: 0.1}
+  paths:
+    - {id: main-aisle, control_points: [[0, 25], [22.5, 25], [45, 25]], speed: 1.0}
+  map_matrix: {cell: 0.05, samples: 1000}
