@@ -336,6 +336,33 @@ def parse_scenario_doc(doc: dict, file: str) -> Scenario:
     return parse_scenario(doc, file=file)
 
 
+@app.command()
+def convert(
+    source: Annotated[Path, typer.Argument(help="network.graphml, or nodes.csv (with SECTIONS)")],
+    sections: Annotated[Optional[Path], typer.Argument(help="sections.csv when SOURCE is a nodes CSV")] = None,
+    out_file: Annotated[Path, typer.Option("--out", help="scenario YAML to write")] = Path("scenario.yaml"),
+    name: Annotated[Optional[str], typer.Option("--name", help="scenario name (default: the file's stem)")] = None,
+) -> None:
+    """Import a road network from GraphML or a CSV pair into a scenario file."""
+    import yaml
+
+    from .interchange import network_from_csv, network_from_graphml
+    from .scenario import parse_scenario
+
+    if source.suffix.lower() in (".graphml", ".xml"):
+        network = network_from_graphml(source)
+    elif sections is not None:
+        network = network_from_csv(source, sections)
+    else:
+        raise _BadInput(f"{source}: give a .graphml file, or nodes.csv and sections.csv")
+    doc = {"name": name or source.stem.replace(" ", "-"), "network": network}
+    parse_scenario(doc, file=str(source))  # bad networks are bad input, named by field
+    tmp = out_file.with_name(f".{out_file.name}.tmp")
+    tmp.write_text(yaml.safe_dump(doc, sort_keys=False, allow_unicode=True), encoding="utf-8")
+    tmp.replace(out_file)
+    out.print(f"{len(network['nodes'])} nodes, {len(network['edges'])} sections -> {out_file}")
+
+
 def _terminate_as_interrupt() -> None:
     """SIGTERM stops a run like Ctrl-C: reports are atomic, so nothing half written is left."""
     import signal

@@ -106,6 +106,56 @@ def loads_markdown(scenario: Scenario, net: RoadNetwork, res: LoadsResult, figur
     return "\n".join(lines)
 
 
+def rule_comparison(scenario: Scenario, net: RoadNetwork, max_nodes: int = 300) -> str | None:
+    """Where the load peaks under each rule, by visit probability and by expected passes (§2, Fig. 4).
+
+    Sets the result against the paper's statement that the middle crossing carries the most load;
+    the middle crossing is the crossing nearest the centroid of all nodes.
+    """
+    from ..loads import analytic_loads
+
+    if net.n_nodes > max_nodes:
+        return None
+    crossings = [i for i, k in enumerate(net.kind) if k != "dock"]
+    if not crossings:
+        return None
+    centre = net.xy.mean(axis=0)
+    middle = min(crossings, key=lambda i: (float(np.hypot(*(net.xy[i] - centre))), net.node_ids[i]))
+    lines = [
+        "## Where the load concentrates, rule by rule",
+        "",
+        f"The paper (§2, Fig. 4) finds the highest load at the middle crossing; here that is "
+        f"**{net.node_ids[middle]}** (the crossing nearest the centre of the network). Crossings only:",
+        "",
+        "| rule | highest visit probability ξ | highest expected visits | middle crossing first by ξ | by visits |",
+        "|---|---|---|---|---|",
+    ]
+    from ..errors import BudgetExceeded
+
+    holds = 0
+    for rule in ("edge-simple", "node-simple", "no-backtrack", "unrestricted"):
+        try:
+            res = analytic_loads(scenario, net, rule=rule)
+        except BudgetExceeded:
+            lines.append(f"| {rule} | out of reach (limits) | | | |")
+            continue
+        xi = {i: float(res.node_xi[i]) for i in crossings}
+        vis = {i: float(res.node_visits[i]) for i in crossings}
+        top_xi = max(crossings, key=lambda i: (xi[i], -i))
+        top_v = max(crossings, key=lambda i: (vis[i], -i))
+        holds_xi = xi[middle] >= xi[top_xi] - 1e-12
+        holds_v = vis[middle] >= vis[top_v] - 1e-12
+        holds += int(holds_xi) + int(holds_v)
+        lines.append(
+            f"| {rule} | {net.node_ids[top_xi]} ({xi[top_xi]:.3f}) | {net.node_ids[top_v]} ({vis[top_v]:.3f}) | "
+            f"{'yes' if holds_xi else 'no'} | {'yes' if holds_v else 'no'} |"
+        )
+    lines += ["", f"Here the statement holds in {holds} of the 8 rule × measure combinations. Whether it holds "
+              "depends on the rule and on the measure: visit probability counts a trip once, expected visits "
+              "counts every pass, and the memoryless rules let trips return."]
+    return "\n".join(lines)
+
+
 def write_report(
     dest: str | Path,
     scenario: Scenario,
@@ -150,6 +200,9 @@ def write_report(
         ]
         if res is not None:
             parts += [loads_markdown(scenario, net, res, figs.get("loads")), ""]
+            comparison = rule_comparison(scenario, net)
+            if comparison:
+                parts += [comparison, ""]
         if sim_results is not None:
             from .sim_tables import sim_markdown, write_sim_csvs
 
@@ -163,6 +216,14 @@ def write_report(
             if figures:
                 loc_figs = write_loc_figures(tmp, scenario, studies)
             parts += [loc_markdown(scenario, studies, loc_figs), ""]
+        from ..interchange import export_graphml
+
+        occ = pos = None
+        if sim_results is not None:
+            from .sim_tables import pooled_occupancy, pooled_position_errors
+
+            occ, pos = pooled_occupancy(sim_results), pooled_position_errors(sim_results)
+        export_graphml(tmp / "network.graphml", net, res, occ, pos)
         if critical is not None:
             from .plan_tables import plan_markdown, write_plan_files
 

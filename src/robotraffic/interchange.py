@@ -1,0 +1,154 @@
+"""Road networks in and out: GraphML and a simple CSV pair (nodes, sections).
+
+Import builds a scenario document (validated like a scenario file); export writes the
+network with its loads, occupancy and position error as GraphML attributes, so results open
+in Gephi or networkx (``networkx.read_graphml``).
+
+CSV pair: ``nodes.csv`` with columns ``id, x, y`` and optional ``kind, capacity``;
+``sections.csv`` with ``from, to`` and optional ``id, length, weight, weight_forward,
+weight_backward, oneway, lanes, speed_limit, width, priority, single_lane``.
+GraphML: node attributes ``x, y`` (and optional ``kind, capacity``), edge attributes as the
+section columns; an undirected GraphML gives two-way sections, a directed one oneway sections
+unless the edge has ``oneway=false``.
+"""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+from typing import Any
+
+import networkx as nx
+import numpy as np
+import pandas as pd
+
+from .errors import ScenarioError
+
+__all__ = ["network_from_graphml", "network_from_csv", "export_graphml"]
+
+_SECTION_KEYS = ["id", "length", "speed_limit", "lanes", "width", "priority", "oneway", "single_lane"]
+
+
+def _clean(v: Any) -> Any:
+    if isinstance(v, (np.generic,)):
+        v = v.item()
+    if isinstance(v, float) and math.isnan(v):
+        return None
+    if isinstance(v, str) and v.strip().lower() in ("true", "false"):
+        return v.strip().lower() == "true"
+    return v
+
+
+def _edge(a: str, b: str, attrs: dict, default_oneway: bool) -> dict:
+    e: dict[str, Any] = {"from": str(a), "to": str(b)}
+    for k in _SECTION_KEYS:
+        v = _clean(attrs.get(k))
+        if v is not None and v != "":
+            e[k] = v
+    if "id" in e:
+        e["id"] = str(e["id"])
+    wf, wb = _clean(attrs.get("weight_forward")), _clean(attrs.get("weight_backward"))
+    w = _clean(attrs.get("weight"))
+    if wf is not None and wb is not None:
+        e["weight"] = {"forward": float(wf), "backward": float(wb)}
+    elif w is not None:
+        e["weight"] = float(w)
+    if default_oneway and "oneway" not in e:
+        e["oneway"] = True
+    for k in ("lanes", "priority"):
+        if k in e:
+            e[k] = int(e[k])
+    return e
+
+
+def _node(nid: Any, attrs: dict, file: str, where: tuple) -> dict:
+    try:
+        n = {"id": str(nid), "x": float(attrs["x"]), "y": float(attrs["y"])}
+    except (KeyError, TypeError, ValueError):
+        raise ScenarioError(f"node {nid!r} needs numeric x and y", where, file=file) from None
+    kind = _clean(attrs.get("kind"))
+    if kind:
+        n["kind"] = str(kind)
+    cap = _clean(attrs.get("capacity"))
+    if cap is not None and cap != "":
+        n["capacity"] = int(cap)
+    return n
+
+
+def network_from_graphml(path: str | Path) -> dict:
+    """The ``network:`` mapping of a scenario from a GraphML file."""
+    file = str(path)
+    try:
+        g = nx.read_graphml(path)
+    except FileNotFoundError:
+        raise ScenarioError("no such file", file=file) from None
+    except Exception as exc:  # noqa: BLE001 - any parse failure is bad input
+        raise ScenarioError(f"not readable as GraphML: {' '.join(str(exc).split())[:200]}", file=file) from None
+    nodes = [_node(n, d, file, ("nodes", str(n))) for n, d in g.nodes(data=True)]
+    directed = g.is_directed()
+    edges = [_edge(a, b, d, directed) for a, b, d in g.edges(data=True)]
+    return {"nodes": nodes, "edges": edges}
+
+
+def network_from_csv(nodes_csv: str | Path, sections_csv: str | Path) -> dict:
+    """The ``network:`` mapping of a scenario from a nodes CSV and a sections CSV."""
+    out = {}
+    for key, path, need in (("nodes", nodes_csv, ["id", "x", "y"]), ("edges", sections_csv, ["from", "to"])):
+        try:
+            df = pd.read_csv(path, dtype={"id": str, "from": str, "to": str})
+        except FileNotFoundError:
+            raise ScenarioError("no such file", file=str(path)) from None
+        except Exception as exc:  # noqa: BLE001
+            raise ScenarioError(f"not readable as CSV: {' '.join(str(exc).split())[:200]}", file=str(path)) from None
+        missing = [c for c in need if c not in df.columns]
+        if missing:
+            raise ScenarioError(f"missing column(s) {', '.join(missing)}", file=str(path))
+        out[key] = df.to_dict("records")
+    nodes = [_node(r["id"], r, str(nodes_csv), ("nodes", i)) for i, r in enumerate(out["nodes"])]
+    edges = [_edge(r["from"], r["to"], r, False) for r in out["edges"]]
+    return {"nodes": nodes, "edges": edges}
+
+
+def export_graphml(path: Path, net, loads=None, occupancy: list[tuple] | None = None,
+                   position: list[tuple] | None = None) -> None:
+    """Write the network with results as GraphML attributes (one edge per road section)."""
+    g = nx.DiGraph()
+    occ = {(r[0], r[1]): r for r in (occupancy or [])}
+    pos = {(r[0], r[1]): r for r in (position or [])}
+    for i, nid in enumerate(net.node_ids):
+        attrs: dict[str, Any] = {"x": float(net.xy[i, 0]), "y": float(net.xy[i, 1]), "kind": net.kind[i]}
+        if loads is not None:
+            attrs["xi"] = float(loads.node_xi[i])
+            attrs["visits"] = float(loads.node_visits[i])
+        if ("node", nid) in occ:
+            attrs["busy_fraction"] = float(occ[("node", nid)][2])
+            attrs["mean_wait"] = float(occ[("node", nid)][4])
+        if ("node", nid) in pos and not math.isnan(pos[("node", nid)][3]):
+            attrs["sigma_across_mean"] = float(pos[("node", nid)][3])
+        g.add_node(nid, **attrs)
+    if loads is not None:
+        from .loads import section_loads
+
+        fwd, bwd = section_loads(net, loads.arc_traversals)
+    for s in net.sections:
+        attrs = {"id": s.id, "length": float(s.length), "oneway": bool(s.oneway), "lanes": int(s.lanes),
+                 "weight_forward": float(s.weight_forward)}
+        if not s.oneway:
+            attrs["weight_backward"] = float(s.weight_backward)
+        if s.width is not None:
+            attrs["width"] = float(s.width)
+        if s.speed_limit is not None:
+            attrs["speed_limit"] = float(s.speed_limit)
+        if loads is not None:
+            attrs.update(xi_forward=float(fwd[s.index]), xi_backward=float(bwd[s.index]),
+                         xi=float(fwd[s.index] + bwd[s.index]))
+        if ("section", s.id) in occ:
+            attrs["busy_fraction"] = float(occ[("section", s.id)][2])
+            attrs["throughput_per_hour"] = float(occ[("section", s.id)][3])
+        if ("section", s.id) in pos:
+            r = pos[("section", s.id)]
+            for k, col in (("sigma_across_max", 4), ("p_violation", 5)):
+                if not (isinstance(r[col], float) and math.isnan(r[col])):
+                    attrs[k] = float(r[col])
+        g.add_edge(net.node_ids[s.u], net.node_ids[s.v], **attrs)
+    nx.write_graphml(g, path)
