@@ -38,6 +38,7 @@ reports: $(VENV)/.installed
 	  n=$$(basename $$f .yaml); \
 	  $(BIN)/robotraffic run $$f --out reports/$$n || exit 1; \
 	done
+	$(BIN)/robotraffic plan-landmarks scenarios/warehouse.yaml --budget 3 --out reports/warehouse-landmarks
 
 clean:
 	rm -rf $(VENV) build src/*.egg-info .pytest_cache

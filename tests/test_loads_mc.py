@@ -38,3 +38,16 @@ def test_auto_switches_to_monte_carlo_above_the_state_limit():
     assert r.method == "monte-carlo" and "auto_exact_states=100" in r.note
     r = od_loads(net, "r0c0", "r3c3", rule="edge-simple", method="auto", samples=500, seed=1)
     assert r.method == "exact" and r.note.startswith("auto:")
+
+
+def test_node_simple_masks_on_a_graph_with_more_sections_than_node_bits():
+    # 81 nodes fit 2 words, 144 sections need 3: the node-simple layout must not use section bits
+    net, _ = engine(grid_document(3, 3), "r0c0", "r2c2", "node-simple")
+    from robotraffic.network import RoadNetwork
+    from robotraffic.scenario import parse_scenario
+
+    big = RoadNetwork(parse_scenario(grid_document(9, 9)))
+    r = od_loads(big, "r0c0", "r8c8", rule="node-simple", method="monte-carlo", samples=200, seed=1)
+    assert r.node_xi[0] == 1.0 and 0 < r.node_xi[1] < 1
+    r = od_loads(big, "r0c0", "r8c8", rule="edge-simple", method="monte-carlo", samples=200, seed=1)
+    assert r.arc_traversals.sum() >= 16  # at least the 16 sections of a shortest way

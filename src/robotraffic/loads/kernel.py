@@ -56,9 +56,10 @@ def rule_arrays(net: RoadNetwork, rule: str, target: int) -> RuleArrays:
     h0, nxt = net.distances_to(target, predecessors=True)
     order = np.argsort(h0[net.head], kind="stable")
     inc = np.zeros((net.n_nodes, words), dtype=np.uint64)
-    for sec in net.sections:
-        for node in (sec.u, sec.v):
-            inc[node, sec.index // 64] |= np.uint64(1) << np.uint64(sec.index % 64)
+    if rule == "edge-simple":  # sections incident to each node, in the same bit layout as the masks
+        for sec in net.sections:
+            for node in (sec.u, sec.v):
+                inc[node, sec.index // 64] |= np.uint64(1) << np.uint64(sec.index % 64)
     tree = np.zeros((net.n_nodes, words), dtype=np.uint64)
     for x in np.argsort(h0, kind="stable"):
         y = nxt[x]

@@ -106,7 +106,7 @@ def loads_markdown(scenario: Scenario, net: RoadNetwork, res: LoadsResult, figur
     return "\n".join(lines)
 
 
-def rule_comparison(scenario: Scenario, net: RoadNetwork, max_nodes: int = 300) -> str | None:
+def rule_comparison(scenario: Scenario, net: RoadNetwork, max_nodes: int = 60) -> str | None:
     """Where the load peaks under each rule, by visit probability and by expected passes (§2, Fig. 4).
 
     Sets the result against the paper's statement that the middle crossing carries the most load;
