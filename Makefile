@@ -15,7 +15,7 @@ $(VENV)/.installed: $(BIN)/python pyproject.toml
 	touch $@
 
 $(VENV)/.installed-test: $(BIN)/python pyproject.toml
-	$(BIN)/python -m pip install -e '.[test]' >/dev/null
+	$(BIN)/python -m pip install -e '.[test,dask]' >/dev/null
 	touch $@
 
 demo: $(VENV)/.installed
