@@ -41,6 +41,11 @@ class _ExitCode(Exception):
         self.code = code
 
 
+ScenarioArg = Annotated[Path, typer.Argument(help="scenario YAML file")]
+OutOpt = Annotated[Optional[Path], typer.Option("--out", help="report folder (default reports/<name>)")]
+NoFiguresOpt = Annotated[bool, typer.Option("--no-figures", help="skip the PNG figures")]
+
+
 def _load(path: Path) -> Scenario:
     return load_scenario(path)
 
@@ -58,6 +63,28 @@ def _progress() -> Progress:
 
 def _budget(file: Path, section: str, exc: BudgetExceeded) -> _BadInput:
     return _BadInput(f"{file}: {section}: {exc}")
+
+
+def _analytic(sc: Scenario, net, scenario: Path, prog: Progress):
+    """Analytic loads with a progress bar over the OD pairs; budgets become bad input."""
+    from .loads import analytic_loads
+
+    task = prog.add_task("analytic loads", total=len(sc.od_pairs()))
+    try:
+        return analytic_loads(sc, net, progress=lambda done, total, pair: prog.update(task, completed=done))
+    except BudgetExceeded as exc:
+        raise _budget(scenario, "loads", exc) from None
+
+
+def _studies(sc: Scenario, net, scenario: Path, prog: Progress):
+    """The scenario's path studies; budgets become bad input."""
+    from .localization.study import run_studies
+
+    prog.add_task("path studies", total=None)
+    try:
+        return run_studies(sc, net)
+    except BudgetExceeded as exc:
+        raise _budget(scenario, "localization", exc) from None
 
 
 @app.command()
@@ -90,12 +117,11 @@ def schema() -> None:
 
 @app.command()
 def loads(
-    scenario: Annotated[Path, typer.Argument(help="scenario YAML file")],
-    out_dir: Annotated[Optional[Path], typer.Option("--out", help="report folder (default reports/<name>)")] = None,
-    no_figures: Annotated[bool, typer.Option("--no-figures", help="skip the PNG figures")] = False,
+    scenario: ScenarioArg,
+    out_dir: OutOpt = None,
+    no_figures: NoFiguresOpt = False,
 ) -> None:
     """Analytic loads ξ only: per-pair and demand-weighted node and section loads."""
-    from .loads import analytic_loads
     from .network import RoadNetwork
     from .report import write_loads_report
 
@@ -104,11 +130,7 @@ def loads(
     pairs = sc.od_pairs()
     t0 = time.monotonic()
     with _progress() as prog:
-        task = prog.add_task("analytic loads", total=len(pairs))
-        try:
-            res = analytic_loads(sc, net, progress=lambda done, total, pair: prog.update(task, completed=done))
-        except BudgetExceeded as exc:
-            raise _budget(scenario, "loads", exc) from None
+        res = _analytic(sc, net, scenario, prog)
     dest = out_dir or _default_out(sc)
     write_loads_report(dest, sc, net, res, scenario_file=str(scenario), argv=sys.argv[1:], figures=not no_figures)
     out.print(f"loads ({res.rule}) for {len(pairs)} pairs in {time.monotonic() - t0:.2f} s -> {dest}/summary.md")
@@ -116,12 +138,11 @@ def loads(
 
 @app.command()
 def uncertainty(
-    scenario: Annotated[Path, typer.Argument(help="scenario YAML file")],
-    out_dir: Annotated[Optional[Path], typer.Option("--out", help="report folder (default reports/<name>)")] = None,
-    no_figures: Annotated[bool, typer.Option("--no-figures", help="skip the PNG figures")] = False,
+    scenario: ScenarioArg,
+    out_dir: OutOpt = None,
+    no_figures: NoFiguresOpt = False,
 ) -> None:
     """Path studies of §3 only: σ along the paths, map matrices, speed limits."""
-    from .localization.study import run_studies
     from .network import RoadNetwork
     from .report import write_report
 
@@ -131,11 +152,7 @@ def uncertainty(
     net = RoadNetwork(sc)
     t0 = time.monotonic()
     with _progress() as prog:
-        prog.add_task("path studies", total=None)
-        try:
-            studies = run_studies(sc, net)
-        except BudgetExceeded as exc:
-            raise _budget(scenario, "localization", exc) from None
+        studies = _studies(sc, net, scenario, prog)
     dest = out_dir or _default_out(sc)
     write_report(dest, sc, net, None, scenario_file=str(scenario), argv=sys.argv[1:], figures=not no_figures,
                  studies=studies, timings={"localization": time.monotonic() - t0})
@@ -144,16 +161,15 @@ def uncertainty(
 
 @app.command()
 def run(
-    scenario: Annotated[Path, typer.Argument(help="scenario YAML file")],
-    out_dir: Annotated[Optional[Path], typer.Option("--out", help="report folder (default reports/<name>)")] = None,
+    scenario: ScenarioArg,
+    out_dir: OutOpt = None,
     seed: Annotated[Optional[int], typer.Option("--seed", help="override the scenario's seed")] = None,
     replications: Annotated[Optional[int], typer.Option("--replications", min=1, help="override simulation.replications")] = None,
     workers: Annotated[int, typer.Option("--workers", min=1, help="processes for the replications")] = 1,
     overlay: Annotated[Optional[Path], typer.Option("--overlay", help="speed-limit overlay (speed_limits_overlay.yaml)")] = None,
-    no_figures: Annotated[bool, typer.Option("--no-figures", help="skip the PNG figures")] = False,
+    no_figures: NoFiguresOpt = False,
 ) -> None:
     """Analytic loads, the fleet simulation and the validation of one against the other."""
-    from .loads import analytic_loads
     from .network import RoadNetwork
     from .report import write_report
     from .sim import run_replications
@@ -172,11 +188,7 @@ def run(
     timings: dict[str, float] = {}
     t0 = time.monotonic()
     with _progress() as prog:
-        task = prog.add_task("analytic loads", total=len(sc.od_pairs()))
-        try:
-            res = analytic_loads(sc, net, progress=lambda done, total, pair: prog.update(task, completed=done))
-        except BudgetExceeded as exc:
-            raise _budget(scenario, "loads", exc) from None
+        res = _analytic(sc, net, scenario, prog)
         timings["loads"] = time.monotonic() - t0
         reps = sc.simulation.replications
         end = sc.simulation.effective_duration
@@ -199,14 +211,8 @@ def run(
         timings["validation"] = time.monotonic() - t2
         studies = None
         if sc.localization is not None:
-            from .localization.study import run_studies
-
-            prog.add_task("path studies", total=None)
             t3 = time.monotonic()
-            try:
-                studies = run_studies(sc, net)
-            except BudgetExceeded as exc:
-                raise _budget(scenario, "localization", exc) from None
+            studies = _studies(sc, net, scenario, prog)
             timings["localization"] = time.monotonic() - t3
         from .planning import critical_points
 
@@ -225,7 +231,7 @@ def run(
 
 @app.command(name="sweep")
 def sweep_cmd(
-    scenario: Annotated[Path, typer.Argument(help="scenario YAML file")],
+    scenario: ScenarioArg,
     set_: Annotated[list[str], typer.Option("--set", help="KEY=V1,V2,... (dotted scenario key); repeat for a grid")],
     replications: Annotated[Optional[int], typer.Option("--replications", min=1, help="per point")] = None,
     workers: Annotated[int, typer.Option("--workers", min=1, help="processes (local) or LocalCluster workers")] = 1,
@@ -236,7 +242,7 @@ def sweep_cmd(
     metric: Annotated[str, typer.Option("--metric", help="metric for --target-halfwidth")] = "mean_wait",
     max_replications: Annotated[int, typer.Option("--max-replications", min=2)] = 100,
     out_dir: Annotated[Optional[Path], typer.Option("--out", help="report folder (default reports/<name>-sweep)")] = None,
-    no_figures: Annotated[bool, typer.Option("--no-figures", help="skip the PNG figures")] = False,
+    no_figures: NoFiguresOpt = False,
 ) -> None:
     """Replications over the factorial grid of --set values; sweep.csv and sweep_summary.csv."""
     from .report.sweep_report import write_sweep_report
@@ -280,15 +286,14 @@ def sweep_cmd(
 
 @app.command(name="plan-landmarks")
 def plan_landmarks_cmd(
-    scenario: Annotated[Path, typer.Argument(help="scenario YAML file")],
+    scenario: ScenarioArg,
     budget: Annotated[int, typer.Option("--budget", min=1, help="landmarks to add at most")] = 3,
     candidates: Annotated[str, typer.Option("--candidates", help="comma list of corners, crossings, grid")] = "corners,crossings",
     grid_spacing: Annotated[float, typer.Option("--grid-spacing", min=0.1, help="metres between grid candidates")] = 5.0,
     out_dir: Annotated[Optional[Path], typer.Option("--out", help="report folder (default reports/<name>-landmarks)")] = None,
-    no_figures: Annotated[bool, typer.Option("--no-figures", help="skip the PNG figures")] = False,
+    no_figures: NoFiguresOpt = False,
 ) -> None:
     """Choose up to --budget landmark sites that lower the load-weighted violation probability."""
-    from .loads import analytic_loads
     from .network import RoadNetwork
     from .planning import candidate_sites, critical_points, plan_landmarks
     from .report.landmark_report import write_landmark_report
@@ -301,11 +306,8 @@ def plan_landmarks_cmd(
     net = RoadNetwork(sc)
     t0 = time.monotonic()
     with _progress() as prog:
+        res = _analytic(sc, net, scenario, prog)
         prog.add_task("landmark plan", total=None)
-        try:
-            res = analytic_loads(sc, net)
-        except BudgetExceeded as exc:
-            raise _budget(scenario, "loads", exc) from None
         sites = candidate_sites(sc, net, kinds, grid_spacing)
         if len(sites) == 0:
             raise _BadInput(f"{scenario}: --candidates: no candidate sites of kind {candidates}")
