@@ -187,6 +187,17 @@ def write_report(
                 figs["loads"] = "figures/loads_map.png"
                 loads_map(tmp / figs["loads"], scenario, net, res.node_xi, fwd + bwd,
                           f"{scenario.name}: loads ξ, rule {res.rule}")
+            if sim_results is not None:
+                from .sim_tables import pooled_occupancy
+
+                occ_rows = {(r[0], r[1]): r[2] for r in pooled_occupancy(sim_results)}
+                node_busy = np.array([occ_rows.get(("node", nid), 0.0) for nid in net.node_ids])
+                node_busy = np.where(np.array([k == "crossing" for k in net.kind]), node_busy, 0.0)
+                sec_busy = np.array([occ_rows.get(("section", sec.id), 0.0) for sec in net.sections])
+                figs["occupancy"] = "figures/occupancy_map.png"
+                loads_map(tmp / figs["occupancy"], scenario, net, np.nan_to_num(node_busy), np.nan_to_num(sec_busy),
+                          f"{scenario.name}: occupancy ({scenario.simulation.routing})",
+                          label="busy fraction (robots present / capacity)")
             if validation is not None and validation.rows:
                 figs["validation"] = "figures/validation_scatter.png"
                 validation_scatter(tmp / figs["validation"], validation.rows,

@@ -25,8 +25,11 @@ def loads_map(
     node_xi: np.ndarray,
     section_xi: np.ndarray,
     title: str,
+    label: str = "load ξ (node: visit probability; section: passes per trip)",
 ) -> None:
     """The network with sections coloured and thickened by their load and nodes by ξ (Figs. 3-4).
+
+    With another ``label`` it draws any per-node and per-section value (the occupancy map).
 
     Parameters
     ----------
@@ -59,7 +62,7 @@ def loads_map(
         lm = np.array([[m.x, m.y] for m in scenario.network.landmarks])
         ax.scatter(lm[:, 0], lm[:, 1], marker="*", s=120, c="tab:red", zorder=3, label="landmark")
     cb = fig.colorbar(sc, ax=ax)
-    cb.set_label("load ξ (node: visit probability; section: passes per trip)")
+    cb.set_label(label)
     ax.set_xlabel("x [m]")
     ax.set_ylabel("y [m]")
     ax.set_aspect("equal", adjustable="datalim")

@@ -122,6 +122,9 @@ def sim_markdown(scenario, net: RoadNetwork, results: list[SimResult], validatio
         "without a capacity: the mean number present).",
         "",
     ]
+    if "occupancy" in figures:
+        lines += [f"![Occupancy]({figures['occupancy']})", "",
+                  "*Occupancy map: the darker and thicker, the busier the crossing or section; queues form there first.*", ""]
     pe = pooled_position_errors(results)
     if pe is not None:
         nees = [r.position_errors.nees_mean for r in results if r.position_errors is not None]
