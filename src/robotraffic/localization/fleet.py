@@ -208,7 +208,22 @@ def fleet_position_errors(scenario: Scenario, net: RoadNetwork, log: FleetErrorL
     ev_hd = arc_heading[ev_arc]
     ev_h = np.where(ev_kind == 2, -1, table.offset[ev_arc] + np.clip(np.round(ev_s / resolution).astype(np.int64),
                                                                        0, table.count[ev_arc] - 1))
-    h_tab = table.h
+    # flat per-event parameters, with one extra "null" event (no motion, no fix) at the end
+    n_ev = len(ev_pass)
+    hrows = np.concatenate([table.h.reshape(-1, 6)[:, [0, 1, 3, 4]], np.zeros((1, 4))])  # h1x h1y h2x h2y
+    null_h = len(hrows) - 1
+    ev_h = np.where(ev_h < 0, null_h, ev_h)
+    e_ds = np.append(ev_ds, 0.0)
+    e_c = np.append(np.cos(ev_hd), 1.0)
+    e_s = np.append(np.sin(ev_hd), 0.0)
+    e_tv = np.append(ev_turnvar, 0.0)
+    e_h = np.append(ev_h, null_h)
+    e_end = np.append(ev_kind == 2, False)
+    e_first = np.append(ev_first, False)
+    e_pass = np.append(ev_pass, -1)
+    h1x, h1y, h2x, h2y = (hrows[:, i] for i in range(4))
+    v1_tab, v2_tab = (h1x != 0) | (h1y != 0), (h2x != 0) | (h2y != 0)
+    r1_tab, r2_tab = np.where(v1_tab, sigma**2, 1e12), np.where(v2_tab, sigma**2, 1e12)
     # per robot: its events are a contiguous range
     ev_robot = robot[ev_pass]
     r_first = np.flatnonzero(np.r_[True, ev_robot[1:] != ev_robot[:-1]])
@@ -225,62 +240,61 @@ def fleet_position_errors(scenario: Scenario, net: RoadNetwork, log: FleetErrorL
     ef = rng.standard_normal(n_rob) * math.radians(0.5)
     worst = np.zeros(n_rob)
     rec_pass, rec_worst, rec_end, rec_nees = [], [], [], []
-    for j in range(int(r_count.max())):
-        act = r_count > j
-        idx = np.where(act, r_first + j, 0)
-        ds = np.where(act, ev_ds[idx], 0.0)
-        hd = ev_hd[idx]
-        c, sn = np.cos(hd), np.sin(hd)
-        # a new pass: reset the pass maximum, add the turn
-        newp = act & ev_first[idx]
-        worst[newp] = 0.0
-        tv = np.where(act, ev_turnvar[idx], 0.0)
-        ff += tv
-        ef += np.sqrt(tv) * rng.standard_normal(n_rob)
-        # straight: P' = F P F' + R Q R', F = I + f e3'
-        fx, fy = -ds * sn, ds * c
-        qu, quv, quf = a_c * ds, b_c * ds * ds / 2, b_c * ds
-        qv, qvf, qf = q_c * ds**3 / 3, q_c * ds * ds / 2, q_c * ds
-        xx = xx + 2 * fx * xf + fx * fx * ff + c * c * qu - 2 * c * sn * quv + sn * sn * qv
-        yy = yy + 2 * fy * yf + fy * fy * ff + sn * sn * qu + 2 * c * sn * quv + c * c * qv
-        xy = xy + fx * yf + fy * xf + fx * fy * ff + c * sn * qu + (c * c - sn * sn) * quv - c * sn * qv
-        xf = xf + fx * ff + c * quf - sn * qvf
-        yf = yf + fy * ff + sn * quf + c * qvf
-        ff = ff + qf
-        z = rng.standard_normal((3, n_rob))
-        wphi = np.sqrt(q_c * ds) * z[1]
-        wv = ds / 2 * wphi + np.sqrt(q_c * ds**3 / 12) * z[2]
-        wu = beta * wphi + np.sqrt(u_rate * ds) * z[0]
-        ex = ex + fx * ef + c * wu - sn * wv
-        ey = ey + fy * ef + sn * wu + c * wv
-        ef = ef + wphi
-        across = np.sqrt(np.maximum(sn * sn * xx - 2 * sn * c * xy + c * c * yy, 0.0))
-        worst = np.where(act, np.maximum(worst, across), worst)
-        # the fix
-        hid = np.where(act, ev_h[idx], -1)
-        fix = hid >= 0
-        if fix.any():
-            h = np.where(fix[:, None, None], h_tab[np.maximum(hid, 0)], 0.0)
-            h1x, h1y, h2x, h2y = h[:, 0, 0], h[:, 0, 1], h[:, 1, 0], h[:, 1, 1]
-            v1 = (h1x != 0) | (h1y != 0)
-            v2 = (h2x != 0) | (h2y != 0)
-            # HP rows (components x, y, phi)
-            a1x, a1y, a1f = h1x * xx + h1y * xy, h1x * xy + h1y * yy, h1x * xf + h1y * yf
-            a2x, a2y, a2f = h2x * xx + h2y * xy, h2x * xy + h2y * yy, h2x * xf + h2y * yf
-            s00 = a1x * h1x + a1y * h1y + np.where(v1, s2, 1e12)
-            s11 = a2x * h2x + a2y * h2y + np.where(v2, s2, 1e12)
-            s01 = a1x * h2x + a1y * h2y
-            det = s00 * s11 - s01 * s01
-            i00, i11, i01 = s11 / det, s00 / det, -s01 / det
-            # K = (HP)' S^-1: rows x, y, phi; columns 1, 2
+    sq_q = math.sqrt(q_c)
+    sq_q12 = math.sqrt(q_c / 12)
+    sq_u = math.sqrt(u_rate)
+    n_iter = int(r_count.max())
+    chunk = 2048
+    for j0 in range(0, n_iter, chunk):
+        jj = np.arange(j0, min(j0 + chunk, n_iter))
+        grid = np.where(jj[:, None] < r_count[None, :], r_first[None, :] + jj[:, None], n_ev)  # (J, robots)
+        g_ds, g_c, g_s, g_tv = e_ds[grid], e_c[grid], e_s[grid], e_tv[grid]
+        g_h, g_end, g_first = e_h[grid], e_end[grid], e_first[grid]
+        noise = rng.standard_normal((len(jj), 6, n_rob))
+        for k in range(len(jj)):
+            ds, c, sn, tv, hid = g_ds[k], g_c[k], g_s[k], g_tv[k], g_h[k]
+            z = noise[k]
+            worst[g_first[k]] = 0.0
+            # the turn at the node
+            ff = ff + tv
+            ef = ef + np.sqrt(tv) * z[3]
+            # straight: P' = F P F' + R Q R', F = I + f e3'
+            fx, fy = -ds * sn, ds * c
+            ds2 = ds * ds
+            qu, quv, quf = a_c * ds, b_c * ds2 / 2, b_c * ds
+            qv, qvf, qf = q_c * ds2 * ds / 3, q_c * ds2 / 2, q_c * ds
+            cc, ss, cs = c * c, sn * sn, c * sn
+            xx = xx + 2 * fx * xf + fx * fx * ff + cc * qu - 2 * cs * quv + ss * qv
+            yy = yy + 2 * fy * yf + fy * fy * ff + ss * qu + 2 * cs * quv + cc * qv
+            xy = xy + fx * yf + fy * xf + fx * fy * ff + cs * (qu - qv) + (cc - ss) * quv
+            xf = xf + fx * ff + c * quf - sn * qvf
+            yf = yf + fy * ff + sn * quf + c * qvf
+            ff = ff + qf
+            rds = np.sqrt(ds)
+            wphi = sq_q * rds * z[1]
+            wv = ds / 2 * wphi + sq_q12 * rds * ds * z[2]
+            wu = beta * wphi + sq_u * rds * z[0]
+            ex = ex + fx * ef + c * wu - sn * wv
+            ey = ey + fy * ef + sn * wu + c * wv
+            ef = ef + wphi
+            across = np.sqrt(np.maximum(ss * xx - 2 * cs * xy + cc * yy, 0.0))
+            np.maximum(worst, across, out=worst)
+            # the fix (a null row gives K = 0: an exact no-op)
+            a, b, cx, dx = h1x[hid], h1y[hid], h2x[hid], h2y[hid]
+            a1x, a1y, a1f = a * xx + b * xy, a * xy + b * yy, a * xf + b * yf
+            a2x, a2y, a2f = cx * xx + dx * xy, cx * xy + dx * yy, cx * xf + dx * yf
+            s00 = a1x * a + a1y * b + r1_tab[hid]
+            s11 = a2x * cx + a2y * dx + r2_tab[hid]
+            s01 = a1x * cx + a1y * dx
+            inv_det = 1.0 / (s00 * s11 - s01 * s01)
+            i00, i11, i01 = s11 * inv_det, s00 * inv_det, -s01 * inv_det
             kx1, kx2 = a1x * i00 + a2x * i01, a1x * i01 + a2x * i11
             ky1, ky2 = a1y * i00 + a2y * i01, a1y * i01 + a2y * i11
             kf1, kf2 = a1f * i00 + a2f * i01, a1f * i01 + a2f * i11
-            # innovation with sampled range noise
-            n1 = rng.standard_normal(n_rob) * sigma * v1
-            n2 = rng.standard_normal(n_rob) * sigma * v2
-            in1 = n1 - (h1x * ex + h1y * ey)
-            in2 = n2 - (h2x * ex + h2y * ey)
+            n1 = z[4] * (sigma * v1_tab[hid])
+            n2 = z[5] * (sigma * v2_tab[hid])
+            in1 = n1 - (a * ex + b * ey)
+            in2 = n2 - (cx * ex + dx * ey)
             nxx = xx - (kx1 * a1x + kx2 * a2x)
             nyy = yy - (ky1 * a1y + ky2 * a2y)
             nxy = xy - (kx1 * a1y + kx2 * a2y)
@@ -291,34 +305,30 @@ def fleet_position_errors(scenario: Scenario, net: RoadNetwork, log: FleetErrorL
             ney = ey + ky1 * in1 + ky2 * in2
             nef = ef + kf1 * in1 + kf2 * in2
             if reset:  # replace the position by the fix where both ranges exist
-                both = fix & v1 & v2
-                dt = h1x * h2y - h1y * h2x
+                both = v1_tab[hid] & v2_tab[hid]
+                dt = a * dx - b * cx
                 safe = np.where(both, dt, 1.0)
-                # H^-1 (2x2) of the position rows
-                g00, g01, g10, g11 = h2y / safe, -h1y / safe, -h2x / safe, h1x / safe
-                rxx = s2 * (g00 * g00 + g01 * g01)
-                ryy = s2 * (g10 * g10 + g11 * g11)
-                rxy = s2 * (g00 * g10 + g01 * g11)
-                nxx, nyy, nxy = np.where(both, rxx, nxx), np.where(both, ryy, nyy), np.where(both, rxy, nxy)
+                g00, g01, g10, g11 = dx / safe, -b / safe, -cx / safe, a / safe
+                nxx = np.where(both, s2 * (g00 * g00 + g01 * g01), nxx)
+                nyy = np.where(both, s2 * (g10 * g10 + g11 * g11), nyy)
+                nxy = np.where(both, s2 * (g00 * g10 + g01 * g11), nxy)
                 nxf, nyf, nff = np.where(both, 0.0, nxf), np.where(both, 0.0, nyf), np.where(both, ff, nff)
                 nex = np.where(both, g00 * n1 + g01 * n2, nex)
                 ney = np.where(both, g10 * n1 + g11 * n2, ney)
                 nef = np.where(both, ef, nef)
-            xx, yy, xy, xf, yf, ff = (np.where(fix, a, b) for a, b in ((nxx, xx), (nyy, yy), (nxy, xy),
-                                                                        (nxf, xf), (nyf, yf), (nff, ff)))
-            ex, ey, ef = np.where(fix, nex, ex), np.where(fix, ney, ey), np.where(fix, nef, ef)
-        # pass end: record σ across (max over the pass and at the end) and NEES
-        end = act & (ev_kind[idx] == 2)
-        if end.any():
-            r = np.flatnonzero(end)
-            pm = np.stack([np.stack([xx[r], xy[r], xf[r]], 1), np.stack([xy[r], yy[r], yf[r]], 1),
-                           np.stack([xf[r], yf[r], ff[r]], 1)], 1)
-            ev = np.stack([ex[r], ey[r], ef[r]], 1)
-            nees = np.einsum("ni,ni->n", ev, np.linalg.solve(pm, ev[:, :, None])[..., 0])
-            rec_pass.append(ev_pass[idx[r]])
-            rec_worst.append(worst[r].copy())
-            rec_end.append(across[r])
-            rec_nees.append(nees)
+            xx, yy, xy, xf, yf, ff, ex, ey, ef = nxx, nyy, nxy, nxf, nyf, nff, nex, ney, nef
+            # pass end: record σ across (max over the pass and at the end) and NEES
+            end = g_end[k]
+            if end.any():
+                r = np.flatnonzero(end)
+                pm = np.stack([np.stack([xx[r], xy[r], xf[r]], 1), np.stack([xy[r], yy[r], yf[r]], 1),
+                               np.stack([xf[r], yf[r], ff[r]], 1)], 1)
+                ev = np.stack([ex[r], ey[r], ef[r]], 1)
+                nees = np.einsum("ni,ni->n", ev, np.linalg.solve(pm, ev[:, :, None])[..., 0])
+                rec_pass.append(e_pass[grid[k, r]])
+                rec_worst.append(worst[r].copy())
+                rec_end.append(across[r])
+                rec_nees.append(nees)
     passes = np.concatenate(rec_pass)
     stats = _stats(net, arc[passes], np.concatenate(rec_worst), np.concatenate(rec_end), np.concatenate(rec_nees))
     last = {}
