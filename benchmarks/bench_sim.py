@@ -131,6 +131,8 @@ def main() -> None:
     print(f"  with the per-robot error state: {wall_e:.1f} s wall, of which error states {res_e.error_seconds:.1f} s "
           f"= {res_e.error_seconds / max(wall_e - res_e.error_seconds, 1e-9):.0%} of the simulation (target < 30 %); "
           f"mean NEES {res_e.position_errors.nees_mean:.2f} (3 if consistent)")
+    print(f"  hop cost with the error state: {wall_e / max(res_e.hops, 1) * 1e6:.1f} us/hop = "
+          f"x{wall_e / max(res_e.hops, 1) * 1e6 / per_b:.2f} of bare SimPy (target <= 3)")
     if marks:
         print(f"resident memory: {marks[0] / 1e6:.1f} MB at 1/4 of the run, {mem_end / 1e6:.1f} MB at the end "
               f"({(mem_end - marks[0]) / max(len(res.trips), 1):.0f} bytes per further trip record)")
