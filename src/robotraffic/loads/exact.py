@@ -24,7 +24,7 @@ import numpy as np
 
 from ..errors import BudgetExceeded
 from ..network import RoadNetwork
-from .kernel import batch_ssw, has_bit, rule_arrays, set_bit
+from .kernel import batch_ssw, expand, merge_children, rule_arrays, set_bit
 from .result import ODLoads
 
 __all__ = ["exact_simple_loads"]
@@ -92,29 +92,13 @@ def exact_simple_loads(
                 "set loads.eps > 0 to prune, or loads.method: monte-carlo"
             )
         # candidate arcs of every state
-        par_parts, arc_parts = [], []
-        order = np.argsort(nodes, kind="stable")
-        sorted_nodes = nodes[order]
-        uniq, starts = np.unique(sorted_nodes, return_index=True)
-        ends = np.append(starts[1:], len(order))
-        for u, a0, a1 in zip(uniq, starts, ends):
-            idx = order[a0:a1]
-            sub = masks[idx]
-            for a in ra.out_arcs[u]:
-                free = ~has_bit(sub, ra.arc_bit[a])
-                if free.any():
-                    par_parts.append(idx[free])
-                    arc_parts.append(np.full(int(free.sum()), a, dtype=np.int64))
-        if not par_parts:  # cannot happen with finite ssw, but never loop forever
+        par, arc = expand(ra, nodes, masks)
+        if len(par) == 0:  # cannot happen with finite ssw, but never loop forever
             break
-        par = np.concatenate(par_parts)
-        arc = np.concatenate(arc_parts)
         x = ra.head[arc]
         cmask = set_bit(masks[par], ra.arc_bit[arc])
         # merge identical children before computing their shortest ways
-        key = np.concatenate([cmask, x[:, None].astype(np.uint64)], axis=1)
-        kview = np.ascontiguousarray(key).view(np.dtype((np.void, key.dtype.itemsize * key.shape[1]))).ravel()
-        ukeys, first_idx, inv = np.unique(kview, return_index=True, return_inverse=True)
+        nk, first_idx, inv = merge_children(cmask, x)
         h_u = batch_ssw(ra, cmask[first_idx], x[first_idx])
         d = ra.weight[arc] + h_u[inv]
         ok = np.isfinite(d)
@@ -134,7 +118,6 @@ def exact_simple_loads(
         trips += float(count[par[done]].sum())
         # next layer: merged non-target children with a way on
         go = ok & (x != t)
-        nk = len(ukeys)
         nmass = np.bincount(inv[go], cmass[go], minlength=nk)
         ncount = np.bincount(inv[go], count[par[go]], minlength=nk)
         alive = np.zeros(nk, dtype=bool)

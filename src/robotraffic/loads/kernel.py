@@ -20,7 +20,7 @@ import numpy as np
 
 from ..network import RoadNetwork
 
-__all__ = ["RuleArrays", "rule_arrays", "batch_ssw", "set_bit", "has_bit"]
+__all__ = ["RuleArrays", "rule_arrays", "batch_ssw", "set_bit", "has_bit", "expand", "merge_children"]
 
 
 @dataclass(frozen=True)
@@ -156,3 +156,31 @@ def _ford_columns(ra: RuleArrays, blocked: np.ndarray, sources: np.ndarray) -> n
             d = dist[:, active]
             blk = blocked[:, active]
     return dist[sources, cols]
+
+
+def expand(ra: RuleArrays, nodes: np.ndarray, masks: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Admissible (state, arc) pairs of a batch of states: arcs out of each state's node
+    whose bit is not in its mask. Returns (parent index, arc), grouped by node then arc."""
+    par_parts, arc_parts = [], []
+    order = np.argsort(nodes, kind="stable")
+    uniq, starts = np.unique(nodes[order], return_index=True)
+    ends = np.append(starts[1:], len(order))
+    for u, a0, a1 in zip(uniq, starts, ends):
+        idx = order[a0:a1]
+        sub = masks[idx]
+        for a in ra.out_arcs[u]:
+            free = ~has_bit(sub, ra.arc_bit[a])
+            if free.any():
+                par_parts.append(idx[free])
+                arc_parts.append(np.full(int(free.sum()), a, dtype=np.int64))
+    if not par_parts:
+        return np.zeros(0, dtype=np.int64), np.zeros(0, dtype=np.int64)
+    return np.concatenate(par_parts), np.concatenate(arc_parts)
+
+
+def merge_children(cmask: np.ndarray, x: np.ndarray) -> tuple[int, np.ndarray, np.ndarray]:
+    """Identical children (same mask, same node): (number of distinct, first index of each, inverse)."""
+    key = np.concatenate([cmask, x[:, None].astype(np.uint64)], axis=1)
+    kview = np.ascontiguousarray(key).view(np.dtype((np.void, key.dtype.itemsize * key.shape[1]))).ravel()
+    ukeys, first_idx, inv = np.unique(kview, return_index=True, return_inverse=True)
+    return len(ukeys), first_idx, inv

@@ -19,7 +19,7 @@ import numpy as np
 
 from ..errors import BudgetExceeded
 from ..network import RoadNetwork
-from .kernel import batch_ssw, has_bit, rule_arrays, set_bit
+from .kernel import batch_ssw, expand, merge_children, rule_arrays, set_bit
 from .markov import chain_model
 from .result import ODLoads
 
@@ -181,27 +181,12 @@ def monte_carlo_loads(
 
 def _simple_step(ra, nodes: np.ndarray, masks: np.ndarray, u: np.ndarray) -> np.ndarray:
     """One step of the simple rules for a batch of trips: the arc each trip takes."""
-    par_parts, arc_parts = [], []
-    order = np.argsort(nodes, kind="stable")
-    uniq, starts = np.unique(nodes[order], return_index=True)
-    ends = np.append(starts[1:], len(order))
-    for v, a0, a1 in zip(uniq, starts, ends):
-        idx = order[a0:a1]
-        sub = masks[idx]
-        for a in ra.out_arcs[v]:
-            free = ~has_bit(sub, ra.arc_bit[a])
-            if free.any():
-                par_parts.append(idx[free])
-                arc_parts.append(np.full(int(free.sum()), a, dtype=np.int64))
-    par = np.concatenate(par_parts)
-    arc = np.concatenate(arc_parts)
+    par, arc = expand(ra, nodes, masks)
     srt = np.lexsort((arc, par))
     par, arc = par[srt], arc[srt]
     x = ra.head[arc]
     cmask = set_bit(masks[par], ra.arc_bit[arc])
-    key = np.concatenate([cmask, x[:, None].astype(np.uint64)], axis=1)
-    kview = np.ascontiguousarray(key).view(np.dtype((np.void, key.dtype.itemsize * key.shape[1]))).ravel()
-    _, first_idx, inv = np.unique(kview, return_index=True, return_inverse=True)
+    _, first_idx, inv = merge_children(cmask, x)
     h = batch_ssw(ra, cmask[first_idx], x[first_idx])[inv]
     d = ra.weight[arc] + h
     ok = np.isfinite(d)
