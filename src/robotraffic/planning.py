@@ -64,21 +64,22 @@ def _p_violation(sigma: np.ndarray, half_width: float) -> float:
     return float(np.max(2 * norm.sf(half_width / sigma)))
 
 
+def _section_risk(scenario: Scenario, net: RoadNetwork, sec, robot: RobotConfig, lms: np.ndarray) -> ElementRisk:
+    """One section driven straight at min(speed, speed_limit) with fixes from ``lms``."""
+    v = min(scenario.simulation.speed, sec.speed_limit or math.inf)
+    st = PathStudy(PlannedPath([net.xy[sec.u], net.xy[sec.v]]), robot, lms, scenario.network.obstacles,
+                   step=0.25, name=sec.id)
+    sig = np.array([r[8] for r in st.run(v, robot.range_sensor.period, record=True).rows])
+    hw = _half_width(scenario, sec.width)
+    return ElementRisk(float(sig.max()), hw, _p_violation(sig, hw), v)
+
+
 def section_risks(scenario: Scenario, net: RoadNetwork, landmarks: np.ndarray | None = None) -> list[ElementRisk]:
     """Per section: max σ across, half width, violation probability at the driving speed."""
     robot = scenario.robot or RobotConfig()
     lms = (np.array([[m.x, m.y] for m in scenario.network.landmarks], dtype=float).reshape(-1, 2)
            if landmarks is None else np.asarray(landmarks, dtype=float).reshape(-1, 2))
-    out = []
-    for sec in net.sections:
-        v = min(scenario.simulation.speed, sec.speed_limit or math.inf)
-        st = PathStudy(PlannedPath([net.xy[sec.u], net.xy[sec.v]]), robot, lms, scenario.network.obstacles,
-                       step=0.25, name=sec.id)
-        res = st.run(v, robot.range_sensor.period, record=True)
-        sig = np.array([r[8] for r in res.rows])
-        hw = _half_width(scenario, sec.width)
-        out.append(ElementRisk(float(sig.max()), hw, _p_violation(sig, hw), v))
-    return out
+    return [_section_risk(scenario, net, sec, robot, lms) for sec in net.sections]
 
 
 def _node_risks(net: RoadNetwork, risks: list[ElementRisk]) -> np.ndarray:
@@ -181,11 +182,7 @@ def plan_landmarks(scenario: Scenario, net: RoadNetwork, loads: LoadsResult, can
     current = np.array([[m.x, m.y] for m in scenario.network.landmarks], dtype=float).reshape(-1, 2)
 
     def risk(sec, lms) -> float:
-        v = min(scenario.simulation.speed, sec.speed_limit or math.inf)
-        st = PathStudy(PlannedPath([net.xy[sec.u], net.xy[sec.v]]), robot, lms, scenario.network.obstacles,
-                       step=0.25, name=sec.id)
-        sig = np.array([r[8] for r in st.run(v, robot.range_sensor.period).rows])
-        return _p_violation(sig, _half_width(scenario, sec.width))
+        return _section_risk(scenario, net, sec, robot, lms).p_violation
 
     p_now = np.array([risk(sec, current) for sec in loaded])
     xi = np.array([sec_xi[sec.index] for sec in loaded])
