@@ -108,6 +108,7 @@ BAD = {
     "duplicate-node": (_mut(lambda d: d["network"]["nodes"].append(dict(d["network"]["nodes"][0]))), "network.nodes.11.id: duplicate"),
     "self-loop": (_mut(lambda d: d["network"]["edges"].append({"from": "e", "to": "e"})), "self-loop"),
     "parallel-section": (_mut(lambda d: d["network"]["edges"].append({"from": "l", "to": "A", "id": "x"})), "network.edges.14: a second road section"),
+    "parallel-oneway": (_mut(lambda d: d["network"]["edges"].append({"from": "A", "to": "l", "id": "x", "oneway": True})), "network.edges.14: a second road section from 'A' to 'l'"),
     "whitespace-id": (_mut(lambda d: d["network"]["nodes"][4].update(id="e 1")), "network.nodes.4.id"),
     "negative-share": (_mut(lambda d: d["demand"][0].update(share=-1)), "demand.0.share"),
     "demand-not-dock": (_mut(lambda d: d["demand"][0].update(to="l")), "demand.0.to: node 'l' is a crossing"),

@@ -198,3 +198,27 @@ def test_both_block_methods_agree_with_the_dense_oracle(rule):
         assert_close_dicts(node_dict(net, r.node_xi), xi, 1e-10)
         assert_close_dicts(node_dict(net, r.node_visits), visits, 1e-10)
         assert_close_dicts(arc_dict(net, r.arc_traversals), trav, 1e-10)
+
+
+def test_two_oneway_sections_in_opposite_directions_are_a_directed_pair():
+    # A->B and B->A as separate oneway sections with their own weights: a directed graph
+    document = doc(
+        [("s", 0, 0, "dock"), ("a", 1, 1), ("t", 2, 0, "dock")],
+        [
+            {"from": "s", "to": "a", "weight": 1, "oneway": True},
+            {"from": "a", "to": "s", "weight": 5, "oneway": True},
+            {"from": "a", "to": "t", "weight": 1, "oneway": True},
+            {"from": "s", "to": "t", "weight": 3, "oneway": True},
+            {"from": "t", "to": "s", "weight": 1, "oneway": True},
+        ],
+    )
+    for rule in ALL_RULES:
+        net, r = engine(document, "a", "s", rule)
+        if rule in ("edge-simple", "node-simple"):
+            xi, visits, trav, _ = brute_force_simple(document, "a", "s", rule)
+        else:
+            xi, visits, trav = dense_chain(document, "a", "s", rule)
+        assert_close_dicts(node_dict(net, r.node_xi), xi, 1e-12)
+        assert_close_dicts(arc_dict(net, r.arc_traversals), trav, 1e-12)
+    net, r = engine(document, "a", "s", "edge-simple")
+    assert node_dict(net, r.node_xi)["t"] == pytest.approx(5 / 7, abs=1e-12)  # as the two-way version

@@ -465,7 +465,7 @@ def _cross_check(sc: Scenario) -> None:
             raise ScenarioError(f"duplicate node id {n.id!r}", ("network", "nodes", i, "id"))
         nodes[n.id] = n
     section_ids: dict[str, int] = {}
-    pairs: dict[frozenset[str], int] = {}
+    pairs: dict[tuple[str, str], int] = {}
     for i, e in enumerate(net.edges):
         for key, ref in (("from", e.from_), ("to", e.to)):
             if ref not in nodes:
@@ -479,14 +479,16 @@ def _cross_check(sc: Scenario) -> None:
                 ("network", "edges", i, "id" if e.id is not None else "from"),
             )
         section_ids[sid] = i
-        pair = frozenset((e.from_, e.to))
-        if pair in pairs:
-            raise ScenarioError(
-                f"a second road section between {e.from_!r} and {e.to!r} (first: network.edges.{pairs[pair]});"
-                " give each parallel lane as `lanes` on one section",
-                ("network", "edges", i),
-            )
-        pairs[pair] = i
+        arcs = [(e.from_, e.to)] if e.oneway else [(e.from_, e.to), (e.to, e.from_)]
+        for arc in arcs:
+            if arc in pairs:
+                raise ScenarioError(
+                    f"a second road section from {arc[0]!r} to {arc[1]!r} (first: network.edges.{pairs[arc]});"
+                    " give parallel lanes as `lanes` on one section",
+                    ("network", "edges", i),
+                )
+        for arc in arcs:
+            pairs[arc] = i
         if e.length is None:
             a, b = nodes[e.from_], nodes[e.to]
             if math.hypot(a.x - b.x, a.y - b.y) <= 0:
