@@ -289,3 +289,14 @@ def test_uncertainty_and_run_reports(tmp_path, capsys):
                                 "p_violation", "nees_mean"]
     assert (tmp_path / "r" / "uncertainty.csv").read_bytes() == (u / "uncertainty.csv").read_bytes()
     capsys.readouterr()
+
+
+def test_path_study_without_landmarks_is_pure_dead_reckoning_from_a_definite_start():
+    st = PathStudy(PlannedPath([[0, 0], [30, 0]]), robot(), [], [])
+    res = st.run(1.0, 1.0)
+    q = 2e-4 / 0.5**2
+    for r in res.rows[::50]:
+        s = r[1]
+        assert r[8] == pytest.approx(math.sqrt(q * s**3 / 3), rel=1e-9, abs=1e-15)  # across
+        assert r[7] == pytest.approx(math.sqrt(2e-4 * s / 4), rel=1e-9, abs=1e-15)  # along
+    assert {r[-1] for r in res.rows} == {"predict", "no-fix"}

@@ -34,6 +34,7 @@ from scipy.stats import norm
 
 from .loads import LoadsResult, section_loads
 from .localization.paths import PathStudy, PlannedPath, speed_limit
+from .localization.study import section_start_covariance
 from .network import RoadNetwork
 from .scenario import RobotConfig, Scenario
 
@@ -68,7 +69,7 @@ def _section_risk(scenario: Scenario, net: RoadNetwork, sec, robot: RobotConfig,
     """One section driven straight at min(speed, speed_limit) with fixes from ``lms``."""
     v = min(scenario.simulation.speed, sec.speed_limit or math.inf)
     st = PathStudy(PlannedPath([net.xy[sec.u], net.xy[sec.v]]), robot, lms, scenario.network.obstacles,
-                   step=0.25, name=sec.id)
+                   step=0.25, name=sec.id, cov0=section_start_covariance(robot))
     sig = np.array([r[8] for r in st.run(v, robot.range_sensor.period, record=True).rows])
     hw = _half_width(scenario, sec.width)
     return ElementRisk(float(sig.max()), hw, _p_violation(sig, hw), v)
@@ -118,7 +119,7 @@ def critical_points(scenario: Scenario, net: RoadNetwork, loads: LoadsResult, ri
             sec = net.sections[net.section_index[name]]
             r = risks[sec.index]
             st = PathStudy(PlannedPath([net.xy[sec.u], net.xy[sec.v]]), robot, lms, scenario.network.obstacles,
-                           step=0.25, name=name)
+                           step=0.25, name=name, cov0=section_start_covariance(robot))
             vmax = speed_limit(st, r.half_width / 3, robot.range_sensor.period, v_high=max(r.speed, 0.05))
             if vmax >= MIN_USEFUL_SPEED:
                 text = f"cap speed on {name} at {math.floor(vmax * 100) / 100:.2f} m/s (3σ across within {r.half_width:g} m)"

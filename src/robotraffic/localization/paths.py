@@ -84,19 +84,21 @@ class PathStudy:
     landmarks : (k, 2)
     obstacles : list of polygons
     step : float
-        Metres between covariance samples (smaller near the fixes makes no difference: the
-        model is exact between them for straight runs and first order on curves).
+        Metres between covariance samples (the model is exact between them on straight runs
+        and first order on curves).
+    cov0 : (3, 3), optional
+        Covariance at the start. Default zero: dead reckoning "assumes that the initial point
+        of the navigation is definite" (§3); road-section studies start from a fix-sized one.
     """
 
     def __init__(self, path: PlannedPath, robot: RobotConfig, landmarks, obstacles, *, step: float = 0.05,
-                 name: str = "path"):
+                 name: str = "path", cov0=None):
         self.path = path
         self.robot = robot
         self.name = name
         self.vis = Visibility(np.asarray(landmarks, dtype=float).reshape(-1, 2), obstacles, robot.range_sensor.max_range)
         self.step = step
-        sig = robot.range_sensor.sigma
-        self.cov0 = np.diag([sig**2, sig**2, (math.radians(0.5)) ** 2])
+        self.cov0 = np.zeros((3, 3)) if cov0 is None else np.asarray(cov0, dtype=float)
 
     def run(self, speed: float, period: float | None = None, *, tolerance: float | None = None,
             trigger: bool = False, record: bool = True, keep_steps: bool = False) -> StudyResult:

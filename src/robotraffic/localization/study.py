@@ -11,11 +11,17 @@ from ..network import RoadNetwork
 from ..scenario import RobotConfig, Scenario
 from .paths import PathStudy, PlannedPath, StudyResult, map_matrix, speed_limit
 
-__all__ = ["run_studies", "Studies", "localization_seed", "UNCERTAINTY_COLUMNS", "SPEED_LIMIT_COLUMNS"]
+__all__ = ["run_studies", "Studies", "localization_seed", "section_start_covariance", "UNCERTAINTY_COLUMNS", "SPEED_LIMIT_COLUMNS"]
 
 UNCERTAINTY_COLUMNS = ["path", "t", "s", "x", "y", "sigma_x", "sigma_y", "cov_xy", "sigma_along", "sigma_across", "event"]
 SPEED_LIMIT_COLUMNS = ["element_type", "element", "tolerance", "period", "v_max"]
 STREAM_LOCALIZATION = 2
+
+
+def section_start_covariance(robot: RobotConfig) -> np.ndarray:
+    """Covariance a robot brings onto a road section: about one range fix, diag(σ², σ², (0.5°)²)."""
+    sig = robot.range_sensor.sigma
+    return np.diag([sig**2, sig**2, np.radians(0.5) ** 2])
 
 
 def localization_seed(seed: int) -> np.random.SeedSequence:
@@ -86,6 +92,7 @@ def run_studies(scenario: Scenario, net: RoadNetwork | None = None, *, sections:
     if sections and net is not None and len(lms):
         period = robot.range_sensor.period
         for sec in net.sections:
-            st = PathStudy(PlannedPath([net.xy[sec.u], net.xy[sec.v]]), robot, lms, obstacles, name=sec.id)
+            st = PathStudy(PlannedPath([net.xy[sec.u], net.xy[sec.v]]), robot, lms, obstacles, name=sec.id,
+                           cov0=section_start_covariance(robot))
             out.speed_limits.append(("section", sec.id, tol, period, speed_limit(st, tol, period)))
     return out
