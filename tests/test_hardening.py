@@ -136,7 +136,7 @@ def test_hostile_files_fail_cleanly(tmp_path, capsys, text):
 
 def long_run_file(tmp_path):
     d = yaml.safe_load((SCENARIOS / "paper-four-docks.yaml").read_text())
-    d["simulation"] = {"mode": "open", "duration": 60 * 86400.0, "arrival_rate": 0.02}  # ~100,000 trips
+    d["simulation"] = {"mode": "open", "duration": 3000 * 86400.0, "arrival_rate": 0.02}  # minutes of work
     p = tmp_path / "long.yaml"
     p.write_text(yaml.safe_dump(d))
     return p

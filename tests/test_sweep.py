@@ -166,7 +166,7 @@ def test_interrupting_a_sweep_keeps_the_finished_runs(tmp_path, sig):
     out = tmp_path / "s"
     proc = subprocess.Popen(
         [exe, "sweep", str(PAPER), "--set", "simulation.duration=40000,60000", "--set",
-         "simulation.arrival_rate=0.1,0.2,0.3", "--replications", "40", "--workers", "2", "--no-figures",
+         "simulation.arrival_rate=0.1,0.2,0.3", "--replications", "200", "--workers", "2", "--no-figures",
          "--out", str(out)],
         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
     )
@@ -177,6 +177,6 @@ def test_interrupting_a_sweep_keeps_the_finished_runs(tmp_path, sig):
     assert "interrupted" in err and "Traceback" not in err
     rows = (out / "sweep.csv").read_text().splitlines()
     assert rows[0].startswith("point,simulation.duration,simulation.arrival_rate,replication")
-    assert 1 <= len(rows) - 1 < 240
+    assert 1 <= len(rows) - 1 < 1200
     assert "interrupted" in (out / "summary.md").read_text()
     assert [p.name for p in tmp_path.iterdir()] == ["s"]  # no temporary folder left behind
