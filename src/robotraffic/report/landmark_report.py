@@ -17,9 +17,8 @@ __all__ = ["write_landmark_report"]
 
 
 def _before_after_figure(path: Path, scenario, net, res, new, crit_before, crit_after) -> None:
-    from .figures import loads_map, plt
+    from .figures import plt
 
-    del loads_map
     fwd, bwd = section_loads(net, res.arc_traversals)
     xi = fwd + bwd
     pb = {r[1]: r[3] for r in crit_before if r[0] == "section"}

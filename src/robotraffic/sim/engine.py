@@ -18,6 +18,7 @@ is still written). So a run never hangs.
 from __future__ import annotations
 
 import math
+from collections import deque
 from collections.abc import Callable
 from dataclasses import dataclass, field
 
@@ -165,7 +166,7 @@ class FleetSimulation:
         self._pairs = scenario.od_pairs()
         self._pair_p = np.array([p for _, _, p in self._pairs])
         self._robots: list[Robot] = []
-        self._tasks: list[tuple[int, int]] = []
+        self._tasks: deque[tuple[int, int]] = deque()  # waiting tasks, first come first served
         self._task_count = 0
         self._max_hops = scenario.limits.max_hops
 
@@ -424,13 +425,10 @@ class FleetSimulation:
             if ns is not None:
                 ns._take(r, -1, 0.0)  # may exceed a dock's capacity only if the scenario puts them there
             self.node_presence[r.node]._take(r, -1, 0.0)
-            r.event = None
             self._robots.append(r)
             self.env.process(self._fleet_robot(r))
         self._n_tasks = n_tasks
-        if fleet.backlog:
-            pass  # tasks are drawn whenever a robot becomes idle
-        else:
+        if not fleet.backlog:  # with a backlog, tasks are drawn whenever a robot becomes idle
             self.env.process(self._fleet_arrivals())
 
     def _new_task(self) -> tuple[int, int] | None:
@@ -469,7 +467,7 @@ class FleetSimulation:
         backlog = self.cfg.fleet.backlog
         while True:
             if robot.task is None:
-                task = self._new_task() if backlog else (self._tasks.pop(0) if self._tasks else None)
+                task = self._new_task() if backlog else (self._tasks.popleft() if self._tasks else None)
                 if task is None:
                     robot.idle = True
                     robot.event = env.event()
