@@ -51,3 +51,16 @@ def test_node_simple_masks_on_a_graph_with_more_sections_than_node_bits():
     assert r.node_xi[0] == 1.0 and 0 < r.node_xi[1] < 1
     r = od_loads(big, "r0c0", "r8c8", rule="edge-simple", method="monte-carlo", samples=200, seed=1)
     assert r.arc_traversals.sum() >= 16  # at least the 16 sections of a shortest way
+
+
+def test_per_trip_sampler_for_large_networks_agrees_with_exact(monkeypatch):
+    """The one-trip-at-a-time edge-simple sampler (used above LARGE_NETWORK nodes), on a small
+    graph where the exact answer is known: within 4 standard errors."""
+    import robotraffic.loads.montecarlo as mc
+
+    monkeypatch.setattr(mc, "LARGE_NETWORK", 5)
+    net, exact = engine(grid_document(4, 4), "r0c0", "r3c3", "edge-simple")
+    r = od_loads(net, "r0c0", "r3c3", rule="edge-simple", method="monte-carlo", samples=4000, seed=3)
+    for est, se, truth in ((r.node_xi, r.node_xi_se, exact.node_xi), (r.arc_traversals, r.arc_traversals_se,
+                                                                      exact.arc_traversals)):
+        assert (np.abs(est - truth) <= 4 * se + 1e-12).all()

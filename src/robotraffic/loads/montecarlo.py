@@ -23,7 +23,11 @@ from .kernel import batch_ssw, expand, merge_children, rule_arrays, set_bit
 from .markov import chain_model
 from .result import ODLoads
 
-__all__ = ["monte_carlo_loads"]
+__all__ = ["monte_carlo_loads", "LARGE_NETWORK"]
+
+LARGE_NETWORK = 150
+"""Above this many nodes edge-simple trips are sampled one by one with the simulation's
+distance cache (long trips make the batched relaxation slow); below, in lock-step batches."""
 
 
 class _Acc:
@@ -104,6 +108,9 @@ def monte_carlo_loads(
     rng = np.random.default_rng(seed)
     s, t = net.index[origin], net.index[destination]
     n, m = net.n_nodes, net.n_arcs
+    if rule == "edge-simple" and n > LARGE_NETWORK:
+        return _edge_simple_per_trip(net, origin, destination, samples=samples, rng=rng, share=share,
+                                     max_steps=max_steps, deadline=deadline)
     if batch is None:
         batch = int(max(256, min(20_000, 4_000_000 // (n + m))))
     acc = _Acc(n, m)
@@ -196,3 +203,54 @@ def _simple_step(ra, nodes: np.ndarray, masks: np.ndarray, u: np.ndarray) -> np.
     par, arc, p = par[ok], arc[ok], p[ok]  # never draw a child without a way on
     pick = _pick(par, p, u, len(nodes))
     return arc[pick]
+
+
+def _edge_simple_per_trip(net: RoadNetwork, origin: str, destination: str, *, samples: int, rng, share: float,
+                          max_steps: int, deadline: float | None) -> ODLoads:
+    """Edge-simple trips sampled one at a time: the choice rule evaluated with
+    :class:`~robotraffic.sim.routing.SswCache` (whole-network tree, remembered detours, A*)."""
+    from ..sim.routing import SswCache, candidates, draw
+
+    cache = SswCache(net)
+    s, t = net.index[origin], net.index[destination]
+    n, m = net.n_nodes, net.n_arcs
+    acc = _Acc(n, m)
+    steps_total = 0
+    batch = 200
+    done = 0
+    while done < samples:
+        b = min(batch, samples - done)
+        visits = np.zeros((b, n), dtype=np.int32)
+        arcs = np.zeros((b, m), dtype=np.int32)
+        for i in range(b):
+            u, used = s, 0
+            visits[i, s] = 1
+            steps = 0
+            while u != t:
+                steps += 1
+                if steps > max_steps:
+                    raise BudgetExceeded(
+                        f"a sampled trip (edge-simple, {origin}->{destination}) exceeded limits.max_steps={max_steps} steps"
+                    )
+                a = draw(candidates(cache, u, t, used), rng)
+                used |= 1 << int(net.arc_section[a])
+                u = int(net.head[a])
+                visits[i, u] += 1
+                arcs[i, a] += 1
+            steps_total += steps
+        if deadline is not None and time.monotonic() > deadline:
+            raise BudgetExceeded(
+                f"monte-carlo loads (edge-simple, {origin}->{destination}) ran past limits.loads_seconds; "
+                "lower loads.samples"
+            )
+        acc.add(visits, arcs)
+        done += b
+    xi, xi_se, vis, vis_se, trav, trav_se = acc.result()
+    xi[s] = xi[t] = 1.0
+    xi_se[s] = xi_se[t] = 0.0
+    return ODLoads(
+        origin=origin, destination=destination, share=share, rule="edge-simple", method="monte-carlo",
+        node_xi=xi, node_visits=vis, arc_traversals=trav, trips_enumerated=int(samples),
+        states=int(steps_total), bound=None, node_xi_se=xi_se, node_visits_se=vis_se,
+        arc_traversals_se=trav_se,
+    )
