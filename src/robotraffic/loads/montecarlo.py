@@ -64,6 +64,31 @@ class _Acc:
         arcs, arcs_se = mean_se(self.arc, self.arc2)
         return xi, xi_se, visits, visits_se, arcs, arcs_se
 
+    def to_loads(self, origin: str, destination: str, s: int, t: int, *, share: float, rule: str,
+                 steps: int) -> ODLoads:
+        """The estimates as ODLoads; origin and destination are visited by definition (ξ = 1, se 0)."""
+        xi, xi_se, vis, vis_se, trav, trav_se = self.result()
+        xi[s] = xi[t] = 1.0
+        xi_se[s] = xi_se[t] = 0.0
+        return ODLoads(
+            origin=origin, destination=destination, share=share, rule=rule, method="monte-carlo",
+            node_xi=xi, node_visits=vis, arc_traversals=trav, trips_enumerated=int(self.trips),
+            states=int(steps), bound=None, node_xi_se=xi_se, node_visits_se=vis_se,
+            arc_traversals_se=trav_se,
+        )
+
+
+def _too_long(rule: str, origin: str, destination: str, max_steps: int) -> BudgetExceeded:
+    return BudgetExceeded(
+        f"a sampled trip ({rule}, {origin}->{destination}) exceeded limits.max_steps={max_steps} steps"
+    )
+
+
+def _too_slow(rule: str, origin: str, destination: str) -> BudgetExceeded:
+    return BudgetExceeded(
+        f"monte-carlo loads ({rule}, {origin}->{destination}) ran past limits.loads_seconds; lower loads.samples"
+    )
+
 
 def _pick(par: np.ndarray, p: np.ndarray, u: np.ndarray, n_groups: int) -> np.ndarray:
     """Index (into par/p, sorted by par) of the child drawn for each group with uniform u."""
@@ -150,14 +175,9 @@ def monte_carlo_loads(
         while len(alive):
             steps += 1
             if steps > max_steps:
-                raise BudgetExceeded(
-                    f"a sampled trip ({rule}, {origin}->{destination}) exceeded limits.max_steps={max_steps} steps"
-                )
+                raise _too_long(rule, origin, destination, max_steps)
             if deadline is not None and time.monotonic() > deadline:
-                raise BudgetExceeded(
-                    f"monte-carlo loads ({rule}, {origin}->{destination}) ran past limits.loads_seconds; "
-                    "lower loads.samples"
-                )
+                raise _too_slow(rule, origin, destination)
             u = rng.random(len(alive))
             if step_fn is None:
                 chosen_arc = _simple_step(ra, node[alive], masks[alive], u)
@@ -175,15 +195,7 @@ def monte_carlo_loads(
             alive = alive[x != t]
         acc.add(visits, arcs)
         done_trips += b
-    xi, xi_se, vis, vis_se, trav, trav_se = acc.result()
-    xi[s] = xi[t] = 1.0
-    xi_se[s] = xi_se[t] = 0.0
-    return ODLoads(
-        origin=origin, destination=destination, share=share, rule=rule, method="monte-carlo",
-        node_xi=xi, node_visits=vis, arc_traversals=trav, trips_enumerated=int(samples),
-        states=int(steps_total), bound=None, node_xi_se=xi_se, node_visits_se=vis_se,
-        arc_traversals_se=trav_se,
-    )
+    return acc.to_loads(origin, destination, s, t, share=share, rule=rule, steps=steps_total)
 
 
 def _simple_step(ra, nodes: np.ndarray, masks: np.ndarray, u: np.ndarray) -> np.ndarray:
@@ -229,9 +241,7 @@ def _edge_simple_per_trip(net: RoadNetwork, origin: str, destination: str, *, sa
             while u != t:
                 steps += 1
                 if steps > max_steps:
-                    raise BudgetExceeded(
-                        f"a sampled trip (edge-simple, {origin}->{destination}) exceeded limits.max_steps={max_steps} steps"
-                    )
+                    raise _too_long("edge-simple", origin, destination, max_steps)
                 a = draw(candidates(cache, u, t, used), rng)
                 used |= 1 << int(net.arc_section[a])
                 u = int(net.head[a])
@@ -239,18 +249,7 @@ def _edge_simple_per_trip(net: RoadNetwork, origin: str, destination: str, *, sa
                 arcs[i, a] += 1
             steps_total += steps
         if deadline is not None and time.monotonic() > deadline:
-            raise BudgetExceeded(
-                f"monte-carlo loads (edge-simple, {origin}->{destination}) ran past limits.loads_seconds; "
-                "lower loads.samples"
-            )
+            raise _too_slow("edge-simple", origin, destination)
         acc.add(visits, arcs)
         done += b
-    xi, xi_se, vis, vis_se, trav, trav_se = acc.result()
-    xi[s] = xi[t] = 1.0
-    xi_se[s] = xi_se[t] = 0.0
-    return ODLoads(
-        origin=origin, destination=destination, share=share, rule="edge-simple", method="monte-carlo",
-        node_xi=xi, node_visits=vis, arc_traversals=trav, trips_enumerated=int(samples),
-        states=int(steps_total), bound=None, node_xi_se=xi_se, node_visits_se=vis_se,
-        arc_traversals_se=trav_se,
-    )
+    return acc.to_loads(origin, destination, s, t, share=share, rule="edge-simple", steps=steps_total)
