@@ -202,7 +202,8 @@ def test_every_budget_names_its_setting(tmp_path, capsys, extra, section, settin
     assert not (tmp_path / "o").exists()
 
 
-def test_invariants_on_a_congested_warehouse():
+@pytest.mark.parametrize("control", ["hold-and-wait", "avoid-deadlocks"])
+def test_invariants_on_a_congested_warehouse(control):
     d = grid_document(6, 6, spacing=6.0, docks=[(0, 0), (0, 5), (5, 0), (5, 5), (2, 0), (3, 5)],
                       demand=[((0, 0), (5, 5), 1), ((5, 5), (0, 0), 1), ((0, 5), (5, 0), 1), ((5, 0), (0, 5), 1),
                               ((2, 0), (3, 5), 1), ((3, 5), (2, 0), 1)])
@@ -210,7 +211,7 @@ def test_invariants_on_a_congested_warehouse():
         if i % 4 == 0:
             e["single_lane"] = True
     d["simulation"] = {"mode": "fleet", "duration": 4000.0, "fleet": {"robots": 24, "backlog": True}, "dwell": 2,
-                       "routing": "shortest-unless-occupied"}
+                       "routing": "shortest-unless-occupied", "traffic_control": control}
     sc = parse_scenario(d)
     net = RoadNetwork(sc)
     sim = FleetSimulation(sc, net)
@@ -239,6 +240,11 @@ def test_invariants_on_a_congested_warehouse():
     arrived = sum(1 for t in res.trips if t[7] is not None)
     stuck = sum(1 for t in res.trips if t[7] is None)
     assert arrived + stuck == started  # every trip arrives or is listed as under way / stuck
-    assert steps > 5000 and len(res.deadlocks) > 0  # it was congested
-    if res.halted:
-        assert stuck > 0
+    assert steps > 5000
+    if control == "hold-and-wait":
+        assert len(res.deadlocks) > 0  # it was congested
+        if res.halted:
+            assert stuck > 0 and res.halt_reason in ("deadlock", "gridlock")
+    else:  # inside the guarantee (every dock unlimited): no circular wait ever, the fleet keeps moving
+        assert not res.deadlocks and not res.halted and res.stuck_robots == 0
+        assert any(t.arrive is not None and t.arrive > 3600 for t in res.trips)

@@ -91,7 +91,8 @@ RING = doc(
         {"from": "d0", "to": "c0"}, {"from": "d1", "to": "c1"}, {"from": "d2", "to": "c2"}, {"from": "d3", "to": "c3"},
     ],
     demand=[{"from": f"d{i}", "to": f"d{(i + 3) % 4}"} for i in range(4)],
-    simulation={"mode": "open", "duration": 5000, "arrival_rate": 2.0, "crossing_time": 2.0},
+    simulation={"mode": "open", "duration": 5000, "arrival_rate": 2.0, "crossing_time": 2.0,
+                "traffic_control": "hold-and-wait"},
 )
 
 
@@ -99,7 +100,8 @@ def test_ring_deadlock_is_detected_and_ends_the_run_cleanly(tmp_path, capsys):
     sc = parse_scenario(RING)
     res = simulate(sc)[0]
     assert res.halted and len(res.deadlocks) == 1
-    time_, rep, robots, resources, resolution = res.deadlocks[0]
+    time_, rep, kind, robots, resources, resolution = res.deadlocks[0]
+    assert kind == "deadlock" and res.halt_reason == "deadlock"
     assert resolution.startswith("unresolved") and time_ < 5000, res.deadlocks
     assert len(robots.split()) >= 4 and "c0-c1" in resources
     # the command still writes the report, warns, and exits 0
@@ -109,7 +111,7 @@ def test_ring_deadlock_is_detected_and_ends_the_run_cleanly(tmp_path, capsys):
     err = capsys.readouterr().err
     assert code == 0 and "deadlock" in err
     rows = (tmp_path / "r" / "deadlocks.csv").read_text().splitlines()
-    assert rows[0] == "time,replication,robots,resources,resolution" and len(rows) == 2
+    assert rows[0] == "time,replication,kind,robots,resources,resolution" and len(rows) == 2
     trips = (tmp_path / "r" / "trips.csv").read_text().splitlines()
     assert any(line.split(",")[7] == "" for line in trips[1:])  # stuck trips are listed without arrival
 
@@ -121,7 +123,8 @@ HEAD_ON = doc(
         {"from": "q", "to": "B"}, {"from": "p", "to": "r"}, {"from": "r", "to": "q"},
     ],
     demand=[{"from": "A", "to": "B"}, {"from": "B", "to": "A"}],
-    simulation={"mode": "open", "duration": 20_000, "arrival_rate": 0.03, "routing": "shortest"},
+    simulation={"mode": "open", "duration": 20_000, "arrival_rate": 0.03, "routing": "shortest",
+                "traffic_control": "hold-and-wait"},
 )
 
 
@@ -136,9 +139,9 @@ def test_head_on_meeting_on_a_single_lane_section_is_resolved():
         bad = sim.check_invariants()
         assert not bad, (sim.env.now, bad)
     assert not sim.result.halted
-    resolved = [d for d in sim.result.deadlocks if d[4].startswith("rerouted")]
+    resolved = [d for d in sim.result.deadlocks if d.resolution.startswith("rerouted")]
     assert resolved, "expected at least one head-on meeting"
-    assert all("p-q" in d[3] for d in resolved)
+    assert all("p-q" in d.resources for d in resolved)
 
 
 def test_capacity_is_never_exceeded_under_congestion():

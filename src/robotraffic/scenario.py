@@ -168,6 +168,19 @@ class SimulationConfig(_Model):
     crossing_time: NonNegFinite = 1.0
     dwell: NonNegFinite = 10.0
     routing: Literal["shortest-unless-occupied", "statistical", "shortest"] = "shortest-unless-occupied"
+    traffic_control: Literal["avoid-deadlocks", "hold-and-wait"] = Field(
+        default="avoid-deadlocks",
+        description="avoid-deadlocks: a robot enters a place only if it can still reach a place that never blocks "
+        "(no circular wait can form); hold-and-wait: enter whenever there is room, deadlocks are detected and resolved",
+    )
+    stall_timeout: PosFinite = Field(
+        default=600.0, description="seconds without any move of a set of robots waiting on each other => gridlock"
+    )
+    on_gridlock: Literal["halt", "clear"] = Field(
+        default="halt",
+        description="halt: end the replication cleanly at a gridlock (or an unresolvable deadlock); "
+        "clear: an operator moves one robot to the nearest free place (counted)",
+    )
     replications: Annotated[int, Field(ge=1)] = 1
 
     @model_validator(mode="after")

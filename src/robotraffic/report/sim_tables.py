@@ -8,14 +8,13 @@ from pathlib import Path
 import numpy as np
 
 from ..network import RoadNetwork
-from ..sim.engine import TRIP_COLUMNS, SimResult
+from ..sim.records import DEADLOCK_COLUMNS, TRIP_COLUMNS, SimResult
 from ..validation import VALIDATION_COLUMNS, Validation
 from .csvio import write_csv
 
 __all__ = ["write_sim_csvs", "pooled_occupancy", "sim_markdown", "OCCUPANCY_COLUMNS", "DEADLOCK_COLUMNS"]
 
 OCCUPANCY_COLUMNS = ["element_type", "element", "busy_fraction", "throughput_per_hour", "mean_wait"]
-DEADLOCK_COLUMNS = ["time", "replication", "robots", "resources", "resolution"]
 
 
 def _trip_rows(net: RoadNetwork, results: list[SimResult]):

@@ -1,4 +1,4 @@
-"""Multi-robot discrete-event simulation (SimPy): trips, capacities, routing, deadlocks."""
+"""Multi-robot discrete-event simulation (SimPy): trips, capacities, routing, traffic control, deadlocks."""
 
 from __future__ import annotations
 
@@ -6,10 +6,15 @@ from collections.abc import Callable
 
 from ..network import RoadNetwork
 from ..scenario import Scenario
-from .engine import TRIP_COLUMNS, FleetSimulation, SimResult, simulation_seeds
+from .control import CONTROLS
+from .engine import FleetSimulation, simulation_seeds
+from .records import DEADLOCK_COLUMNS, TRIP_COLUMNS, DeadlockRecord, SimResult, TripRecord
 from .routing import POLICIES, SswCache
 
-__all__ = ["simulate", "run_replications", "FleetSimulation", "SimResult", "TRIP_COLUMNS", "POLICIES", "simulation_seeds"]
+__all__ = [
+    "simulate", "run_replications", "FleetSimulation", "SimResult", "TripRecord", "DeadlockRecord", "TRIP_COLUMNS",
+    "DEADLOCK_COLUMNS", "POLICIES", "CONTROLS", "simulation_seeds",
+]
 
 
 def simulate(

@@ -1,18 +1,18 @@
 """The fleet simulation: robots on capacity-limited road sections and crossings (SimPy).
 
 One hop of a robot (DESIGN §3): standing at node u (holding u's slot if u is
-capacity-limited), it chooses a road section by its routing policy and obtains a slot of
-that section direction (hold and wait: it keeps u until then), releases u, drives the
-section in length / min(speed, speed_limit) seconds, obtains the slot of the node at the
-far end (keeping the section until then), releases the section and, at a crossing, spends
-``crossing_time`` seconds passing it.
+capacity-limited), it asks the traffic control (:mod:`robotraffic.sim.control`) for a road
+section — the routing policy proposes, the control admits — and obtains a slot of that
+section direction (it keeps u until then), releases u, drives the section in
+length / min(speed, speed_limit) seconds, obtains the slot of the node at the far end once
+the control admits it (keeping the section until then), releases the section and, at a
+crossing, spends ``crossing_time`` seconds passing it.
 
-Deadlocks: whenever a robot starts waiting, the wait-for graph (waiting robot → holders of
-the slots it waits for) is searched from it. If no robot that is not itself waiting can be
-reached, none of them will ever move: a deadlock. It is recorded and resolved by re-routing
-a robot of the set that waits at a node and has another admissible section whose slot is
-free or held by a robot outside the set; if there is none the run ends cleanly (the report
-is still written). So a run never hangs.
+Every wait is checked for a circular wait and every run has a watchdog for stalled robots
+(:mod:`robotraffic.sim.deadlock`); what they find is recorded and resolved, cleared by an
+operator move, or ends the replication cleanly. A run never hangs and never freezes
+silently. This module holds the SimPy processes; records live in
+:mod:`robotraffic.sim.records`.
 """
 
 from __future__ import annotations
@@ -28,15 +28,13 @@ import simpy
 from ..errors import BudgetExceeded
 from ..network import RoadNetwork
 from ..scenario import Scenario
+from .control import make_control
+from .deadlock import _waits, blocked_set, operator_move, resolve, stalled_set
+from .records import CLEARED, RETRY, TRIP_COLUMNS, DeadlockRecord, Robot, SimResult, TripState
 from .resources import Slot
 from .routing import SswCache, candidates, make_policy, shortest
 
-__all__ = ["FleetSimulation", "SimResult", "simulation_seeds", "TRIP_COLUMNS"]
-
-TRIP_COLUMNS = [
-    "trip", "replication", "robot", "kind", "origin", "destination", "depart", "arrive", "length", "wait",
-    "reroutes", "path",
-]
+__all__ = ["FleetSimulation", "SimResult", "Robot", "simulation_seeds", "TRIP_COLUMNS"]
 
 # positions of the streams spawned from the scenario seed (0 is the loads' Monte Carlo)
 STREAM_REPLICATIONS = 1
@@ -50,54 +48,7 @@ def simulation_seeds(seed: int, replication: int) -> tuple[np.random.SeedSequenc
 
 
 class _Halt(Exception):
-    """An unresolvable deadlock ends the run."""
-
-
-class Robot:
-    __slots__ = (
-        "id", "token", "wait_since", "event", "waiting_on", "wait_ctx", "node", "reroutes", "idle", "task", "reset_used",
-    )
-
-    def __init__(self, rid: int, node: int):
-        self.id = rid
-        self.token = 0
-        self.wait_since = 0.0
-        self.event = None
-        self.waiting_on: list[Slot] | None = None
-        self.wait_ctx = None  # (u, t, used, cands) when waiting at a node for a section
-        self.node = node
-        self.reroutes = 0
-        self.reset_used = False
-        self.idle = True
-        self.task = None
-
-    def granted(self, slot: Slot, payload) -> None:
-        self.token += 1  # every other queue entry of this wait is now stale
-        self.waiting_on = None
-        self.wait_ctx = None
-        ev, self.event = self.event, None
-        ev.succeed(payload)
-
-    def __repr__(self) -> str:  # pragma: no cover
-        return f"Robot({self.id})"
-
-
-@dataclass
-class SimResult:
-    """Flat records of one replication."""
-
-    replication: int
-    trips: list[tuple] = field(default_factory=list)
-    occupancy: list[tuple] = field(default_factory=list)
-    deadlocks: list[tuple] = field(default_factory=list)
-    arrivals: list[tuple[float, int, int]] = field(default_factory=list)  # (time, origin, destination) of trips / tasks
-    empirical: dict[tuple[str, str], dict] = field(default_factory=dict)
-    hops: int = 0
-    halted: bool = False
-    end_time: float = 0.0
-    warnings: list[str] = field(default_factory=list)
-    position_errors: object = None  # localization.fleet.ErrorStats when the scenario has a robot
-    error_seconds: float = 0.0
+    """A deadlock or gridlock that is not to be cleared ends the replication."""
 
 
 class FleetSimulation:
@@ -159,16 +110,19 @@ class FleetSimulation:
         self.arc_prio = [net.sections[int(s)].priority for s in net.arc_section]
         self.is_crossing = [k == "crossing" for k in net.kind]
         self.approach: dict[tuple[int, int], list[float]] = {}  # (section, node) -> [entries, wait]
-        self.result = SimResult(replication=replication)
+        self.result = SimResult(replication=replication, warmup=self.cfg.warmup)
         self._trip_no = 0
-        self._active: dict[int, list] = {}
+        self._active: dict[int, TripState] = {}
         self._warm = self.cfg.warmup
         self._pairs = scenario.od_pairs()
         self._pair_p = np.array([p for _, _, p in self._pairs])
         self._robots: list[Robot] = []
+        self._open_robots: dict[int, Robot] = {}
+        self._arrivals_done = False
         self._tasks: deque[tuple[int, int]] = deque()  # waiting tasks, first come first served
         self._task_count = 0
         self._max_hops = scenario.limits.max_hops
+        self.control = make_control(self.cfg.traffic_control, self)
 
     # ------------------------------------------------------------------ slots
     def _arc_free(self, a: int) -> bool:
@@ -197,151 +151,232 @@ class FleetSimulation:
                 bad.append(f"{slot.name}: robots in both directions of a single-lane section")
         return bad
 
+    def place_name(self, robot: Robot) -> str:
+        """Where a robot is, in words: a node id, or the section direction it is on."""
+        if robot.arc >= 0:
+            return self.arc_slot[robot.arc].name
+        return self.net.node_ids[robot.node]
+
+    def take_off(self, robot: Robot) -> None:
+        """Remove a robot from every slot it holds (an operator lifts it out)."""
+        if robot.arc >= 0:
+            slot = self.arc_slot[robot.arc]
+            if robot in slot.holders:
+                slot.release(robot)
+            robot.arc = -1
+        ns = self.node_slot[robot.node]
+        if ns is not None and robot in ns.holders:
+            ns.release(robot)
+        pres = self.node_presence[robot.node]
+        if robot in pres.holders:
+            pres.release(robot)
+
+    def put_at(self, robot: Robot, node: int) -> None:
+        """Place a robot at a node (after :meth:`take_off`)."""
+        now = self.env.now
+        ns = self.node_slot[node]
+        if ns is not None:
+            ns._take(robot, -1, now)
+        self.node_presence[node]._take(robot, -1, now)
+        robot.node = node
+        robot.last_move = now
+
+    def robots(self) -> list[Robot]:
+        """The robots in the system now (fleet: all; open mode: those on a trip)."""
+        return self._robots if self._robots else list(self._open_robots.values())
+
     # ------------------------------------------------------------------ waiting and deadlocks
-    def _wait(self, robot: Robot, slots_payloads: list[tuple[Slot, int, int, object]], ctx):
+    def _wait(self, robot: Robot, queue: list, watch: list, ctx, since: float | None = None):
+        """Make the robot wait: queued on ``queue`` slots, woken by releases of ``watch`` slots."""
         ev = self.env.event()
         robot.event = ev
-        robot.wait_since = self.env.now
-        robot.waiting_on = [s for s, _, _, _ in slots_payloads]
+        robot.wait_since = self.env.now if since is None else since
+        robot.waiting_on = [s for s, _, _, _ in queue]
+        robot.watching = list(watch)
         robot.wait_ctx = ctx
-        for slot, direction, prio, payload in slots_payloads:
+        for slot, direction, prio, payload in queue:
             slot.enqueue(robot, direction, prio, robot.token, payload)
+        for slot in watch:
+            slot.watch(robot)
         self._check_deadlock(robot)
         return ev
 
     def _check_deadlock(self, start: Robot) -> None:
-        seen = {start}
-        stack = [start]
-        while stack:
-            q = stack.pop()
-            if q.waiting_on is None:
-                return  # someone who will move is reachable
-            for slot in q.waiting_on:
-                for h in slot.holders:
-                    if h not in seen:
-                        seen.add(h)
-                        stack.append(h)
-        members = sorted(seen, key=lambda r: r.id)
-        resources = sorted({s.name for r in members for s in r.waiting_on})
-        resolution = self._resolve(members, seen)
-        self.result.deadlocks.append(
-            (self.env.now, self.replication, " ".join(str(r.id) for r in members), " ".join(resources), resolution)
-        )
-        if resolution.startswith("unresolved"):
-            self.result.halted = True
-            raise _Halt(resolution)
+        """Search the wait-for graph from a robot that starts waiting; resolve what it finds."""
+        dead = blocked_set(start)
+        if dead is None:
+            return
+        members = sorted(dead, key=lambda r: r.id)
+        resources = " ".join(sorted({s.name for r in members for s in _waits(r)}))
+        robots = " ".join(str(r.id) for r in members)
+        text, requeued = resolve(self, members, dead)
+        if text.startswith("unresolved"):
+            self._stalled(members, "deadlock", resources, text)
+            return
+        self.result.deadlocks.append(DeadlockRecord(self.env.now, self.replication, "deadlock", robots, resources, text))
+        if requeued is not None:
+            self._check_deadlock(requeued)  # the wait a resolution creates is checked like any other
 
-    def _resolve(self, members: list[Robot], dead: set[Robot]) -> str:
-        """Re-route one robot of a deadlock; the text says how (or that nothing could move).
+    def _stalled(self, members: list[Robot], kind: str, resources: str, text: str, since: float | None = None) -> None:
+        """A set nothing resolves: clear it by an operator move or end the replication."""
+        now = self.env.now
+        res = self.result
+        robots = " ".join(str(r.id) for r in members)
+        if kind == "gridlock" and math.isnan(res.gridlock_time):
+            res.gridlock_time = since if since is not None else now
+        if self.cfg.on_gridlock == "clear":
+            how, moved = operator_move(self, members)
+            res.deadlocks.append(DeadlockRecord(now, self.replication, kind, robots, resources, f"{text}; {how}"))
+            if moved is not None:
+                return
+            text = f"{text}; {how}"
+        else:
+            res.deadlocks.append(DeadlockRecord(now, self.replication, kind, robots, resources, f"{text}; run ended"))
+        res.halted = True
+        res.halt_reason = kind
+        if kind == "gridlock" and math.isnan(res.gridlock_time):
+            res.gridlock_time = now
+        raise _Halt(f"{kind} of robots {robots}: {text}")
 
-        First choice: a robot waiting at a node takes another *admissible* section (the
-        trip's edge-simple restriction kept) whose slot is free or held by a robot outside
-        the deadlock. Otherwise a robot backs out through any section of its node with such
-        a slot (an operator's move: the trip then restarts its used set from that section).
-        Robots waiting at the end of a section for the node ahead cannot turn.
-        """
-        def usable(a: int) -> bool:
-            slot = self.arc_slot[a]
-            return slot.admits(self.arc_dir[a]) or any(h not in dead for h in slot.holders)
-
-        for restricted in (True, False):
-            for q in members:
-                if q.wait_ctx is None:
-                    continue
-                u, t, used, cands = q.wait_ctx
-                if restricted:
-                    options = [(d, a) for a, d in cands if usable(a)]
-                else:
-                    options = []
-                    for a, x, bit, w in self.cache.out[u]:
-                        if usable(a):
-                            d = w + self.cache.ssw(x, t, bit)
-                            if d < math.inf:
-                                options.append((d, a))
-                if not options:
-                    continue
-                _, a = min(options)
-                slot = self.arc_slot[a]
-                q.token += 1  # withdraws every queued request of q (they are now stale)
-                q.reroutes += 1
-                q.reset_used = not restricted
-                if slot.try_take(q, self.arc_dir[a]):
-                    q.granted(slot, a)
-                else:
-                    q.waiting_on = [slot]
-                    slot.enqueue(q, self.arc_dir[a], 0, q.token, a)
-                how = "rerouted" if restricted else "backed out"
-                sec = self.net.sections[int(self.net.arc_section[a])].id
-                return f"{how} robot {q.id} at {self.net.node_ids[u]} to {sec}"
-        return "unresolved: no robot of the deadlock can move to a free section; run ended"
+    def _watchdog(self):
+        """Every stall_timeout / 4 s: robots waiting that long on each other are a gridlock."""
+        env = self.env
+        timeout = self.cfg.stall_timeout
+        while True:
+            yield env.timeout(timeout / 4)
+            robots = self.robots()
+            if not self._active and self._arrivals_done:
+                return
+            stalled = stalled_set(robots, env.now, timeout)
+            if stalled:
+                members = sorted(stalled, key=lambda r: r.id)
+                since = max(r.last_move for r in members)
+                places = " ".join(sorted({self.place_name(r) for r in members}))
+                self._stalled(members, "gridlock", places,
+                              f"{len(members)} robots waiting on each other, none moved since t={since:.1f} s", since)
 
     # ------------------------------------------------------------------ driving
     def _drive(self, robot: Robot, s: int, t: int, kind: str):
-        """Generator: one trip from s to t. Records it when done (or leaves it active)."""
+        """Generator: one trip from s to t. Records it when done (or leaves it active).
+
+        Returns False if the robot cannot go on (no admissible section towards t), else True.
+        """
         env = self.env
         net = self.net
+        ctl = self.control
         self._trip_no += 1
-        trip_id = self._trip_no
-        depart = env.now
-        rec = [trip_id, self.replication, robot.id, kind, s, t, depart, None, 0.0, 0.0, 0, [s]]
-        self._active[trip_id] = rec
+        trip = TripState(self._trip_no, robot.id, kind, s, t, env.now)
+        self._active[trip.trip] = trip
+        robot.trip = trip
         robot.reroutes = 0
+        ctl.new_segment(robot)
         u = s
         used = 0
-        path = rec[11]
+        path = trip.path
         node_slot = self.node_slot
         presence = self.node_presence
         cache = self.cache
-        rng = self.rng_routing
-        wait = 0.0
-        length = 0.0
+        count_reroutes = self.policy.name == "shortest-unless-occupied"
         ns = node_slot[s]
         if ns is not None and robot not in ns.holders:
-            if not ns.try_take(robot):
-                t0 = env.now
-                yield self._wait(robot, [(ns, -1, 0, None)], None)
-                wait += env.now - t0
-        if robot not in presence[s].holders:
-            presence[s]._take(robot, -1, env.now)
+            t0 = env.now
+            while True:
+                ok, queue, watch = ctl.may_enter_origin(robot, s, t)
+                if ok:
+                    ns._take(robot, -1, t0)
+                    ctl.entered_node(robot, s)
+                    break
+                res = yield self._wait(robot, queue, watch, ("node", s), since=t0)
+                if res is RETRY:
+                    continue
+                if res is CLEARED:
+                    u = robot.node
+                    ns = node_slot[u]
+                    path.append(u)
+                break
+            trip.wait += env.now - t0
+            robot.last_move = env.now
+        if robot not in presence[u].holders:
+            presence[u]._take(robot, -1, env.now)
         while u != t:
             cands = candidates(cache, u, t, used)
-            arc, wait_arcs = self.policy.choose(cands, self._arc_free, rng)
-            if arc is not None:
-                self.arc_slot[arc]._take(robot, self.arc_dir[arc], env.now)
-                if self.policy.name == "shortest-unless-occupied" and arc != shortest(cands):
-                    robot.reroutes += 1
-            else:
-                t0 = env.now
-                arc = yield self._wait(
-                    robot, [(self.arc_slot[a], self.arc_dir[a], 0, a) for a in wait_arcs], (u, t, used, cands)
+            if not cands:
+                self.result.warnings.append(
+                    f"replication {self.replication}: robot {robot.id} at {net.node_ids[u]} has no section that leads "
+                    f"to {net.node_ids[t]}; it stopped there"
                 )
-                wait += env.now - t0
-                if robot.reset_used:  # backed out of a deadlock: the trip's used set restarts
-                    robot.reset_used = False
-                    used = 0
+                trip.reroutes = robot.reroutes
+                return False
+            arc = None
+            t0 = env.now
+            while True:
+                arc, queue, watch = ctl.choose_arc(robot, u, t, used, cands)
+                if arc is not None:
+                    self.arc_slot[arc]._take(robot, self.arc_dir[arc], t0)
+                    break
+                res = yield self._wait(robot, queue, watch, (u, t, used, cands), since=t0)
+                if res is RETRY:
+                    continue
+                if res is not CLEARED:
+                    arc = res  # granted; the slot was taken for it
+                    if robot.reset_used:  # backed out of a deadlock: the trip's used set restarts
+                        robot.reset_used = False
+                        used = 0
+                break
+            trip.wait += env.now - t0
+            if arc is None:  # an operator moved it: the trip goes on from there
+                u = robot.node
+                ns = node_slot[u]
+                used = 0
+                path.append(u)
+                ctl.new_segment(robot)
+                continue
+            if count_reroutes and arc != shortest(cands):
+                robot.reroutes += 1
+            trip.reroutes = robot.reroutes
+            ctl.entered_arc(robot, arc)
+            robot.arc = arc
             if ns is not None:
                 ns.release(robot)
             presence[u].release(robot)
-            t_start = env.now
+            robot.last_move = t_start = env.now
             yield env.timeout(self.travel[arc])
             if self.on_traverse is not None:
                 self.on_traverse(robot.id, arc, t_start, env.now)
             x = self.arc_head[arc]
             ns = node_slot[x]
-            if ns is not None and not ns.try_take(robot):
+            if ns is not None:
                 t0 = env.now
-                yield self._wait(robot, [(ns, -1, self.arc_prio[arc], None)], None)
+                cleared = False
+                while True:
+                    ok, queue, watch = ctl.may_enter_node(robot, x, arc)
+                    if ok:
+                        ns._take(robot, -1, t0)
+                        break
+                    res = yield self._wait(robot, queue, watch, ("node", x), since=t0)
+                    if res is RETRY:
+                        continue
+                    cleared = res is CLEARED
+                    break
                 w = env.now - t0
-                wait += w
+                trip.wait += w
+                if cleared:
+                    u = robot.node
+                    ns = node_slot[u]
+                    used = 0
+                    path.append(u)
+                    ctl.new_segment(robot)
+                    continue
+                ctl.entered_node(robot, x)
                 if t0 >= self._warm:
                     ap = self.approach.setdefault((int(net.arc_section[arc]), x), [0, 0.0])
                     ap[0] += 1
                     ap[1] += w
-            elif ns is not None and env.now >= self._warm:
-                ap = self.approach.setdefault((int(net.arc_section[arc]), x), [0, 0.0])
-                ap[0] += 1
             self.arc_slot[arc].release(robot)
+            robot.arc = -1
             presence[x]._take(robot, -1, env.now)
+            robot.last_move = env.now
+            robot.resolutions = 0
             self.result.hops += 1
             if self.result.hops > self._max_hops:
                 raise BudgetExceeded(
@@ -349,38 +384,38 @@ class FleetSimulation:
                     f"{self.replication}; shorten simulation.duration or raise the limit"
                 )
             used |= self.arc_bit[arc]
-            length += self.arc_len[arc]
+            trip.length += self.arc_len[arc]
             path.append(x)
             u = x
             robot.node = x
             if self.is_crossing[x] and self.cfg.crossing_time > 0:
                 yield env.timeout(self.cfg.crossing_time)
-        rec[7] = env.now
-        rec[8] = length
-        rec[9] = wait
-        rec[10] = robot.reroutes
-        del self._active[trip_id]
-        self._finish(rec, used)
+        del self._active[trip.trip]
+        robot.trip = None
+        self._finish(trip.record(self.replication, env.now))
+        return True
 
-    def _finish(self, rec: list, used: int) -> None:
-        self.result.trips.append(tuple(rec))
-        if rec[6] < self._warm:
+    def _finish(self, rec) -> None:
+        self.result.trips.append(rec)
+        if rec.depart < self._warm:
             return
-        key = (self.net.node_ids[rec[4]], self.net.node_ids[rec[5]])
+        net = self.net
+        key = (net.node_ids[rec.origin], net.node_ids[rec.destination])
         emp = self.result.empirical.get(key)
         if emp is None:
             emp = self.result.empirical[key] = {
-                "trips": 0, "nodes": np.zeros(self.net.n_nodes), "sections": np.zeros(self.net.n_sections),
+                "trips": 0, "nodes": np.zeros(net.n_nodes), "sections": np.zeros(net.n_sections),
             }
         emp["trips"] += 1
-        for v in set(rec[11]):
+        for v in set(rec.path):
             emp["nodes"][v] += 1
-        k = 0
-        while used:
-            if used & 1:
-                emp["sections"][k] += 1
-            used >>= 1
-            k += 1
+        secs = set()  # sections from the path driven (an operator move is no section)
+        for x, y in zip(rec.path, rec.path[1:]):
+            a = net.arc_of.get((x, y))
+            if a is not None:
+                secs.add(int(net.arc_section[a]))
+        for k in secs:
+            emp["sections"][k] += 1
 
     def _leave(self, robot: Robot, node: int) -> None:
         ns = self.node_slot[node]
@@ -391,8 +426,11 @@ class FleetSimulation:
 
     # ------------------------------------------------------------------ open mode
     def _open_trip(self, robot: Robot, s: int, t: int):
-        yield from self._drive(robot, s, t, "trip")
-        self._leave(robot, t)
+        self._open_robots[robot.id] = robot
+        arrived = yield from self._drive(robot, s, t, "trip")
+        if arrived:
+            self._leave(robot, t)
+            del self._open_robots[robot.id]
 
     def _draw_pair(self) -> tuple[int, int]:
         k = int(self.rng_arrivals.choice(len(self._pairs), p=self._pair_p))
@@ -408,8 +446,9 @@ class FleetSimulation:
             s, t = self._draw_pair()
             self.result.arrivals.append((env.now, s, t))
             n += 1
-            robot = Robot(n, s)
+            robot = Robot(n, s, env.now)
             env.process(self._open_trip(robot, s, t))
+        self._arrivals_done = True
 
     # ------------------------------------------------------------------ fleet mode
     def _fleet_setup(self, n_tasks: int | None) -> None:
@@ -433,6 +472,7 @@ class FleetSimulation:
 
     def _new_task(self) -> tuple[int, int] | None:
         if self._n_tasks is not None and self._task_count >= self._n_tasks:
+            self._arrivals_done = True
             return None
         self._task_count += 1
         task = self._draw_pair()
@@ -477,8 +517,10 @@ class FleetSimulation:
                 robot.idle = False
             s, t = robot.task
             if robot.node != s:
-                yield from self._drive(robot, robot.node, s, "empty")
-            yield from self._drive(robot, s, t, "loaded")
+                if not (yield from self._drive(robot, robot.node, s, "empty")):
+                    return
+            if not (yield from self._drive(robot, s, t, "loaded")):
+                return
             if self.cfg.dwell > 0:
                 yield env.timeout(self.cfg.dwell)
             robot.task = None
@@ -493,6 +535,7 @@ class FleetSimulation:
             self._fleet_setup(cfg.trips)
         if cfg.warmup > 0:
             self.env.process(self._warmup())
+        self.env.process(self._watchdog())
 
     def _warmup(self):
         yield self.env.timeout(self.cfg.warmup)
@@ -521,18 +564,27 @@ class FleetSimulation:
                     if progress is not None:
                         progress(self.env.now)
         except _Halt as exc:
-            self.result.warnings.append(f"replication {self.replication}: deadlock at t={self.env.now:.1f} s: {exc}")
+            self.result.warnings.append(
+                f"replication {self.replication}: halted by a {self.result.halt_reason} at t={self.env.now:.1f} s: {exc}"
+            )
         self._close()
         return self.result
 
     def _close(self) -> None:
         res = self.result
         res.end_time = self.env.now
-        for rec in sorted(self._active.values(), key=lambda r: r[0]):
-            rec = list(rec)
-            rec[10] = 0
-            res.trips.append(tuple(rec))
+        for trip in sorted(self._active.values(), key=lambda r: r.trip):
+            res.trips.append(trip.record(self.replication, None))  # with what it accrued
         self._active.clear()
+        res.stuck_robots = len(stalled_set(self.robots(), self.env.now, 0.0))
+        grid = [d for d in res.deadlocks if d.kind == "gridlock"]
+        if grid and not res.halted:
+            res.warnings.append(
+                f"replication {self.replication}: {len(grid)} gridlock(s) from t={res.gridlock_time:.1f} s, "
+                "cleared by operator moves"
+            )
+        if res.stuck_robots and not res.halted:
+            res.warnings.append(f"replication {self.replication}: {res.stuck_robots} robot(s) blocked at the end")
         span = max(self.env.now - self._warm, 1e-12)
         hours = span / 3600.0
         net = self.net

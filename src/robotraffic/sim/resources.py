@@ -12,6 +12,11 @@ admits a robot only while nobody is on it in the other direction.
 One robot may wait on several slots at once (the first that frees wins); its queue entries
 carry a token and stale ones are skipped.
 
+Traffic control hooks: a slot may have a ``gate`` — ``gate(robot, slot, direction, payload)``
+is asked before the head of the queue is served and may refuse (the robot then waits on
+something else, see :mod:`robotraffic.sim.control`) — and ``watchers``: robots that are not
+queued here but want to decide again whenever a robot leaves this slot.
+
 Statistics, from the warm-up on: time-integral of the number of holders, entries, and the
 total wait of the robots that entered.
 """
@@ -27,7 +32,7 @@ __all__ = ["Slot"]
 class Slot:
     __slots__ = (
         "name", "kind", "capacity", "holders", "direction", "queue", "seq", "env",
-        "busy", "last_t", "entries", "wait_total", "stats_from",
+        "busy", "last_t", "entries", "wait_total", "stats_from", "gate", "watchers", "index",
     )
 
     def __init__(self, env, name: str, kind: str, capacity: float):
@@ -44,6 +49,9 @@ class Slot:
         self.entries = 0
         self.wait_total = 0.0
         self.stats_from = 0.0
+        self.gate = None
+        self.watchers: list = []  # (robot, token)
+        self.index = -1
 
     # -- state
     def admits(self, direction: int) -> bool:
@@ -85,12 +93,22 @@ class Slot:
         self.seq += 1
         heapq.heappush(self.queue, (-priority, self.seq, robot, direction, token, payload))
 
+    def watch(self, robot) -> None:
+        """Wake ``robot`` (``robot.woken()``) the next time a robot leaves this slot."""
+        self.watchers.append((robot, robot.token))
+
     def release(self, robot) -> None:
         self._account()
         del self.holders[robot]
         if not self.holders:
             self.direction = -1
-        self.grant()
+        if self.queue:
+            self.grant()
+        if self.watchers:
+            watchers, self.watchers = self.watchers, []
+            for r, token in watchers:
+                if r.token == token:
+                    r.woken()
 
     def grant(self) -> None:
         """Serve queued robots in order while the head of the queue is admitted."""
@@ -103,6 +121,8 @@ class Slot:
             if not self.admits(direction):
                 break
             heapq.heappop(q)
+            if self.gate is not None and not self.gate(robot, self, direction, payload):
+                continue  # the traffic control refused: the robot now waits on what blocks it
             self._take(robot, direction, robot.wait_since)
             robot.granted(self, payload)
 

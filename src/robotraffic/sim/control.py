@@ -1,0 +1,401 @@
+"""Traffic control: which robot may enter which place, as objects with one hook each.
+
+The engine asks its control two questions: at a node, *which section may this robot take
+now* (:meth:`TrafficControl.choose_arc`), and on a section, *may it enter the node ahead
+now* (:meth:`TrafficControl.may_enter_node`). A refusal comes with what to wait for: slots
+to queue on (granted in queue order when they free) and slots to watch (a release there
+wakes the robot to decide again).
+
+``hold-and-wait`` (:class:`HoldAndWait`) admits whenever the place has room: the routing
+policy alone decides, deadlocks can form and are handled by :mod:`robotraffic.sim.deadlock`.
+
+``avoid-deadlocks`` (:class:`AvoidDeadlocks`) is a Banker's-style admission (Habermann 1969;
+Reveliotis's single-unit resource allocation systems), with the places that never block as
+the escape. Every robot has a *plan*: the sections its routing policy will take if nobody is
+in the way, up to the next node without a capacity limit (a *sink*: a robot there holds
+nothing anyone else needs), and the capacity-limited slots on it (section directions,
+crossings, capacity-limited docks). A state is **safe** when the robots can be ordered so
+that each, once the robots before it are gone, finds room in every slot of its plan. A move
+into a slot is admitted only if the state after it is safe; since the state before was safe,
+it suffices that the mover can escape along its plan once some robots that can themselves
+escape are gone — a depth-first search from the mover over the robots in its way
+(:meth:`AvoidDeadlocks.escapes`). Safe states have no circular wait, and in a safe state the
+first robot of the order can always make its next planned move, so the fleet never stops
+(docs/simulation.md gives the proof sketch and the layouts where it holds). The search is
+bounded (``budget`` robots); a search that runs out refuses, which keeps the guarantee.
+"""
+
+from __future__ import annotations
+
+import heapq
+import math
+from typing import TYPE_CHECKING
+
+from .routing import Candidate, candidates, draw, shortest
+
+if TYPE_CHECKING:  # pragma: no cover
+    from .engine import FleetSimulation
+    from .records import Robot
+    from .resources import Slot
+
+__all__ = ["TrafficControl", "HoldAndWait", "AvoidDeadlocks", "CONTROLS", "make_control"]
+
+Need = list  # [(slot, direction), ...]
+
+
+class TrafficControl:
+    """Admission of robots to places; one object per simulation.
+
+    ``choose_arc(robot, u, t, used, cands)`` returns ``(arc, None, None)`` to take ``arc``
+    now, or ``(None, queue, watch)``: ``queue`` a list of ``(slot, direction, priority,
+    payload)`` to queue on, ``watch`` a list of slots whose release should wake the robot.
+    ``may_enter_node(robot, x, arc)`` returns ``(True, None, None)`` or the same refusal.
+    ``entered_arc`` / ``entered_node`` are called after the robot took the slot.
+    """
+
+    name = "control"
+
+    def __init__(self, sim: FleetSimulation):
+        self.sim = sim
+
+    def choose_arc(self, robot: Robot, u: int, t: int, used: int, cands: list[Candidate]):
+        raise NotImplementedError
+
+    def may_enter_node(self, robot: Robot, x: int, arc: int):
+        raise NotImplementedError
+
+    def may_enter_origin(self, robot: Robot, s: int, t: int):
+        """A robot appearing at (or starting from outside) its origin's capacity-limited slot."""
+        raise NotImplementedError
+
+    def entered_arc(self, robot: Robot, arc: int) -> None:
+        pass
+
+    def entered_node(self, robot: Robot, x: int) -> None:
+        pass
+
+    def new_segment(self, robot: Robot) -> None:
+        """The robot's plan is void (a new trip, an operator move)."""
+
+
+class HoldAndWait(TrafficControl):
+    """Enter whenever there is room; the routing policy decides among the candidates."""
+
+    name = "hold-and-wait"
+
+    def may_enter_origin(self, robot, s, t):
+        ns = self.sim.node_slot[s]
+        if ns.is_free():
+            return True, None, None
+        return False, [(ns, -1, 0, None)], []
+
+    def choose_arc(self, robot, u, t, used, cands):
+        sim = self.sim
+        arc, wait_arcs = sim.policy.choose(cands, sim._arc_free, sim.rng_routing)
+        if arc is not None:
+            return arc, None, None
+        return None, [(sim.arc_slot[a], sim.arc_dir[a], 0, a) for a in wait_arcs], []
+
+    def may_enter_node(self, robot, x, arc):
+        ns = self.sim.node_slot[x]
+        if ns.is_free():
+            return True, None, None
+        return False, [(ns, -1, self.sim.arc_prio[arc], None)], []
+
+
+class AvoidDeadlocks(TrafficControl):
+    """Admit a move only into a safe state (see the module text)."""
+
+    name = "avoid-deadlocks"
+
+    def __init__(self, sim: FleetSimulation, budget: int = 64):
+        super().__init__(sim)
+        self.budget = budget
+        self.sink = [s is None for s in sim.node_slot]
+        self.open_mode = sim.cfg.mode == "open"
+        self._park: dict[int, Need] = {}
+        self.searches = 0
+        self.refusals = 0
+        for slot in sim._all_slots():
+            if slot.kind != "node" or math.isfinite(slot.capacity):
+                slot.gate = self._gate
+
+    # ---------------------------------------------------------------- plans
+    def _step(self, cands: list[Candidate]) -> int:
+        if self.sim.policy.name == "statistical":
+            return draw(cands, self.sim.rng_routing)
+        return shortest(cands)
+
+    def route_from(self, x: int, t: int, used: int, first: int | None = None) -> list[int]:
+        """Arcs the robot drives from x if unobstructed, up to the first sink or t.
+
+        ``first``: the first arc is given (a deviation); the rest follows the policy.
+        """
+        sim = self.sim
+        arcs: list[int] = []
+        v, u_set = x, used
+        while True:
+            if first is not None:
+                a, first = first, None
+            else:
+                cands = candidates(sim.cache, v, t, u_set)
+                if not cands:
+                    return arcs
+                a = self._step(cands)
+            arcs.append(a)
+            u_set |= sim.arc_bit[a]
+            v = sim.arc_head[a]
+            if v == t or self.sink[v] or len(arcs) > sim.net.n_arcs:
+                return arcs
+
+    def need_of(self, route: list[int]) -> Need:
+        sim = self.sim
+        out = []
+        for a in route:
+            out.append((sim.arc_slot[a], sim.arc_dir[a]))
+            ns = sim.node_slot[sim.arc_head[a]]
+            if ns is not None:
+                out.append((ns, -1))
+        return out
+
+    def park_need(self, x: int) -> Need:
+        """Slots of the shortest way from x to the nearest sink (a robot with no plan at a limited place)."""
+        need = self._park.get(x)
+        if need is None:
+            sim = self.sim
+            dist = {x: 0.0}
+            via: dict[int, int] = {}
+            heap = [(0.0, x)]
+            goal = None
+            while heap:
+                d, v = heapq.heappop(heap)
+                if d > dist.get(v, math.inf):
+                    continue
+                if v != x and self.sink[v]:
+                    goal = v
+                    break
+                for a, y, _bit, w in sim.cache.out[v]:
+                    if d + w < dist.get(y, math.inf):
+                        dist[y] = d + w
+                        via[y] = a
+                        heapq.heappush(heap, (d + w, y))
+            route: list[int] = []
+            if goal is not None:
+                v = goal
+                while v != x:
+                    a = via[v]
+                    route.append(a)
+                    v = int(sim.net.tail[a])
+                route.reverse()
+            need = self.need_of(route) if goal is not None else [(None, -1)]  # no sink reachable: never escapes
+            self._park[x] = need
+        return need
+
+    def _remaining(self, robot: Robot) -> tuple[Need, int]:
+        if robot.ni < len(robot.need):
+            return robot.need, robot.ni
+        if robot.trip is not None or self.sink[robot.node] or self.open_mode:
+            return [], 0  # mid-trip with the plan done: its next place is a sink (or it leaves)
+        return self.park_need(robot.node), 0
+
+    def new_segment(self, robot: Robot) -> None:
+        robot.route = []
+        robot.need = []
+        robot.ni = 0
+
+    def _ensure_plan(self, robot: Robot, u: int, t: int, used: int) -> None:
+        if robot.route and int(self.sim.net.tail[robot.route[0]]) == u:
+            return
+        robot.route = self.route_from(u, t, used)
+        robot.need = self.need_of(robot.route)
+        robot.ni = 0
+
+    # ---------------------------------------------------------------- safety
+    def escapes(self, mover: Robot, target: Slot, direction: int, need: Need, i0: int) -> tuple[bool, Slot | None]:
+        """Whether, with ``mover`` moved into ``target``, it can escape along ``need[i0:]``.
+
+        Returns (safe, first slot of its plan with no room now); the slot is what to watch
+        when refused.
+        """
+        blocked = None
+        for k in range(i0, len(need)):
+            s, d = need[k]
+            if s is None:
+                return False, None
+            h = s.holders
+            n = len(h) - (mover in h)
+            if n >= s.capacity or (d >= 0 and n > 0 and s.direction >= 0 and s.direction != d):
+                blocked = s
+                break
+        else:
+            return True, None
+        self.searches += 1
+        removed: set = set()
+        onstack = {mover}
+        budget = [self.budget]
+
+        def holders_in(s, me):
+            out = []
+            for h, hd in s.holders.items():
+                if h is me or h is mover or h in removed:
+                    continue
+                out.append((h, hd))
+            if s is target and me is not mover:
+                out.append((mover, direction))
+            return out
+
+        def escape(me, nd: Need, i: int) -> bool:
+            for k in range(i, len(nd)):
+                s, d = nd[k]
+                if s is None:
+                    return False
+                while True:
+                    hs = holders_in(s, me)
+                    conflict = [h for h, hd in hs if d >= 0 and hd >= 0 and hd != d]
+                    if len(hs) < s.capacity and not conflict:
+                        break
+                    h = conflict[0] if conflict else hs[0][0]
+                    if h in onstack or budget[0] <= 0:
+                        return False
+                    budget[0] -= 1
+                    onstack.add(h)
+                    hn, hi = self._remaining(h)
+                    ok = escape(h, hn, hi)
+                    onstack.discard(h)
+                    if not ok:
+                        return False
+                    removed.add(h)
+            return True
+
+        ok = escape(mover, need, i0)
+        return ok, blocked
+
+    # ---------------------------------------------------------------- hooks
+    def _try_arc(self, robot: Robot, a: int, u: int, t: int, used: int):
+        """(admitted, plan route, plan need, blocker) for taking arc a now (slot has room)."""
+        sim = self.sim
+        slot, d = sim.arc_slot[a], sim.arc_dir[a]
+        if robot.route and robot.route[0] == a and robot.ni < len(robot.need) and robot.need[robot.ni][0] is slot:
+            route, need, i = robot.route, robot.need, robot.ni
+        else:
+            route = self.route_from(u, t, used, first=a)
+            need, i = self.need_of(route), 0
+        ok, blocker = self.escapes(robot, slot, d, need, i + 1)
+        return ok, route, need, i, blocker
+
+    def choose_arc(self, robot, u, t, used, cands):
+        sim = self.sim
+        self._ensure_plan(robot, u, t, used)
+        if not robot.route:
+            return None, [], []
+        pref = robot.route[0]
+        queue, watch = [], []
+        slot = sim.arc_slot[pref]
+        if slot.is_free(sim.arc_dir[pref]):
+            ok, route, need, i, blocker = self._try_arc(robot, pref, u, t, used)
+            if ok:
+                return pref, None, None
+            self.refusals += 1
+            if blocker is not None:
+                watch.append(blocker)
+        else:
+            queue.append((slot, sim.arc_dir[pref], 0, pref))
+        if sim.policy.name != "shortest-unless-occupied":
+            return None, queue, watch
+        free = []
+        plans = {}
+        for a, dist in cands:
+            if a == pref:
+                continue
+            s = sim.arc_slot[a]
+            if s.is_free(sim.arc_dir[a]):
+                ok, route, need, i, blocker = self._try_arc(robot, a, u, t, used)
+                if ok:
+                    free.append((a, dist))
+                    plans[a] = (route, need)
+                elif blocker is not None:
+                    watch.append(blocker)
+            else:
+                queue.append((s, sim.arc_dir[a], 0, a))
+        if free:
+            a = draw(free, sim.rng_routing)
+            robot.route, robot.need = plans[a]
+            robot.ni = 0
+            return a, None, None
+        return None, queue, watch
+
+    def may_enter_origin(self, robot, s, t):
+        sim = self.sim
+        ns = sim.node_slot[s]
+        robot.route = self.route_from(s, t, 0)
+        robot.need = [(ns, -1), *self.need_of(robot.route)]
+        robot.ni = 0
+        if not ns.is_free():
+            return False, [(ns, -1, 0, None)], []
+        ok, blocker = self.escapes(robot, ns, -1, robot.need, 1)
+        if ok:
+            return True, None, None
+        self.refusals += 1
+        return False, [], [blocker] if blocker is not None else []
+
+    def may_enter_node(self, robot, x, arc):
+        sim = self.sim
+        ns = sim.node_slot[x]
+        need, i = robot.need, robot.ni
+        if not (i < len(need) and need[i][0] is ns):  # no plan through x (defensive): plan from here
+            need, i = [(ns, -1)], 0
+        if not ns.is_free():
+            return False, [(ns, -1, sim.arc_prio[arc], None)], []
+        ok, blocker = self.escapes(robot, ns, -1, need, i + 1)
+        if ok:
+            return True, None, None
+        self.refusals += 1
+        return False, [], [blocker] if blocker is not None else []
+
+    def _gate(self, robot: Robot, slot: Slot, direction: int, payload) -> bool:
+        """Asked by a slot before it grants ``robot``; a refusal makes the robot watch its blocker."""
+        ctx = robot.wait_ctx
+        if ctx is None:
+            return True
+        if slot.kind == "node":
+            need, i = robot.need, robot.ni
+            if not (i < len(need) and need[i][0] is slot):
+                need, i = [(slot, -1)], 0
+            ok, blocker = self.escapes(robot, slot, -1, need, i + 1)
+            if ok:
+                return True
+        else:
+            u, t, used, _cands = ctx
+            ok, route, need, i, blocker = self._try_arc(robot, payload, u, t, used)
+            if ok:
+                if route is not robot.route:
+                    robot.grant_plan = (route, need)
+                return True
+        self.refusals += 1
+        if blocker is not None:
+            blocker.watch(robot)
+            robot.watching.append(blocker)
+        return False
+
+    def entered_arc(self, robot, arc):
+        plan = robot.grant_plan
+        if plan is not None:
+            robot.route, robot.need = plan
+            robot.ni = 0
+            robot.grant_plan = None
+        if robot.route and robot.route[0] == arc:
+            robot.route = robot.route[1:]
+            robot.ni += 1
+        else:  # defensive: the plan did not start with this arc
+            robot.route, robot.need, robot.ni = [], [], 0
+
+    def entered_node(self, robot, x):
+        if robot.ni < len(robot.need) and robot.need[robot.ni][0] is self.sim.node_slot[x]:
+            robot.ni += 1
+
+
+CONTROLS: dict[str, type[TrafficControl]] = {c.name: c for c in (HoldAndWait, AvoidDeadlocks)}
+
+
+def make_control(name: str, sim: FleetSimulation) -> TrafficControl:
+    return CONTROLS[name](sim)

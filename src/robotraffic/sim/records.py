@@ -1,0 +1,204 @@
+"""Records of a fleet simulation: robots, trips, deadlocks and gridlocks, one replication's result.
+
+Trip and deadlock records are named tuples, so they read as ``trip.arrive`` and still
+unpack and sort like the flat rows of the CSVs (DESIGN §5).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from typing import NamedTuple
+
+__all__ = ["RETRY", "CLEARED", "Robot", "TripRecord", "DeadlockRecord", "SimResult", "TripState", "TRIP_COLUMNS", "DEADLOCK_COLUMNS"]
+
+TRIP_COLUMNS = [
+    "trip", "replication", "robot", "kind", "origin", "destination", "depart", "arrive", "length", "wait",
+    "reroutes", "path",
+]
+DEADLOCK_COLUMNS = ["time", "replication", "kind", "robots", "resources", "resolution"]
+
+
+class _Signal:
+    __slots__ = ("name",)
+
+    def __init__(self, name: str):
+        self.name = name
+
+    def __repr__(self) -> str:  # pragma: no cover
+        return self.name
+
+
+RETRY = _Signal("RETRY")  # a wait ended without a grant: decide again
+CLEARED = _Signal("CLEARED")  # an operator moved the robot out of a gridlock: continue from robot.node
+
+
+class TripRecord(NamedTuple):
+    """One trip. ``origin``, ``destination`` and ``path`` are node indices of the network.
+
+    ``arrive`` is None for a trip still under way at the end (its length, wait and re-routes
+    are what it accrued until then). ``length`` in metres, times in seconds.
+    """
+
+    trip: int
+    replication: int
+    robot: int
+    kind: str  # trip (open mode) | empty | loaded (fleet mode)
+    origin: int
+    destination: int
+    depart: float
+    arrive: float | None
+    length: float
+    wait: float
+    reroutes: int
+    path: tuple[int, ...]
+
+
+class DeadlockRecord(NamedTuple):
+    """A circular wait found when a robot started waiting (``kind="deadlock"``) or a set of
+    robots found stalled by the watchdog (``kind="gridlock"``); ``robots`` and ``resources``
+    are space-separated ids, ``resolution`` says what was done."""
+
+    time: float
+    replication: int
+    kind: str
+    robots: str
+    resources: str
+    resolution: str
+
+
+class TripState:
+    """A trip under way: what it has accrued so far (kept current after every hop and wait)."""
+
+    __slots__ = ("trip", "robot", "kind", "origin", "destination", "depart", "length", "wait", "reroutes", "path")
+
+    def __init__(self, trip: int, robot: int, kind: str, origin: int, destination: int, depart: float):
+        self.trip = trip
+        self.robot = robot
+        self.kind = kind
+        self.origin = origin
+        self.destination = destination
+        self.depart = depart
+        self.length = 0.0
+        self.wait = 0.0
+        self.reroutes = 0
+        self.path = [origin]
+
+    def record(self, replication: int, arrive: float | None) -> TripRecord:
+        return TripRecord(self.trip, replication, self.robot, self.kind, self.origin, self.destination, self.depart,
+                          arrive, self.length, self.wait, self.reroutes, tuple(self.path))
+
+
+class Robot:
+    """A robot of the simulation and its waiting state.
+
+    ``token`` increases whenever a wait ends; queue and watch entries carry the token they
+    were made with, so stale ones are skipped. ``route``/``need`` are the traffic control's
+    plan (avoid-deadlocks): the arcs the robot will drive if nobody blocks it, up to the next
+    place that never blocks, and the capacity-limited slots it must still enter on the way.
+    """
+
+    __slots__ = (
+        "id", "token", "wait_since", "event", "waiting_on", "watching", "wait_ctx", "node", "reroutes", "idle",
+        "task", "reset_used", "last_move", "route", "need", "ni", "grant_plan", "trip", "resolutions", "arc",
+    )
+
+    def __init__(self, rid: int, node: int, now: float = 0.0):
+        self.id = rid
+        self.token = 0
+        self.wait_since = 0.0
+        self.event = None
+        self.waiting_on: list | None = None  # slots queued on (None: not waiting)
+        self.watching: list = []  # slots whose release wakes this robot to decide again
+        self.wait_ctx = None
+        self.node = node
+        self.reroutes = 0
+        self.reset_used = False
+        self.idle = True
+        self.task = None
+        self.last_move = now
+        self.route: list[int] = []
+        self.need: list = []
+        self.ni = 0
+        self.grant_plan = None
+        self.trip: TripState | None = None
+        self.resolutions = 0
+        self.arc = -1  # the section direction it is on, -1 at a node
+
+    @property
+    def waiting(self) -> bool:
+        return self.waiting_on is not None
+
+    def granted(self, slot, payload) -> None:
+        """A slot it queued for was given to it: wake its process with ``payload``."""
+        self._end_wait(payload)  # every other queue entry of this wait is now stale
+
+    def woken(self) -> None:
+        """Something it watched changed: end the wait so that it decides again."""
+        self._end_wait(RETRY)
+
+    def _end_wait(self, payload) -> None:
+        self.token += 1
+        self.waiting_on = None
+        self.watching = []
+        self.wait_ctx = None
+        ev, self.event = self.event, None
+        if ev is not None:
+            ev.succeed(payload)
+
+    def __repr__(self) -> str:  # pragma: no cover
+        return f"Robot({self.id})"
+
+
+@dataclass
+class SimResult:
+    """Records of one replication.
+
+    ``halt_reason`` is ``""`` for a run that reached its end, else ``"deadlock"`` (a circular
+    wait nothing could resolve) or ``"gridlock"`` (robots stalled for ``stall_timeout``, with
+    ``on_gridlock: halt``); ``gridlock_time`` is when the first gridlock began (NaN if none).
+    ``stuck_robots``: robots waiting at the end that belong to a stalled set.
+    """
+
+    replication: int
+    trips: list[TripRecord] = field(default_factory=list)
+    occupancy: list[tuple] = field(default_factory=list)
+    deadlocks: list[DeadlockRecord] = field(default_factory=list)
+    arrivals: list[tuple[float, int, int]] = field(default_factory=list)  # (time, origin, destination) of trips / tasks
+    empirical: dict[tuple[str, str], dict] = field(default_factory=dict)
+    hops: int = 0
+    halted: bool = False
+    halt_reason: str = ""
+    gridlock_time: float = math.nan
+    stuck_robots: int = 0
+    end_time: float = 0.0
+    warmup: float = 0.0
+    warnings: list[str] = field(default_factory=list)
+    position_errors: object = None  # localization.fleet.ErrorStats when the scenario has a robot
+    error_seconds: float = 0.0
+
+    def completed(self) -> list[TripRecord]:
+        """Trips that arrived and departed at or after the warm-up."""
+        return [r for r in self.trips if r.arrive is not None and r.depart >= self.warmup]
+
+    @property
+    def trips_completed(self) -> int:
+        return len(self.completed())
+
+    @property
+    def tasks_served(self) -> int:
+        """Loaded trips (fleet mode) or trips (open mode: every trip is a task) completed after warm-up."""
+        return sum(1 for r in self.completed() if r.kind != "empty")
+
+    @property
+    def deadlocks_resolved(self) -> int:
+        return sum(1 for d in self.deadlocks if d.kind == "deadlock" and not d.resolution.startswith("unresolved"))
+
+    @property
+    def gridlocks(self) -> int:
+        return sum(1 for d in self.deadlocks if d.kind == "gridlock")
+
+    @property
+    def frozen(self) -> bool:
+        """Halted, or a gridlock seen: a replication whose figures need a caveat."""
+        return self.halted or self.gridlocks > 0
