@@ -1,7 +1,7 @@
 # A tiny 2 x 4 grid (10 m between crossings) that freezes the fleet simulation of today's
 # engine: three robots, a backlog of tasks between four docks, two of the docks take one
 # robot at a time and four sections are single-lane. With the seed below the robots stop
-# moving for good while the run is not halted (no traversal after the freeze time).
+# moving for good at t = 1206 s (283 section traversals) while the run is not halted.
 name: tiny-grid
 seed: 39
 network:
