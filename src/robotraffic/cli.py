@@ -102,7 +102,17 @@ def check(scenario: Annotated[Path, typer.Argument(help="scenario YAML file")]) 
     out.print(f"  loads: rule {sc.loads.rule}, method {sc.loads.method}")
     sim = sc.simulation
     stop = f"{sim.trips} trips" if sim.trips else f"{sim.effective_duration:g} s"
-    out.print(f"  simulation: {sim.mode} mode, {stop}, routing {sim.routing}")
+    out.print(f"  simulation: {sim.mode} mode, {stop}, routing {sim.routing}, traffic control {sim.traffic_control}")
+    if sim.traffic_control == "avoid-deadlocks":
+        from .sim.control import guarantee_problems
+
+        problems = guarantee_problems(sc)
+        if problems:
+            out.print("  [yellow]outside the avoid-deadlocks guarantee[/yellow] (docs/simulation.md): "
+                      + "; ".join(problems) + f"; the gridlock watchdog (stall_timeout {sim.stall_timeout:g} s, "
+                      f"on_gridlock {sim.on_gridlock}) stays the safety net")
+        else:
+            out.print("  traffic control: inside the avoid-deadlocks guarantee (no circular wait can form)")
     if sc.robot is not None:
         out.print(f"  robot: error model {sc.robot.error_model}, fix {sc.robot.fix}")
     if sc.localization is not None:

@@ -38,7 +38,7 @@ if TYPE_CHECKING:  # pragma: no cover
     from .records import Robot
     from .resources import Slot
 
-__all__ = ["TrafficControl", "HoldAndWait", "AvoidDeadlocks", "CONTROLS", "make_control"]
+__all__ = ["TrafficControl", "HoldAndWait", "AvoidDeadlocks", "CONTROLS", "make_control", "guarantee_problems"]
 
 Need = list  # [(slot, direction), ...]
 
@@ -54,9 +54,18 @@ class TrafficControl:
     """
 
     name = "control"
+    wants_candidates = True  # the engine computes the candidates at every node for choose_arc
 
     def __init__(self, sim: FleetSimulation):
         self.sim = sim
+
+    def plan_at(self, robot: Robot, u: int, t: int, used: int):
+        """Without ``wants_candidates``: something true while the robot has a way on (its plan)."""
+        raise NotImplementedError
+
+    def is_reroute(self, robot: Robot, arc: int, cands) -> bool:
+        """Whether taking ``arc`` left the shortest way (counted in ``reroutes``)."""
+        return arc != shortest(cands)
 
     def choose_arc(self, robot: Robot, u: int, t: int, used: int, cands: list[Candidate]):
         raise NotImplementedError
@@ -107,10 +116,12 @@ class AvoidDeadlocks(TrafficControl):
     """Admit a move only into a safe state (see the module text)."""
 
     name = "avoid-deadlocks"
+    wants_candidates = False  # the plan says where the robot goes; candidates only when it deviates
 
-    def __init__(self, sim: FleetSimulation, budget: int = 64):
+    def __init__(self, sim: FleetSimulation, budget: int = 256):
         super().__init__(sim)
         self.budget = budget
+        self.renumbers = 0
         self.sink = [s is None for s in sim.node_slot]
         self.open_mode = sim.cfg.mode == "open"
         self._park: dict[int, Need] = {}
@@ -198,77 +209,171 @@ class AvoidDeadlocks(TrafficControl):
             return [], 0  # mid-trip with the plan done: its next place is a sink (or it leaves)
         return self.park_need(robot.node), 0
 
-    def new_segment(self, robot: Robot) -> None:
-        robot.route = []
-        robot.need = []
+    @staticmethod
+    def _drop(s: Slot, robot: Robot) -> None:
+        k = s.needers.get(robot, 0)
+        if k <= 1:
+            s.needers.pop(robot, None)
+        else:
+            s.needers[robot] = k - 1
+
+    def _set_plan(self, robot: Robot, route: list[int], need: Need) -> None:
+        """Replace the robot's plan, keeping every slot's ``needers`` (plans that pass it) exact."""
+        old = robot.need
+        for k in range(robot.ni, len(old)):
+            if old[k][0] is not None:
+                self._drop(old[k][0], robot)
+        for s, _ in need:
+            if s is not None:
+                s.needers[robot] = s.needers.get(robot, 0) + 1
+        robot.route = route
+        robot.need = need
         robot.ni = 0
+
+    def _advance(self, robot: Robot) -> None:
+        s = robot.need[robot.ni][0]
+        if s is not None:
+            self._drop(s, robot)
+        robot.ni += 1
+
+    def new_segment(self, robot: Robot) -> None:
+        self._set_plan(robot, [], [])
 
     def _ensure_plan(self, robot: Robot, u: int, t: int, used: int) -> None:
         if robot.route and int(self.sim.net.tail[robot.route[0]]) == u:
             return
-        robot.route = self.route_from(u, t, used)
-        robot.need = self.need_of(robot.route)
-        robot.ni = 0
+        route = self.route_from(u, t, used)
+        self._set_plan(robot, route, self.need_of(route))
 
     # ---------------------------------------------------------------- safety
-    def escapes(self, mover: Robot, target: Slot, direction: int, need: Need, i0: int) -> tuple[bool, Slot | None]:
-        """Whether, with ``mover`` moved into ``target``, it can escape along ``need[i0:]``.
+    def _held(self, robot: Robot) -> list:
+        sim = self.sim
+        out = []
+        if robot.arc >= 0:
+            out.append(sim.arc_slot[robot.arc])
+        ns = sim.node_slot[robot.node]
+        if ns is not None and robot in ns.holders:
+            out.append(ns)
+        return out
 
-        Returns (safe, first slot of its plan with no room now); the slot is what to watch
-        when refused.
+    def _renumber(self) -> None:
+        for k, r in enumerate(sorted(self.sim.robots(), key=lambda q: q.rank)):
+            r.rank = float(k)
+        self.renumbers += 1
+
+    def escapes(self, mover: Robot, target: Slot, direction: int, need: Need, i0: int) -> tuple[bool, Slot | None]:
+        """Whether the state with ``mover`` moved into ``target`` (its plan then ``need[i0:]``) is safe.
+
+        Returns (safe, first slot of its plan held by another robot); that slot is what to
+        watch when refused.
+
+        The *escape graph* has an edge h → v when h holds a slot of v's plan (v can pass
+        only after h has gone). The state is safe when the graph is acyclic: removing robots
+        in a topological order, each finds its plan empty. Every robot keeps a ``rank``, a
+        topological order of the current graph. The move changes only the mover's edges:
+        it now follows the holders of its plan's slots (``lo``: their highest rank) and
+        precedes the robots whose plans pass ``target`` (``hi``: their lowest rank). If
+        lo < hi a rank between keeps the order; else the order is repaired locally as in
+        Pearce and Kelly's dynamic topological sort (2006), or a cycle is found: unsafe.
         """
+        lo = -math.inf
         blocked = None
         for k in range(i0, len(need)):
-            s, d = need[k]
+            s = need[k][0]
             if s is None:
                 return False, None
-            h = s.holders
-            n = len(h) - (mover in h)
-            if n >= s.capacity or (d >= 0 and n > 0 and s.direction >= 0 and s.direction != d):
-                blocked = s
-                break
-        else:
-            return True, None
+            hs = s.holders
+            if hs:
+                for h in hs:
+                    if h is not mover:
+                        if blocked is None:
+                            blocked = s
+                        if h.rank > lo:
+                            lo = h.rank
+        hi = math.inf
+        for w in target.needers:
+            if w is not mover and w.rank < hi:
+                hi = w.rank
+        if lo < hi:
+            if lo == -math.inf:
+                if hi != math.inf and mover.rank >= hi:
+                    mover.rank = hi - 1.0
+            elif hi == math.inf:
+                if mover.rank <= lo:
+                    mover.rank = lo + 1.0
+            elif not lo < mover.rank < hi:
+                mid = 0.5 * (lo + hi)
+                if not lo < mid < hi:
+                    self._renumber()
+                    return self.escapes(mover, target, direction, need, i0)
+                mover.rank = mid
+            return True, blocked
         self.searches += 1
-        removed: set = set()
-        onstack = {mover}
-        budget = [self.budget]
+        return self._repair(mover, target, need, i0, lo), blocked
 
-        def holders_in(s, me):
-            out = []
-            for h, hd in s.holders.items():
-                if h is me or h is mover or h in removed:
-                    continue
-                out.append((h, hd))
-            if s is target and me is not mover:
-                out.append((mover, direction))
-            return out
+    def _repair(self, mover: Robot, target: Slot, need: Need, i0: int, lo: float) -> bool:
+        """Repair the order: the robots the mover waits for (ranked from ``lower`` up) first,
+        then the mover, then the robots that wait for it (ranked up to ``lo``).
 
-        def escape(me, nd: Need, i: int) -> bool:
-            for k in range(i, len(nd)):
-                s, d = nd[k]
+        The back set always holds the mover's blocker ranked ``lo`` and the forward set the
+        robots of ``low``, so both are non-empty and the pooled ranks lie in [lower, lo].
+        """
+        low = [w for w in target.needers if w is not mover and w.rank <= lo]
+        lower = min(w.rank for w in low)
+        budget = self.budget
+        # forward: robots that (transitively) wait for the mover, ranked at most lo
+        fwd: set = set()
+        stack = list(low)
+        while stack:
+            v = stack.pop()
+            if v in fwd:
+                continue
+            fwd.add(v)
+            if len(fwd) > budget:
+                return False
+            for s in self._held(v):
+                for y in s.needers:
+                    if y is mover:
+                        return False  # the mover waits for a robot that waits for it
+                    if y not in fwd and y.rank <= lo:
+                        stack.append(y)
+        # backward: robots the mover (transitively) waits for, ranked at least `lower`
+        back: set = set()
+        stack = []
+        for k in range(i0, len(need)):
+            for h in need[k][0].holders:
+                if h is not mover and h.rank >= lower:
+                    stack.append(h)
+        while stack:
+            v = stack.pop()
+            if v in back:
+                continue
+            if v in fwd:
+                return False
+            back.add(v)
+            if len(back) > budget:
+                return False
+            for k in range(v.ni, len(v.need)):
+                s = v.need[k][0]
                 if s is None:
                     return False
-                while True:
-                    hs = holders_in(s, me)
-                    conflict = [h for h, hd in hs if d >= 0 and hd >= 0 and hd != d]
-                    if len(hs) < s.capacity and not conflict:
-                        break
-                    h = conflict[0] if conflict else hs[0][0]
-                    if h in onstack or budget[0] <= 0:
-                        return False
-                    budget[0] -= 1
-                    onstack.add(h)
-                    hn, hi = self._remaining(h)
-                    ok = escape(h, hn, hi)
-                    onstack.discard(h)
-                    if not ok:
-                        return False
-                    removed.add(h)
-            return True
-
-        ok = escape(mover, need, i0)
-        return ok, blocked
+                if s is target:
+                    return False  # v waits for the mover's new place, and the mover waits for v
+                for h in s.holders:
+                    if h is not v and h is not mover and h not in back and h.rank >= lower:
+                        stack.append(h)
+        # the pooled ranks of both sets, back ones first, then the mover between them and the forward ones
+        order = sorted(back, key=lambda r: r.rank) + sorted(fwd, key=lambda r: r.rank)
+        pool = sorted(r.rank for r in order)
+        nb = len(back)
+        x_rank = 0.5 * (pool[nb - 1] + pool[nb])
+        if not pool[nb - 1] < x_rank < pool[nb]:
+            self._renumber()
+            return self.escapes(mover, target, -1, need, i0)[0]
+        for r, value in zip(order, pool):
+            r.rank = value
+        mover.rank = x_rank
+        return True
 
     # ---------------------------------------------------------------- hooks
     def _try_arc(self, robot: Robot, a: int, u: int, t: int, used: int):
@@ -283,9 +388,17 @@ class AvoidDeadlocks(TrafficControl):
         ok, blocker = self.escapes(robot, slot, d, need, i + 1)
         return ok, route, need, i, blocker
 
+    def plan_at(self, robot, u, t, used):
+        self._ensure_plan(robot, u, t, used)
+        return robot.route
+
+    def is_reroute(self, robot, arc, cands) -> bool:
+        return robot.deviated
+
     def choose_arc(self, robot, u, t, used, cands):
         sim = self.sim
         self._ensure_plan(robot, u, t, used)
+        robot.deviated = False
         if not robot.route:
             return None, [], []
         pref = robot.route[0]
@@ -304,7 +417,7 @@ class AvoidDeadlocks(TrafficControl):
             return None, queue, watch
         free = []
         plans = {}
-        for a, dist in cands:
+        for a, dist in candidates(sim.cache, u, t, used):
             if a == pref:
                 continue
             s = sim.arc_slot[a]
@@ -319,17 +432,17 @@ class AvoidDeadlocks(TrafficControl):
                 queue.append((s, sim.arc_dir[a], 0, a))
         if free:
             a = draw(free, sim.rng_routing)
-            robot.route, robot.need = plans[a]
-            robot.ni = 0
+            self._set_plan(robot, *plans[a])
+            robot.deviated = True
             return a, None, None
         return None, queue, watch
 
     def may_enter_origin(self, robot, s, t):
         sim = self.sim
         ns = sim.node_slot[s]
-        robot.route = self.route_from(s, t, 0)
-        robot.need = [(ns, -1), *self.need_of(robot.route)]
-        robot.ni = 0
+        if not (robot.need and robot.ni == 0 and robot.need[0][0] is ns):
+            route = self.route_from(s, t, 0)
+            self._set_plan(robot, route, [(ns, -1), *self.need_of(route)])
         if not ns.is_free():
             return False, [(ns, -1, 0, None)], []
         ok, blocker = self.escapes(robot, ns, -1, robot.need, 1)
@@ -370,6 +483,7 @@ class AvoidDeadlocks(TrafficControl):
             if ok:
                 if route is not robot.route:
                     robot.grant_plan = (route, need)
+                    robot.deviated = True
                 return True
         self.refusals += 1
         if blocker is not None:
@@ -380,18 +494,17 @@ class AvoidDeadlocks(TrafficControl):
     def entered_arc(self, robot, arc):
         plan = robot.grant_plan
         if plan is not None:
-            robot.route, robot.need = plan
-            robot.ni = 0
+            self._set_plan(robot, *plan)
             robot.grant_plan = None
-        if robot.route and robot.route[0] == arc:
+        if robot.route and robot.route[0] == arc and robot.ni < len(robot.need):
             robot.route = robot.route[1:]
-            robot.ni += 1
+            self._advance(robot)
         else:  # defensive: the plan did not start with this arc
-            robot.route, robot.need, robot.ni = [], [], 0
+            self._set_plan(robot, [], [])
 
     def entered_node(self, robot, x):
         if robot.ni < len(robot.need) and robot.need[robot.ni][0] is self.sim.node_slot[x]:
-            robot.ni += 1
+            self._advance(robot)
 
 
 CONTROLS: dict[str, type[TrafficControl]] = {c.name: c for c in (HoldAndWait, AvoidDeadlocks)}
@@ -399,3 +512,34 @@ CONTROLS: dict[str, type[TrafficControl]] = {c.name: c for c in (HoldAndWait, Av
 
 def make_control(name: str, sim: FleetSimulation) -> TrafficControl:
     return CONTROLS[name](sim)
+
+
+def guarantee_problems(scenario) -> list[str]:
+    """Why a scenario's layout and fleet fall outside the avoid-deadlocks guarantee (empty: inside).
+
+    The guarantee (docs/simulation.md) needs every robot to be able to leave any place it
+    stops at without a plan: in fleet mode robots dwell and wait for tasks at docks and start
+    at their ``start`` places, so those must have no capacity limit. (Open mode: robots
+    appear only when admitted and leave at their destination, so capacity-limited docks are
+    fine.)
+    """
+    sim = scenario.simulation
+    if sim.mode != "fleet":
+        return []
+    nodes = {n.id: n for n in scenario.network.nodes}
+    used: dict[str, str] = {}
+    for a, b, _ in scenario.od_pairs():
+        used.setdefault(a, "a task origin")
+        used.setdefault(b, "a task destination")
+    if sim.fleet.start == "spread":
+        starts = [n.id for n in scenario.network.nodes if n.kind == "dock"][: sim.fleet.robots]
+    else:
+        starts = list(sim.fleet.start)[: sim.fleet.robots]
+    for x in starts:
+        used.setdefault(x, "a start place")
+    out = []
+    for nid, why in used.items():
+        cap = nodes[nid].effective_capacity
+        if cap is not None:
+            out.append(f"{why} {nid!r} has capacity {cap:g} (a robot dwelling or idle there can block)")
+    return sorted(out)

@@ -20,6 +20,7 @@ from collections.abc import Iterable
 from typing import TYPE_CHECKING
 
 from .records import CLEARED
+from .routing import candidates
 
 if TYPE_CHECKING:  # pragma: no cover
     from .engine import FleetSimulation
@@ -109,6 +110,8 @@ def resolve(sim: FleetSimulation, members: list[Robot], dead: set) -> tuple[str,
             if q.wait_ctx is None or len(q.wait_ctx) != 4 or q.resolutions >= MAX_FUTILE:
                 continue  # waits at the end of a section for the node ahead: cannot turn
             u, t, used, cands = q.wait_ctx
+            if not isinstance(cands, list):
+                cands = candidates(sim.cache, u, t, used)
             if restricted:
                 options = [(d, a) for a, d in cands if usable(a)]
             else:

@@ -32,7 +32,7 @@ from .control import make_control
 from .deadlock import _waits, blocked_set, operator_move, resolve, stalled_set
 from .records import CLEARED, RETRY, TRIP_COLUMNS, DeadlockRecord, Robot, SimResult, TripState
 from .resources import Slot
-from .routing import SswCache, candidates, make_policy, shortest
+from .routing import SswCache, candidates, make_policy
 
 __all__ = ["FleetSimulation", "SimResult", "Robot", "simulation_seeds", "TRIP_COLUMNS"]
 
@@ -299,7 +299,7 @@ class FleetSimulation:
         if robot not in presence[u].holders:
             presence[u]._take(robot, -1, env.now)
         while u != t:
-            cands = candidates(cache, u, t, used)
+            cands = candidates(cache, u, t, used) if ctl.wants_candidates else ctl.plan_at(robot, u, t, used)
             if not cands:
                 self.result.warnings.append(
                     f"replication {self.replication}: robot {robot.id} at {net.node_ids[u]} has no section that leads "
@@ -331,7 +331,7 @@ class FleetSimulation:
                 path.append(u)
                 ctl.new_segment(robot)
                 continue
-            if count_reroutes and arc != shortest(cands):
+            if count_reroutes and ctl.is_reroute(robot, arc, cands):
                 robot.reroutes += 1
             trip.reroutes = robot.reroutes
             ctl.entered_arc(robot, arc)

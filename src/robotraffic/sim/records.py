@@ -100,7 +100,7 @@ class Robot:
 
     __slots__ = (
         "id", "token", "wait_since", "event", "waiting_on", "watching", "wait_ctx", "node", "reroutes", "idle",
-        "task", "reset_used", "last_move", "route", "need", "ni", "grant_plan", "trip", "resolutions", "arc",
+        "task", "reset_used", "last_move", "route", "need", "ni", "grant_plan", "trip", "resolutions", "arc", "rank", "deviated",
     )
 
     def __init__(self, rid: int, node: int, now: float = 0.0):
@@ -124,6 +124,8 @@ class Robot:
         self.trip: TripState | None = None
         self.resolutions = 0
         self.arc = -1  # the section direction it is on, -1 at a node
+        self.deviated = False
+        self.rank = float(rid)  # position in the traffic control's escape order (avoid-deadlocks)
 
     @property
     def waiting(self) -> bool:

@@ -32,7 +32,7 @@ __all__ = ["Slot"]
 class Slot:
     __slots__ = (
         "name", "kind", "capacity", "holders", "direction", "queue", "seq", "env",
-        "busy", "last_t", "entries", "wait_total", "stats_from", "gate", "watchers", "index",
+        "busy", "last_t", "entries", "wait_total", "stats_from", "gate", "watchers", "index", "needers",
     )
 
     def __init__(self, env, name: str, kind: str, capacity: float):
@@ -52,6 +52,7 @@ class Slot:
         self.gate = None
         self.watchers: list = []  # (robot, token)
         self.index = -1
+        self.needers: dict = {}  # robot -> times its traffic-control plan still has to pass here
 
     # -- state
     def admits(self, direction: int) -> bool:

@@ -1,0 +1,241 @@
+"""Traffic control: freezes reproduced and now reported or avoided; gridlocks; the avoid-deadlocks guarantee.
+
+The layouts in tests/data froze silently with the engine before this module existed (robots
+stopped for good, ``halted`` stayed 0): tiny-grid at t = 1206 s, hall-small at t = 410 s, and
+the 20 x 20 hall with 180 robots (seed 9) at t = 2659 s.
+"""
+
+from __future__ import annotations
+
+import copy
+import math
+from pathlib import Path
+
+import pytest
+import yaml
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+from robotraffic.cli import main
+from robotraffic.generators import hall_document
+from robotraffic.network import RoadNetwork
+from robotraffic.scenario import parse_scenario
+from robotraffic.sim import FleetSimulation, simulate
+from robotraffic.sim.control import guarantee_problems
+from robotraffic.sim.deadlock import blocked_set, stalled_set
+
+DATA = Path(__file__).parent / "data"
+
+
+def _doc(name: str, **sim) -> dict:
+    d = yaml.safe_load((DATA / name).read_text())
+    d["simulation"].update(sim)
+    return d
+
+
+def _run(d: dict):
+    sc = parse_scenario(d)
+    sim = FleetSimulation(sc, RoadNetwork(sc))
+    return sim, sim.run()
+
+
+def _keeps_moving(res, end: float) -> bool:
+    """Trips arrive in the last tenth of the run."""
+    return any(t.arrive is not None and t.arrive >= 0.9 * end for t in res.trips)
+
+
+def _no_unreported_wait_cycle(sim, res) -> None:
+    """At the end, a robot in a circular wait (or a stalled set) exists only in a halted run that says so."""
+    blocked = [r for r in sim.robots() if r.waiting_on is not None and blocked_set(r) is not None]
+    if blocked or res.stuck_robots:
+        assert res.halted and res.halt_reason in ("deadlock", "gridlock"), (blocked, res.deadlocks[-3:])
+        last = res.deadlocks[-1]
+        assert last.resolution.endswith("run ended") or "unresolved" in last.resolution
+        listed = set(last.robots.split())  # the robots named are the ones that stopped (others queue behind them)
+        assert listed <= {str(r.id) for r in blocked}
+
+
+@pytest.mark.parametrize("name", ["tiny-grid.yaml", "hall-small.yaml"])
+def test_hold_and_wait_freezes_are_now_reported_or_resolved(name):
+    d = _doc(name, traffic_control="hold-and-wait")
+    end = d["simulation"]["duration"]
+    sim, res = _run(d)
+    _no_unreported_wait_cycle(sim, res)
+    if res.halted:  # reported, with the time, robots and places, as the run's first warning
+        assert res.halt_reason in ("deadlock", "gridlock")
+        assert res.warnings and "halted by a" in res.warnings[0]
+        last = res.deadlocks[-1]
+        assert last.robots and last.resources and last.time == res.end_time
+        if res.halt_reason == "gridlock":
+            assert res.end_time - res.gridlock_time <= 1.25 * sim.cfg.stall_timeout + 1e-9
+    else:
+        assert _keeps_moving(res, end)
+
+
+@pytest.mark.parametrize("name", ["tiny-grid.yaml", "hall-small.yaml"])
+def test_on_gridlock_clear_keeps_the_fleet_moving(name):
+    d = _doc(name, traffic_control="hold-and-wait", on_gridlock="clear")
+    end = d["simulation"]["duration"]
+    sim, res = _run(d)
+    assert not res.halted and res.end_time == end
+    assert _keeps_moving(res, end)
+    cleared = [x for x in res.deadlocks if "moved by the operator" in x.resolution]
+    halted_doc = _doc(name, traffic_control="hold-and-wait")
+    if _run(halted_doc)[1].halted:  # what halted the plain run was cleared here, and counted
+        assert cleared
+
+
+@pytest.mark.parametrize("name", ["tiny-grid.yaml", "hall-small.yaml"])
+def test_avoid_deadlocks_runs_the_frozen_layouts_to_the_end(name):
+    d = _doc(name, traffic_control="avoid-deadlocks")
+    end = d["simulation"]["duration"]
+    sim, res = _run(d)
+    assert not res.halted and not res.deadlocks and res.stuck_robots == 0
+    assert _keeps_moving(res, end)
+    hw = _run(_doc(name, traffic_control="hold-and-wait", on_gridlock="clear"))[1]
+    assert res.tasks_served >= hw.tasks_served  # avoiding beats detecting and clearing
+
+
+def test_large_hall_with_spur_docks():
+    """The 20 x 20 hall that froze at t = 2659 s with 180 robots under the old engine."""
+    for control in ("hold-and-wait", "avoid-deadlocks"):
+        d = hall_document(20, 20, robots=180, duration=3000.0, seed=9)
+        d["simulation"]["traffic_control"] = control
+        sim, res = _run(d)
+        _no_unreported_wait_cycle(sim, res)
+        if control == "avoid-deadlocks":
+            assert not res.halted and not res.deadlocks and res.stuck_robots == 0
+            assert _keeps_moving(res, 3000.0)
+        elif not res.halted:
+            assert _keeps_moving(res, 3000.0)
+
+
+def test_watchdog_finds_a_stall_that_no_wait_check_sees(monkeypatch):
+    """A slot that never serves its queue (a lost wake-up, made by hand) leaves robots stalled: a gridlock."""
+    from robotraffic.sim.resources import Slot
+
+    grant = Slot.grant
+
+    def broken(self):
+        if self.name != "r0c1":
+            grant(self)
+
+    monkeypatch.setattr(Slot, "grant", broken)
+    monkeypatch.setattr(FleetSimulation, "_check_deadlock", lambda self, robot: None)  # only the watchdog looks
+    d = _doc("tiny-grid.yaml", traffic_control="hold-and-wait", stall_timeout=100.0, duration=5000.0)
+    sim, res = _run(d)
+    grid = [x for x in res.deadlocks if x.kind == "gridlock"]
+    assert res.halted and res.halt_reason == "gridlock" and len(grid) == 1
+    g = grid[0]
+    # recorded within one check period (stall_timeout / 4) after the set had stood still stall_timeout seconds
+    assert res.gridlock_time + 100.0 <= g.time <= res.gridlock_time + 125.0 + 1e-9
+    stuck = [r for r in sim.robots() if str(r.id) in g.robots.split()]
+    assert stuck and all(r.last_move <= res.gridlock_time for r in stuck)
+    assert "r0c1" in g.resources or any(w.name == "r0c1" for r in stuck for w in r.waiting_on)
+
+
+def test_stalled_set_keeps_partial_stalls_and_drops_robots_waiting_on_movers():
+    class R:
+        def __init__(self, rid, last):
+            self.id, self.last_move, self.waiting_on, self.watching = rid, last, None, []
+
+    class S:
+        def __init__(self, holders):
+            self.holders = dict.fromkeys(holders, -1)
+
+    a, b, c, mover, d = R(1, 0.0), R(2, 0.0), R(3, 0.0), R(4, 0.0), R(5, 0.0)
+    a.waiting_on = [S([b])]
+    b.waiting_on = [S([a])]  # a and b wait on each other: stalled
+    c.waiting_on = [S([mover])]  # c waits on a robot that drives: not stalled
+    d.waiting_on = [S([a])]  # d waits on the stalled set: stalled too
+    assert stalled_set([a, b, c, mover, d], now=1000.0, timeout=600.0) == {a, b, d}
+    assert stalled_set([a, b, c, mover, d], now=500.0, timeout=600.0) == set()
+
+
+def test_trips_that_never_arrive_keep_what_they_accrued():
+    d = _doc("hall-small.yaml", traffic_control="hold-and-wait")
+    sim, res = _run(d)
+    assert res.halted
+    open_trips = [t for t in res.trips if t.arrive is None]
+    assert open_trips
+    for t in open_trips:  # length is the sum of the sections driven, as for arrived trips
+        net = sim.net
+        drove = sum(float(net.length[net.arc_of[(x, y)]]) for x, y in zip(t.path, t.path[1:]))
+        assert t.length == pytest.approx(drove)
+    assert any(t.length > 0 for t in open_trips) and any(t.wait > 0 for t in open_trips)
+
+
+def test_check_says_when_a_layout_is_outside_the_guarantee(tmp_path, capsys):
+    tiny = parse_scenario(_doc("tiny-grid.yaml"))
+    problems = guarantee_problems(tiny)
+    assert any("r0c0" in p for p in problems) and any("r1c3" in p for p in problems)
+    hall = parse_scenario(_doc("hall-small.yaml"))
+    assert guarantee_problems(hall) == []
+    p = tmp_path / "tiny.yaml"
+    p.write_text((DATA / "tiny-grid.yaml").read_text())
+    assert main(["check", str(p)]) == 0
+    out = capsys.readouterr().out
+    assert "outside the avoid-deadlocks guarantee" in out and "r0c0" in out
+
+
+# --------------------------------------------------------------------------- random small layouts
+
+
+@st.composite
+def small_layouts(draw, limited_docks: bool):
+    n = draw(st.integers(3, 6))
+    ring_kind = st.sampled_from(["two-way", "single_lane", "oneway"])
+    nodes = [{"id": f"c{i}", "x": 10.0 * math.cos(2 * math.pi * i / n), "y": 10.0 * math.sin(2 * math.pi * i / n)}
+             for i in range(n)]
+    edges = []
+    for i in range(n):  # a ring whose one-way sections all run the same way: strongly connected
+        e = {"from": f"c{i}", "to": f"c{(i + 1) % n}"}
+        k = draw(ring_kind)
+        if k == "single_lane":
+            e["single_lane"] = True
+        elif k == "oneway":
+            e["oneway"] = True
+        edges.append(e)
+    if n >= 4 and draw(st.booleans()):
+        edges.append({"from": "c0", "to": f"c{n // 2}", "single_lane": draw(st.booleans())})
+    n_docks = draw(st.integers(2, 4))
+    for j in range(n_docks):
+        at = draw(st.integers(0, n - 1))
+        node = {"id": f"d{j}", "x": 25.0 * math.cos(2 * math.pi * at / n + 0.3 * j),
+                "y": 25.0 * math.sin(2 * math.pi * at / n + 0.3 * j), "kind": "dock"}
+        if limited_docks and draw(st.booleans()):
+            node["capacity"] = 1
+        nodes.append(node)
+        edges.append({"from": f"d{j}", "to": f"c{at}", "single_lane": draw(st.booleans())})
+    places = len(nodes)
+    robots = draw(st.integers(1, places))
+    seed = draw(st.integers(0, 10_000))
+    return {
+        "name": "random", "seed": seed, "network": {"nodes": nodes, "edges": edges},
+        "simulation": {"mode": "fleet", "trips": 30, "fleet": {"robots": robots, "backlog": True}, "dwell": 1.0,
+                       "crossing_time": 1.0, "stall_timeout": 300.0},
+        "limits": {"max_hops": 200_000},
+    }
+
+
+@settings(max_examples=40, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(small_layouts(limited_docks=True))
+def test_hold_and_wait_leaves_no_unreported_wait_cycle(d):
+    d = copy.deepcopy(d)
+    d["simulation"]["traffic_control"] = "hold-and-wait"
+    sim, res = _run(d)
+    _no_unreported_wait_cycle(sim, res)
+    if not res.halted:
+        assert res.tasks_served == 30 or res.stuck_robots == 0
+
+
+@settings(max_examples=40, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(small_layouts(limited_docks=False))
+def test_avoid_deadlocks_never_deadlocks_and_finishes_every_task(d):
+    d = copy.deepcopy(d)
+    d["simulation"]["traffic_control"] = "avoid-deadlocks"
+    sc = parse_scenario(d)
+    assert guarantee_problems(sc) == []  # inside the guarantee
+    res = simulate(sc)[0]
+    assert not res.deadlocks and not res.halted, res.deadlocks[:3]
+    assert res.tasks_served == 30
