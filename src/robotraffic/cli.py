@@ -222,11 +222,28 @@ def run(
     dest = out_dir or _default_out(sc)
     write_report(dest, sc, net, res, scenario_file=str(scenario), argv=sys.argv[1:], figures=not no_figures,
                  sim_results=results, validation=val, studies=studies, critical=critical, timings=timings)
-    for res_i in results:
-        for w in res_i.warnings:
-            err.print(f"robotraffic: warning: {w}", markup=False, highlight=False)
+    _warn_replications(results)
     done = sum(1 for r in results for t in r.trips if t[7] is not None)
     out.print(f"{done} trips simulated, validation {val.verdict}, in {time.monotonic() - t0:.1f} s -> {dest}/summary.md")
+
+
+def _warn(line: str) -> None:
+    err.print(f"robotraffic: warning: {line}", markup=False, highlight=False, soft_wrap=True)
+
+
+def _warn_replications(results) -> None:
+    """The simulation's warnings on stderr; a frozen replication (halted or gridlocked) is one line."""
+    from .report.sim_tables import frozen_line
+
+    for res_i in results:
+        if res_i.frozen:
+            prefix = f"replication {res_i.replication}: "
+            halt = f"halted by a {res_i.halt_reason} at t={res_i.end_time:.1f} s: "
+            detail = "; ".join(w.removeprefix(prefix).removeprefix(halt) for w in res_i.warnings)
+            _warn(frozen_line(res_i) + (f" ({detail})" if detail else ""))
+            continue
+        for w in res_i.warnings:
+            _warn(w)
 
 
 @app.command(name="sweep")

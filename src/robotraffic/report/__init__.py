@@ -202,9 +202,14 @@ def write_report(
                 figs["validation"] = "figures/validation_scatter.png"
                 validation_scatter(tmp / figs["validation"], validation.rows,
                                    f"{scenario.name}: simulated vs analytic ({scenario.simulation.routing})")
-        parts = [
-            f"# {scenario.name}",
-            "",
+        parts = [f"# {scenario.name}", ""]
+        if sim_results is not None:
+            from .sim_tables import frozen_markdown
+
+            frozen = frozen_markdown(sim_results)
+            if frozen:
+                parts += [*frozen, ""]
+        parts += [
             f"Network: {net.n_nodes} nodes ({sum(k == 'dock' for k in net.kind)} docks), "
             f"{net.n_sections} road sections; seed {scenario.seed}.",
             "",

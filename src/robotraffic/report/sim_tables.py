@@ -12,9 +12,41 @@ from ..sim.records import DEADLOCK_COLUMNS, TRIP_COLUMNS, SimResult
 from ..validation import VALIDATION_COLUMNS, Validation
 from .csvio import write_csv
 
-__all__ = ["write_sim_csvs", "pooled_occupancy", "sim_markdown", "OCCUPANCY_COLUMNS", "DEADLOCK_COLUMNS"]
+__all__ = [
+    "write_sim_csvs", "pooled_occupancy", "sim_markdown", "sim_meta_rows", "frozen_line", "frozen_markdown",
+    "OCCUPANCY_COLUMNS", "DEADLOCK_COLUMNS", "SIM_META_COLUMNS",
+]
 
 OCCUPANCY_COLUMNS = ["element_type", "element", "busy_fraction", "throughput_per_hour", "mean_wait"]
+SIM_META_COLUMNS = [
+    "replication", "end_time", "halted", "halt_reason", "gridlock_time", "trips_completed", "tasks_served",
+    "deadlocks_resolved", "stuck_robots",
+]
+
+
+def sim_meta_rows(results: list[SimResult]) -> list[tuple]:
+    """One row per replication: how it ended (``halted`` 0/1, ``gridlock_time`` NaN when none) and its counts."""
+    return [
+        (r.replication, r.end_time, int(r.halted), r.halt_reason, r.gridlock_time, r.trips_completed, r.tasks_served,
+         r.deadlocks_resolved, r.stuck_robots)
+        for r in sorted(results, key=lambda r: r.replication)
+    ]
+
+
+def frozen_line(res: SimResult) -> str:
+    """One line on a frozen replication (halted, or a gridlock seen): what stopped it, when, who was stuck."""
+    if res.halted:
+        what = f"halted by a {res.halt_reason or 'stop'} at t={res.end_time:.1f} s"
+    else:
+        what = f"{res.gridlocks} gridlock(s) cleared by operator moves"
+    when = "none" if math.isnan(res.gridlock_time) else f"t={res.gridlock_time:.1f} s"
+    return (f"replication {res.replication} froze: {what}; halt_reason {res.halt_reason or 'none'}, "
+            f"gridlock_time {when}, {res.stuck_robots} stuck robot(s); its figures cover the run up to there")
+
+
+def frozen_markdown(results: list[SimResult]) -> list[str]:
+    """The bold warnings that open a summary whose simulation froze (empty when none did)."""
+    return [f"**Warning: {frozen_line(r)}.**" for r in sorted(results, key=lambda r: r.replication) if r.frozen]
 
 
 def _trip_rows(net: RoadNetwork, results: list[SimResult]):
@@ -72,6 +104,7 @@ def write_sim_csvs(folder: Path, net: RoadNetwork, results: list[SimResult], val
     write_csv(folder / "deadlocks.csv", DEADLOCK_COLUMNS,
               sorted((d for res in results for d in res.deadlocks), key=lambda d: (d[1], d[0])))
     write_csv(folder / "validation.csv", VALIDATION_COLUMNS, validation.rows)
+    write_csv(folder / "sim_meta.csv", SIM_META_COLUMNS, sim_meta_rows(results))
     pe = pooled_position_errors(results)
     if pe is not None:
         from ..localization.fleet import POSITION_ERROR_COLUMNS
@@ -88,6 +121,8 @@ def sim_markdown(scenario, net: RoadNetwork, results: list[SimResult], validatio
     dur = [r[7] - r[6] for r in done]
     waits = [r[9] for r in done]
     span = sum(max(res.end_time - cfg.warmup, 0.0) for res in results)
+    tasks = sum(res.tasks_served for res in results)
+    task_word = "loaded trips" if cfg.mode == "fleet" else "trips"
     lines = [
         "## Simulation",
         "",
@@ -100,6 +135,8 @@ def sim_markdown(scenario, net: RoadNetwork, results: list[SimResult], validatio
         f"| trips completed after warm-up | {len(done)} |",
         f"| trips still under way at the end | {unfinished} |",
         f"| throughput | {3600 * len(done) / span if span > 0 else 0:.1f} trips/h |",
+        f"| tasks served ({task_word}) after warm-up | {tasks} |",
+        f"| tasks/h | {3600 * tasks / span if span > 0 else 0:.1f} tasks/h |",
         f"| mean trip time | {np.mean(dur) if dur else math.nan:.1f} s |",
         f"| mean wait per trip | {np.mean(waits) if waits else math.nan:.2f} s |",
         f"| 95th percentile wait | {np.percentile(waits, 95) if waits else math.nan:.2f} s |",
@@ -107,6 +144,9 @@ def sim_markdown(scenario, net: RoadNetwork, results: list[SimResult], validatio
         f"| deadlocks | {sum(len(res.deadlocks) for res in results)} |",
         "",
     ]
+    if cfg.mode == "fleet":
+        lines += ["Tasks are the loaded trips; the empty trips that bring a robot to a task's origin count among "
+                  "the trips completed but not among the tasks served.", ""]
     warnings = [w for res in results for w in res.warnings]
     if warnings:
         lines += ["**Warning:** " + "; ".join(warnings), ""]
@@ -164,5 +204,6 @@ def sim_markdown(scenario, net: RoadNetwork, results: list[SimResult], validatio
         lines += ["", f"![Validation]({figures['validation']})", "",
                   "*Empirical visit fractions against analytic ξ, 95 % Wilson intervals; points off the "
                   "diagonal are where the simulated traffic departs from the model.*"]
-    lines += ["", "Files: `trips.csv`, `occupancy.csv`, `deadlocks.csv`, `validation.csv`."]
+    lines += ["", "Files: `trips.csv`, `occupancy.csv`, `deadlocks.csv`, `validation.csv`, `sim_meta.csv` "
+              "(how each replication ended)."]
     return "\n".join(lines)
