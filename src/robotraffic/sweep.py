@@ -7,10 +7,12 @@ every point uses the random streams of replication r of the scenario seed
 on the order of the runs, nor on the number of workers, nor on the executor — and points are
 compared under common random numbers.
 
-Each run is an independent task returning headline metrics. Per point the summary gives the
-mean, the standard deviation and the 95 % Student-t interval x̄ ± t_{0.975, n−1} s/√n of every
-metric; a single replication gets a batch-means interval for the waits instead (20 batches of
-the trip sequence). Warm-up: the scenario's fixed ``warmup``, or MSER-5 (White 1997): the
+Each run is an independent task returning headline metrics; served tasks (loaded trips in fleet
+mode, trips in open mode) are counted apart from empty repositioning trips. Per point the summary
+counts the runs that froze (halted, or a gridlock seen: ``frozen_runs``) and gives the mean,
+the standard deviation and the 95 % Student-t interval x̄ ± t_{0.975, n−1} s/√n of every metric; a
+single replication gets a batch-means interval for the waits instead (20 batches of the trip
+sequence). Warm-up: the scenario's fixed ``warmup``, or MSER-5 (White 1997): the
 truncation d of the sequence of batch means of 5 minimising
 MSER(d) = Σ_{i>d} (Y_i − Ȳ_d)² / (n − d)², searched over the first half.
 """
@@ -38,8 +40,8 @@ __all__ = [
 ]
 
 METRICS = [
-    "trips", "unfinished", "throughput_per_hour", "mean_trip_time", "mean_wait", "p95_wait", "deadlocks",
-    "halted", "sigma_across_max", "p_violation",
+    "trips", "unfinished", "throughput_per_hour", "tasks_served", "tasks_per_hour", "mean_trip_time", "mean_wait",
+    "p95_wait", "deadlocks", "halted", "gridlocks", "gridlock_time", "sigma_across_max", "p_violation",
 ]
 
 
@@ -148,15 +150,20 @@ def run_point(doc: dict, replication: int, warmup: str = "fixed") -> dict[str, A
     waits = np.array([r[9] for r in kept])
     durations = np.array([r[7] - r[6] for r in kept])
     span = max(res.end_time - start, 1e-12)
+    tasks = sum(1 for r in kept if r.kind != "empty")  # loaded trips (fleet mode), every trip (open mode)
     out: dict[str, Any] = {
         "trips": len(kept),
         "unfinished": sum(1 for r in trips if r[7] is None),
         "throughput_per_hour": 3600.0 * len(kept) / span,
+        "tasks_served": tasks,
+        "tasks_per_hour": 3600.0 * tasks / span,
         "mean_trip_time": float(durations.mean()) if len(kept) else math.nan,
         "mean_wait": float(waits.mean()) if len(kept) else math.nan,
         "p95_wait": float(np.percentile(waits, 95)) if len(kept) else math.nan,
         "deadlocks": len(res.deadlocks),
         "halted": int(res.halted),
+        "gridlocks": res.gridlocks,
+        "gridlock_time": res.gridlock_time,
         "sigma_across_max": math.nan,
         "p_violation": math.nan,
         "_waits": waits,
@@ -185,10 +192,13 @@ class SweepResult:
 
 def summarise(runs: pd.DataFrame, keys: list[str], waits: dict[tuple[int, int], np.ndarray] | None = None,
               level: float = 0.95) -> pd.DataFrame:
-    """Per point: n, mean, std and t-interval of every metric (batch means when n = 1)."""
+    """Per point: n, runs that froze (halted or gridlocked), mean, std and t-interval of every metric
+    (batch means when n = 1)."""
     rows = []
     for point, grp in runs.groupby("point", sort=True):
-        row: dict[str, Any] = {"point": point, **{k: grp[k].iloc[0] for k in keys}, "replications": len(grp)}
+        frozen = int(((grp["halted"] > 0) | (grp["gridlocks"] > 0)).sum())
+        row: dict[str, Any] = {"point": point, **{k: grp[k].iloc[0] for k in keys}, "replications": len(grp),
+                               "frozen_runs": frozen}
         for m in METRICS:
             x = grp[m].to_numpy(dtype=float)
             ok = x[~np.isnan(x)]

@@ -14,8 +14,9 @@ from .folder import atomic_folder
 
 __all__ = ["write_sweep_report"]
 
-PLOTTED = ["throughput_per_hour", "mean_wait", "mean_trip_time", "deadlocks", "sigma_across_max", "p_violation"]
-UNITS = {"throughput_per_hour": "trips/h", "mean_wait": "s", "mean_trip_time": "s", "deadlocks": "per run",
+PLOTTED = ["throughput_per_hour", "tasks_per_hour", "mean_wait", "mean_trip_time", "deadlocks", "sigma_across_max", "p_violation"]
+UNITS = {"throughput_per_hour": "trips/h", "tasks_per_hour": "tasks/h", "tasks_served": "tasks",
+         "gridlocks": "per run", "gridlock_time": "s", "mean_wait": "s", "mean_trip_time": "s", "deadlocks": "per run",
          "sigma_across_max": "m", "p_violation": "fraction", "p95_wait": "s"}
 
 
@@ -77,14 +78,25 @@ def write_sweep_report(dest: str | Path, scenario, result: SweepResult, *, argv:
             "",
         ]
         if len(result.summary):
-            lines += ["| point | " + " | ".join(keys) + " | replications | mean wait [s] (95 % CI) | throughput [trips/h] |",
-                      "|---|" + "---|" * len(keys) + "---:|---:|---:|"]
+            frozen = [d for d in result.summary.to_dict("records") if d["frozen_runs"] > 0]
+            if frozen:
+                lines += ["**Warning: runs froze (halted, or robots gridlocked) at "
+                          + "; ".join(f"point {d['point']} (" + ", ".join(f"{k}={d[k]}" for k in keys)
+                                      + f"): {d['frozen_runs']} of {d['replications']} runs" for d in frozen)
+                          + ".** Their figures cover only the time before the traffic froze "
+                          "(`frozen_runs` in `sweep_summary.csv`; `halted`, `gridlocks`, `gridlock_time` in `sweep.csv`).",
+                          ""]
+            lines += ["| point | " + " | ".join(keys) + " | replications | mean wait [s] (95 % CI) | "
+                      "throughput [trips/h] | tasks served [tasks/h] | frozen runs |",
+                      "|---|" + "---|" * len(keys) + "---:|---:|---:|---:|---:|"]
             for d in result.summary.to_dict("records"):
                 lines.append(
                     f"| {d['point']} | " + " | ".join(str(d[k]) for k in keys) + f" | {d['replications']} | "
                     f"{d['mean_wait_mean']:.2f} ({d['mean_wait_ci_low']:.2f}, {d['mean_wait_ci_high']:.2f}) | "
-                    f"{d['throughput_per_hour_mean']:.1f} |"
+                    f"{d['throughput_per_hour_mean']:.1f} | {d['tasks_per_hour_mean']:.1f} | {d['frozen_runs']} |"
                 )
+            lines += ["", "Tasks served are the loaded trips in fleet mode (every trip in open mode); the empty "
+                      "trips that bring a robot to its next task count in the throughput only."]
         if len(result.failures):
             lines += ["", "Failed runs (parameters, replication, seed, error):", ""]
             for d in result.failures.to_dict("records"):
