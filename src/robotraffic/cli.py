@@ -246,6 +246,16 @@ def _warn_replications(results) -> None:
             _warn(w)
 
 
+def _check_executor(scenario: Path, executor: str) -> None:
+    if executor not in ("local", "dask"):
+        raise _BadInput(f"{scenario}: --executor: must be local or dask, not {executor!r}")
+    if executor == "dask":
+        try:
+            import distributed  # noqa: F401
+        except ImportError:
+            raise _BadInput(f"{scenario}: --executor: dask is not installed; pip install 'robotraffic[dask]'") from None
+
+
 @app.command(name="sweep")
 def sweep_cmd(
     scenario: ScenarioArg,
@@ -266,13 +276,7 @@ def sweep_cmd(
     from .sweep import parse_set, sweep
 
     sc = _load(scenario)
-    if executor not in ("local", "dask"):
-        raise _BadInput(f"{scenario}: --executor: must be local or dask, not {executor!r}")
-    if executor == "dask":
-        try:
-            import distributed  # noqa: F401
-        except ImportError:
-            raise _BadInput(f"{scenario}: --executor: dask is not installed; pip install 'robotraffic[dask]'") from None
+    _check_executor(scenario, executor)
     try:
         grid = dict(parse_set(s) for s in set_)
     except ScenarioError as exc:
@@ -296,6 +300,65 @@ def sweep_cmd(
         what = ", ".join(f"{k}={v}" for k, v in f.items())
         err.print(f"robotraffic: warning: run failed: {what}", markup=False, highlight=False)
     out.print(f"{len(res.runs)} runs, {len(res.failures)} failed, in {time.monotonic() - t0:.1f} s -> {dest}/summary.md")
+    if res.interrupted:
+        err.print("robotraffic: interrupted; the finished runs are in sweep.csv", markup=False)
+        raise _ExitCode(130)
+
+
+def _parse_robots(scenario: Path, text: str) -> list[int]:
+    try:
+        robots = [int(v) for v in text.split(",") if v.strip()]
+    except ValueError:
+        robots = []
+    if not robots or any(n < 1 for n in robots):
+        raise _BadInput(f"{scenario}: --robots: expected fleet sizes of at least 1 robot, e.g. 10,20,40, not {text!r}")
+    return sorted(set(robots))
+
+
+@app.command(name="fleet-size")
+def fleet_size_cmd(
+    scenario: ScenarioArg,
+    robots: Annotated[str, typer.Option("--robots", help="fleet sizes to compare, e.g. 10,20,40")],
+    replications: Annotated[Optional[int], typer.Option("--replications", min=1, help="per fleet size")] = None,
+    workers: Annotated[int, typer.Option("--workers", min=1, help="processes (local) or LocalCluster workers")] = 1,
+    executor: Annotated[str, typer.Option("--executor", help="local | dask")] = "local",
+    scheduler: Annotated[Optional[str], typer.Option("--scheduler", help="dask scheduler address, e.g. tcp://host:8786")] = None,
+    out_dir: Annotated[Optional[Path], typer.Option("--out", help="report folder (default reports/<name>-fleet-size)")] = None,
+    no_figures: NoFiguresOpt = False,
+) -> None:
+    """Tasks served per hour against fleet size (a sweep over simulation.fleet.robots): the knee and any collapse."""
+    from .report.fleet_report import write_fleet_size_report
+    from .sweep import FLEET_KEY, fleet_size_table, knee_and_collapse, sweep
+
+    sc = _load(scenario)
+    if sc.simulation.mode != "fleet":
+        raise ScenarioError("fleet-size needs mode: fleet", ("simulation", "mode"), file=str(scenario))
+    _check_executor(scenario, executor)
+    sizes = _parse_robots(scenario, robots)
+    t0 = time.monotonic()
+    with _progress() as prog:
+        task = prog.add_task("fleet sizes", total=None)
+        try:
+            res = sweep(sc, {FLEET_KEY: sizes}, replications, executor=executor, workers=workers, scheduler=scheduler,
+                        file=str(scenario), progress=lambda done, total: prog.update(task, completed=done, total=total))
+        except ScenarioError as exc:
+            exc.file = str(scenario)
+            raise
+    table = fleet_size_table(res, sizes)
+    dest = out_dir or Path("reports") / f"{sc.name}-fleet-size"
+    write_fleet_size_report(dest, sc, res, table, argv=sys.argv[1:], figures=not no_figures,
+                            wall_seconds=time.monotonic() - t0, executor=executor, workers=workers)
+    for f in res.failures.to_dict("records"):
+        _warn("run failed: " + ", ".join(f"{k}={v}" for k, v in f.items()))
+    for r in table.itertuples():
+        if r.gridlocks > 0 or r.halted_runs > 0:
+            _warn(f"{int(r.robots)} robots: {int(r.gridlocks)} gridlock(s), {int(r.halted_runs)} of "
+                  f"{int(r.replications)} runs halted; tasks/h there count only what was served before")
+    verdict = knee_and_collapse(table)
+    knee = "no task served" if verdict["knee"] is None else f"knee at {verdict['knee']} robots ({verdict['knee_tph']:.1f} tasks/h)"
+    collapse = f", collapse at {', '.join(map(str, verdict['collapse']))}" if verdict["collapse"] else ""
+    out.print(f"{len(res.runs)} runs over {len(sizes)} fleet sizes, {knee}{collapse}, "
+              f"in {time.monotonic() - t0:.1f} s -> {dest}/summary.md")
     if res.interrupted:
         err.print("robotraffic: interrupted; the finished runs are in sweep.csv", markup=False)
         raise _ExitCode(130)

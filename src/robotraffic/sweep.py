@@ -36,7 +36,7 @@ from .scenario import Scenario, parse_scenario
 
 __all__ = [
     "sweep", "parse_set", "expand_grid", "run_point", "summarise", "t_interval", "mser5", "batch_means_interval",
-    "SweepResult", "METRICS",
+    "SweepResult", "METRICS", "FLEET_KEY", "FLEET_SIZE_COLUMNS", "fleet_size_table", "knee_and_collapse",
 ]
 
 METRICS = [
@@ -379,3 +379,70 @@ def sweep(
                            columns=["point", "replication", "seconds"])
     return SweepResult(runs=runs, summary=summary, failures=fail_df, timings=time_df, keys=keys,
                        interrupted=interrupted)
+
+
+FLEET_KEY = "simulation.fleet.robots"
+FLEET_SIZE_COLUMNS = ["robots", "replications", "tasks_per_hour", "ci_low", "ci_high", "mean_trip_time", "mean_wait",
+                      "gridlocks", "halted_runs"]
+
+
+def fleet_size_table(result: SweepResult, robots: list[int] | None = None, level: float = 0.95) -> pd.DataFrame:
+    """One row per fleet size of a sweep over ``simulation.fleet.robots`` (``robotraffic fleet-size``).
+
+    ``tasks_per_hour``: mean over replications of the served tasks per hour after the warm-up;
+    ``ci_low``/``ci_high``: Student-t interval over replications (NaN for one), ``ci_low`` clipped
+    at 0 (a throughput is never negative); ``mean_trip_time``/``mean_wait``: means over
+    replications of the per-run means; ``gridlocks``: summed over the runs; ``halted_runs``: runs
+    that ended early. Fleet sizes in ``robots`` whose runs all failed get a row with 0 replications.
+    """
+    runs = result.runs
+    sizes = set(robots or [])
+    if len(runs):
+        sizes |= {int(v) for v in runs[FLEET_KEY]}
+    sizes = sorted(sizes)
+    rows = []
+    for n in sizes:
+        grp = runs[runs[FLEET_KEY] == n] if len(runs) else runs
+        tph = grp["tasks_per_hour"].to_numpy(dtype=float) if len(grp) else np.zeros(0)
+        lo, hi = t_interval(tph, level)
+        if not math.isnan(lo):
+            lo = max(lo, 0.0)
+
+        def mean(col):
+            x = grp[col].to_numpy(dtype=float) if len(grp) else np.zeros(0)
+            x = x[~np.isnan(x)]
+            return float(x.mean()) if len(x) else math.nan
+
+        rows.append({
+            "robots": int(n), "replications": len(grp), "tasks_per_hour": mean("tasks_per_hour"), "ci_low": lo,
+            "ci_high": hi, "mean_trip_time": mean("mean_trip_time"), "mean_wait": mean("mean_wait"),
+            "gridlocks": int(grp["gridlocks"].sum()) if len(grp) else 0,
+            "halted_runs": int((grp["halted"] > 0).sum()) if len(grp) else 0,
+        })
+    return pd.DataFrame(rows, columns=FLEET_SIZE_COLUMNS)
+
+
+def knee_and_collapse(table: pd.DataFrame, within: float = 0.05, drop: float = 0.20) -> dict[str, Any]:
+    """The knee and any collapse of a fleet-size table.
+
+    ``best``: the fleet size with the most tasks/h (the smallest on a tie); ``knee``: the smallest
+    fleet whose tasks/h is within ``within`` (5 %) of the best (None when nothing was served);
+    ``collapse``: fleet sizes after the best whose tasks/h is more than ``drop`` (20 %) below it;
+    ``frozen``: fleet sizes with gridlocks or halted runs.
+    """
+    ok = table[table["tasks_per_hour"].notna()].sort_values("robots")
+    frozen = [int(r) for r, g, h in zip(table["robots"], table["gridlocks"], table["halted_runs"]) if g > 0 or h > 0]
+    out: dict[str, Any] = {"best": None, "best_tph": math.nan, "knee": None, "knee_tph": math.nan, "collapse": [],
+                           "frozen": frozen}
+    if not len(ok):
+        return out
+    robots = ok["robots"].to_numpy(dtype=int)
+    tph = ok["tasks_per_hour"].to_numpy(dtype=float)
+    i = int(np.argmax(tph))  # the first maximum: the smallest fleet on a tie
+    out["best"], out["best_tph"] = int(robots[i]), float(tph[i])
+    if tph[i] <= 0:
+        return out
+    k = next(j for j in range(len(tph)) if tph[j] >= (1 - within) * tph[i])
+    out["knee"], out["knee_tph"] = int(robots[k]), float(tph[k])
+    out["collapse"] = [int(robots[j]) for j in range(i + 1, len(tph)) if tph[j] < (1 - drop) * tph[i]]
+    return out

@@ -1,0 +1,136 @@
+"""Fleet-size report (``robotraffic fleet-size``): fleet_size.csv, the runs, a figure and the summary."""
+
+from __future__ import annotations
+
+import json
+import math
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from ..sweep import FLEET_KEY, FLEET_SIZE_COLUMNS, METRICS, SweepResult, knee_and_collapse
+from .csvio import write_csv
+from .folder import atomic_folder
+from .sweep_report import _frame_rows
+
+__all__ = ["write_fleet_size_report", "fleet_size_figure"]
+
+
+def _num(v: float, digits: int = 1) -> str:
+    return "—" if v is None or (isinstance(v, float) and math.isnan(v)) else f"{v:.{digits}f}"
+
+
+def fleet_size_figure(path: Path, name: str, table: pd.DataFrame, knee: int | None) -> None:
+    """Tasks served per hour against fleet size, 95 % intervals; frozen points and the knee marked."""
+    from .figures import plt
+
+    t = table[table["tasks_per_hour"].notna()].sort_values("robots")
+    x = t["robots"].to_numpy(dtype=float)
+    y = t["tasks_per_hour"].to_numpy(dtype=float)
+    lo = t["ci_low"].to_numpy(dtype=float)
+    hi = t["ci_high"].to_numpy(dtype=float)
+    yerr = np.vstack([np.nan_to_num(y - lo), np.nan_to_num(hi - y)])
+    fig, ax = plt.subplots(figsize=(6.5, 4.2), dpi=110)
+    ax.errorbar(x, y, yerr=yerr, marker="o", capsize=3, label="mean, 95 % t-interval over replications")
+    bad = ((t["gridlocks"] > 0) | (t["halted_runs"] > 0)).to_numpy()
+    if bad.any():
+        ax.plot(x[bad], y[bad], "x", color="tab:red", markersize=10, mew=2, label="runs froze (gridlock or halt)")
+    if knee is not None:
+        ax.axvline(knee, color="0.5", linestyle=":", label=f"knee: {knee} robots")
+    ax.set_xlabel("fleet size [robots]")
+    ax.set_ylabel("tasks served per hour [tasks/h]")
+    ax.set_ylim(bottom=0)
+    ax.set_title(f"{name}: tasks served per hour against fleet size", fontsize=10)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path)
+    plt.close(fig)
+
+
+def write_fleet_size_report(dest: str | Path, scenario, result: SweepResult, table: pd.DataFrame, *,
+                            argv: list[str], figures: bool = True, wall_seconds: float = 0.0,
+                            executor: str = "local", workers: int = 1) -> Path:
+    """Write the fleet-size report folder atomically."""
+    dest = Path(dest)
+    verdict = knee_and_collapse(table)
+    cfg = scenario.simulation
+    with atomic_folder(dest) as tmp:
+        write_csv(tmp / "fleet_size.csv", FLEET_SIZE_COLUMNS, _frame_rows(table[FLEET_SIZE_COLUMNS]))
+        write_csv(tmp / "sweep.csv", list(result.runs.columns), _frame_rows(result.runs))
+        write_csv(tmp / "sweep_failures.csv", list(result.failures.columns), _frame_rows(result.failures))
+        lines = [f"# Fleet size of {scenario.name}", ""]
+        frozen = table[(table["gridlocks"] > 0) | (table["halted_runs"] > 0)]
+        if len(frozen):
+            lines += ["**Warning: the traffic froze at "
+                      + "; ".join(f"{int(r.robots)} robots ({int(r.gridlocks)} gridlock(s), {int(r.halted_runs)} of "
+                                  f"{int(r.replications)} runs halted)" for r in frozen.itertuples())
+                      + ".** Tasks/h there count only what was served before it froze (`halted`, `gridlocks`, "
+                      "`gridlock_time` per run in `sweep.csv`).", ""]
+        reps = sorted({int(n) for n in table["replications"]})
+        lines += [
+            f"Fleet sizes {', '.join(str(int(n)) for n in table['robots'])} robots, "
+            f"{'/'.join(map(str, reps))} replication(s) each, "
+            f"{'%g s simulated' % cfg.effective_duration if cfg.effective_duration else '%d trips' % (cfg.trips or 0)} "
+            f"(warm-up {cfg.warmup:g} s excluded), traffic control {cfg.traffic_control}; "
+            f"{len(result.runs)} runs completed, {len(result.failures)} failed"
+            + (" — **interrupted**: the finished runs are kept" if result.interrupted else "") + ".",
+            f"Executor {executor}, {workers} worker(s); wall clock {wall_seconds:.1f} s.",
+            "",
+            "Tasks served are the loaded trips (a robot carrying a task to its destination) completed after the "
+            "warm-up; the empty trips to a task's origin do not count. Tasks/h is their number per hour of "
+            "simulated time after the warm-up, averaged over replications; the interval is the 95 % Student-t "
+            "interval over replications (none for a single replication), its lower end clipped at 0 because "
+            "a throughput cannot be negative. Replication r of every fleet size uses the same random streams "
+            "(common random numbers), so fleet sizes are compared on the same tasks.",
+            "",
+            "| robots | replications | tasks/h (95 % CI) | mean trip time [s] | mean wait [s] | gridlocks | halted runs |",
+            "|---:|---:|---:|---:|---:|---:|---:|",
+        ]
+        for r in table.itertuples():
+            ci = "" if math.isnan(r.ci_low) else f" ({r.ci_low:.1f}, {r.ci_high:.1f})"
+            lines.append(f"| {int(r.robots)} | {int(r.replications)} | {_num(r.tasks_per_hour)}{ci} | "
+                         f"{_num(r.mean_trip_time)} | {_num(r.mean_wait, 2)} | {int(r.gridlocks)} | {int(r.halted_runs)} |")
+        lines.append("")
+        if verdict["knee"] is None:
+            lines.append("**Knee: none** — no fleet size served any task.")
+        else:
+            lines.append(
+                f"**Knee: {verdict['knee']} robots** — the smallest fleet whose tasks/h "
+                f"({verdict['knee_tph']:.1f}) is within 5 % of the best ({verdict['best_tph']:.1f} tasks/h with "
+                f"{verdict['best']} robots); "
+                + ("it is the largest fleet tested and tasks/h may still rise: try larger fleets."
+                   if verdict["knee"] == int(table["robots"].max())
+                   else "robots beyond it add little throughput."))
+        lines.append("")
+        if verdict["collapse"] or verdict["frozen"]:
+            what = []
+            if verdict["collapse"]:
+                what.append(f"after the best, {', '.join(map(str, verdict['collapse']))} robots serve more than 20 % "
+                            "fewer tasks per hour than the best: the fleet gets in its own way")
+            if verdict["frozen"]:
+                what.append(f"at {', '.join(map(str, verdict['frozen']))} robots runs gridlocked or halted")
+            lines.append("**Collapse:** " + "; ".join(what) + ".")
+        else:
+            lines.append("No collapse: no fleet size after the best serves more than 20 % fewer tasks per hour, "
+                         "and no run gridlocked or halted.")
+        if figures and table["tasks_per_hour"].notna().any():
+            (tmp / "figures").mkdir()
+            fleet_size_figure(tmp / "figures" / "fleet_size.png", scenario.name, table, verdict["knee"])
+            lines += ["", "![Tasks per hour against fleet size](figures/fleet_size.png)", "",
+                      "*Tasks served per hour against fleet size, 95 % intervals over replications: the curve "
+                      "flattens at the knee; a drop after the best, or a red cross, is where the fleet jams.*"]
+        if len(result.failures):
+            lines += ["", "Failed runs (parameters, replication, seed, error):", ""]
+            for d in result.failures.to_dict("records"):
+                lines.append("- " + ", ".join(f"{k}={v}" for k, v in d.items()))
+        lines += ["", "Files: `fleet_size.csv` (one row per fleet size), `sweep.csv` (one row per run, the columns of "
+                  f"`robotraffic sweep --set {FLEET_KEY}=...`), `sweep_failures.csv`.",
+                  "", "## Reproduce", "", f"`robotraffic {' '.join(argv)}`", ""]
+        (tmp / "summary.md").write_text("\n".join(lines), encoding="utf-8")
+        (tmp / "manifest.json").write_text(json.dumps({
+            "scenario": scenario.name, "seed": scenario.seed, "command": argv, "metrics": METRICS,
+            "knee": verdict["knee"], "collapse": verdict["collapse"], "frozen": verdict["frozen"],
+            "timings_seconds": {"fleet_size": round(wall_seconds, 3)}, "executor": executor, "workers": workers,
+        }, indent=2) + "\n", encoding="utf-8")
+    return dest
