@@ -7,10 +7,12 @@ every point uses the random streams of replication r of the scenario seed
 on the order of the runs, nor on the number of workers, nor on the executor — and points are
 compared under common random numbers.
 
-Each run is an independent task returning headline metrics. Per point the summary gives the
-mean, the standard deviation and the 95 % Student-t interval x̄ ± t_{0.975, n−1} s/√n of every
-metric; a single replication gets a batch-means interval for the waits instead (20 batches of
-the trip sequence). Warm-up: the scenario's fixed ``warmup``, or MSER-5 (White 1997): the
+Each run is an independent task returning headline metrics; served tasks (loaded trips in fleet
+mode, trips in open mode) are counted apart from empty repositioning trips. Per point the summary
+counts the runs that froze (halted, or a gridlock seen: ``frozen_runs``) and gives the mean,
+the standard deviation and the 95 % Student-t interval x̄ ± t_{0.975, n−1} s/√n of every metric; a
+single replication gets a batch-means interval for the waits instead (20 batches of the trip
+sequence). Warm-up: the scenario's fixed ``warmup``, or MSER-5 (White 1997): the
 truncation d of the sequence of batch means of 5 minimising
 MSER(d) = Σ_{i>d} (Y_i − Ȳ_d)² / (n − d)², searched over the first half.
 """
@@ -34,12 +36,12 @@ from .scenario import Scenario, parse_scenario
 
 __all__ = [
     "sweep", "parse_set", "expand_grid", "run_point", "summarise", "t_interval", "mser5", "batch_means_interval",
-    "SweepResult", "METRICS",
+    "SweepResult", "METRICS", "FLEET_KEY", "FLEET_SIZE_COLUMNS", "fleet_size_table", "knee_and_collapse",
 ]
 
 METRICS = [
-    "trips", "unfinished", "throughput_per_hour", "mean_trip_time", "mean_wait", "p95_wait", "deadlocks",
-    "halted", "sigma_across_max", "p_violation",
+    "trips", "unfinished", "throughput_per_hour", "tasks_served", "tasks_per_hour", "mean_trip_time", "mean_wait",
+    "p95_wait", "deadlocks", "halted", "gridlocks", "gridlock_time", "sigma_across_max", "p_violation",
 ]
 
 
@@ -148,15 +150,20 @@ def run_point(doc: dict, replication: int, warmup: str = "fixed") -> dict[str, A
     waits = np.array([r[9] for r in kept])
     durations = np.array([r[7] - r[6] for r in kept])
     span = max(res.end_time - start, 1e-12)
+    tasks = sum(1 for r in kept if r.kind != "empty")  # loaded trips (fleet mode), every trip (open mode)
     out: dict[str, Any] = {
         "trips": len(kept),
         "unfinished": sum(1 for r in trips if r[7] is None),
         "throughput_per_hour": 3600.0 * len(kept) / span,
+        "tasks_served": tasks,
+        "tasks_per_hour": 3600.0 * tasks / span,
         "mean_trip_time": float(durations.mean()) if len(kept) else math.nan,
         "mean_wait": float(waits.mean()) if len(kept) else math.nan,
         "p95_wait": float(np.percentile(waits, 95)) if len(kept) else math.nan,
         "deadlocks": len(res.deadlocks),
         "halted": int(res.halted),
+        "gridlocks": res.gridlocks,
+        "gridlock_time": res.gridlock_time,
         "sigma_across_max": math.nan,
         "p_violation": math.nan,
         "_waits": waits,
@@ -185,10 +192,13 @@ class SweepResult:
 
 def summarise(runs: pd.DataFrame, keys: list[str], waits: dict[tuple[int, int], np.ndarray] | None = None,
               level: float = 0.95) -> pd.DataFrame:
-    """Per point: n, mean, std and t-interval of every metric (batch means when n = 1)."""
+    """Per point: n, runs that froze (halted or gridlocked), mean, std and t-interval of every metric
+    (batch means when n = 1)."""
     rows = []
     for point, grp in runs.groupby("point", sort=True):
-        row: dict[str, Any] = {"point": point, **{k: grp[k].iloc[0] for k in keys}, "replications": len(grp)}
+        frozen = int(((grp["halted"] > 0) | (grp["gridlocks"] > 0)).sum())
+        row: dict[str, Any] = {"point": point, **{k: grp[k].iloc[0] for k in keys}, "replications": len(grp),
+                               "frozen_runs": frozen}
         for m in METRICS:
             x = grp[m].to_numpy(dtype=float)
             ok = x[~np.isnan(x)]
@@ -369,3 +379,70 @@ def sweep(
                            columns=["point", "replication", "seconds"])
     return SweepResult(runs=runs, summary=summary, failures=fail_df, timings=time_df, keys=keys,
                        interrupted=interrupted)
+
+
+FLEET_KEY = "simulation.fleet.robots"
+FLEET_SIZE_COLUMNS = ["robots", "replications", "tasks_per_hour", "ci_low", "ci_high", "mean_trip_time", "mean_wait",
+                      "gridlocks", "halted_runs"]
+
+
+def fleet_size_table(result: SweepResult, robots: list[int] | None = None, level: float = 0.95) -> pd.DataFrame:
+    """One row per fleet size of a sweep over ``simulation.fleet.robots`` (``robotraffic fleet-size``).
+
+    ``tasks_per_hour``: mean over replications of the served tasks per hour after the warm-up;
+    ``ci_low``/``ci_high``: Student-t interval over replications (NaN for one), ``ci_low`` clipped
+    at 0 (a throughput is never negative); ``mean_trip_time``/``mean_wait``: means over
+    replications of the per-run means; ``gridlocks``: summed over the runs; ``halted_runs``: runs
+    that ended early. Fleet sizes in ``robots`` whose runs all failed get a row with 0 replications.
+    """
+    runs = result.runs
+    sizes = set(robots or [])
+    if len(runs):
+        sizes |= {int(v) for v in runs[FLEET_KEY]}
+    sizes = sorted(sizes)
+    rows = []
+    for n in sizes:
+        grp = runs[runs[FLEET_KEY] == n] if len(runs) else runs
+        tph = grp["tasks_per_hour"].to_numpy(dtype=float) if len(grp) else np.zeros(0)
+        lo, hi = t_interval(tph, level)
+        if not math.isnan(lo):
+            lo = max(lo, 0.0)
+
+        def mean(col):
+            x = grp[col].to_numpy(dtype=float) if len(grp) else np.zeros(0)
+            x = x[~np.isnan(x)]
+            return float(x.mean()) if len(x) else math.nan
+
+        rows.append({
+            "robots": int(n), "replications": len(grp), "tasks_per_hour": mean("tasks_per_hour"), "ci_low": lo,
+            "ci_high": hi, "mean_trip_time": mean("mean_trip_time"), "mean_wait": mean("mean_wait"),
+            "gridlocks": int(grp["gridlocks"].sum()) if len(grp) else 0,
+            "halted_runs": int((grp["halted"] > 0).sum()) if len(grp) else 0,
+        })
+    return pd.DataFrame(rows, columns=FLEET_SIZE_COLUMNS)
+
+
+def knee_and_collapse(table: pd.DataFrame, within: float = 0.05, drop: float = 0.20) -> dict[str, Any]:
+    """The knee and any collapse of a fleet-size table.
+
+    ``best``: the fleet size with the most tasks/h (the smallest on a tie); ``knee``: the smallest
+    fleet whose tasks/h is within ``within`` (5 %) of the best (None when nothing was served);
+    ``collapse``: fleet sizes after the best whose tasks/h is more than ``drop`` (20 %) below it;
+    ``frozen``: fleet sizes with gridlocks or halted runs.
+    """
+    ok = table[table["tasks_per_hour"].notna()].sort_values("robots")
+    frozen = [int(r) for r, g, h in zip(table["robots"], table["gridlocks"], table["halted_runs"]) if g > 0 or h > 0]
+    out: dict[str, Any] = {"best": None, "best_tph": math.nan, "knee": None, "knee_tph": math.nan, "collapse": [],
+                           "frozen": frozen}
+    if not len(ok):
+        return out
+    robots = ok["robots"].to_numpy(dtype=int)
+    tph = ok["tasks_per_hour"].to_numpy(dtype=float)
+    i = int(np.argmax(tph))  # the first maximum: the smallest fleet on a tie
+    out["best"], out["best_tph"] = int(robots[i]), float(tph[i])
+    if tph[i] <= 0:
+        return out
+    k = next(j for j in range(len(tph)) if tph[j] >= (1 - within) * tph[i])
+    out["knee"], out["knee_tph"] = int(robots[k]), float(tph[k])
+    out["collapse"] = [int(robots[j]) for j in range(i + 1, len(tph)) if tph[j] < (1 - drop) * tph[i]]
+    return out
