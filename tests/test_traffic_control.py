@@ -47,6 +47,7 @@ def _keeps_moving(res, end: float) -> bool:
 def _no_unreported_wait_cycle(sim, res) -> None:
     """At the end, a robot in a circular wait (or a stalled set) exists only in a halted run that says so."""
     blocked = [r for r in sim.robots() if r.waiting_on is not None and blocked_set(r) is not None]
+    blocked += [r for r in stalled_set(sim.robots(), sim.env.now, 0.0, sim._parked()) if r not in blocked]
     if blocked or res.stuck_robots:
         assert res.halted and res.halt_reason in ("deadlock", "gridlock"), (blocked, res.deadlocks[-3:])
         last = res.deadlocks[-1]

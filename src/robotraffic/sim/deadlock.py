@@ -62,21 +62,30 @@ def is_live(robot: Robot) -> bool:
     return robot.waiting_on is None or blocked_set(robot) is None
 
 
-def stalled_set(robots: Iterable[Robot], now: float, timeout: float) -> set:
+def stalled_set(robots: Iterable[Robot], now: float, timeout: float, parked: Iterable[Robot] = ()) -> set:
     """Waiting robots that have not moved for ``timeout`` s and wait only on each other.
 
     The largest such set: start from every robot waiting that long, drop any that waits on
-    a slot with a holder outside the set, repeat until nothing changes.
+    a slot with a holder outside the set, repeat until nothing changes. ``parked``: robots
+    without a trip that hold a capacity-limited place (idle on a dock with a capacity): they
+    count as stalled when they have not moved for ``timeout`` and somebody of the set waits
+    on them (a robot that will not leave unless given a task blocks like a waiting one).
     """
     s = {r for r in robots if r.waiting_on is not None and now - r.last_move >= timeout}
+    idle = {r for r in parked if r.waiting_on is None and now - r.last_move >= timeout}
+    s |= idle
     changed = True
     while changed and s:
         changed = False
         for r in list(s):
+            if r in idle:
+                continue
             if any(h not in s for slot in _waits(r) for h in slot.holders):
                 s.discard(r)
                 changed = True
-    return s
+    waited_on = {h for r in s if r not in idle for slot in _waits(r) for h in slot.holders}
+    s = {r for r in s if r not in idle or r in waited_on}
+    return s if any(r not in idle for r in s) else set()
 
 
 def resolve(sim: FleetSimulation, members: list[Robot], dead: set) -> tuple[str, Robot | None]:

@@ -122,6 +122,7 @@ class FleetSimulation:
         self._tasks: deque[tuple[int, int]] = deque()  # waiting tasks, first come first served
         self._task_count = 0
         self._max_hops = scenario.limits.max_hops
+        self._t_last = 0.0  # when the last trip arrived (the end of a run of N trips)
         self.control = make_control(self.cfg.traffic_control, self)
 
     # ------------------------------------------------------------------ slots
@@ -180,6 +181,16 @@ class FleetSimulation:
         self.node_presence[node]._take(robot, -1, now)
         robot.node = node
         robot.last_move = now
+
+    def _parked(self) -> list[Robot]:
+        """Fleet robots without a trip that hold a capacity-limited node."""
+        out = []
+        for r in self._robots:
+            if r.trip is None:
+                ns = self.node_slot[r.node]
+                if ns is not None and r in ns.holders:
+                    out.append(r)
+        return out
 
     def robots(self) -> list[Robot]:
         """The robots in the system now (fleet: all; open mode: those on a trip)."""
@@ -247,7 +258,7 @@ class FleetSimulation:
             robots = self.robots()
             if not self._active and self._arrivals_done:
                 return
-            stalled = stalled_set(robots, env.now, timeout)
+            stalled = stalled_set(robots, env.now, timeout, self._parked())
             if stalled:
                 members = sorted(stalled, key=lambda r: r.id)
                 since = max(r.last_move for r in members)
@@ -314,7 +325,8 @@ class FleetSimulation:
                 if arc is not None:
                     self.arc_slot[arc]._take(robot, self.arc_dir[arc], t0)
                     break
-                res = yield self._wait(robot, queue, watch, (u, t, used, cands), since=t0)
+                res = yield self._wait(robot, queue, watch, (u, t, used, cands if ctl.wants_candidates else None),
+                                       since=t0)
                 if res is RETRY:
                     continue
                 if res is not CLEARED:
@@ -397,6 +409,7 @@ class FleetSimulation:
 
     def _finish(self, rec) -> None:
         self.result.trips.append(rec)
+        self._t_last = rec.arrive
         if rec.depart < self._warm:
             return
         net = self.net
@@ -573,10 +586,12 @@ class FleetSimulation:
     def _close(self) -> None:
         res = self.result
         res.end_time = self.env.now
+        if self.cfg.effective_duration is None and not self._active and not res.halted:
+            res.end_time = self._t_last  # N trips done; the watchdog's last tick is not part of the run
         for trip in sorted(self._active.values(), key=lambda r: r.trip):
             res.trips.append(trip.record(self.replication, None))  # with what it accrued
         self._active.clear()
-        res.stuck_robots = len(stalled_set(self.robots(), self.env.now, 0.0))
+        res.stuck_robots = len(stalled_set(self.robots(), self.env.now, 0.0, self._parked()))
         grid = [d for d in res.deadlocks if d.kind == "gridlock"]
         if grid and not res.halted:
             res.warnings.append(
