@@ -218,8 +218,10 @@ def test_invariants_on_a_congested_warehouse(control):
     sim.start()
     steps = 0
     leaving = {}  # section slot name -> node ids it leaves from
+    arriving = {}  # section slot name -> node ids it leads to
     for a, slot in enumerate(sim.arc_slot):
         leaving.setdefault(slot.name, set()).add(net.node_ids[net.tail[a]])
+        arriving.setdefault(slot.name, set()).add(net.node_ids[net.head[a]])
     try:
         while sim.env.peek() < 4000:
             sim.env.step()
@@ -229,7 +231,10 @@ def test_invariants_on_a_congested_warehouse(control):
             places = sim.robot_places()
             assert len(places) == 24, (sim.env.now, len(places))  # robot count conserved
             for rid, p in places.items():  # each robot in one place, or granted a section it has yet to enter
-                assert len(p) == 1 or (len(p) == 2 and p[0] in leaving.get(p[1], ())), (rid, p)
+                # (avoid-deadlocks: a robot at the end of a section granted the crossing ahead holds its exit too)
+                assert len(p) == 1 or (len(p) == 2 and (
+                    p[0] in leaving.get(p[1], ()) or arriving.get(p[0], set()) & leaving.get(p[1], set())
+                    or arriving.get(p[1], set()) & leaving.get(p[0], set()))), (rid, p)
     except Exception as exc:
         assert type(exc).__name__ == "_Halt", exc  # an unresolvable deadlock may end the run
     sim._close()

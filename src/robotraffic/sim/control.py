@@ -70,7 +70,7 @@ class TrafficControl:
     def choose_arc(self, robot: Robot, u: int, t: int, used: int, cands: list[Candidate]):
         raise NotImplementedError
 
-    def may_enter_node(self, robot: Robot, x: int, arc: int):
+    def may_enter_node(self, robot: Robot, x: int, arc: int, t: int, used: int):
         raise NotImplementedError
 
     def may_enter_origin(self, robot: Robot, s: int, t: int):
@@ -105,7 +105,7 @@ class HoldAndWait(TrafficControl):
             return arc, None, None
         return None, [(sim.arc_slot[a], sim.arc_dir[a], 0, a) for a in wait_arcs], []
 
-    def may_enter_node(self, robot, x, arc):
+    def may_enter_node(self, robot, x, arc, t, used):
         ns = self.sim.node_slot[x]
         if ns.is_free():
             return True, None, None
@@ -122,6 +122,9 @@ class AvoidDeadlocks(TrafficControl):
         super().__init__(sim)
         self.budget = budget
         self.renumbers = 0
+        # plans are a function of (node, target, used sections) unless the policy draws them
+        self._memo: dict | None = None if sim.policy.name == "statistical" else {}
+        self._need_memo: dict[int, Need] = {}
         self.sink = [s is None for s in sim.node_slot]
         self.open_mode = sim.cfg.mode == "open"
         self._park: dict[int, Need] = {}
@@ -142,6 +145,14 @@ class AvoidDeadlocks(TrafficControl):
 
         ``first``: the first arc is given (a deviation); the rest follows the policy.
         """
+        key = None
+        if self._memo is not None:
+            key = (x, t, used, first)
+            hit = self._memo.get(key)
+            if hit is not None:
+                return hit
+            if len(self._memo) > 200_000:
+                self._memo.clear()
         sim = self.sim
         arcs: list[int] = []
         v, u_set = x, used
@@ -151,23 +162,24 @@ class AvoidDeadlocks(TrafficControl):
             else:
                 cands = candidates(sim.cache, v, t, u_set)
                 if not cands:
+                    if key is not None:
+                        self._memo[key] = arcs
                     return arcs
                 a = self._step(cands)
             arcs.append(a)
             u_set |= sim.arc_bit[a]
             v = sim.arc_head[a]
             if v == t or self.sink[v] or len(arcs) > sim.net.n_arcs:
+                if key is not None:
+                    self._memo[key] = arcs
                 return arcs
 
     def need_of(self, route: list[int]) -> Need:
+        """The section-direction slots of a route. Capacity-limited nodes are not in it: under
+        this control a robot enters one only together with the section it leaves by (the
+        "don't block the box" rule), so a robot in a node always moves on."""
         sim = self.sim
-        out = []
-        for a in route:
-            out.append((sim.arc_slot[a], sim.arc_dir[a]))
-            ns = sim.node_slot[sim.arc_head[a]]
-            if ns is not None:
-                out.append((ns, -1))
-        return out
+        return [(sim.arc_slot[a], sim.arc_dir[a]) for a in route]  # a list per plan: cheap next to the route
 
     def park_need(self, x: int) -> Need:
         """Slots of the shortest way from x to the nearest sink (a robot with no plan at a limited place)."""
@@ -251,9 +263,8 @@ class AvoidDeadlocks(TrafficControl):
         out = []
         if robot.arc >= 0:
             out.append(sim.arc_slot[robot.arc])
-        ns = sim.node_slot[robot.node]
-        if ns is not None and robot in ns.holders:
-            out.append(ns)
+        if robot.reserved is not None:
+            out.append(sim.arc_slot[robot.reserved])
         return out
 
     def _renumber(self) -> None:
@@ -396,6 +407,12 @@ class AvoidDeadlocks(TrafficControl):
         return robot.deviated
 
     def choose_arc(self, robot, u, t, used, cands):
+        return self._pick(robot, u, t, used, queue_full=True)
+
+    def _pick(self, robot, u, t, used, queue_full: bool):
+        """The section to take from u now: the plan's, else (shortest-unless-occupied) a free
+        admissible other one drawn ∝ 1/d. Returns (arc, None, None) or (None, queue, watch);
+        full slots are queued on when ``queue_full``, else watched."""
         sim = self.sim
         self._ensure_plan(robot, u, t, used)
         robot.deviated = False
@@ -411,70 +428,79 @@ class AvoidDeadlocks(TrafficControl):
             self.refusals += 1
             if blocker is not None:
                 watch.append(blocker)
-        else:
+        elif queue_full:
             queue.append((slot, sim.arc_dir[pref], 0, pref))
+        else:
+            watch.append(slot)
         if sim.policy.name != "shortest-unless-occupied":
             return None, queue, watch
         free = []
-        plans = {}
         for a, dist in candidates(sim.cache, u, t, used):
             if a == pref:
                 continue
             s = sim.arc_slot[a]
             if s.is_free(sim.arc_dir[a]):
-                ok, route, need, i, blocker = self._try_arc(robot, a, u, t, used)
-                if ok:
-                    free.append((a, dist))
-                    plans[a] = (route, need)
-                elif blocker is not None:
-                    watch.append(blocker)
-            else:
+                free.append((a, dist))
+            elif queue_full:
                 queue.append((s, sim.arc_dir[a], 0, a))
-        if free:
+            else:
+                watch.append(s)
+        # draw ∝ 1/d among the free ones, dropping any the control refuses and drawing again:
+        # the same law as drawing ∝ 1/d among the admissible ones, with one plan per draw
+        while free:
             a = draw(free, sim.rng_routing)
-            self._set_plan(robot, *plans[a])
-            robot.deviated = True
-            return a, None, None
+            ok, route, need, i, blocker = self._try_arc(robot, a, u, t, used)
+            if ok:
+                self._set_plan(robot, route, need)
+                robot.deviated = True
+                return a, None, None
+            self.refusals += 1
+            if blocker is not None:
+                watch.append(blocker)
+            free = [c for c in free if c[0] != a]
         return None, queue, watch
+
+    def _reserve_exit(self, robot: Robot, x: int, t: int, used: int):
+        """Before entering the capacity-limited node x: take the section it will leave x by.
+
+        Returns (True, None, None) with the exit taken (``robot.reserved``), or a refusal
+        whose ``watch`` lists the exits that are full and what blocks the others.
+        """
+        sim = self.sim
+        arc, _queue, watch = self._pick(robot, x, t, used, queue_full=False)
+        if arc is None:
+            return False, [], watch
+        sim.arc_slot[arc]._take(robot, sim.arc_dir[arc], sim.env.now)
+        robot.reserved = arc
+        self._bookkeep(robot, arc)
+        return True, None, None
 
     def may_enter_origin(self, robot, s, t):
         sim = self.sim
         ns = sim.node_slot[s]
-        if not (robot.need and robot.ni == 0 and robot.need[0][0] is ns):
-            route = self.route_from(s, t, 0)
-            self._set_plan(robot, route, [(ns, -1), *self.need_of(route)])
         if not ns.is_free():
             return False, [(ns, -1, 0, None)], []
-        ok, blocker = self.escapes(robot, ns, -1, robot.need, 1)
-        if ok:
-            return True, None, None
-        self.refusals += 1
-        return False, [], [blocker] if blocker is not None else []
+        return self._reserve_exit(robot, s, t, 0)
 
-    def may_enter_node(self, robot, x, arc):
+    def may_enter_node(self, robot, x, arc, t, used):
         sim = self.sim
         ns = sim.node_slot[x]
-        need, i = robot.need, robot.ni
-        if not (i < len(need) and need[i][0] is ns):  # no plan through x (defensive): plan from here
-            need, i = [(ns, -1)], 0
         if not ns.is_free():
             return False, [(ns, -1, sim.arc_prio[arc], None)], []
-        ok, blocker = self.escapes(robot, ns, -1, need, i + 1)
-        if ok:
+        if x == t:
             return True, None, None
-        self.refusals += 1
-        return False, [], [blocker] if blocker is not None else []
+        return self._reserve_exit(robot, x, t, used)
 
     def _gate(self, robot: Robot, slot: Slot, direction: int, payload) -> bool:
-        """Asked by a slot before it grants ``robot``; a refusal makes the robot watch its blocker."""
+        """Asked by a slot before it grants ``robot``; a refusal makes the robot watch what blocks it."""
         ctx = robot.wait_ctx
         if ctx is None:
             return True
         if slot.kind == "node":
-            need, i = robot.need, robot.ni
-            if not (i < len(need) and need[i][0] is slot):
-                need, i = [(slot, -1)], 0
-            ok, blocker = self.escapes(robot, slot, -1, need, i + 1)
+            _, x, t, used = ctx
+            if x == t:
+                return True
+            ok, _queue, watch = self._reserve_exit(robot, x, t, used)
             if ok:
                 return True
         else:
@@ -485,13 +511,14 @@ class AvoidDeadlocks(TrafficControl):
                     robot.grant_plan = (route, need)
                     robot.deviated = True
                 return True
+            watch = [blocker] if blocker is not None else []
         self.refusals += 1
-        if blocker is not None:
-            blocker.watch(robot)
-            robot.watching.append(blocker)
+        for w in watch:
+            w.watch(robot)
+            robot.watching.append(w)
         return False
 
-    def entered_arc(self, robot, arc):
+    def _bookkeep(self, robot: Robot, arc: int) -> None:
         plan = robot.grant_plan
         if plan is not None:
             self._set_plan(robot, *plan)
@@ -502,9 +529,14 @@ class AvoidDeadlocks(TrafficControl):
         else:  # defensive: the plan did not start with this arc
             self._set_plan(robot, [], [])
 
+    def entered_arc(self, robot, arc):
+        if robot.reserved == arc:  # taken with the node before it; the plan already moved on
+            robot.reserved = None
+            return
+        self._bookkeep(robot, arc)
+
     def entered_node(self, robot, x):
-        if robot.ni < len(robot.need) and robot.need[robot.ni][0] is self.sim.node_slot[x]:
-            self._advance(robot)
+        pass
 
 
 CONTROLS: dict[str, type[TrafficControl]] = {c.name: c for c in (HoldAndWait, AvoidDeadlocks)}

@@ -116,7 +116,7 @@ def resolve(sim: FleetSimulation, members: list[Robot], dead: set) -> tuple[str,
 
     for restricted in (True, False):
         for q in members:
-            if q.wait_ctx is None or len(q.wait_ctx) != 4 or q.resolutions >= MAX_FUTILE:
+            if q.wait_ctx is None or q.wait_ctx[0] == "node" or q.resolutions >= MAX_FUTILE:
                 continue  # waits at the end of a section for the node ahead: cannot turn
             u, t, used, cands = q.wait_ctx
             if not isinstance(cands, list):

@@ -123,6 +123,7 @@ class FleetSimulation:
         self._task_count = 0
         self._max_hops = scenario.limits.max_hops
         self._t_last = 0.0  # when the last trip arrived (the end of a run of N trips)
+        self._last_cands = None
         self.control = make_control(self.cfg.traffic_control, self)
 
     # ------------------------------------------------------------------ slots
@@ -165,6 +166,11 @@ class FleetSimulation:
             if robot in slot.holders:
                 slot.release(robot)
             robot.arc = -1
+        if robot.reserved is not None:
+            slot = self.arc_slot[robot.reserved]
+            if robot in slot.holders:
+                slot.release(robot)
+            robot.reserved = None
         ns = self.node_slot[robot.node]
         if ns is not None and robot in ns.holders:
             ns.release(robot)
@@ -297,7 +303,7 @@ class FleetSimulation:
                     ns._take(robot, -1, t0)
                     ctl.entered_node(robot, s)
                     break
-                res = yield self._wait(robot, queue, watch, ("node", s), since=t0)
+                res = yield self._wait(robot, queue, watch, ("node", s, t, 0), since=t0)
                 if res is RETRY:
                     continue
                 if res is CLEARED:
@@ -310,40 +316,23 @@ class FleetSimulation:
         if robot not in presence[u].holders:
             presence[u]._take(robot, -1, env.now)
         while u != t:
-            cands = candidates(cache, u, t, used) if ctl.wants_candidates else ctl.plan_at(robot, u, t, used)
-            if not cands:
-                self.result.warnings.append(
-                    f"replication {self.replication}: robot {robot.id} at {net.node_ids[u]} has no section that leads "
-                    f"to {net.node_ids[t]}; it stopped there"
-                )
-                trip.reroutes = robot.reroutes
-                return False
-            arc = None
-            t0 = env.now
-            while True:
-                arc, queue, watch = ctl.choose_arc(robot, u, t, used, cands)
-                if arc is not None:
-                    self.arc_slot[arc]._take(robot, self.arc_dir[arc], t0)
-                    break
-                res = yield self._wait(robot, queue, watch, (u, t, used, cands if ctl.wants_candidates else None),
-                                       since=t0)
-                if res is RETRY:
+            arc = robot.reserved  # taken together with this node (avoid-deadlocks)
+            if arc is None:
+                arc = yield from self._take_section(robot, u, t, used, trip)
+                if arc is None:  # an operator moved it: the trip goes on from there
+                    u = robot.node
+                    ns = node_slot[u]
+                    used = 0
+                    path.append(u)
+                    ctl.new_segment(robot)
                     continue
-                if res is not CLEARED:
-                    arc = res  # granted; the slot was taken for it
-                    if robot.reset_used:  # backed out of a deadlock: the trip's used set restarts
-                        robot.reset_used = False
-                        used = 0
-                break
-            trip.wait += env.now - t0
-            if arc is None:  # an operator moved it: the trip goes on from there
-                u = robot.node
-                ns = node_slot[u]
-                used = 0
-                path.append(u)
-                ctl.new_segment(robot)
-                continue
-            if count_reroutes and ctl.is_reroute(robot, arc, cands):
+                if arc < 0:
+                    trip.reroutes = robot.reroutes
+                    return False
+                if robot.reset_used:  # backed out of a deadlock: the trip's used set restarts
+                    robot.reset_used = False
+                    used = 0
+            if count_reroutes and ctl.is_reroute(robot, arc, self._last_cands):
                 robot.reroutes += 1
             trip.reroutes = robot.reroutes
             ctl.entered_arc(robot, arc)
@@ -361,11 +350,11 @@ class FleetSimulation:
                 t0 = env.now
                 cleared = False
                 while True:
-                    ok, queue, watch = ctl.may_enter_node(robot, x, arc)
+                    ok, queue, watch = ctl.may_enter_node(robot, x, arc, t, used | self.arc_bit[arc])
                     if ok:
                         ns._take(robot, -1, t0)
                         break
-                    res = yield self._wait(robot, queue, watch, ("node", x), since=t0)
+                    res = yield self._wait(robot, queue, watch, ("node", x, t, used | self.arc_bit[arc]), since=t0)
                     if res is RETRY:
                         continue
                     cleared = res is CLEARED
@@ -406,6 +395,35 @@ class FleetSimulation:
         robot.trip = None
         self._finish(trip.record(self.replication, env.now))
         return True
+
+    def _take_section(self, robot: Robot, u: int, t: int, used: int, trip: TripState):
+        """Generator: obtain a section out of u (the control decides). Returns the arc, None
+        when an operator moved the robot meanwhile, or -1 when no section leads on to t."""
+        env = self.env
+        ctl = self.control
+        cands = candidates(self.cache, u, t, used) if ctl.wants_candidates else ctl.plan_at(robot, u, t, used)
+        self._last_cands = cands
+        if not cands:
+            self.result.warnings.append(
+                f"replication {self.replication}: robot {robot.id} at {self.net.node_ids[u]} has no section that "
+                f"leads to {self.net.node_ids[t]}; it stopped there"
+            )
+            return -1
+        t0 = env.now
+        arc = None
+        while True:
+            arc, queue, watch = ctl.choose_arc(robot, u, t, used, cands)
+            if arc is not None:
+                self.arc_slot[arc]._take(robot, self.arc_dir[arc], t0)
+                break
+            res = yield self._wait(robot, queue, watch, (u, t, used, cands if ctl.wants_candidates else None),
+                                   since=t0)
+            if res is RETRY:
+                continue
+            arc = None if res is CLEARED else res  # granted: the slot was taken for it
+            break
+        trip.wait += env.now - t0
+        return arc
 
     def _finish(self, rec) -> None:
         self.result.trips.append(rec)

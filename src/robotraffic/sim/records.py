@@ -100,7 +100,7 @@ class Robot:
 
     __slots__ = (
         "id", "token", "wait_since", "event", "waiting_on", "watching", "wait_ctx", "node", "reroutes", "idle",
-        "task", "reset_used", "last_move", "route", "need", "ni", "grant_plan", "trip", "resolutions", "arc", "rank", "deviated",
+        "task", "reset_used", "last_move", "route", "need", "ni", "grant_plan", "trip", "resolutions", "arc", "rank", "deviated", "reserved",
     )
 
     def __init__(self, rid: int, node: int, now: float = 0.0):
@@ -125,6 +125,7 @@ class Robot:
         self.resolutions = 0
         self.arc = -1  # the section direction it is on, -1 at a node
         self.deviated = False
+        self.reserved: int | None = None  # the exit section taken with a capacity-limited node (avoid-deadlocks)
         self.rank = float(rid)  # position in the traffic control's escape order (avoid-deadlocks)
 
     @property
