@@ -31,6 +31,7 @@ test-slow: $(VENV)/.installed-test
 bench: $(VENV)/.installed-test
 	$(BIN)/python benchmarks/bench_loads.py
 	$(BIN)/python benchmarks/bench_sim.py
+	$(BIN)/python benchmarks/bench_control.py
 	$(BIN)/python benchmarks/bench_sweep.py
 
 reports: $(VENV)/.installed
