@@ -154,6 +154,22 @@ class AvoidDeadlocks(TrafficControl):
             if len(self._memo) > 200_000:
                 self._memo.clear()
         sim = self.sim
+        if sim.policy.name != "statistical":  # one shortest way (tree or A*), cut at the first sink
+            if first is not None:
+                head = sim.arc_head[first]
+                rest = [] if head == t or self.sink[head] else sim.cache.route(head, t, used | sim.arc_bit[first])
+                full = [first] + (rest or [])
+            else:
+                full = sim.cache.route(x, t, used) or []
+            arcs = []
+            for a in full:
+                arcs.append(a)
+                v = sim.arc_head[a]
+                if v == t or self.sink[v]:
+                    break
+            if key is not None:
+                self._memo[key] = arcs
+            return arcs
         arcs: list[int] = []
         v, u_set = x, used
         while True:

@@ -220,6 +220,8 @@ class FleetSimulation:
 
     def _check_deadlock(self, start: Robot) -> None:
         """Search the wait-for graph from a robot that starts waiting; resolve what it finds."""
+        if self.result.halted:  # events of the halting instant still run before SimPy stops
+            return
         dead = blocked_set(start)
         if dead is None:
             return
@@ -263,6 +265,8 @@ class FleetSimulation:
             yield env.timeout(timeout / 4)
             robots = self.robots()
             if not self._active and self._arrivals_done:
+                return
+            if self.result.halted:
                 return
             stalled = stalled_set(robots, env.now, timeout, self._parked())
             if stalled:

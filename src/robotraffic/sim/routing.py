@@ -29,13 +29,15 @@ Candidate = tuple[int, float]  # (arc, d)
 
 
 class _Target:
-    __slots__ = ("h0", "tree", "tight", "memo")
+    __slots__ = ("h0", "tree", "tight", "memo", "next_arc")
 
-    def __init__(self, h0: list[float], tree: list[int], tight: list[list[tuple[int, int, float]]]):
+    def __init__(self, h0: list[float], tree: list[int], tight: list[list[tuple[int, int, float]]],
+                 next_arc: list[int]):
         self.h0 = h0
         self.tree = tree
         self.tight = tight
         self.memo: dict[int, list[tuple[int, float, int]]] = {}
+        self.next_arc = next_arc  # first arc of x's tree way to the target (-1: none)
 
 
 class SswCache:
@@ -64,18 +66,21 @@ class SswCache:
             h0_arr, nxt = net.distances_to(t, predecessors=True)
             h0 = [float(v) for v in h0_arr]
             tree = [0] * net.n_nodes
+            next_arc = [-1] * net.n_nodes
             for x in np.argsort(h0_arr, kind="stable"):
                 x = int(x)
                 y = int(nxt[x])
                 if x == t or y < 0:
                     continue
-                tree[x] = tree[y] | (1 << int(net.arc_section[net.arc_of[(x, y)]]))
+                a = net.arc_of[(x, y)]
+                next_arc[x] = a
+                tree[x] = tree[y] | (1 << int(net.arc_section[a]))
             tight: list[list[tuple[int, int, float]]] = [[] for _ in range(net.n_nodes)]
             for x in range(net.n_nodes):
                 for _a, y, bit, w in self.out[x]:
                     if math.isfinite(h0[y]) and w + h0[y] <= h0[x] * (1 + 1e-12) + 1e-12:
                         tight[x].append((y, bit, w))
-            tg = _Target(h0, tree, tight)
+            tg = _Target(h0, tree, tight, next_arc)
             self._targets[t] = tg
         return tg
 
@@ -102,12 +107,34 @@ class SswCache:
         del memo[self.MEMO_PER_NODE :]
         return v
 
-    def _astar(self, x: int, t: int, removed: int, h0: list[float]) -> tuple[float, int]:
+    def route(self, x: int, t: int, removed: int) -> list[int] | None:
+        """Arcs of a shortest way from x to t avoiding the sections in ``removed`` (None: none).
+
+        The target's tree way when it avoids ``removed``, else one A* search.
+        """
+        if x == t:
+            return []
+        tg = self.target(t)
+        if not math.isfinite(tg.h0[x]):
+            return None
+        head = self.net.head
+        if not tg.tree[x] & removed:
+            out = []
+            v = x
+            while v != t:
+                a = tg.next_arc[v]
+                out.append(a)
+                v = int(head[a])
+            return out
+        v, _used, arcs = self._astar(x, t, removed, tg.h0, want_path=True)
+        return arcs if v < math.inf else None
+
+    def _astar(self, x: int, t: int, removed: int, h0: list[float], want_path: bool = False):
         self.searches += 1
         if not math.isfinite(h0[x]):
-            return math.inf, 0
+            return (math.inf, 0, None) if want_path else (math.inf, 0)
         g = {x: 0.0}
-        via: dict[int, tuple[int, int]] = {}
+        via: dict[int, tuple[int, int, int]] = {}
         heap = [(h0[x], 0.0, x)]
         closed = set()
         out = self.out
@@ -117,13 +144,18 @@ class SswCache:
                 continue
             if v == t:
                 used = 0
+                arcs = []
                 while v != x:
-                    v, bit = via[v]
+                    v, bit, a = via[v]
                     used |= bit
+                    arcs.append(a)
+                if want_path:
+                    arcs.reverse()
+                    return -neg_g, used, arcs
                 return -neg_g, used
             closed.add(v)
             gv = -neg_g
-            for _a, y, bit, w in out[v]:
+            for a, y, bit, w in out[v]:
                 if bit & removed or y in closed:
                     continue
                 hy = h0[y]
@@ -132,9 +164,9 @@ class SswCache:
                 ng = gv + w
                 if ng < g.get(y, math.inf):
                     g[y] = ng
-                    via[y] = (v, bit)
+                    via[y] = (v, bit, a)
                     heapq.heappush(heap, (ng + hy, -ng, y))  # ties: deeper first
-        return math.inf, 0
+        return (math.inf, 0, None) if want_path else (math.inf, 0)
 
 
 def candidates(cache: SswCache, u: int, t: int, used: int) -> list[Candidate]:
