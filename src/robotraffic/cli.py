@@ -50,6 +50,56 @@ def _load(path: Path) -> Scenario:
     return load_scenario(path)
 
 
+def _override(sc: Scenario, scenario: Path, options: dict[str, tuple[tuple[str, ...], object]]) -> Scenario:
+    """Apply command-line options to the scenario and validate the result like the file itself.
+
+    ``options``: option name -> (field path in the scenario, value or None to leave the file's).
+    A value that the file would not accept is bad input naming the option
+    (``FILE: --seed: Input should be greater than or equal to 0``).
+    """
+    given = {opt: (loc, v) for opt, (loc, v) in options.items() if v is not None}
+    if not given:
+        return sc
+    from .scenario import parse_scenario
+
+    doc = sc.model_dump(by_alias=True, exclude_none=True)
+    for loc, v in given.values():
+        node = doc
+        for part in loc[:-1]:
+            node = node.setdefault(part, {})
+        node[loc[-1]] = v
+    try:
+        return parse_scenario(doc, file=str(scenario))
+    except ScenarioError as exc:
+        for opt, (loc, v) in given.items():
+            if tuple(exc.path[: len(loc)]) == loc:
+                exc.path = (opt,)
+                exc.message = f"{exc.message} (got {v!r})"
+                break
+        else:
+            exc.message += " (after applying " + ", ".join(f"{o} {v}" for o, (_, v) in given.items()) + ")"
+        raise
+
+
+def _positive(scenario: Path, option: str, value: float | None) -> None:
+    if value is not None and not (value > 0 and value != float("inf")):
+        raise _BadInput(f"{scenario}: {option}: must be a positive finite number, not {value!r}")
+
+
+def _dest(scenario: Path, dest: Path, option: str = "--out") -> Path:
+    """The report folder, checked before any work: it may exist only as a folder, and must be creatable."""
+    dest = Path(dest)
+    if dest.exists() and not dest.is_dir():
+        raise _BadInput(f"{scenario}: {option}: {dest} is a file, not a report folder; give a folder")
+    try:
+        dest.absolute().parent.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise _BadInput(f"{scenario}: {option}: cannot create {dest.absolute().parent}: {exc.strerror or exc}") from None
+    if not os.access(dest.absolute().parent, os.W_OK):
+        raise _BadInput(f"{scenario}: {option}: cannot write in {dest.absolute().parent}")
+    return dest
+
+
 def _default_out(scenario: Scenario) -> Path:
     return Path("reports") / scenario.name
 
@@ -136,12 +186,12 @@ def loads(
     from .report import write_loads_report
 
     sc = _load(scenario)
+    dest = _dest(scenario, out_dir or _default_out(sc))
     net = RoadNetwork(sc)
     pairs = sc.od_pairs()
     t0 = time.monotonic()
     with _progress() as prog:
         res = _analytic(sc, net, scenario, prog)
-    dest = out_dir or _default_out(sc)
     write_loads_report(dest, sc, net, res, scenario_file=str(scenario), argv=sys.argv[1:], figures=not no_figures)
     out.print(f"loads ({res.rule}) for {len(pairs)} pairs in {time.monotonic() - t0:.2f} s -> {dest}/summary.md")
 
@@ -157,13 +207,13 @@ def uncertainty(
     from .report import write_report
 
     sc = _load(scenario)
+    dest = _dest(scenario, out_dir or _default_out(sc))
     if sc.localization is None or not sc.localization.paths:
         raise _BadInput(f"{scenario}: localization.paths: no path studies in this scenario")
     net = RoadNetwork(sc)
     t0 = time.monotonic()
     with _progress() as prog:
         studies = _studies(sc, net, scenario, prog)
-    dest = out_dir or _default_out(sc)
     write_report(dest, sc, net, None, scenario_file=str(scenario), argv=sys.argv[1:], figures=not no_figures,
                  studies=studies, timings={"localization": time.monotonic() - t0})
     out.print(f"{len(studies.results)} path studies in {time.monotonic() - t0:.1f} s -> {dest}/summary.md")
@@ -174,7 +224,7 @@ def run(
     scenario: ScenarioArg,
     out_dir: OutOpt = None,
     seed: Annotated[Optional[int], typer.Option("--seed", help="override the scenario's seed")] = None,
-    replications: Annotated[Optional[int], typer.Option("--replications", min=1, help="override simulation.replications")] = None,
+    replications: Annotated[Optional[int], typer.Option("--replications", help="override simulation.replications")] = None,
     workers: Annotated[int, typer.Option("--workers", min=1, help="processes for the replications")] = 1,
     overlay: Annotated[Optional[Path], typer.Option("--overlay", help="speed-limit overlay (speed_limits_overlay.yaml)")] = None,
     no_figures: NoFiguresOpt = False,
@@ -186,14 +236,13 @@ def run(
     from .validation import validate
 
     sc = _load(scenario)
+    dest = _dest(scenario, out_dir or _default_out(sc))
     if overlay is not None:
         from .scenario import apply_overlay
 
         sc = apply_overlay(sc, overlay, file=str(scenario))
-    if seed is not None:
-        sc = sc.model_copy(update={"seed": seed})
-    if replications is not None:
-        sc = sc.model_copy(update={"simulation": sc.simulation.model_copy(update={"replications": replications})})
+    sc = _override(sc, scenario, {"--seed": (("seed",), seed),
+                                  "--replications": (("simulation", "replications"), replications)})
     net = RoadNetwork(sc)
     timings: dict[str, float] = {}
     t0 = time.monotonic()
@@ -229,7 +278,6 @@ def run(
         t4 = time.monotonic()
         critical = critical_points(sc, net, res)
         timings["planning"] = time.monotonic() - t4
-    dest = out_dir or _default_out(sc)
     write_report(dest, sc, net, res, scenario_file=str(scenario), argv=sys.argv[1:], figures=not no_figures,
                  sim_results=results, validation=val, studies=studies, critical=critical, timings=timings)
     _warn_replications(results)
@@ -270,7 +318,7 @@ def _check_executor(scenario: Path, executor: str) -> None:
 def sweep_cmd(
     scenario: ScenarioArg,
     set_: Annotated[list[str], typer.Option("--set", help="KEY=V1,V2,... (dotted scenario key); repeat for a grid")],
-    replications: Annotated[Optional[int], typer.Option("--replications", min=1, help="per point")] = None,
+    replications: Annotated[Optional[int], typer.Option("--replications", help="per point")] = None,
     workers: Annotated[int, typer.Option("--workers", min=1, help="processes (local) or LocalCluster workers")] = 1,
     executor: Annotated[str, typer.Option("--executor", help="local | dask")] = "local",
     scheduler: Annotated[Optional[str], typer.Option("--scheduler", help="dask scheduler address, e.g. tcp://host:8786")] = None,
@@ -286,6 +334,9 @@ def sweep_cmd(
     from .sweep import parse_set, sweep
 
     sc = _load(scenario)
+    dest = _dest(scenario, out_dir or Path("reports") / f"{sc.name}-sweep")
+    sc = _override(sc, scenario, {"--replications": (("simulation", "replications"), replications)})
+    _positive(scenario, "--target-halfwidth", target_halfwidth)
     _check_executor(scenario, executor)
     try:
         grid = dict(parse_set(s) for s in set_)
@@ -303,7 +354,6 @@ def sweep_cmd(
         except ScenarioError as exc:
             exc.file = str(scenario)
             raise
-    dest = out_dir or Path("reports") / f"{sc.name}-sweep"
     write_sweep_report(dest, sc, res, argv=sys.argv[1:], figures=not no_figures, wall_seconds=time.monotonic() - t0,
                        executor=executor, workers=workers)
     for f in res.failures.to_dict("records"):
@@ -329,7 +379,7 @@ def _parse_robots(scenario: Path, text: str) -> list[int]:
 def fleet_size_cmd(
     scenario: ScenarioArg,
     robots: Annotated[str, typer.Option("--robots", help="fleet sizes to compare, e.g. 10,20,40")],
-    replications: Annotated[Optional[int], typer.Option("--replications", min=1, help="per fleet size")] = None,
+    replications: Annotated[Optional[int], typer.Option("--replications", help="per fleet size")] = None,
     workers: Annotated[int, typer.Option("--workers", min=1, help="processes (local) or LocalCluster workers")] = 1,
     executor: Annotated[str, typer.Option("--executor", help="local | dask")] = "local",
     scheduler: Annotated[Optional[str], typer.Option("--scheduler", help="dask scheduler address, e.g. tcp://host:8786")] = None,
@@ -341,8 +391,10 @@ def fleet_size_cmd(
     from .sweep import FLEET_KEY, fleet_size_table, knee_and_collapse, sweep
 
     sc = _load(scenario)
+    dest = _dest(scenario, out_dir or Path("reports") / f"{sc.name}-fleet-size")
     if sc.simulation.mode != "fleet":
         raise ScenarioError("fleet-size needs mode: fleet", ("simulation", "mode"), file=str(scenario))
+    sc = _override(sc, scenario, {"--replications": (("simulation", "replications"), replications)})
     _check_executor(scenario, executor)
     sizes = _parse_robots(scenario, robots)
     t0 = time.monotonic()
@@ -355,7 +407,6 @@ def fleet_size_cmd(
             exc.file = str(scenario)
             raise
     table = fleet_size_table(res, sizes)
-    dest = out_dir or Path("reports") / f"{sc.name}-fleet-size"
     write_fleet_size_report(dest, sc, res, table, argv=sys.argv[1:], figures=not no_figures,
                             wall_seconds=time.monotonic() - t0, executor=executor, workers=workers)
     for f in res.failures.to_dict("records"):
@@ -389,6 +440,7 @@ def plan_landmarks_cmd(
     from .report.landmark_report import write_landmark_report
 
     sc = _load(scenario)
+    dest = _dest(scenario, out_dir or Path("reports") / f"{sc.name}-landmarks")
     kinds = [k.strip() for k in candidates.split(",") if k.strip()]
     bad = [k for k in kinds if k not in ("corners", "crossings", "grid")]
     if bad or not kinds:
@@ -415,7 +467,6 @@ def plan_landmarks_cmd(
         planned = parse_scenario_doc(doc, str(scenario))
         crit_before = critical_points(sc, net, res)
         crit_after = critical_points(planned, RoadNetwork(planned), res)
-    dest = out_dir or Path("reports") / f"{sc.name}-landmarks"
     write_landmark_report(dest, sc, planned, net, res, new, before, after, trace, crit_before, crit_after,
                           argv=sys.argv[1:], figures=not no_figures)
     out.print(f"{len(new)} landmark(s) chosen from {len(sites)} sites: load-weighted violation {before:.3g} -> {after:.3g} "
@@ -441,6 +492,8 @@ def convert(
     from .interchange import network_from_csv, network_from_graphml
     from .scenario import parse_scenario
 
+    if out_file.is_dir():
+        raise _BadInput(f"{source}: --out: {out_file} is a folder; give the scenario file to write")
     if source.suffix.lower() in (".graphml", ".xml"):
         network = network_from_graphml(source)
     elif sections is not None:
@@ -470,6 +523,34 @@ def _terminate_as_interrupt() -> None:
         signal.signal(signal.SIGTERM, handler)
     except (ValueError, OSError):  # pragma: no cover - not in the main thread of the main interpreter
         pass
+
+
+def _usage_line(exc, args: list[str]) -> str:
+    """``FILE: --option: what is wrong`` for a click usage error (bad option value, unknown option, ...)."""
+    ctx = getattr(exc, "ctx", None)
+    file = None
+    if ctx is not None:
+        file = ctx.params.get("scenario") or ctx.params.get("source")
+    if file is None:  # the first argument after the command that names a file
+        file = next((a for a in args[1:] if not a.startswith("-") and Path(a).suffix), None)
+    if file is None:
+        file = "robotraffic " + (args[0] if args else "")
+    msg = None
+    param = getattr(exc, "param", None)
+    opts = getattr(param, "opts", None) or []
+    where = opts[0] if opts and opts[0].startswith("-") else None
+    if where is None and getattr(exc, "option_name", None):
+        where = exc.option_name
+        if type(exc).__name__ == "NoSuchOption":
+            near = getattr(exc, "possibilities", None) or []
+            msg = "no such option" + (f" (did you mean {', '.join(near)}?)" if near else "")
+    if where is None and param is not None and getattr(param, "name", None):
+        where = f"argument {param.name.upper()}"
+    msg = msg or getattr(exc, "message", None) or exc.format_message()
+    if type(exc).__name__ == "MissingParameter":
+        msg = "required option is missing" if where and where.startswith("-") else "required argument is missing"
+    line = " ".join(str(msg).split())
+    return f"{file}: {where}: {line}" if where else f"{file}: {line}"
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -504,6 +585,10 @@ def main(argv: list[str] | None = None) -> int:
             err.print("robotraffic: interrupted", markup=False)
             return 130
         if hasattr(exc, "show") and hasattr(exc, "exit_code"):
+            if int(exc.exit_code) == 2 and hasattr(exc, "format_message"):  # a usage error: one line, like a field
+                err.print(f"robotraffic: error: {_usage_line(exc, args)}", markup=False, highlight=False,
+                          soft_wrap=True)
+                return 2
             exc.show()
             return int(exc.exit_code)
         if os.environ.get("ROBOTRAFFIC_DEBUG"):

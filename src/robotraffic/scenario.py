@@ -570,6 +570,46 @@ def _check_reachability(sc: Scenario) -> None:
                     f"no demand given, and dock {b!r} cannot be reached from dock {a!r}; give a demand list",
                     ("demand",),
                 )
+    if sc.simulation.mode == "fleet":
+        _check_empty_trips(sc, g)
+
+
+def _check_empty_trips(sc: Scenario, g) -> None:
+    """Fleet mode: a robot drives empty from wherever it may stand to any origin of the demand.
+
+    A robot stands at a start place (``start: spread``: every dock) or at a destination of the
+    demand after a task; every origin must be reachable from each of them.
+    """
+    import networkx as nx
+
+    pairs = sc.od_pairs()
+    origins = list(dict.fromkeys(a for a, _, _ in pairs))
+    places: dict[str, tuple[str, tuple]] = {}  # node -> (why a robot may stand there, field path)
+    start = sc.simulation.fleet.start
+    if start == "spread":
+        for n in sc.network.nodes:
+            if n.kind == "dock":
+                places.setdefault(n.id, ("a start place (start: spread puts robots on every dock)",
+                                         ("simulation", "fleet", "start")))
+    else:
+        for i, ref in enumerate(start):
+            places.setdefault(ref, ("a start place", ("simulation", "fleet", "start", i)))
+    if sc.demand:
+        for i, d in enumerate(sc.demand):
+            if d.share > 0:
+                places.setdefault(d.to, ("a destination of the demand", ("demand", i, "to")))
+    else:
+        for _, b, _ in pairs:
+            places.setdefault(b, ("a destination of the demand", ("demand",)))
+    for node, (why, loc) in places.items():
+        reach = nx.descendants(g, node) | {node}
+        for o in origins:
+            if o not in reach:
+                raise ScenarioError(
+                    f"a robot at {node!r} ({why}) could be sent empty to the origin {o!r}, "
+                    f"which cannot be reached from {node!r}; connect them or change the demand",
+                    loc,
+                )
 
 
 def scenario_schema() -> dict[str, Any]:
