@@ -121,3 +121,132 @@ def test_valid_overrides_still_apply(tmp_path, capsys):
 
     assert json.loads((tmp_path / "r" / "manifest.json").read_text())["seed"] == 5
     assert list(pd.read_csv(tmp_path / "r" / "sim_meta.csv")["replication"]) == [0, 1]
+
+
+# ----------------------------------------------------------------------------- 7: grid values sorted as numbers
+
+
+def test_sweep_grid_values_sort_as_numbers(tmp_path, capsys):
+    d = yaml.safe_load(PAPER.read_text())
+    d["simulation"] = {"duration": 60}
+    f = write(tmp_path, d)
+    code, _, err = run_cli(capsys, "sweep", f, "--set", "seed=16,2,1,12,4", "--out", tmp_path / "s", "--no-figures")
+    assert code == 0, err
+    text = (tmp_path / "s" / "summary.md").read_text()
+    assert "seed ∈ {1, 2, 4, 12, 16}" in text
+
+
+# ----------------------------------------------------------------------------- 12: demand [] stated
+
+
+def test_summary_says_when_demand_is_every_dock_pair(tmp_path, capsys):
+    assert run_cli(capsys, "loads", SCENARIOS / "paper-four-docks.yaml", "--out", tmp_path / "a", "--no-figures")[0] == 0
+    text = (tmp_path / "a" / "summary.md").read_text()
+    assert "none given in the scenario, so every ordered pair of the 4 docks" in text
+    assert "12 origin-destination pairs" in text
+    assert run_cli(capsys, "loads", PAPER, "--out", tmp_path / "b", "--no-figures")[0] == 0
+    assert "from the scenario's `demand:` list" in (tmp_path / "b" / "summary.md").read_text()
+
+
+# ----------------------------------------------------------------------------- 13: estimate of the work
+
+
+def test_check_and_run_estimate_the_work_and_run_warns_above_max_hops(tmp_path, capsys):
+    from robotraffic.cli import work_estimate
+    from robotraffic.scenario import load_scenario
+
+    code, out, _ = run_cli(capsys, "check", SCENARIOS / "paper-four-docks.yaml")
+    assert code == 0 and "section traversals (hops) per replication" in out
+    # four docks, every pair: 0.02/s x 3600 s x 3 sections per trip = 216 (the run does about 250)
+    hops, _ = work_estimate(load_scenario(SCENARIOS / "paper-four-docks.yaml"))
+    assert hops == pytest.approx(216)
+    d = yaml.safe_load(PAPER.read_text())
+    d["simulation"] = {"duration": 36000, "arrival_rate": 0.05}
+    d["limits"] = {"max_hops": 500}
+    code, out, err = run_cli(capsys, "run", write(tmp_path, d), "--out", tmp_path / "r", "--no-figures")
+    assert "hops" in out
+    warn = [ln for ln in err.splitlines() if ln.startswith("robotraffic: warning:")]
+    assert len(warn) == 1 and "limits.max_hops" in warn[0] and "about 3,600 section traversals" in warn[0]
+    assert code == 2  # and the simulation then stops at the limit, as bad input
+
+
+def test_fleet_backlog_estimate_counts_robots_and_cycle_time():
+    from robotraffic.cli import work_estimate
+    from robotraffic.scenario import parse_scenario
+
+    d = yaml.safe_load(PAPER.read_text())  # A -> C: l in the middle, 2 sections of 20 m each way
+    d["simulation"] = {"mode": "fleet", "duration": 1000, "speed": 1.0, "crossing_time": 0.0, "dwell": 20,
+                       "fleet": {"robots": 3, "backlog": True, "start": ["A"]}}
+    hops, how = work_estimate(parse_scenario(d))
+    # a cycle: 2 loaded + 2 empty sections, 80 s of driving + 20 s dwell => 4 hops per 100 s per robot
+    assert hops == pytest.approx(3 * 1000 * 4 / 100)
+    assert "backlog" in how
+
+
+# ----------------------------------------------------------------------------- 14: fresh landmark ids
+
+
+def test_planned_landmark_ids_collide_with_nothing(tmp_path, capsys):
+    d = {
+        "name": "p",
+        "network": {
+            "nodes": [{"id": "P1", "x": 0, "y": 0, "kind": "dock"}, {"id": "P2", "x": 20, "y": 0, "kind": "dock"},
+                      {"id": "m", "x": 10, "y": 0}],
+            "edges": [{"from": "P1", "to": "m", "id": "P3", "width": 0.5}, {"from": "m", "to": "P2", "width": 0.5}],
+            "obstacles": [[[4, 2], [6, 2], [6, 4], [4, 4]], [[14, -4], [16, -4], [16, -2], [14, -2]]],
+            "landmarks": [{"id": "P4", "x": 10, "y": 5}],
+        },
+        "robot": {"odometry_noise": {"k_left": 1e-3, "k_right": 1e-3}},
+        "localization": {"tolerance": {"across": 0.02}},
+    }
+    f = write(tmp_path, d)
+    code, _, err = run_cli(capsys, "plan-landmarks", f, "--budget", "3", "--out", tmp_path / "l", "--no-figures")
+    assert code == 0, err
+    planned = yaml.safe_load((tmp_path / "l" / "p-planned.yaml").read_text())
+    ids = [m["id"] for m in planned["network"]["landmarks"]]
+    new = ids[1:]
+    assert new, "the planner chose no landmark; the test needs one"
+    assert not set(new) & {"P1", "P2", "P3", "P4", "m", "m-P2"}
+    assert len(set(ids)) == len(ids)
+
+
+# ----------------------------------------------------------------------------- 15: GraphML round trip
+
+
+def test_graphml_round_trip_keeps_every_attribute_the_importer_reads(tmp_path, capsys):
+    from robotraffic.interchange import export_graphml
+    from robotraffic.network import RoadNetwork
+    from robotraffic.scenario import parse_scenario
+
+    d = {
+        "name": "g",
+        "network": {
+            "nodes": [{"id": "A", "x": 0, "y": 0, "kind": "dock", "capacity": 2},
+                      {"id": "b", "x": 10, "y": 0, "capacity": 3},
+                      {"id": "w", "x": 10, "y": 10, "kind": "waypoint"},
+                      {"id": "C", "x": 20, "y": 0, "kind": "dock"}],
+            "edges": [{"from": "A", "to": "b", "id": "ab", "length": 11, "weight": {"forward": 12, "backward": 13},
+                       "speed_limit": 0.7, "lanes": 2, "width": 1.5, "priority": 2},
+                      {"from": "b", "to": "C", "single_lane": True, "priority": -1},
+                      {"from": "b", "to": "w", "oneway": True, "weight": 9},
+                      {"from": "w", "to": "C"}],
+        },
+    }
+    sc = parse_scenario(d)
+    net = RoadNetwork(sc)
+    export_graphml(tmp_path / "n.graphml", net)
+    assert run_cli(capsys, "convert", tmp_path / "n.graphml", "--out", tmp_path / "s.yaml")[0] == 0
+    back = RoadNetwork(parse_scenario(yaml.safe_load((tmp_path / "s.yaml").read_text())))
+
+    def nodes(n):
+        return [(i, k, c, tuple(xy)) for i, k, c, xy in zip(n.node_ids, n.kind, n.capacity, n.xy.tolist())]
+
+    def sections(n):
+        import math
+
+        return {s.id: (n.node_ids[s.u], n.node_ids[s.v], s.length, s.weight_forward,
+                       None if math.isnan(s.weight_backward) else s.weight_backward, s.oneway, s.lanes,
+                       s.speed_limit, s.width, s.priority, s.single_lane) for s in n.sections}
+
+    assert nodes(back) == nodes(net)
+    assert sections(back) == sections(net)

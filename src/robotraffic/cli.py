@@ -100,6 +100,77 @@ def _dest(scenario: Path, dest: Path, option: str = "--out") -> Path:
     return dest
 
 
+def work_estimate(sc: Scenario) -> tuple[float, str]:
+    """About how many section traversals (hops) one replication needs, and how that was reckoned.
+
+    Open mode: trips (arrival rate × duration, or ``trips``) × the demand-weighted number of
+    sections on the shortest way. Fleet mode adds the empty trip from a destination to the next
+    origin; with a backlog the robots never idle: robots × duration × hops per task cycle / cycle
+    time (driving at speed, crossing time per hop, dwell). Cheap: one Dijkstra per dock.
+    """
+    import math
+
+    import networkx as nx
+
+    from .scenario import DirectedWeight
+
+    nodes = {n.id: n for n in sc.network.nodes}
+    g = nx.DiGraph()
+    for e in sc.network.edges:
+        a, b = nodes[e.from_], nodes[e.to]
+        length = e.length if e.length is not None else math.hypot(a.x - b.x, a.y - b.y)
+        w = e.weight if e.weight is not None else length
+        wf, wb = (w.forward, w.backward) if isinstance(w, DirectedWeight) else (w, w)
+        v = min(sc.simulation.speed, e.speed_limit or math.inf)
+        g.add_edge(e.from_, e.to, weight=wf, time=length / v)
+        if not e.oneway:
+            g.add_edge(e.to, e.from_, weight=wb, time=length / v)
+    pairs = sc.od_pairs()
+    docks = {a for a, _, _ in pairs} | {b for _, b, _ in pairs}
+    paths = {d: nx.single_source_dijkstra_path(g, d, weight="weight") for d in docks}
+
+    def hops_and_time(a: str, b: str) -> tuple[float, float]:
+        p = paths[a].get(b)
+        if p is None or len(p) < 2:
+            return 0.0, 0.0
+        t = sum(g[u][v]["time"] for u, v in zip(p, p[1:])) + (len(p) - 1) * sc.simulation.crossing_time
+        return float(len(p) - 1), t
+
+    loaded = [(s, *hops_and_time(a, b)) for a, b, s in pairs]
+    per_task, task_time = sum(s * h for s, h, _ in loaded), sum(s * t for s, _, t in loaded)
+    sim = sc.simulation
+    fleet = sim.mode == "fleet"
+    if fleet:  # the empty trip: from the destination of one task to the origin of the next
+        origin_share: dict[str, float] = {}
+        for a, _, s in pairs:
+            origin_share[a] = origin_share.get(a, 0.0) + s
+        for _, b, s in pairs:
+            for a, so in origin_share.items():
+                h, t = hops_and_time(b, a)
+                per_task += s * so * h
+                task_time += s * so * t
+    if sim.trips is not None:
+        return sim.trips * per_task, f"{sim.trips} trips × {per_task:.1f} sections per {'task' if fleet else 'trip'}"
+    duration = sim.effective_duration or 0.0
+    if fleet and sim.fleet.backlog:
+        cycle = task_time + sim.dwell
+        per_robot = duration * per_task / cycle if cycle > 0 else 0.0
+        return sim.fleet.robots * per_robot, (
+            f"{sim.fleet.robots} robots × {duration:g} s / {cycle:.1f} s per task cycle × {per_task:.1f} sections "
+            "(backlog: the robots never idle)")
+    return sim.arrival_rate * duration * per_task, (
+        f"arrival rate {sim.arrival_rate:g}/s × {duration:g} s × {per_task:.1f} sections per "
+        + ("task, empty trip included" if fleet else "trip"))
+
+
+def _work_line(sc: Scenario) -> tuple[float, str]:
+    hops, how = work_estimate(sc)
+    reps = sc.simulation.replications
+    line = (f"about {hops:,.0f} section traversals (hops) per replication ({how})"
+            + (f", {reps} replications" if reps > 1 else "") + f"; limits.max_hops {sc.limits.max_hops:,}")
+    return hops, line
+
+
 def _default_out(scenario: Scenario) -> Path:
     return Path("reports") / scenario.name
 
@@ -163,6 +234,7 @@ def check(scenario: Annotated[Path, typer.Argument(help="scenario YAML file")]) 
                       f"on_gridlock {sim.on_gridlock}) stays the safety net")
         else:
             out.print("  traffic control: inside the avoid-deadlocks guarantee (no circular wait can form)")
+    out.print(f"  work: {_work_line(sc)[1]}", highlight=False, soft_wrap=True)
     if sc.robot is not None:
         out.print(f"  robot: error model {sc.robot.error_model}, fix {sc.robot.fix}")
     if sc.localization is not None:
@@ -243,6 +315,13 @@ def run(
         sc = apply_overlay(sc, overlay, file=str(scenario))
     sc = _override(sc, scenario, {"--seed": (("seed",), seed),
                                   "--replications": (("simulation", "replications"), replications)})
+    hops, work = _work_line(sc)
+    out.print(f"simulation work: {work}", highlight=False, soft_wrap=True)
+    if hops > sc.limits.max_hops:
+        _, how = work_estimate(sc)
+        _warn(f"the simulation needs about {hops:,.0f} section traversals (hops) per replication ({how}), more "
+              f"than limits.max_hops={sc.limits.max_hops}: it will stop there with an error; shorten "
+              "simulation.duration or raise limits.max_hops")
     net = RoadNetwork(sc)
     timings: dict[str, float] = {}
     t0 = time.monotonic()
@@ -436,7 +515,7 @@ def plan_landmarks_cmd(
 ) -> None:
     """Choose up to --budget landmark sites that lower the load-weighted violation probability."""
     from .network import RoadNetwork
-    from .planning import candidate_sites, critical_points, plan_landmarks
+    from .planning import candidate_sites, critical_points, new_landmark_ids, plan_landmarks
     from .report.landmark_report import write_landmark_report
 
     sc = _load(scenario)
@@ -455,14 +534,8 @@ def plan_landmarks_cmd(
             raise _BadInput(f"{scenario}: --candidates: no candidate sites of kind {candidates}")
         chosen, before, after, trace = plan_landmarks(sc, net, res, sites, budget)
         doc = sc.model_dump(by_alias=True, exclude_none=True)
-        taken = {lm["id"] for lm in doc["network"].get("landmarks", [])}
-        new = []
-        for x, y in chosen:
-            k = len(new) + 1
-            while f"P{k}" in taken:
-                k += 1
-            taken.add(f"P{k}")
-            new.append({"id": f"P{k}", "x": float(x), "y": float(y)})
+        ids = new_landmark_ids(sc, len(chosen))
+        new = [{"id": lid, "x": float(x), "y": float(y)} for lid, (x, y) in zip(ids, chosen)]
         doc["network"]["landmarks"] = [*doc["network"].get("landmarks", []), *new]
         planned = parse_scenario_doc(doc, str(scenario))
         crit_before = critical_points(sc, net, res)

@@ -8,7 +8,7 @@ CSV pair: ``nodes.csv`` with columns ``id, x, y`` and optional ``kind, capacity`
 ``sections.csv`` with ``from, to`` and optional ``id, length, weight, weight_forward,
 weight_backward, oneway, lanes, speed_limit, width, priority, single_lane``.
 GraphML: node attributes ``x, y`` (and optional ``kind, capacity``), edge attributes as the
-section columns; an undirected GraphML gives two-way sections, a directed one oneway sections
+section columns (export writes every one of them, so export → import keeps the network); an undirected GraphML gives two-way sections, a directed one oneway sections
 unless the edge has ``oneway=false``.
 """
 
@@ -53,6 +53,8 @@ def _edge(a: str, b: str, attrs: dict, default_oneway: bool) -> dict:
         e["weight"] = {"forward": float(wf), "backward": float(wb)}
     elif w is not None:
         e["weight"] = float(w)
+    elif wf is not None:  # a oneway section exported with its one weight
+        e["weight"] = float(wf)
     if default_oneway and "oneway" not in e:
         e["oneway"] = True
     for k in ("lanes", "priority"):
@@ -117,6 +119,8 @@ def export_graphml(path: Path, net, loads=None, occupancy: list[tuple] | None = 
     pos = {(r[0], r[1]): r for r in (position or [])}
     for i, nid in enumerate(net.node_ids):
         attrs: dict[str, Any] = {"x": float(net.xy[i, 0]), "y": float(net.xy[i, 1]), "kind": net.kind[i]}
+        if net.capacity[i] is not None:
+            attrs["capacity"] = int(net.capacity[i])
         if loads is not None:
             attrs["xi"] = float(loads.node_xi[i])
             attrs["visits"] = float(loads.node_visits[i])
@@ -132,6 +136,7 @@ def export_graphml(path: Path, net, loads=None, occupancy: list[tuple] | None = 
         fwd, bwd = section_loads(net, loads.arc_traversals)
     for s in net.sections:
         attrs = {"id": s.id, "length": float(s.length), "oneway": bool(s.oneway), "lanes": int(s.lanes),
+                 "priority": int(s.priority), "single_lane": bool(s.single_lane),
                  "weight_forward": float(s.weight_forward)}
         if not s.oneway:
             attrs["weight_backward"] = float(s.weight_backward)

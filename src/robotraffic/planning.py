@@ -142,6 +142,28 @@ def speed_overlay(rows: list[tuple]) -> dict:
     return {"speed_limits": caps}
 
 
+def new_landmark_ids(scenario: Scenario, n: int, prefix: str = "P") -> list[str]:
+    """``n`` fresh landmark ids P1, P2, ... that collide with no node, section, landmark or path id.
+
+    >>> from robotraffic.scenario import parse_scenario
+    >>> sc = parse_scenario({"network": {"nodes": [{"id": "P1", "x": 0, "y": 0, "kind": "dock"},
+    ...     {"id": "P2", "x": 1, "y": 0, "kind": "dock"}], "edges": [{"from": "P1", "to": "P2"}]}})
+    >>> new_landmark_ids(sc, 2)
+    ['P3', 'P4']
+    """
+    net = scenario.network
+    taken = {x.id for x in net.nodes} | {e.section_id for e in net.edges} | {m.id for m in net.landmarks}
+    if scenario.localization is not None:
+        taken |= {p.id for p in scenario.localization.paths}
+    out: list[str] = []
+    k = 1
+    while len(out) < n:
+        if f"{prefix}{k}" not in taken:
+            out.append(f"{prefix}{k}")
+        k += 1
+    return out
+
+
 def candidate_sites(scenario: Scenario, net: RoadNetwork, kinds: list[str], spacing: float = 5.0) -> np.ndarray:
     """Candidate landmark positions: obstacle corners, crossings (offset 1 m off the aisle), a grid."""
     pts = []

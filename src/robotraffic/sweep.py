@@ -35,7 +35,7 @@ from .errors import ScenarioError
 from .scenario import Scenario, parse_scenario
 
 __all__ = [
-    "sweep", "parse_set", "expand_grid", "run_point", "summarise", "t_interval", "mser5", "batch_means_interval",
+    "sweep", "parse_set", "sorted_values", "expand_grid", "run_point", "summarise", "t_interval", "mser5", "batch_means_interval",
     "SweepResult", "METRICS", "FLEET_KEY", "FLEET_SIZE_COLUMNS", "fleet_size_table", "knee_and_collapse",
 ]
 
@@ -55,6 +55,24 @@ def parse_set(text: str) -> tuple[str, list[Any]]:
         raise ScenarioError(f"--set {text!r}: expected KEY=V1,V2,...", ("--set",))
     values = [yaml.safe_load(v.strip()) for v in vals.split(",")]
     return key, values
+
+
+def sorted_values(values) -> list[Any]:
+    """Grid values in order: numbers as numbers (1, 2, 4, 12, 16), then everything else as text.
+
+    >>> sorted_values([16, 2, 1, 12, 4])
+    [1, 2, 4, 12, 16]
+    >>> sorted_values(["b", 0.5, "a", 3])
+    [0.5, 3, 'a', 'b']
+    """
+    def key(v):
+        if isinstance(v, np.generic):
+            v = v.item()
+        if isinstance(v, (int, float)) and not isinstance(v, bool):
+            return (0, float(v), "")
+        return (1, 0.0, str(v))
+
+    return sorted(values, key=key)
 
 
 def _apply(doc: dict, key: str, value: Any) -> None:
@@ -341,7 +359,7 @@ def sweep(
             p, r = key
             params = points[p][0]
             if isinstance(res, BaseException):
-                failures.append({"point": p, **params, "replication": r, "seed": scenario.seed,
+                failures.append({"point": p, **params, "replication": r, "seed": params.get("seed", scenario.seed),
                                  "error": f"{type(res).__name__}: {' '.join(str(res).split())}"})
             else:
                 waits[key] = res.pop("_waits")
@@ -373,7 +391,7 @@ def sweep(
         interrupted = True
     runs = pd.DataFrame([rows[k] for k in sorted(rows)], columns=["point", *keys, "replication", *METRICS])
     summary = summarise(runs, keys, waits) if len(runs) else pd.DataFrame()
-    fail_df = pd.DataFrame(failures, columns=["point", *keys, "replication", "seed", "error"])
+    fail_df = pd.DataFrame(failures, columns=list(dict.fromkeys(["point", *keys, "replication", "seed", "error"])))
     fail_df = fail_df.sort_values(["point", "replication"]).reset_index(drop=True) if len(fail_df) else fail_df
     time_df = pd.DataFrame(sorted(timings, key=lambda t: (t["point"], t["replication"])),
                            columns=["point", "replication", "seconds"])

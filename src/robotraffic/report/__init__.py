@@ -45,6 +45,18 @@ def manifest(scenario_file: str | None, scenario: Scenario, argv: list[str], tim
     }
 
 
+def demand_sentence(scenario: Scenario) -> str:
+    """What the demand is, said outright when the file gives none (every ordered pair of docks)."""
+    pairs = scenario.od_pairs()
+    if not scenario.demand:
+        docks = sum(1 for n in scenario.network.nodes if n.kind == "dock")
+        return (f"Demand: **none given in the scenario, so every ordered pair of the {docks} docks with equal "
+                f"shares** ({len(pairs)} origin-destination pairs, 1/{len(pairs)} each); give `demand:` to say "
+                "where the traffic really goes.")
+    return (f"Demand: {len(pairs)} origin-destination pair(s) from the scenario's `demand:` list, shares "
+            "normalised to sum 1.")
+
+
 def _top(names: list[str], values: np.ndarray, k: int = 8) -> list[tuple[str, float]]:
     order = sorted(range(len(names)), key=lambda i: (-values[i], names[i]))
     return [(names[i], float(values[i])) for i in order[:k]]
@@ -212,6 +224,8 @@ def write_report(
         parts += [
             f"Network: {net.n_nodes} nodes ({sum(k == 'dock' for k in net.kind)} docks), "
             f"{net.n_sections} road sections; seed {scenario.seed}.",
+            "",
+            demand_sentence(scenario),
             "",
         ]
         if res is not None:

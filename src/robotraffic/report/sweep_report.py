@@ -8,7 +8,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from ..sweep import METRICS, SweepResult
+from ..sweep import METRICS, SweepResult, sorted_values
 from .csvio import write_csv
 from .folder import atomic_folder
 
@@ -64,7 +64,7 @@ def write_sweep_report(dest: str | Path, scenario, result: SweepResult, *, argv:
         write_csv(tmp / "sweep_timings.csv", list(result.timings.columns), _frame_rows(result.timings))
         parts = []
         for k in keys:
-            vals = sorted(result.runs[k].unique(), key=str) if len(result.runs) else []
+            vals = sorted_values(result.runs[k].unique()) if len(result.runs) else []
             parts.append(k + " ∈ {" + ", ".join(map(str, vals)) + "}")
         lines = [
             f"# Sweep of {scenario.name}",
