@@ -250,3 +250,128 @@ def test_graphml_round_trip_keeps_every_attribute_the_importer_reads(tmp_path, c
 
     assert nodes(back) == nodes(net)
     assert sections(back) == sections(net)
+
+
+# ----------------------------------------------------------------------------- figures: what they show, said
+
+
+@pytest.fixture
+def saved_figures(monkeypatch):
+    """Every matplotlib figure saved during the test, to read its labels and artists."""
+    from matplotlib.figure import Figure
+
+    figs = []
+    real = Figure.savefig
+
+    def spy(self, *a, **k):
+        figs.append(self)
+        return real(self, *a, **k)
+
+    monkeypatch.setattr(Figure, "savefig", spy)
+    return figs
+
+
+def test_occupancy_caption_and_colour_map_agree(tmp_path, capsys, saved_figures):
+    from matplotlib.collections import LineCollection
+
+    from robotraffic.report.figures_words import COLOUR_SCALE_WORDS
+
+    d = yaml.safe_load(PAPER.read_text())
+    d["simulation"] = {"duration": 600}
+    assert run_cli(capsys, "run", write(tmp_path, d), "--out", tmp_path / "r")[0] == 0
+    text = (tmp_path / "r" / "summary.md").read_text()
+    caption = next(ln for ln in text.splitlines() if ln.startswith("*Occupancy map"))
+    assert "darker" not in caption and COLOUR_SCALE_WORDS in caption and "yellow" in COLOUR_SCALE_WORDS
+    fig = next(f for f in saved_figures if "occupancy" in f.axes[0].get_title())
+    lc = next(c for c in fig.axes[0].collections if isinstance(c, LineCollection))
+    colours = lc.get_colors()
+    busiest = colours[int(max(range(len(colours)), key=lambda i: lc.get_linewidths()[i]))]
+    assert busiest[0] > 0.8 and busiest[1] > 0.8 and busiest[2] < 0.3  # the thickest (busiest) is yellow
+    assert "busy fraction" in fig.axes[1].get_ylabel()  # the colour bar says what the colour is
+
+
+def _row(o, t, etype, el, xa, xe, agree):
+    return (o, t, etype, el, xa, xe, 100, max(xe - 0.05, 0), min(xe + 0.05, 1), 0.5, agree)
+
+
+def test_validation_scatter_explains_red_circles_and_names_the_worst(tmp_path, saved_figures):
+    from robotraffic.report.figures import validation_scatter
+
+    rows = [_row("A", "C", "node", "l", 0.5, 0.52, True), _row("A", "C", "node", "k", 0.5, 0.2, False),
+            _row("A", "C", "section", "f-l", 0.3, 0.65, False), _row("A", "C", "section", "A-l", 0.9, 0.88, True),
+            _row("A", "C", "section", "l-k", 0.3, 0.25, False)]
+    labels = validation_scatter(tmp_path / "v.png", rows, "t", label_worst=2)
+    ax = saved_figures[-1].axes[0]
+    legend = [t.get_text() for t in ax.get_legend().get_texts()]
+    assert any("disagrees" in t for t in legend)
+    assert labels == ["f-l (A→C)", "k (A→C)"]
+    assert {t.get_text() for t in ax.texts} == set(labels)
+
+
+def test_ellipses_without_a_fix_are_not_drawn_as_after_a_fix(tmp_path, saved_figures):
+    from types import SimpleNamespace
+
+    import numpy as np
+
+    from robotraffic.report.figures import ellipses
+    from robotraffic.scenario import parse_scenario
+
+    sc = parse_scenario(yaml.safe_load(PAPER.read_text()))
+    rows = []
+    for i, ev in enumerate(["predict", "fix", "predict", "no-fix", "predict", "no-fix"]):
+        s = float(i // 2 * 5)
+        rows.append((s, s, s, 0.0, 0.05 + 0.02 * i, 0.02, 0.0, 0.05, 0.02, ev))
+    ellipses(tmp_path / "e.png", sc, SimpleNamespace(rows=rows), np.array([[0.0, 0.0], [10.0, 0.0]]), "t")
+    ax = saved_figures[-1].axes[0]
+    legend = [t.get_text() for t in ax.get_legend().get_texts()]
+    assert any("after a fix" in t for t in legend) and any("no fix" in t for t in legend)
+    style = {p.get_gid(): (tuple(p.get_edgecolor()), p.get_linestyle()) for p in ax.patches if p.get_gid()}
+    assert style["no-fix"] != style["fix"]
+
+
+def test_sweep_figures_speak_in_words_with_units(tmp_path, capsys, saved_figures):
+    d = yaml.safe_load(PAPER.read_text())
+    d["simulation"] = {"duration": 300}
+    code, _, err = run_cli(capsys, "sweep", write(tmp_path, d), "--set", "simulation.arrival_rate=0.01,0.02",
+                           "--replications", "2", "--out", tmp_path / "s")
+    assert code == 0, err
+    assert saved_figures
+    for fig in saved_figures:
+        ax = fig.axes[0]
+        assert ax.get_xlabel() == "arrival rate [trips/s]"
+        for text in (ax.get_ylabel(), ax.get_title()):
+            assert "_" not in text, text
+    ylabels = {f.axes[0].get_ylabel() for f in saved_figures}
+    assert "mean wait per trip [s]" in ylabels and "throughput [trips/h]" in ylabels
+
+
+# ----------------------------------------------------------------------------- 23: no empty tables
+
+
+def _tables_without_rows(text: str) -> list[str]:
+    lines = text.splitlines()
+    bad = []
+    for i in range(len(lines) - 1):
+        if lines[i].startswith("|") and re.fullmatch(r"\|[-:|]+\|", lines[i + 1]):
+            if i + 2 >= len(lines) or not lines[i + 2].startswith("|"):
+                bad.append(lines[i])
+    return bad
+
+
+def test_a_table_without_rows_becomes_a_sentence(tmp_path, capsys):
+    d = {"name": "two", "network": {"nodes": [{"id": "A", "x": 0, "y": 0, "kind": "dock"},
+                                              {"id": "B", "x": 10, "y": 0, "kind": "dock"}],
+                                    "edges": [{"from": "A", "to": "B"}]},
+         "simulation": {"duration": 300}}
+    f = write(tmp_path, d)
+    assert run_cli(capsys, "run", f, "--out", tmp_path / "r", "--no-figures")[0] == 0
+    text = (tmp_path / "r" / "summary.md").read_text()
+    assert not _tables_without_rows(text), _tables_without_rows(text)
+    assert "No crossings or waypoints" in text
+
+
+def test_markdown_table_helper():
+    from robotraffic.report.markdown import table
+
+    assert table("| a |", "|---|", [], "None.") == ["None."]
+    assert table("| a |", "|---|", iter(["| 1 |"]), "None.") == ["| a |", "|---|", "| 1 |"]

@@ -13,7 +13,9 @@ import numpy as np
 from ..loads import LoadsResult, section_loads
 from ..network import RoadNetwork
 from ..scenario import Scenario
+from .markdown import table
 from .csvio import fmt
+from .figures_words import COLOUR_SCALE_WORDS
 from .folder import atomic_folder
 from .loads_tables import write_loads_csvs
 
@@ -92,22 +94,28 @@ def loads_markdown(scenario: Scenario, net: RoadNetwork, res: LoadsResult, figur
     if b:
         lines += ["", f"Pruning with eps = {scenario.loads.eps:g} dropped at most {b:.3g} probability per pair: "
                   "every exact ξ lies in [ξ, ξ + bound]."]
-    lines += ["", "### Most loaded crossings and waypoints", "", "| node | ξ (visit probability) | expected visits |", "|---|---:|---:|"]
-    for nid, v in _top(crossing_ids, res.node_xi[cross_idx]) if crossing_ids else []:
-        lines.append(f"| {nid} | {v:.4f} | {res.node_visits[net.index[nid]]:.4f} |")
-    lines += ["", "### Most loaded road sections", "", "| section | from | to | ξ forward | ξ backward | ξ |", "|---|---|---|---:|---:|---:|"]
+    lines += ["", "### Most loaded crossings and waypoints", ""]
+    lines += table("| node | ξ (visit probability) | expected visits |", "|---|---:|---:|",
+                   [f"| {nid} | {v:.4f} | {res.node_visits[net.index[nid]]:.4f} |"
+                    for nid, v in (_top(crossing_ids, res.node_xi[cross_idx]) if crossing_ids else [])],
+                   "No crossings or waypoints: every node is a dock.")
+    lines += ["", "### Most loaded road sections", ""]
     sec_names = [s.id for s in net.sections]
+    sec_rows = []
     for sid, v in _top(sec_names, sec_xi):
         s = net.sections[net.section_index[sid]]
-        lines.append(
+        sec_rows.append(
             f"| {sid} | {net.node_ids[s.u]} | {net.node_ids[s.v]} | {fwd[s.index]:.4f} | {bwd[s.index]:.4f} | {v:.4f} |"
         )
+    lines += table("| section | from | to | ξ forward | ξ backward | ξ |", "|---|---|---|---:|---:|---:|", sec_rows,
+                   "No road sections.")
     if figure:
         lines += [
             "",
             f"![Load map]({figure})",
             "",
-            "*Load map: thicker, brighter sections and larger nodes carry more traffic; "
+            f"*Load map: thicker sections, larger nodes and colour {COLOUR_SCALE_WORDS} (colour bar) carry "
+            "more traffic; "
             "look for the crossings where the load concentrates — landmarks belong there first (§2).*",
         ]
     lines += [

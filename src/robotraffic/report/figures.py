@@ -14,8 +14,9 @@ from matplotlib.patches import Polygon  # noqa: E402
 
 from ..network import RoadNetwork  # noqa: E402
 from ..scenario import Scenario  # noqa: E402
+from .figures_words import COLOUR_SCALE_WORDS, LOADS_CMAP  # noqa: E402, F401
 
-__all__ = ["loads_map"]
+__all__ = ["loads_map", "validation_scatter", "ellipses", "LOADS_CMAP", "COLOUR_SCALE_WORDS"]
 
 
 def loads_map(
@@ -42,7 +43,7 @@ def loads_map(
     for poly in scenario.network.obstacles:
         ax.add_patch(Polygon(np.array(poly), closed=True, facecolor="0.85", edgecolor="0.5", zorder=0))
     vmax = max(float(section_xi.max(initial=0.0)), float(node_xi.max(initial=0.0)), 1e-12)
-    cmap = plt.get_cmap("viridis")
+    cmap = plt.get_cmap(LOADS_CMAP)
     segs = [net.xy[[s.u, s.v]] for s in net.sections]
     widths = 1.0 + 7.0 * section_xi / vmax
     lc = LineCollection(segs, colors=cmap(section_xi / vmax), linewidths=widths, zorder=1)
@@ -75,9 +76,15 @@ def loads_map(
     plt.close(fig)
 
 
-def validation_scatter(path: Path, rows: list[tuple], title: str) -> None:
-    """Empirical fraction against analytic ξ with Wilson interval bars, nodes and sections."""
+def validation_scatter(path: Path, rows: list[tuple], title: str, label_worst: int = 4) -> list[str]:
+    """Empirical fraction against analytic ξ with Wilson interval bars, nodes and sections.
+
+    Disagreeing loads (Holm-corrected test) are circled in red, with a legend entry; the
+    ``label_worst`` largest departures |simulated − analytic| among them (or among all, when
+    none disagrees) are labelled with their element and pair. Returns those labels.
+    """
     fig, ax = plt.subplots(figsize=(6.0, 5.6), dpi=110)
+    any_bad = False
     for etype, marker, colour in (("node", "o", "tab:blue"), ("section", "s", "tab:orange")):
         sel = [r for r in rows if r[2] == etype]
         if not sel:
@@ -90,9 +97,23 @@ def validation_scatter(path: Path, rows: list[tuple], title: str) -> None:
         ax.errorbar(x, y, yerr=[np.maximum(y - lo, 0), np.maximum(hi - y, 0)], fmt=marker, ms=4,
                     color=colour, alpha=0.7, label=f"{etype}s", elinewidth=0.8)
         if bad.any():
-            ax.scatter(x[bad], y[bad], s=70, facecolors="none", edgecolors="red", zorder=3)
+            ax.scatter(x[bad], y[bad], s=70, facecolors="none", edgecolors="red", zorder=3,
+                       label=None if any_bad else "disagrees (exact test, Holm-corrected 5 %)")
+            any_bad = True
     top = max(1.0, max((max(r[4], r[8]) for r in rows), default=1.0))
     ax.plot([0, top], [0, top], color="0.4", lw=1, ls="--", label="empirical = analytic")
+    pool = [r for r in rows if not r[10]] or list(rows)
+    worst = sorted(pool, key=lambda r: (-abs(r[5] - r[4]), r[2], r[3], r[0], r[1]))[:label_worst]
+    labels = []
+    for k, r in enumerate(worst):
+        if abs(r[5] - r[4]) <= 0:
+            continue
+        text = f"{r[3]} ({r[0]}→{r[1]})"
+        labels.append(text)
+        offset = ((12, -16), (12, 12), (-70, 14), (-70, -18))[k % 4]  # apart, so labels of near points do not collide
+        ax.annotate(text, (r[4], r[5]), xytext=offset, textcoords="offset points", fontsize=7,
+                    color="darkred", arrowprops={"arrowstyle": "-", "color": "0.5", "lw": 0.6}, zorder=4,
+                    bbox={"boxstyle": "round,pad=0.15", "fc": "white", "ec": "none", "alpha": 0.85})
     ax.set_xlabel("analytic ξ (probability per trip)")
     ax.set_ylabel("simulated fraction of trips")
     ax.set_title(title, fontsize=10)
@@ -100,6 +121,7 @@ def validation_scatter(path: Path, rows: list[tuple], title: str) -> None:
     fig.tight_layout()
     fig.savefig(path)
     plt.close(fig)
+    return labels
 
 
 def _world(ax, scenario, path_xy=None):
@@ -110,6 +132,10 @@ def _world(ax, scenario, path_xy=None):
         ax.scatter(lm[:, 0], lm[:, 1], marker="*", s=140, c="tab:red", zorder=4, label="landmark")
     if path_xy is not None:
         ax.plot(path_xy[:, 0], path_xy[:, 1], color="0.3", lw=1, ls="--", label="planned path", zorder=1)
+
+
+ELLIPSE_STYLE = {"predict": ("tab:orange", "-"), "fix": ("tab:blue", "-"), "no-fix": ("tab:red", "--")}
+"""Colour and line style of the ellipses per event of uncertainty.csv."""
 
 
 def ellipses(path: Path, scenario, study, path_xy: np.ndarray, title: str, scale: float = 3.0) -> None:
@@ -130,11 +156,15 @@ def ellipses(path: Path, scenario, study, path_xy: np.ndarray, title: str, scale
         vals, vecs = np.linalg.eigh(cov)
         ang = np.degrees(np.arctan2(vecs[1, 1], vecs[0, 1]))
         w, h = 2 * scale * exaggerate * np.sqrt(np.maximum(vals[::-1], 0))
-        colour = "tab:orange" if r[-1] == "predict" else "tab:blue"
-        ax.add_patch(Ellipse((x, y), w, h, angle=ang, fill=False, lw=0.8, color=colour))
+        colour, ls = ELLIPSE_STYLE[r[-1]]
+        ax.add_patch(Ellipse((x, y), w, h, angle=ang, fill=False, lw=0.8, color=colour, ls=ls, gid=r[-1]))
     mag = f", drawn {exaggerate}x" if exaggerate > 1 else ""
-    ax.plot([], [], color="tab:orange", label=f"{scale:g}σ before a fix{mag}")
-    ax.plot([], [], color="tab:blue", label=f"{scale:g}σ after a fix{mag}")
+    events = {r[-1] for r in rows}
+    for event, words in (("predict", "before a measurement"), ("fix", "after a fix"),
+                         ("no-fix", "no fix possible (no landmark pair in view)")):
+        if event in events:
+            colour, ls = ELLIPSE_STYLE[event]
+            ax.plot([], [], color=colour, ls=ls, label=f"{scale:g}σ {words}{mag}")
     ax.set_xlabel("x [m]")
     ax.set_ylabel("y [m]")
     ax.set_aspect("equal", adjustable="datalim")

@@ -10,6 +10,7 @@ import yaml
 
 from ..loads import section_loads
 from ..planning import CRITICAL_COLUMNS
+from .markdown import table
 from .csvio import write_csv
 from .folder import atomic_folder
 
@@ -73,11 +74,10 @@ def write_landmark_report(dest, scenario, planned, net, res, new, before, after,
             "Greedy choice with lazy re-evaluation: each step adds the candidate that lowers the objective most. "
             "The objective is not submodular, so there is no approximation guarantee; it never increases.",
             "",
-            "| step | landmark | x [m] | y [m] | objective after |",
-            "|---:|---|---:|---:|---:|",
         ]
-        for t in trace:
-            lines.append(f"| {t[0]} | {new[t[0] - 1]['id']} | {t[1]:.2f} | {t[2]:.2f} | {t[3]:.4g} |")
+        lines += table("| step | landmark | x [m] | y [m] | objective after |", "|---:|---|---:|---:|---:|",
+                       [f"| {t[0]} | {new[t[0] - 1]['id']} | {t[1]:.2f} | {t[2]:.2f} | {t[3]:.4g} |" for t in trace],
+                       "No landmark chosen: no candidate site lowers the objective.")
         if figures:
             (tmp / "figures").mkdir()
             _before_after_figure(tmp / "figures" / "landmarks_before_after.png", scenario, net, res, new,

@@ -7,6 +7,7 @@ from pathlib import Path
 import yaml
 
 from ..planning import CRITICAL_COLUMNS, speed_overlay
+from .markdown import table
 from .csvio import write_csv
 
 __all__ = ["write_plan_files", "plan_markdown"]
@@ -28,11 +29,12 @@ def plan_markdown(rows: list[tuple], k: int = 10) -> str:
         "exceeds half the section width (or 3 × the tolerance) at the driving speed. Landmarks belong where "
         "the load is high and the error large (§2, §3.3).",
         "",
-        "| rank | type | element | ξ | p_violation | score | recommendation |",
-        "|---:|---|---|---:|---:|---:|---|",
     ]
-    for i, r in enumerate(rows[:k], 1):
-        lines.append(f"| {i} | {r[0]} | {r[1]} | {r[2]:.4f} | {r[3]:.2e} | {r[4]:.2e} | {r[5]} |")
+    lines += table("| rank | type | element | ξ | p_violation | score | recommendation |",
+                   "|---:|---|---|---:|---:|---:|---|",
+                   [f"| {i} | {r[0]} | {r[1]} | {r[2]:.4f} | {r[3]:.2e} | {r[4]:.2e} | {r[5]} |"
+                    for i, r in enumerate(rows[:k], 1)],
+                   "No critical points: no node or section carries load.")
     caps = speed_overlay(rows)["speed_limits"]
     lines += ["", f"{len(caps)} speed cap(s) written to `speed_limits_overlay.yaml`; "
               "`robotraffic run SCENARIO --overlay speed_limits_overlay.yaml` measures their cost in throughput.",

@@ -10,7 +10,9 @@ import numpy as np
 from ..network import RoadNetwork
 from ..sim.records import DEADLOCK_COLUMNS, TRIP_COLUMNS, SimResult
 from ..validation import VALIDATION_COLUMNS, Validation
+from .markdown import table
 from .csvio import write_csv
+from .figures_words import COLOUR_SCALE_WORDS
 
 __all__ = [
     "write_sim_csvs", "pooled_occupancy", "sim_markdown", "sim_meta_rows", "frozen_line", "frozen_markdown",
@@ -152,9 +154,10 @@ def sim_markdown(scenario, net: RoadNetwork, results: list[SimResult], validatio
         lines += ["**Warning:** " + "; ".join(warnings), ""]
     occ = [r for r in pooled_occupancy(results) if r[0] in ("node", "section") and not math.isnan(r[2])]
     occ.sort(key=lambda r: (-r[2], r[1]))
-    lines += ["### Busiest places", "", "| type | element | busy fraction | passes/h | mean wait [s] |", "|---|---|---:|---:|---:|"]
-    for r in occ[:8]:
-        lines.append(f"| {r[0]} | {r[1]} | {r[2]:.3f} | {r[3]:.1f} | {r[4]:.2f} |")
+    lines += ["### Busiest places", ""]
+    lines += table("| type | element | busy fraction | passes/h | mean wait [s] |", "|---|---|---:|---:|---:|",
+                   [f"| {r[0]} | {r[1]} | {r[2]:.3f} | {r[3]:.1f} | {r[4]:.2f} |" for r in occ[:8]],
+                   "No place was occupied: no robot drove.")
     lines += [
         "",
         "Busy fraction: mean number of robots present divided by capacity (for docks and waypoints "
@@ -163,7 +166,9 @@ def sim_markdown(scenario, net: RoadNetwork, results: list[SimResult], validatio
     ]
     if "occupancy" in figures:
         lines += [f"![Occupancy]({figures['occupancy']})", "",
-                  "*Occupancy map: the darker and thicker, the busier the crossing or section; queues form there first.*", ""]
+                  f"*Occupancy map: colour {COLOUR_SCALE_WORDS} and thickness both show the busy fraction of each "
+                  "crossing and section (colour bar); docks and waypoints are not rated and drawn as idle. Queues "
+                  "form first where it is yellow and thick.*", ""]
     pe = pooled_position_errors(results)
     if pe is not None:
         nees = [r.position_errors.nees_mean for r in results if r.position_errors is not None]
@@ -174,12 +179,12 @@ def sim_markdown(scenario, net: RoadNetwork, results: list[SimResult], validatio
             f"Every robot carries its dead-reckoning plus landmark-fix error state (`position_error.csv`). "
             f"Mean NEES over all passes: {np.mean(nees):.2f} (a consistent filter gives 3).",
             "",
-            "| section | passes | mean σ across [m] | max σ across [m] | p_violation (3σ > width/2) |",
-            "|---|---:|---:|---:|---:|",
         ]
-        for r in secs[:8]:
-            pv = "—" if math.isnan(r[5]) else f"{r[5]:.3f}"
-            lines.append(f"| {r[1]} | {r[2]} | {r[3]:.4f} | {r[4]:.4f} | {pv} |")
+        lines += table("| section | passes | mean σ across [m] | max σ across [m] | p_violation (3σ > width/2) |",
+                       "|---|---:|---:|---:|---:|",
+                       [f"| {r[1]} | {r[2]} | {r[3]:.4f} | {r[4]:.4f} | {'—' if math.isnan(r[5]) else f'{r[5]:.3f}'} |"
+                        for r in secs[:8]],
+                       "No section was driven, so there is no position error to report.")
         lines.append("")
     lines += [
         "## Validation: simulated against analytic loads",

@@ -15,9 +15,40 @@ from .folder import atomic_folder
 __all__ = ["write_sweep_report"]
 
 PLOTTED = ["throughput_per_hour", "tasks_per_hour", "mean_wait", "mean_trip_time", "deadlocks", "sigma_across_max", "p_violation"]
-UNITS = {"throughput_per_hour": "trips/h", "tasks_per_hour": "tasks/h", "tasks_served": "tasks",
-         "gridlocks": "per run", "gridlock_time": "s", "mean_wait": "s", "mean_trip_time": "s", "deadlocks": "per run",
-         "sigma_across_max": "m", "p_violation": "fraction", "p95_wait": "s"}
+
+
+METRIC_WORDS = {
+    "throughput_per_hour": "throughput [trips/h]", "tasks_per_hour": "tasks served per hour [tasks/h]",
+    "tasks_served": "tasks served [tasks]", "trips": "trips completed", "unfinished": "trips unfinished at the end",
+    "mean_wait": "mean wait per trip [s]", "p95_wait": "95th percentile wait [s]",
+    "mean_trip_time": "mean trip time [s]", "deadlocks": "deadlocks per run", "halted": "halted runs",
+    "gridlocks": "gridlocks per run", "gridlock_time": "time of the first gridlock [s]",
+    "sigma_across_max": "largest σ across the course [m]", "p_violation": "violation probability (fraction)",
+}
+KEY_WORDS = {
+    "seed": "seed", "simulation.fleet.robots": "fleet size [robots]", "simulation.arrival_rate": "arrival rate [trips/s]",
+    "simulation.speed": "speed [m/s]", "simulation.duration": "simulated time [s]", "simulation.warmup": "warm-up [s]",
+    "simulation.dwell": "dwell at a dock [s]", "simulation.crossing_time": "time to pass a crossing [s]",
+    "simulation.stall_timeout": "stall timeout [s]", "simulation.trips": "trips simulated",
+    "simulation.routing": "routing", "simulation.traffic_control": "traffic control",
+    "simulation.fleet.backlog": "backlog of tasks", "simulation.replications": "replications",
+    "robot.range_sensor.period": "sensor period [s]", "robot.range_sensor.sigma": "range noise σ [m]",
+    "robot.range_sensor.max_range": "sensor range [m]", "robot.wheel_base": "wheel base [m]",
+    "robot.wheel_diameter": "wheel diameter [m]", "robot.odometry_noise.k_left": "left wheel noise [m²/m]",
+    "robot.odometry_noise.k_right": "right wheel noise [m²/m]", "loads.rule": "choice rule",
+}
+
+
+def metric_words(metric: str) -> str:
+    """A metric of sweep.csv in words with its unit: ``mean_wait`` -> ``mean wait per trip [s]``."""
+    return METRIC_WORDS.get(metric, metric.replace("_", " "))
+
+
+def key_words(key: str) -> str:
+    """A swept scenario key in words with its unit: ``simulation.fleet.robots`` -> ``fleet size [robots]``."""
+    if key in KEY_WORDS:
+        return KEY_WORDS[key]
+    return key.split(".")[-1].replace("_", " ")
 
 
 def _frame_rows(df: pd.DataFrame):
@@ -37,12 +68,14 @@ def _figure(path: Path, summary: pd.DataFrame, keys: list[str], metric: str) -> 
         lo = grp[f"{metric}_ci_low"].to_numpy(dtype=float)
         hi = grp[f"{metric}_ci_high"].to_numpy(dtype=float)
         yerr = np.vstack([np.nan_to_num(y - lo), np.nan_to_num(hi - y)])
-        name = ", ".join(f"{k}={v}" for k, v in zip(keys[1:], label if isinstance(label, tuple) else (label,)))
+        name = ", ".join(f"{key_words(k)} = {v}" for k, v in zip(keys[1:], label if isinstance(label, tuple) else (label,)))
         ax.errorbar(grp[x_key].astype(str) if grp[x_key].dtype == object else grp[x_key], y, yerr=yerr,
                     marker="o", capsize=3, label=name or None)
-    ax.set_xlabel(x_key)
-    ax.set_ylabel(f"{metric} [{UNITS.get(metric, '')}]")
-    ax.set_title(f"{metric}: mean and 95 % t-interval over replications", fontsize=10)
+    ax.set_xlabel(key_words(x_key))
+    ax.set_ylabel(metric_words(metric))
+    what = metric_words(metric).split(" [")[0]
+    ax.set_title(f"{what[0].upper()}{what[1:]} against {key_words(x_key).split(' [')[0]}:\n"
+                 "mean and 95 % t-interval over replications", fontsize=10)
     if len(keys) > 1:
         ax.legend(fontsize=8)
     fig.tight_layout()
@@ -107,8 +140,9 @@ def write_sweep_report(dest: str | Path, scenario, result: SweepResult, *, argv:
                 if result.summary[f"{m}_mean"].notna().any():
                     f = f"figures/sweep_{m}.png"
                     _figure(tmp / f, result.summary, keys, m)
-                    lines += ["", f"![{m}]({f})", "",
-                              f"*{m} against {keys[0]}, with 95 % intervals: look for where it bends.*"]
+                    lines += ["", f"![{metric_words(m)}]({f})", "",
+                              f"*{metric_words(m)} against {key_words(keys[0])} (`{keys[0]}`), with 95 % "
+                              "intervals: look for where it bends.*"]
         lines += ["", "## Reproduce", "", f"`robotraffic {' '.join(argv)}`", ""]
         (tmp / "summary.md").write_text("\n".join(lines), encoding="utf-8")
         (tmp / "manifest.json").write_text(json.dumps({
