@@ -196,7 +196,11 @@ def test_every_budget_names_its_setting(tmp_path, capsys, extra, section, settin
     f = tmp_path / "b.yaml"
     f.write_text(yaml.safe_dump(d))
     code = main(["run", str(f), "--out", str(tmp_path / "o"), "--no-figures"])
-    err = capsys.readouterr().err.strip().splitlines()
+    err = [ln for ln in capsys.readouterr().err.strip().splitlines() if ln.strip()]
+    warnings = [ln for ln in err if ln.startswith("robotraffic: warning:")]
+    if setting.startswith("limits.max_hops"):  # foreseen before the run starts (issue 12, item 13)
+        assert len(warnings) == 1 and "limits.max_hops" in warnings[0], err
+    err = [ln for ln in err if ln not in warnings]
     assert code == 2 and len(err) == 1, err
     assert err[0].startswith(f"robotraffic: error: {f}: {section}: ") and setting in err[0], err
     assert not (tmp_path / "o").exists()
