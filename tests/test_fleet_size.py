@@ -120,16 +120,18 @@ def test_a_halted_run_is_warned_first_in_the_summary_and_on_stderr(tmp_path, cap
     meta = pd.read_csv(out / "sim_meta.csv", keep_default_na=False)
     assert len(meta) == 1
     m = meta.iloc[0]
-    assert m["halted"] == 1 and m["halt_reason"] == "deadlock" and m["gridlock_time"] == ""
     dead = pd.read_csv(out / "deadlocks.csv")
+    # an unresolvable deadlock is a freeze: gridlock_time is when it closed
+    assert m["halted"] == 1 and m["halt_reason"] == "deadlock"
+    assert float(m["gridlock_time"]) == pytest.approx(float(dead["time"].iloc[-1]))
     assert m["stuck_robots"] >= len(dead["robots"].iloc[0].split()) >= 4
     lines = (out / "summary.md").read_text().splitlines()
     assert lines[0] == "# t" and lines[1] == ""
     first = lines[2]
     assert first.startswith("**Warning:") and "replication 0" in first and "deadlock" in first
-    assert "gridlock_time none" in first and f"{m['stuck_robots']} stuck robot" in first
+    assert f"{m['stuck_robots']} robot(s) blocked at the end" in first
     warned = [line for line in err.splitlines() if line.startswith("robotraffic: warning: replication 0")]
-    assert len(warned) == 1 and "deadlock" in warned[0] and f"{m['stuck_robots']} stuck robot" in warned[0]
+    assert len(warned) == 1 and "deadlock" in warned[0] and f"{m['stuck_robots']} robot(s) blocked" in warned[0]
 
 
 def test_sweep_counts_tasks_and_flags_frozen_points(tmp_path, capsys):
@@ -141,7 +143,9 @@ def test_sweep_counts_tasks_and_flags_frozen_points(tmp_path, capsys):
     runs = pd.read_csv(out / "sweep.csv")
     for col in ("tasks_served", "tasks_per_hour", "gridlocks", "gridlock_time"):
         assert col in runs.columns
-    assert (runs["halted"] == 1).all() and runs["gridlock_time"].isna().all()
+    # every run halts on the ring's unresolvable deadlock: a freeze, so gridlock_time is when it closed
+    assert (runs["halted"] == 1).all() and (runs["gridlocks"] == 1).all()
+    assert ((runs["gridlock_time"] > 0) & (runs["gridlock_time"] < 5000)).all()
     summary = pd.read_csv(out / "sweep_summary.csv")
     assert list(summary["frozen_runs"]) == [2, 2]
     assert "**Warning: runs froze" in (out / "summary.md").read_text()

@@ -176,7 +176,7 @@ def test_check_says_when_a_layout_is_outside_the_guarantee(tmp_path, capsys):
     p.write_text((DATA / "tiny-grid.yaml").read_text())
     assert main(["check", str(p)]) == 0
     out = capsys.readouterr().out
-    assert "outside the avoid-deadlocks guarantee" in out and "r0c0" in out
+    assert "avoid-deadlocks, outside its guarantee" in out and "r0c0" in out
 
 
 # --------------------------------------------------------------------------- random small layouts
@@ -209,7 +209,9 @@ def small_layouts(draw, limited_docks: bool):
         nodes.append(node)
         edges.append({"from": f"d{j}", "to": f"c{at}", "single_lane": draw(st.booleans())})
     places = len(nodes)
-    robots = draw(st.integers(1, places))
+    docks = [x for x in nodes if x.get("kind") == "dock"]
+    room = places if any("capacity" not in x for x in docks) else len(docks)  # start: spread fills docks only
+    robots = draw(st.integers(1, min(places, room)))
     seed = draw(st.integers(0, 10_000))
     return {
         "name": "random", "seed": seed, "network": {"nodes": nodes, "edges": edges},
@@ -240,3 +242,31 @@ def test_avoid_deadlocks_never_deadlocks_and_finishes_every_task(d):
     res = simulate(sc)[0]
     assert not res.deadlocks and not res.halted, res.deadlocks[:3]
     assert res.tasks_served == 30
+
+
+@pytest.mark.parametrize("control", ["avoid-deadlocks", "hold-and-wait"])
+def test_operator_moves_end_and_are_counted_and_flagged(control):
+    """A cell outside the guarantee, cleared by operator moves: the run ends, the moves are counted,
+    they go to places that block nobody, and the replication is flagged (not reported as healthy)."""
+    d = _doc("narrow-cell.yaml", traffic_control=control, on_gridlock="clear", duration=600.0)
+    sim, res = _run(d)
+    cleared = [x for x in res.deadlocks if "moved by the operator" in x.resolution]
+    assert res.operator_moves == len(cleared) > 0
+    for x in cleared:  # moved to a node without a capacity limit where possible (here: always a buffer dock)
+        goal = x.resolution.rsplit(" to ", 1)[1]
+        assert sim.node_slot[sim.net.index[goal]] is None
+    assert res.frozen and any("operator move" in w for w in res.warnings)
+    assert res.gridlocks >= 1 and not math.isnan(res.gridlock_time)
+    if not res.halted:
+        assert res.end_time == 600.0
+
+
+def test_stall_timeout_must_be_at_least_a_second(tmp_path, capsys):
+    for bad, why in (("1.0e-9", "greater than or equal to 1"), ("true", "not true/false"), ("0", "greater than")):
+        d = _doc("tiny-grid.yaml")
+        d["simulation"]["stall_timeout"] = yaml.safe_load(bad)
+        p = tmp_path / "s.yaml"
+        p.write_text(yaml.safe_dump(d))
+        assert main(["check", str(p)]) == 2
+        err = capsys.readouterr().err.strip().splitlines()
+        assert len(err) == 1 and "simulation.stall_timeout" in err[0] and why in err[0], err

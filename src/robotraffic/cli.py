@@ -229,11 +229,16 @@ def check(scenario: Annotated[Path, typer.Argument(help="scenario YAML file")]) 
 
         problems = guarantee_problems(sc)
         if problems:
-            out.print("  [yellow]outside the avoid-deadlocks guarantee[/yellow] (docs/simulation.md): "
+            out.print("  traffic control: avoid-deadlocks, [yellow]outside its guarantee[/yellow] (docs/simulation.md): "
                       + "; ".join(problems) + f"; the gridlock watchdog (stall_timeout {sim.stall_timeout:g} s, "
-                      f"on_gridlock {sim.on_gridlock}) stays the safety net")
+                      f"on_gridlock {sim.on_gridlock}) stays the safety net", soft_wrap=True)
         else:
-            out.print("  traffic control: inside the avoid-deadlocks guarantee (no circular wait can form)")
+            out.print("  traffic control: avoid-deadlocks, inside its guarantee (no circular wait can form)",
+                      soft_wrap=True)
+    else:
+        out.print(f"  traffic control: hold-and-wait: deadlocks can form; each is detected when it closes and "
+                  f"resolved or, per on_gridlock {sim.on_gridlock}, ends the run / is cleared "
+                  f"(watchdog: stall_timeout {sim.stall_timeout:g} s)", soft_wrap=True)
     out.print(f"  work: {_work_line(sc)[1]}", highlight=False, soft_wrap=True)
     if sc.robot is not None:
         out.print(f"  robot: error model {sc.robot.error_model}, fix {sc.robot.fix}")
@@ -376,7 +381,8 @@ def _warn_replications(results) -> None:
         if res_i.frozen:
             prefix = f"replication {res_i.replication}: "
             halt = f"halted by a {res_i.halt_reason} at t={res_i.end_time:.1f} s: "
-            detail = "; ".join(w.removeprefix(prefix).removeprefix(halt) for w in res_i.warnings)
+            detail = "; ".join(w.removeprefix(prefix).removeprefix(halt) for w in res_i.warnings
+                               if w.startswith(prefix + halt))  # the rest is in the frozen line already
             _warn(frozen_line(res_i) + (f" ({detail})" if detail else ""))
             continue
         for w in res_i.warnings:

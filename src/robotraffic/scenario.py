@@ -24,7 +24,7 @@ from pydantic import (
     ConfigDict,
     Field,
     ValidationError,
-    model_validator,
+    field_validator, model_validator,
 )
 
 from .errors import ScenarioError
@@ -173,8 +173,10 @@ class SimulationConfig(_Model):
         description="avoid-deadlocks: a robot enters a place only if it can still reach a place that never blocks "
         "(no circular wait can form); hold-and-wait: enter whenever there is room, deadlocks are detected and resolved",
     )
-    stall_timeout: PosFinite = Field(
-        default=600.0, description="seconds without any move of a set of robots waiting on each other => gridlock"
+    stall_timeout: Annotated[float, Field(ge=1.0, allow_inf_nan=False)] = Field(
+        default=600.0,
+        description="seconds (at least 1) without any move of a set of robots waiting on each other => gridlock; "
+        "the watchdog looks every stall_timeout / 4 s",
     )
     on_gridlock: Literal["halt", "clear"] = Field(
         default="halt",
@@ -182,6 +184,13 @@ class SimulationConfig(_Model):
         "clear: an operator moves one robot to the nearest free place (counted)",
     )
     replications: Annotated[int, Field(ge=1)] = 1
+
+    @field_validator("stall_timeout", mode="before")
+    @classmethod
+    def _no_bool(cls, v: Any) -> Any:
+        if isinstance(v, bool):
+            raise ValueError("must be a number of seconds, not true/false")
+        return v
 
     @model_validator(mode="after")
     def _one_stop_rule(self) -> SimulationConfig:
@@ -535,10 +544,30 @@ def _cross_check(sc: Scenario) -> None:
         raise ScenarioError("shares sum to 0; at least one share must be positive", ("demand",))
     if not sc.demand and sum(1 for n in net.nodes if n.kind == "dock") < 2:
         raise ScenarioError("no demand given and fewer than two docks to spread it over", ("demand",))
-    if isinstance(sc.simulation.fleet.start, list):
-        for i, ref in enumerate(sc.simulation.fleet.start):
+    fleet = sc.simulation.fleet
+    if isinstance(fleet.start, list):
+        for i, ref in enumerate(fleet.start):
             if ref not in nodes:
                 raise ScenarioError(f"unknown node {ref!r}", ("simulation", "fleet", "start", i))
+    if sc.simulation.mode == "fleet":
+        if isinstance(fleet.start, list) and fleet.start:
+            count: dict[str, int] = {}
+            for i in range(fleet.robots):  # robot i starts at start[i mod len(start)]
+                ref = fleet.start[i % len(fleet.start)]
+                count[ref] = count.get(ref, 0) + 1
+                cap = nodes[ref].effective_capacity
+                if cap is not None and count[ref] > cap:
+                    raise ScenarioError(
+                        f"puts {count[ref]} robots at {ref!r}, which has room for {cap}",
+                        ("simulation", "fleet", "start", i % len(fleet.start)),
+                    )
+        elif fleet.start == "spread":
+            room = [n.effective_capacity for n in net.nodes if n.kind == "dock"]
+            if None not in room and sum(room) < fleet.robots:
+                raise ScenarioError(
+                    f"{fleet.robots} robots, but the docks have room for {sum(room)} (start: spread puts them on docks)",
+                    ("simulation", "fleet", "robots"),
+                )
     if sc.simulation.trips is None and sc.simulation.warmup >= (sc.simulation.effective_duration or math.inf):
         raise ScenarioError("warmup must be shorter than duration", ("simulation", "warmup"))
     if sc.localization is not None:

@@ -36,14 +36,20 @@ def sim_meta_rows(results: list[SimResult]) -> list[tuple]:
 
 
 def frozen_line(res: SimResult) -> str:
-    """One line on a frozen replication (halted, or a gridlock seen): what stopped it, when, who was stuck."""
+    """One line on a replication whose figures need a caveat: halted, gridlocked, cleared by
+    operator moves, or with robots blocked at the end; what happened, when, who was stuck."""
+    parts = []
     if res.halted:
-        what = f"halted by a {res.halt_reason or 'stop'} at t={res.end_time:.1f} s"
-    else:
-        what = f"{res.gridlocks} gridlock(s) cleared by operator moves"
-    when = "none" if math.isnan(res.gridlock_time) else f"t={res.gridlock_time:.1f} s"
-    return (f"replication {res.replication} froze: {what}; halt_reason {res.halt_reason or 'none'}, "
-            f"gridlock_time {when}, {res.stuck_robots} stuck robot(s); its figures cover the run up to there")
+        parts.append(f"halted by a {res.halt_reason or 'stop'} at t={res.end_time:.1f} s "
+                     "(its figures cover the run up to there)")
+    if res.gridlocks:
+        parts.append(f"{res.gridlocks} gridlock(s), the first from t={res.gridlock_time:.1f} s")
+    if res.operator_moves:
+        parts.append(f"{res.operator_moves} operator move(s) cleared deadlocks or gridlocks "
+                     "(its throughput includes robots moved by hand)")
+    if res.stuck_robots:
+        parts.append(f"{res.stuck_robots} robot(s) blocked at the end (in a circular wait or queued behind one)")
+    return f"replication {res.replication}: " + "; ".join(parts)
 
 
 def frozen_markdown(results: list[SimResult]) -> list[str]:
@@ -114,6 +120,21 @@ def write_sim_csvs(folder: Path, net: RoadNetwork, results: list[SimResult], val
         write_csv(folder / "position_error.csv", POSITION_ERROR_COLUMNS, pe)
 
 
+def _control_sentence(scenario) -> str:
+    cfg = scenario.simulation
+    if cfg.traffic_control == "avoid-deadlocks":
+        from ..sim.control import guarantee_problems
+
+        problems = guarantee_problems(scenario)
+        where = ("inside its guarantee: no circular wait can form" if not problems
+                 else "outside its guarantee (" + "; ".join(problems) + ")")
+        text = f"Traffic control **avoid-deadlocks**, {where}"
+    else:
+        text = "Traffic control **hold-and-wait** (deadlocks detected when they close, then resolved)"
+    return (f"{text}; gridlock watchdog: stall_timeout {cfg.stall_timeout:g} s, on_gridlock **{cfg.on_gridlock}** "
+            "(docs/simulation.md).")
+
+
 def sim_markdown(scenario, net: RoadNetwork, results: list[SimResult], validation: Validation,
                  figures: dict[str, str]) -> str:
     cfg = scenario.simulation
@@ -132,6 +153,8 @@ def sim_markdown(scenario, net: RoadNetwork, results: list[SimResult], validatio
         f"{'%g s simulated each' % cfg.effective_duration if cfg.effective_duration else '%d trips' % (cfg.trips or 0)}"
         f" (warm-up {cfg.warmup:g} s excluded), speed {cfg.speed:g} m/s, crossing time {cfg.crossing_time:g} s.",
         "",
+        _control_sentence(scenario),
+        "",
         "| measure | value |",
         "|---|---:|",
         f"| trips completed after warm-up | {len(done)} |",
@@ -142,10 +165,20 @@ def sim_markdown(scenario, net: RoadNetwork, results: list[SimResult], validatio
         f"| mean trip time | {np.mean(dur) if dur else math.nan:.1f} s |",
         f"| mean wait per trip | {np.mean(waits) if waits else math.nan:.2f} s |",
         f"| 95th percentile wait | {np.percentile(waits, 95) if waits else math.nan:.2f} s |",
+        f"| longest wait of a completed trip | {max(waits) if waits else math.nan:.1f} s |",
         f"| hops (section traversals) | {sum(res.hops for res in results)} |",
-        f"| deadlocks | {sum(len(res.deadlocks) for res in results)} |",
+        f"| deadlocks (found when a wait closed a circle) | {sum(1 for res in results for d in res.deadlocks if d.kind == 'deadlock')} |",
+        f"| gridlocks (found by the watchdog) | {sum(res.gridlocks for res in results)} |",
+        f"| operator moves (on_gridlock: clear) | {sum(res.operator_moves for res in results)} |",
         "",
     ]
+    if cfg.mode == "open":
+        offered = sum(1 for res in results for a in res.arrivals if a[0] >= cfg.warmup)
+        queued = sum(1 for r in trips if r.arrive is None and len(r.path) == 1)
+        if offered and len(done) < 0.9 * offered:
+            lines += [f"**Offered more than served:** {offered} trips arrived after the warm-up, {len(done)} were "
+                      f"completed; {queued} trips were still waiting at their origin at the end (the network is "
+                      "saturated at this arrival rate).", ""]
     if cfg.mode == "fleet":
         lines += ["Tasks are the loaded trips; the empty trips that bring a robot to a task's origin count among "
                   "the trips completed but not among the tasks served.", ""]

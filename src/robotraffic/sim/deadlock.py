@@ -158,37 +158,48 @@ def operator_move(sim: FleetSimulation, members: Iterable[Robot]) -> tuple[str, 
 
     The robot of the set with the lowest id that has somewhere to go is taken off the slots
     it holds and put at the nearest node (fewest sections away, ignoring who is in the way:
-    it is carried or driven by hand, as SUMO teleports) that has room and from which its
-    trip's destination can be reached; its trip continues from there with a fresh used set.
-    Returns (what was done, the robot) or (a text starting with ``unresolved``, None).
+    it is carried or driven by hand, as SUMO teleports) without a capacity limit — a dock,
+    say, where it blocks nobody — from which its trip's destination can be reached, or failing
+    that the nearest capacity-limited node with room; its trip continues from there with a
+    fresh used set. Returns (what was done, the robot) or (a text starting with
+    ``unresolved``, None).
     """
-    net = sim.net
-    for r in sorted(members, key=lambda q: q.id):
-        t = r.trip.destination if r.trip is not None else None
-        start = r.node if r.arc < 0 else sim.arc_head[r.arc]
-        seen = {start}
-        todo = deque([start])
-        goal = None
-        while todo:
-            v = todo.popleft()
-            if v != r.node or r.arc >= 0:
-                ns = sim.node_slot[v]
-                room = ns is None or (r not in ns.holders and len(ns.holders) < ns.capacity and not ns.queue)
-                if room and v != r.node and (t is None or sim.cache.target(t).h0[v] < math.inf):
-                    goal = v
-                    break
-            for a in net.out_arcs[v]:
-                y = int(net.head[a])
-                if y not in seen:
-                    seen.add(y)
-                    todo.append(y)
-        if goal is None:
-            continue
-        where = sim.place_name(r)
-        sim.take_off(r)
-        sim.put_at(r, goal)
-        r.resolutions = 0
-        r._end_wait(CLEARED)
-        return f"cleared: robot {r.id} moved by the operator from {where} to {net.node_ids[goal]}", r
+    for sinks_only in (True, False):
+        for r in sorted(members, key=lambda q: q.id):
+            goal = _nearest_room(sim, r, sinks_only)
+            if goal is None:
+                continue
+            where = sim.place_name(r)
+            sim.take_off(r)
+            sim.put_at(r, goal)
+            r.resolutions = 0
+            sim.result.operator_moves += 1
+            r._end_wait(CLEARED)
+            return f"cleared: robot {r.id} moved by the operator from {where} to {sim.net.node_ids[goal]}", r
     return "unresolved: no robot of the set has a free place to be moved to", None
+
+
+def _nearest_room(sim: FleetSimulation, r: Robot, sinks_only: bool) -> int | None:
+    """The nearest node (fewest sections away) with room, from which r's destination can be reached."""
+    net = sim.net
+    t = r.trip.destination if r.trip is not None else None
+    start = r.node if r.arc < 0 else sim.arc_head[r.arc]
+    seen = {start}
+    todo = deque([start])
+    while todo:
+        v = todo.popleft()
+        if v != r.node:
+            ns = sim.node_slot[v]
+            if ns is None:
+                room = True
+            else:
+                room = not sinks_only and r not in ns.holders and len(ns.holders) < ns.capacity and not ns.queue
+            if room and (t is None or sim.cache.target(t).h0[v] < math.inf):
+                return v
+        for a in net.out_arcs[v]:
+            y = int(net.head[a])
+            if y not in seen:
+                seen.add(y)
+                todo.append(y)
+    return None
 

@@ -124,6 +124,7 @@ class FleetSimulation:
         self._max_hops = scenario.limits.max_hops
         self._t_last = 0.0  # when the last trip arrived (the end of a run of N trips)
         self._last_cands = None
+        self._moves_at = [-1.0, 0]  # (time, operator moves at that instant)
         self.control = make_control(self.cfg.traffic_control, self)
 
     # ------------------------------------------------------------------ slots
@@ -241,9 +242,19 @@ class FleetSimulation:
         now = self.env.now
         res = self.result
         robots = " ".join(str(r.id) for r in members)
-        if kind == "gridlock" and math.isnan(res.gridlock_time):
+        if math.isnan(res.gridlock_time):  # the first freeze nothing resolved
             res.gridlock_time = since if since is not None else now
         if self.cfg.on_gridlock == "clear":
+            if self._moves_at[0] != now:
+                self._moves_at = [now, 0]
+            self._moves_at[1] += 1
+            if self._moves_at[1] > max(20, 2 * len(self.robots())):  # they re-form at once: moving robots is futile
+                res.deadlocks.append(DeadlockRecord(
+                    now, self.replication, kind, robots, resources,
+                    f"{text}; unresolved: {self._moves_at[1] - 1} operator moves at this instant did not clear it; run ended"))
+                res.halted = True
+                res.halt_reason = kind
+                raise _Halt(f"{kind} of robots {robots}: operator moves do not clear it")
             how, moved = operator_move(self, members)
             res.deadlocks.append(DeadlockRecord(now, self.replication, kind, robots, resources, f"{text}; {how}"))
             if moved is not None:
@@ -253,8 +264,6 @@ class FleetSimulation:
             res.deadlocks.append(DeadlockRecord(now, self.replication, kind, robots, resources, f"{text}; run ended"))
         res.halted = True
         res.halt_reason = kind
-        if kind == "gridlock" and math.isnan(res.gridlock_time):
-            res.gridlock_time = now
         raise _Halt(f"{kind} of robots {robots}: {text}")
 
     def _watchdog(self):
@@ -489,8 +498,17 @@ class FleetSimulation:
     def _fleet_setup(self, n_tasks: int | None) -> None:
         net = self.net
         fleet = self.cfg.fleet
-        if fleet.start == "spread":
-            starts = [net.index[d] for d in net.docks()]
+        if fleet.start == "spread":  # round the docks, skipping any that is full
+            docks = [net.index[d] for d in net.docks()]
+            room = {d: (math.inf if self.node_slot[d] is None else self.node_slot[d].capacity) for d in docks}
+            starts = []
+            k = 0
+            while len(starts) < fleet.robots and any(room.values()):
+                d = docks[k % len(docks)]
+                if room[d] > 0:
+                    starts.append(d)
+                    room[d] -= 1
+                k += 1
         else:
             starts = [net.index[x] for x in fleet.start]
         for i in range(fleet.robots):
@@ -610,15 +628,18 @@ class FleetSimulation:
         res.end_time = self.env.now
         if self.cfg.effective_duration is None and not self._active and not res.halted:
             res.end_time = self._t_last  # N trips done; the watchdog's last tick is not part of the run
+        by_id = {r.id: r for r in self.robots()}
         for trip in sorted(self._active.values(), key=lambda r: r.trip):
+            robot = by_id.get(trip.robot)
+            if robot is not None and robot.waiting_on is not None and robot.trip is trip:
+                trip.wait += self.env.now - robot.wait_since  # the wait it is in at the end counts too
             res.trips.append(trip.record(self.replication, None))  # with what it accrued
         self._active.clear()
         res.stuck_robots = len(stalled_set(self.robots(), self.env.now, 0.0, self._parked()))
-        grid = [d for d in res.deadlocks if d.kind == "gridlock"]
-        if grid and not res.halted:
+        if res.operator_moves and not res.halted:
             res.warnings.append(
-                f"replication {self.replication}: {len(grid)} gridlock(s) from t={res.gridlock_time:.1f} s, "
-                "cleared by operator moves"
+                f"replication {self.replication}: {res.operator_moves} operator move(s) cleared {res.gridlocks} "
+                "freeze(s) (gridlocks, or deadlocks no re-routing resolved); the throughput includes robots moved by hand"
             )
         if res.stuck_robots and not res.halted:
             res.warnings.append(f"replication {self.replication}: {res.stuck_robots} robot(s) blocked at the end")

@@ -159,8 +159,11 @@ class SimResult:
 
     ``halt_reason`` is ``""`` for a run that reached its end, else ``"deadlock"`` (a circular
     wait nothing could resolve) or ``"gridlock"`` (robots stalled for ``stall_timeout``, with
-    ``on_gridlock: halt``); ``gridlock_time`` is when the first gridlock began (NaN if none).
-    ``stuck_robots``: robots waiting at the end that belong to a stalled set.
+    ``on_gridlock: halt``); ``gridlock_time`` is when the first freeze began — a gridlock, or a
+    deadlock no re-routing resolved (NaN if none).
+    ``stuck_robots``: robots waiting at the end that belong to a stalled set (in it, or
+    queued behind it). ``operator_moves``: robots moved out of a deadlock or gridlock by
+    ``on_gridlock: clear``.
     """
 
     replication: int
@@ -174,6 +177,7 @@ class SimResult:
     halt_reason: str = ""
     gridlock_time: float = math.nan
     stuck_robots: int = 0
+    operator_moves: int = 0
     end_time: float = 0.0
     warmup: float = 0.0
     warnings: list[str] = field(default_factory=list)
@@ -199,9 +203,12 @@ class SimResult:
 
     @property
     def gridlocks(self) -> int:
-        return sum(1 for d in self.deadlocks if d.kind == "gridlock")
+        """Freezes no re-routing resolved: the watchdog's gridlocks and the deadlocks left
+        ``unresolved`` (then cleared by an operator move or ending the run)."""
+        return sum(1 for d in self.deadlocks if d.kind == "gridlock" or "unresolved" in d.resolution)
 
     @property
     def frozen(self) -> bool:
-        """Halted, or a gridlock seen: a replication whose figures need a caveat."""
-        return self.halted or self.gridlocks > 0
+        """Halted, a gridlock seen, robots cleared by operator moves or blocked at the end:
+        a replication whose figures need a caveat."""
+        return self.halted or self.gridlocks > 0 or self.operator_moves > 0 or self.stuck_robots > 0
