@@ -2012,6 +2012,9 @@ simulation:
   crossing_time: 1.0
   dwell: 15.0
   routing: shortest-unless-occupied
+  traffic_control: avoid-deadlocks
+  stall_timeout: 600.0
+  on_gridlock: halt
   replications: 1
 robot:
   wheel_diameter: 0.15

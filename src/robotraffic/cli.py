@@ -28,7 +28,7 @@ app = typer.Typer(
     pretty_exceptions_enable=False,
 )
 err = Console(stderr=True)
-out = Console()
+out = Console(soft_wrap=True)  # lines stay whole when piped (grep, logs)
 
 
 class _BadInput(Exception):

@@ -151,7 +151,7 @@ class AvoidDeadlocks(TrafficControl):
             hit = self._memo.get(key)
             if hit is not None:
                 return hit
-            if len(self._memo) > 200_000:
+            if len(self._memo) > 20_000:  # bounded: plans of past (node, target, used) states
                 self._memo.clear()
         sim = self.sim
         if sim.policy.name != "statistical":  # one shortest way (tree or A*), cut at the first sink
