@@ -165,7 +165,7 @@ def test_interrupting_a_sweep_keeps_the_finished_runs(tmp_path, sig):
     exe = Path(sys.executable).parent / "robotraffic"
     out = tmp_path / "s"
     proc = subprocess.Popen(
-        [exe, "sweep", str(PAPER), "--set", "simulation.duration=40000,60000", "--set",
+        [exe, "sweep", str(PAPER), "--set", "simulation.duration=4000,6000", "--set",
          "simulation.arrival_rate=0.1,0.2,0.3", "--replications", "200", "--workers", "2", "--no-figures",
          "--out", str(out)],
         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
