@@ -13,6 +13,18 @@ def grid_node_id(row: int, col: int) -> str:
     return f"r{row}c{col}"
 
 
+def _grid_edges(rows: int, cols: int, sections: dict[str, Any]) -> list[dict[str, Any]]:
+    """Two-way sections between neighbouring crossings of a rows x cols grid, with extra keys."""
+    edges: list[dict[str, Any]] = []
+    for r in range(rows):
+        for c in range(cols):
+            if c + 1 < cols:
+                edges.append({"from": grid_node_id(r, c), "to": grid_node_id(r, c + 1), **sections})
+            if r + 1 < rows:
+                edges.append({"from": grid_node_id(r, c), "to": grid_node_id(r + 1, c), **sections})
+    return edges
+
+
 def grid_document(
     rows: int,
     cols: int,
@@ -53,13 +65,7 @@ def grid_document(
         for r in range(rows)
         for c in range(cols)
     ]
-    edges = []
-    for r in range(rows):
-        for c in range(cols):
-            if c + 1 < cols:
-                edges.append({"from": grid_node_id(r, c), "to": grid_node_id(r, c + 1), **sections})
-            if r + 1 < rows:
-                edges.append({"from": grid_node_id(r, c), "to": grid_node_id(r + 1, c), **sections})
+    edges = _grid_edges(rows, cols, sections)
     if demand is None:
         demand = [(docks[0], docks[-1], 1.0)]
     return {
@@ -153,13 +159,7 @@ def hall_document(
         for r in range(rows)
         for c in range(cols)
     ]
-    edges: list[dict[str, Any]] = []
-    for r in range(rows):
-        for c in range(cols):
-            if c + 1 < cols:
-                edges.append({"from": grid_node_id(r, c), "to": grid_node_id(r, c + 1), **sections})
-            if r + 1 < rows:
-                edges.append({"from": grid_node_id(r, c), "to": grid_node_id(r + 1, c), **sections})
+    edges = _grid_edges(rows, cols, sections)
     docks = []
     step = len(border) / spur_docks
     for k in range(spur_docks):

@@ -320,9 +320,7 @@ class FleetSimulation:
                 if res is RETRY:
                     continue
                 if res is CLEARED:
-                    u = robot.node
-                    ns = node_slot[u]
-                    path.append(u)
+                    u, ns, used = self._moved_by_operator(robot, path)
                 break
             trip.wait += env.now - t0
             robot.last_move = env.now
@@ -333,11 +331,7 @@ class FleetSimulation:
             if arc is None:
                 arc = yield from self._take_section(robot, u, t, used, trip)
                 if arc is None:  # an operator moved it: the trip goes on from there
-                    u = robot.node
-                    ns = node_slot[u]
-                    used = 0
-                    path.append(u)
-                    ctl.new_segment(robot)
+                    u, ns, used = self._moved_by_operator(robot, path)
                     continue
                 if arc < 0:
                     trip.reroutes = robot.reroutes
@@ -375,11 +369,7 @@ class FleetSimulation:
                 w = env.now - t0
                 trip.wait += w
                 if cleared:
-                    u = robot.node
-                    ns = node_slot[u]
-                    used = 0
-                    path.append(u)
-                    ctl.new_segment(robot)
+                    u, ns, used = self._moved_by_operator(robot, path)
                     continue
                 ctl.entered_node(robot, x)
                 if t0 >= self._warm:
@@ -408,6 +398,14 @@ class FleetSimulation:
         robot.trip = None
         self._finish(trip.record(self.replication, env.now))
         return True
+
+    def _moved_by_operator(self, robot: Robot, path: list[int]) -> tuple[int, Slot | None, int]:
+        """An operator put the robot at ``robot.node``: its trip goes on from there with a fresh
+        used set and a new plan. Returns (node, its slot, used set)."""
+        u = robot.node
+        path.append(u)
+        self.control.new_segment(robot)
+        return u, self.node_slot[u], 0
 
     def _take_section(self, robot: Robot, u: int, t: int, used: int, trip: TripState):
         """Generator: obtain a section out of u (the control decides). Returns the arc, None
