@@ -73,7 +73,7 @@ def loads_markdown(scenario: Scenario, net: RoadNetwork, res: LoadsResult, figur
     lines = [
         "## Analytic loads",
         "",
-        f"Rule **{res.rule}** (DESIGN §3): at each node a trip picks an admissible road section e = (u, x) "
+        f"Rule **{res.rule}** (docs/loads.md): at each node a trip picks an admissible road section e = (u, x) "
         "with probability p ∝ 1/d, d = l(e) + ssw(x, t) on the network without the sections it may not use. "
         "ξ of a node is the probability that a trip visits it; ξ of a section is the expected number "
         "of passes per trip. Totals weight each origin-destination pair by its demand share.",

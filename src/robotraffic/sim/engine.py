@@ -20,7 +20,6 @@ from __future__ import annotations
 import math
 from collections import deque
 from collections.abc import Callable
-from dataclasses import dataclass, field
 
 import numpy as np
 import simpy
@@ -233,7 +232,8 @@ class FleetSimulation:
         if text.startswith("unresolved"):
             self._stalled(members, "deadlock", resources, text)
             return
-        self.result.deadlocks.append(DeadlockRecord(self.env.now, self.replication, "deadlock", robots, resources, text))
+        self.result.deadlocks.append(
+            DeadlockRecord(self.env.now, self.replication, "deadlock", robots, resources, text))
         if requeued is not None:
             self._check_deadlock(requeued)  # the wait a resolution creates is checked like any other
 
@@ -251,7 +251,8 @@ class FleetSimulation:
             if self._moves_at[1] > max(20, 2 * len(self.robots())):  # they re-form at once: moving robots is futile
                 res.deadlocks.append(DeadlockRecord(
                     now, self.replication, kind, robots, resources,
-                    f"{text}; unresolved: {self._moves_at[1] - 1} operator moves at this instant did not clear it; run ended"))
+                    f"{text}; unresolved: {self._moves_at[1] - 1} operator moves at this instant did not clear it;"
+                    " run ended"))
                 res.halted = True
                 res.halt_reason = kind
                 raise _Halt(f"{kind} of robots {robots}: operator moves do not clear it")
@@ -305,7 +306,6 @@ class FleetSimulation:
         path = trip.path
         node_slot = self.node_slot
         presence = self.node_presence
-        cache = self.cache
         count_reroutes = self.policy.name == "shortest-unless-occupied"
         ns = node_slot[s]
         if ns is not None and robot not in ns.holders:
@@ -616,7 +616,8 @@ class FleetSimulation:
                         progress(self.env.now)
         except _Halt as exc:
             self.result.warnings.append(
-                f"replication {self.replication}: halted by a {self.result.halt_reason} at t={self.env.now:.1f} s: {exc}"
+                f"replication {self.replication}: halted by a {self.result.halt_reason} at t={self.env.now:.1f} s: "
+                f"{exc}"
             )
         self._close()
         return self.result
@@ -637,7 +638,8 @@ class FleetSimulation:
         if res.operator_moves and not res.halted:
             res.warnings.append(
                 f"replication {self.replication}: {res.operator_moves} operator move(s) cleared {res.gridlocks} "
-                "freeze(s) (gridlocks, or deadlocks no re-routing resolved); the throughput includes robots moved by hand"
+                "freeze(s) (gridlocks, or deadlocks no re-routing resolved); the throughput includes robots moved "
+                "by hand"
             )
         if res.stuck_robots and not res.halted:
             res.warnings.append(f"replication {self.replication}: {res.stuck_robots} robot(s) blocked at the end")

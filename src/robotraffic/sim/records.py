@@ -10,7 +10,10 @@ import math
 from dataclasses import dataclass, field
 from typing import NamedTuple
 
-__all__ = ["RETRY", "CLEARED", "Robot", "TripRecord", "DeadlockRecord", "SimResult", "TripState", "TRIP_COLUMNS", "DEADLOCK_COLUMNS"]
+__all__ = [
+    "RETRY", "CLEARED", "Robot", "TripRecord", "DeadlockRecord", "SimResult", "TripState", "TRIP_COLUMNS",
+    "DEADLOCK_COLUMNS",
+]
 
 TRIP_COLUMNS = [
     "trip", "replication", "robot", "kind", "origin", "destination", "depart", "arrive", "length", "wait",
@@ -100,7 +103,8 @@ class Robot:
 
     __slots__ = (
         "id", "token", "wait_since", "event", "waiting_on", "watching", "wait_ctx", "node", "reroutes", "idle",
-        "task", "reset_used", "last_move", "route", "need", "ni", "grant_plan", "trip", "resolutions", "arc", "rank", "deviated", "reserved",
+        "task", "reset_used", "last_move", "route", "need", "ni", "grant_plan", "trip", "resolutions", "arc",
+        "rank", "deviated", "reserved",
     )
 
     def __init__(self, rid: int, node: int, now: float = 0.0):
