@@ -502,6 +502,8 @@ def fleet_size_cmd(
                   f"{int(r.replications)} runs halted; tasks/h there count only what was served before")
     verdict = knee_and_collapse(table)
     knee = "no task served" if verdict["knee"] is None else f"knee at {verdict['knee']} robots ({verdict['knee_tph']:.1f} tasks/h)"
+    if verdict["knee"] is not None and verdict["knee"] == max(sizes):
+        knee += ", the largest fleet tried: throughput may still rise, try larger fleets"
     collapse = f", collapse at {', '.join(map(str, verdict['collapse']))}" if verdict["collapse"] else ""
     out.print(f"{len(res.runs)} runs over {len(sizes)} fleet sizes, {knee}{collapse}, "
               f"in {time.monotonic() - t0:.1f} s -> {dest}/summary.md")

@@ -40,7 +40,8 @@ def fleet_size_figure(path: Path, name: str, table: pd.DataFrame, knee: int | No
         ax.axvline(knee, color="0.5", linestyle=":", label=f"knee: {knee} robots")
     ax.set_xlabel("fleet size [robots]")
     ax.set_ylabel("tasks served per hour [tasks/h]")
-    ax.set_ylim(bottom=0)
+    top = float(np.nanmax(np.concatenate([y, hi]))) if len(y) else 1.0
+    ax.set_ylim(-0.04 * max(top, 1.0), 1.08 * max(top, 1.0))  # room for markers at 0 (a fleet that froze)
     ax.set_title(f"{name}: tasks served per hour against fleet size", fontsize=10)
     ax.legend(fontsize=8)
     fig.tight_layout()
