@@ -208,6 +208,12 @@ def _studies(sc: Scenario, net, scenario: Path, prog: Progress):
         raise _budget(scenario, "localization", exc) from None
 
 
+def _warn_studies(studies) -> None:
+    """Paths that leave their road sections, on stderr (the summary has them too)."""
+    for w in getattr(studies, "warnings", None) or []:
+        _warn(w)
+
+
 @app.command()
 def check(scenario: Annotated[Path, typer.Argument(help="scenario YAML file")]) -> None:
     """Validate a scenario file and print a summary."""
@@ -293,6 +299,7 @@ def uncertainty(
         studies = _studies(sc, net, scenario, prog)
     write_report(dest, sc, net, None, scenario_file=str(scenario), argv=sys.argv[1:], figures=not no_figures,
                  studies=studies, timings={"localization": time.monotonic() - t0})
+    _warn_studies(studies)
     out.print(f"{len(studies.results)} path studies in {time.monotonic() - t0:.1f} s -> {dest}/summary.md")
 
 
@@ -365,6 +372,7 @@ def run(
     write_report(dest, sc, net, res, scenario_file=str(scenario), argv=sys.argv[1:], figures=not no_figures,
                  sim_results=results, validation=val, studies=studies, critical=critical, timings=timings)
     _warn_replications(results)
+    _warn_studies(studies)
     done = sum(1 for r in results for t in r.trips if t[7] is not None)
     out.print(f"{done} trips simulated, validation {val.verdict}, in {time.monotonic() - t0:.1f} s -> {dest}/summary.md")
 

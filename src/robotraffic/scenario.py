@@ -239,8 +239,20 @@ class Tolerance(_Model):
 
 
 class PathSpec(_Model):
+    """A path study: a spline through ``control_points`` or the road through ``nodes`` (exactly one)."""
+
     id: Id
-    control_points: Annotated[list[Point], Field(min_length=2)]
+    control_points: Annotated[list[Point], Field(min_length=2)] | None = Field(
+        default=None, description="metres; an interpolating spline through them"
+    )
+    nodes: Annotated[list[Id], Field(min_length=2)] | None = Field(
+        default=None,
+        description="node ids of the road driven; consecutive nodes joined by a road section in that direction; "
+        "straight along the section centre lines with rounded corners",
+    )
+    corner_radius: PosFinite = Field(
+        default=1.0, description="metres; radius of the arcs at the corners of a nodes path"
+    )
     speed: PosFinite = 1.0
     period: PosFinite | None = None
     trigger: bool = False
@@ -576,7 +588,45 @@ def _cross_check(sc: Scenario) -> None:
             if p.id in seen:
                 raise ScenarioError(f"duplicate path id {p.id!r}", ("localization", "paths", i, "id"))
             seen.add(p.id)
+            _check_path(p, i, nodes, pairs)
     _check_reachability(sc)
+
+
+def _check_path(p: PathSpec, i: int, nodes: dict[str, Node], arcs: dict[tuple[str, str], int]) -> None:
+    """A path study gives exactly one of control_points and nodes; a nodes path drives existing
+    road sections in their direction, and each corner arc fits half the shorter adjacent section."""
+    loc = ("localization", "paths", i)
+    if (p.control_points is None) == (p.nodes is None):
+        raise ScenarioError(
+            "give exactly one of control_points (a spline) and nodes (the road through these node ids)"
+            + (", not both" if p.nodes is not None else ""), loc)
+    if p.nodes is None:
+        return
+    for j, ref in enumerate(p.nodes):
+        if ref not in nodes:
+            raise ScenarioError(f"unknown node {ref!r}", (*loc, "nodes", j))
+    for j, (a, b) in enumerate(zip(p.nodes, p.nodes[1:])):
+        if (a, b) not in arcs:
+            raise ScenarioError(f"no road section from {a!r} to {b!r} (in that direction)", (*loc, "nodes", j + 1))
+    xy = [(nodes[n].x, nodes[n].y) for n in p.nodes]
+    for j in range(1, len(xy) - 1):
+        (x0, y0), (x1, y1), (x2, y2) = xy[j - 1], xy[j], xy[j + 1]
+        l1, l2 = math.hypot(x1 - x0, y1 - y0), math.hypot(x2 - x1, y2 - y1)
+        if l1 <= 0 or l2 <= 0:
+            raise ScenarioError(f"nodes {p.nodes[j - 1 if l1 <= 0 else j]!r} and {p.nodes[j if l1 <= 0 else j + 1]!r}"
+                                " share a position; a path needs a direction between them", (*loc, "nodes", j))
+        cos = ((x1 - x0) * (x2 - x1) + (y1 - y0) * (y2 - y1)) / (l1 * l2)
+        theta = math.acos(max(-1.0, min(1.0, cos)))
+        if theta > math.pi - 1e-9:
+            raise ScenarioError(f"the path turns back at node {p.nodes[j]!r}; a path study cannot reverse",
+                                (*loc, "nodes", j))
+        need = p.corner_radius * math.tan(theta / 2)
+        room = min(l1, l2) / 2
+        if need > room + 1e-9:
+            raise ScenarioError(
+                f"the corner arc at node {p.nodes[j]!r} ({math.degrees(theta):.0f}° turn) starts {need:.3g} m before "
+                f"the node, more than half the shorter adjacent section ({room:.3g} m); use corner_radius at most "
+                f"{room / math.tan(theta / 2):.3g}", (*loc, "corner_radius"))
 
 
 def _check_reachability(sc: Scenario) -> None:

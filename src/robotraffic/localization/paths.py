@@ -26,7 +26,7 @@ from .fixes import reset_fix  # noqa: F401  (re-exported for users of this modul
 from .landmarks import Visibility, across_sigma, along_sigma, best_update
 from .odometry import paper_growth, propagate_covariance, straight_covariance, wheel_diameters
 
-__all__ = ["PlannedPath", "PathStudy", "StudyResult", "speed_limit", "map_matrix"]
+__all__ = ["PlannedPath", "RoadPath", "PathStudy", "StudyResult", "speed_limit", "map_matrix", "road_departure"]
 
 
 class PlannedPath:
@@ -59,6 +59,138 @@ class PlannedPath:
         xy = self._spline(u)
         d = self._spline.derivative()(u)
         return xy, np.arctan2(d[..., 1], d[..., 0])
+
+
+class RoadPath:
+    """The road a robot drives through a list of node positions, with rounded corners.
+
+    Straight runs lie exactly on the centre lines between consecutive nodes; at every
+    interior node that turns, a circular arc of radius ``corner_radius`` joins the two
+    straight runs tangentially (it starts ``r·tan(θ/2)`` before the node and ends as far
+    after it, θ the turn angle). Positions and headings are evaluated in closed form.
+
+    Parameters
+    ----------
+    points : (n, 2)
+        Node positions in metres, n ≥ 2; consecutive points distinct, no reversal (θ < π).
+    corner_radius : float
+        Metres. Each arc must fit: ``r·tan(θ/2)`` at most half of the shorter adjacent run
+        (checked by the scenario's cross-checks; here a ``ValueError``).
+
+    Examples
+    --------
+    >>> p = RoadPath([[0, 0], [10, 0], [10, 10]], corner_radius=2.0)
+    >>> round(p.length, 4) == round(20 - 4 + 3.141592653589793, 4)
+    True
+    >>> xy, heading = p.at([5.0])
+    >>> xy.round(6).tolist(), heading.round(6).tolist()
+    ([[5.0, 0.0]], [0.0])
+    """
+
+    def __init__(self, points, corner_radius: float = 1.0):
+        pts = np.asarray(points, dtype=float).reshape(-1, 2)
+        if len(pts) < 2:
+            raise ValueError("a road path needs at least two points")
+        r = float(corner_radius)
+        d = np.diff(pts, axis=0)
+        lengths = np.linalg.norm(d, axis=1)
+        if np.any(lengths <= 0):
+            raise ValueError("consecutive points of a road path coincide")
+        u = d / lengths[:, None]
+        self.points = pts
+        self.corner_radius = r
+        # per interior vertex: signed turn angle and tangent length
+        turn = np.zeros(len(pts))
+        tang = np.zeros(len(pts))
+        for i in range(1, len(pts) - 1):
+            a, b = u[i - 1], u[i]
+            th = math.atan2(a[0] * b[1] - a[1] * b[0], float(a @ b))
+            if abs(abs(th) - math.pi) < 1e-9:
+                raise ValueError(f"the path turns back at point {i}")
+            turn[i] = th if abs(th) > 1e-12 else 0.0
+            tang[i] = r * math.tan(abs(turn[i]) / 2)
+            if tang[i] > min(lengths[i - 1], lengths[i]) / 2 + 1e-9:
+                raise ValueError(f"the corner arc at point {i} does not fit")
+        # segments: (kind, s0, length, start xy, heading0, centre, sign)
+        segs = []
+        s = 0.0
+        for i in range(len(pts) - 1):
+            start = pts[i] + tang[i] * u[i]
+            end = pts[i + 1] - tang[i + 1] * u[i]
+            ln = float(np.linalg.norm(end - start))
+            h = math.atan2(u[i][1], u[i][0])
+            if ln > 0:
+                segs.append(("line", s, ln, start, h, None, 0.0))
+                s += ln
+            th = turn[i + 1] if i + 1 < len(pts) - 1 else 0.0
+            if th != 0.0:
+                sign = 1.0 if th > 0 else -1.0
+                normal = np.array([-u[i][1], u[i][0]]) * sign
+                centre = end + r * normal
+                ln = r * abs(th)
+                segs.append(("arc", s, ln, end, h, centre, sign))
+                s += ln
+        self._segs = segs
+        self._s0 = np.array([g[1] for g in segs])
+        self.length = float(s)
+
+    def at(self, s) -> tuple[np.ndarray, np.ndarray]:
+        """Positions (m, 2) and headings (m,) at arc lengths s (metres)."""
+        s = np.clip(np.atleast_1d(np.asarray(s, dtype=float)), 0.0, self.length)
+        k = np.clip(np.searchsorted(self._s0, s, side="right") - 1, 0, len(self._segs) - 1)
+        xy = np.empty((len(s), 2))
+        hd = np.empty(len(s))
+        for j, (kind, s0, _, p0, h0, centre, sign) in enumerate(self._segs):
+            m = k == j
+            if not m.any():
+                continue
+            ds = s[m] - s0
+            if kind == "line":
+                xy[m] = p0 + ds[:, None] * np.array([math.cos(h0), math.sin(h0)])
+                hd[m] = h0
+            else:
+                r = self.corner_radius
+                a0 = math.atan2(p0[1] - centre[1], p0[0] - centre[0])
+                a = a0 + sign * ds / r
+                xy[m] = centre + r * np.column_stack([np.cos(a), np.sin(a)])
+                hd[m] = h0 + sign * ds / r
+        return xy, hd
+
+    def arcs(self) -> list[tuple[np.ndarray, float, float, float]]:
+        """The corner arcs: (centre, radius, s_start, s_end) each."""
+        return [(g[5], self.corner_radius, g[1], g[1] + g[2]) for g in self._segs if g[0] == "arc"]
+
+
+def road_departure(xy: np.ndarray, segments: np.ndarray, half_widths: np.ndarray) -> tuple[float, int, int, float]:
+    """How far points leave a set of road sections (centre-line segments with half widths).
+
+    A point is on the road when it lies within the half width of at least one section's
+    centre line. Returns ``(excess, point, section, distance)`` for the worst point: by how
+    many metres it lies beyond the half width of the section nearest in that sense (≤ 0: on
+    the road), its index, that section's index and its distance from that centre line.
+
+    Examples
+    --------
+    >>> segs = np.array([[[0, 0], [10, 0]], [[10, 0], [10, 10]]], dtype=float)
+    >>> excess, i, k, dist = road_departure(np.array([[5, 0.2], [8, 2.0]]), segs, np.array([0.5, 0.5]))
+    >>> round(excess, 6), i, k, round(dist, 6)
+    (1.5, 1, 0, 2.0)
+    """
+    xy = np.asarray(xy, dtype=float).reshape(-1, 2)
+    a = segments[:, 0][None]
+    ab = (segments[:, 1] - segments[:, 0])[None]
+    best = (-math.inf, 0, 0, 0.0)
+    for c0 in range(0, len(xy), 2048):
+        p = xy[c0 : c0 + 2048, None, :]
+        t = np.clip(np.sum((p - a) * ab, axis=2) / np.maximum(np.sum(ab * ab, axis=2), 1e-300), 0.0, 1.0)
+        dist = np.linalg.norm(p - (a + t[..., None] * ab), axis=2)
+        over = dist - half_widths[None, :]
+        k = np.argmin(over, axis=1)
+        point_over = over[np.arange(len(k)), k]
+        i = int(np.argmax(point_over))
+        if point_over[i] > best[0]:
+            best = (float(point_over[i]), c0 + i, int(k[i]), float(dist[i, k[i]]))
+    return best
 
 
 @dataclass

@@ -9,9 +9,10 @@ import numpy as np
 from ..errors import BudgetExceeded
 from ..network import RoadNetwork
 from ..scenario import RobotConfig, Scenario
-from .paths import PathStudy, PlannedPath, StudyResult, map_matrix, speed_limit
+from .paths import PathStudy, PlannedPath, RoadPath, StudyResult, map_matrix, road_departure, speed_limit
 
-__all__ = ["run_studies", "Studies", "localization_seed", "section_start_covariance", "UNCERTAINTY_COLUMNS", "SPEED_LIMIT_COLUMNS"]
+__all__ = ["run_studies", "Studies", "localization_seed", "section_start_covariance", "UNCERTAINTY_COLUMNS",
+           "SPEED_LIMIT_COLUMNS", "build_path", "path_departure", "section_half_width"]
 
 UNCERTAINTY_COLUMNS = ["path", "t", "s", "x", "y", "sigma_x", "sigma_y", "cov_xy", "sigma_along", "sigma_across", "event"]
 SPEED_LIMIT_COLUMNS = ["element_type", "element", "tolerance", "period", "v_max"]
@@ -29,6 +30,53 @@ def localization_seed(seed: int) -> np.random.SeedSequence:
     return np.random.SeedSequence(seed).spawn(STREAM_LOCALIZATION + 1)[STREAM_LOCALIZATION]
 
 
+def build_path(scenario: Scenario, spec) -> PlannedPath | RoadPath:
+    """The geometry of a path study: a spline through ``control_points``, or the road through
+    ``nodes`` (straight on the section centre lines, arcs of ``corner_radius`` at the corners)."""
+    if spec.nodes is not None:
+        pos = {n.id: (n.x, n.y) for n in scenario.network.nodes}
+        return RoadPath([pos[n] for n in spec.nodes], spec.corner_radius)
+    return PlannedPath(spec.control_points)
+
+
+def section_half_width(scenario: Scenario, width: float | None) -> float:
+    """Half a section's ``width``; without one, 3 × ``localization.tolerance.across`` (the
+    3σ corridor the planner uses too)."""
+    if width is not None:
+        return width / 2
+    tol = scenario.localization.tolerance.across if scenario.localization else 0.10
+    return 3 * tol
+
+
+def path_departure(scenario: Scenario, spec, path, step: float = 0.05) -> str | None:
+    """A warning line when the path leaves its road sections by more than their half width.
+
+    The road sections of a ``nodes`` path are the sections it drives; a spline's are all the
+    sections of the network (it may use any). The path is sampled every ``step`` metres; the
+    worst point is named with its distance from the nearest section centre line.
+    """
+    nodes = {n.id: n for n in scenario.network.nodes}
+    edges = list(scenario.network.edges)
+    if spec.nodes is not None:
+        driven = set(zip(spec.nodes, spec.nodes[1:]))
+        edges = [e for e in edges if (e.from_, e.to) in driven or (not e.oneway and (e.to, e.from_) in driven)]
+    if not edges:
+        return None
+    segs = np.array([[[nodes[e.from_].x, nodes[e.from_].y], [nodes[e.to].x, nodes[e.to].y]] for e in edges])
+    hw = np.array([section_half_width(scenario, e.width) for e in edges])
+    n = int(min(200_000, max(200, np.ceil(path.length / step)))) + 1
+    s = np.linspace(0.0, path.length, n)
+    xy, _ = path.at(s)
+    excess, i, k, dist = road_departure(xy, segs, hw)
+    if excess <= 1e-9:
+        return None
+    return (f"path {spec.id!r} leaves its road sections: at s = {s[i]:.1f} m, ({xy[i, 0]:.2f}, {xy[i, 1]:.2f}), it is "
+            f"{dist:.2f} m from the centre line of the nearest section {edges[k].section_id} (half width "
+            f"{hw[k]:.2f} m, so {excess:.2f} m outside)"
+            + ("; give the path as nodes: [...] to follow the road" if spec.nodes is None else
+               "; lower corner_radius"))
+
+
 @dataclass
 class Studies:
     robot: RobotConfig
@@ -36,7 +84,8 @@ class Studies:
     slow: dict[str, list[StudyResult]] = field(default_factory=dict)  # path -> runs at lower speeds
     maps: dict[str, tuple[np.ndarray, tuple]] = field(default_factory=dict)
     speed_limits: list[tuple] = field(default_factory=list)
-    paths: dict[str, PlannedPath] = field(default_factory=dict)
+    paths: dict[str, PlannedPath | RoadPath] = field(default_factory=dict)
+    warnings: list[str] = field(default_factory=list)  # paths that leave their road sections
 
     def uncertainty_rows(self):
         for res in self.results:
@@ -62,8 +111,11 @@ def run_studies(scenario: Scenario, net: RoadNetwork | None = None, *, sections:
     seeds = localization_seed(scenario.seed).spawn(max(len(loc.paths), 1))
     lim = scenario.limits
     for i, spec in enumerate(loc.paths):
-        path = PlannedPath(spec.control_points)
+        path = build_path(scenario, spec)
         out.paths[spec.id] = path
+        warning = path_departure(scenario, spec, path)
+        if warning:
+            out.warnings.append(warning)
         st = PathStudy(path, robot, lms, obstacles, name=spec.id)
         period = spec.period or robot.range_sensor.period
         # the slowest study (a quarter of the speed) samples every min(step, v T / 4) metres

@@ -67,6 +67,9 @@ def loc_markdown(scenario, studies: Studies, figures: dict[str, list[tuple[str, 
         "|---|---:|---:|---:|---:|---:|---:|---:|",
     ]
     vmax = {(r[0], r[1]): r[4] for r in studies.speed_limits}
+    warnings = getattr(studies, "warnings", [])
+    if warnings:
+        lines[2:2] = [*(f"**Warning: {w}.**" for w in warnings), ""]
     for res in studies.results:
         rows = res.rows
         s = np.array([r[1] for r in rows])
