@@ -179,3 +179,125 @@ def test_large_corner_radius_warns_for_a_node_path():
     w = path_departure(sc, spec, build_path(sc, spec))
     # r(1 - cos 45°) = 1.46 m from the centre lines at the middle of the arc
     assert w is not None and "1.46 m from the centre line" in w and "lower corner_radius" in w
+
+
+# --------------------------------------------------------------------------- item 26: the Python API
+
+
+def _short_two_docks(duration=300):
+    d = yaml.safe_load(PAPER.read_text())
+    d["simulation"] = {"duration": duration}
+    return parse_scenario(d)
+
+
+def test_trips_frame_uses_ids_and_matches_trips_csv(tmp_path):
+    import pandas as pd
+
+    import robotraffic
+
+    st = robotraffic.study(_short_two_docks())
+    folder = robotraffic.write_report(tmp_path / "r", st, figures=False)
+    df = st.runs[0].trips_frame(st.net)
+    csv = pd.read_csv(folder / "trips.csv", keep_default_na=False, na_values=[""])
+    assert df.columns.tolist() == csv.columns.tolist()
+    assert len(df) == len(st.runs[0].trips) > 0
+    assert set(df["origin"]) <= set(st.net.node_ids) and set(df["destination"]) == {"C"}
+    assert all(p.split()[0] == "A" for p in df["path"])
+    pd.testing.assert_frame_equal(df.reset_index(drop=True), csv, check_dtype=False, rtol=1e-9)
+    # the old attribute is unchanged: tuples of node indices
+    assert st.runs[0].trips[0].origin == st.net.index["A"]
+
+
+def test_edge_loads_frame_by_section_id_matches_edge_loads_csv(tmp_path):
+    import pandas as pd
+
+    import robotraffic
+
+    sc = _short_two_docks()
+    net = robotraffic.RoadNetwork(sc)
+    res = robotraffic.analytic_loads(sc, net)
+    from robotraffic.report import write_loads_report
+
+    write_loads_report(tmp_path / "r", sc, net, res, scenario_file=None, argv=[], figures=False)
+    for per_od, name in ((False, "edge_loads.csv"), (True, "edge_loads_by_od.csv")):
+        df = res.edge_loads_frame(net, per_od=per_od)
+        csv = pd.read_csv(tmp_path / "r" / name, dtype={"edge": str, "from": str, "to": str})
+        assert df.columns.tolist() == csv.columns.tolist()
+        pd.testing.assert_frame_equal(df, csv, check_dtype=False, rtol=1e-9)
+    assert isinstance(res.arc_traversals, np.ndarray)  # the old attribute is still there
+
+
+def test_study_is_what_run_writes(tmp_path, capsys):
+    """robotraffic.study + write_report give the CSVs of `robotraffic run` byte for byte."""
+    import robotraffic
+
+    d = yaml.safe_load(PAPER.read_text())
+    d["simulation"] = {"duration": 300}
+    d["robot"] = {}
+    d["localization"] = {"paths": [{"id": "cut", "control_points": [[0, 20], [20, 20], [20, 30]]}],
+                         "map_matrix": {"samples": 20}}
+    f = write(tmp_path, d)
+    code, _, err = run_cli(capsys, "run", f, "--out", tmp_path / "cli", "--no-figures")
+    assert code == 0, err
+    assert "robotraffic: warning: path 'cut' leaves its road sections" in err
+    st = robotraffic.study(robotraffic.load_scenario(f))
+    assert st.studies.warnings and st.warnings[-1] == st.studies.warnings[0]
+    api = robotraffic.write_report(tmp_path / "api", st, figures=False)
+    names = sorted(p.name for p in (tmp_path / "cli").glob("*.csv"))
+    assert names == sorted(p.name for p in api.glob("*.csv")) and "uncertainty.csv" in names
+    for n in names:
+        assert (api / n).read_bytes() == (tmp_path / "cli" / n).read_bytes(), n
+
+
+def test_study_budget_names_the_section():
+    import robotraffic
+    from robotraffic.errors import BudgetExceeded
+
+    d = yaml.safe_load(PAPER.read_text())
+    d["simulation"] = {"duration": 300}
+    d["limits"] = {"max_hops": 1}
+    with pytest.raises(BudgetExceeded) as info:
+        robotraffic.study(parse_scenario(d))
+    assert info.value.field == "simulation"
+
+
+def test_exported_functions_have_running_doctests(monkeypatch):
+    import doctest
+
+    from conftest import ROOT
+    import robotraffic
+    import robotraffic.loads.result
+    import robotraffic.localization.paths
+    import robotraffic.localization.study
+    import robotraffic.sim.records
+
+    monkeypatch.chdir(ROOT)  # the examples read scenarios/
+    exported = [robotraffic.study, robotraffic.write_report, robotraffic.critical_points, robotraffic.run_studies,
+                robotraffic.SimResult.trips_frame, robotraffic.LoadsResult.edge_loads_frame]
+    finder, runner = doctest.DocTestFinder(), doctest.DocTestRunner(optionflags=doctest.ELLIPSIS)
+    for fn in exported:
+        doc = fn.__doc__ or ""
+        assert "Parameters\n" in doc and "Examples\n" in doc, fn  # NumPy style
+        mod = __import__(fn.__module__, fromlist=["_"])
+        tests = [t for t in finder.find(fn, fn.__qualname__, module=mod, globs=dict(vars(mod))) if t.examples]
+        assert tests, f"{fn.__qualname__} has no runnable example"
+        for t in tests:
+            runner.run(t)
+    assert runner.failures == 0 and runner.tries >= 20, (runner.failures, runner.tries)
+    # road path helpers of item 24 too
+    for mod in (robotraffic.localization.paths,):
+        assert doctest.testmod(mod).failed == 0
+
+
+def test_package_exports_and_import_stays_light():
+    import subprocess
+    import sys
+
+    import robotraffic
+
+    for name in ("study", "Study", "write_report", "run_studies", "critical_points"):
+        assert name in robotraffic.__all__ and getattr(robotraffic, name) is not None
+    code = ("import sys, robotraffic; heavy = [m for m in ('matplotlib', 'robotraffic.report', 'robotraffic.planning',"
+            " 'robotraffic.localization.study') if m in sys.modules]; print(heavy)")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
+    assert out.strip() == "[]"

@@ -314,10 +314,9 @@ def run(
     no_figures: NoFiguresOpt = False,
 ) -> None:
     """Analytic loads, the fleet simulation and the validation of one against the other."""
+    from . import study as robotraffic_study
+    from . import write_report
     from .network import RoadNetwork
-    from .report import write_report
-    from .sim import run_replications
-    from .validation import validate
 
     sc = _load(scenario)
     dest = _dest(scenario, out_dir or _default_out(sc))
@@ -335,42 +334,21 @@ def run(
               f"than limits.max_hops={sc.limits.max_hops}: it will stop there with an error; shorten "
               "simulation.duration or raise limits.max_hops")
     net = RoadNetwork(sc)
-    timings: dict[str, float] = {}
     t0 = time.monotonic()
     with _progress() as prog:
-        res = _analytic(sc, net, scenario, prog)
-        timings["loads"] = time.monotonic() - t0
-        reps = sc.simulation.replications
-        end = sc.simulation.effective_duration
-        sim_task = prog.add_task("simulation", total=reps * (end or 1))
+        tasks: dict[str, object] = {}
 
-        def advance(rep: int, now: float) -> None:
-            prog.update(sim_task, completed=rep * (end or 1) + (now if end else 1))
+        def advance(stage: str, done: float, total: float | None) -> None:
+            if stage not in tasks:
+                tasks[stage] = prog.add_task(stage, total=total)
+            prog.update(tasks[stage], completed=done, total=total)
 
-        t1 = time.monotonic()
         try:
-            results = run_replications(sc, net, workers=workers, progress=advance)
+            st = robotraffic_study(sc, net, workers=workers, progress=advance)
         except BudgetExceeded as exc:
-            raise _budget(scenario, "simulation", exc) from None
-        timings["simulation"] = time.monotonic() - t1
-        t2 = time.monotonic()
-        try:
-            val = validate(sc, net, results, res)
-        except BudgetExceeded as exc:
-            raise _budget(scenario, "loads", exc) from None
-        timings["validation"] = time.monotonic() - t2
-        studies = None
-        if sc.localization is not None:
-            t3 = time.monotonic()
-            studies = _studies(sc, net, scenario, prog)
-            timings["localization"] = time.monotonic() - t3
-        from .planning import critical_points
-
-        t4 = time.monotonic()
-        critical = critical_points(sc, net, res)
-        timings["planning"] = time.monotonic() - t4
-    write_report(dest, sc, net, res, scenario_file=str(scenario), argv=sys.argv[1:], figures=not no_figures,
-                 sim_results=results, validation=val, studies=studies, critical=critical, timings=timings)
+            raise _budget(scenario, getattr(exc, "field", None) or "loads", exc) from None
+    write_report(dest, st, scenario_file=str(scenario), argv=sys.argv[1:], figures=not no_figures)
+    results, val, studies = st.runs, st.validation, st.studies
     _warn_replications(results)
     _warn_studies(studies)
     done = sum(1 for r in results for t in r.trips if t[7] is not None)

@@ -64,6 +64,51 @@ class LoadsResult:
     seconds: float = 0.0
     notes: list[str] = field(default_factory=list)
 
+    def edge_loads_frame(self, net, *, per_od: bool = False):
+        """Section loads by section id as a pandas DataFrame, columns as ``edge_loads.csv``.
+
+        ``arc_traversals`` (here and on each :class:`ODLoads` of ``per_od``) is indexed by the
+        network's arcs (section directions, ``net.tail``/``net.head``); this sums them per road
+        section: ``xi_forward`` in the section's ``from`` → ``to`` direction, ``xi_backward``
+        against it, ``xi`` both (expected passes per trip).
+
+        Parameters
+        ----------
+        net : RoadNetwork
+            The network the loads were computed on.
+        per_od : bool
+            False: the demand-weighted totals (``edge_loads.csv``: edge, from, to, xi_forward,
+            xi_backward, xi). True: one block per origin-destination pair with origin,
+            destination and share first (``edge_loads_by_od.csv``).
+
+        Returns
+        -------
+        pandas.DataFrame
+
+        Examples
+        --------
+        >>> from robotraffic import RoadNetwork, analytic_loads, load_scenario
+        >>> sc = load_scenario("scenarios/paper-two-docks.yaml")
+        >>> net = RoadNetwork(sc)
+        >>> df = analytic_loads(sc, net).edge_loads_frame(net)
+        >>> df.columns.tolist()
+        ['edge', 'from', 'to', 'xi_forward', 'xi_backward', 'xi']
+        >>> df.set_index("edge").loc["A-l", ["xi_forward", "xi_backward"]].round(4).tolist()
+        [0.4001, 0.0434]
+        """
+        import pandas as pd
+
+        def rows(trav, prefix=()):
+            fwd, bwd = section_loads(net, trav)
+            return [(*prefix, sec.id, net.node_ids[sec.u], net.node_ids[sec.v], fwd[sec.index], bwd[sec.index],
+                     fwd[sec.index] + bwd[sec.index]) for sec in net.sections]
+
+        cols = ["edge", "from", "to", "xi_forward", "xi_backward", "xi"]
+        if not per_od:
+            return pd.DataFrame(rows(self.arc_traversals), columns=cols)
+        out = [r for od in self.per_od for r in rows(od.arc_traversals, (od.origin, od.destination, od.share))]
+        return pd.DataFrame(out, columns=["origin", "destination", "share", *cols])
+
     @property
     def bound(self) -> float | None:
         """Largest pruned mass over the pairs (exact), or None where none was exact."""

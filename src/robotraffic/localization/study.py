@@ -95,10 +95,43 @@ class Studies:
 
 def run_studies(scenario: Scenario, net: RoadNetwork | None = None, *, sections: bool = True,
                 maps: bool = True) -> Studies:
-    """Every path study of the scenario, the map matrices and the speed limits.
+    """Every path study of the scenario, the map matrices and the speed limits (``robotraffic uncertainty``).
 
     Speed limits: per path and (with ``sections``) per road section, the largest speed whose σ
     across stays below ``localization.tolerance.across`` with the sensor period.
+
+    Parameters
+    ----------
+    scenario : Scenario
+        Its ``localization.paths`` (a spline through ``control_points`` or the road through
+        ``nodes``), ``robot`` (default robot when absent) and landmarks.
+    net : RoadNetwork, optional
+        Needed for the per-section speed limits.
+    sections : bool
+        Also the speed limit of every road section (when there are landmarks).
+    maps : bool
+        Also the Monte Carlo map matrices (the slow part).
+
+    Returns
+    -------
+    Studies
+        ``results`` (one :class:`StudyResult` per path: dense rows as ``uncertainty.csv``),
+        ``speed_limits`` (rows of ``speed_limits.csv``), ``maps``, ``paths`` (geometry) and
+        ``warnings`` (paths that leave their road sections by more than their half width).
+
+    Examples
+    --------
+    >>> import yaml
+    >>> from robotraffic import parse_scenario, run_studies
+    >>> doc = yaml.safe_load(open("scenarios/paper-two-docks.yaml"))
+    >>> doc["robot"] = {}
+    >>> doc["localization"] = {"paths": [{"id": "road", "nodes": ["A", "l", "f"]},
+    ...                                  {"id": "cut", "control_points": [[0, 20], [20, 20], [20, 30]]}]}
+    >>> st = run_studies(parse_scenario(doc), maps=False)
+    >>> [(r.path, round(st.paths[r.path].length, 2)) for r in st.results]
+    [('road', 29.57), ('cut', 31.9)]
+    >>> st.warnings[0][:41]
+    "path 'cut' leaves its road sections: at s"
     """
     loc = scenario.localization
     robot = scenario.robot or RobotConfig()

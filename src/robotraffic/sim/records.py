@@ -207,6 +207,46 @@ class SimResult:
         ``unresolved`` (then cleared by an operator move or ending the run)."""
         return sum(1 for d in self.deadlocks if d.kind == "gridlock" or "unresolved" in d.resolution)
 
+    def trips_frame(self, net):
+        """The trips as a pandas DataFrame with node ids, columns as ``trips.csv`` (DESIGN §5).
+
+        ``trips`` holds :class:`TripRecord` tuples of node *indices*; this names them by id
+        (``origin``, ``destination`` and ``path``, the latter space-separated like the CSV) and
+        sorts the rows by trip number. ``arrive`` is NaN for a trip still under way at the end.
+
+        Parameters
+        ----------
+        net : RoadNetwork
+            The network the replication ran on (maps indices to ids).
+
+        Returns
+        -------
+        pandas.DataFrame
+            Columns ``TRIP_COLUMNS``: trip, replication, robot, kind, origin, destination,
+            depart, arrive, length, wait, reroutes, path.
+
+        Examples
+        --------
+        >>> from robotraffic import RoadNetwork, parse_scenario, simulate
+        >>> sc = parse_scenario({"network": {"nodes": [{"id": "A", "x": 0, "y": 0, "kind": "dock"},
+        ...                                           {"id": "B", "x": 10, "y": 0, "kind": "dock"}],
+        ...                                 "edges": [{"from": "A", "to": "B"}]},
+        ...                     "demand": [{"from": "A", "to": "B"}], "simulation": {"trips": 2}})
+        >>> net = RoadNetwork(sc)
+        >>> df = simulate(sc, net)[0].trips_frame(net)
+        >>> df.columns.tolist()[:6]
+        ['trip', 'replication', 'robot', 'kind', 'origin', 'destination']
+        >>> df[["origin", "destination", "path"]].values.tolist()
+        [['A', 'B', 'A B'], ['A', 'B', 'A B']]
+        """
+        import pandas as pd
+
+        ids = net.node_ids
+        rows = [(*r[:4], ids[r.origin], ids[r.destination], r.depart, math.nan if r.arrive is None else r.arrive,
+                 r.length, r.wait, r.reroutes, " ".join(ids[v] for v in r.path))
+                for r in sorted(self.trips, key=lambda r: (r.replication, r.trip))]
+        return pd.DataFrame(rows, columns=TRIP_COLUMNS)
+
     @property
     def frozen(self) -> bool:
         """Halted, a gridlock seen, robots cleared by operator moves or blocked at the end:
