@@ -243,13 +243,13 @@ def test_fleet_error_state_is_consistent_nees_and_fixes_bound_the_error():
     pe = {r[1]: r for r in stats.rows}
     no_fix = math.sqrt(straight_covariance(np.zeros((3, 3)), 0.0, 30.0, wheel_base=0.5, k_left=1e-4, k_right=1e-4)[1, 1])
     assert pe["A-B"][4] < 0.05 * no_fix  # fixes every second keep σ across a few centimetres (no fix: 2.7 m)
-    assert pe["A-B"][5] == 0.0  # 3σ never reaches half the 1 m width
+    assert pe["A-B"][5] < 1e-12  # P(|N(0, σ²)| > 0.5 m) with σ a few centimetres (3σ never reaches it)
 
 
 def test_fleet_p_violation_with_a_narrow_section():
     sc, res = _fleet_run([], robots=3, duration=200.0, width=0.05)
     pe = {r[1]: r for r in res.position_errors.rows}
-    assert pe["A-B"][5] == 1.0  # without fixes 3σ across exceeds 2.5 cm on every pass
+    assert 0.99 < pe["A-B"][5] < 1.0  # without fixes σ across (up to 2.7 m) dwarfs the 2.5 cm half width
 
 
 def test_visibility_point_and_matrix_forms_agree():

@@ -33,6 +33,8 @@ import numpy as np
 from ..network import RoadNetwork
 from ..scenario import RobotConfig, Scenario
 from .landmarks import Visibility
+from .odometry import wheel_diameters
+from .violation import half_width, violation_probability
 
 __all__ = ["FleetErrorLog", "fleet_position_errors", "ErrorStats", "POSITION_ERROR_COLUMNS"]
 
@@ -180,6 +182,16 @@ def fleet_position_errors(scenario: Scenario, net: RoadNetwork, log: FleetErrorL
     u_rate = max(a_c - beta * beta * q_c, 0.0)
     turn_rate = (k_l + k_r) / (2 * d)
     reset = rb.fix == "reset"
+    paper = rb.error_model == "paper"
+    gamma = math.sqrt((k_l + k_r) / 4.0)  # paper model: σ(s) = σ_fix + γ s (odometry.paper_growth)
+    # systematic errors (Borenstein): the true robot turns κ rad per metre of a nominal straight run,
+    # a nominal turn Δθ turns Δθ/E_b and moves the centre by (D_R − D_L)/D · d/4 per radian
+    d_lr, d_rr = wheel_diameters(1.0, rb.systematic.diameter_ratio)
+    e_b = rb.systematic.wheel_base_ratio
+    kappa = (d_rr - d_lr) / (e_b * d)
+    spin_shift = (d_rr - d_lr) * d / 4.0
+    biased = kappa != 0.0 or e_b != 1.0
+    tol = scenario.localization.tolerance.across if scenario.localization else None
     lms = np.array([[m.x, m.y] for m in scenario.network.landmarks], dtype=float).reshape(-1, 2)
     vis = Visibility(lms, scenario.network.obstacles, sens.max_range)
     table = _FixTable(net, vis, sigma, resolution)
@@ -189,7 +201,7 @@ def fleet_position_errors(scenario: Scenario, net: RoadNetwork, log: FleetErrorL
     t1 = np.array(log.t1, dtype=float)
     n_pass = len(robot)
     if n_pass == 0:
-        return _stats(net, np.zeros(0, dtype=np.int64), np.zeros(0), np.zeros(0), np.zeros(0))
+        return _stats(net, np.zeros(0, dtype=np.int64), np.zeros(0), np.zeros(0), np.zeros(0), np.zeros(0))
     table.ensure(arc)
     order = np.lexsort((t0, robot))
     robot, arc, t0, t1 = robot[order], arc[order], t0[order], t1[order]
@@ -201,9 +213,17 @@ def fleet_position_errors(scenario: Scenario, net: RoadNetwork, log: FleetErrorL
     # turn at the first event of a pass: the heading change from the robot's previous pass
     first_pass = np.r_[True, robot[1:] != robot[:-1]]
     prev_heading = np.r_[0.0, arc_heading[arc][:-1]]
-    turn = np.where(first_pass, 0.0, np.abs(np.angle(np.exp(1j * (arc_heading[arc] - prev_heading)))))
+    sturn = np.where(first_pass, 0.0, np.angle(np.exp(1j * (arc_heading[arc] - prev_heading))))
+    turn = np.abs(sturn)
     ev_first = np.r_[True, ev_pass[1:] != ev_pass[:-1]]
     ev_turnvar = np.where(ev_first, turn[ev_pass] * turn_rate, 0.0)
+    # systematic bias of the turn: heading Δθ (1 − 1/E_b), position −spin_shift ∫(cos θ, sin θ) dθ
+    ev_sturn = np.where(ev_first, sturn[ev_pass], 0.0)
+    ev_prev = np.where(ev_first, prev_heading[ev_pass], 0.0)
+    ev_tbx = np.where(ev_first, -spin_shift * (np.sin(ev_prev + ev_sturn) - np.sin(ev_prev)), 0.0)
+    ev_tby = np.where(ev_first, -spin_shift * (np.cos(ev_prev) - np.cos(ev_prev + ev_sturn)), 0.0)
+    sec_hw = np.array([half_width(sec.width, tol) for sec in net.sections])
+    ev_hw = sec_hw[net.arc_section[ev_arc]]
     ev_ds = np.where(ev_first, ev_s, ev_s - np.r_[0.0, ev_s[:-1]])
     ev_hd = arc_heading[ev_arc]
     ev_h = np.where(ev_kind == 2, -1, table.offset[ev_arc] + np.clip(np.round(ev_s / resolution).astype(np.int64),
@@ -217,6 +237,9 @@ def fleet_position_errors(scenario: Scenario, net: RoadNetwork, log: FleetErrorL
     e_c = np.append(np.cos(ev_hd), 1.0)
     e_s = np.append(np.sin(ev_hd), 0.0)
     e_tv = np.append(ev_turnvar, 0.0)
+    e_tf = np.append(ev_sturn * (1.0 - 1.0 / e_b), 0.0)
+    e_tbx, e_tby = np.append(ev_tbx, 0.0), np.append(ev_tby, 0.0)
+    e_hw = np.append(ev_hw, 1.0)
     e_h = np.append(ev_h, null_h)
     e_end = np.append(ev_kind == 2, False)
     e_first = np.append(ev_first, False)
@@ -239,7 +262,11 @@ def fleet_position_errors(scenario: Scenario, net: RoadNetwork, log: FleetErrorL
     ex, ey = rng.standard_normal(n_rob) * sigma, rng.standard_normal(n_rob) * sigma
     ef = rng.standard_normal(n_rob) * math.radians(0.5)
     worst = np.zeros(n_rob)
-    rec_pass, rec_worst, rec_end, rec_nees = [], [], [], []
+    pworst = np.zeros(n_rob)
+    mx, my, mf = np.zeros(n_rob), np.zeros(n_rob), np.zeros(n_rob)  # deterministic bias of the estimate
+    fxx, fyy, fxy, fxf, fyf = xx.copy(), yy.copy(), xy.copy(), xf.copy(), yf.copy()  # paper: cov at the last fix
+    s_fix = np.zeros(n_rob)
+    rec_pass, rec_worst, rec_end, rec_nees, rec_p = [], [], [], [], []
     sq_q = math.sqrt(q_c)
     sq_q12 = math.sqrt(q_c / 12)
     sq_u = math.sqrt(u_rate)
@@ -250,26 +277,47 @@ def fleet_position_errors(scenario: Scenario, net: RoadNetwork, log: FleetErrorL
         grid = np.where(jj[:, None] < r_count[None, :], r_first[None, :] + jj[:, None], n_ev)  # (J, robots)
         g_ds, g_c, g_s, g_tv = e_ds[grid], e_c[grid], e_s[grid], e_tv[grid]
         g_h, g_end, g_first = e_h[grid], e_end[grid], e_first[grid]
+        g_tf, g_tbx, g_tby, g_hw = e_tf[grid], e_tbx[grid], e_tby[grid], e_hw[grid]
         noise = rng.standard_normal((len(jj), 6, n_rob))
         for k in range(len(jj)):
             ds, c, sn, tv, hid = g_ds[k], g_c[k], g_s[k], g_tv[k], g_h[k]
             z = noise[k]
             worst[g_first[k]] = 0.0
+            pworst[g_first[k]] = 0.0
             # the turn at the node
             ff = ff + tv
             ef = ef + np.sqrt(tv) * z[3]
-            # straight: P' = F P F' + R Q R', F = I + f e3'
             fx, fy = -ds * sn, ds * c
             ds2 = ds * ds
-            qu, quv, quf = a_c * ds, b_c * ds2 / 2, b_c * ds
-            qv, qvf, qf = q_c * ds2 * ds / 3, q_c * ds2 / 2, q_c * ds
             cc, ss, cs = c * c, sn * sn, c * sn
-            xx = xx + 2 * fx * xf + fx * fx * ff + cc * qu - 2 * cs * quv + ss * qv
-            yy = yy + 2 * fy * yf + fy * fy * ff + ss * qu + 2 * cs * quv + cc * qv
-            xy = xy + fx * yf + fy * xf + fx * fy * ff + cs * (qu - qv) + (cc - ss) * quv
-            xf = xf + fx * ff + c * quf - sn * qvf
-            yf = yf + fy * ff + sn * quf + c * qvf
-            ff = ff + qf
+            if paper:  # §3.1: the ellipse of the last fix kept, σ = σ_fix + γ s; heading variance q s
+                s_fix = s_fix + ds
+                sig0 = np.sqrt(np.maximum((fxx + fyy) / 2, 0.0))
+                pos = sig0 > 0
+                scale = np.where(pos, ((sig0 + gamma * s_fix) / np.where(pos, sig0, 1.0)) ** 2, 0.0)
+                iso = np.where(pos, 0.0, (gamma * s_fix) ** 2)
+                xx, yy, xy = fxx * scale + iso, fyy * scale + iso, fxy * scale
+                xf, yf = fxf * np.sqrt(scale), fyf * np.sqrt(scale)
+                ff = ff + q_c * ds
+            else:  # straight: P' = F P F' + R Q R', F = I + f e3'
+                qu, quv, quf = a_c * ds, b_c * ds2 / 2, b_c * ds
+                qv, qvf, qf = q_c * ds2 * ds / 3, q_c * ds2 / 2, q_c * ds
+                xx = xx + 2 * fx * xf + fx * fx * ff + cc * qu - 2 * cs * quv + ss * qv
+                yy = yy + 2 * fy * yf + fy * fy * ff + ss * qu + 2 * cs * quv + cc * qv
+                xy = xy + fx * yf + fy * xf + fx * fy * ff + cs * (qu - qv) + (cc - ss) * quv
+                xf = xf + fx * ff + c * quf - sn * qvf
+                yf = yf + fy * ff + sn * quf + c * qvf
+                ff = ff + qf
+            if biased:
+                # e = estimate − truth gains the true robot's deterministic drift: at the turn, then on the
+                # straight (the truth bends left by κ s²/2 and turns by κ s)
+                bx = g_tbx[k] + sn * kappa * ds2 / 2
+                by = g_tby[k] - c * kappa * ds2 / 2
+                mf = mf + g_tf[k]
+                ef = ef + g_tf[k]
+                mx, my = mx + fx * mf + bx, my + fy * mf + by
+                ex, ey = ex + bx, ey + by  # (the F part of e is added below)
+                mf = mf - kappa * ds  # (e's heading drifts likewise, after its F part below)
             rds = np.sqrt(ds)
             wphi = sq_q * rds * z[1]
             wv = ds / 2 * wphi + sq_q12 * rds * ds * z[2]
@@ -277,8 +325,12 @@ def fleet_position_errors(scenario: Scenario, net: RoadNetwork, log: FleetErrorL
             ex = ex + fx * ef + c * wu - sn * wv
             ey = ey + fy * ef + sn * wu + c * wv
             ef = ef + wphi
+            if biased:
+                ef = ef - kappa * ds
             across = np.sqrt(np.maximum(ss * xx - 2 * cs * xy + cc * yy, 0.0))
             np.maximum(worst, across, out=worst)
+            if biased:  # the probability at the worst point: evaluated at every sensor instant
+                np.maximum(pworst, violation_probability(across, g_hw[k], -sn * mx + c * my), out=pworst)
             # the fix (a null row gives K = 0: an exact no-op)
             a, b, cx, dx = h1x[hid], h1y[hid], h2x[hid], h2y[hid]
             a1x, a1y, a1f = a * xx + b * xy, a * xy + b * yy, a * xf + b * yf
@@ -301,6 +353,10 @@ def fleet_position_errors(scenario: Scenario, net: RoadNetwork, log: FleetErrorL
             nxf = xf - (kx1 * a1f + kx2 * a2f)
             nyf = yf - (ky1 * a1f + ky2 * a2f)
             nff = ff - (kf1 * a1f + kf2 * a2f)
+            if biased:  # the mean innovation is −H m
+                bi1, bi2 = -(a * mx + b * my), -(cx * mx + dx * my)
+                nmx, nmy = mx + kx1 * bi1 + kx2 * bi2, my + ky1 * bi1 + ky2 * bi2
+                nmf = mf + kf1 * bi1 + kf2 * bi2
             nex = ex + kx1 * in1 + kx2 * in2
             ney = ey + ky1 * in1 + ky2 * in2
             nef = ef + kf1 * in1 + kf2 * in2
@@ -316,7 +372,16 @@ def fleet_position_errors(scenario: Scenario, net: RoadNetwork, log: FleetErrorL
                 nex = np.where(both, g00 * n1 + g01 * n2, nex)
                 ney = np.where(both, g10 * n1 + g11 * n2, ney)
                 nef = np.where(both, ef, nef)
+                if biased:
+                    nmx, nmy, nmf = np.where(both, 0.0, nmx), np.where(both, 0.0, nmy), np.where(both, mf, nmf)
             xx, yy, xy, xf, yf, ff, ex, ey, ef = nxx, nyy, nxy, nxf, nyf, nff, nex, ney, nef
+            if biased:
+                mx, my, mf = nmx, nmy, nmf
+            if paper:  # a fix restarts the growth from its ellipse
+                used = v1_tab[hid] | v2_tab[hid]
+                fxx, fyy, fxy = np.where(used, xx, fxx), np.where(used, yy, fyy), np.where(used, xy, fxy)
+                fxf, fyf = np.where(used, xf, fxf), np.where(used, yf, fyf)
+                s_fix = np.where(used, 0.0, s_fix)
             # pass end: record σ across (max over the pass and at the end) and NEES
             end = g_end[k]
             if end.any():
@@ -329,8 +394,10 @@ def fleet_position_errors(scenario: Scenario, net: RoadNetwork, log: FleetErrorL
                 rec_worst.append(worst[r].copy())
                 rec_end.append(across[r])
                 rec_nees.append(nees)
+                rec_p.append(pworst[r].copy() if biased else violation_probability(worst[r], g_hw[k][r]))
     passes = np.concatenate(rec_pass)
-    stats = _stats(net, arc[passes], np.concatenate(rec_worst), np.concatenate(rec_end), np.concatenate(rec_nees))
+    stats = _stats(net, arc[passes], np.concatenate(rec_worst), np.concatenate(rec_end), np.concatenate(rec_nees),
+                   np.concatenate(rec_p))
     last = {}
     for pss, nees in zip(robot[passes], np.concatenate(rec_nees)):
         last[int(pss)] = float(nees)
@@ -338,18 +405,15 @@ def fleet_position_errors(scenario: Scenario, net: RoadNetwork, log: FleetErrorL
     return stats
 
 
-def _stats(net: RoadNetwork, arcs, worst, end_sigma, nees) -> ErrorStats:
-    """Per node and section: passes, mean and max σ across, p_violation, mean NEES."""
+def _stats(net: RoadNetwork, arcs, worst, end_sigma, nees, p_pass) -> ErrorStats:
+    """Per node and section: passes, mean and max σ across, p_violation (mean of the passes'), mean NEES."""
     secs = net.arc_section[arcs]
     heads = net.head[arcs]
     sec_n = np.bincount(secs, minlength=net.n_sections).astype(float)
     sec_sum = np.bincount(secs, worst, minlength=net.n_sections)
     sec_max = np.zeros(net.n_sections)
     np.maximum.at(sec_max, secs, worst)
-    sec_width = np.array([s.width if s.width is not None else np.nan for s in net.sections])
-    width = sec_width[secs]
-    sec_viol = np.bincount(secs, np.where(np.isnan(width), 0.0, (3 * worst > width / 2).astype(float)),
-                           minlength=net.n_sections)
+    sec_viol = np.bincount(secs, p_pass, minlength=net.n_sections)
     sec_nees = np.bincount(secs, nees, minlength=net.n_sections)
     node_n = np.bincount(heads, minlength=net.n_nodes).astype(float)
     node_sum = np.bincount(heads, end_sigma, minlength=net.n_nodes)
@@ -362,7 +426,7 @@ def _stats(net: RoadNetwork, arcs, worst, end_sigma, nees) -> ErrorStats:
                      math.nan, math.nan))
     for sec in net.sections:
         n = sec_n[sec.index]
-        pv = sec_viol[sec.index] / n if n and sec.width is not None else math.nan
+        pv = sec_viol[sec.index] / n if n else math.nan
         rows.append(("section", sec.id, int(n), sec_sum[sec.index] / n if n else math.nan,
                      sec_max[sec.index] if n else math.nan, pv, sec_nees[sec.index] / n if n else math.nan))
     total = sec_n.sum()
