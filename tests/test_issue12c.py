@@ -92,3 +92,36 @@ def test_fleet_and_critical_points_give_one_p_violation():
     risk = section_risks(sc, net)[0]
     assert 0.01 < risk.p_violation < 0.99
     assert pe["A-B"][5] == pytest.approx(risk.p_violation, rel=1e-6)
+
+
+def test_plan_landmarks_reports_claimed_and_measured(tmp_path, capsys):
+    import json
+
+    import yaml
+
+    from conftest import SCENARIOS
+    from robotraffic.cli import main
+
+    d = yaml.safe_load((SCENARIOS / "paper-constriction.yaml").read_text())
+    d["network"]["landmarks"] = []
+    f = tmp_path / "c.yaml"
+    f.write_text(yaml.safe_dump(d))
+    assert main(["plan-landmarks", str(f), "--budget", "2", "--out", str(tmp_path / "p"), "--no-figures"]) == 0
+    man = json.loads((tmp_path / "p" / "manifest.json").read_text())
+    text = (tmp_path / "p" / "summary.md").read_text()
+    assert man["objective_after"] <= man["objective_before"]
+    mb, ma = man["objective_measured_before"], man["objective_measured_after"]
+    assert f"{mb:.4g} → {ma:.4g}" in text and "Measured by the fleet simulation" in text
+    assert "worst point of a pass" in text
+    capsys.readouterr()
+
+
+def test_both_tables_state_the_one_definition(tmp_path, capsys):
+    from conftest import SCENARIOS
+    from robotraffic.cli import main
+    from robotraffic.localization.violation import DEFINITION
+
+    assert main(["run", str(SCENARIOS / "paper-constriction.yaml"), "--out", str(tmp_path / "r"), "--no-figures"]) == 0
+    text = (tmp_path / "r" / "summary.md").read_text()
+    assert text.count(DEFINITION) >= 2  # fleet position-error table and critical points
+    capsys.readouterr()

@@ -521,7 +521,7 @@ def plan_landmarks_cmd(
 ) -> None:
     """Choose up to --budget landmark sites that lower the load-weighted violation probability."""
     from .network import RoadNetwork
-    from .planning import candidate_sites, critical_points, new_landmark_ids, plan_landmarks
+    from .planning import candidate_sites, critical_points, fleet_objective, new_landmark_ids, plan_landmarks
     from .report.landmark_report import write_landmark_report
 
     sc = _load(scenario)
@@ -546,9 +546,12 @@ def plan_landmarks_cmd(
         planned = parse_scenario_doc(doc, str(scenario))
         crit_before = critical_points(sc, net, res)
         crit_after = critical_points(planned, RoadNetwork(planned), res)
+        prog.add_task("fleet simulation before and after (confirms the plan)", total=None)
+        measured = (fleet_objective(sc, res)[0], fleet_objective(planned, res)[0])
     write_landmark_report(dest, sc, planned, net, res, new, before, after, trace, crit_before, crit_after,
-                          argv=sys.argv[1:], figures=not no_figures)
+                          argv=sys.argv[1:], figures=not no_figures, measured=measured)
     out.print(f"{len(new)} landmark(s) chosen from {len(sites)} sites: load-weighted violation {before:.3g} -> {after:.3g} "
+              f"claimed by the planner, {measured[0]:.3g} -> {measured[1]:.3g} measured by the fleet simulation "
               f"in {time.monotonic() - t0:.1f} s -> {dest}/summary.md")
 
 

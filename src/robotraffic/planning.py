@@ -30,11 +30,11 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.stats import norm
 
 from .loads import LoadsResult, section_loads
 from .localization.paths import PathStudy, PlannedPath, speed_limit
 from .localization.study import section_start_covariance
+from .localization.violation import half_width, violation_probability
 from .network import RoadNetwork
 from .scenario import RobotConfig, Scenario
 
@@ -54,15 +54,12 @@ class ElementRisk:
 
 
 def _half_width(scenario: Scenario, width: float | None) -> float:
-    if width is not None:
-        return width / 2
-    tol = scenario.localization.tolerance.across if scenario.localization else 0.10
-    return 3 * tol
+    return half_width(width, scenario.localization.tolerance.across if scenario.localization else None)
 
 
-def _p_violation(sigma: np.ndarray, half_width: float) -> float:
-    sigma = np.maximum(np.asarray(sigma, dtype=float), 1e-12)
-    return float(np.max(2 * norm.sf(half_width / sigma)))
+def _p_violation(sigma: np.ndarray, half_w: float) -> float:
+    """The one definition (localization.violation): at the worst point of the section's pass."""
+    return float(np.max(violation_probability(sigma, half_w)))
 
 
 def _section_risk(scenario: Scenario, net: RoadNetwork, sec, robot: RobotConfig, lms: np.ndarray) -> ElementRisk:
@@ -240,3 +237,29 @@ def plan_landmarks(scenario: Scenario, net: RoadNetwork, loads: LoadsResult, can
         value = float((xi * p_now).sum())
         trace.append((len(chosen), float(candidates[i][0]), float(candidates[i][1]), value))
     return np.array(chosen).reshape(-1, 2), base, value, trace
+
+
+def fleet_objective(scenario: Scenario, loads: LoadsResult) -> tuple[float, dict[str, float]]:
+    """The planner's objective Σ ξ_e · p_violation,e measured by the fleet simulation of ``scenario``.
+
+    p_violation,e is the fleet's (``position_error.csv``, the same definition as the planner's), pooled
+    over the replications by passes; a loaded section no robot drove counts with the planner's own value
+    of 0 contribution only if it carries no load. Returns (objective, per-section p_violation).
+    The robot defaults apply when the scenario has no ``robot:`` section (as in the planner).
+    """
+    from .sim import simulate
+
+    sc = scenario if scenario.robot is not None else scenario.model_copy(update={"robot": RobotConfig()})
+    net = RoadNetwork(sc)
+    results = simulate(sc, net)
+    fwd, bwd = section_loads(net, loads.arc_traversals)
+    sec_xi = fwd + bwd
+    num = {s.id: 0.0 for s in net.sections}
+    den = {s.id: 0 for s in net.sections}
+    for res in results:
+        for row in res.position_errors.rows:
+            if row[0] == "section" and row[2]:
+                num[row[1]] += row[5] * row[2]
+                den[row[1]] += row[2]
+    p = {k: num[k] / den[k] for k in num if den[k]}
+    return float(sum(sec_xi[s.index] * p.get(s.id, 0.0) for s in net.sections)), p

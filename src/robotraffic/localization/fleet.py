@@ -19,8 +19,14 @@ Landmark pairs: at every place the pair is chosen whose fix alone gives the smal
 the section, σ²(HᵀH)⁻¹ projected on the normal — independent of the robot's prior, so it is
 tabulated per section every ``resolution`` metres. (The path studies choose with the prior.)
 
-Per node and section the report gives mean and max σ across over passes, the fraction of
-passes whose 3σ across exceeds half the section ``width`` (``p_violation``), and the mean NEES.
+``error_model: paper`` replaces the straight propagation by the shape-kept growth from the last
+fix (σ_fix + γ s, :func:`~robotraffic.localization.odometry.paper_growth`). Systematic errors
+(E_d, E_b) bias the estimate deterministically: the bias μ is propagated by the same linear filter
+(F, then I − KH at fixes) and added to the sampled error.
+
+Per node and section the report gives mean and max σ across over passes, ``p_violation`` (the
+definition of :mod:`~robotraffic.localization.violation`: P(|N(μ, σ²)| > w/2) at the worst point
+of a pass, averaged over passes), and the mean NEES.
 """
 
 from __future__ import annotations

@@ -9,6 +9,7 @@ import numpy as np
 import yaml
 
 from ..loads import section_loads
+from ..localization.violation import DEFINITION
 from ..planning import CRITICAL_COLUMNS
 from .markdown import table
 from .csvio import write_csv
@@ -54,7 +55,7 @@ def _before_after_figure(path: Path, scenario, net, res, new, crit_before, crit_
 
 
 def write_landmark_report(dest, scenario, planned, net, res, new, before, after, trace, crit_before, crit_after, *,
-                          argv, figures=True) -> Path:
+                          argv, figures=True, measured: tuple[float, float] | None = None) -> Path:
     dest = Path(dest)
     with atomic_folder(dest) as tmp:
         doc = planned.model_dump(by_alias=True, exclude_none=True)
@@ -70,6 +71,15 @@ def write_landmark_report(dest, scenario, planned, net, res, new, before, after,
             "",
             f"Objective Σ ξ_e · p_violation,e over road sections (load-weighted probability that the across-track "
             f"error exceeds half the width): **{before:.4g} → {after:.4g}** with {len(new)} new landmark(s).",
+            "",
+            (f"Measured by the fleet simulation of the scenario before and of the planned scenario (same seed, "
+             f"the same p_violation definition, `position_error.csv`): **{measured[0]:.4g} → {measured[1]:.4g}**. "
+             + ("The fleet confirms the improvement." if measured[1] < measured[0] else
+                "The fleet does **not** confirm the improvement: the robots do not enter the sections as the "
+                "planner's section study assumes (fix-sized covariance at the driving speed).")
+             if measured is not None else "Not measured by the fleet simulation."),
+            "",
+            f"Definition: {DEFINITION}.",
             "",
             "Greedy choice with lazy re-evaluation: each step adds the candidate that lowers the objective most. "
             "The objective is not submodular, so there is no approximation guarantee; it never increases.",
@@ -91,5 +101,7 @@ def write_landmark_report(dest, scenario, planned, net, res, new, before, after,
         (tmp / "summary.md").write_text("\n".join(lines), encoding="utf-8")
         (tmp / "manifest.json").write_text(json.dumps({"scenario": scenario.name, "seed": scenario.seed,
                                                        "command": argv, "objective_before": before,
-                                                       "objective_after": after}, indent=2) + "\n")
+                                                       "objective_after": after,
+                                                       "objective_measured_before": None if measured is None else measured[0],
+                                                       "objective_measured_after": None if measured is None else measured[1]}, indent=2) + "\n")
     return dest

@@ -6,6 +6,7 @@ from pathlib import Path
 
 import yaml
 
+from ..localization.violation import DEFINITION
 from ..planning import CRITICAL_COLUMNS, speed_overlay
 from .markdown import table
 from .csvio import write_csv
@@ -28,6 +29,10 @@ def plan_markdown(rows: list[tuple], k: int = 10) -> str:
         "Nodes and sections ranked by traffic load ξ × probability that the across-track position error "
         "exceeds half the section width (or 3 × the tolerance) at the driving speed. Landmarks belong where "
         "the load is high and the error large (§2, §3.3).",
+        "",
+        f"Definition ({'the same in `position_error.csv`'}): {DEFINITION}. Here the pass is the section study "
+        "(a robot entering with a fix-sized covariance at its driving speed); the fleet table averages over the "
+        "simulated passes, so the two agree where the robots enter as the study assumes.",
         "",
     ]
     lines += table("| rank | type | element | ξ | p_violation | score | recommendation |",

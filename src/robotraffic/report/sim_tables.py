@@ -7,6 +7,7 @@ from pathlib import Path
 
 import numpy as np
 
+from ..localization.violation import DEFINITION
 from ..network import RoadNetwork
 from ..sim.records import DEADLOCK_COLUMNS, TRIP_COLUMNS, SimResult
 from ..validation import VALIDATION_COLUMNS, Validation
@@ -212,8 +213,10 @@ def sim_markdown(scenario, net: RoadNetwork, results: list[SimResult], validatio
             f"Every robot carries its dead-reckoning plus landmark-fix error state (`position_error.csv`). "
             f"Mean NEES over all passes: {np.mean(nees):.2f} (a consistent filter gives 3).",
             "",
+            f"Definition (the same under critical points): {DEFINITION}.",
+            "",
         ]
-        lines += table("| section | passes | mean σ across [m] | max σ across [m] | p_violation (3σ > width/2) |",
+        lines += table("| section | passes | mean σ across [m] | max σ across [m] | p_violation |",
                        "|---|---:|---:|---:|---:|",
                        [f"| {r[1]} | {r[2]} | {r[3]:.4f} | {r[4]:.4f} | {'—' if math.isnan(r[5]) else f'{r[5]:.3f}'} |"
                         for r in secs[:8]],
