@@ -125,3 +125,47 @@ def test_both_tables_state_the_one_definition(tmp_path, capsys):
     text = (tmp_path / "r" / "summary.md").read_text()
     assert text.count(DEFINITION) >= 2  # fleet position-error table and critical points
     capsys.readouterr()
+
+
+# ---- item 27: mutations that survived ---------------------------------------------------------------------------
+
+def test_unequal_wheel_noise_coupling_against_monte_carlo():
+    """k_left ≠ k_right: cov(along, across) = (k_R − k_L) s² / (4d) ≠ 0; its sign is pinned by a Monte Carlo
+    of the wheel increments (tolerance 4 standard errors of the sample covariance)."""
+    from robotraffic.localization import propagate_covariance
+
+    rng = np.random.default_rng(11)
+    k_l, k_r, d, s_total, n, runs = 1e-5, 4e-4, 0.5, 2.0, 100, 20000
+    ds = s_total / n
+    wl = ds + rng.standard_normal((runs, n)) * math.sqrt(k_l * ds)
+    wr = ds + rng.standard_normal((runs, n)) * math.sqrt(k_r * ds)
+    phi = np.cumsum((wr - wl) / d, axis=1)
+    x = np.sum((wl + wr) / 2 * np.cos(phi), axis=1)
+    y = np.sum((wl + wr) / 2 * np.sin(phi), axis=1)
+    cxy = np.cov(x, y)[0, 1]
+    se = math.sqrt(np.var((x - x.mean()) * (y - y.mean()), ddof=1) / runs)
+    closed = (k_r - k_l) / (2 * d) * s_total**2 / 2
+    assert closed > 8 * se  # the term is resolved by the Monte Carlo
+    assert abs(cxy - closed) < 4 * se + 0.02 * closed
+    xs = np.linspace(0, s_total, 2001)
+    poses = np.column_stack([xs, np.zeros_like(xs), np.zeros_like(xs)])
+    jac = propagate_covariance(np.zeros((3, 3)), poses, wheel_base=d, k_left=k_l, k_right=k_r)[-1]
+    assert abs(jac[0, 1] - cxy) < 4 * se + 0.02 * closed
+    sc = straight_covariance(np.zeros((3, 3)), 0.0, s_total, wheel_base=d, k_left=k_l, k_right=k_r)
+    assert abs(sc[0, 1] - cxy) < 4 * se + 0.02 * closed
+
+
+def test_wilson_interval_coverage_by_simulation():
+    """95 % Wilson intervals cover the true p in about 95 % of binomial draws (fixed seed); tolerance
+    4 binomial standard errors of the coverage estimate plus the interval's known ±1.5 % oscillation."""
+    from robotraffic.validation import wilson_interval
+
+    rng = np.random.default_rng(5)
+    draws = 4000
+    se = math.sqrt(0.95 * 0.05 / draws)
+    for n, p in [(50, 0.3), (200, 0.1), (100, 0.5), (400, 0.02)]:
+        ks = rng.binomial(n, p, draws)
+        cover = np.mean([lo <= p <= hi for lo, hi in (wilson_interval(int(k), n) for k in ks)])
+        assert abs(cover - 0.95) < 4 * se + 0.015, (n, p, cover)
+    lo, hi = wilson_interval(30, 100)
+    assert lo == pytest.approx(0.2189, abs=1e-4) and hi == pytest.approx(0.3958, abs=1e-4)  # textbook values
