@@ -243,8 +243,8 @@ def fleet_objective(scenario: Scenario, loads: LoadsResult) -> tuple[float, dict
     """The planner's objective Σ ξ_e · p_violation,e measured by the fleet simulation of ``scenario``.
 
     p_violation,e is the fleet's (``position_error.csv``, the same definition as the planner's), pooled
-    over the replications by passes; a loaded section no robot drove counts with the planner's own value
-    of 0 contribution only if it carries no load. Returns (objective, per-section p_violation).
+    over the replications by passes; a section no robot drove in the simulation contributes 0 (say so when
+    reading the number). Returns (objective, per-section p_violation).
     The robot defaults apply when the scenario has no ``robot:`` section (as in the planner).
     """
     from .sim import simulate
