@@ -12,11 +12,13 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from conftest import SCENARIOS
+
 from robotraffic.cli import main
 from robotraffic.generators import grid_document
 from robotraffic.network import RoadNetwork
 from robotraffic.scenario import parse_scenario
 from robotraffic.sim import FleetSimulation
+from robotraffic.sim.records import TRIP_COLUMNS
 
 FUZZ = settings(max_examples=40, deadline=None, suppress_health_check=[HealthCheck.too_slow,
                                                                        HealthCheck.function_scoped_fixture])
@@ -106,7 +108,20 @@ def test_valid_generated_scenarios_run_loads_and_a_short_run(tmp_path_factory, c
     assert code == 0, err
     code, err, _ = run_cli(tmp, capsys, doc, "run")
     assert code == 0, err
-    assert (tmp / "out" / "trips.csv").exists()
+    out = tmp / "out"
+    trips = (out / "trips.csv").read_text().splitlines()
+    assert trips[0] == ",".join(TRIP_COLUMNS)
+    ids = {n["id"] for n in doc["network"]["nodes"]}
+    for line in trips[1:]:  # every trip: known places, arrival after departure when it arrived
+        row = line.split(",")
+        assert row[4] in ids and row[5] in ids and set(row[11].split()) <= ids
+        assert row[7] == "" or float(row[7]) >= float(row[6])
+    meta = (out / "sim_meta.csv").read_text().splitlines()
+    reps = doc.get("simulation", {}).get("replications", 1)
+    assert len(meta) == 1 + reps  # how every replication ended is written down
+    for line in meta[1:]:  # a halted replication names why; a healthy one has no reason
+        row = line.split(",")
+        assert (row[2] == "1") == (row[3] in ("deadlock", "gridlock"))
 
 
 @FUZZ
@@ -239,8 +254,10 @@ def test_invariants_on_a_congested_warehouse(control):
                 assert len(p) == 1 or (len(p) == 2 and (
                     p[0] in leaving.get(p[1], ()) or arriving.get(p[0], set()) & leaving.get(p[1], set())
                     or arriving.get(p[1], set()) & leaving.get(p[0], set()))), (rid, p)
-    except Exception as exc:
-        assert type(exc).__name__ == "_Halt", exc  # an unresolvable deadlock may end the run
+    except Exception as exc:  # only hold-and-wait may end early, and only by a halt it records
+        assert control == "hold-and-wait" and type(exc).__name__ == "_Halt", exc
+        assert sim.result.halted and sim.result.halt_reason in ("deadlock", "gridlock")
+        assert "run ended" in sim.result.deadlocks[-1].resolution
     sim._close()
     res = sim.result
     ids = [t[0] for t in res.trips]

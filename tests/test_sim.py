@@ -153,15 +153,12 @@ def test_capacity_is_never_exceeded_under_congestion():
     sim = FleetSimulation(sc, RoadNetwork(sc))
     sim.start()
     max_seen = 0
-    try:
-        while sim.env.peek() < 3000:
-            sim.env.step()
-            assert not sim.check_invariants(), sim.check_invariants()
-            max_seen = max(max_seen, max(len(s.holders) for s in sim.arc_slot))
-    except Exception as exc:  # an unresolvable deadlock ends the run; invariants held up to there
-        assert type(exc).__name__ == "_Halt"
+    while sim.env.peek() < 3000:  # avoid-deadlocks, every dock unlimited: no halt may end this run
+        sim.env.step()
+        assert not sim.check_invariants(), sim.check_invariants()
+        max_seen = max(max_seen, max(len(s.holders) for s in sim.arc_slot))
     assert max_seen == 2  # two-lane sections were used to capacity
-    assert sim.result.hops > 500
+    assert sim.result.hops > 500 and not sim.result.halted and not sim.result.deadlocks
 
 
 @pytest.mark.parametrize("mode", ["open", "fleet"])
