@@ -10,9 +10,12 @@ compared under common random numbers.
 Each run is an independent task returning headline metrics; served tasks (loaded trips in fleet
 mode, trips in open mode) are counted apart from empty repositioning trips. Per point the summary
 counts the runs that froze (halted, or a gridlock seen: ``frozen_runs``) and gives the mean,
-the standard deviation and the 95 % Student-t interval x̄ ± t_{0.975, n−1} s/√n of every metric; a
-single replication gets a batch-means interval for the waits instead (20 batches of the trip
-sequence). Warm-up: the scenario's fixed ``warmup``, or MSER-5 (White 1997): the
+the standard deviation and a 95 % interval of the mean of every metric. Every metric is
+non-negative (counts, rates, times, probabilities), so the interval is the Student-t interval
+on the log scale (delta method, :func:`positive_interval`):
+x̄ · exp(± t_{0.975, n−1} · s / (x̄ √n)), which never leaves (0, ∞) and is not clipped; it is
+[0, 0] when every replication gave 0. A single replication gets a batch-means interval for the
+waits instead (20 batches of the trip sequence, the same log-scale interval over the batch means). Warm-up: the scenario's fixed ``warmup``, or MSER-5 (White 1997): the
 truncation d of the sequence of batch means of 5 minimising
 MSER(d) = Σ_{i>d} (Y_i − Ȳ_d)² / (n − d)², searched over the first half.
 """
@@ -35,7 +38,7 @@ from .errors import ScenarioError
 from .scenario import Scenario, parse_scenario
 
 __all__ = [
-    "sweep", "parse_set", "sorted_values", "expand_grid", "run_point", "summarise", "t_interval", "mser5", "batch_means_interval",
+    "sweep", "parse_set", "sorted_values", "expand_grid", "run_point", "summarise", "t_interval", "positive_interval", "INTERVAL_METHOD", "mser5", "batch_means_interval",
     "SweepResult", "METRICS", "FLEET_KEY", "FLEET_SIZE_COLUMNS", "fleet_size_table", "knee_and_collapse",
 ]
 
@@ -129,12 +132,47 @@ def mser5(values: np.ndarray) -> int:
 
 
 def batch_means_interval(values: np.ndarray, batches: int = 20, level: float = 0.95) -> tuple[float, float]:
-    """Batch-means confidence interval of the mean of a (correlated) sequence."""
+    """Batch-means confidence interval of the mean of a (correlated) non-negative sequence
+    (:func:`positive_interval` over the batch means)."""
     y = np.asarray(values, dtype=float)
     if len(y) < 2 * batches:
         return math.nan, math.nan
     means = np.array([b.mean() for b in np.array_split(y, batches)])
-    return t_interval(means, level)
+    return positive_interval(means, level)
+
+
+INTERVAL_METHOD = (
+    "95 % intervals of the mean over replications are Student-t intervals on the log scale (delta method): "
+    "x̄ · exp(± t(0.975, n−1) · s / (x̄ √n)). Every metric is non-negative, and these intervals stay within "
+    "(0, ∞) without clipping; [0, 0] when every replication gave 0. For skewed metrics (waits, deadlock "
+    "counts) with few replications the coverage is somewhat below 95 % (about 93 % for exponential data, "
+    "n = 10); a single replication gets a batch-means interval of the waits (20 batches)."
+)
+
+
+def positive_interval(x: np.ndarray, level: float = 0.95) -> tuple[float, float]:
+    """Interval of the mean of independent non-negative observations: the Student-t interval of
+    log x̄ by the delta method, x̄ · exp(± t_{(1+level)/2, n−1} s / (x̄ √n)).
+
+    It lies in (0, ∞) whenever x̄ > 0, is (0, 0) when every observation is 0, and falls back to
+    :func:`t_interval` when an observation is negative (not a non-negative metric).
+
+    >>> lo, hi = positive_interval(np.array([0.0, 0.0, 0.0, 5.0]))
+    >>> 0 < lo < 1.25 < hi
+    True
+    """
+    x = np.asarray(x, dtype=float)
+    x = x[~np.isnan(x)]
+    n = len(x)
+    if n < 2:
+        return math.nan, math.nan
+    if (x < 0).any():
+        return t_interval(x, level)
+    m = float(x.mean())
+    if m == 0.0:
+        return 0.0, 0.0
+    h = stats.t.ppf(0.5 + level / 2, n - 1) * x.std(ddof=1) / (m * math.sqrt(n))
+    return m * math.exp(-h), m * math.exp(h)
 
 
 def t_interval(x: np.ndarray, level: float = 0.95) -> tuple[float, float]:
@@ -210,8 +248,8 @@ class SweepResult:
 
 def summarise(runs: pd.DataFrame, keys: list[str], waits: dict[tuple[int, int], np.ndarray] | None = None,
               level: float = 0.95) -> pd.DataFrame:
-    """Per point: n, runs that froze (halted or gridlocked), mean, std and t-interval of every metric
-    (batch means when n = 1)."""
+    """Per point: n, runs that froze (halted or gridlocked), mean, std and the log-scale interval
+    (:func:`positive_interval`) of every metric (batch means of the waits when n = 1)."""
     rows = []
     for point, grp in runs.groupby("point", sort=True):
         frozen = int(((grp["halted"] > 0) | (grp["gridlocks"] > 0)).sum())
@@ -222,7 +260,7 @@ def summarise(runs: pd.DataFrame, keys: list[str], waits: dict[tuple[int, int], 
             ok = x[~np.isnan(x)]
             row[f"{m}_mean"] = float(ok.mean()) if len(ok) else math.nan
             row[f"{m}_std"] = float(ok.std(ddof=1)) if len(ok) > 1 else math.nan
-            lo, hi = t_interval(ok, level)
+            lo, hi = positive_interval(ok, level)
             if len(ok) == 1 and m == "mean_wait" and waits is not None:
                 rep = int(grp["replication"].iloc[0])
                 lo, hi = batch_means_interval(waits.get((int(point), rep), np.zeros(0)), level=level)
@@ -325,7 +363,7 @@ def sweep(
     warmup : {"fixed", "mser5"}
     target_halfwidth : float, optional
         Keep adding replications (doubling, up to ``max_replications``) to every point whose
-        t-interval of ``target_metric`` is wider than ± this value.
+        95 % interval (log scale, :func:`positive_interval`) of ``target_metric`` is wider than ± this value.
 
     A run that raises is recorded in ``failures`` with its parameters and replication; the
     others complete. On KeyboardInterrupt the finished runs are returned with
@@ -378,7 +416,7 @@ def sweep(
             more = []
             for p in range(len(points)):
                 x = [rows[(p, r)][target_metric] for r in range(reps[p]) if (p, r) in rows]
-                lo, hi = t_interval(np.array(x, dtype=float))
+                lo, hi = positive_interval(np.array(x, dtype=float))
                 wide = math.isnan(lo) or (hi - lo) / 2 > target_halfwidth
                 if wide and reps[p] < max_replications:
                     new = min(max_replications, 2 * reps[p])

@@ -8,7 +8,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from ..sweep import METRICS, SweepResult, sorted_values
+from ..sweep import INTERVAL_METHOD, METRICS, SweepResult, sorted_values
 from .csvio import write_csv
 from .folder import atomic_folder
 
@@ -75,7 +75,7 @@ def _figure(path: Path, summary: pd.DataFrame, keys: list[str], metric: str) -> 
     ax.set_ylabel(metric_words(metric))
     what = metric_words(metric).split(" [")[0]
     ax.set_title(f"{what[0].upper()}{what[1:]} against {key_words(x_key).split(' [')[0]}:\n"
-                 "mean and 95 % t-interval over replications", fontsize=10)
+                 "mean and 95 % interval over replications (t on log scale)", fontsize=10)
     if len(keys) > 1:
         ax.legend(fontsize=8)
     fig.tight_layout()
@@ -129,7 +129,7 @@ def write_sweep_report(dest: str | Path, scenario, result: SweepResult, *, argv:
                     f"{d['throughput_per_hour_mean']:.1f} | {d['tasks_per_hour_mean']:.1f} | {d['frozen_runs']} |"
                 )
             lines += ["", "Tasks served are the loaded trips in fleet mode (every trip in open mode); the empty "
-                      "trips that bring a robot to its next task count in the throughput only."]
+                      "trips that bring a robot to its next task count in the throughput only.", "", INTERVAL_METHOD]
         if len(result.failures):
             lines += ["", "Failed runs (parameters, replication, seed, error):", ""]
             for d in result.failures.to_dict("records"):
