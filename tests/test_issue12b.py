@@ -47,3 +47,22 @@ def test_positive_interval_covers_an_exponential_mean():
         hits += lo <= 1.0 <= hi
     cov = hits / m_int
     assert 0.95 - 0.03 - 4 * se <= cov <= 0.95 + 4 * se, cov
+
+
+# ----------------------------------------------------------------------------- 9: a tie for the middle crossing
+
+
+def test_middle_crossing_tie_is_said_and_all_tied_named():
+    from helpers import doc
+    from robotraffic.network import RoadNetwork
+    from robotraffic.report import rule_comparison
+    from robotraffic.scenario import parse_scenario
+
+    sc = parse_scenario(doc([("A", 0, 0, "dock"), ("B", 30, 0, "dock"), ("M1", 10, 0), ("M2", 20, 0)],
+                            [{"from": "A", "to": "M1"}, {"from": "M1", "to": "M2"}, {"from": "M2", "to": "B"}]))
+    text = rule_comparison(sc, RoadNetwork(sc))
+    intro = text.split("\n")[2]
+    assert "tie" in intro and "**M1**" in intro and "**M2**" in intro
+    # both crossings carry every trip: the load columns name the tie as well
+    row = next(line for line in text.split("\n") if line.startswith("| edge-simple"))
+    assert "M1, M2 (1.000), a tie of 2" in row

@@ -140,12 +140,20 @@ def rule_comparison(scenario: Scenario, net: RoadNetwork, max_nodes: int = 60) -
     if not crossings:
         return None
     centre = net.xy.mean(axis=0)
-    middle = min(crossings, key=lambda i: (float(np.hypot(*(net.xy[i] - centre))), net.node_ids[i]))
+    dist = {i: float(np.hypot(*(net.xy[i] - centre))) for i in crossings}
+    nearest = min(dist.values())
+    middles = [i for i in crossings if dist[i] <= nearest + 1e-9 * max(1.0, nearest)]
+    names = [net.node_ids[i] for i in middles]
+    if len(middles) == 1:
+        which = f"here that is **{names[0]}** (the crossing nearest the centre of the network)"
+    else:
+        which = (f"here {len(middles)} crossings tie as nearest the centre of the network ({nearest:.2f} m): "
+                 + ", ".join(f"**{n}**" for n in names) + "; the statement is taken to hold when any of them is first")
     lines = [
         "## Where the load concentrates, rule by rule",
         "",
-        f"The paper (§2, Fig. 4) finds the highest load at the middle crossing; here that is "
-        f"**{net.node_ids[middle]}** (the crossing nearest the centre of the network). Crossings only:",
+        f"The paper (§2, Fig. 4) finds the highest load at the middle crossing; {which}. Crossings only; "
+        "crossings tied for the highest load are all named:",
         "",
         "| rule | highest visit probability ξ | highest expected visits | middle crossing first by ξ | by visits |",
         "|---|---|---|---|---|",
@@ -161,13 +169,18 @@ def rule_comparison(scenario: Scenario, net: RoadNetwork, max_nodes: int = 60) -
             continue
         xi = {i: float(res.node_xi[i]) for i in crossings}
         vis = {i: float(res.node_visits[i]) for i in crossings}
-        top_xi = max(crossings, key=lambda i: (xi[i], -i))
-        top_v = max(crossings, key=lambda i: (vis[i], -i))
-        holds_xi = xi[middle] >= xi[top_xi] - 1e-12
-        holds_v = vis[middle] >= vis[top_v] - 1e-12
+        top_xi = [i for i in crossings if xi[i] >= max(xi.values()) - 1e-12]
+        top_v = [i for i in crossings if vis[i] >= max(vis.values()) - 1e-12]
+        holds_xi = any(i in top_xi for i in middles)
+        holds_v = any(i in top_v for i in middles)
         holds += int(holds_xi) + int(holds_v)
+
+        def tops(ids, val):
+            text = ", ".join(net.node_ids[i] for i in ids) + f" ({val[ids[0]]:.3f})"
+            return text + (f", a tie of {len(ids)}" if len(ids) > 1 else "")
+
         lines.append(
-            f"| {rule} | {net.node_ids[top_xi]} ({xi[top_xi]:.3f}) | {net.node_ids[top_v]} ({vis[top_v]:.3f}) | "
+            f"| {rule} | {tops(top_xi, xi)} | {tops(top_v, vis)} | "
             f"{'yes' if holds_xi else 'no'} | {'yes' if holds_v else 'no'} |"
         )
     lines += ["", f"Here the statement holds in {holds} of the 8 rule × measure combinations. Whether it holds "
