@@ -66,3 +66,50 @@ def test_middle_crossing_tie_is_said_and_all_tied_named():
     # both crossings carry every trip: the load columns name the tie as well
     row = next(line for line in text.split("\n") if line.startswith("| edge-simple"))
     assert "M1, M2 (1.000), a tie of 2" in row
+
+
+# ----------------------------------------------------------------------------- 8: busiest places, docks apart
+
+
+def _section(text: str, heading: str) -> list[str]:
+    lines = text.split("\n")
+    i = lines.index(heading)
+    out = []
+    for line in lines[i + 1:]:
+        if line.startswith("#"):
+            break
+        out.append(line)
+    return out
+
+
+def test_busiest_places_rank_capacity_limited_places_and_list_docks_apart(tmp_path):
+    import yaml
+
+    from robotraffic.cli import main
+
+    nodes = [("A", 0, 0, "dock"), ("B", 40, 0, "dock"), ("C", 20, 20, "dock"), ("c1", 10, 0), ("c2", 30, 0),
+             ("c3", 20, 0)]
+    sc = {"name": "busy", "seed": 3,
+          "network": {"nodes": [{"id": n, "x": x, "y": y, "kind": k} for n, x, y, *kk in nodes
+                                for k in [kk[0] if kk else "crossing"]],
+                      "edges": [{"from": "A", "to": "c1"}, {"from": "c1", "to": "c3"}, {"from": "c3", "to": "c2"},
+                                {"from": "c2", "to": "B"}, {"from": "c3", "to": "C"}]},
+          "simulation": {"mode": "fleet", "duration": 1500, "fleet": {"robots": 6, "backlog": True}, "dwell": 60}}
+    f = tmp_path / "busy.yaml"
+    f.write_text(yaml.safe_dump(sc, sort_keys=False))
+    assert main(["run", str(f), "--out", str(tmp_path / "r"), "--no-figures"]) == 0
+    part = _section((tmp_path / "r" / "summary.md").read_text(), "### Busiest places")
+    tables, cur = [], []
+    for line in part:
+        if line.startswith("|"):
+            cur.append(line)
+        elif cur:
+            tables.append(cur)
+            cur = []
+    ranked = [[c.strip() for c in row.strip("|").split("|")] for row in tables[0][2:]]
+    assert ranked and all(r[1] not in {"A", "B", "C"} for r in ranked)          # no dock among them
+    assert any(r[0] == "crossing" for r in ranked)                               # crossings do appear
+    busy = [float(r[2]) for r in ranked]
+    assert busy == sorted(busy, reverse=True) and all(0 <= b <= 1 for b in busy)  # utilisation in [0, 1]
+    docks = [[c.strip() for c in row.strip("|").split("|")] for row in tables[1][2:]]
+    assert {r[0] for r in docks} == {"A", "B", "C"} and "mean robots present" in tables[1][0]

@@ -186,17 +186,29 @@ def sim_markdown(scenario, net: RoadNetwork, results: list[SimResult], validatio
     if warnings:
         lines += ["**Warning:** " + "; ".join(warnings), ""]
     occ = [r for r in pooled_occupancy(results) if r[0] in ("node", "section") and not math.isnan(r[2])]
-    occ.sort(key=lambda r: (-r[2], r[1]))
+    unlimited = {nid for nid, cap in zip(net.node_ids, net.capacity) if cap is None}
+    limited = sorted((r for r in occ if not (r[0] == "node" and r[1] in unlimited)), key=lambda r: (-r[2], r[0], r[1]))
+    docks = sorted((r for r in occ if r[0] == "node" and r[1] in unlimited), key=lambda r: (-r[2], r[1]))
+    kind = dict(zip(net.node_ids, net.kind))
     lines += ["### Busiest places", ""]
-    lines += table("| type | element | busy fraction | passes/h | mean wait [s] |", "|---|---|---:|---:|---:|",
-                   [f"| {r[0]} | {r[1]} | {r[2]:.3f} | {r[3]:.1f} | {r[4]:.2f} |" for r in occ[:8]],
-                   "No place was occupied: no robot drove.")
+    lines += table("| type | element | utilisation (busy fraction) | passes/h | mean wait [s] |",
+                   "|---|---|---:|---:|---:|",
+                   [f"| {'crossing' if r[0] == 'node' and kind.get(r[1]) == 'crossing' else r[0]} | {r[1]} | "
+                    f"{r[2]:.3f} | {r[3]:.1f} | {r[4]:.2f} |" for r in limited[:8]],
+                   "No capacity-limited place was occupied: no robot drove.")
     lines += [
         "",
-        "Busy fraction: mean number of robots present divided by capacity (for docks and waypoints "
-        "without a capacity: the mean number present).",
+        "Capacity-limited places (crossings, nodes with a capacity, road sections) ranked by utilisation: the "
+        "mean number of robots present divided by the capacity (a section's lanes), so 1 means always full.",
         "",
     ]
+    if docks:
+        lines += ["Docks and other places without a capacity, by the mean number of robots present "
+                  "(not a utilisation: they have no capacity to fill):", ""]
+        lines += table("| node | kind | mean robots present | passes/h | mean wait [s] |", "|---|---|---:|---:|---:|",
+                       [f"| {r[1]} | {kind.get(r[1], '')} | {r[2]:.3f} | {r[3]:.1f} | {r[4]:.2f} |"
+                        for r in docks[:8]], "")
+        lines += [""]
     if "occupancy" in figures:
         lines += [f"![Occupancy]({figures['occupancy']})", "",
                   f"*Occupancy map: colour {COLOUR_SCALE_WORDS} and thickness both show the busy fraction of each "
