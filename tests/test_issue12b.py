@@ -113,3 +113,43 @@ def test_busiest_places_rank_capacity_limited_places_and_list_docks_apart(tmp_pa
     assert busy == sorted(busy, reverse=True) and all(0 <= b <= 1 for b in busy)  # utilisation in [0, 1]
     docks = [[c.strip() for c in row.strip("|").split("|")] for row in tables[1][2:]]
     assert {r[0] for r in docks} == {"A", "B", "C"} and "mean robots present" in tables[1][0]
+
+
+# ----------------------------------------------------------------------------- 4: speed limits that say something
+
+
+def _slowing_down_with_a_blind_section(tmp_path):
+    """The paper's slowing-down study plus a section E-F 50 m long, out of the range of both landmarks."""
+    import yaml
+
+    from conftest import SCENARIOS
+
+    d = yaml.safe_load((SCENARIOS / "paper-slowing-down.yaml").read_text())
+    d["network"]["nodes"].append({"id": "F", "x": 70, "y": 0, "kind": "dock"})
+    d["network"]["edges"].append({"from": "E", "to": "F", "width": 1.2})
+    d["robot"]["range_sensor"]["max_range"] = 15
+    d["localization"]["map_matrix"]["samples"] = 50
+    d["simulation"]["duration"] = 600
+    f = tmp_path / "slow.yaml"
+    f.write_text(yaml.safe_dump(d, sort_keys=False))
+    return f
+
+
+def test_speed_limits_list_binding_caps_say_add_a_landmark_and_fill_the_overlay(tmp_path):
+    import yaml
+
+    from robotraffic.cli import main
+
+    f = _slowing_down_with_a_blind_section(tmp_path)
+    out = tmp_path / "r"
+    assert main(["run", str(f), "--out", str(out), "--no-figures"]) == 0
+    text = (out / "summary.md").read_text()
+    limits = {r.split(",")[1]: float(r.split(",")[4]) for r in (out / "speed_limits.csv").read_text().split("\n")[1:]
+              if r.startswith("section")}
+    assert limits["E-F"] == 0.0 and 0 < limits["S-m"] < 1 and 0 < limits["m-E"] < 1
+    assert "| E-F | 0.000 |" not in text                      # no speed works: not a speed limit
+    assert "No speed meets the tolerance: add a landmark" in text and "E-F" in text.split("add a landmark")[1].split("\n")[0]
+    assert "| S-m | " in text and "| m-E | " in text          # the binding limits are listed
+    overlay = yaml.safe_load((out / "speed_limits_overlay.yaml").read_text())["speed_limits"]
+    assert set(overlay) >= {"S-m", "m-E"} and "E-F" not in overlay
+    assert overlay["S-m"] <= limits["S-m"] and overlay["m-E"] <= limits["m-E"]

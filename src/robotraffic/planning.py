@@ -38,7 +38,8 @@ from .localization.study import section_start_covariance
 from .network import RoadNetwork
 from .scenario import RobotConfig, Scenario
 
-__all__ = ["ElementRisk", "section_risks", "critical_points", "speed_overlay", "candidate_sites", "plan_landmarks",
+__all__ = ["ElementRisk", "section_risks", "critical_points", "speed_overlay", "binding_speed_limits", "candidate_sites",
+           "plan_landmarks",
            "CRITICAL_COLUMNS", "MIN_USEFUL_SPEED"]
 
 CRITICAL_COLUMNS = ["element_type", "element", "xi", "p_violation", "score", "recommendation"]
@@ -133,12 +134,39 @@ def critical_points(scenario: Scenario, net: RoadNetwork, loads: LoadsResult, ri
     return out
 
 
-def speed_overlay(rows: list[tuple]) -> dict:
-    """The speed caps of critical-point rows as a scenario overlay: {"speed_limits": {section: v}}."""
-    caps = {}
+def binding_speed_limits(scenario: Scenario, net: RoadNetwork, speed_limits: list[tuple]) -> tuple[dict, list[str]]:
+    """Split the section rows of ``speed_limits.csv`` into binding caps and hopeless sections.
+
+    A section's v_max is *binding* when it is positive and below the speed driven there,
+    min(simulation.speed, speed_limit): the cap (rounded down to 0.01 m/s, never below the bisection's
+    lowest speed) keeps σ across within the tolerance. v_max = 0 means no speed meets the tolerance:
+    a landmark is needed, a cap cannot help. Returns ({section: cap}, [sections with no speed]).
+    """
+    caps: dict[str, float] = {}
+    hopeless: list[str] = []
+    for row in speed_limits:
+        if row[0] != "section" or row[1] not in net.section_index:
+            continue
+        v = float(row[4])
+        if not v > 0:
+            hopeless.append(row[1])
+            continue
+        sec = net.sections[net.section_index[row[1]]]
+        driven = min(scenario.simulation.speed, sec.speed_limit or math.inf)
+        if v < driven:
+            caps[row[1]] = max(math.floor(v * 100) / 100, 0.05)
+    return caps, sorted(hopeless)
+
+
+def speed_overlay(rows: list[tuple], limits: dict[str, float] | None = None) -> dict:
+    """The speed caps of critical-point rows, and the binding ``limits`` of the speed-limit study
+    (:func:`binding_speed_limits`), as a scenario overlay: {"speed_limits": {section: v}}; where
+    both give a cap, the lower one."""
+    caps = dict(limits or {})
     for etype, name, _xi, _p, _s, text in rows:
         if etype == "section" and text.startswith("cap speed"):
-            caps[name] = float(text.split(" at ")[1].split(" m/s")[0])
+            v = float(text.split(" at ")[1].split(" m/s")[0])
+            caps[name] = min(v, caps.get(name, math.inf))
     return {"speed_limits": caps}
 
 

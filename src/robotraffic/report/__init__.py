@@ -278,8 +278,13 @@ def write_report(
         if critical is not None:
             from .plan_tables import plan_markdown, write_plan_files
 
-            write_plan_files(tmp, critical)
-            parts += [plan_markdown(critical), ""]
+            limits = None
+            if studies is not None and studies.speed_limits:
+                from ..planning import binding_speed_limits
+
+                limits = binding_speed_limits(scenario, net, studies.speed_limits)[0]
+            write_plan_files(tmp, critical, limits)
+            parts += [plan_markdown(critical, limits=limits), ""]
         reproduce = " ".join(["robotraffic", *argv]) if argv else "robotraffic loads SCENARIO"
         parts += ["## Reproduce", "", f"`{reproduce}` (seed {scenario.seed})", ""]
         (tmp / "summary.md").write_text("\n".join(parts), encoding="utf-8")

@@ -8,6 +8,7 @@ import numpy as np
 
 from ..localization.study import SPEED_LIMIT_COLUMNS, UNCERTAINTY_COLUMNS, Studies
 from .csvio import write_csv
+from .markdown import table
 
 __all__ = ["write_loc_csvs", "loc_markdown", "write_loc_figures"]
 
@@ -78,12 +79,24 @@ def loc_markdown(scenario, studies: Studies, figures: dict[str, list[tuple[str, 
             f"{across.max():.4f} | {along.max():.4f} | {over:.1%} | {vmax.get(('path', res.path), float('nan')):.3f} |"
         )
         del s
-    secs = [r for r in studies.speed_limits if r[0] == "section"]
-    if secs:
-        worst = sorted(secs, key=lambda r: (r[4], r[1]))[:8]
-        lines += ["", "Slowest speed limits on road sections (largest speed keeping σ across under the tolerance):",
-                  "", "| section | v_max [m/s] |", "|---|---:|"]
-        lines += [f"| {r[1]} | {r[4]:.3f} |" for r in worst]
+    if any(r[0] == "section" for r in studies.speed_limits):
+        from ..network import RoadNetwork
+        from ..planning import binding_speed_limits
+
+        net = RoadNetwork(scenario)
+        caps, hopeless = binding_speed_limits(scenario, net, studies.speed_limits)
+        vmax_sec = {r[1]: r[4] for r in studies.speed_limits if r[0] == "section"}
+        binding = sorted(caps, key=lambda sid: (vmax_sec[sid], sid))
+        lines += ["", "Binding speed limits on road sections (the largest speed keeping σ across under the tolerance, "
+                  "where it is below the speed driven there; written to `speed_limits_overlay.yaml`):", ""]
+        lines += table("| section | v_max [m/s] | cap [m/s] |", "|---|---:|---:|",
+                       [f"| {sid} | {vmax_sec[sid]:.3f} | {caps[sid]:.2f} |" for sid in binding[:8]],
+                       "No section needs a speed cap: every section meets the tolerance at the speed driven there.")
+        if len(binding) > 8:
+            lines += ["", f"… and {len(binding) - 8} more (`speed_limits.csv`)."]
+        if hopeless:
+            lines += ["", f"No speed meets the tolerance: add a landmark — {len(hopeless)} section(s): "
+                      + ", ".join(hopeless) + " (v_max = 0 in `speed_limits.csv`)."]
     for pid, figs in figures.items():
         for f, caption in figs:
             lines += ["", f"![{pid}]({f})", "", f"*{caption}*"]

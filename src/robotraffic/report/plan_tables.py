@@ -13,15 +13,18 @@ from .csvio import write_csv
 __all__ = ["write_plan_files", "plan_markdown"]
 
 
-def write_plan_files(folder: Path, rows: list[tuple]) -> None:
+def write_plan_files(folder: Path, rows: list[tuple], limits: dict[str, float] | None = None) -> None:
+    """``critical_points.csv`` and ``speed_limits_overlay.yaml`` (the critical points' caps and the
+    binding section limits of the speed-limit study, ``limits``)."""
     write_csv(folder / "critical_points.csv", CRITICAL_COLUMNS, rows)
-    overlay = speed_overlay(rows)
+    overlay = speed_overlay(rows, limits)
     (folder / "speed_limits_overlay.yaml").write_text(
-        "# Speed caps from the critical points; apply with: robotraffic run SCENARIO --overlay THIS_FILE\n"
+        "# Speed caps from the critical points and the binding section limits of speed_limits.csv;\n"
+        "# apply with: robotraffic run SCENARIO --overlay THIS_FILE\n"
         + yaml.safe_dump(overlay, sort_keys=True), encoding="utf-8")
 
 
-def plan_markdown(rows: list[tuple], k: int = 10) -> str:
+def plan_markdown(rows: list[tuple], k: int = 10, limits: dict[str, float] | None = None) -> str:
     lines = [
         "## Critical points and recommendations",
         "",
@@ -35,7 +38,7 @@ def plan_markdown(rows: list[tuple], k: int = 10) -> str:
                    [f"| {i} | {r[0]} | {r[1]} | {r[2]:.4f} | {r[3]:.2e} | {r[4]:.2e} | {r[5]} |"
                     for i, r in enumerate(rows[:k], 1)],
                    "No critical points: no node or section carries load.")
-    caps = speed_overlay(rows)["speed_limits"]
+    caps = speed_overlay(rows, limits)["speed_limits"]
     lines += ["", f"{len(caps)} speed cap(s) written to `speed_limits_overlay.yaml`; "
               "`robotraffic run SCENARIO --overlay speed_limits_overlay.yaml` measures their cost in throughput.",
               "", "File: `critical_points.csv`."]
