@@ -7,6 +7,7 @@ import math
 import numpy as np
 import pandas as pd
 import pytest
+import yaml
 
 from robotraffic.sweep import METRICS, summarise
 
@@ -153,3 +154,52 @@ def test_speed_limits_list_binding_caps_say_add_a_landmark_and_fill_the_overlay(
     overlay = yaml.safe_load((out / "speed_limits_overlay.yaml").read_text())["speed_limits"]
     assert set(overlay) >= {"S-m", "m-E"} and "E-F" not in overlay
     assert overlay["S-m"] <= limits["S-m"] and overlay["m-E"] <= limits["m-E"]
+
+
+# ----------------------------------------------------------------------------- figures (17, 18, 20)
+
+
+@pytest.fixture
+def captured(monkeypatch):
+    """The figures a report function closes, kept open for inspection."""
+    from robotraffic.report import figures
+
+    figs = []
+    close = figures.plt.close
+    monkeypatch.setattr(figures.plt, "close", lambda fig=None: figs.append(fig))
+    yield figs
+    for f in figs:
+        close(f)
+
+
+def _by_gid(fig, gid):
+    return [a for ax in fig.axes for a in (*ax.collections, *ax.texts, *ax.lines, *ax.patches) if a.get_gid() == gid]
+
+
+def test_loads_map_draws_oneway_arrows_single_lane_dashed_and_labels_clear(tmp_path, captured):
+    from conftest import ROOT
+    from robotraffic.loads import analytic_loads, section_loads
+    from robotraffic.network import RoadNetwork
+    from robotraffic.report.figures import loads_map
+    from robotraffic.scenario import parse_scenario
+
+    doc = yaml.safe_load((ROOT / "tests" / "data" / "hall-small.yaml").read_text())
+    doc["network"]["landmarks"] = [{"id": "L7", "x": 25, "y": 8}]
+    sc = parse_scenario(doc)
+    net = RoadNetwork(sc)
+    res = analytic_loads(sc, net)
+    fwd, bwd = section_loads(net, res.arc_traversals)
+    loads_map(tmp_path / "m.png", sc, net, res.node_xi, fwd + bwd, "t")
+    fig = captured[-1]
+    assert len(_by_gid(fig, "oneway-arrow")) == sum(s.oneway for s in net.sections) == 2
+    dashed = _by_gid(fig, "single-lane")
+    assert len(dashed) == 1 and len(dashed[0].get_segments()) == sum(s.single_lane for s in net.sections) == 3
+    assert dashed[0].get_linestyle()[0][1] is not None             # a dash pattern, not a solid line
+    assert [t.get_text() for t in _by_gid(fig, "landmark-label")] == ["L7"]
+    labels = _by_gid(fig, "node-label")
+    assert {t.get_text() for t in labels} == set(net.node_ids)
+    for t in labels:
+        assert t.get_bbox_patch() is not None and t.get_bbox_patch().get_facecolor()[:3] == (1.0, 1.0, 1.0)
+        assert min(abs(c) for c in t.xyann) >= 8 and t.get_zorder() > 2  # beside the marker and above it
+    labels_text = [t.get_text() for t in fig.axes[0].get_legend().get_texts()]
+    assert any("one-way" in s for s in labels_text) and any("single lane" in s for s in labels_text)

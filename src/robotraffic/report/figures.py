@@ -46,8 +46,19 @@ def loads_map(
     cmap = plt.get_cmap(LOADS_CMAP)
     segs = [net.xy[[s.u, s.v]] for s in net.sections]
     widths = 1.0 + 7.0 * section_xi / vmax
-    lc = LineCollection(segs, colors=cmap(section_xi / vmax), linewidths=widths, zorder=1)
-    ax.add_collection(lc)
+    single = np.array([s.single_lane for s in net.sections], dtype=bool)
+    for sel, style, gid in ((~single, "solid", "sections"), (single, (0, (1.2, 0.8)), "single-lane")):
+        if sel.any():
+            lc = LineCollection([segs[i] for i in np.flatnonzero(sel)], colors=cmap(section_xi[sel] / vmax),
+                                linewidths=widths[sel], linestyles=style, zorder=1, gid=gid, capstyle="butt")
+            ax.add_collection(lc)
+    for s in net.sections:
+        if s.oneway:  # an arrowhead at the middle of the section, pointing the way it may be driven
+            a, b = net.xy[s.u], net.xy[s.v]
+            mid, step = (a + b) / 2, (b - a) * 0.08
+            ax.annotate("", xy=mid + step, xytext=mid - step, zorder=2.5, gid="oneway-arrow",
+                        arrowprops={"arrowstyle": "-|>,head_length=0.8,head_width=0.4", "color": "k", "lw": 1.2,
+                                    "shrinkA": 0, "shrinkB": 0})
     dock = np.array([k == "dock" for k in net.kind])
     sc = ax.scatter(
         net.xy[~dock, 0], net.xy[~dock, 1], c=node_xi[~dock], cmap=cmap, vmin=0, vmax=vmax,
@@ -57,11 +68,20 @@ def loads_map(
         net.xy[dock, 0], net.xy[dock, 1], c=node_xi[dock], cmap=cmap, vmin=0, vmax=vmax,
         s=140, marker="s", edgecolors="k", zorder=2, label="dock",
     )
-    for i, nid in enumerate(net.node_ids):
-        ax.annotate(nid, net.xy[i], xytext=(5, 5), textcoords="offset points", fontsize=8, zorder=3)
+    box = {"boxstyle": "round,pad=0.15", "fc": "white", "ec": "0.6", "lw": 0.4, "alpha": 0.9}
+    for i, nid in enumerate(net.node_ids):  # beside the marker (radius up to ~9 pt), not under it
+        ax.annotate(nid, net.xy[i], xytext=(10, 8), textcoords="offset points", fontsize=7, zorder=5,
+                    bbox=box, gid="node-label")
     if scenario.network.landmarks:
         lm = np.array([[m.x, m.y] for m in scenario.network.landmarks])
         ax.scatter(lm[:, 0], lm[:, 1], marker="*", s=120, c="tab:red", zorder=3, label="landmark")
+        for m in scenario.network.landmarks:
+            ax.annotate(m.id, (m.x, m.y), xytext=(7, -12), textcoords="offset points", fontsize=7, color="tab:red",
+                        zorder=5, bbox=box, gid="landmark-label")
+    if any(s.oneway for s in net.sections):
+        ax.plot([], [], color="k", marker=">", ls="-", lw=1, ms=5, label="one-way (arrow: direction)")
+    if single.any():
+        ax.plot([], [], color="0.3", ls=(0, (1.2, 0.8)), lw=3, label="single lane (both ways, one at a time)")
     cb = fig.colorbar(sc, ax=ax)
     cb.set_label(label)
     ax.set_xlabel("x [m]")
