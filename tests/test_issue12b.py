@@ -203,3 +203,29 @@ def test_loads_map_draws_oneway_arrows_single_lane_dashed_and_labels_clear(tmp_p
         assert min(abs(c) for c in t.xyann) >= 8 and t.get_zorder() > 2  # beside the marker and above it
     labels_text = [t.get_text() for t in fig.axes[0].get_legend().get_texts()]
     assert any("one-way" in s for s in labels_text) and any("single lane" in s for s in labels_text)
+
+
+def test_map_matrix_of_a_narrow_band_is_drawn_where_it_can_be_seen(tmp_path, captured):
+    from robotraffic.report.figures import map_matrix_image
+    from robotraffic.scenario import parse_scenario
+
+    sc = parse_scenario({"network": {"nodes": [{"id": "S", "x": 0, "y": 0, "kind": "dock"},
+                                               {"id": "E", "x": 60, "y": 0, "kind": "dock"}],
+                                     "edges": [{"from": "S", "to": "E"}]}})
+    cell = 0.02
+    extent = (-0.5, 60.5, -1.0, 1.0)
+    freq = np.zeros((int(2.0 / cell), int(61.0 / cell)))
+    yc = -1.0 + (np.arange(freq.shape[0]) + 0.5) * cell
+    xc = -0.5 + (np.arange(freq.shape[1]) + 0.5) * cell
+    band = np.abs(yc) < 0.04                                     # a band 8 cm wide along 60 m
+    freq[np.ix_(band, (xc >= 0) & (xc <= 60))] = 0.5
+    path_xy = np.column_stack([np.linspace(0, 60, 400), np.zeros(400)])
+    map_matrix_image(tmp_path / "m.png", sc, freq, extent, path_xy, "t", tolerance=0.05)
+    fig = captured[-1]
+    across = [ax for ax in fig.axes if "across" in ax.get_ylabel()]
+    assert len(across) == 1, [ax.get_ylabel() for ax in fig.axes]
+    lo, hi = across[0].get_ylim()
+    assert lo <= -4 and hi >= 4 and hi - lo <= 40               # in cm: the band fills a good part of the panel
+    assert across[0].get_xlim()[0] <= 0.5 and across[0].get_xlim()[1] >= 59.5
+    hall = [ax for ax in fig.axes if ax.get_ylabel() == "y [m]"][0]
+    assert hall.get_xlim()[0] >= -10 and hall.get_xlim()[1] <= 70   # zoomed to the visited cells plus a margin

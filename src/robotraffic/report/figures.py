@@ -16,7 +16,7 @@ from ..network import RoadNetwork  # noqa: E402
 from ..scenario import Scenario  # noqa: E402
 from .figures_words import COLOUR_SCALE_WORDS, LOADS_CMAP  # noqa: E402, F401
 
-__all__ = ["loads_map", "validation_scatter", "ellipses", "LOADS_CMAP", "COLOUR_SCALE_WORDS"]
+__all__ = ["loads_map", "validation_scatter", "ellipses", "map_matrix_image", "path_coordinates", "LOADS_CMAP", "COLOUR_SCALE_WORDS"]
 
 
 def loads_map(
@@ -212,17 +212,92 @@ def sigma_profile(path: Path, runs: list, labels: list[str], tolerance: float, t
     plt.close(fig)
 
 
-def map_matrix_image(path: Path, scenario, freq: np.ndarray, extent, path_xy: np.ndarray, title: str) -> None:
-    """The map matrix: probability that a realised trajectory crosses each cell."""
-    fig, ax = plt.subplots(figsize=(8, 4.2), dpi=110)
+def path_coordinates(points: np.ndarray, path_xy: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Along-track distance s and signed across-track offset d (left of the course positive) of
+    ``points`` relative to the polyline ``path_xy``, by the nearest point on the polyline.
+
+    >>> s, d = path_coordinates(np.array([[2.0, 0.1], [5.0, -0.2]]), np.array([[0.0, 0.0], [10.0, 0.0]]))
+    >>> [round(float(v), 6) for v in (*s, *d)]
+    [2.0, 5.0, 0.1, -0.2]
+    """
+    pts = np.asarray(points, dtype=float).reshape(-1, 2)
+    a, b = path_xy[:-1], path_xy[1:]
+    ab = b - a
+    seg_len = np.linalg.norm(ab, axis=1)
+    start = np.concatenate([[0.0], np.cumsum(seg_len)[:-1]])
+    s_out, d_out = np.empty(len(pts)), np.empty(len(pts))
+    for k in range(0, len(pts), 2048):
+        p = pts[k:k + 2048, None, :]
+        t = np.clip(((p - a) * ab).sum(axis=2) / np.maximum(seg_len ** 2, 1e-24), 0.0, 1.0)
+        foot = a + t[..., None] * ab
+        dist = np.linalg.norm(p - foot, axis=2)
+        j = dist.argmin(axis=1)
+        rows = np.arange(len(j))
+        rel = p[:, 0, :] - a[j]
+        cross = ab[j, 0] * rel[:, 1] - ab[j, 1] * rel[:, 0]
+        s_out[k:k + 2048] = start[j] + t[rows, j] * seg_len[j]
+        d_out[k:k + 2048] = np.sign(cross) * dist[rows, j]
+    return s_out, d_out
+
+
+def map_matrix_image(path: Path, scenario, freq: np.ndarray, extent, path_xy: np.ndarray, title: str,
+                     tolerance: float | None = None) -> None:
+    """The map matrix: probability that a realised trajectory crosses each cell.
+
+    Two panels: the hall zoomed to the visited cells (plus a margin), and the same cells in path
+    coordinates — distance along the course against the offset across it in centimetres — where a
+    band a few centimetres wide along a path of tens of metres is still visible.
+    """
+    nrow, ncol = freq.shape
+    x0, x1, y0, y1 = extent
+    cw, ch = (x1 - x0) / max(ncol, 1), (y1 - y0) / max(nrow, 1)
+    rr, cc = np.nonzero(freq > 0)
+    fig, (ax, ax2) = plt.subplots(2, 1, figsize=(8, 7.4), dpi=110, gridspec_kw={"height_ratios": [1.1, 1]},
+                                  layout="constrained")
+    vmax = max(float(freq.max()), 1e-12)
     im = ax.imshow(np.ma.masked_equal(freq, 0.0), origin="lower", extent=extent, cmap="magma_r",
-                   vmin=0, vmax=max(float(freq.max()), 1e-12), aspect="equal", interpolation="nearest")
+                   vmin=0, vmax=vmax, aspect="equal", interpolation="nearest")
     _world(ax, scenario, path_xy)
-    cb = fig.colorbar(im, ax=ax, shrink=0.8)
-    cb.set_label("probability of crossing the cell")
+    if len(rr):
+        cx, cy = x0 + (cc + 0.5) * cw, y0 + (rr + 0.5) * ch
+        lo = np.array([cx.min(), cy.min()]) - max(cw, ch)
+        hi = np.array([cx.max(), cy.max()]) + max(cw, ch)
+        margin = 0.05 * float((hi - lo).max()) + 0.5
+        lo, hi = lo - margin, hi + margin
+        # widen the shorter side to the panel's shape (about 1.8 : 1), so the panel is filled at equal scales
+        centre, span = (lo + hi) / 2, hi - lo
+        span = np.maximum(span, np.array([span[1] * 1.8, span[0] / 1.8]))
+        ax.set_xlim(centre[0] - span[0] / 2, centre[0] + span[0] / 2)
+        ax.set_ylim(centre[1] - span[1] / 2, centre[1] + span[1] / 2)
     ax.set_xlabel("x [m]")
     ax.set_ylabel("y [m]")
-    ax.set_title(title, fontsize=10)
-    fig.tight_layout()
+    ax.set_title(f"{title}: in the hall (zoomed to the visited cells)", fontsize=10)
+    if ax.get_legend_handles_labels()[0]:
+        ax.legend(fontsize=7, loc="upper right")
+    if len(rr):
+        s, d = path_coordinates(np.column_stack([cx, cy]), path_xy)
+        d_cm = 100 * d
+        ds = max(cw, ch)
+        s_edges = np.arange(s.min() - ds / 2, s.max() + ds, ds) if s.max() > s.min() else np.array([s.min() - ds, s.min() + ds])
+        half = max(float(np.abs(d_cm).max()) + 50 * ds, 100 * ds) * 1.15  # cm, to the outer cell edges
+        d_edges = np.linspace(-half, half, max(int(2 * half / (100 * ds)) + 1, 2) + 1)
+        grid = np.zeros((len(d_edges) - 1, len(s_edges) - 1))
+        i = np.clip(np.searchsorted(d_edges, d_cm) - 1, 0, grid.shape[0] - 1)
+        j = np.clip(np.searchsorted(s_edges, s) - 1, 0, grid.shape[1] - 1)
+        np.maximum.at(grid, (i, j), freq[rr, cc])
+        ax2.imshow(np.ma.masked_equal(grid, 0.0), origin="lower", cmap="magma_r", vmin=0, vmax=vmax,
+                   extent=(s_edges[0], s_edges[-1], d_edges[0], d_edges[-1]), aspect="auto", interpolation="nearest")
+        ax2.axhline(0, color="0.3", lw=0.8, ls="--", label="planned path")
+        if tolerance is not None and 300 * tolerance <= 2 * half:
+            for sign in (1, -1):
+                ax2.axhline(sign * 300 * tolerance, color="tab:blue", lw=0.8, ls=":",
+                            label=f"±3 × tolerance across ({3 * tolerance:g} m)" if sign > 0 else None)
+        ax2.set_ylim(d_edges[0], d_edges[-1])
+        ax2.legend(fontsize=7, loc="upper right")
+    ax2.set_xlabel("distance along the path s [m]")
+    ax2.set_ylabel("offset across the path [cm]")
+    ax2.set_title("the same cells in path coordinates (across the course stretched)", fontsize=10)
+    cb = fig.colorbar(im, ax=[ax, ax2], shrink=0.8)
+    cb.set_label("probability of crossing the cell")
     fig.savefig(path)
     plt.close(fig)

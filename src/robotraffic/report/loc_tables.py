@@ -47,8 +47,10 @@ def write_loc_figures(folder: Path, scenario, studies: Studies) -> dict[str, lis
         if pid in studies.maps:
             freq, extent = studies.maps[pid]
             f = f"figures/map_matrix_{pid}.png"
-            map_matrix_image(folder / f, scenario, freq, extent, xy, f"{pid}: map matrix")
-            figs.append((f, "Where the realised trajectories run: a wide band means a large position error."))
+            map_matrix_image(folder / f, scenario, freq, extent, xy, f"{pid}: map matrix", tolerance=tol)
+            figs.append((f, "Where the realised trajectories run: a wide band means a large position error. Top: "
+                         "the hall, zoomed to the visited cells; bottom: the same cells against distance along the "
+                         "path and offset across it (in cm), where a narrow band is still visible."))
         out[pid] = figs
     return out
 
