@@ -229,3 +229,30 @@ def test_map_matrix_of_a_narrow_band_is_drawn_where_it_can_be_seen(tmp_path, cap
     assert across[0].get_xlim()[0] <= 0.5 and across[0].get_xlim()[1] >= 59.5
     hall = [ax for ax in fig.axes if ax.get_ylabel() == "y [m]"][0]
     assert hall.get_xlim()[0] >= -10 and hall.get_xlim()[1] <= 70   # zoomed to the visited cells plus a margin
+
+
+def test_landmarks_before_after_draws_racks_names_and_a_clear_colour_bar(tmp_path, captured):
+    from robotraffic.cli import main
+
+    f = _slowing_down_with_a_blind_section(tmp_path)
+    assert main(["plan-landmarks", str(f), "--budget", "2", "--out", str(tmp_path / "p")]) == 0
+    fig = next(g for g in captured if g is not None and any(a.get_title().startswith("before") for a in g.axes))
+    panels = [a for a in fig.axes if a.get_xlabel() == "x [m]"]
+    assert len(panels) == 2
+    planned = yaml.safe_load((tmp_path / "p" / "paper-slowing-down-planned.yaml").read_text())
+    new_ids = [m["id"] for m in planned["network"]["landmarks"]][2:]
+    for ax, lms in zip(panels, (["L1", "L2"], ["L1", "L2", *new_ids])):
+        assert sum(p.get_gid() == "obstacle" for p in ax.patches) == 2              # both racks
+        assert {t.get_text() for t in ax.texts if t.get_gid() == "node-label"} == {"S", "m", "E", "F"}
+        assert sorted(t.get_text() for t in ax.texts if t.get_gid() == "landmark-label") == sorted(lms)
+        # cropped: the limits hug the drawing (x from 0 to 70 m, racks and landmarks within |y| <= 6 m)
+        x0, x1 = ax.get_xlim()
+        assert -10 <= x0 <= 0 and 70 <= x1 <= 80
+    fig.canvas.draw()
+    renderer = fig.canvas.get_renderer()
+    cax = next(a for a in [*fig.axes, *panels[1].child_axes] if a not in panels)
+    label = cax.yaxis.label.get_window_extent(renderer)
+    ticks = [t.get_window_extent(renderer) for t in cax.get_yticklabels() if t.get_text()]
+    assert ticks and not any(label.overlaps(t) for t in ticks)
+    assert label.height <= cax.get_window_extent(renderer).height * 1.05               # the label fits beside the bar
+    assert cax.get_window_extent(renderer).height <= panels[1].get_window_extent(renderer).height * 1.01

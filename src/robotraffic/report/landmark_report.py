@@ -18,38 +18,74 @@ __all__ = ["write_landmark_report"]
 
 
 def _before_after_figure(path: Path, scenario, net, res, new, crit_before, crit_after) -> None:
+    """Two panels on one scale: sections by load × violation probability before and after the plan,
+    with the obstacles (racks), node names, and the landmarks (existing and planned) by name."""
+    from matplotlib.collections import LineCollection
+    from matplotlib.patches import Polygon
+
     from .figures import plt
 
     fwd, bwd = section_loads(net, res.arc_traversals)
     xi = fwd + bwd
     pb = {r[1]: r[3] for r in crit_before if r[0] == "section"}
     pa = {r[1]: r[3] for r in crit_after if r[0] == "section"}
-    fig, axes = plt.subplots(1, 2, figsize=(12, 5), dpi=100)
-    from matplotlib.collections import LineCollection
-
-    for ax, probs, title, extra in ((axes[0], pb, "before", []), (axes[1], pa, "after", new)):
+    old = [(m.id, m.x, m.y) for m in scenario.network.landmarks]
+    planned = [(m["id"], m["x"], m["y"]) for m in new]
+    # the drawing's extent: network, obstacles, landmarks, plus a margin; nothing else
+    pts = [net.xy] + [np.array(p, dtype=float) for p in scenario.network.obstacles]
+    pts += [np.array([[x, y] for _, x, y in old + planned], dtype=float).reshape(-1, 2)]
+    allp = np.vstack(pts)
+    lo, hi = allp.min(axis=0), allp.max(axis=0)
+    margin = 0.06 * float(max(hi - lo)) + 1.0
+    lo, hi = lo - margin, hi + margin
+    span = hi - lo
+    panel_w = 5.2
+    panel_h = float(np.clip(panel_w * span[1] / span[0], 2.2, 8.0))
+    # a flat hall: widen the y range to the panel's shape rather than leave the figure empty around it
+    centre = (lo + hi) / 2
+    span = np.maximum(span, np.array([span[1] * panel_w / panel_h, span[0] * panel_h / panel_w]))
+    lo, hi = centre - span / 2, centre + span / 2
+    fig, axes = plt.subplots(1, 2, figsize=(2 * panel_w + 1.6, panel_h + 1.1), dpi=100, sharex=True, sharey=True,
+                             layout="constrained")
+    scale = float(np.array([xi[s.index] * pb.get(s.id, 0.0) for s in net.sections]).max(initial=0))
+    scale = scale if scale > 1e-12 else 1.0  # nothing at risk: a plain 0-1 scale, not 1e-12
+    box = {"boxstyle": "round,pad=0.15", "fc": "white", "ec": "0.6", "lw": 0.4, "alpha": 0.9}
+    for ax, probs, title, extra in ((axes[0], pb, "before", []), (axes[1], pa, "after", planned)):
+        for poly in scenario.network.obstacles:
+            ax.add_patch(Polygon(np.array(poly), closed=True, facecolor="0.85", edgecolor="0.5", zorder=0,
+                                 gid="obstacle"))
         vals = np.array([xi[s.index] * probs.get(s.id, 0.0) for s in net.sections])
-        vmax = max(float(vals.max(initial=0.0)), 1e-12)
         lc = LineCollection([net.xy[[s.u, s.v]] for s in net.sections], array=vals, cmap="inferno_r",
-                            linewidths=2 + 6 * vals / vmax)
-        lc.set_clim(0, max(float(np.array([xi[s.index] * pb.get(s.id, 0.0) for s in net.sections]).max(initial=0)), 1e-12))
+                            linewidths=2 + 6 * np.minimum(vals / scale, 1.0), zorder=1)
+        lc.set_clim(0, scale)
         ax.add_collection(lc)
-        lms = [(m.x, m.y) for m in scenario.network.landmarks]
-        if lms:
-            ax.scatter(*np.array(lms).T, marker="*", s=120, c="tab:blue", label="landmark", zorder=3)
+        ax.scatter(net.xy[:, 0], net.xy[:, 1], s=14, c="k", zorder=2)
+        for i, nid in enumerate(net.node_ids):
+            ax.annotate(nid, net.xy[i], xytext=(5, 5), textcoords="offset points", fontsize=7, zorder=5, bbox=box,
+                        gid="node-label")
+        if old:
+            ax.scatter([x for _, x, _ in old], [y for _, _, y in old], marker="*", s=120, c="tab:blue",
+                       label="landmark", zorder=3)
         if extra:
-            ax.scatter([m["x"] for m in extra], [m["y"] for m in extra], marker="*", s=220, c="tab:green",
+            ax.scatter([x for _, x, _ in extra], [y for _, _, y in extra], marker="*", s=220, c="tab:green",
                        edgecolors="k", label="planned landmark", zorder=4)
-        ax.set_title(f"{title}: load × violation probability per section", fontsize=10)
+        for lid, x, y in old + list(extra):
+            ax.annotate(lid, (x, y), xytext=(6, -12), textcoords="offset points", fontsize=7, zorder=5,
+                        color="tab:green" if (lid, x, y) in extra else "tab:blue", bbox=box, gid="landmark-label")
+        ax.set_title(title if not extra else f"{title}: {len(extra)} planned landmark(s)", fontsize=10)
         ax.set_xlabel("x [m]")
-        ax.set_aspect("equal", adjustable="datalim")
-        ax.autoscale_view()
+        ax.set_xlim(lo[0], hi[0])
+        ax.set_ylim(lo[1], hi[1])
+        ax.set_aspect("equal", adjustable="box")
         if ax.get_legend_handles_labels()[0]:
             ax.legend(fontsize=8, loc="upper right")
     axes[0].set_ylabel("y [m]")
-    cb = fig.colorbar(lc, ax=axes, shrink=0.8)
-    cb.set_label("ξ · p_violation (same scale on both)")
-    fig.savefig(path)
+    cax = axes[1].inset_axes([1.04, 0.0, 0.035, 1.0])  # exactly as tall as the panel, clear of its labels
+    cb = fig.colorbar(lc, cax=cax)
+    cb.set_label("ξ · p_violation", fontsize=9, labelpad=6)
+    fig.suptitle("Road sections by traffic load ξ × violation probability, one colour scale for both panels",
+                 fontsize=10)
+    fig.savefig(path, bbox_inches="tight", pad_inches=0.1)
     plt.close(fig)
 
 
@@ -83,7 +119,7 @@ def write_landmark_report(dest, scenario, planned, net, res, new, before, after,
             _before_after_figure(tmp / "figures" / "landmarks_before_after.png", scenario, net, res, new,
                                  crit_before, crit_after)
             lines += ["", "![before and after](figures/landmarks_before_after.png)", "",
-                      "*Sections drawn by load × violation probability before and after: the planned landmarks "
+                      "*Sections drawn by load × violation probability before and after (racks grey, nodes and landmarks by name): the planned landmarks "
                       "(green) should sit where the dark sections were.*"]
         lines += ["", f"Improved scenario: `{scenario.name}-planned.yaml`; "
                   "`critical_points_before.csv`, `critical_points_after.csv`.", "",
