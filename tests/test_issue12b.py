@@ -256,3 +256,42 @@ def test_landmarks_before_after_draws_racks_names_and_a_clear_colour_bar(tmp_pat
     assert ticks and not any(label.overlaps(t) for t in ticks)
     assert label.height <= cax.get_window_extent(renderer).height * 1.05               # the label fits beside the bar
     assert cax.get_window_extent(renderer).height <= panels[1].get_window_extent(renderer).height * 1.01
+
+
+# ----------------------------------------------------------------------------- 25: every scenario key described
+
+
+def test_every_property_in_the_schema_has_a_description(capsys):
+    import json
+
+    from robotraffic.cli import main
+
+    assert main(["schema"]) == 0
+    schema = json.loads(capsys.readouterr().out)
+    missing = []
+
+    def walk(where, node):
+        for key, prop in node.get("properties", {}).items():
+            if not str(prop.get("description", "")).strip():
+                missing.append(f"{where}.{key}")
+
+    walk("scenario", schema)
+    for name, node in schema.get("$defs", {}).items():
+        walk(name, node)
+    assert not missing, missing
+    backlog = schema["$defs"]["FleetConfig"]["properties"]["backlog"]["description"]
+    assert "whenever a robot becomes idle it gets the next task at once" in backlog
+
+
+def test_readme_lists_every_scenario_key():
+    from conftest import ROOT
+    from robotraffic.scenario import scenario_schema
+
+    readme = (ROOT / "README.md").read_text()
+    section = readme.split("## The scenario format", 1)[1]
+    schema = scenario_schema()
+    keys = set(schema["properties"]) | {k for d in schema["$defs"].values() for k in d.get("properties", {})}
+    undocumented = sorted(k for k in keys if f"| `{k}`" not in section and f"`.{k}`" not in section
+                          and f".{k}` |" not in section)
+    assert not undocumented, undocumented
+    assert "a task is always waiting: whenever a robot becomes idle it gets the next task at once" in section

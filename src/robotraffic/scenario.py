@@ -80,10 +80,13 @@ class _Model(BaseModel):
 class Node(_Model):
     """A docking node, crossing or waypoint at (x, y) metres."""
 
-    id: Id
-    x: Finite
-    y: Finite
-    kind: Literal["dock", "crossing", "waypoint"] = "crossing"
+    id: Id = Field(description="node id: a string without whitespace, unique among nodes")
+    x: Finite = Field(description="x coordinate, metres")
+    y: Finite = Field(description="y coordinate, metres")
+    kind: Literal["dock", "crossing", "waypoint"] = Field(
+        default="crossing",
+        description="dock (tasks start and end here), crossing (capacity-limited, default 1 robot) or waypoint",
+    )
     capacity: Annotated[int, Field(ge=1)] | None = Field(
         default=None, description="robots at once; crossing default 1, dock and waypoint unlimited"
     )
@@ -97,25 +100,25 @@ class Node(_Model):
 
 
 class DirectedWeight(_Model):
-    forward: PosFinite
-    backward: PosFinite
+    forward: PosFinite = Field(description="routing weight from `from` to `to`")
+    backward: PosFinite = Field(description="routing weight from `to` to `from`")
 
 
 class Edge(_Model):
     """A road section between two nodes; two-way unless ``oneway``."""
 
-    from_: Id = Field(alias="from")
-    to: Id
-    id: Id | None = None
+    from_: Id = Field(alias="from", description="node id at one end (the start of a one-way section)")
+    to: Id = Field(description="node id at the other end")
+    id: Id | None = Field(default=None, description='section id; default "<from>-<to>"')
     length: PosFinite | None = Field(default=None, description="metres; default Euclidean")
     weight: PosFinite | DirectedWeight | None = Field(
         default=None, description="routing weight l(e); default = length, both ways"
     )
     speed_limit: PosFinite | None = Field(default=None, description="m/s")
-    lanes: Annotated[int, Field(ge=1)] = 1
+    lanes: Annotated[int, Field(ge=1)] = Field(default=1, description="robots at once per direction")
     width: PosFinite | None = Field(default=None, description="metres")
     priority: int = Field(default=0, description="higher enters a crossing first")
-    oneway: bool = False
+    oneway: bool = Field(default=False, description="drivable only from `from` to `to`")
     single_lane: bool = Field(default=False, description="both directions share one lane")
 
     @property
@@ -124,50 +127,101 @@ class Edge(_Model):
 
 
 class Landmark(_Model):
-    id: Id
-    x: Finite
-    y: Finite
+    id: Id = Field(description="landmark id, unique")
+    x: Finite = Field(description="x coordinate, metres")
+    y: Finite = Field(description="y coordinate, metres")
 
 
 class Network(_Model):
-    nodes: Annotated[list[Node], Field(min_length=2)]
-    edges: Annotated[list[Edge], Field(min_length=1)]
-    obstacles: list[Annotated[list[Point], Field(min_length=3)]] = []
-    landmarks: list[Landmark] = []
+    nodes: Annotated[list[Node], Field(min_length=2)] = Field(
+        description="docks, crossings and waypoints (at least 2)",
+    )
+    edges: Annotated[list[Edge], Field(min_length=1)] = Field(description="road sections between nodes (at least 1)")
+    obstacles: list[Annotated[list[Point], Field(min_length=3)]] = Field(
+        default=[],
+        description="polygons [[x, y], ...] in metres (racks, walls): they block line of sight and are drawn",
+    )
+    landmarks: list[Landmark] = Field(
+        default=[],
+        description="points the robots measure ranges to for position fixes",
+    )
 
 
 class Demand(_Model):
     """Origin-destination share; shares are normalised to sum 1."""
 
-    from_: Id = Field(alias="from")
-    to: Id
-    share: NonNegFinite = 1.0
+    from_: Id = Field(alias="from", description="origin dock")
+    to: Id = Field(description="destination dock")
+    share: NonNegFinite = Field(default=1.0, description="relative share of the trips (normalised over all pairs)")
 
 
 class LoadsConfig(_Model):
-    rule: Literal["edge-simple", "node-simple", "no-backtrack", "unrestricted"] = "edge-simple"
-    method: Literal["auto", "exact", "monte-carlo"] = "auto"
-    eps: Annotated[float, Field(ge=0, lt=1, allow_inf_nan=False)] = 0.0
-    samples: Annotated[int, Field(ge=1)] = 100_000
+    rule: Literal["edge-simple", "node-simple", "no-backtrack", "unrestricted"] = Field(
+        default="edge-simple",
+        description="choice rule of the analytic loads: edge-simple (the paper: no section twice), node-simple (no "
+        "node twice), no-backtrack (only the section just used is excluded), unrestricted",
+    )
+    method: Literal["auto", "exact", "monte-carlo"] = Field(
+        default="auto",
+        description="auto (exact when the enumeration is small, else monte-carlo), exact or monte-carlo",
+    )
+    eps: Annotated[float, Field(ge=0, lt=1, allow_inf_nan=False)] = Field(
+        default=0.0,
+        description="exact method: prune partial trips with probability below eps (0 = no pruning); the pruned mass "
+        "is reported as a certified error bound",
+    )
+    samples: Annotated[int, Field(ge=1)] = Field(
+        default=100_000,
+        description="monte-carlo method: number of sampled trips per origin-destination pair",
+    )
 
 
 class FleetConfig(_Model):
-    robots: Annotated[int, Field(ge=1)] = 1
-    start: Literal["spread"] | list[Id] = "spread"
-    backlog: bool = False
+    robots: Annotated[int, Field(ge=1)] = Field(default=1, description="number of robots (fleet mode)")
+    start: Literal["spread"] | list[Id] = Field(
+        default="spread",
+        description="where robots start: spread (round the docks, skipping full ones) or a list of node ids, one per "
+        "robot",
+    )
+    backlog: bool = Field(
+        default=False,
+        description="a task is always waiting: whenever a robot becomes idle it gets the next task at once (instead "
+        "of Poisson task arrivals at arrival_rate)",
+    )
 
 
 class SimulationConfig(_Model):
-    mode: Literal["open", "fleet"] = "open"
+    mode: Literal["open", "fleet"] = Field(
+        default="open",
+        description="open: each Poisson trip is a robot that appears at its origin and leaves at its destination; "
+        "fleet: a fixed fleet serves tasks (empty trip to the origin, loaded trip, dwell)",
+    )
     duration: PosFinite | None = Field(default=None, description="simulated seconds")
     trips: Annotated[int, Field(ge=1)] | None = Field(default=None, description="stop after N trips")
-    warmup: NonNegFinite = 0.0
-    arrival_rate: PosFinite = 0.05
-    fleet: FleetConfig = FleetConfig()
-    speed: PosFinite = 1.0
-    crossing_time: NonNegFinite = 1.0
-    dwell: NonNegFinite = 10.0
-    routing: Literal["shortest-unless-occupied", "statistical", "shortest"] = "shortest-unless-occupied"
+    warmup: NonNegFinite = Field(
+        default=0.0,
+        description="seconds at the start that are not counted in the statistics",
+    )
+    arrival_rate: PosFinite = Field(
+        default=0.05,
+        description="trips (open mode) or tasks (fleet mode) per second in total, Poisson, split by the demand shares",
+    )
+    fleet: FleetConfig = Field(
+        default=FleetConfig(),
+        description="fleet mode: number of robots, start places, backlog",
+    )
+    speed: PosFinite = Field(default=1.0, description="robot speed, m/s, capped by each section's speed_limit")
+    crossing_time: NonNegFinite = Field(default=1.0, description="seconds to pass a crossing")
+    dwell: NonNegFinite = Field(
+        default=10.0,
+        description="seconds a robot dwells at the destination dock after each loaded trip (fleet mode)",
+    )
+    routing: Literal["shortest-unless-occupied", "statistical", "shortest"] = Field(
+        default="shortest-unless-occupied",
+        description="shortest-unless-occupied (take the shortest way unless its next section is full), statistical "
+        "(draw from the choice rule, so loads converge to the analytic ξ) or shortest (always the "
+        "shortest way)",
+    )
     traffic_control: Literal["avoid-deadlocks", "hold-and-wait"] = Field(
         default="avoid-deadlocks",
         description="avoid-deadlocks: a robot enters a place only if it can still reach a place that never blocks "
@@ -183,7 +237,10 @@ class SimulationConfig(_Model):
         description="halt: end the replication cleanly at a gridlock (or an unresolvable deadlock); "
         "clear: an operator moves one robot to the nearest free place (counted)",
     )
-    replications: Annotated[int, Field(ge=1)] = 1
+    replications: Annotated[int, Field(ge=1)] = Field(
+        default=1,
+        description="independent replications (seeds spawned from the scenario seed)",
+    )
 
     @field_validator("stall_timeout", mode="before")
     @classmethod
@@ -206,55 +263,96 @@ class SimulationConfig(_Model):
 
 
 class OdometryNoise(_Model):
-    k_left: NonNegFinite = 1.0e-4
-    k_right: NonNegFinite = 1.0e-4
+    k_left: NonNegFinite = Field(
+        default=1.0e-4,
+        description="variance of the left wheel's travelled distance per metre, m²/m",
+    )
+    k_right: NonNegFinite = Field(
+        default=1.0e-4,
+        description="variance of the right wheel's travelled distance per metre, m²/m",
+    )
 
 
 class Systematic(_Model):
-    diameter_ratio: PosFinite = 1.0
-    wheel_base_ratio: PosFinite = 1.0
+    diameter_ratio: PosFinite = Field(
+        default=1.0,
+        description="Borenstein's E_d: ratio of the right to the left wheel diameter (1 = no error)",
+    )
+    wheel_base_ratio: PosFinite = Field(
+        default=1.0,
+        description="Borenstein's E_b: actual over nominal wheel base (1 = no error)",
+    )
 
 
 class RangeSensor(_Model):
-    sigma: PosFinite = 0.02
-    max_range: PosFinite = 30.0
-    period: PosFinite = 1.0
+    sigma: PosFinite = Field(default=0.02, description="standard deviation of one range measurement, metres")
+    max_range: PosFinite = Field(default=30.0, description="landmarks farther than this (metres) are not measured")
+    period: PosFinite = Field(default=1.0, description="seconds between measurements (two ranges each)")
 
 
 class RobotConfig(_Model):
-    wheel_diameter: PosFinite = 0.15
-    gear_ratio: PosFinite = 1.0
-    encoder_pulses: Annotated[int, Field(ge=1)] = 2048
-    wheel_base: PosFinite = 0.5
-    odometry_noise: OdometryNoise = OdometryNoise()
-    systematic: Systematic = Systematic()
-    range_sensor: RangeSensor = RangeSensor()
-    error_model: Literal["odometry", "paper"] = "odometry"
-    fix: Literal["ekf", "reset"] = "ekf"
+    wheel_diameter: PosFinite = Field(default=0.15, description="wheel diameter D, metres")
+    gear_ratio: PosFinite = Field(default=1.0, description="gear ratio g between motor and wheel")
+    encoder_pulses: Annotated[int, Field(ge=1)] = Field(
+        default=2048,
+        description="encoder pulses per motor revolution; resolution c = pi D / (g pulses)",
+    )
+    wheel_base: PosFinite = Field(default=0.5, description="distance between the wheels d, metres")
+    odometry_noise: OdometryNoise = Field(default=OdometryNoise(), description="random odometry error per wheel")
+    systematic: Systematic = Field(
+        default=Systematic(),
+        description="systematic odometry error (wheel diameters, wheel base)",
+    )
+    range_sensor: RangeSensor = Field(default=RangeSensor(), description="the range sensor used for landmark fixes")
+    error_model: Literal["odometry", "paper"] = Field(
+        default="odometry",
+        description="odometry (full covariance propagation) or paper (§3.1: linear growth, shape kept)",
+    )
+    fix: Literal["ekf", "reset"] = Field(
+        default="ekf",
+        description="ekf (fuse the fix with the prior) or reset (replace the estimate by the fix, as §3.2)",
+    )
 
 
 class Tolerance(_Model):
-    across: PosFinite = 0.10
-    along: PosFinite | None = None
+    across: PosFinite = Field(default=0.10, description="1σ limit of the position error across the course, metres")
+    along: PosFinite | None = Field(
+        default=None,
+        description="1σ limit along the course, metres (optional; the studies use `across`)",
+    )
 
 
 class PathSpec(_Model):
-    id: Id
-    control_points: Annotated[list[Point], Field(min_length=2)]
-    speed: PosFinite = 1.0
-    period: PosFinite | None = None
-    trigger: bool = False
+    id: Id = Field(description="path id, unique")
+    control_points: Annotated[list[Point], Field(min_length=2)] = Field(
+        description="spline control points [[x, y], ...] in metres (at least 2)",
+    )
+    speed: PosFinite = Field(default=1.0, description="driving speed along the path, m/s")
+    period: PosFinite | None = Field(
+        default=None,
+        description="seconds between measurements on this path; default robot.range_sensor.period",
+    )
+    trigger: bool = Field(
+        default=False,
+        description="take a fix as soon as σ across reaches the tolerance, instead of every period",
+    )
 
 
 class MapMatrix(_Model):
-    cell: PosFinite = 0.05
-    samples: Annotated[int, Field(ge=1)] = 2000
+    cell: PosFinite = Field(default=0.05, description="cell size of the map matrix, metres")
+    samples: Annotated[int, Field(ge=1)] = Field(
+        default=2000,
+        description="Monte Carlo trajectories sampled for the map matrix",
+    )
 
 
 class LocalizationConfig(_Model):
-    tolerance: Tolerance = Tolerance()
-    paths: list[PathSpec] = []
-    map_matrix: MapMatrix = MapMatrix()
+    tolerance: Tolerance = Field(default=Tolerance(), description="position-error tolerances")
+    paths: list[PathSpec] = Field(default=[], description="planned paths to study (§3)")
+    map_matrix: MapMatrix = Field(
+        default=MapMatrix(),
+        description="map matrix settings (where realised trajectories run)",
+    )
 
 
 class Limits(_Model):
@@ -287,17 +385,26 @@ class Limits(_Model):
 class Scenario(_Model):
     """A whole scenario file (DESIGN §2)."""
 
-    name: Id = "scenario"
-    seed: Annotated[int, Field(ge=0)] = 0
-    network: Network
+    name: Id = Field(default="scenario", description="scenario name; default report folder reports/<name>/")
+    seed: Annotated[int, Field(ge=0)] = Field(
+        default=0,
+        description="master seed; replications use numpy SeedSequence(seed).spawn",
+    )
+    network: Network = Field(description="the road network: nodes, sections, obstacles, landmarks")
     demand: list[Demand] = Field(
         default=[], description="origin-destination shares; default: every ordered pair of docks, equal"
     )
-    loads: LoadsConfig = LoadsConfig()
-    simulation: SimulationConfig = SimulationConfig()
-    robot: RobotConfig | None = None
-    localization: LocalizationConfig | None = None
-    limits: Limits = Limits()
+    loads: LoadsConfig = Field(default=LoadsConfig(), description="analytic loads ξ: choice rule and method")
+    simulation: SimulationConfig = Field(default=SimulationConfig(), description="the fleet simulation")
+    robot: RobotConfig | None = Field(
+        default=None,
+        description="robot and sensor model; when present every simulated robot carries a position-error state",
+    )
+    localization: LocalizationConfig | None = Field(
+        default=None,
+        description="path studies of the position error (§3)",
+    )
+    limits: Limits = Field(default=Limits(), description="work budgets; each error message names the one to raise")
 
     def od_pairs(self) -> list[tuple[str, str, float]]:
         """Demand as (origin, destination, normalised share), merged per pair, in file order.
