@@ -295,3 +295,19 @@ def test_readme_lists_every_scenario_key():
                           and f".{k}` |" not in section)
     assert not undocumented, undocumented
     assert "a task is always waiting: whenever a robot becomes idle it gets the next task at once" in section
+
+
+def test_sweep_summary_states_the_interval_method(tmp_path):
+    from helpers import doc
+    from robotraffic.report.sweep_report import write_sweep_report
+    from robotraffic.scenario import parse_scenario
+    from robotraffic.sweep import sweep
+
+    sc = parse_scenario(doc([("A", 0, 0, "dock"), ("B", 10, 0, "dock")], [{"from": "A", "to": "B"}],
+                            simulation={"mode": "open", "duration": 600, "arrival_rate": 0.05}))
+    res = sweep(sc, {"simulation.speed": [1.0, 2.0]}, 3)
+    assert (res.summary["mean_wait_ci_low"] >= 0).all() and (res.summary["deadlocks_ci_low"] >= 0).all()
+    out = write_sweep_report(tmp_path / "s", sc, res, argv=["sweep"], executor="local", workers=1, wall_seconds=1.0,
+                             figures=False)
+    text = (out / "summary.md").read_text()
+    assert "log scale" in text and "x̄ · exp(± t(0.975, n−1) · s / (x̄ √n))" in text
