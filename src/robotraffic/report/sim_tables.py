@@ -200,7 +200,8 @@ def sim_markdown(scenario, net: RoadNetwork, results: list[SimResult], validatio
     lines += [
         "",
         "Capacity-limited places (crossings, nodes with a capacity, road sections) ranked by utilisation: the "
-        "mean number of robots present divided by the capacity (a section's lanes), so 1 means always full.",
+        "mean number of robots present divided by the capacity (a section's: its lanes, summed over its directions), so 1 "
+        "means always full.",
         "",
     ]
     if docks:
