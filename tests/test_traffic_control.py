@@ -270,3 +270,37 @@ def test_stall_timeout_must_be_at_least_a_second(tmp_path, capsys):
         assert main(["check", str(p)]) == 2
         err = capsys.readouterr().err.strip().splitlines()
         assert len(err) == 1 and "simulation.stall_timeout" in err[0] and why in err[0], err
+
+
+def test_section_counts_come_from_the_path_driven_even_after_back_outs():
+    """Issue 12, item 1: a trip backed out of a deadlock restarts its used set; the sections it drove
+    before must still count. Independent count: the scenario's own sections between consecutive nodes."""
+    d = _doc("tiny-grid.yaml", traffic_control="hold-and-wait", routing="statistical")
+    sim, res = _run(d)
+    assert sum(x.resolution.startswith("backed out") for x in res.deadlocks) > 10  # the case the item is about
+    assert res.operator_moves == 0  # every node change below is a section driven
+    sec_of = {}
+    for e in d["network"]["edges"]:
+        sid = e.get("id", f"{e['from']}-{e['to']}")
+        sec_of[(e["from"], e["to"])] = sid
+        if not e.get("oneway"):
+            sec_of[(e["to"], e["from"])] = sid
+    ids = sim.net.node_ids
+    expect: dict[tuple[str, str], dict[str, int]] = {}
+    for t in res.trips:
+        if t.arrive is None or t.depart < res.warmup:
+            continue
+        path = [ids[v] for v in t.path]
+        used = {sec_of[(a, b)] for a, b in zip(path, path[1:]) if (a, b) in sec_of}
+        per = expect.setdefault((ids[t.origin], ids[t.destination]), {})
+        for sid in used:
+            per[sid] = per.get(sid, 0) + 1
+    assert expect and expect.keys() == res.empirical.keys()
+    for key, emp in res.empirical.items():
+        got = {sim.net.sections[k].id: int(n) for k, n in enumerate(emp["sections"]) if n}
+        assert got == expect[key], key
+        # a dock's only exit is used by every trip that starts there
+        origin = key[0]
+        exits = [s for (a, b), s in sec_of.items() if a == origin]
+        if len(exits) == 1:
+            assert got[exits[0]] == emp["trips"]
