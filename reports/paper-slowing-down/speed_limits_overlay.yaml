@@ -1,2 +1,5 @@
-# Speed caps from the critical points; apply with: robotraffic run SCENARIO --overlay THIS_FILE
-speed_limits: {}
+# Speed caps from the critical points and the binding section limits of speed_limits.csv;
+# apply with: robotraffic run SCENARIO --overlay THIS_FILE
+speed_limits:
+  S-m: 0.22
+  m-E: 0.21

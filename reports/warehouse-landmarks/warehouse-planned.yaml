@@ -2045,6 +2045,7 @@ localization:
       - 25.0
     - - 45.0
       - 25.0
+    corner_radius: 1.0
     speed: 1.0
     trigger: false
   map_matrix:

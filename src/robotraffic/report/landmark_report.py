@@ -110,7 +110,8 @@ def write_landmark_report(dest, scenario, planned, net, res, new, before, after,
             "",
             (f"Measured by the fleet simulation of the scenario before and of the planned scenario (same seed, "
              f"the same p_violation definition, `position_error.csv`): **{measured[0]:.4g} → {measured[1]:.4g}**. "
-             + ("The fleet confirms the improvement." if measured[1] < measured[0] else
+             + (("The fleet confirms the improvement" + _levels(before, after, measured) + ".")
+                if measured[1] < measured[0] else
                 "The fleet does **not** confirm the improvement: the robots do not enter the sections as the "
                 "planner's section study assumes (fix-sized covariance at the driving speed).")
              if measured is not None else "Not measured by the fleet simulation."),
@@ -141,3 +142,13 @@ def write_landmark_report(dest, scenario, planned, net, res, new, before, after,
                                                        "objective_measured_before": None if measured is None else measured[0],
                                                        "objective_measured_after": None if measured is None else measured[1]}, indent=2) + "\n")
     return dest
+
+
+def _levels(before: float, after: float, measured: tuple[float, float]) -> str:
+    """Why the planner's and the fleet's objectives differ in level, and their ratios (comparable)."""
+    if not (before > 0 and measured[0] > 0):
+        return ""
+    return (f" (after / before: ×{after / before:.2f} claimed, ×{measured[1] / measured[0]:.2f} measured). The "
+            "levels differ because the planner's section study starts every section from a fix-sized covariance, "
+            "while the fleet's robots enter sections with the error they have accrued since their last fix, so "
+            "the fleet's p_violation is the one to quote")
