@@ -12,14 +12,16 @@ import sys
 import time
 import traceback
 from pathlib import Path
-from typing import Annotated, Optional
+from typing import TYPE_CHECKING, Annotated, Optional
 
 import typer
 from rich.console import Console
 from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
 
 from .errors import BudgetExceeded, ScenarioError
-from .scenario import Scenario, load_scenario, scenario_schema
+
+if TYPE_CHECKING:  # pydantic and the models load with the first command that reads a scenario
+    from .scenario import Scenario
 
 app = typer.Typer(
     add_completion=False,
@@ -47,6 +49,8 @@ NoFiguresOpt = Annotated[bool, typer.Option("--no-figures", help="skip the PNG f
 
 
 def _load(path: Path) -> Scenario:
+    from .scenario import load_scenario
+
     return load_scenario(path)
 
 
@@ -255,6 +259,8 @@ def check(scenario: Annotated[Path, typer.Argument(help="scenario YAML file")]) 
 @app.command()
 def schema() -> None:
     """Print the JSON Schema of the scenario format."""
+    from .scenario import scenario_schema
+
     sys.stdout.write(json.dumps(scenario_schema(), indent=2) + "\n")
 
 
