@@ -227,6 +227,11 @@ def check(scenario: Annotated[Path, typer.Argument(help="scenario YAML file")]) 
     out.print(f"[bold]{scenario}[/bold]: valid scenario '{sc.name}' (seed {sc.seed})")
     out.print(f"  network: {len(net.nodes)} nodes ({docks} docks), {len(net.edges)} road sections, "
               f"{len(net.obstacles)} obstacles, {len(net.landmarks)} landmarks")
+    touched = {e.from_ for e in net.edges} | {e.to for e in net.edges}
+    alone = [n.id for n in net.nodes if n.id not in touched]
+    if alone:
+        out.print(f"  [yellow]note[/yellow]: {len(alone)} node(s) without any road section (no robot can reach them): "
+                  + ", ".join(alone[:10]) + (" ..." if len(alone) > 10 else ""))
     pairs = sc.od_pairs()
     out.print(f"  demand: {len(pairs)} origin-destination pairs"
               + ("" if sc.demand else " (every ordered pair of docks, equal shares)"))

@@ -148,7 +148,7 @@ def _levels(before: float, after: float, measured: tuple[float, float]) -> str:
     """Why the planner's and the fleet's objectives differ in level, and their ratios (comparable)."""
     if not (before > 0 and measured[0] > 0):
         return ""
-    return (f" (after / before: ×{after / before:.2f} claimed, ×{measured[1] / measured[0]:.2f} measured). The "
+    return (f" (after / before: ×{after / before:.2g} claimed, ×{measured[1] / measured[0]:.2g} measured). The "
             "levels differ because the planner's section study starts every section from a fix-sized covariance, "
             "while the fleet's robots enter sections with the error they have accrued since their last fix, so "
             "the fleet's p_violation is the one to quote")

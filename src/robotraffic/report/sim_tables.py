@@ -211,6 +211,20 @@ def sim_markdown(scenario, net: RoadNetwork, results: list[SimResult], validatio
                        [f"| {r[1]} | {kind.get(r[1], '')} | {r[2]:.3f} | {r[3]:.1f} | {r[4]:.2f} |"
                         for r in docks[:8]], "")
         lines += [""]
+    single = {sec.id for sec in net.sections if sec.single_lane}
+    queues = [r for r in pooled_occupancy(results)
+              if (r[0] in ("node", "section_direction") or (r[0] == "section" and r[1] in single)) and r[3] > 0
+              and r[4] > 0]
+    queues.sort(key=lambda r: (-r[3] * r[4], r[1]))
+    lines += ["### Where robots wait", ""]
+    lines += table("| type | element | waiting [robot-s per hour] | passes/h | mean wait per pass [s] |",
+                   "|---|---|---:|---:|---:|",
+                   [f"| {r[0].replace('_', ' ')} | {r[1]} | {r[3] * r[4]:.0f} | {r[3]:.1f} | {r[4]:.2f} |"
+                    for r in queues[:8]],
+                   "No robot waited for a place.")
+    lines += ["", "Ranked by the time robots spend waiting to enter the place per simulated hour (passes/h × mean "
+              "wait): the bottlenecks, which need not be the fullest places above. A section direction is one "
+              "lane of a two-way section; `occupancy.csv` lists every place and every approach to a crossing.", ""]
     if "occupancy" in figures:
         lines += [f"![Occupancy]({figures['occupancy']})", "",
                   f"*Occupancy map: colour {COLOUR_SCALE_WORDS} and thickness both show the busy fraction of each "
