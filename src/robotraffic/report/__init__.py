@@ -126,11 +126,12 @@ def loads_markdown(scenario: Scenario, net: RoadNetwork, res: LoadsResult, figur
     return "\n".join(lines)
 
 
-def rule_comparison(scenario: Scenario, net: RoadNetwork, max_nodes: int = 60) -> str | None:
+def rule_comparison(scenario: Scenario, net: RoadNetwork, max_nodes: int = 60, known=None) -> str | None:
     """Where the load peaks under each rule, by visit probability and by expected passes (§2, Fig. 4).
 
     Sets the result against the paper's statement that the middle crossing carries the most load;
-    the middle crossing is the crossing nearest the centroid of all nodes.
+    the middle crossing is the crossing nearest the centroid of all nodes. ``known``: loads already
+    computed (the report's own), reused for their rule instead of computed again.
     """
     from ..loads import analytic_loads
 
@@ -163,7 +164,7 @@ def rule_comparison(scenario: Scenario, net: RoadNetwork, max_nodes: int = 60) -
     holds = 0
     for rule in ("edge-simple", "node-simple", "no-backtrack", "unrestricted"):
         try:
-            res = analytic_loads(scenario, net, rule=rule)
+            res = known if known is not None and known.rule == rule else analytic_loads(scenario, net, rule=rule)
         except BudgetExceeded:
             lines.append(f"| {rule} | out of reach (limits) | | | |")
             continue
@@ -251,7 +252,7 @@ def write_report(
         ]
         if res is not None:
             parts += [loads_markdown(scenario, net, res, figs.get("loads")), ""]
-            comparison = rule_comparison(scenario, net)
+            comparison = rule_comparison(scenario, net, known=res)
             if comparison:
                 parts += [comparison, ""]
         if sim_results is not None:
