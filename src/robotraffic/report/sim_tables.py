@@ -186,7 +186,8 @@ def sim_markdown(scenario, net: RoadNetwork, results: list[SimResult], validatio
     warnings = [w for res in results for w in res.warnings]
     if warnings:
         lines += ["**Warning:** " + "; ".join(warnings), ""]
-    occ = [r for r in pooled_occupancy(results) if r[0] in ("node", "section") and not math.isnan(r[2])]
+    pooled = pooled_occupancy(results)
+    occ = [r for r in pooled if r[0] in ("node", "section") and not math.isnan(r[2])]
     unlimited = {nid for nid, cap in zip(net.node_ids, net.capacity) if cap is None}
     limited = sorted((r for r in occ if not (r[0] == "node" and r[1] in unlimited)), key=lambda r: (-r[2], r[0], r[1]))
     docks = sorted((r for r in occ if r[0] == "node" and r[1] in unlimited), key=lambda r: (-r[2], r[1]))
@@ -212,7 +213,7 @@ def sim_markdown(scenario, net: RoadNetwork, results: list[SimResult], validatio
                         for r in docks[:8]], "")
         lines += [""]
     single = {sec.id for sec in net.sections if sec.single_lane}
-    queues = [r for r in pooled_occupancy(results)
+    queues = [r for r in pooled
               if (r[0] in ("node", "section_direction") or (r[0] == "section" and r[1] in single)) and r[3] > 0
               and r[4] > 0]
     queues.sort(key=lambda r: (-r[3] * r[4], r[1]))

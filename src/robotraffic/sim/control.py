@@ -13,16 +13,17 @@ policy alone decides, deadlocks can form and are handled by :mod:`robotraffic.si
 Reveliotis's single-unit resource allocation systems), with the places that never block as
 the escape. Every robot has a *plan*: the sections its routing policy will take if nobody is
 in the way, up to the next node without a capacity limit (a *sink*: a robot there holds
-nothing anyone else needs), and the capacity-limited slots on it (section directions,
-crossings, capacity-limited docks). A state is **safe** when the robots can be ordered so
-that each, once the robots before it are gone, finds room in every slot of its plan. A move
-into a slot is admitted only if the state after it is safe; since the state before was safe,
-it suffices that the mover can escape along its plan once some robots that can themselves
-escape are gone — a depth-first search from the mover over the robots in its way
+nothing anyone else needs). A robot enters a capacity-limited node only together with the
+section it leaves by, so a robot in a node always moves on and only section directions
+appear in plans. A state is **safe** when the robots can be ordered so that each, once the
+robots before it are gone, finds every section of its plan empty — the escape graph
+(h → v when h holds a section of v's plan) is acyclic. A move is admitted only if the state
+after it is safe; every robot keeps a rank, a topological order of that graph, so the check
+is a look at the ranks of the mover's neighbours, repaired locally when needed
 (:meth:`AvoidDeadlocks.escapes`). Safe states have no circular wait, and in a safe state the
 first robot of the order can always make its next planned move, so the fleet never stops
-(docs/simulation.md gives the proof sketch and the layouts where it holds). The search is
-bounded (``budget`` robots); a search that runs out refuses, which keeps the guarantee.
+(docs/simulation.md gives the proof sketch and the layouts where it holds). The repair is
+bounded (``budget`` robots); a repair that runs out refuses, which keeps the guarantee.
 """
 
 from __future__ import annotations
@@ -124,7 +125,6 @@ class AvoidDeadlocks(TrafficControl):
         self.renumbers = 0
         # plans are a function of (node, target, used sections) unless the policy draws them
         self._memo: dict | None = None if sim.policy.name == "statistical" else {}
-        self._need_memo: dict[int, Need] = {}
         self.sink = [s is None for s in sim.node_slot]
         self.open_mode = sim.cfg.mode == "open"
         self._park: dict[int, Need] = {}
@@ -288,7 +288,7 @@ class AvoidDeadlocks(TrafficControl):
             r.rank = float(k)
         self.renumbers += 1
 
-    def escapes(self, mover: Robot, target: Slot, direction: int, need: Need, i0: int) -> tuple[bool, Slot | None]:
+    def escapes(self, mover: Robot, target: Slot, need: Need, i0: int) -> tuple[bool, Slot | None]:
         """Whether the state with ``mover`` moved into ``target`` (its plan then ``need[i0:]``) is safe.
 
         Returns (safe, first slot of its plan held by another robot); that slot is what to
@@ -332,7 +332,7 @@ class AvoidDeadlocks(TrafficControl):
                 mid = 0.5 * (lo + hi)
                 if not lo < mid < hi:
                     self._renumber()
-                    return self.escapes(mover, target, direction, need, i0)
+                    return self.escapes(mover, target, need, i0)
                 mover.rank = mid
             return True, blocked
         self.searches += 1
@@ -396,7 +396,7 @@ class AvoidDeadlocks(TrafficControl):
         x_rank = 0.5 * (pool[nb - 1] + pool[nb])
         if not pool[nb - 1] < x_rank < pool[nb]:
             self._renumber()
-            return self.escapes(mover, target, -1, need, i0)[0]
+            return self.escapes(mover, target, need, i0)[0]
         for r, value in zip(order, pool):
             r.rank = value
         mover.rank = x_rank
@@ -406,13 +406,13 @@ class AvoidDeadlocks(TrafficControl):
     def _try_arc(self, robot: Robot, a: int, u: int, t: int, used: int):
         """(admitted, plan route, plan need, blocker) for taking arc a now (slot has room)."""
         sim = self.sim
-        slot, d = sim.arc_slot[a], sim.arc_dir[a]
+        slot = sim.arc_slot[a]
         if robot.route and robot.route[0] == a and robot.ni < len(robot.need) and robot.need[robot.ni][0] is slot:
             route, need, i = robot.route, robot.need, robot.ni
         else:
             route = self.route_from(u, t, used, first=a)
             need, i = self.need_of(route), 0
-        ok, blocker = self.escapes(robot, slot, d, need, i + 1)
+        ok, blocker = self.escapes(robot, slot, need, i + 1)
         return ok, route, need, i, blocker
 
     def plan_at(self, robot, u, t, used):
@@ -550,9 +550,6 @@ class AvoidDeadlocks(TrafficControl):
             robot.reserved = None
             return
         self._bookkeep(robot, arc)
-
-    def entered_node(self, robot, x):
-        pass
 
 
 CONTROLS: dict[str, type[TrafficControl]] = {c.name: c for c in (HoldAndWait, AvoidDeadlocks)}
