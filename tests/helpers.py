@@ -2,8 +2,12 @@
 
 from __future__ import annotations
 
-import numpy as np
+import re
 
+import numpy as np
+import yaml
+
+from robotraffic.cli import main
 from robotraffic.loads import od_loads
 from robotraffic.network import RoadNetwork
 from robotraffic.scenario import parse_scenario
@@ -42,3 +46,20 @@ def assert_close_dicts(a, b, tol):
     assert a.keys() == b.keys()
     bad = {k: (a[k], b[k]) for k in a if not np.isclose(a[k], b[k], rtol=0, atol=tol)}
     assert not bad, bad
+
+
+ONE_LINE = re.compile(r"^robotraffic: error: [^\n]+: [^\n]+\n$")  # the one-line bad-input error
+
+
+def run_cli(capsys, *args):
+    """Run the command line in-process: (exit code, stdout, stderr)."""
+    code = main([str(a) for a in args])
+    cap = capsys.readouterr()
+    return code, cap.out, cap.err
+
+
+def write_yaml(tmp_path, doc, name="s.yaml"):
+    """Write a scenario document as YAML (keys in the given order); returns the path."""
+    p = tmp_path / name
+    p.write_text(yaml.safe_dump(doc, sort_keys=False))
+    return p

@@ -10,16 +10,10 @@ import pytest
 import yaml
 
 from conftest import SCENARIOS
-from robotraffic.cli import main
+from helpers import run_cli
 from robotraffic.generators import grid_document
 
 PAPER = SCENARIOS / "paper-two-docks.yaml"
-
-
-def run_cli(capsys, *args):
-    code = main([str(a) for a in args])
-    cap = capsys.readouterr()
-    return code, cap.out, cap.err
 
 
 def write(tmp_path, text, name="s.yaml"):

@@ -10,24 +10,12 @@ import pytest
 import yaml
 
 from conftest import SCENARIOS
-from robotraffic.cli import main
+from helpers import ONE_LINE, run_cli
+from helpers import write_yaml as write
 from robotraffic.errors import ScenarioError
 from robotraffic.scenario import parse_scenario
 
 PAPER = SCENARIOS / "paper-two-docks.yaml"
-ONE_LINE = re.compile(r"^robotraffic: error: [^\n]+: [^\n]+\n$")
-
-
-def run_cli(capsys, *args):
-    code = main([str(a) for a in args])
-    cap = capsys.readouterr()
-    return code, cap.out, cap.err
-
-
-def write(tmp_path, doc, name="s.yaml"):
-    p = tmp_path / name
-    p.write_text(yaml.safe_dump(doc, sort_keys=False))
-    return p
 
 
 def with_paths(paths, **loc):
