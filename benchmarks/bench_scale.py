@@ -15,6 +15,7 @@ from robotraffic.network import RoadNetwork
 from robotraffic.report import write_report
 from robotraffic.scenario import parse_scenario
 from robotraffic.sim import simulate
+from robotraffic.study import Study
 from robotraffic.validation import validate
 
 
@@ -38,7 +39,7 @@ def main() -> None:
     t["validation"] = time.perf_counter() - t0
     t0 = time.perf_counter()
     with tempfile.TemporaryDirectory() as tmp:
-        write_report(f"{tmp}/r", sc, net, loads, scenario_file=None, argv=[], sim_results=results, validation=val)
+        write_report(f"{tmp}/r", Study(sc, net, loads, runs=results, validation=val), scenario_file=None, argv=[])
     t["report"] = time.perf_counter() - t0
     rss = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
     r = results[0]

@@ -58,10 +58,12 @@ def test_middle_crossing_tie_is_said_and_all_tied_named():
     from robotraffic.network import RoadNetwork
     from robotraffic.report import rule_comparison
     from robotraffic.scenario import parse_scenario
+    from robotraffic.study import rule_loads
 
     sc = parse_scenario(doc([("A", 0, 0, "dock"), ("B", 30, 0, "dock"), ("M1", 10, 0), ("M2", 20, 0)],
                             [{"from": "A", "to": "M1"}, {"from": "M1", "to": "M2"}, {"from": "M2", "to": "B"}]))
-    text = rule_comparison(sc, RoadNetwork(sc))
+    net = RoadNetwork(sc)
+    text = rule_comparison(net, rule_loads(sc, net))
     intro = text.split("\n")[2]
     assert "tie" in intro and "**M1**" in intro and "**M2**" in intro
     # both crossings carry every trip: the load columns name the tie as well

@@ -205,7 +205,8 @@ def test_edge_loads_frame_by_section_id_matches_edge_loads_csv(tmp_path):
     res = robotraffic.analytic_loads(sc, net)
     from robotraffic.report import write_loads_report
 
-    write_loads_report(tmp_path / "r", sc, net, res, scenario_file=None, argv=[], figures=False)
+    st = robotraffic.study(sc, net, simulation=False, planning=False)
+    write_loads_report(tmp_path / "r", st, scenario_file=None, argv=[], figures=False)
     for per_od, name in ((False, "edge_loads.csv"), (True, "edge_loads_by_od.csv")):
         df = res.edge_loads_frame(net, per_od=per_od)
         csv = pd.read_csv(tmp_path / "r" / name, dtype={"edge": str, "from": str, "to": str})

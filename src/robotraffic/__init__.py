@@ -59,13 +59,13 @@ def __dir__() -> list[str]:
 
 
 class _Package(types.ModuleType):
-    """``robotraffic.sweep`` is the sweep function, as it always was, although ``robotraffic.sweep``
-    is also a submodule: importing the submodule must not replace the function (the module stays
-    in ``sys.modules["robotraffic.sweep"]``)."""
+    """``robotraffic.sweep`` and ``robotraffic.study`` are functions, as they always were, although
+    both are also submodules: importing a submodule must not replace the function (the module stays
+    in ``sys.modules["robotraffic.sweep"]``, ``sys.modules["robotraffic.study"]``)."""
 
     def __setattr__(self, name: str, value: Any) -> None:
-        if name == "sweep" and isinstance(value, types.ModuleType):
-            value = value.sweep
+        if name in ("sweep", "study") and isinstance(value, types.ModuleType):
+            value = getattr(value, name)
         super().__setattr__(name, value)
 
 

@@ -191,25 +191,32 @@ def _budget(file: Path, section: str, exc: BudgetExceeded) -> _BadInput:
 
 
 def _analytic(sc: Scenario, net, scenario: Path, prog: Progress):
-    """Analytic loads with a progress bar over the OD pairs; budgets become bad input."""
-    from .loads import analytic_loads
+    """Analytic loads (through the study's loads cache) with a progress bar over the OD pairs;
+    budgets become bad input."""
+    from .study import scenario_loads
 
     task = prog.add_task("analytic loads", total=len(sc.od_pairs()))
     try:
-        return analytic_loads(sc, net, progress=lambda done, total, pair: prog.update(task, completed=done))
+        return scenario_loads(sc, net, progress=lambda done, total, pair: prog.update(task, completed=done))
     except BudgetExceeded as exc:
         raise _budget(scenario, "loads", exc) from None
 
 
-def _studies(sc: Scenario, net, scenario: Path, prog: Progress):
-    """The scenario's path studies; budgets become bad input."""
-    from .localization.study import run_studies
+def _study(sc: Scenario, net, scenario: Path, prog: Progress, **kwargs):
+    """:func:`robotraffic.study.study` with a progress bar per stage; budgets become bad input."""
+    from .study import study
 
-    prog.add_task("path studies", total=None)
+    tasks: dict[str, object] = {}
+
+    def advance(stage: str, done: float, total: float | None) -> None:
+        if stage not in tasks:
+            tasks[stage] = prog.add_task(stage, total=total)
+        prog.update(tasks[stage], completed=done, total=total)
+
     try:
-        return run_studies(sc, net)
+        return study(sc, net, progress=advance, **kwargs)
     except BudgetExceeded as exc:
-        raise _budget(scenario, "localization", exc) from None
+        raise _budget(scenario, getattr(exc, "field", None) or "loads", exc) from None
 
 
 def _warn_studies(studies) -> None:
@@ -277,7 +284,7 @@ def loads(
 ) -> None:
     """Analytic loads ξ only: per-pair and demand-weighted node and section loads."""
     from .network import RoadNetwork
-    from .report import write_loads_report
+    from .report import write_report
 
     sc = _load(scenario)
     dest = _dest(scenario, out_dir or _default_out(sc))
@@ -285,9 +292,9 @@ def loads(
     pairs = sc.od_pairs()
     t0 = time.monotonic()
     with _progress() as prog:
-        res = _analytic(sc, net, scenario, prog)
-    write_loads_report(dest, sc, net, res, scenario_file=str(scenario), argv=sys.argv[1:], figures=not no_figures)
-    out.print(f"loads ({res.rule}) for {len(pairs)} pairs in {time.monotonic() - t0:.2f} s -> {dest}/summary.md")
+        st = _study(sc, net, scenario, prog, simulation=False, localization=False, planning=False)
+    write_report(dest, st, scenario_file=str(scenario), argv=sys.argv[1:], figures=not no_figures)
+    out.print(f"loads ({st.loads.rule}) for {len(pairs)} pairs in {time.monotonic() - t0:.2f} s -> {dest}/summary.md")
 
 
 @app.command()
@@ -307,9 +314,9 @@ def uncertainty(
     net = RoadNetwork(sc)
     t0 = time.monotonic()
     with _progress() as prog:
-        studies = _studies(sc, net, scenario, prog)
-    write_report(dest, sc, net, None, scenario_file=str(scenario), argv=sys.argv[1:], figures=not no_figures,
-                 studies=studies, timings={"localization": time.monotonic() - t0})
+        st = _study(sc, net, scenario, prog, loads=False, simulation=False, localization=True, planning=False)
+    studies = st.studies
+    write_report(dest, st, scenario_file=str(scenario), argv=sys.argv[1:], figures=not no_figures)
     _warn_studies(studies)
     out.print(f"{len(studies.results)} path studies in {time.monotonic() - t0:.1f} s -> {dest}/summary.md")
 
@@ -325,9 +332,8 @@ def run(
     no_figures: NoFiguresOpt = False,
 ) -> None:
     """Analytic loads, the fleet simulation and the validation of one against the other."""
-    from . import study as robotraffic_study
-    from . import write_report
     from .network import RoadNetwork
+    from .report import write_report
 
     sc = _load(scenario)
     dest = _dest(scenario, out_dir or _default_out(sc))
@@ -347,17 +353,7 @@ def run(
     net = RoadNetwork(sc)
     t0 = time.monotonic()
     with _progress() as prog:
-        tasks: dict[str, object] = {}
-
-        def advance(stage: str, done: float, total: float | None) -> None:
-            if stage not in tasks:
-                tasks[stage] = prog.add_task(stage, total=total)
-            prog.update(tasks[stage], completed=done, total=total)
-
-        try:
-            st = robotraffic_study(sc, net, workers=workers, progress=advance)
-        except BudgetExceeded as exc:
-            raise _budget(scenario, getattr(exc, "field", None) or "loads", exc) from None
+        st = _study(sc, net, scenario, prog, workers=workers)
     write_report(dest, st, scenario_file=str(scenario), argv=sys.argv[1:], figures=not no_figures)
     results, val, studies = st.runs, st.validation, st.studies
     _warn_replications(results)
@@ -520,7 +516,8 @@ def plan_landmarks_cmd(
 ) -> None:
     """Choose up to --budget landmark sites that lower the load-weighted violation probability."""
     from .network import RoadNetwork
-    from .planning import candidate_sites, critical_points, fleet_objective, new_landmark_ids, plan_landmarks
+    from .planning import (candidate_sites, critical_points, fleet_objective, new_landmark_ids, plan_landmarks,
+                           section_risks)
     from .report.landmark_report import write_landmark_report
 
     sc = _load(scenario)
@@ -537,13 +534,14 @@ def plan_landmarks_cmd(
         sites = candidate_sites(sc, net, kinds, grid_spacing)
         if len(sites) == 0:
             raise _BadInput(f"{scenario}: --candidates: no candidate sites of kind {candidates}")
-        chosen, before, after, trace = plan_landmarks(sc, net, res, sites, budget)
+        risks = section_risks(sc, net)  # the current landmarks' risks: computed once for the plan and the table
+        chosen, before, after, trace = plan_landmarks(sc, net, res, sites, budget, risks=risks)
         doc = sc.model_dump(by_alias=True, exclude_none=True)
         ids = new_landmark_ids(sc, len(chosen))
         new = [{"id": lid, "x": float(x), "y": float(y)} for lid, (x, y) in zip(ids, chosen)]
         doc["network"]["landmarks"] = [*doc["network"].get("landmarks", []), *new]
         planned = parse_scenario_doc(doc, str(scenario))
-        crit_before = critical_points(sc, net, res)
+        crit_before = critical_points(sc, net, res, risks)
         crit_after = critical_points(planned, RoadNetwork(planned), res)
         prog.add_task("fleet simulation before and after (confirms the plan)", total=None)
         measured = (fleet_objective(sc, res)[0], fleet_objective(planned, res)[0])

@@ -20,7 +20,6 @@ from typing import Any
 
 import networkx as nx
 import numpy as np
-import pandas as pd
 
 from .errors import ScenarioError
 
@@ -94,6 +93,8 @@ def network_from_graphml(path: str | Path) -> dict:
 
 def network_from_csv(nodes_csv: str | Path, sections_csv: str | Path) -> dict:
     """The ``network:`` mapping of a scenario from a nodes CSV and a sections CSV."""
+    import pandas as pd  # here, not at the top: the report writes GraphML without pandas
+
     out = {}
     for key, path, need in (("nodes", nodes_csv, ["id", "x", "y"]), ("edges", sections_csv, ["from", "to"])):
         try:

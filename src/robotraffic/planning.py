@@ -31,7 +31,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .loads import LoadsResult, section_loads
+from .loads.result import LoadsResult, section_loads
 from .localization.paths import PathStudy, PlannedPath, speed_limit
 from .localization.study import section_start_covariance
 from .localization.violation import half_width, violation_probability
@@ -215,11 +215,13 @@ def _segment_distance(p: np.ndarray, a: np.ndarray, b: np.ndarray) -> np.ndarray
     return np.linalg.norm(a + t[:, None] * ab - p, axis=1)
 
 
-def plan_landmarks(scenario: Scenario, net: RoadNetwork, loads: LoadsResult, candidates: np.ndarray, budget: int):
+def plan_landmarks(scenario: Scenario, net: RoadNetwork, loads: LoadsResult, candidates: np.ndarray, budget: int,
+                   *, risks: list[ElementRisk] | None = None):
     """Greedy (lazy) choice of up to ``budget`` sites; returns (chosen sites, objective before, after, trace).
 
     Objective: Σ_e ξ_e · p_violation,e over the loaded road sections. A candidate only changes
     the sections within the sensor's ``max_range`` of it, so only those are re-studied.
+    ``risks``: :func:`section_risks` with the scenario's landmarks, when already computed.
     """
     robot = scenario.robot or RobotConfig()
     fwd, bwd = section_loads(net, loads.arc_traversals)
@@ -232,7 +234,7 @@ def plan_landmarks(scenario: Scenario, net: RoadNetwork, loads: LoadsResult, can
     def risk(sec, lms) -> float:
         return _section_risk(scenario, net, sec, robot, lms).p_violation
 
-    p_now = np.array([risk(sec, current) for sec in loaded])
+    p_now = np.array([risks[sec.index].p_violation if risks is not None else risk(sec, current) for sec in loaded])
     xi = np.array([sec_xi[sec.index] for sec in loaded])
     base = float((xi * p_now).sum())
     value = base

@@ -189,12 +189,12 @@ def t_interval(x: np.ndarray, level: float = 0.95) -> tuple[float, float]:
 def run_point(doc: dict, replication: int, warmup: str = "fixed") -> dict[str, Any]:
     """One run (point document, replication index) → headline metrics. Top level: picklable."""
     from .network import RoadNetwork
-    from .sim import _run_one
+    from .study import run_one
 
     sc = parse_scenario(doc)
     net = RoadNetwork(sc)
     t0 = time.perf_counter()
-    res = _run_one(sc, net, replication)
+    res = run_one(sc, net, replication)
     cfg = sc.simulation
     trips = sorted(res.trips, key=lambda r: r[6])
     done = [r for r in trips if r[7] is not None]

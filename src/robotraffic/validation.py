@@ -14,23 +14,28 @@ section, the empirical fraction k/n of trips that visited it is compared with th
 
 A section's analytic ξ is its expected passes per trip, which is the probability of use under
 the simple rules; under the memoryless rules it can exceed the probability.
+
+The table is built column by column (:func:`validation_table`): one array per column over all
+rows, so a model's column (another analytic ξ, its interval or verdict) is one more array. The
+p-values are computed for all rows at once (:func:`binomial_p_values`), the same numbers as
+``scipy.stats.binomtest`` row by row.
 """
 
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.stats import binomtest
 
-from .loads import LoadsResult, od_loads, section_loads
-from .loads.result import ODLoads
+from .loads.result import LoadsResult, ODLoads, section_loads
 from .network import RoadNetwork
 from .scenario import Scenario
 from .sim.engine import SimResult
 
-__all__ = ["wilson_interval", "binomial_p_value", "holm_adjust", "validate", "Validation", "VALIDATION_COLUMNS"]
+__all__ = ["wilson_interval", "wilson_intervals", "binomial_p_value", "binomial_p_values", "holm_adjust", "validate",
+           "validation_table", "Validation", "VALIDATION_COLUMNS"]
 
 VALIDATION_COLUMNS = [
     "origin", "destination", "element_type", "element", "xi_analytic", "xi_empirical", "trips",
@@ -49,14 +54,101 @@ def wilson_interval(k: int, n: int, z: float = 1.959963984540054) -> tuple[float
     return max(0.0, centre - half), min(1.0, centre + half)
 
 
+def wilson_intervals(k: np.ndarray, n: np.ndarray, z: float = 1.959963984540054) -> tuple[np.ndarray, np.ndarray]:
+    """:func:`wilson_interval` for arrays (the same operations, so the same numbers); n > 0."""
+    k = np.asarray(k, dtype=float)
+    n = np.asarray(n, dtype=float)
+    p = k / n
+    den = 1 + z * z / n
+    centre = (p + z * z / (2 * n)) / den
+    half = z * np.sqrt(p * (1 - p) / n + z * z / (4 * n * n)) / den
+    return np.maximum(0.0, centre - half), np.minimum(1.0, centre + half)
+
+
 def binomial_p_value(k: int, n: int, p: float) -> float:
-    """Exact two-sided binomial test of k successes in n trials with success probability p."""
+    """Exact two-sided binomial test of k successes in n trials with success probability p
+    (``scipy.stats.binomtest``; :func:`binomial_p_values` is the vectorised form)."""
+    from scipy.stats import binomtest
+
     p = min(max(p, 0.0), 1.0)
     if p <= 0.0:
         return 1.0 if k == 0 else 0.0
     if p >= 1.0:
         return 1.0 if k == n else 0.0
     return float(binomtest(int(k), int(n), p).pvalue)
+
+
+def _search(sign: float, n: np.ndarray, p: np.ndarray, d: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
+    """Vectorised ``_binary_search_for_binom_tst`` of scipy: per row the i in [lo, hi] with
+    a(i) <= d < a(i+1), a(x) = sign · pmf(x; n, p) ascending on the searched side of the mode."""
+    from scipy.stats import binom
+
+    lo, hi = lo.astype(float), hi.astype(float)
+    found = np.full(len(d), np.nan)
+    active = lo < hi
+    while active.any():
+        i = np.flatnonzero(active)
+        mid = lo[i] + (hi[i] - lo[i]) // 2
+        val = sign * binom.pmf(mid, n[i], p[i])
+        below, above = val < d[i], val > d[i]
+        lo[i[below]] = mid[below] + 1
+        hi[i[above]] = mid[above] - 1
+        hit = ~below & ~above
+        found[i[hit]] = mid[hit]
+        active[i[hit]] = False
+        active[i] &= lo[i] < hi[i]
+    rest = np.isnan(found)
+    if rest.any():
+        j = np.flatnonzero(rest)
+        ok = sign * binom.pmf(lo[j], n[j], p[j]) <= d[j]
+        found[j] = np.where(ok, lo[j], lo[j] - 1)
+    return found
+
+
+def binomial_p_values(k, n, p) -> np.ndarray:
+    """Exact two-sided binomial p-values of k successes in n trials, probability p, for arrays.
+
+    The algorithm of ``scipy.stats.binomtest`` (two-sided: the probability of every outcome at
+    most as likely as k, with relative tolerance 1e-7), run on all rows at once: with
+    d = pmf(k), for k < np the tail beyond the mode is found by binary search on pmf and
+    p = cdf(k) + sf(n − y); for k > np, p = cdf(y − 1) + sf(k − 1); p = 1 for k = np; capped at 1.
+    p ≤ 0 or ≥ 1 gives 1 where k is the only possible outcome (0 or n), else 0.
+
+    >>> from scipy.stats import binomtest
+    >>> float(binomial_p_values([3], [40], [0.2])[0]) == binomtest(3, 40, 0.2).pvalue
+    True
+    """
+    from scipy.stats import binom
+
+    k = np.asarray(k, dtype=np.int64)
+    n = np.asarray(n, dtype=np.int64)
+    p = np.clip(np.asarray(p, dtype=float), 0.0, 1.0)
+    out = np.empty(len(k))
+    zero, one = p <= 0.0, p >= 1.0
+    out[zero] = np.where(k[zero] == 0, 1.0, 0.0)
+    out[one] = np.where(k[one] == n[one], 1.0, 0.0)
+    inner = ~zero & ~one
+    out[inner & (n == 0)] = 1.0  # no trial: no evidence
+    inner &= n > 0
+    rerr = 1 + 1e-7
+    kf, nf = k.astype(float), n.astype(float)
+    mean = p * nf
+    out[inner & (kf == mean)] = 1.0
+    low = np.flatnonzero(inner & (kf < mean))
+    if len(low):
+        kk, nn, pp = kf[low], nf[low], p[low]
+        d = binom.pmf(kk, nn, pp)
+        ix = _search(-1.0, nn, pp, -d * rerr, np.ceil(pp * nn), nn)
+        y = nn - ix + (d * rerr == binom.pmf(ix, nn, pp)).astype(float)
+        out[low] = np.minimum(1.0, binom.cdf(kk, nn, pp) + binom.sf(nn - y, nn, pp))
+    high = np.flatnonzero(inner & (kf > mean))
+    if len(high):
+        kk, nn, pp = kf[high], nf[high], p[high]
+        d = binom.pmf(kk, nn, pp)
+        ix = _search(1.0, nn, pp, d * rerr, np.zeros(len(high)), np.floor(pp * nn))
+        y = ix + 1
+        out[high] = np.minimum(1.0, binom.cdf(y - 1, nn, pp) + binom.sf(kk - 1, nn, pp))
+    return out
 
 
 def holm_adjust(p: np.ndarray) -> np.ndarray:
@@ -82,6 +174,31 @@ class Validation:
     min_trips: int
 
 
+def validation_table(keys: list[tuple[str, str]], element_type: list[str], element: list[str],
+                     xi: np.ndarray, k: np.ndarray, n: np.ndarray) -> dict[str, np.ndarray | list]:
+    """The columns of ``validation.csv`` for rows (pair, element) with k of n trips visiting and
+    analytic ξ: one entry per column of :data:`VALIDATION_COLUMNS`, each as long as the rows.
+
+    ``agree``: Holm-adjusted p-value (over all rows) at least 0.05."""
+    k = np.asarray(k, dtype=np.int64)
+    n = np.asarray(n, dtype=np.int64)
+    xi = np.asarray(xi, dtype=float)
+    lo, hi = wilson_intervals(k, n) if len(k) else (np.zeros(0), np.zeros(0))
+    pv = binomial_p_values(k, n, xi)
+    return {
+        "origin": [a for a, _ in keys], "destination": [b for _, b in keys],
+        "element_type": element_type, "element": element, "xi_analytic": xi,
+        "xi_empirical": k / np.maximum(n, 1), "trips": n, "ci_low": lo, "ci_high": hi, "p_value": pv,
+        "agree": holm_adjust(pv) >= 0.05,
+    }
+
+
+def _rows(table: dict, columns: list[str]) -> list[tuple]:
+    """Row tuples of a column table, as Python scalars (str, int, float, bool)."""
+    cols = [c.tolist() if isinstance(c, np.ndarray) else list(c) for c in (table[name] for name in columns)]
+    return list(zip(*cols))
+
+
 def validate(
     scenario: Scenario,
     net: RoadNetwork,
@@ -89,8 +206,29 @@ def validate(
     loads: LoadsResult,
     *,
     min_trips: int = 30,
+    pair_loads: Callable[[str, str], ODLoads] | None = None,
 ) -> Validation:
-    """Compare the pooled empirical loads of all replications with the analytic ξ."""
+    """Compare the pooled empirical loads of all replications with the analytic ξ.
+
+    Parameters
+    ----------
+    pair_loads : callable, optional
+        ``pair_loads(origin, destination)`` → :class:`ODLoads` of a pair that ``loads`` lacks (the
+        empty trips of fleet mode) under ``loads.rule``; default
+        :func:`robotraffic.loads.od_loads` with the scenario's method (the study pipeline passes
+        its loads cache).
+    """
+    if pair_loads is None:
+        def pair_loads(origin: str, destination: str) -> ODLoads:
+            from .loads import od_loads
+
+            cfg, lim = scenario.loads, scenario.limits
+            return od_loads(
+                net, origin, destination, rule=loads.rule, method=cfg.method, eps=cfg.eps, samples=cfg.samples,
+                seed=scenario.seed, max_states=lim.max_states, auto_exact_states=lim.auto_exact_states,
+                max_samples=lim.max_samples, max_steps=lim.max_steps,
+            )
+
     pooled: dict[tuple[str, str], dict] = {}
     for res in results:
         for key, emp in res.empirical.items():
@@ -99,9 +237,14 @@ def validate(
             acc["nodes"] += emp["nodes"]
             acc["sections"] += emp["sections"]
     known: dict[tuple[str, str], ODLoads] = {(od.origin, od.destination): od for od in loads.per_od}
-    cfg = scenario.loads
-    lim = scenario.limits
-    rows: list[list] = []
+    keys: list[tuple[str, str]] = []
+    etypes: list[str] = []
+    names: list[str] = []
+    xis: list[np.ndarray] = []
+    ks: list[np.ndarray] = []
+    ns: list[np.ndarray] = []
+    node_ids = np.array(net.node_ids, dtype=object)
+    sec_ids = [sec.id for sec in net.sections]
     pairs = 0
     for key in sorted(pooled):
         emp = pooled[key]
@@ -111,26 +254,21 @@ def validate(
         pairs += 1
         od = known.get(key)
         if od is None:  # an empty-trip pair of fleet mode
-            od = od_loads(
-                net, key[0], key[1], rule=loads.rule, method=cfg.method, eps=cfg.eps, samples=cfg.samples,
-                seed=scenario.seed, max_states=lim.max_states, auto_exact_states=lim.auto_exact_states,
-                max_samples=lim.max_samples, max_steps=lim.max_steps,
-            )
+            od = pair_loads(key[0], key[1])
             known[key] = od
         fwd, bwd = section_loads(net, od.arc_traversals)
         s, t = net.index[key[0]], net.index[key[1]]
-        elements = [("node", net.node_ids[i], float(od.node_xi[i]), int(emp["nodes"][i]))
-                    for i in range(net.n_nodes) if i not in (s, t)]
-        elements += [("section", sec.id, float(fwd[sec.index] + bwd[sec.index]), int(emp["sections"][sec.index]))
-                     for sec in net.sections]
-        for etype, name, xi, k in elements:
-            lo, hi = wilson_interval(k, n)
-            rows.append([key[0], key[1], etype, name, xi, k / n, n, lo, hi, binomial_p_value(k, n, xi)])
-    pv = np.array([r[9] for r in rows])
-    adj = holm_adjust(pv)
-    out = []
-    for r, a in zip(rows, adj):
-        out.append((*r, bool(a >= 0.05)))
-    bad = sum(1 for r in out if not r[-1])
+        inner = np.array([i for i in range(net.n_nodes) if i not in (s, t)], dtype=np.int64)
+        m = len(inner) + net.n_sections
+        keys += [key] * m
+        etypes += ["node"] * len(inner) + ["section"] * net.n_sections
+        names += node_ids[inner].tolist() + sec_ids
+        xis += [np.asarray(od.node_xi, dtype=float)[inner], fwd + bwd]
+        ks += [emp["nodes"][inner], emp["sections"]]
+        ns.append(np.full(m, n))
+    cat = (lambda parts, dtype: np.concatenate(parts).astype(dtype) if parts else np.zeros(0, dtype=dtype))
+    table = validation_table(keys, etypes, names, cat(xis, float), cat(ks, np.int64), cat(ns, np.int64))
+    out = _rows(table, VALIDATION_COLUMNS)
+    bad = int(np.count_nonzero(~table["agree"]))
     verdict = "not enough trips" if pairs == 0 else ("agrees" if bad == 0 else "departs")
     return Validation(rows=out, verdict=verdict, pairs=pairs, disagreeing=bad, min_trips=min_trips)

@@ -10,7 +10,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ..loads import LoadsResult, section_loads
+from ..loads.result import LoadsResult, section_loads
 from ..network import RoadNetwork
 from ..scenario import Scenario
 from .markdown import table
@@ -126,16 +126,15 @@ def loads_markdown(scenario: Scenario, net: RoadNetwork, res: LoadsResult, figur
     return "\n".join(lines)
 
 
-def rule_comparison(scenario: Scenario, net: RoadNetwork, max_nodes: int = 60, known=None) -> str | None:
+def rule_comparison(net: RoadNetwork, by_rule: dict[str, LoadsResult | None] | None) -> str | None:
     """Where the load peaks under each rule, by visit probability and by expected passes (§2, Fig. 4).
 
     Sets the result against the paper's statement that the middle crossing carries the most load;
-    the middle crossing is the crossing nearest the centroid of all nodes. ``known``: loads already
-    computed (the report's own), reused for their rule instead of computed again.
+    the middle crossing is the crossing nearest the centroid of all nodes. ``by_rule``: the loads
+    under each rule (None: out of reach of the limits), from :func:`robotraffic.study.rule_loads`;
+    None (no comparison made) gives None.
     """
-    from ..loads import analytic_loads
-
-    if net.n_nodes > max_nodes:
+    if by_rule is None:
         return None
     crossings = [i for i, k in enumerate(net.kind) if k != "dock"]
     if not crossings:
@@ -159,13 +158,9 @@ def rule_comparison(scenario: Scenario, net: RoadNetwork, max_nodes: int = 60, k
         "| rule | highest visit probability ξ | highest expected visits | middle crossing first by ξ | by visits |",
         "|---|---|---|---|---|",
     ]
-    from ..errors import BudgetExceeded
-
     holds = 0
-    for rule in ("edge-simple", "node-simple", "no-backtrack", "unrestricted"):
-        try:
-            res = known if known is not None and known.rule == rule else analytic_loads(scenario, net, rule=rule)
-        except BudgetExceeded:
+    for rule, res in by_rule.items():
+        if res is None:
             lines.append(f"| {rule} | out of reach (limits) | | | |")
             continue
         xi = {i: float(res.node_xi[i]) for i in crossings}
@@ -184,30 +179,34 @@ def rule_comparison(scenario: Scenario, net: RoadNetwork, max_nodes: int = 60, k
             f"| {rule} | {tops(top_xi, xi)} | {tops(top_v, vis)} | "
             f"{'yes' if holds_xi else 'no'} | {'yes' if holds_v else 'no'} |"
         )
-    lines += ["", f"Here the statement holds in {holds} of the 8 rule × measure combinations. Whether it holds "
-              "depends on the rule and on the measure: visit probability counts a trip once, expected visits "
-              "counts every pass, and the memoryless rules let trips return."]
+    lines += ["", f"Here the statement holds in {holds} of the {2 * len(by_rule)} rule × measure combinations. "
+              "Whether it holds depends on the rule and on the measure: visit probability counts a trip once, "
+              "expected visits counts every pass, and the memoryless rules let trips return."]
     return "\n".join(lines)
 
 
 def write_report(
     dest: str | Path,
-    scenario: Scenario,
-    net: RoadNetwork,
-    res: LoadsResult | None,
+    st,
     *,
     scenario_file: str | None,
     argv: list[str],
     figures: bool = True,
-    sim_results: list | None = None,
-    validation=None,
-    studies=None,
-    critical=None,
-    timings: dict[str, float] | None = None,
 ) -> Path:
-    """Write a report folder atomically: loads always, simulation and validation when given."""
+    """Write the report folder of a :class:`robotraffic.study.Study` atomically: the loads when it has
+    them, the simulation and validation, path studies and critical points when it has them.
+
+    Renders only: every number comes from ``st`` (computed once by :func:`robotraffic.study.study`).
+    """
+    scenario, net, res = st.scenario, st.net, st.loads
+    sim_results, validation, studies, critical = st.runs, st.validation, st.studies, st.critical
     dest = Path(dest)
-    timings = dict(timings or ({"loads": res.seconds} if res is not None else {}))
+    timings = dict(st.timings or ({"loads": res.seconds} if res is not None else {}))
+    occ = pos = None
+    if sim_results is not None:
+        from .sim_tables import pooled_occupancy, pooled_position_errors
+
+        occ, pos = pooled_occupancy(sim_results), pooled_position_errors(sim_results)
     with atomic_folder(dest) as tmp:
         if res is not None:
             write_loads_csvs(tmp, net, res)
@@ -222,9 +221,7 @@ def write_report(
                 loads_map(tmp / figs["loads"], scenario, net, res.node_xi, fwd + bwd,
                           f"{scenario.name}: loads ξ, rule {res.rule}")
             if sim_results is not None:
-                from .sim_tables import pooled_occupancy
-
-                occ_rows = {(r[0], r[1]): r[2] for r in pooled_occupancy(sim_results)}
+                occ_rows = {(r[0], r[1]): r[2] for r in occ}
                 node_busy = np.array([occ_rows.get(("node", nid), 0.0) for nid in net.node_ids])
                 node_busy = np.where(np.array([k == "crossing" for k in net.kind]), node_busy, 0.0)
                 sec_busy = np.array([occ_rows.get(("section", sec.id), 0.0) for sec in net.sections])
@@ -252,14 +249,15 @@ def write_report(
         ]
         if res is not None:
             parts += [loads_markdown(scenario, net, res, figs.get("loads")), ""]
-            comparison = rule_comparison(scenario, net, known=res)
+            comparison = rule_comparison(net, st.rule_loads)
             if comparison:
                 parts += [comparison, ""]
         if sim_results is not None:
             from .sim_tables import sim_markdown, write_sim_csvs
 
-            write_sim_csvs(tmp, net, sim_results, validation)
-            parts += [sim_markdown(scenario, net, sim_results, validation, figs), ""]
+            write_sim_csvs(tmp, net, sim_results, validation, occupancy=occ, position_errors=pos)
+            parts += [sim_markdown(scenario, net, sim_results, validation, figs, occupancy=occ,
+                                   position_errors=pos), ""]
         if studies is not None and studies.results:
             from .loc_tables import loc_markdown, write_loc_csvs, write_loc_figures
 
@@ -267,23 +265,14 @@ def write_report(
             loc_figs = {}
             if figures:
                 loc_figs = write_loc_figures(tmp, scenario, studies)
-            parts += [loc_markdown(scenario, studies, loc_figs), ""]
+            parts += [loc_markdown(scenario, studies, loc_figs, st.speed_caps), ""]
         from ..interchange import export_graphml
 
-        occ = pos = None
-        if sim_results is not None:
-            from .sim_tables import pooled_occupancy, pooled_position_errors
-
-            occ, pos = pooled_occupancy(sim_results), pooled_position_errors(sim_results)
         export_graphml(tmp / "network.graphml", net, res, occ, pos)
         if critical is not None:
             from .plan_tables import plan_markdown, write_plan_files
 
-            limits = None
-            if studies is not None and studies.speed_limits:
-                from ..planning import binding_speed_limits
-
-                limits = binding_speed_limits(scenario, net, studies.speed_limits)[0]
+            limits = st.speed_caps[0] if st.speed_caps is not None else None
             write_plan_files(tmp, critical, limits)
             parts += [plan_markdown(critical, limits=limits), ""]
         reproduce = " ".join(["robotraffic", *argv]) if argv else "robotraffic loads SCENARIO"
@@ -295,6 +284,6 @@ def write_report(
     return dest
 
 
-def write_loads_report(dest, scenario, net, res, *, scenario_file, argv, figures=True) -> Path:
-    """The ``robotraffic loads`` report: :func:`write_report` without simulation."""
-    return write_report(dest, scenario, net, res, scenario_file=scenario_file, argv=argv, figures=figures)
+def write_loads_report(dest, st, *, scenario_file, argv, figures=True) -> Path:
+    """The ``robotraffic loads`` report: :func:`write_report` of a study without simulation."""
+    return write_report(dest, st, scenario_file=scenario_file, argv=argv, figures=figures)

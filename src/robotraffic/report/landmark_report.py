@@ -8,7 +8,7 @@ from pathlib import Path
 import numpy as np
 import yaml
 
-from ..loads import section_loads
+from ..loads.result import section_loads
 from ..localization.violation import DEFINITION
 from ..planning import CRITICAL_COLUMNS
 from .markdown import table

@@ -55,7 +55,10 @@ def write_loc_figures(folder: Path, scenario, studies: Studies) -> dict[str, lis
     return out
 
 
-def loc_markdown(scenario, studies: Studies, figures: dict[str, list[tuple[str, str]]]) -> str:
+def loc_markdown(scenario, studies: Studies, figures: dict[str, list[tuple[str, str]]],
+                 speed_caps: tuple[dict, list] | None = None) -> str:
+    """The position-error part of ``summary.md``; ``speed_caps``: the binding section caps and the
+    sections no speed helps (:func:`robotraffic.planning.binding_speed_limits`, computed by the study)."""
     loc = scenario.localization
     rb = studies.robot
     lines = [
@@ -85,11 +88,7 @@ def loc_markdown(scenario, studies: Studies, figures: dict[str, list[tuple[str, 
         )
         del s
     if any(r[0] == "section" for r in studies.speed_limits):
-        from ..network import RoadNetwork
-        from ..planning import binding_speed_limits
-
-        net = RoadNetwork(scenario)
-        caps, hopeless = binding_speed_limits(scenario, net, studies.speed_limits)
+        caps, hopeless = speed_caps if speed_caps is not None else ({}, [])
         vmax_sec = {r[1]: r[4] for r in studies.speed_limits if r[0] == "section"}
         binding = sorted(caps, key=lambda sid: (vmax_sec[sid], sid))
         lines += ["", "Binding speed limits on road sections (the largest speed keeping σ across under the tolerance, "

@@ -107,14 +107,17 @@ def pooled_position_errors(results: list[SimResult]) -> list[tuple] | None:
     return out
 
 
-def write_sim_csvs(folder: Path, net: RoadNetwork, results: list[SimResult], validation: Validation) -> None:
+def write_sim_csvs(folder: Path, net: RoadNetwork, results: list[SimResult], validation: Validation, *,
+                   occupancy: list[tuple] | None = None, position_errors: list[tuple] | None = None) -> None:
+    """trips, occupancy, deadlocks, validation, sim_meta and position_error CSVs (``occupancy`` and
+    ``position_errors``: the pooled rows when already at hand)."""
     write_csv(folder / "trips.csv", TRIP_COLUMNS, _trip_rows(net, results))
-    write_csv(folder / "occupancy.csv", OCCUPANCY_COLUMNS, pooled_occupancy(results))
+    write_csv(folder / "occupancy.csv", OCCUPANCY_COLUMNS, occupancy if occupancy is not None else pooled_occupancy(results))
     write_csv(folder / "deadlocks.csv", DEADLOCK_COLUMNS,
               sorted((d for res in results for d in res.deadlocks), key=lambda d: (d[1], d[0])))
     write_csv(folder / "validation.csv", VALIDATION_COLUMNS, validation.rows)
     write_csv(folder / "sim_meta.csv", SIM_META_COLUMNS, sim_meta_rows(results))
-    pe = pooled_position_errors(results)
+    pe = position_errors if position_errors is not None else pooled_position_errors(results)
     if pe is not None:
         from ..localization.fleet import POSITION_ERROR_COLUMNS
 
@@ -137,7 +140,8 @@ def _control_sentence(scenario) -> str:
 
 
 def sim_markdown(scenario, net: RoadNetwork, results: list[SimResult], validation: Validation,
-                 figures: dict[str, str]) -> str:
+                 figures: dict[str, str], *, occupancy: list[tuple] | None = None,
+                 position_errors: list[tuple] | None = None) -> str:
     cfg = scenario.simulation
     trips = [r for res in results for r in res.trips]
     done = [r for r in trips if r[7] is not None and r[6] >= cfg.warmup]
@@ -186,7 +190,7 @@ def sim_markdown(scenario, net: RoadNetwork, results: list[SimResult], validatio
     warnings = [w for res in results for w in res.warnings]
     if warnings:
         lines += ["**Warning:** " + "; ".join(warnings), ""]
-    pooled = pooled_occupancy(results)
+    pooled = occupancy if occupancy is not None else pooled_occupancy(results)
     occ = [r for r in pooled if r[0] in ("node", "section") and not math.isnan(r[2])]
     unlimited = {nid for nid, cap in zip(net.node_ids, net.capacity) if cap is None}
     limited = sorted((r for r in occ if not (r[0] == "node" and r[1] in unlimited)), key=lambda r: (-r[2], r[0], r[1]))
@@ -231,7 +235,7 @@ def sim_markdown(scenario, net: RoadNetwork, results: list[SimResult], validatio
                   f"*Occupancy map: colour {COLOUR_SCALE_WORDS} and thickness both show the busy fraction of each "
                   "crossing and section (colour bar); docks and waypoints are not rated and drawn as idle. Queues "
                   "form first where it is yellow and thick.*", ""]
-    pe = pooled_position_errors(results)
+    pe = position_errors if position_errors is not None else pooled_position_errors(results)
     if pe is not None:
         nees = [r.position_errors.nees_mean for r in results if r.position_errors is not None]
         secs = sorted((r for r in pe if r[0] == "section" and r[2]), key=lambda r: (-r[4], r[1]))

@@ -1,0 +1,472 @@
+"""Compute once, render after: what a command needs, computed once and handed to ``report/``.
+
+The commands ``run``, ``loads`` and ``uncertainty`` are :func:`study` followed by
+:func:`robotraffic.report.write_report`, which only renders what the :class:`Study` holds.
+The pipeline computes, each at most once:
+
+* the analytic loads ξ of every origin-destination pair under the scenario's rule, and under the
+  other three rules when the report compares them (small networks, see :data:`COMPARE_MAX_NODES`);
+* the replications of the simulation;
+* the validation of the empirical loads against ξ (the empty trips' pairs of fleet mode come
+  from the same loads cache);
+* the path studies and the binding speed limits of the road sections;
+* the section risks and critical points (planning).
+
+**The loads cache.** Loads of one pair are memoised per process by
+(network hash, rule, method parameters, origin, destination, random stream): the network hash is
+the sha256 of the arrays the choice rule reads (:func:`network_key`); the random stream counts only
+where Monte Carlo may run (``method: monte-carlo``, or ``auto`` under a simple rule). A pair asked
+for twice — by the totals, by validation, by the rule comparison — is enumerated once. The cache
+lives in memory (:data:`LOADS_CACHE`) and is never written to disk.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import hashlib
+import time
+import weakref
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from .errors import BudgetExceeded
+from .network import RoadNetwork
+from .scenario import Scenario
+
+__all__ = [
+    "Study", "study", "critical_points", "write_report", "LoadsCache", "LOADS_CACHE", "LoadsParams", "network_key",
+    "scenario_loads", "rule_loads", "RULES", "COMPARE_MAX_NODES", "run_one",
+]
+
+RULES = ("edge-simple", "node-simple", "no-backtrack", "unrestricted")
+COMPARE_MAX_NODES = 60  # the rule comparison of the loads summary is made on networks up to this size
+
+_NET_KEYS: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
+
+
+def network_key(net: RoadNetwork) -> str:
+    """sha256 of what the choice rule reads: node ids and kinds, arcs (tail, head, section,
+    direction), weights and lengths. Computed once per network object."""
+    key = _NET_KEYS.get(net)
+    if key is None:
+        h = hashlib.sha256()
+        h.update("\x1f".join(net.node_ids).encode())
+        h.update("\x1f".join(net.kind).encode())
+        for arr in (net.tail, net.head, net.arc_section, net.arc_forward, net.weight, net.length):
+            a = np.ascontiguousarray(arr)
+            h.update(str(a.dtype).encode())
+            h.update(a.tobytes())
+        key = h.hexdigest()
+        _NET_KEYS[net] = key
+    return key
+
+
+@dataclass(frozen=True)
+class LoadsParams:
+    """The method parameters a pair's loads depend on (``loads:`` and ``limits:`` of the scenario)."""
+
+    method: str = "auto"
+    eps: float = 0.0
+    samples: int = 100_000
+    max_states: int = 3_000_000
+    auto_exact_states: int = 400_000
+    max_samples: int = 20_000_000
+    max_steps: int = 100_000
+
+    @classmethod
+    def of(cls, scenario: Scenario, method: str | None = None) -> LoadsParams:
+        cfg, lim = scenario.loads, scenario.limits
+        return cls(method=method or cfg.method, eps=cfg.eps, samples=cfg.samples, max_states=lim.max_states,
+                   auto_exact_states=lim.auto_exact_states, max_samples=lim.max_samples, max_steps=lim.max_steps)
+
+
+def _stream_key(seed) -> Any:
+    if isinstance(seed, np.random.SeedSequence):
+        return ("ss", repr(seed.entropy), tuple(seed.spawn_key), seed.pool_size)
+    return ("int", int(seed))
+
+
+class LoadsCache:
+    """In-memory loads of single origin-destination pairs (see the module text for the key).
+
+    Attributes
+    ----------
+    computed : int
+        Pairs computed (cache misses) since creation or :meth:`clear`.
+    hits : int
+        Requests answered from the cache.
+    """
+
+    def __init__(self) -> None:
+        self._store: dict[tuple, Any] = {}
+        self.computed = 0
+        self.hits = 0
+
+    def clear(self) -> None:
+        self._store.clear()
+        self.computed = self.hits = 0
+
+    def __len__(self) -> int:
+        return len(self._store)
+
+    @staticmethod
+    def key(net: RoadNetwork, rule: str, params: LoadsParams, origin: str, destination: str, seed) -> tuple:
+        from .loads import MEMORYLESS_RULES
+
+        random = params.method == "monte-carlo" or (params.method == "auto" and rule not in MEMORYLESS_RULES)
+        return (network_key(net), rule, params, origin, destination, _stream_key(seed) if random else None)
+
+    def pair(self, net: RoadNetwork, rule: str, params: LoadsParams, origin: str, destination: str, *,
+             seed: np.random.SeedSequence | int = 0, share: float = 1.0, deadline: float | None = None):
+        """The :class:`~robotraffic.loads.ODLoads` of one pair (``share`` only labels the record)."""
+        from . import loads as _loads
+
+        k = self.key(net, rule, params, origin, destination, seed)
+        rec = self._store.get(k)
+        if rec is None:
+            rec = _loads.od_loads(
+                net, origin, destination, rule=rule, method=params.method, eps=params.eps, samples=params.samples,
+                seed=seed, share=share, max_states=params.max_states, auto_exact_states=params.auto_exact_states,
+                max_samples=params.max_samples, max_steps=params.max_steps, deadline=deadline,
+            )
+            self._store[k] = rec
+            self.computed += 1
+        else:
+            self.hits += 1
+        return rec if rec.share == share else dataclasses.replace(rec, share=share)
+
+
+LOADS_CACHE = LoadsCache()
+
+
+def scenario_loads(scenario: Scenario, net: RoadNetwork, *, rule: str | None = None, method: str | None = None,
+                   progress: Callable[[int, int, tuple[str, str]], None] | None = None,
+                   cache: LoadsCache | None = None):
+    """:func:`robotraffic.loads.analytic_loads` through the loads cache: the same pairs, streams,
+    time budget and demand-weighted totals (Σ share · ξ in the order of the pairs)."""
+    from .loads import LoadsResult, loads_seed
+
+    cache = cache if cache is not None else LOADS_CACHE
+    rule = rule or scenario.loads.rule
+    params = LoadsParams.of(scenario, method)
+    pairs = scenario.od_pairs()
+    seeds = loads_seed(scenario.seed, len(pairs))
+    t0 = time.monotonic()
+    deadline = t0 + scenario.limits.loads_seconds
+    per_od = []
+    for i, (a, b, share) in enumerate(pairs):
+        per_od.append(cache.pair(net, rule, params, a, b, seed=seeds[i], share=share, deadline=deadline))
+        if progress is not None:
+            progress(i + 1, len(pairs), (a, b))
+    node_xi = np.zeros(net.n_nodes)
+    visits = np.zeros(net.n_nodes)
+    trav = np.zeros(net.n_arcs)
+    for od in per_od:
+        node_xi += od.share * od.node_xi
+        visits += od.share * od.node_visits
+        trav += od.share * od.arc_traversals
+    return LoadsResult(rule=rule, per_od=per_od, node_xi=node_xi, node_visits=visits, arc_traversals=trav,
+                       seconds=time.monotonic() - t0)
+
+
+def rule_loads(scenario: Scenario, net: RoadNetwork, known=None, *, cache: LoadsCache | None = None,
+               max_nodes: int = COMPARE_MAX_NODES) -> dict[str, Any] | None:
+    """The loads under every rule for the rule comparison of the summary, or None where it is not made
+    (more than ``max_nodes`` nodes, or no crossing). A rule out of reach of the limits maps to None;
+    ``known`` (the scenario's own loads) is reused for its rule."""
+    if net.n_nodes > max_nodes or not any(k != "dock" for k in net.kind):
+        return None
+    out: dict[str, Any] = {}
+    for rule in RULES:
+        if known is not None and known.rule == rule:
+            out[rule] = known
+            continue
+        try:
+            out[rule] = scenario_loads(scenario, net, rule=rule, cache=cache)
+        except BudgetExceeded:
+            out[rule] = None
+    return out
+
+
+def run_one(scenario: Scenario, net: RoadNetwork, replication: int, cache=None, progress=None):
+    """One replication of the simulation (what a sweep point runs)."""
+    from .sim import _run_one
+
+    return _run_one(scenario, net, replication, cache, progress)
+
+
+@dataclass
+class Study:
+    """Everything a command computes for one scenario (see :func:`study`); ``report/`` renders it.
+
+    Attributes
+    ----------
+    scenario : Scenario
+    net : RoadNetwork
+    loads : LoadsResult or None
+        Analytic loads ξ per pair and in total (None for ``robotraffic uncertainty``).
+    runs : list of SimResult or None
+        One per replication (None with ``simulation=False``).
+    validation : Validation or None
+        Empirical against analytic loads (None without runs).
+    studies : localization.study.Studies or None
+        Path studies (None when the scenario has no ``localization``); ``studies.warnings``
+        lists paths that leave their road sections.
+    critical : list of tuple or None
+        Rows of ``critical_points.csv``, most critical first.
+    rule_loads : dict or None
+        Loads under each rule (None: out of reach) for the summary's rule comparison; None when the
+        comparison is not made.
+    speed_caps : tuple or None
+        ({section: binding cap}, [sections no speed helps]) from the path studies' speed limits.
+    timings : dict
+        Wall-clock seconds per stage (loads, rule_comparison, simulation, validation, localization,
+        planning).
+    """
+
+    scenario: Scenario
+    net: RoadNetwork
+    loads: Any = None
+    runs: list | None = None
+    validation: Any = None
+    studies: Any = None
+    critical: list[tuple] | None = None
+    rule_loads: dict[str, Any] | None = None
+    speed_caps: tuple[dict, list] | None = None
+    timings: dict[str, float] = field(default_factory=dict)
+
+    @property
+    def warnings(self) -> list[str]:
+        """The simulation's and the path studies' warnings (what the CLI prints on stderr)."""
+        out = [w for r in self.runs or [] for w in r.warnings]
+        return out + list(getattr(self.studies, "warnings", None) or [])
+
+
+def _stage(exc: BudgetExceeded, where: str) -> BudgetExceeded:
+    if not getattr(exc, "field", None):
+        exc.field = where  # the scenario section to name in the one-line error
+    return exc
+
+
+def study(
+    scenario: Scenario,
+    net: RoadNetwork | None = None,
+    *,
+    simulation: bool = True,
+    workers: int = 1,
+    progress: Callable[[str, float, float | None], None] | None = None,
+    loads: bool = True,
+    localization: bool | None = None,
+    planning: bool = True,
+    compare_rules: bool = True,
+    cache: LoadsCache | None = None,
+) -> Study:
+    """Compute what ``robotraffic run`` reports: loads, runs, validation, path studies, critical points.
+
+    The command line's ``run`` is this function followed by :func:`write_report`; ``loads`` is
+    ``study(sc, simulation=False, localization=False, planning=False)``, ``uncertainty`` is
+    ``study(sc, loads=False, simulation=False, planning=False)``.
+
+    Parameters
+    ----------
+    scenario : Scenario
+    net : RoadNetwork, optional
+        Built from the scenario when not given.
+    simulation : bool
+        False: no runs, no validation.
+    workers : int
+        Processes for the replications (the results do not depend on it).
+    progress : callable, optional
+        ``progress(stage, done, total)`` as the work advances; stage is ``"analytic loads"``
+        (done/total pairs), ``"simulation"`` (simulated seconds over all replications),
+        ``"path studies"`` or ``"planning"`` (total None: no measure of the work).
+    loads : bool
+        False: no analytic loads (and so no validation, rule comparison or critical points).
+    localization : bool, optional
+        The path studies; default: when the scenario has ``localization``.
+    planning : bool
+        The critical points (needs the loads).
+    compare_rules : bool
+        The loads under the other rules for the summary's comparison (small networks only).
+    cache : LoadsCache, optional
+        Default the process-wide :data:`LOADS_CACHE`.
+
+    Returns
+    -------
+    Study
+
+    Raises
+    ------
+    BudgetExceeded
+        A work limit of ``scenario.limits``; its ``field`` attribute names the scenario
+        section (``loads``, ``simulation`` or ``localization``).
+
+    Examples
+    --------
+    >>> import yaml, robotraffic
+    >>> doc = yaml.safe_load(open("scenarios/paper-two-docks.yaml"))
+    >>> doc["simulation"] = {"duration": 600}
+    >>> st = robotraffic.study(robotraffic.parse_scenario(doc))
+    >>> st.loads.rule, len(st.runs), st.studies is None
+    ('edge-simple', 1, True)
+    >>> st.runs[0].trips_frame(st.net)[["origin", "destination"]].drop_duplicates().values.tolist()
+    [['A', 'C']]
+    >>> sorted({row[0] for row in st.critical})       # critical points: sections and crossings
+    ['node', 'section']
+    """
+    net = net if net is not None else RoadNetwork(scenario)
+    cache = cache if cache is not None else LOADS_CACHE
+    say = progress or (lambda stage, done, total: None)
+    timings: dict[str, float] = {}
+    out = Study(scenario, net, timings=timings)
+    if loads:
+        t0 = time.monotonic()
+        say("analytic loads", 0, len(scenario.od_pairs()))
+        try:
+            out.loads = scenario_loads(scenario, net, cache=cache,
+                                       progress=lambda done, total, pair: say("analytic loads", done, total))
+        except BudgetExceeded as exc:
+            raise _stage(exc, "loads") from None
+        timings["loads"] = time.monotonic() - t0
+        if compare_rules:
+            t0 = time.monotonic()
+            out.rule_loads = rule_loads(scenario, net, out.loads, cache=cache)
+            if out.rule_loads is not None:
+                timings["rule_comparison"] = time.monotonic() - t0
+    if simulation:
+        from .sim import run_replications
+
+        reps = scenario.simulation.replications
+        end = scenario.simulation.effective_duration
+        say("simulation", 0, reps * (end or 1))
+        t1 = time.monotonic()
+        try:
+            out.runs = run_replications(
+                scenario, net, workers=workers,
+                progress=lambda rep, now: say("simulation", rep * (end or 1) + (now if end else 1), reps * (end or 1)))
+        except BudgetExceeded as exc:
+            raise _stage(exc, "simulation") from None
+        timings["simulation"] = time.monotonic() - t1
+        if out.loads is not None:
+            from .validation import validate
+
+            t2 = time.monotonic()
+            params = LoadsParams.of(scenario)
+
+            def pair_loads(origin: str, destination: str):
+                return cache.pair(net, out.loads.rule, params, origin, destination, seed=scenario.seed)
+
+            try:
+                out.validation = validate(scenario, net, out.runs, out.loads, pair_loads=pair_loads)
+            except BudgetExceeded as exc:
+                raise _stage(exc, "loads") from None
+            timings["validation"] = time.monotonic() - t2
+    if localization is None:
+        localization = scenario.localization is not None
+    if localization:
+        from .localization.study import run_studies
+
+        say("path studies", 0, None)
+        t3 = time.monotonic()
+        try:
+            out.studies = run_studies(scenario, net)
+        except BudgetExceeded as exc:
+            raise _stage(exc, "localization") from None
+        if out.studies.speed_limits:
+            from .planning import binding_speed_limits
+
+            out.speed_caps = binding_speed_limits(scenario, net, out.studies.speed_limits)
+        timings["localization"] = time.monotonic() - t3
+    if planning and out.loads is not None:
+        from .planning import critical_points as _critical
+
+        say("planning", 0, None)
+        t4 = time.monotonic()
+        out.critical = _critical(scenario, net, out.loads)
+        timings["planning"] = time.monotonic() - t4
+    return out
+
+
+def critical_points(scenario: Scenario, net: RoadNetwork | None = None, loads=None) -> list[tuple]:
+    """Critical points: road sections and crossings ranked by load × violation probability.
+
+    The rows of ``critical_points.csv`` (element_type, element, xi, p_violation, score,
+    recommendation), most critical first; :func:`robotraffic.planning.critical_points` with
+    the analytic loads computed (through the loads cache) when not given.
+
+    Parameters
+    ----------
+    scenario : Scenario
+    net : RoadNetwork, optional
+        Built from the scenario when not given.
+    loads : LoadsResult, optional
+        The analytic loads ξ weighting each element; computed when not given.
+
+    Returns
+    -------
+    list of tuple
+        (element_type, element, xi, p_violation, score, recommendation), highest score first.
+
+    Examples
+    --------
+    >>> from robotraffic import critical_points, load_scenario
+    >>> rows = critical_points(load_scenario("scenarios/paper-two-docks.yaml"))
+    >>> len(rows), len(rows[0])                       # 14 sections and 7 crossings, 6 columns
+    (21, 6)
+    >>> scores = [r[4] for r in rows]
+    >>> scores == sorted(scores, reverse=True)
+    True
+    """
+    from .planning import critical_points as _critical
+
+    net = net if net is not None else RoadNetwork(scenario)
+    loads = loads if loads is not None else scenario_loads(scenario, net)
+    return _critical(scenario, net, loads)
+
+
+def write_report(
+    folder: str | Path,
+    result: Study,
+    *,
+    figures: bool = True,
+    scenario_file: str | None = None,
+    argv: list[str] | None = None,
+) -> Path:
+    """Write the report folder of a :class:`Study` (what ``robotraffic run`` writes), atomically.
+
+    Parameters
+    ----------
+    folder : path-like
+        The report folder; replaced as a whole (written to a temporary folder and renamed).
+    result : Study
+        From :func:`study`.
+    figures : bool
+        False: no PNG figures (faster).
+    scenario_file : str, optional
+        Recorded in ``manifest.json`` with its sha256.
+    argv : list of str, optional
+        The command line recorded in ``manifest.json`` and in the summary's "Reproduce".
+
+    Returns
+    -------
+    pathlib.Path
+        The folder.
+
+    Examples
+    --------
+    >>> import tempfile, yaml, robotraffic
+    >>> doc = yaml.safe_load(open("scenarios/paper-two-docks.yaml"))
+    >>> doc["simulation"] = {"duration": 300}
+    >>> st = robotraffic.study(robotraffic.parse_scenario(doc))
+    >>> with tempfile.TemporaryDirectory() as tmp:
+    ...     folder = robotraffic.write_report(Path(tmp) / "report", st, figures=False)
+    ...     [(folder / f).is_file() for f in ("summary.md", "trips.csv", "edge_loads.csv", "critical_points.csv")]
+    [True, True, True, True]
+    """
+    from .report import write_report as _write
+
+    return _write(folder, result, scenario_file=scenario_file, argv=argv or [], figures=figures)
