@@ -211,3 +211,19 @@ def test_validation_table_has_one_array_per_column():
     assert list(t) == VALIDATION_COLUMNS
     assert all(len(v) == 3 for v in t.values())
     assert t["p_value"][0] == 1.0 and t["agree"].tolist() == [True, True, True]
+
+
+def test_csv_writer_formats_every_cell_as_fmt(tmp_path):
+    """write_csv's per-type fast path against fmt itself, cell by cell (NaN, ±0, ±inf, numpy scalars, bools)."""
+    import csv
+    import math
+
+    from robotraffic.report.csvio import fmt, write_csv
+
+    cells = [0.0, -0.0, 5e-324, -1e-5, math.nan, math.inf, -math.inf, np.float64(-0.0), np.float64(1 / 3),
+             np.float32(0.1), np.float16(0.5), 7, np.int64(-3), np.int32(2), True, False, np.bool_(False), None,
+             "a, b", 123456789012.5, np.nan]
+    write_csv(tmp_path / "t.csv", [f"c{i}" for i in range(len(cells))], [cells, cells[::-1]])
+    rows = list(csv.reader((tmp_path / "t.csv").open(newline="")))
+    assert rows[1] == [fmt(v) for v in cells] and rows[2] == [fmt(v) for v in cells[::-1]]
+    assert rows[1][1] == "0" and rows[1][4] == "" and rows[1][5] == "inf" and rows[1][14] == "true"

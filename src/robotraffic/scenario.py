@@ -459,9 +459,19 @@ def _yaml_expanded_size(node: yaml.Node, limit: int) -> int:
     return size(node)
 
 
+# libyaml's parser when PyYAML has it (the same resolver and constructors, ~7x faster on large layouts);
+# errors are always reported by the pure-Python parser, whose messages the one-line errors quote
+_FAST_LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+
+
 def _read_document(text: str, file: str) -> Any:
+    loader = _FAST_LOADER
     try:
-        root = yaml.compose(text, Loader=yaml.SafeLoader)
+        try:
+            root = yaml.compose(text, Loader=loader)
+        except yaml.YAMLError:
+            loader = yaml.SafeLoader
+            root = yaml.compose(text, Loader=loader)  # raises again, with the usual message
     except yaml.YAMLError as exc:
         mark = getattr(exc, "problem_mark", None)
         where = f" at line {mark.line + 1}, column {mark.column + 1}" if mark else ""
@@ -475,7 +485,7 @@ def _read_document(text: str, file: str) -> Any:
             file=file,
         )
     try:
-        return yaml.safe_load(text)
+        return yaml.load(text, Loader=loader)
     except (yaml.YAMLError, RecursionError) as exc:
         raise ScenarioError(f"not valid YAML: {str(exc).splitlines()[0]}", file=file) from None
 

@@ -1,0 +1,120 @@
+"""Command benchmark: whole ``robotraffic`` commands against baselines measured in the same run.
+
+Run with ``.venv/bin/python benchmarks/bench_commands.py [--quick]`` (``make bench`` runs it).
+Targets (issue 13, "Warehouse-scale speed"):
+
+1. ``robotraffic loads`` on the 5 × 5 grid (corner to corner, edge-simple, exact; the summary's rule
+   comparison included), the whole command as a user runs it: ≤ 1.0 s. Baseline: a plain
+   ``python -c pass`` start; medians of several runs each, with and without figures.
+2. ``robotraffic run`` on the 20 × 20 grid (bench_sim's: 8 docks, 6 m aisles, landmarks every 4
+   aisles), 140 robots, 8 simulated hours, fleet mode with a backlog, every robot carrying its
+   position-error state, no-backtrack loads (exact, memoryless):
+   * everything but the simulation (start-up, scenario, loads, validation, planning, report) ≤ 25 %
+     of the simulation stage's time (``timings_seconds.simulation`` of manifest.json);
+   * the whole command ≤ 3 × a bare SimPy loop doing the same number of hops
+     (:func:`bench_sim.bare_simpy_hops`: Resources only, no routing, records or error state).
+   The stage timings of manifest.json are printed too.
+
+Absolute seconds depend on how loaded the shared machine is: the load average is printed.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import re
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import yaml
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+
+from bench_sim import bare_simpy_hops, grid_fleet  # noqa: E402
+
+from robotraffic.generators import grid_document  # noqa: E402
+from robotraffic.network import RoadNetwork  # noqa: E402
+
+EXE = [sys.executable, "-m", "robotraffic.cli"]
+
+
+def load_average() -> str:
+    try:
+        return " ".join(Path("/proc/loadavg").read_text().split()[:3])
+    except OSError:
+        return "?"
+
+
+def wall(cmd: list[str], env=None) -> float:
+    t0 = time.perf_counter()
+    subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, check=True, env=env)
+    return time.perf_counter() - t0
+
+
+def median_wall(cmd: list[str], runs: int) -> float:
+    return statistics.median(wall(cmd) for _ in range(runs))
+
+
+def loads_row(tmp: Path, runs: int) -> None:
+    d = grid_document(5, 5)
+    d["name"] = "grid-5x5"
+    d["loads"] = {"rule": "edge-simple", "method": "exact"}
+    f = tmp / "grid5.yaml"
+    f.write_text(yaml.safe_dump(d, sort_keys=False))
+    wall([*EXE, "loads", str(f), "--out", str(tmp / "warm"), "--no-figures"])  # warm the file caches once
+    bare = median_wall([sys.executable, "-c", "pass"], runs)
+    plain = median_wall([*EXE, "loads", str(f), "--out", str(tmp / "g5"), "--no-figures"], runs)
+    figs = median_wall([*EXE, "loads", str(f), "--out", str(tmp / "g5f")], max(3, runs // 2))
+    timings = json.loads((tmp / "g5" / "manifest.json").read_text())["timings_seconds"]
+    print(f"loads, 5x5 grid, edge-simple exact (median of {runs}): {plain:.2f} s without figures = "
+          f"x{plain / bare:.0f} of python -c pass ({bare:.3f} s); target <= 1.0 s: "
+          f"{'met' if plain <= 1.0 else 'NOT met'}; with figures {figs:.2f} s; stages "
+          + ", ".join(f"{k} {v:.2f} s" for k, v in timings.items()))
+
+
+def run_row(tmp: Path, quick: bool) -> None:
+    duration = 3600.0 if quick else 8 * 3600.0
+    sc = grid_fleet(20, 140, duration, robot=True)
+    d = sc.model_dump(by_alias=True, exclude_none=True)
+    d["name"] = "grid-20x20-fleet"
+    d["loads"] = {"rule": "no-backtrack"}
+    f = tmp / "grid20.yaml"
+    f.write_text(yaml.safe_dump(d, sort_keys=False))
+    out = tmp / "g20"
+    t_cmd = wall([*EXE, "run", str(f), "--out", str(out), "--no-figures"])
+    timings = json.loads((out / "manifest.json").read_text())["timings_seconds"]
+    sim = timings["simulation"]
+    hops = int(re.search(r"\| hops \(section traversals\) \| (\d+) \|", (out / "summary.md").read_text()).group(1))
+    net = RoadNetwork(sc)
+    t_bare, hops_bare = bare_simpy_hops(net, 140, max(hops // 140, 1), 1.0, 1.0)
+    bare_same = t_bare * hops / max(hops_bare, 1)
+    rest = t_cmd - sim
+    print(f"run, 20x20 grid, 140 robots, {duration / 3600:g} h fleet, error state on: whole command {t_cmd:.1f} s, "
+          f"simulation {sim:.1f} s ({hops} hops); stages " + ", ".join(f"{k} {v:.2f} s" for k, v in timings.items()))
+    print(f"  everything but the simulation {rest:.1f} s = {rest / sim:.0%} of the simulation (target <= 25 %: "
+          f"{'met' if rest <= 0.25 * sim else 'NOT met'})")
+    print(f"  whole command / bare SimPy loop of the same {hops} hops ({bare_same:.1f} s): x{t_cmd / bare_same:.2f} "
+          f"(target <= 3: {'met' if t_cmd <= 3 * bare_same else 'NOT met'})")
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--quick", action="store_true", help="1 simulated hour instead of 8; fewer repetitions")
+    ap.add_argument("--only", choices=("loads", "run"), default=None)
+    args = ap.parse_args()
+    print(f"robotraffic command benchmark (load average {load_average()}, {os.cpu_count()} cores)")
+    with tempfile.TemporaryDirectory() as tmp:
+        if args.only in (None, "loads"):
+            loads_row(Path(tmp), 3 if args.quick else 7)
+        if args.only in (None, "run"):
+            run_row(Path(tmp), args.quick)
+    print(f"load average at the end: {load_average()}")
+
+
+if __name__ == "__main__":
+    main()
