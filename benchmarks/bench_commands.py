@@ -13,7 +13,10 @@ Targets (issue 13, "Warehouse-scale speed"):
      of the simulation stage's time (``timings_seconds.simulation`` of manifest.json);
    * the whole command ≤ 3 × a bare SimPy loop doing the same number of hops
      (:func:`bench_sim.bare_simpy_hops`: Resources only, no routing, records or error state).
-   The stage timings of manifest.json are printed too.
+   The stage timings of manifest.json are printed too, and the non-simulation stages' own time: on
+   two or more cores the loads, the rule comparison and the critical points run in a helper process
+   beside the simulation (``robotraffic.study``, ``overlap``), so their time is not all wall time;
+   ``--serial`` also times the command with them in sequence (``ROBOTRAFFIC_OVERLAP=0``).
 
 Absolute seconds depend on how loaded the shared machine is: the load average is printed.
 """
@@ -77,7 +80,7 @@ def loads_row(tmp: Path, runs: int) -> None:
           + ", ".join(f"{k} {v:.2f} s" for k, v in timings.items()))
 
 
-def run_row(tmp: Path, quick: bool) -> None:
+def run_row(tmp: Path, quick: bool, serial: bool = False) -> None:
     duration = 3600.0 if quick else 8 * 3600.0
     sc = grid_fleet(20, 140, duration, robot=True)
     d = sc.model_dump(by_alias=True, exclude_none=True)
@@ -85,8 +88,9 @@ def run_row(tmp: Path, quick: bool) -> None:
     d["loads"] = {"rule": "no-backtrack"}
     f = tmp / "grid20.yaml"
     f.write_text(yaml.safe_dump(d, sort_keys=False))
-    out = tmp / "g20"
-    t_cmd = wall([*EXE, "run", str(f), "--out", str(out), "--no-figures"])
+    out = tmp / ("g20s" if serial else "g20")
+    env = dict(os.environ, ROBOTRAFFIC_OVERLAP="0") if serial else None
+    t_cmd = wall([*EXE, "run", str(f), "--out", str(out), "--no-figures"], env=env)
     timings = json.loads((out / "manifest.json").read_text())["timings_seconds"]
     sim = timings["simulation"]
     hops = int(re.search(r"\| hops \(section traversals\) \| (\d+) \|", (out / "summary.md").read_text()).group(1))
@@ -94,10 +98,16 @@ def run_row(tmp: Path, quick: bool) -> None:
     t_bare, hops_bare = bare_simpy_hops(net, 140, max(hops // 140, 1), 1.0, 1.0)
     bare_same = t_bare * hops / max(hops_bare, 1)
     rest = t_cmd - sim
-    print(f"run, 20x20 grid, 140 robots, {duration / 3600:g} h fleet, error state on: whole command {t_cmd:.1f} s, "
-          f"simulation {sim:.1f} s ({hops} hops); stages " + ", ".join(f"{k} {v:.2f} s" for k, v in timings.items()))
+    work = sum(v for k, v in timings.items() if k not in ("simulation", "waiting for the analytic stages"))
+    how = "analytic stages in sequence (ROBOTRAFFIC_OVERLAP=0)" if serial else \
+        "loads, rule comparison and planning beside the simulation" if "waiting for the analytic stages" in timings \
+        else "analytic stages in sequence"
+    print(f"run, 20x20 grid, 140 robots, {duration / 3600:g} h fleet, error state on, {how}: whole command "
+          f"{t_cmd:.1f} s, simulation {sim:.1f} s ({hops} hops); stages "
+          + ", ".join(f"{k} {v:.2f} s" for k, v in timings.items()))
     print(f"  everything but the simulation {rest:.1f} s = {rest / sim:.0%} of the simulation (target <= 25 %: "
-          f"{'met' if rest <= 0.25 * sim else 'NOT met'})")
+          f"{'met' if rest <= 0.25 * sim else 'NOT met'}); the non-simulation stages' own time {work:.1f} s = "
+          f"{work / sim:.0%}")
     print(f"  whole command / bare SimPy loop of the same {hops} hops ({bare_same:.1f} s): x{t_cmd / bare_same:.2f} "
           f"(target <= 3: {'met' if t_cmd <= 3 * bare_same else 'NOT met'})")
 
@@ -106,6 +116,7 @@ def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--quick", action="store_true", help="1 simulated hour instead of 8; fewer repetitions")
     ap.add_argument("--only", choices=("loads", "run"), default=None)
+    ap.add_argument("--serial", action="store_true", help="also the run with the analytic stages in sequence")
     args = ap.parse_args()
     print(f"robotraffic command benchmark (load average {load_average()}, {os.cpu_count()} cores)")
     with tempfile.TemporaryDirectory() as tmp:
@@ -113,6 +124,8 @@ def main() -> None:
             loads_row(Path(tmp), 3 if args.quick else 7)
         if args.only in (None, "run"):
             run_row(Path(tmp), args.quick)
+            if args.serial:
+                run_row(Path(tmp), args.quick, serial=True)
     print(f"load average at the end: {load_average()}")
 
 

@@ -227,3 +227,33 @@ def test_csv_writer_formats_every_cell_as_fmt(tmp_path):
     rows = list(csv.reader((tmp_path / "t.csv").open(newline="")))
     assert rows[1] == [fmt(v) for v in cells] and rows[2] == [fmt(v) for v in cells[::-1]]
     assert rows[1][1] == "0" and rows[1][4] == "" and rows[1][5] == "inf" and rows[1][14] == "true"
+
+
+def test_overlapped_stages_give_the_same_report(tmp_path, counted):
+    """Loads, rule comparison and critical points computed in a helper process during the simulation: the
+    same report byte for byte as in sequence; the parent computes only the empty-trip pair (validation)."""
+    sc = _fleet_two_docks(900.0)
+    serial = robotraffic.study(sc, cache=study_mod.LoadsCache(), overlap=False)
+    counted.clear()
+    cache = study_mod.LoadsCache()
+    both = robotraffic.study(sc, cache=cache, overlap=True)
+    assert set(counted) <= {("edge-simple", "C", "A")}  # the helper's pairs are not computed here again
+    assert "waiting for the analytic stages" in both.timings and "planning" in both.timings
+    a = robotraffic.write_report(tmp_path / "serial", serial, figures=False)
+    b = robotraffic.write_report(tmp_path / "overlap", both, figures=False)
+    names = sorted(p.name for p in a.iterdir() if p.suffix in (".csv", ".md", ".graphml", ".yaml"))
+    assert names == sorted(p.name for p in b.iterdir() if p.suffix in (".csv", ".md", ".graphml", ".yaml"))
+    for n in names:
+        assert (a / n).read_bytes() == (b / n).read_bytes(), n
+    # the helper's pairs are in the parent's cache: asking again computes nothing
+    robotraffic.study(sc, simulation=False, cache=cache)
+    assert set(counted) <= {("edge-simple", "C", "A")}
+
+
+def test_a_budget_exceeded_beside_the_simulation_names_loads():
+    d = yaml.safe_load(PAPER.read_text())
+    d["simulation"] = {"duration": 600}
+    d["limits"] = {"max_states": 3}
+    with pytest.raises(robotraffic.BudgetExceeded) as info:
+        robotraffic.study(parse_scenario(d), cache=study_mod.LoadsCache(), overlap=True)
+    assert info.value.field == "loads"

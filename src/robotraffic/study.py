@@ -24,6 +24,7 @@ from __future__ import annotations
 
 import dataclasses
 import hashlib
+import os
 import time
 import weakref
 from collections.abc import Callable
@@ -39,7 +40,7 @@ from .scenario import Scenario
 
 __all__ = [
     "Study", "study", "critical_points", "write_report", "LoadsCache", "LOADS_CACHE", "LoadsParams", "network_key",
-    "scenario_loads", "rule_loads", "RULES", "COMPARE_MAX_NODES", "run_one",
+    "scenario_loads", "rule_loads", "put_loads", "RULES", "COMPARE_MAX_NODES", "OVERLAP_MIN_SECTIONS", "run_one",
 ]
 
 RULES = ("edge-simple", "node-simple", "no-backtrack", "unrestricted")
@@ -112,6 +113,10 @@ class LoadsCache:
 
     def __len__(self) -> int:
         return len(self._store)
+
+    def put(self, key: tuple, rec) -> None:
+        """Store a record computed elsewhere (another process) under ``key`` (:meth:`key`), unless present."""
+        self._store.setdefault(key, rec)
 
     @staticmethod
     def key(net: RoadNetwork, rule: str, params: LoadsParams, origin: str, destination: str, seed) -> tuple:
@@ -192,6 +197,50 @@ def rule_loads(scenario: Scenario, net: RoadNetwork, known=None, *, cache: Loads
     return out
 
 
+def put_loads(cache: LoadsCache, scenario: Scenario, net: RoadNetwork, res) -> None:
+    """Enter the pairs of a :class:`LoadsResult` of ``scenario`` (from :func:`scenario_loads`, e.g. computed in
+    another process) into ``cache`` under the keys :func:`scenario_loads` would look up."""
+    from .loads import loads_seed
+
+    params = LoadsParams.of(scenario)
+    seeds = loads_seed(scenario.seed, len(res.per_od))
+    for od, seed in zip(res.per_od, seeds):
+        cache.put(cache.key(net, res.rule, params, od.origin, od.destination, seed), od)
+
+
+def _analytic_stages(scenario: Scenario, loads: bool, compare_rules: bool, planning: bool) -> dict[str, Any]:
+    """The stages that do not need the simulation, for a helper process: loads, rule comparison,
+    critical points, and their timings. Top level, so that it pickles."""
+    net = RoadNetwork(scenario)
+    out: dict[str, Any] = {"timings": {}}
+    if loads:
+        t0 = time.monotonic()
+        out["loads"] = scenario_loads(scenario, net)
+        out["timings"]["loads"] = time.monotonic() - t0
+        if compare_rules:
+            t0 = time.monotonic()
+            out["rule_loads"] = rule_loads(scenario, net, out["loads"])
+            if out["rule_loads"] is not None:
+                out["timings"]["rule_comparison"] = time.monotonic() - t0
+        if planning:
+            from .planning import critical_points as _critical
+
+            t0 = time.monotonic()
+            out["critical"] = _critical(scenario, net, out["loads"])
+            out["timings"]["planning"] = time.monotonic() - t0
+    return out
+
+
+OVERLAP_MIN_SECTIONS = 200  # from this size on the section risks take seconds: worth a helper process
+
+
+def _overlap_default(scenario: Scenario, net: RoadNetwork, simulation: bool) -> bool:
+    env = os.environ.get("ROBOTRAFFIC_OVERLAP")
+    if env is not None:
+        return env not in ("0", "", "no", "false")
+    return simulation and (os.cpu_count() or 1) >= 2 and net.n_sections >= OVERLAP_MIN_SECTIONS
+
+
 def run_one(scenario: Scenario, net: RoadNetwork, replication: int, cache=None, progress=None):
     """One replication of the simulation (what a sweep point runs)."""
     from .sim import _run_one
@@ -264,6 +313,7 @@ def study(
     planning: bool = True,
     compare_rules: bool = True,
     cache: LoadsCache | None = None,
+    overlap: bool | None = None,
 ) -> Study:
     """Compute what ``robotraffic run`` reports: loads, runs, validation, path studies, critical points.
 
@@ -294,6 +344,11 @@ def study(
         The loads under the other rules for the summary's comparison (small networks only).
     cache : LoadsCache, optional
         Default the process-wide :data:`LOADS_CACHE`.
+    overlap : bool, optional
+        Compute the stages that do not need the simulation (loads, rule comparison, critical points) in
+        one helper process while the simulation runs; the results are the same either way. Default:
+        with a simulation, on a machine with two or more cores, from :data:`OVERLAP_MIN_SECTIONS` road
+        sections on; the environment variable ``ROBOTRAFFIC_OVERLAP=0`` / ``=1`` overrides the default.
 
     Returns
     -------
@@ -323,6 +378,10 @@ def study(
     say = progress or (lambda stage, done, total: None)
     timings: dict[str, float] = {}
     out = Study(scenario, net, timings=timings)
+    if overlap is None:
+        overlap = _overlap_default(scenario, net, simulation)
+    if overlap and simulation and loads:
+        return _study_overlapped(out, cache, say, workers, compare_rules, planning, localization)
     if loads:
         t0 = time.monotonic()
         say("analytic loads", 0, len(scenario.od_pairs()))
@@ -338,33 +397,97 @@ def study(
             if out.rule_loads is not None:
                 timings["rule_comparison"] = time.monotonic() - t0
     if simulation:
-        from .sim import run_replications
+        _simulate(out, workers, say)
+        _validate(out, cache)
+    _localization_and_planning(out, say, localization, planning)
+    return out
 
-        reps = scenario.simulation.replications
-        end = scenario.simulation.effective_duration
-        say("simulation", 0, reps * (end or 1))
-        t1 = time.monotonic()
+
+def _simulate(out: Study, workers: int, say, check: Callable[[], None] | None = None) -> None:
+    from .sim import run_replications
+
+    scenario = out.scenario
+    reps = scenario.simulation.replications
+    end = scenario.simulation.effective_duration
+
+    def advance(rep: int, now: float) -> None:
+        if check is not None:
+            check()
+        say("simulation", rep * (end or 1) + (now if end else 1), reps * (end or 1))
+
+    say("simulation", 0, reps * (end or 1))
+    t1 = time.monotonic()
+    try:
+        out.runs = run_replications(scenario, out.net, workers=workers, progress=advance)
+    except BudgetExceeded as exc:
+        raise _stage(exc, "simulation") from None
+    out.timings["simulation"] = time.monotonic() - t1
+
+
+def _validate(out: Study, cache: LoadsCache) -> None:
+    if out.loads is None:
+        return
+    from .validation import validate
+
+    scenario, net = out.scenario, out.net
+    t2 = time.monotonic()
+    params = LoadsParams.of(scenario)
+
+    def pair_loads(origin: str, destination: str):
+        return cache.pair(net, out.loads.rule, params, origin, destination, seed=scenario.seed)
+
+    try:
+        out.validation = validate(scenario, net, out.runs, out.loads, pair_loads=pair_loads)
+    except BudgetExceeded as exc:
+        raise _stage(exc, "loads") from None
+    out.timings["validation"] = time.monotonic() - t2
+
+
+def _study_overlapped(out: Study, cache: LoadsCache, say, workers: int, compare_rules: bool, planning: bool,
+                      localization: bool | None) -> Study:
+    """:func:`study` with loads, rule comparison and critical points in a helper process during the simulation."""
+    import multiprocessing
+
+    scenario = out.scenario
+    say("analytic loads and planning (beside the simulation)", 0, None)
+    pool = multiprocessing.get_context("spawn").Pool(1)
+    try:
+        job = pool.apply_async(_analytic_stages, (scenario, True, compare_rules, planning))
+
+        def check() -> None:  # a budget exceeded in the helper stops the simulation at once
+            if job.ready() and not job.successful():
+                try:
+                    job.get()
+                except BudgetExceeded as exc:
+                    raise _stage(exc, "loads") from None
+
         try:
-            out.runs = run_replications(
-                scenario, net, workers=workers,
-                progress=lambda rep, now: say("simulation", rep * (end or 1) + (now if end else 1), reps * (end or 1)))
+            _simulate(out, workers, say, check)
+            t0 = time.monotonic()
+            got = job.get()
         except BudgetExceeded as exc:
-            raise _stage(exc, "simulation") from None
-        timings["simulation"] = time.monotonic() - t1
-        if out.loads is not None:
-            from .validation import validate
+            raise _stage(exc, "loads" if job.ready() and not job.successful() else "simulation") from None
+        out.timings["waiting for the analytic stages"] = time.monotonic() - t0
+    finally:
+        pool.terminate()
+        pool.join()
+    out.loads = got["loads"]
+    out.rule_loads = got.get("rule_loads")
+    out.critical = got.get("critical")
+    out.timings.update(got["timings"])
+    put_loads(cache, scenario, out.net, out.loads)
+    if out.rule_loads:
+        for res in out.rule_loads.values():
+            if res is not None and res is not out.loads:
+                put_loads(cache, scenario, out.net, res)
+    _validate(out, cache)
+    _localization_and_planning(out, say, localization, False)
+    return out
 
-            t2 = time.monotonic()
-            params = LoadsParams.of(scenario)
 
-            def pair_loads(origin: str, destination: str):
-                return cache.pair(net, out.loads.rule, params, origin, destination, seed=scenario.seed)
-
-            try:
-                out.validation = validate(scenario, net, out.runs, out.loads, pair_loads=pair_loads)
-            except BudgetExceeded as exc:
-                raise _stage(exc, "loads") from None
-            timings["validation"] = time.monotonic() - t2
+def _localization_and_planning(out: Study, say, localization: bool | None, planning: bool) -> None:
+    scenario, net = out.scenario, out.net
+    timings = out.timings
     if localization is None:
         localization = scenario.localization is not None
     if localization:
@@ -388,7 +511,6 @@ def study(
         t4 = time.monotonic()
         out.critical = _critical(scenario, net, out.loads)
         timings["planning"] = time.monotonic() - t4
-    return out
 
 
 def critical_points(scenario: Scenario, net: RoadNetwork | None = None, loads=None) -> list[tuple]:

@@ -167,11 +167,15 @@ def holm_adjust(p: np.ndarray) -> np.ndarray:
 
 @dataclass
 class Validation:
+    """``rows``: the rows of ``validation.csv`` (tuples in :data:`VALIDATION_COLUMNS` order); ``table``: the
+    same as one array per column (:func:`validation_table`), where a model adds its column."""
+
     rows: list[tuple]
     verdict: str  # "agrees", "departs" or "not enough trips"
     pairs: int
     disagreeing: int
     min_trips: int
+    table: dict | None = None
 
 
 def validation_table(keys: list[tuple[str, str]], element_type: list[str], element: list[str],
@@ -271,4 +275,4 @@ def validate(
     out = _rows(table, VALIDATION_COLUMNS)
     bad = int(np.count_nonzero(~table["agree"]))
     verdict = "not enough trips" if pairs == 0 else ("agrees" if bad == 0 else "departs")
-    return Validation(rows=out, verdict=verdict, pairs=pairs, disagreeing=bad, min_trips=min_trips)
+    return Validation(rows=out, verdict=verdict, pairs=pairs, disagreeing=bad, min_trips=min_trips, table=table)
