@@ -16,7 +16,9 @@ Targets (issue 13, "Warehouse-scale speed"):
    The stage timings of manifest.json are printed too, and the non-simulation stages' own time: on
    two or more cores the loads, the rule comparison and the critical points run in a helper process
    beside the simulation (``robotraffic.study``, ``overlap``), so their time is not all wall time;
-   ``--serial`` also times the command with them in sequence (``ROBOTRAFFIC_OVERLAP=0``).
+   ``--serial`` also times the command with them in sequence (``ROBOTRAFFIC_OVERLAP=0``). The
+   overlapped run is forced (``ROBOTRAFFIC_OVERLAP=1``); by default the command overlaps only when
+   the load average leaves a core free.
 
 Absolute seconds depend on how loaded the shared machine is: the load average is printed.
 """
@@ -89,7 +91,7 @@ def run_row(tmp: Path, quick: bool, serial: bool = False) -> None:
     f = tmp / "grid20.yaml"
     f.write_text(yaml.safe_dump(d, sort_keys=False))
     out = tmp / ("g20s" if serial else "g20")
-    env = dict(os.environ, ROBOTRAFFIC_OVERLAP="0") if serial else None
+    env = dict(os.environ, ROBOTRAFFIC_OVERLAP="0" if serial else "1")  # the command's default also looks at the load
     t_cmd = wall([*EXE, "run", str(f), "--out", str(out), "--no-figures"], env=env)
     timings = json.loads((out / "manifest.json").read_text())["timings_seconds"]
     sim = timings["simulation"]
@@ -99,9 +101,8 @@ def run_row(tmp: Path, quick: bool, serial: bool = False) -> None:
     bare_same = t_bare * hops / max(hops_bare, 1)
     rest = t_cmd - sim
     work = sum(v for k, v in timings.items() if k not in ("simulation", "waiting for the analytic stages"))
-    how = "analytic stages in sequence (ROBOTRAFFIC_OVERLAP=0)" if serial else \
-        "loads, rule comparison and planning beside the simulation" if "waiting for the analytic stages" in timings \
-        else "analytic stages in sequence"
+    how = ("analytic stages in sequence (ROBOTRAFFIC_OVERLAP=0)" if serial else
+           "loads, rule comparison and planning beside the simulation (ROBOTRAFFIC_OVERLAP=1)")
     print(f"run, 20x20 grid, 140 robots, {duration / 3600:g} h fleet, error state on, {how}: whole command "
           f"{t_cmd:.1f} s, simulation {sim:.1f} s ({hops} hops); stages "
           + ", ".join(f"{k} {v:.2f} s" for k, v in timings.items()))
@@ -126,6 +127,9 @@ def main() -> None:
             run_row(Path(tmp), args.quick)
             if args.serial:
                 run_row(Path(tmp), args.quick, serial=True)
+                a, b = Path(tmp) / "g20", Path(tmp) / "g20s"
+                same = all((a / f.name).read_bytes() == f.read_bytes() for f in b.glob("*.csv"))
+                print(f"  reports of both runs identical (every CSV byte for byte): {'yes' if same else 'NO'}")
     print(f"load average at the end: {load_average()}")
 
 

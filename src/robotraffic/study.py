@@ -234,11 +234,21 @@ def _analytic_stages(scenario: Scenario, loads: bool, compare_rules: bool, plann
 OVERLAP_MIN_SECTIONS = 200  # from this size on the section risks take seconds: worth a helper process
 
 
+def _free_core() -> bool:
+    """A core to spare: two or more, and the 1-minute load average leaves one idle (where it is known)."""
+    cores = os.cpu_count() or 1
+    try:
+        load = os.getloadavg()[0]
+    except (AttributeError, OSError):
+        load = 0.0
+    return cores >= 2 and load <= cores - 1
+
+
 def _overlap_default(scenario: Scenario, net: RoadNetwork, simulation: bool) -> bool:
     env = os.environ.get("ROBOTRAFFIC_OVERLAP")
     if env is not None:
         return env not in ("0", "", "no", "false")
-    return simulation and (os.cpu_count() or 1) >= 2 and net.n_sections >= OVERLAP_MIN_SECTIONS
+    return simulation and net.n_sections >= OVERLAP_MIN_SECTIONS and _free_core()
 
 
 def run_one(scenario: Scenario, net: RoadNetwork, replication: int, cache=None, progress=None):
@@ -347,8 +357,10 @@ def study(
     overlap : bool, optional
         Compute the stages that do not need the simulation (loads, rule comparison, critical points) in
         one helper process while the simulation runs; the results are the same either way. Default:
-        with a simulation, on a machine with two or more cores, from :data:`OVERLAP_MIN_SECTIONS` road
-        sections on; the environment variable ``ROBOTRAFFIC_OVERLAP=0`` / ``=1`` overrides the default.
+        with a simulation, from :data:`OVERLAP_MIN_SECTIONS` road sections on, when a core is free (two
+        or more cores and a 1-minute load average at most cores − 1: on a busy machine the helper would
+        only slow the simulation down); the environment variable ``ROBOTRAFFIC_OVERLAP=0`` / ``=1``
+        overrides the default.
 
     Returns
     -------
