@@ -562,31 +562,88 @@ def parse_scenario_doc(doc: dict, file: str) -> Scenario:
 
 @app.command()
 def convert(
-    source: Annotated[Path, typer.Argument(help="network.graphml, or nodes.csv (with SECTIONS)")],
+    source: Annotated[Path, typer.Argument(help="layout: network.graphml, nodes.csv (with SECTIONS), a VDA LIF "
+                                                "JSON file or an openTCS model XML")],
     sections: Annotated[Optional[Path], typer.Argument(help="sections.csv when SOURCE is a nodes CSV")] = None,
+    fmt: Annotated[Optional[str], typer.Option("--from", help="graphml | csv | lif | opentcs (default: from the "
+                                                              "file name)")] = None,
+    layout: Annotated[Optional[str], typer.Option("--layout", help="LIF: the layoutId, when the file has several")] = None,
+    vehicle_type: Annotated[Optional[str], typer.Option("--vehicle-type", help="LIF: the vehicleTypeId, when the "
+                                                                             "layout serves several")] = None,
     out_file: Annotated[Path, typer.Option("--out", help="scenario YAML to write")] = Path("scenario.yaml"),
     name: Annotated[Optional[str], typer.Option("--name", help="scenario name (default: the file's stem)")] = None,
 ) -> None:
-    """Import a road network from GraphML or a CSV pair into a scenario file."""
+    """Import a layout (GraphML, CSV pair, VDA LIF, openTCS plant model) into a scenario file."""
     import yaml
 
-    from .interchange import network_from_csv, network_from_graphml
-    from .scenario import parse_scenario
+    from .interchange import convert_layout
 
     if out_file.is_dir():
         raise _BadInput(f"{source}: --out: {out_file} is a folder; give the scenario file to write")
-    if source.suffix.lower() in (".graphml", ".xml"):
-        network = network_from_graphml(source)
-    elif sections is not None:
-        network = network_from_csv(source, sections)
+    conv = convert_layout(source, fmt.strip().lower() if fmt else None, sections=sections, layout=layout,
+                          vehicle_type=vehicle_type, name=name)
+    for line in conv.warnings:
+        _warn(line)
+    header = f"# converted by robotraffic from {source.name}: {conv.source}\n"
+    header += "".join(f"# note: {line}\n" for line in conv.warnings)
+    _write_atomic(out_file, header + yaml.safe_dump(conv.document, sort_keys=False, allow_unicode=True), source)
+    network = conv.document["network"]
+    oneway = sum(1 for e in network["edges"] if e.get("oneway"))
+    docks = sum(1 for n in network["nodes"] if n.get("kind") == "dock")
+    out.print(f"{len(network['nodes'])} nodes ({docks} docks), {len(network['edges'])} sections ({oneway} oneway) "
+              f"-> {out_file}")
+
+
+def _write_atomic(dest: Path, text: str, source: Path) -> None:
+    """Write ``text`` to a temporary file beside ``dest`` and rename it into place (nothing half written)."""
+    tmp = dest.with_name(f".{dest.name}.tmp")
+    try:
+        tmp.write_text(text, encoding="utf-8")
+        tmp.replace(dest)
+    except OSError as exc:
+        tmp.unlink(missing_ok=True)
+        raise _BadInput(f"{source}: --out: cannot write {dest}: {exc.strerror or exc}") from None
+
+
+@app.command(name="export")
+def export_cmd(
+    scenario: ScenarioArg,
+    to: Annotated[str, typer.Option("--to", help="lif | graphml")],
+    out_file: Annotated[Path, typer.Option("--out", help="file to write (LIF JSON or GraphML)")],
+    vehicle_type: Annotated[str, typer.Option("--vehicle-type", help="LIF: the vehicleTypeId to write")] = (
+        "robotraffic.robot"),
+) -> None:
+    """Write a scenario's road network as a VDA LIF layout or as GraphML."""
+    from .network import RoadNetwork
+
+    fmt = to.strip().lower()
+    if fmt not in ("lif", "graphml"):
+        raise _BadInput(f"{scenario}: --to: use lif or graphml, not {to!r}")
+    if out_file.is_dir():
+        raise _BadInput(f"{scenario}: --out: {out_file} is a folder; give the file to write")
+    sc = _load(scenario)
+    net = RoadNetwork(sc)
+    if fmt == "lif":
+        from .interchange import lif_document
+
+        doc, warnings = lif_document(sc, net, vehicle_type=vehicle_type)
+        for line in warnings:
+            _warn(line)
+        _write_atomic(out_file, json.dumps(doc, indent=2, ensure_ascii=False) + "\n", scenario)
+        layout = doc["layouts"][0]
+        out.print(f"LIF {doc['metaInformation']['lifVersion']}: {len(layout['nodes'])} nodes, {len(layout['edges'])} "
+                  f"edges, {len(layout['stations'])} stations -> {out_file}")
     else:
-        raise _BadInput(f"{source}: give a .graphml file, or nodes.csv and sections.csv")
-    doc = {"name": name or source.stem.replace(" ", "-"), "network": network}
-    parse_scenario(doc, file=str(source))  # bad networks are bad input, named by field
-    tmp = out_file.with_name(f".{out_file.name}.tmp")
-    tmp.write_text(yaml.safe_dump(doc, sort_keys=False, allow_unicode=True), encoding="utf-8")
-    tmp.replace(out_file)
-    out.print(f"{len(network['nodes'])} nodes, {len(network['edges'])} sections -> {out_file}")
+        from .interchange import export_graphml
+
+        tmp = out_file.with_name(f".{out_file.name}.tmp")
+        try:
+            export_graphml(tmp, net)
+            tmp.replace(out_file)
+        except OSError as exc:
+            tmp.unlink(missing_ok=True)
+            raise _BadInput(f"{scenario}: --out: cannot write {out_file}: {exc.strerror or exc}") from None
+        out.print(f"GraphML: {len(net.node_ids)} nodes, {len(net.sections)} sections -> {out_file}")
 
 
 def _terminate_as_interrupt() -> None:

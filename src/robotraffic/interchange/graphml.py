@@ -1,14 +1,13 @@
-"""Road networks in and out: GraphML and a simple CSV pair (nodes, sections).
+"""Road networks in and out as GraphML.
 
-Import builds a scenario document (validated like a scenario file); export writes the
-network with its loads, occupancy and position error as GraphML attributes, so results open
-in Gephi or networkx (``networkx.read_graphml``).
+Import builds the ``network:`` mapping of a scenario document (validated like a scenario
+file); export writes the network with its loads, occupancy and position error as GraphML
+attributes, so results open in Gephi or networkx (``networkx.read_graphml``).
 
-CSV pair: ``nodes.csv`` with columns ``id, x, y`` and optional ``kind, capacity``;
-``sections.csv`` with ``from, to`` and optional ``id, length, weight, weight_forward,
-weight_backward, oneway, lanes, speed_limit, width, priority, single_lane``.
-GraphML: node attributes ``x, y`` (and optional ``kind, capacity``), edge attributes as the
-section columns (export writes every one of them, so export → import keeps the network); an undirected GraphML gives two-way sections, a directed one oneway sections
+Node attributes ``x, y`` (metres; optional ``kind, capacity``), edge attributes the keys of a
+road section (``id, length, weight_forward, weight_backward, oneway, lanes, speed_limit,
+width, priority, single_lane``); export writes every one of them, so export → import keeps
+the network. An undirected GraphML gives two-way sections, a directed one oneway sections
 unless the edge has ``oneway=false``.
 """
 
@@ -20,11 +19,10 @@ from typing import Any
 
 import networkx as nx
 import numpy as np
-import pandas as pd
 
-from .errors import ScenarioError
+from ..errors import ScenarioError
 
-__all__ = ["network_from_graphml", "network_from_csv", "export_graphml"]
+__all__ = ["network_from_graphml", "export_graphml"]
 
 _SECTION_KEYS = ["id", "length", "speed_limit", "lanes", "width", "priority", "oneway", "single_lane"]
 
@@ -92,25 +90,6 @@ def network_from_graphml(path: str | Path) -> dict:
     return {"nodes": nodes, "edges": edges}
 
 
-def network_from_csv(nodes_csv: str | Path, sections_csv: str | Path) -> dict:
-    """The ``network:`` mapping of a scenario from a nodes CSV and a sections CSV."""
-    out = {}
-    for key, path, need in (("nodes", nodes_csv, ["id", "x", "y"]), ("edges", sections_csv, ["from", "to"])):
-        try:
-            df = pd.read_csv(path, dtype={"id": str, "from": str, "to": str})
-        except FileNotFoundError:
-            raise ScenarioError("no such file", file=str(path)) from None
-        except Exception as exc:  # noqa: BLE001
-            raise ScenarioError(f"not readable as CSV: {' '.join(str(exc).split())[:200]}", file=str(path)) from None
-        missing = [c for c in need if c not in df.columns]
-        if missing:
-            raise ScenarioError(f"missing column(s) {', '.join(missing)}", file=str(path))
-        out[key] = df.to_dict("records")
-    nodes = [_node(r["id"], r, str(nodes_csv), ("nodes", i)) for i, r in enumerate(out["nodes"])]
-    edges = [_edge(r["from"], r["to"], r, False) for r in out["edges"]]
-    return {"nodes": nodes, "edges": edges}
-
-
 def export_graphml(path: Path, net, loads=None, occupancy: list[tuple] | None = None,
                    position: list[tuple] | None = None) -> None:
     """Write the network with results as GraphML attributes (one edge per road section)."""
@@ -131,7 +110,7 @@ def export_graphml(path: Path, net, loads=None, occupancy: list[tuple] | None = 
             attrs["sigma_across_mean"] = float(pos[("node", nid)][3])
         g.add_node(nid, **attrs)
     if loads is not None:
-        from .loads import section_loads
+        from ..loads import section_loads
 
         fwd, bwd = section_loads(net, loads.arc_traversals)
     for s in net.sections:

@@ -1,0 +1,107 @@
+"""Layouts in and out, one module per format (DESIGN §1).
+
+- :mod:`.graphml` — GraphML import and export (every report's ``network.graphml``)
+- :mod:`.csvpair` — a nodes CSV and a sections CSV
+- :mod:`.lif` — VDA LIF (Layout Interchange Format) import and export
+- :mod:`.opentcs` — openTCS plant models (XML) import
+
+:func:`convert_layout` reads any of them into a validated scenario document; the command
+line's ``robotraffic convert`` and ``robotraffic export`` are thin wrappers. The mapping
+tables are in docs/interchange.md.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from ..errors import ScenarioError
+from ._build import Converted
+from .csvpair import network_from_csv
+from .graphml import export_graphml, network_from_graphml
+from .lif import convert_lif, lif_document
+from .opentcs import convert_opentcs
+
+__all__ = [
+    "FORMATS", "Converted", "convert_layout", "guess_format", "network_from_graphml", "network_from_csv",
+    "export_graphml", "convert_lif", "lif_document", "convert_opentcs",
+]
+
+FORMATS = ("graphml", "csv", "lif", "opentcs")
+"""Layout formats ``convert_layout`` reads."""
+
+
+def guess_format(path: str | Path) -> str | None:
+    """The format of a layout file from its name (and, for ``.xml``, its root element); ``None`` if unknown.
+
+    >>> guess_format("hall.graphml"), guess_format("nodes.csv"), guess_format("plant.lif.json")
+    ('graphml', 'csv', 'lif')
+    """
+    suffix = Path(path).suffix.lower()
+    if suffix in (".graphml", ".csv"):
+        return suffix[1:]
+    if suffix in (".json", ".lif"):
+        return "lif"
+    if suffix == ".xml":
+        try:
+            with open(path, "rb") as fh:
+                head = fh.read(4096)
+        except OSError:
+            return None
+        return "graphml" if b"<graphml" in head else "opentcs" if b"<model" in head else None
+    return None
+
+
+def convert_layout(source: str | Path, fmt: str | None = None, *, sections: str | Path | None = None,
+                   layout: str | None = None, vehicle_type: str | None = None,
+                   name: str | None = None) -> Converted:
+    """A validated scenario document from a layout file.
+
+    Parameters
+    ----------
+    source : path
+        The layout: GraphML, a nodes CSV (with ``sections``), a LIF JSON file or an openTCS model.
+    fmt : {"graphml", "csv", "lif", "opentcs"}, optional
+        Default: :func:`guess_format`.
+    sections : path, optional
+        The sections CSV of the CSV pair.
+    layout, vehicle_type : str, optional
+        LIF only: which layout and vehicle type.
+    name : str, optional
+        Scenario name; default the file's stem.
+
+    Raises
+    ------
+    ScenarioError
+        Bad input (the file, the field, what is wrong); also when the converted document is
+        not a scenario ``robotraffic check`` accepts.
+    """
+    from ..scenario import parse_scenario
+    from ._build import scenario_id
+
+    file = str(source)
+    fmt = fmt or guess_format(source) or ("csv" if sections is not None else None)
+    if fmt is None:
+        raise ScenarioError("cannot tell the format from the file name; give --from graphml, csv, lif or opentcs",
+                            ("--from",), file=file)
+    if fmt not in FORMATS:
+        raise ScenarioError(f"use graphml, csv, lif or opentcs, not {fmt!r}", ("--from",), file=file)
+    for opt, value in (("--layout", layout), ("--vehicle-type", vehicle_type)):
+        if value is not None and fmt != "lif":
+            raise ScenarioError(f"only for --from lif (this is {fmt})", (opt,), file=file)
+    if sections is not None and fmt != "csv":
+        raise ScenarioError(f"a second file (SECTIONS) is only for --from csv (this is {fmt})", file=file)
+    stem = name or scenario_id(Path(file).stem) or "layout"
+    if fmt == "lif":
+        conv = convert_lif(source, layout=layout, vehicle_type=vehicle_type, name=stem)
+    elif fmt == "opentcs":
+        conv = convert_opentcs(source, name=stem)
+    elif fmt == "graphml":
+        conv = Converted({"name": stem, "network": network_from_graphml(source)}, [], "GraphML")
+    else:
+        if sections is None:
+            raise ScenarioError("the CSV pair needs the sections CSV as a second file: convert nodes.csv "
+                                "sections.csv", file=file)
+        conv = Converted({"name": stem, "network": network_from_csv(source, sections)}, [],
+                         f"CSV pair (sections: {sections})")
+    parse_scenario(conv.document, file=file)  # what check would refuse is bad input, named by field
+    return conv

@@ -1,0 +1,37 @@
+"""Road networks from a CSV pair: ``nodes.csv`` and ``sections.csv``.
+
+``nodes.csv`` has columns ``id, x, y`` (metres) and optional ``kind, capacity``;
+``sections.csv`` has ``from, to`` and optional ``id, length, weight, weight_forward,
+weight_backward, oneway, lanes, speed_limit, width, priority, single_lane`` (the keys of a
+scenario's road section, DESIGN §2).
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from ..errors import ScenarioError
+from .graphml import _edge, _node
+
+__all__ = ["network_from_csv"]
+
+
+def network_from_csv(nodes_csv: str | Path, sections_csv: str | Path) -> dict:
+    """The ``network:`` mapping of a scenario from a nodes CSV and a sections CSV."""
+    import pandas as pd
+
+    out = {}
+    for key, path, need in (("nodes", nodes_csv, ["id", "x", "y"]), ("edges", sections_csv, ["from", "to"])):
+        try:
+            df = pd.read_csv(path, dtype={"id": str, "from": str, "to": str})
+        except FileNotFoundError:
+            raise ScenarioError("no such file", file=str(path)) from None
+        except Exception as exc:  # noqa: BLE001
+            raise ScenarioError(f"not readable as CSV: {' '.join(str(exc).split())[:200]}", file=str(path)) from None
+        missing = [c for c in need if c not in df.columns]
+        if missing:
+            raise ScenarioError(f"missing column(s) {', '.join(missing)}", file=str(path))
+        out[key] = df.to_dict("records")
+    nodes = [_node(r["id"], r, str(nodes_csv), ("nodes", i)) for i, r in enumerate(out["nodes"])]
+    edges = [_edge(r["from"], r["to"], r, False) for r in out["edges"]]
+    return {"nodes": nodes, "edges": edges}
