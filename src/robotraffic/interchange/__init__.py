@@ -31,7 +31,7 @@ FORMATS = ("graphml", "csv", "lif", "opentcs")
 
 
 def guess_format(path: str | Path) -> str | None:
-    """The format of a layout file from its name (and, for ``.xml``, its root element); ``None`` if unknown.
+    """The format of a layout file from its name; ``.xml`` is GraphML when it says so, else openTCS.
 
     >>> guess_format("hall.graphml"), guess_format("nodes.csv"), guess_format("plant.lif.json")
     ('graphml', 'csv', 'lif')
@@ -47,7 +47,7 @@ def guess_format(path: str | Path) -> str | None:
                 head = fh.read(4096)
         except OSError:
             return None
-        return "graphml" if b"<graphml" in head else "opentcs" if b"<model" in head else None
+        return "graphml" if b"<graphml" in head else "opentcs"
     return None
 
 
