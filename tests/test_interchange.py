@@ -424,7 +424,7 @@ def test_export_names_lengths_weights_demand_and_opposing_oneways(tmp_path, caps
     text = "\n".join(warnings)
     for part in ("1 section(s) lose their length", "A-B", "lose their weight", "C-B", "lose their lanes",
                  "opposing oneway pair (reads back as one two-way section): B-C/C-B", "1 waypoint(s)",
-                 "the demand (1 pairs)"):
+                 "the demand (1 pair(s))"):
         assert part in text, part
     assert [e["edgeId"] for e in doc["layouts"][0]["edges"]] == ["A-B", "B-A", "B-C", "C-B"]
     assert doc["layouts"][0]["edges"][0]["vehicleTypeEdgeProperties"][0]["vehicleTypeId"] == "x.y"

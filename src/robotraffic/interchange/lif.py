@@ -502,7 +502,7 @@ def lif_document(scenario: Scenario, net: RoadNetwork, *, vehicle_type: str = DE
     if way:
         warnings.append(f"{len(way)} waypoint(s) read back as crossings (LIF has no node kinds): {some(way)}")
     if scenario.demand:
-        warnings.append(f"the demand ({len(scenario.demand)} pairs) is not part of a layout; reading the file back "
+        warnings.append(f"the demand ({len(scenario.demand)} pair(s)) is not part of a layout; reading the file back "
                         "gives every ordered pair of docks equal shares")
     for what, items in (("obstacles", scenario.network.obstacles), ("landmarks", scenario.network.landmarks)):
         if items:
