@@ -484,3 +484,55 @@ def test_convert_layout_api_returns_the_validated_document_and_warnings():
     assert conv.document["name"] == "opentcs-small" and any("locked" in w for w in conv.warnings)
     doc = copy.deepcopy(conv.document)
     assert parse_scenario(doc).network.edges[0].speed_limit == 1.0
+
+
+def _mutations(rng, node, path=()):
+    """Every (path, replacement) of a JSON tree, one random replacement per place."""
+    junk = [None, True, -1, 0, 1e308, "x", "", [], {}, [1, "a"], {"x": "y"}, float("nan")]
+    out = [(path, junk[rng.integers(len(junk))])]
+    if isinstance(node, dict):
+        for k, v in node.items():
+            out += _mutations(rng, v, (*path, k))
+    elif isinstance(node, list):
+        for i, v in enumerate(node):
+            out += _mutations(rng, v, (*path, i))
+    return out
+
+
+def test_fuzzed_lif_and_opentcs_files_are_bad_input_or_valid_never_a_crash(tmp_path, capsys):
+    """Every place of lif-small.json replaced by junk, and every attribute of opentcs-small.xml:
+    the exit code is 0 (a scenario check accepts) or 2 (one line), never 1 (seed 5)."""
+    import numpy as np
+
+    rng = np.random.default_rng(5)
+    base = json.loads(LIF.read_text())
+    codes = {0: 0, 2: 0}
+    for path, junk in _mutations(rng, base)[1:]:
+        d = copy.deepcopy(base)
+        node = d
+        for part in path[:-1]:
+            node = node[part]
+        node[path[-1]] = junk
+        f = tmp_path / "f.json"
+        f.write_text(json.dumps(d))
+        code, so, se = run_cli(capsys, "convert", f, "--vehicle-type", "acme.tugger", "--out", tmp_path / "f.yaml")
+        assert code in (0, 2), (path, junk, se)
+        assert code == 0 or ONE_LINE.match(se), (path, junk, se)
+        codes[code] += 1
+    import re
+
+    text = TCS.read_text()
+    attrs = list(re.finditer(r'(\w+)="([^"]*)"', text))
+    for m in attrs:
+        junk = ["", "x", "-5", "1e400", "NaN", "true"][rng.integers(6)]
+        f = tmp_path / "f.xml"
+        f.write_text(text[:m.start(2)] + junk + text[m.end(2):])
+        code, so, se = run_cli(capsys, "convert", f, "--out", tmp_path / "f.yaml")
+        assert code in (0, 2), (m.group(0), junk, se)
+        assert code == 0 or ONE_LINE.match(se), (m.group(0), junk, se)
+        codes[code] += 1
+    assert codes[0] > 20 and codes[2] > 20, codes
+    f = tmp_path / "deep.json"
+    f.write_text("[" * 100000 + "]" * 100000)
+    code, _, se = run_cli(capsys, "convert", f, "--out", tmp_path / "f.yaml")
+    assert code == 2 and ONE_LINE.match(se), se

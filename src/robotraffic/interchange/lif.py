@@ -83,6 +83,8 @@ def _read(path: str | Path) -> dict:
         doc = json.loads(raw.decode("utf-8-sig"))
     except UnicodeDecodeError:
         raise ScenarioError("not a LIF file: not UTF-8 text", file=file) from None
+    except RecursionError:
+        raise ScenarioError("not a LIF file: JSON nested too deeply", file=file) from None
     except json.JSONDecodeError as exc:
         hint = " (it looks like XML: an openTCS model is --from opentcs)" if raw.lstrip()[:1] == b"<" else ""
         raise ScenarioError(f"not valid JSON: line {exc.lineno} column {exc.colno}: {exc.msg}{hint}",
