@@ -26,6 +26,7 @@ import datetime as _dt
 import json
 import math
 import os
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
@@ -202,6 +203,199 @@ class _Ignored:
         return out
 
 
+@dataclass
+class _Reading:
+    """What the readers of one layout share: where it is, the chosen vehicle type, what was read so far."""
+
+    file: str
+    where: tuple
+    lid: str
+    vt: str | None
+    elsewhere: set[str]
+    warnings: list[str] = field(default_factory=list)
+    ignored: _Ignored = field(default_factory=_Ignored)
+    node_index: dict[str, int] = field(default_factory=dict)  # every nodeId of the layout -> its index
+    kept: dict[str, str] = field(default_factory=dict)  # nodeId the vehicle type may use -> scenario id
+
+    def prop_for(self, props: list, where: tuple) -> tuple[tuple, dict] | None:
+        """(field path, property) of the chosen vehicle type; ``{}`` when the file names no types at all."""
+        if self.vt is None:
+            return where, {}
+        return next(((w, p) for w, p, t in props if self.vt in t), None)
+
+    def known(self, ref: Any) -> bool:
+        return isinstance(ref, str) and (ref in self.node_index or ref in self.elsewhere)
+
+
+def _choose_layout(found: list[tuple[tuple, dict]], layout: str | None, file: str) -> tuple[tuple, dict]:
+    ids = [lay["layoutId"] for _, lay in found]
+    if layout is None:
+        if len(found) > 1:
+            raise ScenarioError(f"{len(found)} layouts ({some(ids, 10)}); choose one with --layout",
+                                found[0][0][:-1], file=file)
+        return found[0]
+    match = [(w, lay) for w, lay in found if lay["layoutId"] == layout]
+    if not match:
+        raise ScenarioError(f"no layout {layout!r}; the file has {some(ids, 10)}", ("--layout",), file=file)
+    return match[0]
+
+
+def _objects(items: list, kind: str, where: tuple, file: str) -> None:
+    for i, obj in enumerate(items):
+        if not isinstance(obj, dict):
+            raise ScenarioError(f"must be a{'n' if kind[0] in 'aeiou' else ''} {kind} object",
+                                (*where, f"{kind}s", i), file=file)
+
+
+def _vehicle_type(node_props: list, edge_props: list, vehicle_type: str | None, r: _Reading) -> str | None:
+    """The vehicle type to convert for: the option, or the only one the layout names (``None``: it names none)."""
+    types: dict[str, None] = {}
+    for _, props in (*node_props, *edge_props):
+        for _, _, t in props:
+            types.update(dict.fromkeys(t))
+    type_ids = list(types)
+    if vehicle_type is not None:
+        if vehicle_type not in types:
+            raise ScenarioError(f"no vehicle type {vehicle_type!r} in layout {r.lid!r}; it has "
+                                f"{some(type_ids, 10) or 'none'}", ("--vehicle-type",), file=r.file)
+        return vehicle_type
+    if len(type_ids) > 1:
+        raise ScenarioError(f"layout {r.lid!r} serves {len(type_ids)} vehicle types ({some(type_ids, 10)}); choose "
+                            "one with --vehicle-type", (*r.where, "nodes", 0, node_props[0][0] or _NODE_PROPS[0]),
+                            file=r.file)
+    if not type_ids:
+        r.warnings.append("no vehicle type properties on any node or edge; every node and edge is used")
+    return type_ids[0] if type_ids else None
+
+
+def _nodes(raw: list, props: list, r: _Reading) -> list[dict]:
+    """Scenario nodes of the nodes the vehicle type may use; fills ``r.node_index`` and ``r.kept``."""
+    nodes: list[dict] = []
+    taken: set[str] = set()
+    excluded: list[str] = []
+    for i, n in enumerate(raw):
+        nw = (*r.where, "nodes", i)
+        nid = _string(n, "nodeId", nw, r.file, "a node")
+        if nid in r.node_index:
+            raise ScenarioError(f"duplicate nodeId {nid!r} (also nodes.{r.node_index[nid]})", (*nw, "nodeId"),
+                                file=r.file)
+        r.node_index[nid] = i
+        pos = n.get("nodePosition")
+        if not isinstance(pos, dict):
+            raise ScenarioError("missing (a node needs nodePosition {x, y} in metres)" if pos is None
+                                else "must be an object {x, y}", (*nw, "nodePosition"), file=r.file)
+        x = number(pos.get("x"), (*nw, "nodePosition", "x"), r.file, "metres")
+        y = number(pos.get("y"), (*nw, "nodePosition", "y"), r.file, "metres")
+        r.ignored.note("node", n)
+        found = r.prop_for(props[i][1], nw)
+        if found is None:
+            excluded.append(nid)
+            continue
+        r.ignored.note("node property", found[1])
+        sid = scenario_id(nid)
+        if sid in taken:
+            raise ScenarioError(f"node id {nid!r} becomes {sid!r} without whitespace, which another node has",
+                                (*nw, "nodeId"), file=r.file)
+        taken.add(sid)
+        r.kept[nid] = sid
+        nodes.append({"id": sid, "x": x, "y": y})
+    if excluded:
+        r.warnings.append(f"left out {len(excluded)} node(s) vehicle type {r.vt!r} may not use: {some(excluded)}")
+    if not nodes:
+        raise ScenarioError(f"vehicle type {r.vt!r} may use no node of layout {r.lid!r}", (*r.where, "nodes"),
+                            file=r.file)
+    renamed = [f"{a!r} -> {b!r}" for a, b in r.kept.items() if a != b]
+    if renamed:
+        r.warnings.append(f"{len(renamed)} node id(s) contain whitespace, replaced: {some(renamed, 3)}")
+    return nodes
+
+
+def _edges(raw: list, props: list, r: _Reading) -> list[Arc]:
+    """One arc per edge the vehicle type may use, with its maximum speed (and line-guided length)."""
+    arcs: list[Arc] = []
+    edge_index: dict[str, int] = {}
+    taken: set[str] = set()
+    other_layout: list[str] = []
+    not_for_type: list[str] = []
+    for i, e in enumerate(raw):
+        ew = (*r.where, "edges", i)
+        eid = _string(e, "edgeId", ew, r.file, "an edge")
+        if eid in edge_index:
+            raise ScenarioError(f"duplicate edgeId {eid!r} (also edges.{edge_index[eid]})", (*ew, "edgeId"),
+                                file=r.file)
+        edge_index[eid] = i
+        ends = []
+        for key in ("startNodeId", "endNodeId"):
+            ref = _string(e, key, ew, r.file, "an edge")
+            if not r.known(ref):
+                raise ScenarioError(f"edge {eid!r} {'starts' if key == 'startNodeId' else 'ends'} at node {ref!r}, "
+                                    "which no layout of the file has", (*ew, key), file=r.file)
+            ends.append(ref)
+        r.ignored.note("edge", e)
+        if any(ref not in r.node_index for ref in ends):
+            other_layout.append(eid)
+            continue
+        found = r.prop_for(props[i][1], ew)
+        if found is None or any(ref not in r.kept for ref in ends):
+            not_for_type.append(eid)
+            continue
+        pw, prop = found
+        r.ignored.note("edge property", prop)
+        speed = None
+        for key in ("maxSpeed", "maximumSpeed"):
+            if prop.get(key) is not None:
+                speed = number(prop[key], (*pw, key), r.file, "m/s", positive=True)
+        length = None
+        plg = prop.get("physicalLineGuidedProperty")
+        if isinstance(plg, dict) and plg.get("length") is not None:
+            length = number(plg["length"], (*pw, "physicalLineGuidedProperty", "length"), r.file, "metres",
+                            positive=True)
+        sid = scenario_id(eid)
+        if sid in taken:
+            raise ScenarioError(f"edge id {eid!r} becomes {sid!r} without whitespace, which another edge has",
+                                (*ew, "edgeId"), file=r.file)
+        taken.add(sid)
+        arcs.append(Arc(sid, r.kept[ends[0]], r.kept[ends[1]], length, speed, f"edge {eid!r}"))
+    if other_layout:
+        r.warnings.append(f"left out {len(other_layout)} edge(s) to or from another layout (layout transitions are "
+                          f"not modelled): {some(other_layout)}")
+    if not_for_type:
+        r.warnings.append(f"left out {len(not_for_type)} edge(s) vehicle type {r.vt!r} may not use: "
+                          f"{some(not_for_type)}")
+    return arcs
+
+
+def _docks(raw: list, r: _Reading) -> list[str]:
+    """The scenario ids of the stations' interaction nodes (in station order)."""
+    docks: list[str] = []
+    station_index: dict[str, int] = {}
+    off: list[str] = []
+    for i, st in enumerate(raw):
+        sw = (*r.where, "stations", i)
+        stid = _string(st, "stationId", sw, r.file, "a station")
+        if stid in station_index:
+            raise ScenarioError(f"duplicate stationId {stid!r} (also stations.{station_index[stid]})",
+                                (*sw, "stationId"), file=r.file)
+        station_index[stid] = i
+        r.ignored.note("station", st)
+        refs = _list(st, "interactionNodeIds", sw, r.file)
+        if not refs:
+            raise ScenarioError(f"station {stid!r} has no interaction node (the list must not be empty)",
+                                (*sw, "interactionNodeIds"), file=r.file)
+        for j, ref in enumerate(refs):
+            if not r.known(ref):
+                raise ScenarioError(f"station {stid!r} interacts at node {ref!r}, which no layout of the file has",
+                                    (*sw, "interactionNodeIds", j), file=r.file)
+            if ref in r.kept:
+                docks.append(r.kept[ref])
+            else:
+                off.append(f"{stid}@{ref}")
+    if off:
+        r.warnings.append(f"left out {len(off)} station interaction node(s) in another layout or not for vehicle "
+                          f"type {r.vt!r}: {some(off)}")
+    return docks
+
+
 def convert_lif(path: str | Path, *, layout: str | None = None, vehicle_type: str | None = None,
                 name: str | None = None) -> Converted:
     """A scenario document from one layout of a LIF file, for one vehicle type.
@@ -231,191 +425,36 @@ def convert_lif(path: str | Path, *, layout: str | None = None, vehicle_type: st
     file = str(path)
     doc = _read(path)
     found = _layouts(doc, file)
-    ids = [lay["layoutId"] for _, lay in found]
-    if layout is None:
-        if len(found) > 1:
-            raise ScenarioError(f"{len(found)} layouts ({some(ids, 10)}); choose one with --layout",
-                                found[0][0][:-1], file=file)
-        where, lay = found[0]
-    else:
-        match = [(w, lay) for w, lay in found if lay["layoutId"] == layout]
-        if not match:
-            raise ScenarioError(f"no layout {layout!r}; the file has {some(ids, 10)}", ("--layout",), file=file)
-        where, lay = match[0]
-    lid = lay["layoutId"]
-    warnings: list[str] = []
-    ignored = _Ignored()
-    ignored.note("layout", lay)
+    where, lay = _choose_layout(found, layout, file)
+    elsewhere = {n["nodeId"] for _, other in found if other is not lay and isinstance(other.get("nodes"), list)
+                 for n in other["nodes"] if isinstance(n, dict) and isinstance(n.get("nodeId"), str)}
+    r = _Reading(file, where, lay["layoutId"], None, elsewhere)
+    r.ignored.note("layout", lay)
     if len(found) > 1:
-        warnings.append(f"layout {lid!r} of {len(found)} ({some(ids)}); the others are left out")
-    elsewhere: set[str] = set()
-    for w, other in found:
-        if other is not lay:
-            for n in other.get("nodes", []) if isinstance(other.get("nodes"), list) else []:
-                if isinstance(n, dict) and isinstance(n.get("nodeId"), str):
-                    elsewhere.add(n["nodeId"])
-
+        r.warnings.append(f"layout {r.lid!r} of {len(found)} ({some([x['layoutId'] for _, x in found])}); the "
+                          "others are left out")
     raw_nodes = _list(lay, "nodes", where, file)
     raw_edges = _list(lay, "edges", where, file)
     raw_stations = _list(lay, "stations", where, file, required=False)
     if not raw_nodes:
-        raise ScenarioError(f"layout {lid!r} has no nodes", (*where, "nodes"), file=file)
-
-    # vehicle types: every id named on a node or an edge, in order of appearance
-    node_props, edge_props, types = [], [], {}
-    for i, n in enumerate(raw_nodes):
-        if not isinstance(n, dict):
-            raise ScenarioError("must be a node object", (*where, "nodes", i), file=file)
-        node_props.append(_props(n, _NODE_PROPS, (*where, "nodes", i), file))
-        for _, _, t in node_props[-1][1]:
-            types.update(dict.fromkeys(t))
-    for i, e in enumerate(raw_edges):
-        if not isinstance(e, dict):
-            raise ScenarioError("must be an edge object", (*where, "edges", i), file=file)
-        edge_props.append(_props(e, _EDGE_PROPS, (*where, "edges", i), file))
-        for _, _, t in edge_props[-1][1]:
-            types.update(dict.fromkeys(t))
-    type_ids = list(types)
-    if vehicle_type is not None and vehicle_type not in types:
-        raise ScenarioError(f"no vehicle type {vehicle_type!r} in layout {lid!r}; it has "
-                            f"{some(type_ids, 10) or 'none'}", ("--vehicle-type",), file=file)
-    if vehicle_type is None and len(type_ids) > 1:
-        raise ScenarioError(f"layout {lid!r} serves {len(type_ids)} vehicle types ({some(type_ids, 10)}); choose "
-                            "one with --vehicle-type", (*where, "nodes", 0, node_props[0][0] or _NODE_PROPS[0]),
-                            file=file)
-    vt = vehicle_type if vehicle_type is not None else (type_ids[0] if type_ids else None)
-    if vt is None:
-        warnings.append("no vehicle type properties on any node or edge; every node and edge is used")
-
-    def prop_for(props: list, where: tuple) -> tuple[tuple, dict] | None:
-        """(field path, property) of the chosen vehicle type (``{}`` when the file names no types at all)."""
-        if vt is None:
-            return where, {}
-        return next(((w, p) for w, p, t in props if vt in t), None)
-
-    nodes: list[dict] = []
-    node_ids: dict[str, int] = {}
-    sanitized: dict[str, str] = {}
-    excluded_nodes: list[str] = []
-    for i, n in enumerate(raw_nodes):
-        nw = (*where, "nodes", i)
-        nid = _string(n, "nodeId", nw, file, "a node")
-        if nid in node_ids:
-            raise ScenarioError(f"duplicate nodeId {nid!r} (also nodes.{node_ids[nid]})", (*nw, "nodeId"), file=file)
-        node_ids[nid] = i
-        pos = n.get("nodePosition")
-        if not isinstance(pos, dict):
-            raise ScenarioError("missing (a node needs nodePosition {x, y} in metres)" if pos is None
-                                else "must be an object {x, y}", (*nw, "nodePosition"), file=file)
-        x = number(pos.get("x"), (*nw, "nodePosition", "x"), file, "metres")
-        y = number(pos.get("y"), (*nw, "nodePosition", "y"), file, "metres")
-        ignored.note("node", n)
-        found_prop = prop_for(node_props[i][1], nw)
-        if found_prop is None:
-            excluded_nodes.append(nid)
-            continue
-        ignored.note("node property", found_prop[1])
-        sid = scenario_id(nid)
-        if sid in sanitized.values():
-            raise ScenarioError(f"node id {nid!r} becomes {sid!r} without whitespace, which another node has",
-                                (*nw, "nodeId"), file=file)
-        sanitized[nid] = sid
-        nodes.append({"id": sid, "x": x, "y": y})
-    if excluded_nodes:
-        warnings.append(f"left out {len(excluded_nodes)} node(s) vehicle type {vt!r} may not use: "
-                        f"{some(excluded_nodes)}")
-    if not nodes:
-        raise ScenarioError(f"vehicle type {vt!r} may use no node of layout {lid!r}", (*where, "nodes"), file=file)
-    renamed = [f"{a!r} -> {b!r}" for a, b in sanitized.items() if a != b]
-    if renamed:
-        warnings.append(f"{len(renamed)} node id(s) contain whitespace, replaced: {some(renamed, 3)}")
-
-    arcs: list[Arc] = []
-    edge_ids: dict[str, int] = {}
-    section_ids: set[str] = set()
-    other_layout: list[str] = []
-    not_for_type: list[str] = []
-    for i, e in enumerate(raw_edges):
-        ew = (*where, "edges", i)
-        eid = _string(e, "edgeId", ew, file, "an edge")
-        if eid in edge_ids:
-            raise ScenarioError(f"duplicate edgeId {eid!r} (also edges.{edge_ids[eid]})", (*ew, "edgeId"), file=file)
-        edge_ids[eid] = i
-        ends = []
-        for key in ("startNodeId", "endNodeId"):
-            ref = _string(e, key, ew, file, "an edge")
-            if ref not in node_ids and ref not in elsewhere:
-                raise ScenarioError(f"edge {eid!r} {'starts' if key == 'startNodeId' else 'ends'} at node {ref!r}, "
-                                    "which no layout of the file has", (*ew, key), file=file)
-            ends.append(ref)
-        ignored.note("edge", e)
-        if any(r not in node_ids for r in ends):
-            other_layout.append(eid)
-            continue
-        found_prop = prop_for(edge_props[i][1], ew)
-        if found_prop is None or any(r not in sanitized for r in ends):
-            not_for_type.append(eid)
-            continue
-        pw, prop = found_prop
-        ignored.note("edge property", prop)
-        speed = None
-        for key in ("maxSpeed", "maximumSpeed"):
-            if prop.get(key) is not None:
-                speed = number(prop[key], (*pw, key), file, "m/s", positive=True)
-        length = None
-        plg = prop.get("physicalLineGuidedProperty")
-        if isinstance(plg, dict) and plg.get("length") is not None:
-            length = number(plg["length"], (*pw, "physicalLineGuidedProperty", "length"), file, "metres",
-                            positive=True)
-        sid = scenario_id(eid)
-        if sid in section_ids:
-            raise ScenarioError(f"edge id {eid!r} becomes {sid!r} without whitespace, which another edge has",
-                                (*ew, "edgeId"), file=file)
-        section_ids.add(sid)
-        arcs.append(Arc(sid, sanitized[ends[0]], sanitized[ends[1]], length, speed, f"edge {eid!r}"))
-    if other_layout:
-        warnings.append(f"left out {len(other_layout)} edge(s) to or from another layout (layout transitions are "
-                        f"not modelled): {some(other_layout)}")
-    if not_for_type:
-        warnings.append(f"left out {len(not_for_type)} edge(s) vehicle type {vt!r} may not use: {some(not_for_type)}")
-
-    docks: list[str] = []
-    station_ids: dict[str, int] = {}
-    off: list[str] = []
-    for i, st in enumerate(raw_stations):
-        sw = (*where, "stations", i)
-        if not isinstance(st, dict):
-            raise ScenarioError("must be a station object", sw, file=file)
-        stid = _string(st, "stationId", sw, file, "a station")
-        if stid in station_ids:
-            raise ScenarioError(f"duplicate stationId {stid!r} (also stations.{station_ids[stid]})",
-                                (*sw, "stationId"), file=file)
-        station_ids[stid] = i
-        ignored.note("station", st)
-        refs = _list(st, "interactionNodeIds", sw, file)
-        if not refs:
-            raise ScenarioError(f"station {stid!r} has no interaction node (the list must not be empty)",
-                                (*sw, "interactionNodeIds"), file=file)
-        for j, ref in enumerate(refs):
-            if not isinstance(ref, str) or (ref not in node_ids and ref not in elsewhere):
-                raise ScenarioError(f"station {stid!r} interacts at node {ref!r}, which no layout of the file has",
-                                    (*sw, "interactionNodeIds", j), file=file)
-            if ref in sanitized:
-                docks.append(sanitized[ref])
-            else:
-                off.append(f"{stid}@{ref}")
-    if off:
-        warnings.append(f"left out {len(off)} station interaction node(s) in another layout or not for vehicle type "
-                        f"{vt!r}: {some(off)}")
-    warnings += ignored.lines()
-    scenario_name = name or scenario_id(Path(file).stem) or "layout"
-    document = assemble(scenario_name, nodes, arcs, docks, file=file, where=where,
-                        docks_where=(*where, "stations"), docks_what=f"the interaction nodes of layout {lid!r}'s "
-                        f"stations{'' if vt is None else f' that vehicle type {vt!r} may use'}",
-                        warnings=warnings)
-    version = doc.get("metaInformation", {}).get("lifVersion") if isinstance(doc.get("metaInformation"), dict) else None
-    src = f"VDA LIF {version or '(no lifVersion)'}, layout {lid!r}" + (f", vehicle type {vt!r}" if vt else "")
-    return Converted(document, warnings, src)
+        raise ScenarioError(f"layout {r.lid!r} has no nodes", (*where, "nodes"), file=file)
+    for items, kind in ((raw_nodes, "node"), (raw_edges, "edge"), (raw_stations, "station")):
+        _objects(items, kind, where, file)
+    node_props = [_props(n, _NODE_PROPS, (*where, "nodes", i), file) for i, n in enumerate(raw_nodes)]
+    edge_props = [_props(e, _EDGE_PROPS, (*where, "edges", i), file) for i, e in enumerate(raw_edges)]
+    r.vt = _vehicle_type(node_props, edge_props, vehicle_type, r)
+    nodes = _nodes(raw_nodes, node_props, r)
+    arcs = _edges(raw_edges, edge_props, r)
+    docks = _docks(raw_stations, r)
+    r.warnings += r.ignored.lines()
+    document = assemble(name or scenario_id(Path(file).stem) or "layout", nodes, arcs, docks, file=file,
+                        where=where, docks_where=(*where, "stations"),
+                        docks_what=f"the interaction nodes of layout {r.lid!r}'s stations"
+                        + ("" if r.vt is None else f" that vehicle type {r.vt!r} may use"), warnings=r.warnings)
+    meta = doc.get("metaInformation")
+    version = meta.get("lifVersion") if isinstance(meta, dict) else None
+    src = f"VDA LIF {version or '(no lifVersion)'}, layout {r.lid!r}" + (f", vehicle type {r.vt!r}" if r.vt else "")
+    return Converted(document, r.warnings, src)
 
 
 def _timestamp() -> str:
