@@ -55,7 +55,7 @@ def _root(path: str | Path) -> ET.Element:
         line, col = exc.position
         msg = re.sub(r":\s*line \d+, column \d+$", "", str(exc))
         raise ScenarioError(f"not well-formed XML: line {line} column {col + 1}: {msg}", file=file) from None
-    tag = root.tag.rsplit("}", 1)[-1]
+    tag = _tag(root)
     if tag != "model":
         hint = " (a GraphML file is --from graphml)" if tag == "graphml" else ""
         raise ScenarioError(f"not an openTCS plant model: the root element is <{tag}>, not <model>{hint}", file=file)
@@ -76,6 +76,152 @@ def _bool(el: ET.Element, name: str, where: tuple, file: str) -> bool:
     if v not in ("true", "false", "1", "0"):
         raise ScenarioError(f"must be true or false, not {el.get(name)!r}", (*where, name), file=file)
     return v in ("true", "1")
+
+
+class _ReadPast:
+    """Counts of attributes and child elements read past, for one warning line."""
+
+    def __init__(self) -> None:
+        self.counts: dict[str, int] = {}
+
+    def add(self, label: str) -> None:
+        self.counts[label] = self.counts.get(label, 0) + 1
+
+    def note(self, kind: str, el: ET.Element) -> None:
+        for a, v in el.attrib.items():
+            if a in ("positionZ", "zPosition") and v.strip() in ("0", ""):
+                continue  # the plane: nothing read past
+            if a == "vehicleOrientationAngle" and v.strip().lower() == "nan":
+                continue  # "any orientation": nothing read past
+            if a not in _USED[kind]:
+                self.add(f"{kind} {a}")
+        for c in el:
+            if _tag(c) not in _USED[kind]:
+                self.add(f"{kind} {_tag(c)}")
+
+
+def _tag(el: ET.Element) -> str:
+    return el.tag.rsplit("}", 1)[-1]
+
+
+def _points(root: ET.Element, file: str, past: _ReadPast) -> tuple[list[dict], dict[str, str], list[str]]:
+    """(nodes in metres, point name -> node id, park positions)."""
+    nodes: list[dict] = []
+    points: dict[str, str] = {}
+    index: dict[str, int] = {}
+    taken: set[str] = set()
+    park: list[str] = []
+    for i, p in enumerate(root.findall("point")):
+        w = ("point", i)
+        pname = p.get("name")
+        if not pname:
+            raise ScenarioError("missing (a point needs a name)", (*w, "name"), file=file)
+        if pname in index:
+            raise ScenarioError(f"duplicate point name {pname!r} (also point.{index[pname]})", (*w, "name"), file=file)
+        index[pname] = i
+        coords = []
+        for names in (("positionX", "xPosition"), ("positionY", "yPosition")):
+            key, v = _attr(p, names, w, file, f"point {pname!r} needs its position in mm")
+            coords.append(number(v, (*w, key), file, f"millimetres, point {pname!r}") / 1000.0)
+        kind = p.get("type", "HALT_POSITION")
+        if kind not in ("HALT_POSITION", "PARK_POSITION", "REPORT_POSITION"):
+            raise ScenarioError(f"must be HALT_POSITION or PARK_POSITION, not {kind!r} (point {pname!r})",
+                                (*w, "type"), file=file)
+        past.note("point", p)
+        nid = scenario_id(pname)
+        if nid in taken:
+            raise ScenarioError(f"point name {pname!r} becomes {nid!r} without whitespace, which another point has",
+                                (*w, "name"), file=file)
+        taken.add(nid)
+        points[pname] = nid
+        nodes.append({"id": nid, "x": coords[0], "y": coords[1]})
+        if kind == "PARK_POSITION":
+            park.append(nid)
+    if not nodes:
+        raise ScenarioError("the model has no points", ("point",), file=file)
+    return nodes, points, park
+
+
+def _paths(root: ET.Element, points: dict[str, str], file: str, past: _ReadPast, warnings: list[str]) -> list[Arc]:
+    """One arc per drivable direction of every unlocked path."""
+    arcs: list[Arc] = []
+    locked: list[str] = []
+    dead: list[str] = []
+    index: dict[str, int] = {}
+    taken: set[str] = set()
+    for i, el in enumerate(root.findall("path")):
+        w = ("path", i)
+        pname = el.get("name")
+        if not pname:
+            raise ScenarioError("missing (a path needs a name)", (*w, "name"), file=file)
+        if pname in index:
+            raise ScenarioError(f"duplicate path name {pname!r} (also path.{index[pname]})", (*w, "name"), file=file)
+        index[pname] = i
+        ends = []
+        for key in ("sourcePoint", "destinationPoint"):
+            _, ref = _attr(el, (key,), w, file, f"path {pname!r} needs its {key}")
+            if ref not in points:
+                raise ScenarioError(f"path {pname!r} {'starts' if key == 'sourcePoint' else 'ends'} at point {ref!r}, "
+                                    "which the model does not have", (*w, key), file=file)
+            ends.append(points[ref])
+        speeds = []
+        for key in ("maxVelocity", "maxReverseVelocity"):
+            _, v = _attr(el, (key,), w, file, f"path {pname!r} needs its {key} in mm/s")
+            speeds.append(number(v, (*w, key), file, f"mm/s, path {pname!r}") / 1000.0)
+        length = None
+        if el.get("length") is not None:
+            mm = number(el.get("length"), (*w, "length"), file, f"millimetres, path {pname!r}")
+            length = mm / 1000.0 if mm > 0 else None
+        if _bool(el, "locked", w, file):
+            locked.append(pname)
+            continue
+        past.note("path", el)
+        if speeds[0] <= 0 and speeds[1] <= 0:
+            dead.append(pname)
+            continue
+        sid = scenario_id(pname)
+        if sid in taken:
+            raise ScenarioError(f"path name {pname!r} becomes {sid!r} without whitespace, which another path has",
+                                (*w, "name"), file=file)
+        taken.add(sid)
+        if speeds[0] > 0:
+            arcs.append(Arc(sid, ends[0], ends[1], length, speeds[0], f"path {pname!r}"))
+        if speeds[1] > 0:  # reverse: from the destination back to the source
+            arcs.append(Arc(sid, ends[1], ends[0], length, speeds[1], f"path {pname!r} (reverse)"))
+    if locked:
+        warnings.append(f"left out {len(locked)} locked path(s): {some(locked)}")
+    if dead:
+        warnings.append(f"left out {len(dead)} path(s) with maxVelocity and maxReverseVelocity 0 (drivable in "
+                        f"neither direction): {some(dead)}")
+    return arcs
+
+
+def _docks(root: ET.Element, points: dict[str, str], file: str, past: _ReadPast, warnings: list[str]) -> list[str]:
+    """The node ids of the points linked to unlocked locations."""
+    docks: list[str] = []
+    closed: list[str] = []
+    unlinked: list[str] = []
+    for i, loc in enumerate(root.findall("location")):
+        w = ("location", i)
+        lname = loc.get("name") or f"location.{i}"
+        links = loc.findall("link")
+        for j, link in enumerate(links):
+            _, ref = _attr(link, ("point",), (*w, "link", j), file, f"a link of location {lname!r} needs its point")
+            if ref not in points:
+                raise ScenarioError(f"location {lname!r} links to point {ref!r}, which the model does not have",
+                                    (*w, "link", j, "point"), file=file)
+        if _bool(loc, "locked", w, file):
+            closed.append(lname)
+            continue
+        past.note("location", loc)
+        if not links:
+            unlinked.append(lname)
+        docks += [points[link.get("point")] for link in links]
+    if closed:
+        warnings.append(f"left out {len(closed)} locked location(s): {some(closed)}")
+    if unlinked:
+        warnings.append(f"{len(unlinked)} location(s) link to no point and give no dock: {some(unlinked)}")
+    return docks
 
 
 def convert_opentcs(path: str | Path, *, name: str | None = None) -> Converted:
@@ -104,140 +250,22 @@ def convert_opentcs(path: str | Path, *, name: str | None = None) -> Converted:
     version = root.get("version", "")
     if version and not re.fullmatch(r"(0\.0\.\d|[5-7]\.\d+\.\d+)", version):
         warnings.append(f"model version {version} is not one this reader follows (0.0.x, 6.0.0, 7.0.0); read as 7.0.0")
-    read_past: dict[str, int] = {}
+    past = _ReadPast()
     for child in root:
-        tag = child.tag.rsplit("}", 1)[-1]
-        if tag not in _MODEL_CHILDREN:
-            read_past[f"{tag} elements"] = read_past.get(f"{tag} elements", 0) + 1
-
-    def note(kind: str, el: ET.Element) -> None:
-        for a, v in el.attrib.items():
-            if a in ("positionZ", "zPosition") and v.strip() in ("0", ""):
-                continue  # the plane: nothing read past
-            if a == "vehicleOrientationAngle" and v.strip().lower() == "nan":
-                continue  # "any orientation": nothing read past
-            if a not in _USED[kind]:
-                read_past[f"{kind} {a}"] = read_past.get(f"{kind} {a}", 0) + 1
-        for c in el:
-            t = c.tag.rsplit("}", 1)[-1]
-            if t not in _USED[kind]:
-                read_past[f"{kind} {t}"] = read_past.get(f"{kind} {t}", 0) + 1
-
-    nodes: list[dict] = []
-    points: dict[str, str] = {}  # openTCS name -> node id
-    index: dict[str, int] = {}
-    park: list[str] = []
-    for i, p in enumerate(root.findall("point")):
-        w = ("point", i)
-        pname = p.get("name")
-        if not pname:
-            raise ScenarioError("missing (a point needs a name)", (*w, "name"), file=file)
-        if pname in index:
-            raise ScenarioError(f"duplicate point name {pname!r} (also point.{index[pname]})", (*w, "name"), file=file)
-        index[pname] = i
-        coords = []
-        for names in (("positionX", "xPosition"), ("positionY", "yPosition")):
-            key, v = _attr(p, names, w, file, f"point {pname!r} needs its position in mm")
-            coords.append(number(v, (*w, key), file, f"millimetres, point {pname!r}") / 1000.0)
-        kind = p.get("type", "HALT_POSITION")
-        if kind not in ("HALT_POSITION", "PARK_POSITION", "REPORT_POSITION"):
-            raise ScenarioError(f"must be HALT_POSITION or PARK_POSITION, not {kind!r} (point {pname!r})",
-                                (*w, "type"), file=file)
-        note("point", p)
-        nid = scenario_id(pname)
-        if nid in points.values():
-            raise ScenarioError(f"point name {pname!r} becomes {nid!r} without whitespace, which another point has",
-                                (*w, "name"), file=file)
-        points[pname] = nid
-        nodes.append({"id": nid, "x": coords[0], "y": coords[1]})
-        if kind == "PARK_POSITION":
-            park.append(nid)
-    if not nodes:
-        raise ScenarioError("the model has no points", ("point",), file=file)
-
-    arcs: list[Arc] = []
-    locked: list[str] = []
-    dead: list[str] = []
-    path_ids: dict[str, int] = {}
-    used_ids: set[str] = set()
-    for i, el in enumerate(root.findall("path")):
-        w = ("path", i)
-        pname = el.get("name")
-        if not pname:
-            raise ScenarioError("missing (a path needs a name)", (*w, "name"), file=file)
-        if pname in path_ids:
-            raise ScenarioError(f"duplicate path name {pname!r} (also path.{path_ids[pname]})", (*w, "name"), file=file)
-        path_ids[pname] = i
-        ends = []
-        for key in ("sourcePoint", "destinationPoint"):
-            _, ref = _attr(el, (key,), w, file, f"path {pname!r} needs its {key}")
-            if ref not in points:
-                raise ScenarioError(f"path {pname!r} {'starts' if key == 'sourcePoint' else 'ends'} at point {ref!r}, "
-                                    "which the model does not have", (*w, key), file=file)
-            ends.append(points[ref])
-        speeds = []
-        for key in ("maxVelocity", "maxReverseVelocity"):
-            _, v = _attr(el, (key,), w, file, f"path {pname!r} needs its {key} in mm/s")
-            speeds.append(number(v, (*w, key), file, f"mm/s, path {pname!r}") / 1000.0)
-        length = None
-        if el.get("length") is not None:
-            mm = number(el.get("length"), (*w, "length"), file, f"millimetres, path {pname!r}")
-            length = mm / 1000.0 if mm > 0 else None
-        if _bool(el, "locked", w, file):
-            locked.append(pname)
-            continue
-        note("path", el)
-        if speeds[0] <= 0 and speeds[1] <= 0:
-            dead.append(pname)
-            continue
-        sid = scenario_id(pname)
-        if sid in used_ids:
-            raise ScenarioError(f"path name {pname!r} becomes {sid!r} without whitespace, which another path has",
-                                (*w, "name"), file=file)
-        used_ids.add(sid)
-        if speeds[0] > 0:
-            arcs.append(Arc(sid, ends[0], ends[1], length, speeds[0], f"path {pname!r}"))
-        if speeds[1] > 0:
-            arcs.append(Arc(sid, ends[1], ends[0], length, speeds[1], f"path {pname!r} (reverse)"))
-    if locked:
-        warnings.append(f"left out {len(locked)} locked path(s): {some(locked)}")
-    if dead:
-        warnings.append(f"left out {len(dead)} path(s) with maxVelocity and maxReverseVelocity 0 (drivable in "
-                        f"neither direction): {some(dead)}")
-
-    docks: list[str] = []
-    closed: list[str] = []
-    unlinked: list[str] = []
-    for i, loc in enumerate(root.findall("location")):
-        w = ("location", i)
-        lname = loc.get("name") or f"location.{i}"
-        links = loc.findall("link")
-        for j, link in enumerate(links):
-            _, ref = _attr(link, ("point",), (*w, "link", j), file, f"a link of location {lname!r} needs its point")
-            if ref not in points:
-                raise ScenarioError(f"location {lname!r} links to point {ref!r}, which the model does not have",
-                                    (*w, "link", j, "point"), file=file)
-        if _bool(loc, "locked", w, file):
-            closed.append(lname)
-            continue
-        note("location", loc)
-        if not links:
-            unlinked.append(lname)
-        docks += [points[link.get("point")] for link in links]
-    if closed:
-        warnings.append(f"left out {len(closed)} locked location(s): {some(closed)}")
-    if unlinked:
-        warnings.append(f"{len(unlinked)} location(s) link to no point and give no dock: {some(unlinked)}")
+        if _tag(child) not in _MODEL_CHILDREN | {"vehicle", "block"}:
+            past.add(f"{_tag(child)} elements")
+    nodes, points, park = _points(root, file, past)
+    arcs = _paths(root, points, file, past, warnings)
+    docks = _docks(root, points, file, past, warnings)
     for tag, why in (("vehicle", "the fleet is set in simulation.fleet"),
                      ("block", "crossings hold one robot by default; set capacity instead")):
         n = len(root.findall(tag))
-        read_past.pop(f"{tag} elements", None)
         if n:
             warnings.append(f"{n} {tag}(s) not modelled ({why})")
-    if read_past:
-        warnings.append("read past (not modelled): " + ", ".join(f"{k} x{n}" for k, n in sorted(read_past.items())))
-    scenario_name = name or scenario_id(Path(file).stem) or "plant"
-    document = assemble(scenario_name, nodes, arcs, docks, file=file, where=("path",), docks_where=("location",),
-                        docks_what="the points linked to locations", warnings=warnings, park=park)
+    if past.counts:
+        warnings.append("read past (not modelled): " + ", ".join(f"{k} x{n}" for k, n in sorted(past.counts.items())))
+    document = assemble(name or scenario_id(Path(file).stem) or "plant", nodes, arcs, docks, file=file,
+                        where=("path",), docks_where=("location",), docks_what="the points linked to locations",
+                        warnings=warnings, park=park)
     src = f"openTCS plant model {root.get('name', '')!r} (version {version or 'unknown'})"
     return Converted(document, warnings, src)
