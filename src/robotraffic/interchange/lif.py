@@ -87,7 +87,10 @@ def _read(path: str | Path) -> dict:
     except RecursionError:
         raise ScenarioError("not a LIF file: JSON nested too deeply", file=file) from None
     except json.JSONDecodeError as exc:
-        hint = " (it looks like XML: an openTCS model is --from opentcs)" if raw.lstrip()[:1] == b"<" else ""
+        hint = ""
+        if raw.lstrip()[:1] == b"<":
+            hint = (" (it looks like GraphML: --from graphml)" if b"<graphml" in raw[:4096]
+                    else " (it looks like XML: an openTCS model is --from opentcs)")
         raise ScenarioError(f"not valid JSON: line {exc.lineno} column {exc.colno}: {exc.msg}{hint}",
                             file=file) from None
     if not isinstance(doc, dict):
