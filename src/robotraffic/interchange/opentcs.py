@@ -101,7 +101,13 @@ class _ReadPast:
 
 
 def _tag(el: ET.Element) -> str:
+    """The element's local name (a namespace, if any, dropped)."""
     return el.tag.rsplit("}", 1)[-1]
+
+
+def _children(el: ET.Element, tag: str) -> list[ET.Element]:
+    """Direct children with local name ``tag``."""
+    return [c for c in el if _tag(c) == tag]
 
 
 def _points(root: ET.Element, file: str, past: _ReadPast) -> tuple[list[dict], dict[str, str], list[str]]:
@@ -111,7 +117,7 @@ def _points(root: ET.Element, file: str, past: _ReadPast) -> tuple[list[dict], d
     index: dict[str, int] = {}
     taken: set[str] = set()
     park: list[str] = []
-    for i, p in enumerate(root.findall("point")):
+    for i, p in enumerate(_children(root, "point")):
         w = ("point", i)
         pname = p.get("name")
         if not pname:
@@ -149,7 +155,7 @@ def _paths(root: ET.Element, points: dict[str, str], file: str, past: _ReadPast,
     dead: list[str] = []
     index: dict[str, int] = {}
     taken: set[str] = set()
-    for i, el in enumerate(root.findall("path")):
+    for i, el in enumerate(_children(root, "path")):
         w = ("path", i)
         pname = el.get("name")
         if not pname:
@@ -201,10 +207,10 @@ def _docks(root: ET.Element, points: dict[str, str], file: str, past: _ReadPast,
     docks: list[str] = []
     closed: list[str] = []
     unlinked: list[str] = []
-    for i, loc in enumerate(root.findall("location")):
+    for i, loc in enumerate(_children(root, "location")):
         w = ("location", i)
         lname = loc.get("name") or f"location.{i}"
-        links = loc.findall("link")
+        links = _children(loc, "link")
         for j, link in enumerate(links):
             _, ref = _attr(link, ("point",), (*w, "link", j), file, f"a link of location {lname!r} needs its point")
             if ref not in points:
@@ -259,7 +265,7 @@ def convert_opentcs(path: str | Path, *, name: str | None = None) -> Converted:
     docks = _docks(root, points, file, past, warnings)
     for tag, why in (("vehicle", "the fleet is set in simulation.fleet"),
                      ("block", "crossings hold one robot by default; set capacity instead")):
-        n = len(root.findall(tag))
+        n = len(_children(root, tag))
         if n:
             warnings.append(f"{n} {tag}(s) not modelled ({why})")
     if past.counts:
