@@ -9,7 +9,6 @@ from __future__ import annotations
 import importlib.util
 from pathlib import Path
 
-import pytest
 import yaml
 from helpers import run_cli
 
@@ -53,8 +52,11 @@ def _converted(capsys, tmp_path, src, *args):
 
 
 def _short(out: Path) -> None:
-    """Fast settings for the big layouts: the memoryless rule (sparse linear algebra) and 300 s simulated."""
+    """Fast settings for the big layouts: the memoryless rule (sparse linear algebra), the pairs among the
+    first three docks, 300 s simulated; the network stays as converted."""
     doc = yaml.safe_load(out.read_text())
+    docks = [n["id"] for n in doc["network"]["nodes"] if n.get("kind") == "dock"][:3]
+    doc["demand"] = [{"from": a, "to": b} for a in docks for b in docks if a != b]
     doc["loads"] = {"rule": "no-backtrack"}
     doc["simulation"] = {**doc.get("simulation", {}), "duration": 300.0}
     out.write_text(yaml.safe_dump(doc, sort_keys=False))
@@ -130,7 +132,6 @@ def test_opentcs_hall_converts_and_runs(tmp_path, capsys):
     assert (tmp_path / "run" / "node_loads.csv").read_text().count("\n") == 1 + 310
 
 
-@pytest.mark.slow
 def test_lif_hall_runs(tmp_path, capsys):
     out, doc, se = _converted(capsys, tmp_path, DATA / "lif-hall.json", "--vehicle-type", "acme.tugger")
     _short(out)
