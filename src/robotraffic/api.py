@@ -206,6 +206,7 @@ def write_report(
     figures: bool = True,
     scenario_file: str | None = None,
     argv: list[str] | None = None,
+    replay: bool = False,
 ) -> Path:
     """Write the report folder of a :class:`Study` (what ``robotraffic run`` writes), atomically.
 
@@ -221,6 +222,9 @@ def write_report(
         Recorded in ``manifest.json`` with its sha256.
     argv : list of str, optional
         The command line recorded in ``manifest.json`` and in the summary's "Reproduce".
+    replay : bool
+        Also ``replay.html`` and ``figures/replay.gif`` (``run --replay``); the study's runs
+        must have recorded their hops (``simulation.record: [hops]``, docs/replay.md).
 
     Returns
     -------
@@ -242,4 +246,4 @@ def write_report(
 
     return _write(folder, result.scenario, result.net, result.loads, scenario_file=scenario_file, argv=argv or [],
                   figures=figures, sim_results=result.runs, validation=result.validation, studies=result.studies,
-                  critical=result.critical, timings=result.timings)
+                  critical=result.critical, timings=result.timings, replay=replay)

@@ -322,6 +322,8 @@ def run(
     replications: Annotated[Optional[int], typer.Option("--replications", help="override simulation.replications")] = None,
     workers: Annotated[int, typer.Option("--workers", min=1, help="processes for the replications")] = 1,
     overlay: Annotated[Optional[Path], typer.Option("--overlay", help="speed-limit overlay (speed_limits_overlay.yaml)")] = None,
+    replay: Annotated[bool, typer.Option("--replay", help="also hops.csv, replay.html and figures/replay.gif "
+                                         "(docs/replay.md)")] = False,
     no_figures: NoFiguresOpt = False,
 ) -> None:
     """Analytic loads, the fleet simulation and the validation of one against the other."""
@@ -336,7 +338,9 @@ def run(
 
         sc = apply_overlay(sc, overlay, file=str(scenario))
     sc = _override(sc, scenario, {"--seed": (("seed",), seed),
-                                  "--replications": (("simulation", "replications"), replications)})
+                                  "--replications": (("simulation", "replications"), replications),
+                                  "--replay": (("simulation", "record"),
+                                               ["hops"] if replay and "hops" not in sc.simulation.record else None)})
     hops, work = _work_line(sc)
     out.print(f"simulation work: {work}", highlight=False, soft_wrap=True)
     if hops > sc.limits.max_hops:
@@ -358,7 +362,7 @@ def run(
             st = robotraffic_study(sc, net, workers=workers, progress=advance)
         except BudgetExceeded as exc:
             raise _budget(scenario, getattr(exc, "field", None) or "loads", exc) from None
-    write_report(dest, st, scenario_file=str(scenario), argv=sys.argv[1:], figures=not no_figures)
+    write_report(dest, st, scenario_file=str(scenario), argv=sys.argv[1:], figures=not no_figures, replay=replay)
     results, val, studies = st.runs, st.validation, st.studies
     _warn_replications(results)
     _warn_studies(studies)

@@ -241,12 +241,28 @@ class SimulationConfig(_Model):
         default=1,
         description="independent replications (seeds spawned from the scenario seed)",
     )
+    record: list[Literal["hops"]] = Field(
+        default_factory=list,
+        description="extra records to keep: hops (every section traversal, written to hops.csv; implied by run "
+        "--replay; docs/replay.md)",
+    )
 
     @field_validator("stall_timeout", mode="before")
     @classmethod
     def _no_bool(cls, v: Any) -> Any:
         if isinstance(v, bool):
             raise ValueError("must be a number of seconds, not true/false")
+        return v
+
+    @field_validator("record", mode="before")
+    @classmethod
+    def _record_list(cls, v: Any) -> Any:
+        if isinstance(v, str):  # record: hops reads as [hops]
+            v = [v]
+        if isinstance(v, (list, tuple)):
+            for x in v:
+                if x != "hops":
+                    raise ValueError(f"unknown record {x!r}; the one allowed value is hops")
         return v
 
     @model_validator(mode="after")
@@ -521,6 +537,8 @@ def _pydantic_error(exc: ValidationError, file: str) -> ScenarioError:
         msg = "unknown key"
     elif err["type"] == "missing":
         msg = "required key is missing"
+    elif err["type"] == "value_error":
+        msg = msg.removeprefix("Value error, ")
     more = len({union_parent(e) for e in errors}) - 1
     if more:
         msg += f" (and {more} more problem{'s' if more > 1 else ''})"

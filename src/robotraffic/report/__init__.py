@@ -204,9 +204,16 @@ def write_report(
     studies=None,
     critical=None,
     timings: dict[str, float] | None = None,
+    replay: bool = False,
 ) -> Path:
-    """Write a report folder atomically: loads always, simulation and validation when given."""
+    """Write a report folder atomically: loads always, simulation and validation when given.
+
+    ``replay``: also ``replay.html`` and ``figures/replay.gif`` (the runs must have recorded
+    their hops, ``simulation.record: [hops]``); ``hops.csv`` is written whenever they did.
+    """
     dest = Path(dest)
+    if replay and not (sim_results and all(r.hop_records is not None for r in sim_results)):
+        raise ValueError("a replay needs runs that recorded their hops: simulation.record: [hops]")
     timings = dict(timings or ({"loads": res.seconds} if res is not None else {}))
     with atomic_folder(dest) as tmp:
         if res is not None:
@@ -260,6 +267,18 @@ def write_report(
 
             write_sim_csvs(tmp, net, sim_results, validation)
             parts += [sim_markdown(scenario, net, sim_results, validation, figs), ""]
+            from .replay import recorded
+
+            if recorded(sim_results):
+                from .replay import replay_gif, replay_markdown, write_hops_csv, write_replay_html
+
+                write_hops_csv(tmp, net, sim_results)
+                data = gif = None
+                if replay:
+                    data = write_replay_html(tmp / "replay.html", scenario, net, sim_results)
+                    if figures:
+                        gif = replay_gif(tmp / "figures" / "replay.gif", scenario, net, data)
+                parts += [*replay_markdown(sim_results, data, gif, "figures/replay.gif" if gif else None), ""]
         if studies is not None and studies.results:
             from .loc_tables import loc_markdown, write_loc_csvs, write_loc_figures
 

@@ -29,7 +29,7 @@ from ..network import RoadNetwork
 from ..scenario import Scenario
 from .control import make_control
 from .deadlock import _waits, blocked_set, operator_move, resolve, stalled_set
-from .records import CLEARED, RETRY, TRIP_COLUMNS, DeadlockRecord, Robot, SimResult, TripState
+from .records import CLEARED, RETRY, TRIP_COLUMNS, DeadlockRecord, HopRecord, Robot, SimResult, TripState
 from .resources import Slot
 from .routing import SswCache, candidates, make_policy
 
@@ -125,6 +125,9 @@ class FleetSimulation:
         self._last_cands = None
         self._moves_at = [-1.0, 0]  # (time, operator moves at that instant)
         self.control = make_control(self.cfg.traffic_control, self)
+        self._hop_log: list[HopRecord] | None = [] if "hops" in self.cfg.record else None  # docs/replay.md
+        self.result.hop_records = self._hop_log
+        self._lifted_from = -1
 
     # ------------------------------------------------------------------ slots
     def _arc_free(self, a: int) -> bool:
@@ -161,7 +164,11 @@ class FleetSimulation:
 
     def take_off(self, robot: Robot) -> None:
         """Remove a robot from every slot it holds (an operator lifts it out)."""
+        self._lifted_from = robot.node
         if robot.arc >= 0:
+            if self._hop_log is not None:  # it waited at the end of the section: that hop ends here
+                self._lifted_from = self.arc_head[robot.arc]
+                self._log_hop(robot, robot.node, self._lifted_from, robot.last_move, self.env.now)
             slot = self.arc_slot[robot.arc]
             if robot in slot.holders:
                 slot.release(robot)
@@ -185,8 +192,14 @@ class FleetSimulation:
         if ns is not None:
             ns._take(robot, -1, now)
         self.node_presence[node]._take(robot, -1, now)
+        if self._hop_log is not None:  # an operator move: a jump, t_start == t_end
+            self._log_hop(robot, self._lifted_from, node, now, now)
         robot.node = node
         robot.last_move = now
+
+    def _log_hop(self, robot: Robot, u: int, x: int, t_start: float, t_end: float | None) -> None:
+        self._hop_log.append(HopRecord(self.replication, robot.id, None if robot.trip is None else robot.trip.trip,
+                                       u, x, t_start, t_end))
 
     def _parked(self) -> list[Robot]:
         """Fleet robots without a trip that hold a capacity-limited node."""
@@ -382,6 +395,8 @@ class FleetSimulation:
             robot.last_move = env.now
             robot.resolutions = 0
             self.result.hops += 1
+            if self._hop_log is not None:
+                self._log_hop(robot, u, x, t_start, env.now)
             if self.result.hops > self._max_hops:
                 raise BudgetExceeded(
                     f"the simulation exceeded limits.max_hops={self._max_hops} section traversals in replication "
@@ -515,6 +530,8 @@ class FleetSimulation:
             if ns is not None:
                 ns._take(r, -1, 0.0)  # may exceed a dock's capacity only if the scenario puts them there
             self.node_presence[r.node]._take(r, -1, 0.0)
+            if self._hop_log is not None:
+                self.result.robot_starts[r.id] = r.node
             self._robots.append(r)
             self.env.process(self._fleet_robot(r))
         self._n_tasks = n_tasks
@@ -634,6 +651,10 @@ class FleetSimulation:
                 trip.wait += self.env.now - robot.wait_since  # the wait it is in at the end counts too
             res.trips.append(trip.record(self.replication, None))  # with what it accrued
         self._active.clear()
+        if self._hop_log is not None:  # hops under way at the end: t_end None
+            for robot in sorted(self.robots(), key=lambda r: r.id):
+                if robot.arc >= 0:
+                    self._log_hop(robot, robot.node, self.arc_head[robot.arc], robot.last_move, None)
         res.stuck_robots = len(stalled_set(self.robots(), self.env.now, 0.0, self._parked()))
         if res.operator_moves and not res.halted:
             res.warnings.append(

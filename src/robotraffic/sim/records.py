@@ -12,7 +12,7 @@ from typing import NamedTuple
 
 __all__ = [
     "RETRY", "CLEARED", "Robot", "TripRecord", "DeadlockRecord", "SimResult", "TripState", "TRIP_COLUMNS",
-    "DEADLOCK_COLUMNS",
+    "DEADLOCK_COLUMNS", "HopRecord", "HOP_COLUMNS",
 ]
 
 TRIP_COLUMNS = [
@@ -20,6 +20,7 @@ TRIP_COLUMNS = [
     "reroutes", "path",
 ]
 DEADLOCK_COLUMNS = ["time", "replication", "kind", "robots", "resources", "resolution"]
+HOP_COLUMNS = ["replication", "robot", "trip", "from", "to", "t_start", "t_end"]
 
 
 class _Signal:
@@ -68,6 +69,28 @@ class DeadlockRecord(NamedTuple):
     robots: str
     resources: str
     resolution: str
+
+
+class HopRecord(NamedTuple):
+    """One hop of a robot (``simulation.record: [hops]``; docs/replay.md): node indices, seconds.
+
+    A driven hop leaves node ``origin`` at ``t_start`` (the robot releases it and enters the
+    section) and ends at ``t_end`` when the robot enters node ``target`` at the far end; it
+    drives length / min(speed, speed_limit) seconds and waits at the end of the section for
+    the rest. ``t_end`` is None for a hop still under way when the run ended. A row with
+    ``t_start == t_end`` whose nodes are not the two ends of a section is an operator move
+    (``on_gridlock: clear``): the robot is carried from ``origin`` to ``target`` at once. The
+    time at a node between two hops (crossing passage, waits, dwell) is no hop. ``trip`` is
+    None for a robot moved while it had no trip.
+    """
+
+    replication: int
+    robot: int
+    trip: int | None
+    origin: int
+    target: int
+    t_start: float
+    t_end: float | None
 
 
 class TripState:
@@ -187,6 +210,8 @@ class SimResult:
     warnings: list[str] = field(default_factory=list)
     position_errors: object = None  # localization.fleet.ErrorStats when the scenario has a robot
     error_seconds: float = 0.0
+    hop_records: list[HopRecord] | None = None  # with simulation.record: [hops]; None when not recorded
+    robot_starts: dict[int, int] = field(default_factory=dict)  # fleet robot -> start node, when recording
 
     def completed(self) -> list[TripRecord]:
         """Trips that arrived and departed at or after the warm-up."""
