@@ -303,3 +303,53 @@ def test_python_positions_match_an_independent_interpolation(hall_report):
             assert got.keys() == want.keys()
             for robot, p in got.items():
                 assert math.dist(p, want[robot]) < 1e-3, (t, robot, p, want[robot])
+
+
+def open_doc(**sim) -> dict:
+    """The paper's four docks in open mode: robots appear at their origin and leave at their destination."""
+    from conftest import SCENARIOS
+
+    d = yaml.safe_load((SCENARIOS / "paper-four-docks.yaml").read_text())
+    d["simulation"].update({"duration": 1200.0, "arrival_rate": 0.08, "record": ["hops"]})
+    d["simulation"].update(sim)
+    return d
+
+
+def expected_open(rep: Path, d: dict, replication: int, t: float) -> dict[str, tuple[float, float]]:
+    """Open mode: a robot is there from its trip's departure to its arrival (trips.csv), at its
+    origin until its first hop, then as :func:`interpolate` says."""
+    tau, xy = geometry(d)
+    groups = by_robot(read_csv(rep / "hops.csv"))
+    out = {}
+    for trip in read_csv(rep / "trips.csv"):
+        if int(trip["replication"]) != replication:
+            continue
+        arrive = float(trip["arrive"]) if trip["arrive"] else math.inf
+        if float(trip["depart"]) <= t < arrive:
+            hs = groups.get((replication, int(trip["robot"])), [])
+            out[trip["robot"]] = interpolate(hs, tau, xy, t) if hs and float(hs[0]["t_start"]) <= t else xy[trip["origin"]]
+    return out
+
+
+def test_open_mode_positions_follow_the_trips(tmp_path, capsys):
+    d = open_doc()
+    assert run_cli(capsys, "run", write_yaml(tmp_path, d), "--out", tmp_path / "r", "--no-figures")[0] == 0
+    from robotraffic.network import RoadNetwork
+    from robotraffic.report.replay import positions_at, replay_data
+    from robotraffic.scenario import parse_scenario
+    from robotraffic.sim import simulate
+
+    sc = parse_scenario(d)
+    net = RoadNetwork(sc)
+    data = replay_data(sc, net, simulate(sc, net))
+    travel = {(u, x): t for u, x, t in data["travel"]}
+    robots = data["replications"][0]["robots"]
+    seen = 0
+    for t in np.linspace(0, 1200, 241):
+        got = {str(k): v for k, v in positions_at(net, travel, robots, float(t)).items()}
+        want = expected_open(tmp_path / "r", d, 0, float(t))
+        assert got.keys() == want.keys(), t
+        for robot, p in got.items():
+            assert math.dist(p, want[robot]) < 1e-3, (t, robot, p, want[robot])
+        seen += len(got)
+    assert seen > 100

@@ -18,7 +18,7 @@ from pathlib import Path
 import pytest
 
 from helpers import run_cli, write_yaml
-from test_replay import by_robot, geometry, hall_doc, interpolate, read_csv
+from test_replay import by_robot, expected_open, geometry, hall_doc, interpolate, open_doc, read_csv
 
 ARTIFACTS = Path(__file__).parent / "artifacts"
 ARGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-background-networking",
@@ -62,10 +62,10 @@ def _expected(rep: Path, d: dict, replication: int, t: float) -> dict[str, tuple
     return {str(robot): interpolate(hs, tau, xy, t) for (r, robot), hs in groups.items() if r == replication}
 
 
-def _check(page, rep, d, replication):
+def _check(page, rep, d, replication, expected=None):
     t = page.evaluate("window.replay.time()")
     drawn = page.evaluate("window.replay.positions()")
-    want = _expected(rep, d, replication, t)
+    want = (expected or _expected)(rep, d, replication, t)
     assert drawn.keys() == want.keys(), (t, sorted(drawn), sorted(want))
     for robot, p in drawn.items():
         assert math.dist(p, want[robot]) < 1e-3, (replication, t, robot, p, want[robot])  # times kept to 0.1 ms
@@ -150,3 +150,26 @@ def test_replay_in_chromium(replay_report):
     assert not requests, requests  # nothing asked of the network
     assert not errors, errors
     assert (ARTIFACTS / "replay.png").stat().st_size > 10_000
+
+
+def test_open_mode_replay_in_chromium(tmp_path):
+    """Open mode: robots appear at their origin when their trip departs and vanish on arrival."""
+    d = open_doc()
+    from robotraffic.cli import main
+
+    assert main(["run", str(write_yaml(tmp_path, d)), "--replay", "--no-figures", "--out", str(tmp_path / "r")]) == 0
+    rep = tmp_path / "r"
+    with sync_playwright() as p:
+        browser = p.chromium.launch(executable_path=CHROMIUM, args=ARGS)
+        try:
+            page = browser.new_page()
+            page.goto((rep / "replay.html").resolve().as_uri())
+            page.wait_for_function("window.replay !== undefined")
+            counts = []
+            for t in range(0, 1200, 37):
+                page.evaluate(f"window.replay.seek({t + 0.25})")
+                _, drawn = _check(page, rep, d, 0, expected_open)
+                counts.append(len(drawn))
+        finally:
+            browser.close()
+    assert max(counts) >= 2 and min(counts) == 0  # robots come and go

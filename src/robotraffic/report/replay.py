@@ -32,7 +32,7 @@ __all__ = ["HOP_COLUMNS", "hop_rows", "write_hops_csv", "replay_data", "write_re
            "replay_markdown", "MAX_HTML_BYTES", "MAX_HOPS_HTML", "GIF_FRAMES", "positions_at"]
 
 MAX_HTML_BYTES = 20_000_000  # replay.html stays under this (about 20 MB)
-MAX_HOPS_HTML = 300_000  # hop rows embedded at most (about 45 bytes each in JSON)
+MAX_HOPS_HTML = 500_000  # hop rows embedded at most (about 31 bytes each in JSON)
 GIF_FRAMES = 120  # frames of figures/replay.gif at most
 _KIND_CODE = {"trip": 0, "empty": 1, "loaded": 2}
 
@@ -211,22 +211,27 @@ def positions_at(net: RoadNetwork, travel: dict, robots: list[dict], t: float,
 def replay_gif(path: Path, scenario: Scenario, net: RoadNetwork, data: dict, frames: int = GIF_FRAMES) -> dict:
     """``figures/replay.gif``: replication 0 (the first) in at most ``frames`` frames, evenly spaced in time.
 
+    matplotlib draws the map once (network, axes, labels); every frame is that picture with
+    the robots drawn on it by Pillow (what matplotlib's PillowWriter writes with, without
+    redrawing the axes 120 times: about 2 ms a frame instead of 0.1-0.4 s). One fixed palette
+    for all frames, so the file is small and the same for the same run.
+
     Returns {"frames", "step", "end"} for the summary.
     """
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    from matplotlib.animation import FuncAnimation, PillowWriter
     from matplotlib.collections import LineCollection
     from matplotlib.patches import Polygon
+    from PIL import Image, ImageDraw, ImageFont
 
     rep = data["replications"][0]
     end = max(rep["end"], 1e-9)
     n = max(2, min(frames, int(end) + 1))
     times = np.linspace(0.0, end, n)
     travel = {(u, x): t for u, x, t in data["travel"]}
-    fig, ax = plt.subplots(figsize=(5.6, 4.4), dpi=72)
+    fig, ax = plt.subplots(figsize=(6.0, 4.8), dpi=80)
     for poly in scenario.network.obstacles:
         ax.add_patch(Polygon(np.array(poly), closed=True, facecolor="0.88", edgecolor="0.6", zorder=0))
     ax.add_collection(LineCollection([net.xy[[s.u, s.v]] for s in net.sections], colors="0.6", linewidths=1.5,
@@ -240,30 +245,48 @@ def replay_gif(path: Path, scenario: Scenario, net: RoadNetwork, data: dict, fra
     ax.set_aspect("equal")
     ax.set_xlabel("x (m)")
     ax.set_ylabel("y (m)")
-    dots = ax.scatter([], [], s=36, c="tab:blue", edgecolors="k", linewidths=0.5, zorder=4)
-    events = ax.scatter([], [], s=260, facecolors="none", edgecolors="tab:red", linewidths=2, zorder=5)
     if net.n_nodes <= 40:
         for i, nid in enumerate(net.node_ids):
             ax.annotate(nid, net.xy[i], xytext=(4, 4), textcoords="offset points", fontsize=6, color="0.35")
-    title = ax.set_title(f"replication 0, t = {end:7.1f} s, 000 robots", fontsize=9)
-    fig.tight_layout()
+    ax.set_title(f"{data['name']}: replay of replication {rep['replication']}", fontsize=9)
+    fig.tight_layout(rect=(0, 0.04, 1, 1))  # room at the bottom for the clock
+    fig.canvas.draw()
+    base = Image.fromarray(np.asarray(fig.canvas.buffer_rgba())[..., :3].copy())
+    height = base.size[1]
+    to_px = ax.transData.transform
+    radius = max(2.5, min(6.0, 0.45 * float(np.diff(to_px([[0, 0], [1, 0]])[:, 0])[0])))
+    plt.close(fig)
+    colours = {"empty": (31, 119, 180), "loaded": (255, 127, 14), "ring": (214, 39, 40), "ink": (0, 0, 0)}
+    palette = base.quantize(colors=60, method=Image.Quantize.MEDIANCUT, dither=Image.Dither.NONE)
+    entries = palette.getpalette()[: 60 * 3]  # the map's colours, then the robots' exactly
+    for c in colours.values():
+        entries += list(c)
+    palette.putpalette(entries + [255, 255, 255] * (256 - len(entries) // 3))
+    font = ImageFont.load_default()
     window = max(end / n, 1.0)
     starts = [[h[2] for h in r["hops"]] for r in rep["robots"]]
-
-    def draw(k):
-        t = float(times[k])
+    images = []
+    for t in times:
+        t = float(t)
         kinds: dict = {}
         pos = positions_at(net, travel, rep["robots"], t, starts, kinds)
-        dots.set_offsets(np.array(list(pos.values())) if pos else np.empty((0, 2)))
-        dots.set_facecolors(["tab:orange" if kinds[r] == 2 else "tab:blue" for r in pos])
-        marks = [pos[r] for ev in rep["events"] if t - window <= ev[0] <= t for r in ev[2] if r in pos]
-        events.set_offsets(np.array(marks) if marks else np.empty((0, 2)))
-        title.set_text(f"{data['name']}: replication {rep['replication']}, t = {t:7.1f} s, {len(pos)} robots")
-        return dots, events, title
-
-    anim = FuncAnimation(fig, draw, frames=n, blit=False)
-    anim.save(str(path), writer=PillowWriter(fps=8))
-    plt.close(fig)
+        im = base.copy()
+        draw = ImageDraw.Draw(im)
+        pts = {r: to_px([p])[0] for r, p in pos.items()}
+        for r, (x, y) in pts.items():
+            y = height - y
+            fill = colours["loaded"] if kinds[r] == 2 else colours["empty"]
+            draw.ellipse([x - radius, y - radius, x + radius, y + radius], fill=fill, outline=colours["ink"])
+        for ev in rep["events"]:
+            if t - window <= ev[0] <= t:
+                for r in ev[2]:
+                    if r in pts:
+                        x, y = pts[r][0], height - pts[r][1]
+                        q = radius + 5
+                        draw.ellipse([x - q, y - q, x + q, y + q], outline=colours["ring"], width=2)
+        draw.text((10, height - 16), f"t = {t:8.1f} s   {len(pos)} robots", fill=colours["ink"], font=font)
+        images.append(im.quantize(palette=palette, dither=Image.Dither.NONE))
+    images[0].save(str(path), save_all=True, append_images=images[1:], duration=125, loop=0, optimize=False)
     return {"frames": n, "step": float(times[1] - times[0]), "end": end}
 
 
