@@ -201,11 +201,11 @@ def test_an_ordinary_simulation_keeps_no_hop_records():
 def test_same_seed_same_hops_and_replay_bytes(tmp_path, capsys):
     d = hall_doc(duration=400.0)
     p = write_yaml(tmp_path, d)
-    for out in ("a", "b"):
-        assert run_cli(capsys, "run", p, "--replay", "--no-figures", "--out", tmp_path / out)[0] == 0
+    for out, workers in (("a", "1"), ("b", "2")):  # replications in two processes: the same bytes
+        assert run_cli(capsys, "run", p, "--replay", "--no-figures", "--workers", workers, "--out", tmp_path / out)[0] == 0
     for name in ("hops.csv", "replay.html"):
         assert (tmp_path / "a" / name).read_bytes() == (tmp_path / "b" / name).read_bytes(), name
-    assert not (tmp_path / "a" / "figures").exists() or not (tmp_path / "a" / "figures" / "replay.gif").exists()
+    assert not (tmp_path / "a" / "figures" / "replay.gif").exists()  # --no-figures: no GIF
 
 
 @pytest.mark.parametrize("value, words", [(["hop"], "unknown record 'hop'"), ([3], "unknown record 3"),

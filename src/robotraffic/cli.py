@@ -368,6 +368,8 @@ def run(
     _warn_studies(studies)
     done = sum(1 for r in results for t in r.trips if t[7] is not None)
     out.print(f"{done} trips simulated, validation {val.verdict}, in {time.monotonic() - t0:.1f} s -> {dest}/summary.md")
+    if replay:
+        out.print(f"replay: {dest}/replay.html (open it in a browser), {dest}/hops.csv", highlight=False)
 
 
 def _warn(line: str) -> None:
