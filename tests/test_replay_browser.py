@@ -17,7 +17,7 @@ from pathlib import Path
 
 import pytest
 
-from helpers import run_cli, write_yaml
+from helpers import write_yaml
 from test_replay import by_robot, expected_open, geometry, hall_doc, interpolate, open_doc, read_csv
 
 ARTIFACTS = Path(__file__).parent / "artifacts"
