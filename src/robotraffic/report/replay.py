@@ -155,7 +155,8 @@ def replay_data(scenario: Scenario, net: RoadNetwork, results: list[SimResult], 
 def _html(data: dict) -> str:
     template = resources.files("robotraffic.report").joinpath("replay_template.html").read_text(encoding="utf-8")
     blob = json.dumps(data, separators=(",", ":"), allow_nan=False).replace("</", "<\\/")
-    return template.replace("__TITLE__", _escape(data["name"])).replace("__DATA__", blob)
+    head, tail = template.split("__DATA__", 1)  # one pass each: neither the name nor the data is searched
+    return head.replace("__TITLE__", _escape(data["name"]), 1) + blob + tail
 
 
 def _escape(text: str) -> str:
