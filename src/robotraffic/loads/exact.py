@@ -9,7 +9,9 @@ layers, each layer one batch of numpy operations.
 At a state (u, U) the choice rule of the paper (§2) gives each admissible arc e = (u, x)
 the weight 1/d with d = l(e) + ssw(x, t) on the network without U ∪ {e}, and
 
-    p(u, x) = (1/d(u, x)) / Σ_j (1/d(u, j)),   x with ssw = ∞ getting p = 0.
+    p(u, x) = (1/d(u, x)) / Σ_j (1/d(u, j)),   x with ssw = ∞ getting p = 0
+
+(:func:`robotraffic.shortest_ways.choice_probabilities`, for every state of a layer at once).
 
 Pruning: states whose probability is below ``eps`` are dropped; the dropped mass is
 ``bound``, and since every ξ is a probability that a dropped partial trip could raise by
@@ -24,6 +26,7 @@ import numpy as np
 
 from ..errors import BudgetExceeded
 from ..network import RoadNetwork
+from ..shortest_ways import choice_probabilities
 from .kernel import batch_ssw, expand, merge_children, rule_arrays, set_bit
 from .result import ODLoads
 
@@ -102,9 +105,7 @@ def exact_simple_loads(
         h_u = batch_ssw(ra, cmask[first_idx], x[first_idx])
         d = ra.weight[arc] + h_u[inv]
         ok = np.isfinite(d)
-        inv_d = np.where(ok, 1.0 / np.where(ok, d, 1.0), 0.0)
-        tot = np.bincount(par, inv_d, minlength=len(nodes))
-        p = inv_d / tot[par]
+        p = choice_probabilities(d, par, len(nodes))
         cmass = mass[par] * p
         trav += np.bincount(arc, cmass, minlength=m)
         visits += np.bincount(x, cmass, minlength=n)

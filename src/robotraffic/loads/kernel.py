@@ -19,6 +19,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..network import RoadNetwork
+from ..shortest_ways import target_tree, tree_masks
 
 __all__ = ["RuleArrays", "rule_arrays", "batch_ssw", "set_bit", "has_bit", "expand", "merge_children"]
 
@@ -53,21 +54,15 @@ def rule_arrays(net: RoadNetwork, rule: str, target: int) -> RuleArrays:
     else:  # pragma: no cover - guarded by callers
         raise ValueError(rule)
     words = max(1, (nbits + 63) // 64)
-    h0, nxt = net.distances_to(target, predecessors=True)
+    tt = target_tree(net, target)
+    h0 = tt.h0
     order = np.argsort(h0[net.head], kind="stable")
     inc = np.zeros((net.n_nodes, words), dtype=np.uint64)
     if rule == "edge-simple":  # sections incident to each node, in the same bit layout as the masks
         for sec in net.sections:
             for node in (sec.u, sec.v):
                 inc[node, sec.index // 64] |= np.uint64(1) << np.uint64(sec.index % 64)
-    tree = np.zeros((net.n_nodes, words), dtype=np.uint64)
-    for x in np.argsort(h0, kind="stable"):
-        y = nxt[x]
-        if x == target or y < 0:
-            continue
-        bit = int(arc_bit[net.arc_of[(int(x), int(y))]])
-        tree[x] = tree[y]
-        tree[x, bit // 64] |= np.uint64(1) << np.uint64(bit % 64)
+    tree = tree_masks(net, tt, arc_bit, words)
     return RuleArrays(
         rule=rule, n=net.n_nodes, tail=net.tail, head=net.head, weight=net.weight,
         arc_bit=arc_bit, words=words, target=target, h0=h0, sweep_order=order,

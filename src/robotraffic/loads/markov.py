@@ -33,78 +33,10 @@ import scipy.sparse.linalg as spla
 
 from ..errors import BudgetExceeded
 from ..network import RoadNetwork
+from ..shortest_ways import SswCache, choice_probabilities
 from .result import ODLoads
 
-__all__ = ["markov_loads", "ChainModel", "chain_model", "SswOracle"]
-
-
-class SswOracle:
-    """ssw(x, t) on the network without a small set of sections, with reuse.
-
-    The whole-network distances h0 and one shortest-way tree towards t are computed once.
-    For a removed set S, ``h0[x]`` is still the answer when x has an arc (x, y) on a shortest
-    way, outside S, from which the tree way of y avoids S (a tree way contains a section
-    exactly when y lies in the subtree below it: an Euler-tour interval test). Otherwise a
-    Dijkstra on the network without S is run, cached per S.
-    """
-
-    def __init__(self, net: RoadNetwork, target: int):
-        self.net = net
-        self.t = target
-        self.h0, nxt = net.distances_to(target, predecessors=True)
-        n = net.n_nodes
-        children: list[list[int]] = [[] for _ in range(n)]
-        self.tree_child_of_section: dict[int, int] = {}
-        for x in range(n):
-            y = int(nxt[x])
-            if x != target and y >= 0:
-                children[y].append(x)
-                self.tree_child_of_section[int(net.arc_section[net.arc_of[(x, y)]])] = x
-        self.tin = np.full(n, -1, dtype=np.int64)
-        self.tout = np.full(n, -1, dtype=np.int64)
-        clock = 0
-        stack = [(target, 0)]
-        while stack:
-            v, i = stack.pop()
-            if i == 0:
-                self.tin[v] = clock
-                clock += 1
-            if i < len(children[v]):
-                stack.append((v, i + 1))
-                stack.append((children[v][i], 0))
-            else:
-                self.tout[v] = clock
-        self._cache: dict[frozenset[int], np.ndarray] = {}
-        self.recomputed = 0
-        h0 = self.h0
-        # tight out-arcs of each node: (head, section, arc weight)
-        self.tight: list[list[tuple[int, int, float]]] = [[] for _ in range(n)]
-        for a in range(net.n_arcs):
-            x, y = int(net.tail[a]), int(net.head[a])
-            if math.isfinite(h0[y]) and net.weight[a] + h0[y] <= h0[x] * (1 + 1e-12) + 1e-12:
-                self.tight[x].append((y, int(net.arc_section[a]), float(net.weight[a])))
-
-    def _tree_way_avoids(self, y: int, removed: frozenset[int]) -> bool:
-        if self.tin[y] < 0:
-            return False
-        for sec in removed:
-            c = self.tree_child_of_section.get(sec)
-            if c is not None and self.tin[c] <= self.tin[y] < self.tout[c]:
-                return False
-        return True
-
-    def __call__(self, x: int, removed: frozenset[int]) -> float:
-        if x == self.t:
-            return 0.0
-        for y, sec, w in self.tight[x]:
-            if sec not in removed and self._tree_way_avoids(y, removed):
-                return w + float(self.h0[y])
-        dist = self._cache.get(removed)
-        if dist is None:
-            dist = self.net.distances_to(self.t, removed)
-            self._cache[removed] = dist
-            self.recomputed += 1
-        return float(dist[x])
+__all__ = ["markov_loads", "ChainModel", "chain_model"]
 
 
 class ChainModel:
@@ -129,37 +61,44 @@ class ChainModel:
         self.absorbing = absorbing
 
 
-def _choice(oracle: SswOracle, net: RoadNetwork, u: int, exclude: int | None) -> tuple[list[int], list[float]]:
-    """Arcs out of u (not of section ``exclude``) and their choice probabilities."""
-    arcs, inv = [], []
+def _choices(cache: SswCache, net: RoadNetwork, target: int, u: int, exclude: int | None,
+             arcs_out: list[int], d_out: list[float]) -> int:
+    """Append the arcs out of u (not of section ``exclude``) with a way on, and their
+    distances d = l(e) + ssw(x, t) without {e, exclude}; return how many."""
+    k = 0
+    base = 0 if exclude is None else 1 << exclude
     for a in net.out_arcs[u]:
         sec = int(net.arc_section[a])
         if sec == exclude:
             continue
-        removed = frozenset((sec,) if exclude is None else (sec, exclude))
-        d = float(net.weight[a]) + oracle(int(net.head[a]), removed)
+        d = float(net.weight[a]) + cache.ssw(int(net.head[a]), target, base | (1 << sec))
         if math.isfinite(d):
-            arcs.append(int(a))
-            inv.append(1.0 / d)
-    total = sum(inv)
-    return arcs, [v / total for v in inv]
+            arcs_out.append(int(a))
+            d_out.append(d)
+            k += 1
+    return k
 
 
-def chain_model(net: RoadNetwork, origin: int, target: int, rule: str, oracle: SswOracle | None = None) -> ChainModel:
-    """Transition structure of ``unrestricted`` (states = nodes) or ``no-backtrack`` (states = arcs + start)."""
-    oracle = oracle or SswOracle(net, target)
+def chain_model(net: RoadNetwork, origin: int, target: int, rule: str, cache: SswCache | None = None) -> ChainModel:
+    """Transition structure of ``unrestricted`` (states = nodes) or ``no-backtrack`` (states = arcs + start).
+
+    Each transition's probability is the choice rule
+    (:func:`~robotraffic.shortest_ways.choice_probabilities`) over the candidates of its state,
+    with ssw from :class:`~robotraffic.shortest_ways.SswCache`.
+    """
+    cache = cache or SswCache(net)
     rows: list[int] = []
     cols: list[int] = []
-    probs: list[float] = []
+    dists: list[float] = []
     arcs_taken: list[int] = []
     n, m = net.n_nodes, net.n_arcs
     if rule == "unrestricted":
         for u in range(n):
             if u == target:
                 continue
-            arcs, ps = _choice(oracle, net, u, None)
-            for a, p in zip(arcs, ps):
-                rows.append(u); cols.append(int(net.head[a])); probs.append(p); arcs_taken.append(a)
+            k = _choices(cache, net, target, u, None, arcs_taken, dists)
+            for a in arcs_taken[len(arcs_taken) - k:]:
+                rows.append(u); cols.append(int(net.head[a]))
         state_node = np.arange(n)
         start = origin
         absorbing = np.zeros(n, dtype=bool)
@@ -183,18 +122,23 @@ def chain_model(net: RoadNetwork, origin: int, target: int, rule: str, oracle: S
                     u, excl = int(net.head[st]), int(net.arc_section[st])
                     if u == target:
                         continue
-                arcs, ps = _choice(oracle, net, u, excl)
-                for a, p in zip(arcs, ps):
-                    rows.append(st); cols.append(a); probs.append(p); arcs_taken.append(a)
+                k = _choices(cache, net, target, u, excl, arcs_taken, dists)
+                for a in arcs_taken[len(arcs_taken) - k:]:
+                    rows.append(st); cols.append(a)
                     if not seen[a]:
                         seen[a] = True
                         nxt_frontier.append(a)
             frontier = nxt_frontier
     else:  # pragma: no cover
         raise ValueError(rule)
+    rows_a = np.array(rows, dtype=np.int64)
+    # rows are grouped by state (each state's candidates appended together), so a running
+    # decision number is the group of the choice rule
+    decision = np.cumsum(np.r_[True, rows_a[1:] != rows_a[:-1]]) - 1 if len(rows_a) else rows_a
+    probs = choice_probabilities(np.array(dists), decision, int(decision[-1]) + 1 if len(rows_a) else 0)
     return ChainModel(
-        n_states, np.asarray(state_node, dtype=np.int64), np.array(rows, dtype=np.int64),
-        np.array(cols, dtype=np.int64), np.array(probs), np.array(arcs_taken, dtype=np.int64), start, absorbing,
+        n_states, np.asarray(state_node, dtype=np.int64), rows_a,
+        np.array(cols, dtype=np.int64), probs, np.array(arcs_taken, dtype=np.int64), start, absorbing,
     )
 
 

@@ -220,8 +220,8 @@ def _simple_step(ra, nodes: np.ndarray, masks: np.ndarray, u: np.ndarray) -> np.
 def _edge_simple_per_trip(net: RoadNetwork, origin: str, destination: str, *, samples: int, rng, share: float,
                           max_steps: int, deadline: float | None) -> ODLoads:
     """Edge-simple trips sampled one at a time: the choice rule evaluated with
-    :class:`~robotraffic.sim.routing.SswCache` (whole-network tree, remembered detours, A*)."""
-    from ..sim.routing import SswCache, candidates, draw
+    :class:`~robotraffic.shortest_ways.SswCache` (whole-network tree, remembered detours, A*)."""
+    from ..shortest_ways import SswCache, candidates, draw
 
     cache = SswCache(net)
     s, t = net.index[origin], net.index[destination]
