@@ -1,11 +1,11 @@
 """Monte Carlo loads: sampled trips under any rule, with standard errors.
 
-Trips are sampled in batches, all trips of a batch advancing one step at a time (lock-step),
-so each step is a handful of numpy operations however many trips there are. Under the
-simple rules the choice at each step is the paper's rule evaluated on the trip's own used
-set (the shortest ways of all distinct (node, used set) children of a step are computed in
-one batched Ford relaxation); under the memoryless rules the transition table of the chain
-is built once and sampled.
+Under the simple rules (edge-simple, node-simple) trips are sampled one at a time by the
+compiled trip sampler (:mod:`robotraffic.loads.trips`: the paper's rule evaluated on the
+trip's own used set, ssw from the shared target tree with remembered detours and A*;
+numba-compiled, or the same code uncompiled with ``ROBOTRAFFIC_NUMBA=0``). Under the
+memoryless rules the transition table of the chain is built once and sampled in batches,
+all trips of a batch advancing one step at a time (lock-step).
 
 Estimates per node and arc: mean over trips of the visit indicator (ξ), of the visit count
 and of the traversal count, each with standard error σ̂/√N.
@@ -19,15 +19,11 @@ import numpy as np
 
 from ..errors import BudgetExceeded
 from ..network import RoadNetwork
-from .kernel import batch_ssw, expand, merge_children, rule_arrays, set_bit
+from ..shortest_ways import SswCache, candidates, draw
 from .markov import chain_model
 from .result import ODLoads
 
-__all__ = ["monte_carlo_loads", "LARGE_NETWORK"]
-
-LARGE_NETWORK = 150
-"""Above this many nodes edge-simple trips are sampled one by one with the simulation's
-distance cache (long trips make the batched relaxation slow); below, in lock-step batches."""
+__all__ = ["monte_carlo_loads", "per_trip_reference_loads"]
 
 
 class _Acc:
@@ -50,6 +46,15 @@ class _Acc:
         self.arc += a.sum(axis=0)
         self.arc2 += (a * a).sum(axis=0)
         self.trips += len(v)
+
+    def add_sums(self, vis_ind, vis, vis2, arc, arc2, trips: int) -> None:
+        """Add sums over ``trips`` trips computed elsewhere (the trip sampler)."""
+        self.vis_ind += vis_ind
+        self.vis += vis
+        self.vis2 += vis2
+        self.arc += arc
+        self.arc2 += arc2
+        self.trips += trips
 
     def result(self):
         n = self.trips
@@ -90,16 +95,6 @@ def _too_slow(rule: str, origin: str, destination: str) -> BudgetExceeded:
     )
 
 
-def _pick(par: np.ndarray, p: np.ndarray, u: np.ndarray, n_groups: int) -> np.ndarray:
-    """Index (into par/p, sorted by par) of the child drawn for each group with uniform u."""
-    starts = np.searchsorted(par, np.arange(n_groups))
-    sizes = np.bincount(par, minlength=n_groups)
-    cs = np.cumsum(p)
-    base = np.where(starts > 0, cs[np.maximum(starts - 1, 0)], 0.0)
-    within = cs - base[par]
-    before = within < u[par]
-    offset = np.minimum(np.bincount(par, before, minlength=n_groups).astype(np.int64), sizes - 1)
-    return starts + offset
 
 
 def monte_carlo_loads(
@@ -133,30 +128,36 @@ def monte_carlo_loads(
     rng = np.random.default_rng(seed)
     s, t = net.index[origin], net.index[destination]
     n, m = net.n_nodes, net.n_arcs
-    if rule == "edge-simple" and n > LARGE_NETWORK:
-        return _edge_simple_per_trip(net, origin, destination, samples=samples, rng=rng, share=share,
-                                     max_steps=max_steps, deadline=deadline)
+    acc = _Acc(n, m)
+    if rule in ("edge-simple", "node-simple"):
+        from .trips import TOO_LONG, TripSampler
+
+        def error(status):
+            if status == TOO_LONG:
+                return _too_long(rule, origin, destination, max_steps)
+            if status == "slow":
+                return _too_slow(rule, origin, destination)
+            return RuntimeError(f"a sampled trip ({rule}, {origin}->{destination}) found no candidate")
+
+        sampler = TripSampler(net, rule, t)
+        sums, steps = sampler.sample(s, samples, rng, max_steps=max_steps, deadline=deadline, on_error=error)
+        acc.add_sums(*sums, trips=samples)
+        return acc.to_loads(origin, destination, s, t, share=share, rule=rule, steps=steps)
     if batch is None:
         batch = int(max(256, min(20_000, 4_000_000 // (n + m))))
-    acc = _Acc(n, m)
     steps_total = 0
-    if rule in ("edge-simple", "node-simple"):
-        ra = rule_arrays(net, rule, t)
-        step_fn = None
-    else:
-        chain = chain_model(net, s, t, rule)
-        order = np.lexsort((chain.cols, chain.rows))
-        c_rows, c_cols, c_p, c_arc = chain.rows[order], chain.cols[order], chain.probs[order], chain.arc[order]
-        cum = np.cumsum(c_p)
-        row_start = np.searchsorted(c_rows, np.arange(chain.n_states))
-        row_end = np.searchsorted(c_rows, np.arange(chain.n_states), side="right")
-        base = np.where(row_start > 0, cum[np.maximum(row_start - 1, 0)], 0.0)
-        within = cum - base[c_rows]
-        last = row_end - 1
-        has_rows = row_end > row_start
-        within[last[has_rows]] = 1.0
-        keyed = c_rows + within  # strictly increasing within a row, row r spans (r, r+1]
-        step_fn = True
+    chain = chain_model(net, s, t, rule)
+    order = np.lexsort((chain.cols, chain.rows))
+    c_rows, c_cols, c_p, c_arc = chain.rows[order], chain.cols[order], chain.probs[order], chain.arc[order]
+    cum = np.cumsum(c_p)
+    row_start = np.searchsorted(c_rows, np.arange(chain.n_states))
+    row_end = np.searchsorted(c_rows, np.arange(chain.n_states), side="right")
+    base = np.where(row_start > 0, cum[np.maximum(row_start - 1, 0)], 0.0)
+    within = cum - base[c_rows]
+    last = row_end - 1
+    has_rows = row_end > row_start
+    within[last[has_rows]] = 1.0
+    keyed = c_rows + within  # strictly increasing within a row, row r spans (r, r+1]
     done_trips = 0
     while done_trips < samples:
         b = min(batch, samples - done_trips)
@@ -165,12 +166,7 @@ def monte_carlo_loads(
         visits[:, s] = 1
         node = np.full(b, s, dtype=np.int64)
         alive = np.arange(b)
-        if step_fn is None:
-            masks = np.zeros((b, ra.words), dtype=np.uint64)
-            if rule == "node-simple":
-                masks = set_bit(masks, np.full(b, s))
-        else:
-            state = np.full(b, chain.start, dtype=np.int64)
+        state = np.full(b, chain.start, dtype=np.int64)
         steps = 0
         while len(alive):
             steps += 1
@@ -179,14 +175,10 @@ def monte_carlo_loads(
             if deadline is not None and time.monotonic() > deadline:
                 raise _too_slow(rule, origin, destination)
             u = rng.random(len(alive))
-            if step_fn is None:
-                chosen_arc = _simple_step(ra, node[alive], masks[alive], u)
-                masks[alive] = set_bit(masks[alive], ra.arc_bit[chosen_arc])
-            else:
-                st = state[alive]
-                j = np.searchsorted(keyed, st + u, side="right")
-                chosen_arc = c_arc[j]
-                state[alive] = c_cols[j]
+            st = state[alive]
+            j = np.searchsorted(keyed, st + u, side="right")
+            chosen_arc = c_arc[j]
+            state[alive] = c_cols[j]
             x = net.head[chosen_arc]
             visits[alive, x] += 1
             arcs[alive, chosen_arc] += 1
@@ -198,31 +190,17 @@ def monte_carlo_loads(
     return acc.to_loads(origin, destination, s, t, share=share, rule=rule, steps=steps_total)
 
 
-def _simple_step(ra, nodes: np.ndarray, masks: np.ndarray, u: np.ndarray) -> np.ndarray:
-    """One step of the simple rules for a batch of trips: the arc each trip takes."""
-    par, arc = expand(ra, nodes, masks)
-    srt = np.lexsort((arc, par))
-    par, arc = par[srt], arc[srt]
-    x = ra.head[arc]
-    cmask = set_bit(masks[par], ra.arc_bit[arc])
-    _, first_idx, inv = merge_children(cmask, x)
-    h = batch_ssw(ra, cmask[first_idx], x[first_idx])[inv]
-    d = ra.weight[arc] + h
-    ok = np.isfinite(d)
-    inv_d = np.where(ok, 1.0 / np.where(ok, d, 1.0), 0.0)
-    tot = np.bincount(par, inv_d, minlength=len(nodes))
-    p = inv_d / tot[par]
-    par, arc, p = par[ok], arc[ok], p[ok]  # never draw a child without a way on
-    pick = _pick(par, p, u, len(nodes))
-    return arc[pick]
+def per_trip_reference_loads(net: RoadNetwork, origin: str, destination: str, *, samples: int,
+                             seed: np.random.SeedSequence | int, share: float = 1.0, max_steps: int = 100_000,
+                             deadline: float | None = None) -> ODLoads:
+    """Edge-simple trips sampled one at a time in Python: the choice rule evaluated with
+    :class:`~robotraffic.shortest_ways.SswCache` and :func:`~robotraffic.shortest_ways.draw`.
 
-
-def _edge_simple_per_trip(net: RoadNetwork, origin: str, destination: str, *, samples: int, rng, share: float,
-                          max_steps: int, deadline: float | None) -> ODLoads:
-    """Edge-simple trips sampled one at a time: the choice rule evaluated with
-    :class:`~robotraffic.shortest_ways.SswCache` (whole-network tree, remembered detours, A*)."""
-    from ..shortest_ways import SswCache, candidates, draw
-
+    The sampler used before the compiled one (about 10 ms a trip on a 20 × 20 grid), kept as
+    the benchmark's baseline and as an independent code path for the tests: it draws the same
+    uniforms in the same order as :class:`~robotraffic.loads.trips.TripSampler`.
+    """
+    rng = np.random.default_rng(seed)
     cache = SswCache(net)
     s, t = net.index[origin], net.index[destination]
     n, m = net.n_nodes, net.n_arcs
