@@ -53,14 +53,13 @@ def test_node_simple_masks_on_a_graph_with_more_sections_than_node_bits():
     assert r.arc_traversals.sum() >= 16  # at least the 16 sections of a shortest way
 
 
-def test_per_trip_sampler_for_large_networks_agrees_with_exact(monkeypatch):
-    """The one-trip-at-a-time edge-simple sampler (used above LARGE_NETWORK nodes), on a small
-    graph where the exact answer is known: within 4 standard errors."""
-    import robotraffic.loads.montecarlo as mc
+def test_python_per_trip_reference_sampler_agrees_with_exact():
+    """The one-trip-at-a-time Python sampler (SswCache + draw; the benchmark's baseline), on a
+    small graph where the exact answer is known: within 4 standard errors."""
+    from robotraffic.loads.montecarlo import per_trip_reference_loads
 
-    monkeypatch.setattr(mc, "LARGE_NETWORK", 5)
     net, exact = engine(grid_document(4, 4), "r0c0", "r3c3", "edge-simple")
-    r = od_loads(net, "r0c0", "r3c3", rule="edge-simple", method="monte-carlo", samples=4000, seed=3)
+    r = per_trip_reference_loads(net, "r0c0", "r3c3", samples=4000, seed=3)
     for est, se, truth in ((r.node_xi, r.node_xi_se, exact.node_xi), (r.arc_traversals, r.arc_traversals_se,
                                                                       exact.arc_traversals)):
         assert (np.abs(est - truth) <= 4 * se + 1e-12).all()

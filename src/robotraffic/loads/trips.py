@@ -412,6 +412,24 @@ class TripSampler:
         """ssw queries so far."""
         return int(self.arrays["stats"][1])
 
+    def ssw(self, x: int, removed_bits) -> float:
+        """ssw(x, t) without the arcs whose bit is in ``removed_bits`` (section indices under
+        edge-simple, node indices under node-simple), by the kernel's functions run uncompiled
+        on this sampler's tables (remembered ways included): for tests and inspection."""
+        A = self.arrays
+        rem = [0] * self.W
+        for b in removed_bits:
+            rem[int(b) // BITS_PER_WORD] |= 1 << (int(b) % BITS_PER_WORD)
+        rem = rem if not self.compiled else np.array(rem, dtype=np.int64)
+        h = _ssw_fast(x, self.t, rem, self.W, A["head"], A["weight"], A["arc_word"], A["arc_mask"], A["h0"],
+                      A["tree"], A["tight_start"], A["tight_arc"], A["stats"])
+        if h < 0.0:
+            h = _ssw_slow(x, self.t, rem, self.W, A["out_start"], A["out_arc"], A["tail"], A["head"], A["weight"],
+                          A["arc_word"], A["arc_mask"], A["h0"], A["tree"], A["memo_n"], A["memo_r"], A["memo_u"],
+                          A["memo_v"], self.K, A["g"], A["gst"], A["closed"], A["via"], A["hf"], A["hg"], A["hv"],
+                          A["stats"], A["used"])
+        return float(h)
+
     def start_mask(self, s: int) -> np.ndarray:
         mask = np.zeros(self.W, dtype=np.int64)
         if self.rule == "node-simple":
@@ -419,19 +437,24 @@ class TripSampler:
         return mask
 
     def sample(self, s: int, samples: int, rng: np.random.Generator, *, max_steps: int = 100_000,
-               deadline: float | None = None, chunk_trips: int = 200, on_error=None):
+               deadline: float | None = None, chunk_trips: int = 200, block: int = 4096, on_error=None):
         """Sample ``samples`` trips from node ``s``.
 
         Uniforms come from ``rng.random`` in blocks; a trip cut by the end of a block is
         redone from its first uniform with the next block appended, so the trips depend only
         on the stream (the seed), not on block sizes.
 
+        Parameters
+        ----------
+        block : int
+            Uniforms drawn at a time (does not change the trips).
+        on_error : callable(status) -> Exception, optional
+            Builds the exception raised for TOO_LONG (``max_steps``), the deadline ("slow") or STUCK.
+
         Returns
         -------
         (sums, steps)
             ``sums = (vis_ind, vis, vis2, arc1, arc2)`` float arrays, ``steps`` sampled steps.
-        on_error : callable(status) -> Exception, optional
-            Builds the exception raised for TOO_LONG (``max_steps``), the deadline ("slow") or STUCK.
         """
         net = self.net
         n, m = net.n_nodes, net.n_arcs
@@ -442,7 +465,6 @@ class TripSampler:
         kernel = compiled_kernel() if self.compiled else sample_trips
         start = self.start_mask(s)
         start = start if self.compiled else start.tolist()
-        block = 4096
         uni = rng.random(block)
         if not self.compiled:
             uni = uni.tolist()
