@@ -49,11 +49,9 @@ def use_numba() -> bool:
     """Whether the compiled path is used: numba importable and ``ROBOTRAFFIC_NUMBA`` not 0/false/no/off."""
     if os.environ.get("ROBOTRAFFIC_NUMBA", "1").strip().lower() in ("0", "false", "no", "off"):
         return False
-    try:
-        import numba  # noqa: F401
-    except ImportError:
-        return False
-    return True
+    import importlib.util
+
+    return importlib.util.find_spec("numba") is not None
 
 
 # ------------------------------------------------------------------------------ kernel (numba subset)
