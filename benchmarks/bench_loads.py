@@ -5,9 +5,12 @@ Every case prints the engine's time, the reference's time on the same input and 
 ratio, and checks that both give the same ξ. Machines here are noisy: read the ratios,
 not the absolute seconds.
 
-Targets (issue 2):
+Targets (issue 2, issue 13):
   * 5x5 grid corner to corner, edge-simple, exact (323,632 trips): under 4 s
   * Monte Carlo, 100,000 trips on the 6x6 grid: under 30 s
+  * Monte Carlo, edge-simple, 20x20 grid corner to corner, 100,000 trips: under 60 s (0.6 ms a
+    trip), against the Python per-trip sampler it replaced (SswCache + draw, ~11 ms a trip),
+    timed on a few hundred trips and scaled per trip
   * memoryless rules on a 100x100 grid: under 10 s
   * exact enumeration of the 6x6 grid: the budget message points to monte-carlo
 
@@ -91,6 +94,28 @@ def monte_carlo_case(samples):
     return te
 
 
+def monte_carlo_20x20_case(samples, n_ref):
+    """The compiled trip sampler against the per-trip Python sampler it replaced, same run."""
+    import os
+
+    from robotraffic.loads.montecarlo import per_trip_reference_loads
+    from robotraffic.loads.trips import use_numba
+
+    _, net, s, t = grid(20)
+    path = "numba" if use_numba() else "fallback (ROBOTRAFFIC_NUMBA=0 or no numba)"
+    # first use: compile, or load numba's on-disk cache; timed apart from the sampling
+    _, t_first = timed(lambda: od_loads(net, s, t, rule="edge-simple", method="monte-carlo", samples=1, seed=0))
+    res, te = timed(lambda: od_loads(net, s, t, rule="edge-simple", method="monte-carlo", samples=samples, seed=1))
+    ref, tr = timed(lambda: per_trip_reference_loads(net, s, t, samples=n_ref, seed=1))
+    per_new, per_ref = te / samples, tr / n_ref
+    line(f"20x20 edge-simple monte-carlo ({samples} trips)", te, per_ref * samples,
+         f"old per-trip sampler timed on {n_ref} trips, scaled")
+    print(f"{'':<4}{path}: {per_new * 1e3:.3f} ms a trip ({res.states / samples:.0f} steps a trip) vs "
+          f"{per_ref * 1e3:.2f} ms ({ref.states / n_ref:.0f} steps); first call {t_first:.1f} s "
+          f"(compile or cache load); max se of xi {res.node_xi_se.max():.1e}; load average {os.getloadavg()[0]:.1f}")
+    return te
+
+
 def memoryless_case(k, k_ref):
     out = {}
     for rule in ("unrestricted", "no-backtrack"):
@@ -123,12 +148,14 @@ def main() -> None:
     args = ap.parse_args()
     print("robotraffic loads benchmark (ratios = reference time / engine time, same process)")
     te5 = exact_case(4 if args.quick else 5)
+    te_mc20 = monte_carlo_20x20_case(10_000 if args.quick else 100_000, 100 if args.quick else 300)
     te_mc = monte_carlo_case(10_000 if args.quick else 100_000)
     times = memoryless_case(30 if args.quick else 100, 8)
     if not args.quick:
         budget_case()
         print()
         print(f"targets: 5x5 exact {te5:.2f} s (< 4 s), monte-carlo {te_mc:.2f} s (< 30 s), "
+              f"20x20 monte-carlo 1e5 trips {te_mc20:.1f} s (< 60 s), "
               f"100x100 unrestricted {times['unrestricted']:.2f} s / no-backtrack {times['no-backtrack']:.2f} s (< 10 s)")
 
 
