@@ -116,10 +116,15 @@ def test_a_trip_longer_than_max_steps_is_a_budget_error(path):
     with pytest.raises(BudgetExceeded, match="max_steps=3"):
         monte_carlo_loads(net, grid_node_id(0, 0), grid_node_id(3, 3), "edge-simple", samples=10, seed=1,
                           max_steps=3)
-    # the shortest trips have 6 steps: a limit of 6 is not exceeded by those, 5 always is
+    # the shortest trips have 6 steps, so 5 is always exceeded; an edge-simple trip uses each of
+    # the 24 sections at most once, so 24 never is
     with pytest.raises(BudgetExceeded):
         monte_carlo_loads(net, grid_node_id(0, 0), grid_node_id(3, 3), "edge-simple", samples=1, seed=1,
                           max_steps=5)
+    assert net.n_sections == 24
+    r = monte_carlo_loads(net, grid_node_id(0, 0), grid_node_id(3, 3), "edge-simple", samples=300, seed=1,
+                          max_steps=24)
+    assert r.trips_enumerated == 300
 
 
 def test_the_package_does_not_import_numba_until_a_trip_is_sampled():
