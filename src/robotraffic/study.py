@@ -569,6 +569,7 @@ def write_report(
     figures: bool = True,
     scenario_file: str | None = None,
     argv: list[str] | None = None,
+    replay: bool = False,
 ) -> Path:
     """Write the report folder of a :class:`Study` (what ``robotraffic run`` writes), atomically.
 
@@ -584,6 +585,9 @@ def write_report(
         Recorded in ``manifest.json`` with its sha256.
     argv : list of str, optional
         The command line recorded in ``manifest.json`` and in the summary's "Reproduce".
+    replay : bool
+        Also ``replay.html`` and ``figures/replay.gif`` (``run --replay``); the study's runs
+        must have recorded their hops (``simulation.record: [hops]``, docs/replay.md).
 
     Returns
     -------
@@ -603,4 +607,4 @@ def write_report(
     """
     from .report import write_report as _write
 
-    return _write(folder, result, scenario_file=scenario_file, argv=argv or [], figures=figures)
+    return _write(folder, result, scenario_file=scenario_file, argv=argv or [], figures=figures, replay=replay)

@@ -192,15 +192,20 @@ def write_report(
     scenario_file: str | None,
     argv: list[str],
     figures: bool = True,
+    replay: bool = False,
 ) -> Path:
     """Write the report folder of a :class:`robotraffic.study.Study` atomically: the loads when it has
     them, the simulation and validation, path studies and critical points when it has them.
 
     Renders only: every number comes from ``st`` (computed once by :func:`robotraffic.study.study`).
+    ``replay``: also ``replay.html`` and ``figures/replay.gif`` (the runs must have recorded
+    their hops, ``simulation.record: [hops]``); ``hops.csv`` is written whenever they did.
     """
     scenario, net, res = st.scenario, st.net, st.loads
     sim_results, validation, studies, critical = st.runs, st.validation, st.studies, st.critical
     dest = Path(dest)
+    if replay and not (sim_results and all(r.hop_records is not None for r in sim_results)):
+        raise ValueError("a replay needs runs that recorded their hops: simulation.record: [hops]")
     timings = dict(st.timings or ({"loads": res.seconds} if res is not None else {}))
     occ = pos = None
     if sim_results is not None:
@@ -258,6 +263,18 @@ def write_report(
             write_sim_csvs(tmp, net, sim_results, validation, occupancy=occ, position_errors=pos)
             parts += [sim_markdown(scenario, net, sim_results, validation, figs, occupancy=occ,
                                    position_errors=pos), ""]
+            from .replay import recorded
+
+            if recorded(sim_results):
+                from .replay import replay_gif, replay_markdown, write_hops_csv, write_replay_html
+
+                write_hops_csv(tmp, net, sim_results)
+                data = gif = None
+                if replay:
+                    data = write_replay_html(tmp / "replay.html", scenario, net, sim_results)
+                    if figures:
+                        gif = replay_gif(tmp / "figures" / "replay.gif", scenario, net, data)
+                parts += [*replay_markdown(sim_results, data, gif, "figures/replay.gif" if gif else None), ""]
         if studies is not None and studies.results:
             from .loc_tables import loc_markdown, write_loc_csvs, write_loc_figures
 
