@@ -257,3 +257,16 @@ def test_a_budget_exceeded_beside_the_simulation_names_loads():
     with pytest.raises(robotraffic.BudgetExceeded) as info:
         robotraffic.study(parse_scenario(d), cache=study_mod.LoadsCache(), overlap=True)
     assert info.value.field == "loads"
+
+
+def test_overlap_with_a_process_pool_for_the_replications(tmp_path):
+    """The helper beside two replication workers: the same CSVs as everything in sequence in one process."""
+    d = yaml.safe_load(PAPER.read_text())
+    d["simulation"] = {"mode": "fleet", "duration": 600.0, "fleet": {"robots": 3, "backlog": True}, "replications": 2}
+    sc = parse_scenario(d)
+    a = robotraffic.write_report(tmp_path / "a", robotraffic.study(sc, overlap=False), figures=False)
+    b = robotraffic.write_report(tmp_path / "b", robotraffic.study(sc, workers=2, overlap=True), figures=False)
+    names = sorted(p.name for p in a.glob("*.csv"))
+    assert "trips.csv" in names and names == sorted(p.name for p in b.glob("*.csv"))
+    for n in names:
+        assert (a / n).read_bytes() == (b / n).read_bytes(), n

@@ -455,43 +455,70 @@ def _validate(out: Study, cache: LoadsCache) -> None:
     out.timings["validation"] = time.monotonic() - t2
 
 
+def _helper_main(conn, scenario: Scenario, compare_rules: bool, planning: bool) -> None:
+    """The helper process: compute the analytic stages and send ("ok", result) or ("error", exception)."""
+    try:
+        msg = ("ok", _analytic_stages(scenario, True, compare_rules, planning))
+    except BaseException as exc:  # noqa: BLE001 - handed to the parent, which raises it
+        msg = ("error", exc)
+    try:
+        conn.send(msg)
+    finally:
+        conn.close()
+
+
 def _study_overlapped(out: Study, cache: LoadsCache, say, workers: int, compare_rules: bool, planning: bool,
                       localization: bool | None) -> Study:
-    """:func:`study` with loads, rule comparison and critical points in a helper process during the simulation."""
+    """:func:`study` with loads, rule comparison and critical points in a helper process during the simulation.
+
+    The helper is a plain spawned process with a pipe (no threads in this process, so the replications'
+    process pool may still fork)."""
     import multiprocessing
 
     scenario = out.scenario
     say("analytic loads and planning (beside the simulation)", 0, None)
-    pool = multiprocessing.get_context("spawn").Pool(1)
-    try:
-        job = pool.apply_async(_analytic_stages, (scenario, True, compare_rules, planning))
+    ctx = multiprocessing.get_context("spawn")
+    recv, send = ctx.Pipe(duplex=False)
+    proc = ctx.Process(target=_helper_main, args=(send, scenario, compare_rules, planning), daemon=True)
+    proc.start()
+    send.close()
+    got: list = []
 
-        def check() -> None:  # a budget exceeded in the helper stops the simulation at once
-            if job.ready() and not job.successful():
-                try:
-                    job.get()
-                except BudgetExceeded as exc:
-                    raise _stage(exc, "loads") from None
-
+    def take(block: bool) -> None:
+        if got or not (block or recv.poll()):
+            return
         try:
-            _simulate(out, workers, say, check)
-            t0 = time.monotonic()
-            got = job.get()
-        except BudgetExceeded as exc:
-            raise _stage(exc, "loads" if job.ready() and not job.successful() else "simulation") from None
+            got.append(recv.recv())
+        except EOFError:
+            got.append(("error", RuntimeError("the helper process for the analytic stages ended without a result")))
+
+    def check() -> None:  # a budget exceeded in the helper stops the simulation at once
+        take(False)
+        if got and got[0][0] == "error":
+            exc = got[0][1]
+            raise (_stage(exc, "loads") if isinstance(exc, BudgetExceeded) else exc)
+
+    try:
+        _simulate(out, workers, say, check)
+        t0 = time.monotonic()
+        take(True)
+        check()
         out.timings["waiting for the analytic stages"] = time.monotonic() - t0
     finally:
-        pool.terminate()
-        pool.join()
-    out.loads = got["loads"]
-    out.rule_loads = got.get("rule_loads")
-    out.critical = got.get("critical")
-    out.timings.update(got["timings"])
+        if proc.is_alive() and not got:
+            proc.terminate()
+        proc.join()
+        recv.close()
+    res = got[0][1]
+    out.loads = res["loads"]
+    out.rule_loads = res.get("rule_loads")
+    out.critical = res.get("critical")
+    out.timings.update(res["timings"])
     put_loads(cache, scenario, out.net, out.loads)
     if out.rule_loads:
-        for res in out.rule_loads.values():
-            if res is not None and res is not out.loads:
-                put_loads(cache, scenario, out.net, res)
+        for other in out.rule_loads.values():
+            if other is not None and other is not out.loads:
+                put_loads(cache, scenario, out.net, other)
     _validate(out, cache)
     _localization_and_planning(out, say, localization, False)
     return out
