@@ -270,3 +270,16 @@ def test_overlap_with_a_process_pool_for_the_replications(tmp_path):
     assert "trips.csv" in names and names == sorted(p.name for p in b.glob("*.csv"))
     for n in names:
         assert (a / n).read_bytes() == (b / n).read_bytes(), n
+
+
+def test_cache_stays_bounded_and_recomputes_what_it_dropped(counted):
+    sc = _fleet_two_docks()
+    net = RoadNetwork(sc)
+    cache = study_mod.LoadsCache(max_entries=2)
+    p = study_mod.LoadsParams.of(sc)
+    for rule in ("edge-simple", "node-simple", "no-backtrack"):
+        cache.pair(net, rule, p, "A", "C")
+    assert len(cache) == 2 and cache.computed == 3
+    cache.pair(net, "no-backtrack", p, "A", "C")  # kept: a hit
+    cache.pair(net, "edge-simple", p, "A", "C")  # dropped first: computed again
+    assert cache.hits == 1 and counted[("edge-simple", "A", "C")] == 2

@@ -102,10 +102,16 @@ class LoadsCache:
         Requests answered from the cache.
     """
 
-    def __init__(self) -> None:
+    def __init__(self, max_entries: int = 4096) -> None:
         self._store: dict[tuple, Any] = {}
+        self.max_entries = max_entries  # the oldest entries go first beyond this (a long session stays bounded)
         self.computed = 0
         self.hits = 0
+
+    def _keep(self, key: tuple, rec) -> None:
+        self._store[key] = rec
+        while len(self._store) > self.max_entries:
+            del self._store[next(iter(self._store))]
 
     def clear(self) -> None:
         self._store.clear()
@@ -116,7 +122,8 @@ class LoadsCache:
 
     def put(self, key: tuple, rec) -> None:
         """Store a record computed elsewhere (another process) under ``key`` (:meth:`key`), unless present."""
-        self._store.setdefault(key, rec)
+        if key not in self._store:
+            self._keep(key, rec)
 
     @staticmethod
     def key(net: RoadNetwork, rule: str, params: LoadsParams, origin: str, destination: str, seed) -> tuple:
@@ -138,7 +145,7 @@ class LoadsCache:
                 seed=seed, share=share, max_states=params.max_states, auto_exact_states=params.auto_exact_states,
                 max_samples=params.max_samples, max_steps=params.max_steps, deadline=deadline,
             )
-            self._store[k] = rec
+            self._keep(k, rec)
             self.computed += 1
         else:
             self.hits += 1
