@@ -31,15 +31,20 @@ of a pass, averaged over passes), and the mean NEES.
 
 from __future__ import annotations
 
+import importlib.util
 import math
+import os
 from dataclasses import dataclass
+from typing import NamedTuple
 
 import numpy as np
 
 from ..network import RoadNetwork
 from ..scenario import RobotConfig, Scenario
+from .elementwise import select
+from .fixes import ekf_two_ranges, reset_two_ranges
 from .landmarks import Visibility
-from .odometry import wheel_diameters
+from .odometry import paper_step, straight_step, wheel_diameters
 from .violation import half_width, violation_probability
 
 __all__ = ["FleetErrorLog", "fleet_position_errors", "ErrorStats", "POSITION_ERROR_COLUMNS"]
@@ -171,32 +176,257 @@ def _events(robot, arc, t0, t1, arc_len, period):
     return ev_pass, s, kind
 
 
+def kernel_name(requested: str | None = None) -> str:
+    """Which error-state kernel runs: ``"numba"`` (compiled) or ``"numpy"`` (batched over robots).
+
+    ``requested`` wins when given; otherwise ``ROBOTRAFFIC_NUMBA=0`` selects NumPy, and NumPy is
+    also used when numba cannot be imported. The two give the same numbers bit for bit.
+    """
+    if requested is not None:
+        if requested not in ("numba", "numpy"):
+            raise ValueError(f"unknown error-state kernel {requested!r}")
+        return requested
+    if os.environ.get("ROBOTRAFFIC_NUMBA", "1").strip().lower() in ("0", "false", "no", "off"):
+        return "numpy"
+    return "numba" if importlib.util.find_spec("numba") is not None else "numpy"
+
+
+STATE_FIELDS = ("xx", "xy", "xf", "yy", "yf", "ff", "ex", "ey", "ef", "mx", "my", "mf",
+                "fxx", "fxy", "fxf", "fyy", "fyf", "s_fix", "worst")
+"""The per-robot state, in order: covariance entries, sampled error e, systematic bias μ, the
+covariance at the last fix and the distance since it (error_model paper), σ across max of the pass."""
+
+REC_FIELDS = STATE_FIELDS[:9] + ("worst", "across")
+"""What is recorded at the end of every pass: P and e there, σ across max of the pass and at its end."""
+
+
+def event_step(st, ds, c, sn, tv, first, tf, tbx, tby, a, b, cx, dx, r1, r2, v1, v2, z0, z1, z2, z3, z4, z5, k):
+    """One error-state event of one robot (floats) or of many at once (arrays over robots).
+
+    In order: the turn at the node (var Φ += ``tv``), the motion over ``ds`` metres on heading
+    (c, sn) = (cos Φ, sin Φ) by :func:`~.odometry.straight_step` (or :func:`~.odometry.paper_step`),
+    the systematic drift (turn bias ``tf``, ``tbx``, ``tby``; curvature κ), the sampled error e with
+    wheel noise z0..z3, σ across, then the fix with the range rows (a, b), (cx, dx) and variances
+    r1, r2 (a row with ``v`` = 0 is not measured) by :func:`~.fixes.ekf_two_ranges` or, for
+    ``fix: reset``, :func:`~.fixes.reset_two_ranges`, with range noise z4, z5. ``first``: the
+    first event of a pass (σ across max restarts). ``k``: the constants of :func:`_constants`.
+
+    The one source of both kernels: NumPy runs it on arrays, numba compiles it for scalars.
+
+    Returns
+    -------
+    (state, across, mu)
+        The new state (:data:`STATE_FIELDS`), σ across before the fix and the bias across μ.
+    """
+    xx, xy, xf, yy, yf, ff, ex, ey, ef, mx, my, mf, fxx, fxy, fxf, fyy, fyf, s_fix, worst = st
+    a_c, b_c, q_c, beta, sq_q, sq_q12, sq_u, sigma, s2, gamma, kappa, paper, biased, reset = k
+    worst = select(first, 0.0, worst)
+    # the turn at the node
+    ff = ff + tv
+    ef = ef + np.sqrt(tv) * z3
+    fx, fy = -ds * sn, ds * c
+    ds2 = ds * ds
+    cc, ss, cs = c * c, sn * sn, c * sn
+    if paper:  # §3.1: the ellipse of the last fix kept, σ = σ_fix + γ s; heading variance q s
+        s_fix = s_fix + ds
+        xx, xy, xf, yy, yf = paper_step(fxx, fxy, fxf, fyy, fyf, s_fix, gamma)
+        ff = ff + q_c * ds
+    else:  # straight: P' = F P F' + R Q R'
+        xx, xy, xf, yy, yf, ff = straight_step(xx, xy, xf, yy, yf, ff, ds, c, sn, a_c, b_c, q_c)
+    if biased:
+        # e = estimate − truth gains the true robot's deterministic drift: at the turn, then on the
+        # straight (the truth bends left by κ s²/2 and turns by κ s)
+        bx = tbx + sn * kappa * ds2 / 2
+        by = tby - c * kappa * ds2 / 2
+        mf = mf + tf
+        ef = ef + tf
+        mx, my = mx + fx * mf + bx, my + fy * mf + by
+        ex, ey = ex + bx, ey + by  # (the F part of e is added below)
+        mf = mf - kappa * ds  # (e's heading drifts likewise, after its F part below)
+    rds = np.sqrt(ds)
+    wphi = sq_q * rds * z1
+    wv = ds / 2 * wphi + sq_q12 * rds * ds * z2
+    wu = beta * wphi + sq_u * rds * z0
+    ex = ex + fx * ef + c * wu - sn * wv
+    ey = ey + fy * ef + sn * wu + c * wv
+    ef = ef + wphi
+    if biased:
+        ef = ef - kappa * ds
+    across = np.sqrt(np.maximum(ss * xx - 2 * cs * xy + cc * yy, 0.0))
+    worst = np.maximum(worst, across)
+    mu = -sn * mx + c * my
+    # the fix (a null row gives K = 0: an exact no-op)
+    kx1, kx2, ky1, ky2, kf1, kf2, nxx, nxy, nxf, nyy, nyf, nff = ekf_two_ranges(xx, xy, xf, yy, yf, ff,
+                                                                               a, b, cx, dx, r1, r2)
+    n1 = z4 * (sigma * v1)
+    n2 = z5 * (sigma * v2)
+    in1 = n1 - (a * ex + b * ey)
+    in2 = n2 - (cx * ex + dx * ey)
+    nmx, nmy, nmf = mx, my, mf
+    if biased:  # the mean innovation is −H m
+        bi1, bi2 = -(a * mx + b * my), -(cx * mx + dx * my)
+        nmx, nmy = mx + kx1 * bi1 + kx2 * bi2, my + ky1 * bi1 + ky2 * bi2
+        nmf = mf + kf1 * bi1 + kf2 * bi2
+    nex = ex + kx1 * in1 + kx2 * in2
+    ney = ey + ky1 * in1 + ky2 * in2
+    nef = ef + kf1 * in1 + kf2 * in2
+    if reset:  # replace the position by the fix where both ranges exist
+        both = (v1 > 0) & (v2 > 0)
+        g00, g01, g10, g11, rxx, ryy, rxy = reset_two_ranges(a, b, cx, dx, s2)
+        nxx, nyy, nxy = select(both, rxx, nxx), select(both, ryy, nyy), select(both, rxy, nxy)
+        nxf, nyf, nff = select(both, 0.0, nxf), select(both, 0.0, nyf), select(both, ff, nff)
+        nex = select(both, g00 * n1 + g01 * n2, nex)
+        ney = select(both, g10 * n1 + g11 * n2, ney)
+        nef = select(both, ef, nef)
+        if biased:
+            nmx, nmy, nmf = select(both, 0.0, nmx), select(both, 0.0, nmy), select(both, mf, nmf)
+    xx, yy, xy, xf, yf, ff, ex, ey, ef = nxx, nyy, nxy, nxf, nyf, nff, nex, ney, nef
+    mx, my, mf = nmx, nmy, nmf
+    if paper:  # a fix restarts the growth from its ellipse
+        used = (v1 > 0) | (v2 > 0)
+        fxx, fyy, fxy = select(used, xx, fxx), select(used, yy, fyy), select(used, xy, fxy)
+        fxf, fyf = select(used, xf, fxf), select(used, yf, fyf)
+        s_fix = select(used, 0.0, s_fix)
+    return ((xx, xy, xf, yy, yf, ff, ex, ey, ef, mx, my, mf, fxx, fxy, fxf, fyy, fyf, s_fix, worst),
+            across, mu)
+
+
+def _constants(rb: RobotConfig) -> tuple:
+    """The constants of :func:`event_step` for a robot configuration, and the turn rate."""
+    sigma = rb.range_sensor.sigma
+    k_l, k_r, d = rb.odometry_noise.k_left, rb.odometry_noise.k_right, rb.wheel_base
+    a_c, b_c, q_c = (k_l + k_r) / 4, (k_r - k_l) / (2 * d), (k_l + k_r) / d**2
+    beta = b_c / q_c if q_c > 0 else 0.0
+    u_rate = max(a_c - beta * beta * q_c, 0.0)
+    gamma = math.sqrt((k_l + k_r) / 4.0)  # paper model: σ(s) = σ_fix + γ s (odometry.paper_growth)
+    # systematic errors (Borenstein): the true robot turns κ rad per metre of a nominal straight run
+    d_lr, d_rr = wheel_diameters(1.0, rb.systematic.diameter_ratio)
+    kappa = (d_rr - d_lr) / (rb.systematic.wheel_base_ratio * d)
+    biased = kappa != 0.0 or rb.systematic.wheel_base_ratio != 1.0
+    return (a_c, b_c, q_c, beta, math.sqrt(q_c), math.sqrt(q_c / 12), math.sqrt(u_rate), sigma, sigma**2, gamma,
+            kappa, rb.error_model == "paper", bool(biased), rb.fix == "reset")
+
+
+class EventArrays(NamedTuple):
+    """Flat per-event parameters of every robot (robot-major, time order), one null event last.
+
+    Robot i's events are ``r_first[i] : r_first[i] + r_count[i]``. ``h`` indexes the range rows
+    (h1x, h1y, h2x, h2y, r1, r2, v1, v2), whose last entry is the null row (no fix).
+    """
+
+    ds: np.ndarray
+    c: np.ndarray
+    s: np.ndarray
+    tv: np.ndarray
+    first: np.ndarray
+    tf: np.ndarray
+    tbx: np.ndarray
+    tby: np.ndarray
+    h: np.ndarray
+    end: np.ndarray
+    pass_: np.ndarray
+    h1x: np.ndarray
+    h1y: np.ndarray
+    h2x: np.ndarray
+    h2y: np.ndarray
+    r1: np.ndarray
+    r2: np.ndarray
+    v1: np.ndarray
+    v2: np.ndarray
+    r_first: np.ndarray
+    r_count: np.ndarray
+
+
+def initial_state(n_rob: int, sigma: float, rng: np.random.Generator) -> np.ndarray:
+    """State (:data:`STATE_FIELDS`, n_rob) at the first departure: a fix-sized covariance σ² I in
+    position, (0.5°)² in heading, and a sampled error e from it."""
+    st = np.zeros((len(STATE_FIELDS), n_rob))
+    st[0] = st[3] = sigma**2
+    st[5] = math.radians(0.5) ** 2
+    st[6], st[7] = rng.standard_normal(n_rob) * sigma, rng.standard_normal(n_rob) * sigma
+    st[8] = rng.standard_normal(n_rob) * math.radians(0.5)
+    st[12:17] = st[[0, 1, 2, 3, 4]]
+    return st
+
+
+CHUNK = 2048  # events per robot drawn and advanced at a time (the noise is drawn per chunk, so this fixes the stream)
+
+
+def advance(ev: EventArrays, state: np.ndarray, consts: tuple, rng: np.random.Generator, n_pass: int, *,
+            kernel: str | None = None, keep_events: bool = False):
+    """Advance every robot's state over all its events; returns (records, ev_across, ev_mu).
+
+    ``records`` (n_pass, :data:`REC_FIELDS`) holds each pass's end state; with ``keep_events`` the
+    σ across and bias μ at every event (flat, null last) are returned too, else None. The wheel and
+    range noise is drawn as standard normals of shape (events, 6, robots), CHUNK events at a time:
+    both kernels consume the same draws. ``state`` is advanced in place.
+    """
+    name = kernel_name(kernel)
+    n_rob = state.shape[1]
+    n_ev = len(ev.ds) - 1
+    rec = np.zeros((n_pass, len(REC_FIELDS)))
+    ev_across = np.zeros(n_ev + 1) if keep_events else np.zeros(0)
+    ev_mu = np.zeros(n_ev + 1) if keep_events else np.zeros(0)
+    n_iter = int(ev.r_count.max()) if n_rob else 0
+    if name == "numba":
+        from ._fleet_numba import advance_chunk
+    for j0 in range(0, n_iter, CHUNK):
+        j1 = min(j0 + CHUNK, n_iter)
+        noise = rng.standard_normal((j1 - j0, 6, n_rob))
+        if name == "numba":
+            advance_chunk(ev, j0, j1, noise, state, consts, rec, ev_across, ev_mu, keep_events)
+        else:
+            _advance_chunk_numpy(ev, j0, j1, noise, state, consts, rec, ev_across, ev_mu, keep_events)
+    return rec, (ev_across if keep_events else None), (ev_mu if keep_events else None)
+
+
+def _advance_chunk_numpy(ev, j0, j1, noise, state, consts, rec, ev_across, ev_mu, keep_events):
+    """Events j0..j1 of every robot, each event one call of :func:`event_step` on arrays over robots."""
+    n_ev = len(ev.ds) - 1
+    jj = np.arange(j0, j1)
+    grid = np.where(jj[:, None] < ev.r_count[None, :], ev.r_first[None, :] + jj[:, None], n_ev)  # (J, robots)
+    g = [arr[grid] for arr in (ev.ds, ev.c, ev.s, ev.tv, ev.first, ev.tf, ev.tbx, ev.tby)]
+    g_h, g_end = ev.h[grid], ev.end[grid]
+    hcols = (ev.h1x, ev.h1y, ev.h2x, ev.h2y, ev.r1, ev.r2, ev.v1, ev.v2)
+    st = tuple(state)
+    for k in range(len(jj)):
+        hid = g_h[k]
+        z = noise[k]
+        st, across, mu = event_step(st, *(col[k] for col in g), *(col[hid] for col in hcols),
+                                    z[0], z[1], z[2], z[3], z[4], z[5], consts)
+        if keep_events:
+            ev_across[grid[k]] = across
+            ev_mu[grid[k]] = mu
+        end = g_end[k]
+        if end.any():
+            r = np.flatnonzero(end)
+            p = ev.pass_[grid[k, r]]
+            for i in range(9):
+                rec[p, i] = st[i][r]
+            rec[p, 9] = st[18][r]
+            rec[p, 10] = across[r]
+    state[:] = np.array(st)
+
+
 def fleet_position_errors(scenario: Scenario, net: RoadNetwork, log: FleetErrorLog, rng: np.random.Generator,
-                          *, resolution: float = 0.5) -> ErrorStats:
+                          *, resolution: float = 0.5, kernel: str | None = None) -> ErrorStats:
     """Advance every robot's error state along its logged traversals; per-element statistics.
 
-    All robots advance together one event at a time (event j of every robot), each event a
-    fixed sequence of elementwise numpy operations on arrays over robots; the covariance is
-    kept as its six distinct entries (xx, xy, xφ, yy, yφ, φφ).
+    Every robot's passes become one flat list of events (:func:`_events`); :func:`advance` runs
+    them through :func:`event_step`, compiled (numba) or batched over robots (NumPy), selected by
+    :func:`kernel_name`. The covariance is kept as its six distinct entries (xx, xy, xφ, yy, yφ, φφ).
     """
     rb = scenario.robot or RobotConfig()
     sens = rb.range_sensor
     period, sigma = sens.period, sens.sigma
     k_l, k_r, d = rb.odometry_noise.k_left, rb.odometry_noise.k_right, rb.wheel_base
-    a_c, b_c, q_c = (k_l + k_r) / 4, (k_r - k_l) / (2 * d), (k_l + k_r) / d**2
-    beta = b_c / q_c if q_c > 0 else 0.0
-    u_rate = max(a_c - beta * beta * q_c, 0.0)
     turn_rate = (k_l + k_r) / (2 * d)
-    reset = rb.fix == "reset"
-    paper = rb.error_model == "paper"
-    gamma = math.sqrt((k_l + k_r) / 4.0)  # paper model: σ(s) = σ_fix + γ s (odometry.paper_growth)
-    # systematic errors (Borenstein): the true robot turns κ rad per metre of a nominal straight run,
-    # a nominal turn Δθ turns Δθ/E_b and moves the centre by (D_R − D_L)/D · d/4 per radian
+    consts = _constants(rb)
+    biased = consts[12]
+    # systematic errors: a nominal turn Δθ turns Δθ/E_b and moves the centre by (D_R − D_L)/D · d/4 per radian
     d_lr, d_rr = wheel_diameters(1.0, rb.systematic.diameter_ratio)
     e_b = rb.systematic.wheel_base_ratio
-    kappa = (d_rr - d_lr) / (e_b * d)
     spin_shift = (d_rr - d_lr) * d / 4.0
-    biased = kappa != 0.0 or e_b != 1.0
     tol = scenario.localization.tolerance.across if scenario.localization else None
     lms = np.array([[m.x, m.y] for m in scenario.network.landmarks], dtype=float).reshape(-1, 2)
     vis = Visibility(lms, scenario.network.obstacles, sens.max_range)
@@ -220,193 +450,62 @@ def fleet_position_errors(scenario: Scenario, net: RoadNetwork, log: FleetErrorL
     first_pass = np.r_[True, robot[1:] != robot[:-1]]
     prev_heading = np.r_[0.0, arc_heading[arc][:-1]]
     sturn = np.where(first_pass, 0.0, np.angle(np.exp(1j * (arc_heading[arc] - prev_heading))))
-    turn = np.abs(sturn)
     ev_first = np.r_[True, ev_pass[1:] != ev_pass[:-1]]
-    ev_turnvar = np.where(ev_first, turn[ev_pass] * turn_rate, 0.0)
     # systematic bias of the turn: heading Δθ (1 − 1/E_b), position −spin_shift ∫(cos θ, sin θ) dθ
     ev_sturn = np.where(ev_first, sturn[ev_pass], 0.0)
     ev_prev = np.where(ev_first, prev_heading[ev_pass], 0.0)
-    ev_tbx = np.where(ev_first, -spin_shift * (np.sin(ev_prev + ev_sturn) - np.sin(ev_prev)), 0.0)
-    ev_tby = np.where(ev_first, -spin_shift * (np.cos(ev_prev) - np.cos(ev_prev + ev_sturn)), 0.0)
-    sec_hw = np.array([half_width(sec.width, tol) for sec in net.sections])
-    ev_hw = sec_hw[net.arc_section[ev_arc]]
-    ev_ds = np.where(ev_first, ev_s, ev_s - np.r_[0.0, ev_s[:-1]])
     ev_hd = arc_heading[ev_arc]
     ev_h = np.where(ev_kind == 2, -1, table.offset[ev_arc] + np.clip(np.round(ev_s / resolution).astype(np.int64),
                                                                        0, table.count[ev_arc] - 1))
-    # flat per-event parameters, with one extra "null" event (no motion, no fix) at the end
-    n_ev = len(ev_pass)
     hrows = np.concatenate([table.h.reshape(-1, 6)[:, [0, 1, 3, 4]], np.zeros((1, 4))])  # h1x h1y h2x h2y
     null_h = len(hrows) - 1
-    ev_h = np.where(ev_h < 0, null_h, ev_h)
-    e_ds = np.append(ev_ds, 0.0)
-    e_c = np.append(np.cos(ev_hd), 1.0)
-    e_s = np.append(np.sin(ev_hd), 0.0)
-    e_tv = np.append(ev_turnvar, 0.0)
-    e_tf = np.append(ev_sturn * (1.0 - 1.0 / e_b), 0.0)
-    e_tbx, e_tby = np.append(ev_tbx, 0.0), np.append(ev_tby, 0.0)
-    e_hw = np.append(ev_hw, 1.0)
-    e_h = np.append(ev_h, null_h)
-    e_end = np.append(ev_kind == 2, False)
-    e_first = np.append(ev_first, False)
-    e_pass = np.append(ev_pass, -1)
-    h1x, h1y, h2x, h2y = (hrows[:, i] for i in range(4))
+    h1x, h1y, h2x, h2y = (hrows[:, i].copy() for i in range(4))
     v1_tab, v2_tab = (h1x != 0) | (h1y != 0), (h2x != 0) | (h2y != 0)
-    r1_tab, r2_tab = np.where(v1_tab, sigma**2, 1e12), np.where(v2_tab, sigma**2, 1e12)
-    # per robot: its events are a contiguous range
     ev_robot = robot[ev_pass]
     r_first = np.flatnonzero(np.r_[True, ev_robot[1:] != ev_robot[:-1]])
     r_count = np.diff(np.r_[r_first, len(ev_robot)])
-    n_rob = len(r_first)
-    s2 = sigma**2
-    xx = np.full(n_rob, s2)
-    yy = np.full(n_rob, s2)
-    ff = np.full(n_rob, math.radians(0.5) ** 2)
-    xy = np.zeros(n_rob)
-    xf = np.zeros(n_rob)
-    yf = np.zeros(n_rob)
-    ex, ey = rng.standard_normal(n_rob) * sigma, rng.standard_normal(n_rob) * sigma
-    ef = rng.standard_normal(n_rob) * math.radians(0.5)
-    worst = np.zeros(n_rob)
-    pworst = np.zeros(n_rob)
-    mx, my, mf = np.zeros(n_rob), np.zeros(n_rob), np.zeros(n_rob)  # deterministic bias of the estimate
-    fxx, fyy, fxy, fxf, fyf = xx.copy(), yy.copy(), xy.copy(), xf.copy(), yf.copy()  # paper: cov at the last fix
-    s_fix = np.zeros(n_rob)
-    rec_pass, rec_worst, rec_end, rec_nees, rec_p = [], [], [], [], []
-    sq_q = math.sqrt(q_c)
-    sq_q12 = math.sqrt(q_c / 12)
-    sq_u = math.sqrt(u_rate)
-    n_iter = int(r_count.max())
-    chunk = 2048
-    for j0 in range(0, n_iter, chunk):
-        jj = np.arange(j0, min(j0 + chunk, n_iter))
-        grid = np.where(jj[:, None] < r_count[None, :], r_first[None, :] + jj[:, None], n_ev)  # (J, robots)
-        g_ds, g_c, g_s, g_tv = e_ds[grid], e_c[grid], e_s[grid], e_tv[grid]
-        g_h, g_end, g_first = e_h[grid], e_end[grid], e_first[grid]
-        g_tf, g_tbx, g_tby, g_hw = e_tf[grid], e_tbx[grid], e_tby[grid], e_hw[grid]
-        noise = rng.standard_normal((len(jj), 6, n_rob))
-        for k in range(len(jj)):
-            ds, c, sn, tv, hid = g_ds[k], g_c[k], g_s[k], g_tv[k], g_h[k]
-            z = noise[k]
-            worst[g_first[k]] = 0.0
-            pworst[g_first[k]] = 0.0
-            # the turn at the node
-            ff = ff + tv
-            ef = ef + np.sqrt(tv) * z[3]
-            fx, fy = -ds * sn, ds * c
-            ds2 = ds * ds
-            cc, ss, cs = c * c, sn * sn, c * sn
-            if paper:  # §3.1: the ellipse of the last fix kept, σ = σ_fix + γ s; heading variance q s
-                s_fix = s_fix + ds
-                sig0 = np.sqrt(np.maximum((fxx + fyy) / 2, 0.0))
-                pos = sig0 > 0
-                scale = np.where(pos, ((sig0 + gamma * s_fix) / np.where(pos, sig0, 1.0)) ** 2, 0.0)
-                iso = np.where(pos, 0.0, (gamma * s_fix) ** 2)
-                xx, yy, xy = fxx * scale + iso, fyy * scale + iso, fxy * scale
-                xf, yf = fxf * np.sqrt(scale), fyf * np.sqrt(scale)
-                ff = ff + q_c * ds
-            else:  # straight: P' = F P F' + R Q R', F = I + f e3'
-                qu, quv, quf = a_c * ds, b_c * ds2 / 2, b_c * ds
-                qv, qvf, qf = q_c * ds2 * ds / 3, q_c * ds2 / 2, q_c * ds
-                xx = xx + 2 * fx * xf + fx * fx * ff + cc * qu - 2 * cs * quv + ss * qv
-                yy = yy + 2 * fy * yf + fy * fy * ff + ss * qu + 2 * cs * quv + cc * qv
-                xy = xy + fx * yf + fy * xf + fx * fy * ff + cs * (qu - qv) + (cc - ss) * quv
-                xf = xf + fx * ff + c * quf - sn * qvf
-                yf = yf + fy * ff + sn * quf + c * qvf
-                ff = ff + qf
-            if biased:
-                # e = estimate − truth gains the true robot's deterministic drift: at the turn, then on the
-                # straight (the truth bends left by κ s²/2 and turns by κ s)
-                bx = g_tbx[k] + sn * kappa * ds2 / 2
-                by = g_tby[k] - c * kappa * ds2 / 2
-                mf = mf + g_tf[k]
-                ef = ef + g_tf[k]
-                mx, my = mx + fx * mf + bx, my + fy * mf + by
-                ex, ey = ex + bx, ey + by  # (the F part of e is added below)
-                mf = mf - kappa * ds  # (e's heading drifts likewise, after its F part below)
-            rds = np.sqrt(ds)
-            wphi = sq_q * rds * z[1]
-            wv = ds / 2 * wphi + sq_q12 * rds * ds * z[2]
-            wu = beta * wphi + sq_u * rds * z[0]
-            ex = ex + fx * ef + c * wu - sn * wv
-            ey = ey + fy * ef + sn * wu + c * wv
-            ef = ef + wphi
-            if biased:
-                ef = ef - kappa * ds
-            across = np.sqrt(np.maximum(ss * xx - 2 * cs * xy + cc * yy, 0.0))
-            np.maximum(worst, across, out=worst)
-            if biased:  # the probability at the worst point: evaluated at every sensor instant
-                np.maximum(pworst, violation_probability(across, g_hw[k], -sn * mx + c * my), out=pworst)
-            # the fix (a null row gives K = 0: an exact no-op)
-            a, b, cx, dx = h1x[hid], h1y[hid], h2x[hid], h2y[hid]
-            a1x, a1y, a1f = a * xx + b * xy, a * xy + b * yy, a * xf + b * yf
-            a2x, a2y, a2f = cx * xx + dx * xy, cx * xy + dx * yy, cx * xf + dx * yf
-            s00 = a1x * a + a1y * b + r1_tab[hid]
-            s11 = a2x * cx + a2y * dx + r2_tab[hid]
-            s01 = a1x * cx + a1y * dx
-            inv_det = 1.0 / (s00 * s11 - s01 * s01)
-            i00, i11, i01 = s11 * inv_det, s00 * inv_det, -s01 * inv_det
-            kx1, kx2 = a1x * i00 + a2x * i01, a1x * i01 + a2x * i11
-            ky1, ky2 = a1y * i00 + a2y * i01, a1y * i01 + a2y * i11
-            kf1, kf2 = a1f * i00 + a2f * i01, a1f * i01 + a2f * i11
-            n1 = z[4] * (sigma * v1_tab[hid])
-            n2 = z[5] * (sigma * v2_tab[hid])
-            in1 = n1 - (a * ex + b * ey)
-            in2 = n2 - (cx * ex + dx * ey)
-            nxx = xx - (kx1 * a1x + kx2 * a2x)
-            nyy = yy - (ky1 * a1y + ky2 * a2y)
-            nxy = xy - (kx1 * a1y + kx2 * a2y)
-            nxf = xf - (kx1 * a1f + kx2 * a2f)
-            nyf = yf - (ky1 * a1f + ky2 * a2f)
-            nff = ff - (kf1 * a1f + kf2 * a2f)
-            if biased:  # the mean innovation is −H m
-                bi1, bi2 = -(a * mx + b * my), -(cx * mx + dx * my)
-                nmx, nmy = mx + kx1 * bi1 + kx2 * bi2, my + ky1 * bi1 + ky2 * bi2
-                nmf = mf + kf1 * bi1 + kf2 * bi2
-            nex = ex + kx1 * in1 + kx2 * in2
-            ney = ey + ky1 * in1 + ky2 * in2
-            nef = ef + kf1 * in1 + kf2 * in2
-            if reset:  # replace the position by the fix where both ranges exist
-                both = v1_tab[hid] & v2_tab[hid]
-                dt = a * dx - b * cx
-                safe = np.where(both, dt, 1.0)
-                g00, g01, g10, g11 = dx / safe, -b / safe, -cx / safe, a / safe
-                nxx = np.where(both, s2 * (g00 * g00 + g01 * g01), nxx)
-                nyy = np.where(both, s2 * (g10 * g10 + g11 * g11), nyy)
-                nxy = np.where(both, s2 * (g00 * g10 + g01 * g11), nxy)
-                nxf, nyf, nff = np.where(both, 0.0, nxf), np.where(both, 0.0, nyf), np.where(both, ff, nff)
-                nex = np.where(both, g00 * n1 + g01 * n2, nex)
-                ney = np.where(both, g10 * n1 + g11 * n2, ney)
-                nef = np.where(both, ef, nef)
-                if biased:
-                    nmx, nmy, nmf = np.where(both, 0.0, nmx), np.where(both, 0.0, nmy), np.where(both, mf, nmf)
-            xx, yy, xy, xf, yf, ff, ex, ey, ef = nxx, nyy, nxy, nxf, nyf, nff, nex, ney, nef
-            if biased:
-                mx, my, mf = nmx, nmy, nmf
-            if paper:  # a fix restarts the growth from its ellipse
-                used = v1_tab[hid] | v2_tab[hid]
-                fxx, fyy, fxy = np.where(used, xx, fxx), np.where(used, yy, fyy), np.where(used, xy, fxy)
-                fxf, fyf = np.where(used, xf, fxf), np.where(used, yf, fyf)
-                s_fix = np.where(used, 0.0, s_fix)
-            # pass end: record σ across (max over the pass and at the end) and NEES
-            end = g_end[k]
-            if end.any():
-                r = np.flatnonzero(end)
-                pm = np.stack([np.stack([xx[r], xy[r], xf[r]], 1), np.stack([xy[r], yy[r], yf[r]], 1),
-                               np.stack([xf[r], yf[r], ff[r]], 1)], 1)
-                ev = np.stack([ex[r], ey[r], ef[r]], 1)
-                nees = np.einsum("ni,ni->n", ev, np.linalg.solve(pm, ev[:, :, None])[..., 0])
-                rec_pass.append(e_pass[grid[k, r]])
-                rec_worst.append(worst[r].copy())
-                rec_end.append(across[r])
-                rec_nees.append(nees)
-                rec_p.append(pworst[r].copy() if biased else violation_probability(worst[r], g_hw[k][r]))
-    passes = np.concatenate(rec_pass)
-    stats = _stats(net, arc[passes], np.concatenate(rec_worst), np.concatenate(rec_end), np.concatenate(rec_nees),
-                   np.concatenate(rec_p))
+
+    def plus_null(x, null):  # the per-event array with the null event (no motion, no fix) appended
+        return np.append(x, null)
+
+    ev = EventArrays(
+        ds=plus_null(np.where(ev_first, ev_s, ev_s - np.r_[0.0, ev_s[:-1]]), 0.0),
+        c=plus_null(np.cos(ev_hd), 1.0), s=plus_null(np.sin(ev_hd), 0.0),
+        tv=plus_null(np.where(ev_first, np.abs(sturn)[ev_pass] * turn_rate, 0.0), 0.0),
+        first=plus_null(ev_first, False),
+        tf=plus_null(ev_sturn * (1.0 - 1.0 / e_b), 0.0),
+        tbx=plus_null(np.where(ev_first, -spin_shift * (np.sin(ev_prev + ev_sturn) - np.sin(ev_prev)), 0.0), 0.0),
+        tby=plus_null(np.where(ev_first, -spin_shift * (np.cos(ev_prev) - np.cos(ev_prev + ev_sturn)), 0.0), 0.0),
+        h=plus_null(np.where(ev_h < 0, null_h, ev_h), null_h), end=plus_null(ev_kind == 2, False),
+        pass_=plus_null(ev_pass, -1),
+        h1x=h1x, h1y=h1y, h2x=h2x, h2y=h2y,
+        r1=np.where(v1_tab, sigma**2, 1e12), r2=np.where(v2_tab, sigma**2, 1e12),
+        v1=v1_tab.astype(float), v2=v2_tab.astype(float), r_first=r_first, r_count=r_count,
+    )
+    state = initial_state(len(r_first), sigma, rng)
+    rec, ev_across, ev_mu = advance(ev, state, consts, rng, n_pass, kernel=kernel, keep_events=biased)
+    # the records in the order the passes end (event rank, then robot), as the statistics sum them
+    ends = np.flatnonzero(ev_kind == 2)  # pass p ends at ends[p]
+    pass_robot = np.searchsorted(r_first, ends, side="right") - 1
+    rank = ends - r_first[pass_robot]
+    passes = np.lexsort((pass_robot, rank))
+    rec = rec[passes]
+    sec_hw = np.array([half_width(sec.width, tol) for sec in net.sections])
+    hw = sec_hw[net.arc_section[arc[passes]]]
+    pm = rec[:, [0, 1, 2, 1, 3, 4, 2, 4, 5]].reshape(-1, 3, 3)
+    e = rec[:, 6:9]
+    nees = np.einsum("ni,ni->n", e, np.linalg.solve(pm, e[:, :, None])[..., 0])
+    worst = rec[:, 9]
+    if biased:  # the probability at the worst point of a pass: the largest over its events
+        ev_hw = sec_hw[net.arc_section[ev_arc]]
+        p_ev = violation_probability(ev_across[:-1], ev_hw, ev_mu[:-1])
+        p_pass = np.maximum.reduceat(p_ev, np.flatnonzero(ev_first))[passes]
+    else:
+        p_pass = violation_probability(worst, hw)
+    stats = _stats(net, arc[passes], worst, rec[:, 10], nees, p_pass)
     last = {}
-    for pss, nees in zip(robot[passes], np.concatenate(rec_nees)):
-        last[int(pss)] = float(nees)
+    for pss, nv in zip(robot[passes], nees):
+        last[int(pss)] = float(nv)
     stats.nees_last = np.array([last[k] for k in sorted(last)])
     return stats
 

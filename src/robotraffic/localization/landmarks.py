@@ -17,7 +17,7 @@ import shapely
 from shapely import prepared
 from shapely.geometry import LineString, Polygon
 
-from .fixes import ekf_range_update, two_range_fix
+from .fixes import ekf_range_step, range_jacobian, two_range_fix
 
 __all__ = ["Visibility", "across_sigma", "best_update"]
 
@@ -107,14 +107,9 @@ def best_update(pose: np.ndarray, cov: np.ndarray, heading: float, vis: Visibili
             new = np.zeros((3, 3))
             new[:2, :2] = res.covariance
             new[2, 2] = cov[2, 2]
-            h = (pose[None, :2] - lms) / ranges[:, None]
-            jac = ("reset", np.linalg.inv(h))
+            jac = ("reset", np.linalg.inv(range_jacobian(pose, lms, ranges)))
         else:
-            _, new = ekf_range_update(pose, cov, lms, ranges, sigma)
-            h = np.zeros((len(pair), 3))
-            h[:, :2] = (pose[None, :2] - lms) / ranges[:, None]
-            s = h @ cov @ h.T + sigma**2 * np.eye(len(pair))
-            gain = np.linalg.solve(s, h @ cov).T
+            _, new, gain, h = ekf_range_step(pose, cov, lms, ranges, sigma)
             jac = (gain, h)
         score = across_sigma(new, heading)
         if best is None or score < best[0] - 1e-15:
@@ -122,10 +117,6 @@ def best_update(pose: np.ndarray, cov: np.ndarray, heading: float, vis: Visibili
     if best is None:  # only degenerate pairs: fall back to the nearest landmark alone
         lm = vis.landmarks[[idx[0]]]
         rng = np.linalg.norm(lm - pose[:2], axis=1)
-        _, new = ekf_range_update(pose, cov, lm, rng, sigma)
-        h = np.zeros((1, 3))
-        h[0, :2] = (pose[:2] - lm[0]) / rng[0]
-        s = h @ cov @ h.T + sigma**2
-        gain = np.linalg.solve(s, h @ cov).T
+        _, new, gain, h = ekf_range_step(pose, cov, lm, rng, sigma)
         return new, (int(idx[0]),), (gain, h)
     return best[1], best[2], best[3]

@@ -30,6 +30,8 @@ import math
 
 import numpy as np
 
+from .elementwise import select
+
 __all__ = [
     "conversion_factor",
     "integrate_odometry",
@@ -38,6 +40,8 @@ __all__ = [
     "straight_covariance",
     "turn_covariance",
     "paper_growth",
+    "straight_step",
+    "paper_step",
 ]
 
 
@@ -229,3 +233,52 @@ def paper_growth(cov_fix: np.ndarray, distance, *, k_left: float, k_right: float
         out[:, 0, 0] = out[:, 1, 1] = (gamma * s) ** 2
     out[:, 2, 2] = p0[2, 2] + (k_left + k_right) / wheel_base**2 * s
     return out if np.ndim(distance) else out[0]
+
+
+# ---- the same growth written entry by entry (the fleet's batched and compiled kernels) ----------------------------
+
+def straight_step(xx, xy, xf, yy, yf, ff, ds, c, sn, a_c, b_c, q_c):
+    """:func:`straight_covariance` over ``ds`` metres on heading Φ, entry by entry.
+
+    P' = F P Fᵀ + R Q Rᵀ with F = I + f e₃ᵀ, f = (−ds sin Φ, ds cos Φ, 0), R the rotation by Φ
+    (c = cos Φ, sn = sin Φ) and, in the robot frame, Q = [[a ds, b ds²/2, b ds],
+    [b ds²/2, q ds³/3, q ds²/2], [b ds, q ds²/2, q ds]] with a = (k_L + k_R)/4,
+    b = (k_R − k_L)/(2d), q = (k_L + k_R)/d² (``a_c``, ``b_c``, ``q_c``). Affine in P; every
+    argument may be a float or an array (elementwise); the same source is compiled by numba.
+
+    Returns
+    -------
+    (xx', xy', xf', yy', yf', ff')
+    """
+    fx, fy = -ds * sn, ds * c
+    ds2 = ds * ds
+    cc, ss, cs = c * c, sn * sn, c * sn
+    qu, quv, quf = a_c * ds, b_c * ds2 / 2, b_c * ds
+    qv, qvf, qf = q_c * ds2 * ds / 3, q_c * ds2 / 2, q_c * ds
+    nxx = xx + 2 * fx * xf + fx * fx * ff + cc * qu - 2 * cs * quv + ss * qv
+    nyy = yy + 2 * fy * yf + fy * fy * ff + ss * qu + 2 * cs * quv + cc * qv
+    nxy = xy + fx * yf + fy * xf + fx * fy * ff + cs * (qu - qv) + (cc - ss) * quv
+    nxf = xf + fx * ff + c * quf - sn * qvf
+    nyf = yf + fy * ff + sn * quf + c * qvf
+    return nxx, nxy, nxf, nyy, nyf, ff + qf
+
+
+def paper_step(fxx, fxy, fxf, fyy, fyf, s_fix, gamma):
+    """:func:`paper_growth`'s position block, entry by entry: the last fix's ellipse scaled.
+
+    σ_fix = √((P_xx + P_yy)/2) of the covariance at the fix (entries ``f..``),
+    scale = ((σ_fix + γ s)/σ_fix)² with s = ``s_fix`` metres since the fix; P_xy = scale · P_xy,fix,
+    P_xyΦ = √scale · P_xyΦ,fix; a fix-free start (σ_fix = 0) grows isotropically, (γ s)². The
+    heading variance (q s, as odometry) is the caller's. Floats or arrays; compiled by numba too.
+
+    Returns
+    -------
+    (xx, xy, xf, yy, yf)
+    """
+    sig0 = np.sqrt(np.maximum((fxx + fyy) / 2, 0.0))
+    pos = sig0 > 0
+    ratio = (sig0 + gamma * s_fix) / select(pos, sig0, 1.0)
+    scale = select(pos, ratio * ratio, 0.0)
+    grown = gamma * s_fix
+    iso = select(pos, 0.0, grown * grown)
+    return fxx * scale + iso, fxy * scale, fxf * np.sqrt(scale), fyy * scale + iso, fyf * np.sqrt(scale)
