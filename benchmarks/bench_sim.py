@@ -10,6 +10,9 @@ Run with ``.venv/bin/python benchmarks/bench_sim.py [--quick]`` (``make bench`` 
 2. 200 robots for 8 simulated hours on a 20 × 20 grid in fleet mode (backlog): target under
    90 s. Memory: resident size at 1/4 and at the end of the run; records are one tuple per
    trip, so it grows with trips, not with events.
+3. The same fleet with every robot's position-error state: its cost as a share of that run's
+   simulation (target <= 25 %), by the selected kernel (numba unless ROBOTRAFFIC_NUMBA=0) and,
+   for comparison, by the NumPy fallback on the same traversal log (the same numbers).
 """
 
 from __future__ import annotations
@@ -120,19 +123,38 @@ def main() -> None:
     print(f"20x20 grid, 200 robots, {duration / 3600:g} h fleet mode: {wall:.1f} s wall, {res.hops} hops "
           f"({wall / max(res.hops, 1) * 1e6:.1f} us/hop), {len(res.trips)} trips, {len(res.deadlocks)} deadlocks "
           f"resolved, halted={res.halted} (target < 90 s for 8 h)")
-    # 3. the same fleet with every robot carrying its position-error state
+    # 3. the same fleet with every robot carrying its position-error state (as `simulate` runs it: the
+    # simulation logs the traversals, then the error states are advanced), with each kernel on the same log
+    from robotraffic.localization.fleet import FleetErrorLog, fleet_position_errors, kernel_name
+
     sc = grid_fleet(20, 200, duration, robot=True)
     net = RoadNetwork(sc)
-    from robotraffic.sim import simulate
-
+    log = FleetErrorLog()
+    sim = FleetSimulation(sc, net, on_traverse=log)
     t0 = time.perf_counter()
-    res_e = simulate(sc, net)[0]
-    wall_e = time.perf_counter() - t0
-    print(f"  with the per-robot error state: {wall_e:.1f} s wall, of which error states {res_e.error_seconds:.1f} s "
-          f"= {res_e.error_seconds / max(wall_e - res_e.error_seconds, 1e-9):.0%} of the simulation (target < 30 %); "
-          f"mean NEES {res_e.position_errors.nees_mean:.2f} (3 if consistent)")
-    print(f"  hop cost with the error state: {wall_e / max(res_e.hops, 1) * 1e6:.1f} us/hop = "
-          f"x{wall_e / max(res_e.hops, 1) * 1e6 / per_b:.2f} of bare SimPy (target <= 3)")
+    res_e = sim.run()
+    t_sim = time.perf_counter() - t0
+    sensor = sim.rng_sensor.bit_generator.state
+    kernels = [kernel_name()] + (["numpy"] if kernel_name() == "numba" and not args.quick else [])
+    stats = {}
+    for k in kernels:
+        rng = np.random.default_rng()
+        rng.bit_generator.state = sensor
+        t0 = time.perf_counter()
+        st = fleet_position_errors(sc, net, log, rng, kernel=k)
+        stats[k] = (time.perf_counter() - t0, st)
+    t_err, st = stats[kernels[0]]
+    print(f"  with the per-robot error state ({kernels[0]} kernel, first call in the process): {t_sim + t_err:.1f} s "
+          f"wall, of which error states {t_err:.1f} s = {t_err / t_sim:.0%} of the simulation (target <= 25 %); "
+          f"mean NEES {st.nees_mean:.2f} (3 if consistent)")
+    if "numpy" in stats and kernels[0] != "numpy":
+        t_np, st_np = stats["numpy"]
+        same = st_np.rows == st.rows or all(
+            np.array_equal(np.array(a[2:], float), np.array(b[2:], float), equal_nan=True) for a, b in zip(st.rows, st_np.rows))
+        print(f"  numpy fallback (ROBOTRAFFIC_NUMBA=0): {t_np:.1f} s = {t_np / t_sim:.0%} of the simulation; "
+              f"identical statistics: {same and np.array_equal(st.nees_last, st_np.nees_last)}")
+    per_hop = (t_sim + t_err) / max(res_e.hops, 1) * 1e6
+    print(f"  hop cost with the error state: {per_hop:.1f} us/hop = x{per_hop / per_b:.2f} of bare SimPy (target <= 3)")
     if marks:
         print(f"resident memory: {marks[0] / 1e6:.1f} MB at 1/4 of the run, {mem_end / 1e6:.1f} MB at the end "
               f"({(mem_end - marks[0]) / max(len(res.trips), 1):.0f} bytes per further trip record)")

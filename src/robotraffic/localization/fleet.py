@@ -88,8 +88,9 @@ class _FixTable:
         self.h_parts: list[np.ndarray] = []
         self.size = 0
 
-    def ensure(self, arcs: np.ndarray) -> None:
-        """Tabulate the arcs not yet in the table (vectorised over places and landmark pairs)."""
+    def ensure(self, arcs: np.ndarray, block: int = 2048) -> None:
+        """Tabulate the arcs not yet in the table (vectorised over places, arcs and landmark pairs)."""
+        pts_parts, nrm_parts = [], []
         for a in np.unique(arcs):
             if self.offset[a] >= 0:
                 continue
@@ -99,15 +100,19 @@ class _FixTable:
             n = int(math.floor(length / self.res)) + 1
             heading = math.atan2(p1[1] - p0[1], p1[0] - p0[0])
             frac = np.minimum(np.arange(n) * self.res / max(length, 1e-12), 1.0)
-            pts = p0[None, :] + (p1 - p0)[None, :] * frac[:, None]
+            pts_parts.append(p0[None, :] + (p1 - p0)[None, :] * frac[:, None])
+            nrm_parts.append(np.repeat([[-math.sin(heading), math.cos(heading)]], n, axis=0))
             self.offset[a] = self.size
             self.count[a] = n
-            self.h_parts.append(self._best_pairs(pts, np.array([-math.sin(heading), math.cos(heading)])))
             self.size += n
+        if pts_parts:  # the places of all new arcs at once, in blocks (each place is scored on its own)
+            pts, nrm = np.concatenate(pts_parts), np.concatenate(nrm_parts)
+            for i in range(0, len(pts), block):
+                self.h_parts.append(self._best_pairs(pts[i : i + block], nrm[i : i + block]))
         self.h = np.concatenate(self.h_parts) if self.h_parts else np.zeros((0, 2, 3))
 
     def _best_pairs(self, pts: np.ndarray, normal: np.ndarray) -> np.ndarray:
-        """H rows (n, 2, 3) of the pair with the smallest fix σ across, per place."""
+        """H rows (n, 2, 3) of the pair with the smallest fix σ across, per place (``normal``: (n, 2))."""
         n = len(pts)
         out = np.zeros((n, 2, 3))
         lms = self.vis.landmarks
@@ -125,7 +130,7 @@ class _FixTable:
             b = ui[..., 0] * ui[..., 1] + uj[..., 0] * uj[..., 1]
             c = ui[..., 1] ** 2 + uj[..., 1] ** 2
             det = a * c - b * b  # sin²γ of the pair
-            nx, ny = normal
+            nx, ny = normal[:, 0, None], normal[:, 1, None]
             ok = (det > 1e-12) & vis[:, i] & vis[:, j]
             with np.errstate(divide="ignore", invalid="ignore"):
                 score = np.where(ok, (c * nx * nx - 2 * b * nx * ny + a * ny * ny) / det, np.inf)
@@ -446,67 +451,75 @@ def fleet_position_errors(scenario: Scenario, net: RoadNetwork, log: FleetErrorL
     arc_len = np.hypot(dxy[:, 0], dxy[:, 1])
     ev_pass, ev_s, ev_kind = _events(robot, arc, t0, t1, arc_len, period)
     ev_arc = arc[ev_pass]
+    n_ev = len(ev_pass)
+    ev_first = np.r_[True, ev_pass[1:] != ev_pass[:-1]]
+    fi = np.flatnonzero(ev_first)  # pass p starts at fi[p]
+    ends = np.flatnonzero(ev_kind == 2)  # and ends at ends[p]
     # turn at the first event of a pass: the heading change from the robot's previous pass
     first_pass = np.r_[True, robot[1:] != robot[:-1]]
     prev_heading = np.r_[0.0, arc_heading[arc][:-1]]
     sturn = np.where(first_pass, 0.0, np.angle(np.exp(1j * (arc_heading[arc] - prev_heading))))
-    ev_first = np.r_[True, ev_pass[1:] != ev_pass[:-1]]
-    # systematic bias of the turn: heading Δθ (1 − 1/E_b), position −spin_shift ∫(cos θ, sin θ) dθ
-    ev_sturn = np.where(ev_first, sturn[ev_pass], 0.0)
-    ev_prev = np.where(ev_first, prev_heading[ev_pass], 0.0)
-    ev_hd = arc_heading[ev_arc]
-    ev_h = np.where(ev_kind == 2, -1, table.offset[ev_arc] + np.clip(np.round(ev_s / resolution).astype(np.int64),
-                                                                       0, table.count[ev_arc] - 1))
     hrows = np.concatenate([table.h.reshape(-1, 6)[:, [0, 1, 3, 4]], np.zeros((1, 4))])  # h1x h1y h2x h2y
     null_h = len(hrows) - 1
     h1x, h1y, h2x, h2y = (hrows[:, i].copy() for i in range(4))
     v1_tab, v2_tab = (h1x != 0) | (h1y != 0), (h2x != 0) | (h2y != 0)
     ev_robot = robot[ev_pass]
     r_first = np.flatnonzero(np.r_[True, ev_robot[1:] != ev_robot[:-1]])
-    r_count = np.diff(np.r_[r_first, len(ev_robot)])
+    r_count = np.diff(np.r_[r_first, n_ev])
+    # the records in the order the passes end (event rank, then robot), as the statistics sum them
+    pass_robot = np.searchsorted(r_first, ends, side="right") - 1
+    passes = np.lexsort((pass_robot, ends - r_first[pass_robot]))
+    slot = np.empty(n_pass, dtype=np.int64)
+    slot[passes] = np.arange(n_pass)
 
-    def plus_null(x, null):  # the per-event array with the null event (no motion, no fix) appended
-        return np.append(x, null)
+    def per_event(values, null, dtype=float):  # flat per-event values, and the null event (no motion, no fix) last
+        out = np.empty(n_ev + 1, dtype=dtype)
+        out[:-1] = values
+        out[-1] = null
+        return out
 
+    def at_first(per_pass):  # a per-pass value at the first event of each pass, 0 elsewhere
+        out = np.zeros(n_ev + 1)
+        out[fi] = per_pass
+        return out
+
+    ds = np.empty(n_ev + 1)
+    ds[0], ds[-1] = ev_s[0], 0.0
+    np.subtract(ev_s[1:], ev_s[:-1], out=ds[1:-1])
+    ds[fi] = ev_s[fi]
+    ev_h = table.offset[ev_arc] + np.clip(np.round(ev_s / resolution).astype(np.int64), 0, table.count[ev_arc] - 1)
+    ev_h[ends] = null_h
+    pass_slot = np.full(n_ev + 1, -1, dtype=np.int64)
+    pass_slot[ends] = slot
+    # systematic bias of the turn: heading Δθ (1 − 1/E_b), position −spin_shift ∫(cos θ, sin θ) dθ
+    sturn_ev = at_first(sturn)
     ev = EventArrays(
-        ds=plus_null(np.where(ev_first, ev_s, ev_s - np.r_[0.0, ev_s[:-1]]), 0.0),
-        c=plus_null(np.cos(ev_hd), 1.0), s=plus_null(np.sin(ev_hd), 0.0),
-        tv=plus_null(np.where(ev_first, np.abs(sturn)[ev_pass] * turn_rate, 0.0), 0.0),
-        first=plus_null(ev_first, False),
-        tf=plus_null(ev_sturn * (1.0 - 1.0 / e_b), 0.0),
-        tbx=plus_null(np.where(ev_first, -spin_shift * (np.sin(ev_prev + ev_sturn) - np.sin(ev_prev)), 0.0), 0.0),
-        tby=plus_null(np.where(ev_first, -spin_shift * (np.cos(ev_prev) - np.cos(ev_prev + ev_sturn)), 0.0), 0.0),
-        h=plus_null(np.where(ev_h < 0, null_h, ev_h), null_h), end=plus_null(ev_kind == 2, False),
-        pass_=plus_null(ev_pass, -1),
+        ds=ds, c=per_event(np.cos(arc_heading)[ev_arc], 1.0), s=per_event(np.sin(arc_heading)[ev_arc], 0.0),
+        tv=at_first(np.abs(sturn) * turn_rate), first=per_event(ev_first, False, bool),
+        tf=sturn_ev * (1.0 - 1.0 / e_b),
+        tbx=at_first(-spin_shift * (np.sin(prev_heading + sturn) - np.sin(prev_heading))),
+        tby=at_first(-spin_shift * (np.cos(prev_heading) - np.cos(prev_heading + sturn))),
+        h=per_event(ev_h, null_h, np.int64), end=per_event(ev_kind == 2, False, bool), pass_=pass_slot,
         h1x=h1x, h1y=h1y, h2x=h2x, h2y=h2y,
         r1=np.where(v1_tab, sigma**2, 1e12), r2=np.where(v2_tab, sigma**2, 1e12),
         v1=v1_tab.astype(float), v2=v2_tab.astype(float), r_first=r_first, r_count=r_count,
     )
     state = initial_state(len(r_first), sigma, rng)
     rec, ev_across, ev_mu = advance(ev, state, consts, rng, n_pass, kernel=kernel, keep_events=biased)
-    # the records in the order the passes end (event rank, then robot), as the statistics sum them
-    ends = np.flatnonzero(ev_kind == 2)  # pass p ends at ends[p]
-    pass_robot = np.searchsorted(r_first, ends, side="right") - 1
-    rank = ends - r_first[pass_robot]
-    passes = np.lexsort((pass_robot, rank))
-    rec = rec[passes]
     sec_hw = np.array([half_width(sec.width, tol) for sec in net.sections])
-    hw = sec_hw[net.arc_section[arc[passes]]]
     pm = rec[:, [0, 1, 2, 1, 3, 4, 2, 4, 5]].reshape(-1, 3, 3)
     e = rec[:, 6:9]
     nees = np.einsum("ni,ni->n", e, np.linalg.solve(pm, e[:, :, None])[..., 0])
     worst = rec[:, 9]
     if biased:  # the probability at the worst point of a pass: the largest over its events
-        ev_hw = sec_hw[net.arc_section[ev_arc]]
-        p_ev = violation_probability(ev_across[:-1], ev_hw, ev_mu[:-1])
-        p_pass = np.maximum.reduceat(p_ev, np.flatnonzero(ev_first))[passes]
+        p_ev = violation_probability(ev_across[:-1], sec_hw[net.arc_section[ev_arc]], ev_mu[:-1])
+        p_pass = np.maximum.reduceat(p_ev, fi)[passes]
     else:
-        p_pass = violation_probability(worst, hw)
+        p_pass = violation_probability(worst, sec_hw[net.arc_section[arc[passes]]])
     stats = _stats(net, arc[passes], worst, rec[:, 10], nees, p_pass)
-    last = {}
-    for pss, nv in zip(robot[passes], nees):
-        last[int(pss)] = float(nv)
-    stats.nees_last = np.array([last[k] for k in sorted(last)])
+    nees_by_pass = np.empty(n_pass)
+    nees_by_pass[passes] = nees
+    stats.nees_last = nees_by_pass[np.flatnonzero(np.r_[robot[1:] != robot[:-1], True])]  # by robot id
     return stats
 
 
