@@ -36,6 +36,7 @@ __all__ = [
     "conversion_factor",
     "integrate_odometry",
     "wheel_diameters",
+    "odometry_jacobians",
     "propagate_covariance",
     "straight_covariance",
     "turn_covariance",
@@ -110,26 +111,24 @@ def integrate_odometry(
     return out
 
 
-def propagate_covariance(
-    cov0: np.ndarray,
-    poses: np.ndarray,
-    *,
-    wheel_base: float,
-    k_left: float,
-    k_right: float,
-) -> np.ndarray:
-    """Covariances along a dead-reckoned run, P_i = F P_{i-1} Fᵀ + G Q Gᵀ (first order).
+def odometry_jacobians(poses: np.ndarray, *, wheel_base: float):
+    """Jacobians of the paper's pose update for each step between consecutive poses.
+
+    With ΔR = (ΔW_R + ΔW_L)/2, ΔΦ = (ΔW_R − ΔW_L)/d and the new heading Φ (c = cos Φ, s = sin Φ)::
+
+        F = ∂pose'/∂pose = [[1, 0, −ΔR s], [0, 1, ΔR c], [0, 0, 1]],
+        G = ∂pose'/∂(ΔW_R, ΔW_L) = [[c/2 − ΔR s/d, c/2 + ΔR s/d], [s/2 + ΔR c/d, s/2 − ΔR c/d], [1/d, −1/d]].
+
+    The wheel travels are recovered from the poses: ΔR = Δxy · (c, s), ΔW_R,L = ΔR ± ΔΦ d/2.
 
     Parameters
     ----------
-    cov0 : (3, 3)
-        Covariance at ``poses[0]``.
     poses : (N + 1, 3)
-        Estimated poses (x, y, Φ); wheel travels are recovered from consecutive poses.
+        Poses (x, y, Φ), metres and radians.
 
     Returns
     -------
-    ndarray (N + 1, 3, 3)
+    (F (N, 3, 3), G (N, 3, 2), ΔW_R (N,), ΔW_L (N,))
     """
     poses = np.asarray(poses, dtype=float)
     d = wheel_base
@@ -152,6 +151,32 @@ def propagate_covariance(
     g[:, 1, 1] = s / 2 - dr * c / d
     g[:, 2, 0] = 1.0 / d
     g[:, 2, 1] = -1.0 / d
+    return f, g, dwr, dwl
+
+
+def propagate_covariance(
+    cov0: np.ndarray,
+    poses: np.ndarray,
+    *,
+    wheel_base: float,
+    k_left: float,
+    k_right: float,
+) -> np.ndarray:
+    """Covariances along a dead-reckoned run, P_i = F P_{i-1} Fᵀ + G Q Gᵀ (first order).
+
+    Parameters
+    ----------
+    cov0 : (3, 3)
+        Covariance at ``poses[0]``.
+    poses : (N + 1, 3)
+        Estimated poses (x, y, Φ); wheel travels are recovered from consecutive poses.
+
+    Returns
+    -------
+    ndarray (N + 1, 3, 3)
+    """
+    f, g, dwr, dwl = odometry_jacobians(poses, wheel_base=wheel_base)
+    n = len(dwr)
     qn = np.zeros((n, 2, 2))
     qn[:, 0, 0] = k_right * np.abs(dwr)
     qn[:, 1, 1] = k_left * np.abs(dwl)

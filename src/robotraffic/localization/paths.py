@@ -24,7 +24,7 @@ from scipy.interpolate import make_interp_spline
 from ..scenario import RobotConfig
 from .fixes import reset_fix  # noqa: F401  (re-exported for users of this module)
 from .landmarks import Visibility, across_sigma, along_sigma, best_update
-from .odometry import paper_growth, propagate_covariance, straight_covariance, wheel_diameters
+from .odometry import odometry_jacobians, paper_growth, propagate_covariance, straight_covariance, wheel_diameters
 
 __all__ = ["PlannedPath", "RoadPath", "PathStudy", "StudyResult", "speed_limit", "map_matrix", "road_departure"]
 
@@ -340,16 +340,10 @@ def map_matrix(study: PathStudy, speed: float, period: float | None, *, cell: fl
     e = rng.multivariate_normal(np.zeros(3), study.cov0, size=samples)
     track = np.empty((n, samples, 2))
     sigma = rb.range_sensor.sigma
+    jf, jg, jwr, jwl = odometry_jacobians(poses, wheel_base=d)
     for i in range(n):
         if i > 0:
-            p0, p1 = poses[i - 1], poses[i]
-            phi = p1[2]
-            dphi = p1[2] - p0[2]
-            dr = (p1[0] - p0[0]) * math.cos(phi) + (p1[1] - p0[1]) * math.sin(phi)
-            dwr, dwl = dr + dphi * d / 2, dr - dphi * d / 2
-            c, s = math.cos(phi), math.sin(phi)
-            f = np.array([[1, 0, -dr * s], [0, 1, dr * c], [0, 0, 1.0]])
-            g = np.array([[c / 2 - dr * s / d, c / 2 + dr * s / d], [s / 2 + dr * c / d, s / 2 - dr * c / d], [1 / d, -1 / d]])
+            f, g, dwr, dwl = jf[i - 1], jg[i - 1], jwr[i - 1], jwl[i - 1]
             w = rng.standard_normal((samples, 2)) * np.sqrt([k_r * abs(dwr), k_l * abs(dwl)])
             # systematic: the true wheels travel D_R/D and D_L/D of the nominal, the true base is E_b d
             sys_w = np.array([dwr * (d_r - 1.0), dwl * (d_l - 1.0)])
