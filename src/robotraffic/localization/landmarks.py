@@ -17,7 +17,7 @@ import shapely
 from shapely import prepared
 from shapely.geometry import LineString, Polygon
 
-from .fixes import ekf_range_step, range_jacobian, two_range_fix
+from .fixes import ekf_range_step, range_jacobian, reset_fix, two_range_fix
 
 __all__ = ["Visibility", "across_sigma", "best_update"]
 
@@ -104,9 +104,7 @@ def best_update(pose: np.ndarray, cov: np.ndarray, heading: float, vis: Visibili
             res = two_range_fix(lms[0], lms[1], ranges[0], ranges[1], sigma, near=pose[:2])
             if not res.ok:
                 continue
-            new = np.zeros((3, 3))
-            new[:2, :2] = res.covariance
-            new[2, 2] = cov[2, 2]
+            _, new = reset_fix(pose, cov, res)
             jac = ("reset", np.linalg.inv(range_jacobian(pose, lms, ranges)))
         else:
             _, new, gain, h = ekf_range_step(pose, cov, lms, ranges, sigma)
