@@ -392,13 +392,11 @@ def _advance_chunk_numpy(ev, j0, j1, noise, state, consts, rec, ev_across, ev_mu
     grid = np.where(jj[:, None] < ev.r_count[None, :], ev.r_first[None, :] + jj[:, None], n_ev)  # (J, robots)
     g = [arr[grid] for arr in (ev.ds, ev.c, ev.s, ev.tv, ev.first, ev.tf, ev.tbx, ev.tby)]
     g_h, g_end = ev.h[grid], ev.end[grid]
-    hcols = (ev.h1x, ev.h1y, ev.h2x, ev.h2y, ev.r1, ev.r2, ev.v1, ev.v2)
+    g += [col[g_h] for col in (ev.h1x, ev.h1y, ev.h2x, ev.h2y, ev.r1, ev.r2, ev.v1, ev.v2)]
     st = tuple(state)
     for k in range(len(jj)):
-        hid = g_h[k]
         z = noise[k]
-        st, across, mu = event_step(st, *(col[k] for col in g), *(col[hid] for col in hcols),
-                                    z[0], z[1], z[2], z[3], z[4], z[5], consts)
+        st, across, mu = event_step(st, *(col[k] for col in g), z[0], z[1], z[2], z[3], z[4], z[5], consts)
         if keep_events:
             ev_across[grid[k]] = across
             ev_mu[grid[k]] = mu
