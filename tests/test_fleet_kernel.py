@@ -313,3 +313,46 @@ def test_numba_is_not_imported_by_the_cli_or_the_fleet_module():
             "print('numba' in sys.modules)")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert out.stdout.strip() == "False"
+
+
+def test_fix_table_picks_the_pair_with_the_smallest_fix_sigma_across():
+    """Against brute force: every visible pair's σ²(HᵀH)⁻¹ from two_range_fix, projected on the normal."""
+    from robotraffic.localization import Visibility
+    from robotraffic.localization.fleet import _FixTable
+
+    rng = np.random.default_rng(11)
+    lms = rng.uniform(0, 30, (9, 2))
+    vis = Visibility(lms, [[[12, 12], [16, 12], [16, 16], [12, 16]]], max_range=14.0)
+    from types import SimpleNamespace
+
+    table = _FixTable(SimpleNamespace(n_arcs=0), vis, 0.02, 0.5)
+    pts = rng.uniform(0, 30, (300, 2))
+    ang = rng.uniform(0, 2 * math.pi, 300)
+    normal = np.column_stack([-np.sin(ang), np.cos(ang)])
+    h = table._best_pairs(pts, normal)
+    n_pair = n_single = 0
+    for p, nrm, rows in zip(pts, normal, h):
+        seen = vis.visible(p)
+        scores = []
+        for x in range(len(seen)):
+            for y in range(x + 1, len(seen)):
+                l1, l2 = lms[seen[x]], lms[seen[y]]
+                f = two_range_fix(l1, l2, np.linalg.norm(p - l1), np.linalg.norm(p - l2), 1.0, near=p)
+                if f.ok and abs(np.linalg.det(range_rows(p, [l1, l2]))) ** 2 > 1e-12:
+                    scores.append(nrm @ f.covariance @ nrm)
+        if scores:
+            n_pair += 1
+            u = rows[:, :2]
+            assert nrm @ np.linalg.inv(u.T @ u) @ nrm == pytest.approx(min(scores), rel=1e-9)
+        elif len(seen):
+            n_single += 1
+            assert np.allclose(rows[0, :2], range_rows(p, [lms[seen[0]]])[0], atol=1e-15) and not rows[1].any()
+        else:
+            assert not rows.any()
+    assert n_pair > 50 and n_single > 5
+
+
+def range_rows(p, lms):
+    from robotraffic.localization.fixes import range_jacobian
+
+    return range_jacobian(p, np.asarray(lms, float))

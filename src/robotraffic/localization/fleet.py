@@ -123,24 +123,26 @@ class _FixTable:
         dist = np.linalg.norm(diff, axis=2)
         units = diff / np.where(dist > 0, dist, 1.0)[..., None]
         m = len(lms)
+        has = np.zeros(n, dtype=bool)
         if m >= 2:
             i, j = np.triu_indices(m, 1)
-            ui, uj = units[:, i], units[:, j]  # (n, pairs, 2)
-            a = ui[..., 0] ** 2 + uj[..., 0] ** 2
-            b = ui[..., 0] * ui[..., 1] + uj[..., 0] * uj[..., 1]
-            c = ui[..., 1] ** 2 + uj[..., 1] ** 2
+            pt, pr = np.nonzero(vis[:, i] & vis[:, j])  # the pairs visible together (few of all), by place
+            ui, uj = units[pt, i[pr]], units[pt, j[pr]]  # (k, 2)
+            a = ui[:, 0] ** 2 + uj[:, 0] ** 2
+            b = ui[:, 0] * ui[:, 1] + uj[:, 0] * uj[:, 1]
+            c = ui[:, 1] ** 2 + uj[:, 1] ** 2
             det = a * c - b * b  # sin²γ of the pair
-            nx, ny = normal[:, 0, None], normal[:, 1, None]
-            ok = (det > 1e-12) & vis[:, i] & vis[:, j]
-            with np.errstate(divide="ignore", invalid="ignore"):
-                score = np.where(ok, (c * nx * nx - 2 * b * nx * ny + a * ny * ny) / det, np.inf)
-            best = np.argmin(score, axis=1)
-            has = np.isfinite(score[np.arange(n), best])
-            rows = np.flatnonzero(has)
-            out[rows, 0, :2] = units[rows, i[best[rows]]]
-            out[rows, 1, :2] = units[rows, j[best[rows]]]
-        else:
-            has = np.zeros(n, dtype=bool)
+            good = det > 1e-12
+            pt, pr, a, b, c, det = pt[good], pr[good], a[good], b[good], c[good], det[good]
+            nx, ny = normal[pt, 0], normal[pt, 1]
+            score = (c * nx * nx - 2 * b * nx * ny + a * ny * ny) / det  # nᵀ (HᵀH)⁻¹ n
+            # per place the smallest score, the first pair on ties (as argmin over all pairs)
+            order = np.lexsort((pr, score, pt))
+            lead = order[np.r_[True, pt[order][1:] != pt[order][:-1]]] if len(order) else order
+            rows, best = pt[lead], pr[lead]
+            has[rows] = True
+            out[rows, 0, :2] = units[rows, i[best]]
+            out[rows, 1, :2] = units[rows, j[best]]
         single = ~has & vis.any(axis=1)  # one usable landmark: a single-range update, the nearest
         if single.any():
             rows = np.flatnonzero(single)
