@@ -405,11 +405,7 @@ def _advance_chunk_numpy(ev, j0, j1, noise, state, consts, rec, ev_across, ev_mu
         end = g_end[k]
         if end.any():
             r = np.flatnonzero(end)
-            p = ev.pass_[grid[k, r]]
-            for i in range(9):
-                rec[p, i] = st[i][r]
-            rec[p, 9] = st[18][r]
-            rec[p, 10] = across[r]
+            rec[ev.pass_[grid[k, r]]] = np.vstack(st[:9] + (st[18], across))[:, r].T
     state[:] = np.array(st)
 
 
