@@ -356,3 +356,32 @@ def range_rows(p, lms):
     from robotraffic.localization.fixes import range_jacobian
 
     return range_jacobian(p, np.asarray(lms, float))
+
+
+@pytest.mark.parametrize("kernel", KERNELS)
+def test_fleet_sigma_across_after_two_sections_equals_step_by_step_jacobians(kernel):
+    """The whole pipeline on a hand-made log: A→B (30 m, east), a 90° turn, B→C (20 m, north)."""
+    from helpers import doc
+
+    from robotraffic.localization.fleet import FleetErrorLog
+    from robotraffic.network import RoadNetwork
+    from robotraffic.scenario import parse_scenario
+
+    k_l, k_r = 1e-4, 3e-4
+    sc = parse_scenario(doc([("A", 0, 0, "dock"), ("B", 30, 0), ("C", 30, 20, "dock")],
+                            [{"from": "A", "to": "B"}, {"from": "B", "to": "C"}], demand=[{"from": "A", "to": "C"}],
+                            robot={"odometry_noise": {"k_left": k_l, "k_right": k_r}}))
+    net = RoadNetwork(sc)
+    arc = {(net.node_ids[net.tail[a]], net.node_ids[net.head[a]]): a for a in range(net.n_arcs)}
+    log = FleetErrorLog()
+    log(0, arc["A", "B"], 0.0, 30.0)
+    log(0, arc["B", "C"], 31.5, 51.5)
+    stats = fleet_position_errors(sc, net, log, np.random.default_rng(0), kernel=kernel)
+    rows = {r[1]: r for r in stats.rows}
+    kw = dict(wheel_base=0.5, k_left=k_l, k_right=k_r)
+    p0 = np.diag([0.02**2, 0.02**2, math.radians(0.5) ** 2])
+    at_b = jacobian_straight(p0, 0.0, 30.0, **kw)
+    at_c = jacobian_straight(turn_covariance(at_b, math.pi / 2, **kw), math.pi / 2, 20.0, **kw)
+    assert rows["B"][4] == pytest.approx(math.sqrt(at_b[1, 1]), rel=REL)  # across east-bound: y
+    assert rows["C"][4] == pytest.approx(math.sqrt(at_c[0, 0]), rel=REL)  # across north-bound: x
+    assert rows["B-C"][4] == rows["C"][4] and rows["A-B"][4] == rows["B"][4]  # no fix: σ grows along a pass
