@@ -173,13 +173,18 @@ def _events(robot, arc, t0, t1, arc_len, period):
     per = n_stand + n_move + 1
     ev_pass = np.repeat(np.arange(n), per)
     offset = np.r_[0, np.cumsum(per)[:-1]]
-    rank = np.arange(len(ev_pass)) - offset[ev_pass]
-    st = n_stand[ev_pass]
-    kind = np.where(rank < st, 0, np.where(rank < st + n_move[ev_pass], 1, 2))
-    m = m_lo[ev_pass] + (rank - st)
+    ends = offset + per - 1
+    kind = np.ones(len(ev_pass), dtype=np.int8)
+    kind[offset[n_stand >= 1]] = 0
+    kind[offset[n_stand >= 2] + 1] = 0
+    kind[ends] = 2
+    s = np.zeros(len(ev_pass))
+    mv = np.flatnonzero(kind == 1)
+    pm = ev_pass[mv]
+    m = m_lo[pm] + (mv - offset[pm] - n_stand[pm])  # the sensor instant of each move event
     speed = arc_len[arc] / np.maximum(t1 - t0, 1e-12)
-    s = np.where(kind == 1, (tf[ev_pass] + m * period - t0[ev_pass]) * speed[ev_pass], 0.0)
-    s = np.where(kind == 2, arc_len[arc][ev_pass], np.clip(s, 0.0, arc_len[arc][ev_pass]))
+    s[mv] = np.clip((tf[pm] + m * period - t0[pm]) * speed[pm], 0.0, arc_len[arc][pm])
+    s[ends] = arc_len[arc]
     return ev_pass, s, kind
 
 
