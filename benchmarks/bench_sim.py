@@ -136,6 +136,19 @@ def main() -> None:
     t_sim = time.perf_counter() - t0
     sensor = sim.rng_sensor.bit_generator.state
     kernels = [kernel_name()] + (["numpy"] if kernel_name() == "numba" and not args.quick else [])
+    t_load, load_note = 0.0, ""
+    if kernels[0] == "numba":  # once per process: import numba, load the cached kernel (or compile it)
+        tiny = FleetErrorLog()
+        for args_ in zip(log.robot[:500], log.arc[:500], log.t0[:500], log.t1[:500]):
+            tiny(*args_)
+        t0 = time.perf_counter()
+        fleet_position_errors(sc, net, tiny, np.random.default_rng(0), kernel="numba")
+        t_load = time.perf_counter() - t0
+        from robotraffic.localization import _fleet_numba
+
+        missed = _fleet_numba._kernel.stats.cache_misses
+        load_note = (f"compiling the kernel (cache miss: its sources changed since the last run) {t_load:.1f} s"
+                     if sum(missed.values()) else f"importing numba and loading the cached kernel {t_load:.1f} s")
     stats = {}
     for k in kernels:
         rng = np.random.default_rng()
@@ -144,16 +157,18 @@ def main() -> None:
         st = fleet_position_errors(sc, net, log, rng, kernel=k)
         stats[k] = (time.perf_counter() - t0, st)
     t_err, st = stats[kernels[0]]
-    print(f"  with the per-robot error state ({kernels[0]} kernel, first call in the process): {t_sim + t_err:.1f} s "
-          f"wall, of which error states {t_err:.1f} s = {t_err / t_sim:.0%} of the simulation (target <= 25 %); "
+    print(f"  with the per-robot error state ({kernels[0]} kernel): {t_sim + t_err + t_load:.1f} s wall, of which error "
+          f"states {t_err + t_load:.1f} s = {(t_err + t_load) / t_sim:.0%} of the simulation (target <= 25 %); "
           f"mean NEES {st.nees_mean:.2f} (3 if consistent)")
+    if load_note:
+        print(f"    once per process: {load_note}; without it {t_err:.1f} s = {t_err / t_sim:.0%}")
     if "numpy" in stats and kernels[0] != "numpy":
         t_np, st_np = stats["numpy"]
         same = st_np.rows == st.rows or all(
             np.array_equal(np.array(a[2:], float), np.array(b[2:], float), equal_nan=True) for a, b in zip(st.rows, st_np.rows))
         print(f"  numpy fallback (ROBOTRAFFIC_NUMBA=0): {t_np:.1f} s = {t_np / t_sim:.0%} of the simulation; "
               f"identical statistics: {same and np.array_equal(st.nees_last, st_np.nees_last)}")
-    per_hop = (t_sim + t_err) / max(res_e.hops, 1) * 1e6
+    per_hop = (t_sim + t_err + t_load) / max(res_e.hops, 1) * 1e6
     print(f"  hop cost with the error state: {per_hop:.1f} us/hop = x{per_hop / per_b:.2f} of bare SimPy (target <= 3)")
     if marks:
         print(f"resident memory: {marks[0] / 1e6:.1f} MB at 1/4 of the run, {mem_end / 1e6:.1f} MB at the end "

@@ -295,15 +295,23 @@ def test_numpy_and_numba_kernels_agree_bit_for_bit(robot):
 
 
 def test_kernel_selection(monkeypatch):
+    from robotraffic.localization.fleet import NUMBA_MIN_STEPS
+
     monkeypatch.setenv("ROBOTRAFFIC_NUMBA", "0")
-    assert kernel_name() == "numpy"
+    assert kernel_name() == kernel_name(steps=10**6) == "numpy"
     assert kernel_name("numba") == "numba"
+    monkeypatch.setenv("ROBOTRAFFIC_NUMBA", "1")
+    assert kernel_name(steps=1) == "numba"
     monkeypatch.delenv("ROBOTRAFFIC_NUMBA")
+    assert kernel_name(steps=NUMBA_MIN_STEPS) == kernel_name() == "numba"
+    assert kernel_name(steps=NUMBA_MIN_STEPS - 1) == "numpy"  # a short run: not worth importing numba
     import importlib.util
 
     real = importlib.util.find_spec
     monkeypatch.setattr(importlib.util, "find_spec", lambda name, *a: None if name == "numba" else real(name, *a))
-    assert kernel_name() == "numpy"  # numba missing
+    assert kernel_name(steps=10**6) == "numpy"  # numba missing
+    monkeypatch.setenv("ROBOTRAFFIC_NUMBA", "1")
+    assert kernel_name() == "numpy"
     with pytest.raises(ValueError):
         kernel_name("fortran")
 

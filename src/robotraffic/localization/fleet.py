@@ -188,19 +188,30 @@ def _events(robot, arc, t0, t1, arc_len, period):
     return ev_pass, s, kind
 
 
-def kernel_name(requested: str | None = None) -> str:
+NUMBA_MIN_STEPS = 4000
+"""Events per robot from which the compiled kernel is used by default: below, NumPy's batched loop
+(about 0.25 ms an event index) costs less than importing numba and loading the cached kernel
+(about 0.5 s once per process)."""
+
+
+def kernel_name(requested: str | None = None, steps: int | None = None) -> str:
     """Which error-state kernel runs: ``"numba"`` (compiled) or ``"numpy"`` (batched over robots).
 
-    ``requested`` wins when given; otherwise ``ROBOTRAFFIC_NUMBA=0`` selects NumPy, and NumPy is
-    also used when numba cannot be imported. The two give the same numbers bit for bit.
+    ``requested`` wins when given; otherwise the environment variable ``ROBOTRAFFIC_NUMBA``:
+    ``0`` NumPy, ``1`` numba, unset (or anything else) numba when ``steps`` (the largest number
+    of events of one robot) is at least :data:`NUMBA_MIN_STEPS` or unknown. NumPy is used
+    whenever numba cannot be imported. The two give the same numbers bit for bit.
     """
     if requested is not None:
         if requested not in ("numba", "numpy"):
             raise ValueError(f"unknown error-state kernel {requested!r}")
         return requested
-    if os.environ.get("ROBOTRAFFIC_NUMBA", "1").strip().lower() in ("0", "false", "no", "off"):
+    env = os.environ.get("ROBOTRAFFIC_NUMBA", "").strip().lower()
+    if env in ("0", "false", "no", "off") or importlib.util.find_spec("numba") is None:
         return "numpy"
-    return "numba" if importlib.util.find_spec("numba") is not None else "numpy"
+    if env in ("1", "true", "yes", "on"):
+        return "numba"
+    return "numba" if steps is None or steps >= NUMBA_MIN_STEPS else "numpy"
 
 
 STATE_FIELDS = ("xx", "xy", "xf", "yy", "yf", "ff", "ex", "ey", "ef", "mx", "my", "mf",
@@ -373,13 +384,13 @@ def advance(ev: EventArrays, state: np.ndarray, consts: tuple, rng: np.random.Ge
     range noise is drawn as standard normals of shape (events, 6, robots), CHUNK events at a time:
     both kernels consume the same draws. ``state`` is advanced in place.
     """
-    name = kernel_name(kernel)
     n_rob = state.shape[1]
     n_ev = len(ev.ds) - 1
     rec = np.zeros((n_pass, len(REC_FIELDS)))
     ev_across = np.zeros(n_ev + 1) if keep_events else np.zeros(0)
     ev_mu = np.zeros(n_ev + 1) if keep_events else np.zeros(0)
     n_iter = int(ev.r_count.max()) if n_rob else 0
+    name = kernel_name(kernel, n_iter)
     if name == "numba":
         from ._fleet_numba import advance_chunk
     for j0 in range(0, n_iter, CHUNK):
