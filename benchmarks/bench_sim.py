@@ -131,19 +131,19 @@ def main() -> None:
     net = RoadNetwork(sc)
     log = FleetErrorLog()
     sim = FleetSimulation(sc, net, on_traverse=log)
-    t0 = time.perf_counter()
+    t0, c0 = time.perf_counter(), time.process_time()
     res_e = sim.run()
-    t_sim = time.perf_counter() - t0
+    t_sim, c_sim = time.perf_counter() - t0, time.process_time() - c0
     sensor = sim.rng_sensor.bit_generator.state
     kernels = [kernel_name()] + (["numpy"] if kernel_name() == "numba" and not args.quick else [])
-    t_load, load_note = 0.0, ""
+    t_load, c_load, load_note = 0.0, 0.0, ""
     if kernels[0] == "numba":  # once per process: import numba, load the cached kernel (or compile it)
         tiny = FleetErrorLog()
         for args_ in zip(log.robot[:500], log.arc[:500], log.t0[:500], log.t1[:500]):
             tiny(*args_)
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         fleet_position_errors(sc, net, tiny, np.random.default_rng(0), kernel="numba")
-        t_load = time.perf_counter() - t0
+        t_load, c_load = time.perf_counter() - t0, time.process_time() - c0
         from robotraffic.localization import _fleet_numba
 
         missed = _fleet_numba._kernel.stats.cache_misses
@@ -153,20 +153,22 @@ def main() -> None:
     for k in kernels:
         rng = np.random.default_rng()
         rng.bit_generator.state = sensor
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         st = fleet_position_errors(sc, net, log, rng, kernel=k)
-        stats[k] = (time.perf_counter() - t0, st)
-    t_err, st = stats[kernels[0]]
+        stats[k] = (time.perf_counter() - t0, st, time.process_time() - c0)
+    t_err, st, c_err = stats[kernels[0]]
     print(f"  with the per-robot error state ({kernels[0]} kernel): {t_sim + t_err + t_load:.1f} s wall, of which error "
           f"states {t_err + t_load:.1f} s = {(t_err + t_load) / t_sim:.0%} of the simulation (target <= 25 %); "
-          f"mean NEES {st.nees_mean:.2f} (3 if consistent)")
+          f"mean NEES {st.nees_mean:.2f} (3 if consistent); in CPU time of this process "
+          f"{(c_err + c_load) / c_sim:.0%} ({c_err + c_load:.1f} of {c_sim:.1f} s)")
     if load_note:
         print(f"    once per process: {load_note}; without it {t_err:.1f} s = {t_err / t_sim:.0%}")
     if "numpy" in stats and kernels[0] != "numpy":
-        t_np, st_np = stats["numpy"]
+        t_np, st_np, c_np = stats["numpy"]
         same = st_np.rows == st.rows or all(
             np.array_equal(np.array(a[2:], float), np.array(b[2:], float), equal_nan=True) for a, b in zip(st.rows, st_np.rows))
-        print(f"  numpy fallback (ROBOTRAFFIC_NUMBA=0): {t_np:.1f} s = {t_np / t_sim:.0%} of the simulation; "
+        print(f"  numpy fallback (ROBOTRAFFIC_NUMBA=0): {t_np:.1f} s = {t_np / t_sim:.0%} of the simulation "
+              f"(CPU time {c_np / c_sim:.0%}); "
               f"identical statistics: {same and np.array_equal(st.nees_last, st_np.nees_last)}")
     per_hop = (t_sim + t_err + t_load) / max(res_e.hops, 1) * 1e6
     print(f"  hop cost with the error state: {per_hop:.1f} us/hop = x{per_hop / per_b:.2f} of bare SimPy (target <= 3)")
