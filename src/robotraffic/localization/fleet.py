@@ -1,8 +1,10 @@
 """Every robot's position-error state in the fleet simulation.
 
 The simulation logs each section traversal (robot, arc, start, end) — one tuple, no SimPy
-event per sample. Afterwards the error states of all robots are advanced together, one
-traversal index at a time, as batched numpy operations over robots:
+event per sample. Afterwards every robot's passes become one time-ordered list of events, and
+each event is one call of :func:`event_step` — compiled by numba and run robot by robot, or
+run by NumPy on arrays over all robots at once, one event index at a time (:func:`kernel_name`
+chooses; the two give the same numbers bit for bit):
 
 * at a node, the turn onto the new section adds heading variance (each wheel travels
   |Δθ|·d/2), and while standing the robot keeps measuring (at most two fixes are applied:
