@@ -394,7 +394,10 @@ def advance(ev: EventArrays, state: np.ndarray, consts: tuple, rng: np.random.Ge
     n_iter = int(ev.r_count.max()) if n_rob else 0
     name = kernel_name(kernel, n_iter)
     if name == "numba":
-        from ._fleet_numba import advance_chunk
+        try:
+            from ._fleet_numba import advance_chunk
+        except ImportError:  # numba present but unusable (e.g. built for another NumPy): the same numbers
+            name = "numpy"
     for j0 in range(0, n_iter, CHUNK):
         j1 = min(j0 + CHUNK, n_iter)
         noise = rng.standard_normal((j1 - j0, 6, n_rob))
