@@ -130,6 +130,11 @@ class Robot:
         "rank", "deviated", "reserved",
     )
 
+    def __hash__(self) -> int:
+        # by id, not by memory address: sets of robots iterate in the same order in every run
+        # (equality stays identity), so the same seed gives the same simulation
+        return self.id
+
     def __init__(self, rid: int, node: int, now: float = 0.0):
         self.id = rid
         self.token = 0

@@ -24,6 +24,7 @@ total wait of the robots that entered.
 from __future__ import annotations
 
 import heapq
+import zlib
 from typing import Any
 
 __all__ = ["Slot"]
@@ -34,6 +35,11 @@ class Slot:
         "name", "kind", "capacity", "holders", "direction", "queue", "seq", "env",
         "busy", "last_t", "entries", "wait_total", "stats_from", "gate", "watchers", "index", "needers",
     )
+
+    def __hash__(self) -> int:
+        # by name through crc32 (str hashes change from process to process, addresses from
+        # run to run): sets of slots iterate in the same order in every run
+        return zlib.crc32(self.name.encode())
 
     def __init__(self, env, name: str, kind: str, capacity: float):
         self.env = env
