@@ -390,7 +390,7 @@ class AvoidDeadlocks(TrafficControl):
                     if h is not v and h is not mover and h not in back and h.rank >= lower:
                         stack.append(h)
         # the pooled ranks of both sets, back ones first, then the mover between them and the forward ones
-        order = sorted(back, key=lambda r: (r.rank, r.id)) + sorted(fwd, key=lambda r: (r.rank, r.id))
+        order = sorted(back, key=lambda r: r.rank) + sorted(fwd, key=lambda r: r.rank)
         pool = sorted(r.rank for r in order)
         nb = len(back)
         x_rank = 0.5 * (pool[nb - 1] + pool[nb])
