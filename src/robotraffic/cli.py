@@ -259,7 +259,9 @@ def check(scenario: Annotated[Path, typer.Argument(help="scenario YAML file")]) 
                       soft_wrap=True)
     else:
         out.print(f"  traffic control: hold-and-wait: deadlocks can form; each is detected when it closes and "
-                  f"resolved or, per on_gridlock {sim.on_gridlock}, ends the run / is cleared "
+                  f"resolved by re-routing or else "
+                  f"{'ends the run' if sim.on_gridlock == 'halt' else 'cleared by an operator move'} "
+                  f"(on_gridlock {sim.on_gridlock}) "
                   f"(watchdog: stall_timeout {sim.stall_timeout:g} s)", soft_wrap=True)
     out.print(f"  work: {_work_line(sc)[1]}", highlight=False, soft_wrap=True)
     if sc.robot is not None:
@@ -497,7 +499,7 @@ def fleet_size_cmd(
         _warn("run failed: " + ", ".join(f"{k}={v}" for k, v in f.items()))
     for r in table.itertuples():
         if r.gridlocks > 0 or r.halted_runs > 0:
-            _warn(f"{int(r.robots)} robots: {int(r.gridlocks)} gridlock(s), {int(r.halted_runs)} of "
+            _warn(f"{int(r.robots)} robots: {int(r.gridlocks)} freeze(s) (gridlocks or unresolved deadlocks), {int(r.halted_runs)} of "
                   f"{int(r.replications)} runs halted; tasks/h there count only what was served before")
     verdict = knee_and_collapse(table)
     knee = "no task served" if verdict["knee"] is None else f"knee at {verdict['knee']} robots ({verdict['knee_tph']:.1f} tasks/h)"

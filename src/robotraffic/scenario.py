@@ -702,11 +702,13 @@ def _cross_check(sc: Scenario) -> None:
             for i in range(fleet.robots):  # robot i starts at start[i mod len(start)]
                 ref = fleet.start[i % len(fleet.start)]
                 count[ref] = count.get(ref, 0) + 1
+            for j, ref in enumerate(fleet.start):
                 cap = nodes[ref].effective_capacity
-                if cap is not None and count[ref] > cap:
+                if cap is not None and count.get(ref, 0) > cap:
                     raise ScenarioError(
-                        f"puts {count[ref]} robots at {ref!r}, which has room for {cap}",
-                        ("simulation", "fleet", "start", i % len(fleet.start)),
+                        f"puts {count[ref]} of the {fleet.robots} robots at {ref!r} (robot i starts at "
+                        f"start[i mod {len(fleet.start)}]), which has room for {cap}",
+                        ("simulation", "fleet", "start", j),
                     )
         elif fleet.start == "spread":
             room = [n.effective_capacity for n in net.nodes if n.kind == "dock"]

@@ -64,7 +64,7 @@ def write_fleet_size_report(dest: str | Path, scenario, result: SweepResult, tab
         frozen = table[(table["gridlocks"] > 0) | (table["halted_runs"] > 0)]
         if len(frozen):
             lines += ["**Warning: the traffic froze at "
-                      + "; ".join(f"{int(r.robots)} robots ({int(r.gridlocks)} gridlock(s), {int(r.halted_runs)} of "
+                      + "; ".join(f"{int(r.robots)} robots ({int(r.gridlocks)} freeze(s), {int(r.halted_runs)} of "
                                   f"{int(r.replications)} runs halted)" for r in frozen.itertuples())
                       + ".** Tasks/h there count only what was served before it froze (`halted`, `gridlocks`, "
                       "`gridlock_time` per run in `sweep.csv`).", ""]

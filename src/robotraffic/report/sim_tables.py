@@ -44,7 +44,8 @@ def frozen_line(res: SimResult) -> str:
         parts.append(f"halted by a {res.halt_reason or 'stop'} at t={res.end_time:.1f} s "
                      "(its figures cover the run up to there)")
     if res.gridlocks:
-        parts.append(f"{res.gridlocks} gridlock(s), the first from t={res.gridlock_time:.1f} s")
+        parts.append(f"{res.gridlocks} freeze(s) (gridlocks, or deadlocks no re-routing resolved), "
+                     f"the first from t={res.gridlock_time:.1f} s")
     if res.operator_moves:
         parts.append(f"{res.operator_moves} operator move(s) cleared deadlocks or gridlocks "
                      "(its throughput includes robots moved by hand)")
@@ -173,7 +174,10 @@ def sim_markdown(scenario, net: RoadNetwork, results: list[SimResult], validatio
         f"| longest wait of a completed trip | {max(waits) if waits else math.nan:.1f} s |",
         f"| hops (section traversals) | {sum(res.hops for res in results)} |",
         f"| deadlocks (found when a wait closed a circle) | {sum(1 for res in results for d in res.deadlocks if d.kind == 'deadlock')} |",
-        f"| gridlocks (found by the watchdog) | {sum(res.gridlocks for res in results)} |",
+        f"| gridlocks (found by the watchdog: a waiting set with no move for stall_timeout) | "
+        f"{sum(1 for res in results for d in res.deadlocks if d.kind == 'gridlock')} |",
+        f"| freezes (gridlocks, and deadlocks no re-routing resolved; `gridlocks` in sweep.csv) | "
+        f"{sum(res.gridlocks for res in results)} |",
         f"| operator moves (on_gridlock: clear) | {sum(res.operator_moves for res in results)} |",
         "",
     ]
