@@ -353,3 +353,39 @@ def test_open_mode_positions_follow_the_trips(tmp_path, capsys):
             assert math.dist(p, want[robot]) < 1e-3, (t, robot, p, want[robot])
         seen += len(got)
     assert seen > 100
+
+
+def test_robots_are_coloured_by_the_trip_they_are_on_per_trips_csv(hall_report):
+    """Loaded while on a loaded trip, at a stop (IDLE) between trips, from trips.csv alone (times
+    within 2 s of a trip's start or end are skipped: crossing passage and dispatch sit there)."""
+    rep, d = hall_report
+    from robotraffic.network import RoadNetwork
+    from robotraffic.report.replay import IDLE, positions_at, replay_data
+    from robotraffic.scenario import parse_scenario
+    from robotraffic.sim import simulate
+
+    sc = parse_scenario(d)
+    net = RoadNetwork(sc)
+    data = replay_data(sc, net, simulate(sc, net))
+    travel = {(u, x): t for u, x, t in data["travel"]}
+    trips = read_csv(rep / "trips.csv")
+    rng = np.random.default_rng(11)
+    seen = {"loaded": 0, "idle": 0}
+    for k, r in enumerate(data["replications"]):
+        mine = [t for t in trips if int(t["replication"]) == k]
+        for t in rng.uniform(0, r["end"], 40):
+            kinds: dict = {}
+            positions_at(net, travel, r["robots"], float(t), kinds=kinds)
+            for robot, code in kinds.items():
+                own = [(float(x["depart"]), float(x["arrive"]) if x["arrive"] else math.inf, x["kind"])
+                       for x in mine if int(x["robot"]) == robot]
+                if any(abs(t - a) < 2 or abs(t - b) < 2 for a, b, _ in own):
+                    continue
+                on = [kind for a, b, kind in own if a <= t < b]
+                if on == ["loaded"]:
+                    assert code == 2, (k, t, robot, code)
+                    seen["loaded"] += 1
+                elif not on:
+                    assert code == IDLE, (k, t, robot, code)
+                    seen["idle"] += 1
+    assert seen["loaded"] > 20 and seen["idle"] > 5, seen

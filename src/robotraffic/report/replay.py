@@ -88,9 +88,15 @@ def _robots(res: SimResult, mode: str, until: float) -> list[dict]:
                 continue
             out.append({"id": t.robot, "start": t.origin, "appear": t.depart, "leave": t.arrive,
                         "hops": hops.get(t.robot, [])})
+    trips: dict[int, list] = {}
+    for t in sorted(res.trips, key=lambda t: (t.robot, t.depart, t.trip)):
+        if t.depart < until:
+            trips.setdefault(t.robot, []).append(
+                [round(t.depart, 4), None if t.arrive is None else round(t.arrive, 4), _KIND_CODE.get(t.kind, 0)])
     for r in out:
         r["hops"] = [[h.origin, h.target, round(h.t_start, 4), None if h.t_end is None else round(h.t_end, 4),
                       h.trip, _KIND_CODE.get(kinds.get(h.trip), 0)] for h in r["hops"]]
+        r["trips"] = trips.get(r["id"], [])  # [depart, arrive (null: under way), kind code]: what it is doing
         r["appear"] = round(r["appear"], 4)
         r["leave"] = None if r["leave"] is None else round(r["leave"], 4)
     return out
@@ -179,6 +185,20 @@ def write_replay_html(path: Path, scenario: Scenario, net: RoadNetwork, results:
     return data
 
 
+IDLE = 3  # drawn kind code of a robot whose trip has ended (dwelling, idle, between trips)
+
+
+def _kind_now(trips: list, t: float) -> int:
+    """Kind code drawn for a robot at time t: the kind of the trip it is on (``trips`` rows
+    [depart, arrive or None, kind], sorted by depart; 2 loaded), :data:`IDLE` between trips."""
+    on = IDLE
+    for depart, arrive, kind in trips:
+        if depart > t:
+            break
+        on = kind if arrive is None or t < arrive else IDLE
+    return on
+
+
 def positions_at(net: RoadNetwork, travel: dict, robots: list[dict], t: float,
                  starts: list[list[float]] | None = None, kinds: dict | None = None) -> dict[int, tuple[float, float]]:
     """Where each robot present at time t is drawn (the rule of the module docstring), metres.
@@ -194,7 +214,7 @@ def positions_at(net: RoadNetwork, travel: dict, robots: list[dict], t: float,
         hs = r["hops"]
         i = bisect.bisect_right(starts[k] if starts is not None else [h[2] for h in hs], t) - 1
         if kinds is not None:
-            kinds[r["id"]] = hs[i][5] if i >= 0 else -1
+            kinds[r["id"]] = _kind_now(r.get("trips", []), t)
         if i < 0:
             p = xy[r["start"]]
         else:
@@ -257,7 +277,8 @@ def replay_gif(path: Path, scenario: Scenario, net: RoadNetwork, data: dict, fra
     to_px = ax.transData.transform
     radius = max(2.5, min(6.0, 0.45 * float(np.diff(to_px([[0, 0], [1, 0]])[:, 0])[0])))
     plt.close(fig)
-    colours = {"empty": (31, 119, 180), "loaded": (255, 127, 14), "ring": (214, 39, 40), "ink": (0, 0, 0)}
+    colours = {"empty": (31, 119, 180), "loaded": (255, 127, 14), "idle": (160, 160, 160), "ring": (214, 39, 40),
+               "ink": (0, 0, 0)}
     palette = base.quantize(colors=60, method=Image.Quantize.MEDIANCUT, dither=Image.Dither.NONE)
     entries = palette.getpalette()[: 60 * 3]  # the map's colours, then the robots' exactly
     for c in colours.values():
@@ -276,7 +297,7 @@ def replay_gif(path: Path, scenario: Scenario, net: RoadNetwork, data: dict, fra
         pts = {r: to_px([p])[0] for r, p in pos.items()}
         for r, (x, y) in pts.items():
             y = height - y
-            fill = colours["loaded"] if kinds[r] == 2 else colours["empty"]
+            fill = colours["loaded"] if kinds[r] == 2 else colours["idle"] if kinds[r] == IDLE else colours["empty"]
             draw.ellipse([x - radius, y - radius, x + radius, y + radius], fill=fill, outline=colours["ink"])
         for ev in rep["events"]:
             if t - window <= ev[0] <= t:
@@ -294,8 +315,10 @@ def replay_gif(path: Path, scenario: Scenario, net: RoadNetwork, data: dict, fra
 def replay_markdown(results: list[SimResult], data: dict | None, gif: dict | None, gif_path: str | None) -> list[str]:
     """The summary's "Replay" part: the files, what the replay shows, what it left out."""
     total = sum(len(r.hop_records or []) for r in results)
+    open_ = sum(1 for r in results for h in (r.hop_records or []) if h.t_end is None)
     lines = ["## Replay", "",
-             f"`hops.csv`: {total:,} hops, every section a robot drove from node to node (t_start when it left "
+             f"`hops.csv`: {total:,} hops ({total - open_:,} completed, the simulation table's count, and "
+             f"{open_:,} still under way at the end), every section a robot drove from node to node (t_start when it left "
              "the node, t_end when it entered the next; empty t_end: still under way at the end; docs/replay.md)."]
     if data is not None:
         reps = len(data["replications"])
