@@ -47,3 +47,16 @@ def test_summary_tells_watchdog_gridlocks_from_unresolved_deadlocks(tmp_path, ca
     row = next(ln for ln in text.splitlines() if ln.startswith("| gridlocks (found by the watchdog"))
     assert row.rstrip(" |").endswith("| 0")
     assert "| freezes (gridlocks, and deadlocks no re-routing resolved" in text
+
+
+def test_critical_points_say_when_the_robot_is_the_default(tmp_path, capsys):
+    doc = yaml.safe_load(open(os.path.join(DATA, "tiny-grid.yaml")))
+    doc.pop("robot", None)
+    code, _, err = run_cli(capsys, "run", write_yaml(tmp_path, doc), "--out", tmp_path / "a", "--no-figures")
+    assert code == 0, err
+    assert "no `robot:` section" in (tmp_path / "a" / "summary.md").read_text()
+    doc["robot"] = {"wheel_base": 0.6}
+    code, _, err = run_cli(capsys, "run", write_yaml(tmp_path, doc, "b.yaml"), "--out", tmp_path / "b", "--no-figures")
+    assert code == 0, err
+    text = (tmp_path / "b" / "summary.md").read_text()
+    assert "## Critical points" in text and "no `robot:` section" not in text

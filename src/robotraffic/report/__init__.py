@@ -291,7 +291,7 @@ def write_report(
 
             limits = st.speed_caps[0] if st.speed_caps is not None else None
             write_plan_files(tmp, critical, limits)
-            parts += [plan_markdown(critical, limits=limits), ""]
+            parts += [plan_markdown(critical, limits=limits, default_robot=scenario.robot is None), ""]
         reproduce = " ".join(["robotraffic", *argv]) if argv else "robotraffic loads SCENARIO"
         parts += ["## Reproduce", "", f"`{reproduce}` (seed {scenario.seed})", ""]
         (tmp / "summary.md").write_text("\n".join(parts), encoding="utf-8")

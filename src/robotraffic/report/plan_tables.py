@@ -25,7 +25,8 @@ def write_plan_files(folder: Path, rows: list[tuple], limits: dict[str, float] |
         + yaml.safe_dump(overlay, sort_keys=True), encoding="utf-8")
 
 
-def plan_markdown(rows: list[tuple], k: int = 10, limits: dict[str, float] | None = None) -> str:
+def plan_markdown(rows: list[tuple], k: int = 10, limits: dict[str, float] | None = None,
+                  default_robot: bool = False) -> str:
     lines = [
         "## Critical points and recommendations",
         "",
@@ -38,6 +39,10 @@ def plan_markdown(rows: list[tuple], k: int = 10, limits: dict[str, float] | Non
         "simulated passes, so the two agree where the robots enter as the study assumes.",
         "",
     ]
+    if default_robot:
+        lines += ["**The scenario has no `robot:` section**, so p_violation is that of the default robot "
+                  "(`robotraffic schema` gives its wheel, encoder, odometry-noise and range-sensor values); "
+                  "add your robot's for recommendations that mean something for your fleet.", ""]
     lines += table("| rank | type | element | ξ | p_violation | score | recommendation |",
                    "|---:|---|---|---:|---:|---:|---|",
                    [f"| {i} | {r[0]} | {r[1]} | {r[2]:.4f} | {r[3]:.2e} | {r[4]:.2e} | {r[5]} |"
