@@ -193,12 +193,15 @@ def rule_loads(scenario: Scenario, net: RoadNetwork, known=None, *, cache: Loads
     if net.n_nodes > max_nodes or not any(k != "dock" for k in net.kind):
         return None
     out: dict[str, Any] = {}
+    # the other rules by `auto` when the scenario samples its own: exact where the enumeration
+    # fits, so the comparison costs no second 10⁵-trip Monte Carlo run per pair
+    method = "auto" if scenario.loads.method == "monte-carlo" else None
     for rule in RULES:
         if known is not None and known.rule == rule:
             out[rule] = known
             continue
         try:
-            out[rule] = scenario_loads(scenario, net, rule=rule, cache=cache)
+            out[rule] = scenario_loads(scenario, net, rule=rule, method=method, cache=cache)
         except BudgetExceeded:
             out[rule] = None
     return out
