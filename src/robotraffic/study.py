@@ -160,7 +160,7 @@ def scenario_loads(scenario: Scenario, net: RoadNetwork, *, rule: str | None = N
                    cache: LoadsCache | None = None):
     """:func:`robotraffic.loads.analytic_loads` through the loads cache: the same pairs, streams,
     time budget and demand-weighted totals (Σ share · ξ in the order of the pairs)."""
-    from .loads import LoadsResult, loads_seed
+    from .loads import demand_weighted, loads_seed
 
     cache = cache if cache is not None else LOADS_CACHE
     rule = rule or scenario.loads.rule
@@ -174,15 +174,7 @@ def scenario_loads(scenario: Scenario, net: RoadNetwork, *, rule: str | None = N
         per_od.append(cache.pair(net, rule, params, a, b, seed=seeds[i], share=share, deadline=deadline))
         if progress is not None:
             progress(i + 1, len(pairs), (a, b))
-    node_xi = np.zeros(net.n_nodes)
-    visits = np.zeros(net.n_nodes)
-    trav = np.zeros(net.n_arcs)
-    for od in per_od:
-        node_xi += od.share * od.node_xi
-        visits += od.share * od.node_visits
-        trav += od.share * od.arc_traversals
-    return LoadsResult(rule=rule, per_od=per_od, node_xi=node_xi, node_visits=visits, arc_traversals=trav,
-                       seconds=time.monotonic() - t0)
+    return demand_weighted(net, rule, per_od, seconds=time.monotonic() - t0)
 
 
 def rule_loads(scenario: Scenario, net: RoadNetwork, known=None, *, cache: LoadsCache | None = None,

@@ -158,6 +158,12 @@ def analytic_loads(
         )
         if progress is not None:
             progress(i + 1, len(pairs), (a, b))
+    return demand_weighted(net, rule, per_od, seconds=time.monotonic() - t0)
+
+
+def demand_weighted(net: RoadNetwork, rule: str, per_od: list[ODLoads], *, seconds: float) -> LoadsResult:
+    """The demand-weighted totals of the pairs' loads: ξ = Σ_k share_k ξ_k, summed in the order of
+    the pairs (likewise visits and arc traversals)."""
     node_xi = np.zeros(net.n_nodes)
     visits = np.zeros(net.n_nodes)
     trav = np.zeros(net.n_arcs)
@@ -166,6 +172,5 @@ def analytic_loads(
         visits += od.share * od.node_visits
         trav += od.share * od.arc_traversals
     return LoadsResult(
-        rule=rule, per_od=per_od, node_xi=node_xi, node_visits=visits, arc_traversals=trav,
-        seconds=time.monotonic() - t0,
+        rule=rule, per_od=per_od, node_xi=node_xi, node_visits=visits, arc_traversals=trav, seconds=seconds,
     )
