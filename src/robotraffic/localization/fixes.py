@@ -23,7 +23,7 @@ from .elementwise import select
 
 __all__ = [
     "FixResult", "circle_intersections", "two_range_fix", "range_jacobian", "ekf_gain", "ekf_range_step",
-    "ekf_range_update", "reset_fix", "ekf_two_ranges", "reset_two_ranges",
+    "ekf_range_covariances", "ekf_range_update", "reset_fix", "ekf_two_ranges", "reset_two_ranges",
 ]
 
 
@@ -66,12 +66,14 @@ def range_jacobian(p, landmarks, ranges=None) -> np.ndarray:
     """Rows of H for ranges to k landmarks: the unit vectors (p − L_i)/‖p − L_i‖, shape (k, 2).
 
     ``ranges`` (k,): the ‖p − L_i‖ when already known (the same numbers, not recomputed).
-    With the heading as a third state, H = [these rows, 0].
+    With the heading as a third state, H = [these rows, 0]. ``landmarks`` may carry leading
+    axes, (..., k, 2) with ``ranges`` (..., k): a stack of Jacobians (..., k, 2), each the same
+    numbers as its own call.
     """
     diff = np.asarray(p, dtype=float)[None, :2] - np.atleast_2d(np.asarray(landmarks, dtype=float))
     if ranges is None:
-        ranges = np.linalg.norm(diff, axis=1)
-    return diff / np.asarray(ranges, dtype=float)[:, None]
+        ranges = np.linalg.norm(diff, axis=-1)
+    return diff / np.asarray(ranges, dtype=float)[..., None]
 
 
 def ekf_gain(cov: np.ndarray, h: np.ndarray, r: np.ndarray) -> np.ndarray:
@@ -81,17 +83,20 @@ def ekf_gain(cov: np.ndarray, h: np.ndarray, r: np.ndarray) -> np.ndarray:
     ----------
     cov : (n, n)
         Prior covariance P.
-    h : (k, n)
-        Measurement Jacobian H.
+    h : (k, n) or (m, k, n)
+        Measurement Jacobian H, or a stack of m of them (m gains for the one prior, each the
+        same numbers as its own call: numpy applies the same matrix product and LAPACK solve to
+        every slice).
     r : (k, k)
         Measurement noise covariance R.
 
     Returns
     -------
-    ndarray (n, k)
+    ndarray (n, k) or (m, n, k)
     """
-    s = h @ cov @ h.T + r
-    return np.linalg.solve(s, h @ cov).T
+    ht = np.swapaxes(h, -1, -2)
+    s = h @ cov @ ht + r
+    return np.swapaxes(np.linalg.solve(s, h @ cov), -1, -2)
 
 
 def two_range_fix(landmark1, landmark2, r1: float, r2: float, sigma: float, near=None, *,
@@ -184,6 +189,40 @@ def ekf_range_step(pose, cov, landmarks, ranges, sigma: float):
     ikh = np.eye(3) - gain @ h
     new_cov = ikh @ cov @ ikh.T + gain @ r @ gain.T
     return new_pose, (new_cov + new_cov.T) / 2.0, gain, h
+
+
+def ekf_range_covariances(pose, cov, landmarks, sigma: float):
+    """:func:`ekf_range_step` for m alternative landmark sets at once: P⁺, K and H of each.
+
+    The update the robot would make with landmarks[j] (k landmarks each), for every j: the same
+    operations as :func:`ekf_range_step` in the same order, applied to stacks of matrices, so
+    every slice is bit for bit the covariance, gain and Jacobian of its own call (tested). The
+    pose update is left out (choosing the landmarks needs only the covariance).
+
+    Parameters
+    ----------
+    pose : (3,)
+    cov : (3, 3)
+    landmarks : (m, k, 2)
+    sigma : float
+        Range standard deviation, metres.
+
+    Returns
+    -------
+    (P⁺ (m, 3, 3), K (m, 3, k), H (m, k, 3))
+    """
+    pose = np.asarray(pose, dtype=float)
+    cov = np.asarray(cov, dtype=float)
+    lms = np.asarray(landmarks, dtype=float)
+    m, k = lms.shape[:2]
+    pred = np.linalg.norm(pose[None, None, :2] - lms, axis=-1)
+    h = np.zeros((m, k, 3))
+    h[..., :2] = range_jacobian(pose, lms, pred)
+    r = sigma**2 * np.eye(k)
+    gain = ekf_gain(cov, h, r)
+    ikh = np.eye(3) - gain @ h
+    new_cov = ikh @ cov @ np.swapaxes(ikh, -1, -2) + gain @ r @ np.swapaxes(gain, -1, -2)
+    return (new_cov + np.swapaxes(new_cov, -1, -2)) / 2.0, gain, h
 
 
 def ekf_range_update(pose, cov, landmarks, ranges, sigma: float) -> tuple[np.ndarray, np.ndarray]:

@@ -17,9 +17,9 @@ import shapely
 from shapely import prepared
 from shapely.geometry import LineString, Polygon
 
-from .fixes import ekf_range_step, range_jacobian, reset_fix, two_range_fix
+from .fixes import ekf_range_covariances, ekf_range_step, range_jacobian, reset_fix, two_range_fix
 
-__all__ = ["Visibility", "across_sigma", "best_update"]
+__all__ = ["Visibility", "across_sigma", "across_sigmas", "best_update"]
 
 
 class Visibility:
@@ -76,6 +76,16 @@ def across_sigma(cov: np.ndarray, heading: float) -> float:
     return math.sqrt(max(float(n @ cov[:2, :2] @ n), 0.0))
 
 
+def across_sigmas(covs: np.ndarray, heading: float) -> np.ndarray:
+    """:func:`across_sigma` of a stack of covariances (m, n, n) → (m,), bit for bit each one's.
+
+    The same products in the same order: nᵀ P_xy per slice, then that row times n.
+    """
+    n = np.array([-math.sin(heading), math.cos(heading)])
+    q = n @ np.asarray(covs)[:, :2, :2]
+    return np.sqrt(np.maximum((q[:, None, :] @ n)[:, 0], 0.0))
+
+
 def along_sigma(cov: np.ndarray, heading: float) -> float:
     """σ along the course: √(tᵀ P_xy t), t = (cos Φ, sin Φ)."""
     t = np.array([math.cos(heading), math.sin(heading)])
@@ -85,6 +95,12 @@ def along_sigma(cov: np.ndarray, heading: float) -> float:
 def best_update(pose: np.ndarray, cov: np.ndarray, heading: float, vis: Visibility, sigma: float,
                 fix: str = "ekf", max_pairs: int = 45):
     """The measurement the robot makes: the visible pair with the smallest across σ after it.
+
+    Of the visible landmarks (nearest first) the pairs of the ten nearest are scored, at most
+    ``max_pairs``, in ``itertools.combinations`` order; the first pair whose σ across is more
+    than 1e-15 m below the best before it wins. With ``fix="ekf"`` all pairs are updated at
+    once (:func:`~robotraffic.localization.fixes.ekf_range_covariances`, each the numbers of
+    its own EKF step); ``fix="reset"`` solves pair by pair and skips degenerate pairs.
 
     Returns
     -------
@@ -97,18 +113,24 @@ def best_update(pose: np.ndarray, cov: np.ndarray, heading: float, vis: Visibili
         return cov, (), None
     best = None
     pairs = list(itertools.combinations(idx[:10], 2))[:max_pairs] if len(idx) >= 2 else [(idx[0],)]
-    for pair in pairs:
+    if fix != "reset" or len(pairs[0]) == 1:
+        # every pair's EKF update at once (the same numbers as one ekf_range_step each), then the
+        # first pair in order whose σ across is more than 1e-15 below the best so far
+        covs, gains, hs = ekf_range_covariances(pose, cov, vis.landmarks[np.array(pairs)], sigma)
+        scores = across_sigmas(covs, heading).tolist()
+        k = 0
+        for j in range(1, len(scores)):
+            if scores[j] < scores[k] - 1e-15:
+                k = j
+        return covs[k], tuple(int(i) for i in pairs[k]), (gains[k], hs[k])
+    for pair in pairs:  # fix: reset, one pair at a time (degenerate pairs give no fix)
         lms = vis.landmarks[list(pair)]
         ranges = np.linalg.norm(lms - pose[:2], axis=1)
-        if fix == "reset" and len(pair) == 2:
-            res = two_range_fix(lms[0], lms[1], ranges[0], ranges[1], sigma, near=pose[:2])
-            if not res.ok:
-                continue
-            _, new = reset_fix(pose, cov, res)
-            jac = ("reset", np.linalg.inv(range_jacobian(pose, lms, ranges)))
-        else:
-            _, new, gain, h = ekf_range_step(pose, cov, lms, ranges, sigma)
-            jac = (gain, h)
+        res = two_range_fix(lms[0], lms[1], ranges[0], ranges[1], sigma, near=pose[:2])
+        if not res.ok:
+            continue
+        _, new = reset_fix(pose, cov, res)
+        jac = ("reset", np.linalg.inv(range_jacobian(pose, lms, ranges)))
         score = across_sigma(new, heading)
         if best is None or score < best[0] - 1e-15:
             best = (score, new, tuple(int(i) for i in pair), jac)
