@@ -14,13 +14,19 @@ import math
 from collections.abc import Collection, Iterable
 from dataclasses import dataclass
 from functools import cached_property
+from typing import TYPE_CHECKING
 
-import networkx as nx
 import numpy as np
-import scipy.sparse as sp
-from scipy.sparse.csgraph import dijkstra as _cs_dijkstra
 
 from .scenario import DirectedWeight, Scenario
+
+if TYPE_CHECKING:
+    import networkx as nx
+    import scipy.sparse as sp
+
+# networkx (the ``graph`` view, Dijkstra of ``shortest_way``) and scipy.sparse (``distances_to``)
+# are imported where they are used: together ≈ 0.5 s of start-up that ``robotraffic loads`` on
+# an edge-simple rule never needs.
 
 __all__ = ["Section", "RoadNetwork", "ford_distances"]
 
@@ -140,6 +146,8 @@ class RoadNetwork:
     @cached_property
     def graph(self) -> nx.DiGraph:
         """Directed graph on node ids; arc data: ``weight``, ``length``, ``section``, ``arc``."""
+        import networkx as nx
+
         g = nx.DiGraph()
         for i, nid in enumerate(self.node_ids):
             g.add_node(nid, kind=self.kind[i], x=float(self.xy[i, 0]), y=float(self.xy[i, 1]))
@@ -195,6 +203,8 @@ class RoadNetwork:
         """
         avoid_nodes = set(avoid_nodes) - {source, target}
         if method == "dijkstra":
+            import networkx as nx
+
             try:
                 d, path = nx.single_source_dijkstra(
                     self.graph, source, target, weight=self._weight_fn(set(avoid_sections), avoid_nodes)
@@ -222,6 +232,8 @@ class RoadNetwork:
     @cached_property
     def _reverse_csr(self) -> sp.csr_matrix:
         # entry (head, tail) = weight: Dijkstra from t on it gives distances *to* t
+        import scipy.sparse as sp
+
         return sp.csr_matrix(
             (self.weight, (self.head, self.tail)), shape=(self.n_nodes, self.n_nodes)
         )
@@ -237,6 +249,9 @@ class RoadNetwork:
         :func:`scipy.sparse.csgraph.dijkstra` on the reversed graph; removed arcs get weight
         inf, which the solver treats as absent.
         """
+        import scipy.sparse as sp
+        from scipy.sparse.csgraph import dijkstra as _cs_dijkstra
+
         removed = list(removed_sections)
         mat = self._reverse_csr
         if removed:

@@ -764,38 +764,57 @@ def _check_path(p: PathSpec, i: int, nodes: dict[str, Node], arcs: dict[tuple[st
                 f"{room / math.tan(theta / 2):.3g}", (*loc, "corner_radius"))
 
 
-def _check_reachability(sc: Scenario) -> None:
-    import networkx as nx
+def _reach(succ: dict[str, list[str]], node: str) -> set[str]:
+    """Nodes reachable from ``node`` (itself included): breadth-first over ``succ``."""
+    seen = {node}
+    frontier = [node]
+    while frontier:
+        nxt = []
+        for u in frontier:
+            for v in succ.get(u, ()):
+                if v not in seen:
+                    seen.add(v)
+                    nxt.append(v)
+        frontier = nxt
+    return seen
 
-    g = nx.DiGraph()
-    g.add_nodes_from(n.id for n in sc.network.nodes)
+
+def _check_reachability(sc: Scenario) -> None:
+    # plain breadth-first search (importing networkx for it cost every command ≈ 0.2 s)
+    succ: dict[str, list[str]] = {n.id: [] for n in sc.network.nodes}
     for e in sc.network.edges:
-        g.add_edge(e.from_, e.to)
+        succ.setdefault(e.from_, []).append(e.to)
         if not e.oneway:
-            g.add_edge(e.to, e.from_)
+            succ.setdefault(e.to, []).append(e.from_)
+    reach: dict[str, set[str]] = {}
+
+    def reachable(a: str) -> set[str]:
+        if a not in reach:
+            reach[a] = _reach(succ, a)
+        return reach[a]
+
     demand = sc.demand or []
     for i, d in enumerate(demand):
-        if not nx.has_path(g, d.from_, d.to):
+        if d.to not in reachable(d.from_):
             raise ScenarioError(f"{d.to!r} cannot be reached from {d.from_!r}", ("demand", i))
     if not demand:
         for a, b, _ in sc.od_pairs():
-            if not nx.has_path(g, a, b):
+            if b not in reachable(a):
                 raise ScenarioError(
                     f"no demand given, and dock {b!r} cannot be reached from dock {a!r}; give a demand list",
                     ("demand",),
                 )
     if sc.simulation.mode == "fleet":
-        _check_empty_trips(sc, g)
+        _check_empty_trips(sc, reachable)
 
 
-def _check_empty_trips(sc: Scenario, g) -> None:
+def _check_empty_trips(sc: Scenario, reachable) -> None:
     """Fleet mode: a robot drives empty from wherever it may stand to any origin of the demand.
 
     A robot stands at a start place (``start: spread``: every dock) or at a destination of the
-    demand after a task; every origin must be reachable from each of them.
+    demand after a task; every origin must be reachable from each of them. ``reachable(node)``
+    is the set of nodes reachable from ``node``, itself included.
     """
-    import networkx as nx
-
     pairs = sc.od_pairs()
     origins = list(dict.fromkeys(a for a, _, _ in pairs))
     places: dict[str, tuple[str, tuple]] = {}  # node -> (why a robot may stand there, field path)
@@ -816,7 +835,7 @@ def _check_empty_trips(sc: Scenario, g) -> None:
         for _, b, _ in pairs:
             places.setdefault(b, ("a destination of the demand", ("demand",)))
     for node, (why, loc) in places.items():
-        reach = nx.descendants(g, node) | {node}
+        reach = reachable(node)
         for o in origins:
             if o not in reach:
                 raise ScenarioError(

@@ -17,7 +17,6 @@ import math
 from pathlib import Path
 from typing import Any
 
-import networkx as nx
 import numpy as np
 
 from ..errors import ScenarioError
@@ -77,6 +76,8 @@ def _node(nid: Any, attrs: dict, file: str, where: tuple) -> dict:
 
 def network_from_graphml(path: str | Path) -> dict:
     """The ``network:`` mapping of a scenario from a GraphML file."""
+    import networkx as nx
+
     file = str(path)
     try:
         g = nx.read_graphml(path)
@@ -92,8 +93,14 @@ def network_from_graphml(path: str | Path) -> dict:
 
 def export_graphml(path: Path, net, loads=None, occupancy: list[tuple] | None = None,
                    position: list[tuple] | None = None) -> None:
-    """Write the network with results as GraphML attributes (one edge per road section)."""
-    g = nx.DiGraph()
+    """Write the network with results as GraphML attributes (one edge per road section).
+
+    The bytes are those of ``networkx.write_graphml`` of a DiGraph with these attributes
+    (:func:`_write_graphml`, tested against networkx); writing directly saves importing
+    networkx (≈ 0.2-0.3 s) in every report.
+    """
+    nodes: dict[str, dict[str, Any]] = {}
+    adj: dict[str, dict[str, dict[str, Any]]] = {}
     occ = {(r[0], r[1]): r for r in (occupancy or [])}
     pos = {(r[0], r[1]): r for r in (position or [])}
     for i, nid in enumerate(net.node_ids):
@@ -108,7 +115,8 @@ def export_graphml(path: Path, net, loads=None, occupancy: list[tuple] | None = 
             attrs["mean_wait"] = float(occ[("node", nid)][4])
         if ("node", nid) in pos and not math.isnan(pos[("node", nid)][3]):
             attrs["sigma_across_mean"] = float(pos[("node", nid)][3])
-        g.add_node(nid, **attrs)
+        nodes[nid] = attrs
+        adj[nid] = {}
     if loads is not None:
         from ..loads import section_loads
 
@@ -134,5 +142,68 @@ def export_graphml(path: Path, net, loads=None, occupancy: list[tuple] | None = 
             for k, col in (("sigma_across_max", 4), ("p_violation", 5)):
                 if not (isinstance(r[col], float) and math.isnan(r[col])):
                     attrs[k] = float(r[col])
-        g.add_edge(net.node_ids[s.u], net.node_ids[s.v], **attrs)
-    nx.write_graphml(g, path)
+        # as DiGraph.add_edge: a second section between the same nodes updates the first one's data
+        adj[net.node_ids[s.u]].setdefault(net.node_ids[s.v], {}).update(attrs)
+    _write_graphml(path, nodes, adj)
+
+
+# GraphML type names of networkx's writer (its xml_type table: the last entry per Python type wins)
+_XML_TYPE = {str: "string", int: "long", float: "double", bool: "boolean"}
+
+
+def _indent(elem, level: int = 0) -> None:
+    """networkx's GraphMLWriter.indent: two spaces per level, in place."""
+    i = "\n" + level * "  "
+    if len(elem):
+        if not elem.text or not elem.text.strip():
+            elem.text = i + "  "
+        if not elem.tail or not elem.tail.strip():
+            elem.tail = i
+        for elem in elem:
+            _indent(elem, level + 1)
+        if not elem.tail or not elem.tail.strip():
+            elem.tail = i
+    else:
+        if level and (not elem.tail or not elem.tail.strip()):
+            elem.tail = i
+
+
+def _write_graphml(path: Path, nodes: dict[str, dict[str, Any]], adj: dict[str, dict[str, dict[str, Any]]]) -> None:
+    """A directed graph as ``networkx.write_graphml`` (no lxml: the ElementTree writer) writes it.
+
+    ``nodes``: node id → attributes, in node order; ``adj``: tail → head → attributes, edges
+    in that order (DiGraph's). Keys get ids d0, d1, … in order of first use (nodes first, then
+    edges) and are listed newest first; data text is ``str(value)``.
+    """
+    from xml.etree.ElementTree import Element, ElementTree
+
+    root = Element("graphml", {"xmlns": "http://graphml.graphdrawing.org/xmlns",
+                               "xmlns:xsi": "http://www.w3.org/2001/XMLSchema-instance",
+                               "xsi:schemaLocation": "http://graphml.graphdrawing.org/xmlns "
+                                                     "http://graphml.graphdrawing.org/xmlns/1.0/graphml.xsd"})
+    keys: dict[tuple[str, str, str], str] = {}
+    graph = Element("graph", edgedefault="directed")
+    pending: list[tuple[Any, dict[str, Any], str]] = []
+    for nid, attrs in nodes.items():
+        el = Element("node", id=str(nid))
+        pending.append((el, attrs, "node"))
+        graph.append(el)
+    for u, nbrs in adj.items():
+        for v, attrs in nbrs.items():
+            el = Element("edge", source=str(u), target=str(v))
+            pending.append((el, attrs, "edge"))
+            graph.append(el)
+    for el, attrs, scope in pending:
+        for name, value in attrs.items():
+            kk = (str(name), _XML_TYPE[type(value)], scope)
+            if kk not in keys:
+                keys[kk] = f"d{len(keys)}"
+                root.insert(0, Element("key", **{"id": keys[kk], "for": scope, "attr.name": kk[0],
+                                                 "attr.type": kk[1]}))
+            data = Element("data", key=keys[kk])
+            data.text = str(value)
+            el.append(data)
+    root.append(graph)
+    _indent(root)
+    with open(path, "wb") as fh:
+        ElementTree(root).write(fh, encoding="utf-8", xml_declaration=True)
