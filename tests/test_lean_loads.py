@@ -102,3 +102,44 @@ def test_the_loads_command_imports_neither_networkx_nor_matplotlib(tmp_path):
                          check=True)
     assert (tmp_path / "out" / "network.graphml").exists()
     assert out.stdout.splitlines()[-1] == "MODULES:", out.stdout
+
+
+@pytest.mark.parametrize("rule", ["edge-simple", "node-simple"])
+def test_batched_ford_equals_dijkstra_bit_for_bit(rule):
+    """batch_ssw (blocked arcs as weight inf, Gauss-Seidel sweeps) against scipy's Dijkstra on the
+    network without the blocked sections: the same floats (both are the least fixed point of
+    D[v] = l(e) + D[w]), on random weights and random blocked sets."""
+    from robotraffic.generators import grid_document
+    from robotraffic.loads.kernel import batch_ssw, rule_arrays
+    from robotraffic.network import RoadNetwork
+    from robotraffic.scenario import parse_scenario
+
+    rng = np.random.default_rng(21 if rule == "edge-simple" else 22)
+    for trial in range(6):
+        d = grid_document(4 + trial % 3, 5)
+        for e in d["network"]["edges"]:
+            e["weight"] = {"forward": float(rng.uniform(0.3, 3.0)), "backward": float(rng.uniform(0.3, 3.0))}
+        net = RoadNetwork(parse_scenario(d))
+        target = int(rng.integers(0, net.n_nodes))
+        ra = rule_arrays(net, rule, target)
+        nbits = net.n_sections if rule == "edge-simple" else net.n_nodes
+        c = 400
+        masks = np.zeros((c, ra.words), dtype=np.uint64)
+        blocked_sets = []
+        for i in range(c):
+            bits = rng.choice(nbits, size=int(rng.integers(0, max(2, nbits // 3))), replace=False)
+            bits = [b for b in bits if rule == "edge-simple" or b != target]
+            for b in bits:
+                masks[i, b // 64] |= np.uint64(1) << np.uint64(b % 64)
+            blocked_sets.append(bits)
+        sources = rng.integers(0, net.n_nodes, c)
+        got = batch_ssw(ra, masks, sources)
+        for i in range(c):
+            if rule == "edge-simple":
+                want = net.distances_to(target, blocked_sets[i])[sources[i]]
+            else:  # arcs into a blocked node are blocked: hide every section at it
+                secs = [s.index for s in net.sections if s.u in blocked_sets[i] or s.v in blocked_sets[i]]
+                want = net.distances_to(target, secs)[sources[i]] if sources[i] not in blocked_sets[i] else None
+                if want is None:
+                    continue
+            assert got[i] == want, (trial, i)

@@ -119,28 +119,36 @@ def batch_ssw(ra: RuleArrays, masks: np.ndarray, sources: np.ndarray) -> np.ndar
     if len(todo) == 0:
         return out
     m_sub = masks[todo]
-    blocked = np.empty((len(ra.tail), len(todo)), dtype=bool)
-    for a in range(len(ra.tail)):
-        blocked[a] = has_bit(m_sub, ra.arc_bit[a])
+    bits = ra.arc_bit
+    blocked = ((m_sub[:, bits // 64] >> (bits % 64).astype(np.uint64)) & np.uint64(1)).astype(bool).T  # (arcs, C)
     out[todo] = _ford_columns(ra, blocked, sources[todo])
     return out
 
 
 def _ford_columns(ra: RuleArrays, blocked: np.ndarray, sources: np.ndarray) -> np.ndarray:
+    """Batched Ford (Gauss-Seidel sweeps in ``sweep_order``), one column per query.
+
+    A blocked arc gets weight inf (``l + D = inf`` for every D, as if absent). The result is
+    the least fixed point of D[v] = min(D[v], l(e) + D[w]): for every node the smallest
+    right-to-left float sum over its ways to the target, whatever the relaxation order.
+    """
     n, c = ra.n, blocked.shape[1]
     dist = np.full((n, c), np.inf)
     dist[ra.target] = 0.0
     cols = np.arange(c)
     active = cols
-    d, blk = dist, blocked
     order = ra.sweep_order
-    tail, head, weight = ra.tail, ra.head, ra.weight
+    tail, head = ra.tail, ra.head
+    pen_all = np.where(blocked, np.inf, ra.weight[:, None])  # (arcs, C): l(e), or inf where blocked
+    d, pen = dist, pen_all
+    cand = np.empty(c)
     while True:
         before = d.copy()
+        tmp = cand[: d.shape[1]]
         for a in order:
-            cand = d[head[a]] + weight[a]
-            cand[blk[a]] = np.inf
-            np.minimum(d[tail[a]], cand, out=d[tail[a]])
+            row = d[tail[a]]
+            np.add(d[head[a]], pen[a], out=tmp)
+            np.minimum(row, tmp, out=row)
         changed = np.flatnonzero((d != before).any(axis=0))
         if d is not dist:
             dist[:, active] = d
@@ -149,7 +157,7 @@ def _ford_columns(ra: RuleArrays, blocked: np.ndarray, sources: np.ndarray) -> n
         if len(changed) < 0.5 * d.shape[1]:
             active = active[changed]
             d = dist[:, active]
-            blk = blocked[:, active]
+            pen = pen_all[:, active]
     return dist[sources, cols]
 
 
