@@ -39,6 +39,7 @@ __all__ = [
     "odometry_jacobians",
     "propagate_covariance",
     "straight_covariance",
+    "straight_terms",
     "turn_covariance",
     "paper_growth",
     "straight_step",
@@ -205,6 +206,18 @@ def straight_covariance(cov0: np.ndarray, heading: float, length, *, wheel_base:
 
     ``length`` may be an array; the result then has shape (len, 3, 3).
     """
+    f, added = straight_terms(heading, length, wheel_base=wheel_base, k_left=k_left, k_right=k_right)
+    out = f @ np.asarray(cov0, dtype=float) @ f.transpose(0, 2, 1) + added
+    return out if np.ndim(length) else out[0]
+
+
+def straight_terms(heading: float, length, *, wheel_base: float, k_left: float,
+                   k_right: float) -> tuple[np.ndarray, np.ndarray]:
+    """The two parts of :func:`straight_covariance`: F (m, 3, 3) and the added noise R Q Rᵀ (m, 3, 3).
+
+    P = F P0 Fᵀ + R Q Rᵀ, m = the number of lengths (1 for a scalar). A path study that drives
+    many equal steps on one heading computes them once (the same numbers as each call).
+    """
     s = np.atleast_1d(np.asarray(length, dtype=float))
     d = wheel_base
     a = (k_left + k_right) / 4.0
@@ -223,8 +236,7 @@ def straight_covariance(cov0: np.ndarray, heading: float, length, *, wheel_base:
     f[:, 0, 0] = f[:, 1, 1] = f[:, 2, 2] = 1.0
     f[:, 0, 2] = -s * sn
     f[:, 1, 2] = s * c
-    out = f @ np.asarray(cov0, dtype=float) @ f.transpose(0, 2, 1) + rot @ qr @ rot.T
-    return out if np.ndim(length) else out[0]
+    return f, rot @ qr @ rot.T
 
 
 def turn_covariance(cov: np.ndarray, angle: float, *, wheel_base: float, k_left: float, k_right: float) -> np.ndarray:

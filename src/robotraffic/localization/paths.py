@@ -24,7 +24,7 @@ from scipy.interpolate import make_interp_spline
 from ..scenario import RobotConfig
 from .fixes import reset_fix  # noqa: F401  (re-exported for users of this module)
 from .landmarks import Visibility, across_sigma, along_sigma, best_update
-from .odometry import odometry_jacobians, paper_growth, propagate_covariance, straight_covariance, wheel_diameters
+from .odometry import odometry_jacobians, paper_growth, propagate_covariance, straight_terms, wheel_diameters
 
 __all__ = ["PlannedPath", "RoadPath", "PathStudy", "StudyResult", "speed_limit", "map_matrix", "road_departure"]
 
@@ -251,14 +251,20 @@ class PathStudy:
         cov_fix, s_fix = cov.copy(), 0.0
         next_fix = 0.0
         sigma = rb.range_sensor.sigma
+        straight: dict[tuple[float, float], tuple[np.ndarray, np.ndarray]] = {}
         for i in range(len(s_grid)):
             s = s_grid[i]
             if i > 0:
                 if rb.error_model == "odometry" and abs(poses[i, 2] - poses[i - 1, 2]) < 1e-12:
                     # straight: the closed form composes exactly, so straight runs carry no step error
                     ds = float(np.hypot(*(poses[i, :2] - poses[i - 1, :2])))
-                    cov = straight_covariance(cov, float(poses[i, 2]), ds, wheel_base=rb.wheel_base,
-                                              k_left=k_l, k_right=k_r)
+                    key = (float(poses[i, 2]), ds)
+                    terms = straight.get(key)
+                    if terms is None:  # equal steps on one heading: F and the added noise once
+                        terms = straight[key] = straight_terms(key[0], ds, wheel_base=rb.wheel_base,
+                                                               k_left=k_l, k_right=k_r)
+                    f, added = terms  # = straight_covariance(cov, heading, ds)
+                    cov = (f @ cov @ f.transpose(0, 2, 1) + added)[0]
                 elif rb.error_model == "odometry":
                     cov = propagate_covariance(cov, poses[i - 1 : i + 1], wheel_base=rb.wheel_base, k_left=k_l, k_right=k_r)[1]
                 else:
