@@ -143,3 +143,30 @@ def test_batched_ford_equals_dijkstra_bit_for_bit(rule):
                 if want is None:
                     continue
             assert got[i] == want, (trial, i)
+
+
+def test_work_estimate_dijkstra_takes_networkx_ways_ties_included():
+    nx = pytest.importorskip("networkx")
+    from robotraffic.cli import dijkstra_paths
+
+    rng = np.random.default_rng(31)
+    for _ in range(300):
+        n = int(rng.integers(2, 14))
+        g = nx.DiGraph()
+        succ: dict = {}
+        for _ in range(int(rng.integers(1, 4 * n))):
+            a, b = str(rng.integers(0, n)), str(rng.integers(0, n))
+            w = float(rng.integers(1, 4))  # small integers: many equal ways
+            g.add_edge(a, b, weight=w)
+            succ.setdefault(a, {}).setdefault(b, {}).update(weight=w)
+            succ.setdefault(b, {})
+        for src in list(g.nodes):
+            assert dijkstra_paths(succ, src) == nx.single_source_dijkstra_path(g, src, weight="weight")
+
+
+def test_the_run_command_estimate_imports_no_networkx():
+    code = ("import sys; from robotraffic.generators import grid_document; from robotraffic.scenario import "
+            "parse_scenario; from robotraffic.cli import work_estimate; sc = parse_scenario(grid_document(3, 4)); "
+            "print(work_estimate(sc)[0] > 0, 'networkx' in sys.modules)")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert out.stdout.split() == ["True", "False"]

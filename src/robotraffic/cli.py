@@ -104,6 +104,41 @@ def _dest(scenario: Path, dest: Path, option: str = "--out") -> Path:
     return dest
 
 
+def dijkstra_paths(succ: dict[str, dict[str, dict[str, float]]], source: str) -> dict[str, list[str]]:
+    """Shortest ways by ``weight`` from ``source`` to every reachable node: node lists.
+
+    The algorithm of ``networkx.single_source_dijkstra_path`` step for step (a heap of
+    (distance, insertion count, node); a node's way is replaced only by a strictly shorter
+    one), so ties between equal ways are broken the same way (tested against networkx).
+    ``succ``: tail -> head -> edge data, in networkx's adjacency order.
+    """
+    import heapq
+    from itertools import count
+
+    dist: dict[str, float] = {}
+    seen: dict[str, float] = {source: 0}
+    pred: dict[str, str] = {}
+    c = count()
+    fringe: list = [(0, next(c), source)]
+    while fringe:
+        d_v, _, v = heapq.heappop(fringe)
+        if v in dist:
+            continue
+        dist[v] = d_v
+        for u, e in succ.get(v, {}).items():
+            vu = d_v + e.get("weight", 1)
+            if u in dist:
+                continue
+            if u not in seen or vu < seen[u]:
+                seen[u] = vu
+                heapq.heappush(fringe, (vu, next(c), u))
+                pred[u] = v
+    paths = {source: [source]}
+    for v in list(dist)[1:]:
+        paths[v] = paths[pred[v]] + [v]
+    return paths
+
+
 def work_estimate(sc: Scenario) -> tuple[float, str]:
     """About how many section traversals (hops) one replication needs, and how that was reckoned.
 
@@ -114,24 +149,23 @@ def work_estimate(sc: Scenario) -> tuple[float, str]:
     """
     import math
 
-    import networkx as nx
-
     from .scenario import DirectedWeight
 
     nodes = {n.id: n for n in sc.network.nodes}
-    g = nx.DiGraph()
+    g: dict[str, dict[str, dict[str, float]]] = {}  # tail -> head -> {weight, time}, as a networkx DiGraph
     for e in sc.network.edges:
         a, b = nodes[e.from_], nodes[e.to]
         length = e.length if e.length is not None else math.hypot(a.x - b.x, a.y - b.y)
         w = e.weight if e.weight is not None else length
         wf, wb = (w.forward, w.backward) if isinstance(w, DirectedWeight) else (w, w)
         v = min(sc.simulation.speed, e.speed_limit or math.inf)
-        g.add_edge(e.from_, e.to, weight=wf, time=length / v)
+        g.setdefault(e.from_, {}).setdefault(e.to, {}).update(weight=wf, time=length / v)
+        g.setdefault(e.to, {})
         if not e.oneway:
-            g.add_edge(e.to, e.from_, weight=wb, time=length / v)
+            g[e.to].setdefault(e.from_, {}).update(weight=wb, time=length / v)
     pairs = sc.od_pairs()
     docks = {a for a, _, _ in pairs} | {b for _, b, _ in pairs}
-    paths = {d: nx.single_source_dijkstra_path(g, d, weight="weight") for d in docks}
+    paths = {d: dijkstra_paths(g, d) for d in docks}
 
     def hops_and_time(a: str, b: str) -> tuple[float, float]:
         p = paths[a].get(b)
