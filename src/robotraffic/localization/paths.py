@@ -273,9 +273,10 @@ class PathStudy:
                 res.steps.append([i, None])
             take = (s >= next_fix - 1e-9) if not trigger else (
                 tolerance is not None and across_sigma(cov, poses[i, 2]) >= tolerance or i == 0)
+            across = across_sigma(cov, poses[i, 2])
             if record:
-                res.rows.append(self._row(s / speed, s, poses[i], cov, "predict"))
-            res.max_across = max(res.max_across, across_sigma(cov, poses[i, 2]))
+                res.rows.append(self._row(s / speed, s, poses[i], cov, "predict", across))
+            res.max_across = max(res.max_across, across)
             if take:
                 new, used, jac = best_update(poses[i], cov, poses[i, 2], self.vis, sigma, rb.fix)
                 if used:
@@ -293,10 +294,11 @@ class PathStudy:
         return res
 
     @staticmethod
-    def _row(t, s, pose, cov, event):
+    def _row(t, s, pose, cov, event, across=None):
         sx = math.sqrt(max(cov[0, 0], 0.0))
         sy = math.sqrt(max(cov[1, 1], 0.0))
-        return (t, s, pose[0], pose[1], sx, sy, cov[0, 1], along_sigma(cov, pose[2]), across_sigma(cov, pose[2]), event)
+        across = across_sigma(cov, pose[2]) if across is None else across
+        return (t, s, pose[0], pose[1], sx, sy, cov[0, 1], along_sigma(cov, pose[2]), across, event)
 
 
 def speed_limit(study: PathStudy, tolerance: float, period: float | None = None, *,
