@@ -109,7 +109,8 @@ def run_row(tmp: Path, quick: bool, serial: bool = False) -> None:
     staged = sum(v for k, v in timings.items() if k != "waiting for the analytic stages")
     print(f"  everything but the simulation {rest:.1f} s = {rest / sim:.0%} of the simulation (target <= 25 %: "
           f"{'met' if rest <= 0.25 * sim else 'NOT met'}); the non-simulation stages' own time {work:.1f} s = "
-          f"{work / sim:.0%}; outside the stages (start-up, scenario, work estimate, report) {t_cmd - staged:.1f} s")
+          f"{work / sim:.0%}" + (f"; outside the stages (start-up, scenario, work estimate, report) {t_cmd - staged:.1f} s"
+                                 if serial else ""))
     print(f"  whole command / bare SimPy loop of the same {hops} hops ({bare_same:.1f} s): x{t_cmd / bare_same:.2f} "
           f"(target <= 3: {'met' if t_cmd <= 3 * bare_same else 'NOT met'})")
 
