@@ -60,3 +60,26 @@ def test_critical_points_say_when_the_robot_is_the_default(tmp_path, capsys):
     assert code == 0, err
     text = (tmp_path / "b" / "summary.md").read_text()
     assert "## Critical points" in text and "no `robot:` section" not in text
+
+
+def test_unknown_keys_suggest_the_key_their_section_allows(tmp_path, capsys):
+    doc = yaml.safe_load(open(os.path.join(DATA, "tiny-grid.yaml")))
+    doc["simulation"]["fleet"]["robts"] = 3  # 'robots' of simulation.fleet, not a key of another section
+    code, _, err = run_cli(capsys, "check", write_yaml(tmp_path, doc))
+    assert code == 2 and ONE_LINE.match(err), err
+    assert err.rstrip().endswith("simulation.fleet.robts: unknown key (did you mean 'robots'?)"), err
+    doc = yaml.safe_load(open(os.path.join(DATA, "tiny-grid.yaml")))
+    doc["simulation"]["zzzz"] = 1  # nothing close: no suggestion
+    code, _, err = run_cli(capsys, "check", write_yaml(tmp_path, doc, "b.yaml"))
+    assert code == 2 and err.rstrip().endswith("simulation.zzzz: unknown key"), err
+
+
+def test_a_reader_that_leaves_early_is_not_a_failure():
+    import subprocess
+    import sys
+
+    # `robotraffic check X | true`: the pipe closes before check writes; exit 0, nothing on stderr
+    code = ("import os, sys; r, w = os.pipe(); os.close(r); os.dup2(w, 1); "
+            "from robotraffic.cli import main; sys.exit(main(['check', sys.argv[1]]))")
+    p = subprocess.run([sys.executable, "-c", code, os.path.join(DATA, "tiny-grid.yaml")], capture_output=True, text=True)
+    assert p.returncode == 0 and p.stderr == "", (p.returncode, p.stderr)

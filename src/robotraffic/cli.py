@@ -753,6 +753,16 @@ def main(argv: list[str] | None = None) -> int:
     except KeyboardInterrupt:
         err.print("robotraffic: interrupted; nothing was written", markup=False)
         return 130
+    except (BrokenPipeError, SystemExit) as exc:
+        # `robotraffic check X | head -1`: the reader left, not a failure (click turns the
+        # BrokenPipeError into SystemExit(1)); any other SystemExit goes on as it was
+        if isinstance(exc, SystemExit) and not isinstance(exc.__context__, BrokenPipeError):
+            raise
+        try:
+            os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())  # no second error at exit
+        except OSError:
+            pass
+        return 0
     except Exception as exc:  # noqa: BLE001 - the last line of defence
         # click's (typer's vendored click's) own exceptions: usage errors, --help exits, aborts
         name = type(exc).__name__

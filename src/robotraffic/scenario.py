@@ -11,8 +11,10 @@ Units: metres, seconds, metres per second, radians.
 
 from __future__ import annotations
 
+import difflib
 import math
 import os
+import typing
 from collections.abc import Mapping
 from pathlib import Path
 from typing import Annotated, Any, Literal
@@ -524,6 +526,33 @@ def _all_models() -> list[type]:
     return out
 
 
+def _models_in(annotation) -> list[type[BaseModel]]:
+    """The pydantic models an annotation can hold (through Optional, list, dict, unions)."""
+    if isinstance(annotation, type) and issubclass(annotation, BaseModel):
+        return [annotation]
+    out: list[type[BaseModel]] = []
+    for arg in typing.get_args(annotation):
+        out += _models_in(arg)
+    return out
+
+
+def _did_you_mean(loc: tuple) -> str:
+    """`` (did you mean 'x'?)`` for an unknown key at ``loc``: the closest key its section allows."""
+    models: list[type[BaseModel]] = [Scenario]
+    for step in loc[:-1]:
+        if isinstance(step, int):
+            continue
+        nxt: list[type[BaseModel]] = []
+        for m in models:
+            for name, f in m.model_fields.items():
+                if step in (name, f.alias):
+                    nxt += _models_in(f.annotation)
+        models = nxt
+    keys = sorted({f.alias or name for m in models for name, f in m.model_fields.items()})
+    close = difflib.get_close_matches(str(loc[-1]), keys, n=2, cutoff=0.6) if loc else []
+    return f" (did you mean {' or '.join(repr(k) for k in close)}?)" if close else ""
+
+
 def _pydantic_error(exc: ValidationError, file: str) -> ScenarioError:
     errors = exc.errors(include_url=False)
 
@@ -544,7 +573,7 @@ def _pydantic_error(exc: ValidationError, file: str) -> ScenarioError:
     err = max(branch, key=lambda e: len(e["loc"]))
     msg = err["msg"]
     if err["type"] == "extra_forbidden":
-        msg = "unknown key"
+        msg = "unknown key" + _did_you_mean(field_loc(err))
     elif err["type"] == "missing":
         msg = "required key is missing"
     elif err["type"] == "value_error":
