@@ -70,7 +70,8 @@ def test_lif_small_for_the_tugger_maps_edges_pairs_and_speeds_as_written(tmp_pat
     }
     assert "demand" not in doc  # every dock reaches every other: the scenario default
     # the properties the scenario cannot hold are named, with counts read off the file
-    assert "rotationAllowed (8 edges)" in se and "trajectory (1 edge)" in se and "theta (1 node)" in se
+    # rotationAllowed only where true (one tugger edge, line 51 of the file): false loses nothing
+    assert "rotationAllowed (1 edge)" in se and "trajectory (1 edge)" in se and "theta (1 node)" in se
     assert "actions (1 node)" in se and "stationPosition" not in se
     assert out.read_text().startswith("# converted by robotraffic from lif-small.json: VDA LIF 1.0.0")
     assert run_cli(capsys, "check", out)[0] == 0

@@ -189,6 +189,8 @@ class _Ignored:
         for k in obj:
             if k in _USED.get(kind, ()) or k in _QUIET.get(kind, ()):
                 continue
+            if k == "rotationAllowed" and obj[k] is False:
+                continue  # required in LIF 1.0; false is what a robot without orientation means: nothing lost
             bucket = self.spec if k in _SPEC.get(kind, ()) else self.unknown
             label = (k, kind.split()[0])
             bucket[label] = bucket.get(label, 0) + 1
