@@ -296,6 +296,10 @@ def test_malformed_json_and_files_of_another_format(tmp_path, capsys):
     assert code == 2 and ONE_LINE.match(se) and "the root element is <graphml>, not <model>" in se
     code, _, se, _ = convert(capsys, tmp_path, g, "--from", "lif")
     assert code == 2 and ONE_LINE.match(se) and "not valid JSON" in se and "--from graphml" in se
+    code, _, se, _ = convert(capsys, tmp_path, LIF, "--from", "graphml")
+    assert code == 2 and ONE_LINE.match(se) and "not readable as GraphML" in se and "--from lif" in se
+    code, _, se, _ = convert(capsys, tmp_path, TCS, "--from", "graphml")
+    assert code == 2 and ONE_LINE.match(se) and "not readable as GraphML" in se and "--from opentcs" in se
     code, _, se, _ = convert(capsys, tmp_path, tmp_path / "missing.json")
     assert code == 2 and ONE_LINE.match(se) and "missing.json: no such file" in se
     code, _, se, _ = convert(capsys, tmp_path, LIF, "--from", "dxf")

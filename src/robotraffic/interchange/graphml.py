@@ -74,6 +74,19 @@ def _node(nid: Any, attrs: dict, file: str, where: tuple) -> dict:
     return n
 
 
+def _format_hint(path: str | Path) -> str:
+    """What the file looks like instead, for the error line (empty when nothing is recognised)."""
+    try:
+        head = Path(path).read_bytes()[:4096].lstrip()
+    except OSError:
+        return ""
+    if head[:1] in (b"{", b"["):
+        return " (it looks like JSON: a VDA LIF layout is --from lif)"
+    if b"<model" in head or b"<plantModel" in head:
+        return " (it looks like an openTCS plant model: --from opentcs)"
+    return ""
+
+
 def network_from_graphml(path: str | Path) -> dict:
     """The ``network:`` mapping of a scenario from a GraphML file."""
     import networkx as nx
@@ -84,7 +97,8 @@ def network_from_graphml(path: str | Path) -> dict:
     except FileNotFoundError:
         raise ScenarioError("no such file", file=file) from None
     except Exception as exc:  # noqa: BLE001 - any parse failure is bad input
-        raise ScenarioError(f"not readable as GraphML: {' '.join(str(exc).split())[:200]}", file=file) from None
+        raise ScenarioError(f"not readable as GraphML: {' '.join(str(exc).split())[:200]}{_format_hint(path)}",
+                            file=file) from None
     nodes = [_node(n, d, file, ("nodes", str(n))) for n, d in g.nodes(data=True)]
     directed = g.is_directed()
     edges = [_edge(a, b, d, directed) for a, b, d in g.edges(data=True)]
