@@ -324,6 +324,8 @@ TCS_CASES = [
      "point.1.positionX: must be a number (millimetres, point 'P2'), not '5 m'"),
     ("velocity not a number", ('maxVelocity="800"', 'maxVelocity="fast"'),
      "path.3.maxVelocity: must be a number (mm/s, path 'P2 --- P3'), not 'fast'"),
+    ("negative velocity", ('maxVelocity="800"', 'maxVelocity="-800"'),
+     "path.3.maxVelocity: path 'P2 --- P3': maxVelocity is -800 mm/s; it must be >= 0 (0: not drivable this way)"),
     ("missing coordinate", ('name="P4" positionX="10000" positionY="0"', 'name="P4" positionX="10000"'),
      "point.3.positionY: missing"),
     ("link to an unknown point", ('<link point="P1"/>', '<link point="Q1"/>'),

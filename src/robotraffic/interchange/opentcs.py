@@ -173,7 +173,11 @@ def _paths(root: ET.Element, points: dict[str, str], file: str, past: _ReadPast,
         speeds = []
         for key in ("maxVelocity", "maxReverseVelocity"):
             _, v = _attr(el, (key,), w, file, f"path {pname!r} needs its {key} in mm/s")
-            speeds.append(number(v, (*w, key), file, f"mm/s, path {pname!r}") / 1000.0)
+            mm_s = number(v, (*w, key), file, f"mm/s, path {pname!r}")
+            if mm_s < 0:
+                raise ScenarioError(f"path {pname!r}: {key} is {v} mm/s; it must be >= 0 (0: not drivable this way)",
+                                    (*w, key), file=file)
+            speeds.append(mm_s / 1000.0)
         length = None
         if el.get("length") is not None:
             mm = number(el.get("length"), (*w, "length"), file, f"millimetres, path {pname!r}")
