@@ -59,6 +59,7 @@ class TrafficControl:
 
     def __init__(self, sim: FleetSimulation):
         self.sim = sim
+        self.counting = sim.policy.name == "shortest-unless-occupied"  # congestion counters
 
     def plan_at(self, robot: Robot, u: int, t: int, used: int):
         """Without ``wants_candidates``: something true while the robot has a way on (its plan)."""
@@ -79,13 +80,61 @@ class TrafficControl:
         raise NotImplementedError
 
     def entered_arc(self, robot: Robot, arc: int) -> None:
-        pass
+        self._note_taken(robot, arc)
 
     def entered_node(self, robot: Robot, x: int) -> None:
         pass
 
     def new_segment(self, robot: Robot) -> None:
         """The robot's plan is void (a new trip, an operator move)."""
+        robot.came_by = -1
+
+    # ---------------------------------------------------------------- congestion counters
+    def _note_decision(self, robot: Robot, u: int, used: int, pref: int, blocked: bool, alts) -> None:
+        """Count a shortest-unless-occupied decision once (its first evaluation) after the warm-up.
+
+        ``pref`` is the first section of the shortest way, ``blocked`` whether it was not free
+        (occupied, or refused by the control), ``alts`` (arc, free) of the other candidates,
+        looked at only when ``blocked``. Two counters per (arrival arc, section direction).
+        """
+        key = (robot.trip.trip if robot.trip is not None else -1, u, used)
+        if robot.decided == key:
+            return
+        robot.decided = key
+        robot.all_busy = None
+        sim = self.sim
+        if sim.env.now < sim._warm:
+            return
+        b = robot.came_by
+        res = sim.result
+        c = res.decisions.get((b, pref))
+        if c is None:
+            c = res.decisions[(b, pref)] = [0, 0]
+        c[0] += 1
+        if not blocked:
+            return
+        c[1] += 1
+        any_free = False
+        for a, free in alts:
+            k = res.alt_checks.get((b, a))
+            if k is None:
+                k = res.alt_checks[(b, a)] = [0, 0]
+            k[0] += 1
+            if free:
+                any_free = True
+            else:
+                k[1] += 1
+        if not any_free:
+            robot.all_busy = (b, pref)
+
+    def _note_taken(self, robot: Robot, arc: int) -> None:
+        """The robot entered ``arc``: its next decision's arrival arc; the outcome of an all-occupied wait."""
+        robot.came_by = arc
+        if robot.all_busy is not None:
+            key = (*robot.all_busy, arc)
+            res = self.sim.result
+            res.wait_choices[key] = res.wait_choices.get(key, 0) + 1
+            robot.all_busy = None
 
 
 class HoldAndWait(TrafficControl):
@@ -102,6 +151,11 @@ class HoldAndWait(TrafficControl):
     def choose_arc(self, robot, u, t, used, cands):
         sim = self.sim
         arc, wait_arcs = sim.policy.choose(cands, sim._arc_free, sim.rng_routing)
+        if self.counting:  # the same state the policy just saw: nothing moved meanwhile
+            pref = shortest(cands)
+            blocked = not sim._arc_free(pref)
+            self._note_decision(robot, u, used, pref, blocked,
+                                [(a, sim._arc_free(a)) for a, _ in cands if a != pref] if blocked else ())
         if arc is not None:
             return arc, None, None
         return None, [(sim.arc_slot[a], sim.arc_dir[a], 0, a) for a in wait_arcs], []
@@ -265,6 +319,7 @@ class AvoidDeadlocks(TrafficControl):
         robot.ni += 1
 
     def new_segment(self, robot: Robot) -> None:
+        robot.came_by = -1
         self._set_plan(robot, [], [])
 
     def _ensure_plan(self, robot: Robot, u: int, t: int, used: int) -> None:
@@ -440,6 +495,8 @@ class AvoidDeadlocks(TrafficControl):
         if slot.is_free(sim.arc_dir[pref]):
             ok, route, need, i, blocker = self._try_arc(robot, pref, u, t, used)
             if ok:
+                if self.counting:
+                    self._note_decision(robot, u, used, pref, False, ())
                 return pref, None, None
             self.refusals += 1
             if blocker is not None:
@@ -451,9 +508,8 @@ class AvoidDeadlocks(TrafficControl):
         if sim.policy.name != "shortest-unless-occupied":
             return None, queue, watch
         free = []
-        for a, dist in candidates(sim.cache, u, t, used):
-            if a == pref:
-                continue
+        alts = [c for c in candidates(sim.cache, u, t, used) if c[0] != pref]
+        for a, dist in alts:
             s = sim.arc_slot[a]
             if s.is_free(sim.arc_dir[a]):
                 free.append((a, dist))
@@ -461,6 +517,9 @@ class AvoidDeadlocks(TrafficControl):
                 queue.append((s, sim.arc_dir[a], 0, a))
             else:
                 watch.append(s)
+        if self.counting:
+            free_set = {a for a, _ in free}
+            self._note_decision(robot, u, used, pref, True, [(a, a in free_set) for a, _ in alts])
         # draw ∝ 1/d among the free ones, dropping any the control refuses and drawing again:
         # the same law as drawing ∝ 1/d among the admissible ones, with one plan per draw
         while free:
@@ -546,6 +605,7 @@ class AvoidDeadlocks(TrafficControl):
             self._set_plan(robot, [], [])
 
     def entered_arc(self, robot, arc):
+        self._note_taken(robot, arc)
         if robot.reserved == arc:  # taken with the node before it; the plan already moved on
             robot.reserved = None
             return

@@ -104,7 +104,7 @@ class Robot:
     __slots__ = (
         "id", "token", "wait_since", "event", "waiting_on", "watching", "wait_ctx", "node", "reroutes", "idle",
         "task", "reset_used", "last_move", "route", "need", "ni", "grant_plan", "trip", "resolutions", "arc",
-        "rank", "deviated", "reserved",
+        "rank", "deviated", "reserved", "came_by", "decided", "all_busy",
     )
 
     def __init__(self, rid: int, node: int, now: float = 0.0):
@@ -131,6 +131,9 @@ class Robot:
         self.deviated = False
         self.reserved: int | None = None  # the exit section taken with a capacity-limited node (avoid-deadlocks)
         self.rank = float(rid)  # position in the traffic control's escape order (avoid-deadlocks)
+        self.came_by = -1  # the arc it arrived by at its current node (-1: the trip started here)
+        self.decided = None  # key (trip, node, used set) of the last decision counted (congestion counters)
+        self.all_busy = None  # (arrival arc, first section) of a decision that found every candidate occupied
 
     @property
     def waiting(self) -> bool:
@@ -185,6 +188,12 @@ class SimResult:
     end_time: float = 0.0
     warmup: float = 0.0
     warnings: list[str] = field(default_factory=list)
+    # shortest-unless-occupied decisions after the warm-up (congestion.measured_q): per (arrival arc, first
+    # section of the shortest way) [decisions, found it not free]; per (arrival arc, other candidate) when the
+    # first was not free [checks, not free]; per (arrival arc, first section, arc taken) when all were occupied
+    decisions: dict[tuple[int, int], list[int]] = field(default_factory=dict)
+    alt_checks: dict[tuple[int, int], list[int]] = field(default_factory=dict)
+    wait_choices: dict[tuple[int, int, int], int] = field(default_factory=dict)
     position_errors: object = None  # localization.fleet.ErrorStats when the scenario has a robot
     error_seconds: float = 0.0
 
