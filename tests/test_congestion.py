@@ -1,0 +1,199 @@
+"""Congestion loads (shortest-unless-occupied) against closed forms, shortest ways and the simulation."""
+
+import math
+
+import numpy as np
+import pytest
+
+from conftest import SCENARIOS
+from helpers import arc_dict, doc, node_dict
+from robotraffic.loads.congestion import (
+    choice_probabilities,
+    congestion_loads,
+    measured_q,
+    q_array,
+    shortest_way_loads,
+)
+from robotraffic.network import RoadNetwork
+from robotraffic.scenario import load_scenario, parse_scenario
+from robotraffic.sim import simulate
+
+# s -> t by a (shorter) or b; a-b a cross link. Lengths from the coordinates.
+CROSS = doc(
+    [("s", 0, 0, "dock"), ("a", 10, 4), ("b", 10, -6), ("t", 20, 0, "dock")],
+    [{"from": "s", "to": "a"}, {"from": "a", "to": "t"}, {"from": "s", "to": "b"}, {"from": "b", "to": "t"},
+     {"from": "a", "to": "b"}],
+    demand=[{"from": "s", "to": "t"}],
+)
+DIAMOND = doc(
+    [("s", 0, 0, "dock"), ("a", 10, 4), ("b", 10, -6), ("t", 20, 0, "dock")],
+    [{"from": "s", "to": "a"}, {"from": "a", "to": "t"}, {"from": "s", "to": "b"}, {"from": "b", "to": "t"}],
+    demand=[{"from": "s", "to": "t"}],
+)
+# one decision node s, three exits through m1 (shortest), m2, m3
+THREE = doc(
+    [("s", 0, 0, "dock"), ("m1", 10, 2), ("m2", 10, 6), ("m3", 10, -9), ("t", 20, 0, "dock")],
+    [{"from": "s", "to": "m1"}, {"from": "m1", "to": "t"}, {"from": "s", "to": "m2"}, {"from": "m2", "to": "t"},
+     {"from": "s", "to": "m3"}, {"from": "m3", "to": "t"}],
+    demand=[{"from": "s", "to": "t"}],
+)
+
+
+def _net(document):
+    return RoadNetwork(parse_scenario(document))
+
+
+def _arc(net, a, b):
+    return net.arc_of[(net.index[a], net.index[b])]
+
+
+def _length(net, a, b):
+    return float(net.length[_arc(net, a, b)])
+
+
+def test_choice_probabilities_two_candidates_by_hand():
+    # a* occupied with 0.3; the other free with 0.6; both occupied: rates 2 : 1
+    p = choice_probabilities([10.0, 12.0], 0, 0.3, [0.0, 0.4], [2.0, 1.0])
+    assert p[1] == pytest.approx(0.3 * 0.6 + 0.3 * 0.4 / 3, abs=1e-15)
+    assert p.sum() == pytest.approx(1.0, abs=1e-15)
+
+
+@pytest.mark.parametrize("name", ["paper-four-docks.yaml", "paper-production.yaml"])
+def test_q_zero_is_the_shortest_way(name):
+    sc = load_scenario(SCENARIOS / name)
+    net = RoadNetwork(sc)
+    for o, d, _ in sc.od_pairs():
+        _, path = net.shortest_way(o, d)  # networkx Dijkstra: an independent code path
+        want_nodes = np.zeros(net.n_nodes)
+        want_nodes[[net.index[x] for x in path]] = 1.0
+        want_arcs = np.zeros(net.n_arcs)
+        want_arcs[net.arc_path(path)] = 1.0
+        for first in ("shortest", "plan"):
+            r = shortest_way_loads(net, o, d, first=first)
+            assert np.array_equal(r.node_xi, want_nodes), (o, d, first)
+            assert np.array_equal(r.arc_traversals, want_arcs), (o, d, first)
+            assert r.trips_enumerated == 1 and r.bound == 0
+        # q = 0 given explicitly, and q > 0 everywhere except the shortest way's arcs at their decisions
+        r0 = congestion_loads(net, o, d, q_array(net), method="exact")
+        assert np.array_equal(r0.node_xi, want_nodes)
+
+
+def test_diamond_closed_form():
+    net = _net(DIAMOND)
+    sa, sb = _arc(net, "s", "a"), _arc(net, "s", "b")
+    q1, q2 = 0.35, 0.55
+    q = q_array(net, {(-1, sa): q1, (-1, sb): q2})
+    r = congestion_loads(net, "s", "t", q, method="exact")
+    # all occupied: the one that frees first, rate 1/length (hold time = length at 1 m/s)
+    ra, rb = 1 / _length(net, "s", "a"), 1 / _length(net, "s", "b")
+    p_b = q1 * (1 - q2) + q1 * q2 * rb / (ra + rb)
+    xi = node_dict(net, r.node_xi)
+    assert xi["b"] == pytest.approx(p_b, abs=1e-12)
+    assert xi["a"] == pytest.approx(1 - p_b, abs=1e-12)
+    # one decision at s, one (a single candidate) at a or at b
+    assert r.decisions == pytest.approx({(-1, sa): 1.0, (sa, _arc(net, "a", "t")): 1 - p_b,
+                                         (sb, _arc(net, "b", "t")): p_b}, abs=1e-12)
+    assert r.all_busy == pytest.approx(q1 * q2, abs=1e-15)
+
+
+def test_cross_link_closed_form_conditioned_on_the_arrival_arc():
+    net = _net(CROSS)
+    sa, sb, at, ab, bt, ba = (_arc(net, *p) for p in [("s", "a"), ("s", "b"), ("a", "t"), ("a", "b"), ("b", "t"),
+                                                       ("b", "a")])
+    L = {k: float(net.length[k]) for k in (sa, sb, at, ab, bt, ba)}
+    q1, q2 = 0.3, 0.45  # at s
+    qa, qa2 = 0.25, 0.6  # at a, arrived by s->a: a->t occupied, a->b occupied
+    qb, qb2 = 0.4, 0.15  # at b, arrived by s->b: b->t occupied, b->a occupied
+    pairs = {(-1, sa): q1, (-1, sb): q2, (sa, at): qa, (sa, ab): qa2, (sb, bt): qb, (sb, ba): qb2,
+             # decisions that never happen with these arrival arcs must not matter
+             (-1, at): 0.99, (ab, bt): 0.9, (ba, at): 0.9}
+    r = congestion_loads(net, "s", "t", q_array(net, pairs), method="exact")
+    A = 1 - q1 + q1 * q2 * (1 / L[sa]) / (1 / L[sa] + 1 / L[sb])  # s -> a
+    Pab = qa * (1 - qa2) + qa * qa2 * (1 / L[ab]) / (1 / L[at] + 1 / L[ab])
+    Pba = qb * (1 - qb2) + qb * qb2 * (1 / L[ba]) / (1 / L[bt] + 1 / L[ba])
+    xi = node_dict(net, r.node_xi)
+    assert xi["a"] == pytest.approx(A + (1 - A) * Pba, abs=1e-12)
+    assert xi["b"] == pytest.approx((1 - A) + A * Pab, abs=1e-12)
+    arcs = arc_dict(net, r.arc_traversals)
+    assert arcs[("a", "b")] == pytest.approx(A * Pab, abs=1e-12)
+    assert arcs[("b", "a")] == pytest.approx((1 - A) * Pba, abs=1e-12)
+    assert arcs[("a", "t")] == pytest.approx(A * (1 - Pab) + (1 - A) * Pba, abs=1e-12)
+    assert r.turns[(sa, ab)] == pytest.approx(A * Pab, abs=1e-12)
+    assert r.trips_enumerated == 4
+
+
+def test_three_exits_closed_form_with_separate_alternative_q():
+    net = _net(THREE)
+    a1, a2, a3 = (_arc(net, "s", m) for m in ("m1", "m2", "m3"))
+    d = [_length(net, "s", m) + _length(net, m, "t") for m in ("m1", "m2", "m3")]
+    assert d[0] < d[1] < d[2]
+    q1, q2, q3 = 0.4, 0.3, 0.7  # q(a*), q'(m2), q'(m3)
+    q = q_array(net, {(-1, a1): q1, (-1, a2): 0.9, (-1, a3): 0.9})  # q of m2, m3 as first sections: unused
+    q_alt = q_array(net, {(-1, a2): q2, (-1, a3): q3})
+    hold = np.array([5.0] * net.n_arcs)
+    hold[a2] = 2.5  # releases twice as fast
+    r = congestion_loads(net, "s", "t", q, q_alt=q_alt, hold_time=hold, method="exact")
+    w = np.array([1 / 5.0, 1 / 2.5, 1 / 5.0])
+    both = (1 / d[1]) / (1 / d[1] + 1 / d[2])
+    p2 = q1 * ((1 - q2) * q3 + (1 - q2) * (1 - q3) * both + q2 * q3 * w[1] / w.sum())
+    p3 = q1 * (q2 * (1 - q3) + (1 - q2) * (1 - q3) * (1 - both) + q2 * q3 * w[2] / w.sum())
+    p1 = 1 - q1 + q1 * q2 * q3 * w[0] / w.sum()
+    xi = node_dict(net, r.node_xi)
+    assert xi["m1"] == pytest.approx(p1, abs=1e-12)
+    assert xi["m2"] == pytest.approx(p2, abs=1e-12)
+    assert xi["m3"] == pytest.approx(p3, abs=1e-12)
+    assert p1 + p2 + p3 == pytest.approx(1.0, abs=1e-12)
+    # measured outcomes of the all-occupied waits replace the rates
+    r2 = congestion_loads(net, "s", "t", q, q_alt=q_alt, wait_weights={(-1, a1): {a1: 1, a3: 3}}, method="exact")
+    assert node_dict(net, r2.node_xi)["m3"] == pytest.approx(
+        q1 * (q2 * (1 - q3) + (1 - q2) * (1 - q3) * (1 - both) + q2 * q3 * 0.75), abs=1e-12)
+
+
+def test_monte_carlo_agrees_with_exact():
+    net = _net(CROSS)
+    rng = np.random.default_rng(3)
+    q = rng.uniform(0.1, 0.6, size=(net.n_arcs + 1, net.n_arcs))
+    ex = congestion_loads(net, "s", "t", q, method="exact")
+    n = 40_000
+    mc = congestion_loads(net, "s", "t", q, method="monte-carlo", samples=n, seed=11)
+    se = np.sqrt(ex.node_xi * (1 - ex.node_xi) / n)  # binomial σ of each ξ
+    assert np.all(np.abs(mc.node_xi - ex.node_xi) <= 4 * se + 1e-12)
+    assert mc.method == "monte-carlo" and ex.method == "exact"
+
+
+@pytest.mark.parametrize("control", ["hold-and-wait", "avoid-deadlocks"])
+@pytest.mark.parametrize("document", [DIAMOND, THREE], ids=["diamond", "three-exits"])
+def test_measured_q_explains_the_simulated_fractions_at_one_decision_node(control, document):
+    d = dict(document)
+    d["seed"] = 5
+    d["simulation"] = {"mode": "open", "duration": 60_000, "warmup": 500, "arrival_rate": 0.045,
+                       "routing": "shortest-unless-occupied", "traffic_control": control, "crossing_time": 1.0}
+    sc = parse_scenario(d)
+    net = RoadNetwork(sc)
+    res = simulate(sc, net)
+    mq = measured_q(net, res)
+    first = "plan" if control == "avoid-deadlocks" else "shortest"
+    r = congestion_loads(net, "s", "t", mq.q, q_alt=mq.q_alt, wait_weights=mq.wait_weights, first=first,
+                         method="exact")
+    emp = res[0].empirical[("s", "t")]
+    n = emp["trips"]
+    assert n > 2000
+    frac = emp["nodes"] / n
+    dec = mq.n[0].sum()
+    assert abs(dec - n) <= 0.01 * n  # one decision per trip, at the origin
+    assert 0.1 < mq.q[0].max() < 0.9  # traffic enough that the alternatives are taken
+    inner = [net.index[x] for x in net.node_ids if x not in ("s", "t")]
+    sigma = np.sqrt(r.node_xi * (1 - r.node_xi) / n)  # binomial σ of a visit fraction of n trips
+    assert np.all(np.abs(frac[inner] - r.node_xi[inner]) <= 3 * sigma[inner] + 1e-9), (frac, r.node_xi, sigma)
+    # and the shortest way alone does not explain them
+    sw = shortest_way_loads(net, "s", "t", first=first)
+    assert np.max(np.abs(frac[inner] - sw.node_xi[inner])) > 10 * np.max(sigma[inner])
+
+
+def test_counters_are_empty_without_shortest_unless_occupied():
+    d = dict(DIAMOND)
+    d["simulation"] = {"mode": "open", "duration": 2000, "arrival_rate": 0.05, "routing": "statistical"}
+    sc = parse_scenario(d)
+    res = simulate(sc, RoadNetwork(sc))
+    assert res[0].decisions == {} and res[0].alt_checks == {}
+    assert math.isfinite(res[0].end_time)
