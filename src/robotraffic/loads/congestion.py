@@ -58,6 +58,8 @@ __all__ = [
     "MeasuredQ",
     "q_array",
     "node_visit_mae",
+    "predict_congestion",
+    "CongestionPrediction",
 ]
 
 
@@ -77,12 +79,19 @@ class CongestionLoads(ODLoads):
         (b, c) -> expected looks per trip at the other candidate c after a* was found occupied.
     all_busy : float
         Expected decisions per trip at which every candidate was occupied.
+    waits : dict
+        b -> [expected all-occupied decisions per trip after arriving by b, expected seconds
+        waited at them per trip] (the seconds need the release rates of the fixed point; 0 otherwise).
+    waited : ndarray (n_arcs,)
+        Expected traversals per trip of each arc entered after a wait in which all candidates were occupied.
     """
 
     turns: dict = field(default_factory=dict)
     decisions: dict = field(default_factory=dict)
     alt_looks: dict = field(default_factory=dict)
     all_busy: float = 0.0
+    waits: dict = field(default_factory=dict)
+    waited: np.ndarray | None = None
 
 
 def choice_probabilities(
@@ -179,8 +188,10 @@ class _Decisions:
         self.q, self.q_alt, self.rate = q, q_alt, rate
         self.wait_weights = wait_weights or {}
         self.first = first
+        self.wait_rate: np.ndarray | None = None  # per arc: 1 / (mean time until it frees, when occupied)
         self.cands: dict[tuple[int, int], tuple[list[int], list[float], int]] = {}
-        self.probs: dict[tuple[int, int, int], np.ndarray] = {}
+        self.probs: dict[tuple[int, int, int], tuple] = {}
+        self.waited: dict[tuple[int, int, int], list[float]] = {}  # state -> P(taken after an all-occupied wait)
 
     def candidates(self, u: int, used: int) -> tuple[list[int], list[float], int]:
         key = (u, used)
@@ -200,10 +211,17 @@ class _Decisions:
         return hit
 
     def probabilities(self, u: int, used: int, b: int) -> tuple[list[int], np.ndarray, int]:
+        arcs, p, k, _, _ = self.state(u, used, b)
+        return arcs, p, k
+
+    def state(self, u: int, used: int, b: int):
+        """(arcs, probabilities, index of a*, P(all occupied), E[wait | all occupied]) of a state."""
         arcs, ds, k = self.candidates(u, used)
         key = (u, used, b)
-        p = self.probs.get(key)
-        if p is None and arcs:
+        hit = self.probs.get(key)
+        if hit is None:
+            if not arcs:
+                return arcs, None, k, 0.0, 0.0
             row = b + 1
             ww = self.wait_weights.get((b, arcs[k]))
             if ww:
@@ -212,9 +230,27 @@ class _Decisions:
                     w = [float(self.rate[a]) for a in arcs]
             else:
                 w = [float(self.rate[a]) for a in arcs]
-            p = choice_probabilities(ds, k, float(self.q[row, arcs[k]]), [float(self.q_alt[row, a]) for a in arcs], w)
-            self.probs[key] = p
-        return arcs, p, k
+            qf = float(self.q[row, arcs[k]])
+            p = choice_probabilities(ds, k, qf, [float(self.q_alt[row, a]) for a in arcs], w)
+            pab = qf
+            for a in arcs:
+                if a != arcs[k]:
+                    pab *= float(self.q_alt[row, a])
+            wc = 0.0
+            if pab > 0 and self.wait_rate is not None:
+                tot = sum(float(self.wait_rate[a]) for a in arcs)
+                wc = 1.0 / tot if tot > 0 else math.inf
+            hit = self.probs[key] = (arcs, p, k, pab, wc)
+            if pab > 0:
+                wsum = sum(w)
+                self.waited[key] = [pab * wi / wsum for wi in w] if wsum > 0 else [pab if i == k else 0.0
+                                                                                    for i in range(len(arcs))]
+        return hit
+
+    def reset(self) -> None:
+        """Forget the probabilities (after q, the rates or the wait rates changed)."""
+        self.probs.clear()
+        self.waited.clear()
 
 
 def _release_rates(net: RoadNetwork, hold_time: np.ndarray | None) -> np.ndarray:
@@ -324,6 +360,8 @@ def _exact(net, s, t, dec: _Decisions, *, eps, max_states, share, origin, destin
     decs: dict = {}
     looks: dict = {}
     all_busy = 0.0
+    waits: dict = {}
+    waited = np.zeros(m)
     visits[s] = 1.0
     layer = {(s, 0, -1): 1.0}
     states = 0
@@ -338,7 +376,7 @@ def _exact(net, s, t, dec: _Decisions, *, eps, max_states, share, origin, destin
             )
         nxt: dict = {}
         for (u, used, b), mass in layer.items():
-            arcs, p, k = dec.probabilities(u, used, b)
+            arcs, p, k, pab, wc = dec.state(u, used, b)
             if not arcs:
                 bound += mass  # no way on: the trip stops (cannot happen with finite ssw)
                 continue
@@ -346,15 +384,19 @@ def _exact(net, s, t, dec: _Decisions, *, eps, max_states, share, origin, destin
             a_star = arcs[k]
             _add(decs, (b, a_star), mass)
             qf = float(dec.q[row, a_star])
-            if qf > 0 and len(arcs) > 1:
-                prod = qf
+            if qf > 0:
                 for a in arcs:
                     if a != a_star:
                         _add(looks, (b, a), mass * qf)
-                        prod *= float(dec.q_alt[row, a])
-                all_busy += mass * prod
-            elif len(arcs) == 1:
-                all_busy += mass * qf
+            if pab > 0:
+                all_busy += mass * pab
+                wb = waits.get(b)
+                if wb is None:
+                    wb = waits[b] = [0.0, 0.0]
+                wb[0] += mass * pab
+                wb[1] += mass * pab * wc
+                for a, pw in zip(arcs, dec.waited[(u, used, b)]):
+                    waited[a] += mass * pw
             for a, pa in zip(arcs, p):
                 if pa <= 0.0:
                     continue
@@ -386,7 +428,7 @@ def _exact(net, s, t, dec: _Decisions, *, eps, max_states, share, origin, destin
         origin=origin, destination=destination, share=share, rule="shortest-unless-occupied", method="exact",
         node_xi=xi, node_visits=visits, arc_traversals=trav, trips_enumerated=trips, states=states, bound=bound,
         note="exact enumeration of merged states (node, used set, arrival arc)",
-        turns=turns, decisions=decs, alt_looks=looks, all_busy=all_busy,
+        turns=turns, decisions=decs, alt_looks=looks, all_busy=all_busy, waits=waits, waited=waited,
     )
 
 
@@ -404,6 +446,8 @@ def _monte_carlo(net, s, t, dec: _Decisions, *, samples, seed, share, origin, de
     decs: dict = {}
     looks: dict = {}
     all_busy = 0.0
+    waits: dict = {}
+    waited = np.zeros(m)
     steps = 0
     cum_cache: dict = {}
     for _ in range(samples):
@@ -414,22 +458,28 @@ def _monte_carlo(net, s, t, dec: _Decisions, *, samples, seed, share, origin, de
             key = (u, used, b)
             hit = cum_cache.get(key)
             if hit is None:
-                arcs, p, k = dec.probabilities(u, used, b)
+                arcs, p, k, pab, wc = dec.state(u, used, b)
                 if not arcs:
                     break
-                hit = cum_cache[key] = (arcs, np.cumsum(p), k)
-            arcs, cum, k = hit
+                hit = cum_cache[key] = (arcs, np.cumsum(p), k, pab, wc)
+            arcs, cum, k, pab, wc = hit
             row = b + 1
             a_star = arcs[k]
             _add(decs, (b, a_star), 1.0)
             qf = float(dec.q[row, a_star])
             if qf > 0:
-                prod = qf
                 for a in arcs:
                     if a != a_star:
                         _add(looks, (b, a), qf)
-                        prod *= float(dec.q_alt[row, a])
-                all_busy += prod
+            if pab > 0:
+                all_busy += pab
+                wb = waits.get(b)
+                if wb is None:
+                    wb = waits[b] = [0.0, 0.0]
+                wb[0] += pab
+                wb[1] += pab * wc
+                for a, pw in zip(arcs, dec.waited[key]):
+                    waited[a] += pw
             j = int(np.searchsorted(cum, rng.random() * cum[-1], side="right"))
             a = arcs[min(j, len(arcs) - 1)]
             _add(turns, (b, a), 1.0)
@@ -462,6 +512,7 @@ def _monte_carlo(net, s, t, dec: _Decisions, *, samples, seed, share, origin, de
         node_xi_se=xi_se, node_visits_se=v_se, note=note,
         turns={k: v * scale for k, v in turns.items()}, decisions={k: v * scale for k, v in decs.items()},
         alt_looks={k: v * scale for k, v in looks.items()}, all_busy=all_busy * scale,
+        waits={k: [v[0] * scale, v[1] * scale] for k, v in waits.items()}, waited=waited * scale,
     )
 
 
@@ -542,3 +593,392 @@ def node_visit_mae(net: RoadNetwork, per_od: dict, results, min_trips: int = 30)
     if not errs:
         return math.nan, 0, math.nan
     return float(np.mean(errs)), len(errs), float(np.mean(noise))
+
+
+# --------------------------------------------------------------------------- the fixed point
+
+
+@dataclass
+class CongestionPrediction:
+    """The fixed point of :func:`predict_congestion`: loads, utilisations, blocking, waits.
+
+    Attributes
+    ----------
+    status : str
+        ``converged``; ``saturated`` (a utilisation reached 1: the figures are those of the
+        last iterate and must not be read as a steady state); ``not converged`` (the damped
+        iteration ran out of ``max_iter``).
+    per_od : list of CongestionLoads
+        The pairs (fleet mode: the loaded pairs, then the empty trips ``kind="empty"``).
+    rates : list of float
+        Trips per second of each entry of ``per_od``.
+    q : ndarray (n_arcs + 1, n_arcs)
+        Predicted q(b, a) (row b + 1).
+    hold : ndarray (n_arcs,)
+        Mean seconds a robot holds each section direction (travel, crossing before it under
+        avoid-deadlocks, and the waits at its end while it keeps it).
+    arc_utilisation, node_utilisation : ndarray
+        Busy fraction per section direction's slot (single-lane sections: the shared slot) and
+        per capacity-limited node (NaN elsewhere), per lane/place.
+    node_wait : ndarray (n_arcs,)
+        Mean seconds waited at the end of each arc to enter the node ahead.
+    decision_wait : ndarray (n_arcs + 1,)
+        Mean seconds waited per decision after arriving by b (row b + 1) for a section.
+    trip_time, trip_wait : ndarray
+        Predicted mean trip time and mean wait per entry of ``per_od``, seconds.
+    iterations : int
+    saturated : list of str
+        Names of the places whose utilisation reached 1.
+    """
+
+    status: str
+    per_od: list
+    rates: list
+    kinds: list
+    q: np.ndarray
+    hold: np.ndarray
+    arc_utilisation: np.ndarray
+    node_utilisation: np.ndarray
+    node_wait: np.ndarray
+    decision_wait: np.ndarray
+    trip_time: np.ndarray
+    trip_wait: np.ndarray
+    iterations: int
+    arrival_rate: float
+    saturated: list = field(default_factory=list)
+    history: list = field(default_factory=list)
+
+    @property
+    def max_utilisation(self) -> float:
+        vals = [float(np.nanmax(self.arc_utilisation))]
+        if np.isfinite(self.node_utilisation).any():
+            vals.append(float(np.nanmax(self.node_utilisation)))
+        return max(vals)
+
+    def node_xi(self, kind: str | None = None) -> dict:
+        """(origin, destination) -> node ξ of the entries of ``per_od`` (of one kind)."""
+        return {(od.origin, od.destination): od.node_xi for od, k in zip(self.per_od, self.kinds)
+                if kind is None or k == kind}
+
+
+def _erlang_b(c: int, a: float) -> float:
+    """Erlang's loss probability B(c, a), by the stable recursion B(k) = a B(k-1) / (k + a B(k-1))."""
+    b = 1.0
+    for k in range(1, c + 1):
+        b = a * b / (k + a * b)
+    return b
+
+
+def _occupancy_tail(c: int, carried: float) -> tuple[float, float]:
+    """P(N ≥ c), P(N = c - 1) of an Erlang loss system of c places carrying ``carried`` (< c).
+
+    The offered load A solves A (1 - B(c, A)) = carried; N has the truncated Poisson law
+    π_n ∝ A^n / n!, n ≤ c (insensitive to the holding-time law).
+    """
+    if carried <= 0:
+        return 0.0, (1.0 if c == 1 else 0.0)
+    if carried >= c:
+        return 1.0, 0.0
+    a = carried
+    for _ in range(200):
+        nxt = carried / max(1.0 - _erlang_b(c, a), 1e-12)
+        if abs(nxt - a) < 1e-12 * max(1.0, a):
+            a = nxt
+            break
+        a = nxt
+    terms = [1.0]
+    for n in range(1, c + 1):
+        terms.append(terms[-1] * a / n)
+    tot = sum(terms)
+    return terms[c] / tot, terms[c - 1] / tot
+
+
+def _p_within(g: float, lam: float, pi0: float, tau: float, qw: float, mean_w: float) -> float:
+    """P(G < τ + W): G = g + e, e = 0 with probability π0 else Exp(λ); W = 0 with probability
+    1 - qw else Exp(mean_w / qw) (a wait at the far end that keeps the section)."""
+
+    def f_det(y: float) -> float:  # P(G < y)
+        if y <= g:
+            return 0.0
+        return pi0 + (1 - pi0) * (1 - math.exp(-lam * (y - g)))
+
+    out = (1 - qw) * f_det(tau)
+    if qw > 0 and mean_w > 0:
+        m = mean_w / qw
+        if tau >= g:
+            val = pi0 + (1 - pi0) * (1 - math.exp(-lam * (tau - g)) / (1 + lam * m))
+        else:
+            val = math.exp(-(g - tau) / m) * (pi0 + (1 - pi0) * (1 - 1 / (1 + lam * m)))
+        out += qw * val
+    elif qw > 0:
+        out += qw * f_det(tau)
+    return min(max(out, 0.0), 1.0)
+
+
+def predict_congestion(
+    scenario,
+    net: RoadNetwork | None = None,
+    *,
+    arrival_rate: float | None = None,
+    damping: float = 0.5,
+    tol: float = 1e-5,
+    max_iter: int = 200,
+    eps: float = 1e-9,
+    max_states: int = 200_000,
+    samples: int = 20_000,
+    cache: SswCache | None = None,
+) -> CongestionPrediction:
+    """Congestion ξ, blocking and waits of a scenario's fleet without simulating it.
+
+    The fixed point (docs/loads.md, "Congestion loads") iterates, damped:
+
+    1. congestion ξ of every pair for the current q (exact merged states; Monte Carlo when
+       a pair needs more than ``max_states``), giving per trip the traversals of every turn
+       (b → a), the decisions and the expected all-occupied waits;
+    2. flows λ_{b,a} = Σ_k λ_k turns_k(b, a), λ_a = Σ_b λ_{b,a}; node flows λ_x;
+    3. holding times, inner-iterated: a capacity-limited node x is held for its crossing time
+       (hold-and-wait: plus the wait for an exit, spent in x); a section direction a for
+       its travel time l_a / v (avoid-deadlocks: plus the crossing before it, the exit being
+       taken with the node) plus the waits at its end while the robot keeps it — for the
+       node ahead, and (avoid-deadlocks) for an exit of it: *hold-and-wait*, so waits
+       propagate upstream. Utilisation ρ = λ H / lanes.
+    4. q(b, a) = P(a is not free for a robot arriving by b) for lanes = 1:
+       ρ_a − λ_{b,a} H_a + P_own(b, a): the other streams as seen by a Poisson observer,
+       plus the robot before it on b, which went to a with probability λ_{b,a} / λ_b and is
+       still there when G = e + l_b / v < H_a (e the idle time of b after it left: 0 when
+       a robot was waiting for b, else Exp(λ_b)). Lanes > 1: the others' occupancy of a is
+       Erlang's truncated Poisson law with their carried load, q = P(N ≥ c) + P(N = c−1)
+       P_own. Single-lane sections add the probability that the opposite direction holds
+       the lock. Origins (Poisson appearances): q = ρ_a.
+    5. waits: entering node x from a, W = q_x(a) R_x / (1 − ρ_x) (Pollaczek–Khinchine with
+       the arrival's own probability of finding x busy, R_x the residual holding time);
+       all candidates occupied, 1 / Σ_c (1 − ρ_c) / R_c (the first of them to free).
+
+    Open mode: λ_k = share_k · arrival_rate. Fleet mode: the loaded pairs at the task rate
+    (with a backlog: fleet size / mean cycle time, iterated) plus empty trips from each
+    destination to each origin in proportion to their shares (independence of consecutive
+    tasks; the nearest-robot assignment is not modelled); dwell is spent at docks, which
+    never block. Stops with ``saturated`` as soon as a utilisation reaches 1.
+    """
+    net = net or RoadNetwork(scenario)
+    cfg = scenario.simulation
+    cache = cache or SswCache(net)
+    m, n = net.n_arcs, net.n_nodes
+    ad = cfg.traffic_control == "avoid-deadlocks"
+    first = "plan" if ad else "shortest"
+    lam_total = float(arrival_rate if arrival_rate is not None else cfg.arrival_rate)
+    tail = [int(x) for x in net.tail]
+    head = [int(x) for x in net.head]
+    secs = [net.sections[int(s)] for s in net.arc_section]
+    travel = np.array([float(net.length[a]) / min(cfg.speed, secs[a].speed_limit or math.inf) for a in range(m)])
+    lanes = np.array([s.lanes for s in secs], dtype=float)
+    limited = [c is not None for c in net.capacity]
+    node_cap = np.array([c if c is not None else np.inf for c in net.capacity], dtype=float)
+    cross = np.array([cfg.crossing_time if k == "crossing" else 0.0 for k in net.kind])
+    # slots: single-lane sections share one slot between both directions
+    slot_of = np.zeros(m, dtype=int)
+    slot_key: dict = {}
+    for a in range(m):
+        key = ("sec", secs[a].index) if secs[a].single_lane else ("arc", a)
+        slot_of[a] = slot_key.setdefault(key, len(slot_key))
+    opposite = [-1] * m
+    for a in range(m):
+        if secs[a].single_lane:
+            for o in range(m):
+                if o != a and int(net.arc_section[o]) == secs[a].index:
+                    opposite[a] = o
+    # the pairs
+    pairs = scenario.od_pairs()
+    entries: list[tuple[str, str, float, str]] = [(a, b, s, "loaded" if cfg.mode == "fleet" else "trip")
+                                                  for a, b, s in pairs]
+    if cfg.mode == "fleet":
+        orig: dict = {}
+        dest: dict = {}
+        for a, b, s in pairs:
+            orig[a] = orig.get(a, 0.0) + s
+            dest[b] = dest.get(b, 0.0) + s
+        for d_, pd in dest.items():
+            for o_, po in orig.items():
+                if d_ != o_:
+                    entries.append((d_, o_, pd * po, "empty"))
+    decs = []
+    for o_, d_, _, _ in entries:
+        t = net.index[d_]
+        dec = _Decisions(net, cache, t, np.zeros((m + 1, m)), np.zeros((m + 1, m)), lanes / travel, None, first)
+        decs.append(dec)
+    q = np.zeros((m + 1, m))
+    hold = travel + np.array([cross[tail[a]] if ad and limited[tail[a]] else 0.0 for a in range(m)])
+    node_wait = np.zeros(m)
+    dec_wait = np.zeros(m + 1)
+    node_hold = cross.copy()
+    rel_rate = lanes / hold
+    wait_rate = lanes / np.maximum(hold / 2, 1e-9)
+    status = "not converged"
+    it = 0
+    saturated: list[str] = []
+    history: list = []
+    lam_tasks = lam_total
+    backlog = cfg.mode == "fleet" and cfg.fleet.backlog
+    per_od: list = []
+    rates: list = []
+    arc_u = np.zeros(m)
+    node_u = np.full(n, np.nan)
+    trip_time = np.zeros(len(entries))
+    trip_wait = np.zeros(len(entries))
+    for it in range(1, max_iter + 1):
+        per_od = []
+        for (o_, d_, share, kind), dec in zip(entries, decs):
+            dec.q = q
+            dec.q_alt = q
+            dec.rate = rel_rate
+            dec.wait_rate = wait_rate
+            dec.reset()
+            per_od.append(congestion_loads(net, o_, d_, decisions=dec, method="auto", eps=eps, max_states=max_states,
+                                           samples=samples, seed=it, share=share))
+        rates = [lam_tasks * share for (_, _, share, _) in entries]
+        # flows
+        turn: dict = {}
+        lam_arc = np.zeros(m)
+        waited = np.zeros(m)
+        ab = np.zeros(m + 1)  # all-occupied decisions per second after arriving by b
+        abw = np.zeros(m + 1)  # seconds waited per second at them
+        for od, r in zip(per_od, rates):
+            for k, v in od.turns.items():
+                turn[k] = turn.get(k, 0.0) + r * v
+            lam_arc += r * od.arc_traversals
+            waited += r * od.waited
+            for b, (cnt, w) in od.waits.items():
+                ab[b + 1] += r * cnt
+                abw[b + 1] += r * w
+        lam_node = np.zeros(n)
+        for a in range(m):
+            lam_node[head[a]] += lam_arc[a]
+        lam_dec = np.zeros(m + 1)  # decisions per second after arriving by b
+        for (b, _a), v in turn.items():
+            lam_dec[b + 1] += v
+        dec_wait = np.divide(abw, lam_dec, out=np.zeros(m + 1), where=lam_dec > 0)
+        p_dec_wait = np.divide(ab, lam_dec, out=np.zeros(m + 1), where=lam_dec > 0)
+        # holding times (inner iteration: the node waits and the holds depend on each other)
+        pre = np.array([cross[tail[a]] if ad and limited[tail[a]] else 0.0 for a in range(m)])
+        saturated = []
+        for _inner in range(50):
+            # node holds: crossing, plus (hold-and-wait) the exit wait spent inside
+            node_hold = cross.copy()
+            if not ad:
+                for a in range(m):
+                    x = head[a]
+                    if limited[x] and lam_node[x] > 0:
+                        node_hold[x] += lam_dec[a + 1] * dec_wait[a + 1] / lam_node[x]
+            node_rho = np.where(np.array(limited), lam_node * node_hold / node_cap, np.nan)
+            new_wait = np.zeros(m)
+            qx = np.zeros(m)
+            for a in range(m):
+                x = head[a]
+                if not limited[x] or lam_arc[a] <= 0 or node_hold[x] <= 0:
+                    continue
+                rho = node_rho[x]
+                if rho >= 1:
+                    continue
+                own = 0.0
+                if node_cap[x] == 1:
+                    own = _p_within(travel[a], lam_arc[a], 0.0, node_hold[x], 0.0, 0.0)
+                    qx[a] = min(1.0, max(0.0, rho - lam_arc[a] * node_hold[x] + own))
+                else:
+                    tail_c, below = _occupancy_tail(int(node_cap[x]), (lam_node[x] - lam_arc[a]) * node_hold[x])
+                    qx[a] = min(1.0, tail_c + below * own)
+                c_part = cross[x]
+                w_part = node_hold[x] - c_part
+                resid = (c_part**2 + 2 * c_part * w_part + 2 * w_part**2) / (2 * node_hold[x])
+                new_wait[a] = qx[a] * resid / (1 - rho)
+            node_wait = new_wait
+            new_hold = pre + travel + node_wait + (np.array([dec_wait[a + 1] if ad and limited[head[a]] else 0.0
+                                                             for a in range(m)]))
+            done = np.allclose(new_hold, hold, rtol=1e-9, atol=1e-9)
+            hold = new_hold
+            if done:
+                break
+        slot_load = np.bincount(slot_of, lam_arc * hold, minlength=len(slot_key))
+        slot_lanes = np.bincount(slot_of, lanes, minlength=len(slot_key)) / np.maximum(
+            np.bincount(slot_of, minlength=len(slot_key)), 1)
+        arc_u = (slot_load / slot_lanes)[slot_of]
+        node_u = node_rho
+        for a in np.flatnonzero(arc_u >= 1):
+            saturated.append(f"section direction {net.node_ids[tail[a]]}->{net.node_ids[head[a]]}")
+        for x in range(n):
+            if limited[x] and node_rho[x] >= 1:
+                saturated.append(f"node {net.node_ids[x]}")
+        # residual times until an occupied section frees (release rates of "who frees first")
+        wpart = hold - pre - travel
+        qwait = np.minimum(1.0, qx + np.array([p_dec_wait[a + 1] if ad and limited[head[a]] else 0.0
+                                               for a in range(m)]))
+        resid = np.where(hold > 0, ((hold - wpart) ** 2 + 2 * (hold - wpart) * wpart
+                                    + 2 * np.where(qwait > 0, wpart**2 / np.maximum(qwait, 1e-12), 0.0))
+                         / (2 * np.maximum(hold, 1e-12)), 0.0)
+        rel_rate = lanes / np.maximum(hold, 1e-12)
+        wait_rate = np.where(arc_u < 1, (1 - np.minimum(arc_u, 1)) / np.maximum(resid, 1e-12), 0.0)
+        # q for every turn a decision may look at
+        q_new = np.zeros((m + 1, m))
+        pi0 = np.minimum(1.0, np.divide(waited, lam_arc, out=np.zeros(m), where=lam_arc > 0))
+        for b in range(-1, m):
+            node = head[b] if b >= 0 else None
+            outs = range(m) if b < 0 else net.out_arcs[node]
+            for a in outs:
+                a = int(a)
+                if b >= 0 and int(net.arc_section[a]) == int(net.arc_section[b]):
+                    continue
+                if lam_arc[a] <= 0 and (b < 0 or lam_dec[b + 1] <= 0):
+                    continue
+                lba = turn.get((b, a), 0.0)
+                if b < 0:
+                    own = 0.0
+                    lba_use = 0.0
+                else:
+                    lam_b = lam_arc[b]
+                    frac = lba / lam_b if lam_b > 0 else 0.0
+                    own = frac * _p_within(travel[b], lam_b, pi0[b], hold[a] - wpart[a], qwait[a], wpart[a])
+                    lba_use = lba
+                c = int(lanes[a])
+                if c == 1:
+                    others = slot_load[slot_of[a]] - lba_use * hold[a]
+                    if opposite[a] >= 0:
+                        others = lam_arc[a] * hold[a] - lba_use * hold[a] + lam_arc[opposite[a]] * hold[opposite[a]]
+                    val = others + own
+                else:
+                    tail_c, below = _occupancy_tail(c, max(lam_arc[a] - lba_use, 0.0) * hold[a])
+                    val = tail_c + below * own
+                    if opposite[a] >= 0:
+                        p_opp = 1 - math.exp(-lam_arc[opposite[a]] * hold[opposite[a]])
+                        val = 1 - (1 - p_opp) * (1 - val)
+                q_new[b + 1, a] = min(1.0, max(0.0, val))
+        # trip times
+        for i, (od, (o_, _d, _s, _k)) in enumerate(zip(per_od, entries)):
+            s_ = net.index[o_]
+            w = float(np.dot(od.arc_traversals, node_wait)) + sum(v[1] for v in od.waits.values())
+            tt = float(np.dot(od.arc_traversals, travel))
+            visits = od.node_visits.copy()
+            visits[s_] -= 1.0
+            tt += float(np.dot(visits, cross)) + w
+            trip_time[i] = tt
+            trip_wait[i] = w
+        if backlog:
+            loaded = sum(e[2] * trip_time[i] for i, e in enumerate(entries) if e[3] == "loaded")
+            empty = sum(e[2] * trip_time[i] for i, e in enumerate(entries) if e[3] == "empty")
+            cyc = loaded + empty + cfg.dwell
+            lam_tasks = (1 - damping) * lam_tasks + damping * cfg.fleet.robots / max(cyc, 1e-9) if it > 1 \
+                else cfg.fleet.robots / max(cyc, 1e-9)
+        delta = float(np.max(np.abs(q_new - q))) if q.size else 0.0
+        history.append((it, delta, float(np.nanmax(arc_u)) if m else 0.0))
+        if saturated:
+            status = "saturated"
+            q = q_new
+            break
+        q = (1 - damping) * q + damping * q_new
+        if delta < tol and it > 1:
+            status = "converged"
+            break
+    return CongestionPrediction(
+        status=status, per_od=per_od, rates=rates, kinds=[e[3] for e in entries], q=q, hold=hold,
+        arc_utilisation=arc_u, node_utilisation=node_u, node_wait=node_wait, decision_wait=dec_wait,
+        trip_time=trip_time, trip_wait=trip_wait, iterations=it, arrival_rate=lam_tasks, saturated=saturated,
+        history=history,
+    )
