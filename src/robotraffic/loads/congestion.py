@@ -188,7 +188,7 @@ class _Decisions:
         self.q, self.q_alt, self.rate = q, q_alt, rate
         self.wait_weights = wait_weights or {}
         self.first = first
-        self.wait_rate: np.ndarray | None = None  # per arc: 1 / (mean time until it frees, when occupied)
+        self.wait_rate: np.ndarray | None = None  # (b + 1, a): 1 / (mean time until a frees, found occupied from b)
         self.cands: dict[tuple[int, int], tuple[list[int], list[float], int]] = {}
         self.probs: dict[tuple[int, int, int], tuple] = {}
         self.waited: dict[tuple[int, int, int], list[float]] = {}  # state -> P(taken after an all-occupied wait)
@@ -238,7 +238,7 @@ class _Decisions:
                     pab *= float(self.q_alt[row, a])
             wc = 0.0
             if pab > 0 and self.wait_rate is not None:
-                tot = sum(float(self.wait_rate[a]) for a in arcs)
+                tot = sum(float(self.wait_rate[row, a]) for a in arcs)
                 wc = 1.0 / tot if tot > 0 else math.inf
             hit = self.probs[key] = (arcs, p, k, pab, wc)
             if pab > 0:
@@ -715,6 +715,16 @@ def _p_within(g: float, lam: float, pi0: float, tau: float, qw: float, mean_w: f
     return min(max(out, 0.0), 1.0)
 
 
+def _own_residual(g: float, lam: float, pi0: float, tau: float) -> float:
+    """E[(τ − G)^+] with G = g + e, e = 0 with probability π0 else Exp(λ): the expected time the
+    robot ahead on the same arc still holds the section, times the probability it does."""
+    x = tau - g
+    if x <= 0:
+        return 0.0
+    tail = x - (1 - math.exp(-lam * x)) / lam if lam > 0 else 0.0
+    return pi0 * x + (1 - pi0) * tail
+
+
 def predict_congestion(
     scenario,
     net: RoadNetwork | None = None,
@@ -812,7 +822,7 @@ def predict_congestion(
     dec_wait = np.zeros(m + 1)
     node_hold = cross.copy()
     rel_rate = lanes / hold
-    wait_rate = lanes / np.maximum(hold / 2, 1e-9)
+    wait_rate = np.tile(lanes / np.maximum(hold / 2, 1e-9), (m + 1, 1))
     status = "not converged"
     it = 0
     saturated: list[str] = []
@@ -915,9 +925,11 @@ def predict_congestion(
                                     + 2 * np.where(qwait > 0, wpart**2 / np.maximum(qwait, 1e-12), 0.0))
                          / (2 * np.maximum(hold, 1e-12)), 0.0)
         rel_rate = lanes / np.maximum(hold, 1e-12)
-        wait_rate = np.where(arc_u < 1, (1 - np.minimum(arc_u, 1)) / np.maximum(resid, 1e-12), 0.0)
-        # q for every turn a decision may look at
+        # robots that found every candidate occupied queue for them: their load stretches the wait
+        rho_wait = np.minimum(waited * hold / lanes, 0.999)
+        # q for every turn a decision may look at, and the mean time until the section frees
         q_new = np.zeros((m + 1, m))
+        wait_rate = np.zeros((m + 1, m))
         pi0 = np.minimum(1.0, np.divide(waited, lam_arc, out=np.zeros(m), where=lam_arc > 0))
         for b in range(-1, m):
             node = head[b] if b >= 0 else None
@@ -929,6 +941,7 @@ def predict_congestion(
                 if lam_arc[a] <= 0 and (b < 0 or lam_dec[b + 1] <= 0):
                     continue
                 lba = turn.get((b, a), 0.0)
+                own_res = 0.0
                 if b < 0:
                     own = 0.0
                     lba_use = 0.0
@@ -936,6 +949,7 @@ def predict_congestion(
                     lam_b = lam_arc[b]
                     frac = lba / lam_b if lam_b > 0 else 0.0
                     own = frac * _p_within(travel[b], lam_b, pi0[b], hold[a] - wpart[a], qwait[a], wpart[a])
+                    own_res = frac * _own_residual(travel[b], lam_b, pi0[b], hold[a])
                     lba_use = lba
                 c = int(lanes[a])
                 if c == 1:
@@ -950,6 +964,11 @@ def predict_congestion(
                         p_opp = 1 - math.exp(-lam_arc[opposite[a]] * hold[opposite[a]])
                         val = 1 - (1 - p_opp) * (1 - val)
                 q_new[b + 1, a] = min(1.0, max(0.0, val))
+                # found occupied: by the robot ahead on b (its remaining hold) or by another (the residual)
+                other_p = max(val - own, 0.0)
+                res_t = (other_p * resid[a] + own_res) / val if val > 0 else resid[a]
+                res_t /= 1 - rho_wait[a]
+                wait_rate[b + 1, a] = 1.0 / max(res_t, 1e-9)
         # trip times
         for i, (od, (o_, _d, _s, _k)) in enumerate(zip(per_od, entries)):
             s_ = net.index[o_]
