@@ -647,6 +647,7 @@ class CongestionPrediction:
     arrival_rate: float
     saturated: list = field(default_factory=list)
     history: list = field(default_factory=list)
+    terms: dict = field(default_factory=dict)  # intermediate arrays of the last iterate (diagnostics)
 
     @property
     def max_utilisation(self) -> float:
@@ -827,6 +828,7 @@ def predict_congestion(
     it = 0
     saturated: list[str] = []
     history: list = []
+    terms: dict = {}
     lam_tasks = lam_total
     backlog = cfg.mode == "fleet" and cfg.fleet.backlog
     per_od: list = []
@@ -931,6 +933,8 @@ def predict_congestion(
         q_new = np.zeros((m + 1, m))
         wait_rate = np.zeros((m + 1, m))
         pi0 = np.minimum(1.0, np.divide(waited, lam_arc, out=np.zeros(m), where=lam_arc > 0))
+        terms = {"pi0": pi0, "qwait": qwait, "wpart": wpart, "lam_arc": lam_arc, "turn": turn, "resid": resid,
+                 "qx": qx, "lam_dec": lam_dec, "p_dec_wait": p_dec_wait}
         for b in range(-1, m):
             node = head[b] if b >= 0 else None
             outs = range(m) if b < 0 else net.out_arcs[node]
@@ -948,8 +952,11 @@ def predict_congestion(
                 else:
                     lam_b = lam_arc[b]
                     frac = lba / lam_b if lam_b > 0 else 0.0
-                    own = frac * _p_within(travel[b], lam_b, pi0[b], hold[a] - wpart[a], qwait[a], wpart[a])
-                    own_res = frac * _own_residual(travel[b], lam_b, pi0[b], hold[a])
+                    # the robot behind reaches the decision pre_b + l_b / v after entering b (avoid-deadlocks:
+                    # it takes b with the node before it and crosses that first)
+                    g = pre[b] + travel[b]
+                    own = frac * _p_within(g, lam_b, pi0[b], hold[a] - wpart[a], qwait[a], wpart[a])
+                    own_res = frac * _own_residual(g, lam_b, pi0[b], hold[a])
                     lba_use = lba
                 c = int(lanes[a])
                 if c == 1:
@@ -999,5 +1006,5 @@ def predict_congestion(
         status=status, per_od=per_od, rates=rates, kinds=[e[3] for e in entries], q=q, hold=hold,
         arc_utilisation=arc_u, node_utilisation=node_u, node_wait=node_wait, decision_wait=dec_wait,
         trip_time=trip_time, trip_wait=trip_wait, iterations=it, arrival_rate=lam_tasks, saturated=saturated,
-        history=history,
+        history=history, terms=terms,
     )
