@@ -662,6 +662,12 @@ class CongestionPrediction:
                 if kind is None or k == kind}
 
 
+RHO_CAP = 0.99
+"""Utilisations above this are capped inside the wait formulas (the iterate is then flagged)."""
+SATURATED_ITERATIONS = 5
+"""A utilisation at or above 1 in this many consecutive iterates ends the iteration: ``saturated``."""
+
+
 def _erlang_b(c: int, a: float) -> float:
     """Erlang's loss probability B(c, a), by the stable recursion B(k) = a B(k-1) / (k + a B(k-1))."""
     b = 1.0
@@ -731,7 +737,7 @@ def predict_congestion(
     net: RoadNetwork | None = None,
     *,
     arrival_rate: float | None = None,
-    damping: float = 0.5,
+    damping: float = 0.7,
     tol: float = 1e-5,
     max_iter: int = 200,
     eps: float = 1e-9,
@@ -829,6 +835,7 @@ def predict_congestion(
     saturated: list[str] = []
     history: list = []
     terms: dict = {}
+    sat_run = 0
     lam_tasks = lam_total
     backlog = cfg.mode == "fleet" and cfg.fleet.backlog
     per_od: list = []
@@ -888,9 +895,7 @@ def predict_congestion(
                 x = head[a]
                 if not limited[x] or lam_arc[a] <= 0 or node_hold[x] <= 0:
                     continue
-                rho = node_rho[x]
-                if rho >= 1:
-                    continue
+                rho = min(node_rho[x], RHO_CAP)  # past 1 the iterate is flagged saturated; keep it finite
                 own = 0.0
                 if node_cap[x] == 1:
                     own = _p_within(travel[a], lam_arc[a], 0.0, node_hold[x], 0.0, 0.0)
@@ -919,6 +924,10 @@ def predict_congestion(
         for x in range(n):
             if limited[x] and node_rho[x] >= 1:
                 saturated.append(f"node {net.node_ids[x]}")
+        if saturated:
+            sat_run += 1
+        else:
+            sat_run = 0
         # residual times until an occupied section frees (release rates of "who frees first")
         wpart = hold - pre - travel
         qwait = np.minimum(1.0, qx + np.array([p_dec_wait[a + 1] if ad and limited[head[a]] else 0.0
@@ -927,8 +936,10 @@ def predict_congestion(
                                     + 2 * np.where(qwait > 0, wpart**2 / np.maximum(qwait, 1e-12), 0.0))
                          / (2 * np.maximum(hold, 1e-12)), 0.0)
         rel_rate = lanes / np.maximum(hold, 1e-12)
-        # robots that found every candidate occupied queue for them: their load stretches the wait
-        rho_wait = np.minimum(waited * hold / lanes, 0.999)
+        # robots that found every candidate occupied queue for it: a robot that finds a busy waits
+        # R + E[N_q | busy] H, E[N_q | busy] = λ_q E[w | busy] / P(busy) (Little), so
+        # E[w | busy] = R / (1 − λ_q H / P(busy)) — Pollaczek–Khinchine when everyone queues
+        rho_wait = np.minimum(np.divide(waited * hold / lanes, arc_u, out=np.zeros(m), where=arc_u > 0), RHO_CAP)
         # q for every turn a decision may look at, and the mean time until the section frees
         q_new = np.zeros((m + 1, m))
         wait_rate = np.zeros((m + 1, m))
@@ -994,13 +1005,12 @@ def predict_congestion(
                 else cfg.fleet.robots / max(cyc, 1e-9)
         delta = float(np.max(np.abs(q_new - q))) if q.size else 0.0
         history.append((it, delta, float(np.nanmax(arc_u)) if m else 0.0))
-        if saturated:
-            status = "saturated"
-            q = q_new
-            break
         q = (1 - damping) * q + damping * q_new
+        if sat_run >= SATURATED_ITERATIONS:
+            status = "saturated"
+            break
         if delta < tol and it > 1:
-            status = "converged"
+            status = "saturated" if saturated else "converged"
             break
     return CongestionPrediction(
         status=status, per_od=per_od, rates=rates, kinds=[e[3] for e in entries], q=q, hold=hold,
