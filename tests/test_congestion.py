@@ -7,10 +7,13 @@ import pytest
 
 from conftest import SCENARIOS
 from helpers import arc_dict, doc, node_dict
+from robotraffic.generators import hall_document
 from robotraffic.loads.congestion import (
     choice_probabilities,
     congestion_loads,
     measured_q,
+    node_visit_mae,
+    predict_congestion,
     q_array,
     shortest_way_loads,
 )
@@ -197,3 +200,72 @@ def test_counters_are_empty_without_shortest_unless_occupied():
     res = simulate(sc, RoadNetwork(sc))
     assert res[0].decisions == {} and res[0].alt_checks == {}
     assert math.isfinite(res[0].end_time)
+
+
+# --------------------------------------------------------------------------- the fixed point
+
+ONE_SECTION = doc([("s", 0, 0, "dock"), ("t", 10, 0, "dock")], [{"from": "s", "to": "t"}],
+                  demand=[{"from": "s", "to": "t"}])
+
+
+def _open(document, rate, **sim):
+    d = dict(document)
+    d["simulation"] = {"mode": "open", "arrival_rate": rate, **sim}
+    return parse_scenario(d)
+
+
+@pytest.mark.parametrize("rho", [0.2, 0.5, 0.8])
+def test_fixed_point_on_one_section_is_the_md1_queue(rho):
+    # robots wait at the dock for the one section: M/D/1 with D = 10 s, W = ρ D / (2 (1 − ρ))
+    sc = _open(ONE_SECTION, rho / 10.0)
+    fp = predict_congestion(sc, tol=1e-9)
+    assert fp.status == "converged"
+    want = rho * 10.0 / (2 * (1 - rho))
+    assert fp.trip_wait[0] == pytest.approx(want, rel=1e-6)
+    assert fp.trip_time[0] == pytest.approx(10.0 + want, rel=1e-6)
+    assert fp.q[0].max() == pytest.approx(rho, rel=1e-6)  # Poisson arrivals see the busy fraction
+    assert fp.max_utilisation == pytest.approx(rho, rel=1e-9)
+
+
+def test_fixed_point_reports_saturation_past_rho_one():
+    fp = predict_congestion(_open(ONE_SECTION, 0.12))  # ρ = 1.2
+    assert fp.status == "saturated"
+    assert fp.saturated == ["section direction s->t"]
+    assert fp.max_utilisation >= 1
+    # the same layout below 1 converges
+    assert predict_congestion(_open(ONE_SECTION, 0.09)).status == "converged"
+
+
+def test_fixed_point_converges_and_tends_to_the_shortest_way_at_light_traffic():
+    sc = parse_scenario(hall_document(3, 3))
+    net = RoadNetwork(sc)
+    light = predict_congestion(sc.model_copy(update={"simulation": sc.simulation.model_copy(
+        update={"mode": "open", "arrival_rate": 1e-6})}), net)
+    assert light.status == "converged"
+    for od in light.per_od:
+        sw = shortest_way_loads(net, od.origin, od.destination, first="plan")
+        assert np.max(np.abs(od.node_xi - sw.node_xi)) < 1e-4
+    fp = predict_congestion(sc.model_copy(update={"simulation": sc.simulation.model_copy(
+        update={"mode": "open", "arrival_rate": 0.2})}), net, tol=1e-6)
+    assert fp.status == "converged" and fp.iterations < 100
+    assert fp.history[-1][1] < 1e-6
+    assert 0.1 < fp.max_utilisation < 0.5
+    again = predict_congestion(sc.model_copy(update={"simulation": sc.simulation.model_copy(
+        update={"mode": "open", "arrival_rate": 0.2})}), net, tol=1e-6)
+    assert np.array_equal(again.q, fp.q)  # deterministic
+
+
+def test_fixed_point_matches_the_simulation_on_a_hall():
+    # open mode, 3 x 3 hall, 20,000 trips: node-visit MAE within 0.02 and mean trip time within 5 %
+    sc = parse_scenario(hall_document(3, 3, seed=3))
+    sc = sc.model_copy(update={"simulation": sc.simulation.model_copy(update={
+        "mode": "open", "arrival_rate": 0.2, "duration": 300 + 20_000 / 0.2, "warmup": 300})})
+    net = RoadNetwork(sc)
+    res = simulate(sc, net)
+    fp = predict_congestion(sc, net)
+    mae, rows, noise = node_visit_mae(net, fp.node_xi(), res)
+    assert rows > 100 and mae < 0.02
+    shares = {(a, b): s for a, b, s in sc.od_pairs()}
+    t_fp = sum(shares[(od.origin, od.destination)] * t for od, t in zip(fp.per_od, fp.trip_time))
+    t_sim = np.mean([r.arrive - r.depart for r in res[0].completed()])
+    assert abs(t_fp / t_sim - 1) < 0.05

@@ -1,0 +1,166 @@
+"""Congestion loads benchmark: four load models against the fleet simulation (issue 11).
+
+Run with ``.venv/bin/python benchmarks/bench_congestion.py [--trips N] [--layouts a,b] [--quick]``.
+
+For every layout, open mode (Poisson trips split by the demand shares), the routing and
+traffic control of the scenario (shortest-unless-occupied, avoid-deadlocks by default), at
+five arrival rates: the rate r1 at which the fixed point predicts a busiest utilisation of
+0.8 is found first (secant steps on the prediction), the rates are r1 × (0.2, 0.4, 0.6, 0.8, 1).
+At each rate one replication simulates ``--trips`` trips after a 300 s warm-up, and the
+table prints the node-visit mean absolute error against the simulated visit fractions
+(pairs with ≥ 30 trips, nodes other than origin and destination) of
+
+* ``paper``    — the paper's ξ under the scenario's ``loads.rule``;
+* ``shortest`` — shortest-way loads (q = 0);
+* ``measured`` — congestion ξ with q measured by the same simulation;
+* ``fixed``    — the fixed point, no simulation;
+
+beside ``noise``, the MAE that binomial sampling alone gives a correct model
+(mean of sqrt(ξ(1−ξ)/n)·sqrt(2/π)), the simulated and predicted busiest utilisation and the
+simulated and predicted mean trip time. Targets: measured ≤ 0.012; fixed ≤ 0.02 and
+≤ paper / 3; trip time within 5 %.
+
+Layouts (``--layouts``): ``hall3x3`` (the generator's 3 × 3-crossing hall, 8 spur docks — used
+while developing the fixed point, with the paper's four-dock workspace), and, not used while
+developing, ``hall4x4`` (4 × 4 crossings, 8 spur docks) and ``warehouse``
+(scenarios/warehouse.yaml, 10 × 10 grid, in open mode).
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import os
+import time
+
+import numpy as np
+
+from robotraffic.generators import hall_document
+from robotraffic.loads import analytic_loads
+from robotraffic.loads.congestion import (
+    congestion_loads,
+    measured_q,
+    node_visit_mae,
+    predict_congestion,
+    shortest_way_loads,
+)
+from robotraffic.network import RoadNetwork
+from robotraffic.scenario import load_scenario, parse_scenario
+from robotraffic.sim import simulate
+from robotraffic.sim.routing import SswCache
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+FRACTIONS = (0.2, 0.4, 0.6, 0.8, 1.0)
+TARGET_U = 0.8
+
+
+def layout(name: str):
+    if name == "warehouse":
+        return load_scenario(os.path.join(ROOT, "scenarios", "warehouse.yaml"))
+    if name.startswith("hall"):
+        r, c = (int(x) for x in name[4:].split("x"))
+        return parse_scenario(hall_document(r, c))
+    return load_scenario(name)
+
+
+def open_mode(sc, rate: float, duration: float | None = None):
+    upd = {"mode": "open", "arrival_rate": rate, "warmup": 300.0}
+    if duration is not None:
+        upd["duration"] = duration
+    return sc.model_copy(update={"simulation": sc.simulation.model_copy(update=upd)})
+
+
+def rate_for_utilisation(sc, net, cache, target: float = TARGET_U) -> float:
+    """Arrival rate at which the fixed point's busiest utilisation is ``target`` (secant steps)."""
+    r0 = 0.02
+    u0 = predict_congestion(open_mode(sc, r0), net, cache=cache, tol=1e-4).max_utilisation
+    r1 = r0 * target / max(u0, 1e-9)
+    for _ in range(6):
+        fp = predict_congestion(open_mode(sc, r1), net, cache=cache, tol=1e-4)
+        u1 = fp.max_utilisation
+        if abs(u1 - target) < 0.01 and fp.status == "converged":
+            return r1
+        if fp.status == "saturated":
+            r1 = 0.5 * (r0 + r1) if r1 > r0 else 0.9 * r1
+            continue
+        r_new = r1 + (target - u1) * (r1 - r0) / (u1 - u0) if u1 != u0 else r1 * target / u1
+        r0, u0, r1 = r1, u1, max(r_new, 1e-4)
+    return r1
+
+
+def sim_busiest(res) -> float:
+    return max(r[2] for r in res[0].occupancy if r[0] in ("node", "section", "section_direction")
+               and math.isfinite(r[2]))
+
+
+def run(name: str, trips: int, quick: bool) -> list[dict]:
+    sc0 = layout(name)
+    net = RoadNetwork(sc0)
+    cache = SswCache(net)
+    first = "plan" if sc0.simulation.traffic_control == "avoid-deadlocks" else "shortest"
+    t0 = time.perf_counter()
+    paper = analytic_loads(sc0, net)
+    t_paper = time.perf_counter() - t0
+    pp = {(o.origin, o.destination): o.node_xi for o in paper.per_od}
+    sw = {(a, b): shortest_way_loads(net, a, b, first=first, cache=cache).node_xi for a, b, _ in sc0.od_pairs()}
+    t0 = time.perf_counter()
+    r1 = rate_for_utilisation(sc0, net, cache)
+    print(f"# {name}: {net.n_nodes} nodes, {net.n_sections} sections, {len(sc0.od_pairs())} pairs; paper's ξ "
+          f"({paper.rule}) {t_paper:.1f} s; rate for a predicted busiest utilisation of {TARGET_U}: {r1:.4f}/s "
+          f"(found in {time.perf_counter() - t0:.0f} s)", flush=True)
+    rows = []
+    for frac in (FRACTIONS[1::2] if quick else FRACTIONS):
+        rate = r1 * frac
+        sc = open_mode(sc0, rate, duration=300.0 + trips / rate)
+        t0 = time.perf_counter()
+        res = simulate(sc, net)
+        t_sim = time.perf_counter() - t0
+        mq = measured_q(net, res)
+        cg = {}
+        for a, b, _ in sc.od_pairs():
+            cg[(a, b)] = congestion_loads(net, a, b, mq.q, q_alt=mq.q_alt, wait_weights=mq.wait_weights,
+                                          first=first, cache=cache, eps=1e-9, max_states=200_000,
+                                          samples=50_000, seed=1).node_xi
+        t0 = time.perf_counter()
+        fp = predict_congestion(sc, net, cache=cache, tol=1e-4)
+        t_fp = time.perf_counter() - t0
+        shares = {(a, b): s for a, b, s in sc.od_pairs()}
+        comp = res[0].completed()
+        tt_sim = float(np.mean([r.arrive - r.depart for r in comp]))
+        tt_fp = float(sum(shares[(od.origin, od.destination)] * t for od, t in zip(fp.per_od, fp.trip_time)))
+        m_paper, n_rows, _ = node_visit_mae(net, pp, res)
+        m_meas, _, noise = node_visit_mae(net, cg, res)  # the noise level of a model as good as measured-q
+        row = {
+            "layout": name, "rate": rate, "trips": len(comp), "u_sim": sim_busiest(res), "u_fp": fp.max_utilisation,
+            "paper": m_paper, "shortest": node_visit_mae(net, sw, res)[0], "measured": m_meas,
+            "fixed": node_visit_mae(net, fp.node_xi(), res)[0], "noise": noise, "rows": n_rows,
+            "t_sim": tt_sim, "t_fp": tt_fp, "status": fp.status, "it": fp.iterations, "sec_sim": t_sim,
+            "sec_fp": t_fp, "halted": any(r.halted for r in res),
+        }
+        ok_m = row["measured"] <= 0.012
+        ok_f = row["fixed"] <= 0.02 and row["fixed"] <= row["paper"] / 3
+        ok_t = abs(tt_fp / tt_sim - 1) <= 0.05
+        row["verdict"] = " ".join(k for k, ok in (("measured", ok_m), ("fixed", ok_f), ("time", ok_t)) if not ok) or "ok"
+        rows.append(row)
+        print(f"{name:10s} {rate:7.4f} {row['trips']:7d} {row['u_sim']:5.2f} {row['u_fp']:5.2f} "
+              f"{row['paper']:6.3f} {row['shortest']:6.3f} {row['measured']:7.4f} {row['fixed']:7.4f} "
+              f"{row['noise']:6.4f} {tt_sim:7.1f} {tt_fp:7.1f} {tt_fp / tt_sim - 1:+6.1%} {fp.status:10s} "
+              f"{fp.iterations:3d} {t_sim:6.0f} {t_fp:6.0f}  {row['verdict']}", flush=True)
+    return rows
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--trips", type=int, default=100_000, help="simulated trips per rate (default 100000)")
+    ap.add_argument("--layouts", default="hall3x3,hall4x4,warehouse")
+    ap.add_argument("--quick", action="store_true", help="two rates per layout")
+    args = ap.parse_args()
+    print(f"# load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores; {args.trips} trips per rate")
+    print("layout        rate   trips  Usim   Ufp  paper  short measured   fixed  noise   Tsim    Tfp   dT   "
+          "status      it   sim_s   fp_s  misses")
+    for name in args.layouts.split(","):
+        run(name, args.trips, args.quick)
+
+
+if __name__ == "__main__":
+    main()
