@@ -5,7 +5,9 @@ Run with ``.venv/bin/python benchmarks/bench_congestion.py [--trips N] [--layout
 For every layout, open mode (Poisson trips split by the demand shares), the routing and
 traffic control of the scenario (shortest-unless-occupied, avoid-deadlocks by default), at
 five arrival rates: the rate r1 at which the fixed point predicts a busiest utilisation of
-0.8 is found first (secant steps on the prediction), the rates are r1 × (0.2, 0.4, 0.6, 0.8, 1).
+0.8 is found first (bisection on the prediction), the rates are r1 × (0.2, 0.4, 0.6, 0.8, 1) — where
+the fixed point saturates below a predicted 0.8, r1 is the highest rate at which it still
+converges, and the header line says so.
 At each rate one replication simulates ``--trips`` trips after a 300 s warm-up, and the
 table prints the node-visit mean absolute error against the simulated visit fractions
 (pairs with ≥ 30 trips, nodes other than origin and destination) of
@@ -52,6 +54,7 @@ from robotraffic.sim.routing import SswCache
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 FRACTIONS = (0.2, 0.4, 0.6, 0.8, 1.0)
 TARGET_U = 0.8
+EPS = 1e-7  # merged states below this probability are pruned (their mass bounds the ξ error)
 
 
 def layout(name: str):
@@ -70,22 +73,31 @@ def open_mode(sc, rate: float, duration: float | None = None):
     return sc.model_copy(update={"simulation": sc.simulation.model_copy(update=upd)})
 
 
-def rate_for_utilisation(sc, net, cache, target: float = TARGET_U) -> float:
-    """Arrival rate at which the fixed point's busiest utilisation is ``target`` (secant steps)."""
-    r0 = 0.02
-    u0 = predict_congestion(open_mode(sc, r0), net, cache=cache, tol=1e-4).max_utilisation
-    r1 = r0 * target / max(u0, 1e-9)
-    for _ in range(6):
-        fp = predict_congestion(open_mode(sc, r1), net, cache=cache, tol=1e-4)
-        u1 = fp.max_utilisation
-        if abs(u1 - target) < 0.01 and fp.status == "converged":
-            return r1
-        if fp.status == "saturated":
-            r1 = 0.5 * (r0 + r1) if r1 > r0 else 0.9 * r1
-            continue
-        r_new = r1 + (target - u1) * (r1 - r0) / (u1 - u0) if u1 != u0 else r1 * target / u1
-        r0, u0, r1 = r1, u1, max(r_new, 1e-4)
-    return r1
+def rate_for_utilisation(sc, net, cache, target: float = TARGET_U) -> tuple[float, float, str]:
+    """Arrival rate at which the fixed point's busiest utilisation is ``target``, by bisection on
+    the rate; where the fixed point saturates before, the highest rate at which it converges.
+
+    Returns (rate, predicted busiest utilisation there, how it was found)."""
+    lo, u_lo = 0.0, 0.0
+    hi = None
+    r = 0.05
+    for _ in range(30):  # bracket
+        fp = predict_congestion(open_mode(sc, r), net, cache=cache, tol=1e-4, eps=EPS)
+        if fp.status == "converged" and fp.max_utilisation < target:
+            lo, u_lo = r, fp.max_utilisation
+            r *= min(4.0, max(1.2, target / max(fp.max_utilisation, 1e-9)))
+        else:
+            hi = r
+            break
+    for _ in range(7):  # bisect
+        r = 0.5 * (lo + hi)
+        fp = predict_congestion(open_mode(sc, r), net, cache=cache, tol=1e-4, eps=EPS)
+        if fp.status == "converged" and fp.max_utilisation < target:
+            lo, u_lo = r, fp.max_utilisation
+        else:
+            hi = r
+    how = "predicted busiest utilisation" if u_lo > target - 0.03 else "highest rate at which the fixed point converges"
+    return lo, u_lo, how
 
 
 def sim_busiest(res) -> float:
@@ -104,10 +116,10 @@ def run(name: str, trips: int, quick: bool) -> list[dict]:
     pp = {(o.origin, o.destination): o.node_xi for o in paper.per_od}
     sw = {(a, b): shortest_way_loads(net, a, b, first=first, cache=cache).node_xi for a, b, _ in sc0.od_pairs()}
     t0 = time.perf_counter()
-    r1 = rate_for_utilisation(sc0, net, cache)
+    r1, u1, how = rate_for_utilisation(sc0, net, cache)
     print(f"# {name}: {net.n_nodes} nodes, {net.n_sections} sections, {len(sc0.od_pairs())} pairs; paper's ξ "
-          f"({paper.rule}) {t_paper:.1f} s; rate for a predicted busiest utilisation of {TARGET_U}: {r1:.4f}/s "
-          f"(found in {time.perf_counter() - t0:.0f} s)", flush=True)
+          f"({paper.rule}) {t_paper:.1f} s; top rate {r1:.4f}/s ({how}: {u1:.2f}; found in "
+          f"{time.perf_counter() - t0:.0f} s)", flush=True)
     rows = []
     for frac in (FRACTIONS[1::2] if quick else FRACTIONS):
         rate = r1 * frac
@@ -122,7 +134,7 @@ def run(name: str, trips: int, quick: bool) -> list[dict]:
                                           first=first, cache=cache, eps=1e-9, max_states=200_000,
                                           samples=50_000, seed=1).node_xi
         t0 = time.perf_counter()
-        fp = predict_congestion(sc, net, cache=cache, tol=1e-4)
+        fp = predict_congestion(sc, net, cache=cache, tol=1e-4, eps=EPS)
         t_fp = time.perf_counter() - t0
         shares = {(a, b): s for a, b, s in sc.od_pairs()}
         comp = res[0].completed()
