@@ -846,14 +846,14 @@ def predict_congestion(
     trip_wait = np.zeros(len(entries))
     for it in range(1, max_iter + 1):
         per_od = []
-        for (o_, d_, share, kind), dec in zip(entries, decs):
+        for k_pair, ((o_, d_, share, kind), dec) in enumerate(zip(entries, decs)):
             dec.q = q
             dec.q_alt = q
             dec.rate = rel_rate
             dec.wait_rate = wait_rate
             dec.reset()
             per_od.append(congestion_loads(net, o_, d_, decisions=dec, method="auto", eps=eps, max_states=max_states,
-                                           samples=samples, seed=it, share=share))
+                                           samples=samples, seed=k_pair, share=share))  # same draws every iterate
         rates = [lam_tasks * share for (_, _, share, _) in entries]
         # flows
         turn: dict = {}
