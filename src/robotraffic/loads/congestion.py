@@ -224,12 +224,13 @@ class _Decisions:
                 return arcs, None, k, 0.0, 0.0
             row = b + 1
             ww = self.wait_weights.get((b, arcs[k]))
+            rate = self.rate[row] if self.rate.ndim == 2 else self.rate  # per (b, a) in the fixed point
             if ww:
                 w = [float(ww.get(a, 0.0)) for a in arcs]
                 if sum(w) <= 0:
-                    w = [float(self.rate[a]) for a in arcs]
+                    w = [float(rate[a]) for a in arcs]
             else:
-                w = [float(self.rate[a]) for a in arcs]
+                w = [float(rate[a]) for a in arcs]
             qf = float(self.q[row, arcs[k]])
             p = choice_probabilities(ds, k, qf, [float(self.q_alt[row, a]) for a in arcs], w)
             pab = qf
@@ -828,7 +829,6 @@ def predict_congestion(
     node_wait = np.zeros(m)
     dec_wait = np.zeros(m + 1)
     node_hold = cross.copy()
-    rel_rate = lanes / hold
     wait_rate = np.tile(lanes / np.maximum(hold / 2, 1e-9), (m + 1, 1))
     status = "not converged"
     it = 0
@@ -849,7 +849,7 @@ def predict_congestion(
         for k_pair, ((o_, d_, share, kind), dec) in enumerate(zip(entries, decs)):
             dec.q = q
             dec.q_alt = q
-            dec.rate = rel_rate
+            dec.rate = wait_rate  # who frees first: the one whose remaining hold, as seen from b, is shortest
             dec.wait_rate = wait_rate
             dec.reset()
             per_od.append(congestion_loads(net, o_, d_, decisions=dec, method="auto", eps=eps, max_states=max_states,
@@ -935,7 +935,6 @@ def predict_congestion(
         resid = np.where(hold > 0, ((hold - wpart) ** 2 + 2 * (hold - wpart) * wpart
                                     + 2 * np.where(qwait > 0, wpart**2 / np.maximum(qwait, 1e-12), 0.0))
                          / (2 * np.maximum(hold, 1e-12)), 0.0)
-        rel_rate = lanes / np.maximum(hold, 1e-12)
         # robots that found every candidate occupied queue for it: a robot that finds a busy waits
         # R + E[N_q | busy] H, E[N_q | busy] = λ_q E[w | busy] / P(busy) (Little), so
         # E[w | busy] = R / (1 − λ_q H / P(busy)) — Pollaczek–Khinchine when everyone queues
@@ -986,7 +985,7 @@ def predict_congestion(
                 other_p = max(val - own, 0.0)
                 res_t = (other_p * resid[a] + own_res) / val if val > 0 else resid[a]
                 res_t /= 1 - rho_wait[a]
-                wait_rate[b + 1, a] = 1.0 / max(res_t, 1e-9)
+                wait_rate[b + 1, a] = lanes[a] / max(res_t, 1e-9)  # the first of c occupied lanes to free
         # trip times
         for i, (od, (o_, _d, _s, _k)) in enumerate(zip(per_od, entries)):
             s_ = net.index[o_]
