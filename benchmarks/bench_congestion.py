@@ -54,6 +54,7 @@ from robotraffic.sim.routing import SswCache
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 FRACTIONS = (0.2, 0.4, 0.6, 0.8, 1.0)
 TARGET_U = 0.8
+PAPER_SAMPLES = 20_000  # the paper's ξ by Monte Carlo (auto, large pairs): σ ≤ 0.0035 per node
 EPS = 1e-7  # merged states below this probability are pruned (their mass bounds the ξ error)
 
 
@@ -111,6 +112,8 @@ def run(name: str, trips: int, quick: bool) -> list[dict]:
     cache = SswCache(net)
     first = "plan" if sc0.simulation.traffic_control == "avoid-deadlocks" else "shortest"
     t0 = time.perf_counter()
+    if sc0.loads.samples > PAPER_SAMPLES:  # Monte Carlo ξ where enumeration is out of reach: fewer trips
+        sc0 = sc0.model_copy(update={"loads": sc0.loads.model_copy(update={"samples": PAPER_SAMPLES})})
     paper = analytic_loads(sc0, net)
     t_paper = time.perf_counter() - t0
     pp = {(o.origin, o.destination): o.node_xi for o in paper.per_od}
