@@ -86,11 +86,11 @@ def rate_for_utilisation(sc, net, cache, target: float = TARGET_U) -> tuple[floa
         fp = predict_congestion(open_mode(sc, r), net, cache=cache, tol=1e-4, eps=EPS)
         if fp.status == "converged" and fp.max_utilisation < target:
             lo, u_lo = r, fp.max_utilisation
-            r *= min(4.0, max(1.2, target / max(fp.max_utilisation, 1e-9)))
+            r *= min(2.0, max(1.2, target / max(fp.max_utilisation, 1e-9)))
         else:
             hi = r
             break
-    for _ in range(7):  # bisect
+    for _ in range(5):  # bisect
         r = 0.5 * (lo + hi)
         fp = predict_congestion(open_mode(sc, r), net, cache=cache, tol=1e-4, eps=EPS)
         if fp.status == "converged" and fp.max_utilisation < target:

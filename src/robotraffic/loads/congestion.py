@@ -665,7 +665,7 @@ class CongestionPrediction:
 
 RHO_CAP = 0.99
 """Utilisations above this are capped inside the wait formulas (the iterate is then flagged)."""
-SATURATED_ITERATIONS = 5
+SATURATED_ITERATIONS = 3
 """A utilisation at or above 1 in this many consecutive iterates ends the iteration: ``saturated``."""
 
 
