@@ -269,3 +269,25 @@ def test_fixed_point_matches_the_simulation_on_a_hall():
     t_fp = sum(shares[(od.origin, od.destination)] * t for od, t in zip(fp.per_od, fp.trip_time))
     t_sim = np.mean([r.arrive - r.depart for r in res[0].completed()])
     assert abs(t_fp / t_sim - 1) < 0.05
+
+
+def test_fixed_point_with_lanes_is_erlangs_delay_law_where_every_robot_queues():
+    # one section, c lanes, robots wait at the dock: P(wait) is Erlang C(c, A), A = λ D
+    def erlang_c(c, a):
+        b = 1.0
+        for k in range(1, c + 1):
+            b = a * b / (k + a * b)
+        return b / (1 - a / c * (1 - b))
+
+    for lanes, lam in [(2, 0.1), (3, 0.2)]:
+        d = dict(ONE_SECTION)
+        d["network"] = {"nodes": ONE_SECTION["network"]["nodes"], "edges": [{"from": "s", "to": "t", "lanes": lanes}]}
+        sc = _open(d, lam, duration=100_000, warmup=100)
+        fp = predict_congestion(sc, tol=1e-10)
+        assert fp.status == "converged"
+        assert fp.q[0].max() == pytest.approx(erlang_c(lanes, lam * 10.0), rel=1e-6)
+        # against the simulation (an M/D/c queue): Erlang C over-states the deterministic queue a
+        # little and the wait uses 2R/(c + 1) for the first lane to free; 20 % covers both
+        res = simulate(sc)
+        wait = np.mean([r.wait for r in res[0].completed()])
+        assert fp.trip_wait[0] == pytest.approx(wait, rel=0.2)

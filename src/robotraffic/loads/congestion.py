@@ -669,36 +669,39 @@ SATURATED_ITERATIONS = 3
 """A utilisation at or above 1 in this many consecutive iterates ends the iteration: ``saturated``."""
 
 
-def _erlang_b(c: int, a: float) -> float:
-    """Erlang's loss probability B(c, a), by the stable recursion B(k) = a B(k-1) / (k + a B(k-1))."""
-    b = 1.0
-    for k in range(1, c + 1):
-        b = a * b / (k + a * b)
-    return b
+def _occupancy_tail(c: int, carried: float, phi: float = 0.0) -> tuple[float, float]:
+    """P(N ≥ c), P(N = c − 1) of c places carrying ``carried`` robots on average (< c), when a
+    fraction ``phi`` of the arrivals that find all places taken queue (the rest go elsewhere).
 
-
-def _occupancy_tail(c: int, carried: float) -> tuple[float, float]:
-    """P(N ≥ c), P(N = c - 1) of an Erlang loss system of c places carrying ``carried`` (< c).
-
-    The offered load A solves A (1 - B(c, A)) = carried; N has the truncated Poisson law
-    π_n ∝ A^n / n!, n ≤ c (insensitive to the holding-time law).
+    Birth-death law with offered load A: π_n ∝ A^n / n! for n ≤ c, then π_{c+k} = π_c (φA/c)^k,
+    so P(N ≥ c) = π_c / (1 − φA/c) — Erlang's loss law for φ = 0, Erlang's delay law (C) for
+    φ = 1. A solves A (1 − (1 − φ) P(N ≥ c)) = carried (every queued robot is served).
     """
     if carried <= 0:
         return 0.0, (1.0 if c == 1 else 0.0)
     if carried >= c:
         return 1.0, 0.0
+
+    def law(a: float) -> tuple[float, float]:
+        terms = [1.0]
+        for n in range(1, c + 1):
+            terms.append(terms[-1] * a / n)
+        r = phi * a / c
+        tail = terms[c] / (1.0 - r) if r < 1 else math.inf
+        tot = sum(terms[:c]) + tail
+        return tail / tot, terms[c - 1] / tot
+
     a = carried
     for _ in range(200):
-        nxt = carried / max(1.0 - _erlang_b(c, a), 1e-12)
+        p_c, _ = law(a)
+        nxt = carried / max(1.0 - (1.0 - phi) * p_c, 1e-12)
+        if phi > 0:
+            nxt = min(nxt, c * (1 - 1e-9) / phi)  # the queue must stay finite
         if abs(nxt - a) < 1e-12 * max(1.0, a):
             a = nxt
             break
         a = nxt
-    terms = [1.0]
-    for n in range(1, c + 1):
-        terms.append(terms[-1] * a / n)
-    tot = sum(terms)
-    return terms[c] / tot, terms[c - 1] / tot
+    return law(a)
 
 
 def _p_within(g: float, lam: float, pi0: float, tau: float, qw: float, mean_w: float) -> float:
@@ -763,10 +766,13 @@ def predict_congestion(
     4. q(b, a) = P(a is not free for a robot arriving by b) for lanes = 1:
        ρ_a − λ_{b,a} H_a + P_own(b, a): the other streams as seen by a Poisson observer,
        plus the robot before it on b, which went to a with probability λ_{b,a} / λ_b and is
-       still there when G = e + l_b / v < H_a (e the idle time of b after it left: 0 when
-       a robot was waiting for b, else Exp(λ_b)). Lanes > 1: the others' occupancy of a is
-       Erlang's truncated Poisson law with their carried load, q = P(N ≥ c) + P(N = c−1)
-       P_own. Single-lane sections add the probability that the opposite direction holds
+       still there when G = e + pre_b + l_b / v < H_a (e the idle time of b after it left: 0 when
+       a robot was waiting for b, else Exp(λ_b); pre_b the crossing before b under
+       avoid-deadlocks). Lanes c > 1: q = P(N ≥ c) + P(N = c − 1) P_own, N the others'
+       occupancy in c places whose blocked arrivals queue with probability φ (the share of
+       the robots that found a occupied and queued for it): π_n ∝ A^n/n! up to c, then
+       geometric with ratio φA/c — Erlang's loss law at φ = 0, his delay law at φ = 1, A set
+       by the carried load. Single-lane sections add the probability that the opposite direction holds
        the lock. Origins (Poisson appearances): q = ρ_a.
     5. waits: entering node x from a, W = q_x(a) R_x / (1 − ρ_x) (Pollaczek–Khinchine with
        the arrival's own probability of finding x busy, R_x the residual holding time);
@@ -861,9 +867,12 @@ def predict_congestion(
         waited = np.zeros(m)
         ab = np.zeros(m + 1)  # all-occupied decisions per second after arriving by b
         abw = np.zeros(m + 1)  # seconds waited per second at them
+        blocked_first = np.zeros(m)  # robots per second that found their first section occupied
         for od, r in zip(per_od, rates):
             for k, v in od.turns.items():
                 turn[k] = turn.get(k, 0.0) + r * v
+            for (b, a), v in od.decisions.items():
+                blocked_first[a] += r * v * q[b + 1, a]
             lam_arc += r * od.arc_traversals
             waited += r * od.waited
             for b, (cnt, w) in od.waits.items():
@@ -901,7 +910,8 @@ def predict_congestion(
                     own = _p_within(travel[a], lam_arc[a], 0.0, node_hold[x], 0.0, 0.0)
                     qx[a] = min(1.0, max(0.0, rho - lam_arc[a] * node_hold[x] + own))
                 else:
-                    tail_c, below = _occupancy_tail(int(node_cap[x]), (lam_node[x] - lam_arc[a]) * node_hold[x])
+                    # every robot queues for the node ahead: Erlang's delay law (φ = 1)
+                    tail_c, below = _occupancy_tail(int(node_cap[x]), (lam_node[x] - lam_arc[a]) * node_hold[x], 1.0)
                     qx[a] = min(1.0, tail_c + below * own)
                 c_part = cross[x]
                 w_part = node_hold[x] - c_part
@@ -939,6 +949,8 @@ def predict_congestion(
         # R + E[N_q | busy] H, E[N_q | busy] = λ_q E[w | busy] / P(busy) (Little), so
         # E[w | busy] = R / (1 − λ_q H / P(busy)) — Pollaczek–Khinchine when everyone queues
         rho_wait = np.minimum(np.divide(waited * hold / lanes, arc_u, out=np.zeros(m), where=arc_u > 0), RHO_CAP)
+        # φ_a: of the robots whose first section a was occupied, the share that queued (lanes > 1)
+        phi = np.minimum(1.0, np.divide(waited, blocked_first, out=np.zeros(m), where=blocked_first > 0))
         # q for every turn a decision may look at, and the mean time until the section frees
         q_new = np.zeros((m + 1, m))
         wait_rate = np.zeros((m + 1, m))
@@ -975,7 +987,7 @@ def predict_congestion(
                         others = lam_arc[a] * hold[a] - lba_use * hold[a] + lam_arc[opposite[a]] * hold[opposite[a]]
                     val = others + own
                 else:
-                    tail_c, below = _occupancy_tail(c, max(lam_arc[a] - lba_use, 0.0) * hold[a])
+                    tail_c, below = _occupancy_tail(c, max(lam_arc[a] - lba_use, 0.0) * hold[a], float(phi[a]))
                     val = tail_c + below * own
                     if opposite[a] >= 0:
                         p_opp = 1 - math.exp(-lam_arc[opposite[a]] * hold[opposite[a]])
@@ -983,9 +995,11 @@ def predict_congestion(
                 q_new[b + 1, a] = min(1.0, max(0.0, val))
                 # found occupied: by the robot ahead on b (its remaining hold) or by another (the residual)
                 other_p = max(val - own, 0.0)
-                res_t = (other_p * resid[a] + own_res) / val if val > 0 else resid[a]
+                # c occupied lanes: the first of them frees after 2 R / (c + 1) (exact for equal fixed holds)
+                r_first = resid[a] * 2.0 / (lanes[a] + 1.0)
+                res_t = (other_p * r_first + own_res) / val if val > 0 else r_first
                 res_t /= 1 - rho_wait[a]
-                wait_rate[b + 1, a] = lanes[a] / max(res_t, 1e-9)  # the first of c occupied lanes to free
+                wait_rate[b + 1, a] = 1.0 / max(res_t, 1e-9)
         # trip times
         for i, (od, (o_, _d, _s, _k)) in enumerate(zip(per_od, entries)):
             s_ = net.index[o_]
