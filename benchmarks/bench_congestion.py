@@ -106,7 +106,7 @@ def sim_busiest(res) -> float:
                and math.isfinite(r[2]))
 
 
-def run(name: str, trips: int, quick: bool) -> list[dict]:
+def run(name: str, trips: int, quick: bool, rates: list[float] | None = None) -> list[dict]:
     sc0 = layout(name)
     net = RoadNetwork(sc0)
     cache = SswCache(net)
@@ -119,13 +119,18 @@ def run(name: str, trips: int, quick: bool) -> list[dict]:
     pp = {(o.origin, o.destination): o.node_xi for o in paper.per_od}
     sw = {(a, b): shortest_way_loads(net, a, b, first=first, cache=cache).node_xi for a, b, _ in sc0.od_pairs()}
     t0 = time.perf_counter()
-    r1, u1, how = rate_for_utilisation(sc0, net, cache)
-    print(f"# {name}: {net.n_nodes} nodes, {net.n_sections} sections, {len(sc0.od_pairs())} pairs; paper's ξ "
-          f"({paper.rule}) {t_paper:.1f} s; top rate {r1:.4f}/s ({how}: {u1:.2f}; found in "
-          f"{time.perf_counter() - t0:.0f} s)", flush=True)
+    if rates:
+        todo = rates
+        print(f"# {name}: {net.n_nodes} nodes, {net.n_sections} sections, {len(sc0.od_pairs())} pairs; paper's ξ "
+              f"({paper.rule}) {t_paper:.1f} s; rates given", flush=True)
+    else:
+        r1, u1, how = rate_for_utilisation(sc0, net, cache)
+        print(f"# {name}: {net.n_nodes} nodes, {net.n_sections} sections, {len(sc0.od_pairs())} pairs; paper's ξ "
+              f"({paper.rule}) {t_paper:.1f} s; top rate {r1:.4f}/s ({how}: {u1:.2f}; found in "
+              f"{time.perf_counter() - t0:.0f} s)", flush=True)
+        todo = [r1 * f for f in (FRACTIONS[1::2] if quick else FRACTIONS)]
     rows = []
-    for frac in (FRACTIONS[1::2] if quick else FRACTIONS):
-        rate = r1 * frac
+    for rate in todo:
         sc = open_mode(sc0, rate, duration=300.0 + trips / rate)
         t0 = time.perf_counter()
         res = simulate(sc, net)
@@ -169,12 +174,13 @@ def main() -> None:
     ap.add_argument("--trips", type=int, default=100_000, help="simulated trips per rate (default 100000)")
     ap.add_argument("--layouts", default="hall3x3,hall4x4,warehouse")
     ap.add_argument("--quick", action="store_true", help="two rates per layout")
+    ap.add_argument("--rates", default="", help="comma-separated arrival rates (skips the search)")
     args = ap.parse_args()
     print(f"# load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores; {args.trips} trips per rate")
     print("layout        rate   trips  Usim   Ufp  paper  short measured   fixed  noise   Tsim    Tfp   dT   "
           "status      it   sim_s   fp_s  misses")
     for name in args.layouts.split(","):
-        run(name, args.trips, args.quick)
+        run(name, args.trips, args.quick, [float(x) for x in args.rates.split(",")] if args.rates else None)
 
 
 if __name__ == "__main__":
