@@ -324,6 +324,15 @@ class AvoidDeadlocks(TrafficControl):
 
     def _ensure_plan(self, robot: Robot, u: int, t: int, used: int) -> None:
         if robot.route and int(self.sim.net.tail[robot.route[0]]) == u:
+            if self._memo is None:
+                return
+            # the plan goes on unless the shortest way from here (a function of (u, t, used) only)
+            # starts differently — ways of equal length after an A* plan: the first section of the
+            # shortest way is then the same at every visit of a state (congestion loads rely on it)
+            fresh = self.route_from(u, t, used)
+            if not fresh or fresh[0] == robot.route[0]:
+                return
+            self._set_plan(robot, fresh, self.need_of(fresh))
             return
         route = self.route_from(u, t, used)
         self._set_plan(robot, route, self.need_of(route))
