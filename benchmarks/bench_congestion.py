@@ -161,6 +161,8 @@ def run(name: str, trips: int, quick: bool, rates: list[float] | None = None) ->
         ok_f = row["fixed"] <= 0.02 and row["fixed"] <= row["paper"] / 3
         ok_t = abs(tt_fp / tt_sim - 1) <= 0.05
         row["verdict"] = " ".join(k for k, ok in (("measured", ok_m), ("fixed", ok_f), ("time", ok_t)) if not ok) or "ok"
+        if row["halted"]:
+            row["verdict"] += " (the simulation halted: gridlock)"
         rows.append(row)
         print(f"{name:10s} {rate:7.4f} {row['trips']:7d} {row['u_sim']:5.2f} {row['u_fp']:5.2f} "
               f"{row['paper']:6.3f} {row['shortest']:6.3f} {row['measured']:7.4f} {row['fixed']:7.4f} "
