@@ -309,6 +309,10 @@ def congestion_loads(
         Monte Carlo trips.
     seed : SeedSequence or int
         Monte Carlo stream.
+    decisions : _Decisions, optional
+        Prepared candidates and probabilities of the pair's target (the fixed point keeps one
+        per pair across iterations, so candidates are computed once); overrides q, q_alt,
+        wait_weights, hold_time, first and cache.
 
     Returns
     -------
