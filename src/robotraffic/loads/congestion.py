@@ -1,0 +1,1037 @@
+"""Congestion loads: ξ of shortest-unless-occupied routing (DESIGN §3 "Congestion loads").
+
+A trip from s to t is in the state (node u, used sections U, arrival arc b) — b = -1 at the
+origin. Its candidates are those of the simulation (:func:`robotraffic.sim.routing.candidates`:
+arcs e = (u, x) with e's section ∉ U and d(u, x) = l(e) + ssw(x, t) finite on the network
+without U ∪ {e}). The first section a* of the shortest way is taken unless it is occupied,
+which happens with probability q(b, a*). Then every other candidate c is free with
+probability 1 − q'(b, c), independently, and the robot draws ∝ 1/d among the free ones, so
+
+    P(c) = q(b, a*) Σ_{S ∋ c} Π_{j∈S} (1 − q'_j) Π_{j∉S} q'_j · (1/d_c) / Σ_{j∈S} 1/d_j,
+
+the sum over the subsets S of the other candidates (exactly; there are rarely more than four).
+When every candidate is occupied (S = ∅, probability q(b, a*) Π_j q'_j) the robot waits for
+all of them and takes the one that frees first: candidate c with probability w_c / Σ w, where
+w are the measured shares of that outcome when given (``wait_weights``), else the release
+rates ``lanes / hold time`` (the approximation: residual holding times exponential and
+independent, so the first release is at c with probability proportional to its rate).
+
+    P(a*) = 1 − q(b, a*) + q(b, a*) Π_j q'_j · w_{a*} / Σ w.
+
+With q = 0 the trip follows the shortest way the simulation's ``shortest`` rule follows.
+
+``q'`` (``q_alt``) defaults to q: independence. The simulation measures both — q(b, a) over
+the decisions whose shortest way starts with a, q'(b, c) over the looks at c made when the
+first section was occupied — so measured-q congestion ξ carries the correlation between
+exits into q' (:func:`measured_q`).
+
+Methods: ``exact`` — merged states (u, U, b) layer by layer (every step adds a section to U),
+states of zero probability never created, probabilities below ``eps`` pruned with the dropped
+mass as ``bound`` (ξ_eps ≤ ξ ≤ ξ_eps + bound); ``monte-carlo`` — sampled trips; ``auto`` —
+exact unless it needs more than ``max_states`` states.
+
+Which section counts as "the first of the shortest way" follows the traffic control: under
+``hold-and-wait`` the lowest-numbered arc of least d (the policy's ``shortest``); under
+``avoid-deadlocks`` the first arc of the robot's plan, the cached shortest-way tree
+(``first="plan"``). They differ only between ways of exactly equal length.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from ..errors import BudgetExceeded
+from ..network import RoadNetwork
+from ..sim.routing import SswCache, candidates, shortest
+from .result import ODLoads
+
+__all__ = [
+    "CongestionLoads",
+    "choice_probabilities",
+    "congestion_loads",
+    "shortest_way_loads",
+    "measured_q",
+    "MeasuredQ",
+    "q_array",
+    "node_visit_mae",
+    "predict_congestion",
+    "CongestionPrediction",
+]
+
+
+@dataclass
+class CongestionLoads(ODLoads):
+    """Loads of one pair under shortest-unless-occupied routing.
+
+    Attributes (besides :class:`ODLoads`)
+    ----------
+    turns : dict
+        (b, a) -> expected traversals per trip of arc a entered right after arriving by b
+        (b = -1: from the origin).
+    decisions : dict
+        (b, a*) -> expected decisions per trip at which the robot arrived by b and the shortest
+        way starts with a*.
+    alt_looks : dict
+        (b, c) -> expected looks per trip at the other candidate c after a* was found occupied.
+    all_busy : float
+        Expected decisions per trip at which every candidate was occupied.
+    waits : dict
+        b -> [expected all-occupied decisions per trip after arriving by b, expected seconds
+        waited at them per trip] (the seconds need the release rates of the fixed point; 0 otherwise).
+    waited : ndarray (n_arcs,)
+        Expected traversals per trip of each arc entered after a wait in which all candidates were occupied.
+    """
+
+    turns: dict = field(default_factory=dict)
+    decisions: dict = field(default_factory=dict)
+    alt_looks: dict = field(default_factory=dict)
+    all_busy: float = 0.0
+    waits: dict = field(default_factory=dict)
+    waited: np.ndarray | None = None
+
+
+def choice_probabilities(
+    d: Sequence[float],
+    k: int,
+    q_first: float,
+    q_other: Sequence[float],
+    wait_weight: Sequence[float],
+) -> np.ndarray:
+    """Probability of taking each candidate at one decision (formulas in the module text).
+
+    Parameters
+    ----------
+    d : sequence of float
+        d(u, x) of every candidate, metres (routing weight).
+    k : int
+        Index of the first section of the shortest way a* among the candidates.
+    q_first : float
+        q(b, a*), probability that a* is occupied.
+    q_other : sequence of float
+        q'(b, c) of every candidate (the entry at ``k`` is ignored).
+    wait_weight : sequence of float
+        Relative chance that candidate c is the first to free when all are occupied.
+
+    Returns
+    -------
+    ndarray
+        Probabilities summing to 1.
+
+    Examples
+    --------
+    >>> choice_probabilities([10.0, 20.0], 0, 0.5, [0.0, 0.0], [1.0, 1.0]).tolist()
+    [0.5, 0.5]
+    >>> choice_probabilities([10.0, 20.0, 20.0], 0, 1.0, [0.0, 0.0, 1.0], [1.0, 1.0, 1.0]).tolist()
+    [0.0, 1.0, 0.0]
+    """
+    n = len(d)
+    p = np.zeros(n)
+    if n == 1:
+        p[0] = 1.0
+        return p
+    p[k] = 1.0 - q_first
+    if q_first <= 0.0:
+        return p
+    others = [i for i in range(n) if i != k]
+    inv = [1.0 / d[i] for i in others]
+    qo = [float(q_other[i]) for i in others]
+    n_o = len(others)
+    all_busy = 1.0
+    for j in range(n_o):
+        all_busy *= qo[j]
+    for mask in range(1, 1 << n_o):
+        pr = 1.0
+        tot = 0.0
+        for j in range(n_o):
+            if mask >> j & 1:
+                pr *= 1.0 - qo[j]
+                tot += inv[j]
+            else:
+                pr *= qo[j]
+        if pr == 0.0:
+            continue
+        f = q_first * pr / tot
+        for j in range(n_o):
+            if mask >> j & 1:
+                p[others[j]] += f * inv[j]
+    if all_busy > 0.0:
+        w = np.asarray(wait_weight, dtype=float)
+        tot = float(w.sum())
+        if tot > 0:
+            p += q_first * all_busy * w / tot
+        else:
+            p[k] += q_first * all_busy
+    return p
+
+
+def q_array(net: RoadNetwork, pairs: dict | None = None, default: float = 0.0) -> np.ndarray:
+    """q as an array of shape (n_arcs + 1, n_arcs): row b + 1 (row 0: the origin), column a.
+
+    ``pairs`` maps (b, a) to a probability; the rest is ``default``.
+    """
+    q = np.full((net.n_arcs + 1, net.n_arcs), float(default))
+    for (b, a), v in (pairs or {}).items():
+        q[b + 1, a] = v
+    return q
+
+
+class _Decisions:
+    """Candidates, first section and choice probabilities of the states of one target, memoised."""
+
+    def __init__(self, net: RoadNetwork, cache: SswCache, t: int, q: np.ndarray, q_alt: np.ndarray,
+                 rate: np.ndarray, wait_weights: dict | None, first: str):
+        self.net, self.cache, self.t = net, cache, t
+        self.q, self.q_alt, self.rate = q, q_alt, rate
+        self.wait_weights = wait_weights or {}
+        self.first = first
+        self.wait_rate: np.ndarray | None = None  # (b + 1, a): 1 / (mean time until a frees, found occupied from b)
+        self.cands: dict[tuple[int, int], tuple[list[int], list[float], int]] = {}
+        self.probs: dict[tuple[int, int, int], tuple] = {}
+        self.waited: dict[tuple[int, int, int], list[float]] = {}  # state -> P(taken after an all-occupied wait)
+
+    def candidates(self, u: int, used: int) -> tuple[list[int], list[float], int]:
+        key = (u, used)
+        hit = self.cands.get(key)
+        if hit is None:
+            cs = candidates(self.cache, u, self.t, used)
+            arcs = [a for a, _ in cs]
+            ds = [d for _, d in cs]
+            if not cs:
+                k = -1
+            elif self.first == "plan":
+                route = self.cache.route(u, self.t, used)
+                k = arcs.index(route[0]) if route and route[0] in arcs else arcs.index(shortest(cs))
+            else:
+                k = arcs.index(shortest(cs))
+            hit = self.cands[key] = (arcs, ds, k)
+        return hit
+
+    def probabilities(self, u: int, used: int, b: int) -> tuple[list[int], np.ndarray, int]:
+        arcs, p, k, _, _ = self.state(u, used, b)
+        return arcs, p, k
+
+    def state(self, u: int, used: int, b: int):
+        """(arcs, probabilities, index of a*, P(all occupied), E[wait | all occupied]) of a state."""
+        arcs, ds, k = self.candidates(u, used)
+        key = (u, used, b)
+        hit = self.probs.get(key)
+        if hit is None:
+            if not arcs:
+                return arcs, None, k, 0.0, 0.0
+            row = b + 1
+            ww = self.wait_weights.get((b, arcs[k]))
+            rate = self.rate[row] if self.rate.ndim == 2 else self.rate  # per (b, a) in the fixed point
+            if ww:
+                w = [float(ww.get(a, 0.0)) for a in arcs]
+                if sum(w) <= 0:
+                    w = [float(rate[a]) for a in arcs]
+            else:
+                w = [float(rate[a]) for a in arcs]
+            qf = float(self.q[row, arcs[k]])
+            p = choice_probabilities(ds, k, qf, [float(self.q_alt[row, a]) for a in arcs], w)
+            pab = qf
+            for a in arcs:
+                if a != arcs[k]:
+                    pab *= float(self.q_alt[row, a])
+            wc = 0.0
+            if pab > 0 and self.wait_rate is not None:
+                tot = sum(float(self.wait_rate[row, a]) for a in arcs)
+                wc = 1.0 / tot if tot > 0 else math.inf
+            hit = self.probs[key] = (arcs, p, k, pab, wc)
+            if pab > 0:
+                wsum = sum(w)
+                self.waited[key] = [pab * wi / wsum for wi in w] if wsum > 0 else [pab if i == k else 0.0
+                                                                                    for i in range(len(arcs))]
+        return hit
+
+    def reset(self) -> None:
+        """Forget the probabilities (after q, the rates or the wait rates changed)."""
+        self.probs.clear()
+        self.waited.clear()
+
+
+def _release_rates(net: RoadNetwork, hold_time: np.ndarray | None) -> np.ndarray:
+    lanes = np.array([net.sections[int(s)].lanes for s in net.arc_section], dtype=float)
+    hold = np.asarray(hold_time, dtype=float) if hold_time is not None else np.asarray(net.length, dtype=float)
+    return lanes / np.maximum(hold, 1e-12)
+
+
+def congestion_loads(
+    net: RoadNetwork,
+    origin: str,
+    destination: str,
+    q: np.ndarray | None = None,
+    *,
+    q_alt: np.ndarray | None = None,
+    wait_weights: dict | None = None,
+    hold_time: np.ndarray | None = None,
+    first: str = "shortest",
+    cache: SswCache | None = None,
+    method: str = "auto",
+    eps: float = 0.0,
+    max_states: int = 200_000,
+    samples: int = 20_000,
+    seed: np.random.SeedSequence | int = 0,
+    share: float = 1.0,
+    max_steps: int = 100_000,
+    decisions: _Decisions | None = None,
+) -> CongestionLoads:
+    """Congestion ξ of one origin-destination pair for given blocking probabilities.
+
+    Parameters
+    ----------
+    net : RoadNetwork
+    origin, destination : str
+        Node ids.
+    q : ndarray (n_arcs + 1, n_arcs), optional
+        q(b, a) at row b + 1 (row 0: decisions at the origin), see :func:`q_array`; default 0.
+    q_alt : ndarray, optional
+        q'(b, c) of the other candidates once a* is occupied; default ``q``.
+    wait_weights : dict, optional
+        (b, a*) -> {arc: weight}: who frees first when all are occupied (measured); default
+        the release rates ``lanes / hold_time``.
+    hold_time : ndarray (n_arcs,), optional
+        Mean seconds a robot holds each section direction; default its length (speed 1 m/s).
+    first : {"shortest", "plan"}
+        Which arc is the shortest way's first section on ties (see the module text).
+    cache : SswCache, optional
+        Shortest-way cache of the network (shared with a simulation or other pairs).
+    method : {"auto", "exact", "monte-carlo"}
+    eps : float
+        Exact: prune merged states of probability below ``eps``.
+    max_states : int
+        Exact: at most this many states (auto: then Monte Carlo; exact: BudgetExceeded).
+    samples : int
+        Monte Carlo trips.
+    seed : SeedSequence or int
+        Monte Carlo stream.
+    decisions : _Decisions, optional
+        Prepared candidates and probabilities of the pair's target (the fixed point keeps one
+        per pair across iterations, so candidates are computed once); overrides q, q_alt,
+        wait_weights, hold_time, first and cache.
+
+    Returns
+    -------
+    CongestionLoads
+        ``rule="shortest-unless-occupied"``; node ξ, visits, arc traversals, turn flows and
+        decision counts per trip.
+    """
+    if first not in ("shortest", "plan"):
+        raise ValueError(f"first must be 'shortest' or 'plan', got {first!r}")
+    s, t = net.index[origin], net.index[destination]
+    if decisions is None:
+        cache = cache or SswCache(net)
+        qq = q if q is not None else np.zeros((net.n_arcs + 1, net.n_arcs))
+        qa = q_alt if q_alt is not None else qq
+        decisions = _Decisions(net, cache, t, qq, qa, _release_rates(net, hold_time), wait_weights, first)
+    if method in ("exact", "auto"):
+        try:
+            return _exact(net, s, t, decisions, eps=eps, max_states=max_states, share=share,
+                          origin=origin, destination=destination)
+        except BudgetExceeded:
+            if method == "exact":
+                raise
+    return _monte_carlo(net, s, t, decisions, samples=samples, seed=seed, share=share, origin=origin,
+                        destination=destination, max_steps=max_steps,
+                        note=f"auto: more than {max_states} states; monte-carlo with {samples} trips"
+                        if method == "auto" else f"monte-carlo with {samples} sampled trips")
+
+
+def _incidence(net: RoadNetwork) -> list[int]:
+    inc = [0] * net.n_nodes
+    for sec in net.sections:
+        inc[sec.u] |= 1 << sec.index
+        inc[sec.v] |= 1 << sec.index
+    return inc
+
+
+def _add(dct: dict, key, v: float) -> None:
+    dct[key] = dct.get(key, 0.0) + v
+
+
+def _exact(net, s, t, dec: _Decisions, *, eps, max_states, share, origin, destination) -> CongestionLoads:
+    n, m = net.n_nodes, net.n_arcs
+    head = [int(h) for h in net.head]
+    bit = [1 << int(x) for x in net.arc_section]
+    inc = _incidence(net)
+    visits = np.zeros(n)
+    first = np.zeros(n)
+    trav = np.zeros(m)
+    turns: dict = {}
+    decs: dict = {}
+    looks: dict = {}
+    all_busy = 0.0
+    waits: dict = {}
+    waited = np.zeros(m)
+    visits[s] = 1.0
+    layer = {(s, 0, -1): 1.0}
+    states = 0
+    bound = 0.0
+    trips = 0
+    while layer:
+        states += len(layer)
+        if states > max_states:
+            raise BudgetExceeded(
+                f"congestion loads ({origin}->{destination}): more than {max_states} states (node, used set, "
+                "arrival arc); use method monte-carlo or eps > 0"
+            )
+        nxt: dict = {}
+        for (u, used, b), mass in layer.items():
+            arcs, p, k, pab, wc = dec.state(u, used, b)
+            if not arcs:
+                bound += mass  # no way on: the trip stops (cannot happen with finite ssw)
+                continue
+            row = b + 1
+            a_star = arcs[k]
+            _add(decs, (b, a_star), mass)
+            qf = float(dec.q[row, a_star])
+            if qf > 0:
+                for a in arcs:
+                    if a != a_star:
+                        _add(looks, (b, a), mass * qf)
+            if pab > 0:
+                all_busy += mass * pab
+                wb = waits.get(b)
+                if wb is None:
+                    wb = waits[b] = [0.0, 0.0]
+                wb[0] += mass * pab
+                wb[1] += mass * pab * wc
+                for a, pw in zip(arcs, dec.waited[(u, used, b)]):
+                    waited[a] += mass * pw
+            for a, pa in zip(arcs, p):
+                if pa <= 0.0:
+                    continue
+                cm = mass * float(pa)
+                trav[a] += cm
+                _add(turns, (b, a), cm)
+                x = head[a]
+                visits[x] += cm
+                if not (used & inc[x]) and x != s:
+                    first[x] += cm
+                if x == t:
+                    trips += 1
+                    continue
+                key = (x, used | bit[a], a)
+                nxt[key] = nxt.get(key, 0.0) + cm
+        if eps > 0:
+            keep = {}
+            for key, v in nxt.items():
+                if v < eps:
+                    bound += v
+                else:
+                    keep[key] = v
+            nxt = keep
+        layer = nxt
+    xi = first.copy()
+    xi[s] = xi[t] = 1.0
+    visits[t] = 1.0
+    return CongestionLoads(
+        origin=origin, destination=destination, share=share, rule="shortest-unless-occupied", method="exact",
+        node_xi=xi, node_visits=visits, arc_traversals=trav, trips_enumerated=trips, states=states, bound=bound,
+        note="exact enumeration of merged states (node, used set, arrival arc)",
+        turns=turns, decisions=decs, alt_looks=looks, all_busy=all_busy, waits=waits, waited=waited,
+    )
+
+
+def _monte_carlo(net, s, t, dec: _Decisions, *, samples, seed, share, origin, destination, max_steps,
+                 note) -> CongestionLoads:
+    n, m = net.n_nodes, net.n_arcs
+    rng = np.random.default_rng(seed)
+    head = [int(h) for h in net.head]
+    bit = [1 << int(x) for x in net.arc_section]
+    vis_ind = np.zeros(n)
+    vis = np.zeros(n)
+    vis2 = np.zeros(n)
+    arc1 = np.zeros(m)
+    turns: dict = {}
+    decs: dict = {}
+    looks: dict = {}
+    all_busy = 0.0
+    waits: dict = {}
+    waited = np.zeros(m)
+    steps = 0
+    cum_cache: dict = {}
+    for _ in range(samples):
+        u, used, b = s, 0, -1
+        count: dict[int, int] = {s: 1}
+        arcs_taken: list[int] = []
+        while u != t:
+            key = (u, used, b)
+            hit = cum_cache.get(key)
+            if hit is None:
+                arcs, p, k, pab, wc = dec.state(u, used, b)
+                if not arcs:
+                    break
+                hit = cum_cache[key] = (arcs, np.cumsum(p), k, pab, wc)
+            arcs, cum, k, pab, wc = hit
+            row = b + 1
+            a_star = arcs[k]
+            _add(decs, (b, a_star), 1.0)
+            qf = float(dec.q[row, a_star])
+            if qf > 0:
+                for a in arcs:
+                    if a != a_star:
+                        _add(looks, (b, a), qf)
+            if pab > 0:
+                all_busy += pab
+                wb = waits.get(b)
+                if wb is None:
+                    wb = waits[b] = [0.0, 0.0]
+                wb[0] += pab
+                wb[1] += pab * wc
+                for a, pw in zip(arcs, dec.waited[key]):
+                    waited[a] += pw
+            j = int(np.searchsorted(cum, rng.random() * cum[-1], side="right"))
+            a = arcs[min(j, len(arcs) - 1)]
+            _add(turns, (b, a), 1.0)
+            arcs_taken.append(a)
+            used |= bit[a]
+            b = a
+            u = head[a]
+            count[u] = count.get(u, 0) + 1
+            steps += 1
+            if steps > max_steps * samples:
+                raise BudgetExceeded(f"congestion loads ({origin}->{destination}): a sampled trip is too long")
+        for v, c in count.items():
+            vis_ind[v] += 1
+            vis[v] += c
+            vis2[v] += c * c
+        for a in arcs_taken:
+            arc1[a] += 1
+    N = float(samples)
+    xi = vis_ind / N
+    xi_se = np.sqrt(np.maximum(xi * (1 - xi), 0.0) / max(N - 1, 1))
+    visits = vis / N
+    v_se = np.sqrt(np.maximum(vis2 / N - visits**2, 0.0) / max(N - 1, 1))
+    trav = arc1 / N
+    xi[s] = xi[t] = 1.0
+    xi_se[s] = xi_se[t] = 0.0
+    scale = 1.0 / N
+    return CongestionLoads(
+        origin=origin, destination=destination, share=share, rule="shortest-unless-occupied", method="monte-carlo",
+        node_xi=xi, node_visits=visits, arc_traversals=trav, trips_enumerated=samples, states=steps, bound=None,
+        node_xi_se=xi_se, node_visits_se=v_se, note=note,
+        turns={k: v * scale for k, v in turns.items()}, decisions={k: v * scale for k, v in decs.items()},
+        alt_looks={k: v * scale for k, v in looks.items()}, all_busy=all_busy * scale,
+        waits={k: [v[0] * scale, v[1] * scale] for k, v in waits.items()}, waited=waited * scale,
+    )
+
+
+def shortest_way_loads(net: RoadNetwork, origin: str, destination: str, *, first: str = "shortest",
+                       cache: SswCache | None = None, share: float = 1.0) -> CongestionLoads:
+    """Loads of the shortest way the simulation's routing takes when nothing is occupied (q = 0)."""
+    return congestion_loads(net, origin, destination, None, first=first, cache=cache, method="exact", share=share)
+
+
+@dataclass
+class MeasuredQ:
+    """Blocking probabilities measured by simulations (:func:`measured_q`).
+
+    ``q``/``q_alt`` as :func:`q_array`; ``n``/``n_alt`` the decisions (looks) behind each entry;
+    ``wait_weights`` (b, a*) -> {arc: times it was the one taken after an all-occupied wait}.
+    """
+
+    q: np.ndarray
+    q_alt: np.ndarray
+    n: np.ndarray
+    n_alt: np.ndarray
+    wait_weights: dict
+
+
+def measured_q(net: RoadNetwork, results) -> MeasuredQ:
+    """q(b, a) = not-free decisions / decisions, pooled over replications (SimResult.decisions).
+
+    q'(b, c) is the share of looks at c that found it not free, made when the first section
+    was not free; where c was never looked at, q'(b, c) = q(b, c) (or 0 without data).
+    """
+    shape = (net.n_arcs + 1, net.n_arcs)
+    n = np.zeros(shape)
+    k = np.zeros(shape)
+    na = np.zeros(shape)
+    ka = np.zeros(shape)
+    ww: dict = {}
+    for res in results:
+        for (b, a), (c, busy) in res.decisions.items():
+            n[b + 1, a] += c
+            k[b + 1, a] += busy
+        for (b, a), (c, busy) in res.alt_checks.items():
+            na[b + 1, a] += c
+            ka[b + 1, a] += busy
+        for (b, a, c), cnt in res.wait_choices.items():
+            d = ww.setdefault((b, a), {})
+            d[c] = d.get(c, 0) + cnt
+    q = np.divide(k, n, out=np.zeros(shape), where=n > 0)
+    q_alt = np.where(na > 0, np.divide(ka, na, out=np.zeros(shape), where=na > 0), q)
+    return MeasuredQ(q=q, q_alt=q_alt, n=n, n_alt=na, wait_weights=ww)
+
+
+def node_visit_mae(net: RoadNetwork, per_od: dict, results, min_trips: int = 30) -> tuple[float, int, float]:
+    """Mean absolute error of node ξ against the simulated visit fractions.
+
+    Over the pairs with at least ``min_trips`` trips after the warm-up (all replications
+    pooled) and their nodes other than origin and destination; ``per_od`` maps (origin,
+    destination) ids to node ξ arrays. Returns (MAE, rows, binomial noise level), the noise
+    level being the mean of sqrt(ξ(1 − ξ)/n) · sqrt(2/π), the MAE that sampling alone gives.
+    """
+    emp: dict = {}
+    for res in results:
+        for key, e in res.empirical.items():
+            acc = emp.setdefault(key, [0, np.zeros(net.n_nodes)])
+            acc[0] += e["trips"]
+            acc[1] += e["nodes"]
+    errs = []
+    noise = []
+    for key, (trips, nodes) in sorted(emp.items()):
+        if trips < min_trips or key not in per_od:
+            continue
+        xi = np.asarray(per_od[key])
+        s, t = net.index[key[0]], net.index[key[1]]
+        for v in range(net.n_nodes):
+            if v in (s, t):
+                continue
+            errs.append(abs(xi[v] - nodes[v] / trips))
+            noise.append(math.sqrt(max(xi[v] * (1 - xi[v]), 0.0) / trips) * math.sqrt(2 / math.pi))
+    if not errs:
+        return math.nan, 0, math.nan
+    return float(np.mean(errs)), len(errs), float(np.mean(noise))
+
+
+# --------------------------------------------------------------------------- the fixed point
+
+
+@dataclass
+class CongestionPrediction:
+    """The fixed point of :func:`predict_congestion`: loads, utilisations, blocking, waits.
+
+    Attributes
+    ----------
+    status : str
+        ``converged``; ``saturated`` (a utilisation reached 1: the figures are those of the
+        last iterate and must not be read as a steady state); ``not converged`` (the damped
+        iteration ran out of ``max_iter``).
+    per_od : list of CongestionLoads
+        The pairs (fleet mode: the loaded pairs, then the empty trips ``kind="empty"``).
+    rates : list of float
+        Trips per second of each entry of ``per_od``.
+    q : ndarray (n_arcs + 1, n_arcs)
+        Predicted q(b, a) (row b + 1).
+    hold : ndarray (n_arcs,)
+        Mean seconds a robot holds each section direction (travel, crossing before it under
+        avoid-deadlocks, and the waits at its end while it keeps it).
+    arc_utilisation, node_utilisation : ndarray
+        Busy fraction per section direction's slot (single-lane sections: the shared slot) and
+        per capacity-limited node (NaN elsewhere), per lane/place.
+    node_wait : ndarray (n_arcs,)
+        Mean seconds waited at the end of each arc to enter the node ahead.
+    decision_wait : ndarray (n_arcs + 1,)
+        Mean seconds waited per decision after arriving by b (row b + 1) for a section.
+    trip_time, trip_wait : ndarray
+        Predicted mean trip time and mean wait per entry of ``per_od``, seconds.
+    iterations : int
+    saturated : list of str
+        Names of the places whose utilisation reached 1.
+    """
+
+    status: str
+    per_od: list
+    rates: list
+    kinds: list
+    q: np.ndarray
+    hold: np.ndarray
+    arc_utilisation: np.ndarray
+    node_utilisation: np.ndarray
+    node_wait: np.ndarray
+    decision_wait: np.ndarray
+    trip_time: np.ndarray
+    trip_wait: np.ndarray
+    iterations: int
+    arrival_rate: float
+    saturated: list = field(default_factory=list)
+    history: list = field(default_factory=list)
+    terms: dict = field(default_factory=dict)  # intermediate arrays of the last iterate (diagnostics)
+
+    @property
+    def max_utilisation(self) -> float:
+        vals = [float(np.nanmax(self.arc_utilisation))]
+        if np.isfinite(self.node_utilisation).any():
+            vals.append(float(np.nanmax(self.node_utilisation)))
+        return max(vals)
+
+    def node_xi(self, kind: str | None = None) -> dict:
+        """(origin, destination) -> node ξ of the entries of ``per_od`` (of one kind)."""
+        return {(od.origin, od.destination): od.node_xi for od, k in zip(self.per_od, self.kinds)
+                if kind is None or k == kind}
+
+
+RHO_CAP = 0.99
+"""Utilisations above this are capped inside the wait formulas (the iterate is then flagged)."""
+SATURATED_ITERATIONS = 3
+"""A utilisation at or above 1 in this many consecutive iterates ends the iteration: ``saturated``."""
+
+
+def _occupancy_tail(c: int, carried: float, phi: float = 0.0) -> tuple[float, float]:
+    """P(N ≥ c), P(N = c − 1) of c places carrying ``carried`` robots on average (< c), when a
+    fraction ``phi`` of the arrivals that find all places taken queue (the rest go elsewhere).
+
+    Birth-death law with offered load A: π_n ∝ A^n / n! for n ≤ c, then π_{c+k} = π_c (φA/c)^k,
+    so P(N ≥ c) = π_c / (1 − φA/c) — Erlang's loss law for φ = 0, Erlang's delay law (C) for
+    φ = 1. A solves A (1 − (1 − φ) P(N ≥ c)) = carried (every queued robot is served).
+    """
+    if carried <= 0:
+        return 0.0, (1.0 if c == 1 else 0.0)
+    if carried >= c:
+        return 1.0, 0.0
+
+    def law(a: float) -> tuple[float, float]:
+        terms = [1.0]
+        for n in range(1, c + 1):
+            terms.append(terms[-1] * a / n)
+        r = phi * a / c
+        tail = terms[c] / (1.0 - r) if r < 1 else math.inf
+        tot = sum(terms[:c]) + tail
+        return tail / tot, terms[c - 1] / tot
+
+    a = carried
+    for _ in range(200):
+        p_c, _ = law(a)
+        nxt = carried / max(1.0 - (1.0 - phi) * p_c, 1e-12)
+        if phi > 0:
+            nxt = min(nxt, c * (1 - 1e-9) / phi)  # the queue must stay finite
+        if abs(nxt - a) < 1e-12 * max(1.0, a):
+            a = nxt
+            break
+        a = nxt
+    return law(a)
+
+
+def _p_within(g: float, lam: float, pi0: float, tau: float, qw: float, mean_w: float) -> float:
+    """P(G < τ + W): G = g + e, e = 0 with probability π0 else Exp(λ); W = 0 with probability
+    1 - qw else Exp(mean_w / qw) (a wait at the far end that keeps the section)."""
+
+    def f_det(y: float) -> float:  # P(G < y)
+        if y <= g:
+            return 0.0
+        return pi0 + (1 - pi0) * (1 - math.exp(-lam * (y - g)))
+
+    out = (1 - qw) * f_det(tau)
+    if qw > 0 and mean_w > 0:
+        m = mean_w / qw
+        if tau >= g:
+            val = pi0 + (1 - pi0) * (1 - math.exp(-lam * (tau - g)) / (1 + lam * m))
+        else:
+            val = math.exp(-(g - tau) / m) * (pi0 + (1 - pi0) * (1 - 1 / (1 + lam * m)))
+        out += qw * val
+    elif qw > 0:
+        out += qw * f_det(tau)
+    return min(max(out, 0.0), 1.0)
+
+
+def _own_residual(g: float, lam: float, pi0: float, tau: float) -> float:
+    """E[(τ − G)^+] with G = g + e, e = 0 with probability π0 else Exp(λ): the expected time the
+    robot ahead on the same arc still holds the section, times the probability it does."""
+    x = tau - g
+    if x <= 0:
+        return 0.0
+    tail = x - (1 - math.exp(-lam * x)) / lam if lam > 0 else 0.0
+    return pi0 * x + (1 - pi0) * tail
+
+
+def predict_congestion(
+    scenario,
+    net: RoadNetwork | None = None,
+    *,
+    arrival_rate: float | None = None,
+    damping: float = 0.7,
+    tol: float = 1e-5,
+    max_iter: int = 200,
+    eps: float = 1e-9,
+    max_states: int = 200_000,
+    samples: int = 20_000,
+    cache: SswCache | None = None,
+) -> CongestionPrediction:
+    """Congestion ξ, blocking and waits of a scenario's fleet without simulating it.
+
+    The fixed point (docs/loads.md, "Congestion loads") iterates, damped:
+
+    1. congestion ξ of every pair for the current q (exact merged states; Monte Carlo when
+       a pair needs more than ``max_states``), giving per trip the traversals of every turn
+       (b → a), the decisions and the expected all-occupied waits;
+    2. flows λ_{b,a} = Σ_k λ_k turns_k(b, a), λ_a = Σ_b λ_{b,a}; node flows λ_x;
+    3. holding times, inner-iterated: a capacity-limited node x is held for its crossing time
+       (hold-and-wait: plus the wait for an exit, spent in x); a section direction a for
+       its travel time l_a / v (avoid-deadlocks: plus the crossing before it, the exit being
+       taken with the node) plus the waits at its end while the robot keeps it — for the
+       node ahead, and (avoid-deadlocks) for an exit of it: *hold-and-wait*, so waits
+       propagate upstream. Utilisation ρ = λ H / lanes.
+    4. q(b, a) = P(a is not free for a robot arriving by b) for lanes = 1:
+       ρ_a − λ_{b,a} H_a + P_own(b, a): the other streams as seen by a Poisson observer,
+       plus the robot before it on b, which went to a with probability λ_{b,a} / λ_b and is
+       still there when G = e + pre_b + l_b / v < H_a (e the idle time of b after it left: 0 when
+       a robot was waiting for b, else Exp(λ_b); pre_b the crossing before b under
+       avoid-deadlocks). Lanes c > 1: q = P(N ≥ c) + P(N = c − 1) P_own, N the others'
+       occupancy in c places whose blocked arrivals queue with probability φ (the share of
+       the robots that found a occupied and queued for it): π_n ∝ A^n/n! up to c, then
+       geometric with ratio φA/c — Erlang's loss law at φ = 0, his delay law at φ = 1, A set
+       by the carried load. Single-lane sections add the probability that the opposite direction holds
+       the lock. Origins (Poisson appearances): q = ρ_a.
+    5. waits: entering node x from a, W = q_x(a) R_x / (1 − ρ_x) (Pollaczek–Khinchine with
+       the arrival's own probability of finding x busy, R_x the residual holding time);
+       all candidates occupied, 1 / Σ_c (1 − ρ_c) / R_c (the first of them to free).
+
+    Open mode: λ_k = share_k · arrival_rate. Fleet mode: the loaded pairs at the task rate
+    (with a backlog: fleet size / mean cycle time, iterated) plus empty trips from each
+    destination to each origin in proportion to their shares (independence of consecutive
+    tasks; the nearest-robot assignment is not modelled); dwell is spent at docks, which
+    never block. Stops with ``saturated`` as soon as a utilisation reaches 1.
+    """
+    net = net or RoadNetwork(scenario)
+    cfg = scenario.simulation
+    cache = cache or SswCache(net)
+    m, n = net.n_arcs, net.n_nodes
+    ad = cfg.traffic_control == "avoid-deadlocks"
+    first = "plan" if ad else "shortest"
+    lam_total = float(arrival_rate if arrival_rate is not None else cfg.arrival_rate)
+    tail = [int(x) for x in net.tail]
+    head = [int(x) for x in net.head]
+    secs = [net.sections[int(s)] for s in net.arc_section]
+    travel = np.array([float(net.length[a]) / min(cfg.speed, secs[a].speed_limit or math.inf) for a in range(m)])
+    lanes = np.array([s.lanes for s in secs], dtype=float)
+    limited = [c is not None for c in net.capacity]
+    node_cap = np.array([c if c is not None else np.inf for c in net.capacity], dtype=float)
+    cross = np.array([cfg.crossing_time if k == "crossing" else 0.0 for k in net.kind])
+    # slots: single-lane sections share one slot between both directions
+    slot_of = np.zeros(m, dtype=int)
+    slot_key: dict = {}
+    for a in range(m):
+        key = ("sec", secs[a].index) if secs[a].single_lane else ("arc", a)
+        slot_of[a] = slot_key.setdefault(key, len(slot_key))
+    opposite = [-1] * m
+    for a in range(m):
+        if secs[a].single_lane:
+            for o in range(m):
+                if o != a and int(net.arc_section[o]) == secs[a].index:
+                    opposite[a] = o
+    # the pairs
+    pairs = scenario.od_pairs()
+    entries: list[tuple[str, str, float, str]] = [(a, b, s, "loaded" if cfg.mode == "fleet" else "trip")
+                                                  for a, b, s in pairs]
+    if cfg.mode == "fleet":
+        orig: dict = {}
+        dest: dict = {}
+        for a, b, s in pairs:
+            orig[a] = orig.get(a, 0.0) + s
+            dest[b] = dest.get(b, 0.0) + s
+        for d_, pd in dest.items():
+            for o_, po in orig.items():
+                if d_ != o_:
+                    entries.append((d_, o_, pd * po, "empty"))
+    decs = []
+    for o_, d_, _, _ in entries:
+        t = net.index[d_]
+        dec = _Decisions(net, cache, t, np.zeros((m + 1, m)), np.zeros((m + 1, m)), lanes / travel, None, first)
+        decs.append(dec)
+    q = np.zeros((m + 1, m))
+    hold = travel + np.array([cross[tail[a]] if ad and limited[tail[a]] else 0.0 for a in range(m)])
+    node_wait = np.zeros(m)
+    dec_wait = np.zeros(m + 1)
+    node_hold = cross.copy()
+    wait_rate = np.tile(lanes / np.maximum(hold / 2, 1e-9), (m + 1, 1))
+    status = "not converged"
+    it = 0
+    saturated: list[str] = []
+    history: list = []
+    terms: dict = {}
+    sat_run = 0
+    lam_tasks = lam_total
+    backlog = cfg.mode == "fleet" and cfg.fleet.backlog
+    per_od: list = []
+    rates: list = []
+    arc_u = np.zeros(m)
+    node_u = np.full(n, np.nan)
+    trip_time = np.zeros(len(entries))
+    trip_wait = np.zeros(len(entries))
+    for it in range(1, max_iter + 1):
+        per_od = []
+        for k_pair, ((o_, d_, share, kind), dec) in enumerate(zip(entries, decs)):
+            dec.q = q
+            dec.q_alt = q
+            dec.rate = wait_rate  # who frees first: the one whose remaining hold, as seen from b, is shortest
+            dec.wait_rate = wait_rate
+            dec.reset()
+            per_od.append(congestion_loads(net, o_, d_, decisions=dec, method="auto", eps=eps, max_states=max_states,
+                                           samples=samples, seed=k_pair, share=share))  # same draws every iterate
+        rates = [lam_tasks * share for (_, _, share, _) in entries]
+        # flows
+        turn: dict = {}
+        lam_arc = np.zeros(m)
+        waited = np.zeros(m)
+        ab = np.zeros(m + 1)  # all-occupied decisions per second after arriving by b
+        abw = np.zeros(m + 1)  # seconds waited per second at them
+        blocked_first = np.zeros(m)  # robots per second that found their first section occupied
+        for od, r in zip(per_od, rates):
+            for k, v in od.turns.items():
+                turn[k] = turn.get(k, 0.0) + r * v
+            for (b, a), v in od.decisions.items():
+                blocked_first[a] += r * v * q[b + 1, a]
+            lam_arc += r * od.arc_traversals
+            waited += r * od.waited
+            for b, (cnt, w) in od.waits.items():
+                ab[b + 1] += r * cnt
+                abw[b + 1] += r * w
+        lam_node = np.zeros(n)
+        for a in range(m):
+            lam_node[head[a]] += lam_arc[a]
+        lam_dec = np.zeros(m + 1)  # decisions per second after arriving by b
+        for (b, _a), v in turn.items():
+            lam_dec[b + 1] += v
+        dec_wait = np.divide(abw, lam_dec, out=np.zeros(m + 1), where=lam_dec > 0)
+        p_dec_wait = np.divide(ab, lam_dec, out=np.zeros(m + 1), where=lam_dec > 0)
+        # holding times (inner iteration: the node waits and the holds depend on each other)
+        pre = np.array([cross[tail[a]] if ad and limited[tail[a]] else 0.0 for a in range(m)])
+        saturated = []
+        for _inner in range(50):
+            # node holds: crossing, plus (hold-and-wait) the exit wait spent inside
+            node_hold = cross.copy()
+            if not ad:
+                for a in range(m):
+                    x = head[a]
+                    if limited[x] and lam_node[x] > 0:
+                        node_hold[x] += lam_dec[a + 1] * dec_wait[a + 1] / lam_node[x]
+            node_rho = np.where(np.array(limited), lam_node * node_hold / node_cap, np.nan)
+            new_wait = np.zeros(m)
+            qx = np.zeros(m)
+            for a in range(m):
+                x = head[a]
+                if not limited[x] or lam_arc[a] <= 0 or node_hold[x] <= 0:
+                    continue
+                rho = min(node_rho[x], RHO_CAP)  # past 1 the iterate is flagged saturated; keep it finite
+                own = 0.0
+                if node_cap[x] == 1:
+                    own = _p_within(travel[a], lam_arc[a], 0.0, node_hold[x], 0.0, 0.0)
+                    qx[a] = min(1.0, max(0.0, rho - lam_arc[a] * node_hold[x] + own))
+                else:
+                    # every robot queues for the node ahead: Erlang's delay law (φ = 1)
+                    tail_c, below = _occupancy_tail(int(node_cap[x]), (lam_node[x] - lam_arc[a]) * node_hold[x], 1.0)
+                    qx[a] = min(1.0, tail_c + below * own)
+                c_part = cross[x]
+                w_part = node_hold[x] - c_part
+                resid = (c_part**2 + 2 * c_part * w_part + 2 * w_part**2) / (2 * node_hold[x])
+                new_wait[a] = qx[a] * resid / (1 - rho)
+            node_wait = new_wait
+            new_hold = pre + travel + node_wait + (np.array([dec_wait[a + 1] if ad and limited[head[a]] else 0.0
+                                                             for a in range(m)]))
+            done = np.allclose(new_hold, hold, rtol=1e-9, atol=1e-9)
+            hold = new_hold
+            if done:
+                break
+        slot_load = np.bincount(slot_of, lam_arc * hold, minlength=len(slot_key))
+        slot_lanes = np.bincount(slot_of, lanes, minlength=len(slot_key)) / np.maximum(
+            np.bincount(slot_of, minlength=len(slot_key)), 1)
+        arc_u = (slot_load / slot_lanes)[slot_of]
+        node_u = node_rho
+        for a in np.flatnonzero(arc_u >= 1):
+            saturated.append(f"section direction {net.node_ids[tail[a]]}->{net.node_ids[head[a]]}")
+        for x in range(n):
+            if limited[x] and node_rho[x] >= 1:
+                saturated.append(f"node {net.node_ids[x]}")
+        if saturated:
+            sat_run += 1
+        else:
+            sat_run = 0
+        # residual times until an occupied section frees (release rates of "who frees first")
+        wpart = hold - pre - travel
+        qwait = np.minimum(1.0, qx + np.array([p_dec_wait[a + 1] if ad and limited[head[a]] else 0.0
+                                               for a in range(m)]))
+        resid = np.where(hold > 0, ((hold - wpart) ** 2 + 2 * (hold - wpart) * wpart
+                                    + 2 * np.where(qwait > 0, wpart**2 / np.maximum(qwait, 1e-12), 0.0))
+                         / (2 * np.maximum(hold, 1e-12)), 0.0)
+        # robots that found every candidate occupied queue for it: a robot that finds a busy waits
+        # R + E[N_q | busy] H, E[N_q | busy] = λ_q E[w | busy] / P(busy) (Little), so
+        # E[w | busy] = R / (1 − λ_q H / P(busy)) — Pollaczek–Khinchine when everyone queues
+        rho_wait = np.minimum(np.divide(waited * hold / lanes, arc_u, out=np.zeros(m), where=arc_u > 0), RHO_CAP)
+        # φ_a: of the robots whose first section a was occupied, the share that queued (lanes > 1)
+        phi = np.minimum(1.0, np.divide(waited, blocked_first, out=np.zeros(m), where=blocked_first > 0))
+        # q for every turn a decision may look at, and the mean time until the section frees
+        q_new = np.zeros((m + 1, m))
+        wait_rate = np.zeros((m + 1, m))
+        pi0 = np.minimum(1.0, np.divide(waited, lam_arc, out=np.zeros(m), where=lam_arc > 0))
+        terms = {"pi0": pi0, "qwait": qwait, "wpart": wpart, "lam_arc": lam_arc, "turn": turn, "resid": resid,
+                 "qx": qx, "lam_dec": lam_dec, "p_dec_wait": p_dec_wait}
+        for b in range(-1, m):
+            node = head[b] if b >= 0 else None
+            outs = range(m) if b < 0 else net.out_arcs[node]
+            for a in outs:
+                a = int(a)
+                if b >= 0 and int(net.arc_section[a]) == int(net.arc_section[b]):
+                    continue
+                if lam_arc[a] <= 0 and (b < 0 or lam_dec[b + 1] <= 0):
+                    continue
+                lba = turn.get((b, a), 0.0)
+                own_res = 0.0
+                if b < 0:
+                    own = 0.0
+                    lba_use = 0.0
+                else:
+                    lam_b = lam_arc[b]
+                    frac = lba / lam_b if lam_b > 0 else 0.0
+                    # the robot behind reaches the decision pre_b + l_b / v after entering b (avoid-deadlocks:
+                    # it takes b with the node before it and crosses that first)
+                    g = pre[b] + travel[b]
+                    own = frac * _p_within(g, lam_b, pi0[b], hold[a] - wpart[a], qwait[a], wpart[a])
+                    own_res = frac * _own_residual(g, lam_b, pi0[b], hold[a])
+                    lba_use = lba
+                c = int(lanes[a])
+                if c == 1:
+                    others = slot_load[slot_of[a]] - lba_use * hold[a]
+                    if opposite[a] >= 0:
+                        others = lam_arc[a] * hold[a] - lba_use * hold[a] + lam_arc[opposite[a]] * hold[opposite[a]]
+                    val = others + own
+                else:
+                    tail_c, below = _occupancy_tail(c, max(lam_arc[a] - lba_use, 0.0) * hold[a], float(phi[a]))
+                    val = tail_c + below * own
+                    if opposite[a] >= 0:
+                        p_opp = 1 - math.exp(-lam_arc[opposite[a]] * hold[opposite[a]])
+                        val = 1 - (1 - p_opp) * (1 - val)
+                q_new[b + 1, a] = min(1.0, max(0.0, val))
+                # found occupied: by the robot ahead on b (its remaining hold) or by another (the residual)
+                other_p = max(val - own, 0.0)
+                # c occupied lanes: the first of them frees after 2 R / (c + 1) (exact for equal fixed holds)
+                r_first = resid[a] * 2.0 / (lanes[a] + 1.0)
+                res_t = (other_p * r_first + own_res) / val if val > 0 else r_first
+                res_t /= 1 - rho_wait[a]
+                wait_rate[b + 1, a] = 1.0 / max(res_t, 1e-9)
+        # trip times
+        for i, (od, (o_, _d, _s, _k)) in enumerate(zip(per_od, entries)):
+            s_ = net.index[o_]
+            w = float(np.dot(od.arc_traversals, node_wait)) + sum(v[1] for v in od.waits.values())
+            tt = float(np.dot(od.arc_traversals, travel))
+            visits = od.node_visits.copy()
+            visits[s_] -= 1.0
+            tt += float(np.dot(visits, cross)) + w
+            trip_time[i] = tt
+            trip_wait[i] = w
+        if backlog:
+            loaded = sum(e[2] * trip_time[i] for i, e in enumerate(entries) if e[3] == "loaded")
+            empty = sum(e[2] * trip_time[i] for i, e in enumerate(entries) if e[3] == "empty")
+            cyc = loaded + empty + cfg.dwell
+            lam_tasks = (1 - damping) * lam_tasks + damping * cfg.fleet.robots / max(cyc, 1e-9) if it > 1 \
+                else cfg.fleet.robots / max(cyc, 1e-9)
+        delta = float(np.max(np.abs(q_new - q))) if q.size else 0.0
+        history.append((it, delta, float(np.nanmax(arc_u)) if m else 0.0))
+        q = (1 - damping) * q + damping * q_new
+        if sat_run >= SATURATED_ITERATIONS:
+            status = "saturated"
+            break
+        if delta < tol and it > 1:
+            status = "saturated" if saturated else "converged"
+            break
+    return CongestionPrediction(
+        status=status, per_od=per_od, rates=rates, kinds=[e[3] for e in entries], q=q, hold=hold,
+        arc_utilisation=arc_u, node_utilisation=node_u, node_wait=node_wait, decision_wait=dec_wait,
+        trip_time=trip_time, trip_wait=trip_wait, iterations=it, arrival_rate=lam_tasks, saturated=saturated,
+        history=history, terms=terms,
+    )
