@@ -35,7 +35,7 @@ network:
 loads: {rule: edge-simple, method: exact}
 simulation:
   mode: open
-  duration: 3600
+  duration: 144000              # 40 h: about 240 trips per pair, so every pair is compared
   arrival_rate: 0.02
   speed: 1.0
   crossing_time: 1.0

@@ -145,9 +145,9 @@ def test_check_and_run_estimate_the_work_and_run_warns_above_max_hops(tmp_path, 
 
     code, out, _ = run_cli(capsys, "check", SCENARIOS / "paper-four-docks.yaml")
     assert code == 0 and "section traversals (hops) per replication" in out
-    # four docks, every pair: 0.02/s x 3600 s x 3 sections per trip = 216 (the run does about 250)
+    # four docks, every pair: 0.02/s x 144,000 s (40 h) x 3 sections per trip = 8,640 (the run does about 10,000)
     hops, _ = work_estimate(load_scenario(SCENARIOS / "paper-four-docks.yaml"))
-    assert hops == pytest.approx(216)
+    assert hops == pytest.approx(0.02 * 144_000 * 3)
     d = yaml.safe_load(PAPER.read_text())
     d["simulation"] = {"duration": 36000, "arrival_rate": 0.05}
     d["limits"] = {"max_hops": 500}

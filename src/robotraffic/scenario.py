@@ -385,6 +385,16 @@ class LocalizationConfig(_Model):
     )
 
 
+class ValidationConfig(_Model):
+    """How the simulated loads are judged against the load models (validation.csv)."""
+
+    tolerance: Annotated[float, Field(gt=0, le=1)] = Field(
+        default=0.02,
+        description="equivalence margin: a row is within_tolerance when the 95 % interval of the simulated "
+        "fraction lies inside [ξ − tolerance, ξ + tolerance] of the routing's load model",
+    )
+
+
 class Limits(_Model):
     """Work budgets; each names the setting to raise in its error message."""
 
@@ -433,6 +443,9 @@ class Scenario(_Model):
     localization: LocalizationConfig | None = Field(
         default=None,
         description="path studies of the position error (§3)",
+    )
+    validation: ValidationConfig = Field(
+        default=ValidationConfig(), description="the tolerance the simulated loads are judged by"
     )
     limits: Limits = Field(default=Limits(), description="work budgets; each error message names the one to raise")
 

@@ -284,6 +284,10 @@ class Study:
         comparison is not made.
     speed_caps : tuple or None
         ({section: binding cap}, [sections no speed helps]) from the path studies' speed limits.
+    congestion : loads.congestion.CongestionPrediction or None
+        The congestion fixed point (shortest-unless-occupied loads, utilisations, waits) when
+        the scenario has a simulation and the network has at most
+        :data:`CONGESTION_MAX_SECTIONS` sections; ``congestion_note`` says why it is missing.
     timings : dict
         Wall-clock seconds per stage (loads, rule_comparison, simulation, validation, localization,
         planning).
@@ -298,6 +302,9 @@ class Study:
     critical: list[tuple] | None = None
     rule_loads: dict[str, Any] | None = None
     speed_caps: tuple[dict, list] | None = None
+    congestion: Any = None
+    congestion_note: str | None = None
+    congestion_shortest: tuple | None = None  # (node ξ, arc traversals) of the shortest ways, demand-weighted
     timings: dict[str, float] = field(default_factory=dict)
 
     @property
@@ -410,11 +417,45 @@ def study(
             out.rule_loads = rule_loads(scenario, net, out.loads, cache=cache)
             if out.rule_loads is not None:
                 timings["rule_comparison"] = time.monotonic() - t0
+    if loads and (simulation or "simulation" in scenario.model_fields_set):
+        _congestion(out)
     if simulation:
         _simulate(out, workers, say)
         _validate(out, cache)
     _localization_and_planning(out, say, localization, planning)
     return out
+
+
+CONGESTION_MAX_SECTIONS = 60
+"""The congestion fixed point is computed with the loads up to this many road sections (it
+enumerates every pair's congestion ξ per iterate: 0.1 s on the paper's workspace, 77 s on the
+186-section warehouse); beyond, ``robotraffic.loads.congestion.predict_congestion`` computes it."""
+
+
+def _congestion(out: Study) -> None:
+    """The congestion fixed point of the scenario's fleet (no simulation), into ``out.congestion``."""
+    net = out.net
+    if net.n_sections > CONGESTION_MAX_SECTIONS:
+        out.congestion_note = (f"not computed: {net.n_sections} road sections > {CONGESTION_MAX_SECTIONS} "
+                               "(robotraffic.loads.congestion.predict_congestion computes it)")
+        return
+    from .loads.congestion import predict_congestion
+
+    from .loads.congestion import shortest_way_loads
+    from .shortest_ways import SswCache
+
+    t0 = time.monotonic()
+    out.congestion = predict_congestion(out.scenario, net)
+    first = "plan" if out.scenario.simulation.traffic_control == "avoid-deadlocks" else "shortest"
+    ssw = SswCache(net)
+    node = np.zeros(net.n_nodes)
+    arcs = np.zeros(net.n_arcs)
+    for a, b, share in out.scenario.od_pairs():  # demand-weighted like the paper's ξ of node_loads.csv
+        od = shortest_way_loads(net, a, b, first=first, cache=ssw)
+        node += share * od.node_xi
+        arcs += share * od.arc_traversals
+    out.congestion_shortest = (node, arcs)
+    out.timings["congestion"] = time.monotonic() - t0
 
 
 def _simulate(out: Study, workers: int, say, check: Callable[[], None] | None = None) -> None:
@@ -450,11 +491,42 @@ def _validate(out: Study, cache: LoadsCache) -> None:
     def pair_loads(origin: str, destination: str):
         return cache.pair(net, out.loads.rule, params, origin, destination, seed=scenario.seed)
 
+    models = _congestion_models(out)
     try:
-        out.validation = validate(scenario, net, out.runs, out.loads, pair_loads=pair_loads)
+        out.validation = validate(scenario, net, out.runs, out.loads, pair_loads=pair_loads, models=models)
     except BudgetExceeded as exc:
         raise _stage(exc, "loads") from None
     out.timings["validation"] = time.monotonic() - t2
+
+
+def _congestion_models(out: Study) -> dict | None:
+    """Per-pair loads of the shortest-way, congestion (fixed point) and measured-q models for
+    validation.csv, on networks up to :data:`CONGESTION_MAX_SECTIONS` sections (else None)."""
+    scenario, net = out.scenario, out.net
+    if net.n_sections > CONGESTION_MAX_SECTIONS or not out.runs:
+        return None
+    from .loads.congestion import congestion_loads, measured_q, shortest_way_loads
+    from .shortest_ways import SswCache
+
+    ssw = SswCache(net)
+    first = "plan" if scenario.simulation.traffic_control == "avoid-deadlocks" else "shortest"
+    mq = measured_q(net, out.runs)
+    pred: dict = {}
+    if out.congestion is not None and out.congestion.status == "converged":
+        for od in out.congestion.per_od:
+            pred.setdefault((od.origin, od.destination), od)
+    memo: dict = {}
+
+    def shortest(o: str, d: str):
+        return shortest_way_loads(net, o, d, first=first, cache=ssw)
+
+    def measured(o: str, d: str):
+        if (o, d) not in memo:
+            memo[(o, d)] = congestion_loads(net, o, d, mq.q, q_alt=mq.q_alt, wait_weights=mq.wait_weights,
+                                            first=first, cache=ssw, seed=scenario.seed)
+        return memo[(o, d)]
+
+    return {"shortest": shortest, "congestion": lambda o, d: pred.get((o, d)), "congestion (measured q)": measured}
 
 
 def _helper_main(conn, scenario: Scenario, compare_rules: bool, planning: bool) -> None:
@@ -521,6 +593,7 @@ def _study_overlapped(out: Study, cache: LoadsCache, say, workers: int, compare_
         for other in out.rule_loads.values():
             if other is not None and other is not out.loads:
                 put_loads(cache, scenario, out.net, other)
+    _congestion(out)
     _validate(out, cache)
     _localization_and_planning(out, say, localization, False)
     return out

@@ -40,7 +40,21 @@ __all__ = ["wilson_interval", "wilson_intervals", "binomial_p_value", "binomial_
 VALIDATION_COLUMNS = [
     "origin", "destination", "element_type", "element", "xi_analytic", "xi_empirical", "trips",
     "ci_low", "ci_high", "p_value", "agree",
+    "xi_shortest", "xi_congestion", "xi_congestion_measured", "within_tolerance",
 ]
+MODEL_COLUMNS = {"paper": "xi_analytic", "shortest": "xi_shortest", "congestion": "xi_congestion",
+                 "congestion (measured q)": "xi_congestion_measured"}
+"""The load models compared with the simulation, by name, and their validation.csv column."""
+ROUTING_MODEL = {"statistical": "paper", "shortest": "shortest", "shortest-unless-occupied": "congestion"}
+"""The model whose ξ describes each routing; ``within_tolerance`` judges it (NaN ξ: the measured-q model)."""
+
+
+def within_tolerance(ci_low: np.ndarray, ci_high: np.ndarray, xi: np.ndarray, tol: float) -> np.ndarray:
+    """Equivalence verdict per row: the 95 % interval of the simulated fraction lies inside
+    [ξ − tol, ξ + tol] (the two one-sided tests at 2.5 % each, in interval form); False where ξ is NaN."""
+    xi = np.asarray(xi, dtype=float)
+    with np.errstate(invalid="ignore"):
+        return np.isfinite(xi) & (np.asarray(ci_low) >= xi - tol) & (np.asarray(ci_high) <= xi + tol)
 
 
 def wilson_interval(k: int, n: int, z: float = 1.959963984540054) -> tuple[float, float]:
@@ -176,6 +190,29 @@ class Validation:
     disagreeing: int
     min_trips: int
     table: dict | None = None
+    tolerance: float = 0.02
+    judged: str = "paper"  # the model within_tolerance judges (ROUTING_MODEL)
+
+    def model_errors(self) -> list[tuple[str, float, float, float, int]]:
+        """Per model with values: (name, mean |ξ − simulated|, max |ξ − simulated|, mean binomial
+        noise √(p̂(1−p̂)/n), rows within the tolerance), over the node rows."""
+        t = self.table
+        if t is None or not len(t["trips"]):
+            return []
+        node = np.array([e == "node" for e in t["element_type"]])
+        emp = np.asarray(t["xi_empirical"], dtype=float)[node]
+        n = np.asarray(t["trips"], dtype=float)[node]
+        noise = float(np.mean(np.sqrt(emp * (1 - emp) / n))) if len(n) else math.nan
+        lo, hi = np.asarray(t["ci_low"])[node], np.asarray(t["ci_high"])[node]
+        out = []
+        for name, col in MODEL_COLUMNS.items():
+            xi = np.asarray(t[col], dtype=float)[node]
+            if not len(xi) or not np.isfinite(xi).all():
+                continue
+            err = np.abs(xi - emp)
+            ok = int(np.count_nonzero(within_tolerance(lo, hi, xi, self.tolerance)))
+            out.append((name, float(err.mean()), float(err.max()), noise, ok))
+        return out
 
 
 def validation_table(keys: list[tuple[str, str]], element_type: list[str], element: list[str],
@@ -189,11 +226,14 @@ def validation_table(keys: list[tuple[str, str]], element_type: list[str], eleme
     xi = np.asarray(xi, dtype=float)
     lo, hi = wilson_intervals(k, n) if len(k) else (np.zeros(0), np.zeros(0))
     pv = binomial_p_values(k, n, xi)
+    nan = np.full(len(k), np.nan)
     return {
         "origin": [a for a, _ in keys], "destination": [b for _, b in keys],
         "element_type": element_type, "element": element, "xi_analytic": xi,
         "xi_empirical": k / np.maximum(n, 1), "trips": n, "ci_low": lo, "ci_high": hi, "p_value": pv,
         "agree": holm_adjust(pv) >= 0.05,
+        "xi_shortest": nan, "xi_congestion": nan.copy(), "xi_congestion_measured": nan.copy(),
+        "within_tolerance": np.zeros(len(k), dtype=bool),
     }
 
 
@@ -211,6 +251,7 @@ def validate(
     *,
     min_trips: int = 30,
     pair_loads: Callable[[str, str], ODLoads] | None = None,
+    models: dict[str, Callable[[str, str], ODLoads | None]] | None = None,
 ) -> Validation:
     """Compare the pooled empirical loads of all replications with the analytic ξ.
 
@@ -221,6 +262,12 @@ def validate(
         empty trips of fleet mode) under ``loads.rule``; default
         :func:`robotraffic.loads.od_loads` with the scenario's method (the study pipeline passes
         its loads cache).
+    models : dict, optional
+        ``{"shortest" | "congestion" | "congestion (measured q)": f}`` with ``f(origin,
+        destination)`` → the pair's loads under that model (None: not available; the column
+        stays NaN). Their ξ fill ``xi_shortest``, ``xi_congestion``, ``xi_congestion_measured``;
+        ``within_tolerance`` judges the routing's model (:data:`ROUTING_MODEL`) with
+        ``validation.tolerance`` (:func:`within_tolerance`).
     """
     if pair_loads is None:
         def pair_loads(origin: str, destination: str) -> ODLoads:
@@ -250,6 +297,7 @@ def validate(
     node_ids = np.array(net.node_ids, dtype=object)
     sec_ids = [sec.id for sec in net.sections]
     pairs = 0
+    extra: dict[str, list[np.ndarray]] = {}
     for key in sorted(pooled):
         emp = pooled[key]
         n = int(emp["trips"])
@@ -270,9 +318,26 @@ def validate(
         xis += [np.asarray(od.node_xi, dtype=float)[inner], fwd + bwd]
         ks += [emp["nodes"][inner], emp["sections"]]
         ns.append(np.full(m, n))
+        for name, f in (models or {}).items():
+            mod = f(key[0], key[1])
+            if mod is None:
+                extra.setdefault(name, []).append(np.full(m, np.nan))
+            else:
+                mf, mb = section_loads(net, mod.arc_traversals)
+                extra.setdefault(name, []).append(np.concatenate([np.asarray(mod.node_xi, dtype=float)[inner], mf + mb]))
     cat = (lambda parts, dtype: np.concatenate(parts).astype(dtype) if parts else np.zeros(0, dtype=dtype))
     table = validation_table(keys, etypes, names, cat(xis, float), cat(ks, np.int64), cat(ns, np.int64))
+    for name, parts in extra.items():
+        table[MODEL_COLUMNS[name]] = cat(parts, float)
+    tol = scenario.validation.tolerance
+    judged = ROUTING_MODEL.get(scenario.simulation.routing, "paper")
+    ref = np.asarray(table[MODEL_COLUMNS[judged]], dtype=float)
+    if judged == "congestion" and not np.isfinite(ref).all():
+        judged = "congestion (measured q)"
+        ref = np.asarray(table[MODEL_COLUMNS[judged]], dtype=float)
+    table["within_tolerance"] = within_tolerance(table["ci_low"], table["ci_high"], ref, tol)
     out = _rows(table, VALIDATION_COLUMNS)
     bad = int(np.count_nonzero(~table["agree"]))
     verdict = "not enough trips" if pairs == 0 else ("agrees" if bad == 0 else "departs")
-    return Validation(rows=out, verdict=verdict, pairs=pairs, disagreeing=bad, min_trips=min_trips, table=table)
+    return Validation(rows=out, verdict=verdict, pairs=pairs, disagreeing=bad, min_trips=min_trips, table=table,
+                      tolerance=tol, judged=judged)

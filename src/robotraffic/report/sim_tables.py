@@ -277,6 +277,21 @@ def sim_markdown(scenario, net: RoadNetwork, results: list[SimResult], validatio
                 f"Under `{cfg.routing}` routing the table measures how far congestion-driven traffic departs "
                 "from the paper's statistical model: a result, not an error."
             )
+        errs = validation.model_errors()
+        if errs:
+            nodes = sum(1 for r in validation.rows if r[2] == "node")
+            lines += ["", "Node visits against each load model (docs/loads.md, \"Congestion loads\"): mean and "
+                      "largest absolute error, the binomial noise of the simulated fractions (mean √(p̂(1−p̂)/n)) "
+                      f"beside it, and the rows whose 95 % interval lies within ±{validation.tolerance:g} of the "
+                      f"model (`validation.tolerance`; `within_tolerance` in validation.csv judges "
+                      f"**{validation.judged}**, the model of `{cfg.routing}` routing):", ""]
+            lines += table("| model | mean abs. error | max abs. error | binomial noise | within tolerance |",
+                           "|---|---:|---:|---:|---:|",
+                           [f"| {name} | {mae:.4f} | {mx:.4f} | {noise:.4f} | {ok} of {nodes} |"
+                            for name, mae, mx, noise, ok in errs], "")
+            lines += ["", f"An interval wider than 2 × {validation.tolerance:g} cannot pass the tolerance test: near "
+                      f"ξ = 0.5 that takes about {int(round((1.959963984540054 / validation.tolerance) ** 2 * 0.25, -2)):,} "
+                      "trips per pair; with fewer, judge the models by their mean error against the noise."]
     if "validation" in figures:
         lines += ["", f"![Validation]({figures['validation']})", "",
                   "*Empirical visit fractions against analytic ξ, 95 % Wilson intervals; points off the "

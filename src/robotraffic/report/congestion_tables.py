@@ -1,0 +1,126 @@
+"""congestion.csv and congestion_pairs.csv (DESIGN §5): the congestion fixed point rendered.
+
+The numbers come from :func:`robotraffic.loads.congestion.predict_congestion` (computed by the
+study, before any simulation); this module only arranges them:
+
+* ``xi_paper``: the paper's ξ of ``node_loads.csv`` (demand-weighted); sections: expected passes
+  per trip, both directions, as ``edge_loads.csv``'s ``xi``;
+* ``xi_shortest``: the shortest way taken when nothing is occupied (q = 0);
+* ``xi_congestion``: the fixed point's congestion ξ of the loaded pairs, demand-weighted;
+* ``utilisation``: busy fraction per lane/place (sections: the busier direction; nodes without a
+  capacity limit: empty);
+* ``blocked_probability``: probability that a robot about to enter finds it not free, weighted by
+  the turns (arrival arc → section direction) that lead there; nodes: finding the node occupied;
+* ``mean_wait``: seconds a robot waits per pass at the end of the section for the place ahead
+  (sections, flow-weighted over both directions) or to enter the node (nodes).
+"""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import numpy as np
+
+from ..loads.result import section_loads
+from ..network import RoadNetwork
+from .csvio import write_csv
+from .markdown import table
+
+CONGESTION_COLUMNS = ["element_type", "element", "xi_paper", "xi_shortest", "xi_congestion", "utilisation",
+                      "blocked_probability", "mean_wait"]
+PAIR_COLUMNS = ["origin", "destination", "predicted_trip_time", "predicted_wait", "status"]
+
+
+def _weighted(values: np.ndarray, weights: np.ndarray) -> float:
+    tot = float(np.sum(weights))
+    return float(np.sum(values * weights) / tot) if tot > 0 else math.nan
+
+
+def congestion_rows(net: RoadNetwork, loads, pred, shortest: tuple) -> list[tuple]:
+    """Rows of congestion.csv: nodes, then sections, in network order."""
+    share = {(a, b): od.share for od in loads.per_od for a, b in [(od.origin, od.destination)]}
+    node_c = np.zeros(net.n_nodes)
+    arc_c = np.zeros(net.n_arcs)
+    seen = set()
+    for od, kind in zip(pred.per_od, pred.kinds):
+        key = (od.origin, od.destination)
+        if kind == "empty" or key in seen or key not in share:
+            continue
+        seen.add(key)
+        node_c += share[key] * od.node_xi
+        arc_c += share[key] * od.arc_traversals
+    lam = np.asarray(pred.terms.get("lam_arc", np.zeros(net.n_arcs)), dtype=float)
+    qx = np.asarray(pred.terms.get("qx", np.full(net.n_arcs, np.nan)), dtype=float)
+    turn = pred.terms.get("turn", {})
+    into_q = np.zeros(net.n_arcs)
+    into_w = np.zeros(net.n_arcs)
+    for (b, a), flow in turn.items():
+        into_q[a] += flow * pred.q[b + 1, a]
+        into_w[a] += flow
+    rows = []
+    head = np.asarray(net.head)
+    for i, nid in enumerate(net.node_ids):
+        inc = np.flatnonzero(head == i)
+        util = pred.node_utilisation[i]
+        rows.append(("node", nid, float(loads.node_xi[i]), float(shortest[0][i]), float(node_c[i]),
+                     float(util) if np.isfinite(util) else math.nan,
+                     _weighted(qx[inc], lam[inc]) if np.isfinite(util) else math.nan,
+                     _weighted(pred.node_wait[inc], lam[inc])))
+    pf, pb = section_loads(net, loads.arc_traversals)
+    sf, sb = section_loads(net, shortest[1])
+    cf, cb = section_loads(net, arc_c)
+    for k, sec in enumerate(net.sections):
+        arcs = np.flatnonzero(np.asarray(net.arc_section) == k)
+        rows.append(("section", sec.id, float(pf[k] + pb[k]), float(sf[k] + sb[k]), float(cf[k] + cb[k]),
+                     float(np.nanmax(pred.arc_utilisation[arcs])) if len(arcs) else math.nan,
+                     float(into_q[arcs].sum() / into_w[arcs].sum()) if into_w[arcs].sum() > 0 else math.nan,
+                     _weighted(pred.node_wait[arcs], lam[arcs])))
+    return rows
+
+
+def pair_rows(pred) -> list[tuple]:
+    """Rows of congestion_pairs.csv: the loaded pairs (fleet mode: then the empty trips' pairs)."""
+    out, seen = [], set()
+    for i, (od, kind) in enumerate(zip(pred.per_od, pred.kinds)):
+        key = (od.origin, od.destination, kind)
+        if key in seen:
+            continue
+        seen.add(key)
+        status = pred.status if kind != "empty" else f"{pred.status} (empty trip)"
+        out.append((od.origin, od.destination, float(pred.trip_time[i]), float(pred.trip_wait[i]), status))
+    return out
+
+
+def write_congestion_csvs(folder: Path, net: RoadNetwork, loads, pred, shortest: tuple) -> None:
+    write_csv(folder / "congestion.csv", CONGESTION_COLUMNS, congestion_rows(net, loads, pred, shortest))
+    write_csv(folder / "congestion_pairs.csv", PAIR_COLUMNS, pair_rows(pred))
+
+
+def congestion_markdown(net: RoadNetwork, loads, pred, shortest: tuple | None, note: str | None) -> str:
+    """The summary's "Loads under congestion" part."""
+    lines = ["## Loads under congestion (predicted, before any simulation)", ""]
+    if pred is None:
+        lines += [f"The congestion fixed point was {note or 'not computed'}.", ""]
+        return "\n".join(lines)
+    verdict = {"converged": "converged", "saturated": "**saturated**: a utilisation reached 1 "
+               f"({', '.join(pred.saturated[:5]) or 'see congestion.csv'}); the figures below are the last "
+               "iterate, not a steady state — the fleet cannot carry this traffic as routed",
+               "not converged": "**not converged** within its iterations: read the figures as rough"}
+    lines += [f"Shortest-unless-occupied routing at {pred.arrival_rate:g} trips/s: the fixed point "
+              f"(docs/loads.md, \"Congestion loads\") {verdict.get(pred.status, pred.status)} after "
+              f"{pred.iterations} iterations; busiest utilisation {pred.max_utilisation:.2f}.", ""]
+    rows = congestion_rows(net, loads, pred, shortest)
+    busiest = sorted((r for r in rows if r[0] == "section" and np.isfinite(r[5])), key=lambda r: -r[5])[:5]
+    lines += table("| section | ξ paper | ξ shortest | ξ congestion | utilisation | P(found occupied) | wait [s] |",
+                   "|---|---:|---:|---:|---:|---:|---:|",
+                   [f"| {r[1]} | {r[2]:.3f} | {r[3]:.3f} | {r[4]:.3f} | {r[5]:.2f} | {r[6]:.3f} | {r[7]:.2f} |"
+                    for r in busiest], "No section carries traffic.")
+    pairs = pair_rows(pred)
+    if pairs:
+        tt = np.array([p[2] for p in pairs if "empty" not in p[4]])
+        lines += ["", f"Predicted mean trip time of the loaded pairs: {tt.mean():.1f} s (from {tt.min():.1f} to "
+                  f"{tt.max():.1f} s)." if len(tt) else ""]
+    lines += ["", "Files: `congestion.csv` (every node and section), `congestion_pairs.csv` (predicted trip time "
+              "and wait per pair)."]
+    return "\n".join(lines)
