@@ -74,7 +74,9 @@ def test_draw_uses_no_uniform_for_a_single_candidate_and_one_otherwise():
 
 def test_the_rule_is_written_once():
     """loads/ and sim/ compute 1/d only through shortest_ways (no private copy of the rule)."""
-    pattern = re.compile(r"(?<![\w.])1(\.0)?\s+/\s+")  # code: "1.0 / d"; prose writes 1/d
+    # code: "1.0 / d", "1.0 / d[i]", "1.0 / dist" (the rule on distances); prose writes 1/d, and other
+    # reciprocals (rates 1 / time in the congestion fixed point) are not the rule
+    pattern = re.compile(r"(?<![\w.])1(\.0)?\s+/\s+(d|dist|dists|distance|distances)\b")
     for path in [*sorted((SRC / "loads").glob("*.py")), SRC / "sim" / "routing.py"]:
         assert not pattern.search(path.read_text()), path
     users = {"loads/exact.py": "choice_probabilities", "loads/markov.py": "choice_probabilities",

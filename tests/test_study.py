@@ -102,10 +102,30 @@ def test_report_equals_an_independent_recomputation(tmp_path):
     net = RoadNetwork(sc)
     loads = analytic_loads(sc, net)
     runs = simulate(sc, net)
+    # the congestion models of validation.csv and congestion.csv, each from its own module
+    from robotraffic.loads.congestion import congestion_loads, measured_q, predict_congestion, shortest_way_loads
+
+    pred = predict_congestion(sc, net)
+    first = "plan" if sc.simulation.traffic_control == "avoid-deadlocks" else "shortest"
+    mq = measured_q(net, runs)
+    by_pair = {}
+    for od in pred.per_od:
+        by_pair.setdefault((od.origin, od.destination), od)
+    models = {
+        "shortest": lambda o, d: shortest_way_loads(net, o, d, first=first),
+        "congestion": lambda o, d: by_pair.get((o, d)) if pred.status == "converged" else None,
+        "congestion (measured q)": lambda o, d: congestion_loads(net, o, d, mq.q, q_alt=mq.q_alt,
+                                                                 wait_weights=mq.wait_weights, first=first,
+                                                                 seed=sc.seed),
+    }
+    sw = [shortest_way_loads(net, o, d, first=first) for o, d, _ in sc.od_pairs()]
+    shortest_totals = (sum(s * od.node_xi for (_, _, s), od in zip(sc.od_pairs(), sw)),
+                       sum(s * od.arc_traversals for (_, _, s), od in zip(sc.od_pairs(), sw)))
     ref = study_mod.Study(
-        sc, net, loads, runs=runs, validation=validate(sc, net, runs, loads),
+        sc, net, loads, runs=runs, validation=validate(sc, net, runs, loads, models=models),
         critical=critical_points(sc, net, loads),
         rule_loads={r: loads if r == loads.rule else analytic_loads(sc, net, rule=r) for r in study_mod.RULES},
+        congestion=pred, congestion_shortest=shortest_totals,
     )
     a = robotraffic.write_report(tmp_path / "pipeline", st, figures=False)
     b = robotraffic.write_report(tmp_path / "reference", ref, figures=False)

@@ -46,7 +46,7 @@ import numpy as np
 
 from ..errors import BudgetExceeded
 from ..network import RoadNetwork
-from ..sim.routing import SswCache, candidates, shortest
+from ..shortest_ways import SswCache, candidates, choice_weight, shortest
 from .result import ODLoads
 
 __all__ = [
@@ -137,7 +137,7 @@ def choice_probabilities(
     if q_first <= 0.0:
         return p
     others = [i for i in range(n) if i != k]
-    inv = [1.0 / d[i] for i in others]
+    inv = [choice_weight(d[i]) for i in others]  # the paper's 1/d (shortest_ways: the one home of the rule)
     qo = [float(q_other[i]) for i in others]
     n_o = len(others)
     all_busy = 1.0
