@@ -2016,6 +2016,7 @@ simulation:
   stall_timeout: 600.0
   on_gridlock: halt
   replications: 1
+  record: []
 robot:
   wheel_diameter: 0.15
   gear_ratio: 1.0
@@ -2051,6 +2052,8 @@ localization:
   map_matrix:
     cell: 0.05
     samples: 1000
+validation:
+  tolerance: 0.02
 limits:
   max_states: 3000000
   auto_exact_states: 400000
