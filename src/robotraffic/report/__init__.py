@@ -284,11 +284,14 @@ def write_report(
                 loc_figs = write_loc_figures(tmp, scenario, studies)
             parts += [loc_markdown(scenario, studies, loc_figs, st.speed_caps), ""]
         if res is not None and (st.congestion is not None or st.congestion_note):
-            from .congestion_tables import congestion_markdown, write_congestion_csvs
+            from .congestion_tables import congestion_markdown, congestion_rows, pair_rows, write_congestion_csvs
 
+            rows = pairs = []
             if st.congestion is not None:
-                write_congestion_csvs(tmp, net, res, st.congestion, st.congestion_shortest)
-            parts += [congestion_markdown(net, res, st.congestion, st.congestion_shortest, st.congestion_note), ""]
+                rows = congestion_rows(net, res, st.congestion, st.congestion_shortest)
+                pairs = pair_rows(st.congestion)
+                write_congestion_csvs(tmp, rows, pairs)
+            parts += [congestion_markdown(st.congestion, rows, pairs, st.congestion_note), ""]
         from ..interchange import export_graphml
 
         export_graphml(tmp / "network.graphml", net, res, occ, pos)

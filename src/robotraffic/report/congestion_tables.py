@@ -92,13 +92,14 @@ def pair_rows(pred) -> list[tuple]:
     return out
 
 
-def write_congestion_csvs(folder: Path, net: RoadNetwork, loads, pred, shortest: tuple) -> None:
-    write_csv(folder / "congestion.csv", CONGESTION_COLUMNS, congestion_rows(net, loads, pred, shortest))
-    write_csv(folder / "congestion_pairs.csv", PAIR_COLUMNS, pair_rows(pred))
+def write_congestion_csvs(folder: Path, rows: list[tuple], pairs: list[tuple]) -> None:
+    """congestion.csv (:func:`congestion_rows`) and congestion_pairs.csv (:func:`pair_rows`)."""
+    write_csv(folder / "congestion.csv", CONGESTION_COLUMNS, rows)
+    write_csv(folder / "congestion_pairs.csv", PAIR_COLUMNS, pairs)
 
 
-def congestion_markdown(net: RoadNetwork, loads, pred, shortest: tuple | None, note: str | None) -> str:
-    """The summary's "Loads under congestion" part."""
+def congestion_markdown(pred, rows: list[tuple], pairs: list[tuple], note: str | None) -> str:
+    """The summary's "Loads under congestion" part, from the rows of the two CSVs."""
     lines = ["## Loads under congestion (predicted, before any simulation)", ""]
     if pred is None:
         lines += [f"The congestion fixed point was {note or 'not computed'}.", ""]
@@ -110,13 +111,11 @@ def congestion_markdown(net: RoadNetwork, loads, pred, shortest: tuple | None, n
     lines += [f"Shortest-unless-occupied routing at {pred.arrival_rate:g} trips/s: the fixed point "
               f"(docs/loads.md, \"Congestion loads\") {verdict.get(pred.status, pred.status)} after "
               f"{pred.iterations} iterations; busiest utilisation {pred.max_utilisation:.2f}.", ""]
-    rows = congestion_rows(net, loads, pred, shortest)
     busiest = sorted((r for r in rows if r[0] == "section" and np.isfinite(r[5])), key=lambda r: -r[5])[:5]
     lines += table("| section | ξ paper | ξ shortest | ξ congestion | utilisation | P(found occupied) | wait [s] |",
                    "|---|---:|---:|---:|---:|---:|---:|",
                    [f"| {r[1]} | {r[2]:.3f} | {r[3]:.3f} | {r[4]:.3f} | {r[5]:.2f} | {r[6]:.3f} | {r[7]:.2f} |"
                     for r in busiest], "No section carries traffic.")
-    pairs = pair_rows(pred)
     if pairs:
         tt = np.array([p[2] for p in pairs if "empty" not in p[4]])
         lines += ["", f"Predicted mean trip time of the loaded pairs: {tt.mean():.1f} s (from {tt.min():.1f} to "
