@@ -305,6 +305,7 @@ class Study:
     congestion: Any = None
     congestion_note: str | None = None
     congestion_shortest: tuple | None = None  # (node ξ, arc traversals) of the shortest ways, demand-weighted
+    shortest_ways: Callable | None = field(default=None, repr=False, compare=False)  # see _shortest_ways
     timings: dict[str, float] = field(default_factory=dict)
 
     @property
@@ -441,17 +442,13 @@ def _congestion(out: Study) -> None:
         return
     from .loads.congestion import predict_congestion
 
-    from .loads.congestion import shortest_way_loads
-    from .shortest_ways import SswCache
-
     t0 = time.monotonic()
     out.congestion = predict_congestion(out.scenario, net)
-    first = "plan" if out.scenario.simulation.traffic_control == "avoid-deadlocks" else "shortest"
-    ssw = SswCache(net)
+    shortest = _shortest_ways(out)
     node = np.zeros(net.n_nodes)
     arcs = np.zeros(net.n_arcs)
     for a, b, share in out.scenario.od_pairs():  # demand-weighted like the paper's ξ of node_loads.csv
-        od = shortest_way_loads(net, a, b, first=first, cache=ssw)
+        od = shortest(a, b)
         node += share * od.node_xi
         arcs += share * od.arc_traversals
     out.congestion_shortest = (node, arcs)
@@ -499,13 +496,34 @@ def _validate(out: Study, cache: LoadsCache) -> None:
     out.timings["validation"] = time.monotonic() - t2
 
 
+def _shortest_ways(out: Study) -> Callable:
+    """``f(origin, destination)`` → the pair's shortest-way loads (q = 0), memoised on the study,
+    so congestion.csv's totals and validation's ``xi_shortest`` share one computation per pair."""
+    if out.shortest_ways is None:
+        from .loads.congestion import shortest_way_loads
+        from .shortest_ways import SswCache
+
+        net = out.net
+        first = "plan" if out.scenario.simulation.traffic_control == "avoid-deadlocks" else "shortest"
+        ssw = SswCache(net)
+        memo: dict = {}
+
+        def shortest(o: str, d: str):
+            if (o, d) not in memo:
+                memo[(o, d)] = shortest_way_loads(net, o, d, first=first, cache=ssw)
+            return memo[(o, d)]
+
+        out.shortest_ways = shortest
+    return out.shortest_ways
+
+
 def _congestion_models(out: Study) -> dict | None:
     """Per-pair loads of the shortest-way, congestion (fixed point) and measured-q models for
     validation.csv, on networks up to :data:`CONGESTION_MAX_SECTIONS` sections (else None)."""
     scenario, net = out.scenario, out.net
     if net.n_sections > CONGESTION_MAX_SECTIONS or not out.runs:
         return None
-    from .loads.congestion import congestion_loads, measured_q, shortest_way_loads
+    from .loads.congestion import congestion_loads, measured_q
     from .shortest_ways import SswCache
 
     ssw = SswCache(net)
@@ -517,16 +535,14 @@ def _congestion_models(out: Study) -> dict | None:
             pred.setdefault((od.origin, od.destination), od)
     memo: dict = {}
 
-    def shortest(o: str, d: str):
-        return shortest_way_loads(net, o, d, first=first, cache=ssw)
-
     def measured(o: str, d: str):
         if (o, d) not in memo:
             memo[(o, d)] = congestion_loads(net, o, d, mq.q, q_alt=mq.q_alt, wait_weights=mq.wait_weights,
                                             first=first, cache=ssw, seed=scenario.seed)
         return memo[(o, d)]
 
-    return {"shortest": shortest, "congestion": lambda o, d: pred.get((o, d)), "congestion (measured q)": measured}
+    return {"shortest": _shortest_ways(out), "congestion": lambda o, d: pred.get((o, d)),
+            "congestion (measured q)": measured}
 
 
 def _helper_main(conn, scenario: Scenario, compare_rules: bool, planning: bool) -> None:
