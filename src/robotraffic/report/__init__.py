@@ -185,6 +185,24 @@ def rule_comparison(net: RoadNetwork, by_rule: dict[str, LoadsResult | None] | N
     return "\n".join(lines)
 
 
+def _congestion_nodes_part(tmp: Path, scenario: Scenario, net: RoadNetwork, validation) -> list[str]:
+    """``figures/congestion_nodes.png`` and its summary lines, when validation.csv carries a congestion
+    model (networks up to ``study.CONGESTION_MAX_SECTIONS``) and compared some node; else nothing."""
+    from .congestion_figures import MODEL_STYLE, congestion_nodes, node_totals, nodes_caption
+
+    rows = node_totals(validation.table, dict(zip(net.node_ids, net.kind)))
+    present = [m for m in MODEL_STYLE if rows and all(np.isfinite(r[m]) for r in rows)]
+    if not rows or not any(m.startswith("congestion") for m in present):
+        return []
+    errors = {name: mae for name, mae, *_ in validation.model_errors()}
+    fig = "figures/congestion_nodes.png"
+    shown = congestion_nodes(tmp / fig, rows, f"{scenario.name}: node visits, load models against the simulation",
+                             f"routing {scenario.simulation.routing}", errors)
+    absent = [MODEL_STYLE[m][0] for m in MODEL_STYLE if m not in present]
+    return [f"![Load models against the simulation, node by node]({fig})", "",
+            nodes_caption(len(rows), len(shown), absent), ""]
+
+
 def write_report(
     dest: str | Path,
     st,
@@ -263,6 +281,8 @@ def write_report(
             write_sim_csvs(tmp, net, sim_results, validation, occupancy=occ, position_errors=pos)
             parts += [sim_markdown(scenario, net, sim_results, validation, figs, occupancy=occ,
                                    position_errors=pos), ""]
+            if figures and validation is not None and validation.table is not None:
+                parts += _congestion_nodes_part(tmp, scenario, net, validation)
             from .replay import recorded
 
             if recorded(sim_results):
