@@ -186,8 +186,11 @@ def t_interval(x: np.ndarray, level: float = 0.95) -> tuple[float, float]:
     return float(x.mean() - half), float(x.mean() + half)
 
 
-def run_point(doc: dict, replication: int, warmup: str = "fixed") -> dict[str, Any]:
-    """One run (point document, replication index) → headline metrics. Top level: picklable."""
+def run_point(doc: dict, replication: int, warmup: str = "fixed", congestion: bool = False) -> dict[str, Any]:
+    """One run (point document, replication index) → headline metrics. Top level: picklable.
+
+    ``congestion``: also ``_congestion``, what the comparison of the load models needs
+    (:mod:`robotraffic.congestion_error`: the run's counts; replication 0 adds the point's fixed point)."""
     from .network import RoadNetwork
     from .study import run_one
 
@@ -231,6 +234,18 @@ def run_point(doc: dict, replication: int, warmup: str = "fixed") -> dict[str, A
         out["sigma_across_max"] = max((r[4] for r in secs), default=math.nan)
         pv = [(r[5], r[2]) for r in secs if not math.isnan(r[5])]
         out["p_violation"] = sum(v * n for v, n in pv) / sum(n for _, n in pv) if pv else math.nan
+    if congestion:
+        from .congestion_error import point_prediction, run_counts
+
+        from .errors import BudgetExceeded
+
+        pred = None
+        if replication == 0:
+            try:
+                pred = point_prediction(sc, net)
+            except BudgetExceeded as exc:  # the run stands; the point is not compared
+                pred = f"the fixed point is out of reach of the limits: {exc}"
+        out["_congestion"] = {"counts": run_counts(res), "prediction": pred}
     return out
 
 
@@ -244,6 +259,8 @@ class SweepResult:
     timings: pd.DataFrame
     keys: list[str] = field(default_factory=list)
     interrupted: bool = False
+    congestion_error: pd.DataFrame | None = None  # congestion_error.csv (arrival-rate sweeps, small networks)
+    congestion_status: dict = field(default_factory=dict)  # point -> the fixed point's status
 
 
 def summarise(runs: pd.DataFrame, keys: list[str], waits: dict[tuple[int, int], np.ndarray] | None = None,
@@ -348,6 +365,7 @@ def sweep(
     max_replications: int = 100,
     progress: Callable[[int, int], None] | None = None,
     file: str = "<scenario>",
+    congestion: bool | None = None,
 ) -> SweepResult:
     """Run the factorial grid × replications; returns runs, per-point summary, failures, timings.
 
@@ -369,6 +387,11 @@ def sweep(
     others complete. On KeyboardInterrupt the finished runs are returned with
     ``interrupted=True``.
 
+    ``congestion``: compare the load models with the simulated node visits per point
+    (``result.congestion_error``, :mod:`robotraffic.congestion_error`); default: when
+    ``simulation.arrival_rate`` is swept on a network of at most ``study.CONGESTION_MAX_SECTIONS``
+    sections. Not made when interrupted.
+
     Examples
     --------
     >>> from robotraffic import load_scenario          # doctest: +SKIP
@@ -381,6 +404,11 @@ def sweep(
         raise ScenarioError(f"unknown metric {target_metric!r}; one of {', '.join(METRICS)}", ("--metric",))
     points = expand_grid(scenario, grid, file=file)
     keys = list(grid)
+    if congestion is None:
+        from .congestion_error import wanted as compare_models
+
+        congestion = compare_models(scenario, grid)
+    payloads: dict[tuple[int, int], dict] = {}
     n_rep = replications or scenario.simulation.replications
     rows: dict[tuple[int, int], dict] = {}
     failures: list[dict] = []
@@ -390,7 +418,7 @@ def sweep(
     done_count = [0]
 
     def run_batch(wanted: list[tuple[int, int]]) -> None:
-        tasks = [((p, r), run_point, (points[p][1], r, warmup)) for p, r in wanted]
+        tasks = [((p, r), run_point, (points[p][1], r, warmup, congestion)) for p, r in wanted]
         total = len(tasks)
 
         def on_done(key, res):
@@ -401,6 +429,8 @@ def sweep(
                                  "error": f"{type(res).__name__}: {' '.join(str(res).split())}"})
             else:
                 waits[key] = res.pop("_waits")
+                if "_congestion" in res:
+                    payloads[key] = res.pop("_congestion")
                 timings.append({"point": p, "replication": r, "seconds": res.pop("_seconds")})
                 rows[key] = {"point": p, **params, "replication": r, **res}
             done_count[0] += 1
@@ -433,8 +463,13 @@ def sweep(
     fail_df = fail_df.sort_values(["point", "replication"]).reset_index(drop=True) if len(fail_df) else fail_df
     time_df = pd.DataFrame(sorted(timings, key=lambda t: (t["point"], t["replication"])),
                            columns=["point", "replication", "seconds"])
-    return SweepResult(runs=runs, summary=summary, failures=fail_df, timings=time_df, keys=keys,
-                       interrupted=interrupted)
+    out = SweepResult(runs=runs, summary=summary, failures=fail_df, timings=time_df, keys=keys,
+                      interrupted=interrupted)
+    if congestion and payloads and not interrupted:
+        from .congestion_error import error_table
+
+        out.congestion_error, out.congestion_status = error_table(points, keys, payloads)
+    return out
 
 
 FLEET_KEY = "simulation.fleet.robots"

@@ -189,7 +189,7 @@ def congestion_error(path: Path, rows: Sequence[dict], title: str, *, x_label: s
     """
     from .figures import plt
 
-    fig, ax = plt.subplots(figsize=(7.0, 4.6), dpi=110)
+    fig, ax = plt.subplots(figsize=(7.0, 5.4), dpi=110)
     groups = sorted({str(r[group]) for r in rows}) if group else [None]
     styles = ["-", "--", ":", "-."]
     for gi, g in enumerate(groups):
@@ -209,14 +209,14 @@ def congestion_error(path: Path, rows: Sequence[dict], title: str, *, x_label: s
                 noise.setdefault(float(r["arrival_rate"]), float(r["noise"]))
         if noise:
             xs, ys = zip(*sorted(noise.items()))
-            ax.plot(xs, ys, ls=ls, color="0.45", lw=1.4, label=noise_label + suffix if gi == 0 or len(groups) > 1
+            ax.plot(xs, ys, ls=(0, (4, 2)) if ls == "-" else ls, color="0.45", lw=1.4, label=noise_label + suffix if gi == 0 or len(groups) > 1
                     else None)
     ax.set_yscale("log")
     ax.grid(which="both", axis="y", color="0.92", lw=0.6)
     ax.set_xlabel(x_label)
     ax.set_ylabel("node-visit mean absolute error")
     ax.set_title(title, fontsize=10)
-    ax.legend(fontsize=7, loc="best", framealpha=0.92)
+    ax.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.14), ncol=2, frameon=False)
     fig.tight_layout()
     fig.savefig(path)
     plt.close(fig)

@@ -83,6 +83,54 @@ def _figure(path: Path, summary: pd.DataFrame, keys: list[str], metric: str) -> 
     plt.close(fig)
 
 
+def congestion_part(tmp: Path, scenario, result: SweepResult, figures: bool) -> list[str]:
+    """congestion_error.csv, ``figures/congestion_error.png`` and the summary's lines for a sweep that
+    compared the load models (:mod:`robotraffic.congestion_error`); nothing for any other sweep."""
+    from ..congestion_error import RATE_KEY
+    from .congestion_figures import MODEL_STYLE, congestion_error, error_caption
+
+    table = result.congestion_error
+    if table is None:
+        return []
+    write_csv(tmp / "congestion_error.csv", list(table.columns), _frame_rows(table))
+    keys = result.keys
+    lines = ["## Load models against the simulation", "",
+             "Per point, the node-visit mean absolute error of each load model against the simulated visit "
+             "fractions — pairs with at least 30 trips, nodes other than origin and destination, the replications "
+             "pooled, exactly as validation.csv of `robotraffic run` with the point's value and replications — "
+             "beside the binomial noise (mean standard error √(p̂(1−p̂)/n); a correct model's error is about 0.8 "
+             "times it). `congestion_error.csv` has the mean and largest error per point and model "
+             "(docs/loads.md, \"Congestion loads\").", ""]
+    names = [m for m in MODEL_STYLE if len(table) and (table["model"] == m).any()]
+    head = "| point | " + " | ".join(keys) + " | " + " | ".join(names) + " | noise | rows | fixed point |"
+    body = []
+    for p in sorted(set(result.congestion_status) | set(table["point"].tolist())):
+        sel = table[table["point"] == p]
+        params = result.runs[result.runs["point"] == p].iloc[0] if len(result.runs) else {}
+        vals = {m: sel[sel["model"] == m]["mae"] for m in names}
+        cells = [f"{float(v.iloc[0]):.4f}" if len(v) else "—" for v in vals.values()]
+        noise = f"{float(sel['noise'].iloc[0]):.4f}" if len(sel) else "—"
+        n = str(int(sel["rows"].iloc[0])) if len(sel) else "0"
+        body.append(f"| {p} | " + " | ".join(str(params[k]) for k in keys) + " | " + " | ".join(cells)
+                    + f" | {noise} | {n} | {result.congestion_status.get(p, '—')} |")
+    lines += [head, "|---|" + "---|" * len(keys) + "---:|" * (len(names) + 2) + "---|", *body]
+    if not len(table):
+        lines += ["", "No pair completed 30 trips at any point: nothing to compare (simulate longer)."]
+    if figures and len(table):
+        rows = [{**d, "arrival_rate": d[RATE_KEY]} for d in table.to_dict("records")]
+        others = [k for k in keys if k != RATE_KEY]
+        if others:
+            for d in rows:
+                d["group"] = ", ".join(f"{key_words(k).split(' [')[0]} = {d[k]}" for k in others)
+        fig = "figures/congestion_error.png"
+        (tmp / "figures").mkdir(exist_ok=True)
+        congestion_error(tmp / fig, rows, f"{scenario.name}: node-visit error of the load models against the "
+                         f"arrival rate\n(routing {scenario.simulation.routing}, {scenario.simulation.mode} mode)",
+                         group="group" if others else None)
+        lines += ["", f"![Node-visit error of the load models]({fig})", "", error_caption()]
+    return lines + [""]
+
+
 def write_sweep_report(dest: str | Path, scenario, result: SweepResult, *, argv: list[str], figures: bool = True,
                        wall_seconds: float = 0.0, executor: str = "local", workers: int = 1) -> Path:
     dest = Path(dest)
@@ -143,6 +191,9 @@ def write_sweep_report(dest: str | Path, scenario, result: SweepResult, *, argv:
                     lines += ["", f"![{metric_words(m)}]({f})", "",
                               f"*{metric_words(m)} against {key_words(keys[0])} (`{keys[0]}`), with 95 % "
                               "intervals: look for where it bends.*"]
+        cong = congestion_part(tmp, scenario, result, figures)
+        if cong:
+            lines += ["", *cong]
         lines += ["", "## Reproduce", "", f"`robotraffic {' '.join(argv)}`", ""]
         (tmp / "summary.md").write_text("\n".join(lines), encoding="utf-8")
         (tmp / "manifest.json").write_text(json.dumps({
