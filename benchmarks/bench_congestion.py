@@ -1,6 +1,7 @@
 """Congestion loads benchmark: four load models against the fleet simulation (issue 11).
 
-Run with ``.venv/bin/python benchmarks/bench_congestion.py [--trips N] [--layouts a,b] [--quick]``.
+Run with ``.venv/bin/python benchmarks/bench_congestion.py [--trips N] [--layouts a,b] [--quick] [--figure PATH]``
+(``--figure``: the table drawn as the sweep's ``congestion_error.png``, one line style per layout).
 
 For every layout, open mode (Poisson trips split by the demand shares), the routing and
 traffic control of the scenario (shortest-unless-occupied, avoid-deadlocks by default), at
@@ -177,12 +178,31 @@ def main() -> None:
     ap.add_argument("--layouts", default="hall3x3,hall4x4,warehouse")
     ap.add_argument("--quick", action="store_true", help="two rates per layout")
     ap.add_argument("--rates", default="", help="comma-separated arrival rates (skips the search)")
+    ap.add_argument("--figure", default="", help="also draw the table as a PNG (the sweep's congestion_error.png)")
     args = ap.parse_args()
     print(f"# load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores; {args.trips} trips per rate")
     print("layout        rate   trips  Usim   Ufp  paper  short measured   fixed  noise   Tsim    Tfp   dT   "
           "status      it   sim_s   fp_s  misses")
+    table = []
     for name in args.layouts.split(","):
-        run(name, args.trips, args.quick, [float(x) for x in args.rates.split(",")] if args.rates else None)
+        table += run(name, args.trips, args.quick, [float(x) for x in args.rates.split(",")] if args.rates else None)
+    if args.figure:
+        figure(args.figure, table)
+
+
+MODELS = {"paper": "paper", "shortest": "shortest", "fixed": "congestion", "measured": "congestion (measured q)"}
+
+
+def figure(path: str, table: list[dict]) -> None:
+    """The table as ``congestion_error.png`` (robotraffic.report.congestion_figures.congestion_error)."""
+    from robotraffic.report.congestion_figures import congestion_error
+
+    rows = [{"arrival_rate": r["rate"], "model": model, "mae": r[col], "noise": r["noise"], "layout": r["layout"]}
+            for r in table for col, model in MODELS.items()]
+    congestion_error(path, rows, "Node-visit error of the load models against the arrival rate\n"
+                     "(bench_congestion.py, open mode)", group="layout",
+                     noise_label="binomial noise: an exact model's expected MAE, mean √(ξ(1−ξ)/n)·√(2/π)")
+    print(f"# figure: {path}")
 
 
 if __name__ == "__main__":
