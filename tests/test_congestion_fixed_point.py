@@ -1,0 +1,202 @@
+"""The congestion fixed point's fleet-mode and single-lane parts (predict_congestion, issue 11) against
+hand-derived flows, cycle times and light-traffic closed forms that any correct model satisfies."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from helpers import doc
+from robotraffic.loads.congestion import measured_q, predict_congestion
+from robotraffic.network import RoadNetwork
+from robotraffic.scenario import parse_scenario
+from robotraffic.sim import simulate
+
+# A T: docks A, B, C around the crossing x; every way is unique (a tree), 10 m per section, so every
+# trip is 20 m at 1 m/s plus 1 s to pass x: 21 s without waits.
+T_NODES = [("A", 0, 0, "dock"), ("x", 10, 0), ("B", 20, 0, "dock"), ("C", 10, 10, "dock")]
+T_EDGES = [{"from": "A", "to": "x"}, {"from": "x", "to": "B"}, {"from": "x", "to": "C"}]
+T_TRIP = 21.0
+
+
+def _t_layout(demand, **sim):
+    d = doc(T_NODES, T_EDGES, demand=demand)
+    d["simulation"] = {"mode": "fleet", **sim}
+    return parse_scenario(d)
+
+
+def _arc(net, a, b):
+    return net.arc_of[(net.index[a], net.index[b])]
+
+
+# --------------------------------------------------------------------------- fleet mode
+
+
+def test_fleet_mode_adds_empty_trips_from_each_destination_to_each_origin_by_the_shares():
+    # demand A->B 2, B->C 1: origins A 2/3, B 1/3; destinations B 2/3, C 1/3. An empty trip goes
+    # from the last destination d to the next origin o with probability p_dest(d) p_orig(o), none
+    # when d = o (B->B): B->A 4/9, C->A 2/9, C->B 1/9, in all λ (1 - 2/3 * 1/3) = 7/9 λ.
+    lam = 0.01
+    sc = _t_layout([{"from": "A", "to": "B", "share": 2}, {"from": "B", "to": "C", "share": 1}],
+                   arrival_rate=lam, fleet={"robots": 3})
+    net = RoadNetwork(sc)
+    fp = predict_congestion(sc, net, tol=1e-12)
+    assert fp.status == "converged"
+    got = {(od.origin, od.destination, kind): r for od, kind, r in zip(fp.per_od, fp.kinds, fp.rates)}
+    want = {("A", "B", "loaded"): 2 / 3, ("B", "C", "loaded"): 1 / 3,
+            ("B", "A", "empty"): 4 / 9, ("C", "A", "empty"): 2 / 9, ("C", "B", "empty"): 1 / 9}
+    assert got.keys() == want.keys()
+    for k, v in want.items():
+        assert got[k] == pytest.approx(lam * v, rel=1e-12), k
+    # the flows per section direction, by hand from the unique ways
+    flows = {("A", "x"): 2 / 3, ("x", "A"): 4 / 9 + 2 / 9, ("x", "B"): 2 / 3 + 1 / 9, ("B", "x"): 1 / 3 + 4 / 9,
+             ("x", "C"): 1 / 3, ("C", "x"): 2 / 9 + 1 / 9}
+    lam_arc = fp.terms["lam_arc"]
+    for (a, b), v in flows.items():
+        assert lam_arc[_arc(net, a, b)] == pytest.approx(lam * v, rel=1e-12), (a, b)
+    # congestion_pairs.csv's rows: the predicted trip time is the 21 s drive plus the predicted wait
+    assert np.allclose(fp.trip_time - fp.trip_wait, T_TRIP, rtol=0, atol=1e-9)
+
+
+@pytest.mark.parametrize("robots", [1, 2])
+def test_backlog_task_rate_is_the_fleet_over_the_cycle_time(robots):
+    # demand A->B 2, C->B 1, a task always waiting: a robot's cycle is a loaded trip, an empty trip
+    # B->A (2/3) or B->C (1/3) and the dwell, so λ = N / (Σ share T_loaded + Σ w T_empty + dwell)
+    dwell = 100.0
+    sc = _t_layout([{"from": "A", "to": "B", "share": 2}, {"from": "C", "to": "B", "share": 1}],
+                   dwell=dwell, fleet={"robots": robots, "backlog": True})
+    fp = predict_congestion(sc, tol=1e-12)
+    assert fp.status == "converged"
+    share = {("A", "B", "loaded"): 2 / 3, ("C", "B", "loaded"): 1 / 3, ("B", "A", "empty"): 2 / 3,
+             ("B", "C", "empty"): 1 / 3}
+    keys = [(od.origin, od.destination, kind) for od, kind in zip(fp.per_od, fp.kinds)]
+    assert sorted(keys) == sorted(share)
+    cycle = sum(share[k] * t for k, t in zip(keys, fp.trip_time)) + dwell
+    assert fp.arrival_rate == pytest.approx(robots / cycle, rel=1e-9)
+    assert np.allclose(fp.trip_time - fp.trip_wait, T_TRIP, rtol=0, atol=1e-9)
+    for k, r in zip(keys, fp.rates):  # each pair at the task rate times its weight
+        assert r == pytest.approx(fp.arrival_rate * share[k], rel=1e-6)
+
+
+def test_backlog_at_light_load_is_the_hand_computed_cycle():
+    # one robot, a long dwell: waits vanish and the cycle is 21 + 21 + dwell seconds. The predicted
+    # waits are of order ρ R ≈ (λ · 21 s) · 10 s ≈ 0.02 s per trip against a 10^4 s cycle: rel 1e-5.
+    dwell = 10_000.0
+    sc = _t_layout([{"from": "A", "to": "B", "share": 2}, {"from": "C", "to": "B", "share": 1}],
+                   dwell=dwell, fleet={"robots": 1, "backlog": True})
+    fp = predict_congestion(sc, tol=1e-12)
+    assert fp.status == "converged"
+    assert fp.arrival_rate == pytest.approx(1 / (2 * T_TRIP + dwell), rel=1e-5)
+
+
+def test_backlog_cycle_matches_a_one_robot_simulation():
+    # one robot never waits, so the simulated cycle is exactly 21 + 21 + dwell; 1,000 tasks counted to
+    # ±1 (the first empty trip from the start): 0.1 %; the model's Poisson waits add ≈ ρR/cycle ≈ 5e-5
+    dwell = 1000.0
+    cycle = 2 * T_TRIP + dwell
+    sc = _t_layout([{"from": "A", "to": "B", "share": 2}, {"from": "C", "to": "B", "share": 1}],
+                   dwell=dwell, duration=1000 * cycle, warmup=0, fleet={"robots": 1, "backlog": True})
+    net = RoadNetwork(sc)
+    fp = predict_congestion(sc, net, tol=1e-12)
+    res = simulate(sc, net)[0]
+    loaded = [t for t in res.completed() if t.kind == "loaded"]
+    assert abs(len(loaded) - 1000) <= 1
+    assert max(t.wait for t in res.completed()) == 0.0
+    assert fp.arrival_rate == pytest.approx(len(loaded) / res.end_time, rel=2e-3)
+
+
+# --------------------------------------------------------------------------- single-lane sections
+
+
+def _one_section(rate, single=True, **sim):
+    d = doc([("s", 0, 0, "dock"), ("t", 10, 0, "dock")], [{"from": "s", "to": "t", "single_lane": single}],
+            demand=[{"from": "s", "to": "t"}, {"from": "t", "to": "s"}])
+    d["simulation"] = {"mode": "open", "arrival_rate": rate, **sim}
+    return parse_scenario(d)
+
+
+@pytest.mark.parametrize("rate", [0.001, 0.02, 0.05])
+def test_single_lane_slot_utilisation_is_the_sum_over_both_directions(rate):
+    # both directions share one slot held 10 s per pass (docks at both ends: no wait at the end):
+    # ρ = λ/2 · 10 + λ/2 · 10 = 10 λ for each direction; an appearing robot (Poisson) finds it busy with ρ
+    fp = predict_congestion(_one_section(rate), tol=1e-12)
+    assert fp.status == "converged"
+    assert np.allclose(fp.hold, 10.0, rtol=0, atol=1e-12)
+    assert np.allclose(fp.arc_utilisation, 10 * rate, rtol=1e-12, atol=0)
+    assert np.allclose(fp.q[0], 10 * rate, rtol=1e-9, atol=0)
+    # two lanes of their own: each direction alone, ρ = 5 λ
+    two = predict_congestion(_one_section(rate, single=False), tol=1e-12)
+    assert np.allclose(two.arc_utilisation, 5 * rate, rtol=1e-12, atol=0)
+
+
+def test_single_lane_wait_at_light_traffic():
+    # the slot is one M/D/1 server for both directions (λ, D = 10 s): W = ρ D / (2 (1 − ρ)) = ρ D/2 + O(ρ²);
+    # at ρ = 0.01 the second-order term is ρ ≈ 1 % of W: tolerance 1 %
+    rate = 0.001
+    fp = predict_congestion(_one_section(rate), tol=1e-12)
+    rho = 10 * rate
+    assert fp.trip_wait == pytest.approx(np.full(2, rho * 10 / (2 * (1 - rho))), rel=1e-2)
+
+
+@pytest.mark.xfail(strict=True, reason="the fixed point's queue stretch 1/(1 − λ_q H/P(busy)) counts only the robots "
+                   "queued in the section direction itself, not those of the opposite direction waiting for the same "
+                   "single-lane slot: 3.33 s predicted at ρ = 0.5, the simulation 4.95 ± 0.07 s (M/D/1: 5.0 s)")
+def test_single_lane_wait_is_one_md1_queue_for_both_directions():
+    rate = 0.05
+    fp = predict_congestion(_one_section(rate), tol=1e-12)
+    rho = 10 * rate
+    assert fp.trip_wait == pytest.approx(np.full(2, rho * 10 / (2 * (1 - rho))), rel=0.05)
+
+
+def _line(rate, single=True, control="avoid-deadlocks", **sim):
+    # s --20 m-- u --10 m-- t, u a crossing; trips s->t and t->s, half the rate each
+    d = doc([("s", 0, 0, "dock"), ("u", 20, 0), ("t", 30, 0, "dock")],
+            [{"from": "s", "to": "u"}, {"from": "u", "to": "t", "single_lane": single}],
+            demand=[{"from": "s", "to": "t"}, {"from": "t", "to": "s"}])
+    d["simulation"] = {"mode": "open", "arrival_rate": rate, "traffic_control": control, **sim}
+    return parse_scenario(d)
+
+
+@pytest.mark.parametrize("control", ["avoid-deadlocks", "hold-and-wait"])
+def test_single_lane_blocking_is_the_opposite_directions_occupancy_at_light_traffic(control):
+    # A robot arriving at u from s finds the single lane u-t taken by the opposite stream (t->s,
+    # λ/2, holding it l/v = 10 s) with probability λ/2 · 10 s to first order (its arrival is
+    # independent of that stream); its own stream cannot block it: the robot ahead drove the same
+    # 20 m feeder, which takes longer than the 10 (+1) s it holds u-t. So q(s->u, u->t) → 5 λ as λ → 0.
+    # At λ = 1e-4 the waits lengthen the opposite hold by O(ρ) ≈ 1e-3: tolerance 1 %.
+    rate = 1e-4
+    sc = _line(rate, control=control)
+    net = RoadNetwork(sc)
+    fp = predict_congestion(sc, net, tol=1e-14)
+    b, a, o = _arc(net, "s", "u"), _arc(net, "u", "t"), _arc(net, "t", "u")
+    assert fp.q[b + 1, a] == pytest.approx(rate / 2 * 10.0, rel=1e-2)
+    # the model's own identity: exactly the opposite direction's occupancy λ_o H_o
+    assert fp.q[b + 1, a] == pytest.approx(fp.terms["lam_arc"][o] * fp.hold[o], rel=1e-9)
+    # the one slot carries both directions: ρ = λ_a H_a + λ_o H_o for each
+    slot = fp.terms["lam_arc"][a] * fp.hold[a] + fp.terms["lam_arc"][o] * fp.hold[o]
+    assert fp.arc_utilisation[a] == pytest.approx(slot, rel=1e-12)
+    assert fp.arc_utilisation[o] == pytest.approx(slot, rel=1e-12)
+    crossing_before = 1.0 if control == "avoid-deadlocks" else 0.0  # the exit is taken with the node
+    assert slot == pytest.approx(rate / 2 * (10.0 + crossing_before + 10.0), rel=1e-2)
+    # with a lane per direction nothing blocks that robot
+    two = predict_congestion(_line(rate, single=False, control=control), tol=1e-14)
+    assert two.q[b + 1, a] < 1e-9
+
+
+def test_single_lane_blocking_light_traffic_form_against_the_simulation():
+    # avoid-deadlocks (hold-and-wait deadlocks at once on this line: two robots meet in the lane).
+    # λ = 0.01: q ≈ λ/2 · 10 s = 0.05 to first order; ~1,900 decisions give σ ≈ 0.005; allow 3σ plus
+    # 20 % of q for the second-order terms (ρ of the slot ≈ 0.1)
+    sc = _line(0.01, duration=400_000, warmup=100)
+    net = RoadNetwork(sc)
+    res = simulate(sc, net)
+    mq = measured_q(net, res)
+    b, a = _arc(net, "s", "u"), _arc(net, "u", "t")
+    n, q = mq.n[b + 1, a], mq.q[b + 1, a]
+    assert n > 1500
+    sigma = math.sqrt(0.05 * 0.95 / n)
+    assert abs(q - 0.05) <= 3 * sigma + 0.2 * 0.05
+    fp = predict_congestion(sc, net)
+    assert abs(fp.q[b + 1, a] - q) <= 3 * sigma + 0.2 * 0.05
