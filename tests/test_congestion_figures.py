@@ -105,8 +105,11 @@ def test_congestion_nodes_figure_draws_the_pooled_fractions_of_trips_csv(tmp_pat
     # what the figure drew: x ticks in order of the simulated fraction, the bar and each model's markers
     ax = _figure(saved, "congestion_nodes.png").axes[0]
     drawn = [t.get_text() for t in ax.get_xticklabels()]
-    assert sorted(drawn) == sorted(nodes)
-    assert [want[v][0] for v in drawn] == sorted(want[v][0] for v in nodes)
+    # left out: the docks B and D, which no trip passes (one section each) and no model sends a trip through
+    idle = sorted(v for v in nodes if want[v][0] == 0 and all(model[m][v] == 0 for m in model))
+    assert idle == ["B", "D"] and "Left out: 2 node(s) that no trip passed" in text[i + 2]
+    assert sorted(drawn) == sorted(set(nodes) - set(idle))
+    assert [want[v][0] for v in drawn] == sorted(want[v][0] for v in drawn)
     bar = ax.containers[0]
     data_line, _caps, (segments,) = bar.lines
     assert np.allclose(data_line.get_ydata(), [want[v][0] for v in drawn], rtol=0, atol=1e-12)

@@ -194,13 +194,16 @@ def _congestion_nodes_part(tmp: Path, scenario: Scenario, net: RoadNetwork, vali
     present = [m for m in MODEL_STYLE if rows and all(np.isfinite(r[m]) for r in rows)]
     if not rows or not any(m.startswith("congestion") for m in present):
         return []
+    idle = [r["node"] for r in rows if r["visits"] == 0 and all(r[m] == 0 for m in present)]
+    if len(idle) == len(rows):
+        return []
     errors = {name: mae for name, mae, *_ in validation.model_errors()}
     fig = "figures/congestion_nodes.png"
     shown = congestion_nodes(tmp / fig, rows, f"{scenario.name}: node visits, load models against the simulation",
                              f"routing {scenario.simulation.routing}", errors)
     absent = [MODEL_STYLE[m][0] for m in MODEL_STYLE if m not in present]
     return [f"![Load models against the simulation, node by node]({fig})", "",
-            nodes_caption(len(rows), len(shown), absent), ""]
+            nodes_caption(len(rows), len(shown), absent, idle), ""]
 
 
 def write_report(

@@ -106,6 +106,8 @@ def congestion_nodes(path: Path, rows: Sequence[dict], title: str, subtitle: str
         With more nodes, only the ``top`` with the largest |model − simulated| of any model are
         drawn (said in the title).
 
+    Nodes that no simulated trip passed and no model sends a trip through (spur docks) are left out.
+
     Returns
     -------
     list of str
@@ -114,7 +116,7 @@ def congestion_nodes(path: Path, rows: Sequence[dict], title: str, subtitle: str
     from .figures import plt
 
     models = _models_present(rows)
-    rows = list(rows)
+    rows = [r for r in rows if r["visits"] > 0 or any(r[m] > 0 for m in models)]
     shown = rows
     if len(rows) > top:
         def worst(r):
@@ -134,7 +136,7 @@ def congestion_nodes(path: Path, rows: Sequence[dict], title: str, subtitle: str
     for off, m in zip(offsets, models):
         words, colour, marker = MODEL_STYLE[m]
         if errors and m in errors and np.isfinite(errors[m]):
-            words += f" — MAE {errors[m]:.3f} (pairs apart)"
+            words += f" — MAE {errors[m]:.3f} (validation rows)"
         y = np.array([r[m] for r in shown])
         ax.scatter(x + off, y, marker=marker, s=34, color=colour, zorder=4, label=words,
                    linewidths=1.6 if marker == "x" else 0.8, edgecolors=None if marker == "x" else "k")
@@ -161,15 +163,19 @@ def congestion_nodes(path: Path, rows: Sequence[dict], title: str, subtitle: str
     return [r["node"] for r in shown]
 
 
-def nodes_caption(n_nodes: int, n_shown: int, absent: Sequence[str]) -> str:
+def nodes_caption(n_nodes: int, n_shown: int, absent: Sequence[str], idle: Sequence[str] = ()) -> str:
     """The summary's caption under ``congestion_nodes.png`` (one line in asterisks)."""
     text = ("*Load models against the simulation, node by node: the black bar is the simulated fraction of trips "
             "that visited the node with its 95 % Wilson interval, pooled over the compared pairs in which the node "
             "is neither origin nor destination (each pair weighted by its trips; docks in grey); the markers are "
             "the models' values for the same trips. A marker inside the bar is a model the simulation cannot tell "
             "from the truth.")
-    if n_shown < n_nodes:
-        text += f" Only the {n_shown} of {n_nodes} nodes with the largest error of any model are drawn."
+    if idle:
+        text += (f" Left out: {len(idle)} node(s) that no trip passed and no model sends a trip through "
+                 f"({', '.join(idle[:8])}{', ...' if len(idle) > 8 else ''}).")
+    if n_shown < n_nodes - len(idle):
+        text += (f" Only the {n_shown} of {n_nodes - len(idle)} other nodes with the largest error of any model are "
+                 "drawn.")
     if absent:
         text += f" Models without a value for every pair are left out: {', '.join(absent)}."
     return text + "*"
