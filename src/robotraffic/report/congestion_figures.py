@@ -182,8 +182,8 @@ def nodes_caption(n_nodes: int, n_shown: int, absent: Sequence[str], idle: Seque
 
 
 def congestion_error(path: Path, rows: Sequence[dict], title: str, *, x_label: str = "arrival rate [trips/s]",
-                     noise_label: str = "binomial noise (mean s.e. √(p̂(1−p̂)/n); an exact model's MAE ≈ 0.8 × this)",
-                     group: str | None = None) -> None:
+                     noise_label: str = "binomial noise: mean s.e. √(p̂(1−p̂)/n) (an exact model's MAE is ≈ 0.8 × it)",
+                     group: str | None = None, notes: dict[float, str] | None = None) -> None:
     """Draw ``figures/congestion_error.png``: node-visit mean absolute error of each model against
     the arrival rate (log scale), with the binomial noise level.
 
@@ -192,10 +192,13 @@ def congestion_error(path: Path, rows: Sequence[dict], title: str, *, x_label: s
     rows : sequence of dict
         ``arrival_rate``, ``model`` (a key of :data:`MODEL_STYLE`), ``mae``, ``noise`` and, when
         ``group`` is given, that key (one line per model and group: a layout, or another swept key).
+    notes : dict, optional
+        Arrival rate -> the fixed point's status where it has no value (``saturated``, ``not
+        converged``), said in its legend entry.
     """
     from .figures import plt
 
-    fig, ax = plt.subplots(figsize=(7.0, 5.4), dpi=110)
+    fig, ax = plt.subplots(figsize=(7.0, 6.2), dpi=110)
     groups = sorted({str(r[group]) for r in rows}) if group else [None]
     styles = ["-", "--", ":", "-."]
     for gi, g in enumerate(groups):
@@ -203,6 +206,11 @@ def congestion_error(path: Path, rows: Sequence[dict], title: str, *, x_label: s
         ls = styles[gi % len(styles)]
         suffix = f" ({g})" if g is not None and len(groups) > 1 else ""
         for m, (words, colour, marker) in MODEL_STYLE.items():
+            if m == "congestion" and notes:
+                by: dict[str, list[str]] = {}
+                for x, st in sorted(notes.items()):
+                    by.setdefault(st, []).append(f"{x:g}")
+                words += "; " + "; ".join(f"{st} at {', '.join(xs)}" for st, xs in by.items())
             pts = sorted((float(r["arrival_rate"]), float(r["mae"])) for r in sel if r["model"] == m
                          and np.isfinite(r["mae"]))
             if pts:
@@ -222,7 +230,7 @@ def congestion_error(path: Path, rows: Sequence[dict], title: str, *, x_label: s
     ax.set_xlabel(x_label)
     ax.set_ylabel("node-visit mean absolute error")
     ax.set_title(title, fontsize=10)
-    ax.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.14), ncol=2, frameon=False)
+    ax.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.12), ncol=1, frameon=False)
     fig.tight_layout()
     fig.savefig(path)
     plt.close(fig)

@@ -102,7 +102,10 @@ def congestion_part(tmp: Path, scenario, result: SweepResult, figures: bool) -> 
              "times it). `congestion_error.csv` has the mean and largest error per point and model "
              "(docs/loads.md, \"Congestion loads\").", ""]
     names = [m for m in MODEL_STYLE if len(table) and (table["model"] == m).any()]
-    head = "| point | " + " | ".join(keys) + " | " + " | ".join(names) + " | noise | rows | fixed point |"
+    head = ("| point | " + " | ".join(keys) + " | " + " | ".join(names)
+            + " | noise | rows | fixed point | frozen runs |")
+    frozen = ({int(d["point"]): int(d["frozen_runs"]) for d in result.summary.to_dict("records")}
+              if len(result.summary) else {})
     body = []
     for p in sorted(set(result.congestion_status) | set(table["point"].tolist())):
         sel = table[table["point"] == p]
@@ -112,8 +115,11 @@ def congestion_part(tmp: Path, scenario, result: SweepResult, figures: bool) -> 
         noise = f"{float(sel['noise'].iloc[0]):.4f}" if len(sel) else "—"
         n = str(int(sel["rows"].iloc[0])) if len(sel) else "0"
         body.append(f"| {p} | " + " | ".join(str(params[k]) for k in keys) + " | " + " | ".join(cells)
-                    + f" | {noise} | {n} | {result.congestion_status.get(p, '—')} |")
-    lines += [head, "|---|" + "---|" * len(keys) + "---:|" * (len(names) + 2) + "---|", *body]
+                    + f" | {noise} | {n} | {result.congestion_status.get(p, '—')} | {frozen.get(p, 0)} |")
+    lines += [head, "|---|" + "---|" * len(keys) + "---:|" * (len(names) + 2) + "---|---:|", *body]
+    if any(frozen.get(p, 0) for p in result.congestion_status):
+        lines += ["", "Where runs froze (gridlock, or halted) the simulated loads are those of the traffic before "
+                  "it froze; neither congestion model describes circular waits, so read those points with care."]
     if not len(table):
         lines += ["", "No pair completed 30 trips at any point: nothing to compare (simulate longer)."]
     if figures and len(table):
@@ -126,7 +132,9 @@ def congestion_part(tmp: Path, scenario, result: SweepResult, figures: bool) -> 
         (tmp / "figures").mkdir(exist_ok=True)
         congestion_error(tmp / fig, rows, f"{scenario.name}: node-visit error of the load models against the "
                          f"arrival rate\n(routing {scenario.simulation.routing}, {scenario.simulation.mode} mode)",
-                         group="group" if others else None)
+                         group="group" if others else None,
+                         notes={float(result.runs[result.runs["point"] == p][RATE_KEY].iloc[0]): st
+                                for p, st in result.congestion_status.items() if st != "converged"})
         lines += ["", f"![Node-visit error of the load models]({fig})", "", error_caption()]
     return lines + [""]
 
