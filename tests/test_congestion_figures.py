@@ -226,3 +226,21 @@ def test_bench_congestion_draws_its_table_with_the_same_function(tmp_path, saved
         ln = lines[f"{words} ({lay})"]
         assert np.allclose(ln.get_ydata(), [0.004 + r / 10 for r in (0.1, 0.2, 0.3)])
     assert len([lab for lab in lines if lab.startswith("binomial noise")]) == 2
+
+
+def test_a_saturated_fixed_point_has_no_row_and_the_summary_says_so(tmp_path):
+    from robotraffic.report.sweep_report import write_sweep_report
+    from robotraffic.scenario import load_scenario
+    from robotraffic.sweep import sweep
+
+    sc = load_scenario(_scenario(tmp_path, duration=8_000))
+    res = sweep(sc, {"simulation.arrival_rate": [0.05, 0.4]}, replications=1)
+    assert res.congestion_status == {0: "converged", 1: "saturated"}  # the prediction of the loads command
+    models = {p: set(g["model"]) for p, g in res.congestion_error.groupby("point")}
+    assert models[0] == set(MODEL_COLUMNS) and models[1] == set(MODEL_COLUMNS) - {"congestion"}
+    write_sweep_report(tmp_path / "s", sc, res, argv=["sweep"])
+    text = (tmp_path / "s" / "summary.md").read_text()
+    header = next(line for line in text.split("\n") if line.endswith("| fixed point | frozen runs |"))
+    row = next(line for line in text.split("\n") if line.startswith("| 1 | 0.4 |") and line.count("|") == header.count("|"))
+    cells = dict(zip(header.split("|"), row.split("|")))
+    assert cells[" congestion "] == " — " and cells[" fixed point "] == " saturated "
