@@ -93,7 +93,8 @@ def congestion_nodes(path: Path, rows: Sequence[dict], title: str, subtitle: str
                      errors: dict[str, float] | None = None,
                      top: int = TOP_NODES) -> list[str]:
     """Draw ``figures/congestion_nodes.png``: per node (x, ordered by the simulated fraction) each
-    model's total as a marker and the simulated fraction with its 95 % Wilson interval.
+    model's total as a marker and the simulated fraction with its 95 % Wilson interval. Nodes that no
+    simulated trip passed and no model sends a trip through (spur docks) are left out.
 
     Parameters
     ----------
@@ -105,8 +106,6 @@ def congestion_nodes(path: Path, rows: Sequence[dict], title: str, subtitle: str
     top : int
         With more nodes, only the ``top`` with the largest |model − simulated| of any model are
         drawn (said in the title).
-
-    Nodes that no simulated trip passed and no model sends a trip through (spur docks) are left out.
 
     Returns
     -------
@@ -130,7 +129,8 @@ def congestion_nodes(path: Path, rows: Sequence[dict], title: str, subtitle: str
     lo = np.array([r["ci_low"] for r in shown])
     hi = np.array([r["ci_high"] for r in shown])
     ax.errorbar(x, frac, yerr=[np.maximum(frac - lo, 0), np.maximum(hi - frac, 0)], fmt="_", ms=14, mew=2,
-                color="k", ecolor="k", elinewidth=1.2, capsize=4, zorder=3, label="simulated fraction, 95 % Wilson interval")
+                color="k", ecolor="k", elinewidth=1.2, capsize=4, zorder=3,
+                label="simulated fraction, 95 % Wilson interval")
     half = (len(models) + 1) // 2  # the models left and right of the simulated bar, which keeps the middle
     offsets = [0.14 * (j - half) if j < half else 0.14 * (j - half + 1) for j in range(len(models))]
     for off, m in zip(offsets, models):
@@ -168,8 +168,8 @@ def nodes_caption(n_nodes: int, n_shown: int, absent: Sequence[str], idle: Seque
     text = ("*Load models against the simulation, node by node: the black bar is the simulated fraction of trips "
             "that visited the node with its 95 % Wilson interval, pooled over the compared pairs in which the node "
             "is neither origin nor destination (each pair weighted by its trips; docks in grey); the markers are "
-            "the models' values for the same trips. A marker inside the bar is a model the simulation cannot tell "
-            "from the truth.")
+            "the models' values for the same trips. A marker within the interval is a model the simulation cannot "
+            "tell from the truth.")
     if idle:
         text += (f" Left out: {len(idle)} node(s) that no trip passed and no model sends a trip through "
                  f"({', '.join(idle[:8])}{', ...' if len(idle) > 8 else ''}).")
