@@ -89,6 +89,9 @@ class TrafficControl:
         """The robot's plan is void (a new trip, an operator move)."""
         robot.came_by = -1
 
+    def left(self, robot: Robot) -> None:
+        """The robot left the system (open mode: it reached its destination)."""
+
     # ---------------------------------------------------------------- congestion counters
     def _note_decision(self, robot: Robot, u: int, used: int, pref: int, blocked: bool, alts) -> None:
         """Count a shortest-unless-occupied decision once (its first evaluation) after the warm-up.
@@ -184,6 +187,14 @@ class AvoidDeadlocks(TrafficControl):
         self._park: dict[int, Need] = {}
         self.searches = 0
         self.refusals = 0
+        # ranks are distinct: ``_owner`` maps a rank to the robot in the system that has it; a
+        # robot gets one (``_top`` + 1) when its first trip starts, gives it back when it leaves
+        self._owner: dict[float, Robot] = {}
+        self._top = 0.0
+        # section slots granted from a queue to a robot whose process has not yet resumed
+        # (it holds the slot, ``robot.arc`` is not yet set)
+        self._granted: dict[Robot, Slot] = {}
+        self.plan_keeps = 0  # preferred plans not taken on a section because they would be unsafe
         for slot in sim._all_slots():
             if slot.kind != "node" or math.isfinite(slot.capacity):
                 slot.gate = self._gate
@@ -321,6 +332,8 @@ class AvoidDeadlocks(TrafficControl):
     def new_segment(self, robot: Robot) -> None:
         robot.came_by = -1
         self._set_plan(robot, [], [])
+        if not self._registered(robot):  # a robot new to the control: a rank nobody has (it holds nothing)
+            self._set_rank(robot, math.floor(self._top) + 1.0)
 
     def _ensure_plan(self, robot: Robot, u: int, t: int, used: int) -> None:
         if robot.route and int(self.sim.net.tail[robot.route[0]]) == u:
@@ -332,10 +345,26 @@ class AvoidDeadlocks(TrafficControl):
             fresh = self.route_from(u, t, used)
             if not fresh or fresh[0] == robot.route[0]:
                 return
-            self._set_plan(robot, fresh, self.need_of(fresh))
+            self._replan(robot, fresh)
             return
-        route = self.route_from(u, t, used)
-        self._set_plan(robot, route, self.need_of(route))
+        self._replan(robot, self.route_from(u, t, used))
+
+    def _replan(self, robot: Robot, route: list[int]) -> None:
+        """Give the robot a new plan — at once if it holds no section, else only if safe.
+
+        A robot that holds no section has no edge out of it in the escape graph, so its plan
+        (edges into it) cannot close a cycle; its rank is set when it next moves. A robot on a
+        section (at its end, waiting for the node ahead) keeps the robots behind it waiting:
+        its new plan is taken only if the state with it stays safe (the check of a move into
+        the section it already holds), else it keeps the plan it was admitted with.
+        """
+        need = self.need_of(route)
+        if robot.arc >= 0:
+            ok, _ = self.escapes(robot, self.sim.arc_slot[robot.arc], need, 0)
+            if not ok:
+                self.plan_keeps += 1
+                return
+        self._set_plan(robot, route, need)
 
     # ---------------------------------------------------------------- safety
     def _held(self, robot: Robot) -> list:
@@ -345,12 +374,55 @@ class AvoidDeadlocks(TrafficControl):
             out.append(sim.arc_slot[robot.arc])
         if robot.reserved is not None:
             out.append(sim.arc_slot[robot.reserved])
+        g = self._granted.get(robot)
+        if g is not None:
+            out.append(g)
         return out
 
     def _renumber(self) -> None:
+        """Ranks 0, 1, 2, ... in the present order (ranks are distinct, so the order is kept)."""
+        self._owner.clear()
         for k, r in enumerate(sorted(self.sim.robots(), key=lambda q: q.rank)):
             r.rank = float(k)
+            self._owner[r.rank] = r
+        self._top = float(len(self._owner))
         self.renumbers += 1
+
+    def _registered(self, robot: Robot) -> bool:
+        return self._owner.get(robot.rank) is robot
+
+    def _set_rank(self, robot: Robot, value: float) -> None:
+        if self._owner.get(robot.rank) is robot:
+            del self._owner[robot.rank]
+        robot.rank = value
+        self._owner[value] = robot
+        if value > self._top:
+            self._top = value
+
+    def _free_rank(self, value: float, lo: float, hi: float) -> float | None:
+        """A rank no other robot has, in the open interval (lo, hi), starting from ``value``
+        (inside it); None when floating point leaves none (renumber then)."""
+        owner = self._owner
+        while value in owner:
+            value = value + 1.0 if hi == math.inf else 0.5 * (value + hi)
+            if not lo < value < hi:
+                return None
+        return value
+
+    def left(self, robot: Robot) -> None:
+        """The robot left the system (open mode: it reached its destination)."""
+        if self._owner.get(robot.rank) is robot:
+            del self._owner[robot.rank]
+
+    def _after(self, mover: Robot, target: Slot) -> list:
+        """The section slots ``mover`` holds after moving into ``target``: the target, and the
+        section it stands on (at the end of a section it keeps it until it is in the node ahead;
+        entering from a queue, its process may take a moment to let go)."""
+        if mover.arc >= 0:
+            s = self.sim.arc_slot[mover.arc]
+            if s is not target:
+                return [target, s]
+        return [target]
 
     def escapes(self, mover: Robot, target: Slot, need: Need, i0: int) -> tuple[bool, Slot | None]:
         """Whether the state with ``mover`` moved into ``target`` (its plan then ``need[i0:]``) is safe.
@@ -361,11 +433,12 @@ class AvoidDeadlocks(TrafficControl):
         The *escape graph* has an edge h → v when h holds a slot of v's plan (v can pass
         only after h has gone). The state is safe when the graph is acyclic: removing robots
         in a topological order, each finds its plan empty. Every robot keeps a ``rank``, a
-        topological order of the current graph. The move changes only the mover's edges:
-        it now follows the holders of its plan's slots (``lo``: their highest rank) and
-        precedes the robots whose plans pass ``target`` (``hi``: their lowest rank). If
-        lo < hi a rank between keeps the order; else the order is repaired locally as in
-        Pearce and Kelly's dynamic topological sort (2006), or a cycle is found: unsafe.
+        topological order of the current graph (ranks are distinct). The move changes only
+        the mover's edges: it now follows the holders of its plan's slots (``lo``: their
+        highest rank) and precedes the robots whose plans pass a slot it holds afterwards —
+        ``target`` and the section it stands on (``hi``: their lowest rank). If lo < hi a
+        rank between keeps the order; else the order is repaired locally as in Pearce and
+        Kelly's dynamic topological sort (2006), or a cycle is found: unsafe.
         """
         lo = -math.inf
         blocked = None
@@ -382,34 +455,42 @@ class AvoidDeadlocks(TrafficControl):
                         if h.rank > lo:
                             lo = h.rank
         hi = math.inf
-        for w in target.needers:
-            if w is not mover and w.rank < hi:
-                hi = w.rank
+        after = self._after(mover, target)
+        for s in after:
+            for w in s.needers:
+                if w is not mover and w.rank < hi:
+                    hi = w.rank
         if lo < hi:
+            r = mover.rank
+            if lo < r < hi and self._registered(mover):
+                return True, blocked
             if lo == -math.inf:
-                if hi != math.inf and mover.rank >= hi:
-                    mover.rank = hi - 1.0
+                want = hi - 1.0
             elif hi == math.inf:
-                if mover.rank <= lo:
-                    mover.rank = lo + 1.0
-            elif not lo < mover.rank < hi:
-                mid = 0.5 * (lo + hi)
-                if not lo < mid < hi:
-                    self._renumber()
-                    return self.escapes(mover, target, need, i0)
-                mover.rank = mid
+                want = lo + 1.0
+            else:
+                want = 0.5 * (lo + hi)
+            value = self._free_rank(want, lo, hi) if lo < want < hi else None
+            if value is None:
+                self._renumber()
+                return self.escapes(mover, target, need, i0)
+            self._set_rank(mover, value)
             return True, blocked
         self.searches += 1
-        return self._repair(mover, target, need, i0, lo), blocked
+        return self._repair(mover, after, need, i0, lo), blocked
 
-    def _repair(self, mover: Robot, target: Slot, need: Need, i0: int, lo: float) -> bool:
+    def _repair(self, mover: Robot, after: list, need: Need, i0: int, lo: float) -> bool:
         """Repair the order: the robots the mover waits for (ranked from ``lower`` up) first,
         then the mover, then the robots that wait for it (ranked up to ``lo``).
 
-        The back set always holds the mover's blocker ranked ``lo`` and the forward set the
-        robots of ``low``, so both are non-empty and the pooled ranks lie in [lower, lo].
+        ``after``: the section slots the mover holds after the move. The back set always
+        holds the mover's blocker ranked ``lo`` and the forward set the robots of ``low``, so
+        both are non-empty and the pooled ranks lie in [lower, lo]. Robots of the forward set
+        only move up and those of the back set only down (the k-th smallest of a set is at
+        most the k-th smallest of a superset), so edges to robots outside both sets keep
+        their order; all ranks being distinct, the new order is strict.
         """
-        low = [w for w in target.needers if w is not mover and w.rank <= lo]
+        low = [w for s in after for w in s.needers if w is not mover and w.rank <= lo]
         lower = min(w.rank for w in low)
         budget = self.budget
         # forward: robots that (transitively) wait for the mover, ranked at most lo
@@ -444,12 +525,13 @@ class AvoidDeadlocks(TrafficControl):
             back.add(v)
             if len(back) > budget:
                 return False
-            for k in range(v.ni, len(v.need)):
-                s = v.need[k][0]
+            vneed, vi = self._remaining(v)
+            for k in range(vi, len(vneed)):
+                s = vneed[k][0]
                 if s is None:
                     return False
-                if s is target:
-                    return False  # v waits for the mover's new place, and the mover waits for v
+                if s in after:
+                    return False  # v waits for a place the mover holds, and the mover waits for v
                 for h in s.holders:
                     if h is not v and h is not mover and h not in back and h.rank >= lower:
                         stack.append(h)
@@ -457,13 +539,17 @@ class AvoidDeadlocks(TrafficControl):
         order = sorted(back, key=lambda r: r.rank) + sorted(fwd, key=lambda r: r.rank)
         pool = sorted(r.rank for r in order)
         nb = len(back)
-        x_rank = 0.5 * (pool[nb - 1] + pool[nb])
-        if not pool[nb - 1] < x_rank < pool[nb]:
-            self._renumber()
-            return self.escapes(mover, target, need, i0)[0]
+        a, b = pool[nb - 1], pool[nb]
+        for r in order:  # give the pooled ranks back, then hand them out in the new order
+            if self._owner.get(r.rank) is r:
+                del self._owner[r.rank]
         for r, value in zip(order, pool):
-            r.rank = value
-        mover.rank = x_rank
+            self._set_rank(r, value)
+        x_rank = self._free_rank(0.5 * (a + b), a, b) if a < 0.5 * (a + b) < b else None
+        if x_rank is None:
+            self._renumber()  # keeps the new order of the sets; the mover is placed again
+            return self.escapes(mover, after[0], need, i0)[0]
+        self._set_rank(mover, x_rank)
         return True
 
     # ---------------------------------------------------------------- hooks
@@ -591,9 +677,10 @@ class AvoidDeadlocks(TrafficControl):
             u, t, used, _cands = ctx
             ok, route, need, i, blocker = self._try_arc(robot, payload, u, t, used)
             if ok:
-                if route is not robot.route:
-                    robot.grant_plan = (route, need)
+                if route is not robot.route:  # the plan it was admitted with, at once
+                    self._set_plan(robot, route, need)
                     robot.deviated = True
+                self._granted[robot] = slot  # it holds the slot from now on, robot.arc follows
                 return True
             watch = [blocker] if blocker is not None else []
         self.refusals += 1
@@ -603,10 +690,6 @@ class AvoidDeadlocks(TrafficControl):
         return False
 
     def _bookkeep(self, robot: Robot, arc: int) -> None:
-        plan = robot.grant_plan
-        if plan is not None:
-            self._set_plan(robot, *plan)
-            robot.grant_plan = None
         if robot.route and robot.route[0] == arc and robot.ni < len(robot.need):
             robot.route = robot.route[1:]
             self._advance(robot)
@@ -615,6 +698,7 @@ class AvoidDeadlocks(TrafficControl):
 
     def entered_arc(self, robot, arc):
         self._note_taken(robot, arc)
+        self._granted.pop(robot, None)
         if robot.reserved == arc:  # taken with the node before it; the plan already moved on
             robot.reserved = None
             return
@@ -657,3 +741,42 @@ def guarantee_problems(scenario) -> list[str]:
         if cap is not None:
             out.append(f"{why} {nid!r} has capacity {cap:g} (a robot dwelling or idle there can block)")
     return sorted(out)
+
+
+def escape_cycle(control: AvoidDeadlocks) -> list | None:
+    """A cycle of the escape graph now (robots, first repeated at the end), or None: the state is safe.
+
+    Recomputed from scratch, without the ranks: an edge h → v when h holds a section slot of
+    v's remaining plan. For tests and debugging (O(robots × plan)).
+    """
+    succ: dict = {}
+    robots = list(control.sim.robots())
+    for v in robots:
+        need, i = control._remaining(v)
+        for k in range(i, len(need)):
+            s = need[k][0]
+            if s is None:
+                continue
+            for h in s.holders:
+                if h is not v:
+                    succ.setdefault(h, set()).add(v)
+    state: dict = {}
+    for root in sorted(succ, key=lambda r: r.id):
+        if root in state:
+            continue
+        path = [root]
+        state[root] = 1
+        iters = [iter(sorted(succ.get(root, ()), key=lambda r: r.id))]
+        while iters:
+            w = next(iters[-1], None)
+            if w is None:
+                state[path.pop()] = 2
+                iters.pop()
+                continue
+            if state.get(w) == 1:
+                return path[path.index(w):] + [w]
+            if w not in state:
+                state[w] = 1
+                path.append(w)
+                iters.append(iter(sorted(succ.get(w, ()), key=lambda r: r.id)))
+    return None

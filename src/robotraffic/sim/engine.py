@@ -488,6 +488,7 @@ class FleetSimulation:
         if arrived:
             self._leave(robot, t)
             del self._open_robots[robot.id]
+            self.control.left(robot)
 
     def _draw_pair(self) -> tuple[int, int]:
         k = int(self.rng_arrivals.choice(len(self._pairs), p=self._pair_p))
