@@ -1,0 +1,124 @@
+"""avoid-deadlocks keeps every state safe: the escape graph, recomputed from scratch, stays acyclic.
+
+The finding (benchmarks/bench_congestion.py, the 4 x 4 hall in open mode at 0.6 trips/s):
+a deadlock under avoid-deadlocks after 3,523 trips, an unresolved circular wait of 19
+robots. Its escape graph had a cycle (robots 3624 → 3605 → 3622 → 3620 → 3624): admitted
+moves had left unsafe states, a bug of the admission, not a layout outside the guarantee
+and not starvation. The causes, each seen in a stepped run that checked the graph after
+every event:
+
+* two robots with an edge between them got the same rank: ranks set to ``lo + 1``,
+  ``hi - 1`` or a midpoint collided with other robots' ranks, and the Pearce-Kelly repair
+  then handed a duplicated pooled rank to both ends of an edge;
+* a robot at the end of a section took a new preferred plan (a shortest way of equal length
+  that starts differently) without a check, and kept it when its move was refused;
+* the check placed the mover among the robots needing the section it takes, not among
+  those needing the section it still stands on (it keeps it while its process resumes);
+* a plan granted from a queue was committed only when the robot's process resumed, and the
+  granted section was not counted as held meanwhile.
+
+The smallest layout found that deadlocked with that code: ``hall_document(2, 3,
+spur_docks=6, seed=1)`` in open mode at 0.5 trips/s (t = 315 s, 12 robots, unresolved).
+"""
+
+from __future__ import annotations
+
+import math
+
+import pytest
+
+from robotraffic.generators import hall_document
+from robotraffic.network import RoadNetwork
+from robotraffic.scenario import parse_scenario
+from robotraffic.sim import FleetSimulation
+from robotraffic.sim.control import escape_cycle, guarantee_problems
+
+
+def _open_hall(rows: int, cols: int, docks: int, rate: float, seed: int, duration: float, **sim) -> dict:
+    d = hall_document(rows, cols, spur_docks=docks, seed=seed, duration=duration)
+    d["simulation"].update({"mode": "open", "arrival_rate": rate, "warmup": 300.0, **sim})
+    d["simulation"].pop("fleet", None)
+    return d
+
+
+def _sim(d: dict) -> FleetSimulation:
+    sc = parse_scenario(d)
+    assert sc.simulation.traffic_control == "avoid-deadlocks"  # the default
+    assert guarantee_problems(sc) == []  # inside the stated guarantee
+    return FleetSimulation(sc, RoadNetwork(sc))
+
+
+def _step_checking(sim: FleetSimulation, until: float) -> int:
+    """Run event by event to ``until``; after every event the escape graph is acyclic and the
+    robots on a trip have distinct ranks. Returns the number of events."""
+    ctl = sim.control
+    env = sim.env
+    sim.start()
+    n = 0
+    while env.peek() < until:
+        env.step()
+        n += 1
+        cyc = escape_cycle(ctl)
+        assert cyc is None, f"t={env.now:.3f}: escape-graph cycle {[r.id for r in cyc]}"
+        ranks = [r.rank for r in sim.robots() if r.trip is not None]
+        assert len(set(ranks)) == len(ranks), f"t={env.now:.3f}: two robots on a trip share a rank"
+    return n
+
+
+def test_open_mode_small_hall_that_deadlocked_runs_to_its_end():
+    end = 2300.0
+    sim = _sim(_open_hall(2, 3, 6, 0.5, seed=1, duration=end))
+    res = sim.run()
+    assert not res.deadlocks and not res.halted and res.gridlocks == 0, res.deadlocks[:2]
+    assert res.stuck_robots == 0
+    assert any(t.arrive is not None and t.arrive >= 0.9 * end for t in res.trips)
+    # about 1,180 trips arrive; all but those under way at the end are served (11 are; the old
+    # code had 28 robots stuck behind the deadlock when the run ended at 315 s)
+    assert len(res.trips) == len(res.arrivals) > 1000
+    assert sum(t.arrive is None for t in res.trips) <= 25
+
+
+@pytest.mark.parametrize("rows, cols, docks, rate, seed, until", [
+    (2, 3, 6, 0.5, 1, 1200.0),  # the layout above, through its old deadlock at 315 s
+    (3, 3, 8, 0.5, 0, 1500.0),
+    (4, 4, 8, 0.6, 0, 1500.0),  # the benchmark's hall and rate (its first rank tie was at 112 s)
+])
+def test_every_state_is_safe_in_heavy_open_mode(rows, cols, docks, rate, seed, until):
+    sim = _sim(_open_hall(rows, cols, docks, rate, seed, duration=until))
+    assert _step_checking(sim, until) > 1000
+    assert sim.control.refusals > 0  # the control had to refuse moves: the check was exercised
+    assert not sim.result.deadlocks
+
+
+def test_every_state_is_safe_with_statistical_routing():
+    d = _open_hall(3, 3, 8, 0.45, seed=2, duration=1200.0, routing="statistical")
+    sim = _sim(d)
+    _step_checking(sim, 1200.0)
+    assert not sim.result.deadlocks
+
+
+def test_every_state_is_safe_in_a_saturated_fleet():
+    d = hall_document(4, 4, robots=24, duration=1200.0, seed=3)
+    sim = _sim(d)
+    _step_checking(sim, 1200.0)
+    res = sim.result
+    assert not res.deadlocks and sim.control.refusals > 0
+    assert res.tasks_served > 0
+
+
+def test_escape_cycle_finds_a_cycle_made_by_hand():
+    """The checker itself: two robots each holding a section of the other's plan."""
+    sim = _sim(_open_hall(2, 3, 6, 0.5, seed=1, duration=400.0))
+    sim.start()
+    sim.env.run(until=350.0)
+    ctl = sim.control
+    holders = [r for r in sim.robots() if r.arc >= 0]
+    assert len(holders) >= 2
+    a, b = holders[:2]
+    sa, sb = sim.arc_slot[a.arc], sim.arc_slot[b.arc]
+    assert escape_cycle(ctl) is None
+    ctl._set_plan(a, [b.arc], [(sb, sim.arc_dir[b.arc])])
+    ctl._set_plan(b, [a.arc], [(sa, sim.arc_dir[a.arc])])
+    cyc = escape_cycle(ctl)
+    assert cyc is not None and set(cyc) >= {a, b} and cyc[0] is cyc[-1]
+    assert math.isfinite(a.rank) and math.isfinite(b.rank)
