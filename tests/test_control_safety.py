@@ -24,8 +24,10 @@ spur_docks=6, seed=1)`` in open mode at 0.5 trips/s (t = 315 s, 12 robots, unres
 from __future__ import annotations
 
 import math
+from pathlib import Path
 
 import pytest
+import yaml
 
 from robotraffic.generators import hall_document
 from robotraffic.network import RoadNetwork
@@ -122,3 +124,48 @@ def test_escape_cycle_finds_a_cycle_made_by_hand():
     cyc = escape_cycle(ctl)
     assert cyc is not None and set(cyc) >= {a, b} and cyc[0] is cyc[-1]
     assert math.isfinite(a.rank) and math.isfinite(b.rank)
+
+
+def test_check_names_opentcs_park_positions_as_start_places_outside_the_guarantee(tmp_path, capsys):
+    """openTCS PARK_POSITION points become capacity-1 crossings where the fleet starts."""
+    from robotraffic.cli import main
+
+    out = tmp_path / "tcs.yaml"
+    assert main(["convert", str(Path(__file__).parent / "data" / "opentcs-small.xml"), "--out", str(out)]) == 0
+    doc = yaml.safe_load(out.read_text())
+    assert doc["simulation"]["fleet"]["start"] == ["P3"]
+    assert guarantee_problems(parse_scenario(doc)) == []  # open mode (the default): starts are not used
+    doc["simulation"].update({"mode": "fleet", "fleet": {"robots": 1, "start": ["P3"]}})
+    problems = guarantee_problems(parse_scenario(doc))
+    assert len(problems) == 1 and "'P3' is a crossing with capacity 1" in problems[0]
+    assert "first task" in problems[0]
+    out.write_text(yaml.safe_dump(doc, sort_keys=False))
+    capsys.readouterr()
+    assert main(["check", str(out)]) == 0
+    text = capsys.readouterr().out
+    assert "outside its guarantee" in text and "'P3'" in text
+
+
+@pytest.mark.parametrize("seed", [0, 1, 2])
+def test_fleet_started_on_crossings_ends_reported(seed):
+    """Robots idle on capacity-1 crossings (park positions) until their first task: every stall
+    they cause is recorded — a gridlock within stall_timeout/4 of standing stall_timeout, naming
+    the idle robot — or the run keeps moving; no robot is left blocked unreported."""
+    d = hall_document(3, 3, robots=9, duration=7200.0, seed=seed, spur_docks=6)
+    crossings = [n["id"] for n in d["network"]["nodes"] if n.get("kind") != "dock"]
+    d["simulation"]["fleet"] = {"robots": 9, "backlog": False, "start": crossings}
+    d["simulation"]["arrival_rate"] = 0.01  # tasks are rare: robots idle where they started
+    sc = parse_scenario(d)
+    assert len(guarantee_problems(sc)) == 9
+    sim = FleetSimulation(sc, RoadNetwork(sc))
+    res = sim.run()
+    timeout = sc.simulation.stall_timeout
+    if res.halted:
+        assert res.halt_reason in ("gridlock", "deadlock") and res.warnings and "halted by a" in res.warnings[0]
+        last = res.deadlocks[-1]
+        if last.kind == "gridlock":
+            assert timeout <= res.end_time - res.gridlock_time <= 1.25 * timeout + 1e-9
+            idle = {r.id for r in sim._parked()}
+            assert idle & {int(x) for x in last.robots.split()}  # the idle robot on a crossing is named
+    else:
+        assert res.stuck_robots == 0 and any(t.arrive is not None and t.arrive >= 0.9 * 7200 for t in res.trips)

@@ -738,7 +738,13 @@ def guarantee_problems(scenario) -> list[str]:
     out = []
     for nid, why in used.items():
         cap = nodes[nid].effective_capacity
-        if cap is not None:
+        if cap is None:
+            continue
+        if why == "a start place" and nodes[nid].kind != "dock":
+            # e.g. an openTCS PARK_POSITION point: a robot holds it until its first task
+            out.append(f"{why} {nid!r} is a {nodes[nid].kind} with capacity {cap:g} (a robot starts there "
+                       "without an exit and stays until its first task; robots that must pass wait for it)")
+        else:
             out.append(f"{why} {nid!r} has capacity {cap:g} (a robot dwelling or idle there can block)")
     return sorted(out)
 
