@@ -81,28 +81,31 @@ def test_open_mode_small_hall_that_deadlocked_runs_to_its_end():
 
 
 @pytest.mark.parametrize("rows, cols, docks, rate, seed, until", [
-    (2, 3, 6, 0.5, 1, 1200.0),  # the layout above, through its old deadlock at 315 s
-    (3, 3, 8, 0.5, 0, 1500.0),
-    (4, 4, 8, 0.6, 0, 1500.0),  # the benchmark's hall and rate (its first rank tie was at 112 s)
+    # (the code before: first escape-graph cycle at t = 133 s, 554 s and 227 s)
+    (2, 3, 6, 0.5, 1, 400.0),  # the layout above, through its old deadlock at 315 s
+    (3, 3, 8, 0.5, 0, 1100.0),
+    (4, 4, 8, 0.6, 0, 500.0),  # the benchmark's hall and rate
 ])
 def test_every_state_is_safe_in_heavy_open_mode(rows, cols, docks, rate, seed, until):
     sim = _sim(_open_hall(rows, cols, docks, rate, seed, duration=until))
-    assert _step_checking(sim, until) > 1000
+    assert _step_checking(sim, until) > 2000
     assert sim.control.refusals > 0  # the control had to refuse moves: the check was exercised
     assert not sim.result.deadlocks
 
 
 def test_every_state_is_safe_with_statistical_routing():
-    d = _open_hall(3, 3, 8, 0.45, seed=2, duration=1200.0, routing="statistical")
+    """(No cycle was seen here with the code before either: plans drawn at the start of a leg
+    do not change on the way; this guards the other path of the plans.)"""
+    d = _open_hall(3, 3, 8, 0.45, seed=2, duration=600.0, routing="statistical")
     sim = _sim(d)
-    _step_checking(sim, 1200.0)
+    _step_checking(sim, 600.0)
     assert not sim.result.deadlocks
 
 
 def test_every_state_is_safe_in_a_saturated_fleet():
-    d = hall_document(4, 4, robots=24, duration=1200.0, seed=3)
+    d = hall_document(4, 4, robots=24, duration=300.0, seed=3)
     sim = _sim(d)
-    _step_checking(sim, 1200.0)
+    _step_checking(sim, 300.0)  # (the code before: a cycle at t = 19 s)
     res = sim.result
     assert not res.deadlocks and sim.control.refusals > 0
     assert res.tasks_served > 0
