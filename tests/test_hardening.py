@@ -195,7 +195,8 @@ def test_kill_9_leaves_only_a_temporary_folder_that_the_next_run_removes(tmp_pat
 BUDGETS = [
     ({"loads": {"method": "monte-carlo", "samples": 50_000}, "limits": {"max_samples": 1000}}, "loads", "limits.max_samples=1000"),
     ({"loads": {"method": "monte-carlo", "rule": "unrestricted", "samples": 100}, "limits": {"max_steps": 2}}, "loads", "limits.max_steps=2"),
-    ({"simulation": {"duration": 100000.0, "arrival_rate": 0.1}, "limits": {"max_hops": 50}}, "simulation", "limits.max_hops=50"),
+    ({"simulation": {"duration": 100000.0, "arrival_rate": 0.1}, "limits": {"max_hops": 50}}, "simulation.arrival_rate",
+     "limits.max_hops=50"),
     ({"localization": {"paths": [{"id": "p", "control_points": [[0, 0], [500, 0]], "speed": 1}]},
       "limits": {"max_study_steps": 1000}}, "localization", "limits.max_study_steps=1000"),
     ({"localization": {"paths": [{"id": "p", "control_points": [[0, 0], [50, 0]], "speed": 1}],
@@ -213,8 +214,8 @@ def test_every_budget_names_its_setting(tmp_path, capsys, extra, section, settin
     code = main(["run", str(f), "--out", str(tmp_path / "o"), "--no-figures"])
     err = [ln for ln in capsys.readouterr().err.strip().splitlines() if ln.strip()]
     warnings = [ln for ln in err if ln.startswith("robotraffic: warning:")]
-    if setting.startswith("limits.max_hops"):  # foreseen before the run starts (issue 12, item 13)
-        assert len(warnings) == 1 and "limits.max_hops" in warnings[0], err
+    if setting.startswith("limits.max_hops"):  # foreseen before the run starts: refused, not warned about
+        assert not warnings, err
     err = [ln for ln in err if ln not in warnings]
     assert code == 2 and len(err) == 1, err
     assert err[0].startswith(f"robotraffic: error: {f}: {section}: ") and setting in err[0], err

@@ -139,7 +139,7 @@ def test_summary_says_when_demand_is_every_dock_pair(tmp_path, capsys):
 # ----------------------------------------------------------------------------- 13: estimate of the work
 
 
-def test_check_and_run_estimate_the_work_and_run_warns_above_max_hops(tmp_path, capsys):
+def test_check_and_run_estimate_the_work_and_run_refuses_above_max_hops(tmp_path, capsys):
     from robotraffic.cli import work_estimate
     from robotraffic.scenario import load_scenario
 
@@ -151,11 +151,16 @@ def test_check_and_run_estimate_the_work_and_run_warns_above_max_hops(tmp_path, 
     d = yaml.safe_load(PAPER.read_text())
     d["simulation"] = {"duration": 36000, "arrival_rate": 0.05}
     d["limits"] = {"max_hops": 500}
-    code, out, err = run_cli(capsys, "run", write(tmp_path, d), "--out", tmp_path / "r", "--no-figures")
-    assert "hops" in out
-    warn = [ln for ln in err.splitlines() if ln.startswith("robotraffic: warning:")]
-    assert len(warn) == 1 and "limits.max_hops" in warn[0] and "about 3,600 section traversals" in warn[0]
-    assert code == 2  # and the simulation then stops at the limit, as bad input
+    f = write(tmp_path, d)
+    code, out, err = run_cli(capsys, "check", f)
+    assert code == 0 and "more than limits.max_hops=500" in out
+    # refused up front (a saturated network might never reach the engine's hop limit): one line, exit 2
+    code, out, err = run_cli(capsys, "run", f, "--out", tmp_path / "r", "--no-figures")
+    lines = err.strip().splitlines()
+    assert code == 2 and len(lines) == 1, err
+    assert lines[0].startswith(f"robotraffic: error: {f}: simulation.arrival_rate: ")
+    assert "about 3,600 hops per replication > limits.max_hops=500" in lines[0]
+    assert not (tmp_path / "r").exists()
 
 
 def test_fleet_backlog_estimate_counts_robots_and_cycle_time():

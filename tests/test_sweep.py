@@ -82,17 +82,48 @@ def test_sweep_through_a_real_dask_scheduler_and_worker(tmp_path, capsys):
     capsys.readouterr()
 
 
-def test_a_failing_run_does_not_sink_the_sweep(tmp_path, capsys):
+def test_a_failing_run_does_not_sink_the_sweep(tmp_path, capsys, monkeypatch):
+    sweep_module = sys.modules["robotraffic.sweep"]  # robotraffic.sweep is also the function
+
+    real = sweep_module.run_point
+
+    def failing(doc, replication, *args):  # a run that fails after it started (not foreseen up front)
+        if doc["simulation"]["dwell"] == 5:
+            raise RuntimeError("the run broke down")
+        return real(doc, replication, *args)
+
+    monkeypatch.setattr(sweep_module, "run_point", failing)
     f = fleet_file(tmp_path)
-    code = main(["sweep", str(f), "--set", "limits.max_hops=1,1000000", "--replications", "2", "--no-figures",
+    code = main(["sweep", str(f), "--set", "simulation.dwell=5,6", "--replications", "2", "--no-figures",
                  "--out", str(tmp_path / "s")])
     err = capsys.readouterr().err
-    assert code == 0 and "run failed" in err and "max_hops" in err
+    assert code == 0 and "run failed" in err and "broke down" in err
     runs = (tmp_path / "s" / "sweep.csv").read_text().splitlines()
     fails = (tmp_path / "s" / "sweep_failures.csv").read_text().splitlines()
     assert len(runs) == 1 + 2 and len(fails) == 1 + 2
-    assert fails[0] == "point,limits.max_hops,replication,seed,error"
-    assert all(line.startswith("0,1,") for line in fails[1:])
+    assert fails[0] == "point,simulation.dwell,replication,seed,error"
+    assert all(line.startswith("0,5,") for line in fails[1:])
+
+
+def test_a_point_over_the_hop_limit_refuses_the_sweep_up_front(tmp_path, capsys):
+    """The work estimate of each point (what `check` prints) against limits.max_hops, before any run."""
+    from robotraffic.cli import work_estimate
+    from robotraffic.scenario import load_scenario
+
+    d = yaml.safe_load(PAPER.read_text())
+    d["simulation"] = {"duration": 3600, "arrival_rate": 0.01}
+    d["limits"] = {"max_hops": 500}
+    f = tmp_path / "open.yaml"
+    f.write_text(yaml.safe_dump(d))
+    hops, _ = work_estimate(load_scenario(f))  # 0.01/s x 3600 s x 3 sections per trip (four docks) = 108
+    assert hops == pytest.approx(108)
+    code = main(["sweep", str(f), "--set", "simulation.arrival_rate=0.01,0.1", "--no-figures",
+                 "--out", str(tmp_path / "s")])
+    lines = capsys.readouterr().err.strip().splitlines()
+    assert code == 2 and len(lines) == 1, lines
+    assert lines[0].startswith(f"robotraffic: error: {f}: simulation.arrival_rate: at --set simulation.arrival_rate=0.1: ")
+    assert "about 1,080 hops per replication > limits.max_hops=500" in lines[0]
+    assert not (tmp_path / "s").exists()
 
 
 def test_bad_set_keys_are_bad_input(tmp_path, capsys):

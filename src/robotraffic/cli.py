@@ -209,6 +209,41 @@ def _work_line(sc: Scenario) -> tuple[float, str]:
     return hops, line
 
 
+def _refuse_over_budget(sc: Scenario, scenario: Path, where: str = "") -> None:
+    """Bad input, before any work, when the work estimate (:func:`work_estimate`, the one ``check``
+    prints) exceeds ``limits.max_hops``: a saturated network serves few trips, so the engine's own
+    hop limit might never be reached while the arrivals pile up for minutes. ``where``: the sweep
+    point (``--set KEY=VALUE``) the scenario is, said in the message."""
+    hops, how = work_estimate(sc)
+    limit = sc.limits.max_hops
+    if not hops > limit:
+        return
+    sim = sc.simulation
+    if sim.trips is not None:
+        field, advice = "simulation.trips", "lower simulation.trips, or raise limits.max_hops"
+    elif sim.mode == "fleet" and sim.fleet.backlog:
+        field, advice = "simulation.duration", "shorten the duration or use fewer robots, or raise limits.max_hops"
+    else:
+        field, advice = "simulation.arrival_rate", "lower the rate or duration, or raise limits.max_hops"
+    raise _BadInput(f"{scenario}: {field}: {where}{how}: about {hops:,.0f} hops per replication > "
+                    f"limits.max_hops={limit:,}; {advice}")
+
+
+def _refuse_grid_over_budget(sc: Scenario, scenario: Path, grid: dict) -> None:
+    """:func:`_refuse_over_budget` for every point of a sweep's grid (each point's own estimate)."""
+    from .scenario import parse_scenario
+    from .sweep import expand_grid
+
+    try:
+        points = expand_grid(sc, grid, file=str(scenario))
+    except ScenarioError as exc:
+        exc.file = str(scenario)
+        raise
+    for params, doc in points:
+        where = "at --set " + ", ".join(f"{k}={v}" for k, v in params.items()) + ": "
+        _refuse_over_budget(parse_scenario(doc, file=str(scenario)), scenario, where)
+
+
 def _default_out(scenario: Scenario) -> Path:
     return Path("reports") / scenario.name
 
@@ -297,7 +332,12 @@ def check(scenario: Annotated[Path, typer.Argument(help="scenario YAML file")]) 
                   f"{'ends the run' if sim.on_gridlock == 'halt' else 'cleared by an operator move'} "
                   f"(on_gridlock {sim.on_gridlock}) "
                   f"(watchdog: stall_timeout {sim.stall_timeout:g} s)", soft_wrap=True)
-    out.print(f"  work: {_work_line(sc)[1]}", highlight=False, soft_wrap=True)
+    hops, work = _work_line(sc)
+    out.print(f"  work: {work}", highlight=False, soft_wrap=True)
+    if hops > sc.limits.max_hops:
+        out.print(f"  [yellow]note[/yellow]: that is more than limits.max_hops={sc.limits.max_hops:,}: run, sweep and "
+                  "fleet-size refuse this scenario (lower the rate or duration, or raise limits.max_hops)",
+                  highlight=False, soft_wrap=True)
     if sc.robot is not None:
         out.print(f"  robot: error model {sc.robot.error_model}, fix {sc.robot.fix}")
     if sc.localization is not None:
@@ -383,13 +423,9 @@ def run(
                                   "--replications": (("simulation", "replications"), replications),
                                   "--replay": (("simulation", "record"),
                                                ["hops"] if replay and "hops" not in sc.simulation.record else None)})
-    hops, work = _work_line(sc)
+    _refuse_over_budget(sc, scenario)
+    _, work = _work_line(sc)
     out.print(f"simulation work: {work}", highlight=False, soft_wrap=True)
-    if hops > sc.limits.max_hops:
-        _, how = work_estimate(sc)
-        _warn(f"the simulation needs about {hops:,.0f} section traversals (hops) per replication ({how}), more "
-              f"than limits.max_hops={sc.limits.max_hops}: it will stop there with an error; shorten "
-              "simulation.duration or raise limits.max_hops")
     net = RoadNetwork(sc)
     t0 = time.monotonic()
     with _progress() as prog:
@@ -463,6 +499,7 @@ def sweep_cmd(
     except ScenarioError as exc:
         exc.file = str(scenario)
         raise
+    _refuse_grid_over_budget(sc, scenario, grid)
     t0 = time.monotonic()
     with _progress() as prog:
         task = prog.add_task("sweep", total=None)
@@ -517,6 +554,7 @@ def fleet_size_cmd(
     sc = _override(sc, scenario, {"--replications": (("simulation", "replications"), replications)})
     _check_executor(scenario, executor)
     sizes = _parse_robots(scenario, robots)
+    _refuse_grid_over_budget(sc, scenario, {FLEET_KEY: sizes})
     t0 = time.monotonic()
     with _progress() as prog:
         task = prog.add_task("fleet sizes", total=None)
