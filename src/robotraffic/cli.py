@@ -16,7 +16,8 @@ from typing import TYPE_CHECKING, Annotated, Optional
 
 import typer
 from rich.console import Console
-from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
+from rich.progress import BarColumn, Progress, ProgressColumn, TextColumn, TimeElapsedColumn
+from rich.text import Text
 
 from .errors import BudgetExceeded, ScenarioError
 
@@ -248,9 +249,18 @@ def _default_out(scenario: Scenario) -> Path:
     return Path("reports") / scenario.name
 
 
+class _Count(ProgressColumn):
+    """``done/total`` of a stage; nothing for a stage without a known total (never ``0/None``)."""
+
+    def render(self, task) -> Text:
+        if task.total is None:
+            return Text("")
+        return Text(f"{task.completed:,.0f}/{task.total:,.0f}")
+
+
 def _progress() -> Progress:
     return Progress(
-        TextColumn("[progress.description]{task.description}"), BarColumn(), TextColumn("{task.completed}/{task.total}"),
+        TextColumn("[progress.description]{task.description}"), BarColumn(), _Count(),
         TimeElapsedColumn(), console=err, transient=True,
     )
 
@@ -370,6 +380,7 @@ def loads(
     with _progress() as prog:
         st = _study(sc, net, scenario, prog, simulation=False, localization=False, planning=False)
     write_report(dest, st, scenario_file=str(scenario), argv=sys.argv[1:], figures=not no_figures)
+    _warn_saturation(st)
     out.print(f"loads ({st.loads.rule}) for {len(pairs)} pairs in {time.monotonic() - t0:.2f} s -> {dest}/summary.md")
 
 
@@ -434,14 +445,26 @@ def run(
     results, val, studies = st.runs, st.validation, st.studies
     _warn_replications(results)
     _warn_studies(studies)
+    _warn_saturation(st)
+    from .report.sim_tables import verdict_line
+
     done = sum(1 for r in results for t in r.trips if t[7] is not None)
-    out.print(f"{done} trips simulated, validation {val.verdict}, in {time.monotonic() - t0:.1f} s -> {dest}/summary.md")
+    out.print(f"{done} trips simulated; {verdict_line(val, sc.simulation.routing)}; in {time.monotonic() - t0:.1f} s "
+              f"-> {dest}/summary.md", highlight=False)
     if replay:
         out.print(f"replay: {dest}/replay.html (open it in a browser), {dest}/hops.csv", highlight=False)
 
 
 def _warn(line: str) -> None:
     err.print(f"robotraffic: warning: {line}", markup=False, highlight=False, soft_wrap=True)
+
+
+def _warn_saturation(st) -> None:
+    """What saturated (the simulation, the congestion fixed point), on stderr; the summary opens with it too."""
+    from .report import saturation_notes
+
+    for line in saturation_notes(st):
+        _warn(line)
 
 
 def _warn_replications(results) -> None:
@@ -516,6 +539,10 @@ def sweep_cmd(
     for f in res.failures.to_dict("records"):
         what = ", ".join(f"{k}={v}" for k, v in f.items())
         err.print(f"robotraffic: warning: run failed: {what}", markup=False, highlight=False)
+    from .report.sweep_report import saturated_points
+
+    for line in saturated_points(res, sc):
+        _warn(line)
     out.print(f"{len(res.runs)} runs, {len(res.failures)} failed, in {time.monotonic() - t0:.1f} s -> {dest}/summary.md")
     if res.interrupted:
         err.print("robotraffic: interrupted; the finished runs are in sweep.csv", markup=False)

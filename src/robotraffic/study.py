@@ -353,7 +353,9 @@ def study(
     progress : callable, optional
         ``progress(stage, done, total)`` as the work advances; stage is ``"analytic loads"``
         (done/total pairs), ``"simulation"`` (simulated seconds over all replications),
-        ``"path studies"`` or ``"planning"`` (total None: no measure of the work).
+        ``"congestion model"`` (iterates of the fixed point done, fractional within an iterate, over
+        its bound ``max_iter``), ``"path studies"`` or ``"planning"`` (total None: no measure of the
+        work).
     loads : bool
         False: no analytic loads (and so no validation, rule comparison or critical points).
     localization : bool, optional
@@ -419,7 +421,7 @@ def study(
             if out.rule_loads is not None:
                 timings["rule_comparison"] = time.monotonic() - t0
     if loads and (simulation or "simulation" in scenario.model_fields_set):
-        _congestion(out)
+        _congestion(out, say)
     if simulation:
         _simulate(out, workers, say)
         _validate(out, cache)
@@ -433,17 +435,23 @@ enumerates every pair's congestion ξ per iterate: 0.1 s on the paper's workspac
 186-section warehouse); beyond, ``robotraffic.loads.congestion.predict_congestion`` computes it."""
 
 
-def _congestion(out: Study) -> None:
-    """The congestion fixed point of the scenario's fleet (no simulation), into ``out.congestion``."""
+def _congestion(out: Study, say=None) -> None:
+    """The congestion fixed point of the scenario's fleet (no simulation), into ``out.congestion``;
+    ``say("congestion model", iterates done, at most max_iter)`` as it advances."""
     net = out.net
     if net.n_sections > CONGESTION_MAX_SECTIONS:
         out.congestion_note = (f"not computed: {net.n_sections} road sections > {CONGESTION_MAX_SECTIONS} "
                                "(robotraffic.loads.congestion.predict_congestion computes it)")
         return
+    import inspect
+
     from .loads.congestion import predict_congestion
 
     t0 = time.monotonic()
-    out.congestion = predict_congestion(out.scenario, net)
+    kwargs = {}
+    if say is not None and "progress" in inspect.signature(predict_congestion).parameters:
+        kwargs["progress"] = lambda done, total: say("congestion model", done, total)
+    out.congestion = predict_congestion(out.scenario, net, **kwargs)
     shortest = _shortest_ways(out)
     node = np.zeros(net.n_nodes)
     arcs = np.zeros(net.n_arcs)
@@ -609,7 +617,7 @@ def _study_overlapped(out: Study, cache: LoadsCache, say, workers: int, compare_
         for other in out.rule_loads.values():
             if other is not None and other is not out.loads:
                 put_loads(cache, scenario, out.net, other)
-    _congestion(out)
+    _congestion(out, say)
     _validate(out, cache)
     _localization_and_planning(out, say, localization, False)
     return out

@@ -752,8 +752,12 @@ def predict_congestion(
     max_states: int = 200_000,
     samples: int = 20_000,
     cache: SswCache | None = None,
+    progress=None,
 ) -> CongestionPrediction:
     """Congestion ξ, blocking and waits of a scenario's fleet without simulating it.
+
+    ``progress(done, max_iter)``, optional, is called after every pair of every iterate with the
+    iterates done so far (fractional within an iterate); ``max_iter`` bounds the iterates.
 
     The fixed point (docs/loads.md, "Congestion loads") iterates, damped:
 
@@ -864,6 +868,8 @@ def predict_congestion(
             dec.reset()
             per_od.append(congestion_loads(net, o_, d_, decisions=dec, method="auto", eps=eps, max_states=max_states,
                                            samples=samples, seed=k_pair, share=share))  # same draws every iterate
+            if progress is not None:
+                progress(it - 1 + (k_pair + 1) / len(entries), max_iter)
         rates = [lam_tasks * share for (_, _, share, _) in entries]
         # flows
         turn: dict = {}

@@ -19,7 +19,7 @@ from .figures_words import COLOUR_SCALE_WORDS
 from .folder import atomic_folder
 from .loads_tables import write_loads_csvs
 
-__all__ = ["write_report", "write_loads_report", "atomic_folder", "manifest"]
+__all__ = ["write_report", "write_loads_report", "atomic_folder", "manifest", "saturation_notes"]
 
 _PACKAGES = ("robotraffic", "numpy", "scipy", "networkx", "pandas", "matplotlib", "pydantic", "simpy", "PyYAML")
 
@@ -206,6 +206,28 @@ def _congestion_nodes_part(tmp: Path, scenario: Scenario, net: RoadNetwork, vali
             nodes_caption(len(rows), len(shown), absent, idle), ""]
 
 
+def saturation_notes(st) -> list[str]:
+    """What saturated, one sentence each (no final stop): the simulation (open mode: offered against
+    served, the unfinished trips) and the congestion fixed point (``saturated`` and its places, not
+    converged, or converged outside the validated range) when the scenario's routing is the one it
+    models (shortest-unless-occupied; under another its section says what it is). The summary opens
+    with them in bold and the command line prints them as warnings on stderr."""
+    from .congestion_tables import CONGESTION_ROUTING, congestion_warning
+
+    out = []
+    if st.runs:
+        from .sim_tables import saturation_line
+
+        line = saturation_line(st.scenario, st.runs)
+        if line:
+            out.append(line)
+    routing = st.scenario.simulation.routing
+    line = congestion_warning(st.congestion, routing) if routing == CONGESTION_ROUTING else None
+    if line:
+        out.append(line)
+    return out
+
+
 def write_report(
     dest: str | Path,
     st,
@@ -266,6 +288,9 @@ def write_report(
             frozen = frozen_markdown(sim_results)
             if frozen:
                 parts += [*frozen, ""]
+        notes = saturation_notes(st)
+        if notes:
+            parts += [*(f"**Warning: {n[0].upper()}{n[1:]}.**" for n in notes), ""]
         parts += [
             f"Network: {net.n_nodes} nodes ({sum(k == 'dock' for k in net.kind)} docks), "
             f"{net.n_sections} road sections; seed {scenario.seed}.",
@@ -314,7 +339,8 @@ def write_report(
                 rows = congestion_rows(net, res, st.congestion, st.congestion_shortest)
                 pairs = pair_rows(st.congestion)
                 write_congestion_csvs(tmp, rows, pairs)
-            parts += [congestion_markdown(st.congestion, rows, pairs, st.congestion_note), ""]
+            parts += [congestion_markdown(st.congestion, rows, pairs, st.congestion_note,
+                                          routing=scenario.simulation.routing), ""]
         from ..interchange import export_graphml
 
         export_graphml(tmp / "network.graphml", net, res, occ, pos)

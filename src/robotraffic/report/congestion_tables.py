@@ -27,6 +27,12 @@ from ..network import RoadNetwork
 from .csvio import write_csv
 from .markdown import table
 
+VALIDATED_UTILISATION = 0.5
+"""The busiest predicted utilisation up to which docs/loads.md ("Measured") found the fixed point
+within its targets (node-visit error ≤ 0.02, trip time within 5 %: held up to a predicted 0.47 on
+three layouts, failed from 0.67). Above it a converged fixed point is outside the validated range
+and the summary and the terminal say so."""
+
 CONGESTION_COLUMNS = ["element_type", "element", "xi_paper", "xi_shortest", "xi_congestion", "utilisation",
                       "blocked_probability", "mean_wait"]
 PAIR_COLUMNS = ["origin", "destination", "predicted_trip_time", "predicted_wait", "status"]
@@ -98,8 +104,41 @@ def write_congestion_csvs(folder: Path, rows: list[tuple], pairs: list[tuple]) -
     write_csv(folder / "congestion_pairs.csv", PAIR_COLUMNS, pairs)
 
 
-def congestion_markdown(pred, rows: list[tuple], pairs: list[tuple], note: str | None) -> str:
-    """The summary's "Loads under congestion" part, from the rows of the two CSVs."""
+CONGESTION_ROUTING = "shortest-unless-occupied"
+"""The routing the congestion model describes."""
+
+
+def outside_validated(pred) -> bool:
+    """A converged fixed point whose busiest utilisation exceeds :data:`VALIDATED_UTILISATION`."""
+    return pred is not None and pred.status == "converged" and pred.max_utilisation > VALIDATED_UTILISATION
+
+
+def congestion_warning(pred, routing: str | None = None) -> str | None:
+    """One sentence when the fixed point cannot be read as a steady state — saturated (with the
+    places), not converged, or converged outside the validated range — else None. ``routing``: the
+    scenario's; another than shortest-unless-occupied is named (the model does not describe it)."""
+    if pred is None:
+        return None
+    other = (f" (for {CONGESTION_ROUTING} routing, which this scenario's `{routing}` routing is not)"
+             if routing is not None and routing != CONGESTION_ROUTING else "")
+    if pred.status == "saturated":
+        places = ", ".join(pred.saturated[:5]) + (", ..." if len(pred.saturated) > 5 else "")
+        return (f"the congestion fixed point is saturated at {pred.arrival_rate:g} trips/s{other}: a utilisation "
+                f"reached 1 ({places or 'see congestion.csv'}); the fleet cannot carry this traffic as routed")
+    if pred.status != "converged":
+        return f"the congestion fixed point is {pred.status}{other}: read its figures as rough"
+    if outside_validated(pred):
+        return (f"the congestion fixed point converged{other} at a busiest utilisation of {pred.max_utilisation:.2f}, "
+                f"outside the range docs/loads.md validates (up to {VALIDATED_UTILISATION:g}): beyond it the fixed "
+                "point has over-predicted utilisations and missed trip times by more than 5 %, so read its loads "
+                "and trip times as rough")
+    return None
+
+
+def congestion_markdown(pred, rows: list[tuple], pairs: list[tuple], note: str | None,
+                        routing: str | None = None) -> str:
+    """The summary's "Loads under congestion" part, from the rows of the two CSVs (``routing``: the
+    scenario's simulation routing; under another than shortest-unless-occupied the part says so)."""
     lines = ["## Loads under congestion (predicted, before any simulation)", ""]
     if pred is None:
         lines += [f"The congestion fixed point was {note or 'not computed'}.", ""]
@@ -108,9 +147,24 @@ def congestion_markdown(pred, rows: list[tuple], pairs: list[tuple], note: str |
                f"({', '.join(pred.saturated[:5]) or 'see congestion.csv'}); the figures below are the last "
                "iterate, not a steady state — the fleet cannot carry this traffic as routed",
                "not converged": "**not converged** within its iterations: read the figures as rough"}
-    lines += [f"Shortest-unless-occupied routing at {pred.arrival_rate:g} trips/s: the fixed point "
-              f"(docs/loads.md, \"Congestion loads\") {verdict.get(pred.status, pred.status)} after "
-              f"{pred.iterations} iterations; busiest utilisation {pred.max_utilisation:.2f}.", ""]
+    status = verdict.get(pred.status, pred.status)
+    if outside_validated(pred):
+        status = "converged, but **outside the validated range**"
+    if routing is not None and routing != CONGESTION_ROUTING:
+        lines += [f"The congestion model predicts **{CONGESTION_ROUTING}** routing, which this scenario does not use "
+                  f"(its routing is `{routing}`): the figures below say what that routing would give at "
+                  f"{pred.arrival_rate:g} trips/s, for comparison, not what this fleet does. The fixed point "
+                  f"(docs/loads.md, \"Congestion loads\") {status} after {pred.iterations} iterations; busiest "
+                  f"utilisation {pred.max_utilisation:.2f}.", ""]
+    else:
+        lines += [f"Shortest-unless-occupied routing at {pred.arrival_rate:g} trips/s: the fixed point "
+                  f"(docs/loads.md, \"Congestion loads\") {status} after "
+                  f"{pred.iterations} iterations; busiest utilisation {pred.max_utilisation:.2f}.", ""]
+    if outside_validated(pred):
+        lines[-2] += (f" That is above {VALIDATED_UTILISATION:g}, the busiest utilisation up to which docs/loads.md "
+                      "(\"Measured\") found the fixed point within its targets; beyond it, it has over-predicted "
+                      "utilisations and missed trip times by more than 5 % (14 % at 0.73), so read the figures below "
+                      "as rough.")
     busiest = sorted((r for r in rows if r[0] == "section" and np.isfinite(r[5])), key=lambda r: -r[5])[:5]
     lines += table("| section | ξ paper | ξ shortest | ξ congestion | utilisation | P(found occupied) | wait [s] |",
                    "|---|---:|---:|---:|---:|---:|---:|",

@@ -17,8 +17,74 @@ from .figures_words import COLOUR_SCALE_WORDS
 
 __all__ = [
     "write_sim_csvs", "pooled_occupancy", "sim_markdown", "sim_meta_rows", "frozen_line", "frozen_markdown",
-    "OCCUPANCY_COLUMNS", "DEADLOCK_COLUMNS", "SIM_META_COLUMNS",
+    "OCCUPANCY_COLUMNS", "DEADLOCK_COLUMNS", "SIM_META_COLUMNS", "offered_served", "SERVED_SHARE", "saturation_line",
+    "MODEL_WORDS", "verdict_line",
 ]
+
+SERVED_SHARE = 0.9
+"""Open mode: fewer trips completed than this share of the trips offered after the warm-up says the
+network is saturated at this arrival rate (the summary, the terminal and the sweep's ``saturated`` mark)."""
+
+MODEL_WORDS = {"paper": "the paper's ξ", "shortest": "shortest-way loads", "congestion": "congestion ξ (fixed point)",
+               "congestion (measured q)": "congestion ξ (measured q)"}
+"""The load models of :data:`robotraffic.validation.MODEL_COLUMNS` in words."""
+
+ROUTING_TRAFFIC = {"shortest": "traffic on the shortest ways",
+                   "shortest-unless-occupied": "congestion-driven traffic (shortest way unless occupied)"}
+"""What the simulated traffic is under each routing other than ``statistical``, in words."""
+
+
+def offered_served(scenario, results: list[SimResult]) -> tuple[int, int, int, int]:
+    """Open mode: (trips offered after the warm-up, trips completed after it, trips still waiting at
+    their origin at the end, trips unfinished at the end), summed over the replications."""
+    cfg = scenario.simulation
+    trips = [r for res in results for r in res.trips]
+    offered = sum(1 for res in results for a in res.arrivals if a[0] >= cfg.warmup)
+    done = sum(1 for r in trips if r[7] is not None and r[6] >= cfg.warmup)
+    queued = sum(1 for r in trips if r.arrive is None and len(r.path) == 1)
+    unfinished = sum(1 for r in trips if r[7] is None)
+    return offered, done, queued, unfinished
+
+
+def saturation_line(scenario, results: list[SimResult]) -> str | None:
+    """One sentence when the simulated network is saturated (open mode: completed < :data:`SERVED_SHARE`
+    × offered after the warm-up), else None."""
+    if scenario.simulation.mode != "open":
+        return None
+    offered, done, queued, unfinished = offered_served(scenario, results)
+    if not offered or done >= SERVED_SHARE * offered:
+        return None
+    return (f"the simulation is saturated: {offered} trips offered after the warm-up, {done} completed "
+            f"({100 * done / offered:.0f} %); {unfinished} unfinished at the end, {queued} of them still waiting at "
+            "their origin")
+
+
+def _true(v) -> bool:
+    return str(v).strip().lower() == "true"  # numpy bools and the CSV's "true" alike
+
+
+def verdict_line(validation: Validation | None, routing: str) -> str:
+    """The terminal's validation verdict: the routing's own model (``validation.judged``) by the
+    tolerance test, and the paper's ξ by the exact test beside it."""
+    if validation is None:
+        return "validation not made"
+    if validation.pairs == 0:
+        return f"validation: not enough trips (no pair with {validation.min_trips} trips)"
+    exact = f"the paper's ξ {validation.verdict} (exact test)"
+    table = validation.table or {}
+    col = [v for v, e in zip(table.get("within_tolerance", []), table.get("element_type", [])) if e == "node"]
+    if not col:
+        return f"validation: {exact}"
+    ok = sum(1 for v in col if _true(v))
+    undecided = sum(1 for v in col if str(v).strip().lower() == "undecided")
+    model = MODEL_WORDS.get(validation.judged, validation.judged)
+    err = next((e for e in validation.model_errors() if e[0] == validation.judged), None)
+    within = (f"{model} mean error {err[1]:.4f} against binomial noise {err[3]:.4f}, " if err is not None else f"{model} "
+              ) + (f"within ±{validation.tolerance:g} on {100 * ok / len(col):.0f} % of node rows"
+                   + (f" ({undecided} undecided: too few trips)" if undecided else ""))
+    if validation.judged == "paper":
+        return f"validation: {exact}; {within}"
+    return f"validation ({routing} routing): {within}; {exact}"
 
 OCCUPANCY_COLUMNS = ["element_type", "element", "busy_fraction", "throughput_per_hour", "mean_wait"]
 SIM_META_COLUMNS = [
@@ -182,9 +248,8 @@ def sim_markdown(scenario, net: RoadNetwork, results: list[SimResult], validatio
         "",
     ]
     if cfg.mode == "open":
-        offered = sum(1 for res in results for a in res.arrivals if a[0] >= cfg.warmup)
-        queued = sum(1 for r in trips if r.arrive is None and len(r.path) == 1)
-        if offered and len(done) < 0.9 * offered:
+        offered, _, queued, _ = offered_served(scenario, results)
+        if offered and len(done) < SERVED_SHARE * offered:
             lines += [f"**Offered more than served:** {offered} trips arrived after the warm-up, {len(done)} were "
                       f"completed; {queued} trips were still waiting at their origin at the end (the network is "
                       "saturated at this arrival rate).", ""]
@@ -274,8 +339,11 @@ def sim_markdown(scenario, net: RoadNetwork, results: list[SimResult], validatio
             lines.append("Under `statistical` routing the robots follow the paper's rule, so the loads must agree.")
         else:
             lines.append(
-                f"Under `{cfg.routing}` routing the table measures how far congestion-driven traffic departs "
-                "from the paper's statistical model: a result, not an error."
+                f"Under `{cfg.routing}` routing the exact test measures how far "
+                f"{ROUTING_TRAFFIC.get(cfg.routing, 'the simulated traffic')} departs from the paper's statistical "
+                "model: a result, not an error"
+                + (f"; the routing's own model, {MODEL_WORDS.get(validation.judged, validation.judged)}, is judged "
+                   "by the tolerance test below." if validation.model_errors() else ".")
             )
         errs = validation.model_errors()
         if errs:

@@ -12,7 +12,7 @@ from ..sweep import INTERVAL_METHOD, METRICS, SweepResult, sorted_values
 from .csvio import write_csv
 from .folder import atomic_folder
 
-__all__ = ["write_sweep_report"]
+__all__ = ["write_sweep_report", "point_saturation", "saturated_points"]
 
 PLOTTED = ["throughput_per_hour", "tasks_per_hour", "mean_wait", "mean_trip_time", "deadlocks", "sigma_across_max", "p_violation"]
 
@@ -49,6 +49,48 @@ def key_words(key: str) -> str:
     if key in KEY_WORDS:
         return KEY_WORDS[key]
     return key.split(".")[-1].replace("_", " ")
+
+
+def point_saturation(result: SweepResult, scenario) -> dict[int, tuple[float, str]]:
+    """Per point of the summary: (share of the trips left unfinished at the end, mark). The mark names
+    what saturated — ``simulation`` (open mode: more than 1 − ``sim_tables.SERVED_SHARE`` of the trips
+    unfinished, i.e. fewer completed than that share of those offered), ``fixed point`` (the point's
+    congestion fixed point saturated, arrival-rate sweeps) — or is empty. The share is
+    unfinished / (completed after the warm-up + unfinished), means over the replications."""
+    from .sim_tables import SERVED_SHARE
+
+    out: dict[int, tuple[float, str]] = {}
+    if not len(result.summary):
+        return out
+    open_mode = scenario.simulation.mode == "open"
+    for d in result.summary.to_dict("records"):
+        p = int(d["point"])
+        done, left = float(d.get("trips_mean", np.nan)), float(d.get("unfinished_mean", np.nan))
+        share = left / (done + left) if np.isfinite(done + left) and done + left > 0 else float("nan")
+        marks = []
+        if open_mode and np.isfinite(share) and share > 1 - SERVED_SHARE:
+            marks.append("simulation")
+        if result.congestion_status.get(p) == "saturated":
+            marks.append("fixed point")
+        out[p] = (share, ", ".join(marks))
+    return out
+
+
+def saturated_points(result: SweepResult, scenario) -> list[str]:
+    """The warnings of ``robotraffic sweep``: one line per point where something saturated."""
+    lines = []
+    for p, (share, mark) in point_saturation(result, scenario).items():
+        if not mark:
+            continue
+        row = result.summary[result.summary["point"] == p].iloc[0]
+        where = ", ".join(f"{k}={row[k]}" for k in result.keys)
+        what = []
+        if "simulation" in mark:
+            what.append(f"the simulation left {100 * share:.0f} % of the trips unfinished (offered more than served)")
+        if "fixed point" in mark:
+            what.append("the congestion fixed point is saturated")
+        lines.append(f"point {p} ({where}) saturated: " + "; ".join(what))
+    return lines
 
 
 def _frame_rows(df: pd.DataFrame):
@@ -175,17 +217,34 @@ def write_sweep_report(dest: str | Path, scenario, result: SweepResult, *, argv:
                           + ".** Their figures cover only the time before the traffic froze "
                           "(`frozen_runs` in `sweep_summary.csv`; `halted`, `gridlocks`, `gridlock_time` in `sweep.csv`).",
                           ""]
+            from .sim_tables import SERVED_SHARE
+
+            sat = point_saturation(result, scenario)
+            marked = [p for p, (_, m) in sat.items() if m]
+            if marked:
+                lines += ["**Warning: saturated at " + "; ".join(
+                    f"point {p} (" + ", ".join(f"{k}={result.summary[result.summary['point'] == p].iloc[0][k]}"
+                                               for k in keys) + f"): {sat[p][1]}" for p in marked)
+                    + ".** The waits there are those of the trips that got through, not of the traffic offered "
+                    "(`saturated` column below).", ""]
             lines += ["| point | " + " | ".join(keys) + " | replications | mean wait [s] (95 % CI) | "
-                      "throughput [trips/h] | tasks served [tasks/h] | frozen runs |",
-                      "|---|" + "---|" * len(keys) + "---:|---:|---:|---:|---:|"]
+                      "throughput [trips/h] | tasks served [tasks/h] | unfinished trips | saturated | frozen runs |",
+                      "|---|" + "---|" * len(keys) + "---:|---:|---:|---:|---:|---|---:|"]
             for d in result.summary.to_dict("records"):
+                share, mark = sat.get(int(d["point"]), (float("nan"), ""))
                 lines.append(
                     f"| {d['point']} | " + " | ".join(str(d[k]) for k in keys) + f" | {d['replications']} | "
                     f"{d['mean_wait_mean']:.2f} ({d['mean_wait_ci_low']:.2f}, {d['mean_wait_ci_high']:.2f}) | "
-                    f"{d['throughput_per_hour_mean']:.1f} | {d['tasks_per_hour_mean']:.1f} | {d['frozen_runs']} |"
+                    f"{d['throughput_per_hour_mean']:.1f} | {d['tasks_per_hour_mean']:.1f} | "
+                    f"{'—' if not np.isfinite(share) else f'{100 * share:.0f} %'} | "
+                    f"{('**' + mark + '**') if mark else '—'} | {d['frozen_runs']} |"
                 )
             lines += ["", "Tasks served are the loaded trips in fleet mode (every trip in open mode); the empty "
-                      "trips that bring a robot to its next task count in the throughput only.", "", INTERVAL_METHOD]
+                      "trips that bring a robot to its next task count in the throughput only. Unfinished trips: "
+                      "the share still under way or waiting at their origin at the end (means over the "
+                      f"replications). Saturated: `simulation` where, in open mode, more than "
+                      f"{100 * (1 - SERVED_SHARE):.0f} % of the trips were left unfinished (offered more than served), `fixed point` where the "
+                      "point's congestion fixed point saturated.", "", INTERVAL_METHOD]
         if len(result.failures):
             lines += ["", "Failed runs (parameters, replication, seed, error):", ""]
             for d in result.failures.to_dict("records"):
