@@ -1,0 +1,239 @@
+"""Saturation and model verdicts said plainly (stranger-test defects after issue 11).
+
+One test per item: a work estimate above limits.max_hops refused up front; saturation on stderr and
+in the summary's first lines; the terminal verdict naming the routing's model; the congestion
+section under other routings; the note outside the validated utilisation range; the progress of
+the congestion fixed point.
+"""
+
+from __future__ import annotations
+
+import csv
+import math
+from types import SimpleNamespace
+
+import pytest
+import yaml
+
+from conftest import SCENARIOS
+from helpers import run_cli
+from helpers import write_yaml as write
+
+TWO = SCENARIOS / "paper-two-docks.yaml"
+FOUR = SCENARIOS / "paper-four-docks.yaml"
+
+
+def _doc(path, **simulation):
+    d = yaml.safe_load(path.read_text())
+    d["simulation"] = {**d.get("simulation", {}), **simulation}
+    return d
+
+
+def _warnings(err: str) -> list[str]:
+    return [ln for ln in err.splitlines() if ln.startswith("robotraffic: warning:")]
+
+
+def _rows(path) -> list[dict]:
+    with open(path, newline="", encoding="utf-8") as fh:
+        return list(csv.DictReader(fh))
+
+
+# 1. a mistyped rate is refused before any work
+
+@pytest.mark.parametrize("simulation,field", [
+    ({"duration": 36000, "arrival_rate": 1000}, "simulation.arrival_rate"),  # the stranger's r1000.yaml
+    ({"trips": 100_000, "arrival_rate": 0.1}, "simulation.trips"),
+])
+def test_a_work_estimate_above_max_hops_is_refused_up_front(tmp_path, capsys, simulation, field):
+    from robotraffic.cli import work_estimate
+    from robotraffic.scenario import parse_scenario
+
+    d = _doc(TWO, **simulation)
+    d["limits"] = {"max_hops": 100_000}
+    f = write(tmp_path, d)
+    hops, _ = work_estimate(parse_scenario(d))
+    # A -> l -> C: 2 sections per trip
+    expected = 2 * (simulation.get("trips") or simulation["arrival_rate"] * simulation["duration"])
+    assert hops == pytest.approx(expected)
+    for cmd in (["run", f], ["sweep", f, "--set", "seed=1,2"]):
+        code, out, err = run_cli(capsys, *cmd, "--out", tmp_path / "o", "--no-figures")
+        lines = err.strip().splitlines()
+        assert code == 2 and len(lines) == 1, err
+        assert lines[0].startswith(f"robotraffic: error: {f}: {field}: ")
+        assert f"about {expected:,.0f} hops per replication > limits.max_hops=100,000" in lines[0]
+        assert "raise limits.max_hops" in lines[0]
+        assert not (tmp_path / "o").exists()
+
+
+def test_fleet_size_refuses_the_fleet_size_over_the_limit(tmp_path, capsys):
+    d = _doc(FOUR, mode="fleet", duration=3600, fleet={"robots": 2, "backlog": True}, dwell=5)
+    d["limits"] = {"max_hops": 1000}
+    f = write(tmp_path, d)
+    code, out, err = run_cli(capsys, "fleet-size", f, "--robots", "1,8", "--out", tmp_path / "o", "--no-figures")
+    lines = err.strip().splitlines()
+    assert code == 2 and len(lines) == 1, err
+    assert f"{f}: simulation.duration: at --set simulation.fleet.robots=8: 8 robots" in lines[0]
+    assert not (tmp_path / "o").exists()
+
+
+# 2. saturation said on stderr and in the summary's first lines
+
+def test_a_saturated_run_warns_and_the_summary_opens_with_it(tmp_path, capsys):
+    sim = {"duration": 300, "warmup": 0, "arrival_rate": 2.0, "routing": "shortest-unless-occupied"}
+    f = write(tmp_path, _doc(TWO, **sim))
+    code, out, err = run_cli(capsys, "run", f, "--out", tmp_path / "r", "--no-figures")
+    assert code == 0, err
+    trips = _rows(tmp_path / "r" / "trips.csv")
+    done = sum(1 for t in trips if t["arrive"] != "")
+    left = len(trips) - done
+    # capacity bound: every trip leaves A by one of its single-lane sections (20 m, 14.1 m, 14.1 m at 1 m/s),
+    # each holding one robot at a time, so at most 300 s x (1/20 + 2/14.14) trips (+3 in flight) leave A
+    assert done <= 300 * (1 / 20 + 2 / math.hypot(10, 10)) + 3
+    warn = _warnings(err)
+    sim_warn = [w for w in warn if "the simulation is saturated" in w]
+    assert len(sim_warn) == 1, warn
+    assert f"{done} completed" in sim_warn[0] and f"{left} unfinished at the end" in sim_warn[0]
+    fp = [w for w in warn if "congestion fixed point is saturated" in w]
+    assert len(fp) == 1, warn
+    statuses = {r["status"] for r in _rows(tmp_path / "r" / "congestion_pairs.csv")}
+    assert any("saturated" in s for s in statuses)
+    head = (tmp_path / "r" / "summary.md").read_text().split("## Analytic loads")[0]
+    assert "**Warning: The simulation is saturated" in head
+    assert "**Warning: The congestion fixed point is saturated" in head
+    # the same scenario in light traffic: no warning
+    f2 = write(tmp_path, _doc(TWO, **{**sim, "arrival_rate": 0.005, "duration": 2000}), "light.yaml")
+    code, out, err = run_cli(capsys, "run", f2, "--out", tmp_path / "l", "--no-figures")
+    assert code == 0 and not _warnings(err), err
+    assert "**Warning" not in (tmp_path / "l" / "summary.md").read_text().split("## Analytic loads")[0]
+
+
+def test_a_sweep_marks_the_saturated_points_in_its_main_table(tmp_path, capsys):
+    f = write(tmp_path, _doc(TWO, duration=300, warmup=0, arrival_rate=0.005))
+    code, out, err = run_cli(capsys, "sweep", f, "--set", "simulation.arrival_rate=0.005,2", "--replications", "1",
+                             "--out", tmp_path / "s", "--no-figures")
+    assert code == 0, err
+    runs = {r["simulation.arrival_rate"]: r for r in _rows(tmp_path / "s" / "sweep.csv")}
+    warn = _warnings(err)
+    assert len([w for w in warn if "point 1 (simulation.arrival_rate=2" in w and "saturated" in w]) == 1, warn
+    assert not [w for w in warn if "point 0 " in w], warn
+    text = (tmp_path / "s" / "summary.md").read_text()
+    table = [ln for ln in text.splitlines() if ln.startswith("| 0 |") or ln.startswith("| 1 |")][:2]
+    busy = runs["2.0"] if "2.0" in runs else runs["2"]
+    share = int(busy["unfinished"]) / (int(busy["trips"]) + int(busy["unfinished"]))
+    assert share > 0.1
+    assert f"| {100 * share:.0f} % | **simulation" in table[1], table
+    assert table[0].endswith("| — | 0 |"), table
+    assert "**Warning: saturated at point 1" in text
+
+
+# 3. the terminal verdict names the routing's model
+
+def _node_mae(rows, col):
+    node = [r for r in rows if r["element_type"] == "node"]
+    return sum(abs(float(r[col]) - float(r["xi_empirical"])) for r in node) / len(node), node
+
+
+def test_the_terminal_verdict_names_the_routings_model_beside_the_exact_test(tmp_path, capsys):
+    f = write(tmp_path, _doc(FOUR, duration=20000, routing="shortest-unless-occupied"))
+    code, out, err = run_cli(capsys, "run", f, "--out", tmp_path / "r", "--no-figures")
+    assert code == 0, err
+    rows = _rows(tmp_path / "r" / "validation.csv")
+    col = "xi_congestion" if all(r["xi_congestion"] != "" for r in rows) else "xi_congestion_measured"
+    model = "congestion ξ (fixed point)" if col == "xi_congestion" else "congestion ξ (measured q)"
+    mae, node = _node_mae(rows, col)
+    ok = sum(1 for r in node if r["within_tolerance"].lower() == "true")
+    paper = "agrees" if all(r["agree"].lower() == "true" for r in rows) else "departs"
+    line = next(ln for ln in out.splitlines() if "trips simulated" in ln)
+    assert f"validation (shortest-unless-occupied routing): {model} mean error {mae:.4f}" in line, line
+    assert f"within ±0.02 on {100 * ok / len(node):.0f} % of node rows" in line, line
+    assert line.index(model) < line.index(f"the paper's ξ {paper} (exact test)"), line
+
+
+def test_under_statistical_routing_the_verdict_leads_with_the_papers_exact_test():
+    from robotraffic.report.sim_tables import verdict_line
+    from robotraffic.validation import Validation
+
+    table = {"element_type": ["node", "node", "section"], "within_tolerance": [True, False, True],
+             "trips": [], "xi_empirical": []}
+    v = Validation(rows=[], verdict="agrees", pairs=1, disagreeing=0, min_trips=30, table=table, judged="paper")
+    assert verdict_line(v, "statistical") == ("validation: the paper's ξ agrees (exact test); the paper's ξ within "
+                                              "±0.02 on 50 % of node rows")
+    v.pairs = 0
+    assert verdict_line(v, "statistical") == "validation: not enough trips (no pair with 30 trips)"
+
+
+# 4. the congestion section under other routings
+
+def test_other_routings_say_the_congestion_model_is_of_another_routing(tmp_path, capsys):
+    f = write(tmp_path, _doc(TWO, duration=3000, routing="shortest"))
+    code, out, err = run_cli(capsys, "run", f, "--out", tmp_path / "r", "--no-figures")
+    assert code == 0, err
+    text = (tmp_path / "r" / "summary.md").read_text()
+    part = text.split("## Loads under congestion")[1]
+    assert "predicts **shortest-unless-occupied** routing, which this scenario does not use" in part
+    assert "Shortest-unless-occupied routing at" not in part
+    assert "traffic on the shortest ways departs from the paper's statistical model" in text
+    assert "congestion-driven" not in text
+    assert "validation (shortest routing): shortest-way loads" in out
+
+
+# 5. outside the validated range
+
+def _pred(status="converged", u=0.6):
+    return SimpleNamespace(status=status, max_utilisation=u, arrival_rate=0.2, iterations=12,
+                           saturated=["section direction a->b"] if status == "saturated" else [])
+
+
+def test_the_range_note_follows_the_validated_utilisation():
+    from robotraffic.report.congestion_tables import VALIDATED_UTILISATION, congestion_markdown, congestion_warning
+
+    above, below = VALIDATED_UTILISATION + 0.01, VALIDATED_UTILISATION - 0.01
+    assert "outside the range docs/loads.md validates" in congestion_warning(_pred(u=above))
+    assert congestion_warning(_pred(u=below)) is None
+    assert "**outside the validated range**" in congestion_markdown(_pred(u=above), [], [], None)
+    assert "outside the validated range" not in congestion_markdown(_pred(u=below), [], [], None)
+    assert "saturated" in congestion_warning(_pred("saturated", 1.3)) and "a->b" in congestion_warning(_pred("saturated", 1.3))
+
+
+def test_loads_warns_where_the_fixed_point_is_past_the_validated_range(tmp_path, capsys):
+    from robotraffic.report.congestion_tables import VALIDATED_UTILISATION
+
+    for rate in (0.05, 0.2):  # docs/loads.md: the paper's four docks, predicted busiest 0.14 and 0.58
+        f = write(tmp_path, _doc(FOUR, arrival_rate=rate, routing="shortest-unless-occupied"), f"r{rate}.yaml")
+        code, out, err = run_cli(capsys, "loads", f, "--out", tmp_path / f"l{rate}", "--no-figures")
+        assert code == 0, err
+        cong = _rows(tmp_path / f"l{rate}" / "congestion.csv")
+        busiest = max(float(r["utilisation"]) for r in cong if r["utilisation"] != "")
+        status = _rows(tmp_path / f"l{rate}" / "congestion_pairs.csv")[0]["status"]
+        head = (tmp_path / f"l{rate}" / "summary.md").read_text().split("## Analytic loads")[0]
+        if status.startswith("converged") and busiest > VALIDATED_UTILISATION:
+            assert any("outside the range docs/loads.md validates" in w for w in _warnings(err)), (busiest, err)
+            assert "outside the range docs/loads.md validates" in head
+        elif status.startswith("converged"):
+            assert not _warnings(err), (busiest, err)
+        assert (rate, status.startswith("converged"), busiest > VALIDATED_UTILISATION) in (
+            (0.05, True, False), (0.2, True, True)), (rate, status, busiest)
+
+
+# 6. progress
+
+def test_the_congestion_model_has_its_own_progress_and_no_none():
+    from rich.progress import Progress
+
+    from robotraffic.cli import _Count
+    from robotraffic.scenario import parse_scenario
+    from robotraffic.study import study
+
+    calls = []
+    st = study(parse_scenario(_doc(FOUR, duration=600)), planning=False, compare_rules=False,
+               progress=lambda stage, done, total: calls.append((stage, done, total)))
+    cong = [(d, t) for s, d, t in calls if s == "congestion model"]
+    assert cong and all(t is not None and 0 < d <= t for d, t in cong)
+    assert [d for d, _ in cong] == sorted(d for d, _ in cong)
+    assert cong[-1][0] == pytest.approx(st.congestion.iterations)  # the iterates the fixed point made
+    prog = Progress(disable=True)
+    col = _Count()
+    none, some = prog.add_task("planning", total=None), prog.add_task("loads", total=12, completed=5)
+    tasks = {t.id: t for t in prog.tasks}
+    assert col.render(tasks[none]).plain == ""
+    assert col.render(tasks[some]).plain == "5/12"
