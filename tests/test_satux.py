@@ -107,6 +107,23 @@ def test_a_saturated_run_warns_and_the_summary_opens_with_it(tmp_path, capsys):
     assert "**Warning" not in (tmp_path / "l" / "summary.md").read_text().split("## Analytic loads")[0]
 
 
+def test_a_fleet_that_cannot_keep_up_warns(tmp_path, capsys):
+    sim = {"mode": "fleet", "fleet": {"robots": 1}, "dwell": 5, "duration": 2000, "warmup": 0, "arrival_rate": 0.1}
+    f = write(tmp_path, _doc(FOUR, **sim))
+    code, out, err = run_cli(capsys, "run", f, "--out", tmp_path / "r", "--no-figures")
+    assert code == 0, err
+    served = sum(int(r["tasks_served"]) for r in _rows(tmp_path / "r" / "sim_meta.csv"))
+    # one robot: every task takes its dwell and at least 20 m at 1 m/s (the nearest docks are 20 m apart via
+    # a crossing), so it serves at most 2000 / 25 = 80 tasks of the ~200 that arrive
+    assert served <= 2000 / 25
+    warn = [w for w in _warnings(err) if "the fleet is saturated" in w]
+    assert len(warn) == 1 and f"{served} were served" in warn[0], err
+    assert "**Warning: The fleet is saturated" in (tmp_path / "r" / "summary.md").read_text().split("## Analytic")[0]
+    f2 = write(tmp_path, _doc(FOUR, **{**sim, "arrival_rate": 0.002}), "light.yaml")
+    code, out, err = run_cli(capsys, "run", f2, "--out", tmp_path / "l", "--no-figures")
+    assert code == 0 and not [w for w in _warnings(err) if "saturated" in w], err
+
+
 def test_a_sweep_marks_the_saturated_points_in_its_main_table(tmp_path, capsys):
     f = write(tmp_path, _doc(TWO, duration=300, warmup=0, arrival_rate=0.005))
     code, out, err = run_cli(capsys, "sweep", f, "--set", "simulation.arrival_rate=0.005,2", "--replications", "1",

@@ -47,10 +47,20 @@ def offered_served(scenario, results: list[SimResult]) -> tuple[int, int, int, i
 
 
 def saturation_line(scenario, results: list[SimResult]) -> str | None:
-    """One sentence when the simulated network is saturated (open mode: completed < :data:`SERVED_SHARE`
-    × offered after the warm-up), else None."""
-    if scenario.simulation.mode != "open":
-        return None
+    """One sentence when the simulated network is saturated (open mode: trips completed < :data:`SERVED_SHARE`
+    × offered after the warm-up; fleet mode without a backlog: tasks served < that share of the tasks
+    that arrived after the warm-up), else None."""
+    cfg = scenario.simulation
+    if cfg.mode == "fleet":
+        if cfg.fleet.backlog:
+            return None  # with a backlog the tasks are drawn as robots free up: nothing is offered in excess
+        offered = sum(1 for res in results for a in res.arrivals if a[0] >= cfg.warmup)
+        served = sum(res.tasks_served for res in results)
+        if not offered or served >= SERVED_SHARE * offered:
+            return None
+        return (f"the fleet is saturated: {offered} tasks arrived after the warm-up, {served} were served "
+                f"({100 * served / offered:.0f} %); the {cfg.fleet.robots} robots cannot keep up with this "
+                "arrival rate")
     offered, done, queued, unfinished = offered_served(scenario, results)
     if not offered or done >= SERVED_SHARE * offered:
         return None
