@@ -55,7 +55,8 @@ def point_saturation(result: SweepResult, scenario) -> dict[int, tuple[float, st
     """Per point of the summary: (share of the trips left unfinished at the end, mark). The mark names
     what saturated — ``simulation`` (open mode: more than 1 − ``sim_tables.SERVED_SHARE`` of the trips
     unfinished, i.e. fewer completed than that share of those offered), ``fixed point`` (the point's
-    congestion fixed point saturated, arrival-rate sweeps) — or is empty. The share is
+    congestion fixed point saturated, arrival-rate sweeps under shortest-unless-occupied routing, the
+    routing it models) — or is empty. The share is
     unfinished / (completed after the warm-up + unfinished), means over the replications."""
     from .sim_tables import SERVED_SHARE
 
@@ -70,8 +71,9 @@ def point_saturation(result: SweepResult, scenario) -> dict[int, tuple[float, st
         marks = []
         if open_mode and np.isfinite(share) and share > 1 - SERVED_SHARE:
             marks.append("simulation")
-        if result.congestion_status.get(p) == "saturated":
-            marks.append("fixed point")
+        routing = d.get("simulation.routing", scenario.simulation.routing)
+        if result.congestion_status.get(p) == "saturated" and routing == "shortest-unless-occupied":
+            marks.append("fixed point")  # the model of that routing only (another's fixed point is a comparison)
         out[p] = (share, ", ".join(marks))
     return out
 
