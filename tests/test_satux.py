@@ -72,7 +72,7 @@ def test_fleet_size_refuses_the_fleet_size_over_the_limit(tmp_path, capsys):
     code, out, err = run_cli(capsys, "fleet-size", f, "--robots", "1,8", "--out", tmp_path / "o", "--no-figures")
     lines = err.strip().splitlines()
     assert code == 2 and len(lines) == 1, err
-    assert f"{f}: simulation.duration: at --set simulation.fleet.robots=8: 8 robots" in lines[0]
+    assert f"{f}: simulation.duration: at --robots 8: 8 robots" in lines[0]
     assert not (tmp_path / "o").exists()
 
 

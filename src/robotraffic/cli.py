@@ -230,8 +230,9 @@ def _refuse_over_budget(sc: Scenario, scenario: Path, where: str = "") -> None:
                     f"limits.max_hops={limit:,}; {advice}")
 
 
-def _refuse_grid_over_budget(sc: Scenario, scenario: Path, grid: dict) -> None:
-    """:func:`_refuse_over_budget` for every point of a sweep's grid (each point's own estimate)."""
+def _refuse_grid_over_budget(sc: Scenario, scenario: Path, grid: dict, robots: bool = False) -> None:
+    """:func:`_refuse_over_budget` for every point of a sweep's grid (each point's own estimate);
+    ``robots``: the grid is fleet-size's ``--robots``, named so."""
     from .scenario import parse_scenario
     from .sweep import expand_grid
 
@@ -241,7 +242,8 @@ def _refuse_grid_over_budget(sc: Scenario, scenario: Path, grid: dict) -> None:
         exc.file = str(scenario)
         raise
     for params, doc in points:
-        where = "at --set " + ", ".join(f"{k}={v}" for k, v in params.items()) + ": "
+        where = (f"at --robots {next(iter(params.values()))}: " if robots
+                 else "at --set " + ", ".join(f"{k}={v}" for k, v in params.items()) + ": ")
         _refuse_over_budget(parse_scenario(doc, file=str(scenario)), scenario, where)
 
 
@@ -581,7 +583,7 @@ def fleet_size_cmd(
     sc = _override(sc, scenario, {"--replications": (("simulation", "replications"), replications)})
     _check_executor(scenario, executor)
     sizes = _parse_robots(scenario, robots)
-    _refuse_grid_over_budget(sc, scenario, {FLEET_KEY: sizes})
+    _refuse_grid_over_budget(sc, scenario, {FLEET_KEY: sizes}, robots=True)
     t0 = time.monotonic()
     with _progress() as prog:
         task = prog.add_task("fleet sizes", total=None)
