@@ -452,6 +452,8 @@ def _congestion(out: Study, say=None) -> None:
     if say is not None and "progress" in inspect.signature(predict_congestion).parameters:
         kwargs["progress"] = lambda done, total: say("congestion model", done, total)
     out.congestion = predict_congestion(out.scenario, net, **kwargs)
+    if kwargs:  # done: the bar ends full at the iterates made (the bound was max_iter)
+        say("congestion model", out.congestion.iterations, out.congestion.iterations)
     shortest = _shortest_ways(out)
     node = np.zeros(net.n_nodes)
     arcs = np.zeros(net.n_arcs)
