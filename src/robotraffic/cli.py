@@ -16,7 +16,8 @@ from typing import TYPE_CHECKING, Annotated, Optional
 
 import typer
 from rich.console import Console
-from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
+from rich.progress import BarColumn, Progress, ProgressColumn, TextColumn, TimeElapsedColumn
+from rich.text import Text
 
 from .errors import BudgetExceeded, ScenarioError
 
@@ -209,13 +210,59 @@ def _work_line(sc: Scenario) -> tuple[float, str]:
     return hops, line
 
 
+def _refuse_over_budget(sc: Scenario, scenario: Path, where: str = "") -> None:
+    """Bad input, before any work, when the work estimate (:func:`work_estimate`, the one ``check``
+    prints) exceeds ``limits.max_hops``: a saturated network serves few trips, so the engine's own
+    hop limit might never be reached while the arrivals pile up for minutes. ``where``: the sweep
+    point (``--set KEY=VALUE``) the scenario is, said in the message."""
+    hops, how = work_estimate(sc)
+    limit = sc.limits.max_hops
+    if not hops > limit:
+        return
+    sim = sc.simulation
+    if sim.trips is not None:
+        field, advice = "simulation.trips", "lower simulation.trips, or raise limits.max_hops"
+    elif sim.mode == "fleet" and sim.fleet.backlog:
+        field, advice = "simulation.duration", "shorten the duration or use fewer robots, or raise limits.max_hops"
+    else:
+        field, advice = "simulation.arrival_rate", "lower the rate or duration, or raise limits.max_hops"
+    raise _BadInput(f"{scenario}: {field}: {where}{how}: about {hops:,.0f} hops per replication > "
+                    f"limits.max_hops={limit:,}; {advice}")
+
+
+def _refuse_grid_over_budget(sc: Scenario, scenario: Path, grid: dict, robots: bool = False) -> None:
+    """:func:`_refuse_over_budget` for every point of a sweep's grid (each point's own estimate);
+    ``robots``: the grid is fleet-size's ``--robots``, named so."""
+    from .scenario import parse_scenario
+    from .sweep import expand_grid
+
+    try:
+        points = expand_grid(sc, grid, file=str(scenario))
+    except ScenarioError as exc:
+        exc.file = str(scenario)
+        raise
+    for params, doc in points:
+        where = (f"at --robots {next(iter(params.values()))}: " if robots
+                 else "at --set " + ", ".join(f"{k}={v}" for k, v in params.items()) + ": ")
+        _refuse_over_budget(parse_scenario(doc, file=str(scenario)), scenario, where)
+
+
 def _default_out(scenario: Scenario) -> Path:
     return Path("reports") / scenario.name
 
 
+class _Count(ProgressColumn):
+    """``done/total`` of a stage; nothing for a stage without a known total (never ``0/None``)."""
+
+    def render(self, task) -> Text:
+        if task.total is None:
+            return Text("")
+        return Text(f"{task.completed:,.0f}/{task.total:,.0f}")
+
+
 def _progress() -> Progress:
     return Progress(
-        TextColumn("[progress.description]{task.description}"), BarColumn(), TextColumn("{task.completed}/{task.total}"),
+        TextColumn("[progress.description]{task.description}"), BarColumn(), _Count(),
         TimeElapsedColumn(), console=err, transient=True,
     )
 
@@ -297,7 +344,12 @@ def check(scenario: Annotated[Path, typer.Argument(help="scenario YAML file")]) 
                   f"{'ends the run' if sim.on_gridlock == 'halt' else 'cleared by an operator move'} "
                   f"(on_gridlock {sim.on_gridlock}) "
                   f"(watchdog: stall_timeout {sim.stall_timeout:g} s)", soft_wrap=True)
-    out.print(f"  work: {_work_line(sc)[1]}", highlight=False, soft_wrap=True)
+    hops, work = _work_line(sc)
+    out.print(f"  work: {work}", highlight=False, soft_wrap=True)
+    if hops > sc.limits.max_hops:
+        out.print(f"  [yellow]note[/yellow]: that is more than limits.max_hops={sc.limits.max_hops:,}: run, sweep and "
+                  "fleet-size refuse this scenario (lower the rate or duration, or raise limits.max_hops)",
+                  highlight=False, soft_wrap=True)
     if sc.robot is not None:
         out.print(f"  robot: error model {sc.robot.error_model}, fix {sc.robot.fix}")
     if sc.localization is not None:
@@ -330,6 +382,7 @@ def loads(
     with _progress() as prog:
         st = _study(sc, net, scenario, prog, simulation=False, localization=False, planning=False)
     write_report(dest, st, scenario_file=str(scenario), argv=sys.argv[1:], figures=not no_figures)
+    _warn_saturation(st)
     out.print(f"loads ({st.loads.rule}) for {len(pairs)} pairs in {time.monotonic() - t0:.2f} s -> {dest}/summary.md")
 
 
@@ -383,13 +436,9 @@ def run(
                                   "--replications": (("simulation", "replications"), replications),
                                   "--replay": (("simulation", "record"),
                                                ["hops"] if replay and "hops" not in sc.simulation.record else None)})
-    hops, work = _work_line(sc)
+    _refuse_over_budget(sc, scenario)
+    _, work = _work_line(sc)
     out.print(f"simulation work: {work}", highlight=False, soft_wrap=True)
-    if hops > sc.limits.max_hops:
-        _, how = work_estimate(sc)
-        _warn(f"the simulation needs about {hops:,.0f} section traversals (hops) per replication ({how}), more "
-              f"than limits.max_hops={sc.limits.max_hops}: it will stop there with an error; shorten "
-              "simulation.duration or raise limits.max_hops")
     net = RoadNetwork(sc)
     t0 = time.monotonic()
     with _progress() as prog:
@@ -398,14 +447,26 @@ def run(
     results, val, studies = st.runs, st.validation, st.studies
     _warn_replications(results)
     _warn_studies(studies)
+    _warn_saturation(st)
+    from .report.sim_tables import verdict_line
+
     done = sum(1 for r in results for t in r.trips if t[7] is not None)
-    out.print(f"{done} trips simulated, validation {val.verdict}, in {time.monotonic() - t0:.1f} s -> {dest}/summary.md")
+    out.print(f"{done} trips simulated; {verdict_line(val, sc.simulation.routing)}; in {time.monotonic() - t0:.1f} s "
+              f"-> {dest}/summary.md", highlight=False)
     if replay:
         out.print(f"replay: {dest}/replay.html (open it in a browser), {dest}/hops.csv", highlight=False)
 
 
 def _warn(line: str) -> None:
     err.print(f"robotraffic: warning: {line}", markup=False, highlight=False, soft_wrap=True)
+
+
+def _warn_saturation(st) -> None:
+    """What saturated (the simulation, the congestion fixed point), on stderr; the summary opens with it too."""
+    from .report import saturation_notes
+
+    for line in saturation_notes(st):
+        _warn(line)
 
 
 def _warn_replications(results) -> None:
@@ -463,6 +524,7 @@ def sweep_cmd(
     except ScenarioError as exc:
         exc.file = str(scenario)
         raise
+    _refuse_grid_over_budget(sc, scenario, grid)
     t0 = time.monotonic()
     with _progress() as prog:
         task = prog.add_task("sweep", total=None)
@@ -479,6 +541,10 @@ def sweep_cmd(
     for f in res.failures.to_dict("records"):
         what = ", ".join(f"{k}={v}" for k, v in f.items())
         err.print(f"robotraffic: warning: run failed: {what}", markup=False, highlight=False)
+    from .report.sweep_report import saturated_points
+
+    for line in saturated_points(res, sc):
+        _warn(line)
     out.print(f"{len(res.runs)} runs, {len(res.failures)} failed, in {time.monotonic() - t0:.1f} s -> {dest}/summary.md")
     if res.interrupted:
         err.print("robotraffic: interrupted; the finished runs are in sweep.csv", markup=False)
@@ -517,6 +583,7 @@ def fleet_size_cmd(
     sc = _override(sc, scenario, {"--replications": (("simulation", "replications"), replications)})
     _check_executor(scenario, executor)
     sizes = _parse_robots(scenario, robots)
+    _refuse_grid_over_budget(sc, scenario, {FLEET_KEY: sizes}, robots=True)
     t0 = time.monotonic()
     with _progress() as prog:
         task = prog.add_task("fleet sizes", total=None)
