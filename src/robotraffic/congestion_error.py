@@ -16,9 +16,12 @@ scenario with the same replications would (:func:`robotraffic.validation.validat
   shortest ways and the measured-q model from the pooled counts.
 
 Per point and model: ``mae`` and ``max_error`` of |ξ − simulated fraction| over the node rows
-(pairs with at least 30 trips, nodes other than origin and destination), ``noise`` the mean
+(pairs with at least 30 trips, nodes other than origin and destination, structural zeros left out), ``noise`` the mean
 binomial standard error √(p̂(1 − p̂)/n) of those rows (the summary's "binomial noise"; a correct
-model's expected MAE is about √(2/π) ≈ 0.8 times it), ``rows`` the node rows compared. A model
+model's expected MAE is about √(2/π) ≈ 0.8 times it), ``rows`` the node rows compared. The structural
+zeros are left out as in the summary (:meth:`~robotraffic.validation.Validation.compared_nodes`): rows
+where the simulated count is 0 and every model's ξ is 0 (nodes no trip can pass), so an unused spur
+does not dilute the error. A model
 without a value for every pair (the fixed point when it did not converge) has no row.
 """
 
@@ -77,9 +80,7 @@ def point_errors(doc: dict, counts: list[dict], prediction=None) -> tuple[list[t
     st = Study(sc, net, runs=[SimpleNamespace(**c) for c in counts], congestion=prediction)
     st.loads = scenario_loads(sc, net, cache=LOADS_CACHE)
     _validate(st, LOADS_CACHE)
-    nodes = sum(1 for r in st.validation.rows if r[2] == "node")
-    return [(name, mae, mx, noise, nodes) for name, mae, mx, noise, _ok in st.validation.model_errors()], \
-        prediction.status
+    return [(e.name, e.mae, e.max_error, e.noise, e.rows) for e in st.validation.model_errors()], prediction.status
 
 
 def error_table(points: list[tuple[dict, dict]], keys: list[str], payloads: dict[tuple[int, int], dict]

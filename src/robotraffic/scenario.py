@@ -390,8 +390,9 @@ class ValidationConfig(_Model):
 
     tolerance: Annotated[float, Field(gt=0, le=1)] = Field(
         default=0.02,
-        description="equivalence margin: a row is within_tolerance when the 95 % interval of the simulated "
-        "fraction lies inside [ξ − tolerance, ξ + tolerance] of the routing's load model",
+        description="equivalence margin: a row is within_tolerance true when the 95 % interval of the simulated "
+        "fraction lies inside [ξ − tolerance, ξ + tolerance] of the routing's load model, false when it lies "
+        "wholly outside, undecided otherwise",
     )
 
 

@@ -26,6 +26,7 @@ from __future__ import annotations
 import math
 from collections.abc import Callable
 from dataclasses import dataclass
+from typing import NamedTuple
 
 import numpy as np
 
@@ -34,7 +35,8 @@ from .network import RoadNetwork
 from .scenario import Scenario
 from .sim.engine import SimResult
 
-__all__ = ["wilson_interval", "wilson_intervals", "binomial_p_value", "binomial_p_values", "holm_adjust", "validate",
+__all__ = ["within_tolerance", "judged_model", "ModelError", "TOLERANCE_VERDICTS", "wilson_interval",
+           "wilson_intervals", "binomial_p_value", "binomial_p_values", "holm_adjust", "validate",
            "validation_table", "Validation", "VALIDATION_COLUMNS"]
 
 VALIDATION_COLUMNS = [
@@ -46,15 +48,33 @@ MODEL_COLUMNS = {"paper": "xi_analytic", "shortest": "xi_shortest", "congestion"
                  "congestion (measured q)": "xi_congestion_measured"}
 """The load models compared with the simulation, by name, and their validation.csv column."""
 ROUTING_MODEL = {"statistical": "paper", "shortest": "shortest", "shortest-unless-occupied": "congestion"}
-"""The model whose ξ describes each routing; ``within_tolerance`` judges it (NaN ξ: the measured-q model)."""
+"""The model whose ξ describes each routing; ``within_tolerance`` judges it (:func:`judged_model`)."""
+
+
+TOLERANCE_VERDICTS = ("true", "false", "undecided")
+"""The values of ``within_tolerance`` (empty where the judged model has no ξ)."""
 
 
 def within_tolerance(ci_low: np.ndarray, ci_high: np.ndarray, xi: np.ndarray, tol: float) -> np.ndarray:
-    """Equivalence verdict per row: the 95 % interval of the simulated fraction lies inside
-    [ξ − tol, ξ + tol] (the two one-sided tests at 2.5 % each, in interval form); False where ξ is NaN."""
+    """Equivalence verdict per row, three-valued, from the 95 % interval [lo, hi] of the simulated fraction:
+
+    * ``"true"``: [lo, hi] ⊆ [ξ − tol, ξ + tol] — the model is within the tolerance (the two one-sided
+      tests at 2.5 % each, in interval form);
+    * ``"false"``: hi < ξ − tol or lo > ξ + tol — the interval lies wholly outside the margin, the model
+      is off by more than the tolerance;
+    * ``"undecided"``: neither (the interval overlaps the margin's edge: too few trips to tell);
+    * ``""`` where ξ is NaN (no value to judge against).
+
+    Returns an object array of these strings.
+    """
     xi = np.asarray(xi, dtype=float)
+    lo, hi = np.asarray(ci_low, dtype=float), np.asarray(ci_high, dtype=float)
+    out = np.full(len(xi), "undecided", dtype=object)
     with np.errstate(invalid="ignore"):
-        return np.isfinite(xi) & (np.asarray(ci_low) >= xi - tol) & (np.asarray(ci_high) <= xi + tol)
+        out[(lo >= xi - tol) & (hi <= xi + tol)] = "true"
+        out[(hi < xi - tol) | (lo > xi + tol)] = "false"
+    out[~np.isfinite(xi)] = ""
+    return out
 
 
 def wilson_interval(k: int, n: int, z: float = 1.959963984540054) -> tuple[float, float]:
@@ -179,6 +199,19 @@ def holm_adjust(p: np.ndarray) -> np.ndarray:
     return adj
 
 
+class ModelError(NamedTuple):
+    """One load model against the simulation over the compared node rows (:meth:`Validation.model_errors`)."""
+
+    name: str
+    mae: float  # mean |ξ − k/n|
+    max_error: float  # largest |ξ − k/n|
+    noise: float  # mean binomial standard error √(p̂(1−p̂)/n) of the rows
+    rows: int  # node rows compared (structural zeros left out)
+    within: int  # rows within_tolerance "true"
+    outside: int  # "false": the interval wholly outside [ξ − tol, ξ + tol]
+    undecided: int  # neither
+
+
 @dataclass
 class Validation:
     """``rows``: the rows of ``validation.csv`` (tuples in :data:`VALIDATION_COLUMNS` order); ``table``: the
@@ -191,28 +224,64 @@ class Validation:
     min_trips: int
     table: dict | None = None
     tolerance: float = 0.02
-    judged: str = "paper"  # the model within_tolerance judges (ROUTING_MODEL)
+    judged: str | None = "paper"  # the model within_tolerance judges (ROUTING_MODEL); None: no model had values
 
-    def model_errors(self) -> list[tuple[str, float, float, float, int]]:
-        """Per model with values: (name, mean |ξ − simulated|, max |ξ − simulated|, mean binomial
-        noise √(p̂(1−p̂)/n), rows within the tolerance), over the node rows."""
+    def compared_nodes(self) -> np.ndarray:
+        """Mask over the table's rows: the node rows the per-model errors average over — every node row
+        except the structural zeros, where the simulated count is 0 and every model present (a value in
+        every node row) has ξ = 0 (nodes no trip can pass, e.g. an unused spur; the same rule as
+        ``figures/congestion_nodes.png``). The rule does not depend on which model is judged, so every
+        model is averaged over the same rows."""
+        t = self.table
+        if t is None or not len(t["trips"]):
+            return np.zeros(0, dtype=bool)
+        node = np.array([e == "node" for e in t["element_type"]], dtype=bool)
+        zero = node & (np.asarray(t["xi_empirical"], dtype=float) == 0.0)
+        for col in MODEL_COLUMNS.values():
+            xi = np.asarray(t[col], dtype=float)
+            if node.any() and np.isfinite(xi[node]).all():
+                zero &= xi == 0.0
+        return node & ~zero
+
+    def model_errors(self) -> list[ModelError]:
+        """Per model with a value in every compared row: mean and max |ξ − simulated|, the mean binomial
+        noise √(p̂(1−p̂)/n), the rows compared (:meth:`compared_nodes`: node rows without the structural
+        zeros) and how many of them are within / outside the tolerance or undecided
+        (:func:`within_tolerance`)."""
         t = self.table
         if t is None or not len(t["trips"]):
             return []
-        node = np.array([e == "node" for e in t["element_type"]])
-        emp = np.asarray(t["xi_empirical"], dtype=float)[node]
-        n = np.asarray(t["trips"], dtype=float)[node]
+        keep = self.compared_nodes()
+        emp = np.asarray(t["xi_empirical"], dtype=float)[keep]
+        n = np.asarray(t["trips"], dtype=float)[keep]
         noise = float(np.mean(np.sqrt(emp * (1 - emp) / n))) if len(n) else math.nan
-        lo, hi = np.asarray(t["ci_low"])[node], np.asarray(t["ci_high"])[node]
+        lo, hi = np.asarray(t["ci_low"])[keep], np.asarray(t["ci_high"])[keep]
         out = []
         for name, col in MODEL_COLUMNS.items():
-            xi = np.asarray(t[col], dtype=float)[node]
+            xi = np.asarray(t[col], dtype=float)[keep]
             if not len(xi) or not np.isfinite(xi).all():
                 continue
             err = np.abs(xi - emp)
-            ok = int(np.count_nonzero(within_tolerance(lo, hi, xi, self.tolerance)))
-            out.append((name, float(err.mean()), float(err.max()), noise, ok))
+            verdict = within_tolerance(lo, hi, xi, self.tolerance)
+            out.append(ModelError(name, float(err.mean()), float(err.max()), noise, len(xi),
+                                  *(int(np.count_nonzero(verdict == v)) for v in TOLERANCE_VERDICTS)))
         return out
+
+
+def judged_model(routing: str, table: dict) -> str | None:
+    """The model ``within_tolerance`` judges: the routing's model (:data:`ROUTING_MODEL`) when its column
+    has a value in every row; under ``shortest-unless-occupied`` the measured-q model when the fixed
+    point has none (not converged); None when the model has no values (the congestion models are not
+    computed on large networks): then ``within_tolerance`` stays empty rather than judge against
+    empty ξ."""
+    n = len(table["trips"])
+    order = [ROUTING_MODEL.get(routing, "paper")]
+    if order[0] == "congestion":
+        order.append("congestion (measured q)")
+    for name in order:
+        if n and np.isfinite(np.asarray(table[MODEL_COLUMNS[name]], dtype=float)).all():
+            return name
+    return None
 
 
 def validation_table(keys: list[tuple[str, str]], element_type: list[str], element: list[str],
@@ -233,7 +302,7 @@ def validation_table(keys: list[tuple[str, str]], element_type: list[str], eleme
         "xi_empirical": k / np.maximum(n, 1), "trips": n, "ci_low": lo, "ci_high": hi, "p_value": pv,
         "agree": holm_adjust(pv) >= 0.05,
         "xi_shortest": nan, "xi_congestion": nan.copy(), "xi_congestion_measured": nan.copy(),
-        "within_tolerance": np.zeros(len(k), dtype=bool),
+        "within_tolerance": np.full(len(k), "", dtype=object),
     }
 
 
@@ -330,12 +399,10 @@ def validate(
     for name, parts in extra.items():
         table[MODEL_COLUMNS[name]] = cat(parts, float)
     tol = scenario.validation.tolerance
-    judged = ROUTING_MODEL.get(scenario.simulation.routing, "paper")
-    ref = np.asarray(table[MODEL_COLUMNS[judged]], dtype=float)
-    if judged == "congestion" and not np.isfinite(ref).all():
-        judged = "congestion (measured q)"
+    judged = judged_model(scenario.simulation.routing, table)
+    if judged is not None:
         ref = np.asarray(table[MODEL_COLUMNS[judged]], dtype=float)
-    table["within_tolerance"] = within_tolerance(table["ci_low"], table["ci_high"], ref, tol)
+        table["within_tolerance"] = within_tolerance(table["ci_low"], table["ci_high"], ref, tol)
     out = _rows(table, VALIDATION_COLUMNS)
     bad = int(np.count_nonzero(~table["agree"]))
     verdict = "not enough trips" if pairs == 0 else ("agrees" if bad == 0 else "departs")

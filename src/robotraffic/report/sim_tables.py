@@ -10,7 +10,7 @@ import numpy as np
 from ..localization.violation import DEFINITION
 from ..network import RoadNetwork
 from ..sim.records import DEADLOCK_COLUMNS, TRIP_COLUMNS, SimResult
-from ..validation import VALIDATION_COLUMNS, Validation
+from ..validation import ROUTING_MODEL, VALIDATION_COLUMNS, Validation
 from .markdown import table
 from .csvio import write_csv
 from .figures_words import COLOUR_SCALE_WORDS
@@ -280,15 +280,29 @@ def sim_markdown(scenario, net: RoadNetwork, results: list[SimResult], validatio
         errs = validation.model_errors()
         if errs:
             nodes = sum(1 for r in validation.rows if r[2] == "node")
+            tol = f"{validation.tolerance:g}"
+            own = ROUTING_MODEL.get(cfg.routing, "paper")
+            if validation.judged is None:
+                judged = (f"`within_tolerance` in validation.csv is empty: **{own}**, the model of `{cfg.routing}` "
+                          "routing, was not computed on this network (see \"Loads under congestion\")")
+            elif validation.judged != own:
+                judged = (f"`within_tolerance` in validation.csv judges **{validation.judged}**: {own}, the model "
+                          f"of `{cfg.routing}` routing, has no values (the fixed point did not converge)")
+            else:
+                judged = (f"`within_tolerance` in validation.csv judges **{validation.judged}**, the model of "
+                          f"`{cfg.routing}` routing")
+            zeros = nodes - errs[0].rows
+            left = (f"; {zeros} node row(s) where the simulation counted no visit and every model gives ξ = 0 "
+                    "(nodes no trip can pass) are left out" if zeros else "")
             lines += ["", "Node visits against each load model (docs/loads.md, \"Congestion loads\"): mean and "
                       "largest absolute error, the binomial noise of the simulated fractions (mean √(p̂(1−p̂)/n)) "
-                      f"beside it, and the rows whose 95 % interval lies within ±{validation.tolerance:g} of the "
-                      f"model (`validation.tolerance`; `within_tolerance` in validation.csv judges "
-                      f"**{validation.judged}**, the model of `{cfg.routing}` routing):", ""]
-            lines += table("| model | mean abs. error | max abs. error | binomial noise | within tolerance |",
-                           "|---|---:|---:|---:|---:|",
-                           [f"| {name} | {mae:.4f} | {mx:.4f} | {noise:.4f} | {ok} of {nodes} |"
-                            for name, mae, mx, noise, ok in errs], "")
+                      f"beside it, over {errs[0].rows} node row(s){left}. Per row the 95 % interval lies within "
+                      f"±{tol} of the model (`validation.tolerance`), wholly outside it (the model is off by more "
+                      f"than {tol}) or neither (undecided: too few trips to tell); {judged}.", ""]
+            lines += table("| model | mean abs. error | max abs. error | binomial noise | within | outside | undecided |",
+                           "|---|---:|---:|---:|---:|---:|---:|",
+                           [f"| {e.name} | {e.mae:.4f} | {e.max_error:.4f} | {e.noise:.4f} | {e.within} | "
+                            f"{e.outside} | {e.undecided} |" for e in errs], "")
             lines += ["", f"An interval wider than 2 × {validation.tolerance:g} cannot pass the tolerance test: near "
                       f"ξ = 0.5 that takes about {int(round((1.959963984540054 / validation.tolerance) ** 2 * 0.25, -2)):,} "
                       "trips per pair; with fewer, judge the models by their mean error against the noise."]
