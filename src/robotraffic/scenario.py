@@ -68,10 +68,21 @@ def _as_id(v: Any) -> Any:
     return v
 
 
+def _not_bool(v: Any) -> Any:
+    # pydantic reads a boolean as the number 1 or 0 (YAML `true`, `--set key=true`); a number field refuses it
+    if isinstance(v, bool):
+        raise ValueError("a number is required, not a boolean")
+    return v
+
+
+NotBool = BeforeValidator(_not_bool)
+"""Metadata of every numeric field type: booleans are refused, not read as 1 or 0. It goes after the
+``Field`` constraints (a before-validator runs first wherever it stands), so the JSON Schema keeps
+``minimum`` / ``exclusiveMinimum``."""
 Id = Annotated[str, BeforeValidator(_as_id)]
-Finite = Annotated[float, Field(allow_inf_nan=False)]
-PosFinite = Annotated[float, Field(gt=0, allow_inf_nan=False)]
-NonNegFinite = Annotated[float, Field(ge=0, allow_inf_nan=False)]
+Finite = Annotated[float, Field(allow_inf_nan=False), NotBool]
+PosFinite = Annotated[float, Field(gt=0, allow_inf_nan=False), NotBool]
+NonNegFinite = Annotated[float, Field(ge=0, allow_inf_nan=False), NotBool]
 Point = tuple[Finite, Finite]
 
 
@@ -89,7 +100,7 @@ class Node(_Model):
         default="crossing",
         description="dock (tasks start and end here), crossing (capacity-limited, default 1 robot) or waypoint",
     )
-    capacity: Annotated[int, Field(ge=1)] | None = Field(
+    capacity: Annotated[int, Field(ge=1), NotBool] | None = Field(
         default=None, description="robots at once; crossing default 1, dock and waypoint unlimited"
     )
 
@@ -117,9 +128,9 @@ class Edge(_Model):
         default=None, description="routing weight l(e); default = length, both ways"
     )
     speed_limit: PosFinite | None = Field(default=None, description="m/s")
-    lanes: Annotated[int, Field(ge=1)] = Field(default=1, description="robots at once per direction")
+    lanes: Annotated[int, Field(ge=1), NotBool] = Field(default=1, description="robots at once per direction")
     width: PosFinite | None = Field(default=None, description="metres")
-    priority: int = Field(default=0, description="higher enters a crossing first")
+    priority: Annotated[int, NotBool] = Field(default=0, description="higher enters a crossing first")
     oneway: bool = Field(default=False, description="drivable only from `from` to `to`")
     single_lane: bool = Field(default=False, description="both directions share one lane")
 
@@ -167,19 +178,19 @@ class LoadsConfig(_Model):
         default="auto",
         description="auto (exact when the enumeration is small, else monte-carlo), exact or monte-carlo",
     )
-    eps: Annotated[float, Field(ge=0, lt=1, allow_inf_nan=False)] = Field(
+    eps: Annotated[float, Field(ge=0, lt=1, allow_inf_nan=False), NotBool] = Field(
         default=0.0,
         description="exact method: prune partial trips with probability below eps (0 = no pruning); the pruned mass "
         "is reported as a certified error bound",
     )
-    samples: Annotated[int, Field(ge=1)] = Field(
+    samples: Annotated[int, Field(ge=1), NotBool] = Field(
         default=100_000,
         description="monte-carlo method: number of sampled trips per origin-destination pair",
     )
 
 
 class FleetConfig(_Model):
-    robots: Annotated[int, Field(ge=1)] = Field(default=1, description="number of robots (fleet mode)")
+    robots: Annotated[int, Field(ge=1), NotBool] = Field(default=1, description="number of robots (fleet mode)")
     start: Literal["spread"] | list[Id] = Field(
         default="spread",
         description="where robots start: spread (round the docks, skipping full ones) or a list of node ids, one per "
@@ -199,7 +210,7 @@ class SimulationConfig(_Model):
         "fleet: a fixed fleet serves tasks (empty trip to the origin, loaded trip, dwell)",
     )
     duration: PosFinite | None = Field(default=None, description="simulated seconds")
-    trips: Annotated[int, Field(ge=1)] | None = Field(default=None, description="stop after N trips")
+    trips: Annotated[int, Field(ge=1), NotBool] | None = Field(default=None, description="stop after N trips")
     warmup: NonNegFinite = Field(
         default=0.0,
         description="seconds at the start that are not counted in the statistics",
@@ -229,7 +240,7 @@ class SimulationConfig(_Model):
         description="avoid-deadlocks: a robot enters a place only if it can still reach a place that never blocks "
         "(no circular wait can form); hold-and-wait: enter whenever there is room, deadlocks are detected and resolved",
     )
-    stall_timeout: Annotated[float, Field(ge=1.0, allow_inf_nan=False)] = Field(
+    stall_timeout: Annotated[float, Field(ge=1.0, allow_inf_nan=False), NotBool] = Field(
         default=600.0,
         description="seconds (at least 1) without any move of a set of robots waiting on each other => gridlock; "
         "the watchdog looks every stall_timeout / 4 s",
@@ -239,7 +250,7 @@ class SimulationConfig(_Model):
         description="halt: end the replication cleanly at a gridlock (or an unresolvable deadlock); "
         "clear: an operator moves one robot to the nearest free place (counted)",
     )
-    replications: Annotated[int, Field(ge=1)] = Field(
+    replications: Annotated[int, Field(ge=1), NotBool] = Field(
         default=1,
         description="independent replications (seeds spawned from the scenario seed)",
     )
@@ -311,7 +322,7 @@ class RangeSensor(_Model):
 class RobotConfig(_Model):
     wheel_diameter: PosFinite = Field(default=0.15, description="wheel diameter D, metres")
     gear_ratio: PosFinite = Field(default=1.0, description="gear ratio g between motor and wheel")
-    encoder_pulses: Annotated[int, Field(ge=1)] = Field(
+    encoder_pulses: Annotated[int, Field(ge=1), NotBool] = Field(
         default=2048,
         description="encoder pulses per motor revolution; resolution c = pi D / (g pulses)",
     )
@@ -370,7 +381,7 @@ class PathSpec(_Model):
 
 class MapMatrix(_Model):
     cell: PosFinite = Field(default=0.05, description="cell size of the map matrix, metres")
-    samples: Annotated[int, Field(ge=1)] = Field(
+    samples: Annotated[int, Field(ge=1), NotBool] = Field(
         default=2000,
         description="Monte Carlo trajectories sampled for the map matrix",
     )
@@ -388,7 +399,7 @@ class LocalizationConfig(_Model):
 class ValidationConfig(_Model):
     """How the simulated loads are judged against the load models (validation.csv)."""
 
-    tolerance: Annotated[float, Field(gt=0, le=1)] = Field(
+    tolerance: Annotated[float, Field(gt=0, le=1), NotBool] = Field(
         default=0.02,
         description="equivalence margin: a row is within_tolerance true when the 95 % interval of the simulated "
         "fraction lies inside [ξ − tolerance, ξ + tolerance] of the routing's load model, false when it lies "
@@ -399,26 +410,26 @@ class ValidationConfig(_Model):
 class Limits(_Model):
     """Work budgets; each names the setting to raise in its error message."""
 
-    max_states: Annotated[int, Field(ge=1)] = Field(
+    max_states: Annotated[int, Field(ge=1), NotBool] = Field(
         default=3_000_000, description="exact enumeration: states (node, used set) at most"
     )
-    auto_exact_states: Annotated[int, Field(ge=1)] = Field(
+    auto_exact_states: Annotated[int, Field(ge=1), NotBool] = Field(
         default=400_000, description="method auto: exact below this many states, else monte-carlo"
     )
-    max_samples: Annotated[int, Field(ge=1)] = Field(
+    max_samples: Annotated[int, Field(ge=1), NotBool] = Field(
         default=20_000_000, description="monte-carlo: sampled trips at most"
     )
-    max_steps: Annotated[int, Field(ge=1)] = Field(
+    max_steps: Annotated[int, Field(ge=1), NotBool] = Field(
         default=100_000, description="monte-carlo: steps of one sampled trip at most"
     )
     loads_seconds: PosFinite = Field(default=900.0, description="analytic loads: wall-clock seconds at most")
-    max_hops: Annotated[int, Field(ge=1)] = Field(
+    max_hops: Annotated[int, Field(ge=1), NotBool] = Field(
         default=50_000_000, description="simulation: section traversals per replication at most"
     )
-    max_study_steps: Annotated[int, Field(ge=1)] = Field(
+    max_study_steps: Annotated[int, Field(ge=1), NotBool] = Field(
         default=2_000_000, description="path studies: covariance samples per path at most"
     )
-    max_map_points: Annotated[int, Field(ge=1)] = Field(
+    max_map_points: Annotated[int, Field(ge=1), NotBool] = Field(
         default=200_000_000, description="map matrix: samples x trajectory points at most"
     )
 
@@ -427,7 +438,7 @@ class Scenario(_Model):
     """A whole scenario file (DESIGN §2)."""
 
     name: Id = Field(default="scenario", description="scenario name; default report folder reports/<name>/")
-    seed: Annotated[int, Field(ge=0)] = Field(
+    seed: Annotated[int, Field(ge=0), NotBool] = Field(
         default=0,
         description="master seed; replications use numpy SeedSequence(seed).spawn",
     )
