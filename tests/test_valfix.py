@@ -70,3 +70,42 @@ def test_the_schema_keeps_the_numeric_bounds():
     assert props["arrival_rate"]["exclusiveMinimum"] == 0 and props["arrival_rate"]["type"] == "number"
     assert props["replications"]["minimum"] == 1 and props["replications"]["type"] == "integer"
     assert not any(k in p for p in props.values() for k in ("gt", "ge", "lt", "le"))
+
+
+@pytest.mark.parametrize("values, line", [
+    ("0.05,-0.1", "--set simulation.arrival_rate=-0.1: must be greater than 0"),
+    ("true", "--set simulation.arrival_rate=true: a number is required, not a boolean"),
+    ("0.05,0.1,0.050", "--set simulation.arrival_rate=0.05,0.1,0.050: 0.05 is given twice (a sweep point is run "
+                       "once; add replications instead)"),
+])
+def test_a_refused_sweep_value_is_named_on_one_line(tmp_path, capsys, values, line):
+    f = write_yaml(tmp_path, ladder(True, duration=200.0))
+    code, out, err = run_cli(capsys, "sweep", f, "--set", f"simulation.arrival_rate={values}", "--out",
+                             tmp_path / "s", "--no-figures")
+    assert code == 2 and err == f"robotraffic: error: {line}\n"  # one line, no blank line before it
+    assert not (tmp_path / "s").exists()
+
+
+def test_a_key_in_two_set_options_is_refused(tmp_path, capsys):
+    f = write_yaml(tmp_path, ladder(True, duration=200.0))
+    code, _, err = run_cli(capsys, "sweep", f, "--set", "simulation.arrival_rate=0.01", "--set",
+                           "simulation.arrival_rate=0.02", "--out", tmp_path / "s", "--no-figures")
+    assert code == 2 and err.startswith("robotraffic: error: --set simulation.arrival_rate: ") and err.count("\n") == 1
+
+
+def test_an_interrupted_sweep_without_runs_shows_the_grid(tmp_path):
+    """The summary's grid line lists the values asked for, not those of the finished runs (none here)."""
+    import pandas as pd
+
+    from robotraffic.report.sweep_report import write_sweep_report
+    from robotraffic.scenario import parse_scenario
+    from robotraffic.sweep import METRICS, SweepResult
+
+    keys = ["simulation.arrival_rate"]
+    res = SweepResult(runs=pd.DataFrame(columns=["point", *keys, "replication", *METRICS]), summary=pd.DataFrame(),
+                      failures=pd.DataFrame(columns=["point", *keys, "replication", "seed", "error"]),
+                      timings=pd.DataFrame(columns=["point", "replication", "seconds"]), keys=keys,
+                      interrupted=True, grid={"simulation.arrival_rate": [0.1, 0.05]})
+    write_sweep_report(tmp_path / "s", parse_scenario(ladder(True)), res, argv=[], figures=False)
+    text = (tmp_path / "s" / "summary.md").read_text()
+    assert "Grid: simulation.arrival_rate ∈ {0.05, 0.1}; 0 runs completed" in text and "**interrupted**" in text

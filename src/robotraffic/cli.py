@@ -451,7 +451,7 @@ def sweep_cmd(
 ) -> None:
     """Replications over the factorial grid of --set values; sweep.csv and sweep_summary.csv."""
     from .report.sweep_report import write_sweep_report
-    from .sweep import parse_set, sweep
+    from .sweep import expand_grid, parse_grid, sweep
 
     sc = _load(scenario)
     dest = _dest(scenario, out_dir or Path("reports") / f"{sc.name}-sweep")
@@ -459,9 +459,10 @@ def sweep_cmd(
     _positive(scenario, "--target-halfwidth", target_halfwidth)
     _check_executor(scenario, executor)
     try:
-        grid = dict(parse_set(s) for s in set_)
+        grid = parse_grid(set_)
+        expand_grid(sc, grid, file=str(scenario))  # a refused value is reported before the progress bar starts
     except ScenarioError as exc:
-        exc.file = str(scenario)
+        exc.file = exc.file or str(scenario)
         raise
     t0 = time.monotonic()
     with _progress() as prog:

@@ -38,7 +38,7 @@ from .errors import ScenarioError
 from .scenario import Scenario, parse_scenario
 
 __all__ = [
-    "sweep", "parse_set", "sorted_values", "expand_grid", "run_point", "summarise", "t_interval", "positive_interval", "INTERVAL_METHOD", "mser5", "batch_means_interval",
+    "sweep", "parse_set", "parse_grid", "sorted_values", "expand_grid", "run_point", "summarise", "t_interval", "positive_interval", "INTERVAL_METHOD", "mser5", "batch_means_interval",
     "SweepResult", "METRICS", "FLEET_KEY", "FLEET_SIZE_COLUMNS", "fleet_size_table", "knee_and_collapse",
 ]
 
@@ -57,7 +57,44 @@ def parse_set(text: str) -> tuple[str, list[Any]]:
     if not key or not vals.strip():
         raise ScenarioError(f"--set {text!r}: expected KEY=V1,V2,...", ("--set",))
     values = [yaml.safe_load(v.strip()) for v in vals.split(",")]
+    seen: list[Any] = []
+    for v in values:
+        if any(v == w and (type(v) is type(w) or _is_number(v) and _is_number(w)) for w in seen):  # 1 and 1.0 too
+            raise ScenarioError(f"{_show(v)} is given twice (a sweep point is run once; add replications instead)",
+                                file=f"--set {key}={vals.strip()}")
+        seen.append(v)
     return key, values
+
+
+def parse_grid(texts: list[str]) -> dict[str, list[Any]]:
+    """The grid of repeated ``--set KEY=V1,V2`` options (:func:`parse_set`); a key set twice is an error."""
+    grid: dict[str, list[Any]] = {}
+    for text in texts:
+        key, values = parse_set(text)
+        if key in grid:
+            raise ScenarioError("the key is set by two --set options; give its values in one", file=f"--set {key}")
+        grid[key] = values
+    return grid
+
+
+def _is_number(v: Any) -> bool:
+    return isinstance(v, (int, float)) and not isinstance(v, bool)
+
+
+def _show(v: Any) -> str:
+    """A --set value as the user typed it (YAML scalars: ``true``, ``0.05``, ``abc``)."""
+    if isinstance(v, bool):
+        return "true" if v else "false"
+    return "null" if v is None else str(v)
+
+
+def _set_error(exc: ScenarioError, text: str) -> ScenarioError:
+    """``--set KEY=VALUE: must be ...``: a value the scenario refuses, named as typed, not as the file's field."""
+    msg = exc.message
+    for was, now in (("Input should be ", "must be "), ("Value error, ", "")):
+        if msg.startswith(was):
+            msg = now + msg[len(was):]
+    return ScenarioError(msg, file=f"--set {text}")
 
 
 def sorted_values(values) -> list[Any]:
@@ -101,6 +138,20 @@ def expand_grid(scenario: Scenario, grid: dict[str, list[Any]], file: str = "<sc
     """Every point of the factorial grid as (parameters, validated scenario document)."""
     base = scenario.model_dump(by_alias=True, exclude_none=True)
     keys = list(grid)
+    # each value alone first, so a refused value is named (``--set simulation.arrival_rate=-0.1: ...``)
+    for k in keys:
+        for v in grid[k]:
+            doc = yaml.safe_load(yaml.safe_dump(base))
+            try:
+                _apply(doc, k, v)
+            except (IndexError, ValueError, TypeError) as exc:
+                raise ScenarioError(f"cannot set {k}={v!r}: {exc}", tuple(k.split("."))) from None
+            try:
+                parse_scenario(doc, file=file)
+            except ScenarioError as exc:
+                if tuple(exc.path[: len(k.split("."))]) == tuple(k.split(".")) or not exc.path:
+                    raise _set_error(exc, f"{k}={_show(v)}") from None
+                raise _set_error(exc, f"{k}={_show(v)}: {'.'.join(map(str, exc.path))}") from None
     points = []
     for values in itertools.product(*(grid[k] for k in keys)):
         params = dict(zip(keys, values))
@@ -110,7 +161,11 @@ def expand_grid(scenario: Scenario, grid: dict[str, list[Any]], file: str = "<sc
                 _apply(doc, k, v)
             except (IndexError, ValueError, TypeError) as exc:
                 raise ScenarioError(f"cannot set {k}={v!r}: {exc}", tuple(k.split("."))) from None
-        parse_scenario(doc, file=file)  # validate now: a bad value is bad input, not a failed run
+        try:
+            parse_scenario(doc, file=file)  # validate now: a bad value is bad input, not a failed run
+        except ScenarioError as exc:  # each value passed alone: the combination is refused
+            exc.message += " (with --set " + ", ".join(f"{k}={_show(v)}" for k, v in params.items()) + ")"
+            raise
         points.append((params, doc))
     return points
 
@@ -259,6 +314,7 @@ class SweepResult:
     timings: pd.DataFrame
     keys: list[str] = field(default_factory=list)
     interrupted: bool = False
+    grid: dict = field(default_factory=dict)  # the swept keys -> their values, as given
     congestion_error: pd.DataFrame | None = None  # congestion_error.csv (arrival-rate sweeps, small networks)
     congestion_status: dict = field(default_factory=dict)  # point -> the fixed point's status
 
@@ -464,7 +520,7 @@ def sweep(
     time_df = pd.DataFrame(sorted(timings, key=lambda t: (t["point"], t["replication"])),
                            columns=["point", "replication", "seconds"])
     out = SweepResult(runs=runs, summary=summary, failures=fail_df, timings=time_df, keys=keys,
-                      interrupted=interrupted)
+                      interrupted=interrupted, grid={k: list(v) for k, v in grid.items()})
     if congestion and payloads and not interrupted:
         from .congestion_error import error_table
 

@@ -153,7 +153,9 @@ def write_sweep_report(dest: str | Path, scenario, result: SweepResult, *, argv:
         write_csv(tmp / "sweep_timings.csv", list(result.timings.columns), _frame_rows(result.timings))
         parts = []
         for k in keys:
-            vals = sorted_values(result.runs[k].unique()) if len(result.runs) else []
+            # the values asked for (an interrupted sweep may have finished none of them)
+            vals = sorted_values(result.grid[k] if k in result.grid else
+                                 (result.runs[k].unique() if len(result.runs) else []))
             parts.append(k + " ∈ {" + ", ".join(map(str, vals)) + "}")
         lines = [
             f"# Sweep of {scenario.name}",
