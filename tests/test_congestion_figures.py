@@ -120,9 +120,13 @@ def test_congestion_nodes_figure_draws_the_pooled_fractions_of_trips_csv(tmp_pat
         coll = next(c for lab, c in labels.items() if lab.startswith(words))
         y = coll.get_offsets()[:, 1]
         assert np.allclose(y, [model[m][v] for v in drawn], rtol=0, atol=1e-9), m
-        # the legend's MAE is validation.csv's over the node rows (the summary's table)
-        mae = np.mean([abs(float(r[MODEL_COLUMNS[m]]) - float(r["xi_empirical"])) for r in val])
-        assert f"MAE {mae:.3f}" in coll.get_label()
+        # the legend's MAE is validation.csv's over the node rows without the structural zeros (no simulated
+        # visit, every model 0), to the summary table's 4 decimals
+        kept = [r for r in val if not (float(r["xi_empirical"]) == 0
+                                       and all(float(r[c]) == 0 for c in MODEL_COLUMNS.values()))]
+        assert len(kept) < len(val)
+        mae = np.mean([abs(float(r[MODEL_COLUMNS[m]]) - float(r["xi_empirical"])) for r in kept])
+        assert f"MAE {mae:.4f}" in coll.get_label()
     # the fixed point and the measured-q model are near the simulation, the paper's ξ is not (σ of a
     # node total ≤ 0.5/√n ≈ 0.005 here: 5σ)
     for v in nodes:
@@ -148,8 +152,11 @@ def test_congestion_nodes_keeps_the_worst_nodes_of_a_large_network(tmp_path, sav
 
 
 def _errors_from_validation(path):
-    """Per model (mae, max_error, noise, rows) over the node rows of a validation.csv, by hand."""
+    """Per model (mae, max_error, noise, rows) over the node rows of a validation.csv, by hand, without the
+    structural zeros: rows with no simulated visit where every model with values has ξ = 0."""
     val = [r for r in _read(path) if r["element_type"] == "node"]
+    present = [c for c in MODEL_COLUMNS.values() if all(r[c] != "" for r in val)]
+    val = [r for r in val if not (float(r["xi_empirical"]) == 0 and all(float(r[c]) == 0 for c in present))]
     emp = np.array([float(r["xi_empirical"]) for r in val])
     n = np.array([int(r["trips"]) for r in val])
     noise = float(np.mean(np.sqrt(emp * (1 - emp) / n)))

@@ -109,3 +109,44 @@ def test_an_interrupted_sweep_without_runs_shows_the_grid(tmp_path):
     write_sweep_report(tmp_path / "s", parse_scenario(ladder(True)), res, argv=[], figures=False)
     text = (tmp_path / "s" / "summary.md").read_text()
     assert "Grid: simulation.arrival_rate ∈ {0.05, 0.1}; 0 runs completed" in text and "**interrupted**" in text
+
+
+def _fleet_ladder() -> dict:
+    d = ladder(True, duration=2000.0)
+    d["network"]["nodes"].append({"id": "C", "x": 0, "y": -10, "kind": "dock"})
+    d["network"]["edges"].append({"from": "A", "to": "C"})
+    d["demand"] = [{"from": "A", "to": "B"}, {"from": "C", "to": "B"}]
+    d["simulation"].update({"mode": "fleet", "fleet": {"robots": 2}, "arrival_rate": 0.01})
+    return d
+
+
+def test_congestion_pairs_have_a_kind_column_and_a_plain_status(tmp_path, capsys):
+    """Fleet mode: the loaded pairs A→B, C→B and the empty trips B→A, B→C (from each destination to each
+    origin); one row per (origin, destination, kind), the status column holds only the status."""
+    code, _, err = run_cli(capsys, "loads", write_yaml(tmp_path, _fleet_ladder()), "--out", tmp_path / "a",
+                           "--no-figures")
+    assert code == 0, err
+    text = (tmp_path / "a" / "congestion_pairs.csv").read_text().splitlines()
+    assert text[0] == "origin,destination,kind,predicted_trip_time,predicted_wait,status"
+    rows = [line.split(",") for line in text[1:]]
+    assert sorted((r[0], r[1], r[2]) for r in rows) == [("A", "B", "loaded"), ("B", "A", "empty"),
+                                                       ("B", "C", "empty"), ("C", "B", "loaded")]
+    assert {r[5] for r in rows} == {"converged"}
+    summary = (tmp_path / "a" / "summary.md").read_text()
+    assert "routing at 0.01 tasks/s" in summary and "trips/s" not in summary.split("## Loads under congestion")[1]
+    # open mode: one row per pair, kind trip, rate in trips/s
+    code, _, err = run_cli(capsys, "loads", write_yaml(tmp_path, ladder(True), "o.yaml"), "--out", tmp_path / "o",
+                           "--no-figures")
+    assert code == 0, err
+    text = (tmp_path / "o" / "congestion_pairs.csv").read_text().splitlines()
+    assert sorted(line.split(",")[2] for line in text[1:]) == ["trip", "trip"]
+    assert "routing at 0.02 trips/s" in (tmp_path / "o" / "summary.md").read_text()
+
+
+def test_sweep_labels_name_tasks_in_fleet_mode():
+    from robotraffic.report.sweep_report import key_words
+
+    assert key_words("simulation.arrival_rate") == "arrival rate [trips/s]"
+    assert key_words("simulation.arrival_rate", "open") == "arrival rate [trips/s]"
+    assert key_words("simulation.arrival_rate", "fleet") == "task arrival rate [tasks/s]"
+    assert key_words("simulation.fleet.robots", "fleet") == "fleet size [robots]"

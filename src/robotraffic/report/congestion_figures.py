@@ -136,7 +136,7 @@ def congestion_nodes(path: Path, rows: Sequence[dict], title: str, subtitle: str
     for off, m in zip(offsets, models):
         words, colour, marker = MODEL_STYLE[m]
         if errors and m in errors and np.isfinite(errors[m]):
-            words += f" — MAE {errors[m]:.3f} (validation rows)"
+            words += f" — MAE {errors[m]:.4f} (validation rows)"  # the precision of the summary's table
         y = np.array([r[m] for r in shown])
         ax.scatter(x + off, y, marker=marker, s=34, color=colour, zorder=4, label=words,
                    linewidths=1.6 if marker == "x" else 0.8, edgecolors=None if marker == "x" else "k")

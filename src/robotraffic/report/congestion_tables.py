@@ -29,7 +29,8 @@ from .markdown import table
 
 CONGESTION_COLUMNS = ["element_type", "element", "xi_paper", "xi_shortest", "xi_congestion", "utilisation",
                       "blocked_probability", "mean_wait"]
-PAIR_COLUMNS = ["origin", "destination", "predicted_trip_time", "predicted_wait", "status"]
+PAIR_COLUMNS = ["origin", "destination", "kind", "predicted_trip_time", "predicted_wait", "status"]
+"""``kind``: ``trip`` (open mode), ``loaded`` or ``empty`` (fleet mode), as in trips.csv; a pair is one row per kind."""
 
 
 def _weighted(values: np.ndarray, weights: np.ndarray) -> float:
@@ -80,16 +81,22 @@ def congestion_rows(net: RoadNetwork, loads, pred, shortest: tuple) -> list[tupl
 
 
 def pair_rows(pred) -> list[tuple]:
-    """Rows of congestion_pairs.csv: the loaded pairs (fleet mode: then the empty trips' pairs)."""
+    """Rows of congestion_pairs.csv (:data:`PAIR_COLUMNS`): the loaded pairs (fleet mode: then the empty
+    trips' pairs), one row per (origin, destination, kind); ``status`` is the fixed point's status."""
     out, seen = [], set()
     for i, (od, kind) in enumerate(zip(pred.per_od, pred.kinds)):
         key = (od.origin, od.destination, kind)
         if key in seen:
             continue
         seen.add(key)
-        status = pred.status if kind != "empty" else f"{pred.status} (empty trip)"
-        out.append((od.origin, od.destination, float(pred.trip_time[i]), float(pred.trip_wait[i]), status))
+        out.append((od.origin, od.destination, kind, float(pred.trip_time[i]), float(pred.trip_wait[i]), pred.status))
     return out
+
+
+def rate_unit(pred) -> str:
+    """The unit of ``pred.arrival_rate``: ``tasks/s`` in fleet mode (its pairs are ``loaded`` and ``empty``),
+    ``trips/s`` in open mode."""
+    return "tasks/s" if "loaded" in pred.kinds else "trips/s"
 
 
 def write_congestion_csvs(folder: Path, rows: list[tuple], pairs: list[tuple]) -> None:
@@ -108,7 +115,7 @@ def congestion_markdown(pred, rows: list[tuple], pairs: list[tuple], note: str |
                f"({', '.join(pred.saturated[:5]) or 'see congestion.csv'}); the figures below are the last "
                "iterate, not a steady state — the fleet cannot carry this traffic as routed",
                "not converged": "**not converged** within its iterations: read the figures as rough"}
-    lines += [f"Shortest-unless-occupied routing at {pred.arrival_rate:g} trips/s: the fixed point "
+    lines += [f"Shortest-unless-occupied routing at {pred.arrival_rate:g} {rate_unit(pred)}: the fixed point "
               f"(docs/loads.md, \"Congestion loads\") {verdict.get(pred.status, pred.status)} after "
               f"{pred.iterations} iterations; busiest utilisation {pred.max_utilisation:.2f}.", ""]
     busiest = sorted((r for r in rows if r[0] == "section" and np.isfinite(r[5])), key=lambda r: -r[5])[:5]
@@ -117,7 +124,7 @@ def congestion_markdown(pred, rows: list[tuple], pairs: list[tuple], note: str |
                    [f"| {r[1]} | {r[2]:.3f} | {r[3]:.3f} | {r[4]:.3f} | {r[5]:.2f} | {r[6]:.3f} | {r[7]:.2f} |"
                     for r in busiest], "No section carries traffic.")
     if pairs:
-        tt = np.array([p[2] for p in pairs if "empty" not in p[4]])
+        tt = np.array([p[3] for p in pairs if p[2] != "empty"])
         lines += ["", f"Predicted mean trip time of the loaded pairs: {tt.mean():.1f} s (from {tt.min():.1f} to "
                   f"{tt.max():.1f} s)." if len(tt) else ""]
     lines += ["", "Files: `congestion.csv` (every node and section), `congestion_pairs.csv` (predicted trip time "

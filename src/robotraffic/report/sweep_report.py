@@ -44,8 +44,16 @@ def metric_words(metric: str) -> str:
     return METRIC_WORDS.get(metric, metric.replace("_", " "))
 
 
-def key_words(key: str) -> str:
-    """A swept scenario key in words with its unit: ``simulation.fleet.robots`` -> ``fleet size [robots]``."""
+FLEET_KEY_WORDS = {"simulation.arrival_rate": "task arrival rate [tasks/s]"}
+"""The keys whose words differ in fleet mode (the arrival rate is of tasks, each an empty and a loaded trip)."""
+
+
+def key_words(key: str, mode: str = "open") -> str:
+    """A swept scenario key in words with its unit: ``simulation.fleet.robots`` -> ``fleet size [robots]``;
+    ``mode``: the scenario's simulation mode (``simulation.arrival_rate`` is trips/s in open mode, tasks/s in
+    fleet mode)."""
+    if mode == "fleet" and key in FLEET_KEY_WORDS:
+        return FLEET_KEY_WORDS[key]
     if key in KEY_WORDS:
         return KEY_WORDS[key]
     return key.split(".")[-1].replace("_", " ")
@@ -56,7 +64,7 @@ def _frame_rows(df: pd.DataFrame):
         yield tuple(None if (isinstance(v, float) and np.isnan(v)) else v for v in row)
 
 
-def _figure(path: Path, summary: pd.DataFrame, keys: list[str], metric: str) -> None:
+def _figure(path: Path, summary: pd.DataFrame, keys: list[str], metric: str, mode: str = "open") -> None:
     from .figures import plt
 
     x_key = keys[0]
@@ -68,13 +76,14 @@ def _figure(path: Path, summary: pd.DataFrame, keys: list[str], metric: str) -> 
         lo = grp[f"{metric}_ci_low"].to_numpy(dtype=float)
         hi = grp[f"{metric}_ci_high"].to_numpy(dtype=float)
         yerr = np.vstack([np.nan_to_num(y - lo), np.nan_to_num(hi - y)])
-        name = ", ".join(f"{key_words(k)} = {v}" for k, v in zip(keys[1:], label if isinstance(label, tuple) else (label,)))
+        name = ", ".join(f"{key_words(k, mode)} = {v}"
+                         for k, v in zip(keys[1:], label if isinstance(label, tuple) else (label,)))
         ax.errorbar(grp[x_key].astype(str) if grp[x_key].dtype == object else grp[x_key], y, yerr=yerr,
                     marker="o", capsize=3, label=name or None)
-    ax.set_xlabel(key_words(x_key))
+    ax.set_xlabel(key_words(x_key, mode))
     ax.set_ylabel(metric_words(metric))
     what = metric_words(metric).split(" [")[0]
-    ax.set_title(f"{what[0].upper()}{what[1:]} against {key_words(x_key).split(' [')[0]}:\n"
+    ax.set_title(f"{what[0].upper()}{what[1:]} against {key_words(x_key, mode).split(' [')[0]}:\n"
                  "mean and 95 % interval over replications (t on log scale)", fontsize=10)
     if len(keys) > 1:
         ax.legend(fontsize=8)
@@ -127,12 +136,13 @@ def congestion_part(tmp: Path, scenario, result: SweepResult, figures: bool) -> 
         others = [k for k in keys if k != RATE_KEY]
         if others:
             for d in rows:
-                d["group"] = ", ".join(f"{key_words(k).split(' [')[0]} = {d[k]}" for k in others)
+                d["group"] = ", ".join(f"{key_words(k, scenario.simulation.mode).split(' [')[0]} = {d[k]}"
+                                       for k in others)
         fig = "figures/congestion_error.png"
         (tmp / "figures").mkdir(exist_ok=True)
         congestion_error(tmp / fig, rows, f"{scenario.name}: node-visit error of the load models against the "
                          f"arrival rate\n(routing {scenario.simulation.routing}, {scenario.simulation.mode} mode)",
-                         group="group" if others else None,
+                         group="group" if others else None, x_label=key_words(RATE_KEY, scenario.simulation.mode),
                          notes={float(result.runs[result.runs["point"] == p][RATE_KEY].iloc[0]): st
                                 for p, st in result.congestion_status.items() if st != "converged"})
         lines += ["", f"![Node-visit error of the load models]({fig})", "", error_caption()]
@@ -197,9 +207,10 @@ def write_sweep_report(dest: str | Path, scenario, result: SweepResult, *, argv:
             for m in PLOTTED:
                 if result.summary[f"{m}_mean"].notna().any():
                     f = f"figures/sweep_{m}.png"
-                    _figure(tmp / f, result.summary, keys, m)
+                    _figure(tmp / f, result.summary, keys, m, scenario.simulation.mode)
                     lines += ["", f"![{metric_words(m)}]({f})", "",
-                              f"*{metric_words(m)} against {key_words(keys[0])} (`{keys[0]}`), with 95 % "
+                              f"*{metric_words(m)} against {key_words(keys[0], scenario.simulation.mode)} "
+                              f"(`{keys[0]}`), with 95 % "
                               "intervals: look for where it bends.*"]
         cong = congestion_part(tmp, scenario, result, figures)
         if cong:
