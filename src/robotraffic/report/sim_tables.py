@@ -287,7 +287,8 @@ def sim_markdown(scenario, net: RoadNetwork, results: list[SimResult], validatio
                           "routing, was not computed on this network (see \"Loads under congestion\")")
             elif validation.judged != own:
                 judged = (f"`within_tolerance` in validation.csv judges **{validation.judged}**: {own}, the model "
-                          f"of `{cfg.routing}` routing, has no values (the fixed point did not converge)")
+                          f"of `{cfg.routing}` routing, has no values (the fixed point did not converge: see \"Loads under "
+                          "congestion\")")
             else:
                 judged = (f"`within_tolerance` in validation.csv judges **{validation.judged}**, the model of "
                           f"`{cfg.routing}` routing")
