@@ -3,6 +3,7 @@ are not numbers, sweep values are named in their errors, congestion_pairs.csv ha
 
 from __future__ import annotations
 
+import csv
 import typing
 
 import pytest
@@ -150,3 +151,29 @@ def test_sweep_labels_name_tasks_in_fleet_mode():
     assert key_words("simulation.arrival_rate", "open") == "arrival rate [trips/s]"
     assert key_words("simulation.arrival_rate", "fleet") == "task arrival rate [tasks/s]"
     assert key_words("simulation.fleet.robots", "fleet") == "fleet size [robots]"
+
+
+def test_no_tolerance_verdict_where_the_congestion_models_are_not_computed(tmp_path, capsys):
+    """A ladder with a 58-section spur chain (62 sections > study.CONGESTION_MAX_SECTIONS): under
+    shortest-unless-occupied neither congestion model is computed, so within_tolerance is empty in every
+    row and the summary says so instead of naming a model it did not judge."""
+    from robotraffic.study import CONGESTION_MAX_SECTIONS
+
+    d = ladder(True, duration=6000.0)
+    d["simulation"]["routing"] = "shortest-unless-occupied"
+    prev = "x"
+    for i in range(1, 59):
+        d["network"]["nodes"].append({"id": f"s{i}", "x": 10, "y": -5.0 * i})
+        d["network"]["edges"].append({"from": prev, "to": f"s{i}"})
+        prev = f"s{i}"
+    assert len(d["network"]["edges"]) > CONGESTION_MAX_SECTIONS
+    code, _, err = run_cli(capsys, "run", write_yaml(tmp_path, d), "--out", tmp_path / "r", "--no-figures")
+    assert code == 0, err
+    rows = list(csv.DictReader((tmp_path / "r" / "validation.csv").open()))
+    assert rows and {r["within_tolerance"] for r in rows} == {""}
+    assert {r["xi_congestion"] for r in rows} == {""} and {r["xi_congestion_measured"] for r in rows} == {""}
+    text = (tmp_path / "r" / "summary.md").read_text()
+    assert "`within_tolerance` in validation.csv is empty: **congestion**" in text
+    assert "judges **" not in text
+    # the spur's 2 × 58 structural zeros are left out of the paper model's error: x and y of both pairs remain
+    assert "over 4 node row(s); 116 node row(s) where the simulation counted no visit" in text
