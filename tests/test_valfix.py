@@ -177,3 +177,19 @@ def test_no_tolerance_verdict_where_the_congestion_models_are_not_computed(tmp_p
     assert "judges **" not in text
     # the spur's 2 × 58 structural zeros are left out of the paper model's error: x and y of both pairs remain
     assert "over 4 node row(s); 116 node row(s) where the simulation counted no visit" in text
+
+
+def test_values_valid_only_together_are_accepted():
+    """The per-value check uses each field's own type and bounds only: warm-up 300 s is refused against the
+    file's 200 s duration, yet fine with the swept 1000 s; a point where it is not is refused with its values."""
+    from robotraffic.errors import ScenarioError
+    from robotraffic.scenario import parse_scenario
+    from robotraffic.sweep import expand_grid
+
+    sc = parse_scenario(ladder(True, duration=200.0))
+    points = expand_grid(sc, {"simulation.warmup": [300], "simulation.duration": [1000]}, file="f.yaml")
+    assert [p for p, _ in points] == [{"simulation.warmup": 300, "simulation.duration": 1000}]
+    with pytest.raises(ScenarioError) as exc:
+        expand_grid(sc, {"simulation.warmup": [300], "simulation.duration": [1000, 250]}, file="f.yaml")
+    assert str(exc.value) == ("f.yaml: simulation.warmup: warmup must be shorter than duration "
+                              "(with --set simulation.warmup=300, simulation.duration=250)")

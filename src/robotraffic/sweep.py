@@ -32,10 +32,11 @@ from typing import Any
 import numpy as np
 import pandas as pd
 import yaml
+from pydantic import ValidationError
 from scipy import stats
 
 from .errors import ScenarioError
-from .scenario import Scenario, parse_scenario
+from .scenario import Scenario, _pydantic_error, parse_scenario
 
 __all__ = [
     "sweep", "parse_set", "parse_grid", "sorted_values", "expand_grid", "run_point", "summarise", "t_interval", "positive_interval", "INTERVAL_METHOD", "mser5", "batch_means_interval",
@@ -138,20 +139,23 @@ def expand_grid(scenario: Scenario, grid: dict[str, list[Any]], file: str = "<sc
     """Every point of the factorial grid as (parameters, validated scenario document)."""
     base = scenario.model_dump(by_alias=True, exclude_none=True)
     keys = list(grid)
-    # each value alone first, so a refused value is named (``--set simulation.arrival_rate=-0.1: ...``)
+    # each value alone first, by the field's own type and bounds, so a refused value is named
+    # (``--set simulation.arrival_rate=-0.1: must be greater than 0``); checks across fields (warm-up
+    # against duration, ...) depend on the other swept values and are left to the points below
     for k in keys:
+        path = tuple(k.split("."))
         for v in grid[k]:
             doc = yaml.safe_load(yaml.safe_dump(base))
             try:
                 _apply(doc, k, v)
             except (IndexError, ValueError, TypeError) as exc:
-                raise ScenarioError(f"cannot set {k}={v!r}: {exc}", tuple(k.split("."))) from None
+                raise ScenarioError(f"cannot set {k}={v!r}: {exc}", path) from None
             try:
-                parse_scenario(doc, file=file)
-            except ScenarioError as exc:
-                if tuple(exc.path[: len(k.split("."))]) == tuple(k.split(".")) or not exc.path:
-                    raise _set_error(exc, f"{k}={_show(v)}") from None
-                raise _set_error(exc, f"{k}={_show(v)}: {'.'.join(map(str, exc.path))}") from None
+                Scenario.model_validate(doc)
+            except ValidationError as exc:
+                err = _pydantic_error(exc, file)
+                if tuple(str(p) for p in err.path[: len(path)]) == path:
+                    raise _set_error(err, f"{k}={_show(v)}") from None
     points = []
     for values in itertools.product(*(grid[k] for k in keys)):
         params = dict(zip(keys, values))
