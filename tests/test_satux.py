@@ -146,7 +146,10 @@ def test_a_sweep_marks_the_saturated_points_in_its_main_table(tmp_path, capsys):
 # 3. the terminal verdict names the routing's model
 
 def _node_mae(rows, col):
-    node = [r for r in rows if r["element_type"] == "node"]
+    """Node rows without the structural zeros (simulated 0 and every model's ξ 0: docs/loads.md)."""
+    models = ("xi_analytic", "xi_shortest", "xi_congestion", "xi_congestion_measured")
+    node = [r for r in rows if r["element_type"] == "node"
+            and not (float(r["xi_empirical"]) == 0 and all(r[m] == "" or float(r[m]) == 0 for m in models))]
     return sum(abs(float(r[col]) - float(r["xi_empirical"])) for r in node) / len(node), node
 
 
@@ -162,7 +165,7 @@ def test_the_terminal_verdict_names_the_routings_model_beside_the_exact_test(tmp
     paper = "agrees" if all(r["agree"].lower() == "true" for r in rows) else "departs"
     line = next(ln for ln in out.splitlines() if "trips simulated" in ln)
     assert f"validation (shortest-unless-occupied routing): {model} mean error {mae:.4f}" in line, line
-    assert f"within ±0.02 on {100 * ok / len(node):.0f} % of node rows" in line, line
+    assert f"within ±0.02 on {100 * ok / len(node):.0f} % of the compared node rows" in line, line
     assert line.index(model) < line.index(f"the paper's ξ {paper} (exact test)"), line
 
 
@@ -170,11 +173,16 @@ def test_under_statistical_routing_the_verdict_leads_with_the_papers_exact_test(
     from robotraffic.report.sim_tables import verdict_line
     from robotraffic.validation import Validation
 
+    nan = float("nan")
     table = {"element_type": ["node", "node", "section"], "within_tolerance": [True, False, True],
-             "trips": [], "xi_empirical": []}
+             "trips": [100, 100, 100], "xi_empirical": [0.5, 0.2, 0.5], "xi_analytic": [0.5, 0.3, 0.5],
+             "xi_shortest": [nan] * 3, "xi_congestion": [nan] * 3, "xi_congestion_measured": [nan] * 3,
+             "ci_low": [0.4, 0.13, 0.4], "ci_high": [0.6, 0.29, 0.6]}
     v = Validation(rows=[], verdict="agrees", pairs=1, disagreeing=0, min_trips=30, table=table, judged="paper")
-    assert verdict_line(v, "statistical") == ("validation: the paper's ξ agrees (exact test); the paper's ξ within "
-                                              "±0.02 on 50 % of node rows")
+    assert verdict_line(v, "statistical") == ("validation: the paper's ξ agrees (exact test); the paper's ξ mean error "
+                                              # |0.5-0.5| and |0.3-0.2| -> 0.05; (sqrt(.25/100) + sqrt(.16/100)) / 2
+                                              "0.0500 against binomial noise 0.0450, within "
+                                              "±0.02 on 50 % of the compared node rows")
     v.pairs = 0
     assert verdict_line(v, "statistical") == "validation: not enough trips (no pair with 30 trips)"
 
@@ -198,7 +206,7 @@ def test_other_routings_say_the_congestion_model_is_of_another_routing(tmp_path,
 
 def _pred(status="converged", u=0.6):
     return SimpleNamespace(status=status, max_utilisation=u, arrival_rate=0.2, iterations=12,
-                           saturated=["section direction a->b"] if status == "saturated" else [])
+                           saturated=["section direction a->b"] if status == "saturated" else [], kinds=["trip"])
 
 
 def test_the_range_note_follows_the_validated_utilisation():

@@ -82,7 +82,8 @@ def verdict_line(validation: Validation | None, routing: str) -> str:
         return f"validation: not enough trips (no pair with {validation.min_trips} trips)"
     exact = f"the paper's ξ {validation.verdict} (exact test)"
     table = validation.table or {}
-    col = [v for v, e in zip(table.get("within_tolerance", []), table.get("element_type", [])) if e == "node"]
+    keep = validation.compared_nodes() if table else []  # node rows without the structural zeros
+    col = [v for v, k in zip(table.get("within_tolerance", []), keep) if k]
     if not col or validation.judged is None:
         return f"validation: {exact}"
     ok = sum(1 for v in col if _true(v))
@@ -90,7 +91,7 @@ def verdict_line(validation: Validation | None, routing: str) -> str:
     model = MODEL_WORDS.get(validation.judged, validation.judged)
     err = next((e for e in validation.model_errors() if e[0] == validation.judged), None)
     within = (f"{model} mean error {err[1]:.4f} against binomial noise {err[3]:.4f}, " if err is not None else f"{model} "
-              ) + (f"within ±{validation.tolerance:g} on {100 * ok / len(col):.0f} % of node rows"
+              ) + (f"within ±{validation.tolerance:g} on {100 * ok / len(col):.0f} % of the compared node rows"
                    + (f" ({undecided} undecided: too few trips)" if undecided else ""))
     if validation.judged == "paper":
         return f"validation: {exact}; {within}"
