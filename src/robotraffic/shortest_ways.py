@@ -256,6 +256,18 @@ class SswCache:
             self._targets[t] = tg
         return tg
 
+    def fork(self) -> SswCache:
+        """A cache sharing this one's network tables and target trees, with no remembered ways.
+
+        Answers query for query what a fresh ``SswCache(net)`` answers (the remembered ways
+        start empty; they are the only state a query changes), without rebuilding the tables.
+        """
+        new = object.__new__(SswCache)
+        new.net, new.out = self.net, self.out
+        new._targets = {t: _Target(tg.h0, tg.tree, tg.tight, tg.next_arc) for t, tg in self._targets.items()}
+        new.searches = new.queries = 0
+        return new
+
     def ssw(self, x: int, t: int, removed: int) -> float:
         """Shortest-way weight from x to t avoiding the sections in the mask ``removed``."""
         self.queries += 1

@@ -24,8 +24,8 @@ solved with the LU factors instead (see :func:`diagonal_blocks`).
 
 from __future__ import annotations
 
-import math
 import time
+import weakref
 
 import numpy as np
 import scipy.sparse as sp
@@ -33,7 +33,7 @@ import scipy.sparse.linalg as spla
 
 from ..errors import BudgetExceeded
 from ..network import RoadNetwork
-from ..shortest_ways import SswCache, choice_probabilities
+from ..shortest_ways import SswCache, choice_probabilities, target_tree, tight_arcs, tree_masks
 from .result import ODLoads
 
 __all__ = ["markov_loads", "ChainModel", "chain_model"]
@@ -61,22 +61,135 @@ class ChainModel:
         self.absorbing = absorbing
 
 
-def _choices(cache: SswCache, net: RoadNetwork, target: int, u: int, exclude: int | None,
-             arcs_out: list[int], d_out: list[float]) -> int:
-    """Append the arcs out of u (not of section ``exclude``) with a way on, and their
-    distances d = l(e) + ssw(x, t) without {e, exclude}; return how many."""
-    k = 0
-    base = 0 if exclude is None else 1 << exclude
-    for a in net.out_arcs[u]:
-        sec = int(net.arc_section[a])
-        if sec == exclude:
-            continue
-        d = float(net.weight[a]) + cache.ssw(int(net.head[a]), target, base | (1 << sec))
-        if math.isfinite(d):
-            arcs_out.append(int(a))
-            d_out.append(d)
-            k += 1
-    return k
+class _TargetTable:
+    """The candidates of every arc state towards one target, with the distances that the target
+    tree alone decides (independent of the origin; built once per network and target).
+
+    For the state "arrived at u = head(st) by section σ = sec(st)" the candidates are the arcs
+    a = (u, x) out of u (in ``net.out_arcs`` order) with sec(a) ≠ σ, and each has
+    d = l(a) + ssw(x, t) on the network without R = {σ, sec(a)}. :meth:`SswCache.ssw` answers
+    ssw(x, t, R) in three steps; the first two need nothing but the target tree:
+
+    1. x = t: 0;
+    2. x's tree way avoids R: h0[x];
+    3. else the first tight arc (x, y) (in arc order) whose section is not in R and behind which
+       y's tree way avoids R: l(x, y) + h0[y].
+
+    They are evaluated here for all candidates at once, on bit masks of the tree ways
+    (:func:`~robotraffic.shortest_ways.tree_masks`, the same construction as the cache's), as the
+    same IEEE additions; ``fast`` holds d, or NaN where the query needs the cache's remembered
+    ways or a search (asked in the chain's order by :func:`chain_model`, so the cache sees the
+    same sequence of those queries as a one-at-a-time construction).
+    """
+
+    def __init__(self, net: RoadNetwork, target: int):
+        m = net.n_arcs
+        tree = target_tree(net, target)
+        self.h0 = tree.h0
+        words = max(1, (net.n_sections + 63) // 64)
+        self.masks = tree_masks(net, tree, net.arc_section, words)
+        tight = tight_arcs(net, tree)
+        self.t_ptr = np.zeros(net.n_nodes + 1, dtype=np.int64)
+        self.t_ptr[1:] = np.cumsum([len(x) for x in tight])
+        t_arc = np.array([a for x in tight for a in x], dtype=np.int64)
+        self.t_head, self.t_sec, self.t_w = net.head[t_arc], net.arc_section[t_arc], net.weight[t_arc]
+        self.target = target
+        self.out_ptr, self.out_cat = _out_table(net)
+        # arc states; the absorbing ones (head = target) have no candidates
+        u = np.where(net.head == target, -1, net.head)
+        deg = np.where(u >= 0, np.diff(self.out_ptr)[np.maximum(u, 0)], 0)
+        st = np.repeat(np.arange(m), deg)
+        a = self.out_cat[_ranges(self.out_ptr[np.maximum(u, 0)], deg)]
+        ok = net.arc_section[a] != net.arc_section[st]
+        st, a = st[ok], a[ok]
+        self.ptr = np.zeros(m + 1, dtype=np.int64)
+        self.ptr[1:] = np.cumsum(np.bincount(st, minlength=m))
+        self.arc = a
+        self.fast = self.distances(net, a, net.arc_section[st])
+
+    def _on_tree(self, nodes: np.ndarray, secs: np.ndarray) -> np.ndarray:
+        """Whether section secs[i] lies on the tree way of nodes[i]."""
+        w = self.masks[nodes, secs >> 6]
+        return ((w >> (secs & 63).astype(np.uint64)) & np.uint64(1)).astype(bool)
+
+    def distances(self, net: RoadNetwork, arcs: np.ndarray, excl: np.ndarray) -> np.ndarray:
+        """d = l(a) + ssw(head a, t) without {excl, sec a} where the tree decides it, else NaN.
+
+        ``excl`` may equal sec(a) (a single removed section: the start state, or the node chain).
+        """
+        x = net.head[arcs]
+        s1, s2 = excl, net.arc_section[arcs]
+        val = np.full(len(arcs), np.nan)
+        val[x == self.target] = 0.0
+        todo = (x != self.target)
+        on = self._on_tree(x, s1) | self._on_tree(x, s2)
+        first = todo & ~on
+        val[first] = self.h0[x[first]]
+        rest = np.flatnonzero(todo & on)
+        if len(rest):
+            xr = x[rest]
+            cnt = self.t_ptr[xr + 1] - self.t_ptr[xr]
+            j = _ranges(self.t_ptr[xr], cnt)
+            owner = np.repeat(np.arange(len(rest)), cnt)
+            y, sec = self.t_head[j], self.t_sec[j]
+            r1, r2 = s1[rest][owner], s2[rest][owner]
+            ok = (sec != r1) & (sec != r2) & ~self._on_tree(y, r1) & ~self._on_tree(y, r2)
+            hit = np.flatnonzero(ok)
+            who, at = np.unique(owner[hit], return_index=True)  # first tight arc in arc order
+            jj = j[hit[at]]
+            val[rest[who]] = self.t_w[jj] + self.h0[self.t_head[jj]]
+        return net.weight[arcs] + val
+
+
+_TABLES: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
+_BASE_CACHES: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
+
+
+def _ranges(starts: np.ndarray, counts: np.ndarray) -> np.ndarray:
+    """Concatenation of arange(starts[i], starts[i] + counts[i]) over i."""
+    counts = np.asarray(counts, dtype=np.int64)
+    total = int(counts.sum())
+    if total == 0:
+        return np.zeros(0, dtype=np.int64)
+    off = np.cumsum(counts) - counts
+    return np.repeat(np.asarray(starts, dtype=np.int64) - off, counts) + np.arange(total)
+
+
+def _out_table(net: RoadNetwork) -> tuple[np.ndarray, np.ndarray]:
+    """``net.out_arcs`` as (pointer, concatenated arcs)."""
+    deg = np.array([len(x) for x in net.out_arcs], dtype=np.int64)
+    ptr = np.zeros(net.n_nodes + 1, dtype=np.int64)
+    ptr[1:] = np.cumsum(deg)
+    cat = np.concatenate(net.out_arcs).astype(np.int64) if net.n_arcs else np.zeros(0, dtype=np.int64)
+    return ptr, cat
+
+
+def _table(net: RoadNetwork, target: int) -> _TargetTable:
+    per = _TABLES.setdefault(net, {})
+    tab = per.get(target)
+    if tab is None:
+        tab = per[target] = _TargetTable(net, target)
+    return tab
+
+
+def _fresh_cache(net: RoadNetwork, target: int) -> SswCache:
+    """An :class:`SswCache` answering as a new one would (no remembered ways), sharing the
+    network tables and target trees of one per-network cache (which never answers a query)."""
+    base = _BASE_CACHES.get(net)
+    if base is None:
+        base = _BASE_CACHES[net] = SswCache(net)
+    base.target(target)  # built once, shared by the forks
+    return base.fork()
+
+
+def _resolve(d: np.ndarray, arcs: np.ndarray, removed_other: np.ndarray | None, cache: SswCache,
+             net: RoadNetwork, target: int) -> None:
+    """Fill the NaN entries of ``d`` (in order) by the cache: d = l(a) + ssw(head a, t, R)."""
+    for i in np.flatnonzero(np.isnan(d)):
+        a = int(arcs[i])
+        bit = 1 << int(net.arc_section[a])
+        base = 0 if removed_other is None else 1 << int(removed_other[i])
+        d[i] = float(net.weight[a]) + cache.ssw(int(net.head[a]), target, base | bit)
 
 
 def chain_model(net: RoadNetwork, origin: int, target: int, rule: str, cache: SswCache | None = None) -> ChainModel:
@@ -84,21 +197,28 @@ def chain_model(net: RoadNetwork, origin: int, target: int, rule: str, cache: Ss
 
     Each transition's probability is the choice rule
     (:func:`~robotraffic.shortest_ways.choice_probabilities`) over the candidates of its state,
-    with ssw from :class:`~robotraffic.shortest_ways.SswCache`.
+    with ssw as :class:`~robotraffic.shortest_ways.SswCache` answers it (a fresh one unless
+    ``cache`` is given). The distances the target tree decides come from a per-target table
+    (:class:`_TargetTable`); the others are asked of the cache one by one in the order of a
+    breadth-first construction (states level by level, each state's candidates in
+    ``net.out_arcs`` order), so the chain is the same float for float as asking every
+    candidate in that order.
     """
-    cache = cache or SswCache(net)
-    rows: list[int] = []
-    cols: list[int] = []
-    dists: list[float] = []
-    arcs_taken: list[int] = []
+    cache = cache or _fresh_cache(net, target)
     n, m = net.n_nodes, net.n_arcs
+    tab = _table(net, target)
     if rule == "unrestricted":
-        for u in range(n):
-            if u == target:
-                continue
-            k = _choices(cache, net, target, u, None, arcs_taken, dists)
-            for a in arcs_taken[len(arcs_taken) - k:]:
-                rows.append(u); cols.append(int(net.head[a]))
+        ptr, cat = tab.out_ptr, tab.out_cat
+        deg = np.diff(ptr)
+        deg[target] = 0
+        rows_all = np.repeat(np.arange(n), deg)
+        arcs = cat[_ranges(ptr[:-1], deg)]
+        secs = net.arc_section[arcs]
+        d = tab.distances(net, arcs, secs)
+        _resolve(d, arcs, None, cache, net, target)
+        keep = np.isfinite(d)
+        rows_a, arcs_taken, dists = rows_all[keep], arcs[keep], d[keep]
+        cols_a = net.head[arcs_taken]
         state_node = np.arange(n)
         start = origin
         absorbing = np.zeros(n, dtype=bool)
@@ -109,36 +229,42 @@ def chain_model(net: RoadNetwork, origin: int, target: int, rule: str, cache: Ss
         n_states = m + 1
         state_node = np.append(net.head, origin)
         absorbing = np.append(net.head == target, False)
-        # reachable arc states only: breadth-first from the start
+        # reachable arc states only: breadth-first from the start, level by level
         seen = np.zeros(n_states, dtype=bool)
         seen[start] = True
-        frontier = [start]
-        while frontier:
-            nxt_frontier = []
-            for st in frontier:
-                if st == start:
-                    u, excl = origin, None
-                else:
-                    u, excl = int(net.head[st]), int(net.arc_section[st])
-                    if u == target:
-                        continue
-                k = _choices(cache, net, target, u, excl, arcs_taken, dists)
-                for a in arcs_taken[len(arcs_taken) - k:]:
-                    rows.append(st); cols.append(a)
-                    if not seen[a]:
-                        seen[a] = True
-                        nxt_frontier.append(a)
-            frontier = nxt_frontier
+        a0 = tab.out_cat[tab.out_ptr[origin]:tab.out_ptr[origin + 1]]
+        d0 = tab.distances(net, a0, net.arc_section[a0])
+        _resolve(d0, a0, None, cache, net, target)
+        keep = np.isfinite(d0)
+        r_parts, c_parts, d_parts = [np.full(int(keep.sum()), start, dtype=np.int64)], [a0[keep]], [d0[keep]]
+        frontier = a0[keep]
+        seen[frontier] = True  # out arcs of one node are distinct
+        while len(frontier):
+            cnt = tab.ptr[frontier + 1] - tab.ptr[frontier]
+            idx = _ranges(tab.ptr[frontier], cnt)
+            st = np.repeat(frontier, cnt)
+            arcs = tab.arc[idx]
+            d = tab.fast[idx]  # a copy (fancy indexing)
+            _resolve(d, arcs, net.arc_section[st], cache, net, target)
+            keep = np.isfinite(d)
+            st, arcs, d = st[keep], arcs[keep], d[keep]
+            r_parts.append(st); c_parts.append(arcs); d_parts.append(d)
+            fresh = ~seen[arcs]
+            new, first = np.unique(arcs[fresh], return_index=True)
+            frontier = new[np.argsort(first, kind="stable")]
+            seen[frontier] = True
+        rows_a = np.concatenate(r_parts)
+        cols_a = arcs_taken = np.concatenate(c_parts)
+        dists = np.concatenate(d_parts)
     else:  # pragma: no cover
         raise ValueError(rule)
-    rows_a = np.array(rows, dtype=np.int64)
-    # rows are grouped by state (each state's candidates appended together), so a running
-    # decision number is the group of the choice rule
+    # rows are grouped by state (each state's candidates together), so a running decision
+    # number is the group of the choice rule
     decision = np.cumsum(np.r_[True, rows_a[1:] != rows_a[:-1]]) - 1 if len(rows_a) else rows_a
-    probs = choice_probabilities(np.array(dists), decision, int(decision[-1]) + 1 if len(rows_a) else 0)
+    probs = choice_probabilities(dists, decision, int(decision[-1]) + 1 if len(rows_a) else 0)
     return ChainModel(
-        n_states, np.asarray(state_node, dtype=np.int64), rows_a,
-        np.array(cols, dtype=np.int64), probs, np.array(arcs_taken, dtype=np.int64), start, absorbing,
+        n_states, np.asarray(state_node, dtype=np.int64), rows_a.astype(np.int64),
+        np.asarray(cols_a, dtype=np.int64), probs, np.asarray(arcs_taken, dtype=np.int64), start, absorbing,
     )
 
 
@@ -183,20 +309,15 @@ def markov_loads(
     visits = np.zeros(n)
     np.add.at(visits, chain.state_node, y)
     # visit probabilities: states grouped by node, N[B, B] per group
-    groups: dict[int, list[int]] = {}
-    for st in np.flatnonzero(y > 0):
-        v = int(chain.state_node[st])
-        if v in (s, t) or st == chain.start:
-            continue
-        groups.setdefault(v, []).append(int(st))
-    blocks = diagonal_blocks(
+    groups = _node_groups(chain, y, s, t)
+    stacks = _diagonal_block_stacks(
         net, chain, a_mat, lu, groups, s, block=block, deadline=deadline,
         what=f"{rule}, {origin}->{destination}", force=blocks_method,
     )
     xi = np.zeros(n)
-    for v, g in groups.items():
-        f = np.linalg.solve(blocks[v].T, y[g])  # N[s, B] = f^T N[B, B]
-        xi[v] = float(f.sum())
+    for vs, nbb in stacks:
+        g = np.array([groups[v] for v in vs])
+        xi[vs] = _solve_sums(nbb, y[g])  # N[s, B] = f^T N[B, B], ξ_v = Σ f
     xi[s] = 1.0
     xi[t] = 1.0
     visits[t] = 1.0
@@ -228,6 +349,156 @@ def _levels(net: RoadNetwork, origin: int) -> np.ndarray:
     return level
 
 
+def _node_groups(chain: ChainModel, y: np.ndarray, s: int, t: int) -> dict[int, list[int]]:
+    """The visited states (y > 0) of each node other than the origin and destination, ascending,
+    nodes in the order of their first state."""
+    st = np.flatnonzero(y > 0)
+    st = st[st != chain.start]
+    v = chain.state_node[st]
+    keep = (v != s) & (v != t)
+    st, v = st[keep], v[keep]
+    order = np.argsort(v, kind="stable")
+    st_sorted, v_sorted = st[order], v[order]
+    cut = np.flatnonzero(np.r_[True, v_sorted[1:] != v_sorted[:-1]])
+    parts = np.split(st_sorted, cut[1:])
+    first = st_sorted[cut]  # each node's first state (ascending within a node)
+    return {int(v_sorted[cut[i]]): parts[i].tolist() for i in np.argsort(first, kind="stable")}
+
+
+def _solve_sums(nbb: np.ndarray, yb: np.ndarray) -> np.ndarray:
+    """Σ_j f_j with f solving N[B, B]ᵀ f = N[s, B] for a stack of equal-sized blocks.
+
+    One stacked :func:`numpy.linalg.solve` (LAPACK ``gesv`` per matrix, as one call per block
+    makes it) and one row sum: the same floats as ``np.linalg.solve(N_BB.T, y_B).sum()`` per block.
+
+    Parameters
+    ----------
+    nbb : ndarray (G, b, b)
+        The blocks N[B, B].
+    yb : ndarray (G, b)
+        The expected visits N[s, B] of their states.
+    """
+    f = np.linalg.solve(nbb.transpose(0, 2, 1), yb[:, :, None])[:, :, 0]
+    return f.sum(axis=1)
+
+
+class _Block:
+    """A sparse block with the two products of the level recursion computed as scipy's
+    compressed-sparse kernels compute them (``csr_matvecs`` / ``csc_matvecs``: y starts at 0
+    and each stored entry adds ``a * x`` to its output row, in storage order), so the floats
+    are scipy's bit for bit.
+
+    The entries come in *rounds*: ``by_row[k]`` holds each row's k-th stored entry,
+    ``by_col[k]`` each column's k-th (in storage order); within a round every output row is hit
+    once, so one fancy-indexed ``+=`` applies it.
+    """
+
+    __slots__ = ("shape", "by_row", "by_col", "_dense")
+
+    def __init__(self, shape: tuple[int, int], by_row: list, by_col: list, dense: tuple):
+        self.shape = shape
+        self.by_row, self.by_col, self._dense = by_row, by_col, dense
+
+    @classmethod
+    def from_entries(cls, rows: np.ndarray, cols: np.ndarray, vals: np.ndarray, shape: tuple[int, int]) -> _Block:
+        """A block from its entries (local row, local column, value) in CSR storage order."""
+
+        def rounds(key, a, b):
+            if len(key) == 0:
+                return []
+            order = np.argsort(key, kind="stable")
+            ks = key[order]
+            start = np.flatnonzero(np.r_[True, ks[1:] != ks[:-1]])
+            rank = np.arange(len(ks)) - np.repeat(start, np.diff(np.r_[start, len(ks)]))
+            return [(a[e], b[e], vals[e][:, None]) for e in (order[rank == k] for k in range(int(rank.max()) + 1))]
+
+        return cls(shape, rounds(rows, rows, cols), rounds(cols, cols, rows), (rows, cols, vals))
+
+    def matmul(self, x: np.ndarray) -> np.ndarray:
+        """self @ x, as scipy's CSR × dense product."""
+        y = np.zeros((self.shape[0], x.shape[1]))
+        for r, c, v in self.by_row:
+            y[r] += v * x[c]
+        return y
+
+    def rmatmul_t(self, x: np.ndarray) -> np.ndarray:
+        """selfᵀ @ x, as scipy's product of the transposed (CSC) block and a dense matrix."""
+        y = np.zeros((self.shape[1], x.shape[1]))
+        for c, r, v in self.by_col:
+            y[c] += v * x[r]
+        return y
+
+    def dense(self) -> np.ndarray:
+        """The block as a dense array (scipy's ``toarray``: stored entries added to zeros)."""
+        out = np.zeros(self.shape)
+        rows, cols, vals = self._dense
+        np.add.at(out, (rows, cols), vals)
+        return out
+
+
+def _rank_within(*keys: np.ndarray) -> np.ndarray:
+    """Occurrence number of each element among the elements with the same keys (in the given order)."""
+    order = np.lexsort(keys[::-1])  # stable: equal keys keep their order
+    change = np.zeros(len(order), dtype=bool)
+    change[0:1] = True
+    for k in keys:
+        ks = k[order]
+        change[1:] |= ks[1:] != ks[:-1]
+    start = np.flatnonzero(change)
+    rank_sorted = np.arange(len(order)) - np.repeat(start, np.diff(np.r_[start, len(order)]))
+    rank = np.empty(len(order), dtype=np.int64)
+    rank[order] = rank_sorted
+    return rank
+
+
+def _level_blocks(ap: sp.csr_matrix, lv: np.ndarray, bounds: np.ndarray):
+    """The blocks (i, i-1), (i, i), (i, i+1) of a matrix in level order, read from its CSR arrays
+    once (instead of one sparse slice per block); returns ``blk(i, j)`` -> :class:`_Block`."""
+    rows = np.repeat(np.arange(ap.shape[0]), np.diff(ap.indptr))
+    cols = ap.indices.astype(np.int64)
+    vals = ap.data
+    li, lj = lv[rows], lv[cols]
+    near = np.flatnonzero(np.abs(lj - li) <= 1)  # a slice of the three diagonals holds nothing else
+    rows, cols, vals, li, lj = rows[near], cols[near], vals[near], li[near], lj[near]
+    key = li * 3 + (lj - li + 1)  # the block, entries in storage order
+    n_keys = 3 * (len(bounds) - 1)
+    rank_r = _rank_within(key, rows)
+    rank_c = _rank_within(key, cols)
+    n_rounds = int(max(rank_r.max(initial=0), rank_c.max(initial=0))) + 1
+    ord_r = np.lexsort((rank_r, key))
+    ord_c = np.lexsort((rank_c, key))
+    edge_r = np.searchsorted((key * n_rounds + rank_r)[ord_r], np.arange(n_keys * n_rounds + 1))
+    edge_c = np.searchsorted((key * n_rounds + rank_c)[ord_c], np.arange(n_keys * n_rounds + 1))
+    ord_d = np.argsort(key, kind="stable")
+    edge_d = np.searchsorted(key[ord_d], np.arange(n_keys + 1))
+    memo: dict[tuple[int, int], _Block] = {}
+
+    def blk(i: int, j: int) -> _Block:
+        b = memo.get((i, j))
+        if b is None:
+            k = i * 3 + (j - i + 1)
+            r0, c0 = bounds[i], bounds[j]
+
+            def rounds(order, edge, out_idx, in_idx, off_out, off_in):
+                res = []
+                for q in range(n_rounds):
+                    e = order[edge[k * n_rounds + q]:edge[k * n_rounds + q + 1]]
+                    if len(e):
+                        res.append((out_idx[e] - off_out, in_idx[e] - off_in, vals[e][:, None]))
+                return res
+
+            e = ord_d[edge_d[k]:edge_d[k + 1]]
+            b = memo[(i, j)] = _Block(
+                (int(bounds[i + 1] - r0), int(bounds[j + 1] - c0)),
+                rounds(ord_r, edge_r, rows, cols, r0, c0),
+                rounds(ord_c, edge_c, cols, rows, c0, r0),
+                (rows[e] - r0, cols[e] - c0, vals[e]),
+            )
+        return b
+
+    return blk
+
+
 def diagonal_blocks(
     net: RoadNetwork,
     chain: ChainModel,
@@ -254,13 +525,36 @@ def diagonal_blocks(
     * **column solves** with the LU factors, one per state in a group, for networks whose
       levels are too wide (a star, a dense hall).
     """
+    out: dict[int, np.ndarray] = {}
+    for vs, stack in _diagonal_block_stacks(net, chain, a_mat, lu, groups, origin, block=block,
+                                            deadline=deadline, what=what, force=force):
+        for v, nbb in zip(vs.tolist(), stack):
+            out[v] = nbb
+    return out
+
+
+def _diagonal_block_stacks(
+    net: RoadNetwork,
+    chain: ChainModel,
+    a_mat: sp.csc_matrix,
+    lu,
+    groups: dict[int, list[int]],
+    origin: int,
+    *,
+    block: int = 256,
+    deadline: float | None = None,
+    what: str = "",
+    force: str | None = None,
+) -> list[tuple[np.ndarray, np.ndarray]]:
+    """:func:`diagonal_blocks` as stacks: a list of (nodes (G,), blocks (G, b, b)), one entry per
+    level and group size b (levels) or per group size (column solves)."""
     k = chain.n_states
     level = _levels(net, origin)[chain.state_node]
     need = sorted(st for g in groups.values() for st in g)
     sizes = np.bincount(level[level >= 0]) if (level >= 0).any() else np.zeros(0, dtype=np.int64)
     rgf_cost = float((sizes.astype(float) ** 3).sum()) * 4
     col_cost = float(len(need)) * 2.0 * (lu.L.nnz + lu.U.nnz)
-    out: dict[int, np.ndarray] = {}
+    out: list[tuple[np.ndarray, np.ndarray]] = []
     use_levels = rgf_cost < col_cost and sizes.max(initial=0) <= 4000
     if force is not None:
         use_levels = force == "levels"
@@ -273,17 +567,15 @@ def diagonal_blocks(
         pos = np.empty(k, dtype=np.int64)
         pos[order] = np.arange(len(order))
         n_lv = len(bounds) - 1
-
-        def blk(i, j):  # sparse block of the level ordering
-            return ap[bounds[i]:bounds[i + 1], bounds[j]:bounds[j + 1]]
+        blk = _level_blocks(ap, lv, bounds)
 
         g: list[np.ndarray] = []
         for i in range(n_lv):
             if deadline is not None and time.monotonic() > deadline:
                 raise BudgetExceeded(f"exact loads ({what}) ran past limits.loads_seconds; use loads.method: monte-carlo")
-            a_ii = blk(i, i).toarray()
+            a_ii = blk(i, i).dense()
             if i > 0:
-                a_ii -= blk(i, i - 1) @ (blk(i - 1, i).T @ g[i - 1].T).T
+                a_ii -= blk(i, i - 1).matmul(blk(i - 1, i).rmatmul_t(g[i - 1].T).T)
             g.append(np.linalg.inv(a_ii))
         by_level: dict[int, list[int]] = {}
         for v, grp in groups.items():
@@ -292,15 +584,13 @@ def diagonal_blocks(
         for i in range(n_lv - 1, -1, -1):
             if i < n_lv - 1:
                 gi = g[i]
-                left = (blk(i, i + 1).T @ gi.T).T  # g_i A_{i,i+1}
-                right = blk(i + 1, i) @ gi  # A_{i+1,i} g_i
+                left = blk(i, i + 1).rmatmul_t(gi.T).T  # g_i A_{i,i+1}
+                right = blk(i + 1, i).matmul(gi)  # A_{i+1,i} g_i
                 big_g = gi + left @ (big_g @ right)
-            for v in by_level.get(i, ()):
-                loc = pos[np.array(groups[v])] - bounds[i]
-                out[v] = big_g[np.ix_(loc, loc)]
+            out.extend(_gather(big_g, by_level.get(i, ()), groups, lambda grp: pos[grp] - bounds[i]))
             g[i] = None  # type: ignore[call-overload]  # free as we go
         return out
-    group_rows = {v: np.array(grp) for v, grp in groups.items()}
+    state_node = chain.state_node
     entries: dict[int, np.ndarray] = {}
     for b0 in range(0, len(need), block):
         if deadline is not None and time.monotonic() > deadline:
@@ -310,7 +600,24 @@ def diagonal_blocks(
         rhs[cols, np.arange(len(cols))] = 1.0
         sol = lu.solve(rhs)  # columns of N
         for j, st in enumerate(cols):
-            entries[st] = sol[group_rows[int(chain.state_node[st])], j]
+            entries[st] = sol[groups[int(state_node[st])], j]
+    by_size: dict[int, list[int]] = {}
     for v, grp in groups.items():
-        out[v] = np.column_stack([entries[st] for st in grp])  # column j = N[B, grp[j]]
+        by_size.setdefault(len(grp), []).append(v)
+    for vs in by_size.values():
+        # block[i, j] = N[B_i, grp[j]]: entries[st] is the column N[B, st]
+        stack = np.stack([np.column_stack([entries[st] for st in groups[v]]) for v in vs])
+        out.append((np.array(vs, dtype=np.int64), stack))
+    return out
+
+
+def _gather(big_g: np.ndarray, vs, groups: dict[int, list[int]], local) -> list[tuple[np.ndarray, np.ndarray]]:
+    """The blocks big_g[loc, loc] of the groups ``vs`` of one level, stacked by group size."""
+    by_size: dict[int, list[int]] = {}
+    for v in vs:
+        by_size.setdefault(len(groups[v]), []).append(v)
+    out = []
+    for vv in by_size.values():
+        loc = local(np.array([groups[v] for v in vv], dtype=np.int64))  # (G, b)
+        out.append((np.array(vv, dtype=np.int64), big_g[loc[:, :, None], loc[:, None, :]]))
     return out
