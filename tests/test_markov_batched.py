@@ -189,7 +189,13 @@ def test_fork_answers_as_a_fresh_cache():
     fresh, fork = SswCache(net), base.fork()
     for x, t, r in queries:
         assert fork.ssw(x, t, r) == fresh.ssw(x, t, r)
-    assert fork.searches == fresh.searches
+    assert fork.searches == fresh.searches > 0
+    # forks sharing their search results: each answers as a fresh cache, the second searches less
+    found: dict = {}
+    first, second = base.fork(found), base.fork(found)
+    for x, t, r in queries:
+        assert first.ssw(x, t, r) == second.ssw(x, t, r) == SswCache(net).ssw(x, t, r)
+    assert first.searches == fresh.searches and second.searches == 0
     assert not any(tg.memo for tg in base._targets.values())  # the base remembers nothing
 
 

@@ -236,6 +236,7 @@ class SswCache:
         self._targets: dict[int, _Target] = {}
         self.searches = 0
         self.queries = 0
+        self.found: dict | None = None  # search results by (x, t, removed), shared by forks (see fork)
 
     def target(self, t: int) -> _Target:
         tg = self._targets.get(t)
@@ -256,16 +257,20 @@ class SswCache:
             self._targets[t] = tg
         return tg
 
-    def fork(self) -> SswCache:
+    def fork(self, found: dict | None = None) -> SswCache:
         """A cache sharing this one's network tables and target trees, with no remembered ways.
 
         Answers query for query what a fresh ``SswCache(net)`` answers (the remembered ways
         start empty; they are the only state a query changes), without rebuilding the tables.
+        ``found``, a dict shared by several forks, keeps the result of every A* search by
+        (x, t, removed): a search is a pure function of those, so a fork asking one already
+        searched by another takes the result instead of searching again.
         """
         new = object.__new__(SswCache)
         new.net, new.out = self.net, self.out
         new._targets = {t: _Target(tg.h0, tg.tree, tg.tight, tg.next_arc) for t, tg in self._targets.items()}
         new.searches = new.queries = 0
+        new.found = found
         return new
 
     def ssw(self, x: int, t: int, removed: int) -> float:
@@ -284,7 +289,14 @@ class SswCache:
             for r0, v, used in memo:
                 if not r0 & ~removed and not used & removed:
                     return v
-        v, used = self._astar(x, t, removed, tg.h0)
+        found = self.found
+        if found is None:
+            v, used = self._astar(x, t, removed, tg.h0)
+        else:
+            hit = found.get((x, t, removed))
+            if hit is None:
+                hit = found[(x, t, removed)] = self._astar(x, t, removed, tg.h0)
+            v, used = hit
         if memo is None:
             memo = tg.memo[x] = []
         memo.insert(0, (removed, v, used))

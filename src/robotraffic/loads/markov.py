@@ -174,12 +174,14 @@ def _table(net: RoadNetwork, target: int) -> _TargetTable:
 
 def _fresh_cache(net: RoadNetwork, target: int) -> SswCache:
     """An :class:`SswCache` answering as a new one would (no remembered ways), sharing the
-    network tables and target trees of one per-network cache (which never answers a query)."""
+    network tables, target trees and search results of one per-network cache (which never
+    answers a query itself)."""
     base = _BASE_CACHES.get(net)
     if base is None:
         base = _BASE_CACHES[net] = SswCache(net)
+        base.found = {}
     base.target(target)  # built once, shared by the forks
-    return base.fork()
+    return base.fork(base.found)  # searches shared too (a pure function of the query)
 
 
 def _resolve(d: np.ndarray, arcs: np.ndarray, removed_other: np.ndarray | None, cache: SswCache,
@@ -315,8 +317,13 @@ def markov_loads(
         what=f"{rule}, {origin}->{destination}", force=blocks_method,
     )
     xi = np.zeros(n)
+    by_size: dict[int, list[tuple[np.ndarray, np.ndarray]]] = {}
     for vs, nbb in stacks:
-        g = np.array([groups[v] for v in vs])
+        by_size.setdefault(nbb.shape[1], []).append((vs, nbb))
+    for parts in by_size.values():
+        vs = np.concatenate([p[0] for p in parts])
+        nbb = np.concatenate([p[1] for p in parts]) if len(parts) > 1 else parts[0][1]
+        g = np.array([groups[v] for v in vs.tolist()])
         xi[vs] = _solve_sums(nbb, y[g])  # N[s, B] = f^T N[B, B], ξ_v = Σ f
     xi[s] = 1.0
     xi[t] = 1.0
@@ -358,11 +365,12 @@ def _node_groups(chain: ChainModel, y: np.ndarray, s: int, t: int) -> dict[int, 
     keep = (v != s) & (v != t)
     st, v = st[keep], v[keep]
     order = np.argsort(v, kind="stable")
-    st_sorted, v_sorted = st[order], v[order]
-    cut = np.flatnonzero(np.r_[True, v_sorted[1:] != v_sorted[:-1]])
-    parts = np.split(st_sorted, cut[1:])
-    first = st_sorted[cut]  # each node's first state (ascending within a node)
-    return {int(v_sorted[cut[i]]): parts[i].tolist() for i in np.argsort(first, kind="stable")}
+    st_sorted, v_sorted = st[order].tolist(), v[order]
+    cut = np.flatnonzero(np.r_[True, v_sorted[1:] != v_sorted[:-1]]).tolist()
+    ends = cut[1:] + [len(st_sorted)]
+    first = [st_sorted[c] for c in cut]  # each node's first state (ascending within a node)
+    nodes = v_sorted[cut].tolist() if cut else []
+    return {nodes[i]: st_sorted[cut[i]:ends[i]] for i in sorted(range(len(cut)), key=first.__getitem__)}
 
 
 def _solve_sums(nbb: np.ndarray, yb: np.ndarray) -> np.ndarray:
@@ -388,112 +396,117 @@ class _Block:
     and each stored entry adds ``a * x`` to its output row, in storage order), so the floats
     are scipy's bit for bit.
 
-    The entries come in *rounds*: ``by_row[k]`` holds each row's k-th stored entry,
-    ``by_col[k]`` each column's k-th (in storage order); within a round every output row is hit
-    once, so one fancy-indexed ``+=`` applies it.
+    ``rows, cols, vals`` are the stored entries (local indices) in CSR storage order;
+    ``rank_r`` / ``rank_c`` the occurrence number of each entry within its row / column in that
+    order. Round k of a product applies the entries of rank k: each output row is hit once per
+    round, so one fancy-indexed ``+=`` applies a round, and rounds go in storage order.
     """
 
-    __slots__ = ("shape", "by_row", "by_col", "_dense")
+    __slots__ = ("shape", "rows", "cols", "vals", "rank_r", "rank_c", "_by_row", "_by_col")
 
-    def __init__(self, shape: tuple[int, int], by_row: list, by_col: list, dense: tuple):
+    def __init__(self, shape, rows, cols, vals, rank_r, rank_c):
         self.shape = shape
-        self.by_row, self.by_col, self._dense = by_row, by_col, dense
+        self.rows, self.cols, self.vals, self.rank_r, self.rank_c = rows, cols, vals, rank_r, rank_c
+        self._by_row = self._by_col = None
 
     @classmethod
     def from_entries(cls, rows: np.ndarray, cols: np.ndarray, vals: np.ndarray, shape: tuple[int, int]) -> _Block:
         """A block from its entries (local row, local column, value) in CSR storage order."""
+        return cls(shape, rows, cols, vals, _rank_within(rows), _rank_within(cols))
 
-        def rounds(key, a, b):
-            if len(key) == 0:
-                return []
-            order = np.argsort(key, kind="stable")
-            ks = key[order]
-            start = np.flatnonzero(np.r_[True, ks[1:] != ks[:-1]])
-            rank = np.arange(len(ks)) - np.repeat(start, np.diff(np.r_[start, len(ks)]))
-            return [(a[e], b[e], vals[e][:, None]) for e in (order[rank == k] for k in range(int(rank.max()) + 1))]
-
-        return cls(shape, rounds(rows, rows, cols), rounds(cols, cols, rows), (rows, cols, vals))
+    @staticmethod
+    def _rounds(rank, out_idx, in_idx, vals):
+        if len(rank) == 0:
+            return []
+        return [(out_idx[e], in_idx[e], vals[e][:, None])
+                for e in (np.flatnonzero(rank == k) for k in range(int(rank.max()) + 1))]
 
     def matmul(self, x: np.ndarray) -> np.ndarray:
         """self @ x, as scipy's CSR × dense product."""
+        if self._by_row is None:
+            self._by_row = self._rounds(self.rank_r, self.rows, self.cols, self.vals)
         y = np.zeros((self.shape[0], x.shape[1]))
-        for r, c, v in self.by_row:
+        for r, c, v in self._by_row:
             y[r] += v * x[c]
         return y
 
     def rmatmul_t(self, x: np.ndarray) -> np.ndarray:
         """selfᵀ @ x, as scipy's product of the transposed (CSC) block and a dense matrix."""
+        if self._by_col is None:
+            self._by_col = self._rounds(self.rank_c, self.cols, self.rows, self.vals)
         y = np.zeros((self.shape[1], x.shape[1]))
-        for c, r, v in self.by_col:
+        for c, r, v in self._by_col:
             y[c] += v * x[r]
         return y
 
     def dense(self) -> np.ndarray:
         """The block as a dense array (scipy's ``toarray``: stored entries added to zeros)."""
         out = np.zeros(self.shape)
-        rows, cols, vals = self._dense
-        np.add.at(out, (rows, cols), vals)
+        np.add.at(out, (self.rows, self.cols), self.vals)
         return out
 
 
 def _rank_within(*keys: np.ndarray) -> np.ndarray:
     """Occurrence number of each element among the elements with the same keys (in the given order)."""
+    n = len(keys[0])
+    if n == 0:
+        return np.zeros(0, dtype=np.int64)
     order = np.lexsort(keys[::-1])  # stable: equal keys keep their order
-    change = np.zeros(len(order), dtype=bool)
-    change[0:1] = True
+    change = np.zeros(n, dtype=bool)
+    change[0] = True
     for k in keys:
         ks = k[order]
         change[1:] |= ks[1:] != ks[:-1]
     start = np.flatnonzero(change)
-    rank_sorted = np.arange(len(order)) - np.repeat(start, np.diff(np.r_[start, len(order)]))
-    rank = np.empty(len(order), dtype=np.int64)
-    rank[order] = rank_sorted
+    rank = np.empty(n, dtype=np.int64)
+    rank[order] = np.arange(n) - np.repeat(start, np.diff(np.r_[start, n]))
     return rank
 
 
 def _level_blocks(ap: sp.csr_matrix, lv: np.ndarray, bounds: np.ndarray):
     """The blocks (i, i-1), (i, i), (i, i+1) of a matrix in level order, read from its CSR arrays
-    once (instead of one sparse slice per block); returns ``blk(i, j)`` -> :class:`_Block`."""
+    once (instead of one sparse slice per block); returns ``blk(i, j)`` -> :class:`_Block`,
+    whose product rounds are prepared here for all blocks at once (slices of sorted arrays)."""
     rows = np.repeat(np.arange(ap.shape[0]), np.diff(ap.indptr))
     cols = ap.indices.astype(np.int64)
     vals = ap.data
     li, lj = lv[rows], lv[cols]
     near = np.flatnonzero(np.abs(lj - li) <= 1)  # a slice of the three diagonals holds nothing else
     rows, cols, vals, li, lj = rows[near], cols[near], vals[near], li[near], lj[near]
-    key = li * 3 + (lj - li + 1)  # the block, entries in storage order
-    n_keys = 3 * (len(bounds) - 1)
-    rank_r = _rank_within(key, rows)
+    key = li * 3 + (lj - li + 1)  # the block of each entry
+    rows, cols = rows - bounds[li], cols - bounds[lj]  # local indices in the block
+    rank_r = _rank_within(key, rows)  # within its block's row, in storage order
     rank_c = _rank_within(key, cols)
+    n_keys = 3 * (len(bounds) - 1)
     n_rounds = int(max(rank_r.max(initial=0), rank_c.max(initial=0))) + 1
-    ord_r = np.lexsort((rank_r, key))
-    ord_c = np.lexsort((rank_c, key))
-    edge_r = np.searchsorted((key * n_rounds + rank_r)[ord_r], np.arange(n_keys * n_rounds + 1))
-    edge_c = np.searchsorted((key * n_rounds + rank_c)[ord_c], np.arange(n_keys * n_rounds + 1))
-    ord_d = np.argsort(key, kind="stable")
-    edge_d = np.searchsorted(key[ord_d], np.arange(n_keys + 1))
+
+    def prepared(rank, out_idx, in_idx):
+        o = np.lexsort((rank, key))
+        edge = np.searchsorted((key * n_rounds + rank)[o], np.arange(n_keys * n_rounds + 1)).tolist()
+        return edge, out_idx[o], in_idx[o], vals[o][:, None]
+
+    by_row = prepared(rank_r, rows, cols)
+    by_col = prepared(rank_c, cols, rows)
+    order = np.argsort(key, kind="stable")  # by block, storage order within
+    edges = np.searchsorted(key[order], np.arange(n_keys + 1)).tolist()
+    d_rows, d_cols, d_vals = rows[order], cols[order], vals[order]
     memo: dict[tuple[int, int], _Block] = {}
+
+    def rounds(prep, k):
+        edge, out_idx, in_idx, v = prep
+        e = edge[k * n_rounds:(k + 1) * n_rounds + 1]
+        return [(out_idx[a:b], in_idx[a:b], v[a:b]) for a, b in zip(e[:-1], e[1:]) if b > a]
 
     def blk(i: int, j: int) -> _Block:
         b = memo.get((i, j))
         if b is None:
             k = i * 3 + (j - i + 1)
-            r0, c0 = bounds[i], bounds[j]
-
-            def rounds(order, edge, out_idx, in_idx, off_out, off_in):
-                res = []
-                for q in range(n_rounds):
-                    e = order[edge[k * n_rounds + q]:edge[k * n_rounds + q + 1]]
-                    if len(e):
-                        res.append((out_idx[e] - off_out, in_idx[e] - off_in, vals[e][:, None]))
-                return res
-
-            e = ord_d[edge_d[k]:edge_d[k + 1]]
+            lo, hi = edges[k], edges[k + 1]
             b = memo[(i, j)] = _Block(
-                (int(bounds[i + 1] - r0), int(bounds[j + 1] - c0)),
-                rounds(ord_r, edge_r, rows, cols, r0, c0),
-                rounds(ord_c, edge_c, cols, rows, c0, r0),
-                (rows[e] - r0, cols[e] - c0, vals[e]),
+                (int(bounds[i + 1] - bounds[i]), int(bounds[j + 1] - bounds[j])),
+                d_rows[lo:hi], d_cols[lo:hi], d_vals[lo:hi], None, None,
             )
+            b._by_row, b._by_col = rounds(by_row, k), rounds(by_col, k)
         return b
 
     return blk
