@@ -62,8 +62,8 @@ def frozen_markdown(results: list[SimResult]) -> list[str]:
 def _trip_rows(net: RoadNetwork, results: list[SimResult]):
     recs = sorted((r for res in results for r in res.trips), key=lambda r: (r[1], r[0]))
     ids = net.node_ids
-    for r in recs:
-        yield (*r[:4], ids[r[4]], ids[r[5]], r[6], r[7], r[8], r[9], r[10], " ".join(ids[v] for v in r[11]))
+    name = ids.__getitem__
+    return [(*r[:4], ids[r[4]], ids[r[5]], r[6], r[7], r[8], r[9], r[10], " ".join(map(name, r[11]))) for r in recs]
 
 
 def pooled_occupancy(results: list[SimResult]) -> list[tuple]:
