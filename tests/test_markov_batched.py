@@ -203,6 +203,9 @@ def test_fork_answers_as_a_fresh_cache():
 def _random_csr(rng, r, c, density):
     a = sp.random(r, c, density=density, random_state=rng, format="csr")
     a.data = rng.normal(size=a.nnz)
+    if a.nnz:  # stored zeros of both signs, as I - Q may hold
+        a.data[rng.random(a.nnz) < 0.1] = 0.0
+        a.data[rng.random(a.nnz) < 0.1] = -0.0
     # entries of a row not in column order, as after a column permutation
     perm = rng.permutation(c)
     return a[:, perm].tocsr() if rng.random() < 0.5 else a
@@ -215,11 +218,23 @@ def test_block_products_equal_scipy(seed):
     a = _random_csr(rng, r, c, float(rng.uniform(0.02, 0.5)))
     rows = np.repeat(np.arange(r), np.diff(a.indptr))
     blk = markov._Block.from_entries(rows, a.indices.astype(np.int64), a.data, (r, c))
-    x = rng.normal(size=(c, int(rng.integers(1, 30))))
-    assert np.array_equal(blk.matmul(x), a @ x)
-    xt = rng.normal(size=(r, int(rng.integers(1, 30))))
-    assert np.array_equal(blk.rmatmul_t(xt), a.T @ xt)
-    assert np.array_equal(blk.dense(), a.toarray())
+    x = _with_zeros(rng, rng.normal(size=(c, int(rng.integers(1, 30)))))
+    _same_bits(blk.matmul(x), a @ x)
+    xt = _with_zeros(rng, rng.normal(size=(r, int(rng.integers(1, 30)))))
+    _same_bits(blk.rmatmul_t(xt), a.T @ xt)
+    _same_bits(blk.dense(), a.toarray())
+
+
+def _with_zeros(rng, x):
+    x[rng.random(x.shape) < 0.1] = 0.0
+    x[rng.random(x.shape) < 0.1] = -0.0
+    return x
+
+
+def _same_bits(a, b):
+    """Equal as IEEE bit patterns (so +0 and -0 differ)."""
+    assert a.shape == b.shape
+    assert np.array_equal(np.ascontiguousarray(a).view(np.int64), np.ascontiguousarray(b).view(np.int64))
 
 
 # ------------------------------------------------------------------ stacked solves, whole chain
@@ -295,7 +310,7 @@ def test_levels_blocks_equal_the_sliced_recursion():
         want = _sliced_recursion(net, ch, a_mat, groups, s)
         assert got.keys() == want.keys()
         for v in want:
-            assert np.array_equal(got[v], want[v])
+            _same_bits(got[v], want[v])
 
 
 def _sliced_recursion(net, chain, a_mat, groups, origin):

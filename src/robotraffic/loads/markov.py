@@ -336,10 +336,19 @@ def markov_loads(
     )
 
 
+_LEVELS: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
+
+
 def _levels(net: RoadNetwork, origin: int) -> np.ndarray:
-    """Breadth-first level of every node from ``origin`` over sections in either direction (-1: unreachable)."""
+    """Breadth-first level of every node from ``origin`` over sections in either direction
+    (-1: unreachable); computed once per network and origin (read-only)."""
+    per = _LEVELS.setdefault(net, {})
+    level = per.get(origin)
+    if level is not None:
+        return level
     level = np.full(net.n_nodes, -1, dtype=np.int64)
     level[origin] = 0
+    lv = level.tolist()
     adj: list[list[int]] = [[] for _ in range(net.n_nodes)]
     for sec in net.sections:
         adj[sec.u].append(sec.v)
@@ -349,10 +358,13 @@ def _levels(net: RoadNetwork, origin: int) -> np.ndarray:
         nxt = []
         for u in frontier:
             for x in adj[u]:
-                if level[x] < 0:
-                    level[x] = level[u] + 1
+                if lv[x] < 0:
+                    lv[x] = lv[u] + 1
                     nxt.append(x)
         frontier = nxt
+    level = np.array(lv, dtype=np.int64)
+    level.setflags(write=False)
+    per[origin] = level
     return level
 
 
@@ -392,14 +404,17 @@ def _solve_sums(nbb: np.ndarray, yb: np.ndarray) -> np.ndarray:
 
 class _Block:
     """A sparse block with the two products of the level recursion computed as scipy's
-    compressed-sparse kernels compute them (``csr_matvecs`` / ``csc_matvecs``: y starts at 0
+    compressed-sparse kernels compute them (``csr_matvecs`` / ``csc_matvecs``: y starts at +0
     and each stored entry adds ``a * x`` to its output row, in storage order), so the floats
     are scipy's bit for bit.
 
     ``rows, cols, vals`` are the stored entries (local indices) in CSR storage order;
     ``rank_r`` / ``rank_c`` the occurrence number of each entry within its row / column in that
-    order. Round k of a product applies the entries of rank k: each output row is hit once per
-    round, so one fancy-indexed ``+=`` applies a round, and rounds go in storage order.
+    order. Round k of a product holds the entries of rank k, at most one per output row; the
+    rounds are stored padded, (K, rows) indices into x with an appended zero row and (K, rows, 1)
+    values with +0 for the pads, so a product is one gather, one multiply and K additions in
+    round order. A pad adds +0 · 0 = +0, which leaves every sum unchanged: y starts at +0 and
+    a sum of +0 and anything is never -0, and x + (+0) = x for every other x.
     """
 
     __slots__ = ("shape", "rows", "cols", "vals", "rank_r", "rank_c", "_by_row", "_by_col")
@@ -415,29 +430,37 @@ class _Block:
         return cls(shape, rows, cols, vals, _rank_within(rows), _rank_within(cols))
 
     @staticmethod
-    def _rounds(rank, out_idx, in_idx, vals):
-        if len(rank) == 0:
-            return []
-        return [(out_idx[e], in_idx[e], vals[e][:, None])
-                for e in (np.flatnonzero(rank == k) for k in range(int(rank.max()) + 1))]
+    def _padded(rank, out_idx, in_idx, vals, n_out: int, pad: int):
+        k = int(rank.max()) + 1 if len(rank) else 0
+        idx = np.full((k, n_out), pad, dtype=np.int64)
+        val = np.zeros((k, n_out, 1))
+        idx[rank, out_idx] = in_idx
+        val[rank, out_idx, 0] = vals
+        return idx, val
+
+    @staticmethod
+    def _apply(padded, x: np.ndarray, n_out: int) -> np.ndarray:
+        idx, val = padded
+        if len(idx) == 0:
+            return np.zeros((n_out, x.shape[1]))
+        xp = np.concatenate([x, np.zeros((1, x.shape[1]))])
+        p = val * xp[idx]
+        y = p[0] + 0.0  # = +0 + p[0]
+        for q in range(1, len(p)):
+            y += p[q]
+        return y
 
     def matmul(self, x: np.ndarray) -> np.ndarray:
         """self @ x, as scipy's CSR × dense product."""
         if self._by_row is None:
-            self._by_row = self._rounds(self.rank_r, self.rows, self.cols, self.vals)
-        y = np.zeros((self.shape[0], x.shape[1]))
-        for r, c, v in self._by_row:
-            y[r] += v * x[c]
-        return y
+            self._by_row = self._padded(self.rank_r, self.rows, self.cols, self.vals, self.shape[0], self.shape[1])
+        return self._apply(self._by_row, x, self.shape[0])
 
     def rmatmul_t(self, x: np.ndarray) -> np.ndarray:
         """selfᵀ @ x, as scipy's product of the transposed (CSC) block and a dense matrix."""
         if self._by_col is None:
-            self._by_col = self._rounds(self.rank_c, self.cols, self.rows, self.vals)
-        y = np.zeros((self.shape[1], x.shape[1]))
-        for c, r, v in self._by_col:
-            y[c] += v * x[r]
-        return y
+            self._by_col = self._padded(self.rank_c, self.cols, self.rows, self.vals, self.shape[1], self.shape[0])
+        return self._apply(self._by_col, x, self.shape[1])
 
     def dense(self) -> np.ndarray:
         """The block as a dense array (scipy's ``toarray``: stored entries added to zeros)."""
@@ -465,8 +488,7 @@ def _rank_within(*keys: np.ndarray) -> np.ndarray:
 
 def _level_blocks(ap: sp.csr_matrix, lv: np.ndarray, bounds: np.ndarray):
     """The blocks (i, i-1), (i, i), (i, i+1) of a matrix in level order, read from its CSR arrays
-    once (instead of one sparse slice per block); returns ``blk(i, j)`` -> :class:`_Block`,
-    whose product rounds are prepared here for all blocks at once (slices of sorted arrays)."""
+    once (instead of one sparse slice per block); returns ``blk(i, j)`` -> :class:`_Block`."""
     rows = np.repeat(np.arange(ap.shape[0]), np.diff(ap.indptr))
     cols = ap.indices.astype(np.int64)
     vals = ap.data
@@ -477,25 +499,10 @@ def _level_blocks(ap: sp.csr_matrix, lv: np.ndarray, bounds: np.ndarray):
     rows, cols = rows - bounds[li], cols - bounds[lj]  # local indices in the block
     rank_r = _rank_within(key, rows)  # within its block's row, in storage order
     rank_c = _rank_within(key, cols)
-    n_keys = 3 * (len(bounds) - 1)
-    n_rounds = int(max(rank_r.max(initial=0), rank_c.max(initial=0))) + 1
-
-    def prepared(rank, out_idx, in_idx):
-        o = np.lexsort((rank, key))
-        edge = np.searchsorted((key * n_rounds + rank)[o], np.arange(n_keys * n_rounds + 1)).tolist()
-        return edge, out_idx[o], in_idx[o], vals[o][:, None]
-
-    by_row = prepared(rank_r, rows, cols)
-    by_col = prepared(rank_c, cols, rows)
     order = np.argsort(key, kind="stable")  # by block, storage order within
-    edges = np.searchsorted(key[order], np.arange(n_keys + 1)).tolist()
-    d_rows, d_cols, d_vals = rows[order], cols[order], vals[order]
+    edges = np.searchsorted(key[order], np.arange(3 * (len(bounds) - 1) + 1)).tolist()
+    rows, cols, vals, rank_r, rank_c = rows[order], cols[order], vals[order], rank_r[order], rank_c[order]
     memo: dict[tuple[int, int], _Block] = {}
-
-    def rounds(prep, k):
-        edge, out_idx, in_idx, v = prep
-        e = edge[k * n_rounds:(k + 1) * n_rounds + 1]
-        return [(out_idx[a:b], in_idx[a:b], v[a:b]) for a, b in zip(e[:-1], e[1:]) if b > a]
 
     def blk(i: int, j: int) -> _Block:
         b = memo.get((i, j))
@@ -504,9 +511,8 @@ def _level_blocks(ap: sp.csr_matrix, lv: np.ndarray, bounds: np.ndarray):
             lo, hi = edges[k], edges[k + 1]
             b = memo[(i, j)] = _Block(
                 (int(bounds[i + 1] - bounds[i]), int(bounds[j + 1] - bounds[j])),
-                d_rows[lo:hi], d_cols[lo:hi], d_vals[lo:hi], None, None,
+                rows[lo:hi], cols[lo:hi], vals[lo:hi], rank_r[lo:hi], rank_c[lo:hi],
             )
-            b._by_row, b._by_col = rounds(by_row, k), rounds(by_col, k)
         return b
 
     return blk
