@@ -175,6 +175,10 @@ def test_tree_fast_path_matches_the_cache():
                 left += 1
             else:
                 assert tab.fast[i] == want or (math.isinf(want) and math.isinf(tab.fast[i]))
+        for a in range(net.n_arcs):  # one removed section: the start state's candidates
+            want = float(net.weight[a]) + cache.ssw(int(net.head[a]), t, 1 << int(net.arc_section[a]))
+            if not np.isnan(tab.fast1[a]):
+                assert tab.fast1[a] == want or (math.isinf(want) and math.isinf(tab.fast1[a]))
     assert left > 0
 
 

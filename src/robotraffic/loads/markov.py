@@ -68,32 +68,25 @@ class _TargetTable:
     For the state "arrived at u = head(st) by section σ = sec(st)" the candidates are the arcs
     a = (u, x) out of u (in ``net.out_arcs`` order) with sec(a) ≠ σ, and each has
     d = l(a) + ssw(x, t) on the network without R = {σ, sec(a)}. :meth:`SswCache.ssw` answers
-    ssw(x, t, R) in three steps; the first two need nothing but the target tree:
+    ssw(x, t, R) in five steps, of which the first three need nothing but the target tree:
 
     1. x = t: 0;
     2. x's tree way avoids R: h0[x];
-    3. else the first tight arc (x, y) (in arc order) whose section is not in R and behind which
-       y's tree way avoids R: l(x, y) + h0[y].
+    3. the first tight arc (x, y) (in arc order) whose section is not in R and behind which
+       y's tree way avoids R: l(x, y) + h0[y];
+    4. a remembered way; 5. an A* search.
 
-    They are evaluated here for all candidates at once, on bit masks of the tree ways
-    (:func:`~robotraffic.shortest_ways.tree_masks`, the same construction as the cache's), as the
-    same IEEE additions; ``fast`` holds d, or NaN where the query needs the cache's remembered
-    ways or a search (asked in the chain's order by :func:`chain_model`, so the cache sees the
-    same sequence of those queries as a one-at-a-time construction).
+    Steps 1-3 are evaluated here for all candidates at once, on bit masks of the tree ways
+    (:func:`~robotraffic.shortest_ways.tree_masks`, the same construction as the cache's), as
+    the same IEEE additions. ``fast`` holds d of the arc states' candidates (CSR by state:
+    ``ptr``, ``arc``), ``fast1[a]`` d of arc a with R = {sec(a)} alone (the start state's and the
+    node chain's candidates); NaN where the query needs steps 4-5, which :func:`chain_model`
+    asks of a cache in the chain's order, so the cache sees the same sequence of those queries
+    as a one-at-a-time construction.
     """
 
     def __init__(self, net: RoadNetwork, target: int):
         m = net.n_arcs
-        tree = target_tree(net, target)
-        self.h0 = tree.h0
-        words = max(1, (net.n_sections + 63) // 64)
-        self.masks = tree_masks(net, tree, net.arc_section, words)
-        tight = tight_arcs(net, tree)
-        self.t_ptr = np.zeros(net.n_nodes + 1, dtype=np.int64)
-        self.t_ptr[1:] = np.cumsum([len(x) for x in tight])
-        t_arc = np.array([a for x in tight for a in x], dtype=np.int64)
-        self.t_head, self.t_sec, self.t_w = net.head[t_arc], net.arc_section[t_arc], net.weight[t_arc]
-        self.target = target
         self.out_ptr, self.out_cat = _out_table(net)
         # arc states; the absorbing ones (head = target) have no candidates
         u = np.where(net.head == target, -1, net.head)
@@ -105,23 +98,40 @@ class _TargetTable:
         self.ptr = np.zeros(m + 1, dtype=np.int64)
         self.ptr[1:] = np.cumsum(np.bincount(st, minlength=m))
         self.arc = a
-        self.fast = self.distances(net, a, net.arc_section[st])
+        tree = _TreeTest(net, target)
+        self.fast = tree.distances(a, net.arc_section[st])
+        every = np.arange(m, dtype=np.int64)
+        self.fast1 = tree.distances(every, net.arc_section)
+
+
+class _TreeTest:
+    """Steps 1-3 of :meth:`SswCache.ssw` for many queries (see :class:`_TargetTable`)."""
+
+    def __init__(self, net: RoadNetwork, target: int):
+        tree = target_tree(net, target)
+        self.net, self.target, self.h0 = net, target, tree.h0
+        words = max(1, (net.n_sections + 63) // 64)
+        self.masks = tree_masks(net, tree, net.arc_section, words)
+        tight = tight_arcs(net, tree)
+        self.t_ptr = np.zeros(net.n_nodes + 1, dtype=np.int64)
+        self.t_ptr[1:] = np.cumsum([len(x) for x in tight])
+        t_arc = np.array([a for x in tight for a in x], dtype=np.int64)
+        self.t_head, self.t_sec, self.t_w = net.head[t_arc], net.arc_section[t_arc], net.weight[t_arc]
 
     def _on_tree(self, nodes: np.ndarray, secs: np.ndarray) -> np.ndarray:
         """Whether section secs[i] lies on the tree way of nodes[i]."""
         w = self.masks[nodes, secs >> 6]
         return ((w >> (secs & 63).astype(np.uint64)) & np.uint64(1)).astype(bool)
 
-    def distances(self, net: RoadNetwork, arcs: np.ndarray, excl: np.ndarray) -> np.ndarray:
-        """d = l(a) + ssw(head a, t) without {excl, sec a} where the tree decides it, else NaN.
-
-        ``excl`` may equal sec(a) (a single removed section: the start state, or the node chain).
-        """
+    def distances(self, arcs: np.ndarray, excl: np.ndarray) -> np.ndarray:
+        """d = l(a) + ssw(head a, t) without {excl, sec a} where steps 1-3 decide it, else NaN
+        (``excl`` may equal sec(a): one removed section)."""
+        net = self.net
         x = net.head[arcs]
         s1, s2 = excl, net.arc_section[arcs]
         val = np.full(len(arcs), np.nan)
         val[x == self.target] = 0.0
-        todo = (x != self.target)
+        todo = x != self.target
         on = self._on_tree(x, s1) | self._on_tree(x, s2)
         first = todo & ~on
         val[first] = self.h0[x[first]]
@@ -215,8 +225,7 @@ def chain_model(net: RoadNetwork, origin: int, target: int, rule: str, cache: Ss
         deg[target] = 0
         rows_all = np.repeat(np.arange(n), deg)
         arcs = cat[_ranges(ptr[:-1], deg)]
-        secs = net.arc_section[arcs]
-        d = tab.distances(net, arcs, secs)
+        d = tab.fast1[arcs]  # a copy (fancy indexing)
         _resolve(d, arcs, None, cache, net, target)
         keep = np.isfinite(d)
         rows_a, arcs_taken, dists = rows_all[keep], arcs[keep], d[keep]
@@ -235,7 +244,7 @@ def chain_model(net: RoadNetwork, origin: int, target: int, rule: str, cache: Ss
         seen = np.zeros(n_states, dtype=bool)
         seen[start] = True
         a0 = tab.out_cat[tab.out_ptr[origin]:tab.out_ptr[origin + 1]]
-        d0 = tab.distances(net, a0, net.arc_section[a0])
+        d0 = tab.fast1[a0]
         _resolve(d0, a0, None, cache, net, target)
         keep = np.isfinite(d0)
         r_parts, c_parts, d_parts = [np.full(int(keep.sum()), start, dtype=np.int64)], [a0[keep]], [d0[keep]]
