@@ -353,3 +353,25 @@ def _sliced_recursion(net, chain, a_mat, groups, origin):
             loc = pos[np.array(groups[v])] - bounds[i]
             out[v] = big_g[np.ix_(loc, loc)]
     return out
+
+
+@pytest.mark.parametrize("mode", ["fresh", "replaced", "kept"])
+def test_bounded_caches_give_the_same_chain(monkeypatch, mode):
+    """Whether the per-network caches keep everything, are replaced every few targets with their
+    search results forgotten, or are not kept at all (a new SswCache per chain), the chain is
+    the same."""
+    monkeypatch.setattr(markov, "_ssw_cache_bytes", lambda net, targets: float(targets))
+    monkeypatch.setattr(markov, "KEEP_BYTES", {"fresh": 4, "replaced": 8, "kept": 10**9}[mode])
+    monkeypatch.setattr(markov, "MAX_FOUND", 0 if mode == "replaced" else 50_000)
+    net = random_network(21)
+    rng = np.random.default_rng(5)
+    for s, t in _pairs(net, rng, 8) * 2:
+        ch = chain_model(net, s, t, "no-backtrack")
+        rows, cols, probs, arcs = reference_chain(net, s, t, "no-backtrack")
+        assert np.array_equal(ch.rows, rows) and np.array_equal(ch.cols, cols)
+        assert np.array_equal(ch.probs, probs)
+    held = markov._BASE_CACHES.get(net)
+    if mode == "fresh":
+        assert held is None
+    else:
+        assert len(held[1]) <= (4 if mode == "replaced" else 8)

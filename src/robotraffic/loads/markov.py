@@ -174,23 +174,53 @@ def _out_table(net: RoadNetwork) -> tuple[np.ndarray, np.ndarray]:
     return ptr, cat
 
 
+KEEP_BYTES = 64 * 2**20
+"""Memory the per-network caches of this module may keep (estimated): the per-target candidate
+tables (half of it), and one shared :class:`SswCache` with its target trees and search results
+(the other half). Beyond it the oldest are dropped; they are rebuilt when asked again."""
+
+MAX_FOUND = 50_000
+"""Search results kept per network (each key holds a mask of n_sections bits)."""
+
+
 def _table(net: RoadNetwork, target: int) -> _TargetTable:
     per = _TABLES.setdefault(net, {})
     tab = per.get(target)
     if tab is None:
+        keep = max(1, KEEP_BYTES // 2 // (64 * max(net.n_arcs, 1)))  # ≈ 3 candidates per arc state
+        while len(per) >= keep:
+            per.pop(next(iter(per)))  # the oldest
         tab = per[target] = _TargetTable(net, target)
     return tab
 
 
+def _ssw_cache_bytes(net: RoadNetwork, targets: int) -> float:
+    """Estimated size of an :class:`SswCache` holding ``targets`` targets: Python tuples and int
+    masks (a section bit: n_sections / 16 bytes on average) per arc, and per node and target."""
+    per = net.n_sections / 16 + 120
+    return net.n_arcs * per + targets * 3 * net.n_nodes * per
+
+
 def _fresh_cache(net: RoadNetwork, target: int) -> SswCache:
-    """An :class:`SswCache` answering as a new one would (no remembered ways), sharing the
-    network tables, target trees and search results of one per-network cache (which never
-    answers a query itself)."""
-    base = _BASE_CACHES.get(net)
-    if base is None:
-        base = _BASE_CACHES[net] = SswCache(net)
+    """An :class:`SswCache` answering as a new one would (no remembered ways).
+
+    Where a cache is small (:func:`_ssw_cache_bytes`), it is a fork of one per-network cache
+    (which never answers a query itself), sharing its network tables, target trees and search
+    results; that cache is replaced by a new one when its trees would pass half of
+    :data:`KEEP_BYTES`, its search results forgotten past :data:`MAX_FOUND`. A large network's
+    (100 × 100 grid: ≈ 100 MB) is a new cache, dropped after the chain is built."""
+    if _ssw_cache_bytes(net, 1) > KEEP_BYTES / 8:
+        return SswCache(net)
+    held = _BASE_CACHES.get(net)
+    if held is None or (target not in held[1] and _ssw_cache_bytes(net, len(held[1]) + 1) > KEEP_BYTES / 2):
+        base = SswCache(net)
         base.found = {}
+        held = _BASE_CACHES[net] = (base, set())
+    base, targets = held
+    if len(base.found) > MAX_FOUND:
+        base.found.clear()
     base.target(target)  # built once, shared by the forks
+    targets.add(target)
     return base.fork(base.found)  # searches shared too (a pure function of the query)
 
 
