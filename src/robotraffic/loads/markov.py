@@ -628,12 +628,14 @@ def _diagonal_block_stacks(
         blk = _level_blocks(ap, lv, bounds)
 
         g: list[np.ndarray] = []
+        g_up: list[np.ndarray | None] = []  # g_{i-1} A_{i-1,i}, used again backwards
         for i in range(n_lv):
             if deadline is not None and time.monotonic() > deadline:
                 raise BudgetExceeded(f"exact loads ({what}) ran past limits.loads_seconds; use loads.method: monte-carlo")
             a_ii = blk(i, i).dense()
             if i > 0:
-                a_ii -= blk(i, i - 1).matmul(blk(i - 1, i).rmatmul_t(g[i - 1].T).T)
+                g_up.append(blk(i - 1, i).rmatmul_t(g[i - 1].T).T)  # g_{i-1} A_{i-1,i}
+                a_ii -= blk(i, i - 1).matmul(g_up[-1])
             g.append(np.linalg.inv(a_ii))
         by_level: dict[int, list[int]] = {}
         for v, grp in groups.items():
@@ -642,9 +644,10 @@ def _diagonal_block_stacks(
         for i in range(n_lv - 1, -1, -1):
             if i < n_lv - 1:
                 gi = g[i]
-                left = blk(i, i + 1).rmatmul_t(gi.T).T  # g_i A_{i,i+1}
+                left = g_up[i]  # g_i A_{i,i+1}, as the forward pass computed it
                 right = blk(i + 1, i).matmul(gi)  # A_{i+1,i} g_i
                 big_g = gi + left @ (big_g @ right)
+                g_up[i] = None  # type: ignore[call-overload]
             out.extend(_gather(big_g, by_level.get(i, ()), groups, lambda grp: pos[grp] - bounds[i]))
             g[i] = None  # type: ignore[call-overload]  # free as we go
         return out
