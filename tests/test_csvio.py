@@ -74,3 +74,24 @@ def test_single_empty_cell_rows_and_ragged_rows(tmp_path):
     for rows in ([(None,), (np.nan,), ("",)], [(1.0, 2), (3.0,), ("a", "b", None)]):
         write_csv(f, ["h"], rows)
         assert f.read_bytes() == reference(["h"], rows)
+
+
+@pytest.mark.parametrize("seed", range(10))
+def test_columns_same_bytes_as_rows(tmp_path, seed):
+    """write_columns of arrays and lists = write_csv of the row tuples (numpy scalars)."""
+    from robotraffic.report.csvio import write_columns
+
+    rng = np.random.default_rng(seed)
+    n = int(rng.choice([1, 3, 100]))
+    with np.errstate(over="ignore"):
+        cols = [np.array(random_column(rng, "float", n)), np.array(random_column(rng, "float", n), dtype=np.float32),
+                rng.integers(-5, 5, n), rng.integers(0, 2, n).astype(bool), random_column(rng, "str", n),
+                random_column(rng, "mixed", n)]
+    header = [f"c{i}" for i in range(len(cols))]
+    rows = list(zip(*cols))  # numpy scalars from the arrays
+    a, b = tmp_path / "a.csv", tmp_path / "b.csv"
+    write_columns(a, header, cols)
+    write_csv(b, header, rows)
+    assert a.read_bytes() == b.read_bytes() == reference(header, rows)
+    with pytest.raises(ValueError):
+        write_columns(a, header, cols[:-1])
