@@ -47,6 +47,7 @@ import numpy as np
 from ..errors import BudgetExceeded
 from ..network import RoadNetwork
 from ..shortest_ways import SswCache, candidates, choice_weight, shortest
+from . import _congestion_kernel as _kernel
 from .result import ODLoads
 
 __all__ = [
@@ -192,6 +193,15 @@ class _Decisions:
         self.cands: dict[tuple[int, int], tuple[list[int], list[float], int]] = {}
         self.probs: dict[tuple[int, int, int], tuple] = {}
         self.waited: dict[tuple[int, int, int], list[float]] = {}  # state -> P(taken after an all-occupied wait)
+        self.sets = _kernel.CandidateSets()  # the candidates in flat arrays, for the engine
+        self._tables: dict[int, _kernel.StateTable] = {}  # origin -> its stored states
+
+    def table(self, s: int) -> _kernel.StateTable:
+        """The stored states of the trips from origin ``s`` (kept across iterates: only q changes)."""
+        tab = self._tables.get(s)
+        if tab is None:
+            tab = self._tables[s] = _kernel.StateTable(self.net, s, self.t)
+        return tab
 
     def candidates(self, u: int, used: int) -> tuple[list[int], list[float], int]:
         key = (u, used)
@@ -354,86 +364,12 @@ def _add(dct: dict, key, v: float) -> None:
 
 
 def _exact(net, s, t, dec: _Decisions, *, eps, max_states, share, origin, destination) -> CongestionLoads:
-    n, m = net.n_nodes, net.n_arcs
-    head = [int(h) for h in net.head]
-    bit = [1 << int(x) for x in net.arc_section]
-    inc = _incidence(net)
-    visits = np.zeros(n)
-    first = np.zeros(n)
-    trav = np.zeros(m)
-    turns: dict = {}
-    decs: dict = {}
-    looks: dict = {}
-    all_busy = 0.0
-    waits: dict = {}
-    waited = np.zeros(m)
-    visits[s] = 1.0
-    layer = {(s, 0, -1): 1.0}
-    states = 0
-    bound = 0.0
-    trips = 0
-    while layer:
-        states += len(layer)
-        if states > max_states:
-            raise BudgetExceeded(
-                f"congestion loads ({origin}->{destination}): more than {max_states} states (node, used set, "
-                "arrival arc); use method monte-carlo or eps > 0"
-            )
-        nxt: dict = {}
-        for (u, used, b), mass in layer.items():
-            arcs, p, k, pab, wc = dec.state(u, used, b)
-            if not arcs:
-                bound += mass  # no way on: the trip stops (cannot happen with finite ssw)
-                continue
-            row = b + 1
-            a_star = arcs[k]
-            _add(decs, (b, a_star), mass)
-            qf = float(dec.q[row, a_star])
-            if qf > 0:
-                for a in arcs:
-                    if a != a_star:
-                        _add(looks, (b, a), mass * qf)
-            if pab > 0:
-                all_busy += mass * pab
-                wb = waits.get(b)
-                if wb is None:
-                    wb = waits[b] = [0.0, 0.0]
-                wb[0] += mass * pab
-                wb[1] += mass * pab * wc
-                for a, pw in zip(arcs, dec.waited[(u, used, b)]):
-                    waited[a] += mass * pw
-            for a, pa in zip(arcs, p):
-                if pa <= 0.0:
-                    continue
-                cm = mass * float(pa)
-                trav[a] += cm
-                _add(turns, (b, a), cm)
-                x = head[a]
-                visits[x] += cm
-                if not (used & inc[x]) and x != s:
-                    first[x] += cm
-                if x == t:
-                    trips += 1
-                    continue
-                key = (x, used | bit[a], a)
-                nxt[key] = nxt.get(key, 0.0) + cm
-        if eps > 0:
-            keep = {}
-            for key, v in nxt.items():
-                if v < eps:
-                    bound += v
-                else:
-                    keep[key] = v
-            nxt = keep
-        layer = nxt
-    xi = first.copy()
-    xi[s] = xi[t] = 1.0
-    visits[t] = 1.0
+    """Merged states (u, U, b) layer by layer (:func:`._congestion_kernel.exact`, numpy per layer
+    over the pair's stored state table)."""
+    out = _kernel.exact(net, s, t, dec, eps=eps, max_states=max_states)
     return CongestionLoads(
         origin=origin, destination=destination, share=share, rule="shortest-unless-occupied", method="exact",
-        node_xi=xi, node_visits=visits, arc_traversals=trav, trips_enumerated=trips, states=states, bound=bound,
-        note="exact enumeration of merged states (node, used set, arrival arc)",
-        turns=turns, decisions=decs, alt_looks=looks, all_busy=all_busy, waits=waits, waited=waited,
+        note="exact enumeration of merged states (node, used set, arrival arc)", **out,
     )
 
 

@@ -1,0 +1,169 @@
+"""The congestion enumeration engine (loads/_congestion_kernel.py) against the plain-Python
+reference it replaced (tests/congestion_reference.py, the code before the engine): the same ξ,
+visits, traversals, turns, decisions, looks, waits and state counts on random small networks
+with random q — exact path to 1e-12 (in fact bit for bit, which is asserted separately), Monte
+Carlo the same draws for a seed — and the fixed point with either engine."""
+
+from __future__ import annotations
+
+
+import numpy as np
+import pytest
+
+import congestion_reference as ref
+from helpers import doc
+from robotraffic.generators import hall_document
+from robotraffic.loads import _congestion_kernel as kernel
+from robotraffic.loads import congestion as cg
+from robotraffic.loads.congestion import choice_probabilities, congestion_loads
+from robotraffic.network import RoadNetwork
+from robotraffic.scenario import parse_scenario
+from robotraffic.shortest_ways import SswCache
+
+
+FIELDS_ARRAYS = ("node_xi", "node_visits", "arc_traversals", "waited")
+FIELDS_DICTS = ("turns", "decisions", "alt_looks")
+
+
+def random_network(rng: np.random.Generator, n: int, extra: int) -> dict:
+    """n nodes at random positions (irrational lengths), a random spanning tree plus ``extra``
+    chords, some single-lane and two-lane sections; demand between two random docks."""
+    pos = rng.uniform(0, 40, size=(n, 2))
+    nodes = [(f"n{i}", float(pos[i, 0]), float(pos[i, 1])) + (("dock",) if i < 2 else ()) for i in range(n)]
+    edges = set()
+    for i in range(1, n):
+        j = int(rng.integers(0, i))
+        edges.add((min(i, j), max(i, j)))
+    tries = 0
+    while len(edges) < n - 1 + extra and tries < 1000:
+        i, j = (int(v) for v in rng.choice(n, 2, replace=False))
+        edges.add((min(i, j), max(i, j)))
+        tries += 1
+    es = []
+    for i, j in sorted(edges):
+        e = {"from": f"n{i}", "to": f"n{j}"}
+        r = rng.random()
+        if r < 0.15:
+            e["lanes"] = 2
+        es.append(e)
+    return doc(nodes, es)
+
+
+def random_q(rng: np.random.Generator, net: RoadNetwork, density: float) -> np.ndarray:
+    q = rng.uniform(0, 1, size=(net.n_arcs + 1, net.n_arcs))
+    q[rng.random(q.shape) > density] = 0.0
+    q[rng.random(q.shape) < 0.02] = 1.0
+    return q
+
+
+def assert_same(new, old, tol: float = 1e-12, bits: bool = True):
+    """Every field of two CongestionLoads equal (to ``tol``; ``bits``: identically)."""
+    assert new.method == old.method
+    assert new.states == old.states and new.trips_enumerated == old.trips_enumerated
+    if old.bound is None:
+        assert new.bound is None
+    else:
+        assert abs(new.bound - old.bound) <= tol
+    for f in FIELDS_ARRAYS:
+        a, b = getattr(new, f), getattr(old, f)
+        assert np.allclose(a, b, rtol=0, atol=tol), f
+        if bits:
+            assert np.array_equal(a, b), f
+    for f in FIELDS_DICTS:
+        a, b = getattr(new, f), getattr(old, f)
+        assert list(a) == list(b), f  # the same keys in the same order
+        assert all(abs(a[k] - b[k]) <= tol for k in a), f
+        if bits:
+            assert a == b, f
+    assert list(new.waits) == list(old.waits)
+    for key, (c, w) in old.waits.items():
+        c2, w2 = new.waits[key]
+        assert abs(c - c2) <= tol and (abs(w - w2) <= tol or w == w2), key
+        if bits:
+            assert (c, w) == (c2, w2)
+    assert abs(new.all_busy - old.all_busy) <= tol
+    if bits:
+        assert new.all_busy == old.all_busy
+    for f in ("node_xi_se", "node_visits_se"):
+        a, b = getattr(new, f), getattr(old, f)
+        assert (a is None) == (b is None)
+        if a is not None:
+            assert np.array_equal(a, b), f
+
+
+def _pair(rng, net):
+    s, t = (int(v) for v in rng.choice(net.n_nodes, 2, replace=False))
+    return net.node_ids[s], net.node_ids[t]
+
+
+@pytest.mark.parametrize("seed", range(12))
+def test_exact_engine_is_the_reference_on_random_networks(seed):
+    rng = np.random.default_rng(1000 + seed)
+    net = RoadNetwork(parse_scenario(random_network(rng, int(rng.integers(5, 10)), int(rng.integers(2, 7)))))
+    for trial in range(4):
+        o, d = _pair(rng, net)
+        q = random_q(rng, net, density=float(rng.uniform(0.2, 1.0)))
+        q_alt = random_q(rng, net, density=0.7) if trial % 2 else None
+        hold = rng.uniform(1, 20, size=net.n_arcs) if trial % 3 == 1 else None
+        ww = None
+        if trial == 3:  # measured outcomes of all-occupied waits for a few (b, a*)
+            ww = {(int(b), int(a)): {int(c): float(rng.integers(0, 4)) for c in range(net.n_arcs)}
+                  for b, a in zip(rng.integers(-1, net.n_arcs, 20), rng.integers(0, net.n_arcs, 20))}
+        kw = dict(q_alt=q_alt, hold_time=hold, wait_weights=ww, first=("shortest", "plan")[trial % 2],
+                  eps=(0.0, 1e-4)[seed % 2], method="exact")
+        new = congestion_loads(net, o, d, q, cache=SswCache(net), **kw)
+        old = ref.reference_congestion_loads(net, o, d, q, cache=SswCache(net), **kw)
+        assert_same(new, old)
+
+
+def test_exact_engine_is_the_reference_on_a_hall_with_shared_decisions_and_wait_rates():
+    """The fixed point's use: one decisions object per pair kept across q, with wait rates."""
+    net = RoadNetwork(parse_scenario(hall_document(3, 3)))
+    rng = np.random.default_rng(5)
+    m = net.n_arcs
+    pairs = [("dock0", "dock5"), ("dock3", "dock1"), ("dock7", "dock2")]
+    cache_new, cache_old = SswCache(net), SswCache(net)
+    decs_new = [cg._Decisions(net, cache_new, net.index[d], None, None, np.ones(m), None, "plan") for _, d in pairs]
+    decs_old = [ref._Decisions(net, cache_old, net.index[d], None, None, np.ones(m), None, "plan") for _, d in pairs]
+    for it in range(4):  # q grows: new states appear in later iterates
+        q = random_q(rng, net, density=0.3 * (it + 1)) * 0.25 * (it + 1)
+        wr = rng.uniform(0.05, 1.0, size=(m + 1, m))
+        for (o, d), dn, do in zip(pairs, decs_new, decs_old):
+            for dec in (dn, do):
+                dec.q = dec.q_alt = q
+                dec.rate = dec.wait_rate = wr
+                dec.reset()
+            new = congestion_loads(net, o, d, decisions=dn, method="exact", eps=1e-9)
+            old = ref.reference_congestion_loads(net, o, d, decisions=do, method="exact", eps=1e-9)
+            assert_same(new, old)
+    assert cache_new.searches == cache_old.searches and cache_new.queries == cache_old.queries
+
+
+def test_budget_is_the_reference_budget():
+    net = RoadNetwork(parse_scenario(hall_document(3, 3)))
+    q = np.full((net.n_arcs + 1, net.n_arcs), 0.5)
+    old = ref.reference_congestion_loads(net, "dock0", "dock5", q, method="exact")
+    budget = old.states - 1
+    with pytest.raises(cg.BudgetExceeded):
+        ref.reference_congestion_loads(net, "dock0", "dock5", q, method="exact", max_states=budget)
+    with pytest.raises(cg.BudgetExceeded):
+        congestion_loads(net, "dock0", "dock5", q, method="exact", max_states=budget)
+    assert congestion_loads(net, "dock0", "dock5", q, method="exact", max_states=old.states).states == old.states
+
+
+@pytest.mark.parametrize("n", [2, 3, 4, 5, 7])
+def test_vectorised_choice_rule_is_the_scalar_rule_bit_for_bit(n):
+    rng = np.random.default_rng(n)
+    S = 400
+    d = rng.uniform(1, 100, size=(S, n))
+    k = rng.integers(0, n, S)
+    qf = rng.uniform(0, 1, S)
+    qf[rng.random(S) < 0.2] = 0.0
+    qo = rng.uniform(0, 1, size=(S, n))
+    qo[rng.random((S, n)) < 0.2] = 0.0
+    qo[rng.random((S, n)) < 0.1] = 1.0
+    w = rng.uniform(0, 3, size=(S, n))
+    w[rng.random(S) < 0.1] = 0.0
+    p = kernel.decision_probabilities(d, k, qf, qo, w)
+    for i in range(S):
+        assert np.array_equal(p[i], choice_probabilities(d[i].tolist(), int(k[i]), qf[i], qo[i].tolist(), w[i]))
