@@ -167,3 +167,28 @@ def test_vectorised_choice_rule_is_the_scalar_rule_bit_for_bit(n):
     p = kernel.decision_probabilities(d, k, qf, qo, w)
     for i in range(S):
         assert np.array_equal(p[i], choice_probabilities(d[i].tolist(), int(k[i]), qf[i], qo[i].tolist(), w[i]))
+
+
+@pytest.mark.parametrize("n", range(1, 21))
+def test_compiled_sum_is_numpys_sum(n):
+    rng = np.random.default_rng(50 + n)
+    for _ in range(200):
+        w = rng.uniform(0, 1, n) * 10.0 ** rng.integers(-4, 4, n)
+        assert kernel._np_sum(w, n) == w.sum()
+
+
+@pytest.mark.parametrize("numba", ["1", "0"])
+def test_both_engines_are_the_reference(monkeypatch, numba):
+    """ROBOTRAFFIC_NUMBA=0 (numpy per layer) and the compiled kernel give the reference's numbers."""
+    monkeypatch.setenv("ROBOTRAFFIC_NUMBA", numba)
+    rng = np.random.default_rng(77)
+    for _ in range(6):
+        net = RoadNetwork(parse_scenario(random_network(rng, int(rng.integers(6, 10)), int(rng.integers(3, 8)))))
+        o, d = _pair(rng, net)
+        q = random_q(rng, net, density=0.8)
+        ww = {(int(b), int(a)): {int(c): float(rng.integers(0, 4)) for c in range(net.n_arcs)}
+              for b, a in zip(rng.integers(-1, net.n_arcs, 30), rng.integers(0, net.n_arcs, 30))}
+        for kw in (dict(), dict(q_alt=random_q(rng, net, 0.5), wait_weights=ww, first="plan", eps=1e-5)):
+            new = congestion_loads(net, o, d, q, method="exact", **kw)
+            old = ref.reference_congestion_loads(net, o, d, q, method="exact", **kw)
+            assert_same(new, old)

@@ -49,6 +49,7 @@ from ..network import RoadNetwork
 from ..shortest_ways import SswCache, candidates, choice_weight, shortest
 from . import _congestion_kernel as _kernel
 from .result import ODLoads
+from .trips import use_numba
 
 __all__ = [
     "CongestionLoads",
@@ -364,9 +365,11 @@ def _add(dct: dict, key, v: float) -> None:
 
 
 def _exact(net, s, t, dec: _Decisions, *, eps, max_states, share, origin, destination) -> CongestionLoads:
-    """Merged states (u, U, b) layer by layer (:func:`._congestion_kernel.exact`, numpy per layer
-    over the pair's stored state table)."""
-    out = _kernel.exact(net, s, t, dec, eps=eps, max_states=max_states)
+    """Merged states (u, U, b) layer by layer over the pair's stored state table: compiled
+    (:func:`._congestion_kernel.exact_compiled`), or numpy per layer without numba
+    (:func:`._congestion_kernel.exact`, ``ROBOTRAFFIC_NUMBA=0``) — the same numbers."""
+    engine = _kernel.exact_compiled if use_numba() else _kernel.exact
+    out = engine(net, s, t, dec, eps=eps, max_states=max_states)
     return CongestionLoads(
         origin=origin, destination=destination, share=share, rule="shortest-unless-occupied", method="exact",
         note="exact enumeration of merged states (node, used set, arrival arc)", **out,
