@@ -109,7 +109,6 @@ class StateTable:
         self.slot = _Grow(np.int64)
         self.child = _Grow(np.int64)
         self.new = _Grow(np.bool_)
-        self._buffers: _Buffers | None = None
 
     def state(self, u: int, used: int, b: int) -> int:
         key = (u, used, b)
@@ -148,11 +147,6 @@ class StateTable:
                 kids = [-1 if head[a] == t else self.state(head[a], used | bit[a], a) for a in arcs]
                 self.slot.a[i] = self.child.extend(kids)
         return cs
-
-    def buffers(self, m: int, n_nodes: int) -> _Buffers:
-        if self._buffers is None:
-            self._buffers = _Buffers(m, n_nodes)
-        return self._buffers
 
     def children(self, slots: np.ndarray, owners: np.ndarray, arcs: np.ndarray) -> np.ndarray:
         """Child state of each slot (created where new); -1 where the head is the target."""
@@ -445,10 +439,9 @@ def exact(net, s: int, t: int, dec, *, eps: float, max_states: int):
 
 
 # ------------------------------------------------------------------------------ compiled enumeration
-# The functions below are plain Python in the subset numba compiles; :func:`exact_compiled` runs
-# them compiled (``numba.njit(cache=True)``). Without numba (or ROBOTRAFFIC_NUMBA=0) :func:`exact`
-# above is used: the same numbers (tests/test_congestion_engine.py compares both with the reference).
-DONE, BUDGET, NEED = 0, 1, 2
+# Shared with the compiled engine (loads/_congestion_numba.py), which is used when numba is
+# there; :func:`exact` above is the fallback (ROBOTRAFFIC_NUMBA=0): the same numbers
+# (tests/test_congestion_engine.py compares both with the reference).
 # counters in ``cnt``: keys seen of decisions, looks, turns, waits; states; trips
 C_DEC, C_LOOK, C_TURN, C_WAIT, C_STATES, C_TRIPS = 0, 1, 2, 3, 4, 5
 
@@ -479,212 +472,6 @@ def _np_sum(w, n):
     return res
 
 
-def _layers(ids, mass, st_b, st_cs, st_slot, set_start, set_n, set_k, set_arc, set_d, slot_child, slot_new,
-            head, t, m, q, qa, rate, rate_rows, wr, has_wr, ww_key, ww_tab, has_ww, eps, max_states,
-            visits, first, trav, waited, dv, dseen, dorder, lv, lseen, lorder, tv, tseen, torder, wv, wseen, worder,
-            cnt, acc, pos, p, w, pw, inv):
-    """Enumerate layers from ``ids``/``mass`` until done (DONE), over budget (BUDGET) or at a
-    layer with a state not expanded yet (NEED: the caller expands it and calls again).
-
-    The loop is the reference's (tests/congestion_reference.py ``_exact``) statement by
-    statement on dense arrays: dictionaries keyed (b + 1) m + a with their keys in order of
-    first use (``*order``), ``acc = [bound, all_busy]``, the next layer merged in order of first
-    contribution (``pos``: its place there, -1 elsewhere).
-    """
-    while len(ids) > 0:
-        st = cnt[C_STATES] + len(ids)
-        if st > max_states:
-            return BUDGET, ids, mass
-        for i in range(len(ids)):
-            if st_cs[ids[i]] < 0:
-                return NEED, ids, mass
-        cnt[C_STATES] = st
-        cap = 0
-        for i in range(len(ids)):
-            cap += set_n[st_cs[ids[i]]]
-        nids = np.empty(cap, np.int64)
-        nmass = np.empty(cap)
-        nn = 0
-        for i in range(len(ids)):
-            sid = ids[i]
-            ms = mass[i]
-            c = st_cs[sid]
-            n = set_n[c]
-            if n == 0:  # no way on (cannot happen with finite ssw)
-                acc[0] += ms
-                continue
-            row = st_b[sid] + 1
-            k = set_k[c]
-            a0 = set_start[c]
-            a_star = set_arc[a0 + k]
-            qf = q[row, a_star]
-            # who frees first when all are occupied: measured outcomes, else the rates
-            use_rate = True
-            if has_ww:
-                r = ww_key[row * m + a_star]
-                if r >= 0:
-                    tot = 0.0
-                    for j in range(n):
-                        w[j] = ww_tab[r, set_arc[a0 + j]]
-                        tot += w[j]
-                    use_rate = not tot > 0
-            if use_rate:
-                rr = row if rate_rows > 1 else 0
-                for j in range(n):
-                    w[j] = rate[rr, set_arc[a0 + j]]
-            # the choice rule (congestion.choice_probabilities)
-            for j in range(n):
-                p[j] = 0.0
-            if n == 1:
-                p[0] = 1.0
-            else:
-                p[k] = 1.0 - qf
-                if qf > 0.0:
-                    n_o = n - 1
-                    ab = 1.0
-                    for j in range(n):
-                        if j != k:
-                            ab *= qa[row, set_arc[a0 + j]]
-                            dj = set_d[a0 + j]
-                            inv[j] = 1.0 / dj if dj < math.inf else 0.0
-                    for mask in range(1, 1 << n_o):
-                        pr = 1.0
-                        tot = 0.0
-                        jo = 0
-                        for j in range(n):
-                            if j == k:
-                                continue
-                            if mask >> jo & 1:
-                                pr *= 1.0 - qa[row, set_arc[a0 + j]]
-                                tot += inv[j]
-                            else:
-                                pr *= qa[row, set_arc[a0 + j]]
-                            jo += 1
-                        if pr == 0.0:
-                            continue
-                        f = qf * pr / tot
-                        jo = 0
-                        for j in range(n):
-                            if j == k:
-                                continue
-                            if mask >> jo & 1:
-                                p[j] += f * inv[j]
-                            jo += 1
-                    if ab > 0.0:
-                        tot = _np_sum(w, n)
-                        if tot > 0:
-                            cc = qf * ab
-                            for j in range(n):
-                                p[j] += cc * w[j] / tot
-                        else:
-                            p[k] += qf * ab
-            # P(all occupied), the expected wait then, and who is taken after it
-            pab = qf
-            for j in range(n):
-                if j != k:
-                    pab *= qa[row, set_arc[a0 + j]]
-            wc = 0.0
-            if pab > 0 and has_wr:
-                tot = 0.0
-                for j in range(n):
-                    tot += wr[row, set_arc[a0 + j]]
-                wc = 1.0 / tot if tot > 0 else math.inf
-            # the records
-            key = row * m + a_star
-            if dseen[key] == 0:
-                dseen[key] = 1
-                dorder[cnt[C_DEC]] = key
-                cnt[C_DEC] += 1
-            dv[key] += ms
-            if qf > 0:
-                for j in range(n):
-                    if j != k:
-                        key = row * m + set_arc[a0 + j]
-                        if lseen[key] == 0:
-                            lseen[key] = 1
-                            lorder[cnt[C_LOOK]] = key
-                            cnt[C_LOOK] += 1
-                        lv[key] += ms * qf
-            if pab > 0:
-                acc[1] += ms * pab
-                if wseen[row] == 0:
-                    wseen[row] = 1
-                    worder[cnt[C_WAIT]] = row
-                    cnt[C_WAIT] += 1
-                wv[row, 0] += ms * pab
-                wv[row, 1] += ms * pab * wc
-                wsum = 0.0
-                for j in range(n):
-                    wsum += w[j]
-                for j in range(n):
-                    if wsum > 0:
-                        pw[j] = pab * w[j] / wsum
-                    else:
-                        pw[j] = pab if j == k else 0.0
-                for j in range(n):
-                    waited[set_arc[a0 + j]] += ms * pw[j]
-            sl = st_slot[sid]
-            for j in range(n):
-                pa = p[j]
-                if pa <= 0.0:
-                    continue
-                cm = ms * pa
-                a = set_arc[a0 + j]
-                trav[a] += cm
-                key = row * m + a
-                if tseen[key] == 0:
-                    tseen[key] = 1
-                    torder[cnt[C_TURN]] = key
-                    cnt[C_TURN] += 1
-                tv[key] += cm
-                x = head[a]
-                visits[x] += cm
-                if slot_new[sl + j]:
-                    first[x] += cm
-                if x == t:
-                    cnt[C_TRIPS] += 1
-                    continue
-                ch = slot_child[sl + j]
-                if pos[ch] < 0:
-                    pos[ch] = nn
-                    nids[nn] = ch
-                    nmass[nn] = 0.0
-                    nn += 1
-                nmass[pos[ch]] += cm
-        for j in range(nn):
-            pos[nids[j]] = -1
-        if eps > 0:
-            kk = 0
-            for j in range(nn):
-                if nmass[j] < eps:
-                    acc[0] += nmass[j]
-                else:
-                    nids[kk] = nids[j]
-                    nmass[kk] = nmass[j]
-                    kk += 1
-            nn = kk
-        ids = nids[:nn]
-        mass = nmass[:nn]
-    return DONE, ids, mass
-
-
-_compiled: dict = {}
-
-
-def compiled(name: str):
-    """The numba-compiled kernel function ``name`` (compiled on first use, cached on disk)."""
-    f = _compiled.get(name)
-    if f is None:
-        import numba
-        from numba.extending import register_jitable
-
-        if "_np_sum" not in _compiled:
-            register_jitable(inline="always")(_np_sum)
-            _compiled["_np_sum"] = _np_sum
-        f = _compiled[name] = numba.njit(cache=True)(globals()[name])
-    return f
-
-
 class _Buffers:
     """Dense accumulators of one table, kept zero between enumerations (only touched entries reset)."""
 
@@ -696,13 +483,7 @@ class _Buffers:
         self.wv = np.zeros((m + 1, 2))
         self.wseen = np.zeros(m + 1, np.int8)
         self.worder = np.zeros(m + 1, np.int64)
-        self.pos = np.full(1024, -1, np.int64)
         self.scratch = [np.zeros(max(1, m)) for _ in range(4)]
-
-    def positions(self, n_states: int) -> np.ndarray:
-        if len(self.pos) < n_states:
-            self.pos = np.full(max(n_states, 2 * len(self.pos)), -1, np.int64)
-        return self.pos
 
 
 def _take_dict(vals: np.ndarray, seen: np.ndarray, order: np.ndarray, count: int, m: int) -> dict:
@@ -725,66 +506,3 @@ def _dense_wait_weights(dec, m: int):
         for c, v in d.items():
             tab[r, c] = float(v)
     return key_of, tab, True
-
-
-def exact_compiled(net, s: int, t: int, dec, *, eps: float, max_states: int):
-    """:func:`exact` by the compiled kernel :func:`_layers` (the same fields, the same numbers)."""
-    n_nodes, m = net.n_nodes, net.n_arcs
-    tab = dec.table(s)
-    buf = tab.buffers(m, n_nodes)
-    kern = compiled("_layers")
-    f64 = np.float64
-    q = np.ascontiguousarray(dec.q, dtype=f64)
-    qa = np.ascontiguousarray(dec.q_alt, dtype=f64)
-    rate = np.ascontiguousarray(dec.rate, dtype=f64)
-    if rate.ndim == 1:
-        rate = rate.reshape(1, -1)
-    has_wr = dec.wait_rate is not None
-    wr = np.ascontiguousarray(dec.wait_rate, dtype=f64) if has_wr else np.zeros((1, 1))
-    ww_key, ww_tab, has_ww = _dense_wait_weights(dec, m)
-    visits, first, trav, waited = np.zeros(n_nodes), np.zeros(n_nodes), np.zeros(m), np.zeros(m)
-    visits[s] = 1.0
-    cnt = np.zeros(6, np.int64)
-    acc = np.zeros(2)
-    root = tab.state(s, 0, -1)
-    ids = np.array([root], dtype=np.int64)
-    mass = np.array([1.0])
-    p, w, pw, inv = buf.scratch
-    while True:
-        status, ids, mass = kern(
-            ids, mass, tab.b.view, tab.cs.view, tab.slot.view, dec.sets.start.view, dec.sets.n.view,
-            dec.sets.k.view, dec.sets.arc.view, dec.sets.d.view, tab.child.view, tab.new.view, tab.head, t, m,
-            q, qa, rate, rate.shape[0], wr, has_wr, ww_key, ww_tab, has_ww, float(eps), int(max_states),
-            visits, first, trav, waited, buf.dv, buf.dseen, buf.dorder, buf.lv, buf.lseen, buf.lorder,
-            buf.tv, buf.tseen, buf.torder, buf.wv, buf.wseen, buf.worder, cnt, acc,
-            buf.positions(len(tab.used)), p, w, pw, inv,
-        )
-        if status == DONE:
-            break
-        if status == BUDGET:
-            for vals, seen, order, c in ((buf.dv, buf.dseen, buf.dorder, C_DEC), (buf.lv, buf.lseen, buf.lorder, C_LOOK),
-                                         (buf.tv, buf.tseen, buf.torder, C_TURN)):
-                _take_dict(vals, seen, order, int(cnt[c]), m)
-            rows = buf.worder[: int(cnt[C_WAIT])]
-            buf.wv[rows] = 0.0
-            buf.wseen[rows] = 0
-            raise BudgetExceeded(
-                f"congestion loads ({net.node_ids[s]}->{net.node_ids[t]}): more than {max_states} states (node, "
-                "used set, arrival arc); use method monte-carlo or eps > 0"
-            )
-        tab.expand(ids, dec)
-    rows = buf.worder[: int(cnt[C_WAIT])]
-    waits = {int(r) - 1: [float(v0), float(v1)] for r, (v0, v1) in zip(rows.tolist(), buf.wv[rows].tolist())}
-    buf.wv[rows] = 0.0
-    buf.wseen[rows] = 0
-    xi = first.copy()
-    xi[s] = xi[t] = 1.0
-    visits[t] = 1.0
-    return dict(
-        node_xi=xi, node_visits=visits, arc_traversals=trav, trips_enumerated=int(cnt[C_TRIPS]),
-        states=int(cnt[C_STATES]), bound=float(acc[0]),
-        turns=_take_dict(buf.tv, buf.tseen, buf.torder, int(cnt[C_TURN]), m),
-        decisions=_take_dict(buf.dv, buf.dseen, buf.dorder, int(cnt[C_DEC]), m),
-        alt_looks=_take_dict(buf.lv, buf.lseen, buf.lorder, int(cnt[C_LOOK]), m),
-        all_busy=float(acc[1]), waits=waits, waited=waited,
-    )

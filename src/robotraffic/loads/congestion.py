@@ -48,6 +48,7 @@ from ..errors import BudgetExceeded
 from ..network import RoadNetwork
 from ..shortest_ways import SswCache, candidates, choice_weight, shortest
 from . import _congestion_kernel as _kernel
+from . import _congestion_numba as _numba
 from .result import ODLoads
 from .trips import use_numba
 
@@ -196,12 +197,20 @@ class _Decisions:
         self.waited: dict[tuple[int, int, int], list[float]] = {}  # state -> P(taken after an all-occupied wait)
         self.sets = _kernel.CandidateSets()  # the candidates in flat arrays, for the engine
         self._tables: dict[int, _kernel.StateTable] = {}  # origin -> its stored states
+        self._ctables: dict[int, _numba.Table] = {}  # the same for the compiled engine
 
     def table(self, s: int) -> _kernel.StateTable:
         """The stored states of the trips from origin ``s`` (kept across iterates: only q changes)."""
         tab = self._tables.get(s)
         if tab is None:
             tab = self._tables[s] = _kernel.StateTable(self.net, s, self.t)
+        return tab
+
+    def compiled_table(self, s: int, words: int) -> _numba.Table:
+        """The compiled engine's stored states of the trips from origin ``s``."""
+        tab = self._ctables.get(s)
+        if tab is None:
+            tab = self._ctables[s] = _numba.Table(self.net, s, self.t, words)
         return tab
 
     def candidates(self, u: int, used: int) -> tuple[list[int], list[float], int]:
@@ -366,9 +375,9 @@ def _add(dct: dict, key, v: float) -> None:
 
 def _exact(net, s, t, dec: _Decisions, *, eps, max_states, share, origin, destination) -> CongestionLoads:
     """Merged states (u, U, b) layer by layer over the pair's stored state table: compiled
-    (:func:`._congestion_kernel.exact_compiled`), or numpy per layer without numba
+    (:func:`._congestion_numba.exact`: states, candidates and ssw in numba), or numpy per layer without numba
     (:func:`._congestion_kernel.exact`, ``ROBOTRAFFIC_NUMBA=0``) — the same numbers."""
-    engine = _kernel.exact_compiled if use_numba() else _kernel.exact
+    engine = _numba.exact if use_numba() else _kernel.exact
     out = engine(net, s, t, dec, eps=eps, max_states=max_states)
     return CongestionLoads(
         origin=origin, destination=destination, share=share, rule="shortest-unless-occupied", method="exact",
