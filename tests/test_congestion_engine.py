@@ -192,3 +192,31 @@ def test_both_engines_are_the_reference(monkeypatch, numba):
             new = congestion_loads(net, o, d, q, method="exact", **kw)
             old = ref.reference_congestion_loads(net, o, d, q, method="exact", **kw)
             assert_same(new, old)
+
+
+@pytest.mark.parametrize("numba", ["1", "0"])
+def test_monte_carlo_draws_the_reference_trips(monkeypatch, numba):
+    """The same seed gives the same sampled trips: every count and sum equal to the reference's."""
+    monkeypatch.setenv("ROBOTRAFFIC_NUMBA", numba)
+    rng = np.random.default_rng(3)
+    for trial in range(5):
+        net = RoadNetwork(parse_scenario(random_network(rng, int(rng.integers(6, 10)), int(rng.integers(3, 8)))))
+        o, d = _pair(rng, net)
+        q = random_q(rng, net, density=0.8)
+        kw = dict(method="monte-carlo", samples=3000, seed=int(rng.integers(0, 1000)),
+                  first=("shortest", "plan")[trial % 2])
+        if trial % 2:
+            kw.update(q_alt=random_q(rng, net, 0.5), hold_time=rng.uniform(1, 9, net.n_arcs))
+        new = congestion_loads(net, o, d, q, **kw)
+        old = ref.reference_congestion_loads(net, o, d, q, **kw)
+        assert_same(new, old)
+
+
+def test_auto_switches_to_the_same_monte_carlo_past_the_budget():
+    net = RoadNetwork(parse_scenario(hall_document(3, 3)))
+    q = np.full((net.n_arcs + 1, net.n_arcs), 0.3)
+    kw = dict(method="auto", max_states=40, samples=2000, seed=4)
+    new = congestion_loads(net, "dock0", "dock5", q, **kw)
+    old = ref.reference_congestion_loads(net, "dock0", "dock5", q, **kw)
+    assert new.method == "monte-carlo" and new.note == old.note
+    assert_same(new, old)

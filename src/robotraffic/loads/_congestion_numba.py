@@ -309,6 +309,92 @@ def _expand(sid, s, t, plan, W, hk, hv, tc, st_u, st_b, st_cs, st_slot, st_used,
             slot_child[sl + i] = _new_state(hk, hv, W, x, a, kid, tc, st_u, st_b, st_cs, st_slot, st_used)
 
 
+def _rule(row, k, a0, n, a_star, m, set_arc, set_d, q, qa, rate, rate_rows, wr, has_wr, ww_key, ww_tab, has_ww,
+          p, w, pw, inv):
+    """The decision at a state: its choice probabilities into ``p`` (congestion.choice_probabilities),
+    who is taken after an all-occupied wait into ``pw``; returns (q(b, a*), P(all occupied),
+    E[wait | all occupied]) — ``_Decisions.state`` statement by statement."""
+    qf = q[row, a_star]
+    use_rate = True
+    if has_ww:
+        r = ww_key[row * m + a_star]
+        if r >= 0:
+            tot = 0.0
+            for j in range(n):
+                w[j] = ww_tab[r, set_arc[a0 + j]]
+                tot += w[j]
+            use_rate = not tot > 0
+    if use_rate:
+        rr = row if rate_rows > 1 else 0
+        for j in range(n):
+            w[j] = rate[rr, set_arc[a0 + j]]
+    for j in range(n):
+        p[j] = 0.0
+    if n == 1:
+        p[0] = 1.0
+    else:
+        p[k] = 1.0 - qf
+        if qf > 0.0:
+            n_o = n - 1
+            ab = 1.0
+            for j in range(n):
+                if j != k:
+                    ab *= qa[row, set_arc[a0 + j]]
+                    dj = set_d[a0 + j]
+                    inv[j] = 1.0 / dj if dj < math.inf else 0.0
+            for mask in range(1, 1 << n_o):
+                pr = 1.0
+                tot = 0.0
+                jo = 0
+                for j in range(n):
+                    if j == k:
+                        continue
+                    if mask >> jo & 1:
+                        pr *= 1.0 - qa[row, set_arc[a0 + j]]
+                        tot += inv[j]
+                    else:
+                        pr *= qa[row, set_arc[a0 + j]]
+                    jo += 1
+                if pr == 0.0:
+                    continue
+                f = qf * pr / tot
+                jo = 0
+                for j in range(n):
+                    if j == k:
+                        continue
+                    if mask >> jo & 1:
+                        p[j] += f * inv[j]
+                    jo += 1
+            if ab > 0.0:
+                tot = _np_sum(w, n)
+                if tot > 0:
+                    cc = qf * ab
+                    for j in range(n):
+                        p[j] += cc * w[j] / tot
+                else:
+                    p[k] += qf * ab
+    pab = qf
+    for j in range(n):
+        if j != k:
+            pab *= qa[row, set_arc[a0 + j]]
+    wc = 0.0
+    if pab > 0 and has_wr:
+        tot = 0.0
+        for j in range(n):
+            tot += wr[row, set_arc[a0 + j]]
+        wc = 1.0 / tot if tot > 0 else math.inf
+    if pab > 0:
+        wsum = 0.0
+        for j in range(n):
+            wsum += w[j]
+        for j in range(n):
+            if wsum > 0:
+                pw[j] = pab * w[j] / wsum
+            else:
+                pw[j] = pab if j == k else 0.0
+    return qf, pab, wc
+
+
 def _layers(ids, mass, s, t, plan, W, m, maxdeg, hk, hv, tc, st_u, st_b, st_cs, st_slot, st_used, set_start, set_n,
             set_k, set_arc, set_d, slot_child, slot_new, inc, next_arc, rem, kid, out_start, out_arc, tail, head,
             arc_word, arc_mask, weight, h0, tree, tight_start, tight_arc, memo_n, memo_r, memo_u, memo_v, K, g, gst,
@@ -357,75 +443,8 @@ def _layers(ids, mass, s, t, plan, W, m, maxdeg, hk, hv, tc, st_u, st_b, st_cs, 
             k = set_k[c]
             a0 = set_start[c]
             a_star = set_arc[a0 + k]
-            qf = q[row, a_star]
-            use_rate = True
-            if has_ww:
-                r = ww_key[row * m + a_star]
-                if r >= 0:
-                    tot = 0.0
-                    for j in range(n):
-                        w[j] = ww_tab[r, set_arc[a0 + j]]
-                        tot += w[j]
-                    use_rate = not tot > 0
-            if use_rate:
-                rr = row if rate_rows > 1 else 0
-                for j in range(n):
-                    w[j] = rate[rr, set_arc[a0 + j]]
-            for j in range(n):
-                p[j] = 0.0
-            if n == 1:
-                p[0] = 1.0
-            else:
-                p[k] = 1.0 - qf
-                if qf > 0.0:
-                    n_o = n - 1
-                    ab = 1.0
-                    for j in range(n):
-                        if j != k:
-                            ab *= qa[row, set_arc[a0 + j]]
-                            dj = set_d[a0 + j]
-                            inv[j] = 1.0 / dj if dj < math.inf else 0.0
-                    for mask in range(1, 1 << n_o):
-                        pr = 1.0
-                        tot = 0.0
-                        jo = 0
-                        for j in range(n):
-                            if j == k:
-                                continue
-                            if mask >> jo & 1:
-                                pr *= 1.0 - qa[row, set_arc[a0 + j]]
-                                tot += inv[j]
-                            else:
-                                pr *= qa[row, set_arc[a0 + j]]
-                            jo += 1
-                        if pr == 0.0:
-                            continue
-                        f = qf * pr / tot
-                        jo = 0
-                        for j in range(n):
-                            if j == k:
-                                continue
-                            if mask >> jo & 1:
-                                p[j] += f * inv[j]
-                            jo += 1
-                    if ab > 0.0:
-                        tot = _np_sum(w, n)
-                        if tot > 0:
-                            cc = qf * ab
-                            for j in range(n):
-                                p[j] += cc * w[j] / tot
-                        else:
-                            p[k] += qf * ab
-            pab = qf
-            for j in range(n):
-                if j != k:
-                    pab *= qa[row, set_arc[a0 + j]]
-            wc = 0.0
-            if pab > 0 and has_wr:
-                tot = 0.0
-                for j in range(n):
-                    tot += wr[row, set_arc[a0 + j]]
-                wc = 1.0 / tot if tot > 0 else math.inf
+            qf, pab, wc = _rule(row, k, a0, n, a_star, m, set_arc, set_d, q, qa, rate, rate_rows, wr, has_wr, ww_key,
+                                ww_tab, has_ww, p, w, pw, inv)
             key = row * m + a_star
             if dseen[key] == 0:
                 dseen[key] = 1
@@ -449,14 +468,6 @@ def _layers(ids, mass, s, t, plan, W, m, maxdeg, hk, hv, tc, st_u, st_b, st_cs, 
                     cnt[C_WAIT] += 1
                 wv[row, 0] += ms * pab
                 wv[row, 1] += ms * pab * wc
-                wsum = 0.0
-                for j in range(n):
-                    wsum += w[j]
-                for j in range(n):
-                    if wsum > 0:
-                        pw[j] = pab * w[j] / wsum
-                    else:
-                        pw[j] = pab if j == k else 0.0
                 for j in range(n):
                     waited[set_arc[a0 + j]] += ms * pw[j]
             sl = st_slot[sid]
@@ -504,8 +515,119 @@ def _layers(ids, mass, s, t, plan, W, m, maxdeg, hk, hv, tc, st_u, st_b, st_cs, 
     return DONE, ids, mass
 
 
+def _sample(n_trips, trip, s, t, plan, W, m, maxdeg, max_len, max_total, hk, hv, tc, st_u, st_b, st_cs, st_slot,
+            st_used, set_start, set_n, set_k, set_arc, set_d, slot_child, slot_new, inc, next_arc, rem, kid, out_start,
+            out_arc, tail, head, arc_word, arc_mask, weight, h0, tree, tight_start, tight_arc, memo_n, memo_r, memo_u,
+            memo_v, K, g, gst, closed, via, hf, hg, hv_, ss, used,
+            q, qa, rate, rate_rows, wr, has_wr, ww_key, ww_tab, has_ww, uni, upos,
+            vis_ind, vis, vis2, arc1, waited, dv, dseen, dorder, lv, lseen, lorder, tv, tseen, torder, wv, wseen, worder,
+            cnt, acc, vcnt, path, p, w, pw, inv, cum):
+    """Trips ``trip`` .. ``n_trips - 1`` of ``congestion._monte_carlo``'s reference, one uniform
+    ``uni[upos]`` per step. Returns (status, next trip, upos): DONE; GROW (the arrays or the
+    uniforms might not hold the next trip: the caller makes room and calls again from it);
+    BUDGET (more than ``max_total`` steps). ``cnt[C_STATES]`` counts the steps."""
+    while trip < n_trips:
+        if (upos + max_len > len(uni) or tc[T_STATES] + max_len * maxdeg > len(st_u)
+                or tc[T_SETS] + max_len > len(set_n) or tc[T_CARCS] + max_len * maxdeg > len(set_arc)
+                or tc[T_SLOTS] + max_len * maxdeg > len(slot_child)
+                or 2 * (tc[T_STATES] + tc[T_SETS] + max_len * (maxdeg + 1)) > len(hv)):
+            return GROW, trip, upos
+        sid = 0
+        u = s
+        vcnt[s] = 1
+        n_path = 0
+        while u != t:
+            if st_cs[sid] < 0:
+                _expand(sid, s, t, plan, W, hk, hv, tc, st_u, st_b, st_cs, st_slot, st_used, set_start, set_n,
+                        set_k, set_arc, set_d, slot_child, slot_new, inc, next_arc, rem, kid, out_start, out_arc,
+                        tail, head, arc_word, arc_mask, weight, h0, tree, tight_start, tight_arc, memo_n, memo_r,
+                        memo_u, memo_v, K, g, gst, closed, via, hf, hg, hv_, ss, used)
+            c = st_cs[sid]
+            n = set_n[c]
+            if n == 0:
+                break
+            row = st_b[sid] + 1
+            k = set_k[c]
+            a0 = set_start[c]
+            a_star = set_arc[a0 + k]
+            qf, pab, wc = _rule(row, k, a0, n, a_star, m, set_arc, set_d, q, qa, rate, rate_rows, wr, has_wr, ww_key,
+                                ww_tab, has_ww, p, w, pw, inv)
+            key = row * m + a_star
+            if dseen[key] == 0:
+                dseen[key] = 1
+                dorder[cnt[C_DEC]] = key
+                cnt[C_DEC] += 1
+            dv[key] += 1.0
+            if qf > 0:
+                for j in range(n):
+                    if j != k:
+                        key = row * m + set_arc[a0 + j]
+                        if lseen[key] == 0:
+                            lseen[key] = 1
+                            lorder[cnt[C_LOOK]] = key
+                            cnt[C_LOOK] += 1
+                        lv[key] += qf
+            if pab > 0:
+                acc[1] += pab
+                if wseen[row] == 0:
+                    wseen[row] = 1
+                    worder[cnt[C_WAIT]] = row
+                    cnt[C_WAIT] += 1
+                wv[row, 0] += pab
+                wv[row, 1] += pab * wc
+                for j in range(n):
+                    waited[set_arc[a0 + j]] += pw[j]
+            # np.searchsorted(np.cumsum(p), r * cum[-1], side="right"), capped at n - 1
+            tot = 0.0
+            for j in range(n):
+                tot += p[j]
+                cum[j] = tot
+            x = uni[upos] * cum[n - 1]
+            upos += 1
+            lo, hi = 0, n
+            while lo < hi:
+                mid = (lo + hi) >> 1
+                if x < cum[mid]:
+                    hi = mid
+                else:
+                    lo = mid + 1
+            j = lo if lo < n - 1 else n - 1
+            a = set_arc[a0 + j]
+            key = row * m + a
+            if tseen[key] == 0:
+                tseen[key] = 1
+                torder[cnt[C_TURN]] = key
+                cnt[C_TURN] += 1
+            tv[key] += 1.0
+            path[n_path] = a
+            n_path += 1
+            u = head[a]
+            vcnt[u] += 1
+            sid = slot_child[st_slot[sid] + j]
+            cnt[C_STATES] += 1
+            if cnt[C_STATES] > max_total:
+                return BUDGET, trip, upos
+        c = vcnt[s]
+        vis_ind[s] += 1.0
+        vis[s] += c
+        vis2[s] += c * c
+        vcnt[s] = 0
+        for j in range(n_path):
+            a = path[j]
+            x = head[a]
+            c = vcnt[x]
+            if c > 0:
+                vis_ind[x] += 1.0
+                vis[x] += c
+                vis2[x] += c * c
+                vcnt[x] = 0
+            arc1[a] += 1.0
+        trip += 1
+    return DONE, trip, upos
+
+
 _INLINED = (_slot_of, _np_sum)
-_CALLED = (_astar, _ssw, _new_state, _expand)
+_CALLED = (_astar, _ssw, _new_state, _expand, _rule)
 _compiled: dict = {}
 
 
@@ -662,22 +784,13 @@ def exact(net, s: int, t: int, dec, *, eps: float, max_states: int):
         tab.buffers = _Buffers(m, n_nodes)
     buf = tab.buffers
     kern = compiled("_layers")
-    f64 = np.float64
-    q = np.ascontiguousarray(dec.q, dtype=f64)
-    qa = np.ascontiguousarray(dec.q_alt, dtype=f64)
-    rate = np.ascontiguousarray(dec.rate, dtype=f64)
-    if rate.ndim == 1:
-        rate = rate.reshape(1, -1)
-    has_wr = dec.wait_rate is not None
-    wr = np.ascontiguousarray(dec.wait_rate, dtype=f64) if has_wr else np.zeros((1, 1))
+    q, qa, rate, wr, has_wr = _rule_arrays(dec)
     ww_key, ww_tab, has_ww = _dense_wait_weights(dec, m)
     visits, first, trav, waited = np.zeros(n_nodes), np.zeros(n_nodes), np.zeros(m), np.zeros(m)
     visits[s] = 1.0
     cnt = np.zeros(6, np.int64)
     acc = np.zeros(2)
-    if tab.tc[T_STATES] == 0:  # the origin's state (u = s, U = ∅, b = -1) is state 0
-        compiled("_new_state")(tab.hk, tab.hv, tab.W, s, -1, np.zeros(tab.W, np.int64), tab.tc, tab.st_u, tab.st_b,
-                               tab.st_cs, tab.st_slot, tab.st_used)
+    _root(tab, s)
     ids = np.zeros(1, dtype=np.int64)
     mass = np.array([1.0])
     p, w, pw, inv = buf.scratch
@@ -695,13 +808,7 @@ def exact(net, s: int, t: int, dec, *, eps: float, max_states: int):
         break
     dec.cache.searches += int(sa.ss[0]) - searches0
     dec.cache.queries += int(sa.ss[1]) - queries0
-    rows = buf.worder[: int(cnt[C_WAIT])]
-    waits = {int(r) - 1: [float(v0), float(v1)] for r, (v0, v1) in zip(rows.tolist(), buf.wv[rows].tolist())}
-    buf.wv[rows] = 0.0
-    buf.wseen[rows] = 0
-    dicts = [_take_dict(vals, seen, order, int(cnt[c]), m) for vals, seen, order, c in (
-        (buf.tv, buf.tseen, buf.torder, C_TURN), (buf.dv, buf.dseen, buf.dorder, C_DEC),
-        (buf.lv, buf.lseen, buf.lorder, C_LOOK))]
+    waits, dicts = _take_all(buf, cnt, m)
     if status == BUDGET:
         raise BudgetExceeded(
             f"congestion loads ({net.node_ids[s]}->{net.node_ids[t]}): more than {max_states} states (node, "
@@ -715,3 +822,82 @@ def exact(net, s: int, t: int, dec, *, eps: float, max_states: int):
         states=int(cnt[C_STATES]), bound=float(acc[0]), turns=dicts[0], decisions=dicts[1], alt_looks=dicts[2],
         all_busy=float(acc[1]), waits=waits, waited=waited,
     )
+
+
+def monte_carlo(net, s: int, t: int, dec, *, samples: int, seed, max_steps: int, block: int = 1 << 16):
+    """``congestion._monte_carlo`` compiled: the same trips for the same seed (one uniform per
+    step from ``np.random.default_rng(seed)``, drawn in blocks); the fields as a dict."""
+    n_nodes, m = net.n_nodes, net.n_arcs
+    sa = ssw_arrays(dec.cache, t)
+    tab = dec.compiled_table(s, sa.W)
+    if tab.buffers is None:
+        tab.buffers = _Buffers(m, n_nodes)
+    buf = tab.buffers
+    kern = compiled("_sample")
+    q, qa, rate, wr, has_wr = _rule_arrays(dec)
+    ww_key, ww_tab, has_ww = _dense_wait_weights(dec, m)
+    _root(tab, s)
+    rng = np.random.default_rng(seed)
+    max_len = net.n_sections + 1  # a trip uses each section once at most
+    uni = rng.random(max(block, max_len))
+    vis_ind, vis, vis2 = np.zeros(n_nodes), np.zeros(n_nodes), np.zeros(n_nodes)
+    arc1, waited = np.zeros(m), np.zeros(m)
+    cnt = np.zeros(6, np.int64)
+    acc = np.zeros(2)
+    vcnt = np.zeros(n_nodes, np.int64)
+    path = np.zeros(max_len, np.int64)
+    p, w, pw, inv = buf.scratch
+    cum = np.zeros(max(1, m))
+    trip, upos = 0, 0
+    searches0, queries0 = int(sa.ss[0]), int(sa.ss[1])
+    while True:
+        status, trip, upos = kern(
+            samples, trip, s, t, dec.first == "plan", tab.W, m, tab.maxdeg, max_len, max_steps * samples,
+            *tab.state_args(), *sa.args(), q, qa, rate, rate.shape[0], wr, has_wr, ww_key, ww_tab, has_ww, uni, upos,
+            vis_ind, vis, vis2, arc1, waited, buf.dv, buf.dseen, buf.dorder, buf.lv, buf.lseen, buf.lorder,
+            buf.tv, buf.tseen, buf.torder, buf.wv, buf.wseen, buf.worder, cnt, acc, vcnt, path, p, w, pw, inv, cum,
+        )
+        if status != GROW:
+            break
+        if upos + max_len > len(uni):
+            uni = np.concatenate([uni[upos:], rng.random(max(block, max_len))])
+            upos = 0
+        tab.grow(max_len * (tab.maxdeg + 1) + 1)
+    dec.cache.searches += int(sa.ss[0]) - searches0
+    dec.cache.queries += int(sa.ss[1]) - queries0
+    waits, dicts = _take_all(buf, cnt, m)
+    if status == BUDGET:
+        raise BudgetExceeded(f"congestion loads ({net.node_ids[s]}->{net.node_ids[t]}): a sampled trip is too long")
+    return dict(vis_ind=vis_ind, vis=vis, vis2=vis2, arc1=arc1, waited=waited, steps=int(cnt[C_STATES]),
+                turns=dicts[0], decisions=dicts[1], alt_looks=dicts[2], all_busy=float(acc[1]), waits=waits)
+
+
+def _rule_arrays(dec):
+    f64 = np.float64
+    q = np.ascontiguousarray(dec.q, dtype=f64)
+    qa = np.ascontiguousarray(dec.q_alt, dtype=f64)
+    rate = np.ascontiguousarray(dec.rate, dtype=f64)
+    if rate.ndim == 1:
+        rate = rate.reshape(1, -1)
+    has_wr = dec.wait_rate is not None
+    wr = np.ascontiguousarray(dec.wait_rate, dtype=f64) if has_wr else np.zeros((1, 1))
+    return q, qa, rate, wr, has_wr
+
+
+def _root(tab: Table, s: int) -> None:
+    """The origin's state (u = s, U = ∅, b = -1) is state 0."""
+    if tab.tc[T_STATES] == 0:
+        compiled("_new_state")(tab.hk, tab.hv, tab.W, s, -1, np.zeros(tab.W, np.int64), tab.tc, tab.st_u, tab.st_b,
+                               tab.st_cs, tab.st_slot, tab.st_used)
+
+
+def _take_all(buf, cnt, m: int):
+    """The waits and the turn, decision and look dictionaries out of the buffers (which are cleared)."""
+    rows = buf.worder[: int(cnt[C_WAIT])]
+    waits = {int(r) - 1: [float(v0), float(v1)] for r, (v0, v1) in zip(rows.tolist(), buf.wv[rows].tolist())}
+    buf.wv[rows] = 0.0
+    buf.wseen[rows] = 0
+    dicts = [_take_dict(vals, seen, order, int(cnt[c]), m) for vals, seen, order, c in (
+        (buf.tv, buf.tseen, buf.torder, C_TURN), (buf.dv, buf.dseen, buf.dorder, C_DEC),
+        (buf.lv, buf.lseen, buf.lorder, C_LOOK))]
+    return waits, dicts

@@ -361,14 +361,6 @@ def congestion_loads(
                         if method == "auto" else f"monte-carlo with {samples} sampled trips")
 
 
-def _incidence(net: RoadNetwork) -> list[int]:
-    inc = [0] * net.n_nodes
-    for sec in net.sections:
-        inc[sec.u] |= 1 << sec.index
-        inc[sec.v] |= 1 << sec.index
-    return inc
-
-
 def _add(dct: dict, key, v: float) -> None:
     dct[key] = dct.get(key, 0.0) + v
 
@@ -387,6 +379,33 @@ def _exact(net, s, t, dec: _Decisions, *, eps, max_states, share, origin, destin
 
 def _monte_carlo(net, s, t, dec: _Decisions, *, samples, seed, share, origin, destination, max_steps,
                  note) -> CongestionLoads:
+    """Sampled trips, one uniform per step: compiled over the stored state table
+    (:func:`._congestion_numba.monte_carlo`), or the Python loop :func:`_sample_trips` without
+    numba — the same trips for the same seed."""
+    sampler = _numba.monte_carlo if use_numba() else _sample_trips
+    out = sampler(net, s, t, dec, samples=samples, seed=seed, max_steps=max_steps)
+    N = float(samples)
+    xi = out["vis_ind"] / N
+    xi_se = np.sqrt(np.maximum(xi * (1 - xi), 0.0) / max(N - 1, 1))
+    visits = out["vis"] / N
+    v_se = np.sqrt(np.maximum(out["vis2"] / N - visits**2, 0.0) / max(N - 1, 1))
+    trav = out["arc1"] / N
+    xi[s] = xi[t] = 1.0
+    xi_se[s] = xi_se[t] = 0.0
+    scale = 1.0 / N
+    return CongestionLoads(
+        origin=origin, destination=destination, share=share, rule="shortest-unless-occupied", method="monte-carlo",
+        node_xi=xi, node_visits=visits, arc_traversals=trav, trips_enumerated=samples, states=out["steps"],
+        bound=None, node_xi_se=xi_se, node_visits_se=v_se, note=note,
+        turns={k: v * scale for k, v in out["turns"].items()},
+        decisions={k: v * scale for k, v in out["decisions"].items()},
+        alt_looks={k: v * scale for k, v in out["alt_looks"].items()}, all_busy=out["all_busy"] * scale,
+        waits={k: [v[0] * scale, v[1] * scale] for k, v in out["waits"].items()}, waited=out["waited"] * scale,
+    )
+
+
+def _sample_trips(net, s, t, dec: _Decisions, *, samples, seed, max_steps) -> dict:
+    """The sums of ``samples`` trips in plain Python (the fallback of the compiled sampler)."""
     n, m = net.n_nodes, net.n_arcs
     rng = np.random.default_rng(seed)
     head = [int(h) for h in net.head]
@@ -443,30 +462,16 @@ def _monte_carlo(net, s, t, dec: _Decisions, *, samples, seed, share, origin, de
             count[u] = count.get(u, 0) + 1
             steps += 1
             if steps > max_steps * samples:
-                raise BudgetExceeded(f"congestion loads ({origin}->{destination}): a sampled trip is too long")
+                raise BudgetExceeded(f"congestion loads ({net.node_ids[s]}->{net.node_ids[t]}): a sampled trip is "
+                                     "too long")
         for v, c in count.items():
             vis_ind[v] += 1
             vis[v] += c
             vis2[v] += c * c
         for a in arcs_taken:
             arc1[a] += 1
-    N = float(samples)
-    xi = vis_ind / N
-    xi_se = np.sqrt(np.maximum(xi * (1 - xi), 0.0) / max(N - 1, 1))
-    visits = vis / N
-    v_se = np.sqrt(np.maximum(vis2 / N - visits**2, 0.0) / max(N - 1, 1))
-    trav = arc1 / N
-    xi[s] = xi[t] = 1.0
-    xi_se[s] = xi_se[t] = 0.0
-    scale = 1.0 / N
-    return CongestionLoads(
-        origin=origin, destination=destination, share=share, rule="shortest-unless-occupied", method="monte-carlo",
-        node_xi=xi, node_visits=visits, arc_traversals=trav, trips_enumerated=samples, states=steps, bound=None,
-        node_xi_se=xi_se, node_visits_se=v_se, note=note,
-        turns={k: v * scale for k, v in turns.items()}, decisions={k: v * scale for k, v in decs.items()},
-        alt_looks={k: v * scale for k, v in looks.items()}, all_busy=all_busy * scale,
-        waits={k: [v[0] * scale, v[1] * scale] for k, v in waits.items()}, waited=waited * scale,
-    )
+    return dict(vis_ind=vis_ind, vis=vis, vis2=vis2, arc1=arc1, waited=waited, steps=steps, turns=turns,
+                decisions=decs, alt_looks=looks, all_busy=all_busy, waits=waits)
 
 
 def shortest_way_loads(net: RoadNetwork, origin: str, destination: str, *, first: str = "shortest",
