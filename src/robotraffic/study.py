@@ -286,8 +286,8 @@ class Study:
         ({section: binding cap}, [sections no speed helps]) from the path studies' speed limits.
     congestion : loads.congestion.CongestionPrediction or None
         The congestion fixed point (shortest-unless-occupied loads, utilisations, waits) when
-        the scenario has a simulation and the network has at most
-        :data:`CONGESTION_MAX_SECTIONS` sections; ``congestion_note`` says why it is missing.
+        the scenario has a simulation and it needs at most :data:`CONGESTION_MAX_STATES`
+        merged states; ``congestion_note`` says why it is missing.
     timings : dict
         Wall-clock seconds per stage (loads, rule_comparison, simulation, validation, localization,
         planning).
@@ -427,24 +427,30 @@ def study(
     return out
 
 
-CONGESTION_MAX_SECTIONS = 60
-"""The congestion fixed point is computed with the loads up to this many road sections (it
-enumerates every pair's congestion ξ per iterate: 0.1 s on the paper's workspace, 77 s on the
-186-section warehouse); beyond, ``robotraffic.loads.congestion.predict_congestion`` computes it."""
+CONGESTION_MAX_STATES = 20_000_000
+"""The congestion fixed point (and the measured-q model of validation.csv) is computed unless
+it needs more than this many merged states, summed over its pairs and iterates (sampled steps
+count as states; ``loads.congestion.state_budget``): a budget in work, so every machine gives
+the same report. The compiled enumeration does about a million states a second; the paper's
+workspace needs about 8,000, scenarios/warehouse.yaml about 2.4 million."""
 
 
 def _congestion(out: Study) -> None:
-    """The congestion fixed point of the scenario's fleet (no simulation), into ``out.congestion``."""
-    net = out.net
-    if net.n_sections > CONGESTION_MAX_SECTIONS:
-        out.congestion_note = (f"not computed: {net.n_sections} road sections > {CONGESTION_MAX_SECTIONS} "
-                               "(robotraffic.loads.congestion.predict_congestion computes it)")
-        return
-    from .loads.congestion import predict_congestion
+    """The congestion fixed point of the scenario's fleet (no simulation), into ``out.congestion``;
+    past :data:`CONGESTION_MAX_STATES`, ``out.congestion_note`` says so instead."""
+    from .loads.congestion import StateBudgetExceeded, predict_congestion, state_budget
 
+    net = out.net
     t0 = time.monotonic()
-    out.congestion = predict_congestion(out.scenario, net)
     shortest = _shortest_ways(out)
+    try:
+        with state_budget(CONGESTION_MAX_STATES):
+            out.congestion = predict_congestion(out.scenario, net, cache=shortest.cache)
+    except StateBudgetExceeded as exc:
+        out.congestion_note = (f"not computed: {exc} (study.CONGESTION_MAX_STATES; "
+                               "robotraffic.loads.congestion.predict_congestion computes it without a budget)")
+        out.timings["congestion"] = time.monotonic() - t0
+        return
     node = np.zeros(net.n_nodes)
     arcs = np.zeros(net.n_arcs)
     for a, b, share in out.scenario.od_pairs():  # demand-weighted like the paper's ξ of node_loads.csv
@@ -498,7 +504,9 @@ def _validate(out: Study, cache: LoadsCache) -> None:
 
 def _shortest_ways(out: Study) -> Callable:
     """``f(origin, destination)`` → the pair's shortest-way loads (q = 0), memoised on the study,
-    so congestion.csv's totals and validation's ``xi_shortest`` share one computation per pair."""
+    so congestion.csv's totals and validation's ``xi_shortest`` share one computation per pair;
+    ``f.cache`` is the study's one shortest-way cache of the congestion models (the fixed point
+    and the measured-q loads use it too)."""
     if out.shortest_ways is None:
         from .loads.congestion import shortest_way_loads
         from .shortest_ways import SswCache
@@ -513,20 +521,21 @@ def _shortest_ways(out: Study) -> Callable:
                 memo[(o, d)] = shortest_way_loads(net, o, d, first=first, cache=ssw)
             return memo[(o, d)]
 
+        shortest.cache = ssw
         out.shortest_ways = shortest
     return out.shortest_ways
 
 
 def _congestion_models(out: Study) -> dict | None:
     """Per-pair loads of the shortest-way, congestion (fixed point) and measured-q models for
-    validation.csv, on networks up to :data:`CONGESTION_MAX_SECTIONS` sections (else None)."""
+    validation.csv (None without a simulation). The measured-q loads share the study's
+    shortest-way cache and :data:`CONGESTION_MAX_STATES` (a pair past it gets no value)."""
     scenario, net = out.scenario, out.net
-    if net.n_sections > CONGESTION_MAX_SECTIONS or not out.runs:
+    if not out.runs:
         return None
-    from .loads.congestion import congestion_loads, measured_q
-    from .shortest_ways import SswCache
+    from .loads.congestion import StateBudgetExceeded, congestion_loads, measured_q, state_budget
 
-    ssw = SswCache(net)
+    shortest = _shortest_ways(out)
     first = "plan" if scenario.simulation.traffic_control == "avoid-deadlocks" else "shortest"
     mq = measured_q(net, out.runs)
     pred: dict = {}
@@ -534,14 +543,20 @@ def _congestion_models(out: Study) -> dict | None:
         for od in out.congestion.per_od:
             pred.setdefault((od.origin, od.destination), od)
     memo: dict = {}
+    spent = [0, CONGESTION_MAX_STATES]  # one budget for all the pairs, whenever validation asks for them
 
     def measured(o: str, d: str):
         if (o, d) not in memo:
-            memo[(o, d)] = congestion_loads(net, o, d, mq.q, q_alt=mq.q_alt, wait_weights=mq.wait_weights,
-                                            first=first, cache=ssw, seed=scenario.seed)
+            try:
+                with state_budget(spent[1] - spent[0]) as now:
+                    memo[(o, d)] = congestion_loads(net, o, d, mq.q, q_alt=mq.q_alt, wait_weights=mq.wait_weights,
+                                                    first=first, cache=shortest.cache, seed=scenario.seed)
+            except StateBudgetExceeded:
+                memo[(o, d)] = None
+            spent[0] += now[0]
         return memo[(o, d)]
 
-    return {"shortest": _shortest_ways(out), "congestion": lambda o, d: pred.get((o, d)),
+    return {"shortest": shortest, "congestion": lambda o, d: pred.get((o, d)),
             "congestion (measured q)": measured}
 
 

@@ -38,8 +38,10 @@ Which section counts as "the first of the shortest way" follows the traffic cont
 
 from __future__ import annotations
 
+import contextvars
 import math
-from collections.abc import Sequence
+from collections.abc import Iterator, Sequence
+from contextlib import contextmanager
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -63,7 +65,40 @@ __all__ = [
     "node_visit_mae",
     "predict_congestion",
     "CongestionPrediction",
+    "state_budget",
+    "StateBudgetExceeded",
 ]
+
+
+class StateBudgetExceeded(BudgetExceeded):
+    """The congestion loads computed within :func:`state_budget` went past its number of states."""
+
+
+_BUDGET: contextvars.ContextVar = contextvars.ContextVar("congestion_state_budget", default=None)
+
+
+@contextmanager
+def state_budget(max_states: int) -> Iterator[list]:
+    """Within the block, :func:`congestion_loads` raises :class:`StateBudgetExceeded` as soon
+    as all its calls together have enumerated more than ``max_states`` merged states (sampled
+    steps count as states) — a budget that, unlike seconds, gives the same answer on every
+    machine. Yields ``[states so far, max_states]``.
+    """
+    used = [0, int(max_states)]
+    token = _BUDGET.set(used)
+    try:
+        yield used
+    finally:
+        _BUDGET.reset(token)
+
+
+def _charge(res: "CongestionLoads") -> None:
+    used = _BUDGET.get()
+    if used is not None:
+        used[0] += int(res.states or 0)
+        if used[0] > used[1]:
+            raise StateBudgetExceeded(f"the congestion loads needed more than {used[1]:,} merged states "
+                                      f"({res.origin}->{res.destination} went past it)")
 
 
 @dataclass
@@ -348,17 +383,21 @@ def congestion_loads(
         qq = q if q is not None else np.zeros((net.n_arcs + 1, net.n_arcs))
         qa = q_alt if q_alt is not None else qq
         decisions = _Decisions(net, cache, t, qq, qa, _release_rates(net, hold_time), wait_weights, first)
+    res = None
     if method in ("exact", "auto"):
         try:
-            return _exact(net, s, t, decisions, eps=eps, max_states=max_states, share=share,
-                          origin=origin, destination=destination)
+            res = _exact(net, s, t, decisions, eps=eps, max_states=max_states, share=share,
+                         origin=origin, destination=destination)
         except BudgetExceeded:
             if method == "exact":
                 raise
-    return _monte_carlo(net, s, t, decisions, samples=samples, seed=seed, share=share, origin=origin,
-                        destination=destination, max_steps=max_steps,
-                        note=f"auto: more than {max_states} states; monte-carlo with {samples} trips"
-                        if method == "auto" else f"monte-carlo with {samples} sampled trips")
+    if res is None:
+        res = _monte_carlo(net, s, t, decisions, samples=samples, seed=seed, share=share, origin=origin,
+                           destination=destination, max_steps=max_steps,
+                           note=f"auto: more than {max_states} states; monte-carlo with {samples} trips"
+                           if method == "auto" else f"monte-carlo with {samples} sampled trips")
+    _charge(res)
+    return res
 
 
 def _add(dct: dict, key, v: float) -> None:
