@@ -116,8 +116,11 @@ def test_exact_engine_is_the_reference_on_random_networks(seed):
         assert_same(new, old)
 
 
-def test_exact_engine_is_the_reference_on_a_hall_with_shared_decisions_and_wait_rates():
-    """The fixed point's use: one decisions object per pair kept across q, with wait rates."""
+@pytest.mark.parametrize("numba", ["1", "0"])
+def test_exact_engine_is_the_reference_on_a_hall_with_shared_decisions_and_wait_rates(monkeypatch, numba):
+    """The fixed point's use: one decisions object per pair kept across q, with wait rates; the
+    shortest-way cache sees the same queries and searches."""
+    monkeypatch.setenv("ROBOTRAFFIC_NUMBA", numba)
     net = RoadNetwork(parse_scenario(hall_document(3, 3)))
     rng = np.random.default_rng(5)
     m = net.n_arcs
@@ -137,6 +140,37 @@ def test_exact_engine_is_the_reference_on_a_hall_with_shared_decisions_and_wait_
             old = ref.reference_congestion_loads(net, o, d, decisions=do, method="exact", eps=1e-9)
             assert_same(new, old)
     assert cache_new.searches == cache_old.searches and cache_new.queries == cache_old.queries
+
+
+def test_fixed_point_is_the_reference_fixed_point():
+    """predict_congestion with the engine and with the reference swapped in: the same iterates."""
+    sc = parse_scenario(hall_document(3, 3))
+    sc = sc.model_copy(update={"simulation": sc.simulation.model_copy(update={"mode": "open", "arrival_rate": 0.3})})
+    net = RoadNetwork(sc)
+    new = cg.predict_congestion(sc, net)
+    saved = cg._Decisions, cg.congestion_loads
+    cg._Decisions, cg.congestion_loads = ref._Decisions, ref.reference_congestion_loads
+    try:
+        old = cg.predict_congestion(sc, net)
+    finally:
+        cg._Decisions, cg.congestion_loads = saved
+    assert new.status == old.status == "converged" and new.iterations == old.iterations
+    for f in ("q", "hold", "arc_utilisation", "trip_time", "trip_wait", "decision_wait"):
+        assert np.array_equal(getattr(new, f), getattr(old, f)), f
+    for a, b in zip(new.per_od, old.per_od):
+        assert_same(a, b)
+
+
+def test_state_budget_stops_the_fixed_point_the_same_everywhere():
+    net = RoadNetwork(parse_scenario(hall_document(3, 3)))
+    q = np.full((net.n_arcs + 1, net.n_arcs), 0.2)
+    one = congestion_loads(net, "dock0", "dock5", q, method="exact")
+    with cg.state_budget(one.states) as used:
+        congestion_loads(net, "dock0", "dock5", q, method="exact")
+        assert used[0] == one.states
+        with pytest.raises(cg.StateBudgetExceeded):
+            congestion_loads(net, "dock0", "dock5", q, method="exact")
+    congestion_loads(net, "dock0", "dock5", q, method="exact")  # no budget outside the block
 
 
 def test_budget_is_the_reference_budget():
