@@ -395,6 +395,37 @@ def _rule(row, k, a0, n, a_star, m, set_arc, set_d, q, qa, rate, rate_rows, wr, 
     return qf, pab, wc
 
 
+def _record(ms, row, k, a0, n, a_star, qf, pab, wc, m, set_arc, pw, waited, dv, dseen, dorder, lv, lseen, lorder,
+            wv, wseen, worder, cnt, acc):
+    """Add one decision of weight ``ms`` (its mass; 1 per sampled decision) to the decision,
+    look and wait sums, each a dictionary keyed (b + 1) m + a in order of first use."""
+    key = row * m + a_star
+    if dseen[key] == 0:
+        dseen[key] = 1
+        dorder[cnt[C_DEC]] = key
+        cnt[C_DEC] += 1
+    dv[key] += ms
+    if qf > 0:
+        for j in range(n):
+            if j != k:
+                key = row * m + set_arc[a0 + j]
+                if lseen[key] == 0:
+                    lseen[key] = 1
+                    lorder[cnt[C_LOOK]] = key
+                    cnt[C_LOOK] += 1
+                lv[key] += ms * qf
+    if pab > 0:
+        acc[1] += ms * pab
+        if wseen[row] == 0:
+            wseen[row] = 1
+            worder[cnt[C_WAIT]] = row
+            cnt[C_WAIT] += 1
+        wv[row, 0] += ms * pab
+        wv[row, 1] += ms * pab * wc
+        for j in range(n):
+            waited[set_arc[a0 + j]] += ms * pw[j]
+
+
 def _layers(ids, mass, s, t, plan, W, m, maxdeg, hk, hv, tc, st_u, st_b, st_cs, st_slot, st_used, set_start, set_n,
             set_k, set_arc, set_d, slot_child, slot_new, inc, next_arc, rem, kid, out_start, out_arc, tail, head,
             arc_word, arc_mask, weight, h0, tree, tight_start, tight_arc, memo_n, memo_r, memo_u, memo_v, K, g, gst,
@@ -445,31 +476,8 @@ def _layers(ids, mass, s, t, plan, W, m, maxdeg, hk, hv, tc, st_u, st_b, st_cs, 
             a_star = set_arc[a0 + k]
             qf, pab, wc = _rule(row, k, a0, n, a_star, m, set_arc, set_d, q, qa, rate, rate_rows, wr, has_wr, ww_key,
                                 ww_tab, has_ww, p, w, pw, inv)
-            key = row * m + a_star
-            if dseen[key] == 0:
-                dseen[key] = 1
-                dorder[cnt[C_DEC]] = key
-                cnt[C_DEC] += 1
-            dv[key] += ms
-            if qf > 0:
-                for j in range(n):
-                    if j != k:
-                        key = row * m + set_arc[a0 + j]
-                        if lseen[key] == 0:
-                            lseen[key] = 1
-                            lorder[cnt[C_LOOK]] = key
-                            cnt[C_LOOK] += 1
-                        lv[key] += ms * qf
-            if pab > 0:
-                acc[1] += ms * pab
-                if wseen[row] == 0:
-                    wseen[row] = 1
-                    worder[cnt[C_WAIT]] = row
-                    cnt[C_WAIT] += 1
-                wv[row, 0] += ms * pab
-                wv[row, 1] += ms * pab * wc
-                for j in range(n):
-                    waited[set_arc[a0 + j]] += ms * pw[j]
+            _record(ms, row, k, a0, n, a_star, qf, pab, wc, m, set_arc, pw, waited, dv, dseen, dorder, lv, lseen,
+                    lorder, wv, wseen, worder, cnt, acc)
             sl = st_slot[sid]
             for j in range(n):
                 pa = p[j]
@@ -552,31 +560,8 @@ def _sample(n_trips, trip, s, t, plan, W, m, maxdeg, max_len, max_total, hk, hv,
             a_star = set_arc[a0 + k]
             qf, pab, wc = _rule(row, k, a0, n, a_star, m, set_arc, set_d, q, qa, rate, rate_rows, wr, has_wr, ww_key,
                                 ww_tab, has_ww, p, w, pw, inv)
-            key = row * m + a_star
-            if dseen[key] == 0:
-                dseen[key] = 1
-                dorder[cnt[C_DEC]] = key
-                cnt[C_DEC] += 1
-            dv[key] += 1.0
-            if qf > 0:
-                for j in range(n):
-                    if j != k:
-                        key = row * m + set_arc[a0 + j]
-                        if lseen[key] == 0:
-                            lseen[key] = 1
-                            lorder[cnt[C_LOOK]] = key
-                            cnt[C_LOOK] += 1
-                        lv[key] += qf
-            if pab > 0:
-                acc[1] += pab
-                if wseen[row] == 0:
-                    wseen[row] = 1
-                    worder[cnt[C_WAIT]] = row
-                    cnt[C_WAIT] += 1
-                wv[row, 0] += pab
-                wv[row, 1] += pab * wc
-                for j in range(n):
-                    waited[set_arc[a0 + j]] += pw[j]
+            _record(1.0, row, k, a0, n, a_star, qf, pab, wc, m, set_arc, pw, waited, dv, dseen, dorder, lv, lseen,
+                    lorder, wv, wseen, worder, cnt, acc)
             # np.searchsorted(np.cumsum(p), r * cum[-1], side="right"), capped at n - 1
             tot = 0.0
             for j in range(n):
@@ -627,7 +612,7 @@ def _sample(n_trips, trip, s, t, plan, W, m, maxdeg, max_len, max_total, hk, hv,
 
 
 _INLINED = (_slot_of, _np_sum)
-_CALLED = (_astar, _ssw, _new_state, _expand, _rule)
+_CALLED = (_astar, _ssw, _new_state, _expand, _rule, _record)
 _compiled: dict = {}
 
 
