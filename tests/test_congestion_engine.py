@@ -119,7 +119,7 @@ def test_exact_engine_is_the_reference_on_random_networks(seed):
 @pytest.mark.parametrize("numba", ["1", "0"])
 def test_exact_engine_is_the_reference_on_a_hall_with_shared_decisions_and_wait_rates(monkeypatch, numba):
     """The fixed point's use: one decisions object per pair kept across q, with wait rates; the
-    shortest-way cache sees the same queries and searches."""
+    shortest-way cache sees the same queries."""
     monkeypatch.setenv("ROBOTRAFFIC_NUMBA", numba)
     net = RoadNetwork(parse_scenario(hall_document(3, 3)))
     rng = np.random.default_rng(5)
@@ -139,7 +139,8 @@ def test_exact_engine_is_the_reference_on_a_hall_with_shared_decisions_and_wait_
             new = congestion_loads(net, o, d, decisions=dn, method="exact", eps=1e-9)
             old = ref.reference_congestion_loads(net, o, d, decisions=do, method="exact", eps=1e-9)
             assert_same(new, old)
-    assert cache_new.searches == cache_old.searches and cache_new.queries == cache_old.queries
+    assert cache_new.queries == cache_old.queries  # the same ssw queries (the plan's clear-cut routes are not searched)
+    assert cache_new.searches <= cache_old.searches
 
 
 def test_fixed_point_is_the_reference_fixed_point():

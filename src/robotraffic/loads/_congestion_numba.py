@@ -7,7 +7,9 @@ map, and states are expanded inside the compiled loop: the candidates of a state
 ``congestion._Decisions.candidates``, with ssw answered by a port of
 :meth:`robotraffic.shortest_ways.SswCache.ssw` (tree way, tight arcs, remembered ways — six
 per node, newest first —, then A* with heap order (f, larger g first, lower node), stopping
-at the target) and the ``plan`` first arc by a port of :meth:`SswCache.route`. The queries
+at the target) and the ``plan`` first arc by a port of :meth:`SswCache.route` (whose A* is
+skipped where one candidate's d is the least by a clear margin: a shortest way without U
+starts with a candidate of least d, so that search could only return it). The queries
 come in the reference's order, so the remembered ways and every ssw value are those of the
 Python cache: the same floats. The remembered ways are kept per cache and target
 (``cache._compiled``), shared by every pair towards that target, as the Python cache shares
@@ -36,6 +38,9 @@ from ._congestion_kernel import (C_DEC, C_LOOK, C_STATES, C_TRIPS, C_TURN, C_WAI
 BITS = 63
 MEMO_PER_NODE = 6  # SswCache.MEMO_PER_NODE
 DONE, BUDGET, GROW = 0, 1, 3
+ROUTE_MARGIN = 1e-9
+"""Relative and absolute margin (metres) by which the least d of a state must beat the others
+for the plan's first arc to be taken as that candidate without an A* search (see ``_expand``)."""
 # table counters (tc): states, candidate sets, candidate arcs, slots; stats (ss): A* searches, ssw queries
 T_STATES, T_SETS, T_CARCS, T_SLOTS = 0, 1, 2, 3
 
@@ -274,10 +279,20 @@ def _expand(sid, s, t, plan, W, hk, hv, tc, st_u, st_b, st_cs, st_slot, st_used,
                     if free:
                         r0 = next_arc[u]
                     else:
-                        v, r0 = _astar(u, t, uw, W, out_start, out_arc, tail, head, arc_word, arc_mask, weight, h0,
-                                       g, gst, closed, via, hf, hg, hv_, ss, used)
-                        if not v < math.inf:
-                            r0 = -1
+                        # a shortest way from u without U starts with a candidate of least d, so when
+                        # that least d is clear of the others by far more than rounding, the route's
+                        # first arc is ``best`` without searching for it
+                        second = math.inf
+                        for i in range(n):
+                            if i != best and set_d[a0 + i] < second:
+                                second = set_d[a0 + i]
+                        if second > set_d[a0 + best] * (1.0 + ROUTE_MARGIN) + ROUTE_MARGIN:
+                            r0 = set_arc[a0 + best]
+                        else:
+                            v, r0 = _astar(u, t, uw, W, out_start, out_arc, tail, head, arc_word, arc_mask, weight,
+                                           h0, g, gst, closed, via, hf, hg, hv_, ss, used)
+                            if not v < math.inf:
+                                r0 = -1
                 if r0 >= 0:
                     for i in range(n):
                         if set_arc[a0 + i] == r0:
