@@ -80,7 +80,8 @@ def test_the_rule_is_written_once():
     for path in [*sorted((SRC / "loads").glob("*.py")), SRC / "sim" / "routing.py"]:
         assert not pattern.search(path.read_text()), path
     users = {"loads/exact.py": "choice_probabilities", "loads/markov.py": "choice_probabilities",
-             "loads/trips.py": "choice_weight", "shortest_ways.py": "def draw"}
+             "loads/trips.py": "choice_weight", "loads/_congestion_numba.py": "choice_weight(",
+             "loads/_congestion_kernel.py": "choice_weights(", "shortest_ways.py": "def draw"}
     for rel, name in users.items():
         assert name in (SRC / rel).read_text(), rel
 

@@ -26,6 +26,7 @@ import math
 import numpy as np
 
 from ..errors import BudgetExceeded
+from ..shortest_ways import choice_weights
 
 SCALAR_CANDIDATES = 8
 """States with at least this many candidates take the scalar rule (numpy sums of 8 or more
@@ -195,7 +196,7 @@ def decision_probabilities(d: np.ndarray, k: np.ndarray, q_first: np.ndarray, q_
     r = np.arange(len(live))
     cols = np.arange(n - 1)
     others = np.where(cols[None, :] < k[:, None], cols[None, :], cols[None, :] + 1)  # (L, n - 1)
-    inv = 1.0 / d[r[:, None], others]  # candidates have d < ∞
+    inv = choice_weights(d[r[:, None], others])  # the paper's 1/d (shortest_ways)
     qo = q_other[r[:, None], others]
     n_o = n - 1
     all_busy = np.ones(len(live))

@@ -31,7 +31,7 @@ import math
 import numpy as np
 
 from ..errors import BudgetExceeded
-from ..shortest_ways import target_tree, tight_arcs
+from ..shortest_ways import choice_weight, target_tree, tight_arcs
 from ._congestion_kernel import (C_DEC, C_LOOK, C_STATES, C_TRIPS, C_TURN, C_WAIT, _Buffers, _dense_wait_weights,
                                  _np_sum, _take_dict)
 
@@ -355,8 +355,7 @@ def _rule(row, k, a0, n, a_star, m, set_arc, set_d, q, qa, rate, rate_rows, wr, 
             for j in range(n):
                 if j != k:
                     ab *= qa[row, set_arc[a0 + j]]
-                    dj = set_d[a0 + j]
-                    inv[j] = 1.0 / dj if dj < math.inf else 0.0
+                    inv[j] = choice_weight(set_d[a0 + j])  # the paper's 1/d (shortest_ways)
             for mask in range(1, 1 << n_o):
                 pr = 1.0
                 tot = 0.0
@@ -626,7 +625,7 @@ def _sample(n_trips, trip, s, t, plan, W, m, maxdeg, max_len, max_total, hk, hv,
     return DONE, trip, upos
 
 
-_INLINED = (_slot_of, _np_sum)
+_INLINED = (_slot_of, _np_sum, choice_weight)
 _CALLED = (_astar, _ssw, _new_state, _expand, _rule, _record)
 _compiled: dict = {}
 
