@@ -255,3 +255,19 @@ def test_auto_switches_to_the_same_monte_carlo_past_the_budget():
     old = ref.reference_congestion_loads(net, "dock0", "dock5", q, **kw)
     assert new.method == "monte-carlo" and new.note == old.note
     assert_same(new, old)
+
+
+def test_study_past_the_state_budget_says_so_and_writes_no_congestion_files(tmp_path, capsys, monkeypatch):
+    from helpers import run_cli, write_yaml
+    from test_congestion_report import ladder
+
+    import importlib
+
+    study_mod = importlib.import_module("robotraffic.study")  # the module (robotraffic.study is the function)
+    monkeypatch.setattr(study_mod, "CONGESTION_MAX_STATES", 5)
+    code, _, err = run_cli(capsys, "loads", write_yaml(tmp_path, ladder(True)), "--out", tmp_path / "a", "--no-figures")
+    assert code == 0, err
+    assert not (tmp_path / "a" / "congestion.csv").exists()
+    summary = (tmp_path / "a" / "summary.md").read_text()
+    assert "not computed: the congestion loads needed more than 5 merged states" in summary
+    assert "CONGESTION_MAX_STATES" in summary

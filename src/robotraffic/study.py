@@ -432,7 +432,7 @@ CONGESTION_MAX_STATES = 20_000_000
 it needs more than this many merged states, summed over its pairs and iterates (sampled steps
 count as states; ``loads.congestion.state_budget``): a budget in work, so every machine gives
 the same report. The compiled enumeration does about a million states a second; the paper's
-workspace needs about 8,000, scenarios/warehouse.yaml about 2.4 million."""
+workspace needs about 9,000, scenarios/warehouse.yaml about 3 million (its fleet mode)."""
 
 
 def _congestion(out: Study) -> None:
