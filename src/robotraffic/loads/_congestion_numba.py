@@ -409,7 +409,7 @@ def _rule(row, k, a0, n, a_star, m, set_arc, set_d, q, qa, rate, rate_rows, wr, 
     return qf, pab, wc
 
 
-def _record(ms, row, k, a0, n, a_star, qf, pab, wc, m, set_arc, pw, waited, dv, dseen, dorder, lv, lseen, lorder,
+def _record(ms, row, k, a0, n, a_star, qf, pab, wc, m, set_arc, pw, po, waited, dv, dseen, dorder, lv, lseen, lorder,
             wv, wseen, worder, cnt, acc):
     """Add one decision of weight ``ms`` (its mass; 1 per sampled decision) to the decision,
     look and wait sums, each a dictionary keyed (b + 1) m + a in order of first use."""
@@ -437,7 +437,7 @@ def _record(ms, row, k, a0, n, a_star, qf, pab, wc, m, set_arc, pw, waited, dv, 
         wv[row, 0] += ms * pab
         wv[row, 1] += ms * pab * wc
         for j in range(n):
-            waited[set_arc[a0 + j]] += ms * pw[j]
+            waited[set_arc[a0 + j]] += ms * pw[po + j]
 
 
 def _layers(ids, mass, s, t, plan, W, m, maxdeg, hk, hv, tc, st_u, st_b, st_cs, st_slot, st_used, set_start, set_n,
@@ -490,7 +490,7 @@ def _layers(ids, mass, s, t, plan, W, m, maxdeg, hk, hv, tc, st_u, st_b, st_cs, 
             a_star = set_arc[a0 + k]
             qf, pab, wc = _rule(row, k, a0, n, a_star, m, set_arc, set_d, q, qa, rate, rate_rows, wr, has_wr, ww_key,
                                 ww_tab, has_ww, p, w, pw, inv)
-            _record(ms, row, k, a0, n, a_star, qf, pab, wc, m, set_arc, pw, waited, dv, dseen, dorder, lv, lseen,
+            _record(ms, row, k, a0, n, a_star, qf, pab, wc, m, set_arc, pw, 0, waited, dv, dseen, dorder, lv, lseen,
                     lorder, wv, wseen, worder, cnt, acc)
             sl = st_slot[sid]
             for j in range(n):
@@ -543,7 +543,7 @@ def _sample(n_trips, trip, s, t, plan, W, m, maxdeg, max_len, max_total, hk, hv,
             memo_v, K, g, gst, closed, via, hf, hg, hv_, ss, used,
             q, qa, rate, rate_rows, wr, has_wr, ww_key, ww_tab, has_ww, uni, upos,
             vis_ind, vis, vis2, arc1, waited, dv, dseen, dorder, lv, lseen, lorder, tv, tseen, torder, wv, wseen, worder,
-            cnt, acc, vcnt, path, p, w, pw, inv, cum):
+            cnt, acc, vcnt, path, p, w, pw, inv, stamp, mc_stamp, mc_f, mc_cum, mc_pw):
     """Trips ``trip`` .. ``n_trips - 1`` of ``congestion._monte_carlo``'s reference, one uniform
     ``uni[upos]`` per step. Returns (status, next trip, upos): DONE; GROW (the arrays or the
     uniforms might not hold the next trip: the caller makes room and calls again from it);
@@ -572,21 +572,30 @@ def _sample(n_trips, trip, s, t, plan, W, m, maxdeg, max_len, max_total, hk, hv,
             k = set_k[c]
             a0 = set_start[c]
             a_star = set_arc[a0 + k]
-            qf, pab, wc = _rule(row, k, a0, n, a_star, m, set_arc, set_d, q, qa, rate, rate_rows, wr, has_wr, ww_key,
-                                ww_tab, has_ww, p, w, pw, inv)
-            _record(1.0, row, k, a0, n, a_star, qf, pab, wc, m, set_arc, pw, waited, dv, dseen, dorder, lv, lseen,
-                    lorder, wv, wseen, worder, cnt, acc)
-            # np.searchsorted(np.cumsum(p), r * cum[-1], side="right"), capped at n - 1
-            tot = 0.0
-            for j in range(n):
-                tot += p[j]
-                cum[j] = tot
-            x = uni[upos] * cum[n - 1]
+            sl = st_slot[sid]
+            if mc_stamp[sid] != stamp:  # the state's rule, once per call (q is fixed within it)
+                qf, pab, wc = _rule(row, k, a0, n, a_star, m, set_arc, set_d, q, qa, rate, rate_rows, wr, has_wr,
+                                    ww_key, ww_tab, has_ww, p, w, pw, inv)
+                tot = 0.0  # np.cumsum(p)
+                for j in range(n):
+                    tot += p[j]
+                    mc_cum[sl + j] = tot
+                    mc_pw[sl + j] = pw[j]
+                mc_f[sid, 0] = qf
+                mc_f[sid, 1] = pab
+                mc_f[sid, 2] = wc
+                mc_stamp[sid] = stamp
+            else:
+                qf, pab, wc = mc_f[sid, 0], mc_f[sid, 1], mc_f[sid, 2]
+            _record(1.0, row, k, a0, n, a_star, qf, pab, wc, m, set_arc, mc_pw, sl, waited, dv, dseen, dorder, lv,
+                    lseen, lorder, wv, wseen, worder, cnt, acc)
+            # np.searchsorted(cum, r * cum[-1], side="right"), capped at n - 1
+            x = uni[upos] * mc_cum[sl + n - 1]
             upos += 1
             lo, hi = 0, n
             while lo < hi:
                 mid = (lo + hi) >> 1
-                if x < cum[mid]:
+                if x < mc_cum[sl + mid]:
                     hi = mid
                 else:
                     lo = mid + 1
@@ -602,7 +611,7 @@ def _sample(n_trips, trip, s, t, plan, W, m, maxdeg, max_len, max_total, hk, hv,
             n_path += 1
             u = head[a]
             vcnt[u] += 1
-            sid = slot_child[st_slot[sid] + j]
+            sid = slot_child[sl + j]
             cnt[C_STATES] += 1
             if cnt[C_STATES] > max_total:
                 return BUDGET, trip, upos
@@ -625,8 +634,8 @@ def _sample(n_trips, trip, s, t, plan, W, m, maxdeg, max_len, max_total, hk, hv,
     return DONE, trip, upos
 
 
-_INLINED = (_slot_of, _np_sum, choice_weight)
-_CALLED = (_astar, _ssw, _new_state, _expand, _rule, _record)
+_INLINED = (_slot_of, _np_sum, choice_weight, _rule, _record)
+_CALLED = (_astar, _ssw, _new_state, _expand)
 _compiled: dict = {}
 
 
@@ -728,6 +737,11 @@ class Table:
         self.slot_child, self.slot_new = np.zeros(cap, np.int64), np.zeros(cap, np.bool_)
         self.pos = np.full(cap, -1, np.int64)
         self.buffers: _Buffers | None = None
+        # the sampler's per-call memo of each state's rule: stamp, (q(b, a*), P(all occupied), wait), cum p, pw
+        self.mc_calls = 0
+        self.mc_stamp = np.zeros(cap, np.int64)
+        self.mc_f = np.zeros((cap, 3))
+        self.mc_cum, self.mc_pw = np.zeros(cap), np.zeros(cap)
 
     def grow(self, extra: int) -> None:
         """Room for ``extra`` more states, sets, arcs and slots (at least doubling what is short)."""
@@ -751,6 +765,8 @@ class Table:
         self.set_arc, self.set_d = bigger(self.set_arc, int(tc[T_CARCS])), bigger(self.set_d, int(tc[T_CARCS]))
         self.slot_child = bigger(self.slot_child, int(tc[T_SLOTS]))
         self.slot_new = bigger(self.slot_new, int(tc[T_SLOTS]))
+        self.mc_stamp, self.mc_f = bigger(self.mc_stamp, ns), bigger(self.mc_f, ns)
+        self.mc_cum, self.mc_pw = bigger(self.mc_cum, int(tc[T_SLOTS])), bigger(self.mc_pw, int(tc[T_SLOTS]))
         need = 2 * (ns + nc + 2 * extra)
         if need > len(self.hv):  # rehash into a table of twice the size
             cap = len(self.hv)
@@ -846,7 +862,7 @@ def monte_carlo(net, s: int, t: int, dec, *, samples: int, seed, max_steps: int,
     vcnt = np.zeros(n_nodes, np.int64)
     path = np.zeros(max_len, np.int64)
     p, w, pw, inv = buf.scratch
-    cum = np.zeros(max(1, m))
+    tab.mc_calls += 1
     trip, upos = 0, 0
     searches0, queries0 = int(sa.ss[0]), int(sa.ss[1])
     while True:
@@ -854,7 +870,8 @@ def monte_carlo(net, s: int, t: int, dec, *, samples: int, seed, max_steps: int,
             samples, trip, s, t, dec.first == "plan", tab.W, m, tab.maxdeg, max_len, max_steps * samples,
             *tab.state_args(), *sa.args(), q, qa, rate, rate.shape[0], wr, has_wr, ww_key, ww_tab, has_ww, uni, upos,
             vis_ind, vis, vis2, arc1, waited, buf.dv, buf.dseen, buf.dorder, buf.lv, buf.lseen, buf.lorder,
-            buf.tv, buf.tseen, buf.torder, buf.wv, buf.wseen, buf.worder, cnt, acc, vcnt, path, p, w, pw, inv, cum,
+            buf.tv, buf.tseen, buf.torder, buf.wv, buf.wseen, buf.worder, cnt, acc, vcnt, path, p, w, pw, inv,
+            tab.mc_calls, tab.mc_stamp, tab.mc_f, tab.mc_cum, tab.mc_pw,
         )
         if status != GROW:
             break
