@@ -153,12 +153,14 @@ def test_sweep_labels_name_tasks_in_fleet_mode():
     assert key_words("simulation.fleet.robots", "fleet") == "fleet size [robots]"
 
 
-def test_no_tolerance_verdict_where_the_congestion_models_are_not_computed(tmp_path, capsys):
-    """A ladder with a 58-section spur chain (62 sections > study.CONGESTION_MAX_SECTIONS): under
-    shortest-unless-occupied neither congestion model is computed, so within_tolerance is empty in every
-    row and the summary says so instead of naming a model it did not judge."""
-    from robotraffic.study import CONGESTION_MAX_SECTIONS
+def test_no_tolerance_verdict_where_the_congestion_models_are_not_computed(tmp_path, capsys, monkeypatch):
+    """A ladder with a 58-section spur chain and a congestion state budget of 10 merged states
+    (study.CONGESTION_MAX_STATES, patched): under shortest-unless-occupied neither congestion model is
+    computed, so within_tolerance is empty in every row and the summary says so instead of naming a
+    model it did not judge."""
+    import robotraffic.study as study
 
+    monkeypatch.setattr(study, "CONGESTION_MAX_STATES", 10)
     d = ladder(True, duration=6000.0)
     d["simulation"]["routing"] = "shortest-unless-occupied"
     prev = "x"
@@ -166,7 +168,6 @@ def test_no_tolerance_verdict_where_the_congestion_models_are_not_computed(tmp_p
         d["network"]["nodes"].append({"id": f"s{i}", "x": 10, "y": -5.0 * i})
         d["network"]["edges"].append({"from": prev, "to": f"s{i}"})
         prev = f"s{i}"
-    assert len(d["network"]["edges"]) > CONGESTION_MAX_SECTIONS
     code, _, err = run_cli(capsys, "run", write_yaml(tmp_path, d), "--out", tmp_path / "r", "--no-figures")
     assert code == 0, err
     rows = list(csv.DictReader((tmp_path / "r" / "validation.csv").open()))

@@ -1,7 +1,7 @@
 """Node-visit error of the load models per sweep point (``congestion_error.csv``, issue 11).
 
-A sweep over ``simulation.arrival_rate`` (networks up to :data:`robotraffic.study.CONGESTION_MAX_SECTIONS`
-road sections) compares, at every point, the simulated node visits with the four load models of
+A sweep over ``simulation.arrival_rate`` (within the congestion state budget,
+:data:`robotraffic.study.CONGESTION_MAX_STATES`) compares, at every point, the simulated node visits with the four load models of
 validation.csv — the paper's ξ, the shortest-way loads, congestion ξ by the fixed point and
 congestion ξ with q measured in the point's runs — exactly as ``robotraffic run`` of the point's
 scenario with the same replications would (:func:`robotraffic.validation.validate`, then
@@ -44,11 +44,10 @@ ERROR_COLUMNS = ["model", "mae", "max_error", "noise", "rows"]
 
 
 def wanted(scenario: Scenario, grid: dict[str, list[Any]]) -> bool:
-    """Whether a sweep compares the load models: the arrival rate is swept and the network has at most
-    :data:`robotraffic.study.CONGESTION_MAX_SECTIONS` road sections (the fixed point's reach in the reports)."""
-    from .study import CONGESTION_MAX_SECTIONS
-
-    return RATE_KEY in grid and len(scenario.network.edges) <= CONGESTION_MAX_SECTIONS
+    """Whether a sweep compares the load models: the arrival rate is swept (a point whose fixed point
+    needs more than :data:`robotraffic.study.CONGESTION_MAX_STATES` merged states is not compared,
+    and the summary says so)."""
+    return RATE_KEY in grid
 
 
 def run_counts(res) -> dict[str, Any]:
@@ -59,10 +58,14 @@ def run_counts(res) -> dict[str, Any]:
 
 
 def point_prediction(scenario: Scenario, net: RoadNetwork):
-    """The congestion fixed point of a point's scenario, as ``run`` computes it (default settings)."""
-    from .loads.congestion import predict_congestion
+    """The congestion fixed point of a point's scenario, as ``run`` computes it (default settings,
+    within :data:`robotraffic.study.CONGESTION_MAX_STATES`; past it
+    :class:`~robotraffic.loads.congestion.StateBudgetExceeded`, a ``BudgetExceeded``)."""
+    from .loads.congestion import predict_congestion, state_budget
+    from .study import CONGESTION_MAX_STATES
 
-    return predict_congestion(scenario, net)
+    with state_budget(CONGESTION_MAX_STATES):
+        return predict_congestion(scenario, net)
 
 
 def point_errors(doc: dict, counts: list[dict], prediction=None) -> tuple[list[tuple], str]:

@@ -449,8 +449,8 @@ def sweep(
 
     ``congestion``: compare the load models with the simulated node visits per point
     (``result.congestion_error``, :mod:`robotraffic.congestion_error`); default: when
-    ``simulation.arrival_rate`` is swept on a network of at most ``study.CONGESTION_MAX_SECTIONS``
-    sections. Not made when interrupted.
+    ``simulation.arrival_rate`` is swept (points past the congestion state budget,
+    ``study.CONGESTION_MAX_STATES``, are not compared). Not made when interrupted.
 
     Examples
     --------

@@ -38,8 +38,10 @@ Which section counts as "the first of the shortest way" follows the traffic cont
 
 from __future__ import annotations
 
+import contextvars
 import math
-from collections.abc import Sequence
+from collections.abc import Iterator, Sequence
+from contextlib import contextmanager
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -47,7 +49,10 @@ import numpy as np
 from ..errors import BudgetExceeded
 from ..network import RoadNetwork
 from ..shortest_ways import SswCache, candidates, choice_weight, shortest
+from . import _congestion_kernel as _kernel
+from . import _congestion_numba as _numba
 from .result import ODLoads
+from .trips import use_numba
 
 __all__ = [
     "CongestionLoads",
@@ -60,7 +65,40 @@ __all__ = [
     "node_visit_mae",
     "predict_congestion",
     "CongestionPrediction",
+    "state_budget",
+    "StateBudgetExceeded",
 ]
+
+
+class StateBudgetExceeded(BudgetExceeded):
+    """The congestion loads computed within :func:`state_budget` went past its number of states."""
+
+
+_BUDGET: contextvars.ContextVar = contextvars.ContextVar("congestion_state_budget", default=None)
+
+
+@contextmanager
+def state_budget(max_states: int) -> Iterator[list]:
+    """Within the block, :func:`congestion_loads` raises :class:`StateBudgetExceeded` as soon
+    as all its calls together have enumerated more than ``max_states`` merged states (sampled
+    steps count as states) — a budget that, unlike seconds, gives the same answer on every
+    machine. Yields ``[states so far, max_states]``.
+    """
+    used = [0, int(max_states)]
+    token = _BUDGET.set(used)
+    try:
+        yield used
+    finally:
+        _BUDGET.reset(token)
+
+
+def _charge(res: "CongestionLoads") -> None:
+    used = _BUDGET.get()
+    if used is not None:
+        used[0] += int(res.states or 0)
+        if used[0] > used[1]:
+            raise StateBudgetExceeded(f"the congestion loads needed more than {used[1]:,} merged states "
+                                      f"({res.origin}->{res.destination} went past it)")
 
 
 @dataclass
@@ -192,6 +230,23 @@ class _Decisions:
         self.cands: dict[tuple[int, int], tuple[list[int], list[float], int]] = {}
         self.probs: dict[tuple[int, int, int], tuple] = {}
         self.waited: dict[tuple[int, int, int], list[float]] = {}  # state -> P(taken after an all-occupied wait)
+        self.sets = _kernel.CandidateSets()  # the candidates in flat arrays, for the engine
+        self._tables: dict[int, _kernel.StateTable] = {}  # origin -> its stored states
+        self._ctables: dict[int, _numba.Table] = {}  # the same for the compiled engine
+
+    def table(self, s: int) -> _kernel.StateTable:
+        """The stored states of the trips from origin ``s`` (kept across iterates: only q changes)."""
+        tab = self._tables.get(s)
+        if tab is None:
+            tab = self._tables[s] = _kernel.StateTable(self.net, s, self.t)
+        return tab
+
+    def compiled_table(self, s: int, words: int) -> _numba.Table:
+        """The compiled engine's stored states of the trips from origin ``s``."""
+        tab = self._ctables.get(s)
+        if tab is None:
+            tab = self._ctables[s] = _numba.Table(self.net, s, self.t, words)
+        return tab
 
     def candidates(self, u: int, used: int) -> tuple[list[int], list[float], int]:
         key = (u, used)
@@ -328,25 +383,21 @@ def congestion_loads(
         qq = q if q is not None else np.zeros((net.n_arcs + 1, net.n_arcs))
         qa = q_alt if q_alt is not None else qq
         decisions = _Decisions(net, cache, t, qq, qa, _release_rates(net, hold_time), wait_weights, first)
+    res = None
     if method in ("exact", "auto"):
         try:
-            return _exact(net, s, t, decisions, eps=eps, max_states=max_states, share=share,
-                          origin=origin, destination=destination)
+            res = _exact(net, s, t, decisions, eps=eps, max_states=max_states, share=share,
+                         origin=origin, destination=destination)
         except BudgetExceeded:
             if method == "exact":
                 raise
-    return _monte_carlo(net, s, t, decisions, samples=samples, seed=seed, share=share, origin=origin,
-                        destination=destination, max_steps=max_steps,
-                        note=f"auto: more than {max_states} states; monte-carlo with {samples} trips"
-                        if method == "auto" else f"monte-carlo with {samples} sampled trips")
-
-
-def _incidence(net: RoadNetwork) -> list[int]:
-    inc = [0] * net.n_nodes
-    for sec in net.sections:
-        inc[sec.u] |= 1 << sec.index
-        inc[sec.v] |= 1 << sec.index
-    return inc
+    if res is None:
+        res = _monte_carlo(net, s, t, decisions, samples=samples, seed=seed, share=share, origin=origin,
+                           destination=destination, max_steps=max_steps,
+                           note=f"auto: more than {max_states} states; monte-carlo with {samples} trips"
+                           if method == "auto" else f"monte-carlo with {samples} sampled trips")
+    _charge(res)
+    return res
 
 
 def _add(dct: dict, key, v: float) -> None:
@@ -354,91 +405,46 @@ def _add(dct: dict, key, v: float) -> None:
 
 
 def _exact(net, s, t, dec: _Decisions, *, eps, max_states, share, origin, destination) -> CongestionLoads:
-    n, m = net.n_nodes, net.n_arcs
-    head = [int(h) for h in net.head]
-    bit = [1 << int(x) for x in net.arc_section]
-    inc = _incidence(net)
-    visits = np.zeros(n)
-    first = np.zeros(n)
-    trav = np.zeros(m)
-    turns: dict = {}
-    decs: dict = {}
-    looks: dict = {}
-    all_busy = 0.0
-    waits: dict = {}
-    waited = np.zeros(m)
-    visits[s] = 1.0
-    layer = {(s, 0, -1): 1.0}
-    states = 0
-    bound = 0.0
-    trips = 0
-    while layer:
-        states += len(layer)
-        if states > max_states:
-            raise BudgetExceeded(
-                f"congestion loads ({origin}->{destination}): more than {max_states} states (node, used set, "
-                "arrival arc); use method monte-carlo or eps > 0"
-            )
-        nxt: dict = {}
-        for (u, used, b), mass in layer.items():
-            arcs, p, k, pab, wc = dec.state(u, used, b)
-            if not arcs:
-                bound += mass  # no way on: the trip stops (cannot happen with finite ssw)
-                continue
-            row = b + 1
-            a_star = arcs[k]
-            _add(decs, (b, a_star), mass)
-            qf = float(dec.q[row, a_star])
-            if qf > 0:
-                for a in arcs:
-                    if a != a_star:
-                        _add(looks, (b, a), mass * qf)
-            if pab > 0:
-                all_busy += mass * pab
-                wb = waits.get(b)
-                if wb is None:
-                    wb = waits[b] = [0.0, 0.0]
-                wb[0] += mass * pab
-                wb[1] += mass * pab * wc
-                for a, pw in zip(arcs, dec.waited[(u, used, b)]):
-                    waited[a] += mass * pw
-            for a, pa in zip(arcs, p):
-                if pa <= 0.0:
-                    continue
-                cm = mass * float(pa)
-                trav[a] += cm
-                _add(turns, (b, a), cm)
-                x = head[a]
-                visits[x] += cm
-                if not (used & inc[x]) and x != s:
-                    first[x] += cm
-                if x == t:
-                    trips += 1
-                    continue
-                key = (x, used | bit[a], a)
-                nxt[key] = nxt.get(key, 0.0) + cm
-        if eps > 0:
-            keep = {}
-            for key, v in nxt.items():
-                if v < eps:
-                    bound += v
-                else:
-                    keep[key] = v
-            nxt = keep
-        layer = nxt
-    xi = first.copy()
-    xi[s] = xi[t] = 1.0
-    visits[t] = 1.0
+    """Merged states (u, U, b) layer by layer over the pair's stored state table: compiled
+    (:func:`._congestion_numba.exact`: states, candidates and ssw in numba), or numpy per layer without numba
+    (:func:`._congestion_kernel.exact`, ``ROBOTRAFFIC_NUMBA=0``) — the same numbers."""
+    engine = _numba.exact if use_numba() else _kernel.exact
+    out = engine(net, s, t, dec, eps=eps, max_states=max_states)
     return CongestionLoads(
         origin=origin, destination=destination, share=share, rule="shortest-unless-occupied", method="exact",
-        node_xi=xi, node_visits=visits, arc_traversals=trav, trips_enumerated=trips, states=states, bound=bound,
-        note="exact enumeration of merged states (node, used set, arrival arc)",
-        turns=turns, decisions=decs, alt_looks=looks, all_busy=all_busy, waits=waits, waited=waited,
+        note="exact enumeration of merged states (node, used set, arrival arc)", **out,
     )
 
 
 def _monte_carlo(net, s, t, dec: _Decisions, *, samples, seed, share, origin, destination, max_steps,
                  note) -> CongestionLoads:
+    """Sampled trips, one uniform per step: compiled over the stored state table
+    (:func:`._congestion_numba.monte_carlo`), or the Python loop :func:`_sample_trips` without
+    numba — the same trips for the same seed."""
+    sampler = _numba.monte_carlo if use_numba() else _sample_trips
+    out = sampler(net, s, t, dec, samples=samples, seed=seed, max_steps=max_steps)
+    N = float(samples)
+    xi = out["vis_ind"] / N
+    xi_se = np.sqrt(np.maximum(xi * (1 - xi), 0.0) / max(N - 1, 1))
+    visits = out["vis"] / N
+    v_se = np.sqrt(np.maximum(out["vis2"] / N - visits**2, 0.0) / max(N - 1, 1))
+    trav = out["arc1"] / N
+    xi[s] = xi[t] = 1.0
+    xi_se[s] = xi_se[t] = 0.0
+    scale = 1.0 / N
+    return CongestionLoads(
+        origin=origin, destination=destination, share=share, rule="shortest-unless-occupied", method="monte-carlo",
+        node_xi=xi, node_visits=visits, arc_traversals=trav, trips_enumerated=samples, states=out["steps"],
+        bound=None, node_xi_se=xi_se, node_visits_se=v_se, note=note,
+        turns={k: v * scale for k, v in out["turns"].items()},
+        decisions={k: v * scale for k, v in out["decisions"].items()},
+        alt_looks={k: v * scale for k, v in out["alt_looks"].items()}, all_busy=out["all_busy"] * scale,
+        waits={k: [v[0] * scale, v[1] * scale] for k, v in out["waits"].items()}, waited=out["waited"] * scale,
+    )
+
+
+def _sample_trips(net, s, t, dec: _Decisions, *, samples, seed, max_steps) -> dict:
+    """The sums of ``samples`` trips in plain Python (the fallback of the compiled sampler)."""
     n, m = net.n_nodes, net.n_arcs
     rng = np.random.default_rng(seed)
     head = [int(h) for h in net.head]
@@ -495,30 +501,16 @@ def _monte_carlo(net, s, t, dec: _Decisions, *, samples, seed, share, origin, de
             count[u] = count.get(u, 0) + 1
             steps += 1
             if steps > max_steps * samples:
-                raise BudgetExceeded(f"congestion loads ({origin}->{destination}): a sampled trip is too long")
+                raise BudgetExceeded(f"congestion loads ({net.node_ids[s]}->{net.node_ids[t]}): a sampled trip is "
+                                     "too long")
         for v, c in count.items():
             vis_ind[v] += 1
             vis[v] += c
             vis2[v] += c * c
         for a in arcs_taken:
             arc1[a] += 1
-    N = float(samples)
-    xi = vis_ind / N
-    xi_se = np.sqrt(np.maximum(xi * (1 - xi), 0.0) / max(N - 1, 1))
-    visits = vis / N
-    v_se = np.sqrt(np.maximum(vis2 / N - visits**2, 0.0) / max(N - 1, 1))
-    trav = arc1 / N
-    xi[s] = xi[t] = 1.0
-    xi_se[s] = xi_se[t] = 0.0
-    scale = 1.0 / N
-    return CongestionLoads(
-        origin=origin, destination=destination, share=share, rule="shortest-unless-occupied", method="monte-carlo",
-        node_xi=xi, node_visits=visits, arc_traversals=trav, trips_enumerated=samples, states=steps, bound=None,
-        node_xi_se=xi_se, node_visits_se=v_se, note=note,
-        turns={k: v * scale for k, v in turns.items()}, decisions={k: v * scale for k, v in decs.items()},
-        alt_looks={k: v * scale for k, v in looks.items()}, all_busy=all_busy * scale,
-        waits={k: [v[0] * scale, v[1] * scale] for k, v in waits.items()}, waited=waited * scale,
-    )
+    return dict(vis_ind=vis_ind, vis=vis, vis2=vis2, arc1=arc1, waited=waited, steps=steps, turns=turns,
+                decisions=decs, alt_looks=looks, all_busy=all_busy, waits=waits)
 
 
 def shortest_way_loads(net: RoadNetwork, origin: str, destination: str, *, first: str = "shortest",

@@ -187,7 +187,7 @@ def rule_comparison(net: RoadNetwork, by_rule: dict[str, LoadsResult | None] | N
 
 def _congestion_nodes_part(tmp: Path, scenario: Scenario, net: RoadNetwork, validation) -> list[str]:
     """``figures/congestion_nodes.png`` and its summary lines, when validation.csv carries a congestion
-    model (networks up to ``study.CONGESTION_MAX_SECTIONS``) and compared some node; else nothing."""
+    model (within ``study.CONGESTION_MAX_STATES``) and compared some node; else nothing."""
     from .congestion_figures import MODEL_STYLE, congestion_nodes, node_totals, nodes_caption
 
     rows = node_totals(validation.table, dict(zip(net.node_ids, net.kind)))
