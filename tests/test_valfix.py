@@ -154,13 +154,14 @@ def test_sweep_labels_name_tasks_in_fleet_mode():
 
 
 def test_no_tolerance_verdict_where_the_congestion_models_are_not_computed(tmp_path, capsys, monkeypatch):
-    """A ladder with a 58-section spur chain and a congestion state budget of 10 merged states
+    """A ladder with a 58-section spur chain and a congestion state budget of 1 merged state
     (study.CONGESTION_MAX_STATES, patched): under shortest-unless-occupied neither congestion model is
     computed, so within_tolerance is empty in every row and the summary says so instead of naming a
     model it did not judge."""
-    import robotraffic.study as study
+    import importlib
 
-    monkeypatch.setattr(study, "CONGESTION_MAX_STATES", 10)
+    study = importlib.import_module("robotraffic.study")  # the module (the package exports a function of that name)
+    monkeypatch.setattr(study, "CONGESTION_MAX_STATES", 1)
     d = ladder(True, duration=6000.0)
     d["simulation"]["routing"] = "shortest-unless-occupied"
     prev = "x"
