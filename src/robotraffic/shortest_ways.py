@@ -33,6 +33,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .heap_dijkstra import tree_to, use_heap_dijkstra
 from .network import RoadNetwork
 
 __all__ = [
@@ -160,12 +161,19 @@ _TREES: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
 
 
 def target_tree(net: RoadNetwork, target: int) -> TargetTree:
-    """h0 and one shortest-way tree towards ``target`` (scipy Dijkstra on the reversed graph),
-    computed once per network and target and shared by every user."""
+    """h0 and one shortest-way tree towards ``target`` (Dijkstra on the reversed graph),
+    computed once per network and target and shared by every user.
+
+    Small networks use the heap Dijkstra of :mod:`robotraffic.heap_dijkstra` (no scipy
+    import), large ones scipy's csgraph (``RoadNetwork.distances_to``): the same arrays bit
+    for bit, ties between equal ways included (tested)."""
     per_net = _TREES.setdefault(net, {})
     tree = per_net.get(target)
     if tree is None:
-        h0, nxt = net.distances_to(target, predecessors=True)
+        if use_heap_dijkstra(net.n_arcs):
+            h0, nxt = tree_to(net.tail, net.head, net.weight, net.n_nodes, target)
+        else:
+            h0, nxt = net.distances_to(target, predecessors=True)
         next_arc = np.full(net.n_nodes, -1, dtype=np.int64)
         for x in range(net.n_nodes):
             y = int(nxt[x])

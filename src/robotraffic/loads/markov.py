@@ -26,15 +26,20 @@ from __future__ import annotations
 
 import math
 import time
+from typing import TYPE_CHECKING
 
 import numpy as np
-import scipy.sparse as sp
-import scipy.sparse.linalg as spla
 
 from ..errors import BudgetExceeded
 from ..network import RoadNetwork
 from ..shortest_ways import SswCache, choice_probabilities
 from .result import ODLoads
+
+if TYPE_CHECKING:
+    import scipy.sparse as sp
+
+# scipy.sparse and its linalg (≈ 0.25 s to import) load with the first chain too large for the
+# dense solve of dense_chain.py
 
 __all__ = ["markov_loads", "ChainModel", "chain_model"]
 
@@ -171,12 +176,22 @@ def markov_loads(
     s, t = net.index[origin], net.index[destination]
     chain = chain_model(net, s, t, rule)
     k = chain.n_states
-    q = sp.csr_matrix((chain.probs, (chain.rows, chain.cols)), shape=(k, k))
-    a_mat = (sp.identity(k, format="csc") - q.tocsc()).tocsc()
-    lu = spla.splu(a_mat, permc_spec="MMD_ATA")
-    e = np.zeros(k)
-    e[chain.start] = 1.0
-    y = lu.solve(e, trans="T")  # y[j] = N[start, j], expected visits of state j
+    from .dense_chain import DENSE_MAX_STATES, fundamental_matrix, reachable_states
+
+    dense = None  # small chains: one dense inverse N, no scipy import (dense_chain.py)
+    if blocks_method is None and k <= DENSE_MAX_STATES:
+        dense = fundamental_matrix(k, chain.rows, chain.cols, chain.probs)
+        y = np.where(reachable_states(k, chain.rows, chain.cols, chain.start), dense[chain.start], 0.0)
+    else:
+        import scipy.sparse as sp
+        import scipy.sparse.linalg as spla
+
+        q = sp.csr_matrix((chain.probs, (chain.rows, chain.cols)), shape=(k, k))
+        a_mat = (sp.identity(k, format="csc") - q.tocsc()).tocsc()
+        lu = spla.splu(a_mat, permc_spec="MMD_ATA")
+        e = np.zeros(k)
+        e[chain.start] = 1.0
+        y = lu.solve(e, trans="T")  # y[j] = N[start, j], expected visits of state j
     y[np.abs(y) < 1e-300] = 0.0
     n, m = net.n_nodes, net.n_arcs
     trav = np.bincount(chain.arc, y[chain.rows] * chain.probs, minlength=m)
@@ -189,10 +204,13 @@ def markov_loads(
         if v in (s, t) or st == chain.start:
             continue
         groups.setdefault(v, []).append(int(st))
-    blocks = diagonal_blocks(
-        net, chain, a_mat, lu, groups, s, block=block, deadline=deadline,
-        what=f"{rule}, {origin}->{destination}", force=blocks_method,
-    )
+    if dense is not None:
+        blocks = {v: dense[np.ix_(g, g)] for v, g in groups.items()}
+    else:
+        blocks = diagonal_blocks(
+            net, chain, a_mat, lu, groups, s, block=block, deadline=deadline,
+            what=f"{rule}, {origin}->{destination}", force=blocks_method,
+        )
     xi = np.zeros(n)
     for v, g in groups.items():
         f = np.linalg.solve(blocks[v].T, y[g])  # N[s, B] = f^T N[B, B]
@@ -204,7 +222,8 @@ def markov_loads(
     return ODLoads(
         origin=origin, destination=destination, share=share, rule=rule, method="exact",
         node_xi=xi, node_visits=visits, arc_traversals=trav, trips_enumerated=None,
-        states=int(k), bound=0.0, note="absorbing Markov chain (sparse LU)",
+        states=int(k), bound=0.0,
+        note="absorbing Markov chain (dense inverse)" if dense is not None else "absorbing Markov chain (sparse LU)",
     )
 
 
