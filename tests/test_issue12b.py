@@ -163,12 +163,21 @@ def test_speed_limits_list_binding_caps_say_add_a_landmark_and_fill_the_overlay(
 
 @pytest.fixture
 def captured(monkeypatch):
-    """The figures a report function closes, kept open for inspection."""
+    """The figures a report function saves, kept open for inspection (pyplot's and pyplot-free ones)."""
+    from matplotlib.figure import Figure
+
     from robotraffic.report import figures
 
     figs = []
+    real = Figure.savefig
+
+    def spy(self, *a, **k):
+        figs.append(self)
+        return real(self, *a, **k)
+
+    monkeypatch.setattr(Figure, "savefig", spy)
     close = figures.plt.close
-    monkeypatch.setattr(figures.plt, "close", lambda fig=None: figs.append(fig))
+    monkeypatch.setattr(figures.plt, "close", lambda fig=None: None)  # pyplot's figures stay drawable
     yield figs
     for f in figs:
         close(f)

@@ -1,22 +1,68 @@
-"""Figures of a report (matplotlib, Agg backend; nothing is shown on screen)."""
+"""Figures of a report (matplotlib, Agg backend; nothing is shown on screen).
+
+The figures are :class:`matplotlib.figure.Figure` objects on an Agg canvas (:func:`new_figure`),
+without pyplot: pyplot's import (its backend machinery and figure registry) is ≈ 0.1 s that a
+report does not need, and nothing here is shown or kept after it is saved. ``plt`` is still
+importable from this module (``from .figures import plt``) for the report modules that use it;
+it loads pyplot on first use.
+
+:func:`save` writes a figure laid out by ``tight_layout`` with one draw: ``tight_layout`` leaves
+a placeholder layout engine behind, for which ``savefig`` would first draw the whole figure
+once without rendering (text layout, the legend's "best" place) before drawing it for real;
+that first draw changes nothing already laid out, so it is skipped (the PNGs are the same bytes
+as before, tested).
+"""
 
 from __future__ import annotations
 
 from pathlib import Path
+from typing import TYPE_CHECKING, Any
 
 import matplotlib
 
 matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
+import matplotlib as mpl  # noqa: E402
 import numpy as np  # noqa: E402
+from matplotlib.backends.backend_agg import FigureCanvasAgg  # noqa: E402
 from matplotlib.collections import LineCollection  # noqa: E402
+from matplotlib.figure import Figure  # noqa: E402
 from matplotlib.patches import Polygon  # noqa: E402
 
-from ..network import RoadNetwork  # noqa: E402
-from ..scenario import Scenario  # noqa: E402
 from .figures_words import COLOUR_SCALE_WORDS, LOADS_CMAP  # noqa: E402, F401
 
-__all__ = ["loads_map", "validation_scatter", "ellipses", "map_matrix_image", "path_coordinates", "LOADS_CMAP", "COLOUR_SCALE_WORDS"]
+if TYPE_CHECKING:
+    from ..network import RoadNetwork
+    from ..scenario import Scenario
+
+__all__ = ["loads_map", "validation_scatter", "ellipses", "map_matrix_image", "path_coordinates", "LOADS_CMAP",
+           "COLOUR_SCALE_WORDS", "new_figure", "save"]
+
+
+def __getattr__(name: str) -> Any:
+    if name == "plt":  # pyplot on first use, for the report modules that draw with it
+        import matplotlib.pyplot as plt
+
+        globals()["plt"] = plt
+        return plt
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+
+
+def new_figure(nrows: int = 1, ncols: int = 1, *, figsize: tuple[float, float], dpi: float,
+               layout: str | None = None, **subplot_kw: Any) -> tuple[Figure, Any]:
+    """``plt.subplots(nrows, ncols, figsize=..., dpi=..., layout=..., **kw)`` without pyplot: a
+    :class:`~matplotlib.figure.Figure` on an Agg canvas and its axes (the same pixels)."""
+    fig = Figure(figsize=figsize, dpi=dpi, layout=layout)
+    FigureCanvasAgg(fig)
+    return fig, fig.subplots(nrows, ncols, **subplot_kw)
+
+
+def save(fig: Figure, path: Path, *, tight: bool = True) -> None:
+    """Lay out (``tight_layout`` unless ``tight`` is False: a constrained figure lays itself out
+    while drawing) and write the PNG with one draw of the figure."""
+    if tight:
+        fig.tight_layout()
+        fig.set_layout_engine(None)  # the layout is done: no second, unrendered draw in savefig
+    fig.savefig(path)
 
 
 def loads_map(
@@ -39,11 +85,11 @@ def loads_map(
     section_xi : ndarray (n_sections,)
         Expected traversals per trip of each section, both directions summed.
     """
-    fig, ax = plt.subplots(figsize=(7.5, 6.0), dpi=110)
+    fig, ax = new_figure(figsize=(7.5, 6.0), dpi=110)
     for poly in scenario.network.obstacles:
         ax.add_patch(Polygon(np.array(poly), closed=True, facecolor="0.85", edgecolor="0.5", zorder=0))
     vmax = max(float(section_xi.max(initial=0.0)), float(node_xi.max(initial=0.0)), 1e-12)
-    cmap = plt.get_cmap(LOADS_CMAP)
+    cmap = mpl.colormaps[LOADS_CMAP]
     segs = [net.xy[[s.u, s.v]] for s in net.sections]
     widths = 1.0 + 7.0 * section_xi / vmax
     single = np.array([s.single_lane for s in net.sections], dtype=bool)
@@ -91,9 +137,7 @@ def loads_map(
     ax.margins(0.08)
     ax.set_title(title, fontsize=10)
     ax.legend(loc="best", fontsize=8)
-    fig.tight_layout()
-    fig.savefig(path)
-    plt.close(fig)
+    save(fig, path)
 
 
 def validation_scatter(path: Path, rows: list[tuple], title: str, label_worst: int = 4) -> list[str]:
@@ -103,7 +147,7 @@ def validation_scatter(path: Path, rows: list[tuple], title: str, label_worst: i
     ``label_worst`` largest departures |simulated − analytic| among them (or among all, when
     none disagrees) are labelled with their element and pair. Returns those labels.
     """
-    fig, ax = plt.subplots(figsize=(6.0, 5.6), dpi=110)
+    fig, ax = new_figure(figsize=(6.0, 5.6), dpi=110)
     any_bad = False
     for etype, marker, colour in (("node", "o", "tab:blue"), ("section", "s", "tab:orange")):
         sel = [r for r in rows if r[2] == etype]
@@ -138,9 +182,7 @@ def validation_scatter(path: Path, rows: list[tuple], title: str, label_worst: i
     ax.set_ylabel("simulated fraction of trips")
     ax.set_title(title, fontsize=10)
     ax.legend(fontsize=8, loc="upper left")
-    fig.tight_layout()
-    fig.savefig(path)
-    plt.close(fig)
+    save(fig, path)
     return labels
 
 
@@ -162,7 +204,7 @@ def ellipses(path: Path, scenario, study, path_xy: np.ndarray, title: str, scale
     """3σ position ellipses at the measurement points, before and after each fix (Fig. 7)."""
     from matplotlib.patches import Ellipse
 
-    fig, ax = plt.subplots(figsize=(8, 4.8), dpi=110)
+    fig, ax = new_figure(figsize=(8, 4.8), dpi=110)
     _world(ax, scenario, path_xy)
     rows = study.rows
     span = float(np.ptp(path_xy, axis=0).max()) or 1.0
@@ -190,14 +232,12 @@ def ellipses(path: Path, scenario, study, path_xy: np.ndarray, title: str, scale
     ax.set_aspect("equal", adjustable="datalim")
     ax.set_title(title, fontsize=10)
     ax.legend(fontsize=8, loc="best")
-    fig.tight_layout()
-    fig.savefig(path)
-    plt.close(fig)
+    save(fig, path)
 
 
 def sigma_profile(path: Path, runs: list, labels: list[str], tolerance: float, title: str) -> None:
     """σ across (solid) and along (dotted) the course against distance (Figs. 8 and 9)."""
-    fig, ax = plt.subplots(figsize=(8, 4.2), dpi=110)
+    fig, ax = new_figure(figsize=(8, 4.2), dpi=110)
     for run, label, colour in zip(runs, labels, ("tab:blue", "tab:green", "tab:purple", "tab:brown")):
         s = np.array([r[1] for r in run.rows])
         ax.plot(s, [r[8] for r in run.rows], color=colour, lw=1.2, label=f"across, {label}")
@@ -207,9 +247,7 @@ def sigma_profile(path: Path, runs: list, labels: list[str], tolerance: float, t
     ax.set_ylabel("standard deviation [m]")
     ax.set_title(title, fontsize=10)
     ax.legend(fontsize=7, loc="upper right", ncol=2)
-    fig.tight_layout()
-    fig.savefig(path)
-    plt.close(fig)
+    save(fig, path)
 
 
 def path_coordinates(points: np.ndarray, path_xy: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -252,8 +290,8 @@ def map_matrix_image(path: Path, scenario, freq: np.ndarray, extent, path_xy: np
     x0, x1, y0, y1 = extent
     cw, ch = (x1 - x0) / max(ncol, 1), (y1 - y0) / max(nrow, 1)
     rr, cc = np.nonzero(freq > 0)
-    fig, (ax, ax2) = plt.subplots(2, 1, figsize=(8, 7.4), dpi=110, gridspec_kw={"height_ratios": [1.1, 1]},
-                                  layout="constrained")
+    fig, (ax, ax2) = new_figure(2, 1, figsize=(8, 7.4), dpi=110, gridspec_kw={"height_ratios": [1.1, 1]},
+                                layout="constrained")
     vmax = max(float(freq.max()), 1e-12)
     im = ax.imshow(np.ma.masked_equal(freq, 0.0), origin="lower", extent=extent, cmap="magma_r",
                    vmin=0, vmax=vmax, aspect="equal", interpolation="nearest")
@@ -299,5 +337,4 @@ def map_matrix_image(path: Path, scenario, freq: np.ndarray, extent, path_xy: np
     ax2.set_title("the same cells in path coordinates (across the course stretched)", fontsize=10)
     cb = fig.colorbar(im, ax=[ax, ax2], shrink=0.8)
     cb.set_label("probability of crossing the cell")
-    fig.savefig(path)
-    plt.close(fig)
+    save(fig, path, tight=False)
