@@ -321,15 +321,17 @@ def loads(
     """Analytic loads ξ only: per-pair and demand-weighted node and section loads."""
     from .network import RoadNetwork
     from .report import write_report
+    from .report.figure_worker import overlapped
 
-    sc = _load(scenario)
-    dest = _dest(scenario, out_dir or _default_out(sc))
-    net = RoadNetwork(sc)
-    pairs = sc.od_pairs()
-    t0 = time.monotonic()
-    with _progress() as prog:
-        st = _study(sc, net, scenario, prog, simulation=False, localization=False, planning=False)
-    write_report(dest, st, scenario_file=str(scenario), argv=sys.argv[1:], figures=not no_figures)
+    with overlapped(not no_figures):  # matplotlib loads in a helper process while the loads are computed
+        sc = _load(scenario)
+        dest = _dest(scenario, out_dir or _default_out(sc))
+        net = RoadNetwork(sc)
+        pairs = sc.od_pairs()
+        t0 = time.monotonic()
+        with _progress() as prog:
+            st = _study(sc, net, scenario, prog, simulation=False, localization=False, planning=False)
+        write_report(dest, st, scenario_file=str(scenario), argv=sys.argv[1:], figures=not no_figures)
     out.print(f"loads ({st.loads.rule}) for {len(pairs)} pairs in {time.monotonic() - t0:.2f} s -> {dest}/summary.md")
 
 

@@ -217,7 +217,7 @@ def write_report(
             write_loads_csvs(tmp, net, res)
         figs: dict[str, str] = {}
         if figures:
-            from .figures import loads_map, validation_scatter
+            from .figure_worker import loads_map, validation_scatter  # in the figure helper when there is one
 
             (tmp / "figures").mkdir()
             if res is not None:

@@ -35,7 +35,7 @@ if TYPE_CHECKING:
     from ..scenario import Scenario
 
 __all__ = ["loads_map", "validation_scatter", "ellipses", "map_matrix_image", "path_coordinates", "LOADS_CMAP",
-           "COLOUR_SCALE_WORDS", "new_figure", "save"]
+           "COLOUR_SCALE_WORDS", "new_figure", "save", "warm_up"]
 
 
 def __getattr__(name: str) -> Any:
@@ -54,6 +54,20 @@ def new_figure(nrows: int = 1, ncols: int = 1, *, figsize: tuple[float, float], 
     fig = Figure(figsize=figsize, dpi=dpi, layout=layout)
     FigureCanvasAgg(fig)
     return fig, fig.subplots(nrows, ncols, **subplot_kw)
+
+
+def warm_up() -> None:
+    """Load what the first figure of a process would: the fonts (a one-letter figure drawn to
+    memory), PIL's PNG writer, and the modules of the scenario and network whose objects the
+    figures receive. The figure helper of ``figure_worker.py`` calls it while the command computes."""
+    import io
+
+    from .. import network  # noqa: F401  (the scenario models and numpy with it)
+
+    fig, ax = new_figure(figsize=(1.0, 1.0), dpi=20)
+    ax.set_title("x", fontsize=10)
+    ax.annotate("x", (0.5, 0.5), fontsize=7, bbox={"boxstyle": "round,pad=0.15", "fc": "white"})
+    fig.savefig(io.BytesIO(), format="png")
 
 
 def save(fig: Figure, path: Path, *, tight: bool = True) -> None:

@@ -1,0 +1,145 @@
+"""The loads command's figure helper (report/figure_worker.py) and the pyplot-free figures (figures.py).
+
+* With the helper forced on, the command's process never imports matplotlib and the report is the
+  same bytes, PNG included, as without it; a helper that died is replaced by drawing in-process.
+* The figures drawn on a bare Figure with one draw give the same PNG bytes as pyplot's figures
+  saved the old way (``plt.subplots``, ``tight_layout``, ``savefig``, which draws twice).
+"""
+
+from __future__ import annotations
+
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+import yaml
+
+from robotraffic.generators import grid_document
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def _grid(tmp_path: Path) -> Path:
+    d = grid_document(4, 4)
+    d["network"]["landmarks"] = [{"id": "L1", "x": 15.0, "y": 5.0}]
+    d["network"]["edges"][0]["oneway"] = True
+    d["loads"] = {"rule": "edge-simple", "method": "exact"}
+    f = tmp_path / "g.yaml"
+    f.write_text(yaml.safe_dump(d))
+    return f
+
+
+def _run(code: str, overlap: str) -> str:
+    env = dict(os.environ, ROBOTRAFFIC_OVERLAP=overlap)
+    return subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True, env=env).stdout
+
+
+def _files(folder: Path) -> dict[str, bytes]:
+    return {str(p.relative_to(folder)): p.read_bytes() for p in sorted(folder.rglob("*"))
+            if p.is_file() and p.name not in ("manifest.json", "summary.md")}
+
+
+@pytest.mark.skipif(not sys.platform.startswith("linux"), reason="the helper forks on Linux only")
+def test_helper_draws_the_same_report_and_the_command_never_imports_matplotlib(tmp_path):
+    f = _grid(tmp_path)
+    outs = {}
+    for overlap in ("1", "0"):
+        out = tmp_path / f"r{overlap}"
+        code = (f"import sys; from robotraffic.cli import main; rc = main(['loads', {str(f)!r}, '--out', {str(out)!r}]); "
+                "print(rc, 'matplotlib' in sys.modules)")
+        outs[overlap] = _run(code, overlap).split("\n")[-2]
+    assert outs == {"1": "0 False", "0": "0 True"}  # with the helper, matplotlib stayed out of the command
+    a, b = _files(tmp_path / "r1"), _files(tmp_path / "r0")
+    assert "figures/loads_map.png" in a and a == b  # every CSV, the GraphML and the PNG, byte for byte
+    strip = lambda p: p.read_text().replace(str(p.parent), "OUT")  # noqa: E731 - the reproduce line names the folder
+    assert strip(tmp_path / "r1" / "summary.md") == strip(tmp_path / "r0" / "summary.md")
+
+
+@pytest.mark.skipif(not sys.platform.startswith("linux"), reason="the helper forks on Linux only")
+def test_a_dead_helper_is_replaced_by_drawing_in_process(tmp_path):
+    f = _grid(tmp_path)
+    code = f"""
+import os, signal, sys
+from robotraffic.network import RoadNetwork
+from robotraffic.scenario import load_scenario
+from robotraffic.loads import analytic_loads, section_loads
+from robotraffic.report import figure_worker as fw
+sc = load_scenario({str(f)!r}); net = RoadNetwork(sc); res = analytic_loads(sc, net)
+fwd, bwd = section_loads(net, res.arc_traversals)
+with fw.overlapped() as on:
+    fw.loads_map({str(tmp_path / 'a.png')!r}, sc, net, res.node_xi, fwd + bwd, "t")
+    before = 'matplotlib' in sys.modules
+    os.kill(fw._ACTIVE.pid, signal.SIGKILL); os.waitpid(fw._ACTIVE.pid, 0)
+    fw.loads_map({str(tmp_path / 'b.png')!r}, sc, net, res.node_xi, fwd + bwd, "t")
+print(on, before, 'matplotlib' in sys.modules)
+"""
+    assert _run(code, "1").split("\n")[-2] == "True False True"  # the first in the helper, the second here
+    assert (tmp_path / "a.png").read_bytes() == (tmp_path / "b.png").read_bytes()
+
+
+def test_when_to_fork(monkeypatch):
+    from robotraffic.report import figure_worker as fw
+
+    for value, want in (("1", True), ("yes", True), ("0", False), ("", False), ("false", False)):
+        monkeypatch.setenv("ROBOTRAFFIC_OVERLAP", value)
+        assert fw.wanted() is (want and sys.platform.startswith("linux")), value
+    monkeypatch.delenv("ROBOTRAFFIC_OVERLAP")
+    monkeypatch.setattr(os, "getloadavg", lambda: (99.0, 99.0, 99.0))
+    assert fw.wanted() is False  # no free core
+    import threading
+
+    monkeypatch.setenv("ROBOTRAFFIC_OVERLAP", "1")
+    monkeypatch.setattr(threading, "active_count", lambda: 2)
+    assert fw.wanted() is False  # never fork a process with other threads
+
+
+def test_bare_figures_give_pyplots_bytes(tmp_path, monkeypatch):
+    """The old way, pyplot and a two-draw savefig, as the independent reference for every figure kind."""
+    from types import SimpleNamespace
+
+    import matplotlib.pyplot as plt
+    import numpy as np
+
+    from robotraffic.loads import analytic_loads, section_loads
+    from robotraffic.network import RoadNetwork
+    from robotraffic.report import figures
+    from robotraffic.scenario import load_scenario
+
+    sc = load_scenario(_grid(tmp_path))
+    net = RoadNetwork(sc)
+    res = analytic_loads(sc, net)
+    fwd, bwd = section_loads(net, res.arc_traversals)
+    rows = [("r0c0", "r3c3", "node", f"n{i}", 0.1 * i, 0.1 * i + 0.02 * (-1) ** i, 100, 0.05 * i, 0.1 * i + 0.1, 0.5,
+             i % 3 != 0) for i in range(1, 8)]
+    ell = SimpleNamespace(rows=[(float(i), float(i), float(i), 0.0, 0.05 + 0.01 * i, 0.03, 0.001, 0.04, 0.03, ev)
+                                for i, ev in enumerate(["predict", "fix", "predict", "no-fix"])])
+    path_xy = np.array([[0.0, 0.0], [10.0, 0.0], [10.0, 10.0]])
+    run = SimpleNamespace(rows=[(0, s, 0, 0, 0, 0, 0, 0.01 * s, 0.02 + 0.001 * s) for s in range(20)])
+    freq = np.zeros((40, 40))
+    freq[18:22, 5:35] = 0.3
+    draws = {
+        "loads": lambda p: figures.loads_map(p, sc, net, res.node_xi, fwd + bwd, "t"),
+        "validation": lambda p: figures.validation_scatter(p, rows, "t"),
+        "ellipses": lambda p: figures.ellipses(p, sc, ell, path_xy, "t"),
+        "sigma": lambda p: figures.sigma_profile(p, [run], ["a"], 0.05, "t"),
+        "map_matrix": lambda p: figures.map_matrix_image(p, sc, freq, (-1.0, 39.0, -20.0, 20.0), path_xy, "t", 0.05),
+    }
+    for name, draw in draws.items():
+        draw(tmp_path / f"{name}-new.png")
+
+    def old_new_figure(nrows=1, ncols=1, *, figsize, dpi, layout=None, **kw):
+        return plt.subplots(nrows, ncols, figsize=figsize, dpi=dpi, layout=layout, **kw)
+
+    def old_save(fig, path, *, tight=True):
+        if tight:
+            fig.tight_layout()
+        fig.savefig(path)
+        plt.close(fig)
+
+    monkeypatch.setattr(figures, "new_figure", old_new_figure)
+    monkeypatch.setattr(figures, "save", old_save)
+    for name, draw in draws.items():
+        draw(tmp_path / f"{name}-old.png")
+        assert (tmp_path / f"{name}-new.png").read_bytes() == (tmp_path / f"{name}-old.png").read_bytes(), name
