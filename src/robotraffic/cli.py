@@ -16,11 +16,12 @@ from typing import TYPE_CHECKING, Annotated, Optional
 
 import typer
 from rich.console import Console
-from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
 
 from .errors import BudgetExceeded, ScenarioError
 
 if TYPE_CHECKING:  # pydantic and the models load with the first command that reads a scenario
+    from rich.progress import Progress
+
     from .scenario import Scenario
 
 app = typer.Typer(
@@ -214,6 +215,8 @@ def _default_out(scenario: Scenario) -> Path:
 
 
 def _progress() -> Progress:
+    from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
+
     return Progress(
         TextColumn("[progress.description]{task.description}"), BarColumn(), TextColumn("{task.completed}/{task.total}"),
         TimeElapsedColumn(), console=err, transient=True,
@@ -736,6 +739,9 @@ def _usage_line(exc, args: list[str]) -> str:
 def main(argv: list[str] | None = None) -> int:
     """Console entry point; returns the exit code."""
     args = sys.argv[1:] if argv is None else argv
+    # no pydantic plugins in the command line: looking for them scans the metadata of every installed
+    # distribution (≈ 0.04 s) before the first scenario model is built; a value set by the user wins
+    os.environ.setdefault("PYDANTIC_DISABLE_PLUGINS", "__all__")
     _terminate_as_interrupt()
     try:
         rv = app(args=args, prog_name="robotraffic", standalone_mode=False)
