@@ -61,8 +61,8 @@ def wall(cmd: list[str], env=None) -> float:
     return time.perf_counter() - t0
 
 
-def median_wall(cmd: list[str], runs: int) -> float:
-    return statistics.median(wall(cmd) for _ in range(runs))
+def median_wall(cmd: list[str], runs: int, env=None) -> float:
+    return statistics.median(wall(cmd, env) for _ in range(runs))
 
 
 def loads_row(tmp: Path, runs: int) -> None:
@@ -74,12 +74,15 @@ def loads_row(tmp: Path, runs: int) -> None:
     wall([*EXE, "loads", str(f), "--out", str(tmp / "warm"), "--no-figures"])  # warm the file caches once
     bare = median_wall([sys.executable, "-c", "pass"], runs)
     plain = median_wall([*EXE, "loads", str(f), "--out", str(tmp / "g5"), "--no-figures"], runs)
-    figs = median_wall([*EXE, "loads", str(f), "--out", str(tmp / "g5f")], max(3, runs // 2))
+    fig_cmd = [*EXE, "loads", str(f), "--out", str(tmp / "g5f")]
+    figs = median_wall(fig_cmd, runs)  # the default: the figure helper when a core is free
+    helper = {v: median_wall(fig_cmd, max(3, runs // 2), dict(os.environ, ROBOTRAFFIC_OVERLAP=v)) for v in ("1", "0")}
     timings = json.loads((tmp / "g5" / "manifest.json").read_text())["timings_seconds"]
     print(f"loads, 5x5 grid, edge-simple exact (median of {runs}): {plain:.2f} s without figures = "
           f"x{plain / bare:.0f} of python -c pass ({bare:.3f} s); target <= 1.0 s: "
-          f"{'met' if plain <= 1.0 else 'NOT met'}; with figures {figs:.2f} s; stages "
-          + ", ".join(f"{k} {v:.2f} s" for k, v in timings.items()))
+          f"{'met' if plain <= 1.0 else 'NOT met'}; with figures {figs:.2f} s (the default), "
+          f"{helper['1']:.2f} s with the figure helper forced (ROBOTRAFFIC_OVERLAP=1), {helper['0']:.2f} s without it; "
+          "stages " + ", ".join(f"{k} {v:.2f} s" for k, v in timings.items()))
 
 
 def run_row(tmp: Path, quick: bool, serial: bool = False) -> None:
