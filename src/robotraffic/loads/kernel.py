@@ -138,17 +138,19 @@ def _ford_columns(ra: RuleArrays, blocked: np.ndarray, sources: np.ndarray) -> n
     cols = np.arange(c)
     active = cols
     order = ra.sweep_order
-    tail, head = ra.tail, ra.head
+    sweep = list(zip(ra.tail[order].tolist(), ra.head[order].tolist(), order.tolist()))  # (tail, head, arc)
     pen_all = np.where(blocked, np.inf, ra.weight[:, None])  # (arcs, C): l(e), or inf where blocked
     d, pen = dist, pen_all
     cand = np.empty(c)
+    add, minimum = np.add, np.minimum
     while True:
         before = d.copy()
         tmp = cand[: d.shape[1]]
-        for a in order:
-            row = d[tail[a]]
-            np.add(d[head[a]], pen[a], out=tmp)
-            np.minimum(row, tmp, out=row)
+        rows, pens = list(d), list(pen)  # row views, made once per sweep instead of three per arc
+        for x, y, a in sweep:
+            row = rows[x]
+            add(rows[y], pens[a], out=tmp)
+            minimum(row, tmp, out=row)
         changed = np.flatnonzero((d != before).any(axis=0))
         if d is not dist:
             dist[:, active] = d
