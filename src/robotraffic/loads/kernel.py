@@ -121,7 +121,11 @@ def batch_ssw(ra: RuleArrays, masks: np.ndarray, sources: np.ndarray) -> np.ndar
         return out
     m_sub = masks[todo]
     bits = ra.arc_bit
-    blocked = ((m_sub[:, bits // 64] >> (bits % 64).astype(np.uint64)) & np.uint64(1)).astype(bool).T  # (arcs, C)
+    if sys.byteorder == "little":  # every mask's bits as bytes (bit k of word w at 64 w + k), then each arc's
+        flags = np.unpackbits(np.ascontiguousarray(m_sub).view(np.uint8), axis=1, bitorder="little")
+        blocked = flags[:, bits].T.view(bool)  # (arcs, C)
+    else:
+        blocked = ((m_sub[:, bits // 64] >> (bits % 64).astype(np.uint64)) & np.uint64(1)).astype(bool).T
     out[todo] = _ford_columns(ra, blocked, sources[todo])
     return out
 
