@@ -33,8 +33,10 @@ import numpy as np
 
 __all__ = ["tree_to", "use_heap_dijkstra", "HEAP_MAX_ARCS"]
 
-HEAP_MAX_ARCS = 20_000
-"""Networks with more arcs use scipy's csgraph (compiled; the import is repaid there)."""
+HEAP_MAX_ARCS = 2_000
+"""Networks with more arcs use scipy's csgraph: the heap takes ≈ 1 µs an arc and a command builds
+one tree per destination, so from a few thousand arcs and many docks the compiled search repays
+its import (the 20 × 20 grid's 1,520 arcs: a few ms a tree here)."""
 
 
 def use_heap_dijkstra(n_arcs: int) -> bool:
