@@ -2,9 +2,9 @@
 replaces below DENSE_MAX_STATES states, and against closed forms.
 
 The two paths eliminate in different orders, so they agree to rounding, not bit for bit: the
-tolerance is 1e-12 relative (the chains here are well conditioned, κ ≲ 10³, so each path is
-within ~1e-13 of the truth), and zeros must be zeros in both (a state the start cannot reach,
-a node no trip visits).
+tolerance is 1e-12 relative (I - Q is well conditioned here, κ ≈ 30-40 on the 5 × 5 grid's chains,
+so either path is within ~1e-14 of the truth), and zeros must be zeros in both (a state the start
+cannot reach, a node no trip visits).
 """
 
 from __future__ import annotations
