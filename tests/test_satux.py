@@ -245,7 +245,7 @@ def test_loads_warns_where_the_fixed_point_is_past_the_validated_range(tmp_path,
 def test_the_congestion_model_has_its_own_progress_and_no_none():
     from rich.progress import Progress
 
-    from robotraffic.cli import _Count
+    from robotraffic.cli import _progress
     from robotraffic.scenario import parse_scenario
     from robotraffic.study import study
 
@@ -257,7 +257,7 @@ def test_the_congestion_model_has_its_own_progress_and_no_none():
     assert [d for d, _ in cong] == sorted(d for d, _ in cong)
     assert cong[-1][0] == pytest.approx(st.congestion.iterations)  # the iterates the fixed point made
     prog = Progress(disable=True)
-    col = _Count()
+    col = _progress().columns[2]  # the stage's done/total column
     none, some = prog.add_task("planning", total=None), prog.add_task("loads", total=12, completed=5)
     tasks = {t.id: t for t in prog.tasks}
     assert col.render(tasks[none]).plain == ""

@@ -16,12 +16,12 @@ from typing import TYPE_CHECKING, Annotated, Optional
 
 import typer
 from rich.console import Console
-from rich.progress import BarColumn, Progress, ProgressColumn, TextColumn, TimeElapsedColumn
-from rich.text import Text
 
 from .errors import BudgetExceeded, ScenarioError
 
 if TYPE_CHECKING:  # pydantic and the models load with the first command that reads a scenario
+    from rich.progress import Progress
+
     from .scenario import Scenario
 
 app = typer.Typer(
@@ -251,16 +251,18 @@ def _default_out(scenario: Scenario) -> Path:
     return Path("reports") / scenario.name
 
 
-class _Count(ProgressColumn):
-    """``done/total`` of a stage; nothing for a stage without a known total (never ``0/None``)."""
-
-    def render(self, task) -> Text:
-        if task.total is None:
-            return Text("")
-        return Text(f"{task.completed:,.0f}/{task.total:,.0f}")
-
-
 def _progress() -> Progress:
+    from rich.progress import BarColumn, Progress, ProgressColumn, TextColumn, TimeElapsedColumn
+    from rich.text import Text
+
+    class _Count(ProgressColumn):
+        """``done/total`` of a stage; nothing for a stage without a known total (never ``0/None``)."""
+
+        def render(self, task) -> Text:
+            if task.total is None:
+                return Text("")
+            return Text(f"{task.completed:,.0f}/{task.total:,.0f}")
+
     return Progress(
         TextColumn("[progress.description]{task.description}"), BarColumn(), _Count(),
         TimeElapsedColumn(), console=err, transient=True,
@@ -373,16 +375,18 @@ def loads(
     """Analytic loads ξ only: per-pair and demand-weighted node and section loads."""
     from .network import RoadNetwork
     from .report import write_report
+    from .report.figure_worker import overlapped
 
-    sc = _load(scenario)
-    dest = _dest(scenario, out_dir or _default_out(sc))
-    net = RoadNetwork(sc)
-    pairs = sc.od_pairs()
-    t0 = time.monotonic()
-    with _progress() as prog:
-        st = _study(sc, net, scenario, prog, simulation=False, localization=False, planning=False)
-    write_report(dest, st, scenario_file=str(scenario), argv=sys.argv[1:], figures=not no_figures)
-    _warn_saturation(st)
+    with overlapped(not no_figures):  # matplotlib loads in a helper process while the loads are computed
+        sc = _load(scenario)
+        dest = _dest(scenario, out_dir or _default_out(sc))
+        net = RoadNetwork(sc)
+        pairs = sc.od_pairs()
+        t0 = time.monotonic()
+        with _progress() as prog:
+            st = _study(sc, net, scenario, prog, simulation=False, localization=False, planning=False)
+        write_report(dest, st, scenario_file=str(scenario), argv=sys.argv[1:], figures=not no_figures)
+        _warn_saturation(st)
     out.print(f"loads ({st.loads.rule}) for {len(pairs)} pairs in {time.monotonic() - t0:.2f} s -> {dest}/summary.md")
 
 
@@ -802,6 +806,9 @@ def _usage_line(exc, args: list[str]) -> str:
 def main(argv: list[str] | None = None) -> int:
     """Console entry point; returns the exit code."""
     args = sys.argv[1:] if argv is None else argv
+    # no pydantic plugins in the command line: looking for them scans the metadata of every installed
+    # distribution (≈ 0.04 s) before the first scenario model is built; a value set by the user wins
+    os.environ.setdefault("PYDANTIC_DISABLE_PLUGINS", "__all__")
     _terminate_as_interrupt()
     try:
         rv = app(args=args, prog_name="robotraffic", standalone_mode=False)

@@ -14,6 +14,7 @@ sweep in the order of its head's distance to the target, until nothing changes.
 
 from __future__ import annotations
 
+import sys
 from dataclasses import dataclass
 
 import numpy as np
@@ -120,7 +121,11 @@ def batch_ssw(ra: RuleArrays, masks: np.ndarray, sources: np.ndarray) -> np.ndar
         return out
     m_sub = masks[todo]
     bits = ra.arc_bit
-    blocked = ((m_sub[:, bits // 64] >> (bits % 64).astype(np.uint64)) & np.uint64(1)).astype(bool).T  # (arcs, C)
+    if sys.byteorder == "little":  # every mask's bits as bytes (bit k of word w at 64 w + k), then each arc's
+        flags = np.unpackbits(np.ascontiguousarray(m_sub).view(np.uint8), axis=1, bitorder="little")
+        blocked = flags[:, bits].T.view(bool)  # (arcs, C)
+    else:
+        blocked = ((m_sub[:, bits // 64] >> (bits % 64).astype(np.uint64)) & np.uint64(1)).astype(bool).T
     out[todo] = _ford_columns(ra, blocked, sources[todo])
     return out
 
@@ -138,17 +143,19 @@ def _ford_columns(ra: RuleArrays, blocked: np.ndarray, sources: np.ndarray) -> n
     cols = np.arange(c)
     active = cols
     order = ra.sweep_order
-    tail, head = ra.tail, ra.head
+    sweep = list(zip(ra.tail[order].tolist(), ra.head[order].tolist(), order.tolist()))  # (tail, head, arc)
     pen_all = np.where(blocked, np.inf, ra.weight[:, None])  # (arcs, C): l(e), or inf where blocked
     d, pen = dist, pen_all
     cand = np.empty(c)
+    add, minimum = np.add, np.minimum
     while True:
         before = d.copy()
         tmp = cand[: d.shape[1]]
-        for a in order:
-            row = d[tail[a]]
-            np.add(d[head[a]], pen[a], out=tmp)
-            np.minimum(row, tmp, out=row)
+        rows, pens = list(d), list(pen)  # row views, made once per sweep instead of three per arc
+        for x, y, a in sweep:
+            row = rows[x]
+            add(rows[y], pens[a], out=tmp)
+            minimum(row, tmp, out=row)
         changed = np.flatnonzero((d != before).any(axis=0))
         if d is not dist:
             dist[:, active] = d
@@ -182,7 +189,21 @@ def expand(ra: RuleArrays, nodes: np.ndarray, masks: np.ndarray) -> tuple[np.nda
 
 
 def merge_children(cmask: np.ndarray, x: np.ndarray) -> tuple[int, np.ndarray, np.ndarray]:
-    """Identical children (same mask, same node): (number of distinct, first index of each, inverse)."""
+    """Identical children (same mask, same node): (number of distinct, first index of each, inverse).
+
+    The distinct children come in the order of their keys' bytes (mask words, then node, each
+    little-endian), which fixes the order of the next layer and so of every later float sum. A
+    one-word mask with its top byte clear and nodes below 256 (networks of up to 56 sections or
+    nodes) keeps that order in one integer: byte-swapped, the mask's bytes run from the most
+    significant down and leave the lowest byte, the first byte of the node, free. Sorting that
+    integer is sorting the bytes, ≈ 2.5 × faster than comparing byte strings (the same result,
+    tested against the general path).
+    """
+    if (cmask.shape[1] == 1 and len(x) and sys.byteorder == "little" and not (cmask[:, 0] >> np.uint64(56)).any()
+            and 0 <= x.min() and x.max() < 256):
+        key1 = cmask[:, 0].byteswap() | x.astype(np.uint64)
+        ukeys, first_idx, inv = np.unique(key1, return_index=True, return_inverse=True)
+        return len(ukeys), first_idx, inv.ravel()
     key = np.concatenate([cmask, x[:, None].astype(np.uint64)], axis=1)
     kview = np.ascontiguousarray(key).view(np.dtype((np.void, key.dtype.itemsize * key.shape[1]))).ravel()
     ukeys, first_idx, inv = np.unique(kview, return_index=True, return_inverse=True)
