@@ -375,3 +375,25 @@ def test_bounded_caches_give_the_same_chain(monkeypatch, mode):
         assert held is None
     else:
         assert len(held[1]) <= (4 if mode == "replaced" else 8)
+
+
+@pytest.mark.parametrize("rule", ["no-backtrack", "unrestricted"])
+@pytest.mark.parametrize("method", [None, "levels", "columns"])
+def test_a_dead_end_pair_has_no_node_between(rule, method):
+    """A dock F on a dead-end section E–F, trips E → F and F → E: from F the only section leads to E, where the
+    trip ends, so no node lies between origin and destination: ξ = 1 at F and E, 0 elsewhere. The chain's node groups
+    were empty here and the batched grouping indexed an empty list (found by test_issue12b's slowing
+    study with an added dead-end dock)."""
+    doc = {"name": "dead-end", "network": {
+        "nodes": [{"id": "A", "x": 0, "y": 0, "kind": "dock"}, {"id": "E", "x": 10, "y": 0},
+                  {"id": "B", "x": 10, "y": 10, "kind": "dock"}, {"id": "F", "x": 20, "y": 0, "kind": "dock"}],
+        "edges": [{"from": "A", "to": "E"}, {"from": "E", "to": "B"}, {"from": "B", "to": "A"},
+                  {"from": "E", "to": "F"}]}}
+    net = RoadNetwork(parse_scenario(doc))
+    kw = {} if method is None else {"blocks_method": method}
+    got = markov_loads(net, "F", "E", rule, **kw)
+    i = net.index
+    assert got.node_xi[i["F"]] == 1.0 and got.node_xi[i["E"]] == 1.0
+    assert got.node_xi[i["A"]] == 0.0 and got.node_xi[i["B"]] == 0.0  # the trip ends at its first node
+    got = markov_loads(net, "E", "F", rule, **kw)  # may loop E→A→B→E first: only the ends are certain
+    assert got.node_xi[i["E"]] == 1.0 and got.node_xi[i["F"]] == 1.0

@@ -436,6 +436,8 @@ def _node_groups(chain: ChainModel, y: np.ndarray, s: int, t: int) -> dict[int, 
     st, v = st[keep], v[keep]
     order = np.argsort(v, kind="stable")
     st_sorted, v_sorted = st[order].tolist(), v[order]
+    if not st_sorted:  # no node between origin and destination (a trip of one section)
+        return {}
     cut = np.flatnonzero(np.r_[True, v_sorted[1:] != v_sorted[:-1]]).tolist()
     ends = cut[1:] + [len(st_sorted)]
     first = [st_sorted[c] for c in cut]  # each node's first state (ascending within a node)
