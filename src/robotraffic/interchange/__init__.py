@@ -14,12 +14,27 @@ from __future__ import annotations
 
 from pathlib import Path
 
+from importlib import import_module
+from typing import TYPE_CHECKING
+
 from ..errors import ScenarioError
-from ._build import Converted
-from .csvpair import network_from_csv
-from .graphml import export_graphml, network_from_graphml
-from .lif import convert_lif, lif_document
-from .opentcs import convert_opentcs
+
+if TYPE_CHECKING:
+    from ._build import Converted
+
+_LAZY = {"Converted": "._build", "network_from_csv": ".csvpair", "export_graphml": ".graphml",
+         "network_from_graphml": ".graphml", "convert_lif": ".lif", "lif_document": ".lif",
+         "convert_opentcs": ".opentcs"}
+"""Names re-exported from the format modules, imported on first use (every report writes
+network.graphml; the LIF and openTCS readers load only when a command converts)."""
+
+
+def __getattr__(name: str):
+    if name in _LAZY:
+        value = getattr(import_module(_LAZY[name], __name__), name)
+        globals()[name] = value
+        return value
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
 
 __all__ = [
     "FORMATS", "Converted", "convert_layout", "guess_format", "network_from_graphml", "network_from_csv",
@@ -76,7 +91,11 @@ def convert_layout(source: str | Path, fmt: str | None = None, *, sections: str 
         not a scenario ``robotraffic check`` accepts.
     """
     from ..scenario import parse_scenario
-    from ._build import scenario_id
+    from ._build import Converted, scenario_id
+    from .csvpair import network_from_csv
+    from .graphml import network_from_graphml
+    from .lif import convert_lif
+    from .opentcs import convert_opentcs
 
     file = str(source)
     fmt = fmt or guess_format(source) or ("csv" if sections is not None else None)

@@ -341,7 +341,7 @@ def write_report(
                 write_congestion_csvs(tmp, rows, pairs)
             parts += [congestion_markdown(st.congestion, rows, pairs, st.congestion_note,
                                           routing=scenario.simulation.routing), ""]
-        from ..interchange import export_graphml
+        from ..interchange.graphml import export_graphml
 
         export_graphml(tmp / "network.graphml", net, res, occ, pos)
         if critical is not None:
