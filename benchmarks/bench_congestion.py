@@ -61,9 +61,14 @@ EPS = 1e-7  # merged states below this probability are pruned (their mass bounds
 def layout(name: str):
     if name == "warehouse":
         return load_scenario(os.path.join(ROOT, "scenarios", "warehouse.yaml"))
-    if name.startswith("hall"):
-        r, c = (int(x) for x in name[4:].split("x"))
-        return parse_scenario(hall_document(r, c))
+    if name.startswith("hall"):  # hall{rows}x{cols}[-c{crossing capacity}][-l{aisle lanes}][-d{spur docks}]
+        base, *opts = name[4:].split("-")
+        r, c = (int(x) for x in base.split("x"))
+        kw: dict = {}
+        for o in opts:
+            key = {"c": "crossing_capacity", "l": "lanes", "d": "spur_docks"}[o[0]]
+            kw[key] = int(o[1:])
+        return parse_scenario(hall_document(r, c, **kw))
     return load_scenario(name)
 
 
@@ -101,9 +106,13 @@ def rate_for_utilisation(sc, net, cache, target: float = TARGET_U) -> tuple[floa
     return lo, u_lo, how
 
 
-def sim_busiest(res) -> float:
-    return max(r[2] for r in res[0].occupancy if r[0] in ("node", "section", "section_direction")
-               and math.isfinite(r[2]))
+def sim_busiest(res, net) -> float:
+    """Largest simulated busy fraction per lane or place of a capacity-limited node, a section
+    or a section direction (nodes without a capacity limit report the mean number of robots
+    present there, not a utilisation: left out)."""
+    limited = {nid for nid, c in zip(net.node_ids, net.capacity) if c is not None}
+    return max(r[2] for r in res[0].occupancy if (r[0] in ("section", "section_direction")
+               or (r[0] == "node" and r[1] in limited)) and math.isfinite(r[2]))
 
 
 def run(name: str, trips: int, quick: bool, rates: list[float] | None = None) -> list[dict]:
@@ -151,7 +160,7 @@ def run(name: str, trips: int, quick: bool, rates: list[float] | None = None) ->
         m_paper, n_rows, _ = node_visit_mae(net, pp, res)
         m_meas, _, noise = node_visit_mae(net, cg, res)  # the noise level of a model as good as measured-q
         row = {
-            "layout": name, "rate": rate, "trips": len(comp), "u_sim": sim_busiest(res), "u_fp": fp.max_utilisation,
+            "layout": name, "rate": rate, "trips": len(comp), "u_sim": sim_busiest(res, net), "u_fp": fp.max_utilisation,
             "paper": m_paper, "shortest": node_visit_mae(net, sw, res)[0], "measured": m_meas,
             "fixed": node_visit_mae(net, fp.node_xi(), res)[0], "noise": noise, "rows": n_rows,
             "t_sim": tt_sim, "t_fp": tt_fp, "status": fp.status, "it": fp.iterations, "sec_sim": t_sim,

@@ -730,6 +730,26 @@ def _p_within(g: float, lam: float, pi0: float, tau: float, qw: float, mean_w: f
     return min(max(out, 0.0), 1.0)
 
 
+def _first_release(c: int, p_others: float, p_own: float, d_own: float, resid: float) -> float:
+    """Mean time until the first of c > 1 occupied lanes frees, seen by a robot that found them all taken.
+
+    Either the other streams hold all c lanes (probability ``p_others``): the first of c
+    residual holds frees after 2R/(c + 1) (c independent residuals uniform on [0, H], R = H/2);
+    or they hold c − 1 and the robot ahead on the same arc the last (``p_own``), with mean
+    remaining hold ``d_own``: the first of the c − 1 others frees after 2R/c, and the two
+    compete as exponential clocks, 1 / (1/d_own + c/(2R)).
+
+        E[T] = (p_others · 2R/(c + 1) + p_own · 1/(1/d_own + c/(2R))) / (p_others + p_own)
+    """
+    first_all = 2.0 * resid / (c + 1.0)
+    tot = p_others + p_own
+    if tot <= 0:
+        return first_all
+    rate_others = c / (2.0 * resid) if resid > 0 else math.inf
+    both = 1.0 / (1.0 / d_own + rate_others) if d_own > 0 else 0.0
+    return (p_others * first_all + p_own * both) / tot
+
+
 def _own_residual(g: float, lam: float, pi0: float, tau: float) -> float:
     """E[(τ − G)^+] with G = g + e, e = 0 with probability π0 else Exp(λ): the expected time the
     robot ahead on the same arc still holds the section, times the probability it does."""
@@ -892,6 +912,11 @@ def predict_congestion(
         p_dec_wait = np.divide(ab, lam_dec, out=np.zeros(m + 1), where=lam_dec > 0)
         # holding times (inner iteration: the node waits and the holds depend on each other)
         pre = np.array([cross[tail[a]] if ad and limited[tail[a]] else 0.0 for a in range(m)])
+        # least time between two robots' arrivals at the end of a section of several lanes: they pass the
+        # node before it one at a time (its crossing time); the hold of the next section starts at once
+        # under avoid-deadlocks, after crossing the node ahead under hold-and-wait
+        spacing = np.array([max((cross[tail[a]] if limited[tail[a]] else 0.0) - (0.0 if ad else cross[head[a]]), 0.0)
+                            for a in range(m)])
         saturated = []
         for _inner in range(50):
             # node holds: crossing, plus (hold-and-wait) the exit wait spent inside
@@ -960,7 +985,7 @@ def predict_congestion(
         wait_rate = np.zeros((m + 1, m))
         pi0 = np.minimum(1.0, np.divide(waited, lam_arc, out=np.zeros(m), where=lam_arc > 0))
         terms = {"pi0": pi0, "qwait": qwait, "wpart": wpart, "lam_arc": lam_arc, "turn": turn, "resid": resid,
-                 "qx": qx, "lam_dec": lam_dec, "p_dec_wait": p_dec_wait}
+                 "qx": qx, "lam_dec": lam_dec, "p_dec_wait": p_dec_wait, "wait_rate": None}
         for b in range(-1, m):
             node = head[b] if b >= 0 else None
             outs = range(m) if b < 0 else net.out_arcs[node]
@@ -978,9 +1003,11 @@ def predict_congestion(
                 else:
                     lam_b = lam_arc[b]
                     frac = lba / lam_b if lam_b > 0 else 0.0
-                    # the robot behind reaches the decision pre_b + l_b / v after entering b (avoid-deadlocks:
-                    # it takes b with the node before it and crosses that first)
-                    g = pre[b] + travel[b]
+                    # one lane: the robot behind enters b only when the one ahead has left it (and taken
+                    # a), so it reaches the decision at least pre_b + l_b / v later (avoid-deadlocks: it takes
+                    # b with the node before it and crosses that first). Several lanes: it may follow at
+                    # once, spaced only by the node before b (`spacing`)
+                    g = pre[b] + travel[b] if lanes[b] == 1 else spacing[b]
                     own = frac * _p_within(g, lam_b, pi0[b], hold[a] - wpart[a], qwait[a], wpart[a])
                     own_res = frac * _own_residual(g, lam_b, pi0[b], hold[a])
                     lba_use = lba
@@ -998,12 +1025,16 @@ def predict_congestion(
                         val = 1 - (1 - p_opp) * (1 - val)
                 q_new[b + 1, a] = min(1.0, max(0.0, val))
                 # found occupied: by the robot ahead on b (its remaining hold) or by another (the residual)
-                other_p = max(val - own, 0.0)
                 # c occupied lanes: the first of them frees after 2 R / (c + 1) (exact for equal fixed holds)
                 r_first = resid[a] * 2.0 / (lanes[a] + 1.0)
-                res_t = (other_p * r_first + own_res) / val if val > 0 else r_first
+                if c == 1:
+                    other_p = max(val - own, 0.0)
+                    res_t = (other_p * r_first + own_res) / val if val > 0 else r_first
+                else:
+                    res_t = _first_release(c, tail_c, below * own, own_res / own if own > 0 else 0.0, resid[a])
                 res_t /= 1 - rho_wait[a]
                 wait_rate[b + 1, a] = 1.0 / max(res_t, 1e-9)
+        terms["wait_rate"] = wait_rate
         # trip times
         for i, (od, (o_, _d, _s, _k)) in enumerate(zip(per_od, entries)):
             s_ = net.index[o_]
