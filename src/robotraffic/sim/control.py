@@ -526,22 +526,28 @@ class AvoidDeadlocks(TrafficControl):
                 queue.append((s, sim.arc_dir[a], 0, a))
             else:
                 watch.append(s)
-        if self.counting:
-            free_set = {a for a, _ in free}
-            self._note_decision(robot, u, used, pref, True, [(a, a in free_set) for a, _ in alts])
+        free_set = {a for a, _ in free}
+        refused: set = set()
         # draw ∝ 1/d among the free ones, dropping any the control refuses and drawing again:
         # the same law as drawing ∝ 1/d among the admissible ones, with one plan per draw
+        taken = None
         while free:
             a = draw(free, sim.rng_routing)
             ok, route, need, i, blocker = self._try_arc(robot, a, u, t, used)
             if ok:
                 self._set_plan(robot, route, need)
                 robot.deviated = True
-                return a, None, None
+                taken = a
+                break
+            refused.add(a)
             self.refusals += 1
             if blocker is not None:
                 watch.append(blocker)
             free = [c for c in free if c[0] != a]
+        if self.counting:  # a free candidate the control refused counts as not free, as the first section does
+            self._note_decision(robot, u, used, pref, True, [(a, a in free_set and a not in refused) for a, _ in alts])
+        if taken is not None:
+            return taken, None, None
         return None, queue, watch
 
     def _reserve_exit(self, robot: Robot, x: int, t: int, used: int):
