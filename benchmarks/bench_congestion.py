@@ -61,13 +61,13 @@ EPS = 1e-7  # merged states below this probability are pruned (their mass bounds
 def layout(name: str):
     if name == "warehouse":
         return load_scenario(os.path.join(ROOT, "scenarios", "warehouse.yaml"))
-    if name.startswith("hall"):  # hall{rows}x{cols}[-c{crossing capacity}][-l{aisle lanes}][-d{spur docks}]
+    if name.startswith("hall"):  # hall{rows}x{cols}[-c{crossing capacity, u: none}][-l{aisle lanes}][-d{spur docks}]
         base, *opts = name[4:].split("-")
         r, c = (int(x) for x in base.split("x"))
         kw: dict = {}
         for o in opts:
             key = {"c": "crossing_capacity", "l": "lanes", "d": "spur_docks"}[o[0]]
-            kw[key] = int(o[1:])
+            kw[key] = None if o[1:] == "u" else int(o[1:])  # -cu: crossings without a capacity limit
         return parse_scenario(hall_document(r, c, **kw))
     return load_scenario(name)
 

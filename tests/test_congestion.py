@@ -291,3 +291,56 @@ def test_fixed_point_with_lanes_is_erlangs_delay_law_where_every_robot_queues():
         res = simulate(sc)
         wait = np.mean([r.wait for r in res[0].completed()])
         assert fp.trip_wait[0] == pytest.approx(wait, rel=0.2)
+
+
+def test_first_release_of_several_lanes_is_the_least_remaining_hold():
+    # Monte Carlo of what _first_release models: remaining holds of robots found on c lanes uniform on
+    # [0, H] (H = 2R, fixed holds); the robot ahead on the same arc exponential with mean d
+    from robotraffic.loads.congestion import _first_release
+
+    rng = np.random.default_rng(7)
+    n = 200_000
+    for c, d, resid in [(2, 1.5, 3.0), (3, 2.0, 4.0), (4, 0.7, 2.5)]:
+        h = 2 * resid
+        all_others = rng.uniform(0, h, size=(n, c)).min(axis=1)
+        with_own = np.minimum(rng.exponential(d, n), rng.uniform(0, h, size=(n, c - 1)).min(axis=1))
+        for p_o, p_w in [(1.0, 0.0), (0.0, 1.0), (0.3, 0.2)]:
+            got = _first_release(c, p_o, p_w, d, resid)
+            want = (p_o * all_others.mean() + p_w * with_own.mean()) / (p_o + p_w)
+            se = math.sqrt(p_o**2 * all_others.var() + p_w**2 * with_own.var()) / (p_o + p_w) / math.sqrt(n)
+            assert abs(got - want) < 4 * se, (c, p_o, p_w, got, want, se)
+        assert _first_release(c, 1.0, 0.0, d, resid) == pytest.approx(h / (c + 1), rel=1e-12)  # closed form
+
+
+# s -> x on a two-lane section, x (capacity 1) -> t on one lane: robots reach x as a Poisson stream
+# (two lanes do not space them) and queue for x -> t, an M/D/1 server with D = crossing 1 s + 4 s
+CHAIN2 = doc([("s", 0, 0, "dock"), ("x", 10, 0, "crossing"), ("t", 14, 0, "dock")],
+             [{"from": "s", "to": "x", "lanes": 2}, {"from": "x", "to": "t"}], demand=[{"from": "s", "to": "t"}])
+CHAIN2["network"]["nodes"][1]["capacity"] = 1
+
+
+@pytest.mark.parametrize("lam", [0.05, 0.08])
+def test_fixed_point_behind_a_two_lane_section_sees_the_busy_fraction(lam):
+    # a Poisson arrival finds the M/D/1 server busy with probability ρ = λ D (PASTA); the robot
+    # ahead on the two-lane section may be right in front (no lane spacing), or still waiting
+    # for x -> t: q(s->x, x->t) = P(G < W + H) ≈ ρ. (Spacing it by the section, as one lane
+    # would, gave q = 0 here.) The simulation measures the same q.
+    d = dict(CHAIN2)
+    d["seed"] = 3
+    d["simulation"] = {"mode": "open", "arrival_rate": lam, "duration": 100_000, "warmup": 500,
+                       "crossing_time": 1.0, "routing": "shortest-unless-occupied"}
+    sc = parse_scenario(d)
+    net = RoadNetwork(sc)
+    fp = predict_congestion(sc, net, tol=1e-10)
+    assert fp.status == "converged"
+    b, a = _arc(net, "s", "x"), _arc(net, "x", "t")
+    rho = lam * 5.0
+    assert fp.q[b + 1, a] == pytest.approx(rho, abs=0.03)
+    res = simulate(sc, net)
+    mq = measured_q(net, res)
+    n = mq.n[b + 1, a]
+    sigma = math.sqrt(rho * (1 - rho) / n)  # binomial σ of the measured share (decisions are correlated: 4σ)
+    assert abs(mq.q[b + 1, a] - rho) < 4 * sigma
+    # (the predicted waits are not checked here: the queue for x -> t spills back to s when both
+    # lanes are held, and the fixed point counts that wait at s on top of the one at x —
+    # docs/loads.md, "Where it breaks")

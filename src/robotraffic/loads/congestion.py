@@ -730,23 +730,33 @@ def _p_within(g: float, lam: float, pi0: float, tau: float, qw: float, mean_w: f
     return min(max(out, 0.0), 1.0)
 
 
+_GL_X, _GL_W = np.polynomial.legendre.leggauss(32)
+
+
 def _first_release(c: int, p_others: float, p_own: float, d_own: float, resid: float) -> float:
     """Mean time until the first of c > 1 occupied lanes frees, seen by a robot that found them all taken.
 
-    Either the other streams hold all c lanes (probability ``p_others``): the first of c
-    residual holds frees after 2R/(c + 1) (c independent residuals uniform on [0, H], R = H/2);
-    or they hold c − 1 and the robot ahead on the same arc the last (``p_own``), with mean
-    remaining hold ``d_own``: the first of the c − 1 others frees after 2R/c, and the two
-    compete as exponential clocks, 1 / (1/d_own + c/(2R)).
+    The holds are treated as fixed, H = 2R (R the residual hold E[H²]/2E[H]), so the remaining
+    holds of robots found on the section are independent and uniform on [0, H]. Either the
+    other streams hold all c lanes (probability ``p_others``): the first of c frees after
+    H/(c + 1) = 2R/(c + 1); or they hold c − 1 and the robot ahead on the same arc the last
+    (``p_own``), its remaining hold D exponential with mean ``d_own``:
 
-        E[T] = (p_others · 2R/(c + 1) + p_own · 1/(1/d_own + c/(2R))) / (p_others + p_own)
+        E[min(D, U_(1))] = ∫_0^H e^{−x/d_own} (1 − x/H)^{c−1} dx,
+
+    U_(1) the least of c − 1 uniform remaining holds (Gauss–Legendre, 32 points). The result is
+    (p_others · 2R/(c + 1) + p_own · E[min(D, U_(1))]) / (p_others + p_own), seconds.
     """
-    first_all = 2.0 * resid / (c + 1.0)
+    h = 2.0 * resid
+    first_all = h / (c + 1.0)
     tot = p_others + p_own
-    if tot <= 0:
+    if tot <= 0 or h <= 0:
         return first_all
-    rate_others = c / (2.0 * resid) if resid > 0 else math.inf
-    both = 1.0 / (1.0 / d_own + rate_others) if d_own > 0 else 0.0
+    if d_own > 0:
+        x = 0.5 * h * (_GL_X + 1.0)
+        both = 0.5 * h * float(np.dot(_GL_W, np.exp(-x / d_own) * (1.0 - x / h) ** (c - 1)))
+    else:
+        both = 0.0
     return (p_others * first_all + p_own * both) / tot
 
 
@@ -1007,9 +1017,18 @@ def predict_congestion(
                     # a), so it reaches the decision at least pre_b + l_b / v later (avoid-deadlocks: it takes
                     # b with the node before it and crosses that first). Several lanes: it may follow at
                     # once, spaced only by the node before b (`spacing`)
-                    g = pre[b] + travel[b] if lanes[b] == 1 else spacing[b]
-                    own = frac * _p_within(g, lam_b, pi0[b], hold[a] - wpart[a], qwait[a], wpart[a])
-                    own_res = frac * _own_residual(g, lam_b, pi0[b], hold[a])
+                    if lanes[b] == 1:
+                        g = pre[b] + travel[b]
+                        p0 = pi0[b]
+                        own = frac * _p_within(g, lam_b, p0, hold[a] - wpart[a], qwait[a], wpart[a])
+                    else:
+                        # ... and the one ahead may still wait at the end of b (for a: the robot behind finds
+                        # a not free) or have entered a later by its wait W_b: P(G < W_b + H_a), G the gap
+                        # between their entries into b (no lane spacing: e ~ Exp(λ_b) always)
+                        g, p0 = spacing[b], 0.0
+                        q_both = 1 - (1 - qwait[b]) * (1 - qwait[a])
+                        own = frac * _p_within(g, lam_b, p0, hold[a] - wpart[a], q_both, wpart[a] + wpart[b])
+                    own_res = frac * _own_residual(g, lam_b, p0, hold[a])
                     lba_use = lba
                 c = int(lanes[a])
                 if c == 1:
