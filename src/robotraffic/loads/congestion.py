@@ -545,27 +545,40 @@ class MeasuredQ:
 def measured_q(net: RoadNetwork, results) -> MeasuredQ:
     """q(b, a) = not-free decisions / decisions, pooled over replications (SimResult.decisions).
 
-    q'(b, c) is the share of looks at c that found it not free, made when the first section
-    was not free; where c was never looked at, q'(b, c) = q(b, c) (or 0 without data).
+    q'(b, c) is the probability that c was not free at a look, made when the first section was
+    not free: occupied, or free and refused by the traffic control — the refusals estimated from
+    the free candidates the control was asked about (``alt_checks`` [looks, not free, tried,
+    refused]): q' = P(occupied) + (1 − P(occupied)) · refused / tried. Where c was never looked
+    at, q'(b, c) = q(b, c) (or 0 without data).
     """
     shape = (net.n_arcs + 1, net.n_arcs)
     n = np.zeros(shape)
     k = np.zeros(shape)
     na = np.zeros(shape)
     ka = np.zeros(shape)
+    tried = np.zeros(shape)
+    refused = np.zeros(shape)
     ww: dict = {}
     for res in results:
         for (b, a), (c, busy) in res.decisions.items():
             n[b + 1, a] += c
             k[b + 1, a] += busy
-        for (b, a), (c, busy) in res.alt_checks.items():
-            na[b + 1, a] += c
-            ka[b + 1, a] += busy
+        for (b, a), cnt in res.alt_checks.items():
+            na[b + 1, a] += cnt[0]
+            ka[b + 1, a] += cnt[1]
+            if len(cnt) > 2:
+                tried[b + 1, a] += cnt[2]
+                refused[b + 1, a] += cnt[3]
         for (b, a, c), cnt in res.wait_choices.items():
             d = ww.setdefault((b, a), {})
             d[c] = d.get(c, 0) + cnt
     q = np.divide(k, n, out=np.zeros(shape), where=n > 0)
-    q_alt = np.where(na > 0, np.divide(ka, na, out=np.zeros(shape), where=na > 0), q)
+    # q' = P(occupied) + P(not occupied) P(refused | tried): the control is asked only about the free
+    # candidates drawn before one was admitted, and which are drawn does not depend on their own
+    # admissibility, so the refusals among the tried ones estimate those of all the free ones
+    occ = np.divide(ka - refused, na, out=np.zeros(shape), where=na > 0)
+    p_ref = np.divide(refused, tried, out=np.zeros(shape), where=tried > 0)
+    q_alt = np.where(na > 0, occ + (1 - occ) * p_ref, q)
     return MeasuredQ(q=q, q_alt=q_alt, n=n, n_alt=na, wait_weights=ww)
 
 

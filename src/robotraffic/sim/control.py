@@ -94,8 +94,11 @@ class TrafficControl:
         """Count a shortest-unless-occupied decision once (its first evaluation) after the warm-up.
 
         ``pref`` is the first section of the shortest way, ``blocked`` whether it was not free
-        (occupied, or refused by the control), ``alts`` (arc, free) of the other candidates,
-        looked at only when ``blocked``. Two counters per (arrival arc, section direction).
+        (occupied, or refused by the control), ``alts`` (arc, free[, tried, refused]) of the other
+        candidates, looked at only when ``blocked``: free means not occupied and not refused;
+        tried, that the control was asked to admit it (it was free and drawn), refused, that it
+        said no. Per (arrival arc, section direction): ``decisions`` [decisions, not free],
+        ``alt_checks`` [looks, not free, tried, refused].
         """
         key = (robot.trip.trip if robot.trip is not None else -1, u, used)
         if robot.decided == key:
@@ -115,15 +118,19 @@ class TrafficControl:
             return
         c[1] += 1
         any_free = False
-        for a, free in alts:
+        for a, free, *how in alts:
             k = res.alt_checks.get((b, a))
             if k is None:
-                k = res.alt_checks[(b, a)] = [0, 0]
+                k = res.alt_checks[(b, a)] = [0, 0, 0, 0]
             k[0] += 1
             if free:
                 any_free = True
             else:
                 k[1] += 1
+            if how and how[0]:
+                k[2] += 1
+                if how[1]:
+                    k[3] += 1
         if not any_free:
             robot.all_busy = (b, pref)
 
@@ -545,7 +552,9 @@ class AvoidDeadlocks(TrafficControl):
                 watch.append(blocker)
             free = [c for c in free if c[0] != a]
         if self.counting:  # a free candidate the control refused counts as not free, as the first section does
-            self._note_decision(robot, u, used, pref, True, [(a, a in free_set and a not in refused) for a, _ in alts])
+            self._note_decision(robot, u, used, pref, True,
+                                [(a, a in free_set and a not in refused, a == taken or a in refused, a in refused)
+                                 for a, _ in alts])
         if taken is not None:
             return taken, None, None
         return None, queue, watch

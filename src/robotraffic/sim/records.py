@@ -218,7 +218,8 @@ class SimResult:
     warnings: list[str] = field(default_factory=list)
     # shortest-unless-occupied decisions after the warm-up (congestion.measured_q): per (arrival arc, first
     # section of the shortest way) [decisions, found it not free]; per (arrival arc, other candidate) when the
-    # first was not free [checks, not free]; per (arrival arc, first section, arc taken) when all were occupied
+    # first was not free [checks, not free (occupied or refused), tried by the traffic control, refused]; per
+    # (arrival arc, first section, arc taken) when all were occupied
     decisions: dict[tuple[int, int], list[int]] = field(default_factory=dict)
     alt_checks: dict[tuple[int, int], list[int]] = field(default_factory=dict)
     wait_choices: dict[tuple[int, int, int], int] = field(default_factory=dict)
