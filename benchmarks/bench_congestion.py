@@ -22,10 +22,15 @@ beside ``noise``, the MAE that binomial sampling alone gives a correct model
 simulated and predicted mean trip time. Targets: measured ≤ 0.012; fixed ≤ 0.02 and
 ≤ paper / 3; trip time within 5 %.
 
-Layouts (``--layouts``): ``hall3x3`` (the generator's 3 × 3-crossing hall, 8 spur docks — used
-while developing the fixed point, with the paper's four-dock workspace), and, not used while
-developing, ``hall4x4`` (4 × 4 crossings, 8 spur docks) and ``warehouse``
-(scenarios/warehouse.yaml, 10 × 10 grid, in open mode).
+Layouts (``--layouts``): ``hall{rows}x{cols}`` is ``hall_document(rows, cols)`` (8 spur docks,
+one-lane aisles, crossings of capacity 1) with options ``-l2`` (aisles of two lanes), ``-c2``
+(crossing capacity 2), ``-cu`` (crossings without a capacity limit), ``-d6`` (6 docks):
+``hall3x3-l2`` is ``hall_document(3, 3, lanes=2)``; ``warehouse`` is scenarios/warehouse.yaml
+(10 × 10 grid) in open mode; anything else, a scenario file. Used while developing the fixed
+point: the paper's four-dock workspace, ``hall3x3`` and ``hall3x3-l2``; not used:
+``hall4x4``, ``hall4x4-l2`` and ``warehouse`` (docs/loads.md says which rates).
+``--fp-max-states`` / ``--fp-samples`` bound the fixed point's enumeration per pair (Monte
+Carlo beyond; the warehouse past 0.2 trips/s needs it on a shared machine).
 """
 
 from __future__ import annotations
@@ -56,6 +61,7 @@ FRACTIONS = (0.2, 0.4, 0.6, 0.8, 1.0)
 TARGET_U = 0.8
 PAPER_SAMPLES = 20_000  # the paper's ξ by Monte Carlo (auto, large pairs): σ ≤ 0.0035 per node
 EPS = 1e-7  # merged states below this probability are pruned (their mass bounds the ξ error)
+FP_BUDGET = {"max_states": 200_000, "samples": 20_000}  # the fixed point's per-pair budget (--fp-max-states, --fp-samples)
 
 
 def layout(name: str):
@@ -88,7 +94,7 @@ def rate_for_utilisation(sc, net, cache, target: float = TARGET_U) -> tuple[floa
     hi = None
     r = 0.05
     for _ in range(30):  # bracket
-        fp = predict_congestion(open_mode(sc, r), net, cache=cache, tol=1e-4, eps=EPS)
+        fp = predict_congestion(open_mode(sc, r), net, cache=cache, tol=1e-4, eps=EPS, **FP_BUDGET)
         if fp.status == "converged" and fp.max_utilisation < target:
             lo, u_lo = r, fp.max_utilisation
             r *= min(2.0, max(1.2, target / max(fp.max_utilisation, 1e-9)))
@@ -97,7 +103,7 @@ def rate_for_utilisation(sc, net, cache, target: float = TARGET_U) -> tuple[floa
             break
     for _ in range(5):  # bisect
         r = 0.5 * (lo + hi)
-        fp = predict_congestion(open_mode(sc, r), net, cache=cache, tol=1e-4, eps=EPS)
+        fp = predict_congestion(open_mode(sc, r), net, cache=cache, tol=1e-4, eps=EPS, **FP_BUDGET)
         if fp.status == "converged" and fp.max_utilisation < target:
             lo, u_lo = r, fp.max_utilisation
         else:
@@ -151,7 +157,7 @@ def run(name: str, trips: int, quick: bool, rates: list[float] | None = None) ->
                                           first=first, cache=cache, eps=1e-9, max_states=200_000,
                                           samples=50_000, seed=1).node_xi
         t0 = time.perf_counter()
-        fp = predict_congestion(sc, net, cache=cache, tol=1e-4, eps=EPS)
+        fp = predict_congestion(sc, net, cache=cache, tol=1e-4, eps=EPS, **FP_BUDGET)
         t_fp = time.perf_counter() - t0
         shares = {(a, b): s for a, b, s in sc.od_pairs()}
         comp = res[0].completed()
@@ -186,7 +192,11 @@ def main() -> None:
     ap.add_argument("--layouts", default="hall3x3,hall4x4,warehouse")
     ap.add_argument("--quick", action="store_true", help="two rates per layout")
     ap.add_argument("--rates", default="", help="comma-separated arrival rates (skips the search)")
+    ap.add_argument("--fp-max-states", type=int, default=200_000,
+                    help="fixed point: exact enumeration up to this many states per pair, else Monte Carlo")
+    ap.add_argument("--fp-samples", type=int, default=20_000, help="fixed point: Monte Carlo trips per pair")
     args = ap.parse_args()
+    FP_BUDGET.update(max_states=args.fp_max_states, samples=args.fp_samples)
     print(f"# load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores; {args.trips} trips per rate")
     print("layout        rate   trips  Usim   Ufp  paper  short measured   fixed  noise   Tsim    Tfp   dT   "
           "status      it   sim_s   fp_s  misses")
