@@ -344,3 +344,49 @@ def test_fixed_point_behind_a_two_lane_section_sees_the_busy_fraction(lam):
     # (the predicted waits are not checked here: the queue for x -> t spills back to s when both
     # lanes are held, and the fixed point counts that wait at s on top of the one at x —
     # docs/loads.md, "Where it breaks")
+
+
+def test_measured_q_alt_estimates_refusals_from_the_candidates_asked():
+    # The counting of avoid-deadlocks (sim/control.py _pick), replayed with known laws: each other
+    # candidate is occupied with probability o_c and, when free, refused with probability r_c, all
+    # independent; the free ones are drawn ∝ 1/d and asked in turn until one is admitted. The
+    # estimate q' = P(occupied) + (1 − P(occupied)) refused / asked must recover 1 − (1 − o)(1 − r);
+    # counting the never-asked free ones as free (the looks alone) would not.
+    from types import SimpleNamespace
+
+    rng = np.random.default_rng(11)
+    occ = [0.2, 0.5, 0.3]
+    ref = [0.4, 0.1, 0.6]
+    w = np.array([1 / 10, 1 / 12, 1 / 15])
+    n = 60_000
+    cnt = {c: [0, 0, 0, 0] for c in range(3)}  # looks, not free, asked, refused
+    for _ in range(n):
+        free = [c for c in range(3) if rng.random() >= occ[c]]
+        refused = set()
+        while free:
+            p = w[free] / w[free].sum()
+            c = free[int(rng.choice(len(free), p=p))]
+            if rng.random() < ref[c]:
+                refused.add(c)
+                free.remove(c)
+            else:
+                cnt[c][2] += 1
+                break
+        for c in range(3):
+            cnt[c][0] += 1
+            occupied = c not in free and c not in refused
+            if occupied or c in refused:
+                cnt[c][1] += 1
+            if c in refused:
+                cnt[c][2] += 1
+                cnt[c][3] += 1
+    net = _net(THREE)
+    arcs = [_arc(net, "s", m) for m in ("m1", "m2", "m3")]
+    res = SimpleNamespace(decisions={}, wait_choices={}, alt_checks={(-1, arcs[c]): cnt[c] for c in range(3)})
+    mq = measured_q(net, [res])
+    for c in range(3):
+        want = 1 - (1 - occ[c]) * (1 - ref[c])
+        se = math.sqrt(want * (1 - want) / n) * 3  # σ of a share of n looks; the ratio estimate is noisier: 3×
+        assert abs(mq.q_alt[0, arcs[c]] - want) < 4 * se, (c, mq.q_alt[0, arcs[c]], want)
+    naive = [cnt[c][1] / cnt[c][0] for c in range(3)]
+    assert max(abs(naive[c] - (1 - (1 - occ[c]) * (1 - ref[c]))) for c in range(3)) > 0.05
