@@ -154,8 +154,8 @@ def run(name: str, trips: int, quick: bool, rates: list[float] | None = None) ->
         cg = {}
         for a, b, _ in sc.od_pairs():
             cg[(a, b)] = congestion_loads(net, a, b, mq.q, q_alt=mq.q_alt, wait_weights=mq.wait_weights,
-                                          first=first, cache=cache, eps=1e-9, max_states=200_000,
-                                          samples=50_000, seed=1).node_xi
+                                          first=first, cache=cache, eps=1e-9, max_states=FP_BUDGET["max_states"],
+                                          samples=max(int(2.5 * FP_BUDGET["samples"]), 20_000), seed=1).node_xi
         t0 = time.perf_counter()
         fp = predict_congestion(sc, net, cache=cache, tol=1e-4, eps=EPS, **FP_BUDGET)
         t_fp = time.perf_counter() - t0
@@ -193,8 +193,9 @@ def main() -> None:
     ap.add_argument("--quick", action="store_true", help="two rates per layout")
     ap.add_argument("--rates", default="", help="comma-separated arrival rates (skips the search)")
     ap.add_argument("--fp-max-states", type=int, default=200_000,
-                    help="fixed point: exact enumeration up to this many states per pair, else Monte Carlo")
-    ap.add_argument("--fp-samples", type=int, default=20_000, help="fixed point: Monte Carlo trips per pair")
+                    help="fixed point and measured q: exact enumeration up to this many states per pair, else Monte Carlo")
+    ap.add_argument("--fp-samples", type=int, default=20_000,
+                    help="fixed point: Monte Carlo trips per pair (measured q: 2.5 times as many, at least 20000)")
     args = ap.parse_args()
     FP_BUDGET.update(max_states=args.fp_max_states, samples=args.fp_samples)
     print(f"# load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores; {args.trips} trips per rate")
