@@ -390,3 +390,14 @@ def test_measured_q_alt_estimates_refusals_from_the_candidates_asked():
         assert abs(mq.q_alt[0, arcs[c]] - want) < 4 * se, (c, mq.q_alt[0, arcs[c]], want)
     naive = [cnt[c][1] / cnt[c][0] for c in range(3)]
     assert max(abs(naive[c] - (1 - (1 - occ[c]) * (1 - ref[c]))) for c in range(3)) > 0.05
+
+
+def test_fixed_point_with_sampled_pairs_stays_finite():
+    # Monte Carlo pairs miss arcs from one iterate to the next while the damped q still blocks
+    # them; an all-occupied wait must then use the plain release rate, not 1 / 0
+    sc = parse_scenario(hall_document(3, 3, lanes=2))
+    sc = sc.model_copy(update={"simulation": sc.simulation.model_copy(update={"mode": "open", "arrival_rate": 0.6})})
+    fp = predict_congestion(sc, max_states=1, samples=300, tol=1e-3, max_iter=40)
+    assert fp.status in ("converged", "not converged")
+    assert np.all(np.isfinite(fp.trip_time)) and np.all(np.isfinite(fp.hold))
+    assert 0.2 < fp.max_utilisation < 0.6

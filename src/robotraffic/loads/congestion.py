@@ -1005,7 +1005,9 @@ def predict_congestion(
         phi = np.minimum(1.0, np.divide(waited, blocked_first, out=np.zeros(m), where=blocked_first > 0))
         # q for every turn a decision may look at, and the mean time until the section frees
         q_new = np.zeros((m + 1, m))
-        wait_rate = np.zeros((m + 1, m))
+        # turns without flow in this iterate (a Monte Carlo pair may miss an arc that q, damped, still
+        # blocks) keep the plain release rate, lanes / (H / 2), so an all-occupied wait stays finite
+        wait_rate = np.tile(lanes / np.maximum(hold / 2, 1e-9), (m + 1, 1))
         pi0 = np.minimum(1.0, np.divide(waited, lam_arc, out=np.zeros(m), where=lam_arc > 0))
         terms = {"pi0": pi0, "qwait": qwait, "wpart": wpart, "lam_arc": lam_arc, "turn": turn, "resid": resid,
                  "qx": qx, "lam_dec": lam_dec, "p_dec_wait": p_dec_wait, "wait_rate": None}
