@@ -23,10 +23,15 @@ beside ``noise``, the MAE that binomial sampling alone gives a correct model
 simulated and predicted mean trip time. Targets: measured ≤ 0.012; fixed ≤ 0.02 and
 ≤ paper / 3; trip time within 5 %.
 
-Layouts (``--layouts``): ``hall3x3`` (the generator's 3 × 3-crossing hall, 8 spur docks — used
-while developing the fixed point, with the paper's four-dock workspace), and, not used while
-developing, ``hall4x4`` (4 × 4 crossings, 8 spur docks) and ``warehouse``
-(scenarios/warehouse.yaml, 10 × 10 grid, in open mode).
+Layouts (``--layouts``): ``hall{rows}x{cols}`` is ``hall_document(rows, cols)`` (8 spur docks,
+one-lane aisles, crossings of capacity 1) with options ``-l2`` (aisles of two lanes), ``-c2``
+(crossing capacity 2), ``-cu`` (crossings without a capacity limit), ``-d6`` (6 docks):
+``hall3x3-l2`` is ``hall_document(3, 3, lanes=2)``; ``warehouse`` is scenarios/warehouse.yaml
+(10 × 10 grid) in open mode; anything else, a scenario file. Used while developing the fixed
+point: the paper's four-dock workspace, ``hall3x3`` and ``hall3x3-l2``; not used:
+``hall4x4``, ``hall4x4-l2`` and ``warehouse`` (docs/loads.md says which rates).
+``--fp-max-states`` / ``--fp-samples`` bound the fixed point's enumeration per pair (Monte
+Carlo beyond; the warehouse past 0.2 trips/s needs it on a shared machine).
 """
 
 from __future__ import annotations
@@ -57,14 +62,20 @@ FRACTIONS = (0.2, 0.4, 0.6, 0.8, 1.0)
 TARGET_U = 0.8
 PAPER_SAMPLES = 20_000  # the paper's ξ by Monte Carlo (auto, large pairs): σ ≤ 0.0035 per node
 EPS = 1e-7  # merged states below this probability are pruned (their mass bounds the ξ error)
+FP_BUDGET = {"max_states": 200_000, "samples": 20_000}  # the fixed point's per-pair budget (--fp-max-states, --fp-samples)
 
 
 def layout(name: str):
     if name == "warehouse":
         return load_scenario(os.path.join(ROOT, "scenarios", "warehouse.yaml"))
-    if name.startswith("hall"):
-        r, c = (int(x) for x in name[4:].split("x"))
-        return parse_scenario(hall_document(r, c))
+    if name.startswith("hall"):  # hall{rows}x{cols}[-c{crossing capacity, u: none}][-l{aisle lanes}][-d{spur docks}]
+        base, *opts = name[4:].split("-")
+        r, c = (int(x) for x in base.split("x"))
+        kw: dict = {}
+        for o in opts:
+            key = {"c": "crossing_capacity", "l": "lanes", "d": "spur_docks"}[o[0]]
+            kw[key] = None if o[1:] == "u" else int(o[1:])  # -cu: crossings without a capacity limit
+        return parse_scenario(hall_document(r, c, **kw))
     return load_scenario(name)
 
 
@@ -84,7 +95,7 @@ def rate_for_utilisation(sc, net, cache, target: float = TARGET_U) -> tuple[floa
     hi = None
     r = 0.05
     for _ in range(30):  # bracket
-        fp = predict_congestion(open_mode(sc, r), net, cache=cache, tol=1e-4, eps=EPS)
+        fp = predict_congestion(open_mode(sc, r), net, cache=cache, tol=1e-4, eps=EPS, **FP_BUDGET)
         if fp.status == "converged" and fp.max_utilisation < target:
             lo, u_lo = r, fp.max_utilisation
             r *= min(2.0, max(1.2, target / max(fp.max_utilisation, 1e-9)))
@@ -93,7 +104,7 @@ def rate_for_utilisation(sc, net, cache, target: float = TARGET_U) -> tuple[floa
             break
     for _ in range(5):  # bisect
         r = 0.5 * (lo + hi)
-        fp = predict_congestion(open_mode(sc, r), net, cache=cache, tol=1e-4, eps=EPS)
+        fp = predict_congestion(open_mode(sc, r), net, cache=cache, tol=1e-4, eps=EPS, **FP_BUDGET)
         if fp.status == "converged" and fp.max_utilisation < target:
             lo, u_lo = r, fp.max_utilisation
         else:
@@ -102,9 +113,13 @@ def rate_for_utilisation(sc, net, cache, target: float = TARGET_U) -> tuple[floa
     return lo, u_lo, how
 
 
-def sim_busiest(res) -> float:
-    return max(r[2] for r in res[0].occupancy if r[0] in ("node", "section", "section_direction")
-               and math.isfinite(r[2]))
+def sim_busiest(res, net) -> float:
+    """Largest simulated busy fraction per lane or place of a capacity-limited node, a section
+    or a section direction (nodes without a capacity limit report the mean number of robots
+    present there, not a utilisation: left out)."""
+    limited = {nid for nid, c in zip(net.node_ids, net.capacity) if c is not None}
+    return max(r[2] for r in res[0].occupancy if (r[0] in ("section", "section_direction")
+               or (r[0] == "node" and r[1] in limited)) and math.isfinite(r[2]))
 
 
 def run(name: str, trips: int, quick: bool, rates: list[float] | None = None) -> list[dict]:
@@ -140,10 +155,10 @@ def run(name: str, trips: int, quick: bool, rates: list[float] | None = None) ->
         cg = {}
         for a, b, _ in sc.od_pairs():
             cg[(a, b)] = congestion_loads(net, a, b, mq.q, q_alt=mq.q_alt, wait_weights=mq.wait_weights,
-                                          first=first, cache=cache, eps=1e-9, max_states=200_000,
-                                          samples=50_000, seed=1).node_xi
+                                          first=first, cache=cache, eps=1e-9, max_states=FP_BUDGET["max_states"],
+                                          samples=max(int(2.5 * FP_BUDGET["samples"]), 20_000), seed=1).node_xi
         t0 = time.perf_counter()
-        fp = predict_congestion(sc, net, cache=cache, tol=1e-4, eps=EPS)
+        fp = predict_congestion(sc, net, cache=cache, tol=1e-4, eps=EPS, **FP_BUDGET)
         t_fp = time.perf_counter() - t0
         shares = {(a, b): s for a, b, s in sc.od_pairs()}
         comp = res[0].completed()
@@ -152,7 +167,7 @@ def run(name: str, trips: int, quick: bool, rates: list[float] | None = None) ->
         m_paper, n_rows, _ = node_visit_mae(net, pp, res)
         m_meas, _, noise = node_visit_mae(net, cg, res)  # the noise level of a model as good as measured-q
         row = {
-            "layout": name, "rate": rate, "trips": len(comp), "u_sim": sim_busiest(res), "u_fp": fp.max_utilisation,
+            "layout": name, "rate": rate, "trips": len(comp), "u_sim": sim_busiest(res, net), "u_fp": fp.max_utilisation,
             "paper": m_paper, "shortest": node_visit_mae(net, sw, res)[0], "measured": m_meas,
             "fixed": node_visit_mae(net, fp.node_xi(), res)[0], "noise": noise, "rows": n_rows,
             "t_sim": tt_sim, "t_fp": tt_fp, "status": fp.status, "it": fp.iterations, "sec_sim": t_sim,
@@ -179,7 +194,12 @@ def main() -> None:
     ap.add_argument("--quick", action="store_true", help="two rates per layout")
     ap.add_argument("--rates", default="", help="comma-separated arrival rates (skips the search)")
     ap.add_argument("--figure", default="", help="also draw the table as a PNG (the sweep's congestion_error.png)")
+    ap.add_argument("--fp-max-states", type=int, default=200_000,
+                    help="fixed point and measured q: exact enumeration up to this many states per pair, else Monte Carlo")
+    ap.add_argument("--fp-samples", type=int, default=20_000,
+                    help="fixed point: Monte Carlo trips per pair (measured q: 2.5 times as many, at least 20000)")
     args = ap.parse_args()
+    FP_BUDGET.update(max_states=args.fp_max_states, samples=args.fp_samples)
     print(f"# load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores; {args.trips} trips per rate")
     print("layout        rate   trips  Usim   Ufp  paper  short measured   fixed  noise   Tsim    Tfp   dT   "
           "status      it   sim_s   fp_s  misses")

@@ -140,10 +140,10 @@ def test_single_lane_wait_at_light_traffic():
     assert fp.trip_wait == pytest.approx(np.full(2, rho * 10 / (2 * (1 - rho))), rel=1e-2)
 
 
-@pytest.mark.xfail(strict=True, reason="the fixed point's queue stretch 1/(1 − λ_q H/P(busy)) counts only the robots "
-                   "queued in the section direction itself, not those of the opposite direction waiting for the same "
-                   "single-lane slot: 3.33 s predicted at ρ = 0.5, the simulation 4.95 ± 0.07 s (M/D/1: 5.0 s)")
 def test_single_lane_wait_is_one_md1_queue_for_both_directions():
+    """Trips both ways over one single-lane section: one M/D/1 queue for its slot, W = ρD / (2(1 − ρ))
+    (the queue stretch counts the robots waiting at either end; counting one direction's only gave
+    3.33 s at ρ = 0.5 where M/D/1 and the simulation give 5.0 s)."""
     rate = 0.05
     fp = predict_congestion(_one_section(rate), tol=1e-12)
     rho = 10 * rate

@@ -537,27 +537,40 @@ class MeasuredQ:
 def measured_q(net: RoadNetwork, results) -> MeasuredQ:
     """q(b, a) = not-free decisions / decisions, pooled over replications (SimResult.decisions).
 
-    q'(b, c) is the share of looks at c that found it not free, made when the first section
-    was not free; where c was never looked at, q'(b, c) = q(b, c) (or 0 without data).
+    q'(b, c) is the probability that c was not free at a look, made when the first section was
+    not free: occupied, or free and refused by the traffic control — the refusals estimated from
+    the free candidates the control was asked about (``alt_checks`` [looks, not free, tried,
+    refused]): q' = P(occupied) + (1 − P(occupied)) · refused / tried. Where c was never looked
+    at, q'(b, c) = q(b, c) (or 0 without data).
     """
     shape = (net.n_arcs + 1, net.n_arcs)
     n = np.zeros(shape)
     k = np.zeros(shape)
     na = np.zeros(shape)
     ka = np.zeros(shape)
+    tried = np.zeros(shape)
+    refused = np.zeros(shape)
     ww: dict = {}
     for res in results:
         for (b, a), (c, busy) in res.decisions.items():
             n[b + 1, a] += c
             k[b + 1, a] += busy
-        for (b, a), (c, busy) in res.alt_checks.items():
-            na[b + 1, a] += c
-            ka[b + 1, a] += busy
+        for (b, a), cnt in res.alt_checks.items():
+            na[b + 1, a] += cnt[0]
+            ka[b + 1, a] += cnt[1]
+            if len(cnt) > 2:
+                tried[b + 1, a] += cnt[2]
+                refused[b + 1, a] += cnt[3]
         for (b, a, c), cnt in res.wait_choices.items():
             d = ww.setdefault((b, a), {})
             d[c] = d.get(c, 0) + cnt
     q = np.divide(k, n, out=np.zeros(shape), where=n > 0)
-    q_alt = np.where(na > 0, np.divide(ka, na, out=np.zeros(shape), where=na > 0), q)
+    # q' = P(occupied) + P(not occupied) P(refused | tried): the control is asked only about the free
+    # candidates drawn before one was admitted, and which are drawn does not depend on their own
+    # admissibility, so the refusals among the tried ones estimate those of all the free ones
+    occ = np.divide(ka - refused, na, out=np.zeros(shape), where=na > 0)
+    p_ref = np.divide(refused, tried, out=np.zeros(shape), where=tried > 0)
+    q_alt = np.where(na > 0, occ + (1 - occ) * p_ref, q)
     return MeasuredQ(q=q, q_alt=q_alt, n=n, n_alt=na, wait_weights=ww)
 
 
@@ -720,6 +733,36 @@ def _p_within(g: float, lam: float, pi0: float, tau: float, qw: float, mean_w: f
     elif qw > 0:
         out += qw * f_det(tau)
     return min(max(out, 0.0), 1.0)
+
+
+_GL_X, _GL_W = np.polynomial.legendre.leggauss(32)
+
+
+def _first_release(c: int, p_others: float, p_own: float, d_own: float, resid: float) -> float:
+    """Mean time until the first of c > 1 occupied lanes frees, seen by a robot that found them all taken.
+
+    The holds are treated as fixed, H = 2R (R the residual hold E[H²]/2E[H]), so the remaining
+    holds of robots found on the section are independent and uniform on [0, H]. Either the
+    other streams hold all c lanes (probability ``p_others``): the first of c frees after
+    H/(c + 1) = 2R/(c + 1); or they hold c − 1 and the robot ahead on the same arc the last
+    (``p_own``), its remaining hold D exponential with mean ``d_own``:
+
+        E[min(D, U_(1))] = ∫_0^H e^{−x/d_own} (1 − x/H)^{c−1} dx,
+
+    U_(1) the least of c − 1 uniform remaining holds (Gauss–Legendre, 32 points). The result is
+    (p_others · 2R/(c + 1) + p_own · E[min(D, U_(1))]) / (p_others + p_own), seconds.
+    """
+    h = 2.0 * resid
+    first_all = h / (c + 1.0)
+    tot = p_others + p_own
+    if tot <= 0 or h <= 0:
+        return first_all
+    if d_own > 0:
+        x = 0.5 * h * (_GL_X + 1.0)
+        both = 0.5 * h * float(np.dot(_GL_W, np.exp(-x / d_own) * (1.0 - x / h) ** (c - 1)))
+    else:
+        both = 0.0
+    return (p_others * first_all + p_own * both) / tot
 
 
 def _own_residual(g: float, lam: float, pi0: float, tau: float) -> float:
@@ -890,6 +933,11 @@ def predict_congestion(
         p_dec_wait = np.divide(ab, lam_dec, out=np.zeros(m + 1), where=lam_dec > 0)
         # holding times (inner iteration: the node waits and the holds depend on each other)
         pre = np.array([cross[tail[a]] if ad and limited[tail[a]] else 0.0 for a in range(m)])
+        # least time between two robots' arrivals at the end of a section of several lanes: they pass the
+        # node before it one at a time (its crossing time); the hold of the next section starts at once
+        # under avoid-deadlocks, after crossing the node ahead under hold-and-wait
+        spacing = np.array([max((cross[tail[a]] if limited[tail[a]] else 0.0) - (0.0 if ad else cross[head[a]]), 0.0)
+                            for a in range(m)])
         saturated = []
         for _inner in range(50):
             # node holds: crossing, plus (hold-and-wait) the exit wait spent inside
@@ -950,15 +998,19 @@ def predict_congestion(
         # robots that found every candidate occupied queue for it: a robot that finds a busy waits
         # R + E[N_q | busy] H, E[N_q | busy] = λ_q E[w | busy] / P(busy) (Little), so
         # E[w | busy] = R / (1 − λ_q H / P(busy)) — Pollaczek–Khinchine when everyone queues
-        rho_wait = np.minimum(np.divide(waited * hold / lanes, arc_u, out=np.zeros(m), where=arc_u > 0), RHO_CAP)
+        # (a single-lane section is one queue: the robots waiting at either end for its slot count)
+        queued = np.bincount(slot_of, waited * hold / lanes, minlength=len(slot_key))[slot_of]
+        rho_wait = np.minimum(np.divide(queued, arc_u, out=np.zeros(m), where=arc_u > 0), RHO_CAP)
         # φ_a: of the robots whose first section a was occupied, the share that queued (lanes > 1)
         phi = np.minimum(1.0, np.divide(waited, blocked_first, out=np.zeros(m), where=blocked_first > 0))
         # q for every turn a decision may look at, and the mean time until the section frees
         q_new = np.zeros((m + 1, m))
-        wait_rate = np.zeros((m + 1, m))
+        # turns without flow in this iterate (a Monte Carlo pair may miss an arc that q, damped, still
+        # blocks) keep the plain release rate, lanes / (H / 2), so an all-occupied wait stays finite
+        wait_rate = np.tile(lanes / np.maximum(hold / 2, 1e-9), (m + 1, 1))
         pi0 = np.minimum(1.0, np.divide(waited, lam_arc, out=np.zeros(m), where=lam_arc > 0))
         terms = {"pi0": pi0, "qwait": qwait, "wpart": wpart, "lam_arc": lam_arc, "turn": turn, "resid": resid,
-                 "qx": qx, "lam_dec": lam_dec, "p_dec_wait": p_dec_wait}
+                 "qx": qx, "lam_dec": lam_dec, "p_dec_wait": p_dec_wait, "wait_rate": None}
         for b in range(-1, m):
             node = head[b] if b >= 0 else None
             outs = range(m) if b < 0 else net.out_arcs[node]
@@ -976,11 +1028,22 @@ def predict_congestion(
                 else:
                     lam_b = lam_arc[b]
                     frac = lba / lam_b if lam_b > 0 else 0.0
-                    # the robot behind reaches the decision pre_b + l_b / v after entering b (avoid-deadlocks:
-                    # it takes b with the node before it and crosses that first)
-                    g = pre[b] + travel[b]
-                    own = frac * _p_within(g, lam_b, pi0[b], hold[a] - wpart[a], qwait[a], wpart[a])
-                    own_res = frac * _own_residual(g, lam_b, pi0[b], hold[a])
+                    # one lane: the robot behind enters b only when the one ahead has left it (and taken
+                    # a), so it reaches the decision at least pre_b + l_b / v later (avoid-deadlocks: it takes
+                    # b with the node before it and crosses that first). Several lanes: it may follow at
+                    # once, spaced only by the node before b (`spacing`)
+                    if lanes[b] == 1:
+                        g = pre[b] + travel[b]
+                        p0 = pi0[b]
+                        own = frac * _p_within(g, lam_b, p0, hold[a] - wpart[a], qwait[a], wpart[a])
+                    else:
+                        # ... and the one ahead may still wait at the end of b (for a: the robot behind finds
+                        # a not free) or have entered a later by its wait W_b: P(G < W_b + H_a), G the gap
+                        # between their entries into b (no lane spacing: e ~ Exp(λ_b) always)
+                        g, p0 = spacing[b], 0.0
+                        q_both = 1 - (1 - qwait[b]) * (1 - qwait[a])
+                        own = frac * _p_within(g, lam_b, p0, hold[a] - wpart[a], q_both, wpart[a] + wpart[b])
+                    own_res = frac * _own_residual(g, lam_b, p0, hold[a])
                     lba_use = lba
                 c = int(lanes[a])
                 if c == 1:
@@ -996,12 +1059,16 @@ def predict_congestion(
                         val = 1 - (1 - p_opp) * (1 - val)
                 q_new[b + 1, a] = min(1.0, max(0.0, val))
                 # found occupied: by the robot ahead on b (its remaining hold) or by another (the residual)
-                other_p = max(val - own, 0.0)
                 # c occupied lanes: the first of them frees after 2 R / (c + 1) (exact for equal fixed holds)
                 r_first = resid[a] * 2.0 / (lanes[a] + 1.0)
-                res_t = (other_p * r_first + own_res) / val if val > 0 else r_first
+                if c == 1:
+                    other_p = max(val - own, 0.0)
+                    res_t = (other_p * r_first + own_res) / val if val > 0 else r_first
+                else:
+                    res_t = _first_release(c, tail_c, below * own, own_res / own if own > 0 else 0.0, resid[a])
                 res_t /= 1 - rho_wait[a]
                 wait_rate[b + 1, a] = 1.0 / max(res_t, 1e-9)
+        terms["wait_rate"] = wait_rate
         # trip times
         for i, (od, (o_, _d, _s, _k)) in enumerate(zip(per_od, entries)):
             s_ = net.index[o_]
