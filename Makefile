@@ -42,6 +42,7 @@ reports: $(VENV)/.installed
 	  $(BIN)/robotraffic run $$f --out reports/$$n || exit 1; \
 	done
 	$(BIN)/robotraffic plan-landmarks scenarios/warehouse.yaml --budget 3 --out reports/warehouse-landmarks
+	$(BIN)/robotraffic sweep scenarios/paper-four-docks.yaml --set simulation.arrival_rate=0.02,0.05,0.1,0.15 --out reports/paper-four-docks-sweep
 
 clean:
 	rm -rf $(VENV) build src/*.egg-info .pytest_cache

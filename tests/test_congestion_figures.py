@@ -142,13 +142,14 @@ def test_congestion_nodes_keeps_the_worst_nodes_of_a_large_network(tmp_path, sav
         frac = float(rng.uniform(0.05, 0.95))
         err = 0.001 * i  # node n49 has the largest error, n0 the smallest
         rows.append({"node": f"n{i}", "kind": "crossing", "pairs": 3, "trips": 900, "visits": int(frac * 900),
-                     "fraction": frac, "ci_low": frac - 0.03, "ci_high": frac + 0.03, "paper": frac + err,
+                     "fraction": frac, "ci_low": frac - 0.03, "ci_high": frac + 0.03,
+                     "paper": frac + 0.3 - err,  # the paper's ξ errs most at n0: it does not choose the nodes
                      "shortest": frac - err / 2, "congestion": frac + err / 4, "congestion (measured q)": frac})
     shown = congestion_nodes(tmp_path / "c.png", rows, "t", top=40)
     assert sorted(shown, key=lambda v: int(v[1:])) == [f"n{i}" for i in range(10, 50)]
     by = {r["node"]: r for r in rows}
     assert [by[v]["fraction"] for v in shown] == sorted(by[v]["fraction"] for v in shown)
-    assert "40 of 50 nodes" in _figure(saved, "c.png").axes[0].get_title()
+    assert "40 of 50 nodes where the routing's models err most" in _figure(saved, "c.png").axes[0].get_title()
 
 
 def _errors_from_validation(path):

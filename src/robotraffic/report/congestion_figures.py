@@ -43,7 +43,7 @@ MODEL_STYLE = {
 """Legend words, colour and marker of each load model (keys as :data:`robotraffic.validation.MODEL_COLUMNS`)."""
 
 TOP_NODES = 40
-"""With more nodes than this, the nodes figure shows the TOP_NODES with the largest error of any model."""
+"""With more nodes than this, the nodes figure shows the TOP_NODES where the models other than the paper's ξ err most."""
 
 
 def node_totals(table: dict, kinds: dict[str, str] | None = None) -> list[dict]:
@@ -104,8 +104,9 @@ def congestion_nodes(path: Path, rows: Sequence[dict], title: str, subtitle: str
         Model name -> node-visit mean absolute error over the rows of validation.csv, shown in the
         legend (the summary's table).
     top : int
-        With more nodes, only the ``top`` with the largest |model − simulated| of any model are
-        drawn (said in the title).
+        With more nodes, only the ``top`` with the largest |model − simulated| of the models other
+        than the paper's ξ (the routing's models) are drawn, busier nodes first on ties (said in the
+        title).
 
     Returns
     -------
@@ -118,9 +119,13 @@ def congestion_nodes(path: Path, rows: Sequence[dict], title: str, subtitle: str
     rows = [r for r in rows if r["visits"] > 0 or any(r[m] > 0 for m in models)]
     shown = rows
     if len(rows) > top:
+        # ranked by the models of the fleet's routing (the paper's ξ, far off wherever robots take
+        # the shortest way, would pick the nodes nobody drives through), busier nodes first on ties
+        ranked = [m for m in models if m != "paper"] or models
+
         def worst(r):
-            return max((abs(r[m] - r["fraction"]) for m in models), default=0.0)
-        shown = sorted(rows, key=lambda r: (-worst(r), r["node"]))[:top]
+            return max((abs(r[m] - r["fraction"]) for m in ranked), default=0.0)
+        shown = sorted(rows, key=lambda r: (-worst(r), -r["fraction"], r["node"]))[:top]
     shown = sorted(shown, key=lambda r: (r["fraction"], r["node"]))
     x = np.arange(len(shown))
     width = max(6.5, 0.36 * len(shown) + 2.5)
@@ -152,7 +157,7 @@ def congestion_nodes(path: Path, rows: Sequence[dict], title: str, subtitle: str
     ax.set_axisbelow(True)
     ax.set_xlabel("node (ordered by simulated fraction; docks in grey italics)")
     ax.set_ylabel("probability that a trip visits the node")
-    more = (f"; the {len(shown)} of {len(rows)} nodes with the largest error of any model" if len(shown) < len(rows)
+    more = (f"; the {len(shown)} of {len(rows)} nodes where the routing's models err most" if len(shown) < len(rows)
             else "")
     ax.set_title(f"{title}\n{subtitle + '; ' if subtitle else ''}per node over the compared pairs (trip-weighted){more}",
                  fontsize=10)
@@ -174,8 +179,8 @@ def nodes_caption(n_nodes: int, n_shown: int, absent: Sequence[str], idle: Seque
         text += (f" Left out: {len(idle)} node(s) that no trip passed and no model sends a trip through "
                  f"({', '.join(idle[:8])}{', ...' if len(idle) > 8 else ''}).")
     if n_shown < n_nodes - len(idle):
-        text += (f" Only the {n_shown} of {n_nodes - len(idle)} other nodes with the largest error of any model are "
-                 "drawn.")
+        text += (f" Only the {n_shown} of {n_nodes - len(idle)} other nodes where the shortest-way and congestion "
+                 "models err most are drawn (busier nodes first where they tie).")
     if absent:
         text += f" Models without a value for every pair are left out: {', '.join(absent)}."
     return text + "*"
