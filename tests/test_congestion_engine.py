@@ -271,3 +271,31 @@ def test_study_past_the_state_budget_says_so_and_writes_no_congestion_files(tmp_
     summary = (tmp_path / "a" / "summary.md").read_text()
     assert "not computed: the congestion loads needed more than 5 merged states" in summary
     assert "CONGESTION_MAX_STATES" in summary
+
+
+def test_a_network_past_the_section_limit_is_not_tried(tmp_path, capsys, monkeypatch):
+    """Past study.CONGESTION_MAX_SECTIONS (patched to the ladder's size − 1) neither the fixed point nor
+    the measured-q loads are computed — not even started (congestion_loads is never called), so a
+    large fleet's report does not pay for them — and the summary says why."""
+    import importlib
+
+    from helpers import run_cli, write_yaml
+    from test_congestion_report import ladder
+
+    import robotraffic.loads.congestion as cong
+
+    study_mod = importlib.import_module("robotraffic.study")
+    doc = ladder(True, duration=3000.0)
+    doc["simulation"]["routing"] = "shortest-unless-occupied"
+    monkeypatch.setattr(study_mod, "CONGESTION_MAX_SECTIONS", len(doc["network"]["edges"]) - 1)
+    calls = []
+    real = cong.congestion_loads
+    monkeypatch.setattr(cong, "congestion_loads", lambda *a, **k: calls.append(a) or real(*a, **k))
+    code, _, err = run_cli(capsys, "run", write_yaml(tmp_path, doc), "--out", tmp_path / "r", "--no-figures")
+    assert code == 0, err
+    assert [a for a in calls if a[3] is not None or len(a) < 4] == []  # q = None: the shortest-way loads (q = 0)
+    assert not (tmp_path / "r" / "congestion.csv").exists()
+    assert f"road sections > study.CONGESTION_MAX_SECTIONS={len(doc['network']['edges']) - 1}" in (
+        tmp_path / "r" / "summary.md").read_text()
+    rows = (tmp_path / "r" / "validation.csv").read_text().splitlines()[1:]
+    assert rows and all(r.split(",")[13] == "" for r in rows)  # xi_congestion_measured empty

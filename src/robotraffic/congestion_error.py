@@ -1,7 +1,7 @@
 """Node-visit error of the load models per sweep point (``congestion_error.csv``, issue 11).
 
-A sweep over ``simulation.arrival_rate`` (within the congestion state budget,
-:data:`robotraffic.study.CONGESTION_MAX_STATES`) compares, at every point, the simulated node visits with the four load models of
+A sweep over ``simulation.arrival_rate`` (networks up to :data:`robotraffic.study.CONGESTION_MAX_SECTIONS`
+road sections, within the congestion state budget :data:`robotraffic.study.CONGESTION_MAX_STATES`) compares, at every point, the simulated node visits with the four load models of
 validation.csv — the paper's ξ, the shortest-way loads, congestion ξ by the fixed point and
 congestion ξ with q measured in the point's runs — exactly as ``robotraffic run`` of the point's
 scenario with the same replications would (:func:`robotraffic.validation.validate`, then
@@ -44,10 +44,13 @@ ERROR_COLUMNS = ["model", "mae", "max_error", "noise", "rows"]
 
 
 def wanted(scenario: Scenario, grid: dict[str, list[Any]]) -> bool:
-    """Whether a sweep compares the load models: the arrival rate is swept (a point whose fixed point
-    needs more than :data:`robotraffic.study.CONGESTION_MAX_STATES` merged states is not compared,
-    and the summary says so)."""
-    return RATE_KEY in grid
+    """Whether a sweep compares the load models: the arrival rate is swept on a network of at most
+    :data:`robotraffic.study.CONGESTION_MAX_SECTIONS` road sections (a point whose fixed point needs
+    more than :data:`robotraffic.study.CONGESTION_MAX_STATES` merged states is not compared, and the
+    summary says so)."""
+    from .study import CONGESTION_MAX_SECTIONS
+
+    return RATE_KEY in grid and len(scenario.network.edges) <= CONGESTION_MAX_SECTIONS
 
 
 def run_counts(res) -> dict[str, Any]:

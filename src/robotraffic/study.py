@@ -429,12 +429,27 @@ def study(
     return out
 
 
-CONGESTION_MAX_STATES = 20_000_000
+CONGESTION_MAX_STATES = 5_000_000
 """The congestion fixed point (and the measured-q model of validation.csv) is computed unless
 it needs more than this many merged states, summed over its pairs and iterates (sampled steps
 count as states; ``loads.congestion.state_budget``): a budget in work, so every machine gives
 the same report. The compiled enumeration does about a million states a second; the paper's
 workspace needs about 9,000, scenarios/warehouse.yaml about 3 million (its fleet mode)."""
+
+CONGESTION_MAX_SECTIONS = 300
+"""...and only on networks of at most this many road sections: beyond, the fixed point of a fleet
+with many pairs costs minutes (the 20 × 20 grid of bench_commands.py, 760 sections, 56 pairs: 57 s
+for the fixed point and 69 s for the measured-q loads against a 33 s simulation), so a large
+network is not tried at all rather than tried up to the budget; the summary says so and
+``robotraffic.loads.congestion.predict_congestion`` computes it on request."""
+
+
+def congestion_skipped(net: RoadNetwork) -> str | None:
+    """Why the congestion models are not computed on ``net`` (too many road sections), or None."""
+    if net.n_sections > CONGESTION_MAX_SECTIONS:
+        return (f"not computed: {net.n_sections} road sections > study.CONGESTION_MAX_SECTIONS="
+                f"{CONGESTION_MAX_SECTIONS} (robotraffic.loads.congestion.predict_congestion computes it)")
+    return None
 
 
 def _congestion(out: Study, say=None) -> None:
@@ -444,6 +459,9 @@ def _congestion(out: Study, say=None) -> None:
     from .loads.congestion import StateBudgetExceeded, predict_congestion, state_budget
 
     net = out.net
+    out.congestion_note = congestion_skipped(net)
+    if out.congestion_note:
+        return
     t0 = time.monotonic()
     kwargs = {}
     if say is not None:
@@ -543,6 +561,8 @@ def _congestion_models(out: Study) -> dict | None:
         return None
     from .loads.congestion import StateBudgetExceeded, congestion_loads, measured_q, state_budget
 
+    skipped = congestion_skipped(net) is not None
+
     shortest = _shortest_ways(out)
     first = "plan" if scenario.simulation.traffic_control == "avoid-deadlocks" else "shortest"
     mq = measured_q(net, out.runs)
@@ -554,6 +574,8 @@ def _congestion_models(out: Study) -> dict | None:
     spent = [0, CONGESTION_MAX_STATES]  # one budget for all the pairs, whenever validation asks for them
 
     def measured(o: str, d: str):
+        if skipped:
+            return None
         if (o, d) not in memo:
             try:
                 with state_budget(spent[1] - spent[0]) as now:
