@@ -230,17 +230,23 @@ def _refuse_over_budget(sc: Scenario, scenario: Path, where: str = "") -> None:
                     f"limits.max_hops={limit:,}; {advice}")
 
 
-def _refuse_grid_over_budget(sc: Scenario, scenario: Path, grid: dict, robots: bool = False) -> None:
-    """:func:`_refuse_over_budget` for every point of a sweep's grid (each point's own estimate);
-    ``robots``: the grid is fleet-size's ``--robots``, named so."""
-    from .scenario import parse_scenario
+def _expand(sc: Scenario, scenario: Path, grid: dict) -> list[tuple[dict, dict]]:
+    """``sweep.expand_grid`` with a refused value reported against the scenario file (before the
+    progress bar starts)."""
     from .sweep import expand_grid
 
     try:
-        points = expand_grid(sc, grid, file=str(scenario))
+        return expand_grid(sc, grid, file=str(scenario))
     except ScenarioError as exc:
         exc.file = exc.file or str(scenario)
         raise
+
+
+def _refuse_grid_over_budget(scenario: Path, points: list[tuple[dict, dict]], robots: bool = False) -> None:
+    """:func:`_refuse_over_budget` for every point of a sweep's grid (``sweep.expand_grid``'s points,
+    each with its own estimate); ``robots``: the grid is fleet-size's ``--robots``, named so."""
+    from .scenario import parse_scenario
+
     for params, doc in points:
         where = (f"at --robots {next(iter(params.values()))}: " if robots
                  else "at --set " + ", ".join(f"{k}={v}" for k, v in params.items()) + ": ")
@@ -516,7 +522,7 @@ def sweep_cmd(
 ) -> None:
     """Replications over the factorial grid of --set values; sweep.csv and sweep_summary.csv."""
     from .report.sweep_report import write_sweep_report
-    from .sweep import expand_grid, parse_grid, sweep
+    from .sweep import parse_grid, sweep
 
     sc = _load(scenario)
     dest = _dest(scenario, out_dir or Path("reports") / f"{sc.name}-sweep")
@@ -525,11 +531,10 @@ def sweep_cmd(
     _check_executor(scenario, executor)
     try:
         grid = parse_grid(set_)
-        expand_grid(sc, grid, file=str(scenario))  # a refused value is reported before the progress bar starts
     except ScenarioError as exc:
         exc.file = exc.file or str(scenario)
         raise
-    _refuse_grid_over_budget(sc, scenario, grid)
+    _refuse_grid_over_budget(scenario, _expand(sc, scenario, grid))
     t0 = time.monotonic()
     with _progress() as prog:
         task = prog.add_task("sweep", total=None)
@@ -588,7 +593,7 @@ def fleet_size_cmd(
     sc = _override(sc, scenario, {"--replications": (("simulation", "replications"), replications)})
     _check_executor(scenario, executor)
     sizes = _parse_robots(scenario, robots)
-    _refuse_grid_over_budget(sc, scenario, {FLEET_KEY: sizes}, robots=True)
+    _refuse_grid_over_budget(scenario, _expand(sc, scenario, {FLEET_KEY: sizes}), robots=True)
     t0 = time.monotonic()
     with _progress() as prog:
         task = prog.add_task("fleet sizes", total=None)
