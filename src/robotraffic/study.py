@@ -561,9 +561,9 @@ def _congestion_models(out: Study) -> dict | None:
         return None
     from .loads.congestion import StateBudgetExceeded, congestion_loads, measured_q, state_budget
 
-    skipped = congestion_skipped(net) is not None
-
     shortest = _shortest_ways(out)
+    if congestion_skipped(net) is not None:  # past the section limit: neither congestion model
+        return {"shortest": shortest, "congestion": lambda o, d: None, "congestion (measured q)": lambda o, d: None}
     first = "plan" if scenario.simulation.traffic_control == "avoid-deadlocks" else "shortest"
     mq = measured_q(net, out.runs)
     pred: dict = {}
@@ -574,8 +574,6 @@ def _congestion_models(out: Study) -> dict | None:
     spent = [0, CONGESTION_MAX_STATES]  # one budget for all the pairs, whenever validation asks for them
 
     def measured(o: str, d: str):
-        if skipped:
-            return None
         if (o, d) not in memo:
             try:
                 with state_budget(spent[1] - spent[0]) as now:
