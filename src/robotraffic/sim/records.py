@@ -126,7 +126,7 @@ class Robot:
 
     __slots__ = (
         "id", "token", "wait_since", "event", "waiting_on", "watching", "wait_ctx", "node", "reroutes", "idle",
-        "task", "reset_used", "last_move", "route", "need", "ni", "grant_plan", "trip", "resolutions", "arc",
+        "task", "reset_used", "last_move", "route", "need", "ni", "trip", "resolutions", "arc",
         "rank", "deviated", "reserved", "came_by", "decided", "all_busy",
     )
 
@@ -152,7 +152,6 @@ class Robot:
         self.route: list[int] = []
         self.need: list = []
         self.ni = 0
-        self.grant_plan = None
         self.trip: TripState | None = None
         self.resolutions = 0
         self.arc = -1  # the section direction it is on, -1 at a node
