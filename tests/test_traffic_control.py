@@ -244,6 +244,56 @@ def test_avoid_deadlocks_never_deadlocks_and_finishes_every_task(d):
     assert res.tasks_served == 30
 
 
+# found by the property test above on a fresh clone (2026-12-16): 7 robots on a triangle of crossings with
+# single-lane dock spurs deadlock at t = 97 s. It came with the admission fix a08da1d (629bce0 runs it
+# clean): counting the section the mover stands on among the slots it holds (``_after``) — without it
+# this case runs clean but the 2 x 3 hall of test_control_safety forms a cycle. Open: strict xfail, so
+# the fix turns it into a failure to remove the marker.
+_SPUR_TRIANGLE = {'name': 'random',
+     'seed': 431,
+     'network': {'nodes': [{'id': 'c0', 'x': 10.0, 'y': 0.0},
+       {'id': 'c1', 'x': -4.999999999999998, 'y': 8.660254037844387},
+       {'id': 'c2', 'x': -5.000000000000004, 'y': -8.660254037844384},
+       {'id': 'd0', 'x': 25.0, 'y': 0.0, 'kind': 'dock'},
+       {'id': 'd1',
+        'x': 23.88341222814015,
+        'y': 7.388005166533489,
+        'kind': 'dock'},
+       {'id': 'd2',
+        'x': -22.54156333676547,
+        'y': 10.811009311557864,
+        'kind': 'dock'},
+       {'id': 'd3',
+        'x': -24.72964968351725,
+        'y': 3.6666642238573224,
+        'kind': 'dock'}],
+      'edges': [{'from': 'c0', 'to': 'c1'},
+       {'from': 'c1', 'to': 'c2'},
+       {'from': 'c2', 'to': 'c0'},
+       {'from': 'd0', 'to': 'c0', 'single_lane': True},
+       {'from': 'd1', 'to': 'c0', 'single_lane': True},
+       {'from': 'd2', 'to': 'c1', 'single_lane': True},
+       {'from': 'd3', 'to': 'c1', 'single_lane': False}]},
+     'simulation': {'mode': 'fleet',
+      'trips': 30,
+      'fleet': {'robots': 7, 'backlog': True},
+      'dwell': 1.0,
+      'crossing_time': 1.0,
+      'stall_timeout': 300.0},
+     'limits': {'max_hops': 200000}}
+
+
+@pytest.mark.xfail(strict=True, reason="known avoid-deadlocks deadlock (single-lane dock spurs), open since a08da1d")
+def test_avoid_deadlocks_on_the_spur_triangle_found_by_the_property_test():
+    d = copy.deepcopy(_SPUR_TRIANGLE)
+    d["simulation"]["traffic_control"] = "avoid-deadlocks"
+    sc = parse_scenario(d)
+    assert guarantee_problems(sc) == []
+    res = simulate(sc)[0]
+    assert not res.deadlocks and not res.halted, res.deadlocks[:3]
+    assert res.tasks_served == 30
+
+
 @pytest.mark.parametrize("control", ["avoid-deadlocks", "hold-and-wait"])
 def test_operator_moves_end_and_are_counted_and_flagged(control):
     """A cell outside the guarantee, cleared by operator moves: the run ends, the moves are counted,
