@@ -33,7 +33,7 @@ from robotraffic.generators import hall_document
 from robotraffic.network import RoadNetwork
 from robotraffic.scenario import parse_scenario
 from robotraffic.sim import FleetSimulation
-from robotraffic.sim.control import escape_cycle, guarantee_problems
+from robotraffic.sim.control import escape_cycle, guarantee_problems, rank_violations
 
 
 def _open_hall(rows: int, cols: int, docks: int, rate: float, seed: int, duration: float, **sim) -> dict:
@@ -62,6 +62,8 @@ def _step_checking(sim: FleetSimulation, until: float) -> int:
         n += 1
         cyc = escape_cycle(ctl)
         assert cyc is None, f"t={env.now:.3f}: escape-graph cycle {[r.id for r in cyc]}"
+        bad = rank_violations(ctl)
+        assert not bad, f"t={env.now:.3f}: ranks out of order on {[(h.id, v.id, s.name) for h, v, s in bad][:3]}"
         ranks = [r.rank for r in sim.robots() if r.trip is not None]
         assert len(set(ranks)) == len(ranks), f"t={env.now:.3f}: two robots on a trip share a rank"
     return n
@@ -109,6 +111,22 @@ def test_every_state_is_safe_in_a_saturated_fleet():
     res = sim.result
     assert not res.deadlocks and sim.control.refusals > 0
     assert res.tasks_served > 0
+
+
+def test_every_state_is_safe_with_single_lane_dock_spurs():
+    """The layout the property test found (tests/test_traffic_control.py): robots at docks hold
+    nothing and keep stale ranks; the repair pooled such a rank (the code before: ranks out of
+    order at t = 70 s, a cycle at 79 s, a deadlock at 97 s)."""
+    import copy
+    from test_traffic_control import _SPUR_TRIANGLE
+
+    d = copy.deepcopy(_SPUR_TRIANGLE)
+    d["simulation"].update({"traffic_control": "avoid-deadlocks", "trips": 120})
+    sim = _sim(d)
+    _step_checking(sim, 10_000.0)  # the run ends when its 120 tasks are served (about 2,500 s)
+    res = sim.result
+    assert not res.deadlocks and sim.control.refusals > 0 and sim.control.searches > 0
+    assert res.tasks_served == 120
 
 
 def test_escape_cycle_finds_a_cycle_made_by_hand():

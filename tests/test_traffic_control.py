@@ -283,8 +283,10 @@ _SPUR_TRIANGLE = {'name': 'random',
      'limits': {'max_hops': 200000}}
 
 
-@pytest.mark.xfail(strict=True, reason="known avoid-deadlocks deadlock (single-lane dock spurs), open since a08da1d")
 def test_avoid_deadlocks_on_the_spur_triangle_found_by_the_property_test():
+    """Deadlocked at t = 97 s before the fix: a robot at a dock (holding nothing, so with a stale
+    rank) was counted as a needer in the rank repair, which then pooled its stale rank and left a
+    holder ranked above a robot waiting for it (escape-graph cycle at t = 79 s)."""
     d = copy.deepcopy(_SPUR_TRIANGLE)
     d["simulation"]["traffic_control"] = "avoid-deadlocks"
     sc = parse_scenario(d)

@@ -386,6 +386,16 @@ class AvoidDeadlocks(TrafficControl):
             out.append(g)
         return out
 
+    def _holds(self, robot: Robot) -> bool:
+        """Whether the robot holds a section slot (on it, reserved with a node, or granted).
+
+        Only such robots have edges out of them in the escape graph, so only they can be on a
+        cycle, and the ranks are kept a topological order of the edges *into* them: a robot
+        that holds nothing may keep a stale rank (its plan is set without a check, see
+        :meth:`_replan`), and its rank bounds nobody's move.
+        """
+        return robot.arc >= 0 or robot.reserved is not None or robot in self._granted
+
     def _renumber(self) -> None:
         """Ranks 0, 1, 2, ... in the present order (ranks are distinct, so the order is kept)."""
         self._owner.clear()
@@ -442,8 +452,10 @@ class AvoidDeadlocks(TrafficControl):
         in a topological order, each finds its plan empty. Every robot keeps a ``rank``, a
         topological order of the current graph (ranks are distinct). The move changes only
         the mover's edges: it now follows the holders of its plan's slots (``lo``: their
-        highest rank) and precedes the robots whose plans pass a slot it holds afterwards —
-        ``target`` and the section it stands on (``hi``: their lowest rank). If lo < hi a
+        highest rank) and precedes the robots that hold a section and whose plans pass a slot
+        it holds afterwards — ``target`` and the section it stands on (``hi``: their lowest
+        rank; a robot holding nothing has no edge out, cannot close a cycle, and may carry a
+        stale rank, see :meth:`_holds`). If lo < hi a
         rank between keeps the order; else the order is repaired locally as in Pearce and
         Kelly's dynamic topological sort (2006), or a cycle is found: unsafe.
         """
@@ -465,7 +477,7 @@ class AvoidDeadlocks(TrafficControl):
         after = self._after(mover, target)
         for s in after:
             for w in s.needers:
-                if w is not mover and w.rank < hi:
+                if w is not mover and w.rank < hi and self._holds(w):
                     hi = w.rank
         if lo < hi:
             r = mover.rank
@@ -497,7 +509,7 @@ class AvoidDeadlocks(TrafficControl):
         most the k-th smallest of a superset), so edges to robots outside both sets keep
         their order; all ranks being distinct, the new order is strict.
         """
-        low = [w for s in after for w in s.needers if w is not mover and w.rank <= lo]
+        low = [w for s in after for w in s.needers if w is not mover and w.rank <= lo and self._holds(w)]
         lower = min(w.rank for w in low)
         budget = self.budget
         # forward: robots that (transitively) wait for the mover, ranked at most lo
@@ -514,7 +526,7 @@ class AvoidDeadlocks(TrafficControl):
                 for y in s.needers:
                     if y is mover:
                         return False  # the mover waits for a robot that waits for it
-                    if y not in fwd and y.rank <= lo:
+                    if y not in fwd and y.rank <= lo and self._holds(y):
                         stack.append(y)
         # backward: robots the mover (transitively) waits for, ranked at least `lower`
         back: set = set()
@@ -801,3 +813,25 @@ def escape_cycle(control: AvoidDeadlocks) -> list | None:
                 path.append(w)
                 iters.append(iter(sorted(succ.get(w, ()), key=lambda r: r.id)))
     return None
+
+
+def rank_violations(control: AvoidDeadlocks) -> list[tuple]:
+    """Edges h → v of the escape graph into a robot v that holds a section, with rank(h) ≥ rank(v).
+
+    The invariant the admission keeps (stronger than acyclicity, and what makes each check
+    local): the ranks order every edge into a robot that holds something. Empty when it holds.
+    For tests and debugging.
+    """
+    out = []
+    for v in control.sim.robots():
+        if not control._holds(v):
+            continue
+        need, i = control._remaining(v)
+        for k in range(i, len(need)):
+            s = need[k][0]
+            if s is None:
+                continue
+            for h in s.holders:
+                if h is not v and not h.rank < v.rank:
+                    out.append((h, v, s))
+    return out
