@@ -211,3 +211,23 @@ def test_interrupting_a_sweep_keeps_the_finished_runs(tmp_path, sig):
     assert 1 <= len(rows) - 1 < 1200
     assert "interrupted" in (out / "summary.md").read_text()
     assert [p.name for p in tmp_path.iterdir()] == ["s"]  # no temporary folder left behind
+
+
+def test_offered_line_is_the_arrival_rate_and_a_stable_fleet_serves_it():
+    """The dashed "offered" line of an arrival-rate sweep's throughput figure is 3600 λ (trips/h in
+    open mode, tasks/h in fleet mode; only on that metric); below saturation the simulated throughput
+    agrees with it: Poisson arrivals over the run, so the replications' mean is within 4 standard
+    errors (σ from the replications' spread) of 3600 λ, less the trips under way at the end
+    (λ × trip time, < 1 % here)."""
+    from robotraffic.report.sweep_report import _offered_per_hour
+
+    res = sweep(load_scenario(PAPER), {"simulation.arrival_rate": [0.01, 0.03]}, replications=4)
+    x, y = _offered_per_hour(res.summary, "simulation.arrival_rate", "throughput_per_hour", "open")
+    assert list(x) == [0.01, 0.03] and list(y) == [36.0, 108.0]
+    assert _offered_per_hour(res.summary, "simulation.arrival_rate", "mean_wait", "open") is None
+    assert _offered_per_hour(res.summary, "simulation.arrival_rate", "throughput_per_hour", "fleet") is None
+    assert _offered_per_hour(res.summary, "simulation.speed", "throughput_per_hour", "open") is None
+    for rate in (0.01, 0.03):
+        runs = res.runs[res.runs["simulation.arrival_rate"] == rate]["throughput_per_hour"].to_numpy(dtype=float)
+        se = runs.std(ddof=1) / math.sqrt(len(runs))
+        assert abs(runs.mean() - 3600 * rate) <= 4 * se + 0.01 * 3600 * rate, (rate, runs)

@@ -108,6 +108,19 @@ def _frame_rows(df: pd.DataFrame):
         yield tuple(None if (isinstance(v, float) and np.isnan(v)) else v for v in row)
 
 
+def _offered_per_hour(summary: pd.DataFrame, x_key: str, metric: str, mode: str):
+    """(x, y) of the offered rate per hour, 3600 λ, for a sweep over ``simulation.arrival_rate`` on the
+    metric that counts what was offered: trips/h in open mode (λ in trips/s), tasks/h in fleet mode
+    (λ in tasks/s); None otherwise. Served below it means the fleet did not keep up."""
+    want = {"open": "throughput_per_hour", "fleet": "tasks_per_hour"}.get(mode)
+    if x_key != "simulation.arrival_rate" or metric != want:
+        return None
+    x = np.unique(pd.to_numeric(summary[x_key], errors="coerce").dropna().to_numpy(dtype=float))
+    if not len(x):
+        return None
+    return x, 3600.0 * x
+
+
 def _figure(path: Path, summary: pd.DataFrame, keys: list[str], metric: str, mode: str = "open") -> None:
     from .figures import plt
 
@@ -124,12 +137,16 @@ def _figure(path: Path, summary: pd.DataFrame, keys: list[str], metric: str, mod
                          for k, v in zip(keys[1:], label if isinstance(label, tuple) else (label,)))
         ax.errorbar(grp[x_key].astype(str) if grp[x_key].dtype == object else grp[x_key], y, yerr=yerr,
                     marker="o", capsize=3, label=name or None)
+    offered = _offered_per_hour(summary, x_key, metric, mode)
+    if offered is not None:
+        ax.plot(*offered, linestyle="--", color="0.45", linewidth=1.0,
+                label="offered (3600 × arrival rate): served = offered until saturation")
     ax.set_xlabel(key_words(x_key, mode))
     ax.set_ylabel(metric_words(metric))
     what = metric_words(metric).split(" [")[0]
     ax.set_title(f"{what[0].upper()}{what[1:]} against {key_words(x_key, mode).split(' [')[0]}:\n"
                  "mean and 95 % interval over replications (t on log scale)", fontsize=10)
-    if len(keys) > 1:
+    if len(keys) > 1 or offered is not None:
         ax.legend(fontsize=8)
     fig.tight_layout()
     fig.savefig(path)
