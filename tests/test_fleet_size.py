@@ -158,4 +158,9 @@ def test_sweep_counts_tasks_and_flags_frozen_points(tmp_path, capsys):
     assert row["tasks_per_hour"] == pytest.approx(served_per_hour(2, 1)[0], rel=1e-9)
     assert row["tasks_served"] < row["trips"]
     assert pd.read_csv(tmp_path / "g" / "sweep_summary.csv")["frozen_runs"].tolist() == [0]
-    assert "Warning" not in (tmp_path / "g" / "summary.md").read_text()
+    text = (tmp_path / "g" / "summary.md").read_text()
+    assert "runs froze" not in text
+    # 2 robots with task cycles of ≈ 40 + 40 + 5 s serve at most ≈ 2 / 85 s = 0.024 tasks/s of the 0.05
+    # offered: the point is marked saturated (fewer than 90 % of the tasks that arrived were served)
+    assert row["tasks_served"] < 0.6 * row["tasks_offered"]
+    assert "**Warning: saturated at point 0" in text

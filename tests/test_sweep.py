@@ -231,3 +231,29 @@ def test_offered_line_is_the_arrival_rate_and_a_stable_fleet_serves_it():
         runs = res.runs[res.runs["simulation.arrival_rate"] == rate]["throughput_per_hour"].to_numpy(dtype=float)
         se = runs.std(ddof=1) / math.sqrt(len(runs))
         assert abs(runs.mean() - 3600 * rate) <= 4 * se + 0.01 * 3600 * rate, (rate, runs)
+
+
+def test_fleet_mode_sweep_counts_tasks_offered_and_marks_a_fleet_that_cannot_keep_up(tmp_path):
+    """Fleet mode without a backlog: ``tasks_offered`` counts the tasks that arrived in the measured
+    span — Poisson(λ · span), so within 4σ = 4 √(λ span) of λ · span — and a point where one robot gets
+    far more tasks than it can serve (its task cycle is ≥ 40 s on the paper's workspace: at 0.2 tasks/s
+    it serves at most an eighth) is marked saturated; at 0.002 tasks/s (one task per 500 s) it is not."""
+    from robotraffic.report.sweep_report import point_saturation, saturated_points
+
+    d = yaml.safe_load(PAPER.read_text())
+    d["simulation"] = {"mode": "fleet", "duration": 3600, "warmup": 600, "fleet": {"robots": 1}, "dwell": 5}
+    sc = parse_scenario(d)
+    res = sweep(sc, {"simulation.arrival_rate": [0.002, 0.2]}, replications=2)
+    span = 3600 - 600
+    for rate in (0.002, 0.2):
+        offered = res.runs[res.runs["simulation.arrival_rate"] == rate]["tasks_offered"].to_numpy(dtype=float)
+        assert np.all(np.abs(offered - rate * span) <= 4 * math.sqrt(rate * span) + 1), (rate, offered)
+    sat = point_saturation(res, sc)
+    low, high = (int(res.summary.loc[res.summary["simulation.arrival_rate"] == r, "point"].iloc[0]) for r in (0.002, 0.2))
+    assert "simulation" in sat[high][1] and sat[low][1] == ""  # (the fixed point saturates there too)
+    lines = saturated_points(res, sc)
+    assert len(lines) == 1 and "of the tasks that arrived" in lines[0], lines
+    d["simulation"]["fleet"]["backlog"] = True  # tasks drawn as the robot frees up: nothing offered in excess
+    res_b = sweep(parse_scenario(d), {"simulation.fleet.robots": [1]}, replications=1)
+    assert res_b.runs["tasks_offered"].isna().all()
+    assert all(m == "" for _, m in point_saturation(res_b, parse_scenario(d)).values())

@@ -46,6 +46,7 @@ __all__ = [
 METRICS = [
     "trips", "unfinished", "throughput_per_hour", "tasks_served", "tasks_per_hour", "mean_trip_time", "mean_wait",
     "p95_wait", "deadlocks", "halted", "gridlocks", "gridlock_time", "sigma_across_max", "p_violation",
+    "tasks_offered",
 ]
 
 
@@ -284,6 +285,10 @@ def run_point(doc: dict, replication: int, warmup: str = "fixed", congestion: bo
         "gridlock_time": res.gridlock_time,
         "sigma_across_max": math.nan,
         "p_violation": math.nan,
+        # what arrived in the measured span: trips (open mode), tasks (fleet mode; with a backlog tasks
+        # are drawn as robots free up, so nothing is offered in excess: empty)
+        "tasks_offered": (math.nan if cfg.mode == "fleet" and cfg.fleet.backlog
+                          else sum(1 for a in res.arrivals if a[0] >= start)),
         "_waits": waits,
         "_seconds": time.perf_counter() - t0,
     }

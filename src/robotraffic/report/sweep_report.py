@@ -79,11 +79,20 @@ def point_saturation(result: SweepResult, scenario) -> dict[int, tuple[float, st
         marks = []
         if open_mode and np.isfinite(share) and share > 1 - SERVED_SHARE:
             marks.append("simulation")
+        elif not open_mode and _fleet_served_share(d) < SERVED_SHARE:
+            marks.append("simulation")
         routing = d.get("simulation.routing", scenario.simulation.routing)
         if result.congestion_status.get(p) == "saturated" and routing == "shortest-unless-occupied":
             marks.append("fixed point")  # the model of that routing only (another's fixed point is a comparison)
         out[p] = (share, ", ".join(marks))
     return out
+
+
+def _fleet_served_share(d: dict) -> float:
+    """Fleet mode: tasks served / tasks offered (means over the replications; NaN with a backlog,
+    where nothing is offered in excess, or when nothing arrived). NaN compares False."""
+    offered, served = float(d.get("tasks_offered_mean", np.nan)), float(d.get("tasks_served_mean", np.nan))
+    return served / offered if np.isfinite(offered) and offered > 0 and np.isfinite(served) else float("nan")
 
 
 def saturated_points(result: SweepResult, scenario) -> list[str]:
@@ -95,7 +104,10 @@ def saturated_points(result: SweepResult, scenario) -> list[str]:
         row = result.summary[result.summary["point"] == p].iloc[0]
         where = ", ".join(f"{k}={row[k]}" for k in result.keys)
         what = []
-        if "simulation" in mark:
+        if "simulation" in mark and scenario.simulation.mode == "fleet":
+            served = _fleet_served_share(row.to_dict())
+            what.append(f"the fleet served {100 * served:.0f} % of the tasks that arrived (offered more than served)")
+        elif "simulation" in mark:
             what.append(f"the simulation left {100 * share:.0f} % of the trips unfinished (offered more than served)")
         if "fixed point" in mark:
             what.append("the congestion fixed point is saturated")
@@ -274,7 +286,8 @@ def write_sweep_report(dest: str | Path, scenario, result: SweepResult, *, argv:
                       "trips that bring a robot to its next task count in the throughput only. Unfinished trips: "
                       "the share still under way or waiting at their origin at the end (means over the "
                       f"replications). Saturated: `simulation` where, in open mode, more than "
-                      f"{100 * (1 - SERVED_SHARE):.0f} % of the trips were left unfinished (offered more than served), `fixed point` where the "
+                      f"{100 * (1 - SERVED_SHARE):.0f} % of the trips were left unfinished, in fleet mode (no backlog) fewer "
+                      f"than {100 * SERVED_SHARE:.0f} % of the tasks that arrived were served (offered more than served), `fixed point` where the "
                       "point's congestion fixed point saturated.", "", INTERVAL_METHOD]
         if len(result.failures):
             lines += ["", "Failed runs (parameters, replication, seed, error):", ""]
