@@ -146,6 +146,8 @@ def test_an_unused_spur_leaves_the_model_errors_unchanged(tmp_path, capsys):
     with_spur = (tmp_path / "b" / "summary.md").read_text()
     table = _error_table((tmp_path / "a" / "summary.md").read_text())
     assert len(table) == 4 and _error_table(with_spur) == table
+    assert table[3].startswith("| congestion (measured q) |")  # fitted on the same run: the summary says so
+    assert "from this same run's counts (fitted on the simulation it is compared with)" in with_spur
     assert "4 node row(s) where the simulation counted no visit and every model gives ξ = 0" in with_spur
     rows = [r for r in read(tmp_path / "b" / "validation.csv") if r["element_type"] == "node"]
     spur_rows = [r for r in rows if r["element"] in ("s1", "s2")]

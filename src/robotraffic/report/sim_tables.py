@@ -383,6 +383,11 @@ def sim_markdown(scenario, net: RoadNetwork, results: list[SimResult], validatio
                            "|---|---:|---:|---:|---:|---:|---:|",
                            [f"| {e.name} | {e.mae:.4f} | {e.max_error:.4f} | {e.noise:.4f} | {e.within} | "
                             f"{e.outside} | {e.undecided} |" for e in errs], "")
+            if any(e.name == "congestion (measured q)" for e in errs):
+                lines += ["", "Congestion ξ (measured q) takes its blocking probabilities q from this same run's "
+                          "counts (fitted on the simulation it is compared with): it checks the decision rule, it "
+                          "does not predict. The prediction made before any simulation is the fixed point "
+                          "(`congestion.csv` of `robotraffic loads`)."]
             lines += ["", f"An interval wider than 2 × {validation.tolerance:g} cannot pass the tolerance test: near "
                       f"ξ = 0.5 that takes about {int(round((1.959963984540054 / validation.tolerance) ** 2 * 0.25, -2)):,} "
                       "trips per pair; with fewer, judge the models by their mean error against the noise."]
