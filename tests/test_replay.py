@@ -389,3 +389,28 @@ def test_robots_are_coloured_by_the_trip_they_are_on_per_trips_csv(hall_report):
                     assert code == IDLE, (k, t, robot, code)
                     seen["idle"] += 1
     assert seen["loaded"] > 20 and seen["idle"] > 5, seen
+
+
+def test_replay_gif_draws_the_one_way_arrows(tmp_path, monkeypatch):
+    """The GIF's map has the maps' one-way arrowheads (the hall has two one-way aisles): its first frame
+    differs from the same GIF drawn without them, and only a little (the arrowheads, not the robots)."""
+    from PIL import Image
+
+    import robotraffic.report.figures as figures
+    from robotraffic.network import RoadNetwork
+    from robotraffic.report.replay import replay_data, replay_gif
+    from robotraffic.scenario import parse_scenario
+    from robotraffic.sim import simulate
+
+    sc = parse_scenario(hall_doc(duration=120.0, record=["hops"], replications=1))
+    net = RoadNetwork(sc)
+    assert sum(s.oneway for s in net.sections) == 2
+    data = replay_data(sc, net, simulate(sc, net))
+    replay_gif(tmp_path / "with.gif", sc, net, data, frames=3)
+    calls = []
+    monkeypatch.setattr(figures, "oneway_arrows", lambda ax, n, **kw: calls.append(n))
+    replay_gif(tmp_path / "without.gif", sc, net, data, frames=3)
+    assert calls == [net]
+    a, b = (np.asarray(Image.open(tmp_path / f).convert("RGB"), dtype=int) for f in ("with.gif", "without.gif"))
+    changed = np.any(a != b, axis=2)
+    assert 20 <= changed.sum() <= 0.01 * changed.size, changed.sum()

@@ -79,6 +79,19 @@ def save(fig: Figure, path: Path, *, tight: bool = True) -> None:
     fig.savefig(path)
 
 
+def oneway_arrows(ax, net: RoadNetwork, color="k", lw: float = 1.2, head: tuple[float, float] = (0.8, 0.4),
+                  zorder: float = 2.5) -> None:
+    """An arrowhead at the middle of every one-way section, pointing the way it may be driven
+    (from ``u`` to ``v``); ``head``: (length, width) of the head in font-size units."""
+    for s in net.sections:
+        if s.oneway:
+            a, b = net.xy[s.u], net.xy[s.v]
+            mid, step = (a + b) / 2, (b - a) * 0.08
+            ax.annotate("", xy=mid + step, xytext=mid - step, zorder=zorder, gid="oneway-arrow",
+                        arrowprops={"arrowstyle": f"-|>,head_length={head[0]},head_width={head[1]}", "color": color,
+                                    "lw": lw, "shrinkA": 0, "shrinkB": 0})
+
+
 def loads_map(
     path: Path,
     scenario: Scenario,
@@ -112,13 +125,7 @@ def loads_map(
             lc = LineCollection([segs[i] for i in np.flatnonzero(sel)], colors=cmap(section_xi[sel] / vmax),
                                 linewidths=widths[sel], linestyles=style, zorder=1, gid=gid, capstyle="butt")
             ax.add_collection(lc)
-    for s in net.sections:
-        if s.oneway:  # an arrowhead at the middle of the section, pointing the way it may be driven
-            a, b = net.xy[s.u], net.xy[s.v]
-            mid, step = (a + b) / 2, (b - a) * 0.08
-            ax.annotate("", xy=mid + step, xytext=mid - step, zorder=2.5, gid="oneway-arrow",
-                        arrowprops={"arrowstyle": "-|>,head_length=0.8,head_width=0.4", "color": "k", "lw": 1.2,
-                                    "shrinkA": 0, "shrinkB": 0})
+    oneway_arrows(ax, net)
     dock = np.array([k == "dock" for k in net.kind])
     sc = ax.scatter(
         net.xy[~dock, 0], net.xy[~dock, 1], c=node_xi[~dock], cmap=cmap, vmin=0, vmax=vmax,

@@ -247,6 +247,8 @@ def replay_gif(path: Path, scenario: Scenario, net: RoadNetwork, data: dict, fra
     from matplotlib.patches import Polygon
     from PIL import Image, ImageDraw, ImageFont
 
+    from .figures import oneway_arrows
+
     rep = data["replications"][0]
     end = max(rep["end"], 1e-9)
     n = max(2, min(frames, int(end) + 1))
@@ -257,6 +259,7 @@ def replay_gif(path: Path, scenario: Scenario, net: RoadNetwork, data: dict, fra
         ax.add_patch(Polygon(np.array(poly), closed=True, facecolor="0.88", edgecolor="0.6", zorder=0))
     ax.add_collection(LineCollection([net.xy[[s.u, s.v]] for s in net.sections], colors="0.6", linewidths=1.5,
                                      zorder=1))
+    oneway_arrows(ax, net, color="0.25", lw=1.0, head=(0.6, 0.3), zorder=1.5)  # as on the maps
     dock = np.array([k == "dock" for k in net.kind])
     ax.scatter(net.xy[~dock, 0], net.xy[~dock, 1], s=14, c="0.45", zorder=2)
     ax.scatter(net.xy[dock, 0], net.xy[dock, 1], s=40, marker="s", c="0.3", zorder=2)
