@@ -141,6 +141,18 @@ def test_replay_in_chromium(replay_report):
             page.evaluate(f"window.replay.seek({end * 0.23})")
             page.select_option("#rep", "0")
             _check(page, rep, d, 0)
+            # at every event's time the labels of the events shown do not overlap (they did: two
+            # deadlocks among neighbouring robots wrote their names over each other)
+            stacked = 0
+            for x in deadlocks:
+                page.evaluate(f"window.replay.seek({float(x['time']) + 0.5})")
+                boxes = page.evaluate("window.replay.eventLabels()")
+                assert len(boxes) <= len(page.evaluate("window.replay.events()"))
+                for i, a in enumerate(boxes):
+                    for b in boxes[i + 1:]:
+                        assert not (a[0] < b[2] and b[0] < a[2] and a[1] < b[3] and b[1] < a[3]), (x["time"], a, b)
+                stacked = max(stacked, len(boxes))
+            assert stacked >= 2  # the hall has moments with two events shown at once: the case was exercised
             page.evaluate(f"window.replay.seek({float(ev['time']) + 0.5})")  # the picture: a deadlock marked
             assert page.evaluate("window.replay.events()")
             ARTIFACTS.mkdir(exist_ok=True)
