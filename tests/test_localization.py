@@ -244,6 +244,13 @@ def test_fleet_error_state_is_consistent_nees_and_fixes_bound_the_error():
     no_fix = math.sqrt(straight_covariance(np.zeros((3, 3)), 0.0, 30.0, wheel_base=0.5, k_left=1e-4, k_right=1e-4)[1, 1])
     assert pe["A-B"][4] < 0.05 * no_fix  # fixes every second keep σ across a few centimetres (no fix: 2.7 m)
     assert pe["A-B"][5] < 1e-12  # P(|N(0, σ²)| > 0.5 m) with σ a few centimetres (3σ never reaches it)
+    # node rows: the passes that end there, their NEES at the end; every pass ends at one node, so the
+    # pass-weighted NEES over the nodes equals that over the sections; no corridor, no p_violation
+    nodes = [r for r in stats.rows if r[0] == "node" and r[2]]
+    secs = [r for r in stats.rows if r[0] == "section" and r[2]]
+    assert sum(r[2] for r in nodes) == sum(r[2] for r in secs) == stats.passes
+    assert sum(r[2] * r[6] for r in nodes) == pytest.approx(sum(r[2] * r[6] for r in secs), rel=1e-12)
+    assert all(math.isnan(r[5]) and math.isfinite(r[6]) for r in nodes)
 
 
 def test_fleet_p_violation_with_a_narrow_section():

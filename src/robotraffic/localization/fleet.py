@@ -541,7 +541,8 @@ def fleet_position_errors(scenario: Scenario, net: RoadNetwork, log: FleetErrorL
 
 
 def _stats(net: RoadNetwork, arcs, worst, end_sigma, nees, p_pass) -> ErrorStats:
-    """Per node and section: passes, mean and max σ across, p_violation (mean of the passes'), mean NEES."""
+    """Per node and section: passes, mean and max σ across, p_violation (mean of the passes'; sections
+    only), mean NEES (node rows: of the passes that end there, the NEES being taken at a pass's end)."""
     secs = net.arc_section[arcs]
     heads = net.head[arcs]
     sec_n = np.bincount(secs, minlength=net.n_sections).astype(float)
@@ -554,11 +555,13 @@ def _stats(net: RoadNetwork, arcs, worst, end_sigma, nees, p_pass) -> ErrorStats
     node_sum = np.bincount(heads, end_sigma, minlength=net.n_nodes)
     node_max = np.zeros(net.n_nodes)
     np.maximum.at(node_max, heads, end_sigma)
+    node_nees = np.bincount(heads, nees, minlength=net.n_nodes)  # a pass's NEES is taken at its end: the node
     rows = []
     for i, nid in enumerate(net.node_ids):
         n = node_n[i]
+        # p_violation stays empty: a node has no width (the violation is of a section's corridor)
         rows.append(("node", nid, int(n), node_sum[i] / n if n else math.nan, node_max[i] if n else math.nan,
-                     math.nan, math.nan))
+                     math.nan, node_nees[i] / n if n else math.nan))
     for sec in net.sections:
         n = sec_n[sec.index]
         pv = sec_viol[sec.index] / n if n else math.nan
