@@ -368,3 +368,35 @@ def test_markdown_table_helper():
 
     assert table("| a |", "|---|", [], "None.") == ["None."]
     assert table("| a |", "|---|", iter(["| 1 |"]), "None.") == ["| a |", "|---|", "| 1 |"]
+
+
+def test_one_landmark_range_updates_are_not_drawn_as_fixes(tmp_path, saved_figures):
+    """A measurement with a single landmark in view is a range along its line of sight, not a position
+    fix: the study marks those rows, and the ellipse figure draws and names them apart. Independent
+    count: landmarks within the sensor's range of each measurement point (no obstacles)."""
+    import math
+
+    import numpy as np
+
+    from robotraffic.localization import PathStudy, PlannedPath
+    from robotraffic.report.figures import ellipses
+    from robotraffic.scenario import RobotConfig, parse_scenario
+
+    lms = np.array([[5.0, 2.0], [28.0, 2.0], [28.0, -2.0]])  # one at the start, a pair at the end
+    rb = RobotConfig(range_sensor={"max_range": 6.0, "period": 1.0, "sigma": 0.01})
+    res = PathStudy(PlannedPath([[0.0, 0.0], [32.0, 0.0]]), rb, lms, []).run(1.0)
+    seen = {"fix": set(), "range": set(), "no-fix": set()}
+    for i, r in enumerate(res.rows):
+        if r[-1] == "predict":
+            continue
+        n = sum(math.hypot(r[2] - lx, r[3] - ly) <= 6.0 for lx, ly in lms)
+        seen["range" if n == 1 else r[-1]].add(i)
+        assert (n == 0) == (r[-1] == "no-fix") and (n == 1) == (i in res.single_range)
+    assert all(seen.values())  # each kind happens on this course
+    sc = parse_scenario(yaml.safe_load(PAPER.read_text()))
+    ellipses(tmp_path / "e.png", sc, res, np.array([[0.0, 0.0], [32.0, 0.0]]), "t")
+    ax = saved_figures[-1].axes[0]
+    gids = [p.get_gid() for p in ax.patches if p.get_gid() in ("fix", "range", "no-fix")]
+    assert gids.count("range") == len(seen["range"]) and gids.count("fix") == len(seen["fix"])
+    legend = [t.get_text() for t in ax.get_legend().get_texts()]
+    assert any("one landmark" in t for t in legend) and any("two landmarks" in t for t in legend)

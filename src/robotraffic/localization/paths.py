@@ -202,6 +202,9 @@ class StudyResult:
     period: float
     rows: list[tuple] = field(default_factory=list)  # (t, s, x, y, sx, sy, cxy, s_along, s_across, event)
     fixes: list[tuple[float, float, float]] = field(default_factory=list)  # (s, x, y)
+    # indices into ``rows`` of the "fix" rows made with one landmark in view: a single range, which
+    # shrinks the ellipse along the line of sight only (not a two-landmark position fix)
+    single_range: set[int] = field(default_factory=set)
     max_across: float = 0.0
     steps: list = field(default_factory=list)  # per step: (F, Gq noise, update or None) for Monte Carlo
 
@@ -286,6 +289,8 @@ class PathStudy:
                     if keep_steps:
                         res.steps[-1][1] = jac
                 if record:
+                    if len(used) == 1:
+                        res.single_range.add(len(res.rows))
                     res.rows.append(self._row(s / speed, s, poses[i], cov, "fix" if used else "no-fix"))
                 if not trigger:
                     next_fix += fix_every

@@ -217,7 +217,8 @@ def _world(ax, scenario, path_xy=None):
         ax.plot(path_xy[:, 0], path_xy[:, 1], color="0.3", lw=1, ls="--", label="planned path", zorder=1)
 
 
-ELLIPSE_STYLE = {"predict": ("tab:orange", "-"), "fix": ("tab:blue", "-"), "no-fix": ("tab:red", "--")}
+ELLIPSE_STYLE = {"predict": ("tab:orange", "-"), "fix": ("tab:blue", "-"), "range": ("tab:purple", "-."),
+                 "no-fix": ("tab:red", "--")}
 """Colour and line style of the ellipses per event of uncertainty.csv."""
 
 
@@ -231,6 +232,8 @@ def ellipses(path: Path, scenario, study, path_xy: np.ndarray, title: str, scale
     span = float(np.ptp(path_xy, axis=0).max()) or 1.0
     biggest = max((max(r[4], r[5]) for r in rows), default=0.0) * scale
     exaggerate = max(1, int(round(span / 40 / biggest))) if biggest > 0 else 1
+    single = getattr(study, "single_range", set())
+    events: set[str] = set()
     for i, r in enumerate(rows):
         if r[-1] == "predict" and not (i + 1 < len(rows) and rows[i + 1][-1] in ("fix", "no-fix")):
             continue
@@ -239,12 +242,14 @@ def ellipses(path: Path, scenario, study, path_xy: np.ndarray, title: str, scale
         vals, vecs = np.linalg.eigh(cov)
         ang = np.degrees(np.arctan2(vecs[1, 1], vecs[0, 1]))
         w, h = 2 * scale * exaggerate * np.sqrt(np.maximum(vals[::-1], 0))
-        colour, ls = ELLIPSE_STYLE[r[-1]]
-        ax.add_patch(Ellipse((x, y), w, h, angle=ang, fill=False, lw=0.8, color=colour, ls=ls, gid=r[-1]))
+        event = "range" if i in single else r[-1]
+        colour, ls = ELLIPSE_STYLE[event]
+        ax.add_patch(Ellipse((x, y), w, h, angle=ang, fill=False, lw=0.8, color=colour, ls=ls, gid=event))
+        events.add(event)
     mag = f", drawn {exaggerate}x" if exaggerate > 1 else ""
-    events = {r[-1] for r in rows}
-    for event, words in (("predict", "before a measurement"), ("fix", "after a fix"),
-                         ("no-fix", "no fix possible (no landmark pair in view)")):
+    for event, words in (("predict", "before a measurement"), ("fix", "after a fix (two landmarks)"),
+                         ("range", "after one landmark's range (one landmark in view)"),
+                         ("no-fix", "no fix possible (no landmark in view, or no usable pair)")):
         if event in events:
             colour, ls = ELLIPSE_STYLE[event]
             ax.plot([], [], color=colour, ls=ls, label=f"{scale:g}σ {words}{mag}")
