@@ -199,6 +199,49 @@ def test_map_matrix_is_a_frequency_along_the_path():
     assert freq[0, :].max() == 0 and freq[-1, :].max() == 0
 
 
+def test_map_matrix_along_the_path_has_no_stripes():
+    """Counted on cells along the path (rows centred on it), a robot whose σ across stays far below
+    the cell keeps to the central row all along a curved path: every column's central cell is crossed
+    by nearly every trajectory (P(|d| > 2.5 cm) < 1e-6 for σ < 1 cm: 2.5σ, P < 0.013 at a point, smaller for a whole column;
+    count; bound 0.99). The hall's cells placed by their centres (what the figure drew before) leave
+    columns with no central cell at all on a slanted course. The hall grid is unchanged by ``along``."""
+    path = PlannedPath([[0, 0], [10, 1], [20, 0]])
+    lms = [[x, y] for x in range(0, 21, 4) for y in (-3, 3)]
+    st = PathStudy(path, robot(range_sensor={"sigma": 0.002, "max_range": 10.0, "period": 0.5}), lms, [])
+    res = st.run(1.0, 0.5)
+    assert max(r[8] for r in res.rows) < 0.01  # σ across below 1 cm everywhere
+    kw = dict(cell=0.05, samples=200)
+    freq, extent = map_matrix(st, 1.0, 0.5, rng=np.random.default_rng(3), **kw)
+    freq2, extent2, pfreq, (s0, s1, d0, d1) = map_matrix(st, 1.0, 0.5, rng=np.random.default_rng(3), along=True, **kw)
+    assert np.array_equal(freq, freq2) and extent == extent2
+    assert pfreq.shape[0] % 2 == 1 and d0 == pytest.approx(-d1) and s0 <= 0.0 <= path.length <= s1
+    centre = pfreq[pfreq.shape[0] // 2]
+    cols = np.arange(pfreq.shape[1])
+    inside = (s0 + cols * 0.05 >= 0.0) & (s0 + (cols + 1) * 0.05 <= path.length)
+    assert centre[inside].min() >= 0.99
+    assert pfreq.sum(axis=0)[inside].min() >= 1.0 - 1e-12  # every trajectory crosses every column
+
+
+@pytest.mark.parametrize("ends", [((0.0, 0.0), (20.0, 0.0)), ((20.0, 0.0), (0.0, 0.0))])
+def test_map_matrix_along_the_path_puts_a_drift_on_its_side(ends):
+    """A systematic wheel-diameter error bends the true course to one side of the plan (no fixes):
+    in the hall the trajectories' mass lies above or below y = 0; along the path it must lie on the
+    same side of the course — left (d > 0) when the hall's side is left of the driving direction.
+    Driving +x, left is +y; driving −x, left is −y."""
+    st = PathStudy(PlannedPath([list(ends[0]), list(ends[1])]), robot(systematic={"diameter_ratio": 1.01}), [], [])
+    freq, (x0, x1, y0, y1), pfreq, (s0, s1, d0, d1) = map_matrix(st, 1.0, 1.0, cell=0.05, samples=100,
+                                                                 rng=np.random.default_rng(0), along=True)
+    yc = y0 + (np.arange(freq.shape[0]) + 0.5) * (y1 - y0) / freq.shape[0]
+    dc = d0 + (np.arange(pfreq.shape[0]) + 0.5) * (d1 - d0) / pfreq.shape[0]
+    y_side = np.sign((freq.sum(axis=1) * yc).sum())
+    d_side = np.sign((pfreq.sum(axis=1) * dc).sum())
+    left_is_up = ends[1][0] > ends[0][0]
+    assert y_side != 0 and d_side == (y_side if left_is_up else -y_side)
+    # and by as much: the mean offset of the crossed cells agrees (same trajectories, same cell size)
+    assert abs((pfreq.sum(axis=1) * dc).sum() / pfreq.sum()) == pytest.approx(
+        abs((freq.sum(axis=1) * yc).sum() / freq.sum()), rel=0.05)
+
+
 def _fleet_doc(landmarks, robots=1, duration=200.0, width=1.0):
     from helpers import doc
 

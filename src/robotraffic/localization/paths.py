@@ -334,13 +334,24 @@ def speed_limit(study: PathStudy, tolerance: float, period: float | None = None,
 
 
 def map_matrix(study: PathStudy, speed: float, period: float | None, *, cell: float, samples: int,
-               rng: np.random.Generator) -> tuple[np.ndarray, tuple[float, float, float, float]]:
+               rng: np.random.Generator, along: bool = False):
     """Frequency with which realised trajectories cross each cell (Monte Carlo).
+
+    With ``along`` the same trajectories are also counted on cells of the same size in path
+    coordinates — distance s along the planned path and offset d across it (left positive),
+    rows centred on the path (row k covers d ∈ [(k − ½)·cell, (k + ½)·cell)) and columns from
+    s = 0. A realised point of step i, planned pose (x_i, y_i, θ_i) at s_i with position error
+    (e_x, e_y) = estimate − true, is at s = s_i − (e_x cos θ_i + e_y sin θ_i) and
+    d = e_x sin θ_i − e_y cos θ_i (the error turned into the path's frame at the planned point:
+    exact on straight runs, first order in the error on curves). Rebinning the hall's cells into
+    path coordinates instead would stripe (cell centres fall at offsets whose phase drifts along
+    a slanted or curved path).
 
     Returns
     -------
-    (freq, extent)
-        freq[row, col] in [0, 1], rows along y; extent = (x0, x1, y0, y1) metres.
+    (freq, extent) or, with ``along``, (freq, extent, path_freq, path_extent)
+        freq[row, col] in [0, 1], rows along y; extent = (x0, x1, y0, y1) metres;
+        path_freq[row, col], rows along d; path_extent = (s0, s1, d0, d1) metres.
     """
     res = study.run(speed, period, record=False, keep_steps=True)
     rb = study.robot
@@ -352,6 +363,7 @@ def map_matrix(study: PathStudy, speed: float, period: float | None, *, cell: fl
     # start: error drawn from the initial covariance
     e = rng.multivariate_normal(np.zeros(3), study.cov0, size=samples)
     track = np.empty((n, samples, 2))
+    frame = np.empty((n, samples, 2)) if along else None  # (s, d) of the same points
     sigma = rb.range_sensor.sigma
     jf, jg, jwr, jwl = odometry_jacobians(poses, wheel_base=d)
     for i in range(n):
@@ -374,25 +386,55 @@ def map_matrix(study: PathStudy, speed: float, period: float | None, *, cell: fl
                 gain, h = jac
                 e = e - (e @ h.T) @ gain.T + v @ gain.T
         track[i] = poses[i, :2] - e[:, :2]
+        if along:
+            c, sn = math.cos(poses[i, 2]), math.sin(poses[i, 2])
+            frame[i, :, 0] = study._s[i] - (e[:, 0] * c + e[:, 1] * sn)
+            frame[i, :, 1] = e[:, 0] * sn - e[:, 1] * c
     margin = 4 * cell
     x0, y0 = track[..., 0].min() - margin, track[..., 1].min() - margin
     x1, y1 = track[..., 0].max() + margin, track[..., 1].max() + margin
     nx = max(1, int(math.ceil((x1 - x0) / cell)))
     ny = max(1, int(math.ceil((y1 - y0) / cell)))
-    # densify so that consecutive points are at most half a cell apart, then count each
-    # (trajectory, cell) pair once, a batch of trajectories at a time (a bitmap per batch)
-    n_cells = ny * nx
-    if n > 1:
+    ms = None
+    if n > 1:  # in-between points per step so that consecutive points are at most half a cell apart
         gaps = np.linalg.norm(np.diff(track, axis=0), axis=2).max(axis=1)
         ms = np.maximum(1, np.ceil(gaps / (cell / 2)).astype(np.int64))
-        pieces = []
-        for m in np.unique(ms):  # steps that need the same number of in-between points
-            idx = np.flatnonzero(ms == m)
-            a = (np.arange(m) / m)[None, :, None, None]
-            pieces.append((track[idx][:, None] * (1 - a) + track[idx + 1][:, None] * a).reshape(-1, samples, 2))
-        dense = np.concatenate([*pieces, track[-1:]], axis=0)  # order is irrelevant for counting
-    else:
-        dense = track
+    freq = _crossed_cells(_densify(track, ms), x0, y0, nx, ny, cell)
+    extent = (x0, x0 + nx * cell, y0, y0 + ny * cell)
+    if not along:
+        return freq, extent
+    if n > 1:  # the same bound in path coordinates (distances there differ from the hall's on curves)
+        gaps = np.linalg.norm(np.diff(frame, axis=0), axis=2).max(axis=1)
+        ms = np.maximum(1, np.ceil(gaps / (cell / 2)).astype(np.int64))
+    half = float(np.abs(frame[..., 1]).max()) + margin
+    rows = int(math.ceil(half / cell - 0.5))
+    d0 = -(rows + 0.5) * cell
+    s0 = min(0.0, math.floor(float(frame[..., 0].min()) / cell) * cell)
+    ns = max(1, int(math.ceil((float(frame[..., 0].max()) - s0) / cell)) + 1)
+    pfreq = _crossed_cells(_densify(frame, ms), s0, d0, ns, 2 * rows + 1, cell)
+    return freq, extent, pfreq, (s0, s0 + ns * cell, d0, -d0)
+
+
+def _densify(track: np.ndarray, ms: np.ndarray | None) -> np.ndarray:
+    """Points (steps, samples, 2) with ``ms[i]`` evenly spaced points from step i to step i + 1 (its start
+    included), and the last step; the order of the points is irrelevant for counting."""
+    if ms is None:
+        return track
+    samples = track.shape[1]
+    pieces = []
+    for m in np.unique(ms):  # steps that need the same number of in-between points
+        idx = np.flatnonzero(ms == m)
+        a = (np.arange(m) / m)[None, :, None, None]
+        pieces.append((track[idx][:, None] * (1 - a) + track[idx + 1][:, None] * a).reshape(-1, samples, 2))
+    return np.concatenate([*pieces, track[-1:]], axis=0)
+
+
+def _crossed_cells(dense: np.ndarray, x0: float, y0: float, nx: int, ny: int, cell: float) -> np.ndarray:
+    """Share of the trajectories (axis 1 of ``dense``) with a point in each cell of the grid of
+    ``nx`` × ``ny`` cells of side ``cell`` from (x0, y0): each (trajectory, cell) pair counted once,
+    a batch of trajectories at a time (a bitmap per batch). Returns (ny, nx)."""
+    samples = dense.shape[1]
+    n_cells = ny * nx
     counts = np.zeros(n_cells)
     batch = max(1, min(samples, 20_000_000 // max(n_cells, 1)))
     for b0 in range(0, samples, batch):
@@ -402,4 +444,4 @@ def map_matrix(study: PathStudy, speed: float, period: float | None, *, cell: fl
         hit = np.zeros((pts.shape[1], n_cells), dtype=bool)
         hit[np.broadcast_to(np.arange(pts.shape[1]), cx.shape), cy * nx + cx] = True
         counts += hit.sum(axis=0)
-    return (counts / samples).reshape(ny, nx), (x0, x0 + nx * cell, y0, y0 + ny * cell)
+    return (counts / samples).reshape(ny, nx)

@@ -171,7 +171,7 @@ def run_studies(scenario: Scenario, net: RoadNetwork | None = None, *, sections:
         if maps:
             out.maps[spec.id] = map_matrix(
                 st, spec.speed, period, cell=loc.map_matrix.cell, samples=loc.map_matrix.samples,
-                rng=np.random.default_rng(seeds[i]),
+                rng=np.random.default_rng(seeds[i]), along=True,
             )
         out.speed_limits.append(("path", spec.id, tol, period, speed_limit(st, tol, period)))
     if sections and net is not None and len(lms):

@@ -305,12 +305,15 @@ def path_coordinates(points: np.ndarray, path_xy: np.ndarray) -> tuple[np.ndarra
 
 
 def map_matrix_image(path: Path, scenario, freq: np.ndarray, extent, path_xy: np.ndarray, title: str,
-                     tolerance: float | None = None) -> None:
+                     tolerance: float | None = None, along: tuple | None = None) -> None:
     """The map matrix: probability that a realised trajectory crosses each cell.
 
-    Two panels: the hall zoomed to the visited cells (plus a margin), and the same cells in path
-    coordinates — distance along the course against the offset across it in centimetres — where a
-    band a few centimetres wide along a path of tens of metres is still visible.
+    Two panels: the hall zoomed to the visited cells (plus a margin), and path coordinates —
+    distance along the course against the offset across it in centimetres — where a band a few
+    centimetres wide along a path of tens of metres is still visible. ``along`` = (path_freq,
+    (s0, s1, d0, d1)): the trajectories counted on cells along the path
+    (:func:`~robotraffic.localization.map_matrix` with ``along=True``); without it the hall's
+    cells are placed by their centres (which stripes where the path is slanted or curved).
     """
     nrow, ncol = freq.shape
     x0, x1, y0, y1 = extent
@@ -338,7 +341,23 @@ def map_matrix_image(path: Path, scenario, freq: np.ndarray, extent, path_xy: np
     ax.set_title(f"{title}: in the hall (zoomed to the visited cells)", fontsize=10)
     if ax.get_legend_handles_labels()[0]:
         ax.legend(fontsize=7, loc="upper right")
-    if len(rr):
+    if along is not None and along[0].any():
+        pfreq, (s0, s1, d0, d1) = along
+        nz = np.flatnonzero(pfreq.any(axis=1))
+        ch2 = (d1 - d0) / pfreq.shape[0]
+        lo_d, hi_d = d0 + nz[0] * ch2, d0 + (nz[-1] + 1) * ch2
+        half = 100 * max(abs(lo_d), abs(hi_d)) * 1.15
+        ax2.imshow(np.ma.masked_equal(pfreq, 0.0), origin="lower", cmap="magma_r", vmin=0, vmax=vmax,
+                   extent=(s0, s1, 100 * d0, 100 * d1), aspect="auto", interpolation="nearest")
+        ax2.axhline(0, color="0.3", lw=0.8, ls="--", label="planned path")
+        if tolerance is not None and 300 * tolerance <= 2 * half:
+            for sign in (1, -1):
+                ax2.axhline(sign * 300 * tolerance, color="tab:blue", lw=0.8, ls=":",
+                            label=f"±3 × tolerance across ({3 * tolerance:g} m)" if sign > 0 else None)
+        ax2.set_xlim(max(s0, -0.01 * s1), s1)
+        ax2.set_ylim(-half, half)
+        ax2.legend(fontsize=7, loc="upper right")
+    elif len(rr):
         s, d = path_coordinates(np.column_stack([cx, cy]), path_xy)
         d_cm = 100 * d
         ds = max(cw, ch)
@@ -360,7 +379,8 @@ def map_matrix_image(path: Path, scenario, freq: np.ndarray, extent, path_xy: np
         ax2.legend(fontsize=7, loc="upper right")
     ax2.set_xlabel("distance along the path s [m]")
     ax2.set_ylabel("offset across the path [cm]")
-    ax2.set_title("the same cells in path coordinates (across the course stretched)", fontsize=10)
+    ax2.set_title("the same trajectories on cells along the path (across the course stretched)" if along is not None
+                  else "the same cells in path coordinates (across the course stretched)", fontsize=10)
     cb = fig.colorbar(im, ax=[ax, ax2], shrink=0.8)
     cb.set_label("probability of crossing the cell")
     save(fig, path, tight=False)

@@ -45,12 +45,13 @@ def write_loc_figures(folder: Path, scenario, studies: Studies) -> dict[str, lis
                           f"{pid}: effect of slowing down (fix every {res.period:g} s)")
             figs.append((f, "Slower driving puts the fixes closer together and keeps σ across lower (Fig. 9)."))
         if pid in studies.maps:
-            freq, extent = studies.maps[pid]
+            freq, extent, *along = studies.maps[pid]
             f = f"figures/map_matrix_{pid}.png"
-            map_matrix_image(folder / f, scenario, freq, extent, xy, f"{pid}: map matrix", tolerance=tol)
+            map_matrix_image(folder / f, scenario, freq, extent, xy, f"{pid}: map matrix", tolerance=tol,
+                             along=tuple(along) if along else None)
             figs.append((f, "Where the realised trajectories run: a wide band means a large position error. Top: "
-                         "the hall, zoomed to the visited cells; bottom: the same cells against distance along the "
-                         "path and offset across it (in cm), where a narrow band is still visible."))
+                         "the hall, zoomed to the visited cells; bottom: the same trajectories on cells of the same size "
+                         "along the path and across it (offset in cm), where a narrow band is still visible."))
         out[pid] = figs
     return out
 
