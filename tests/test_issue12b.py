@@ -214,6 +214,20 @@ def test_loads_map_draws_oneway_arrows_single_lane_dashed_and_labels_clear(tmp_p
         assert min(abs(c) for c in t.xyann) >= 8 and t.get_zorder() > 2  # beside the marker and above it
     labels_text = [t.get_text() for t in fig.axes[0].get_legend().get_texts()]
     assert any("one-way" in s for s in labels_text) and any("single lane" in s for s in labels_text)
+    assert not _by_gid(fig, "multi-lane") and not any("lanes per direction" in s for s in labels_text)
+    # sections of two lanes per direction get a white centre line (and a legend entry); only those
+    two = [i for i, e in enumerate(doc["network"]["edges"]) if not e.get("single_lane") and not e.get("oneway")][:4]
+    for i in two:
+        doc["network"]["edges"][i]["lanes"] = 2
+    sc = parse_scenario(doc)
+    net = RoadNetwork(sc)
+    loads_map(tmp_path / "m2.png", sc, net, res.node_xi, fwd + bwd, "t")
+    fig = captured[-1]
+    (centre,) = _by_gid(fig, "multi-lane")
+    drawn = {tuple(map(tuple, np.round(seg, 9))) for seg in centre.get_segments()}
+    want = {tuple(map(tuple, np.round(net.xy[[s.u, s.v]], 9))) for s in net.sections if s.lanes == 2}
+    assert len(two) == 4 and drawn == want
+    assert any("2 lanes per direction" in t.get_text() for t in fig.axes[0].get_legend().get_texts())
 
 
 def test_map_matrix_of_a_narrow_band_is_drawn_where_it_can_be_seen(tmp_path, captured):

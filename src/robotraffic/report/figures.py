@@ -125,6 +125,10 @@ def loads_map(
             lc = LineCollection([segs[i] for i in np.flatnonzero(sel)], colors=cmap(section_xi[sel] / vmax),
                                 linewidths=widths[sel], linestyles=style, zorder=1, gid=gid, capstyle="butt")
             ax.add_collection(lc)
+    multi = np.array([s.lanes > 1 and not s.single_lane for s in net.sections], dtype=bool)
+    if multi.any():  # a white centre line, as painted between the lanes of a road
+        ax.add_collection(LineCollection([segs[i] for i in np.flatnonzero(multi)], colors="white",
+                                         linewidths=0.8, linestyles=(0, (4, 3)), zorder=1.2, gid="multi-lane"))
     oneway_arrows(ax, net)
     dock = np.array([k == "dock" for k in net.kind])
     sc = ax.scatter(
@@ -149,6 +153,16 @@ def loads_map(
         ax.plot([], [], color="k", marker=">", ls="-", lw=1, ms=5, label="one-way (arrow: direction)")
     if single.any():
         ax.plot([], [], color="0.3", ls=(0, (1.2, 0.8)), lw=3, label="single lane (both ways, one at a time)")
+    handles, labels = ax.get_legend_handles_labels()
+    legend_kw: dict[str, Any] = {}
+    if multi.any():
+        from matplotlib.legend_handler import HandlerTuple
+        from matplotlib.lines import Line2D
+
+        lanes = sorted({s.lanes for s in net.sections if s.lanes > 1 and not s.single_lane})
+        handles.append((Line2D([], [], color="0.3", lw=3), Line2D([], [], color="white", lw=0.8, ls=(0, (4, 3)))))
+        labels.append(f"{' or '.join(map(str, lanes))} lanes per direction (white centre line)")
+        legend_kw["handler_map"] = {tuple: HandlerTuple(ndivide=None)}
     cb = fig.colorbar(sc, ax=ax)
     cb.set_label(label)
     ax.set_xlabel("x [m]")
@@ -157,7 +171,7 @@ def loads_map(
     ax.autoscale_view()
     ax.margins(0.08)
     ax.set_title(title, fontsize=10)
-    ax.legend(loc="best", fontsize=8)
+    ax.legend(handles, labels, loc="best", fontsize=8, **legend_kw)
     save(fig, path)
 
 
