@@ -18,8 +18,10 @@ section it leaves by, so a robot in a node always moves on and only section dire
 appear in plans. A state is **safe** when the robots can be ordered so that each, once the
 robots before it are gone, finds every section of its plan empty — the escape graph
 (h → v when h holds a section of v's plan) is acyclic. A move is admitted only if the state
-after it is safe; every robot keeps a rank, a topological order of that graph, so the check
-is a look at the ranks of the mover's neighbours, repaired locally when needed
+after it is safe; every robot keeps a rank, a topological order of that graph's edges into
+robots that hold a section (only those can be on a cycle; a robot holding nothing may carry a
+stale rank, see :meth:`AvoidDeadlocks._holds`), so the check is a look at the ranks of the
+mover's neighbours, repaired locally when needed
 (:meth:`AvoidDeadlocks.escapes`). Safe states have no circular wait, and in a safe state the
 first robot of the order can always make its next planned move, so the fleet never stops
 (docs/simulation.md gives the proof sketch and the layouts where it holds). The repair is
