@@ -187,6 +187,11 @@ class LoadsConfig(_Model):
         default=100_000,
         description="monte-carlo method: number of sampled trips per origin-destination pair",
     )
+    se_target: Annotated[float, Field(ge=0, lt=1, allow_inf_nan=False), NotBool] = Field(
+        default=0.003,
+        description="method auto, where it samples: stop a pair's Monte Carlo once the largest standard error of "
+        "its node loads is at most this (checked every 1000 trips; samples is the cap); 0 = always samples trips",
+    )
 
 
 class FleetConfig(_Model):

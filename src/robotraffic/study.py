@@ -40,7 +40,7 @@ from .scenario import Scenario
 
 __all__ = [
     "Study", "study", "critical_points", "write_report", "LoadsCache", "LOADS_CACHE", "LoadsParams", "network_key",
-    "scenario_loads", "rule_loads", "put_loads", "RULES", "COMPARE_MAX_NODES", "OVERLAP_MIN_SECTIONS", "run_one",
+    "scenario_loads", "rule_loads", "put_loads", "check_loads_budget", "RULES", "COMPARE_MAX_NODES", "OVERLAP_MIN_SECTIONS", "run_one",
 ]
 
 RULES = ("edge-simple", "node-simple", "no-backtrack", "unrestricted")
@@ -77,12 +77,14 @@ class LoadsParams:
     auto_exact_states: int = 400_000
     max_samples: int = 20_000_000
     max_steps: int = 100_000
+    se_target: float = 0.0
 
     @classmethod
     def of(cls, scenario: Scenario, method: str | None = None) -> LoadsParams:
         cfg, lim = scenario.loads, scenario.limits
         return cls(method=method or cfg.method, eps=cfg.eps, samples=cfg.samples, max_states=lim.max_states,
-                   auto_exact_states=lim.auto_exact_states, max_samples=lim.max_samples, max_steps=lim.max_steps)
+                   auto_exact_states=lim.auto_exact_states, max_samples=lim.max_samples, max_steps=lim.max_steps,
+                   se_target=cfg.se_target)
 
 
 def _stream_key(seed) -> Any:
@@ -144,6 +146,7 @@ class LoadsCache:
                 net, origin, destination, rule=rule, method=params.method, eps=params.eps, samples=params.samples,
                 seed=seed, share=share, max_states=params.max_states, auto_exact_states=params.auto_exact_states,
                 max_samples=params.max_samples, max_steps=params.max_steps, deadline=deadline,
+                se_target=params.se_target,
             )
             self._keep(k, rec)
             self.computed += 1
@@ -175,6 +178,35 @@ def scenario_loads(scenario: Scenario, net: RoadNetwork, *, rule: str | None = N
         if progress is not None:
             progress(i + 1, len(pairs), (a, b))
     return demand_weighted(net, rule, per_od, seconds=time.monotonic() - t0)
+
+
+def check_loads_budget(scenario: Scenario, net: RoadNetwork, *, cache: LoadsCache | None = None,
+                       progress: Callable[[int, int], None] | None = None):
+    """The up-front estimate of the scenario's loads (:func:`robotraffic.loads.budget.estimate_loads`):
+    raises :class:`BudgetExceeded` (``field`` ``limits.loads_seconds``) before the expensive work
+    when the estimate exceeds ``limits.loads_seconds``; pairs the estimate computed completely go
+    into ``cache`` under the keys :func:`scenario_loads` looks up. Returns the estimate."""
+    from .loads import loads_seed
+    from .loads.budget import estimate_loads
+
+    cache = cache if cache is not None else LOADS_CACHE
+    params = LoadsParams.of(scenario)
+    pairs = scenario.od_pairs()
+    seeds = loads_seed(scenario.seed, len(pairs))
+    rule = scenario.loads.rule
+
+    def cached(i: int):
+        return cache._store.get(cache.key(net, rule, params, pairs[i][0], pairs[i][1], seeds[i]))
+
+    est = estimate_loads(scenario, net, progress=progress, cached=cached)
+    for i, od in est.known.items():
+        key = cache.key(net, est.rule, params, od.origin, od.destination, seeds[i])
+        if key not in cache._store:
+            cache.put(key, od)
+            cache.computed += 1
+    if est.exceeds:
+        raise est.error()
+    return est
 
 
 def rule_loads(scenario: Scenario, net: RoadNetwork, known=None, *, cache: LoadsCache | None = None,
@@ -211,12 +243,14 @@ def put_loads(cache: LoadsCache, scenario: Scenario, net: RoadNetwork, res) -> N
 
 
 def _analytic_stages(scenario: Scenario, loads: bool, compare_rules: bool, planning: bool) -> dict[str, Any]:
-    """The stages that do not need the simulation, for a helper process: loads, rule comparison,
-    critical points, and their timings. Top level, so that it pickles."""
+    """The stages that do not need the simulation, for a helper process: the loads' estimate
+    (:func:`check_loads_budget`), loads, rule comparison, critical points, and their timings. Top
+    level, so that it pickles."""
     net = RoadNetwork(scenario)
     out: dict[str, Any] = {"timings": {}}
     if loads:
         t0 = time.monotonic()
+        check_loads_budget(scenario, net)
         out["loads"] = scenario_loads(scenario, net)
         out["timings"]["loads"] = time.monotonic() - t0
         if compare_rules:
@@ -404,8 +438,10 @@ def study(
     out = Study(scenario, net, timings=timings)
     if overlap is None:
         overlap = _overlap_default(scenario, net, simulation)
-    if overlap and simulation and loads:
+    if overlap and simulation and loads:  # the helper makes the estimate first; its refusal stops the simulation
         return _study_overlapped(out, cache, say, workers, compare_rules, planning, localization)
+    if loads:
+        check_loads_budget(scenario, net, cache=cache, progress=lambda d, n: say("loads estimate", d, n))
     if loads:
         t0 = time.monotonic()
         say("analytic loads", 0, len(scenario.od_pairs()))

@@ -6,8 +6,10 @@ traversals of each section direction, and weights them by the demand shares into
 
 Methods: ``exact`` (merged enumeration for the simple rules, absorbing Markov chains for the
 memoryless ones), ``monte-carlo`` (any rule) and ``auto`` (exact unless the enumeration
-needs more than ``limits.auto_exact_states`` states, then Monte Carlo; the memoryless rules
-are always solved exactly).
+needs more than ``limits.auto_exact_states`` states — or is projected from its first layers
+to need more than twice that, :func:`~robotraffic.loads.budget.projected_states` — then Monte
+Carlo until the largest standard error of node ξ is at most ``loads.se_target``, at most
+``loads.samples`` trips; the memoryless rules are always solved exactly).
 """
 
 from __future__ import annotations
@@ -19,6 +21,7 @@ import numpy as np
 from ..errors import BudgetExceeded
 from ..network import RoadNetwork
 from ..scenario import Scenario
+from .budget import StatesProjected
 from .exact import exact_simple_loads
 from .markov import markov_loads
 from .montecarlo import monte_carlo_loads
@@ -36,6 +39,7 @@ __all__ = [
     "SIMPLE_RULES",
     "MEMORYLESS_RULES",
     "loads_seed",
+    "exact_note",
 ]
 
 SIMPLE_RULES = ("edge-simple", "node-simple")
@@ -48,6 +52,13 @@ STREAM_LOADS = 0
 def loads_seed(seed: int, n_pairs: int) -> list[np.random.SeedSequence]:
     """One Monte Carlo stream per OD pair, spawned from the scenario seed."""
     return np.random.SeedSequence(seed).spawn(STREAM_LOADS + 1)[STREAM_LOADS].spawn(n_pairs)
+
+
+def exact_note(res: ODLoads, method: str, auto_exact_states: int) -> str:
+    """The ``note`` of an exact result of :func:`od_loads`."""
+    if method == "auto":
+        return f"auto: {res.states} states <= limits.auto_exact_states={auto_exact_states}, exact"
+    return "exact enumeration of merged partial trips"
 
 
 def od_loads(
@@ -66,8 +77,20 @@ def od_loads(
     max_samples: int = 20_000_000,
     max_steps: int = 100_000,
     deadline: float | None = None,
+    se_target: float = 0.0,
+    probe_states: int | None = None,
 ) -> ODLoads:
-    """Loads of one pair; see :func:`analytic_loads` for the methods."""
+    """Loads of one pair; see :func:`analytic_loads` for the methods.
+
+    ``se_target`` applies to ``method: auto`` only (its Monte Carlo stops once the largest
+    standard error of node ξ is at most the target; ``samples`` is the cap); ``monte-carlo``
+    always samples ``samples`` trips.
+
+    ``probe_states`` (the up-front estimate, :mod:`robotraffic.loads.budget`): a simple rule's
+    exact enumeration (methods exact and auto) runs up to this many states only and raises
+    :class:`BudgetExceeded` (with ``states`` and ``projected`` attributes;
+    :class:`~robotraffic.loads.budget.StatesProjected` where auto gives up by projection) instead
+    of going on; a pair that finishes within it is exactly the pair's result."""
     if method in ("exact", "auto"):
         if rule in MEMORYLESS_RULES:
             res = markov_loads(net, origin, destination, rule, share=share, deadline=deadline)
@@ -77,31 +100,47 @@ def od_loads(
         limit = max_states if method == "exact" else min(auto_exact_states, max_states)
         try:
             res = exact_simple_loads(
-                net, origin, destination, rule, eps=eps, max_states=limit, deadline=deadline, share=share
+                net, origin, destination, rule, eps=eps, max_states=limit if probe_states is None else
+                min(probe_states, limit), deadline=deadline, share=share,
+                project_over=limit if method == "auto" else None,
             )
-            res.note = (
-                f"auto: {res.states} states <= limits.auto_exact_states={auto_exact_states}, exact"
-                if method == "auto"
-                else "exact enumeration of merged partial trips"
-            )
+            res.note = exact_note(res, method, auto_exact_states)
             return res
-        except BudgetExceeded:
-            if method == "exact":
+        except StatesProjected as exc:
+            if probe_states is not None:
+                raise
+            note = (
+                f"auto: exact enumeration projected after {exc.states} states to need about {exc.projected:,.0f} "
+                f"(> 2 x limits.auto_exact_states={auto_exact_states}); monte-carlo"
+            )
+        except BudgetExceeded as exc:
+            if method == "exact" or "loads_seconds" in str(exc) or probe_states is not None:
                 raise
             note = (
                 f"auto: exact enumeration needs more than limits.auto_exact_states={auto_exact_states} "
-                f"states; used monte-carlo with {samples} trips"
+                "states; monte-carlo"
             )
     else:
         note = f"monte-carlo with {samples} sampled trips"
+    target = se_target if method == "auto" else 0.0
     if samples > max_samples:
         raise BudgetExceeded(
             f"loads.samples={samples} exceeds limits.max_samples={max_samples}; lower loads.samples"
         )
     res = monte_carlo_loads(
         net, origin, destination, rule, samples=samples, seed=seed, share=share,
-        max_steps=max_steps, deadline=deadline,
+        max_steps=max_steps, deadline=deadline, se_target=target,
     )
+    if method == "auto":
+        se = float(np.max(res.node_xi_se)) if res.node_xi_se is not None and len(res.node_xi_se) else 0.0
+        if target > 0 and res.trips_enumerated < samples:
+            note += (f" with {res.trips_enumerated} trips, stopped when the largest standard error of node xi was "
+                     f"{se:.2g} <= loads.se_target={target:g}")
+        elif target > 0:
+            note += (f" with {res.trips_enumerated} trips (the cap loads.samples); largest standard error of node xi "
+                     f"{se:.2g}" + (f" > loads.se_target={target:g}" if se > target else ""))
+        else:
+            note += f" with {res.trips_enumerated} trips; largest standard error of node xi {se:.2g}"
     res.note = note
     return res
 
@@ -154,6 +193,7 @@ def analytic_loads(
                 net, a, b, rule=rule, method=method, eps=cfg.eps, samples=cfg.samples, seed=seeds[i],
                 share=share, max_states=lim.max_states, auto_exact_states=lim.auto_exact_states,
                 max_samples=lim.max_samples, max_steps=lim.max_steps, deadline=deadline,
+                se_target=cfg.se_target,
             )
         )
         if progress is not None:

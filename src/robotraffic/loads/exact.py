@@ -27,6 +27,7 @@ import numpy as np
 from ..errors import BudgetExceeded
 from ..network import RoadNetwork
 from ..shortest_ways import choice_probabilities
+from .budget import PROJECTION_MARGIN, StatesProjected, projected_states
 from .kernel import batch_ssw, expand, merge_children, rule_arrays, set_bit
 from .result import ODLoads
 
@@ -43,6 +44,7 @@ def exact_simple_loads(
     max_states: int = 3_000_000,
     deadline: float | None = None,
     share: float = 1.0,
+    project_over: int | None = None,
 ) -> ODLoads:
     """ξ of one origin-destination pair under ``edge-simple`` or ``node-simple``, exactly.
 
@@ -58,6 +60,10 @@ def exact_simple_loads(
         Work budget: raise :class:`BudgetExceeded` once more states than this were expanded.
     deadline : float, optional
         ``time.monotonic()`` value after which to raise :class:`BudgetExceeded`.
+    project_over : int, optional
+        Give up early (:class:`~robotraffic.loads.budget.StatesProjected`) once the projected
+        state count (:func:`~robotraffic.loads.budget.projected_states`) exceeds
+        ``PROJECTION_MARGIN × project_over`` (``method: auto``'s limit).
 
     Returns
     -------
@@ -81,14 +87,26 @@ def exact_simple_loads(
     states = 0
     trips = 0.0
     bound = 0.0
+    layers: list[int] = []
     while len(nodes):
         states += len(nodes)
+        layers.append(len(nodes))
         if states > max_states:
-            raise BudgetExceeded(
+            exc = BudgetExceeded(
                 f"exact loads ({rule}, {origin}->{destination}) are out of reach: more than "
                 f"limits.max_states={max_states} partial-trip states (node, used set) to expand; "
                 "set loads.eps > 0 to prune, or loads.method: monte-carlo"
             )
+            exc.states, exc.projected = states, projected_states(layers)
+            raise exc
+        if project_over is not None:
+            projected = projected_states(layers)
+            if projected > PROJECTION_MARGIN * project_over:
+                raise StatesProjected(
+                    f"exact loads ({rule}, {origin}->{destination}): after {states} states the enumeration is "
+                    f"projected to need about {projected:,.0f} > {PROJECTION_MARGIN:g} x {project_over}",
+                    states=states, projected=projected,
+                )
         if deadline is not None and time.monotonic() > deadline:
             raise BudgetExceeded(
                 f"exact loads ({rule}, {origin}->{destination}) ran past limits.loads_seconds; "

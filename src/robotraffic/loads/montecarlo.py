@@ -13,6 +13,7 @@ and of the traversal count, each with standard error σ̂/√N.
 
 from __future__ import annotations
 
+import math
 import time
 
 import numpy as np
@@ -23,7 +24,7 @@ from ..shortest_ways import SswCache, candidates, draw
 from .markov import chain_model
 from .result import ODLoads
 
-__all__ = ["monte_carlo_loads", "per_trip_reference_loads"]
+__all__ = ["monte_carlo_loads", "per_trip_reference_loads", "node_xi_max_se"]
 
 
 class _Acc:
@@ -83,6 +84,22 @@ class _Acc:
         )
 
 
+def node_xi_max_se(visited: np.ndarray, trips: int, s: int, t: int) -> float:
+    """Largest standard error of the node ξ estimates after ``trips`` trips.
+
+    ``visited[u]``: trips that visited u. ξ̂ = visited / N and se = √(ξ̂ (1 − ξ̂) / (N − 1)) (the
+    unbiased variance of the indicator over N, as :class:`_Acc`); origin ``s`` and destination
+    ``t`` are visited by definition (se 0) and left out.
+    """
+    if trips < 2:
+        return math.inf
+    p = np.asarray(visited, dtype=float) / trips
+    var = np.maximum(p - p * p, 0.0) * trips / (trips - 1)
+    se = np.sqrt(var / trips)
+    se[[s, t]] = 0.0
+    return float(se.max()) if len(se) else 0.0
+
+
 def _too_long(rule: str, origin: str, destination: str, max_steps: int) -> BudgetExceeded:
     return BudgetExceeded(
         f"a sampled trip ({rule}, {origin}->{destination}) exceeded limits.max_steps={max_steps} steps"
@@ -109,6 +126,8 @@ def monte_carlo_loads(
     max_steps: int = 100_000,
     deadline: float | None = None,
     batch: int | None = None,
+    se_target: float = 0.0,
+    check_every: int = 1_000,
 ) -> ODLoads:
     """ξ by sampling ``samples`` trips from ``origin`` to ``destination``.
 
@@ -118,6 +137,14 @@ def monte_carlo_loads(
         The random stream; the same seed gives the same estimates.
     max_steps : int
         A trip longer than this raises :class:`BudgetExceeded` (memoryless rules can wander).
+    se_target : float
+        Precision target (0: none, always ``samples`` trips). After every ``check_every`` trips
+        (simple rules; memoryless rules: after every lock-step batch) the largest standard
+        error of node ξ, max_u √(ξ̂_u (1 − ξ̂_u) / (N − 1)), is compared with it and sampling
+        stops once it is at most the target. The checks fall on fixed trip counts and the
+        trips are those of the stream, so the same seed gives the same trips and the same
+        numbers; a pair stopped at N trips has exactly the estimates of ``samples=N``.
+        ``samples`` stays the cap.
 
     Returns
     -------
@@ -140,8 +167,18 @@ def monte_carlo_loads(
             return RuntimeError(f"a sampled trip ({rule}, {origin}->{destination}) found no candidate")
 
         sampler = TripSampler(net, rule, t)
-        sums, steps = sampler.sample(s, samples, rng, max_steps=max_steps, deadline=deadline, on_error=error)
-        acc.add_sums(*sums, trips=samples)
+        taken = [samples]
+
+        def precise(sums, trips: int) -> bool:
+            if node_xi_max_se(np.asarray(sums[0], dtype=float), trips, s, t) <= se_target:
+                taken[0] = trips
+                return True
+            return False
+
+        sums, steps = sampler.sample(s, samples, rng, max_steps=max_steps, deadline=deadline, on_error=error,
+                                     stop_every=check_every if se_target > 0 else 0,
+                                     stop=precise if se_target > 0 else None)
+        acc.add_sums(*sums, trips=taken[0])
         return acc.to_loads(origin, destination, s, t, share=share, rule=rule, steps=steps)
     if batch is None:
         batch = int(max(256, min(20_000, 4_000_000 // (n + m))))
@@ -187,6 +224,8 @@ def monte_carlo_loads(
             alive = alive[x != t]
         acc.add(visits, arcs)
         done_trips += b
+        if se_target > 0 and done_trips < samples and node_xi_max_se(acc.vis_ind, acc.trips, s, t) <= se_target:
+            break
     return acc.to_loads(origin, destination, s, t, share=share, rule=rule, steps=steps_total)
 
 

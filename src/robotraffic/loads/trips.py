@@ -435,7 +435,8 @@ class TripSampler:
         return mask
 
     def sample(self, s: int, samples: int, rng: np.random.Generator, *, max_steps: int = 100_000,
-               deadline: float | None = None, chunk_trips: int = 200, block: int = 4096, on_error=None):
+               deadline: float | None = None, chunk_trips: int = 200, block: int = 4096, on_error=None,
+               stop_every: int = 0, stop=None):
         """Sample ``samples`` trips from node ``s``.
 
         Uniforms come from ``rng.random`` in blocks; a trip cut by the end of a block is
@@ -448,6 +449,10 @@ class TripSampler:
             Uniforms drawn at a time (does not change the trips).
         on_error : callable(status) -> Exception, optional
             Builds the exception raised for TOO_LONG (``max_steps``), the deadline ("slow") or STUCK.
+        stop_every, stop : int, callable(sums, trips) -> bool, optional
+            After every ``stop_every`` trips ``stop`` is asked whether to end here (the precision
+            rule of ``method: auto``); the trips are those of the stream either way, so stopping at
+            N trips gives what ``samples=N`` gives.
 
         Returns
         -------
@@ -471,6 +476,8 @@ class TripSampler:
         steps = 0
         while done < samples:
             b = min(chunk_trips, samples - done)
+            if stop_every > 0:
+                b = min(b, stop_every - done % stop_every)
             status, trips, pos, st = kernel(
                 b, s, self.t, max_steps, start, self.W, A["out_start"], A["out_arc"], A["tail"], A["head"],
                 A["weight"], A["arc_word"], A["arc_mask"], A["h0"], A["tree"], A["tight_start"], A["tight_arc"],
@@ -492,6 +499,8 @@ class TripSampler:
                 if on_error is not None:
                     raise on_error(status)
                 raise RuntimeError(f"trip sampler status {status}")
+            if stop is not None and stop_every > 0 and done % stop_every == 0 and done < samples and stop(sums, done):
+                break
             if deadline is not None and time.monotonic() > deadline and done < samples:
                 if on_error is not None:
                     raise on_error("slow")
