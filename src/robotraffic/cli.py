@@ -314,6 +314,26 @@ def _warn_studies(studies) -> None:
         _warn(w)
 
 
+def _print_loads_estimate(sc: Scenario) -> None:
+    """``check``'s line on the loads' time: the estimate ``loads`` and ``run`` make before their work
+    (:func:`robotraffic.loads.budget.estimate_loads`; it probes a few pairs, so it takes seconds on a large
+    layout)."""
+    from .loads.budget import estimate_loads
+    from .network import RoadNetwork
+
+    try:
+        with err.status("estimating the loads' time ..."):
+            est = estimate_loads(sc, RoadNetwork(sc))
+    except BudgetExceeded as exc:
+        out.print(f"  loads estimate: [yellow]not made[/yellow]: {exc}", highlight=False, soft_wrap=True)
+        return
+    out.print(f"  loads estimate: {est.describe()}; limits.loads_seconds {est.limit:g}", highlight=False,
+              soft_wrap=True)
+    if est.exceeds:
+        out.print(f"  [yellow]note[/yellow]: that is more than limits.loads_seconds={est.limit:g}: loads and run refuse "
+                  f"this scenario ({est.advice()})", highlight=False, soft_wrap=True)
+
+
 @app.command()
 def check(scenario: Annotated[Path, typer.Argument(help="scenario YAML file")]) -> None:
     """Validate a scenario file and print a summary."""
@@ -358,6 +378,7 @@ def check(scenario: Annotated[Path, typer.Argument(help="scenario YAML file")]) 
         out.print(f"  [yellow]note[/yellow]: that is more than limits.max_hops={sc.limits.max_hops:,}: run, sweep and "
                   "fleet-size refuse this scenario (lower the rate or duration, or raise limits.max_hops)",
                   highlight=False, soft_wrap=True)
+    _print_loads_estimate(sc)
     if sc.robot is not None:
         out.print(f"  robot: error model {sc.robot.error_model}, fix {sc.robot.fix}")
     if sc.localization is not None:

@@ -121,7 +121,8 @@ class PairEstimate:
     destination: str
     plan: str  # "exact", "markov", "monte-carlo", "exact, then monte-carlo"
     seconds: float
-    states: float = 0.0  # exact: (projected) states
+    states: float = 0.0  # exact: states (projected where the probe did not finish)
+    given_up_after: int = 0  # auto: states after which the projection gives up the exact attempt
     trips: int = 0  # monte-carlo: trips expected
     trip_seconds: float = 0.0
     steps_per_trip: float = 0.0
@@ -168,7 +169,7 @@ class LoadsEstimate:
         """One line: the estimate, how it was reckoned, and the limit."""
         plans = ", ".join(f"{k} {v}" for k, v in sorted(self.counts().items()))
         mc = [it for it in self.items if it.trips]
-        parts = [f"about {self.seconds:,.0f} s for {self.pairs} pairs"]
+        parts = [f"about {_secs(self.seconds)} for {self.pairs} pair{'s' if self.pairs != 1 else ''}"]
         if self.probed < self.pairs:
             parts.append(f"{self.probed} probed ({plans}), the rest extrapolated")
         else:
@@ -178,10 +179,13 @@ class LoadsEstimate:
             ms = 1e3 * np.mean([it.trip_seconds for it in mc])
             steps = np.mean([it.steps_per_trip for it in mc])
             parts.append(f"monte-carlo about {trips:,.0f} trips a pair of {steps:.0f} steps at {ms:.2f} ms a trip")
-        ex = [it for it in self.items if it.states and it.plan.startswith("exact")]
+        ex = [it for it in self.items if it.states and it.plan == "exact"]
         if ex:
             parts.append(f"exact up to about {max(it.states for it in ex):,.0f} states a pair")
-        return "; ".join(parts) + f"; limits.loads_seconds {self.limit:g}"
+        gave_up = [it.given_up_after for it in self.items if it.given_up_after]
+        if gave_up:
+            parts.append(f"exact attempts given up by projection after {min(gave_up):,}-{max(gave_up):,} states")
+        return "; ".join(parts)
 
     def advice(self) -> str:
         """What to change so that the loads fit the limit."""
@@ -193,10 +197,14 @@ class LoadsEstimate:
         return "set loads.eps > 0 to prune, use loads.method: auto or monte-carlo, or raise limits.loads_seconds"
 
     def error(self, where: str = "") -> BudgetExceeded:
-        exc = BudgetExceeded(f"{where}{self.describe().replace('; limits.loads_seconds', ' > limits.loads_seconds')}"
-                             f"; {self.advice()}")
+        exc = BudgetExceeded(f"{where}the loads need {self.describe()}; that is more than "
+                             f"limits.loads_seconds={self.limit:g}; {self.advice()}")
         exc.field = "limits.loads_seconds"
         return exc
+
+
+def _secs(x: float) -> str:
+    return f"{x:,.0f} s" if x >= 10 else f"{x:.2g} s"
 
 
 def _probe_indices(n: int, k: int) -> list[int]:
@@ -269,6 +277,7 @@ def estimate_loads(scenario, net, *, rule: str | None = None, method: str | None
             except StatesProjected as exc:  # auto gives up here in the real run too
                 sec = time.monotonic() - t0
                 item.plan, item.states, item.seconds = "exact, then monte-carlo", exc.projected, sec
+                item.given_up_after = exc.states
                 need_mc = True
             except BudgetExceeded as exc:  # the probe's budget: extrapolate
                 sec = time.monotonic() - t0
