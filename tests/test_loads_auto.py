@@ -27,7 +27,8 @@ from helpers import ONE_LINE, run_cli, write_yaml
 from robotraffic.generators import grid_document, grid_node_id
 from robotraffic.loads import od_loads
 from robotraffic.loads.budget import (
-    CHECK_EVERY, PROJECTION_LAYERS, PROJECTION_MARGIN, StatesProjected, estimate_loads, projected_states,
+    CHECK_EVERY, PROJECTION_LAYERS, PROJECTION_MARGIN, StatesProjected, estimate_loads, extrapolated_states,
+    projected_states,
     trips_for_target,
 )
 from robotraffic.loads.exact import exact_simple_loads
@@ -63,6 +64,20 @@ def test_projection_closed_form_on_hand_made_layers():
     # slow growth (near the peak of the bell): no projection
     flat = [1000, 1300, 1600, 1900]
     assert projected_states(flat) == sum(flat)
+
+
+def test_extrapolation_of_a_stopped_enumeration_is_within_a_factor_of_the_final_count(grid5, exact5):
+    """The estimate's extrapolation from the first 20,000 states of the 5 × 5 grid corner to corner
+    against the final count measured by method exact (docs/loads.md: within a factor 2.1 there)."""
+    from robotraffic.errors import BudgetExceeded
+
+    with pytest.raises(BudgetExceeded) as info:
+        exact_simple_loads(grid5, *CORNER, "edge-simple", max_states=20_000)
+    assert sum(info.value.layers) == info.value.states > 20_000
+    ratio = extrapolated_states(info.value.layers) / exact5.states
+    assert 1 / 2.5 < ratio < 2.5, ratio
+    assert extrapolated_states([1, 2, 4, 8]) == 15  # fewer than seven layers: the states so far
+    assert extrapolated_states([2 ** k for k in range(12)]) == math.inf  # growth does not fall
 
 
 def test_auto_stays_exact_when_the_states_fit_the_limit(grid5, exact5):
@@ -141,7 +156,7 @@ def test_auto_reports_the_achieved_sigma(grid5, exact5):
                    se_target=0.02, seed=3)
     se = float(res.node_xi_se.max())
     assert res.method == "monte-carlo" and res.trips_enumerated < 100_000 and se <= 0.02
-    assert f"{se:.2g}" in res.note and "loads.se_target=0.02" in res.note
+    assert f"{se:.3g}" in res.note and "loads.se_target=0.02" in res.note
     # monte-carlo (not auto) ignores the target: always loads.samples trips
     mc = od_loads(grid5, *CORNER, rule="edge-simple", method="monte-carlo", samples=1500, se_target=0.5, seed=3)
     assert mc.trips_enumerated == 1500

@@ -135,12 +135,12 @@ def od_loads(
         se = float(np.max(res.node_xi_se)) if res.node_xi_se is not None and len(res.node_xi_se) else 0.0
         if target > 0 and res.trips_enumerated < samples:
             note += (f" with {res.trips_enumerated} trips, stopped when the largest standard error of node xi was "
-                     f"{se:.2g} <= loads.se_target={target:g}")
+                     f"{se:.3g} <= loads.se_target={target:g}")
         elif target > 0:
             note += (f" with {res.trips_enumerated} trips (the cap loads.samples); largest standard error of node xi "
-                     f"{se:.2g}" + (f" > loads.se_target={target:g}" if se > target else ""))
+                     f"{se:.3g}" + (f" > loads.se_target={target:g}" if se > target else ""))
         else:
-            note += f" with {res.trips_enumerated} trips; largest standard error of node xi {se:.2g}"
+            note += f" with {res.trips_enumerated} trips; largest standard error of node xi {se:.3g}"
     res.note = note
     return res
 

@@ -26,7 +26,7 @@ import numpy as np
 from ..errors import BudgetExceeded
 
 __all__ = [
-    "projected_states", "PROJECTION_LAYERS", "PROJECTION_MIN_GROWTH", "PROJECTION_MIN_STATES", "PROJECTION_MARGIN",
+    "projected_states", "extrapolated_states", "PROJECTION_LAYERS", "PROJECTION_MIN_GROWTH", "PROJECTION_MIN_STATES", "PROJECTION_MARGIN",
     "StatesProjected", "trips_for_target", "CHECK_EVERY", "PairEstimate", "LoadsEstimate", "estimate_loads",
     "PROBE_STATES", "PROBE_PAIRS", "PILOT_TRIPS",
 ]
@@ -97,6 +97,35 @@ def projected_states(layers: list[int]) -> float:
     if g < PROJECTION_MIN_GROWTH:
         return c
     return c + last * sum(g ** j for j in range(1, PROJECTION_LAYERS + 1))
+
+
+def extrapolated_states(layers: list[int]) -> float:
+    """Estimated final state count of an enumeration stopped after ``layers`` (the estimate only).
+
+    The smoothed growth g = √(L_k / L_{k-2}) falls about linearly once the layers near their
+    peak; with δ its mean fall per layer over the last five layers the next layers are taken as
+    L_{k+j} = L_{k+j-1} (g − jδ) until the factor reaches 0 or a layer falls below one state.
+    Returns ``inf`` when g does not fall (no end in sight) and the states so far when there are
+    fewer than seven layers. On the 5 × 5 grid and the 4 × 5 hall, from 10,000-30,000 states,
+    it is within a factor 2.1 of the final count (docs/loads.md).
+    """
+    c = float(sum(layers))
+    if len(layers) < 7:
+        return c
+    g = [math.sqrt(layers[i] / layers[i - 2]) for i in range(len(layers) - 5, len(layers)) if layers[i - 2] > 0]
+    if len(g) < 5:
+        return c
+    delta = (g[0] - g[-1]) / 4
+    if delta <= 1e-3:
+        return math.inf
+    last, r, total = float(layers[-1]), g[-1], c
+    for _ in range(100_000):
+        r -= delta
+        if r <= 0 or last < 1:
+            break
+        last *= r
+        total += last
+    return total
 
 
 def trips_for_target(spread: float, se_target: float, cap: int, check_every: int = CHECK_EVERY) -> int:
@@ -282,13 +311,14 @@ def estimate_loads(scenario, net, *, rule: str | None = None, method: str | None
             except BudgetExceeded as exc:  # the probe's budget: extrapolate
                 sec = time.monotonic() - t0
                 states = getattr(exc, "states", PROBE_STATES) or PROBE_STATES
-                projected = max(getattr(exc, "projected", states), states)
+                projected = max(getattr(exc, "projected", states), extrapolated_states(getattr(exc, "layers", [])),
+                                states)
                 wasted += sec
                 item.states = projected
                 item.seconds = sec / states * min(projected, limit)
                 if projected > limit:
-                    if method == "exact":
-                        item.seconds = sec / states * projected  # the real run stops at max_states
+                    if method == "exact":  # the real run stops at max_states with an error
+                        item.seconds = sec / states * limit
                     else:
                         item.plan = "exact, then monte-carlo"
                         need_mc = True

@@ -97,7 +97,7 @@ def exact_simple_loads(
                 f"limits.max_states={max_states} partial-trip states (node, used set) to expand; "
                 "set loads.eps > 0 to prune, or loads.method: monte-carlo"
             )
-            exc.states, exc.projected = states, projected_states(layers)
+            exc.states, exc.projected, exc.layers = states, projected_states(layers), layers
             raise exc
         if project_over is not None:
             projected = projected_states(layers)
