@@ -213,7 +213,8 @@ class LoadsEstimate:
             parts.append(f"exact up to about {max(it.states for it in ex):,.0f} states a pair")
         gave_up = [it.given_up_after for it in self.items if it.given_up_after]
         if gave_up:
-            parts.append(f"exact attempts given up by projection after {min(gave_up):,}-{max(gave_up):,} states")
+            span = f"{min(gave_up):,}" + (f"-{max(gave_up):,}" if max(gave_up) > min(gave_up) else "")
+            parts.append(f"exact attempts given up by projection after {span} states")
         return "; ".join(parts)
 
     def advice(self) -> str:
