@@ -28,7 +28,7 @@ from ..errors import BudgetExceeded
 __all__ = [
     "projected_states", "extrapolated_states", "PROJECTION_LAYERS", "PROJECTION_MIN_GROWTH", "PROJECTION_MIN_STATES", "PROJECTION_MARGIN",
     "StatesProjected", "trips_for_target", "CHECK_EVERY", "PairEstimate", "LoadsEstimate", "estimate_loads",
-    "PROBE_STATES", "PROBE_PAIRS", "PILOT_TRIPS",
+    "PROBE_STATES", "PROBE_PAIRS", "PILOT_TRIPS", "PILOT_SECONDS",
 ]
 
 PROJECTION_LAYERS = 6
@@ -50,7 +50,9 @@ PROBE_STATES = 20_000
 PROBE_PAIRS = 12
 """Pairs probed by the estimate at most (evenly spread over the pairs; the rest extrapolated)."""
 PILOT_TRIPS = 200
-"""Monte Carlo trips the estimate samples per probed pair to time a trip and guess the spread."""
+"""Monte Carlo trips the estimate samples per probed pair to time a trip and guess the spread
+(a tenth of them first; when those take more than :data:`PILOT_SECONDS`, they are the pilot)."""
+PILOT_SECONDS = 0.25
 
 
 class StatesProjected(BudgetExceeded):
@@ -256,8 +258,8 @@ def estimate_loads(scenario, net, *, rule: str | None = None, method: str | None
       projection (auto): the exact attempt costs what the probe cost, then Monte Carlo. Else the
       cost per state of the probe times the projected states (at most the limit);
     * Monte Carlo (method monte-carlo, or auto past the exact limit): :data:`PILOT_TRIPS` pilot
-      trips (after one warm-up trip, so a first compile is not counted) give the seconds per
-      trip and the spread max ξ(1 − ξ); the trips are ``loads.samples`` (monte-carlo) or
+      trips (after one warm-up trip, so a first compile is not counted; 20 where those take more
+      than :data:`PILOT_SECONDS`) give the seconds per trip and the spread max ξ(1 − ξ); the trips are ``loads.samples`` (monte-carlo) or
       :func:`trips_for_target` (auto with ``loads.se_target``).
 
     The estimate is the probed pairs' seconds scaled to all pairs, plus the probes' own time
@@ -332,15 +334,20 @@ def estimate_loads(scenario, net, *, rule: str | None = None, method: str | None
                 monte_carlo_loads(net, a, b, rule, samples=1, seed=0, max_steps=lim.max_steps)
                 warmed = True
             t0 = time.monotonic()
-            pilot = monte_carlo_loads(net, a, b, rule, samples=PILOT_TRIPS, seed=seeds[i], max_steps=lim.max_steps)
+            n_pilot = PILOT_TRIPS // 10  # a slow sampler (the uncompiled fallback on a large layout) stops here
+            pilot = monte_carlo_loads(net, a, b, rule, samples=n_pilot, seed=seeds[i], max_steps=lim.max_steps)
+            if time.monotonic() - t0 < PILOT_SECONDS:
+                t0 = time.monotonic()
+                n_pilot = PILOT_TRIPS
+                pilot = monte_carlo_loads(net, a, b, rule, samples=n_pilot, seed=seeds[i], max_steps=lim.max_steps)
             sec = time.monotonic() - t0
             wasted += sec
             xi = np.asarray(pilot.node_xi)
             spread = float(np.max(xi * (1 - xi))) if len(xi) else 0.25
             trips = cfg.samples if method == "monte-carlo" else trips_for_target(spread, se_target, cfg.samples)
             item.trips = trips
-            item.trip_seconds = sec / PILOT_TRIPS
-            item.steps_per_trip = pilot.states / PILOT_TRIPS
+            item.trip_seconds = sec / n_pilot
+            item.steps_per_trip = pilot.states / n_pilot
             item.seconds += item.trip_seconds * trips
             if method == "monte-carlo":
                 item.plan = "monte-carlo"
