@@ -259,8 +259,9 @@ def estimate_loads(scenario, net, *, rule: str | None = None, method: str | None
       cost per state of the probe times the projected states (at most the limit);
     * Monte Carlo (method monte-carlo, or auto past the exact limit): :data:`PILOT_TRIPS` pilot
       trips (after one warm-up trip, so a first compile is not counted; 20 where those take more
-      than :data:`PILOT_SECONDS`) give the seconds per trip and the spread max ξ(1 − ξ); the trips are ``loads.samples`` (monte-carlo) or
-      :func:`trips_for_target` (auto with ``loads.se_target``).
+      than :data:`PILOT_SECONDS`) give the seconds per trip and the spread max ξ(1 − ξ); the
+      trips are ``loads.samples`` (monte-carlo) or :func:`trips_for_target` (auto with
+      ``loads.se_target``).
 
     The estimate is the probed pairs' seconds scaled to all pairs, plus the probes' own time
     where their work is not reused. ``progress(done, total)`` is called after each probed pair;
@@ -310,6 +311,7 @@ def estimate_loads(scenario, net, *, rule: str | None = None, method: str | None
                 sec = time.monotonic() - t0
                 item.plan, item.states, item.seconds = "exact, then monte-carlo", exc.projected, sec
                 item.given_up_after = exc.states
+                wasted += sec  # the real run repeats the attempt
                 need_mc = True
             except BudgetExceeded as exc:  # the probe's budget: extrapolate
                 sec = time.monotonic() - t0
