@@ -105,6 +105,28 @@ def test_auto_gives_up_early_far_above_the_limit():
     assert res.method == "monte-carlo" and "projected" in res.note and res.trips_enumerated == 3000
 
 
+def test_the_lif_hall_gives_up_early_and_the_estimate_names_the_plan(tmp_path, capsys):
+    """The layout of the finding: tests/data/lif-hall.json (296 nodes, 550 sections, 56 pairs)."""
+    import yaml
+
+    from conftest import ROOT
+
+    dest = tmp_path / "hall.yaml"
+    code, _, err = run_cli(capsys, "convert", ROOT / "tests" / "data" / "lif-hall.json", "--from", "lif",
+                           "--vehicle-type", "acme.tugger", "--out", dest)
+    assert code == 0, err
+    sc = parse_scenario(yaml.safe_load(dest.read_text()))
+    net = RoadNetwork(sc)
+    a, b, _ = sc.od_pairs()[0]
+    with pytest.raises(StatesProjected) as info:
+        exact_simple_loads(net, a, b, "edge-simple", max_states=400_000, project_over=400_000)
+    assert info.value.states < 20_000
+    est = estimate_loads(sc, net, probe_pairs=2)
+    assert est.pairs == 56 and est.probed == 2
+    assert [it.plan for it in est.items] == ["exact, then monte-carlo"] * 2
+    assert all(0 < it.trips <= trips_for_target(0.25, 0.003, 100_000) for it in est.items)  # ξ(1 − ξ) ≤ 1/4
+
+
 @pytest.mark.slow
 def test_the_6x6_pair_really_is_far_above_the_limit():
     net = RoadNetwork(parse_scenario(grid_document(6, 6)))
