@@ -211,7 +211,6 @@ def test_tiny_loads_seconds_is_refused_before_any_work(tmp_path, capsys):
     p = write_yaml(tmp_path, d)
     out = tmp_path / "report"
     code, _, err = run_cli(capsys, "loads", p, "--out", out, "--no-figures")
-    err = err.lstrip("\n")  # the transient progress bar leaves an empty line on a non-terminal stderr (all commands)
     assert code == 2 and ONE_LINE.match(err), err
     assert f"{p}: limits.loads_seconds: " in err and "more than limits.loads_seconds=0.001" in err
     assert "loads.se_target" in err and "raise limits.loads_seconds" in err

@@ -271,7 +271,7 @@ def _progress() -> Progress:
 
     return Progress(
         TextColumn("[progress.description]{task.description}"), BarColumn(), _Count(),
-        TimeElapsedColumn(), console=err, transient=True,
+        TimeElapsedColumn(), console=err, transient=True, disable=not err.is_terminal,
     )
 
 

@@ -209,10 +209,10 @@ class LoadsEstimate:
             trips = np.mean([it.trips for it in mc])
             ms = 1e3 * np.mean([it.trip_seconds for it in mc])
             steps = np.mean([it.steps_per_trip for it in mc])
-            parts.append(f"monte-carlo about {trips:,.0f} trips a pair of {steps:.0f} steps at {ms:.2f} ms a trip")
+            parts.append(f"the monte-carlo ones about {trips:,.0f} trips a pair of {steps:.0f} steps at {ms:.2f} ms a trip")
         ex = [it for it in self.items if it.states and it.plan == "exact"]
         if ex:
-            parts.append(f"exact up to about {max(it.states for it in ex):,.0f} states a pair")
+            parts.append(f"the exact ones up to about {max(it.states for it in ex):,.0f} states a pair")
         gave_up = [it.given_up_after for it in self.items if it.given_up_after]
         if gave_up:
             span = f"{min(gave_up):,}" + (f"-{max(gave_up):,}" if max(gave_up) > min(gave_up) else "")
@@ -226,6 +226,8 @@ class LoadsEstimate:
             return "lower loads.samples, use loads.method: auto with a larger loads.se_target, or raise limits.loads_seconds"
         if mc and self.method == "auto":
             return "raise loads.se_target (fewer trips), lower loads.samples (the trip cap), or raise limits.loads_seconds"
+        if self.method == "auto":  # every pair exact under auto
+            return "set loads.eps > 0 to prune, use loads.method: monte-carlo, or raise limits.loads_seconds"
         return "set loads.eps > 0 to prune, use loads.method: auto or monte-carlo, or raise limits.loads_seconds"
 
     def error(self, where: str = "") -> BudgetExceeded:
