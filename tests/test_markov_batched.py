@@ -310,7 +310,8 @@ def test_levels_blocks_equal_the_sliced_recursion():
             v = int(ch.state_node[st])
             if v not in (s, t):
                 groups.setdefault(v, []).append(st)
-        got = diagonal_blocks(net, ch, a_mat, lu, groups, s, force="levels")
+        got = {v: nbb for vs, stack in diagonal_blocks(net, ch, a_mat, lu, groups, s, force="levels")
+               for v, nbb in zip(vs.tolist(), stack)}
         want = _sliced_recursion(net, ch, a_mat, groups, s)
         assert got.keys() == want.keys()
         for v in want:

@@ -4,10 +4,10 @@ The state table of :mod:`._congestion_kernel` (states (u, U, b), candidate sets 
 the child of every candidate) lives here in flat int64 arrays with an open-addressing hash
 map, and states are expanded inside the compiled loop: the candidates of a state are
 :func:`robotraffic.shortest_ways.candidates` and its first section
-``congestion._Decisions.candidates``, with ssw answered by a port of
-:meth:`robotraffic.shortest_ways.SswCache.ssw` (tree way, tight arcs, remembered ways — six
-per node, newest first —, then A* with heap order (f, larger g first, lower node), stopping
-at the target) and the ``plan`` first arc by a port of :meth:`SswCache.route` (whose A* is
+``congestion._Decisions.candidates``, with ssw answered by :func:`._astar_numba.ssw`, a port of
+:meth:`robotraffic.shortest_ways.SswCache.ssw` shared with the trip sampler (tree way, tight
+arcs, remembered ways — six per node, newest first —, then A* with heap order (f, larger g
+first, lower node), here stopping at the target: ``early=False``) and the ``plan`` first arc by a port of :meth:`SswCache.route` (whose A* is
 skipped where one candidate's d is the least by a clear margin: a shortest way without U
 starts with a candidate of least d, so that search could only return it). The queries
 come in the reference's order, so the remembered ways and every ssw value are those of the
@@ -32,6 +32,8 @@ import numpy as np
 
 from ..errors import BudgetExceeded
 from ..shortest_ways import choice_weight, target_tree, tight_arcs
+from . import _astar_numba
+from ._astar_numba import astar, ssw
 from ._congestion_kernel import (C_DEC, C_LOOK, C_STATES, C_TRIPS, C_TURN, C_WAIT, _Buffers, _dense_wait_weights,
                                  _np_sum, _take_dict)
 
@@ -43,144 +45,6 @@ ROUTE_MARGIN = 1e-9
 for the plan's first arc to be taken as that candidate without an A* search (see ``_expand``)."""
 # table counters (tc): states, candidate sets, candidate arcs, slots; stats (ss): A* searches, ssw queries
 T_STATES, T_SETS, T_CARCS, T_SLOTS = 0, 1, 2, 3
-
-
-# ------------------------------------------------------------------------------ ssw (SswCache's algorithm)
-def _astar(x, t, rem, W, out_start, out_arc, tail, head, arc_word, arc_mask, weight, h0, g, gst, closed, via,
-           hf, hg, hv, ss, used):
-    """SswCache._astar: ssw(x, t) avoiding the sections in ``rem``; the path's section bits into
-    ``used``; returns (value, first arc of the path) — (∞, -1) when there is none."""
-    ss[0] += 1
-    for w in range(W):
-        used[w] = 0
-    if not h0[x] < math.inf:
-        return math.inf, -1
-    ss[2] += 1
-    stamp = ss[2]
-    g[x] = 0.0
-    gst[x] = stamp
-    hf[0] = h0[x]
-    hg[0] = 0.0
-    hv[0] = x
-    size = 1
-    while size > 0:
-        gv = hg[0]
-        v = hv[0]
-        size -= 1
-        if size > 0:  # pop: move the last entry down from the root
-            lf, lg, lv = hf[size], hg[size], hv[size]
-            i = 0
-            while True:
-                c = 2 * i + 1
-                if c >= size:
-                    break
-                if c + 1 < size and (hf[c + 1] < hf[c] or (hf[c + 1] == hf[c] and (
-                        hg[c + 1] > hg[c] or (hg[c + 1] == hg[c] and hv[c + 1] < hv[c])))):
-                    c += 1
-                if hf[c] < lf or (hf[c] == lf and (hg[c] > lg or (hg[c] == lg and hv[c] < lv))):
-                    hf[i] = hf[c]
-                    hg[i] = hg[c]
-                    hv[i] = hv[c]
-                    i = c
-                else:
-                    break
-            hf[i] = lf
-            hg[i] = lg
-            hv[i] = lv
-        if closed[v] == stamp:
-            continue
-        if v == t:
-            first = -1
-            while v != x:
-                a = via[v]
-                used[arc_word[a]] |= arc_mask[a]
-                first = a
-                v = tail[a]
-            return gv, first
-        closed[v] = stamp
-        for j in range(out_start[v], out_start[v + 1]):
-            a = out_arc[j]
-            if rem[arc_word[a]] & arc_mask[a]:
-                continue
-            y = head[a]
-            if closed[y] == stamp:
-                continue
-            hy = h0[y]
-            if not hy < math.inf:
-                continue
-            ng = gv + weight[a]
-            if gst[y] != stamp or ng < g[y]:
-                g[y] = ng
-                gst[y] = stamp
-                via[y] = a
-                nf = ng + hy
-                i = size
-                size += 1
-                while i > 0:
-                    p = (i - 1) >> 1
-                    if nf < hf[p] or (nf == hf[p] and (ng > hg[p] or (ng == hg[p] and y < hv[p]))):
-                        hf[i] = hf[p]
-                        hg[i] = hg[p]
-                        hv[i] = hv[p]
-                        i = p
-                    else:
-                        break
-                hf[i] = nf
-                hg[i] = ng
-                hv[i] = y
-    return math.inf, -1
-
-
-def _ssw(x, t, rem, W, out_start, out_arc, tail, head, arc_word, arc_mask, weight, h0, tree, tight_start, tight_arc,
-         memo_n, memo_r, memo_u, memo_v, K, g, gst, closed, via, hf, hg, hv, ss, used):
-    """SswCache.ssw(x, t, rem)."""
-    ss[1] += 1
-    if x == t:
-        return 0.0
-    free = True
-    for w in range(W):
-        if tree[x * W + w] & rem[w]:
-            free = False
-            break
-    if free:
-        return h0[x]
-    for j in range(tight_start[x], tight_start[x + 1]):
-        a = tight_arc[j]
-        if rem[arc_word[a]] & arc_mask[a]:
-            continue
-        y = head[a]
-        free = True
-        for w in range(W):
-            if tree[y * W + w] & rem[w]:
-                free = False
-                break
-        if free:
-            return weight[a] + h0[y]
-    for j in range(memo_n[x]):
-        e = (x * K + j) * W
-        ok = True
-        for w in range(W):
-            if memo_r[e + w] & ~rem[w] or memo_u[e + w] & rem[w]:
-                ok = False
-                break
-        if ok:
-            return memo_v[x * K + j]
-    v, _first = _astar(x, t, rem, W, out_start, out_arc, tail, head, arc_word, arc_mask, weight, h0, g, gst, closed,
-                       via, hf, hg, hv, ss, used)
-    nk = memo_n[x] + 1 if memo_n[x] < K else K  # remember, newest first, at most K
-    for j in range(nk - 1, 0, -1):
-        memo_v[x * K + j] = memo_v[x * K + j - 1]
-        e1, e0 = (x * K + j) * W, (x * K + j - 1) * W
-        for w in range(W):
-            memo_r[e1 + w] = memo_r[e0 + w]
-            memo_u[e1 + w] = memo_u[e0 + w]
-    memo_v[x * K] = v
-    e = x * K * W
-    for w in range(W):
-        memo_r[e + w] = rem[w]
-        memo_u[e + w] = used[w]
-    memo_n[x] = nk
-    return v
 
 
 # ------------------------------------------------------------------------------ the state table
@@ -252,9 +116,9 @@ def _expand(sid, s, t, plan, W, hk, hv, tc, st_u, st_b, st_cs, st_slot, st_used,
             for w in range(W):
                 rem[w] = uw[w]
             rem[arc_word[a]] |= arc_mask[a]
-            d = weight[a] + _ssw(head[a], t, rem, W, out_start, out_arc, tail, head, arc_word, arc_mask, weight, h0,
-                                 tree, tight_start, tight_arc, memo_n, memo_r, memo_u, memo_v, K, g, gst, closed,
-                                 via, hf, hg, hv_, ss, used)
+            d = weight[a] + ssw(head[a], t, rem, W, out_start, out_arc, tail, head, weight, arc_word, arc_mask, h0,
+                                tree, tight_start, tight_arc, False, memo_n, memo_r, memo_u, memo_v, K, g, gst,
+                                closed, via, hf, hg, hv_, ss, used)
             if d < math.inf:
                 set_arc[a0 + n] = a
                 set_d[a0 + n] = d
@@ -289,8 +153,8 @@ def _expand(sid, s, t, plan, W, hk, hv, tc, st_u, st_b, st_cs, st_slot, st_used,
                         if second > set_d[a0 + best] * (1.0 + ROUTE_MARGIN) + ROUTE_MARGIN:
                             r0 = set_arc[a0 + best]
                         else:
-                            v, r0 = _astar(u, t, uw, W, out_start, out_arc, tail, head, arc_word, arc_mask, weight,
-                                           h0, g, gst, closed, via, hf, hg, hv_, ss, used)
+                            v, r0 = astar(u, t, uw, W, out_start, out_arc, tail, head, weight, arc_word, arc_mask,
+                                          h0, tree, False, g, gst, closed, via, hf, hg, hv_, ss, used)
                             if not v < math.inf:
                                 r0 = -1
                 if r0 >= 0:
@@ -635,7 +499,7 @@ def _sample(n_trips, trip, s, t, plan, W, m, maxdeg, max_len, max_total, hk, hv,
 
 
 _INLINED = (_slot_of, _np_sum, choice_weight, _rule, _record)
-_CALLED = (_astar, _ssw, _new_state, _expand)
+_CALLED = (_new_state, _expand)
 _compiled: dict = {}
 
 
@@ -647,6 +511,7 @@ def compiled(name: str):
         from numba.extending import register_jitable
 
         if not _compiled.get("_registered"):
+            _astar_numba.register()
             for h in _INLINED:
                 register_jitable(inline="always")(h)
             for h in _CALLED:

@@ -369,7 +369,7 @@ def markov_loads(
     if dense is not None:
         stacks = _gather(dense, list(groups), groups, lambda grp: grp)  # dense[ix_(B, B)] stacked by size
     else:
-        stacks = _diagonal_block_stacks(
+        stacks = diagonal_blocks(
             net, chain, a_mat, lu, groups, s, block=block, deadline=deadline,
             what=f"{rule}, {origin}->{destination}", force=blocks_method,
         )
@@ -590,8 +590,10 @@ def diagonal_blocks(
     deadline: float | None = None,
     what: str = "",
     force: str | None = None,
-) -> dict[int, np.ndarray]:
-    """N[B, B] for each group B of states (the states standing at one node).
+) -> list[tuple[np.ndarray, np.ndarray]]:
+    """N[B, B] for each group B of states (the states standing at one node), stacked: a list of
+    (nodes (G,), blocks (G, b, b)), one entry per level and group size b (levels) or per group
+    size (column solves).
 
     Two exact methods, the cheaper one chosen by an operation count:
 
@@ -604,29 +606,6 @@ def diagonal_blocks(
     * **column solves** with the LU factors, one per state in a group, for networks whose
       levels are too wide (a star, a dense hall).
     """
-    out: dict[int, np.ndarray] = {}
-    for vs, stack in _diagonal_block_stacks(net, chain, a_mat, lu, groups, origin, block=block,
-                                            deadline=deadline, what=what, force=force):
-        for v, nbb in zip(vs.tolist(), stack):
-            out[v] = nbb
-    return out
-
-
-def _diagonal_block_stacks(
-    net: RoadNetwork,
-    chain: ChainModel,
-    a_mat: sp.csc_matrix,
-    lu,
-    groups: dict[int, list[int]],
-    origin: int,
-    *,
-    block: int = 256,
-    deadline: float | None = None,
-    what: str = "",
-    force: str | None = None,
-) -> list[tuple[np.ndarray, np.ndarray]]:
-    """:func:`diagonal_blocks` as stacks: a list of (nodes (G,), blocks (G, b, b)), one entry per
-    level and group size b (levels) or per group size (column solves)."""
     k = chain.n_states
     level = _levels(net, origin)[chain.state_node]
     need = sorted(st for g in groups.values() for st in g)

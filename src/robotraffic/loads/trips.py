@@ -12,11 +12,14 @@ ssw is answered as by :class:`~robotraffic.shortest_ways.SswCache`, from the sam
 (:func:`~robotraffic.shortest_ways.target_tree`): h0[x] when x's tree way avoids the mask;
 w + h0[y] for the first tight arc (x, y) outside the mask whose tree way avoids it; a
 remembered way of x found with a subset of the mask removed that avoids the mask; else an A*
-search (heuristic h0; heap order (f, larger g first, lower node)) whose result is remembered
-(6 per node, newest first). Under edge-simple this is literally SswCache's algorithm, so the
-sampled trips are those of the one-trip-at-a-time Python sampler for the same uniforms.
+search (heuristic h0; heap order (f, larger g first, lower node); stopping at the first node
+whose tree way avoids the mask) whose result is remembered (6 per node, newest first): the
+functions of :mod:`._astar_numba`, shared with the congestion kernel. Under edge-simple this
+is SswCache's algorithm, so the sampled trips are those of the one-trip-at-a-time Python
+sampler for the same uniforms.
 
-The kernel functions below are plain Python written in the subset numba compiles. They run
+The kernel functions (here and in :mod:`._astar_numba`) are plain Python written in the subset
+numba compiles. They run
 either compiled (``numba.njit(cache=True)``, compiled on the first Monte Carlo call, cached on
 disk) or as they are (the fallback: ``ROBOTRAFFIC_NUMBA=0`` or numba missing). Both consume
 the same stream of uniforms in the same order and do the same IEEE operations, so they give
@@ -34,6 +37,8 @@ import numpy as np
 
 from ..network import RoadNetwork
 from ..shortest_ways import choice_weight, pick, tight_arcs, target_tree
+from . import _astar_numba
+from ._astar_numba import ssw, ssw_fast, ssw_slow
 
 __all__ = ["TripSampler", "use_numba", "BITS_PER_WORD"]
 
@@ -55,174 +60,6 @@ def use_numba() -> bool:
 
 
 # ------------------------------------------------------------------------------ kernel (numba subset)
-def _astar(x, t, rem, W, out_start, out_arc, tail, head, weight, arc_word, arc_mask, h0, tree, g, gst, closed,
-           via, hf, hg, hv, stats, used):
-    """ssw(x, t) avoiding the bits in ``rem`` by A* (heuristic h0); the bits of the way found
-    are written to ``used``. Returns ∞ when there is none.
-
-    The search stops at the first node v taken from the heap whose tree way avoids ``rem``
-    (or at t): h0 is consistent, so the smallest key f(v) = g(v) + h0(v) is a lower bound of
-    the answer, and the way to v followed by v's tree way has exactly that length.
-
-    The binary heap (keys f, then larger g first, then lower node: the order of SswCache's
-    ``(f, -g, node)`` tuples) is written out inline: calls in this loop cost more than the work.
-    """
-    stats[2] += 1
-    for w in range(len(used)):
-        used[w] = 0
-    if not h0[x] < math.inf:
-        return math.inf
-    stats[0] += 1
-    stamp = stats[0]
-    g[x] = 0.0
-    gst[x] = stamp
-    hf[0] = h0[x]
-    hg[0] = 0.0
-    hv[0] = x
-    size = 1
-    while size > 0:
-        # pop the top
-        gv = hg[0]
-        v = hv[0]
-        size -= 1
-        if size > 0:
-            lf, lg, lv = hf[size], hg[size], hv[size]
-            i = 0
-            while True:
-                c = 2 * i + 1
-                if c >= size:
-                    break
-                if c + 1 < size and (hf[c + 1] < hf[c] or (hf[c + 1] == hf[c] and (
-                        hg[c + 1] > hg[c] or (hg[c + 1] == hg[c] and hv[c + 1] < hv[c])))):
-                    c += 1
-                if hf[c] < lf or (hf[c] == lf and (hg[c] > lg or (hg[c] == lg and hv[c] < lv))):
-                    hf[i] = hf[c]
-                    hg[i] = hg[c]
-                    hv[i] = hv[c]
-                    i = c
-                else:
-                    break
-            hf[i] = lf
-            hg[i] = lg
-            hv[i] = lv
-        if closed[v] == stamp:
-            continue
-        done = v == t
-        if not done:
-            done = True
-            for w in range(W):
-                if tree[v * W + w] & rem[w]:
-                    done = False
-                    break
-        if done:
-            res = gv if v == t else gv + h0[v]
-            for w in range(W):
-                used[w] = tree[v * W + w]
-            while v != x:
-                a = via[v]
-                used[arc_word[a]] |= arc_mask[a]
-                v = tail[a]
-            return res
-        closed[v] = stamp
-        for k in range(out_start[v], out_start[v + 1]):
-            a = out_arc[k]
-            if rem[arc_word[a]] & arc_mask[a]:
-                continue
-            y = head[a]
-            if closed[y] == stamp:
-                continue
-            hy = h0[y]
-            if not hy < math.inf:
-                continue
-            ng = gv + weight[a]
-            if gst[y] != stamp or ng < g[y]:
-                g[y] = ng
-                gst[y] = stamp
-                via[y] = a
-                # push (ng + hy, ng, y)
-                nf = ng + hy
-                i = size
-                size += 1
-                while i > 0:
-                    p = (i - 1) >> 1
-                    if nf < hf[p] or (nf == hf[p] and (ng > hg[p] or (ng == hg[p] and y < hv[p]))):
-                        hf[i] = hf[p]
-                        hg[i] = hg[p]
-                        hv[i] = hv[p]
-                        i = p
-                    else:
-                        break
-                hf[i] = nf
-                hg[i] = ng
-                hv[i] = y
-    return math.inf
-
-
-def _ssw_fast(x, t, rem, W, head, weight, arc_word, arc_mask, h0, tree, tight_start, tight_arc, stats):
-    """The cheap answers of ssw(x, t) without the bits in ``rem`` (W words): 0 at t, h0[x] when
-    x's tree way avoids ``rem``, w + h0[y] for the first tight arc (x, y) outside ``rem`` whose
-    tree way avoids it; -1.0 when none applies (then :func:`_ssw_slow`)."""
-    stats[1] += 1
-    if x == t:
-        return 0.0
-    free = True
-    base = x * W
-    for w in range(W):
-        if tree[base + w] & rem[w]:
-            free = False
-            break
-    if free:
-        return h0[x]
-    for k in range(tight_start[x], tight_start[x + 1]):
-        a = tight_arc[k]
-        if rem[arc_word[a]] & arc_mask[a]:
-            continue
-        y = head[a]
-        free = True
-        for w in range(W):
-            if tree[y * W + w] & rem[w]:
-                free = False
-                break
-        if free:
-            return weight[a] + h0[y]
-    return -1.0
-
-
-def _ssw_slow(x, t, rem, W, out_start, out_arc, tail, head, weight, arc_word, arc_mask, h0, tree,
-              memo_n, memo_r, memo_u, memo_v, K, g, gst, closed, via, hf, hg, hv, stats, used):
-    """ssw(x, t) when :func:`_ssw_fast` has no answer: a remembered way of x, else A* (remembered).
-
-    Together the two are :meth:`SswCache.ssw`'s order: tree way, tight arcs, remembered ways, A*.
-    """
-    # remembered ways of x: found with r0 ⊆ rem removed, using no bit of rem
-    for j in range(memo_n[x]):
-        e = (x * K + j) * W
-        ok = True
-        for w in range(W):
-            if memo_r[e + w] & ~rem[w] or memo_u[e + w] & rem[w]:
-                ok = False
-                break
-        if ok:
-            return memo_v[x * K + j]
-    v = _astar(x, t, rem, W, out_start, out_arc, tail, head, weight, arc_word, arc_mask, h0, tree, g, gst, closed,
-               via, hf, hg, hv, stats, used)
-    if K > 0:  # remember, newest first, at most K per node
-        nk = memo_n[x] + 1 if memo_n[x] < K else K
-        for j in range(nk - 1, 0, -1):
-            memo_v[x * K + j] = memo_v[x * K + j - 1]
-            e1, e0 = (x * K + j) * W, (x * K + j - 1) * W
-            for w in range(W):
-                memo_r[e1 + w] = memo_r[e0 + w]
-                memo_u[e1 + w] = memo_u[e0 + w]
-        memo_v[x * K] = v
-        e = x * K * W
-        for w in range(W):
-            memo_r[e + w] = rem[w]
-            memo_u[e + w] = used[w]
-        memo_n[x] = nk
-    return v
-
-
 def sample_trips(n_trips, s, t, max_steps, start_mask, W, out_start, out_arc, tail, head, weight, arc_word,
                  arc_mask, h0, tree, tight_start, tight_arc, memo_n, memo_r, memo_u, memo_v, K, uni, pos,
                  rem, vcnt, acnt, path, cand_arc, cand_w, g, gst, closed, via, hf, hg, hv, stats, used,
@@ -260,12 +97,12 @@ def sample_trips(n_trips, s, t, max_steps, start_mask, W, out_start, out_arc, ta
                 if rem[aw] & am:
                     continue
                 rem[aw] |= am
-                h = _ssw_fast(head[a], t, rem, W, head, weight, arc_word, arc_mask, h0, tree, tight_start,
-                              tight_arc, stats)
+                h = ssw_fast(head[a], t, rem, W, head, weight, arc_word, arc_mask, h0, tree, tight_start,
+                             tight_arc, stats)
                 if h < 0.0:
-                    h = _ssw_slow(head[a], t, rem, W, out_start, out_arc, tail, head, weight, arc_word, arc_mask,
-                                  h0, tree, memo_n, memo_r, memo_u, memo_v, K, g, gst, closed, via, hf, hg, hv,
-                                  stats, used)
+                    h = ssw_slow(head[a], t, rem, W, out_start, out_arc, tail, head, weight, arc_word, arc_mask,
+                                 h0, tree, True, memo_n, memo_r, memo_u, memo_v, K, g, gst, closed, via, hf, hg, hv,
+                                 stats, used)
                 rem[aw] ^= am
                 d = weight[a] + h
                 if d < math.inf:
@@ -319,8 +156,7 @@ def sample_trips(n_trips, s, t, max_steps, start_mask, W, out_start, out_arc, ta
     return OK, n_trips, pos, steps_total
 
 
-_INLINED = (_ssw_fast, choice_weight, pick)  # small and called per candidate: inlined into the kernel
-_CALLED = (_astar, _ssw_slow)
+_INLINED = (choice_weight, pick)  # small and called per candidate: inlined into the kernel
 _compiled = None
 
 
@@ -331,10 +167,9 @@ def compiled_kernel():
         import numba
         from numba.extending import register_jitable
 
+        _astar_numba.register()
         for f in _INLINED:
             register_jitable(inline="always")(f)
-        for f in _CALLED:
-            register_jitable(f)
         _compiled = numba.njit(cache=True)(sample_trips)
     return _compiled
 
@@ -403,7 +238,7 @@ class TripSampler:
     @property
     def searches(self) -> int:
         """A* searches so far."""
-        return int(self.arrays["stats"][2])
+        return int(self.arrays["stats"][0])
 
     @property
     def queries(self) -> int:
@@ -419,14 +254,10 @@ class TripSampler:
         for b in removed_bits:
             rem[int(b) // BITS_PER_WORD] |= 1 << (int(b) % BITS_PER_WORD)
         rem = rem if not self.compiled else np.array(rem, dtype=np.int64)
-        h = _ssw_fast(x, self.t, rem, self.W, A["head"], A["weight"], A["arc_word"], A["arc_mask"], A["h0"],
-                      A["tree"], A["tight_start"], A["tight_arc"], A["stats"])
-        if h < 0.0:
-            h = _ssw_slow(x, self.t, rem, self.W, A["out_start"], A["out_arc"], A["tail"], A["head"], A["weight"],
-                          A["arc_word"], A["arc_mask"], A["h0"], A["tree"], A["memo_n"], A["memo_r"], A["memo_u"],
-                          A["memo_v"], self.K, A["g"], A["gst"], A["closed"], A["via"], A["hf"], A["hg"], A["hv"],
-                          A["stats"], A["used"])
-        return float(h)
+        return float(ssw(x, self.t, rem, self.W, A["out_start"], A["out_arc"], A["tail"], A["head"], A["weight"],
+                         A["arc_word"], A["arc_mask"], A["h0"], A["tree"], A["tight_start"], A["tight_arc"], True,
+                         A["memo_n"], A["memo_r"], A["memo_u"], A["memo_v"], self.K, A["g"], A["gst"], A["closed"],
+                         A["via"], A["hf"], A["hg"], A["hv"], A["stats"], A["used"]))
 
     def start_mask(self, s: int) -> np.ndarray:
         mask = np.zeros(self.W, dtype=np.int64)
