@@ -70,6 +70,7 @@ sc = load_scenario({str(f)!r}); net = RoadNetwork(sc); res = analytic_loads(sc, 
 fwd, bwd = section_loads(net, res.arc_traversals)
 with fw.overlapped() as on:
     fw.loads_map({str(tmp_path / 'a.png')!r}, sc, net, res.node_xi, fwd + bwd, "t")
+    fw.finish()  # the helper's PNG written
     before = 'matplotlib' in sys.modules
     os.kill(fw._ACTIVE.pid, signal.SIGKILL); os.waitpid(fw._ACTIVE.pid, 0)
     fw.loads_map({str(tmp_path / 'b.png')!r}, sc, net, res.node_xi, fwd + bwd, "t")
@@ -143,3 +144,73 @@ def test_bare_figures_give_pyplots_bytes(tmp_path, monkeypatch):
     for name, draw in draws.items():
         draw(tmp_path / f"{name}-old.png")
         assert (tmp_path / f"{name}-new.png").read_bytes() == (tmp_path / f"{name}-old.png").read_bytes(), name
+
+
+@pytest.mark.skipif(not sys.platform.startswith("linux"), reason="the helper forks on Linux only")
+def test_loads_map_returns_at_once_and_finish_writes_the_helpers_png(tmp_path):
+    """The helper writes no file: the PNG exists only once finish() (or leaving the block) wrote the
+    bytes it sent back, the same bytes as drawn in-process; an error in the block drops the pending
+    figure and kills the helper."""
+    f = _grid(tmp_path)
+    code = f"""
+import os, sys
+from pathlib import Path
+from robotraffic.network import RoadNetwork
+from robotraffic.scenario import load_scenario
+from robotraffic.loads import analytic_loads, section_loads
+from robotraffic.report import figure_worker as fw
+sc = load_scenario({str(f)!r}); net = RoadNetwork(sc); res = analytic_loads(sc, net)
+fwd, bwd = section_loads(net, res.arc_traversals)
+a, b, c = (Path({str(tmp_path)!r}) / n for n in ("a.png", "b.png", "c.png"))
+with fw.overlapped() as on:
+    fw.loads_map(a, sc, net, res.node_xi, fwd + bwd, "t")
+    fw.loads_map(b, sc, net, res.node_xi, 2 * (fwd + bwd), "t2")
+    sent = (a.exists(), b.exists(), len(fw._PENDING))
+    fw.finish()
+    done = (a.exists(), b.exists(), len(fw._PENDING))
+pid = None
+try:
+    with fw.overlapped():
+        pid = fw._ACTIVE.pid
+        fw.loads_map(c, sc, net, res.node_xi, fwd + bwd, "t")
+        raise KeyError("boom")
+except KeyError:
+    pass
+try:
+    os.kill(pid, 0)
+    alive = True
+except ProcessLookupError:
+    alive = False
+print(on, sent, done, c.exists(), alive, 'matplotlib' in sys.modules)
+"""
+    assert _run(code, "1").split("\n")[-2] == "True (False, False, 2) (True, True, 0) False False False"
+    code_here = f"""
+from pathlib import Path
+from robotraffic.network import RoadNetwork
+from robotraffic.scenario import load_scenario
+from robotraffic.loads import analytic_loads, section_loads
+from robotraffic.report import figures
+sc = load_scenario({str(f)!r}); net = RoadNetwork(sc); res = analytic_loads(sc, net)
+fwd, bwd = section_loads(net, res.arc_traversals)
+figures.loads_map(Path({str(tmp_path / "a0.png")!r}), sc, net, res.node_xi, fwd + bwd, "t")
+figures.loads_map(Path({str(tmp_path / "b0.png")!r}), sc, net, res.node_xi, 2 * (fwd + bwd), "t2")
+print("ok")
+"""
+    _run(code_here, "0")
+    for n in ("a", "b"):
+        assert (tmp_path / f"{n}.png").read_bytes() == (tmp_path / f"{n}0.png").read_bytes(), n
+
+
+def test_lean_matplotlib_skips_only_documentation():
+    """In a fresh process the helper's import leaves Artist.set undocumented (the time it saves) and
+    the figures' code paths working; once matplotlib's Artists are imported it does nothing."""
+    code = """
+from robotraffic.report import figure_worker as fw
+first = fw.lean_matplotlib()
+from matplotlib.lines import Line2D
+from robotraffic.report import figures
+print(first, Line2D.set.__doc__ is None or "antialiased" not in Line2D.set.__doc__, fw.lean_matplotlib())
+"""
+    assert _run(code, "0").split("\n")[-2] == "True True False"
+    code = "from matplotlib.lines import Line2D; print('antialiased' in Line2D.set.__doc__)"
+    assert _run(code, "0").split("\n")[-2] == "True"  # what it skips: the property list of set()

@@ -356,6 +356,10 @@ def write_report(
         (tmp / "manifest.json").write_text(
             json.dumps(manifest(scenario_file, scenario, argv, timings), indent=2) + "\n", encoding="utf-8"
         )
+        if figures:
+            from .figure_worker import finish
+
+            finish()  # the figures the helper drew meanwhile (figure_worker.loads_map returns at once)
     return dest
 
 
