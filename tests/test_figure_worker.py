@@ -133,10 +133,10 @@ def test_bare_figures_give_pyplots_bytes(tmp_path, monkeypatch):
     def old_new_figure(nrows=1, ncols=1, *, figsize, dpi, layout=None, **kw):
         return plt.subplots(nrows, ncols, figsize=figsize, dpi=dpi, layout=layout, **kw)
 
-    def old_save(fig, path, *, tight=True):
+    def old_save(fig, path, *, tight=True):  # the same zlib level (the pixels are compared below)
         if tight:
             fig.tight_layout()
-        fig.savefig(path)
+        fig.savefig(path, pil_kwargs={"compress_level": figures.PNG_COMPRESS_LEVEL})
         plt.close(fig)
 
     monkeypatch.setattr(figures, "new_figure", old_new_figure)
@@ -214,3 +214,25 @@ print(first, Line2D.set.__doc__ is None or "antialiased" not in Line2D.set.__doc
     assert _run(code, "0").split("\n")[-2] == "True True False"
     code = "from matplotlib.lines import Line2D; print('antialiased' in Line2D.set.__doc__)"
     assert _run(code, "0").split("\n")[-2] == "True"  # what it skips: the property list of set()
+
+
+def test_the_png_level_changes_bytes_not_pixels(tmp_path, monkeypatch):
+    import numpy as np
+    from PIL import Image
+
+    from robotraffic.loads import analytic_loads, section_loads
+    from robotraffic.network import RoadNetwork
+    from robotraffic.report import figures
+    from robotraffic.scenario import load_scenario
+
+    sc = load_scenario(_grid(tmp_path))
+    net = RoadNetwork(sc)
+    res = analytic_loads(sc, net)
+    fwd, bwd = section_loads(net, res.arc_traversals)
+    figures.loads_map(tmp_path / "a.png", sc, net, res.node_xi, fwd + bwd, "t")
+    monkeypatch.setattr(figures, "PNG_COMPRESS_LEVEL", 6)  # PIL's default
+    figures.loads_map(tmp_path / "b.png", sc, net, res.node_xi, fwd + bwd, "t")
+    a, b = ((tmp_path / n).read_bytes() for n in ("a.png", "b.png"))
+    assert a != b
+    pa, pb = (np.asarray(Image.open(tmp_path / n)) for n in ("a.png", "b.png"))
+    assert pa.shape == pb.shape and pa.shape[0] > 100 and np.array_equal(pa, pb)

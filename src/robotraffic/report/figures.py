@@ -10,11 +10,13 @@ it loads pyplot on first use.
 a placeholder layout engine behind, for which ``savefig`` would first draw the whole figure
 once without rendering (text layout, the legend's "best" place) before drawing it for real;
 that first draw changes nothing already laid out, so it is skipped (the PNGs are the same bytes
-as before, tested).
+as before, tested). The PNGs are compressed at zlib level :data:`PNG_COMPRESS_LEVEL` (same
+pixels as PIL's default level, other bytes).
 """
 
 from __future__ import annotations
 
+import os
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
@@ -35,7 +37,7 @@ if TYPE_CHECKING:
     from ..scenario import Scenario
 
 __all__ = ["loads_map", "validation_scatter", "ellipses", "map_matrix_image", "path_coordinates", "LOADS_CMAP",
-           "COLOUR_SCALE_WORDS", "new_figure", "save", "warm_up"]
+           "COLOUR_SCALE_WORDS", "new_figure", "save", "warm_up", "PNG_COMPRESS_LEVEL"]
 
 
 def __getattr__(name: str) -> Any:
@@ -67,16 +69,28 @@ def warm_up() -> None:
     fig, ax = new_figure(figsize=(1.0, 1.0), dpi=20)
     ax.set_title("x", fontsize=10)
     ax.annotate("x", (0.5, 0.5), fontsize=7, bbox={"boxstyle": "round,pad=0.15", "fc": "white"})
-    fig.savefig(io.BytesIO(), format="png")
+    save(fig, io.BytesIO(), tight=False)
 
 
-def save(fig: Figure, path: Path, *, tight: bool = True) -> None:
+PNG_COMPRESS_LEVEL = 3
+"""zlib level of the PNGs :func:`save` writes. The pixels do not depend on it; level 3 (zlib's
+fast matcher) encodes the 5 × 5 grid's load map in ≈ 2/3 of the time of PIL's default 6, for a
+file ≈ 7 % larger."""
+
+
+def save(fig: Figure, path: Any, *, tight: bool = True) -> None:
     """Lay out (``tight_layout`` unless ``tight`` is False: a constrained figure lays itself out
-    while drawing) and write the PNG with one draw of the figure."""
+    while drawing) and write the PNG with one draw of the figure.
+
+    ``path`` is a file name or a binary file object (the figure helper's buffer); a file name
+    not ending in ``.png`` is saved in the format its suffix names."""
     if tight:
         fig.tight_layout()
         fig.set_layout_engine(None)  # the layout is done: no second, unrendered draw in savefig
-    fig.savefig(path)
+    if isinstance(path, (str, os.PathLike)) and not os.fspath(path).lower().endswith(".png"):
+        fig.savefig(path)
+        return
+    fig.savefig(path, format="png", pil_kwargs={"compress_level": PNG_COMPRESS_LEVEL})
 
 
 def loads_map(
