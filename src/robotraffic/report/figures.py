@@ -84,13 +84,73 @@ def save(fig: Figure, path: Any, *, tight: bool = True) -> None:
 
     ``path`` is a file name or a binary file object (the figure helper's buffer); a file name
     not ending in ``.png`` is saved in the format its suffix names."""
-    if tight:
-        fig.tight_layout()
-        fig.set_layout_engine(None)  # the layout is done: no second, unrendered draw in savefig
-    if isinstance(path, (str, os.PathLike)) and not os.fspath(path).lower().endswith(".png"):
-        fig.savefig(path)
-        return
-    fig.savefig(path, format="png", pil_kwargs={"compress_level": PNG_COMPRESS_LEVEL})
+    legends = _best_legends(fig)
+    try:
+        if tight:
+            for leg in legends:
+                leg._find_best_position = _layout_stand_in(leg)
+            fig.tight_layout()
+            fig.set_layout_engine(None)  # the layout is done: no second, unrendered draw in savefig
+        for leg in legends:
+            leg._find_best_position = _once_per_draw(leg)
+        if isinstance(path, (str, os.PathLike)) and not os.fspath(path).lower().endswith(".png"):
+            fig.savefig(path)
+        else:
+            fig.savefig(path, format="png", pil_kwargs={"compress_level": PNG_COMPRESS_LEVEL})
+    finally:
+        for leg in legends:
+            leg.__dict__.pop("_find_best_position", None)
+
+
+# ------------------------------------------------------------------------------ legend "best", once
+# A legend placed with loc="best" tries the ten places in its axes and scores each against every
+# line, marker and text there (Legend._find_best_position): ≈ 14 % of the load map's time, and
+# matplotlib does it three times a figure — in tight_layout (for the legend's extent) and twice
+# while drawing (the legend's extent, then its box). The two of one draw see the same layout and
+# artists, so the second takes the first's answer. The layout's one needs no answer when the
+# legend fits inside its axes with its padding: then it lies inside the axes wherever it goes,
+# and the axes' tight box (the axes and everything sticking out of it) is the same for every
+# place; tight_layout sees the upper right place instead. Same pixels (tested against pyplot's
+# figures). These use matplotlib internals: where they are missing the legend is left alone.
+def _best_legends(fig: Figure) -> list:
+    out = []
+    for ax in fig.axes:
+        leg = ax.get_legend()
+        if (leg is not None and getattr(leg, "_loc", None) == 0 and getattr(leg, "isaxes", False)
+                and all(hasattr(leg, a) for a in ("_find_best_position", "_get_anchored_bbox", "borderaxespad",
+                                                  "_fontsize"))):
+            out.append(leg)
+    return out
+
+
+def _layout_stand_in(leg):
+    find = type(leg)._find_best_position.__get__(leg)
+
+    def best(width, height, renderer):
+        parent = leg.get_bbox_to_anchor()
+        pad = leg.borderaxespad * renderer.points_to_pixels(leg._fontsize)
+        if width <= parent.width - 2 * pad and height <= parent.height - 2 * pad:
+            from matplotlib.transforms import Bbox
+
+            return leg._get_anchored_bbox(1, Bbox.from_bounds(0, 0, width, height), parent, renderer)
+        return find(width, height, renderer)
+
+    return best
+
+
+def _once_per_draw(leg):
+    find = type(leg)._find_best_position.__get__(leg)
+    memo: dict = {}
+
+    def best(width, height, renderer):
+        key = (width, height, tuple(leg.get_bbox_to_anchor().bounds),
+               leg.parent.transData.get_affine().get_matrix().tobytes(), id(renderer))
+        if key not in memo:
+            memo.clear()
+            memo[key] = find(width, height, renderer)
+        return memo[key]
+
+    return best
 
 
 def loads_map(
