@@ -5,7 +5,11 @@ Targets (issue 13, "Warehouse-scale speed"):
 
 1. ``robotraffic loads`` on the 5 × 5 grid (corner to corner, edge-simple, exact; the summary's rule
    comparison included), the whole command as a user runs it: ≤ 1.0 s. Baseline: a plain
-   ``python -c pass`` start; medians of several runs each, with and without figures.
+   ``python -c pass`` start; medians of several runs each, with and without figures. With figures the
+   command's time is set by the figure helper's critical path (report/figure_worker.py: the helper
+   imports matplotlib while the command computes, and draws while it writes the report); that path is
+   also printed in CPU seconds of each process, which a machine busy with other jobs does not inflate
+   the way it inflates wall time (:func:`helper_timeline`).
 2. ``robotraffic run`` on the 20 × 20 grid (bench_sim's: 8 docks, 6 m aisles, landmarks every 4
    aisles), 140 robots, 8 simulated hours, fleet mode with a backlog, every robot carrying its
    position-error state, no-backtrack loads (exact, memoryless):
@@ -83,6 +87,78 @@ def loads_row(tmp: Path, runs: int) -> None:
           f"{'met' if plain <= 1.0 else 'NOT met'}; with figures {figs:.2f} s (the default), "
           f"{helper['1']:.2f} s with the figure helper forced (ROBOTRAFFIC_OVERLAP=1), {helper['0']:.2f} s without it; "
           "stages " + ", ".join(f"{k} {v:.2f} s" for k, v in timings.items()))
+    print("  " + helper_timeline(f, tmp, max(3, runs // 2)))
+
+
+_TIMELINE = r"""
+import json, os, sys, time
+from robotraffic.report import figure_worker as fw
+marks, log = {}, os.environ["TIMELINE_LOG"]
+main_pid = os.getpid()
+
+def mark(what):
+    now = time.process_time()
+    if os.getpid() == main_pid:
+        marks.setdefault(what, now)
+    else:  # the helper: its own CPU clock, from the fork
+        with open(log, "a") as f:
+            f.write(json.dumps([what, now]) + "\n")
+
+_recv, _send, _init, _finish = fw._recv, fw._send, fw._Helper.__init__, fw.finish
+def recv(fd):
+    mark("recv")  # in the helper: its first call comes after the imports and the warm-up
+    out = _recv(fd)
+    mark("job")
+    return out
+def send(fd, obj):
+    mark("send")  # in the parent: the figure sent; in the helper: the PNG drawn
+    return _send(fd, obj)
+def init(self):
+    mark("fork")
+    _init(self)
+def finish():
+    if fw._PENDING:
+        mark("finish")
+    _finish()
+    if "finish" in marks:
+        marks.setdefault("finished", time.process_time())
+fw._recv, fw._send, fw._Helper.__init__, fw.finish = recv, send, init, finish
+from robotraffic.cli import main
+main(sys.argv[1:])
+mark("end")
+print(json.dumps(marks))
+"""
+
+
+def helper_timeline(f: Path, tmp: Path, runs: int) -> str:
+    """The figure helper's critical path in CPU seconds of each process (other jobs' use of the cores
+    does not count): the parent until it sends the figure, the helper ready (fork + matplotlib's
+    import + warm-up), the helper's draw, the parent's work after the send; the command's critical
+    path with figures against the parent's CPU time without figures. A busy machine slows both
+    alike, so the ratio estimates a quiet machine's: quiet seconds ≈ ratio × the no-figures command."""
+    rows = []
+    for i in range(runs):
+        log = tmp / f"timeline{i}.jsonl"
+        env = dict(os.environ, ROBOTRAFFIC_OVERLAP="1", TIMELINE_LOG=str(log))
+        out = subprocess.run([sys.executable, "-c", _TIMELINE, "loads", str(f), "--out", str(tmp / "tl")], env=env,
+                             capture_output=True, text=True, check=True).stdout
+        p = json.loads(out.strip().splitlines()[-1])
+        c = {}
+        for line in log.read_text().splitlines():
+            what, t = json.loads(line)
+            c.setdefault(what, t)
+        env["ROBOTRAFFIC_OVERLAP"] = "0"
+        out0 = subprocess.run([sys.executable, "-c", _TIMELINE, "loads", str(f), "--out", str(tmp / "tl0"),
+                               "--no-figures"], env=env, capture_output=True, text=True, check=True).stdout
+        bare = json.loads(out0.strip().splitlines()[-1])["end"]
+        ready, draw = p["fork"] + c["recv"], c["send"] - c["job"]
+        crit = max(max(p["send"], ready) + draw, p.get("finish", 0.0)) + (p["end"] - p.get("finished", p["end"]))
+        rows.append((p["send"], ready, draw, crit, bare))
+    med = [statistics.median(r[k] for r in rows) for k in range(5)]
+    return (f"figure helper, CPU seconds (median of {runs}): parent sends the figure at {med[0]:.2f}, helper ready at "
+            f"{med[1]:.2f}, draws {med[2]:.2f}; critical path {med[3]:.2f} against {med[4]:.2f} without figures = "
+            f"x{med[3] / med[4]:.2f} (on a quiet machine the command with figures ≈ x{med[3] / med[4]:.2f} the one "
+            "without)")
 
 
 def run_row(tmp: Path, quick: bool, serial: bool = False) -> None:

@@ -150,6 +150,11 @@ class _Helper:
             fcntl.fcntl(replies_w, getattr(fcntl, "F_SETPIPE_SZ", 1031), _PIPE_BYTES)
         sys.stdout.flush()
         sys.stderr.flush()
+        import gc
+
+        # the objects made so far leave the collector's generations (until close): collections in
+        # either process would write to every object's header and so copy every shared page
+        gc.freeze()
         self.pid = os.fork()
         if self.pid == 0:  # pragma: no cover - the helper
             code = 0
@@ -203,6 +208,9 @@ class _Helper:
             os.kill(self.pid, signal.SIGKILL)
         with contextlib.suppress(ChildProcessError, OSError):
             os.waitpid(self.pid, 0)
+        import gc
+
+        gc.unfreeze()
 
 
 _PENDING: list[tuple[str, tuple, dict]] = []
