@@ -236,3 +236,33 @@ def test_the_png_level_changes_bytes_not_pixels(tmp_path, monkeypatch):
     assert a != b
     pa, pb = (np.asarray(Image.open(tmp_path / n)) for n in ("a.png", "b.png"))
     assert pa.shape == pb.shape and pa.shape[0] > 100 and np.array_equal(pa, pb)
+
+
+def test_font_tables_read_once_give_the_same_png(tmp_path):
+    """The helper's cache of font tables (figure_worker.font_tables_once) changes no pixel: every
+    figure kind drawn with and without it, in fresh processes, the same bytes."""
+    f = _grid(tmp_path)
+    code = f"""
+import sys
+from pathlib import Path
+from robotraffic.network import RoadNetwork
+from robotraffic.scenario import load_scenario
+from robotraffic.loads import analytic_loads, section_loads
+from robotraffic.report import figure_worker as fw, figures
+once = sys.argv[1] == "1"
+if once:
+    assert fw.font_tables_once() and not fw.font_tables_once()
+sc = load_scenario({str(f)!r}); net = RoadNetwork(sc); res = analytic_loads(sc, net)
+fwd, bwd = section_loads(net, res.arc_traversals)
+rows = [("r0c0", "r3c3", "node", f"n{{i}}", 0.1 * i, 0.12 * i, 100, 0.05 * i, 0.1 * i + 0.1, 0.5, i % 3 != 0)
+        for i in range(1, 8)]
+out = Path({str(tmp_path)!r})
+figures.loads_map(out / f"l{{int(once)}}.png", sc, net, res.node_xi, fwd + bwd, "t")
+figures.validation_scatter(out / f"v{{int(once)}}.png", rows, "t")
+print("ok")
+"""
+    for once in ("0", "1"):
+        r = subprocess.run([sys.executable, "-c", code, once], capture_output=True, text=True)
+        assert r.returncode == 0, r.stderr
+    for n in ("l", "v"):
+        assert (tmp_path / f"{n}0.png").read_bytes() == (tmp_path / f"{n}1.png").read_bytes(), n

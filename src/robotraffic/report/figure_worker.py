@@ -33,7 +33,7 @@ import sys
 from collections.abc import Iterator
 from typing import Any
 
-__all__ = ["overlapped", "loads_map", "validation_scatter", "finish", "wanted", "lean_matplotlib"]
+__all__ = ["overlapped", "loads_map", "validation_scatter", "finish", "wanted", "lean_matplotlib", "font_tables_once"]
 
 _HEADER = struct.Struct("<Q")
 _ACTIVE: _Helper | None = None
@@ -105,6 +105,48 @@ def lean_matplotlib() -> bool:
     return True
 
 
+class _FontTables:
+    """A font whose SFNT tables are read once (see :func:`font_tables_once`); anything else is the font's."""
+
+    __slots__ = ("font", "tables")
+
+    def __init__(self, font) -> None:
+        self.font, self.tables = font, {}
+
+    def get_sfnt_table(self, name: str):
+        tables = self.tables
+        if name not in tables:
+            tables[name] = self.font.get_sfnt_table(name)
+        return tables[name]
+
+    def __getattr__(self, name: str):
+        return getattr(self.font, name)
+
+
+def font_tables_once() -> bool:
+    """In the helper: matplotlib's text layout reads the font's OS/2 and head tables anew for every
+    layout of every text (``Text._get_layout``: ≈ 530 reads, ≈ 7 % of the 5 × 5 grid's load map);
+    they are constant per font file, so here each font's are read once. The same numbers, so the
+    same pixels (the helper's PNGs are compared with in-process ones). Returns whether it did."""
+    import matplotlib.text as mtext
+
+    get_font = getattr(mtext, "get_font", None)
+    if get_font is None or getattr(get_font, "_tables_once", False):
+        return False
+    proxies: dict[int, _FontTables] = {}
+
+    def get_font_tables_once(*args, **kwargs):
+        font = get_font(*args, **kwargs)
+        p = proxies.get(id(font))
+        if p is None or p.font is not font:
+            p = proxies[id(font)] = _FontTables(font)
+        return p
+
+    get_font_tables_once._tables_once = True
+    mtext.get_font = get_font_tables_once
+    return True
+
+
 def _serve(jobs: int, replies: int) -> None:  # pragma: no cover - runs in the forked helper
     import io
     import signal
@@ -115,6 +157,7 @@ def _serve(jobs: int, replies: int) -> None:  # pragma: no cover - runs in the f
         lean_matplotlib()
         from . import figures
 
+        font_tables_once()
         figures.warm_up()
         ready = True
     except BaseException as exc:  # noqa: BLE001 - reported to the parent, which draws itself
