@@ -48,9 +48,11 @@ def test_helper_draws_the_same_report_and_the_command_never_imports_matplotlib(t
     for overlap in ("1", "0"):
         out = tmp_path / f"r{overlap}"
         code = (f"import sys; from robotraffic.cli import main; rc = main(['loads', {str(f)!r}, '--out', {str(out)!r}]); "
-                "print(rc, 'matplotlib' in sys.modules)")
+                "lean = 'matplotlib.lines' in sys.modules and 'antialiased' not in (sys.modules['matplotlib.lines']"
+                ".Line2D.set.__doc__ or ''); print(rc, 'matplotlib' in sys.modules, lean)")
         outs[overlap] = _run(code, overlap).split("\n")[-2]
-    assert outs == {"1": "0 False", "0": "0 True"}  # with the helper, matplotlib stayed out of the command
+    # with the helper, matplotlib stayed out of the command; without, the command imported it lean
+    assert outs == {"1": "0 False False", "0": "0 True True"}
     a, b = _files(tmp_path / "r1"), _files(tmp_path / "r0")
     assert "figures/loads_map.png" in a and a == b  # every CSV, the GraphML and the PNG, byte for byte
     strip = lambda p: p.read_text().replace(str(p.parent), "OUT")  # noqa: E731 - the reproduce line names the folder

@@ -11,7 +11,8 @@ arguments to it (pickled through a pipe). :func:`loads_map` returns at once: the
 while the command writes the rest of its report, and :func:`finish` (called by
 ``write_report`` before the folder is committed) writes the PNG bytes the helper sent back.
 :func:`validation_scatter` waits (it returns the labels it wrote). Without a helper, or if the
-helper failed, they draw in this process. Either way the same function draws the same figure
+helper failed, they draw in this process (within the command's :func:`overlapped` block also
+importing matplotlib without its docstrings). Either way the same function draws the same figure
 from the same numbers: the PNG is the same bytes (tested).
 
 Whether to fork follows the ``run`` command's helper (``robotraffic.study``): two or more cores
@@ -266,7 +267,7 @@ def overlapped(enabled: bool = True) -> Iterator[bool]:
     on entry (when ``enabled`` and :func:`wanted`); yields whether there is one. On leaving the
     block normally the figures still pending are finished (:func:`finish`); on an exception they
     are dropped and the helper is killed."""
-    global _ACTIVE
+    global _ACTIVE, _LEAN_HERE
     helper = None
     if enabled and _ACTIVE is None and wanted() and "matplotlib.figure" not in sys.modules:
         try:
@@ -274,12 +275,15 @@ def overlapped(enabled: bool = True) -> Iterator[bool]:
         except OSError:
             helper = None
     _ACTIVE = helper
+    lean_before = _LEAN_HERE
+    _LEAN_HERE = enabled  # a figure drawn in this process within the block imports matplotlib lean
     try:
         yield helper is not None
         finish()
     finally:
         _PENDING.clear()
         _ACTIVE = None
+        _LEAN_HERE = lean_before
         if helper is not None:
             helper.close()
 
@@ -299,7 +303,19 @@ def finish() -> None:
             _draw_here(name, args, kwargs)
 
 
+_LEAN_HERE = False
+"""Within :func:`overlapped` (the command line's block), a figure drawn in this process — no free
+core, or the helper failed — imports matplotlib as the helper does (:func:`lean_matplotlib`,
+:func:`font_tables_once`): the command's process shows no documentation. Outside it (the library's
+``write_report``) matplotlib is imported as it is."""
+
+
 def _draw_here(name: str, args: tuple, kwargs: dict) -> Any:
+    if _LEAN_HERE and "matplotlib.text" not in sys.modules:
+        lean_matplotlib()
+        from . import figures
+
+        font_tables_once()
     from . import figures
 
     return getattr(figures, name)(*args, **kwargs)
