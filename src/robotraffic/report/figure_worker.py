@@ -80,8 +80,9 @@ def _recv(fd: int) -> Any:
 
 
 def lean_matplotlib() -> bool:
-    """Import matplotlib without the docstrings it builds for its Artist classes (the helper only).
+    """Import matplotlib without the docstrings it builds for its Artist classes.
 
+    Used by the helper, and by the command's own process when it draws within :func:`overlapped`.
     Each Artist subclass builds, as it is defined, the signature and docstring of its ``set``
     method (``Artist._update_set_signature_and_docstring``, which lists every property through
     ``ArtistInspector``), and modules fill ``%(Name:kwdoc)s`` in their docstrings with
@@ -125,7 +126,8 @@ class _FontTables:
 
 
 def font_tables_once() -> bool:
-    """In the helper: matplotlib's text layout reads the font's OS/2 and head tables anew for every
+    """In the helper (and in the command's process within :func:`overlapped`): matplotlib's text
+    layout reads the font's OS/2 and head tables anew for every
     layout of every text (``Text._get_layout``: ≈ 530 reads, ≈ 7 % of the 5 × 5 grid's load map);
     they are constant per font file, so here each font's are read once. The same numbers, so the
     same pixels (the helper's PNGs are compared with in-process ones). Returns whether it did."""
