@@ -48,9 +48,11 @@ def test_helper_draws_the_same_report_and_the_command_never_imports_matplotlib(t
     for overlap in ("1", "0"):
         out = tmp_path / f"r{overlap}"
         code = (f"import sys; from robotraffic.cli import main; rc = main(['loads', {str(f)!r}, '--out', {str(out)!r}]); "
-                "print(rc, 'matplotlib' in sys.modules)")
+                "lean = 'matplotlib.lines' in sys.modules and 'antialiased' not in (sys.modules['matplotlib.lines']"
+                ".Line2D.set.__doc__ or ''); print(rc, 'matplotlib' in sys.modules, lean)")
         outs[overlap] = _run(code, overlap).split("\n")[-2]
-    assert outs == {"1": "0 False", "0": "0 True"}  # with the helper, matplotlib stayed out of the command
+    # with the helper, matplotlib stayed out of the command; without, the command imported it lean
+    assert outs == {"1": "0 False False", "0": "0 True True"}
     a, b = _files(tmp_path / "r1"), _files(tmp_path / "r0")
     assert "figures/loads_map.png" in a and a == b  # every CSV, the GraphML and the PNG, byte for byte
     strip = lambda p: p.read_text().replace(str(p.parent), "OUT")  # noqa: E731 - the reproduce line names the folder
@@ -70,6 +72,7 @@ sc = load_scenario({str(f)!r}); net = RoadNetwork(sc); res = analytic_loads(sc, 
 fwd, bwd = section_loads(net, res.arc_traversals)
 with fw.overlapped() as on:
     fw.loads_map({str(tmp_path / 'a.png')!r}, sc, net, res.node_xi, fwd + bwd, "t")
+    fw.finish()  # the helper's PNG written
     before = 'matplotlib' in sys.modules
     os.kill(fw._ACTIVE.pid, signal.SIGKILL); os.waitpid(fw._ACTIVE.pid, 0)
     fw.loads_map({str(tmp_path / 'b.png')!r}, sc, net, res.node_xi, fwd + bwd, "t")
@@ -132,10 +135,10 @@ def test_bare_figures_give_pyplots_bytes(tmp_path, monkeypatch):
     def old_new_figure(nrows=1, ncols=1, *, figsize, dpi, layout=None, **kw):
         return plt.subplots(nrows, ncols, figsize=figsize, dpi=dpi, layout=layout, **kw)
 
-    def old_save(fig, path, *, tight=True):
+    def old_save(fig, path, *, tight=True):  # the same zlib level (the pixels are compared below)
         if tight:
             fig.tight_layout()
-        fig.savefig(path)
+        fig.savefig(path, pil_kwargs={"compress_level": figures.PNG_COMPRESS_LEVEL})
         plt.close(fig)
 
     monkeypatch.setattr(figures, "new_figure", old_new_figure)
@@ -143,3 +146,125 @@ def test_bare_figures_give_pyplots_bytes(tmp_path, monkeypatch):
     for name, draw in draws.items():
         draw(tmp_path / f"{name}-old.png")
         assert (tmp_path / f"{name}-new.png").read_bytes() == (tmp_path / f"{name}-old.png").read_bytes(), name
+
+
+@pytest.mark.skipif(not sys.platform.startswith("linux"), reason="the helper forks on Linux only")
+def test_loads_map_returns_at_once_and_finish_writes_the_helpers_png(tmp_path):
+    """The helper writes no file: the PNG exists only once finish() (or leaving the block) wrote the
+    bytes it sent back, the same bytes as drawn in-process; an error in the block drops the pending
+    figure and kills the helper."""
+    f = _grid(tmp_path)
+    code = f"""
+import os, sys
+from pathlib import Path
+from robotraffic.network import RoadNetwork
+from robotraffic.scenario import load_scenario
+from robotraffic.loads import analytic_loads, section_loads
+from robotraffic.report import figure_worker as fw
+sc = load_scenario({str(f)!r}); net = RoadNetwork(sc); res = analytic_loads(sc, net)
+fwd, bwd = section_loads(net, res.arc_traversals)
+a, b, c = (Path({str(tmp_path)!r}) / n for n in ("a.png", "b.png", "c.png"))
+with fw.overlapped() as on:
+    fw.loads_map(a, sc, net, res.node_xi, fwd + bwd, "t")
+    fw.loads_map(b, sc, net, res.node_xi, 2 * (fwd + bwd), "t2")
+    sent = (a.exists(), b.exists(), len(fw._PENDING))
+    fw.finish()
+    done = (a.exists(), b.exists(), len(fw._PENDING))
+pid = None
+try:
+    with fw.overlapped():
+        pid = fw._ACTIVE.pid
+        fw.loads_map(c, sc, net, res.node_xi, fwd + bwd, "t")
+        raise KeyError("boom")
+except KeyError:
+    pass
+try:
+    os.kill(pid, 0)
+    alive = True
+except ProcessLookupError:
+    alive = False
+print(on, sent, done, c.exists(), alive, 'matplotlib' in sys.modules)
+"""
+    assert _run(code, "1").split("\n")[-2] == "True (False, False, 2) (True, True, 0) False False False"
+    code_here = f"""
+from pathlib import Path
+from robotraffic.network import RoadNetwork
+from robotraffic.scenario import load_scenario
+from robotraffic.loads import analytic_loads, section_loads
+from robotraffic.report import figures
+sc = load_scenario({str(f)!r}); net = RoadNetwork(sc); res = analytic_loads(sc, net)
+fwd, bwd = section_loads(net, res.arc_traversals)
+figures.loads_map(Path({str(tmp_path / "a0.png")!r}), sc, net, res.node_xi, fwd + bwd, "t")
+figures.loads_map(Path({str(tmp_path / "b0.png")!r}), sc, net, res.node_xi, 2 * (fwd + bwd), "t2")
+print("ok")
+"""
+    _run(code_here, "0")
+    for n in ("a", "b"):
+        assert (tmp_path / f"{n}.png").read_bytes() == (tmp_path / f"{n}0.png").read_bytes(), n
+
+
+def test_lean_matplotlib_skips_only_documentation():
+    """In a fresh process the helper's import leaves Artist.set undocumented (the time it saves) and
+    the figures' code paths working; once matplotlib's Artists are imported it does nothing."""
+    code = """
+from robotraffic.report import figure_worker as fw
+first = fw.lean_matplotlib()
+from matplotlib.lines import Line2D
+from robotraffic.report import figures
+print(first, Line2D.set.__doc__ is None or "antialiased" not in Line2D.set.__doc__, fw.lean_matplotlib())
+"""
+    assert _run(code, "0").split("\n")[-2] == "True True False"
+    code = "from matplotlib.lines import Line2D; print('antialiased' in Line2D.set.__doc__)"
+    assert _run(code, "0").split("\n")[-2] == "True"  # what it skips: the property list of set()
+
+
+def test_the_png_level_changes_bytes_not_pixels(tmp_path, monkeypatch):
+    import numpy as np
+    from PIL import Image
+
+    from robotraffic.loads import analytic_loads, section_loads
+    from robotraffic.network import RoadNetwork
+    from robotraffic.report import figures
+    from robotraffic.scenario import load_scenario
+
+    sc = load_scenario(_grid(tmp_path))
+    net = RoadNetwork(sc)
+    res = analytic_loads(sc, net)
+    fwd, bwd = section_loads(net, res.arc_traversals)
+    figures.loads_map(tmp_path / "a.png", sc, net, res.node_xi, fwd + bwd, "t")
+    monkeypatch.setattr(figures, "PNG_COMPRESS_LEVEL", 6)  # PIL's default
+    figures.loads_map(tmp_path / "b.png", sc, net, res.node_xi, fwd + bwd, "t")
+    a, b = ((tmp_path / n).read_bytes() for n in ("a.png", "b.png"))
+    assert a != b
+    pa, pb = (np.asarray(Image.open(tmp_path / n)) for n in ("a.png", "b.png"))
+    assert pa.shape == pb.shape and pa.shape[0] > 100 and np.array_equal(pa, pb)
+
+
+def test_font_tables_read_once_give_the_same_png(tmp_path):
+    """The helper's cache of font tables (figure_worker.font_tables_once) changes no pixel: every
+    figure kind drawn with and without it, in fresh processes, the same bytes."""
+    f = _grid(tmp_path)
+    code = f"""
+import sys
+from pathlib import Path
+from robotraffic.network import RoadNetwork
+from robotraffic.scenario import load_scenario
+from robotraffic.loads import analytic_loads, section_loads
+from robotraffic.report import figure_worker as fw, figures
+once = sys.argv[1] == "1"
+if once:
+    assert fw.font_tables_once() and not fw.font_tables_once()
+sc = load_scenario({str(f)!r}); net = RoadNetwork(sc); res = analytic_loads(sc, net)
+fwd, bwd = section_loads(net, res.arc_traversals)
+rows = [("r0c0", "r3c3", "node", f"n{{i}}", 0.1 * i, 0.12 * i, 100, 0.05 * i, 0.1 * i + 0.1, 0.5, i % 3 != 0)
+        for i in range(1, 8)]
+out = Path({str(tmp_path)!r})
+figures.loads_map(out / f"l{{int(once)}}.png", sc, net, res.node_xi, fwd + bwd, "t")
+figures.validation_scatter(out / f"v{{int(once)}}.png", rows, "t")
+print("ok")
+"""
+    for once in ("0", "1"):
+        r = subprocess.run([sys.executable, "-c", code, once], capture_output=True, text=True)
+        assert r.returncode == 0, r.stderr
+    for n in ("l", "v"):
+        assert (tmp_path / f"{n}0.png").read_bytes() == (tmp_path / f"{n}1.png").read_bytes(), n
