@@ -164,6 +164,10 @@ def run(name: str, trips: int, quick: bool, rates: list[float] | None = None) ->
         comp = res[0].completed()
         tt_sim = float(np.mean([r.arrive - r.depart for r in comp]))
         tt_fp = float(sum(shares[(od.origin, od.destination)] * t for od, t in zip(fp.per_od, fp.trip_time)))
+        n_dec = sum(c[0] for r in res for c in r.decisions.values())
+        n_blk = sum(c[1] for r in res for c in r.decisions.values())
+        n_try = sum(c[2] for r in res for c in r.alt_checks.values() if len(c) > 2)
+        n_ref = sum(c[3] for r in res for c in r.alt_checks.values() if len(c) > 2)
         m_paper, n_rows, _ = node_visit_mae(net, pp, res)
         m_meas, _, noise = node_visit_mae(net, cg, res)  # the noise level of a model as good as measured-q
         row = {
@@ -172,6 +176,11 @@ def run(name: str, trips: int, quick: bool, rates: list[float] | None = None) ->
             "fixed": node_visit_mae(net, fp.node_xi(), res)[0], "noise": noise, "rows": n_rows,
             "t_sim": tt_sim, "t_fp": tt_fp, "status": fp.status, "it": fp.iterations, "sec_sim": t_sim,
             "sec_fp": t_fp, "halted": any(r.halted for r in res),
+            "q_sim": n_blk / max(n_dec, 1), "refused": n_ref / max(n_try, 1), "tried": n_try,
+            "trav_sim": float(np.mean([len(r.path) - 1 for r in comp])),
+            "trav_fp": float(sum(shares[(od.origin, od.destination)] * od.arc_traversals.sum() for od in fp.per_od)),
+            "w_sim": float(np.mean([r.wait for r in comp])),
+            "w_fp": float(sum(shares[(od.origin, od.destination)] * w for od, w in zip(fp.per_od, fp.trip_wait))),
         }
         ok_m = row["measured"] <= 0.012
         ok_f = row["fixed"] <= 0.02 and row["fixed"] <= row["paper"] / 3
@@ -184,6 +193,9 @@ def run(name: str, trips: int, quick: bool, rates: list[float] | None = None) ->
               f"{row['paper']:6.3f} {row['shortest']:6.3f} {row['measured']:7.4f} {row['fixed']:7.4f} "
               f"{row['noise']:6.4f} {tt_sim:7.1f} {tt_fp:7.1f} {tt_fp / tt_sim - 1:+6.1%} {fp.status:10s} "
               f"{fp.iterations:3d} {t_sim:6.0f} {t_fp:6.0f}  {row['verdict']}", flush=True)
+        print(f"#   {name} {rate:g}: not free at a* {row['q_sim']:.4f}; other candidates refused {row['refused']:.3f} "
+              f"of {row['tried']} asked; sections per trip {row['trav_sim']:.3f} sim / {row['trav_fp']:.3f} fp; "
+              f"wait per trip {row['w_sim']:.2f} / {row['w_fp']:.2f} s", flush=True)
     return rows
 
 
