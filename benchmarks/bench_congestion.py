@@ -151,12 +151,14 @@ def run(name: str, trips: int, quick: bool, rates: list[float] | None = None) ->
         t0 = time.perf_counter()
         res = simulate(sc, net)
         t_sim = time.perf_counter() - t0
-        mq = measured_q(net, res)
-        cg = {}
+        mq = measured_q(net, res, by_target=True)
+        cg, cgt = {}, {}
         for a, b, _ in sc.od_pairs():
-            cg[(a, b)] = congestion_loads(net, a, b, mq.q, q_alt=mq.q_alt, wait_weights=mq.wait_weights,
-                                          first=first, cache=cache, eps=1e-9, max_states=FP_BUDGET["max_states"],
-                                          samples=max(int(2.5 * FP_BUDGET["samples"]), 20_000), seed=1).node_xi
+            kw = dict(wait_weights=mq.wait_weights, first=first, cache=cache, eps=1e-9,
+                      max_states=FP_BUDGET["max_states"], samples=max(int(2.5 * FP_BUDGET["samples"]), 20_000), seed=1)
+            cg[(a, b)] = congestion_loads(net, a, b, mq.q, q_alt=mq.q_alt, **kw).node_xi
+            qt, qat = mq.for_target(net.index[b])  # q and q' measured over the trips to b alone
+            cgt[(a, b)] = congestion_loads(net, a, b, qt, q_alt=qat, **kw).node_xi
         t0 = time.perf_counter()
         fp = predict_congestion(sc, net, cache=cache, tol=1e-4, eps=EPS, **FP_BUDGET)
         t_fp = time.perf_counter() - t0
@@ -173,6 +175,7 @@ def run(name: str, trips: int, quick: bool, rates: list[float] | None = None) ->
         row = {
             "layout": name, "rate": rate, "trips": len(comp), "u_sim": sim_busiest(res, net), "u_fp": fp.max_utilisation,
             "paper": m_paper, "shortest": node_visit_mae(net, sw, res)[0], "measured": m_meas,
+            "measured_t": node_visit_mae(net, cgt, res)[0],
             "fixed": node_visit_mae(net, fp.node_xi(), res)[0], "noise": noise, "rows": n_rows,
             "t_sim": tt_sim, "t_fp": tt_fp, "status": fp.status, "it": fp.iterations, "sec_sim": t_sim,
             "sec_fp": t_fp, "halted": any(r.halted for r in res),
@@ -195,7 +198,8 @@ def run(name: str, trips: int, quick: bool, rates: list[float] | None = None) ->
               f"{fp.iterations:3d} {t_sim:6.0f} {t_fp:6.0f}  {row['verdict']}", flush=True)
         print(f"#   {name} {rate:g}: not free at a* {row['q_sim']:.4f}; other candidates refused {row['refused']:.3f} "
               f"of {row['tried']} asked; sections per trip {row['trav_sim']:.3f} sim / {row['trav_fp']:.3f} fp; "
-              f"wait per trip {row['w_sim']:.2f} / {row['w_fp']:.2f} s", flush=True)
+              f"wait per trip {row['w_sim']:.2f} / {row['w_fp']:.2f} s; measured q per target {row['measured_t']:.4f}",
+              flush=True)
     return rows
 
 

@@ -524,7 +524,9 @@ class MeasuredQ:
     """Blocking probabilities measured by simulations (:func:`measured_q`).
 
     ``q``/``q_alt`` as :func:`q_array`; ``n``/``n_alt`` the decisions (looks) behind each entry;
-    ``wait_weights`` (b, a*) -> {arc: times it was the one taken after an all-occupied wait}.
+    ``wait_weights`` (b, a*) -> {arc: times it was the one taken after an all-occupied wait};
+    ``targets`` (``by_target=True``): destination node index -> (q, q_alt) measured over the
+    trips to it alone (entries without such decisions: the pooled value).
     """
 
     q: np.ndarray
@@ -532,9 +534,29 @@ class MeasuredQ:
     n: np.ndarray
     n_alt: np.ndarray
     wait_weights: dict
+    targets: dict = field(default_factory=dict)
+
+    def for_target(self, t: int) -> tuple[np.ndarray, np.ndarray]:
+        """(q, q_alt) for the trips to node index ``t``: per target when measured so, else pooled."""
+        return self.targets.get(t, (self.q, self.q_alt))
 
 
-def measured_q(net: RoadNetwork, results) -> MeasuredQ:
+def _q_of_counts(n, k, na, ka, tried, refused, pooled=None):
+    """q = k / n; q' = P(occupied) + (1 − P(occupied)) · refused / tried (see :func:`measured_q`).
+    ``pooled`` (q, q', P(refused | tried)) fills the entries without counts."""
+    shape = n.shape
+    q0, qa0, pr0 = pooled if pooled is not None else (np.zeros(shape), None, np.zeros(shape))
+    q = np.where(n > 0, np.divide(k, n, out=np.zeros(shape), where=n > 0), q0)
+    # q' = P(occupied) + P(not occupied) P(refused | tried): the control is asked only about the free
+    # candidates drawn before one was admitted, and which are drawn does not depend on their own
+    # admissibility, so the refusals among the tried ones estimate those of all the free ones
+    occ = np.divide(ka - refused, na, out=np.zeros(shape), where=na > 0)
+    p_ref = np.where(tried > 0, np.divide(refused, tried, out=np.zeros(shape), where=tried > 0), pr0)
+    q_alt = np.where(na > 0, occ + (1 - occ) * p_ref, q if qa0 is None else qa0)
+    return q, q_alt, p_ref
+
+
+def measured_q(net: RoadNetwork, results, by_target: bool = False) -> MeasuredQ:
     """q(b, a) = not-free decisions / decisions, pooled over replications (SimResult.decisions).
 
     q'(b, c) is the probability that c was not free at a look, made when the first section was
@@ -542,36 +564,55 @@ def measured_q(net: RoadNetwork, results) -> MeasuredQ:
     the free candidates the control was asked about (``alt_checks`` [looks, not free, tried,
     refused]): q' = P(occupied) + (1 − P(occupied)) · refused / tried. Where c was never looked
     at, q'(b, c) = q(b, c) (or 0 without data).
+
+    ``by_target``: also q and q' per destination (``SimResult.target_decisions``,
+    ``target_alt_checks``), each entry estimated from the trips to that destination alone
+    (pooled where they made no such decision). A refusal of avoid-deadlocks depends on the
+    robot's whole plan, hence on its target, so pooling over targets mixes different laws.
     """
     shape = (net.n_arcs + 1, net.n_arcs)
-    n = np.zeros(shape)
-    k = np.zeros(shape)
-    na = np.zeros(shape)
-    ka = np.zeros(shape)
-    tried = np.zeros(shape)
-    refused = np.zeros(shape)
-    ww: dict = {}
-    for res in results:
-        for (b, a), (c, busy) in res.decisions.items():
+
+    def counts(dec_items, alt_items):
+        n = np.zeros(shape)
+        k = np.zeros(shape)
+        na = np.zeros(shape)
+        ka = np.zeros(shape)
+        tried = np.zeros(shape)
+        refused = np.zeros(shape)
+        for (b, a), (c, busy) in dec_items:
             n[b + 1, a] += c
             k[b + 1, a] += busy
-        for (b, a), cnt in res.alt_checks.items():
+        for (b, a), cnt in alt_items:
             na[b + 1, a] += cnt[0]
             ka[b + 1, a] += cnt[1]
             if len(cnt) > 2:
                 tried[b + 1, a] += cnt[2]
                 refused[b + 1, a] += cnt[3]
+        return n, k, na, ka, tried, refused
+
+    n, k, na, ka, tried, refused = counts([kv for res in results for kv in res.decisions.items()],
+                                          [kv for res in results for kv in res.alt_checks.items()])
+    ww: dict = {}
+    for res in results:
         for (b, a, c), cnt in res.wait_choices.items():
             d = ww.setdefault((b, a), {})
             d[c] = d.get(c, 0) + cnt
-    q = np.divide(k, n, out=np.zeros(shape), where=n > 0)
-    # q' = P(occupied) + P(not occupied) P(refused | tried): the control is asked only about the free
-    # candidates drawn before one was admitted, and which are drawn does not depend on their own
-    # admissibility, so the refusals among the tried ones estimate those of all the free ones
-    occ = np.divide(ka - refused, na, out=np.zeros(shape), where=na > 0)
-    p_ref = np.divide(refused, tried, out=np.zeros(shape), where=tried > 0)
-    q_alt = np.where(na > 0, occ + (1 - occ) * p_ref, q)
-    return MeasuredQ(q=q, q_alt=q_alt, n=n, n_alt=na, wait_weights=ww)
+    q, q_alt, p_ref = _q_of_counts(n, k, na, ka, tried, refused)
+    targets: dict = {}
+    if by_target:
+        dec_t: dict = {}
+        alt_t: dict = {}
+        for res in results:
+            for (b, a, t), c in getattr(res, "target_decisions", {}).items():
+                dec_t.setdefault(t, []).append(((b, a), c))
+            for (b, a, t), c in getattr(res, "target_alt_checks", {}).items():
+                alt_t.setdefault(t, []).append(((b, a), c))
+        for t in sorted(dec_t):
+            if t < 0:
+                continue
+            qt, qat, _ = _q_of_counts(*counts(dec_t[t], alt_t.get(t, [])), pooled=(q, q_alt, p_ref))
+            targets[t] = (qt, qat)
+    return MeasuredQ(q=q, q_alt=q_alt, n=n, n_alt=na, wait_weights=ww, targets=targets)
 
 
 def node_visit_mae(net: RoadNetwork, per_od: dict, results, min_trips: int = 30) -> tuple[float, int, float]:
@@ -775,6 +816,26 @@ def _own_residual(g: float, lam: float, pi0: float, tau: float) -> float:
     return pi0 * x + (1 - pi0) * tail
 
 
+def _spill_back(entry_wait: np.ndarray, end_wait: np.ndarray) -> np.ndarray:
+    """Seconds per traversal of a section of several lanes by which the wait X to enter it and the
+    wait Y at its end overlap: E[X] + E[Y] − E[max(X, Y)] = E[min(X, Y)], taken as min(E[X], E[Y]).
+
+    A robot that waits X to enter section a (all c lanes held) and would wait Y at a's end had it
+    entered at once waits max(X, Y) in all: the robots it waits behind move on meanwhile. For one
+    server behind a (service D, travel τ on a, FIFO), server starts are S_n = max(A_n + τ,
+    S_{n−c} + τ, S_{n−1} + D), so the wait W_n = S_n − A_n − τ = max(0, X_n, Y_n) with X_n =
+    S_{n−c} − A_n (the lane frees when robot n − c leaves a) and Y_n = S_{n−1} + D − A_n − τ.
+    When τ ≤ cD, S_{n−c} + τ ≤ S_{n−1} + D, so X ≤ Y on every path and the total is the wait
+    of the M/D/1 queue as if a had unlimited lanes — min(E[X], E[Y]) = E[X] is then exact, as
+    it is when either wait is 0. Elsewhere it is the approximation E[min] ≈ min of the means.
+    The entry wait X stays where it is spent (holding the section before a, hold-and-wait); the
+    overlap is taken off the wait at a's end, so it is not held on a nor counted twice in the trip.
+    Arrays over arcs, seconds (``entry_wait`` 0 on sections of one lane: there the robot behind is
+    spaced by the section, and q's own-stream term carries it).
+    """
+    return np.minimum(np.maximum(entry_wait, 0.0), np.maximum(end_wait, 0.0))
+
+
 def predict_congestion(
     scenario,
     net: RoadNetwork | None = None,
@@ -938,6 +999,22 @@ def predict_congestion(
         # under avoid-deadlocks, after crossing the node ahead under hold-and-wait
         spacing = np.array([max((cross[tail[a]] if limited[tail[a]] else 0.0) - (0.0 if ad else cross[head[a]]), 0.0)
                             for a in range(m)])
+        # Spill-back through sections of several lanes: a robot that waits X to enter a (all its lanes held)
+        # and would wait Y at its end had it entered at once waits max(X, Y) in all, not X + Y — the queue
+        # ahead of it moves on while it waits (`_spill_back`). X̄_a: the mean all-occupied wait at the
+        # decisions a is entered from; π_a: the share of a's entries that followed such a wait.
+        multi = lanes > 1
+        entry_wait = np.zeros(m)  # E[X] per traversal of a
+        if multi.any():
+            w_num = np.zeros(m)
+            w_den = np.zeros(m)
+            for (b, a), v in turn.items():
+                w_num[a] += v * dec_wait[b + 1]
+                w_den[a] += v * p_dec_wait[b + 1]
+            x_bar = np.divide(w_num, w_den, out=np.zeros(m), where=w_den > 0)
+            pi_w = np.minimum(1.0, np.divide(waited, lam_arc, out=np.zeros(m), where=lam_arc > 0))
+            entry_wait = np.where(multi, pi_w * x_bar, 0.0)
+        absorbed = np.zeros(m)
         saturated = []
         for _inner in range(50):
             # node holds: crossing, plus (hold-and-wait) the exit wait spent inside
@@ -968,8 +1045,9 @@ def predict_congestion(
                 resid = (c_part**2 + 2 * c_part * w_part + 2 * w_part**2) / (2 * node_hold[x])
                 new_wait[a] = qx[a] * resid / (1 - rho)
             node_wait = new_wait
-            new_hold = pre + travel + node_wait + (np.array([dec_wait[a + 1] if ad and limited[head[a]] else 0.0
-                                                             for a in range(m)]))
+            end_wait = node_wait + (np.array([dec_wait[a + 1] if ad and limited[head[a]] else 0.0 for a in range(m)]))
+            absorbed = _spill_back(entry_wait, end_wait)  # made up at the end of a: not held on a
+            new_hold = pre + travel + end_wait - absorbed
             done = np.allclose(new_hold, hold, rtol=1e-9, atol=1e-9)
             hold = new_hold
             if done:
@@ -990,6 +1068,7 @@ def predict_congestion(
             sat_run = 0
         # residual times until an occupied section frees (release rates of "who frees first")
         wpart = hold - pre - travel
+        wpart_y = wpart + absorbed  # the wait at the end as if the robot had entered at once (Y, `_spill_back`)
         qwait = np.minimum(1.0, qx + np.array([p_dec_wait[a + 1] if ad and limited[head[a]] else 0.0
                                                for a in range(m)]))
         resid = np.where(hold > 0, ((hold - wpart) ** 2 + 2 * (hold - wpart) * wpart
@@ -1042,7 +1121,8 @@ def predict_congestion(
                         # between their entries into b (no lane spacing: e ~ Exp(λ_b) always)
                         g, p0 = spacing[b], 0.0
                         q_both = 1 - (1 - qwait[b]) * (1 - qwait[a])
-                        own = frac * _p_within(g, lam_b, p0, hold[a] - wpart[a], q_both, wpart[a] + wpart[b])
+                        # (the waits at the ends as if both had entered at once: arrivals at b's end unspaced)
+                        own = frac * _p_within(g, lam_b, p0, hold[a] - wpart[a], q_both, wpart_y[a] + wpart_y[b])
                     own_res = frac * _own_residual(g, lam_b, p0, hold[a])
                     lba_use = lba
                 c = int(lanes[a])
@@ -1072,7 +1152,7 @@ def predict_congestion(
         # trip times
         for i, (od, (o_, _d, _s, _k)) in enumerate(zip(per_od, entries)):
             s_ = net.index[o_]
-            w = float(np.dot(od.arc_traversals, node_wait)) + sum(v[1] for v in od.waits.values())
+            w = (float(np.dot(od.arc_traversals, node_wait - absorbed)) + sum(v[1] for v in od.waits.values()))
             tt = float(np.dot(od.arc_traversals, travel))
             visits = od.node_visits.copy()
             visits[s_] -= 1.0

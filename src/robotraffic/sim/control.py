@@ -101,7 +101,8 @@ class TrafficControl:
         candidates, looked at only when ``blocked``: free means not occupied and not refused;
         tried, that the control was asked to admit it (it was free and drawn), refused, that it
         said no. Per (arrival arc, section direction): ``decisions`` [decisions, not free],
-        ``alt_checks`` [looks, not free, tried, refused].
+        ``alt_checks`` [looks, not free, tried, refused]; ``target_decisions`` / ``target_alt_checks``
+        the same per (arrival arc, section direction, the trip's destination).
         """
         key = (robot.trip.trip if robot.trip is not None else -1, u, used)
         if robot.decided == key:
@@ -117,23 +118,36 @@ class TrafficControl:
         if c is None:
             c = res.decisions[(b, pref)] = [0, 0]
         c[0] += 1
+        t = robot.trip.destination if robot.trip is not None else -1
+        ct = res.target_decisions.get((b, pref, t))  # the same counts per target (refusals depend on the plan)
+        if ct is None:
+            ct = res.target_decisions[(b, pref, t)] = [0, 0]
+        ct[0] += 1
         if not blocked:
             return
         c[1] += 1
+        ct[1] += 1
         any_free = False
         for a, free, *how in alts:
             k = res.alt_checks.get((b, a))
             if k is None:
                 k = res.alt_checks[(b, a)] = [0, 0, 0, 0]
+            kt = res.target_alt_checks.get((b, a, t))
+            if kt is None:
+                kt = res.target_alt_checks[(b, a, t)] = [0, 0, 0, 0]
             k[0] += 1
+            kt[0] += 1
             if free:
                 any_free = True
             else:
                 k[1] += 1
+                kt[1] += 1
             if how and how[0]:
                 k[2] += 1
+                kt[2] += 1
                 if how[1]:
                     k[3] += 1
+                    kt[3] += 1
         if not any_free:
             robot.all_busy = (b, pref)
 

@@ -222,6 +222,10 @@ class SimResult:
     decisions: dict[tuple[int, int], list[int]] = field(default_factory=dict)
     alt_checks: dict[tuple[int, int], list[int]] = field(default_factory=dict)
     wait_choices: dict[tuple[int, int, int], int] = field(default_factory=dict)
+    # decisions and alt_checks per (arrival arc, section direction, destination node): avoid-deadlocks refuses a
+    # move by its whole plan, so q depends on the target (congestion.measured_q(by_target=True))
+    target_decisions: dict[tuple[int, int, int], list[int]] = field(default_factory=dict)
+    target_alt_checks: dict[tuple[int, int, int], list[int]] = field(default_factory=dict)
     position_errors: object = None  # localization.fleet.ErrorStats when the scenario has a robot
     error_seconds: float = 0.0
     hop_records: list[HopRecord] | None = None  # with simulation.record: [hops]; None when not recorded
