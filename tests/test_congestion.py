@@ -341,9 +341,69 @@ def test_fixed_point_behind_a_two_lane_section_sees_the_busy_fraction(lam):
     n = mq.n[b + 1, a]
     sigma = math.sqrt(rho * (1 - rho) / n)  # binomial σ of the measured share (decisions are correlated: 4σ)
     assert abs(mq.q[b + 1, a] - rho) < 4 * sigma
-    # (the predicted waits are not checked here: the queue for x -> t spills back to s when both
-    # lanes are held, and the fixed point counts that wait at s on top of the one at x —
-    # docs/loads.md, "Where it breaks")
+    # (the waits: test_spill_back_through_a_two_lane_section_is_the_md1_wait)
+
+
+def _tandem(lam, tau, c, d, n, seed):
+    """Poisson arrivals, a section of c lanes and travel τ, then one FIFO server of service d; a lane
+    frees when its robot starts service. Returns per robot (entry wait X, end wait Y had it entered
+    at once, total wait, the wait of the same arrivals without the lane limit)."""
+    a = np.cumsum(np.random.default_rng(seed).exponential(1 / lam, n))
+    s = np.empty(n)
+    s_inf = np.empty(n)
+    x = np.zeros(n)
+    y = np.zeros(n)
+    for i in range(n):
+        free = s[i - c] if i >= c else -np.inf
+        x[i] = max(free - a[i], 0.0)
+        prev = s[i - 1] + d if i else -np.inf
+        y[i] = max(prev - a[i] - tau, 0.0)
+        s[i] = max(a[i] + x[i] + tau, prev)
+        s_inf[i] = max(a[i] + tau, s_inf[i - 1] + d if i else -np.inf)
+    return x, y, s - a - tau, s_inf - a - tau
+
+
+@pytest.mark.parametrize("tau, c, d", [(10.0, 2, 5.0), (6.0, 3, 2.5), (10.0, 2, 3.0)])
+def test_spill_back_total_wait_is_the_larger_of_the_two_waits(tau, c, d):
+    # the recursion behind _spill_back, by brute force on one path: total = max(X, Y) always (not X + Y),
+    # and when τ ≤ c d the lane limit changes nothing: X ≤ Y on every robot, the M/D/1 wait of
+    # unlimited lanes. (10, 2, 3): τ > c d, the lanes bind and X > Y for some robots.
+    x, y, total, unlimited = _tandem(0.8 / d, tau, c, d, 20_000, seed=5)
+    assert np.allclose(total, np.maximum(x, y), rtol=0, atol=1e-9)
+    if tau <= c * d:
+        assert np.all(x <= y + 1e-9) and np.allclose(total, unlimited, rtol=0, atol=1e-9)
+    else:
+        assert np.any(x > y + 1e-6) and total.mean() > unlimited.mean()
+
+
+@pytest.mark.parametrize("lam", [0.08, 0.15])
+def test_spill_back_through_a_two_lane_section_is_the_md1_wait(lam):
+    # CHAIN2: travel τ = 10 s on two lanes, then x -> t held D = 1 + 4 = 5 s (avoid-deadlocks takes the exit
+    # with the node): τ ≤ 2D, so a robot's total wait is that of M/D/1, W = ρD / (2(1 − ρ)) (the tandem
+    # identity above), whatever it waited at s. The simulation, by batch means (20 batches, 4σ):
+    d = dict(CHAIN2)
+    d["seed"] = 3
+    duration = 200_000.0
+    d["simulation"] = {"mode": "open", "arrival_rate": lam, "duration": duration, "warmup": 500,
+                       "crossing_time": 1.0, "routing": "shortest-unless-occupied"}
+    sc = parse_scenario(d)
+    net = RoadNetwork(sc)
+    rho = lam * 5.0
+    md1 = rho * 5.0 / (2 * (1 - rho))
+    trips = sorted(simulate(sc, net)[0].completed(), key=lambda r: r.depart)
+    batches = np.array_split(np.array([r.wait for r in trips]), 20)
+    means = np.array([b.mean() for b in batches])
+    se = means.std(ddof=1) / math.sqrt(len(means))
+    assert abs(means.mean() - md1) < 4 * se, (means.mean(), md1, se)
+    # The fixed point waits max(E X, E Y): the entry wait at s (decision row 0) and the one at the end of
+    # s -> x overlap instead of adding (before: 3.08 s at ρ = 0.4 against 1.67, saturated at ρ = 0.75).
+    # What is left is the end wait's own approximation (1.44 s at ρ = 0.4, 6.0 s at 0.75): within 20 %.
+    fp = predict_congestion(sc, net, tol=1e-10)
+    assert fp.status == "converged"
+    b = _arc(net, "s", "x")
+    assert fp.trip_wait[0] == pytest.approx(max(fp.decision_wait[0], fp.decision_wait[b + 1]), rel=1e-9)
+    assert fp.trip_wait[0] == pytest.approx(md1, rel=0.2)
+    assert fp.max_utilisation < 1
 
 
 def test_measured_q_alt_estimates_refusals_from_the_candidates_asked():
