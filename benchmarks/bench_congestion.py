@@ -15,12 +15,16 @@ table prints the node-visit mean absolute error against the simulated visit frac
 
 * ``paper``    — the paper's ξ under the scenario's ``loads.rule``;
 * ``shortest`` — shortest-way loads (q = 0);
-* ``measured`` — congestion ξ with q measured by the same simulation;
+* ``measured`` — congestion ξ with q measured by the same simulation, pooled over targets;
+* ``meas/t``   — the same with q and q' measured per target (``measured_q(by_target=True)``: a refusal
+  of avoid-deadlocks depends on the robot's whole plan, so on its target);
 * ``fixed``    — the fixed point, no simulation;
 
 beside ``noise``, the MAE that binomial sampling alone gives a correct model
 (mean of sqrt(ξ(1−ξ)/n)·sqrt(2/π)), the simulated and predicted busiest utilisation and the
-simulated and predicted mean trip time. Targets: measured ≤ 0.012; fixed ≤ 0.02 and
+simulated and predicted mean trip time; a second line per rate gives the simulation's share of
+decisions whose first section was not free, the share of the other candidates' admissions that
+avoid-deadlocks refused, sections and wait per trip (simulated / predicted). Targets: meas/t ≤ 0.012; fixed ≤ 0.02 and
 ≤ paper / 3; trip time within 5 %.
 
 Layouts (``--layouts``): ``hall{rows}x{cols}`` is ``hall_document(rows, cols)`` (8 spur docks,
@@ -185,7 +189,7 @@ def run(name: str, trips: int, quick: bool, rates: list[float] | None = None) ->
             "w_sim": float(np.mean([r.wait for r in comp])),
             "w_fp": float(sum(shares[(od.origin, od.destination)] * w for od, w in zip(fp.per_od, fp.trip_wait))),
         }
-        ok_m = row["measured"] <= 0.012
+        ok_m = row["measured_t"] <= 0.012  # measured q per target (the pooled one is printed beside it)
         ok_f = row["fixed"] <= 0.02 and row["fixed"] <= row["paper"] / 3
         ok_t = abs(tt_fp / tt_sim - 1) <= 0.05
         row["verdict"] = " ".join(k for k, ok in (("measured", ok_m), ("fixed", ok_f), ("time", ok_t)) if not ok) or "ok"
@@ -193,13 +197,12 @@ def run(name: str, trips: int, quick: bool, rates: list[float] | None = None) ->
             row["verdict"] += " (the simulation halted: gridlock)"
         rows.append(row)
         print(f"{name:10s} {rate:7.4f} {row['trips']:7d} {row['u_sim']:5.2f} {row['u_fp']:5.2f} "
-              f"{row['paper']:6.3f} {row['shortest']:6.3f} {row['measured']:7.4f} {row['fixed']:7.4f} "
+              f"{row['paper']:6.3f} {row['shortest']:6.3f} {row['measured']:7.4f} {row['measured_t']:7.4f} {row['fixed']:7.4f} "
               f"{row['noise']:6.4f} {tt_sim:7.1f} {tt_fp:7.1f} {tt_fp / tt_sim - 1:+6.1%} {fp.status:10s} "
               f"{fp.iterations:3d} {t_sim:6.0f} {t_fp:6.0f}  {row['verdict']}", flush=True)
         print(f"#   {name} {rate:g}: not free at a* {row['q_sim']:.4f}; other candidates refused {row['refused']:.3f} "
               f"of {row['tried']} asked; sections per trip {row['trav_sim']:.3f} sim / {row['trav_fp']:.3f} fp; "
-              f"wait per trip {row['w_sim']:.2f} / {row['w_fp']:.2f} s; measured q per target {row['measured_t']:.4f}",
-              flush=True)
+              f"wait per trip {row['w_sim']:.2f} / {row['w_fp']:.2f} s", flush=True)
     return rows
 
 
@@ -217,7 +220,7 @@ def main() -> None:
     args = ap.parse_args()
     FP_BUDGET.update(max_states=args.fp_max_states, samples=args.fp_samples)
     print(f"# load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores; {args.trips} trips per rate")
-    print("layout        rate   trips  Usim   Ufp  paper  short measured   fixed  noise   Tsim    Tfp   dT   "
+    print("layout        rate   trips  Usim   Ufp  paper  short measured meas/t   fixed  noise   Tsim    Tfp   dT   "
           "status      it   sim_s   fp_s  misses")
     table = []
     for name in args.layouts.split(","):
