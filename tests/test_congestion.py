@@ -461,3 +461,50 @@ def test_fixed_point_with_sampled_pairs_stays_finite():
     assert fp.status in ("converged", "not converged")
     assert np.all(np.isfinite(fp.trip_time)) and np.all(np.isfinite(fp.hold))
     assert 0.2 < fp.max_utilisation < 0.6
+
+
+def test_measured_q_per_target_by_hand_and_pooled_unchanged():
+    # Two targets at one (arrival arc, candidate): to t1, 100 looks, 30 not free of which 20 refused, 50
+    # asked; to t2, 300 looks, 60 not free, none refused, 40 asked. Per target q' = P(occ) + (1 − P(occ))
+    # refused / asked: t1 0.1 + 0.9 · 0.4 = 0.46, t2 0.2; pooled (400 looks, 70 occupied, 20 of 90 refused)
+    # 0.175 + 0.825 · 2/9. q of the first section: t1 3 of 10, t2 1 of 40; pooled 4 of 50. An entry no
+    # trip to t2 looked at keeps the pooled value.
+    from types import SimpleNamespace
+
+    net = _net(THREE)
+    t1, t2 = net.index["m1"], net.index["t"]
+    a, c, e = _arc(net, "s", "m1"), _arc(net, "s", "m2"), _arc(net, "s", "m3")
+    res = SimpleNamespace(
+        decisions={(-1, a): [50, 4]}, wait_choices={},
+        alt_checks={(-1, c): [400, 90, 90, 20], (-1, e): [10, 5, 0, 0]},
+        target_decisions={(-1, a, t1): [10, 3], (-1, a, t2): [40, 1]},
+        target_alt_checks={(-1, c, t1): [100, 30, 50, 20], (-1, c, t2): [300, 60, 40, 0], (-1, e, t1): [10, 5, 0, 0]})
+    plain = measured_q(net, [res])
+    mq = measured_q(net, [res], by_target=True)
+    assert np.array_equal(mq.q, plain.q) and np.array_equal(mq.q_alt, plain.q_alt)  # the pooled law as before
+    assert mq.q[0, a] == pytest.approx(4 / 50, abs=1e-15)
+    assert mq.q_alt[0, c] == pytest.approx(0.175 + 0.825 * 2 / 9, abs=1e-15)
+    q1, qa1 = mq.for_target(t1)
+    q2, qa2 = mq.for_target(t2)
+    assert q1[0, a] == pytest.approx(0.3, abs=1e-15) and q2[0, a] == pytest.approx(1 / 40, abs=1e-15)
+    assert qa1[0, c] == pytest.approx(0.46, abs=1e-15) and qa2[0, c] == pytest.approx(0.2, abs=1e-15)
+    assert qa1[0, e] == pytest.approx(0.5, abs=1e-15) and qa2[0, e] == plain.q_alt[0, e]  # t2 never looked
+    q0, qa0 = mq.for_target(net.index["s"])  # no trips to s: pooled
+    assert q0 is mq.q and qa0 is mq.q_alt
+
+
+def test_simulation_counts_per_target_sum_to_the_pooled_counts():
+    sc = parse_scenario(hall_document(3, 3, lanes=2))
+    sc = sc.model_copy(update={"simulation": sc.simulation.model_copy(update={
+        "mode": "open", "arrival_rate": 0.9, "duration": 2300, "warmup": 300})})
+    res = simulate(sc, RoadNetwork(sc))[0]
+    assert res.alt_checks and any(v[3] for v in res.alt_checks.values())  # refusals happened
+    for per, pooled in ((res.target_decisions, res.decisions), (res.target_alt_checks, res.alt_checks)):
+        total: dict = {}
+        for (b, a, t), v in per.items():
+            acc = total.setdefault((b, a), [0] * len(v))
+            for i, x in enumerate(v):
+                acc[i] += x
+        assert total == {k: list(v) for k, v in pooled.items()}
+    dests = {t for (_b, _a, t) in res.target_decisions}
+    assert dests <= {r.destination for r in res.trips}
