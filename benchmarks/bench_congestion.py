@@ -1,7 +1,9 @@
 """Congestion loads benchmark: four load models against the fleet simulation (issue 11).
 
 Run with ``.venv/bin/python benchmarks/bench_congestion.py [--trips N] [--layouts a,b] [--quick] [--figure PATH]``
-(``--figure``: the table drawn as the sweep's ``congestion_error.png``, one line style per layout).
+(``--figure``: the table drawn as the sweep's ``congestion_error.png``, one line style per layout;
+``--holdout``: the measured q of each run also judged on a second, independent run — the next seed —
+since a q measured on the very trips it is compared with absorbs part of their sampling noise).
 
 For every layout, open mode (Poisson trips split by the demand shares), the routing and
 traffic control of the scenario (shortest-unless-occupied, avoid-deadlocks by default), at
@@ -126,7 +128,7 @@ def sim_busiest(res, net) -> float:
                or (r[0] == "node" and r[1] in limited)) and math.isfinite(r[2]))
 
 
-def run(name: str, trips: int, quick: bool, rates: list[float] | None = None) -> list[dict]:
+def run(name: str, trips: int, quick: bool, rates: list[float] | None = None, holdout: bool = False) -> list[dict]:
     sc0 = layout(name)
     net = RoadNetwork(sc0)
     cache = SswCache(net)
@@ -195,6 +197,14 @@ def run(name: str, trips: int, quick: bool, rates: list[float] | None = None) ->
         row["verdict"] = " ".join(k for k, ok in (("measured", ok_m), ("fixed", ok_f), ("time", ok_t)) if not ok) or "ok"
         if row["halted"]:
             row["verdict"] += " (the simulation halted: gridlock)"
+        if holdout:  # the measured q of this run judged on an independent run (another seed): no in-sample fit
+            res2 = simulate(sc.model_copy(update={"seed": sc.seed + 1}), net)
+            row["measured_out"] = node_visit_mae(net, cg, res2)[0]
+            row["measured_t_out"], _, row["noise_out"] = node_visit_mae(net, cgt, res2)
+            row["fixed_out"] = node_visit_mae(net, fp.node_xi(), res2)[0]
+            print(f"#   {name} {rate:g} held out (seed {sc.seed + 1}, {len(res2[0].completed())} trips): measured "
+                  f"{row['measured_out']:.4f}, meas/t {row['measured_t_out']:.4f}, fixed {row['fixed_out']:.4f}, "
+                  f"noise {row['noise_out']:.4f}", flush=True)
         rows.append(row)
         print(f"{name:10s} {rate:7.4f} {row['trips']:7d} {row['u_sim']:5.2f} {row['u_fp']:5.2f} "
               f"{row['paper']:6.3f} {row['shortest']:6.3f} {row['measured']:7.4f} {row['measured_t']:7.4f} {row['fixed']:7.4f} "
@@ -212,6 +222,8 @@ def main() -> None:
     ap.add_argument("--layouts", default="hall3x3,hall4x4,warehouse")
     ap.add_argument("--quick", action="store_true", help="two rates per layout")
     ap.add_argument("--rates", default="", help="comma-separated arrival rates (skips the search)")
+    ap.add_argument("--holdout", action="store_true",
+                    help="also simulate each rate with the next seed and judge the measured q of the first run on it")
     ap.add_argument("--figure", default="", help="also draw the table as a PNG (the sweep's congestion_error.png)")
     ap.add_argument("--fp-max-states", type=int, default=200_000,
                     help="fixed point and measured q: exact enumeration up to this many states per pair, else Monte Carlo")
@@ -224,7 +236,8 @@ def main() -> None:
           "status      it   sim_s   fp_s  misses")
     table = []
     for name in args.layouts.split(","):
-        table += run(name, args.trips, args.quick, [float(x) for x in args.rates.split(",")] if args.rates else None)
+        table += run(name, args.trips, args.quick, [float(x) for x in args.rates.split(",")] if args.rates else None,
+                     args.holdout)
     if args.figure:
         figure(args.figure, table)
 
