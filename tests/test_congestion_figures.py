@@ -191,8 +191,9 @@ def test_sweep_congestion_error_is_the_validation_error_of_a_run_of_the_point(tm
         for m, (mae, mx, noise, n) in want.items():
             r = got[m]
             assert float(r["simulation.arrival_rate"]) == rate
-            assert float(r["mae"]) == pytest.approx(mae, rel=1e-9)
-            assert float(r["max_error"]) == pytest.approx(mx, rel=1e-9)
+            # validation.csv's ξ are written %.10g: each of |ξ − ξ_sim| is off by up to 1e-10 from rounding
+            assert float(r["mae"]) == pytest.approx(mae, rel=1e-9, abs=1e-10)
+            assert float(r["max_error"]) == pytest.approx(mx, rel=1e-9, abs=1e-10)
             assert float(r["noise"]) == pytest.approx(noise, rel=1e-9)
             assert int(r["rows"]) == n
     # the figure's lines are the CSV's numbers, one per model, against the rate

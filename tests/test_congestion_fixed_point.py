@@ -200,3 +200,54 @@ def test_single_lane_blocking_light_traffic_form_against_the_simulation():
     assert abs(q - 0.05) <= 3 * sigma + 0.2 * 0.05
     fp = predict_congestion(sc, net)
     assert abs(fp.q[b + 1, a] - q) <= 3 * sigma + 0.2 * 0.05
+
+
+# --------------------------------------------------------------------------- refusals of avoid-deadlocks
+
+# A ring of four crossings (capacity 1) x (0, 0), y (10, 0), z (10, 10), w (0, 12), docks S west of x, T east
+# of z, W north of w. A robot at x, arrived from S, bound for T, whose shortest way goes by y, turns off to w:
+# its plan beyond x -> w is w -> z, z -> T (T is a sink).
+RING_NODES = [("S", -10, 0, "dock"), ("x", 0, 0), ("y", 10, 0), ("z", 10, 10), ("w", 0, 12), ("T", 20, 10, "dock"),
+              ("W", 0, 22, "dock")]
+RING_EDGES = [{"from": "S", "to": "x"}, {"from": "x", "to": "y"}, {"from": "y", "to": "z"}, {"from": "z", "to": "w"},
+              {"from": "w", "to": "x"}, {"from": "z", "to": "T"}, {"from": "w", "to": "W"}]
+
+
+def test_refusal_probability_of_a_detour_by_hand():
+    # Two-robot cycles: a robot on w -> z bound for W goes on z -> y -> x -> w -> W (w -> z is behind it), so
+    # its plan passes x -> w, the slot the mover takes: N1 robots of them. Three-robot cycles: a robot on
+    # w -> z bound for S (z -> y -> x -> S, passing neither x -> w nor S -> x) waits for the robots on its way
+    # whose plans pass them — those on y -> x bound for W (x -> w -> W): N2 of the first, N3 of the second.
+    # Poisson numbers: r = 1 − exp(−(N1 + N2 (1 − e^{−N3}))). Robots on z -> T (T a sink: nothing left to
+    # plan) never count, nor robots on w -> z bound for T (z -> T).
+    from robotraffic.loads.congestion import REFUSAL_CYCLES, _Refusals
+
+    d = doc(RING_NODES, RING_EDGES, demand=[{"from": "S", "to": "T"}])
+    for n in d["network"]["nodes"]:
+        if n["id"] in "xyzw":
+            n["capacity"] = 1
+    sc = parse_scenario(d)
+    net = RoadNetwork(sc)
+    from robotraffic.shortest_ways import SswCache
+
+    slot_of = np.arange(net.n_arcs)  # two-way sections of one lane a direction: a slot per arc
+    limited = [c is not None for c in net.capacity]
+    targets = sorted(net.index[v] for v in ("T", "W", "S"))
+    rf = _Refusals(net, SswCache(net), slot_of, limited, targets)
+    b, c = _arc(net, "S", "x"), _arc(net, "x", "w")
+    t = net.index["T"]
+    assert rf.mover_plan(b, c, t) == [_arc(net, "w", "z"), _arc(net, "z", "T")]
+    col = {v: targets.index(net.index[v]) for v in ("T", "W", "S")}
+    n1, n2, n3 = 0.3, 0.5, 0.7
+    occ = np.zeros((net.n_arcs, len(targets)))
+    occ[_arc(net, "w", "z"), col["W"]] = n1
+    occ[_arc(net, "w", "z"), col["S"]] = n2
+    occ[_arc(net, "y", "x"), col["W"]] = n3
+    occ[_arc(net, "w", "z"), col["T"]] = 0.9  # bound for T by z -> T: no cycle
+    occ[_arc(net, "z", "T"), col["W"]] = 0.9  # at the sink: no plan left
+    r = rf.probabilities(occ, [(b, c)])[t][(b, c)]
+    x = n1 + (n2 * (1 - math.exp(-n3)) if REFUSAL_CYCLES >= 3 else 0.0)
+    assert r == pytest.approx(1 - math.exp(-x), rel=1e-12)
+    occ[_arc(net, "w", "z"), col["W"]] = 0.0
+    occ[_arc(net, "w", "z"), col["S"]] = 0.0
+    assert (b, c) not in rf.probabilities(occ, [(b, c)])[t]  # nobody on the plan waits for the mover

@@ -836,6 +836,131 @@ def _spill_back(entry_wait: np.ndarray, end_wait: np.ndarray) -> np.ndarray:
     return np.minimum(np.maximum(entry_wait, 0.0), np.maximum(end_wait, 0.0))
 
 
+def _plan_arcs(cache: SswCache, head: list, sink: list, a: int, t: int, removed: int) -> list[int]:
+    """The avoid-deadlocks plan of a robot that takes arc ``a`` towards ``t``: ``a``, then the
+    shortest way on (``cache.route`` avoiding the sections in ``removed``), up to the first node
+    without a capacity limit (a sink) or ``t`` — as ``AvoidDeadlocks.route_from``."""
+    out = [a]
+    v = head[a]
+    if v == t or sink[v]:
+        return out
+    for x in cache.route(v, t, removed) or []:
+        out.append(x)
+        w = head[x]
+        if w == t or sink[w]:
+            break
+    return out
+
+
+REFUSAL_CYCLES = 3
+"""Longest escape-graph cycle through the mover that :class:`_Refusals` counts (2 or 3; 0: refusals
+not modelled). Two-robot cycles alone are a lower bound of the refusals (two thirds of those of the
+two-lane 3 × 3 hall at 1 trip/s); with three the predicted share of refused other candidates was
+0.105 / 0.145 against 0.114 / 0.147 measured on the one-lane 3 × 3 hall at 0.41 / 0.45 trips/s and
+0.43 against 0.37 on the two-lane one at 1 trip/s (two-robot cycles: 0.069 / 0.087, 0.27)."""
+
+
+class _Refusals:
+    """Probability that avoid-deadlocks refuses a free section because of a two-robot cycle.
+
+    The control admits a move only into a state whose escape graph (h → v when h holds a slot
+    of v's plan) stays acyclic. After robot v at node u, arrived by b, takes c, it holds the slots
+    of b and c; the move closes a cycle of two when a robot h holds a slot of v's plan beyond c
+    (v must wait for h) and h's own plan passes b or c (h must wait for v). Robots on a section
+    direction s heading to t' are N(s, t') = λ(s, t') H_s on average (λ(s, t') the flow on s of
+    the trips to t', H_s its hold), their plans the shortest way from s to t' up to the next sink;
+    taking the robots on the plan's sections as independent Poisson numbers,
+
+        r_t(b, c) = 1 − exp(− Σ_{s ∈ plan(c, t) beyond c} Σ_{t'} N(s, t') · 1[plan(s, t') ∋ slot b or slot c]).
+
+    Three-robot cycles (:data:`REFUSAL_CYCLES` = 3): h's plan passes a slot held by a robot w
+    whose plan passes b or c (h waits for w, w for v). With M(s') = Σ_{t''} N(s', t'') 1[plan(s', t'')
+    ∋ slot b or slot c] the robots on s' that wait for v, a robot h on s bound for t' that is not in
+    a two-robot cycle closes one of three with probability 1 − exp(−Σ_{s' ∈ plan(s, t')} M(s')), and
+
+        r_t(b, c) = 1 − exp(− Σ_s Σ_{t'} N(s, t') · (1[two] + (1 − 1[two]) (1 − e^{−Σ_{s'} M(s')}))).
+
+    Longer cycles are left out; the independence of the Poisson numbers along a chain is the
+    approximation (it over-counts where the robots of a chain follow each other). Plans are the
+    shortest ways (a robot on a detour has a detour plan); the mover's removes b's and c's sections.
+    """
+
+    def __init__(self, net: RoadNetwork, cache: SswCache, slot_of: np.ndarray, limited: list, targets: list[int]):
+        self.net, self.cache = net, cache
+        self.head = [int(x) for x in net.head]
+        self.sink = [not x for x in limited]
+        self.bit = [1 << int(x) for x in net.arc_section]
+        self.slot_of = [int(x) for x in slot_of]
+        self.targets = sorted(set(targets))
+        self._own: dict = {}  # (s, t') -> slots of the plan of a robot on s heading to t' (beyond s)
+        self._mover: dict = {}  # (b, c, t) -> the plan's arcs beyond c
+        self._slot_arcs: dict = {}
+
+    def own_slots(self, s: int, t: int) -> frozenset:
+        key = (s, t)
+        hit = self._own.get(key)
+        if hit is None:
+            if self.head[s] == t:
+                hit = frozenset()
+            else:
+                arcs = [s] if self.sink[self.head[s]] else _plan_arcs(self.cache, self.head, self.sink, s, t,
+                                                                      self.bit[s])
+                hit = frozenset(self.slot_of[x] for x in arcs[1:])
+            self._own[key] = hit
+        return hit
+
+    def mover_plan(self, b: int, c: int, t: int) -> list[int]:
+        key = (b, c, t)
+        hit = self._mover.get(key)
+        if hit is None:
+            removed = self.bit[c] | (self.bit[b] if b >= 0 else 0)
+            hit = self._mover[key] = _plan_arcs(self.cache, self.head, self.sink, c, t, removed)[1:]
+        return hit
+
+    def probabilities(self, occupancy: np.ndarray, turns: list) -> dict:
+        """t -> {(b, c): r_t(b, c)} for the (b, c) in ``turns``; ``occupancy[s, k]`` the robots on s
+        heading to ``self.targets[k]``."""
+        out: dict = {t: {} for t in self.targets}
+        sb = self.slot_of
+        tg = self.targets
+        m = occupancy.shape[0]
+        for b, c in turns:
+            mine = {sb[c]} if b < 0 else {sb[c], sb[b]}
+            # M(s'): robots on s' whose plans pass b or c (they wait for the mover)
+            links = np.zeros(m)
+            for s2 in range(m):
+                row = occupancy[s2]
+                for k, t2 in enumerate(tg):
+                    if row[k] > 0 and not mine.isdisjoint(self.own_slots(s2, t2)):
+                        links[s2] += row[k]
+            if not links.any() and REFUSAL_CYCLES >= 3:
+                continue
+            for t in tg:
+                plan = self.mover_plan(b, c, t)
+                x = 0.0
+                for s in plan:  # h on s, heading to t2: h waits for the mover itself, or for a robot that does
+                    row = occupancy[s]
+                    for k, t2 in enumerate(tg):
+                        if row[k] <= 0:
+                            continue
+                        own = self.own_slots(s, t2)
+                        if not mine.isdisjoint(own):
+                            x += row[k]
+                        elif REFUSAL_CYCLES >= 3:
+                            via = sum(links[s2] for s2 in self._arcs_of(own))
+                            if via > 0:
+                                x += row[k] * (1.0 - math.exp(-via))
+                if x > 0:
+                    out[t][(b, c)] = 1.0 - math.exp(-x)
+        return out
+
+    def _arcs_of(self, slots: frozenset) -> list[int]:
+        hit = self._slot_arcs.get(slots)
+        if hit is None:
+            hit = self._slot_arcs[slots] = [a for a, s in enumerate(self.slot_of) if s in slots]
+        return hit
+
+
 def predict_congestion(
     scenario,
     net: RoadNetwork | None = None,
@@ -880,7 +1005,12 @@ def predict_congestion(
        the lock. Origins (Poisson appearances): q = ρ_a.
     5. waits: entering node x from a, W = q_x(a) R_x / (1 − ρ_x) (Pollaczek–Khinchine with
        the arrival's own probability of finding x busy, R_x the residual holding time);
-       all candidates occupied, 1 / Σ_c (1 − ρ_c) / R_c (the first of them to free).
+       all candidates occupied, 1 / Σ_c (1 − ρ_c) / R_c (the first of them to free). On a
+       section of several lanes the wait to enter it and the wait at its end overlap
+       (:func:`_spill_back`: max(X, Y) in all, not X + Y); the overlap is neither held nor counted twice.
+    6. avoid-deadlocks: a free section is refused when the move closes a cycle of two or three
+       robots in the escape graph (:class:`_Refusals`, per target from the flows per target and
+       the shortest-way plans); the decisions of the trips to t see 1 − (1 − q)(1 − r_t).
 
     Open mode: λ_k = share_k · arrival_rate. Fleet mode: the loaded pairs at the task rate
     (with a backlog: fleet size / mean cycle time, iterated) plus empty trips from each
@@ -954,11 +1084,30 @@ def predict_congestion(
     node_u = np.full(n, np.nan)
     trip_time = np.zeros(len(entries))
     trip_wait = np.zeros(len(entries))
+    # avoid-deadlocks' refusals of free sections (two-robot cycles, `_Refusals`), per target, damped as q
+    # (its own shortest-way cache: the queries must not change the remembered ways of the shared one, whose
+    # floats the enumeration's ssw depend on — a run and a sweep's worker must give the same numbers)
+    refusals = _Refusals(net, SswCache(net), slot_of, limited, [net.index[e[1]] for e in entries]) \
+        if ad and REFUSAL_CYCLES > 0 else None
+    ref_turns: list = []
+    if refusals is not None:
+        for o_ in sorted({net.index[e[0]] for e in entries}):
+            ref_turns += [(-1, int(a)) for a in net.out_arcs[o_]]
+        for b in range(m):
+            ref_turns += [(b, int(a)) for a in net.out_arcs[head[b]] if int(net.arc_section[a]) != int(net.arc_section[b])]
+    ref = {t: np.zeros((m + 1, m)) for t in (refusals.targets if refusals is not None else [])}
     for it in range(1, max_iter + 1):
         per_od = []
+        q_t: dict = {}
         for k_pair, ((o_, d_, share, kind), dec) in enumerate(zip(entries, decs)):
-            dec.q = q
-            dec.q_alt = q
+            if refusals is not None:  # not free: occupied, or free and refused
+                t_ = net.index[d_]
+                if t_ not in q_t:
+                    q_t[t_] = 1 - (1 - q) * (1 - ref[t_])
+                dec.q = dec.q_alt = q_t[t_]
+            else:
+                dec.q = q
+                dec.q_alt = q
             dec.rate = wait_rate  # who frees first: the one whose remaining hold, as seen from b, is shortest
             dec.wait_rate = wait_rate
             dec.reset()
@@ -1166,6 +1315,18 @@ def predict_congestion(
             lam_tasks = (1 - damping) * lam_tasks + damping * cfg.fleet.robots / max(cyc, 1e-9) if it > 1 \
                 else cfg.fleet.robots / max(cyc, 1e-9)
         delta = float(np.max(np.abs(q_new - q))) if q.size else 0.0
+        if refusals is not None:
+            occ = np.zeros((m, len(refusals.targets)))
+            col = {t: k for k, t in enumerate(refusals.targets)}
+            for od, r in zip(per_od, rates):
+                occ[:, col[net.index[od.destination]]] += r * od.arc_traversals * hold
+            for t, rt in refusals.probabilities(occ, ref_turns).items():
+                new_r = np.zeros((m + 1, m))
+                for (b, c), v in rt.items():
+                    new_r[b + 1, c] = v
+                delta = max(delta, float(np.max(np.abs(new_r - ref[t]))))
+                ref[t] = (1 - damping) * ref[t] + damping * new_r
+            terms["refusal"] = ref
         history.append((it, delta, float(np.nanmax(arc_u)) if m else 0.0))
         q = (1 - damping) * q + damping * q_new
         if sat_run >= SATURATED_ITERATIONS:
