@@ -245,9 +245,21 @@ def test_refusal_probability_of_a_detour_by_hand():
     occ[_arc(net, "y", "x"), col["W"]] = n3
     occ[_arc(net, "w", "z"), col["T"]] = 0.9  # bound for T by z -> T: no cycle
     occ[_arc(net, "z", "T"), col["W"]] = 0.9  # at the sink: no plan left
-    r = rf.probabilities(occ, [(b, c)])[t][(b, c)]
     x = n1 + (n2 * (1 - math.exp(-n3)) if REFUSAL_CYCLES >= 3 else 0.0)
-    assert r == pytest.approx(1 - math.exp(-x), rel=1e-12)
+    first, other = rf.probabilities(occ, [(b, c)])
+    assert other[t][(b, c)] == pytest.approx(1 - math.exp(-x), rel=1e-12)
+    assert first[t][(b, c)] == pytest.approx(1 - math.exp(-x), rel=1e-12)  # nobody here needs S -> x
+    # Arrived from y instead, x -> w is the plan's own first section (y -> x is cut off). As a detour its
+    # cycles may run through b = y -> x: the robots on w -> z bound for S pass it (z -> y -> x -> S), a cycle
+    # of two, x = N1 + N2. As the first section the plan's holders already waited for the robot and the
+    # robots needing b already waited for it, in a safe state, so only cycles through c count: x = N1 +
+    # N2 (1 − e^{−N3}), N3 the robots on y -> x bound for W (x -> w -> W)
+    b2 = _arc(net, "y", "x")
+    assert rf.mover_plan(b2, c, t) == [_arc(net, "w", "z"), _arc(net, "z", "T")]
+    first, other = rf.probabilities(occ, [(b2, c)])
+    assert other[t][(b2, c)] == pytest.approx(1 - math.exp(-(n1 + n2)), rel=1e-12)
+    assert first[t][(b2, c)] == pytest.approx(1 - math.exp(-x), rel=1e-12)
     occ[_arc(net, "w", "z"), col["W"]] = 0.0
     occ[_arc(net, "w", "z"), col["S"]] = 0.0
-    assert (b, c) not in rf.probabilities(occ, [(b, c)])[t]  # nobody on the plan waits for the mover
+    first, other = rf.probabilities(occ, [(b, c)])
+    assert (b, c) not in first[t] and (b, c) not in other[t]  # nobody on the plan waits for the mover

@@ -857,7 +857,7 @@ REFUSAL_CYCLES = 3
 not modelled). Two-robot cycles alone are a lower bound of the refusals (two thirds of those of the
 two-lane 3 × 3 hall at 1 trip/s); with three the predicted share of refused other candidates was
 0.105 / 0.145 against 0.114 / 0.147 measured on the one-lane 3 × 3 hall at 0.41 / 0.45 trips/s and
-0.43 against 0.37 on the two-lane one at 1 trip/s (two-robot cycles: 0.069 / 0.087, 0.27)."""
+0.42 against 0.37 on the two-lane one at 1 trip/s (two-robot cycles: 0.069 / 0.087, 0.27)."""
 
 
 class _Refusals:
@@ -917,42 +917,55 @@ class _Refusals:
             hit = self._mover[key] = _plan_arcs(self.cache, self.head, self.sink, c, t, removed)[1:]
         return hit
 
-    def probabilities(self, occupancy: np.ndarray, turns: list) -> dict:
-        """t -> {(b, c): r_t(b, c)} for the (b, c) in ``turns``; ``occupancy[s, k]`` the robots on s
-        heading to ``self.targets[k]``."""
-        out: dict = {t: {} for t in self.targets}
+    def probabilities(self, occupancy: np.ndarray, turns: list) -> tuple[dict, dict]:
+        """(first, other): t -> {(b, c): r_t(b, c)} for the (b, c) in ``turns``, c taken as the first
+        section of the robot's plan or as another candidate; ``occupancy[s, k]`` the robots on s
+        heading to ``self.targets[k]``.
+
+        As the first section c is the next of the plan the robot has had all along: its holders already
+        wait-for it and robots needing b already wait for it, and the state was safe, so no cycle runs
+        through b — only through c. A detour brings a new plan, and cycles through b or c."""
+        first: dict = {t: {} for t in self.targets}
+        other: dict = {t: {} for t in self.targets}
         sb = self.slot_of
+        for b, c in turns:
+            self._add(occupancy, b, c, frozenset({sb[c]}), first)
+            if b >= 0:
+                self._add(occupancy, b, c, frozenset({sb[c], sb[b]}), other)
+            else:
+                for t in self.targets:
+                    if (b, c) in first[t]:
+                        other[t][(b, c)] = first[t][(b, c)]
+        return first, other
+
+    def _add(self, occupancy: np.ndarray, b: int, c: int, mine: frozenset, out: dict) -> None:
         tg = self.targets
         m = occupancy.shape[0]
-        for b, c in turns:
-            mine = {sb[c]} if b < 0 else {sb[c], sb[b]}
-            # M(s'): robots on s' whose plans pass b or c (they wait for the mover)
-            links = np.zeros(m)
-            for s2 in range(m):
-                row = occupancy[s2]
+        # M(s'): robots on s' whose plans pass a slot in ``mine`` (they wait for the mover)
+        links = np.zeros(m)
+        for s2 in range(m):
+            row = occupancy[s2]
+            for k, t2 in enumerate(tg):
+                if row[k] > 0 and not mine.isdisjoint(self.own_slots(s2, t2)):
+                    links[s2] += row[k]
+        if not links.any():
+            return
+        for t in tg:
+            x = 0.0
+            for s in self.mover_plan(b, c, t):  # h on s, bound for t2: waits for the mover, or for a robot that does
+                row = occupancy[s]
                 for k, t2 in enumerate(tg):
-                    if row[k] > 0 and not mine.isdisjoint(self.own_slots(s2, t2)):
-                        links[s2] += row[k]
-            if not links.any() and REFUSAL_CYCLES >= 3:
-                continue
-            for t in tg:
-                plan = self.mover_plan(b, c, t)
-                x = 0.0
-                for s in plan:  # h on s, heading to t2: h waits for the mover itself, or for a robot that does
-                    row = occupancy[s]
-                    for k, t2 in enumerate(tg):
-                        if row[k] <= 0:
-                            continue
-                        own = self.own_slots(s, t2)
-                        if not mine.isdisjoint(own):
-                            x += row[k]
-                        elif REFUSAL_CYCLES >= 3:
-                            via = sum(links[s2] for s2 in self._arcs_of(own))
-                            if via > 0:
-                                x += row[k] * (1.0 - math.exp(-via))
-                if x > 0:
-                    out[t][(b, c)] = 1.0 - math.exp(-x)
-        return out
+                    if row[k] <= 0:
+                        continue
+                    own = self.own_slots(s, t2)
+                    if not mine.isdisjoint(own):
+                        x += row[k]
+                    elif REFUSAL_CYCLES >= 3:
+                        via = sum(links[s2] for s2 in self._arcs_of(own))
+                        if via > 0:
+                            x += row[k] * (1.0 - math.exp(-via))
+            if x > 0:
+                out[t][(b, c)] = 1.0 - math.exp(-x)
 
     def _arcs_of(self, slots: frozenset) -> list[int]:
         hit = self._slot_arcs.get(slots)
@@ -1095,7 +1108,8 @@ def predict_congestion(
             ref_turns += [(-1, int(a)) for a in net.out_arcs[o_]]
         for b in range(m):
             ref_turns += [(b, int(a)) for a in net.out_arcs[head[b]] if int(net.arc_section[a]) != int(net.arc_section[b])]
-    ref = {t: np.zeros((m + 1, m)) for t in (refusals.targets if refusals is not None else [])}
+    ref = {t: np.zeros((m + 1, m)) for t in (refusals.targets if refusals is not None else [])}  # as a*
+    ref_alt = {t: np.zeros((m + 1, m)) for t in ref}  # as another candidate
     for it in range(1, max_iter + 1):
         per_od = []
         q_t: dict = {}
@@ -1103,8 +1117,8 @@ def predict_congestion(
             if refusals is not None:  # not free: occupied, or free and refused
                 t_ = net.index[d_]
                 if t_ not in q_t:
-                    q_t[t_] = 1 - (1 - q) * (1 - ref[t_])
-                dec.q = dec.q_alt = q_t[t_]
+                    q_t[t_] = (1 - (1 - q) * (1 - ref[t_]), 1 - (1 - q) * (1 - ref_alt[t_]))
+                dec.q, dec.q_alt = q_t[t_]
             else:
                 dec.q = q
                 dec.q_alt = q
@@ -1320,13 +1334,15 @@ def predict_congestion(
             col = {t: k for k, t in enumerate(refusals.targets)}
             for od, r in zip(per_od, rates):
                 occ[:, col[net.index[od.destination]]] += r * od.arc_traversals * hold
-            for t, rt in refusals.probabilities(occ, ref_turns).items():
-                new_r = np.zeros((m + 1, m))
-                for (b, c), v in rt.items():
-                    new_r[b + 1, c] = v
-                delta = max(delta, float(np.max(np.abs(new_r - ref[t]))))
-                ref[t] = (1 - damping) * ref[t] + damping * new_r
-            terms["refusal"] = ref
+            for which, (tab, got) in enumerate(zip((ref, ref_alt), refusals.probabilities(occ, ref_turns))):
+                for t, rt in got.items():
+                    new_r = np.zeros((m + 1, m))
+                    for (b, c), v in rt.items():
+                        new_r[b + 1, c] = v
+                    delta = max(delta, float(np.max(np.abs(new_r - tab[t]))))
+                    tab[t] = (1 - damping) * tab[t] + damping * new_r
+            terms["refusal"] = ref_alt
+            terms["refusal_first"] = ref
         history.append((it, delta, float(np.nanmax(arc_u)) if m else 0.0))
         q = (1 - damping) * q + damping * q_new
         if sat_run >= SATURATED_ITERATIONS:
