@@ -29,10 +29,11 @@ from .markdown import table
 
 VALIDATED_UTILISATION = 0.5
 """The busiest predicted utilisation up to which docs/loads.md ("Measured") found the fixed point
-within its targets (node-visit error ≤ 0.02, trip time within 5 %): they held up to a predicted
-0.47 on three layouts and failed from 0.58 on (the paper's workspace at 0.2 trips/s: trip time 7 %
-low; 0.67 and 0.73 on the halls: +10 to +14 %). Above it a converged fixed point is outside the
-validated range and the summary and the terminal say so."""
+within its targets (node-visit error ≤ 0.02 and ≤ the paper's / 3, trip time within 5 %): they held
+up to a predicted 0.52 on five layouts (the one-lane 3 × 3 hall at 0.45 trips/s) and failed from
+0.58 on (the paper's workspace at 0.2 trips/s: trip time 7 % low; the two-lane halls at a predicted
+0.66: error 0.024–0.025, trip time +5 to +6 %; the warehouse at 0.60: trip time 6 % low). Above it a
+converged fixed point is outside the validated range and the summary and the terminal say so."""
 
 CONGESTION_COLUMNS = ["element_type", "element", "xi_paper", "xi_shortest", "xi_congestion", "utilisation",
                       "blocked_probability", "mean_wait"]
