@@ -895,6 +895,7 @@ class _Refusals:
         self._own: dict = {}  # (s, t') -> slots of the plan of a robot on s heading to t' (beyond s)
         self._mover: dict = {}  # (b, c, t) -> the plan's arcs beyond c
         self._slot_arcs: dict = {}
+        self._pass: dict | None = None  # slot -> (s, k) whose plans pass it
 
     def own_slots(self, s: int, t: int) -> frozenset:
         key = (s, t)
@@ -938,30 +939,43 @@ class _Refusals:
                         other[t][(b, c)] = first[t][(b, c)]
         return first, other
 
+    def _passers(self, slot: int) -> list:
+        """(s, k) whose plan (a robot on s bound for ``targets[k]``) passes ``slot``, in order."""
+        if self._pass is None:
+            self._pass = {}
+            for s2 in range(len(self.slot_of)):
+                for k, t2 in enumerate(self.targets):
+                    for sl in self.own_slots(s2, t2):
+                        self._pass.setdefault(sl, []).append((s2, k))
+        return self._pass.get(slot, [])
+
     def _add(self, occupancy: np.ndarray, b: int, c: int, mine: frozenset, out: dict) -> None:
         tg = self.targets
+        plans = [self.mover_plan(b, c, t) for t in tg]
+        if not any(plans):  # the plan ends with c (a sink or the target ahead): nothing to wait for
+            return
         m = occupancy.shape[0]
+        waiting = sorted(set().union(*(self._passers(sl) for sl in mine)))  # (s, k) whose plans pass b or c
         # M(s'): robots on s' whose plans pass a slot in ``mine`` (they wait for the mover)
         links = np.zeros(m)
-        for s2 in range(m):
-            row = occupancy[s2]
-            for k, t2 in enumerate(tg):
-                if row[k] > 0 and not mine.isdisjoint(self.own_slots(s2, t2)):
-                    links[s2] += row[k]
+        for s2, k in waiting:
+            v = occupancy[s2, k]
+            if v > 0:
+                links[s2] += v
         if not links.any():
             return
-        for t in tg:
+        waiting_set = set(waiting)
+        for t, plan in zip(tg, plans):
             x = 0.0
-            for s in self.mover_plan(b, c, t):  # h on s, bound for t2: waits for the mover, or for a robot that does
+            for s in plan:  # h on s, bound for t2: waits for the mover, or for a robot that does
                 row = occupancy[s]
                 for k, t2 in enumerate(tg):
                     if row[k] <= 0:
                         continue
-                    own = self.own_slots(s, t2)
-                    if not mine.isdisjoint(own):
+                    if (s, k) in waiting_set:
                         x += row[k]
                     elif REFUSAL_CYCLES >= 3:
-                        via = sum(links[s2] for s2 in self._arcs_of(own))
+                        via = sum(links[s2] for s2 in self._arcs_of(self.own_slots(s, t2)))
                         if via > 0:
                             x += row[k] * (1.0 - math.exp(-via))
             if x > 0:
