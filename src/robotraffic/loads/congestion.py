@@ -896,6 +896,8 @@ class _Refusals:
         self._mover: dict = {}  # (b, c, t) -> the plan's arcs beyond c
         self._slot_arcs: dict = {}
         self._pass: dict | None = None  # slot -> (s, k) whose plans pass it
+        self._statics: dict = {}
+        self._oarcs: dict = {}
 
     def own_slots(self, s: int, t: int) -> frozenset:
         key = (s, t)
@@ -929,10 +931,12 @@ class _Refusals:
         first: dict = {t: {} for t in self.targets}
         other: dict = {t: {} for t in self.targets}
         sb = self.slot_of
+        occ = occupancy.tolist()
+        nonzero = [[k for k, v in enumerate(row) if v > 0] for row in occ]  # the targets present on each s
         for b, c in turns:
-            self._add(occupancy, b, c, frozenset({sb[c]}), first)
+            self._add(occ, nonzero, b, c, frozenset({sb[c]}), first)
             if b >= 0:
-                self._add(occupancy, b, c, frozenset({sb[c], sb[b]}), other)
+                self._add(occ, nonzero, b, c, frozenset({sb[c], sb[b]}), other)
             else:
                 for t in self.targets:
                     if (b, c) in first[t]:
@@ -949,37 +953,61 @@ class _Refusals:
                         self._pass.setdefault(sl, []).append((s2, k))
         return self._pass.get(slot, [])
 
-    def _add(self, occupancy: np.ndarray, b: int, c: int, mine: frozenset, out: dict) -> None:
+    def _static(self, b: int, c: int, mine: frozenset):
+        """What of (b, c, mine) does not change between iterates: the plans per target, the (s, k)
+        whose plans pass b or c, and the arcs of every (s, k)'s own plan."""
+        key = (b, c, mine)
+        hit = self._statics.get(key)
+        if hit is None:
+            tg = self.targets
+            plans = [self.mover_plan(b, c, t) for t in tg]
+            if not any(plans):
+                hit = None, None, None
+            else:
+                waiting = sorted(set().union(*(self._passers(sl) for sl in mine)))
+                hit = plans, waiting, set(waiting)
+            self._statics[key] = hit
+        return hit
+
+    def _add(self, occ: list, nonzero: list, b: int, c: int, mine: frozenset, out: dict) -> None:
+        plans, waiting, waiting_set = self._static(b, c, mine)
+        if plans is None:  # the plan ends with c (a sink or the target ahead): nothing to wait for
+            return
         tg = self.targets
-        plans = [self.mover_plan(b, c, t) for t in tg]
-        if not any(plans):  # the plan ends with c (a sink or the target ahead): nothing to wait for
-            return
-        m = occupancy.shape[0]
-        waiting = sorted(set().union(*(self._passers(sl) for sl in mine)))  # (s, k) whose plans pass b or c
         # M(s'): robots on s' whose plans pass a slot in ``mine`` (they wait for the mover)
-        links = np.zeros(m)
+        lk = [0.0] * len(occ)
+        any_link = False
         for s2, k in waiting:
-            v = occupancy[s2, k]
+            v = occ[s2][k]
             if v > 0:
-                links[s2] += v
-        if not links.any():
+                lk[s2] += v
+                any_link = True
+        if not any_link:
             return
-        waiting_set = set(waiting)
+        chain: dict = {}  # (s, k) -> P(a robot on s bound for targets[k] waits for one that waits for the mover)
         for t, plan in zip(tg, plans):
             x = 0.0
             for s in plan:  # h on s, bound for t2: waits for the mover, or for a robot that does
-                row = occupancy[s]
-                for k, t2 in enumerate(tg):
-                    if row[k] <= 0:
-                        continue
+                row = occ[s]
+                for k in nonzero[s]:
                     if (s, k) in waiting_set:
                         x += row[k]
                     elif REFUSAL_CYCLES >= 3:
-                        via = sum(links[s2] for s2 in self._arcs_of(self.own_slots(s, t2)))
-                        if via > 0:
-                            x += row[k] * (1.0 - math.exp(-via))
+                        p3 = chain.get((s, k))
+                        if p3 is None:
+                            via = sum(lk[s2] for s2 in self._own_arcs(s, k))
+                            p3 = chain[(s, k)] = 1.0 - math.exp(-via) if via > 0 else 0.0
+                        if p3 > 0:
+                            x += row[k] * p3
             if x > 0:
                 out[t][(b, c)] = 1.0 - math.exp(-x)
+
+    def _own_arcs(self, s: int, k: int) -> list[int]:
+        key = (s, k)
+        hit = self._oarcs.get(key)
+        if hit is None:
+            hit = self._oarcs[key] = self._arcs_of(self.own_slots(s, self.targets[k]))
+        return hit
 
     def _arcs_of(self, slots: frozenset) -> list[int]:
         hit = self._slot_arcs.get(slots)
