@@ -1,7 +1,9 @@
 """Congestion loads benchmark: four load models against the fleet simulation (issue 11).
 
 Run with ``.venv/bin/python benchmarks/bench_congestion.py [--trips N] [--layouts a,b] [--quick] [--figure PATH]``
-(``--figure``: the table drawn as the sweep's ``congestion_error.png``, one line style per layout).
+(``--figure``: the table drawn as the sweep's ``congestion_error.png``, one line style per layout;
+``--holdout``: the measured q of each run also judged on a second, independent run — the next seed —
+since a q measured on the very trips it is compared with absorbs part of their sampling noise).
 
 For every layout, open mode (Poisson trips split by the demand shares), the routing and
 traffic control of the scenario (shortest-unless-occupied, avoid-deadlocks by default), at
@@ -15,12 +17,16 @@ table prints the node-visit mean absolute error against the simulated visit frac
 
 * ``paper``    — the paper's ξ under the scenario's ``loads.rule``;
 * ``shortest`` — shortest-way loads (q = 0);
-* ``measured`` — congestion ξ with q measured by the same simulation;
+* ``measured`` — congestion ξ with q measured by the same simulation, pooled over targets;
+* ``meas/t``   — the same with q and q' measured per target (``measured_q(by_target=True)``: a refusal
+  of avoid-deadlocks depends on the robot's whole plan, so on its target);
 * ``fixed``    — the fixed point, no simulation;
 
 beside ``noise``, the MAE that binomial sampling alone gives a correct model
 (mean of sqrt(ξ(1−ξ)/n)·sqrt(2/π)), the simulated and predicted busiest utilisation and the
-simulated and predicted mean trip time. Targets: measured ≤ 0.012; fixed ≤ 0.02 and
+simulated and predicted mean trip time; a second line per rate gives the simulation's share of
+decisions whose first section was not free, the share of the other candidates' admissions that
+avoid-deadlocks refused, sections and wait per trip (simulated / predicted). Targets: meas/t ≤ 0.012; fixed ≤ 0.02 and
 ≤ paper / 3; trip time within 5 %.
 
 Layouts (``--layouts``): ``hall{rows}x{cols}`` is ``hall_document(rows, cols)`` (8 spur docks,
@@ -122,7 +128,7 @@ def sim_busiest(res, net) -> float:
                or (r[0] == "node" and r[1] in limited)) and math.isfinite(r[2]))
 
 
-def run(name: str, trips: int, quick: bool, rates: list[float] | None = None) -> list[dict]:
+def run(name: str, trips: int, quick: bool, rates: list[float] | None = None, holdout: bool = False) -> list[dict]:
     sc0 = layout(name)
     net = RoadNetwork(sc0)
     cache = SswCache(net)
@@ -151,12 +157,14 @@ def run(name: str, trips: int, quick: bool, rates: list[float] | None = None) ->
         t0 = time.perf_counter()
         res = simulate(sc, net)
         t_sim = time.perf_counter() - t0
-        mq = measured_q(net, res)
-        cg = {}
+        mq = measured_q(net, res, by_target=True)
+        cg, cgt = {}, {}
         for a, b, _ in sc.od_pairs():
-            cg[(a, b)] = congestion_loads(net, a, b, mq.q, q_alt=mq.q_alt, wait_weights=mq.wait_weights,
-                                          first=first, cache=cache, eps=1e-9, max_states=FP_BUDGET["max_states"],
-                                          samples=max(int(2.5 * FP_BUDGET["samples"]), 20_000), seed=1).node_xi
+            kw = dict(wait_weights=mq.wait_weights, first=first, cache=cache, eps=1e-9,
+                      max_states=FP_BUDGET["max_states"], samples=max(int(2.5 * FP_BUDGET["samples"]), 20_000), seed=1)
+            cg[(a, b)] = congestion_loads(net, a, b, mq.q, q_alt=mq.q_alt, **kw).node_xi
+            qt, qat = mq.for_target(net.index[b])  # q and q' measured over the trips to b alone
+            cgt[(a, b)] = congestion_loads(net, a, b, qt, q_alt=qat, **kw).node_xi
         t0 = time.perf_counter()
         fp = predict_congestion(sc, net, cache=cache, tol=1e-4, eps=EPS, **FP_BUDGET)
         t_fp = time.perf_counter() - t0
@@ -164,26 +172,47 @@ def run(name: str, trips: int, quick: bool, rates: list[float] | None = None) ->
         comp = res[0].completed()
         tt_sim = float(np.mean([r.arrive - r.depart for r in comp]))
         tt_fp = float(sum(shares[(od.origin, od.destination)] * t for od, t in zip(fp.per_od, fp.trip_time)))
+        n_dec = sum(c[0] for r in res for c in r.decisions.values())
+        n_blk = sum(c[1] for r in res for c in r.decisions.values())
+        n_try = sum(c[2] for r in res for c in r.alt_checks.values() if len(c) > 2)
+        n_ref = sum(c[3] for r in res for c in r.alt_checks.values() if len(c) > 2)
         m_paper, n_rows, _ = node_visit_mae(net, pp, res)
         m_meas, _, noise = node_visit_mae(net, cg, res)  # the noise level of a model as good as measured-q
         row = {
             "layout": name, "rate": rate, "trips": len(comp), "u_sim": sim_busiest(res, net), "u_fp": fp.max_utilisation,
             "paper": m_paper, "shortest": node_visit_mae(net, sw, res)[0], "measured": m_meas,
+            "measured_t": node_visit_mae(net, cgt, res)[0],
             "fixed": node_visit_mae(net, fp.node_xi(), res)[0], "noise": noise, "rows": n_rows,
             "t_sim": tt_sim, "t_fp": tt_fp, "status": fp.status, "it": fp.iterations, "sec_sim": t_sim,
             "sec_fp": t_fp, "halted": any(r.halted for r in res),
+            "q_sim": n_blk / max(n_dec, 1), "refused": n_ref / max(n_try, 1), "tried": n_try,
+            "trav_sim": float(np.mean([len(r.path) - 1 for r in comp])),
+            "trav_fp": float(sum(shares[(od.origin, od.destination)] * od.arc_traversals.sum() for od in fp.per_od)),
+            "w_sim": float(np.mean([r.wait for r in comp])),
+            "w_fp": float(sum(shares[(od.origin, od.destination)] * w for od, w in zip(fp.per_od, fp.trip_wait))),
         }
-        ok_m = row["measured"] <= 0.012
+        ok_m = row["measured_t"] <= 0.012  # measured q per target (the pooled one is printed beside it)
         ok_f = row["fixed"] <= 0.02 and row["fixed"] <= row["paper"] / 3
         ok_t = abs(tt_fp / tt_sim - 1) <= 0.05
         row["verdict"] = " ".join(k for k, ok in (("measured", ok_m), ("fixed", ok_f), ("time", ok_t)) if not ok) or "ok"
         if row["halted"]:
             row["verdict"] += " (the simulation halted: gridlock)"
+        if holdout:  # the measured q of this run judged on an independent run (another seed): no in-sample fit
+            res2 = simulate(sc.model_copy(update={"seed": sc.seed + 1}), net)
+            row["measured_out"] = node_visit_mae(net, cg, res2)[0]
+            row["measured_t_out"], _, row["noise_out"] = node_visit_mae(net, cgt, res2)
+            row["fixed_out"] = node_visit_mae(net, fp.node_xi(), res2)[0]
+            print(f"#   {name} {rate:g} held out (seed {sc.seed + 1}, {len(res2[0].completed())} trips): measured "
+                  f"{row['measured_out']:.4f}, meas/t {row['measured_t_out']:.4f}, fixed {row['fixed_out']:.4f}, "
+                  f"noise {row['noise_out']:.4f}", flush=True)
         rows.append(row)
         print(f"{name:10s} {rate:7.4f} {row['trips']:7d} {row['u_sim']:5.2f} {row['u_fp']:5.2f} "
-              f"{row['paper']:6.3f} {row['shortest']:6.3f} {row['measured']:7.4f} {row['fixed']:7.4f} "
+              f"{row['paper']:6.3f} {row['shortest']:6.3f} {row['measured']:7.4f} {row['measured_t']:7.4f} {row['fixed']:7.4f} "
               f"{row['noise']:6.4f} {tt_sim:7.1f} {tt_fp:7.1f} {tt_fp / tt_sim - 1:+6.1%} {fp.status:10s} "
               f"{fp.iterations:3d} {t_sim:6.0f} {t_fp:6.0f}  {row['verdict']}", flush=True)
+        print(f"#   {name} {rate:g}: not free at a* {row['q_sim']:.4f}; other candidates refused {row['refused']:.3f} "
+              f"of {row['tried']} asked; sections per trip {row['trav_sim']:.3f} sim / {row['trav_fp']:.3f} fp; "
+              f"wait per trip {row['w_sim']:.2f} / {row['w_fp']:.2f} s", flush=True)
     return rows
 
 
@@ -193,6 +222,8 @@ def main() -> None:
     ap.add_argument("--layouts", default="hall3x3,hall4x4,warehouse")
     ap.add_argument("--quick", action="store_true", help="two rates per layout")
     ap.add_argument("--rates", default="", help="comma-separated arrival rates (skips the search)")
+    ap.add_argument("--holdout", action="store_true",
+                    help="also simulate each rate with the next seed and judge the measured q of the first run on it")
     ap.add_argument("--figure", default="", help="also draw the table as a PNG (the sweep's congestion_error.png)")
     ap.add_argument("--fp-max-states", type=int, default=200_000,
                     help="fixed point and measured q: exact enumeration up to this many states per pair, else Monte Carlo")
@@ -201,11 +232,12 @@ def main() -> None:
     args = ap.parse_args()
     FP_BUDGET.update(max_states=args.fp_max_states, samples=args.fp_samples)
     print(f"# load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores; {args.trips} trips per rate")
-    print("layout        rate   trips  Usim   Ufp  paper  short measured   fixed  noise   Tsim    Tfp   dT   "
+    print("layout        rate   trips  Usim   Ufp  paper  short measured meas/t   fixed  noise   Tsim    Tfp   dT   "
           "status      it   sim_s   fp_s  misses")
     table = []
     for name in args.layouts.split(","):
-        table += run(name, args.trips, args.quick, [float(x) for x in args.rates.split(",")] if args.rates else None)
+        table += run(name, args.trips, args.quick, [float(x) for x in args.rates.split(",")] if args.rates else None,
+                     args.holdout)
     if args.figure:
         figure(args.figure, table)
 

@@ -341,9 +341,69 @@ def test_fixed_point_behind_a_two_lane_section_sees_the_busy_fraction(lam):
     n = mq.n[b + 1, a]
     sigma = math.sqrt(rho * (1 - rho) / n)  # binomial σ of the measured share (decisions are correlated: 4σ)
     assert abs(mq.q[b + 1, a] - rho) < 4 * sigma
-    # (the predicted waits are not checked here: the queue for x -> t spills back to s when both
-    # lanes are held, and the fixed point counts that wait at s on top of the one at x —
-    # docs/loads.md, "Where it breaks")
+    # (the waits: test_spill_back_through_a_two_lane_section_is_the_md1_wait)
+
+
+def _tandem(lam, tau, c, d, n, seed):
+    """Poisson arrivals, a section of c lanes and travel τ, then one FIFO server of service d; a lane
+    frees when its robot starts service. Returns per robot (entry wait X, end wait Y had it entered
+    at once, total wait, the wait of the same arrivals without the lane limit)."""
+    a = np.cumsum(np.random.default_rng(seed).exponential(1 / lam, n))
+    s = np.empty(n)
+    s_inf = np.empty(n)
+    x = np.zeros(n)
+    y = np.zeros(n)
+    for i in range(n):
+        free = s[i - c] if i >= c else -np.inf
+        x[i] = max(free - a[i], 0.0)
+        prev = s[i - 1] + d if i else -np.inf
+        y[i] = max(prev - a[i] - tau, 0.0)
+        s[i] = max(a[i] + x[i] + tau, prev)
+        s_inf[i] = max(a[i] + tau, s_inf[i - 1] + d if i else -np.inf)
+    return x, y, s - a - tau, s_inf - a - tau
+
+
+@pytest.mark.parametrize("tau, c, d", [(10.0, 2, 5.0), (6.0, 3, 2.5), (10.0, 2, 3.0)])
+def test_spill_back_total_wait_is_the_larger_of_the_two_waits(tau, c, d):
+    # the recursion behind _spill_back, by brute force on one path: total = max(X, Y) always (not X + Y),
+    # and when τ ≤ c d the lane limit changes nothing: X ≤ Y on every robot, the M/D/1 wait of
+    # unlimited lanes. (10, 2, 3): τ > c d, the lanes bind and X > Y for some robots.
+    x, y, total, unlimited = _tandem(0.8 / d, tau, c, d, 20_000, seed=5)
+    assert np.allclose(total, np.maximum(x, y), rtol=0, atol=1e-9)
+    if tau <= c * d:
+        assert np.all(x <= y + 1e-9) and np.allclose(total, unlimited, rtol=0, atol=1e-9)
+    else:
+        assert np.any(x > y + 1e-6) and total.mean() > unlimited.mean()
+
+
+@pytest.mark.parametrize("lam", [0.08, 0.15])
+def test_spill_back_through_a_two_lane_section_is_the_md1_wait(lam):
+    # CHAIN2: travel τ = 10 s on two lanes, then x -> t held D = 1 + 4 = 5 s (avoid-deadlocks takes the exit
+    # with the node): τ ≤ 2D, so a robot's total wait is that of M/D/1, W = ρD / (2(1 − ρ)) (the tandem
+    # identity above), whatever it waited at s. The simulation, by batch means (20 batches, 4σ):
+    d = dict(CHAIN2)
+    d["seed"] = 3
+    duration = 200_000.0
+    d["simulation"] = {"mode": "open", "arrival_rate": lam, "duration": duration, "warmup": 500,
+                       "crossing_time": 1.0, "routing": "shortest-unless-occupied"}
+    sc = parse_scenario(d)
+    net = RoadNetwork(sc)
+    rho = lam * 5.0
+    md1 = rho * 5.0 / (2 * (1 - rho))
+    trips = sorted(simulate(sc, net)[0].completed(), key=lambda r: r.depart)
+    batches = np.array_split(np.array([r.wait for r in trips]), 20)
+    means = np.array([b.mean() for b in batches])
+    se = means.std(ddof=1) / math.sqrt(len(means))
+    assert abs(means.mean() - md1) < 4 * se, (means.mean(), md1, se)
+    # The fixed point waits max(E X, E Y): the entry wait at s (decision row 0) and the one at the end of
+    # s -> x overlap instead of adding (before: 3.08 s at ρ = 0.4 against 1.67, saturated at ρ = 0.75).
+    # What is left is the end wait's own approximation (1.44 s at ρ = 0.4, 6.0 s at 0.75): within 20 %.
+    fp = predict_congestion(sc, net, tol=1e-10)
+    assert fp.status == "converged"
+    b = _arc(net, "s", "x")
+    assert fp.trip_wait[0] == pytest.approx(max(fp.decision_wait[0], fp.decision_wait[b + 1]), rel=1e-9)
+    assert fp.trip_wait[0] == pytest.approx(md1, rel=0.2)
+    assert fp.max_utilisation < 1
 
 
 def test_measured_q_alt_estimates_refusals_from_the_candidates_asked():
@@ -401,3 +461,50 @@ def test_fixed_point_with_sampled_pairs_stays_finite():
     assert fp.status in ("converged", "not converged")
     assert np.all(np.isfinite(fp.trip_time)) and np.all(np.isfinite(fp.hold))
     assert 0.2 < fp.max_utilisation < 0.6
+
+
+def test_measured_q_per_target_by_hand_and_pooled_unchanged():
+    # Two targets at one (arrival arc, candidate): to t1, 100 looks, 30 not free of which 20 refused, 50
+    # asked; to t2, 300 looks, 60 not free, none refused, 40 asked. Per target q' = P(occ) + (1 − P(occ))
+    # refused / asked: t1 0.1 + 0.9 · 0.4 = 0.46, t2 0.2; pooled (400 looks, 70 occupied, 20 of 90 refused)
+    # 0.175 + 0.825 · 2/9. q of the first section: t1 3 of 10, t2 1 of 40; pooled 4 of 50. An entry no
+    # trip to t2 looked at keeps the pooled value.
+    from types import SimpleNamespace
+
+    net = _net(THREE)
+    t1, t2 = net.index["m1"], net.index["t"]
+    a, c, e = _arc(net, "s", "m1"), _arc(net, "s", "m2"), _arc(net, "s", "m3")
+    res = SimpleNamespace(
+        decisions={(-1, a): [50, 4]}, wait_choices={},
+        alt_checks={(-1, c): [400, 90, 90, 20], (-1, e): [10, 5, 0, 0]},
+        target_decisions={(-1, a, t1): [10, 3], (-1, a, t2): [40, 1]},
+        target_alt_checks={(-1, c, t1): [100, 30, 50, 20], (-1, c, t2): [300, 60, 40, 0], (-1, e, t1): [10, 5, 0, 0]})
+    plain = measured_q(net, [res])
+    mq = measured_q(net, [res], by_target=True)
+    assert np.array_equal(mq.q, plain.q) and np.array_equal(mq.q_alt, plain.q_alt)  # the pooled law as before
+    assert mq.q[0, a] == pytest.approx(4 / 50, abs=1e-15)
+    assert mq.q_alt[0, c] == pytest.approx(0.175 + 0.825 * 2 / 9, abs=1e-15)
+    q1, qa1 = mq.for_target(t1)
+    q2, qa2 = mq.for_target(t2)
+    assert q1[0, a] == pytest.approx(0.3, abs=1e-15) and q2[0, a] == pytest.approx(1 / 40, abs=1e-15)
+    assert qa1[0, c] == pytest.approx(0.46, abs=1e-15) and qa2[0, c] == pytest.approx(0.2, abs=1e-15)
+    assert qa1[0, e] == pytest.approx(0.5, abs=1e-15) and qa2[0, e] == plain.q_alt[0, e]  # t2 never looked
+    q0, qa0 = mq.for_target(net.index["s"])  # no trips to s: pooled
+    assert q0 is mq.q and qa0 is mq.q_alt
+
+
+def test_simulation_counts_per_target_sum_to_the_pooled_counts():
+    sc = parse_scenario(hall_document(3, 3, lanes=2))
+    sc = sc.model_copy(update={"simulation": sc.simulation.model_copy(update={
+        "mode": "open", "arrival_rate": 0.9, "duration": 2300, "warmup": 300})})
+    res = simulate(sc, RoadNetwork(sc))[0]
+    assert res.alt_checks and any(v[3] for v in res.alt_checks.values())  # refusals happened
+    for per, pooled in ((res.target_decisions, res.decisions), (res.target_alt_checks, res.alt_checks)):
+        total: dict = {}
+        for (b, a, t), v in per.items():
+            acc = total.setdefault((b, a), [0] * len(v))
+            for i, x in enumerate(v):
+                acc[i] += x
+        assert total == {k: list(v) for k, v in pooled.items()}
+    dests = {t for (_b, _a, t) in res.target_decisions}
+    assert dests <= {r.destination for r in res.trips}

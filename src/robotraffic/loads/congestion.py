@@ -524,7 +524,9 @@ class MeasuredQ:
     """Blocking probabilities measured by simulations (:func:`measured_q`).
 
     ``q``/``q_alt`` as :func:`q_array`; ``n``/``n_alt`` the decisions (looks) behind each entry;
-    ``wait_weights`` (b, a*) -> {arc: times it was the one taken after an all-occupied wait}.
+    ``wait_weights`` (b, a*) -> {arc: times it was the one taken after an all-occupied wait};
+    ``targets`` (``by_target=True``): destination node index -> (q, q_alt) measured over the
+    trips to it alone (entries without such decisions: the pooled value).
     """
 
     q: np.ndarray
@@ -532,9 +534,29 @@ class MeasuredQ:
     n: np.ndarray
     n_alt: np.ndarray
     wait_weights: dict
+    targets: dict = field(default_factory=dict)
+
+    def for_target(self, t: int) -> tuple[np.ndarray, np.ndarray]:
+        """(q, q_alt) for the trips to node index ``t``: per target when measured so, else pooled."""
+        return self.targets.get(t, (self.q, self.q_alt))
 
 
-def measured_q(net: RoadNetwork, results) -> MeasuredQ:
+def _q_of_counts(n, k, na, ka, tried, refused, pooled=None):
+    """q = k / n; q' = P(occupied) + (1 − P(occupied)) · refused / tried (see :func:`measured_q`).
+    ``pooled`` (q, q', P(refused | tried)) fills the entries without counts."""
+    shape = n.shape
+    q0, qa0, pr0 = pooled if pooled is not None else (np.zeros(shape), None, np.zeros(shape))
+    q = np.where(n > 0, np.divide(k, n, out=np.zeros(shape), where=n > 0), q0)
+    # q' = P(occupied) + P(not occupied) P(refused | tried): the control is asked only about the free
+    # candidates drawn before one was admitted, and which are drawn does not depend on their own
+    # admissibility, so the refusals among the tried ones estimate those of all the free ones
+    occ = np.divide(ka - refused, na, out=np.zeros(shape), where=na > 0)
+    p_ref = np.where(tried > 0, np.divide(refused, tried, out=np.zeros(shape), where=tried > 0), pr0)
+    q_alt = np.where(na > 0, occ + (1 - occ) * p_ref, q if qa0 is None else qa0)
+    return q, q_alt, p_ref
+
+
+def measured_q(net: RoadNetwork, results, by_target: bool = False) -> MeasuredQ:
     """q(b, a) = not-free decisions / decisions, pooled over replications (SimResult.decisions).
 
     q'(b, c) is the probability that c was not free at a look, made when the first section was
@@ -542,36 +564,55 @@ def measured_q(net: RoadNetwork, results) -> MeasuredQ:
     the free candidates the control was asked about (``alt_checks`` [looks, not free, tried,
     refused]): q' = P(occupied) + (1 − P(occupied)) · refused / tried. Where c was never looked
     at, q'(b, c) = q(b, c) (or 0 without data).
+
+    ``by_target``: also q and q' per destination (``SimResult.target_decisions``,
+    ``target_alt_checks``), each entry estimated from the trips to that destination alone
+    (pooled where they made no such decision). A refusal of avoid-deadlocks depends on the
+    robot's whole plan, hence on its target, so pooling over targets mixes different laws.
     """
     shape = (net.n_arcs + 1, net.n_arcs)
-    n = np.zeros(shape)
-    k = np.zeros(shape)
-    na = np.zeros(shape)
-    ka = np.zeros(shape)
-    tried = np.zeros(shape)
-    refused = np.zeros(shape)
-    ww: dict = {}
-    for res in results:
-        for (b, a), (c, busy) in res.decisions.items():
+
+    def counts(dec_items, alt_items):
+        n = np.zeros(shape)
+        k = np.zeros(shape)
+        na = np.zeros(shape)
+        ka = np.zeros(shape)
+        tried = np.zeros(shape)
+        refused = np.zeros(shape)
+        for (b, a), (c, busy) in dec_items:
             n[b + 1, a] += c
             k[b + 1, a] += busy
-        for (b, a), cnt in res.alt_checks.items():
+        for (b, a), cnt in alt_items:
             na[b + 1, a] += cnt[0]
             ka[b + 1, a] += cnt[1]
             if len(cnt) > 2:
                 tried[b + 1, a] += cnt[2]
                 refused[b + 1, a] += cnt[3]
+        return n, k, na, ka, tried, refused
+
+    n, k, na, ka, tried, refused = counts([kv for res in results for kv in res.decisions.items()],
+                                          [kv for res in results for kv in res.alt_checks.items()])
+    ww: dict = {}
+    for res in results:
         for (b, a, c), cnt in res.wait_choices.items():
             d = ww.setdefault((b, a), {})
             d[c] = d.get(c, 0) + cnt
-    q = np.divide(k, n, out=np.zeros(shape), where=n > 0)
-    # q' = P(occupied) + P(not occupied) P(refused | tried): the control is asked only about the free
-    # candidates drawn before one was admitted, and which are drawn does not depend on their own
-    # admissibility, so the refusals among the tried ones estimate those of all the free ones
-    occ = np.divide(ka - refused, na, out=np.zeros(shape), where=na > 0)
-    p_ref = np.divide(refused, tried, out=np.zeros(shape), where=tried > 0)
-    q_alt = np.where(na > 0, occ + (1 - occ) * p_ref, q)
-    return MeasuredQ(q=q, q_alt=q_alt, n=n, n_alt=na, wait_weights=ww)
+    q, q_alt, p_ref = _q_of_counts(n, k, na, ka, tried, refused)
+    targets: dict = {}
+    if by_target:
+        dec_t: dict = {}
+        alt_t: dict = {}
+        for res in results:
+            for (b, a, t), c in getattr(res, "target_decisions", {}).items():
+                dec_t.setdefault(t, []).append(((b, a), c))
+            for (b, a, t), c in getattr(res, "target_alt_checks", {}).items():
+                alt_t.setdefault(t, []).append(((b, a), c))
+        for t in sorted(dec_t):
+            if t < 0:
+                continue
+            qt, qat, _ = _q_of_counts(*counts(dec_t[t], alt_t.get(t, [])), pooled=(q, q_alt, p_ref))
+            targets[t] = (qt, qat)
+    return MeasuredQ(q=q, q_alt=q_alt, n=n, n_alt=na, wait_weights=ww, targets=targets)
 
 
 def node_visit_mae(net: RoadNetwork, per_od: dict, results, min_trips: int = 30) -> tuple[float, int, float]:
@@ -775,6 +816,206 @@ def _own_residual(g: float, lam: float, pi0: float, tau: float) -> float:
     return pi0 * x + (1 - pi0) * tail
 
 
+def _spill_back(entry_wait: np.ndarray, end_wait: np.ndarray) -> np.ndarray:
+    """Seconds per traversal of a section of several lanes by which the wait X to enter it and the
+    wait Y at its end overlap: E[X] + E[Y] − E[max(X, Y)] = E[min(X, Y)], taken as min(E[X], E[Y]).
+
+    A robot that waits X to enter section a (all c lanes held) and would wait Y at a's end had it
+    entered at once waits max(X, Y) in all: the robots it waits behind move on meanwhile. For one
+    server behind a (service D, travel τ on a, FIFO), server starts are S_n = max(A_n + τ,
+    S_{n−c} + τ, S_{n−1} + D), so the wait W_n = S_n − A_n − τ = max(0, X_n, Y_n) with X_n =
+    S_{n−c} − A_n (the lane frees when robot n − c leaves a) and Y_n = S_{n−1} + D − A_n − τ.
+    When τ ≤ cD, S_{n−c} + τ ≤ S_{n−1} + D, so X ≤ Y on every path and the total is the wait
+    of the M/D/1 queue as if a had unlimited lanes — min(E[X], E[Y]) = E[X] is then exact, as
+    it is when either wait is 0. Elsewhere it is the approximation E[min] ≈ min of the means.
+    The entry wait X stays where it is spent (holding the section before a, hold-and-wait); the
+    overlap is taken off the wait at a's end, so it is not held on a nor counted twice in the trip.
+    Arrays over arcs, seconds (``entry_wait`` 0 on sections of one lane: there the robot behind is
+    spaced by the section, and q's own-stream term carries it).
+    """
+    return np.minimum(np.maximum(entry_wait, 0.0), np.maximum(end_wait, 0.0))
+
+
+def _plan_arcs(cache: SswCache, head: list, sink: list, a: int, t: int, removed: int) -> list[int]:
+    """The avoid-deadlocks plan of a robot that takes arc ``a`` towards ``t``: ``a``, then the
+    shortest way on (``cache.route`` avoiding the sections in ``removed``), up to the first node
+    without a capacity limit (a sink) or ``t`` — as ``AvoidDeadlocks.route_from``."""
+    out = [a]
+    v = head[a]
+    if v == t or sink[v]:
+        return out
+    for x in cache.route(v, t, removed) or []:
+        out.append(x)
+        w = head[x]
+        if w == t or sink[w]:
+            break
+    return out
+
+
+REFUSAL_CYCLES = 3
+"""Longest escape-graph cycle through the mover that :class:`_Refusals` counts (2 or 3; 0: refusals
+not modelled). Two-robot cycles alone are a lower bound of the refusals (two thirds of those of the
+two-lane 3 × 3 hall at 1 trip/s); with three the predicted share of refused other candidates was
+0.105 / 0.145 against 0.114 / 0.147 measured on the one-lane 3 × 3 hall at 0.41 / 0.45 trips/s and
+0.42 against 0.37 on the two-lane one at 1 trip/s (two-robot cycles: 0.069 / 0.087, 0.27)."""
+
+
+class _Refusals:
+    """Probability that avoid-deadlocks refuses a free section because of a two-robot cycle.
+
+    The control admits a move only into a state whose escape graph (h → v when h holds a slot
+    of v's plan) stays acyclic. After robot v at node u, arrived by b, takes c, it holds the slots
+    of b and c; the move closes a cycle of two when a robot h holds a slot of v's plan beyond c
+    (v must wait for h) and h's own plan passes b or c (h must wait for v). Robots on a section
+    direction s heading to t' are N(s, t') = λ(s, t') H_s on average (λ(s, t') the flow on s of
+    the trips to t', H_s its hold), their plans the shortest way from s to t' up to the next sink;
+    taking the robots on the plan's sections as independent Poisson numbers,
+
+        r_t(b, c) = 1 − exp(− Σ_{s ∈ plan(c, t) beyond c} Σ_{t'} N(s, t') · 1[plan(s, t') ∋ slot b or slot c]).
+
+    Three-robot cycles (:data:`REFUSAL_CYCLES` = 3): h's plan passes a slot held by a robot w
+    whose plan passes b or c (h waits for w, w for v). With M(s') = Σ_{t''} N(s', t'') 1[plan(s', t'')
+    ∋ slot b or slot c] the robots on s' that wait for v, a robot h on s bound for t' that is not in
+    a two-robot cycle closes one of three with probability 1 − exp(−Σ_{s' ∈ plan(s, t')} M(s')), and
+
+        r_t(b, c) = 1 − exp(− Σ_s Σ_{t'} N(s, t') · (1[two] + (1 − 1[two]) (1 − e^{−Σ_{s'} M(s')}))).
+
+    Longer cycles are left out; the independence of the Poisson numbers along a chain is the
+    approximation (it over-counts where the robots of a chain follow each other). Plans are the
+    shortest ways (a robot on a detour has a detour plan); the mover's removes b's and c's sections.
+    """
+
+    def __init__(self, net: RoadNetwork, cache: SswCache, slot_of: np.ndarray, limited: list, targets: list[int]):
+        self.net, self.cache = net, cache
+        self.head = [int(x) for x in net.head]
+        self.sink = [not x for x in limited]
+        self.bit = [1 << int(x) for x in net.arc_section]
+        self.slot_of = [int(x) for x in slot_of]
+        self.targets = sorted(set(targets))
+        self._own: dict = {}  # (s, t') -> slots of the plan of a robot on s heading to t' (beyond s)
+        self._mover: dict = {}  # (b, c, t) -> the plan's arcs beyond c
+        self._slot_arcs: dict = {}
+        self._pass: dict | None = None  # slot -> (s, k) whose plans pass it
+        self._statics: dict = {}
+        self._oarcs: dict = {}
+
+    def own_slots(self, s: int, t: int) -> frozenset:
+        key = (s, t)
+        hit = self._own.get(key)
+        if hit is None:
+            if self.head[s] == t:
+                hit = frozenset()
+            else:
+                arcs = [s] if self.sink[self.head[s]] else _plan_arcs(self.cache, self.head, self.sink, s, t,
+                                                                      self.bit[s])
+                hit = frozenset(self.slot_of[x] for x in arcs[1:])
+            self._own[key] = hit
+        return hit
+
+    def mover_plan(self, b: int, c: int, t: int) -> list[int]:
+        key = (b, c, t)
+        hit = self._mover.get(key)
+        if hit is None:
+            removed = self.bit[c] | (self.bit[b] if b >= 0 else 0)
+            hit = self._mover[key] = _plan_arcs(self.cache, self.head, self.sink, c, t, removed)[1:]
+        return hit
+
+    def probabilities(self, occupancy: np.ndarray, turns: list) -> tuple[dict, dict]:
+        """(first, other): t -> {(b, c): r_t(b, c)} for the (b, c) in ``turns``, c taken as the first
+        section of the robot's plan or as another candidate; ``occupancy[s, k]`` the robots on s
+        heading to ``self.targets[k]``.
+
+        As the first section c is the next of the plan the robot has had all along: its holders already
+        wait-for it and robots needing b already wait for it, and the state was safe, so no cycle runs
+        through b — only through c. A detour brings a new plan, and cycles through b or c."""
+        first: dict = {t: {} for t in self.targets}
+        other: dict = {t: {} for t in self.targets}
+        sb = self.slot_of
+        occ = occupancy.tolist()
+        nonzero = [[k for k, v in enumerate(row) if v > 0] for row in occ]  # the targets present on each s
+        for b, c in turns:
+            self._add(occ, nonzero, b, c, frozenset({sb[c]}), first)
+            if b >= 0:
+                self._add(occ, nonzero, b, c, frozenset({sb[c], sb[b]}), other)
+            else:
+                for t in self.targets:
+                    if (b, c) in first[t]:
+                        other[t][(b, c)] = first[t][(b, c)]
+        return first, other
+
+    def _passers(self, slot: int) -> list:
+        """(s, k) whose plan (a robot on s bound for ``targets[k]``) passes ``slot``, in order."""
+        if self._pass is None:
+            self._pass = {}
+            for s2 in range(len(self.slot_of)):
+                for k, t2 in enumerate(self.targets):
+                    for sl in self.own_slots(s2, t2):
+                        self._pass.setdefault(sl, []).append((s2, k))
+        return self._pass.get(slot, [])
+
+    def _static(self, b: int, c: int, mine: frozenset):
+        """What of (b, c, mine) does not change between iterates: the plans per target, the (s, k)
+        whose plans pass b or c, and the arcs of every (s, k)'s own plan."""
+        key = (b, c, mine)
+        hit = self._statics.get(key)
+        if hit is None:
+            tg = self.targets
+            plans = [self.mover_plan(b, c, t) for t in tg]
+            if not any(plans):
+                hit = None, None, None
+            else:
+                waiting = sorted(set().union(*(self._passers(sl) for sl in mine)))
+                hit = plans, waiting, set(waiting)
+            self._statics[key] = hit
+        return hit
+
+    def _add(self, occ: list, nonzero: list, b: int, c: int, mine: frozenset, out: dict) -> None:
+        plans, waiting, waiting_set = self._static(b, c, mine)
+        if plans is None:  # the plan ends with c (a sink or the target ahead): nothing to wait for
+            return
+        tg = self.targets
+        # M(s'): robots on s' whose plans pass a slot in ``mine`` (they wait for the mover)
+        lk = [0.0] * len(occ)
+        any_link = False
+        for s2, k in waiting:
+            v = occ[s2][k]
+            if v > 0:
+                lk[s2] += v
+                any_link = True
+        if not any_link:
+            return
+        chain: dict = {}  # (s, k) -> P(a robot on s bound for targets[k] waits for one that waits for the mover)
+        for t, plan in zip(tg, plans):
+            x = 0.0
+            for s in plan:  # h on s, bound for t2: waits for the mover, or for a robot that does
+                row = occ[s]
+                for k in nonzero[s]:
+                    if (s, k) in waiting_set:
+                        x += row[k]
+                    elif REFUSAL_CYCLES >= 3:
+                        p3 = chain.get((s, k))
+                        if p3 is None:
+                            via = sum(lk[s2] for s2 in self._own_arcs(s, k))
+                            p3 = chain[(s, k)] = 1.0 - math.exp(-via) if via > 0 else 0.0
+                        if p3 > 0:
+                            x += row[k] * p3
+            if x > 0:
+                out[t][(b, c)] = 1.0 - math.exp(-x)
+
+    def _own_arcs(self, s: int, k: int) -> list[int]:
+        key = (s, k)
+        hit = self._oarcs.get(key)
+        if hit is None:
+            hit = self._oarcs[key] = self._arcs_of(self.own_slots(s, self.targets[k]))
+        return hit
+
+    def _arcs_of(self, slots: frozenset) -> list[int]:
+        hit = self._slot_arcs.get(slots)
+        if hit is None:
+            hit = self._slot_arcs[slots] = [a for a, s in enumerate(self.slot_of) if s in slots]
+        return hit
+
+
 def predict_congestion(
     scenario,
     net: RoadNetwork | None = None,
@@ -819,7 +1060,12 @@ def predict_congestion(
        the lock. Origins (Poisson appearances): q = ρ_a.
     5. waits: entering node x from a, W = q_x(a) R_x / (1 − ρ_x) (Pollaczek–Khinchine with
        the arrival's own probability of finding x busy, R_x the residual holding time);
-       all candidates occupied, 1 / Σ_c (1 − ρ_c) / R_c (the first of them to free).
+       all candidates occupied, 1 / Σ_c (1 − ρ_c) / R_c (the first of them to free). On a
+       section of several lanes the wait to enter it and the wait at its end overlap
+       (:func:`_spill_back`: max(X, Y) in all, not X + Y); the overlap is neither held nor counted twice.
+    6. avoid-deadlocks: a free section is refused when the move closes a cycle of two or three
+       robots in the escape graph (:class:`_Refusals`, per target from the flows per target and
+       the shortest-way plans); the decisions of the trips to t see 1 − (1 − q)(1 − r_t).
 
     Open mode: λ_k = share_k · arrival_rate. Fleet mode: the loaded pairs at the task rate
     (with a backlog: fleet size / mean cycle time, iterated) plus empty trips from each
@@ -893,11 +1139,31 @@ def predict_congestion(
     node_u = np.full(n, np.nan)
     trip_time = np.zeros(len(entries))
     trip_wait = np.zeros(len(entries))
+    # avoid-deadlocks' refusals of free sections (two-robot cycles, `_Refusals`), per target, damped as q
+    # (its own shortest-way cache: the queries must not change the remembered ways of the shared one, whose
+    # floats the enumeration's ssw depend on — a run and a sweep's worker must give the same numbers)
+    refusals = _Refusals(net, SswCache(net), slot_of, limited, [net.index[e[1]] for e in entries]) \
+        if ad and REFUSAL_CYCLES > 0 else None
+    ref_turns: list = []
+    if refusals is not None:
+        for o_ in sorted({net.index[e[0]] for e in entries}):
+            ref_turns += [(-1, int(a)) for a in net.out_arcs[o_]]
+        for b in range(m):
+            ref_turns += [(b, int(a)) for a in net.out_arcs[head[b]] if int(net.arc_section[a]) != int(net.arc_section[b])]
+    ref = {t: np.zeros((m + 1, m)) for t in (refusals.targets if refusals is not None else [])}  # as a*
+    ref_alt = {t: np.zeros((m + 1, m)) for t in ref}  # as another candidate
     for it in range(1, max_iter + 1):
         per_od = []
+        q_t: dict = {}
         for k_pair, ((o_, d_, share, kind), dec) in enumerate(zip(entries, decs)):
-            dec.q = q
-            dec.q_alt = q
+            if refusals is not None:  # not free: occupied, or free and refused
+                t_ = net.index[d_]
+                if t_ not in q_t:
+                    q_t[t_] = (1 - (1 - q) * (1 - ref[t_]), 1 - (1 - q) * (1 - ref_alt[t_]))
+                dec.q, dec.q_alt = q_t[t_]
+            else:
+                dec.q = q
+                dec.q_alt = q
             dec.rate = wait_rate  # who frees first: the one whose remaining hold, as seen from b, is shortest
             dec.wait_rate = wait_rate
             dec.reset()
@@ -938,6 +1204,22 @@ def predict_congestion(
         # under avoid-deadlocks, after crossing the node ahead under hold-and-wait
         spacing = np.array([max((cross[tail[a]] if limited[tail[a]] else 0.0) - (0.0 if ad else cross[head[a]]), 0.0)
                             for a in range(m)])
+        # Spill-back through sections of several lanes: a robot that waits X to enter a (all its lanes held)
+        # and would wait Y at its end had it entered at once waits max(X, Y) in all, not X + Y — the queue
+        # ahead of it moves on while it waits (`_spill_back`). X̄_a: the mean all-occupied wait at the
+        # decisions a is entered from; π_a: the share of a's entries that followed such a wait.
+        multi = lanes > 1
+        entry_wait = np.zeros(m)  # E[X] per traversal of a
+        if multi.any():
+            w_num = np.zeros(m)
+            w_den = np.zeros(m)
+            for (b, a), v in turn.items():
+                w_num[a] += v * dec_wait[b + 1]
+                w_den[a] += v * p_dec_wait[b + 1]
+            x_bar = np.divide(w_num, w_den, out=np.zeros(m), where=w_den > 0)
+            pi_w = np.minimum(1.0, np.divide(waited, lam_arc, out=np.zeros(m), where=lam_arc > 0))
+            entry_wait = np.where(multi, pi_w * x_bar, 0.0)
+        absorbed = np.zeros(m)
         saturated = []
         for _inner in range(50):
             # node holds: crossing, plus (hold-and-wait) the exit wait spent inside
@@ -968,8 +1250,9 @@ def predict_congestion(
                 resid = (c_part**2 + 2 * c_part * w_part + 2 * w_part**2) / (2 * node_hold[x])
                 new_wait[a] = qx[a] * resid / (1 - rho)
             node_wait = new_wait
-            new_hold = pre + travel + node_wait + (np.array([dec_wait[a + 1] if ad and limited[head[a]] else 0.0
-                                                             for a in range(m)]))
+            end_wait = node_wait + (np.array([dec_wait[a + 1] if ad and limited[head[a]] else 0.0 for a in range(m)]))
+            absorbed = _spill_back(entry_wait, end_wait)  # made up at the end of a: not held on a
+            new_hold = pre + travel + end_wait - absorbed
             done = np.allclose(new_hold, hold, rtol=1e-9, atol=1e-9)
             hold = new_hold
             if done:
@@ -990,6 +1273,7 @@ def predict_congestion(
             sat_run = 0
         # residual times until an occupied section frees (release rates of "who frees first")
         wpart = hold - pre - travel
+        wpart_y = wpart + absorbed  # the wait at the end as if the robot had entered at once (Y, `_spill_back`)
         qwait = np.minimum(1.0, qx + np.array([p_dec_wait[a + 1] if ad and limited[head[a]] else 0.0
                                                for a in range(m)]))
         resid = np.where(hold > 0, ((hold - wpart) ** 2 + 2 * (hold - wpart) * wpart
@@ -1042,7 +1326,8 @@ def predict_congestion(
                         # between their entries into b (no lane spacing: e ~ Exp(λ_b) always)
                         g, p0 = spacing[b], 0.0
                         q_both = 1 - (1 - qwait[b]) * (1 - qwait[a])
-                        own = frac * _p_within(g, lam_b, p0, hold[a] - wpart[a], q_both, wpart[a] + wpart[b])
+                        # (the waits at the ends as if both had entered at once: arrivals at b's end unspaced)
+                        own = frac * _p_within(g, lam_b, p0, hold[a] - wpart[a], q_both, wpart_y[a] + wpart_y[b])
                     own_res = frac * _own_residual(g, lam_b, p0, hold[a])
                     lba_use = lba
                 c = int(lanes[a])
@@ -1072,7 +1357,7 @@ def predict_congestion(
         # trip times
         for i, (od, (o_, _d, _s, _k)) in enumerate(zip(per_od, entries)):
             s_ = net.index[o_]
-            w = float(np.dot(od.arc_traversals, node_wait)) + sum(v[1] for v in od.waits.values())
+            w = (float(np.dot(od.arc_traversals, node_wait - absorbed)) + sum(v[1] for v in od.waits.values()))
             tt = float(np.dot(od.arc_traversals, travel))
             visits = od.node_visits.copy()
             visits[s_] -= 1.0
@@ -1086,6 +1371,20 @@ def predict_congestion(
             lam_tasks = (1 - damping) * lam_tasks + damping * cfg.fleet.robots / max(cyc, 1e-9) if it > 1 \
                 else cfg.fleet.robots / max(cyc, 1e-9)
         delta = float(np.max(np.abs(q_new - q))) if q.size else 0.0
+        if refusals is not None:
+            occ = np.zeros((m, len(refusals.targets)))
+            col = {t: k for k, t in enumerate(refusals.targets)}
+            for od, r in zip(per_od, rates):
+                occ[:, col[net.index[od.destination]]] += r * od.arc_traversals * hold
+            for which, (tab, got) in enumerate(zip((ref, ref_alt), refusals.probabilities(occ, ref_turns))):
+                for t, rt in got.items():
+                    new_r = np.zeros((m + 1, m))
+                    for (b, c), v in rt.items():
+                        new_r[b + 1, c] = v
+                    delta = max(delta, float(np.max(np.abs(new_r - tab[t]))))
+                    tab[t] = (1 - damping) * tab[t] + damping * new_r
+            terms["refusal"] = ref_alt
+            terms["refusal_first"] = ref
         history.append((it, delta, float(np.nanmax(arc_u)) if m else 0.0))
         q = (1 - damping) * q + damping * q_new
         if sat_run >= SATURATED_ITERATIONS:
