@@ -189,6 +189,7 @@ class AvoidDeadlocks(TrafficControl):
         self.renumbers = 0
         # plans are a function of (node, target, used sections) unless the policy draws them
         self._memo: dict | None = None if sim.policy.name == "statistical" else {}
+        self._tree_plans: dict[int, dict[int, list[int]]] = {}  # target -> node -> its tree plan
         self.sink = [s is None for s in sim.node_slot]
         self.open_mode = sim.cfg.mode == "open"
         self._park: dict[int, Need] = {}
@@ -219,6 +220,10 @@ class AvoidDeadlocks(TrafficControl):
         """
         key = None
         if self._memo is not None:
+            if first is None and x != t:  # the tree way when it avoids ``used``: no search, no memo
+                tg = self.sim.cache.target(t)
+                if not tg.tree[x] & used and tg.h0[x] < math.inf:
+                    return self._tree_plan(tg, x, t)
             key = (x, t, used, first)
             hit = self._memo.get(key)
             if hit is not None:
@@ -229,7 +234,19 @@ class AvoidDeadlocks(TrafficControl):
         if sim.policy.name != "statistical":  # one shortest way (tree or A*), cut at the first sink
             if first is not None:
                 head = sim.arc_head[first]
-                rest = [] if head == t or self.sink[head] else sim.cache.route(head, t, used | sim.arc_bit[first])
+                if head == t or self.sink[head]:
+                    arcs = [first]
+                else:
+                    removed = used | sim.arc_bit[first]
+                    tg = sim.cache.target(t)
+                    if not tg.tree[head] & removed and tg.h0[head] < math.inf:  # the tree way, cut as below
+                        arcs = [first, *self._tree_plan(tg, head, t)]
+                    else:
+                        arcs = None
+                if arcs is not None:
+                    self._memo[key] = arcs
+                    return arcs
+                rest = sim.cache.route(head, t, removed)
                 full = [first] + (rest or [])
             else:
                 full = sim.cache.route(x, t, used) or []
@@ -261,6 +278,27 @@ class AvoidDeadlocks(TrafficControl):
                 if key is not None:
                     self._memo[key] = arcs
                 return arcs
+
+    def _tree_plan(self, tg, x: int, t: int) -> list[int]:
+        """The arcs of x's tree way to t (``SswCache.route`` when it avoids the removed set), up to
+        the first sink or t: what :meth:`route_from` gives then. Computed once per (x, t) and
+        shared (plans are never changed in place, only replaced)."""
+        plans = self._tree_plans.get(t)
+        if plans is None:
+            plans = self._tree_plans[t] = {}
+        arcs = plans.get(x)
+        if arcs is None:
+            head, sink, nxt = self.sim.arc_head, self.sink, tg.next_arc
+            arcs = []
+            v = x
+            while True:
+                a = nxt[v]
+                arcs.append(a)
+                v = head[a]
+                if v == t or sink[v]:
+                    break
+            plans[x] = arcs
+        return arcs
 
     def need_of(self, route: list[int]) -> Need:
         """The section-direction slots of a route. Capacity-limited nodes are not in it: under
@@ -343,7 +381,7 @@ class AvoidDeadlocks(TrafficControl):
             self._set_rank(robot, math.floor(self._top) + 1.0)
 
     def _ensure_plan(self, robot: Robot, u: int, t: int, used: int) -> None:
-        if robot.route and int(self.sim.net.tail[robot.route[0]]) == u:
+        if robot.route and self.sim.arc_tail[robot.route[0]] == u:
             if self._memo is None:
                 return
             # the plan goes on unless the shortest way from here (a function of (u, t, used) only)

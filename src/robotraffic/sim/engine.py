@@ -17,6 +17,7 @@ silently. This module holds the SimPy processes; records live in
 
 from __future__ import annotations
 
+import bisect
 import math
 from collections import deque
 from collections.abc import Callable
@@ -105,6 +106,8 @@ class FleetSimulation:
         ]
         self.arc_bit = [1 << int(s) for s in net.arc_section]
         self.arc_head = [int(h) for h in net.head]
+        self.arc_sec = [int(s) for s in net.arc_section]
+        self.arc_tail = [int(x) for x in net.tail]
         self.arc_len = [float(x) for x in net.length]
         self.arc_prio = [net.sections[int(s)].priority for s in net.arc_section]
         self.is_crossing = [k == "crossing" for k in net.kind]
@@ -115,6 +118,7 @@ class FleetSimulation:
         self._warm = self.cfg.warmup
         self._pairs = scenario.od_pairs()
         self._pair_p = np.array([p for _, _, p in self._pairs])
+        self._pair_cdf = self._choice_cdf(self._pair_p)
         self._robots: list[Robot] = []
         self._open_robots: dict[int, Robot] = {}
         self._arrivals_done = False
@@ -306,7 +310,6 @@ class FleetSimulation:
         Returns False if the robot cannot go on (no admissible section towards t), else True.
         """
         env = self.env
-        net = self.net
         ctl = self.control
         self._trip_no += 1
         trip = TripState(self._trip_no, robot.id, kind, s, t, env.now)
@@ -386,7 +389,10 @@ class FleetSimulation:
                     continue
                 ctl.entered_node(robot, x)
                 if t0 >= self._warm:
-                    ap = self.approach.setdefault((int(net.arc_section[arc]), x), [0, 0.0])
+                    key = (self.arc_sec[arc], x)
+                    ap = self.approach.get(key)
+                    if ap is None:
+                        ap = self.approach[key] = [0, 0.0]
                     ap[0] += 1
                     ap[1] += w
             self.arc_slot[arc].release(robot)
@@ -464,15 +470,16 @@ class FleetSimulation:
                 "trips": 0, "nodes": np.zeros(net.n_nodes), "sections": np.zeros(net.n_sections),
             }
         emp["trips"] += 1
-        for v in set(rec.path):
-            emp["nodes"][v] += 1
+        emp["nodes"][list(set(rec.path))] += 1.0  # each node once per trip (distinct indices: exact)
+        arc_of = net.arc_of
+        arc_sec = self.arc_sec
         secs = set()  # sections from the path driven (an operator move is no section)
-        for x, y in zip(rec.path, rec.path[1:]):
-            a = net.arc_of.get((x, y))
+        for xy in zip(rec.path, rec.path[1:]):
+            a = arc_of.get(xy)
             if a is not None:
-                secs.add(int(net.arc_section[a]))
-        for k in secs:
-            emp["sections"][k] += 1
+                secs.add(arc_sec[a])
+        if secs:
+            emp["sections"][list(secs)] += 1.0
 
     def _leave(self, robot: Robot, node: int) -> None:
         ns = self.node_slot[node]
@@ -490,8 +497,24 @@ class FleetSimulation:
             del self._open_robots[robot.id]
             self.control.left(robot)
 
+    @staticmethod
+    def _choice_cdf(p: np.ndarray) -> list[float] | None:
+        """The normalised cumulative sums ``Generator.choice(n, p=p)`` searches, or None where it
+        would refuse ``p`` (then it is called, and says why)."""
+        if len(p) == 0 or not np.all(p >= 0) or abs(float(p.sum()) - 1.0) > np.sqrt(np.finfo(np.float64).eps):
+            return None
+        cdf = p.cumsum()
+        cdf /= cdf[-1]
+        return cdf.tolist()
+
     def _draw_pair(self) -> tuple[int, int]:
-        k = int(self.rng_arrivals.choice(len(self._pairs), p=self._pair_p))
+        # what rng.choice(n, p=p) does for one draw (numpy's Generator: cdf = p.cumsum(), cdf /= cdf[-1],
+        # one random(), searchsorted side="right"), without its per-call validation of p (tested equal)
+        cdf = self._pair_cdf
+        if cdf is None:
+            k = int(self.rng_arrivals.choice(len(self._pairs), p=self._pair_p))
+        else:
+            k = bisect.bisect_right(cdf, self.rng_arrivals.random())
         a, b, _ = self._pairs[k]
         return self.net.index[a], self.net.index[b]
 
@@ -676,8 +699,11 @@ class FleetSimulation:
             cap = slot.capacity if math.isfinite(slot.capacity) else 1.0
             rows.append(("node", nid, slot.busy / span / cap, slot.entries / hours,
                          slot.wait_total / slot.entries if slot.entries else 0.0))
+        arcs_of: list[list[int]] = [[] for _ in net.sections]
+        for a, k in enumerate(self.arc_sec):
+            arcs_of[k].append(a)
         for sec in net.sections:
-            arcs = [a for a in range(net.n_arcs) if int(net.arc_section[a]) == sec.index]
+            arcs = arcs_of[sec.index]
             slots = list({id(self.arc_slot[a]): self.arc_slot[a] for a in arcs}.values())
             cap = sum(s.capacity for s in slots)
             busy = sum(s.busy for s in slots)
