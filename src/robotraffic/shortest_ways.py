@@ -241,6 +241,7 @@ class SswCache:
             )
         for lst in self.out:
             lst.sort()
+        self.head = [int(h) for h in net.head]
         self._targets: dict[int, _Target] = {}
         self.searches = 0
         self.queries = 0
@@ -275,7 +276,7 @@ class SswCache:
         searched by another takes the result instead of searching again.
         """
         new = object.__new__(SswCache)
-        new.net, new.out = self.net, self.out
+        new.net, new.out, new.head = self.net, self.out, self.head
         new._targets = {t: _Target(tg.h0, tg.tree, tg.tight, tg.next_arc) for t, tg in self._targets.items()}
         new.searches = new.queries = 0
         new.found = found
@@ -321,14 +322,15 @@ class SswCache:
         tg = self.target(t)
         if not math.isfinite(tg.h0[x]):
             return None
-        head = self.net.head
         if not tg.tree[x] & removed:
+            head = self.head
+            nxt = tg.next_arc
             out = []
             v = x
             while v != t:
-                a = tg.next_arc[v]
+                a = nxt[v]
                 out.append(a)
-                v = int(head[a])
+                v = head[a]
             return out
         v, _used, arcs = self._astar(x, t, removed, tg.h0, want_path=True)
         return arcs if v < math.inf else None
@@ -342,8 +344,9 @@ class SswCache:
         heap = [(h0[x], 0.0, x)]
         closed = set()
         out = self.out
+        pop, push, inf = heapq.heappop, heapq.heappush, math.inf
         while heap:
-            f, neg_g, v = heapq.heappop(heap)
+            f, neg_g, v = pop(heap)
             if v in closed:
                 continue
             if v == t:
@@ -360,16 +363,16 @@ class SswCache:
             closed.add(v)
             gv = -neg_g
             for a, y, bit, w in out[v]:
-                if bit & removed or y in closed:
+                if y in closed or bit & removed:
                     continue
                 hy = h0[y]
-                if not math.isfinite(hy):
+                if hy == inf:  # h0 is finite or inf (Dijkstra, positive weights)
                     continue
                 ng = gv + w
-                if ng < g.get(y, math.inf):
+                if ng < g.get(y, inf):
                     g[y] = ng
                     via[y] = (v, bit, a)
-                    heapq.heappush(heap, (ng + hy, -ng, y))  # ties: deeper first
+                    push(heap, (ng + hy, -ng, y))  # ties: deeper first
         return (math.inf, 0, None) if want_path else (math.inf, 0)
 
 

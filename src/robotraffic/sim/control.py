@@ -237,17 +237,11 @@ class AvoidDeadlocks(TrafficControl):
                 if head == t or self.sink[head]:
                     arcs = [first]
                 else:
-                    removed = used | sim.arc_bit[first]
-                    tg = sim.cache.target(t)
-                    if not tg.tree[head] & removed and tg.h0[head] < math.inf:  # the tree way, cut as below
-                        arcs = [first, *self._tree_plan(tg, head, t)]
-                    else:
-                        arcs = None
-                if arcs is not None:
-                    self._memo[key] = arcs
-                    return arcs
-                rest = sim.cache.route(head, t, removed)
-                full = [first] + (rest or [])
+                    # the rest is the plan from head with the first arc's section used: the same cut
+                    # shortest way, shared with the robot's own query once it is there (one A* for both)
+                    arcs = [first, *self.route_from(head, t, used | sim.arc_bit[first])]
+                self._memo[key] = arcs
+                return arcs
             else:
                 full = sim.cache.route(x, t, used) or []
             arcs = []
@@ -499,8 +493,7 @@ class AvoidDeadlocks(TrafficControl):
         """
         lo = -math.inf
         blocked = None
-        for k in range(i0, len(need)):
-            s = need[k][0]
+        for s, _ in (need[i0:] if i0 else need):
             if s is None:
                 return False, None
             hs = s.holders
