@@ -352,12 +352,18 @@ class AvoidDeadlocks(TrafficControl):
     def _set_plan(self, robot: Robot, route: list[int], need: Need) -> None:
         """Replace the robot's plan, keeping every slot's ``needers`` (plans that pass it) exact."""
         old = robot.need
-        for k in range(robot.ni, len(old)):
-            if old[k][0] is not None:
-                self._drop(old[k][0], robot)
+        for s, _ in old[robot.ni:]:  # _drop, inlined
+            if s is not None:
+                nd = s.needers
+                k = nd.get(robot, 0)
+                if k <= 1:
+                    nd.pop(robot, None)
+                else:
+                    nd[robot] = k - 1
         for s, _ in need:
             if s is not None:
-                s.needers[robot] = s.needers.get(robot, 0) + 1
+                nd = s.needers
+                nd[robot] = nd.get(robot, 0) + 1
         robot.route = route
         robot.need = need
         robot.ni = 0
@@ -506,13 +512,15 @@ class AvoidDeadlocks(TrafficControl):
                             lo = h.rank
         hi = math.inf
         after = self._after(mover, target)
+        granted = self._granted
         for s in after:
             for w in s.needers:
-                if w is not mover and w.rank < hi and self._holds(w):
+                # w is not mover and w.rank < hi and self._holds(w), inlined
+                if w.rank < hi and w is not mover and (w.arc >= 0 or w.reserved is not None or w in granted):
                     hi = w.rank
         if lo < hi:
             r = mover.rank
-            if lo < r < hi and self._registered(mover):
+            if lo < r < hi and self._owner.get(r) is mover:  # registered
                 return True, blocked
             if lo == -math.inf:
                 want = hi - 1.0

@@ -466,20 +466,18 @@ class FleetSimulation:
         key = (net.node_ids[rec.origin], net.node_ids[rec.destination])
         emp = self.result.empirical.get(key)
         if emp is None:
-            emp = self.result.empirical[key] = {
-                "trips": 0, "nodes": np.zeros(net.n_nodes), "sections": np.zeros(net.n_sections),
-            }
+            # counts as Python lists during the run (cheaper per trip), numpy arrays from _close on
+            emp = self.result.empirical[key] = {"trips": 0, "nodes": [0] * net.n_nodes, "sections": [0] * net.n_sections}
         emp["trips"] += 1
-        emp["nodes"][list(set(rec.path))] += 1.0  # each node once per trip (distinct indices: exact)
-        arc_of = net.arc_of
+        nodes = emp["nodes"]
+        for v in set(rec.path):
+            nodes[v] += 1
         arc_sec = self.arc_sec
-        secs = set()  # sections from the path driven (an operator move is no section)
-        for xy in zip(rec.path, rec.path[1:]):
-            a = arc_of.get(xy)
-            if a is not None:
-                secs.add(arc_sec[a])
-        if secs:
-            emp["sections"][list(secs)] += 1.0
+        # sections from the path driven (an operator move is no section)
+        secs = {arc_sec[a] for a in map(net.arc_of.get, zip(rec.path, rec.path[1:])) if a is not None}
+        sections = emp["sections"]
+        for k in secs:
+            sections[k] += 1
 
     def _leave(self, robot: Robot, node: int) -> None:
         ns = self.node_slot[node]
@@ -665,6 +663,9 @@ class FleetSimulation:
 
     def _close(self) -> None:
         res = self.result
+        for emp in res.empirical.values():  # the counts of _finish as float arrays (exact: integers)
+            emp["nodes"] = np.array(emp["nodes"], dtype=float)
+            emp["sections"] = np.array(emp["sections"], dtype=float)
         res.end_time = self.env.now
         if self.cfg.effective_duration is None and not self._active and not res.halted:
             res.end_time = self._t_last  # N trips done; the watchdog's last tick is not part of the run
