@@ -29,6 +29,7 @@ import argparse
 import json
 import os
 import re
+import resource
 import statistics
 import subprocess
 import sys
@@ -56,9 +57,20 @@ def load_average() -> str:
 
 
 def wall(cmd: list[str], env=None) -> float:
-    t0 = time.perf_counter()
+    return timed(cmd, env)[0]
+
+
+def children_cpu() -> float:
+    ru = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return ru.ru_utime + ru.ru_stime
+
+
+def timed(cmd: list[str], env=None) -> tuple[float, float]:
+    """(wall, CPU) seconds of one run of ``cmd``; CPU = user + system of it and its children
+    (on a shared machine contention inflates CPU time far less than wall time)."""
+    t0, c0 = time.perf_counter(), children_cpu()
     subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, check=True, env=env)
-    return time.perf_counter() - t0
+    return time.perf_counter() - t0, children_cpu() - c0
 
 
 def median_wall(cmd: list[str], runs: int, env=None) -> float:
@@ -95,13 +107,16 @@ def run_row(tmp: Path, quick: bool, serial: bool = False) -> None:
     f.write_text(yaml.safe_dump(d, sort_keys=False))
     out = tmp / ("g20s" if serial else "g20")
     env = dict(os.environ, ROBOTRAFFIC_OVERLAP="0" if serial else "1")  # the command's default also looks at the load
-    t_cmd = wall([*EXE, "run", str(f), "--out", str(out), "--no-figures"], env=env)
+    t_cmd, c_cmd = timed([*EXE, "run", str(f), "--out", str(out), "--no-figures"], env=env)
     timings = json.loads((out / "manifest.json").read_text())["timings_seconds"]
     sim = timings["simulation"]
     hops = int(re.search(r"\| hops \(section traversals\) \| (\d+) \|", (out / "summary.md").read_text()).group(1))
     net = RoadNetwork(sc)
+    c0 = time.process_time()
     t_bare, hops_bare = bare_simpy_hops(net, 140, max(hops // 140, 1), 1.0, 1.0)
+    c_bare = time.process_time() - c0
     bare_same = t_bare * hops / max(hops_bare, 1)
+    bare_cpu = c_bare * hops / max(hops_bare, 1)
     rest = t_cmd - sim
     work = sum(v for k, v in timings.items() if k not in ("simulation", "waiting for the analytic stages"))
     how = ("analytic stages in sequence (ROBOTRAFFIC_OVERLAP=0)" if serial else
@@ -115,7 +130,8 @@ def run_row(tmp: Path, quick: bool, serial: bool = False) -> None:
           f"{work / sim:.0%}" + (f"; outside the stages (start-up, scenario, work estimate, report) {t_cmd - staged:.1f} s"
                                  if serial else ""))
     print(f"  whole command / bare SimPy loop of the same {hops} hops ({bare_same:.1f} s): x{t_cmd / bare_same:.2f} "
-          f"(target <= 3: {'met' if t_cmd <= 3 * bare_same else 'NOT met'})")
+          f"(target <= 3: {'met' if t_cmd <= 3 * bare_same else 'NOT met'}); in CPU time {c_cmd:.1f} s / {bare_cpu:.1f} s: "
+          f"x{c_cmd / bare_cpu:.2f}" + ("" if serial else " (the helper process's CPU included)"))
 
 
 def main() -> None:
