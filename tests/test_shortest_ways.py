@@ -196,3 +196,54 @@ def test_target_trees_are_computed_once_and_shared():
     assert target_tree(net, 4) is target_tree(net, 4)
     assert rule_arrays(net, "edge-simple", 4).h0 is target_tree(net, 4).h0
     assert SswCache(net).target(4).h0 == target_tree(net, 4).h0.tolist()
+
+
+# ------------------------------------------------------------------------------ the compiled A*
+def _random_queries(net: RoadNetwork, cache: SswCache, rng: np.random.Generator, n: int):
+    """(x, t, removed) with removed sets that often cut x's tree way (where A* is needed)."""
+    for _ in range(n):
+        t, x = (int(v) for v in rng.integers(net.n_nodes, size=2))
+        if x == t:
+            continue
+        removed = sum(1 << int(s) for s in rng.choice(net.n_sections, size=int(rng.integers(0, 12)), replace=False))
+        if rng.random() < 0.7:  # some sections of x's own tree way
+            removed |= cache.target(t).tree[x] & int(rng.integers(1 << 62)) << int(rng.integers(0, net.n_sections))
+        yield x, t, removed
+
+
+@pytest.mark.parametrize("k", [3, 9])
+def test_compiled_astar_is_the_python_search(k):
+    """The numba search the cache hands A* to after COMPILED_AFTER searches gives the very value,
+    section bits and way of the Python search (ties between equal ways included)."""
+    pytest.importorskip("numba")
+    from robotraffic.generators import grid_document
+    from robotraffic.shortest_ways import _CompiledAstar
+
+    net = RoadNetwork(parse_scenario(grid_document(k, k)))
+    cache = SswCache(net)
+    kern = _CompiledAstar(cache)
+    rng = np.random.default_rng(k)
+    n = 0
+    for x, t, removed in _random_queries(net, cache, rng, 400):
+        h0 = cache.target(t).h0
+        for want_path in (False, True):
+            assert kern.search(x, t, removed, h0, want_path) == cache._astar_py(x, t, removed, h0, want_path)
+            n += 1
+    assert n > 600
+
+
+def test_cache_switches_to_the_compiled_search_with_the_same_answers(monkeypatch):
+    pytest.importorskip("numba")
+    import robotraffic.shortest_ways as sw
+    from robotraffic.generators import grid_document
+
+    net = RoadNetwork(parse_scenario(grid_document(6, 6)))
+    queries = list(_random_queries(net, SswCache(net), np.random.default_rng(1), 300))
+    answers = {}
+    for after, env in ((10**9, "0"), (0, "1")):  # Python only / compiled from the first search
+        monkeypatch.setattr(sw, "COMPILED_AFTER", after)
+        monkeypatch.setenv("ROBOTRAFFIC_NUMBA", env)
+        cache = SswCache(net)
+        answers[env] = [(cache.ssw(x, t, r), cache.route(x, t, r)) for x, t, r in queries]
+        assert isinstance(cache._castar, sw._CompiledAstar) == (env == "1") or cache.searches == 0
+    assert answers["0"] == answers["1"]

@@ -228,3 +228,24 @@ def test_crossing_serves_the_higher_priority_approach_first():
         means = np.array([b.mean() for b in np.array_split(waits, 20)])
         se = means.std(ddof=1) / math.sqrt(len(means))
         assert abs(waits.mean() - expected) < 4 * se, (origin, waits.mean(), expected, se)
+
+
+def test_task_draw_is_numpys_choice():
+    """_draw_pair draws what Generator.choice(n, p=shares) draws from the same stream (it does
+    choice's arithmetic without its per-call checks)."""
+    d = doc([("A", 0, 0, "dock"), ("B", 10, 0, "dock"), ("C", 20, 0, "dock")],
+            [{"from": "A", "to": "B"}, {"from": "B", "to": "C"}],
+            demand=[{"from": a, "to": b, "share": s} for a, b, s in
+                    (("A", "B", 0.7), ("B", "A", 3.1), ("A", "C", 1e-3), ("C", "A", 2.0), ("B", "C", 0.25))],
+            simulation={"mode": "open", "duration": 10.0, "arrival_rate": 0.1})
+    sc = parse_scenario(d)
+    net = RoadNetwork(sc)
+    sim = FleetSimulation(sc, net)
+    ref = np.random.default_rng(7)
+    sim.rng_arrivals = np.random.default_rng(7)
+    pairs = sc.od_pairs()
+    p = np.array([s for _, _, s in pairs])
+    got = [sim._draw_pair() for _ in range(5000)]
+    want = [(net.index[pairs[k][0]], net.index[pairs[k][1]]) for k in (int(ref.choice(len(p), p=p)) for _ in range(5000))]
+    assert got == want
+    assert len(set(got)) == 5

@@ -27,6 +27,7 @@ from __future__ import annotations
 
 import heapq
 import math
+import os
 import weakref
 from collections.abc import Sequence
 from dataclasses import dataclass
@@ -213,6 +214,79 @@ def tight_arcs(net: RoadNetwork, tree: TargetTree) -> list[list[int]]:
 
 
 # ---------------------------------------------------------------------------------- ssw with removals
+COMPILED_AFTER = 2000
+"""A* searches a cache runs in Python before it hands them to the compiled search (the same
+results: :class:`_CompiledAstar`); small studies never import numba."""
+
+
+class _CompiledAstar:
+    """The A* of :meth:`SswCache._astar` run by numba (``loads/_congestion_numba._astar``, the
+    same algorithm: heap order (f, larger g first, lower node), stopping at the target; the pop
+    order of distinct keys does not depend on the heap's layout), so the same value and way.
+
+    Masks are int64 words of 63 bits; the way is read back from the kernel's ``via`` array.
+    """
+
+    def __init__(self, cache: SswCache):
+        from .loads import _congestion_numba as cn
+
+        net = cache.net
+        n, m = net.n_nodes, net.n_arcs
+        self.bits = cn.BITS
+        self.W = max(1, (net.n_sections + cn.BITS - 1) // cn.BITS)
+        sec = np.asarray(net.arc_section, dtype=np.int64)
+        self.arc_word = sec // cn.BITS
+        self.arc_mask = np.left_shift(np.int64(1), sec % cn.BITS)
+        tail = np.asarray(net.tail, dtype=np.int64)
+        order = np.lexsort((np.arange(m), tail))  # by tail, then arc index (SswCache.out is sorted)
+        self.out_arc = order.astype(np.int64)
+        self.out_start = np.searchsorted(tail[order], np.arange(n + 1)).astype(np.int64)
+        self.tail, self.head = tail, np.asarray(net.head, dtype=np.int64)
+        self.weight = np.asarray(net.weight, dtype=np.float64)
+        self.g, self.gst = np.zeros(n), np.zeros(n, np.int64)
+        self.closed, self.via = np.zeros(n, np.int64), np.full(n, -1, np.int64)
+        self.hf, self.hg, self.hv = np.zeros(m + 2), np.zeros(m + 2), np.zeros(m + 2, np.int64)
+        self.ss = np.zeros(3, np.int64)
+        self.used = np.zeros(self.W, np.int64)
+        self.h0: dict[int, np.ndarray] = {}
+        self.tail_list = [int(v) for v in net.tail]
+        self.arc_bit = [1 << int(k) for k in net.arc_section]
+        self.fn = cn.compiled("_astar")
+
+    def search(self, x: int, t: int, removed: int, h0: list[float], want_path: bool):
+        h = self.h0.get(t)
+        if h is None:
+            h = self.h0[t] = np.array(h0, dtype=np.float64)
+        mask = (1 << self.bits) - 1
+        rem = np.array([(removed >> (self.bits * w)) & mask for w in range(self.W)], dtype=np.int64)
+        v, first = self.fn(x, t, rem, self.W, self.out_start, self.out_arc, self.tail, self.head, self.arc_word,
+                           self.arc_mask, self.weight, h, self.g, self.gst, self.closed, self.via, self.hf, self.hg,
+                           self.hv, self.ss, self.used)
+        if not v < math.inf:
+            return (math.inf, 0, None) if want_path else (math.inf, 0)
+        used = 0
+        arcs = []
+        via, tail, bit = self.via, self.tail_list, self.arc_bit
+        y = t
+        while y != x:
+            a = int(via[y])
+            used |= bit[a]
+            arcs.append(a)
+            y = tail[a]
+        if want_path:
+            arcs.reverse()
+            return v, used, arcs
+        return v, used
+
+
+def _compiled_astar_wanted() -> bool:
+    if os.environ.get("ROBOTRAFFIC_NUMBA", "1").strip().lower() in ("0", "false", "no", "off"):
+        return False
+    import importlib.util
+
+    return importlib.util.find_spec("numba") is not None
+
+
 class _Target:
     __slots__ = ("h0", "tree", "tight", "memo", "next_arc")
 
@@ -246,6 +320,7 @@ class SswCache:
         self.searches = 0
         self.queries = 0
         self.found: dict | None = None  # search results by (x, t, removed), shared by forks (see fork)
+        self._castar: _CompiledAstar | bool | None = None  # None: not decided yet; False: Python only
 
     def target(self, t: int) -> _Target:
         tg = self._targets.get(t)
@@ -280,6 +355,7 @@ class SswCache:
         new._targets = {t: _Target(tg.h0, tg.tree, tg.tight, tg.next_arc) for t, tg in self._targets.items()}
         new.searches = new.queries = 0
         new.found = found
+        new._castar = None
         return new
 
     def ssw(self, x: int, t: int, removed: int) -> float:
@@ -337,6 +413,16 @@ class SswCache:
 
     def _astar(self, x: int, t: int, removed: int, h0: list[float], want_path: bool = False):
         self.searches += 1
+        if self.searches > COMPILED_AFTER:
+            k = self._castar
+            if k is None:
+                k = self._castar = _CompiledAstar(self) if _compiled_astar_wanted() else False
+            if k:
+                return k.search(x, t, removed, h0, want_path)
+        return self._astar_py(x, t, removed, h0, want_path)
+
+    def _astar_py(self, x: int, t: int, removed: int, h0: list[float], want_path: bool = False):
+        """A* in Python (heuristic h0, heap order (f, larger g first, lower node))."""
         if not math.isfinite(h0[x]):
             return (math.inf, 0, None) if want_path else (math.inf, 0)
         g = {x: 0.0}
