@@ -20,7 +20,9 @@ tree are computed once; a query (x, removed sections R) is answered by h0[x] whe
 way of x, or the tree way behind one of x's tight arcs, avoids R; otherwise by remembered
 ways of x (value, sections used, sections removed when found) that avoid R and were found
 with a subset of R removed; only then by an A* search (heuristic h0, which removal can only
-raise, so it stays admissible) whose result is remembered.
+raise, so it stays admissible) whose result is remembered. After :data:`COMPILED_AFTER`
+searches a cache runs them compiled (numba, the same values and ways; ``ROBOTRAFFIC_NUMBA=0``
+keeps them in Python).
 """
 
 from __future__ import annotations
