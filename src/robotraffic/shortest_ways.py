@@ -216,9 +216,12 @@ def tight_arcs(net: RoadNetwork, tree: TargetTree) -> list[list[int]]:
 
 
 # ---------------------------------------------------------------------------------- ssw with removals
-COMPILED_AFTER = 2000
+COMPILED_AFTER = 6000
 """A* searches a cache runs in Python before it hands them to the compiled search (the same
-results: :class:`_CompiledAstar`); small studies never import numba."""
+results: :class:`_CompiledAstar`). Loading the cached kernel costs ≈ 0.2-0.4 s once per process
+(≈ 1 s the first time, compiling it), a Python search ≈ 40 µs more than a compiled one: below
+some 10,000 searches the load does not pay (the bundled scenarios run 50-100; the 20 × 20 fleet
+run of bench_commands ≈ 7,000 an hour)."""
 
 
 class _CompiledAstar:
