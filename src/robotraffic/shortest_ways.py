@@ -20,13 +20,16 @@ tree are computed once; a query (x, removed sections R) is answered by h0[x] whe
 way of x, or the tree way behind one of x's tight arcs, avoids R; otherwise by remembered
 ways of x (value, sections used, sections removed when found) that avoid R and were found
 with a subset of R removed; only then by an A* search (heuristic h0, which removal can only
-raise, so it stays admissible) whose result is remembered.
+raise, so it stays admissible) whose result is remembered. After :data:`COMPILED_AFTER`
+searches a cache runs them compiled (numba, the same values and ways; ``ROBOTRAFFIC_NUMBA=0``
+keeps them in Python).
 """
 
 from __future__ import annotations
 
 import heapq
 import math
+import os
 import weakref
 from collections.abc import Sequence
 from dataclasses import dataclass
@@ -213,6 +216,82 @@ def tight_arcs(net: RoadNetwork, tree: TargetTree) -> list[list[int]]:
 
 
 # ---------------------------------------------------------------------------------- ssw with removals
+COMPILED_AFTER = 6000
+"""A* searches a cache runs in Python before it hands them to the compiled search (the same
+results: :class:`_CompiledAstar`). Loading the cached kernel costs ≈ 0.2-0.4 s once per process
+(≈ 1 s the first time, compiling it), a Python search ≈ 40 µs more than a compiled one: below
+some 10,000 searches the load does not pay (the bundled scenarios run 50-100; the 20 × 20 fleet
+run of bench_commands ≈ 7,000 an hour)."""
+
+
+class _CompiledAstar:
+    """The A* of :meth:`SswCache._astar` run by numba (``loads/_congestion_numba._astar``, the
+    same algorithm: heap order (f, larger g first, lower node), stopping at the target; the pop
+    order of distinct keys does not depend on the heap's layout), so the same value and way.
+
+    Masks are int64 words of 63 bits; the way is read back from the kernel's ``via`` array.
+    """
+
+    def __init__(self, cache: SswCache):
+        from .loads import _congestion_numba as cn
+
+        net = cache.net
+        n, m = net.n_nodes, net.n_arcs
+        self.bits = cn.BITS
+        self.W = max(1, (net.n_sections + cn.BITS - 1) // cn.BITS)
+        sec = np.asarray(net.arc_section, dtype=np.int64)
+        self.arc_word = sec // cn.BITS
+        self.arc_mask = np.left_shift(np.int64(1), sec % cn.BITS)
+        tail = np.asarray(net.tail, dtype=np.int64)
+        order = np.lexsort((np.arange(m), tail))  # by tail, then arc index (SswCache.out is sorted)
+        self.out_arc = order.astype(np.int64)
+        self.out_start = np.searchsorted(tail[order], np.arange(n + 1)).astype(np.int64)
+        self.tail, self.head = tail, np.asarray(net.head, dtype=np.int64)
+        self.weight = np.asarray(net.weight, dtype=np.float64)
+        self.g, self.gst = np.zeros(n), np.zeros(n, np.int64)
+        self.closed, self.via = np.zeros(n, np.int64), np.full(n, -1, np.int64)
+        self.hf, self.hg, self.hv = np.zeros(m + 2), np.zeros(m + 2), np.zeros(m + 2, np.int64)
+        self.ss = np.zeros(3, np.int64)
+        self.used = np.zeros(self.W, np.int64)
+        self.h0: dict[int, np.ndarray] = {}
+        self.tail_list = [int(v) for v in net.tail]
+        self.arc_bit = [1 << int(k) for k in net.arc_section]
+        self.fn = cn.compiled("_astar")
+
+    def search(self, x: int, t: int, removed: int, h0: list[float], want_path: bool):
+        h = self.h0.get(t)
+        if h is None:
+            h = self.h0[t] = np.array(h0, dtype=np.float64)
+        mask = (1 << self.bits) - 1
+        rem = np.array([(removed >> (self.bits * w)) & mask for w in range(self.W)], dtype=np.int64)
+        v, first = self.fn(x, t, rem, self.W, self.out_start, self.out_arc, self.tail, self.head, self.arc_word,
+                           self.arc_mask, self.weight, h, self.g, self.gst, self.closed, self.via, self.hf, self.hg,
+                           self.hv, self.ss, self.used)
+        if not v < math.inf:
+            return (math.inf, 0, None) if want_path else (math.inf, 0)
+        used = 0
+        arcs = []
+        via, tail, bit = self.via, self.tail_list, self.arc_bit
+        y = t
+        while y != x:
+            a = int(via[y])
+            used |= bit[a]
+            arcs.append(a)
+            y = tail[a]
+        if want_path:
+            arcs.reverse()
+            return v, used, arcs
+        return v, used
+
+
+def _compiled_astar_wanted() -> bool:
+    if os.environ.get("ROBOTRAFFIC_NUMBA", "1").strip().lower() in ("0", "false", "no", "off"):
+        return False
+    import importlib.util
+
+    return importlib.util.find_spec("numba") is not None
+
+
 class _Target:
     __slots__ = ("h0", "tree", "tight", "memo", "next_arc")
 
@@ -241,10 +320,12 @@ class SswCache:
             )
         for lst in self.out:
             lst.sort()
+        self.head = [int(h) for h in net.head]
         self._targets: dict[int, _Target] = {}
         self.searches = 0
         self.queries = 0
         self.found: dict | None = None  # search results by (x, t, removed), shared by forks (see fork)
+        self._castar: _CompiledAstar | bool | None = None  # None: not decided yet; False: Python only
 
     def target(self, t: int) -> _Target:
         tg = self._targets.get(t)
@@ -275,10 +356,11 @@ class SswCache:
         searched by another takes the result instead of searching again.
         """
         new = object.__new__(SswCache)
-        new.net, new.out = self.net, self.out
+        new.net, new.out, new.head = self.net, self.out, self.head
         new._targets = {t: _Target(tg.h0, tg.tree, tg.tight, tg.next_arc) for t, tg in self._targets.items()}
         new.searches = new.queries = 0
         new.found = found
+        new._castar = None
         return new
 
     def ssw(self, x: int, t: int, removed: int) -> float:
@@ -321,20 +403,31 @@ class SswCache:
         tg = self.target(t)
         if not math.isfinite(tg.h0[x]):
             return None
-        head = self.net.head
         if not tg.tree[x] & removed:
+            head = self.head
+            nxt = tg.next_arc
             out = []
             v = x
             while v != t:
-                a = tg.next_arc[v]
+                a = nxt[v]
                 out.append(a)
-                v = int(head[a])
+                v = head[a]
             return out
         v, _used, arcs = self._astar(x, t, removed, tg.h0, want_path=True)
         return arcs if v < math.inf else None
 
     def _astar(self, x: int, t: int, removed: int, h0: list[float], want_path: bool = False):
         self.searches += 1
+        if self.searches > COMPILED_AFTER:
+            k = self._castar
+            if k is None:
+                k = self._castar = _CompiledAstar(self) if _compiled_astar_wanted() else False
+            if k:
+                return k.search(x, t, removed, h0, want_path)
+        return self._astar_py(x, t, removed, h0, want_path)
+
+    def _astar_py(self, x: int, t: int, removed: int, h0: list[float], want_path: bool = False):
+        """A* in Python (heuristic h0, heap order (f, larger g first, lower node))."""
         if not math.isfinite(h0[x]):
             return (math.inf, 0, None) if want_path else (math.inf, 0)
         g = {x: 0.0}
@@ -342,8 +435,9 @@ class SswCache:
         heap = [(h0[x], 0.0, x)]
         closed = set()
         out = self.out
+        pop, push, inf = heapq.heappop, heapq.heappush, math.inf
         while heap:
-            f, neg_g, v = heapq.heappop(heap)
+            f, neg_g, v = pop(heap)
             if v in closed:
                 continue
             if v == t:
@@ -360,16 +454,16 @@ class SswCache:
             closed.add(v)
             gv = -neg_g
             for a, y, bit, w in out[v]:
-                if bit & removed or y in closed:
+                if y in closed or bit & removed:
                     continue
                 hy = h0[y]
-                if not math.isfinite(hy):
+                if hy == inf:  # h0 is finite or inf (Dijkstra, positive weights)
                     continue
                 ng = gv + w
-                if ng < g.get(y, math.inf):
+                if ng < g.get(y, inf):
                     g[y] = ng
                     via[y] = (v, bit, a)
-                    heapq.heappush(heap, (ng + hy, -ng, y))  # ties: deeper first
+                    push(heap, (ng + hy, -ng, y))  # ties: deeper first
         return (math.inf, 0, None) if want_path else (math.inf, 0)
 
 

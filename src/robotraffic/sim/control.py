@@ -205,6 +205,7 @@ class AvoidDeadlocks(TrafficControl):
         self.renumbers = 0
         # plans are a function of (node, target, used sections) unless the policy draws them
         self._memo: dict | None = None if sim.policy.name == "statistical" else {}
+        self._tree_plans: dict[int, dict[int, list[int]]] = {}  # target -> node -> its tree plan
         self.sink = [s is None for s in sim.node_slot]
         self.open_mode = sim.cfg.mode == "open"
         self._park: dict[int, Need] = {}
@@ -235,6 +236,10 @@ class AvoidDeadlocks(TrafficControl):
         """
         key = None
         if self._memo is not None:
+            if first is None and x != t:  # the tree way when it avoids ``used``: no search, no memo
+                tg = self.sim.cache.target(t)
+                if not tg.tree[x] & used and tg.h0[x] < math.inf:
+                    return self._tree_plan(tg, x, t)
             key = (x, t, used, first)
             hit = self._memo.get(key)
             if hit is not None:
@@ -245,8 +250,14 @@ class AvoidDeadlocks(TrafficControl):
         if sim.policy.name != "statistical":  # one shortest way (tree or A*), cut at the first sink
             if first is not None:
                 head = sim.arc_head[first]
-                rest = [] if head == t or self.sink[head] else sim.cache.route(head, t, used | sim.arc_bit[first])
-                full = [first] + (rest or [])
+                if head == t or self.sink[head]:
+                    arcs = [first]
+                else:
+                    # the rest is the plan from head with the first arc's section used: the same cut
+                    # shortest way, shared with the robot's own query once it is there (one A* for both)
+                    arcs = [first, *self.route_from(head, t, used | sim.arc_bit[first])]
+                self._memo[key] = arcs
+                return arcs
             else:
                 full = sim.cache.route(x, t, used) or []
             arcs = []
@@ -277,6 +288,27 @@ class AvoidDeadlocks(TrafficControl):
                 if key is not None:
                     self._memo[key] = arcs
                 return arcs
+
+    def _tree_plan(self, tg, x: int, t: int) -> list[int]:
+        """The arcs of x's tree way to t (``SswCache.route`` when it avoids the removed set), up to
+        the first sink or t: what :meth:`route_from` gives then. Computed once per (x, t) and
+        shared (plans are never changed in place, only replaced)."""
+        plans = self._tree_plans.get(t)
+        if plans is None:
+            plans = self._tree_plans[t] = {}
+        arcs = plans.get(x)
+        if arcs is None:
+            head, sink, nxt = self.sim.arc_head, self.sink, tg.next_arc
+            arcs = []
+            v = x
+            while True:
+                a = nxt[v]
+                arcs.append(a)
+                v = head[a]
+                if v == t or sink[v]:
+                    break
+            plans[x] = arcs
+        return arcs
 
     def need_of(self, route: list[int]) -> Need:
         """The section-direction slots of a route. Capacity-limited nodes are not in it: under
@@ -336,12 +368,18 @@ class AvoidDeadlocks(TrafficControl):
     def _set_plan(self, robot: Robot, route: list[int], need: Need) -> None:
         """Replace the robot's plan, keeping every slot's ``needers`` (plans that pass it) exact."""
         old = robot.need
-        for k in range(robot.ni, len(old)):
-            if old[k][0] is not None:
-                self._drop(old[k][0], robot)
+        for s, _ in old[robot.ni:]:  # _drop, inlined
+            if s is not None:
+                nd = s.needers
+                k = nd.get(robot, 0)
+                if k <= 1:
+                    nd.pop(robot, None)
+                else:
+                    nd[robot] = k - 1
         for s, _ in need:
             if s is not None:
-                s.needers[robot] = s.needers.get(robot, 0) + 1
+                nd = s.needers
+                nd[robot] = nd.get(robot, 0) + 1
         robot.route = route
         robot.need = need
         robot.ni = 0
@@ -359,7 +397,7 @@ class AvoidDeadlocks(TrafficControl):
             self._set_rank(robot, math.floor(self._top) + 1.0)
 
     def _ensure_plan(self, robot: Robot, u: int, t: int, used: int) -> None:
-        if robot.route and int(self.sim.net.tail[robot.route[0]]) == u:
+        if robot.route and self.sim.arc_tail[robot.route[0]] == u:
             if self._memo is None:
                 return
             # the plan goes on unless the shortest way from here (a function of (u, t, used) only)
@@ -477,8 +515,7 @@ class AvoidDeadlocks(TrafficControl):
         """
         lo = -math.inf
         blocked = None
-        for k in range(i0, len(need)):
-            s = need[k][0]
+        for s, _ in (need[i0:] if i0 else need):
             if s is None:
                 return False, None
             hs = s.holders
@@ -491,13 +528,15 @@ class AvoidDeadlocks(TrafficControl):
                             lo = h.rank
         hi = math.inf
         after = self._after(mover, target)
+        granted = self._granted
         for s in after:
             for w in s.needers:
-                if w is not mover and w.rank < hi and self._holds(w):
+                # w is not mover and w.rank < hi and self._holds(w), inlined
+                if w.rank < hi and w is not mover and (w.arc >= 0 or w.reserved is not None or w in granted):
                     hi = w.rank
         if lo < hi:
             r = mover.rank
-            if lo < r < hi and self._registered(mover):
+            if lo < r < hi and self._owner.get(r) is mover:  # registered
                 return True, blocked
             if lo == -math.inf:
                 want = hi - 1.0
