@@ -225,14 +225,16 @@ run of bench_commands ≈ 7,000 an hour)."""
 
 
 class _CompiledAstar:
-    """The A* of :meth:`SswCache._astar` run by numba (``loads/_congestion_numba._astar``, the
-    same algorithm: heap order (f, larger g first, lower node), stopping at the target; the pop
-    order of distinct keys does not depend on the heap's layout), so the same value and way.
+    """The A* of :meth:`SswCache._astar` run by numba (``loads/_astar_numba.astar`` with
+    ``early=False``, the same algorithm: heap order (f, larger g first, lower node), stopping at
+    the target; the pop order of distinct keys does not depend on the heap's layout), so the same
+    value and way.
 
     Masks are int64 words of 63 bits; the way is read back from the kernel's ``via`` array.
     """
 
     def __init__(self, cache: SswCache):
+        from .loads import _astar_numba
         from .loads import _congestion_numba as cn
 
         net = cache.net
@@ -256,7 +258,8 @@ class _CompiledAstar:
         self.h0: dict[int, np.ndarray] = {}
         self.tail_list = [int(v) for v in net.tail]
         self.arc_bit = [1 << int(k) for k in net.arc_section]
-        self.fn = cn.compiled("_astar")
+        self.no_tree = np.zeros(1, np.int64)  # astar reads the tree ways only with early=True
+        self.fn = _astar_numba.compiled("astar")
 
     def search(self, x: int, t: int, removed: int, h0: list[float], want_path: bool):
         h = self.h0.get(t)
@@ -264,9 +267,9 @@ class _CompiledAstar:
             h = self.h0[t] = np.array(h0, dtype=np.float64)
         mask = (1 << self.bits) - 1
         rem = np.array([(removed >> (self.bits * w)) & mask for w in range(self.W)], dtype=np.int64)
-        v, first = self.fn(x, t, rem, self.W, self.out_start, self.out_arc, self.tail, self.head, self.arc_word,
-                           self.arc_mask, self.weight, h, self.g, self.gst, self.closed, self.via, self.hf, self.hg,
-                           self.hv, self.ss, self.used)
+        v, first = self.fn(x, t, rem, self.W, self.out_start, self.out_arc, self.tail, self.head, self.weight,
+                           self.arc_word, self.arc_mask, h, self.no_tree, False, self.g, self.gst, self.closed,
+                           self.via, self.hf, self.hg, self.hv, self.ss, self.used)
         if not v < math.inf:
             return (math.inf, 0, None) if want_path else (math.inf, 0)
         used = 0

@@ -259,6 +259,21 @@ _CALLED = (astar, ssw_slow, ssw)
 _registered = False
 
 
+_njit: dict = {}
+
+
+def compiled(name: str):
+    """The numba-compiled function ``name`` of this module, callable from Python (compiled on first
+    use, cached on disk): used by :class:`robotraffic.shortest_ways.SswCache` for long runs."""
+    f = _njit.get(name)
+    if f is None:
+        import numba
+
+        register()
+        f = _njit[name] = numba.njit(cache=True)(globals()[name])
+    return f
+
+
 def register() -> None:
     """Make these functions callable from numba-compiled code (once per process; imports numba)."""
     global _registered
