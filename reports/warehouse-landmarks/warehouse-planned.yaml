@@ -1999,6 +1999,7 @@ loads:
   method: exact
   eps: 0.0
   samples: 100000
+  se_target: 0.003
 simulation:
   mode: fleet
   duration: 3600.0
