@@ -235,21 +235,14 @@ class _CompiledAstar:
 
     def __init__(self, cache: SswCache):
         from .loads import _astar_numba
-        from .loads import _congestion_numba as cn
 
         net = cache.net
         n, m = net.n_nodes, net.n_arcs
-        self.bits = cn.BITS
-        self.W = max(1, (net.n_sections + cn.BITS - 1) // cn.BITS)
-        sec = np.asarray(net.arc_section, dtype=np.int64)
-        self.arc_word = sec // cn.BITS
-        self.arc_mask = np.left_shift(np.int64(1), sec % cn.BITS)
-        tail = np.asarray(net.tail, dtype=np.int64)
-        order = np.lexsort((np.arange(m), tail))  # by tail, then arc index (SswCache.out is sorted)
-        self.out_arc = order.astype(np.int64)
-        self.out_start = np.searchsorted(tail[order], np.arange(n + 1)).astype(np.int64)
-        self.tail, self.head = tail, np.asarray(net.head, dtype=np.int64)
-        self.weight = np.asarray(net.weight, dtype=np.float64)
+        ga = _astar_numba.graph_arrays(net)
+        self.bits = _astar_numba.BITS
+        self.W, self.arc_word, self.arc_mask = ga["W"], ga["arc_word"], ga["arc_mask"]
+        self.out_arc, self.out_start = ga["out_arc"], ga["out_start"]
+        self.tail, self.head, self.weight = ga["tail"], ga["head"], ga["weight"]
         self.g, self.gst = np.zeros(n), np.zeros(n, np.int64)
         self.closed, self.via = np.zeros(n, np.int64), np.full(n, -1, np.int64)
         self.hf, self.hg, self.hv = np.zeros(m + 2), np.zeros(m + 2), np.zeros(m + 2, np.int64)

@@ -40,7 +40,31 @@ from __future__ import annotations
 
 import math
 
-__all__ = ["heap_push", "heap_pop", "astar", "ssw_fast", "ssw_slow", "ssw", "register"]
+__all__ = ["heap_push", "heap_pop", "astar", "ssw_fast", "ssw_slow", "ssw", "register", "BITS", "graph_arrays"]
+
+BITS = 63
+"""Bits used per int64 word of a mask (no sign bit)."""
+
+
+def graph_arrays(net) -> dict:
+    """The network as the kernels' arrays: ``W`` mask words; per arc its section's word and bit
+    (``arc_word``, ``arc_mask``), ``tail``, ``head``, ``weight``; the arcs out of each node
+    ``out_arc[out_start[v]:out_start[v + 1]]``, sorted by tail then arc index (the order of
+    SswCache.out, so the searches relax arcs in the same order)."""
+    import numpy as np
+
+    m = net.n_arcs
+    sec = np.asarray(net.arc_section, dtype=np.int64)
+    tail = np.asarray(net.tail, dtype=np.int64)
+    order = np.lexsort((np.arange(m), tail))
+    return {
+        "W": max(1, (net.n_sections + BITS - 1) // BITS),
+        "arc_word": sec // BITS, "arc_mask": np.left_shift(np.int64(1), sec % BITS),
+        "out_arc": order.astype(np.int64),
+        "out_start": np.searchsorted(tail[order], np.arange(net.n_nodes + 1)).astype(np.int64),
+        "tail": tail, "head": np.asarray(net.head, dtype=np.int64),
+        "weight": np.asarray(net.weight, dtype=np.float64),
+    }
 
 
 def heap_push(hf, hg, hv, size, f, g, v):

@@ -33,11 +33,10 @@ import numpy as np
 from ..errors import BudgetExceeded
 from ..shortest_ways import choice_weight, target_tree, tight_arcs
 from . import _astar_numba
-from ._astar_numba import astar, ssw
+from ._astar_numba import BITS, astar, graph_arrays, ssw
 from ._congestion_kernel import (C_DEC, C_LOOK, C_STATES, C_TRIPS, C_TURN, C_WAIT, _Buffers, _dense_wait_weights,
                                  _np_sum, _take_dict)
 
-BITS = 63
 MEMO_PER_NODE = 6  # SswCache.MEMO_PER_NODE
 DONE, BUDGET, GROW = 0, 1, 3
 ROUTE_MARGIN = 1e-9
@@ -528,11 +527,10 @@ class SswArrays:
 
     def __init__(self, net, t: int):
         n, m = net.n_nodes, net.n_arcs
-        W = max(1, (net.n_sections + BITS - 1) // BITS)
+        ga = graph_arrays(net)
+        W = ga["W"]
         self.W, self.t = W, t
-        sec = np.asarray(net.arc_section, dtype=np.int64)
-        self.arc_word = sec // BITS
-        self.arc_mask = np.left_shift(np.int64(1), sec % BITS)
+        self.arc_word, self.arc_mask = ga["arc_word"], ga["arc_mask"]
         tt = target_tree(net, t)
         tree = np.zeros((n, W), dtype=np.int64)
         for x in tt.order:
@@ -546,12 +544,8 @@ class SswArrays:
             for node in (s_.u, s_.v):
                 inc[node, s_.index // BITS] |= np.int64(1) << np.int64(s_.index % BITS)
         self.inc = inc.ravel()
-        tail = np.asarray(net.tail, dtype=np.int64)
-        order = np.lexsort((np.arange(m), tail))  # by tail, then arc index (SswCache.out is sorted)
-        self.out_arc = order.astype(np.int64)
-        self.out_start = np.searchsorted(tail[order], np.arange(n + 1)).astype(np.int64)
-        self.tail, self.head = tail, np.asarray(net.head, dtype=np.int64)
-        self.weight = np.asarray(net.weight, dtype=np.float64)
+        self.out_arc, self.out_start = ga["out_arc"], ga["out_start"]
+        self.tail, self.head, self.weight = ga["tail"], ga["head"], ga["weight"]
         self.h0 = np.asarray(tt.h0, dtype=np.float64)
         self.next_arc = np.asarray(tt.next_arc, dtype=np.int64)
         tight = tight_arcs(net, tt)

@@ -42,7 +42,7 @@ from ._astar_numba import ssw, ssw_fast, ssw_slow
 
 __all__ = ["TripSampler", "use_numba", "BITS_PER_WORD"]
 
-BITS_PER_WORD = 63
+BITS_PER_WORD = _astar_numba.BITS  # bits per int64 mask word (no sign bit)
 MEMO_PER_NODE = 6
 MEMO_BYTES = 64 * 2**20
 """Remembered ways are kept only while they fit in this many bytes (per target)."""

@@ -838,16 +838,8 @@ def escape_cycle(control: AvoidDeadlocks) -> list | None:
     v's remaining plan. For tests and debugging (O(robots × plan)).
     """
     succ: dict = {}
-    robots = list(control.sim.robots())
-    for v in robots:
-        need, i = control._remaining(v)
-        for k in range(i, len(need)):
-            s = need[k][0]
-            if s is None:
-                continue
-            for h in s.holders:
-                if h is not v:
-                    succ.setdefault(h, set()).add(v)
+    for h, v, _ in _escape_edges(control):
+        succ.setdefault(h, set()).add(v)
     state: dict = {}
     for root in sorted(succ, key=lambda r: r.id):
         if root in state:
@@ -877,16 +869,18 @@ def rank_violations(control: AvoidDeadlocks) -> list[tuple]:
     local): the ranks order every edge into a robot that holds something. Empty when it holds.
     For tests and debugging.
     """
-    out = []
+    return [(h, v, s) for h, v, s in _escape_edges(control) if control._holds(v) and not h.rank < v.rank]
+
+
+def _escape_edges(control: AvoidDeadlocks):
+    """The escape graph's edges now, recomputed from scratch: (h, v, slot) when h holds a section
+    slot of v's remaining plan."""
     for v in control.sim.robots():
-        if not control._holds(v):
-            continue
         need, i = control._remaining(v)
         for k in range(i, len(need)):
             s = need[k][0]
             if s is None:
                 continue
             for h in s.holders:
-                if h is not v and not h.rank < v.rank:
-                    out.append((h, v, s))
-    return out
+                if h is not v:
+                    yield h, v, s
