@@ -4,7 +4,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 SCENARIO ?= scenarios/paper-four-docks.yaml
 
-.PHONY: demo test test-slow bench reports clean
+.PHONY: demo test test-slow bench reports clean check-same
 
 $(BIN)/python:
 	$(PYTHON) -m venv $(VENV)
@@ -35,6 +35,11 @@ bench: $(VENV)/.installed-test
 	$(BIN)/python benchmarks/bench_startup.py
 	$(BIN)/python benchmarks/bench_sweep.py
 	$(BIN)/python benchmarks/bench_commands.py
+
+REF ?= HEAD
+check-same: $(VENV)/.installed-test
+	rm -rf .check-ref && mkdir .check-ref && git archive $(REF) src | tar -x -C .check-ref
+	$(BIN)/python benchmarks/check_same_results.py --ref .check-ref/src; s=$$?; rm -rf .check-ref; exit $$s
 
 reports: $(VENV)/.installed
 	for f in scenarios/*.yaml; do \

@@ -1,6 +1,8 @@
 """Same seed, same results: run ``robotraffic run`` with a reference source tree and with this one, compare every CSV.
 
-Run with ``.venv/bin/python benchmarks/check_same_results.py [--ref /work/main/src] [--only NAME] [--keep DIR]``.
+Run with ``make check-same [REF=git-revision]`` (default HEAD: the working tree against the last commit), or
+``.venv/bin/python benchmarks/check_same_results.py --ref SRC [--only NAME] [--keep DIR]`` with SRC a
+reference tree's ``src`` folder.
 
 For a change that must not alter a single result (issue 13: speed only), each case — the bundled
 scenarios (scenarios/*.yaml, ``make demo``'s default among them), each also under the other
@@ -77,7 +79,7 @@ def compare(a: Path, b: Path) -> list[str]:
 
 def main() -> int:
     ap = argparse.ArgumentParser()
-    ap.add_argument("--ref", default="/work/main/src", help="reference source tree (PYTHONPATH)")
+    ap.add_argument("--ref", required=True, help="reference source tree's src folder (PYTHONPATH)")
     ap.add_argument("--only", action="append", help="case names (repeatable; default all)")
     ap.add_argument("--grid-duration", type=float, default=1800.0, help="simulated seconds of the 20x20 case")
     ap.add_argument("--keep", default=None, help="keep the report folders here")
