@@ -262,3 +262,30 @@ def test_the_congestion_model_has_its_own_progress_and_no_none():
     tasks = {t.id: t for t in prog.tasks}
     assert col.render(tasks[none]).plain == ""
     assert col.render(tasks[some]).plain == "5/12"
+
+
+def test_an_arrival_rate_the_network_cannot_serve_ends_the_run_saturated(tmp_path, capsys):
+    """Found by a stranger: 5000 trips/s passed the hop estimate and ran for more than ten minutes,
+    as the trips piling up at their origins make every decision dearer. Past limits.max_waiting trips
+    in the system the replication ends, halted by saturation, in seconds; below it nothing changes."""
+    from robotraffic.scenario import parse_scenario
+    from robotraffic.sim import simulate
+
+    d = {"name": "sat", "network": {
+        "nodes": [{"id": "A", "x": 0, "y": 0, "kind": "dock"}, {"id": "B", "x": 10, "y": 0, "kind": "dock"},
+                  {"id": "C", "x": 5, "y": 5, "kind": "dock"}],
+        "edges": [{"from": "A", "to": "B", "single_lane": True}, {"from": "B", "to": "C"}, {"from": "A", "to": "C"}]},
+        "simulation": {"mode": "open", "arrival_rate": 50, "duration": 1800}, "limits": {"max_waiting": 300}}
+    res = simulate(parse_scenario(d))[0]
+    assert res.halted and res.halt_reason == "saturation" and res.end_time < 60
+    in_system = sum(1 for t in res.trips if t.arrive is None)
+    assert in_system >= 299 and any("halted by saturation" in w and "max_waiting=300" in w for w in res.warnings)
+    # 0.05 trips/s: never near the limit, the run goes to its end
+    d["simulation"]["arrival_rate"] = 0.05
+    low = simulate(parse_scenario(d))[0]
+    assert not low.halted and low.end_time == 1800
+    d["simulation"]["arrival_rate"] = 50
+    code, _, err = run_cli(capsys, "run", write(tmp_path, d), "--out", tmp_path / "r", "--no-figures")
+    assert code == 0, err
+    assert "halted by saturation" in err and "the simulation is saturated" in err
+    assert "halted by saturation" in (tmp_path / "r" / "summary.md").read_text()

@@ -503,11 +503,12 @@ def _warn_saturation(st) -> None:
 def _warn_replications(results) -> None:
     """The simulation's warnings on stderr; a frozen replication (halted or gridlocked) is one line."""
     from .report.sim_tables import frozen_line
+    from .sim.records import halted_by
 
     for res_i in results:
         if res_i.frozen:
             prefix = f"replication {res_i.replication}: "
-            halt = f"halted by a {res_i.halt_reason} at t={res_i.end_time:.1f} s: "
+            halt = f"{halted_by(res_i.halt_reason)} at t={res_i.end_time:.1f} s: "
             detail = "; ".join(w.removeprefix(prefix).removeprefix(halt) for w in res_i.warnings
                                if w.startswith(prefix + halt))  # the rest is in the frozen line already
             _warn(frozen_line(res_i) + (f" ({detail})" if detail else ""))

@@ -431,6 +431,10 @@ class Limits(_Model):
     max_hops: Annotated[int, Field(ge=1), NotBool] = Field(
         default=50_000_000, description="simulation: section traversals per replication at most"
     )
+    max_waiting: Annotated[int, Field(ge=1), NotBool] = Field(
+        default=2_000, description="simulation, open mode: trips in the system (under way or waiting at their "
+        "origin) at most; past it the arrivals outrun the network and the replication ends, saturated"
+    )
     max_study_steps: Annotated[int, Field(ge=1), NotBool] = Field(
         default=2_000_000, description="path studies: covariance samples per path at most"
     )

@@ -9,7 +9,7 @@ import numpy as np
 
 from ..localization.violation import DEFINITION
 from ..network import RoadNetwork
-from ..sim.records import DEADLOCK_COLUMNS, TRIP_COLUMNS, SimResult
+from ..sim.records import DEADLOCK_COLUMNS, TRIP_COLUMNS, SimResult, halted_by
 from ..validation import ROUTING_MODEL, VALIDATION_COLUMNS, Validation
 from .markdown import table
 from .csvio import write_csv
@@ -118,7 +118,7 @@ def frozen_line(res: SimResult) -> str:
     operator moves, or with robots blocked at the end; what happened, when, who was stuck."""
     parts = []
     if res.halted:
-        parts.append(f"halted by a {res.halt_reason or 'stop'} at t={res.end_time:.1f} s "
+        parts.append(f"{halted_by(res.halt_reason)} at t={res.end_time:.1f} s "
                      "(its figures cover the run up to there)")
     if res.gridlocks:
         parts.append(f"{res.gridlocks} freeze(s) (gridlocks, or deadlocks no re-routing resolved), "

@@ -30,7 +30,7 @@ from ..network import RoadNetwork
 from ..scenario import Scenario
 from .control import make_control
 from .deadlock import _waits, blocked_set, operator_move, resolve, stalled_set
-from .records import CLEARED, RETRY, TRIP_COLUMNS, DeadlockRecord, HopRecord, Robot, SimResult, TripState
+from .records import CLEARED, RETRY, TRIP_COLUMNS, DeadlockRecord, HopRecord, Robot, SimResult, TripState, halted_by
 from .resources import Slot
 from .routing import SswCache, candidates, make_policy
 
@@ -125,6 +125,7 @@ class FleetSimulation:
         self._tasks: deque[tuple[int, int]] = deque()  # waiting tasks, first come first served
         self._task_count = 0
         self._max_hops = scenario.limits.max_hops
+        self._max_waiting = scenario.limits.max_waiting
         self._t_last = 0.0  # when the last trip arrived (the end of a run of N trips)
         self._last_cands = None
         self._moves_at = [-1.0, 0]  # (time, operator moves at that instant)
@@ -527,6 +528,13 @@ class FleetSimulation:
             n += 1
             robot = Robot(n, s, env.now)
             env.process(self._open_trip(robot, s, t))
+            if len(self._open_robots) >= self._max_waiting:  # (the new trip registers when its process starts)
+                res = self.result
+                res.halted = True
+                res.halt_reason = "saturation"
+                raise _Halt(f"{len(self._open_robots)} trips in the system (limits.max_waiting="
+                            f"{self._max_waiting}): the arrivals outrun what the network serves at "
+                            f"{rate:g} trips/s")
         self._arrivals_done = True
 
     # ------------------------------------------------------------------ fleet mode
@@ -655,7 +663,7 @@ class FleetSimulation:
                         progress(self.env.now)
         except _Halt as exc:
             self.result.warnings.append(
-                f"replication {self.replication}: halted by a {self.result.halt_reason} at t={self.env.now:.1f} s: "
+                f"replication {self.replication}: {halted_by(self.result.halt_reason)} at t={self.env.now:.1f} s: "
                 f"{exc}"
             )
         self._close()

@@ -299,3 +299,11 @@ class SimResult:
         """Halted, a gridlock seen, robots cleared by operator moves or blocked at the end:
         a replication whose figures need a caveat."""
         return self.halted or self.gridlocks > 0 or self.operator_moves > 0 or self.stuck_robots > 0
+
+
+def halted_by(reason: str | None) -> str:
+    """``halted by a deadlock`` / ``a gridlock`` / ``saturation`` (open mode: the trips in the system
+    passed ``limits.max_waiting``): the words of a halt reason in the warnings and summaries."""
+    if reason == "saturation":
+        return "halted by saturation"
+    return f"halted by a {reason or 'stop'}"
