@@ -115,6 +115,15 @@ def saturated_points(result: SweepResult, scenario) -> list[str]:
     return lines
 
 
+def _mean_ci(d: dict, metric: str) -> str:
+    """``mean (low, high)`` of a summary row to 2 decimals; — where the runs gave no value (e.g.
+    no trip completed after the warm-up)."""
+    m, lo, hi = (float(d.get(f"{metric}{k}", np.nan)) for k in ("_mean", "_ci_low", "_ci_high"))
+    if not np.isfinite(m):
+        return "—"
+    return f"{m:.2f} ({lo:.2f}, {hi:.2f})" if np.isfinite(lo) and np.isfinite(hi) else f"{m:.2f}"
+
+
 def _frame_rows(df: pd.DataFrame):
     for row in df.itertuples(index=False):
         yield tuple(None if (isinstance(v, float) and np.isnan(v)) else v for v in row)
@@ -184,8 +193,7 @@ def congestion_part(tmp: Path, scenario, result: SweepResult, figures: bool) -> 
              "times it). `congestion_error.csv` has the mean and largest error per point and model "
              "(docs/loads.md, \"Congestion loads\").", ""]
     names = [m for m in MODEL_STYLE if len(table) and (table["model"] == m).any()]
-    head = ("| point | " + " | ".join(keys) + " | " + " | ".join(names)
-            + " | noise | rows | fixed point | frozen runs |")
+    head = "| " + " | ".join(["point", *keys, *names, "noise", "rows", "fixed point", "frozen runs"]) + " |"
     frozen = ({int(d["point"]): int(d["frozen_runs"]) for d in result.summary.to_dict("records")}
               if len(result.summary) else {})
     body = []
@@ -196,14 +204,16 @@ def congestion_part(tmp: Path, scenario, result: SweepResult, figures: bool) -> 
         cells = [f"{float(v.iloc[0]):.4f}" if len(v) else "—" for v in vals.values()]
         noise = f"{float(sel['noise'].iloc[0]):.4f}" if len(sel) else "—"
         n = str(int(sel["rows"].iloc[0])) if len(sel) else "0"
-        body.append(f"| {p} | " + " | ".join(str(params[k]) for k in keys) + " | " + " | ".join(cells)
-                    + f" | {noise} | {n} | {result.congestion_status.get(p, '—')} | {frozen.get(p, 0)} |")
+        body.append("| " + " | ".join([str(p), *(str(params[k]) for k in keys), *cells, noise, n,
+                                       str(result.congestion_status.get(p, "—")), str(frozen.get(p, 0))]) + " |")
     lines += [head, "|---|" + "---|" * len(keys) + "---:|" * (len(names) + 2) + "---|---:|", *body]
     if any(frozen.get(p, 0) for p in result.congestion_status):
         lines += ["", "Where runs froze (gridlock, or halted) the simulated loads are those of the traffic before "
                   "it froze; neither congestion model describes circular waits, so read those points with care."]
     if not len(table):
-        lines += ["", "No pair completed 30 trips at any point: nothing to compare (simulate longer)."]
+        lines += ["", "No pair completed 30 trips at any point, or no load model had values (the congestion "
+                  "models are not computed past the state budget): nothing to compare, and congestion_error.csv "
+                  "has only its header (simulate longer)."]
     if figures and len(table):
         rows = [{**d, "arrival_rate": d[RATE_KEY]} for d in table.to_dict("records")]
         others = [k for k in keys if k != RATE_KEY]
@@ -277,7 +287,7 @@ def write_sweep_report(dest: str | Path, scenario, result: SweepResult, *, argv:
                 share, mark = sat.get(int(d["point"]), (float("nan"), ""))
                 lines.append(
                     f"| {d['point']} | " + " | ".join(str(d[k]) for k in keys) + f" | {d['replications']} | "
-                    f"{d['mean_wait_mean']:.2f} ({d['mean_wait_ci_low']:.2f}, {d['mean_wait_ci_high']:.2f}) | "
+                    f"{_mean_ci(d, 'mean_wait')} | "
                     f"{d['throughput_per_hour_mean']:.1f} | {d['tasks_per_hour_mean']:.1f} | "
                     f"{'—' if not np.isfinite(share) else f'{100 * share:.0f} %'} | "
                     f"{('**' + mark + '**') if mark else '—'} | {d['frozen_runs']} |"
