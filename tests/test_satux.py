@@ -289,3 +289,18 @@ def test_an_arrival_rate_the_network_cannot_serve_ends_the_run_saturated(tmp_pat
     assert code == 0, err
     assert "halted by saturation" in err and "the simulation is saturated" in err
     assert "halted by saturation" in (tmp_path / "r" / "summary.md").read_text()
+
+
+def test_a_saturated_fixed_point_with_a_backlog_is_the_models_failure_not_the_fleets():
+    """Found by a stranger: a 14-robot backlog fleet that ran cleanly was headed "the fleet cannot carry
+    this traffic" because the fixed point saturated at the fleet's own task rate. With a backlog nothing
+    is offered in excess; the words say the model found no steady state."""
+    from robotraffic.report.congestion_tables import congestion_markdown, congestion_warning
+
+    sat = _pred("saturated")
+    sat.kinds = ["loaded", "empty"]
+    plain, backlog = congestion_warning(sat), congestion_warning(sat, backlog=True)
+    assert "cannot carry this traffic" in plain and "saturated at 0.2 tasks/s" in plain
+    assert "cannot carry" not in backlog and "no steady state" in backlog and "fleet's own task rate (0.2 tasks/s)" in backlog
+    assert "the simulation is the reference" in congestion_markdown(sat, [], [], None, backlog=True)
+    assert "cannot carry this traffic" in congestion_markdown(sat, [], [], None)

@@ -222,7 +222,9 @@ def saturation_notes(st) -> list[str]:
         if line:
             out.append(line)
     routing = st.scenario.simulation.routing
-    line = congestion_warning(st.congestion, routing) if routing == CONGESTION_ROUTING else None
+    sim = st.scenario.simulation
+    backlog = sim.mode == "fleet" and sim.fleet.backlog
+    line = congestion_warning(st.congestion, routing, backlog=backlog) if routing == CONGESTION_ROUTING else None
     if line:
         out.append(line)
     return out
@@ -340,7 +342,9 @@ def write_report(
                 pairs = pair_rows(st.congestion)
                 write_congestion_csvs(tmp, rows, pairs)
             parts += [congestion_markdown(st.congestion, rows, pairs, st.congestion_note,
-                                          routing=scenario.simulation.routing), ""]
+                                          routing=scenario.simulation.routing,
+                                          backlog=scenario.simulation.mode == "fleet" and scenario.simulation.fleet.backlog),
+                      ""]
         from ..interchange.graphml import export_graphml
 
         export_graphml(tmp / "network.graphml", net, res, occ, pos)

@@ -122,16 +122,28 @@ def outside_validated(pred) -> bool:
     return pred is not None and pred.status == "converged" and pred.max_utilisation > VALIDATED_UTILISATION
 
 
-def congestion_warning(pred, routing: str | None = None) -> str | None:
+BACKLOG_SATURATED = ("with a backlog the robots set the traffic themselves (the rate is the fleet size over the "
+                     "predicted task cycle), so this says the model's waits diverged there, not that the fleet "
+                     "cannot work: the simulation is the reference")
+"""What a saturated fixed point means in fleet mode with a backlog."""
+
+
+def congestion_warning(pred, routing: str | None = None, backlog: bool = False) -> str | None:
     """One sentence when the fixed point cannot be read as a steady state — saturated (with the
     places), not converged, or converged outside the validated range — else None. ``routing``: the
-    scenario's; another than shortest-unless-occupied is named (the model does not describe it)."""
+    scenario's; another than shortest-unless-occupied is named (the model does not describe it).
+    ``backlog``: fleet mode with a backlog, where a saturated fixed point is the model's failure
+    (:data:`BACKLOG_SATURATED`), not an offered rate the fleet cannot serve."""
     if pred is None:
         return None
     other = (f" (for {CONGESTION_ROUTING} routing, which this scenario's `{routing}` routing is not)"
              if routing is not None and routing != CONGESTION_ROUTING else "")
     if pred.status == "saturated":
         places = ", ".join(pred.saturated[:5]) + (", ..." if len(pred.saturated) > 5 else "")
+        if backlog:
+            return (f"the congestion fixed point found no steady state{other}: at the fleet's own task rate "
+                    f"({pred.arrival_rate:.3g} {rate_unit(pred)}) a utilisation reached 1 "
+                    f"({places or 'see congestion.csv'}); {BACKLOG_SATURATED}")
         return (f"the congestion fixed point is saturated at {pred.arrival_rate:g} {rate_unit(pred)}{other}: a utilisation "
                 f"reached 1 ({places or 'see congestion.csv'}); the fleet cannot carry this traffic as routed")
     if pred.status != "converged":
@@ -145,7 +157,7 @@ def congestion_warning(pred, routing: str | None = None) -> str | None:
 
 
 def congestion_markdown(pred, rows: list[tuple], pairs: list[tuple], note: str | None,
-                        routing: str | None = None) -> str:
+                        routing: str | None = None, backlog: bool = False) -> str:
     """The summary's "Loads under congestion" part, from the rows of the two CSVs (``routing``: the
     scenario's simulation routing; under another than shortest-unless-occupied the part says so)."""
     lines = ["## Loads under congestion (predicted, before any simulation)", ""]
@@ -154,7 +166,8 @@ def congestion_markdown(pred, rows: list[tuple], pairs: list[tuple], note: str |
         return "\n".join(lines)
     verdict = {"converged": "converged", "saturated": "**saturated**: a utilisation reached 1 "
                f"({', '.join(pred.saturated[:5]) or 'see congestion.csv'}); the figures below are the last "
-               "iterate, not a steady state — the fleet cannot carry this traffic as routed",
+               "iterate, not a steady state — " + (BACKLOG_SATURATED if backlog
+                                                    else "the fleet cannot carry this traffic as routed"),
                "not converged": "**not converged** within its iterations: read the figures as rough"}
     status = verdict.get(pred.status, pred.status)
     if outside_validated(pred):
