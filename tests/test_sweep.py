@@ -250,7 +250,7 @@ def test_fleet_mode_sweep_counts_tasks_offered_and_marks_a_fleet_that_cannot_kee
         assert np.all(np.abs(offered - rate * span) <= 4 * math.sqrt(rate * span) + 1), (rate, offered)
     sat = point_saturation(res, sc)
     low, high = (int(res.summary.loc[res.summary["simulation.arrival_rate"] == r, "point"].iloc[0]) for r in (0.002, 0.2))
-    assert "simulation" in sat[high][1] and sat[low][1] == ""  # (the fixed point saturates there too)
+    assert "simulation (" in sat[high][1] and "% of the tasks served)" in sat[high][1] and sat[low][1] == ""
     lines = saturated_points(res, sc)
     assert len(lines) == 1 and "of the tasks that arrived" in lines[0], lines
     d["simulation"]["fleet"]["backlog"] = True  # tasks drawn as the robot frees up: nothing offered in excess
