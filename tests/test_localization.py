@@ -333,7 +333,12 @@ def test_uncertainty_and_run_reports(tmp_path, capsys):
     text = (u / "summary.md").read_text()
     for fig in ("ellipses", "sigma", "slowing", "map_matrix"):
         assert f"figures/{fig}_constriction.png" in text and (u / "figures" / f"{fig}_constriction.png").exists()
+    # the binding section caps: `uncertainty` does not write the overlay file, so it must not say it did
+    assert "Binding speed limits" in text and not (u / "speed_limits_overlay.yaml").exists()
+    assert "`robotraffic run` writes them to `speed_limits_overlay.yaml`" in text
     assert main(["run", str(sc), "--out", str(tmp_path / "r"), "--no-figures"]) == 0
+    assert (tmp_path / "r" / "speed_limits_overlay.yaml").exists()
+    assert "; written to `speed_limits_overlay.yaml`" in (tmp_path / "r" / "summary.md").read_text()
     pe = pd.read_csv(tmp_path / "r" / "position_error.csv")
     assert list(pe.columns) == ["element_type", "element", "passes", "sigma_across_mean", "sigma_across_max",
                                 "p_violation", "nees_mean"]

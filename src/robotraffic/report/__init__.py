@@ -332,7 +332,7 @@ def write_report(
             loc_figs = {}
             if figures:
                 loc_figs = write_loc_figures(tmp, scenario, studies)
-            parts += [loc_markdown(scenario, studies, loc_figs, st.speed_caps), ""]
+            parts += [loc_markdown(scenario, studies, loc_figs, st.speed_caps, overlay=critical is not None), ""]
         if res is not None and (st.congestion is not None or st.congestion_note):
             from .congestion_tables import congestion_markdown, congestion_rows, pair_rows, write_congestion_csvs
 

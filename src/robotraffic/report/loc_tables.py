@@ -57,9 +57,11 @@ def write_loc_figures(folder: Path, scenario, studies: Studies) -> dict[str, lis
 
 
 def loc_markdown(scenario, studies: Studies, figures: dict[str, list[tuple[str, str]]],
-                 speed_caps: tuple[dict, list] | None = None) -> str:
+                 speed_caps: tuple[dict, list] | None = None, overlay: bool = True) -> str:
     """The position-error part of ``summary.md``; ``speed_caps``: the binding section caps and the
-    sections no speed helps (:func:`robotraffic.planning.binding_speed_limits`, computed by the study)."""
+    sections no speed helps (:func:`robotraffic.planning.binding_speed_limits`, computed by the study);
+    ``overlay``: whether this report writes ``speed_limits_overlay.yaml`` (``run`` does, ``uncertainty``
+    does not)."""
     loc = scenario.localization
     rb = studies.robot
     lines = [
@@ -93,7 +95,9 @@ def loc_markdown(scenario, studies: Studies, figures: dict[str, list[tuple[str, 
         vmax_sec = {r[1]: r[4] for r in studies.speed_limits if r[0] == "section"}
         binding = sorted(caps, key=lambda sid: (vmax_sec[sid], sid))
         lines += ["", "Binding speed limits on road sections (the largest speed keeping σ across under the tolerance, "
-                  "where it is below the speed driven there; written to `speed_limits_overlay.yaml`):", ""]
+                  "where it is below the speed driven there; "
+                  + ("written to `speed_limits_overlay.yaml`" if overlay else
+                     "`robotraffic run` writes them to `speed_limits_overlay.yaml`") + "):", ""]
         lines += table("| section | v_max [m/s] | cap [m/s] |", "|---|---:|---:|",
                        [f"| {sid} | {vmax_sec[sid]:.3f} | {caps[sid]:.2f} |" for sid in binding[:8]],
                        "No section needs a speed cap: every section meets the tolerance at the speed driven there.")
