@@ -303,7 +303,8 @@ def _study(sc: Scenario, net, scenario: Path, prog: Progress, **kwargs):
         prog.update(tasks[stage], completed=done, total=total)
 
     try:
-        return study(sc, net, progress=advance, **kwargs)
+        return study(sc, net, progress=advance, notice=lambda line: prog.console.print(line, highlight=False,
+                                                                                        soft_wrap=True), **kwargs)
     except BudgetExceeded as exc:
         raise _budget(scenario, getattr(exc, "field", None) or "loads", exc) from None
 

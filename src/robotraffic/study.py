@@ -180,6 +180,10 @@ def scenario_loads(scenario: Scenario, net: RoadNetwork, *, rule: str | None = N
     return demand_weighted(net, rule, per_od, seconds=time.monotonic() - t0)
 
 
+NOTICE_SECONDS = 10.0
+"""Estimated loads of at least this many seconds are said before the work (``study``'s ``notice``)."""
+
+
 def check_loads_budget(scenario: Scenario, net: RoadNetwork, *, cache: LoadsCache | None = None,
                        progress: Callable[[int, int], None] | None = None):
     """The up-front estimate of the scenario's loads (:func:`robotraffic.loads.budget.estimate_loads`):
@@ -368,6 +372,7 @@ def study(
     compare_rules: bool = True,
     cache: LoadsCache | None = None,
     overlap: bool | None = None,
+    notice: Callable[[str], None] | None = None,
 ) -> Study:
     """Compute what ``robotraffic run`` reports: loads, runs, validation, path studies, critical points.
 
@@ -390,6 +395,9 @@ def study(
         ``"congestion model"`` (iterates of the fixed point done, fractional within an iterate, over
         its bound ``max_iter``), ``"path studies"`` or ``"planning"`` (total None: no measure of the
         work).
+    notice : callable, optional
+        ``notice(line)``: told the loads' up-front estimate before the work when it is at least
+        :data:`NOTICE_SECONDS` (not in the overlapped path, where the loads run beside the simulation).
     loads : bool
         False: no analytic loads (and so no validation, rule comparison or critical points).
     localization : bool, optional
@@ -441,7 +449,9 @@ def study(
     if overlap and simulation and loads:  # the helper makes the estimate first; its refusal stops the simulation
         return _study_overlapped(out, cache, say, workers, compare_rules, planning, localization)
     if loads:
-        check_loads_budget(scenario, net, cache=cache, progress=lambda d, n: say("loads estimate", d, n))
+        est = check_loads_budget(scenario, net, cache=cache, progress=lambda d, n: say("loads estimate", d, n))
+        if notice is not None and est is not None and est.seconds >= NOTICE_SECONDS:
+            notice(f"analytic loads: {est.describe()}; limits.loads_seconds {est.limit:g}")
     if loads:
         t0 = time.monotonic()
         say("analytic loads", 0, len(scenario.od_pairs()))
