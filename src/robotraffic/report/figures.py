@@ -36,7 +36,7 @@ if TYPE_CHECKING:
     from ..network import RoadNetwork
     from ..scenario import Scenario
 
-__all__ = ["loads_map", "validation_scatter", "ellipses", "map_matrix_image", "path_coordinates", "LOADS_CMAP",
+__all__ = ["loads_map", "loads_map_draft", "loads_map_ahead", "loads_map_finish", "validation_scatter", "ellipses", "map_matrix_image", "path_coordinates", "LOADS_CMAP",
            "COLOUR_SCALE_WORDS", "new_figure", "save", "warm_up", "PNG_COMPRESS_LEVEL"]
 
 
@@ -178,6 +178,9 @@ def loads_map(
     """The network with sections coloured and thickened by their load and nodes by ξ (Figs. 3-4).
 
     With another ``label`` it draws any per-node and per-section value (the occupancy map).
+    Drawn in two steps, :func:`loads_map_draft` (everything that does not depend on the values)
+    and :func:`loads_map_finish` (the values, the colour bar, the legend, the layout and the PNG),
+    so that the figure helper can draft the map while the command computes the loads.
 
     Parameters
     ----------
@@ -186,31 +189,42 @@ def loads_map(
     section_xi : ndarray (n_sections,)
         Expected traversals per trip of each section, both directions summed.
     """
+    loads_map_finish(loads_map_draft(scenario, net), path, node_xi, section_xi, title, label)
+
+
+def loads_map_draft(scenario: Scenario, net: RoadNetwork) -> dict[str, Any]:
+    """The part of :func:`loads_map` that does not depend on the values: the figure, the obstacles,
+    the sections (lines with stand-in colours and widths), the lane lines, the one-way arrows, the
+    node markers (stand-in colours and sizes), the node and landmark labels and the legend's
+    one-way / single-lane entries, made in the order :func:`loads_map` always made them (the
+    legend lists the axes' artists in that order). Returns the state :func:`loads_map_finish`
+    completes; a draft is finished once."""
     fig, ax = new_figure(figsize=(7.5, 6.0), dpi=110)
     for poly in scenario.network.obstacles:
         ax.add_patch(Polygon(np.array(poly), closed=True, facecolor="0.85", edgecolor="0.5", zorder=0))
-    vmax = max(float(section_xi.max(initial=0.0)), float(node_xi.max(initial=0.0)), 1e-12)
     cmap = mpl.colormaps[LOADS_CMAP]
     segs = [net.xy[[s.u, s.v]] for s in net.sections]
-    widths = 1.0 + 7.0 * section_xi / vmax
     single = np.array([s.single_lane for s in net.sections], dtype=bool)
+    lines = []
     for sel, style, gid in ((~single, "solid", "sections"), (single, (0, (1.2, 0.8)), "single-lane")):
-        if sel.any():
-            lc = LineCollection([segs[i] for i in np.flatnonzero(sel)], colors=cmap(section_xi[sel] / vmax),
-                                linewidths=widths[sel], linestyles=style, zorder=1, gid=gid, capstyle="butt")
+        if sel.any():  # colours and widths set by loads_map_finish
+            lc = LineCollection([segs[i] for i in np.flatnonzero(sel)], colors="k", linewidths=1.0,
+                                linestyles=style, zorder=1, gid=gid, capstyle="butt")
             ax.add_collection(lc)
+            lines.append((sel, lc))
     multi = np.array([s.lanes > 1 and not s.single_lane for s in net.sections], dtype=bool)
     if multi.any():  # a white centre line, as painted between the lanes of a road
         ax.add_collection(LineCollection([segs[i] for i in np.flatnonzero(multi)], colors="white",
                                          linewidths=0.8, linestyles=(0, (4, 3)), zorder=1.2, gid="multi-lane"))
     oneway_arrows(ax, net)
     dock = np.array([k == "dock" for k in net.kind])
-    sc = ax.scatter(
-        net.xy[~dock, 0], net.xy[~dock, 1], c=node_xi[~dock], cmap=cmap, vmin=0, vmax=vmax,
-        s=40 + 260 * node_xi[~dock] / vmax, edgecolors="k", zorder=2, label="crossing",
+    zeros = np.zeros(len(dock))
+    sc = ax.scatter(  # values, colour limits and sizes set by loads_map_finish
+        net.xy[~dock, 0], net.xy[~dock, 1], c=zeros[~dock], cmap=cmap, vmin=0, vmax=1,
+        s=40 + zeros[~dock], edgecolors="k", zorder=2, label="crossing",
     )
-    ax.scatter(
-        net.xy[dock, 0], net.xy[dock, 1], c=node_xi[dock], cmap=cmap, vmin=0, vmax=vmax,
+    sd = ax.scatter(
+        net.xy[dock, 0], net.xy[dock, 1], c=zeros[dock], cmap=cmap, vmin=0, vmax=1,
         s=140, marker="s", edgecolors="k", zorder=2, label="dock",
     )
     box = {"boxstyle": "round,pad=0.15", "fc": "white", "ec": "0.6", "lw": 0.4, "alpha": 0.9}
@@ -227,20 +241,70 @@ def loads_map(
         ax.plot([], [], color="k", marker=">", ls="-", lw=1, ms=5, label="one-way (arrow: direction)")
     if single.any():
         ax.plot([], [], color="0.3", ls=(0, (1.2, 0.8)), lw=3, label="single lane (both ways, one at a time)")
+    lanes = sorted({s.lanes for s in net.sections if s.lanes > 1 and not s.single_lane})
+    cb = fig.colorbar(sc, ax=ax)  # its limits follow the markers' (set_clim in loads_map_finish)
+    ax.set_xlabel("x [m]")
+    ax.set_ylabel("y [m]")
+    return {"fig": fig, "ax": ax, "cmap": cmap, "lines": lines, "dock": dock, "crossings": sc, "docks": sd,
+            "colorbar": cb, "lanes": lanes, "n": (net.n_nodes, net.n_sections)}
+
+
+DRAFT_TICKS = 12
+"""Ticks :func:`loads_map_ahead` makes on each axis of a draft (matplotlib makes them as a draw
+needs them, copying the first one; a draw uses as many as it has tick places and ignores the rest)."""
+
+
+def loads_map_ahead(draft: dict[str, Any]) -> None:
+    """Work of the first draw done on a :func:`loads_map_draft` before the values are known, in
+    the figure helper while the command computes: the tick artists of the map's axes and of the
+    colour bar (:data:`DRAFT_TICKS` each) and the text layout of every label of the axes (node and
+    landmark labels, axis labels), whose sizes matplotlib caches per renderer (the figure's
+    canvas keeps its renderer while the figure's size and dpi stay). Nothing drawn or laid out:
+    the PNG is the same pixels with or without it (tested)."""
+    fig, ax, cb = draft["fig"], draft["ax"], draft["colorbar"]
+    for axis in (ax.xaxis, ax.yaxis, cb.ax.xaxis, cb.ax.yaxis):
+        axis.get_major_ticks(DRAFT_TICKS)
+    get_layout = getattr(type(ax.xaxis.label), "_get_layout", None)
+    if get_layout is None:  # matplotlib internals differ: the draw lays the texts out itself
+        return
+    renderer = fig.canvas.get_renderer()
+    for text in (*ax.texts, ax.xaxis.label, ax.yaxis.label):
+        if text.get_text():
+            get_layout(text, renderer)
+
+
+def loads_map_finish(draft: dict[str, Any], path: Path, node_xi: np.ndarray, section_xi: np.ndarray, title: str,
+                     label: str = "load ξ (node: visit probability; section: passes per trip)") -> None:
+    """Complete a :func:`loads_map_draft` with the values and save it (see :func:`loads_map`):
+    ``vmax`` = the largest value (at least 1e-12); section colours ``cmap(ξ / vmax)`` and widths
+    1 + 7 ξ / vmax pt; crossing markers coloured by ξ on [0, vmax], of area 40 + 260 ξ / vmax pt²;
+    dock markers coloured by ξ; then the colour bar, the labels, the legend, the layout and the PNG."""
+    node_xi, section_xi = np.asarray(node_xi), np.asarray(section_xi)
+    if draft["n"] != (len(node_xi), len(section_xi)) or not (np.isfinite(node_xi).all()
+                                                            and np.isfinite(section_xi).all()):
+        raise ValueError("loads_map_finish: the values do not fit the draft (or are not finite)")
+    fig, ax, cmap, dock = draft["fig"], draft["ax"], draft["cmap"], draft["dock"]
+    vmax = max(float(section_xi.max(initial=0.0)), float(node_xi.max(initial=0.0)), 1e-12)
+    widths = 1.0 + 7.0 * section_xi / vmax
+    for sel, lc in draft["lines"]:
+        lc.set_color(cmap(section_xi[sel] / vmax))
+        lc.set_linewidth(widths[sel])
+    sc, sd = draft["crossings"], draft["docks"]
+    sc.set_array(node_xi[~dock])
+    sc.set_clim(0, vmax)
+    sc.set_sizes(np.ma.ravel(40 + 260 * node_xi[~dock] / vmax))
+    sd.set_array(node_xi[dock])
+    sd.set_clim(0, vmax)
     handles, labels = ax.get_legend_handles_labels()
     legend_kw: dict[str, Any] = {}
-    if multi.any():
+    if draft["lanes"]:
         from matplotlib.legend_handler import HandlerTuple
         from matplotlib.lines import Line2D
 
-        lanes = sorted({s.lanes for s in net.sections if s.lanes > 1 and not s.single_lane})
         handles.append((Line2D([], [], color="0.3", lw=3), Line2D([], [], color="white", lw=0.8, ls=(0, (4, 3)))))
-        labels.append(f"{' or '.join(map(str, lanes))} lanes per direction (white centre line)")
+        labels.append(f"{' or '.join(map(str, draft['lanes']))} lanes per direction (white centre line)")
         legend_kw["handler_map"] = {tuple: HandlerTuple(ndivide=None)}
-    cb = fig.colorbar(sc, ax=ax)
-    cb.set_label(label)
-    ax.set_xlabel("x [m]")
-    ax.set_ylabel("y [m]")
+    draft["colorbar"].set_label(label)
     ax.set_aspect("equal", adjustable="datalim")
     ax.autoscale_view()
     ax.margins(0.08)
