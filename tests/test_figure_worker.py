@@ -268,3 +268,161 @@ print("ok")
         assert r.returncode == 0, r.stderr
     for n in ("l", "v"):
         assert (tmp_path / f"{n}0.png").read_bytes() == (tmp_path / f"{n}1.png").read_bytes(), n
+
+
+def _old_loads_map(path, scenario, net, node_xi, section_xi, title, label="load ξ (node: visit probability; "
+                   "section: passes per trip)"):
+    """figures.loads_map as it was before it was split into draft / ahead / finish: every artist made
+    with its values, in one go (the independent reference of the tests below)."""
+    import matplotlib as mpl
+    import numpy as np
+    from matplotlib.collections import LineCollection
+    from matplotlib.legend_handler import HandlerTuple
+    from matplotlib.lines import Line2D
+    from matplotlib.patches import Polygon
+
+    from robotraffic.report import figures
+
+    fig, ax = figures.new_figure(figsize=(7.5, 6.0), dpi=110)
+    for poly in scenario.network.obstacles:
+        ax.add_patch(Polygon(np.array(poly), closed=True, facecolor="0.85", edgecolor="0.5", zorder=0))
+    vmax = max(float(section_xi.max(initial=0.0)), float(node_xi.max(initial=0.0)), 1e-12)
+    cmap = mpl.colormaps[figures.LOADS_CMAP]
+    segs = [net.xy[[s.u, s.v]] for s in net.sections]
+    widths = 1.0 + 7.0 * section_xi / vmax
+    single = np.array([s.single_lane for s in net.sections], dtype=bool)
+    for sel, style, gid in ((~single, "solid", "sections"), (single, (0, (1.2, 0.8)), "single-lane")):
+        if sel.any():
+            ax.add_collection(LineCollection([segs[i] for i in np.flatnonzero(sel)], colors=cmap(section_xi[sel] / vmax),
+                                             linewidths=widths[sel], linestyles=style, zorder=1, gid=gid,
+                                             capstyle="butt"))
+    multi = np.array([s.lanes > 1 and not s.single_lane for s in net.sections], dtype=bool)
+    if multi.any():
+        ax.add_collection(LineCollection([segs[i] for i in np.flatnonzero(multi)], colors="white",
+                                         linewidths=0.8, linestyles=(0, (4, 3)), zorder=1.2, gid="multi-lane"))
+    figures.oneway_arrows(ax, net)
+    dock = np.array([k == "dock" for k in net.kind])
+    sc = ax.scatter(net.xy[~dock, 0], net.xy[~dock, 1], c=node_xi[~dock], cmap=cmap, vmin=0, vmax=vmax,
+                    s=40 + 260 * node_xi[~dock] / vmax, edgecolors="k", zorder=2, label="crossing")
+    ax.scatter(net.xy[dock, 0], net.xy[dock, 1], c=node_xi[dock], cmap=cmap, vmin=0, vmax=vmax,
+               s=140, marker="s", edgecolors="k", zorder=2, label="dock")
+    box = {"boxstyle": "round,pad=0.15", "fc": "white", "ec": "0.6", "lw": 0.4, "alpha": 0.9}
+    for i, nid in enumerate(net.node_ids):
+        ax.annotate(nid, net.xy[i], xytext=(10, 8), textcoords="offset points", fontsize=7, zorder=5, bbox=box,
+                    gid="node-label")
+    if scenario.network.landmarks:
+        lm = np.array([[m.x, m.y] for m in scenario.network.landmarks])
+        ax.scatter(lm[:, 0], lm[:, 1], marker="*", s=120, c="tab:red", zorder=3, label="landmark")
+        for m in scenario.network.landmarks:
+            ax.annotate(m.id, (m.x, m.y), xytext=(7, -12), textcoords="offset points", fontsize=7, color="tab:red",
+                        zorder=5, bbox=box, gid="landmark-label")
+    if any(s.oneway for s in net.sections):
+        ax.plot([], [], color="k", marker=">", ls="-", lw=1, ms=5, label="one-way (arrow: direction)")
+    if single.any():
+        ax.plot([], [], color="0.3", ls=(0, (1.2, 0.8)), lw=3, label="single lane (both ways, one at a time)")
+    handles, labels = ax.get_legend_handles_labels()
+    legend_kw = {}
+    if multi.any():
+        lanes = sorted({s.lanes for s in net.sections if s.lanes > 1 and not s.single_lane})
+        handles.append((Line2D([], [], color="0.3", lw=3), Line2D([], [], color="white", lw=0.8, ls=(0, (4, 3)))))
+        labels.append(f"{' or '.join(map(str, lanes))} lanes per direction (white centre line)")
+        legend_kw["handler_map"] = {tuple: HandlerTuple(ndivide=None)}
+    cb = fig.colorbar(sc, ax=ax)
+    cb.set_label(label)
+    ax.set_xlabel("x [m]")
+    ax.set_ylabel("y [m]")
+    ax.set_aspect("equal", adjustable="datalim")
+    ax.autoscale_view()
+    ax.margins(0.08)
+    ax.set_title(title, fontsize=10)
+    ax.legend(handles, labels, loc="best", fontsize=8, **legend_kw)
+    figures.save(fig, path)
+
+
+def _lanes_grid(tmp_path: Path) -> Path:
+    """The 4 × 4 grid with a landmark, a one-way, a two-lane and a single-lane section: every branch of the map."""
+    d = yaml.safe_load(_grid(tmp_path).read_text())
+    d["network"]["edges"][1]["lanes"] = 2
+    d["network"]["edges"][2]["single_lane"] = True
+    f = tmp_path / "lanes.yaml"
+    f.write_text(yaml.safe_dump(d))
+    return f
+
+
+def test_a_drafted_load_map_is_the_one_drawn_in_one_go(tmp_path):
+    """draft → ahead (tick artists, text layout: the helper's work while the loads are computed) →
+    finish gives the bytes of the map made in one go with its values (the code before the split),
+    for loads of every scale (the colour bar's ticks and offset text follow vmax: 1e-4 … 1e3, and
+    all zeros), with and without the ahead step, and with another figure drawn in between."""
+    import numpy as np
+
+    from robotraffic.loads import analytic_loads, section_loads
+    from robotraffic.network import RoadNetwork
+    from robotraffic.report import figures
+    from robotraffic.scenario import load_scenario
+
+    sc = load_scenario(_lanes_grid(tmp_path))
+    net = RoadNetwork(sc)
+    assert any(s.lanes > 1 for s in net.sections) and any(s.single_lane for s in net.sections)
+    res = analytic_loads(sc, net)
+    fwd, bwd = section_loads(net, res.arc_traversals)
+    for scale in (1.0, 1e-4, 1e3, 0.0):
+        node, sec = scale * res.node_xi, scale * (fwd + bwd)
+        _old_loads_map(tmp_path / "old.png", sc, net, node, sec, f"t {scale}")
+        want = (tmp_path / "old.png").read_bytes()
+        d1, d2 = figures.loads_map_draft(sc, net), figures.loads_map_draft(sc, net)
+        figures.loads_map_ahead(d1)
+        figures.validation_scatter(tmp_path / "other.png", [("a", "b", "node", "n", 0.2, 0.3, 10, 0.1, 0.5, 0.5, True)],
+                                   "x")
+        figures.loads_map_finish(d1, tmp_path / "ahead.png", node, sec, f"t {scale}")
+        figures.loads_map_finish(d2, tmp_path / "plain.png", node, sec, f"t {scale}")
+        figures.loads_map(tmp_path / "whole.png", sc, net, node, sec, f"t {scale}")
+        for name in ("ahead", "plain", "whole"):
+            assert (tmp_path / f"{name}.png").read_bytes() == want, (scale, name)
+    with pytest.raises(ValueError):  # values that do not fit the draft are refused, not drawn
+        figures.loads_map_finish(figures.loads_map_draft(sc, net), tmp_path / "x.png", res.node_xi[:-1], fwd + bwd, "t")
+    with pytest.raises(ValueError):
+        figures.loads_map_finish(figures.loads_map_draft(sc, net), tmp_path / "x.png", res.node_xi * np.nan, fwd, "t")
+
+
+@pytest.mark.skipif(not sys.platform.startswith("linux"), reason="the helper forks on Linux only")
+def test_the_helper_finishes_the_draft_it_was_sent(tmp_path):
+    """draft_loads_map before the loads: the helper drafts the map, loads_map sends only the values and
+    the helper finishes that draft (it answers "draft"), with the bytes of the map drawn in one go in
+    this process; a loads_map of other objects than the drafted ones is drawn whole."""
+    f = _lanes_grid(tmp_path)
+    code = f"""
+import sys
+from pathlib import Path
+from robotraffic.network import RoadNetwork
+from robotraffic.scenario import load_scenario
+from robotraffic.loads import analytic_loads, section_loads
+from robotraffic.report import figure_worker as fw
+sc = load_scenario({str(f)!r}); net = RoadNetwork(sc)
+out = Path({str(tmp_path)!r})
+got = []
+with fw.overlapped() as on:
+    fw.draft_loads_map(sc, net)
+    res = analytic_loads(sc, net); fwd, bwd = section_loads(net, res.arc_traversals)
+    fw.loads_map(out / "a.png", sc, net, res.node_xi, fwd + bwd, "t")
+    fw.loads_map(out / "b.png", load_scenario({str(f)!r}), net, res.node_xi, 3 * (fwd + bwd), "t3")
+    for _ in range(2):
+        fw._PENDING.pop(0)
+        done, value = fw._ACTIVE.receive()
+        got.append((done, value[0]))
+        (out / ("a.png", "b.png")[len(got) - 1]).write_bytes(value[1])
+print(on, got, 'matplotlib' in sys.modules)
+"""
+    assert _run(code, "1").split("\n")[-2] == "True [(True, 'draft'), (True, None)] False"
+    from robotraffic.loads import analytic_loads, section_loads
+    from robotraffic.network import RoadNetwork
+    from robotraffic.scenario import load_scenario
+
+    sc = load_scenario(f)
+    net = RoadNetwork(sc)
+    res = analytic_loads(sc, net)
+    fwd, bwd = section_loads(net, res.arc_traversals)
+    _old_loads_map(tmp_path / "a0.png", sc, net, res.node_xi, fwd + bwd, "t")
+    _old_loads_map(tmp_path / "b0.png", sc, net, res.node_xi, 3 * (fwd + bwd), "t3")
+    for n in ("a", "b"):
+        assert (tmp_path / f"{n}.png").read_bytes() == (tmp_path / f"{n}0.png").read_bytes(), n

@@ -402,12 +402,14 @@ def loads(
     """Analytic loads ξ only: per-pair and demand-weighted node and section loads."""
     from .network import RoadNetwork
     from .report import write_report
-    from .report.figure_worker import overlapped
+    from .report.figure_worker import draft_loads_map, overlapped
 
     with overlapped(not no_figures):  # matplotlib loads in a helper process while the loads are computed
         sc = _load(scenario)
         dest = _dest(scenario, out_dir or _default_out(sc))
         net = RoadNetwork(sc)
+        if not no_figures:
+            draft_loads_map(sc, net)  # the helper (if any) draws the map's static part meanwhile
         pairs = sc.od_pairs()
         t0 = time.monotonic()
         with _progress() as prog:

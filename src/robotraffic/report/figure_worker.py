@@ -34,7 +34,7 @@ import sys
 from collections.abc import Iterator
 from typing import Any
 
-__all__ = ["overlapped", "loads_map", "validation_scatter", "finish", "wanted", "lean_matplotlib", "font_tables_once"]
+__all__ = ["overlapped", "loads_map", "draft_loads_map", "validation_scatter", "finish", "wanted", "lean_matplotlib", "font_tables_once"]
 
 _HEADER = struct.Struct("<Q")
 _ACTIVE: _Helper | None = None
@@ -165,16 +165,35 @@ def _serve(jobs: int, replies: int) -> None:  # pragma: no cover - runs in the f
         ready = True
     except BaseException as exc:  # noqa: BLE001 - reported to the parent, which draws itself
         ready = repr(exc)
+    draft = None  # (scenario, net, the draft or None when drafting failed) of the last loads_map_draft job
     while True:
         try:
             name, args, kwargs = _recv(jobs)
         except (EOFError, OSError):
             return
+        if name == "loads_map_draft":  # no reply: the parent sends loads_map_finish later
+            made = None
+            if ready is True:
+                with contextlib.suppress(Exception):
+                    made = figures.loads_map_draft(*args)
+                    figures.loads_map_ahead(made)
+            draft = (*args, made)
+            continue
         if ready is not True:
             _send(replies, ("error", ready))
             continue
         try:
             png = io.BytesIO()  # the PNG goes back to the parent, which writes it into its report folder
+            if name == "loads_map_finish":  # args: path, node_xi, section_xi, title, label
+                scenario, net, made = draft
+                draft = None
+                if made is not None:
+                    figures.loads_map_finish(made, png, *args[1:], **kwargs)
+                    value = "draft"  # (the parent does not read it; the tests do)
+                else:  # the draft failed: the whole map
+                    value = figures.loads_map(png, scenario, net, *args[1:], **kwargs)
+                _send(replies, ("ok", (value, png.getvalue())))
+                continue
             value = getattr(figures, name)(png, *args[1:], **kwargs)
             _send(replies, ("ok", (value, png.getvalue())))
         except BaseException as exc:  # noqa: BLE001
@@ -269,7 +288,7 @@ def overlapped(enabled: bool = True) -> Iterator[bool]:
     on entry (when ``enabled`` and :func:`wanted`); yields whether there is one. On leaving the
     block normally the figures still pending are finished (:func:`finish`); on an exception they
     are dropped and the helper is killed."""
-    global _ACTIVE, _LEAN_HERE
+    global _ACTIVE, _LEAN_HERE, _DRAFTED
     helper = None
     if enabled and _ACTIVE is None and wanted() and "matplotlib.figure" not in sys.modules:
         try:
@@ -284,7 +303,7 @@ def overlapped(enabled: bool = True) -> Iterator[bool]:
         finish()
     finally:
         _PENDING.clear()
-        _ACTIVE = None
+        _ACTIVE = _DRAFTED = None
         _LEAN_HERE = lean_before
         if helper is not None:
             helper.close()
@@ -340,9 +359,33 @@ def _draw(name: str, args: tuple, kwargs: dict, *, wait: bool) -> Any:
     return _draw_here(name, args, kwargs)
 
 
+_DRAFTED: tuple[Any, Any] | None = None
+"""(scenario, network) of the load map the helper is drafting (:func:`draft_loads_map`), until
+:func:`loads_map` sends it the values."""
+
+
+def draft_loads_map(scenario: Any, net: Any) -> None:
+    """Let the helper, when there is one, draw the part of the load map of ``scenario`` and ``net``
+    that does not depend on the loads (:func:`robotraffic.report.figures.loads_map_draft` and
+    :func:`~robotraffic.report.figures.loads_map_ahead`) while this process computes them; the
+    next :func:`loads_map` of the same two objects then sends only the values (and the title and
+    label). Returns at once; without a helper it does nothing. The PNG is the same bytes (tested)."""
+    global _DRAFTED
+    if _ACTIVE is not None and _ACTIVE.submit("loads_map_draft", (scenario, net), {}):
+        _DRAFTED = (scenario, net)
+
+
 def loads_map(*args: Any, **kwargs: Any) -> None:
     """:func:`robotraffic.report.figures.loads_map`, in the helper when there is one; it returns
-    at once and the PNG is written by :func:`finish` (or on leaving :func:`overlapped`)."""
+    at once and the PNG is written by :func:`finish` (or on leaving :func:`overlapped`). After a
+    :func:`draft_loads_map` of the same scenario and network only the values go to the helper."""
+    global _DRAFTED
+    drafted, _DRAFTED = _DRAFTED, None
+    if (drafted is not None and _ACTIVE is not None and len(args) >= 3 and args[1] is drafted[0]
+            and args[2] is drafted[1]):
+        if _ACTIVE.submit("loads_map_finish", (args[0], *args[3:]), kwargs):
+            _PENDING.append(("loads_map", args, kwargs))  # drawn here from these if the helper fails
+            return
     _draw("loads_map", args, kwargs, wait=False)
 
 
