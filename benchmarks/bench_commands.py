@@ -111,7 +111,10 @@ main_pid = os.getpid()
 def mark(what):
     now = time.process_time()
     if os.getpid() == main_pid:
-        marks.setdefault(what, now)
+        if what == "send" and "finish" not in marks:
+            marks[what] = now  # the last job sent before the report collects the PNG (a draft goes first)
+        else:
+            marks.setdefault(what, now)
     else:  # the helper: its own CPU clock, from the fork
         with open(log, "a") as f:
             f.write(json.dumps([what, now]) + "\n")
@@ -135,6 +138,12 @@ def finish():
     if "finish" in marks:
         marks.setdefault("finished", time.process_time())
 fw._recv, fw._send, fw._Helper.__init__, fw.finish = recv, send, init, finish
+_send_frame = getattr(fw, "_send_frame", None)  # where the parent's jobs go out
+if _send_frame is not None:
+    def send_frame(fd, frame):
+        mark("send")
+        return _send_frame(fd, frame)
+    fw._send_frame = send_frame
 from robotraffic.cli import main
 main(sys.argv[1:])
 mark("end")
@@ -145,7 +154,7 @@ print(json.dumps(marks))
 def helper_timeline(f: Path, tmp: Path, runs: int) -> str:
     """The figure helper's critical path in CPU seconds of each process (other jobs' use of the cores
     does not count): the parent until it sends the figure, the helper ready (fork + matplotlib's
-    import + warm-up), the helper's draw, the parent's work after the send; the command's critical
+    import + warm-up, and the load map's draft when the command sent one), the helper's draw, the parent's work after the send; the command's critical
     path with figures against the parent's CPU time without figures. A busy machine slows both
     alike, so the ratio estimates a quiet machine's: quiet seconds ≈ ratio × the no-figures command."""
     rows = []
@@ -156,14 +165,15 @@ def helper_timeline(f: Path, tmp: Path, runs: int) -> str:
                              capture_output=True, text=True, check=True).stdout
         p = json.loads(out.strip().splitlines()[-1])
         c = {}
-        for line in log.read_text().splitlines():
-            what, t = json.loads(line)
-            c.setdefault(what, t)
+        for line in log.read_text().splitlines():  # the helper's marks up to its first PNG: the job drawn
+            what, t = json.loads(line)           # is the last received, after a draft when there is one
+            if "send" not in c:
+                c[what] = t
         env["ROBOTRAFFIC_OVERLAP"] = "0"
         out0 = subprocess.run([sys.executable, "-c", _TIMELINE, "loads", str(f), "--out", str(tmp / "tl0"),
                                "--no-figures"], env=env, capture_output=True, text=True, check=True).stdout
         bare = json.loads(out0.strip().splitlines()[-1])["end"]
-        ready, draw = p["fork"] + c["recv"], c["send"] - c["job"]
+        ready, draw = p["fork"] + c["recv"], c["send"] - c["job"]  # ready: for the job it drew (draft done)
         crit = max(max(p["send"], ready) + draw, p.get("finish", 0.0)) + (p["end"] - p.get("finished", p["end"]))
         rows.append((p["send"], ready, draw, crit, bare))
     med = [statistics.median(r[k] for r in rows) for k in range(5)]

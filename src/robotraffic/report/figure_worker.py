@@ -57,9 +57,17 @@ def wanted() -> bool:
     return cores >= 2 and load <= cores - 1
 
 
-def _send(fd: int, obj: Any) -> None:
+def _frame(obj: Any) -> bytes:
     data = pickle.dumps(obj, protocol=pickle.HIGHEST_PROTOCOL)
-    view = memoryview(_HEADER.pack(len(data)) + data)
+    return _HEADER.pack(len(data)) + data
+
+
+def _send(fd: int, obj: Any) -> None:
+    _send_frame(fd, _frame(obj))
+
+
+def _send_frame(fd: int, frame: bytes) -> None:
+    view = memoryview(frame)
     while view:
         view = view[os.write(fd, view):]
 
@@ -209,10 +217,13 @@ class _Helper:
     def __init__(self) -> None:
         jobs_r, self.jobs = os.pipe()
         self.replies, replies_w = os.pipe()
+        self.jobs_capacity = 65536  # Linux's default pipe capacity
         with contextlib.suppress(Exception):
             import fcntl
 
             fcntl.fcntl(replies_w, getattr(fcntl, "F_SETPIPE_SZ", 1031), _PIPE_BYTES)
+            fcntl.fcntl(self.jobs, getattr(fcntl, "F_SETPIPE_SZ", 1031), _PIPE_BYTES)
+            self.jobs_capacity = fcntl.fcntl(self.jobs, getattr(fcntl, "F_GETPIPE_SZ", 1032))
         sys.stdout.flush()
         sys.stderr.flush()
         import gc
@@ -235,12 +246,17 @@ class _Helper:
         os.close(replies_w)
         self.broken = False
 
-    def submit(self, name: str, args: tuple, kwargs: dict) -> bool:
-        """Send a job (the helper works on it while this process goes on); False when it could not."""
+    def submit(self, name: str, args: tuple, kwargs: dict, *, fits: bool = False) -> bool:
+        """Send a job (the helper works on it while this process goes on); False when it could not.
+        ``fits``: only if it fits into the empty job pipe (the helper, still importing matplotlib,
+        reads nothing yet: a longer job would hold this process up until it does)."""
         if self.broken:
             return False
         try:
-            _send(self.jobs, (name, args, kwargs))
+            frame = _frame((name, args, kwargs))
+            if fits and len(frame) > self.jobs_capacity:
+                return False
+            _send_frame(self.jobs, frame)
         except (OSError, pickle.PicklingError):
             self.broken = True
             return False
@@ -369,9 +385,11 @@ def draft_loads_map(scenario: Any, net: Any) -> None:
     that does not depend on the loads (:func:`robotraffic.report.figures.loads_map_draft` and
     :func:`~robotraffic.report.figures.loads_map_ahead`) while this process computes them; the
     next :func:`loads_map` of the same two objects then sends only the values (and the title and
-    label). Returns at once; without a helper it does nothing. The PNG is the same bytes (tested)."""
+    label). Returns at once; without a helper, or when the pickled scenario and network do not fit
+    into the job pipe (1 MiB where Linux allows it; the helper may not be reading yet), it does
+    nothing. The PNG is the same bytes (tested)."""
     global _DRAFTED
-    if _ACTIVE is not None and _ACTIVE.submit("loads_map_draft", (scenario, net), {}):
+    if _ACTIVE is not None and not _PENDING and _ACTIVE.submit("loads_map_draft", (scenario, net), {}, fits=True):
         _DRAFTED = (scenario, net)
 
 
