@@ -426,3 +426,50 @@ print(on, got, 'matplotlib' in sys.modules)
     _old_loads_map(tmp_path / "b0.png", sc, net, res.node_xi, 3 * (fwd + bwd), "t3")
     for n in ("a", "b"):
         assert (tmp_path / f"{n}.png").read_bytes() == (tmp_path / f"{n}0.png").read_bytes(), n
+
+
+@pytest.mark.skipif(not sys.platform.startswith("linux"), reason="the helper forks on Linux only")
+def test_a_load_map_sent_early_is_claimed_only_by_the_same_arguments(tmp_path):
+    """loads_map_early (``loads`` sends the map before its rule comparison): the report's loads_map
+    with the same arguments sends nothing more and gets the helper's PNG (finished from the draft);
+    other values are drawn anew and the early map's reply is dropped; the PNGs are those of the
+    map drawn in one go."""
+    f = _lanes_grid(tmp_path)
+    code = f"""
+import sys
+from pathlib import Path
+from robotraffic.network import RoadNetwork
+from robotraffic.scenario import load_scenario
+from robotraffic.loads import analytic_loads, section_loads
+from robotraffic.report import figure_worker as fw
+sc = load_scenario({str(f)!r}); net = RoadNetwork(sc)
+out = Path({str(tmp_path)!r})
+sent = []
+with fw.overlapped() as on:
+    submit = fw._ACTIVE.submit
+    fw._ACTIVE.submit = lambda name, *a, **k: sent.append(name) or submit(name, *a, **k)
+    fw.draft_loads_map(sc, net)
+    res = analytic_loads(sc, net); fwd, bwd = section_loads(net, res.arc_traversals)
+    fw.loads_map_early(sc, net, res.node_xi, fwd + bwd, "t")
+    fw.loads_map(out / "a.png", sc, net, res.node_xi.copy(), fwd + bwd, "t")  # equal values: claimed
+    first = (list(sent), len(fw._PENDING))
+    fw.loads_map_early(sc, net, res.node_xi, fwd + bwd, "t")
+    fw.loads_map(out / "b.png", sc, net, res.node_xi, 2 * (fwd + bwd), "t")  # other values: drawn anew
+    second = (list(sent), len(fw._PENDING))
+print(on, first, second, len(fw._PENDING), 'matplotlib' in sys.modules)
+"""
+    assert _run(code, "1").split("\n")[-2] == (
+        "True (['loads_map_draft', 'loads_map_finish'], 1) "
+        "(['loads_map_draft', 'loads_map_finish', 'loads_map', 'loads_map'], 3) 0 False")
+    from robotraffic.loads import analytic_loads, section_loads
+    from robotraffic.network import RoadNetwork
+    from robotraffic.scenario import load_scenario
+
+    sc = load_scenario(f)
+    net = RoadNetwork(sc)
+    res = analytic_loads(sc, net)
+    fwd, bwd = section_loads(net, res.arc_traversals)
+    _old_loads_map(tmp_path / "a0.png", sc, net, res.node_xi, fwd + bwd, "t")
+    _old_loads_map(tmp_path / "b0.png", sc, net, res.node_xi, 2 * (fwd + bwd), "t")
+    for n in ("a", "b"):
+        assert (tmp_path / f"{n}.png").read_bytes() == (tmp_path / f"{n}0.png").read_bytes(), n

@@ -401,8 +401,8 @@ def loads(
 ) -> None:
     """Analytic loads ξ only: per-pair and demand-weighted node and section loads."""
     from .network import RoadNetwork
-    from .report import write_report
-    from .report.figure_worker import draft_loads_map, overlapped
+    from .report import loads_map_values, write_report
+    from .report.figure_worker import draft_loads_map, loads_map_early, overlapped
 
     with overlapped(not no_figures):  # matplotlib loads in a helper process while the loads are computed
         sc = _load(scenario)
@@ -412,8 +412,13 @@ def loads(
             draft_loads_map(sc, net)  # the helper (if any) draws the map's static part meanwhile
         pairs = sc.od_pairs()
         t0 = time.monotonic()
+
+        def early_map(res) -> None:  # the helper (if any) draws the map while the rules are compared
+            loads_map_early(sc, net, *loads_map_values(sc, net, res))
+
         with _progress() as prog:
-            st = _study(sc, net, scenario, prog, simulation=False, localization=False, planning=False)
+            st = _study(sc, net, scenario, prog, simulation=False, localization=False, planning=False,
+                        on_loads=None if no_figures else early_map)
         write_report(dest, st, scenario_file=str(scenario), argv=sys.argv[1:], figures=not no_figures)
         _warn_saturation(st)
     out.print(f"loads ({st.loads.rule}) for {len(pairs)} pairs in {time.monotonic() - t0:.2f} s -> {dest}/summary.md")

@@ -30,13 +30,16 @@ import weakref
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
 from .errors import BudgetExceeded
 from .network import RoadNetwork
 from .scenario import Scenario
+
+if TYPE_CHECKING:
+    from .loads.result import LoadsResult
 
 __all__ = [
     "Study", "study", "critical_points", "write_report", "LoadsCache", "LOADS_CACHE", "LoadsParams", "network_key",
@@ -368,6 +371,7 @@ def study(
     compare_rules: bool = True,
     cache: LoadsCache | None = None,
     overlap: bool | None = None,
+    on_loads: Callable[[LoadsResult], None] | None = None,
 ) -> Study:
     """Compute what ``robotraffic run`` reports: loads, runs, validation, path studies, critical points.
 
@@ -407,6 +411,10 @@ def study(
         or more cores and a 1-minute load average at most cores − 1: on a busy machine the helper would
         only slow the simulation down); the environment variable ``ROBOTRAFFIC_OVERLAP=0`` / ``=1``
         overrides the default.
+    on_loads : callable, optional
+        Called with the loads as soon as they are computed, before the rule comparison (``loads``
+        sends them to its figure helper, which draws the load map meanwhile); not called when the
+        loads are computed beside the simulation.
 
     Returns
     -------
@@ -451,6 +459,8 @@ def study(
         except BudgetExceeded as exc:
             raise _stage(exc, "loads") from None
         timings["loads"] = time.monotonic() - t0
+        if on_loads is not None:
+            on_loads(out.loads)
         if compare_rules:
             t0 = time.monotonic()
             out.rule_loads = rule_loads(scenario, net, out.loads, cache=cache)

@@ -64,6 +64,14 @@ def _top(names: list[str], values: np.ndarray, k: int = 8) -> list[tuple[str, fl
     return [(names[i], float(values[i])) for i in order[:k]]
 
 
+def loads_map_values(scenario: Scenario, net: RoadNetwork, res: LoadsResult) -> tuple[np.ndarray, np.ndarray, str]:
+    """What the report's load map shows: the node loads ξ, each section's traversals per trip
+    (both directions summed) and the title; ``loads`` also sends them to the figure helper as soon
+    as the loads are known (``figure_worker.loads_map_early``)."""
+    fwd, bwd = section_loads(net, res.arc_traversals)
+    return res.node_xi, fwd + bwd, f"{scenario.name}: loads ξ, rule {res.rule}"
+
+
 def loads_markdown(scenario: Scenario, net: RoadNetwork, res: LoadsResult, figure: str | None) -> str:
     """The loads part of ``summary.md``."""
     fwd, bwd = section_loads(net, res.arc_traversals)
@@ -264,10 +272,8 @@ def write_report(
 
             (tmp / "figures").mkdir()
             if res is not None:
-                fwd, bwd = section_loads(net, res.arc_traversals)
                 figs["loads"] = "figures/loads_map.png"
-                loads_map(tmp / figs["loads"], scenario, net, res.node_xi, fwd + bwd,
-                          f"{scenario.name}: loads ξ, rule {res.rule}")
+                loads_map(tmp / figs["loads"], scenario, net, *loads_map_values(scenario, net, res))
             if sim_results is not None:
                 occ_rows = {(r[0], r[1]): r[2] for r in occ}
                 node_busy = np.array([occ_rows.get(("node", nid), 0.0) for nid in net.node_ids])

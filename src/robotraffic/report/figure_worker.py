@@ -34,7 +34,7 @@ import sys
 from collections.abc import Iterator
 from typing import Any
 
-__all__ = ["overlapped", "loads_map", "draft_loads_map", "validation_scatter", "finish", "wanted", "lean_matplotlib", "font_tables_once"]
+__all__ = ["overlapped", "loads_map", "draft_loads_map", "loads_map_early", "validation_scatter", "finish", "wanted", "lean_matplotlib", "font_tables_once"]
 
 _HEADER = struct.Struct("<Q")
 _ACTIVE: _Helper | None = None
@@ -294,7 +294,7 @@ class _Helper:
         gc.unfreeze()
 
 
-_PENDING: list[tuple[str, tuple, dict]] = []
+_PENDING: list[Any] = []
 """Jobs sent to the helper whose PNG is not written yet, oldest first (see :func:`finish`)."""
 
 
@@ -304,7 +304,7 @@ def overlapped(enabled: bool = True) -> Iterator[bool]:
     on entry (when ``enabled`` and :func:`wanted`); yields whether there is one. On leaving the
     block normally the figures still pending are finished (:func:`finish`); on an exception they
     are dropped and the helper is killed."""
-    global _ACTIVE, _LEAN_HERE, _DRAFTED
+    global _ACTIVE, _LEAN_HERE, _DRAFTED, _EARLY
     helper = None
     if enabled and _ACTIVE is None and wanted() and "matplotlib.figure" not in sys.modules:
         try:
@@ -319,7 +319,7 @@ def overlapped(enabled: bool = True) -> Iterator[bool]:
         finish()
     finally:
         _PENDING.clear()
-        _ACTIVE = _DRAFTED = None
+        _ACTIVE = _DRAFTED = _EARLY = None
         _LEAN_HERE = lean_before
         if helper is not None:
             helper.close()
@@ -328,9 +328,18 @@ def overlapped(enabled: bool = True) -> Iterator[bool]:
 def finish() -> None:
     """Write the PNG of every figure sent to the helper and not yet written, in the order sent;
     a figure the helper could not draw is drawn here. Call it before the folder that receives
-    the figures is committed (``write_report`` does); without a helper there is nothing to do."""
+    the figures is committed (``write_report`` does); without a helper there is nothing to do.
+    The reply to a :func:`loads_map_early` that no :func:`loads_map` claimed is read and dropped."""
+    global _EARLY
     while _PENDING:
-        name, args, kwargs = _PENDING.pop(0)
+        entry = _PENDING.pop(0)
+        name, args, kwargs = entry
+        if name == "early":  # not claimed: nothing to write
+            if _EARLY is not None and _EARLY[0] is entry:
+                _EARLY = None
+            if _ACTIVE is not None:
+                _ACTIVE.receive()
+            continue
         done, value = _ACTIVE.receive() if _ACTIVE is not None else (False, None)
         if done:
             from pathlib import Path
@@ -393,17 +402,68 @@ def draft_loads_map(scenario: Any, net: Any) -> None:
         _DRAFTED = (scenario, net)
 
 
+_EARLY: tuple[Any, ...] | None = None
+"""(its entry in :data:`_PENDING`, the arguments without the path, the keyword arguments) of the
+load map :func:`loads_map_early` sent, until a :func:`loads_map` with the same arguments claims it."""
+
+
+def _submit_loads_map(args: tuple, kwargs: dict) -> bool:
+    """Send load map ``args`` (path first) to the helper: only the values (and the title and label)
+    after a :func:`draft_loads_map` of the same scenario and network, else everything."""
+    global _DRAFTED
+    drafted, _DRAFTED = _DRAFTED, None
+    if drafted is not None and len(args) >= 3 and args[1] is drafted[0] and args[2] is drafted[1]:
+        return _ACTIVE.submit("loads_map_finish", (args[0], *args[3:]), kwargs)
+    return _ACTIVE.submit("loads_map", args, kwargs)
+
+
+def _same(a: tuple, b: tuple) -> bool:
+    import numpy as np
+
+    if len(a) != len(b):
+        return False
+    for x, y in zip(a, b):
+        if isinstance(x, np.ndarray) or isinstance(y, np.ndarray):
+            if not (isinstance(x, np.ndarray) and isinstance(y, np.ndarray) and x.dtype == y.dtype
+                    and x.shape == y.shape and x.tobytes() == y.tobytes()):
+                return False
+        elif x is not y and not (isinstance(x, str) and x == y):
+            return False
+    return True
+
+
+def loads_map_early(*args: Any, **kwargs: Any) -> None:
+    """Send the helper, when there is one, a load map before the report asks for it:
+    :func:`loads_map`'s arguments without the path. The command computes on (``loads``: the rule
+    comparison) while the helper draws; the report's :func:`loads_map` with the same arguments
+    (the same scenario and network objects, the same values byte for byte, the same title and
+    label) then only names the file the PNG goes to. A map sent early and never claimed is
+    dropped. Without a helper it does nothing."""
+    global _EARLY
+    if _ACTIVE is None or _EARLY is not None or not _submit_loads_map((None, *args), kwargs):
+        return
+    entry = ["early", (), {}]  # loads_map fills it in when it claims the map
+    _PENDING.append(entry)
+    _EARLY = (entry, args, kwargs)
+
+
 def loads_map(*args: Any, **kwargs: Any) -> None:
     """:func:`robotraffic.report.figures.loads_map`, in the helper when there is one; it returns
     at once and the PNG is written by :func:`finish` (or on leaving :func:`overlapped`). After a
-    :func:`draft_loads_map` of the same scenario and network only the values go to the helper."""
-    global _DRAFTED
-    drafted, _DRAFTED = _DRAFTED, None
-    if (drafted is not None and _ACTIVE is not None and len(args) >= 3 and args[1] is drafted[0]
-            and args[2] is drafted[1]):
-        if _ACTIVE.submit("loads_map_finish", (args[0], *args[3:]), kwargs):
-            _PENDING.append(("loads_map", args, kwargs))  # drawn here from these if the helper fails
+    :func:`draft_loads_map` of the same scenario and network only the values go to the helper;
+    after a :func:`loads_map_early` of the same arguments nothing does (the helper drew it)."""
+    global _EARLY
+    early = _EARLY
+    if early is not None and any(e is early[0] for e in _PENDING):
+        entry, early_args, early_kwargs = early
+        if _same(tuple(args[1:]), tuple(early_args)) and set(kwargs) == set(early_kwargs) and _same(
+                tuple(kwargs[k] for k in sorted(kwargs)), tuple(early_kwargs[k] for k in sorted(kwargs))):
+            entry[:] = ["loads_map", args, kwargs]  # drawn here from these if the helper fails
+            _EARLY = None
             return
+    if _ACTIVE is not None and _submit_loads_map(args, kwargs):
+        _PENDING.append(("loads_map", args, kwargs))
+        return
     _draw("loads_map", args, kwargs, wait=False)
 
 
