@@ -169,12 +169,20 @@ def _serve(jobs: int, replies: int) -> None:  # pragma: no cover - runs in the f
         from . import figures
 
         font_tables_once()
-        figures.warm_up()
         ready = True
     except BaseException as exc:  # noqa: BLE001 - reported to the parent, which draws itself
         ready = repr(exc)
+    import select
+
+    warm = ready is not True
     draft = None  # (scenario, net, the draft or None when drafting failed) of the last loads_map_draft job
     while True:
+        if not warm and not select.select([jobs], [], [], 0)[0]:
+            # fonts and PNG writer loaded while no job waits: a draft sent early goes first (it
+            # loads the fonts itself), the warm-up then fills the wait for the loads
+            warm = True
+            with contextlib.suppress(Exception):
+                figures.warm_up()
         try:
             name, args, kwargs = _recv(jobs)
         except (EOFError, OSError):
