@@ -15,6 +15,17 @@ helper failed, they draw in this process (within the command's :func:`overlapped
 importing matplotlib without its docstrings). Either way the same function draws the same figure
 from the same numbers: the PNG is the same bytes (tested).
 
+``loads`` goes further with its load map: once the network is built it sends the scenario and
+network (:func:`draft_loads_map`) and the helper draws the part of the map that does not depend on
+the loads — the figure, obstacles, sections and markers with stand-in colours, labels, colour bar,
+tick artists and text layout (``figures.loads_map_draft`` / ``loads_map_ahead``) — while the
+command computes them; as soon as they are known, before the rule comparison, the command sends
+only the values (:func:`loads_map_early`, from ``study(on_loads=...)``) and the helper sets the
+colours, widths, marker sizes and colour limits, adds the legend, lays the figure out and saves it
+(``figures.loads_map_finish``) while the command compares the rules and writes its report, whose
+:func:`loads_map` call claims that PNG. A draft changes no pixel: tested against the map made in
+one go, and :func:`figures.loads_map` itself is the draft finished at once.
+
 Whether to fork follows the ``run`` command's helper (``robotraffic.study``): two or more cores
 and a 1-minute load average of at most cores − 1, or ``ROBOTRAFFIC_OVERLAP=1`` / ``=0`` to force
 it either way; only on Linux and from a process without other threads (fork without exec).
@@ -164,7 +175,7 @@ def _serve(jobs: int, replies: int) -> None:  # pragma: no cover - runs in the f
 
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     signal.signal(signal.SIGTERM, signal.SIG_DFL)
-    try:
+    try:  # the warm-up (fonts, PNG writer) comes in the first wait for a job, below
         lean_matplotlib()
         from . import figures
 
@@ -178,8 +189,8 @@ def _serve(jobs: int, replies: int) -> None:  # pragma: no cover - runs in the f
     draft = None  # (scenario, net, the draft or None when drafting failed) of the last loads_map_draft job
     while True:
         if not warm and not select.select([jobs], [], [], 0)[0]:
-            # fonts and PNG writer loaded while no job waits: a draft sent early goes first (it
-            # loads the fonts itself), the warm-up then fills the wait for the loads
+            # fonts and PNG writer loaded while no job waits; a job waiting goes first (a draft
+            # loads what the warm-up would: it then saves the map's draw nothing measurable)
             warm = True
             with contextlib.suppress(Exception):
                 figures.warm_up()
@@ -194,6 +205,7 @@ def _serve(jobs: int, replies: int) -> None:  # pragma: no cover - runs in the f
                     made = figures.loads_map_draft(*args)
                     figures.loads_map_ahead(made)
             draft = (*args, made)
+            warm = True
             continue
         if ready is not True:
             _send(replies, ("error", ready))
