@@ -6,7 +6,6 @@ load model has values."""
 from __future__ import annotations
 
 import re
-from pathlib import Path
 
 import yaml
 

@@ -15,6 +15,17 @@ helper failed, they draw in this process (within the command's :func:`overlapped
 importing matplotlib without its docstrings). Either way the same function draws the same figure
 from the same numbers: the PNG is the same bytes (tested).
 
+``loads`` goes further with its load map: once the network is built it sends the scenario and
+network (:func:`draft_loads_map`) and the helper draws the part of the map that does not depend on
+the loads — the figure, obstacles, sections and markers with stand-in colours, labels, colour bar,
+tick artists and text layout (``figures.loads_map_draft`` / ``loads_map_ahead``) — while the
+command computes them; as soon as they are known, before the rule comparison, the command sends
+only the values (:func:`loads_map_early`, from ``study(on_loads=...)``) and the helper sets the
+colours, widths, marker sizes and colour limits, adds the legend, lays the figure out and saves it
+(``figures.loads_map_finish``) while the command compares the rules and writes its report, whose
+:func:`loads_map` call claims that PNG. A draft changes no pixel: tested against the map made in
+one go, and :func:`figures.loads_map` itself is the draft finished at once.
+
 Whether to fork follows the ``run`` command's helper (``robotraffic.study``): two or more cores
 and a 1-minute load average of at most cores − 1, or ``ROBOTRAFFIC_OVERLAP=1`` / ``=0`` to force
 it either way; only on Linux and from a process without other threads (fork without exec).
@@ -34,7 +45,7 @@ import sys
 from collections.abc import Iterator
 from typing import Any
 
-__all__ = ["overlapped", "loads_map", "validation_scatter", "finish", "wanted", "lean_matplotlib", "font_tables_once"]
+__all__ = ["overlapped", "loads_map", "draft_loads_map", "loads_map_early", "validation_scatter", "finish", "wanted", "lean_matplotlib", "font_tables_once"]
 
 _HEADER = struct.Struct("<Q")
 _ACTIVE: _Helper | None = None
@@ -57,9 +68,17 @@ def wanted() -> bool:
     return cores >= 2 and load <= cores - 1
 
 
-def _send(fd: int, obj: Any) -> None:
+def _frame(obj: Any) -> bytes:
     data = pickle.dumps(obj, protocol=pickle.HIGHEST_PROTOCOL)
-    view = memoryview(_HEADER.pack(len(data)) + data)
+    return _HEADER.pack(len(data)) + data
+
+
+def _send(fd: int, obj: Any) -> None:
+    _send_frame(fd, _frame(obj))
+
+
+def _send_frame(fd: int, frame: bytes) -> None:
+    view = memoryview(frame)
     while view:
         view = view[os.write(fd, view):]
 
@@ -156,25 +175,53 @@ def _serve(jobs: int, replies: int) -> None:  # pragma: no cover - runs in the f
 
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     signal.signal(signal.SIGTERM, signal.SIG_DFL)
-    try:
+    try:  # the warm-up (fonts, PNG writer) comes in the first wait for a job, below
         lean_matplotlib()
         from . import figures
 
         font_tables_once()
-        figures.warm_up()
         ready = True
     except BaseException as exc:  # noqa: BLE001 - reported to the parent, which draws itself
         ready = repr(exc)
+    import select
+
+    warm = ready is not True
+    draft = None  # (scenario, net, the draft or None when drafting failed) of the last loads_map_draft job
     while True:
+        if not warm and not select.select([jobs], [], [], 0)[0]:
+            # fonts and PNG writer loaded while no job waits; a job waiting goes first (a draft
+            # loads what the warm-up would: it then saves the map's draw nothing measurable)
+            warm = True
+            with contextlib.suppress(Exception):
+                figures.warm_up()
         try:
             name, args, kwargs = _recv(jobs)
         except (EOFError, OSError):
             return
+        if name == "loads_map_draft":  # no reply: the parent sends loads_map_finish later
+            made = None
+            if ready is True:
+                with contextlib.suppress(Exception):
+                    made = figures.loads_map_draft(*args)
+                    figures.loads_map_ahead(made)
+            draft = (*args, made)
+            warm = True
+            continue
         if ready is not True:
             _send(replies, ("error", ready))
             continue
         try:
             png = io.BytesIO()  # the PNG goes back to the parent, which writes it into its report folder
+            if name == "loads_map_finish":  # args: path, node_xi, section_xi, title, label
+                scenario, net, made = draft
+                draft = None
+                if made is not None:
+                    figures.loads_map_finish(made, png, *args[1:], **kwargs)
+                    value = "draft"  # (the parent does not read it; the tests do)
+                else:  # the draft failed: the whole map
+                    value = figures.loads_map(png, scenario, net, *args[1:], **kwargs)
+                _send(replies, ("ok", (value, png.getvalue())))
+                continue
             value = getattr(figures, name)(png, *args[1:], **kwargs)
             _send(replies, ("ok", (value, png.getvalue())))
         except BaseException as exc:  # noqa: BLE001
@@ -190,10 +237,13 @@ class _Helper:
     def __init__(self) -> None:
         jobs_r, self.jobs = os.pipe()
         self.replies, replies_w = os.pipe()
+        self.jobs_capacity = 65536  # Linux's default pipe capacity
         with contextlib.suppress(Exception):
             import fcntl
 
             fcntl.fcntl(replies_w, getattr(fcntl, "F_SETPIPE_SZ", 1031), _PIPE_BYTES)
+            fcntl.fcntl(self.jobs, getattr(fcntl, "F_SETPIPE_SZ", 1031), _PIPE_BYTES)
+            self.jobs_capacity = fcntl.fcntl(self.jobs, getattr(fcntl, "F_GETPIPE_SZ", 1032))
         sys.stdout.flush()
         sys.stderr.flush()
         import gc
@@ -216,12 +266,17 @@ class _Helper:
         os.close(replies_w)
         self.broken = False
 
-    def submit(self, name: str, args: tuple, kwargs: dict) -> bool:
-        """Send a job (the helper works on it while this process goes on); False when it could not."""
+    def submit(self, name: str, args: tuple, kwargs: dict, *, fits: bool = False) -> bool:
+        """Send a job (the helper works on it while this process goes on); False when it could not.
+        ``fits``: only if it fits into the empty job pipe (the helper, still importing matplotlib,
+        reads nothing yet: a longer job would hold this process up until it does)."""
         if self.broken:
             return False
         try:
-            _send(self.jobs, (name, args, kwargs))
+            frame = _frame((name, args, kwargs))
+            if fits and len(frame) > self.jobs_capacity:
+                return False
+            _send_frame(self.jobs, frame)
         except (OSError, pickle.PicklingError):
             self.broken = True
             return False
@@ -259,7 +314,7 @@ class _Helper:
         gc.unfreeze()
 
 
-_PENDING: list[tuple[str, tuple, dict]] = []
+_PENDING: list[Any] = []
 """Jobs sent to the helper whose PNG is not written yet, oldest first (see :func:`finish`)."""
 
 
@@ -269,7 +324,7 @@ def overlapped(enabled: bool = True) -> Iterator[bool]:
     on entry (when ``enabled`` and :func:`wanted`); yields whether there is one. On leaving the
     block normally the figures still pending are finished (:func:`finish`); on an exception they
     are dropped and the helper is killed."""
-    global _ACTIVE, _LEAN_HERE
+    global _ACTIVE, _LEAN_HERE, _DRAFTED, _EARLY
     helper = None
     if enabled and _ACTIVE is None and wanted() and "matplotlib.figure" not in sys.modules:
         try:
@@ -284,7 +339,7 @@ def overlapped(enabled: bool = True) -> Iterator[bool]:
         finish()
     finally:
         _PENDING.clear()
-        _ACTIVE = None
+        _ACTIVE = _DRAFTED = _EARLY = None
         _LEAN_HERE = lean_before
         if helper is not None:
             helper.close()
@@ -293,9 +348,18 @@ def overlapped(enabled: bool = True) -> Iterator[bool]:
 def finish() -> None:
     """Write the PNG of every figure sent to the helper and not yet written, in the order sent;
     a figure the helper could not draw is drawn here. Call it before the folder that receives
-    the figures is committed (``write_report`` does); without a helper there is nothing to do."""
+    the figures is committed (``write_report`` does); without a helper there is nothing to do.
+    The reply to a :func:`loads_map_early` that no :func:`loads_map` claimed is read and dropped."""
+    global _EARLY
     while _PENDING:
-        name, args, kwargs = _PENDING.pop(0)
+        entry = _PENDING.pop(0)
+        name, args, kwargs = entry
+        if name == "early":  # not claimed: nothing to write
+            if _EARLY is not None and _EARLY[0] is entry:
+                _EARLY = None
+            if _ACTIVE is not None:
+                _ACTIVE.receive()
+            continue
         done, value = _ACTIVE.receive() if _ACTIVE is not None else (False, None)
         if done:
             from pathlib import Path
@@ -340,9 +404,86 @@ def _draw(name: str, args: tuple, kwargs: dict, *, wait: bool) -> Any:
     return _draw_here(name, args, kwargs)
 
 
+_DRAFTED: tuple[Any, Any] | None = None
+"""(scenario, network) of the load map the helper is drafting (:func:`draft_loads_map`), until
+:func:`loads_map` sends it the values."""
+
+
+def draft_loads_map(scenario: Any, net: Any) -> None:
+    """Let the helper, when there is one, draw the part of the load map of ``scenario`` and ``net``
+    that does not depend on the loads (:func:`robotraffic.report.figures.loads_map_draft` and
+    :func:`~robotraffic.report.figures.loads_map_ahead`) while this process computes them; the
+    next :func:`loads_map` of the same two objects then sends only the values (and the title and
+    label). Returns at once; without a helper, or when the pickled scenario and network do not fit
+    into the job pipe (1 MiB where Linux allows it; the helper may not be reading yet), it does
+    nothing. The PNG is the same bytes (tested)."""
+    global _DRAFTED
+    if _ACTIVE is not None and not _PENDING and _ACTIVE.submit("loads_map_draft", (scenario, net), {}, fits=True):
+        _DRAFTED = (scenario, net)
+
+
+_EARLY: tuple[Any, ...] | None = None
+"""(its entry in :data:`_PENDING`, the arguments without the path, the keyword arguments) of the
+load map :func:`loads_map_early` sent, until a :func:`loads_map` with the same arguments claims it."""
+
+
+def _submit_loads_map(args: tuple, kwargs: dict) -> bool:
+    """Send load map ``args`` (path first) to the helper: only the values (and the title and label)
+    after a :func:`draft_loads_map` of the same scenario and network, else everything."""
+    global _DRAFTED
+    drafted, _DRAFTED = _DRAFTED, None
+    if drafted is not None and len(args) >= 3 and args[1] is drafted[0] and args[2] is drafted[1]:
+        return _ACTIVE.submit("loads_map_finish", (args[0], *args[3:]), kwargs)
+    return _ACTIVE.submit("loads_map", args, kwargs)
+
+
+def _same(a: tuple, b: tuple) -> bool:
+    import numpy as np
+
+    if len(a) != len(b):
+        return False
+    for x, y in zip(a, b):
+        if isinstance(x, np.ndarray) or isinstance(y, np.ndarray):
+            if not (isinstance(x, np.ndarray) and isinstance(y, np.ndarray) and x.dtype == y.dtype
+                    and x.shape == y.shape and x.tobytes() == y.tobytes()):
+                return False
+        elif x is not y and not (isinstance(x, str) and x == y):
+            return False
+    return True
+
+
+def loads_map_early(*args: Any, **kwargs: Any) -> None:
+    """Send the helper, when there is one, a load map before the report asks for it:
+    :func:`loads_map`'s arguments without the path. The command computes on (``loads``: the rule
+    comparison) while the helper draws; the report's :func:`loads_map` with the same arguments
+    (the same scenario and network objects, the same values byte for byte, the same title and
+    label) then only names the file the PNG goes to. A map sent early and never claimed is
+    dropped. Without a helper it does nothing."""
+    global _EARLY
+    if _ACTIVE is None or _EARLY is not None or not _submit_loads_map((None, *args), kwargs):
+        return
+    entry = ["early", (), {}]  # loads_map fills it in when it claims the map
+    _PENDING.append(entry)
+    _EARLY = (entry, args, kwargs)
+
+
 def loads_map(*args: Any, **kwargs: Any) -> None:
     """:func:`robotraffic.report.figures.loads_map`, in the helper when there is one; it returns
-    at once and the PNG is written by :func:`finish` (or on leaving :func:`overlapped`)."""
+    at once and the PNG is written by :func:`finish` (or on leaving :func:`overlapped`). After a
+    :func:`draft_loads_map` of the same scenario and network only the values go to the helper;
+    after a :func:`loads_map_early` of the same arguments nothing does (the helper drew it)."""
+    global _EARLY
+    early = _EARLY
+    if early is not None and any(e is early[0] for e in _PENDING):
+        entry, early_args, early_kwargs = early
+        if _same(tuple(args[1:]), tuple(early_args)) and set(kwargs) == set(early_kwargs) and _same(
+                tuple(kwargs[k] for k in sorted(kwargs)), tuple(early_kwargs[k] for k in sorted(kwargs))):
+            entry[:] = ["loads_map", args, kwargs]  # drawn here from these if the helper fails
+            _EARLY = None
+            return
+    if _ACTIVE is not None and _submit_loads_map(args, kwargs):
+        _PENDING.append(("loads_map", args, kwargs))
+        return
     _draw("loads_map", args, kwargs, wait=False)
 
 
