@@ -232,3 +232,22 @@ def test_sampled_auto_loads_same_seed_same_bytes(tmp_path, capsys):
     meta = pd.read_csv(a / "loads_meta.csv")
     assert meta.method.tolist() == ["monte-carlo"] and 0 < meta.trips_enumerated[0] < 100_000
     assert "stopped when the largest standard error of node xi was" in (a / "summary.md").read_text()
+
+
+def test_the_estimate_is_said_before_long_loads(monkeypatch):
+    """`loads` and `run` say the up-front estimate before the work when it is at least NOTICE_SECONDS
+    (a stranger waited 25 s in silence on a 20 x 20 grid); below it they say nothing."""
+    import importlib
+
+    from robotraffic.scenario import parse_scenario
+
+    study_mod = importlib.import_module("robotraffic.study")  # (robotraffic.study is also the function)
+    sc = parse_scenario(_grid_doc())
+    said: list[str] = []
+    study_mod.study(sc, simulation=False, localization=False, planning=False, compare_rules=False,
+                    notice=said.append, cache=study_mod.LoadsCache())
+    assert said == []  # the 5 x 5 grid's loads take well under 10 s
+    monkeypatch.setattr(study_mod, "NOTICE_SECONDS", 0.0)
+    study_mod.study(sc, simulation=False, localization=False, planning=False, compare_rules=False,
+                    notice=said.append, cache=study_mod.LoadsCache())
+    assert len(said) == 1 and said[0].startswith("analytic loads: about ") and "limits.loads_seconds" in said[0]
