@@ -309,6 +309,20 @@ def _study(sc: Scenario, net, scenario: Path, prog: Progress, **kwargs):
         raise _budget(scenario, getattr(exc, "field", None) or "loads", exc) from None
 
 
+def _crossing_notes(sc: Scenario) -> list[str]:
+    """One line when road sections cross away from a shared node (:mod:`robotraffic.layout_checks`)."""
+    from .layout_checks import unjoined_crossings
+
+    found = unjoined_crossings(sc.network)
+    if not found:
+        return []
+    shown = "; ".join(f"{a} and {b} at ({x:g}, {y:g})" for a, b, x, y in found[:5])
+    more = f" and {len(found) - 5} more" if len(found) > 5 else ""
+    return [f"road sections cross without a node where they meet: {shown}{more}; robots on them pass through "
+            "each other there (no crossing capacity or priority applies): put a crossing node at each point and "
+            "split the sections"]
+
+
 def _warn_studies(studies) -> None:
     """Paths that leave their road sections, on stderr (the summary has them too)."""
     for w in getattr(studies, "warnings", None) or []:
@@ -349,6 +363,8 @@ def check(scenario: Annotated[Path, typer.Argument(help="scenario YAML file")]) 
     if alone:
         out.print(f"  [yellow]note[/yellow]: {len(alone)} node(s) without any road section (no robot can reach them): "
                   + ", ".join(alone[:10]) + (" ..." if len(alone) > 10 else ""))
+    for line in _crossing_notes(sc):
+        out.print(f"  [yellow]note[/yellow]: {line}", highlight=False, soft_wrap=True)
     pairs = sc.od_pairs()
     out.print(f"  demand: {len(pairs)} origin-destination pairs"
               + ("" if sc.demand else " (every ordered pair of docks, equal shares)"))
@@ -478,6 +494,8 @@ def run(
     _refuse_over_budget(sc, scenario)
     _, work = _work_line(sc)
     out.print(f"simulation work: {work}", highlight=False, soft_wrap=True)
+    for line in _crossing_notes(sc):
+        _warn(line)
     net = RoadNetwork(sc)
     t0 = time.monotonic()
     with _progress() as prog:

@@ -1,0 +1,58 @@
+"""Checks of a layout's geometry that the scenario schema cannot make.
+
+:func:`unjoined_crossings`: road sections that cross (or overlap) each other away from a shared
+node. The road graph knows only its nodes: two robots on such sections pass through each other
+where the aisles meet, and no crossing capacity or priority applies there. A real crossing needs a
+node at the meeting point, splitting both sections.
+"""
+
+from __future__ import annotations
+
+__all__ = ["unjoined_crossings"]
+
+
+def unjoined_crossings(network, limit: int = 50) -> list[tuple[str, str, float, float]]:
+    """Pairs of road sections whose straight centre lines (node to node, metres) meet at a point
+    that is not a node both share: ``(section a, section b, x, y)`` with (x, y) a point where they
+    meet, sorted by section ids; at most ``limit``. Uses shapely's STRtree (bounding boxes first),
+    so a layout of thousands of sections is checked in well under a second."""
+    import shapely
+    from shapely.geometry import LineString
+
+    nodes = {n.id: (float(n.x), float(n.y)) for n in network.nodes}
+    edges = [e for e in network.edges if e.from_ in nodes and e.to in nodes and nodes[e.from_] != nodes[e.to]]
+    lines = [LineString([nodes[e.from_], nodes[e.to]]) for e in edges]
+    if len(lines) < 2:
+        return []
+    tree = shapely.STRtree(lines)
+    left, right = tree.query(lines, predicate="intersects")
+    out = []
+    for i, j in zip(left.tolist(), right.tolist()):
+        if i >= j:
+            continue
+        a, b = edges[i], edges[j]
+        shared = {a.from_, a.to} & {b.from_, b.to}
+        if len(shared) == 2:
+            continue  # two sections between the same nodes (parallel ways): they meet at their ends
+        if shared:  # straight lines from one node meet elsewhere only when they overlap: same heading
+            (s0,) = shared
+            o = nodes[s0]
+            pa = nodes[a.to if a.from_ == s0 else a.from_]
+            pb = nodes[b.to if b.from_ == s0 else b.from_]
+            ua, ub = (pa[0] - o[0], pa[1] - o[1]), (pb[0] - o[0], pb[1] - o[1])
+            cross = ua[0] * ub[1] - ua[1] * ub[0]
+            dot = ua[0] * ub[0] + ua[1] * ub[1]
+            scale = (ua[0] ** 2 + ua[1] ** 2) ** 0.5 * (ub[0] ** 2 + ub[1] ** 2) ** 0.5
+            if not (abs(cross) <= 1e-9 * scale and dot > 0):
+                continue
+            near = pa if ua[0] ** 2 + ua[1] ** 2 <= ub[0] ** 2 + ub[1] ** 2 else pb  # the shorter one's far end
+            out.append((_sid(a), _sid(b), round(near[0], 3), round(near[1], 3)))
+            continue
+        p = lines[i].intersection(lines[j]).representative_point()
+        out.append((_sid(a), _sid(b), round(float(p.x), 3), round(float(p.y), 3)))
+    out.sort()
+    return out[:limit]
+
+
+def _sid(edge) -> str:
+    return edge.id or f"{edge.from_}-{edge.to}"
