@@ -257,3 +257,23 @@ def test_fleet_mode_sweep_counts_tasks_offered_and_marks_a_fleet_that_cannot_kee
     res_b = sweep(parse_scenario(d), {"simulation.fleet.robots": [1]}, replications=1)
     assert res_b.runs["tasks_offered"].isna().all()
     assert all(m == "" for _, m in point_saturation(res_b, parse_scenario(d)).values())
+
+
+def test_a_swept_key_that_changes_nothing_is_said(tmp_path, capsys):
+    """Found by a stranger: `--set simulation.fleet.robots=5` on an open-mode scenario ran without a word."""
+    d = yaml.safe_load(PAPER.read_text())
+    d["simulation"] = {"mode": "open", "arrival_rate": 0.02, "duration": 300}
+    p = tmp_path / "open.yaml"
+    p.write_text(yaml.safe_dump(d))
+    assert main(["sweep", str(p), "--set", "simulation.fleet.robots=2,5", "--no-figures",
+                 "--out", str(tmp_path / "a")]) == 0
+    err = capsys.readouterr().err
+    assert "--set simulation.fleet.robots: open mode has no fleet, so this changes nothing" in err
+    assert main(["sweep", str(p), "--set", "simulation.arrival_rate=0.01,0.02", "--no-figures",
+                 "--out", str(tmp_path / "b")]) == 0
+    assert "changes nothing" not in capsys.readouterr().err
+    d["simulation"] = {"mode": "fleet", "duration": 300, "fleet": {"robots": 2, "backlog": True}}
+    p.write_text(yaml.safe_dump(d))
+    assert main(["sweep", str(p), "--set", "simulation.arrival_rate=0.01,0.02", "--no-figures",
+                 "--out", str(tmp_path / "c")]) == 0
+    assert "with simulation.fleet.backlog the robots draw their tasks" in capsys.readouterr().err

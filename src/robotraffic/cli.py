@@ -583,6 +583,8 @@ def sweep_cmd(
         exc.file = exc.file or str(scenario)
         raise
     _refuse_grid_over_budget(scenario, _expand(sc, scenario, grid))
+    for line in _ineffective_keys(sc, grid):
+        _warn(line)
     t0 = time.monotonic()
     with _progress() as prog:
         task = prog.add_task("sweep", total=None)
@@ -607,6 +609,23 @@ def sweep_cmd(
     if res.interrupted:
         err.print("robotraffic: interrupted; the finished runs are in sweep.csv", markup=False)
         raise _ExitCode(130)
+
+
+def _ineffective_keys(sc: Scenario, grid: dict) -> list[str]:
+    """Swept keys that change nothing in this scenario's simulation mode (unless the mode is swept too):
+    ``simulation.fleet.*`` in open mode, ``simulation.arrival_rate`` in fleet mode with a backlog (the
+    robots draw their tasks as they free up)."""
+    keys = set(grid)
+    modes = set(grid.get("simulation.mode", [sc.simulation.mode]))
+    backlog = set(grid.get("simulation.fleet.backlog", [sc.simulation.fleet.backlog]))
+    out = []
+    if modes == {"open"}:
+        out += [f"--set {k}: open mode has no fleet, so this changes nothing (the points differ only by their "
+                "random streams)" for k in sorted(keys) if k.startswith("simulation.fleet.")]
+    if modes == {"fleet"} and backlog == {True} and "simulation.arrival_rate" in keys:
+        out.append("--set simulation.arrival_rate: with simulation.fleet.backlog the robots draw their tasks as "
+                   "they free up, so the arrival rate changes nothing (the points differ only by their random streams)")
+    return out
 
 
 def _parse_robots(scenario: Path, text: str) -> list[int]:
