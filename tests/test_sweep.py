@@ -277,3 +277,32 @@ def test_a_swept_key_that_changes_nothing_is_said(tmp_path, capsys):
     assert main(["sweep", str(p), "--set", "simulation.arrival_rate=0.01,0.02", "--no-figures",
                  "--out", str(tmp_path / "c")]) == 0
     assert "with simulation.fleet.backlog the robots draw their tasks" in capsys.readouterr().err
+
+
+def test_collapse_is_named_when_more_offered_traffic_is_served_less():
+    """Arrival-rate sweeps: a served rate below 80 % of the best at a lower rate is a collapse, said once
+    per group; a rising or flat served rate is not (the summary rows are given by hand: served
+    486 → 220 → 162 trips/h, the stranger's hall; and 36 → 108 → 180, a stable one)."""
+    from types import SimpleNamespace
+
+    import pandas as pd
+
+    from robotraffic.report.sweep_report import collapse_lines
+
+    sc = SimpleNamespace(simulation=SimpleNamespace(mode="open"))
+    falling = SimpleNamespace(keys=["simulation.arrival_rate"], summary=pd.DataFrame(
+        {"simulation.arrival_rate": [0.2, 0.6, 1.0], "throughput_per_hour_mean": [486.0, 220.0, 162.0]}))
+    (line,) = collapse_lines(falling, sc)
+    assert "served 486 trips/h at arrival rate 0.2, only 220 at 0.6" in line
+    rising = SimpleNamespace(keys=["simulation.arrival_rate"], summary=pd.DataFrame(
+        {"simulation.arrival_rate": [0.01, 0.03, 0.05], "throughput_per_hour_mean": [36.0, 108.0, 180.0]}))
+    assert collapse_lines(rising, sc) == []
+    flat = SimpleNamespace(keys=["simulation.arrival_rate"], summary=pd.DataFrame(
+        {"simulation.arrival_rate": [0.2, 0.6], "throughput_per_hour_mean": [486.0, 400.0]}))
+    assert collapse_lines(flat, sc) == []  # 400 ≥ 0.8 × 486: saturated perhaps, not collapsed
+    fleet = SimpleNamespace(simulation=SimpleNamespace(mode="fleet"))
+    two = SimpleNamespace(keys=["simulation.arrival_rate", "simulation.fleet.robots"], summary=pd.DataFrame(
+        {"simulation.arrival_rate": [0.1, 0.2, 0.1, 0.2], "simulation.fleet.robots": [2, 2, 8, 8],
+         "tasks_per_hour_mean": [300.0, 310.0, 350.0, 200.0]}))
+    (line,) = collapse_lines(two, fleet)
+    assert line.startswith("simulation.fleet.robots=8: served 350 tasks/h at arrival rate 0.1, only 200 at 0.2")

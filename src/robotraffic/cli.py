@@ -601,10 +601,12 @@ def sweep_cmd(
     for f in res.failures.to_dict("records"):
         what = ", ".join(f"{k}={v}" for k, v in f.items())
         err.print(f"robotraffic: warning: run failed: {what}", markup=False, highlight=False)
-    from .report.sweep_report import saturated_points
+    from .report.sweep_report import collapse_lines, saturated_points
 
     for line in saturated_points(res, sc):
         _warn(line)
+    for line in collapse_lines(res, sc):
+        _warn(f"collapse: {line}")
     out.print(f"{len(res.runs)} runs, {len(res.failures)} failed, in {time.monotonic() - t0:.1f} s -> {dest}/summary.md")
     if res.interrupted:
         err.print("robotraffic: interrupted; the finished runs are in sweep.csv", markup=False)

@@ -95,6 +95,42 @@ def _fleet_served_share(d: dict) -> float:
     return served / offered if np.isfinite(offered) and offered > 0 and np.isfinite(served) else float("nan")
 
 
+COLLAPSE_SHARE = 0.8
+"""An arrival-rate sweep whose served rate at a higher offered rate is below this share of the best
+served at a lower one has collapsed: offering more, the network serves less."""
+
+
+def collapse_lines(result: SweepResult, scenario) -> list[str]:
+    """Arrival-rate sweeps: one line per group of the other swept keys where the served rate (trips/h in
+    open mode, tasks/h in fleet mode; means over the replications) falls below :data:`COLLAPSE_SHARE` of
+    the best served at a lower arrival rate — more traffic offered, less served (robots in each other's
+    way), the arrival-rate counterpart of fleet-size's collapse."""
+    from ..congestion_error import RATE_KEY
+
+    if RATE_KEY not in result.keys or not len(result.summary):
+        return []
+    metric = "tasks_per_hour_mean" if scenario.simulation.mode == "fleet" else "throughput_per_hour_mean"
+    others = [k for k in result.keys if k != RATE_KEY]
+    groups = result.summary.groupby(others, sort=True) if others else [((), result.summary)]
+    out = []
+    for label, grp in groups:
+        grp = grp.sort_values(RATE_KEY)
+        best_rate, best = None, -np.inf
+        for rate, served in zip(grp[RATE_KEY].tolist(), grp[metric].tolist()):
+            if not np.isfinite(served):
+                continue
+            if best_rate is not None and served < COLLAPSE_SHARE * best:
+                unit = "tasks/h" if scenario.simulation.mode == "fleet" else "trips/h"
+                where = ", ".join(f"{k}={v}" for k, v in zip(others, label if isinstance(label, tuple) else (label,)))
+                out.append((f"{where}: " if where else "") + f"served {best:.0f} {unit} at arrival rate {best_rate:g}, "
+                           f"only {served:.0f} at {rate:g} — offering more, the network serves less (robots in each "
+                           "other's way); run below the rate of the best")
+                break
+            if served > best:
+                best_rate, best = rate, served
+    return out
+
+
 def saturated_points(result: SweepResult, scenario) -> list[str]:
     """The warnings of ``robotraffic sweep``: one line per point where something saturated."""
     lines = []
@@ -280,6 +316,8 @@ def write_sweep_report(dest: str | Path, scenario, result: SweepResult, *, argv:
                                                for k in keys) + f"): {sat[p][1]}" for p in marked)
                     + ".** The waits there are those of the trips that got through, not of the traffic offered "
                     "(`saturated` column below).", ""]
+            for line in collapse_lines(result, scenario):
+                lines += [f"**Collapse: {line}.**", ""]
             lines += ["| point | " + " | ".join(keys) + " | replications | mean wait [s] (95 % CI) | "
                       "throughput [trips/h] | tasks served [tasks/h] | unfinished trips | saturated | frozen runs |",
                       "|---|" + "---|" * len(keys) + "---:|---:|---:|---:|---:|---|---:|"]
