@@ -648,18 +648,22 @@ def _rehash(hk, hv, hk2, hv2, W):
             hv2[j] = hv[h]
 
 
+def _pair_setup(net, s: int, t: int, dec, kernel: str):
+    """What both drivers hand a kernel for the pair s → t: the target's ssw arrays, the pair's state
+    table and its scratch buffers, the compiled kernel ``kernel``, the decision rule's arrays
+    (:func:`_rule_arrays`) and the dense wait weights (:func:`_dense_wait_weights`)."""
+    sa = ssw_arrays(dec.cache, t)
+    tab = dec.compiled_table(s, sa.W)
+    if tab.buffers is None:
+        tab.buffers = _Buffers(net.n_arcs, net.n_nodes)
+    return sa, tab, tab.buffers, compiled(kernel), _rule_arrays(dec), _dense_wait_weights(dec, net.n_arcs)
+
+
 def exact(net, s: int, t: int, dec, *, eps: float, max_states: int):
     """The merged enumeration of one pair, compiled throughout; the fields of
     :class:`~robotraffic.loads.congestion.CongestionLoads` as a dict."""
     n_nodes, m = net.n_nodes, net.n_arcs
-    sa = ssw_arrays(dec.cache, t)
-    tab = dec.compiled_table(s, sa.W)
-    if tab.buffers is None:
-        tab.buffers = _Buffers(m, n_nodes)
-    buf = tab.buffers
-    kern = compiled("_layers")
-    q, qa, rate, wr, has_wr = _rule_arrays(dec)
-    ww_key, ww_tab, has_ww = _dense_wait_weights(dec, m)
+    sa, tab, buf, kern, (q, qa, rate, wr, has_wr), (ww_key, ww_tab, has_ww) = _pair_setup(net, s, t, dec, "_layers")
     visits, first, trav, waited = np.zeros(n_nodes), np.zeros(n_nodes), np.zeros(m), np.zeros(m)
     visits[s] = 1.0
     cnt = np.zeros(6, np.int64)
@@ -702,14 +706,7 @@ def monte_carlo(net, s: int, t: int, dec, *, samples: int, seed, max_steps: int,
     """``congestion._monte_carlo`` compiled: the same trips for the same seed (one uniform per
     step from ``np.random.default_rng(seed)``, drawn in blocks); the fields as a dict."""
     n_nodes, m = net.n_nodes, net.n_arcs
-    sa = ssw_arrays(dec.cache, t)
-    tab = dec.compiled_table(s, sa.W)
-    if tab.buffers is None:
-        tab.buffers = _Buffers(m, n_nodes)
-    buf = tab.buffers
-    kern = compiled("_sample")
-    q, qa, rate, wr, has_wr = _rule_arrays(dec)
-    ww_key, ww_tab, has_ww = _dense_wait_weights(dec, m)
+    sa, tab, buf, kern, (q, qa, rate, wr, has_wr), (ww_key, ww_tab, has_ww) = _pair_setup(net, s, t, dec, "_sample")
     _root(tab, s)
     rng = np.random.default_rng(seed)
     max_len = net.n_sections + 1  # a trip uses each section once at most
