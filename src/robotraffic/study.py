@@ -24,7 +24,6 @@ from __future__ import annotations
 
 import dataclasses
 import hashlib
-import os
 import time
 import weakref
 from collections.abc import Callable
@@ -277,21 +276,13 @@ def _analytic_stages(scenario: Scenario, loads: bool, compare_rules: bool, plann
 OVERLAP_MIN_SECTIONS = 200  # from this size on the section risks take seconds: worth a helper process
 
 
-def _free_core() -> bool:
-    """A core to spare: two or more, and the 1-minute load average leaves one idle (where it is known)."""
-    cores = os.cpu_count() or 1
-    try:
-        load = os.getloadavg()[0]
-    except (AttributeError, OSError):
-        load = 0.0
-    return cores >= 2 and load <= cores - 1
-
-
 def _overlap_default(scenario: Scenario, net: RoadNetwork, simulation: bool) -> bool:
-    env = os.environ.get("ROBOTRAFFIC_OVERLAP")
-    if env is not None:
-        return env not in ("0", "", "no", "false")
-    return simulation and net.n_sections >= OVERLAP_MIN_SECTIONS and _free_core()
+    from .overlap import free_core, overlap_setting
+
+    forced = overlap_setting()
+    if forced is not None:
+        return forced
+    return simulation and net.n_sections >= OVERLAP_MIN_SECTIONS and free_core()
 
 
 def run_one(scenario: Scenario, net: RoadNetwork, replication: int, cache=None, progress=None):

@@ -57,15 +57,10 @@ def wanted() -> bool:
 
     if not (sys.platform.startswith("linux") and threading.active_count() == 1):
         return False  # fork without exec: Linux, and a process without other threads, only
-    env = os.environ.get("ROBOTRAFFIC_OVERLAP")
-    if env is not None:
-        return env not in ("0", "", "no", "false")
-    cores = os.cpu_count() or 1
-    try:
-        load = os.getloadavg()[0]
-    except (AttributeError, OSError):
-        load = 0.0
-    return cores >= 2 and load <= cores - 1
+    from ..overlap import free_core, overlap_setting
+
+    forced = overlap_setting()
+    return free_core() if forced is None else forced
 
 
 def _frame(obj: Any) -> bytes:
