@@ -79,8 +79,8 @@ def point_saturation(result: SweepResult, scenario) -> dict[int, tuple[float, st
         marks = []
         if open_mode and np.isfinite(share) and share > 1 - SERVED_SHARE:
             marks.append("simulation")
-        elif not open_mode and _fleet_served_share(d) < SERVED_SHARE:
-            marks.append(f"simulation ({100 * _fleet_served_share(d):.0f} % of the tasks served)")
+        elif not open_mode and (served := _fleet_served_share(d)) < SERVED_SHARE:
+            marks.append(f"simulation ({100 * served:.0f} % of the tasks served)")
         routing = d.get("simulation.routing", scenario.simulation.routing)
         if result.congestion_status.get(p) == "saturated" and routing == "shortest-unless-occupied":
             marks.append("fixed point")  # the model of that routing only (another's fixed point is a comparison)
