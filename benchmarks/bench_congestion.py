@@ -212,7 +212,7 @@ def run(name: str, trips: int, quick: bool, rates: list[float] | None = None, ho
               f"{fp.iterations:3d} {t_sim:6.0f} {t_fp:6.0f}  {row['verdict']}", flush=True)
         print(f"#   {name} {rate:g}: not free at a* {row['q_sim']:.4f}; other candidates refused {row['refused']:.3f} "
               f"of {row['tried']} asked; sections per trip {row['trav_sim']:.3f} sim / {row['trav_fp']:.3f} fp; "
-              f"wait per trip {row['w_sim']:.2f} / {row['w_fp']:.2f} s", flush=True)
+              f"wait per trip {row['w_sim']:.2f} / {row['w_fp']:.2f} s; fixed point {fp.status_text}", flush=True)
     return rows
 
 

@@ -105,6 +105,10 @@ class _Decisions:
         self.wait_weights = wait_weights or {}
         self.first = first
         self.wait_rate: np.ndarray | None = None  # (b + 1, a): 1 / (mean time until a frees, found occupied from b)
+        # the same for a as the state's first section a* (None: as any candidate; the fixed point thins
+        # them by the refusal laws of a* and of the other candidates — added with `_admitted_rates`)
+        self.rate_first: np.ndarray | None = None
+        self.wait_rate_first: np.ndarray | None = None
         self.cands: dict[tuple[int, int], tuple[list[int], list[float], int]] = {}
         self.probs: dict[tuple[int, int, int], tuple] = {}
         self.waited: dict[tuple[int, int, int], list[float]] = {}  # state -> P(taken after an all-occupied wait)
@@ -141,12 +145,15 @@ class _Decisions:
             row = b + 1
             ww = self.wait_weights.get((b, arcs[k]))
             rate = self.rate[row] if self.rate.ndim == 2 else self.rate  # per (b, a) in the fixed point
+            rf = self.rate_first if self.rate_first is not None else self.rate
+            rate_k = rf[row, arcs[k]] if rf.ndim == 2 else rf[arcs[k]]
+            from_rate = [float(rate_k) if i == k else float(rate[a]) for i, a in enumerate(arcs)]
             if ww:
                 w = [float(ww.get(a, 0.0)) for a in arcs]
                 if sum(w) <= 0:
-                    w = [float(rate[a]) for a in arcs]
+                    w = from_rate
             else:
-                w = [float(rate[a]) for a in arcs]
+                w = from_rate
             qf = float(self.q[row, arcs[k]])
             p = choice_probabilities(ds, k, qf, [float(self.q_alt[row, a]) for a in arcs], w)
             pab = qf
@@ -155,7 +162,8 @@ class _Decisions:
                     pab *= float(self.q_alt[row, a])
             wc = 0.0
             if pab > 0 and self.wait_rate is not None:
-                tot = sum(float(self.wait_rate[row, a]) for a in arcs)
+                wrf = self.wait_rate_first if self.wait_rate_first is not None else self.wait_rate
+                tot = sum(float(wrf[row, a]) if i == k else float(self.wait_rate[row, a]) for i, a in enumerate(arcs))
                 wc = 1.0 / tot if tot > 0 else math.inf
             hit = self.probs[key] = (arcs, p, k, pab, wc)
             if pab > 0:

@@ -508,3 +508,172 @@ def test_simulation_counts_per_target_sum_to_the_pooled_counts():
         assert total == {k: list(v) for k, v in pooled.items()}
     dests = {t for (_b, _a, t) in res.target_decisions}
     assert dests <= {r.destination for r in res.trips}
+
+
+def test_refusal_lasts_a_busy_period_of_its_cycle_makers():
+    """`_refusal_busy`: robots closing a cycle arrive as a Poisson stream of rate Λ and stay H (fixed, or
+    exponential: the M/G/∞ busy period depends on the mean hold only); the refusal lasts while one is
+    there. Monte Carlo of those busy periods against B = H (e^X − 1) / X, X = ΛH = −ln(1 − r), 4 σ."""
+    from robotraffic.loads.congestion import _refusal_busy
+
+    rng = np.random.default_rng(21)
+    for lam, h, law in [(0.1, 4.0, "fixed"), (0.3, 4.0, "fixed"), (0.25, 6.0, "exponential")]:
+        n_arr = 400_000
+        t = np.cumsum(rng.exponential(1 / lam, n_arr))
+        hold = np.full(n_arr, h) if law == "fixed" else rng.exponential(h, n_arr)
+        end = np.maximum.accumulate(t + hold)  # the system empties when every robot so far has left
+        gaps = t[1:] > end[:-1]  # arrival n + 1 finds the system empty: a busy period ended before it
+        starts = np.concatenate([[0], np.flatnonzero(gaps) + 1])
+        stops = np.concatenate([np.flatnonzero(gaps), [n_arr - 1]])
+        busy = (end[stops] - t[starts])[:-1]  # the last one may be cut
+        x = lam * h
+        r = 1 - math.exp(-x)
+        got = float(_refusal_busy(np.array([r]), np.array([h]))[0])
+        assert abs(got - h * math.expm1(x) / x) < 1e-9 * got  # the closed form as written
+        assert abs(busy.mean() - got) < 4 * busy.std() / math.sqrt(len(busy)), (lam, h, law, busy.mean(), got)
+    assert float(_refusal_busy(np.array([0.0]), np.array([3.0]))[0]) == pytest.approx(3.0)  # r → 0: one hold
+
+
+def test_all_occupied_wait_ends_at_the_first_takeable_candidate():
+    """`_admitted_rates`: a robot that found every candidate not free takes the first that is free and
+    admitted. Monte Carlo of the mechanism, independent of the formula: candidate c is occupied at the start
+    with probability π = q / (1 − (1 − q)(1 − r)), frees after Exp(μ_c), is then refused with probability
+    r_c and becomes admissible after the refusal's busy period; else it is free but refused from the start.
+    Per state the mean time until c is takeable is the formula's T_occ = 1/μ + r B and T_ref = B (4 σ); the
+    decision rule fed the rates takes c with probability ρ_c / Σ ρ and waits 1 / Σ ρ (to 1e-12)."""
+    from robotraffic.loads.congestion import _admitted_rates, _Decisions, _refusal_busy
+    from robotraffic.shortest_ways import SswCache
+
+    net = _net(THREE)
+    m = net.n_arcs
+    arcs = [_arc(net, "s", x) for x in ("m1", "m2", "m3")]  # m1: a*
+    mu = np.array([0.4, 0.9, 0.6])  # releases per second
+    r = np.array([0.1, 0.7, 0.35])  # refused: a* by its own law, the others by theirs
+    q_occ = np.array([0.5, 0.2, 0.4])
+    h = np.array([3.0, 5.0, 4.0])  # mean hold of the cycle makers
+    release = np.ones((m + 1, m))
+    ref_first, ref_other = np.zeros((m + 1, m)), np.zeros((m + 1, m))
+    occupied = np.zeros((m + 1, m))
+    hold = np.ones((m + 1, m))
+    for a, mu_c, r_c, q_c, h_c in zip(arcs, mu, r, q_occ, h):
+        release[0, a], occupied[0, a], hold[0, a] = mu_c, q_c, h_c
+        ref_first[0, a] = r_c if a == arcs[0] else 0.9  # entries never read as the other kind: anything
+        ref_other[0, a] = r_c if a != arcs[0] else 0.9
+    rate_other, rate_first = _admitted_rates(release, ref_first, ref_other, occupied, hold)
+    rho = np.array([rate_first[0, arcs[0]], rate_other[0, arcs[1]], rate_other[0, arcs[2]]])
+    # the mechanism, per candidate and state
+    rng = np.random.default_rng(12)
+    n = 200_000
+    busy = _refusal_busy(r, h)
+    pi = q_occ / (1 - (1 - q_occ) * (1 - r))
+    for j in range(3):
+        # one law for the refusal's length with mean B: exponential (only its mean enters the formula)
+        t_occ = rng.exponential(1 / mu[j], n) + (rng.random(n) < r[j]) * rng.exponential(busy[j], n)
+        t_ref = rng.exponential(busy[j], n)
+        assert abs(t_occ.mean() - (1 / mu[j] + r[j] * busy[j])) < 4 * t_occ.std() / math.sqrt(n)
+        assert abs(t_ref.mean() - busy[j]) < 4 * t_ref.std() / math.sqrt(n)
+        assert rho[j] == pytest.approx(pi[j] / (1 / mu[j] + r[j] * busy[j]) + (1 - pi[j]) / busy[j], rel=1e-12)
+    # no refusal: the release rates themselves
+    plain = _admitted_rates(release, np.zeros((m + 1, m)), np.zeros((m + 1, m)), occupied, hold)
+    assert np.array_equal(plain[0], release) and np.array_equal(plain[1], release)
+    # the decision rule: every candidate not free, the first takeable one is taken
+    q = np.ones((m + 1, m))
+    dec = _Decisions(net, SswCache(net), net.index["t"], q, q, rate_other, None, "shortest")
+    dec.rate_first = rate_first
+    dec.wait_rate, dec.wait_rate_first = rate_other, rate_first
+    res = congestion_loads(net, "s", "t", decisions=dec, method="exact")
+    got = np.array([res.node_xi[net.index[x]] for x in ("m1", "m2", "m3")])
+    assert np.allclose(got, rho / rho.sum(), rtol=0, atol=1e-12)
+    assert res.waits[-1][1] / res.waits[-1][0] == pytest.approx(1 / rho.sum(), rel=1e-12)
+
+
+def test_refusal_hold_is_the_sojourn_on_the_movers_plan():
+    """`_refusal_holds`: how long a robot that makes a refusal stays one — its sojourn on the stretch of
+    the mover's plan where it stands. Monte Carlo of robots on a stretch of three sections: they join at
+    section i at rate e_i, hold H_i there, go on to the next with probability p_i, else leave; the mean
+    sojourn of a joining robot against the formula fed the flows λ_i and λ_{i-1,i} those robots make
+    (and the other turns' flows that leave the stretch), within 4 σ."""
+    from robotraffic.loads.congestion import _refusal_holds
+
+    e = np.array([0.2, 0.1, 0.05])  # joining per second
+    p = np.array([0.6, 0.3])  # going on to the next section of the stretch
+    h = np.array([4.0, 2.5, 6.0])  # hold per section, seconds
+    lam = np.zeros(3)
+    lam[0] = e[0]
+    lam[1] = e[1] + p[0] * lam[0]
+    lam[2] = e[2] + p[1] * lam[1]
+    plan = [3, 4, 5]  # arcs of the stretch (arc 0: c, the mover's candidate; 1, 2: other arcs)
+    m = 6
+    lam_arc = np.zeros(m)
+    hold = np.ones(m)
+    lam_arc[plan], hold[plan] = lam, h
+    turn = {(3, 4): p[0] * lam[0], (4, 5): p[1] * lam[1], (3, 1): (1 - p[0]) * lam[0], (0, 3): 0.07}
+
+    class Plans:  # the one query of _Refusals the function makes
+        targets = [9]
+
+        def mover_plan(self, b, c, t):
+            return plan if (b, c) == (-1, 0) else []
+
+    got = _refusal_holds(Plans(), [(-1, 0), (-1, 2)], lam_arc, turn, hold, m)[9]
+    assert got[0, 2] == hold[2]  # no plan: the candidate's own hold
+    rng = np.random.default_rng(4)
+    n = 200_000
+    start = rng.choice(3, size=n, p=e / e.sum())
+    sojourn = np.zeros(n)
+    alive = np.ones(n, dtype=bool)
+    for i in range(3):  # a robot that joined at i or came from i - 1 holds section i, then maybe goes on
+        here = alive & (start <= i)
+        sojourn[here] += h[i]
+        if i < 2:
+            leave = here & (rng.random(n) >= p[i])
+            alive &= ~leave
+    assert abs(got[0, 0] - sojourn.mean()) < 4 * sojourn.std() / math.sqrt(n), (got[0, 0], sojourn.mean())
+    assert abs(got[0, 0] - float(np.dot(lam, h)) / e.sum()) < 1e-12  # Little, as the formula says
+
+
+def test_monte_carlo_sigma_of_q_is_the_spread_over_seeds():
+    """`_mc_sigma_q` (the binomial standard error of the others' occupancy term of q from a sampled pair)
+    against brute force: the spread of that term over 60 independent seeds. The sample SD of 60 draws has
+    a relative standard error 1/sqrt(2·59) = 0.092; the pooled ratio over the turns is held to 4 of them."""
+    from robotraffic.loads.congestion import _mc_sigma_q
+
+    sc = parse_scenario(hall_document(3, 3))
+    net = RoadNetwork(sc)
+    fp = predict_congestion(sc.model_copy(update={"simulation": sc.simulation.model_copy(
+        update={"mode": "open", "arrival_rate": 0.3})}))
+    o, d, _ = sc.od_pairs()[0]
+    hold = np.ones(net.n_arcs)
+    runs = [congestion_loads(net, o, d, fp.q, method="monte-carlo", samples=400, seed=k) for k in range(60)]
+    keys = sorted({k for r in runs for k in r.turns})
+    est = np.array([[r.arc_traversals[a] - r.turns.get((b, a), 0.0) for b, a in keys] for r in runs])
+    emp = est.std(axis=0, ddof=1)
+    # the formula from each run's own estimates, averaged over the runs (σ² is what it estimates)
+    pred = np.sqrt(np.mean([[_mc_sigma_q([r], [1.0], [k], hold, [-1] * net.n_arcs)[k] ** 2 for k in keys]
+                            for r in runs], axis=0))
+    use = pred > 0
+    assert use.sum() >= 5
+    ratio = math.sqrt(float(np.sum(emp[use] ** 2) / np.sum(pred[use] ** 2)))
+    assert abs(ratio - 1) < 4 / math.sqrt(2 * 59), ratio
+
+
+def test_fixed_point_with_sampled_pairs_stops_within_their_noise():
+    """With every pair sampled the iteration stops once each change of q is within NOISE_Z κ σ (σ the
+    sampled pairs' standard error of q): the status says so, and the answer is the exact enumeration's
+    within that bound."""
+    from robotraffic.loads import congestion as C
+
+    sc = parse_scenario(hall_document(3, 3))
+    sc = sc.model_copy(update={"simulation": sc.simulation.model_copy(update={"mode": "open", "arrival_rate": 0.3})})
+    exact = predict_congestion(sc)
+    assert exact.status == "converged" and exact.noise == 0.0 and not exact.within_noise
+    fp = predict_congestion(sc, max_states=1, samples=2000, max_iter=60)
+    assert fp.status == "converged" and fp.within_noise and fp.noise > 0
+    assert fp.status_text.startswith("converged within the Monte Carlo noise σ = ")
+    assert fp.iterations < 60
+    kappa = math.sqrt(1 + 0.7**2 / (1 - 0.3**2))
+    assert float(np.max(np.abs(fp.q - exact.q))) < C.NOISE_Z * kappa * fp.noise
+    from robotraffic.report.congestion_tables import congestion_markdown
+
+    assert "converged within the Monte Carlo noise σ = " in congestion_markdown(fp, [], [], None)
+    assert "within the Monte Carlo noise" not in congestion_markdown(exact, [], [], None)

@@ -143,6 +143,33 @@ def test_exact_engine_is_the_reference_on_a_hall_with_shared_decisions_and_wait_
     assert cache_new.searches <= cache_old.searches
 
 
+@pytest.mark.parametrize("numba", ["1", "0"])
+def test_engines_take_the_first_sections_own_release_rates(monkeypatch, numba):
+    """rate_first / wait_rate_first (the rates of a* as the first section, `_admitted_rates`): both
+    engines are the reference, exact and sampled, and without them nothing changes."""
+    monkeypatch.setenv("ROBOTRAFFIC_NUMBA", numba)
+    net = RoadNetwork(parse_scenario(hall_document(3, 3)))
+    rng = np.random.default_rng(8)
+    m = net.n_arcs
+    pairs = [("dock0", "dock5"), ("dock3", "dock1")]
+    q = random_q(rng, net, density=0.8) * 0.9
+    wr = rng.uniform(0.05, 1.0, size=(m + 1, m))
+    wrf = rng.uniform(0.05, 1.0, size=(m + 1, m))
+    for o, d in pairs:
+        got = {}
+        for label, mod, fn in (("new", cg, congestion_loads), ("old", ref, ref.reference_congestion_loads)):
+            for method in ("exact", "monte-carlo"):
+                dec = mod._Decisions(net, SswCache(net), net.index[d], q, q, wr, None, "plan")
+                dec.wait_rate = wr
+                dec.rate_first = dec.wait_rate_first = wrf
+                got[label, method] = fn(net, o, d, decisions=dec, method=method, eps=1e-9, samples=3000, seed=2)
+        for method in ("exact", "monte-carlo"):
+            assert_same(got["new", method], got["old", method])
+        plain = congestion_loads(net, o, d, decisions=cg._Decisions(net, SswCache(net), net.index[d], q, q, wr, None,
+                                                                  "plan"), method="exact", eps=1e-9)
+        assert not np.array_equal(plain.node_xi, got["new", "exact"].node_xi)  # the rates of a* do enter
+
+
 def test_fixed_point_is_the_reference_fixed_point():
     """predict_congestion with the engine and with the reference swapped in: the same iterates."""
     sc = parse_scenario(hall_document(3, 3))

@@ -253,3 +253,44 @@ def test_a_saturated_fixed_point_has_no_row_and_the_summary_says_so(tmp_path):
     row = next(line for line in text.split("\n") if line.startswith("| 1 | 0.4 |") and line.count("|") == header.count("|"))
     cells = dict(zip(header.split("|"), row.split("|")))
     assert cells[" congestion "] == " — " and cells[" fixed point "] == " saturated "
+
+
+def test_one_rate_alone_still_shows_its_noise_and_a_missing_point_is_said(tmp_path, saved):
+    """A stranger's sweep: its one compared point drew no noise line (one point makes no line) on an x-axis
+    0.19-0.21 wide, and a point with no pair of 30 trips was left out of congestion_error.csv silently."""
+    from types import SimpleNamespace
+
+    import pandas as pd
+
+    from robotraffic.report.congestion_figures import congestion_error
+    from robotraffic.report.sweep_report import congestion_part
+
+    rows = [{"arrival_rate": 0.2, "model": m, "mae": 0.01 * (i + 1), "noise": 0.004} for i, m in enumerate(MODEL_STYLE)]
+    congestion_error(tmp_path / "e.png", rows, "t")
+    ax = _figure(saved, "e.png").axes[0]
+    noise = next(ln for ln in ax.get_lines() if ln.get_label().startswith("binomial noise"))
+    assert noise.get_marker() == "_" and list(noise.get_ydata()) == [0.004]
+    assert ax.get_xlim() == (0.0, 0.4)
+    table = pd.DataFrame([{"point": 1, "simulation.arrival_rate": 0.2, "model": "paper", "mae": 0.1,
+                           "max_error": 0.2, "noise": 0.004, "rows": 5}])
+    runs = pd.DataFrame([{"point": 0, "simulation.arrival_rate": 0.03}, {"point": 1, "simulation.arrival_rate": 0.2}])
+    res = SimpleNamespace(congestion_error=table, keys=["simulation.arrival_rate"], runs=runs,
+                          summary=pd.DataFrame(), congestion_status={0: "converged", 1: "converged"})
+    text = "\n".join(congestion_part(tmp_path, SimpleNamespace(name="t"), res, figures=False))
+    assert "Point(s) 0: no pair completed 30 trips there" in text
+    res.congestion_status = {1: "converged"}
+    assert "no pair completed 30 trips there" not in "\n".join(congestion_part(tmp_path, None, res, figures=False))
+
+
+def test_zero_errors_are_left_off_the_log_scale_and_the_caption_says_so(tmp_path, saved):
+    """A stranger's saturated point had the shortest-way error and the noise both 0 (every fraction 0 or 1):
+    on the log axis they were drawn as lines plunging off the frame."""
+    from robotraffic.report.congestion_figures import congestion_error, error_caption
+
+    rows = [{"arrival_rate": 0.2, "model": "shortest", "mae": 0.01, "noise": 0.004},
+            {"arrival_rate": 1.0, "model": "shortest", "mae": 0.0, "noise": 0.0}]
+    congestion_error(tmp_path / "z.png", rows, "t")
+    lines = {ln.get_label(): ln for ln in _figure(saved, "z.png").axes[0].get_lines()}
+    assert list(lines[MODEL_STYLE["shortest"][0]].get_xdata()) == [0.2]
+    assert list(next(ln for k, ln in lines.items() if k.startswith("binomial noise")).get_xdata()) == [0.2]
+    assert "is not drawn" in error_caption()

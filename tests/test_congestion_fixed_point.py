@@ -249,17 +249,128 @@ def test_refusal_probability_of_a_detour_by_hand():
     first, other = rf.probabilities(occ, [(b, c)])
     assert other[t][(b, c)] == pytest.approx(1 - math.exp(-x), rel=1e-12)
     assert first[t][(b, c)] == pytest.approx(1 - math.exp(-x), rel=1e-12)  # nobody here needs S -> x
-    # Arrived from y instead, x -> w is the plan's own first section (y -> x is cut off). As a detour its
-    # cycles may run through b = y -> x: the robots on w -> z bound for S pass it (z -> y -> x -> S), a cycle
-    # of two, x = N1 + N2. As the first section the plan's holders already waited for the robot and the
-    # robots needing b already waited for it, in a safe state, so only cycles through c count: x = N1 +
-    # N2 (1 − e^{−N3}), N3 the robots on y -> x bound for W (x -> w -> W)
+    # Arrived from y instead, x -> w is the plan's own first section (y -> x is cut off: the plan it had at
+    # the end of y -> x is x -> w -> z -> T). The state before the move was safe, and the robot holds
+    # b = y -> x: a robot on w -> z (a section of that plan: it waits for it) whose plan passes b would
+    # have closed a cycle of two before the move — the robots on w -> z bound for W (z -> y -> x -> w -> W)
+    # and for S (z -> y -> x -> S) both do, so neither is there, and the robots on y -> x bound for W only
+    # reach the robot through them: nothing can refuse the move, as first section or (the same plan) as
+    # another candidate
     b2 = _arc(net, "y", "x")
     assert rf.mover_plan(b2, c, t) == [_arc(net, "w", "z"), _arc(net, "z", "T")]
     first, other = rf.probabilities(occ, [(b2, c)])
-    assert other[t][(b2, c)] == pytest.approx(1 - math.exp(-(n1 + n2)), rel=1e-12)
-    assert first[t][(b2, c)] == pytest.approx(1 - math.exp(-x), rel=1e-12)
+    assert (b2, c) not in first[t] and (b2, c) not in other[t]
     occ[_arc(net, "w", "z"), col["W"]] = 0.0
     occ[_arc(net, "w", "z"), col["S"]] = 0.0
     first, other = rf.probabilities(occ, [(b, c)])
     assert (b, c) not in first[t] and (b, c) not in other[t]  # nobody on the plan waits for the mover
+
+
+def _escape_cycle_of_three(robots: list, mover_holds: set, mover_plan: set) -> bool:
+    """Whether the mover (holding ``mover_holds``, plan ``mover_plan``) is on a cycle of two or three robots
+    of the escape graph (h → v when h holds a slot of v's plan); ``robots`` are (held slot, plan slots)."""
+    preds = [r for r in robots if r[0] in mover_plan]  # they hold a slot of the mover's plan: h → mover
+    succ = [r for r in robots if r[1] & mover_holds]  # their plans pass a slot the mover holds: mover → w
+    for h in preds:
+        if h[1] & mover_holds:
+            return True  # mover → h → mover
+        for w in succ:
+            if w is not h and w[0] in h[1]:
+                return True  # mover → w → h → mover
+    return False
+
+
+# (b's tail, the node, c's head, target, c is the first section). The first: a robot that found dock1's spur
+# occupied at r0c1 and goes round the block r0c0 -> r1c0 -> r1c1 -> r0c1: every robot that could refuse it
+# would have closed a cycle with b before, so nothing does (the simulation at 1 trip/s: 0 of 161 asks;
+# the formula without the condition gave 0.35). The last: robots on its way that need b are common (the factor
+# e^{−Σ Mb} of the robots on the old plan matters)
+REFUSAL_CASES = [("r0c1", "r0c0", "r1c0", "dock1", True), ("r0c2", "r1c2", "r1c1", "dock3", False),
+                 ("r1c0", "r1c1", "r1c2", "dock4", False), ("r2c1", "r1c1", "r1c0", "dock5", True),
+                 ("dock0", "r0c0", "r1c0", "dock4", True), ("r1c1", "r2c1", "r2c2", "dock2", True)]
+
+
+@pytest.mark.parametrize("law", ["poisson", "lanes"])
+@pytest.mark.parametrize("case", [REFUSAL_CASES[0]] + [pytest.param(c, marks=pytest.mark.slow) for c in REFUSAL_CASES[1:]])
+def test_refusal_probability_against_the_escape_graph_monte_carlo(case, law):
+    # the first case in the quick suite, all six under `make test-slow` (≈ 15 s each with lanes)
+    # The refusal probability r_t(b, c) against a Monte Carlo of the escape graph on the two-lane 3 × 3 hall:
+    # robots on each (section direction s, target t') present independently (Poisson numbers N(s, t'); with
+    # one robot or more the edges are the same), each with the plan of _Refusals.own_slots; the mover holds b,
+    # its plan before the move is the one it had at the end of b (the first section c is on it) and after it
+    # holds b and c with its plan beyond c. Refused: the move closes a cycle of two or three robots through the
+    # mover, among the states where there was none before (they are safe). The formula is exact to first order
+    # in the robots that hold a section of the mover's plans (an h): they are made rare (N = ε u), the others
+    # not (N ~ 0.5 u); with the robots on the old plan and on c rare too, the rest of the field cannot make the
+    # state unsafe without an h, so r / ε → Σ_h u_h P(refused ∧ safe | that h alone). ``lanes``: at most as
+    # many robots on a section as it has lanes, their number by _occupancy_law (φ = 0.5), their targets drawn
+    # in proportion to N(s, t') (the generating-function form of the formula).
+    from robotraffic.generators import hall_document
+    from robotraffic.loads.congestion import _occupancy_law, _Refusals
+    from robotraffic.shortest_ways import SswCache
+
+    bu, u, cv, tname, is_first = case
+    net = RoadNetwork(parse_scenario(hall_document(3, 3, lanes=2)))
+    slot_of = np.arange(net.n_arcs)  # no single-lane sections: a slot per section direction
+    limited = [cap is not None for cap in net.capacity]
+    targets = sorted(net.index[v] for v in net.node_ids if v.startswith("dock"))
+    rf = _Refusals(net, SswCache(net), slot_of, limited, targets)
+    b, c, t = _arc(net, bu, u), _arc(net, u, cv), net.index[tname]
+    plan = set(rf.mover_plan(b, c, t))
+    old = {int(x) for x in rf.old_slots(b, t)} | ({c} if is_first else set())
+    if is_first:
+        assert old == plan | {c}  # c is the first section of the plan it had
+    rare = plan | old | {c}
+    rng = np.random.default_rng(7)
+    eps = 1e-6
+    scale = 0.5 if law == "poisson" else 1.2  # with lanes: sections near their lanes, where the laws differ most
+    u_occ = rng.uniform(0.0, 1.0, (net.n_arcs, len(targets)))
+    u_occ[rng.uniform(size=u_occ.shape) < 0.6] = 0.0  # a sparse field: most (s, t') empty
+    occ = np.where(np.isin(np.arange(net.n_arcs), sorted(rare))[:, None], eps * u_occ, scale * u_occ)
+    lanes = np.array([net.sections[int(x)].lanes for x in net.arc_section], dtype=float)
+    phi = np.full(net.n_arcs, 0.5)
+    if law == "poisson":
+        first, other = rf.probabilities(occ, [(b, c)])
+    else:
+        first, other = rf.probabilities(occ, [(b, c)], lanes, phi)
+    r = (first if is_first else other)[t].get((b, c), 0.0)
+    coef = -math.log1p(-r) / eps  # x / ε: first order in the rare robots
+    # the Monte Carlo: the field of the common robots, then each rare robot alone on it
+    kinds = [(s, k) for s in range(net.n_arcs) for k in range(len(targets)) if occ[s, k] > 0]
+    plans = {(s, k): {int(x) for x in rf.own_slots(s, targets[k])} for s, k in kinds}
+    common = [(s, k) for s, k in kinds if s not in rare]
+    p_common = np.array([1 - math.exp(-occ[s, k]) for s, k in common])
+    sections = sorted({s for s, _ in common})
+    n_law = {s: np.array(_occupancy_law(int(lanes[s]), float(occ[s].sum()), 0.5)) for s in sections}
+
+    def field() -> list:
+        if law == "poisson":
+            return [(s, plans[(s, k)]) for (s, k), z in zip(common, rng.uniform(size=len(common)) < p_common) if z]
+        out = []
+        for s in sections:
+            n_s = rng.choice(len(n_law[s]), p=n_law[s])
+            for k in set(rng.choice(len(targets), size=n_s, p=occ[s] / occ[s].sum()).tolist()):
+                out.append((s, plans[(s, k)]))
+        return out
+
+    hs = [(s, k) for s, k in kinds if s in plan]
+    before_holds, after_holds = {b}, {b, c}
+    before_plan = old  # the plan at the end of b (c on it when it is the first section)
+    n = 4000
+    vals = np.zeros(n)
+    for i in range(n):
+        present = field()
+        assert not _escape_cycle_of_three(present, before_holds, before_plan)  # only rare robots can make it unsafe
+        tot = 0.0
+        for s, k in hs:
+            robots = present + [(s, plans[(s, k)])]
+            if not _escape_cycle_of_three(robots, before_holds, before_plan) and \
+                    _escape_cycle_of_three(robots, after_holds, plan):
+                tot += u_occ[s, k]
+        vals[i] = tot
+    mc, se = float(vals.mean()), float(vals.std(ddof=1) / math.sqrt(n))
+    if case is REFUSAL_CASES[0]:
+        assert mc == 0.0 and coef == 0.0
+    else:
+        assert mc > 0.05  # the case has refusals to predict
+    assert abs(coef - mc) <= 4 * se + 1e-9, (coef, mc, se)  # 4 σ of the Monte Carlo

@@ -281,6 +281,9 @@ def _gather_layer(tab: StateTable, dec, ids: np.ndarray, cs: np.ndarray):
     qo = qa[srow, arcs].astype(float)
     rate = dec.rate
     w = (rate[srow, arcs] if rate.ndim == 2 else rate[arcs]).astype(float)
+    rf = getattr(dec, "rate_first", None)  # a* as the first section (the fixed point: its own refusal law)
+    if rf is not None:
+        w[off + k] = rf[row, a_star] if rf.ndim == 2 else rf[a_star]
     if dec.wait_weights:  # measured outcomes of all-occupied waits, where there are any
         ww_all = dec.wait_weights
         a_l, b_l, off_l, nc_l = arcs.tolist(), b.tolist(), off.tolist(), nc.tolist()
@@ -318,7 +321,11 @@ def _gather_layer(tab: StateTable, dec, ids: np.ndarray, cs: np.ndarray):
         in_busy[busy] = True
         slot_busy = in_busy[owner]
         if dec.wait_rate is not None:
-            wr = dec.wait_rate[srow[slot_busy], arcs[slot_busy]].astype(float)
+            wr_all = dec.wait_rate[srow, arcs].astype(float)
+            wrf = getattr(dec, "wait_rate_first", None)
+            if wrf is not None:
+                wr_all[off + k] = wrf[row, a_star]
+            wr = wr_all[slot_busy]
             tot_r = _row_sums(wr, owner[slot_busy], S)[busy]
             with np.errstate(divide="ignore"):
                 wc[busy] = np.where(tot_r > 0, 1.0 / np.where(tot_r > 0, tot_r, 1.0), math.inf)

@@ -187,7 +187,7 @@ def _expand(sid, s, t, plan, W, hk, hv, tc, st_u, st_b, st_cs, st_slot, st_used,
             slot_child[sl + i] = _new_state(hk, hv, W, x, a, kid, tc, st_u, st_b, st_cs, st_slot, st_used)
 
 
-def _rule(row, k, a0, n, a_star, m, set_arc, set_d, q, qa, rate, rate_rows, wr, has_wr, ww_key, ww_tab, has_ww,
+def _rule(row, k, a0, n, a_star, m, set_arc, set_d, q, qa, rate, rate_rows, wr, has_wr, rf, wrf, ww_key, ww_tab, has_ww,
           p, w, pw, inv):
     """The decision at a state: its choice probabilities into ``p`` (congestion.choice_probabilities),
     who is taken after an all-occupied wait into ``pw``; returns (q(b, a*), P(all occupied),
@@ -206,6 +206,7 @@ def _rule(row, k, a0, n, a_star, m, set_arc, set_d, q, qa, rate, rate_rows, wr, 
         rr = row if rate_rows > 1 else 0
         for j in range(n):
             w[j] = rate[rr, set_arc[a0 + j]]
+        w[k] = rf[rr, a_star]  # a* as the first section (rf is rate unless the caller sets it apart)
     for j in range(n):
         p[j] = 0.0
     if n == 1:
@@ -258,7 +259,7 @@ def _rule(row, k, a0, n, a_star, m, set_arc, set_d, q, qa, rate, rate_rows, wr, 
     if pab > 0 and has_wr:
         tot = 0.0
         for j in range(n):
-            tot += wr[row, set_arc[a0 + j]]
+            tot += wrf[row, a_star] if j == k else wr[row, set_arc[a0 + j]]
         wc = 1.0 / tot if tot > 0 else math.inf
     if pab > 0:
         wsum = 0.0
@@ -307,7 +308,7 @@ def _layers(ids, mass, s, t, plan, W, m, maxdeg, hk, hv, tc, st_u, st_b, st_cs, 
             set_k, set_arc, set_d, slot_child, slot_new, inc, next_arc, rem, kid, out_start, out_arc, tail, head,
             arc_word, arc_mask, weight, h0, tree, tight_start, tight_arc, memo_n, memo_r, memo_u, memo_v, K, g, gst,
             closed, via, hf, hg, hv_, ss, used,
-            q, qa, rate, rate_rows, wr, has_wr, ww_key, ww_tab, has_ww, eps, max_states,
+            q, qa, rate, rate_rows, wr, has_wr, rf, wrf, ww_key, ww_tab, has_ww, eps, max_states,
             visits, first, trav, waited, dv, dseen, dorder, lv, lseen, lorder, tv, tseen, torder, wv, wseen, worder,
             cnt, acc, pos, p, w, pw, inv):
     """``_congestion_kernel._layers`` with the expansion of new states inlined; GROW when the
@@ -351,8 +352,8 @@ def _layers(ids, mass, s, t, plan, W, m, maxdeg, hk, hv, tc, st_u, st_b, st_cs, 
             k = set_k[c]
             a0 = set_start[c]
             a_star = set_arc[a0 + k]
-            qf, pab, wc = _rule(row, k, a0, n, a_star, m, set_arc, set_d, q, qa, rate, rate_rows, wr, has_wr, ww_key,
-                                ww_tab, has_ww, p, w, pw, inv)
+            qf, pab, wc = _rule(row, k, a0, n, a_star, m, set_arc, set_d, q, qa, rate, rate_rows, wr, has_wr, rf, wrf,
+                                ww_key, ww_tab, has_ww, p, w, pw, inv)
             _record(ms, row, k, a0, n, a_star, qf, pab, wc, m, set_arc, pw, 0, waited, dv, dseen, dorder, lv, lseen,
                     lorder, wv, wseen, worder, cnt, acc)
             sl = st_slot[sid]
@@ -404,7 +405,7 @@ def _sample(n_trips, trip, s, t, plan, W, m, maxdeg, max_len, max_total, hk, hv,
             st_used, set_start, set_n, set_k, set_arc, set_d, slot_child, slot_new, inc, next_arc, rem, kid, out_start,
             out_arc, tail, head, arc_word, arc_mask, weight, h0, tree, tight_start, tight_arc, memo_n, memo_r, memo_u,
             memo_v, K, g, gst, closed, via, hf, hg, hv_, ss, used,
-            q, qa, rate, rate_rows, wr, has_wr, ww_key, ww_tab, has_ww, uni, upos,
+            q, qa, rate, rate_rows, wr, has_wr, rf, wrf, ww_key, ww_tab, has_ww, uni, upos,
             vis_ind, vis, vis2, arc1, waited, dv, dseen, dorder, lv, lseen, lorder, tv, tseen, torder, wv, wseen, worder,
             cnt, acc, vcnt, path, p, w, pw, inv, stamp, mc_stamp, mc_f, mc_cum, mc_pw):
     """Trips ``trip`` .. ``n_trips - 1`` of ``congestion._monte_carlo``'s reference, one uniform
@@ -437,8 +438,8 @@ def _sample(n_trips, trip, s, t, plan, W, m, maxdeg, max_len, max_total, hk, hv,
             a_star = set_arc[a0 + k]
             sl = st_slot[sid]
             if mc_stamp[sid] != stamp:  # the state's rule, once per call (q is fixed within it)
-                qf, pab, wc = _rule(row, k, a0, n, a_star, m, set_arc, set_d, q, qa, rate, rate_rows, wr, has_wr,
-                                    ww_key, ww_tab, has_ww, p, w, pw, inv)
+                qf, pab, wc = _rule(row, k, a0, n, a_star, m, set_arc, set_d, q, qa, rate, rate_rows, wr, has_wr, rf,
+                                    wrf, ww_key, ww_tab, has_ww, p, w, pw, inv)
                 tot = 0.0  # np.cumsum(p)
                 for j in range(n):
                     tot += p[j]
@@ -663,7 +664,8 @@ def exact(net, s: int, t: int, dec, *, eps: float, max_states: int):
     """The merged enumeration of one pair, compiled throughout; the fields of
     :class:`~robotraffic.loads.congestion.CongestionLoads` as a dict."""
     n_nodes, m = net.n_nodes, net.n_arcs
-    sa, tab, buf, kern, (q, qa, rate, wr, has_wr), (ww_key, ww_tab, has_ww) = _pair_setup(net, s, t, dec, "_layers")
+    sa, tab, buf, kern, (q, qa, rate, wr, has_wr, rf, wrf), (ww_key, ww_tab, has_ww) = _pair_setup(
+        net, s, t, dec, "_layers")
     visits, first, trav, waited = np.zeros(n_nodes), np.zeros(n_nodes), np.zeros(m), np.zeros(m)
     visits[s] = 1.0
     cnt = np.zeros(6, np.int64)
@@ -676,7 +678,7 @@ def exact(net, s: int, t: int, dec, *, eps: float, max_states: int):
     while True:
         status, ids, mass = kern(
             ids, mass, s, t, dec.first == "plan", tab.W, m, tab.maxdeg, *tab.state_args(), *sa.args(),
-            q, qa, rate, rate.shape[0], wr, has_wr, ww_key, ww_tab, has_ww, float(eps), int(max_states),
+            q, qa, rate, rate.shape[0], wr, has_wr, rf, wrf, ww_key, ww_tab, has_ww, float(eps), int(max_states),
             visits, first, trav, waited, buf.dv, buf.dseen, buf.dorder, buf.lv, buf.lseen, buf.lorder,
             buf.tv, buf.tseen, buf.torder, buf.wv, buf.wseen, buf.worder, cnt, acc, tab.pos, p, w, pw, inv,
         )
@@ -706,7 +708,8 @@ def monte_carlo(net, s: int, t: int, dec, *, samples: int, seed, max_steps: int,
     """``congestion._monte_carlo`` compiled: the same trips for the same seed (one uniform per
     step from ``np.random.default_rng(seed)``, drawn in blocks); the fields as a dict."""
     n_nodes, m = net.n_nodes, net.n_arcs
-    sa, tab, buf, kern, (q, qa, rate, wr, has_wr), (ww_key, ww_tab, has_ww) = _pair_setup(net, s, t, dec, "_sample")
+    sa, tab, buf, kern, (q, qa, rate, wr, has_wr, rf, wrf), (ww_key, ww_tab, has_ww) = _pair_setup(
+        net, s, t, dec, "_sample")
     _root(tab, s)
     rng = np.random.default_rng(seed)
     max_len = net.n_sections + 1  # a trip uses each section once at most
@@ -724,7 +727,8 @@ def monte_carlo(net, s: int, t: int, dec, *, samples: int, seed, max_steps: int,
     while True:
         status, trip, upos = kern(
             samples, trip, s, t, dec.first == "plan", tab.W, m, tab.maxdeg, max_len, max_steps * samples,
-            *tab.state_args(), *sa.args(), q, qa, rate, rate.shape[0], wr, has_wr, ww_key, ww_tab, has_ww, uni, upos,
+            *tab.state_args(), *sa.args(), q, qa, rate, rate.shape[0], wr, has_wr, rf, wrf, ww_key, ww_tab, has_ww, uni,
+            upos,
             vis_ind, vis, vis2, arc1, waited, buf.dv, buf.dseen, buf.dorder, buf.lv, buf.lseen, buf.lorder,
             buf.tv, buf.tseen, buf.torder, buf.wv, buf.wseen, buf.worder, cnt, acc, vcnt, path, p, w, pw, inv,
             tab.mc_calls, tab.mc_stamp, tab.mc_f, tab.mc_cum, tab.mc_pw,
@@ -753,7 +757,14 @@ def _rule_arrays(dec):
         rate = rate.reshape(1, -1)
     has_wr = dec.wait_rate is not None
     wr = np.ascontiguousarray(dec.wait_rate, dtype=f64) if has_wr else np.zeros((1, 1))
-    return q, qa, rate, wr, has_wr
+    # the rates of a* as the first section (the fixed point: thinned by its own refusal law); default the same
+    rf = rate
+    if getattr(dec, "rate_first", None) is not None:
+        rf = np.ascontiguousarray(dec.rate_first, dtype=f64).reshape(rate.shape)
+    wrf = wr
+    if has_wr and getattr(dec, "wait_rate_first", None) is not None:
+        wrf = np.ascontiguousarray(dec.wait_rate_first, dtype=f64)
+    return q, qa, rate, wr, has_wr, rf, wrf
 
 
 def _root(tab: Table, s: int) -> None:

@@ -227,6 +227,10 @@ class _Decisions:
         self.wait_weights = wait_weights or {}
         self.first = first
         self.wait_rate: np.ndarray | None = None  # (b + 1, a): 1 / (mean time until a frees, found occupied from b)
+        # the same two for a as the first section a* of the state (None: as any candidate). The fixed point
+        # gives a* and the other candidates their own refusal laws, which differ (`_admitted_rates`)
+        self.rate_first: np.ndarray | None = None
+        self.wait_rate_first: np.ndarray | None = None
         self.cands: dict[tuple[int, int], tuple[list[int], list[float], int]] = {}
         self.probs: dict[tuple[int, int, int], tuple] = {}
         self.waited: dict[tuple[int, int, int], list[float]] = {}  # state -> P(taken after an all-occupied wait)
@@ -280,12 +284,16 @@ class _Decisions:
             row = b + 1
             ww = self.wait_weights.get((b, arcs[k]))
             rate = self.rate[row] if self.rate.ndim == 2 else self.rate  # per (b, a) in the fixed point
+            rate_k = rate[arcs[k]]
+            if self.rate_first is not None:
+                rate_k = self.rate_first[row, arcs[k]] if self.rate_first.ndim == 2 else self.rate_first[arcs[k]]
+            from_rate = [float(rate_k) if i == k else float(rate[a]) for i, a in enumerate(arcs)]
             if ww:
                 w = [float(ww.get(a, 0.0)) for a in arcs]
                 if sum(w) <= 0:
-                    w = [float(rate[a]) for a in arcs]
+                    w = from_rate
             else:
-                w = [float(rate[a]) for a in arcs]
+                w = from_rate
             qf = float(self.q[row, arcs[k]])
             p = choice_probabilities(ds, k, qf, [float(self.q_alt[row, a]) for a in arcs], w)
             pab = qf
@@ -294,7 +302,8 @@ class _Decisions:
                     pab *= float(self.q_alt[row, a])
             wc = 0.0
             if pab > 0 and self.wait_rate is not None:
-                tot = sum(float(self.wait_rate[row, a]) for a in arcs)
+                wrf = self.wait_rate_first if self.wait_rate_first is not None else self.wait_rate
+                tot = sum(float(wrf[row, a]) if i == k else float(self.wait_rate[row, a]) for i, a in enumerate(arcs))
                 wc = 1.0 / tot if tot > 0 else math.inf
             hit = self.probs[key] = (arcs, p, k, pab, wc)
             if pab > 0:
@@ -699,6 +708,15 @@ class CongestionPrediction:
     saturated: list = field(default_factory=list)
     history: list = field(default_factory=list)
     terms: dict = field(default_factory=dict)  # intermediate arrays of the last iterate (diagnostics)
+    noise: float = 0.0  # largest Monte Carlo standard error σ of q over the turns (0: every pair enumerated)
+    within_noise: bool = False  # converged: the last change of q within the sampled pairs' noise, not below tol
+
+    @property
+    def status_text(self) -> str:
+        """``status``, saying when convergence is within the Monte Carlo noise of the sampled pairs."""
+        if self.status == "converged" and self.within_noise:
+            return f"converged within the Monte Carlo noise σ = {self.noise:.1e}"
+        return self.status
 
     @property
     def max_utilisation(self) -> float:
@@ -711,6 +729,37 @@ class CongestionPrediction:
         """(origin, destination) -> node ξ of the entries of ``per_od`` (of one kind)."""
         return {(od.origin, od.destination): od.node_xi for od, k in zip(self.per_od, self.kinds)
                 if kind is None or k == kind}
+
+
+NOISE_Z = 4.0
+"""With sampled pairs, the iteration stops once every change of q is within NOISE_Z noise standard deviations."""
+
+
+def _mc_sigma_q(per_od: list, rates: list, turn_keys, hold: np.ndarray, opposite: list) -> dict:
+    """Monte Carlo standard error of the others' occupancy term of q(b, a) from the sampled pairs.
+
+    A trip traverses a section direction at most once (its sections are used once), so the indicator
+    X_k = 1[the trip takes a, not from b] of pair k is Bernoulli with mean p_k = T_k(a) − T_k(b, a) and
+    the estimate of the others' occupancy (λ_a − λ_{b,a}) H_a = H_a Σ_k r_k p_k from N_k sampled trips
+    has variance H_a² Σ_k r_k² p_k (1 − p_k) / (N_k − 1) (enumerated pairs: 0). A single-lane section
+    adds the opposite direction's H_o² Σ_k r_k² T_k(o) (1 − T_k(o)) / (N_k − 1). Returns (b, a) → σ.
+    """
+    var: dict = {}
+    sampled = [(od, r) for od, r in zip(per_od, rates) if od.method == "monte-carlo" and od.trips_enumerated > 1]
+    if not sampled:
+        return var
+    for b, a in turn_keys:
+        v = 0.0
+        for od, r in sampled:
+            n = od.trips_enumerated - 1
+            p_k = min(max(float(od.arc_traversals[a]) - od.turns.get((b, a), 0.0), 0.0), 1.0)
+            v += r * r * hold[a] ** 2 * p_k * (1 - p_k) / n
+            o = opposite[a]
+            if o >= 0:
+                t_o = min(max(float(od.arc_traversals[o]), 0.0), 1.0)
+                v += r * r * hold[o] ** 2 * t_o * (1 - t_o) / n
+        var[(b, a)] = math.sqrt(v)
+    return var
 
 
 RHO_CAP = 0.99
@@ -727,23 +776,31 @@ def _occupancy_tail(c: int, carried: float, phi: float = 0.0) -> tuple[float, fl
     so P(N ≥ c) = π_c / (1 − φA/c) — Erlang's loss law for φ = 0, Erlang's delay law (C) for
     φ = 1. A solves A (1 − (1 − φ) P(N ≥ c)) = carried (every queued robot is served).
     """
-    if carried <= 0:
-        return 0.0, (1.0 if c == 1 else 0.0)
-    if carried >= c:
-        return 1.0, 0.0
+    law = _occupancy_law(c, carried, phi)
+    return law[c], law[c - 1]
 
-    def law(a: float) -> tuple[float, float]:
+
+def _occupancy_law(c: int, carried: float, phi: float = 0.0) -> list[float]:
+    """[P(N = 0), ..., P(N = c − 1), P(N ≥ c)] of the birth-death law of :func:`_occupancy_tail`:
+    min(N, c) is the number of the c places taken (robots beyond c wait elsewhere), its mean
+    ``carried``."""
+    if carried <= 0:
+        return [1.0] + [0.0] * c
+    if carried >= c:
+        return [0.0] * c + [1.0]
+
+    def law(a: float) -> list[float]:
         terms = [1.0]
         for n in range(1, c + 1):
             terms.append(terms[-1] * a / n)
         r = phi * a / c
         tail = terms[c] / (1.0 - r) if r < 1 else math.inf
         tot = sum(terms[:c]) + tail
-        return tail / tot, terms[c - 1] / tot
+        return [x / tot for x in terms[:c]] + [tail / tot]
 
     a = carried
     for _ in range(200):
-        p_c, _ = law(a)
+        p_c = law(a)[c]
         nxt = carried / max(1.0 - (1.0 - phi) * p_c, 1e-12)
         if phi > 0:
             nxt = min(nxt, c * (1 - 1e-9) / phi)  # the queue must stay finite
@@ -836,6 +893,86 @@ def _spill_back(entry_wait: np.ndarray, end_wait: np.ndarray) -> np.ndarray:
     return np.minimum(np.maximum(entry_wait, 0.0), np.maximum(end_wait, 0.0))
 
 
+def _refusal_busy(refused: np.ndarray, hold: np.ndarray) -> np.ndarray:
+    """Mean time a refusal lasts, seconds: the busy period of the robots that make it.
+
+    ``_Refusals`` takes the robots that close a cycle with the mover as a Poisson number of mean
+    X = −ln(1 − r). Seen as an M/G/∞ system — cycle makers arriving at rate Λ = X / H̄ and staying a
+    mean H̄ (``hold``: their sojourn on the stretch of the mover's plan where they stand,
+    :func:`_refusal_holds`) — the refusal lasts as long as one of them is there, a busy period of
+    mean (e^X − 1) / Λ:
+
+        B = H̄ (e^X − 1) / X = H̄ r / ((1 − r) (−ln(1 − r))),    B → H̄ as r → 0.
+    """
+    r = np.clip(np.asarray(refused, dtype=float), 0.0, 1.0 - 1e-12)
+    x = -np.log1p(-r)
+    ratio = np.divide(r, (1.0 - r) * x, out=np.ones_like(r), where=x > 1e-12)
+    return hold * ratio
+
+
+def _admitted_rates(release_rate: np.ndarray, refused_first: np.ndarray, refused_other: np.ndarray,
+                    occupied: np.ndarray, refusal_hold: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Rates at which the candidates of an all-occupied wait become *takeable* under avoid-deadlocks:
+    (as another candidate, as the first section a*), arrays (n_arcs + 1, n_arcs), per second.
+
+    A robot that found every candidate not free waits for all of them and takes the first that is
+    free and admitted. Candidate c (arrival arc b) was not free for one of two reasons:
+
+    * occupied, with probability π = q / (1 − (1 − q)(1 − r)) (q = ``occupied[b + 1, c]``, r its
+      refusal law: ``refused_first`` for a* — cycles through a* only, the robot's own plan —
+      ``refused_other`` for the others, a new plan): it frees after 1/μ_c on average (μ =
+      ``release_rate[b + 1, c]``, 1 / the expected time until c frees as seen from b), and the
+      control then refuses it with probability r, in which case it is free but refused;
+    * free but refused: it becomes admissible when the refusal ends, after B (:func:`_refusal_busy`,
+      ``refusal_hold`` how long a robot that makes it stays one, :func:`_refusal_holds`).
+
+    So c becomes takeable after T_occ = 1/μ + r B if occupied and T_ref = B if refused. Each
+    candidate is taken as an exponential clock of rate
+
+        ρ_c = π / T_occ + (1 − π) / T_ref,
+
+    the mean over its two states of the rates (exact to first order when c's rate is small against
+    the others', where P(c first) ≈ ρ_c / Σ is linear in ρ_c); the first of independent clocks is c
+    with probability ρ_c / Σ_j ρ_j, after a mean 1 / Σ_j ρ_j seconds. Refusals of 0 give ρ = μ.
+    """
+    out = []
+    for refused in (refused_other, refused_first):
+        r = np.clip(refused, 0.0, 1.0)
+        busy = _refusal_busy(r, refusal_hold)
+        not_free = 1.0 - (1.0 - occupied) * (1.0 - r)
+        pi = np.divide(occupied, not_free, out=np.ones_like(not_free), where=not_free > 0)
+        t_occ = 1.0 / np.maximum(release_rate, 1e-12) + r * busy
+        rate = pi / t_occ + np.divide(1.0 - pi, busy, out=np.zeros_like(busy), where=busy > 0)
+        out.append(np.where(r > 0, rate, release_rate))
+    return out[0], out[1]
+
+
+def _refusal_holds(refusals, turns: list, lam_arc: np.ndarray, turn: dict, hold: np.ndarray, m: int) -> dict:
+    """t -> (n_arcs + 1, n_arcs): H̄, the mean time a robot that makes a refusal of (b, c) for trips to t
+    stays one — its sojourn on the sections of the mover's plan beyond c (``_Refusals.mover_plan``),
+    where it stands: robots enter that stretch at rate Σ_i e_i, e_0 = λ_{s_0} and e_i = λ_{s_i} −
+    λ_{s_{i−1}, s_i} (those not coming from the plan's previous section), and hold Σ_i λ_{s_i} H_{s_i}
+    places on it (Little), so
+
+        H̄ = Σ_i λ_{s_i} H_{s_i} / Σ_i e_i    seconds;
+
+    a robot following the plan stays on it for several sections. Entries without a plan: hold[c]."""
+    out = {}
+    for t in refusals.targets:
+        h = np.tile(hold, (m + 1, 1))
+        for b, c in turns:
+            plan = refusals.mover_plan(b, c, t)
+            if not plan:
+                continue
+            occupancy = sum(float(lam_arc[s] * hold[s]) for s in plan)
+            entries = float(lam_arc[plan[0]]) + sum(max(float(lam_arc[s]) - turn.get((p, s), 0.0), 0.0)
+                                                    for p, s in zip(plan, plan[1:]))
+            if entries > 0 and occupancy > 0:
+                h[b + 1, c] = occupancy / entries
+        out[t] = h
+    return out
+
+
 def _plan_arcs(cache: SswCache, head: list, sink: list, a: int, t: int, removed: int) -> list[int]:
     """The avoid-deadlocks plan of a robot that takes arc ``a`` towards ``t``: ``a``, then the
     shortest way on (``cache.route`` avoiding the sections in ``removed``), up to the first node
@@ -854,14 +991,16 @@ def _plan_arcs(cache: SswCache, head: list, sink: list, a: int, t: int, removed:
 
 REFUSAL_CYCLES = 3
 """Longest escape-graph cycle through the mover that :class:`_Refusals` counts (2 or 3; 0: refusals
-not modelled). Two-robot cycles alone are a lower bound of the refusals (two thirds of those of the
-two-lane 3 × 3 hall at 1 trip/s); with three the predicted share of refused other candidates was
-0.105 / 0.145 against 0.114 / 0.147 measured on the one-lane 3 × 3 hall at 0.41 / 0.45 trips/s and
-0.42 against 0.37 on the two-lane one at 1 trip/s (two-robot cycles: 0.069 / 0.087, 0.27)."""
+not modelled). Of the simulated refusals on the two-lane 3 × 3 hall at 1 trip/s the shortest cycle had
+two robots in 31 % (first section) / 64 % (other candidates), three in 41 % / 22 %
+(``benchmarks/diag_refusals.py``); with three the fixed point predicts 0.029 / 0.371 refused against
+0.024 / 0.365 simulated there, and 0.0041 / 0.093 against 0.0046 / 0.115 on the one-lane hall at
+0.41 trips/s (docs/loads.md, "Refusals of avoid-deadlocks"). A fourth level of the chain over-counts
+with the fixed point's flows and was not kept."""
 
 
 class _Refusals:
-    """Probability that avoid-deadlocks refuses a free section because of a two-robot cycle.
+    """Probability that avoid-deadlocks refuses a free section because of a cycle of two or three robots.
 
     The control admits a move only into a state whose escape graph (h → v when h holds a slot
     of v's plan) stays acyclic. After robot v at node u, arrived by b, takes c, it holds the slots
@@ -880,8 +1019,25 @@ class _Refusals:
 
         r_t(b, c) = 1 − exp(− Σ_s Σ_{t'} N(s, t') · (1[two] + (1 − 1[two]) (1 − e^{−Σ_{s'} M(s')}))).
 
-    Longer cycles are left out; the independence of the Poisson numbers along a chain is the
-    approximation (it over-counts where the robots of a chain follow each other). Plans are the
+    The state before the move was safe (no cycle), and the robot already held b then, with a plan
+    P_old (at the end of b: the shortest way from b's head, a* first). So a robot h on a section of
+    P_old waited for it then, and neither h nor a robot on h's way can have waited for b: those h
+    whose plans pass b are absent, and the others are kept with probability e^{−Σ_{s'} Mb(s')}, Mb the
+    robots on h's way whose plans pass b (Poisson thinning: the other robots' law is unchanged);
+    robots on P_old that need b are absent. For c the first section P_old is c and the plan beyond
+    it, so every h is such a robot; a detour's plan may leave P_old, and there h may wait for b.
+    Given no cycle of two, the robots on the plan's own sections are not counted again as the w of
+    a cycle of three. With Mc the robots whose plans pass c and not b, for h on s bound for t',
+
+        on P_old:  x_h = N(s, t') 1[¬b] e^{−Σ Mb} (1[c] + (1 − 1[c]) (1 − e^{−Σ Mc})),
+        off P_old: x_h = N(s, t') (1[b or c] + (1 − 1[b or c]) (1 − e^{−Σ (Mb + Mc)})),
+
+    and r_t(b, c) = 1 − exp(− Σ_h x_h) (first order in the robots h exact:
+    ``test_refusal_probability_against_the_escape_graph_monte_carlo``).
+
+    Longer cycles are left out (on the two-lane 3 × 3 hall at 1 trip/s 28 % of the refusals of the
+    first section and 12 % of the other candidates' have none shorter: ``benchmarks/diag_refusals.py``);
+    the independence of the Poisson numbers along a chain is the approximation. Plans are the
     shortest ways (a robot on a detour has a detour plan); the mover's removes b's and c's sections.
     """
 
@@ -894,10 +1050,13 @@ class _Refusals:
         self.targets = sorted(set(targets))
         self._own: dict = {}  # (s, t') -> slots of the plan of a robot on s heading to t' (beyond s)
         self._mover: dict = {}  # (b, c, t) -> the plan's arcs beyond c
+        self._old: dict = {}  # (b, t) -> slots of the plan a robot at the end of b bound for t had
         self._slot_arcs: dict = {}
         self._pass: dict | None = None  # slot -> (s, k) whose plans pass it
         self._statics: dict = {}
         self._oarcs: dict = {}
+        self._law: list | None = None  # per section direction: the law of its robots' number (None: Poisson)
+        self._tot: list = []
 
     def own_slots(self, s: int, t: int) -> frozenset:
         key = (s, t)
@@ -920,23 +1079,55 @@ class _Refusals:
             hit = self._mover[key] = _plan_arcs(self.cache, self.head, self.sink, c, t, removed)[1:]
         return hit
 
-    def probabilities(self, occupancy: np.ndarray, turns: list) -> tuple[dict, dict]:
+    def old_slots(self, b: int, t: int) -> frozenset:
+        """Slots of the plan the robot had at the end of b, bound for t: the shortest way from b's head
+        with b's section removed (its first section a* included), up to the next sink."""
+        key = (b, t)
+        hit = self._old.get(key)
+        if hit is None:
+            v = self.head[b]
+            if v == t or self.sink[v]:
+                hit = frozenset()
+            else:
+                arcs = self.cache.route(v, t, self.bit[b]) or []
+                out = []
+                for x in arcs:
+                    out.append(self.slot_of[x])
+                    w = self.head[x]
+                    if w == t or self.sink[w]:
+                        break
+                hit = frozenset(out)
+            self._old[key] = hit
+        return hit
+
+    def probabilities(self, occupancy: np.ndarray, turns: list, lanes: np.ndarray | None = None,
+                      phi: np.ndarray | None = None) -> tuple[dict, dict]:
         """(first, other): t -> {(b, c): r_t(b, c)} for the (b, c) in ``turns``, c taken as the first
         section of the robot's plan or as another candidate; ``occupancy[s, k]`` the robots on s
-        heading to ``self.targets[k]``.
+        heading to ``self.targets[k]``. Without ``lanes`` the robots on a section are Poisson; with
+        them at most ``lanes[s]`` (the law of :func:`_occupancy_law` with the share ``phi[s]`` that
+        queued), their targets drawn in proportion to ``occupancy[s]``.
 
-        As the first section c is the next of the plan the robot has had all along: its holders already
-        wait-for it and robots needing b already wait for it, and the state was safe, so no cycle runs
-        through b — only through c. A detour brings a new plan, and cycles through b or c."""
+        The state before the move was safe: no robot holding a section of the plan the robot had at
+        the end of b waited, directly or through another, for b (the robot holds b). As the first
+        section c is the next of that plan, so every holder on its plan beyond c is such a robot; a
+        detour brings a new plan, whose sections outside the old one may hold robots that wait for b.
+        """
         first: dict = {t: {} for t in self.targets}
         other: dict = {t: {} for t in self.targets}
-        sb = self.slot_of
         occ = occupancy.tolist()
         nonzero = [[k for k, v in enumerate(row) if v > 0] for row in occ]  # the targets present on each s
+        self._tot = [sum(row) for row in occ]
+        if lanes is None:
+            self._law = None
+        else:
+            ph = np.zeros(len(occ)) if phi is None else phi
+            self._law = [_occupancy_law(int(lanes[s]), tot, float(ph[s])) if tot > 0 else None
+                         for s, tot in enumerate(self._tot)]
         for b, c in turns:
-            self._add(occ, nonzero, b, c, frozenset({sb[c]}), first)
+            self._add(occ, nonzero, b, c, True, first)
             if b >= 0:
-                self._add(occ, nonzero, b, c, frozenset({sb[c], sb[b]}), other)
+                self._add(occ, nonzero, b, c, False, other)
             else:
                 for t in self.targets:
                     if (b, c) in first[t]:
@@ -953,54 +1144,115 @@ class _Refusals:
                         self._pass.setdefault(sl, []).append((s2, k))
         return self._pass.get(slot, [])
 
-    def _static(self, b: int, c: int, mine: frozenset):
-        """What of (b, c, mine) does not change between iterates: the plans per target, the (s, k)
-        whose plans pass b or c, and the arcs of every (s, k)'s own plan."""
-        key = (b, c, mine)
+    def _static(self, b: int, c: int, is_first: bool):
+        """What of (b, c, kind) does not change between iterates: per target the plan beyond c, its
+        slots and those of them that were on the old plan (``safe``); the (s, k) whose plans pass b
+        and those whose plans pass c."""
+        key = (b, c, is_first)
         hit = self._statics.get(key)
         if hit is None:
             tg = self.targets
             plans = [self.mover_plan(b, c, t) for t in tg]
             if not any(plans):
-                hit = None, None, None
+                hit = None
             else:
-                waiting = sorted(set().union(*(self._passers(sl) for sl in mine)))
-                hit = plans, waiting, set(waiting)
+                slots = [frozenset(self.slot_of[x] for x in p) for p in plans]
+                if is_first or b < 0:
+                    olds = [sl | {self.slot_of[c]} for sl in slots]
+                else:
+                    olds = [self.old_slots(b, t) for t in tg]
+                safe = [sl & old for sl, old in zip(slots, olds)]
+                pb = set(self._passers(self.slot_of[b])) if b >= 0 else set()
+                pc = set(self._passers(self.slot_of[c]))
+                hit = plans, slots, safe, olds, pb, pc
             self._statics[key] = hit
         return hit
 
-    def _add(self, occ: list, nonzero: list, b: int, c: int, mine: frozenset, out: dict) -> None:
-        plans, waiting, waiting_set = self._static(b, c, mine)
-        if plans is None:  # the plan ends with c (a sink or the target ahead): nothing to wait for
+    def _add(self, occ: list, nonzero: list, b: int, c: int, is_first: bool, out: dict) -> None:
+        st = self._static(b, c, is_first)
+        if st is None:  # the plan ends with c (a sink or the target ahead): nothing to wait for
             return
-        tg = self.targets
-        # M(s'): robots on s' whose plans pass a slot in ``mine`` (they wait for the mover)
-        lk = [0.0] * len(occ)
+        plans, slots, safe, olds, pb, pc = st
+        # the robots on s' whose plans pass b (lb) and those whose plans pass c but not b (lc)
+        lb = [0.0] * len(occ)
+        lc = [0.0] * len(occ)
         any_link = False
-        for s2, k in waiting:
+        sb = self.slot_of
+        for s2, k in pb:
             v = occ[s2][k]
             if v > 0:
-                lk[s2] += v
+                lb[s2] += v
                 any_link = True
+        for s2, k in pc:
+            if (s2, k) not in pb:
+                v = occ[s2][k]
+                if v > 0:
+                    lc[s2] += v
+                    any_link = True
         if not any_link:
             return
-        chain: dict = {}  # (s, k) -> P(a robot on s bound for targets[k] waits for one that waits for the mover)
-        for t, plan in zip(tg, plans):
-            x = 0.0
+        three = REFUSAL_CYCLES >= 3
+        none_of = self._none_of
+        for t, plan, pslots, psafe, pold in zip(self.targets, plans, slots, safe, olds):
+            ys = []  # (s, expected robots on s that close a cycle with the mover)
             for s in plan:  # h on s, bound for t2: waits for the mover, or for a robot that does
                 row = occ[s]
+                on_old = sb[s] in psafe
+                y = 0.0
                 for k in nonzero[s]:
-                    if (s, k) in waiting_set:
-                        x += row[k]
-                    elif REFUSAL_CYCLES >= 3:
-                        p3 = chain.get((s, k))
-                        if p3 is None:
-                            via = sum(lk[s2] for s2 in self._own_arcs(s, k))
-                            p3 = chain[(s, k)] = 1.0 - math.exp(-via) if via > 0 else 0.0
-                        if p3 > 0:
-                            x += row[k] * p3
-            if x > 0:
-                out[t][(b, c)] = 1.0 - math.exp(-x)
+                    nb, nc = (s, k) in pb, (s, k) in pc
+                    if on_old:
+                        # h held a section of the old plan, so neither h nor a robot it waits for
+                        # waited for b (the state was safe): h needs no b, the robots on its way
+                        # that need b are absent (thinning: the others are unchanged)
+                        if nb:
+                            continue
+                        if not nc and not three:
+                            continue
+                        wb, wbc = [], []
+                        for s2 in self._own_arcs(s, k):
+                            if sb[s2] not in pslots:  # a robot there on the plan would be an h itself
+                                vb = 0.0 if sb[s2] in pold else lb[s2]  # one on the old plan that needs b: not safe
+                                if vb > 0:
+                                    wb.append((s2, vb))
+                                if vb + lc[s2] > 0:
+                                    wbc.append((s2, vb + lc[s2]))
+                        keep = none_of(wb) if wb else 1.0
+                        y += row[k] * (keep if nc else keep - (none_of(wbc) if wbc else 1.0))
+                    elif nb or nc:
+                        y += row[k]
+                    elif three:
+                        wbc = []
+                        for s2 in self._own_arcs(s, k):
+                            if sb[s2] not in pslots:
+                                v = (0.0 if sb[s2] in pold else lb[s2]) + lc[s2]
+                                if v > 0:
+                                    wbc.append((s2, v))
+                        if wbc:
+                            y += row[k] * (1.0 - none_of(wbc))
+                if y > 0:
+                    ys.append((s, y))
+            if ys:
+                out[t][(b, c)] = 1.0 - none_of(ys)
+
+    def _none_of(self, pairs: list) -> float:
+        """P(no robot of the kinds counted is on any of the sections), ``pairs`` (s, y): y the expected
+        robots of those kinds on s. Poisson numbers: e^{−Σ y}; at most c robots on s (``lanes``), each
+        of the kinds with probability y / N̄_s: Π_s G_s(1 − y / N̄_s), G_s the generating function of
+        their number (:func:`_occupancy_law`)."""
+        if self._law is None:
+            return math.exp(-sum(y for _, y in pairs))
+        p = 1.0
+        for s, y in pairs:
+            law, tot = self._law[s], self._tot[s]
+            z = max(0.0, 1.0 - y / tot)
+            g = 0.0
+            zn = 1.0
+            for pn in law:
+                g += pn * zn
+                zn *= z
+            p *= g
+        return p
 
     def _own_arcs(self, s: int, k: int) -> list[int]:
         key = (s, k)
@@ -1065,7 +1317,10 @@ def predict_congestion(
        (:func:`_spill_back`: max(X, Y) in all, not X + Y); the overlap is neither held nor counted twice.
     6. avoid-deadlocks: a free section is refused when the move closes a cycle of two or three
        robots in the escape graph (:class:`_Refusals`, per target from the flows per target and
-       the shortest-way plans); the decisions of the trips to t see 1 − (1 − q)(1 − r_t).
+       the shortest-way plans); the decisions of the trips to t see 1 − (1 − q)(1 − r_t), and an
+       all-occupied wait ends on the first candidate that is free *and admitted*: an occupied one
+       after its release and, if then refused, the refusal's end; a refused one at the refusal's end
+       (:func:`_admitted_rates`, :func:`_refusal_busy`).
 
     Open mode: λ_k = share_k · arrival_rate. Fleet mode: the loaded pairs at the task rate
     (with a backlog: fleet size / mean cycle time, iterated) plus empty trips from each
@@ -1127,6 +1382,7 @@ def predict_congestion(
     wait_rate = np.tile(lanes / np.maximum(hold / 2, 1e-9), (m + 1, 1))
     status = "not converged"
     it = 0
+    noise_sd, within = 0.0, False
     saturated: list[str] = []
     history: list = []
     terms: dict = {}
@@ -1151,21 +1407,26 @@ def predict_congestion(
         for b in range(m):
             ref_turns += [(b, int(a)) for a in net.out_arcs[head[b]] if int(net.arc_section[a]) != int(net.arc_section[b])]
     ref = {t: np.zeros((m + 1, m)) for t in (refusals.targets if refusals is not None else [])}  # as a*
+    ref_hold = {t: np.tile(hold, (m + 1, 1)) for t in ref}  # mean hold of the robots making a refusal
     ref_alt = {t: np.zeros((m + 1, m)) for t in ref}  # as another candidate
     for it in range(1, max_iter + 1):
         per_od = []
         q_t: dict = {}
         for k_pair, ((o_, d_, share, kind), dec) in enumerate(zip(entries, decs)):
+            # who frees first: the one whose remaining hold, as seen from b, is shortest — under avoid-deadlocks
+            # the first to be free and admitted (`_admitted_rates`: refused candidates wait for the refusal's end)
             if refusals is not None:  # not free: occupied, or free and refused
                 t_ = net.index[d_]
                 if t_ not in q_t:
-                    q_t[t_] = (1 - (1 - q) * (1 - ref[t_]), 1 - (1 - q) * (1 - ref_alt[t_]))
-                dec.q, dec.q_alt = q_t[t_]
+                    q_t[t_] = (1 - (1 - q) * (1 - ref[t_]), 1 - (1 - q) * (1 - ref_alt[t_]),
+                               *_admitted_rates(wait_rate, ref[t_], ref_alt[t_], q, ref_hold[t_]))
+                dec.q, dec.q_alt, dec.rate, dec.rate_first = q_t[t_]
+                dec.wait_rate, dec.wait_rate_first = dec.rate, dec.rate_first
             else:
                 dec.q = q
                 dec.q_alt = q
-            dec.rate = wait_rate  # who frees first: the one whose remaining hold, as seen from b, is shortest
-            dec.wait_rate = wait_rate
+                dec.rate = wait_rate
+                dec.wait_rate = wait_rate
             dec.reset()
             per_od.append(congestion_loads(net, o_, d_, decisions=dec, method="auto", eps=eps, max_states=max_states,
                                            samples=samples, seed=k_pair, share=share))  # same draws every iterate
@@ -1371,31 +1632,52 @@ def predict_congestion(
             lam_tasks = (1 - damping) * lam_tasks + damping * cfg.fleet.robots / max(cyc, 1e-9) if it > 1 \
                 else cfg.fleet.robots / max(cyc, 1e-9)
         delta = float(np.max(np.abs(q_new - q))) if q.size else 0.0
+        delta_ref = 0.0
         if refusals is not None:
             occ = np.zeros((m, len(refusals.targets)))
             col = {t: k for k, t in enumerate(refusals.targets)}
             for od, r in zip(per_od, rates):
                 occ[:, col[net.index[od.destination]]] += r * od.arc_traversals * hold
-            for which, (tab, got) in enumerate(zip((ref, ref_alt), refusals.probabilities(occ, ref_turns))):
+            for which, (tab, got) in enumerate(zip((ref, ref_alt), refusals.probabilities(occ, ref_turns, lanes, phi))):
                 for t, rt in got.items():
                     new_r = np.zeros((m + 1, m))
                     for (b, c), v in rt.items():
                         new_r[b + 1, c] = v
                     delta = max(delta, float(np.max(np.abs(new_r - tab[t]))))
+                    delta_ref = max(delta_ref, float(np.max(np.abs(new_r - tab[t]))))
                     tab[t] = (1 - damping) * tab[t] + damping * new_r
             terms["refusal"] = ref_alt
             terms["refusal_first"] = ref
+            terms["phi"] = phi
+            ref_hold = _refusal_holds(refusals, ref_turns, lam_arc, turn, hold, m)  # how long refusals last
+            terms["refusal_hold"] = ref_hold
         history.append((it, delta, float(np.nanmax(arc_u)) if m else 0.0))
+        # Sampled pairs: the draws are the same every iterate (seed per pair) but a trip whose path changes
+        # shifts the uniforms of all the trips after it, so the iterates' noise does not die out. With σ the
+        # standard error of a q_new (`_mc_sigma_q`) and q_new's noise independent between iterates, the damped
+        # q (weights d (1 − d)^j) has variance σ² d² / (1 − (1 − d)²), so q_new − q has standard deviation
+        # κσ, κ² = 1 + d² / (1 − (1 − d)²): stop when every change of q is within max(tol, NOISE_Z κ σ), and
+        # the refusals' changes within max(tol, NOISE_Z κ σ_max) (they are made from the same sampled flows).
+        sig = _mc_sigma_q(per_od, rates, [(b_ - 1, a_) for b_, a_ in zip(*np.nonzero(q_new + q))], hold, opposite)
+        noise_sd = max(sig.values(), default=0.0)
+        within = False
+        if sig and delta >= tol:
+            kappa = math.sqrt(1 + damping**2 / (1 - (1 - damping) ** 2))
+            bound = np.full((m + 1, m), tol)
+            for (b_, a_), sd in sig.items():
+                bound[b_ + 1, a_] = max(tol, NOISE_Z * kappa * sd)
+            ref_ok = delta_ref < max(tol, NOISE_Z * kappa * noise_sd)
+            within = bool(np.all(np.abs(q_new - q) <= bound)) and ref_ok
         q = (1 - damping) * q + damping * q_new
         if sat_run >= SATURATED_ITERATIONS:
             status = "saturated"
             break
-        if delta < tol and it > 1:
+        if (delta < tol or within) and it > 1:
             status = "saturated" if saturated else "converged"
             break
     return CongestionPrediction(
         status=status, per_od=per_od, rates=rates, kinds=[e[3] for e in entries], q=q, hold=hold,
         arc_utilisation=arc_u, node_utilisation=node_u, node_wait=node_wait, decision_wait=dec_wait,
         trip_time=trip_time, trip_wait=trip_wait, iterations=it, arrival_rate=lam_tasks, saturated=saturated,
-        history=history, terms=terms,
+        history=history, terms=terms, noise=noise_sd if it else 0.0, within_noise=within if it else False,
     )
