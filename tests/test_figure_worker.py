@@ -349,6 +349,7 @@ def _lanes_grid(tmp_path: Path) -> Path:
     return f
 
 
+@pytest.mark.slow  # ≈ 17 s of pixel comparisons (make test-slow)
 def test_a_drafted_load_map_is_the_one_drawn_in_one_go(tmp_path):
     """draft → ahead (tick artists, text layout: the helper's work while the loads are computed) →
     finish gives the bytes of the map made in one go with its values (the code before the split),

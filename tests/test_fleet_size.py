@@ -35,10 +35,11 @@ def write(tmp_path, document, name):
 
 
 def served_per_hour(robots, replications):
-    """Loaded trips completed after the warm-up per hour after it, straight from the simulation's records."""
+    """Loaded trips delivered after the warm-up (arrived then, whenever they started) per hour after it,
+    straight from the simulation's records."""
     out = []
     for res in simulate(parse_scenario(fleet_doc(robots)), replications=replications):
-        served = [t for t in res.trips if t.kind == "loaded" and t.arrive is not None and t.depart >= WARMUP]
+        served = [t for t in res.trips if t.kind == "loaded" and t.arrive is not None and t.arrive >= WARMUP]
         out.append(3600.0 * len(served) / (res.end_time - WARMUP))
     return out
 
@@ -104,11 +105,13 @@ def test_sim_meta_counts_trips_and_served_tasks(tmp_path, capsys):
     for row in meta.itertuples():
         mine = trips[(trips["replication"] == row.replication) & trips["arrive"].notna() & (trips["depart"] >= WARMUP)]
         assert row.trips_completed == len(mine) > 0
-        assert row.tasks_served == int((mine["kind"] == "loaded").sum())
+        # served: delivered after the warm-up, whenever the task's trip started
+        arrived = trips[(trips["replication"] == row.replication) & (trips["arrive"] >= WARMUP)]
+        assert row.tasks_served == int((arrived["kind"] == "loaded").sum())
         assert 0 < row.tasks_served < row.trips_completed  # empty trips are not tasks
         assert row.halted == 0 and row.halt_reason == "" and row.gridlock_time == "" and row.end_time == 1500
         total_served += row.tasks_served
-    assert f"| tasks served (loaded trips) after warm-up | {total_served} |" in (out / "summary.md").read_text()
+    assert f"| tasks served (loaded trips delivered) after warm-up | {total_served} |" in (out / "summary.md").read_text()
 
 
 def test_a_halted_run_is_warned_first_in_the_summary_and_on_stderr(tmp_path, capsys):

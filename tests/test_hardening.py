@@ -100,9 +100,22 @@ def run_cli(tmp_path, capsys, doc, *cmd):
     return code, cap.err, f
 
 
+@pytest.mark.slow
 @FUZZ
 @given(doc=valid_docs())
 def test_valid_generated_scenarios_run_loads_and_a_short_run(tmp_path_factory, capsys, doc):
+    """40 generated scenarios (about 100 s on the 2-core machine: `make test-slow`); 8 in the quick suite."""
+    _valid_scenario_runs(tmp_path_factory, capsys, doc)
+
+
+@settings(max_examples=8, deadline=None, suppress_health_check=[HealthCheck.too_slow,
+                                                                 HealthCheck.function_scoped_fixture])
+@given(doc=valid_docs())
+def test_valid_generated_scenarios_run_loads_and_a_short_run_quick(tmp_path_factory, capsys, doc):
+    _valid_scenario_runs(tmp_path_factory, capsys, doc)
+
+
+def _valid_scenario_runs(tmp_path_factory, capsys, doc):
     tmp = tmp_path_factory.mktemp("v")
     code, err, _ = run_cli(tmp, capsys, doc, "loads")
     assert code == 0, err
@@ -222,8 +235,8 @@ def test_every_budget_names_its_setting(tmp_path, capsys, extra, section, settin
     assert not (tmp_path / "o").exists()
 
 
-@pytest.mark.parametrize("control", ["hold-and-wait", "avoid-deadlocks"])
-def test_invariants_on_a_congested_warehouse(control):
+@pytest.mark.parametrize("control", [pytest.param("hold-and-wait", marks=pytest.mark.slow), "avoid-deadlocks"])
+def test_invariants_on_a_congested_warehouse(control):  # hold-and-wait (≈ 9 s) under make test-slow
     d = grid_document(6, 6, spacing=6.0, docks=[(0, 0), (0, 5), (5, 0), (5, 5), (2, 0), (3, 5)],
                       demand=[((0, 0), (5, 5), 1), ((5, 5), (0, 0), 1), ((0, 5), (5, 0), 1), ((5, 0), (0, 5), 1),
                               ((2, 0), (3, 5), 1), ((3, 5), (2, 0), 1)])

@@ -9,6 +9,7 @@ from __future__ import annotations
 import importlib.util
 from pathlib import Path
 
+import pytest
 import yaml
 from helpers import run_cli
 
@@ -102,6 +103,7 @@ def test_lif_hall_for_the_forklift_keeps_columns_and_spurs_and_lists_reachable_p
     assert [(d["from"], d["to"]) for d in doc["demand"]] == pairs and pairs
 
 
+@pytest.mark.slow  # ≈ 10-13 s: a few hundred nodes converted and simulated (make test-slow)
 def test_opentcs_hall_converts_and_runs(tmp_path, capsys):
     p = ML.OPENTCS_HALL
     rows, cols = p["rows"], p["cols"]
@@ -132,6 +134,7 @@ def test_opentcs_hall_converts_and_runs(tmp_path, capsys):
     assert (tmp_path / "run" / "node_loads.csv").read_text().count("\n") == 1 + 310
 
 
+@pytest.mark.slow  # ≈ 10-13 s: a few hundred nodes converted and simulated (make test-slow)
 def test_lif_hall_runs(tmp_path, capsys):
     out, doc, se = _converted(capsys, tmp_path, DATA / "lif-hall.json", "--vehicle-type", "acme.tugger")
     _short(out)

@@ -230,6 +230,36 @@ def test_loads_map_draws_oneway_arrows_single_lane_dashed_and_labels_clear(tmp_p
     assert any("2 lanes per direction" in t.get_text() for t in fig.axes[0].get_legend().get_texts())
 
 
+def test_loads_map_draws_waypoints_apart_from_crossings(tmp_path, captured):
+    """A waypoint (no capacity limit) is not drawn, nor named in the legend, as a crossing."""
+    from conftest import ROOT
+    from robotraffic.loads import analytic_loads, section_loads
+    from robotraffic.network import RoadNetwork
+    from robotraffic.report.figures import loads_map
+    from robotraffic.scenario import parse_scenario
+
+    doc = yaml.safe_load((ROOT / "tests" / "data" / "hall-small.yaml").read_text())
+    inner = [n for n in doc["network"]["nodes"] if n.get("kind", "crossing") == "crossing"][:2]
+    for n in inner:
+        n["kind"] = "waypoint"
+        n.pop("capacity", None)
+    sc = parse_scenario(doc)
+    net = RoadNetwork(sc)
+    res = analytic_loads(sc, net)
+    fwd, bwd = section_loads(net, res.arc_traversals)
+    loads_map(tmp_path / "m.png", sc, net, res.node_xi, fwd + bwd, "t")
+    ax = captured[-1].axes[0]
+    by_label = {c.get_label(): c for c in ax.collections if c.get_label() in ("crossing", "waypoint", "dock")}
+    way = [i for i, k in enumerate(net.kind) if k == "waypoint"]
+    cross = [i for i, k in enumerate(net.kind) if k == "crossing"]
+    assert len(way) == 2 and cross
+    np.testing.assert_allclose(by_label["waypoint"].get_offsets(), net.xy[way])
+    np.testing.assert_allclose(by_label["crossing"].get_offsets(), net.xy[cross])
+    np.testing.assert_allclose(by_label["waypoint"].get_array(), np.asarray(res.node_xi)[way])
+    legend = [t.get_text() for t in ax.get_legend().get_texts()]
+    assert "waypoint" in legend and "crossing" in legend
+
+
 def test_map_matrix_of_a_narrow_band_is_drawn_where_it_can_be_seen(tmp_path, captured):
     from robotraffic.report.figures import map_matrix_image
     from robotraffic.scenario import parse_scenario

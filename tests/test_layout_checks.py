@@ -61,3 +61,28 @@ def test_check_and_run_say_so(tmp_path, capsys):
     assert code == 0 and "road sections cross without a node where they meet: a-b and c-d at (5, 5)" in out
     code, _, err = run_cli(capsys, "run", p, "--out", tmp_path / "r", "--no-figures")
     assert code == 0 and "robotraffic: warning: road sections cross without a node" in err
+    # the summary says it too, under the network (the stranger found it on the terminal only)
+    text = (tmp_path / "r" / "summary.md").read_text()
+    assert "**Layout: Road sections cross without a node where they meet: a-b and c-d at (5, 5);" in text
+    code, _, err = run_cli(capsys, "loads", p, "--out", tmp_path / "l", "--no-figures")
+    assert code == 0, err
+    assert "**Layout: Road sections cross" in (tmp_path / "l" / "summary.md").read_text()
+    # and a layout without such sections says nothing
+    d["network"]["edges"] = [{"from": "a", "to": "c"}, {"from": "c", "to": "b"}, {"from": "b", "to": "e"},
+                             {"from": "d", "to": "e"}]
+    code, _, _ = run_cli(capsys, "run", write_yaml(tmp_path, d, "ok.yaml"), "--out", tmp_path / "r2", "--no-figures")
+    assert code == 0 and "**Layout:" not in (tmp_path / "r2" / "summary.md").read_text()
+
+
+def test_a_section_through_a_node_is_named_as_such():
+    """A second stranger's n10-n12 ran straight through node n11: the note said to put a node where one is."""
+    from robotraffic.layout_checks import crossing_notes
+    from robotraffic.scenario import parse_scenario
+
+    d = {"name": "t", "network": {"nodes": [{"id": "n10", "x": 0, "y": 6, "kind": "dock"}, {"id": "n11", "x": 6, "y": 6},
+                                            {"id": "n12", "x": 12, "y": 6, "kind": "dock"}],
+                                  "edges": [{"from": "n10", "to": "n11"}, {"from": "n11", "to": "n12"},
+                                            {"from": "n10", "to": "n12"}]}}
+    (line,) = crossing_notes(parse_scenario(d).network)
+    assert "n10-n11 and n10-n12 at (6, 6), where n10-n12 runs through node n11" in line
+    assert line.endswith("(a section that runs through a node: split it at that node)")

@@ -185,3 +185,37 @@ def test_open_mode_replay_in_chromium(tmp_path):
         finally:
             browser.close()
     assert max(counts) >= 2 and min(counts) == 0  # robots come and go
+
+
+def test_sections_of_several_lanes_get_a_white_centre_line_in_chromium(tmp_path):
+    """As on the maps: a two-lane section is drawn with a white dashed centre line, and the legend says so."""
+    d = open_doc(duration=60.0)
+    d["network"]["edges"][0]["lanes"] = 2  # A - l: two lanes per direction; A - e (edge 2) keeps one
+    from robotraffic.cli import main
+
+    assert main(["run", str(write_yaml(tmp_path, d)), "--replay", "--no-figures", "--out", str(tmp_path / "r")]) == 0
+    xy = {n["id"]: (n["x"], n["y"]) for n in d["network"]["nodes"]}
+    with sync_playwright() as p:
+        browser = p.chromium.launch(executable_path=CHROMIUM, args=ARGS)
+        try:
+            page = browser.new_page()
+            page.goto((tmp_path / "r" / "replay.html").resolve().as_uri())
+            page.wait_for_function("window.replay !== undefined")
+            page.evaluate("window.replay.seek(0)")
+            shown = page.evaluate("getComputedStyle(document.getElementById('lanes-legend')).display")
+
+            def whites(a, b):  # pixels along the middle half brighter than an idle section (#ccc, 204)
+                pts = []
+                for k in range(40):
+                    f = 0.25 + 0.5 * k / 39
+                    x, y = (xy[a][0] + f * (xy[b][0] - xy[a][0]), xy[a][1] + f * (xy[b][1] - xy[a][1]))
+                    pts.append(page.evaluate(f"window.replay.toCanvas({x}, {y})"))
+                return page.evaluate("""pts => { const c = document.getElementById('view').getContext('2d');
+                    return pts.filter(([x, y]) => { const d = c.getImageData(Math.round(x), Math.round(y), 1, 1).data;
+                                                    return d[0] > 220 && d[1] > 220 && d[2] > 220; }).length; }""", pts)
+
+            two, one = whites("A", "l"), whites("A", "e")
+        finally:
+            browser.close()
+    assert shown != "none"
+    assert two >= 5 and one == 0, (two, one)

@@ -92,7 +92,7 @@ def test_a_saturated_run_warns_and_the_summary_opens_with_it(tmp_path, capsys):
     warn = _warnings(err)
     sim_warn = [w for w in warn if "the simulation is saturated" in w]
     assert len(sim_warn) == 1, warn
-    assert f"{done} completed" in sim_warn[0] and f"{left} unfinished at the end" in sim_warn[0]
+    assert f"{done} delivered in that time" in sim_warn[0] and f"{left} unfinished at the end" in sim_warn[0]
     fp = [w for w in warn if "congestion fixed point is saturated" in w]
     assert len(fp) == 1, warn
     statuses = {r["status"] for r in _rows(tmp_path / "r" / "congestion_pairs.csv")}
@@ -117,7 +117,7 @@ def test_a_fleet_that_cannot_keep_up_warns(tmp_path, capsys):
     # a crossing), so it serves at most 2000 / 25 = 80 tasks of the ~200 that arrive
     assert served <= 2000 / 25
     warn = [w for w in _warnings(err) if "the fleet is saturated" in w]
-    assert len(warn) == 1 and f"{served} were served" in warn[0], err
+    assert len(warn) == 1 and f"{served} were delivered in that time" in warn[0], err
     assert "**Warning: The fleet is saturated" in (tmp_path / "r" / "summary.md").read_text().split("## Analytic")[0]
     f2 = write(tmp_path, _doc(FOUR, **{**sim, "arrival_rate": 0.002}), "light.yaml")
     code, out, err = run_cli(capsys, "run", f2, "--out", tmp_path / "l", "--no-figures")
@@ -136,8 +136,8 @@ def test_a_sweep_marks_the_saturated_points_in_its_main_table(tmp_path, capsys):
     text = (tmp_path / "s" / "summary.md").read_text()
     table = [ln for ln in text.splitlines() if ln.startswith("| 0 |") or ln.startswith("| 1 |")][:2]
     busy = runs["2.0"] if "2.0" in runs else runs["2"]
-    share = int(busy["unfinished"]) / (int(busy["trips"]) + int(busy["unfinished"]))
-    assert share > 0.1
+    share = int(busy["tasks_served"]) / int(busy["tasks_offered"])  # delivered / offered, as run counts it
+    assert share < 0.9
     assert f"| {100 * share:.0f} % | **simulation" in table[1], table
     assert table[0].endswith("| — | 0 |"), table
     assert "**Warning: saturated at point 1" in text
@@ -163,7 +163,7 @@ def test_the_terminal_verdict_names_the_routings_model_beside_the_exact_test(tmp
     mae, node = _node_mae(rows, col)
     ok = sum(1 for r in node if r["within_tolerance"].lower() == "true")
     paper = "agrees" if all(r["agree"].lower() == "true" for r in rows) else "departs"
-    line = next(ln for ln in out.splitlines() if "trips simulated" in ln)
+    line = next(ln for ln in out.splitlines() if "trips completed in all" in ln)
     assert f"validation (shortest-unless-occupied routing): {model} mean error {mae:.4f}" in line, line
     assert f"within ±0.02 on {100 * ok / len(node):.0f} % of the compared node rows" in line, line
     assert line.index(model) < line.index(f"the paper's ξ {paper} (exact test)"), line
@@ -300,7 +300,13 @@ def test_a_saturated_fixed_point_with_a_backlog_is_the_models_failure_not_the_fl
     sat = _pred("saturated")
     sat.kinds = ["loaded", "empty"]
     plain, backlog = congestion_warning(sat), congestion_warning(sat, backlog=True)
-    assert "cannot carry this traffic" in plain and "saturated at 0.2 tasks/s" in plain
+    assert "not for certain that the network cannot carry it" in plain and "saturated at 0.2 tasks/s" in plain
     assert "cannot carry" not in backlog and "no steady state" in backlog and "fleet's own task rate (0.2 tasks/s)" in backlog
     assert "the simulation is the reference" in congestion_markdown(sat, [], [], None, backlog=True)
-    assert "cannot carry this traffic" in congestion_markdown(sat, [], [], None)
+    assert "simulate it (`robotraffic run`) to know" in congestion_markdown(sat, [], [], None)
+    # a run whose own simulation carried the traffic: the model failed, said so
+    assert "here the model failed, not the network" in congestion_warning(sat, carried=True)
+    assert "the simulation saturates as well" in congestion_warning(sat, carried=False)
+    one = _pred("saturated")
+    one.arrival_rate = 1
+    assert "saturated at 1 trip/s" in congestion_warning(one)

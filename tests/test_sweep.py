@@ -195,19 +195,33 @@ def test_interrupting_a_sweep_keeps_the_finished_runs(tmp_path, sig):
 
     exe = Path(sys.executable).parent / "robotraffic"
     out = tmp_path / "s"
-    proc = subprocess.Popen(
-        [exe, "sweep", str(PAPER), "--set", "simulation.duration=4000,6000", "--set",
-         "simulation.arrival_rate=0.1,0.2,0.3", "--replications", "200", "--workers", "2", "--no-figures",
-         "--out", str(out)],
-        stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
-    )
-    time.sleep(6)
-    proc.send_signal(getattr(signal, sig))
-    _, err = proc.communicate(timeout=120)
-    assert proc.returncode == 130, err
-    assert "interrupted" in err and "Traceback" not in err
-    rows = (out / "sweep.csv").read_text().splitlines()
-    assert rows[0].startswith("point,simulation.duration,simulation.arrival_rate,replication")
+    # the signal must come once some runs have finished: on a busy machine (or the first run after
+    # installing, which compiles the kernels) the start-up alone may take longer than the first wait —
+    # the command then rightly says it wrote nothing, or writes a sweep.csv without rows — so wait longer
+    import shutil
+
+    for wait in (6, 20, 45):
+        shutil.rmtree(out, ignore_errors=True)
+        proc = subprocess.Popen(
+            [exe, "sweep", str(PAPER), "--set", "simulation.duration=4000,6000", "--set",
+             "simulation.arrival_rate=0.1,0.2,0.3", "--replications", "200", "--workers", "2", "--no-figures",
+             "--out", str(out)],
+            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+        )
+        time.sleep(wait)
+        proc.send_signal(getattr(signal, sig))
+        _, err = proc.communicate(timeout=120)
+        assert proc.returncode == 130, err
+        assert "interrupted" in err and "Traceback" not in err
+        if "nothing was written" in err:
+            assert not out.exists(), "said nothing was written, yet wrote"
+            continue
+        rows = (out / "sweep.csv").read_text().splitlines()
+        assert rows[0].startswith("point,simulation.duration,simulation.arrival_rate,replication")
+        if len(rows) > 1:
+            break
+    else:
+        pytest.fail("no run of the sweep finished within 45 s")
     assert 1 <= len(rows) - 1 < 1200
     assert "interrupted" in (out / "summary.md").read_text()
     assert [p.name for p in tmp_path.iterdir()] == ["s"]  # no temporary folder left behind

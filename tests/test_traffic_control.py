@@ -97,7 +97,8 @@ def test_avoid_deadlocks_runs_the_frozen_layouts_to_the_end(name):
     assert res.tasks_served >= hw.tasks_served  # avoiding beats detecting and clearing
 
 
-def test_large_hall_with_spur_docks():
+@pytest.mark.slow
+def test_large_hall_with_spur_docks():  # ≈ 20 s: a scale check, `make test-slow`
     """The 20 x 20 hall that froze at t = 2659 s with 180 robots under the old engine."""
     for control in ("hold-and-wait", "avoid-deadlocks"):
         d = hall_document(20, 20, robots=180, duration=3000.0, seed=9)

@@ -112,6 +112,23 @@ def test_an_interrupted_sweep_without_runs_shows_the_grid(tmp_path):
     assert "Grid: simulation.arrival_rate ∈ {0.05, 0.1}; 0 runs completed" in text and "**interrupted**" in text
 
 
+def test_the_grid_line_lists_the_values_in_the_order_of_the_points(tmp_path, capsys):
+    """Values given in descending order: the grid line lists them sorted (issue 12) and says that the points
+    are numbered in the order given, as the points table shows them."""
+    f = write_yaml(tmp_path, ladder(True, duration=200.0))
+    code, _, _ = run_cli(capsys, "sweep", f, "--set", "simulation.arrival_rate=0.02,0.01", "--set",
+                         "simulation.speed=1.5,1.0", "--out", tmp_path / "s", "--no-figures")
+    assert code == 0
+    text = (tmp_path / "s" / "summary.md").read_text()
+    assert "Grid: simulation.arrival_rate ∈ {0.01, 0.02} × simulation.speed ∈ {1.0, 1.5};" in text
+    assert ("the points are numbered in the order given (simulation.arrival_rate: 0.02, 0.01; "
+            "simulation.speed: 1.5, 1.0)") in text
+    lines = text.splitlines()
+    first = next(i for i, ln in enumerate(lines) if ln.startswith("| point |"))  # the points table
+    rows = [[c.strip() for c in ln.split("|")[2:4]] for ln in lines[first + 2:first + 6]]
+    assert rows == [["0.02", "1.5"], ["0.02", "1.0"], ["0.01", "1.5"], ["0.01", "1.0"]]
+
+
 def _fleet_ladder() -> dict:
     d = ladder(True, duration=2000.0)
     d["network"]["nodes"].append({"id": "C", "x": 0, "y": -10, "kind": "dock"})

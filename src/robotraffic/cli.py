@@ -96,12 +96,28 @@ def _dest(scenario: Path, dest: Path, option: str = "--out") -> Path:
     dest = Path(dest)
     if dest.exists() and not dest.is_dir():
         raise _BadInput(f"{scenario}: {option}: {dest} is a file, not a report folder; give a folder")
+    parent = dest.absolute().parent
+    for up in (parent, *parent.parents):  # a file where a folder of the path should be
+        if up.exists():
+            if not up.is_dir():
+                raise _BadInput(f"{scenario}: {option}: {up} is a file, not a folder")
+            break
     try:
-        dest.absolute().parent.mkdir(parents=True, exist_ok=True)
+        parent.mkdir(parents=True, exist_ok=True)
     except OSError as exc:
-        raise _BadInput(f"{scenario}: {option}: cannot create {dest.absolute().parent}: {exc.strerror or exc}") from None
-    if not os.access(dest.absolute().parent, os.W_OK):
-        raise _BadInput(f"{scenario}: {option}: cannot write in {dest.absolute().parent}")
+        raise _BadInput(f"{scenario}: {option}: cannot create {parent}: {exc.strerror or exc}") from None
+    # the report is built in a temporary sibling folder and renamed into place: try that now, before any
+    # work (os.access does not tell, e.g. for root in /proc)
+    import tempfile
+
+    from .report.folder import TMP_PREFIX
+
+    try:
+        probe = tempfile.mkdtemp(prefix=f"{TMP_PREFIX}{os.getpid()}-", dir=parent)
+        os.rmdir(probe)
+    except OSError as exc:
+        raise _BadInput(f"{scenario}: {option}: cannot create a report folder in {parent} "
+                        f"({exc.strerror or exc})") from None
     return dest
 
 
@@ -195,10 +211,10 @@ def work_estimate(sc: Scenario) -> tuple[float, str]:
         cycle = task_time + sim.dwell
         per_robot = duration * per_task / cycle if cycle > 0 else 0.0
         return sim.fleet.robots * per_robot, (
-            f"{sim.fleet.robots} robots × {duration:g} s / {cycle:.1f} s per task cycle × {per_task:.1f} sections "
+            f"{sim.fleet.robots} robots × {duration:,.0f} s / {cycle:.1f} s per task cycle × {per_task:.1f} sections "
             "(backlog: the robots never idle)")
     return sim.arrival_rate * duration * per_task, (
-        f"arrival rate {sim.arrival_rate:g}/s × {duration:g} s × {per_task:.1f} sections per "
+        f"arrival rate {sim.arrival_rate:g}/s × {duration:,.0f} s × {per_task:.1f} sections per "
         + ("task, empty trip included" if fleet else "trip"))
 
 
@@ -310,17 +326,10 @@ def _study(sc: Scenario, net, scenario: Path, prog: Progress, **kwargs):
 
 
 def _crossing_notes(sc: Scenario) -> list[str]:
-    """One line when road sections cross away from a shared node (:mod:`robotraffic.layout_checks`)."""
-    from .layout_checks import unjoined_crossings
+    """One line when road sections cross away from a shared node (:func:`robotraffic.layout_checks.crossing_notes`)."""
+    from .layout_checks import crossing_notes
 
-    found = unjoined_crossings(sc.network)
-    if not found:
-        return []
-    shown = "; ".join(f"{a} and {b} at ({x:g}, {y:g})" for a, b, x, y in found[:5])
-    more = f" and {len(found) - 5} more" if len(found) > 5 else ""
-    return [f"road sections cross without a node where they meet: {shown}{more}; robots on them pass through "
-            "each other there (no crossing capacity or priority applies): put a crossing node at each point and "
-            "split the sections"]
+    return crossing_notes(sc.network)
 
 
 def _warn_studies(studies) -> None:
@@ -508,7 +517,8 @@ def run(
     from .report.sim_tables import verdict_line
 
     done = sum(1 for r in results for t in r.trips if t[7] is not None)
-    out.print(f"{done} trips simulated; {verdict_line(val, sc.simulation.routing)}; in {time.monotonic() - t0:.1f} s "
+    delivered = sum(len(r.delivered()) for r in results)
+    out.print(f"{done} trips completed in all, {delivered} of them after the warm-up; {verdict_line(val, sc.simulation.routing)}; in {time.monotonic() - t0:.1f} s "
               f"-> {dest}/summary.md", highlight=False)
     if replay:
         out.print(f"replay: {dest}/replay.html (open it in a browser), {dest}/hops.csv", highlight=False)
@@ -622,11 +632,11 @@ def _ineffective_keys(sc: Scenario, grid: dict) -> list[str]:
     backlog = set(grid.get("simulation.fleet.backlog", [sc.simulation.fleet.backlog]))
     out = []
     if modes == {"open"}:
-        out += [f"--set {k}: open mode has no fleet, so this changes nothing (the points differ only by their "
-                "random streams)" for k in sorted(keys) if k.startswith("simulation.fleet.")]
+        out += [f"--set {k}: open mode has no fleet, so this changes nothing (replication r of every point "
+                "uses the same random streams: the points repeat the same runs)" for k in sorted(keys) if k.startswith("simulation.fleet.")]
     if modes == {"fleet"} and backlog == {True} and "simulation.arrival_rate" in keys:
         out.append("--set simulation.arrival_rate: with simulation.fleet.backlog the robots draw their tasks as "
-                   "they free up, so the arrival rate changes nothing (the points differ only by their random streams)")
+                   "they free up, so the arrival rate changes nothing (replication r of every point uses the same random streams: the points repeat the same runs)")
     return out
 
 
@@ -874,6 +884,11 @@ def _usage_line(exc, args: list[str]) -> str:
     if type(exc).__name__ == "MissingParameter":
         msg = "required option is missing" if where and where.startswith("-") else "required argument is missing"
     line = " ".join(str(msg).split())
+    if where and where.startswith("-") and "(got " not in line and type(exc).__name__ == "BadParameter":
+        given = next((args[i + 1] for i, a in enumerate(args[:-1]) if a == where), None)
+        given = given or next((a.split("=", 1)[1] for a in args if a.startswith(where + "=")), None)
+        if given is not None:
+            line += f" (got {given!r})"
     return f"{file}: {where}: {line}" if where else f"{file}: {line}"
 
 

@@ -8,7 +8,7 @@ node at the meeting point, splitting both sections.
 
 from __future__ import annotations
 
-__all__ = ["unjoined_crossings"]
+__all__ = ["unjoined_crossings", "crossing_notes"]
 
 
 def unjoined_crossings(network, limit: int = 50) -> list[tuple[str, str, float, float]]:
@@ -56,3 +56,24 @@ def unjoined_crossings(network, limit: int = 50) -> list[tuple[str, str, float, 
 
 def _sid(edge) -> str:
     return edge.id or f"{edge.from_}-{edge.to}"
+
+
+def crossing_notes(network) -> list[str]:
+    """One sentence when road sections cross away from a shared node (:func:`unjoined_crossings`): what
+    ``check`` notes, ``run`` warns and the summary says under the network."""
+    found = unjoined_crossings(network)
+    if not found:
+        return []
+    at = {(round(float(n.x), 3), round(float(n.y), 3)): n.id for n in network.nodes}
+
+    def where(a: str, b: str, x: float, y: float) -> str:
+        node = at.get((x, y))  # a section that runs through a node overlaps the sections that end there
+        return f"{a} and {b} at ({x:g}, {y:g})" + (f", where {a if node not in a.split('-') else b} runs through "
+                                                   f"node {node}" if node is not None else "")
+
+    shown = "; ".join(where(*f) for f in found[:5])
+    more = f" and {len(found) - 5} more" if len(found) > 5 else ""
+    through = any((x, y) in at for _, _, x, y in found)
+    return [f"road sections cross without a node where they meet: {shown}{more}; robots on them pass through "
+            "each other there (no crossing capacity or priority applies): put a crossing node at each point and "
+            "split the sections" + (" (a section that runs through a node: split it at that node)" if through else "")]

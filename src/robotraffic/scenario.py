@@ -587,7 +587,9 @@ def _did_you_mean(loc: tuple) -> str:
     return f" (did you mean {' or '.join(repr(k) for k in close)}?)" if close else ""
 
 
-def _pydantic_error(exc: ValidationError, file: str) -> ScenarioError:
+def _pydantic_error(exc: ValidationError, file: str, data: Any = None) -> ScenarioError:
+    """The first problem of a validation error as one line; ``data`` (the document) lets it name the
+    node or section of an error inside ``network.nodes.N`` / ``network.edges.N`` (:func:`_element_hint`)."""
     errors = exc.errors(include_url=False)
 
     def field_loc(err) -> tuple:
@@ -612,10 +614,31 @@ def _pydantic_error(exc: ValidationError, file: str) -> ScenarioError:
         msg = "required key is missing"
     elif err["type"] == "value_error":
         msg = msg.removeprefix("Value error, ")
+    msg += _element_hint(data, field_loc(err))
     more = len({union_parent(e) for e in errors}) - 1
     if more:
         msg += f" (and {more} more problem{'s' if more > 1 else ''})"
     return ScenarioError(msg, path=field_loc(err), file=file)
+
+
+def _element_hint(data: Any, path: tuple) -> str:
+    """`` (node 'D3')`` or `` (section a-b)`` for an error inside ``network.nodes.N`` or ``network.edges.N``
+    whose entry names itself, so the author need not count the list; else ''."""
+    if len(path) < 3 or path[0] != "network" or path[1] not in ("nodes", "edges") or not isinstance(path[2], int):
+        return ""
+    try:
+        entry = data["network"][path[1]][path[2]]
+    except (KeyError, IndexError, TypeError):
+        return ""
+    if not isinstance(entry, Mapping):
+        return ""
+    if path[1] == "nodes":
+        nid = entry.get("id")
+        return f" (node {nid!r})" if isinstance(nid, (str, int)) and not isinstance(nid, bool) else ""
+    a, b = entry.get("from"), entry.get("to")
+    if isinstance(entry.get("id"), str):
+        return f" (section {entry['id']})"
+    return f" (section {a}-{b})" if isinstance(a, (str, int)) and isinstance(b, (str, int)) else ""
 
 
 def parse_scenario(data: Any, file: str = "<scenario>") -> Scenario:
@@ -632,13 +655,15 @@ def parse_scenario(data: Any, file: str = "<scenario>") -> Scenario:
     try:
         scenario = Scenario.model_validate(data)
     except ValidationError as exc:
-        raise _pydantic_error(exc, file) from None
+        raise _pydantic_error(exc, file, data) from None
     except RecursionError:
         raise ScenarioError("the document is nested too deeply", file=file) from None
     try:
         _cross_check(scenario)
     except ScenarioError as exc:
         exc.file = file
+        if "(section " not in exc.message and "(node " not in exc.message:
+            exc.message += _element_hint(data, exc.path)
         raise
     return scenario
 

@@ -269,11 +269,15 @@ def run_point(doc: dict, replication: int, warmup: str = "fixed", congestion: bo
     waits = np.array([r[9] for r in kept])
     durations = np.array([r[7] - r[6] for r in kept])
     span = max(res.end_time - start, 1e-12)
-    tasks = sum(1 for r in kept if r.kind != "empty")  # loaded trips (fleet mode), every trip (open mode)
+    # served = delivered in the measured span (reached the destination after `start`, whenever the trip
+    # appeared): past saturation the origins serve the warm-up's trips first, and counting only the
+    # trips that appeared after `start` would read as a collapse while the network still delivers
+    delivered = res.delivered(start)
+    tasks = sum(1 for r in delivered if r.kind != "empty")  # loaded trips (fleet mode), every trip (open mode)
     out: dict[str, Any] = {
         "trips": len(kept),
         "unfinished": sum(1 for r in trips if r[7] is None),
-        "throughput_per_hour": 3600.0 * len(kept) / span,
+        "throughput_per_hour": 3600.0 * len(delivered) / span,
         "tasks_served": tasks,
         "tasks_per_hour": 3600.0 * tasks / span,
         "mean_trip_time": float(durations.mean()) if len(kept) else math.nan,

@@ -223,16 +223,19 @@ def saturation_notes(st) -> list[str]:
     from .congestion_tables import CONGESTION_ROUTING, congestion_warning
 
     out = []
+    carried = None
     if st.runs:
         from .sim_tables import saturation_line
 
         line = saturation_line(st.scenario, st.runs)
+        carried = line is None
         if line:
             out.append(line)
     routing = st.scenario.simulation.routing
     sim = st.scenario.simulation
     backlog = sim.mode == "fleet" and sim.fleet.backlog
-    line = congestion_warning(st.congestion, routing, backlog=backlog) if routing == CONGESTION_ROUTING else None
+    line = (congestion_warning(st.congestion, routing, backlog=backlog, carried=carried)
+            if routing == CONGESTION_ROUTING else None)
     if line:
         out.append(line)
     return out
@@ -299,10 +302,13 @@ def write_report(
         notes = saturation_notes(st)
         if notes:
             parts += [*(f"**Warning: {n[0].upper()}{n[1:]}.**" for n in notes), ""]
+        from ..layout_checks import crossing_notes
+
         parts += [
             f"Network: {net.n_nodes} nodes ({sum(k == 'dock' for k in net.kind)} docks), "
             f"{net.n_sections} road sections; seed {scenario.seed}.",
             "",
+            *(f"**Layout: {n[0].upper()}{n[1:]}.**\n" for n in crossing_notes(scenario.network)),
             demand_sentence(scenario),
             "",
         ]

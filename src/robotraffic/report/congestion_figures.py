@@ -155,7 +155,8 @@ def congestion_nodes(path: Path, rows: Sequence[dict], title: str, subtitle: str
     ax.set_ylim(-0.04, 1.04)
     ax.grid(axis="y", color="0.9", lw=0.6)
     ax.set_axisbelow(True)
-    ax.set_xlabel("node (ordered by simulated fraction; docks in grey italics)")
+    docks = any(r["kind"] == "dock" for r in shown)
+    ax.set_xlabel("node (ordered by simulated fraction" + ("; docks in grey italics)" if docks else ")"))
     ax.set_ylabel("probability that a trip visits the node")
     more = (f"; the {len(shown)} of {len(rows)} nodes where the routing's models err most" if len(shown) < len(rows)
             else "")
@@ -176,7 +177,8 @@ def nodes_caption(n_nodes: int, n_shown: int, absent: Sequence[str], idle: Seque
             "the models' values for the same trips. A marker within the interval is a model the simulation cannot "
             "tell from the truth.")
     if idle:
-        text += (f" Left out: {len(idle)} node(s) that no trip passed and no model sends a trip through "
+        text += (f" Left out: {len(idle)} node(s) that no trip passed through — as neither its origin nor its "
+                 "destination, which do not count — and no model sends a trip through "
                  f"({', '.join(idle[:8])}{', ...' if len(idle) > 8 else ''}).")
     if n_shown < n_nodes - len(idle):
         text += (f" Only the {n_shown} of {n_nodes - len(idle)} other nodes where the shortest-way and congestion "
@@ -217,19 +219,23 @@ def congestion_error(path: Path, rows: Sequence[dict], title: str, *, x_label: s
                     by.setdefault(st, []).append(f"{x:g}")
                 words += "; " + "; ".join(f"{st} at {', '.join(xs)}" for st, xs in by.items())
             pts = sorted((float(r["arrival_rate"]), float(r["mae"])) for r in sel if r["model"] == m
-                         and np.isfinite(r["mae"]))
+                         and np.isfinite(r["mae"]) and r["mae"] > 0)  # 0 has no place on the log scale
             if pts:
                 xs, ys = zip(*pts)
                 ax.plot(xs, ys, ls=ls, marker=marker, color=colour, ms=6, mfc="none" if marker != "x" else colour,
                         label=words + suffix if gi == 0 or len(groups) > 1 else None)
         noise: dict[float, float] = {}
         for r in sel:  # one noise level per rate (the same simulated fractions for every model)
-            if np.isfinite(r["noise"]):
+            if np.isfinite(r["noise"]) and r["noise"] > 0:
                 noise.setdefault(float(r["arrival_rate"]), float(r["noise"]))
         if noise:
             xs, ys = zip(*sorted(noise.items()))
-            ax.plot(xs, ys, ls=(0, (4, 2)) if ls == "-" else ls, color="0.45", lw=1.4, label=noise_label + suffix if gi == 0 or len(groups) > 1
-                    else None)
+            # a short dash at each rate, so one point alone still shows its noise level
+            ax.plot(xs, ys, ls=(0, (4, 2)) if ls == "-" else ls, color="0.45", lw=1.4, marker="_", ms=14, mew=1.6,
+                    label=noise_label + suffix if gi == 0 or len(groups) > 1 else None)
+    rates = {float(r["arrival_rate"]) for r in rows}
+    if len(rates) == 1 and next(iter(rates)) > 0:  # one rate: from 0 to twice it, not a sliver around it
+        ax.set_xlim(0, 2 * next(iter(rates)))
     ax.set_yscale("log")
     ax.grid(which="both", axis="y", color="0.92", lw=0.6)
     ax.set_xlabel(x_label)
@@ -246,4 +252,6 @@ def error_caption() -> str:
     return ("*Node-visit mean absolute error of each load model against the simulated fractions, per arrival rate "
             "(log scale; pairs with at least 30 trips, nodes other than origin and destination, replications "
             "pooled): the paper's ξ is right only where every choice is random, the shortest way only in light "
-            "traffic; congestion ξ should follow the grey binomial noise, which a correct model cannot beat.*")
+            "traffic; congestion ξ should follow the grey binomial noise, which a correct model cannot beat. "
+            "A value of 0 — every compared fraction exactly 0 or 1 and the model equal to it — has no place on "
+            "the log scale and is not drawn (congestion_error.csv has it).*")

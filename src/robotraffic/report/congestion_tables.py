@@ -103,8 +103,19 @@ def pair_rows(pred) -> list[tuple]:
 
 def rate_unit(pred) -> str:
     """The unit of ``pred.arrival_rate``: ``tasks/s`` in fleet mode (its pairs are ``loaded`` and ``empty``),
-    ``trips/s`` in open mode."""
-    return "tasks/s" if "loaded" in pred.kinds else "trips/s"
+    ``trips/s`` in open mode; singular at a rate of exactly 1."""
+    unit = "tasks/s" if "loaded" in pred.kinds else "trips/s"
+    return unit.replace("s/s", "/s") if getattr(pred, "arrival_rate", None) == 1 else unit
+
+
+OPEN_SATURATED = ("the fixed point over-predicts utilisations in heavy traffic (docs/loads.md, \"Where it "
+                  "breaks\"), so this says the traffic is heavy for this layout as routed, not for certain that "
+                  "the network cannot carry it: simulate it (`robotraffic run`) to know")
+"""What a saturated fixed point means in open mode (and in fleet mode without a backlog) before a simulation."""
+
+SIM_CARRIED = ("the simulation of this run carried it (it is not saturated), so here the model failed, not "
+               "the network: the simulation is the reference")
+"""What a saturated fixed point means when the run's own simulation delivered the traffic offered."""
 
 
 def write_congestion_csvs(folder: Path, rows: list[tuple], pairs: list[tuple]) -> None:
@@ -128,12 +139,16 @@ BACKLOG_SATURATED = ("with a backlog the robots set the traffic themselves (the 
 """What a saturated fixed point means in fleet mode with a backlog."""
 
 
-def congestion_warning(pred, routing: str | None = None, backlog: bool = False) -> str | None:
+def congestion_warning(pred, routing: str | None = None, backlog: bool = False,
+                       carried: bool | None = None) -> str | None:
     """One sentence when the fixed point cannot be read as a steady state — saturated (with the
     places), not converged, or converged outside the validated range — else None. ``routing``: the
     scenario's; another than shortest-unless-occupied is named (the model does not describe it).
     ``backlog``: fleet mode with a backlog, where a saturated fixed point is the model's failure
-    (:data:`BACKLOG_SATURATED`), not an offered rate the fleet cannot serve."""
+    (:data:`BACKLOG_SATURATED`), not an offered rate the fleet cannot serve. ``carried``: whether the run's
+    own simulation delivered what was offered (None: no simulation, as in ``loads``); a saturated fixed
+    point then says the model failed (:data:`SIM_CARRIED`) or, without a simulation, what it may mean
+    (:data:`OPEN_SATURATED`)."""
     if pred is None:
         return None
     other = (f" (for {CONGESTION_ROUTING} routing, which this scenario's `{routing}` routing is not)"
@@ -145,7 +160,9 @@ def congestion_warning(pred, routing: str | None = None, backlog: bool = False) 
                     f"({pred.arrival_rate:.3g} {rate_unit(pred)}) a utilisation reached 1 "
                     f"({places or 'see congestion.csv'}); {BACKLOG_SATURATED}")
         return (f"the congestion fixed point is saturated at {pred.arrival_rate:g} {rate_unit(pred)}{other}: a utilisation "
-                f"reached 1 ({places or 'see congestion.csv'}); the fleet cannot carry this traffic as routed")
+                f"reached 1 in its iterates ({places or 'see congestion.csv'}); "
+                + (SIM_CARRIED if carried else OPEN_SATURATED if carried is None else
+                   "the simulation saturates as well"))
     if pred.status != "converged":
         return f"the congestion fixed point is {pred.status}{other}: read its figures as rough"
     if outside_validated(pred):
@@ -164,24 +181,26 @@ def congestion_markdown(pred, rows: list[tuple], pairs: list[tuple], note: str |
     if pred is None:
         lines += [f"The congestion fixed point was {note or 'not computed'}.", ""]
         return "\n".join(lines)
-    verdict = {"converged": "converged", "saturated": "**saturated**: a utilisation reached 1 "
-               f"({', '.join(pred.saturated[:5]) or 'see congestion.csv'}); the figures below are the last "
-               "iterate, not a steady state — " + (BACKLOG_SATURATED if backlog
-                                                    else "the fleet cannot carry this traffic as routed"),
-               "not converged": "**not converged** within its iterations: read the figures as rough"}
-    status = verdict.get(pred.status, pred.status)
+    it = f"after {pred.iterations} iterations"
+    sat_places = ", ".join(pred.saturated[:5]) or "see congestion.csv"
+    verdict = {"converged": f"{getattr(pred, 'status_text', 'converged')} {it}",
+               "saturated": f"is **saturated** {it}: a utilisation reached 1 ({sat_places}); the figures below "
+               "are the last iterate, not a steady state — " + (BACKLOG_SATURATED if backlog else OPEN_SATURATED),
+               "not converged": f"did **not converge** within its {pred.iterations} iterations: read the figures "
+               "as rough"}
+    status = verdict.get(pred.status, f"{pred.status} {it}")
     if outside_validated(pred):
-        status = "converged, but **outside the validated range**"
+        status = f"converged {it}, but **outside the validated range**"
     if routing is not None and routing != CONGESTION_ROUTING:
         lines += [f"The congestion model predicts **{CONGESTION_ROUTING}** routing, which this scenario does not use "
                   f"(its routing is `{routing}`): the figures below say what that routing would give at "
                   f"{pred.arrival_rate:g} {rate_unit(pred)}, for comparison, not what this fleet does. The fixed point "
-                  f"(docs/loads.md, \"Congestion loads\") {status} after {pred.iterations} iterations; busiest "
+                  f"(docs/loads.md, \"Congestion loads\") {status}; busiest "
                   f"utilisation {pred.max_utilisation:.2f}.", ""]
     else:
         lines += [f"Shortest-unless-occupied routing at {pred.arrival_rate:g} {rate_unit(pred)}: the fixed point "
-                  f"(docs/loads.md, \"Congestion loads\") {status} after "
-                  f"{pred.iterations} iterations; busiest utilisation {pred.max_utilisation:.2f}.", ""]
+                  f"(docs/loads.md, \"Congestion loads\") {status}; busiest utilisation {pred.max_utilisation:.2f}.",
+                  ""]
     if outside_validated(pred):
         lines[-2] += (f" That is above {VALIDATED_UTILISATION:g}, the busiest utilisation up to which docs/loads.md "
                       "(\"Measured\") found the fixed point within its targets; beyond it, it has over-predicted "
@@ -192,10 +211,14 @@ def congestion_markdown(pred, rows: list[tuple], pairs: list[tuple], note: str |
                    "|---|---:|---:|---:|---:|---:|---:|",
                    [f"| {r[1]} | {r[2]:.3f} | {r[3]:.3f} | {r[4]:.3f} | {r[5]:.2f} | {r[6]:.3f} | {r[7]:.2f} |"
                     for r in busiest], "No section carries traffic.")
-    if pairs:
+    if pairs and pred.status == "converged":
         tt = np.array([p[3] for p in pairs if p[2] != "empty"])
-        lines += ["", f"Predicted mean trip time of the loaded pairs: {tt.mean():.1f} s (from {tt.min():.1f} to "
+        which = "loaded trips" if any(p[2] == "loaded" for p in pairs) else "trips"
+        lines += ["", f"Predicted mean trip time of the {which}: {tt.mean():.1f} s (from {tt.min():.1f} to "
                   f"{tt.max():.1f} s)." if len(tt) else ""]
+    elif pairs:
+        lines += ["", f"No trip time is predicted: the fixed point {pred.status} (`congestion_pairs.csv` keeps the "
+                  "last iterate's, with that status in every row; `congestion.csv` holds the last iterate too)."]
     lines += ["", "Files: `congestion.csv` (every node and section), `congestion_pairs.csv` (predicted trip time "
               "and wait per pair)."]
     return "\n".join(lines)

@@ -218,11 +218,17 @@ def loads_map_draft(scenario: Scenario, net: RoadNetwork) -> dict[str, Any]:
                                          linewidths=0.8, linestyles=(0, (4, 3)), zorder=1.2, gid="multi-lane"))
     oneway_arrows(ax, net)
     dock = np.array([k == "dock" for k in net.kind])
+    way = np.array([k == "waypoint" for k in net.kind])
+    cross = ~dock & ~way
     zeros = np.zeros(len(dock))
     sc = ax.scatter(  # values, colour limits and sizes set by loads_map_finish
-        net.xy[~dock, 0], net.xy[~dock, 1], c=zeros[~dock], cmap=cmap, vmin=0, vmax=1,
-        s=40 + zeros[~dock], edgecolors="k", zorder=2, label="crossing",
+        net.xy[cross, 0], net.xy[cross, 1], c=zeros[cross], cmap=cmap, vmin=0, vmax=1,
+        s=40 + zeros[cross], edgecolors="k", zorder=2, label="crossing",
     )
+    sw = None
+    if way.any():  # waypoints (no capacity limit): a diamond, coloured and sized as the crossings
+        sw = ax.scatter(net.xy[way, 0], net.xy[way, 1], c=zeros[way], cmap=cmap, vmin=0, vmax=1,
+                        s=40 + zeros[way], marker="D", edgecolors="k", zorder=2, label="waypoint")
     sd = ax.scatter(
         net.xy[dock, 0], net.xy[dock, 1], c=zeros[dock], cmap=cmap, vmin=0, vmax=1,
         s=140, marker="s", edgecolors="k", zorder=2, label="dock",
@@ -245,7 +251,8 @@ def loads_map_draft(scenario: Scenario, net: RoadNetwork) -> dict[str, Any]:
     cb = fig.colorbar(sc, ax=ax)  # its limits follow the markers' (set_clim in loads_map_finish)
     ax.set_xlabel("x [m]")
     ax.set_ylabel("y [m]")
-    return {"fig": fig, "ax": ax, "cmap": cmap, "lines": lines, "dock": dock, "crossings": sc, "docks": sd,
+    return {"fig": fig, "ax": ax, "cmap": cmap, "lines": lines, "dock": dock, "way": way, "crossings": sc,
+            "waypoints": sw, "docks": sd,
             "colorbar": cb, "lanes": lanes, "n": (net.n_nodes, net.n_sections)}
 
 
@@ -277,8 +284,8 @@ def loads_map_finish(draft: dict[str, Any], path: Path, node_xi: np.ndarray, sec
                      label: str = "load ξ (node: visit probability; section: passes per trip)") -> None:
     """Complete a :func:`loads_map_draft` with the values and save it (see :func:`loads_map`):
     ``vmax`` = the largest value (at least 1e-12); section colours ``cmap(ξ / vmax)`` and widths
-    1 + 7 ξ / vmax pt; crossing markers coloured by ξ on [0, vmax], of area 40 + 260 ξ / vmax pt²;
-    dock markers coloured by ξ; then the colour bar, the labels, the legend, the layout and the PNG."""
+    1 + 7 ξ / vmax pt; crossing markers (waypoints: diamonds) coloured by ξ on [0, vmax], of area
+    40 + 260 ξ / vmax pt²; dock markers coloured by ξ; then the colour bar, the labels, the legend, the layout and the PNG."""
     node_xi, section_xi = np.asarray(node_xi), np.asarray(section_xi)
     if draft["n"] != (len(node_xi), len(section_xi)) or not (np.isfinite(node_xi).all()
                                                             and np.isfinite(section_xi).all()):
@@ -290,9 +297,16 @@ def loads_map_finish(draft: dict[str, Any], path: Path, node_xi: np.ndarray, sec
         lc.set_color(cmap(section_xi[sel] / vmax))
         lc.set_linewidth(widths[sel])
     sc, sd = draft["crossings"], draft["docks"]
-    sc.set_array(node_xi[~dock])
+    way = draft["way"]
+    cross = ~dock & ~way
+    sc.set_array(node_xi[cross])
     sc.set_clim(0, vmax)
-    sc.set_sizes(np.ma.ravel(40 + 260 * node_xi[~dock] / vmax))
+    sc.set_sizes(np.ma.ravel(40 + 260 * node_xi[cross] / vmax))
+    if draft["waypoints"] is not None:
+        sw = draft["waypoints"]
+        sw.set_array(node_xi[way])
+        sw.set_clim(0, vmax)
+        sw.set_sizes(np.ma.ravel(40 + 260 * node_xi[way] / vmax))
     sd.set_array(node_xi[dock])
     sd.set_clim(0, vmax)
     handles, labels = ax.get_legend_handles_labels()
@@ -320,7 +334,7 @@ def validation_scatter(path: Path, rows: list[tuple], title: str, label_worst: i
     ``label_worst`` largest departures |simulated − analytic| among them (or among all, when
     none disagrees) are labelled with their element and pair. Returns those labels.
     """
-    fig, ax = new_figure(figsize=(6.0, 5.6), dpi=110)
+    fig, ax = new_figure(figsize=(6.0, 6.2), dpi=110)
     any_bad = False
     for etype, marker, colour in (("node", "o", "tab:blue"), ("section", "s", "tab:orange")):
         sel = [r for r in rows if r[2] == etype]
@@ -354,7 +368,8 @@ def validation_scatter(path: Path, rows: list[tuple], title: str, label_worst: i
     ax.set_xlabel("analytic ξ (probability per trip)")
     ax.set_ylabel("simulated fraction of trips")
     ax.set_title(title, fontsize=10)
-    ax.legend(fontsize=8, loc="upper left")
+    # below the axes: inside, the legend hid the labels of points far above the diagonal (upper left)
+    ax.legend(fontsize=8, loc="upper center", bbox_to_anchor=(0.5, -0.11), ncol=2, frameon=False)
     save(fig, path)
     return labels
 

@@ -125,7 +125,7 @@ def replay_data(scenario: Scenario, net: RoadNetwork, results: list[SimResult], 
     for s in net.sections:
         lanes = s.lanes if (s.single_lane or s.oneway) else 2 * s.lanes
         sections.append({"id": s.id, "u": s.u, "v": s.v, "capacity": lanes, "oneway": s.oneway,
-                         "single_lane": s.single_lane})
+                         "single_lane": s.single_lane, "lanes": s.lanes})
     reps = []
     total = shown = 0
     for res in sorted(results, key=lambda r: r.replication):

@@ -35,15 +35,17 @@ ROUTING_TRAFFIC = {"shortest": "traffic on the shortest ways",
 
 
 def offered_served(scenario, results: list[SimResult]) -> tuple[int, int, int, int]:
-    """Open mode: (trips offered after the warm-up, trips completed after it, trips still waiting at
-    their origin at the end, trips unfinished at the end), summed over the replications."""
+    """Open mode: (trips offered after the warm-up, trips delivered after it — that reached their
+    destination after it, whenever they appeared: :meth:`SimResult.delivered` —, trips still waiting at
+    their origin at the end, trips unfinished at the end, whenever they appeared), summed over the
+    replications."""
     cfg = scenario.simulation
     trips = [r for res in results for r in res.trips]
     offered = sum(1 for res in results for a in res.arrivals if a[0] >= cfg.warmup)
-    done = sum(1 for r in trips if r[7] is not None and r[6] >= cfg.warmup)
+    delivered = sum(len(res.delivered()) for res in results)
     queued = sum(1 for r in trips if r.arrive is None and len(r.path) == 1)
     unfinished = sum(1 for r in trips if r[7] is None)
-    return offered, done, queued, unfinished
+    return offered, delivered, queued, unfinished
 
 
 def saturation_line(scenario, results: list[SimResult]) -> str | None:
@@ -58,15 +60,15 @@ def saturation_line(scenario, results: list[SimResult]) -> str | None:
         served = sum(res.tasks_served for res in results)
         if not offered or served >= SERVED_SHARE * offered:
             return None
-        return (f"the fleet is saturated: {offered} tasks arrived after the warm-up, {served} were served "
+        return (f"the fleet is saturated: {offered} tasks arrived after the warm-up, {served} were delivered in that time "
                 f"({100 * served / offered:.0f} %); the {cfg.fleet.robots} robots cannot keep up with this "
                 "arrival rate")
     offered, done, queued, unfinished = offered_served(scenario, results)
     if not offered or done >= SERVED_SHARE * offered:
         return None
-    return (f"the simulation is saturated: {offered} trips offered after the warm-up, {done} completed "
-            f"({100 * done / offered:.0f} %); {unfinished} unfinished at the end, {queued} of them still waiting at "
-            "their origin")
+    return (f"the simulation is saturated: {offered} trips offered after the warm-up, {done} delivered in that time "
+            f"({100 * done / offered:.0f} %); {unfinished} unfinished at the end (those of the warm-up included), "
+            f"{queued} of them still waiting at their origin")
 
 
 def _true(v) -> bool:
@@ -90,7 +92,8 @@ def verdict_line(validation: Validation | None, routing: str) -> str:
     undecided = sum(1 for v in col if str(v).strip().lower() == "undecided")
     model = MODEL_WORDS.get(validation.judged, validation.judged)
     err = next((e for e in validation.model_errors() if e[0] == validation.judged), None)
-    within = (f"{model} mean error {err[1]:.4f} against binomial noise {err[3]:.4f}, " if err is not None else f"{model} "
+    zero = " (every compared fraction is 0 or 1)" if err is not None and err[3] == 0 else ""
+    within = (f"{model} mean error {err[1]:.4f} against binomial noise {err[3]:.4f}{zero}, " if err is not None else f"{model} "
               ) + (f"within ±{validation.tolerance:g} on {100 * ok / len(col):.0f} % of the compared node rows"
                    + (f" ({undecided} undecided: too few trips)" if undecided else ""))
     if validation.judged == "paper":
@@ -223,6 +226,7 @@ def sim_markdown(scenario, net: RoadNetwork, results: list[SimResult], validatio
     cfg = scenario.simulation
     trips = [r for res in results for r in res.trips]
     done = [r for r in trips if r[7] is not None and r[6] >= cfg.warmup]
+    delivered = sum(len(res.delivered()) for res in results)
     unfinished = sum(1 for r in trips if r[7] is None)
     dur = [r[7] - r[6] for r in done]
     waits = [r[9] for r in done]
@@ -240,10 +244,11 @@ def sim_markdown(scenario, net: RoadNetwork, results: list[SimResult], validatio
         "",
         "| measure | value |",
         "|---|---:|",
-        f"| trips completed after warm-up | {len(done)} |",
+        f"| trips that appeared after the warm-up and completed (the trip times and waits below) | {len(done)} |",
         f"| trips still under way at the end | {unfinished} |",
-        f"| throughput | {3600 * len(done) / span if span > 0 else 0:.1f} trips/h |",
-        f"| tasks served ({task_word}) after warm-up | {tasks} |",
+        f"| trips delivered after the warm-up (reached their destination then, whenever they appeared) | {delivered} |",
+        f"| throughput (trips delivered per hour after the warm-up) | {3600 * delivered / span if span > 0 else 0:.1f} trips/h |",
+        f"| tasks served ({task_word} delivered) after warm-up | {tasks} |",
         f"| tasks/h | {3600 * tasks / span if span > 0 else 0:.1f} tasks/h |",
         f"| mean trip time | {np.mean(dur) if dur else math.nan:.1f} s |",
         f"| mean wait per trip | {np.mean(waits) if waits else math.nan:.2f} s |",
@@ -259,11 +264,12 @@ def sim_markdown(scenario, net: RoadNetwork, results: list[SimResult], validatio
         "",
     ]
     if cfg.mode == "open":
-        offered, _, queued, _ = offered_served(scenario, results)
-        if offered and len(done) < SERVED_SHARE * offered:
-            lines += [f"**Offered more than served:** {offered} trips arrived after the warm-up, {len(done)} were "
-                      f"completed; {queued} trips were still waiting at their origin at the end (the network is "
-                      "saturated at this arrival rate).", ""]
+        offered, _, queued, _ = offered_served(scenario, results)  # `delivered`: counted above
+        if offered and delivered < SERVED_SHARE * offered:
+            lines += [f"**Offered more than served:** {offered} trips appeared after the warm-up, {delivered} were "
+                      f"delivered in that time, {len(done)} of the trips that appeared after it completed; {queued} "
+                      "trips were still waiting at their origin at the end (the network is saturated at this "
+                      "arrival rate; its origins serve the oldest trips first).", ""]
     if cfg.mode == "fleet":
         lines += ["Tasks are the loaded trips; the empty trips that bring a robot to a task's origin count among "
                   "the trips completed but not among the tasks served.", ""]
@@ -308,8 +314,9 @@ def sim_markdown(scenario, net: RoadNetwork, results: list[SimResult], validatio
                     for r in queues[:8]],
                    "No robot waited for a place.")
     lines += ["", "Ranked by the time robots spend waiting to enter the place per simulated hour (passes/h × mean "
-              "wait): the bottlenecks, which need not be the fullest places above. A section direction is one "
-              "lane of a two-way section; `occupancy.csv` lists every place and every approach to a crossing.", ""]
+              "wait): the bottlenecks, which need not be the fullest places above. A section direction is a "
+              "section travelled one way (all its lanes that way; the two directions of a single-lane two-way "
+              "section share its one lane); `occupancy.csv` lists every place and every approach to a crossing.", ""]
     if "occupancy" in figures:
         lines += [f"![Occupancy]({figures['occupancy']})", "",
                   f"*Occupancy map: colour {COLOUR_SCALE_WORDS} and thickness both show the busy fraction of each "
@@ -366,8 +373,8 @@ def sim_markdown(scenario, net: RoadNetwork, results: list[SimResult], validatio
                           "routing, was not computed on this network (see \"Loads under congestion\")")
             elif validation.judged != own:
                 judged = (f"`within_tolerance` in validation.csv judges **{validation.judged}**: {own}, the model "
-                          f"of `{cfg.routing}` routing, has no values (the fixed point did not converge: see \"Loads under "
-                          "congestion\")")
+                          f"of `{cfg.routing}` routing, has no values (its fixed point found no steady state — saturated or not converged: see "
+                          "\"Loads under congestion\"), so the measured-q congestion ξ is judged instead")
             else:
                 judged = (f"`within_tolerance` in validation.csv judges **{validation.judged}**, the model of "
                           f"`{cfg.routing}` routing")

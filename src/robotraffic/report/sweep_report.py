@@ -60,12 +60,12 @@ def key_words(key: str, mode: str = "open") -> str:
 
 
 def point_saturation(result: SweepResult, scenario) -> dict[int, tuple[float, str]]:
-    """Per point of the summary: (share of the trips left unfinished at the end, mark). The mark names
-    what saturated — ``simulation`` (open mode: more than 1 − ``sim_tables.SERVED_SHARE`` of the trips
-    unfinished, i.e. fewer completed than that share of those offered), ``fixed point`` (the point's
-    congestion fixed point saturated, arrival-rate sweeps under shortest-unless-occupied routing, the
-    routing it models) — or is empty. The share is
-    unfinished / (completed after the warm-up + unfinished), means over the replications."""
+    """Per point of the summary: (delivered share, mark). The delivered share is what reached its
+    destination after the warm-up over what was offered after it (``tasks_served`` / ``tasks_offered``,
+    means over the replications; NaN with a backlog, where nothing is offered in excess) — the same
+    count as `run`'s saturation sentence. The mark names what saturated — ``simulation`` (that share
+    below ``sim_tables.SERVED_SHARE``), ``fixed point`` (the point's congestion fixed point saturated,
+    arrival-rate sweeps under shortest-unless-occupied routing, the routing it models) — or is empty."""
     from .sim_tables import SERVED_SHARE
 
     out: dict[int, tuple[float, str]] = {}
@@ -74,13 +74,12 @@ def point_saturation(result: SweepResult, scenario) -> dict[int, tuple[float, st
     open_mode = scenario.simulation.mode == "open"
     for d in result.summary.to_dict("records"):
         p = int(d["point"])
-        done, left = float(d.get("trips_mean", np.nan)), float(d.get("unfinished_mean", np.nan))
-        share = left / (done + left) if np.isfinite(done + left) and done + left > 0 else float("nan")
+        share = _fleet_served_share(d)  # open mode: every trip is a task
         marks = []
-        if open_mode and np.isfinite(share) and share > 1 - SERVED_SHARE:
+        if open_mode and share < SERVED_SHARE:
             marks.append("simulation")
-        elif not open_mode and (served := _fleet_served_share(d)) < SERVED_SHARE:
-            marks.append(f"simulation ({100 * served:.0f} % of the tasks served)")
+        elif not open_mode and share < SERVED_SHARE:
+            marks.append(f"simulation ({100 * share:.0f} % of the tasks served)")
         routing = d.get("simulation.routing", scenario.simulation.routing)
         if result.congestion_status.get(p) == "saturated" and routing == "shortest-unless-occupied":
             marks.append("fixed point")  # the model of that routing only (another's fixed point is a comparison)
@@ -144,7 +143,8 @@ def saturated_points(result: SweepResult, scenario) -> list[str]:
             served = _fleet_served_share(row.to_dict())
             what.append(f"the fleet served {100 * served:.0f} % of the tasks that arrived (offered more than served)")
         elif "simulation" in mark:
-            what.append(f"the simulation left {100 * share:.0f} % of the trips unfinished (offered more than served)")
+            what.append(f"the simulation delivered {100 * share:.0f} % of the trips offered after the warm-up "
+                        "(offered more than served)")
         if "fixed point" in mark:
             what.append("the congestion fixed point is saturated")
         lines.append(f"point {p} ({where}) saturated: " + "; ".join(what))
@@ -178,18 +178,25 @@ def _offered_per_hour(summary: pd.DataFrame, x_key: str, metric: str, mode: str)
     return x, 3600.0 * x
 
 
+CUT_FACTOR = 3.0
+"""A sweep figure's frame stops at this multiple of its largest mean when an interval reaches beyond it."""
+
+
 def _figure(path: Path, summary: pd.DataFrame, keys: list[str], metric: str, mode: str = "open") -> None:
     from .figures import plt
 
     x_key = keys[0]
     fig, ax = plt.subplots(figsize=(6.5, 4.2), dpi=110)
     groups = summary.groupby(keys[1:], sort=True) if len(keys) > 1 else [((), summary)]
+    means, highs = [], []
     for label, grp in groups:
         grp = grp.sort_values(x_key)
         y = grp[f"{metric}_mean"].to_numpy(dtype=float)
         lo = grp[f"{metric}_ci_low"].to_numpy(dtype=float)
         hi = grp[f"{metric}_ci_high"].to_numpy(dtype=float)
         yerr = np.vstack([np.nan_to_num(y - lo), np.nan_to_num(hi - y)])
+        means += list(y)
+        highs += list(hi)
         name = ", ".join(f"{key_words(k, mode)} = {v}"
                          for k, v in zip(keys[1:], label if isinstance(label, tuple) else (label,)))
         ax.errorbar(grp[x_key].astype(str) if grp[x_key].dtype == object else grp[x_key], y, yerr=yerr,
@@ -201,8 +208,18 @@ def _figure(path: Path, summary: pd.DataFrame, keys: list[str], metric: str, mod
     ax.set_xlabel(key_words(x_key, mode))
     ax.set_ylabel(metric_words(metric))
     what = metric_words(metric).split(" [")[0]
+    cut = ""
+    top = max((v for v in means if np.isfinite(v)), default=0.0)
+    if offered is not None:
+        top = max(top, float(np.max(offered[1])))
+    if top > 0 and max((v for v in highs if np.isfinite(v)), default=0.0) > CUT_FACTOR * top:
+        # an interval of two or three replications can be thousands of times the mean: it would flatten the
+        # means into the axis; the frame stops at CUT_FACTOR × the largest mean and the title says so
+        low = min((v for v in means if np.isfinite(v)), default=0.0)
+        ax.set_ylim(bottom=0.0 if low >= 0 else 1.1 * low, top=CUT_FACTOR * top)  # a metric ≥ 0 starts at 0
+        cut = f"\n(intervals cut at {CUT_FACTOR:g} × the largest mean: few replications)"
     ax.set_title(f"{what[0].upper()}{what[1:]} against {key_words(x_key, mode).split(' [')[0]}:\n"
-                 "mean and 95 % interval over replications (t on log scale)", fontsize=10)
+                 f"mean and 95 % interval over replications (t on log scale){cut}", fontsize=10)
     if len(keys) > 1 or offered is not None:
         ax.legend(fontsize=8)
     fig.tight_layout()
@@ -246,6 +263,11 @@ def congestion_part(tmp: Path, scenario, result: SweepResult, figures: bool) -> 
     if any(frozen.get(p, 0) for p in result.congestion_status):
         lines += ["", "Where runs froze (gridlock, or halted) the simulated loads are those of the traffic before "
                   "it froze; neither congestion model describes circular waits, so read those points with care."]
+    missing = [p for p in sorted(result.congestion_status) if not (table["point"] == p).any()]
+    if missing and len(table):
+        lines += ["", f"Point(s) {', '.join(map(str, missing))}: no pair completed 30 trips there (or no load model "
+                  "had values), so nothing is compared and congestion_error.csv has no row for them (simulate "
+                  "longer or with more replications)."]
     if not len(table):
         lines += ["", "No pair completed 30 trips at any point, or no load model had values (the congestion "
                   "models are not computed past the state budget): nothing to compare, and congestion_error.csv "
@@ -282,15 +304,19 @@ def write_sweep_report(dest: str | Path, scenario, result: SweepResult, *, argv:
         write_csv(tmp / "sweep_timings.csv", list(result.timings.columns), _frame_rows(result.timings))
         parts = []
         for k in keys:
-            # the values asked for (an interrupted sweep may have finished none of them)
+            # the values asked for, sorted as numbers (an interrupted sweep may have finished none of them)
             vals = sorted_values(result.grid[k] if k in result.grid else
                                  (result.runs[k].unique() if len(result.runs) else []))
             parts.append(k + " ∈ {" + ", ".join(map(str, vals)) + "}")
+        given_order = [(k, list(result.grid[k])) for k in keys
+                       if k in result.grid and list(result.grid[k]) != list(sorted_values(result.grid[k]))]
         lines = [
             f"# Sweep of {scenario.name}",
             "",
             f"Grid: {' × '.join(parts) or '—'}; {len(result.runs)} runs completed, {len(result.failures)} failed"
-            + (" — **interrupted**: the finished runs are kept" if result.interrupted else "") + ".",
+            + (" — **interrupted**: the finished runs are kept" if result.interrupted else "") + "."
+            + ("" if not given_order else " The values are listed sorted; the points are numbered in the order given ("
+               + "; ".join(f"{k}: {', '.join(map(str, v))}" for k, v in given_order) + ")."),
             f"Executor {executor}, {workers} worker(s); wall clock {wall_seconds:.1f} s (timings in `sweep_timings.csv`).",
             "",
             "Replication r of every point uses the same random streams (common random numbers), spawned "
@@ -319,7 +345,7 @@ def write_sweep_report(dest: str | Path, scenario, result: SweepResult, *, argv:
             for line in collapse_lines(result, scenario):
                 lines += [f"**Collapse: {line}.**", ""]
             lines += ["| point | " + " | ".join(keys) + " | replications | mean wait [s] (95 % CI) | "
-                      "throughput [trips/h] | tasks served [tasks/h] | unfinished trips | saturated | frozen runs |",
+                      "throughput [trips/h] | tasks served [tasks/h] | delivered / offered | saturated | frozen runs |",
                       "|---|" + "---|" * len(keys) + "---:|---:|---:|---:|---:|---|---:|"]
             for d in result.summary.to_dict("records"):
                 share, mark = sat.get(int(d["point"]), (float("nan"), ""))
@@ -331,12 +357,20 @@ def write_sweep_report(dest: str | Path, scenario, result: SweepResult, *, argv:
                     f"{('**' + mark + '**') if mark else '—'} | {d['frozen_runs']} |"
                 )
             lines += ["", "Tasks served are the loaded trips in fleet mode (every trip in open mode); the empty "
-                      "trips that bring a robot to its next task count in the throughput only. Unfinished trips: "
-                      "the share still under way or waiting at their origin at the end (means over the "
-                      f"replications). Saturated: `simulation` where, in open mode, more than "
-                      f"{100 * (1 - SERVED_SHARE):.0f} % of the trips were left unfinished, in fleet mode (no backlog) fewer "
-                      f"than {100 * SERVED_SHARE:.0f} % of the tasks that arrived were served (offered more than served), `fixed point` where the "
-                      "point's congestion fixed point saturated.", "", INTERVAL_METHOD]
+                      "trips that bring a robot to its next task count in the throughput only. Throughput and tasks "
+                      "served count what reached its destination after the warm-up, whenever it appeared; the mean "
+                      "wait, the trips that appeared after it. Delivered / offered: the trips (tasks in fleet "
+                      "mode) delivered after the warm-up over those offered after it, as `run` counts them (means "
+                      "over the replications; — with a backlog, where nothing is offered in excess). Saturated: "
+                      f"`simulation` where that share is below {100 * SERVED_SHARE:.0f} % (offered more than "
+                      "served), `fixed point` where the point's congestion fixed point saturated.", "", INTERVAL_METHOD]
+            few = int(result.summary["replications"].min()) if len(result.summary) else 0
+            if 2 <= few <= 3:
+                from scipy import stats
+
+                lines += ["", f"With {few} replications a 95 % interval takes t = {stats.t.ppf(0.975, few - 1):.1f} "
+                          f"({few - 1} degree{'s' if few > 2 else ''} of freedom) and is very wide (on the log scale "
+                          "it can reach thousands of times the mean): five or more replications give a usable one."]
         if len(result.failures):
             lines += ["", "Failed runs (parameters, replication, seed, error):", ""]
             for d in result.failures.to_dict("records"):

@@ -532,8 +532,8 @@ class FleetSimulation:
                 res = self.result
                 res.halted = True
                 res.halt_reason = "saturation"
-                raise _Halt(f"{len(self._open_robots)} trips in the system (limits.max_waiting="
-                            f"{self._max_waiting}): the arrivals outrun what the network serves at "
+                raise _Halt(f"{len(self._open_robots) + 1} trips in the system, the one just arrived included "
+                            f"(past limits.max_waiting={self._max_waiting}): the arrivals outrun what the network serves at "
                             f"{rate:g} trips/s")
         self._arrivals_done = True
 
@@ -688,7 +688,15 @@ class FleetSimulation:
             for robot in sorted(self.robots(), key=lambda r: r.id):
                 if robot.arc >= 0:
                     self._log_hop(robot, robot.node, self.arc_head[robot.arc], robot.last_move, None)
-        res.stuck_robots = len(stalled_set(self.robots(), self.env.now, 0.0, self._parked()))
+        stuck = stalled_set(self.robots(), self.env.now, 0.0, self._parked())
+        res.stuck_robots = len(stuck)
+        timeout = self.cfg.stall_timeout
+        # under way (past the first section of the trip: a robot still at its origin is in the origin's
+        # queue, which the saturation line counts), waiting, in no stalled set, not moved for stall_timeout
+        idle_for = [self.env.now - r.last_move for r in self.robots()
+                    if r not in stuck and r.trip is not None and len(r.trip.path) > 1 and r.waiting_on is not None
+                    and self.env.now - r.last_move >= timeout]
+        res.starved = (len(idle_for), max(idle_for, default=0.0))
         if res.operator_moves and not res.halted:
             res.warnings.append(
                 f"replication {self.replication}: {res.operator_moves} operator move(s) cleared {res.gridlocks} "
@@ -697,6 +705,12 @@ class FleetSimulation:
             )
         if res.stuck_robots and not res.halted:
             res.warnings.append(f"replication {self.replication}: {res.stuck_robots} robot(s) blocked at the end")
+        if res.starved[0] and not res.halted:
+            res.warnings.append(
+                f"replication {self.replication}: {res.starved[0]} robot(s) waiting at the end had not moved for "
+                f"stall_timeout ({timeout:g} s) or longer (the longest {res.starved[1]:.0f} s) while the traffic "
+                "around them moved: avoid-deadlocks admits a move by safety, not by how long a robot has waited "
+                "(progress, not bounded waiting: docs/simulation.md)")
         span = max(self.env.now - self._warm, 1e-12)
         hours = span / 3600.0
         net = self.net

@@ -196,8 +196,10 @@ class SimResult:
     ``on_gridlock: halt``); ``gridlock_time`` is when the first freeze began — a gridlock, or a
     deadlock no re-routing resolved (NaN if none).
     ``stuck_robots``: robots waiting at the end that belong to a stalled set (in it, or
-    queued behind it). ``operator_moves``: robots moved out of a deadlock or gridlock by
-    ``on_gridlock: clear``.
+    queued behind it). ``starved``: (robots, longest s) — robots under way (past their origin) waiting at the end that
+    had not moved for ``stall_timeout`` or longer while they were in no stalled set (the traffic
+    around them kept moving: avoid-deadlocks admits by safety, not by waiting time).
+    ``operator_moves``: robots moved out of a deadlock or gridlock by ``on_gridlock: clear``.
     """
 
     replication: int
@@ -211,6 +213,7 @@ class SimResult:
     halt_reason: str = ""
     gridlock_time: float = math.nan
     stuck_robots: int = 0
+    starved: tuple[int, float] = (0, 0.0)
     operator_moves: int = 0
     end_time: float = 0.0
     warmup: float = 0.0
@@ -239,10 +242,20 @@ class SimResult:
     def trips_completed(self) -> int:
         return len(self.completed())
 
+    def delivered(self, start: float | None = None) -> list:
+        """Trips that reached their destination at or after ``start`` (default: the warm-up's end),
+        whenever they appeared: what the network delivered in the measured time, the throughput's count.
+        In steady state it differs from :meth:`completed` only by the trips under way at the two ends;
+        past saturation the origins' queues serve the trips of the warm-up first, so few of the trips
+        that appeared after it complete while the network still delivers."""
+        t0 = self.warmup if start is None else start
+        return [r for r in self.trips if r.arrive is not None and r.arrive >= t0]
+
     @property
     def tasks_served(self) -> int:
-        """Loaded trips (fleet mode) or trips (open mode: every trip is a task) completed after warm-up."""
-        return sum(1 for r in self.completed() if r.kind != "empty")
+        """Loaded trips (fleet mode) or trips (open mode: every trip is a task) delivered after the warm-up
+        (:meth:`delivered`: reached their destination then, whenever they appeared)."""
+        return sum(1 for r in self.delivered() if r.kind != "empty")
 
     @property
     def deadlocks_resolved(self) -> int:
