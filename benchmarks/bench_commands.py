@@ -183,7 +183,7 @@ def helper_timeline(f: Path, tmp: Path, runs: int) -> str:
             "without)")
 
 
-def run_row(tmp: Path, quick: bool, serial: bool = False) -> None:
+def run_row(tmp: Path, quick: bool, serial: bool = False, bare_runs: int = 3) -> None:
     duration = 3600.0 if quick else 8 * 3600.0
     sc = grid_fleet(20, 140, duration, robot=True)
     d = sc.model_dump(by_alias=True, exclude_none=True)
@@ -198,11 +198,14 @@ def run_row(tmp: Path, quick: bool, serial: bool = False) -> None:
     sim = timings["simulation"]
     hops = int(re.search(r"\| hops \(section traversals\) \| (\d+) \|", (out / "summary.md").read_text()).group(1))
     net = RoadNetwork(sc)
-    c0 = time.process_time()
-    t_bare, hops_bare = bare_simpy_hops(net, 140, max(hops // 140, 1), 1.0, 1.0)
-    c_bare = time.process_time() - c0
-    bare_same = t_bare * hops / max(hops_bare, 1)
-    bare_cpu = c_bare * hops / max(hops_bare, 1)
+    # the baseline is timed as often as asked (median): one run of it moved by ±15 % on an idle machine
+    bares, cpus = [], []
+    for _ in range(bare_runs):
+        c0 = time.process_time()
+        t_bare, hops_bare = bare_simpy_hops(net, 140, max(hops // 140, 1), 1.0, 1.0)
+        cpus.append((time.process_time() - c0) * hops / max(hops_bare, 1))
+        bares.append(t_bare * hops / max(hops_bare, 1))
+    bare_same, bare_cpu = statistics.median(bares), statistics.median(cpus)
     rest = t_cmd - sim
     work = sum(v for k, v in timings.items() if k not in ("simulation", "waiting for the analytic stages"))
     how = ("analytic stages in sequence (ROBOTRAFFIC_OVERLAP=0)" if serial else
@@ -215,7 +218,8 @@ def run_row(tmp: Path, quick: bool, serial: bool = False) -> None:
           f"{'met' if rest <= 0.25 * sim else 'NOT met'}); the non-simulation stages' own time {work:.1f} s = "
           f"{work / sim:.0%}" + (f"; outside the stages (start-up, scenario, work estimate, report) {t_cmd - staged:.1f} s"
                                  if serial else ""))
-    print(f"  whole command / bare SimPy loop of the same {hops} hops ({bare_same:.1f} s): x{t_cmd / bare_same:.2f} "
+    spread = f", median of {len(bares)}: " + " / ".join(f"{b:.1f}" for b in bares) if len(bares) > 1 else ""
+    print(f"  whole command / bare SimPy loop of the same {hops} hops ({bare_same:.1f} s{spread}): x{t_cmd / bare_same:.2f} "
           f"(target <= 3: {'met' if t_cmd <= 3 * bare_same else 'NOT met'}); in CPU time {c_cmd:.1f} s / {bare_cpu:.1f} s: "
           f"x{c_cmd / bare_cpu:.2f}" + ("" if serial else " (the helper process's CPU included)"))
 
@@ -231,9 +235,9 @@ def main() -> None:
         if args.only in (None, "loads"):
             loads_row(Path(tmp), 3 if args.quick else 7)
         if args.only in (None, "run"):
-            run_row(Path(tmp), args.quick)
+            run_row(Path(tmp), args.quick, bare_runs=1 if args.quick else 3)
             if args.serial:
-                run_row(Path(tmp), args.quick, serial=True)
+                run_row(Path(tmp), args.quick, serial=True, bare_runs=1 if args.quick else 3)
                 a, b = Path(tmp) / "g20", Path(tmp) / "g20s"
                 same = all((a / f.name).read_bytes() == f.read_bytes() for f in b.glob("*.csv"))
                 print(f"  reports of both runs identical (every CSV byte for byte): {'yes' if same else 'NO'}")
