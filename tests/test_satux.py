@@ -310,3 +310,30 @@ def test_a_saturated_fixed_point_with_a_backlog_is_the_models_failure_not_the_fl
     one = _pred("saturated")
     one.arrival_rate = 1
     assert "saturated at 1 trip/s" in congestion_warning(one)
+
+
+def test_a_sweep_counts_runs_halted_by_saturation_apart_from_frozen_ones(tmp_path, capsys):
+    """Left by the last session: a sweep counted runs halted by saturation among the runs that froze
+    ("gridlock, or halted"), though nothing gridlocked. sweep.csv now names the halt reason, the
+    summary counts ``saturated_runs`` apart from ``frozen_runs`` and says which warning applies."""
+    import pandas as pd
+
+    d = {"name": "sat", "network": {
+        "nodes": [{"id": "A", "x": 0, "y": 0, "kind": "dock"}, {"id": "B", "x": 10, "y": 0, "kind": "dock"},
+                  {"id": "C", "x": 5, "y": 5, "kind": "dock"}],
+        "edges": [{"from": "A", "to": "B", "single_lane": True}, {"from": "B", "to": "C"}, {"from": "A", "to": "C"}]},
+        "simulation": {"mode": "open", "arrival_rate": 0.05, "duration": 600, "replications": 2},
+        "limits": {"max_waiting": 300}}
+    code, _, err = run_cli(capsys, "sweep", write(tmp_path, d), "--set", "simulation.arrival_rate=0.05,50",
+                           "--out", tmp_path / "s", "--no-figures")
+    assert code == 0, err
+    runs = pd.read_csv(tmp_path / "s" / "sweep.csv", keep_default_na=False)
+    high = runs[runs["simulation.arrival_rate"] == 50]
+    low = runs[runs["simulation.arrival_rate"] == 0.05]
+    assert list(high["halt_reason"]) == ["saturation", "saturation"] and (high["halted"] == 1).all()
+    assert list(low["halt_reason"]) == ["", ""] and (low["halted"] == 0).all()
+    summary = pd.read_csv(tmp_path / "s" / "sweep_summary.csv")
+    assert list(summary["saturated_runs"]) == [0, 2] and list(summary["frozen_runs"]) == [0, 0]
+    text = (tmp_path / "s" / "summary.md").read_text()
+    assert "runs halted by saturation" in text and "runs froze" not in text
+    assert "2 of 2 runs halted by saturation" in err

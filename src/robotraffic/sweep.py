@@ -9,7 +9,9 @@ compared under common random numbers.
 
 Each run is an independent task returning headline metrics; served tasks (loaded trips in fleet
 mode, trips in open mode) are counted apart from empty repositioning trips. Per point the summary
-counts the runs that froze (halted, or a gridlock seen: ``frozen_runs``) and gives the mean,
+counts the runs that froze (halted by a deadlock or a gridlock, or a gridlock seen: ``frozen_runs``)
+and those halted by saturation (open mode, more than ``limits.max_waiting`` trips in the system:
+``saturated_runs``; ``halt_reason`` in sweep.csv says which) and gives the mean,
 the standard deviation and a 95 % interval of the mean of every metric. Every metric is
 non-negative (counts, rates, times, probabilities), so the interval is the Student-t interval
 on the log scale (delta method, :func:`positive_interval`):
@@ -285,6 +287,7 @@ def run_point(doc: dict, replication: int, warmup: str = "fixed", congestion: bo
         "p95_wait": float(np.percentile(waits, 95)) if len(kept) else math.nan,
         "deadlocks": len(res.deadlocks),
         "halted": int(res.halted),
+        "halt_reason": res.halt_reason if res.halted else "",
         "gridlocks": res.gridlocks,
         "gridlock_time": res.gridlock_time,
         "sigma_across_max": math.nan,
@@ -332,15 +335,24 @@ class SweepResult:
     congestion_status: dict = field(default_factory=dict)  # point -> the fixed point's status
 
 
+def _halted_by_saturation(grp: pd.DataFrame) -> pd.Series:
+    """Per run: True where it was halted by saturation (``halt_reason`` ``saturation``)."""
+    if "halt_reason" not in grp:
+        return pd.Series(False, index=grp.index)
+    return (grp["halted"] > 0) & (grp["halt_reason"].fillna("").astype(str) == "saturation")
+
+
 def summarise(runs: pd.DataFrame, keys: list[str], waits: dict[tuple[int, int], np.ndarray] | None = None,
               level: float = 0.95) -> pd.DataFrame:
-    """Per point: n, runs that froze (halted or gridlocked), mean, std and the log-scale interval
-    (:func:`positive_interval`) of every metric (batch means of the waits when n = 1)."""
+    """Per point: n, runs that froze (halted by a deadlock or gridlock, or gridlocked), runs halted by
+    saturation, mean, std and the log-scale interval (:func:`positive_interval`) of every metric (batch
+    means of the waits when n = 1)."""
     rows = []
     for point, grp in runs.groupby("point", sort=True):
-        frozen = int(((grp["halted"] > 0) | (grp["gridlocks"] > 0)).sum())
+        saturated = _halted_by_saturation(grp)
+        frozen = int((((grp["halted"] > 0) & ~saturated) | (grp["gridlocks"] > 0)).sum())
         row: dict[str, Any] = {"point": point, **{k: grp[k].iloc[0] for k in keys}, "replications": len(grp),
-                               "frozen_runs": frozen}
+                               "frozen_runs": frozen, "saturated_runs": int(saturated.sum())}
         for m in METRICS:
             x = grp[m].to_numpy(dtype=float)
             ok = x[~np.isnan(x)]
@@ -526,7 +538,7 @@ def sweep(
             run_batch(more)
     except KeyboardInterrupt:
         interrupted = True
-    runs = pd.DataFrame([rows[k] for k in sorted(rows)], columns=["point", *keys, "replication", *METRICS])
+    runs = pd.DataFrame([rows[k] for k in sorted(rows)], columns=["point", *keys, "replication", *METRICS, "halt_reason"])
     summary = summarise(runs, keys, waits) if len(runs) else pd.DataFrame()
     fail_df = pd.DataFrame(failures, columns=list(dict.fromkeys(["point", *keys, "replication", "seed", "error"])))
     fail_df = fail_df.sort_values(["point", "replication"]).reset_index(drop=True) if len(fail_df) else fail_df

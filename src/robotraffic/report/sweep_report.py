@@ -76,8 +76,9 @@ def point_saturation(result: SweepResult, scenario) -> dict[int, tuple[float, st
         p = int(d["point"])
         share = _fleet_served_share(d)  # open mode: every trip is a task
         marks = []
-        if open_mode and share < SERVED_SHARE:
-            marks.append("simulation")
+        halted = int(d.get("saturated_runs", 0) or 0)
+        if open_mode and (share < SERVED_SHARE or halted):
+            marks.append("simulation" + (f" ({halted} of {d['replications']} runs halted)" if halted else ""))
         elif not open_mode and share < SERVED_SHARE:
             marks.append(f"simulation ({100 * share:.0f} % of the tasks served)")
         routing = d.get("simulation.routing", scenario.simulation.routing)
@@ -145,6 +146,9 @@ def saturated_points(result: SweepResult, scenario) -> list[str]:
         elif "simulation" in mark:
             what.append(f"the simulation delivered {100 * share:.0f} % of the trips offered after the warm-up "
                         "(offered more than served)")
+            if row.get("saturated_runs", 0) > 0:
+                what.append(f"{int(row['saturated_runs'])} of {int(row['replications'])} runs halted by saturation "
+                            "(more than limits.max_waiting trips in the system)")
         if "fixed point" in mark:
             what.append("the congestion fixed point is saturated")
         lines.append(f"point {p} ({where}) saturated: " + "; ".join(what))
@@ -326,11 +330,19 @@ def write_sweep_report(dest: str | Path, scenario, result: SweepResult, *, argv:
         if len(result.summary):
             frozen = [d for d in result.summary.to_dict("records") if d["frozen_runs"] > 0]
             if frozen:
-                lines += ["**Warning: runs froze (halted, or robots gridlocked) at "
+                lines += ["**Warning: runs froze (halted by a deadlock or a gridlock, or robots gridlocked) at "
                           + "; ".join(f"point {d['point']} (" + ", ".join(f"{k}={d[k]}" for k in keys)
                                       + f"): {d['frozen_runs']} of {d['replications']} runs" for d in frozen)
                           + ".** Their figures cover only the time before the traffic froze "
-                          "(`frozen_runs` in `sweep_summary.csv`; `halted`, `gridlocks`, `gridlock_time` in `sweep.csv`).",
+                          "(`frozen_runs` in `sweep_summary.csv`; `halted`, `halt_reason`, `gridlocks`, `gridlock_time` "
+                          "in `sweep.csv`).", ""]
+            halted = [d for d in result.summary.to_dict("records") if d.get("saturated_runs", 0) > 0]
+            if halted:
+                lines += ["**Warning: runs halted by saturation (more than `limits.max_waiting` trips in the system) at "
+                          + "; ".join(f"point {d['point']} (" + ", ".join(f"{k}={d[k]}" for k in keys)
+                                      + f"): {d['saturated_runs']} of {d['replications']} runs" for d in halted)
+                          + ".** The network does not serve the traffic offered there; their figures cover only the "
+                          "time before the halt (`saturated_runs` in `sweep_summary.csv`, `halt_reason` in `sweep.csv`).",
                           ""]
             from .sim_tables import SERVED_SHARE
 
