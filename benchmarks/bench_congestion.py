@@ -2,6 +2,8 @@
 
 Run with ``.venv/bin/python benchmarks/bench_congestion.py [--trips N] [--layouts a,b] [--quick] [--figure PATH]``
 (``--figure``: the table drawn as the sweep's ``congestion_error.png``, one line style per layout;
+``--cache DIR``: each simulation kept and reused, so that a change of the model is judged on the same trips;
+``--fp-only``: the fixed point alone, without the measured-q loads;
 ``--holdout``: the measured q of each run also judged on a second, independent run — the next seed —
 since a q measured on the very trips it is compared with absorbs part of their sampling noise).
 
@@ -128,6 +130,29 @@ def sim_busiest(res, net) -> float:
                or (r[0] == "node" and r[1] in limited)) and math.isfinite(r[2]))
 
 
+SIM_CACHE = ""
+"""``--cache DIR``: each rate's simulation is kept there (pickle, keyed by layout, rate, trips and seed) and
+read back on the next run, so that model variants are judged on the same trips."""
+FP_ONLY = False
+"""``--fp-only``: the fixed point only (no measured-q loads; their columns are nan)."""
+
+
+def _simulated(sc, net, name: str, trips: int):
+    if not SIM_CACHE:
+        return simulate(sc, net)
+    import pickle
+
+    path = os.path.join(SIM_CACHE, f"{os.path.basename(name)}-{sc.simulation.arrival_rate:g}-{trips}-{sc.seed}.pkl")
+    if os.path.exists(path):
+        with open(path, "rb") as f:
+            return pickle.load(f)
+    res = simulate(sc, net)
+    os.makedirs(SIM_CACHE, exist_ok=True)
+    with open(path, "wb") as f:
+        pickle.dump(res, f)
+    return res
+
+
 def run(name: str, trips: int, quick: bool, rates: list[float] | None = None, holdout: bool = False) -> list[dict]:
     sc0 = layout(name)
     net = RoadNetwork(sc0)
@@ -155,11 +180,11 @@ def run(name: str, trips: int, quick: bool, rates: list[float] | None = None, ho
     for rate in todo:
         sc = open_mode(sc0, rate, duration=300.0 + trips / rate)
         t0 = time.perf_counter()
-        res = simulate(sc, net)
+        res = _simulated(sc, net, name, trips)
         t_sim = time.perf_counter() - t0
         mq = measured_q(net, res, by_target=True)
         cg, cgt = {}, {}
-        for a, b, _ in sc.od_pairs():
+        for a, b, _ in ([] if FP_ONLY else sc.od_pairs()):
             kw = dict(wait_weights=mq.wait_weights, first=first, cache=cache, eps=1e-9,
                       max_states=FP_BUDGET["max_states"], samples=max(int(2.5 * FP_BUDGET["samples"]), 20_000), seed=1)
             cg[(a, b)] = congestion_loads(net, a, b, mq.q, q_alt=mq.q_alt, **kw).node_xi
@@ -177,11 +202,12 @@ def run(name: str, trips: int, quick: bool, rates: list[float] | None = None, ho
         n_try = sum(c[2] for r in res for c in r.alt_checks.values() if len(c) > 2)
         n_ref = sum(c[3] for r in res for c in r.alt_checks.values() if len(c) > 2)
         m_paper, n_rows, _ = node_visit_mae(net, pp, res)
-        m_meas, _, noise = node_visit_mae(net, cg, res)  # the noise level of a model as good as measured-q
+        m_meas, _, noise = (node_visit_mae(net, cg, res) if cg  # the noise level of a model as good as measured-q
+                            else (math.nan, 0, node_visit_mae(net, fp.node_xi(), res)[2]))  # --fp-only
         row = {
             "layout": name, "rate": rate, "trips": len(comp), "u_sim": sim_busiest(res, net), "u_fp": fp.max_utilisation,
             "paper": m_paper, "shortest": node_visit_mae(net, sw, res)[0], "measured": m_meas,
-            "measured_t": node_visit_mae(net, cgt, res)[0],
+            "measured_t": node_visit_mae(net, cgt, res)[0] if cgt else math.nan,
             "fixed": node_visit_mae(net, fp.node_xi(), res)[0], "noise": noise, "rows": n_rows,
             "t_sim": tt_sim, "t_fp": tt_fp, "status": fp.status, "it": fp.iterations, "sec_sim": t_sim,
             "sec_fp": t_fp, "halted": any(r.halted for r in res),
@@ -191,7 +217,7 @@ def run(name: str, trips: int, quick: bool, rates: list[float] | None = None, ho
             "w_sim": float(np.mean([r.wait for r in comp])),
             "w_fp": float(sum(shares[(od.origin, od.destination)] * w for od, w in zip(fp.per_od, fp.trip_wait))),
         }
-        ok_m = row["measured_t"] <= 0.012  # measured q per target (the pooled one is printed beside it)
+        ok_m = FP_ONLY or row["measured_t"] <= 0.012  # measured q per target (the pooled one is printed beside it)
         ok_f = row["fixed"] <= 0.02 and row["fixed"] <= row["paper"] / 3
         ok_t = abs(tt_fp / tt_sim - 1) <= 0.05
         row["verdict"] = " ".join(k for k, ok in (("measured", ok_m), ("fixed", ok_f), ("time", ok_t)) if not ok) or "ok"
@@ -229,7 +255,11 @@ def main() -> None:
                     help="fixed point and measured q: exact enumeration up to this many states per pair, else Monte Carlo")
     ap.add_argument("--fp-samples", type=int, default=20_000,
                     help="fixed point: Monte Carlo trips per pair (measured q: 2.5 times as many, at least 20000)")
+    ap.add_argument("--cache", default="", help="keep each simulation in this folder and reuse it (same trips)")
+    ap.add_argument("--fp-only", action="store_true", help="the fixed point only, no measured-q loads")
     args = ap.parse_args()
+    global SIM_CACHE, FP_ONLY
+    SIM_CACHE, FP_ONLY = args.cache, args.fp_only
     FP_BUDGET.update(max_states=args.fp_max_states, samples=args.fp_samples)
     print(f"# load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores; {args.trips} trips per rate")
     print("layout        rate   trips  Usim   Ufp  paper  short measured meas/t   fixed  noise   Tsim    Tfp   dT   "
