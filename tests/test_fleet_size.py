@@ -16,7 +16,7 @@ from test_sim import RING
 PAPER = SCENARIOS / "paper-four-docks.yaml"
 WARMUP = 200.0
 FLEET_COLUMNS = ["robots", "replications", "tasks_per_hour", "ci_low", "ci_high", "mean_trip_time", "mean_wait",
-                 "gridlocks", "halted_runs"]
+                 "gridlocks", "halted_runs", "served_share"]
 META_COLUMNS = ["replication", "end_time", "halted", "halt_reason", "gridlock_time", "trips_completed",
                 "tasks_served", "deadlocks_resolved", "stuck_robots"]
 

@@ -691,6 +691,12 @@ def fleet_size_cmd(
         if r.gridlocks > 0 or r.halted_runs > 0:
             _warn(f"{int(r.robots)} robots: {int(r.gridlocks)} freeze(s) (gridlocks or unresolved deadlocks), {int(r.halted_runs)} of "
                   f"{int(r.replications)} runs halted; tasks/h there count only what was served before")
+    from .report.sim_tables import SERVED_SHARE
+
+    for r in table.itertuples():
+        if r.served_share < SERVED_SHARE:
+            _warn(f"{int(r.robots)} robots: the fleet served {100 * r.served_share:.0f} % of the tasks that arrived "
+                  "after the warm-up (too few robots for the task rate)")
     verdict = knee_and_collapse(table)
     knee = "no task served" if verdict["knee"] is None else f"knee at {verdict['knee']} robots ({verdict['knee_tph']:.1f} tasks/h)"
     if verdict["knee"] is not None and verdict["knee"] == max(sizes):

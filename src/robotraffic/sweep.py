@@ -555,7 +555,7 @@ def sweep(
 
 FLEET_KEY = "simulation.fleet.robots"
 FLEET_SIZE_COLUMNS = ["robots", "replications", "tasks_per_hour", "ci_low", "ci_high", "mean_trip_time", "mean_wait",
-                      "gridlocks", "halted_runs"]
+                      "gridlocks", "halted_runs", "served_share"]
 
 
 def fleet_size_table(result: SweepResult, robots: list[int] | None = None, level: float = 0.95) -> pd.DataFrame:
@@ -565,7 +565,9 @@ def fleet_size_table(result: SweepResult, robots: list[int] | None = None, level
     ``ci_low``/``ci_high``: Student-t interval over replications (NaN for one), ``ci_low`` clipped
     at 0 (a throughput is never negative); ``mean_trip_time``/``mean_wait``: means over
     replications of the per-run means; ``gridlocks``: summed over the runs; ``halted_runs``: runs
-    that ended early. Fleet sizes in ``robots`` whose runs all failed get a row with 0 replications.
+    that ended early; ``served_share``: tasks served after the warm-up over the tasks that arrived after
+    it (means over replications, as ``sweep``'s delivered / offered; NaN with a backlog, where nothing is
+    offered in excess). Fleet sizes in ``robots`` whose runs all failed get a row with 0 replications.
     """
     runs = result.runs
     sizes = set(robots or [])
@@ -590,6 +592,8 @@ def fleet_size_table(result: SweepResult, robots: list[int] | None = None, level
             "ci_high": hi, "mean_trip_time": mean("mean_trip_time"), "mean_wait": mean("mean_wait"),
             "gridlocks": int(grp["gridlocks"].sum()) if len(grp) else 0,
             "halted_runs": int((grp["halted"] > 0).sum()) if len(grp) else 0,
+            "served_share": (mean("tasks_served") / mean("tasks_offered")
+                             if len(grp) and mean("tasks_offered") > 0 else math.nan),
         })
     return pd.DataFrame(rows, columns=FLEET_SIZE_COLUMNS)
 

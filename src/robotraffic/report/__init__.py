@@ -214,6 +214,15 @@ def _congestion_nodes_part(tmp: Path, scenario: Scenario, net: RoadNetwork, vali
             nodes_caption(len(rows), len(shown), absent, idle), ""]
 
 
+def _busier_direction(occ_rows: dict, section: str) -> float:
+    """The busy fraction the occupancy map draws for a section: the larger of its own (lanes summed over
+    both directions) and each direction's, so a direction that is always full is not drawn half busy."""
+    vals = [occ_rows.get(("section", section), 0.0)]
+    vals += [occ_rows.get(("section_direction", f"{section}:{d}"), 0.0) for d in ("forward", "backward")]
+    vals = [v for v in vals if v == v]  # NaN: not measured
+    return max(vals, default=0.0)
+
+
 def saturation_notes(st) -> list[str]:
     """What saturated, one sentence each (no final stop): the simulation (open mode: offered against
     served, the unfinished trips) and the congestion fixed point (``saturated`` and its places, not
@@ -229,6 +238,11 @@ def saturation_notes(st) -> list[str]:
 
         line = saturation_line(st.scenario, st.runs)
         carried = line is None
+        if line:
+            out.append(line)
+        from .sim_tables import buffer_line, pooled_occupancy
+
+        line = buffer_line(st.scenario, st.net, pooled_occupancy(st.runs))
         if line:
             out.append(line)
     routing = st.scenario.simulation.routing
@@ -283,7 +297,8 @@ def write_report(
                 occ_rows = {(r[0], r[1]): r[2] for r in occ}
                 node_busy = np.array([occ_rows.get(("node", nid), 0.0) for nid in net.node_ids])
                 node_busy = np.where(np.array([k == "crossing" for k in net.kind]), node_busy, 0.0)
-                sec_busy = np.array([occ_rows.get(("section", sec.id), 0.0) for sec in net.sections])
+                # a two-way section: its busier direction (a full direction is a queue, whatever the other does)
+                sec_busy = np.array([_busier_direction(occ_rows, sec.id) for sec in net.sections])
                 figs["occupancy"] = "figures/occupancy_map.png"
                 loads_map(tmp / figs["occupancy"], scenario, net, np.nan_to_num(node_busy), np.nan_to_num(sec_busy),
                           f"{scenario.name}: occupancy ({scenario.simulation.routing})",

@@ -68,6 +68,15 @@ def write_fleet_size_report(dest: str | Path, scenario, result: SweepResult, tab
                                   f"{int(r.replications)} runs halted)" for r in frozen.itertuples())
                       + ".** Tasks/h there count only what was served before it froze (`halted`, `gridlocks`, "
                       "`gridlock_time` per run in `sweep.csv`).", ""]
+        from .sim_tables import SERVED_SHARE
+
+        short = table[table["served_share"] < SERVED_SHARE]  # NaN (a backlog) compares False
+        if len(short):
+            lines += ["**Warning: the fleet does not keep up with the tasks offered at "
+                      + "; ".join(f"{int(r.robots)} robots ({100 * r.served_share:.0f} % of the tasks that arrived "
+                                  "were served)" for r in short.itertuples())
+                      + ".** Tasks pile up there: its waits and tasks/h are those of a saturated fleet, not of the "
+                      "traffic offered (`served_share` in `fleet_size.csv`).", ""]
         reps = sorted({int(n) for n in table["replications"]})
         lines += [
             f"Fleet sizes {', '.join(str(int(n)) for n in table['robots'])} robots, "
@@ -85,14 +94,18 @@ def write_fleet_size_report(dest: str | Path, scenario, result: SweepResult, tab
             "a throughput cannot be negative. Replication r of every fleet size uses the same random streams "
             "(common random numbers), so fleet sizes are compared on the same tasks.",
             "",
-            "| robots | replications | tasks/h (95 % CI) | mean trip time [s] | mean wait [s] | gridlocks | halted runs |",
-            "|---:|---:|---:|---:|---:|---:|---:|",
+            "| robots | replications | tasks/h (95 % CI) | served / offered | mean trip time [s] | mean wait [s] "
+            "| gridlocks | halted runs |",
+            "|---:|---:|---:|---:|---:|---:|---:|---:|",
         ]
         for r in table.itertuples():
             ci = "" if math.isnan(r.ci_low) else f" ({r.ci_low:.1f}, {r.ci_high:.1f})"
-            lines.append(f"| {int(r.robots)} | {int(r.replications)} | {_num(r.tasks_per_hour)}{ci} | "
+            share = "—" if not np.isfinite(r.served_share) else f"{100 * r.served_share:.0f} %"
+            lines.append(f"| {int(r.robots)} | {int(r.replications)} | {_num(r.tasks_per_hour)}{ci} | {share} | "
                          f"{_num(r.mean_trip_time)} | {_num(r.mean_wait, 2)} | {int(r.gridlocks)} | {int(r.halted_runs)} |")
-        lines.append("")
+        lines += ["", "Served / offered: the tasks served after the warm-up over the tasks that arrived after it "
+                  "(means over replications; — with a backlog, where a task is drawn whenever a robot is free); "
+                  f"below {100 * SERVED_SHARE:.0f} % the fleet is too small for the task rate.", ""]
         if verdict["knee"] is None:
             lines.append("**Knee: none** — no fleet size served any task.")
         else:

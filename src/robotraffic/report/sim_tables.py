@@ -71,6 +71,32 @@ def saturation_line(scenario, results: list[SimResult]) -> str | None:
             f"{queued} of them still waiting at their origin")
 
 
+BUFFER_ROBOTS = 1.0
+"""A node other than a dock, without a capacity, where robots are present on average at least this many is
+named: the model lets any number of robots wait there (they leave the section before it)."""
+
+
+def buffer_line(scenario, net: RoadNetwork, occupancy: list[tuple]) -> str | None:
+    """Waypoints and crossings without a capacity where robots piled up (mean present ≥
+    :data:`BUFFER_ROBOTS`): such a node is an unlimited buffer in the model, which a real aisle is not.
+    One sentence (no final stop), or None."""
+    kind = dict(zip(net.node_ids, net.kind))
+    unlimited = {nid for nid, cap in zip(net.node_ids, net.capacity) if cap is None and kind[nid] != "dock"}
+    piled = sorted(((r[1], r[2]) for r in occupancy if r[0] == "node" and r[1] in unlimited
+                    and math.isfinite(r[2]) and r[2] >= BUFFER_ROBOTS), key=lambda x: (-x[1], x[0]))
+    if not piled:
+        return None
+    where = ", ".join(f"{nid} ({kind[nid]}) {v:.1f}" for nid, v in piled[:5]) + (", ..." if len(piled) > 5 else "")
+    return (f"robots queued at places without a capacity (mean robots present: {where}): a node without "
+            "`capacity` holds any number of robots in the model (they leave the section before it and wait "
+            "there for the next); give it `capacity: 1` (or what fits) where robots cannot queue")
+
+
+def _num(x: float, fmt: str, none: str = "—") -> str:
+    """``x`` formatted, or ``none`` when it is NaN (no trip to measure)."""
+    return none if x is None or not math.isfinite(x) else format(x, fmt)
+
+
 def _true(v) -> bool:
     return str(v).strip().lower() == "true"  # numpy bools and the CSV's "true" alike
 
@@ -250,10 +276,10 @@ def sim_markdown(scenario, net: RoadNetwork, results: list[SimResult], validatio
         f"| throughput (trips delivered per hour after the warm-up) | {3600 * delivered / span if span > 0 else 0:.1f} trips/h |",
         f"| tasks served ({task_word} delivered) after warm-up | {tasks} |",
         f"| tasks/h | {3600 * tasks / span if span > 0 else 0:.1f} tasks/h |",
-        f"| mean trip time | {np.mean(dur) if dur else math.nan:.1f} s |",
-        f"| mean wait per trip | {np.mean(waits) if waits else math.nan:.2f} s |",
-        f"| 95th percentile wait | {np.percentile(waits, 95) if waits else math.nan:.2f} s |",
-        f"| longest wait of a completed trip | {max(waits) if waits else math.nan:.1f} s |",
+        f"| mean trip time | {_num(np.mean(dur) if dur else math.nan, '.1f')} s |",
+        f"| mean wait per trip | {_num(np.mean(waits) if waits else math.nan, '.2f')} s |",
+        f"| 95th percentile wait | {_num(np.percentile(waits, 95) if waits else math.nan, '.2f')} s |",
+        f"| longest wait of a completed trip | {_num(max(waits) if waits else math.nan, '.1f')} s |",
         f"| hops (section traversals) | {sum(res.hops for res in results)} |",
         f"| deadlocks (found when a wait closed a circle) | {sum(1 for res in results for d in res.deadlocks if d.kind == 'deadlock')} |",
         f"| gridlocks (found by the watchdog: a waiting set with no move for stall_timeout) | "
@@ -263,6 +289,9 @@ def sim_markdown(scenario, net: RoadNetwork, results: list[SimResult], validatio
         f"| operator moves (on_gridlock: clear) | {sum(res.operator_moves for res in results)} |",
         "",
     ]
+    if not done:
+        lines += ["No trip that appeared after the warm-up completed, so there is no trip time or wait to give "
+                  "(—).", ""]
     if cfg.mode == "open":
         offered, _, queued, _ = offered_served(scenario, results)  # `delivered`: counted above
         if offered and delivered < SERVED_SHARE * offered:
@@ -320,8 +349,8 @@ def sim_markdown(scenario, net: RoadNetwork, results: list[SimResult], validatio
     if "occupancy" in figures:
         lines += [f"![Occupancy]({figures['occupancy']})", "",
                   f"*Occupancy map: colour {COLOUR_SCALE_WORDS} and thickness both show the busy fraction of each "
-                  "crossing and section (colour bar); docks and waypoints are not rated and drawn as idle. Queues "
-                  "form first where it is yellow and thick.*", ""]
+                  "crossing and section (colour bar; a two-way section its busier direction); docks and waypoints are "
+                  "not rated and drawn as idle. Queues form first where it is yellow and thick.*", ""]
     pe = position_errors if position_errors is not None else pooled_position_errors(results)
     if pe is not None:
         nees = [r.position_errors.nees_mean for r in results if r.position_errors is not None]

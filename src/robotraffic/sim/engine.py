@@ -389,7 +389,7 @@ class FleetSimulation:
                     u, ns, used = self._moved_by_operator(robot, path)
                     continue
                 ctl.entered_node(robot, x)
-                if t0 >= self._warm:
+                if env.now >= self._warm:  # an entry after the warm-up, with its whole wait (as Slot's statistics)
                     key = (self.arc_sec[arc], x)
                     ap = self.approach.get(key)
                     if ap is None:

@@ -18,7 +18,8 @@ something else, see :mod:`robotraffic.sim.control`) — and ``watchers``: robots
 queued here but want to decide again whenever a robot leaves this slot.
 
 Statistics, from the warm-up on: time-integral of the number of holders, entries, and the
-total wait of the robots that entered.
+total wait of the robots that entered (the whole wait of each entry after the warm-up, also
+the part before it).
 """
 
 from __future__ import annotations
@@ -76,9 +77,10 @@ class Slot:
         self.holders[robot] = direction
         if direction >= 0:
             self.direction = direction
-        if since >= self.stats_from:
-            self.entries += 1
-            self.wait_total += self.env.now - since
+        # every entry after the warm-up counts with its whole wait, whenever the wait began: at
+        # saturation the robots that enter a place have mostly queued since before the warm-up ended
+        self.entries += 1
+        self.wait_total += self.env.now - since
 
     # -- requests
     def is_free(self, direction: int = -1) -> bool:

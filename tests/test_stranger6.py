@@ -1,0 +1,121 @@
+"""Defects a stranger found on layouts of their own (2026-12-23, late): saturated place statistics,
+fleet sizes that cannot keep up, robots piling up at places without a capacity, empty trip figures."""
+
+from __future__ import annotations
+
+import csv
+import math
+
+from helpers import doc, run_cli
+from helpers import write_yaml as write
+
+WARMUP = 300.0
+DURATION = 1500.0
+
+
+def _line(rate: float, waypoint_capacity: int | None = None) -> dict:
+    """Dock A → waypoint w → dock B, one lane one way each (10 m at 1 m/s: 10 s a section); Poisson
+    trips A → B at ``rate`` (open mode: a robot appears at A and leaves at B)."""
+    w = {"id": "w", "x": 10, "y": 0, "kind": "waypoint"}
+    if waypoint_capacity is not None:
+        w["capacity"] = waypoint_capacity
+    d = doc([("A", 0, 0, "dock"), ("B", 20, 0, "dock")],
+            [{"from": "A", "to": "w", "oneway": True}, {"from": "w", "to": "B", "oneway": True}],
+            demand=[{"from": "A", "to": "B"}])
+    d["network"]["nodes"].insert(1, w)
+    d["simulation"] = {"mode": "open", "arrival_rate": rate, "duration": DURATION, "warmup": WARMUP,
+                       "record": ["hops"], "speed": 1.0}
+    d["limits"] = {"max_waiting": 100_000}
+    return d
+
+
+def _rows(path) -> list[dict]:
+    with open(path, newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def test_place_statistics_count_entries_after_the_warm_up_whose_wait_began_before(tmp_path, capsys):
+    """At saturation the robots entering a section after the warm-up have queued since before it ended;
+    occupancy.csv counted only the entries whose wait began after it, so the saturated section read
+    0 passes/h and 0 s of wait. Oracle: hops.csv, an independent record of every section entry (a hop
+    starts when the robot leaves u, i.e. enters the section)."""
+    d = _line(0.5)  # 0.5 trips/s into a section that serves one robot per 10 s: ρ = 5
+    code, _, err = run_cli(capsys, "run", write(tmp_path, d), "--out", tmp_path / "r", "--no-figures")
+    assert code == 0, err
+    hours = (DURATION - WARMUP) / 3600.0
+    hops = _rows(tmp_path / "r" / "hops.csv")
+    occ = {(r["element_type"], r["element"]): r for r in _rows(tmp_path / "r" / "occupancy.csv")}
+    for sec, (u, x) in {"A-w": ("A", "w"), "w-B": ("w", "B")}.items():
+        entries = sum(1 for h in hops if h["from"] == u and h["to"] == x and float(h["t_start"]) >= WARMUP)
+        assert entries > 50  # a saturated section keeps serving: about (1500 − 300) / 10 = 120 entries
+        row = occ[("section_direction", f"{sec}:forward")]
+        assert float(row["throughput_per_hour"]) * hours == _approx(entries), (sec, row, entries)
+    # the wait to enter A-w: the queue at the origin grows by ~0.4 robots a second, so the robots entering
+    # after the warm-up have waited hundreds of seconds (the old count: 0)
+    assert float(occ[("section_direction", "A-w:forward")]["mean_wait"]) > 100.0
+
+
+def _approx(v: float):
+    import pytest
+
+    return pytest.approx(v, abs=1e-6)
+
+
+def test_a_waypoint_without_capacity_where_robots_pile_up_is_named(tmp_path, capsys):
+    """w feeds a section slower than the one into it? No: here both sections take 10 s, so the queue
+    forms at A. Make w-B slower (a speed limit), and robots pile up at w, a node without a capacity:
+    the model holds any number of robots there, which the summary and stderr now say."""
+    d = _line(0.08)
+    d["network"]["edges"][1]["speed_limit"] = 0.5  # w-B: 20 s a robot, A-w 10 s: w collects the difference
+    code, _, err = run_cli(capsys, "run", write(tmp_path, d), "--out", tmp_path / "r", "--no-figures")
+    assert code == 0, err
+    occ = {(r["element_type"], r["element"]): r for r in _rows(tmp_path / "r" / "occupancy.csv")}
+    present = float(occ[("node", "w")]["busy_fraction"])  # nodes without a capacity: mean robots present
+    assert present >= 1.0
+    assert "robots queued at places without a capacity" in err and "w (waypoint)" in err
+    summary = (tmp_path / "r" / "summary.md").read_text()
+    assert "Robots queued at places without a capacity" in summary
+    # with capacity 1 the waypoint no longer piles up and nothing is said
+    d = _line(0.08, waypoint_capacity=1)
+    d["network"]["edges"][1]["speed_limit"] = 0.5
+    code, _, err = run_cli(capsys, "run", write(tmp_path, d, "c.yaml"), "--out", tmp_path / "c", "--no-figures")
+    assert code == 0, err
+    assert "places without a capacity" not in err
+
+
+def test_no_completed_trip_gives_dashes_not_nan(tmp_path, capsys):
+    """A run in which no trip that appeared after the warm-up completed printed ``nan s`` for the trip time
+    and waits: now a dash and a sentence saying why."""
+    d = _line(0.5)
+    d["simulation"].update(duration=400.0, warmup=390.0)  # trips of the last 10 s cannot finish (20 s a trip)
+    code, _, err = run_cli(capsys, "run", write(tmp_path, d), "--out", tmp_path / "r", "--no-figures")
+    assert code == 0, err
+    summary = (tmp_path / "r" / "summary.md").read_text()
+    assert "nan" not in summary.split("## Simulation")[1].split("###")[0]
+    assert "| mean trip time | — s |" in summary and "No trip that appeared after the warm-up completed" in summary
+
+
+def test_fleet_size_says_when_a_fleet_cannot_keep_up(tmp_path, capsys):
+    """fleet-size said nothing when a fleet served a fraction of the tasks that arrived (sweep marked it
+    'saturated'): fleet_size.csv now has served_share = tasks served / tasks offered after the warm-up,
+    the summary and stderr warn below 90 %. Oracle: sweep.csv's own counts."""
+    d = doc([("A", 0, 0, "dock"), ("B", 5, 0, "dock")], [{"from": "A", "to": "B"}],
+            demand=[{"from": "A", "to": "B"}, {"from": "B", "to": "A"}])
+    # 5 s a traversal, one lane each way (0.2 robots/s a direction): one robot, with an empty trip before
+    # half of its tasks and its dwell, serves well under 0.1 tasks/s; ten serve them all
+    d["simulation"] = {"mode": "fleet", "arrival_rate": 0.1, "duration": 3600.0, "warmup": 300.0,
+                       "fleet": {"robots": 1, "start": ["A"]}}
+    code, _, err = run_cli(capsys, "fleet-size", write(tmp_path, d), "--robots", "1,10", "--replications", "2",
+                           "--out", tmp_path / "f", "--no-figures")
+    assert code == 0, err
+    table = {int(r["robots"]): r for r in _rows(tmp_path / "f" / "fleet_size.csv")}
+    runs = _rows(tmp_path / "f" / "sweep.csv")
+    for n, row in table.items():
+        mine = [r for r in runs if int(float(r["simulation.fleet.robots"])) == n]
+        served = sum(float(r["tasks_served"]) for r in mine) / len(mine)
+        offered = sum(float(r["tasks_offered"]) for r in mine) / len(mine)
+        assert math.isclose(float(row["served_share"]), served / offered, rel_tol=1e-9)
+    assert float(table[1]["served_share"]) < 0.9 <= float(table[10]["served_share"])
+    assert "1 robots: the fleet served" in err and "10 robots: the fleet served" not in err
+    summary = (tmp_path / "f" / "summary.md").read_text()
+    assert "the fleet does not keep up with the tasks offered at 1 robots" in summary
