@@ -119,3 +119,75 @@ def test_fleet_size_says_when_a_fleet_cannot_keep_up(tmp_path, capsys):
     assert "1 robots: the fleet served" in err and "10 robots: the fleet served" not in err
     summary = (tmp_path / "f" / "summary.md").read_text()
     assert "the fleet does not keep up with the tasks offered at 1 robots" in summary
+
+
+def _factory() -> dict:
+    """Two docks joined through two crossings by a long straight aisle with no landmark: the error grows
+    along it, so the speed-limit study caps it."""
+    d = doc([("A", 0, 0, "dock"), ("c1", 30, 0), ("c2", 60, 0), ("B", 90, 0, "dock")],
+            [{"from": "A", "to": "c1", "width": 0.6}, {"from": "c1", "to": "c2", "width": 0.6},
+             {"from": "c2", "to": "B", "width": 0.6}],
+            demand=[{"from": "A", "to": "B"}, {"from": "B", "to": "A"}])
+    d["network"]["landmarks"] = [{"id": "L1", "x": 0, "y": 2}, {"id": "L2", "x": 90, "y": 2}]
+    d["simulation"] = {"mode": "open", "arrival_rate": 0.01, "duration": 1200.0, "warmup": 0.0}
+    return d
+
+
+def test_run_with_an_overlay_names_it_and_the_overlay_it_writes_keeps_its_caps(tmp_path, capsys):
+    """``run --overlay`` did not say an overlay was applied, and its own speed_limits_overlay.yaml held only
+    the caps still binding on the capped network: applied to the original scenario it dropped the others."""
+    import yaml
+
+    from conftest import ROOT
+
+    path = tmp_path / "factory.yaml"  # a stranger's layout (14 nodes, two paths studied), 2 h shortened to 20 min
+    d = yaml.safe_load((ROOT / "tests" / "data" / "stranger-factory.yaml").read_text())
+    d["simulation"].update(duration=1200, warmup=200)
+    path.write_text(yaml.safe_dump(d, sort_keys=False))
+    code, _, err = run_cli(capsys, "run", path, "--out", tmp_path / "a", "--no-figures")
+    assert code == 0, err
+    first = yaml.safe_load((tmp_path / "a" / "speed_limits_overlay.yaml").read_text())["speed_limits"]
+    assert first, "the long aisle should need a cap"
+    code, _, err = run_cli(capsys, "run", path, "--overlay", tmp_path / "a" / "speed_limits_overlay.yaml",
+                           "--out", tmp_path / "b", "--no-figures")
+    assert code == 0, err
+    second = yaml.safe_load((tmp_path / "b" / "speed_limits_overlay.yaml").read_text())["speed_limits"]
+    for sid, v in first.items():
+        assert second[sid] <= v  # kept (or lowered by the new study)
+    summary = (tmp_path / "b" / "summary.md").read_text()
+    assert "**Speed-limit overlay applied:**" in summary and f"{len(first)} cap(s)" in summary
+    assert "overlay applied" not in (tmp_path / "a" / "summary.md").read_text()
+
+
+def test_graphml_export_names_what_a_layout_cannot_hold(tmp_path, capsys):
+    d = _factory()
+    d["network"]["obstacles"] = [[[40, 5], [50, 5], [50, 8], [40, 8]]]
+    code, _, err = run_cli(capsys, "export", write(tmp_path, d), "--to", "graphml", "--out", tmp_path / "n.graphml")
+    assert code == 0, err
+    assert "the demand (2 pair(s)) is not part of a layout" in err
+    assert "1 obstacles are not part of a GraphML layout" in err and "2 landmarks are not part of a GraphML" in err
+    # the LIF export says the same (one home for the words)
+    code, _, err = run_cli(capsys, "export", write(tmp_path, d), "--to", "lif", "--out", tmp_path / "n.json")
+    assert code == 0 and "2 landmarks are not part of a LIF layout" in err
+
+
+def test_sweep_warnings_keep_integer_keys_integers(tmp_path, capsys):
+    """``simulation.fleet.robots=4.0`` in the warnings: a summary row taken with iloc is upcast to float."""
+    d = doc([("A", 0, 0, "dock"), ("B", 5, 0, "dock")], [{"from": "A", "to": "B"}],
+            demand=[{"from": "A", "to": "B"}, {"from": "B", "to": "A"}])
+    d["simulation"] = {"mode": "fleet", "arrival_rate": 0.2, "duration": 1200.0, "warmup": 0.0,
+                       "fleet": {"robots": 1, "start": ["A"]}}
+    code, _, err = run_cli(capsys, "sweep", write(tmp_path, d), "--set", "simulation.fleet.robots=1,2",
+                           "--out", tmp_path / "s", "--no-figures")
+    assert code == 0, err
+    assert "simulation.fleet.robots=1)" in err and "robots=1.0" not in err
+
+
+def test_an_all_zero_error_figure_says_so_without_a_python_warning(tmp_path, recwarn):
+    from robotraffic.report.congestion_figures import congestion_error
+
+    rows = [{"arrival_rate": 0.05, "model": m, "mae": 0.0, "noise": 0.0}
+            for m in ("paper", "shortest", "congestion", "congestion (measured q)")]
+    congestion_error(tmp_path / "e.png", rows, "t")
+    assert (tmp_path / "e.png").stat().st_size > 0
+    assert not [w for w in recwarn if "No artists with labels" in str(w.message)]

@@ -492,10 +492,12 @@ def run(
 
     sc = _load(scenario)
     dest = _dest(scenario, out_dir or _default_out(sc))
+    applied = None
     if overlay is not None:
-        from .scenario import apply_overlay
+        from .scenario import apply_overlay, read_overlay
 
         sc = apply_overlay(sc, overlay, file=str(scenario))
+        applied = (str(overlay), read_overlay(overlay))
     sc = _override(sc, scenario, {"--seed": (("seed",), seed),
                                   "--replications": (("simulation", "replications"), replications),
                                   "--replay": (("simulation", "record"),
@@ -509,7 +511,8 @@ def run(
     t0 = time.monotonic()
     with _progress() as prog:
         st = _study(sc, net, scenario, prog, workers=workers)
-    write_report(dest, st, scenario_file=str(scenario), argv=sys.argv[1:], figures=not no_figures, replay=replay)
+    write_report(dest, st, scenario_file=str(scenario), argv=sys.argv[1:], figures=not no_figures, replay=replay,
+                 overlay=applied)
     results, val, studies = st.runs, st.validation, st.studies
     _warn_replications(results)
     _warn_studies(studies)
@@ -837,7 +840,10 @@ def export_cmd(
                   f"edges, {len(layout['stations'])} stations -> {out_file}")
     else:
         from .interchange import export_graphml
+        from .interchange._build import not_in_layout
 
+        for line in not_in_layout(sc, "GraphML"):
+            _warn(line)
         tmp = out_file.with_name(f".{out_file.name}.tmp")
         try:
             export_graphml(tmp, net)

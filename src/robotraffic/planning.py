@@ -123,7 +123,9 @@ def critical_points(scenario: Scenario, net: RoadNetwork, loads: LoadsResult, ri
                 text = f"cap speed on {name} at {math.floor(vmax * 100) / 100:.2f} m/s (3σ across within {r.half_width:g} m)"
             else:
                 mid = (net.xy[sec.u] + net.xy[sec.v]) / 2
-                text = f"add a landmark near section {name} (around x={mid[0]:.1f} m, y={mid[1]:.1f} m): slowing down does not help"
+                why = ("slowing down does not help" if vmax <= 0 else
+                       f"it would take slowing to {vmax:.2f} m/s, below the useful {MIN_USEFUL_SPEED:g} m/s")
+                text = f"add a landmark near section {name} (around x={mid[0]:.1f} m, y={mid[1]:.1f} m): {why}"
         else:
             i = net.index[name]
             text = f"add a landmark near crossing {name} (x={net.xy[i, 0]:.1f} m, y={net.xy[i, 1]:.1f} m)"

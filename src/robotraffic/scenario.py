@@ -199,7 +199,8 @@ class FleetConfig(_Model):
     start: Literal["spread"] | list[Id] = Field(
         default="spread",
         description="where robots start: spread (round the docks, skipping full ones) or a list of node ids, one per "
-        "robot",
+        "robot (a shorter list is used in turn: robot i starts at the (i mod n)-th; `check` says where more robots "
+        "start than a place holds)",
     )
     backlog: bool = Field(
         default=False,
@@ -943,11 +944,8 @@ def scenario_schema() -> dict[str, Any]:
     return schema
 
 
-def apply_overlay(scenario: Scenario, path: str | os.PathLike[str], file: str = "<scenario>") -> Scenario:
-    """Apply a speed-limit overlay file ``{speed_limits: {section_id: m/s}}`` to a scenario.
-
-    Each listed section gets speed_limit = min(its own limit, the overlay's value).
-    """
+def _overlay_data(path: str | os.PathLike[str]) -> dict:
+    """The ``speed_limits`` mapping of an overlay file, its shape checked (values checked by the caller)."""
     ofile = str(path)
     p = Path(path)
     try:
@@ -959,9 +957,24 @@ def apply_overlay(scenario: Scenario, path: str | os.PathLike[str], file: str = 
     data = _read_document(text, ofile)
     if not isinstance(data, Mapping) or set(data) != {"speed_limits"} or not isinstance(data["speed_limits"], Mapping):
         raise ScenarioError("an overlay is a mapping with the one key speed_limits: {section: m/s}", file=ofile)
+    return dict(data["speed_limits"])
+
+
+def read_overlay(path: str | os.PathLike[str]) -> dict[str, float]:
+    """A speed-limit overlay file as {section id: m/s} (after :func:`apply_overlay` checked it)."""
+    return {str(k): float(v) for k, v in _overlay_data(path).items()}
+
+
+def apply_overlay(scenario: Scenario, path: str | os.PathLike[str], file: str = "<scenario>") -> Scenario:
+    """Apply a speed-limit overlay file ``{speed_limits: {section_id: m/s}}`` to a scenario.
+
+    Each listed section gets speed_limit = min(its own limit, the overlay's value).
+    """
+    ofile = str(path)
+    limits = _overlay_data(path)
     doc = scenario.model_dump(by_alias=True, exclude_none=True)
     by_id = {Edge.model_validate(e).section_id: e for e in doc["network"]["edges"]}
-    for sid, v in data["speed_limits"].items():
+    for sid, v in limits.items():
         if str(sid) not in by_id:
             raise ScenarioError(f"unknown section {sid!r} in {file}", ("speed_limits", str(sid)), file=ofile)
         if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v) or v <= 0:

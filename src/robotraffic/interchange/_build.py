@@ -88,6 +88,19 @@ def some(items: Sequence[str], n: int = 5) -> str:
     return ", ".join(items[:n]) + (f", ... ({len(items)} in all)" if len(items) > n else "")
 
 
+def not_in_layout(scenario, fmt: str) -> list[str]:
+    """The warnings of an export for what is part of a scenario but not of a layout file: the demand
+    (reading the file back gives every ordered pair of docks equal shares), obstacles and landmarks."""
+    out = []
+    if scenario.demand:
+        out.append(f"the demand ({len(scenario.demand)} pair(s)) is not part of a layout; reading the file back "
+                   "gives every ordered pair of docks equal shares")
+    for what, items in (("obstacles", scenario.network.obstacles), ("landmarks", scenario.network.landmarks)):
+        if items:
+            out.append(f"{len(items)} {what} are not part of a {fmt} layout and are left out")
+    return out
+
+
 def read_bytes(path: str | Path) -> bytes:
     """The file's bytes; a missing, unreadable or oversized file is bad input."""
     file = str(path)

@@ -31,7 +31,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 from ..errors import ScenarioError
-from ._build import Arc, Converted, assemble, number, read_bytes, scenario_id, some
+from ._build import Arc, Converted, assemble, not_in_layout, number, read_bytes, scenario_id, some
 
 if TYPE_CHECKING:
     from ..network import RoadNetwork
@@ -547,12 +547,7 @@ def lif_document(scenario: Scenario, net: RoadNetwork, *, vehicle_type: str = DE
     way = [n.id for n in scenario.network.nodes if n.kind == "waypoint"]
     if way:
         warnings.append(f"{len(way)} waypoint(s) read back as crossings (LIF has no node kinds): {some(way)}")
-    if scenario.demand:
-        warnings.append(f"the demand ({len(scenario.demand)} pair(s)) is not part of a layout; reading the file back "
-                        "gives every ordered pair of docks equal shares")
-    for what, items in (("obstacles", scenario.network.obstacles), ("landmarks", scenario.network.landmarks)):
-        if items:
-            warnings.append(f"{len(items)} {what} are not part of a LIF layout and are left out")
+    warnings += not_in_layout(scenario, "LIF")
     doc = {
         "metaInformation": {"projectIdentification": scenario.name, "creator": "robotraffic",
                             "exportTimestamp": timestamp or _timestamp(), "lifVersion": LIF_VERSION},

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import hashlib
 import json
+import math
 import platform
 from importlib import metadata
 from pathlib import Path
@@ -263,9 +264,14 @@ def write_report(
     argv: list[str],
     figures: bool = True,
     replay: bool = False,
+    overlay: tuple[str, dict[str, float]] | None = None,
 ) -> Path:
     """Write the report folder of a :class:`robotraffic.study.Study` atomically: the loads when it has
     them, the simulation and validation, path studies and critical points when it has them.
+
+    ``overlay``: (file, {section: m/s}) of a speed-limit overlay ``run --overlay`` applied: the summary
+    says so, and the ``speed_limits_overlay.yaml`` it writes keeps those caps (the lower where the
+    new study caps a section too), so that it can be applied to the original scenario in their place.
 
     Renders only: every number comes from ``st`` (computed once by :func:`robotraffic.study.study`).
     ``replay``: also ``replay.html`` and ``figures/replay.gif`` (the runs must have recorded
@@ -319,6 +325,13 @@ def write_report(
             parts += [*(f"**Warning: {n[0].upper()}{n[1:]}.**" for n in notes), ""]
         from ..layout_checks import crossing_notes
 
+        if overlay is not None:
+            ofile, applied = overlay
+            shown = ", ".join(f"{k} {v:g} m/s" for k, v in sorted(applied.items())[:8])
+            parts += [f"**Speed-limit overlay applied:** `{ofile}`, {len(applied)} cap(s) ({shown}"
+                      f"{', ...' if len(applied) > 8 else ''}): each such section drives at most that speed "
+                      "(the lower of it and its own `speed_limit`); every figure below is for the capped network.",
+                      ""]
         parts += [
             f"Network: {net.n_nodes} nodes ({sum(k == 'dock' for k in net.kind)} docks), "
             f"{net.n_sections} road sections; seed {scenario.seed}.",
@@ -379,6 +392,10 @@ def write_report(
             from .plan_tables import plan_markdown, write_plan_files
 
             limits = st.speed_caps[0] if st.speed_caps is not None else None
+            if overlay is not None:  # keep the applied caps: the new overlay replaces the old one
+                limits = dict(limits or {})
+                for k, v in overlay[1].items():
+                    limits[k] = min(v, limits.get(k, math.inf))
             write_plan_files(tmp, critical, limits)
             parts += [plan_markdown(critical, limits=limits, default_robot=scenario.robot is None), ""]
         reproduce = " ".join(["robotraffic", *argv]) if argv else "robotraffic loads SCENARIO"

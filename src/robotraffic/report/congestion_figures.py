@@ -236,12 +236,18 @@ def congestion_error(path: Path, rows: Sequence[dict], title: str, *, x_label: s
     rates = {float(r["arrival_rate"]) for r in rows}
     if len(rates) == 1 and next(iter(rates)) > 0:  # one rate: from 0 to twice it, not a sliver around it
         ax.set_xlim(0, 2 * next(iter(rates)))
-    ax.set_yscale("log")
-    ax.grid(which="both", axis="y", color="0.92", lw=0.6)
     ax.set_xlabel(x_label)
     ax.set_ylabel("node-visit mean absolute error")
     ax.set_title(title, fontsize=10)
-    ax.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.12), ncol=1, frameon=False)
+    if ax.get_legend_handles_labels()[0]:
+        ax.set_yscale("log")
+        ax.grid(which="both", axis="y", color="0.92", lw=0.6)
+        ax.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.12), ncol=1, frameon=False)
+    else:  # every error 0 (each pair has one way: every model gives the simulated fractions exactly)
+        ax.set_yticks([])
+        ax.text(0.5, 0.5, "every model's node-visit error is 0 wherever it was compared\n"
+                "(congestion_error.csv): nothing to draw on a log scale",
+                transform=ax.transAxes, ha="center", va="center", fontsize=10, color="0.3")
     fig.tight_layout()
     fig.savefig(path)
     plt.close(fig)

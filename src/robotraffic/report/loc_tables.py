@@ -7,6 +7,7 @@ from pathlib import Path
 import numpy as np
 
 from ..localization.study import SPEED_LIMIT_COLUMNS, UNCERTAINTY_COLUMNS, Studies
+from ..planning import MIN_USEFUL_SPEED
 from .csvio import write_csv
 from .markdown import table
 
@@ -99,7 +100,9 @@ def loc_markdown(scenario, studies: Studies, figures: dict[str, list[tuple[str, 
                   + ("written to `speed_limits_overlay.yaml`" if overlay else
                      "`robotraffic run` writes them to `speed_limits_overlay.yaml`") + "):", ""]
         lines += table("| section | v_max [m/s] | cap [m/s] |", "|---|---:|---:|",
-                       [f"| {sid} | {vmax_sec[sid]:.3f} | {caps[sid]:.2f} |" for sid in binding[:8]],
+                       [f"| {sid} | {vmax_sec[sid]:.3f} | {caps[sid]:.2f}"
+                        + (f" (below {MIN_USEFUL_SPEED:g} m/s: a landmark is the better remedy)"
+                           if caps[sid] < MIN_USEFUL_SPEED else "") + " |" for sid in binding[:8]],
                        "No section needs a speed cap: every section meets the tolerance at the speed driven there.")
         if len(binding) > 8:
             lines += ["", f"… and {len(binding) - 8} more (`speed_limits.csv`)."]

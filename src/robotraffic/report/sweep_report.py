@@ -137,11 +137,11 @@ def saturated_points(result: SweepResult, scenario) -> list[str]:
     for p, (share, mark) in point_saturation(result, scenario).items():
         if not mark:
             continue
-        row = result.summary[result.summary["point"] == p].iloc[0]
+        row = _summary_row(result, p)
         where = ", ".join(f"{k}={row[k]}" for k in result.keys)
         what = []
         if "simulation" in mark and scenario.simulation.mode == "fleet":
-            served = _fleet_served_share(row.to_dict())
+            served = _fleet_served_share(row)
             what.append(f"the fleet served {100 * served:.0f} % of the tasks that arrived (offered more than served)")
         elif "simulation" in mark:
             what.append(f"the simulation delivered {100 * share:.0f} % of the trips offered after the warm-up "
@@ -153,6 +153,12 @@ def saturated_points(result: SweepResult, scenario) -> list[str]:
             what.append("the congestion fixed point is saturated")
         lines.append(f"point {p} ({where}) saturated: " + "; ".join(what))
     return lines
+
+
+def _summary_row(result: SweepResult, point: int) -> dict:
+    """The summary row of a point as a dict of its own column types (a row taken with ``iloc`` of an
+    all-numeric frame is upcast to float: 4 robots would read ``4.0``)."""
+    return result.summary[result.summary["point"] == point].to_dict("records")[0]
 
 
 def _mean_ci(d: dict, metric: str) -> str:
@@ -350,8 +356,8 @@ def write_sweep_report(dest: str | Path, scenario, result: SweepResult, *, argv:
             marked = [p for p, (_, m) in sat.items() if m]
             if marked:
                 lines += ["**Warning: saturated at " + "; ".join(
-                    f"point {p} (" + ", ".join(f"{k}={result.summary[result.summary['point'] == p].iloc[0][k]}"
-                                               for k in keys) + f"): {sat[p][1]}" for p in marked)
+                    f"point {p} (" + ", ".join(f"{k}={_summary_row(result, p)[k]}" for k in keys)
+                    + f"): {sat[p][1]}" for p in marked)
                     + ".** The waits there are those of the trips that got through, not of the traffic offered "
                     "(`saturated` column below).", ""]
             for line in collapse_lines(result, scenario):
