@@ -308,7 +308,7 @@ def write_report(
                 figs["occupancy"] = "figures/occupancy_map.png"
                 loads_map(tmp / figs["occupancy"], scenario, net, np.nan_to_num(node_busy), np.nan_to_num(sec_busy),
                           f"{scenario.name}: occupancy ({scenario.simulation.routing})",
-                          label="busy fraction (robots present / capacity)")
+                          label="busy fraction (robots present / capacity)", scale=1.0)
             if validation is not None and validation.rows:
                 figs["validation"] = "figures/validation_scatter.png"
                 validation_scatter(tmp / figs["validation"], validation.rows,

@@ -174,6 +174,7 @@ def loads_map(
     section_xi: np.ndarray,
     title: str,
     label: str = "load ξ (node: visit probability; section: passes per trip)",
+    scale: float | None = None,
 ) -> None:
     """The network with sections coloured and thickened by their load and nodes by ξ (Figs. 3-4).
 
@@ -188,8 +189,11 @@ def loads_map(
         Visit probability of each node (demand-weighted).
     section_xi : ndarray (n_sections,)
         Expected traversals per trip of each section, both directions summed.
+    scale : float, optional
+        The value drawn as the top of the colour scale (the occupancy map: 1, always full); by
+        default the largest value drawn.
     """
-    loads_map_finish(loads_map_draft(scenario, net), path, node_xi, section_xi, title, label)
+    loads_map_finish(loads_map_draft(scenario, net), path, node_xi, section_xi, title, label, scale=scale)
 
 
 def loads_map_draft(scenario: Scenario, net: RoadNetwork) -> dict[str, Any]:
@@ -281,9 +285,10 @@ def loads_map_ahead(draft: dict[str, Any]) -> None:
 
 
 def loads_map_finish(draft: dict[str, Any], path: Path, node_xi: np.ndarray, section_xi: np.ndarray, title: str,
-                     label: str = "load ξ (node: visit probability; section: passes per trip)") -> None:
+                     label: str = "load ξ (node: visit probability; section: passes per trip)",
+                     scale: float | None = None) -> None:
     """Complete a :func:`loads_map_draft` with the values and save it (see :func:`loads_map`):
-    ``vmax`` = the largest value (at least 1e-12); section colours ``cmap(ξ / vmax)`` and widths
+    ``vmax`` = ``scale``, by default the largest value (at least 1e-12); section colours ``cmap(ξ / vmax)`` and widths
     1 + 7 ξ / vmax pt; crossing markers (waypoints: diamonds) coloured by ξ on [0, vmax], of area
     40 + 260 ξ / vmax pt²; dock markers coloured by ξ; then the colour bar, the labels, the legend, the layout and the PNG."""
     node_xi, section_xi = np.asarray(node_xi), np.asarray(section_xi)
@@ -291,7 +296,8 @@ def loads_map_finish(draft: dict[str, Any], path: Path, node_xi: np.ndarray, sec
                                                             and np.isfinite(section_xi).all()):
         raise ValueError("loads_map_finish: the values do not fit the draft (or are not finite)")
     fig, ax, cmap, dock = draft["fig"], draft["ax"], draft["cmap"], draft["dock"]
-    vmax = max(float(section_xi.max(initial=0.0)), float(node_xi.max(initial=0.0)), 1e-12)
+    vmax = scale if scale is not None else max(float(section_xi.max(initial=0.0)), float(node_xi.max(initial=0.0)),
+                                               1e-12)
     widths = 1.0 + 7.0 * section_xi / vmax
     for sel, lc in draft["lines"]:
         lc.set_color(cmap(section_xi[sel] / vmax))

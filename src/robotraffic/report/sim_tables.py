@@ -349,8 +349,9 @@ def sim_markdown(scenario, net: RoadNetwork, results: list[SimResult], validatio
     if "occupancy" in figures:
         lines += [f"![Occupancy]({figures['occupancy']})", "",
                   f"*Occupancy map: colour {COLOUR_SCALE_WORDS} and thickness both show the busy fraction of each "
-                  "crossing and section (colour bar; a two-way section its busier direction); docks and waypoints are "
-                  "not rated and drawn as idle. Queues form first where it is yellow and thick.*", ""]
+                  "crossing and section on a fixed scale from 0 (idle) to 1 (always full) (a two-way section: its busier "
+                  "direction); docks and waypoints are not rated and drawn as idle. Queues form first where it is "
+                  "yellow and thick.*", ""]
     pe = position_errors if position_errors is not None else pooled_position_errors(results)
     if pe is not None:
         nees = [r.position_errors.nees_mean for r in results if r.position_errors is not None]
