@@ -283,7 +283,7 @@ def _old_loads_map(path, scenario, net, node_xi, section_xi, title, label="load 
 
     from robotraffic.report import figures
 
-    fig, ax = figures.new_figure(figsize=(7.5, 6.0), dpi=110)
+    fig, ax = figures.new_figure(figsize=figures.MAP_FIGSIZE, dpi=110)
     for poly in scenario.network.obstacles:
         ax.add_patch(Polygon(np.array(poly), closed=True, facecolor="0.85", edgecolor="0.5", zorder=0))
     vmax = max(float(section_xi.max(initial=0.0)), float(node_xi.max(initial=0.0)), 1e-12)
@@ -335,7 +335,7 @@ def _old_loads_map(path, scenario, net, node_xi, section_xi, title, label="load 
     ax.autoscale_view()
     ax.margins(0.08)
     ax.set_title(title, fontsize=10)
-    ax.legend(handles, labels, loc="best", fontsize=8, **legend_kw)
+    ax.legend(handles, labels, **figures.MAP_LEGEND, **legend_kw)
     figures.save(fig, path)
 
 

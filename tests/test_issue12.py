@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import csv
+
 import re
 
 import pytest
@@ -274,12 +276,23 @@ def test_occupancy_caption_and_colour_map_agree(tmp_path, capsys, saved_figures)
     assert run_cli(capsys, "run", write(tmp_path, d), "--out", tmp_path / "r")[0] == 0
     text = (tmp_path / "r" / "summary.md").read_text()
     caption = next(ln for ln in text.splitlines() if ln.startswith("*Occupancy map"))
-    assert "darker" not in caption and COLOUR_SCALE_WORDS in caption and "yellow" in COLOUR_SCALE_WORDS
+    assert "darker" not in caption and "yellow at 1, always full: a fixed scale" in caption
+    assert "yellow" in COLOUR_SCALE_WORDS  # the colour map is the loads map's
     fig = next(f for f in saved_figures if "occupancy" in f.axes[0].get_title())
     lc = next(c for c in fig.axes[0].collections if isinstance(c, LineCollection))
-    colours = lc.get_colors()
-    busiest = colours[int(max(range(len(colours)), key=lambda i: lc.get_linewidths()[i]))]
-    assert busiest[0] > 0.8 and busiest[1] > 0.8 and busiest[2] < 0.3  # the thickest (busiest) is yellow
+    colours, widths = lc.get_colors(), lc.get_linewidths()
+    i = int(max(range(len(colours)), key=lambda k: widths[k]))
+    # a fixed scale (stranger, 2026-12-23: a lightly used network was drawn bright yellow): the thickest
+    # section is 1 + 7 b pt wide and coloured cmap(b), b its busier direction's busy fraction in occupancy.csv
+    occ = {(r["element_type"], r["element"]): float(r["busy_fraction"])
+           for r in csv.DictReader((tmp_path / "r" / "occupancy.csv").open()) if r["busy_fraction"]}
+    b = max(v for (k, _e), v in occ.items() if k in ("section", "section_direction"))
+    assert 0 < b < 0.9 and widths[i] == pytest.approx(1 + 7 * b, abs=1e-9)
+    import matplotlib as mpl
+
+    from robotraffic.report.figures_words import LOADS_CMAP
+
+    assert tuple(colours[i]) == pytest.approx(tuple(mpl.colormaps[LOADS_CMAP](b)), abs=1e-9)
     assert "busy fraction" in fig.axes[1].get_ylabel()  # the colour bar says what the colour is
 
 

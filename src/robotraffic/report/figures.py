@@ -166,6 +166,13 @@ def oneway_arrows(ax, net: RoadNetwork, color="k", lw: float = 1.2, head: tuple[
                                     "lw": lw, "shrinkA": 0, "shrinkB": 0})
 
 
+MAP_FIGSIZE = (7.5, 6.8)
+"""Inches of the loads and occupancy maps (the legend below the axes takes the bottom 0.8)."""
+MAP_LEGEND = {"loc": "upper center", "bbox_to_anchor": (0.5, -0.09), "ncol": 2, "fontsize": 8, "frameon": False}
+"""Where the maps' legend goes: below the axes, so that it never hides a node or section (inside, on a
+dense grid every place covers some)."""
+
+
 def loads_map(
     path: Path,
     scenario: Scenario,
@@ -203,7 +210,7 @@ def loads_map_draft(scenario: Scenario, net: RoadNetwork) -> dict[str, Any]:
     one-way / single-lane entries, made in the order :func:`loads_map` always made them (the
     legend lists the axes' artists in that order). Returns the state :func:`loads_map_finish`
     completes; a draft is finished once."""
-    fig, ax = new_figure(figsize=(7.5, 6.0), dpi=110)
+    fig, ax = new_figure(figsize=MAP_FIGSIZE, dpi=110)
     for poly in scenario.network.obstacles:
         ax.add_patch(Polygon(np.array(poly), closed=True, facecolor="0.85", edgecolor="0.5", zorder=0))
     cmap = mpl.colormaps[LOADS_CMAP]
@@ -329,7 +336,7 @@ def loads_map_finish(draft: dict[str, Any], path: Path, node_xi: np.ndarray, sec
     ax.autoscale_view()
     ax.margins(0.08)
     ax.set_title(title, fontsize=10)
-    ax.legend(handles, labels, loc="best", fontsize=8, **legend_kw)
+    ax.legend(handles, labels, **MAP_LEGEND, **legend_kw)
     save(fig, path)
 
 

@@ -13,7 +13,6 @@ from ..sim.records import DEADLOCK_COLUMNS, TRIP_COLUMNS, SimResult, halted_by
 from ..validation import ROUTING_MODEL, VALIDATION_COLUMNS, Validation
 from .markdown import table
 from .csvio import write_csv
-from .figures_words import COLOUR_SCALE_WORDS
 
 __all__ = [
     "write_sim_csvs", "pooled_occupancy", "sim_markdown", "sim_meta_rows", "frozen_line", "frozen_markdown",
@@ -348,8 +347,8 @@ def sim_markdown(scenario, net: RoadNetwork, results: list[SimResult], validatio
               "section share its one lane); `occupancy.csv` lists every place and every approach to a crossing.", ""]
     if "occupancy" in figures:
         lines += [f"![Occupancy]({figures['occupancy']})", "",
-                  f"*Occupancy map: colour {COLOUR_SCALE_WORDS} and thickness both show the busy fraction of each "
-                  "crossing and section on a fixed scale from 0 (idle) to 1 (always full) (a two-way section: its busier "
+                  "*Occupancy map: colour (dark purple at 0, idle, to yellow at 1, always full: a fixed scale) and "
+                  "thickness both show the busy fraction of each crossing and section (a two-way section: its busier "
                   "direction); docks and waypoints are not rated and drawn as idle. Queues form first where it is "
                   "yellow and thick.*", ""]
     pe = position_errors if position_errors is not None else pooled_position_errors(results)
