@@ -157,6 +157,15 @@ def test_run_with_an_overlay_names_it_and_the_overlay_it_writes_keeps_its_caps(t
     summary = (tmp_path / "b" / "summary.md").read_text()
     assert "**Speed-limit overlay applied:**" in summary and f"{len(first)} cap(s)" in summary
     assert "overlay applied" not in (tmp_path / "a" / "summary.md").read_text()
+    # the report keeps a copy of what it applied (it may be read from the folder it replaces), and every cap of
+    # the overlay it writes names the rule that set it (stranger 2: two rules, contradictory without it)
+    assert yaml.safe_load((tmp_path / "b" / "applied_overlay.yaml").read_text())["speed_limits"] == first
+    for text in ((tmp_path / d / "speed_limits_overlay.yaml").read_text() for d in ("a", "b")):
+        caps = [ln for ln in text.splitlines() if ln.startswith("  ")]
+        assert caps and all(("# tolerance:" in ln) or ("# corridor:" in ln) or ("# applied:" in ln) for ln in caps)
+    (tmp_path / "empty.yaml").write_text("")
+    code, _, err = run_cli(capsys, "run", path, "--overlay", tmp_path / "empty.yaml", "--out", tmp_path / "c")
+    assert code == 2 and "the file is empty; an overlay is a mapping" in err, err
 
 
 def test_graphml_export_names_what_a_layout_cannot_hold(tmp_path, capsys):
@@ -191,3 +200,29 @@ def test_an_all_zero_error_figure_says_so_without_a_python_warning(tmp_path, rec
     congestion_error(tmp_path / "e.png", rows, "t")
     assert (tmp_path / "e.png").stat().st_size > 0
     assert not [w for w in recwarn if "No artists with labels" in str(w.message)]
+
+
+def _with_path(**path) -> dict:
+    d = _factory()
+    d["localization"] = {"paths": [{"id": "p", **path}]}
+    return d
+
+
+def test_a_spline_of_one_repeated_point_is_bad_input_not_an_internal_error(tmp_path, capsys):
+    """Stranger 2: ``control_points: [[0, 8], [0, 8]]`` passed check and crashed the study (a spline of order 0)."""
+    path = write(tmp_path, _with_path(control_points=[[0, 8], [0, 8], [0, 8]]))
+    code, _, err = run_cli(capsys, "check", path)
+    assert code == 2 and "localization.paths.0.control_points" in err and "two distinct" in err, err
+    assert err.count("\n") == 1 and "Traceback" not in err
+    ok = write(tmp_path, _with_path(control_points=[[0, 8], [0, 8], [10, 8]]), "ok.yaml")  # a repeat, then on
+    assert run_cli(capsys, "check", ok)[0] == 0
+
+
+def test_a_map_matrix_cell_too_small_is_refused_before_any_work(tmp_path, capsys):
+    """Stranger 2: ``map_matrix.cell: 0.0001`` ran 20 s, then died allocating 56 GiB. The trajectories are
+    densified to half a cell and the hall is gridded at the cell: both counted against limits.max_map_points."""
+    d = _with_path(control_points=[[0, 0], [30, 0], [60, 0]])
+    d["localization"]["map_matrix"] = {"cell": 0.0001, "samples": 500}
+    code, _, err = run_cli(capsys, "uncertainty", write(tmp_path, d), "--out", tmp_path / "u")
+    assert code == 2 and "localization.map_matrix.cell" in err and "use a larger cell" in err, err
+    assert not (tmp_path / "u").exists()

@@ -38,7 +38,7 @@ from .localization.violation import half_width, violation_probability
 from .network import RoadNetwork
 from .scenario import RobotConfig, Scenario
 
-__all__ = ["ElementRisk", "section_risks", "critical_points", "speed_overlay", "binding_speed_limits", "candidate_sites",
+__all__ = ["ElementRisk", "section_risks", "critical_points", "speed_overlay", "speed_overlay_rules", "binding_speed_limits", "candidate_sites",
            "plan_landmarks",
            "CRITICAL_COLUMNS", "MIN_USEFUL_SPEED"]
 
@@ -157,16 +157,37 @@ def binding_speed_limits(scenario: Scenario, net: RoadNetwork, speed_limits: lis
     return caps, sorted(hopeless)
 
 
-def speed_overlay(rows: list[tuple], limits: dict[str, float] | None = None) -> dict:
-    """The speed caps of critical-point rows, and the binding ``limits`` of the speed-limit study
-    (:func:`binding_speed_limits`), as a scenario overlay: {"speed_limits": {section: v}}; where
-    both give a cap, the lower one."""
-    caps = dict(limits or {})
+RULE_TOLERANCE = "tolerance: sigma across <= localization.tolerance.across (speed_limits.csv)"
+RULE_CORRIDOR = "corridor: 3 sigma across within half the width (critical_points.csv)"
+RULE_APPLIED = "applied: kept from the overlay this run applied (applied_overlay.yaml)"
+
+
+def speed_overlay_rules(rows: list[tuple], limits: dict[str, float] | None = None,
+                        applied: dict[str, float] | None = None) -> dict[str, tuple[float, str]]:
+    """Per section the speed cap of the overlay and the rule that set it: the binding ``limits`` of the
+    speed-limit study (:func:`binding_speed_limits`, :data:`RULE_TOLERANCE`), the caps of critical-point
+    rows (:data:`RULE_CORRIDOR`) and the caps of an overlay already ``applied`` (:data:`RULE_APPLIED`);
+    where several cap a section, the lowest (the first rule on a tie)."""
+    out: dict[str, tuple[float, str]] = {}
+
+    def add(name: str, v: float, rule: str) -> None:
+        if name not in out or v < out[name][0]:
+            out[name] = (v, rule)
+
+    for name, v in (limits or {}).items():
+        add(name, v, RULE_TOLERANCE)
     for etype, name, _xi, _p, _s, text in rows:
         if etype == "section" and text.startswith("cap speed"):
-            v = float(text.split(" at ")[1].split(" m/s")[0])
-            caps[name] = min(v, caps.get(name, math.inf))
-    return {"speed_limits": caps}
+            add(name, float(text.split(" at ")[1].split(" m/s")[0]), RULE_CORRIDOR)
+    for name, v in (applied or {}).items():
+        add(name, v, RULE_APPLIED)
+    return out
+
+
+def speed_overlay(rows: list[tuple], limits: dict[str, float] | None = None,
+                  applied: dict[str, float] | None = None) -> dict:
+    """The caps of :func:`speed_overlay_rules` as a scenario overlay: {"speed_limits": {section: v}}."""
+    return {"speed_limits": {k: v for k, (v, _r) in speed_overlay_rules(rows, limits, applied).items()}}
 
 
 def new_landmark_ids(scenario: Scenario, n: int, prefix: str = "P") -> list[str]:

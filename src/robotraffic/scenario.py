@@ -517,7 +517,8 @@ def _yaml_expanded_size(node: yaml.Node, limit: int) -> int:
 _FAST_LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
 
 
-def _read_document(text: str, file: str) -> Any:
+def _read_document(text: str, file: str, what: str = "a scenario is a YAML mapping with a network") -> Any:
+    """The YAML document of ``file`` (``what``: the words for an empty file)."""
     loader = _FAST_LOADER
     try:
         try:
@@ -531,7 +532,7 @@ def _read_document(text: str, file: str) -> Any:
         problem = getattr(exc, "problem", None) or str(exc).splitlines()[0]
         raise ScenarioError(f"not valid YAML{where}: {problem}", file=file) from None
     if root is None:
-        raise ScenarioError("the file is empty; a scenario is a YAML mapping with a network", file=file)
+        raise ScenarioError(f"the file is empty; {what}", file=file)
     if _yaml_expanded_size(root, MAX_YAML_NODES) > MAX_YAML_NODES:
         raise ScenarioError(
             f"the document expands to more than {MAX_YAML_NODES} YAML nodes (alias bomb?); refused",
@@ -827,6 +828,11 @@ def _check_path(p: PathSpec, i: int, nodes: dict[str, Node], arcs: dict[tuple[st
             "give exactly one of control_points (a spline) and nodes (the road through these node ids)"
             + (", not both" if p.nodes is not None else ""), loc)
     if p.nodes is None:
+        cps = [tuple(pt) for pt in p.control_points]
+        distinct = [pt for j, pt in enumerate(cps) if j == 0 or pt != cps[j - 1]]
+        if len(distinct) < 2:
+            raise ScenarioError("a spline needs at least two distinct control points (these all lie at "
+                                f"{list(cps[0])})", (*loc, "control_points"))
         return
     for j, ref in enumerate(p.nodes):
         if ref not in nodes:
@@ -954,7 +960,7 @@ def _overlay_data(path: str | os.PathLike[str]) -> dict:
         raise ScenarioError("no such file", file=ofile) from None
     except (OSError, UnicodeDecodeError) as exc:
         raise ScenarioError(f"cannot read: {exc}", file=ofile) from None
-    data = _read_document(text, ofile)
+    data = _read_document(text, ofile, "an overlay is a mapping with the one key speed_limits: {section: m/s}")
     if not isinstance(data, Mapping) or set(data) != {"speed_limits"} or not isinstance(data["speed_limits"], Mapping):
         raise ScenarioError("an overlay is a mapping with the one key speed_limits: {section: m/s}", file=ofile)
     return dict(data["speed_limits"])

@@ -158,7 +158,19 @@ def run_studies(scenario: Scenario, net: RoadNetwork | None = None, *, sections:
                 f"localization.paths.{i}: the study of {spec.id!r} needs about {steps:.0f} covariance samples, "
                 f"more than limits.max_study_steps={lim.max_study_steps}; shorten the path or raise the limit"
             )
+        cell = loc.map_matrix.cell
         points = loc.map_matrix.samples * path.length / min(st.step, spec.speed * period / 4)
+        # the trajectories are densified to half a cell, and the hall is gridded at the cell size
+        dense = loc.map_matrix.samples * path.length / min(st.step, spec.speed * period / 4, cell / 2)
+        xy = path.at(np.linspace(0.0, path.length, 201))[0]
+        cells = ((np.ptp(xy[:, 0]) / cell + 8) * (np.ptp(xy[:, 1]) / cell + 8)
+                 + (path.length / cell + 1) * 16)  # hall cells, and path-coordinate cells at least
+        if maps and points <= lim.max_map_points and max(dense, cells) > lim.max_map_points:
+            raise BudgetExceeded(
+                f"localization.map_matrix.cell: the map matrix of {spec.id!r} at cells of {cell:g} m needs about "
+                f"{max(dense, cells):.2g} trajectory points or cells, more than limits.max_map_points="
+                f"{lim.max_map_points}; use a larger cell"
+            )
         if maps and points > lim.max_map_points:
             raise BudgetExceeded(
                 f"localization.map_matrix.samples: the map matrix of {spec.id!r} needs about {points:.2g} "

@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import hashlib
 import json
-import math
 import platform
 from importlib import metadata
 from pathlib import Path
@@ -328,9 +327,18 @@ def write_report(
         if overlay is not None:
             ofile, applied = overlay
             shown = ", ".join(f"{k} {v:g} m/s" for k, v in sorted(applied.items())[:8])
-            parts += [f"**Speed-limit overlay applied:** `{ofile}`, {len(applied)} cap(s) ({shown}"
+            import yaml
+
+            (tmp / "applied_overlay.yaml").write_text(
+                f"# the speed-limit overlay this run applied (a copy of {ofile})\n"
+                + yaml.safe_dump({"speed_limits": dict(sorted(applied.items()))}, default_flow_style=False),
+                encoding="utf-8")
+            parts += [f"**Speed-limit overlay applied:** `{ofile}` (copied to `applied_overlay.yaml`), "
+                      f"{len(applied)} cap(s) ({shown}"
                       f"{', ...' if len(applied) > 8 else ''}): each such section drives at most that speed "
-                      "(the lower of it and its own `speed_limit`); every figure below is for the capped network.",
+                      "(the lower of it and its own `speed_limit`). The simulation and the "
+                      "section studies of the critical points and speed limits use the capped network; the path "
+                      "studies of `localization.paths` drive their own `speed`.",
                       ""]
         parts += [
             f"Network: {net.n_nodes} nodes ({sum(k == 'dock' for k in net.kind)} docks), "
@@ -392,12 +400,9 @@ def write_report(
             from .plan_tables import plan_markdown, write_plan_files
 
             limits = st.speed_caps[0] if st.speed_caps is not None else None
-            if overlay is not None:  # keep the applied caps: the new overlay replaces the old one
-                limits = dict(limits or {})
-                for k, v in overlay[1].items():
-                    limits[k] = min(v, limits.get(k, math.inf))
-            write_plan_files(tmp, critical, limits)
-            parts += [plan_markdown(critical, limits=limits, default_robot=scenario.robot is None), ""]
+            applied = overlay[1] if overlay is not None else None  # kept: the new overlay replaces the old one
+            write_plan_files(tmp, critical, limits, applied)
+            parts += [plan_markdown(critical, limits=limits, default_robot=scenario.robot is None, applied=applied), ""]
         reproduce = " ".join(["robotraffic", *argv]) if argv else "robotraffic loads SCENARIO"
         parts += ["## Reproduce", "", f"`{reproduce}` (seed {scenario.seed})", ""]
         (tmp / "summary.md").write_text("\n".join(parts), encoding="utf-8")

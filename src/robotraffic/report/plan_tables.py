@@ -7,26 +7,31 @@ from pathlib import Path
 import yaml
 
 from ..localization.violation import DEFINITION
-from ..planning import CRITICAL_COLUMNS, speed_overlay
+from ..planning import CRITICAL_COLUMNS, RULE_CORRIDOR, RULE_TOLERANCE, speed_overlay_rules
 from .markdown import table
 from .csvio import write_csv
 
 __all__ = ["write_plan_files", "plan_markdown"]
 
 
-def write_plan_files(folder: Path, rows: list[tuple], limits: dict[str, float] | None = None) -> None:
-    """``critical_points.csv`` and ``speed_limits_overlay.yaml`` (the critical points' caps and the
-    binding section limits of the speed-limit study, ``limits``)."""
+def write_plan_files(folder: Path, rows: list[tuple], limits: dict[str, float] | None = None,
+                     applied: dict[str, float] | None = None) -> None:
+    """``critical_points.csv`` and ``speed_limits_overlay.yaml`` (the critical points' caps, the binding
+    section limits of the speed-limit study, ``limits``, and the caps of an overlay ``applied``), each
+    cap with a comment naming the rule that set it."""
     write_csv(folder / "critical_points.csv", CRITICAL_COLUMNS, rows)
-    overlay = speed_overlay(rows, limits)
+    rules = speed_overlay_rules(rows, limits, applied)
+    body = "speed_limits: {}\n" if not rules else "speed_limits:\n" + "".join(
+        "  " + yaml.safe_dump({k: v}, default_flow_style=False).strip() + f"  # {rule}\n"
+        for k, (v, rule) in sorted(rules.items()))
     (folder / "speed_limits_overlay.yaml").write_text(
-        "# Speed caps from the critical points and the binding section limits of speed_limits.csv;\n"
-        "# apply with: robotraffic run SCENARIO --overlay THIS_FILE\n"
-        + yaml.safe_dump(overlay, sort_keys=True), encoding="utf-8")
+        "# Speed caps from two rules, the lower where both cap a section (the comment names the one that set it):\n"
+        f"#   {RULE_TOLERANCE}\n#   {RULE_CORRIDOR}\n"
+        "# apply with: robotraffic run SCENARIO --overlay THIS_FILE\n" + body, encoding="utf-8")
 
 
 def plan_markdown(rows: list[tuple], k: int = 10, limits: dict[str, float] | None = None,
-                  default_robot: bool = False) -> str:
+                  default_robot: bool = False, applied: dict[str, float] | None = None) -> str:
     lines = [
         "## Critical points and recommendations",
         "",
@@ -48,8 +53,18 @@ def plan_markdown(rows: list[tuple], k: int = 10, limits: dict[str, float] | Non
                    [f"| {i} | {r[0]} | {r[1]} | {r[2]:.4f} | {r[3]:.2e} | {r[4]:.2e} | {r[5]} |"
                     for i, r in enumerate(rows[:k], 1)],
                    "No critical points: no node or section carries load.")
-    caps = speed_overlay(rows, limits)["speed_limits"]
-    lines += ["", f"{len(caps)} speed cap(s) written to `speed_limits_overlay.yaml`; "
-              "`robotraffic run SCENARIO --overlay speed_limits_overlay.yaml` measures their cost in throughput.",
+    rules = speed_overlay_rules(rows, limits, applied)
+    by_rule: dict[str, int] = {}
+    for _v, rule in rules.values():
+        by_rule[rule.split(":")[0]] = by_rule.get(rule.split(":")[0], 0) + 1
+    lines += ["", f"{len(rules)} speed cap(s) written to `speed_limits_overlay.yaml`"
+              + (" (" + ", ".join(f"{n} kept from the overlay applied" if r == "applied" else f"{n} by the {r} rule"
+                                  for r, n in sorted(by_rule.items())) + ")" if rules else "")
+              + "; `robotraffic run SCENARIO --overlay speed_limits_overlay.yaml` measures their cost in throughput. "
+              "Two rules cap speeds, and the overlay takes the lower cap where both apply (each cap's comment names "
+              "its rule): the recommendations above follow the corridor rule (3σ across within half the section "
+              "width, the violation this table ranks), the speed-limit study the tolerance rule (σ across at most "
+              "`localization.tolerance.across`). A section can therefore need no action here and still be capped "
+              "by the tolerance, or be capped here where no speed meets the tolerance.",
               "", "File: `critical_points.csv`."]
     return "\n".join(lines)
