@@ -226,3 +226,23 @@ def test_a_map_matrix_cell_too_small_is_refused_before_any_work(tmp_path, capsys
     code, _, err = run_cli(capsys, "uncertainty", write(tmp_path, d), "--out", tmp_path / "u")
     assert code == 2 and "localization.map_matrix.cell" in err and "use a larger cell" in err, err
     assert not (tmp_path / "u").exists()
+
+
+def test_triggered_fixes_come_no_faster_than_the_sensor_period():
+    """Stranger 2: with ``trigger: true`` and σ across at the tolerance with one landmark in view, a range update
+    was taken at every 0.05 m sample (20 Hz for a 1 s sensor). Oracle: consecutive measurements (fixes or
+    failed tries) at least v·T apart, whatever the tolerance."""
+    import numpy as np
+
+    from robotraffic.localization.paths import PathStudy, PlannedPath
+    from robotraffic.scenario import RobotConfig
+
+    robot = RobotConfig()
+    lms = np.array([[0.0, 2.0], [40.0, 2.0]])  # far apart: after a while only one is in reach
+    st = PathStudy(PlannedPath([[0.0, 0.0], [20.0, 0.0], [40.0, 0.0]]), robot, lms, [], name="p")
+    speed, period = 1.0, robot.range_sensor.period
+    res = st.run(speed, period, tolerance=1e-6, trigger=True)  # a tolerance no fix can meet: try at every chance
+    measured = [r[1] for r in res.rows if r[9] in ("fix", "no-fix")]
+    assert len(measured) >= 10
+    gaps = np.diff(measured)
+    assert gaps.min() >= speed * period - 1e-9, gaps.min()

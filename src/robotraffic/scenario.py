@@ -381,7 +381,8 @@ class PathSpec(_Model):
     )
     trigger: bool = Field(
         default=False,
-        description="take a fix as soon as σ across reaches the tolerance, instead of every period",
+        description="take a fix as soon as σ across reaches the tolerance (at most once per measurement period), "
+        "instead of every period",
     )
 
 

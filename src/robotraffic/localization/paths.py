@@ -4,7 +4,7 @@ The planned path is an interpolating spline through its control points (chord-le
 parameter, cubic where there are four or more points), resampled by arc length. The robot
 drives it at constant speed v and measures two ranges every ``period`` seconds, so fixes
 fall every v·T metres (with ``trigger`` a fix is taken as soon as σ across reaches the
-tolerance instead). Between fixes the covariance grows by the robot's error model; at a fix
+tolerance instead, at most once per period: when a fix leaves σ above it, the next waits v·T metres). Between fixes the covariance grows by the robot's error model; at a fix
 the best visible landmark pair is fused (EKF) or replaces the position (reset).
 
 The map matrix is the Monte Carlo frequency with which realised trajectories cross each
@@ -253,6 +253,7 @@ class PathStudy:
         cov = self.cov0.copy()
         cov_fix, s_fix = cov.copy(), 0.0
         next_fix = 0.0
+        last_take = -math.inf  # trigger: the sensor measures at most once per period (every v·T metres)
         sigma = rb.range_sensor.sigma
         straight: dict[tuple[float, float], tuple[np.ndarray, np.ndarray]] = {}
         for i in range(len(s_grid)):
@@ -275,7 +276,10 @@ class PathStudy:
             if keep_steps:
                 res.steps.append([i, None])
             take = (s >= next_fix - 1e-9) if not trigger else (
-                tolerance is not None and across_sigma(cov, poses[i, 2]) >= tolerance or i == 0)
+                i == 0 or (tolerance is not None and across_sigma(cov, poses[i, 2]) >= tolerance
+                           and s - last_take >= fix_every - 1e-9))
+            if take:
+                last_take = s
             across = across_sigma(cov, poses[i, 2])
             if record:
                 res.rows.append(self._row(s / speed, s, poses[i], cov, "predict", across))
