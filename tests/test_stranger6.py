@@ -246,3 +246,32 @@ def test_triggered_fixes_come_no_faster_than_the_sensor_period():
     assert len(measured) >= 10
     gaps = np.diff(measured)
     assert gaps.min() >= speed * period - 1e-9, gaps.min()
+
+
+def test_candidate_landmark_sites_stay_out_of_the_driving_corridors():
+    """Stranger 2: grid sites 0.25 m off the centre line of 1.2 m-wide aisles were chosen. Oracle: every site's
+    distance to every section, by brute force over points along it, at least the section's half width (0.5 m
+    where it has none)."""
+    import numpy as np
+
+    from robotraffic.network import RoadNetwork
+    from robotraffic.planning import candidate_sites
+    from robotraffic.scenario import parse_scenario
+
+    d = _factory()
+    d["network"]["edges"][1]["width"] = 1.2
+    del d["network"]["edges"][2]["width"]  # c2-B: no width, 0.5 m clearance
+    sc = parse_scenario(d)
+    net = RoadNetwork(sc)
+    sites = candidate_sites(sc, net, ["grid", "crossings"], 1.0)  # rows y = −1, 0, 1 around the line y = 0
+    assert len(sites) > 100
+    for sec in net.sections:
+        u, v = net.xy[sec.u], net.xy[sec.v]
+        along = u + np.linspace(0, 1, 2001)[:, None] * (v - u)
+        dist = np.min(np.linalg.norm(sites[:, None, :] - along[None, :, :], axis=2), axis=1)
+        need = sec.width / 2 if sec.width else 0.5
+        assert dist.min() >= need - 1e-3, (sec.id, dist.min())
+    # the row on the line is gone between the docks; the rows 1 m off are kept, except within 0.6 m of c1-c2
+    on_line = np.isclose(sites[:, 1], 0.0)
+    assert not np.any(on_line & (sites[:, 0] >= 0) & (sites[:, 0] <= 90))
+    assert np.isclose(sites[:, 1], 1.0).sum() >= 90

@@ -734,6 +734,9 @@ def plan_landmarks_cmd(
     if bad or not kinds:
         raise _BadInput(f"{scenario}: --candidates: use corners, crossings and/or grid, not {','.join(bad) or '(nothing)'}")
     net = RoadNetwork(sc)
+    if sc.robot is None:
+        _warn("the scenario has no robot: section: the plan is for the default robot and tolerance "
+              "(robotraffic schema gives their values)")
     t0 = time.monotonic()
     with _progress() as prog:
         res = _analytic(sc, net, scenario, prog)

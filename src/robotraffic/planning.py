@@ -212,8 +212,14 @@ def new_landmark_ids(scenario: Scenario, n: int, prefix: str = "P") -> list[str]
     return out
 
 
+SITE_CLEARANCE = 0.5
+"""Metres a candidate landmark site keeps from a section without a ``width`` (with one: half of it)."""
+
+
 def candidate_sites(scenario: Scenario, net: RoadNetwork, kinds: list[str], spacing: float = 5.0) -> np.ndarray:
-    """Candidate landmark positions: obstacle corners, crossings (offset 1 m off the aisle), a grid."""
+    """Candidate landmark positions: obstacle corners, crossings (offset 1 m off the aisle), a grid —
+    leaving out every site inside a driving corridor (closer to a section than half its ``width``, or
+    than :data:`SITE_CLEARANCE` where it has none): a landmark there would stand in the robots' way."""
     pts = []
     if "corners" in kinds:
         for poly in scenario.network.obstacles:
@@ -228,6 +234,12 @@ def candidate_sites(scenario: Scenario, net: RoadNetwork, kinds: list[str], spac
             for y in np.arange(lo[1], hi[1] + 1e-9, spacing):
                 pts.append((float(x), float(y)))
     arr = np.unique(np.round(np.array(pts, dtype=float).reshape(-1, 2), 6), axis=0)
+    if len(arr) and net.sections:
+        a = np.array([net.xy[sec.u] for sec in net.sections])
+        b = np.array([net.xy[sec.v] for sec in net.sections])
+        clear = np.array([sec.width / 2 if sec.width else SITE_CLEARANCE for sec in net.sections])
+        keep = np.array([bool(np.all(_segment_distance(p, a, b) >= clear - 1e-9)) for p in arr])
+        arr = arr[keep]
     return arr
 
 

@@ -105,9 +105,16 @@ def write_landmark_report(dest, scenario, planned, net, res, new, before, after,
         lines = [
             f"# Landmark plan for {scenario.name}",
             "",
-            f"Objective Σ ξ_e · p_violation,e over road sections (load-weighted probability that the across-track "
-            f"error exceeds half the width): **{before:.4g} → {after:.4g}** with {len(new)} new landmark(s).",
+            f"Objective Σ ξ_e · p_violation,e over road sections — the expected number of section passes per trip "
+            f"on which the across-track error exceeds half the width (ξ_e passes per trip times the probability per "
+            f"pass; not a probability, it can exceed 1): **{before:.4g} → {after:.4g}** with {len(new)} new "
+            "landmark(s).",
             "",
+            *([] if scenario.robot is not None else [
+                "**The scenario has no `robot:` section**, so the plan is for the default robot (`robotraffic "
+                "schema` gives its wheel, encoder, odometry-noise and range-sensor values) and the default "
+                "tolerance; add your robot's for a plan that means something for your fleet. The planned "
+                "scenario keeps the robot you gave (none).", ""]),
             (f"Measured by the fleet simulation of the scenario before and of the planned scenario (same seed, "
              f"the same p_violation definition, `position_error.csv`): **{measured[0]:.4g} → {measured[1]:.4g}**. "
              + (("The fleet confirms the improvement" + _levels(before, after, measured) + ".")
