@@ -275,3 +275,27 @@ def test_candidate_landmark_sites_stay_out_of_the_driving_corridors():
     on_line = np.isclose(sites[:, 1], 0.0)
     assert not np.any(on_line & (sites[:, 0] >= 0) & (sites[:, 0] <= 90))
     assert np.isclose(sites[:, 1], 1.0).sum() >= 90
+
+
+def test_opentcs_lengths_negative_or_shorter_than_the_points_are_said(tmp_path, capsys):
+    """Stranger 2: ``length="-5"`` silently became the straight distance, ``length="5"`` mm on a 5 m path was
+    taken as 5 mm. A negative length is bad input; one shorter than the straight distance is replaced by it,
+    with a warning."""
+    from conftest import ROOT
+
+    src = (ROOT / "tests" / "data" / "opentcs-small.xml").read_text()
+    first = 'name="P1 --- P2" sourcePoint="P1" destinationPoint="P2" length="5000"'
+    assert first in src
+    bad = tmp_path / "neg.xml"
+    bad.write_text(src.replace(first, first.replace('length="5000"', 'length="-5"')))
+    code, _, err = run_cli(capsys, "convert", bad, "--from", "opentcs", "--out", tmp_path / "n.yaml")
+    assert code == 2 and "path.0.length" in err and "-5 mm" in err and not (tmp_path / "n.yaml").exists(), err
+    short = tmp_path / "short.xml"
+    short.write_text(src.replace(first, first.replace('length="5000"', 'length="5"')))
+    code, _, err = run_cli(capsys, "convert", short, "--from", "opentcs", "--out", tmp_path / "s.yaml")
+    assert code == 0 and "shorter than the straight distance" in err and "0.005 m < 5 m" in err, err
+    import yaml
+
+    edges = yaml.safe_load((tmp_path / "s.yaml").read_text())["network"]["edges"]
+    e = next(e for e in edges if {e["from"], e["to"]} == {"P1", "P2"})
+    assert e.get("length", 5.0) == 5.0  # the straight distance (P1 (0, 0), P2 (5, 0))

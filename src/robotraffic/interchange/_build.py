@@ -217,6 +217,7 @@ def assemble(
     loops: list[str] = []
     speed_diff: list[str] = []
     zero: list[str] = []
+    short: list[str] = []
     for a in arcs:
         if a.u == a.v:
             loops.append(a.label)
@@ -226,6 +227,9 @@ def assemble(
             continue
         straight = math.dist(pos[a.u], pos[a.v])
         length = a.length
+        if length is not None and length < straight * (1 - 1e-6):  # no way between two points is shorter
+            short.append(f"{a.label} {length:g} m < {straight:g} m")
+            length = None
         if length is None and straight <= 0:
             length = ZERO_LENGTH
             zero.append(a.label)
@@ -261,6 +265,9 @@ def assemble(
     if speed_diff:
         warnings.append(f"{len(speed_diff)} two-way section(s) whose directions have different maximum speeds take "
                         f"the lower one as speed_limit: {some(speed_diff, 3)}")
+    if short:
+        warnings.append(f"{len(short)} connection(s) give a length shorter than the straight distance between their "
+                        f"points (a unit slip?); the straight distance is used: {some(short, 3)}")
     if zero:
         warnings.append(f"{len(zero)} connection(s) join two nodes at the same position; given length "
                         f"{ZERO_LENGTH:g} m: {some(zero)}")

@@ -181,6 +181,9 @@ def _paths(root: ET.Element, points: dict[str, str], file: str, past: _ReadPast,
         length = None
         if el.get("length") is not None:
             mm = number(el.get("length"), (*w, "length"), file, f"millimetres, path {pname!r}")
+            if mm < 0:
+                raise ScenarioError(f"path {pname!r}: length is {el.get('length')} mm; it must be >= 0 (0: not "
+                                    "given, the straight distance is used)", (*w, "length"), file=file)
             length = mm / 1000.0 if mm > 0 else None
         if _bool(el, "locked", w, file):
             locked.append(pname)
