@@ -329,7 +329,7 @@ network:
     - [[30.8, 40.8], [34.2, 40.8], [34.2, 44.2], [30.8, 44.2]]
   landmarks:
     - {id: L1, x: 12.5, y: 12.5}
-    - {id: L2, x: 32.5, y: 32.5}
+    - {id: L2, x: 27.5, y: 32.5}  # between the rack columns (at 32.5 it stood inside a rack, hidden from every robot)
     - {id: L3, x: 12.5, y: 32.5}
 demand:
   - {from: W1, to: E1, share: 1}

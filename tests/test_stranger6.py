@@ -299,3 +299,22 @@ def test_opentcs_lengths_negative_or_shorter_than_the_points_are_said(tmp_path, 
     edges = yaml.safe_load((tmp_path / "s.yaml").read_text())["network"]["edges"]
     e = next(e for e in edges if {e["from"], e["to"]} == {"P1", "P2"})
     assert e.get("length", 5.0) == 5.0  # the straight distance (P1 (0, 0), P2 (5, 0))
+
+
+def test_check_notes_obstacles_on_the_road_and_landmarks_inside_them(tmp_path, capsys):
+    """Stranger 2: a rack over a crossing and its sections, a self-crossing outline and a landmark inside a rack
+    all passed check without a word. Oracle: the geometry by hand (the rack spans x 25-35, the line y = 0)."""
+    d = _factory()
+    d["network"]["obstacles"] = [[[25, -2], [35, -2], [35, 2], [25, 2]],  # over c1 (30, 0) and both its sections
+                                 [[50, 5], [60, 10], [60, 5], [50, 10]]]  # a bow tie, off the road
+    d["network"]["landmarks"].append({"id": "Lin", "x": 30, "y": 1.5})  # inside the first rack
+    code, out, err = run_cli(capsys, "check", write(tmp_path, d))
+    assert code == 0, err
+    assert "road sections run through an obstacle: A-c1, c1-c2" in out
+    assert "nodes lie inside an obstacle: c1" in out
+    assert "landmarks lie inside an obstacle, where its walls hide them from every robot: Lin" in out
+    assert "obstacle outlines cross themselves: obstacles.1" in out
+    d["network"]["obstacles"] = [[[25, 1], [35, 1], [35, 2], [25, 2]]]  # beside the road: nothing to say
+    d["network"]["landmarks"].pop()
+    code, out, _ = run_cli(capsys, "check", write(tmp_path, d, "ok.yaml"))
+    assert code == 0 and "obstacle" not in out.split("network:")[1].split("\n", 1)[1].split("demand")[0]

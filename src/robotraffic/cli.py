@@ -326,10 +326,11 @@ def _study(sc: Scenario, net, scenario: Path, prog: Progress, **kwargs):
 
 
 def _crossing_notes(sc: Scenario) -> list[str]:
-    """One line when road sections cross away from a shared node (:func:`robotraffic.layout_checks.crossing_notes`)."""
-    from .layout_checks import crossing_notes
+    """One line per geometry finding: sections crossing away from a shared node, obstacles on the road or hiding
+    a landmark (:func:`robotraffic.layout_checks.layout_notes`)."""
+    from .layout_checks import layout_notes
 
-    return crossing_notes(sc.network)
+    return layout_notes(sc.network)
 
 
 def _warn_studies(studies) -> None:

@@ -4,11 +4,15 @@
 node. The road graph knows only its nodes: two robots on such sections pass through each other
 where the aisles meet, and no crossing capacity or priority applies there. A real crossing needs a
 node at the meeting point, splitting both sections.
+
+:func:`obstacle_findings`: obstacles (racks, walls) that a road section runs through, that hold a
+node or a landmark inside, or whose outline crosses itself — a robot would drive through a rack, a
+landmark inside one is seen by nobody (its walls block every line of sight).
 """
 
 from __future__ import annotations
 
-__all__ = ["unjoined_crossings", "crossing_notes"]
+__all__ = ["unjoined_crossings", "crossing_notes", "obstacle_findings", "obstacle_notes", "layout_notes"]
 
 
 def unjoined_crossings(network, limit: int = 50) -> list[tuple[str, str, float, float]]:
@@ -77,3 +81,61 @@ def crossing_notes(network) -> list[str]:
     return [f"road sections cross without a node where they meet: {shown}{more}; robots on them pass through "
             "each other there (no crossing capacity or priority applies): put a crossing node at each point and "
             "split the sections" + (" (a section that runs through a node: split it at that node)" if through else "")]
+
+
+def obstacle_findings(network) -> dict[str, list[str]]:
+    """What of the layout lies inside an obstacle (polygon interior, metres): ``sections`` a centre line
+    runs through (more than touching the outline), ``nodes`` and ``landmarks`` strictly inside, and
+    ``invalid`` obstacles whose outline crosses itself (index in ``network.obstacles``)."""
+    from shapely.geometry import LineString, Point, Polygon
+    from shapely.validation import explain_validity
+
+    out: dict[str, list[str]] = {"sections": [], "nodes": [], "landmarks": [], "invalid": []}
+    polys = []
+    for i, pts in enumerate(network.obstacles):
+        poly = Polygon([(float(x), float(y)) for x, y in pts])
+        if not poly.is_valid:
+            out["invalid"].append(f"obstacles.{i} ({explain_validity(poly)})")
+            poly = poly.buffer(0)
+        polys.append(poly)
+    if not polys:
+        return out
+    nodes = {n.id: (float(n.x), float(n.y)) for n in network.nodes}
+    for nid, xy in nodes.items():
+        if any(p.contains(Point(xy)) for p in polys):
+            out["nodes"].append(nid)
+    for lm in network.landmarks:
+        if any(p.contains(Point(float(lm.x), float(lm.y))) for p in polys):
+            out["landmarks"].append(lm.id)
+    for e in network.edges:
+        if e.from_ in nodes and e.to in nodes and nodes[e.from_] != nodes[e.to]:
+            line = LineString([nodes[e.from_], nodes[e.to]])
+            if any(line.intersection(p).length > 1e-6 for p in polys):
+                out["sections"].append(_sid(e))
+    return out
+
+
+def obstacle_notes(network) -> list[str]:
+    """One sentence per kind of :func:`obstacle_findings`: what ``check`` notes, ``run`` warns and the summary
+    says under the network."""
+    f = obstacle_findings(network)
+
+    def some(items: list[str]) -> str:
+        return ", ".join(items[:6]) + (f" and {len(items) - 6} more" if len(items) > 6 else "")
+
+    out = []
+    if f["sections"]:
+        out.append(f"road sections run through an obstacle: {some(f['sections'])} (the robots would drive through "
+                   "a rack or wall; the obstacle still blocks the landmarks' line of sight)")
+    if f["nodes"]:
+        out.append(f"nodes lie inside an obstacle: {some(f['nodes'])}")
+    if f["landmarks"]:
+        out.append(f"landmarks lie inside an obstacle, where its walls hide them from every robot: {some(f['landmarks'])}")
+    if f["invalid"]:
+        out.append(f"obstacle outlines cross themselves: {some(f['invalid'])} (read as the area they enclose)")
+    return out
+
+
+def layout_notes(network) -> list[str]:
+    """Every note of this module (:func:`crossing_notes`, :func:`obstacle_notes`), one sentence each."""
+    return crossing_notes(network) + obstacle_notes(network)

@@ -322,7 +322,7 @@ def write_report(
         notes = saturation_notes(st)
         if notes:
             parts += [*(f"**Warning: {n[0].upper()}{n[1:]}.**" for n in notes), ""]
-        from ..layout_checks import crossing_notes
+        from ..layout_checks import layout_notes
 
         if overlay is not None:
             ofile, applied = overlay
@@ -344,7 +344,7 @@ def write_report(
             f"Network: {net.n_nodes} nodes ({sum(k == 'dock' for k in net.kind)} docks), "
             f"{net.n_sections} road sections; seed {scenario.seed}.",
             "",
-            *(f"**Layout: {n[0].upper()}{n[1:]}.**\n" for n in crossing_notes(scenario.network)),
+            *(f"**Layout: {n[0].upper()}{n[1:]}.**\n" for n in layout_notes(scenario.network)),
             demand_sentence(scenario),
             "",
         ]
