@@ -318,3 +318,16 @@ def test_check_notes_obstacles_on_the_road_and_landmarks_inside_them(tmp_path, c
     d["network"]["landmarks"].pop()
     code, out, _ = run_cli(capsys, "check", write(tmp_path, d, "ok.yaml"))
     assert code == 0 and "obstacle" not in out.split("network:")[1].split("\n", 1)[1].split("demand")[0]
+
+
+def test_a_key_given_twice_is_bad_input(tmp_path, capsys):
+    """Stranger 2: ``paths:`` given twice under ``localization:`` — YAML keeps the last silently."""
+    text = ("name: t\nnetwork:\n  nodes:\n    - {id: A, x: 0, y: 0, kind: dock}\n    - {id: B, x: 10, y: 0, kind: dock}\n"
+            "  edges:\n    - {from: A, to: B}\nlocalization:\n  paths:\n    - {id: p, nodes: [A, B]}\n"
+            "  paths:\n    - {id: q, nodes: [B, A]}\n")
+    (tmp_path / "d.yaml").write_text(text)
+    code, _, err = run_cli(capsys, "check", tmp_path / "d.yaml")
+    assert code == 2 and "localization.paths: key 'paths' given twice (again at line 11)" in err, err
+    (tmp_path / "n.yaml").write_text(text.replace("    - {id: B, x: 10", "    - {id: B, id: C, x: 10"))  # line 5
+    code, _, err = run_cli(capsys, "check", tmp_path / "n.yaml")
+    assert code == 2 and "network.nodes.1.id: key 'id' given twice" in err, err

@@ -513,6 +513,34 @@ def _yaml_expanded_size(node: yaml.Node, limit: int) -> int:
     return size(node)
 
 
+def _duplicate_key(root: yaml.Node) -> tuple[tuple, str, int] | None:
+    """The mapping key given twice first in a composed YAML document (by the line of its second occurrence):
+    (path of the mapping, key, that line), or None. YAML loaders keep the last silently (a second
+    ``paths:`` replaced the first)."""
+    found: list[tuple[int, tuple, str]] = []
+    seen: set[int] = set()
+    stack: list[tuple[yaml.Node, tuple]] = [(root, ())]
+    while stack:
+        n, path = stack.pop()
+        if id(n) in seen:  # an alias: checked where it was defined
+            continue
+        seen.add(id(n))
+        if isinstance(n, yaml.MappingNode):
+            keys: set = set()
+            for k, v in n.value:
+                if isinstance(k, yaml.ScalarNode):
+                    if k.value in keys and k.value != "<<":
+                        found.append((k.start_mark.line + 1, path, k.value))
+                    keys.add(k.value)
+                    stack.append((v, (*path, k.value)))
+        elif isinstance(n, yaml.SequenceNode):
+            stack.extend((c, (*path, i)) for i, c in enumerate(n.value))
+    if not found:
+        return None
+    line, path, key = min(found, key=lambda f: f[0])
+    return path, key, line
+
+
 # libyaml's parser when PyYAML has it (the same resolver and constructors, ~7x faster on large layouts);
 # errors are always reported by the pure-Python parser, whose messages the one-line errors quote
 _FAST_LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
@@ -534,6 +562,11 @@ def _read_document(text: str, file: str, what: str = "a scenario is a YAML mappi
         raise ScenarioError(f"not valid YAML{where}: {problem}", file=file) from None
     if root is None:
         raise ScenarioError(f"the file is empty; {what}", file=file)
+    dup = _duplicate_key(root)
+    if dup is not None:
+        path, key, line = dup
+        raise ScenarioError(f"key {key!r} given twice (again at line {line}); YAML would keep only the last: give "
+                            "it once", (*path, key), file=file)
     if _yaml_expanded_size(root, MAX_YAML_NODES) > MAX_YAML_NODES:
         raise ScenarioError(
             f"the document expands to more than {MAX_YAML_NODES} YAML nodes (alias bomb?); refused",
