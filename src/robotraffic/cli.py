@@ -741,12 +741,17 @@ def plan_landmarks_cmd(
     t0 = time.monotonic()
     with _progress() as prog:
         res = _analytic(sc, net, scenario, prog)
-        prog.add_task("landmark plan", total=None)
+        task = prog.add_task("landmark plan (section studies)", total=None)
         sites = candidate_sites(sc, net, kinds, grid_spacing)
         if len(sites) == 0:
             raise _BadInput(f"{scenario}: --candidates: no candidate sites of kind {candidates}")
+        if len(sites) > 500:
+            _warn(f"{len(sites)} candidate sites: the first step studies every loaded section within sensor range "
+                  "of each, which takes a while (a larger --grid-spacing, or fewer --candidates kinds, shortens it)")
         risks = section_risks(sc, net)  # the current landmarks' risks: computed once for the plan and the table
-        chosen, before, after, trace = plan_landmarks(sc, net, res, sites, budget, risks=risks)
+        chosen, before, after, trace = plan_landmarks(
+            sc, net, res, sites, budget, risks=risks,
+            progress=lambda done, total: prog.update(task, completed=done, total=total))
         doc = sc.model_dump(by_alias=True, exclude_none=True)
         ids = new_landmark_ids(sc, len(chosen))
         new = [{"id": lid, "x": float(x), "y": float(y)} for lid, (x, y) in zip(ids, chosen)]

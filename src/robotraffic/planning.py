@@ -251,12 +251,14 @@ def _segment_distance(p: np.ndarray, a: np.ndarray, b: np.ndarray) -> np.ndarray
 
 
 def plan_landmarks(scenario: Scenario, net: RoadNetwork, loads: LoadsResult, candidates: np.ndarray, budget: int,
-                   *, risks: list[ElementRisk] | None = None):
+                   *, risks: list[ElementRisk] | None = None, progress=None):
     """Greedy (lazy) choice of up to ``budget`` sites; returns (chosen sites, objective before, after, trace).
 
     Objective: Σ_e ξ_e · p_violation,e over the loaded road sections. A candidate only changes
     the sections within the sensor's ``max_range`` of it, so only those are re-studied.
     ``risks``: :func:`section_risks` with the scenario's landmarks, when already computed.
+    ``progress(done, total)``: called after each candidate studied, ``total`` the section studies of
+    the first step (which studies every candidate) plus those of the later steps so far.
     """
     robot = scenario.robot or RobotConfig()
     fwd, bwd = section_loads(net, loads.arc_traversals)
@@ -276,9 +278,15 @@ def plan_landmarks(scenario: Scenario, net: RoadNetwork, loads: LoadsResult, can
     chosen: list[np.ndarray] = []
     near = [np.flatnonzero(_segment_distance(c, a, b) <= robot.range_sensor.max_range) for c in candidates]
 
+    studies = [0, sum(len(n) for n in near)]  # section studies done, and the first step's
+
     def gain_of(i: int, lms: np.ndarray) -> tuple[float, np.ndarray]:
         idx = near[i]
         new = np.array([risk(loaded[j], lms) for j in idx])
+        studies[0] += len(idx)
+        studies[1] = max(studies[1], studies[0])
+        if progress is not None:
+            progress(studies[0], studies[1])
         return float((xi[idx] * (p_now[idx] - new)).sum()), new
 
     heap = [(-math.inf, i) for i in range(len(candidates)) if len(near[i])]
