@@ -331,3 +331,21 @@ def test_a_key_given_twice_is_bad_input(tmp_path, capsys):
     (tmp_path / "n.yaml").write_text(text.replace("    - {id: B, x: 10", "    - {id: B, id: C, x: 10"))  # line 5
     code, _, err = run_cli(capsys, "check", tmp_path / "n.yaml")
     assert code == 2 and "network.nodes.1.id: key 'id' given twice" in err, err
+
+
+def test_convert_names_the_right_node_of_an_id_clash_and_a_missing_csv(tmp_path, capsys):
+    """Stranger 2: 'R 1' then 'R_1' said "node id 'R_1' becomes 'R_1' …" (the second is unchanged; the first
+    became it); a missing nodes CSV asked for the sections CSV instead of saying it is missing."""
+    import json
+
+    doc = {"metaInformation": {"projectIdentification": "x", "creator": "t", "exportTimestamp": "2026-01-01T00:00:00Z",
+                               "lifVersion": "1.0.0"},
+           "layouts": [{"layoutId": "L", "nodes": [
+               {"nodeId": "R 1", "nodePosition": {"x": 0, "y": 0}, "vehicleTypeNodeProperties": []},
+               {"nodeId": "R_1", "nodePosition": {"x": 5, "y": 0}, "vehicleTypeNodeProperties": []}],
+               "edges": [], "stations": []}]}
+    (tmp_path / "l.json").write_text(json.dumps(doc))
+    code, _, err = run_cli(capsys, "convert", tmp_path / "l.json", "--from", "lif", "--out", tmp_path / "l.yaml")
+    assert code == 2 and "node id 'R_1' is what node 'R 1' becomes without whitespace" in err, err
+    code, _, err = run_cli(capsys, "convert", tmp_path / "nodes.csv", "--out", tmp_path / "c.yaml")
+    assert code == 2 and err.strip().endswith("nodes.csv: no such file"), err

@@ -117,6 +117,8 @@ def convert_layout(source: str | Path, fmt: str | None = None, *, sections: str 
     elif fmt == "graphml":
         conv = Converted({"name": stem, "network": network_from_graphml(source)}, [], "GraphML")
     else:
+        if not Path(source).exists():
+            raise ScenarioError("no such file", file=str(source))
         if sections is None:
             raise ScenarioError("the CSV pair needs the sections CSV as a second file: convert nodes.csv "
                                 "sections.csv", file=file)

@@ -83,6 +83,16 @@ def scenario_id(text: str) -> str:
     return "_".join(re.sub(r"\s*---\s*", "---", text.strip()).split())
 
 
+def id_clash(kind: str, given: str, becomes: str, other: str) -> str:
+    """The words for two ids that are the same once whitespace is replaced (``scenario_id``): ``given``
+    becomes ``becomes``, which ``other`` (given earlier) already became."""
+    if given == becomes:
+        return f"{kind} id {given!r} is what {kind} {other!r} becomes without whitespace; rename one of them"
+    if other == becomes:
+        return f"{kind} id {given!r} becomes {becomes!r} without whitespace, which another {kind} is called"
+    return f"{kind} id {given!r} becomes {becomes!r} without whitespace, as {kind} {other!r} does; rename one of them"
+
+
 def some(items: Sequence[str], n: int = 5) -> str:
     """The first ``n`` items joined by commas, with ``...`` when there are more."""
     return ", ".join(items[:n]) + (f", ... ({len(items)} in all)" if len(items) > n else "")

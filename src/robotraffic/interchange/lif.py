@@ -31,7 +31,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 from ..errors import ScenarioError
-from ._build import Arc, Converted, assemble, not_in_layout, number, read_bytes, scenario_id, some
+from ._build import Arc, Converted, assemble, id_clash, not_in_layout, number, read_bytes, scenario_id, some
 
 if TYPE_CHECKING:
     from ..network import RoadNetwork
@@ -276,7 +276,7 @@ def _vehicle_type(node_props: list, edge_props: list, vehicle_type: str | None, 
 def _nodes(raw: list, props: list, r: _Reading) -> list[dict]:
     """Scenario nodes of the nodes the vehicle type may use; fills ``r.node_index`` and ``r.kept``."""
     nodes: list[dict] = []
-    taken: set[str] = set()
+    taken: dict[str, str] = {}  # scenario id -> the id given
     excluded: list[str] = []
     for i, n in enumerate(raw):
         nw = (*r.where, "nodes", i)
@@ -299,9 +299,8 @@ def _nodes(raw: list, props: list, r: _Reading) -> list[dict]:
         r.ignored.note("node property", found[1])
         sid = scenario_id(nid)
         if sid in taken:
-            raise ScenarioError(f"node id {nid!r} becomes {sid!r} without whitespace, which another node has",
-                                (*nw, "nodeId"), file=r.file)
-        taken.add(sid)
+            raise ScenarioError(id_clash("node", nid, sid, taken[sid]), (*nw, "nodeId"), file=r.file)
+        taken[sid] = nid
         r.kept[nid] = sid
         nodes.append({"id": sid, "x": x, "y": y})
     if excluded:
@@ -319,7 +318,7 @@ def _edges(raw: list, props: list, r: _Reading) -> list[Arc]:
     """One arc per edge the vehicle type may use, with its maximum speed (and line-guided length)."""
     arcs: list[Arc] = []
     edge_index: dict[str, int] = {}
-    taken: set[str] = set()
+    taken: dict[str, str] = {}  # scenario id -> the id given
     other_layout: list[str] = []
     not_for_type: list[str] = []
     for i, e in enumerate(raw):
@@ -357,9 +356,8 @@ def _edges(raw: list, props: list, r: _Reading) -> list[Arc]:
                             positive=True)
         sid = scenario_id(eid)
         if sid in taken:
-            raise ScenarioError(f"edge id {eid!r} becomes {sid!r} without whitespace, which another edge has",
-                                (*ew, "edgeId"), file=r.file)
-        taken.add(sid)
+            raise ScenarioError(id_clash("edge", eid, sid, taken[sid]), (*ew, "edgeId"), file=r.file)
+        taken[sid] = eid
         arcs.append(Arc(sid, r.kept[ends[0]], r.kept[ends[1]], length, speed, f"edge {eid!r}"))
     if other_layout:
         r.warnings.append(f"left out {len(other_layout)} edge(s) to or from another layout (layout transitions are "

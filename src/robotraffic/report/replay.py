@@ -334,5 +334,6 @@ def replay_markdown(results: list[SimResult], data: dict | None, gif: dict | Non
         lines += ["", f"![Replay]({gif_path})", "",
                   f"*Replay of replication {data['replications'][0]['replication']}: {gif['frames']} frames, one every "
                   f"{gif['step']:.1f} s of simulated time from t = 0 to {gif['end']:.1f} s; blue: robots (empty or "
-                  "open-mode trip), orange: loaded, red rings: robots of a deadlock or gridlock.*"]
+                  "open-mode trip), orange: loaded, grey: between trips (idle or dwelling), red rings: robots of a "
+                  "deadlock or gridlock.*"]
     return lines
