@@ -142,7 +142,8 @@ def test_sweep_counts_tasks_and_flags_frozen_points(tmp_path, capsys):
     out = tmp_path / "s"
     assert main(["sweep", str(f), "--set", "simulation.speed=1,2", "--replications", "2", "--no-figures",
                  "--out", str(out)]) == 0
-    capsys.readouterr()
+    err = capsys.readouterr().err
+    assert "point 0 (simulation.speed=1): 2 of 2 runs froze" in err  # on stderr too, not only in summary.md
     runs = pd.read_csv(out / "sweep.csv")
     for col in ("tasks_served", "tasks_per_hour", "gridlocks", "gridlock_time"):
         assert col in runs.columns

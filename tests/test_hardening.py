@@ -231,7 +231,9 @@ def test_every_budget_names_its_setting(tmp_path, capsys, extra, section, settin
         assert not warnings, err
     err = [ln for ln in err if ln not in warnings]
     assert code == 2 and len(err) == 1, err
-    assert err[0].startswith(f"robotraffic: error: {f}: {section}: ") and setting in err[0], err
+    # a path study's budget is refused before any work, naming its own field (localization.paths.N, map_matrix.*)
+    prefix = f"robotraffic: error: {f}: {section}" + ("." if section == "localization" else ": ")
+    assert err[0].startswith(prefix) and setting in err[0], err
     assert not (tmp_path / "o").exists()
 
 

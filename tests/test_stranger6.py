@@ -156,7 +156,7 @@ def test_run_with_an_overlay_names_it_and_the_overlay_it_writes_keeps_its_caps(t
         assert second[sid] <= v  # kept (or lowered by the new study)
     summary = (tmp_path / "b" / "summary.md").read_text()
     assert "**Speed-limit overlay applied:**" in summary and f"{len(first)} cap(s)" in summary
-    assert "overlay applied" not in (tmp_path / "a" / "summary.md").read_text()
+    assert "Speed-limit overlay applied" not in (tmp_path / "a" / "summary.md").read_text()
     # the report keeps a copy of what it applied (it may be read from the folder it replaces), and every cap of
     # the overlay it writes names the rule that set it (stranger 2: two rules, contradictory without it)
     assert yaml.safe_load((tmp_path / "b" / "applied_overlay.yaml").read_text())["speed_limits"] == first
@@ -225,7 +225,12 @@ def test_a_map_matrix_cell_too_small_is_refused_before_any_work(tmp_path, capsys
     d["localization"]["map_matrix"] = {"cell": 0.0001, "samples": 500}
     code, _, err = run_cli(capsys, "uncertainty", write(tmp_path, d), "--out", tmp_path / "u")
     assert code == 2 and "localization.map_matrix.cell" in err and "use a larger cell" in err, err
-    assert not (tmp_path / "u").exists()
+    assert not (tmp_path / "u").exists() and "localization: localization" not in err
+    # check says so too, and run refuses before any work (verifier: check said valid, run worked 4 s first)
+    code, out, err = run_cli(capsys, "check", write(tmp_path, d))
+    assert code == 2 and "localization.map_matrix.cell" in err and "valid scenario" not in out, (out, err)
+    code, out, err = run_cli(capsys, "run", write(tmp_path, d), "--out", tmp_path / "r")
+    assert code == 2 and "localization.map_matrix.cell" in err and "simulation work" not in out, (out, err)
 
 
 def test_triggered_fixes_come_no_faster_than_the_sensor_period():

@@ -325,6 +325,17 @@ def _study(sc: Scenario, net, scenario: Path, prog: Progress, **kwargs):
         raise _budget(scenario, getattr(exc, "field", None) or "loads", exc) from None
 
 
+def _refuse_study_budget(sc: Scenario, scenario: Path, maps: bool = True) -> None:
+    """Bad input, before any work, when a path study or its map matrix would pass ``limits``
+    (:func:`robotraffic.localization.study.check_study_budgets`)."""
+    from .localization.study import check_study_budgets
+
+    try:
+        check_study_budgets(sc, maps=maps)
+    except BudgetExceeded as exc:
+        raise _BadInput(f"{scenario}: {exc}") from None
+
+
 def _crossing_notes(sc: Scenario) -> list[str]:
     """One line per geometry finding: sections crossing away from a shared node, obstacles on the road or hiding
     a landmark (:func:`robotraffic.layout_checks.layout_notes`)."""
@@ -363,6 +374,7 @@ def _print_loads_estimate(sc: Scenario) -> None:
 def check(scenario: Annotated[Path, typer.Argument(help="scenario YAML file")]) -> None:
     """Validate a scenario file and print a summary."""
     sc = _load(scenario)
+    _refuse_study_budget(sc, scenario)
     net = sc.network
     docks = sum(1 for n in net.nodes if n.kind == "dock")
     out.print(f"[bold]{scenario}[/bold]: valid scenario '{sc.name}' (seed {sc.seed})")
@@ -465,6 +477,7 @@ def uncertainty(
     dest = _dest(scenario, out_dir or _default_out(sc))
     if sc.localization is None or not sc.localization.paths:
         raise _BadInput(f"{scenario}: localization.paths: no path studies in this scenario")
+    _refuse_study_budget(sc, scenario)
     net = RoadNetwork(sc)
     t0 = time.monotonic()
     with _progress() as prog:
@@ -504,6 +517,7 @@ def run(
                                   "--replay": (("simulation", "record"),
                                                ["hops"] if replay and "hops" not in sc.simulation.record else None)})
     _refuse_over_budget(sc, scenario)
+    _refuse_study_budget(sc, scenario)
     _, work = _work_line(sc)
     out.print(f"simulation work: {work}", highlight=False, soft_wrap=True)
     for line in _crossing_notes(sc):
@@ -619,6 +633,12 @@ def sweep_cmd(
 
     for line in saturated_points(res, sc):
         _warn(line)
+    if len(res.summary):
+        for d in res.summary.to_dict("records"):
+            if d["frozen_runs"] > 0:
+                where = ", ".join(f"{k}={d[k]}" for k in res.keys)
+                _warn(f"point {d['point']} ({where}): {d['frozen_runs']} of {d['replications']} runs froze (a deadlock "
+                      "or gridlock halted them, or robots gridlocked); their figures cover the time before it")
     for line in collapse_lines(res, sc):
         _warn(f"collapse: {line}")
     out.print(f"{len(res.runs)} runs, {len(res.failures)} failed, in {time.monotonic() - t0:.1f} s -> {dest}/summary.md")
@@ -704,7 +724,11 @@ def fleet_size_cmd(
     verdict = knee_and_collapse(table)
     knee = "no task served" if verdict["knee"] is None else f"knee at {verdict['knee']} robots ({verdict['knee_tph']:.1f} tasks/h)"
     if verdict["knee"] is not None and verdict["knee"] == max(sizes):
-        knee += ", the largest fleet tried: throughput may still rise, try larger fleets"
+        share = table.loc[table["robots"] == verdict["knee"], "served_share"]
+        if len(share) and float(share.iloc[0]) >= SERVED_SHARE:
+            knee += ", the largest fleet tried, which serves the tasks offered (the task rate sets the throughput)"
+        else:
+            knee += ", the largest fleet tried: throughput may still rise, try larger fleets"
     collapse = f", collapse at {', '.join(map(str, verdict['collapse']))}" if verdict["collapse"] else ""
     out.print(f"{len(res.runs)} runs over {len(sizes)} fleet sizes, {knee}{collapse}, "
               f"in {time.monotonic() - t0:.1f} s -> {dest}/summary.md")

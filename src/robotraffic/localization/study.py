@@ -93,6 +93,51 @@ class Studies:
                 yield (res.path, *r)
 
 
+def _check_budget(scenario: Scenario, i: int, spec, path, st, period: float, maps: bool) -> None:
+    """Raise :class:`BudgetExceeded` when path study ``i`` (its covariance samples) or its map matrix
+    (trajectory points, densified to half a cell, and cells) would pass ``limits``."""
+    loc, lim = scenario.localization, scenario.limits
+    # the slowest study (a quarter of the speed) samples every min(step, v T / 4) metres
+    steps = path.length / min(st.step, spec.speed * 0.25 * period / 4)
+    if steps > lim.max_study_steps:
+        raise BudgetExceeded(
+            f"localization.paths.{i}: the study of {spec.id!r} needs about {steps:.0f} covariance samples, "
+            f"more than limits.max_study_steps={lim.max_study_steps}; shorten the path or raise the limit"
+        )
+    cell = loc.map_matrix.cell
+    points = loc.map_matrix.samples * path.length / min(st.step, spec.speed * period / 4)
+    # the trajectories are densified to half a cell, and the hall is gridded at the cell size
+    dense = loc.map_matrix.samples * path.length / min(st.step, spec.speed * period / 4, cell / 2)
+    xy = path.at(np.linspace(0.0, path.length, 201))[0]
+    cells = ((np.ptp(xy[:, 0]) / cell + 8) * (np.ptp(xy[:, 1]) / cell + 8)
+             + (path.length / cell + 1) * 16)  # hall cells, and path-coordinate cells at least
+    if maps and points <= lim.max_map_points and max(dense, cells) > lim.max_map_points:
+        raise BudgetExceeded(
+            f"localization.map_matrix.cell: the map matrix of {spec.id!r} at cells of {cell:g} m needs about "
+            f"{max(dense, cells):.2g} trajectory points or cells, more than limits.max_map_points="
+            f"{lim.max_map_points}; use a larger cell"
+        )
+    if maps and points > lim.max_map_points:
+        raise BudgetExceeded(
+            f"localization.map_matrix.samples: the map matrix of {spec.id!r} needs about {points:.2g} "
+            f"trajectory points, more than limits.max_map_points={lim.max_map_points}; lower "
+            "localization.map_matrix.samples"
+        )
+
+
+def check_study_budgets(scenario: Scenario, maps: bool = True) -> None:
+    """The budgets of every path study of ``scenario`` (:func:`_check_budget`), checked before any work:
+    what ``check`` reports and ``run`` / ``uncertainty`` refuse up front."""
+    loc = scenario.localization
+    if loc is None:
+        return
+    robot = scenario.robot or RobotConfig()
+    for i, spec in enumerate(loc.paths):
+        path = build_path(scenario, spec)
+        st = PathStudy(path, robot, np.zeros((0, 2)), [], name=spec.id)
+        _check_budget(scenario, i, spec, path, st, spec.period or robot.range_sensor.period, maps)
+
+
 def run_studies(scenario: Scenario, net: RoadNetwork | None = None, *, sections: bool = True,
                 maps: bool = True) -> Studies:
     """Every path study of the scenario, the map matrices and the speed limits (``robotraffic uncertainty``).
@@ -142,7 +187,6 @@ def run_studies(scenario: Scenario, net: RoadNetwork | None = None, *, sections:
     obstacles = scenario.network.obstacles
     tol = loc.tolerance.across
     seeds = localization_seed(scenario.seed).spawn(max(len(loc.paths), 1))
-    lim = scenario.limits
     for i, spec in enumerate(loc.paths):
         path = build_path(scenario, spec)
         out.paths[spec.id] = path
@@ -151,32 +195,7 @@ def run_studies(scenario: Scenario, net: RoadNetwork | None = None, *, sections:
             out.warnings.append(warning)
         st = PathStudy(path, robot, lms, obstacles, name=spec.id)
         period = spec.period or robot.range_sensor.period
-        # the slowest study (a quarter of the speed) samples every min(step, v T / 4) metres
-        steps = path.length / min(st.step, spec.speed * 0.25 * period / 4)
-        if steps > lim.max_study_steps:
-            raise BudgetExceeded(
-                f"localization.paths.{i}: the study of {spec.id!r} needs about {steps:.0f} covariance samples, "
-                f"more than limits.max_study_steps={lim.max_study_steps}; shorten the path or raise the limit"
-            )
-        cell = loc.map_matrix.cell
-        points = loc.map_matrix.samples * path.length / min(st.step, spec.speed * period / 4)
-        # the trajectories are densified to half a cell, and the hall is gridded at the cell size
-        dense = loc.map_matrix.samples * path.length / min(st.step, spec.speed * period / 4, cell / 2)
-        xy = path.at(np.linspace(0.0, path.length, 201))[0]
-        cells = ((np.ptp(xy[:, 0]) / cell + 8) * (np.ptp(xy[:, 1]) / cell + 8)
-                 + (path.length / cell + 1) * 16)  # hall cells, and path-coordinate cells at least
-        if maps and points <= lim.max_map_points and max(dense, cells) > lim.max_map_points:
-            raise BudgetExceeded(
-                f"localization.map_matrix.cell: the map matrix of {spec.id!r} at cells of {cell:g} m needs about "
-                f"{max(dense, cells):.2g} trajectory points or cells, more than limits.max_map_points="
-                f"{lim.max_map_points}; use a larger cell"
-            )
-        if maps and points > lim.max_map_points:
-            raise BudgetExceeded(
-                f"localization.map_matrix.samples: the map matrix of {spec.id!r} needs about {points:.2g} "
-                f"trajectory points, more than limits.max_map_points={lim.max_map_points}; lower "
-                "localization.map_matrix.samples"
-            )
+        _check_budget(scenario, i, spec, path, st, period, maps)
         res = st.run(spec.speed, period, tolerance=tol, trigger=spec.trigger)
         out.results.append(res)
         out.slow[spec.id] = [st.run(spec.speed * f, period, record=True) for f in (0.5, 0.25)]

@@ -333,13 +333,12 @@ def write_report(
                 f"# the speed-limit overlay this run applied (a copy of {ofile})\n"
                 + yaml.safe_dump({"speed_limits": dict(sorted(applied.items()))}, default_flow_style=False),
                 encoding="utf-8")
-            parts += [f"**Speed-limit overlay applied:** `{ofile}` (copied to `applied_overlay.yaml`), "
-                      f"{len(applied)} cap(s) ({shown}"
-                      f"{', ...' if len(applied) > 8 else ''}): each such section drives at most that speed "
-                      "(the lower of it and its own `speed_limit`). The simulation and the "
-                      "section studies of the critical points and speed limits use the capped network; the path "
-                      "studies of `localization.paths` drive their own `speed`.",
-                      ""]
+            what = ("no cap: it is empty, so nothing changed." if not applied else
+                    f"{len(applied)} cap(s) ({shown}{', ...' if len(applied) > 8 else ''}): each such section drives "
+                    "at most that speed (the lower of it and its own `speed_limit`). The simulation and the section "
+                    "studies of the critical points and speed limits use the capped network; the path studies of "
+                    "`localization.paths` drive their own `speed`.")
+            parts += [f"**Speed-limit overlay applied:** `{ofile}` (copied to `applied_overlay.yaml`), {what}", ""]
         parts += [
             f"Network: {net.n_nodes} nodes ({sum(k == 'dock' for k in net.kind)} docks), "
             f"{net.n_sections} road sections; seed {scenario.seed}.",

@@ -78,8 +78,8 @@ def _before_after_figure(path: Path, scenario, net, res, new, crit_before, crit_
         ax.set_xlim(lo[0], hi[0])
         ax.set_ylim(lo[1], hi[1])
         ax.set_aspect("equal", adjustable="box")
-        if ax.get_legend_handles_labels()[0]:
-            ax.legend(fontsize=8, loc="upper right")
+        if ax.get_legend_handles_labels()[0]:  # below the panel: inside it hides node labels
+            ax.legend(fontsize=8, loc="upper center", bbox_to_anchor=(0.5, -0.1), ncol=2, frameon=False)
     axes[0].set_ylabel("y [m]")
     cax = axes[1].inset_axes([1.04, 0.0, 0.035, 1.0])  # exactly as tall as the panel, clear of its labels
     cb = fig.colorbar(lc, cax=cax)

@@ -7,7 +7,7 @@ from pathlib import Path
 import yaml
 
 from ..localization.violation import DEFINITION
-from ..planning import CRITICAL_COLUMNS, RULE_CORRIDOR, RULE_TOLERANCE, speed_overlay_rules
+from ..planning import CRITICAL_COLUMNS, RULE_APPLIED, RULE_CORRIDOR, RULE_TOLERANCE, speed_overlay_rules
 from .markdown import table
 from .csvio import write_csv
 
@@ -24,10 +24,12 @@ def write_plan_files(folder: Path, rows: list[tuple], limits: dict[str, float] |
     body = "speed_limits: {}\n" if not rules else "speed_limits:\n" + "".join(
         "  " + yaml.safe_dump({k: v}, default_flow_style=False).strip() + f"  # {rule}\n"
         for k, (v, rule) in sorted(rules.items()))
+    kept = any(rule == RULE_APPLIED for _v, rule in rules.values())
     (folder / "speed_limits_overlay.yaml").write_text(
         "# Speed caps from two rules, the lower where both cap a section (the comment names the one that set it):\n"
         f"#   {RULE_TOLERANCE}\n#   {RULE_CORRIDOR}\n"
-        "# apply with: robotraffic run SCENARIO --overlay THIS_FILE\n" + body, encoding="utf-8")
+        + (f"# and the caps of the overlay applied:\n#   {RULE_APPLIED}\n" if kept else "")
+        + "# apply with: robotraffic run SCENARIO --overlay THIS_FILE\n" + body, encoding="utf-8")
 
 
 def plan_markdown(rows: list[tuple], k: int = 10, limits: dict[str, float] | None = None,
@@ -62,7 +64,7 @@ def plan_markdown(rows: list[tuple], k: int = 10, limits: dict[str, float] | Non
                                   for r, n in sorted(by_rule.items())) + ")" if rules else "")
               + "; `robotraffic run SCENARIO --overlay speed_limits_overlay.yaml` measures their cost in throughput. "
               "Two rules cap speeds, and the overlay takes the lower cap where both apply (each cap's comment names "
-              "its rule): the recommendations above follow the corridor rule (3σ across within half the section "
+              "its rule, or that it was kept from the overlay applied): the recommendations above follow the corridor rule (3σ across within half the section "
               "width, the violation this table ranks), the speed-limit study the tolerance rule (σ across at most "
               "`localization.tolerance.across`). A section can therefore need no action here and still be capped "
               "by the tolerance, or be capped here where no speed meets the tolerance.",
