@@ -34,7 +34,7 @@ __all__ = ["Slot"]
 class Slot:
     __slots__ = (
         "name", "kind", "capacity", "holders", "direction", "queue", "seq", "env",
-        "busy", "last_t", "entries", "wait_total", "stats_from", "gate", "watchers", "index", "needers",
+        "busy", "last_t", "entries", "wait_total", "gate", "watchers", "index", "needers",
     )
 
     def __hash__(self) -> int:
@@ -55,7 +55,6 @@ class Slot:
         self.last_t = 0.0
         self.entries = 0
         self.wait_total = 0.0
-        self.stats_from = 0.0
         self.gate = None
         self.watchers: list = []  # (robot, token)
         self.index = -1
@@ -137,7 +136,6 @@ class Slot:
 
     def reset_stats(self) -> None:
         self._account()
-        self.stats_from = self.env.now
         self.busy = 0.0
         self.last_t = self.env.now
         self.entries = 0
