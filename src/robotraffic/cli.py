@@ -508,10 +508,10 @@ def run(
     dest = _dest(scenario, out_dir or _default_out(sc))
     applied = None
     if overlay is not None:
-        from .scenario import apply_overlay, read_overlay
+        from .scenario import load_overlay
 
-        sc = apply_overlay(sc, overlay, file=str(scenario))
-        applied = (str(overlay), read_overlay(overlay))
+        sc, caps = load_overlay(sc, overlay, file=str(scenario))
+        applied = (str(overlay), caps)
     sc = _override(sc, scenario, {"--seed": (("seed",), seed),
                                   "--replications": (("simulation", "replications"), replications),
                                   "--replay": (("simulation", "record"),

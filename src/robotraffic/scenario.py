@@ -46,6 +46,7 @@ __all__ = [
     "parse_scenario",
     "scenario_schema",
     "apply_overlay",
+    "load_overlay",
     "MAX_FILE_BYTES",
     "MAX_YAML_NODES",
 ]
@@ -984,8 +985,13 @@ def scenario_schema() -> dict[str, Any]:
     return schema
 
 
-def _overlay_data(path: str | os.PathLike[str]) -> dict:
-    """The ``speed_limits`` mapping of an overlay file, its shape checked (values checked by the caller)."""
+def load_overlay(scenario: Scenario, path: str | os.PathLike[str],
+                 file: str = "<scenario>") -> tuple[Scenario, dict[str, float]]:
+    """Read a speed-limit overlay file ``{speed_limits: {section_id: m/s}}`` once and apply it: the
+    capped scenario and the overlay's caps {section id: m/s} as given (what ``run --overlay`` reports).
+
+    Each listed section gets speed_limit = min(its own limit, the overlay's value).
+    """
     ofile = str(path)
     p = Path(path)
     try:
@@ -997,28 +1003,21 @@ def _overlay_data(path: str | os.PathLike[str]) -> dict:
     data = _read_document(text, ofile, "an overlay is a mapping with the one key speed_limits: {section: m/s}")
     if not isinstance(data, Mapping) or set(data) != {"speed_limits"} or not isinstance(data["speed_limits"], Mapping):
         raise ScenarioError("an overlay is a mapping with the one key speed_limits: {section: m/s}", file=ofile)
-    return dict(data["speed_limits"])
-
-
-def read_overlay(path: str | os.PathLike[str]) -> dict[str, float]:
-    """A speed-limit overlay file as {section id: m/s} (after :func:`apply_overlay` checked it)."""
-    return {str(k): float(v) for k, v in _overlay_data(path).items()}
-
-
-def apply_overlay(scenario: Scenario, path: str | os.PathLike[str], file: str = "<scenario>") -> Scenario:
-    """Apply a speed-limit overlay file ``{speed_limits: {section_id: m/s}}`` to a scenario.
-
-    Each listed section gets speed_limit = min(its own limit, the overlay's value).
-    """
-    ofile = str(path)
-    limits = _overlay_data(path)
     doc = scenario.model_dump(by_alias=True, exclude_none=True)
     by_id = {Edge.model_validate(e).section_id: e for e in doc["network"]["edges"]}
-    for sid, v in limits.items():
+    caps: dict[str, float] = {}
+    for sid, v in data["speed_limits"].items():
         if str(sid) not in by_id:
             raise ScenarioError(f"unknown section {sid!r} in {file}", ("speed_limits", str(sid)), file=ofile)
         if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v) or v <= 0:
             raise ScenarioError("must be a positive number of m/s", ("speed_limits", str(sid)), file=ofile)
+        caps[str(sid)] = float(v)
         e = by_id[str(sid)]
         e["speed_limit"] = min(float(v), e.get("speed_limit", math.inf))
-    return parse_scenario(doc, file=file)
+    return parse_scenario(doc, file=file), caps
+
+
+def apply_overlay(scenario: Scenario, path: str | os.PathLike[str], file: str = "<scenario>") -> Scenario:
+    """Apply a speed-limit overlay file ``{speed_limits: {section_id: m/s}}`` to a scenario
+    (:func:`load_overlay` without its caps)."""
+    return load_overlay(scenario, path, file)[0]
