@@ -396,12 +396,14 @@ def write_report(
 
         export_graphml(tmp / "network.graphml", net, res, occ, pos)
         if critical is not None:
+            from ..planning import speed_overlay_rules
             from .plan_tables import plan_markdown, write_plan_files
 
             limits = st.speed_caps[0] if st.speed_caps is not None else None
             applied = overlay[1] if overlay is not None else None  # kept: the new overlay replaces the old one
-            write_plan_files(tmp, critical, limits, applied)
-            parts += [plan_markdown(critical, limits=limits, default_robot=scenario.robot is None, applied=applied), ""]
+            rules = speed_overlay_rules(critical, limits, applied)
+            write_plan_files(tmp, critical, rules)
+            parts += [plan_markdown(critical, rules, default_robot=scenario.robot is None), ""]
         reproduce = " ".join(["robotraffic", *argv]) if argv else "robotraffic loads SCENARIO"
         parts += ["## Reproduce", "", f"`{reproduce}` (seed {scenario.seed})", ""]
         (tmp / "summary.md").write_text("\n".join(parts), encoding="utf-8")

@@ -7,20 +7,17 @@ from pathlib import Path
 import yaml
 
 from ..localization.violation import DEFINITION
-from ..planning import CRITICAL_COLUMNS, RULE_APPLIED, RULE_CORRIDOR, RULE_TOLERANCE, speed_overlay_rules
+from ..planning import CRITICAL_COLUMNS, RULE_APPLIED, RULE_CORRIDOR, RULE_TOLERANCE
 from .markdown import table
 from .csvio import write_csv
 
 __all__ = ["write_plan_files", "plan_markdown"]
 
 
-def write_plan_files(folder: Path, rows: list[tuple], limits: dict[str, float] | None = None,
-                     applied: dict[str, float] | None = None) -> None:
-    """``critical_points.csv`` and ``speed_limits_overlay.yaml`` (the critical points' caps, the binding
-    section limits of the speed-limit study, ``limits``, and the caps of an overlay ``applied``), each
-    cap with a comment naming the rule that set it."""
+def write_plan_files(folder: Path, rows: list[tuple], rules: dict[str, tuple[float, str]]) -> None:
+    """``critical_points.csv`` and ``speed_limits_overlay.yaml``: the caps of ``rules``
+    (:func:`robotraffic.planning.speed_overlay_rules`), each with a comment naming the rule that set it."""
     write_csv(folder / "critical_points.csv", CRITICAL_COLUMNS, rows)
-    rules = speed_overlay_rules(rows, limits, applied)
     body = "speed_limits: {}\n" if not rules else "speed_limits:\n" + "".join(
         "  " + yaml.safe_dump({k: v}, default_flow_style=False).strip() + f"  # {rule}\n"
         for k, (v, rule) in sorted(rules.items()))
@@ -32,8 +29,9 @@ def write_plan_files(folder: Path, rows: list[tuple], limits: dict[str, float] |
         + "# apply with: robotraffic run SCENARIO --overlay THIS_FILE\n" + body, encoding="utf-8")
 
 
-def plan_markdown(rows: list[tuple], k: int = 10, limits: dict[str, float] | None = None,
-                  default_robot: bool = False, applied: dict[str, float] | None = None) -> str:
+def plan_markdown(rows: list[tuple], rules: dict[str, tuple[float, str]], k: int = 10,
+                  default_robot: bool = False) -> str:
+    """The summary's critical points and the overlay's caps by rule (``rules``: as :func:`write_plan_files`)."""
     lines = [
         "## Critical points and recommendations",
         "",
@@ -55,7 +53,6 @@ def plan_markdown(rows: list[tuple], k: int = 10, limits: dict[str, float] | Non
                    [f"| {i} | {r[0]} | {r[1]} | {r[2]:.4f} | {r[3]:.2e} | {r[4]:.2e} | {r[5]} |"
                     for i, r in enumerate(rows[:k], 1)],
                    "No critical points: no node or section carries load.")
-    rules = speed_overlay_rules(rows, limits, applied)
     by_rule: dict[str, int] = {}
     for _v, rule in rules.values():
         by_rule[rule.split(":")[0]] = by_rule.get(rule.split(":")[0], 0) + 1
