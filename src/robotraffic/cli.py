@@ -724,8 +724,7 @@ def fleet_size_cmd(
     verdict = knee_and_collapse(table)
     knee = "no task served" if verdict["knee"] is None else f"knee at {verdict['knee']} robots ({verdict['knee_tph']:.1f} tasks/h)"
     if verdict["knee"] is not None and verdict["knee"] == max(sizes):
-        share = table.loc[table["robots"] == verdict["knee"], "served_share"]
-        if len(share) and float(share.iloc[0]) >= SERVED_SHARE:
+        if verdict["knee_share"] >= SERVED_SHARE:
             knee += ", the largest fleet tried, which serves the tasks offered (the task rate sets the throughput)"
         else:
             knee += ", the largest fleet tried: throughput may still rise, try larger fleets"

@@ -42,7 +42,7 @@ from .scenario import Scenario, _pydantic_error, parse_scenario
 
 __all__ = [
     "sweep", "parse_set", "parse_grid", "sorted_values", "expand_grid", "run_point", "summarise", "t_interval", "positive_interval", "INTERVAL_METHOD", "mser5", "batch_means_interval",
-    "SweepResult", "METRICS", "FLEET_KEY", "FLEET_SIZE_COLUMNS", "fleet_size_table", "knee_and_collapse",
+    "SweepResult", "METRICS", "FLEET_KEY", "FLEET_SIZE_COLUMNS", "fleet_size_table", "knee_and_collapse", "served_share",
 ]
 
 METRICS = [
@@ -558,6 +558,12 @@ FLEET_SIZE_COLUMNS = ["robots", "replications", "tasks_per_hour", "ci_low", "ci_
                       "gridlocks", "halted_runs", "served_share"]
 
 
+def served_share(served: float, offered: float) -> float:
+    """Tasks served over tasks offered (means over replications): NaN where nothing was offered or
+    either count is missing (a backlog offers nothing in excess). NaN compares False."""
+    return served / offered if math.isfinite(offered) and offered > 0 and math.isfinite(served) else math.nan
+
+
 def fleet_size_table(result: SweepResult, robots: list[int] | None = None, level: float = 0.95) -> pd.DataFrame:
     """One row per fleet size of a sweep over ``simulation.fleet.robots`` (``robotraffic fleet-size``).
 
@@ -592,8 +598,7 @@ def fleet_size_table(result: SweepResult, robots: list[int] | None = None, level
             "ci_high": hi, "mean_trip_time": mean("mean_trip_time"), "mean_wait": mean("mean_wait"),
             "gridlocks": int(grp["gridlocks"].sum()) if len(grp) else 0,
             "halted_runs": int((grp["halted"] > 0).sum()) if len(grp) else 0,
-            "served_share": (mean("tasks_served") / mean("tasks_offered")
-                             if len(grp) and mean("tasks_offered") > 0 else math.nan),
+            "served_share": served_share(mean("tasks_served"), mean("tasks_offered")),
         })
     return pd.DataFrame(rows, columns=FLEET_SIZE_COLUMNS)
 
@@ -604,12 +609,13 @@ def knee_and_collapse(table: pd.DataFrame, within: float = 0.05, drop: float = 0
     ``best``: the fleet size with the most tasks/h (the smallest on a tie); ``knee``: the smallest
     fleet whose tasks/h is within ``within`` (5 %) of the best (None when nothing was served);
     ``collapse``: fleet sizes after the best whose tasks/h is more than ``drop`` (20 %) below it;
-    ``frozen``: fleet sizes with gridlocks or halted runs.
+    ``frozen``: fleet sizes with gridlocks or halted runs; ``knee_share``: the knee's ``served_share``
+    (NaN without a knee or with a backlog).
     """
     ok = table[table["tasks_per_hour"].notna()].sort_values("robots")
     frozen = [int(r) for r, g, h in zip(table["robots"], table["gridlocks"], table["halted_runs"]) if g > 0 or h > 0]
     out: dict[str, Any] = {"best": None, "best_tph": math.nan, "knee": None, "knee_tph": math.nan, "collapse": [],
-                           "frozen": frozen}
+                           "frozen": frozen, "knee_share": math.nan}
     if not len(ok):
         return out
     robots = ok["robots"].to_numpy(dtype=int)
@@ -620,5 +626,7 @@ def knee_and_collapse(table: pd.DataFrame, within: float = 0.05, drop: float = 0
         return out
     k = next(j for j in range(len(tph)) if tph[j] >= (1 - within) * tph[i])
     out["knee"], out["knee_tph"] = int(robots[k]), float(tph[k])
+    if "served_share" in ok:
+        out["knee_share"] = float(ok["served_share"].to_numpy(dtype=float)[k])
     out["collapse"] = [int(robots[j]) for j in range(i + 1, len(tph)) if tph[j] < (1 - drop) * tph[i]]
     return out

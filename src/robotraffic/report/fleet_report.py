@@ -49,12 +49,6 @@ def fleet_size_figure(path: Path, name: str, table: pd.DataFrame, knee: int | No
     plt.close(fig)
 
 
-def _share_at(table: pd.DataFrame, robots: int) -> float:
-    """``served_share`` of a fleet size (NaN with a backlog: then the fleet, not the task rate, is the limit)."""
-    row = table[table["robots"] == robots]
-    return float(row["served_share"].iloc[0]) if len(row) else float("nan")
-
-
 def write_fleet_size_report(dest: str | Path, scenario, result: SweepResult, table: pd.DataFrame, *,
                             argv: list[str], figures: bool = True, wall_seconds: float = 0.0,
                             executor: str = "local", workers: int = 1) -> Path:
@@ -120,9 +114,8 @@ def write_fleet_size_report(dest: str | Path, scenario, result: SweepResult, tab
                 f"({verdict['knee_tph']:.1f}) is within 5 % of the best ({verdict['best_tph']:.1f} tasks/h with "
                 f"{verdict['best']} robots); "
                 + (("it is the largest fleet tested, but it serves the tasks offered (served / offered "
-                    f"{100 * float(_share_at(table, verdict['knee'])):.0f} %): the task rate, not the fleet, sets "
-                    "the throughput."
-                    if _share_at(table, verdict["knee"]) >= SERVED_SHARE else
+                    f"{100 * verdict['knee_share']:.0f} %): the task rate, not the fleet, sets the throughput."
+                    if verdict["knee_share"] >= SERVED_SHARE else
                     "it is the largest fleet tested and tasks/h may still rise: try larger fleets.")
                    if verdict["knee"] == int(table["robots"].max())
                    else "robots beyond it add little throughput."))

@@ -8,7 +8,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from ..sweep import INTERVAL_METHOD, METRICS, SweepResult, sorted_values
+from ..sweep import INTERVAL_METHOD, METRICS, SweepResult, served_share, sorted_values
 from .csvio import write_csv
 from .folder import atomic_folder
 
@@ -91,8 +91,7 @@ def point_saturation(result: SweepResult, scenario) -> dict[int, tuple[float, st
 def _fleet_served_share(d: dict) -> float:
     """Fleet mode: tasks served / tasks offered (means over the replications; NaN with a backlog,
     where nothing is offered in excess, or when nothing arrived). NaN compares False."""
-    offered, served = float(d.get("tasks_offered_mean", np.nan)), float(d.get("tasks_served_mean", np.nan))
-    return served / offered if np.isfinite(offered) and offered > 0 and np.isfinite(served) else float("nan")
+    return served_share(float(d.get("tasks_served_mean", np.nan)), float(d.get("tasks_offered_mean", np.nan)))
 
 
 COLLAPSE_SHARE = 0.8
