@@ -629,16 +629,10 @@ def sweep_cmd(
     for f in res.failures.to_dict("records"):
         what = ", ".join(f"{k}={v}" for k, v in f.items())
         err.print(f"robotraffic: warning: run failed: {what}", markup=False, highlight=False)
-    from .report.sweep_report import collapse_lines, saturated_points
+    from .report.sweep_report import collapse_lines, frozen_points, saturated_points
 
-    for line in saturated_points(res, sc):
+    for line in saturated_points(res, sc) + frozen_points(res):
         _warn(line)
-    if len(res.summary):
-        for d in res.summary.to_dict("records"):
-            if d["frozen_runs"] > 0:
-                where = ", ".join(f"{k}={d[k]}" for k in res.keys)
-                _warn(f"point {d['point']} ({where}): {d['frozen_runs']} of {d['replications']} runs froze (a deadlock "
-                      "or gridlock halted them, or robots gridlocked); their figures cover the time before it")
     for line in collapse_lines(res, sc):
         _warn(f"collapse: {line}")
     out.print(f"{len(res.runs)} runs, {len(res.failures)} failed, in {time.monotonic() - t0:.1f} s -> {dest}/summary.md")

@@ -130,6 +130,16 @@ def collapse_lines(result: SweepResult, scenario) -> list[str]:
     return out
 
 
+def frozen_points(result: SweepResult) -> list[str]:
+    """The warnings of ``robotraffic sweep``: one line per point whose runs froze (``frozen_runs``)."""
+    if not len(result.summary):
+        return []
+    return [f"point {d['point']} (" + ", ".join(f"{k}={d[k]}" for k in result.keys) + f"): {d['frozen_runs']} of "
+            f"{d['replications']} runs froze (a deadlock or gridlock halted them, or robots gridlocked); their "
+            "figures cover the time before it"
+            for d in result.summary.to_dict("records") if d["frozen_runs"] > 0]
+
+
 def saturated_points(result: SweepResult, scenario) -> list[str]:
     """The warnings of ``robotraffic sweep``: one line per point where something saturated."""
     lines = []
