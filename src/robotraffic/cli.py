@@ -336,7 +336,7 @@ def _refuse_study_budget(sc: Scenario, scenario: Path, maps: bool = True) -> Non
         raise _BadInput(f"{scenario}: {exc}") from None
 
 
-def _crossing_notes(sc: Scenario) -> list[str]:
+def _layout_notes(sc: Scenario) -> list[str]:
     """One line per geometry finding: sections crossing away from a shared node, obstacles on the road or hiding
     a landmark (:func:`robotraffic.layout_checks.layout_notes`)."""
     from .layout_checks import layout_notes
@@ -385,7 +385,7 @@ def check(scenario: Annotated[Path, typer.Argument(help="scenario YAML file")]) 
     if alone:
         out.print(f"  [yellow]note[/yellow]: {len(alone)} node(s) without any road section (no robot can reach them): "
                   + ", ".join(alone[:10]) + (" ..." if len(alone) > 10 else ""))
-    for line in _crossing_notes(sc):
+    for line in _layout_notes(sc):
         out.print(f"  [yellow]note[/yellow]: {line}", highlight=False, soft_wrap=True)
     pairs = sc.od_pairs()
     out.print(f"  demand: {len(pairs)} origin-destination pairs"
@@ -520,7 +520,7 @@ def run(
     _refuse_study_budget(sc, scenario)
     _, work = _work_line(sc)
     out.print(f"simulation work: {work}", highlight=False, soft_wrap=True)
-    for line in _crossing_notes(sc):
+    for line in _layout_notes(sc):
         _warn(line)
     net = RoadNetwork(sc)
     t0 = time.monotonic()
