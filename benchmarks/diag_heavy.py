@@ -228,7 +228,10 @@ def all_occupied_waits(sc, net, res, fp) -> None:
         if new and robot.all_busy is not None and robot.trip is not None:
             sim = self.sim
             state = [(a, not sim.arc_slot[a].is_free(sim.arc_dir[a])) for a, *_ in alts]  # (arc, occupied)
-            started[robot] = (sim.env.now, pref, robot.came_by, robot.trip.destination, state)
+            # the section is taken with the crossing but entered (``_note_taken``) after crossing it: the wait
+            # ends crossing_time earlier (before 2026-12-24 the printed waits included that second)
+            passing = sc.simulation.crossing_time if sim.is_crossing[u] else 0.0
+            started[robot] = (sim.env.now + passing, pref, robot.came_by, robot.trip.destination, state)
 
     def taken(self, robot, arc):
         d = started.pop(robot, None)

@@ -21,13 +21,14 @@ kind of first section (aisle, spur into a dock, spur out of a dock) and per cand
 and, over all waits with several candidates, who took the releases during them: the waiting robot itself,
 another robot in an all-not-free wait, or a robot that was not waiting (it arrived and found the lane free).
 
-What it showed (2026-12-24, main 50f4aee, hall4x4-l2 at 1.35 trips/s, 20,000 trips, seed 0): the first
+What it showed (2026-12-24, main 50f4aee, hall4x4-l2 at 1.35 trips/s, 20,000 trips, seed 0; a wait ends when
+the robot is granted the crossing with its section — it enters the section one crossing time later): the first
 release comes when the fixed point's residual says (single-candidate aisle waits: 2.69 s simulated, 2.52 s
-from the release rates alone), but the waiting robot needs 1.44 releases (1 + the 0.42 robots already
-waiting for the section: first come, first served) and waits 5.16 s; with three occupied candidates the
-first release comes after 1.27 s, the wait lasts 3.36 s and 2.53 releases pass — of all releases during
-multi-candidate waits 43 % went to the waiting robot, 29 % to another waiting robot, 28 % to one not waiting
-(it reached the crossing and found the lane free while the waiting robot still queued for the crossing).
+from the release rates alone), but the waiting robot needs 1.29 releases (0.42 robots were already waiting for
+the section) and waits 4.16 s; of the releases during multi-candidate waits 53 % went to the waiting robot,
+27 % to another waiting robot, 20 % to one not waiting (it reached the crossing and found the lane free while
+the waiting robot still queued for the crossing). After an arc there were 1.888 such waits per trip of 3.75 s
+(the fixed point: 1.247 of 3.01 s; at 0.9 trips/s 0.432 of 2.39 s against 0.425 of 2.37 s).
 """
 
 from __future__ import annotations
@@ -77,13 +78,15 @@ def observe(sc, net):
             sl = sim.arc_slot[pref]
             watchers = sum(1 for r, tok in sl.watchers if r.token == tok)
             others = [(a, sim.arc_slot[a].name, not sim.arc_slot[a].is_free(sim.arc_dir[a])) for a, *_ in alts]
+            # the section is taken with the crossing, but entered (``_note_taken``) after crossing it
+            passing = sc.simulation.crossing_time if sim.is_crossing[u] else 0.0
             started[robot] = (id(robot), sim.env.now, pref, robot.came_by, others, sl.name,
-                              not sl.is_free(sim.arc_dir[pref]), watchers)
+                              not sl.is_free(sim.arc_dir[pref]), watchers, passing)
 
     def taken(self, robot, arc):
         d = started.pop(robot, None)
         if d is not None and robot.all_busy is not None:
-            waits.append((d, arc, self.sim.env.now - d[1]))
+            waits.append((d[:-1], arc, self.sim.env.now - d[1] - d[-1]))
         taken0(self, robot, arc)
 
     ctl.TrafficControl._note_decision, ctl.TrafficControl._note_taken = note, taken
