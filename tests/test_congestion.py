@@ -677,3 +677,48 @@ def test_fixed_point_with_sampled_pairs_stops_within_their_noise():
 
     assert "converged within the Monte Carlo noise σ = " in congestion_markdown(fp, [], [], None)
     assert "within the Monte Carlo noise" not in congestion_markdown(exact, [], [], None)
+
+
+def _fork(p: float, lam: float) -> dict:
+    # CHAIN2 with a second exit: s -> x on two lanes, x (capacity 1) -> t1 or -> t2 (one lane each, held 5 s),
+    # a share p of the trips bound for t1
+    d = doc([("s", 0, 0, "dock"), ("x", 10, 0, "crossing"), ("t1", 14, 0, "dock"), ("t2", 10, 4, "dock")],
+            [{"from": "s", "to": "x", "lanes": 2}, {"from": "x", "to": "t1"}, {"from": "x", "to": "t2"}],
+            demand=[{"from": "s", "to": "t1", "share": p}, {"from": "s", "to": "t2", "share": 1 - p}])
+    d["network"]["nodes"][1]["capacity"] = 1
+    d["seed"] = 3
+    d["simulation"] = {"mode": "open", "arrival_rate": lam, "duration": 100_000, "warmup": 500,
+                       "crossing_time": 1.0, "routing": "shortest-unless-occupied"}
+    return d
+
+
+@pytest.mark.parametrize("p, lam", [(0.5, 0.1), (0.9, 0.12)])
+def test_spill_back_overlap_only_between_robots_bound_for_the_same_exit(p, lam, monkeypatch):
+    # The tandem identity (max(X, Y), not X + Y) needs one queue at the section's end. With two exits a robot
+    # waiting for its exit does not hold up the one beside it bound for the other, so the overlap is taken with
+    # the probability p² + (1 − p)² that two robots there are bound for the same exit (the turn shares are
+    # exactly p and 1 − p here: there is no other way). Against the simulation (batch means, 20 batches),
+    # this is nearer than the overlap for every robot by more than 2σ, and within 10 % of the simulated wait
+    # (measured: 2.23 s against 2.18 ± 0.06 at p = 0.5; 3.50 s against 3.50 ± 0.11 at p = 0.9; the overlap for
+    # every robot 1.67 s and 2.73 s).
+    import robotraffic.loads.congestion as cong
+
+    sc = parse_scenario(_fork(p, lam))
+    net = RoadNetwork(sc)
+    b = _arc(net, "s", "x")
+
+    def mean_wait(fp):
+        return sum(r * w for r, w in zip(fp.rates, fp.trip_wait)) / sum(fp.rates)
+
+    fp = predict_congestion(sc, net, tol=1e-10)
+    assert fp.status == "converged"
+    assert fp.terms["same_exit"][b] == pytest.approx(p**2 + (1 - p) ** 2, abs=1e-9)
+    assert fp.terms["absorbed"][b] > 0
+    monkeypatch.setattr(cong, "SAME_EXIT", False)
+    fp_all = predict_congestion(sc, net, tol=1e-10)
+    assert fp_all.terms["same_exit"][b] == 1.0
+    trips = sorted(simulate(sc, net)[0].completed(), key=lambda r: r.depart)
+    means = np.array([x.mean() for x in np.array_split(np.array([r.wait for r in trips]), 20)])
+    sim, se = means.mean(), means.std(ddof=1) / math.sqrt(len(means))
+    assert abs(mean_wait(fp) - sim) < abs(mean_wait(fp_all) - sim) - 2 * se, (mean_wait(fp), mean_wait(fp_all), sim, se)
+    assert abs(mean_wait(fp) - sim) < 0.1 * sim, (mean_wait(fp), sim)

@@ -763,6 +763,9 @@ def _mc_sigma_q(per_od: list, rates: list, turn_keys, hold: np.ndarray, opposite
 
 
 RHO_CAP = 0.99
+# the spill-back overlap only between robots bound for the same exit (`_spill_back`); False: for every robot, as
+# before 2026-12-24 (kept for tests/test_congestion.py's comparison on a fork)
+SAME_EXIT = True
 """Utilisations above this are capped inside the wait formulas (the iterate is then flagged)."""
 SATURATED_ITERATIONS = 3
 """A utilisation at or above 1 in this many consecutive iterates ends the iteration: ``saturated``."""
@@ -885,6 +888,10 @@ def _spill_back(entry_wait: np.ndarray, end_wait: np.ndarray) -> np.ndarray:
     When τ ≤ cD, S_{n−c} + τ ≤ S_{n−1} + D, so X ≤ Y on every path and the total is the wait
     of the M/D/1 queue as if a had unlimited lanes — min(E[X], E[Y]) = E[X] is then exact, as
     it is when either wait is 0. Elsewhere it is the approximation E[min] ≈ min of the means.
+    The identity needs one queue at a's end; where its robots leave by several exits, a robot
+    waiting for its exit does not hold up the one beside it bound elsewhere, so the fixed point
+    takes the overlap only with the probability Σ_c s_c² that two robots at a's end are bound for
+    the same exit (s_c the shares of a's flow by exit; 1 with one exit, the tandem).
     The entry wait X stays where it is spent (holding the section before a, hold-and-wait); the
     overlap is taken off the wait at a's end, so it is not held on a nor counted twice in the trip.
     Arrays over arcs, seconds (``entry_wait`` 0 on sections of one lane: there the robot behind is
@@ -1480,6 +1487,16 @@ def predict_congestion(
             x_bar = np.divide(w_num, w_den, out=np.zeros(m), where=w_den > 0)
             pi_w = np.minimum(1.0, np.divide(waited, lam_arc, out=np.zeros(m), where=lam_arc > 0))
             entry_wait = np.where(multi, pi_w * x_bar, 0.0)
+        # the tandem's overlap needs the robots at a's end to leave in order: the robot ahead, which the one
+        # that waited to enter queues behind, must be bound for the same exit — Σ_c (λ_{a,c} / λ_a)², 1 with
+        # one exit (`_spill_back`)
+        same_exit = np.ones(m)
+        if multi.any():
+            sq = np.zeros(m)
+            for (b_, c_), v in turn.items():
+                if b_ >= 0 and multi[b_] and lam_arc[b_] > 0:
+                    sq[b_] += (v / lam_arc[b_]) ** 2
+            same_exit = np.where(sq > 0, np.minimum(sq, 1.0), 1.0) if SAME_EXIT else np.ones(m)
         absorbed = np.zeros(m)
         saturated = []
         for _inner in range(50):
@@ -1512,7 +1529,7 @@ def predict_congestion(
                 new_wait[a] = qx[a] * resid / (1 - rho)
             node_wait = new_wait
             end_wait = node_wait + (np.array([dec_wait[a + 1] if ad and limited[head[a]] else 0.0 for a in range(m)]))
-            absorbed = _spill_back(entry_wait, end_wait)  # made up at the end of a: not held on a
+            absorbed = same_exit * _spill_back(entry_wait, end_wait)  # made up at a's end: not held on a
             new_hold = pre + travel + end_wait - absorbed
             done = np.allclose(new_hold, hold, rtol=1e-9, atol=1e-9)
             hold = new_hold
@@ -1555,7 +1572,8 @@ def predict_congestion(
         wait_rate = np.tile(lanes / np.maximum(hold / 2, 1e-9), (m + 1, 1))
         pi0 = np.minimum(1.0, np.divide(waited, lam_arc, out=np.zeros(m), where=lam_arc > 0))
         terms = {"pi0": pi0, "qwait": qwait, "wpart": wpart, "lam_arc": lam_arc, "turn": turn, "resid": resid,
-                 "qx": qx, "lam_dec": lam_dec, "p_dec_wait": p_dec_wait, "wait_rate": None}
+                 "qx": qx, "lam_dec": lam_dec, "p_dec_wait": p_dec_wait, "wait_rate": None,
+                 "absorbed": absorbed, "same_exit": same_exit}
         for b in range(-1, m):
             node = head[b] if b >= 0 else None
             outs = range(m) if b < 0 else net.out_arcs[node]
