@@ -64,7 +64,7 @@ def test_run_summary_and_saturation_line_count_deliveries(tmp_path, capsys):
     offered, delivered = int(m.group(1)), int(m.group(2))
     assert abs(delivered - 1700 / D) <= 1
     assert abs(offered - 0.3 * 1700) < 4 * math.sqrt(0.3 * 1700)
-    assert f"trips completed in all, {delivered} of them after the warm-up" in out
+    assert f"trips completed in all, {delivered} delivered after the warm-up (" in out
 
 
 def test_an_out_folder_that_cannot_be_written_is_refused_before_any_work(tmp_path, capsys):

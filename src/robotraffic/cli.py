@@ -86,6 +86,11 @@ def _override(sc: Scenario, scenario: Path, options: dict[str, tuple[tuple[str, 
         raise
 
 
+def _count(n: int, word: str, plural: str | None = None) -> str:
+    """``1 obstacle``, ``3 obstacles``."""
+    return f"{n} {word if n == 1 else (plural or word + 's')}"
+
+
 def _positive(scenario: Path, option: str, value: float | None) -> None:
     if value is not None and not (value > 0 and value != float("inf")):
         raise _BadInput(f"{scenario}: {option}: must be a positive finite number, not {value!r}")
@@ -337,11 +342,12 @@ def _refuse_study_budget(sc: Scenario, scenario: Path, maps: bool = True) -> Non
 
 
 def _layout_notes(sc: Scenario) -> list[str]:
-    """One line per geometry finding: sections crossing away from a shared node, obstacles on the road or hiding
-    a landmark (:func:`robotraffic.layout_checks.layout_notes`)."""
-    from .layout_checks import layout_notes
+    """One line per geometry finding — sections crossing away from a shared node, obstacles on the road or hiding
+    a landmark (:func:`robotraffic.layout_checks.layout_notes`) — and per implausible simulation setting
+    (:func:`robotraffic.layout_checks.simulation_notes`)."""
+    from .layout_checks import layout_notes, simulation_notes
 
-    return layout_notes(sc.network)
+    return layout_notes(sc.network) + simulation_notes(sc)
 
 
 def _warn_studies(studies) -> None:
@@ -378,8 +384,9 @@ def check(scenario: Annotated[Path, typer.Argument(help="scenario YAML file")]) 
     net = sc.network
     docks = sum(1 for n in net.nodes if n.kind == "dock")
     out.print(f"[bold]{scenario}[/bold]: valid scenario '{sc.name}' (seed {sc.seed})")
-    out.print(f"  network: {len(net.nodes)} nodes ({docks} docks), {len(net.edges)} road sections, "
-              f"{len(net.obstacles)} obstacles, {len(net.landmarks)} landmarks")
+    out.print(f"  network: {_count(len(net.nodes), 'node')} ({_count(docks, 'dock')}), "
+              f"{_count(len(net.edges), 'road section')}, {_count(len(net.obstacles), 'obstacle')}, "
+              f"{_count(len(net.landmarks), 'landmark')}")
     touched = {e.from_ for e in net.edges} | {e.to for e in net.edges}
     alone = [n.id for n in net.nodes if n.id not in touched]
     if alone:
@@ -393,7 +400,8 @@ def check(scenario: Annotated[Path, typer.Argument(help="scenario YAML file")]) 
     out.print(f"  loads: rule {sc.loads.rule}, method {sc.loads.method}")
     sim = sc.simulation
     stop = f"{sim.trips} trips" if sim.trips else f"{sim.effective_duration:g} s"
-    out.print(f"  simulation: {sim.mode} mode, {stop}, routing {sim.routing}, traffic control {sim.traffic_control}")
+    out.print(f"  simulation: {sim.mode} mode ({sim.traffic_words}), {stop}, routing {sim.routing}, "
+              f"traffic control {sim.traffic_control}")
     if sim.traffic_control == "avoid-deadlocks":
         from .sim.control import guarantee_problems
 
@@ -421,7 +429,7 @@ def check(scenario: Annotated[Path, typer.Argument(help="scenario YAML file")]) 
     if sc.robot is not None:
         out.print(f"  robot: error model {sc.robot.error_model}, fix {sc.robot.fix}")
     if sc.localization is not None:
-        out.print(f"  localization: {len(sc.localization.paths)} path studies")
+        out.print(f"  localization: {_count(len(sc.localization.paths), 'path study', 'path studies')}")
 
 
 @app.command()
@@ -485,7 +493,8 @@ def uncertainty(
     studies = st.studies
     write_report(dest, st, scenario_file=str(scenario), argv=sys.argv[1:], figures=not no_figures)
     _warn_studies(studies)
-    out.print(f"{len(studies.results)} path studies in {time.monotonic() - t0:.1f} s -> {dest}/summary.md")
+    out.print(f"{_count(len(studies.results), 'path study', 'path studies')} in {time.monotonic() - t0:.1f} s "
+              f"-> {dest}/summary.md")
 
 
 @app.command()
@@ -536,10 +545,14 @@ def run(
 
     done = sum(1 for r in results for t in r.trips if t[7] is not None)
     delivered = sum(len(r.delivered()) for r in results)
-    out.print(f"{done} trips completed in all, {delivered} of them after the warm-up; {verdict_line(val, sc.simulation.routing)}; in {time.monotonic() - t0:.1f} s "
+    measured = sum(1 for r in results for t in r.trips if t[7] is not None and t[6] >= sc.simulation.warmup)
+    # the summary's words: delivered after the warm-up (throughput) and, of those, appeared after it (trip times)
+    out.print(f"{done} trips completed in all, {delivered} delivered after the warm-up ({measured} of them appeared "
+              f"after it: the trip times); {verdict_line(val, sc.simulation.routing)}; in {time.monotonic() - t0:.1f} s "
               f"-> {dest}/summary.md", highlight=False)
     if replay:
-        out.print(f"replay: {dest}/replay.html (open it in a browser), {dest}/hops.csv", highlight=False)
+        out.print(f"replay: {dest}/replay.html (open it in a browser), {dest}/hops.csv"
+                  + (" (no figures/replay.gif: --no-figures)" if no_figures else ""), highlight=False)
 
 
 def _warn(line: str) -> None:
@@ -592,7 +605,7 @@ def sweep_cmd(
     warmup: Annotated[str, typer.Option("--warmup", help="fixed (the scenario's warmup) | mser5")] = "fixed",
     target_halfwidth: Annotated[Optional[float], typer.Option("--target-halfwidth", help="add replications until the 95 % interval of --metric is at most ± this")] = None,
     metric: Annotated[str, typer.Option("--metric", help="metric for --target-halfwidth")] = "mean_wait",
-    max_replications: Annotated[int, typer.Option("--max-replications", min=2)] = 100,
+    max_replications: Annotated[Optional[int], typer.Option("--max-replications", min=2, help="with --target-halfwidth: at most this many per point (default 100)")] = None,
     out_dir: Annotated[Optional[Path], typer.Option("--out", help="report folder (default reports/<name>-sweep)")] = None,
     no_figures: NoFiguresOpt = False,
 ) -> None:
@@ -604,6 +617,14 @@ def sweep_cmd(
     dest = _dest(scenario, out_dir or Path("reports") / f"{sc.name}-sweep")
     sc = _override(sc, scenario, {"--replications": (("simulation", "replications"), replications)})
     _positive(scenario, "--target-halfwidth", target_halfwidth)
+    if target_halfwidth is None and max_replications is not None:
+        raise _BadInput(f"{scenario}: --max-replications: applies only with --target-halfwidth (the replications "
+                        "it may add); give --replications for a fixed number")
+    max_replications = 100 if max_replications is None else max_replications
+    if target_halfwidth is not None and sc.simulation.replications > max_replications:
+        raise _BadInput(f"{scenario}: --max-replications: {max_replications} is fewer than the "
+                        f"{sc.simulation.replications} replications to start with (--replications or "
+                        "simulation.replications)")
     _check_executor(scenario, executor)
     try:
         grid = parse_grid(set_)
@@ -635,6 +656,10 @@ def sweep_cmd(
         _warn(line)
     for line in collapse_lines(res, sc):
         _warn(f"collapse: {line}")
+    from .report.sweep_report import target_line
+
+    if res.target and res.target["missed"]:
+        _warn(target_line(res))
     out.print(f"{len(res.runs)} runs, {len(res.failures)} failed, in {time.monotonic() - t0:.1f} s -> {dest}/summary.md")
     if res.interrupted:
         err.print("robotraffic: interrupted; the finished runs are in sweep.csv", markup=False)
@@ -665,7 +690,11 @@ def _parse_robots(scenario: Path, text: str) -> list[int]:
         robots = []
     if not robots or any(n < 1 for n in robots):
         raise _BadInput(f"{scenario}: --robots: expected fleet sizes of at least 1 robot, e.g. 10,20,40, not {text!r}")
-    return sorted(set(robots))
+    twice = sorted({n for n in robots if robots.count(n) > 1})
+    if twice:  # as sweep's --set: a value given twice is a mistake, not a wish for more replications
+        raise _BadInput(f"{scenario}: --robots: {', '.join(map(str, twice))} is given twice; give each fleet size "
+                        "once (--replications sets the runs per size)")
+    return sorted(robots)
 
 
 @app.command(name="fleet-size")
@@ -723,7 +752,7 @@ def fleet_size_cmd(
         else:
             knee += ", the largest fleet tried: throughput may still rise, try larger fleets"
     collapse = f", collapse at {', '.join(map(str, verdict['collapse']))}" if verdict["collapse"] else ""
-    out.print(f"{len(res.runs)} runs over {len(sizes)} fleet sizes, {knee}{collapse}, "
+    out.print(f"{_count(len(res.runs), 'run')} over {_count(len(sizes), 'fleet size')}, {knee}{collapse}, "
               f"in {time.monotonic() - t0:.1f} s -> {dest}/summary.md")
     if res.interrupted:
         err.print("robotraffic: interrupted; the finished runs are in sweep.csv", markup=False)
@@ -773,6 +802,7 @@ def plan_landmarks_cmd(
         ids = new_landmark_ids(sc, len(chosen))
         new = [{"id": lid, "x": float(x), "y": float(y)} for lid, (x, y) in zip(ids, chosen)]
         doc["network"]["landmarks"] = [*doc["network"].get("landmarks", []), *new]
+        doc["name"] = f"{sc.name}-planned"  # its own default report folder: a run of it does not replace the original's
         planned = parse_scenario_doc(doc, str(scenario))
         crit_before = critical_points(sc, net, res, risks)
         crit_after = critical_points(planned, RoadNetwork(planned), res)
@@ -903,8 +933,10 @@ def _usage_line(exc, args: list[str]) -> str:
     file = None
     if ctx is not None:
         file = ctx.params.get("scenario") or ctx.params.get("source")
-    if file is None:  # the first argument after the command that names a file
-        file = next((a for a in args[1:] if not a.startswith("-") and Path(a).suffix), None)
+    if file is None:  # the first argument after the command that names a file (not the value of the bad option)
+        bad = getattr(exc, "option_name", None)
+        file = next((a for i, a in enumerate(args[1:], 1)
+                     if not a.startswith("-") and Path(a).suffix and not (bad and args[i - 1] == bad)), None)
     if file is None:
         file = "robotraffic " + (args[0] if args else "")
     msg = None

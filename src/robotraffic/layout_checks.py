@@ -5,6 +5,9 @@ node. The road graph knows only its nodes: two robots on such sections pass thro
 where the aisles meet, and no crossing capacity or priority applies there. A real crossing needs a
 node at the meeting point, splitting both sections.
 
+:func:`simulation_notes`: settings of ``simulation:`` that are valid but implausible for this layout —
+far more robots than the network has places to drive in, a speed no AGV drives.
+
 :func:`obstacle_findings`: obstacles (racks, walls) that a road section runs through, that hold a
 node or a landmark inside, or whose outline crosses itself — a robot would drive through a rack, a
 landmark inside one is seen by nobody (its walls block every line of sight).
@@ -12,7 +15,8 @@ landmark inside one is seen by nobody (its walls block every line of sight).
 
 from __future__ import annotations
 
-__all__ = ["unjoined_crossings", "crossing_notes", "obstacle_findings", "obstacle_notes", "layout_notes"]
+__all__ = ["unjoined_crossings", "crossing_notes", "obstacle_findings", "obstacle_notes", "layout_notes",
+           "simulation_notes", "network_places"]
 
 
 def unjoined_crossings(network, limit: int = 50) -> list[tuple[str, str, float, float]]:
@@ -139,3 +143,35 @@ def obstacle_notes(network) -> list[str]:
 def layout_notes(network) -> list[str]:
     """Every note of this module (:func:`crossing_notes`, :func:`obstacle_notes`), one sentence each."""
     return crossing_notes(network) + obstacle_notes(network)
+
+
+PLACES_FACTOR = 2
+"""A fleet of more than this many times :func:`network_places` robots is named by :func:`simulation_notes`."""
+
+AGV_SPEED = 5.0
+"""m/s; a ``simulation.speed`` above it is named (AGVs drive about 0.5–2 m/s)."""
+
+
+def network_places(network) -> int:
+    """Robots the network holds on its road sections and capacity-limited nodes at once: every section's
+    lanes per direction (one lane for a single-lane section, one direction for a one-way one) plus the
+    capacities of the nodes that have one. Docks and nodes without a capacity hold any number."""
+    lanes = sum(e.lanes * (1 if (e.oneway or e.single_lane) else 2) for e in network.edges)
+    return int(lanes + sum(n.effective_capacity for n in network.nodes
+                           if n.effective_capacity is not None and n.kind != "dock"))
+
+
+def simulation_notes(scenario) -> list[str]:
+    """Valid but implausible simulation settings for the scenario's layout, one sentence each (no final
+    stop): a fleet larger than :data:`PLACES_FACTOR` × :func:`network_places` (the rest only wait at their
+    docks, and the run costs the time of every robot), a speed above :data:`AGV_SPEED`."""
+    cfg, out = scenario.simulation, []
+    places = network_places(scenario.network)
+    if cfg.mode == "fleet" and places and cfg.fleet.robots > PLACES_FACTOR * places:
+        out.append(f"simulation.fleet.robots: {cfg.fleet.robots:,} robots for a network of {places} places "
+                   "(section lanes and capacity-limited nodes): at most that many can drive at once, the others "
+                   "only wait at their docks — `fleet-size` finds the fleet the tasks need")
+    if cfg.speed > AGV_SPEED:
+        out.append(f"simulation.speed: {cfg.speed:g} m/s, faster than AGVs drive (about 0.5–2 m/s): travel times are "
+                   "the section lengths over it")
+    return out

@@ -297,6 +297,16 @@ class SimulationConfig(_Model):
             return 3600.0
         return self.duration
 
+    @property
+    def traffic_words(self) -> str:
+        """What drives the traffic, in words: ``arrival rate 0.1 trips/s`` (open mode) or ``30 robots,
+        0.1 tasks/s, dwell 20 s`` (fleet mode; ``a backlog of tasks`` with ``fleet.backlog``)."""
+        if self.mode == "open":
+            return f"arrival rate {self.arrival_rate:g} trips/s"
+        n = self.fleet.robots
+        tasks = "a backlog of tasks" if self.fleet.backlog else f"{self.arrival_rate:g} tasks/s"
+        return f"{n} robot{'s' if n != 1 else ''}, {tasks}, dwell {self.dwell:g} s"
+
 
 class OdometryNoise(_Model):
     k_left: NonNegFinite = Field(

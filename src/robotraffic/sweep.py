@@ -285,7 +285,7 @@ def run_point(doc: dict, replication: int, warmup: str = "fixed", congestion: bo
         "mean_trip_time": float(durations.mean()) if len(kept) else math.nan,
         "mean_wait": float(waits.mean()) if len(kept) else math.nan,
         "p95_wait": float(np.percentile(waits, 95)) if len(kept) else math.nan,
-        "deadlocks": len(res.deadlocks),
+        "deadlocks": sum(1 for d in res.deadlocks if d.kind == "deadlock"),  # as run's summary: not the gridlocks
         "halted": int(res.halted),
         "halt_reason": res.halt_reason if res.halted else "",
         "gridlocks": res.gridlocks,
@@ -333,6 +333,8 @@ class SweepResult:
     grid: dict = field(default_factory=dict)  # the swept keys -> their values, as given
     congestion_error: pd.DataFrame | None = None  # congestion_error.csv (arrival-rate sweeps, small networks)
     congestion_status: dict = field(default_factory=dict)  # point -> the fixed point's status
+    # --target-halfwidth: {"metric", "halfwidth", "max_replications", "missed": [(point, replications, half-width)]}
+    target: dict | None = None
 
 
 def _halted_by_saturation(grp: pd.DataFrame) -> pd.Series:
@@ -526,10 +528,7 @@ def sweep(
         while target_halfwidth is not None:
             more = []
             for p in range(len(points)):
-                x = [rows[(p, r)][target_metric] for r in range(reps[p]) if (p, r) in rows]
-                lo, hi = positive_interval(np.array(x, dtype=float))
-                wide = math.isnan(lo) or (hi - lo) / 2 > target_halfwidth
-                if wide and reps[p] < max_replications:
+                if _half_width(rows, p, reps[p], target_metric) > target_halfwidth and reps[p] < max_replications:
                     new = min(max_replications, 2 * reps[p])
                     more += [(p, r) for r in range(reps[p], new)]
                     reps[p] = new
@@ -538,6 +537,16 @@ def sweep(
             run_batch(more)
     except KeyboardInterrupt:
         interrupted = True
+    target = None
+    if target_halfwidth is not None:
+        missed = []
+        for p in range(len(points)):
+            done_p = [r for (pp, r) in rows if pp == p]
+            hw = _half_width(rows, p, max(done_p, default=-1) + 1, target_metric)
+            if not hw <= target_halfwidth:
+                missed.append((p, len(done_p), hw))
+        target = {"metric": target_metric, "halfwidth": target_halfwidth, "max_replications": max_replications,
+                  "missed": missed}
     runs = pd.DataFrame([rows[k] for k in sorted(rows)], columns=["point", *keys, "replication", *METRICS, "halt_reason"])
     summary = summarise(runs, keys, waits) if len(runs) else pd.DataFrame()
     fail_df = pd.DataFrame(failures, columns=list(dict.fromkeys(["point", *keys, "replication", "seed", "error"])))
@@ -545,12 +554,20 @@ def sweep(
     time_df = pd.DataFrame(sorted(timings, key=lambda t: (t["point"], t["replication"])),
                            columns=["point", "replication", "seconds"])
     out = SweepResult(runs=runs, summary=summary, failures=fail_df, timings=time_df, keys=keys,
-                      interrupted=interrupted, grid={k: list(v) for k, v in grid.items()})
+                      interrupted=interrupted, grid={k: list(v) for k, v in grid.items()}, target=target)
     if congestion and payloads and not interrupted:
         from .congestion_error import error_table
 
         out.congestion_error, out.congestion_status = error_table(points, keys, payloads)
     return out
+
+
+def _half_width(rows: dict, p: int, n: int, metric: str) -> float:
+    """Half the width of the 95 % interval (:func:`positive_interval`) of ``metric`` over the first ``n``
+    replications of point ``p`` (inf when there is none: fewer than two finite values)."""
+    x = [rows[(p, r)][metric] for r in range(n) if (p, r) in rows]
+    lo, hi = positive_interval(np.array(x, dtype=float))
+    return math.inf if math.isnan(lo) else (hi - lo) / 2
 
 
 FLEET_KEY = "simulation.fleet.robots"

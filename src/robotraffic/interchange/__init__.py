@@ -109,7 +109,11 @@ def convert_layout(source: str | Path, fmt: str | None = None, *, sections: str 
             raise ScenarioError(f"only for --from lif (this is {fmt})", (opt,), file=file)
     if sections is not None and fmt != "csv":
         raise ScenarioError(f"a second file (SECTIONS) is only for --from csv (this is {fmt})", file=file)
-    stem = name or scenario_id(Path(file).stem) or "layout"
+    base = Path(file).name
+    for suffix in (Path(file).suffix, ".lif"):  # hall.lif.json -> hall (a double suffix names the format)
+        if suffix and base.lower().endswith(suffix.lower()) and len(base) > len(suffix):
+            base = base[: -len(suffix)]
+    stem = name or scenario_id(base) or "layout"
     if fmt == "lif":
         conv = convert_lif(source, layout=layout, vehicle_type=vehicle_type, name=stem)
     elif fmt == "opentcs":

@@ -193,7 +193,7 @@ def rule_comparison(net: RoadNetwork, by_rule: dict[str, LoadsResult | None] | N
     return "\n".join(lines)
 
 
-def _congestion_nodes_part(tmp: Path, scenario: Scenario, net: RoadNetwork, validation) -> list[str]:
+def _congestion_nodes_part(tmp: Path, scenario: Scenario, net: RoadNetwork, validation, pred=None) -> list[str]:
     """``figures/congestion_nodes.png`` and its summary lines, when validation.csv carries a congestion
     model (within ``study.CONGESTION_MAX_STATES``) and compared some node; else nothing."""
     from .congestion_figures import MODEL_STYLE, congestion_nodes, node_totals, nodes_caption
@@ -209,7 +209,9 @@ def _congestion_nodes_part(tmp: Path, scenario: Scenario, net: RoadNetwork, vali
     fig = "figures/congestion_nodes.png"
     shown = congestion_nodes(tmp / fig, rows, f"{scenario.name}: node visits, load models against the simulation",
                              f"routing {scenario.simulation.routing}", errors)
-    absent = [MODEL_STYLE[m][0] for m in MODEL_STYLE if m not in present]
+    absent = [MODEL_STYLE[m][0] + (f" (its fixed point {pred.status}: no steady state to compare)"
+                                   if m == "congestion" and pred is not None and pred.status != "converged" else "")
+              for m in MODEL_STYLE if m not in present]
     return [f"![Load models against the simulation, node by node]({fig})", "",
             nodes_caption(len(rows), len(shown), absent, idle), ""]
 
@@ -238,6 +240,10 @@ def saturation_notes(st) -> list[str]:
 
         line = saturation_line(st.scenario, st.runs)
         carried = line is None
+        from .sim_tables import frozen_halts
+
+        if frozen_halts(st.runs):
+            carried = "froze"
         if line:
             out.append(line)
         from .sim_tables import buffer_line, pooled_occupancy
@@ -248,11 +254,17 @@ def saturation_notes(st) -> list[str]:
     routing = st.scenario.simulation.routing
     sim = st.scenario.simulation
     backlog = sim.mode == "fleet" and sim.fleet.backlog
-    line = (congestion_warning(st.congestion, routing, backlog=backlog, carried=carried)
+    line = (congestion_warning(st.congestion, routing, backlog=backlog, carried=carried, fleet=sim.mode == "fleet")
             if routing == CONGESTION_ROUTING else None)
     if line:
         out.append(line)
     return out
+
+
+def _measured(scenario, runs) -> bool:
+    from .sim_tables import unmeasured_line
+
+    return unmeasured_line(scenario, runs) is None
 
 
 def write_report(
@@ -298,7 +310,7 @@ def write_report(
             if res is not None:
                 figs["loads"] = "figures/loads_map.png"
                 loads_map(tmp / figs["loads"], scenario, net, *loads_map_values(scenario, net, res))
-            if sim_results is not None:
+            if sim_results is not None and _measured(scenario, sim_results):
                 occ_rows = {(r[0], r[1]): r[2] for r in occ}
                 node_busy = np.array([occ_rows.get(("node", nid), 0.0) for nid in net.node_ids])
                 node_busy = np.where(np.array([k == "crossing" for k in net.kind]), node_busy, 0.0)
@@ -359,7 +371,7 @@ def write_report(
             parts += [sim_markdown(scenario, net, sim_results, validation, figs, occupancy=occ,
                                    position_errors=pos), ""]
             if figures and validation is not None and validation.table is not None:
-                parts += _congestion_nodes_part(tmp, scenario, net, validation)
+                parts += _congestion_nodes_part(tmp, scenario, net, validation, st.congestion)
             from .replay import recorded
 
             if recorded(sim_results):

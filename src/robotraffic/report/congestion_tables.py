@@ -139,16 +139,26 @@ BACKLOG_SATURATED = ("with a backlog the robots set the traffic themselves (the 
 """What a saturated fixed point means in fleet mode with a backlog."""
 
 
+SIM_FROZE = ("the simulation of this run was halted by a freeze (see the warnings), so it cannot tell whether the "
+             "network carries this traffic")
+"""What a saturated fixed point means when the run's own simulation froze."""
+
+
+FLEET_SHORT = (" — with this fleet: the shortfall may be the robots, not the network (`fleet-size` tells whether "
+               "more robots carry the rate)")
+"""Fleet mode: a simulation that served too few tasks may lack robots, which the fixed point does not model."""
+
+
 def congestion_warning(pred, routing: str | None = None, backlog: bool = False,
-                       carried: bool | None = None) -> str | None:
+                       carried: bool | str | None = None, fleet: bool = False) -> str | None:
     """One sentence when the fixed point cannot be read as a steady state — saturated (with the
     places), not converged, or converged outside the validated range — else None. ``routing``: the
     scenario's; another than shortest-unless-occupied is named (the model does not describe it).
     ``backlog``: fleet mode with a backlog, where a saturated fixed point is the model's failure
     (:data:`BACKLOG_SATURATED`), not an offered rate the fleet cannot serve. ``carried``: whether the run's
-    own simulation delivered what was offered (None: no simulation, as in ``loads``); a saturated fixed
-    point then says the model failed (:data:`SIM_CARRIED`) or, without a simulation, what it may mean
-    (:data:`OPEN_SATURATED`)."""
+    own simulation delivered what was offered (None: no simulation, as in ``loads``; ``"froze"``: a freeze
+    halted it, :data:`SIM_FROZE`); a saturated fixed point then says the model failed (:data:`SIM_CARRIED`)
+    or, without a simulation, what it may mean (:data:`OPEN_SATURATED`)."""
     if pred is None:
         return None
     other = (f" (for {CONGESTION_ROUTING} routing, which this scenario's `{routing}` routing is not)"
@@ -161,8 +171,8 @@ def congestion_warning(pred, routing: str | None = None, backlog: bool = False,
                     f"({places or 'see congestion.csv'}); {BACKLOG_SATURATED}")
         return (f"the congestion fixed point is saturated at {pred.arrival_rate:g} {rate_unit(pred)}{other}: a utilisation "
                 f"reached 1 in its iterates ({places or 'see congestion.csv'}); "
-                + (SIM_CARRIED if carried else OPEN_SATURATED if carried is None else
-                   "the simulation saturates as well"))
+                + (SIM_FROZE if carried == "froze" else SIM_CARRIED if carried else OPEN_SATURATED if carried is None
+                   else "the simulation saturates as well" + (FLEET_SHORT if fleet else "")))
     if pred.status != "converged":
         return f"the congestion fixed point is {pred.status}{other}: read its figures as rough"
     if outside_validated(pred):
@@ -211,6 +221,10 @@ def congestion_markdown(pred, rows: list[tuple], pairs: list[tuple], note: str |
                    "|---|---:|---:|---:|---:|---:|---:|",
                    [f"| {r[1]} | {r[2]:.3f} | {r[3]:.3f} | {r[4]:.3f} | {r[5]:.2f} | {r[6]:.3f} | {r[7]:.2f} |"
                     for r in busiest], "No section carries traffic.")
+    if busiest:
+        lines += ["", "P(found occupied): the chance that a robot bound for the section finds it not free; wait: "
+                  "seconds per pass a robot waits at the section's end for the place ahead — the wait to enter a "
+                  "section is spent at the end of the one before it, and counted there."]
     if pairs and pred.status == "converged":
         tt = np.array([p[3] for p in pairs if p[2] != "empty"])
         which = "loaded trips" if any(p[2] == "loaded" for p in pairs) else "trips"

@@ -437,7 +437,8 @@ def ellipses(path: Path, scenario, study, path_xy: np.ndarray, title: str, scale
     ax.set_ylabel("y [m]")
     ax.set_aspect("equal", adjustable="datalim")
     ax.set_title(title, fontsize=10)
-    ax.legend(fontsize=8, loc="best")
+    # below the axes (as the maps' legend): inside, "best" still hid a landmark or a node label
+    ax.legend(fontsize=8, loc="upper center", bbox_to_anchor=(0.5, -0.13), ncol=2, frameon=False)
     save(fig, path)
 
 

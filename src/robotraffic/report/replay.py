@@ -264,8 +264,9 @@ def replay_gif(path: Path, scenario: Scenario, net: RoadNetwork, data: dict, fra
     ax.scatter(net.xy[~dock, 0], net.xy[~dock, 1], s=14, c="0.45", zorder=2)
     ax.scatter(net.xy[dock, 0], net.xy[dock, 1], s=40, marker="s", c="0.3", zorder=2)
     pad = 0.05 * max(float(np.ptp(net.xy[:, 0])), float(np.ptp(net.xy[:, 1])), 1.0)
-    ax.set_xlim(net.xy[:, 0].min() - pad, net.xy[:, 0].max() + pad)
-    ax.set_ylim(net.xy[:, 1].min() - pad, net.xy[:, 1].max() + pad)
+    # the node labels sit up and right of their node: room for them at the right and top edges
+    ax.set_xlim(net.xy[:, 0].min() - pad, net.xy[:, 0].max() + 2.5 * pad)
+    ax.set_ylim(net.xy[:, 1].min() - pad, net.xy[:, 1].max() + 1.5 * pad)
     ax.set_aspect("equal")
     ax.set_xlabel("x (m)")
     ax.set_ylabel("y (m)")
@@ -309,7 +310,7 @@ def replay_gif(path: Path, scenario: Scenario, net: RoadNetwork, data: dict, fra
                         x, y = pts[r][0], height - pts[r][1]
                         q = radius + 5
                         draw.ellipse([x - q, y - q, x + q, y + q], outline=colours["ring"], width=2)
-        draw.text((10, height - 16), f"t = {t:8.1f} s   {len(pos)} robots", fill=colours["ink"], font=font)
+        draw.text((10, height - 16), f"t = {t:8.1f} s   {len(pos)} robot{'' if len(pos) == 1 else 's'}", fill=colours["ink"], font=font)
         images.append(im.quantize(palette=palette, dither=Image.Dither.NONE))
     images[0].save(str(path), save_all=True, append_images=images[1:], duration=125, loop=0, optimize=False)
     return {"frames": n, "step": float(times[1] - times[0]), "end": end}

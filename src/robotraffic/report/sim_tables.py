@@ -15,7 +15,7 @@ from .markdown import table
 from .csvio import write_csv
 
 __all__ = [
-    "write_sim_csvs", "pooled_occupancy", "sim_markdown", "sim_meta_rows", "frozen_line", "frozen_markdown",
+    "write_sim_csvs", "pooled_occupancy", "unmeasured_line", "frozen_halts", "sim_markdown", "sim_meta_rows", "frozen_line", "frozen_markdown",
     "OCCUPANCY_COLUMNS", "DEADLOCK_COLUMNS", "SIM_META_COLUMNS", "offered_served", "SERVED_SHARE", "saturation_line",
     "MODEL_WORDS", "verdict_line",
 ]
@@ -52,6 +52,7 @@ def saturation_line(scenario, results: list[SimResult]) -> str | None:
     × offered after the warm-up; fleet mode without a backlog: tasks served < that share of the tasks
     that arrived after the warm-up), else None."""
     cfg = scenario.simulation
+    froze = frozen_halts(results)
     if cfg.mode == "fleet":
         if cfg.fleet.backlog:
             return None  # with a backlog the tasks are drawn as robots free up: nothing is offered in excess
@@ -59,15 +60,33 @@ def saturation_line(scenario, results: list[SimResult]) -> str | None:
         served = sum(res.tasks_served for res in results)
         if not offered or served >= SERVED_SHARE * offered:
             return None
+        if froze:
+            return (f"{offered} tasks arrived after the warm-up, {served} were delivered in that time "
+                    f"({100 * served / offered:.0f} %) — because {froze}, not for want of robots or capacity")
         return (f"the fleet is saturated: {offered} tasks arrived after the warm-up, {served} were delivered in that time "
                 f"({100 * served / offered:.0f} %); the {cfg.fleet.robots} robots cannot keep up with this "
                 "arrival rate")
     offered, done, queued, unfinished = offered_served(scenario, results)
     if not offered or done >= SERVED_SHARE * offered:
         return None
+    if froze:
+        return (f"{offered} trips offered after the warm-up, {done} delivered in that time "
+                f"({100 * done / offered:.0f} %) — because {froze}, not for want of capacity")
     return (f"the simulation is saturated: {offered} trips offered after the warm-up, {done} delivered in that time "
             f"({100 * done / offered:.0f} %); {unfinished} unfinished at the end (those of the warm-up included), "
             f"{queued} of them still waiting at their origin")
+
+
+def frozen_halts(results: list[SimResult]) -> str:
+    """Which replications a freeze (deadlock or gridlock) halted, in words ("" when none): a halted run
+    says nothing about the traffic the network or the fleet can carry."""
+    halted = sorted((r for r in results if r.halted and r.halt_reason in ("deadlock", "gridlock")),
+                    key=lambda r: r.replication)
+    if not halted:
+        return ""
+    which = ", ".join(f"{r.replication}" for r in halted)
+    return (f"replication{'s' if len(halted) > 1 else ''} {which} "
+            f"{'were' if len(halted) > 1 else 'was'} halted by a {halted[0].halt_reason} (the warnings above)")
 
 
 BUFFER_ROBOTS = 1.0
@@ -108,6 +127,8 @@ def verdict_line(validation: Validation | None, routing: str) -> str:
     if validation.pairs == 0:
         return f"validation: not enough trips (no pair with {validation.min_trips} trips)"
     exact = f"the paper's ξ {validation.verdict} (exact test)"
+    if validation.rows and all(min(abs(float(r[4])), abs(1 - float(r[4]))) < 1e-12 for r in validation.rows):
+        exact += " — every compared ξ is 0 or 1 (each pair compared has one way), so it tests little"
     table = validation.table or {}
     keep = validation.compared_nodes() if table else []  # node rows without the structural zeros
     col = [v for v, k in zip(table.get("within_tolerance", []), keep) if k]
@@ -172,7 +193,9 @@ def _trip_rows(net: RoadNetwork, results: list[SimResult]):
 
 
 def pooled_occupancy(results: list[SimResult]) -> list[tuple]:
-    """Occupancy rows averaged over replications (waits weighted by entries)."""
+    """Occupancy rows averaged over replications (waits weighted by entries). A replication that ended
+    before its warm-up measured no place (its rows are NaN) and is left out; a place no replication
+    measured gets NaN (empty cells in occupancy.csv)."""
     acc: dict[tuple[str, str], list[float]] = {}
     order: list[tuple[str, str]] = []
     for res in results:
@@ -181,6 +204,8 @@ def pooled_occupancy(results: list[SimResult]) -> list[tuple]:
             if key not in acc:
                 acc[key] = [0.0, 0.0, 0.0, 0]
                 order.append(key)
+            if math.isnan(thr):  # not measured
+                continue
             a = acc[key]
             a[0] += busy
             a[1] += thr
@@ -189,8 +214,21 @@ def pooled_occupancy(results: list[SimResult]) -> list[tuple]:
     rows = []
     for key in order:
         busy, thr, wsum, k = acc[key]
+        if not k:
+            rows.append((key[0], key[1], math.nan, math.nan, math.nan))
+            continue
         rows.append((key[0], key[1], busy / k, thr / k, wsum / thr if thr > 0 else 0.0))
     return rows
+
+
+def unmeasured_line(scenario, results: list[SimResult]) -> str | None:
+    """Why the place statistics are missing when no replication ran past the warm-up (None when one did):
+    one sentence, no final stop."""
+    if not results or any(res.end_time > scenario.simulation.warmup for res in results):
+        return None
+    ends = ", ".join(f"{res.end_time:.1f} s" for res in sorted(results, key=lambda r: r.replication))
+    return (f"every replication ended before the warm-up did (at t = {ends}, warm-up "
+            f"{scenario.simulation.warmup:g} s), so no place was measured — see the warnings for why it ended")
 
 
 def pooled_position_errors(results: list[SimResult]) -> list[tuple] | None:
@@ -261,7 +299,7 @@ def sim_markdown(scenario, net: RoadNetwork, results: list[SimResult], validatio
     lines = [
         "## Simulation",
         "",
-        f"{cfg.mode} mode, routing **{cfg.routing}**, {len(results)} replication(s), "
+        f"{cfg.mode} mode ({cfg.traffic_words}), routing **{cfg.routing}**, {len(results)} replication(s), "
         f"{'%g s simulated each' % cfg.effective_duration if cfg.effective_duration else '%d trips' % (cfg.trips or 0)}"
         f" (warm-up {cfg.warmup:g} s excluded), speed {cfg.speed:g} m/s, crossing time {cfg.crossing_time:g} s.",
         "",
@@ -305,6 +343,7 @@ def sim_markdown(scenario, net: RoadNetwork, results: list[SimResult], validatio
     if warnings:
         lines += ["**Warning:** " + "; ".join(warnings), ""]
     pooled = occupancy if occupancy is not None else pooled_occupancy(results)
+    unmeasured = unmeasured_line(scenario, results)
     occ = [r for r in pooled if r[0] in ("node", "section") and not math.isnan(r[2])]
     unlimited = {nid for nid, cap in zip(net.node_ids, net.capacity) if cap is None}
     limited = sorted((r for r in occ if not (r[0] == "node" and r[1] in unlimited)), key=lambda r: (-r[2], r[0], r[1]))
@@ -315,12 +354,16 @@ def sim_markdown(scenario, net: RoadNetwork, results: list[SimResult], validatio
                    "|---|---|---:|---:|---:|",
                    [f"| {'crossing' if r[0] == 'node' and kind.get(r[1]) == 'crossing' else r[0]} | {r[1]} | "
                     f"{r[2]:.3f} | {r[3]:.1f} | {r[4]:.2f} |" for r in limited[:8]],
-                   "No capacity-limited place was occupied: no robot drove.")
+                   f"Not measured: {unmeasured}." if unmeasured else "No capacity-limited place was occupied: no robot drove.")
     lines += [
         "",
         "Capacity-limited places (crossings, nodes with a capacity, road sections) ranked by utilisation: the "
         "mean number of robots present divided by the capacity (a section's: its lanes, summed over its directions), so 1 "
-        "means always full.",
+        "means always full."
+        + (" Mean wait: to enter the place; under avoid-deadlocks a robot takes a section together with the crossing "
+           "before it, so the wait for a section shows on that crossing (\"Where robots wait\" below; the `approach` "
+           "rows of `occupancy.csv`) and a section's own is 0 except for robots queued at a dock for it." if cfg.traffic_control == "avoid-deadlocks"
+           else ""),
         "",
     ]
     if docks:
@@ -340,7 +383,7 @@ def sim_markdown(scenario, net: RoadNetwork, results: list[SimResult], validatio
                    "|---|---|---:|---:|---:|",
                    [f"| {r[0].replace('_', ' ')} | {r[1]} | {r[3] * r[4]:.0f} | {r[3]:.1f} | {r[4]:.2f} |"
                     for r in queues[:8]],
-                   "No robot waited for a place.")
+                   f"Not measured: {unmeasured}." if unmeasured else "No robot waited for a place.")
     lines += ["", "Ranked by the time robots spend waiting to enter the place per simulated hour (passes/h × mean "
               "wait): the bottlenecks, which need not be the fullest places above. A section direction is a "
               "section travelled one way (all its lanes that way; the two directions of a single-lane two-way "

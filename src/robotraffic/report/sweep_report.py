@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import math
 from pathlib import Path
 
 import numpy as np
@@ -309,6 +310,21 @@ def congestion_part(tmp: Path, scenario, result: SweepResult, figures: bool) -> 
     return lines + [""]
 
 
+def target_line(result: SweepResult) -> str | None:
+    """``--target-halfwidth``: whether every point reached it, naming the ones that did not (one sentence, no
+    final stop; None without a target)."""
+    t = result.target
+    if not t:
+        return None
+    what = f"the 95 % interval of {t['metric']} within ± {t['halfwidth']:g}"
+    if not t["missed"]:
+        return f"the target — {what} — was reached at every point"
+    where = "; ".join(f"point {p} (± {'—' if not math.isfinite(hw) else f'{hw:.3g}'} after {n} replications)"
+                      for p, n, hw in t["missed"])
+    return (f"the target — {what} — was not reached at {where}: `--max-replications` {t['max_replications']} "
+            "stopped it; raise it, or run longer replications")
+
+
 def write_sweep_report(dest: str | Path, scenario, result: SweepResult, *, argv: list[str], figures: bool = True,
                        wall_seconds: float = 0.0, executor: str = "local", workers: int = 1) -> Path:
     dest = Path(dest)
@@ -371,6 +387,9 @@ def write_sweep_report(dest: str | Path, scenario, result: SweepResult, *, argv:
                     "(`saturated` column below).", ""]
             for line in collapse_lines(result, scenario):
                 lines += [f"**Collapse: {line}.**", ""]
+            tline = target_line(result)
+            if tline:
+                lines += [f"**Warning: {tline}.**" if result.target["missed"] else f"{tline[0].upper()}{tline[1:]}.", ""]
             lines += ["| point | " + " | ".join(keys) + " | replications | mean wait [s] (95 % CI) | "
                       "throughput [trips/h] | tasks served [tasks/h] | delivered / offered | saturated | frozen runs |",
                       "|---|" + "---|" * len(keys) + "---:|---:|---:|---:|---:|---|---:|"]

@@ -716,12 +716,19 @@ class FleetSimulation:
         net = self.net
         for slot in self._all_slots():
             slot._account()
+        measured = self.env.now > self._warm
+        if not measured:  # ended (halted) before the warm-up did: no place was measured
+            span = hours = math.nan
+
+        def mean_wait(total: float, entries: int) -> float:
+            return (total / entries if entries else 0.0) if measured else math.nan
+
         rows = []
         for i, nid in enumerate(net.node_ids):
             slot = self.node_slot[i] or self.node_presence[i]
             cap = slot.capacity if math.isfinite(slot.capacity) else 1.0
             rows.append(("node", nid, slot.busy / span / cap, slot.entries / hours,
-                         slot.wait_total / slot.entries if slot.entries else 0.0))
+                         mean_wait(slot.wait_total, slot.entries)))
         arcs_of: list[list[int]] = [[] for _ in net.sections]
         for a, k in enumerate(self.arc_sec):
             arcs_of[k].append(a)
@@ -732,12 +739,12 @@ class FleetSimulation:
             busy = sum(s.busy for s in slots)
             ent = sum(s.entries for s in slots)
             wt = sum(s.wait_total for s in slots)
-            rows.append(("section", sec.id, busy / span / cap, ent / hours, wt / ent if ent else 0.0))
+            rows.append(("section", sec.id, busy / span / cap, ent / hours, mean_wait(wt, ent)))
             if not sec.single_lane:
                 for s in slots:
                     rows.append(("section_direction", s.name, s.busy / span / s.capacity, s.entries / hours,
-                                 s.wait_total / s.entries if s.entries else 0.0))
+                                 mean_wait(s.wait_total, s.entries)))
         for (sec_i, x), (ent, wt) in sorted(self.approach.items()):
             rows.append(("approach", f"{net.sections[sec_i].id}>{net.node_ids[x]}", math.nan, ent / hours,
-                         wt / ent if ent else 0.0))
+                         mean_wait(wt, ent)))
         res.occupancy = rows

@@ -1,0 +1,167 @@
+"""Defects a stranger found on a production hall of their own (2026-12-24): a run halted before its
+warm-up ended, and the warnings that blamed the arrival rate or the model for a freeze."""
+
+from __future__ import annotations
+
+import math
+import os
+
+import yaml
+
+from helpers import run_cli, write_yaml
+from robotraffic.report.sim_tables import pooled_occupancy, saturation_line
+from robotraffic.scenario import parse_scenario
+from robotraffic.sim import simulate
+
+DATA = os.path.join(os.path.dirname(__file__), "data")
+
+
+def _frozen_early(warmup: float) -> dict:
+    # tests/data/hall-hw.yaml (a stranger's hall): gridlocked from t = 50.9 s, halted by the watchdog at 180 s
+    doc = yaml.safe_load(open(os.path.join(DATA, "hall-hw.yaml")))
+    doc["simulation"]["warmup"] = warmup
+    return doc
+
+
+def test_a_run_halted_before_its_warm_up_measured_no_place(tmp_path, capsys):
+    doc = _frozen_early(300.0)
+    res = simulate(parse_scenario(doc))
+    assert res[0].halted and res[0].end_time < 300.0
+    # before: busy / max(end − warm-up, 1e-12) — fractions of 1e13 and passes/h of 1e16
+    assert all(math.isnan(r[2]) and math.isnan(r[3]) and math.isnan(r[4]) for r in res[0].occupancy)
+    assert all(math.isnan(r[3]) for r in pooled_occupancy(res))
+    code, _, err = run_cli(capsys, "run", write_yaml(tmp_path, doc), "--out", tmp_path / "rep")
+    assert code == 0, err
+    text = (tmp_path / "rep" / "summary.md").read_text()
+    assert text.count("Not measured: every replication ended before the warm-up did") == 2, text
+    assert "e+1" not in (tmp_path / "rep" / "occupancy.csv").read_text()
+    assert all(line.endswith(",,,") for line in (tmp_path / "rep" / "occupancy.csv").read_text().splitlines()[1:])
+    assert not (tmp_path / "rep" / "figures" / "occupancy_map.png").exists()  # it was a solid yellow canvas
+    assert "occupancy_map.png" not in text
+    assert "carried it" not in err  # the model was not blamed for a run that froze
+
+
+def test_a_run_past_its_warm_up_keeps_its_place_statistics():
+    res = simulate(parse_scenario(_frozen_early(0.0)))
+    assert res[0].halted
+    rows = [r for r in res[0].occupancy if r[0] == "section"]
+    assert rows and all(0.0 <= r[2] <= 1.0 + 1e-9 and math.isfinite(r[3]) for r in rows)
+
+
+def test_a_freeze_is_not_called_saturation():
+    doc = _frozen_early(0.0)
+    sc = parse_scenario(doc)
+    res = simulate(sc)
+    assert res[0].halted and res[0].halt_reason in ("deadlock", "gridlock")
+    line = saturation_line(sc, res)
+    assert line is not None and "halted by a" in line and "cannot keep up" not in line, line
+
+
+def test_check_and_summary_state_what_drives_the_traffic(tmp_path, capsys):
+    doc = yaml.safe_load(open(os.path.join(DATA, "hall-hw.yaml")))
+    f = write_yaml(tmp_path, doc)
+    code, out, err = run_cli(capsys, "check", f)
+    assert code == 0, err
+    assert "fleet mode (30 robots, 0.1 tasks/s, dwell 20 s)" in out, out  # before: "fleet mode, 3600 s"
+    doc["simulation"].update({"mode": "open", "arrival_rate": 0.02, "traffic_control": "avoid-deadlocks"})
+    doc["simulation"].pop("fleet")
+    doc["simulation"]["duration"] = 600
+    f = write_yaml(tmp_path, doc, "open.yaml")
+    code, _, err = run_cli(capsys, "run", f, "--out", tmp_path / "rep", "--no-figures")
+    assert code == 0, err
+    assert "open mode (arrival rate 0.02 trips/s), routing" in (tmp_path / "rep" / "summary.md").read_text()
+
+
+def test_sweep_counts_a_gridlock_once_as_run_does(tmp_path, capsys):
+    f = write_yaml(tmp_path, _frozen_early(0.0))
+    code, _, err = run_cli(capsys, "sweep", f, "--set", "simulation.stall_timeout=120", "--replications", "1", "--no-figures",
+                           "--out", tmp_path / "sw")
+    assert code == 0, err
+    import pandas as pd
+
+    row = pd.read_csv(tmp_path / "sw" / "sweep.csv").iloc[0]
+    kinds = [d.kind for d in simulate(parse_scenario(_frozen_early(0.0)))[0].deadlocks]
+    assert row["gridlocks"] == 1 and kinds.count("gridlock") == 1
+    assert row["deadlocks"] == kinds.count("deadlock")  # before: every record, the gridlock too
+
+
+def test_sweep_says_when_the_target_half_width_was_not_reached(tmp_path, capsys):
+    doc = yaml.safe_load(open(os.path.join(DATA, "hall-hw.yaml")))
+    doc["simulation"].update({"mode": "open", "arrival_rate": 0.05, "traffic_control": "avoid-deadlocks",
+                              "duration": 900, "warmup": 100})
+    doc["simulation"].pop("fleet")
+    f = write_yaml(tmp_path, doc)
+    code, _, err = run_cli(capsys, "sweep", f, "--set", "simulation.crossing_time=1", "--replications", "2",
+                           "--target-halfwidth", "0.001", "--max-replications", "4", "--no-figures",
+                           "--out", tmp_path / "sw")
+    assert code == 0, err
+    assert "was not reached at point 0" in err and "after 4 replications" in err, err
+    assert "**Warning: the target — the 95 % interval of mean_wait within ± 0.001 — was not reached" in \
+        (tmp_path / "sw" / "summary.md").read_text()
+    code, _, err = run_cli(capsys, "sweep", f, "--set", "simulation.crossing_time=1", "--replications", "2",
+                           "--target-halfwidth", "1000", "--no-figures", "--out", tmp_path / "sw2")
+    assert code == 0 and "not reached" not in err, err
+    assert "The target — the 95 % interval of mean_wait within ± 1000 — was reached at every point." in \
+        (tmp_path / "sw2" / "summary.md").read_text()
+
+
+def test_sweep_refuses_replication_options_that_contradict(tmp_path, capsys):
+    f = write_yaml(tmp_path, yaml.safe_load(open(os.path.join(DATA, "hall-hw.yaml"))))
+    code, _, err = run_cli(capsys, "sweep", f, "--set", "simulation.crossing_time=1", "--replications", "4",
+                           "--target-halfwidth", "1", "--max-replications", "2", "--out", tmp_path / "a")
+    assert code == 2 and "--max-replications: 2 is fewer than the 4 replications" in err, err
+    code, _, err = run_cli(capsys, "sweep", f, "--set", "simulation.crossing_time=1", "--max-replications", "4",
+                           "--out", tmp_path / "b")
+    assert code == 2 and "--max-replications: applies only with --target-halfwidth" in err, err
+    assert not (tmp_path / "a").exists() and not (tmp_path / "b").exists()
+
+
+def test_fleet_size_refuses_a_size_given_twice(tmp_path, capsys):
+    f = write_yaml(tmp_path, yaml.safe_load(open(os.path.join(DATA, "hall-hw.yaml"))))
+    code, _, err = run_cli(capsys, "fleet-size", f, "--robots", "5,5", "--out", tmp_path / "fs")
+    assert code == 2 and "--robots: 5 is given twice" in err, err  # before: "1 runs over 1 fleet sizes"
+    assert not (tmp_path / "fs").exists()
+
+
+def test_check_names_a_fleet_far_larger_than_the_network_and_an_implausible_speed(tmp_path, capsys):
+    from robotraffic.layout_checks import network_places
+
+    doc = yaml.safe_load(open(os.path.join(DATA, "hall-hw.yaml")))
+    sc = parse_scenario(doc)
+    # by hand: lanes per direction of every section (one for single-lane or one-way ones), crossings' capacity 1
+    lanes = sum(e.lanes * (1 if (e.oneway or e.single_lane) else 2) for e in sc.network.edges)
+    crossings = sum(1 for n in sc.network.nodes if n.kind == "crossing" and n.capacity is None)
+    assert network_places(sc.network) == lanes + crossings + sum(
+        n.capacity for n in sc.network.nodes if n.kind != "dock" and n.capacity is not None)
+    code, out, err = run_cli(capsys, "check", write_yaml(tmp_path, doc))
+    assert code == 0 and "note: simulation." not in out, out
+    doc["simulation"]["fleet"]["robots"] = 1_000_000
+    doc["simulation"]["speed"] = 1e6
+    code, out, err = run_cli(capsys, "check", write_yaml(tmp_path, doc, "big.yaml"))
+    assert code == 0, err
+    assert "simulation.fleet.robots: 1,000,000 robots for a network of" in out
+    assert "simulation.speed: 1e+06 m/s, faster than AGVs drive" in out
+
+
+def test_a_usage_error_does_not_take_an_option_value_for_the_file(capsys):
+    code, _, err = run_cli(capsys, "schema", "--out", "out/s2.json")
+    assert code == 2 and err.strip() == "robotraffic: error: robotraffic schema: --out: no such option", err
+
+
+def test_check_counts_in_the_singular(tmp_path, capsys):
+    code, out, err = run_cli(capsys, "check", os.path.join(DATA, "hall-hw.yaml"))
+    assert code == 0, err
+    assert "1 obstacle," in out and "2 landmarks" in out and "1 path study" in out, out
+
+
+def test_a_lif_file_converts_under_its_file_name_without_the_double_suffix(tmp_path):
+    import json
+
+    from robotraffic.interchange import convert_layout, lif_document
+    from robotraffic.network import RoadNetwork
+
+    sc = parse_scenario(yaml.safe_load(open(os.path.join(DATA, "hall-hw.yaml"))))
+    doc, _ = lif_document(sc, RoadNetwork(sc))
+    for file, name in (("hall.lif.json", "hall"), ("hall.json", "hall"), ("my hall.LIF.json", "my_hall")):
+        (tmp_path / file).write_text(json.dumps(doc))
+        assert convert_layout(tmp_path / file).document["name"] == name  # before: "hall.lif"
