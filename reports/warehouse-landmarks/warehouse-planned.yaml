@@ -1,5 +1,5 @@
 # warehouse with 3 planned landmark(s) from robotraffic plan-landmarks
-name: warehouse
+name: warehouse-planned
 seed: 2026
 network:
   nodes:
