@@ -34,6 +34,7 @@ import os
 import pickle
 import sys
 import time
+from contextlib import contextmanager
 
 import numpy as np
 
@@ -209,16 +210,17 @@ def main() -> None:
             all_occupied_waits(sc, net, res, fp)
 
 
-def all_occupied_waits(sc, net, res, fp) -> None:
-    """The all-not-free waits of a second run of the same simulation, observed through wrappers of the
-    control's counters (they call the originals and only read the state: the run is the same, checked by
-    its trips): per wait the first section a*, the other candidates and whether each was occupied or
-    refused (free, not admitted) when it began, the arc it ended on and how long it took — against the
-    fixed point's prediction for the same candidate sets (the release rates alone, and its `_admitted_rates`)."""
+@contextmanager
+def all_not_free_waits(sc, begin, end):
+    """Wrap the traffic control's decision counters (they call the originals and only read the state: the
+    run is the plain run's) so that ``begin(sim, robot, u, pref, alts)`` is called when a robot starts an
+    all-not-free wait (its first evaluation of a state, after an arc or at its origin) and ``end(record, arc,
+    seconds)`` when the wait ends on ``arc`` — ``record`` what ``begin`` returned, ``seconds`` up to the grant
+    (the section is taken with the crossing, but entered, ``_note_taken``, one crossing time later; before
+    2026-12-24 the printed waits included that second)."""
     from robotraffic.sim import control as ctl
 
     started: dict = {}
-    log: list = []
     note0, taken0 = ctl.TrafficControl._note_decision, ctl.TrafficControl._note_taken
 
     def note(self, robot, u, used, pref, blocked, alts):
@@ -227,23 +229,36 @@ def all_occupied_waits(sc, net, res, fp) -> None:
         note0(self, robot, u, used, pref, blocked, alts)
         if new and robot.all_busy is not None and robot.trip is not None:
             sim = self.sim
-            state = [(a, not sim.arc_slot[a].is_free(sim.arc_dir[a])) for a, *_ in alts]  # (arc, occupied)
-            # the section is taken with the crossing but entered (``_note_taken``) after crossing it: the wait
-            # ends crossing_time earlier (before 2026-12-24 the printed waits included that second)
             passing = sc.simulation.crossing_time if sim.is_crossing[u] else 0.0
-            started[robot] = (sim.env.now + passing, pref, robot.came_by, robot.trip.destination, state)
+            started[robot] = (sim.env.now + passing, begin(sim, robot, u, pref, alts))
 
     def taken(self, robot, arc):
         d = started.pop(robot, None)
         if d is not None and robot.all_busy is not None:
-            log.append((d, arc, self.sim.env.now - d[0]))
+            end(d[1], arc, self.sim.env.now - d[0])
         taken0(self, robot, arc)
 
     ctl.TrafficControl._note_decision, ctl.TrafficControl._note_taken = note, taken
     try:
-        res2 = simulate(sc, net)
+        yield
     finally:
         ctl.TrafficControl._note_decision, ctl.TrafficControl._note_taken = note0, taken0
+
+
+def all_occupied_waits(sc, net, res, fp) -> None:
+    """The all-not-free waits of a second run of the same simulation, observed through wrappers of the
+    control's counters (:func:`all_not_free_waits`; the run is the same, checked by its trips): per wait the
+    first section a*, the other candidates and whether each was occupied or refused (free, not admitted) when
+    it began, the arc it ended on and how long it took — against the fixed point's prediction for the same
+    candidate sets (the release rates alone, and its `_admitted_rates`)."""
+    log: list = []
+
+    def begin(sim, robot, u, pref, alts):
+        state = [(a, not sim.arc_slot[a].is_free(sim.arc_dir[a])) for a, *_ in alts]  # (arc, occupied)
+        return (sim.env.now, pref, robot.came_by, robot.trip.destination, state)
+
+    with all_not_free_waits(sc, begin, lambda d, arc, w: log.append((d, arc, w))):
+        res2 = simulate(sc, net)
     same = [(r.depart, r.arrive, tuple(r.path)) for r in res[0].completed()] == \
         [(r.depart, r.arrive, tuple(r.path)) for r in res2[0].completed()]
     multi = [x for x in log if x[0][4]]

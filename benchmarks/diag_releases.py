@@ -42,9 +42,9 @@ import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from bench_congestion import layout, open_mode  # noqa: E402
+from diag_heavy import all_not_free_waits  # noqa: E402
 
 from robotraffic.network import RoadNetwork  # noqa: E402
-from robotraffic.sim import control as ctl  # noqa: E402
 from robotraffic.sim import resources as rs  # noqa: E402
 from robotraffic.sim import simulate  # noqa: E402
 
@@ -54,11 +54,10 @@ def observe(sc, net):
 
     waits: (robot id, start, a*, arrival arc, [(candidate, slot name, occupied)], a*'s slot name, a* occupied,
     watchers of a*), arc taken, length; releases / takes: slot name -> times (takes with (robot id, waiting))."""
-    started: dict = {}
+    waiting: set = set()
     waits: list = []
     rel: dict = {}
     takes: dict = {}
-    note0, taken0 = ctl.TrafficControl._note_decision, ctl.TrafficControl._note_taken
     rel0, take0 = rs.Slot.release, rs.Slot._take
 
     def release(self, robot):
@@ -66,35 +65,26 @@ def observe(sc, net):
         rel0(self, robot)
 
     def take(self, robot, direction, since):
-        takes.setdefault(self.name, []).append((self.env.now, id(robot), robot in started))
+        takes.setdefault(self.name, []).append((self.env.now, id(robot), id(robot) in waiting))
         take0(self, robot, direction, since)
 
-    def note(self, robot, u, used, pref, blocked, alts):
-        key = (robot.trip.trip if robot.trip is not None else -1, u, used)
-        new = robot.decided != key
-        note0(self, robot, u, used, pref, blocked, alts)
-        if new and robot.all_busy is not None and robot.trip is not None:
-            sim = self.sim
-            sl = sim.arc_slot[pref]
-            watchers = sum(1 for r, tok in sl.watchers if r.token == tok)
-            others = [(a, sim.arc_slot[a].name, not sim.arc_slot[a].is_free(sim.arc_dir[a])) for a, *_ in alts]
-            # the section is taken with the crossing, but entered (``_note_taken``) after crossing it
-            passing = sc.simulation.crossing_time if sim.is_crossing[u] else 0.0
-            started[robot] = (id(robot), sim.env.now, pref, robot.came_by, others, sl.name,
-                              not sl.is_free(sim.arc_dir[pref]), watchers, passing)
+    def begin(sim, robot, u, pref, alts):
+        sl = sim.arc_slot[pref]
+        watchers = sum(1 for r, tok in sl.watchers if r.token == tok)
+        others = [(a, sim.arc_slot[a].name, not sim.arc_slot[a].is_free(sim.arc_dir[a])) for a, *_ in alts]
+        waiting.add(id(robot))
+        return (id(robot), sim.env.now, pref, robot.came_by, others, sl.name, not sl.is_free(sim.arc_dir[pref]),
+                watchers)
 
-    def taken(self, robot, arc):
-        d = started.pop(robot, None)
-        if d is not None and robot.all_busy is not None:
-            waits.append((d[:-1], arc, self.sim.env.now - d[1] - d[-1]))
-        taken0(self, robot, arc)
+    def end(record, arc, seconds):
+        waiting.discard(record[0])
+        waits.append((record, arc, seconds))
 
-    ctl.TrafficControl._note_decision, ctl.TrafficControl._note_taken = note, taken
     rs.Slot.release, rs.Slot._take = release, take
     try:
-        simulate(sc, net)
+        with all_not_free_waits(sc, begin, end):
+            simulate(sc, net)
     finally:
-        ctl.TrafficControl._note_decision, ctl.TrafficControl._note_taken = note0, taken0
         rs.Slot.release, rs.Slot._take = rel0, take0
     return waits, {k: np.array(v) for k, v in rel.items()}, takes
 
