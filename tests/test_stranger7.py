@@ -39,6 +39,7 @@ def test_a_run_halted_before_its_warm_up_measured_no_place(tmp_path, capsys):
     assert not (tmp_path / "rep" / "figures" / "occupancy_map.png").exists()  # it was a solid yellow canvas
     assert "occupancy_map.png" not in text
     assert "carried it" not in err  # the model was not blamed for a run that froze
+    assert text.count("**Warning") >= 2 and ".**\n**Warning" not in text  # a paragraph each, not merged
 
 
 def test_a_run_past_its_warm_up_keeps_its_place_statistics():
@@ -165,3 +166,72 @@ def test_a_lif_file_converts_under_its_file_name_without_the_double_suffix(tmp_p
     for file, name in (("hall.lif.json", "hall"), ("hall.json", "hall"), ("my hall.LIF.json", "my_hall")):
         (tmp_path / file).write_text(json.dumps(doc))
         assert convert_layout(tmp_path / file).document["name"] == name  # before: "hall.lif"
+
+
+def _one_server(rate: float) -> dict:
+    # one one-lane section of 10 m at 1 m/s: a server of 0.1 trips/s; a queue at the dock otherwise
+    return {"name": "one-server", "seed": 5,
+            "network": {"nodes": [{"id": "s", "x": 0, "y": 0, "kind": "dock"}, {"id": "t", "x": 10, "y": 0, "kind": "dock"}],
+                        "edges": [{"from": "s", "to": "t", "oneway": True}]},
+            "demand": [{"from": "s", "to": "t"}],
+            "simulation": {"mode": "open", "arrival_rate": rate, "duration": 100_000, "warmup": 500,
+                           "crossing_time": 0.0},
+            "limits": {"max_waiting": 100_000}}
+
+
+def test_a_queue_that_grows_is_saturation_though_most_trips_were_delivered():
+    # ρ = 1.1: the queue grows by 0.01 trips/s, 500 ± 105 (random walk) in each half of the run, against a
+    # threshold of 4 √N + 5 ≈ 100; the share delivered is about 1 / 1.1 = 91 %, above the 90 % rule alone
+    sc = parse_scenario(_one_server(0.11))
+    res = simulate(sc)
+    n0, nm, n1, growing = res[0].growth()
+    assert growing and n0 < nm < n1, (n0, nm, n1)
+    line = saturation_line(sc, res)
+    assert line is not None and "grew steadily" in line, line  # before: None ("carried it")
+    # ρ = 0.8: an M/D/1 queue, a few trips in the system at any time — no growth, no saturation
+    sc = parse_scenario(_one_server(0.08))
+    res = simulate(sc)
+    assert not res[0].growth()[3] and saturation_line(sc, res) is None, res[0].growth()
+
+
+def test_set_reads_exponent_numbers_as_numbers(tmp_path, capsys):
+    from robotraffic.sweep import parse_set
+
+    assert parse_set("simulation.arrival_rate=5e-2,0.1,1E-3") == ("simulation.arrival_rate", [0.05, 0.1, 0.001])
+    f = write_yaml(tmp_path, _one_server(0.05))
+    code, _, err = run_cli(capsys, "sweep", f, "--set", "simulation.arrival_rate=5e-2,0.02", "--replications", "1",
+                           "--no-figures", "--out", tmp_path / "sw")
+    assert code == 0, err  # before: internal error, '<' not supported between 'float' and 'str'
+    import pandas as pd
+
+    assert sorted(pd.read_csv(tmp_path / "sw" / "sweep.csv")["simulation.arrival_rate"]) == [0.02, 0.05]
+
+
+def test_tolerance_nan_and_a_rate_that_offers_nothing(tmp_path, capsys):
+    doc = _one_server(0.05)
+    doc["validation"] = {"tolerance": float("nan")}
+    code, _, err = run_cli(capsys, "check", write_yaml(tmp_path, doc))
+    assert code == 2 and err.rstrip().endswith("validation.tolerance: Input should be a finite number"), err
+    doc = _one_server(1e-9)
+    code, out, err = run_cli(capsys, "check", write_yaml(tmp_path, doc, "tiny.yaml"))
+    assert code == 0 and "simulation.arrival_rate: 1e-09 /s over the 99500 s after the warm-up offers about" in out, out
+
+
+def test_fleet_summary_gives_the_loaded_trip_time_and_the_fleet_caveat(tmp_path, capsys):
+    doc = yaml.safe_load(open(os.path.join(DATA, "hall-hw.yaml")))
+    doc["simulation"].update({"traffic_control": "avoid-deadlocks", "fleet": {"robots": 4, "start": "spread"},
+                              "arrival_rate": 0.02, "duration": 3000, "warmup": 300})
+    for n in doc["network"]["nodes"]:
+        n.pop("capacity", None)
+    code, _, err = run_cli(capsys, "run", write_yaml(tmp_path, doc), "--out", tmp_path / "rep", "--no-figures")
+    assert code == 0, err
+    text = (tmp_path / "rep" / "summary.md").read_text()
+    import pandas as pd
+
+    trips = pd.read_csv(tmp_path / "rep" / "trips.csv")
+    done = trips[trips["arrive"].notna() & (trips["depart"] >= 300)]
+    loaded = done[done["kind"] != "empty"]
+    row = next(ln for ln in text.splitlines() if ln.startswith("| mean trip time of the loaded trips"))
+    assert row.endswith(f"| {(loaded['arrive'] - loaded['depart']).mean():.1f} s |"), row
+    assert "| mean trip time (loaded and empty trips) |" in text
+    assert "docs/loads.md measured it in open mode only" in text

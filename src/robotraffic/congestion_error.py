@@ -75,7 +75,8 @@ def point_errors(doc: dict, counts: list[dict], prediction=None) -> tuple[list[t
     """Per model (name, mae, max_error, noise, rows) of one point, its replications' ``counts`` pooled.
 
     ``prediction``: the point's fixed point (computed here when None). Returns the rows and the fixed
-    point's status (``converged``, ``saturated``, ``not converged``).
+    point's status (``converged``, ``saturated``, ``not converged``; a converged one past
+    ``VALIDATED_UTILISATION`` says so: ``converged, outside the validated range (busiest …)``).
     """
     from .study import LOADS_CACHE, Study, _validate, scenario_loads
 
@@ -86,7 +87,13 @@ def point_errors(doc: dict, counts: list[dict], prediction=None) -> tuple[list[t
     st = Study(sc, net, runs=[SimpleNamespace(**c) for c in counts], congestion=prediction)
     st.loads = scenario_loads(sc, net, cache=LOADS_CACHE)
     _validate(st, LOADS_CACHE)
-    return [(e.name, e.mae, e.max_error, e.noise, e.rows) for e in st.validation.model_errors()], prediction.status
+    from .report.congestion_tables import VALIDATED_UTILISATION, outside_validated
+
+    status = prediction.status
+    if outside_validated(prediction):  # as run's warning: a converged fixed point past the validated range
+        status = (f"converged, outside the validated range (busiest {prediction.max_utilisation:.2f} > "
+                  f"{VALIDATED_UTILISATION:g})")
+    return [(e.name, e.mae, e.max_error, e.noise, e.rows) for e in st.validation.model_errors()], status
 
 
 def error_table(points: list[tuple[dict, dict]], keys: list[str], payloads: dict[tuple[int, int], dict]

@@ -148,6 +148,9 @@ def layout_notes(network) -> list[str]:
 PLACES_FACTOR = 2
 """A fleet of more than this many times :func:`network_places` robots is named by :func:`simulation_notes`."""
 
+FEW_TRIPS = 10
+"""Fewer trips (tasks) than this expected after the warm-up are named by :func:`simulation_notes`."""
+
 AGV_SPEED = 5.0
 """m/s; a ``simulation.speed`` above it is named (AGVs drive about 0.5–2 m/s)."""
 
@@ -164,13 +167,20 @@ def network_places(network) -> int:
 def simulation_notes(scenario) -> list[str]:
     """Valid but implausible simulation settings for the scenario's layout, one sentence each (no final
     stop): a fleet larger than :data:`PLACES_FACTOR` × :func:`network_places` (the rest only wait at their
-    docks, and the run costs the time of every robot), a speed above :data:`AGV_SPEED`."""
+    docks, and the run costs the time of every robot), fewer than :data:`FEW_TRIPS` trips expected after the
+    warm-up, a speed above :data:`AGV_SPEED`."""
     cfg, out = scenario.simulation, []
     places = network_places(scenario.network)
     if cfg.mode == "fleet" and places and cfg.fleet.robots > PLACES_FACTOR * places:
         out.append(f"simulation.fleet.robots: {cfg.fleet.robots:,} robots for a network of {places} places "
                    "(section lanes and capacity-limited nodes): at most that many can drive at once, the others "
                    "only wait at their docks — `fleet-size` finds the fleet the tasks need")
+    span = (cfg.effective_duration or 0.0) - cfg.warmup
+    expected = cfg.arrival_rate * span
+    if span > 0 and not (cfg.mode == "fleet" and cfg.fleet.backlog) and expected < FEW_TRIPS:
+        what = "trips" if cfg.mode == "open" else "tasks"
+        out.append(f"simulation.arrival_rate: {cfg.arrival_rate:g} /s over the {span:g} s after the warm-up offers about "
+                   f"{expected:.2g} {what}: too few to measure loads, waits or a validation")
     if cfg.speed > AGV_SPEED:
         out.append(f"simulation.speed: {cfg.speed:g} m/s, faster than AGVs drive (about 0.5–2 m/s): travel times are "
                    "the section lengths over it")

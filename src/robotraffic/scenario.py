@@ -417,7 +417,7 @@ class LocalizationConfig(_Model):
 class ValidationConfig(_Model):
     """How the simulated loads are judged against the load models (validation.csv)."""
 
-    tolerance: Annotated[float, Field(gt=0, le=1), NotBool] = Field(
+    tolerance: Annotated[float, Field(gt=0, le=1, allow_inf_nan=False), NotBool] = Field(
         default=0.02,
         description="equivalence margin: a row is within_tolerance true when the 95 % interval of the simulated "
         "fraction lies inside [ξ − tolerance, ξ + tolerance] of the routing's load model, false when it lies "

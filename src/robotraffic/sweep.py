@@ -26,6 +26,7 @@ from __future__ import annotations
 
 import itertools
 import math
+import re
 import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
@@ -48,8 +49,24 @@ __all__ = [
 METRICS = [
     "trips", "unfinished", "throughput_per_hour", "tasks_served", "tasks_per_hour", "mean_trip_time", "mean_wait",
     "p95_wait", "deadlocks", "halted", "gridlocks", "gridlock_time", "sigma_across_max", "p_violation",
-    "tasks_offered",
+    "tasks_offered", "growing",
 ]
+
+
+_NUMBER = re.compile(r"[-+]?(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?")
+
+
+def _scalar(text: str) -> Any:
+    """A ``--set`` value as a YAML scalar, except that a number in exponent form without a dot (``5e-2``,
+    which YAML 1.1 reads as a string) is the number it reads as.
+
+    >>> _scalar("5e-2"), _scalar("0.05"), _scalar("7"), _scalar("true"), _scalar("abc")
+    (0.05, 0.05, 7, True, 'abc')
+    """
+    v = yaml.safe_load(text)
+    if isinstance(v, str) and _NUMBER.fullmatch(v.strip()):
+        return float(v)
+    return v
 
 
 def parse_set(text: str) -> tuple[str, list[Any]]:
@@ -60,7 +77,7 @@ def parse_set(text: str) -> tuple[str, list[Any]]:
     key = key.strip()
     if not key or not vals.strip():
         raise ScenarioError(f"--set {text!r}: expected KEY=V1,V2,...", ("--set",))
-    values = [yaml.safe_load(v.strip()) for v in vals.split(",")]
+    values = [_scalar(v.strip()) for v in vals.split(",")]
     seen: list[Any] = []
     for v in values:
         if any(v == w and (type(v) is type(w) or _is_number(v) and _is_number(w)) for w in seen):  # 1 and 1.0 too
@@ -296,6 +313,8 @@ def run_point(doc: dict, replication: int, warmup: str = "fixed", congestion: bo
         # are drawn as robots free up, so nothing is offered in excess: empty)
         "tasks_offered": (math.nan if cfg.mode == "fleet" and cfg.fleet.backlog
                           else sum(1 for a in res.arrivals if a[0] >= start)),
+        # open mode: 1 when the trips in the system grew steadily (SimResult.growth), 0 else
+        "growing": int(res.growth(start)[3]) if cfg.mode == "open" else 0,
         "_waits": waits,
         "_seconds": time.perf_counter() - t0,
     }

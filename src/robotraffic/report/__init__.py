@@ -328,12 +328,10 @@ def write_report(
         if sim_results is not None:
             from .sim_tables import frozen_markdown
 
-            frozen = frozen_markdown(sim_results)
-            if frozen:
-                parts += [*frozen, ""]
-        notes = saturation_notes(st)
-        if notes:
-            parts += [*(f"**Warning: {n[0].upper()}{n[1:]}.**" for n in notes), ""]
+            for line in frozen_markdown(sim_results):
+                parts += [line, ""]  # a paragraph each: adjacent lines would merge into one
+        for n in saturation_notes(st):
+            parts += [f"**Warning: {n[0].upper()}{n[1:]}.**", ""]
         from ..layout_checks import layout_notes
 
         if overlay is not None:

@@ -144,6 +144,11 @@ SIM_FROZE = ("the simulation of this run was halted by a freeze (see the warning
 """What a saturated fixed point means when the run's own simulation froze."""
 
 
+FLEET_MODEL = (" In fleet mode the fixed point adds the empty trips (destination to the next origin, in proportion to "
+               "the shares) and the dwell to the tasks; docs/loads.md measured it in open mode only, so read its "
+               "fleet-mode figures as less certain.")
+"""What the fleet-mode fixed point is and is not validated for."""
+
 FLEET_SHORT = (" — with this fleet: the shortfall may be the robots, not the network (`fleet-size` tells whether "
                "more robots carry the rate)")
 """Fleet mode: a simulation that served too few tasks may lack robots, which the fixed point does not model."""
@@ -211,6 +216,9 @@ def congestion_markdown(pred, rows: list[tuple], pairs: list[tuple], note: str |
         lines += [f"Shortest-unless-occupied routing at {pred.arrival_rate:g} {rate_unit(pred)}: the fixed point "
                   f"(docs/loads.md, \"Congestion loads\") {status}; busiest utilisation {pred.max_utilisation:.2f}.",
                   ""]
+    if any(k != "trip" for k in getattr(pred, "kinds", [])):  # fleet mode: loaded and empty trips
+        lines[-2] += (FLEET_MODEL + ("" if backlog else " The offered tasks are all served in it: a fleet too small "
+                                     "to serve them is not (the simulation's saturation line says so)."))
     if outside_validated(pred):
         lines[-2] += (f" That is above {VALIDATED_UTILISATION:g}, the busiest utilisation up to which docs/loads.md "
                       "(\"Measured\") found the fixed point within its targets; beyond it, it has over-predicted "

@@ -49,8 +49,9 @@ def offered_served(scenario, results: list[SimResult]) -> tuple[int, int, int, i
 
 def saturation_line(scenario, results: list[SimResult]) -> str | None:
     """One sentence when the simulated network is saturated (open mode: trips completed < :data:`SERVED_SHARE`
-    × offered after the warm-up; fleet mode without a backlog: tasks served < that share of the tasks
-    that arrived after the warm-up), else None."""
+    × offered after the warm-up, or the trips in the system growing steadily, :meth:`SimResult.growth`;
+    fleet mode without a backlog: tasks served < that share of the tasks that arrived after the warm-up),
+    else None."""
     cfg = scenario.simulation
     froze = frozen_halts(results)
     if cfg.mode == "fleet":
@@ -67,6 +68,13 @@ def saturation_line(scenario, results: list[SimResult]) -> str | None:
                 f"({100 * served / offered:.0f} %); the {cfg.fleet.robots} robots cannot keep up with this "
                 "arrival rate")
     offered, done, queued, unfinished = offered_served(scenario, results)
+    grown = [(res.replication, *res.growth()[:3]) for res in results if res.growth()[3]]
+    if offered and done >= SERVED_SHARE * offered and grown and not froze:
+        counts = "; ".join(f"replication {r}: {a} → {b} → {c}" for r, a, b, c in sorted(grown)[:3])
+        return (f"the simulation is saturated: the trips in the system grew steadily (at the warm-up's end, midway, "
+                f"at the end — {counts}), although {done} of the {offered} trips offered after the warm-up were "
+                f"delivered ({100 * done / offered:.0f} %): the queues have no steady state, a longer run delivers "
+                "a smaller share and the waits keep growing")
     if not offered or done >= SERVED_SHARE * offered:
         return None
     if froze:
@@ -292,6 +300,7 @@ def sim_markdown(scenario, net: RoadNetwork, results: list[SimResult], validatio
     delivered = sum(len(res.delivered()) for res in results)
     unfinished = sum(1 for r in trips if r[7] is None)
     dur = [r[7] - r[6] for r in done]
+    loaded = [r[7] - r[6] for r in done if r[3] != "empty"]
     waits = [r[9] for r in done]
     span = sum(max(res.end_time - cfg.warmup, 0.0) for res in results)
     tasks = sum(res.tasks_served for res in results)
@@ -313,7 +322,10 @@ def sim_markdown(scenario, net: RoadNetwork, results: list[SimResult], validatio
         f"| throughput (trips delivered per hour after the warm-up) | {3600 * delivered / span if span > 0 else 0:.1f} trips/h |",
         f"| tasks served ({task_word} delivered) after warm-up | {tasks} |",
         f"| tasks/h | {3600 * tasks / span if span > 0 else 0:.1f} tasks/h |",
-        f"| mean trip time | {_num(np.mean(dur) if dur else math.nan, '.1f')} s |",
+        f"| mean trip time{' (loaded and empty trips)' if cfg.mode == 'fleet' else ''} | "
+        f"{_num(np.mean(dur) if dur else math.nan, '.1f')} s |",
+        *([f"| mean trip time of the loaded trips (the tasks; what the congestion model predicts) | "
+           f"{_num(np.mean(loaded) if loaded else math.nan, '.1f')} s |"] if cfg.mode == "fleet" else []),
         f"| mean wait per trip | {_num(np.mean(waits) if waits else math.nan, '.2f')} s |",
         f"| 95th percentile wait | {_num(np.percentile(waits, 95) if waits else math.nan, '.2f')} s |",
         f"| longest wait of a completed trip | {_num(max(waits) if waits else math.nan, '.1f')} s |",

@@ -78,8 +78,10 @@ def point_saturation(result: SweepResult, scenario) -> dict[int, tuple[float, st
         share = _fleet_served_share(d)  # open mode: every trip is a task
         marks = []
         halted = int(d.get("saturated_runs", 0) or 0)
-        if open_mode and (share < SERVED_SHARE or halted):
-            marks.append("simulation" + (f" ({halted} of {d['replications']} runs halted)" if halted else ""))
+        growing = float(d.get("growing_mean", 0) or 0) >= 0.5  # most runs' queues grew steadily
+        if open_mode and (share < SERVED_SHARE or halted or growing):
+            marks.append("simulation" + (f" ({halted} of {d['replications']} runs halted)" if halted
+                                         else " (queues growing)" if growing and share >= SERVED_SHARE else ""))
         elif not open_mode and share < SERVED_SHARE:
             marks.append(f"simulation ({100 * share:.0f} % of the tasks served)")
         routing = d.get("simulation.routing", scenario.simulation.routing)
@@ -280,6 +282,9 @@ def congestion_part(tmp: Path, scenario, result: SweepResult, figures: bool) -> 
         body.append("| " + " | ".join([str(p), *(str(params[k]) for k in keys), *cells, noise, n,
                                        str(result.congestion_status.get(p, "—")), str(frozen.get(p, 0))]) + " |")
     lines += [head, "|---|" + "---|" * len(keys) + "---:|" * (len(names) + 2) + "---|---:|", *body]
+    if any(c == "—" for row in body for c in row.split(" | ")[1 + len(keys):1 + len(keys) + len(names)]):
+        lines += ["", "—: the model has no value at that point (a saturated or unconverged fixed point gives no "
+                  "steady state to compare)."]
     if any(frozen.get(p, 0) for p in result.congestion_status):
         lines += ["", "Where runs froze (gridlock, or halted) the simulated loads are those of the traffic before "
                   "it froze; neither congestion model describes circular waits, so read those points with care."]

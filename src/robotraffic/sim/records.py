@@ -242,6 +242,23 @@ class SimResult:
     def trips_completed(self) -> int:
         return len(self.completed())
 
+    def in_system(self, t: float) -> int:
+        """Trips that had appeared by time ``t`` (seconds) and not yet reached their destination."""
+        return sum(1 for r in self.trips if r.depart <= t and (r.arrive is None or r.arrive > t))
+
+    def growth(self, start: float | None = None) -> tuple[int, int, int, bool]:
+        """(trips in the system at ``start`` — default the warm-up's end —, midway to the end, at the end,
+        growing). Growing: the count rose in both halves by more than 4 √N_mid + 5 (a stable system's count
+        fluctuates about its mean, by √N for Poisson numbers): a queue without a steady state, whatever share
+        of the offered trips it delivered in the run's time (a long queue still delivers most of them when
+        the run is short)."""
+        t0 = self.warmup if start is None else start
+        t1 = self.end_time
+        if t1 <= t0:
+            return 0, 0, 0, False
+        n0, nm, n1 = (self.in_system(t) for t in (t0, (t0 + t1) / 2, t1))
+        return n0, nm, n1, min(n1 - nm, nm - n0) > 4 * math.sqrt(max(nm, 1)) + 5
+
     def delivered(self, start: float | None = None) -> list:
         """Trips that reached their destination at or after ``start`` (default: the warm-up's end),
         whenever they appeared: what the network delivered in the measured time, the throughput's count.
