@@ -34,10 +34,15 @@ def _arc(net, a, b):
 # --------------------------------------------------------------------------- fleet mode
 
 
-def test_fleet_mode_adds_empty_trips_from_each_destination_to_each_origin_by_the_shares():
+def test_fleet_mode_adds_empty_trips_from_each_destination_to_each_origin_by_the_shares(monkeypatch):
     # demand A->B 2, B->C 1: origins A 2/3, B 1/3; destinations B 2/3, C 1/3. An empty trip goes
     # from the last destination d to the next origin o with probability p_dest(d) p_orig(o), none
-    # when d = o (B->B): B->A 4/9, C->A 2/9, C->B 1/9, in all λ (1 - 2/3 * 1/3) = 7/9 λ.
+    # when d = o (B->B): B->A 4/9, C->A 2/9, C->B 1/9, in all λ (1 - 2/3 * 1/3) = 7/9 λ. That is the robot
+    # that frees first taking the next task (a backlog, or every robot busy); without a backlog the fixed
+    # point follows the simulation's nearest-idle-robot dispatch (tests/test_stranger7.py), switched off here
+    import robotraffic.loads.congestion as cong
+
+    monkeypatch.setattr(cong, "EMPTY_BY_DISPATCH", False)
     lam = 0.01
     sc = _t_layout([{"from": "A", "to": "B", "share": 2}, {"from": "B", "to": "C", "share": 1}],
                    arrival_rate=lam, fleet={"robots": 3})

@@ -6,6 +6,8 @@ from __future__ import annotations
 import math
 import os
 
+import numpy as np
+import pytest
 import yaml
 
 from helpers import run_cli, write_yaml
@@ -234,4 +236,139 @@ def test_fleet_summary_gives_the_loaded_trip_time_and_the_fleet_caveat(tmp_path,
     row = next(ln for ln in text.splitlines() if ln.startswith("| mean trip time of the loaded trips"))
     assert row.endswith(f"| {(loaded['arrive'] - loaded['depart']).mean():.1f} s |"), row
     assert "| mean trip time (loaded and empty trips) |" in text
-    assert "docs/loads.md measured it in open mode only" in text
+    assert "tables measure it in open mode" in text
+
+
+def _line_of_docks(demand):
+    # six docks on 3 m spurs off a straight aisle of crossings 10 m apart
+    nodes = [{"id": f"c{i}", "x": 10 * i, "y": 0} for i in range(6)] + \
+        [{"id": f"D{i}", "x": 10 * i, "y": 3, "kind": "dock"} for i in range(6)]
+    edges = [{"from": f"c{i}", "to": f"c{i + 1}"} for i in range(5)] + [{"from": f"c{i}", "to": f"D{i}"} for i in range(6)]
+    return parse_scenario({"name": "line", "network": {"nodes": nodes, "edges": edges}, "demand": demand})
+
+
+def _dispatch_monte_carlo(net, pairs, k, tasks, seed):
+    """An independent replay of the simulation's dispatch with k robots always idle: each task goes to the idle
+    robot nearest its origin (shortest-way distance, the first robot on a tie), which then stands at the
+    task's destination. Returns {(d, o): share of the tasks with an empty trip d -> o}."""
+    from robotraffic.shortest_ways import target_tree
+
+    rng = np.random.default_rng(seed)
+    share = np.array([s for *_, s in pairs]) / sum(s for *_, s in pairs)
+    h = {o: target_tree(net, net.index[o]).h0 for o, _, _ in pairs}
+    pos = list(rng.choice([b for _, b, _ in pairs], size=k, p=share))
+    count: dict = {}
+    for j in rng.choice(len(pairs), size=tasks, p=share):
+        o, d, _ = pairs[j]
+        i = min(range(k), key=lambda r: (h[o][net.index[pos[r]]], r))
+        if pos[i] != o:
+            count[(pos[i], o)] = count.get((pos[i], o), 0) + 1
+        pos[i] = d
+    return {key: v / tasks for key, v in count.items()}
+
+
+def test_empty_trips_follow_the_nearest_idle_robot_dispatch():
+
+    from robotraffic.loads.congestion import empty_trip_shares
+    from robotraffic.network import RoadNetwork
+
+    sym = [{"from": f"D{i}", "to": f"D{j}"} for i in range(6) for j in range(6) if i != j]
+    asym = [{"from": "D0", "to": f"D{j}", "share": 1} for j in range(1, 6)] + \
+        [{"from": f"D{j}", "to": "D5", "share": 0.5} for j in range(1, 5)]
+    for demand in (sym, asym):
+        sc = _line_of_docks(demand)
+        net, pairs = RoadNetwork(sc), sc.od_pairs()
+        # every robot busy (offered load ≥ fleet): the robot that frees first, at the last destination: π_d π_o
+        got = empty_trip_shares(net, pairs, 4, 10.0)
+        dest = {b: sum(s for _, bb, s in pairs if bb == b) for _, b, _ in pairs}
+        orig = {a: sum(s for aa, _, s in pairs if aa == a) for a, _, _ in pairs}
+        for (d, o), v in got.items():
+            assert v == pytest.approx(dest[d] * orig[o], abs=1e-12)
+        # every robot idle (offered load 0): against the replay. One robot stands where the last task ended,
+        # exactly the destination law; with more, the product-form placement is an approximation (measured:
+        # L1 distance 0.04-0.05 over the pairs at k = 2 to 30; the replay's own noise ≈ 0.01 at 40,000 tasks)
+        for k, tol in ((1, 0.02), (2, 0.08), (10, 0.08)):
+            mc = _dispatch_monte_carlo(net, pairs, k, 40_000, seed=k)
+            got = empty_trip_shares(net, pairs, k, 0.0)
+            l1 = sum(abs(mc.get(x, 0.0) - got.get(x, 0.0)) for x in set(mc) | set(got))
+            assert l1 < tol, (k, l1)
+            assert abs(sum(mc.values()) - sum(got.values())) < 0.03  # the share of tasks that need an empty trip
+    # the independent-placement law it replaced: k robots at iid destinations put one at most docks; the
+    # replay's symmetric 10-robot fleet needs an empty trip for 35 % of the tasks, iid placement says 16 %
+    sc = _line_of_docks(sym)
+    mc = _dispatch_monte_carlo(RoadNetwork(sc), sc.od_pairs(), 10, 40_000, seed=3)
+    assert abs(sum(mc.values()) - (5 / 6) ** 10) > 0.1  # P(no robot at the origin) of 10 iid robots, 6 docks
+
+
+def test_fleet_fixed_point_empty_trips_against_the_simulation(monkeypatch):
+    # a 10-robot fleet at light traffic: most tasks find a robot at or near their origin. Simulated empty
+    # trips per second, against the fixed point's by the dispatch and by the plain mixture π_d π_o it replaced
+    # (measured on a stranger's 3 x 4 grid at 0.03 tasks/s: 0.0126 simulated, 0.0113 now, 0.0250 before)
+    import robotraffic.loads.congestion as cong
+    from robotraffic.loads.congestion import predict_congestion
+    from robotraffic.network import RoadNetwork
+
+    doc = yaml.safe_load(open(os.path.join(DATA, "hall-hw.yaml")))
+    doc["simulation"].update({"traffic_control": "avoid-deadlocks", "fleet": {"robots": 10, "start": "spread"},
+                              "arrival_rate": 0.02, "duration": 40_000, "warmup": 500})
+    for n in doc["network"]["nodes"]:
+        n.pop("capacity", None)
+    sc = parse_scenario(doc)
+    net = RoadNetwork(sc)
+    res = simulate(sc, net)
+    span = res[0].end_time - 500
+    empty = [t for t in res[0].trips if t.kind == "empty" and t.arrive is not None and t.depart >= 500]
+    sim = len(empty) / span
+    sigma = math.sqrt(len(empty)) / span  # Poisson count of the empty trips
+
+    def rate(fp):
+        return sum(r for r, k in zip(fp.rates, fp.kinds) if k == "empty")
+
+    now = rate(predict_congestion(sc, net))
+    monkeypatch.setattr(cong, "EMPTY_BY_DISPATCH", False)
+    before = rate(predict_congestion(sc, net))
+    assert abs(now - sim) < abs(before - sim) - 3 * sigma, (now, before, sim, sigma)
+    assert abs(now - sim) < 0.25 * sim, (now, sim)
+
+
+PHYSV = """
+name: physv
+seed: 1
+network:
+  nodes:
+    - {id: S, x: 0, y: 0, kind: dock}
+    - {id: E, x: 40, y: 0, kind: dock}
+  edges:
+    - {from: S, to: E, width: 1.2}
+  landmarks:
+    - {id: L1, x: 10, y: 5}
+    - {id: L2, x: 30, y: 5}
+robot:
+  odometry_noise: {k_left: 1.0e-4, k_right: 1.0e-4}
+  wheel_base: 0.5
+  range_sensor: {sigma: 0.02, max_range: 100, period: 1.0}
+localization:
+  tolerance: {across: 0.05}
+  paths:
+    - {id: v50, control_points: [[0, 0], [40, 0]], speed: 0.50}
+"""
+
+
+def test_a_speed_limit_keeps_the_tolerance_at_the_speeds_below_it():
+    # a stranger's 40 m path (2026-12-24): σ across is not monotone in the speed near the path's end (where the
+    # last fix falls) — 0.0498 m at 0.5099 m/s, 0.0503 m at 0.50 against 0.05 — and the bisection said 0.510
+    from robotraffic.localization.paths import CHECK_STEPS, PathStudy, speed_limit
+    from robotraffic.localization.study import build_path, run_studies
+
+    sc = parse_scenario(yaml.safe_load(PHYSV))
+    st = run_studies(sc, maps=False)
+    assert st.results[0].max_across > 0.05  # at 0.50 m/s the tolerance is broken
+    v = next(r[4] for r in st.speed_limits if r[0] == "path")
+    assert 0 < v < 0.50, v  # before: 0.510
+    lms = np.array([[m.x, m.y] for m in sc.network.landmarks])
+    ps = PathStudy(build_path(sc, sc.localization.paths[0]), sc.robot, lms, sc.network.obstacles)
+    # every speed the limit promises: v itself, 1 % steps below it, and the cap an overlay writes
+    for u in (v, *(v * (1 - 0.01 * j) for j in range(1, CHECK_STEPS + 1)), math.floor(v * 100) / 100):
+        assert ps.run(u, 1.0, record=False).max_across <= 0.05, u
+    assert ps.run(0.5099, 1.0, record=False).max_across <= 0.05 < ps.run(0.50, 1.0, record=False).max_across
+    assert speed_limit(ps, 0.05, 1.0) == v

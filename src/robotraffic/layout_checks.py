@@ -16,7 +16,7 @@ landmark inside one is seen by nobody (its walls block every line of sight).
 from __future__ import annotations
 
 __all__ = ["unjoined_crossings", "crossing_notes", "obstacle_findings", "obstacle_notes", "layout_notes",
-           "simulation_notes", "network_places"]
+           "simulation_notes", "network_places", "landmark_notes"]
 
 
 def unjoined_crossings(network, limit: int = 50) -> list[tuple[str, str, float, float]]:
@@ -140,9 +140,29 @@ def obstacle_notes(network) -> list[str]:
     return out
 
 
+LANDMARK_SAME_PLACE = 0.05
+"""Metres: two landmarks closer than this stand at the same place (:func:`landmark_notes`)."""
+
+
+def landmark_notes(network) -> list[str]:
+    """Landmarks at the same place (closer than :data:`LANDMARK_SAME_PLACE`): a fix takes each as an
+    independent range, so a landmark given twice (a copy-paste slip) makes the fixes look better than one
+    landmark gives. One sentence (no final stop), or none."""
+    lms = [(m.id, float(m.x), float(m.y)) for m in network.landmarks]
+    same = [(a[0], b[0], ((a[1] - b[1]) ** 2 + (a[2] - b[2]) ** 2) ** 0.5)
+            for i, a in enumerate(lms) for b in lms[i + 1:]
+            if (a[1] - b[1]) ** 2 + (a[2] - b[2]) ** 2 < LANDMARK_SAME_PLACE ** 2]
+    if not same:
+        return []
+    pairs = ", ".join(f"{a} and {b} ({d:.2f} m apart)" for a, b, d in same[:5]) + (", ..." if len(same) > 5 else "")
+    return [f"landmarks at the same place: {pairs} — a fix takes each as an independent range, which overstates "
+            "what one landmark there gives; remove the copy"]
+
+
 def layout_notes(network) -> list[str]:
-    """Every note of this module (:func:`crossing_notes`, :func:`obstacle_notes`), one sentence each."""
-    return crossing_notes(network) + obstacle_notes(network)
+    """Every note of this module (:func:`crossing_notes`, :func:`obstacle_notes`, :func:`landmark_notes`),
+    one sentence each."""
+    return crossing_notes(network) + obstacle_notes(network) + landmark_notes(network)
 
 
 PLACES_FACTOR = 2

@@ -371,7 +371,7 @@ class Tolerance(_Model):
 class PathSpec(_Model):
     """A path study: a spline through ``control_points`` or the road through ``nodes`` (exactly one)."""
 
-    id: Id = Field(description="path id, unique")
+    id: Id = Field(description="path id, unique (it names the study's figure files: no / or \\, not . or ..)")
     control_points: Annotated[list[Point], Field(min_length=2)] | None = Field(
         default=None,
         description="spline control points [[x, y], ...] in metres (at least 2); an interpolating spline through "
@@ -395,6 +395,14 @@ class PathSpec(_Model):
         description="take a fix as soon as σ across reaches the tolerance (at most once per measurement period), "
         "instead of every period",
     )
+
+    @field_validator("id")
+    @classmethod
+    def _file_name_safe(cls, v: str) -> str:
+        if "/" in v or "\\" in v or v in (".", ".."):
+            raise ValueError(f"{v!r} cannot name a file (the study's figures are figures/ellipses_<id>.png): "
+                             "no / or \\, not . or ..")
+        return v
 
 
 class MapMatrix(_Model):

@@ -162,8 +162,9 @@ def _string(obj: dict, key: str, where: tuple, file: str, what: str) -> str:
     if isinstance(v, (int, float)) and not isinstance(v, bool):
         v = str(v)
     if not isinstance(v, str) or not v:
-        raise ScenarioError(f"missing ({what} needs a {key} string)" if v is None else f"must be a string, not {v!r}",
-                            (*where, key), file=file)
+        article = "an" if key[:1].lower() in "aeio" else "a"  # an endNodeId, a startNodeId
+        raise ScenarioError(f"missing ({what} needs {article} {key} string)" if v is None
+                            else f"must be a string, not {v!r}", (*where, key), file=file)
     return v
 
 

@@ -763,6 +763,11 @@ def _mc_sigma_q(per_od: list, rates: list, turn_keys, hold: np.ndarray, opposite
 
 
 RHO_CAP = 0.99
+# fleet mode without a backlog: empty trips by the simulation's dispatch (`empty_trip_shares`); False: the plain
+# destination-to-origin mixture, as before 2026-12-24 (kept for tests/test_stranger7.py's comparison)
+EMPTY_BY_DISPATCH = True
+EMPTY_EPS = 1e-6  # a dock no task starts from: robots pile up there (w = π_d / ε) unless the nearest rule empties it
+EMPTY_ITER = 200  # iterations of the idle robots' placement weights (`empty_trip_shares`)
 # the spill-back overlap only between robots bound for the same exit (`_spill_back`); False: for every robot, as
 # before 2026-12-24 (kept for tests/test_congestion.py's comparison on a fork)
 SAME_EXIT = True
@@ -898,6 +903,168 @@ def _spill_back(entry_wait: np.ndarray, end_wait: np.ndarray) -> np.ndarray:
     spaced by the section, and q's own-stream term carries it).
     """
     return np.minimum(np.maximum(entry_wait, 0.0), np.maximum(end_wait, 0.0))
+
+
+def empty_trip_shares(net: RoadNetwork, pairs: list[tuple[str, str, float]], robots: int,
+                      offered_load: float, state: dict | None = None) -> dict[tuple[str, str], float]:
+    """Fleet mode without a backlog: per task, the probability of an empty trip d → o (d ≠ o) under the
+    simulation's dispatch (`FleetSimulation._fleet_arrivals`): a task that finds robots idle goes to the idle
+    robot nearest its origin o (shortest way, ties by robot id); one that finds all busy waits and goes, first
+    come first served, to the robot that frees first, which stands at the destination of its last task.
+
+    Where the idle robots stand: every task takes one from a dock (its origin's, when one stands there) and
+    leaves it at its destination, so the idle robots' numbers n_x at the docks are a zero-range process; with
+    the task's robot taken from its origin it has the product-form law P(n) ∝ Π_x w_x^{n_x} over the ways of
+    placing the k idle robots, w_x = π_d(x) / π_o(x) (destination over origin share: where robots are left
+    more often than taken they pile up; with equal shares every placement is equally likely — not the
+    binomial placement of independent robots, which puts a robot at most docks). The number k idle that a
+    task finds follows the M/M/N law of N = ``robots`` with the offered load A = task rate × mean task cycle
+    (robot-seconds per second): P(j busy) ∝ A^j / j! for j < N, and k = 0 with the rest (A^N / N! · N / (N − A)).
+
+    With k idle, the chance that every dock of a set S is empty is h_k(w over the docks outside S) / h_k(w)
+    (h_k the complete homogeneous symmetric polynomial of degree k); the nearest robot stands at distance
+    level D_l from o (the docks at that shortest-way distance) with P(the nearer docks empty) − P(the nearer
+    and level l empty), at dock d of the level in proportion to w_d; none is needed at o itself. With k = 0
+    it stands at d with probability π_d (the one that frees first). The nearest-robot rule (a task whose origin
+    is empty takes a robot from elsewhere) enters the placement by iteration: w_x = (robots left at x per task)
+    / (robots taken from x per task given some stand there), the latter from the placement law itself — for a
+    dock no task starts from, the rule is its only way out. The approximation: the product form itself
+    (exact for the zero-range process without the rule), checked against a Monte Carlo of the dispatch
+    (tests/test_stranger7.py). ``state``: a dict that keeps the placement weights from call to call (the
+    fixed point's iterates change the offered load a little each time: a warm start).
+
+    Returns ``{(d, o): probability per task}``; the missing mass is the tasks whose robot stood at o.
+    """
+    from ..shortest_ways import target_tree
+
+    w0 = state.get("w") if state is not None else None  # the placement weights of the last call: a warm start
+    orig: dict[str, float] = {}
+    dest: dict[str, float] = {}
+    for a, b, sh in pairs:
+        orig[a] = orig.get(a, 0.0) + sh
+        dest[b] = dest.get(b, 0.0) + sh
+    n = int(robots)
+    if offered_load >= n or n < 1:
+        law = {0: 1.0}
+    else:
+        terms = [1.0]
+        for j in range(1, n + 1):
+            terms.append(terms[-1] * offered_load / j)
+        queued = terms[n] * n / (n - offered_load)
+        tot = sum(terms[:n]) + queued
+        law = {n - j: terms[j] / tot for j in range(n)}
+        law[0] = law.get(0, 0.0) + queued / tot
+    docks = sorted(dest, key=lambda x: net.index[x])  # idle robots stand where tasks end
+    ks = [k for k in law if k > 0]
+    kmax = max(ks, default=0)
+
+    powers = np.arange(kmax + 1)
+
+    def h(weights: np.ndarray) -> np.ndarray:
+        """h_0 … h_kmax of ``weights`` (h_k = Σ over placements of k robots of Π w^n): the coefficients of
+        Π_x 1 / (1 − w_x z), one geometric series x^j at a time."""
+        out_ = np.zeros(kmax + 1)
+        out_[0] = 1.0
+        for x in weights:
+            out_ = np.convolve(out_, float(x) ** powers)[: kmax + 1]
+        return out_
+
+    geo = {}
+    for o_ in orig:
+        h0 = target_tree(net, net.index[o_]).h0
+        dist = np.array([round(float(h0[net.index[x]]), 9) for x in docks])
+        levels = sorted(set(dist.tolist()))
+        geo[o_] = (dist, levels, [np.flatnonzero(dist == lv) for lv in levels])
+
+    def serving(w: np.ndarray, h_all: np.ndarray) -> dict:
+        """o -> array (docks, k): P(the robot for a task at o is taken from dock x | k idle), k = 0 … kmax."""
+        res_: dict = {}
+        for o_, (dist, levels, at_level) in geo.items():
+            # P(every dock nearer than level l empty) = h_k(docks of level ≥ l) / h_k(all): the farthest first
+            far = [np.zeros(kmax + 1) for _ in range(len(levels) + 1)]
+            far[-1][0] = 1.0
+            for li in range(len(levels) - 1, -1, -1):
+                acc = far[li + 1]
+                for ix in at_level[li]:
+                    acc = np.convolve(acc, float(w[ix]) ** powers)[: kmax + 1]
+                far[li] = acc
+            take = np.zeros((len(docks), kmax + 1))
+            for li, at in enumerate(at_level):
+                wl = w[at].sum()
+                if wl > 0:
+                    nearest = np.divide(far[li] - far[li + 1], h_all, out=np.zeros(kmax + 1), where=h_all > 0)
+                    take[at] += np.outer(w[at] / wl, nearest)
+            res_[o_] = take
+        return res_
+
+    # the weights: w_x = (robots left at x per task) / (robots taken from x per task, when some stand there),
+    # the nearest-robot rule included by iterating (a dock no task starts from is emptied by it alone)
+    pd_arr = np.array([dest[x] for x in docks])
+    if w0 is not None and len(w0) == len(docks):
+        w = np.asarray(w0, dtype=float).copy()
+    else:
+        w = pd_arr / np.maximum(np.array([orig.get(x, 0.0) for x in docks]), EMPTY_EPS)
+        w /= w.max()
+    if ks:
+        pk = np.array([law.get(k, 0.0) for k in range(kmax + 1)])
+        pk[0] = 0.0
+        for _ in range(EMPTY_ITER):
+            h_all = h(w)
+            take = serving(w, h_all)
+            taken = sum(po * (take[o_] @ pk) for o_, po in orig.items())
+            held = np.array([pk @ (1.0 - np.divide(h(np.delete(w, ix)), h_all, out=np.ones(kmax + 1),
+                                                    where=h_all > 0)) for ix in range(len(docks))])
+            mu = np.divide(taken, held, out=np.full(len(docks), EMPTY_EPS), where=held > 0)
+            new_w = pd_arr / np.maximum(mu, EMPTY_EPS)
+            new_w /= new_w.max()
+            done = np.allclose(new_w, w, rtol=1e-6, atol=1e-9)
+            w = 0.5 * w + 0.5 * new_w
+            if done:
+                break
+    if state is not None:
+        state["w"] = w
+    take = serving(w, h(w)) if ks else {}
+    out: dict[tuple[str, str], float] = {}
+    for o_, po in orig.items():
+        for k, pk in law.items():
+            if pk <= 0:
+                continue
+            for ix, d_ in enumerate(docks):
+                if d_ == o_:
+                    continue  # a robot already at the origin drives no empty trip
+                pr = take[o_][ix, k] if k > 0 else dest[d_]
+                if pr > 0:
+                    out[(d_, o_)] = out.get((d_, o_), 0.0) + po * pk * pr
+    return out
+
+    h_all = h(w)
+    out: dict[tuple[str, str], float] = {}
+    for o_, po in orig.items():
+        h0 = target_tree(net, net.index[o_]).h0
+        dist = np.array([round(float(h0[net.index[x]]), 9) for x in docks])
+        levels = sorted(set(dist.tolist()))
+        # P(every dock nearer than level l empty | k) for l = 0 … L (the last: all docks)
+        empty = []
+        for lv in levels + [math.inf]:
+            keep = dist >= lv
+            empty.append(np.divide(h(w[keep]), h_all, out=np.zeros(kmax + 1), where=h_all > 0))
+        for k, pk in law.items():
+            if pk <= 0:
+                continue
+            if k == 0:
+                for d_, pd in dest.items():
+                    if d_ != o_:
+                        out[(d_, o_)] = out.get((d_, o_), 0.0) + po * pk * pd
+                continue
+            for li, lv in enumerate(levels):
+                nearest = empty[li][k] - empty[li + 1][k]
+                at = np.flatnonzero(dist == lv)
+                wl = w[at].sum()
+                for ix in at:
+                    d_ = docks[ix]
+                    if d_ != o_ and wl > 0:
+                        out[(d_, o_)] = out.get((d_, o_), 0.0) + po * pk * nearest * w[ix] / wl
+    return out
 
 
 def _refusal_busy(refused: np.ndarray, hold: np.ndarray) -> np.ndarray:
@@ -1375,7 +1542,8 @@ def predict_congestion(
         for d_, pd in dest.items():
             for o_, po in orig.items():
                 if d_ != o_:
-                    entries.append((d_, o_, pd * po, "empty"))
+                    entries.append((d_, o_, pd * po, "empty"))  # with a backlog; else `empty_trip_shares`
+    dispatch = cfg.mode == "fleet" and not cfg.fleet.backlog and EMPTY_BY_DISPATCH
     decs = []
     for o_, d_, _, _ in entries:
         t = net.index[d_]
@@ -1416,7 +1584,17 @@ def predict_congestion(
     ref = {t: np.zeros((m + 1, m)) for t in (refusals.targets if refusals is not None else [])}  # as a*
     ref_hold = {t: np.tile(hold, (m + 1, 1)) for t in ref}  # mean hold of the robots making a refusal
     ref_alt = {t: np.zeros((m + 1, m)) for t in ref}  # as another candidate
+    cycle = None  # fleet mode without a backlog: the mean task cycle of the last iterate (dispatch of empty trips)
+    placement: dict = {}  # the idle robots' placement weights, carried from iterate to iterate
     for it in range(1, max_iter + 1):
+        if dispatch:
+            if cycle is None:  # first iterate: the loaded trips' free-flow travel (its own cache: see _Refusals)
+                own = SswCache(net)
+                cycle = cfg.dwell + sum(s_ * float(np.dot(shortest_way_loads(net, a_, b_, first=first,
+                                                                             cache=own).arc_traversals, travel))
+                                        for a_, b_, s_ in pairs)
+            got = empty_trip_shares(net, pairs, cfg.fleet.robots, lam_tasks * cycle, state=placement)
+            entries = [(o_, d_, got.get((o_, d_), 0.0) if k_ == "empty" else sh, k_) for o_, d_, sh, k_ in entries]
         per_od = []
         q_t: dict = {}
         for k_pair, ((o_, d_, share, kind), dec) in enumerate(zip(entries, decs)):
@@ -1643,6 +1821,8 @@ def predict_congestion(
             tt += float(np.dot(visits, cross)) + w
             trip_time[i] = tt
             trip_wait[i] = w
+        if dispatch:
+            cycle = (sum(e[2] * trip_time[i] for i, e in enumerate(entries)) + cfg.dwell)
         if backlog:
             loaded = sum(e[2] * trip_time[i] for i, e in enumerate(entries) if e[3] == "loaded")
             empty = sum(e[2] * trip_time[i] for i, e in enumerate(entries) if e[3] == "empty")

@@ -312,10 +312,16 @@ class PathStudy:
 
 def speed_limit(study: PathStudy, tolerance: float, period: float | None = None, *,
                 v_low: float = 0.05, v_high: float = 10.0, iterations: int = 20) -> float:
-    """Largest speed whose σ across stays below ``tolerance`` along the path (bisection).
+    """Largest speed whose σ across stays below ``tolerance`` along the path (bisection, checked below).
 
     The error grows with distance and fixes fall every v·T metres, so σ across grows with v
-    and the set of admissible speeds is an interval [0, v_max]. Returns ``v_high`` when even
+    and the admissible speeds are about an interval [0, v_max] — not exactly: where the last fix
+    before the path's end (or before a stretch without landmarks) falls depends on v, so a
+    slightly slower robot can end its last unfixed run a little longer (a stranger's 40 m path:
+    0.0498 m at 0.5099 m/s, 0.0503 m at 0.50 m/s against a 0.05 m tolerance). So the bisection's
+    answer is checked at :data:`CHECK_STEPS` speeds 1 % apart below it and at the cap an overlay
+    writes (rounded down to 0.01 m/s), and where one fails the bisection is repeated below that speed
+    (at most :data:`CHECK_ROUNDS` times): the speed returned keeps the tolerance at those speeds. Returns ``v_high`` when even
     that is admissible, and 0 when even ``v_low`` is not.
     """
     def ok(v: float) -> bool:
@@ -325,16 +331,35 @@ def speed_limit(study: PathStudy, tolerance: float, period: float | None = None,
         return v_high
     if not ok(v_low):
         return 0.0
-    lo, hi = v_low, v_high
-    for _ in range(iterations):
-        if hi - lo < 1e-3 * hi:
-            break
-        mid = math.sqrt(lo * hi) if hi / lo > 4 else (lo + hi) / 2
-        if ok(mid):
-            lo = mid
-        else:
-            hi = mid
-    return lo
+
+    def bisect(lo: float, hi: float) -> float:
+        for _ in range(iterations):
+            if hi - lo < 1e-3 * hi:
+                break
+            mid = math.sqrt(lo * hi) if hi / lo > 4 else (lo + hi) / 2
+            if ok(mid):
+                lo = mid
+            else:
+                hi = mid
+        return lo
+
+    v = bisect(v_low, v_high)
+    for _ in range(CHECK_ROUNDS):
+        # 1 % steps below v and the cap an overlay writes (v rounded down to 0.01 m/s, `binding_speed_limits`)
+        checks = sorted({*(v * (1 - 0.01 * j) for j in range(1, CHECK_STEPS + 1)), math.floor(v * 100) / 100},
+                        reverse=True)
+        failed = next((u for u in checks if v_low < u < v and not ok(u)), None)
+        if failed is None:
+            return v
+        v = bisect(v_low, failed)
+    return v
+
+
+CHECK_STEPS = 5
+"""Speeds checked below the bisection's v_max (1 % apart: down to 95 %) by :func:`speed_limit`."""
+
+CHECK_ROUNDS = 3
+"""Bisections at most after a checked speed failed (:func:`speed_limit`)."""
 
 
 def map_matrix(study: PathStudy, speed: float, period: float | None, *, cell: float, samples: int,

@@ -144,9 +144,9 @@ SIM_FROZE = ("the simulation of this run was halted by a freeze (see the warning
 """What a saturated fixed point means when the run's own simulation froze."""
 
 
-FLEET_MODEL = (" In fleet mode the fixed point adds the empty trips (destination to the next origin, in proportion to "
-               "the shares) and the dwell to the tasks; docs/loads.md measured it in open mode only, so read its "
-               "fleet-mode figures as less certain.")
+FLEET_MODEL = (" In fleet mode the fixed point adds the empty trips (the idle robot nearest the task's origin, or the "
+               "one that frees first, as the simulation dispatches) and the dwell to the tasks; docs/loads.md's "
+               "tables measure it in open mode, so read its fleet-mode figures as less certain.")
 """What the fleet-mode fixed point is and is not validated for."""
 
 FLEET_SHORT = (" — with this fleet: the shortfall may be the robots, not the network (`fleet-size` tells whether "
