@@ -372,3 +372,27 @@ def test_a_speed_limit_keeps_the_tolerance_at_the_speeds_below_it():
         assert ps.run(u, 1.0, record=False).max_across <= 0.05, u
     assert ps.run(0.5099, 1.0, record=False).max_across <= 0.05 < ps.run(0.50, 1.0, record=False).max_across
     assert speed_limit(ps, 0.05, 1.0) == v
+
+
+def test_an_overlay_run_names_capped_sections_still_over_the_tolerance(tmp_path, capsys):
+    # tests/data/lhall.yaml with the overlay its first run wrote: the fleet enters some capped sections with
+    # more error than a section study's fix-sized start, so a cap alone does not keep them within the tolerance
+    f, ov = os.path.join(DATA, "lhall.yaml"), os.path.join(DATA, "lhall-overlay.yaml")
+    code, _, err = run_cli(capsys, "run", f, "--overlay", ov, "--out", tmp_path / "rep", "--no-figures")
+    assert code == 0, err
+    text = (tmp_path / "rep" / "summary.md").read_text()
+    import pandas as pd
+
+    pe = pd.read_csv(tmp_path / "rep" / "position_error.csv")
+    caps = yaml.safe_load(open(ov))["speed_limits"]
+    tol = yaml.safe_load(open(f))["localization"]["tolerance"]["across"]
+    over = pe[(pe["element_type"] == "section") & pe["element"].isin(caps) & (pe["sigma_across_max"] > tol)]
+    assert len(over), "the fixture no longer has a capped section over the tolerance"
+    line = next(ln for ln in text.splitlines() if ln.startswith("**Warning: capped sections still over"))
+    for name in over["element"]:
+        assert f"{name} (cap {caps[name]:g} m/s" in line, (name, line)
+    # a section already driven at the corridor rule's cap is not told to be capped at it again
+    crit = pd.read_csv(tmp_path / "rep" / "critical_points.csv")
+    for _, row in crit.iterrows():
+        if row["element_type"] == "section" and row["element"] in caps:
+            assert f"cap speed on {row['element']} at {caps[row['element']]:.2f}" not in str(row["recommendation"])

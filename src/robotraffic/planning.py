@@ -119,8 +119,13 @@ def critical_points(scenario: Scenario, net: RoadNetwork, loads: LoadsResult, ri
             st = PathStudy(PlannedPath([net.xy[sec.u], net.xy[sec.v]]), robot, lms, scenario.network.obstacles,
                            step=0.25, name=name, cov0=section_start_covariance(robot))
             vmax = speed_limit(st, r.half_width / 3, robot.range_sensor.period, v_high=max(r.speed, 0.05))
-            if vmax >= MIN_USEFUL_SPEED:
-                text = f"cap speed on {name} at {math.floor(vmax * 100) / 100:.2f} m/s (3σ across within {r.half_width:g} m)"
+            cap = math.floor(vmax * 100) / 100
+            if vmax >= MIN_USEFUL_SPEED and cap >= r.speed - 1e-9:  # already driven at that cap (an overlay set it)
+                mid = (net.xy[sec.u] + net.xy[sec.v]) / 2
+                text = (f"add a landmark near section {name} (around x={mid[0]:.1f} m, y={mid[1]:.1f} m): it is "
+                        f"already driven at {r.speed:g} m/s, the cap the corridor rule gives")
+            elif vmax >= MIN_USEFUL_SPEED:
+                text = f"cap speed on {name} at {cap:.2f} m/s (3σ across within {r.half_width:g} m)"
             else:
                 mid = (net.xy[sec.u] + net.xy[sec.v]) / 2
                 why = ("slowing down does not help" if vmax <= 0 else

@@ -261,6 +261,19 @@ def saturation_notes(st) -> list[str]:
     return out
 
 
+def _caps_still_over(scenario, applied: dict, pos) -> str:
+    """The capped sections whose fleet-measured largest σ across (position_error.csv) is still above
+    ``localization.tolerance.across``, in words ("" when none, or without the figures)."""
+    loc = scenario.localization
+    if not applied or pos is None or loc is None:
+        return ""
+    tol = loc.tolerance.across
+    over = sorted((r[1], float(r[4])) for r in pos if r[0] == "section" and r[1] in applied and r[2]
+                  and float(r[4]) > tol)
+    return "; ".join(f"{name} (cap {applied[name]:g} m/s: max σ across {sig:.3f} m against {tol:g} m)"
+                     for name, sig in over[:8]) + ("; ..." if len(over) > 8 else "")
+
+
 def _measured(scenario, runs) -> bool:
     from .sim_tables import unmeasured_line
 
@@ -349,6 +362,12 @@ def write_report(
                     "studies of the critical points and speed limits use the capped network; the path studies of "
                     "`localization.paths` drive their own `speed`.")
             parts += [f"**Speed-limit overlay applied:** `{ofile}` (copied to `applied_overlay.yaml`), {what}", ""]
+            still = _caps_still_over(scenario, applied, pos)
+            if still:
+                parts += [f"**Warning: capped sections still over the tolerance in the fleet:** {still}. The caps of "
+                          "the tolerance rule come from section studies that enter each section with a fix-sized "
+                          "covariance; a robot arriving from a stretch without fixes enters with more, which no cap "
+                          "on this section removes — a landmark nearer its entry does (critical points below).", ""]
         parts += [
             f"Network: {net.n_nodes} nodes ({sum(k == 'dock' for k in net.kind)} docks), "
             f"{net.n_sections} road sections; seed {scenario.seed}.",
