@@ -3,4 +3,4 @@
 #   corridor: 3 sigma across within half the width (critical_points.csv)
 # apply with: robotraffic run SCENARIO --overlay THIS_FILE
 speed_limits:
-  S-E: 0.27  # tolerance: sigma across <= localization.tolerance.across (speed_limits.csv)
+  S-E: 0.26  # tolerance: sigma across <= localization.tolerance.across (speed_limits.csv)

@@ -4,4 +4,4 @@
 # apply with: robotraffic run SCENARIO --overlay THIS_FILE
 speed_limits:
   S-m: 0.22  # tolerance: sigma across <= localization.tolerance.across (speed_limits.csv)
-  m-E: 0.21  # tolerance: sigma across <= localization.tolerance.across (speed_limits.csv)
+  m-E: 0.2  # tolerance: sigma across <= localization.tolerance.across (speed_limits.csv)
