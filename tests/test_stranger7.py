@@ -396,3 +396,22 @@ def test_an_overlay_run_names_capped_sections_still_over_the_tolerance(tmp_path,
     for _, row in crit.iterrows():
         if row["element_type"] == "section" and row["element"] in caps:
             assert f"cap speed on {row['element']} at {caps[row['element']]:.2f}" not in str(row["recommendation"])
+
+
+def test_the_path_table_gives_each_period_and_says_the_default_robot(tmp_path, capsys):
+    doc = yaml.safe_load(PHYSV)
+    doc["localization"]["paths"].append({"id": "trig", "control_points": [[0, 0], [40, 0]], "speed": 1.0,
+                                         "period": 0.1, "trigger": True})
+    doc["localization"]["tolerance"]["along"] = 0.01
+    code, _, err = run_cli(capsys, "uncertainty", write_yaml(tmp_path, doc), "--out", tmp_path / "u")
+    assert code == 0, err
+    text = (tmp_path / "u" / "summary.md").read_text()
+    assert "| v50 | 40.0 | 0.5 | 1 | " in text and "| trig | 40.0 | 1 | 0.1 (triggered) | " in text, text
+    assert "`tolerance.along` (0.01 m) is not a rule of the speed limits" in text
+    assert "A triggered path fixes as soon as σ across reaches the tolerance" in text
+    assert "no `robot:` section" not in text
+    doc.pop("robot")
+    code, _, err = run_cli(capsys, "uncertainty", write_yaml(tmp_path, doc, "b.yaml"), "--out", tmp_path / "b")
+    assert code == 0, err
+    assert "**The scenario has no `robot:` section**, so these are the default robot's errors" in \
+        (tmp_path / "b" / "summary.md").read_text()

@@ -71,10 +71,19 @@ def loc_markdown(scenario, studies: Studies, figures: dict[str, list[tuple[str, 
         f"Error model **{rb.error_model}**, fix **{rb.fix}**; two ranges (σ = {rb.range_sensor.sigma:g} m, "
         f"within {rb.range_sensor.max_range:g} m, line of sight) every {rb.range_sensor.period:g} s; "
         f"odometry noise k = {rb.odometry_noise.k_left:g} / {rb.odometry_noise.k_right:g} m²/m, "
-        f"wheel base {rb.wheel_base:g} m. Tolerance across the course: {loc.tolerance.across:g} m (1σ).",
+        f"wheel base {rb.wheel_base:g} m (a path's own `period` overrides the sensor's; the table gives each). "
+        f"Tolerance across the course: {loc.tolerance.across:g} m (1σ)"
+        + (f"; `tolerance.along` ({loc.tolerance.along:g} m) is not a rule of the speed limits, which keep σ across "
+           "only — σ along is in the table and `uncertainty.csv`" if getattr(loc.tolerance, "along", None) else "")
+        + ".",
         "",
-        "| path | length [m] | speed [m/s] | fixes | max σ across [m] | max σ along [m] | share of the path over tolerance | v_max [m/s] |",
-        "|---|---:|---:|---:|---:|---:|---:|---:|",
+        *([] if scenario.robot is not None else [
+            "**The scenario has no `robot:` section**, so these are the default robot's errors (`robotraffic schema` "
+            "gives its wheel, encoder, odometry-noise and range-sensor values); add your robot's for figures that "
+            "mean something for your fleet.", ""]),
+        "| path | length [m] | speed [m/s] | period [s] | fixes | max σ across [m] | max σ along [m] | share of the path over "
+        "tolerance | v_max [m/s] |",
+        "|---|---:|---:|---:|---:|---:|---:|---:|---:|",
     ]
     vmax = {(r[0], r[1]): r[4] for r in studies.speed_limits}
     warnings = getattr(studies, "warnings", [])
@@ -86,11 +95,18 @@ def loc_markdown(scenario, studies: Studies, figures: dict[str, list[tuple[str, 
         across = np.array([r[8] for r in rows])
         along = np.array([r[7] for r in rows])
         over = float(np.mean(across > loc.tolerance.across)) if len(rows) else 0.0
+        spec = next((p for p in loc.paths if p.id == res.path), None)
+        period = (spec.period if spec is not None and spec.period else rb.range_sensor.period)
+        trig = " (triggered)" if spec is not None and spec.trigger else ""
         lines.append(
-            f"| {res.path} | {studies.paths[res.path].length:.1f} | {res.speed:g} | {len(res.fixes)} | "
+            f"| {res.path} | {studies.paths[res.path].length:.1f} | {res.speed:g} | {period:g}{trig} | {len(res.fixes)} | "
             f"{across.max():.4f} | {along.max():.4f} | {over:.1%} | {vmax.get(('path', res.path), float('nan')):.3f} |"
         )
         del s
+    if any(p.trigger for p in loc.paths):
+        lines += ["", "A triggered path fixes as soon as σ across reaches the tolerance, so it runs just over it between "
+                  "the trigger and the measurement; its v_max is that of a fix every period (the rule the speed limits "
+                  "use), not of the trigger."]
     if any(r[0] == "section" for r in studies.speed_limits):
         caps, hopeless = speed_caps if speed_caps is not None else ({}, [])
         vmax_sec = {r[1]: r[4] for r in studies.speed_limits if r[0] == "section"}
