@@ -415,3 +415,36 @@ def test_the_path_table_gives_each_period_and_says_the_default_robot(tmp_path, c
     assert code == 0, err
     assert "**The scenario has no `robot:` section**, so these are the default robot's errors" in \
         (tmp_path / "b" / "summary.md").read_text()
+
+
+def test_lif_without_meta_information_or_with_another_version_says_so(tmp_path):
+    import json
+
+    from robotraffic.interchange import convert_layout, lif_document
+    from robotraffic.network import RoadNetwork
+
+    sc = parse_scenario(yaml.safe_load(open(os.path.join(DATA, "hall-hw.yaml"))))
+    doc, _ = lif_document(sc, RoadNetwork(sc))
+    f = tmp_path / "a.lif.json"
+    f.write_text(json.dumps(doc))
+    assert not any("lifVersion" in w or "metaInformation" in w for w in convert_layout(f).warnings)
+    doc["metaInformation"]["lifVersion"] = "9.9.9"
+    f.write_text(json.dumps(doc))
+    assert any("lifVersion '9.9.9' is not a LIF 1.x version" in w for w in convert_layout(f).warnings)
+    doc.pop("metaInformation")
+    f.write_text(json.dumps(doc))
+    assert any(w.startswith("no metaInformation") for w in convert_layout(f).warnings)
+
+
+def test_a_crossing_recommendation_names_the_section_its_risk_comes_from(tmp_path, capsys):
+    code, _, err = run_cli(capsys, "run", os.path.join(DATA, "lhall.yaml"), "--out", tmp_path / "rep", "--no-figures")
+    assert code == 0, err
+    import pandas as pd
+
+    crit = pd.read_csv(tmp_path / "rep" / "critical_points.csv")
+    sec_p = dict(zip(crit[crit["element_type"] == "section"]["element"], crit[crit["element_type"] == "section"]["p_violation"]))
+    rows = crit[(crit["element_type"] == "node") & crit["recommendation"].str.startswith("add a landmark near crossing")]
+    assert len(rows)
+    for _, row in rows.iterrows():
+        src = row["recommendation"].split("its risk is that of section ")[1].split(",")[0]
+        assert sec_p[src] == row["p_violation"], (row["element"], src)  # the node's p_violation is that section's

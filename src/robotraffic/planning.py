@@ -133,7 +133,12 @@ def critical_points(scenario: Scenario, net: RoadNetwork, loads: LoadsResult, ri
                 text = f"add a landmark near section {name} (around x={mid[0]:.1f} m, y={mid[1]:.1f} m): {why}"
         else:
             i = net.index[name]
-            text = f"add a landmark near crossing {name} (x={net.xy[i, 0]:.1f} m, y={net.xy[i, 1]:.1f} m)"
+            # a node's p_violation is the largest of its sections' (`_node_risks`): name the one it comes from,
+            # whose σ may peak anywhere along it — a landmark at the crossing helps where the peak is near it
+            worst = max((sec for sec in net.sections if i in (sec.u, sec.v)),
+                        key=lambda sec: (risks[sec.index].p_violation, sec.id), default=None)
+            src = f" — its risk is that of section {worst.id}, see that row" if worst is not None else ""
+            text = f"add a landmark near crossing {name} (x={net.xy[i, 0]:.1f} m, y={net.xy[i, 1]:.1f} m){src}"
         out.append((etype, name, xi, p, score, text))
     return out
 

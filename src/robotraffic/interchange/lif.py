@@ -457,6 +457,11 @@ def convert_lif(path: str | Path, *, layout: str | None = None, vehicle_type: st
                         + ("" if r.vt is None else f" that vehicle type {r.vt!r} may use"), warnings=r.warnings)
     meta = doc.get("metaInformation")
     version = meta.get("lifVersion") if isinstance(meta, dict) else None
+    if not isinstance(meta, dict):  # required by LIF 1.0; the layout is still readable without it
+        r.warnings.append("no metaInformation (LIF 1.0 requires it, with lifVersion): read as LIF 1.0")
+    elif not (isinstance(version, str) and version.split(".")[0] == LIF_VERSION.split(".")[0]):
+        r.warnings.append(f"metaInformation.lifVersion {version!r} is not a LIF {LIF_VERSION.split('.')[0]}.x version: "
+                          f"read as LIF {LIF_VERSION}")
     src = f"VDA LIF {version or '(no lifVersion)'}, layout {r.lid!r}" + (f", vehicle type {r.vt!r}" if r.vt else "")
     return Converted(document, r.warnings, src)
 

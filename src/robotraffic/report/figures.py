@@ -433,6 +433,19 @@ def ellipses(path: Path, scenario, study, path_xy: np.ndarray, title: str, scale
         if event in events:
             colour, ls = ELLIPSE_STYLE[event]
             ax.plot([], [], color=colour, ls=ls, label=f"{scale:g}σ {words}{mag}")
+    # the frame: the path and its ellipses with a margin, not the whole hall (a short path's ellipses were specks);
+    # the landmarks in view of the path's sensor range stay in it
+    reach = max((0.5 * max(p.width, p.height) for p in ax.patches if isinstance(p, Ellipse)), default=0.0)
+    lo, hi = path_xy.min(axis=0), path_xy.max(axis=0)
+    pad = max(0.15 * span, 2.0, reach)
+    lo, hi = lo - pad, hi + pad
+    rng = float(getattr(getattr(scenario.robot, "range_sensor", None), "max_range", 0.0) or 0.0)
+    for m in scenario.network.landmarks:
+        d = np.min(np.hypot(path_xy[:, 0] - m.x, path_xy[:, 1] - m.y))
+        if rng and d <= min(rng, 2 * span + pad):
+            lo, hi = np.minimum(lo, [m.x - 2, m.y - 2]), np.maximum(hi, [m.x + 2, m.y + 2])
+    ax.set_xlim(lo[0], hi[0])
+    ax.set_ylim(lo[1], hi[1])
     ax.set_xlabel("x [m]")
     ax.set_ylabel("y [m]")
     ax.set_aspect("equal", adjustable="datalim")
