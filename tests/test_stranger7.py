@@ -448,3 +448,26 @@ def test_a_crossing_recommendation_names_the_section_its_risk_comes_from(tmp_pat
     for _, row in rows.iterrows():
         src = row["recommendation"].split("its risk is that of section ")[1].split(",")[0]
         assert sec_p[src] == row["p_violation"], (row["element"], src)  # the node's p_violation is that section's
+
+
+def test_a_fleet_too_small_for_the_tasks_is_predicted_at_the_rate_it_serves():
+    # 3 robots for 0.1 tasks/s on the stranger's hall: the simulation serves about robots / task cycle and the
+    # rest queue; the fixed point assumed all 0.1 served (a stranger's grid: node error 0.0357 → 0.0107 and trip
+    # time +13.0 → +3.0 % with the served rate)
+    from robotraffic.loads.congestion import predict_congestion
+    from robotraffic.network import RoadNetwork
+
+    doc = yaml.safe_load(open(os.path.join(DATA, "hall-hw.yaml")))
+    doc["simulation"].update({"traffic_control": "avoid-deadlocks", "fleet": {"robots": 3, "start": "spread"},
+                              "arrival_rate": 0.1, "duration": 20_000, "warmup": 500})
+    for n in doc["network"]["nodes"]:
+        n.pop("capacity", None)
+    sc = parse_scenario(doc)
+    net = RoadNetwork(sc)
+    res = simulate(sc, net)
+    served = res[0].tasks_served / (res[0].end_time - 500)
+    assert served < 0.08  # the fleet cannot keep up
+    fp = predict_congestion(sc, net)
+    assert fp.terms["fleet_capped"] and fp.terms["offered_rate"] == 0.1
+    sigma = math.sqrt(res[0].tasks_served) / (res[0].end_time - 500)
+    assert abs(fp.arrival_rate - served) < 0.05 * served + 3 * sigma, (fp.arrival_rate, served, sigma)

@@ -1585,6 +1585,7 @@ def predict_congestion(
     ref_hold = {t: np.tile(hold, (m + 1, 1)) for t in ref}  # mean hold of the robots making a refusal
     ref_alt = {t: np.zeros((m + 1, m)) for t in ref}  # as another candidate
     cycle = None  # fleet mode without a backlog: the mean task cycle of the last iterate (dispatch of empty trips)
+    fleet_capped = False  # ... and whether the fleet serves fewer tasks than are offered
     placement: dict = {}  # the idle robots' placement weights, carried from iterate to iterate
     for it in range(1, max_iter + 1):
         if dispatch:
@@ -1751,7 +1752,7 @@ def predict_congestion(
         pi0 = np.minimum(1.0, np.divide(waited, lam_arc, out=np.zeros(m), where=lam_arc > 0))
         terms = {"pi0": pi0, "qwait": qwait, "wpart": wpart, "lam_arc": lam_arc, "turn": turn, "resid": resid,
                  "qx": qx, "lam_dec": lam_dec, "p_dec_wait": p_dec_wait, "wait_rate": None,
-                 "absorbed": absorbed, "same_exit": same_exit}
+                 "absorbed": absorbed, "same_exit": same_exit, "fleet_capped": fleet_capped, "offered_rate": lam_total}
         for b in range(-1, m):
             node = head[b] if b >= 0 else None
             outs = range(m) if b < 0 else net.out_arcs[node]
@@ -1823,6 +1824,12 @@ def predict_congestion(
             trip_wait[i] = w
         if dispatch:
             cycle = (sum(e[2] * trip_time[i] for i, e in enumerate(entries)) + cfg.dwell)
+            # a fleet too small for the tasks offered serves N / cycle of them, back to back (the rest queue):
+            # the traffic is that of the tasks served, as with a backlog
+            most = cfg.fleet.robots / max(cycle, 1e-9)
+            target = min(lam_total, most)
+            lam_tasks = (1 - damping) * lam_tasks + damping * target if it > 1 else target
+            fleet_capped = lam_total > most
         if backlog:
             loaded = sum(e[2] * trip_time[i] for i, e in enumerate(entries) if e[3] == "loaded")
             empty = sum(e[2] * trip_time[i] for i, e in enumerate(entries) if e[3] == "empty")

@@ -217,8 +217,12 @@ def congestion_markdown(pred, rows: list[tuple], pairs: list[tuple], note: str |
                   f"(docs/loads.md, \"Congestion loads\") {status}; busiest utilisation {pred.max_utilisation:.2f}.",
                   ""]
     if any(k != "trip" for k in getattr(pred, "kinds", [])):  # fleet mode: loaded and empty trips
-        lines[-2] += (FLEET_MODEL + ("" if backlog else " The offered tasks are all served in it: a fleet too small "
-                                     "to serve them is not (the simulation's saturation line says so)."))
+        lines[-2] += FLEET_MODEL
+        terms = getattr(pred, "terms", {}) or {}
+        if not backlog and terms.get("fleet_capped"):
+            lines[-2] += (f" The fleet is too small for the {terms['offered_rate']:g} tasks/s offered: it serves about "
+                          f"{pred.arrival_rate:.3g} of them (robots over the mean task cycle, back to back — the "
+                          "others queue), and the figures are those of the tasks served.")
     if outside_validated(pred):
         lines[-2] += (f" That is above {VALIDATED_UTILISATION:g}, the busiest utilisation up to which docs/loads.md "
                       "(\"Measured\") found the fixed point within its targets; beyond it, it has over-predicted "
