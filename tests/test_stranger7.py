@@ -471,3 +471,19 @@ def test_a_fleet_too_small_for_the_tasks_is_predicted_at_the_rate_it_serves():
     assert fp.terms["fleet_capped"] and fp.terms["offered_rate"] == 0.1
     sigma = math.sqrt(res[0].tasks_served) / (res[0].end_time - 500)
     assert abs(fp.arrival_rate - served) < 0.05 * served + 3 * sigma, (fp.arrival_rate, served, sigma)
+
+
+def test_a_huge_fleet_places_at_most_empty_kmax_idle_robots():
+    # a stranger's 10^6-robot fleet: the placement law is computed for at most EMPTY_KMAX idle robots (k² work
+    # per convolution; before, 10^6 idle robots meant convolutions of 10^6 terms — no answer)
+    from robotraffic.loads.congestion import EMPTY_KMAX, empty_trip_shares
+    from robotraffic.network import RoadNetwork
+
+    sc = _line_of_docks([{"from": f"D{i}", "to": f"D{j}"} for i in range(6) for j in range(6) if i != j])
+    net, pairs = RoadNetwork(sc), sc.od_pairs()
+    big = empty_trip_shares(net, pairs, 1_000_000, 0.0)
+    cap = empty_trip_shares(net, pairs, EMPTY_KMAX, 0.0)
+    assert big.keys() == cap.keys() and all(abs(big[k] - cap[k]) < 1e-12 for k in big)
+    # with equal shares every placement is about equally likely, so a task finds its origin empty about
+    # (M − 1) / (k + M − 1) of the time (M = 6 docks; the line's ends make the weights a little unequal: 0.0176)
+    assert sum(cap.values()) == pytest.approx(5 / (EMPTY_KMAX + 5), rel=0.15)

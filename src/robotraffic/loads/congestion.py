@@ -768,6 +768,10 @@ RHO_CAP = 0.99
 EMPTY_BY_DISPATCH = True
 EMPTY_EPS = 1e-6  # a dock no task starts from: robots pile up there (w = π_d / ε) unless the nearest rule empties it
 EMPTY_ITER = 200  # iterations of the idle robots' placement weights (`empty_trip_shares`)
+# idle robots placed at most (`empty_trip_shares`): with k idle among M docks a task finds its origin empty
+# about (M − 1) / (k + M − 1) of the time (equal shares), so beyond a few hundred the empty trips are few and
+# the cost (k² per convolution) is not worth it
+EMPTY_KMAX = 300
 # the spill-back overlap only between robots bound for the same exit (`_spill_back`); False: for every robot, as
 # before 2026-12-24 (kept for tests/test_congestion.py's comparison on a fork)
 SAME_EXIT = True
@@ -950,10 +954,18 @@ def empty_trip_shares(net: RoadNetwork, pairs: list[tuple[str, str, float]], rob
         terms = [1.0]
         for j in range(1, n + 1):
             terms.append(terms[-1] * offered_load / j)
-        queued = terms[n] * n / (n - offered_load)
+            if j > offered_load and terms[-1] < 1e-300:  # the rest vanish (a fleet far larger than its load)
+                break
+        busy_all = len(terms) == n + 1
+        queued = terms[n] * n / (n - offered_load) if busy_all else 0.0
         tot = sum(terms[:n]) + queued
-        law = {n - j: terms[j] / tot for j in range(n)}
+        law = {n - j: terms[j] / tot for j in range(min(n, len(terms)))}
         law[0] = law.get(0, 0.0) + queued / tot
+    if max(law) > EMPTY_KMAX:  # more idle robots than that are placed as EMPTY_KMAX (their empty trips are few)
+        capped: dict[int, float] = {}
+        for k, pk in law.items():
+            capped[min(k, EMPTY_KMAX)] = capped.get(min(k, EMPTY_KMAX), 0.0) + pk
+        law = capped
     docks = sorted(dest, key=lambda x: net.index[x])  # idle robots stand where tasks end
     ks = [k for k in law if k > 0]
     kmax = max(ks, default=0)
