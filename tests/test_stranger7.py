@@ -25,6 +25,16 @@ def _frozen_early(warmup: float) -> dict:
     return doc
 
 
+def _hall_fleet(robots: int, rate: float, duration: float, warmup: float) -> dict:
+    """tests/data/hall-hw.yaml as a fleet under avoid-deadlocks with docks of any capacity (it does not freeze)."""
+    doc = yaml.safe_load(open(os.path.join(DATA, "hall-hw.yaml")))
+    doc["simulation"].update({"traffic_control": "avoid-deadlocks", "fleet": {"robots": robots, "start": "spread"},
+                              "arrival_rate": rate, "duration": duration, "warmup": warmup})
+    for n in doc["network"]["nodes"]:
+        n.pop("capacity", None)
+    return doc
+
+
 def test_a_run_halted_before_its_warm_up_measured_no_place(tmp_path, capsys):
     doc = _frozen_early(300.0)
     res = simulate(parse_scenario(doc))
@@ -220,11 +230,7 @@ def test_tolerance_nan_and_a_rate_that_offers_nothing(tmp_path, capsys):
 
 
 def test_fleet_summary_gives_the_loaded_trip_time_and_the_fleet_caveat(tmp_path, capsys):
-    doc = yaml.safe_load(open(os.path.join(DATA, "hall-hw.yaml")))
-    doc["simulation"].update({"traffic_control": "avoid-deadlocks", "fleet": {"robots": 4, "start": "spread"},
-                              "arrival_rate": 0.02, "duration": 3000, "warmup": 300})
-    for n in doc["network"]["nodes"]:
-        n.pop("capacity", None)
+    doc = _hall_fleet(4, 0.02, 3000, 300)
     code, _, err = run_cli(capsys, "run", write_yaml(tmp_path, doc), "--out", tmp_path / "rep", "--no-figures")
     assert code == 0, err
     text = (tmp_path / "rep" / "summary.md").read_text()
@@ -308,12 +314,7 @@ def test_fleet_fixed_point_empty_trips_against_the_simulation(monkeypatch):
     from robotraffic.loads.congestion import predict_congestion
     from robotraffic.network import RoadNetwork
 
-    doc = yaml.safe_load(open(os.path.join(DATA, "hall-hw.yaml")))
-    doc["simulation"].update({"traffic_control": "avoid-deadlocks", "fleet": {"robots": 10, "start": "spread"},
-                              "arrival_rate": 0.02, "duration": 40_000, "warmup": 500})
-    for n in doc["network"]["nodes"]:
-        n.pop("capacity", None)
-    sc = parse_scenario(doc)
+    sc = parse_scenario(_hall_fleet(10, 0.02, 40_000, 500))
     net = RoadNetwork(sc)
     res = simulate(sc, net)
     span = res[0].end_time - 500
@@ -457,12 +458,7 @@ def test_a_fleet_too_small_for_the_tasks_is_predicted_at_the_rate_it_serves():
     from robotraffic.loads.congestion import predict_congestion
     from robotraffic.network import RoadNetwork
 
-    doc = yaml.safe_load(open(os.path.join(DATA, "hall-hw.yaml")))
-    doc["simulation"].update({"traffic_control": "avoid-deadlocks", "fleet": {"robots": 3, "start": "spread"},
-                              "arrival_rate": 0.1, "duration": 20_000, "warmup": 500})
-    for n in doc["network"]["nodes"]:
-        n.pop("capacity", None)
-    sc = parse_scenario(doc)
+    sc = parse_scenario(_hall_fleet(3, 0.1, 20_000, 500))
     net = RoadNetwork(sc)
     res = simulate(sc, net)
     served = res[0].tasks_served / (res[0].end_time - 500)
