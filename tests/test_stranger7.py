@@ -483,3 +483,11 @@ def test_a_huge_fleet_places_at_most_empty_kmax_idle_robots():
     # with equal shares every placement is about equally likely, so a task finds its origin empty about
     # (M − 1) / (k + M − 1) of the time (M = 6 docks; the line's ends make the weights a little unequal: 0.0176)
     assert sum(cap.values()) == pytest.approx(5 / (EMPTY_KMAX + 5), rel=0.15)
+
+
+def test_a_far_too_optimistic_plan_says_to_compare_plans_by_the_fleet():
+    from robotraffic.report.landmark_report import OPTIMISM, _levels
+
+    assert "compare plans" in _levels(0.753, 0.753 * 8.6e-5, (0.753, 0.0826))  # a stranger's plan: ×8.6e-05 vs ×0.11
+    assert "compare plans" not in _levels(0.78, 0.16, (19.6, 2.92))  # the bundled warehouse's: ×0.2 vs ×0.15
+    assert OPTIMISM > 1

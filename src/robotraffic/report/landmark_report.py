@@ -155,7 +155,15 @@ def _levels(before: float, after: float, measured: tuple[float, float]) -> str:
     """Why the planner's and the fleet's objectives differ in level, and their ratios (comparable)."""
     if not (before > 0 and measured[0] > 0):
         return ""
-    return (f" (after / before: ×{after / before:.2g} claimed, ×{measured[1] / measured[0]:.2g} measured). The "
+    claimed, got = after / before, measured[1] / measured[0]
+    far = (f"; here the planner's ratio is more than {OPTIMISM:g} times the fleet's, so compare plans (budgets, "
+           "candidate sets) by the fleet's figure, not the planner's" if got > OPTIMISM * claimed else "")
+    return (f" (after / before: ×{claimed:.2g} claimed, ×{got:.2g} measured). The "
             "levels differ because the planner's section study starts every section from a fix-sized covariance, "
             "while the fleet's robots enter sections with the error they have accrued since their last fix, so "
-            "the fleet's p_violation is the one to quote")
+            f"the fleet's p_violation is the one to quote{far}")
+
+
+OPTIMISM = 10.0
+"""A plan whose claimed after/before ratio is this many times below the fleet's measured one is said to be
+judged by the fleet's figure."""
