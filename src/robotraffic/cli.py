@@ -468,7 +468,7 @@ def loads(
                         on_loads=None if no_figures else early_map)
         write_report(dest, st, scenario_file=str(scenario), argv=sys.argv[1:], figures=not no_figures)
         _warn_saturation(st)
-    out.print(f"loads ({st.loads.rule}) for {len(pairs)} pair{'s' if len(pairs) != 1 else ''} in {time.monotonic() - t0:.2f} s -> {dest}/summary.md")
+    out.print(f"loads ({st.loads.rule}) for {_count(len(pairs), 'pair')} in {time.monotonic() - t0:.2f} s -> {dest}/summary.md")
 
 
 @app.command()

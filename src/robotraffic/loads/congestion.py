@@ -763,6 +763,7 @@ def _mc_sigma_q(per_od: list, rates: list, turn_keys, hold: np.ndarray, opposite
 
 
 RHO_CAP = 0.99
+"""Utilisations above this are capped inside the wait formulas (the iterate is then flagged)."""
 # fleet mode without a backlog: empty trips by the simulation's dispatch (`empty_trip_shares`); False: the plain
 # destination-to-origin mixture, as before 2026-12-24 (kept for tests/test_stranger7.py's comparison)
 EMPTY_BY_DISPATCH = True
@@ -775,7 +776,6 @@ EMPTY_KMAX = 300
 # the spill-back overlap only between robots bound for the same exit (`_spill_back`); False: for every robot, as
 # before 2026-12-24 (kept for tests/test_congestion.py's comparison on a fork)
 SAME_EXIT = True
-"""Utilisations above this are capped inside the wait formulas (the iterate is then flagged)."""
 SATURATED_ITERATIONS = 3
 """A utilisation at or above 1 in this many consecutive iterates ends the iteration: ``saturated``."""
 
@@ -1018,13 +1018,13 @@ def empty_trip_shares(net: RoadNetwork, pairs: list[tuple[str, str, float]], rob
         w = pd_arr / np.maximum(np.array([orig.get(x, 0.0) for x in docks]), EMPTY_EPS)
         w /= w.max()
     if ks:
-        pk = np.array([law.get(k, 0.0) for k in range(kmax + 1)])
-        pk[0] = 0.0
+        p_idle = np.array([law.get(k, 0.0) for k in range(kmax + 1)])  # P(k idle), k ≥ 1
+        p_idle[0] = 0.0
         for _ in range(EMPTY_ITER):
             h_all = h(w)
             take = serving(w, h_all)
-            taken = sum(po * (take[o_] @ pk) for o_, po in orig.items())
-            held = np.array([pk @ (1.0 - np.divide(h(np.delete(w, ix)), h_all, out=np.ones(kmax + 1),
+            taken = sum(po * (take[o_] @ p_idle) for o_, po in orig.items())
+            held = np.array([p_idle @ (1.0 - np.divide(h(np.delete(w, ix)), h_all, out=np.ones(kmax + 1),
                                                     where=h_all > 0)) for ix in range(len(docks))])
             mu = np.divide(taken, held, out=np.full(len(docks), EMPTY_EPS), where=held > 0)
             new_w = pd_arr / np.maximum(mu, EMPTY_EPS)
@@ -1047,35 +1047,6 @@ def empty_trip_shares(net: RoadNetwork, pairs: list[tuple[str, str, float]], rob
                 pr = take[o_][ix, k] if k > 0 else dest[d_]
                 if pr > 0:
                     out[(d_, o_)] = out.get((d_, o_), 0.0) + po * pk * pr
-    return out
-
-    h_all = h(w)
-    out: dict[tuple[str, str], float] = {}
-    for o_, po in orig.items():
-        h0 = target_tree(net, net.index[o_]).h0
-        dist = np.array([round(float(h0[net.index[x]]), 9) for x in docks])
-        levels = sorted(set(dist.tolist()))
-        # P(every dock nearer than level l empty | k) for l = 0 … L (the last: all docks)
-        empty = []
-        for lv in levels + [math.inf]:
-            keep = dist >= lv
-            empty.append(np.divide(h(w[keep]), h_all, out=np.zeros(kmax + 1), where=h_all > 0))
-        for k, pk in law.items():
-            if pk <= 0:
-                continue
-            if k == 0:
-                for d_, pd in dest.items():
-                    if d_ != o_:
-                        out[(d_, o_)] = out.get((d_, o_), 0.0) + po * pk * pd
-                continue
-            for li, lv in enumerate(levels):
-                nearest = empty[li][k] - empty[li + 1][k]
-                at = np.flatnonzero(dist == lv)
-                wl = w[at].sum()
-                for ix in at:
-                    d_ = docks[ix]
-                    if d_ != o_ and wl > 0:
-                        out[(d_, o_)] = out.get((d_, o_), 0.0) + po * pk * nearest * w[ix] / wl
     return out
 
 
@@ -1682,12 +1653,12 @@ def predict_congestion(
         # that waited to enter queues behind, must be bound for the same exit — Σ_c (λ_{a,c} / λ_a)², 1 with
         # one exit (`_spill_back`)
         same_exit = np.ones(m)
-        if multi.any():
+        if multi.any() and SAME_EXIT:
             sq = np.zeros(m)
             for (b_, c_), v in turn.items():
                 if b_ >= 0 and multi[b_] and lam_arc[b_] > 0:
                     sq[b_] += (v / lam_arc[b_]) ** 2
-            same_exit = np.where(sq > 0, np.minimum(sq, 1.0), 1.0) if SAME_EXIT else np.ones(m)
+            same_exit = np.where(sq > 0, np.minimum(sq, 1.0), 1.0)
         absorbed = np.zeros(m)
         saturated = []
         for _inner in range(50):
@@ -1834,20 +1805,17 @@ def predict_congestion(
             tt += float(np.dot(visits, cross)) + w
             trip_time[i] = tt
             trip_wait[i] = w
-        if dispatch:
-            cycle = (sum(e[2] * trip_time[i] for i, e in enumerate(entries)) + cfg.dwell)
-            # a fleet too small for the tasks offered serves N / cycle of them, back to back (the rest queue):
-            # the traffic is that of the tasks served, as with a backlog
-            most = cfg.fleet.robots / max(cycle, 1e-9)
-            target = min(lam_total, most)
-            lam_tasks = (1 - damping) * lam_tasks + damping * target if it > 1 else target
-            fleet_capped = lam_total > most
-        if backlog:
+        if dispatch or backlog:
+            # the mean task cycle: its loaded and empty trips (shares per task) and the dwell. With a backlog the
+            # robots work back to back: N / cycle tasks per second; without one a fleet too small for the tasks
+            # offered serves that many too (the rest queue): the traffic is that of the tasks served
             loaded = sum(e[2] * trip_time[i] for i, e in enumerate(entries) if e[3] == "loaded")
             empty = sum(e[2] * trip_time[i] for i, e in enumerate(entries) if e[3] == "empty")
-            cyc = loaded + empty + cfg.dwell
-            lam_tasks = (1 - damping) * lam_tasks + damping * cfg.fleet.robots / max(cyc, 1e-9) if it > 1 \
-                else cfg.fleet.robots / max(cyc, 1e-9)
+            cycle = loaded + empty + cfg.dwell
+            most = cfg.fleet.robots / max(cycle, 1e-9)
+            target = most if backlog else min(lam_total, most)
+            lam_tasks = (1 - damping) * lam_tasks + damping * target if it > 1 else target
+            fleet_capped = dispatch and lam_total > most
         delta = float(np.max(np.abs(q_new - q))) if q.size else 0.0
         delta_ref = 0.0
         if refusals is not None:

@@ -68,7 +68,8 @@ def saturation_line(scenario, results: list[SimResult]) -> str | None:
                 f"({100 * served / offered:.0f} %); the {cfg.fleet.robots} robots cannot keep up with this "
                 "arrival rate")
     offered, done, queued, unfinished = offered_served(scenario, results)
-    grown = [(res.replication, *res.growth()[:3]) for res in results if res.growth()[3]]
+    growth = [(res.replication, *res.growth()) for res in results]
+    grown = [g[:4] for g in growth if g[4]]
     if offered and done >= SERVED_SHARE * offered and grown and not froze:
         counts = "; ".join(f"replication {r}: {a} → {b} → {c}" for r, a, b, c in sorted(grown)[:3])
         return (f"the simulation is saturated: the trips in the system grew steadily (at the warm-up's end, midway, "
