@@ -51,7 +51,7 @@ def test_direct_graphml_writer_gives_networkx_bytes(tmp_path):
             g.add_edge(u, v, **attrs)
             adj[u].setdefault(v, {}).update(attrs)
         nx.write_graphml(g, tmp_path / "nx.graphml")
-        _write_graphml(tmp_path / "direct.graphml", nodes, adj)
+        _write_graphml(tmp_path / "direct.graphml", nodes, [(u, v, a) for u, nb in adj.items() for v, a in nb.items()])
         assert (tmp_path / "direct.graphml").read_bytes() == (tmp_path / "nx.graphml").read_bytes(), trial
 
 

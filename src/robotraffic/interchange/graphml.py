@@ -101,8 +101,29 @@ def network_from_graphml(path: str | Path) -> dict:
                             file=file) from None
     nodes = [_node(n, d, file, ("nodes", str(n))) for n, d in g.nodes(data=True)]
     directed = g.is_directed()
-    edges = [_edge(a, b, d, directed) for a, b, d in g.edges(data=True)]
+    # the sections in the file's order (networkx lists a node's edges together), so that a network
+    # exported and read back keeps its order, hence the rows of every table
+    # and an undirected edge from its source to its target, as the file has it
+    order = _edge_order(path)
+    found = []
+    for a, b, d in g.edges(data=True):
+        if not directed and (str(a), str(b)) not in order and (str(b), str(a)) in order:
+            a, b = b, a
+        found.append((order.get((str(a), str(b)), len(order)), a, b, d))
+    edges = [_edge(a, b, d, directed) for _, a, b, d in sorted(found, key=lambda e: e[0])]
     return {"nodes": nodes, "edges": edges}
+
+
+def _edge_order(path: str | Path) -> dict[tuple[str, str], int]:
+    """(source, target) → position of its first ``<edge>`` element in the file."""
+    from xml.etree.ElementTree import iterparse
+
+    order: dict[tuple[str, str], int] = {}
+    for _event, el in iterparse(str(path)):
+        if el.tag.rsplit("}", 1)[-1] == "edge":
+            order.setdefault((el.get("source", ""), el.get("target", "")), len(order))
+        el.clear()
+    return order
 
 
 def export_graphml(path: Path, net, loads=None, occupancy: list[tuple] | None = None,
@@ -114,7 +135,7 @@ def export_graphml(path: Path, net, loads=None, occupancy: list[tuple] | None = 
     networkx (≈ 0.2-0.3 s) in every report.
     """
     nodes: dict[str, dict[str, Any]] = {}
-    adj: dict[str, dict[str, dict[str, Any]]] = {}
+    edges: list[tuple[str, str, dict[str, Any]]] = []  # in the scenario's section order
     occ = {(r[0], r[1]): r for r in (occupancy or [])}
     pos = {(r[0], r[1]): r for r in (position or [])}
     for i, nid in enumerate(net.node_ids):
@@ -130,7 +151,6 @@ def export_graphml(path: Path, net, loads=None, occupancy: list[tuple] | None = 
         if ("node", nid) in pos and not math.isnan(pos[("node", nid)][3]):
             attrs["sigma_across_mean"] = float(pos[("node", nid)][3])
         nodes[nid] = attrs
-        adj[nid] = {}
     if loads is not None:
         from ..loads import section_loads
 
@@ -156,9 +176,8 @@ def export_graphml(path: Path, net, loads=None, occupancy: list[tuple] | None = 
             for k, col in (("sigma_across_max", 4), ("p_violation", 5)):
                 if not (isinstance(r[col], float) and math.isnan(r[col])):
                     attrs[k] = float(r[col])
-        # as DiGraph.add_edge: a second section between the same nodes updates the first one's data
-        adj[net.node_ids[s.u]].setdefault(net.node_ids[s.v], {}).update(attrs)
-    _write_graphml(path, nodes, adj)
+        edges.append((net.node_ids[s.u], net.node_ids[s.v], attrs))  # at most one section per pair of nodes
+    _write_graphml(path, nodes, edges)
 
 
 # GraphML type names of networkx's writer (its xml_type table: the last entry per Python type wins)
@@ -182,11 +201,12 @@ def _indent(elem, level: int = 0) -> None:
             elem.tail = i
 
 
-def _write_graphml(path: Path, nodes: dict[str, dict[str, Any]], adj: dict[str, dict[str, dict[str, Any]]]) -> None:
+def _write_graphml(path: Path, nodes: dict[str, dict[str, Any]], edges: list[tuple[str, str, dict[str, Any]]]) -> None:
     """A directed graph as ``networkx.write_graphml`` (no lxml: the ElementTree writer) writes it.
 
-    ``nodes``: node id → attributes, in node order; ``adj``: tail → head → attributes, edges
-    in that order (DiGraph's). Keys get ids d0, d1, … in order of first use (nodes first, then
+    ``nodes``: node id → attributes, in node order; ``edges``: (tail, head, attributes), written
+    in the order given (networkx writes a DiGraph's in its adjacency order; given in that order,
+    the bytes are the same). Keys get ids d0, d1, … in order of first use (nodes first, then
     edges) and are listed newest first; data text is ``str(value)``.
     """
     from xml.etree.ElementTree import Element, ElementTree
@@ -202,11 +222,10 @@ def _write_graphml(path: Path, nodes: dict[str, dict[str, Any]], adj: dict[str, 
         el = Element("node", id=str(nid))
         pending.append((el, attrs, "node"))
         graph.append(el)
-    for u, nbrs in adj.items():
-        for v, attrs in nbrs.items():
-            el = Element("edge", source=str(u), target=str(v))
-            pending.append((el, attrs, "edge"))
-            graph.append(el)
+    for u, v, attrs in edges:
+        el = Element("edge", source=str(u), target=str(v))
+        pending.append((el, attrs, "edge"))
+        graph.append(el)
     for el, attrs, scope in pending:
         for name, value in attrs.items():
             kk = (str(name), _XML_TYPE[type(value)], scope)
