@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import os
 
+import pytest
 import yaml
 
 from helpers import run_cli
@@ -56,3 +57,40 @@ def test_export_then_convert_gives_the_same_tables(tmp_path, capsys):
         code, _, se = run_cli(capsys, "loads", scen, "--out", tmp_path / name, "--no-figures")
         assert code == 0, se
     assert (tmp_path / "a" / "edge_loads.csv").read_text() == (tmp_path / "b" / "edge_loads.csv").read_text()
+
+
+SLOWING = os.path.join(ROOT, "scenarios", "paper-slowing-down.yaml")
+
+
+def test_fix_points_say_which_landmarks_and_how_good_the_fix_was(tmp_path, capsys, caplog):
+    import csv
+    import math
+
+    code, _, se = run_cli(capsys, "uncertainty", SLOWING, "--out", tmp_path / "u")
+    assert code == 0, se
+    # matplotlib's "Ignoring fixed x limits to fulfill fixed data aspect" (a logging warning) reached the
+    # user's terminal
+    assert se.strip() == "", se
+    assert not [r for r in caplog.records if r.levelno >= 30], [r.getMessage() for r in caplog.records]
+    doc = yaml.safe_load(open(SLOWING))
+    where = {m["id"]: (m["x"], m["y"]) for m in doc["network"]["landmarks"]}
+    fixes = list(csv.DictReader(open(tmp_path / "u" / "fix_points.csv")))
+    rows = list(csv.DictReader(open(tmp_path / "u" / "uncertainty.csv")))
+    assert fixes and list(fixes[0]) == ["path", "s", "x", "y", "landmarks", "angle", "sigma_across_before",
+                                        "sigma_across_after"]
+    for f in fixes:
+        ids = f["landmarks"].split()
+        assert 1 <= len(ids) <= 2 and all(i in where for i in ids)
+        x, y = float(f["x"]), float(f["y"])
+        if len(ids) == 2:  # the angle between the two lines of sight, by hand
+            (ax, ay), (bx, by) = where[ids[0]], where[ids[1]]
+            a1, a2 = math.atan2(ay - y, ax - x), math.atan2(by - y, bx - x)
+            d = abs(math.degrees(a1 - a2)) % 360
+            assert float(f["angle"]) == pytest.approx(min(d, 360 - d), abs=1e-6)
+        # σ across before and after: the uncertainty.csv rows of the same place (predict, then fix)
+        at = [r for r in rows if r["path"] == f["path"] and abs(float(r["s"]) - float(f["s"])) < 1e-9]
+        assert float(f["sigma_across_before"]) == pytest.approx(float(next(r for r in at if r["event"] == "predict")
+                                                                      ["sigma_across"]), rel=1e-9, abs=1e-15)
+        assert float(f["sigma_across_after"]) == pytest.approx(float(next(r for r in at if r["event"] == "fix")
+                                                                     ["sigma_across"]), rel=1e-9, abs=1e-15)
+        assert float(f["sigma_across_after"]) <= float(f["sigma_across_before"]) + 1e-12

@@ -201,7 +201,8 @@ class StudyResult:
     speed: float
     period: float
     rows: list[tuple] = field(default_factory=list)  # (t, s, x, y, sx, sy, cxy, s_along, s_across, event)
-    fixes: list[tuple[float, float, float]] = field(default_factory=list)  # (s, x, y)
+    # (s, x, y, landmarks used — indices —, σ across before and after the fix in metres)
+    fixes: list[tuple[float, float, float, tuple[int, ...], float, float]] = field(default_factory=list)
     # indices into ``rows`` of the "fix" rows made with one landmark in view: a single range, which
     # shrinks the ellipse along the line of sight only (not a two-landmark position fix)
     single_range: set[int] = field(default_factory=set)
@@ -289,7 +290,8 @@ class PathStudy:
                 if used:
                     cov = new
                     cov_fix, s_fix = cov.copy(), s
-                    res.fixes.append((float(s), float(poses[i, 0]), float(poses[i, 1])))
+                    res.fixes.append((float(s), float(poses[i, 0]), float(poses[i, 1]), tuple(used), float(across),
+                                      float(across_sigma(cov, poses[i, 2]))))
                     if keep_steps:
                         res.steps[-1][1] = jac
                 if record:

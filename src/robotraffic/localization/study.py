@@ -86,6 +86,8 @@ class Studies:
     speed_limits: list[tuple] = field(default_factory=list)
     paths: dict[str, PlannedPath | RoadPath] = field(default_factory=dict)
     warnings: list[str] = field(default_factory=list)  # paths that leave their road sections
+    landmark_ids: list[str] = field(default_factory=list)  # the scenario's, in order (fixes name them by index)
+    landmark_xy: list[tuple[float, float]] = field(default_factory=list)  # their positions, metres
 
     def uncertainty_rows(self):
         for res in self.results:
@@ -180,7 +182,8 @@ def run_studies(scenario: Scenario, net: RoadNetwork | None = None, *, sections:
     """
     loc = scenario.localization
     robot = scenario.robot or RobotConfig()
-    out = Studies(robot=robot)
+    out = Studies(robot=robot, landmark_ids=[m.id for m in scenario.network.landmarks],
+                  landmark_xy=[(float(m.x), float(m.y)) for m in scenario.network.landmarks])
     if loc is None:
         return out
     lms = np.array([[m.x, m.y] for m in scenario.network.landmarks], dtype=float).reshape(-1, 2)

@@ -446,6 +446,10 @@ def ellipses(path: Path, scenario, study, path_xy: np.ndarray, title: str, scale
             lo, hi = np.minimum(lo, [m.x - 2, m.y - 2]), np.maximum(hi, [m.x + 2, m.y + 2])
     ax.set_xlim(lo[0], hi[0])
     ax.set_ylim(lo[1], hi[1])
+    # equal scales widen one of these limits to the panel's shape; with autoscaling off matplotlib says
+    # so on stderr ("Ignoring fixed x limits ..."). On again, no autoscale is pending (the limits were set
+    # after every artist), so the frame stays as set and only the equal aspect widens it.
+    ax.set_autoscale_on(True)
     ax.set_xlabel("x [m]")
     ax.set_ylabel("y [m]")
     ax.set_aspect("equal", adjustable="datalim")

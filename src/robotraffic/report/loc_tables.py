@@ -17,8 +17,36 @@ __all__ = ["write_loc_csvs", "loc_markdown", "write_loc_figures"]
 def write_loc_csvs(folder: Path, studies: Studies) -> None:
     write_csv(folder / "uncertainty.csv", UNCERTAINTY_COLUMNS, studies.uncertainty_rows())
     write_csv(folder / "speed_limits.csv", SPEED_LIMIT_COLUMNS, studies.speed_limits)
-    write_csv(folder / "fix_points.csv", ["path", "s", "x", "y"],
-              ((res.path, *f) for res in studies.results for f in res.fixes))
+    write_csv(folder / "fix_points.csv", FIX_COLUMNS,
+              (fix_row(res.path, f, studies) for res in studies.results for f in res.fixes))
+
+
+FIX_COLUMNS = ["path", "s", "x", "y", "landmarks", "angle", "sigma_across_before", "sigma_across_after"]
+"""fix_points.csv: where each fix was taken (metres), the landmarks it ranged (ids, space-separated), the angle
+between the two lines of sight at the robot (degrees; 90 is the best geometry, near 0 or 180 a poor one;
+empty for a single range), and σ across the course before and after it (metres)."""
+
+
+def fix_row(path: str, fix: tuple, studies: Studies) -> tuple:
+    """One row of fix_points.csv from a fix of :class:`~robotraffic.localization.paths.StudyResult`."""
+    s, x, y, used, before, after = fix
+    ids = studies.landmark_ids
+    names = " ".join(ids[i] if i < len(ids) else str(i) for i in used)
+    angle: float | str = ""
+    if len(used) == 2 and len(ids) > max(used):
+        angle = _sight_angle((x, y), studies.landmark_xy[used[0]], studies.landmark_xy[used[1]])
+    return (path, s, x, y, names, angle, before, after)
+
+
+def _sight_angle(at, p, q) -> float | str:
+    """Degrees between the lines of sight from ``at`` to ``p`` and to ``q`` (0-180)."""
+    u = np.subtract(p, at)
+    v = np.subtract(q, at)
+    nu, nv = float(np.hypot(*u)), float(np.hypot(*v))
+    if nu == 0 or nv == 0:
+        return ""
+    c = float(np.clip(np.dot(u, v) / (nu * nv), -1.0, 1.0))
+    return float(np.degrees(np.arccos(c)))
 
 
 def write_loc_figures(folder: Path, scenario, studies: Studies) -> dict[str, list[tuple[str, str]]]:
