@@ -35,9 +35,11 @@ from robotraffic.sim import simulate  # noqa: E402
 CACHE = "/tmp/rt-dispersion"
 
 
-def main() -> None:
-    name, rate = sys.argv[1], float(sys.argv[2])
-    trips = int(sys.argv[3]) if len(sys.argv) > 3 else 20_000
+def hop_run(argv: list[str]):
+    """``LAYOUT RATE [TRIPS]`` → (name, rate, open-mode scenario, network, result of replication 0 with the
+    hops recorded), the result kept in :data:`CACHE` (also used by ``diag_origin_queue.py``)."""
+    name, rate = argv[1], float(argv[2])
+    trips = int(argv[3]) if len(argv) > 3 else 20_000
     sc0 = layout(name)
     net = RoadNetwork(sc0)
     sc = open_mode(sc0, rate, duration=300.0 + trips / rate)
@@ -51,6 +53,11 @@ def main() -> None:
         res = simulate(sc, net)[0]
         with open(path, "wb") as f:
             pickle.dump(res, f)
+    return name, rate, sc, net, res
+
+
+def main() -> None:
+    name, rate, sc, net, res = hop_run(sys.argv)
     m = net.n_arcs
     tail, head = [int(x) for x in net.tail], [int(x) for x in net.head]
     arc_of = {(tail[a], head[a]): a for a in range(m)}

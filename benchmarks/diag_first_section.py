@@ -96,13 +96,14 @@ def simulate_wrapped(sc0, net, rate: float, trips: int, note_taken, may_enter_no
         C.TrafficControl._note_taken, C.AvoidDeadlocks.may_enter_node, C.AvoidDeadlocks._note_decision = saved
 
 
-def main() -> None:
-    name, rate, trips, sc0, net, ids, tail, head = command_line(sys.argv)
-    prev_arc: dict = {}  # robot id -> the arc it arrived by at the node before its current arc
-    arrival: dict = {}  # robot id -> ((arc), time it reached the end of arc, holders of the node then)
-    rows: list = []
+def arrival_hooks():
+    """Wrappers of the control's ``_note_taken`` and ``may_enter_node`` that remember, per robot id, the arc it
+    arrived by at the node before its current arc (``prev_arc``) and, per approach, (arc, the time it reached
+    the end of arc, the ids holding the node ahead then) (``arrival``); they call the originals.
+    Returns (note_taken, may_enter_node, prev_arc, arrival)."""
+    prev_arc: dict = {}
+    arrival: dict = {}
     taken0, enter0 = C.TrafficControl._note_taken, C.AvoidDeadlocks.may_enter_node
-    note0 = C.AvoidDeadlocks._note_decision
 
     def note_taken(self, robot, arc):
         prev_arc[robot.id] = robot.came_by
@@ -113,18 +114,39 @@ def main() -> None:
             arrival[robot.id] = (arc, self.sim.env.now, {h.id for h in self.sim.node_slot[x].holders})
         return enter0(self, robot, x, arc, t, used)
 
+    return note_taken, may_enter_node, prev_arc, arrival
+
+
+def counted_first(sim, robot, u: int, used: int) -> bool:
+    """Whether this evaluation of a decision is the one the simulation counts (its first, after the warm-up)."""
+    key = (robot.trip.trip if robot.trip is not None else -1, u, used)
+    return robot.decided != key and sim.env.now >= sim._warm
+
+
+def waited_for_node(arrival: dict, robot, b: int, now: float) -> tuple[bool, set]:
+    """(whether the robot reached the end of b before now — it queued for the node ahead and decides at its
+    grant —, the ids that held that node when it arrived)."""
+    arr = arrival.get(robot.id)
+    waited = bool(arr and arr[0] == b and now > arr[1])
+    return waited, (arr[2] if waited else set())
+
+
+def main() -> None:
+    name, rate, trips, sc0, net, ids, tail, head = command_line(sys.argv)
+    note_taken, may_enter_node, prev_arc, arrival = arrival_hooks()
+    rows: list = []
+    note0 = C.AvoidDeadlocks._note_decision
+
     def note(self, robot, u, used, pref, blocked, alts):
         sim = self.sim
-        key = (robot.trip.trip if robot.trip is not None else -1, u, used)
-        if robot.decided != key and sim.env.now >= sim._warm:
+        if counted_first(sim, robot, u, used):
             b = robot.came_by
             slot = sim.arc_slot[pref]
             own = any((h.arc == pref and prev_arc.get(h.id) == b) or (h.arc < 0 and h.came_by == b)
                       for h in slot.holders)
             others = (not slot.is_free(sim.arc_dir[pref])) and not own
-            arr = arrival.get(robot.id)
-            waited = bool(arr and arr[0] == b and sim.env.now > arr[1])
-            by_x = waited and any(h.id in arr[2] for h in slot.holders)
+            waited, held = waited_for_node(arrival, robot, b, sim.env.now)
+            by_x = waited and any(h.id in held for h in slot.holders)
             rows.append((b, pref, others, waited, by_x, sim.env.now))
         return note0(self, robot, u, used, pref, blocked, alts)
 

@@ -22,7 +22,7 @@ import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from bench_congestion import EPS, FP_BUDGET, open_mode  # noqa: E402
-from diag_first_section import command_line, simulate_wrapped  # noqa: E402
+from diag_first_section import arrival_hooks, command_line, counted_first, simulate_wrapped, waited_for_node  # noqa: E402,E501
 
 from robotraffic.loads.congestion import predict_congestion  # noqa: E402
 from robotraffic.sim import control as C  # noqa: E402
@@ -32,31 +32,18 @@ from robotraffic.sim.routing import SswCache  # noqa: E402
 def main() -> None:
     name, rate, trips, sc0, net, _ids, _tail, _head = command_line(sys.argv)
     lanes = [1 if net.sections[int(s)].single_lane else int(net.sections[int(s)].lanes) for s in net.arc_section]
-    prev_arc: dict = {}  # robot id -> the arc it arrived by at the node before its current arc
-    arrival: dict = {}  # robot id -> (arc, time it reached the end of arc, holders of the node then)
+    note_taken, may_enter_node, prev_arc, arrival = arrival_hooks()
     rows: list = []
-    taken0, enter0 = C.TrafficControl._note_taken, C.AvoidDeadlocks.may_enter_node
     note0 = C.AvoidDeadlocks._note_decision
-
-    def note_taken(self, robot, arc):
-        prev_arc[robot.id] = robot.came_by
-        return taken0(self, robot, arc)
-
-    def may_enter_node(self, robot, x, arc, t, used):
-        if arrival.get(robot.id, (None,))[0] != arc:
-            arrival[robot.id] = (arc, self.sim.env.now, {h.id for h in self.sim.node_slot[x].holders})
-        return enter0(self, robot, x, arc, t, used)
 
     def note(self, robot, u, used, pref, blocked, alts):
         sim = self.sim
-        key = (robot.trip.trip if robot.trip is not None else -1, u, used)
         b = robot.came_by
-        if robot.decided != key and sim.env.now >= sim._warm and lanes[pref] > 1 and b >= 0:
+        if lanes[pref] > 1 and b >= 0 and counted_first(sim, robot, u, used):
             hs = [h for h in sim.arc_slot[pref].holders if h.arc == pref or h.arc < 0]
-            arr = arrival.get(robot.id)
-            waited = bool(arr and arr[0] == b and sim.env.now > arr[1])
-            by_x = sum(1 for h in hs if waited and h.id in arr[2])
-            own = sum(1 for h in hs if prev_arc.get(h.id) == b and not (waited and h.id in arr[2]))
+            waited, held = waited_for_node(arrival, robot, b, sim.env.now)
+            by_x = sum(1 for h in hs if h.id in held)
+            own = sum(1 for h in hs if prev_arc.get(h.id) == b and h.id not in held)
             full = not sim.arc_slot[pref].is_free(sim.arc_dir[pref])
             rows.append((b, pref, waited, full, by_x, own, len(hs) - by_x - own))
         return note0(self, robot, u, used, pref, blocked, alts)

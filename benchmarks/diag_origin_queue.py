@@ -19,20 +19,16 @@ the serial correlation of consecutive robots' holds (they meet the same busy epi
 from __future__ import annotations
 
 import os
-import pickle
 import sys
 
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from bench_congestion import EPS, FP_BUDGET, layout, open_mode  # noqa: E402
+from bench_congestion import EPS, FP_BUDGET  # noqa: E402
+from diag_dispersion import hop_run  # noqa: E402
 
 from robotraffic.loads.congestion import predict_congestion  # noqa: E402
-from robotraffic.network import RoadNetwork  # noqa: E402
-from robotraffic.sim import simulate  # noqa: E402
 from robotraffic.sim.routing import SswCache  # noqa: E402
-
-CACHE = "/tmp/rt-dispersion"
 
 
 def lindley(lam: float, queued: np.ndarray, free: np.ndarray, n: int = 200_000, seed: int = 0) -> float:
@@ -49,21 +45,7 @@ def lindley(lam: float, queued: np.ndarray, free: np.ndarray, n: int = 200_000, 
 
 
 def main() -> None:
-    name, rate = sys.argv[1], float(sys.argv[2])
-    trips = int(sys.argv[3]) if len(sys.argv) > 3 else 20_000
-    sc0 = layout(name)
-    net = RoadNetwork(sc0)
-    sc = open_mode(sc0, rate, duration=300.0 + trips / rate)
-    sc = sc.model_copy(update={"simulation": sc.simulation.model_copy(update={"record": ["hops"]})})
-    os.makedirs(CACHE, exist_ok=True)
-    path = os.path.join(CACHE, f"{name}-{rate:g}-{trips}.pkl")
-    if os.path.exists(path):
-        with open(path, "rb") as f:
-            res = pickle.load(f)
-    else:
-        res = simulate(sc, net)[0]
-        with open(path, "wb") as f:
-            pickle.dump(res, f)
+    name, rate, sc, net, res = hop_run(sys.argv)
     t0, span = sc.simulation.warmup, res.end_time - sc.simulation.warmup
     arc_of = {(int(net.tail[a]), int(net.head[a])): a for a in range(net.n_arcs)}
     trip_of = {r.trip: r for r in res.completed() if r.depart >= t0}
