@@ -94,3 +94,57 @@ def test_fix_points_say_which_landmarks_and_how_good_the_fix_was(tmp_path, capsy
         assert float(f["sigma_across_after"]) == pytest.approx(float(next(r for r in at if r["event"] == "fix")
                                                                      ["sigma_across"]), rel=1e-9, abs=1e-15)
         assert float(f["sigma_across_after"]) <= float(f["sigma_across_before"]) + 1e-12
+
+
+TWO = os.path.join(ROOT, "scenarios", "paper-two-docks.yaml")
+
+
+def test_a_folder_that_is_no_report_is_not_emptied(tmp_path, capsys):
+    # `--out` on a folder of the user's deleted everything in it
+    keep = tmp_path / "precious"
+    (keep / "sub").mkdir(parents=True)
+    (keep / "notes.txt").write_text("mine")
+    (keep / "sub" / "data.csv").write_text("a,b\n")
+    code, so, se = run_cli(capsys, "loads", TWO, "--out", keep, "--no-figures")
+    assert code == 2 and se.count("\n") == 1 and "--out" in se and "no earlier report" in se, se
+    assert (keep / "notes.txt").read_text() == "mine" and (keep / "sub" / "data.csv").exists()
+    # an empty folder and an earlier report are fine (the report replaces the latter)
+    (tmp_path / "empty").mkdir()
+    for out in (tmp_path / "empty", tmp_path / "empty"):
+        code, _, se = run_cli(capsys, "loads", TWO, "--out", out, "--no-figures")
+        assert code == 0, se
+    from robotraffic.report.folder import atomic_folder
+
+    with pytest.raises(FileExistsError):  # the Python API is guarded too
+        with atomic_folder(keep):
+            pass
+    assert (keep / "notes.txt").exists()
+
+
+def test_too_many_replications_are_refused_before_any_work(tmp_path, capsys):
+    # a billion replications filled 20 GB with the sweep's task list before the first run
+    cases = [("run", TWO, "--replications", "100000000"),
+             ("sweep", TWO, "--set", "simulation.arrival_rate=0.02,0.05", "--replications", "6000"),
+             ("sweep", TWO, "--set", "simulation.arrival_rate=0.02,0.05", "--target-halfwidth", "1",
+              "--max-replications", "6000")]
+    for args in cases:
+        code, _, se = run_cli(capsys, *args, "--out", tmp_path / "r")
+        assert code == 2 and se.count("\n") == 1 and "limits.max_runs=10,000" in se, (args, se)
+        assert not (tmp_path / "r").exists()
+    doc = yaml.safe_load(open(TWO))
+    doc["limits"] = {"max_runs": 4}
+    doc["simulation"] = {"duration": 600.0, "arrival_rate": 0.02}
+    (tmp_path / "s.yaml").write_text(yaml.safe_dump(doc))
+    sweep = ("sweep", tmp_path / "s.yaml", "--set", "simulation.arrival_rate=0.02,0.05", "--out", tmp_path / "r")
+    code, _, se = run_cli(capsys, *sweep, "--replications", "3")
+    assert code == 2 and "2 points × 3 replications = 6 runs > limits.max_runs=4" in se, se
+    code, _, se = run_cli(capsys, *sweep, "--replications", "2")
+    assert code == 0, se
+
+
+def test_too_long_a_duration_names_the_duration(tmp_path, capsys):
+    doc = yaml.safe_load(open(TWO))
+    doc["simulation"] = {"duration": 1e12, "arrival_rate": 0.05}
+    (tmp_path / "s.yaml").write_text(yaml.safe_dump(doc))
+    code, _, se = run_cli(capsys, "run", tmp_path / "s.yaml", "--out", tmp_path / "r")
+    assert code == 2 and "simulation.arrival_rate × simulation.duration:" in se and "limits.max_hops" in se, se

@@ -101,6 +101,11 @@ def _dest(scenario: Path, dest: Path, option: str = "--out") -> Path:
     dest = Path(dest)
     if dest.exists() and not dest.is_dir():
         raise _BadInput(f"{scenario}: {option}: {dest} is a file, not a report folder; give a folder")
+    from .report.folder import not_replaceable
+
+    why = not_replaceable(dest)
+    if why:
+        raise _BadInput(f"{scenario}: {option}: {why}")
     parent = dest.absolute().parent
     for up in (parent, *parent.parents):  # a file where a folder of the path should be
         if up.exists():
@@ -246,9 +251,24 @@ def _refuse_over_budget(sc: Scenario, scenario: Path, where: str = "") -> None:
     elif sim.mode == "fleet" and sim.fleet.backlog:
         field, advice = "simulation.duration", "shorten the duration or use fewer robots, or raise limits.max_hops"
     else:
-        field, advice = "simulation.arrival_rate", "lower the rate or duration, or raise limits.max_hops"
+        field, advice = ("simulation.arrival_rate × simulation.duration",
+                         "lower the rate or the duration, or raise limits.max_hops")
     raise _BadInput(f"{scenario}: {field}: {where}{how}: about {hops:,.0f} hops per replication > "
                     f"limits.max_hops={limit:,}; {advice}")
+
+
+def _refuse_too_many_runs(sc: Scenario, scenario: Path, points: int = 1, per_point: int | None = None,
+                          what: str = "") -> None:
+    """Bad input, before any work, when ``points`` × replications exceeds ``limits.max_runs`` (a billion
+    replications filled 20 GB with the sweep's task list before the first run). ``per_point``: the
+    replications a point may reach (``--max-replications``), default ``simulation.replications``."""
+    reps = sc.simulation.replications if per_point is None else per_point
+    runs, limit = points * reps, sc.limits.max_runs
+    if runs <= limit:
+        return
+    field = "--max-replications" if per_point is not None else "--replications (simulation.replications)"
+    how = f"{points:,} {what or 'points'} × {reps:,} replications = {runs:,} runs" if points > 1 else f"{runs:,} replications"
+    raise _BadInput(f"{scenario}: {field}: {how} > limits.max_runs={limit:,}; give fewer, or raise limits.max_runs")
 
 
 def _expand(sc: Scenario, scenario: Path, grid: dict) -> list[tuple[dict, dict]]:
@@ -526,6 +546,7 @@ def run(
                                   "--replay": (("simulation", "record"),
                                                ["hops"] if replay and "hops" not in sc.simulation.record else None)})
     _refuse_over_budget(sc, scenario)
+    _refuse_too_many_runs(sc, scenario)
     _refuse_study_budget(sc, scenario)
     _, work = _work_line(sc)
     out.print(f"simulation work: {work}", highlight=False, soft_wrap=True)
@@ -631,7 +652,11 @@ def sweep_cmd(
     except ScenarioError as exc:
         exc.file = exc.file or str(scenario)
         raise
-    _refuse_grid_over_budget(scenario, _expand(sc, scenario, grid))
+    points = _expand(sc, scenario, grid)
+    _refuse_too_many_runs(sc, scenario, len(points))
+    if target_halfwidth is not None:
+        _refuse_too_many_runs(sc, scenario, len(points), max_replications)
+    _refuse_grid_over_budget(scenario, points)
     for line in _ineffective_keys(sc, grid):
         _warn(line)
     t0 = time.monotonic()
@@ -719,7 +744,9 @@ def fleet_size_cmd(
     sc = _override(sc, scenario, {"--replications": (("simulation", "replications"), replications)})
     _check_executor(scenario, executor)
     sizes = _parse_robots(scenario, robots)
-    _refuse_grid_over_budget(scenario, _expand(sc, scenario, {FLEET_KEY: sizes}), robots=True)
+    points = _expand(sc, scenario, {FLEET_KEY: sizes})
+    _refuse_too_many_runs(sc, scenario, len(points), what="fleet sizes")
+    _refuse_grid_over_budget(scenario, points, robots=True)
     t0 = time.monotonic()
     with _progress() as prog:
         task = prog.add_task("fleet sizes", total=None)

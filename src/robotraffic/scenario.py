@@ -452,6 +452,9 @@ class Limits(_Model):
     max_hops: Annotated[int, Field(ge=1), NotBool] = Field(
         default=50_000_000, description="simulation: section traversals per replication at most"
     )
+    max_runs: Annotated[int, Field(ge=1), NotBool] = Field(
+        default=10_000, description="simulation: replications at most, over all the points of a sweep or fleet-size"
+    )
     max_waiting: Annotated[int, Field(ge=1), NotBool] = Field(
         default=2_000, description="simulation, open mode: trips in the system (under way or waiting at their "
         "origin) at most; past it the arrivals outrun the network and the replication ends, saturated"

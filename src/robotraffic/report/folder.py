@@ -14,7 +14,7 @@ import tempfile
 from collections.abc import Iterator
 from pathlib import Path
 
-__all__ = ["atomic_folder", "TMP_PREFIX"]
+__all__ = ["atomic_folder", "TMP_PREFIX", "not_replaceable"]
 
 TMP_PREFIX = ".robotraffic-tmp-"
 
@@ -44,9 +44,31 @@ def clean_stale(parent: Path) -> None:
             shutil.rmtree(p, ignore_errors=True)
 
 
+REPORT_MARKS = ("manifest.json", "summary.md")
+"""Files every report folder has (loads, run, sweep, fleet-size, plan-landmarks): a folder with both is an
+earlier report, which a new one replaces as a whole."""
+
+
+def not_replaceable(dest: str | os.PathLike[str]) -> str | None:
+    """Why ``dest`` must not be replaced by a report, or None: it may be missing, empty, or an earlier
+    report (it has :data:`REPORT_MARKS`); a folder holding anything else would be deleted with it."""
+    dest = Path(dest)
+    if not dest.is_dir():
+        return None
+    names = {p.name for p in dest.iterdir()}
+    if not names or all((dest / m).is_file() for m in REPORT_MARKS):
+        return None
+    shown = ", ".join(sorted(names)[:3]) + (", ..." if len(names) > 3 else "")
+    return (f"{dest} holds {len(names)} entr{'y' if len(names) == 1 else 'ies'} ({shown}) and is no earlier report "
+            f"(no {' and '.join(REPORT_MARKS)}); a report replaces its folder as a whole, so give a new or empty folder")
+
+
 @contextlib.contextmanager
 def atomic_folder(dest: str | os.PathLike[str]) -> Iterator[Path]:
     """Yield a temporary folder; on success it replaces ``dest``, on error it is removed.
+
+    ``dest`` may be missing, empty or an earlier report (:func:`not_replaceable`); any other folder
+    raises ``FileExistsError`` before anything is written.
 
     Examples
     --------
@@ -58,6 +80,9 @@ def atomic_folder(dest: str | os.PathLike[str]) -> Iterator[Path]:
     ['a.csv']
     """
     dest = Path(dest).absolute()
+    why = not_replaceable(dest)
+    if why:
+        raise FileExistsError(why)
     parent = dest.parent
     parent.mkdir(parents=True, exist_ok=True)
     clean_stale(parent)
