@@ -41,7 +41,7 @@ def _rows(path) -> list[dict]:
 # 1. a mistyped rate is refused before any work
 
 @pytest.mark.parametrize("simulation,field", [
-    ({"duration": 36000, "arrival_rate": 1000}, "simulation.arrival_rate"),  # the stranger's r1000.yaml
+    ({"duration": 36000, "arrival_rate": 1000}, "simulation.arrival_rate × simulation.duration"),  # the stranger's r1000.yaml
     ({"trips": 100_000, "arrival_rate": 0.1}, "simulation.trips"),
 ])
 def test_a_work_estimate_above_max_hops_is_refused_up_front(tmp_path, capsys, simulation, field):
@@ -165,7 +165,10 @@ def test_the_terminal_verdict_names_the_routings_model_beside_the_exact_test(tmp
     paper = "agrees" if all(r["agree"].lower() == "true" for r in rows) else "departs"
     line = next(ln for ln in out.splitlines() if "trips completed in all" in ln)
     assert f"validation (shortest-unless-occupied routing): {model} mean error {mae:.4f}" in line, line
-    assert f"within ±0.02 on {100 * ok / len(node):.0f} % of the compared node rows" in line, line
+    undecided = sum(1 for r in node if r["within_tolerance"].lower() == "undecided")
+    assert (f"within ±0.02 on {ok} of the {len(node)} compared node rows ({100 * ok / len(node):.0f} %)" in line
+            if undecided < len(node) else
+            f"the ±0.02 test cannot tell on any of the {len(node)} compared node rows (too few trips)" in line), line
     assert line.index(model) < line.index(f"the paper's ξ {paper} (exact test)"), line
 
 
@@ -182,7 +185,10 @@ def test_under_statistical_routing_the_verdict_leads_with_the_papers_exact_test(
     assert verdict_line(v, "statistical") == ("validation: the paper's ξ agrees (exact test); the paper's ξ mean error "
                                               # |0.5-0.5| and |0.3-0.2| -> 0.05; (sqrt(.25/100) + sqrt(.16/100)) / 2
                                               "0.0500 against binomial noise 0.0450, within "
-                                              "±0.02 on 50 % of the compared node rows")
+                                              "±0.02 on 1 of the 2 compared node rows (50 %), outside on 1")
+    table["within_tolerance"] = ["undecided", "undecided", True]  # nothing told: not "within on 0 %"
+    assert verdict_line(v, "statistical").endswith("the ±0.02 test cannot tell on any of the 2 compared node rows "
+                                                   "(too few trips)")
     v.pairs = 0
     assert verdict_line(v, "statistical") == "validation: not enough trips (no pair with 30 trips)"
 
@@ -305,7 +311,7 @@ def test_a_saturated_fixed_point_with_a_backlog_is_the_models_failure_not_the_fl
     assert "the simulation is the reference" in congestion_markdown(sat, [], [], None, backlog=True)
     assert "simulate it (`robotraffic run`) to know" in congestion_markdown(sat, [], [], None)
     # a run whose own simulation carried the traffic: the model failed, said so
-    assert "here the model failed, not the network" in congestion_warning(sat, carried=True)
+    assert "the model failed first, not the network" in congestion_warning(sat, carried=True)
     assert "the simulation saturates as well" in congestion_warning(sat, carried=False)
     one = _pred("saturated")
     one.arrival_rate = 1

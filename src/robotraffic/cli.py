@@ -685,7 +685,7 @@ def sweep_cmd(
 
     if res.target and res.target["missed"]:
         _warn(target_line(res))
-    out.print(f"{len(res.runs)} runs, {len(res.failures)} failed, in {time.monotonic() - t0:.1f} s -> {dest}/summary.md")
+    out.print(f"{_count(len(res.runs), 'run')}, {len(res.failures)} failed, in {time.monotonic() - t0:.1f} s -> {dest}/summary.md")
     if res.interrupted:
         err.print("robotraffic: interrupted; the finished runs are in sweep.csv", markup=False)
         raise _ExitCode(130)

@@ -225,6 +225,19 @@ def _busier_direction(occ_rows: dict, section: str) -> float:
     return max(vals, default=0.0)
 
 
+def run_carried(st) -> bool | str | None:
+    """Whether the study's own simulation delivered the traffic offered: None without a simulation (``loads``),
+    ``"froze"`` when a freeze halted a replication, else True unless it saturated
+    (:func:`~.sim_tables.saturation_line`)."""
+    if not st.runs:
+        return None
+    from .sim_tables import frozen_halts, saturation_line
+
+    if frozen_halts(st.runs):
+        return "froze"
+    return saturation_line(st.scenario, st.runs) is None
+
+
 def saturation_notes(st) -> list[str]:
     """What saturated, one sentence each (no final stop): the simulation (open mode: offered against
     served, the unfinished trips) and the congestion fixed point (``saturated`` and its places, not
@@ -239,11 +252,7 @@ def saturation_notes(st) -> list[str]:
         from .sim_tables import saturation_line
 
         line = saturation_line(st.scenario, st.runs)
-        carried = line is None
-        from .sim_tables import frozen_halts
-
-        if frozen_halts(st.runs):
-            carried = "froze"
+        carried = run_carried(st)
         if line:
             out.append(line)
         from .sim_tables import buffer_line, pooled_occupancy
@@ -419,7 +428,8 @@ def write_report(
                 write_congestion_csvs(tmp, rows, pairs)
             parts += [congestion_markdown(st.congestion, rows, pairs, st.congestion_note,
                                           routing=scenario.simulation.routing,
-                                          backlog=scenario.simulation.mode == "fleet" and scenario.simulation.fleet.backlog),
+                                          backlog=scenario.simulation.mode == "fleet" and scenario.simulation.fleet.backlog,
+                                          carried=run_carried(st)),
                       ""]
         from ..interchange.graphml import export_graphml
 

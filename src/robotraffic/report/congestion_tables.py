@@ -113,8 +113,9 @@ OPEN_SATURATED = ("the fixed point over-predicts utilisations in heavy traffic (
                   "the network cannot carry it: simulate it (`robotraffic run`) to know")
 """What a saturated fixed point means in open mode (and in fleet mode without a backlog) before a simulation."""
 
-SIM_CARRIED = ("the simulation of this run carried it (it is not saturated), so here the model failed, not "
-               "the network: the simulation is the reference")
+SIM_CARRIED = ("the simulation of this run delivered the traffic offered after its warm-up and its queues did not "
+               "grow steadily, so the model failed first, not the network: the simulation is the reference (its "
+               "waits and queues say how close to its limit the network runs)")
 """What a saturated fixed point means when the run's own simulation delivered the traffic offered."""
 
 
@@ -154,6 +155,28 @@ FLEET_SHORT = (" — with this fleet: the shortfall may be the robots, not the n
 """Fleet mode: a simulation that served too few tasks may lack robots, which the fixed point does not model."""
 
 
+def _rate_words(pred) -> str:
+    """The rate a fixed point was computed at, in words: the rate; in fleet mode with a fleet too small for the
+    tasks offered, the rate it serves of those offered — unless the fixed point saturated, when no served rate
+    is known and the offered one is said."""
+    terms = getattr(pred, "terms", {}) or {}
+    if terms.get("fleet_capped"):
+        if pred.status == "saturated":
+            return f"the {terms['offered_rate']:.3g} {rate_unit(pred)} offered"
+        return f"{pred.arrival_rate:.3g} {rate_unit(pred)} (what the fleet serves of the {terms['offered_rate']:.3g} offered)"
+    return f"{pred.arrival_rate:.3g} {rate_unit(pred)}"
+
+
+def _after_saturation(carried: bool | str | None, fleet: bool) -> str:
+    """What a saturated fixed point means: before a simulation (``carried`` None) and beside the run's own
+    simulation — which delivered the traffic (True), froze ("froze") or saturated too (False)."""
+    if carried is None:
+        return OPEN_SATURATED
+    if carried == "froze":
+        return SIM_FROZE
+    return SIM_CARRIED if carried else "the simulation saturates as well" + (FLEET_SHORT if fleet else "")
+
+
 def congestion_warning(pred, routing: str | None = None, backlog: bool = False,
                        carried: bool | str | None = None, fleet: bool = False) -> str | None:
     """One sentence when the fixed point cannot be read as a steady state — saturated (with the
@@ -174,10 +197,8 @@ def congestion_warning(pred, routing: str | None = None, backlog: bool = False,
             return (f"the congestion fixed point found no steady state{other}: at the fleet's own task rate "
                     f"({pred.arrival_rate:.3g} {rate_unit(pred)}) a utilisation reached 1 "
                     f"({places or 'see congestion.csv'}); {BACKLOG_SATURATED}")
-        return (f"the congestion fixed point is saturated at {pred.arrival_rate:g} {rate_unit(pred)}{other}: a utilisation "
-                f"reached 1 in its iterates ({places or 'see congestion.csv'}); "
-                + (SIM_FROZE if carried == "froze" else SIM_CARRIED if carried else OPEN_SATURATED if carried is None
-                   else "the simulation saturates as well" + (FLEET_SHORT if fleet else "")))
+        return (f"the congestion fixed point is saturated at {_rate_words(pred)}{other}: a utilisation "
+                f"reached 1 in its iterates ({places or 'see congestion.csv'}); " + _after_saturation(carried, fleet))
     if pred.status != "converged":
         return f"the congestion fixed point is {pred.status}{other}: read its figures as rough"
     if outside_validated(pred):
@@ -189,9 +210,11 @@ def congestion_warning(pred, routing: str | None = None, backlog: bool = False,
 
 
 def congestion_markdown(pred, rows: list[tuple], pairs: list[tuple], note: str | None,
-                        routing: str | None = None, backlog: bool = False) -> str:
+                        routing: str | None = None, backlog: bool = False,
+                        carried: bool | str | None = None) -> str:
     """The summary's "Loads under congestion" part, from the rows of the two CSVs (``routing``: the
-    scenario's simulation routing; under another than shortest-unless-occupied the part says so)."""
+    scenario's simulation routing; under another than shortest-unless-occupied the part says so;
+    ``carried``: as :func:`congestion_warning`'s, None without a simulation)."""
     lines = ["## Loads under congestion (predicted, before any simulation)", ""]
     if pred is None:
         lines += [f"The congestion fixed point was {note or 'not computed'}.", ""]
@@ -200,7 +223,8 @@ def congestion_markdown(pred, rows: list[tuple], pairs: list[tuple], note: str |
     sat_places = ", ".join(pred.saturated[:5]) or "see congestion.csv"
     verdict = {"converged": f"{getattr(pred, 'status_text', 'converged')} {it}",
                "saturated": f"is **saturated** {it}: a utilisation reached 1 ({sat_places}); the figures below "
-               "are the last iterate, not a steady state — " + (BACKLOG_SATURATED if backlog else OPEN_SATURATED),
+               "are the last iterate, not a steady state — " + (BACKLOG_SATURATED if backlog else
+                                                                 _after_saturation(carried, "loaded" in pred.kinds)),
                "not converged": f"did **not converge** within its {pred.iterations} iterations: read the figures "
                "as rough"}
     status = verdict.get(pred.status, f"{pred.status} {it}")
@@ -209,18 +233,22 @@ def congestion_markdown(pred, rows: list[tuple], pairs: list[tuple], note: str |
     if routing is not None and routing != CONGESTION_ROUTING:
         lines += [f"The congestion model predicts **{CONGESTION_ROUTING}** routing, which this scenario does not use "
                   f"(its routing is `{routing}`): the figures below say what that routing would give at "
-                  f"{pred.arrival_rate:g} {rate_unit(pred)}, for comparison, not what this fleet does. The fixed point "
+                  f"{_rate_words(pred)}, for comparison, not what this fleet does. The fixed point "
                   f"(docs/loads.md, \"Congestion loads\") {status}; busiest "
                   f"utilisation {pred.max_utilisation:.2f}.", ""]
     else:
-        lines += [f"Shortest-unless-occupied routing at {pred.arrival_rate:g} {rate_unit(pred)}: the fixed point "
-                  f"(docs/loads.md, \"Congestion loads\") {status}; busiest utilisation {pred.max_utilisation:.2f}.",
+        lines += [f"Shortest-unless-occupied routing at {_rate_words(pred)}: the fixed point "
+                  f"(docs/loads.md, \"Congestion loads\") {status}; busiest utilisation "
+                  + ("in its last iterate " if pred.status == "saturated" else "") + f"{pred.max_utilisation:.2f}.",
                   ""]
     if any(k != "trip" for k in getattr(pred, "kinds", [])):  # fleet mode: loaded and empty trips
         lines[-2] += FLEET_MODEL
         terms = getattr(pred, "terms", {}) or {}
-        if not backlog and terms.get("fleet_capped"):
-            lines[-2] += (f" The fleet is too small for the {terms['offered_rate']:g} tasks/s offered: it serves about "
+        if not backlog and terms.get("fleet_capped") and pred.status == "saturated":
+            lines[-2] += (f" The fleet cannot serve all of the {terms['offered_rate']:.3g} tasks/s offered by the "
+                          "fixed point's account, and with no steady state it cannot say how many it serves.")
+        elif not backlog and terms.get("fleet_capped"):
+            lines[-2] += (f" The fleet is too small for the {terms['offered_rate']:.3g} tasks/s offered: it serves about "
                           f"{pred.arrival_rate:.3g} of them (robots over the mean task cycle, back to back — the "
                           "others queue), and the figures are those of the tasks served.")
     if outside_validated(pred):

@@ -148,9 +148,16 @@ def verdict_line(validation: Validation | None, routing: str) -> str:
     model = MODEL_WORDS.get(validation.judged, validation.judged)
     err = next((e for e in validation.model_errors() if e[0] == validation.judged), None)
     zero = " (every compared fraction is 0 or 1)" if err is not None and err[3] == 0 else ""
-    within = (f"{model} mean error {err[1]:.4f} against binomial noise {err[3]:.4f}{zero}, " if err is not None else f"{model} "
-              ) + (f"within ±{validation.tolerance:g} on {100 * ok / len(col):.0f} % of the compared node rows"
-                   + (f" ({undecided} undecided: too few trips)" if undecided else ""))
+    n = len(col)
+    if undecided == n:  # "within on 0 %" read as a failure where nothing could be told
+        told = (f"the ±{validation.tolerance:g} test cannot tell on any of the {n} compared node row"
+                f"{'s' if n != 1 else ''} (too few trips)")
+    else:
+        told = (f"within ±{validation.tolerance:g} on {ok} of the {n} compared node rows ({100 * ok / n:.0f} %)"
+                + (f", outside on {n - ok - undecided}" if n - ok - undecided else "")
+                + (f", {undecided} undecided (too few trips)" if undecided else ""))
+    within = (f"{model} mean error {err[1]:.4f} against binomial noise {err[3]:.4f}{zero}, " if err is not None
+              else f"{model} ") + told
     if validation.judged == "paper":
         return f"validation: {exact}; {within}"
     return f"validation ({routing} routing): {within}; {exact}"

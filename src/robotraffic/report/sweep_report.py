@@ -161,6 +161,10 @@ def saturated_points(result: SweepResult, scenario) -> list[str]:
             if row.get("saturated_runs", 0) > 0:
                 what.append(f"{int(row['saturated_runs'])} of {int(row['replications'])} runs halted by saturation "
                             "(more than limits.max_waiting trips in the system)")
+        if "fixed point" in mark and "simulation" not in mark:
+            lines.append(f"point {p} ({where}): the congestion fixed point saturated, but the simulation delivered the "
+                         "traffic offered — the model failed first, not the network")
+            continue
         if "fixed point" in mark:
             what.append("the congestion fixed point is saturated")
         lines.append(f"point {p} ({where}) saturated: " + "; ".join(what))
@@ -383,13 +387,21 @@ def write_sweep_report(dest: str | Path, scenario, result: SweepResult, *, argv:
             from .sim_tables import SERVED_SHARE
 
             sat = point_saturation(result, scenario)
-            marked = [p for p, (_, m) in sat.items() if m]
-            if marked:
-                lines += ["**Warning: saturated at " + "; ".join(
-                    f"point {p} (" + ", ".join(f"{k}={_summary_row(result, p)[k]}" for k in keys)
-                    + f"): {sat[p][1]}" for p in marked)
-                    + ".** The waits there are those of the trips that got through, not of the traffic offered "
-                    "(`saturated` column below).", ""]
+
+            def where(p: int) -> str:
+                return f"point {p} (" + ", ".join(f"{k}={_summary_row(result, p)[k]}" for k in keys) + ")"
+
+            simulated = [p for p, (_, m) in sat.items() if "simulation" in m]
+            model_only = [p for p, (_, m) in sat.items() if m and "simulation" not in m]
+            if simulated:
+                lines += ["**Warning: saturated at " + "; ".join(f"{where(p)}: {sat[p][1]}" for p in simulated)
+                          + ".** The waits there are those of the trips that got through, not of the traffic offered "
+                          "(`saturated` column below).", ""]
+            if model_only:
+                lines += ["The congestion fixed point saturated at " + "; ".join(where(p) for p in model_only)
+                          + ", where the simulation delivered the traffic offered: there the model failed first, not "
+                          "the network, and the simulated figures are the reference (`fixed point` in the `saturated` "
+                          "column below).", ""]
             for line in collapse_lines(result, scenario):
                 lines += [f"**Collapse: {line}.**", ""]
             tline = target_line(result)
