@@ -148,3 +148,48 @@ def test_too_long_a_duration_names_the_duration(tmp_path, capsys):
     (tmp_path / "s.yaml").write_text(yaml.safe_dump(doc))
     code, _, se = run_cli(capsys, "run", tmp_path / "s.yaml", "--out", tmp_path / "r")
     assert code == 2 and "simulation.arrival_rate × simulation.duration:" in se and "limits.max_hops" in se, se
+
+
+CROSSDOCK = os.path.join(ROOT, "tests", "data", "crossdock.yaml")
+
+
+def _crossdock(**simulation) -> dict:
+    doc = yaml.safe_load(open(CROSSDOCK))
+    doc["simulation"].update(simulation)
+    return doc
+
+
+def test_a_model_only_saturation_is_not_called_the_networks(tmp_path, capsys):
+    # at 0.08 trips/s the fixed point saturates while the simulation delivers 99 %: the sweep said
+    # "saturated ... the waits there are those of the trips that got through"
+    (tmp_path / "s.yaml").write_text(yaml.safe_dump(_crossdock(replications=1)))
+    code, _, se = run_cli(capsys, "sweep", tmp_path / "s.yaml", "--set", "simulation.arrival_rate=0.08",
+                          "--out", tmp_path / "sw")
+    assert code == 0, se
+    text = (tmp_path / "sw" / "summary.md").read_text()
+    assert "the model failed first, not the network" in text and "got through" not in text, text
+    assert "the congestion fixed point saturated, but the simulation delivered the traffic offered" in se, se
+
+
+def test_a_saturated_fleet_prediction_names_the_offered_rate_and_no_served_one(tmp_path, capsys):
+    # 20 robots under hold-and-wait: the fixed point saturated and the summary said the fleet "serves about
+    # 0.00621" of the 0.08 tasks/s (a rate from the last, diverging iterate) and "simulate it" in a run report
+    doc = _crossdock(mode="fleet", arrival_rate=0.08, fleet={"robots": 20, "start": "spread"},
+                     traffic_control="hold-and-wait", replications=1, duration=2400, warmup=600)
+    (tmp_path / "s.yaml").write_text(yaml.safe_dump(doc))
+    code, _, se = run_cli(capsys, "loads", tmp_path / "s.yaml", "--out", tmp_path / "l", "--no-figures")
+    assert code == 0, se
+    text = (tmp_path / "l" / "summary.md").read_text()
+    if "**saturated**" in text:
+        assert "saturated at the 0.08 tasks/s offered" in se, se
+        assert "serves about" not in text and "cannot say how many it serves" in text
+        assert "busiest utilisation in its last iterate" in text
+    from robotraffic.report.congestion_tables import congestion_markdown
+    from types import SimpleNamespace
+
+    sat = SimpleNamespace(status="saturated", max_utilisation=3.0, arrival_rate=0.05, iterations=4,
+                          saturated=["section direction a->b"], kinds=["trip"], terms={})
+    before = congestion_markdown(sat, [], [], None)
+    assert "simulate it (`robotraffic run`) to know" in before  # loads: no simulation yet
+    after = congestion_markdown(sat, [], [], None, carried=True)
+    assert "simulate it" not in after and "the model failed first, not the network" in after
