@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import csv
 import os
 
 import pytest
@@ -193,3 +194,31 @@ def test_a_saturated_fleet_prediction_names_the_offered_rate_and_no_served_one(t
     assert "simulate it (`robotraffic run`) to know" in before  # loads: no simulation yet
     after = congestion_markdown(sat, [], [], None, carried=True)
     assert "simulate it" not in after and "the model failed first, not the network" in after
+
+
+def test_fleet_size_tells_too_few_robots_from_congestion():
+    import pandas as pd
+
+    from robotraffic.report.fleet_report import shortfall_reason
+
+    t = pd.DataFrame({"robots": [4, 8, 20, 30, 40], "tasks_per_hour": [62.0, 111.0, 178.9, 162.0, 151.6]})
+    assert shortfall_reason(t, 8).startswith("too few robots for the task rate: 20 robots serve 178.9 tasks/h")
+    for n in (20, 30, 40):  # before: "too few robots for the task rate" at 40 robots, which serve fewer than 20
+        assert shortfall_reason(t, n).startswith("not for want of robots"), n
+    rising = t.assign(tasks_per_hour=[62.0, 111.0, 150.0, 170.0, 180.0])
+    assert shortfall_reason(rising, 40).startswith("the largest fleet tried")
+
+
+def test_fleet_size_says_when_no_fleet_serves_the_tasks_and_names_implausible_fleets(tmp_path, capsys):
+    doc = _crossdock(mode="fleet", arrival_rate=0.08, fleet={"robots": 8, "start": "spread"}, replications=1,
+                     duration=2400, warmup=600)
+    (tmp_path / "s.yaml").write_text(yaml.safe_dump(doc))
+    code, so, se = run_cli(capsys, "fleet-size", tmp_path / "s.yaml", "--robots", "4,8", "--out", tmp_path / "f")
+    assert code == 0, se
+    share = [float(r["served_share"]) for r in csv.DictReader(open(tmp_path / "f" / "fleet_size.csv"))]
+    assert max(share) < 0.9, share  # 4 and 8 robots are too few for 0.08 tasks/s on this hall
+    assert "no fleet size tried serves the 288.0 tasks/h offered" in so, so
+    assert "**No fleet size tried serves the 288.0 tasks/h offered**" in (tmp_path / "f" / "summary.md").read_text()
+    code, so, se = run_cli(capsys, "fleet-size", tmp_path / "s.yaml", "--robots", "8,10000", "--out", tmp_path / "g",
+                           "--no-figures")
+    assert code == 0 and "--robots: 10,000 robots for a network of" in se, se

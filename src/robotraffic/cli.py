@@ -767,10 +767,20 @@ def fleet_size_cmd(
                   f"{int(r.replications)} runs halted; tasks/h there count only what was served before")
     from .report.sim_tables import SERVED_SHARE
 
+    from .report.fleet_report import shortfall_reason
+
     for r in table.itertuples():
         if r.served_share < SERVED_SHARE:
             _warn(f"{int(r.robots)} robots: the fleet served {100 * r.served_share:.0f} % of the tasks that arrived "
-                  "after the warm-up (too few robots for the task rate)")
+                  f"after the warm-up ({shortfall_reason(table, int(r.robots))})")
+    from .layout_checks import PLACES_FACTOR, network_places
+
+    places = network_places(sc.network)
+    big = [n for n in sizes if places and n > PLACES_FACTOR * places]
+    if big:
+        _warn(f"--robots: {', '.join(f'{n:,}' for n in big)} robots for a network of {places} places (section lanes "
+              "and capacity-limited nodes): at most that many drive at once, the others wait at their docks, which "
+              "the simulation lets hold any number")
     verdict = knee_and_collapse(table)
     knee = "no task served" if verdict["knee"] is None else f"knee at {verdict['knee']} robots ({verdict['knee_tph']:.1f} tasks/h)"
     if verdict["knee"] is not None and verdict["knee"] == max(sizes):
@@ -778,6 +788,8 @@ def fleet_size_cmd(
             knee += ", the largest fleet tried, which serves the tasks offered (the task rate sets the throughput)"
         else:
             knee += ", the largest fleet tried: throughput may still rise, try larger fleets"
+    if not sc.simulation.fleet.backlog and len(table) and (table["served_share"] < SERVED_SHARE).all():
+        knee += f"; no fleet size tried serves the {3600 * sc.simulation.arrival_rate:.1f} tasks/h offered"
     collapse = f", collapse at {', '.join(map(str, verdict['collapse']))}" if verdict["collapse"] else ""
     out.print(f"{_count(len(res.runs), 'run')} over {_count(len(sizes), 'fleet size')}, {knee}{collapse}, "
               f"in {time.monotonic() - t0:.1f} s -> {dest}/summary.md")

@@ -21,8 +21,33 @@ def _num(v: float, digits: int = 1) -> str:
     return "—" if v is None or (isinstance(v, float) and math.isnan(v)) else f"{v:.{digits}f}"
 
 
-def fleet_size_figure(path: Path, name: str, table: pd.DataFrame, knee: int | None) -> None:
-    """Tasks served per hour against fleet size, 95 % intervals; frozen points and the knee marked."""
+def shortfall_reason(table: pd.DataFrame, robots: int) -> str:
+    """Why a fleet of ``robots`` serves too few of the tasks offered, in words: too few robots when a larger
+    fleet tried serves more tasks per hour; the network when the best tried is this fleet or a smaller one
+    (more robots serve no more) and the largest tried is past it."""
+    t = table[table["tasks_per_hour"].notna()]
+    if not len(t):
+        return "no task served"
+    best = t.loc[t["tasks_per_hour"].idxmax()]
+    if int(best["robots"]) > robots:
+        return f"too few robots for the task rate: {int(best['robots'])} robots serve {best['tasks_per_hour']:.1f} tasks/h"
+    if int(t["robots"].max()) > int(best["robots"]):
+        return (f"not for want of robots: the most served is {best['tasks_per_hour']:.1f} tasks/h, with "
+                f"{int(best['robots'])} robots, and larger fleets serve no more — congestion limits it (the "
+                "robots and their empty trips in each other's way)")
+    return "the largest fleet tried: try larger fleets to tell whether robots or the network limit it"
+
+
+def offered_per_hour(scenario) -> float | None:
+    """Tasks offered per hour (fleet mode without a backlog: the arrival rate), None with a backlog."""
+    cfg = scenario.simulation
+    return None if cfg.fleet.backlog else 3600.0 * cfg.arrival_rate
+
+
+def fleet_size_figure(path: Path, name: str, table: pd.DataFrame, knee: int | None,
+                      offered: float | None = None) -> None:
+    """Tasks served per hour against fleet size, 95 % intervals; frozen points, the knee and (without a
+    backlog) the tasks offered per hour marked."""
     from .figures import plt
 
     t = table[table["tasks_per_hour"].notna()].sort_values("robots")
@@ -38,15 +63,29 @@ def fleet_size_figure(path: Path, name: str, table: pd.DataFrame, knee: int | No
         ax.plot(x[bad], y[bad], "x", color="tab:red", markersize=10, mew=2, label="runs froze (gridlock or halt)")
     if knee is not None:
         ax.axvline(knee, color="0.5", linestyle=":", label=f"knee: {knee} robots")
+    if offered is not None:
+        ax.axhline(offered, color="tab:green", linestyle="--", lw=1, label=f"tasks offered: {offered:.1f} per hour")
     ax.set_xlabel("fleet size [robots]")
     ax.set_ylabel("tasks served per hour [tasks/h]")
-    top = float(np.nanmax(np.concatenate([y, hi]))) if len(y) else 1.0
+    top = float(np.nanmax(np.concatenate([y, hi, [offered or 0.0]]))) if len(y) else 1.0
     ax.set_ylim(-0.04 * max(top, 1.0), 1.08 * max(top, 1.0))  # room for markers at 0 (a fleet that froze)
     ax.set_title(f"{name}: tasks served per hour against fleet size", fontsize=10)
     ax.legend(fontsize=8)
     fig.tight_layout()
     fig.savefig(path)
     plt.close(fig)
+
+
+def _beyond_knee(table: pd.DataFrame, verdict: dict) -> str:
+    """What robots beyond the knee do: add little, or (the largest fleet serving fewer tasks per hour than the
+    best) take throughput away."""
+    t = table[table["tasks_per_hour"].notna()].sort_values("robots")
+    last = t.iloc[-1]
+    if int(last["robots"]) > verdict["best"] and last["tasks_per_hour"] < 0.98 * verdict["best_tph"]:
+        drop = 100 * (1 - last["tasks_per_hour"] / verdict["best_tph"])
+        return (f"robots beyond the best add nothing: with {int(last['robots'])} robots tasks/h fall to "
+                f"{last['tasks_per_hour']:.1f} ({drop:.0f} % fewer), and the waits grow.")
+    return "robots beyond it add little throughput."
 
 
 def write_fleet_size_report(dest: str | Path, scenario, result: SweepResult, table: pd.DataFrame, *,
@@ -74,9 +113,15 @@ def write_fleet_size_report(dest: str | Path, scenario, result: SweepResult, tab
         if len(short):
             lines += ["**Warning: the fleet does not keep up with the tasks offered at "
                       + "; ".join(f"{int(r.robots)} robots ({100 * r.served_share:.0f} % of the tasks that arrived "
-                                  "were served)" for r in short.itertuples())
+                                  f"were served: {shortfall_reason(table, int(r.robots))})" for r in short.itertuples())
                       + ".** Tasks pile up there: its waits and tasks/h are those of a saturated fleet, not of the "
                       "traffic offered (`served_share` in `fleet_size.csv`).", ""]
+            offered = offered_per_hour(scenario)
+            if len(short) == len(table) and offered is not None:
+                lines += [f"**No fleet size tried serves the {offered:.1f} tasks/h offered**"
+                          + (" — and more robots do not help: congestion, not the number of robots, is the limit."
+                             if "congestion limits" in shortfall_reason(table, int(table["robots"].max())) else
+                             ": try larger fleets.") + "", ""]
         reps = sorted({int(n) for n in table["replications"]})
         lines += [
             f"Fleet sizes {', '.join(str(int(n)) for n in table['robots'])} robots, "
@@ -118,7 +163,7 @@ def write_fleet_size_report(dest: str | Path, scenario, result: SweepResult, tab
                     if verdict["knee_share"] >= SERVED_SHARE else
                     "it is the largest fleet tested and tasks/h may still rise: try larger fleets.")
                    if verdict["knee"] == int(table["robots"].max())
-                   else "robots beyond it add little throughput."))
+                   else _beyond_knee(table, verdict)))
         lines.append("")
         if verdict["collapse"] or verdict["frozen"]:
             what = []
@@ -133,7 +178,8 @@ def write_fleet_size_report(dest: str | Path, scenario, result: SweepResult, tab
                          "and no run gridlocked or halted.")
         if figures and table["tasks_per_hour"].notna().any():
             (tmp / "figures").mkdir()
-            fleet_size_figure(tmp / "figures" / "fleet_size.png", scenario.name, table, verdict["knee"])
+            fleet_size_figure(tmp / "figures" / "fleet_size.png", scenario.name, table, verdict["knee"],
+                              offered_per_hour(scenario))
             lines += ["", "![Tasks per hour against fleet size](figures/fleet_size.png)", "",
                       "*Tasks served per hour against fleet size, 95 % intervals over replications: the curve "
                       "flattens at the knee; a drop after the best, or a red cross, is where the fleet jams.*"]
