@@ -222,3 +222,23 @@ def test_fleet_size_says_when_no_fleet_serves_the_tasks_and_names_implausible_fl
     code, so, se = run_cli(capsys, "fleet-size", tmp_path / "s.yaml", "--robots", "8,10000", "--out", tmp_path / "g",
                            "--no-figures")
     assert code == 0 and "--robots: 10,000 robots for a network of" in se, se
+
+
+def test_set_names_list_items_by_id_and_says_what_a_section_key_is(tmp_path, capsys):
+    doc = _crossdock(duration=900, warmup=100, replications=1)
+    (tmp_path / "s.yaml").write_text(yaml.safe_dump(doc))
+    s = tmp_path / "s.yaml"
+    code, _, se = run_cli(capsys, "sweep", s, "--set", "network.edges.C1-C2.lanes=1,2", "--out", tmp_path / "a",
+                          "--no-figures")
+    assert code == 0, se  # before: "invalid literal for int() with base 10: 'C1-C2'"
+    i = next(j for j, e in enumerate(doc["network"]["edges"]) if (e["from"], e["to"]) == ("C1", "C2"))
+    code, _, se = run_cli(capsys, "sweep", s, "--set", f"network.edges.{i}.lanes=1,2", "--out", tmp_path / "b",
+                          "--no-figures")
+    assert code == 0, se
+    body = lambda f: [ln.split(",", 2)[2] for ln in (tmp_path / f / "sweep.csv").read_text().splitlines()[1:]]
+    assert body("a") == body("b")  # the id and the index set the same section
+    for key, words in (("network.edges.XX.lanes=1", "network.edges has no item with id 'XX'"),
+                       ("network.edges.99.lanes=1", "no index 99"),
+                       ("simulation=0.1", "simulation is a section of settings, not one value")):
+        code, _, se = run_cli(capsys, "sweep", s, "--set", key, "--out", tmp_path / "c")
+        assert code == 2 and se.count("\n") == 1 and words in se and "int()" not in se, (key, se)

@@ -136,12 +136,31 @@ def sorted_values(values) -> list[Any]:
     return sorted(values, key=key)
 
 
+def _item(items: list, part: str, key: str, where: str) -> int:
+    """The index in a list of the scenario (nodes, sections, landmarks, paths, ...) that ``part`` names: a list
+    index, or an item's ``id`` (a section without one by its default id, ``from-to``)."""
+    try:
+        i = int(part)
+    except ValueError:
+        for j, item in enumerate(items):
+            if isinstance(item, dict) and (item.get("id") == part or (
+                    item.get("id") is None and f"{item.get('from')}-{item.get('to')}" == part)):
+                return j
+        raise ScenarioError(f"cannot set {key}: {where} has no item with id {part!r} (give an id or a list index, "
+                            f"0 to {len(items) - 1})", tuple(key.split("."))) from None
+    if not -len(items) <= i < len(items):
+        raise ScenarioError(f"cannot set {key}: {where} has {len(items)} items, no index {i}", tuple(key.split(".")))
+    return i
+
+
 def _apply(doc: dict, key: str, value: Any) -> None:
+    """Set the dotted ``key`` of a scenario document to ``value``; list items by index or id
+    (``network.edges.C1-C2.lanes``)."""
     parts = key.split(".")
     node = doc
     for i, part in enumerate(parts[:-1]):
         if isinstance(node, list):
-            node = node[int(part)]
+            node = node[_item(node, part, key, ".".join(parts[:i]))]
             continue
         if node.get(part) is None:
             node[part] = {}
@@ -150,8 +169,12 @@ def _apply(doc: dict, key: str, value: Any) -> None:
             raise ScenarioError(f"cannot set {key}: {'.'.join(parts[: i + 1])} is not a mapping", tuple(parts))
     last = parts[-1]
     if isinstance(node, list):
-        node[int(last)] = value
+        node[_item(node, last, key, ".".join(parts[:-1]))] = value
     else:
+        if isinstance(node.get(last), dict) and not isinstance(value, dict):
+            first = next(iter(node[last]), "KEY")
+            raise ScenarioError(f"cannot set {key}={value!r}: {key} is a section of settings, not one value; set one "
+                                f"of its keys (such as {key}.{first}=...)", tuple(parts))
         node[last] = value
 
 
@@ -168,6 +191,8 @@ def expand_grid(scenario: Scenario, grid: dict[str, list[Any]], file: str = "<sc
             doc = yaml.safe_load(yaml.safe_dump(base))
             try:
                 _apply(doc, k, v)
+            except ScenarioError:
+                raise
             except (IndexError, ValueError, TypeError) as exc:
                 raise ScenarioError(f"cannot set {k}={v!r}: {exc}", path) from None
             try:
@@ -183,6 +208,8 @@ def expand_grid(scenario: Scenario, grid: dict[str, list[Any]], file: str = "<sc
         for k, v in params.items():
             try:
                 _apply(doc, k, v)
+            except ScenarioError:
+                raise
             except (IndexError, ValueError, TypeError) as exc:
                 raise ScenarioError(f"cannot set {k}={v!r}: {exc}", tuple(k.split("."))) from None
         try:
