@@ -208,7 +208,7 @@ def test_kill_9_leaves_only_a_temporary_folder_that_the_next_run_removes(tmp_pat
 BUDGETS = [
     ({"loads": {"method": "monte-carlo", "samples": 50_000}, "limits": {"max_samples": 1000}}, "loads", "limits.max_samples=1000"),
     ({"loads": {"method": "monte-carlo", "rule": "unrestricted", "samples": 100}, "limits": {"max_steps": 2}}, "loads", "limits.max_steps=2"),
-    ({"simulation": {"duration": 100000.0, "arrival_rate": 0.1}, "limits": {"max_hops": 50}}, "simulation.arrival_rate",
+    ({"simulation": {"duration": 100000.0, "arrival_rate": 0.1}, "limits": {"max_hops": 50}}, "simulation.arrival_rate × simulation.duration",
      "limits.max_hops=50"),
     ({"localization": {"paths": [{"id": "p", "control_points": [[0, 0], [500, 0]], "speed": 1}]},
       "limits": {"max_study_steps": 1000}}, "localization", "limits.max_study_steps=1000"),

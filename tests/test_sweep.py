@@ -121,7 +121,7 @@ def test_a_point_over_the_hop_limit_refuses_the_sweep_up_front(tmp_path, capsys)
                  "--out", str(tmp_path / "s")])
     lines = capsys.readouterr().err.strip().splitlines()
     assert code == 2 and len(lines) == 1, lines
-    assert lines[0].startswith(f"robotraffic: error: {f}: simulation.arrival_rate: at --set simulation.arrival_rate=0.1: ")
+    assert lines[0].startswith(f"robotraffic: error: {f}: simulation.arrival_rate × simulation.duration: at --set simulation.arrival_rate=0.1: ")
     assert "about 1,080 hops per replication > limits.max_hops=500" in lines[0]
     assert not (tmp_path / "s").exists()
 
