@@ -160,7 +160,7 @@ def test_check_and_run_estimate_the_work_and_run_refuses_above_max_hops(tmp_path
     code, out, err = run_cli(capsys, "run", f, "--out", tmp_path / "r", "--no-figures")
     lines = err.strip().splitlines()
     assert code == 2 and len(lines) == 1, err
-    assert lines[0].startswith(f"robotraffic: error: {f}: simulation.arrival_rate: ")
+    assert lines[0].startswith(f"robotraffic: error: {f}: simulation.arrival_rate × simulation.duration: ")
     assert "about 3,600 hops per replication > limits.max_hops=500" in lines[0]
     assert not (tmp_path / "r").exists()
 
