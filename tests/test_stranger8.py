@@ -242,3 +242,23 @@ def test_set_names_list_items_by_id_and_says_what_a_section_key_is(tmp_path, cap
                        ("simulation=0.1", "simulation is a section of settings, not one value")):
         code, _, se = run_cli(capsys, "sweep", s, "--set", key, "--out", tmp_path / "c")
         assert code == 2 and se.count("\n") == 1 and words in se and "int()" not in se, (key, se)
+
+
+def test_a_sweep_says_where_its_measured_span_starts(tmp_path, capsys):
+    # `--warmup mser5` left no trace but the Reproduce line
+    doc = yaml.safe_load(open(TWO))
+    doc["simulation"] = {"duration": 3600.0, "arrival_rate": 0.05, "warmup": 120.0}
+    (tmp_path / "s.yaml").write_text(yaml.safe_dump(doc))
+    base = ("sweep", tmp_path / "s.yaml", "--set", "simulation.arrival_rate=0.02,0.05", "--replications", "2",
+            "--no-figures")
+    for how in ("fixed", "mser5"):
+        code, _, se = run_cli(capsys, *base, "--warmup", how, "--out", tmp_path / how)
+        assert code == 0, se
+        starts = [float(r["measured_from"]) for r in csv.DictReader(open(tmp_path / how / "sweep.csv"))]
+        text = (tmp_path / how / "summary.md").read_text()
+        assert len(starts) == 4 and all(s >= 120.0 for s in starts)
+        if how == "fixed":
+            assert starts == [120.0] * 4 and "Warm-up: the first 120 s of every run are not counted" in text
+        else:
+            assert "Warm-up: MSER-5 (White 1997)" in text
+            assert f"starts at t = {min(starts):.0f}–{max(starts):.0f} s" in text, text

@@ -49,7 +49,7 @@ __all__ = [
 METRICS = [
     "trips", "unfinished", "throughput_per_hour", "tasks_served", "tasks_per_hour", "mean_trip_time", "mean_wait",
     "p95_wait", "deadlocks", "halted", "gridlocks", "gridlock_time", "sigma_across_max", "p_violation",
-    "tasks_offered", "growing",
+    "tasks_offered", "growing", "measured_from",
 ]
 
 
@@ -342,6 +342,8 @@ def run_point(doc: dict, replication: int, warmup: str = "fixed", congestion: bo
                           else sum(1 for a in res.arrivals if a[0] >= start)),
         # open mode: 1 when the trips in the system grew steadily (SimResult.growth), 0 else
         "growing": int(res.growth(start)[3]) if cfg.mode == "open" else 0,
+        # seconds: where the measured span starts (the scenario's warm-up, or MSER-5's cut when later)
+        "measured_from": float(start),
         "_waits": waits,
         "_seconds": time.perf_counter() - t0,
     }
@@ -381,6 +383,7 @@ class SweepResult:
     congestion_status: dict = field(default_factory=dict)  # point -> the fixed point's status
     # --target-halfwidth: {"metric", "halfwidth", "max_replications", "missed": [(point, replications, half-width)]}
     target: dict | None = None
+    warmup: str = "fixed"  # "fixed" (the scenario's simulation.warmup) or "mser5" (cut per run, `measured_from`)
 
 
 def _halted_by_saturation(grp: pd.DataFrame) -> pd.Series:
@@ -600,7 +603,8 @@ def sweep(
     time_df = pd.DataFrame(sorted(timings, key=lambda t: (t["point"], t["replication"])),
                            columns=["point", "replication", "seconds"])
     out = SweepResult(runs=runs, summary=summary, failures=fail_df, timings=time_df, keys=keys,
-                      interrupted=interrupted, grid={k: list(v) for k, v in grid.items()}, target=target)
+                      interrupted=interrupted, grid={k: list(v) for k, v in grid.items()}, target=target,
+                      warmup=warmup)
     if congestion and payloads and not interrupted:
         from .congestion_error import error_table
 

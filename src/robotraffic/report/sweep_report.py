@@ -91,6 +91,23 @@ def point_saturation(result: SweepResult, scenario) -> dict[int, tuple[float, st
     return out
 
 
+def warmup_sentence(result: SweepResult, scenario) -> str:
+    """Where the measured span of the runs starts: the scenario's warm-up, or (``--warmup mser5``) MSER-5's
+    cut per run, with its range over the runs."""
+    w = scenario.simulation.warmup
+    if result.warmup != "mser5":
+        return (f"Warm-up: the first {w:g} s of every run are not counted (`simulation.warmup`; `measured_from` "
+                "in `sweep.csv`).")
+    col = result.runs["measured_from"] if "measured_from" in result.runs else pd.Series(dtype=float)
+    col = col.dropna()
+    if not len(col):
+        return "Warm-up: MSER-5 (White 1997) per run; no run completed a trip, so none was cut."
+    cut = int((col > w + 1e-9).sum())
+    return (f"Warm-up: MSER-5 (White 1997) on each run's sequence of trip waits, never before the scenario's warm-up "
+            f"({w:g} s): the measured span starts at t = {col.min():.0f}–{col.max():.0f} s (mean {col.mean():.0f} s), "
+            f"later than {w:g} s in {cut} of {len(col)} runs (`measured_from` in `sweep.csv`).")
+
+
 def _fleet_served_share(d: dict) -> float:
     """Fleet mode: tasks served / tasks offered (means over the replications; NaN with a backlog,
     where nothing is offered in excess, or when nothing arrived). NaN compares False."""
@@ -365,6 +382,8 @@ def write_sweep_report(dest: str | Path, scenario, result: SweepResult, *, argv:
             "",
             "Replication r of every point uses the same random streams (common random numbers), spawned "
             "from the scenario seed, so the results do not depend on the order or the executor.",
+            "",
+            warmup_sentence(result, scenario),
             "",
         ]
         if len(result.summary):
