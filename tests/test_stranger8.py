@@ -262,3 +262,22 @@ def test_a_sweep_says_where_its_measured_span_starts(tmp_path, capsys):
         else:
             assert "Warm-up: MSER-5 (White 1997)" in text
             assert f"starts at t = {min(starts):.0f}–{max(starts):.0f} s" in text, text
+
+
+def test_the_summary_shows_whether_the_trips_in_the_system_keep_rising(tmp_path, capsys):
+    # a run at its limit (trips in the system 18 -> 60, below the growth test's threshold) read as calm
+    doc = yaml.safe_load(open(TWO))
+    doc["simulation"] = {"duration": 2000.0, "arrival_rate": 0.1, "warmup": 200.0, "replications": 2}
+    (tmp_path / "s.yaml").write_text(yaml.safe_dump(doc))
+    code, _, se = run_cli(capsys, "run", tmp_path / "s.yaml", "--out", tmp_path / "r", "--no-figures")
+    assert code == 0, se
+    trips = list(csv.DictReader(open(tmp_path / "r" / "trips.csv")))
+    ends = {int(r["replication"]): float(r["end_time"]) for r in csv.DictReader(open(tmp_path / "r" / "sim_meta.csv"))}
+
+    def count(rep: int, t: float) -> int:  # appeared by t, not arrived by t (trips.csv, by hand)
+        return sum(1 for r in trips if int(r["replication"]) == rep and float(r["depart"]) <= t
+                   and (r["arrive"] == "" or float(r["arrive"]) > t))
+
+    want = "; ".join(" → ".join(str(count(k, t)) for t in (200.0, (200.0 + ends[k]) / 2, ends[k])) for k in (0, 1))
+    row = next(ln for ln in (tmp_path / "r" / "summary.md").read_text().splitlines() if "trips in the system" in ln)
+    assert row.endswith(f"| {want} |"), (row, want)

@@ -299,6 +299,14 @@ def _control_sentence(scenario) -> str:
             "(docs/simulation.md).")
 
 
+def in_system_trend(results: list[SimResult], most: int = 3) -> str:
+    """``18 → 35 → 60; 20 → 31 → 47``: the trips in the system at the warm-up's end, midway and at the end of
+    the first ``most`` replications (:meth:`SimResult.growth`) — a count that keeps rising is a queue near or
+    past its limit even where the run still delivered what was offered."""
+    parts = [" → ".join(str(n) for n in res.growth()[:3]) for res in results[:most]]
+    return "; ".join(parts) + ("; …" if len(results) > most else "")
+
+
 def sim_markdown(scenario, net: RoadNetwork, results: list[SimResult], validation: Validation,
                  figures: dict[str, str], *, occupancy: list[tuple] | None = None,
                  position_errors: list[tuple] | None = None) -> str:
@@ -326,6 +334,8 @@ def sim_markdown(scenario, net: RoadNetwork, results: list[SimResult], validatio
         "|---|---:|",
         f"| trips that appeared after the warm-up and completed (the trip times and waits below) | {len(done)} |",
         f"| trips still under way at the end | {unfinished} |",
+        *([f"| trips in the system (under way or waiting at their origin) at the warm-up's end → midway → at the end "
+           f"| {in_system_trend(results)} |"] if cfg.mode == "open" else []),
         f"| trips delivered after the warm-up (reached their destination then, whenever they appeared) | {delivered} |",
         f"| throughput (trips delivered per hour after the warm-up) | {3600 * delivered / span if span > 0 else 0:.1f} trips/h |",
         f"| tasks served ({task_word} delivered) after warm-up | {tasks} |",
