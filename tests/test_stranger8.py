@@ -281,3 +281,18 @@ def test_the_summary_shows_whether_the_trips_in_the_system_keep_rising(tmp_path,
     want = "; ".join(" → ".join(str(count(k, t)) for t in (200.0, (200.0 + ends[k]) / 2, ends[k])) for k in (0, 1))
     row = next(ln for ln in (tmp_path / "r" / "summary.md").read_text().splitlines() if "trips in the system" in ln)
     assert row.endswith(f"| {want} |"), (row, want)
+
+
+def test_a_landmark_label_moves_off_a_node_label():
+    import numpy as np
+
+    from robotraffic.report.landmark_report import LABEL_OFFSETS, _label_offset
+
+    pt = 0.05  # metres per point
+    at = np.array([10.0, 10.0])
+    default = at + (np.array(LABEL_OFFSETS[0], dtype=float) + [7.0, 4.0]) * pt  # a 2-character label's centre
+    assert _label_offset(at, 2, [np.array([0.0, 0.0])], pt) == LABEL_OFFSETS[0]  # nothing near: the usual place
+    moved = _label_offset(at, 2, [default], pt)  # a node label right there (the stranger's "P3" over "IN7")
+    assert moved != LABEL_OFFSETS[0]
+    centre = at + (np.array(moved, dtype=float) + [7.0, 4.0]) * pt
+    assert np.hypot(*(centre - default)) > 7 * pt

@@ -70,8 +70,13 @@ def _before_after_figure(path: Path, scenario, net, res, new, crit_before, crit_
         if extra:
             ax.scatter([x for _, x, _ in extra], [y for _, _, y in extra], marker="*", s=220, c="tab:green",
                        edgecolors="k", label="planned landmark", zorder=4)
+        pt = span[0] / (panel_w * 72.0)  # metres per typographic point, about (the panel is panel_w inches wide)
+        taken = [net.xy[i] + np.array([5 + 3.5 * len(nid), 8]) * pt for i, nid in enumerate(net.node_ids)]
+        taken += [net.xy[i] for i in range(len(net.node_ids))]
         for lid, x, y in old + list(extra):
-            ax.annotate(lid, (x, y), xytext=(6, -12), textcoords="offset points", fontsize=7, zorder=5,
+            offset = _label_offset(np.array([x, y]), len(lid), taken, pt)
+            taken.append(np.array([x, y]) + (np.array(offset) + [3.5 * len(lid), 4]) * pt)
+            ax.annotate(lid, (x, y), xytext=offset, textcoords="offset points", fontsize=7, zorder=5,
                         color="tab:green" if (lid, x, y) in extra else "tab:blue", bbox=box, gid="landmark-label")
         ax.set_title(title if not extra else f"{title}: {len(extra)} planned landmark(s)", fontsize=10)
         ax.set_xlabel("x [m]")
@@ -79,7 +84,7 @@ def _before_after_figure(path: Path, scenario, net, res, new, crit_before, crit_
         ax.set_ylim(lo[1], hi[1])
         ax.set_aspect("equal", adjustable="box")
         if ax.get_legend_handles_labels()[0]:  # below the panel: inside it hides node labels
-            ax.legend(fontsize=8, loc="upper center", bbox_to_anchor=(0.5, -0.1), ncol=2, frameon=False)
+            ax.legend(fontsize=8, loc="upper center", bbox_to_anchor=(0.5, -0.14), ncol=2, frameon=False)
     axes[0].set_ylabel("y [m]")
     cax = axes[1].inset_axes([1.04, 0.0, 0.035, 1.0])  # exactly as tall as the panel, clear of its labels
     cb = fig.colorbar(lc, cax=cax)
@@ -88,6 +93,26 @@ def _before_after_figure(path: Path, scenario, net, res, new, crit_before, crit_
                  fontsize=10)
     fig.savefig(path, bbox_inches="tight", pad_inches=0.1)
     plt.close(fig)
+
+
+LABEL_OFFSETS = ((6, -12), (-8, -14), (6, 6), (-14, 6), (8, -3), (-16, -3))
+"""Where a landmark's label may go, in points from its star (below right first, as before)."""
+
+
+def _label_offset(at: np.ndarray, chars: int, taken: list, pt: float) -> tuple[int, int]:
+    """The offset of :data:`LABEL_OFFSETS` whose label centre (``chars`` characters of 7-point text) lies
+    farthest from the centres already ``taken`` (node labels, nodes, earlier landmark labels), metres."""
+    if not taken:
+        return LABEL_OFFSETS[0]
+    pts = np.array(taken)
+
+    def clearance(off) -> float:
+        centre = at + (np.array(off, dtype=float) + [3.5 * chars, 4.0]) * pt
+        return float(np.min(np.hypot(*(pts - centre).T)))
+
+    best = max(LABEL_OFFSETS, key=clearance)
+    # keep the usual place unless another is clearly better (two character widths)
+    return LABEL_OFFSETS[0] if clearance(LABEL_OFFSETS[0]) >= clearance(best) - 7 * pt else best
 
 
 def write_landmark_report(dest, scenario, planned, net, res, new, before, after, trace, crit_before, crit_after, *,
