@@ -110,9 +110,12 @@ def _label_offset(at: np.ndarray, chars: int, taken: list, pt: float) -> tuple[i
         centre = at + (np.array(off, dtype=float) + [3.5 * chars, 4.0]) * pt
         return float(np.min(np.hypot(*(pts - centre).T)))
 
+    usual = clearance(LABEL_OFFSETS[0])
+    if usual >= 20 * pt:  # nothing within a label's length of the usual place
+        return LABEL_OFFSETS[0]
     best = max(LABEL_OFFSETS, key=clearance)
     # keep the usual place unless another is clearly better (two character widths)
-    return LABEL_OFFSETS[0] if clearance(LABEL_OFFSETS[0]) >= clearance(best) - 7 * pt else best
+    return LABEL_OFFSETS[0] if usual >= clearance(best) - 7 * pt else best
 
 
 def write_landmark_report(dest, scenario, planned, net, res, new, before, after, trace, crit_before, crit_after, *,
