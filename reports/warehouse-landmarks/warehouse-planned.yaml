@@ -2062,6 +2062,7 @@ limits:
   max_steps: 100000
   loads_seconds: 900.0
   max_hops: 50000000
+  max_runs: 10000
   max_waiting: 2000
   max_study_steps: 2000000
   max_map_points: 200000000

@@ -96,6 +96,9 @@ def warmup_sentence(result: SweepResult, scenario) -> str:
     cut per run, with its range over the runs."""
     w = scenario.simulation.warmup
     if result.warmup != "mser5":
+        if w <= 0:
+            return ("Warm-up: none (`simulation.warmup` is 0): every run is measured from its start, empty network "
+                    "included (`measured_from` in `sweep.csv`; `--warmup mser5` cuts it per run).")
         return (f"Warm-up: the first {w:g} s of every run are not counted (`simulation.warmup`; `measured_from` "
                 "in `sweep.csv`).")
     col = result.runs["measured_from"] if "measured_from" in result.runs else pd.Series(dtype=float)
