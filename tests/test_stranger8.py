@@ -296,3 +296,41 @@ def test_a_landmark_label_moves_off_a_node_label():
     assert moved != LABEL_OFFSETS[0]
     centre = at + (np.array(moved, dtype=float) + [7.0, 4.0]) * pt
     assert np.hypot(*(centre - default)) > 7 * pt
+
+
+DATA = os.path.join(ROOT, "tests", "data")
+
+
+def test_an_opentcs_length_rounded_to_the_millimetre_is_no_unit_slip(tmp_path, capsys):
+    # openTCS keeps whole millimetres: a diagonal path of 4716.99 mm is stored 4716 or 4717; 4716 warned
+    # "a unit slip?" though it is half a millimetre short, 4000 (a real slip) must still warn
+    src = open(os.path.join(DATA, "opentcs-small.xml")).read()
+    for length, warned in (("4716", False), ("4000", True)):
+        f = tmp_path / f"p{length}.xml"
+        f.write_text(src.replace('sourcePoint="P2" destinationPoint="P3" length="4717"',
+                                 f'sourcePoint="P2" destinationPoint="P3" length="{length}"'))
+        code, _, se = run_cli(capsys, "convert", f, "--out", tmp_path / f"p{length}.yaml")
+        assert code == 0, se
+        assert ("unit slip" in se) is warned, (length, se)
+
+
+def test_lif_numbers_and_ids_must_have_their_json_types(tmp_path, capsys):
+    import json
+
+    base = json.load(open(os.path.join(DATA, "lif-small.json")))
+    cases = []
+    d = json.loads(json.dumps(base))
+    d["layouts"][0]["nodes"][1]["nodePosition"]["x"] = "5"  # text where the spec has a number: was taken as 5.0
+    cases.append((d, "layouts.0.nodes.1.nodePosition.x: must be a number (metres), not '5'"))
+    d = json.loads(json.dumps(base))
+    old = d["layouts"][0]["nodes"][0]["nodeId"]
+    text = json.dumps(d).replace(f'"{old}"', "7")  # an integer id and its references: was "no layout has node 7"
+    cases.append((json.loads(text), "layouts.0.nodes.0.nodeId: must be a string, not 7"))
+    d = json.loads(json.dumps(base))
+    del d["layouts"][0]["nodes"][1]["nodePosition"]["y"]
+    cases.append((d, "layouts.0.nodes.1.nodePosition.y: missing (metres)"))  # was "not None"
+    for i, (doc, words) in enumerate(cases):
+        f = tmp_path / f"l{i}.json"
+        f.write_text(json.dumps(doc))
+        code, _, se = run_cli(capsys, "convert", f, "--out", tmp_path / f"l{i}.yaml", "--vehicle-type", "acme.tugger")
+        assert code == 2 and se.count("\n") == 1 and words in se, (words, se)

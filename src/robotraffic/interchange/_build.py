@@ -71,6 +71,12 @@ class Converted:
     source: str = ""
 
 
+
+ROUNDING = 1e-3
+"""Metres by which a connection's length may fall short of the straight distance between its points before it is
+called a unit slip: openTCS stores whole millimetres, so a diagonal path is up to half a millimetre short. Within
+it the straight distance is taken without a word."""
+
 def scenario_id(text: str) -> str:
     """A scenario id (no whitespace) from a name in a layout file.
 
@@ -128,13 +134,16 @@ def read_bytes(path: str | Path) -> bytes:
         raise ScenarioError(f"cannot read: {exc.strerror or exc}", file=file) from None
 
 
-def number(value: Any, where: tuple, file: str, what: str, *, positive: bool = False) -> float:
-    """A finite number (JSON number or numeric text); anything else is bad input at ``where``."""
-    if isinstance(value, bool) or value is None:
+def number(value: Any, where: tuple, file: str, what: str, *, positive: bool = False, text: bool = True) -> float:
+    """A finite number (a JSON number, or numeric text where ``text``: XML attributes are text); anything else
+    is bad input at ``where`` ("missing" when absent)."""
+    if value is None:
+        raise ScenarioError(f"missing ({what})", where, file=file)
+    if isinstance(value, bool):
         ok = False
     elif isinstance(value, (int, float)):
         ok = True
-    elif isinstance(value, str):
+    elif isinstance(value, str) and text:
         try:
             value = float(value)
             ok = True
@@ -237,9 +246,11 @@ def assemble(
             continue
         straight = math.dist(pos[a.u], pos[a.v])
         length = a.length
-        if length is not None and length < straight * (1 - 1e-6):  # no way between two points is shorter
+        if length is not None and length < straight - ROUNDING:  # no way between two points is shorter
             short.append(f"{a.label} {length:g} m < {straight:g} m")
             length = None
+        elif length is not None and length < straight:  # a length rounded to whole millimetres (openTCS)
+            length = straight
         if length is None and straight <= 0:
             length = ZERO_LENGTH
             zero.append(a.label)

@@ -158,9 +158,7 @@ def _props(obj: dict, keys: tuple[str, ...], where: tuple, file: str) -> tuple[s
 
 
 def _string(obj: dict, key: str, where: tuple, file: str, what: str) -> str:
-    v = obj.get(key)
-    if isinstance(v, (int, float)) and not isinstance(v, bool):
-        v = str(v)
+    v = obj.get(key)  # LIF ids are strings: a number is refused here rather than missed as a reference later
     if not isinstance(v, str) or not v:
         article = "an" if key[:1].lower() in "aeio" else "a"  # an endNodeId, a startNodeId
         raise ScenarioError(f"missing ({what} needs {article} {key} string)" if v is None
@@ -290,8 +288,8 @@ def _nodes(raw: list, props: list, r: _Reading) -> list[dict]:
         if not isinstance(pos, dict):
             raise ScenarioError("missing (a node needs nodePosition {x, y} in metres)" if pos is None
                                 else "must be an object {x, y}", (*nw, "nodePosition"), file=r.file)
-        x = number(pos.get("x"), (*nw, "nodePosition", "x"), r.file, "metres")
-        y = number(pos.get("y"), (*nw, "nodePosition", "y"), r.file, "metres")
+        x = number(pos.get("x"), (*nw, "nodePosition", "x"), r.file, "metres", text=False)
+        y = number(pos.get("y"), (*nw, "nodePosition", "y"), r.file, "metres", text=False)
         r.ignored.note("node", n)
         found = r.prop_for(props[i][1], nw)
         if found is None:
@@ -349,11 +347,11 @@ def _edges(raw: list, props: list, r: _Reading) -> list[Arc]:
         speed = None
         for key in ("maxSpeed", "maximumSpeed"):
             if prop.get(key) is not None:
-                speed = number(prop[key], (*pw, key), r.file, "m/s", positive=True)
+                speed = number(prop[key], (*pw, key), r.file, "m/s", positive=True, text=False)
         length = None
         plg = prop.get("physicalLineGuidedProperty")
         if isinstance(plg, dict) and plg.get("length") is not None:
-            length = number(plg["length"], (*pw, "physicalLineGuidedProperty", "length"), r.file, "metres",
+            length = number(plg["length"], (*pw, "physicalLineGuidedProperty", "length"), r.file, "metres", text=False,
                             positive=True)
         sid = scenario_id(eid)
         if sid in taken:
