@@ -334,3 +334,51 @@ def test_lif_numbers_and_ids_must_have_their_json_types(tmp_path, capsys):
         f.write_text(json.dumps(doc))
         code, _, se = run_cli(capsys, "convert", f, "--out", tmp_path / f"l{i}.yaml", "--vehicle-type", "acme.tugger")
         assert code == 2 and se.count("\n") == 1 and words in se, (words, se)
+
+
+def _slowing(**path) -> dict:
+    doc = yaml.safe_load(open(SLOWING))
+    doc["localization"]["paths"][0].update(path)
+    doc["localization"]["map_matrix"] = {"cell": 0.2, "samples": 50}
+    return doc
+
+
+def test_no_landmarks_and_paths_no_speed_helps_are_said(tmp_path, capsys):
+    doc = _slowing()
+    doc["network"]["landmarks"] = []
+    (tmp_path / "s.yaml").write_text(yaml.safe_dump(doc))
+    code, _, se = run_cli(capsys, "uncertainty", tmp_path / "s.yaml", "--out", tmp_path / "u", "--no-figures")
+    assert code == 0, se
+    text = (tmp_path / "u" / "summary.md").read_text()
+    assert "**The scenario has no landmarks**" in text  # before: silent, v_max 0.000 in the table
+    row = next(ln for ln in text.splitlines() if ln.startswith("| constriction |"))
+    assert row.endswith("| none |"), row
+    assert "No speed meets the tolerance on 1 path(s): constriction" in text
+
+
+def test_an_exact_start_records_no_fix_and_a_triggered_path_compares_speeds_under_one_rule(tmp_path, capsys):
+    import csv as _csv
+
+    from robotraffic.localization.study import run_studies
+    from robotraffic.scenario import parse_scenario
+
+    for trigger in (False, True):
+        doc = _slowing(trigger=trigger)
+        (tmp_path / "s.yaml").write_text(yaml.safe_dump(doc))
+        code, _, se = run_cli(capsys, "uncertainty", tmp_path / "s.yaml", "--out", tmp_path / f"u{trigger}")
+        assert code == 0, se
+        fixes = list(_csv.DictReader(open(tmp_path / f"u{trigger}" / "fix_points.csv")))
+        # a measurement at a definite start (σ = 0) changes nothing: it was recorded as a fix at s = 0
+        assert fixes and all(float(f["sigma_across_before"]) > 0 for f in fixes), fixes[:2]
+        st = run_studies(parse_scenario(doc), maps=False)
+        slow = st.slow["constriction"]
+        res = st.results[0]
+        if trigger:  # the slowing-down figure: the full speed by the periodic rule, then half and a quarter
+            assert [r.speed for r in slow] == [res.speed, res.speed / 2, res.speed / 4]
+            every = res.speed * res.period
+            assert [round(f[0], 9) for f in slow[0].fixes] == \
+                [round(every * k, 9) for k in range(1, int((st.paths["constriction"].length + 1e-9) // every) + 1)]
+            tol = doc["localization"]["tolerance"]["across"]
+            assert all(f[4] >= tol - 1e-3 for f in res.fixes)  # triggered: where σ reached the tolerance (0.05 m steps)
+        else:
+            assert [r.speed for r in slow] == [res.speed / 2, res.speed / 4]

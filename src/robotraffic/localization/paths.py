@@ -279,6 +279,12 @@ class PathStudy:
             take = (s >= next_fix - 1e-9) if not trigger else (
                 i == 0 or (tolerance is not None and across_sigma(cov, poses[i, 2]) >= tolerance
                            and s - last_take >= fix_every - 1e-9))
+            if take and not cov.any():
+                # an exact start (dead reckoning from a definite point): a measurement changes nothing, so none is
+                # recorded (it was a "fix" at s = 0 with σ 0 before and after)
+                take = False
+                if not trigger:
+                    next_fix += fix_every
             if take:
                 last_take = s
             across = across_sigma(cov, poses[i, 2])

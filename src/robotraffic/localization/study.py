@@ -201,7 +201,10 @@ def run_studies(scenario: Scenario, net: RoadNetwork | None = None, *, sections:
         _check_budget(scenario, i, spec, path, st, period, maps)
         res = st.run(spec.speed, period, tolerance=tol, trigger=spec.trigger)
         out.results.append(res)
-        out.slow[spec.id] = [st.run(spec.speed * f, period, record=True) for f in (0.5, 0.25)]
+        # slower runs fix every period; a triggered path gets its full-speed run by that rule too, so that the
+        # comparison of speeds (the slowing-down figure) is of one rule, the one the speed limits use
+        out.slow[spec.id] = [st.run(spec.speed * f, period, record=True)
+                             for f in ((1.0, 0.5, 0.25) if spec.trigger else (0.5, 0.25))]
         if maps:
             out.maps[spec.id] = map_matrix(
                 st, spec.speed, period, cell=loc.map_matrix.cell, samples=loc.map_matrix.samples,

@@ -70,9 +70,13 @@ def write_loc_figures(folder: Path, scenario, studies: Studies) -> dict[str, lis
         slow = studies.slow.get(pid, [])
         if slow:
             f = f"figures/slowing_{pid}.png"
-            sigma_profile(folder / f, [res, *slow], [f"{r.speed:g} m/s" for r in (res, *slow)], tol,
+            triggered = len(slow) > 2 and slow[0].speed == res.speed  # its full-speed run fixes every period here
+            runs = slow if triggered else [res, *slow]
+            sigma_profile(folder / f, runs, [f"{r.speed:g} m/s" for r in runs], tol,
                           f"{pid}: effect of slowing down (fix every {res.period:g} s)")
-            figs.append((f, "Slower driving puts the fixes closer together and keeps σ across lower (Fig. 9)."))
+            figs.append((f, "Slower driving puts the fixes closer together and keeps σ across lower (Fig. 9)."
+                         + (" The path is triggered, but every curve here fixes every period — the rule the speed "
+                            "limits use — so that the speeds compare under one rule." if triggered else "")))
         if pid in studies.maps:
             freq, extent, *along = studies.maps[pid]
             f = f"figures/map_matrix_{pid}.png"
@@ -126,17 +130,28 @@ def loc_markdown(scenario, studies: Studies, figures: dict[str, list[tuple[str, 
         spec = next((p for p in loc.paths if p.id == res.path), None)
         period = (spec.period if spec is not None and spec.period else rb.range_sensor.period)
         trig = " (triggered)" if spec is not None and spec.trigger else ""
+        v = vmax.get(("path", res.path), float("nan"))
         lines.append(
             f"| {res.path} | {studies.paths[res.path].length:.1f} | {res.speed:g} | {period:g}{trig} | {len(res.fixes)} | "
-            f"{across.max():.4f} | {along.max():.4f} | {over:.1%} | {vmax.get(('path', res.path), float('nan')):.3f} |"
+            f"{across.max():.4f} | {along.max():.4f} | {over:.1%} | {'none' if v == 0 else f'{v:.3f}'} |"
         )
         del s
+    no_path = [res.path for res in studies.results if vmax.get(("path", res.path)) == 0]
+    if not scenario.network.landmarks:
+        lines[2:2] = ["**The scenario has no landmarks** (`network.landmarks`): no fix is possible, so σ across grows "
+                      "with the distance driven on every path and section, and no speed keeps it under the "
+                      "tolerance — v_max is none everywhere; place landmarks (`robotraffic plan-landmarks`).", ""]
+    if no_path:
+        lines += ["", f"No speed meets the tolerance on {len(no_path)} path(s): {', '.join(no_path)} (v_max none: σ across "
+                  "stays over the tolerance at every speed studied) — add a landmark in view of them."]
     if any(p.trigger for p in loc.paths):
         lines += ["", "A triggered path fixes as soon as σ across reaches the tolerance, so it runs just over it between "
                   "the trigger and the measurement; its v_max is that of a fix every period (the rule the speed limits "
                   "use), not of the trigger."]
     if any(r[0] == "section" for r in studies.speed_limits):
-        caps, hopeless = speed_caps if speed_caps is not None else ({}, [])
+        # without the study's binding caps (`uncertainty`), the sections no speed helps are those of v_max 0
+        caps, hopeless = speed_caps if speed_caps is not None else (
+            {}, [r[1] for r in studies.speed_limits if r[0] == "section" and r[4] == 0])
         vmax_sec = {r[1]: r[4] for r in studies.speed_limits if r[0] == "section"}
         binding = sorted(caps, key=lambda sid: (vmax_sec[sid], sid))
         lines += ["", "Binding speed limits on road sections (the largest speed keeping σ across under the tolerance, "
