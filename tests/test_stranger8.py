@@ -382,3 +382,34 @@ def test_an_exact_start_records_no_fix_and_a_triggered_path_compares_speeds_unde
             assert all(f[4] >= tol - 1e-3 for f in res.fixes)  # triggered: where σ reached the tolerance (0.05 m steps)
         else:
             assert [r.speed for r in slow] == [res.speed / 2, res.speed / 4]
+
+
+def test_grid_sites_stay_near_the_hall_and_a_negligible_plan_says_so(tmp_path, capsys):
+    import numpy as np
+
+    from robotraffic.network import RoadNetwork
+    from robotraffic.planning import candidate_sites
+    from robotraffic.scenario import parse_scenario
+
+    doc = yaml.safe_load(open(CROSSDOCK))
+    sc = parse_scenario(doc)
+    net = RoadNetwork(sc)
+    sites = candidate_sites(sc, net, ["grid"], 5.0)
+    known = np.vstack([net.xy, *(np.asarray(p, dtype=float) for p in doc["network"]["obstacles"]),
+                       np.array([[m["x"], m["y"]] for m in doc["network"]["landmarks"]], dtype=float)])
+    assert len(sites) and np.all(sites >= known.min(axis=0) - 2.5 - 1e-9) and np.all(sites <= known.max(axis=0) + 2.5 + 1e-9)
+    # corridors far wider than the error: the planner's objective is ~1e-17 (it optimised 6e-17 -> 3e-37 and
+    # said "the fleet confirms the improvement")
+    d = yaml.safe_load(open(os.path.join(ROOT, "scenarios", "paper-constriction.yaml")))
+    for e in d["network"]["edges"]:
+        e["width"] = 3.0
+    (tmp_path / "w.yaml").write_text(yaml.safe_dump(d))
+    code, so, se = run_cli(capsys, "plan-landmarks", tmp_path / "w.yaml", "--budget", "1", "--out", tmp_path / "p",
+                           "--no-figures")
+    assert code == 0, se
+    text = (tmp_path / "p" / "summary.md").read_text()
+    import re
+
+    before = float(re.search(r"\*\*([0-9.eE+-]+) → ", text).group(1))
+    assert (before < 1e-6) == ("**The violation is already negligible before the plan**" in text), (before, text[:400])
+    assert before < 1e-6 and "negligible before" in so

@@ -849,9 +849,12 @@ def plan_landmarks_cmd(
         measured = (fleet_objective(sc, res)[0], fleet_objective(planned, res)[0])
     write_landmark_report(dest, sc, planned, net, res, new, before, after, trace, crit_before, crit_after,
                           argv=sys.argv[1:], figures=not no_figures, measured=measured)
+    from .report.landmark_report import negligible
+
     out.print(f"{len(new)} landmark(s) chosen from {len(sites)} sites: load-weighted violation {before:.3g} -> {after:.3g} "
-              f"claimed by the planner, {measured[0]:.3g} -> {measured[1]:.3g} measured by the fleet simulation "
-              f"in {time.monotonic() - t0:.1f} s -> {dest}/summary.md")
+              f"claimed by the planner, {measured[0]:.3g} -> {measured[1]:.3g} measured by the fleet simulation"
+              + (" (negligible before: nothing is at risk by this objective)" if negligible(before, measured) else "")
+              + f" in {time.monotonic() - t0:.1f} s -> {dest}/summary.md")
 
 
 def parse_scenario_doc(doc: dict, file: str) -> Scenario:

@@ -227,7 +227,8 @@ SITE_CLEARANCE = 0.5
 
 
 def candidate_sites(scenario: Scenario, net: RoadNetwork, kinds: list[str], spacing: float = 5.0) -> np.ndarray:
-    """Candidate landmark positions: obstacle corners, crossings (offset 1 m off the aisle), a grid —
+    """Candidate landmark positions: obstacle corners, crossings (offset 1 m off the aisle), a grid of
+    ``spacing`` metres over the box of the nodes, obstacles and landmarks, half a spacing beyond —
     leaving out every site inside a driving corridor (closer to a section than half its ``width``, or
     than :data:`SITE_CLEARANCE` where it has none): a landmark there would stand in the robots' way."""
     pts = []
@@ -239,9 +240,19 @@ def candidate_sites(scenario: Scenario, net: RoadNetwork, kinds: list[str], spac
             if k == "crossing":
                 pts.append((net.xy[i, 0] + 1.0, net.xy[i, 1] + 1.0))
     if "grid" in kinds:
-        lo, hi = net.xy.min(axis=0) - spacing, net.xy.max(axis=0) + spacing
-        for x in np.arange(lo[0], hi[0] + 1e-9, spacing):
-            for y in np.arange(lo[1], hi[1] + 1e-9, spacing):
+        # over the hall as the scenario knows it — its nodes, racks and landmarks — and half a spacing beyond, where
+        # a wall may stand (a whole spacing beyond the outermost node put sites outside the building)
+        known = [net.xy, *(np.asarray(poly, dtype=float).reshape(-1, 2) for poly in scenario.network.obstacles),
+                 np.array([[m.x, m.y] for m in scenario.network.landmarks], dtype=float).reshape(-1, 2)]
+        every = np.vstack(known)
+        # half a spacing beyond the known hall; a whole one across a hall narrower than a spacing (a corridor
+        # of nodes on one line), where half a spacing would leave only the row on its centre line
+        margin = np.where(np.ptp(every, axis=0) < spacing, spacing, spacing / 2)
+        lo, hi = every.min(axis=0) - margin, every.max(axis=0) + margin
+        anchor = net.xy.min(axis=0)  # the lattice is the nodes' (rows through them), clipped to that box
+        first = anchor + np.ceil((lo - anchor) / spacing - 1e-9) * spacing
+        for x in np.arange(first[0], hi[0] + 1e-9, spacing):
+            for y in np.arange(first[1], hi[1] + 1e-9, spacing):
                 pts.append((float(x), float(y)))
     arr = np.unique(np.round(np.array(pts, dtype=float).reshape(-1, 2), 6), axis=0)
     if len(arr) and net.sections:

@@ -118,6 +118,17 @@ def _label_offset(at: np.ndarray, chars: int, taken: list, pt: float) -> tuple[i
     return LABEL_OFFSETS[0] if usual >= clearance(best) - 7 * pt else best
 
 
+NEGLIGIBLE = 1e-6
+"""An objective (expected section passes per trip over the half width) below this — one pass in a million trips —
+is already negligible: a plan then moves numbers below any meaning, and the summary says so."""
+
+
+def negligible(before: float, measured: tuple[float, float] | None = None) -> bool:
+    """Whether the violation the planner minimises was negligible before the plan (the fleet's measure is said
+    beside it, not judged: it samples other covariances)."""
+    return before < NEGLIGIBLE
+
+
 def write_landmark_report(dest, scenario, planned, net, res, new, before, after, trace, crit_before, crit_after, *,
                           argv, figures=True, measured: tuple[float, float] | None = None) -> Path:
     dest = Path(dest)
@@ -151,6 +162,13 @@ def write_landmark_report(dest, scenario, planned, net, res, new, before, after,
                 "planner's section study assumes (fix-sized covariance at the driving speed).")
              if measured is not None else "Not measured by the fleet simulation."),
             "",
+            *([f"**The violation is already negligible before the plan** ({before:.3g} expected passes per trip over "
+               f"the half width by the planner's sections, under one in a million trips"
+               f"{'' if measured is None else f'; the fleet measured {measured[0]:.3g}'}), so the landmarks below lower "
+               "numbers that mean little. The sections are wide "
+               "enough for the error; the tolerance of the path studies (`localization.tolerance.across`, `robotraffic "
+               "uncertainty`) is the stricter test of where a landmark is needed.", ""]
+              if negligible(before, measured) else []),
             f"Definition: {DEFINITION}.",
             "",
             "Greedy choice with lazy re-evaluation: each step adds the candidate that lowers the objective most. "
@@ -166,7 +184,9 @@ def write_landmark_report(dest, scenario, planned, net, res, new, before, after,
                                  crit_before, crit_after)
             lines += ["", "![before and after](figures/landmarks_before_after.png)", "",
                       "*Sections drawn by load × violation probability before and after (racks grey, nodes and landmarks by name): the planned landmarks "
-                      "(green) should sit where the dark sections were.*"]
+                      "(green) should sit where the dark sections were"
+                      + (" — here no section is dark: nothing was at risk." if negligible(before, measured) else ".")
+                      + "*"]
         lines += ["", f"Improved scenario: `{scenario.name}-planned.yaml`; "
                   "`critical_points_before.csv`, `critical_points_after.csv`.", "",
                   "## Reproduce", "", f"`robotraffic {' '.join(argv)}`", ""]
