@@ -413,3 +413,20 @@ def test_grid_sites_stay_near_the_hall_and_a_negligible_plan_says_so(tmp_path, c
     before = float(re.search(r"\*\*([0-9.eE+-]+) → ", text).group(1))
     assert (before < 1e-6) == ("**The violation is already negligible before the plan**" in text), (before, text[:400])
     assert before < 1e-6 and "negligible before" in so
+
+
+def test_check_names_an_unreachable_landmark_and_a_path_through_a_rack(tmp_path, capsys):
+    doc = _slowing(control_points=[[0, 0], [10, 4.5], [20, 0]])  # bends into the upper box of the constriction
+    doc["network"]["landmarks"].append({"id": "Lfar", "x": 5000.0, "y": -3000.0})
+    (tmp_path / "s.yaml").write_text(yaml.safe_dump(doc))
+    code, so, se = run_cli(capsys, "check", tmp_path / "s.yaml")
+    assert code == 0, se
+    assert "network.landmarks: Lfar (" in so and "no robot ever ranges it" in so, so
+    from shapely.geometry import Point, Polygon
+
+    inside = any(Polygon(p).contains(Point(10, 4.5)) for p in doc["network"]["obstacles"])
+    assert inside  # the control point itself is in a box: the oracle for the note below
+    assert "localization.paths.0: path 'constriction' runs through obstacle" in so, so
+    (tmp_path / "t.yaml").write_text(yaml.safe_dump(yaml.safe_load(open(SLOWING))))
+    code, so, _ = run_cli(capsys, "check", tmp_path / "t.yaml")
+    assert "ranges it" not in so and "runs through obstacle" not in so  # the bundled scenario has neither

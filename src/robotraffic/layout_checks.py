@@ -16,7 +16,7 @@ landmark inside one is seen by nobody (its walls block every line of sight).
 from __future__ import annotations
 
 __all__ = ["unjoined_crossings", "crossing_notes", "obstacle_findings", "obstacle_notes", "layout_notes",
-           "simulation_notes", "network_places", "landmark_notes"]
+           "simulation_notes", "network_places", "landmark_notes", "localization_notes"]
 
 
 def unjoined_crossings(network, limit: int = 50) -> list[tuple[str, str, float, float]]:
@@ -157,6 +157,55 @@ def landmark_notes(network) -> list[str]:
     pairs = ", ".join(f"{a} and {b} ({d:.2f} m apart)" for a, b, d in same[:5]) + (", ..." if len(same) > 5 else "")
     return [f"landmarks at the same place: {pairs} — a fix takes each as an independent range, which overstates "
             "what one landmark there gives; remove the copy"]
+
+
+def localization_notes(scenario) -> list[str]:
+    """Position-error settings that cannot work, one sentence each (no final stop): a landmark farther than the
+    range sensor's ``max_range`` from every road section (no robot ever ranges it), and a planned path
+    (``localization.paths``) that runs through an obstacle (its points sampled every 0.1 m)."""
+    import numpy as np
+
+    from .network import RoadNetwork
+    from .scenario import RobotConfig
+
+    out: list[str] = []
+    net = scenario.network
+    robot = scenario.robot or RobotConfig()
+    reach = robot.range_sensor.max_range
+    if net.landmarks and net.edges:
+        rn = RoadNetwork(scenario)
+        a = np.array([rn.xy[sec.u] for sec in rn.sections])
+        b = np.array([rn.xy[sec.v] for sec in rn.sections])
+        far = []
+        for m in net.landmarks:
+            p = np.array([m.x, m.y], dtype=float)
+            ab = b - a
+            t = np.clip(np.einsum("ij,ij->i", p - a, ab) / np.maximum(np.einsum("ij,ij->i", ab, ab), 1e-12), 0, 1)
+            d = float(np.min(np.hypot(*(a + t[:, None] * ab - p).T)))
+            if d > reach:
+                far.append(f"{m.id} ({d:.0f} m)")
+        if far:
+            out.append(f"network.landmarks: {', '.join(far[:5])}{', ...' if len(far) > 5 else ''} farther than the range "
+                       f"sensor's max_range ({reach:g} m) from every road section: no robot ever ranges "
+                       f"{'it' if len(far) == 1 else 'them'}")
+    loc = scenario.localization
+    if loc is not None and net.obstacles:
+        from shapely.geometry import Point, Polygon
+
+        from .localization.study import build_path
+
+        polys = [Polygon(p) for p in net.obstacles]
+        for i, spec in enumerate(loc.paths):
+            try:
+                path = build_path(scenario, spec)
+            except Exception:  # noqa: BLE001 - a path the study refuses is reported there
+                continue
+            xy, _ = path.at(np.linspace(0.0, path.length, max(2, int(path.length / 0.1) + 1)))
+            hit = next(((x, y, k) for x, y in xy for k, poly in enumerate(polys) if poly.contains(Point(x, y))), None)
+            if hit is not None:
+                out.append(f"localization.paths.{i}: path {spec.id!r} runs through obstacle {hit[2]} "
+                           f"(network.obstacles.{hit[2]}) at ({hit[0]:.2f}, {hit[1]:.2f}): no robot can drive it")
+    return out
 
 
 def layout_notes(network) -> list[str]:

@@ -672,6 +672,10 @@ def _pydantic_error(exc: ValidationError, file: str, data: Any = None) -> Scenar
         msg = "required key is missing"
     elif err["type"] == "value_error":
         msg = msg.removeprefix("Value error, ")
+    elif err["type"] in ("model_type", "model_attributes_type", "dict_type"):  # a value where settings belong
+        got = err.get("input")
+        msg = (f"must be a mapping of settings (`key: value` lines under it), not {got!r}"
+               if not isinstance(got, dict) else msg)
     msg += _element_hint(data, field_loc(err))
     more = len({union_parent(e) for e in errors}) - 1
     if more:
