@@ -430,3 +430,57 @@ def test_check_names_an_unreachable_landmark_and_a_path_through_a_rack(tmp_path,
     (tmp_path / "t.yaml").write_text(yaml.safe_dump(yaml.safe_load(open(SLOWING))))
     code, so, _ = run_cli(capsys, "check", tmp_path / "t.yaml")
     assert "ranges it" not in so and "runs through obstacle" not in so  # the bundled scenario has neither
+
+
+def test_the_python_api_says_what_it_takes(tmp_path):
+    import robotraffic
+    from robotraffic import RoadNetwork, analytic_loads, load_scenario
+
+    net = RoadNetwork(TWO)  # a path is a scenario file (was: 'str' object has no attribute 'network')
+    sc = load_scenario(TWO)
+    assert net.node_ids == RoadNetwork(sc).node_ids
+    with pytest.raises(TypeError, match="analytic_loads takes a Scenario"):
+        analytic_loads(net, sc)  # swapped
+    with pytest.raises(TypeError, match="RoadNetwork takes a Scenario"):
+        RoadNetwork(5)
+    with pytest.raises(TypeError, match="net must be a RoadNetwork"):
+        robotraffic.study(sc, sc)
+    other = RoadNetwork(os.path.join(ROOT, "scenarios", "paper-constriction.yaml"))
+    with pytest.raises(ValueError, match="pass the RoadNetwork"):
+        analytic_loads(sc, net).edge_loads_frame(other)
+    runs = robotraffic.simulate(parse := load_scenario(TWO), RoadNetwork(parse))
+    with pytest.raises(ValueError, match="pass the RoadNetwork the replication ran on"):
+        runs[0].trips_frame(other)
+    # the README's robotraffic.generators.grid_document without importing the submodule first
+    assert robotraffic.generators.grid_document(2, 3)["name"]
+    for bad in ((0, 0), (-2, 3), (1, 1)):
+        with pytest.raises(ValueError, match="a grid needs at least"):
+            robotraffic.generators.grid_document(*bad)
+
+
+def test_switches_take_true_or_false_and_sections_take_settings(tmp_path, capsys):
+    for value, words in (("'no'", "must be true or false, not 'no'"), ("1", "must be true or false, not 1")):
+        text = open(SLOWING).read().replace("speed: 1.0}", f"speed: 1.0, trigger: {value}}}")
+        (tmp_path / "s.yaml").write_text(text)
+        code, _, se = run_cli(capsys, "check", tmp_path / "s.yaml")
+        assert code == 2 and "localization.paths.0.trigger: " + words in se, se
+    text = open(SLOWING).read().replace("tolerance: {across: 0.05}", "tolerance: 0.05")
+    (tmp_path / "t.yaml").write_text(text)
+    code, _, se = run_cli(capsys, "check", tmp_path / "t.yaml")
+    assert code == 2 and "localization.tolerance: must be a mapping of settings" in se and "instance of" not in se, se
+    # a layout's 0 / 1 for oneway (a CSV column read as numbers) is still a switch
+    (tmp_path / "n.csv").write_text("id,x,y,kind\nA,0,0,dock\nB,10,0,dock\nc,5,5,crossing\n")
+    (tmp_path / "e.csv").write_text("from,to,oneway\nA,B,0\nA,c,1\nc,B,1\n")
+    code, _, se = run_cli(capsys, "convert", tmp_path / "n.csv", tmp_path / "e.csv", "--out", tmp_path / "c.yaml")
+    assert code == 0, se
+    assert [e.get("oneway") for e in yaml.safe_load((tmp_path / "c.yaml").read_text())["network"]["edges"]] == \
+        [False, True, True]
+
+
+def test_export_checks_its_target_first_and_warns_of_a_misleading_name(tmp_path, capsys):
+    code, _, se = run_cli(capsys, "export", TWO, "--to", "lif", "--out", tmp_path / "no" / "dir" / "x.json")
+    assert code == 2 and se.count("\n") == 1 and "is not an existing folder" in se, se  # before: 5 warnings first
+    code, _, se = run_cli(capsys, "export", TWO, "--to", "graphml", "--out", tmp_path / "g.json")
+    assert code == 0 and "give --from graphml when reading it back" in se, se
+    code, _, se = run_cli(capsys, "export", TWO, "--to", "graphml", "--out", tmp_path / "g.graphml")
+    assert code == 0 and "--from" not in se

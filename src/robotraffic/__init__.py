@@ -43,11 +43,18 @@ _EXPORTS = {
 __all__ = [*_EXPORTS, "__version__"]
 
 
+SUBMODULES = ("generators", "planning", "interchange", "localization", "loads", "sim", "sweep", "layout_checks")
+"""Submodules the README uses as ``robotraffic.generators.grid_document(...)``: imported on first access."""
+
+
 def __getattr__(name: str) -> Any:
     module = _EXPORTS.get(name)
+    from importlib import import_module
+
+    if module is None and name in SUBMODULES:
+        return import_module(f".{name}", __name__)
     if module is None:
         raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
-    from importlib import import_module
 
     value = getattr(import_module(f".{module}", __name__), name)
     globals()[name] = value  # the next access is a plain attribute

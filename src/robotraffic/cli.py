@@ -924,6 +924,16 @@ def export_cmd(
         raise _BadInput(f"{scenario}: --to: use lif or graphml, not {to!r}")
     if out_file.is_dir():
         raise _BadInput(f"{scenario}: --out: {out_file} is a folder; give the file to write")
+    # where the file goes, before any work or warning: the folder must exist
+    parent = out_file.absolute().parent
+    if not parent.is_dir():
+        raise _BadInput(f"{scenario}: --out: {parent} is not an existing folder; create it or give another path")
+    suffix = out_file.name.lower()
+    expect = (".json",) if fmt == "lif" else (".graphml", ".xml")
+    if not suffix.endswith(expect):  # convert guesses the format from the name: a GraphML x.json reads as LIF
+        _warn(f"--out: {out_file.name} is written as {'VDA LIF (JSON)' if fmt == 'lif' else 'GraphML'}, but its "
+              f"name does not end in {' or '.join(expect)}: `robotraffic convert` guesses the format from the "
+              f"name, so give --from {'lif' if fmt == 'lif' else 'graphml'} when reading it back")
     sc = _load(scenario)
     net = RoadNetwork(sc)
     if fmt == "lif":

@@ -55,6 +55,12 @@ def grid_document(
     >>> len(doc["network"]["edges"])
     12
     """
+    if isinstance(rows, bool) or isinstance(cols, bool) or not (isinstance(rows, int) and isinstance(cols, int)):
+        raise TypeError(f"rows and cols must be whole numbers of crossings, got {rows!r} x {cols!r}")
+    if rows < 1 or cols < 1 or rows * cols < 2:
+        raise ValueError(f"a grid needs at least 1 x 2 crossings (two docks), got {rows} x {cols}")
+    if not spacing > 0:
+        raise ValueError(f"spacing must be a positive number of metres, got {spacing!r}")
     docks = docks if docks is not None else [(0, 0), (rows - 1, cols - 1)]
     dock_set = set(docks)
     nodes = [

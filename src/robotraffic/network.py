@@ -81,7 +81,10 @@ class RoadNetwork:
         Whether the arc runs in the section's ``from`` → ``to`` direction.
     """
 
-    def __init__(self, scenario: Scenario):
+    def __init__(self, scenario: Scenario | str):
+        from .scenario import as_scenario
+
+        scenario = as_scenario(scenario, "RoadNetwork")
         net = scenario.network
         self.node_ids: list[str] = [n.id for n in net.nodes]
         self.index: dict[str, int] = {nid: i for i, nid in enumerate(self.node_ids)}

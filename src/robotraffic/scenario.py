@@ -76,6 +76,17 @@ def _not_bool(v: Any) -> Any:
     return v
 
 
+def _only_bool(v: Any) -> Any:
+    # pydantic reads "no", "on", 1, "1" as booleans; a scenario switch takes YAML's true/false only (YAML 1.1
+    # reads unquoted yes/no/on/off as booleans before this sees them)
+    if not isinstance(v, bool):
+        raise ValueError(f"must be true or false, not {v!r}")
+    return v
+
+
+Switch = Annotated[bool, BeforeValidator(_only_bool)]
+"""A boolean field that refuses numbers and text ("no" was read as false, 1 as true)."""
+
 NotBool = BeforeValidator(_not_bool)
 """Metadata of every numeric field type: booleans are refused, not read as 1 or 0. It goes after the
 ``Field`` constraints (a before-validator runs first wherever it stands), so the JSON Schema keeps
@@ -132,8 +143,8 @@ class Edge(_Model):
     lanes: Annotated[int, Field(ge=1), NotBool] = Field(default=1, description="robots at once per direction")
     width: PosFinite | None = Field(default=None, description="metres")
     priority: Annotated[int, NotBool] = Field(default=0, description="higher enters a crossing first")
-    oneway: bool = Field(default=False, description="drivable only from `from` to `to`")
-    single_lane: bool = Field(default=False, description="both directions share one lane")
+    oneway: Switch = Field(default=False, description="drivable only from `from` to `to`")
+    single_lane: Switch = Field(default=False, description="both directions share one lane")
 
     @property
     def section_id(self) -> str:
@@ -203,7 +214,7 @@ class FleetConfig(_Model):
         "robot (a shorter list is used in turn: robot i starts at the (i mod n)-th; `check` says where more robots "
         "start than a place holds)",
     )
-    backlog: bool = Field(
+    backlog: Switch = Field(
         default=False,
         description="a task is always waiting: whenever a robot becomes idle it gets the next task at once (instead "
         "of Poisson task arrivals at arrival_rate)",
@@ -390,7 +401,7 @@ class PathSpec(_Model):
         default=None,
         description="seconds between measurements on this path; default robot.range_sensor.period",
     )
-    trigger: bool = Field(
+    trigger: Switch = Field(
         default=False,
         description="take a fix as soon as σ across reaches the tolerance (at most once per measurement period), "
         "instead of every period",
@@ -728,6 +739,17 @@ def parse_scenario(data: Any, file: str = "<scenario>") -> Scenario:
             exc.message += _element_hint(data, exc.path)
         raise
     return scenario
+
+
+def as_scenario(obj: Any, where: str) -> Scenario:
+    """A :class:`Scenario` from ``obj``: itself, or the scenario file at a path (:func:`load_scenario`).
+    Anything else is a ``TypeError`` naming ``where`` (the function or class asked) and what it got."""
+    if isinstance(obj, Scenario):
+        return obj
+    if isinstance(obj, (str, os.PathLike)):
+        return load_scenario(obj)
+    raise TypeError(f"{where} takes a Scenario (robotraffic.load_scenario(path)) or the path of a scenario file, "
+                    f"not {type(obj).__name__}")
 
 
 def load_scenario(path: str | os.PathLike[str]) -> Scenario:

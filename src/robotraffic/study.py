@@ -438,6 +438,11 @@ def study(
     >>> sorted({row[0] for row in st.critical})       # critical points: sections and crossings
     ['node', 'section']
     """
+    from .scenario import as_scenario
+
+    scenario = as_scenario(scenario, "study")
+    if net is not None and not isinstance(net, RoadNetwork):
+        raise TypeError(f"study(scenario, net): net must be a RoadNetwork, not {type(net).__name__}")
     net = net if net is not None else RoadNetwork(scenario)
     cache = cache if cache is not None else LOADS_CACHE
     say = progress or (lambda stage, done, total: None)

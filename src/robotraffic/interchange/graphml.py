@@ -57,6 +57,9 @@ def _edge(a: str, b: str, attrs: dict, default_oneway: bool) -> dict:
     for k in ("lanes", "priority"):
         if k in e:
             e[k] = int(e[k])
+    for k in ("oneway", "single_lane"):  # a layout file's 0 / 1 (an int-typed GraphML key, a CSV column)
+        if isinstance(e.get(k), (int, float)) and not isinstance(e[k], bool) and e[k] in (0, 1):
+            e[k] = bool(e[k])
     return e
 
 

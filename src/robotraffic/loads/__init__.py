@@ -178,6 +178,11 @@ def analytic_loads(
     >>> [round(x, 3) for x in res.node_xi]
     [1.0, 0.5, 0.5, 1.0]
     """
+    from ..scenario import as_scenario
+
+    scenario = as_scenario(scenario, "analytic_loads")
+    if net is not None and not isinstance(net, RoadNetwork):
+        raise TypeError(f"analytic_loads(scenario, net): net must be a RoadNetwork, not {type(net).__name__}")
     net = net or RoadNetwork(scenario)
     cfg, lim = scenario.loads, scenario.limits
     rule = rule or cfg.rule

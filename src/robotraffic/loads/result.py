@@ -98,6 +98,11 @@ class LoadsResult:
         """
         import pandas as pd
 
+        if getattr(net, "n_arcs", None) != len(self.arc_traversals):
+            raise ValueError(f"edge_loads_frame(net): the loads are of a network of {len(self.arc_traversals)} section "
+                             f"directions, not this one's {getattr(net, 'n_arcs', type(net).__name__)}: pass the "
+                             "RoadNetwork they were computed on")
+
         def rows(trav, prefix=()):
             fwd, bwd = section_loads(net, trav)
             return [(*prefix, sec.id, net.node_ids[sec.u], net.node_ids[sec.v], fwd[sec.index], bwd[sec.index],

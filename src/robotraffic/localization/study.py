@@ -180,6 +180,9 @@ def run_studies(scenario: Scenario, net: RoadNetwork | None = None, *, sections:
     >>> st.warnings[0][:41]
     "path 'cut' leaves its road sections: at s"
     """
+    from ..scenario import as_scenario
+
+    scenario = as_scenario(scenario, "run_studies")
     loc = scenario.localization
     robot = scenario.robot or RobotConfig()
     out = Studies(robot=robot, landmark_ids=[m.id for m in scenario.network.landmarks],

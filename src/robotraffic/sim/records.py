@@ -318,6 +318,13 @@ class SimResult:
         """
         import pandas as pd
 
+        ids = getattr(net, "node_ids", None)
+        top = max((max(r.path, default=-1) for r in self.trips), default=-1)
+        if ids is None or top >= len(ids):
+            raise ValueError("trips_frame(net): pass the RoadNetwork the replication ran on (its trips visit node "
+                             f"index {top}, " + (f"this network has {len(ids)} nodes)" if ids is not None
+                                                 else f"not a {type(net).__name__})"))
+
         ids = net.node_ids
         rows = [(*r[:4], ids[r.origin], ids[r.destination], r.depart, math.nan if r.arrive is None else r.arrive,
                  r.length, r.wait, r.reroutes, " ".join(ids[v] for v in r.path))
