@@ -484,3 +484,16 @@ def test_export_checks_its_target_first_and_warns_of_a_misleading_name(tmp_path,
     assert code == 0 and "give --from graphml when reading it back" in se, se
     code, _, se = run_cli(capsys, "export", TWO, "--to", "graphml", "--out", tmp_path / "g.graphml")
     assert code == 0 and "--from" not in se
+
+
+def test_a_lif_layout_keeps_its_own_name(tmp_path, capsys):
+    import json
+
+    src = os.path.join(DATA, "lif-small.json")
+    code, _, se = run_cli(capsys, "convert", src, "--out", tmp_path / "a.yaml", "--vehicle-type", "acme.tugger")
+    assert code == 0, se
+    name = json.load(open(src))["layouts"][0]["layoutName"]  # "Hall 1"
+    assert yaml.safe_load((tmp_path / "a.yaml").read_text())["name"] == name.replace(" ", "_")
+    code, _, se = run_cli(capsys, "convert", src, "--out", tmp_path / "b.yaml", "--vehicle-type", "acme.tugger",
+                          "--name", "mine")
+    assert code == 0 and yaml.safe_load((tmp_path / "b.yaml").read_text())["name"] == "mine"

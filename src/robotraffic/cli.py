@@ -874,7 +874,7 @@ def convert(
     vehicle_type: Annotated[Optional[str], typer.Option("--vehicle-type", help="LIF: the vehicleTypeId, when the "
                                                                              "layout serves several")] = None,
     out_file: Annotated[Path, typer.Option("--out", help="scenario YAML to write")] = Path("scenario.yaml"),
-    name: Annotated[Optional[str], typer.Option("--name", help="scenario name (default: the file's stem)")] = None,
+    name: Annotated[Optional[str], typer.Option("--name", help="scenario name (default: a LIF layout's layoutName, else the file's stem)")] = None,
 ) -> None:
     """Import a layout (GraphML, CSV pair, VDA LIF, openTCS plant model) into a scenario file."""
     import yaml

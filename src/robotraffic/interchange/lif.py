@@ -412,7 +412,7 @@ def convert_lif(path: str | Path, *, layout: str | None = None, vehicle_type: st
         vehicleTypeId (2.0: ``manufacturer.seriesName``); needed when the layout serves more
         than one vehicle type.
     name : str, optional
-        Scenario name; default the file's stem.
+        Scenario name; default the layout's ``layoutName``, else the file's stem.
 
     Returns
     -------
@@ -449,7 +449,8 @@ def convert_lif(path: str | Path, *, layout: str | None = None, vehicle_type: st
     arcs = _edges(raw_edges, edge_props, r)
     docks = _docks(raw_stations, r)
     r.warnings += r.ignored.lines()
-    document = assemble(name or scenario_id(Path(file).stem) or "layout", nodes, arcs, docks, file=file,
+    own = lay.get("layoutName") if isinstance(lay.get("layoutName"), str) else ""  # the layout's own name first
+    document = assemble(name or scenario_id(own) or scenario_id(Path(file).stem) or "layout", nodes, arcs, docks, file=file,
                         where=where, docks_where=(*where, "stations"),
                         docks_what=f"the interaction nodes of layout {r.lid!r}'s stations"
                         + ("" if r.vt is None else f" that vehicle type {r.vt!r} may use"), warnings=r.warnings)
