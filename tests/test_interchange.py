@@ -396,7 +396,7 @@ def test_lif_round_trip_keeps_every_xi(tmp_path, capsys):
     edges = {e["edgeId"]: (e["startNodeId"], e["endNodeId"]) for e in exported["layouts"][0]["edges"]}
     assert edges == {"D1-N1": ("D1", "N1"), "N1-D1": ("N1", "D1"), "N1-N3": ("N1", "N3"), "N3-N1": ("N3", "N1"),
                      "N1-N2": ("N1", "N2"), "N2-N3": ("N2", "N3"), "N3-D2": ("N3", "D2"), "D2-N3": ("D2", "N3")}
-    assert convert(capsys, tmp_path, tmp_path / "two.json", "--name", "lif-small", name="three.yaml")[0] == 0
+    assert convert(capsys, tmp_path, tmp_path / "two.json", name="three.yaml")[0] == 0
     assert run_cli(capsys, "loads", tmp_path / "three.yaml", "--out", tmp_path / "r2", "--no-figures")[0] == 0
     one, three = (yaml.safe_load((tmp_path / f).read_text()) for f in ("one.yaml", "three.yaml"))
     assert one == three

@@ -175,6 +175,10 @@ def test_a_lif_file_converts_under_its_file_name_without_the_double_suffix(tmp_p
 
     sc = parse_scenario(yaml.safe_load(open(os.path.join(DATA, "hall-hw.yaml"))))
     doc, _ = lif_document(sc, RoadNetwork(sc))
+    (tmp_path / "x.lif.json").write_text(json.dumps(doc))
+    assert convert_layout(tmp_path / "x.lif.json").document["name"] == sc.name  # its layoutName first (2026-12-24)
+    for lay in doc["layouts"]:
+        del lay["layoutName"]  # without one, the file's name
     for file, name in (("hall.lif.json", "hall"), ("hall.json", "hall"), ("my hall.LIF.json", "my_hall")):
         (tmp_path / file).write_text(json.dumps(doc))
         assert convert_layout(tmp_path / file).document["name"] == name  # before: "hall.lif"

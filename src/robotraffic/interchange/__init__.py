@@ -82,7 +82,7 @@ def convert_layout(source: str | Path, fmt: str | None = None, *, sections: str 
     layout, vehicle_type : str, optional
         LIF only: which layout and vehicle type.
     name : str, optional
-        Scenario name; default the file's stem.
+        Scenario name; default a LIF layout's ``layoutName``, else the file's stem.
 
     Raises
     ------
@@ -115,7 +115,7 @@ def convert_layout(source: str | Path, fmt: str | None = None, *, sections: str 
             base = base[: -len(suffix)]
     stem = name or scenario_id(base) or "layout"
     if fmt == "lif":
-        conv = convert_lif(source, layout=layout, vehicle_type=vehicle_type, name=stem)
+        conv = convert_lif(source, layout=layout, vehicle_type=vehicle_type, name=name, default_name=stem)
     elif fmt == "opentcs":
         conv = convert_opentcs(source, name=stem)
     elif fmt == "graphml":

@@ -399,7 +399,7 @@ def _docks(raw: list, r: _Reading) -> list[str]:
 
 
 def convert_lif(path: str | Path, *, layout: str | None = None, vehicle_type: str | None = None,
-                name: str | None = None) -> Converted:
+                name: str | None = None, default_name: str | None = None) -> Converted:
     """A scenario document from one layout of a LIF file, for one vehicle type.
 
     Parameters
@@ -412,7 +412,7 @@ def convert_lif(path: str | Path, *, layout: str | None = None, vehicle_type: st
         vehicleTypeId (2.0: ``manufacturer.seriesName``); needed when the layout serves more
         than one vehicle type.
     name : str, optional
-        Scenario name; default the layout's ``layoutName``, else the file's stem.
+        Scenario name; default the layout's ``layoutName``, else ``default_name``, else the file's stem.
 
     Returns
     -------
@@ -450,7 +450,8 @@ def convert_lif(path: str | Path, *, layout: str | None = None, vehicle_type: st
     docks = _docks(raw_stations, r)
     r.warnings += r.ignored.lines()
     own = lay.get("layoutName") if isinstance(lay.get("layoutName"), str) else ""  # the layout's own name first
-    document = assemble(name or scenario_id(own) or scenario_id(Path(file).stem) or "layout", nodes, arcs, docks, file=file,
+    document = assemble(name or scenario_id(own) or default_name or scenario_id(Path(file).stem) or "layout", nodes,
+                        arcs, docks, file=file,
                         where=where, docks_where=(*where, "stations"),
                         docks_what=f"the interaction nodes of layout {r.lid!r}'s stations"
                         + ("" if r.vt is None else f" that vehicle type {r.vt!r} may use"), warnings=r.warnings)
