@@ -497,3 +497,20 @@ def test_a_lif_layout_keeps_its_own_name(tmp_path, capsys):
     code, _, se = run_cli(capsys, "convert", src, "--out", tmp_path / "b.yaml", "--vehicle-type", "acme.tugger",
                           "--name", "mine")
     assert code == 0 and yaml.safe_load((tmp_path / "b.yaml").read_text())["name"] == "mine"
+
+
+def test_two_vehicle_types_are_pointed_at_where_the_second_is_named(tmp_path, capsys):
+    import json
+
+    d = json.load(open(os.path.join(DATA, "lif-small.json")))
+    lay = d["layouts"][0]
+    for n in lay["nodes"]:  # one vehicle type on every node, a second only on the last edge
+        n["vehicleTypeNodeProperties"] = [p for p in n["vehicleTypeNodeProperties"] if p["vehicleTypeId"] == "acme.tugger"]
+    for e in lay["edges"]:
+        e["vehicleTypeEdgeProperties"] = [p for p in e["vehicleTypeEdgeProperties"] if p["vehicleTypeId"] == "acme.tugger"]
+    last = len(lay["edges"]) - 1
+    lay["edges"][last]["vehicleTypeEdgeProperties"].append({**lay["edges"][last]["vehicleTypeEdgeProperties"][0],
+                                                            "vehicleTypeId": "acme.forklift"})
+    (tmp_path / "l.json").write_text(json.dumps(d))
+    code, _, se = run_cli(capsys, "convert", tmp_path / "l.json", "--out", tmp_path / "l.yaml")
+    assert code == 2 and f"layouts.0.edges.{last}.vehicleTypeEdgeProperties.1:" in se, se  # was nodes.0

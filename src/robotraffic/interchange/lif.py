@@ -264,9 +264,11 @@ def _vehicle_type(node_props: list, edge_props: list, vehicle_type: str | None, 
                                 f"{some(type_ids, 10) or 'none'}", ("--vehicle-type",), file=r.file)
         return vehicle_type
     if len(type_ids) > 1:
+        # the field of the first property that names another type than the first one named
+        second = next((w for _, props in (*node_props, *edge_props) for w, _, t in props
+                       if any(x != type_ids[0] for x in t)), (*r.where, "nodes", 0, node_props[0][0] or _NODE_PROPS[0]))
         raise ScenarioError(f"layout {r.lid!r} serves {len(type_ids)} vehicle types ({some(type_ids, 10)}); choose "
-                            "one with --vehicle-type", (*r.where, "nodes", 0, node_props[0][0] or _NODE_PROPS[0]),
-                            file=r.file)
+                            "one with --vehicle-type", second, file=r.file)
     if not type_ids:
         r.warnings.append("no vehicle type properties on any node or edge; every node and edge is used")
     return type_ids[0] if type_ids else None
