@@ -190,7 +190,8 @@ def test_under_statistical_routing_the_verdict_leads_with_the_papers_exact_test(
     assert verdict_line(v, "statistical").endswith("the ±0.02 test cannot tell on any of the 2 compared node rows "
                                                    "(too few trips)")
     v.pairs = 0
-    assert verdict_line(v, "statistical") == "validation: not enough trips (no pair with 30 trips)"
+    assert verdict_line(v, "statistical") == ("validation (statistical routing): not enough trips (no pair with 30 trips): simulate longer or "
+                                                   "more replications")
 
 
 # 4. the congestion section under other routings

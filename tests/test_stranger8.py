@@ -222,6 +222,7 @@ def test_fleet_size_says_when_no_fleet_serves_the_tasks_and_names_implausible_fl
     code, so, se = run_cli(capsys, "fleet-size", tmp_path / "s.yaml", "--robots", "8,10000", "--out", tmp_path / "g",
                            "--no-figures")
     assert code == 0 and "--robots: 10,000 robots for a network of" in se, se
+    assert "**Note: 10,000 robots for a network of" in (tmp_path / "g" / "summary.md").read_text()
 
 
 def test_set_names_list_items_by_id_and_says_what_a_section_key_is(tmp_path, capsys):
@@ -514,3 +515,17 @@ def test_two_vehicle_types_are_pointed_at_where_the_second_is_named(tmp_path, ca
     (tmp_path / "l.json").write_text(json.dumps(d))
     code, _, se = run_cli(capsys, "convert", tmp_path / "l.json", "--out", tmp_path / "l.yaml")
     assert code == 2 and f"layouts.0.edges.{last}.vehicleTypeEdgeProperties.1:" in se, se  # was nodes.0
+
+
+def test_the_unfinished_trips_say_how_many_never_left_their_origin(tmp_path, capsys):
+    doc = yaml.safe_load(open(TWO))
+    doc["simulation"] = {"duration": 1500.0, "arrival_rate": 0.6, "warmup": 100.0}  # far past what it serves
+    (tmp_path / "s.yaml").write_text(yaml.safe_dump(doc))
+    code, _, se = run_cli(capsys, "run", tmp_path / "s.yaml", "--out", tmp_path / "r", "--no-figures")
+    assert code == 0, se
+    trips = list(csv.DictReader(open(tmp_path / "r" / "trips.csv")))
+    left = [t for t in trips if t["arrive"] == ""]
+    waiting = [t for t in left if len(t["path"].split()) <= 1]
+    assert waiting  # the oracle: trips.csv, by hand
+    row = next(ln for ln in (tmp_path / "r" / "summary.md").read_text().splitlines() if ln.startswith("| trips unfinished"))
+    assert row == f"| trips unfinished at the end | {len(left)} ({len(waiting)} of them still waiting at their origin) |", row

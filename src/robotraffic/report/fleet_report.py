@@ -122,6 +122,14 @@ def write_fleet_size_report(dest: str | Path, scenario, result: SweepResult, tab
                           + (" — and more robots do not help: congestion, not the number of robots, is the limit."
                              if "congestion limits" in shortfall_reason(table, int(table["robots"].max())) else
                              ": try larger fleets.") + "", ""]
+        from ..layout_checks import PLACES_FACTOR, network_places
+
+        places = network_places(scenario.network)
+        big = [int(n) for n in table["robots"] if places and n > PLACES_FACTOR * places]
+        if big:
+            lines += [f"**Note: {', '.join(f'{n:,}' for n in big)} robots for a network of {places} places** (section "
+                      "lanes and capacity-limited nodes): at most that many drive at once, the others wait at their "
+                      "docks, which the simulation lets hold any number — such a fleet is not one a hall can park.", ""]
         reps = sorted({int(n) for n in table["replications"]})
         lines += [
             f"Fleet sizes {', '.join(str(int(n)) for n in table['robots'])} robots, "

@@ -134,7 +134,8 @@ def verdict_line(validation: Validation | None, routing: str) -> str:
     if validation is None:
         return "validation not made"
     if validation.pairs == 0:
-        return f"validation: not enough trips (no pair with {validation.min_trips} trips)"
+        return (f"validation ({routing} routing): not enough trips (no pair with {validation.min_trips} trips): "
+                "simulate longer or more replications")
     exact = f"the paper's ξ {validation.verdict} (exact test)"
     if validation.rows and all(min(abs(float(r[4])), abs(1 - float(r[4]))) < 1e-12 for r in validation.rows):
         exact += " — every compared ξ is 0 or 1 (each pair compared has one way), so it tests little"
@@ -315,6 +316,7 @@ def sim_markdown(scenario, net: RoadNetwork, results: list[SimResult], validatio
     done = [r for r in trips if r[7] is not None and r[6] >= cfg.warmup]
     delivered = sum(len(res.delivered()) for res in results)
     unfinished = sum(1 for r in trips if r[7] is None)
+    waiting = sum(1 for r in trips if r[7] is None and len(r.path) <= 1)  # not yet out of their origin
     dur = [r[7] - r[6] for r in done]
     loaded = [r[7] - r[6] for r in done if r[3] != "empty"]
     waits = [r[9] for r in done]
@@ -333,7 +335,8 @@ def sim_markdown(scenario, net: RoadNetwork, results: list[SimResult], validatio
         "| measure | value |",
         "|---|---:|",
         f"| trips that appeared after the warm-up and completed (the trip times and waits below) | {len(done)} |",
-        f"| trips still under way at the end | {unfinished} |",
+        f"| trips unfinished at the end{' (all replications)' if len(results) > 1 else ''} | {unfinished}"
+        + (f" ({waiting} of them still waiting at their origin)" if waiting else "") + " |",
         *([f"| trips in the system (under way or waiting at their origin) at the warm-up's end → midway → at the end "
            f"| {in_system_trend(results)} |"] if cfg.mode == "open" else []),
         f"| trips delivered after the warm-up (reached their destination then, whenever they appeared) | {delivered} |",
