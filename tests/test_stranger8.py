@@ -529,3 +529,29 @@ def test_the_unfinished_trips_say_how_many_never_left_their_origin(tmp_path, cap
     assert waiting  # the oracle: trips.csv, by hand
     row = next(ln for ln in (tmp_path / "r" / "summary.md").read_text().splitlines() if ln.startswith("| trips unfinished"))
     assert row == f"| trips unfinished at the end | {len(left)} ({len(waiting)} of them still waiting at their origin) |", row
+
+
+def test_an_earlier_report_with_the_users_files_in_it_is_not_emptied(tmp_path, capsys):
+    import json
+
+    out = tmp_path / "r"
+    code, _, se = run_cli(capsys, "loads", TWO, "--out", out, "--no-figures")
+    assert code == 0, se
+    listed = json.loads((out / "manifest.json").read_text())["files"]
+    assert sorted(listed) == sorted(str(p.relative_to(out)) for p in out.rglob("*")
+                                    if p.is_file() and p.name != "manifest.json")
+    (out / "my_analysis.xlsx").write_text("mine")
+    (out / ".DS_Store").write_text("finder")
+    code, _, se = run_cli(capsys, "loads", TWO, "--out", out, "--no-figures")
+    assert code == 2 and "robotraffic did not write (my_analysis.xlsx)" in se and ".DS_Store" not in se, se
+    assert (out / "my_analysis.xlsx").read_text() == "mine"
+    (out / "my_analysis.xlsx").unlink()
+    code, _, se = run_cli(capsys, "loads", TWO, "--out", out, "--no-figures")  # hidden files go with the folder
+    assert code == 0, se
+    fake = tmp_path / "fake"  # a manifest that is not robotraffic's
+    fake.mkdir()
+    (fake / "manifest.json").write_text("{}")
+    (fake / "summary.md").write_text("hi")
+    (fake / "thesis.docx").write_text("years")
+    code, _, se = run_cli(capsys, "loads", TWO, "--out", fake, "--no-figures")
+    assert code == 2 and (fake / "thesis.docx").exists(), se

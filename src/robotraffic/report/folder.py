@@ -8,6 +8,7 @@ pid) are removed by the next run.
 from __future__ import annotations
 
 import contextlib
+import json
 import os
 import shutil
 import tempfile
@@ -49,18 +50,66 @@ REPORT_MARKS = ("manifest.json", "summary.md")
 earlier report, which a new one replaces as a whole."""
 
 
+def _written(dest: Path) -> list[str] | None:
+    """The files an earlier report says it wrote (``manifest.json``'s ``files``, relative paths), [] for a
+    report of before that list (its manifest is robotraffic's: it names the scenario or the command), None when
+    ``dest`` is no report."""
+    if not all((dest / m).is_file() for m in REPORT_MARKS):
+        return None
+    try:
+        man = json.loads((dest / "manifest.json").read_text(encoding="utf-8"))
+    except (OSError, ValueError):
+        return None
+    if not isinstance(man, dict) or not ({"scenario", "command"} & set(man)):
+        return None
+    files = man.get("files")
+    return [str(f) for f in files] if isinstance(files, list) else []
+
+
 def not_replaceable(dest: str | os.PathLike[str]) -> str | None:
     """Why ``dest`` must not be replaced by a report, or None: it may be missing, empty, or an earlier
-    report (it has :data:`REPORT_MARKS`); a folder holding anything else would be deleted with it."""
+    report (:data:`REPORT_MARKS`, a manifest of robotraffic's) holding only what it wrote (its manifest's
+    ``files``; a report of before that list is taken whole); a folder holding anything else would be deleted
+    with it, and is refused, naming what is not the report's."""
     dest = Path(dest)
     if not dest.is_dir():
         return None
     names = {p.name for p in dest.iterdir()}
-    if not names or all((dest / m).is_file() for m in REPORT_MARKS):
+    if not names:
         return None
-    shown = ", ".join(sorted(names)[:3]) + (", ..." if len(names) > 3 else "")
-    return (f"{dest} holds {len(names)} entr{'y' if len(names) == 1 else 'ies'} ({shown}) and is no earlier report "
-            f"(no {' and '.join(REPORT_MARKS)}); a report replaces its folder as a whole, so give a new or empty folder")
+    written = _written(dest)
+    if written is None:
+        shown = ", ".join(sorted(names)[:3]) + (", ..." if len(names) > 3 else "")
+        return (f"{dest} holds {len(names)} entr{'y' if len(names) == 1 else 'ies'} ({shown}) and is no earlier report "
+                f"(no {' and '.join(REPORT_MARKS)} of robotraffic's); a report replaces its folder as a whole, so give "
+                "a new or empty folder")
+    if not written:
+        return None
+    mine = set(written) | {"manifest.json"}
+    # hidden files (.DS_Store, editor and notebook droppings) go with the folder as before; anything else is the user's
+    foreign = sorted(str(p.relative_to(dest)) for p in dest.rglob("*") if p.is_file() and str(p.relative_to(dest))
+                     not in mine and not any(part.startswith(".") for part in p.relative_to(dest).parts))
+    if not foreign:
+        return None
+    shown = ", ".join(foreign[:3]) + (", ..." if len(foreign) > 3 else "")
+    return (f"{dest} is an earlier report, but it also holds {len(foreign)} file{'s' if len(foreign) > 1 else ''} "
+            f"robotraffic did not write ({shown}); a report replaces its folder as a whole, so move "
+            f"{'them' if len(foreign) > 1 else 'it'} out or give another folder")
+
+
+def _list_files(tmp: Path) -> None:
+    """Record in ``tmp/manifest.json`` (when there is one) the files of the report, as relative paths."""
+    man_path = tmp / "manifest.json"
+    if not man_path.is_file():
+        return
+    try:
+        man = json.loads(man_path.read_text(encoding="utf-8"))
+    except ValueError:
+        return
+    if not isinstance(man, dict):
+        return
+    man["files"] = sorted(str(p.relative_to(tmp)) for p in tmp.rglob("*") if p.is_file() and p.name != "manifest.json")
+    man_path.write_text(json.dumps(man, indent=2) + "\n", encoding="utf-8")
 
 
 @contextlib.contextmanager
@@ -92,6 +141,7 @@ def atomic_folder(dest: str | os.PathLike[str]) -> Iterator[Path]:
     os.chmod(tmp, 0o777 & ~umask)  # mkdtemp makes 0700; the report folder follows the umask like its files
     try:
         yield tmp
+        _list_files(tmp)
     except BaseException:
         shutil.rmtree(tmp, ignore_errors=True)
         raise
