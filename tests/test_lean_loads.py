@@ -50,8 +50,12 @@ def test_direct_graphml_writer_gives_networkx_bytes(tmp_path):
         for u, v, attrs in edges:  # repeated (u, v): DiGraph merges, so does the direct writer's caller
             g.add_edge(u, v, **attrs)
             adj[u].setdefault(v, {}).update(attrs)
+        graph = {"name": f"hall {trial}"} if trial % 2 else None  # the scenario's name, as export writes it
+        if graph:
+            g.graph.update(graph)
         nx.write_graphml(g, tmp_path / "nx.graphml")
-        _write_graphml(tmp_path / "direct.graphml", nodes, [(u, v, a) for u, nb in adj.items() for v, a in nb.items()])
+        _write_graphml(tmp_path / "direct.graphml", nodes, [(u, v, a) for u, nb in adj.items() for v, a in nb.items()],
+                       graph)
         assert (tmp_path / "direct.graphml").read_bytes() == (tmp_path / "nx.graphml").read_bytes(), trial
 
 

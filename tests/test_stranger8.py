@@ -555,3 +555,14 @@ def test_an_earlier_report_with_the_users_files_in_it_is_not_emptied(tmp_path, c
     (fake / "thesis.docx").write_text("years")
     code, _, se = run_cli(capsys, "loads", TWO, "--out", fake, "--no-figures")
     assert code == 2 and (fake / "thesis.docx").exists(), se
+
+
+def test_a_graphml_round_trip_keeps_the_scenario_name(tmp_path, capsys):
+    code, _, se = run_cli(capsys, "export", TWO, "--to", "graphml", "--out", tmp_path / "any.graphml")
+    assert code == 0, se
+    code, _, se = run_cli(capsys, "convert", tmp_path / "any.graphml", "--out", tmp_path / "b.yaml")
+    assert code == 0, se
+    assert yaml.safe_load((tmp_path / "b.yaml").read_text())["name"] == yaml.safe_load(open(TWO))["name"]  # was "any"
+    (tmp_path / "plain.graphml").write_text(GRAPHML)  # a GraphML without a name: the file's
+    code, _, se = run_cli(capsys, "convert", tmp_path / "plain.graphml", "--out", tmp_path / "c.yaml")
+    assert code == 0 and yaml.safe_load((tmp_path / "c.yaml").read_text())["name"] == "plain", se

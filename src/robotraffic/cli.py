@@ -954,7 +954,7 @@ def export_cmd(
             _warn(line)
         tmp = out_file.with_name(f".{out_file.name}.tmp")
         try:
-            export_graphml(tmp, net)
+            export_graphml(tmp, net, name=sc.name)
             tmp.replace(out_file)
         except OSError as exc:
             tmp.unlink(missing_ok=True)

@@ -119,7 +119,11 @@ def convert_layout(source: str | Path, fmt: str | None = None, *, sections: str 
     elif fmt == "opentcs":
         conv = convert_opentcs(source, name=stem)
     elif fmt == "graphml":
-        conv = Converted({"name": stem, "network": network_from_graphml(source)}, [], "GraphML")
+        from .graphml import graphml_name
+
+        network = network_from_graphml(source)  # first: it says what is wrong with a bad file
+        own = None if name else graphml_name(source)
+        conv = Converted({"name": (scenario_id(own) if own else "") or stem, "network": network}, [], "GraphML")
     else:
         if not Path(source).exists():
             raise ScenarioError("no such file", file=str(source))

@@ -129,8 +129,27 @@ def _edge_order(path: str | Path) -> dict[tuple[str, str], int]:
     return order
 
 
+def graphml_name(path: str | Path) -> str | None:
+    """The graph's ``name`` attribute (``export`` writes the scenario's), or None."""
+    from xml.etree.ElementTree import iterparse
+
+    key = None
+    try:
+        for _event, el in iterparse(str(path)):
+            tag = el.tag.rsplit("}", 1)[-1]
+            if tag == "key" and el.get("for") == "graph" and el.get("attr.name") == "name":
+                key = el.get("id")
+            elif tag == "data" and key is not None and el.get("key") == key and (el.text or "").strip():
+                return el.text.strip()
+            elif tag in ("node", "edge"):
+                el.clear()
+    except Exception:  # noqa: BLE001 - the network reader says what is wrong with the file
+        return None
+    return None
+
+
 def export_graphml(path: Path, net, loads=None, occupancy: list[tuple] | None = None,
-                   position: list[tuple] | None = None) -> None:
+                   position: list[tuple] | None = None, name: str | None = None) -> None:
     """Write the network with results as GraphML attributes (one edge per road section).
 
     The bytes are those of ``networkx.write_graphml`` of a DiGraph with these attributes
@@ -180,7 +199,7 @@ def export_graphml(path: Path, net, loads=None, occupancy: list[tuple] | None = 
                 if not (isinstance(r[col], float) and math.isnan(r[col])):
                     attrs[k] = float(r[col])
         edges.append((net.node_ids[s.u], net.node_ids[s.v], attrs))  # at most one section per pair of nodes
-    _write_graphml(path, nodes, edges)
+    _write_graphml(path, nodes, edges, {"name": name} if name else None)
 
 
 # GraphML type names of networkx's writer (its xml_type table: the last entry per Python type wins)
@@ -204,7 +223,8 @@ def _indent(elem, level: int = 0) -> None:
             elem.tail = i
 
 
-def _write_graphml(path: Path, nodes: dict[str, dict[str, Any]], edges: list[tuple[str, str, dict[str, Any]]]) -> None:
+def _write_graphml(path: Path, nodes: dict[str, dict[str, Any]], edges: list[tuple[str, str, dict[str, Any]]],
+                   graph: dict[str, Any] | None = None) -> None:
     """A directed graph as ``networkx.write_graphml`` (no lxml: the ElementTree writer) writes it.
 
     ``nodes``: node id → attributes, in node order; ``edges``: (tail, head, attributes), written
@@ -219,8 +239,11 @@ def _write_graphml(path: Path, nodes: dict[str, dict[str, Any]], edges: list[tup
                                "xsi:schemaLocation": "http://graphml.graphdrawing.org/xmlns "
                                                      "http://graphml.graphdrawing.org/xmlns/1.0/graphml.xsd"})
     keys: dict[tuple[str, str, str], str] = {}
+    attrs_of_graph = graph or {}
     graph = Element("graph", edgedefault="directed")
     pending: list[tuple[Any, dict[str, Any], str]] = []
+    if attrs_of_graph:  # networkx numbers the graph's keys first (d0 ...) and writes its data after the edges
+        pending.append((graph, attrs_of_graph, "graph"))
     for nid, attrs in nodes.items():
         el = Element("node", id=str(nid))
         pending.append((el, attrs, "node"))
@@ -238,7 +261,7 @@ def _write_graphml(path: Path, nodes: dict[str, dict[str, Any]], edges: list[tup
                                                  "attr.type": kk[1]}))
             data = Element("data", key=keys[kk])
             data.text = str(value)
-            el.append(data)
+            el.append(data)  # the graph's data after its nodes and edges, as networkx writes it
     root.append(graph)
     _indent(root)
     with open(path, "wb") as fh:

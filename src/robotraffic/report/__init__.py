@@ -433,7 +433,7 @@ def write_report(
                       ""]
         from ..interchange.graphml import export_graphml
 
-        export_graphml(tmp / "network.graphml", net, res, occ, pos)
+        export_graphml(tmp / "network.graphml", net, res, occ, pos, name=scenario.name)
         if critical is not None:
             from ..planning import speed_overlay_rules
             from .plan_tables import plan_markdown, write_plan_files
