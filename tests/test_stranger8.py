@@ -566,3 +566,11 @@ def test_a_graphml_round_trip_keeps_the_scenario_name(tmp_path, capsys):
     (tmp_path / "plain.graphml").write_text(GRAPHML)  # a GraphML without a name: the file's
     code, _, se = run_cli(capsys, "convert", tmp_path / "plain.graphml", "--out", tmp_path / "c.yaml")
     assert code == 0 and yaml.safe_load((tmp_path / "c.yaml").read_text())["name"] == "plain", se
+
+
+def test_a_swept_switch_reads_as_the_scenario_writes_it(tmp_path, capsys):
+    code, _, se = run_cli(capsys, "sweep", TWO, "--set", "network.edges.0.oneway=true,false", "--replications", "1",
+                          "--out", tmp_path / "s", "--no-figures")
+    assert code == 0, se
+    first = (tmp_path / "s" / "summary.md").read_text().splitlines()[2]
+    assert "∈ {false, true}" in first and "True" not in first and "(network.edges.0.oneway: true, false)" in first, first

@@ -91,6 +91,11 @@ def point_saturation(result: SweepResult, scenario) -> dict[int, tuple[float, st
     return out
 
 
+def _value_words(v) -> str:
+    """A swept value as the scenario and sweep.csv write it (a switch ``true``, not Python's ``True``)."""
+    return ("true" if v else "false") if isinstance(v, (bool, np.bool_)) else str(v)
+
+
 def warmup_sentence(result: SweepResult, scenario) -> str:
     """Where the measured span of the runs starts: the scenario's warm-up, or (``--warmup mser5``) MSER-5's
     cut per run, with its range over the runs."""
@@ -371,7 +376,7 @@ def write_sweep_report(dest: str | Path, scenario, result: SweepResult, *, argv:
             # the values asked for, sorted as numbers (an interrupted sweep may have finished none of them)
             vals = sorted_values(result.grid[k] if k in result.grid else
                                  (result.runs[k].unique() if len(result.runs) else []))
-            parts.append(k + " ∈ {" + ", ".join(map(str, vals)) + "}")
+            parts.append(k + " ∈ {" + ", ".join(_value_words(v) for v in vals) + "}")
         given_order = [(k, list(result.grid[k])) for k in keys
                        if k in result.grid and list(result.grid[k]) != list(sorted_values(result.grid[k]))]
         lines = [
@@ -380,7 +385,7 @@ def write_sweep_report(dest: str | Path, scenario, result: SweepResult, *, argv:
             f"Grid: {' × '.join(parts) or '—'}; {len(result.runs)} runs completed, {len(result.failures)} failed"
             + (" — **interrupted**: the finished runs are kept" if result.interrupted else "") + "."
             + ("" if not given_order else " The values are listed sorted; the points are numbered in the order given ("
-               + "; ".join(f"{k}: {', '.join(map(str, v))}" for k, v in given_order) + ")."),
+               + "; ".join(f"{k}: {', '.join(_value_words(x) for x in v)}" for k, v in given_order) + ")."),
             f"Executor {executor}, {workers} worker(s); wall clock {wall_seconds:.1f} s (timings in `sweep_timings.csv`).",
             "",
             "Replication r of every point uses the same random streams (common random numbers), spawned "
