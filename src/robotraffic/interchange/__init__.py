@@ -93,7 +93,7 @@ def convert_layout(source: str | Path, fmt: str | None = None, *, sections: str 
     from ..scenario import parse_scenario
     from ._build import Converted, scenario_id
     from .csvpair import network_from_csv
-    from .graphml import network_from_graphml
+    from .graphml import read_graphml
     from .lif import convert_lif
     from .opentcs import convert_opentcs
 
@@ -119,11 +119,9 @@ def convert_layout(source: str | Path, fmt: str | None = None, *, sections: str 
     elif fmt == "opentcs":
         conv = convert_opentcs(source, name=stem)
     elif fmt == "graphml":
-        from .graphml import graphml_name
-
-        network = network_from_graphml(source)  # first: it says what is wrong with a bad file
-        own = None if name else graphml_name(source)
-        conv = Converted({"name": (scenario_id(own) if own else "") or stem, "network": network}, [], "GraphML")
+        network, own = read_graphml(source)
+        conv = Converted({"name": name or (scenario_id(own) if own else "") or stem, "network": network}, [],
+                         "GraphML")
     else:
         if not Path(source).exists():
             raise ScenarioError("no such file", file=str(source))

@@ -92,6 +92,12 @@ def _format_hint(path: str | Path) -> str:
 
 def network_from_graphml(path: str | Path) -> dict:
     """The ``network:`` mapping of a scenario from a GraphML file."""
+    return read_graphml(path)[0]
+
+
+def read_graphml(path: str | Path) -> tuple[dict, str | None]:
+    """(the ``network:`` mapping, the graph's ``name`` attribute or None — ``export`` writes the scenario's)
+    of a GraphML file."""
     import networkx as nx
 
     file = str(path)
@@ -114,7 +120,8 @@ def network_from_graphml(path: str | Path) -> dict:
             a, b = b, a
         found.append((order.get((str(a), str(b)), len(order)), a, b, d))
     edges = [_edge(a, b, d, directed) for _, a, b, d in sorted(found, key=lambda e: e[0])]
-    return {"nodes": nodes, "edges": edges}
+    name = g.graph.get("name")
+    return {"nodes": nodes, "edges": edges}, (str(name).strip() or None) if name is not None else None
 
 
 def _edge_order(path: str | Path) -> dict[tuple[str, str], int]:
@@ -127,25 +134,6 @@ def _edge_order(path: str | Path) -> dict[tuple[str, str], int]:
             order.setdefault((el.get("source", ""), el.get("target", "")), len(order))
         el.clear()
     return order
-
-
-def graphml_name(path: str | Path) -> str | None:
-    """The graph's ``name`` attribute (``export`` writes the scenario's), or None."""
-    from xml.etree.ElementTree import iterparse
-
-    key = None
-    try:
-        for _event, el in iterparse(str(path)):
-            tag = el.tag.rsplit("}", 1)[-1]
-            if tag == "key" and el.get("for") == "graph" and el.get("attr.name") == "name":
-                key = el.get("id")
-            elif tag == "data" and key is not None and el.get("key") == key and (el.text or "").strip():
-                return el.text.strip()
-            elif tag in ("node", "edge"):
-                el.clear()
-    except Exception:  # noqa: BLE001 - the network reader says what is wrong with the file
-        return None
-    return None
 
 
 def export_graphml(path: Path, net, loads=None, occupancy: list[tuple] | None = None,
