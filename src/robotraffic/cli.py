@@ -773,10 +773,9 @@ def fleet_size_cmd(
         if r.served_share < SERVED_SHARE:
             _warn(f"{int(r.robots)} robots: the fleet served {100 * r.served_share:.0f} % of the tasks that arrived "
                   f"after the warm-up ({shortfall_reason(table, int(r.robots))})")
-    from .layout_checks import PLACES_FACTOR, network_places
+    from .layout_checks import oversized_fleets
 
-    places = network_places(sc.network)
-    big = [n for n in sizes if places and n > PLACES_FACTOR * places]
+    places, big = oversized_fleets(sc.network, sizes)
     if big:
         _warn(f"--robots: {', '.join(f'{n:,}' for n in big)} robots for a network of {places} places (section lanes "
               "and capacity-limited nodes): at most that many drive at once, the others wait at their docks, which "

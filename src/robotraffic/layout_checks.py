@@ -16,7 +16,8 @@ landmark inside one is seen by nobody (its walls block every line of sight).
 from __future__ import annotations
 
 __all__ = ["unjoined_crossings", "crossing_notes", "obstacle_findings", "obstacle_notes", "layout_notes",
-           "simulation_notes", "network_places", "landmark_notes", "localization_notes"]
+           "simulation_notes", "network_places", "oversized_fleets", "landmark_notes", "localization_notes",
+           "obstacle_polygons"]
 
 
 def unjoined_crossings(network, limit: int = 50) -> list[tuple[str, str, float, float]]:
@@ -87,21 +88,32 @@ def crossing_notes(network) -> list[str]:
             "split the sections" + (" (a section that runs through a node: split it at that node)" if through else "")]
 
 
-def obstacle_findings(network) -> dict[str, list[str]]:
-    """What of the layout lies inside an obstacle (polygon interior, metres): ``sections`` a centre line
-    runs through (more than touching the outline), ``nodes`` and ``landmarks`` strictly inside, and
-    ``invalid`` obstacles whose outline crosses itself (index in ``network.obstacles``)."""
-    from shapely.geometry import LineString, Point, Polygon
+def obstacle_polygons(network, invalid: list[str] | None = None) -> list:
+    """The obstacles as shapely polygons (metres), one per ``network.obstacles`` entry, in order; an outline that
+    crosses itself is read as the area it encloses (``buffer(0)``) and, when ``invalid`` is given, named there
+    (``obstacles.i (why)``)."""
+    from shapely.geometry import Polygon
     from shapely.validation import explain_validity
 
-    out: dict[str, list[str]] = {"sections": [], "nodes": [], "landmarks": [], "invalid": []}
     polys = []
     for i, pts in enumerate(network.obstacles):
         poly = Polygon([(float(x), float(y)) for x, y in pts])
         if not poly.is_valid:
-            out["invalid"].append(f"obstacles.{i} ({explain_validity(poly)})")
+            if invalid is not None:
+                invalid.append(f"obstacles.{i} ({explain_validity(poly)})")
             poly = poly.buffer(0)
         polys.append(poly)
+    return polys
+
+
+def obstacle_findings(network) -> dict[str, list[str]]:
+    """What of the layout lies inside an obstacle (polygon interior, metres): ``sections`` a centre line
+    runs through (more than touching the outline), ``nodes`` and ``landmarks`` strictly inside, and
+    ``invalid`` obstacles whose outline crosses itself (index in ``network.obstacles``)."""
+    from shapely.geometry import LineString, Point
+
+    out: dict[str, list[str]] = {"sections": [], "nodes": [], "landmarks": [], "invalid": []}
+    polys = obstacle_polygons(network, out["invalid"])
     if not polys:
         return out
     nodes = {n.id: (float(n.x), float(n.y)) for n in network.nodes}
@@ -173,15 +185,14 @@ def localization_notes(scenario) -> list[str]:
     robot = scenario.robot or RobotConfig()
     reach = robot.range_sensor.max_range
     if net.landmarks and net.edges:
+        from .planning import _segment_distance
+
         rn = RoadNetwork(scenario)
         a = np.array([rn.xy[sec.u] for sec in rn.sections])
         b = np.array([rn.xy[sec.v] for sec in rn.sections])
         far = []
         for m in net.landmarks:
-            p = np.array([m.x, m.y], dtype=float)
-            ab = b - a
-            t = np.clip(np.einsum("ij,ij->i", p - a, ab) / np.maximum(np.einsum("ij,ij->i", ab, ab), 1e-12), 0, 1)
-            d = float(np.min(np.hypot(*(a + t[:, None] * ab - p).T)))
+            d = float(np.min(_segment_distance(np.array([m.x, m.y], dtype=float), a, b)))
             if d > reach:
                 far.append(f"{m.id} ({d:.0f} m)")
         if far:
@@ -190,11 +201,11 @@ def localization_notes(scenario) -> list[str]:
                        f"{'it' if len(far) == 1 else 'them'}")
     loc = scenario.localization
     if loc is not None and net.obstacles:
-        from shapely.geometry import Point, Polygon
+        from shapely.geometry import Point
 
         from .localization.study import build_path
 
-        polys = [Polygon(p) for p in net.obstacles]
+        polys = obstacle_polygons(net)
         for i, spec in enumerate(loc.paths):
             try:
                 path = build_path(scenario, spec)
@@ -233,14 +244,21 @@ def network_places(network) -> int:
                            if n.effective_capacity is not None and n.kind != "dock"))
 
 
+def oversized_fleets(network, sizes) -> tuple[int, list[int]]:
+    """(:func:`network_places`, the fleet sizes of ``sizes`` larger than :data:`PLACES_FACTOR` times it): fleets
+    most of whose robots can only wait at their docks."""
+    places = network_places(network)
+    return places, [int(n) for n in sizes if places and n > PLACES_FACTOR * places]
+
+
 def simulation_notes(scenario) -> list[str]:
     """Valid but implausible simulation settings for the scenario's layout, one sentence each (no final
     stop): a fleet larger than :data:`PLACES_FACTOR` × :func:`network_places` (the rest only wait at their
     docks, and the run costs the time of every robot), fewer than :data:`FEW_TRIPS` trips expected after the
     warm-up, a speed above :data:`AGV_SPEED`."""
     cfg, out = scenario.simulation, []
-    places = network_places(scenario.network)
-    if cfg.mode == "fleet" and places and cfg.fleet.robots > PLACES_FACTOR * places:
+    places, big = oversized_fleets(scenario.network, [cfg.fleet.robots])
+    if cfg.mode == "fleet" and big:
         out.append(f"simulation.fleet.robots: {cfg.fleet.robots:,} robots for a network of {places} places "
                    "(section lanes and capacity-limited nodes): at most that many can drive at once, the others "
                    "only wait at their docks — `fleet-size` finds the fleet the tasks need")

@@ -122,10 +122,9 @@ def write_fleet_size_report(dest: str | Path, scenario, result: SweepResult, tab
                           + (" — and more robots do not help: congestion, not the number of robots, is the limit."
                              if "congestion limits" in shortfall_reason(table, int(table["robots"].max())) else
                              ": try larger fleets.") + "", ""]
-        from ..layout_checks import PLACES_FACTOR, network_places
+        from ..layout_checks import oversized_fleets
 
-        places = network_places(scenario.network)
-        big = [int(n) for n in table["robots"] if places and n > PLACES_FACTOR * places]
+        places, big = oversized_fleets(scenario.network, table["robots"])
         if big:
             lines += [f"**Note: {', '.join(f'{n:,}' for n in big)} robots for a network of {places} places** (section "
                       "lanes and capacity-limited nodes): at most that many drive at once, the others wait at their "
