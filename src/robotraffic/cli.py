@@ -767,7 +767,7 @@ def fleet_size_cmd(
                   f"{int(r.replications)} runs halted; tasks/h there count only what was served before")
     from .report.sim_tables import SERVED_SHARE
 
-    from .report.fleet_report import shortfall_reason
+    from .report.fleet_report import none_serves, shortfall_reason
 
     for r in table.itertuples():
         if r.served_share < SERVED_SHARE:
@@ -787,8 +787,9 @@ def fleet_size_cmd(
             knee += ", the largest fleet tried, which serves the tasks offered (the task rate sets the throughput)"
         else:
             knee += ", the largest fleet tried: throughput may still rise, try larger fleets"
-    if not sc.simulation.fleet.backlog and len(table) and (table["served_share"] < SERVED_SHARE).all():
-        knee += f"; no fleet size tried serves the {3600 * sc.simulation.arrival_rate:.1f} tasks/h offered"
+    offered = none_serves(table, sc)
+    if offered is not None:
+        knee += f"; no fleet size tried serves the {offered:.1f} tasks/h offered"
     collapse = f", collapse at {', '.join(map(str, verdict['collapse']))}" if verdict["collapse"] else ""
     out.print(f"{_count(len(res.runs), 'run')} over {_count(len(sizes), 'fleet size')}, {knee}{collapse}, "
               f"in {time.monotonic() - t0:.1f} s -> {dest}/summary.md")

@@ -21,17 +21,28 @@ def _num(v: float, digits: int = 1) -> str:
     return "—" if v is None or (isinstance(v, float) and math.isnan(v)) else f"{v:.{digits}f}"
 
 
+def _best(table: pd.DataFrame):
+    """The row of the fleet size that served the most tasks per hour, None when none served any."""
+    t = table[table["tasks_per_hour"].notna()]
+    return t.loc[t["tasks_per_hour"].idxmax()] if len(t) else None
+
+
+def congestion_limited(table: pd.DataFrame) -> bool:
+    """Whether larger fleets than the best tried served no more: congestion, not the robots, limits it."""
+    best = _best(table)
+    return best is not None and int(table[table["tasks_per_hour"].notna()]["robots"].max()) > int(best["robots"])
+
+
 def shortfall_reason(table: pd.DataFrame, robots: int) -> str:
     """Why a fleet of ``robots`` serves too few of the tasks offered, in words: too few robots when a larger
     fleet tried serves more tasks per hour; the network when the best tried is this fleet or a smaller one
     (more robots serve no more) and the largest tried is past it."""
-    t = table[table["tasks_per_hour"].notna()]
-    if not len(t):
+    best = _best(table)
+    if best is None:
         return "no task served"
-    best = t.loc[t["tasks_per_hour"].idxmax()]
     if int(best["robots"]) > robots:
         return f"too few robots for the task rate: {int(best['robots'])} robots serve {best['tasks_per_hour']:.1f} tasks/h"
-    if int(t["robots"].max()) > int(best["robots"]):
+    if congestion_limited(table):
         return (f"not for want of robots: the most served is {best['tasks_per_hour']:.1f} tasks/h, with "
                 f"{int(best['robots'])} robots, and larger fleets serve no more — congestion limits it (the "
                 "robots and their empty trips in each other's way)")
@@ -42,6 +53,17 @@ def offered_per_hour(scenario) -> float | None:
     """Tasks offered per hour (fleet mode without a backlog: the arrival rate), None with a backlog."""
     cfg = scenario.simulation
     return None if cfg.fleet.backlog else 3600.0 * cfg.arrival_rate
+
+
+def none_serves(table: pd.DataFrame, scenario) -> float | None:
+    """The tasks offered per hour when no fleet size tried served :data:`~.sim_tables.SERVED_SHARE` of them,
+    else None (and None with a backlog, where nothing is offered in excess)."""
+    from .sim_tables import SERVED_SHARE
+
+    offered = offered_per_hour(scenario)
+    if offered is None or not len(table) or not (table["served_share"] < SERVED_SHARE).all():
+        return None
+    return offered
 
 
 def fleet_size_figure(path: Path, name: str, table: pd.DataFrame, knee: int | None,
@@ -116,12 +138,11 @@ def write_fleet_size_report(dest: str | Path, scenario, result: SweepResult, tab
                                   f"were served: {shortfall_reason(table, int(r.robots))})" for r in short.itertuples())
                       + ".** Tasks pile up there: its waits and tasks/h are those of a saturated fleet, not of the "
                       "traffic offered (`served_share` in `fleet_size.csv`).", ""]
-            offered = offered_per_hour(scenario)
-            if len(short) == len(table) and offered is not None:
+            offered = none_serves(table, scenario)
+            if offered is not None:
                 lines += [f"**No fleet size tried serves the {offered:.1f} tasks/h offered**"
                           + (" — and more robots do not help: congestion, not the number of robots, is the limit."
-                             if "congestion limits" in shortfall_reason(table, int(table["robots"].max())) else
-                             ": try larger fleets.") + "", ""]
+                             if congestion_limited(table) else ": try larger fleets."), ""]
         from ..layout_checks import oversized_fleets
 
         places, big = oversized_fleets(scenario.network, table["robots"])
