@@ -225,17 +225,17 @@ def _busier_direction(occ_rows: dict, section: str) -> float:
     return max(vals, default=0.0)
 
 
-def run_carried(st) -> bool | str | None:
+def run_carried(st, line: str | None = ...) -> bool | str | None:
     """Whether the study's own simulation delivered the traffic offered: None without a simulation (``loads``),
-    ``"froze"`` when a freeze halted a replication, else True unless it saturated
-    (:func:`~.sim_tables.saturation_line`)."""
+    ``"froze"`` when a freeze halted a replication, else True unless it saturated — ``line``, the
+    :func:`~.sim_tables.saturation_line` of the runs when the caller has it (computed here otherwise)."""
     if not st.runs:
         return None
     from .sim_tables import frozen_halts, saturation_line
 
     if frozen_halts(st.runs):
         return "froze"
-    return saturation_line(st.scenario, st.runs) is None
+    return (saturation_line(st.scenario, st.runs) if line is ... else line) is None
 
 
 def saturation_notes(st) -> list[str]:
@@ -252,7 +252,7 @@ def saturation_notes(st) -> list[str]:
         from .sim_tables import saturation_line
 
         line = saturation_line(st.scenario, st.runs)
-        carried = run_carried(st)
+        carried = run_carried(st, line)
         if line:
             out.append(line)
         from .sim_tables import buffer_line, pooled_occupancy

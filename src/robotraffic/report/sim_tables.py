@@ -314,9 +314,7 @@ def sim_markdown(scenario, net: RoadNetwork, results: list[SimResult], validatio
     cfg = scenario.simulation
     trips = [r for res in results for r in res.trips]
     done = [r for r in trips if r[7] is not None and r[6] >= cfg.warmup]
-    delivered = sum(len(res.delivered()) for res in results)
-    unfinished = sum(1 for r in trips if r[7] is None)
-    waiting = sum(1 for r in trips if r[7] is None and len(r.path) <= 1)  # not yet out of their origin
+    _, delivered, waiting, unfinished = offered_served(scenario, results)  # waiting: not yet out of their origin
     dur = [r[7] - r[6] for r in done]
     loaded = [r[7] - r[6] for r in done if r[3] != "empty"]
     waits = [r[9] for r in done]
