@@ -149,9 +149,7 @@ def loc_markdown(scenario, studies: Studies, figures: dict[str, list[tuple[str, 
                   "the trigger and the measurement; its v_max is that of a fix every period (the rule the speed limits "
                   "use), not of the trigger."]
     if any(r[0] == "section" for r in studies.speed_limits):
-        # without the study's binding caps (`uncertainty`), the sections no speed helps are those of v_max 0
-        caps, hopeless = speed_caps if speed_caps is not None else (
-            {}, [r[1] for r in studies.speed_limits if r[0] == "section" and r[4] == 0])
+        caps, hopeless = speed_caps if speed_caps is not None else ({}, [])
         vmax_sec = {r[1]: r[4] for r in studies.speed_limits if r[0] == "section"}
         binding = sorted(caps, key=lambda sid: (vmax_sec[sid], sid))
         lines += ["", "Binding speed limits on road sections (the largest speed keeping σ across under the tolerance, "
