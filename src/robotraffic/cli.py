@@ -853,7 +853,7 @@ def plan_landmarks_cmd(
 
     out.print(f"{len(new)} landmark(s) chosen from {len(sites)} sites: load-weighted violation {before:.3g} -> {after:.3g} "
               f"claimed by the planner, {measured[0]:.3g} -> {measured[1]:.3g} measured by the fleet simulation"
-              + (" (negligible before: nothing is at risk by this objective)" if negligible(before, measured) else "")
+              + (" (negligible before: nothing is at risk by this objective)" if negligible(before) else "")
               + f" in {time.monotonic() - t0:.1f} s -> {dest}/summary.md")
 
 

@@ -123,7 +123,7 @@ NEGLIGIBLE = 1e-6
 is already negligible: a plan then moves numbers below any meaning, and the summary says so."""
 
 
-def negligible(before: float, measured: tuple[float, float] | None = None) -> bool:
+def negligible(before: float) -> bool:
     """Whether the violation the planner minimises was negligible before the plan (the fleet's measure is said
     beside it, not judged: it samples other covariances)."""
     return before < NEGLIGIBLE
@@ -168,7 +168,7 @@ def write_landmark_report(dest, scenario, planned, net, res, new, before, after,
                "numbers that mean little. The sections are wide "
                "enough for the error; the tolerance of the path studies (`localization.tolerance.across`, `robotraffic "
                "uncertainty`) is the stricter test of where a landmark is needed.", ""]
-              if negligible(before, measured) else []),
+              if negligible(before) else []),
             f"Definition: {DEFINITION}.",
             "",
             "Greedy choice with lazy re-evaluation: each step adds the candidate that lowers the objective most. "
@@ -185,7 +185,7 @@ def write_landmark_report(dest, scenario, planned, net, res, new, before, after,
             lines += ["", "![before and after](figures/landmarks_before_after.png)", "",
                       "*Sections drawn by load × violation probability before and after (racks grey, nodes and landmarks by name): the planned landmarks "
                       "(green) should sit where the dark sections were"
-                      + (" — here no section is dark: nothing was at risk." if negligible(before, measured) else ".")
+                      + (" — here no section is dark: nothing was at risk." if negligible(before) else ".")
                       + "*"]
         lines += ["", f"Improved scenario: `{scenario.name}-planned.yaml`; "
                   "`critical_points_before.csv`, `critical_points_after.csv`.", "",
