@@ -34,6 +34,7 @@ import congestion_reference as ref  # noqa: E402
 
 from robotraffic.generators import hall_document  # noqa: E402
 from robotraffic.loads import congestion as cg  # noqa: E402
+from robotraffic.loads.congestion import fixed_point as cg_fixed_point  # noqa: E402
 from robotraffic.network import RoadNetwork  # noqa: E402
 from robotraffic.scenario import load_scenario, parse_scenario  # noqa: E402
 from robotraffic.shortest_ways import SswCache  # noqa: E402
@@ -63,11 +64,11 @@ class reference_engine:
     """Swap the reference enumeration into ``predict_congestion`` for the block."""
 
     def __enter__(self):
-        self.saved = cg._Decisions, cg.congestion_loads
-        cg._Decisions, cg.congestion_loads = ref._Decisions, ref.reference_congestion_loads
+        self.saved = cg_fixed_point._Decisions, cg_fixed_point.congestion_loads
+        cg_fixed_point._Decisions, cg_fixed_point.congestion_loads = ref._Decisions, ref.reference_congestion_loads
 
     def __exit__(self, *exc):
-        cg._Decisions, cg.congestion_loads = self.saved
+        cg_fixed_point._Decisions, cg_fixed_point.congestion_loads = self.saved
 
 
 def same(a, b) -> bool:

@@ -28,7 +28,7 @@ import numpy as np
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from bench_congestion import layout, open_mode  # noqa: E402
 
-from robotraffic.loads.congestion import _occupancy_law  # noqa: E402
+from robotraffic.loads.congestion.blocking import _occupancy_law  # noqa: E402
 from robotraffic.network import RoadNetwork  # noqa: E402
 from robotraffic.sim import simulate  # noqa: E402
 

@@ -42,14 +42,13 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from bench_congestion import EPS, FP_BUDGET, layout, open_mode, sim_busiest  # noqa: E402
 
 from robotraffic.loads.congestion import (  # noqa: E402
-    _admitted_rates,
-    _Decisions,
-    _refusal_busy,
     congestion_loads,
     measured_q,
     node_visit_mae,
     predict_congestion,
 )
+from robotraffic.loads.congestion.decisions import _Decisions  # noqa: E402
+from robotraffic.loads.congestion.refusals import _admitted_rates, _refusal_busy  # noqa: E402
 from robotraffic.network import RoadNetwork  # noqa: E402
 from robotraffic.sim import simulate  # noqa: E402
 from robotraffic.sim.routing import SswCache  # noqa: E402

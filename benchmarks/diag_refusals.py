@@ -41,6 +41,7 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from bench_congestion import EPS, layout, open_mode  # noqa: E402
 
 from robotraffic.loads import congestion as cg  # noqa: E402
+from robotraffic.loads.congestion import refusals as cg_refusals  # noqa: E402
 from robotraffic.network import RoadNetwork  # noqa: E402
 from robotraffic.shortest_ways import SswCache  # noqa: E402
 from robotraffic.sim import control as ctl  # noqa: E402
@@ -204,7 +205,7 @@ def fp_refusals(sc, net: RoadNetwork):
     limited = [c is not None for c in net.capacity]
     head = [int(x) for x in net.head]
     entries = sc.od_pairs()
-    refusals = cg._Refusals(net, SswCache(net), slot_of, limited, [net.index[b] for _, b, _ in entries])
+    refusals = cg_refusals._Refusals(net, SswCache(net), slot_of, limited, [net.index[b] for _, b, _ in entries])
     turns: list = []
     for o_ in sorted({net.index[a] for a, _, _ in entries}):
         turns += [(-1, int(a)) for a in net.out_arcs[o_]]
@@ -219,14 +220,14 @@ def fp_refusals(sc, net: RoadNetwork):
 
 
 def recompute(refusals, occ, turns, cycles: int, lanes=None, phi=None):
-    old = cg.REFUSAL_CYCLES
-    cg.REFUSAL_CYCLES = cycles
+    old = cg_refusals.REFUSAL_CYCLES
+    cg_refusals.REFUSAL_CYCLES = cycles
     try:
         if lanes is None:
             return refusals.probabilities(occ, turns)
         return refusals.probabilities(occ, turns, lanes, phi)
     finally:
-        cg.REFUSAL_CYCLES = old
+        cg_refusals.REFUSAL_CYCLES = old
 
 
 def compare(meas: dict, pred: tuple, which: str) -> tuple[float, float, float, float, float]:

@@ -296,7 +296,7 @@ def test_fixed_point_with_lanes_is_erlangs_delay_law_where_every_robot_queues():
 def test_first_release_of_several_lanes_is_the_least_remaining_hold():
     # Monte Carlo of what _first_release models: remaining holds of robots found on c lanes uniform on
     # [0, H] (H = 2R, fixed holds); the robot ahead on the same arc exponential with mean d
-    from robotraffic.loads.congestion import _first_release
+    from robotraffic.loads.congestion.blocking import _first_release
 
     rng = np.random.default_rng(7)
     n = 200_000
@@ -514,7 +514,7 @@ def test_refusal_lasts_a_busy_period_of_its_cycle_makers():
     """`_refusal_busy`: robots closing a cycle arrive as a Poisson stream of rate Λ and stay H (fixed, or
     exponential: the M/G/∞ busy period depends on the mean hold only); the refusal lasts while one is
     there. Monte Carlo of those busy periods against B = H (e^X − 1) / X, X = ΛH = −ln(1 − r), 4 σ."""
-    from robotraffic.loads.congestion import _refusal_busy
+    from robotraffic.loads.congestion.refusals import _refusal_busy
 
     rng = np.random.default_rng(21)
     for lam, h, law in [(0.1, 4.0, "fixed"), (0.3, 4.0, "fixed"), (0.25, 6.0, "exponential")]:
@@ -541,7 +541,8 @@ def test_all_occupied_wait_ends_at_the_first_takeable_candidate():
     r_c and becomes admissible after the refusal's busy period; else it is free but refused from the start.
     Per state the mean time until c is takeable is the formula's T_occ = 1/μ + r B and T_ref = B (4 σ); the
     decision rule fed the rates takes c with probability ρ_c / Σ ρ and waits 1 / Σ ρ (to 1e-12)."""
-    from robotraffic.loads.congestion import _admitted_rates, _Decisions, _refusal_busy
+    from robotraffic.loads.congestion.decisions import _Decisions
+    from robotraffic.loads.congestion.refusals import _admitted_rates, _refusal_busy
     from robotraffic.shortest_ways import SswCache
 
     net = _net(THREE)
@@ -593,7 +594,7 @@ def test_refusal_hold_is_the_sojourn_on_the_movers_plan():
     section i at rate e_i, hold H_i there, go on to the next with probability p_i, else leave; the mean
     sojourn of a joining robot against the formula fed the flows λ_i and λ_{i-1,i} those robots make
     (and the other turns' flows that leave the stretch), within 4 σ."""
-    from robotraffic.loads.congestion import _refusal_holds
+    from robotraffic.loads.congestion.refusals import _refusal_holds
 
     e = np.array([0.2, 0.1, 0.05])  # joining per second
     p = np.array([0.6, 0.3])  # going on to the next section of the stretch
@@ -636,7 +637,7 @@ def test_monte_carlo_sigma_of_q_is_the_spread_over_seeds():
     """`_mc_sigma_q` (the binomial standard error of the others' occupancy term of q from a sampled pair)
     against brute force: the spread of that term over 60 independent seeds. The sample SD of 60 draws has
     a relative standard error 1/sqrt(2·59) = 0.092; the pooled ratio over the turns is held to 4 of them."""
-    from robotraffic.loads.congestion import _mc_sigma_q
+    from robotraffic.loads.congestion.fixed_point import _mc_sigma_q
 
     sc = parse_scenario(hall_document(3, 3))
     net = RoadNetwork(sc)
@@ -661,7 +662,7 @@ def test_fixed_point_with_sampled_pairs_stops_within_their_noise():
     """With every pair sampled the iteration stops once each change of q is within NOISE_Z κ σ (σ the
     sampled pairs' standard error of q): the status says so, and the answer is the exact enumeration's
     within that bound."""
-    from robotraffic.loads import congestion as C
+    from robotraffic.loads.congestion import fixed_point as C
 
     sc = parse_scenario(hall_document(3, 3))
     sc = sc.model_copy(update={"simulation": sc.simulation.model_copy(update={"mode": "open", "arrival_rate": 0.3})})
@@ -701,7 +702,7 @@ def test_spill_back_overlap_only_between_robots_bound_for_the_same_exit(p, lam, 
     # this is nearer than the overlap for every robot by more than 2σ, and within 10 % of the simulated wait
     # (measured: 2.23 s against 2.18 ± 0.06 at p = 0.5; 3.50 s against 3.50 ± 0.11 at p = 0.9; the overlap for
     # every robot 1.67 s and 2.73 s).
-    import robotraffic.loads.congestion as cong
+    import robotraffic.loads.congestion.fixed_point as cong
 
     sc = parse_scenario(_fork(p, lam))
     net = RoadNetwork(sc)

@@ -12,9 +12,13 @@ import pytest
 
 import congestion_reference as ref
 from helpers import doc
+from robotraffic.errors import BudgetExceeded
 from robotraffic.generators import hall_document
 from robotraffic.loads import _congestion_kernel as kernel
 from robotraffic.loads import congestion as cg
+from robotraffic.loads.congestion import fixed_point as cg_fixed_point
+from robotraffic.loads.congestion import decisions as cg_decisions
+from robotraffic.loads.congestion.decisions import _Decisions
 from robotraffic.loads.congestion import choice_probabilities, congestion_loads
 from robotraffic.network import RoadNetwork
 from robotraffic.scenario import parse_scenario
@@ -126,7 +130,7 @@ def test_exact_engine_is_the_reference_on_a_hall_with_shared_decisions_and_wait_
     m = net.n_arcs
     pairs = [("dock0", "dock5"), ("dock3", "dock1"), ("dock7", "dock2")]
     cache_new, cache_old = SswCache(net), SswCache(net)
-    decs_new = [cg._Decisions(net, cache_new, net.index[d], None, None, np.ones(m), None, "plan") for _, d in pairs]
+    decs_new = [_Decisions(net, cache_new, net.index[d], None, None, np.ones(m), None, "plan") for _, d in pairs]
     decs_old = [ref._Decisions(net, cache_old, net.index[d], None, None, np.ones(m), None, "plan") for _, d in pairs]
     for it in range(4):  # q grows: new states appear in later iterates
         q = random_q(rng, net, density=0.3 * (it + 1)) * 0.25 * (it + 1)
@@ -157,7 +161,7 @@ def test_engines_take_the_first_sections_own_release_rates(monkeypatch, numba):
     wrf = rng.uniform(0.05, 1.0, size=(m + 1, m))
     for o, d in pairs:
         got = {}
-        for label, mod, fn in (("new", cg, congestion_loads), ("old", ref, ref.reference_congestion_loads)):
+        for label, mod, fn in (("new", cg_decisions, congestion_loads), ("old", ref, ref.reference_congestion_loads)):
             for method in ("exact", "monte-carlo"):
                 dec = mod._Decisions(net, SswCache(net), net.index[d], q, q, wr, None, "plan")
                 dec.wait_rate = wr
@@ -165,7 +169,7 @@ def test_engines_take_the_first_sections_own_release_rates(monkeypatch, numba):
                 got[label, method] = fn(net, o, d, decisions=dec, method=method, eps=1e-9, samples=3000, seed=2)
         for method in ("exact", "monte-carlo"):
             assert_same(got["new", method], got["old", method])
-        plain = congestion_loads(net, o, d, decisions=cg._Decisions(net, SswCache(net), net.index[d], q, q, wr, None,
+        plain = congestion_loads(net, o, d, decisions=_Decisions(net, SswCache(net), net.index[d], q, q, wr, None,
                                                                   "plan"), method="exact", eps=1e-9)
         assert not np.array_equal(plain.node_xi, got["new", "exact"].node_xi)  # the rates of a* do enter
 
@@ -176,12 +180,12 @@ def test_fixed_point_is_the_reference_fixed_point():
     sc = sc.model_copy(update={"simulation": sc.simulation.model_copy(update={"mode": "open", "arrival_rate": 0.3})})
     net = RoadNetwork(sc)
     new = cg.predict_congestion(sc, net)
-    saved = cg._Decisions, cg.congestion_loads
-    cg._Decisions, cg.congestion_loads = ref._Decisions, ref.reference_congestion_loads
+    saved = cg_fixed_point._Decisions, cg_fixed_point.congestion_loads
+    cg_fixed_point._Decisions, cg_fixed_point.congestion_loads = ref._Decisions, ref.reference_congestion_loads
     try:
         old = cg.predict_congestion(sc, net)
     finally:
-        cg._Decisions, cg.congestion_loads = saved
+        cg_fixed_point._Decisions, cg_fixed_point.congestion_loads = saved
     assert new.status == old.status == "converged" and new.iterations == old.iterations
     for f in ("q", "hold", "arc_utilisation", "trip_time", "trip_wait", "decision_wait"):
         assert np.array_equal(getattr(new, f), getattr(old, f)), f
@@ -206,9 +210,9 @@ def test_budget_is_the_reference_budget():
     q = np.full((net.n_arcs + 1, net.n_arcs), 0.5)
     old = ref.reference_congestion_loads(net, "dock0", "dock5", q, method="exact")
     budget = old.states - 1
-    with pytest.raises(cg.BudgetExceeded):
+    with pytest.raises(BudgetExceeded):
         ref.reference_congestion_loads(net, "dock0", "dock5", q, method="exact", max_states=budget)
-    with pytest.raises(cg.BudgetExceeded):
+    with pytest.raises(BudgetExceeded):
         congestion_loads(net, "dock0", "dock5", q, method="exact", max_states=budget)
     assert congestion_loads(net, "dock0", "dock5", q, method="exact", max_states=old.states).states == old.states
 

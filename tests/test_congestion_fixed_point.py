@@ -40,7 +40,7 @@ def test_fleet_mode_adds_empty_trips_from_each_destination_to_each_origin_by_the
     # when d = o (B->B): B->A 4/9, C->A 2/9, C->B 1/9, in all λ (1 - 2/3 * 1/3) = 7/9 λ. That is the robot
     # that frees first taking the next task (a backlog, or every robot busy); without a backlog the fixed
     # point follows the simulation's nearest-idle-robot dispatch (tests/test_stranger7.py), switched off here
-    import robotraffic.loads.congestion as cong
+    import robotraffic.loads.congestion.fixed_point as cong
 
     monkeypatch.setattr(cong, "EMPTY_BY_DISPATCH", False)
     lam = 0.01
@@ -225,7 +225,7 @@ def test_refusal_probability_of_a_detour_by_hand():
     # whose plans pass them — those on y -> x bound for W (x -> w -> W): N2 of the first, N3 of the second.
     # Poisson numbers: r = 1 − exp(−(N1 + N2 (1 − e^{−N3}))). Robots on z -> T (T a sink: nothing left to
     # plan) never count, nor robots on w -> z bound for T (z -> T).
-    from robotraffic.loads.congestion import REFUSAL_CYCLES, _Refusals
+    from robotraffic.loads.congestion.refusals import REFUSAL_CYCLES, _Refusals
 
     d = doc(RING_NODES, RING_EDGES, demand=[{"from": "S", "to": "T"}])
     for n in d["network"]["nodes"]:
@@ -311,7 +311,8 @@ def test_refusal_probability_against_the_escape_graph_monte_carlo(case, law):
     # many robots on a section as it has lanes, their number by _occupancy_law (φ = 0.5), their targets drawn
     # in proportion to N(s, t') (the generating-function form of the formula).
     from robotraffic.generators import hall_document
-    from robotraffic.loads.congestion import _occupancy_law, _Refusals
+    from robotraffic.loads.congestion.blocking import _occupancy_law
+    from robotraffic.loads.congestion.refusals import _Refusals
     from robotraffic.shortest_ways import SswCache
 
     bu, u, cv, tname, is_first = case

@@ -314,7 +314,7 @@ def test_fleet_fixed_point_empty_trips_against_the_simulation(monkeypatch):
     # a 10-robot fleet at light traffic: most tasks find a robot at or near their origin. Simulated empty
     # trips per second, against the fixed point's by the dispatch and by the plain mixture π_d π_o it replaced
     # (measured on a stranger's 3 x 4 grid at 0.03 tasks/s: 0.0126 simulated, 0.0113 now, 0.0250 before)
-    import robotraffic.loads.congestion as cong
+    import robotraffic.loads.congestion.fixed_point as cong
     from robotraffic.loads.congestion import predict_congestion
     from robotraffic.network import RoadNetwork
 
@@ -476,7 +476,7 @@ def test_a_fleet_too_small_for_the_tasks_is_predicted_at_the_rate_it_serves():
 def test_a_huge_fleet_places_at_most_empty_kmax_idle_robots():
     # a stranger's 10^6-robot fleet: the placement law is computed for at most EMPTY_KMAX idle robots (k² work
     # per convolution; before, 10^6 idle robots meant convolutions of 10^6 terms — no answer)
-    from robotraffic.loads.congestion import EMPTY_KMAX, empty_trip_shares
+    from robotraffic.loads.congestion.dispatch import EMPTY_KMAX, empty_trip_shares
     from robotraffic.network import RoadNetwork
 
     sc = _line_of_docks([{"from": f"D{i}", "to": f"D{j}"} for i in range(6) for j in range(6) if i != j])

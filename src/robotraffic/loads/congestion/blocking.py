@@ -1,0 +1,140 @@
+"""The queueing formulas of the congestion fixed point: occupancy laws, the own stream's spacing, residuals.
+
+Plain functions of numbers (seconds, robots per second, probabilities), used by
+:func:`robotraffic.loads.congestion.fixed_point.predict_congestion` (docs/loads.md, "Predicted q").
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+
+def _occupancy_tail(c: int, carried: float, phi: float = 0.0) -> tuple[float, float]:
+    """P(N ≥ c), P(N = c − 1) of c places carrying ``carried`` robots on average (< c), when a
+    fraction ``phi`` of the arrivals that find all places taken queue (the rest go elsewhere).
+
+    Birth-death law with offered load A: π_n ∝ A^n / n! for n ≤ c, then π_{c+k} = π_c (φA/c)^k,
+    so P(N ≥ c) = π_c / (1 − φA/c) — Erlang's loss law for φ = 0, Erlang's delay law (C) for
+    φ = 1. A solves A (1 − (1 − φ) P(N ≥ c)) = carried (every queued robot is served).
+    """
+    law = _occupancy_law(c, carried, phi)
+    return law[c], law[c - 1]
+
+
+def _occupancy_law(c: int, carried: float, phi: float = 0.0) -> list[float]:
+    """[P(N = 0), ..., P(N = c − 1), P(N ≥ c)] of the birth-death law of :func:`_occupancy_tail`:
+    min(N, c) is the number of the c places taken (robots beyond c wait elsewhere), its mean
+    ``carried``."""
+    if carried <= 0:
+        return [1.0] + [0.0] * c
+    if carried >= c:
+        return [0.0] * c + [1.0]
+
+    def law(a: float) -> list[float]:
+        terms = [1.0]
+        for n in range(1, c + 1):
+            terms.append(terms[-1] * a / n)
+        r = phi * a / c
+        tail = terms[c] / (1.0 - r) if r < 1 else math.inf
+        tot = sum(terms[:c]) + tail
+        return [x / tot for x in terms[:c]] + [tail / tot]
+
+    a = carried
+    for _ in range(200):
+        p_c = law(a)[c]
+        nxt = carried / max(1.0 - (1.0 - phi) * p_c, 1e-12)
+        if phi > 0:
+            nxt = min(nxt, c * (1 - 1e-9) / phi)  # the queue must stay finite
+        if abs(nxt - a) < 1e-12 * max(1.0, a):
+            a = nxt
+            break
+        a = nxt
+    return law(a)
+
+
+def _p_within(g: float, lam: float, pi0: float, tau: float, qw: float, mean_w: float) -> float:
+    """P(G < τ + W): G = g + e, e = 0 with probability π0 else Exp(λ); W = 0 with probability
+    1 - qw else Exp(mean_w / qw) (a wait at the far end that keeps the section)."""
+
+    def f_det(y: float) -> float:  # P(G < y)
+        if y <= g:
+            return 0.0
+        return pi0 + (1 - pi0) * (1 - math.exp(-lam * (y - g)))
+
+    out = (1 - qw) * f_det(tau)
+    if qw > 0 and mean_w > 0:
+        m = mean_w / qw
+        if tau >= g:
+            val = pi0 + (1 - pi0) * (1 - math.exp(-lam * (tau - g)) / (1 + lam * m))
+        else:
+            val = math.exp(-(g - tau) / m) * (pi0 + (1 - pi0) * (1 - 1 / (1 + lam * m)))
+        out += qw * val
+    elif qw > 0:
+        out += qw * f_det(tau)
+    return min(max(out, 0.0), 1.0)
+
+
+_GL_X, _GL_W = np.polynomial.legendre.leggauss(32)
+
+
+def _first_release(c: int, p_others: float, p_own: float, d_own: float, resid: float) -> float:
+    """Mean time until the first of c > 1 occupied lanes frees, seen by a robot that found them all taken.
+
+    The holds are treated as fixed, H = 2R (R the residual hold E[H²]/2E[H]), so the remaining
+    holds of robots found on the section are independent and uniform on [0, H]. Either the
+    other streams hold all c lanes (probability ``p_others``): the first of c frees after
+    H/(c + 1) = 2R/(c + 1); or they hold c − 1 and the robot ahead on the same arc the last
+    (``p_own``), its remaining hold D exponential with mean ``d_own``:
+
+        E[min(D, U_(1))] = ∫_0^H e^{−x/d_own} (1 − x/H)^{c−1} dx,
+
+    U_(1) the least of c − 1 uniform remaining holds (Gauss–Legendre, 32 points). The result is
+    (p_others · 2R/(c + 1) + p_own · E[min(D, U_(1))]) / (p_others + p_own), seconds.
+    """
+    h = 2.0 * resid
+    first_all = h / (c + 1.0)
+    tot = p_others + p_own
+    if tot <= 0 or h <= 0:
+        return first_all
+    if d_own > 0:
+        x = 0.5 * h * (_GL_X + 1.0)
+        both = 0.5 * h * float(np.dot(_GL_W, np.exp(-x / d_own) * (1.0 - x / h) ** (c - 1)))
+    else:
+        both = 0.0
+    return (p_others * first_all + p_own * both) / tot
+
+
+def _own_residual(g: float, lam: float, pi0: float, tau: float) -> float:
+    """E[(τ − G)^+] with G = g + e, e = 0 with probability π0 else Exp(λ): the expected time the
+    robot ahead on the same arc still holds the section, times the probability it does."""
+    x = tau - g
+    if x <= 0:
+        return 0.0
+    tail = x - (1 - math.exp(-lam * x)) / lam if lam > 0 else 0.0
+    return pi0 * x + (1 - pi0) * tail
+
+
+def _spill_back(entry_wait: np.ndarray, end_wait: np.ndarray) -> np.ndarray:
+    """Seconds per traversal of a section of several lanes by which the wait X to enter it and the
+    wait Y at its end overlap: E[X] + E[Y] − E[max(X, Y)] = E[min(X, Y)], taken as min(E[X], E[Y]).
+
+    A robot that waits X to enter section a (all c lanes held) and would wait Y at a's end had it
+    entered at once waits max(X, Y) in all: the robots it waits behind move on meanwhile. For one
+    server behind a (service D, travel τ on a, FIFO), server starts are S_n = max(A_n + τ,
+    S_{n−c} + τ, S_{n−1} + D), so the wait W_n = S_n − A_n − τ = max(0, X_n, Y_n) with X_n =
+    S_{n−c} − A_n (the lane frees when robot n − c leaves a) and Y_n = S_{n−1} + D − A_n − τ.
+    When τ ≤ cD, S_{n−c} + τ ≤ S_{n−1} + D, so X ≤ Y on every path and the total is the wait
+    of the M/D/1 queue as if a had unlimited lanes — min(E[X], E[Y]) = E[X] is then exact, as
+    it is when either wait is 0. Elsewhere it is the approximation E[min] ≈ min of the means.
+    The identity needs one queue at a's end; where its robots leave by several exits, a robot
+    waiting for its exit does not hold up the one beside it bound elsewhere, so the fixed point
+    takes the overlap only with the probability Σ_c s_c² that two robots at a's end are bound for
+    the same exit (s_c the shares of a's flow by exit; 1 with one exit, the tandem).
+    The entry wait X stays where it is spent (holding the section before a, hold-and-wait); the
+    overlap is taken off the wait at a's end, so it is not held on a nor counted twice in the trip.
+    Arrays over arcs, seconds (``entry_wait`` 0 on sections of one lane: there the robot behind is
+    spaced by the section, and q's own-stream term carries it).
+    """
+    return np.minimum(np.maximum(entry_wait, 0.0), np.maximum(end_wait, 0.0))
