@@ -153,7 +153,10 @@ def _simulated(sc, net, name: str, trips: int):
     return res
 
 
-def run(name: str, trips: int, quick: bool, rates: list[float] | None = None, holdout: bool = False) -> list[dict]:
+def run(name: str, trips: int, quick: bool, rates: list[float] | None = None, holdout: bool = False,
+        seeds: list[int] | None = None) -> list[dict]:
+    """The table's rows of one layout; with several ``seeds`` each rate is simulated once per seed (the fixed point
+    once) and its row is the mean over them, judged on the means (the per-seed numbers printed as comments)."""
     sc0 = layout(name)
     net = RoadNetwork(sc0)
     cache = SswCache(net)
@@ -180,66 +183,100 @@ def run(name: str, trips: int, quick: bool, rates: list[float] | None = None, ho
     for rate in todo:
         sc = open_mode(sc0, rate, duration=300.0 + trips / rate)
         t0 = time.perf_counter()
-        res = _simulated(sc, net, name, trips)
-        t_sim = time.perf_counter() - t0
-        mq = measured_q(net, res, by_target=True)
-        cg, cgt = {}, {}
-        for a, b, _ in ([] if FP_ONLY else sc.od_pairs()):
-            kw = dict(wait_weights=mq.wait_weights, first=first, cache=cache, eps=1e-9,
-                      max_states=FP_BUDGET["max_states"], samples=max(int(2.5 * FP_BUDGET["samples"]), 20_000), seed=1)
-            cg[(a, b)] = congestion_loads(net, a, b, mq.q, q_alt=mq.q_alt, **kw).node_xi
-            qt, qat = mq.for_target(net.index[b])  # q and q' measured over the trips to b alone
-            cgt[(a, b)] = congestion_loads(net, a, b, qt, q_alt=qat, **kw).node_xi
-        t0 = time.perf_counter()
         fp = predict_congestion(sc, net, cache=cache, tol=1e-4, eps=EPS, **FP_BUDGET)
         t_fp = time.perf_counter() - t0
-        shares = {(a, b): s for a, b, s in sc.od_pairs()}
-        comp = res[0].completed()
-        tt_sim = float(np.mean([r.arrive - r.depart for r in comp]))
-        tt_fp = float(sum(shares[(od.origin, od.destination)] * t for od, t in zip(fp.per_od, fp.trip_time)))
-        n_dec = sum(c[0] for r in res for c in r.decisions.values())
-        n_blk = sum(c[1] for r in res for c in r.decisions.values())
-        n_try = sum(c[2] for r in res for c in r.alt_checks.values() if len(c) > 2)
-        n_ref = sum(c[3] for r in res for c in r.alt_checks.values() if len(c) > 2)
-        m_paper, n_rows, _ = node_visit_mae(net, pp, res)
-        m_meas, _, noise = (node_visit_mae(net, cg, res) if cg  # the noise level of a model as good as measured-q
-                            else (math.nan, 0, node_visit_mae(net, fp.node_xi(), res)[2]))  # --fp-only
-        row = {
-            "layout": name, "rate": rate, "trips": len(comp), "u_sim": sim_busiest(res, net), "u_fp": fp.max_utilisation,
-            "paper": m_paper, "shortest": node_visit_mae(net, sw, res)[0], "measured": m_meas,
-            "measured_t": node_visit_mae(net, cgt, res)[0] if cgt else math.nan,
-            "fixed": node_visit_mae(net, fp.node_xi(), res)[0], "noise": noise, "rows": n_rows,
-            "t_sim": tt_sim, "t_fp": tt_fp, "status": fp.status, "it": fp.iterations, "sec_sim": t_sim,
-            "sec_fp": t_fp, "halted": any(r.halted for r in res),
-            "q_sim": n_blk / max(n_dec, 1), "refused": n_ref / max(n_try, 1), "tried": n_try,
-            "trav_sim": float(np.mean([len(r.path) - 1 for r in comp])),
-            "trav_fp": float(sum(shares[(od.origin, od.destination)] * od.arc_traversals.sum() for od in fp.per_od)),
-            "w_sim": float(np.mean([r.wait for r in comp])),
-            "w_fp": float(sum(shares[(od.origin, od.destination)] * w for od, w in zip(fp.per_od, fp.trip_wait))),
-        }
-        ok_m = FP_ONLY or row["measured_t"] <= 0.012  # measured q per target (the pooled one is printed beside it)
-        ok_f = row["fixed"] <= 0.02 and row["fixed"] <= row["paper"] / 3
-        ok_t = abs(tt_fp / tt_sim - 1) <= 0.05
-        row["verdict"] = " ".join(k for k, ok in (("measured", ok_m), ("fixed", ok_f), ("time", ok_t)) if not ok) or "ok"
-        if row["halted"]:
-            row["verdict"] += " (the simulation halted: gridlock)"
-        if holdout:  # the measured q of this run judged on an independent run (another seed): no in-sample fit
-            res2 = simulate(sc.model_copy(update={"seed": sc.seed + 1}), net)
-            row["measured_out"] = node_visit_mae(net, cg, res2)[0]
-            row["measured_t_out"], _, row["noise_out"] = node_visit_mae(net, cgt, res2)
-            row["fixed_out"] = node_visit_mae(net, fp.node_xi(), res2)[0]
-            print(f"#   {name} {rate:g} held out (seed {sc.seed + 1}, {len(res2[0].completed())} trips): measured "
-                  f"{row['measured_out']:.4f}, meas/t {row['measured_t_out']:.4f}, fixed {row['fixed_out']:.4f}, "
-                  f"noise {row['noise_out']:.4f}", flush=True)
+        per_seed = [_row(name, sc.model_copy(update={"seed": s}) if s is not None else sc, net, cache, first, fp, t_fp,
+                         trips, pp, sw, holdout) for s in (seeds or [None])]
+        if len(per_seed) == 1:
+            rows.append(per_seed[0])
+            _print_row(per_seed[0], fp)
+            continue
+        for r in per_seed:
+            print(f"#   {name} {rate:g} seed {r['seed']}: fixed {r['fixed']:.4f} (noise {r['noise']:.4f}), meas/t "
+                  f"{r['measured_t']:.4f}, T sim {r['t_sim']:.1f} s / fp {r['t_fp']:.1f} ({r['t_fp'] / r['t_sim'] - 1:+.1%})",
+                  flush=True)
+        row = {k: (float(np.mean([r[k] for r in per_seed])) if isinstance(v, float) else v)
+               for k, v in per_seed[0].items()}
+        row["trips"] = sum(r["trips"] for r in per_seed)
+        row["halted"] = any(r["halted"] for r in per_seed)
+        t_sd = float(np.std([r["t_sim"] for r in per_seed], ddof=1))
+        row["seed"] = ",".join(str(r["seed"]) for r in per_seed)
+        row["verdict"] = _verdict(row)
         rows.append(row)
-        print(f"{name:10s} {rate:7.4f} {row['trips']:7d} {row['u_sim']:5.2f} {row['u_fp']:5.2f} "
-              f"{row['paper']:6.3f} {row['shortest']:6.3f} {row['measured']:7.4f} {row['measured_t']:7.4f} {row['fixed']:7.4f} "
-              f"{row['noise']:6.4f} {tt_sim:7.1f} {tt_fp:7.1f} {tt_fp / tt_sim - 1:+6.1%} {fp.status:10s} "
-              f"{fp.iterations:3d} {t_sim:6.0f} {t_fp:6.0f}  {row['verdict']}", flush=True)
-        print(f"#   {name} {rate:g}: not free at a* {row['q_sim']:.4f}; other candidates refused {row['refused']:.3f} "
-              f"of {row['tried']} asked; sections per trip {row['trav_sim']:.3f} sim / {row['trav_fp']:.3f} fp; "
-              f"wait per trip {row['w_sim']:.2f} / {row['w_fp']:.2f} s; fixed point {fp.status_text}", flush=True)
+        _print_row(row, fp, f"mean of {len(per_seed)} seeds ({row['seed']}); T sim sd between seeds {t_sd:.1f} s, "
+                             f"its standard error {t_sd / math.sqrt(len(per_seed)):.1f} s")
     return rows
+
+
+def _verdict(row: dict) -> str:
+    """The targets of issue 11 a row misses (measured q per target ≤ 0.012, the fixed point ≤ 0.02 and ≤ paper / 3,
+    the trip time within 5 %), "ok" when none."""
+    ok_m = FP_ONLY or row["measured_t"] <= 0.012  # measured q per target (the pooled one is printed beside it)
+    ok_f = row["fixed"] <= 0.02 and row["fixed"] <= row["paper"] / 3
+    ok_t = abs(row["t_fp"] / row["t_sim"] - 1) <= 0.05
+    out = " ".join(k for k, ok in (("measured", ok_m), ("fixed", ok_f), ("time", ok_t)) if not ok) or "ok"
+    return out + (" (the simulation halted: gridlock)" if row["halted"] else "")
+
+
+def _print_row(row: dict, fp, note: str = "") -> None:
+    print(f"{row['layout']:10s} {row['rate']:7.4f} {row['trips']:7d} {row['u_sim']:5.2f} {row['u_fp']:5.2f} "
+          f"{row['paper']:6.3f} {row['shortest']:6.3f} {row['measured']:7.4f} {row['measured_t']:7.4f} {row['fixed']:7.4f} "
+          f"{row['noise']:6.4f} {row['t_sim']:7.1f} {row['t_fp']:7.1f} {row['t_fp'] / row['t_sim'] - 1:+6.1%} "
+          f"{fp.status:10s} {fp.iterations:3d} {row['sec_sim']:6.0f} {row['sec_fp']:6.0f}  {row['verdict']}", flush=True)
+    print(f"#   {row['layout']} {row['rate']:g}: not free at a* {row['q_sim']:.4f}; other candidates refused "
+          f"{row['refused']:.3f} of {row['tried']} asked; sections per trip {row['trav_sim']:.3f} sim / "
+          f"{row['trav_fp']:.3f} fp; wait per trip {row['w_sim']:.2f} / {row['w_fp']:.2f} s; fixed point "
+          f"{fp.status_text}" + (f"; {note}" if note else ""), flush=True)
+
+
+def _row(name: str, sc, net, cache, first: str, fp, t_fp: float, trips: int, pp: dict, sw: dict, holdout: bool) -> dict:
+    """One rate and seed: the simulation (cached with ``--cache``), measured q, and every model's errors."""
+    rate = sc.simulation.arrival_rate
+    t0 = time.perf_counter()
+    res = _simulated(sc, net, name, trips)
+    t_sim = time.perf_counter() - t0
+    mq = measured_q(net, res, by_target=True)
+    cg, cgt = {}, {}
+    for a, b, _ in ([] if FP_ONLY else sc.od_pairs()):
+        kw = dict(wait_weights=mq.wait_weights, first=first, cache=cache, eps=1e-9,
+                  max_states=FP_BUDGET["max_states"], samples=max(int(2.5 * FP_BUDGET["samples"]), 20_000), seed=1)
+        cg[(a, b)] = congestion_loads(net, a, b, mq.q, q_alt=mq.q_alt, **kw).node_xi
+        qt, qat = mq.for_target(net.index[b])  # q and q' measured over the trips to b alone
+        cgt[(a, b)] = congestion_loads(net, a, b, qt, q_alt=qat, **kw).node_xi
+    shares = {(a, b): s for a, b, s in sc.od_pairs()}
+    comp = res[0].completed()
+    tt_sim = float(np.mean([r.arrive - r.depart for r in comp]))
+    tt_fp = float(sum(shares[(od.origin, od.destination)] * t for od, t in zip(fp.per_od, fp.trip_time)))
+    n_dec = sum(c[0] for r in res for c in r.decisions.values())
+    n_blk = sum(c[1] for r in res for c in r.decisions.values())
+    n_try = sum(c[2] for r in res for c in r.alt_checks.values() if len(c) > 2)
+    n_ref = sum(c[3] for r in res for c in r.alt_checks.values() if len(c) > 2)
+    m_paper, n_rows, _ = node_visit_mae(net, pp, res)
+    m_meas, _, noise = (node_visit_mae(net, cg, res) if cg  # the noise level of a model as good as measured-q
+                        else (math.nan, 0, node_visit_mae(net, fp.node_xi(), res)[2]))  # --fp-only
+    row = {
+        "layout": name, "rate": rate, "seed": sc.seed, "trips": len(comp), "u_sim": sim_busiest(res, net),
+        "u_fp": fp.max_utilisation, "paper": m_paper, "shortest": node_visit_mae(net, sw, res)[0], "measured": m_meas,
+        "measured_t": node_visit_mae(net, cgt, res)[0] if cgt else math.nan,
+        "fixed": node_visit_mae(net, fp.node_xi(), res)[0], "noise": noise, "rows": n_rows,
+        "t_sim": tt_sim, "t_fp": tt_fp, "status": fp.status, "it": fp.iterations, "sec_sim": t_sim,
+        "sec_fp": t_fp, "halted": any(r.halted for r in res),
+        "q_sim": n_blk / max(n_dec, 1), "refused": n_ref / max(n_try, 1), "tried": n_try,
+        "trav_sim": float(np.mean([len(r.path) - 1 for r in comp])),
+        "trav_fp": float(sum(shares[(od.origin, od.destination)] * od.arc_traversals.sum() for od in fp.per_od)),
+        "w_sim": float(np.mean([r.wait for r in comp])),
+        "w_fp": float(sum(shares[(od.origin, od.destination)] * w for od, w in zip(fp.per_od, fp.trip_wait))),
+    }
+    row["verdict"] = _verdict(row)
+    if holdout:  # the measured q of this run judged on an independent run (another seed): no in-sample fit
+        res2 = simulate(sc.model_copy(update={"seed": sc.seed + 1}), net)
+        row["measured_out"] = node_visit_mae(net, cg, res2)[0]
+        row["measured_t_out"], _, row["noise_out"] = node_visit_mae(net, cgt, res2)
+        row["fixed_out"] = node_visit_mae(net, fp.node_xi(), res2)[0]
+        print(f"#   {name} {rate:g} held out (seed {sc.seed + 1}, {len(res2[0].completed())} trips): measured "
+              f"{row['measured_out']:.4f}, meas/t {row['measured_t_out']:.4f}, fixed {row['fixed_out']:.4f}, "
+              f"noise {row['noise_out']:.4f}", flush=True)
+    return row
 
 
 def main() -> None:
@@ -257,6 +294,8 @@ def main() -> None:
                     help="fixed point: Monte Carlo trips per pair (measured q: 2.5 times as many, at least 20000)")
     ap.add_argument("--cache", default="", help="keep each simulation in this folder and reuse it (same trips)")
     ap.add_argument("--fp-only", action="store_true", help="the fixed point only, no measured-q loads")
+    ap.add_argument("--seeds", default="", help="comma-separated seeds: each rate simulated with each, rows the means "
+                    "(default: the layout's seed, one run)")
     args = ap.parse_args()
     global SIM_CACHE, FP_ONLY
     SIM_CACHE, FP_ONLY = args.cache, args.fp_only
@@ -267,7 +306,7 @@ def main() -> None:
     table = []
     for name in args.layouts.split(","):
         table += run(name, args.trips, args.quick, [float(x) for x in args.rates.split(",")] if args.rates else None,
-                     args.holdout)
+                     args.holdout, [int(x) for x in args.seeds.split(",")] if args.seeds else None)
     if args.figure:
         figure(args.figure, table)
 
