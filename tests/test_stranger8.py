@@ -201,7 +201,8 @@ def test_fleet_size_tells_too_few_robots_from_congestion():
 
     from robotraffic.report.fleet_report import shortfall_reason
 
-    t = pd.DataFrame({"robots": [4, 8, 20, 30, 40], "tasks_per_hour": [62.0, 111.0, 178.9, 162.0, 151.6]})
+    t = pd.DataFrame({"robots": [4, 8, 20, 30, 40], "tasks_per_hour": [62.0, 111.0, 178.9, 162.0, 151.6],
+                      "replications": [2] * 5, "halted_runs": [0] * 5})
     assert shortfall_reason(t, 8).startswith("too few robots for the task rate: 20 robots serve 178.9 tasks/h")
     for n in (20, 30, 40):  # before: "too few robots for the task rate" at 40 robots, which serve fewer than 20
         assert shortfall_reason(t, n).startswith("not for want of robots"), n

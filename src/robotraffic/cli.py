@@ -600,6 +600,9 @@ def _warn_replications(results) -> None:
             detail = "; ".join(w.removeprefix(prefix).removeprefix(halt) for w in res_i.warnings
                                if w.startswith(prefix + halt))  # the rest is in the frozen line already
             _warn(frozen_line(res_i) + (f" ({detail})" if detail else ""))
+            for w in res_i.warnings:  # robots that waited a stall_timeout while the others moved: not the halt's
+                if "had not moved for stall_timeout" in w:
+                    _warn(w)
             continue
         for w in res_i.warnings:
             _warn(w)
@@ -764,7 +767,8 @@ def fleet_size_cmd(
     for r in table.itertuples():
         if r.gridlocks > 0 or r.halted_runs > 0:
             _warn(f"{int(r.robots)} robots: {int(r.gridlocks)} freeze(s) (gridlocks or unresolved deadlocks), {int(r.halted_runs)} of "
-                  f"{int(r.replications)} runs halted; tasks/h there count only what was served before")
+                  f"{int(r.replications)} runs halted; tasks/h there count the whole shift (nothing is served "
+                  "after a freeze)" + (", and a size with halted runs is no knee" if r.halted_runs > 0 else ""))
     from .report.sim_tables import SERVED_SHARE
 
     from .report.fleet_report import none_serves, shortfall_reason
@@ -781,7 +785,10 @@ def fleet_size_cmd(
               "and capacity-limited nodes): at most that many drive at once, the others wait at their docks, which "
               "the simulation lets hold any number")
     verdict = knee_and_collapse(table)
-    knee = "no task served" if verdict["knee"] is None else f"knee at {verdict['knee']} robots ({verdict['knee_tph']:.1f} tasks/h)"
+    from .report.fleet_report import all_froze
+
+    knee = (("no knee: every fleet size tried had runs halted by a freeze" if all_froze(table) else "no task served")
+            if verdict["knee"] is None else f"knee at {verdict['knee']} robots ({verdict['knee_tph']:.1f} tasks/h)")
     if verdict["knee"] is not None and verdict["knee"] == max(sizes):
         if verdict["knee_share"] >= SERVED_SHARE:
             knee += ", the largest fleet tried, which serves the tasks offered (the task rate sets the throughput)"

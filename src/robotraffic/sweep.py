@@ -182,6 +182,10 @@ def expand_grid(scenario: Scenario, grid: dict[str, list[Any]], file: str = "<sc
     """Every point of the factorial grid as (parameters, validated scenario document)."""
     base = scenario.model_dump(by_alias=True, exclude_none=True)
     keys = list(grid)
+    if "simulation.replications" in keys:  # every point runs the sweep's replications: the value would be ignored
+        raise ScenarioError("cannot be swept: every point runs the sweep's replications (the command's "
+                            "--replications, the API's replications=); give those instead",
+                            ("simulation", "replications"))
     # each value alone first, by the field's own type and bounds, so a refused value is named
     # (``--set simulation.arrival_rate=-0.1: must be greater than 0``); checks across fields (warm-up
     # against duration, ...) depend on the other swept values and are left to the points below
@@ -314,7 +318,9 @@ def run_point(doc: dict, replication: int, warmup: str = "fixed", congestion: bo
     kept = [r for r in done if r[6] >= start]
     waits = np.array([r[9] for r in kept])
     durations = np.array([r[7] - r[6] for r in kept])
-    span = max(res.end_time - start, 1e-12)
+    # a run halted by a deadlock or gridlock serves nothing after it: its rates count the whole shift
+    span = max(res.shift_span(start, cfg.effective_duration), 1e-12)
+    lost = max(start + span - max(res.end_time, start), 0.0)  # seconds of the shift after such a halt
     # served = delivered in the measured span (reached the destination after `start`, whenever the trip
     # appeared): past saturation the origins serve the warm-up's trips first, and counting only the
     # trips that appeared after `start` would read as a collapse while the network still delivers
@@ -338,8 +344,9 @@ def run_point(doc: dict, replication: int, warmup: str = "fixed", congestion: bo
         "p_violation": math.nan,
         # what arrived in the measured span: trips (open mode), tasks (fleet mode; with a backlog tasks
         # are drawn as robots free up, so nothing is offered in excess: empty)
+        # — and after a freeze (the run halted) the tasks the arrival rate would still have brought
         "tasks_offered": (math.nan if cfg.mode == "fleet" and cfg.fleet.backlog
-                          else sum(1 for a in res.arrivals if a[0] >= start)),
+                          else sum(1 for a in res.arrivals if a[0] >= start) + cfg.arrival_rate * lost),
         # open mode: 1 when the trips in the system grew steadily (SimResult.growth), 0 else
         "growing": int(res.growth(start)[3]) if cfg.mode == "open" else 0,
         # seconds: where the measured span starts (the scenario's warm-up, or MSER-5's cut when later)
@@ -673,14 +680,16 @@ def fleet_size_table(result: SweepResult, robots: list[int] | None = None, level
 def knee_and_collapse(table: pd.DataFrame, within: float = 0.05, drop: float = 0.20) -> dict[str, Any]:
     """The knee and any collapse of a fleet-size table.
 
-    ``best``: the fleet size with the most tasks/h (the smallest on a tie); ``knee``: the smallest
+    Only fleet sizes none of whose runs halted count for ``best`` and ``knee`` (a halted run froze: a
+    deadlock or a gridlock nothing cleared). ``best``: the fleet size with the most tasks/h (the smallest on a tie); ``knee``: the smallest
     fleet whose tasks/h is within ``within`` (5 %) of the best (None when nothing was served);
     ``collapse``: fleet sizes after the best whose tasks/h is more than ``drop`` (20 %) below it;
     ``frozen``: fleet sizes with gridlocks or halted runs; ``knee_share``: the knee's ``served_share``
     (NaN without a knee or with a backlog).
     """
-    ok = table[table["tasks_per_hour"].notna()].sort_values("robots")
     frozen = [int(r) for r, g, h in zip(table["robots"], table["gridlocks"], table["halted_runs"]) if g > 0 or h > 0]
+    # a fleet size whose runs halted (a deadlock or gridlock nothing cleared) is no recommendation, whatever it served
+    ok = table[table["tasks_per_hour"].notna() & (table["halted_runs"] == 0)].sort_values("robots")
     out: dict[str, Any] = {"best": None, "best_tph": math.nan, "knee": None, "knee_tph": math.nan, "collapse": [],
                            "frozen": frozen, "knee_share": math.nan}
     if not len(ok):

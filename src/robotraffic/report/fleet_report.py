@@ -23,26 +23,46 @@ def _num(v: float, digits: int = 1) -> str:
 
 def _best(table: pd.DataFrame):
     """The row of the fleet size that served the most tasks per hour, None when none served any."""
-    t = table[table["tasks_per_hour"].notna()]
+    t = table[table["tasks_per_hour"].notna() & (table["halted_runs"] == 0)]  # halted runs froze: no candidate
     return t.loc[t["tasks_per_hour"].idxmax()] if len(t) else None
+
+
+def all_froze(table: pd.DataFrame) -> bool:
+    """Whether every fleet size tried had runs halted by a freeze (so none is a knee)."""
+    return bool(len(table)) and bool((table["halted_runs"] > 0).all())
 
 
 def congestion_limited(table: pd.DataFrame) -> bool:
     """Whether larger fleets than the best tried served no more: congestion, not the robots, limits it."""
     best = _best(table)
-    return best is not None and int(table[table["tasks_per_hour"].notna()]["robots"].max()) > int(best["robots"])
+    ran = table[table["tasks_per_hour"].notna() & (table["halted_runs"] == 0)]
+    return best is not None and int(ran["robots"].max()) > int(best["robots"])
+
+
+def froze_beyond(table: pd.DataFrame, robots: int) -> list[int]:
+    """The fleet sizes larger than ``robots`` tried whose runs halted by a freeze."""
+    return [int(r) for r, h in zip(table["robots"], table["halted_runs"]) if int(r) > robots and h > 0]
 
 
 def shortfall_reason(table: pd.DataFrame, robots: int) -> str:
     """Why a fleet of ``robots`` serves too few of the tasks offered, in words: too few robots when a larger
     fleet tried serves more tasks per hour; the network when the best tried is this fleet or a smaller one
     (more robots serve no more) and the largest tried is past it."""
+    row = table[table["robots"] == robots]
+    if len(row) and int(row["halted_runs"].iloc[0]) > 0:
+        return (f"{int(row['halted_runs'].iloc[0])} of its {int(row['replications'].iloc[0])} runs froze — halted by a "
+                "deadlock or gridlock nothing cleared, after which nothing is served")
     best = _best(table)
     if best is None:
-        return "no task served"
+        return "every fleet size tried froze" if all_froze(table) else "no task served"
     if int(best["robots"]) > robots:
         return f"too few robots for the task rate: {int(best['robots'])} robots serve {best['tasks_per_hour']:.1f} tasks/h"
-    if congestion_limited(table):
+    if congestion_limited(table) or froze_beyond(table, int(best["robots"])):
+        if not congestion_limited(table):
+            return (f"not for want of robots: the most served is {best['tasks_per_hour']:.1f} tasks/h, with "
+                    f"{int(best['robots'])} robots, and the larger fleets tried "
+                    f"({', '.join(map(str, froze_beyond(table, int(best['robots']))))} robots) froze — deadlocks or "
+                    "gridlocks, not the robots, limit it")
         return (f"not for want of robots: the most served is {best['tasks_per_hour']:.1f} tasks/h, with "
                 f"{int(best['robots'])} robots, and larger fleets serve no more — congestion limits it (the "
                 "robots and their empty trips in each other's way)")
@@ -105,8 +125,11 @@ def _beyond_knee(table: pd.DataFrame, verdict: dict) -> str:
     last = t.iloc[-1]
     if int(last["robots"]) > verdict["best"] and last["tasks_per_hour"] < 0.98 * verdict["best_tph"]:
         drop = 100 * (1 - last["tasks_per_hour"] / verdict["best_tph"])
+        why = ("its runs froze" if last["halted_runs"] > 0 else "and the waits grow"
+               if last["mean_wait"] > float(table.loc[table["robots"] == verdict["best"], "mean_wait"].iloc[0])
+               else "")
         return (f"robots beyond the best add nothing: with {int(last['robots'])} robots tasks/h fall to "
-                f"{last['tasks_per_hour']:.1f} ({drop:.0f} % fewer), and the waits grow.")
+                f"{last['tasks_per_hour']:.1f} ({drop:.0f} % fewer)" + (f", {why}." if why else "."))
     return "robots beyond it add little throughput."
 
 
@@ -127,8 +150,9 @@ def write_fleet_size_report(dest: str | Path, scenario, result: SweepResult, tab
             lines += ["**Warning: the traffic froze at "
                       + "; ".join(f"{int(r.robots)} robots ({int(r.gridlocks)} freeze(s), {int(r.halted_runs)} of "
                                   f"{int(r.replications)} runs halted)" for r in frozen.itertuples())
-                      + ".** Tasks/h there count only what was served before it froze (`halted`, `gridlocks`, "
-                      "`gridlock_time` per run in `sweep.csv`).", ""]
+                      + ".** A run halted by a freeze serves nothing after it: its tasks/h count the whole shift, "
+                      "and a fleet size with halted runs is no knee (`halted`, `gridlocks`, `gridlock_time` per run in "
+                      "`sweep.csv`).", ""]
         from .sim_tables import SERVED_SHARE
 
         short = table[table["served_share"] < SERVED_SHARE]  # NaN (a backlog) compares False
@@ -142,7 +166,11 @@ def write_fleet_size_report(dest: str | Path, scenario, result: SweepResult, tab
             if offered is not None:
                 lines += [f"**No fleet size tried serves the {offered:.1f} tasks/h offered**"
                           + (" — and more robots do not help: congestion, not the number of robots, is the limit."
-                             if congestion_limited(table) else ": try larger fleets."), ""]
+                             if congestion_limited(table) else
+                             " — and the larger fleets tried froze: deadlocks or gridlocks, not the number of robots, "
+                             "are the limit (see the layout's capacities and `robotraffic check`)."
+                             if _best(table) is not None and froze_beyond(table, int(_best(table)["robots"]))
+                             else ": try larger fleets."), ""]
         from ..layout_checks import oversized_fleets
 
         places, big = oversized_fleets(scenario.network, table["robots"])
@@ -180,7 +208,9 @@ def write_fleet_size_report(dest: str | Path, scenario, result: SweepResult, tab
                   "(means over replications; — with a backlog, where a task is drawn whenever a robot is free); "
                   f"below {100 * SERVED_SHARE:.0f} % the fleet is too small for the task rate.", ""]
         if verdict["knee"] is None:
-            lines.append("**Knee: none** — no fleet size served any task.")
+            lines.append("**Knee: none** — " + ("every fleet size tried had runs halted by a deadlock or gridlock "
+                                                "(below), so none is a recommendation." if all_froze(table)
+                                                else "no fleet size served any task."))
         else:
             lines.append(
                 f"**Knee: {verdict['knee']} robots** — the smallest fleet whose tasks/h "

@@ -318,7 +318,9 @@ def sim_markdown(scenario, net: RoadNetwork, results: list[SimResult], validatio
     dur = [r[7] - r[6] for r in done]
     loaded = [r[7] - r[6] for r in done if r[3] != "empty"]
     waits = [r[9] for r in done]
-    span = sum(max(res.end_time - cfg.warmup, 0.0) for res in results)
+    span = sum(res.shift_span(cfg.warmup, cfg.effective_duration) for res in results)  # a freeze: the whole shift
+    per_shift = "a run halted by a freeze counts its whole shift: nothing is delivered after it" if any(
+        res.shift_span(cfg.warmup, cfg.effective_duration) > max(res.end_time - cfg.warmup, 0.0) for res in results) else ""
     tasks = sum(res.tasks_served for res in results)
     task_word = "loaded trips" if cfg.mode == "fleet" else "trips"
     lines = [
@@ -338,9 +340,9 @@ def sim_markdown(scenario, net: RoadNetwork, results: list[SimResult], validatio
         *([f"| trips in the system (under way or waiting at their origin) at the warm-up's end → midway → at the end "
            f"| {in_system_trend(results)} |"] if cfg.mode == "open" else []),
         f"| trips delivered after the warm-up (reached their destination then, whenever they appeared) | {delivered} |",
-        f"| throughput (trips delivered per hour after the warm-up) | {3600 * delivered / span if span > 0 else 0:.1f} trips/h |",
+        f"| throughput (trips delivered per hour after the warm-up{'; ' + per_shift if per_shift else ''}) | {3600 * delivered / span if span > 0 else 0:.1f} trips/h |",
         f"| tasks served ({task_word} delivered) after warm-up | {tasks} |",
-        f"| tasks/h | {3600 * tasks / span if span > 0 else 0:.1f} tasks/h |",
+        f"| tasks/h{' (' + per_shift + ')' if per_shift else ''} | {3600 * tasks / span if span > 0 else 0:.1f} tasks/h |",
         f"| mean trip time{' (loaded and empty trips)' if cfg.mode == 'fleet' else ''} | "
         f"{_num(np.mean(dur) if dur else math.nan, '.1f')} s |",
         *([f"| mean trip time of the loaded trips (the tasks; what the congestion model predicts) | "

@@ -693,10 +693,10 @@ class FleetSimulation:
         timeout = self.cfg.stall_timeout
         # under way (past the first section of the trip: a robot still at its origin is in the origin's
         # queue, which the saturation line counts), waiting, in no stalled set, not moved for stall_timeout
-        idle_for = [self.env.now - r.last_move for r in self.robots()
-                    if r not in stuck and r.trip is not None and len(r.trip.path) > 1 and r.waiting_on is not None
-                    and self.env.now - r.last_move >= timeout]
-        res.starved = (len(idle_for), max(idle_for, default=0.0))
+        starving = sorted(((self.env.now - r.last_move, r.id, r) for r in self.robots()
+                           if r not in stuck and r.trip is not None and len(r.trip.path) > 1 and r.waiting_on is not None
+                           and self.env.now - r.last_move >= timeout), key=lambda x: (-x[0], x[1]))
+        res.starved = (len(starving), starving[0][0] if starving else 0.0)
         if res.operator_moves and not res.halted:
             res.warnings.append(
                 f"replication {self.replication}: {res.operator_moves} operator move(s) cleared {res.gridlocks} "
@@ -705,10 +705,13 @@ class FleetSimulation:
             )
         if res.stuck_robots and not res.halted:
             res.warnings.append(f"replication {self.replication}: {res.stuck_robots} robot(s) blocked at the end")
-        if res.starved[0] and not res.halted:
+        if res.starved[0] and (not res.halted or res.halt_reason == "saturation"):  # a freeze says its own
+            _, _, r0 = starving[0]
+            at = (f"at the end of {self.arc_slot[r0.arc].name}" if r0.arc >= 0 else f"at {self.net.node_ids[r0.node]}")
             res.warnings.append(
                 f"replication {self.replication}: {res.starved[0]} robot(s) waiting at the end had not moved for "
-                f"stall_timeout ({timeout:g} s) or longer (the longest {res.starved[1]:.0f} s) while the traffic "
+                f"stall_timeout ({timeout:g} s) or longer (the longest {res.starved[1]:.0f} s: robot {r0.id} {at}, bound "
+                f"for {self.net.node_ids[r0.trip.destination]}) while the traffic "
                 "around them moved: avoid-deadlocks admits a move by safety, not by how long a robot has waited "
                 "(progress, not bounded waiting: docs/simulation.md)")
         span = max(self.env.now - self._warm, 1e-12)

@@ -331,6 +331,17 @@ class SimResult:
                 for r in sorted(self.trips, key=lambda r: (r.replication, r.trip))]
         return pd.DataFrame(rows, columns=TRIP_COLUMNS)
 
+    def shift_span(self, start: float, duration: float | None) -> float:
+        """Seconds from ``start`` over which the run's deliveries count, for its throughput: to its end, or —
+        halted by a deadlock or a gridlock, after which nothing moves — to the end of the shift it was to
+        run (``duration``, seconds; a run bounded by a trip count has none: to the halt). A frozen fleet
+        serves nothing after the freeze, so its tasks per hour are those of the whole shift, not of the
+        minutes before it (a halt by saturation, open mode, stopped a network that still delivered: to the halt)."""
+        end = self.end_time
+        if self.halted and self.halt_reason in ("deadlock", "gridlock") and duration:
+            end = max(end, duration)
+        return max(end - start, 0.0)
+
     @property
     def frozen(self) -> bool:
         """Halted, a gridlock seen, robots cleared by operator moves or blocked at the end:

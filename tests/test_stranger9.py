@@ -1,0 +1,113 @@
+"""Defects found by a stranger-tester on a hospital basement of their own (2026-12-24, third session;
+fixture tests/data/basement.yaml: single-lane side corridors, a one-way loop, lifts of capacity 2)."""
+
+from __future__ import annotations
+
+import csv
+import os
+
+import pytest
+import yaml
+
+from helpers import run_cli
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+BASEMENT = os.path.join(ROOT, "tests", "data", "basement.yaml")
+
+
+def basement(**simulation) -> dict:
+    with open(BASEMENT) as f:
+        doc = yaml.safe_load(f)
+    doc["simulation"].update(simulation)
+    return doc
+
+
+def write(tmp_path, doc, name="s.yaml"):
+    p = tmp_path / name
+    p.write_text(yaml.safe_dump(doc, sort_keys=False))
+    return p
+
+
+def rows(path) -> list[dict]:
+    with open(path) as f:
+        return list(csv.DictReader(f))
+
+
+def test_fleet_size_counts_a_frozen_run_over_its_whole_shift_and_never_takes_it_for_the_knee(tmp_path, capsys):
+    # the stranger's fleet: at 8 robots every run deadlocked within the first 2,900 s of a 14,400 s shift (the
+    # lifts' capacity 2 is outside the avoid-deadlocks guarantee); counted up to the halt, 8 robots served
+    # 85.8 tasks/h and were "the knee", against 54.7 for 4 robots that ran the whole shift
+    doc = basement(mode="fleet", fleet={"robots": 8, "start": "spread"}, dwell=30, arrival_rate=0.03)
+    code, so, se = run_cli(capsys, "fleet-size", write(tmp_path, doc), "--robots", "4,8", "--replications", "2",
+                           "--out", tmp_path / "fs", "--no-figures")
+    assert code == 0, se
+    runs = rows(tmp_path / "fs" / "sweep.csv")
+    cfg = doc["simulation"]
+    shift = cfg["duration"] - cfg["warmup"]
+    frozen = [r for r in runs if r["halted"] == "1" and r["halt_reason"] in ("deadlock", "gridlock")]
+    assert frozen, "the fixture no longer freezes at 8 robots: the test guards nothing"
+    for r in runs:
+        # tasks/h: the tasks served after the warm-up over the whole shift for a frozen run (nothing is served
+        # after the freeze), as for a run that went to the end
+        assert float(r["tasks_per_hour"]) == pytest.approx(3600 * int(r["tasks_served"]) / shift, rel=1e-9)
+    table = {int(r["robots"]): r for r in rows(tmp_path / "fs" / "fleet_size.csv")}
+    halted = {n for n, r in table.items() if int(r["halted_runs"]) > 0}
+    assert 8 in halted and 4 not in halted
+    assert "knee at 4 robots" in so
+    summary = (tmp_path / "fs" / "summary.md").read_text()
+    assert "**Knee: 4 robots**" in summary
+    assert "count only what was served before" not in summary + se
+    assert "its tasks/h count the whole shift" in summary
+    assert "not for want of robots" in se and "froze" in se  # 4 robots fall short because the larger fleets froze
+
+
+def test_a_frozen_run_summary_counts_tasks_per_hour_over_the_shift(tmp_path, capsys):
+    doc = basement(mode="fleet", fleet={"robots": 8, "start": "spread"}, dwell=30, arrival_rate=0.03,
+                   replications=1)
+    code, _, se = run_cli(capsys, "run", write(tmp_path, doc), "--out", tmp_path / "r", "--no-figures")
+    assert code == 0, se
+    summary = (tmp_path / "r" / "summary.md").read_text()
+    line = next(x for x in summary.splitlines() if x.startswith("| tasks/h"))
+    trips = rows(tmp_path / "r" / "trips.csv")
+    cfg = doc["simulation"]
+    served = sum(1 for t in trips if t["kind"] == "loaded" and t["arrive"] and float(t["arrive"]) >= cfg["warmup"])
+    assert "halted" in summary and "counts its whole shift" in line, line
+    assert f"{3600 * served / (cfg['duration'] - cfg['warmup']):.1f} tasks/h" in line
+
+
+def test_robots_starved_in_a_run_halted_by_saturation_are_reported(tmp_path, capsys):
+    # at 0.2 trips/s the basement saturates (halted at t ≈ 11,900 s); a robot bound for LIFT2 had waited at the
+    # end of its section since t ≈ 600 s while the robots leaving LIFT2 kept its single lane busy the other way.
+    # The starvation line was written only for runs that were not halted: the summary said nothing of it
+    doc = basement(arrival_rate=0.2, replications=1)
+    code, _, se = run_cli(capsys, "run", write(tmp_path, doc), "--out", tmp_path / "r", "--no-figures")
+    assert code == 0, se
+    assert "halted by saturation" in se
+    line = next(x for x in se.splitlines() if "had not moved for stall_timeout" in x)
+    longest = float(line.split("the longest ")[1].split(" s")[0])
+    assert longest > 6000  # ten stall_timeouts (600 s by default)
+    assert "bound for LIFT2" in line
+    assert "had not moved for stall_timeout" in (tmp_path / "r" / "summary.md").read_text()
+
+
+def test_a_section_shorter_than_the_line_between_its_nodes_is_refused(tmp_path, capsys):
+    # the simulation timed trips over the 1 m given, the position error followed the nodes 20 m apart
+    doc = basement()
+    edge = next(e for e in doc["network"]["edges"] if (e["from"], e["to"]) == ("M0", "M1"))
+    i = doc["network"]["edges"].index(edge)
+    edge["length"] = 1
+    code, _, se = run_cli(capsys, "check", write(tmp_path, doc))
+    assert code == 2
+    assert f"network.edges.{i}.length: 1 m is shorter than the straight line between 'M0' and 'M1' (20 m)" in se
+    assert "Traceback" not in se
+    edge["length"] = 20 - 0.0004  # a whole-millimetre layout's rounding is no error; a curve is longer
+    assert run_cli(capsys, "check", write(tmp_path, doc))[0] == 0
+    edge["length"] = 25
+    assert run_cli(capsys, "check", write(tmp_path, doc))[0] == 0
+
+
+def test_sweep_refuses_to_sweep_the_replications_it_sets_itself(tmp_path, capsys):
+    code, _, se = run_cli(capsys, "sweep", write(tmp_path, basement()), "--set", "simulation.replications=1,2",
+                          "--out", tmp_path / "x")
+    assert code == 2 and "simulation.replications: cannot be swept" in se and "--replications" in se
+    assert not (tmp_path / "x").exists()
