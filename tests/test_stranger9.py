@@ -111,3 +111,51 @@ def test_sweep_refuses_to_sweep_the_replications_it_sets_itself(tmp_path, capsys
                           "--out", tmp_path / "x")
     assert code == 2 and "simulation.replications: cannot be swept" in se and "--replications" in se
     assert not (tmp_path / "x").exists()
+
+
+NODES_CSV = "id,x,y,kind\nPHARM,0,-10,dock\nM0,0,0,crossing\nM1,20,0,crossing\nKITCHEN,20,-10,dock\nLIFT,20,10,dock\n"
+
+
+def test_convert_names_the_columns_and_attributes_it_does_not_read(tmp_path, capsys):
+    # a typo'd column dropped every single_lane without a word: the side corridors came back two-way
+    (tmp_path / "nodes.csv").write_text(NODES_CSV)
+    (tmp_path / "sections.csv").write_text("from,to,singel_lane,speed_limit\nPHARM,M0,1,0.5\nM0,M1,0,\n"
+                                           "M1,KITCHEN,1,0.5\nM1,LIFT,0,\n")
+    code, _, se = run_cli(capsys, "convert", tmp_path / "nodes.csv", tmp_path / "sections.csv",
+                          "--out", tmp_path / "d.yaml")
+    assert code == 0, se
+    assert "sections.csv: column(s) not read, left out of the scenario: singel_lane (did you mean single_lane?)" in se
+    assert "singel_lane" in (tmp_path / "d.yaml").read_text().split("network:")[0]  # the file's note says it too
+    graphml = (tmp_path / "d.yaml").read_text()
+    assert "single_lane" not in graphml.split("network:")[1]
+    # GraphML: an unknown edge attribute is named; the results an export writes (xi, busy_fraction, ...) are not
+    code, _, se = run_cli(capsys, "export", tmp_path / "d.yaml", "--to", "graphml", "--out", tmp_path / "g.graphml")
+    assert code == 0, se
+    text = (tmp_path / "g.graphml").read_text().replace('attr.name="single_lane"', 'attr.name="singlelane"')
+    (tmp_path / "typo.graphml").write_text(text)
+    code, _, se = run_cli(capsys, "convert", tmp_path / "typo.graphml", "--out", tmp_path / "t.yaml")
+    assert code == 0 and "edge attribute(s) not read, left out of the scenario: singlelane (did you mean single_lane?)" in se
+    rep = tmp_path / "r"
+    assert run_cli(capsys, "loads", BASEMENT, "--out", rep, "--no-figures")[0] == 0
+    code, _, se = run_cli(capsys, "convert", rep / "network.graphml", "--out", tmp_path / "back.yaml")
+    assert code == 0 and "not read" not in se, se
+
+
+def test_convert_names_the_csv_file_and_line_of_a_bad_row(tmp_path, capsys):
+    (tmp_path / "nodes.csv").write_text(NODES_CSV)
+    (tmp_path / "sections.csv").write_text("from,to\nPHARM,M0\nM0,M1\nM1,KITCHN\n")
+    code, _, se = run_cli(capsys, "convert", tmp_path / "nodes.csv", tmp_path / "sections.csv",
+                          "--out", tmp_path / "d.yaml")
+    assert code == 2 and "Traceback" not in se
+    assert "sections.csv: network.edges.2.to: unknown node 'KITCHN'" in se and "(line 4)" in se, se
+    # a switch column with 0 / 1 and one bad word: the bad word is named, not the first 1
+    (tmp_path / "sections.csv").write_text("from,to,single_lane\nPHARM,M0,1\nM0,M1,0\nM1,KITCHEN,yes\nM1,LIFT,0\n")
+    code, _, se = run_cli(capsys, "convert", tmp_path / "nodes.csv", tmp_path / "sections.csv",
+                          "--out", tmp_path / "d.yaml")
+    assert code == 2 and "network.edges.2.single_lane: must be true or false, not 'yes'" in se and "(line 4)" in se, se
+    (tmp_path / "sections.csv").write_text("from,to,single_lane\nPHARM,M0,1\nM0,M1,0\nM1,KITCHEN,true\nM1,LIFT,0\n")
+    code, _, se = run_cli(capsys, "convert", tmp_path / "nodes.csv", tmp_path / "sections.csv",
+                          "--out", tmp_path / "d.yaml")
+    assert code == 0, se
+    edges = yaml.safe_load((tmp_path / "d.yaml").read_text())["network"]["edges"]
+    assert [e.get("single_lane", False) for e in edges] == [True, False, True, False]

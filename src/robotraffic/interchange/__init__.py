@@ -92,7 +92,7 @@ def convert_layout(source: str | Path, fmt: str | None = None, *, sections: str 
     """
     from ..scenario import parse_scenario
     from ._build import Converted, scenario_id
-    from .csvpair import network_from_csv
+    from .csvpair import read_csv_pair
     from .graphml import read_graphml
     from .lif import convert_lif
     from .opentcs import convert_opentcs
@@ -119,8 +119,8 @@ def convert_layout(source: str | Path, fmt: str | None = None, *, sections: str 
     elif fmt == "opentcs":
         conv = convert_opentcs(source, name=stem)
     elif fmt == "graphml":
-        network, own = read_graphml(source)
-        conv = Converted({"name": name or (scenario_id(own) if own else "") or stem, "network": network}, [],
+        network, own, notes = read_graphml(source)
+        conv = Converted({"name": name or (scenario_id(own) if own else "") or stem, "network": network}, notes,
                          "GraphML")
     else:
         if not Path(source).exists():
@@ -128,7 +128,16 @@ def convert_layout(source: str | Path, fmt: str | None = None, *, sections: str 
         if sections is None:
             raise ScenarioError("the CSV pair needs the sections CSV as a second file: convert nodes.csv "
                                 "sections.csv", file=file)
-        conv = Converted({"name": stem, "network": network_from_csv(source, sections)}, [],
-                         f"CSV pair (sections: {sections})")
+        network, notes = read_csv_pair(source, sections)
+        conv = Converted({"name": stem, "network": network}, notes, f"CSV pair (sections: {sections})")
+        try:
+            parse_scenario(conv.document, file=file)
+        except ScenarioError as exc:  # a row of either file: name that file and its line (the header is line 1)
+            rows = {"nodes": str(source), "edges": str(sections)}
+            if len(exc.path) >= 3 and exc.path[0] == "network" and exc.path[1] in rows and isinstance(exc.path[2], int):
+                exc.file = rows[exc.path[1]]
+                exc.message += f" (line {exc.path[2] + 2})"
+            raise
+        return conv
     parse_scenario(conv.document, file=file)  # what check would refuse is bad input, named by field
     return conv

@@ -11,16 +11,22 @@ from __future__ import annotations
 from pathlib import Path
 
 from ..errors import ScenarioError
-from .graphml import _edge, _node
+from .graphml import EDGE_KEYS, NODE_KEYS, _edge, _node, unread
 
-__all__ = ["network_from_csv"]
+__all__ = ["network_from_csv", "read_csv_pair"]
 
 
 def network_from_csv(nodes_csv: str | Path, sections_csv: str | Path) -> dict:
     """The ``network:`` mapping of a scenario from a nodes CSV and a sections CSV."""
+    return read_csv_pair(nodes_csv, sections_csv)[0]
+
+
+def read_csv_pair(nodes_csv: str | Path, sections_csv: str | Path) -> tuple[dict, list[str]]:
+    """(the ``network:`` mapping, warnings: the columns not read) of a nodes CSV and a sections CSV."""
     import pandas as pd
 
     out = {}
+    notes: list[str] = []
     for key, path, need in (("nodes", nodes_csv, ["id", "x", "y"]), ("edges", sections_csv, ["from", "to"])):
         try:
             df = pd.read_csv(path, dtype={"id": str, "from": str, "to": str})
@@ -32,6 +38,8 @@ def network_from_csv(nodes_csv: str | Path, sections_csv: str | Path) -> dict:
         if missing:
             raise ScenarioError(f"missing column(s) {', '.join(missing)}", file=str(path))
         out[key] = df.to_dict("records")
+        known = ("id", *NODE_KEYS) if key == "nodes" else ("from", "to", *EDGE_KEYS)
+        notes += unread(df.columns, known, "column(s)", Path(path).name)
     nodes = [_node(r["id"], r, str(nodes_csv), ("nodes", i)) for i, r in enumerate(out["nodes"])]
     edges = [_edge(r["from"], r["to"], r, False) for r in out["edges"]]
-    return {"nodes": nodes, "edges": edges}
+    return {"nodes": nodes, "edges": edges}, notes

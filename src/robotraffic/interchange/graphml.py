@@ -24,6 +24,29 @@ from ..errors import ScenarioError
 __all__ = ["network_from_graphml", "export_graphml"]
 
 _SECTION_KEYS = ["id", "length", "speed_limit", "lanes", "width", "priority", "oneway", "single_lane"]
+NODE_KEYS = ("x", "y", "kind", "capacity")
+"""The node attributes (GraphML) or columns (``nodes.csv``, with ``id``) an import reads."""
+EDGE_KEYS = (*_SECTION_KEYS, "weight", "weight_forward", "weight_backward")
+"""The edge attributes (GraphML) or columns (``sections.csv``, with ``from, to``) an import reads."""
+# what `export_graphml` writes besides: results, which an import leaves out without a word
+_NODE_RESULTS = ("xi", "visits", "busy_fraction", "mean_wait", "sigma_across_mean")
+_EDGE_RESULTS = ("xi", "xi_forward", "xi_backward", "busy_fraction", "throughput_per_hour", "sigma_across_max",
+                 "p_violation")
+
+
+def unread(found, known: tuple, what: str, where: str, results: tuple = ()) -> list[str]:
+    """One warning naming the attributes or columns ``found`` that an import does not read (neither ``known``
+    nor the ``results`` an export writes besides), with the nearest known name for a likely typo; [] when none."""
+    import difflib
+
+    extra = sorted({str(k) for k in found} - set(known) - set(results))
+    if not extra:
+        return []
+    hints = []
+    for k in extra:
+        close = difflib.get_close_matches(k, known, n=1, cutoff=0.75)
+        hints.append(f"{k} (did you mean {close[0]}?)" if close else k)
+    return [f"{where}: {what} not read, left out of the scenario: {', '.join(hints)} (read: {', '.join(known)})"]
 
 
 def _clean(v: Any) -> Any:
@@ -60,6 +83,8 @@ def _edge(a: str, b: str, attrs: dict, default_oneway: bool) -> dict:
     for k in ("oneway", "single_lane"):  # a layout file's 0 / 1 (an int-typed GraphML key, a CSV column)
         if isinstance(e.get(k), (int, float)) and not isinstance(e[k], bool) and e[k] in (0, 1):
             e[k] = bool(e[k])
+        elif isinstance(e.get(k), str) and e[k].strip() in ("0", "1"):  # a CSV column with other text in it
+            e[k] = e[k].strip() == "1"
     return e
 
 
@@ -95,9 +120,9 @@ def network_from_graphml(path: str | Path) -> dict:
     return read_graphml(path)[0]
 
 
-def read_graphml(path: str | Path) -> tuple[dict, str | None]:
-    """(the ``network:`` mapping, the graph's ``name`` attribute or None — ``export`` writes the scenario's)
-    of a GraphML file."""
+def read_graphml(path: str | Path) -> tuple[dict, str | None, list[str]]:
+    """(the ``network:`` mapping, the graph's ``name`` attribute or None — ``export`` writes the scenario's —,
+    warnings: node and edge attributes not read) of a GraphML file."""
     import networkx as nx
 
     file = str(path)
@@ -121,7 +146,11 @@ def read_graphml(path: str | Path) -> tuple[dict, str | None]:
         found.append((order.get((str(a), str(b)), len(order)), a, b, d))
     edges = [_edge(a, b, d, directed) for _, a, b, d in sorted(found, key=lambda e: e[0])]
     name = g.graph.get("name")
-    return {"nodes": nodes, "edges": edges}, (str(name).strip() or None) if name is not None else None
+    where = Path(file).name
+    notes = (unread({k for _, d in g.nodes(data=True) for k in d}, NODE_KEYS, "node attribute(s)", where, _NODE_RESULTS)
+             + unread({k for _, _, d in g.edges(data=True) for k in d}, EDGE_KEYS, "edge attribute(s)", where,
+                      _EDGE_RESULTS))
+    return ({"nodes": nodes, "edges": edges}, (str(name).strip() or None) if name is not None else None, notes)
 
 
 def _edge_order(path: str | Path) -> dict[tuple[str, str], int]:
