@@ -159,3 +159,42 @@ def test_convert_names_the_csv_file_and_line_of_a_bad_row(tmp_path, capsys):
     assert code == 0, se
     edges = yaml.safe_load((tmp_path / "d.yaml").read_text())["network"]["edges"]
     assert [e.get("single_lane", False) for e in edges] == [True, False, True, False]
+
+
+def test_plan_landmarks_says_when_no_candidate_reaches_the_worst_section(tmp_path, capsys):
+    # S1-KITCHEN carried 0.0461 of the 0.0462 objective: the plan placed 2 of 3 landmarks, lowered it to 0.0461
+    # and said nothing of why; no corner or crossing site is within the range sensor's 25 m of it
+    code, _, se = run_cli(capsys, "plan-landmarks", BASEMENT, "--budget", "3", "--out", tmp_path / "p", "--no-figures")
+    assert code == 0, se
+    line = next(x for x in se.splitlines() if "no budget lowers it" in x)
+    assert "section S1-KITCHEN carries" in line and "within the range sensor's 25 m" in line
+    assert "--candidates corners,crossings,grid" in line
+    summary = (tmp_path / "p" / "summary.md").read_text()
+    assert "**Out of the candidates' reach:**" in summary
+    s1 = next(r for r in rows(tmp_path / "p" / "critical_points_after.csv") if r["element"] == "S1")
+    assert "near waypoint S1" in s1["recommendation"]  # S1 is a waypoint, not a crossing
+    # with grid sites in reach the objective falls by orders of magnitude and nothing is out of reach
+    code, so, se = run_cli(capsys, "plan-landmarks", BASEMENT, "--budget", "3", "--candidates",
+                           "corners,crossings,grid", "--out", tmp_path / "g", "--no-figures")
+    assert code == 0 and "no budget lowers it" not in se
+    after = float(so.split("->")[1].split("claimed")[0])
+    assert after < 1e-6
+
+
+def test_plan_landmarks_does_not_call_negligible_what_the_fleet_measures(tmp_path, capsys):
+    # without a robot: section the planner's objective is 3e-7 (negligible) while the fleet measured 7.3e-4,
+    # and the summary said "already negligible ... the fleet measured 0.000735" and that the planner's ratio was
+    # "more than 10 times the fleet's" where it was the fleet's that was larger
+    doc = basement()
+    del doc["robot"]
+    code, so, se = run_cli(capsys, "plan-landmarks", write(tmp_path, doc), "--budget", "3", "--out", tmp_path / "p",
+                           "--no-figures")
+    assert code == 0, se
+    summary = (tmp_path / "p" / "summary.md").read_text()
+    before = yaml.safe_load((tmp_path / "p" / "manifest.json").read_text())
+    assert before["objective_before"] < 1e-6 <= before["objective_measured_before"]
+    assert "already negligible" not in summary and "but the fleet measured" in summary
+    assert "not by the fleet's" in so
+    claimed = before["objective_after"] / before["objective_before"]
+    got = before["objective_measured_after"] / before["objective_measured_before"]
+    assert got > 10 * claimed and "the planner claims more than 10 times the improvement the fleet measured" in summary

@@ -854,13 +854,24 @@ def plan_landmarks_cmd(
         crit_after = critical_points(planned, RoadNetwork(planned), res)
         prog.add_task("fleet simulation before and after (confirms the plan)", total=None)
         measured = (fleet_objective(sc, res)[0], fleet_objective(planned, res)[0])
-    write_landmark_report(dest, sc, planned, net, res, new, before, after, trace, crit_before, crit_after,
-                          argv=sys.argv[1:], figures=not no_figures, measured=measured)
+    from .planning import out_of_reach
+
     from .report.landmark_report import negligible
+
+    unreached = [] if negligible(after) else out_of_reach(planned, net, crit_after, after, sites)
+    write_landmark_report(dest, sc, planned, net, res, new, before, after, trace, crit_before, crit_after,
+                          argv=sys.argv[1:], figures=not no_figures, measured=measured, unreached=unreached,
+                          kinds=kinds)
+    from .report.landmark_report import unreached_line
+
+    if unreached:
+        _warn(unreached_line(planned, unreached, kinds))
 
     out.print(f"{len(new)} landmark(s) chosen from {len(sites)} sites: load-weighted violation {before:.3g} -> {after:.3g} "
               f"claimed by the planner, {measured[0]:.3g} -> {measured[1]:.3g} measured by the fleet simulation"
-              + (" (negligible before: nothing is at risk by this objective)" if negligible(before) else "")
+              + ((" (negligible before: nothing is at risk by this objective)" if negligible(measured[0]) else
+                  " (negligible before by the planner's sections, not by the fleet's: judge the plan by the fleet)")
+                 if negligible(before) else "")
               + f" in {time.monotonic() - t0:.1f} s -> {dest}/summary.md")
 
 

@@ -138,7 +138,7 @@ def critical_points(scenario: Scenario, net: RoadNetwork, loads: LoadsResult, ri
             worst = max((sec for sec in net.sections if i in (sec.u, sec.v)),
                         key=lambda sec: (risks[sec.index].p_violation, sec.id), default=None)
             src = f" — its risk is that of section {worst.id}, see that row" if worst is not None else ""
-            text = f"add a landmark near crossing {name} (x={net.xy[i, 0]:.1f} m, y={net.xy[i, 1]:.1f} m){src}"
+            text = f"add a landmark near {net.kind[i]} {name} (x={net.xy[i, 0]:.1f} m, y={net.xy[i, 1]:.1f} m){src}"
         out.append((etype, name, xi, p, score, text))
     return out
 
@@ -269,6 +269,28 @@ def _segment_distance(p: np.ndarray, a: np.ndarray, b: np.ndarray) -> np.ndarray
     ab = b - a
     t = np.clip(((p - a) * ab).sum(axis=1) / np.maximum((ab * ab).sum(axis=1), 1e-12), 0.0, 1.0)
     return np.linalg.norm(a + t[:, None] * ab - p, axis=1)
+
+
+def out_of_reach(scenario: Scenario, net: RoadNetwork, rows: list[tuple], objective: float, sites: np.ndarray,
+                 share: float = 0.5) -> list[tuple[str, float]]:
+    """The road sections that carry at least ``share`` of ``objective`` (rows of :func:`critical_points`,
+    Σ ξ_e p_e over sections) with no candidate site within the range sensor's ``max_range`` (metres) of any point
+    of them: no site of the candidate set can lower them, however large the budget. Returns (section id, its
+    share of the objective), the largest first; [] when the objective is 0."""
+    if not objective > 0:
+        return []
+    reach = (scenario.robot or RobotConfig()).range_sensor.max_range
+    pts = np.asarray(sites, dtype=float).reshape(-1, 2)
+    out = []
+    for etype, name, _xi, _p, score, *_ in rows:
+        if etype != "section" or score < share * objective:
+            continue
+        sec = net.sections[net.section_index[name]]
+        a, b = net.xy[[sec.u]], net.xy[[sec.v]]
+        near = min((float(_segment_distance(q, a, b)[0]) for q in pts), default=math.inf)
+        if near > reach:
+            out.append((name, score / objective))
+    return out
 
 
 def plan_landmarks(scenario: Scenario, net: RoadNetwork, loads: LoadsResult, candidates: np.ndarray, budget: int,

@@ -129,8 +129,24 @@ def negligible(before: float) -> bool:
     return before < NEGLIGIBLE
 
 
+def unreached_line(scenario, unreached: list[tuple[str, float]], kinds: list[str]) -> str:
+    """The sections the candidate sites cannot reach (:func:`robotraffic.planning.out_of_reach`), in words."""
+    from ..scenario import RobotConfig
+
+    reach = (scenario.robot or RobotConfig()).range_sensor.max_range
+    if len(unreached) == 1:
+        who = f"section {unreached[0][0]} carries {100 * unreached[0][1]:.1f} % of the violation left after the plan"
+    else:
+        who = ("sections " + ", ".join(f"{name} ({100 * share:.1f} %)" for name, share in unreached)
+               + " carry most of the violation left after the plan")
+    more = "" if "grid" in kinds else "add grid to --candidates (`--candidates " + ",".join([*kinds, "grid"]) + "`) or "
+    return (f"{who}, and no candidate site ({', '.join(kinds)}) is within the range sensor's {reach:g} m of it: no "
+            f"budget lowers it — {more}place a landmark near it by hand")
+
+
 def write_landmark_report(dest, scenario, planned, net, res, new, before, after, trace, crit_before, crit_after, *,
-                          argv, figures=True, measured: tuple[float, float] | None = None) -> Path:
+                          argv, figures=True, measured: tuple[float, float] | None = None,
+                          unreached: list[tuple[str, float]] = (), kinds: list[str] = ()) -> Path:
     dest = Path(dest)
     with atomic_folder(dest) as tmp:
         doc = planned.model_dump(by_alias=True, exclude_none=True)
@@ -162,13 +178,21 @@ def write_landmark_report(dest, scenario, planned, net, res, new, before, after,
                 "planner's section study assumes (fix-sized covariance at the driving speed).")
              if measured is not None else "Not measured by the fleet simulation."),
             "",
+            *([f"**Out of the candidates' reach:** {unreached_line(scenario, list(unreached), list(kinds))}.", ""]
+              if unreached else []),
+            *([f"**The planner's sections find the violation negligible before the plan** ({before:.3g} expected "
+               f"passes per trip over the half width, under one in a million trips), **but the fleet measured "
+               f"{measured[0]:.3g}**: its robots enter the sections with the error accrued since their last fix, "
+               "which the planner's section study (a fix-sized start) does not see, so the planner cannot rank sites "
+               "by so small a number here — judge the plan by the fleet's figure.", ""]
+              if negligible(before) and measured is not None and not negligible(measured[0]) else []),
             *([f"**The violation is already negligible before the plan** ({before:.3g} expected passes per trip over "
                f"the half width by the planner's sections, under one in a million trips"
                f"{'' if measured is None else f'; the fleet measured {measured[0]:.3g}'}), so the landmarks below lower "
                "numbers that mean little. The sections are wide "
                "enough for the error; the tolerance of the path studies (`localization.tolerance.across`, `robotraffic "
                "uncertainty`) is the stricter test of where a landmark is needed.", ""]
-              if negligible(before) else []),
+              if negligible(before) and (measured is None or negligible(measured[0])) else []),
             f"Definition: {DEFINITION}.",
             "",
             "Greedy choice with lazy re-evaluation: each step adds the candidate that lowers the objective most. "
@@ -204,8 +228,9 @@ def _levels(before: float, after: float, measured: tuple[float, float]) -> str:
     if not (before > 0 and measured[0] > 0):
         return ""
     claimed, got = after / before, measured[1] / measured[0]
-    far = (f"; here the planner's ratio is more than {OPTIMISM:g} times the fleet's, so compare plans (budgets, "
-           "candidate sets) by the fleet's figure, not the planner's" if got > OPTIMISM * claimed else "")
+    far = (f"; here the planner claims more than {OPTIMISM:g} times the improvement the fleet measured (its ratio "
+           f"is below 1/{OPTIMISM:g} of the fleet's), so compare plans (budgets, candidate sets) by the fleet's "
+           "figure, not the planner's" if got > OPTIMISM * claimed else "")
     return (f" (after / before: ×{claimed:.2g} claimed, ×{got:.2g} measured). The "
             "levels differ because the planner's section study starts every section from a fix-sized covariance, "
             "while the fleet's robots enter sections with the error they have accrued since their last fix, so "
