@@ -90,20 +90,20 @@ def test_robots_starved_in_a_run_halted_by_saturation_are_reported(tmp_path, cap
     assert "had not moved for stall_timeout" in (tmp_path / "r" / "summary.md").read_text()
 
 
-def test_a_section_shorter_than_the_line_between_its_nodes_is_refused(tmp_path, capsys):
-    # the simulation timed trips over the 1 m given, the position error followed the nodes 20 m apart
+def test_a_section_shorter_than_the_line_between_its_nodes_is_named(tmp_path, capsys):
+    # the simulation timed trips over the 1 m given, the position error followed the nodes 20 m apart, without a
+    # word; lengths unrelated to the positions are the loads' weights of abstract graphs, so a note, not an error
     doc = basement()
     edge = next(e for e in doc["network"]["edges"] if (e["from"], e["to"]) == ("M0", "M1"))
     i = doc["network"]["edges"].index(edge)
     edge["length"] = 1
-    code, _, se = run_cli(capsys, "check", write(tmp_path, doc))
-    assert code == 2
-    assert f"network.edges.{i}.length: 1 m is shorter than the straight line between 'M0' and 'M1' (20 m)" in se
-    assert "Traceback" not in se
-    edge["length"] = 20 - 0.0004  # a whole-millimetre layout's rounding is no error; a curve is longer
-    assert run_cli(capsys, "check", write(tmp_path, doc))[0] == 0
-    edge["length"] = 25
-    assert run_cli(capsys, "check", write(tmp_path, doc))[0] == 0
+    code, so, se = run_cli(capsys, "check", write(tmp_path, doc))
+    assert code == 0
+    assert f"network.edges.{i} (M0-M1: 1 m, its nodes 20 m apart): a length shorter than the straight line" in so + se
+    for ok in (20 - 0.0004, 25):  # a whole-millimetre layout's rounding; a curve is longer
+        edge["length"] = ok
+        code, so, se = run_cli(capsys, "check", write(tmp_path, doc))
+        assert code == 0 and "shorter than the straight line" not in so + se
 
 
 def test_sweep_refuses_to_sweep_the_replications_it_sets_itself(tmp_path, capsys):
@@ -198,3 +198,93 @@ def test_plan_landmarks_does_not_call_negligible_what_the_fleet_measures(tmp_pat
     claimed = before["objective_after"] / before["objective_before"]
     got = before["objective_measured_after"] / before["objective_measured_before"]
     assert got > 10 * claimed and "the planner claims more than 10 times the improvement the fleet measured" in summary
+
+
+def test_an_overlay_whose_caps_stay_over_the_tolerance_is_said_on_stderr(tmp_path, capsys):
+    # the summary's bold warning had no line on stderr, unlike the others (the stranger's overlay, from a run)
+    overlay = tmp_path / "overlay.yaml"
+    overlay.write_text("speed_limits:\n  LB-LC: 0.88\n  LD-LA: 0.05\n  M0-M1: 0.35\n  M1-S1: 0.99\n  M2-M3: 0.27\n")
+    code, _, se = run_cli(capsys, "run", BASEMENT, "--overlay", overlay, "--out", tmp_path / "r", "--no-figures")
+    assert code == 0, se
+    summary = (tmp_path / "r" / "summary.md").read_text()
+    assert "**Warning: capped sections still over the tolerance in the fleet:** M0-M1 (cap 0.35 m/s" in summary
+    assert "warning: capped sections still over the tolerance in the fleet: M0-M1 (cap 0.35 m/s" in se
+
+
+def test_fix_positions_are_written_to_the_nanometre(tmp_path, capsys):
+    # cos(π/2) put a fix at x = 6.123e-17 m on a path along the y axis
+    code, _, se = run_cli(capsys, "uncertainty", BASEMENT, "--out", tmp_path / "u", "--no-figures")
+    assert code == 0, se
+    fixes = rows(tmp_path / "u" / "fix_points.csv")
+    assert fixes and all("e-" not in r["x"] and "e-" not in r["y"] for r in fixes)
+    assert any(r["x"] == "0" for r in fixes)
+
+
+def test_validation_labels_do_not_overlap():
+    import numpy as np
+
+    from robotraffic.report.figures import _label_offset
+
+    placed: list = []
+    frame = (0.0, 0.0, 400.0, 400.0)
+    at = np.array([200.0, 60.0])  # four labelled points at one place, as on the stranger's scatter
+    boxes = []
+    for _ in range(4):
+        off = _label_offset(at, 90.0, 10.0, placed, frame)
+        boxes.append((at[0] + off[0], at[1] + off[1], at[0] + off[0] + 90.0, at[1] + off[1] + 10.0))
+    for i, a in enumerate(boxes):
+        assert frame[0] <= a[0] and a[2] <= frame[2] and frame[1] <= a[1] and a[3] <= frame[3]
+        for b in boxes[i + 1:]:
+            assert min(a[2], b[2]) <= max(a[0], b[0]) or min(a[3], b[3]) <= max(a[1], b[1]), (a, b)
+
+
+def test_the_summary_explains_a_capacity_dock_with_a_long_wait_and_no_robot_present(tmp_path, capsys):
+    # LIFT2 (capacity 2): busy fraction 0 and a mean wait of 2293 s, PHARM (no capacity): 347 robots present and
+    # wait 0 — one queue of trips at their origin, shown in two ways; the summary now says which is which
+    doc = basement(arrival_rate=0.05, replications=1, duration=3600)
+    code, _, se = run_cli(capsys, "run", write(tmp_path, doc), "--out", tmp_path / "r", "--no-figures")
+    assert code == 0, se
+    summary = (tmp_path / "r" / "summary.md").read_text()
+    assert "at a dock with a capacity (LIFT1, LIFT2, LIFT3) it takes the dock together with its first section" in summary
+
+
+def test_a_single_lane_section_is_held_free_for_a_robot_that_watched_it_long_enough():
+    import simpy
+
+    from robotraffic.sim.records import Robot
+    from robotraffic.sim.resources import Slot
+
+    env = simpy.Environment()
+    lane = Slot(env, "LT-LIFT2", "section", 1)
+    lane.fair = (100.0, 5.0)
+    out, w = Robot(1, 0), Robot(2, 0)  # a robot leaving the dock; one at the crossing's entry, watching the lane
+    w.waiting_on, w.wait_since = [], 0.0
+    w.event = env.event()
+    env.run(until=50.0)
+    assert lane.try_take(out, 1)
+    lane.watch(w)
+    lane.release(out)  # w has waited 50 s < 100 s: no reservation, the next robot from the dock takes the lane
+    assert lane.reserved is None and lane.is_free(1, Robot(3, 0))
+    env.run(until=150.0)
+    w.waiting_on, w.event = [], env.event()
+    assert lane.try_take(out, 1)
+    lane.watch(w)
+    lane.release(out)  # 150 s: held free for w for 5 s
+    assert lane.reserved is w
+    assert not lane.is_free(1, Robot(3, 0)) and not lane.is_free(1)  # the dock's robots wait
+    assert lane.is_free(0, w)
+    env.run(until=156.0)  # w did not come (it may not win its crossing): the reservation lapses
+    assert lane.reserved is None and lane.is_free(1, Robot(3, 0))
+
+
+def test_robots_bound_for_a_lift_behind_a_single_lane_are_no_longer_starved(tmp_path, capsys):
+    # at 0.06 trips/s the robots leaving the lifts kept their single lanes busy: 63 robots had not moved for 600 s
+    # or more at the end (the longest 5,452 s, bound for LIFT2); at 0.08 72 % of the trips offered were delivered
+    # (89 % with turn-taking)
+    doc = basement(arrival_rate=0.06, replications=1)
+    code, _, se = run_cli(capsys, "run", write(tmp_path, doc), "--out", tmp_path / "r", "--no-figures")
+    assert code == 0, se
+    assert "had not moved for stall_timeout" not in se and "saturated" not in se.replace("fixed point is saturated", "")
+    trips = rows(tmp_path / "r" / "trips.csv")
+    late = [t for t in trips if t["destination"] == "LIFT2" and t["arrive"] and float(t["arrive"]) > 10_000]
+    assert late  # deliveries to LIFT2 go on to the end of the shift

@@ -142,6 +142,8 @@ def test_stalled_set_keeps_partial_stalls_and_drops_robots_waiting_on_movers():
             self.id, self.last_move, self.waiting_on, self.watching = rid, last, None, []
 
     class S:
+        reserved = None  # not held free for a robot (resources.Slot turn-taking)
+
         def __init__(self, holders):
             self.holders = dict.fromkeys(holders, -1)
 

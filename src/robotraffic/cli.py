@@ -562,6 +562,11 @@ def run(
     _warn_replications(results)
     _warn_studies(studies)
     _warn_saturation(st)
+    from .report import STILL_OVER, caps_still_over
+
+    still = caps_still_over(st, applied)
+    if still:
+        _warn(f"{STILL_OVER}: {still} (a landmark nearer their entry helps where no cap does: summary.md)")
     from .report.sim_tables import verdict_line
 
     done = sum(1 for r in results for t in r.trips if t[7] is not None)

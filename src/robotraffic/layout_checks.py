@@ -15,6 +15,8 @@ landmark inside one is seen by nobody (its walls block every line of sight).
 
 from __future__ import annotations
 
+import math
+
 __all__ = ["unjoined_crossings", "crossing_notes", "obstacle_findings", "obstacle_notes", "layout_notes",
            "simulation_notes", "network_places", "oversized_fleets", "landmark_notes", "localization_notes",
            "obstacle_polygons"]
@@ -171,9 +173,15 @@ def landmark_notes(network) -> list[str]:
             "what one landmark there gives; remove the copy"]
 
 
+SHORT_LENGTH_TOLERANCE = 1e-3
+"""Metres a section's ``length`` may fall short of the straight line between its nodes without a note (layouts in
+whole millimetres, such as openTCS plant models, round it)."""
+
+
 def localization_notes(scenario) -> list[str]:
     """Position-error settings that cannot work, one sentence each (no final stop): a landmark farther than the
-    range sensor's ``max_range`` from every road section (no robot ever ranges it), and a planned path
+    range sensor's ``max_range`` from every road section (no robot ever ranges it), a section ``length`` shorter
+    than the line between its nodes (the simulation and the position error then disagree), and a planned path
     (``localization.paths``) that runs through an obstacle (its points sampled every 0.1 m)."""
     import numpy as np
 
@@ -199,6 +207,19 @@ def localization_notes(scenario) -> list[str]:
             out.append(f"network.landmarks: {', '.join(far[:5])}{', ...' if len(far) > 5 else ''} farther than the range "
                        f"sensor's max_range ({reach:g} m) from every road section: no robot ever ranges "
                        f"{'it' if len(far) == 1 else 'them'}")
+    pos = {n.id: (n.x, n.y) for n in net.nodes}
+    short = []
+    for i, e in enumerate(net.edges):
+        if e.length is None:
+            continue
+        (x0, y0), (x1, y1) = pos[e.from_], pos[e.to]
+        straight = math.hypot(x1 - x0, y1 - y0)
+        if e.length < straight * (1 - 1e-9) - SHORT_LENGTH_TOLERANCE:
+            short.append(f"network.edges.{i} ({e.section_id}: {e.length:g} m, its nodes {straight:.4g} m apart)")
+    if short:
+        out.append(f"{'; '.join(short[:5])}{'; ...' if len(short) > 5 else ''}: a length shorter than the straight line "
+                   "between its nodes — the simulation times the trips over the length, the position error follows "
+                   "the nodes' positions, so the two disagree there (a longer length is a curve: fine)")
     loc = scenario.localization
     if loc is not None and net.obstacles:
         from shapely.geometry import Point

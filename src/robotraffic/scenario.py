@@ -51,10 +51,6 @@ __all__ = [
     "MAX_YAML_NODES",
 ]
 
-SHORT_LENGTH_TOLERANCE = 1e-3
-"""Metres a section's ``length`` may fall short of the straight line between its nodes (layouts given in
-whole millimetres, such as openTCS plant models, round it)."""
-
 MAX_FILE_BYTES = 20 * 1024 * 1024
 """Scenario files larger than this are refused (20 MiB)."""
 MAX_YAML_NODES = 2_000_000
@@ -834,22 +830,13 @@ def _cross_check(sc: Scenario) -> None:
                 )
         for arc in arcs:
             pairs[arc] = i
-        a, b = nodes[e.from_], nodes[e.to]
-        straight = math.hypot(a.x - b.x, a.y - b.y)
         if e.length is None:
-            if straight <= 0:
+            a, b = nodes[e.from_], nodes[e.to]
+            if math.hypot(a.x - b.x, a.y - b.y) <= 0:
                 raise ScenarioError(
                     f"nodes {e.from_!r} and {e.to!r} share a position, so the default length is 0; give a length",
                     ("network", "edges", i, "length"),
                 )
-        elif e.length < straight * (1 - 1e-9) - SHORT_LENGTH_TOLERANCE:
-            # the simulation times a trip over the length, the position error follows the nodes' positions: a
-            # section shorter than the line between its nodes would make the two disagree (longer: a curve)
-            raise ScenarioError(
-                f"{e.length:g} m is shorter than the straight line between {e.from_!r} and {e.to!r} ({straight:.4g} m); "
-                "a road section is at least that long: fix the length or the nodes' positions",
-                ("network", "edges", i, "length"),
-            )
         if e.oneway and e.single_lane:
             raise ScenarioError("a oneway section cannot also be single_lane", ("network", "edges", i, "single_lane"))
         if e.oneway and isinstance(e.weight, DirectedWeight):

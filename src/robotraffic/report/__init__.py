@@ -270,6 +270,18 @@ def saturation_notes(st) -> list[str]:
     return out
 
 
+STILL_OVER = "capped sections still over the tolerance in the fleet"
+
+
+def caps_still_over(st, overlay: tuple[str, dict] | None) -> str:
+    """:func:`_caps_still_over` of a study's simulation (the summary's bold warning; the command line prints it)."""
+    if overlay is None or not st.runs:
+        return ""
+    from .sim_tables import pooled_position_errors
+
+    return _caps_still_over(st.scenario, overlay[1], pooled_position_errors(st.runs))
+
+
 def _caps_still_over(scenario, applied: dict, pos) -> str:
     """The capped sections whose fleet-measured largest σ across (position_error.csv) is still above
     ``localization.tolerance.across``, in words ("" when none, or without the figures)."""
@@ -373,7 +385,7 @@ def write_report(
             parts += [f"**Speed-limit overlay applied:** `{ofile}` (copied to `applied_overlay.yaml`), {what}", ""]
             still = _caps_still_over(scenario, applied, pos)
             if still:
-                parts += [f"**Warning: capped sections still over the tolerance in the fleet:** {still}. The caps of "
+                parts += [f"**Warning: {STILL_OVER}:** {still}. The caps of "
                           "the tolerance rule come from section studies that enter each section with a fix-sized "
                           "covariance; a robot arriving from a stretch without fixes enters with more, which no cap "
                           "on this section removes — a landmark nearer its entry does (critical points below).", ""]

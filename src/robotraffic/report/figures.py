@@ -340,6 +340,30 @@ def loads_map_finish(draft: dict[str, Any], path: Path, node_xi: np.ndarray, sec
     save(fig, path)
 
 
+def _label_offset(at, width: float, height: float, placed: list, frame) -> tuple[float, float]:
+    """Offset (points) of a label of ``width`` × ``height`` points for the point ``at`` (points from the figure's
+    lower left): the first of a ring of places right and left of it, nearest first, whose box overlaps neither the
+    boxes in ``placed`` nor leaves ``frame`` (x0, y0, x1, y1); else the one overlapping least. The box is added to
+    ``placed``."""
+    places = [(dx, dy) for dy in (-16, 12, -30, 26, -44, 40, 54, -58) for dx in (12, -12 - width)]
+
+    def box(off):
+        x0, y0 = at[0] + off[0], at[1] + off[1]
+        return (x0, y0, x0 + width, y0 + height)
+
+    def cost(off):
+        b = box(off)
+        over = sum(max(0.0, min(b[2], q[2]) - max(b[0], q[0])) * max(0.0, min(b[3], q[3]) - max(b[1], q[1]))
+                   for q in placed)
+        outside = (max(0.0, frame[0] - b[0]) + max(0.0, b[2] - frame[2])) * height + \
+                  (max(0.0, frame[1] - b[1]) + max(0.0, b[3] - frame[3])) * width
+        return over + outside
+
+    best = next((off for off in places if cost(off) == 0), None) or min(places, key=cost)
+    placed.append(box(best))
+    return best
+
+
 def validation_scatter(path: Path, rows: list[tuple], title: str, label_worst: int = 4) -> list[str]:
     """Empirical fraction against analytic ξ with Wilson interval bars, nodes and sections.
 
@@ -369,12 +393,16 @@ def validation_scatter(path: Path, rows: list[tuple], title: str, label_worst: i
     pool = [r for r in rows if not r[10]] or list(rows)
     worst = sorted(pool, key=lambda r: (-abs(r[5] - r[4]), r[2], r[3], r[0], r[1]))[:label_worst]
     labels = []
-    for k, r in enumerate(worst):
+    placed: list[tuple[float, float, float, float]] = []  # the labels' boxes so far, points from the figure's corner
+    ax.autoscale_view()
+    to_pt = 72.0 / fig.dpi
+    for r in worst:
         if abs(r[5] - r[4]) <= 0:
             continue
         text = f"{r[3]} ({r[0]}→{r[1]})"
         labels.append(text)
-        offset = ((12, -16), (12, 12), (-70, 14), (-70, -18))[k % 4]  # apart, so labels of near points do not collide
+        at = ax.transData.transform((r[4], r[5])) * to_pt
+        offset = _label_offset(at, 4.3 * len(text), 10.0, placed, ax.bbox.extents * to_pt)
         ax.annotate(text, (r[4], r[5]), xytext=offset, textcoords="offset points", fontsize=7,
                     color="darkred", arrowprops={"arrowstyle": "-", "color": "0.5", "lw": 0.6}, zorder=4,
                     bbox={"boxstyle": "round,pad=0.15", "fc": "white", "ec": "none", "alpha": 0.85})

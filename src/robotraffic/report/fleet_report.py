@@ -206,7 +206,9 @@ def write_fleet_size_report(dest: str | Path, scenario, result: SweepResult, tab
                          f"{_num(r.mean_trip_time)} | {_num(r.mean_wait, 2)} | {int(r.gridlocks)} | {int(r.halted_runs)} |")
         lines += ["", "Served / offered: the tasks served after the warm-up over the tasks that arrived after it "
                   "(means over replications; — with a backlog, where a task is drawn whenever a robot is free); "
-                  f"below {100 * SERVED_SHARE:.0f} % the fleet is too small for the task rate.", ""]
+                  f"below {100 * SERVED_SHARE:.0f} % the fleet is too small for the task rate. Mean trip time and "
+                  "wait: the mean over replications of each run's mean, loaded and empty trips (`robotraffic run` "
+                  "pools the trips of all replications instead, so its figure differs a little).", ""]
         if verdict["knee"] is None:
             lines.append("**Knee: none** — " + ("every fleet size tried had runs halted by a deadlock or gridlock "
                                                 "(below), so none is a recommendation." if all_froze(table)

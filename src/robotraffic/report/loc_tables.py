@@ -35,7 +35,13 @@ def fix_row(path: str, fix: tuple, studies: Studies) -> tuple:
     angle: float | str = ""
     if len(used) == 2 and len(ids) > max(used):
         angle = _sight_angle((x, y), studies.landmark_xy[used[0]], studies.landmark_xy[used[1]])
-    return (path, s, x, y, names, angle, before, after)
+    # positions to the nanometre: cos(π/2) puts a robot at x = 6.1e-17 m on a path along the y axis
+    return (path, s, round(float(x), COORD_DECIMALS) + 0.0, round(float(y), COORD_DECIMALS) + 0.0, names, angle,
+            before, after)
+
+
+COORD_DECIMALS = 9
+"""Decimals of the metres of fix positions in fix_points.csv (a nanometre): below it a coordinate is rounding."""
 
 
 def _sight_angle(at, p, q) -> float | str:

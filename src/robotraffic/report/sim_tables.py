@@ -399,6 +399,13 @@ def sim_markdown(scenario, net: RoadNetwork, results: list[SimResult], validatio
            else ""),
         "",
     ]
+    cap_docks = sorted(nid for nid, cap, k in zip(net.node_ids, net.capacity, net.kind) if cap is not None and k == "dock")
+    if cap_docks and cfg.traffic_control == "avoid-deadlocks":
+        lines += [f"A trip waiting at its origin holds no place until it can leave: at a dock with a capacity "
+                  f"({', '.join(cap_docks)}) it takes the dock together with its first section, so its wait is the "
+                  "dock's mean wait and it is not among the robots present there (a busy fraction near 0 with a long "
+                  "wait is a queue of trips, not an idle dock); at a dock without one it counts among the robots "
+                  "present and its wait shows on its first section.", ""]
     if docks:
         lines += ["Docks and other places without a capacity, by the mean number of robots present "
                   "(not a utilisation: they have no capacity to fill):", ""]

@@ -164,7 +164,8 @@ def frozen_points(result: SweepResult) -> list[str]:
         return []
     return [f"point {d['point']} (" + ", ".join(f"{k}={d[k]}" for k in result.keys) + f"): {d['frozen_runs']} of "
             f"{d['replications']} runs froze (a deadlock or gridlock halted them, or robots gridlocked); their "
-            "figures cover the time before it"
+            "throughput counts the whole shift (a halted run serves nothing after the freeze), their trip times and "
+            "waits the time before it"
             for d in result.summary.to_dict("records") if d["frozen_runs"] > 0]
 
 
@@ -177,12 +178,14 @@ def saturated_points(result: SweepResult, scenario) -> list[str]:
         row = _summary_row(result, p)
         where = ", ".join(f"{k}={row[k]}" for k in result.keys)
         what = []
-        if "simulation" in mark and scenario.simulation.mode == "fleet":
+        if "simulation" in mark and row.get("simulation.mode", scenario.simulation.mode) == "fleet":  # mode swept
             served = _fleet_served_share(row)
-            what.append(f"the fleet served {100 * served:.0f} % of the tasks that arrived (offered more than served)")
+            what.append(f"the fleet served {100 * served:.0f} % of the tasks that arrived (offered more than served"
+                        + ("; runs froze there: see below" if row.get("frozen_runs", 0) > 0 else "") + ")")
         elif "simulation" in mark:
             what.append(f"the simulation delivered {100 * share:.0f} % of the trips offered after the warm-up "
-                        "(offered more than served)")
+                        "(offered more than served" + ("; runs froze there: see below" if row.get("frozen_runs", 0) > 0
+                                                       else "") + ")")
             if row.get("saturated_runs", 0) > 0:
                 what.append(f"{int(row['saturated_runs'])} of {int(row['replications'])} runs halted by saturation "
                             "(more than limits.max_waiting trips in the system)")

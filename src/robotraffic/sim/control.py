@@ -661,7 +661,7 @@ class AvoidDeadlocks(TrafficControl):
         pref = robot.route[0]
         queue, watch = [], []
         slot = sim.arc_slot[pref]
-        if slot.is_free(sim.arc_dir[pref]):
+        if slot.is_free(sim.arc_dir[pref], robot):
             ok, route, need, i, blocker = self._try_arc(robot, pref, u, t, used)
             if ok:
                 if self.counting:
@@ -680,7 +680,7 @@ class AvoidDeadlocks(TrafficControl):
         alts = [c for c in candidates(sim.cache, u, t, used) if c[0] != pref]
         for a, dist in alts:
             s = sim.arc_slot[a]
-            if s.is_free(sim.arc_dir[a]):
+            if s.is_free(sim.arc_dir[a], robot):
                 free.append((a, dist))
             elif queue_full:
                 queue.append((s, sim.arc_dir[a], 0, a))

@@ -50,6 +50,8 @@ def blocked_set(start: Robot) -> set | None:
         if q.waiting_on is None:
             return None
         for slot in _waits(q):
+            if slot.reserved is not None:  # held free for a robot (turn-taking): it frees when that one enters or it lapses
+                return None
             for h in slot.holders:
                 if h not in seen:
                     seen.add(h)
@@ -80,7 +82,7 @@ def stalled_set(robots: Iterable[Robot], now: float, timeout: float, parked: Ite
         for r in list(s):
             if r in idle:
                 continue
-            if any(h not in s for slot in _waits(r) for h in slot.holders):
+            if any(slot.reserved is not None or any(h not in s for h in slot.holders) for slot in _waits(r)):
                 s.discard(r)
                 changed = True
     waited_on = {h for r in s if r not in idle for slot in _waits(r) for h in slot.holders}

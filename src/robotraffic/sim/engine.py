@@ -39,6 +39,12 @@ __all__ = ["FleetSimulation", "SimResult", "Robot", "simulation_seeds", "TRIP_CO
 # positions of the streams spawned from the scenario seed (0 is the loads' Monte Carlo)
 STREAM_REPLICATIONS = 1
 
+FAIR_WAIT = 0.25
+"""A robot that has watched a single-lane section for this share of ``simulation.stall_timeout`` (150 s of the default
+600 s) gets it held free when it next empties (``resources.Slot`` turn-taking; avoid-deadlocks only)."""
+FAIR_HOLD = 5.0
+"""... for this many crossing times (at least 5 s): long enough to win the crossing before the section."""
+
 
 def simulation_seeds(seed: int, replication: int) -> tuple[np.random.SeedSequence, ...]:
     """(arrivals, routing, sensor) streams of one replication, spawned from the scenario seed."""
@@ -130,6 +136,10 @@ class FleetSimulation:
         self._last_cands = None
         self._moves_at = [-1.0, 0]  # (time, operator moves at that instant)
         self.control = make_control(self.cfg.traffic_control, self)
+        if self.cfg.traffic_control == "avoid-deadlocks":  # turn-taking on single-lane sections (resources.Slot)
+            fair = (self.cfg.stall_timeout * FAIR_WAIT, FAIR_HOLD * max(self.cfg.crossing_time, 1.0))
+            for slot in shared.values():
+                slot.fair = fair
         self._hop_log: list[HopRecord] | None = [] if "hops" in self.cfg.record else None  # docs/replay.md
         self.result.hop_records = self._hop_log
         self._lifted_from = -1

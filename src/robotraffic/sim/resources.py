@@ -12,6 +12,14 @@ admits a robot only while nobody is on it in the other direction.
 One robot may wait on several slots at once (the first that frees wins); its queue entries
 carry a token and stale ones are skipped.
 
+Turn-taking (``fair``, set on single-lane sections under avoid-deadlocks): a robot that only watches a
+single-lane section — at a crossing's entry, it must take the crossing and its exit together — loses
+the lane to every robot that needs no crossing first whenever the lane frees, so a stream the other
+way (robots leaving a dock) could hold it for hours. When such a lane frees and a watcher has waited
+``fair[0]`` seconds or more, it is held free for the longest-waiting one for ``fair[1]`` seconds: the
+others are refused meanwhile (a robot queued on it is served only after), and the reservation ends when
+that robot enters or the time runs out (it cannot deadlock: it lapses).
+
 Traffic control hooks: a slot may have a ``gate`` — ``gate(robot, slot, direction, payload)``
 is asked before the head of the queue is served and may refuse (the robot then waits on
 something else, see :mod:`robotraffic.sim.control`) — and ``watchers``: robots that are not
@@ -35,6 +43,7 @@ class Slot:
     __slots__ = (
         "name", "kind", "capacity", "holders", "direction", "queue", "seq", "env",
         "busy", "last_t", "entries", "wait_total", "gate", "watchers", "index", "needers",
+        "fair", "reserved", "reserved_until", "reservations",
     )
 
     def __hash__(self) -> int:
@@ -59,6 +68,10 @@ class Slot:
         self.watchers: list = []  # (robot, token)
         self.index = -1
         self.needers: dict = {}  # robot -> times its traffic-control plan still has to pass here
+        self.fair: tuple[float, float] | None = None  # (seconds waited, seconds held): turn-taking, see above
+        self.reserved = None  # the robot the slot is held free for, until ``reserved_until``
+        self.reserved_until = 0.0
+        self.reservations = 0  # made (statistics; its count also tells a lapse from a later reservation)
 
     # -- state
     def admits(self, direction: int) -> bool:
@@ -72,6 +85,8 @@ class Slot:
         self.last_t = now
 
     def _take(self, robot, direction: int, since: float) -> None:
+        if self.reserved is robot:
+            self.reserved = None
         self._account()
         self.holders[robot] = direction
         if direction >= 0:
@@ -82,8 +97,13 @@ class Slot:
         self.wait_total += self.env.now - since
 
     # -- requests
-    def is_free(self, direction: int = -1) -> bool:
-        """Whether a robot arriving now would get a slot at once (nobody queued before it)."""
+    def is_free(self, direction: int = -1, robot=None) -> bool:
+        """Whether a robot arriving now would get a slot at once (nobody queued before it, and the slot not held
+        free for another robot — the one it is held for, ``robot``, gets it before the queue)."""
+        if self.reserved is not None:
+            if self.env.now < self.reserved_until:
+                return robot is self.reserved and self.admits(direction)
+            self.reserved = None
         q = self.queue
         while q and q[0][2].token != q[0][4]:
             heapq.heappop(q)  # drop stale entries at the head
@@ -110,8 +130,38 @@ class Slot:
         del self.holders[robot]
         if not self.holders:
             self.direction = -1
+            if self.fair is not None and self.watchers and self.reserved is None:
+                self._reserve()
         if self.queue:
             self.grant()
+        self._wake_watchers()
+
+    def _reserve(self) -> None:
+        """Hold the empty slot free for the watcher that has waited longest, if ``fair[0]`` s or more."""
+        now = self.env.now
+        waited, hold = self.fair
+        best = None
+        for r, token in self.watchers:
+            if r.token == token and r.waiting_on is not None and now - r.wait_since >= waited:
+                if best is None or (r.wait_since, r.id) < (best.wait_since, best.id):
+                    best = r
+        if best is None:
+            return
+        self.reserved, self.reserved_until = best, now + hold
+        self.reservations += 1
+        mark = self.reservations
+        self.env.timeout(hold).callbacks.append(lambda _ev: self._lapse(mark))
+
+    def _lapse(self, mark: int) -> None:
+        """The reservation ``mark`` ran out unused: serve the queue and wake the watchers as at a release."""
+        if self.reserved is None or self.reservations != mark:
+            return
+        self.reserved = None
+        if self.queue:
+            self.grant()
+        self._wake_watchers()
+
+    def _wake_watchers(self) -> None:
         if self.watchers:
             watchers, self.watchers = self.watchers, []
             for r, token in watchers:
@@ -119,8 +169,19 @@ class Slot:
                     r.woken()
 
     def grant(self) -> None:
-        """Serve queued robots in order while the head of the queue is admitted."""
+        """Serve queued robots in order while the head of the queue is admitted (while the slot is held free
+        for a robot, only that one, wherever it is in the queue)."""
         q = self.queue
+        if self.reserved is not None and self.env.now < self.reserved_until:
+            for k, (_, _, robot, direction, token, payload) in enumerate(q):
+                if robot is self.reserved and robot.token == token and self.admits(direction):
+                    del q[k]
+                    heapq.heapify(q)
+                    if self.gate is None or self.gate(robot, self, direction, payload):
+                        self._take(robot, direction, robot.wait_since)
+                        robot.granted(self, payload)
+                    break
+            return
         while q:
             _, _, robot, direction, token, payload = q[0]
             if robot.token != token:  # stale entry of a robot served elsewhere or re-routed
