@@ -143,7 +143,7 @@ def test_sweep_counts_tasks_and_flags_frozen_points(tmp_path, capsys):
     assert main(["sweep", str(f), "--set", "simulation.speed=1,2", "--replications", "2", "--no-figures",
                  "--out", str(out)]) == 0
     err = capsys.readouterr().err
-    assert "point 0 (simulation.speed=1): 2 of 2 runs froze" in err  # on stderr too, not only in summary.md
+    assert "point 0 (simulation.speed=1): 2 of 2 runs halted by a deadlock or gridlock" in err  # on stderr too, not only in summary.md
     runs = pd.read_csv(out / "sweep.csv")
     for col in ("tasks_served", "tasks_per_hour", "gridlocks", "gridlock_time"):
         assert col in runs.columns
@@ -152,7 +152,7 @@ def test_sweep_counts_tasks_and_flags_frozen_points(tmp_path, capsys):
     assert ((runs["gridlock_time"] > 0) & (runs["gridlock_time"] < 5000)).all()
     summary = pd.read_csv(out / "sweep_summary.csv")
     assert list(summary["frozen_runs"]) == [2, 2]
-    assert "**Warning: runs froze" in (out / "summary.md").read_text()
+    assert "**Warning: the traffic froze at point 0" in (out / "summary.md").read_text()
     # a fleet sweep that runs through: served tasks are the loaded trips, frozen_runs 0
     g = write(tmp_path, fleet_doc(), "fleet.yaml")
     assert main(["sweep", str(g), "--set", "simulation.fleet.robots=2", "--replications", "1", "--no-figures",

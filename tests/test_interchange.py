@@ -274,11 +274,12 @@ def test_bad_lif_is_one_line_naming_file_and_field_and_writes_nothing(tmp_path, 
     _, mutate, expected = case
     f = _bad_lif(tmp_path, mutate)
     out = tmp_path / "s.yaml"
-    out.write_text("previous\n")
+    previous = "# converted by robotraffic from an earlier layout\nprevious\n"  # convert may replace its own output
+    out.write_text(previous)
     code, so, se = run_cli(capsys, "convert", f, "--vehicle-type", "acme.tugger", "--out", out)
     assert code == 2 and ONE_LINE.match(se), se
     assert se.startswith(f"robotraffic: error: {f}: {expected}"), se
-    assert out.read_text() == "previous\n" and sorted(p.name for p in tmp_path.iterdir()) == ["bad.json", "s.yaml"]
+    assert out.read_text() == previous and sorted(p.name for p in tmp_path.iterdir()) == ["bad.json", "s.yaml"]
 
 
 def test_malformed_json_and_files_of_another_format(tmp_path, capsys):

@@ -58,7 +58,7 @@ def test_fleet_size_counts_a_frozen_run_over_its_whole_shift_and_never_takes_it_
     assert "**Knee: 4 robots**" in summary
     assert "count only what was served before" not in summary + se
     assert "its tasks/h count the whole shift" in summary
-    assert "not for want of robots" in se and "froze" in se  # 4 robots fall short because the larger fleets froze
+    assert "the larger fleets tried (8 robots) froze, so whether more robots would serve more is not known" in se
 
 
 def test_a_frozen_run_summary_counts_tasks_per_hour_over_the_shift(tmp_path, capsys):
@@ -288,3 +288,126 @@ def test_robots_bound_for_a_lift_behind_a_single_lane_are_no_longer_starved(tmp_
     trips = rows(tmp_path / "r" / "trips.csv")
     late = [t for t in trips if t["destination"] == "LIFT2" and t["arrive"] and float(t["arrive"]) > 10_000]
     assert late  # deliveries to LIFT2 go on to the end of the shift
+
+
+# ---------------------------------------------------------------- a second stranger: a tugger layout of their own
+TUGGER = os.path.join(ROOT, "tests", "data", "tugger.yaml")
+
+
+def test_convert_and_export_never_replace_the_input_or_a_file_they_did_not_write(tmp_path, capsys):
+    # `convert layout.lif.json --out tugger.yaml` replaced the hand-written scenario; `export tugger.yaml --to lif
+    # --out tugger.yaml` overwrote the scenario being read
+    sc = tmp_path / "tugger.yaml"
+    sc.write_text(open(TUGGER).read())
+    before = sc.read_bytes()
+    code, _, se = run_cli(capsys, "export", sc, "--to", "lif", "--out", sc)
+    assert code == 2 and "is the file being read" in se and sc.read_bytes() == before
+    lif = tmp_path / "t.lif.json"
+    assert run_cli(capsys, "export", sc, "--to", "lif", "--out", lif)[0] == 0
+    assert run_cli(capsys, "export", sc, "--to", "lif", "--out", lif)[0] == 0  # its own earlier export: replaced
+    code, _, se = run_cli(capsys, "convert", lif, "--out", sc)
+    assert code == 2 and "exists and is not a file `robotraffic convert` wrote" in se and "--force" in se
+    assert sc.read_bytes() == before
+    out = tmp_path / "back.yaml"
+    assert run_cli(capsys, "convert", lif, "--out", out)[0] == 0
+    assert run_cli(capsys, "convert", lif, "--out", out)[0] == 0  # an earlier conversion: replaced
+    mine = tmp_path / "notes.graphml"
+    mine.write_text("my notes")
+    code, _, se = run_cli(capsys, "export", sc, "--to", "graphml", "--out", mine)
+    assert code == 2 and mine.read_text() == "my notes"
+    assert run_cli(capsys, "export", sc, "--to", "graphml", "--out", mine, "--force")[0] == 0
+    assert mine.read_text() != "my notes"
+
+
+def test_a_scenario_name_cannot_send_its_report_outside_reports(tmp_path, capsys):
+    doc = yaml.safe_load(open(TUGGER))
+    for bad in ("../../../ESCAPED", "a/b", ".hidden", "a\\\\b"):
+        doc["name"] = bad
+        code, _, se = run_cli(capsys, "check", write(tmp_path, doc))
+        assert code == 2 and "name: must not contain / or \\ nor start with a dot" in se, (bad, se)
+    from robotraffic.interchange._build import scenario_id
+
+    assert scenario_id("Hall 3/North") == "Hall_3_North" and scenario_id("../x") == "_x"
+
+
+def test_lanes_and_capacities_have_a_bound_the_schema_states(tmp_path, capsys):
+    # lanes: 100000000 passed check, then loads ran out of memory ("internal error: SystemError")
+    doc = {"network": {"nodes": [{"id": "A", "x": 0, "y": 0, "kind": "dock"}, {"id": "B", "x": 10, "y": 0, "kind": "dock"}],
+                       "edges": [{"from": "A", "to": "B", "lanes": 100_000_000}]}, "simulation": {"duration": 100}}
+    code, _, se = run_cli(capsys, "check", write(tmp_path, doc))
+    assert code == 2 and "network.edges.0.lanes: Input should be less than or equal to 64" in se
+    doc["network"]["edges"][0]["lanes"] = 64
+    doc["network"]["nodes"][0]["capacity"] = 10**12
+    code, _, se = run_cli(capsys, "check", write(tmp_path, doc))
+    assert code == 2 and "network.nodes.0.capacity: Input should be less than or equal to 100000" in se
+
+
+def test_sweep_option_mistakes_are_one_line_errors(tmp_path, capsys):
+    sc = write(tmp_path, basement())
+    code, _, se = run_cli(capsys, "sweep", sc, "--set", "simulation.arrival_rate=[0.01,0.02]", "--out", tmp_path / "x")
+    assert code == 2 and "--set simulation.arrival_rate: '[0.01' is not a value" in se and "internal error" not in se
+    code, _, se = run_cli(capsys, "sweep", sc, "--set", "simulation.arrival_rate=0.01", "--scheduler",
+                          "tcp://127.0.0.1:1", "--out", tmp_path / "x")
+    assert code == 2 and "--scheduler: applies only with --executor dask" in se
+    assert not (tmp_path / "x").exists()
+
+
+def test_the_python_sweep_and_simulate_check_their_arguments():
+    import robotraffic
+    from robotraffic import RoadNetwork, analytic_loads, load_scenario, simulate, validate
+
+    sc = load_scenario(os.path.join(ROOT, "scenarios", "paper-four-docks.yaml"))
+    grid = {"simulation.arrival_rate": [0.02]}
+    for kwargs, words in (({"executor": "bogus"}, "executor must be 'local' or 'dask'"),
+                          ({"replications": -1}, "replications must be a whole number of at least 1"),
+                          ({"replications": 0}, "replications must be a whole number of at least 1"),
+                          ({"workers": 0}, "workers must be a whole number of at least 1"),
+                          ({"target_halfwidth": -1}, "target_halfwidth must be a positive finite number"),
+                          ({"scheduler": "tcp://x:1"}, "scheduler applies only with executor='dask'")):
+        with pytest.raises(ValueError, match=words):
+            robotraffic.sweep(sc, grid, **{"replications": 1, **kwargs})
+    with pytest.raises(TypeError, match="must be a list of values, not str"):
+        robotraffic.sweep(sc, {"simulation.arrival_rate": "0.01,0.02"}, 1)
+    with pytest.raises(ValueError, match="is empty"):
+        robotraffic.sweep(sc, {"simulation.arrival_rate": []}, 1)
+    with pytest.raises(ValueError, match="replications must be a whole number"):
+        simulate(sc, replications=-1)
+    with pytest.raises(TypeError, match="net must be a RoadNetwork, not int"):
+        simulate(sc, 5)
+    net = RoadNetwork(sc)
+    runs = simulate(os.path.join(ROOT, "scenarios", "paper-four-docks.yaml"), net, replications=1)  # a path too
+    with pytest.raises(TypeError, match="pass \\[result\\]"):
+        validate(sc, net, runs[0], analytic_loads(sc, net))
+    res = robotraffic.sweep(os.path.join(ROOT, "scenarios", "paper-four-docks.yaml"), grid, 1)
+    assert len(res.runs) == 1
+
+
+def test_fleet_size_with_larger_fleets_frozen_says_the_knee_may_lie_beyond(tmp_path, capsys):
+    # 1 → 15.6, 2 → 29.1, 4 → 53.8 tasks/h (4 with a run that froze): "2 robots: not for want of robots" was wrong
+    code, so, se = run_cli(capsys, "fleet-size", TUGGER, "--robots", "1,2,4,8", "--replications", "3",
+                           "--out", tmp_path / "f", "--no-figures")
+    assert code == 0, se
+    table = {int(r["robots"]): r for r in rows(tmp_path / "f" / "fleet_size.csv")}
+    frozen = sorted(n for n, r in table.items() if int(r["halted_runs"]) > 0)
+    knee = int(so.split("knee at ")[1].split(" robots")[0])
+    assert frozen and min(frozen) > knee and all(int(table[n]["halted_runs"]) == 0 for n in table if n <= knee)
+    assert "among the sizes that ran without a freeze" in so and "the knee may lie beyond" in so
+    assert "not for want of robots" not in se
+
+
+def test_a_sweep_tells_runs_cleared_by_operator_moves_from_halted_ones(tmp_path, capsys):
+    code, _, se = run_cli(capsys, "sweep", TUGGER, "--set", "simulation.on_gridlock=halt,clear", "--set",
+                          "simulation.fleet.robots=12", "--replications", "2", "--out", tmp_path / "s", "--no-figures")
+    assert code == 0, se
+    runs = rows(tmp_path / "s" / "sweep.csv")
+    cleared = [r for r in runs if r["simulation.on_gridlock"] == "clear"]
+    assert cleared and all(r["halted"] == "0" and int(r["gridlocks"]) > 0 for r in cleared)
+    line = next(x for x in se.splitlines() if "simulation.on_gridlock=clear" in x and "gridlocked" in x)
+    assert "operator moves cleared it" in line and "halted" not in line
+
+
+def test_check_names_the_remedy_for_capacity_docks_and_the_rule_table_says_waypoints():
+    from robotraffic import load_scenario
+    from robotraffic.report.sim_tables import _control_sentence
+
+    assert "the remedy: give those places no capacity" in _control_sentence(load_scenario(TUGGER))

@@ -423,13 +423,13 @@ def check(scenario: Annotated[Path, typer.Argument(help="scenario YAML file")]) 
     out.print(f"  simulation: {sim.mode} mode ({sim.traffic_words}), {stop}, routing {sim.routing}, "
               f"traffic control {sim.traffic_control}")
     if sim.traffic_control == "avoid-deadlocks":
-        from .sim.control import guarantee_problems
+        from .sim.control import GUARANTEE_REMEDY, guarantee_problems
 
         problems = guarantee_problems(sc)
         if problems:
             out.print("  traffic control: avoid-deadlocks, [yellow]outside its guarantee[/yellow] (docs/simulation.md): "
                       + "; ".join(problems) + f"; the gridlock watchdog (stall_timeout {sim.stall_timeout:g} s, "
-                      f"on_gridlock {sim.on_gridlock}) stays the safety net", soft_wrap=True)
+                      f"on_gridlock {sim.on_gridlock}) stays the safety net; {GUARANTEE_REMEDY}", soft_wrap=True)
         else:
             out.print("  traffic control: avoid-deadlocks, inside its guarantee (no circular wait can form)",
                       soft_wrap=True)
@@ -613,9 +613,11 @@ def _warn_replications(results) -> None:
             _warn(w)
 
 
-def _check_executor(scenario: Path, executor: str) -> None:
+def _check_executor(scenario: Path, executor: str, scheduler: str | None = None) -> None:
     if executor not in ("local", "dask"):
         raise _BadInput(f"{scenario}: --executor: must be local or dask, not {executor!r}")
+    if scheduler and executor != "dask":
+        raise _BadInput(f"{scenario}: --scheduler: applies only with --executor dask (the local executor runs here)")
     if executor == "dask":
         try:
             import distributed  # noqa: F401
@@ -654,7 +656,7 @@ def sweep_cmd(
         raise _BadInput(f"{scenario}: --max-replications: {max_replications} is fewer than the "
                         f"{sc.simulation.replications} replications to start with (--replications or "
                         "simulation.replications)")
-    _check_executor(scenario, executor)
+    _check_executor(scenario, executor, scheduler)
     try:
         grid = parse_grid(set_)
     except ScenarioError as exc:
@@ -750,7 +752,7 @@ def fleet_size_cmd(
     if sc.simulation.mode != "fleet":
         raise ScenarioError("fleet-size needs mode: fleet", ("simulation", "mode"), file=str(scenario))
     sc = _override(sc, scenario, {"--replications": (("simulation", "replications"), replications)})
-    _check_executor(scenario, executor)
+    _check_executor(scenario, executor, scheduler)
     sizes = _parse_robots(scenario, robots)
     points = _expand(sc, scenario, {FLEET_KEY: sizes})
     _refuse_too_many_runs(sc, scenario, len(points), what="fleet sizes")
@@ -794,6 +796,11 @@ def fleet_size_cmd(
 
     knee = (("no knee: every fleet size tried had runs halted by a freeze" if all_froze(table) else "no task served")
             if verdict["knee"] is None else f"knee at {verdict['knee']} robots ({verdict['knee_tph']:.1f} tasks/h)")
+    from .report.fleet_report import froze_beyond
+
+    if verdict["knee"] is not None and froze_beyond(table, verdict["knee"]):
+        knee += (f" among the sizes that ran without a freeze ({', '.join(map(str, froze_beyond(table, verdict['knee'])))}"
+                 " froze: the knee may lie beyond)")
     if verdict["knee"] is not None and verdict["knee"] == max(sizes):
         if verdict["knee_share"] >= SERVED_SHARE:
             knee += ", the largest fleet tried, which serves the tasks offered (the task rate sets the throughput)"
@@ -898,6 +905,7 @@ def convert(
                                                                              "layout serves several")] = None,
     out_file: Annotated[Path, typer.Option("--out", help="scenario YAML to write")] = Path("scenario.yaml"),
     name: Annotated[Optional[str], typer.Option("--name", help="scenario name (default: a LIF layout's layoutName, else the file's stem)")] = None,
+    force: Annotated[bool, typer.Option("--force", help="replace an existing --out file convert did not write")] = False,
 ) -> None:
     """Import a layout (GraphML, CSV pair, VDA LIF, openTCS plant model) into a scenario file."""
     import yaml
@@ -906,6 +914,7 @@ def convert(
 
     if out_file.is_dir():
         raise _BadInput(f"{source}: --out: {out_file} is a folder; give the scenario file to write")
+    _refuse_overwrite(out_file, [source, sections], source, "convert", force)
     conv = convert_layout(source, fmt.strip().lower() if fmt else None, sections=sections, layout=layout,
                           vehicle_type=vehicle_type, name=name)
     for line in conv.warnings:
@@ -918,6 +927,26 @@ def convert(
     docks = sum(1 for n in network["nodes"] if n.get("kind") == "dock")
     out.print(f"{len(network['nodes'])} nodes ({docks} docks), {len(network['edges'])} sections ({oneway} oneway) "
               f"-> {out_file}")
+
+
+def _refuse_overwrite(out_file: Path, inputs: list[Path], source: Path, command: str, force: bool) -> None:
+    """Refuse an ``--out`` that is one of the command's input files (always) or an existing file that the command
+    did not write (unless ``force``): a scenario, layout or anything else of the user's is never replaced unasked."""
+    here = out_file.resolve()
+    for f in inputs:
+        if f is not None and Path(f).exists() and Path(f).resolve() == here:
+            raise _BadInput(f"{source}: --out: {out_file} is the file being read; give another path")
+    if force or not out_file.exists():
+        return
+    try:
+        head = out_file.read_text(encoding="utf-8", errors="replace")[:4096]
+    except OSError:
+        head = ""
+    ours = (head.startswith("# converted by robotraffic from ") if command == "convert"
+            else '"creator": "robotraffic"' in head or 'attr.name="weight_forward"' in head)
+    if not ours:
+        raise _BadInput(f"{source}: --out: {out_file} exists and is not a file `robotraffic {command}` wrote; give "
+                        "another path, or --force to replace it")
 
 
 def _write_atomic(dest: Path, text: str, source: Path) -> None:
@@ -938,6 +967,7 @@ def export_cmd(
     out_file: Annotated[Path, typer.Option("--out", help="file to write (LIF JSON or GraphML)")],
     vehicle_type: Annotated[str, typer.Option("--vehicle-type", help="LIF: the vehicleTypeId to write")] = (
         "robotraffic.robot"),
+    force: Annotated[bool, typer.Option("--force", help="replace an existing --out file export did not write")] = False,
 ) -> None:
     """Write a scenario's road network as a VDA LIF layout or as GraphML."""
     from .network import RoadNetwork
@@ -947,6 +977,7 @@ def export_cmd(
         raise _BadInput(f"{scenario}: --to: use lif or graphml, not {to!r}")
     if out_file.is_dir():
         raise _BadInput(f"{scenario}: --out: {out_file} is a folder; give the file to write")
+    _refuse_overwrite(out_file, [scenario], scenario, "export", force)
     # where the file goes, before any work or warning: the folder must exist
     parent = out_file.absolute().parent
     if not parent.is_dir():

@@ -112,8 +112,8 @@ class Node(_Model):
         default="crossing",
         description="dock (tasks start and end here), crossing (capacity-limited, default 1 robot) or waypoint",
     )
-    capacity: Annotated[int, Field(ge=1), NotBool] | None = Field(
-        default=None, description="robots at once; crossing default 1, dock and waypoint unlimited"
+    capacity: Annotated[int, Field(ge=1, le=100_000), NotBool] | None = Field(
+        default=None, description="robots at once (at most 100,000); crossing default 1, dock and waypoint unlimited"
     )
 
     @property
@@ -140,7 +140,9 @@ class Edge(_Model):
         default=None, description="routing weight l(e); default = length, both ways"
     )
     speed_limit: PosFinite | None = Field(default=None, description="m/s")
-    lanes: Annotated[int, Field(ge=1), NotBool] = Field(default=1, description="robots at once per direction")
+    lanes: Annotated[int, Field(ge=1, le=64), NotBool] = Field(default=1, description="robots at once per direction "
+                                                                 "(at most 64: beyond, the congestion laws' work grows "
+                                                                 "with it for no road that exists)")
     width: PosFinite | None = Field(default=None, description="metres")
     priority: Annotated[int, NotBool] = Field(default=0, description="higher enters a crossing first")
     oneway: Switch = Field(default=False, description="drivable only from `from` to `to`")
@@ -504,6 +506,15 @@ class Scenario(_Model):
         default=ValidationConfig(), description="the tolerance the simulated loads are judged by"
     )
     limits: Limits = Field(default=Limits(), description="work budgets; each error message names the one to raise")
+
+    @field_validator("name")
+    @classmethod
+    def _name_is_a_folder_name(cls, v: str) -> str:
+        # it names the default report folder reports/<name>/: a path in it would write elsewhere
+        if "/" in v or "\\" in v or v.startswith("."):
+            raise ValueError("must not contain / or \\ nor start with a dot: it names the default report folder "
+                             "reports/<name>/")
+        return v
 
     def od_pairs(self) -> list[tuple[str, str, float]]:
         """Demand as (origin, destination, normalised share), merged per pair, in file order.

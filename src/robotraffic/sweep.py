@@ -63,7 +63,14 @@ def _scalar(text: str) -> Any:
     >>> _scalar("5e-2"), _scalar("0.05"), _scalar("7"), _scalar("true"), _scalar("abc")
     (0.05, 0.05, 7, True, 'abc')
     """
-    v = yaml.safe_load(text)
+    try:
+        v = yaml.safe_load(text)
+    except yaml.YAMLError:  # a bracket, a quote left open, ...: not a scalar
+        raise ScenarioError(f"{text!r} is not a value: give plain values separated by commas, KEY=V1,V2 "
+                            "(no brackets or quotes)", ("--set",)) from None
+    if isinstance(v, (list, dict)):
+        raise ScenarioError(f"{text!r} is not a single value: give plain values separated by commas, KEY=V1,V2 "
+                            "(no brackets)", ("--set",))
     if isinstance(v, str) and _NUMBER.fullmatch(v.strip()):
         return float(v)
     return v
@@ -77,7 +84,10 @@ def parse_set(text: str) -> tuple[str, list[Any]]:
     key = key.strip()
     if not key or not vals.strip():
         raise ScenarioError(f"--set {text!r}: expected KEY=V1,V2,...", ("--set",))
-    values = [_scalar(v.strip()) for v in vals.split(",")]
+    try:
+        values = [_scalar(v.strip()) for v in vals.split(",")]
+    except ScenarioError as exc:
+        raise ScenarioError(exc.message, (f"--set {key}",)) from None
     seen: list[Any] = []
     for v in values:
         if any(v == w and (type(v) is type(w) or _is_number(v) and _is_number(w)) for w in seen):  # 1 and 1.0 too
@@ -433,6 +443,10 @@ def _ignore_interrupts() -> None:
     signal.signal(signal.SIGTERM, signal.SIG_DFL)
 
 
+SCHEDULER_TIMEOUT = 10.0
+"""Seconds to wait for the dask scheduler given by ``scheduler`` before giving up."""
+
+
 def _executor_map(tasks, executor: str, workers: int, scheduler: str | None, on_done: Callable):
     """Run tasks (key, fn, args) and call on_done(key, result or exception) as they complete."""
     if executor == "dask":
@@ -440,7 +454,12 @@ def _executor_map(tasks, executor: str, workers: int, scheduler: str | None, on_
 
         cluster = None
         if scheduler:
-            client = Client(scheduler)
+            try:
+                client = Client(scheduler, timeout=SCHEDULER_TIMEOUT)
+            except (OSError, TimeoutError) as exc:  # nobody listens there, or not a dask scheduler
+                raise ScenarioError(f"cannot reach a dask scheduler at {scheduler} within {SCHEDULER_TIMEOUT:g} s "
+                                    f"({' '.join(str(exc).split())[:160]}); start one (`dask scheduler`) or leave "
+                                    "--scheduler out for a LocalCluster", ("--scheduler",)) from None
         else:
             cluster = LocalCluster(n_workers=max(workers, 1), threads_per_worker=1, processes=True,
                                    dashboard_address=None)
@@ -490,6 +509,39 @@ def _executor_map(tasks, executor: str, workers: int, scheduler: str | None, on_
     pool.shutdown(wait=True)
 
 
+def _positive_int(v: Any) -> bool:
+    return isinstance(v, (int, np.integer)) and not isinstance(v, bool) and v >= 1
+
+
+def _check_arguments(grid, replications, executor, workers, scheduler, target_halfwidth, max_replications) -> None:
+    """:func:`sweep`'s arguments as the command line checks its options (a ValueError / TypeError naming the
+    argument; before, the API ran 0 runs for ``replications=-1``, locally for ``executor="bogus"``, ...)."""
+    if not isinstance(grid, dict) or not grid:
+        raise TypeError("grid must be a dict of dotted scenario keys to lists of values, "
+                        "e.g. {'simulation.arrival_rate': [0.01, 0.02]}")
+    for k, vals in grid.items():
+        if isinstance(vals, (str, bytes)) or not isinstance(vals, (list, tuple, np.ndarray)):
+            raise TypeError(f"grid[{k!r}] must be a list of values, not {type(vals).__name__} "
+                            f"({vals!r}); e.g. [0.01, 0.02]")
+        if len(vals) == 0:
+            raise ValueError(f"grid[{k!r}] is empty: give at least one value")
+    if replications is not None and not _positive_int(replications):
+        raise ValueError(f"replications must be a whole number of at least 1 (or None: the scenario's), "
+                         f"not {replications!r}")
+    if executor not in ("local", "dask"):
+        raise ValueError(f"executor must be 'local' or 'dask', not {executor!r}")
+    if not _positive_int(workers):
+        raise ValueError(f"workers must be a whole number of at least 1, not {workers!r}")
+    if scheduler and executor != "dask":
+        raise ValueError("scheduler applies only with executor='dask'")
+    if target_halfwidth is not None and not (isinstance(target_halfwidth, (int, float)) and not
+                                             isinstance(target_halfwidth, bool) and
+                                             math.isfinite(target_halfwidth) and target_halfwidth > 0):
+        raise ValueError(f"target_halfwidth must be a positive finite number, not {target_halfwidth!r}")
+    if not _positive_int(max_replications):
+        raise ValueError(f"max_replications must be a whole number of at least 1, not {max_replications!r}")
+
+
 def sweep(
     scenario: Scenario,
     grid: dict[str, list[Any]],
@@ -537,6 +589,10 @@ def sweep(
     >>> res = sweep(load_scenario("scenarios/paper-four-docks.yaml"),
     ...             {"simulation.arrival_rate": [0.01, 0.02]}, replications=3)  # doctest: +SKIP
     """
+    from .scenario import as_scenario
+
+    scenario = as_scenario(scenario, "sweep")
+    _check_arguments(grid, replications, executor, workers, scheduler, target_halfwidth, max_replications)
     if warmup not in ("fixed", "mser5"):
         raise ScenarioError(f"warmup must be fixed or mser5, not {warmup!r}", ("--warmup",))
     if target_metric not in METRICS:

@@ -338,6 +338,20 @@ def validate(
         ``within_tolerance`` judges the routing's model (:data:`ROUTING_MODEL`) with
         ``validation.tolerance`` (:func:`within_tolerance`).
     """
+    from .loads.result import LoadsResult as _Loads
+    from .network import RoadNetwork as _Net
+    from .scenario import as_scenario
+    from .sim.records import SimResult as _Sim
+
+    scenario = as_scenario(scenario, "validate")
+    if not isinstance(net, _Net):
+        raise TypeError(f"validate(scenario, net, results, loads): net must be a RoadNetwork, not {type(net).__name__}")
+    if isinstance(results, _Sim):
+        raise TypeError("validate(scenario, net, results, loads): results is the list simulate returns (one "
+                        "SimResult per replication), not one SimResult: pass [result]")
+    if not isinstance(loads, _Loads):
+        raise TypeError(f"validate(scenario, net, results, loads): loads must be analytic_loads' LoadsResult, not "
+                        f"{type(loads).__name__}")
     if pair_loads is None:
         def pair_loads(origin: str, destination: str) -> ODLoads:
             from .loads import od_loads

@@ -86,7 +86,8 @@ def scenario_id(text: str) -> str:
     >>> scenario_id("Point-0001 --- Point-0002"), scenario_id("rack 12")
     ('Point-0001---Point-0002', 'rack_12')
     """
-    return "_".join(re.sub(r"\s*---\s*", "---", text.strip()).split())
+    out = "_".join(re.sub(r"\s*---\s*", "---", text.strip()).split())
+    return out.replace("/", "_").replace("\\", "_").lstrip(".")  # a name is also a folder name (reports/<name>/)
 
 
 def id_clash(kind: str, given: str, becomes: str, other: str) -> str:

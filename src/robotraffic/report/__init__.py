@@ -160,8 +160,8 @@ def rule_comparison(net: RoadNetwork, by_rule: dict[str, LoadsResult | None] | N
     lines = [
         "## Where the load concentrates, rule by rule",
         "",
-        f"The paper (§2, Fig. 4) finds the highest load at the middle crossing; {which}. Crossings only; "
-        "crossings tied for the highest load are all named:",
+        f"The paper (§2, Fig. 4) finds the highest load at the middle crossing; {which}. Nodes other than docks "
+        "only (crossings and waypoints); nodes tied for the highest load are all named:",
         "",
         "| rule | highest visit probability ξ | highest expected visits | middle crossing first by ξ | by visits |",
         "|---|---|---|---|---|",

@@ -59,10 +59,11 @@ def shortfall_reason(table: pd.DataFrame, robots: int) -> str:
         return f"too few robots for the task rate: {int(best['robots'])} robots serve {best['tasks_per_hour']:.1f} tasks/h"
     if congestion_limited(table) or froze_beyond(table, int(best["robots"])):
         if not congestion_limited(table):
-            return (f"not for want of robots: the most served is {best['tasks_per_hour']:.1f} tasks/h, with "
-                    f"{int(best['robots'])} robots, and the larger fleets tried "
-                    f"({', '.join(map(str, froze_beyond(table, int(best['robots']))))} robots) froze — deadlocks or "
-                    "gridlocks, not the robots, limit it")
+            return (f"the most served without a freeze is {best['tasks_per_hour']:.1f} tasks/h, with "
+                    f"{int(best['robots'])} robots; the larger fleets tried "
+                    f"({', '.join(map(str, froze_beyond(table, int(best['robots']))))} robots) froze, so whether more "
+                    "robots would serve more is not known: remove the freezes first (`robotraffic check` names the "
+                    "places outside the avoid-deadlocks guarantee)")
         return (f"not for want of robots: the most served is {best['tasks_per_hour']:.1f} tasks/h, with "
                 f"{int(best['robots'])} robots, and larger fleets serve no more — congestion limits it (the "
                 "robots and their empty trips in each other's way)")
@@ -218,7 +219,10 @@ def write_fleet_size_report(dest: str | Path, scenario, result: SweepResult, tab
                 f"**Knee: {verdict['knee']} robots** — the smallest fleet whose tasks/h "
                 f"({verdict['knee_tph']:.1f}) is within 5 % of the best ({verdict['best_tph']:.1f} tasks/h with "
                 f"{verdict['best']} robots); "
-                + (("it is the largest fleet tested, but it serves the tasks offered (served / offered "
+                + (f"the larger fleets tried ({', '.join(map(str, froze_beyond(table, verdict['knee'])))} robots) "
+                   "had runs that froze, so the knee may lie beyond them once the freezes are removed."
+                   if froze_beyond(table, verdict["knee"]) else
+                   ("it is the largest fleet tested, but it serves the tasks offered (served / offered "
                     f"{100 * verdict['knee_share']:.0f} %): the task rate, not the fleet, sets the throughput."
                     if verdict["knee_share"] >= SERVED_SHARE else
                     "it is the largest fleet tested and tasks/h may still rise: try larger fleets.")

@@ -288,11 +288,11 @@ def write_sim_csvs(folder: Path, net: RoadNetwork, results: list[SimResult], val
 def _control_sentence(scenario) -> str:
     cfg = scenario.simulation
     if cfg.traffic_control == "avoid-deadlocks":
-        from ..sim.control import guarantee_problems
+        from ..sim.control import GUARANTEE_REMEDY, guarantee_problems
 
         problems = guarantee_problems(scenario)
         where = ("inside its guarantee: no circular wait can form" if not problems
-                 else "outside its guarantee (" + "; ".join(problems) + ")")
+                 else "outside its guarantee (" + "; ".join(problems) + f"; {GUARANTEE_REMEDY})")
         text = f"Traffic control **avoid-deadlocks**, {where}"
     else:
         text = "Traffic control **hold-and-wait** (deadlocks detected when they close, then resolved)"

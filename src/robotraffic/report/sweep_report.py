@@ -96,6 +96,25 @@ def _value_words(v) -> str:
     return ("true" if v else "false") if isinstance(v, (bool, np.bool_)) else str(v)
 
 
+def point_words(result: SweepResult, row: dict) -> str:
+    """``k=v, ...`` of a point's swept values as they were given (a table's float 1.0 of ``capacity=1`` is 1, a
+    switch ``false``, not Python's ``False``)."""
+    parts = []
+    for k in result.keys:
+        v = row[k]
+        given = result.grid.get(k, [])
+        for g in given:  # the value as given, when the table's is the same number or word
+            try:
+                same = (g == v) or (not isinstance(g, (bool, str)) and float(g) == float(v))
+            except (TypeError, ValueError):
+                same = False
+            if same:
+                v = g
+                break
+        parts.append(f"{k}={_value_words(v)}")
+    return ", ".join(parts)
+
+
 def warmup_sentence(result: SweepResult, scenario) -> str:
     """Where the measured span of the runs starts: the scenario's warm-up, or (``--warmup mser5``) MSER-5's
     cut per run, with its range over the runs."""
@@ -158,14 +177,42 @@ def collapse_lines(result: SweepResult, scenario) -> list[str]:
     return out
 
 
+def freeze_counts(result: SweepResult) -> dict[int, tuple[int, int]]:
+    """Per point with ``frozen_runs``: (runs halted by a deadlock or a gridlock, runs whose gridlocks operator moves
+    cleared — ``on_gridlock: clear`` — and that ran to their end)."""
+    runs = result.runs
+    if not len(runs):
+        return {}
+    reason = runs["halt_reason"].fillna("").astype(str) if "halt_reason" in runs else ""
+    halted = (runs["halted"] > 0) & (reason != "saturation")
+    cleared = (runs["gridlocks"] > 0) & (runs["halted"] == 0)
+    out = {}
+    for p, grp in runs.assign(_h=halted, _c=cleared).groupby("point"):
+        h, c = int(grp["_h"].sum()), int(grp["_c"].sum())
+        if h or c:
+            out[int(p)] = (h, c)
+    return out
+
+
+def _freeze_words(halted: int, cleared: int, n: int) -> str:
+    """What the frozen runs of a point were and what their figures mean, in words."""
+    parts = []
+    if halted:
+        parts.append(f"{halted} of {n} runs halted by a deadlock or gridlock (their throughput counts the whole shift: "
+                     "nothing is served after the freeze; their trip times and waits the time before it)")
+    if cleared:
+        parts.append(f"{cleared} of {n} runs gridlocked and operator moves cleared it (on_gridlock: clear; they ran "
+                     "to their end, and their throughput includes robots moved by hand)")
+    return "; ".join(parts)
+
+
 def frozen_points(result: SweepResult) -> list[str]:
     """The warnings of ``robotraffic sweep``: one line per point whose runs froze (``frozen_runs``)."""
     if not len(result.summary):
         return []
-    return [f"point {d['point']} (" + ", ".join(f"{k}={d[k]}" for k in result.keys) + f"): {d['frozen_runs']} of "
-            f"{d['replications']} runs froze (a deadlock or gridlock halted them, or robots gridlocked); their "
-            "throughput counts the whole shift (a halted run serves nothing after the freeze), their trip times and "
-            "waits the time before it"
+    counts = freeze_counts(result)
+    return [f"point {d['point']} (" + point_words(result, d) + "): "
+            + _freeze_words(*counts.get(int(d["point"]), (d["frozen_runs"], 0)), d["replications"])
             for d in result.summary.to_dict("records") if d["frozen_runs"] > 0]
 
 
@@ -176,7 +223,7 @@ def saturated_points(result: SweepResult, scenario) -> list[str]:
         if not mark:
             continue
         row = _summary_row(result, p)
-        where = ", ".join(f"{k}={row[k]}" for k in result.keys)
+        where = point_words(result, row)
         what = []
         if "simulation" in mark and row.get("simulation.mode", scenario.simulation.mode) == "fleet":  # mode swept
             served = _fleet_served_share(row)
@@ -400,16 +447,17 @@ def write_sweep_report(dest: str | Path, scenario, result: SweepResult, *, argv:
         if len(result.summary):
             frozen = [d for d in result.summary.to_dict("records") if d["frozen_runs"] > 0]
             if frozen:
-                lines += ["**Warning: runs froze (halted by a deadlock or a gridlock, or robots gridlocked) at "
-                          + "; ".join(f"point {d['point']} (" + ", ".join(f"{k}={d[k]}" for k in keys)
-                                      + f"): {d['frozen_runs']} of {d['replications']} runs" for d in frozen)
-                          + ".** Their figures cover only the time before the traffic froze "
-                          "(`frozen_runs` in `sweep_summary.csv`; `halted`, `halt_reason`, `gridlocks`, `gridlock_time` "
-                          "in `sweep.csv`).", ""]
+                counts = freeze_counts(result)
+                lines += ["**Warning: the traffic froze at "
+                          + "; ".join(f"point {d['point']} (" + point_words(result, d) + "): "
+                                      + _freeze_words(*counts.get(int(d["point"]), (d["frozen_runs"], 0)),
+                                                      d["replications"]) for d in frozen)
+                          + ".** (`frozen_runs` in `sweep_summary.csv`; `halted`, `halt_reason`, `gridlocks`, "
+                          "`gridlock_time` in `sweep.csv`.)", ""]
             halted = [d for d in result.summary.to_dict("records") if d.get("saturated_runs", 0) > 0]
             if halted:
                 lines += ["**Warning: runs halted by saturation (more than `limits.max_waiting` trips in the system) at "
-                          + "; ".join(f"point {d['point']} (" + ", ".join(f"{k}={d[k]}" for k in keys)
+                          + "; ".join(f"point {d['point']} (" + point_words(result, d)
                                       + f"): {d['saturated_runs']} of {d['replications']} runs" for d in halted)
                           + ".** The network does not serve the traffic offered there; their figures cover only the "
                           "time before the halt (`saturated_runs` in `sweep_summary.csv`, `halt_reason` in `sweep.csv`).",
@@ -419,7 +467,7 @@ def write_sweep_report(dest: str | Path, scenario, result: SweepResult, *, argv:
             sat = point_saturation(result, scenario)
 
             def where(p: int) -> str:
-                return f"point {p} (" + ", ".join(f"{k}={_summary_row(result, p)[k]}" for k in keys) + ")"
+                return f"point {p} (" + point_words(result, _summary_row(result, p)) + ")"
 
             simulated = [p for p, (_, m) in sat.items() if "simulation" in m]
             model_only = [p for p, (_, m) in sat.items() if m and "simulation" not in m]

@@ -30,6 +30,15 @@ def simulate(
     ``SeedSequence(seed)``, so its results do not depend on how many are run or where.
     ``progress(r, simulated_time)`` is called as the run advances.
     """
+    from ..scenario import as_scenario
+
+    scenario = as_scenario(scenario, "simulate")
+    if net is not None and not isinstance(net, RoadNetwork):
+        raise TypeError(f"simulate(scenario, net): net must be a RoadNetwork, not {type(net).__name__}")
+    if replications is not None and (isinstance(replications, bool) or not isinstance(replications, int)
+                                     or replications < 1):
+        raise ValueError(f"simulate: replications must be a whole number of at least 1 (or None: the scenario's), "
+                         f"not {replications!r}")
     net = net or RoadNetwork(scenario)
     n = replications or scenario.simulation.replications
     cache = SswCache(net)

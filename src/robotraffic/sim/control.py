@@ -831,6 +831,13 @@ def guarantee_problems(scenario) -> list[str]:
     return sorted(out)
 
 
+GUARANTEE_REMEDY = ("the remedy: give those places no capacity (a dock without `capacity` holds any number, so "
+                    "robots dwell and wait there without blocking), or keep it and expect freezes — a robot at a "
+                    "full dock at the end of a single-lane spur and one leaving it can wait for each other; "
+                    "`simulation.on_gridlock: clear` then moves one on, as an operator would")
+"""What to do about :func:`guarantee_problems`, in words (check's line and the run summary)."""
+
+
 def escape_cycle(control: AvoidDeadlocks) -> list | None:
     """A cycle of the escape graph now (robots, first repeated at the end), or None: the state is safe.
 
