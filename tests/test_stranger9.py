@@ -411,3 +411,31 @@ def test_check_names_the_remedy_for_capacity_docks_and_the_rule_table_says_waypo
     from robotraffic.report.sim_tables import _control_sentence
 
     assert "the remedy: give those places no capacity" in _control_sentence(load_scenario(TUGGER))
+
+
+def test_node_loads_frame_is_node_loads_csv(tmp_path, capsys):
+    # the API had edge_loads_frame and trips_frame but no node frame
+    import pandas as pd
+
+    from robotraffic import RoadNetwork, analytic_loads, load_scenario
+
+    code, _, se = run_cli(capsys, "loads", BASEMENT, "--out", tmp_path / "l", "--no-figures")
+    assert code == 0, se
+    sc = load_scenario(BASEMENT)
+    net = RoadNetwork(sc)
+    res = analytic_loads(sc, net)
+    for per_od, name in ((False, "node_loads.csv"), (True, "node_loads_by_od.csv")):
+        got = res.node_loads_frame(net, per_od=per_od)
+        want = pd.read_csv(tmp_path / "l" / name, dtype={"node": str, "origin": str, "destination": str})
+        assert got.columns.tolist() == want.columns.tolist()
+        pd.testing.assert_frame_equal(got.reset_index(drop=True), want, check_dtype=False, rtol=1e-9)
+    with pytest.raises(ValueError, match="pass the RoadNetwork they were computed on"):
+        res.node_loads_frame(RoadNetwork(load_scenario(os.path.join(ROOT, "scenarios", "paper-two-docks.yaml"))))
+
+
+def test_sweeping_a_path_study_says_it_changes_nothing(tmp_path, capsys):
+    code, _, se = run_cli(capsys, "sweep", BASEMENT, "--set", "localization.paths.kitchen-corridor.speed=0.5,1",
+                          "--replications", "1", "--out", tmp_path / "s", "--no-figures")
+    assert code == 0 and "--set localization.paths.kitchen-corridor.speed:" in se and "changes nothing" in se
+    runs = rows(tmp_path / "s" / "sweep.csv")
+    assert runs[0]["sigma_across_max"] == runs[1]["sigma_across_max"]  # the fleet's figures, unchanged indeed

@@ -712,6 +712,9 @@ def _ineffective_keys(sc: Scenario, grid: dict) -> list[str]:
     if modes == {"open"}:
         out += [f"--set {k}: open mode has no fleet, so this changes nothing (replication r of every point "
                 "uses the same random streams: the points repeat the same runs)" for k in sorted(keys) if k.startswith("simulation.fleet.")]
+    out += [f"--set {k}: the sweep's columns come from the fleet simulation, and a path study of "
+            "localization.paths is not part of it (`robotraffic uncertainty` runs them), so this changes nothing"
+            for k in sorted(keys) if k.startswith("localization.paths")]
     if modes == {"fleet"} and backlog == {True} and "simulation.arrival_rate" in keys:
         out.append("--set simulation.arrival_rate: with simulation.fleet.backlog the robots draw their tasks as "
                    "they free up, so the arrival rate changes nothing (replication r of every point uses the same random streams: the points repeat the same runs)")

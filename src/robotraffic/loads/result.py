@@ -114,6 +114,33 @@ class LoadsResult:
         out = [r for od in self.per_od for r in rows(od.arc_traversals, (od.origin, od.destination, od.share))]
         return pd.DataFrame(out, columns=["origin", "destination", "share", *cols])
 
+    def node_loads_frame(self, net, *, per_od: bool = False):
+        """Node loads by node id as a pandas DataFrame, columns as ``node_loads.csv``: ``xi`` the probability that
+        a trip visits the node, ``visits`` its expected visits per trip (``per_od=True``: one block per
+        origin-destination pair, origin, destination and share first, as ``node_loads_by_od.csv``).
+
+        Examples
+        --------
+        >>> from robotraffic import RoadNetwork, analytic_loads, load_scenario
+        >>> sc = load_scenario("scenarios/paper-two-docks.yaml")
+        >>> net = RoadNetwork(sc)
+        >>> df = analytic_loads(sc, net).node_loads_frame(net)
+        >>> df.columns.tolist()
+        ['node', 'kind', 'xi', 'visits']
+        """
+        import pandas as pd
+
+        if getattr(net, "n_nodes", None) != len(self.node_xi):
+            raise ValueError(f"node_loads_frame(net): the loads are of a network of {len(self.node_xi)} nodes, not "
+                             f"this one's {getattr(net, 'n_nodes', type(net).__name__)}: pass the RoadNetwork they "
+                             "were computed on")
+        ids = list(net.node_ids)
+        if not per_od:
+            return pd.DataFrame({"node": ids, "kind": list(net.kind), "xi": self.node_xi, "visits": self.node_visits})
+        out = [(od.origin, od.destination, od.share, nid, float(x), float(v)) for od in self.per_od
+               for nid, x, v in zip(ids, od.node_xi, od.node_visits)]
+        return pd.DataFrame(out, columns=["origin", "destination", "share", "node", "xi", "visits"])
+
     @property
     def bound(self) -> float | None:
         """Largest pruned mass over the pairs (exact), or None where none was exact."""
