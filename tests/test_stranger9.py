@@ -439,3 +439,103 @@ def test_sweeping_a_path_study_says_it_changes_nothing(tmp_path, capsys):
     assert code == 0 and "--set localization.paths.kitchen-corridor.speed:" in se and "changes nothing" in se
     runs = rows(tmp_path / "s" / "sweep.csv")
     assert runs[0]["sigma_across_max"] == runs[1]["sigma_across_max"]  # the fleet's figures, unchanged indeed
+
+
+# ---------------------------------------------------------------- a third stranger: a cold store of their own
+def test_the_api_refuses_another_scenarios_network_loads_and_results():
+    from robotraffic import RoadNetwork, analytic_loads, load_scenario, simulate, validate
+
+    sc = load_scenario(BASEMENT)
+    other = load_scenario(os.path.join(ROOT, "scenarios", "paper-four-docks.yaml"))
+    net, onet = RoadNetwork(sc), RoadNetwork(other)
+    for call in (lambda: simulate(sc, onet), lambda: analytic_loads(sc, onet)):  # were KeyError deep inside
+        with pytest.raises(ValueError, match="is the RoadNetwork of another network .* pass RoadNetwork\\(scenario\\)"):
+            call()
+    runs = simulate(sc.model_copy(update={"simulation": sc.simulation.model_copy(update={"duration": 900.0})}),
+                    net, replications=1)
+    res = analytic_loads(sc, net)
+    with pytest.raises(ValueError, match="loads are of another network"):  # was a verdict from the wrong loads
+        validate(sc, net, runs, analytic_loads(other))
+    with pytest.raises(ValueError, match="is the RoadNetwork of another network"):
+        validate(other, net, runs, res)
+    with pytest.raises(ValueError, match="results are of another network"):
+        validate(other, onet, runs, analytic_loads(other))
+
+
+def test_a_saturated_fixed_point_beside_starved_robots_is_not_called_the_models_failure(tmp_path, capsys):
+    # the summary said "the simulation ... delivered the traffic offered ..., so the model failed first, not the
+    # network" while 30 robots had not moved for stall_timeout (one for 2,010 s)
+    from types import SimpleNamespace
+
+    from robotraffic.report import run_carried
+    from robotraffic.report.congestion_tables import SIM_CARRIED, SIM_STARVED, _after_saturation
+
+    doc = basement(arrival_rate=0.06, replications=1)
+    code, _, se = run_cli(capsys, "run", write(tmp_path, doc), "--out", tmp_path / "r", "--no-figures")
+    assert code == 0, se
+    from robotraffic import load_scenario, simulate
+
+    sc = load_scenario(write(tmp_path, doc, "x.yaml"))
+    runs = simulate(sc, replications=1)
+    assert runs[0].starved[0] == 0 and run_carried(SimpleNamespace(scenario=sc, runs=runs)) is True
+    runs[0].starved = (30, 2010.0)
+    assert run_carried(SimpleNamespace(scenario=sc, runs=runs)) == "starved"
+    assert _after_saturation("starved", False) == SIM_STARVED != SIM_CARRIED and "failed first" not in SIM_STARVED
+
+
+def test_fleet_size_says_when_operator_moves_cleared_the_freezes(tmp_path, capsys):
+    doc = yaml.safe_load(open(TUGGER))
+    doc["simulation"]["on_gridlock"] = "clear"
+    code, so, se = run_cli(capsys, "fleet-size", write(tmp_path, doc), "--robots", "4,8", "--replications", "2",
+                           "--out", tmp_path / "f", "--no-figures")
+    assert code == 0, se
+    table = {int(r["robots"]): r for r in rows(tmp_path / "f" / "fleet_size.csv")}
+    cleared = [n for n, r in table.items() if int(r["gridlocks"]) > 0 and int(r["halted_runs"]) == 0]
+    assert cleared, table
+    for n in cleared:
+        line = next(x for x in se.splitlines() if x.startswith(f"robotraffic: warning: {n} robots: ") and "freeze" in x)
+        assert "operator moves cleared" in line and "nothing is served after a freeze" not in line
+    assert "operator moves cleared it" in (tmp_path / "f" / "summary.md").read_text()
+
+
+def test_csv_errors_count_lines_as_the_file_has_them_and_keep_the_typo_note(tmp_path, capsys):
+    (tmp_path / "n.csv").write_text("id,x,y,kind\nIN,0,0,dock\n\nA,10,0,crosing\nD1,10,10,dock\n")  # a blank line
+    (tmp_path / "s.csv").write_text("from,to\nIN,A\nA,D1\n")
+    code, _, se = run_cli(capsys, "convert", tmp_path / "n.csv", tmp_path / "s.csv", "--out", tmp_path / "d.yaml")
+    assert code == 2 and "network.nodes.1.kind" in se and "(line 4)" in se, se
+    (tmp_path / "n.csv").write_text("id,x,y,kidn\nIN,0,0,dock\nA,10,0,crossing\nD1,10,10,dock\n")
+    code, _, se = run_cli(capsys, "convert", tmp_path / "n.csv", tmp_path / "s.csv", "--out", tmp_path / "d.yaml")
+    assert code == 2 and "kidn (did you mean kind?)" in se, se  # the cause, beside the error it leads to
+    code, _, se = run_cli(capsys, "convert", tmp_path / "s.csv", tmp_path / "n.csv", "--out", tmp_path / "d.yaml")
+    assert code == 2 and "give the nodes CSV first" in se
+    (tmp_path / "n.csv").write_text("id,x,y,kind\nIN,0,0,dock\nA,abc,0,crossing\nD1,10,10,dock\n")
+    code, _, se = run_cli(capsys, "convert", tmp_path / "n.csv", tmp_path / "s.csv", "--out", tmp_path / "d.yaml")
+    assert code == 2 and "needs numeric x and y (line 3)" in se
+
+
+def test_export_does_not_replace_a_reports_file_nor_a_file_of_the_other_format(tmp_path, capsys):
+    rep = tmp_path / "r"
+    assert run_cli(capsys, "loads", BASEMENT, "--out", rep, "--no-figures")[0] == 0
+    before = (rep / "network.graphml").read_bytes()
+    code, _, se = run_cli(capsys, "export", BASEMENT, "--to", "graphml", "--out", rep / "network.graphml")
+    assert code == 2 and "is part of the report in" in se and (rep / "network.graphml").read_bytes() == before
+    lif = tmp_path / "b.lif.json"
+    assert run_cli(capsys, "export", BASEMENT, "--to", "lif", "--out", lif)[0] == 0
+    code, _, se = run_cli(capsys, "export", BASEMENT, "--to", "graphml", "--out", lif)
+    assert code == 2 and "is not a GraphML file `robotraffic export` wrote" in se
+
+
+def test_an_empty_set_value_is_named_not_read_as_null(tmp_path, capsys):
+    code, _, se = run_cli(capsys, "sweep", BASEMENT, "--set", "simulation.arrival_rate=0.01,,0.02", "--out", tmp_path / "x")
+    assert code == 2 and "an empty value between commas" in se and "null" not in se
+
+
+def test_csv_comment_lines_are_skipped_and_counted_out_of_line_numbers(tmp_path, capsys):
+    (tmp_path / "n.csv").write_text("id,x,y,kind\n# the west docks\nIN,0,0,dock\nA,10,0,crossing\nD1,10,10,dock\n")
+    (tmp_path / "s.csv").write_text("from,to\n# the spur\nIN,A\nA,D9\n")
+    code, _, se = run_cli(capsys, "convert", tmp_path / "n.csv", tmp_path / "s.csv", "--out", tmp_path / "d.yaml")
+    assert code == 2 and "network.edges.1.to: unknown node 'D9'" in se and "(line 4)" in se, se
+    (tmp_path / "s.csv").write_text("from,to\n# the spur\nIN,A\nA,D1\n")
+    assert run_cli(capsys, "convert", tmp_path / "n.csv", tmp_path / "s.csv", "--out", tmp_path / "d.yaml")[0] == 0
+    edges = yaml.safe_load((tmp_path / "d.yaml").read_text())["network"]["edges"]
+    assert [(e["from"], e["to"]) for e in edges] == [("IN", "A"), ("A", "D1")]  # no "# the spur-nan" section

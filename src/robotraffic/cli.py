@@ -775,10 +775,13 @@ def fleet_size_cmd(
     for f in res.failures.to_dict("records"):
         _warn("run failed: " + ", ".join(f"{k}={v}" for k, v in f.items()))
     for r in table.itertuples():
-        if r.gridlocks > 0 or r.halted_runs > 0:
+        if r.halted_runs > 0:
             _warn(f"{int(r.robots)} robots: {int(r.gridlocks)} freeze(s) (gridlocks or unresolved deadlocks), {int(r.halted_runs)} of "
                   f"{int(r.replications)} runs halted; tasks/h there count the whole shift (nothing is served "
-                  "after a freeze)" + (", and a size with halted runs is no knee" if r.halted_runs > 0 else ""))
+                  "after a freeze), and a size with halted runs is no knee")
+        elif r.gridlocks > 0:
+            _warn(f"{int(r.robots)} robots: {int(r.gridlocks)} freeze(s) that operator moves cleared (on_gridlock: "
+                  "clear; no run halted): the runs went on, and their tasks/h include robots moved by hand")
     from .report.sim_tables import SERVED_SHARE
 
     from .report.fleet_report import none_serves, shortfall_reason
@@ -849,7 +852,8 @@ def plan_landmarks_cmd(
     with _progress() as prog:
         res = _analytic(sc, net, scenario, prog)
         task = prog.add_task("landmark plan (section studies)", total=None)
-        sites = candidate_sites(sc, net, kinds, grid_spacing)
+        site_counts: dict = {}
+        sites = candidate_sites(sc, net, kinds, grid_spacing, counts=site_counts)
         if len(sites) == 0:
             raise _BadInput(f"{scenario}: --candidates: no candidate sites of kind {candidates}")
         if len(sites) > 500:
@@ -882,7 +886,10 @@ def plan_landmarks_cmd(
     if unreached:
         _warn(unreached_line(planned, unreached, kinds))
 
-    out.print(f"{len(new)} landmark(s) chosen from {len(sites)} sites: load-weighted violation {before:.3g} -> {after:.3g} "
+    left = site_counts.get("in_corridors", 0)
+    out.print(f"{len(new)} landmark(s) chosen from {len(sites)} sites"
+              + (f" ({left} more left out: inside a driving corridor)" if left else "")
+              + f": load-weighted violation {before:.3g} -> {after:.3g} "
               f"claimed by the planner, {measured[0]:.3g} -> {measured[1]:.3g} measured by the fleet simulation"
               + ((" (negligible before: nothing is at risk by this objective)" if negligible(measured[0]) else
                   " (negligible before by the planner's sections, not by the fleet's: judge the plan by the fleet)")
@@ -932,7 +939,8 @@ def convert(
               f"-> {out_file}")
 
 
-def _refuse_overwrite(out_file: Path, inputs: list[Path], source: Path, command: str, force: bool) -> None:
+def _refuse_overwrite(out_file: Path, inputs: list[Path], source: Path, command: str, force: bool,
+                      fmt: str | None = None) -> None:
     """Refuse an ``--out`` that is one of the command's input files (always) or an existing file that the command
     did not write (unless ``force``): a scenario, layout or anything else of the user's is never replaced unasked."""
     here = out_file.resolve()
@@ -941,14 +949,25 @@ def _refuse_overwrite(out_file: Path, inputs: list[Path], source: Path, command:
             raise _BadInput(f"{source}: --out: {out_file} is the file being read; give another path")
     if force or not out_file.exists():
         return
+    manifest = out_file.absolute().parent / "manifest.json"
+    if manifest.is_file():  # a file of a report folder: replacing it would make the report lie
+        try:
+            listed = json.loads(manifest.read_text(encoding="utf-8")).get("files", [])
+        except (OSError, ValueError, AttributeError):
+            listed = []
+        if out_file.name in listed:
+            raise _BadInput(f"{source}: --out: {out_file} is part of the report in {out_file.absolute().parent}; "
+                            "write elsewhere, or --force to replace it")
     try:
         head = out_file.read_text(encoding="utf-8", errors="replace")[:4096]
     except OSError:
         head = ""
     ours = (head.startswith("# converted by robotraffic from ") if command == "convert"
-            else '"creator": "robotraffic"' in head or 'attr.name="weight_forward"' in head)
+            else '"creator": "robotraffic"' in head if fmt == "lif"
+            else 'attr.name="weight_forward"' in head)  # an earlier export in the same format
     if not ours:
-        raise _BadInput(f"{source}: --out: {out_file} exists and is not a file `robotraffic {command}` wrote; give "
+        what = f"a {'LIF' if fmt == 'lif' else 'GraphML'} file" if command == "export" else "a file"
+        raise _BadInput(f"{source}: --out: {out_file} exists and is not {what} `robotraffic {command}` wrote; give "
                         "another path, or --force to replace it")
 
 
@@ -980,7 +999,7 @@ def export_cmd(
         raise _BadInput(f"{scenario}: --to: use lif or graphml, not {to!r}")
     if out_file.is_dir():
         raise _BadInput(f"{scenario}: --out: {out_file} is a folder; give the file to write")
-    _refuse_overwrite(out_file, [scenario], scenario, "export", force)
+    _refuse_overwrite(out_file, [scenario], scenario, "export", force, fmt)
     # where the file goes, before any work or warning: the folder must exist
     parent = out_file.absolute().parent
     if not parent.is_dir():

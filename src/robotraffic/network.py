@@ -28,7 +28,7 @@ if TYPE_CHECKING:
 # are imported where they are used: together ≈ 0.5 s of start-up that ``robotraffic loads`` on
 # an edge-simple rule never needs.
 
-__all__ = ["Section", "RoadNetwork", "ford_distances"]
+__all__ = ["Section", "RoadNetwork", "ford_distances", "check_network"]
 
 
 @dataclass(frozen=True)
@@ -328,3 +328,15 @@ def dijkstra_distances(
                 dist[v] = nd
                 heapq.heappush(heap, (nd, v))
     return dist
+
+
+def check_network(net, scenario, where: str) -> None:
+    """Refuse a ``net`` that is not a :class:`RoadNetwork` or not ``scenario``'s (another scenario's network gave
+    KeyErrors deep in the simulation, or loads of the wrong nodes): a TypeError / ValueError naming ``where``."""
+    if not isinstance(net, RoadNetwork):
+        raise TypeError(f"{where}: net must be a RoadNetwork, not {type(net).__name__}")
+    ids = [n.id for n in scenario.network.nodes]
+    if list(net.node_ids) != ids or net.n_sections != len(scenario.network.edges):
+        raise ValueError(f"{where}: net is the RoadNetwork of another network ({net.n_nodes} nodes, {net.n_sections} "
+                         f"sections; the scenario {scenario.name!r} has {len(ids)} and {len(scenario.network.edges)}): "
+                         "pass RoadNetwork(scenario)")

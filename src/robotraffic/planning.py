@@ -226,11 +226,13 @@ SITE_CLEARANCE = 0.5
 """Metres a candidate landmark site keeps from a section without a ``width`` (with one: half of it)."""
 
 
-def candidate_sites(scenario: Scenario, net: RoadNetwork, kinds: list[str], spacing: float = 5.0) -> np.ndarray:
+def candidate_sites(scenario: Scenario, net: RoadNetwork, kinds: list[str], spacing: float = 5.0,
+                    counts: dict | None = None) -> np.ndarray:
     """Candidate landmark positions: obstacle corners, crossings (offset 1 m off the aisle), a grid of
     ``spacing`` metres over the box of the nodes, obstacles and landmarks, half a spacing beyond —
     leaving out every site inside a driving corridor (closer to a section than half its ``width``, or
-    than :data:`SITE_CLEARANCE` where it has none): a landmark there would stand in the robots' way."""
+    than :data:`SITE_CLEARANCE` where it has none): a landmark there would stand in the robots' way.
+    ``counts``, when given, receives ``{"sites": found, "in_corridors": left out}``."""
     pts = []
     if "corners" in kinds:
         for poly in scenario.network.obstacles:
@@ -260,6 +262,8 @@ def candidate_sites(scenario: Scenario, net: RoadNetwork, kinds: list[str], spac
         b = np.array([net.xy[sec.v] for sec in net.sections])
         clear = np.array([sec.width / 2 if sec.width else SITE_CLEARANCE for sec in net.sections])
         keep = np.array([bool(np.all(_segment_distance(p, a, b) >= clear - 1e-9)) for p in arr])
+        if counts is not None:
+            counts.update(sites=len(arr), in_corridors=int((~keep).sum()))
         arr = arr[keep]
     return arr
 

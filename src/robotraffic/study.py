@@ -441,8 +441,10 @@ def study(
     from .scenario import as_scenario
 
     scenario = as_scenario(scenario, "study")
-    if net is not None and not isinstance(net, RoadNetwork):
-        raise TypeError(f"study(scenario, net): net must be a RoadNetwork, not {type(net).__name__}")
+    if net is not None:
+        from .network import check_network
+
+        check_network(net, scenario, "study(scenario, net)")
     net = net if net is not None else RoadNetwork(scenario)
     cache = cache if cache is not None else LOADS_CACHE
     say = progress or (lambda stage, done, total: None)

@@ -84,6 +84,8 @@ def parse_set(text: str) -> tuple[str, list[Any]]:
     key = key.strip()
     if not key or not vals.strip():
         raise ScenarioError(f"--set {text!r}: expected KEY=V1,V2,...", ("--set",))
+    if any(not v.strip() for v in vals.split(",")):
+        raise ScenarioError(f"an empty value between commas in {vals.strip()!r}: give KEY=V1,V2,...", (f"--set {key}",))
     try:
         values = [_scalar(v.strip()) for v in vals.split(",")]
     except ScenarioError as exc:

@@ -339,19 +339,28 @@ def validate(
         ``validation.tolerance`` (:func:`within_tolerance`).
     """
     from .loads.result import LoadsResult as _Loads
-    from .network import RoadNetwork as _Net
     from .scenario import as_scenario
     from .sim.records import SimResult as _Sim
 
     scenario = as_scenario(scenario, "validate")
-    if not isinstance(net, _Net):
-        raise TypeError(f"validate(scenario, net, results, loads): net must be a RoadNetwork, not {type(net).__name__}")
+    from .network import check_network
+
+    check_network(net, scenario, "validate(scenario, net, results, loads)")
     if isinstance(results, _Sim):
         raise TypeError("validate(scenario, net, results, loads): results is the list simulate returns (one "
                         "SimResult per replication), not one SimResult: pass [result]")
     if not isinstance(loads, _Loads):
         raise TypeError(f"validate(scenario, net, results, loads): loads must be analytic_loads' LoadsResult, not "
                         f"{type(loads).__name__}")
+    ids = set(net.node_ids)
+    if len(loads.node_xi) != net.n_nodes or any(od.origin not in ids or od.destination not in ids for od in loads.per_od):
+        raise ValueError("validate(scenario, net, results, loads): loads are of another network: pass "
+                         "analytic_loads(scenario, net)")
+    for r in results:
+        trips = getattr(r, "trips", None)  # SimResults (or what carries their counts: congestion_error's)
+        if trips and max(max(t.origin, t.destination) for t in trips) >= net.n_nodes:
+            raise ValueError("validate(scenario, net, results, loads): results are of another network: pass the "
+                             "simulate(scenario, net) of this scenario")
     if pair_loads is None:
         def pair_loads(origin: str, destination: str) -> ODLoads:
             from .loads import od_loads

@@ -128,16 +128,32 @@ def convert_layout(source: str | Path, fmt: str | None = None, *, sections: str 
         if sections is None:
             raise ScenarioError("the CSV pair needs the sections CSV as a second file: convert nodes.csv "
                                 "sections.csv", file=file)
+        from .csvpair import data_lines
+
         network, notes = read_csv_pair(source, sections)
         conv = Converted({"name": stem, "network": network}, notes, f"CSV pair (sections: {sections})")
         try:
             parse_scenario(conv.document, file=file)
-        except ScenarioError as exc:  # a row of either file: name that file and its line (the header is line 1)
-            rows = {"nodes": str(source), "edges": str(sections)}
+        except ScenarioError as exc:  # a row of either file: name that file and its line
+            rows = {"nodes": source, "edges": sections}
             if len(exc.path) >= 3 and exc.path[0] == "network" and exc.path[1] in rows and isinstance(exc.path[2], int):
-                exc.file = rows[exc.path[1]]
-                exc.message += f" (line {exc.path[2] + 2})"
+                exc.file = str(rows[exc.path[1]])
+                lines = data_lines(rows[exc.path[1]])
+                if exc.path[2] < len(lines):
+                    exc.message += f" (line {lines[exc.path[2]]})"
+            _with_notes(exc, notes)
             raise
         return conv
-    parse_scenario(conv.document, file=file)  # what check would refuse is bad input, named by field
+    try:
+        parse_scenario(conv.document, file=file)  # what check would refuse is bad input, named by field
+    except ScenarioError as exc:
+        _with_notes(exc, conv.warnings)
+        raise
     return conv
+
+
+def _with_notes(exc: ScenarioError, notes: list[str]) -> None:
+    """Add the import's notes of what it did not read to an error (a misspelt column may be its cause)."""
+    unread = [n for n in notes if "not read, left out" in n]
+    if unread:
+        exc.message += "; note: " + "; ".join(unread)

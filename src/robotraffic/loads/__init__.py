@@ -181,8 +181,10 @@ def analytic_loads(
     from ..scenario import as_scenario
 
     scenario = as_scenario(scenario, "analytic_loads")
-    if net is not None and not isinstance(net, RoadNetwork):
-        raise TypeError(f"analytic_loads(scenario, net): net must be a RoadNetwork, not {type(net).__name__}")
+    if net is not None:
+        from ..network import check_network
+
+        check_network(net, scenario, "analytic_loads(scenario, net)")
     net = net or RoadNetwork(scenario)
     cfg, lim = scenario.loads, scenario.limits
     rule = rule or cfg.rule

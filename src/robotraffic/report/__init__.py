@@ -227,7 +227,8 @@ def _busier_direction(occ_rows: dict, section: str) -> float:
 
 def run_carried(st, line: str | None = ...) -> bool | str | None:
     """Whether the study's own simulation delivered the traffic offered: None without a simulation (``loads``),
-    ``"froze"`` when a freeze halted a replication, else True unless it saturated — ``line``, the
+    ``"froze"`` when a freeze halted a replication, ``"starved"`` when it delivered the traffic but robots waited a
+    ``stall_timeout`` while others moved, else True unless it saturated — ``line``, the
     :func:`~.sim_tables.saturation_line` of the runs when the caller has it (computed here otherwise)."""
     if not st.runs:
         return None
@@ -235,7 +236,10 @@ def run_carried(st, line: str | None = ...) -> bool | str | None:
 
     if frozen_halts(st.runs):
         return "froze"
-    return (saturation_line(st.scenario, st.runs) if line is ... else line) is None
+    carried = (saturation_line(st.scenario, st.runs) if line is ... else line) is None
+    if carried and any(r.starved[0] for r in st.runs):  # robots idle a stall_timeout while others moved
+        return "starved"
+    return carried
 
 
 def saturation_notes(st) -> list[str]:

@@ -144,6 +144,11 @@ SIM_FROZE = ("the simulation of this run was halted by a freeze (see the warning
              "network carries this traffic")
 """What a saturated fixed point means when the run's own simulation froze."""
 
+SIM_STARVED = ("the simulation of this run delivered most of the traffic offered, but robots waited a stall_timeout "
+               "or longer while the traffic around them moved (see the warnings): the network serves it unevenly, "
+               "near its limit there, so neither the model nor the simulation's means tell the whole story")
+"""What a saturated fixed point means when the run's own simulation delivered the traffic but starved robots."""
+
 
 FLEET_MODEL = (" In fleet mode the fixed point adds the empty trips (the idle robot nearest the task's origin, or the "
                "one that frees first, as the simulation dispatches) and the dwell to the tasks; docs/loads.md's "
@@ -169,11 +174,14 @@ def _rate_words(pred) -> str:
 
 def _after_saturation(carried: bool | str | None, fleet: bool) -> str:
     """What a saturated fixed point means: before a simulation (``carried`` None) and beside the run's own
-    simulation — which delivered the traffic (True), froze ("froze") or saturated too (False)."""
+    simulation — which delivered the traffic (True), froze ("froze"), delivered it with robots starved
+    ("starved") or saturated too (False)."""
     if carried is None:
         return OPEN_SATURATED
     if carried == "froze":
         return SIM_FROZE
+    if carried == "starved":
+        return SIM_STARVED
     return SIM_CARRIED if carried else "the simulation saturates as well" + (FLEET_SHORT if fleet else "")
 
 

@@ -168,6 +168,9 @@ def write_fleet_size_report(dest: str | Path, scenario, result: SweepResult, tab
                 lines += [f"**No fleet size tried serves the {offered:.1f} tasks/h offered**"
                           + (" — and more robots do not help: congestion, not the number of robots, is the limit."
                              if congestion_limited(table) else
+                             " — and every fleet size tried froze: deadlocks or gridlocks, not the number of robots, "
+                             "are the limit (see the layout's capacities and `robotraffic check`)."
+                             if all_froze(table) else
                              " — and the larger fleets tried froze: deadlocks or gridlocks, not the number of robots, "
                              "are the limit (see the layout's capacities and `robotraffic check`)."
                              if _best(table) is not None and froze_beyond(table, int(_best(table)["robots"]))
@@ -235,7 +238,13 @@ def write_fleet_size_report(dest: str | Path, scenario, result: SweepResult, tab
                 what.append(f"after the best, {', '.join(map(str, verdict['collapse']))} robots serve more than 20 % "
                             "fewer tasks per hour than the best: the fleet gets in its own way")
             if verdict["frozen"]:
-                what.append(f"at {', '.join(map(str, verdict['frozen']))} robots runs gridlocked or halted")
+                halted = [n for n in verdict["frozen"] if int(table.loc[table["robots"] == n, "halted_runs"].iloc[0]) > 0]
+                cleared = [n for n in verdict["frozen"] if n not in halted]
+                if halted:
+                    what.append(f"at {', '.join(map(str, halted))} robots runs halted by a freeze")
+                if cleared:
+                    what.append(f"at {', '.join(map(str, cleared))} robots the traffic gridlocked and operator moves "
+                                "cleared it (on_gridlock: clear: the runs went on, with robots moved by hand)")
             lines.append("**Collapse:** " + "; ".join(what) + ".")
         else:
             lines.append("No collapse: no fleet size after the best serves more than 20 % fewer tasks per hour, "

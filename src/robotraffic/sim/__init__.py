@@ -33,8 +33,10 @@ def simulate(
     from ..scenario import as_scenario
 
     scenario = as_scenario(scenario, "simulate")
-    if net is not None and not isinstance(net, RoadNetwork):
-        raise TypeError(f"simulate(scenario, net): net must be a RoadNetwork, not {type(net).__name__}")
+    if net is not None:
+        from ..network import check_network
+
+        check_network(net, scenario, "simulate(scenario, net)")
     if replications is not None and (isinstance(replications, bool) or not isinstance(replications, int)
                                      or replications < 1):
         raise ValueError(f"simulate: replications must be a whole number of at least 1 (or None: the scenario's), "
