@@ -949,15 +949,12 @@ def _refuse_overwrite(out_file: Path, inputs: list[Path], source: Path, command:
             raise _BadInput(f"{source}: --out: {out_file} is the file being read; give another path")
     if force or not out_file.exists():
         return
-    manifest = out_file.absolute().parent / "manifest.json"
-    if manifest.is_file():  # a file of a report folder: replacing it would make the report lie
-        try:
-            listed = json.loads(manifest.read_text(encoding="utf-8")).get("files", [])
-        except (OSError, ValueError, AttributeError):
-            listed = []
-        if out_file.name in listed:
-            raise _BadInput(f"{source}: --out: {out_file} is part of the report in {out_file.absolute().parent}; "
-                            "write elsewhere, or --force to replace it")
+    from .report.folder import report_of
+
+    folder = report_of(out_file)
+    if folder is not None:  # a file of a report folder: replacing it would make the report lie
+        raise _BadInput(f"{source}: --out: {out_file} is part of the report in {folder}; write elsewhere, or --force "
+                        "to replace it")
     try:
         head = out_file.read_text(encoding="utf-8", errors="replace")[:4096]
     except OSError:

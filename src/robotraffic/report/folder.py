@@ -66,6 +66,16 @@ def _written(dest: Path) -> list[str] | None:
     return [str(f) for f in files] if isinstance(files, list) else []
 
 
+def report_of(path: str | os.PathLike[str]) -> Path | None:
+    """The report folder ``path`` is a file of (its folder's manifest.json lists it, or — a report of before that
+    list — the folder is a report at all), else None: writing over it would make the report lie."""
+    p = Path(path).absolute()
+    written = _written(p.parent)
+    if written is None:
+        return None
+    return p.parent if (not written or p.name in written) else None
+
+
 def not_replaceable(dest: str | os.PathLike[str]) -> str | None:
     """Why ``dest`` must not be replaced by a report, or None: it may be missing, empty, or an earlier
     report (:data:`REPORT_MARKS`, a manifest of robotraffic's) holding only what it wrote (its manifest's
