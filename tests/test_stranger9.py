@@ -207,8 +207,8 @@ def test_an_overlay_whose_caps_stay_over_the_tolerance_is_said_on_stderr(tmp_pat
     code, _, se = run_cli(capsys, "run", BASEMENT, "--overlay", overlay, "--out", tmp_path / "r", "--no-figures")
     assert code == 0, se
     summary = (tmp_path / "r" / "summary.md").read_text()
-    assert "**Warning: capped sections still over the tolerance in the fleet:** M0-M1 (cap 0.35 m/s" in summary
-    assert "warning: capped sections still over the tolerance in the fleet: M0-M1 (cap 0.35 m/s" in se
+    assert "**Warning: capped sections still over their rule's target in the fleet:** M0-M1 (cap 0.35 m/s" in summary
+    assert "warning: capped sections still over their rule's target in the fleet: M0-M1 (cap 0.35 m/s" in se
 
 
 def test_fix_positions_are_written_to_the_nanometre(tmp_path, capsys):
@@ -539,3 +539,38 @@ def test_csv_comment_lines_are_skipped_and_counted_out_of_line_numbers(tmp_path,
     assert run_cli(capsys, "convert", tmp_path / "n.csv", tmp_path / "s.csv", "--out", tmp_path / "d.yaml")[0] == 0
     edges = yaml.safe_load((tmp_path / "d.yaml").read_text())["network"]["edges"]
     assert [(e["from"], e["to"]) for e in edges] == [("IN", "A"), ("A", "D1")]  # no "# the spur-nan" section
+
+
+
+def test_an_overlay_cap_is_judged_by_the_rule_that_set_it(tmp_path):
+    # a corridor-rule cap (3σ within half the width) was listed as "over the tolerance" against the tolerance rule
+    from robotraffic import load_scenario
+    from robotraffic.report import _caps_still_over, overlay_rules
+
+    sc = load_scenario(BASEMENT)
+    ov = tmp_path / "o.yaml"
+    ov.write_text("speed_limits:\n  M0-M1: 0.35  # tolerance: sigma across <= localization.tolerance.across\n"
+                  "  M2-M3: 0.27  # corridor: 3 sigma across within half the width\n")
+    rules = overlay_rules(str(ov))
+    assert rules == {"M0-M1": "tolerance", "M2-M3": "corridor"}
+    width = next(e.width for e in sc.network.edges if e.section_id == "M2-M3")
+    tol = sc.localization.tolerance.across
+    between = (tol + width / 6) / 2  # over the tolerance, within the corridor rule's target (half width / 3)
+    assert tol < between < width / 6
+    pos = [("section", "M0-M1", 5, 0.1, between, 0.0, 1.0), ("section", "M2-M3", 5, 0.1, between, 0.0, 1.0)]
+    text = _caps_still_over(sc, {"M0-M1": 0.35, "M2-M3": 0.27}, pos, rules)
+    assert "M0-M1 (cap 0.35 m/s, tolerance rule" in text and "M2-M3" not in text
+
+
+def test_a_section_the_study_calls_safe_but_the_fleet_does_not_is_flagged():
+    # c-D2: "no action: violation probability 7.3e-12" while the fleet measured p_violation 0.081 there
+    from robotraffic.planning import with_fleet
+
+    rows = [("section", "c-D2", 0.33, 7.3e-12, 2.4e-12, "no action: violation probability 7.3e-12 at the current speed"),
+            ("section", "a-b", 0.5, 1e-5, 5e-6, "no action: violation probability 1.0e-05 at the current speed"),
+            ("node", "c", 0.4, 0.0, 0.0, "no action: violation probability 0.0e+00 at the current speed")]
+    pos = [("section", "c-D2", 10, 0.36, 0.52, 0.081, 1.0), ("section", "a-b", 10, 0.01, 0.02, 0.005, 1.0)]
+    out = with_fleet(rows, pos)
+    assert out[0][5].startswith("review: the section study finds 7.3e-12") and "fleet measured p_violation 0.081" in out[0][5]
+    assert out[1] == rows[1] and out[2] == rows[2]  # 0.005 < 10 × the 1e-3 threshold; nodes unchanged
+    assert with_fleet(rows, None) == rows

@@ -143,6 +143,31 @@ def critical_points(scenario: Scenario, net: RoadNetwork, loads: LoadsResult, ri
     return out
 
 
+FLEET_REVIEW = 10.0
+"""A section the section study calls "no action" is flagged for review when the fleet measured a ``p_violation``
+at least this many times the critical points' threshold there (:func:`with_fleet`)."""
+
+
+def with_fleet(rows: list[tuple], position: list[tuple] | None, threshold: float = 1e-3) -> list[tuple]:
+    """Critical-point rows (:func:`critical_points`) with the fleet's measure beside the section study's: a section
+    the study finds safe ("no action") where the fleet measured ``p_violation`` ≥ :data:`FLEET_REVIEW` × threshold
+    (``position``: the rows of position_error.csv) gets "review" advice naming both — the study starts every
+    section from a fix-sized covariance, the fleet's robots enter with the error they accrued before it."""
+    if not position:
+        return rows
+    fleet = {r[1]: float(r[5]) for r in position if r[0] == "section" and r[2] and not math.isnan(float(r[5]))}
+    out = []
+    for row in rows:
+        etype, name, xi, p, score, text = row
+        measured = fleet.get(name) if etype == "section" else None
+        if measured is not None and text.startswith("no action") and measured >= FLEET_REVIEW * threshold:
+            text = (f"review: the section study finds {p:.1e} at the current speed, but the fleet measured "
+                    f"p_violation {measured:.2g} (position_error.csv): its robots enter with the error accrued on the "
+                    "sections before it — a landmark in view before its entry helps")
+        out.append((etype, name, xi, p, score, text))
+    return out
+
+
 def binding_speed_limits(scenario: Scenario, net: RoadNetwork, speed_limits: list[tuple]) -> tuple[dict, list[str]]:
     """Split the section rows of ``speed_limits.csv`` into binding caps and hopeless sections.
 

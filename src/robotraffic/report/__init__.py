@@ -274,7 +274,7 @@ def saturation_notes(st) -> list[str]:
     return out
 
 
-STILL_OVER = "capped sections still over the tolerance in the fleet"
+STILL_OVER = "capped sections still over their rule's target in the fleet"
 
 
 def caps_still_over(st, overlay: tuple[str, dict] | None) -> str:
@@ -283,20 +283,43 @@ def caps_still_over(st, overlay: tuple[str, dict] | None) -> str:
         return ""
     from .sim_tables import pooled_position_errors
 
-    return _caps_still_over(st.scenario, overlay[1], pooled_position_errors(st.runs))
+    return _caps_still_over(st.scenario, overlay[1], pooled_position_errors(st.runs), overlay_rules(overlay[0]))
 
 
-def _caps_still_over(scenario, applied: dict, pos) -> str:
-    """The capped sections whose fleet-measured largest σ across (position_error.csv) is still above
-    ``localization.tolerance.across``, in words ("" when none, or without the figures)."""
+def overlay_rules(path: str) -> dict[str, str]:
+    """The rule that set each cap of a speed-limit overlay, from the comment ``run`` writes beside it
+    (``LB-LC: 0.88  # tolerance: ...`` / ``# corridor: ...``); {} for an overlay without them."""
+    import re
+
+    try:
+        text = Path(path).read_text(encoding="utf-8")
+    except (OSError, UnicodeDecodeError):
+        return {}
+    return {m.group(1): m.group(2) for m in re.finditer(r"^\s+(\S+):\s*\S+\s*#\s*(corridor|tolerance)\b", text, re.M)}
+
+
+def _caps_still_over(scenario, applied: dict, pos, rules: dict | None = None) -> str:
+    """The capped sections whose fleet-measured largest σ across (position_error.csv) is still above the target of
+    the rule that set the cap — ``localization.tolerance.across`` (the tolerance rule, and a cap of unknown rule),
+    a third of the half width (the corridor rule: 3σ within it; half width 3 × the tolerance without a ``width``) —
+    in words ("" when none, or without the figures)."""
     loc = scenario.localization
     if not applied or pos is None or loc is None:
         return ""
     tol = loc.tolerance.across
-    over = sorted((r[1], float(r[4])) for r in pos if r[0] == "section" and r[1] in applied and r[2]
-                  and float(r[4]) > tol)
-    return "; ".join(f"{name} (cap {applied[name]:g} m/s: max σ across {sig:.3f} m against {tol:g} m)"
-                     for name, sig in over[:8]) + ("; ..." if len(over) > 8 else "")
+    rules = rules or {}
+    widths = {e.section_id: e.width for e in scenario.network.edges}
+
+    def target(name: str) -> float:
+        if rules.get(name) != "corridor":
+            return tol
+        half = widths[name] / 2 if widths.get(name) else 3 * tol
+        return half / 3
+
+    over = sorted((r[1], float(r[4]), target(r[1])) for r in pos if r[0] == "section" and r[1] in applied and r[2]
+                  and float(r[4]) > target(r[1]))
+    return "; ".join(f"{name} (cap {applied[name]:g} m/s, {rules.get(name, 'tolerance')} rule: max σ across {sig:.3f} m "
+                     f"against {tgt:.3g} m)" for name, sig, tgt in over[:8]) + ("; ..." if len(over) > 8 else "")
 
 
 def _measured(scenario, runs) -> bool:
@@ -389,8 +412,8 @@ def write_report(
             parts += [f"**Speed-limit overlay applied:** `{ofile}` (copied to `applied_overlay.yaml`), {what}", ""]
             still = _caps_still_over(scenario, applied, pos)
             if still:
-                parts += [f"**Warning: {STILL_OVER}:** {still}. The caps of "
-                          "the tolerance rule come from section studies that enter each section with a fix-sized "
+                parts += [f"**Warning: {STILL_OVER}:** {still}. The caps "
+                          "come from section studies that enter each section with a fix-sized "
                           "covariance; a robot arriving from a stretch without fixes enters with more, which no cap "
                           "on this section removes — a landmark nearer its entry does (critical points below).", ""]
         parts += [
@@ -451,9 +474,10 @@ def write_report(
 
         export_graphml(tmp / "network.graphml", net, res, occ, pos, name=scenario.name)
         if critical is not None:
-            from ..planning import speed_overlay_rules
+            from ..planning import speed_overlay_rules, with_fleet
             from .plan_tables import plan_markdown, write_plan_files
 
+            critical = with_fleet(critical, pos)  # the fleet's measure beside the section study's
             limits = st.speed_caps[0] if st.speed_caps is not None else None
             applied = overlay[1] if overlay is not None else None  # kept: the new overlay replaces the old one
             rules = speed_overlay_rules(critical, limits, applied)
