@@ -574,3 +574,25 @@ def test_a_section_the_study_calls_safe_but_the_fleet_does_not_is_flagged():
     assert out[0][5].startswith("review: the section study finds 7.3e-12") and "fleet measured p_violation 0.081" in out[0][5]
     assert out[1] == rows[1] and out[2] == rows[2]  # 0.005 < 10 × the 1e-3 threshold; nodes unchanged
     assert with_fleet(rows, None) == rows
+
+
+def test_landmark_advice_counts_the_landmarks_already_in_reach():
+    # "add a landmark near section D1-a (around x=20.0 m, y=0.0 m)" with L1 at (20, 2): what it lacks is a second
+    from robotraffic import RoadNetwork
+    from robotraffic.planning import _add_landmark
+    from robotraffic.scenario import RobotConfig, parse_scenario
+
+    def sc(landmarks):
+        return parse_scenario({"network": {
+            "nodes": [{"id": "A", "x": 0, "y": 0, "kind": "dock"}, {"id": "B", "x": 40, "y": 0, "kind": "dock"}],
+            "edges": [{"from": "A", "to": "B"}], "landmarks": landmarks}})
+
+    robot = RobotConfig()  # range sensor reach 30 m
+    for lms, words in (([], "add a landmark near section A-B (around"),
+                       ([{"id": "L1", "x": 20, "y": 2}], "add a second landmark in view of section A-B"),
+                       ([{"id": "L1", "x": 20, "y": 2}, {"id": "L2", "x": 25, "y": -3}], "crosses those of L1, L2"),
+                       ([{"id": "L1", "x": 20, "y": 200}], "add a landmark near section A-B (around")):  # out of reach
+        s = sc(lms)
+        net = RoadNetwork(s)
+        assert _add_landmark(s, net, net.sections[0], (net.xy[0] + net.xy[1]) / 2, robot).startswith(words) or \
+            words in _add_landmark(s, net, net.sections[0], (net.xy[0] + net.xy[1]) / 2, robot), lms

@@ -89,6 +89,24 @@ def _node_risks(net: RoadNetwork, risks: list[ElementRisk]) -> np.ndarray:
     return p
 
 
+def _add_landmark(scenario: Scenario, net: RoadNetwork, sec, mid: np.ndarray, robot: RobotConfig) -> str:
+    """The advice to add a landmark for section ``sec``, by the landmarks already in the range sensor's reach of it:
+    none — near the section (around its middle); one — a second in view (a fix ranges two); two or more — one where
+    the lines of sight cross better (those in reach give no good fix there)."""
+    reach = robot.range_sensor.max_range
+    a, b = net.xy[[sec.u]], net.xy[[sec.v]]
+    near = [m.id for m in scenario.network.landmarks
+            if float(_segment_distance(np.array([m.x, m.y], dtype=float), a, b)[0]) <= reach]
+    where = f"(around x={mid[0]:.1f} m, y={mid[1]:.1f} m)"
+    if not near:
+        return f"add a landmark near section {sec.id} {where}"
+    if len(near) == 1:
+        return (f"add a second landmark in view of section {sec.id} {where}: only {near[0]} is within the range "
+                f"sensor's {reach:g} m, and a fix ranges two")
+    return (f"add a landmark near section {sec.id} {where} where its line of sight crosses those of "
+            f"{', '.join(near[:3])}{', ...' if len(near) > 3 else ''} better: they are in reach but give no good fix there")
+
+
 def critical_points(scenario: Scenario, net: RoadNetwork, loads: LoadsResult, risks: list[ElementRisk] | None = None,
                     *, advise: int = 10, threshold: float = 1e-3) -> list[tuple]:
     """Rows of ``critical_points.csv``, most critical first; recommendations for the top ``advise``."""
@@ -122,7 +140,7 @@ def critical_points(scenario: Scenario, net: RoadNetwork, loads: LoadsResult, ri
             cap = math.floor(vmax * 100) / 100
             if vmax >= MIN_USEFUL_SPEED and cap >= r.speed - 1e-9:  # already driven at that cap (an overlay set it)
                 mid = (net.xy[sec.u] + net.xy[sec.v]) / 2
-                text = (f"add a landmark near section {name} (around x={mid[0]:.1f} m, y={mid[1]:.1f} m): it is "
+                text = (f"{_add_landmark(scenario, net, sec, mid, robot)}: it is "
                         f"already driven at {r.speed:g} m/s, the cap the corridor rule gives")
             elif vmax >= MIN_USEFUL_SPEED:
                 text = f"cap speed on {name} at {cap:.2f} m/s (3σ across within {r.half_width:g} m)"
@@ -130,7 +148,7 @@ def critical_points(scenario: Scenario, net: RoadNetwork, loads: LoadsResult, ri
                 mid = (net.xy[sec.u] + net.xy[sec.v]) / 2
                 why = ("slowing down does not help" if vmax <= 0 else
                        f"it would take slowing to {vmax:.2f} m/s, below the useful {MIN_USEFUL_SPEED:g} m/s")
-                text = f"add a landmark near section {name} (around x={mid[0]:.1f} m, y={mid[1]:.1f} m): {why}"
+                text = f"{_add_landmark(scenario, net, sec, mid, robot)}: {why}"
         else:
             i = net.index[name]
             # a node's p_violation is the largest of its sections' (`_node_risks`): name the one it comes from,

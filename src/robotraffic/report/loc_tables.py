@@ -67,9 +67,10 @@ def write_loc_figures(folder: Path, scenario, studies: Studies) -> dict[str, lis
         figs = []
         f = f"figures/ellipses_{pid}.png"
         ellipses(folder / f, scenario, res, xy, f"{pid}: 3σ ellipses at the measurement points ({res.speed:g} m/s)")
-        figs.append((f, "Ellipses at each measurement: before it (orange), after a fix (blue), and red dashed where no "
-                     "fix was possible (no landmark pair in view), so the error keeps growing; look where they widen "
-                     "across the course."))
+        figs.append((f, "Ellipses at each measurement: before it (orange), after a two-landmark fix (blue), after a "
+                     "single landmark's range where only one is in view (purple dash-dot: it shrinks the error along "
+                     "that line of sight only), and red dashed where no fix was possible (no landmark in view, or no "
+                     "usable pair), so the error keeps growing; look where they widen across the course."))
         f = f"figures/sigma_{pid}.png"
         sigma_profile(folder / f, [res], [f"{res.speed:g} m/s"], tol, f"{pid}: σ against distance (dead reckoning between fixes)")
         figs.append((f, "Dead reckoning grows the error between fixes; compare σ across with the tolerance line."))
