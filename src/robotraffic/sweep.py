@@ -405,7 +405,7 @@ class SweepResult:
     warmup: str = "fixed"  # "fixed" (the scenario's simulation.warmup) or "mser5" (cut per run, `measured_from`)
 
 
-def _halted_by_saturation(grp: pd.DataFrame) -> pd.Series:
+def halted_by_saturation(grp: pd.DataFrame) -> pd.Series:
     """Per run: True where it was halted by saturation (``halt_reason`` ``saturation``)."""
     if "halt_reason" not in grp:
         return pd.Series(False, index=grp.index)
@@ -419,7 +419,7 @@ def summarise(runs: pd.DataFrame, keys: list[str], waits: dict[tuple[int, int], 
     means of the waits when n = 1)."""
     rows = []
     for point, grp in runs.groupby("point", sort=True):
-        saturated = _halted_by_saturation(grp)
+        saturated = halted_by_saturation(grp)
         frozen = int((((grp["halted"] > 0) & ~saturated) | (grp["gridlocks"] > 0)).sum())
         row: dict[str, Any] = {"point": point, **{k: grp[k].iloc[0] for k in keys}, "replications": len(grp),
                                "frozen_runs": frozen, "saturated_runs": int(saturated.sum())}
@@ -735,6 +735,12 @@ def fleet_size_table(result: SweepResult, robots: list[int] | None = None, level
     return pd.DataFrame(rows, columns=FLEET_SIZE_COLUMNS)
 
 
+def ran_through(table: pd.DataFrame) -> pd.DataFrame:
+    """The rows of a fleet-size table that served tasks and none of whose runs halted (a halted run froze: a deadlock
+    or a gridlock nothing cleared) — the sizes that can be a recommendation, whatever the others served."""
+    return table[table["tasks_per_hour"].notna() & (table["halted_runs"] == 0)]
+
+
 def knee_and_collapse(table: pd.DataFrame, within: float = 0.05, drop: float = 0.20) -> dict[str, Any]:
     """The knee and any collapse of a fleet-size table.
 
@@ -746,8 +752,7 @@ def knee_and_collapse(table: pd.DataFrame, within: float = 0.05, drop: float = 0
     (NaN without a knee or with a backlog).
     """
     frozen = [int(r) for r, g, h in zip(table["robots"], table["gridlocks"], table["halted_runs"]) if g > 0 or h > 0]
-    # a fleet size whose runs halted (a deadlock or gridlock nothing cleared) is no recommendation, whatever it served
-    ok = table[table["tasks_per_hour"].notna() & (table["halted_runs"] == 0)].sort_values("robots")
+    ok = ran_through(table).sort_values("robots")
     out: dict[str, Any] = {"best": None, "best_tph": math.nan, "knee": None, "knee_tph": math.nan, "collapse": [],
                            "frozen": frozen, "knee_share": math.nan}
     if not len(ok):

@@ -9,7 +9,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from ..sweep import FLEET_KEY, FLEET_SIZE_COLUMNS, METRICS, SweepResult, knee_and_collapse
+from ..sweep import FLEET_KEY, FLEET_SIZE_COLUMNS, METRICS, SweepResult, knee_and_collapse, ran_through
 from .csvio import write_csv
 from .folder import atomic_folder
 from .sweep_report import _frame_rows
@@ -23,7 +23,7 @@ def _num(v: float, digits: int = 1) -> str:
 
 def _best(table: pd.DataFrame):
     """The row of the fleet size that served the most tasks per hour, None when none served any."""
-    t = table[table["tasks_per_hour"].notna() & (table["halted_runs"] == 0)]  # halted runs froze: no candidate
+    t = ran_through(table)
     return t.loc[t["tasks_per_hour"].idxmax()] if len(t) else None
 
 
@@ -35,8 +35,7 @@ def all_froze(table: pd.DataFrame) -> bool:
 def congestion_limited(table: pd.DataFrame) -> bool:
     """Whether larger fleets than the best tried served no more: congestion, not the robots, limits it."""
     best = _best(table)
-    ran = table[table["tasks_per_hour"].notna() & (table["halted_runs"] == 0)]
-    return best is not None and int(ran["robots"].max()) > int(best["robots"])
+    return best is not None and int(ran_through(table)["robots"].max()) > int(best["robots"])
 
 
 def froze_beyond(table: pd.DataFrame, robots: int) -> list[int]:
@@ -57,16 +56,16 @@ def shortfall_reason(table: pd.DataFrame, robots: int) -> str:
         return "every fleet size tried froze" if all_froze(table) else "no task served"
     if int(best["robots"]) > robots:
         return f"too few robots for the task rate: {int(best['robots'])} robots serve {best['tasks_per_hour']:.1f} tasks/h"
-    if congestion_limited(table) or froze_beyond(table, int(best["robots"])):
-        if not congestion_limited(table):
-            return (f"the most served without a freeze is {best['tasks_per_hour']:.1f} tasks/h, with "
-                    f"{int(best['robots'])} robots; the larger fleets tried "
-                    f"({', '.join(map(str, froze_beyond(table, int(best['robots']))))} robots) froze, so whether more "
-                    "robots would serve more is not known: remove the freezes first (`robotraffic check` names the "
-                    "places outside the avoid-deadlocks guarantee)")
+    if congestion_limited(table):
         return (f"not for want of robots: the most served is {best['tasks_per_hour']:.1f} tasks/h, with "
                 f"{int(best['robots'])} robots, and larger fleets serve no more — congestion limits it (the "
                 "robots and their empty trips in each other's way)")
+    frozen = froze_beyond(table, int(best["robots"]))
+    if frozen:
+        return (f"the most served without a freeze is {best['tasks_per_hour']:.1f} tasks/h, with "
+                f"{int(best['robots'])} robots; the larger fleets tried ({', '.join(map(str, frozen))} robots) froze, "
+                "so whether more robots would serve more is not known: remove the freezes first (`robotraffic check` "
+                "names the places outside the avoid-deadlocks guarantee)")
     return "the largest fleet tried: try larger fleets to tell whether robots or the network limit it"
 
 
@@ -164,6 +163,7 @@ def write_fleet_size_report(dest: str | Path, scenario, result: SweepResult, tab
                       + ".** Tasks pile up there: its waits and tasks/h are those of a saturated fleet, not of the "
                       "traffic offered (`served_share` in `fleet_size.csv`).", ""]
             offered = none_serves(table, scenario)
+            best = _best(table)
             if offered is not None:
                 lines += [f"**No fleet size tried serves the {offered:.1f} tasks/h offered**"
                           + (" — and more robots do not help: congestion, not the number of robots, is the limit."
@@ -173,7 +173,7 @@ def write_fleet_size_report(dest: str | Path, scenario, result: SweepResult, tab
                              if all_froze(table) else
                              " — and the larger fleets tried froze: deadlocks or gridlocks, not the number of robots, "
                              "are the limit (see the layout's capacities and `robotraffic check`)."
-                             if _best(table) is not None and froze_beyond(table, int(_best(table)["robots"]))
+                             if best is not None and froze_beyond(table, int(best["robots"]))
                              else ": try larger fleets."), ""]
         from ..layout_checks import oversized_fleets
 

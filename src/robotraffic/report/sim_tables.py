@@ -318,9 +318,10 @@ def sim_markdown(scenario, net: RoadNetwork, results: list[SimResult], validatio
     dur = [r[7] - r[6] for r in done]
     loaded = [r[7] - r[6] for r in done if r[3] != "empty"]
     waits = [r[9] for r in done]
-    span = sum(res.shift_span(cfg.warmup, cfg.effective_duration) for res in results)  # a freeze: the whole shift
+    spans = [res.shift_span(cfg.warmup, cfg.effective_duration) for res in results]  # a freeze: the whole shift
+    span = sum(spans)
     per_shift = "a run halted by a freeze counts its whole shift: nothing is delivered after it" if any(
-        res.shift_span(cfg.warmup, cfg.effective_duration) > max(res.end_time - cfg.warmup, 0.0) for res in results) else ""
+        s > max(res.end_time - cfg.warmup, 0.0) for s, res in zip(spans, results)) else ""
     tasks = sum(res.tasks_served for res in results)
     task_word = "loaded trips" if cfg.mode == "fleet" else "trips"
     lines = [

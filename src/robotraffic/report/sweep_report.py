@@ -9,7 +9,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from ..sweep import INTERVAL_METHOD, METRICS, SweepResult, served_share, sorted_values
+from ..sweep import INTERVAL_METHOD, METRICS, SweepResult, halted_by_saturation, served_share, sorted_values
 from .csvio import write_csv
 from .folder import atomic_folder
 
@@ -183,8 +183,7 @@ def freeze_counts(result: SweepResult) -> dict[int, tuple[int, int]]:
     runs = result.runs
     if not len(runs):
         return {}
-    reason = runs["halt_reason"].fillna("").astype(str) if "halt_reason" in runs else ""
-    halted = (runs["halted"] > 0) & (reason != "saturation")
+    halted = (runs["halted"] > 0) & ~halted_by_saturation(runs)
     cleared = (runs["gridlocks"] > 0) & (runs["halted"] == 0)
     out = {}
     for p, grp in runs.assign(_h=halted, _c=cleared).groupby("point"):
