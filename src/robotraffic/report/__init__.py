@@ -291,11 +291,14 @@ def overlay_rules(path: str) -> dict[str, str]:
     (``LB-LC: 0.88  # tolerance: ...`` / ``# corridor: ...``); {} for an overlay without them."""
     import re
 
+    from ..planning import RULE_CORRIDOR, RULE_TOLERANCE
+
     try:
         text = Path(path).read_text(encoding="utf-8")
     except (OSError, UnicodeDecodeError):
         return {}
-    return {m.group(1): m.group(2) for m in re.finditer(r"^\s+(\S+):\s*\S+\s*#\s*(corridor|tolerance)\b", text, re.M)}
+    names = "|".join(re.escape(rule.split(":")[0]) for rule in (RULE_CORRIDOR, RULE_TOLERANCE))
+    return {m.group(1): m.group(2) for m in re.finditer(rf"^\s+(\S+):\s*\S+\s*#\s*({names}):", text, re.M)}
 
 
 def _caps_still_over(scenario, applied: dict, pos, rules: dict | None = None) -> str:
@@ -307,14 +310,13 @@ def _caps_still_over(scenario, applied: dict, pos, rules: dict | None = None) ->
     if not applied or pos is None or loc is None:
         return ""
     tol = loc.tolerance.across
+    from ..localization.violation import half_width
+
     rules = rules or {}
     widths = {e.section_id: e.width for e in scenario.network.edges}
 
     def target(name: str) -> float:
-        if rules.get(name) != "corridor":
-            return tol
-        half = widths[name] / 2 if widths.get(name) else 3 * tol
-        return half / 3
+        return half_width(widths[name], tol) / 3 if rules.get(name) == "corridor" else tol
 
     over = sorted((r[1], float(r[4]), target(r[1])) for r in pos if r[0] == "section" and r[1] in applied and r[2]
                   and float(r[4]) > target(r[1]))
