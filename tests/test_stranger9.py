@@ -594,5 +594,5 @@ def test_landmark_advice_counts_the_landmarks_already_in_reach():
                        ([{"id": "L1", "x": 20, "y": 200}], "add a landmark near section A-B (around")):  # out of reach
         s = sc(lms)
         net = RoadNetwork(s)
-        assert _add_landmark(s, net, net.sections[0], (net.xy[0] + net.xy[1]) / 2, robot).startswith(words) or \
-            words in _add_landmark(s, net, net.sections[0], (net.xy[0] + net.xy[1]) / 2, robot), lms
+        assert _add_landmark(s, net, net.sections[0], robot).startswith(words) or \
+            words in _add_landmark(s, net, net.sections[0], robot), lms

@@ -89,12 +89,17 @@ def _node_risks(net: RoadNetwork, risks: list[ElementRisk]) -> np.ndarray:
     return p
 
 
-def _add_landmark(scenario: Scenario, net: RoadNetwork, sec, mid: np.ndarray, robot: RobotConfig) -> str:
+CRITICAL_THRESHOLD = 1e-3
+"""Violation probability per pass below which a critical point needs no action (:func:`critical_points`)."""
+
+
+def _add_landmark(scenario: Scenario, net: RoadNetwork, sec, robot: RobotConfig) -> str:
     """The advice to add a landmark for section ``sec``, by the landmarks already in the range sensor's reach of it:
     none — near the section (around its middle); one — a second in view (a fix ranges two); two or more — one where
     the lines of sight cross better (those in reach give no good fix there)."""
     reach = robot.range_sensor.max_range
     a, b = net.xy[[sec.u]], net.xy[[sec.v]]
+    mid = (a[0] + b[0]) / 2
     near = [m.id for m in scenario.network.landmarks
             if float(_segment_distance(np.array([m.x, m.y], dtype=float), a, b)[0]) <= reach]
     where = f"(around x={mid[0]:.1f} m, y={mid[1]:.1f} m)"
@@ -108,7 +113,7 @@ def _add_landmark(scenario: Scenario, net: RoadNetwork, sec, mid: np.ndarray, ro
 
 
 def critical_points(scenario: Scenario, net: RoadNetwork, loads: LoadsResult, risks: list[ElementRisk] | None = None,
-                    *, advise: int = 10, threshold: float = 1e-3) -> list[tuple]:
+                    *, advise: int = 10, threshold: float = CRITICAL_THRESHOLD) -> list[tuple]:
     """Rows of ``critical_points.csv``, most critical first; recommendations for the top ``advise``."""
     risks = risks if risks is not None else section_risks(scenario, net)
     fwd, bwd = section_loads(net, loads.arc_traversals)
@@ -139,16 +144,14 @@ def critical_points(scenario: Scenario, net: RoadNetwork, loads: LoadsResult, ri
             vmax = speed_limit(st, r.half_width / 3, robot.range_sensor.period, v_high=max(r.speed, 0.05))
             cap = math.floor(vmax * 100) / 100
             if vmax >= MIN_USEFUL_SPEED and cap >= r.speed - 1e-9:  # already driven at that cap (an overlay set it)
-                mid = (net.xy[sec.u] + net.xy[sec.v]) / 2
-                text = (f"{_add_landmark(scenario, net, sec, mid, robot)}: it is "
+                text = (f"{_add_landmark(scenario, net, sec, robot)}: it is "
                         f"already driven at {r.speed:g} m/s, the cap the corridor rule gives")
             elif vmax >= MIN_USEFUL_SPEED:
                 text = f"cap speed on {name} at {cap:.2f} m/s (3σ across within {r.half_width:g} m)"
             else:
-                mid = (net.xy[sec.u] + net.xy[sec.v]) / 2
                 why = ("slowing down does not help" if vmax <= 0 else
                        f"it would take slowing to {vmax:.2f} m/s, below the useful {MIN_USEFUL_SPEED:g} m/s")
-                text = f"{_add_landmark(scenario, net, sec, mid, robot)}: {why}"
+                text = f"{_add_landmark(scenario, net, sec, robot)}: {why}"
         else:
             i = net.index[name]
             # a node's p_violation is the largest of its sections' (`_node_risks`): name the one it comes from,
@@ -166,7 +169,7 @@ FLEET_REVIEW = 10.0
 at least this many times the critical points' threshold there (:func:`with_fleet`)."""
 
 
-def with_fleet(rows: list[tuple], position: list[tuple] | None, threshold: float = 1e-3) -> list[tuple]:
+def with_fleet(rows: list[tuple], position: list[tuple] | None, threshold: float = CRITICAL_THRESHOLD) -> list[tuple]:
     """Critical-point rows (:func:`critical_points`) with the fleet's measure beside the section study's: a section
     the study finds safe ("no action") where the fleet measured ``p_violation`` ≥ :data:`FLEET_REVIEW` × threshold
     (``position``: the rows of position_error.csv) gets "review" advice naming both — the study starts every
@@ -178,7 +181,7 @@ def with_fleet(rows: list[tuple], position: list[tuple] | None, threshold: float
     for row in rows:
         etype, name, xi, p, score, text = row
         measured = fleet.get(name) if etype == "section" else None
-        if measured is not None and text.startswith("no action") and measured >= FLEET_REVIEW * threshold:
+        if measured is not None and p < threshold and measured >= FLEET_REVIEW * threshold:  # "no action" rows
             text = (f"review: the section study finds {p:.1e} at the current speed, but the fleet measured "
                     f"p_violation {measured:.2g} (position_error.csv): its robots enter with the error accrued on the "
                     "sections before it — a landmark in view before its entry helps")
