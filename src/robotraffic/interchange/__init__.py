@@ -114,13 +114,15 @@ def convert_layout(source: str | Path, fmt: str | None = None, *, sections: str 
         if suffix and base.lower().endswith(suffix.lower()) and len(base) > len(suffix):
             base = base[: -len(suffix)]
     stem = name or scenario_id(base) or "layout"
+    unread: list[str] = []  # what a GraphML or CSV import did not read: a misspelt key may be an error's cause
+    rows: dict = {}  # the CSV pair: the file of each list of the document
     if fmt == "lif":
         conv = convert_lif(source, layout=layout, vehicle_type=vehicle_type, name=name, default_name=stem)
     elif fmt == "opentcs":
         conv = convert_opentcs(source, name=stem)
     elif fmt == "graphml":
-        network, own, notes = read_graphml(source)
-        conv = Converted({"name": name or (scenario_id(own) if own else "") or stem, "network": network}, notes,
+        network, own, unread = read_graphml(source)
+        conv = Converted({"name": name or (scenario_id(own) if own else "") or stem, "network": network}, unread,
                          "GraphML")
     else:
         if not Path(source).exists():
@@ -128,32 +130,19 @@ def convert_layout(source: str | Path, fmt: str | None = None, *, sections: str 
         if sections is None:
             raise ScenarioError("the CSV pair needs the sections CSV as a second file: convert nodes.csv "
                                 "sections.csv", file=file)
-        from .csvpair import data_lines
-
-        network, notes = read_csv_pair(source, sections)
-        conv = Converted({"name": stem, "network": network}, notes, f"CSV pair (sections: {sections})")
-        try:
-            parse_scenario(conv.document, file=file)
-        except ScenarioError as exc:  # a row of either file: name that file and its line
-            rows = {"nodes": source, "edges": sections}
-            if len(exc.path) >= 3 and exc.path[0] == "network" and exc.path[1] in rows and isinstance(exc.path[2], int):
-                exc.file = str(rows[exc.path[1]])
-                lines = data_lines(rows[exc.path[1]])
-                if exc.path[2] < len(lines):
-                    exc.message += f" (line {lines[exc.path[2]]})"
-            _with_notes(exc, notes)
-            raise
-        return conv
+        network, unread = read_csv_pair(source, sections)
+        conv = Converted({"name": stem, "network": network}, unread, f"CSV pair (sections: {sections})")
+        rows = {"nodes": source, "edges": sections}
     try:
         parse_scenario(conv.document, file=file)  # what check would refuse is bad input, named by field
     except ScenarioError as exc:
-        _with_notes(exc, conv.warnings)
+        path = exc.path
+        if len(path) >= 3 and path[0] == "network" and path[1] in rows and isinstance(path[2], int):
+            from .csvpair import line_note  # a row of either CSV: name that file and its line
+
+            exc.file = str(rows[path[1]])
+            exc.message += line_note(rows[path[1]], path[2])
+        if unread:
+            exc.message += "; note: " + "; ".join(unread)
         raise
     return conv
-
-
-def _with_notes(exc: ScenarioError, notes: list[str]) -> None:
-    """Add the import's notes of what it did not read to an error (a misspelt column may be its cause)."""
-    unread = [n for n in notes if "not read, left out" in n]
-    if unread:
-        exc.message += "; note: " + "; ".join(unread)

@@ -49,7 +49,7 @@ def read_csv_pair(nodes_csv: str | Path, sections_csv: str | Path) -> tuple[dict
         try:
             nodes.append(_node(r["id"], r, str(nodes_csv), ("network", "nodes", i)))
         except ScenarioError as exc:
-            exc.message += f" (line {data_lines(nodes_csv)[i]})"
+            exc.message += line_note(nodes_csv, i)
             raise
     edges = [_edge(r["from"], r["to"], r, False) for r in out["edges"]]
     return {"nodes": nodes, "edges": edges}, notes
@@ -61,3 +61,9 @@ def data_lines(path: str | Path) -> list[int]:
     with open(path, encoding="utf-8", errors="replace") as f:
         lines = [k for k, text in enumerate(f, start=1) if text.strip() and not text.lstrip().startswith("#")]
     return lines[1:]
+
+
+def line_note(path: str | Path, row: int) -> str:
+    """`` (line N)``: where data row ``row`` (0-based, as pandas numbers them) stands in the file; "" past its end."""
+    lines = data_lines(path)
+    return f" (line {lines[row]})" if 0 <= row < len(lines) else ""
