@@ -320,3 +320,28 @@ def test_collapse_is_named_when_more_offered_traffic_is_served_less():
          "tasks_per_hour_mean": [300.0, 310.0, 350.0, 200.0]}))
     (line,) = collapse_lines(two, fleet)
     assert line.startswith("simulation.fleet.robots=8: served 350 tasks/h at arrival rate 0.1, only 200 at 0.2")
+
+
+@pytest.mark.parametrize("executor", ["local", "dask"])
+def test_ctrl_c_ends_the_running_runs_at_once(tmp_path, executor):
+    """Ctrl-C (SIGINT to the whole process group, as a terminal sends it) ends a sweep whose runs take
+    minutes within seconds: the workers' runs are ended, not waited for (before, the local pool let each
+    finish its run — 8–15 s on the warehouse, minutes here), and no worker prints a traceback."""
+    import os
+    import signal
+
+    exe = Path(sys.executable).parent / "robotraffic"
+    out = tmp_path / "s"
+    proc = subprocess.Popen(
+        [exe, "sweep", str(PAPER), "--set", "simulation.duration=3000000", "--set", "simulation.arrival_rate=0.2,0.3",
+         "--replications", "2", "--workers", "2", "--executor", executor, "--no-figures", "--out", str(out)],
+        stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, start_new_session=True,
+    )
+    time.sleep(15 if executor == "dask" else 6)  # the runs have started (a LocalCluster takes a few seconds)
+    t0 = time.monotonic()
+    os.killpg(proc.pid, signal.SIGINT)
+    _, err = proc.communicate(timeout=120)
+    took = time.monotonic() - t0
+    assert proc.returncode == 130, err
+    assert "interrupted" in err and "Traceback" not in err and "WARNING" not in err, err
+    assert took < 10, f"took {took:.1f} s to stop"

@@ -452,36 +452,7 @@ SCHEDULER_TIMEOUT = 10.0
 def _executor_map(tasks, executor: str, workers: int, scheduler: str | None, on_done: Callable):
     """Run tasks (key, fn, args) and call on_done(key, result or exception) as they complete."""
     if executor == "dask":
-        from distributed import Client, LocalCluster, as_completed
-
-        cluster = None
-        if scheduler:
-            try:
-                client = Client(scheduler, timeout=SCHEDULER_TIMEOUT)
-            except (OSError, TimeoutError) as exc:  # nobody listens there, or not a dask scheduler
-                raise ScenarioError(f"cannot reach a dask scheduler at {scheduler} within {SCHEDULER_TIMEOUT:g} s "
-                                    f"({' '.join(str(exc).split())[:160]}); start one (`dask scheduler`) or leave "
-                                    "--scheduler out for a LocalCluster", ("--scheduler",)) from None
-        else:
-            cluster = LocalCluster(n_workers=max(workers, 1), threads_per_worker=1, processes=True,
-                                   dashboard_address=None)
-            client = Client(cluster)
-        try:
-            futures = {client.submit(fn, *args, pure=False): key for key, fn, args in tasks}
-            try:
-                for fut in as_completed(list(futures)):
-                    key = futures[fut]
-                    try:
-                        on_done(key, fut.result())
-                    except Exception as exc:  # noqa: BLE001 - a failed run is reported, the rest go on
-                        on_done(key, exc)
-            except KeyboardInterrupt:
-                client.cancel(list(futures))
-                raise
-        finally:
-            client.close()
-            if cluster is not None:
-                cluster.close()
+        _dask_map(tasks, workers, scheduler, on_done)
         return
     if workers <= 1:
         for key, fn, args in tasks:
@@ -504,11 +475,109 @@ def _executor_map(tasks, executor: str, workers: int, scheduler: str | None, on_
                 res = exc
             on_done(key, res)
     except KeyboardInterrupt:
-        for f in futures:
-            f.cancel()
-        pool.shutdown(wait=False, cancel_futures=True)
+        _stop_workers(pool)
         raise
     pool.shutdown(wait=True)
+
+
+def _dask_map(tasks, workers: int, scheduler: str | None, on_done: Callable) -> None:
+    """:func:`_executor_map` on a dask cluster: the scheduler given, or a LocalCluster of ``workers`` processes.
+
+    Ctrl-C is the parent's to handle (it cancels the runs, ends our own workers and closes the cluster). A
+    LocalCluster's workers are told to ignore SIGINT once they are up — else a terminal's Ctrl-C reaches
+    them too and they print tracebacks while they close (starting them with SIGINT ignored would lose a
+    Ctrl-C pressed during the start: the disposition is the parent's too, and multiprocessing's spawn does
+    not pass on a blocked mask). Their warnings at that moment (each cancelled run, each busy worker
+    ended) are noise to a user: logging is off from the Ctrl-C until the cluster is closed.
+    """
+    import logging
+
+    from distributed import Client, LocalCluster, as_completed
+
+    client = cluster = None
+    was = None  # logging's disable level before a Ctrl-C silenced it
+    try:
+        if scheduler:
+            try:
+                client = Client(scheduler, timeout=SCHEDULER_TIMEOUT)
+            except (OSError, TimeoutError) as exc:  # nobody listens there, or not a dask scheduler
+                raise ScenarioError(f"cannot reach a dask scheduler at {scheduler} within {SCHEDULER_TIMEOUT:g} s "
+                                    f"({' '.join(str(exc).split())[:160]}); start one (`dask scheduler`) or leave "
+                                    "--scheduler out for a LocalCluster", ("--scheduler",)) from None
+        else:
+            cluster = LocalCluster(n_workers=max(workers, 1), threads_per_worker=1, processes=True,
+                                   dashboard_address=None, silence_logs=logging.ERROR)
+            client = Client(cluster)
+            try:  # in each worker's main thread (its event loop's): from now on Ctrl-C is the parent's
+                client.run(_ignore_interrupts)
+            except Exception:  # noqa: BLE001 - a worker of another shape: its Ctrl-C only prints more
+                pass
+        futures = {client.submit(fn, *args, pure=False): key for key, fn, args in tasks}
+        try:
+            for fut in as_completed(list(futures)):
+                key = futures[fut]
+                try:
+                    on_done(key, fut.result())
+                except Exception as exc:  # noqa: BLE001 - a failed run is reported, the rest go on
+                    on_done(key, exc)
+        except KeyboardInterrupt:
+            was = logging.root.manager.disable
+            logging.disable(logging.CRITICAL)
+            client.cancel(list(futures))
+            raise
+    except KeyboardInterrupt:
+        if was is None:
+            was = logging.root.manager.disable
+            logging.disable(logging.CRITICAL)
+        if cluster is not None:
+            _end_local_workers(cluster)
+        raise
+    finally:
+        if client is not None:
+            client.close()
+        if cluster is not None:
+            cluster.close()
+        if was is not None:
+            logging.disable(was)
+
+
+def _end_local_workers(cluster) -> None:
+    """Ctrl-C on our own LocalCluster: end its worker processes at once (their runs are cancelled).
+
+    Its nannies would otherwise wait 4 s for a busy worker before killing it. A worker process found in
+    an unexpected shape of ``distributed``'s objects is left to the cluster's own close."""
+    import os
+    import signal
+
+    for nanny in list(getattr(cluster, "workers", {}).values()):
+        proc = getattr(getattr(nanny, "process", None), "process", None)
+        pid = getattr(proc, "pid", None)
+        if isinstance(pid, int) and pid > 0:
+            try:
+                os.kill(pid, signal.SIGTERM)
+            except OSError:  # already gone
+                pass
+
+
+def _stop_workers(pool) -> None:
+    """Ctrl-C: drop the queued runs and end the running ones now.
+
+    The workers ignore SIGINT (the parent decides), so ``shutdown(cancel_futures=True)`` alone let each
+    finish the run it had — 8–15 s on the warehouse before the report of the finished runs was written.
+    Their runs are lost either way (the report keeps the finished ones)."""
+    procs = list((getattr(pool, "_processes", None) or {}).values())  # pid -> Process: private, stable since 3.2
+    pool.shutdown(wait=False, cancel_futures=True)
+    terminate = getattr(pool, "terminate_workers", None)  # Python 3.14
+    if terminate is not None:
+        try:
+            terminate()
+        except Exception:  # noqa: BLE001 - already shut down
+            pass
+    for proc in procs:
+        if proc.is_alive():
+            proc.terminate()
+    for proc in procs:
+        proc.join(timeout=5)
 
 
 def _positive_int(v: Any) -> bool:

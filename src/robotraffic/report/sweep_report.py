@@ -91,6 +91,20 @@ def point_saturation(result: SweepResult, scenario) -> dict[int, tuple[float, st
     return out
 
 
+def over_100(sat: dict[int, tuple[float, str]]) -> str:
+    """The sentence that explains a delivered / offered share above 100 % (shown as 101 % or more), or ''.
+
+    Trips under way or queued at their origin when the measured span begins are delivered in it but were
+    offered before it: a backlog left by the warm-up drains. ``--warmup mser5`` starts the span later, often
+    while such a backlog is still there."""
+    over = sorted(p for p, (share, _) in sat.items() if np.isfinite(share) and share >= 1.005)
+    if not over:
+        return ""
+    return (f" Above 100 % (point{'s' if len(over) > 1 else ''} {', '.join(map(str, over))}): trips under way or "
+            "queued at their origin when the measured span began were delivered in it, offered before it — a "
+            "backlog of the warm-up draining; a longer warm-up (or run) brings the share to 100 %.")
+
+
 def _value_words(v) -> str:
     """A swept value as the scenario and sweep.csv write it (a switch ``true``, not Python's ``True``)."""
     return ("true" if v else "false") if isinstance(v, (bool, np.bool_)) else str(v)
@@ -503,7 +517,8 @@ def write_sweep_report(dest: str | Path, scenario, result: SweepResult, *, argv:
                       "mode) delivered after the warm-up over those offered after it, as `run` counts them (means "
                       "over the replications; — with a backlog, where nothing is offered in excess). Saturated: "
                       f"`simulation` where that share is below {100 * SERVED_SHARE:.0f} % (offered more than "
-                      "served), `fixed point` where the point's congestion fixed point saturated.", "", INTERVAL_METHOD]
+                      "served), `fixed point` where the point's congestion fixed point saturated." + over_100(sat),
+                      "", INTERVAL_METHOD]
             few = int(result.summary["replications"].min()) if len(result.summary) else 0
             if 2 <= few <= 3:
                 from scipy import stats
