@@ -100,10 +100,11 @@ class Slot:
     def is_free(self, direction: int = -1, robot=None) -> bool:
         """Whether a robot arriving now would get a slot at once (nobody queued before it, and the slot not held
         free for another robot — the one it is held for, ``robot``, gets it before the queue)."""
-        if self.reserved is not None:
-            if self.env.now < self.reserved_until:
-                return robot is self.reserved and self.admits(direction)
-            self.reserved = None
+        if self.reserved is not None and self.env.now < self.reserved_until:
+            return robot is self.reserved and self.admits(direction)
+        # a reservation that ran out is cleared by its lapse (due now), which serves the queue and wakes the
+        # watchers: clearing it here, in another robot's look, lost that wake-up (robots waited on an empty
+        # section for ever, reported as a deadlock)
         q = self.queue
         while q and q[0][2].token != q[0][4]:
             heapq.heappop(q)  # drop stale entries at the head
@@ -130,7 +131,8 @@ class Slot:
         del self.holders[robot]
         if not self.holders:
             self.direction = -1
-            if self.fair is not None and self.watchers and self.reserved is None:
+            if self.fair is not None and self.watchers and (self.reserved is None
+                                                             or self.env.now >= self.reserved_until):
                 self._reserve()
         if self.queue:
             self.grant()
