@@ -229,12 +229,17 @@ def test_bench_congestion_draws_its_table_with_the_same_function(tmp_path, saved
     bench.figure(str(tmp_path / "b.png"), table)
     assert (tmp_path / "b.png").stat().st_size > 5000
     ax = _figure(saved, "b.png").axes[0]
-    lines = {ln.get_label(): ln for ln in ax.get_lines()}
-    words = MODEL_STYLE["congestion"][0]
-    for lay in ("hall3x3", "hall4x4"):
-        ln = lines[f"{words} ({lay})"]
-        assert np.allclose(ln.get_ydata(), [0.004 + r / 10 for r in (0.1, 0.2, 0.3)])
-    assert len([lab for lab in lines if lab.startswith("binomial noise")]) == 2
+    from matplotlib.colors import to_rgba
+
+    colour = to_rgba(MODEL_STYLE["congestion"][1])
+    fixed = {ln.get_linestyle(): ln for ln in ax.get_lines() if to_rgba(ln.get_color()) == colour}
+    for ls, lay in zip(("-", "--"), ("hall3x3", "hall4x4")):  # one line style per layout, in sorted order
+        assert np.allclose(fixed[ls].get_ydata(), [0.004 + r / 10 for r in (0.1, 0.2, 0.3)])
+    texts = [t.get_text() for t in ax.get_legend().get_texts()]
+    # each model once, then the line style of each layout (a model × layout list ran off the figure)
+    assert texts.count(MODEL_STYLE["congestion"][0]) == 1
+    assert [t for t in texts if t.startswith("line style")] == ["line style: hall3x3", "line style: hall4x4"]
+    assert len([t for t in texts if t.startswith("binomial noise")]) == 1
 
 
 def test_a_saturated_fixed_point_has_no_row_and_the_summary_says_so(tmp_path):

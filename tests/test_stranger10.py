@@ -64,3 +64,69 @@ def test_a_fleet_inside_the_guarantee_with_single_lane_connectors_does_not_freez
     assert "halted" not in se and "deadlock" not in se and "gridlock" not in se, se
     assert not (tmp_path / "r" / "deadlocks.csv").exists() or len(
         (tmp_path / "r" / "deadlocks.csv").read_text().splitlines()) <= 1
+
+
+def test_a_share_just_below_the_saturation_line_is_not_printed_on_it():
+    """89.5 % served was flagged "below 90 %" and printed "90 %": one decimal where whole per cent would cross
+    the line, whole per cent elsewhere."""
+    from robotraffic.report.sim_tables import SERVED_SHARE, pct
+
+    assert SERVED_SHARE == 0.9
+    assert pct(1375 / 1536) == "89.5 %" and pct(0.8996) == "90.0 %"  # below the line: never "90 %"
+    assert pct(0.9) == "90 %" and pct(0.904) == "90 %" and pct(0.5) == "50 %" and pct(1.0) == "100 %"
+
+
+def _fleet_table(rows):
+    import pandas as pd
+
+    return pd.DataFrame([{"robots": n, "replications": 5, "tasks_per_hour": tph, "served_share": share,
+                          "gridlocks": 0, "halted_runs": halted} for n, tph, share, halted in rows])
+
+
+def test_the_knee_stands_when_it_serves_the_tasks_offered_whatever_larger_fleets_did():
+    """10–32 robots served 100 % of the 144 tasks/h offered, 48 froze once: the summary said the knee "may lie
+    beyond" 48 — it cannot, no fleet serves more than is offered. Where the knee serves too few it may."""
+    from robotraffic.report.fleet_report import knee_words
+    from robotraffic.sweep import knee_and_collapse
+
+    table = _fleet_table([(4, 72.6, 0.5, 0), (10, 143.8, 1.0, 0), (32, 144.4, 1.0, 0), (48, 120.0, 0.83, 1)])
+    verdict = knee_and_collapse(table)
+    assert verdict["knee"] == 10
+    words = knee_words(table, verdict)
+    assert "48" in words and "stands" in words and "may lie beyond" not in words
+    short = _fleet_table([(4, 72.6, 0.5, 0), (10, 100.0, 0.7, 0), (48, 20.0, 0.1, 1)])
+    v2 = knee_and_collapse(short)
+    assert v2["knee"] == 10 and "may lie beyond" in knee_words(short, v2)
+    assert knee_words(_fleet_table([(4, 72.6, 0.5, 0), (10, 143.8, 1.0, 0)]), knee_and_collapse(
+        _fleet_table([(4, 72.6, 0.5, 0), (10, 143.8, 1.0, 0)]))) == ""
+
+
+def test_fleet_size_says_why_runs_froze_on_a_layout_outside_the_guarantee(tmp_path, capsys):
+    """A capacity-1 dock at the end of a single-lane spur (outside avoid-deadlocks' guarantee: `check` says so)
+    froze the stranger's fleets; fleet-size reported the freezes but not why."""
+    import os
+
+    import yaml
+    from helpers import run_cli
+
+    doc = yaml.safe_load(open(os.path.join(os.path.dirname(__file__), "data", "picking.yaml")))
+    for n in doc["network"]["nodes"]:
+        if n["id"] == "P1":
+            n["capacity"] = 1
+    for e in doc["network"]["edges"]:
+        if {e["from"], e["to"]} == {"P1", "C2"}:
+            e["single_lane"] = True
+            e.pop("lanes", None)
+    doc["simulation"]["duration"] = 3600
+    doc["simulation"]["warmup"] = 300
+    f = tmp_path / "p.yaml"
+    f.write_text(yaml.safe_dump(doc))
+    code, so, se = run_cli(capsys, "fleet-size", f, "--robots", "8,24", "--replications", "2", "--no-figures",
+                           "--out", tmp_path / "fs")
+    assert code == 0, se
+    summary = (tmp_path / "fs" / "summary.md").read_text()
+    import pandas as pd
+
+    assert pd.read_csv(tmp_path / "fs" / "fleet_size.csv")["halted_runs"].sum() > 0  # runs froze (seeded)
+    assert "**Why runs froze:** The layout is outside avoid-deadlocks' guarantee" in summary and "P1" in summary
+    assert "outside avoid-deadlocks' guarantee" in se

@@ -782,13 +782,13 @@ def fleet_size_cmd(
         elif r.gridlocks > 0:
             _warn(f"{int(r.robots)} robots: {int(r.gridlocks)} freeze(s) that operator moves cleared (on_gridlock: "
                   "clear; no run halted): the runs went on, and their tasks/h include robots moved by hand")
-    from .report.sim_tables import SERVED_SHARE
+    from .report.sim_tables import SERVED_SHARE, pct
 
     from .report.fleet_report import none_serves, shortfall_reason
 
     for r in table.itertuples():
         if r.served_share < SERVED_SHARE:
-            _warn(f"{int(r.robots)} robots: the fleet served {100 * r.served_share:.0f} % of the tasks that arrived "
+            _warn(f"{int(r.robots)} robots: the fleet served {pct(r.served_share)} of the tasks that arrived "
                   f"after the warm-up ({shortfall_reason(table, int(r.robots))})")
     from .layout_checks import oversized_fleets
 
@@ -802,11 +802,13 @@ def fleet_size_cmd(
 
     knee = (("no knee: every fleet size tried had runs halted by a freeze" if all_froze(table) else "no task served")
             if verdict["knee"] is None else f"knee at {verdict['knee']} robots ({verdict['knee_tph']:.1f} tasks/h)")
-    from .report.fleet_report import froze_beyond
+    from .report.fleet_report import guarantee_line, knee_words
 
-    if verdict["knee"] is not None and froze_beyond(table, verdict["knee"]):
-        knee += (f" among the sizes that ran without a freeze ({', '.join(map(str, froze_beyond(table, verdict['knee'])))}"
-                 " froze: the knee may lie beyond)")
+    if verdict["knee"] is not None and knee_words(table, verdict):
+        knee += f" among the sizes that ran without a freeze ({knee_words(table, verdict)})"
+    why = guarantee_line(sc, table)
+    if why:
+        _warn(why)
     if verdict["knee"] is not None and verdict["knee"] == max(sizes):
         if verdict["knee_share"] >= SERVED_SHARE:
             knee += ", the largest fleet tried, which serves the tasks offered (the task rate sets the throughput)"

@@ -205,13 +205,19 @@ def congestion_error(path: Path, rows: Sequence[dict], title: str, *, x_label: s
     """
     from .figures import plt
 
+    import textwrap
+
+    from matplotlib.lines import Line2D
+
     fig, ax = plt.subplots(figsize=(7.0, 6.2), dpi=110)
     groups = sorted({str(r[group]) for r in rows}) if group else [None]
     styles = ["-", "--", ":", "-."]
+    # the models once (colour and marker), the groups once (line style): a model × group list ran off the
+    # figure's sides with two swept keys
+    seen: set[str] = set()
     for gi, g in enumerate(groups):
         sel = [r for r in rows if g is None or str(r[group]) == g]
         ls = styles[gi % len(styles)]
-        suffix = f" ({g})" if g is not None and len(groups) > 1 else ""
         for m, (words, colour, marker) in MODEL_STYLE.items():
             if m == "congestion" and notes:
                 by: dict[str, list[str]] = {}
@@ -223,7 +229,8 @@ def congestion_error(path: Path, rows: Sequence[dict], title: str, *, x_label: s
             if pts:
                 xs, ys = zip(*pts)
                 ax.plot(xs, ys, ls=ls, marker=marker, color=colour, ms=6, mfc="none" if marker != "x" else colour,
-                        label=words + suffix if gi == 0 or len(groups) > 1 else None)
+                        label=words if m not in seen else None)
+                seen.add(m)
         noise: dict[float, float] = {}
         for r in sel:  # one noise level per rate (the same simulated fractions for every model)
             if np.isfinite(r["noise"]) and r["noise"] > 0:
@@ -232,7 +239,8 @@ def congestion_error(path: Path, rows: Sequence[dict], title: str, *, x_label: s
             xs, ys = zip(*sorted(noise.items()))
             # a short dash at each rate, so one point alone still shows its noise level
             ax.plot(xs, ys, ls=(0, (4, 2)) if ls == "-" else ls, color="0.45", lw=1.4, marker="_", ms=14, mew=1.6,
-                    label=noise_label + suffix if gi == 0 or len(groups) > 1 else None)
+                    label=noise_label if "noise" not in seen else None)
+            seen.add("noise")
     rates = {float(r["arrival_rate"]) for r in rows}
     if len(rates) == 1 and next(iter(rates)) > 0:  # one rate: from 0 to twice it, not a sliver around it
         ax.set_xlim(0, 2 * next(iter(rates)))
@@ -242,14 +250,20 @@ def congestion_error(path: Path, rows: Sequence[dict], title: str, *, x_label: s
     if ax.get_legend_handles_labels()[0]:
         ax.set_yscale("log")
         ax.grid(which="both", axis="y", color="0.92", lw=0.6)
-        ax.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.12), ncol=1, frameon=False)
+        handles, labels = ax.get_legend_handles_labels()
+        labels = [textwrap.fill(t, 100) for t in labels]
+        if len(groups) > 1:  # one entry per line style, after the models
+            handles += [Line2D([], [], color="0.3", ls=styles[gi % len(styles)]) for gi in range(len(groups))]
+            labels += [f"line style: {g}" for g in groups]
+        ax.legend(handles, labels, fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.12), ncol=1,
+                  frameon=False)
     else:  # every error 0 (each pair has one way: every model gives the simulated fractions exactly)
         ax.set_yticks([])
         ax.text(0.5, 0.5, "every model's node-visit error is 0 wherever it was compared\n"
                 "(congestion_error.csv): nothing to draw on a log scale",
                 transform=ax.transAxes, ha="center", va="center", fontsize=10, color="0.3")
     fig.tight_layout()
-    fig.savefig(path)
+    fig.savefig(path, bbox_inches="tight")  # the legend below the axes, whole
     plt.close(fig)
 
 

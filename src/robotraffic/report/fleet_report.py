@@ -43,6 +43,37 @@ def froze_beyond(table: pd.DataFrame, robots: int) -> list[int]:
     return [int(r) for r, h in zip(table["robots"], table["halted_runs"]) if int(r) > robots and h > 0]
 
 
+def knee_words(table: pd.DataFrame, verdict: dict) -> str:
+    """What the larger fleets that froze say about the knee: '' when none froze; the knee "may lie beyond"
+    them when it does not serve the tasks offered (a larger fleet without the freezes might serve more);
+    when it does (served / offered at least ``SERVED_SHARE``) no fleet can serve more than is offered, so
+    the knee stands and the freezes are a warning about the larger fleets only."""
+    from .sim_tables import SERVED_SHARE
+
+    beyond = froze_beyond(table, verdict["knee"]) if verdict["knee"] is not None else []
+    if not beyond:
+        return ""
+    sizes = ", ".join(map(str, beyond))
+    if verdict["knee_share"] >= SERVED_SHARE:
+        return (f"the larger fleets {sizes} had runs that froze; the knee already serves the tasks offered "
+                f"(served / offered {100 * verdict['knee_share']:.0f} %), so it stands")
+    return f"the larger fleets {sizes} had runs that froze, so the knee may lie beyond them once the freezes are removed"
+
+
+def guarantee_line(scenario, table: pd.DataFrame) -> str:
+    """When runs froze under avoid-deadlocks on a layout outside its guarantee: which places put it
+    outside and the remedy (check and run say the same); '' otherwise."""
+    if scenario.simulation.traffic_control != "avoid-deadlocks" or not (table["halted_runs"] > 0).any():
+        return ""
+    from ..sim.control import GUARANTEE_REMEDY, guarantee_problems
+
+    problems = guarantee_problems(scenario)
+    if not problems:
+        return ""
+    return ("the layout is outside avoid-deadlocks' guarantee (" + "; ".join(problems) + f"), which is why runs "
+            f"can freeze; {GUARANTEE_REMEDY}")
+
+
 def shortfall_reason(table: pd.DataFrame, robots: int) -> str:
     """Why a fleet of ``robots`` serves too few of the tasks offered, in words: too few robots when a larger
     fleet tried serves more tasks per hour; the network when the best tried is this fleet or a smaller one
@@ -153,12 +184,12 @@ def write_fleet_size_report(dest: str | Path, scenario, result: SweepResult, tab
                       + ".** A run halted by a freeze serves nothing after it: its tasks/h count the whole shift, "
                       "and a fleet size with halted runs is no knee (`halted`, `gridlocks`, `gridlock_time` per run in "
                       "`sweep.csv`).", ""]
-        from .sim_tables import SERVED_SHARE
+        from .sim_tables import SERVED_SHARE, pct
 
         short = table[table["served_share"] < SERVED_SHARE]  # NaN (a backlog) compares False
         if len(short):
             lines += ["**Warning: the fleet does not keep up with the tasks offered at "
-                      + "; ".join(f"{int(r.robots)} robots ({100 * r.served_share:.0f} % of the tasks that arrived "
+                      + "; ".join(f"{int(r.robots)} robots ({pct(r.served_share)} of the tasks that arrived "
                                   f"were served: {shortfall_reason(table, int(r.robots))})" for r in short.itertuples())
                       + ".** Tasks pile up there: its waits and tasks/h are those of a saturated fleet, not of the "
                       "traffic offered (`served_share` in `fleet_size.csv`).", ""]
@@ -205,7 +236,7 @@ def write_fleet_size_report(dest: str | Path, scenario, result: SweepResult, tab
         ]
         for r in table.itertuples():
             ci = "" if math.isnan(r.ci_low) else f" ({r.ci_low:.1f}, {r.ci_high:.1f})"
-            share = "—" if not np.isfinite(r.served_share) else f"{100 * r.served_share:.0f} %"
+            share = "—" if not np.isfinite(r.served_share) else pct(r.served_share)
             lines.append(f"| {int(r.robots)} | {int(r.replications)} | {_num(r.tasks_per_hour)}{ci} | {share} | "
                          f"{_num(r.mean_trip_time)} | {_num(r.mean_wait, 2)} | {int(r.gridlocks)} | {int(r.halted_runs)} |")
         lines += ["", "Served / offered: the tasks served after the warm-up over the tasks that arrived after it "
@@ -222,8 +253,7 @@ def write_fleet_size_report(dest: str | Path, scenario, result: SweepResult, tab
                 f"**Knee: {verdict['knee']} robots** — the smallest fleet whose tasks/h "
                 f"({verdict['knee_tph']:.1f}) is within 5 % of the best ({verdict['best_tph']:.1f} tasks/h with "
                 f"{verdict['best']} robots); "
-                + (f"the larger fleets tried ({', '.join(map(str, froze_beyond(table, verdict['knee'])))} robots) "
-                   "had runs that froze, so the knee may lie beyond them once the freezes are removed."
+                + (knee_words(table, verdict) + "."
                    if froze_beyond(table, verdict["knee"]) else
                    ("it is the largest fleet tested, but it serves the tasks offered (served / offered "
                     f"{100 * verdict['knee_share']:.0f} %): the task rate, not the fleet, sets the throughput."
@@ -232,6 +262,9 @@ def write_fleet_size_report(dest: str | Path, scenario, result: SweepResult, tab
                    if verdict["knee"] == int(table["robots"].max())
                    else _beyond_knee(table, verdict)))
         lines.append("")
+        why = guarantee_line(scenario, table)
+        if why:
+            lines += [f"**Why runs froze:** {why[0].upper()}{why[1:]}.", ""]
         if verdict["collapse"] or verdict["frozen"]:
             what = []
             if verdict["collapse"]:

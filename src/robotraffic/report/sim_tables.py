@@ -24,6 +24,15 @@ SERVED_SHARE = 0.9
 """Open mode: fewer trips completed than this share of the trips offered after the warm-up says the
 network is saturated at this arrival rate (the summary, the terminal and the sweep's ``saturated`` mark)."""
 
+
+def pct(share: float) -> str:
+    """A served / offered share as a percentage: whole per cent, but with one decimal where whole per cent
+    would round it across ``SERVED_SHARE`` (89.5 % flagged "below 90 %" read "90 %")."""
+    whole = f"{100 * share:.0f}"
+    if (share < SERVED_SHARE) != (float(whole) < 100 * SERVED_SHARE):
+        return f"{100 * share:.1f} %"
+    return f"{whole} %"
+
 MODEL_WORDS = {"paper": "the paper's ξ", "shortest": "shortest-way loads", "congestion": "congestion ξ (fixed point)",
                "congestion (measured q)": "congestion ξ (measured q)"}
 """The load models of :data:`robotraffic.validation.MODEL_COLUMNS` in words."""
@@ -63,9 +72,9 @@ def saturation_line(scenario, results: list[SimResult]) -> str | None:
             return None
         if froze:
             return (f"{offered} tasks arrived after the warm-up, {served} were delivered in that time "
-                    f"({100 * served / offered:.0f} %) — because {froze}, not for want of robots or capacity")
+                    f"({pct(served / offered)}) — because {froze}, not for want of robots or capacity")
         return (f"the fleet is saturated: {offered} tasks arrived after the warm-up, {served} were delivered in that time "
-                f"({100 * served / offered:.0f} %); the {cfg.fleet.robots} robots cannot keep up with this "
+                f"({pct(served / offered)}); the {cfg.fleet.robots} robots cannot keep up with this "
                 "arrival rate")
     offered, done, queued, unfinished = offered_served(scenario, results)
     growth = [(res.replication, *res.growth()) for res in results]
@@ -74,15 +83,15 @@ def saturation_line(scenario, results: list[SimResult]) -> str | None:
         counts = "; ".join(f"replication {r}: {a} → {b} → {c}" for r, a, b, c in sorted(grown)[:3])
         return (f"the simulation is saturated: the trips in the system grew steadily (at the warm-up's end, midway, "
                 f"at the end — {counts}), although {done} of the {offered} trips offered after the warm-up were "
-                f"delivered ({100 * done / offered:.0f} %): the queues have no steady state, a longer run delivers "
+                f"delivered ({pct(done / offered)}): the queues have no steady state, a longer run delivers "
                 "a smaller share and the waits keep growing")
     if not offered or done >= SERVED_SHARE * offered:
         return None
     if froze:
         return (f"{offered} trips offered after the warm-up, {done} delivered in that time "
-                f"({100 * done / offered:.0f} %) — because {froze}, not for want of capacity")
+                f"({pct(done / offered)}) — because {froze}, not for want of capacity")
     return (f"the simulation is saturated: {offered} trips offered after the warm-up, {done} delivered in that time "
-            f"({100 * done / offered:.0f} %); {unfinished} unfinished at the end (those of the warm-up included), "
+            f"({pct(done / offered)}); {unfinished} unfinished at the end (those of the warm-up included), "
             f"{queued} of them still waiting at their origin")
 
 

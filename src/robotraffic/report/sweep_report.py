@@ -67,7 +67,7 @@ def point_saturation(result: SweepResult, scenario) -> dict[int, tuple[float, st
     count as `run`'s saturation sentence. The mark names what saturated — ``simulation`` (that share
     below ``sim_tables.SERVED_SHARE``), ``fixed point`` (the point's congestion fixed point saturated,
     arrival-rate sweeps under shortest-unless-occupied routing, the routing it models) — or is empty."""
-    from .sim_tables import SERVED_SHARE
+    from .sim_tables import SERVED_SHARE, pct
 
     out: dict[int, tuple[float, str]] = {}
     if not len(result.summary):
@@ -83,7 +83,7 @@ def point_saturation(result: SweepResult, scenario) -> dict[int, tuple[float, st
             marks.append("simulation" + (f" ({halted} of {d['replications']} runs halted)" if halted
                                          else " (queues growing)" if growing and share >= SERVED_SHARE else ""))
         elif not open_mode and share < SERVED_SHARE:
-            marks.append(f"simulation ({100 * share:.0f} % of the tasks served)")
+            marks.append(f"simulation ({pct(share)} of the tasks served)")
         routing = d.get("simulation.routing", scenario.simulation.routing)
         if result.congestion_status.get(p) == "saturated" and routing == "shortest-unless-occupied":
             marks.append("fixed point")  # the model of that routing only (another's fixed point is a comparison)
@@ -231,6 +231,8 @@ def frozen_points(result: SweepResult) -> list[str]:
 
 def saturated_points(result: SweepResult, scenario) -> list[str]:
     """The warnings of ``robotraffic sweep``: one line per point where something saturated."""
+    from .sim_tables import pct
+
     lines = []
     for p, (share, mark) in point_saturation(result, scenario).items():
         if not mark:
@@ -240,10 +242,10 @@ def saturated_points(result: SweepResult, scenario) -> list[str]:
         what = []
         if "simulation" in mark and row.get("simulation.mode", scenario.simulation.mode) == "fleet":  # mode swept
             served = _fleet_served_share(row)
-            what.append(f"the fleet served {100 * served:.0f} % of the tasks that arrived (offered more than served"
+            what.append(f"the fleet served {pct(served)} of the tasks that arrived (offered more than served"
                         + ("; runs froze there: see below" if row.get("frozen_runs", 0) > 0 else "") + ")")
         elif "simulation" in mark:
-            what.append(f"the simulation delivered {100 * share:.0f} % of the trips offered after the warm-up "
+            what.append(f"the simulation delivered {pct(share)} of the trips offered after the warm-up "
                         "(offered more than served" + ("; runs froze there: see below" if row.get("frozen_runs", 0) > 0
                                                        else "") + ")")
             if row.get("saturated_runs", 0) > 0:
@@ -475,7 +477,7 @@ def write_sweep_report(dest: str | Path, scenario, result: SweepResult, *, argv:
                           + ".** The network does not serve the traffic offered there; their figures cover only the "
                           "time before the halt (`saturated_runs` in `sweep_summary.csv`, `halt_reason` in `sweep.csv`).",
                           ""]
-            from .sim_tables import SERVED_SHARE
+            from .sim_tables import SERVED_SHARE, pct
 
             sat = point_saturation(result, scenario)
 
@@ -507,7 +509,7 @@ def write_sweep_report(dest: str | Path, scenario, result: SweepResult, *, argv:
                     f"| {d['point']} | " + " | ".join(str(d[k]) for k in keys) + f" | {d['replications']} | "
                     f"{_mean_ci(d, 'mean_wait')} | "
                     f"{d['throughput_per_hour_mean']:.1f} | {d['tasks_per_hour_mean']:.1f} | "
-                    f"{'—' if not np.isfinite(share) else f'{100 * share:.0f} %'} | "
+                    f"{'—' if not np.isfinite(share) else pct(share)} | "
                     f"{('**' + mark + '**') if mark else '—'} | {d['frozen_runs']} |"
                 )
             lines += ["", "Tasks served are the loaded trips in fleet mode (every trip in open mode); the empty "
