@@ -2,6 +2,9 @@
 
 from __future__ import annotations
 
+import numpy as np
+import pytest
+
 from robotraffic.report.sweep_report import over_100
 
 
@@ -130,3 +133,83 @@ def test_fleet_size_says_why_runs_froze_on_a_layout_outside_the_guarantee(tmp_pa
     assert pd.read_csv(tmp_path / "fs" / "fleet_size.csv")["halted_runs"].sum() > 0  # runs froze (seeded)
     assert "**Why runs froze:** The layout is outside avoid-deadlocks' guarantee" in summary and "P1" in summary
     assert "outside avoid-deadlocks' guarantee" in se
+
+
+# ---------------------------------------------------------------- stranger A: analytic loads on graphs of their own
+def _grid_doc(eps: float) -> dict:
+    """A 4 × 3 grid of crossings 10 m apart with four docks (W, E, N, Sd) and uneven demand (stranger A's s3)."""
+    nodes = [{"id": f"g{i}{j}", "x": 10 * i, "y": 10 * j} for i in range(4) for j in range(3)]
+    nodes += [{"id": "W", "x": -5, "y": 0, "kind": "dock"}, {"id": "E", "x": 35, "y": 20, "kind": "dock"},
+              {"id": "N", "x": 10, "y": 25, "kind": "dock"}, {"id": "Sd", "x": 20, "y": -5, "kind": "dock"}]
+    edges = [{"from": f"g{i}{j}", "to": f"g{i + 1}{j}"} for i in range(3) for j in range(3)]
+    edges += [{"from": f"g{i}{j}", "to": f"g{i}{j + 1}"} for i in range(4) for j in range(2)]
+    edges += [{"from": "W", "to": "g00"}, {"from": "E", "to": "g32"}, {"from": "N", "to": "g12"},
+              {"from": "Sd", "to": "g20"}]
+    demand = [{"from": "W", "to": "E", "share": 6}, {"from": "E", "to": "W", "share": 3},
+              {"from": "W", "to": "N", "share": 1}, {"from": "Sd", "to": "N", "share": 2},
+              {"from": "N", "to": "Sd", "share": 0.5}, {"from": "E", "to": "Sd", "share": 1.5}]
+    return {"name": "s3-grid", "seed": 3, "network": {"nodes": nodes, "edges": edges}, "demand": demand,
+            "loads": {"rule": "edge-simple", "method": "exact", "eps": eps}}
+
+
+def test_pruned_loads_are_shown_as_lower_bounds_with_their_upper_ends(tmp_path, capsys):
+    """With eps = 0.05 the summary ranked the pruned (lower-bound) loads as loads — g00 first at 0.598 while the
+    exact busiest crossing is another — and the rule table pruned node-simple too without a word. Now the totals'
+    bound Σ share × bound is given, every row has its upper end, the table's rules their pruning, the map says
+    'lower bounds'; and the exact loads (eps = 0) lie inside [value, at most] for every row shown."""
+    import yaml
+    from helpers import run_cli
+
+    from robotraffic.loads import analytic_loads
+    from robotraffic.network import RoadNetwork
+    from robotraffic.report import total_bound
+    from robotraffic.scenario import parse_scenario
+
+    f = tmp_path / "g.yaml"
+    f.write_text(yaml.safe_dump(_grid_doc(0.05)))
+    code, _, se = run_cli(capsys, "loads", f, "--out", tmp_path / "r", "--no-figures")
+    assert code == 0, se
+    summary = (tmp_path / "r" / "summary.md").read_text()
+    pruned = analytic_loads(parse_scenario(_grid_doc(0.05)))
+    tb = total_bound(pruned)
+    assert tb == pytest.approx(sum(od.share * od.bound for od in pruned.per_od)) and tb > 0.1
+    assert "**Pruned: the loads below are lower bounds**" in summary and f"{tb:.3g} higher" in summary
+    exact_sc = parse_scenario(_grid_doc(0.0))
+    exact = analytic_loads(exact_sc)
+    net = RoadNetwork(exact_sc)
+    rows = [r for r in summary.split("### Most loaded crossings and waypoints")[1].split("###")[0].splitlines()
+            if r.startswith("| g")]
+    assert rows
+    for r in rows:
+        nid, lo, _visits, hi = [c.strip() for c in r.strip("|").split("|")]
+        true = float(exact.node_xi[net.index[nid]])
+        assert float(lo) - 5e-5 <= true <= float(hi) + 5e-5  # the exact ξ inside [shown, at most]
+    table = summary.split("rule by rule")[1]
+    assert "pruned: each load up to" in table and "| exact |" in table and "**Pruned rules:** edge-simple, node-simple" in table
+    # eps 0: no column, no warning
+    f.write_text(yaml.safe_dump(_grid_doc(0.0)))
+    code, _, se = run_cli(capsys, "loads", f, "--out", tmp_path / "r0", "--no-figures")
+    s0 = (tmp_path / "r0" / "summary.md").read_text()
+    assert code == 0 and "lower bounds" not in s0 and "at most" not in s0
+
+
+def test_sections_between_the_same_two_nodes_are_drawn_side_by_side():
+    """Two one-way sections p→q and q→p were drawn on top of each other (one colour, their arrowheads merged
+    into a two-way mark): each is shifted sideways by half the gap, in opposite directions, the same length."""
+    from robotraffic.network import RoadNetwork
+    from robotraffic.report.figures import PARALLEL_GAP, section_segments
+    from robotraffic.scenario import parse_scenario
+
+    doc = {"name": "pair", "network": {"nodes": [{"id": "p", "x": 0, "y": 0, "kind": "dock"},
+                                                  {"id": "q", "x": 20, "y": 0, "kind": "dock"},
+                                                  {"id": "r", "x": 10, "y": 10}],
+                                        "edges": [{"id": "pq", "from": "p", "to": "q", "oneway": True},
+                                                  {"id": "qp", "from": "q", "to": "p", "oneway": True},
+                                                  {"from": "p", "to": "r"}, {"from": "r", "to": "q"}]}}
+    net = RoadNetwork(parse_scenario(doc))
+    segs = section_segments(net)
+    gap = PARALLEL_GAP * 20.0
+    pq, qp = segs[net.section_index["pq"]], segs[net.section_index["qp"]]
+    assert np.allclose(pq[:, 1], -gap / 2) and np.allclose(qp[:, 1], gap / 2)  # apart by the gap, across the line
+    assert np.allclose(pq[:, 0], [0, 20]) and np.allclose(qp[:, 0], [20, 0])
+    assert np.allclose(segs[net.section_index["p-r"]], [[0, 0], [10, 10]])  # alone between its nodes: not moved

@@ -64,12 +64,30 @@ def _top(names: list[str], values: np.ndarray, k: int = 8) -> list[tuple[str, fl
     return [(names[i], float(values[i])) for i in order[:k]]
 
 
+RANK_SLACK = 0.005
+"""A pruning bound on the totals above this may reorder the busiest nodes and sections: the summary's tables
+then give each row's upper end and say the order is not certain."""
+
+
+def total_bound(res: LoadsResult) -> float:
+    """What pruning may have left out of a demand-weighted total: Σ_k share_k · bound_k over the pairs
+    (exact enumeration pruned at ``loads.eps``; 0 for Monte Carlo pairs, whose error is their standard
+    error). Every total node ξ, and every section's passes under the two simple rules (a trip passes a
+    section once at most), lies in [value, value + this]."""
+    return float(sum(od.share * od.bound for od in res.per_od if od.bound))
+
+
 def loads_map_values(scenario: Scenario, net: RoadNetwork, res: LoadsResult) -> tuple[np.ndarray, np.ndarray, str]:
     """What the report's load map shows: the node loads ξ, each section's traversals per trip
     (both directions summed) and the title; ``loads`` also sends them to the figure helper as soon
-    as the loads are known (``figure_worker.loads_map_early``)."""
+    as the loads are known (``figure_worker.loads_map_early``). Pruned loads are lower bounds: the
+    title says so, with how much higher each may be."""
     fwd, bwd = section_loads(net, res.arc_traversals)
-    return res.node_xi, fwd + bwd, f"{scenario.name}: loads ξ, rule {res.rule}"
+    title = f"{scenario.name}: loads ξ, rule {res.rule}"
+    b = total_bound(res)
+    if b > RANK_SLACK:
+        title += f"\nlower bounds: pruned at eps = {scenario.loads.eps:g}, each load may be up to {b:.3g} higher"
+    return res.node_xi, fwd + bwd, title
 
 
 def loads_markdown(scenario: Scenario, net: RoadNetwork, res: LoadsResult, figure: str | None) -> str:
@@ -99,12 +117,21 @@ def loads_markdown(scenario: Scenario, net: RoadNetwork, res: LoadsResult, figur
         worst = max(float(np.max(od.node_xi_se)) for od in mc)
         lines += ["", f"Monte Carlo pairs: largest standard error of a node ξ is {worst:.2g} (σ/√N)."]
     b = res.bound
+    tb = total_bound(res)
+    wide = tb > RANK_SLACK  # the pruned mass may reorder the tables below
+    simple = res.rule in ("edge-simple", "node-simple")  # a trip passes a section once at most
     if b:
         lines += ["", f"Pruning with eps = {scenario.loads.eps:g} dropped at most {b:.3g} probability per pair: "
-                  "every exact ξ lies in [ξ, ξ + bound]."]
+                  f"every exact ξ lies in [ξ, ξ + bound]; the demand-weighted totals in [ξ, ξ + {tb:.3g}]."]
+    if wide:
+        lines += ["", f"**Pruned: the loads below are lower bounds**, each up to {tb:.3g} higher (the column "
+                  "*at most*): where that exceeds the gaps between rows, their order, and which node or section "
+                  "carries the most, is not certain. Lower `loads.eps` (0 prunes nothing) for a ranking."]
     lines += ["", "### Most loaded crossings and waypoints", ""]
-    lines += table("| node | ξ (visit probability) | expected visits |", "|---|---:|---:|",
-                   [f"| {nid} | {v:.4f} | {res.node_visits[net.index[nid]]:.4f} |"
+    lines += table("| node | ξ (visit probability) | expected visits |" + (" ξ at most |" if wide else ""),
+                   "|---|---:|---:|" + ("---:|" if wide else ""),
+                   [f"| {nid} | {v:.4f} | {res.node_visits[net.index[nid]]:.4f} |" + (f" {min(v + tb, 1.0):.4f} |"
+                                                                                      if wide else "")
                     for nid, v in (_top(crossing_ids, res.node_xi[cross_idx]) if crossing_ids else [])],
                    "No crossings or waypoints: every node is a dock.")
     lines += ["", "### Most loaded road sections", ""]
@@ -114,8 +141,10 @@ def loads_markdown(scenario: Scenario, net: RoadNetwork, res: LoadsResult, figur
         s = net.sections[net.section_index[sid]]
         sec_rows.append(
             f"| {sid} | {net.node_ids[s.u]} | {net.node_ids[s.v]} | {fwd[s.index]:.4f} | {bwd[s.index]:.4f} | {v:.4f} |"
+            + (f" {min(v + tb, 1.0):.4f} |" if wide and simple else "")
         )
-    lines += table("| section | from | to | ξ forward | ξ backward | ξ |", "|---|---|---|---:|---:|---:|", sec_rows,
+    lines += table("| section | from | to | ξ forward | ξ backward | ξ |" + (" ξ at most |" if wide and simple else ""),
+                   "|---|---|---|---:|---:|---:|" + ("---:|" if wide and simple else ""), sec_rows,
                    "No road sections.")
     if figure:
         lines += [
@@ -167,9 +196,14 @@ def rule_comparison(net: RoadNetwork, by_rule: dict[str, LoadsResult | None] | N
         "|---|---|---|---|---|",
     ]
     holds = 0
+    pruned = {rule: total_bound(res) for rule, res in by_rule.items() if res is not None}
+    wide = {rule: b for rule, b in pruned.items() if b > RANK_SLACK}
+    if wide:  # a column for each rule's pruning, and a warning where it may reorder the peaks
+        lines[-2] = lines[-2] + " pruned: each load up to |"
+        lines[-1] = lines[-1] + "---:|"
     for rule, res in by_rule.items():
         if res is None:
-            lines.append(f"| {rule} | out of reach (limits) | | | |")
+            lines.append(f"| {rule} | out of reach (limits) | | | |" + (" |" if wide else ""))
             continue
         xi = {i: float(res.node_xi[i]) for i in crossings}
         vis = {i: float(res.node_visits[i]) for i in crossings}
@@ -186,10 +220,15 @@ def rule_comparison(net: RoadNetwork, by_rule: dict[str, LoadsResult | None] | N
         lines.append(
             f"| {rule} | {tops(top_xi, xi)} | {tops(top_v, vis)} | "
             f"{'yes' if holds_xi else 'no'} | {'yes' if holds_v else 'no'} |"
+            + ((f" +{pruned[rule]:.3g} |" if pruned[rule] > 0 else " exact |") if wide else "")
         )
     lines += ["", f"Here the statement holds in {holds} of the {2 * len(by_rule)} rule × measure combinations. "
               "Whether it holds depends on the rule and on the measure: visit probability counts a trip once, "
               "expected visits counts every pass, and the memoryless rules let trips return."]
+    if wide:
+        lines += ["", f"**Pruned rules:** {', '.join(wide)} {'were' if len(wide) > 1 else 'was'} enumerated with "
+                  "`loads.eps` pruning, so their loads are lower bounds (each up to the figure in the last "
+                  "column higher): their peaks, and the verdicts on them, are not certain."]
     return "\n".join(lines)
 
 

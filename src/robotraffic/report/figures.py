@@ -153,14 +153,55 @@ def _once_per_draw(leg):
     return best
 
 
+PARALLEL_GAP = 0.025
+"""Sections between the same two nodes (a one-way pair, parallel lanes given as sections) are drawn side by
+side, this share of the network's extent apart: on top of each other one hid the other's load and their
+arrowheads merged into a two-way mark."""
+
+
+def section_segments(net: RoadNetwork) -> list[np.ndarray]:
+    """The line drawn for each section, ``[[x_u, y_u], [x_v, y_v]]`` in metres: the straight line between its
+    nodes, shifted sideways where several sections join the same two nodes (:data:`PARALLEL_GAP`), the k-th of
+    n by (k − (n − 1)/2) × gap along the normal of the line from the lower to the higher node index."""
+    segs = [net.xy[[s.u, s.v]].astype(float) for s in net.sections]
+    span = np.ptp(net.xy, axis=0) if len(net.xy) else np.zeros(2)
+    gap = PARALLEL_GAP * max(float(np.max(span)) if span.size else 0.0, 1e-9)
+    for members in _parallel_groups(net):
+        first = net.sections[members[0]]
+        u, v = min(first.u, first.v), max(first.u, first.v)
+        d = net.xy[v] - net.xy[u]
+        length = float(np.hypot(*d))
+        if length <= 0:
+            continue
+        normal = np.array([-d[1], d[0]]) / length
+        for k, i in enumerate(members):
+            segs[i] = segs[i] + (k - (len(members) - 1) / 2) * gap * normal
+    return segs
+
+
+def _parallel_groups(net: RoadNetwork) -> list[list[int]]:
+    """Indices of the sections that join the same two nodes, by pair, two or more a pair (sorted)."""
+    groups: dict[tuple[int, int], list[int]] = {}
+    for s in net.sections:
+        groups.setdefault((min(s.u, s.v), max(s.u, s.v)), []).append(s.index)
+    return [sorted(m) for m in groups.values() if len(m) > 1]
+
+
 def oneway_arrows(ax, net: RoadNetwork, color="k", lw: float = 1.2, head: tuple[float, float] = (0.8, 0.4),
                   zorder: float = 2.5) -> None:
     """An arrowhead at the middle of every one-way section, pointing the way it may be driven
-    (from ``u`` to ``v``); ``head``: (length, width) of the head in font-size units."""
+    (from ``u`` to ``v``), on the line :func:`section_segments` draws; ``head``: (length, width) of the head in
+    font-size units."""
+    segs = section_segments(net)
+    place = {}  # sections drawn side by side: their arrowheads staggered along the line, not side by side
+    for members in _parallel_groups(net):
+        for k, i in enumerate(members):
+            place[i] = 0.5 + 0.16 * (k - (len(members) - 1) / 2)
     for s in net.sections:
         if s.oneway:
-            a, b = net.xy[s.u], net.xy[s.v]
-            mid, step = (a + b) / 2, (b - a) * 0.08
+            a, b = segs[s.index]
+            t = place.get(s.index, 0.5)
+            mid, step = a + t * (b - a), (b - a) * 0.08
             ax.annotate("", xy=mid + step, xytext=mid - step, zorder=zorder, gid="oneway-arrow",
                         arrowprops={"arrowstyle": f"-|>,head_length={head[0]},head_width={head[1]}", "color": color,
                                     "lw": lw, "shrinkA": 0, "shrinkB": 0})
@@ -214,7 +255,7 @@ def loads_map_draft(scenario: Scenario, net: RoadNetwork) -> dict[str, Any]:
     for poly in scenario.network.obstacles:
         ax.add_patch(Polygon(np.array(poly), closed=True, facecolor="0.85", edgecolor="0.5", zorder=0))
     cmap = mpl.colormaps[LOADS_CMAP]
-    segs = [net.xy[[s.u, s.v]] for s in net.sections]
+    segs = section_segments(net)
     single = np.array([s.single_lane for s in net.sections], dtype=bool)
     lines = []
     for sel, style, gid in ((~single, "solid", "sections"), (single, (0, (1.2, 0.8)), "single-lane")):

@@ -24,7 +24,7 @@ def _before_after_figure(path: Path, scenario, net, res, new, crit_before, crit_
     from matplotlib.collections import LineCollection
     from matplotlib.patches import Polygon
 
-    from .figures import plt
+    from .figures import plt, section_segments
 
     fwd, bwd = section_loads(net, res.arc_traversals)
     xi = fwd + bwd
@@ -56,7 +56,7 @@ def _before_after_figure(path: Path, scenario, net, res, new, crit_before, crit_
             ax.add_patch(Polygon(np.array(poly), closed=True, facecolor="0.85", edgecolor="0.5", zorder=0,
                                  gid="obstacle"))
         vals = np.array([xi[s.index] * probs.get(s.id, 0.0) for s in net.sections])
-        lc = LineCollection([net.xy[[s.u, s.v]] for s in net.sections], array=vals, cmap="inferno_r",
+        lc = LineCollection(section_segments(net), array=vals, cmap="inferno_r",
                             linewidths=2 + 6 * np.minimum(vals / scale, 1.0), zorder=1)
         lc.set_clim(0, scale)
         ax.add_collection(lc)

@@ -247,7 +247,7 @@ def replay_gif(path: Path, scenario: Scenario, net: RoadNetwork, data: dict, fra
     from matplotlib.patches import Polygon
     from PIL import Image, ImageDraw, ImageFont
 
-    from .figures import oneway_arrows
+    from .figures import oneway_arrows, section_segments
 
     rep = data["replications"][0]
     end = max(rep["end"], 1e-9)
@@ -257,7 +257,7 @@ def replay_gif(path: Path, scenario: Scenario, net: RoadNetwork, data: dict, fra
     fig, ax = plt.subplots(figsize=(6.0, 4.8), dpi=80)
     for poly in scenario.network.obstacles:
         ax.add_patch(Polygon(np.array(poly), closed=True, facecolor="0.88", edgecolor="0.6", zorder=0))
-    ax.add_collection(LineCollection([net.xy[[s.u, s.v]] for s in net.sections], colors="0.6", linewidths=1.5,
+    ax.add_collection(LineCollection(section_segments(net), colors="0.6", linewidths=1.5,
                                      zorder=1))
     oneway_arrows(ax, net, color="0.25", lw=1.0, head=(0.6, 0.3), zorder=1.5)  # as on the maps
     dock = np.array([k == "dock" for k in net.kind])
