@@ -213,3 +213,20 @@ def test_sections_between_the_same_two_nodes_are_drawn_side_by_side():
     assert np.allclose(pq[:, 1], -gap / 2) and np.allclose(qp[:, 1], gap / 2)  # apart by the gap, across the line
     assert np.allclose(pq[:, 0], [0, 20]) and np.allclose(qp[:, 0], [20, 0])
     assert np.allclose(segs[net.section_index["p-r"]], [[0, 0], [10, 10]])  # alone between its nodes: not moved
+
+
+def test_demand_entries_that_do_not_count_as_written_are_named():
+    """A pair with share 0 was dropped and a pair listed twice summed, silently: check and the summary say so."""
+    from robotraffic.layout_checks import demand_notes
+    from robotraffic.report import demand_sentence
+    from robotraffic.scenario import parse_scenario
+
+    doc = _grid_doc(0.0)
+    doc["demand"] += [{"from": "W", "to": "E", "share": 1}, {"from": "N", "to": "W", "share": 0}]
+    sc = parse_scenario(doc)
+    notes = demand_notes(sc)
+    assert notes == ["demand[6]: W -> E is listed again (also demand[0]): the shares of the pair are summed",
+                     "demand[7]: N -> W has share 0: it carries no trips and is left out"]
+    assert len(sc.od_pairs()) == 6 and dict(((a, b), s) for a, b, s in sc.od_pairs())[("W", "E")] == pytest.approx(7 / 15)
+    assert "listed again" in demand_sentence(sc) and "share 0" in demand_sentence(sc)
+    assert demand_notes(parse_scenario(_grid_doc(0.0))) == []

@@ -365,9 +365,9 @@ def _layout_notes(sc: Scenario) -> list[str]:
     """One line per geometry finding — sections crossing away from a shared node, obstacles on the road or hiding
     a landmark (:func:`robotraffic.layout_checks.layout_notes`) — and per implausible simulation setting
     (:func:`robotraffic.layout_checks.simulation_notes`)."""
-    from .layout_checks import layout_notes, localization_notes, simulation_notes
+    from .layout_checks import demand_notes, layout_notes, localization_notes, simulation_notes
 
-    return layout_notes(sc.network) + simulation_notes(sc) + localization_notes(sc)
+    return layout_notes(sc.network) + demand_notes(sc) + simulation_notes(sc) + localization_notes(sc)
 
 
 def _warn_studies(studies) -> None:

@@ -272,6 +272,23 @@ def oversized_fleets(network, sizes) -> tuple[int, list[int]]:
     return places, [int(n) for n in sizes if places and n > PLACES_FACTOR * places]
 
 
+def demand_notes(scenario) -> list[str]:
+    """The ``demand`` entries that do not count as written, one sentence each (no final stop): a pair with
+    share 0 (left out: it carries no trips) and a pair listed again (its shares are summed, as
+    :meth:`~robotraffic.scenario.Scenario.od_pairs` merges them)."""
+    out, first = [], {}
+    for k, d in enumerate(scenario.demand or []):
+        pair = (d.from_, d.to)
+        if pair in first:
+            out.append(f"demand[{k}]: {d.from_} -> {d.to} is listed again (also demand[{first[pair]}]): the shares "
+                       "of the pair are summed")
+        else:
+            first[pair] = k
+        if d.share == 0:
+            out.append(f"demand[{k}]: {d.from_} -> {d.to} has share 0: it carries no trips and is left out")
+    return out
+
+
 def simulation_notes(scenario) -> list[str]:
     """Valid but implausible simulation settings for the scenario's layout, one sentence each (no final
     stop): a fleet larger than :data:`PLACES_FACTOR` × :func:`network_places` (the rest only wait at their

@@ -55,8 +55,11 @@ def demand_sentence(scenario: Scenario) -> str:
         return (f"Demand: **none given in the scenario, so every ordered pair of the {docks} docks with equal "
                 f"shares** ({len(pairs)} origin-destination pairs, 1/{len(pairs)} each); give `demand:` to say "
                 "where the traffic really goes.")
+    from ..layout_checks import demand_notes
+
+    notes = demand_notes(scenario)
     return (f"Demand: {len(pairs)} origin-destination pair(s) from the scenario's `demand:` list, shares "
-            "normalised to sum 1.")
+            "normalised to sum 1" + (" (" + "; ".join(notes) + ")" if notes else "") + ".")
 
 
 def _top(names: list[str], values: np.ndarray, k: int = 8) -> list[tuple[str, float]]:
@@ -115,7 +118,8 @@ def loads_markdown(scenario: Scenario, net: RoadNetwork, res: LoadsResult, figur
     mc = [od for od in res.per_od if od.node_xi_se is not None]
     if mc:
         worst = max(float(np.max(od.node_xi_se)) for od in mc)
-        lines += ["", f"Monte Carlo pairs: largest standard error of a node ξ is {worst:.2g} (σ/√N)."]
+        lines += ["", f"Monte Carlo pairs: largest standard error of a node ξ is {worst:.2g} (σ/√N); their *trips* "
+                  "and *states* are the trips sampled and the steps they took."]
     b = res.bound
     tb = total_bound(res)
     wide = tb > RANK_SLACK  # the pruned mass may reorder the tables below
