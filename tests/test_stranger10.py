@@ -230,3 +230,22 @@ def test_demand_entries_that_do_not_count_as_written_are_named():
     assert len(sc.od_pairs()) == 6 and dict(((a, b), s) for a, b, s in sc.od_pairs())[("W", "E")] == pytest.approx(7 / 15)
     assert "listed again" in demand_sentence(sc) and "share 0" in demand_sentence(sc)
     assert demand_notes(parse_scenario(_grid_doc(0.0))) == []
+
+
+def test_python_api_grid_errors_name_the_grid_not_a_command_line_option():
+    """robotraffic.sweep(grid={...}) with a bad key or value said '--set simulation.arrival_rat=0.1: ...', an
+    option its user never typed; the command line keeps its --set wording."""
+    import os
+
+    from robotraffic import sweep
+    from robotraffic.errors import ScenarioError
+    from robotraffic.scenario import load_scenario
+
+    sc = load_scenario(os.path.join(os.path.dirname(os.path.dirname(__file__)), "scenarios", "paper-four-docks.yaml"))
+    with pytest.raises(ScenarioError) as e:
+        sweep(sc, {"simulation.arrival_rat": [0.1]}, replications=1)
+    assert e.value.one_line().startswith("grid['simulation.arrival_rat'] = 0.1: unknown key")
+    with pytest.raises(ScenarioError) as e:
+        sweep(sc, {"simulation.arrival_rate": [-1]}, replications=1)
+    assert "grid['simulation.arrival_rate'] = -1: must be greater than 0" in e.value.one_line()
+    assert "--set" not in e.value.one_line()

@@ -121,13 +121,21 @@ def _show(v: Any) -> str:
     return "null" if v is None else str(v)
 
 
-def _set_error(exc: ScenarioError, text: str) -> ScenarioError:
+def _grid_words(via: str, key: str, value: Any) -> str:
+    """A grid value as its caller gave it: ``--set KEY=VALUE`` on the command line, ``grid['KEY'] = VALUE`` in
+    the Python API (whose user typed no ``--set``)."""
+    if via == "--set":
+        return f"--set {key}={_show(value)}"
+    return f"grid[{key!r}] = {value!r}"
+
+
+def _set_error(exc: ScenarioError, key: str, value: Any, via: str = "--set") -> ScenarioError:
     """``--set KEY=VALUE: must be ...``: a value the scenario refuses, named as typed, not as the file's field."""
     msg = exc.message
     for was, now in (("Input should be ", "must be "), ("Value error, ", "")):
         if msg.startswith(was):
             msg = now + msg[len(was):]
-    return ScenarioError(msg, file=f"--set {text}")
+    return ScenarioError(msg, file=_grid_words(via, key, value))
 
 
 def sorted_values(values) -> list[Any]:
@@ -190,8 +198,12 @@ def _apply(doc: dict, key: str, value: Any) -> None:
         node[last] = value
 
 
-def expand_grid(scenario: Scenario, grid: dict[str, list[Any]], file: str = "<scenario>") -> list[tuple[dict, dict]]:
-    """Every point of the factorial grid as (parameters, validated scenario document)."""
+def expand_grid(scenario: Scenario, grid: dict[str, list[Any]], file: str = "<scenario>",
+                via: str = "--set") -> list[tuple[dict, dict]]:
+    """Every point of the factorial grid as (parameters, validated scenario document).
+
+    ``via``: how an error names a refused value — ``"--set"`` (the command line, ``--set KEY=VALUE``) or
+    ``"grid"`` (the Python API, ``grid['KEY'] = VALUE``)."""
     base = scenario.model_dump(by_alias=True, exclude_none=True)
     keys = list(grid)
     if "simulation.replications" in keys:  # every point runs the sweep's replications: the value would be ignored
@@ -216,7 +228,7 @@ def expand_grid(scenario: Scenario, grid: dict[str, list[Any]], file: str = "<sc
             except ValidationError as exc:
                 err = _pydantic_error(exc, file)
                 if tuple(str(p) for p in err.path[: len(path)]) == path:
-                    raise _set_error(err, f"{k}={_show(v)}") from None
+                    raise _set_error(err, k, v, via) from None
     points = []
     for values in itertools.product(*(grid[k] for k in keys)):
         params = dict(zip(keys, values))
@@ -231,7 +243,7 @@ def expand_grid(scenario: Scenario, grid: dict[str, list[Any]], file: str = "<sc
         try:
             parse_scenario(doc, file=file)  # validate now: a bad value is bad input, not a failed run
         except ScenarioError as exc:  # each value passed alone: the combination is refused
-            exc.message += " (with --set " + ", ".join(f"{k}={_show(v)}" for k, v in params.items()) + ")"
+            exc.message += " (with " + ", ".join(_grid_words(via, k, v) for k, v in params.items()) + ")"
             raise
         points.append((params, doc))
     return points
@@ -668,7 +680,7 @@ def sweep(
         raise ScenarioError(f"warmup must be fixed or mser5, not {warmup!r}", ("--warmup",))
     if target_metric not in METRICS:
         raise ScenarioError(f"unknown metric {target_metric!r}; one of {', '.join(METRICS)}", ("--metric",))
-    points = expand_grid(scenario, grid, file=file)
+    points = expand_grid(scenario, grid, file=file, via="grid")  # the command line checked its --set already
     keys = list(grid)
     if congestion is None:
         from .congestion_error import wanted as compare_models
