@@ -249,3 +249,27 @@ def test_python_api_grid_errors_name_the_grid_not_a_command_line_option():
         sweep(sc, {"simulation.arrival_rate": [-1]}, replications=1)
     assert "grid['simulation.arrival_rate'] = -1: must be greater than 0" in e.value.one_line()
     assert "--set" not in e.value.one_line()
+
+
+def test_validation_frame_is_validation_csv_as_a_dataframe(tmp_path, capsys):
+    """Validation.table was a dict of arrays; frame() gives validation.csv's rows and columns as pandas reads them."""
+    import os
+
+    import pandas as pd
+    from helpers import run_cli
+
+    from robotraffic import RoadNetwork, analytic_loads, load_scenario, simulate, validate
+    from robotraffic.validation import VALIDATION_COLUMNS
+
+    path = os.path.join(os.path.dirname(os.path.dirname(__file__)), "scenarios", "paper-four-docks.yaml")
+    sc = load_scenario(path)
+    net = RoadNetwork(sc)
+    v = validate(sc, net, simulate(sc, net), analytic_loads(sc, net))
+    f = v.frame()
+    assert list(f.columns) == VALIDATION_COLUMNS and len(f) == len(v.rows)
+    code, _, se = run_cli(capsys, "run", path, "--out", tmp_path / "r", "--no-figures")
+    assert code == 0, se
+    csv = pd.read_csv(tmp_path / "r" / "validation.csv")
+    assert len(csv) == len(f)
+    assert np.allclose(csv["xi_empirical"].to_numpy(), f["xi_empirical"].astype(float).to_numpy(), atol=1e-9)
+    assert (csv["trips"].to_numpy() == f["trips"].astype(int).to_numpy()).all()

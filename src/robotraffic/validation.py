@@ -226,6 +226,23 @@ class Validation:
     tolerance: float = 0.02
     judged: str | None = "paper"  # the model within_tolerance judges (ROUTING_MODEL); None: no model had values
 
+    def frame(self):
+        """``validation.csv`` as a pandas DataFrame, one row per pair and element, columns
+        :data:`VALIDATION_COLUMNS` (the models not computed empty: NaN).
+
+        Examples
+        --------
+        >>> from robotraffic import RoadNetwork, analytic_loads, load_scenario, simulate, validate
+        >>> sc = load_scenario("scenarios/paper-four-docks.yaml")                       # doctest: +SKIP
+        >>> net = RoadNetwork(sc)                                                         # doctest: +SKIP
+        >>> v = validate(sc, net, simulate(sc, net), analytic_loads(sc, net))            # doctest: +SKIP
+        >>> v.frame().query("element_type == 'node'")                                   # doctest: +SKIP
+        """
+        import pandas as pd
+
+        return pd.DataFrame([list(r) + [None] * (len(VALIDATION_COLUMNS) - len(r)) for r in self.rows],
+                            columns=VALIDATION_COLUMNS)
+
     def compared_nodes(self) -> np.ndarray:
         """Mask over the table's rows: the node rows the per-model errors average over — every node row
         except the structural zeros, where the simulated count is 0 and every model present (a value in
