@@ -273,3 +273,31 @@ def test_validation_frame_is_validation_csv_as_a_dataframe(tmp_path, capsys):
     assert len(csv) == len(f)
     assert np.allclose(csv["xi_empirical"].to_numpy(), f["xi_empirical"].astype(float).to_numpy(), atol=1e-9)
     assert (csv["trips"].to_numpy() == f["trips"].astype(int).to_numpy()).all()
+
+
+def test_a_sweep_over_words_draws_markers_per_value_not_a_line_between_them(tmp_path, monkeypatch):
+    """traffic_control=avoid-deadlocks,hold-and-wait was drawn as a line from one control to the other, as if
+    there were values between them: each value is a place on the axis, the groups side by side, no line."""
+    import pandas as pd
+
+    from robotraffic.report import sweep_report
+    from robotraffic.report.figures import plt
+
+    rows = [{"point": i, "simulation.traffic_control": c, "simulation.arrival_rate": r, "replications": 3,
+             "mean_wait_mean": 1.0 + i, "mean_wait_ci_low": 0.5 + i, "mean_wait_ci_high": 1.5 + i}
+            for i, (c, r) in enumerate([(c, r) for c in ("avoid-deadlocks", "hold-and-wait") for r in (0.05, 0.1)])]
+    summary = pd.DataFrame(rows).astype({"simulation.traffic_control": "string"})
+    made = []
+    monkeypatch.setattr(plt, "close", lambda fig: made.append(fig))
+    sweep_report._figure(tmp_path / "w.png", summary, ["simulation.traffic_control", "simulation.arrival_rate"],
+                         "mean_wait")
+    ax = made[-1].axes[0]
+    assert [t.get_text() for t in ax.get_xticklabels()] == ["avoid-deadlocks", "hold-and-wait"]
+    data = [ln for ln in ax.get_lines() if ln.get_marker() == "o"]
+    assert data and all(ln.get_linestyle() == "None" for ln in data)
+    xs = sorted(float(x) for ln in data for x in ln.get_xdata())
+    assert np.allclose(xs, [-0.06, 0.06, 0.94, 1.06])  # at 0 and 1, each group dodged by ±0.06
+    # numbers stay a line
+    num = pd.DataFrame([{**r, "simulation.traffic_control": 0.1 * (k + 1)} for k, r in enumerate(rows)])
+    sweep_report._figure(tmp_path / "n.png", num, ["simulation.traffic_control"], "mean_wait")
+    assert any(ln.get_linestyle() == "-" for ln in made[-1].axes[0].get_lines())

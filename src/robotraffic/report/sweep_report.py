@@ -303,9 +303,15 @@ def _figure(path: Path, summary: pd.DataFrame, keys: list[str], metric: str, mod
 
     x_key = keys[0]
     fig, ax = plt.subplots(figsize=(6.5, 4.2), dpi=110)
-    groups = summary.groupby(keys[1:], sort=True) if len(keys) > 1 else [((), summary)]
+    groups = list(summary.groupby(keys[1:], sort=True)) if len(keys) > 1 else [((), summary)]
+    # words or switches on the x axis (a traffic control, a routing, true / false) have no order between them:
+    # markers at one place per value, the groups side by side, not joined by lines
+    categorical = not pd.api.types.is_numeric_dtype(summary[x_key]) or pd.api.types.is_bool_dtype(summary[x_key])
+    if categorical:
+        cats = [_value_words(v) for v in dict.fromkeys(summary[x_key].tolist())]
+        place = {c: k for k, c in enumerate(cats)}
     means, highs = [], []
-    for label, grp in groups:
+    for gi, (label, grp) in enumerate(groups):
         grp = grp.sort_values(x_key)
         y = grp[f"{metric}_mean"].to_numpy(dtype=float)
         lo = grp[f"{metric}_ci_low"].to_numpy(dtype=float)
@@ -315,12 +321,19 @@ def _figure(path: Path, summary: pd.DataFrame, keys: list[str], metric: str, mod
         highs += list(hi)
         name = ", ".join(f"{key_words(k, mode)} = {v}"
                          for k, v in zip(keys[1:], label if isinstance(label, tuple) else (label,)))
-        ax.errorbar(grp[x_key].astype(str) if grp[x_key].dtype == object else grp[x_key], y, yerr=yerr,
-                    marker="o", capsize=3, label=name or None)
+        if categorical:
+            dodge = 0.12 * (gi - (len(groups) - 1) / 2)
+            x = [place[_value_words(v)] + dodge for v in grp[x_key]]
+            ax.errorbar(x, y, yerr=yerr, marker="o", ls="none", capsize=3, label=name or None)
+        else:
+            ax.errorbar(grp[x_key], y, yerr=yerr, marker="o", capsize=3, label=name or None)
     offered = _offered_per_hour(summary, x_key, metric, mode)
     if offered is not None:
         ax.plot(*offered, linestyle="--", color="0.45", linewidth=1.0,
                 label="offered (3600 × arrival rate): served = offered until saturation")
+    if categorical:
+        ax.set_xticks(range(len(cats)), cats)
+        ax.set_xlim(-0.5, len(cats) - 0.5)
     ax.set_xlabel(key_words(x_key, mode))
     ax.set_ylabel(metric_words(metric))
     what = metric_words(metric).split(" [")[0]
