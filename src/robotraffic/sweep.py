@@ -243,7 +243,8 @@ def expand_grid(scenario: Scenario, grid: dict[str, list[Any]], file: str = "<sc
         try:
             parse_scenario(doc, file=file)  # validate now: a bad value is bad input, not a failed run
         except ScenarioError as exc:  # each value passed alone: the combination is refused
-            exc.message += " (with " + ", ".join(_grid_words(via, k, v) for k, v in params.items()) + ")"
+            exc.message += (" (with --set " + ", ".join(f"{k}={_show(v)}" for k, v in params.items()) if via == "--set"
+                            else " (with " + ", ".join(_grid_words(via, k, v) for k, v in params.items())) + ")"
             raise
         points.append((params, doc))
     return points
