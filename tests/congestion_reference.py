@@ -98,6 +98,12 @@ def choice_probabilities(
 class _Decisions:
     """Candidates, first section and choice probabilities of the states of one target, memoised."""
 
+    def kept_states(self) -> int:  # the fixed point's memory bound (KEEP_STATES): this reference keeps its memos
+        return 0
+
+    def forget(self) -> None:
+        pass
+
     def __init__(self, net: RoadNetwork, cache: SswCache, t: int, q: np.ndarray, q_alt: np.ndarray,
                  rate: np.ndarray, wait_weights: dict | None, first: str):
         self.net, self.cache, self.t = net, cache, t

@@ -301,3 +301,43 @@ def test_a_sweep_over_words_draws_markers_per_value_not_a_line_between_them(tmp_
     num = pd.DataFrame([{**r, "simulation.traffic_control": 0.1 * (k + 1)} for k, r in enumerate(rows)])
     sweep_report._figure(tmp_path / "n.png", num, ["simulation.traffic_control"], "mean_wait")
     assert any(ln.get_linestyle() == "-" for ln in made[-1].axes[0].get_lines())
+
+
+# ---------------------------------------------------------------- stranger C: large layouts
+def test_the_fixed_point_keeps_its_stored_states_within_a_bound_and_gives_the_same_numbers(monkeypatch):
+    """Each pair's decisions kept every state they built from iterate to iterate: 24 GB by the third iterate on a
+    stranger's four grids joined by single-lane bridges (the OOM killer ended it). Past KEEP_STATES a pair's states
+    are freed after its enumeration and built again — the same numbers, exact and sampled pairs alike."""
+    from robotraffic.generators import hall_document
+    from robotraffic.loads.congestion import fixed_point, predict_congestion
+    from robotraffic.loads.congestion import decisions as D
+    from robotraffic.network import RoadNetwork
+    from robotraffic.scenario import parse_scenario
+
+    doc = hall_document(3, 3, lanes=2)
+    doc["simulation"] = {**doc.get("simulation", {}), "mode": "open", "arrival_rate": 0.75}
+    sc = parse_scenario(doc)
+    net = RoadNetwork(sc)
+    made = []
+
+    class Recorded(D._Decisions):
+        def __init__(self, *a, **k):
+            super().__init__(*a, **k)
+            made.append(self)
+
+    monkeypatch.setattr(fixed_point, "_Decisions", Recorded)
+    runs = {}
+    for keep in (10**9, 300):
+        monkeypatch.setattr(fixed_point, "KEEP_STATES", keep)
+        made.clear()
+        # max_states 60: some pairs are sampled (Monte Carlo), the others enumerated
+        runs[keep] = predict_congestion(sc, net, max_states=60, samples=2_000, max_iter=8)
+        held = sum(d.kept_states() for d in made)
+        if keep == 300:
+            assert held <= 300
+        else:
+            assert held > 300  # kept without a bound: the bound above is a real one
+    a, b = runs[10**9], runs[300]
+    assert {od.method for od in a.per_od} == {"exact", "monte-carlo"}
+    assert np.array_equal(a.q, b.q) and np.array_equal(a.trip_time, b.trip_time)
+    assert all(np.array_equal(x.node_xi, y.node_xi) for x, y in zip(a.per_od, b.per_od))

@@ -492,6 +492,7 @@ class _Buffers:
         self.wseen = np.zeros(m + 1, np.int8)
         self.worder = np.zeros(m + 1, np.int64)
         self.scratch = [np.zeros(max(1, m)) for _ in range(4)]
+        self.busy = False  # taken by an enumeration that has not yet cleared it (the compiled driver's sharing)
 
 
 def _take_dict(vals: np.ndarray, seen: np.ndarray, order: np.ndarray, count: int, m: int) -> dict:

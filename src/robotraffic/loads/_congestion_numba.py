@@ -596,7 +596,6 @@ class Table:
         self.set_arc, self.set_d = np.zeros(cap, np.int64), np.zeros(cap)
         self.slot_child, self.slot_new = np.zeros(cap, np.int64), np.zeros(cap, np.bool_)
         self.pos = np.full(cap, -1, np.int64)
-        self.buffers: _Buffers | None = None
         # the sampler's per-call memo of each state's rule: stamp, (q(b, a*), P(all occupied), wait), cum p, pw
         self.mc_calls = 0
         self.mc_stamp = np.zeros(cap, np.int64)
@@ -655,9 +654,26 @@ def _pair_setup(net, s: int, t: int, dec, kernel: str):
     (:func:`_rule_arrays`) and the dense wait weights (:func:`_dense_wait_weights`)."""
     sa = ssw_arrays(dec.cache, t)
     tab = dec.compiled_table(s, sa.W)
-    if tab.buffers is None:
-        tab.buffers = _Buffers(net.n_arcs, net.n_nodes)
-    return sa, tab, tab.buffers, compiled(kernel), _rule_arrays(dec), _dense_wait_weights(dec, net.n_arcs)
+    return sa, tab, _shared_buffers(net.n_arcs, net.n_nodes), compiled(kernel), _rule_arrays(dec), \
+        _dense_wait_weights(dec, net.n_arcs)
+
+
+_BUFFERS: dict[tuple[int, int], _Buffers] = {}
+"""The dense accumulators, one set per network shape (arcs, nodes), shared by every pair's enumeration. They
+hold (n_arcs + 1) × n_arcs entries each and every enumeration leaves them zero (:func:`_take_all`); a set per
+pair, as before, touched a few pages of each for every pair and kept them: 5 GB on a stranger's 278-section
+corridor with 1,560 pairs. An enumeration that did not finish (an exception between the kernel and
+``_take_all``) leaves its set marked busy, and the next one gets a fresh set."""
+
+
+def _shared_buffers(m: int, n_nodes: int) -> _Buffers:
+    buf = _BUFFERS.get((m, n_nodes))
+    if buf is None or buf.busy:
+        if buf is None and len(_BUFFERS) >= 2:  # another network's: let it go
+            _BUFFERS.clear()
+        buf = _BUFFERS[(m, n_nodes)] = _Buffers(m, n_nodes)
+    buf.busy = True
+    return buf
 
 
 def exact(net, s: int, t: int, dec, *, eps: float, max_states: int):
@@ -783,4 +799,5 @@ def _take_all(buf, cnt, m: int):
     dicts = [_take_dict(vals, seen, order, int(cnt[c]), m) for vals, seen, order, c in (
         (buf.tv, buf.tseen, buf.torder, C_TURN), (buf.dv, buf.dseen, buf.dorder, C_DEC),
         (buf.lv, buf.lseen, buf.lorder, C_LOOK))]
+    buf.busy = False  # zero again: the next enumeration may take the set
     return waits, dicts

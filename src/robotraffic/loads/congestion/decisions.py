@@ -233,6 +233,21 @@ class _Decisions:
         self._tables: dict[int, _kernel.StateTable] = {}  # origin -> its stored states
         self._ctables: dict[int, _numba.Table] = {}  # the same for the compiled engine
 
+    def kept_states(self) -> int:
+        """States and candidate sets the stored tables hold (what :meth:`forget` frees; about 1 kB each)."""
+        n = sum(int(t.tc[0]) + int(t.tc[1]) for t in self._ctables.values())
+        return n + sum(len(t.used) for t in self._tables.values()) + len(self.probs) + len(self.cands)
+
+    def forget(self) -> None:
+        """Free the stored states and memos; the next enumeration builds them again (the same numbers: they
+        are a memo of the rule, which depends only on q and the rates set before each enumeration)."""
+        self.cands.clear()
+        self.probs.clear()
+        self.waited.clear()
+        self.sets = _kernel.CandidateSets()
+        self._tables.clear()
+        self._ctables.clear()
+
     def table(self, s: int) -> _kernel.StateTable:
         """The stored states of the trips from origin ``s`` (kept across iterates: only q changes)."""
         tab = self._tables.get(s)

@@ -143,6 +143,12 @@ SAME_EXIT = True
 SATURATED_ITERATIONS = 3
 """A utilisation at or above 1 in this many consecutive iterates ends the iteration: ``saturated``."""
 
+KEEP_STATES = 1_000_000
+"""Stored states (and candidate sets) the pairs' decisions keep between iterates, summed over the pairs: about
+1 kB each, so about 1 GB. Past it a pair's are freed after its enumeration and rebuilt the next iterate (time,
+not memory; the same numbers). Kept without a bound they reached 24 GB on a stranger's four grids joined by
+single-lane bridges (260 sections, 240 pairs plus their empty trips) by the third iterate."""
+
 
 def predict_congestion(
     scenario,
@@ -289,6 +295,7 @@ def predict_congestion(
     cycle = None  # fleet mode without a backlog: the mean task cycle of the last iterate (dispatch of empty trips)
     fleet_capped = False  # ... and whether the fleet serves fewer tasks than are offered
     placement: dict = {}  # the idle robots' placement weights, carried from iterate to iterate
+    kept, kept_total = [0] * len(entries), 0  # states each pair's decisions keep, and their sum
     for it in range(1, max_iter + 1):
         if dispatch:
             if cycle is None:  # first iterate: the loaded trips' free-flow travel (its own cache: see _Refusals)
@@ -318,6 +325,14 @@ def predict_congestion(
             dec.reset()
             per_od.append(congestion_loads(net, o_, d_, decisions=dec, method="auto", eps=eps, max_states=max_states,
                                            samples=samples, seed=k_pair, share=share))  # same draws every iterate
+            # the pairs' stored states are kept from iterate to iterate (only q changes) while they fit in
+            # KEEP_STATES; past it a pair's are freed after its enumeration and built again the next time
+            now = dec.kept_states()
+            if kept_total - kept[k_pair] + now > KEEP_STATES:
+                dec.forget()
+                now = 0
+            kept_total += now - kept[k_pair]
+            kept[k_pair] = now
             if progress is not None:
                 progress(it - 1 + (k_pair + 1) / len(entries), max_iter)
         rates = [lam_tasks * share for (_, _, share, _) in entries]
