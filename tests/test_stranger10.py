@@ -341,3 +341,24 @@ def test_the_fixed_point_keeps_its_stored_states_within_a_bound_and_gives_the_sa
     assert {od.method for od in a.per_od} == {"exact", "monte-carlo"}
     assert np.array_equal(a.q, b.q) and np.array_equal(a.trip_time, b.trip_time)
     assert all(np.array_equal(x.node_xi, y.node_xi) for x, y in zip(a.per_od, b.per_od))
+
+
+def test_the_summary_lists_the_largest_pairs_and_counts_the_rest(monkeypatch):
+    """A fleet of 40 docks has 1,560 pairs: the summary's table of them ran to 1,600 lines ahead of the results.
+    Past PAIR_ROWS it lists the largest shares and says how many more (every pair in loads_meta.csv)."""
+    from robotraffic import report
+    from robotraffic.loads import analytic_loads
+    from robotraffic.network import RoadNetwork
+    from robotraffic.scenario import parse_scenario
+
+    sc = parse_scenario(_grid_doc(0.0))
+    net = RoadNetwork(sc)
+    res = analytic_loads(sc, net)
+    monkeypatch.setattr(report, "PAIR_ROWS", 4)
+    text = report.loads_markdown(sc, net, res, None)
+    rows = [r for r in text.splitlines() if r.startswith("| ") and r.count("|") == 9 and "origin" not in r]
+    assert [(r.split("|")[1].strip(), r.split("|")[2].strip()) for r in rows] == [
+        ("W", "E"), ("E", "W"), ("Sd", "N"), ("E", "Sd")]  # shares 6, 3, 2, 1.5 of 14
+    assert "… and 2 more pairs" in text and "In all 6 pairs: 6 exact." in text
+    monkeypatch.setattr(report, "PAIR_ROWS", 40)
+    assert "more pairs" not in report.loads_markdown(sc, net, res, None)

@@ -67,6 +67,9 @@ def _top(names: list[str], values: np.ndarray, k: int = 8) -> list[tuple[str, fl
     return [(names[i], float(values[i])) for i in order[:k]]
 
 
+PAIR_ROWS = 40
+"""Pairs listed in the summary's loads table; past it the largest shares, and how many more (loads_meta.csv)."""
+
 RANK_SLACK = 0.005
 """A pruning bound on the totals above this may reorder the busiest nodes and sections: the summary's tables
 then give each row's upper end and say the order is not certain."""
@@ -110,11 +113,22 @@ def loads_markdown(scenario: Scenario, net: RoadNetwork, res: LoadsResult, figur
         "| origin | destination | share | method | trips | states | bound | note |",
         "|---|---|---:|---|---:|---:|---:|---|",
     ]
-    for od in res.per_od:
+    # the largest shares first past PAIR_ROWS (a fleet of 40 docks has 1,560 pairs: the table ran to 1,600
+    # lines ahead of everything else); loads_meta.csv has every pair
+    shown = res.per_od if len(res.per_od) <= PAIR_ROWS else sorted(
+        res.per_od, key=lambda od: (-od.share, od.origin, od.destination))[:PAIR_ROWS]
+    for od in shown:
         lines.append(
             f"| {od.origin} | {od.destination} | {fmt(round(od.share, 6))} | {od.method} | "
             f"{fmt(od.trips_enumerated)} | {od.states} | {fmt(od.bound) or '—'} | {od.note} |"
         )
+    if len(shown) < len(res.per_od):
+        methods: dict[str, int] = {}
+        for od in res.per_od:
+            methods[od.method] = methods.get(od.method, 0) + 1
+        lines += ["", f"… and {len(res.per_od) - len(shown):,} more pairs (the {PAIR_ROWS} of the largest shares "
+                  f"above; every pair in `loads_meta.csv`). In all {len(res.per_od):,} pairs: "
+                  + ", ".join(f"{n:,} {m}" for m, n in sorted(methods.items())) + "."]
     mc = [od for od in res.per_od if od.node_xi_se is not None]
     if mc:
         worst = max(float(np.max(od.node_xi_se)) for od in mc)
