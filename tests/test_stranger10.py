@@ -362,3 +362,35 @@ def test_the_summary_lists_the_largest_pairs_and_counts_the_rest(monkeypatch):
     assert "… and 2 more pairs" in text and "In all 6 pairs: 6 exact." in text
     monkeypatch.setattr(report, "PAIR_ROWS", 40)
     assert "more pairs" not in report.loads_markdown(sc, net, res, None)
+
+
+def test_absurd_rates_and_options_are_refused_in_one_line(tmp_path, capsys):
+    """arrival_rate 1e308 passed (numpy overflow warnings on the terminal, exit 0); --metric without
+    --target-halfwidth was ignored; a 1e300 s duration printed a 300-digit hop count; --workers 100000 said
+    '100000 worker(s)' for two runs."""
+    import os
+
+    from helpers import run_cli
+
+    paper = os.path.join(os.path.dirname(os.path.dirname(__file__)), "scenarios", "paper-four-docks.yaml")
+    code, _, se = run_cli(capsys, "sweep", paper, "--set", "simulation.arrival_rate=1e308,0.1", "--out", tmp_path / "a")
+    assert code == 2 and "--set simulation.arrival_rate=1e+308: must be less than or equal to 1000" in se
+    assert "Warning" not in se and len(se.strip().splitlines()) == 1
+    code, _, se = run_cli(capsys, "sweep", paper, "--set", "simulation.arrival_rate=0.05", "--metric", "p95_wait",
+                          "--out", tmp_path / "b")
+    assert code == 2 and "--metric: applies only with --target-halfwidth" in se
+    import yaml
+
+    doc = yaml.safe_load(open(paper))
+    doc["simulation"]["duration"] = 1e300
+    f = tmp_path / "huge.yaml"
+    f.write_text(yaml.safe_dump(doc))
+    code, _, se = run_cli(capsys, "run", f, "--out", tmp_path / "c")
+    assert code == 2 and "hops per replication > limits.max_hops" in se
+    import re
+
+    assert not re.search(r"\d[\d,]{20,}", se) and "e+298 hops" in se  # no 300-digit number
+    code, _, se = run_cli(capsys, "sweep", paper, "--set", "simulation.arrival_rate=0.05", "--replications", "2",
+                          "--workers", "100000", "--no-figures", "--out", tmp_path / "d")
+    assert code == 0, se
+    assert "Executor local, 2 worker(s)" in (tmp_path / "d" / "summary.md").read_text()

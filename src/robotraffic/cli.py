@@ -221,17 +221,28 @@ def work_estimate(sc: Scenario) -> tuple[float, str]:
         cycle = task_time + sim.dwell
         per_robot = duration * per_task / cycle if cycle > 0 else 0.0
         return sim.fleet.robots * per_robot, (
-            f"{sim.fleet.robots} robots × {duration:,.0f} s / {cycle:.1f} s per task cycle × {per_task:.1f} sections "
+            f"{sim.fleet.robots} robots × {_count_words(duration)} s / {cycle:.1f} s per task cycle × {per_task:.1f} sections "
             "(backlog: the robots never idle)")
     return sim.arrival_rate * duration * per_task, (
-        f"arrival rate {sim.arrival_rate:g}/s × {duration:,.0f} s × {per_task:.1f} sections per "
+        f"arrival rate {sim.arrival_rate:g}/s × {_count_words(duration)} s × {per_task:.1f} sections per "
         + ("task, empty trip included" if fleet else "trip"))
+
+
+def _workers_used(workers: int, res) -> int:
+    """The processes a sweep ran: ``--workers``, but no more than its runs (the executor starts no more)."""
+    return max(1, min(workers, len(res.runs) + len(res.failures)))
+
+
+def _count_words(x: float) -> str:
+    """A count for a sentence: with thousands separators, or in exponent form past a quadrillion (a 300-digit
+    hop count is no one's number)."""
+    return f"{x:,.0f}" if x < 1e15 else f"{x:.3g}"
 
 
 def _work_line(sc: Scenario) -> tuple[float, str]:
     hops, how = work_estimate(sc)
     reps = sc.simulation.replications
-    line = (f"about {hops:,.0f} section traversals (hops) per replication ({how})"
+    line = (f"about {_count_words(hops)} section traversals (hops) per replication ({how})"
             + (f", {reps} replications" if reps > 1 else "") + f"; limits.max_hops {sc.limits.max_hops:,}")
     return hops, line
 
@@ -253,7 +264,7 @@ def _refuse_over_budget(sc: Scenario, scenario: Path, where: str = "") -> None:
     else:
         field, advice = ("simulation.arrival_rate × simulation.duration",
                          "lower the rate or the duration, or raise limits.max_hops")
-    raise _BadInput(f"{scenario}: {field}: {where}{how}: about {hops:,.0f} hops per replication > "
+    raise _BadInput(f"{scenario}: {field}: {where}{how}: about {_count_words(hops)} hops per replication > "
                     f"limits.max_hops={limit:,}; {advice}")
 
 
@@ -635,7 +646,7 @@ def sweep_cmd(
     scheduler: Annotated[Optional[str], typer.Option("--scheduler", help="dask scheduler address, e.g. tcp://host:8786")] = None,
     warmup: Annotated[str, typer.Option("--warmup", help="fixed (the scenario's warmup) | mser5")] = "fixed",
     target_halfwidth: Annotated[Optional[float], typer.Option("--target-halfwidth", help="add replications until the 95 % interval of --metric is at most ± this")] = None,
-    metric: Annotated[str, typer.Option("--metric", help="metric for --target-halfwidth")] = "mean_wait",
+    metric: Annotated[Optional[str], typer.Option("--metric", help="metric for --target-halfwidth (default mean_wait)")] = None,
     max_replications: Annotated[Optional[int], typer.Option("--max-replications", min=2, help="with --target-halfwidth: at most this many per point (default 100)")] = None,
     out_dir: Annotated[Optional[Path], typer.Option("--out", help="report folder (default reports/<name>-sweep)")] = None,
     no_figures: NoFiguresOpt = False,
@@ -651,6 +662,10 @@ def sweep_cmd(
     if target_halfwidth is None and max_replications is not None:
         raise _BadInput(f"{scenario}: --max-replications: applies only with --target-halfwidth (the replications "
                         "it may add); give --replications for a fixed number")
+    if target_halfwidth is None and metric is not None:
+        raise _BadInput(f"{scenario}: --metric: applies only with --target-halfwidth (the metric whose interval it "
+                        "narrows); sweep.csv has every metric anyway")
+    metric = "mean_wait" if metric is None else metric
     max_replications = 100 if max_replications is None else max_replications
     if target_halfwidth is not None and sc.simulation.replications > max_replications:
         raise _BadInput(f"{scenario}: --max-replications: {max_replications} is fewer than the "
@@ -681,7 +696,7 @@ def sweep_cmd(
             exc.file = str(scenario)
             raise
     write_sweep_report(dest, sc, res, argv=sys.argv[1:], figures=not no_figures, wall_seconds=time.monotonic() - t0,
-                       executor=executor, workers=workers)
+                       executor=executor, workers=_workers_used(workers, res))
     for f in res.failures.to_dict("records"):
         what = ", ".join(f"{k}={v}" for k, v in f.items())
         err.print(f"robotraffic: warning: run failed: {what}", markup=False, highlight=False)
@@ -771,7 +786,7 @@ def fleet_size_cmd(
             raise
     table = fleet_size_table(res, sizes)
     write_fleet_size_report(dest, sc, res, table, argv=sys.argv[1:], figures=not no_figures,
-                            wall_seconds=time.monotonic() - t0, executor=executor, workers=workers)
+                            wall_seconds=time.monotonic() - t0, executor=executor, workers=_workers_used(workers, res))
     for f in res.failures.to_dict("records"):
         _warn("run failed: " + ", ".join(f"{k}={v}" for k, v in f.items()))
     for r in table.itertuples():

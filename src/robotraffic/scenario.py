@@ -94,6 +94,9 @@ NotBool = BeforeValidator(_not_bool)
 Id = Annotated[str, BeforeValidator(_as_id)]
 Finite = Annotated[float, Field(allow_inf_nan=False), NotBool]
 PosFinite = Annotated[float, Field(gt=0, allow_inf_nan=False), NotBool]
+MAX_ARRIVAL_RATE = 1000.0
+"""Trips (tasks) per second at most: a thousand a second is far past any fleet (1e308 passed the schema and the
+fixed point's and the figures' arithmetic overflowed, with numpy warnings on the terminal)."""
 NonNegFinite = Annotated[float, Field(ge=0, allow_inf_nan=False), NotBool]
 Point = tuple[Finite, Finite]
 
@@ -235,9 +238,10 @@ class SimulationConfig(_Model):
         default=0.0,
         description="seconds at the start that are not counted in the statistics",
     )
-    arrival_rate: PosFinite = Field(
+    arrival_rate: Annotated[float, Field(gt=0, le=MAX_ARRIVAL_RATE, allow_inf_nan=False), NotBool] = Field(
         default=0.05,
-        description="trips (open mode) or tasks (fleet mode) per second in total, Poisson, split by the demand shares",
+        description="trips (open mode) or tasks (fleet mode) per second in total, Poisson, split by the demand "
+                    f"shares; at most {MAX_ARRIVAL_RATE:g}",
     )
     fleet: FleetConfig = Field(
         default=FleetConfig(),

@@ -464,6 +464,8 @@ SCHEDULER_TIMEOUT = 10.0
 
 def _executor_map(tasks, executor: str, workers: int, scheduler: str | None, on_done: Callable):
     """Run tasks (key, fn, args) and call on_done(key, result or exception) as they complete."""
+    tasks = list(tasks)
+    workers = max(1, min(workers, len(tasks)))  # no more processes than runs (--workers 100000 started them all)
     if executor == "dask":
         _dask_map(tasks, workers, scheduler, on_done)
         return
