@@ -394,3 +394,52 @@ def test_absurd_rates_and_options_are_refused_in_one_line(tmp_path, capsys):
                           "--workers", "100000", "--no-figures", "--out", tmp_path / "d")
     assert code == 0, se
     assert "Executor local, 2 worker(s)" in (tmp_path / "d" / "summary.md").read_text()
+
+
+def _line_of_docks(n: int, spacing: float = 16.0) -> dict:
+    """A corridor: n crossings on a line, a dock 10 m off each (stranger C's 640 m × 24 m corridor, shorter)."""
+    nodes = [{"id": f"c{i}", "x": spacing * i, "y": 0} for i in range(n)]
+    nodes += [{"id": f"D{i}", "x": spacing * i, "y": 10 if i % 2 else -10, "kind": "dock"} for i in range(n)]
+    edges = [{"from": f"c{i}", "to": f"c{i + 1}"} for i in range(n - 1)]
+    edges += [{"from": f"c{i}", "to": f"D{i}"} for i in range(n)]
+    return {"name": "corridor", "network": {"nodes": nodes, "edges": edges}}
+
+
+def test_maps_of_large_and_elongated_layouts_stay_readable(tmp_path):
+    """665 labels ran together into bands on a 25 × 25 grid, and a 640 m × 24 m corridor was a line across a square
+    frame: past LABEL_NODES only the docks are labelled (the map says so), markers shrink with the node count, an
+    elongated layout gets a figure of its shape and, past STRETCH_RATIO, its short axis stretched (said on the map).
+    A layout of ordinary shape keeps the usual figure."""
+    from robotraffic.network import RoadNetwork
+    from robotraffic.report import figures as F
+    from robotraffic.scenario import parse_scenario
+
+    small = RoadNetwork(parse_scenario(_line_of_docks(8, spacing=3.0)))  # 21 m × 20 m: ordinary
+    assert F.map_figsize(small) == F.MAP_FIGSIZE and F.map_labels(small) == (list(range(16)), "")
+    assert F.marker_scale(small) == 1.0
+    big = RoadNetwork(parse_scenario(_line_of_docks(70)))  # 140 nodes, 1,104 m × 20 m
+    labelled, note = F.map_labels(big)
+    assert [big.node_ids[i] for i in labelled] == [f"D{i}" for i in range(70)] and "70 docks only (140 nodes)" in note
+    assert F.marker_scale(big) == pytest.approx(np.sqrt(150 / 140) if 140 > 150 else 1.0)
+    w, h = F.map_figsize(big)
+    assert w == 7.5 and h == pytest.approx(2.2 + 2.2)  # an axes of the shortest height, plus the title and legend
+    seen = []
+    real_save = F.save
+
+    def keep(fig, path, **kw):
+        seen.append(fig)
+        real_save(fig, path, **kw)
+
+    F.save, saved_save = keep, F.save
+    try:
+        F.loads_map(tmp_path / "m.png", parse_scenario(_line_of_docks(70)), big, np.linspace(0, 1, big.n_nodes),
+                    np.linspace(0, 1, big.n_sections), "corridor")
+    finally:
+        F.save = saved_save
+    texts = {t.get_gid(): t.get_text() for t in seen[0].axes[0].texts if t.get_gid() in ("label-note", "scale-note")}
+    assert texts == {"label-note": note, "scale-note": "not to scale: y stretched"}
+    assert len([t for t in seen[0].axes[0].texts if t.get_gid() == "node-label"]) == 70
+    from PIL import Image
+
+    assert Image.open(tmp_path / "m.png").size[1] < 0.7 * Image.open(tmp_path / "m.png").size[0]
+    assert F.marker_scale(RoadNetwork(parse_scenario(_line_of_docks(300)))) == pytest.approx(np.sqrt(150 / 600))

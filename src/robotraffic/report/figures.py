@@ -208,7 +208,51 @@ def oneway_arrows(ax, net: RoadNetwork, color="k", lw: float = 1.2, head: tuple[
 
 
 MAP_FIGSIZE = (7.5, 6.8)
-"""Inches of the loads and occupancy maps (the legend below the axes takes the bottom 0.8)."""
+"""Inches of the loads and occupancy maps (the legend below the axes takes the bottom 0.8), unless the layout is
+much wider than high or higher than wide (:func:`map_figsize`)."""
+LABEL_NODES = 120
+"""Maps label every node up to this many nodes; past it the docks only (if no more than this many), else none:
+on a 25 × 25 grid the labels of 665 nodes ran together into bands."""
+
+
+def map_figsize(net: RoadNetwork) -> tuple[float, float]:
+    """The map's inches: :data:`MAP_FIGSIZE`, but for a layout whose height / width is below 0.55 or above 1.6 (a
+    640 m × 24 m corridor was a smear across a square frame) an axes of that shape, 5.9 in wide, between 2.2 and
+    8 in high, plus 2.2 in for the title, the axis label and the legend."""
+    r = _map_shape(net)
+    if 0.55 <= r <= 1.6:
+        return MAP_FIGSIZE
+    return (7.5, float(np.clip(5.9 * r, 2.2, 8.0)) + 2.2)
+
+
+STRETCH_RATIO = 0.2
+"""A layout whose height / width (or width / height) is below this is drawn with its short axis stretched to the
+axes (not to scale, and the map says so): to scale, a 640 m × 24 m corridor was a line of overlapping markers."""
+
+
+def _map_shape(net: RoadNetwork) -> float:
+    """Height / width of the layout with the maps' margins (1 for a single point)."""
+    if len(net.xy) < 2:
+        return 1.0
+    span = np.ptp(net.xy, axis=0) * 1.16 + 1e-9
+    return float(span[1] / span[0])
+
+
+def map_labels(net: RoadNetwork) -> tuple[list[int], str]:
+    """The nodes a map labels and, when it leaves some out, the words saying so (:data:`LABEL_NODES`)."""
+    n = len(net.node_ids)
+    if n <= LABEL_NODES:
+        return list(range(n)), ""
+    docks = [i for i, k in enumerate(net.kind) if k == "dock"]
+    if 0 < len(docks) <= LABEL_NODES:
+        return docks, f"labels: the {len(docks)} docks only ({n} nodes)"
+    return [], f"no labels: {n} nodes (node ids in the CSVs)"
+
+
+def marker_scale(net: RoadNetwork) -> float:
+    """Factor on the maps' marker areas: 1 up to 150 nodes, then √(150 / n), at least 0.15 (markers of a 665-node
+    grid overlapped one another)."""
+    return float(np.clip(np.sqrt(150.0 / max(len(net.node_ids), 1)), 0.15, 1.0))
 MAP_LEGEND = {"loc": "upper center", "bbox_to_anchor": (0.5, -0.09), "ncol": 2, "fontsize": 8, "frameon": False}
 """Where the maps' legend goes: below the axes, so that it never hides a node or section (inside, on a
 dense grid every place covers some)."""
@@ -251,9 +295,10 @@ def loads_map_draft(scenario: Scenario, net: RoadNetwork) -> dict[str, Any]:
     one-way / single-lane entries, made in the order :func:`loads_map` always made them (the
     legend lists the axes' artists in that order). Returns the state :func:`loads_map_finish`
     completes; a draft is finished once."""
-    fig, ax = new_figure(figsize=MAP_FIGSIZE, dpi=110)
+    fig, ax = new_figure(figsize=map_figsize(net), dpi=110)
     for poly in scenario.network.obstacles:
         ax.add_patch(Polygon(np.array(poly), closed=True, facecolor="0.85", edgecolor="0.5", zorder=0))
+    k = marker_scale(net)
     cmap = mpl.colormaps[LOADS_CMAP]
     segs = section_segments(net)
     single = np.array([s.single_lane for s in net.sections], dtype=bool)
@@ -273,22 +318,28 @@ def loads_map_draft(scenario: Scenario, net: RoadNetwork) -> dict[str, Any]:
     way = np.array([k == "waypoint" for k in net.kind])
     cross = ~dock & ~way
     zeros = np.zeros(len(dock))
+    edge = None if k >= 1 else 0.5  # marker outlines thinner with the markers (None: matplotlib's)
     sc = ax.scatter(  # values, colour limits and sizes set by loads_map_finish
         net.xy[cross, 0], net.xy[cross, 1], c=zeros[cross], cmap=cmap, vmin=0, vmax=1,
-        s=40 + zeros[cross], edgecolors="k", zorder=2, label="crossing",
+        s=(40 + zeros[cross]) * k, edgecolors="k", linewidths=edge, zorder=2, label="crossing",
     )
     sw = None
     if way.any():  # waypoints (no capacity limit): a diamond, coloured and sized as the crossings
         sw = ax.scatter(net.xy[way, 0], net.xy[way, 1], c=zeros[way], cmap=cmap, vmin=0, vmax=1,
-                        s=40 + zeros[way], marker="D", edgecolors="k", zorder=2, label="waypoint")
+                        s=(40 + zeros[way]) * k, marker="D", edgecolors="k", linewidths=edge, zorder=2,
+                        label="waypoint")
     sd = ax.scatter(
         net.xy[dock, 0], net.xy[dock, 1], c=zeros[dock], cmap=cmap, vmin=0, vmax=1,
-        s=140, marker="s", edgecolors="k", zorder=2, label="dock",
+        s=140 * k, marker="s", edgecolors="k", linewidths=edge, zorder=2, label="dock",
     )
     box = {"boxstyle": "round,pad=0.15", "fc": "white", "ec": "0.6", "lw": 0.4, "alpha": 0.9}
-    for i, nid in enumerate(net.node_ids):  # beside the marker (radius up to ~9 pt), not under it
-        ax.annotate(nid, net.xy[i], xytext=(10, 8), textcoords="offset points", fontsize=7, zorder=5,
+    labelled, left_out = map_labels(net)
+    for i in labelled:  # beside the marker (radius up to ~9 pt), not under it
+        ax.annotate(net.node_ids[i], net.xy[i], xytext=(10, 8), textcoords="offset points", fontsize=7, zorder=5,
                     bbox=box, gid="node-label")
+    if left_out:
+        ax.text(0.005, 0.005, left_out, transform=ax.transAxes, fontsize=7, color="0.35", ha="left", va="bottom",
+                zorder=6, gid="label-note")
     if scenario.network.landmarks:
         lm = np.array([[m.x, m.y] for m in scenario.network.landmarks])
         ax.scatter(lm[:, 0], lm[:, 1], marker="*", s=120, c="tab:red", zorder=3, label="landmark")
@@ -304,7 +355,7 @@ def loads_map_draft(scenario: Scenario, net: RoadNetwork) -> dict[str, Any]:
     ax.set_xlabel("x [m]")
     ax.set_ylabel("y [m]")
     return {"fig": fig, "ax": ax, "cmap": cmap, "lines": lines, "dock": dock, "way": way, "crossings": sc,
-            "waypoints": sw, "docks": sd,
+            "waypoints": sw, "docks": sd, "marker_scale": k, "shape": _map_shape(net),
             "colorbar": cb, "lanes": lanes, "n": (net.n_nodes, net.n_sections)}
 
 
@@ -346,7 +397,8 @@ def loads_map_finish(draft: dict[str, Any], path: Path, node_xi: np.ndarray, sec
     fig, ax, cmap, dock = draft["fig"], draft["ax"], draft["cmap"], draft["dock"]
     vmax = scale if scale is not None else max(float(section_xi.max(initial=0.0)), float(node_xi.max(initial=0.0)),
                                                1e-12)
-    widths = 1.0 + 7.0 * section_xi / vmax
+    k = draft.get("marker_scale", 1.0)
+    widths = (1.0 + 7.0 * section_xi / vmax) * max(k, 0.35)
     for sel, lc in draft["lines"]:
         lc.set_color(cmap(section_xi[sel] / vmax))
         lc.set_linewidth(widths[sel])
@@ -355,12 +407,12 @@ def loads_map_finish(draft: dict[str, Any], path: Path, node_xi: np.ndarray, sec
     cross = ~dock & ~way
     sc.set_array(node_xi[cross])
     sc.set_clim(0, vmax)
-    sc.set_sizes(np.ma.ravel(40 + 260 * node_xi[cross] / vmax))
+    sc.set_sizes(np.ma.ravel((40 + 260 * node_xi[cross] / vmax) * k))
     if draft["waypoints"] is not None:
         sw = draft["waypoints"]
         sw.set_array(node_xi[way])
         sw.set_clim(0, vmax)
-        sw.set_sizes(np.ma.ravel(40 + 260 * node_xi[way] / vmax))
+        sw.set_sizes(np.ma.ravel((40 + 260 * node_xi[way] / vmax) * k))
     sd.set_array(node_xi[dock])
     sd.set_clim(0, vmax)
     handles, labels = ax.get_legend_handles_labels()
@@ -372,12 +424,23 @@ def loads_map_finish(draft: dict[str, Any], path: Path, node_xi: np.ndarray, sec
         handles.append((Line2D([], [], color="0.3", lw=3), Line2D([], [], color="white", lw=0.8, ls=(0, (4, 3)))))
         labels.append(f"{' or '.join(map(str, draft['lanes']))} lanes per direction (white centre line)")
         legend_kw["handler_map"] = {tuple: HandlerTuple(ndivide=None)}
-    draft["colorbar"].set_label(label)
-    ax.set_aspect("equal", adjustable="datalim")
-    ax.autoscale_view()
+    # a short map (an elongated layout's): a smaller label, which must fit the colour bar's height
+    draft["colorbar"].set_label(label, fontsize=10 if fig.get_figheight() >= 5 else 7)
+    r = draft.get("shape", 1.0)
     ax.margins(0.08)
+    if STRETCH_RATIO <= r <= 1 / STRETCH_RATIO:
+        ax.set_aspect("equal", adjustable="datalim")
+        ax.autoscale_view()
+    else:  # the short side stretched to the axes: say so
+        ax.autoscale_view()
+        ax.text(0.995, 0.005, "not to scale: " + ("y" if r < 1 else "x") + " stretched", transform=ax.transAxes,
+                fontsize=7, color="0.35", ha="right", va="bottom", zorder=6, gid="scale-note")
     ax.set_title(title, fontsize=10)
-    ax.legend(handles, labels, **MAP_LEGEND, **legend_kw)
+    where = MAP_LEGEND
+    if tuple(fig.get_size_inches()) != MAP_FIGSIZE:  # an elongated layout's map: below the axes by a fixed 0.45 in
+        h_in = ax.get_position().height * fig.get_figheight()  # (its fraction of a short axes was over the x label)
+        where = {**MAP_LEGEND, "bbox_to_anchor": (0.5, -0.45 / max(h_in, 0.5))}
+    ax.legend(handles, labels, **where, **legend_kw)
     save(fig, path)
 
 

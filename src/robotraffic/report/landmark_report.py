@@ -24,7 +24,7 @@ def _before_after_figure(path: Path, scenario, net, res, new, crit_before, crit_
     from matplotlib.collections import LineCollection
     from matplotlib.patches import Polygon
 
-    from .figures import plt, section_segments
+    from .figures import map_labels, marker_scale, plt, section_segments
 
     fwd, bwd = section_loads(net, res.arc_traversals)
     xi = fwd + bwd
@@ -60,10 +60,14 @@ def _before_after_figure(path: Path, scenario, net, res, new, crit_before, crit_
                             linewidths=2 + 6 * np.minimum(vals / scale, 1.0), zorder=1)
         lc.set_clim(0, scale)
         ax.add_collection(lc)
-        ax.scatter(net.xy[:, 0], net.xy[:, 1], s=14, c="k", zorder=2)
-        for i, nid in enumerate(net.node_ids):
-            ax.annotate(nid, net.xy[i], xytext=(5, 5), textcoords="offset points", fontsize=7, zorder=5, bbox=box,
-                        gid="node-label")
+        ax.scatter(net.xy[:, 0], net.xy[:, 1], s=14 * marker_scale(net), c="k", zorder=2)
+        labelled, left_out = map_labels(net)
+        for i in labelled:
+            ax.annotate(net.node_ids[i], net.xy[i], xytext=(5, 5), textcoords="offset points", fontsize=7, zorder=5,
+                        bbox=box, gid="node-label")
+        if left_out:
+            ax.text(0.005, 0.005, left_out, transform=ax.transAxes, fontsize=7, color="0.35", ha="left", va="bottom",
+                    zorder=6)
         if old:
             ax.scatter([x for _, x, _ in old], [y for _, _, y in old], marker="*", s=120, c="tab:blue",
                        label="landmark", zorder=3)
