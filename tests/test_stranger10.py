@@ -443,3 +443,19 @@ def test_maps_of_large_and_elongated_layouts_stay_readable(tmp_path):
 
     assert Image.open(tmp_path / "m.png").size[1] < 0.7 * Image.open(tmp_path / "m.png").size[0]
     assert F.marker_scale(RoadNetwork(parse_scenario(_line_of_docks(300)))) == pytest.approx(np.sqrt(150 / 600))
+
+
+def test_a_map_is_shaped_by_what_it_draws_obstacles_and_landmarks_included():
+    """The paper's constriction (nodes on a 20 m line, walls and landmarks 6 m off it) was drawn stretched as if
+    the layout were the line: its shape counts the obstacles and landmarks, so it keeps the usual figure."""
+    import os
+
+    from robotraffic.network import RoadNetwork
+    from robotraffic.report import figures as F
+    from robotraffic.scenario import load_scenario
+
+    root = os.path.dirname(os.path.dirname(__file__))
+    sc = load_scenario(os.path.join(root, "scenarios", "paper-constriction.yaml"))
+    net = RoadNetwork(sc)
+    assert F._map_shape(net) < F.STRETCH_RATIO  # the nodes alone: a line
+    assert F.map_figsize(net, sc) == F.MAP_FIGSIZE and F.STRETCH_RATIO <= F._map_shape(net, sc)

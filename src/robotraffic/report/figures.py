@@ -215,11 +215,11 @@ LABEL_NODES = 120
 on a 25 × 25 grid the labels of 665 nodes ran together into bands."""
 
 
-def map_figsize(net: RoadNetwork) -> tuple[float, float]:
+def map_figsize(net: RoadNetwork, scenario: Scenario | None = None) -> tuple[float, float]:
     """The map's inches: :data:`MAP_FIGSIZE`, but for a layout whose height / width is below 0.55 or above 1.6 (a
     640 m × 24 m corridor was a smear across a square frame) an axes of that shape, 5.9 in wide, between 2.2 and
     8 in high, plus 2.2 in for the title, the axis label and the legend."""
-    r = _map_shape(net)
+    r = _map_shape(net, scenario)
     if 0.55 <= r <= 1.6:
         return MAP_FIGSIZE
     return (7.5, float(np.clip(5.9 * r, 2.2, 8.0)) + 2.2)
@@ -230,11 +230,18 @@ STRETCH_RATIO = 0.2
 axes (not to scale, and the map says so): to scale, a 640 m × 24 m corridor was a line of overlapping markers."""
 
 
-def _map_shape(net: RoadNetwork) -> float:
-    """Height / width of the layout with the maps' margins (1 for a single point)."""
-    if len(net.xy) < 2:
+def _map_shape(net: RoadNetwork, scenario: Scenario | None = None) -> float:
+    """Height / width of what a map draws — the nodes, and the scenario's landmarks and obstacles (the walls of a
+    constriction, the landmarks beside a road: drawn to scale, they must fit) — with the maps' margins (1 for a
+    single point)."""
+    pts = [np.asarray(net.xy, dtype=float).reshape(-1, 2)]
+    if scenario is not None:
+        pts += [np.array([[m.x, m.y]], dtype=float) for m in scenario.network.landmarks]
+        pts += [np.asarray(poly, dtype=float).reshape(-1, 2) for poly in scenario.network.obstacles]
+    xy = np.vstack(pts)
+    if len(xy) < 2:
         return 1.0
-    span = np.ptp(net.xy, axis=0) * 1.16 + 1e-9
+    span = np.ptp(xy, axis=0) * 1.16 + 1e-9
     return float(span[1] / span[0])
 
 
@@ -295,7 +302,7 @@ def loads_map_draft(scenario: Scenario, net: RoadNetwork) -> dict[str, Any]:
     one-way / single-lane entries, made in the order :func:`loads_map` always made them (the
     legend lists the axes' artists in that order). Returns the state :func:`loads_map_finish`
     completes; a draft is finished once."""
-    fig, ax = new_figure(figsize=map_figsize(net), dpi=110)
+    fig, ax = new_figure(figsize=map_figsize(net, scenario), dpi=110)
     for poly in scenario.network.obstacles:
         ax.add_patch(Polygon(np.array(poly), closed=True, facecolor="0.85", edgecolor="0.5", zorder=0))
     k = marker_scale(net)
@@ -355,7 +362,7 @@ def loads_map_draft(scenario: Scenario, net: RoadNetwork) -> dict[str, Any]:
     ax.set_xlabel("x [m]")
     ax.set_ylabel("y [m]")
     return {"fig": fig, "ax": ax, "cmap": cmap, "lines": lines, "dock": dock, "way": way, "crossings": sc,
-            "waypoints": sw, "docks": sd, "marker_scale": k, "shape": _map_shape(net),
+            "waypoints": sw, "docks": sd, "marker_scale": k, "shape": _map_shape(net, scenario),
             "colorbar": cb, "lanes": lanes, "n": (net.n_nodes, net.n_sections)}
 
 
