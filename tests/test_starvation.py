@@ -51,6 +51,7 @@ def test_robots_starved_past_stall_timeout_are_counted_and_said():
     assert res.starved[0] == len(want)
     assert abs(res.starved[1] - want[-1]) < 1e-6
     line = next(w for w in res.warnings if "had not moved for stall_timeout" in w)
+    assert res.starved_warning == line  # the CLI writes it for a frozen run by this field, not by its words
     assert f"{len(want)} robot(s) waiting at the end" in line and f"the longest {want[-1]:.0f} s" in line
 
 

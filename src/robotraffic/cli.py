@@ -616,9 +616,8 @@ def _warn_replications(results) -> None:
             detail = "; ".join(w.removeprefix(prefix).removeprefix(halt) for w in res_i.warnings
                                if w.startswith(prefix + halt))  # the rest is in the frozen line already
             _warn(frozen_line(res_i) + (f" ({detail})" if detail else ""))
-            for w in res_i.warnings:  # robots that waited a stall_timeout while the others moved: not the halt's
-                if "had not moved for stall_timeout" in w:
-                    _warn(w)
+            if res_i.starved_warning:  # robots that waited a stall_timeout while the others moved: not the halt's
+                _warn(res_i.starved_warning)
             continue
         for w in res_i.warnings:
             _warn(w)

@@ -718,12 +718,13 @@ class FleetSimulation:
         if res.starved[0] and (not res.halted or res.halt_reason == "saturation"):  # a freeze says its own
             _, _, r0 = starving[0]
             at = (f"at the end of {self.arc_slot[r0.arc].name}" if r0.arc >= 0 else f"at {self.net.node_ids[r0.node]}")
-            res.warnings.append(
+            res.starved_warning = (
                 f"replication {self.replication}: {res.starved[0]} robot(s) waiting at the end had not moved for "
                 f"stall_timeout ({timeout:g} s) or longer (the longest {res.starved[1]:.0f} s: robot {r0.id} {at}, bound "
                 f"for {self.net.node_ids[r0.trip.destination]}) while the traffic "
                 "around them moved: avoid-deadlocks admits a move by safety, not by how long a robot has waited "
                 "(progress, not bounded waiting: docs/simulation.md)")
+            res.warnings.append(res.starved_warning)
         span = max(self.env.now - self._warm, 1e-12)
         hours = span / 3600.0
         net = self.net

@@ -214,6 +214,7 @@ class SimResult:
     gridlock_time: float = math.nan
     stuck_robots: int = 0
     starved: tuple[int, float] = (0, 0.0)
+    starved_warning: str = ""  # the warning of those robots, one of ``warnings`` ('' when none was written)
     operator_moves: int = 0
     end_time: float = 0.0
     warmup: float = 0.0
