@@ -328,7 +328,8 @@ def loads_map_draft(scenario: Scenario, net: RoadNetwork) -> dict[str, Any]:
     edge = None if k >= 1 else 0.5  # marker outlines thinner with the markers (None: matplotlib's)
     sc = ax.scatter(  # values, colour limits and sizes set by loads_map_finish
         net.xy[cross, 0], net.xy[cross, 1], c=zeros[cross], cmap=cmap, vmin=0, vmax=1,
-        s=(40 + zeros[cross]) * k, edgecolors="k", linewidths=edge, zorder=2, label="crossing",
+        s=(40 + zeros[cross]) * k, edgecolors="k", linewidths=edge, zorder=2,
+        label="crossing" if cross.any() else "_no crossings",  # no legend entry for markers it does not draw
     )
     sw = None
     if way.any():  # waypoints (no capacity limit): a diamond, coloured and sized as the crossings
