@@ -240,6 +240,9 @@ def test_bench_congestion_draws_its_table_with_the_same_function(tmp_path, saved
     assert texts.count(MODEL_STYLE["congestion"][0]) == 1
     assert [t for t in texts if t.startswith("line style")] == ["line style: hall3x3", "line style: hall4x4"]
     assert len([t for t in texts if t.startswith("binomial noise")]) == 1
+    # the noise lines follow their layout's line style too (the legend's "line style" entries say which is which)
+    grey = to_rgba("0.45")
+    assert sorted(ln.get_linestyle() for ln in ax.get_lines() if to_rgba(ln.get_color()) == grey) == ["-", "--"]
 
 
 def test_a_saturated_fixed_point_has_no_row_and_the_summary_says_so(tmp_path):

@@ -238,7 +238,9 @@ def congestion_error(path: Path, rows: Sequence[dict], title: str, *, x_label: s
         if noise:
             xs, ys = zip(*sorted(noise.items()))
             # a short dash at each rate, so one point alone still shows its noise level
-            ax.plot(xs, ys, ls=(0, (4, 2)) if ls == "-" else ls, color="0.45", lw=1.4, marker="_", ms=14, mew=1.6,
+            # grey, in the group's line style (one group: dashed, to tell it from the models' solid lines)
+            noise_ls = ls if len(groups) > 1 else (0, (4, 2))
+            ax.plot(xs, ys, ls=noise_ls, color="0.45", lw=1.4, marker="_", ms=14, mew=1.6,
                     label=noise_label if "noise" not in seen else None)
             seen.add("noise")
     rates = {float(r["arrival_rate"]) for r in rows}
