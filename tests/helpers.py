@@ -63,3 +63,15 @@ def write_yaml(tmp_path, doc, name="s.yaml"):
     p = tmp_path / name
     p.write_text(yaml.safe_dump(doc, sort_keys=False))
     return p
+
+
+def _sigint_default() -> None:  # in the child, before exec: a disposition of SIG_DFL survives exec
+    import signal
+
+    signal.signal(signal.SIGINT, signal.SIG_DFL)
+
+
+INTERRUPTIBLE = {"preexec_fn": _sigint_default}
+"""Popen keywords for a command a test interrupts with SIGINT: the child starts with SIGINT at its default, as from
+a terminal, whatever this process inherited (a test run started in the background, `nohup`, or by a CI runner as a
+background job ignores SIGINT, and Python then installs no KeyboardInterrupt handler: the command ran to the end)."""

@@ -177,8 +177,10 @@ def test_interrupted_run_keeps_the_previous_report(tmp_path, capsys, sig):
     capsys.readouterr()
     before = {p.name: p.read_bytes() for p in dest.iterdir() if p.is_file()}
     exe = Path(sys.executable).parent / "robotraffic"
+    from helpers import INTERRUPTIBLE
+
     proc = subprocess.Popen([exe, "run", str(long_run_file(tmp_path)), "--out", str(dest), "--no-figures"],
-                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, **INTERRUPTIBLE)
     time.sleep(4)
     proc.send_signal(sig)
     _, err = proc.communicate(timeout=60)

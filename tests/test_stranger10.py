@@ -459,3 +459,21 @@ def test_a_map_is_shaped_by_what_it_draws_obstacles_and_landmarks_included():
     net = RoadNetwork(sc)
     assert F._map_shape(net) < F.STRETCH_RATIO  # the nodes alone: a line
     assert F.map_figsize(net, sc) == F.MAP_FIGSIZE and F.STRETCH_RATIO <= F._map_shape(net, sc)
+
+
+# ---------------------------------------------------------------- stranger D: a distribution centre with capacity-1 docks
+def test_a_robot_idle_on_a_capacity_dock_is_named_as_such_not_as_a_circular_wait(tmp_path, capsys):
+    """40 robots spread over the docks put robot 10 on DN80, a capacity-1 dock no task starts from: it stayed idle
+    there while robot 1, bound for DN80, queued — reported as '2 robots waiting on each other'. The gridlock now says
+    who queues behind which idle robot, and check says why before any run."""
+    import os
+
+    from helpers import run_cli
+
+    src = os.path.join(os.path.dirname(__file__), "data", "dc_capacity.yaml")
+    code, so, _ = run_cli(capsys, "check", src)
+    assert code == 0 and "'DN80' has capacity 1 and a robot starts there, but no task starts from it" in so
+    code, _, se = run_cli(capsys, "run", src, "--out", tmp_path / "r", "--no-figures")
+    assert code == 0
+    line = next(x for x in se.splitlines() if "replication 0: halted by a gridlock" in x)
+    assert "queued behind idle robot 10 at DN80" in line and "waiting on each other" not in line

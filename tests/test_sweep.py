@@ -13,7 +13,7 @@ import pytest
 import yaml
 
 from conftest import SCENARIOS
-from helpers import doc
+from helpers import INTERRUPTIBLE, doc
 from robotraffic.cli import main
 from robotraffic.scenario import load_scenario, parse_scenario
 from robotraffic.sweep import mser5, sweep, t_interval
@@ -206,7 +206,7 @@ def test_interrupting_a_sweep_keeps_the_finished_runs(tmp_path, sig):
             [exe, "sweep", str(PAPER), "--set", "simulation.duration=4000,6000", "--set",
              "simulation.arrival_rate=0.1,0.2,0.3", "--replications", "200", "--workers", "2", "--no-figures",
              "--out", str(out)],
-            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, **INTERRUPTIBLE,
         )
         time.sleep(wait)
         proc.send_signal(getattr(signal, sig))
@@ -335,7 +335,7 @@ def test_ctrl_c_ends_the_running_runs_at_once(tmp_path, executor):
     proc = subprocess.Popen(
         [exe, "sweep", str(PAPER), "--set", "simulation.duration=3000000", "--set", "simulation.arrival_rate=0.2,0.3",
          "--replications", "2", "--workers", "2", "--executor", executor, "--no-figures", "--out", str(out)],
-        stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, start_new_session=True,
+        stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, start_new_session=True, **INTERRUPTIBLE,
     )
     time.sleep(15 if executor == "dask" else 6)  # the runs have started (a LocalCluster takes a few seconds)
     t0 = time.monotonic()

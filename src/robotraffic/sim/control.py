@@ -808,9 +808,11 @@ def guarantee_problems(scenario) -> list[str]:
         return []
     nodes = {n.id: n for n in scenario.network.nodes}
     used: dict[str, str] = {}
+    origins = set()
     for a, b, _ in scenario.od_pairs():
         used.setdefault(a, "a task origin")
         used.setdefault(b, "a task destination")
+        origins.add(a)
     if sim.fleet.start == "spread":
         starts = [n.id for n in scenario.network.nodes if n.kind == "dock"][: sim.fleet.robots]
     else:
@@ -826,6 +828,11 @@ def guarantee_problems(scenario) -> list[str]:
             # e.g. an openTCS PARK_POSITION point: a robot holds it until its first task
             out.append(f"{why} {nid!r} is a {nodes[nid].kind} with capacity {cap:g} (a robot starts there "
                        "without an exit and stays until its first task; robots that must pass wait for it)")
+        elif nid in starts and nid not in origins:
+            # a robot started there is sent away only by a task, and tasks go to the idle robot nearest their origin
+            out.append(f"{why} {nid!r} has capacity {cap:g} and a robot starts there, but no task starts from it: "
+                       "that robot may stay idle there while robots bound for it queue; start the fleet elsewhere "
+                       "(`simulation.fleet.start`)")  # a stranger's 40 robots froze at t = 194 s so
         else:
             out.append(f"{why} {nid!r} has capacity {cap:g} (a robot dwelling or idle there can block)")
     return sorted(out)

@@ -311,8 +311,16 @@ class FleetSimulation:
                 members = sorted(stalled, key=lambda r: r.id)
                 since = max(r.last_move for r in members)
                 places = " ".join(sorted({self.place_name(r) for r in members}))
-                self._stalled(members, "gridlock", places,
-                              f"{len(members)} robots waiting on each other, none moved since t={since:.1f} s", since)
+                idle = [r for r in members if r.waiting_on is None]  # parked at a place with a capacity, no task
+                if idle:  # not a circular wait: robots queued behind a robot that has nothing to do
+                    waiting = [r for r in members if r.waiting_on is not None]
+                    what = (f"{len(waiting)} robot(s) ({' '.join(str(r.id) for r in waiting)}) queued behind "
+                            + ", ".join(f"idle robot {r.id} at {self.place_name(r)}" for r in idle)
+                            + " (no task to leave a place with a capacity: nothing dispatches it), none moved since "
+                            f"t={since:.1f} s")
+                else:
+                    what = f"{len(members)} robots waiting on each other, none moved since t={since:.1f} s"
+                self._stalled(members, "gridlock", places, what, since)
 
     # ------------------------------------------------------------------ driving
     def _drive(self, robot: Robot, s: int, t: int, kind: str):

@@ -1,0 +1,204 @@
+# A stranger's distribution centre (2026-12-24, stranger D): two capacity-1 docks, DN80 a destination only, 40 robots spread
+name: dccap-sw
+seed: 11
+network:
+  nodes:
+  - {id: B0, x: 0, y: 0}
+  - {id: B10, x: 10, y: 0}
+  - {id: B20, x: 20, y: 0}
+  - {id: B30, x: 30, y: 0}
+  - {id: B40, x: 40, y: 0}
+  - {id: B50, x: 50, y: 0}
+  - {id: B60, x: 60, y: 0}
+  - {id: B70, x: 70, y: 0}
+  - {id: B80, x: 80, y: 0}
+  - {id: R10, x: 80, y: 10}
+  - {id: R20, x: 80, y: 20}
+  - {id: R30, x: 80, y: 30}
+  - {id: T80, x: 80, y: 40}
+  - {id: T70, x: 70, y: 40}
+  - {id: T60, x: 60, y: 40}
+  - {id: T50, x: 50, y: 40}
+  - {id: T40, x: 40, y: 40}
+  - {id: T30, x: 30, y: 40}
+  - {id: T20, x: 20, y: 40}
+  - {id: T10, x: 10, y: 40}
+  - {id: T0, x: 0, y: 40}
+  - {id: L30, x: 0, y: 30}
+  - {id: L20, x: 0, y: 20}
+  - {id: L10, x: 0, y: 10}
+  - {id: A10_5, x: 10, y: 5, kind: waypoint}
+  - {id: A10_10, x: 10, y: 10, kind: waypoint}
+  - {id: A10_15, x: 10, y: 15, kind: waypoint}
+  - {id: A10_20, x: 10, y: 20}
+  - {id: A10_25, x: 10, y: 25, kind: waypoint}
+  - {id: A10_30, x: 10, y: 30, kind: waypoint}
+  - {id: A10_35, x: 10, y: 35, kind: waypoint}
+  - {id: A20_5, x: 20, y: 5, kind: waypoint}
+  - {id: A20_10, x: 20, y: 10, kind: waypoint}
+  - {id: A20_15, x: 20, y: 15, kind: waypoint}
+  - {id: A20_20, x: 20, y: 20}
+  - {id: A20_25, x: 20, y: 25, kind: waypoint}
+  - {id: A20_30, x: 20, y: 30, kind: waypoint}
+  - {id: A20_35, x: 20, y: 35, kind: waypoint}
+  - {id: A30_5, x: 30, y: 5, kind: waypoint}
+  - {id: A30_10, x: 30, y: 10, kind: waypoint}
+  - {id: A30_15, x: 30, y: 15, kind: waypoint}
+  - {id: A30_20, x: 30, y: 20}
+  - {id: A30_25, x: 30, y: 25, kind: waypoint}
+  - {id: A30_30, x: 30, y: 30, kind: waypoint}
+  - {id: A30_35, x: 30, y: 35, kind: waypoint}
+  - {id: A40_5, x: 40, y: 5, kind: waypoint}
+  - {id: A40_10, x: 40, y: 10, kind: waypoint}
+  - {id: A40_15, x: 40, y: 15, kind: waypoint}
+  - {id: A40_20, x: 40, y: 20}
+  - {id: A40_25, x: 40, y: 25, kind: waypoint}
+  - {id: A40_30, x: 40, y: 30, kind: waypoint}
+  - {id: A40_35, x: 40, y: 35, kind: waypoint}
+  - {id: A50_5, x: 50, y: 5, kind: waypoint}
+  - {id: A50_10, x: 50, y: 10, kind: waypoint}
+  - {id: A50_15, x: 50, y: 15, kind: waypoint}
+  - {id: A50_20, x: 50, y: 20}
+  - {id: A50_25, x: 50, y: 25, kind: waypoint}
+  - {id: A50_30, x: 50, y: 30, kind: waypoint}
+  - {id: A50_35, x: 50, y: 35, kind: waypoint}
+  - {id: A60_5, x: 60, y: 5, kind: waypoint}
+  - {id: A60_10, x: 60, y: 10, kind: waypoint}
+  - {id: A60_15, x: 60, y: 15, kind: waypoint}
+  - {id: A60_20, x: 60, y: 20}
+  - {id: A60_25, x: 60, y: 25, kind: waypoint}
+  - {id: A60_30, x: 60, y: 30, kind: waypoint}
+  - {id: A60_35, x: 60, y: 35, kind: waypoint}
+  - {id: A70_5, x: 70, y: 5, kind: waypoint}
+  - {id: A70_10, x: 70, y: 10, kind: waypoint}
+  - {id: A70_15, x: 70, y: 15, kind: waypoint}
+  - {id: A70_20, x: 70, y: 20, kind: waypoint}
+  - {id: A70_25, x: 70, y: 25, kind: waypoint}
+  - {id: A70_30, x: 70, y: 30, kind: waypoint}
+  - {id: A70_35, x: 70, y: 35, kind: waypoint}
+  - {id: DS0, x: 0, y: -5, kind: dock, capacity: 1}
+  - {id: DS20, x: 20, y: -5, kind: dock}
+  - {id: DS40, x: 40, y: -5, kind: dock}
+  - {id: DS60, x: 60, y: -5, kind: dock}
+  - {id: DS80, x: 80, y: -5, kind: dock}
+  - {id: DN0, x: 0, y: 45, kind: dock}
+  - {id: DN20, x: 20, y: 45, kind: dock}
+  - {id: DN40, x: 40, y: 45, kind: dock}
+  - {id: DN60, x: 60, y: 45, kind: dock}
+  - {id: DN80, x: 80, y: 45, kind: dock, capacity: 1}
+  edges:
+  - {from: B0, to: B10, lanes: 2, width: 3.0}
+  - {from: B10, to: B20, lanes: 2, width: 3.0}
+  - {from: B20, to: B30, lanes: 2, width: 3.0}
+  - {from: B30, to: B40, lanes: 2, width: 3.0}
+  - {from: B40, to: B50, lanes: 2, width: 3.0}
+  - {from: B50, to: B60, lanes: 2, width: 3.0}
+  - {from: B60, to: B70, lanes: 2, width: 3.0}
+  - {from: B70, to: B80, lanes: 2, width: 3.0}
+  - {from: B80, to: R10, lanes: 2, width: 3.0}
+  - {from: R10, to: R20, lanes: 2, width: 3.0}
+  - {from: R20, to: R30, lanes: 2, width: 3.0}
+  - {from: R30, to: T80, lanes: 2, width: 3.0}
+  - {from: T80, to: T70, lanes: 2, width: 3.0}
+  - {from: T70, to: T60, lanes: 2, width: 3.0}
+  - {from: T60, to: T50, lanes: 2, width: 3.0}
+  - {from: T50, to: T40, lanes: 2, width: 3.0}
+  - {from: T40, to: T30, lanes: 2, width: 3.0}
+  - {from: T30, to: T20, lanes: 2, width: 3.0}
+  - {from: T20, to: T10, lanes: 2, width: 3.0}
+  - {from: T10, to: T0, lanes: 2, width: 3.0}
+  - {from: T0, to: L30, lanes: 2, width: 3.0}
+  - {from: L30, to: L20, lanes: 2, width: 3.0}
+  - {from: L20, to: L10, lanes: 2, width: 3.0}
+  - {from: L10, to: B0, lanes: 2, width: 3.0}
+  - {from: B10, to: A10_5, oneway: true, width: 1.2, speed_limit: 0.8}
+  - {from: A10_5, to: A10_10, oneway: true, width: 1.2, speed_limit: 0.8}
+  - {from: A10_10, to: A10_15, oneway: true, width: 1.2, speed_limit: 0.8}
+  - {from: A10_15, to: A10_20, oneway: true, width: 1.2, speed_limit: 0.8}
+  - {from: A10_20, to: A10_25, oneway: true, width: 1.2, speed_limit: 0.8}
+  - {from: A10_25, to: A10_30, oneway: true, width: 1.2, speed_limit: 0.8}
+  - {from: A10_30, to: A10_35, oneway: true, width: 1.2, speed_limit: 0.8}
+  - {from: A10_35, to: T10, oneway: true, width: 1.2, speed_limit: 0.8}
+  - {from: T20, to: A20_35, oneway: true, width: 1.2, speed_limit: 0.8}
+  - {from: A20_35, to: A20_30, oneway: true, width: 1.2, speed_limit: 0.8}
+  - {from: A20_30, to: A20_25, oneway: true, width: 1.2, speed_limit: 0.8}
+  - {from: A20_25, to: A20_20, oneway: true, width: 1.2, speed_limit: 0.8}
+  - {from: A20_20, to: A20_15, oneway: true, width: 1.2, speed_limit: 0.8}
+  - {from: A20_15, to: A20_10, oneway: true, width: 1.2, speed_limit: 0.8}
+  - {from: A20_10, to: A20_5, oneway: true, width: 1.2, speed_limit: 0.8}
+  - {from: A20_5, to: B20, oneway: true, width: 1.2, speed_limit: 0.8}
+  - {from: B30, to: A30_5, oneway: true, width: 1.2, speed_limit: 0.8}
+  - {from: A30_5, to: A30_10, oneway: true, width: 1.2, speed_limit: 0.8}
+  - {from: A30_10, to: A30_15, oneway: true, width: 1.2, speed_limit: 0.8}
+  - {from: A30_15, to: A30_20, oneway: true, width: 1.2, speed_limit: 0.8}
+  - {from: A30_20, to: A30_25, oneway: true, width: 1.2, speed_limit: 0.8}
+  - {from: A30_25, to: A30_30, oneway: true, width: 1.2, speed_limit: 0.8}
+  - {from: A30_30, to: A30_35, oneway: true, width: 1.2, speed_limit: 0.8}
+  - {from: A30_35, to: T30, oneway: true, width: 1.2, speed_limit: 0.8}
+  - {from: T40, to: A40_35, oneway: true, width: 1.2, speed_limit: 0.8}
+  - {from: A40_35, to: A40_30, oneway: true, width: 1.2, speed_limit: 0.8}
+  - {from: A40_30, to: A40_25, oneway: true, width: 1.2, speed_limit: 0.8}
+  - {from: A40_25, to: A40_20, oneway: true, width: 1.2, speed_limit: 0.8}
+  - {from: A40_20, to: A40_15, oneway: true, width: 1.2, speed_limit: 0.8}
+  - {from: A40_15, to: A40_10, oneway: true, width: 1.2, speed_limit: 0.8}
+  - {from: A40_10, to: A40_5, oneway: true, width: 1.2, speed_limit: 0.8}
+  - {from: A40_5, to: B40, oneway: true, width: 1.2, speed_limit: 0.8}
+  - {from: B50, to: A50_5, oneway: true, width: 1.2, speed_limit: 0.8}
+  - {from: A50_5, to: A50_10, oneway: true, width: 1.2, speed_limit: 0.8}
+  - {from: A50_10, to: A50_15, oneway: true, width: 1.2, speed_limit: 0.8}
+  - {from: A50_15, to: A50_20, oneway: true, width: 1.2, speed_limit: 0.8}
+  - {from: A50_20, to: A50_25, oneway: true, width: 1.2, speed_limit: 0.8}
+  - {from: A50_25, to: A50_30, oneway: true, width: 1.2, speed_limit: 0.8}
+  - {from: A50_30, to: A50_35, oneway: true, width: 1.2, speed_limit: 0.8}
+  - {from: A50_35, to: T50, oneway: true, width: 1.2, speed_limit: 0.8}
+  - {from: T60, to: A60_35, oneway: true, width: 1.2, speed_limit: 0.8}
+  - {from: A60_35, to: A60_30, oneway: true, width: 1.2, speed_limit: 0.8}
+  - {from: A60_30, to: A60_25, oneway: true, width: 1.2, speed_limit: 0.8}
+  - {from: A60_25, to: A60_20, oneway: true, width: 1.2, speed_limit: 0.8}
+  - {from: A60_20, to: A60_15, oneway: true, width: 1.2, speed_limit: 0.8}
+  - {from: A60_15, to: A60_10, oneway: true, width: 1.2, speed_limit: 0.8}
+  - {from: A60_10, to: A60_5, oneway: true, width: 1.2, speed_limit: 0.8}
+  - {from: A60_5, to: B60, oneway: true, width: 1.2, speed_limit: 0.8}
+  - {from: B70, to: A70_5, oneway: true, width: 1.2, speed_limit: 0.8}
+  - {from: A70_5, to: A70_10, oneway: true, width: 1.2, speed_limit: 0.8}
+  - {from: A70_10, to: A70_15, oneway: true, width: 1.2, speed_limit: 0.8}
+  - {from: A70_15, to: A70_20, oneway: true, width: 1.2, speed_limit: 0.8}
+  - {from: A70_20, to: A70_25, oneway: true, width: 1.2, speed_limit: 0.8}
+  - {from: A70_25, to: A70_30, oneway: true, width: 1.2, speed_limit: 0.8}
+  - {from: A70_30, to: A70_35, oneway: true, width: 1.2, speed_limit: 0.8}
+  - {from: A70_35, to: T70, oneway: true, width: 1.2, speed_limit: 0.8}
+  - {from: A10_20, to: A20_20, single_lane: true, width: 1.2}
+  - {from: A30_20, to: A40_20, single_lane: true, width: 1.2}
+  - {from: A50_20, to: A60_20, single_lane: true, width: 1.2}
+  - {from: DS0, to: B0}
+  - {from: DS20, to: B20}
+  - {from: DS40, to: B40}
+  - {from: DS60, to: B60}
+  - {from: DS80, to: B80}
+  - {from: DN0, to: T0}
+  - {from: DN20, to: T20}
+  - {from: DN40, to: T40}
+  - {from: DN60, to: T60}
+  - {from: DN80, to: T80}
+demand:
+- {from: DS0, to: DN80, share: 5}
+- {from: DS20, to: DN60, share: 3}
+- {from: DS40, to: DN40, share: 2}
+- {from: DS60, to: DN20, share: 1}
+- {from: DS80, to: DN0, share: 1}
+- {from: DN0, to: DS40, share: 2}
+- {from: DN40, to: DS80, share: 1}
+- {from: DS0, to: DN80, share: 2}
+- {from: DN20, to: DS60, share: 0}
+loads: {rule: edge-simple, method: auto}
+simulation:
+  mode: fleet
+  duration: 7200
+  warmup: 900
+  arrival_rate: 0.05
+  fleet: {robots: 40, start: spread}
+  dwell: 30
+  speed: 1.0
+  crossing_time: 1.0
+  routing: shortest-unless-occupied
+  traffic_control: avoid-deadlocks
