@@ -477,3 +477,27 @@ def test_a_robot_idle_on_a_capacity_dock_is_named_as_such_not_as_a_circular_wait
     assert code == 0
     line = next(x for x in se.splitlines() if "replication 0: halted by a gridlock" in x)
     assert "queued behind idle robot 10 at DN80" in line and "waiting on each other" not in line
+
+
+def test_a_sweep_point_with_runs_without_trips_says_so_and_its_interval_reads_right():
+    """'12.89 (0.00, 4249989.61)' — a positive lower end printed 0.00 beside the text's '(0, ∞)' — and '62.06' with
+    no interval for a point of 3 replications of which 2 had no trip: small ends in significant digits, and the
+    runs that had trips named. The single run's batch-means interval is that run's, not replication 0's."""
+    import pandas as pd
+
+    from robotraffic.report.sweep_report import _mean_ci
+    from robotraffic.sweep import positive_interval, summarise
+
+    lo, hi = positive_interval(np.array([0.01, 25.0, 13.66]))
+    text = _mean_ci({"mean_wait_mean": 12.89, "mean_wait_ci_low": lo, "mean_wait_ci_high": hi, "replications": 3},
+                    "mean_wait", 3)
+    assert "(0.00," not in text and f"({lo:.3g}," in text and "runs had trips" not in text
+    assert _mean_ci({"mean_wait_mean": 62.06, "mean_wait_ci_low": np.nan, "mean_wait_ci_high": np.nan,
+                     "replications": 3}, "mean_wait", 1) == "62.06 [1 of 3 runs had trips]"
+    from robotraffic.sweep import METRICS
+
+    runs = pd.DataFrame([{"point": 0, "k": 1, "replication": r, **{m: 0.0 for m in METRICS},
+                          "mean_wait": (np.nan if r != 2 else 4.0), "halt_reason": ""} for r in range(3)])
+    waits = {(0, 2): np.linspace(1.0, 7.0, 400), (0, 0): np.zeros(0)}
+    row = summarise(runs, ["k"], waits).iloc[0]
+    assert np.isfinite(row["mean_wait_ci_low"]) and row["mean_wait_ci_low"] < 4.0 < row["mean_wait_ci_high"]

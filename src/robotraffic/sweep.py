@@ -443,7 +443,7 @@ def summarise(runs: pd.DataFrame, keys: list[str], waits: dict[tuple[int, int], 
             row[f"{m}_std"] = float(ok.std(ddof=1)) if len(ok) > 1 else math.nan
             lo, hi = positive_interval(ok, level)
             if len(ok) == 1 and m == "mean_wait" and waits is not None:
-                rep = int(grp["replication"].iloc[0])
+                rep = int(grp["replication"].to_numpy()[~np.isnan(x)][0])  # the run that has the value
                 lo, hi = batch_means_interval(waits.get((int(point), rep), np.zeros(0)), level=level)
             row[f"{m}_ci_low"], row[f"{m}_ci_high"] = lo, hi
         rows.append(row)

@@ -267,13 +267,32 @@ def _summary_row(result: SweepResult, point: int) -> dict:
     return result.summary[result.summary["point"] == point].to_dict("records")[0]
 
 
-def _mean_ci(d: dict, metric: str) -> str:
-    """``mean (low, high)`` of a summary row to 2 decimals; — where the runs gave no value (e.g.
-    no trip completed after the warm-up)."""
+def _finite_runs(result: SweepResult, point: int, metric: str) -> int:
+    """How many of a point's runs gave ``metric`` a value (a run with no trip after the warm-up gives none)."""
+    runs = result.runs
+    if not len(runs) or metric not in runs:
+        return 0
+    return int(np.isfinite(runs.loc[runs["point"] == point, metric].to_numpy(dtype=float)).sum())
+
+
+def _bound(v: float) -> str:
+    """An interval's end: 2 decimals, but 3 significant digits where 2 decimals would read 0.00 for a small
+    positive end (the log-scale interval of two or three runs can reach 1e-5 … 1e6) or run long."""
+    return f"{v:.2f}" if v == 0 or 0.01 <= abs(v) < 1e5 else f"{v:.3g}"
+
+
+def _mean_ci(d: dict, metric: str, n_ok: int | None = None) -> str:
+    """``mean (low, high)`` of a summary row; — where the runs gave no value (e.g. no trip completed after the
+    warm-up). ``n_ok``: the runs that gave a value, said when fewer than the point's replications (the mean and
+    its interval are theirs)."""
     m, lo, hi = (float(d.get(f"{metric}{k}", np.nan)) for k in ("_mean", "_ci_low", "_ci_high"))
     if not np.isfinite(m):
         return "—"
-    return f"{m:.2f} ({lo:.2f}, {hi:.2f})" if np.isfinite(lo) and np.isfinite(hi) else f"{m:.2f}"
+    text = f"{m:.2f} ({_bound(lo)}, {_bound(hi)})" if np.isfinite(lo) and np.isfinite(hi) else f"{m:.2f}"
+    reps = int(d.get("replications", 0) or 0)
+    if n_ok is not None and n_ok < reps:
+        text += f" [{n_ok} of {reps} runs had trips]"
+    return text
 
 
 def _frame_rows(df: pd.DataFrame):
@@ -520,7 +539,7 @@ def write_sweep_report(dest: str | Path, scenario, result: SweepResult, *, argv:
                 share, mark = sat.get(int(d["point"]), (float("nan"), ""))
                 lines.append(
                     f"| {d['point']} | " + " | ".join(str(d[k]) for k in keys) + f" | {d['replications']} | "
-                    f"{_mean_ci(d, 'mean_wait')} | "
+                    f"{_mean_ci(d, 'mean_wait', _finite_runs(result, int(d['point']), 'mean_wait'))} | "
                     f"{d['throughput_per_hour_mean']:.1f} | {d['tasks_per_hour_mean']:.1f} | "
                     f"{'—' if not np.isfinite(share) else pct(share)} | "
                     f"{('**' + mark + '**') if mark else '—'} | {d['frozen_runs']} |"
