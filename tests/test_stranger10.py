@@ -501,3 +501,27 @@ def test_a_sweep_point_with_runs_without_trips_says_so_and_its_interval_reads_ri
     waits = {(0, 2): np.linspace(1.0, 7.0, 400), (0, 0): np.zeros(0)}
     row = summarise(runs, ["k"], waits).iloc[0]
     assert np.isfinite(row["mean_wait_ci_low"]) and row["mean_wait_ci_low"] < 4.0 < row["mean_wait_ci_high"]
+
+
+def test_landmark_advice_does_not_count_a_landmark_behind_a_wall_as_in_view():
+    """A tunnel section M100-M125 with LM4 3 m off it behind an obstacle: the advice said 'LM3, LM4 are in reach but
+    give no good fix' — LM4 gives no fix at all there (the wall hides it). In view means within range and
+    unobstructed from at least half of the section (Visibility, the same test the fixes use)."""
+    from robotraffic import RoadNetwork
+    from robotraffic.planning import _add_landmark
+    from robotraffic.scenario import RobotConfig, parse_scenario
+
+    def sc(obstacles):
+        return parse_scenario({"network": {
+            "nodes": [{"id": "M100", "x": 100, "y": 7.5, "kind": "dock"}, {"id": "M125", "x": 125, "y": 7.5, "kind": "dock"}],
+            "edges": [{"from": "M100", "to": "M125"}], "obstacles": obstacles,
+            "landmarks": [{"id": "LM3", "x": 112, "y": 2}, {"id": "LM4", "x": 120, "y": 15}]}})
+
+    robot = RobotConfig()
+    wall = [[[110, 9.5], [130, 9.5], [130, 12], [110, 12]]]
+    open_, walled = sc([]), sc(wall)
+    net = RoadNetwork(open_)
+    assert "crosses those of LM3, LM4" in _add_landmark(open_, net, net.sections[0], robot)  # both in view
+    text = _add_landmark(walled, RoadNetwork(walled), RoadNetwork(walled).sections[0], robot)
+    assert text.startswith("add a second landmark in view of section M100-M125") and "only LM3 is in view" in text
+    assert "LM4 within 30 m of it but out of view" in text

@@ -33,6 +33,7 @@ import numpy as np
 
 from .loads.result import LoadsResult, section_loads
 from .localization.paths import PathStudy, PlannedPath, speed_limit
+from .localization.landmarks import Visibility
 from .localization.study import section_start_covariance
 from .localization.violation import half_width, violation_probability
 from .network import RoadNetwork
@@ -93,6 +94,10 @@ CRITICAL_THRESHOLD = 1e-3
 """Violation probability per pass below which a critical point needs no action (:func:`critical_points`)."""
 
 
+IN_VIEW_POINTS = 21
+"""Points along a section at which the landmark advice tests each landmark's view (range and obstacles)."""
+
+
 def _add_landmark(scenario: Scenario, net: RoadNetwork, sec, robot: RobotConfig) -> str:
     """The advice to add a landmark for section ``sec``, by the landmarks already in the range sensor's reach of it:
     none — near the section (around its middle); one — a second in view (a fix ranges two); two or more — one where
@@ -100,16 +105,28 @@ def _add_landmark(scenario: Scenario, net: RoadNetwork, sec, robot: RobotConfig)
     reach = robot.range_sensor.max_range
     a, b = net.xy[[sec.u]], net.xy[[sec.v]]
     mid = (a[0] + b[0]) / 2
-    near = [m.id for m in scenario.network.landmarks
-            if float(_segment_distance(np.array([m.x, m.y], dtype=float), a, b)[0]) <= reach]
+    lms = scenario.network.landmarks
+    # in view: within the sensor's range and not behind an obstacle from at least half of the section (a landmark
+    # hidden by a wall, or in range of one end only, was counted "in reach" of the whole section)
+    ts = np.linspace(0.0, 1.0, IN_VIEW_POINTS)
+    pts = a[0][None, :] + ts[:, None] * (b[0] - a[0])[None, :]
+    seen = Visibility(np.array([[m.x, m.y] for m in lms], dtype=float).reshape(-1, 2), scenario.network.obstacles,
+                      reach).visible_matrix(pts) if lms else np.zeros((len(ts), 0), dtype=bool)
+    share = seen.mean(axis=0) if len(lms) else np.zeros(0)
+    near = [m.id for m, f in zip(lms, share) if f >= 0.5]
+    hidden = [m.id for m, f in zip(lms, share) if f < 0.5
+              and float(_segment_distance(np.array([m.x, m.y], dtype=float), a, b)[0]) <= reach]
     where = f"(around x={mid[0]:.1f} m, y={mid[1]:.1f} m)"
+    also = (f" ({', '.join(hidden[:3])}{', ...' if len(hidden) > 3 else ''} within {reach:g} m of it but out of view "
+            "on most of it: behind an obstacle, or in range of a part only)") if hidden else ""
     if not near:
-        return f"add a landmark near section {sec.id} {where}"
+        return f"add a landmark near section {sec.id} {where}{also}"
     if len(near) == 1:
-        return (f"add a second landmark in view of section {sec.id} {where}: only {near[0]} is within the range "
-                f"sensor's {reach:g} m, and a fix ranges two")
+        return (f"add a second landmark in view of section {sec.id} {where}: only {near[0]} is in view (within the "
+                f"range sensor's {reach:g} m, unobstructed) on most of it, and a fix ranges two{also}")
     return (f"add a landmark near section {sec.id} {where} where its line of sight crosses those of "
-            f"{', '.join(near[:3])}{', ...' if len(near) > 3 else ''} better: they are in reach but give no good fix there")
+            f"{', '.join(near[:3])}{', ...' if len(near) > 3 else ''} better: they are in view but give no good fix "
+            f"there{also}")
 
 
 def critical_points(scenario: Scenario, net: RoadNetwork, loads: LoadsResult, risks: list[ElementRisk] | None = None,
