@@ -525,3 +525,21 @@ def test_landmark_advice_does_not_count_a_landmark_behind_a_wall_as_in_view():
     text = _add_landmark(walled, RoadNetwork(walled), RoadNetwork(walled).sections[0], robot)
     assert text.startswith("add a second landmark in view of section M100-M125") and "only LM3 is in view" in text
     assert "LM4 within 30 m of it but out of view" in text
+
+
+def test_sweep_figures_mark_the_points_where_runs_froze(tmp_path, monkeypatch):
+    """hold-and-wait points whose runs all froze were drawn like any other (fleet-size marks them): a red cross."""
+    import pandas as pd
+
+    from robotraffic.report import sweep_report
+    from robotraffic.report.figures import plt
+
+    rows = [{"point": i, "simulation.arrival_rate": r, "replications": 3, "frozen_runs": f,
+             "mean_wait_mean": 1.0 + i, "mean_wait_ci_low": 0.5 + i, "mean_wait_ci_high": 1.5 + i}
+            for i, (r, f) in enumerate([(0.05, 0), (0.1, 0), (0.2, 3)])]
+    made = []
+    monkeypatch.setattr(plt, "close", lambda fig: made.append(fig))
+    sweep_report._figure(tmp_path / "w.png", pd.DataFrame(rows), ["simulation.arrival_rate"], "mean_wait")
+    ax = made[-1].axes[0]
+    crosses = [c for c in ax.collections if c.get_label().startswith("runs froze")]
+    assert len(crosses) == 1 and np.allclose(crosses[0].get_offsets(), [[0.2, 3.0]])

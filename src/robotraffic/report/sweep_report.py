@@ -330,6 +330,7 @@ def _figure(path: Path, summary: pd.DataFrame, keys: list[str], metric: str, mod
         cats = [_value_words(v) for v in dict.fromkeys(summary[x_key].tolist())]
         place = {c: k for k, c in enumerate(cats)}
     means, highs = [], []
+    marked = False  # the frozen points' legend entry made
     for gi, (label, grp) in enumerate(groups):
         grp = grp.sort_values(x_key)
         y = grp[f"{metric}_mean"].to_numpy(dtype=float)
@@ -345,7 +346,14 @@ def _figure(path: Path, summary: pd.DataFrame, keys: list[str], metric: str, mod
             x = [place[_value_words(v)] + dodge for v in grp[x_key]]
             ax.errorbar(x, y, yerr=yerr, marker="o", ls="none", capsize=3, label=name or None)
         else:
-            ax.errorbar(grp[x_key], y, yerr=yerr, marker="o", capsize=3, label=name or None)
+            x = grp[x_key].to_numpy(dtype=float)
+            ax.errorbar(x, y, yerr=yerr, marker="o", capsize=3, label=name or None)
+        # points where runs froze (a deadlock or gridlock halted or gridlocked them): a red cross, as fleet-size's
+        frozen = grp["frozen_runs"].to_numpy(dtype=float) > 0 if "frozen_runs" in grp else np.zeros(len(grp), bool)
+        if frozen.any():
+            ax.scatter(np.asarray(x, dtype=float)[frozen], y[frozen], marker="x", s=70, color="tab:red", zorder=5,
+                       linewidths=2, label=None if marked else "runs froze there (deadlock or gridlock)")
+            marked = True
     offered = _offered_per_hour(summary, x_key, metric, mode)
     if offered is not None:
         ax.plot(*offered, linestyle="--", color="0.45", linewidth=1.0,
@@ -368,7 +376,7 @@ def _figure(path: Path, summary: pd.DataFrame, keys: list[str], metric: str, mod
         cut = f"\n(intervals cut at {CUT_FACTOR:g} × the largest mean: few replications)"
     ax.set_title(f"{what[0].upper()}{what[1:]} against {key_words(x_key, mode).split(' [')[0]}:\n"
                  f"mean and 95 % interval over replications (t on log scale){cut}", fontsize=10)
-    if len(keys) > 1 or offered is not None:
+    if len(keys) > 1 or offered is not None or marked:
         ax.legend(fontsize=8)
     fig.tight_layout()
     fig.savefig(path)
