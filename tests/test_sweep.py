@@ -307,7 +307,10 @@ def test_collapse_is_named_when_more_offered_traffic_is_served_less():
     falling = SimpleNamespace(keys=["simulation.arrival_rate"], summary=pd.DataFrame(
         {"simulation.arrival_rate": [0.2, 0.6, 1.0], "throughput_per_hour_mean": [486.0, 220.0, 162.0]}))
     (line,) = collapse_lines(falling, sc)
-    assert "served 486 trips/h at arrival rate 0.2, only 220 at 0.6" in line
+    assert "served 486 trips/h at arrival rate 0.2, only 220 at 0.6" in line and "in each other's way" in line
+    froze = SimpleNamespace(keys=falling.keys, summary=falling.summary.assign(frozen_runs=[0, 3, 3], replications=3))
+    (line,) = collapse_lines(froze, sc)  # the tunnel stranger's: every run there halted on a deadlock
+    assert "3 of 3 runs froze there" in line and "in each other's way" not in line
     rising = SimpleNamespace(keys=["simulation.arrival_rate"], summary=pd.DataFrame(
         {"simulation.arrival_rate": [0.01, 0.03, 0.05], "throughput_per_hour_mean": [36.0, 108.0, 180.0]}))
     assert collapse_lines(rising, sc) == []

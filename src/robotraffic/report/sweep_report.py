@@ -176,15 +176,20 @@ def collapse_lines(result: SweepResult, scenario) -> list[str]:
     for label, grp in groups:
         grp = grp.sort_values(RATE_KEY)
         best_rate, best = None, -np.inf
-        for rate, served in zip(grp[RATE_KEY].tolist(), grp[metric].tolist()):
+        frozen = grp["frozen_runs"].tolist() if "frozen_runs" in grp else [0] * len(grp)
+        reps_of = grp["replications"].tolist() if "replications" in grp else [0] * len(grp)
+        for rate, served, froze, reps in zip(grp[RATE_KEY].tolist(), grp[metric].tolist(), frozen, reps_of):
             if not np.isfinite(served):
                 continue
             if best_rate is not None and served < COLLAPSE_SHARE * best:
                 unit = "tasks/h" if scenario.simulation.mode == "fleet" else "trips/h"
                 where = ", ".join(f"{k}={v}" for k, v in zip(others, label if isinstance(label, tuple) else (label,)))
+                # runs that froze serve nothing after the freeze: that, not ordinary congestion, is the collapse
+                why = (f"{int(froze)} of {int(reps)} runs froze there (a deadlock or gridlock), and a frozen run "
+                       "serves nothing after it" if froze else "robots in each other's way")
                 out.append((f"{where}: " if where else "") + f"served {best:.0f} {unit} at arrival rate {best_rate:g}, "
-                           f"only {served:.0f} at {rate:g} — offering more, the network serves less (robots in each "
-                           "other's way); run below the rate of the best")
+                           f"only {served:.0f} at {rate:g} — offering more, the network serves less ({why}); run "
+                           "below the rate of the best")
                 break
             if served > best:
                 best_rate, best = rate, served
