@@ -543,3 +543,19 @@ def test_sweep_figures_mark_the_points_where_runs_froze(tmp_path, monkeypatch):
     ax = made[-1].axes[0]
     crosses = [c for c in ax.collections if c.get_label().startswith("runs froze")]
     assert len(crosses) == 1 and np.allclose(crosses[0].get_offsets(), [[0.2, 3.0]])
+
+
+def test_the_docks_table_breaks_ties_by_passes(tmp_path, capsys):
+    """Places without a capacity were ranked by robots present alone: at 0.000 (an origin's robots leave at once) an
+    unused waypoint was listed and the busiest origin left out. Ties as shown go to the busier by passes/h."""
+    import os
+
+    from helpers import run_cli
+
+    src = os.path.join(os.path.dirname(os.path.dirname(__file__)), "scenarios", "paper-production.yaml")
+    code, _, se = run_cli(capsys, "run", src, "--out", tmp_path / "r", "--no-figures")
+    assert code == 0, se
+    text = (tmp_path / "r" / "summary.md").read_text().split("Docks and other places without a capacity")[1]
+    rows = [r.strip("|").split("|") for r in text.split("\n\n")[1].splitlines()[2:]]
+    keys = [(-float(r[2]), -float(r[3])) for r in rows]
+    assert keys == sorted(keys) and len({k[0] for k in keys}) < len(keys)  # ordered, and there are ties

@@ -390,7 +390,10 @@ def sim_markdown(scenario, net: RoadNetwork, results: list[SimResult], validatio
     occ = [r for r in pooled if r[0] in ("node", "section") and not math.isnan(r[2])]
     unlimited = {nid for nid, cap in zip(net.node_ids, net.capacity) if cap is None}
     limited = sorted((r for r in occ if not (r[0] == "node" and r[1] in unlimited)), key=lambda r: (-r[2], r[0], r[1]))
-    docks = sorted((r for r in occ if r[0] == "node" and r[1] in unlimited), key=lambda r: (-r[2], r[1]))
+    # ties as shown (3 decimals: an origin's robots present are often 0.000) go to the busier by passes/h — an
+    # unused waypoint was listed where the busiest origin was left out
+    docks = sorted((r for r in occ if r[0] == "node" and r[1] in unlimited),
+                   key=lambda r: (-round(r[2], 3), -r[3], r[1]))
     kind = dict(zip(net.node_ids, net.kind))
     lines += ["### Busiest places", ""]
     lines += table("| type | element | utilisation (busy fraction) | passes/h | mean wait [s] |",
