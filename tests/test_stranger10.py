@@ -559,3 +559,21 @@ def test_the_docks_table_breaks_ties_by_passes(tmp_path, capsys):
     rows = [r.strip("|").split("|") for r in text.split("\n\n")[1].splitlines()[2:]]
     keys = [(-float(r[2]), -float(r[3])) for r in rows]
     assert keys == sorted(keys) and len({k[0] for k in keys}) < len(keys)  # ordered, and there are ties
+
+
+def test_an_interrupted_sweep_names_the_points_that_never_ran():
+    """The interrupted sweep's summary said 'interrupted' but not which points had no run (both 200-robot points)."""
+    from types import SimpleNamespace
+
+    import pandas as pd
+
+    from robotraffic.report.sweep_report import _never_ran
+
+    grid = {"simulation.fleet.robots": [50, 200], "simulation.traffic_control": ["avoid-deadlocks", "hold-and-wait"]}
+    res = SimpleNamespace(keys=list(grid), grid=grid, runs=pd.DataFrame({"point": [0, 0, 1]}),
+                          failures=pd.DataFrame(columns=["point"]))
+    assert _never_ran(res) == ("; no run finished at points 2 (simulation.fleet.robots=200, "
+                               "simulation.traffic_control=avoid-deadlocks); 3 (simulation.fleet.robots=200, "
+                               "simulation.traffic_control=hold-and-wait)")
+    res.runs = pd.DataFrame({"point": [0, 1, 2, 3]})
+    assert _never_ran(res) == ""

@@ -272,6 +272,26 @@ def _summary_row(result: SweepResult, point: int) -> dict:
     return result.summary[result.summary["point"] == point].to_dict("records")[0]
 
 
+def _never_ran(result: SweepResult) -> str:
+    """An interrupted sweep's points without a finished run, in words ('' when every point has one): the grid's
+    points in the order given, as the sweep numbers them."""
+    import itertools
+
+    keys = [k for k in result.keys if k in result.grid]
+    if not keys or len(keys) != len(result.keys):
+        return ""
+    done = set(result.runs["point"].astype(int)) if len(result.runs) else set()
+    if len(result.failures):
+        done |= set(result.failures["point"].astype(int))
+    missing = [(p, dict(zip(keys, values))) for p, values in enumerate(itertools.product(*(result.grid[k] for k in keys)))
+               if p not in done]
+    if not missing:
+        return ""
+    shown = "; ".join(f"{p} ({', '.join(f'{k}={_value_words(v)}' for k, v in vals.items())})" for p, vals in missing[:6])
+    more = f"; and {len(missing) - 6} more" if len(missing) > 6 else ""
+    return f"; no run finished at point{'s' if len(missing) > 1 else ''} {shown}{more}"
+
+
 def _finite_runs(result: SweepResult, point: int, metric: str) -> int:
     """How many of a point's runs gave ``metric`` a value (a run with no trip after the warm-up gives none)."""
     runs = result.runs
@@ -493,7 +513,8 @@ def write_sweep_report(dest: str | Path, scenario, result: SweepResult, *, argv:
             f"# Sweep of {scenario.name}",
             "",
             f"Grid: {' × '.join(parts) or '—'}; {len(result.runs)} runs completed, {len(result.failures)} failed"
-            + (" — **interrupted**: the finished runs are kept" if result.interrupted else "") + "."
+            + (" — **interrupted**: the finished runs are kept" + _never_ran(result) if result.interrupted else "")
+            + "."
             + ("" if not given_order else " The values are listed sorted; the points are numbered in the order given ("
                + "; ".join(f"{k}: {', '.join(_value_words(x) for x in v)}" for k, v in given_order) + ")."),
             f"Executor {executor}, {workers} worker(s); wall clock {wall_seconds:.1f} s (timings in `sweep_timings.csv`).",
