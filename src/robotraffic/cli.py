@@ -818,8 +818,9 @@ def fleet_size_cmd(
             if verdict["knee"] is None else f"knee at {verdict['knee']} robots ({verdict['knee_tph']:.1f} tasks/h)")
     from .report.fleet_report import guarantee_line, knee_words
 
-    if verdict["knee"] is not None and knee_words(table, verdict):
-        knee += f" among the sizes that ran without a freeze ({knee_words(table, verdict)})"
+    beyond = knee_words(table, verdict)
+    if verdict["knee"] is not None and beyond:
+        knee += f" among the sizes that ran without a freeze ({beyond})"
     why = guarantee_line(sc, table)
     if why:
         _warn(why)

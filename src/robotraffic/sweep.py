@@ -42,7 +42,7 @@ from .errors import ScenarioError
 from .scenario import Scenario, _pydantic_error, parse_scenario
 
 __all__ = [
-    "sweep", "parse_set", "parse_grid", "sorted_values", "expand_grid", "run_point", "summarise", "t_interval", "positive_interval", "INTERVAL_METHOD", "mser5", "batch_means_interval",
+    "sweep", "parse_set", "parse_grid", "sorted_values", "grid_points", "expand_grid", "run_point", "summarise", "t_interval", "positive_interval", "INTERVAL_METHOD", "mser5", "batch_means_interval",
     "SweepResult", "METRICS", "FLEET_KEY", "FLEET_SIZE_COLUMNS", "fleet_size_table", "knee_and_collapse", "served_share",
 ]
 
@@ -198,6 +198,13 @@ def _apply(doc: dict, key: str, value: Any) -> None:
         node[last] = value
 
 
+def grid_points(grid: dict[str, list[Any]]) -> list[dict[str, Any]]:
+    """The factorial grid's points, ``{key: value}`` each, numbered as the sweep numbers them (``point`` in
+    sweep.csv): the product of the values in the order given, the last key fastest."""
+    keys = list(grid)
+    return [dict(zip(keys, values)) for values in itertools.product(*(grid[k] for k in keys))]
+
+
 def expand_grid(scenario: Scenario, grid: dict[str, list[Any]], file: str = "<scenario>",
                 via: str = "--set") -> list[tuple[dict, dict]]:
     """Every point of the factorial grid as (parameters, validated scenario document).
@@ -230,8 +237,7 @@ def expand_grid(scenario: Scenario, grid: dict[str, list[Any]], file: str = "<sc
                 if tuple(str(p) for p in err.path[: len(path)]) == path:
                     raise _set_error(err, k, v, via) from None
     points = []
-    for values in itertools.product(*(grid[k] for k in keys)):
-        params = dict(zip(keys, values))
+    for params in grid_points(grid):
         doc = yaml.safe_load(yaml.safe_dump(base))  # a deep copy in plain types
         for k, v in params.items():
             try:

@@ -188,11 +188,11 @@ def _parallel_groups(net: RoadNetwork) -> list[list[int]]:
 
 
 def oneway_arrows(ax, net: RoadNetwork, color="k", lw: float = 1.2, head: tuple[float, float] = (0.8, 0.4),
-                  zorder: float = 2.5) -> None:
+                  zorder: float = 2.5, segs: list[np.ndarray] | None = None) -> None:
     """An arrowhead at the middle of every one-way section, pointing the way it may be driven
     (from ``u`` to ``v``), on the line :func:`section_segments` draws; ``head``: (length, width) of the head in
-    font-size units."""
-    segs = section_segments(net)
+    font-size units; ``segs``: the figure's :func:`section_segments` when it has them already."""
+    segs = section_segments(net) if segs is None else segs
     place = {}  # sections drawn side by side: their arrowheads staggered along the line, not side by side
     for members in _parallel_groups(net):
         for k, i in enumerate(members):
@@ -219,7 +219,11 @@ def map_figsize(net: RoadNetwork, scenario: Scenario | None = None) -> tuple[flo
     """The map's inches: :data:`MAP_FIGSIZE`, but for a layout whose height / width is below 0.55 or above 1.6 (a
     640 m × 24 m corridor was a smear across a square frame) an axes of that shape, 5.9 in wide, between 2.2 and
     8 in high, plus 2.2 in for the title, the axis label and the legend."""
-    r = _map_shape(net, scenario)
+    return _figsize_of(_map_shape(net, scenario))
+
+
+def _figsize_of(r: float) -> tuple[float, float]:
+    """:func:`map_figsize` of a layout whose :func:`_map_shape` is ``r``."""
     if 0.55 <= r <= 1.6:
         return MAP_FIGSIZE
     return (7.5, float(np.clip(5.9 * r, 2.2, 8.0)) + 2.2)
@@ -302,7 +306,8 @@ def loads_map_draft(scenario: Scenario, net: RoadNetwork) -> dict[str, Any]:
     one-way / single-lane entries, made in the order :func:`loads_map` always made them (the
     legend lists the axes' artists in that order). Returns the state :func:`loads_map_finish`
     completes; a draft is finished once."""
-    fig, ax = new_figure(figsize=map_figsize(net, scenario), dpi=110)
+    shape = _map_shape(net, scenario)
+    fig, ax = new_figure(figsize=_figsize_of(shape), dpi=110)
     for poly in scenario.network.obstacles:
         ax.add_patch(Polygon(np.array(poly), closed=True, facecolor="0.85", edgecolor="0.5", zorder=0))
     k = marker_scale(net)
@@ -320,7 +325,7 @@ def loads_map_draft(scenario: Scenario, net: RoadNetwork) -> dict[str, Any]:
     if multi.any():  # a white centre line, as painted between the lanes of a road
         ax.add_collection(LineCollection([segs[i] for i in np.flatnonzero(multi)], colors="white",
                                          linewidths=0.8, linestyles=(0, (4, 3)), zorder=1.2, gid="multi-lane"))
-    oneway_arrows(ax, net)
+    oneway_arrows(ax, net, segs=segs)
     dock = np.array([k == "dock" for k in net.kind])
     way = np.array([k == "waypoint" for k in net.kind])
     cross = ~dock & ~way
@@ -363,7 +368,7 @@ def loads_map_draft(scenario: Scenario, net: RoadNetwork) -> dict[str, Any]:
     ax.set_xlabel("x [m]")
     ax.set_ylabel("y [m]")
     return {"fig": fig, "ax": ax, "cmap": cmap, "lines": lines, "dock": dock, "way": way, "crossings": sc,
-            "waypoints": sw, "docks": sd, "marker_scale": k, "shape": _map_shape(net, scenario),
+            "waypoints": sw, "docks": sd, "marker_scale": k, "shape": shape,
             "colorbar": cb, "lanes": lanes, "n": (net.n_nodes, net.n_sections)}
 
 

@@ -257,9 +257,9 @@ def replay_gif(path: Path, scenario: Scenario, net: RoadNetwork, data: dict, fra
     fig, ax = plt.subplots(figsize=(6.0, 4.8), dpi=80)
     for poly in scenario.network.obstacles:
         ax.add_patch(Polygon(np.array(poly), closed=True, facecolor="0.88", edgecolor="0.6", zorder=0))
-    ax.add_collection(LineCollection(section_segments(net), colors="0.6", linewidths=1.5,
-                                     zorder=1))
-    oneway_arrows(ax, net, color="0.25", lw=1.0, head=(0.6, 0.3), zorder=1.5)  # as on the maps
+    segs = section_segments(net)
+    ax.add_collection(LineCollection(segs, colors="0.6", linewidths=1.5, zorder=1))
+    oneway_arrows(ax, net, color="0.25", lw=1.0, head=(0.6, 0.3), zorder=1.5, segs=segs)  # as on the maps
     dock = np.array([k == "dock" for k in net.kind])
     ax.scatter(net.xy[~dock, 0], net.xy[~dock, 1], s=14, c="0.45", zorder=2)
     ax.scatter(net.xy[dock, 0], net.xy[dock, 1], s=40, marker="s", c="0.3", zorder=2)

@@ -275,7 +275,7 @@ def _summary_row(result: SweepResult, point: int) -> dict:
 def _never_ran(result: SweepResult) -> str:
     """An interrupted sweep's points without a finished run, in words ('' when every point has one): the grid's
     points in the order given, as the sweep numbers them."""
-    import itertools
+    from ..sweep import grid_points
 
     keys = [k for k in result.keys if k in result.grid]
     if not keys or len(keys) != len(result.keys):
@@ -283,8 +283,7 @@ def _never_ran(result: SweepResult) -> str:
     done = set(result.runs["point"].astype(int)) if len(result.runs) else set()
     if len(result.failures):
         done |= set(result.failures["point"].astype(int))
-    missing = [(p, dict(zip(keys, values))) for p, values in enumerate(itertools.product(*(result.grid[k] for k in keys)))
-               if p not in done]
+    missing = [(p, vals) for p, vals in enumerate(grid_points({k: result.grid[k] for k in keys})) if p not in done]
     if not missing:
         return ""
     shown = "; ".join(f"{p} ({', '.join(f'{k}={_value_words(v)}' for k, v in vals.items())})" for p, vals in missing[:6])
