@@ -312,6 +312,41 @@ def test_first_release_of_several_lanes_is_the_least_remaining_hold():
         assert _first_release(c, 1.0, 0.0, d, resid) == pytest.approx(h / (c + 1), rel=1e-12)  # closed form
 
 
+@pytest.mark.parametrize("c, frac, g, lam, pi0, tau, qw, mean_w", [
+    (2, 0.6, 1.5, 0.3, 0.3, 6.0, 0.4, 1.2),  # the robots ahead spaced by a crossing, often queued
+    (3, 0.9, 0.0, 0.5, 0.0, 7.0, 0.7, 2.5),  # no spacing, long waits at the far end
+    (2, 0.4, 2.0, 0.2, 0.8, 3.0, 0.0, 0.0),  # no wait at the far end: a hold of τ exactly
+])
+def test_own_law_counts_every_robot_ahead_that_still_holds_the_section(c, frac, g, lam, pi0, tau, qw, mean_w,
+                                                                       monkeypatch):
+    # Monte Carlo of what _own_law models: the k-th robot ahead on the arrival arc (k = 1 … c + OWN_AHEAD)
+    # entered it G_k = Σ_{i ≤ k} (g + e_i) earlier (e_i = 0 with probability π0, else Exp(λ)), took the
+    # section with probability frac and holds it for τ + W_k (W_k = 0 with probability 1 − qw, else
+    # Exp(mean_w / qw)), choices and waits independent, the gaps summed (so the robots' chances are not
+    # independent: P(M = 0) 0.324 in the first case, 0.275 if they were); M the number still holding it, the
+    # law of min(M, c). Each probability within 4 binomial σ
+    from robotraffic.loads.congestion import blocking
+    from robotraffic.loads.congestion.blocking import OWN_AHEAD, _own_law, _p_within
+
+    rng = np.random.default_rng(11)
+    n, kmax = 400_000, c + OWN_AHEAD
+    e = np.where(rng.uniform(size=(n, kmax)) < pi0, 0.0, rng.exponential(1 / lam, (n, kmax)))
+    gap = np.cumsum(g + e, axis=1)
+    w = np.where(rng.uniform(size=(n, kmax)) < qw, rng.exponential(mean_w / qw if qw > 0 else 1.0, (n, kmax)), 0.0)
+    took = rng.uniform(size=(n, kmax)) < frac
+    m = np.minimum((took & (gap < tau + w)).sum(axis=1), c)
+    got = _own_law(c, frac, g, lam, pi0, tau, qw, mean_w)
+    assert sum(got) == pytest.approx(1.0, abs=1e-12)
+    for j in range(c + 1):
+        p = float(np.mean(m == j))
+        se = math.sqrt(max(p * (1 - p), 1e-12) / n)
+        assert abs(got[j] - p) < 4 * se, (j, got[j], p, se)
+    # one robot ahead (OWN_AHEAD = 0, one lane): the closed form of _p_within, to the grid's resolution
+    monkeypatch.setattr(blocking, "OWN_AHEAD", 0)
+    one = frac * _p_within(g, lam, pi0, tau, qw, mean_w)
+    assert _own_law(1, frac, g, lam, pi0, tau, qw, mean_w) == pytest.approx([1 - one, one], abs=2e-4)
+
+
 # s -> x on a two-lane section, x (capacity 1) -> t on one lane: robots reach x as a Poisson stream
 # (two lanes do not space them) and queue for x -> t, an M/D/1 server with D = crossing 1 s + 4 s
 CHAIN2 = doc([("s", 0, 0, "dock"), ("x", 10, 0, "crossing"), ("t", 14, 0, "dock")],

@@ -271,6 +271,22 @@ def test_refusal_probability_of_a_detour_by_hand():
     assert (b, c) not in first[t] and (b, c) not in other[t]  # nobody on the plan waits for the mover
 
 
+def _escape_cycle(robots: list, mover_holds: set, mover_plan: set, longest: int) -> bool:
+    """Whether the mover is on a cycle of at most ``longest`` robots (itself included) of the escape graph
+    (h → v when h holds a slot of v's plan; ``robots`` (held slot, plan slots)): a walk mover → r_1 → … →
+    r_k → mover, k < longest, by a depth-first search over the robots (each robot used once on a walk)."""
+
+    def walk(r, depth: int, used: frozenset) -> bool:
+        if r[0] in mover_plan:
+            return True  # r holds a slot of the mover's plan: r → mover closes the cycle
+        if depth == longest - 1:
+            return False
+        return any(walk(w, depth + 1, used | {j}) for j, w in enumerate(robots)
+                   if j not in used and r[0] in w[1])  # r holds a slot of w's plan: r → w
+
+    return any(walk(r, 1, frozenset([j])) for j, r in enumerate(robots) if r[1] & mover_holds)
+
+
 def _escape_cycle_of_three(robots: list, mover_holds: set, mover_plan: set) -> bool:
     """Whether the mover (holding ``mover_holds``, plan ``mover_plan``) is on a cycle of two or three robots
     of the escape graph (h → v when h holds a slot of v's plan); ``robots`` are (held slot, plan slots)."""
@@ -297,7 +313,43 @@ REFUSAL_CASES = [("r0c1", "r0c0", "r1c0", "dock1", True), ("r0c2", "r1c2", "r1c1
 
 @pytest.mark.parametrize("law", ["poisson", "lanes"])
 @pytest.mark.parametrize("case", [REFUSAL_CASES[0]] + [pytest.param(c, marks=pytest.mark.slow) for c in REFUSAL_CASES[1:]])
-def test_refusal_probability_against_the_escape_graph_monte_carlo(case, law):
+def test_refusal_probability_against_the_escape_graph_monte_carlo(case, law, monkeypatch):
+    # cycles of two and three robots (REFUSAL_DEPTH 0): exact to first order in the robots h
+    from robotraffic.loads.congestion import refusals
+
+    monkeypatch.setattr(refusals, "REFUSAL_DEPTH", 0)
+    coef, mc, se = _refusal_against_monte_carlo(case, law, longest=3)
+    if case is REFUSAL_CASES[0]:
+        assert mc == 0.0 and coef == 0.0
+    else:
+        assert mc > 0.05  # the case has refusals to predict
+    assert abs(coef - mc) <= 4 * se + 1e-9, (coef, mc, se)  # 4 σ of the Monte Carlo
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("law", ["poisson", "lanes"])
+@pytest.mark.parametrize("case", [c for c in REFUSAL_CASES if not c[4]])
+def test_refusal_deeper_level_against_cycles_of_four(case, law, monkeypatch):
+    # Another candidate (a new plan) with REFUSAL_DEPTH 1: a robot w on h's way counts when a robot on w's
+    # own way waits for b or c. Against the Monte Carlo with cycles of up to four robots the level adds what
+    # the fourth brings (without it the formula is below by 0.30–0.36 robots h per ε on these cases, 0.93–0.96
+    # with lanes), up to the robots two chains share, which it counts for each (it is above by 0.02–0.07:
+    # 2–17 % of the fourth level's part). The test: above the Monte Carlo (−4 σ) and by at most a fifth of
+    # the fourth level's part (+4 σ); without the level the first fails (it is far below).
+    from robotraffic.loads.congestion import refusals
+
+    monkeypatch.setattr(refusals, "REFUSAL_DEPTH", 0)
+    three, _, _ = _refusal_against_monte_carlo(case, law, longest=3)
+    monkeypatch.setattr(refusals, "REFUSAL_DEPTH", 1)
+    coef, mc, se = _refusal_against_monte_carlo(case, law, longest=4)
+    assert mc - three > 10 * se  # the case has cycles of four
+    assert coef >= mc - 4 * se, (coef, mc, se)
+    assert coef <= mc + 0.2 * (mc - three) + 4 * se, (coef, mc, three, se)
+
+
+def _refusal_against_monte_carlo(case, law: str, longest: int) -> tuple[float, float, float]:
+    """(formula's r / ε, Monte Carlo's, its standard error) for a REFUSAL_CASES case: the Monte Carlo counts
+    cycles of at most ``longest`` robots."""
     # the first case in the quick suite, all six under `make test-slow` (≈ 15 s each with lanes)
     # The refusal probability r_t(b, c) against a Monte Carlo of the escape graph on the two-lane 3 × 3 hall:
     # robots on each (section direction s, target t') present independently (Poisson numbers N(s, t'); with
@@ -359,6 +411,11 @@ def test_refusal_probability_against_the_escape_graph_monte_carlo(case, law):
                 out.append((s, plans[(s, k)]))
         return out
 
+    def unsafe(robots, holds, plan_) -> bool:
+        if longest == 3:
+            return _escape_cycle_of_three(robots, holds, plan_)
+        return _escape_cycle(robots, holds, plan_, longest)
+
     hs = [(s, k) for s, k in kinds if s in plan]
     before_holds, after_holds = {b}, {b, c}
     before_plan = old  # the plan at the end of b (c on it when it is the first section)
@@ -366,17 +423,11 @@ def test_refusal_probability_against_the_escape_graph_monte_carlo(case, law):
     vals = np.zeros(n)
     for i in range(n):
         present = field()
-        assert not _escape_cycle_of_three(present, before_holds, before_plan)  # only rare robots can make it unsafe
+        assert not unsafe(present, before_holds, before_plan)  # only rare robots can make it unsafe
         tot = 0.0
         for s, k in hs:
             robots = present + [(s, plans[(s, k)])]
-            if not _escape_cycle_of_three(robots, before_holds, before_plan) and \
-                    _escape_cycle_of_three(robots, after_holds, plan):
+            if not unsafe(robots, before_holds, before_plan) and unsafe(robots, after_holds, plan):
                 tot += u_occ[s, k]
         vals[i] = tot
-    mc, se = float(vals.mean()), float(vals.std(ddof=1) / math.sqrt(n))
-    if case is REFUSAL_CASES[0]:
-        assert mc == 0.0 and coef == 0.0
-    else:
-        assert mc > 0.05  # the case has refusals to predict
-    assert abs(coef - mc) <= 4 * se + 1e-9, (coef, mc, se)  # 4 σ of the Monte Carlo
+    return coef, float(vals.mean()), float(vals.std(ddof=1) / math.sqrt(n))

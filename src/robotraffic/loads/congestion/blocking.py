@@ -76,6 +76,68 @@ def _p_within(g: float, lam: float, pi0: float, tau: float, qw: float, mean_w: f
     return min(max(out, 0.0), 1.0)
 
 
+OWN_AHEAD = 2
+"""Robots ahead on the arrival arc counted beyond the lanes of a section of several lanes (:func:`_own_law`;
+0: only the first robot ahead, :func:`_p_within`). On the two-lane 4 × 4 hall at 1.35 trips/s the simulation's
+decisions after an arc of several lanes find 0 / 1 / ≥ 2 robots of their own stream on a* in 56 / 38 / 6 %
+(``benchmarks/diag_multilane_decisions.py``): the first robot alone gives no ≥ 2."""
+
+OWN_GRID = 2048  # points of the grid on which :func:`_own_law` follows the robots' summed gaps
+
+
+def _own_law(c: int, frac: float, g: float, lam: float, pi0: float, tau: float, qw: float,
+             mean_w: float) -> list[float]:
+    """[P(M = 0), ..., P(M = c − 1), P(M ≥ c)] for M the robots of the own stream — ahead on the same arc
+    and gone on to the section — that still hold it, k = 1 … c + :data:`OWN_AHEAD` robots ahead.
+
+    The k-th robot ahead entered the arc G_k = k g + S_k earlier, S_k = e_1 + … + e_k the sum of the
+    exponential parts of the gaps (e = 0 with probability π0, else Exp(λ)), took the section with
+    probability ``frac`` and still holds it when G_k < τ + W_k (W_k = 0 with probability 1 − qw, else
+    Exp(M), M = mean_w / qw: a wait at the far end), each robot's choice and wait independent:
+
+        P(robot k holds | S_k = s) = frac · h(k g + s),   h(x) = 1 for x < τ, qw e^{−(x − τ)/M} beyond.
+
+    The gaps are summed, so the robots' chances are not independent (one long gap sends all the robots
+    ahead of it out): the law of M follows S_k and the count together on a grid of :data:`OWN_GRID`
+    points over [0, τ + 25 M] (past it no robot holds the section), each e added as its exact masses on
+    the grid's cells (the atom π0 at 0, then Exp(λ) rounded to the nearest point: a recursive filter).
+    With k = 1 only it is :func:`_p_within`.
+    """
+    from scipy.signal import lfilter
+
+    k_max = c + OWN_AHEAD
+    big = mean_w / qw if qw > 0 and mean_w > 0 else 0.0
+    s_cut = max(tau, 0.0) + 25.0 * big
+    law = np.zeros(c + 1)
+    if s_cut <= 0 or frac <= 0:
+        law[0] = 1.0
+        return [float(x) for x in law]
+    n = OWN_GRID
+    step = s_cut / (n - 1)
+    s = step * np.arange(n)
+    dens = np.zeros((c + 1, n))  # mass at (robots counted, S on the grid)
+    dens[0, 0] = 1.0
+    gone = np.zeros(c + 1)  # mass whose S left the grid: no robot further ahead holds the section
+    a = math.exp(-lam * step) if lam > 0 else 1.0
+    at0 = 1.0 - math.exp(-0.5 * lam * step) if lam > 0 else 1.0  # Exp(λ) rounded to 0
+    w1 = (math.exp(0.5 * lam * step) - math.exp(-0.5 * lam * step)) * a if lam > 0 else 0.0  # ... to j = 1
+    for k in range(1, k_max + 1):
+        if pi0 < 1 and lam > 0:
+            cont = at0 * dens + lfilter([0.0, w1], [1.0, -a], dens, axis=1)  # masses a^{j-1} w1 at j ≥ 1
+            moved = pi0 * dens + (1 - pi0) * cont
+            gone += dens.sum(axis=1) - moved.sum(axis=1)
+            dens = moved
+        x = k * g + s
+        p = np.where(x < tau, frac, frac * qw * np.exp(-np.maximum(x - tau, 0.0) / big) if big > 0 else 0.0)
+        nxt = dens * (1 - p)
+        nxt[1:] += dens[:-1] * p
+        nxt[c] += dens[c] * p
+        dens = nxt
+    law = dens.sum(axis=1) + gone
+    law = np.clip(law, 0.0, None)
+    return [float(x) for x in law / law.sum()]
+
+
 _GL_X, _GL_W = np.polynomial.legendre.leggauss(32)
 
 

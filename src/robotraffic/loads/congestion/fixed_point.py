@@ -15,10 +15,13 @@ import numpy as np
 
 from ...network import RoadNetwork
 from ...shortest_ways import SswCache
+from . import blocking as _blocking_mod
 from . import refusals as _refusals_mod
 from .blocking import (
     _first_release,
+    _occupancy_law,
     _occupancy_tail,
+    _own_law,
     _own_residual,
     _p_within,
     _spill_back,
@@ -512,8 +515,21 @@ def predict_congestion(
                         others = lam_arc[a] * hold[a] - lba_use * hold[a] + lam_arc[opposite[a]] * hold[opposite[a]]
                     val = others + own
                 else:
-                    tail_c, below = _occupancy_tail(c, max(lam_arc[a] - lba_use, 0.0) * hold[a], float(phi[a]))
-                    val = tail_c + below * own
+                    oth = _occupancy_law(c, max(lam_arc[a] - lba_use, 0.0) * hold[a], float(phi[a]))
+                    tail_c = oth[c]
+                    if b >= 0 and _blocking_mod.OWN_AHEAD > 0:
+                        # every robot ahead on b that took a and still holds it, not only the first
+                        if lanes[b] == 1:
+                            mlaw = _own_law(c, frac, g, lam_b, p0, hold[a] - wpart[a], qwait[a], wpart[a])
+                        else:
+                            mlaw = _own_law(c, frac, g, lam_b, p0, hold[a] - wpart[a], q_both, wpart_y[a] + wpart_y[b])
+                        geq = np.cumsum(oth[::-1])[::-1]  # P(N_oth >= n), n = 0 ... c
+                        val = sum(mlaw[j] * geq[c - j] for j in range(c)) + mlaw[c]
+                        below = (val - mlaw[0] * tail_c) / own if own > 0 else 0.0
+                        tail_c = mlaw[0] * tail_c
+                    else:
+                        below = oth[c - 1]
+                        val = tail_c + below * own
                     if opposite[a] >= 0:
                         p_opp = 1 - math.exp(-lam_arc[opposite[a]] * hold[opposite[a]])
                         val = 1 - (1 - p_opp) * (1 - val)

@@ -122,6 +122,18 @@ two robots in 31 % (first section) / 64 % (other candidates), three in 41 % / 22
 with the fixed point's flows and was not kept."""
 
 
+REFUSAL_DEPTH = 1
+"""Levels of robots chained behind a robot on the way of one that would wait for the mover, for the other
+candidates (a new plan; 0: cycles of at most three robots). With 1 a robot w on h's way counts when a robot
+on w's own way waits for b or c — cycles of four (:meth:`_Refusals._deeper`). On the two-lane 4 × 4 hall at
+1.35 trips/s a quarter of the simulated refusals of other candidates have no cycle shorter than four
+(``benchmarks/diag_refusals.py``); against a Monte Carlo of the escape graph with cycles up to four the level
+brings the formula from 0.30–0.36 below to 0.04–0.06 above (robots two chains share are counted for each:
+``test_refusal_deeper_level_against_cycles_of_four``). Not for the first section a*: its plan is the one the
+robot had, and the safe state before the move cuts such chains (the level over-counted there, 0.067 against
+0.037 refused measured)."""
+
+
 class _Refusals:
     """Probability that avoid-deadlocks refuses a free section because of a cycle of two or three robots.
 
@@ -315,6 +327,7 @@ class _Refusals:
         if not any_link:
             return
         three = REFUSAL_CYCLES >= 3
+        deeper = three and not is_first and REFUSAL_DEPTH > 0
         none_of = self._none_of
         for t, plan, pslots, psafe, pold in zip(self.targets, plans, slots, safe, olds):
             ys = []  # (s, expected robots on s that close a cycle with the mover)
@@ -324,39 +337,65 @@ class _Refusals:
                 y = 0.0
                 for k in nonzero[s]:
                     nb, nc = (s, k) in pb, (s, k) in pc
-                    if on_old:
+                    if nb and on_old:
                         # h held a section of the old plan, so neither h nor a robot it waits for
                         # waited for b (the state was safe): h needs no b, the robots on its way
                         # that need b are absent (thinning: the others are unchanged)
-                        if nb:
-                            continue
-                        if not nc and not three:
-                            continue
-                        wb, wbc = [], []
-                        for s2 in self._own_arcs(s, k):
-                            if sb[s2] not in pslots:  # a robot there on the plan would be an h itself
-                                vb = 0.0 if sb[s2] in pold else lb[s2]  # one on the old plan that needs b: not safe
-                                if vb > 0:
-                                    wb.append((s2, vb))
-                                if vb + lc[s2] > 0:
-                                    wbc.append((s2, vb + lc[s2]))
+                        continue
+                    if not on_old and (nb or nc):
+                        y += row[k]
+                        continue
+                    if not three and not (on_old and nc):
+                        continue
+                    # the robots on h's way (off the mover's plan: one there would be an h itself) that wait
+                    # for b (wb) or for b or c (wbc), directly or (deeper) through a robot on their own way
+                    way = [s2 for s2 in self._own_arcs(s, k) if sb[s2] not in pslots]
+                    vb = {s2: (0.0 if sb[s2] in pold else lb[s2]) for s2 in way}
+                    wb = [(s2, vb[s2]) for s2 in way]
+                    wbc = [(s2, vb[s2] + lc[s2]) for s2 in way]
+                    if deeper:
+                        wb, wbc = self._deeper(occ, nonzero, pb, pc, lb, lc, pold, way, wb, wbc)
+                    wb = [x for x in wb if x[1] > 0]
+                    wbc = [x for x in wbc if x[1] > 0]
+                    if on_old:
                         keep = none_of(wb) if wb else 1.0
                         y += row[k] * (keep if nc else keep - (none_of(wbc) if wbc else 1.0))
-                    elif nb or nc:
-                        y += row[k]
-                    elif three:
-                        wbc = []
-                        for s2 in self._own_arcs(s, k):
-                            if sb[s2] not in pslots:
-                                v = (0.0 if sb[s2] in pold else lb[s2]) + lc[s2]
-                                if v > 0:
-                                    wbc.append((s2, v))
-                        if wbc:
-                            y += row[k] * (1.0 - none_of(wbc))
+                    elif wbc:
+                        y += row[k] * (1.0 - none_of(wbc))
                 if y > 0:
                     ys.append((s, y))
             if ys:
                 out[t][(b, c)] = 1.0 - none_of(ys)
+
+    def _deeper(self, occ: list, nonzero: list, pb: set, pc: set, lb: list, lc: list, pold: frozenset,
+                way: list, wb: list, wbc: list) -> tuple[list, list]:
+        """Cycles of four (:data:`REFUSAL_DEPTH`): the robots w on h's way that wait for b, or for b or c,
+        through a robot z on w's own way whose plan passes them. A w bound for t'' on s' (its plan passes
+        neither) does so with probability 1 − e^{−Σ L(s'')} over the sections s'' of its way *off h's
+        way* (a z on h's way is counted for h directly; counting it again for w would count one robot
+        twice), L the robots of the kind; the w are added to the numbers on s' in ``wb`` and ``wbc``."""
+        sb = self.slot_of
+        on_way = set(way)
+        wb, wbc = list(wb), list(wbc)
+        for i, s2 in enumerate(way):
+            add_b = add_bc = 0.0
+            for k2 in nonzero[s2]:
+                if (s2, k2) in pb or (s2, k2) in pc:
+                    continue
+                tb = tbc = 0.0
+                for s3 in self._own_arcs(s2, k2):
+                    if s3 in on_way:
+                        continue
+                    v3 = 0.0 if sb[s3] in pold else lb[s3]
+                    tb += v3
+                    tbc += v3 + lc[s3]
+                if tbc > 0:
+                    add_b += occ[s2][k2] * (1.0 - math.exp(-tb))
+                    add_bc += occ[s2][k2] * (1.0 - math.exp(-tbc))
+            if add_bc > 0:
+                wb[i] = (s2, wb[i][1] + add_b)
+                wbc[i] = (s2, wbc[i][1] + add_bc)
+        return wb, wbc
 
     def _none_of(self, pairs: list) -> float:
         """P(no robot of the kinds counted is on any of the sections), ``pairs`` (s, y): y the expected
