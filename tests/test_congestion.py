@@ -347,6 +347,27 @@ def test_own_law_counts_every_robot_ahead_that_still_holds_the_section(c, frac, 
     assert _own_law(1, frac, g, lam, pi0, tau, qw, mean_w) == pytest.approx([1 - one, one], abs=2e-4)
 
 
+def test_own_law_is_continuous_in_the_hold_and_the_fixed_point_converges_with_it():
+    # A grid point switching sides of the step at τ made the law jump by a point's mass (~1e-4): the fixed
+    # point on tests/data/dc_capacity.yaml (two-lane sections) then cycled at that size and never converged
+    # (200 iterates). The law averages h over each point's cell; the atom G = k g is exact
+    import os
+
+    from robotraffic.loads.congestion.blocking import _own_law
+    from robotraffic.scenario import load_scenario
+    from robotraffic.shortest_ways import SswCache
+
+    args = (2, 0.5, 1.0, 0.15, 0.0, 6.0, 0.7, 1.8)
+    base = np.array(_own_law(*args))
+    for d in (1e-7, 1e-5, 1e-3):
+        moved = np.array(_own_law(*args[:5], 6.0 + d, *args[6:]))
+        assert np.max(np.abs(moved - base)) < 0.1 * d + 1e-12, d  # |∂law/∂τ| well below 0.1 per second here
+    sc = load_scenario(os.path.join(os.path.dirname(__file__), "data", "dc_capacity.yaml"))
+    net = RoadNetwork(sc)
+    fp = predict_congestion(sc, net, cache=SswCache(net), max_states=5_000_000)
+    assert fp.status == "converged" and fp.iterations < 40, (fp.status, fp.iterations)
+
+
 # s -> x on a two-lane section, x (capacity 1) -> t on one lane: robots reach x as a Poisson stream
 # (two lanes do not space them) and queue for x -> t, an M/D/1 server with D = crossing 1 s + 4 s
 CHAIN2 = doc([("s", 0, 0, "dock"), ("x", 10, 0, "crossing"), ("t", 14, 0, "dock")],

@@ -100,7 +100,9 @@ def _own_law(c: int, frac: float, g: float, lam: float, pi0: float, tau: float, 
     The gaps are summed, so the robots' chances are not independent (one long gap sends all the robots
     ahead of it out): the law of M follows S_k and the count together on a grid of :data:`OWN_GRID`
     points over [0, τ + 25 M] (past it no robot holds the section), each e added as its exact masses on
-    the grid's cells (the atom π0 at 0, then Exp(λ) rounded to the nearest point: a recursive filter).
+    the grid's cells (Exp(λ) rounded to the nearest point: a recursive filter), h averaged over each point's
+    cell (so that the law is continuous in τ); the mass with S = 0 exactly (every gap without its exponential
+    part, probability π0^k) is kept apart, at G = k g.
     With k = 1 only it is :func:`_p_within`.
     """
     from scipy.signal import lfilter
@@ -115,25 +117,42 @@ def _own_law(c: int, frac: float, g: float, lam: float, pi0: float, tau: float, 
     n = OWN_GRID
     step = s_cut / (n - 1)
     s = step * np.arange(n)
-    dens = np.zeros((c + 1, n))  # mass at (robots counted, S on the grid)
-    dens[0, 0] = 1.0
+    atom = np.zeros(c + 1)  # mass with S = 0 exactly (every gap so far without its exponential part)
+    atom[0] = 1.0
+    dens = np.zeros((c + 1, n))  # the rest: mass at (robots counted, S on the grid)
     gone = np.zeros(c + 1)  # mass whose S left the grid: no robot further ahead holds the section
     a = math.exp(-lam * step) if lam > 0 else 1.0
     at0 = 1.0 - math.exp(-0.5 * lam * step) if lam > 0 else 1.0  # Exp(λ) rounded to 0
     w1 = (math.exp(0.5 * lam * step) - math.exp(-0.5 * lam * step)) * a if lam > 0 else 0.0  # ... to j = 1
     for k in range(1, k_max + 1):
         if pi0 < 1 and lam > 0:
-            cont = at0 * dens + lfilter([0.0, w1], [1.0, -a], dens, axis=1)  # masses a^{j-1} w1 at j ≥ 1
+            src = dens.copy()
+            src[:, 0] += atom
+            cont = at0 * src + lfilter([0.0, w1], [1.0, -a], src, axis=1)  # masses a^{j-1} w1 at j ≥ 1
             moved = pi0 * dens + (1 - pi0) * cont
-            gone += dens.sum(axis=1) - moved.sum(axis=1)
+            gone += (1 - pi0) * (src.sum(axis=1) - cont.sum(axis=1))
             dens = moved
-        x = k * g + s
-        p = np.where(x < tau, frac, frac * qw * np.exp(-np.maximum(x - tau, 0.0) / big) if big > 0 else 0.0)
-        nxt = dens * (1 - p)
-        nxt[1:] += dens[:-1] * p
-        nxt[c] += dens[c] * p
-        dens = nxt
-    law = dens.sum(axis=1) + gone
+            atom = pi0 * atom
+        # the atom: G = k g exactly; the grid: h averaged over each point's cell [x − Δ/2, x + Δ/2], so that
+        # the law is continuous in τ (a point switching sides of the step would make it, and the fixed
+        # point's iterates, jump)
+        x0 = k * g
+        p_atom = frac * (1.0 if x0 < tau else (qw * math.exp(-(x0 - tau) / big) if big > 0 else 0.0))
+        lo = x0 + s - 0.5 * step
+        below = np.clip((tau - lo) / step, 0.0, 1.0)
+        if big > 0:
+            start = np.maximum(lo, tau) - tau
+            end = np.maximum(lo + step, tau) - tau
+            beyond = qw * big * (np.exp(-start / big) - np.exp(-end / big)) / step
+        else:
+            beyond = 0.0
+        p = frac * (below + beyond)
+        for arr, pk in ((dens, p), (atom, p_atom)):
+            nxt = arr * (1 - pk)
+            nxt[1:] += arr[:-1] * pk
+            nxt[c] += arr[c] * pk
+            arr[...] = nxt
+    law = dens.sum(axis=1) + atom + gone
     law = np.clip(law, 0.0, None)
     return [float(x) for x in law / law.sum()]
 

@@ -134,6 +134,10 @@ robot had, and the safe state before the move cuts such chains (the level over-c
 0.037 refused measured)."""
 
 
+CHAIN_NEGLIGIBLE = 1e-12
+"""Robots a kind of w may add to the numbers of :meth:`_Refusals._deeper` below which it is left out."""
+
+
 class _Refusals:
     """Probability that avoid-deadlocks refuses a free section because of a cycle of two or three robots.
 
@@ -188,6 +192,8 @@ class _Refusals:
         self._old: dict = {}  # (b, t) -> slots of the plan a robot at the end of b bound for t had
         self._slot_arcs: dict = {}
         self._pass: dict | None = None  # slot -> (s, k) whose plans pass it
+        self._way_pass: dict | None = None  # arc -> (s, k) whose ways contain it
+        self._live_passers: dict = {}  # ... those of them with robots this iterate
         self._statics: dict = {}
         self._oarcs: dict = {}
         self._law: list | None = None  # per section direction: the law of its robots' number (None: Poisson)
@@ -259,6 +265,12 @@ class _Refusals:
             ph = np.zeros(len(occ)) if phi is None else phi
             self._law = [_occupancy_law(int(lanes[s]), tot, float(ph[s])) if tot > 0 else None
                          for s, tot in enumerate(self._tot)]
+        if REFUSAL_DEPTH > 0:
+            # the kinds that can be a robot w of a cycle of four (_chain_robots): at least CHAIN_NEGLIGIBLE
+            # over all the robots there are (n_w Σ L ≤ n_w · all of them)
+            least = CHAIN_NEGLIGIBLE / max(sum(self._tot), 1e-300)
+            self._live_passers = {s3: [(s2, k) for s2, k in keys if occ[s2][k] >= least]
+                                  for s3, keys in self._way_passers().items()}
         for b, c in turns:
             self._add(occ, nonzero, b, c, True, first)
             if b >= 0:
@@ -329,8 +341,11 @@ class _Refusals:
         three = REFUSAL_CYCLES >= 3
         deeper = three and not is_first and REFUSAL_DEPTH > 0
         none_of = self._none_of
+        # s' -> its robots w and the sections of their ways where robots wait for b or c (cycles of four)
+        chains = self._chain_robots(occ, pb, pc, lb, lc) if deeper else {}
         for t, plan, pslots, psafe, pold in zip(self.targets, plans, slots, safe, olds):
             ys = []  # (s, expected robots on s that close a cycle with the mover)
+            chains_t: dict = {}  # ... for this t: sections off the mover's plan, those on the old plan need no b
             for s in plan:  # h on s, bound for t2: waits for the mover, or for a robot that does
                 row = occ[s]
                 on_old = sb[s] in psafe
@@ -350,13 +365,16 @@ class _Refusals:
                     # the robots on h's way (off the mover's plan: one there would be an h itself) that wait
                     # for b (wb) or for b or c (wbc), directly or (deeper) through a robot on their own way
                     way = [s2 for s2 in self._own_arcs(s, k) if sb[s2] not in pslots]
-                    vb = {s2: (0.0 if sb[s2] in pold else lb[s2]) for s2 in way}
-                    wb = [(s2, vb[s2]) for s2 in way]
-                    wbc = [(s2, vb[s2] + lc[s2]) for s2 in way]
-                    if deeper:
-                        wb, wbc = self._deeper(occ, nonzero, pb, pc, lb, lc, pold, way, wb, wbc)
-                    wb = [x for x in wb if x[1] > 0]
-                    wbc = [x for x in wbc if x[1] > 0]
+                    if chains and not chains.keys().isdisjoint(way):
+                        wb, wbc = self._deeper(lb, lc, pold, pslots, way, chains, chains_t)
+                    else:
+                        wb, wbc = [], []
+                        for s2 in way:
+                            v = 0.0 if sb[s2] in pold else lb[s2]
+                            if v > 0:
+                                wb.append((s2, v))
+                            if v + lc[s2] > 0:
+                                wbc.append((s2, v + lc[s2]))
                     if on_old:
                         keep = none_of(wb) if wb else 1.0
                         y += row[k] * (keep if nc else keep - (none_of(wbc) if wbc else 1.0))
@@ -367,35 +385,88 @@ class _Refusals:
             if ys:
                 out[t][(b, c)] = 1.0 - none_of(ys)
 
-    def _deeper(self, occ: list, nonzero: list, pb: set, pc: set, lb: list, lc: list, pold: frozenset,
-                way: list, wb: list, wbc: list) -> tuple[list, list]:
-        """Cycles of four (:data:`REFUSAL_DEPTH`): the robots w on h's way that wait for b, or for b or c,
-        through a robot z on w's own way whose plan passes them. A w bound for t'' on s' (its plan passes
-        neither) does so with probability 1 − e^{−Σ L(s'')} over the sections s'' of its way *off h's
-        way* (a z on h's way is counted for h directly; counting it again for w would count one robot
-        twice), L the robots of the kind; the w are added to the numbers on s' in ``wb`` and ``wbc``."""
+    def _deeper(self, lb: list, lc: list, pold: frozenset, pslots: frozenset, way: list, chains: dict,
+                chains_t: dict) -> tuple[list, list]:
+        """(wb, wbc): [(s', robots on s' that wait for b)], [(s', ... for b or c)] over h's way ``way``,
+        directly or — cycles of four (:data:`REFUSAL_DEPTH`) — through a robot z on their own way whose plan
+        passes b or c. A w bound for t'' on s' (its plan passes neither) does so with probability
+        1 − e^{−Σ L(s'')} over the sections s'' of its way *off h's way* and off the mover's plan (a z there
+        is counted for h directly, or is an h itself; counting it again for w would count one robot twice),
+        L the robots of the kind; robots on the old plan that need b are absent (the state was safe).
+        ``chains`` keeps per s' its robots w for this (b, c) (:meth:`_chain_robots`), ``chains_t`` the same
+        for this t (their sections on the mover's plan left out, those on the old plan needing no b)."""
         sb = self.slot_of
         on_way = set(way)
-        wb, wbc = list(wb), list(wbc)
-        for i, s2 in enumerate(way):
-            add_b = add_bc = 0.0
-            for k2 in nonzero[s2]:
-                if (s2, k2) in pb or (s2, k2) in pc:
-                    continue
+        wb, wbc = [], []
+        exp = math.exp
+        for s2 in way:
+            v = 0.0 if sb[s2] in pold else lb[s2]
+            vc = v + lc[s2]
+            ws = chains_t.get(s2)
+            if ws is None:
+                ws = []
+                for n_w, links in chains.get(s2, ()):
+                    mine = []
+                    for s3, v3, v3c in links:
+                        sl = sb[s3]
+                        if sl in pslots:
+                            continue
+                        if sl in pold:
+                            mine.append((s3, 0.0, v3c - v3))
+                        else:
+                            mine.append((s3, v3, v3c))
+                    if mine:
+                        ws.append((n_w, mine))
+                chains_t[s2] = ws
+            for n_w, links in ws:
                 tb = tbc = 0.0
-                for s3 in self._own_arcs(s2, k2):
-                    if s3 in on_way:
-                        continue
-                    v3 = 0.0 if sb[s3] in pold else lb[s3]
-                    tb += v3
-                    tbc += v3 + lc[s3]
+                for s3, v3, v3c in links:
+                    if s3 not in on_way:
+                        tb += v3
+                        tbc += v3c
                 if tbc > 0:
-                    add_b += occ[s2][k2] * (1.0 - math.exp(-tb))
-                    add_bc += occ[s2][k2] * (1.0 - math.exp(-tbc))
-            if add_bc > 0:
-                wb[i] = (s2, wb[i][1] + add_b)
-                wbc[i] = (s2, wbc[i][1] + add_bc)
+                    v += n_w * (1.0 - exp(-tb))
+                    vc += n_w * (1.0 - exp(-tbc))
+            if v > 0:
+                wb.append((s2, v))
+            if vc > 0:
+                wbc.append((s2, vc))
         return wb, wbc
+
+    def _chain_robots(self, occ: list, pb: set, pc: set, lb: list, lc: list) -> dict:
+        """s' -> [(robots of a kind on s' whose plans pass neither b nor c, [(s'', robots there that need b,
+        robots that need b or c)])] for :meth:`_deeper`: the sections s'' of their way with such robots (the
+        sections of the robots in ``pb`` and ``pc``, whose kinds are looked up by the sections their ways pass,
+        :meth:`_way_passers`), the kinds without any left out, and those whose robots w could add at most
+        :data:`CHAIN_NEGLIGIBLE` to a number (n_w Σ L ≥ n_w (1 − e^{−Σ L}): on the warehouse 58 % of them,
+        summing to 1.5 · 10⁻⁸ robots over three iterates — most targets pass a section with a tiny flow)."""
+        passers = self._live_passers
+        links: dict = {}
+        for s3 in sorted({s_ for s_, _ in pb} | {s_ for s_, _ in pc}):
+            v3, v3c = lb[s3], lb[s3] + lc[s3]
+            if v3c <= 0:
+                continue
+            for key in passers.get(s3, ()):
+                if key in pb or key in pc:
+                    continue
+                links.setdefault(key, []).append((s3, v3, v3c))
+        out: dict = {}
+        for (s2, k2), ls in links.items():
+            n_w = occ[s2][k2]
+            if n_w * sum(x[2] for x in ls) >= CHAIN_NEGLIGIBLE:
+                out.setdefault(s2, []).append((n_w, ls))
+        return out
+
+    def _way_passers(self) -> dict:
+        """Section direction s'' -> the (s', k) whose way (a robot on s' bound for ``targets[k]``: the arcs of
+        its plan's slots beyond s') contains s''."""
+        if self._way_pass is None:
+            self._way_pass = {}
+            for s2 in range(len(self.slot_of)):
+                for k in range(len(self.targets)):
+                    for s3 in self._own_arcs(s2, k):
+                        self._way_pass.setdefault(s3, []).append((s2, k))
+        return self._way_pass
 
     def _none_of(self, pairs: list) -> float:
         """P(no robot of the kinds counted is on any of the sections), ``pairs`` (s, y): y the expected
