@@ -128,7 +128,7 @@ candidates (a new plan; 0: cycles of at most three robots). With 1 a robot w on 
 on w's own way waits for b or c — cycles of four (:meth:`_Refusals._deeper`). On the two-lane 4 × 4 hall at
 1.35 trips/s a quarter of the simulated refusals of other candidates have no cycle shorter than four
 (``benchmarks/diag_refusals.py``); against a Monte Carlo of the escape graph with cycles up to four the level
-brings the formula from 0.30–0.36 below to 0.04–0.06 above (robots two chains share are counted for each:
+brings the formula from 0.30–0.96 below to 0.02–0.07 above (robots two chains share are counted for each:
 ``test_refusal_deeper_level_against_cycles_of_four``). Not for the first section a*: its plan is the one the
 robot had, and the safe state before the move cuts such chains (the level over-counted there, 0.067 against
 0.037 refused measured)."""
