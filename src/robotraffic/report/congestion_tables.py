@@ -108,9 +108,9 @@ def rate_unit(pred) -> str:
     return unit.replace("s/s", "/s") if getattr(pred, "arrival_rate", None) == 1 else unit
 
 
-OPEN_SATURATED = ("the fixed point over-predicts utilisations in heavy traffic (docs/loads.md, \"Where it "
-                  "breaks\"), so this says the traffic is heavy for this layout as routed, not for certain that "
-                  "the network cannot carry it: simulate it (`robotraffic run`) to know")
+OPEN_SATURATED = ("the fixed point's utilisations in heavy traffic are off by a fifth or more either way "
+                  "(docs/loads.md, \"Where it breaks\"), so this says the traffic is heavy for this layout as "
+                  "routed, not for certain that the network cannot carry it: simulate it (`robotraffic run`) to know")
 """What a saturated fixed point means in open mode (and in fleet mode without a backlog) before a simulation."""
 
 SIM_CARRIED = ("the simulation of this run delivered the traffic offered after its warm-up and its queues did not "
@@ -212,8 +212,9 @@ def congestion_warning(pred, routing: str | None = None, backlog: bool = False,
     if outside_validated(pred):
         return (f"the congestion fixed point converged{other} at a busiest utilisation of {pred.max_utilisation:.2f}, "
                 f"outside the range docs/loads.md validates (up to {VALIDATED_UTILISATION:g}): beyond it the fixed "
-                "point has over-predicted utilisations and missed trip times by more than 5 %, so read its loads "
-                "and trip times as rough")
+                "point's trip times have come out more than 5 % short (the waits of heavy traffic under-predicted), "
+                "its utilisations off by a fifth or more either way, and it has converged where the fleet saturated, "
+                "so read its loads and trip times as rough and simulate to know")
     return None
 
 
@@ -261,9 +262,10 @@ def congestion_markdown(pred, rows: list[tuple], pairs: list[tuple], note: str |
                           "others queue), and the figures are those of the tasks served.")
     if outside_validated(pred):
         lines[-2] += (f" That is above {VALIDATED_UTILISATION:g}, the busiest utilisation up to which docs/loads.md "
-                      "(\"Measured\") found the fixed point within its targets; beyond it, it has over-predicted "
-                      "utilisations and missed trip times by more than 5 % (14 % at 0.73), so read the figures below "
-                      "as rough.")
+                      "(\"Measured\") found the fixed point within its targets; beyond it its trip times have come "
+                      "out more than 5 % short (the waits of heavy traffic under-predicted; 7–10 % at a simulated "
+                      "busiest 0.75), its utilisations off by a fifth or more either way, and it has converged where "
+                      "the fleet saturated, so read the figures below as rough and simulate to know.")
     busiest = sorted((r for r in rows if r[0] == "section" and np.isfinite(r[5])), key=lambda r: -r[5])[:5]
     lines += table("| section | ξ paper | ξ shortest | ξ congestion | utilisation | P(found occupied) | wait [s] |",
                    "|---|---:|---:|---:|---:|---:|---:|",

@@ -134,7 +134,7 @@ robot had, and the safe state before the move cuts such chains (the level over-c
 0.037 refused measured)."""
 
 
-CHAIN_NEGLIGIBLE = 1e-12
+CHAIN_NEGLIGIBLE = 1e-7
 """Robots a kind of w may add to the numbers of :meth:`_Refusals._deeper` below which it is left out."""
 
 
