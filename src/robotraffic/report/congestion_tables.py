@@ -213,7 +213,8 @@ def congestion_warning(pred, routing: str | None = None, backlog: bool = False,
         return (f"the congestion fixed point converged{other} at a busiest utilisation of {pred.max_utilisation:.2f}, "
                 f"outside the range docs/loads.md validates (up to {VALIDATED_UTILISATION:g}): beyond it the fixed "
                 "point's trip times have come out more than 5 % short (the waits of heavy traffic under-predicted), "
-                "its utilisations off by a fifth or more either way, and it has converged where the fleet saturated, "
+                "its utilisations off by a fifth or more either way, and it has converged where the fleet could not "
+                "carry the traffic, "
                 "so read its loads and trip times as rough and simulate to know")
     return None
 
@@ -265,7 +266,7 @@ def congestion_markdown(pred, rows: list[tuple], pairs: list[tuple], note: str |
                       "(\"Measured\") found the fixed point within its targets; beyond it its trip times have come "
                       "out more than 5 % short (the waits of heavy traffic under-predicted; 7–10 % at a simulated "
                       "busiest 0.75), its utilisations off by a fifth or more either way, and it has converged where "
-                      "the fleet saturated, so read the figures below as rough and simulate to know.")
+                      "the fleet could not carry the traffic, so read the figures below as rough and simulate to know.")
     busiest = sorted((r for r in rows if r[0] == "section" and np.isfinite(r[5])), key=lambda r: -r[5])[:5]
     lines += table("| section | ξ paper | ξ shortest | ξ congestion | utilisation | P(found occupied) | wait [s] |",
                    "|---|---:|---:|---:|---:|---:|---:|",
