@@ -175,7 +175,9 @@ def nodes_caption(n_nodes: int, n_shown: int, absent: Sequence[str], idle: Seque
             "that visited the node with its 95 % Wilson interval, pooled over the compared pairs in which the node "
             "is neither origin nor destination (each pair weighted by its trips; docks in grey); the markers are "
             "the models' values for the same trips. A marker within the interval is a model the simulation cannot "
-            "tell from the truth.")
+            "tell from the truth at that node as a whole; a model's errors in single pairs can cancel in the pool, "
+            "so the legend's error, over the rows of validation.csv (per pair and node), can be larger than the "
+            "distances drawn.")
     if idle:
         text += (f" Left out: {len(idle)} node(s) that no trip passed through — as neither its origin nor its "
                  "destination, which do not count — and no model sends a trip through "
