@@ -287,20 +287,6 @@ def _escape_cycle(robots: list, mover_holds: set, mover_plan: set, longest: int)
     return any(walk(r, 1, frozenset([j])) for j, r in enumerate(robots) if r[1] & mover_holds)
 
 
-def _escape_cycle_of_three(robots: list, mover_holds: set, mover_plan: set) -> bool:
-    """Whether the mover (holding ``mover_holds``, plan ``mover_plan``) is on a cycle of two or three robots
-    of the escape graph (h → v when h holds a slot of v's plan); ``robots`` are (held slot, plan slots)."""
-    preds = [r for r in robots if r[0] in mover_plan]  # they hold a slot of the mover's plan: h → mover
-    succ = [r for r in robots if r[1] & mover_holds]  # their plans pass a slot the mover holds: mover → w
-    for h in preds:
-        if h[1] & mover_holds:
-            return True  # mover → h → mover
-        for w in succ:
-            if w is not h and w[0] in h[1]:
-                return True  # mover → w → h → mover
-    return False
-
-
 # (b's tail, the node, c's head, target, c is the first section). The first: a robot that found dock1's spur
 # occupied at r0c1 and goes round the block r0c0 -> r1c0 -> r1c1 -> r0c1: every robot that could refuse it
 # would have closed a cycle with b before, so nothing does (the simulation at 1 trip/s: 0 of 161 asks;
@@ -411,11 +397,6 @@ def _refusal_against_monte_carlo(case, law: str, longest: int) -> tuple[float, f
                 out.append((s, plans[(s, k)]))
         return out
 
-    def unsafe(robots, holds, plan_) -> bool:
-        if longest == 3:
-            return _escape_cycle_of_three(robots, holds, plan_)
-        return _escape_cycle(robots, holds, plan_, longest)
-
     hs = [(s, k) for s, k in kinds if s in plan]
     before_holds, after_holds = {b}, {b, c}
     before_plan = old  # the plan at the end of b (c on it when it is the first section)
@@ -423,11 +404,12 @@ def _refusal_against_monte_carlo(case, law: str, longest: int) -> tuple[float, f
     vals = np.zeros(n)
     for i in range(n):
         present = field()
-        assert not unsafe(present, before_holds, before_plan)  # only rare robots can make it unsafe
+        assert not _escape_cycle(present, before_holds, before_plan, longest)  # only rare robots can make it unsafe
         tot = 0.0
         for s, k in hs:
             robots = present + [(s, plans[(s, k)])]
-            if not unsafe(robots, before_holds, before_plan) and unsafe(robots, after_holds, plan):
+            if not _escape_cycle(robots, before_holds, before_plan, longest) and \
+                    _escape_cycle(robots, after_holds, plan, longest):
                 tot += u_occ[s, k]
         vals[i] = tot
     return coef, float(vals.mean()), float(vals.std(ddof=1) / math.sqrt(n))

@@ -497,15 +497,15 @@ def predict_congestion(
                     if lanes[b] == 1:
                         g = pre[b] + travel[b]
                         p0 = pi0[b]
-                        own = frac * _p_within(g, lam_b, p0, hold[a] - wpart[a], qwait[a], wpart[a])
+                        q_end, w_end = qwait[a], wpart[a]
                     else:
                         # ... and the one ahead may still wait at the end of b (for a: the robot behind finds
                         # a not free) or have entered a later by its wait W_b: P(G < W_b + H_a), G the gap
                         # between their entries into b (no lane spacing: e ~ Exp(λ_b) always)
                         g, p0 = spacing[b], 0.0
-                        q_both = 1 - (1 - qwait[b]) * (1 - qwait[a])
                         # (the waits at the ends as if both had entered at once: arrivals at b's end unspaced)
-                        own = frac * _p_within(g, lam_b, p0, hold[a] - wpart[a], q_both, wpart_y[a] + wpart_y[b])
+                        q_end, w_end = 1 - (1 - qwait[b]) * (1 - qwait[a]), wpart_y[a] + wpart_y[b]
+                    own = frac * _p_within(g, lam_b, p0, hold[a] - wpart[a], q_end, w_end)
                     own_res = frac * _own_residual(g, lam_b, p0, hold[a])
                     lba_use = lba
                 c = int(lanes[a])
@@ -519,10 +519,7 @@ def predict_congestion(
                     tail_c = oth[c]
                     if b >= 0 and _blocking_mod.OWN_AHEAD > 0:
                         # every robot ahead on b that took a and still holds it, not only the first
-                        if lanes[b] == 1:
-                            mlaw = _own_law(c, frac, g, lam_b, p0, hold[a] - wpart[a], qwait[a], wpart[a])
-                        else:
-                            mlaw = _own_law(c, frac, g, lam_b, p0, hold[a] - wpart[a], q_both, wpart_y[a] + wpart_y[b])
+                        mlaw = _own_law(c, frac, g, lam_b, p0, hold[a] - wpart[a], q_end, w_end)
                         geq = np.cumsum(oth[::-1])[::-1]  # P(N_oth >= n), n = 0 ... c
                         val = sum(mlaw[j] * geq[c - j] for j in range(c)) + mlaw[c]
                         below = (val - mlaw[0] * tail_c) / own if own > 0 else 0.0

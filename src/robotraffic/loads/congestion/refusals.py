@@ -125,7 +125,7 @@ with the fixed point's flows and was not kept."""
 REFUSAL_DEPTH = 1
 """Levels of robots chained behind a robot on the way of one that would wait for the mover, for the other
 candidates (a new plan; 0: cycles of at most three robots). With 1 a robot w on h's way counts when a robot
-on w's own way waits for b or c — cycles of four (:meth:`_Refusals._deeper`). On the two-lane 4 × 4 hall at
+on w's own way waits for b or c — cycles of four (:meth:`_Refusals._waiters`). On the two-lane 4 × 4 hall at
 1.35 trips/s a quarter of the simulated refusals of other candidates have no cycle shorter than four
 (``benchmarks/diag_refusals.py``); against a Monte Carlo of the escape graph with cycles up to four the level
 brings the formula from 0.30–0.96 below to 0.02–0.07 above (robots two chains share are counted for each:
@@ -135,7 +135,7 @@ robot had, and the safe state before the move cuts such chains (the level over-c
 
 
 CHAIN_NEGLIGIBLE = 1e-7
-"""Robots a kind of w may add to the numbers of :meth:`_Refusals._deeper` below which it is left out: on the
+"""Robots a kind of w may add to the numbers of :meth:`_Refusals._waiters` below which it is left out: on the
 warehouse 95 % of the million kinds met in three iterates (most targets pass a section with a tiny flow), 1.1 · 10⁻³
 robots in all; its report's CSVs move by at most 3 · 10⁻¹⁰ against a cut at 10⁻¹², and its fixed point takes 15 s
 instead of 24 s (10 s without the fourth level)."""
@@ -195,8 +195,7 @@ class _Refusals:
         self._old: dict = {}  # (b, t) -> slots of the plan a robot at the end of b bound for t had
         self._slot_arcs: dict = {}
         self._pass: dict | None = None  # slot -> (s, k) whose plans pass it
-        self._way_pass: dict | None = None  # arc -> (s, k) whose ways contain it
-        self._live_passers: dict = {}  # ... those of them with robots this iterate
+        self._live_passers: dict = {}  # slot -> the (s, k) of _pass_index with robots this iterate
         self._statics: dict = {}
         self._oarcs: dict = {}
         self._law: list | None = None  # per section direction: the law of its robots' number (None: Poisson)
@@ -272,8 +271,8 @@ class _Refusals:
             # the kinds that can be a robot w of a cycle of four (_chain_robots): at least CHAIN_NEGLIGIBLE
             # over all the robots there are (n_w Σ L ≤ n_w · all of them)
             least = CHAIN_NEGLIGIBLE / max(sum(self._tot), 1e-300)
-            self._live_passers = {s3: [(s2, k) for s2, k in keys if occ[s2][k] >= least]
-                                  for s3, keys in self._way_passers().items()}
+            self._live_passers = {sl: [(s2, k) for s2, k in keys if occ[s2][k] >= least]
+                                  for sl, keys in self._pass_index().items()}
         for b, c in turns:
             self._add(occ, nonzero, b, c, True, first)
             if b >= 0:
@@ -284,15 +283,20 @@ class _Refusals:
                         other[t][(b, c)] = first[t][(b, c)]
         return first, other
 
-    def _passers(self, slot: int) -> list:
-        """(s, k) whose plan (a robot on s bound for ``targets[k]``) passes ``slot``, in order."""
+    def _pass_index(self) -> dict:
+        """slot -> the (s, k) whose plan (a robot on s bound for ``targets[k]``) passes it, in order; the
+        arcs of such a plan's slots are the robot's way (:meth:`_own_arcs`)."""
         if self._pass is None:
             self._pass = {}
             for s2 in range(len(self.slot_of)):
                 for k, t2 in enumerate(self.targets):
                     for sl in self.own_slots(s2, t2):
                         self._pass.setdefault(sl, []).append((s2, k))
-        return self._pass.get(slot, [])
+        return self._pass
+
+    def _passers(self, slot: int) -> list:
+        """(s, k) whose plan passes ``slot``, in order (:meth:`_pass_index`)."""
+        return self._pass_index().get(slot, [])
 
     def _static(self, b: int, c: int, is_first: bool):
         """What of (b, c, kind) does not change between iterates: per target the plan beyond c, its
@@ -368,16 +372,7 @@ class _Refusals:
                     # the robots on h's way (off the mover's plan: one there would be an h itself) that wait
                     # for b (wb) or for b or c (wbc), directly or (deeper) through a robot on their own way
                     way = [s2 for s2 in self._own_arcs(s, k) if sb[s2] not in pslots]
-                    if chains and not chains.keys().isdisjoint(way):
-                        wb, wbc = self._deeper(lb, lc, pold, pslots, way, chains, chains_t)
-                    else:
-                        wb, wbc = [], []
-                        for s2 in way:
-                            v = 0.0 if sb[s2] in pold else lb[s2]
-                            if v > 0:
-                                wb.append((s2, v))
-                            if v + lc[s2] > 0:
-                                wbc.append((s2, v + lc[s2]))
+                    wb, wbc = self._waiters(lb, lc, pold, pslots, way, chains, chains_t)
                     if on_old:
                         keep = none_of(wb) if wb else 1.0
                         y += row[k] * (keep if nc else keep - (none_of(wbc) if wbc else 1.0))
@@ -388,59 +383,63 @@ class _Refusals:
             if ys:
                 out[t][(b, c)] = 1.0 - none_of(ys)
 
-    def _deeper(self, lb: list, lc: list, pold: frozenset, pslots: frozenset, way: list, chains: dict,
-                chains_t: dict) -> tuple[list, list]:
-        """(wb, wbc): [(s', robots on s' that wait for b)], [(s', ... for b or c)] over h's way ``way``,
-        directly or — cycles of four (:data:`REFUSAL_DEPTH`) — through a robot z on their own way whose plan
-        passes b or c. A w bound for t'' on s' (its plan passes neither) does so with probability
-        1 − e^{−Σ L(s'')} over the sections s'' of its way *off h's way* and off the mover's plan (a z there
-        is counted for h directly, or is an h itself; counting it again for w would count one robot twice),
-        L the robots of the kind; robots on the old plan that need b are absent (the state was safe).
-        ``chains`` keeps per s' its robots w for this (b, c) (:meth:`_chain_robots`), ``chains_t`` the same
-        for this t (their sections on the mover's plan left out, those on the old plan needing no b)."""
+    def _waiters(self, lb: list, lc: list, pold: frozenset, pslots: frozenset, way: list, chains: dict,
+                 chains_t: dict) -> tuple[list, list]:
+        """(wb, wbc): [(s', robots on s' that wait for b)], [(s', ... for b or c)] over h's way ``way``, those
+        on the old plan that need b absent (the state was safe), directly or — cycles of four
+        (:data:`REFUSAL_DEPTH`, ``chains`` not empty) — through a robot z on their own way whose plan passes b
+        or c. A w bound for t'' on s' (its plan passes neither) does so with probability 1 − e^{−Σ L(s'')}
+        over the sections s'' of its way *off h's way* and off the mover's plan (a z there is counted for h
+        directly, or is an h itself; counting it again for w would count one robot twice), L the robots of
+        the kind. ``chains`` keeps per s' its robots w for this (b, c) (:meth:`_chain_robots`), ``chains_t``
+        the same for this t (their sections on the mover's plan left out, those on the old plan needing no b)."""
         sb = self.slot_of
-        on_way = set(way)
+        on_way = set(way) if chains and not chains.keys().isdisjoint(way) else None
         wb, wbc = [], []
         exp = math.exp
         for s2 in way:
             v = 0.0 if sb[s2] in pold else lb[s2]
             vc = v + lc[s2]
-            ws = chains_t.get(s2)
-            if ws is None:
-                ws = []
-                for n_w, links in chains.get(s2, ()):
-                    mine = []
+            if on_way is not None and s2 in chains:
+                ws = chains_t.get(s2)
+                if ws is None:
+                    ws = chains_t[s2] = self._chains_for_plan(chains[s2], pold, pslots)
+                for n_w, links in ws:
+                    tb = tbc = 0.0
                     for s3, v3, v3c in links:
-                        sl = sb[s3]
-                        if sl in pslots:
-                            continue
-                        if sl in pold:
-                            mine.append((s3, 0.0, v3c - v3))
-                        else:
-                            mine.append((s3, v3, v3c))
-                    if mine:
-                        ws.append((n_w, mine))
-                chains_t[s2] = ws
-            for n_w, links in ws:
-                tb = tbc = 0.0
-                for s3, v3, v3c in links:
-                    if s3 not in on_way:
-                        tb += v3
-                        tbc += v3c
-                if tbc > 0:
-                    v += n_w * (1.0 - exp(-tb))
-                    vc += n_w * (1.0 - exp(-tbc))
+                        if s3 not in on_way:
+                            tb += v3
+                            tbc += v3c
+                    if tbc > 0:
+                        v += n_w * (1.0 - exp(-tb))
+                        vc += n_w * (1.0 - exp(-tbc))
             if v > 0:
                 wb.append((s2, v))
             if vc > 0:
                 wbc.append((s2, vc))
         return wb, wbc
 
+    def _chains_for_plan(self, robots: list, pold: frozenset, pslots: frozenset) -> list:
+        """:meth:`_chain_robots`' robots w of one section for a mover's target: their links on the mover's
+        plan (``pslots``) left out, those on its old plan (``pold``) counting no robot that needs b."""
+        sb = self.slot_of
+        out = []
+        for n_w, links in robots:
+            mine = []
+            for s3, v3, v3c in links:
+                sl = sb[s3]
+                if sl in pslots:
+                    continue
+                mine.append((s3, 0.0, v3c - v3) if sl in pold else (s3, v3, v3c))
+            if mine:
+                out.append((n_w, mine))
+        return out
+
     def _chain_robots(self, occ: list, pb: set, pc: set, lb: list, lc: list) -> dict:
         """s' -> [(robots of a kind on s' whose plans pass neither b nor c, [(s'', robots there that need b,
-        robots that need b or c)])] for :meth:`_deeper`: the sections s'' of their way with such robots (the
-        sections of the robots in ``pb`` and ``pc``, whose kinds are looked up by the sections their ways pass,
-        :meth:`_way_passers`), the kinds without any left out, and those whose robots w could add at most
+        robots that need b or c)])] for :meth:`_waiters`: the sections s'' of their way with such robots (the
+        sections of the robots in ``pb`` and ``pc``, whose kinds are looked up by the slots their plans pass,
+        :meth:`_pass_index`), the kinds without any left out, and those whose robots w could add at most
         :data:`CHAIN_NEGLIGIBLE` to a number (n_w Σ L ≥ n_w (1 − e^{−Σ L}))."""
         passers = self._live_passers
         links: dict = {}
@@ -448,7 +447,7 @@ class _Refusals:
             v3, v3c = lb[s3], lb[s3] + lc[s3]
             if v3c <= 0:
                 continue
-            for key in passers.get(s3, ()):
+            for key in passers.get(self.slot_of[s3], ()):
                 if key in pb or key in pc:
                     continue
                 links.setdefault(key, []).append((s3, v3, v3c))
@@ -458,17 +457,6 @@ class _Refusals:
             if n_w * sum(x[2] for x in ls) >= CHAIN_NEGLIGIBLE:
                 out.setdefault(s2, []).append((n_w, ls))
         return out
-
-    def _way_passers(self) -> dict:
-        """Section direction s'' -> the (s', k) whose way (a robot on s' bound for ``targets[k]``: the arcs of
-        its plan's slots beyond s') contains s''."""
-        if self._way_pass is None:
-            self._way_pass = {}
-            for s2 in range(len(self.slot_of)):
-                for k in range(len(self.targets)):
-                    for s3 in self._own_arcs(s2, k):
-                        self._way_pass.setdefault(s3, []).append((s2, k))
-        return self._way_pass
 
     def _none_of(self, pairs: list) -> float:
         """P(no robot of the kinds counted is on any of the sections), ``pairs`` (s, y): y the expected
