@@ -48,7 +48,8 @@ from robotraffic.loads.congestion import (  # noqa: E402
     predict_congestion,
 )
 from robotraffic.loads.congestion.decisions import _Decisions  # noqa: E402
-from robotraffic.loads.congestion.refusals import _admitted_rates, _refusal_busy  # noqa: E402
+from robotraffic.loads.congestion.fixed_point import decision_inputs  # noqa: E402
+from robotraffic.loads.congestion.refusals import _refusal_busy  # noqa: E402
 from robotraffic.network import RoadNetwork  # noqa: E402
 from robotraffic.sim import simulate  # noqa: E402
 from robotraffic.sim.routing import SswCache  # noqa: E402
@@ -68,24 +69,23 @@ def simulated(sc, net, cache_dir: str | None, key: str):
     return res
 
 
+def fixed_point_inputs(fp, t: int) -> tuple:
+    """(q of a*, q′, release rates, as a*) the fixed point's final iterate gave the trips to t
+    (:func:`decision_inputs`, from its terms)."""
+    tm = fp.terms
+    ref = tm.get("refusal_first")
+    return decision_inputs(t, fp.q, tm["wait_rate"], tm.get("meet", {}), ref, tm.get("refusal"), tm.get("refusal_held"),
+                           tm.get("star", {}), tm.get("refusal_hold"))
+
+
 def hybrid_loads(net, cache, fp, entries, mq, use: set[str], first: str) -> list:
     """Congestion loads of every pair of ``entries`` with the fixed point's final inputs, the
     components named in ``use`` ({"first", "alt", "wait"}) replaced by the measured ones (per target)."""
     m = net.n_arcs
-    q = fp.q
-    ref = fp.terms.get("refusal_first")
-    ref_alt = fp.terms.get("refusal")
-    wait_rate = fp.terms["wait_rate"]
     out, decs = [], []
     for k_pair, (o_, d_, share) in enumerate(entries):
         t = net.index[d_]
-        if ref is not None and t in ref:  # as predict_congestion: not free = occupied or refused, per target
-            q_first = 1 - (1 - q) * (1 - ref[t])
-            q_alt = 1 - (1 - q) * (1 - ref_alt[t])
-            rate, rate_first = _admitted_rates(wait_rate, ref[t], ref_alt[t], q, fp.terms["refusal_hold"][t])
-        else:
-            q_first, q_alt = q, q
-            rate, rate_first = wait_rate, None
+        q_first, q_alt, rate, rate_first = fixed_point_inputs(fp, t)
         qt, qat = mq.for_target(t)
         dec = _Decisions(net, cache, t, qt if "first" in use else q_first, qat if "alt" in use else q_alt,
                          rate, mq.wait_weights if "wait" in use else None, first)
@@ -163,12 +163,11 @@ def main() -> None:
             print(f"  {label:24s} {mae:7.4f} {sec:9.3f}", flush=True)
         # predicted against measured inputs, weighted by the simulation's counts per target
         dec_t, alt_t, allb = sim_counts(res, m)
-        q, ref, ref_alt = fp.q, fp.terms.get("refusal_first"), fp.terms.get("refusal")
+        q = fp.q
 
         def pred(t):
-            if ref is not None and t in ref:
-                return 1 - (1 - q) * (1 - ref[t]), 1 - (1 - q) * (1 - ref_alt[t]), q
-            return q, q, q
+            q_first, q_alt, _r, _rf = fixed_point_inputs(fp, t)
+            return q_first, q_alt, q
 
         w = sp = sm = so = 0.0
         for (b, a, t), (n_, k_) in dec_t.items():
@@ -270,7 +269,7 @@ def all_occupied_waits(sc, net, res, fp) -> None:
         arcs = [a] + [c for c, _ in state]
         mu = np.array([wr[b + 1, c] for c in arcs])
         if ref is not None and t in ref:
-            ra, rf = _admitted_rates(wr, ref[t], ref_alt[t], fp.q, fp.terms["refusal_hold"][t])
+            _qf, _qa, ra, rf = fixed_point_inputs(fp, t)
             th = np.array([rf[b + 1, a]] + [ra[b + 1, c] for c in arcs[1:]])
         else:
             th = mu

@@ -234,7 +234,7 @@ def compare(meas: dict, pred: tuple, which: str) -> tuple[float, float, float, f
     """(asks, measured refused share, predicted share, mean |predicted − measured| per (b, c, t), the
     MAE binomial sampling alone gives, mean √(r(1−r)/n)·√(2/π)) — all weighted by the asks — of a* or
     the other candidates."""
-    first_p, other_p = pred
+    first_p, other_p = pred[0], pred[1]  # (the third: the other candidates' refusals given a* held)
     tab = first_p if which == "first" else other_p
     n = k = p = e = z = 0.0
     for key, cnt in (meas["first"] if which == "first" else meas["alt"]).items():

@@ -251,7 +251,7 @@ def test_refusal_probability_of_a_detour_by_hand():
     occ[_arc(net, "w", "z"), col["T"]] = 0.9  # bound for T by z -> T: no cycle
     occ[_arc(net, "z", "T"), col["W"]] = 0.9  # at the sink: no plan left
     x = n1 + (n2 * (1 - math.exp(-n3)) if REFUSAL_CYCLES >= 3 else 0.0)
-    first, other = rf.probabilities(occ, [(b, c)])
+    first, other, _held = rf.probabilities(occ, [(b, c)])
     assert other[t][(b, c)] == pytest.approx(1 - math.exp(-x), rel=1e-12)
     assert first[t][(b, c)] == pytest.approx(1 - math.exp(-x), rel=1e-12)  # nobody here needs S -> x
     # Arrived from y instead, x -> w is the plan's own first section (y -> x is cut off: the plan it had at
@@ -263,11 +263,11 @@ def test_refusal_probability_of_a_detour_by_hand():
     # another candidate
     b2 = _arc(net, "y", "x")
     assert rf.mover_plan(b2, c, t) == [_arc(net, "w", "z"), _arc(net, "z", "T")]
-    first, other = rf.probabilities(occ, [(b2, c)])
+    first, other, _held = rf.probabilities(occ, [(b2, c)])
     assert (b2, c) not in first[t] and (b2, c) not in other[t]
     occ[_arc(net, "w", "z"), col["W"]] = 0.0
     occ[_arc(net, "w", "z"), col["S"]] = 0.0
-    first, other = rf.probabilities(occ, [(b, c)])
+    first, other, _held = rf.probabilities(occ, [(b, c)])
     assert (b, c) not in first[t] and (b, c) not in other[t]  # nobody on the plan waits for the mover
 
 
@@ -374,9 +374,9 @@ def _refusal_against_monte_carlo(case, law: str, longest: int) -> tuple[float, f
     lanes = np.array([net.sections[int(x)].lanes for x in net.arc_section], dtype=float)
     phi = np.full(net.n_arcs, 0.5)
     if law == "poisson":
-        first, other = rf.probabilities(occ, [(b, c)])
+        first, other, _held = rf.probabilities(occ, [(b, c)])
     else:
-        first, other = rf.probabilities(occ, [(b, c)], lanes, phi)
+        first, other, _held = rf.probabilities(occ, [(b, c)], lanes, phi)
     r = (first if is_first else other)[t].get((b, c), 0.0)
     coef = -math.log1p(-r) / eps  # x / ε: first order in the rare robots
     # the Monte Carlo: the field of the common robots, then each rare robot alone on it

@@ -8,6 +8,7 @@ One module per piece of the model (docs/loads.md, "Congestion loads"):
 * :mod:`.fixed_point` — :func:`predict_congestion`, q predicted without a simulation;
 * :mod:`.blocking` — its queueing formulas (occupancy laws, the own stream's spacing, residuals);
 * :mod:`.refusals` — avoid-deadlocks' refusals of free sections in it;
+* :mod:`.remeet` — a diverted robot finding the robot that blocked it again where their ways merge;
 * :mod:`.dispatch` — fleet mode's empty trips under the simulation's dispatch.
 
 The names below are the public ones; import them from here.

@@ -157,6 +157,53 @@ def _own_law(c: int, frac: float, g: float, lam: float, pi0: float, tau: float, 
     return [float(x) for x in law / law.sum()]
 
 
+def _own_mix(streams: list, c: int, frac: float, tau: float, qw: float, mean_w: float,
+             hold_a: float) -> tuple[float, float, list[float] | None]:
+    """The own stream's terms when the robots on the arrival arc b come in parts with gaps of their own.
+
+    ``streams`` is [(weight, [(g, λ, π0), …]), …]: a robot of the weight's kind finds ahead of it the
+    robots of each listed sub-stream, independently, with gaps G = g + e as in :func:`_p_within` (e = 0
+    with probability π0, else Exp(λ)). On an arc of several lanes fed by a one-lane section f the robots
+    that came through f are spaced by f (g the time to cross f, π0 the chance of having waited behind the
+    robot ahead), the others not (g the spacing of b's node, λ the rest of b's flow) — issue 11's
+    stranger ladder: robots from a one-lane rail onto a two-lane rung found their own stream on the
+    single-lane spur ahead 0.002 of the time, the unspaced model said 0.066.
+
+    Returns (P(some robot of the own stream holds a), Σ frac · E[(τ − G)^+] (for the release rate),
+    and for c > 1 lanes the law [P(M = 0), …, P(M ≥ c)] of their number, the sub-streams' laws
+    (:func:`_own_law`) convolved) — a weighted mean over the kinds. One kind with one sub-stream is
+    :func:`_p_within` / :func:`_own_law` itself.
+    """
+    if len(streams) == 1 and len(streams[0][1]) == 1:  # one kind, one sub-stream: the plain terms
+        g, lam, pi0 = streams[0][1][0]
+        return (frac * _p_within(g, lam, pi0, tau, qw, mean_w), frac * _own_residual(g, lam, pi0, hold_a),
+                _own_law(c, frac, g, lam, pi0, tau, qw, mean_w) if c > 1 else None)
+    own, res = 0.0, 0.0
+    law = np.zeros(c + 1) if c > 1 else None
+    for w, parts in streams:
+        if w <= 0:
+            continue
+        none = 1.0
+        kind_law = None
+        for g, lam, pi0 in parts:
+            none *= 1.0 - frac * _p_within(g, lam, pi0, tau, qw, mean_w)
+            res += w * frac * _own_residual(g, lam, pi0, hold_a)
+            if law is not None:
+                part = np.array(_own_law(c, frac, g, lam, pi0, tau, qw, mean_w))
+                if kind_law is None:
+                    kind_law = part
+                else:
+                    conv = np.convolve(kind_law, part)
+                    kind_law = np.concatenate([conv[:c], [conv[c:].sum()]])
+        own += w * (1.0 - none)
+        if law is not None and kind_law is not None:
+            law += w * kind_law
+    if law is not None:
+        tot = law.sum()
+        law = [float(x) for x in (law / tot if tot > 0 else np.eye(c + 1)[0])]
+    return own, res, law
+
+
 _GL_X, _GL_W = np.polynomial.legendre.leggauss(32)
 
 

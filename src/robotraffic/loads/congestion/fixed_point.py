@@ -2,8 +2,8 @@
 
 :func:`predict_congestion` iterates, damped: congestion ξ of every pair for the current q
 (:mod:`.decisions`), the flows, the holds (hold-and-wait, spill-back), q per (arrival arc, section)
-from the occupancy laws (:mod:`.blocking`), avoid-deadlocks' refusals (:mod:`.refusals`), fleet mode's
-empty trips (:mod:`.dispatch`), until q settles or a utilisation reaches 1 (docs/loads.md, "Predicted q").
+from the occupancy laws (:mod:`.blocking`), diverted robots meeting their blocker again (:mod:`.remeet`),
+avoid-deadlocks' refusals (:mod:`.refusals`), fleet mode's empty trips (:mod:`.dispatch`), until q settles or a utilisation reaches 1 (docs/loads.md, "Predicted q").
 """
 
 from __future__ import annotations
@@ -17,18 +17,19 @@ from ...network import RoadNetwork
 from ...shortest_ways import SswCache
 from . import blocking as _blocking_mod
 from . import refusals as _refusals_mod
+from . import remeet as _remeet_mod
 from .blocking import (
     _first_release,
     _occupancy_law,
     _occupancy_tail,
-    _own_law,
-    _own_residual,
+    _own_mix,
     _p_within,
     _spill_back,
 )
 from .decisions import _Decisions, congestion_loads, shortest_way_loads
 from .dispatch import empty_trip_shares
 from .refusals import _admitted_rates, _refusal_holds, _Refusals
+from .remeet import _Remeet
 
 
 @dataclass
@@ -106,6 +107,52 @@ class CongestionPrediction:
 
 NOISE_Z = 4.0
 """With sampled pairs, the iteration stops once every change of q is within NOISE_Z noise standard deviations."""
+
+
+OWN_DIRECTION_WAITS = True
+"""Whether the own stream's π0 on a single-lane arrival arc b counts only the waits behind a robot of b's own
+direction (share λ_b H_b / (λ_b H_b + λ_o H_o) of the slot's occupancy): a robot that waited for a robot coming
+the other way is not right behind the robot ahead of it. On a toy spur (tests/test_congestion_correlations.py)
+q 0.110 → 0.065 against 0.062 ± 0.002 simulated at 0.01 trips/s; on a stranger's ladder the node error 0.0147 →
+0.0058 (docs/loads.md)."""
+
+FEEDER_SPACING = True
+"""Whether the robots entering an arrival arc b of several lanes from a one-lane section f count as spaced by f
+(:func:`.blocking._own_mix`): the robot behind entered f only after the one ahead left it. Only the gap's lower
+bound is kept (G ≥ the time to cross f, plus an exponential part): the atom of robots that queued for f right
+behind the one ahead (G exactly that time) over-predicted q on the two-lane halls (4 × 4 at 0.9 trips/s: node
+error 0.0108 without feeders, 0.0137 with the atom, 0.0101 without it), which is not understood (docs/loads.md)."""
+
+HELD_FIRST = True
+"""Whether the other candidates' refusals are taken given a* held (:meth:`.refusals._Refusals.probabilities`'
+third table) with the probability that a* was held rather than refused."""
+
+
+def decision_inputs(t: int, q: np.ndarray, wait_rate: np.ndarray, meet: dict, ref: dict | None, ref_alt: dict,
+                    ref_held: dict, star: dict, ref_hold: dict) -> tuple:
+    """What the decisions of the trips to t see in an iterate of the fixed point: (not-free probability of
+    the first section a*, of the other candidates, release rates as another candidate, as a* (None: the same)),
+    arrays (n_arcs + 1, n_arcs).
+
+    * a*: occupied (q), or held by the robot that blocked this one earlier where their ways merge again
+      (``meet[t]``, :mod:`.remeet`), or (avoid-deadlocks) free and refused (``ref[t]``):
+      1 − (1 − q)(1 − p_t)(1 − r_t);
+    * the others: occupied or refused; looked at because a* was not free, which
+      was held by a robot with probability π = q / P(a* not free), and then the refusal given a* held
+      (``ref_held[t]``: its holders are there, not a Poisson number of them), else the plain one.
+    """
+    q_met = 1 - (1 - q) * (1 - meet[t]) if t in meet else q
+    if ref is None or t not in ref:
+        return q_met, q, wait_rate, None
+    q_first = 1 - (1 - q_met) * (1 - ref[t])
+    alt_ref = ref_alt[t]
+    if HELD_FIRST and t in star:
+        rows = np.flatnonzero(star[t] >= 0)
+        pi_held = np.zeros(q.shape[0])
+        qa_, qf_ = q[rows, star[t][rows]], q_first[rows, star[t][rows]]
+        pi_held[rows] = np.divide(qa_, qf_, out=np.zeros_like(qa_), where=qf_ > 0)
+        alt_ref = pi_held[:, None] * ref_held[t] + (1 - pi_held[:, None]) * ref_alt[t]
+    return (q_first, 1 - (1 - q) * (1 - alt_ref), *_admitted_rates(wait_rate, ref[t], alt_ref, q, ref_hold[t]))
 
 
 def _mc_sigma_q(per_od: list, rates: list, turn_keys, hold: np.ndarray, opposite: list) -> dict:
@@ -194,7 +241,10 @@ def predict_congestion(
        the robots that found a occupied and queued for it): π_n ∝ A^n/n! up to c, then
        geometric with ratio φA/c — Erlang's loss law at φ = 0, his delay law at φ = 1, A set
        by the carried load. Single-lane sections add the probability that the opposite direction holds
-       the lock. Origins (Poisson appearances): q = ρ_a.
+       the lock, and on a single-lane b π0 counts only the waits behind b's own direction
+       (:data:`OWN_DIRECTION_WAITS`); robots entering b of several lanes from a one-lane section are
+       spaced by it (:data:`FEEDER_SPACING`). A robot that turned off at an earlier decision finds its
+       blocker again where their ways merge (:mod:`.remeet`). Origins (Poisson appearances): q = ρ_a.
     5. waits: entering node x from a, W = q_x(a) R_x / (1 − ρ_x) (Pollaczek–Khinchine with
        the arrival's own probability of finding x busy, R_x the residual holding time);
        all candidates occupied, 1 / Σ_c (1 − ρ_c) / R_c (the first of them to free). On a
@@ -202,7 +252,8 @@ def predict_congestion(
        (:func:`_spill_back`: max(X, Y) in all, not X + Y); the overlap is neither held nor counted twice.
     6. avoid-deadlocks: a free section is refused when the move closes a cycle of two or three
        robots in the escape graph (:class:`_Refusals`, per target from the flows per target and
-       the shortest-way plans); the decisions of the trips to t see 1 − (1 − q)(1 − r_t), and an
+       the shortest-way plans); the decisions of the trips to t see 1 − (1 − q)(1 − r_t) (the other
+       candidates the refusal given a* held, as often as it was: :func:`decision_inputs`), and an
        all-occupied wait ends on the first candidate that is free *and admitted*: an occupied one
        after its release and, if then refused, the refusal's end; a refused one at the refusal's end
        (:func:`_admitted_rates`, :func:`_refusal_busy`).
@@ -295,6 +346,13 @@ def predict_congestion(
     ref = {t: np.zeros((m + 1, m)) for t in (refusals.targets if refusals is not None else [])}  # as a*
     ref_hold = {t: np.tile(hold, (m + 1, 1)) for t in ref}  # mean hold of the robots making a refusal
     ref_alt = {t: np.zeros((m + 1, m)) for t in ref}  # as another candidate
+    ref_held = {t: np.zeros((m + 1, m)) for t in ref}  # ... given that a robot holds the first section a*
+    star = {}  # t -> a* per arrival arc (row b + 1; -1: none), the first section of the robot's plan
+    if refusals is not None:
+        for t in ref:
+            star[t] = np.array([-1] + [refusals.first_arc(b, t) for b in range(m)])
+    remeet = _Remeet(net, SswCache(net)) if _remeet_mod.REMEET else None  # its own cache: see _Refusals
+    meet: dict = {}  # t -> p_t(b, a), damped as q
     cycle = None  # fleet mode without a backlog: the mean task cycle of the last iterate (dispatch of empty trips)
     fleet_capped = False  # ... and whether the fleet serves fewer tasks than are offered
     placement: dict = {}  # the idle robots' placement weights, carried from iterate to iterate
@@ -313,18 +371,12 @@ def predict_congestion(
         for k_pair, ((o_, d_, share, kind), dec) in enumerate(zip(entries, decs)):
             # who frees first: the one whose remaining hold, as seen from b, is shortest — under avoid-deadlocks
             # the first to be free and admitted (`_admitted_rates`: refused candidates wait for the refusal's end)
-            if refusals is not None:  # not free: occupied, or free and refused
-                t_ = net.index[d_]
-                if t_ not in q_t:
-                    q_t[t_] = (1 - (1 - q) * (1 - ref[t_]), 1 - (1 - q) * (1 - ref_alt[t_]),
-                               *_admitted_rates(wait_rate, ref[t_], ref_alt[t_], q, ref_hold[t_]))
-                dec.q, dec.q_alt, dec.rate, dec.rate_first = q_t[t_]
-                dec.wait_rate, dec.wait_rate_first = dec.rate, dec.rate_first
-            else:
-                dec.q = q
-                dec.q_alt = q
-                dec.rate = wait_rate
-                dec.wait_rate = wait_rate
+            t_ = net.index[d_]
+            if t_ not in q_t:
+                q_t[t_] = decision_inputs(t_, q, wait_rate, meet, ref if refusals is not None else None, ref_alt,
+                                          ref_held, star, ref_hold)
+            dec.q, dec.q_alt, dec.rate, dec.rate_first = q_t[t_]
+            dec.wait_rate, dec.wait_rate_first = dec.rate, dec.rate_first
             dec.reset()
             per_od.append(congestion_loads(net, o_, d_, decisions=dec, method="auto", eps=eps, max_states=max_states,
                                            samples=samples, seed=k_pair, share=share))  # same draws every iterate
@@ -473,6 +525,25 @@ def predict_congestion(
         terms = {"pi0": pi0, "qwait": qwait, "wpart": wpart, "lam_arc": lam_arc, "turn": turn, "resid": resid,
                  "qx": qx, "lam_dec": lam_dec, "p_dec_wait": p_dec_wait, "wait_rate": None,
                  "absorbed": absorbed, "same_exit": same_exit, "fleet_capped": fleet_capped, "offered_rate": lam_total}
+        # a single-lane section's share of its slot's occupancy in each direction
+        own_dir = np.ones(m)
+        for b in range(m):
+            if opposite[b] >= 0:
+                mine, theirs = lam_arc[b] * hold[b], lam_arc[opposite[b]] * hold[opposite[b]]
+                own_dir[b] = mine / (mine + theirs) if mine + theirs > 0 else 1.0
+        # the robots entering an arc b of several lanes from a one-lane section f are spaced by f
+        feeder_streams: dict = {}
+        if FEEDER_SPACING:
+            for (f, b), v in turn.items():
+                if f >= 0 and lanes[b] > 1 and lanes[f] == 1 and v > 0 and lam_arc[b] > 0 and lam_arc[f] > 0:
+                    g_f = max(pre[f] + travel[f], spacing[b])  # no atom at g_f (FEEDER_SPACING)
+                    rest = max(lam_arc[b] - v, 0.0)
+                    feeder_streams.setdefault(b, []).append(
+                        (v / lam_arc[b], [(g_f, v, 0.0), (spacing[b], rest, 0.0)]))
+            for b, kinds in feeder_streams.items():
+                w_rest = 1.0 - sum(w for w, _ in kinds)
+                if w_rest > 1e-12:
+                    kinds.append((w_rest, [(spacing[b], lam_arc[b], 0.0)]))
         for b in range(-1, m):
             node = head[b] if b >= 0 else None
             outs = range(m) if b < 0 else net.out_arcs[node]
@@ -497,16 +568,23 @@ def predict_congestion(
                     if lanes[b] == 1:
                         g = pre[b] + travel[b]
                         p0 = pi0[b]
+                        if opposite[b] >= 0 and OWN_DIRECTION_WAITS:
+                            # a robot that waited for a single-lane b waited behind the robot ahead only when the
+                            # slot was held in its own direction: share λ_b H_b / (λ_b H_b + λ_o H_o)
+                            p0 *= own_dir[b]
                         q_end, w_end = qwait[a], wpart[a]
+                        streams = [(1.0, [(g, lam_b, p0)])]
                     else:
                         # ... and the one ahead may still wait at the end of b (for a: the robot behind finds
                         # a not free) or have entered a later by its wait W_b: P(G < W_b + H_a), G the gap
-                        # between their entries into b (no lane spacing: e ~ Exp(λ_b) always)
+                        # between their entries into b (no lane spacing: e ~ Exp(λ_b)) — unless both came
+                        # through the same one-lane section f before b, which spaces them (`_own_mix`)
                         g, p0 = spacing[b], 0.0
                         # (the waits at the ends as if both had entered at once: arrivals at b's end unspaced)
                         q_end, w_end = 1 - (1 - qwait[b]) * (1 - qwait[a]), wpart_y[a] + wpart_y[b]
-                    own = frac * _p_within(g, lam_b, p0, hold[a] - wpart[a], q_end, w_end)
-                    own_res = frac * _own_residual(g, lam_b, p0, hold[a])
+                        streams = feeder_streams.get(b) or [(1.0, [(g, lam_b, p0)])]
+                    own, own_res, mlaw = _own_mix(streams, int(lanes[a]), frac, hold[a] - wpart[a], q_end, w_end,
+                                                  hold[a])
                     lba_use = lba
                 c = int(lanes[a])
                 if c == 1:
@@ -519,7 +597,6 @@ def predict_congestion(
                     tail_c = oth[c]
                     if b >= 0 and _blocking_mod.OWN_AHEAD > 0:
                         # every robot ahead on b that took a and still holds it, not only the first
-                        mlaw = _own_law(c, frac, g, lam_b, p0, hold[a] - wpart[a], q_end, w_end)
                         geq = np.cumsum(oth[::-1])[::-1]  # P(N_oth >= n), n = 0 ... c
                         val = sum(mlaw[j] * geq[c - j] for j in range(c)) + mlaw[c]
                         below = (val - mlaw[0] * tail_c) / own if own > 0 else 0.0
@@ -570,7 +647,8 @@ def predict_congestion(
             col = {t: k for k, t in enumerate(refusals.targets)}
             for od, r in zip(per_od, rates):
                 occ[:, col[net.index[od.destination]]] += r * od.arc_traversals * hold
-            for which, (tab, got) in enumerate(zip((ref, ref_alt), refusals.probabilities(occ, ref_turns, lanes, phi))):
+            for which, (tab, got) in enumerate(zip((ref, ref_alt, ref_held),
+                                                   refusals.probabilities(occ, ref_turns, lanes, phi))):
                 for t, rt in got.items():
                     new_r = np.zeros((m + 1, m))
                     for (b, c), v in rt.items():
@@ -579,10 +657,27 @@ def predict_congestion(
                     delta_ref = max(delta_ref, float(np.max(np.abs(new_r - tab[t]))))
                     tab[t] = (1 - damping) * tab[t] + damping * new_r
             terms["refusal"] = ref_alt
+            terms["refusal_held"] = ref_held
+            terms["star"] = star
             terms["refusal_first"] = ref
             terms["phi"] = phi
             ref_hold = _refusal_holds(refusals, ref_turns, lam_arc, turn, hold, m)  # how long refusals last
             terms["refusal_hold"] = ref_hold
+        if remeet is not None:
+            node_time = np.array([max(cross[tail[a]] - pre[a], 0.0) for a in range(m)])
+            room = np.ones(m)
+            for a in np.flatnonzero(lanes > 1):
+                law = _occupancy_law(int(lanes[a]), lam_arc[a] * hold[a], float(phi[a]))
+                room[a] = float(np.sum(law[int(lanes[a]) - 1:]))
+            got = remeet.probabilities(per_od, rates, {t: v[0] for t, v in q_t.items()}, q, lanes, hold, pre, travel,
+                                       node_time, lam_arc, opposite, room, node_wait)
+            for t, new_p in got.items():
+                old_p = meet.get(t, np.zeros((m + 1, m)))
+                # in the exact test of convergence; with sampled pairs the noise test is on q and the refusals,
+                # which the meetings follow (they are made from the same sampled flows, divided by small ones)
+                delta = max(delta, float(np.max(np.abs(new_p - old_p))))
+                meet[t] = (1 - damping) * old_p + damping * new_p
+            terms["meet"] = meet
         history.append((it, delta, float(np.nanmax(arc_u)) if m else 0.0))
         # Sampled pairs: the draws are the same every iterate (seed per pair) but a trip whose path changes
         # shifts the uniforms of all the trips after it, so the iterates' noise does not die out. With σ the

@@ -134,6 +134,11 @@ robot had, and the safe state before the move cuts such chains (the level over-c
 0.037 refused measured)."""
 
 
+SHARED_SLOT_HOLDERS = True
+"""Whether the robots on the opposite direction of a single-lane section of the mover's plan count as holders
+of its slot (they are: the slot is one). Before, only the plan's own direction was counted."""
+
+
 CHAIN_NEGLIGIBLE = 1e-7
 """Robots a kind of w may add to the numbers of :meth:`_Refusals._waiters` below which it is left out: on the
 warehouse 95 % of the million kinds met in three iterates (most targets pass a section with a tiny flow), 1.1 · 10⁻³
@@ -177,6 +182,16 @@ class _Refusals:
     and r_t(b, c) = 1 − exp(− Σ_h x_h) (first order in the robots h exact:
     ``test_refusal_probability_against_the_escape_graph_monte_carlo``).
 
+    The robots holding a slot of the plan are those on its arcs and, on a single-lane section, those
+    coming the other way (the slot is one; :data:`SHARED_SLOT_HOLDERS`). The other candidates are looked
+    at because a* was not free; when it was held (not refused), the robots on a*'s slot are there for
+    certain — one on a section of one lane, c on c lanes — so where the new plan passes a*'s slot (a
+    detour that comes back to it) the refusal is also given as ``1 − (1 − r_rest) · P(none of a*'s holders
+    closes a cycle | a* full)`` (:meth:`_none_given_held`; the fixed point weighs it by the chance that a*
+    was held, :func:`.fixed_point.decision_inputs`). On a stranger's ladder the robots that found a dock's
+    spur held found the rung beside it not free 0.52 of the time (mostly refused: the robot on the spur,
+    coming up, needs the rung), 0.18 predicted before.
+
     Longer cycles are left out (on the two-lane 3 × 3 hall at 1 trip/s 28 % of the refusals of the
     first section and 12 % of the other candidates' have none shorter: ``benchmarks/diag_refusals.py``);
     the independence of the Poisson numbers along a chain is the approximation. Plans are the
@@ -194,6 +209,10 @@ class _Refusals:
         self._mover: dict = {}  # (b, c, t) -> the plan's arcs beyond c
         self._old: dict = {}  # (b, t) -> slots of the plan a robot at the end of b bound for t had
         self._slot_arcs: dict = {}
+        self._mates: dict = {}
+        self._first: dict = {}
+        self._by_slot: dict = {}
+        self._lanes: list | None = None
         self._pass: dict | None = None  # slot -> (s, k) whose plans pass it
         self._live_passers: dict = {}  # slot -> the (s, k) of _pass_index with robots this iterate
         self._statics: dict = {}
@@ -245,8 +264,9 @@ class _Refusals:
 
     def probabilities(self, occupancy: np.ndarray, turns: list, lanes: np.ndarray | None = None,
                       phi: np.ndarray | None = None) -> tuple[dict, dict]:
-        """(first, other): t -> {(b, c): r_t(b, c)} for the (b, c) in ``turns``, c taken as the first
-        section of the robot's plan or as another candidate; ``occupancy[s, k]`` the robots on s
+        """(first, other, held): t -> {(b, c): r_t(b, c)} for the (b, c) in ``turns``, c taken as the first
+        section of the robot's plan, as another candidate, and as another candidate given that the first
+        section a* (:meth:`first_arc`) is held (:meth:`_none_given_held`); ``occupancy[s, k]`` the robots on s
         heading to ``self.targets[k]``. Without ``lanes`` the robots on a section are Poisson; with
         them at most ``lanes[s]`` (the law of :func:`_occupancy_law` with the share ``phi[s]`` that
         queued), their targets drawn in proportion to ``occupancy[s]``.
@@ -258,6 +278,7 @@ class _Refusals:
         """
         first: dict = {t: {} for t in self.targets}
         other: dict = {t: {} for t in self.targets}
+        held_other: dict = {t: {} for t in self.targets}
         occ = occupancy.tolist()
         nonzero = [[k for k, v in enumerate(row) if v > 0] for row in occ]  # the targets present on each s
         self._tot = [sum(row) for row in occ]
@@ -273,15 +294,24 @@ class _Refusals:
             least = CHAIN_NEGLIGIBLE / max(sum(self._tot), 1e-300)
             self._live_passers = {sl: [(s2, k) for s2, k in keys if occ[s2][k] >= least]
                                   for sl, keys in self._pass_index().items()}
+        self._lanes = [int(x) for x in lanes] if lanes is not None else None
         for b, c in turns:
             self._add(occ, nonzero, b, c, True, first)
             if b >= 0:
-                self._add(occ, nonzero, b, c, False, other)
+                self._add(occ, nonzero, b, c, False, other, held_other)
             else:
                 for t in self.targets:
                     if (b, c) in first[t]:
                         other[t][(b, c)] = first[t][(b, c)]
-        return first, other
+        return first, other, held_other
+
+    def _slot_mates(self, x: int) -> list[int]:
+        """The other arcs of x's slot (the opposite direction of a single-lane section; none otherwise)."""
+        hit = self._mates.get(x)
+        if hit is None:
+            sl = self.slot_of[x]
+            hit = self._mates[x] = [a for a, s in enumerate(self.slot_of) if s == sl and a != x]
+        return hit
 
     def _pass_index(self) -> dict:
         """slot -> the (s, k) whose plan (a robot on s bound for ``targets[k]``) passes it, in order; the
@@ -318,15 +348,53 @@ class _Refusals:
                 safe = [sl & old for sl, old in zip(slots, olds)]
                 pb = set(self._passers(self.slot_of[b])) if b >= 0 else set()
                 pc = set(self._passers(self.slot_of[c]))
-                hit = plans, slots, safe, olds, pb, pc
+                # the robots holding a slot of the plan: on its arcs and, on a single-lane section, on the
+                # opposite direction (they hold the same slot)
+                holding = [p + [o for x in p if SHARED_SLOT_HOLDERS for o in self._slot_mates(x)] for p in plans]
+                hit = plans, slots, safe, olds, pb, pc, holding
             self._statics[key] = hit
         return hit
 
-    def _add(self, occ: list, nonzero: list, b: int, c: int, is_first: bool, out: dict) -> None:
+    def first_arc(self, b: int, t: int) -> int:
+        """The first section a* of the plan a robot at the end of b bound for t had (-1: none)."""
+        key = (b, t)
+        hit = self._first.get(key)
+        if hit is None:
+            v = self.head[b]
+            arcs = self.cache.route(v, t, self.bit[b]) if v != t else None
+            hit = self._first[key] = arcs[0] if arcs else -1
+        return hit
+
+    def first_slot(self, b: int, t: int) -> int:
+        """The slot of :meth:`first_arc` (-1: none)."""
+        a = self.first_arc(b, t)
+        return self.slot_of[a] if a >= 0 else -1
+
+    def _none_given_held(self, held: list, slot: int) -> float:
+        """P(none of the robots holding ``slot`` closes a cycle | the slot is full): its lanes' robots are there
+        (one on a section of one lane — of either direction on a single-lane one —, all c on c lanes), each of
+        the kinds on arc s with probability N̄_s / N̄_slot; ``held`` [(s, y)] as :meth:`_none_of`."""
+        arcs = self._slot_arcs_of(slot)
+        tot = sum(self._tot[a] for a in arcs)
+        if tot <= 0:
+            return 1.0
+        c = self._lanes[arcs[0]] if self._lanes is not None else 1
+        if c <= 1:
+            return max(0.0, 1.0 - sum(y for _, y in held) / tot)
+        return max(0.0, 1.0 - sum(y for _, y in held) / tot) ** c
+
+    def _slot_arcs_of(self, slot: int) -> list[int]:
+        hit = self._by_slot.get(slot)
+        if hit is None:
+            hit = self._by_slot[slot] = [a for a, s in enumerate(self.slot_of) if s == slot]
+        return hit
+
+    def _add(self, occ: list, nonzero: list, b: int, c: int, is_first: bool, out: dict,
+             cond: dict | None = None) -> None:
         st = self._static(b, c, is_first)
         if st is None:  # the plan ends with c (a sink or the target ahead): nothing to wait for
             return
-        plans, slots, safe, olds, pb, pc = st
+        plans, slots, safe, olds, pb, pc, holding = st
         # the robots on s' whose plans pass b (lb) and those whose plans pass c but not b (lc)
         lb = [0.0] * len(occ)
         lc = [0.0] * len(occ)
@@ -350,7 +418,7 @@ class _Refusals:
         none_of = self._none_of
         # s' -> its robots w and the sections of their ways where robots wait for b or c (cycles of four)
         chains = self._chain_robots(occ, pb, pc, lb, lc) if deeper else {}
-        for t, plan, pslots, psafe, pold in zip(self.targets, plans, slots, safe, olds):
+        for t, plan, pslots, psafe, pold in zip(self.targets, holding, slots, safe, olds):
             ys = []  # (s, expected robots on s that close a cycle with the mover)
             chains_t: dict = {}  # ... for this t: sections off the mover's plan, those on the old plan need no b
             for s in plan:  # h on s, bound for t2: waits for the mover, or for a robot that does
@@ -382,6 +450,12 @@ class _Refusals:
                     ys.append((s, y))
             if ys:
                 out[t][(b, c)] = 1.0 - none_of(ys)
+                if cond is not None:
+                    star = self.first_slot(b, t)
+                    rest = [(s, y) for s, y in ys if sb[s] != star]
+                    held = [(s, y) for s, y in ys if sb[s] == star]
+                    cond[t][(b, c)] = 1.0 - none_of(rest) * self._none_given_held(held, star) if held \
+                        else out[t][(b, c)]
 
     def _waiters(self, lb: list, lc: list, pold: frozenset, pslots: frozenset, way: list, chains: dict,
                  chains_t: dict) -> tuple[list, list]:

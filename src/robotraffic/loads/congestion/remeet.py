@@ -1,0 +1,190 @@
+"""Diverted robots meet the robot that blocked them again where their ways merge (congestion fixed point).
+
+A robot r at node y that finds its first section a1 held by a robot h and turns off onto another
+candidate c follows its shortest way from c; h follows its own from a1. Where the two ways join —
+the first section a that both take, r entering it from an arc b_r that h does not use — r decides
+about a a time Δ after h entered it, and finds a held by h when 0 ≤ Δ < H_a. On layouts with ways of
+equal length (grids, ladders, parallel rails) r arrives right behind h: the q of the turn (b_r, a) is
+then far above the other streams' time average that the fixed point's q counts. On a stranger's
+ladder (two rails, six docks on single-lane spurs, 0.08 trips/s) the robots arriving at a spur's
+node from the upper rail found the spur held 0.310 of the time, 0.113 of it by a robot that had
+blocked them earlier in their trip (``benchmarks/diag_remeet.py``); the fixed point said 0.180.
+
+With e the age of h on a1 when r found it (uniform on [0, H_a1): h is one of the robots holding a1
+as a Poisson observer sees them), T_r the time from r's decision at y to its decision at the merge
+node (the holds of its way up to b_r, then b_r's crossing and travel; crossings not in a hold added) and T_h = Σ holds of h's way
+from a1 up to the arc before a, minus e, the meeting has probability
+
+    P_meet = P(0 ≤ T_r − T_h < H_a) = |[0, H_a1) ∩ [−Δ0, H_a − Δ0)| / H_a1,   Δ0 = T_r − Σ holds,
+
+(:func:`meet_probability`). Per target t of r: the diverted flow F_t(b1, a1 → c) (the turns onto c
+not explained by c being the first section itself), the expected robots holding a1 in its direction
+given r found it not free (its lanes; a single-lane section's share of its own direction; under
+avoid-deadlocks only the part found occupied, not refused), their targets t' in proportion to the
+flows λ_t'(a1), and
+
+    p_t(b_r, a) = Σ F_t · holders · P(t') P_meet P(N_a ≥ c_a − 1) / λ_dec,t(b_r, a),
+
+λ_dec,t the decisions at (b_r, a*) = a of the trips to t, and on a section of c_a lanes the chance that
+the other robots hold the other c_a − 1 (their occupancy law, as in q). The decisions there see 1 − (1 − q)(1 − p_t).
+Approximations: the diverted robot's way is its shortest way avoiding the sections of b1 and c (it
+may be diverted again); h's the shortest way from a1; the ages of several holders independent; the
+time-average term of q still counts h's stream (one robot of it).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ...network import RoadNetwork
+from ...shortest_ways import SswCache
+
+REMEET = True
+"""Whether the fixed point counts diverted robots meeting their blocker again (:class:`_Remeet`)."""
+
+REMEET_NEGLIGIBLE = 1e-9
+"""Diverted robots per second below which a (turn, holder's target) is left out."""
+
+
+def meet_probability(delta0: float, age_max: float, hold_a: float) -> float:
+    """P(0 ≤ Δ0 + e < H_a) for e uniform on [0, ``age_max``) (seconds; a point mass at 0 when
+    ``age_max`` ≤ 0): the chance that a robot reaching the merge Δ0 + e after the one ahead entered
+    section a (held ``hold_a`` seconds) finds it still there."""
+    if age_max <= 0:
+        return 1.0 if 0.0 <= delta0 < hold_a else 0.0
+    lo = max(0.0, -delta0)
+    hi = min(age_max, hold_a - delta0)
+    return max(0.0, hi - lo) / age_max
+
+
+class _Remeet:
+    """Where the ways of a diverted robot and its blocker merge, and the q each such merge adds."""
+
+    def __init__(self, net: RoadNetwork, cache: SswCache):
+        self.net, self.cache = net, cache
+        self.head = [int(x) for x in net.head]
+        self.bit = [1 << int(x) for x in net.arc_section]
+        self._ways: dict = {}
+        self._merges: dict = {}
+
+    def _way(self, x: int, t: int, removed: int) -> list[int] | None:
+        key = (x, t, removed)
+        if key not in self._ways:
+            self._ways[key] = self.cache.route(x, t, removed)
+        return self._ways[key]
+
+    def merge(self, b1: int, a1: int, c: int, t: int, t2: int) -> tuple | None:
+        """(r's arcs c … b_r, the merge section a, h's arcs a1 … before a) for a robot arrived by ``b1``
+        bound for ``t`` that left ``a1`` for ``c`` and a robot on ``a1`` bound for ``t2``, each on its shortest
+        way (r's avoiding b1's and c's sections, h's a1's); None when their ways do not join (or r's way comes
+        back to a1)."""
+        key = (b1, a1, c, t, t2)
+        if key in self._merges:
+            return self._merges[key]
+        out = None
+        wr = self._way_on(c, t, self.bit[b1] if b1 >= 0 else 0)
+        wh = self._way_on(a1, t2, 0)
+        if wh is not None and wr is not None and len(wr) > 1:
+            pos = {arc: i for i, arc in enumerate(wh)}
+            for j in range(1, len(wr)):
+                i = pos.get(wr[j])
+                if i is not None:
+                    if i > 0:
+                        out = (tuple(wr[:j]), wr[j], tuple(wh[:i]))
+                    break
+        self._merges[key] = out
+        return out
+
+    def _way_on(self, first: int, t: int, removed: int) -> list[int] | None:
+        """``first``, then the shortest way to t avoiding its section and ``removed`` (None: there is none)."""
+        v = self.head[first]
+        if v == t:
+            return [first]
+        rest = self._way(v, t, removed | self.bit[first])
+        return None if rest is None else [first] + rest
+
+    def probabilities(self, per_od: list, rates: list, q_first: dict, occupied: np.ndarray, lanes: np.ndarray,
+                      hold: np.ndarray, pre: np.ndarray, travel: np.ndarray, node_time: np.ndarray,
+                      lam_arc: np.ndarray, opposite: list, room: np.ndarray, start_wait: np.ndarray) -> dict:
+        """t → array (n_arcs + 1, n_arcs) of p_t(b, a): the chance that a robot bound for t deciding at the
+        end of b finds its first section a held by a robot that blocked it earlier (module text).
+
+        ``q_first[t]`` the not-free probabilities of a* the trips to t saw (occupied or refused),
+        ``occupied`` the occupied part q, ``lam_arc`` the flows per section direction (robots/s),
+        ``node_time[a]`` the time spent crossing a's tail node that is not in a's hold (seconds), ``room[a]``
+        the chance that the other robots hold all but one of a's lanes (1 for one lane): meeting h on a makes a
+        not free only then, ``start_wait[b]`` the mean wait at b's end for the node ahead (the diverted robot
+        leaves the node after it; 0 at the origin)."""
+        m = self.net.n_arcs
+        idx = self.net.index
+        lam_t: dict = {}
+        dec_t: dict = {}
+        div_t: dict = {}
+        for od, r in zip(per_od, rates):
+            t = idx[od.destination]
+            if t not in lam_t:
+                lam_t[t] = np.zeros(m)
+                dec_t[t] = {}
+                div_t[t] = {}
+            lam_t[t] += r * od.arc_traversals
+            qt = q_first[t]
+            dec = dec_t[t]
+            firsts: dict = {}
+            for (b, a), v in od.decisions.items():
+                dec[(b, a)] = dec.get((b, a), 0.0) + r * v
+                firsts.setdefault(b, []).append((a, v * qt[b + 1, a]))
+            div = div_t[t]
+            for (b, c), v in od.turns.items():
+                fs = firsts.get(b)
+                if not fs:
+                    continue
+                free_first = od.decisions.get((b, c), 0.0) * (1 - qt[b + 1, c])  # c taken as the free a*
+                extra = v - free_first
+                tot = sum(w for a1, w in fs if a1 != c)
+                if extra <= 0 or tot <= 0:
+                    continue
+                for a1, w in fs:
+                    if a1 != c and w > 0:
+                        key = (b, a1, c)
+                        div[key] = div.get(key, 0.0) + r * extra * w / tot
+        targets = sorted(lam_t)
+        out = {t: np.zeros((m + 1, m)) for t in targets}
+        share_t = {a1: [(t2, lam_t[t2][a1] / lam_arc[a1]) for t2 in targets if lam_t[t2][a1] > 0]
+                   for a1 in {k[1] for d in div_t.values() for k in d} if lam_arc[a1] > 0}
+        for t in targets:
+            acc = out[t]
+            qt = q_first[t]
+            for (b1, a1, c), f in div_t[t].items():
+                occ = occupied[b1 + 1, a1] / qt[b1 + 1, a1] if qt[b1 + 1, a1] > 0 else 0.0
+                o = opposite[a1]
+                if lanes[a1] > 1:  # the age law of one holder (module text); on several lanes not modelled
+                    continue
+                if o >= 0:
+                    mine, theirs = lam_arc[a1] * hold[a1], lam_arc[o] * hold[o]
+                    holders = mine / (mine + theirs) if mine + theirs > 0 else 0.0
+                else:
+                    holders = float(lanes[a1])
+                f = f * min(occ, 1.0) * holders
+                for t2, s in share_t.get(a1, ()):
+                    if f * s < REMEET_NEGLIGIBLE:
+                        continue
+                    mg = self.merge(b1, a1, c, t, t2)
+                    if mg is None:
+                        continue
+                    r_arcs, a, h_arcs = mg
+                    b_r = r_arcs[-1]
+                    t_r = (start_wait[b1] if b1 >= 0 else 0.0) + node_time[b_r] + pre[b_r] + travel[b_r] \
+                        + sum(hold[x] + node_time[x] for x in r_arcs[:-1])
+                    t_h = hold[a1] + sum(hold[x] + node_time[x] for x in h_arcs[1:])
+                    p = meet_probability(t_r - t_h, hold[a1], hold[a]) * room[a]
+                    if p > 0:
+                        acc[b_r + 1, a] += f * s * p
+            for (b, a), v in dec_t[t].items():
+                if acc[b + 1, a] > 0:
+                    acc[b + 1, a] = min(1.0, acc[b + 1, a] / v) if v > 0 else 0.0
+            # merges at turns the trips to t do not decide at (another a*) add nothing
+            mask = np.zeros((m + 1, m), dtype=bool)
+            for (b, a) in dec_t[t]:
+                mask[b + 1, a] = True
+            acc[~mask] = 0.0
+        return out
