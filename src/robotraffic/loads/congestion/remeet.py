@@ -155,15 +155,13 @@ class _Remeet:
             acc = out[t]
             qt = q_first[t]
             for (b1, a1, c), f in div_t[t].items():
-                occ = occupied[b1 + 1, a1] / qt[b1 + 1, a1] if qt[b1 + 1, a1] > 0 else 0.0
-                o = opposite[a1]
                 if lanes[a1] > 1:  # the age law of one holder (module text); on several lanes not modelled
                     continue
-                if o >= 0:
-                    mine, theirs = lam_arc[a1] * hold[a1], lam_arc[o] * hold[o]
-                    holders = mine / (mine + theirs) if mine + theirs > 0 else 0.0
-                else:
-                    holders = float(lanes[a1])
+                occ = occupied[b1 + 1, a1] / qt[b1 + 1, a1] if qt[b1 + 1, a1] > 0 else 0.0
+                # its one holder is of a1's direction (on a single-lane section: with its share of the slot)
+                o = opposite[a1]
+                mine, theirs = lam_arc[a1] * hold[a1], (lam_arc[o] * hold[o] if o >= 0 else 0.0)
+                holders = mine / (mine + theirs) if mine + theirs > 0 else 0.0
                 f = f * min(occ, 1.0) * holders
                 for t2, s in share_t.get(a1, ()):
                     if f * s < REMEET_NEGLIGIBLE:
