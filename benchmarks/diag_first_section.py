@@ -131,25 +131,34 @@ def waited_for_node(arrival: dict, robot, b: int, now: float) -> tuple[bool, set
     return waited, (arr[2] if waited else set())
 
 
+def decision_hook(on_decision):
+    """A wrapper of the control's ``_note_decision`` that calls ``on_decision(sim, robot, b, pref)`` (b the
+    arrival arc, pref the first section a*) at every decision the simulation counts, then the original."""
+    note0 = C.AvoidDeadlocks._note_decision
+
+    def note(self, robot, u, used, pref, blocked, alts):
+        if counted_first(self.sim, robot, u, used):
+            on_decision(self.sim, robot, robot.came_by, pref)
+        return note0(self, robot, u, used, pref, blocked, alts)
+
+    return note
+
+
 def main() -> None:
     name, rate, trips, sc0, net, ids, tail, head = command_line(sys.argv)
     note_taken, may_enter_node, prev_arc, arrival = arrival_hooks()
     rows: list = []
-    note0 = C.AvoidDeadlocks._note_decision
 
-    def note(self, robot, u, used, pref, blocked, alts):
-        sim = self.sim
-        if counted_first(sim, robot, u, used):
-            b = robot.came_by
-            slot = sim.arc_slot[pref]
-            own = any((h.arc == pref and prev_arc.get(h.id) == b) or (h.arc < 0 and h.came_by == b)
-                      for h in slot.holders)
-            others = (not slot.is_free(sim.arc_dir[pref])) and not own
-            waited, held = waited_for_node(arrival, robot, b, sim.env.now)
-            by_x = waited and any(h.id in held for h in slot.holders)
-            rows.append((b, pref, others, waited, by_x, sim.env.now))
-        return note0(self, robot, u, used, pref, blocked, alts)
+    def on_decision(sim, robot, b, pref):
+        slot = sim.arc_slot[pref]
+        own = any((h.arc == pref and prev_arc.get(h.id) == b) or (h.arc < 0 and h.came_by == b)
+                  for h in slot.holders)
+        others = (not slot.is_free(sim.arc_dir[pref])) and not own
+        waited, held = waited_for_node(arrival, robot, b, sim.env.now)
+        by_x = waited and any(h.id in held for h in slot.holders)
+        rows.append((b, pref, others, waited, by_x, sim.env.now))
 
+    note = decision_hook(on_decision)
     res = simulate_wrapped(sc0, net, rate, trips, note_taken, may_enter_node, note)
     comp, span, turn, lam, hold = simulated_flows(res[0], net)
     into = np.bincount(head, lam, minlength=net.n_nodes)

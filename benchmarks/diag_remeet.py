@@ -21,10 +21,9 @@ import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from bench_congestion import EPS, FP_BUDGET, open_mode  # noqa: E402
-from diag_first_section import arrival_hooks, command_line, counted_first, simulate_wrapped  # noqa: E402
+from diag_first_section import arrival_hooks, command_line, decision_hook, simulate_wrapped  # noqa: E402
 
 from robotraffic.loads.congestion import predict_congestion  # noqa: E402
-from robotraffic.sim import control as C  # noqa: E402
 from robotraffic.sim.routing import SswCache  # noqa: E402
 
 
@@ -33,28 +32,23 @@ def main() -> None:
     note_taken, may_enter_node, prev_arc, _arrival = arrival_hooks()
     blockers: dict = collections.defaultdict(set)  # robot id -> ids that held its first sections when not free
     seen: dict = collections.defaultdict(lambda: [0, 0, 0])  # (b, a*) -> [decisions, not free, held by a blocker]
-    note0 = C.AvoidDeadlocks._note_decision
 
-    def note(self, robot, u, used, pref, blocked, alts):
-        sim = self.sim
-        if counted_first(sim, robot, u, used):
-            b = robot.came_by
-            slot = sim.arc_slot[pref]
-            holders = {h.id for h in slot.holders if h is not robot}
-            free = slot.is_free(sim.arc_dir[pref])
-            if b < 0:
-                blockers[robot.id] = set()
-            row = seen[(b, pref)]
-            row[0] += 1
-            if not free:
-                row[1] += 1
-                # the robot ahead on the same arc is the own stream's term, not a meeting
-                met = {h.id for h in slot.holders if h.id in blockers[robot.id] and not (
-                    h.arc == pref and prev_arc.get(h.id) == b)}
-                row[2] += bool(met)
-                blockers[robot.id] |= holders
-        return note0(self, robot, u, used, pref, blocked, alts)
+    def on_decision(sim, robot, b, pref):
+        slot = sim.arc_slot[pref]
+        holders = {h.id for h in slot.holders if h is not robot}
+        if b < 0:
+            blockers[robot.id] = set()
+        row = seen[(b, pref)]
+        row[0] += 1
+        if not slot.is_free(sim.arc_dir[pref]):
+            row[1] += 1
+            # the robot ahead on the same arc is the own stream's term, not a meeting
+            met = {h.id for h in slot.holders if h.id in blockers[robot.id] and not (
+                h.arc == pref and prev_arc.get(h.id) == b)}
+            row[2] += bool(met)
+            blockers[robot.id] |= holders
 
+    note = decision_hook(on_decision)
     simulate_wrapped(sc0, net, rate, trips, note_taken, may_enter_node, note)
     sc = open_mode(sc0, rate, duration=300.0 + trips / rate)
     fp = predict_congestion(sc, net, cache=SswCache(net), tol=1e-4, eps=EPS, **FP_BUDGET)
