@@ -210,9 +210,11 @@ def run(name: str, trips: int, quick: bool, rates: list[float] | None = None, ho
 
 def _verdict(row: dict) -> str:
     """The targets of issue 11 a row misses (measured q per target ≤ 0.012, the fixed point ≤ 0.02 and ≤ paper / 3,
-    the trip time within 5 %), "ok" when none."""
+    the trip time within 5 %), "ok" when none. A fixed point that did not converge misses ("fixed": the report
+    gives no trip time for it, and its loads are an iterate, not a prediction)."""
     ok_m = FP_ONLY or row["measured_t"] <= 0.012  # measured q per target (the pooled one is printed beside it)
-    ok_f = row["fixed"] <= 0.02 and row["fixed"] <= row["paper"] / 3
+    ok_f = (row["fixed"] <= 0.02 and row["fixed"] <= row["paper"] / 3
+            and str(row.get("status", "converged")).startswith("converged"))
     ok_t = abs(row["t_fp"] / row["t_sim"] - 1) <= 0.05
     out = " ".join(k for k, ok in (("measured", ok_m), ("fixed", ok_f), ("time", ok_t)) if not ok) or "ok"
     return out + (" (the simulation halted: gridlock)" if row["halted"] else "")
@@ -225,7 +227,9 @@ def _print_row(row: dict, fp, note: str = "") -> None:
           f"{fp.status:10s} {fp.iterations:3d} {row['sec_sim']:6.0f} {row['sec_fp']:6.0f}  {row['verdict']}", flush=True)
     print(f"#   {row['layout']} {row['rate']:g}: not free at a* {row['q_sim']:.4f}; other candidates refused "
           f"{row['refused']:.3f} of {row['tried']} asked; sections per trip {row['trav_sim']:.3f} sim / "
-          f"{row['trav_fp']:.3f} fp; wait per trip {row['w_sim']:.2f} / {row['w_fp']:.2f} s; fixed point "
+          f"{row['trav_fp']:.3f} fp; wait per trip {row['w_sim']:.2f} / {row['w_fp']:.2f} s; over the report's rows "
+          f"(structural zeros left out, {row.get('rows_r', 0)} of {row['rows']}) fixed {row.get('fixed_r', math.nan):.4f}, "
+          f"paper {row.get('paper_r', math.nan):.4f}; fixed point "
           f"{fp.status_text}" + (f"; {note}" if note else ""), flush=True)
 
 
@@ -267,6 +271,10 @@ def _row(name: str, sc, net, cache, first: str, fp, t_fp: float, trips: int, pp:
         "w_sim": float(np.mean([r.wait for r in comp])),
         "w_fp": float(sum(shares[(od.origin, od.destination)] * w for od, w in zip(fp.per_od, fp.trip_wait))),
     }
+    # the same error over the rows the reports compare (summary.md's table: structural zeros left out)
+    models = [pp, sw, fp.node_xi()] + ([cg] if cg else [])
+    row["fixed_r"], row["rows_r"], _ = node_visit_mae(net, fp.node_xi(), res, zero_models=models)
+    row["paper_r"] = node_visit_mae(net, pp, res, zero_models=models)[0]
     row["verdict"] = _verdict(row)
     if holdout:  # the measured q of this run judged on an independent run (another seed): no in-sample fit
         res2 = simulate(sc.model_copy(update={"seed": sc.seed + 1}), net)

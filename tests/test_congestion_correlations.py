@@ -119,18 +119,36 @@ FEED_EDGES = [{"from": "S", "to": "u", "oneway": True}, {"from": "u", "to": "v",
               {"from": "v", "to": "T", "oneway": True}]
 
 
-def test_robots_from_a_one_lane_feeder_stay_spaced_on_a_section_of_two_lanes(monkeypatch):
-    sc, net = _open(FEED_NODES, FEED_EDGES, [{"from": "S", "to": "T", "share": 1.0}], 0.05, 4_000,
-                    crossing_time=0.0)
+@pytest.mark.parametrize("lanes_a", [1, 2])
+def test_robots_from_a_one_lane_feeder_stay_spaced_on_a_section_of_two_lanes(lanes_a, monkeypatch):
+    # with a of two lanes the robot ahead would have to share it with another: q = 0 with or without spacing,
+    # but the feeder's law must still say "nobody else" (b has no other feeder: a sub-stream of rate 0 — a
+    # stranger's layout once got q = 0.91 there, the fixed point swinging with period two)
+    edges = [dict(e) for e in FEED_EDGES]
+    edges[-1]["lanes"] = lanes_a
+    sc, net = _open(FEED_NODES, edges, [{"from": "S", "to": "T", "share": 1.0}], 0.05, 4_000, crossing_time=0.0)
     mq = measured_q(net, simulate(sc, net))
     b, a = _arc(net, "u", "v"), _arc(net, "v", "T")
     n, k = mq.n[b + 1, a], mq.q[b + 1, a] * mq.n[b + 1, a]
     assert n > 3000 and k == 0
     fp = predict_congestion(sc, net, cache=SswCache(net))
+    assert fp.status == "converged"
     assert fp.q[b + 1, a] * n < 0.1  # fewer than a tenth of a decision expected to find a held
-    monkeypatch.setattr(fixed_point, "FEEDER_SPACING", False)
-    old = predict_congestion(sc, net, cache=SswCache(net))
-    assert old.q[b + 1, a] * n > 10  # ten or more expected where the simulation has none (P = e^{-10})
+    if lanes_a == 1:
+        monkeypatch.setattr(fixed_point, "FEEDER_SPACING", False)
+        old = predict_congestion(sc, net, cache=SswCache(net))
+        assert old.q[b + 1, a] * n > 10  # ten or more expected where the simulation has none (P = e^{-10})
+
+
+def test_a_sub_stream_without_robots_puts_nobody_ahead():
+    from robotraffic.loads.congestion.blocking import _own_law, _own_mix, _p_within
+
+    assert _own_law(2, 1.0, 1.0, 0.0, 0.0, 13.0, 0.2, 2.8) == [1.0, 0.0, 0.0]
+    one = _own_mix([(1.0, [(6.0, 0.01, 0.0)])], 2, 0.7, 13.0, 0.2, 2.8, 14.0)
+    with_empty = _own_mix([(1.0, [(6.0, 0.01, 0.0), (1.0, 0.0, 0.0)])], 2, 0.7, 13.0, 0.2, 2.8, 14.0)
+    assert with_empty[0] == pytest.approx(one[0], abs=1e-15)
+    assert with_empty[2] == pytest.approx(one[2], abs=1e-12)
+    assert one[0] == pytest.approx(0.7 * _p_within(6.0, 0.01, 0.0, 13.0, 0.2, 2.8), abs=1e-15)
 
 
 # --------------------------------------------------------------------------- refusals given a* held

@@ -230,7 +230,7 @@ def test_the_range_note_follows_the_validated_utilisation():
 def test_loads_warns_where_the_fixed_point_is_past_the_validated_range(tmp_path, capsys):
     from robotraffic.report.congestion_tables import VALIDATED_UTILISATION
 
-    for rate in (0.05, 0.22):  # the paper's four docks, predicted busiest 0.14 and 0.70
+    for rate in (0.05, 0.2):  # docs/loads.md: the paper's four docks, predicted busiest 0.14 and 0.58
         f = write(tmp_path, _doc(FOUR, arrival_rate=rate, routing="shortest-unless-occupied"), f"r{rate}.yaml")
         code, out, err = run_cli(capsys, "loads", f, "--out", tmp_path / f"l{rate}", "--no-figures")
         assert code == 0, err
@@ -244,7 +244,7 @@ def test_loads_warns_where_the_fixed_point_is_past_the_validated_range(tmp_path,
         elif status.startswith("converged"):
             assert not _warnings(err), (busiest, err)
         assert (rate, status.startswith("converged"), busiest > VALIDATED_UTILISATION) in (
-            (0.05, True, False), (0.22, True, True)), (rate, status, busiest)
+            (0.05, True, False), (0.2, True, True)), (rate, status, busiest)
 
 
 # 6. progress

@@ -27,14 +27,14 @@ from ..network import RoadNetwork
 from .csvio import write_csv
 from .markdown import table
 
-VALIDATED_UTILISATION = 0.6
+VALIDATED_UTILISATION = 0.5
 """The busiest predicted utilisation up to which docs/loads.md ("Measured") found the fixed point
-within its targets (node-visit error ≤ 0.02 and ≤ the paper's / 3, trip time within 5 %): since the
-sixth session's correlations they held up to a predicted 0.62 on every layout measured (seed 0, the
-two-lane halls over six seeds; the one-lane 4 × 4 hall at 0.62 is near both limits, 0.018 and +4.0 %;
-the warehouse at 0.60: 0.011, −4.2 %; the paper's workspace at 0.60: 0.011, −4.1 %) and failed from 0.70
-on (the warehouse at a predicted 0.70: trip time 6.5 % low; the two-lane halls at 0.71–0.77: 7–10 % low).
-It was 0.5 before (the warehouse at 0.60 then missed its trip time by 7 %). Above it a
+within its targets (node-visit error ≤ 0.02 and ≤ the paper's / 3, trip time within 5 %): they held
+up to a predicted 0.52 on every layout measured and fail beyond on some: a stranger's two-level layout
+(a 16 m single-lane bottleneck) at a predicted 0.57 (trip time +17.7 %, node error 0.0125 — 0.030 over
+the report's rows), the two-lane halls at 0.71–0.77 (trip time 7–10 % low), the warehouse at 0.70
+(−6.5 %). Since the sixth session's correlations most layouts hold to 0.6 (the warehouse at 0.60:
+0.011, −4.4 %, where it missed by 7 % before), but not all, so the line stays. Above it a
 converged fixed point is outside the validated range and the summary and the terminal say so."""
 
 CONGESTION_COLUMNS = ["element_type", "element", "xi_paper", "xi_shortest", "xi_congestion", "utilisation",

@@ -108,6 +108,8 @@ def _own_law(c: int, frac: float, g: float, lam: float, pi0: float, tau: float, 
     from scipy.signal import lfilter
 
     k_max = c + OWN_AHEAD
+    if lam <= 0 and pi0 <= 0:  # no robots on the arc: none ahead (not: every gap without its exponential part)
+        return [1.0] + [0.0] * c
     big = mean_w / qw if qw > 0 and mean_w > 0 else 0.0
     s_cut = max(tau, 0.0) + 25.0 * big
     law = np.zeros(c + 1)
@@ -186,6 +188,8 @@ def _own_mix(streams: list, c: int, frac: float, tau: float, qw: float, mean_w: 
         none = 1.0
         kind_law = None
         for g, lam, pi0 in parts:
+            if lam <= 0 and pi0 <= 0:  # a sub-stream without robots: nobody ahead
+                continue
             none *= 1.0 - frac * _p_within(g, lam, pi0, tau, qw, mean_w)
             res += w * frac * _own_residual(g, lam, pi0, hold_a)
             if law is not None:
@@ -196,8 +200,8 @@ def _own_mix(streams: list, c: int, frac: float, tau: float, qw: float, mean_w: 
                     conv = np.convolve(kind_law, part)
                     kind_law = np.concatenate([conv[:c], [conv[c:].sum()]])
         own += w * (1.0 - none)
-        if law is not None and kind_law is not None:
-            law += w * kind_law
+        if law is not None:
+            law += w * (kind_law if kind_law is not None else np.eye(c + 1)[0])
     if law is not None:
         tot = law.sum()
         law = [float(x) for x in (law / tot if tot > 0 else np.eye(c + 1)[0])]

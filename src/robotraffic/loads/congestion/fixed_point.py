@@ -670,7 +670,8 @@ def predict_congestion(
                 law = _occupancy_law(int(lanes[a]), lam_arc[a] * hold[a], float(phi[a]))
                 room[a] = float(np.sum(law[int(lanes[a]) - 1:]))
             got = remeet.probabilities(per_od, rates, {t: v[0] for t, v in q_t.items()}, q, lanes, hold, pre, travel,
-                                       node_time, lam_arc, opposite, room, node_wait)
+                                       node_time, lam_arc, opposite, room, node_wait,
+                                       np.array([dec_wait[a + 1] if ad and limited[head[a]] else 0.0 for a in range(m)]))
             for t, new_p in got.items():
                 old_p = meet.get(t, np.zeros((m + 1, m)))
                 # in the exact test of convergence; with sampled pairs the noise test is on q and the refusals,

@@ -114,13 +114,18 @@ def measured_q(net: RoadNetwork, results, by_target: bool = False) -> MeasuredQ:
     return MeasuredQ(q=q, q_alt=q_alt, n=n, n_alt=na, wait_weights=ww, targets=targets)
 
 
-def node_visit_mae(net: RoadNetwork, per_od: dict, results, min_trips: int = 30) -> tuple[float, int, float]:
+def node_visit_mae(net: RoadNetwork, per_od: dict, results, min_trips: int = 30,
+                   zero_models: list[dict] | None = None) -> tuple[float, int, float]:
     """Mean absolute error of node ξ against the simulated visit fractions.
 
     Over the pairs with at least ``min_trips`` trips after the warm-up (all replications
     pooled) and their nodes other than origin and destination; ``per_od`` maps (origin,
     destination) ids to node ξ arrays. Returns (MAE, rows, binomial noise level), the noise
     level being the mean of sqrt(ξ(1 − ξ)/n) · sqrt(2/π), the MAE that sampling alone gives.
+    With ``zero_models`` (more such maps) the structural zeros are left out as the reports do
+    (:meth:`robotraffic.validation.ValidationTable.compared_nodes`): rows where the simulation counted
+    no visit and ``per_od`` and every one of them give ξ = 0 (nodes no trip can pass, such as the
+    other docks). Without, those rows count (issue 11's benchmark tables): fewer rows, larger errors with.
     """
     emp: dict = {}
     for res in results:
@@ -137,6 +142,9 @@ def node_visit_mae(net: RoadNetwork, per_od: dict, results, min_trips: int = 30)
         s, t = net.index[key[0]], net.index[key[1]]
         for v in range(net.n_nodes):
             if v in (s, t):
+                continue
+            if zero_models is not None and nodes[v] == 0 and xi[v] == 0 and all(
+                    key in z and z[key][v] == 0 for z in zero_models):
                 continue
             errs.append(abs(xi[v] - nodes[v] / trips))
             noise.append(math.sqrt(max(xi[v] * (1 - xi[v]), 0.0) / trips) * math.sqrt(2 / math.pi))

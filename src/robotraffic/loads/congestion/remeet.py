@@ -11,25 +11,30 @@ node from the upper rail found the spur held 0.310 of the time, 0.113 of it by a
 blocked them earlier in their trip (``benchmarks/diag_remeet.py``); the fixed point said 0.180.
 
 With e the age of h on a1 when r found it (uniform on [0, H_a1): h is one of the robots holding a1
-as a Poisson observer sees them), T_r the time from r's decision at y to its decision at the merge
-node (the holds of its way up to b_r, then b_r's crossing and travel; crossings not in a hold added) and T_h = Σ holds of h's way
-from a1 up to the arc before a, minus e, the meeting has probability
+as a Poisson observer sees them, H_a1 its hold), T_r the time from r's decision at y to its decision at
+the merge node (the wait for y's node, the holds of its way up to b_r, then b_r's crossing and travel;
+crossings not in a hold added) and T_h = Σ holds of h's way from a1 up to the arc before a, minus e,
+the meeting has probability
 
     P_meet = P(0 ≤ T_r − T_h < H_a) = |[0, H_a1) ∩ [−Δ0, H_a − Δ0)| / H_a1,   Δ0 = T_r − Σ holds,
 
 (:func:`meet_probability`). Per target t of r: the diverted flow F_t(b1, a1 → c) (the turns onto c
-not explained by c being the first section itself), the expected robots holding a1 in its direction
-given r found it not free (its lanes; a single-lane section's share of its own direction; under
-avoid-deadlocks only the part found occupied, not refused), their targets t' in proportion to the
-flows λ_t'(a1), and
+not explained by c being the first section itself, free or after a wait for every candidate), the
+robot holding a1 in its direction given r found it not free (a1 of one lane; on a single-lane section
+with its direction's share of the slot; under avoid-deadlocks only the part found occupied, not
+refused), its target t' in proportion to the time the robots bound for t' hold a1 (λ_t'(a1) H_t', H_t'
+with their own all-occupied waits at a1's end), and
 
     p_t(b_r, a) = Σ F_t · holders · P(t') P_meet P(N_a ≥ c_a − 1) / λ_dec,t(b_r, a),
 
 λ_dec,t the decisions at (b_r, a*) = a of the trips to t, and on a section of c_a lanes the chance that
-the other robots hold the other c_a − 1 (their occupancy law, as in q). The decisions there see 1 − (1 − q)(1 − p_t).
+the other robots hold the other c_a − 1 (their occupancy law, as in q). The decisions there see
+1 − (1 − q)(1 − p_t).
 Approximations: the diverted robot's way is its shortest way avoiding the sections of b1 and c (it
-may be diverted again); h's the shortest way from a1; the ages of several holders independent; the
-time-average term of q still counts h's stream (one robot of it).
+may be diverted again), h's the shortest way from a1 — on grids the robots take other ways of equal
+length too, and there the term is right in total but on the wrong turns (docs/loads.md, sixth
+session); blockers on sections of several lanes are left out; the time-average term of q still counts
+h's stream (one robot of it).
 """
 
 from __future__ import annotations
@@ -41,6 +46,10 @@ from ...shortest_ways import SswCache
 
 REMEET = True
 """Whether the fixed point counts diverted robots meeting their blocker again (:class:`_Remeet`)."""
+
+ALL_BUSY_FIRST = True
+"""Whether the turns onto the first section a* after a wait for every candidate count as taking a* (not as
+diversions from another first section): the one-lane 4 × 4 hall at 0.6 trips/s 0.0185 → 0.0172."""
 
 REMEET_NEGLIGIBLE = 1e-9
 """Diverted robots per second below which a (turn, holder's target) is left out."""
@@ -105,7 +114,8 @@ class _Remeet:
 
     def probabilities(self, per_od: list, rates: list, q_first: dict, occupied: np.ndarray, lanes: np.ndarray,
                       hold: np.ndarray, pre: np.ndarray, travel: np.ndarray, node_time: np.ndarray,
-                      lam_arc: np.ndarray, opposite: list, room: np.ndarray, start_wait: np.ndarray) -> dict:
+                      lam_arc: np.ndarray, opposite: list, room: np.ndarray, start_wait: np.ndarray,
+                      wait_in_hold: np.ndarray) -> dict:
         """t → array (n_arcs + 1, n_arcs) of p_t(b, a): the chance that a robot bound for t deciding at the
         end of b finds its first section a held by a robot that blocked it earlier (module text).
 
@@ -114,19 +124,28 @@ class _Remeet:
         ``node_time[a]`` the time spent crossing a's tail node that is not in a's hold (seconds), ``room[a]``
         the chance that the other robots hold all but one of a's lanes (1 for one lane): meeting h on a makes a
         not free only then, ``start_wait[b]`` the mean wait at b's end for the node ahead (the diverted robot
-        leaves the node after it; 0 at the origin)."""
+        leaves the node after it; 0 at the origin), ``wait_in_hold[a]`` the all-occupied waits at a's end that
+        a's hold counts (pooled over the robots' targets; per target from the pairs' waits here)."""
         m = self.net.n_arcs
         idx = self.net.index
         lam_t: dict = {}
         dec_t: dict = {}
         div_t: dict = {}
+        wait_t: dict = {}  # t -> [seconds waited for every candidate after arriving by a, decisions there] per a
         for od, r in zip(per_od, rates):
             t = idx[od.destination]
             if t not in lam_t:
                 lam_t[t] = np.zeros(m)
                 dec_t[t] = {}
                 div_t[t] = {}
+                wait_t[t] = np.zeros((2, m))
             lam_t[t] += r * od.arc_traversals
+            for (b, _a), v in od.decisions.items():
+                if b >= 0:
+                    wait_t[t][1, b] += r * v
+            for b, (_cnt, sec) in od.waits.items():
+                if b >= 0:
+                    wait_t[t][0, b] += r * sec
             qt = q_first[t]
             dec = dec_t[t]
             firsts: dict = {}
@@ -134,11 +153,18 @@ class _Remeet:
                 dec[(b, a)] = dec.get((b, a), 0.0) + r * v
                 firsts.setdefault(b, []).append((a, v * qt[b + 1, a]))
             div = div_t[t]
+            dec_b: dict = {}
+            for (b, a), v in od.decisions.items():
+                dec_b[b] = dec_b.get(b, 0.0) + v
             for (b, c), v in od.turns.items():
                 fs = firsts.get(b)
                 if not fs:
                     continue
-                free_first = od.decisions.get((b, c), 0.0) * (1 - qt[b + 1, c])  # c taken as the free a*
+                d_bc = od.decisions.get((b, c), 0.0)
+                free_first = d_bc * (1 - qt[b + 1, c])  # c taken as the free a*
+                if ALL_BUSY_FIRST and d_bc > 0 and b in od.waits:
+                    # ... or after waiting for every candidate (taken as ending on a*: not a diversion)
+                    free_first += od.waits[b][0] * d_bc / dec_b[b]
                 extra = v - free_first
                 tot = sum(w for a1, w in fs if a1 != c)
                 if extra <= 0 or tot <= 0:
@@ -149,8 +175,19 @@ class _Remeet:
                         div[key] = div.get(key, 0.0) + r * extra * w / tot
         targets = sorted(lam_t)
         out = {t: np.zeros((m + 1, m)) for t in targets}
-        share_t = {a1: [(t2, lam_t[t2][a1] / lam_arc[a1]) for t2 in targets if lam_t[t2][a1] > 0]
-                   for a1 in {k[1] for d in div_t.values() for k in d} if lam_arc[a1] > 0}
+        # the robots holding a1, by target t2: a Poisson observer finds them in proportion to the time they hold it,
+        # λ_t2 H_t2 — those bound for a congested exit wait longer at a1's end (their all-occupied waits, per target)
+        share_t: dict = {}
+        for a1 in {k[1] for d in div_t.values() for k in d}:
+            kinds = []
+            for t2 in targets:
+                if lam_t[t2][a1] > 0:
+                    w2 = wait_t[t2][0, a1] / wait_t[t2][1, a1] if wait_in_hold[a1] > 0 and wait_t[t2][1, a1] > 0 else 0.0
+                    h2 = max(hold[a1] - wait_in_hold[a1] + w2, 1e-9)
+                    kinds.append((t2, lam_t[t2][a1] * h2, h2))
+            tot = sum(x[1] for x in kinds)
+            if tot > 0:
+                share_t[a1] = [(t2, v / tot, h2) for t2, v, h2 in kinds]
         for t in targets:
             acc = out[t]
             qt = q_first[t]
@@ -163,7 +200,7 @@ class _Remeet:
                 mine, theirs = lam_arc[a1] * hold[a1], (lam_arc[o] * hold[o] if o >= 0 else 0.0)
                 holders = mine / (mine + theirs) if mine + theirs > 0 else 0.0
                 f = f * min(occ, 1.0) * holders
-                for t2, s in share_t.get(a1, ()):
+                for t2, s, h1 in share_t.get(a1, ()):
                     if f * s < REMEET_NEGLIGIBLE:
                         continue
                     mg = self.merge(b1, a1, c, t, t2)
@@ -173,8 +210,8 @@ class _Remeet:
                     b_r = r_arcs[-1]
                     t_r = (start_wait[b1] if b1 >= 0 else 0.0) + node_time[b_r] + pre[b_r] + travel[b_r] \
                         + sum(hold[x] + node_time[x] for x in r_arcs[:-1])
-                    t_h = hold[a1] + sum(hold[x] + node_time[x] for x in h_arcs[1:])
-                    p = meet_probability(t_r - t_h, hold[a1], hold[a]) * room[a]
+                    t_h = h1 + sum(hold[x] + node_time[x] for x in h_arcs[1:])
+                    p = meet_probability(t_r - t_h, h1, hold[a]) * room[a]
                     if p > 0:
                         acc[b_r + 1, a] += f * s * p
             for (b, a), v in dec_t[t].items():
