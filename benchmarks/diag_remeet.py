@@ -4,7 +4,8 @@
 bench_congestion.py layout name or scenario file) in open mode at RATE trips/s and notes, at every counted
 shortest-unless-occupied decision, whether a* was not free and held by a robot that had held the first
 section of one of this robot's earlier decisions when that one was not free (its blocker: the robot turned
-off, or waited, because of it), other than the robot ahead on the same arrival arc (the own stream's term). Per turn (b, a*) it prints that share beside the fixed point's term for it
+off, or waited, because of it), other than the robot ahead on the same arrival arc (the own stream's term).
+Per turn (b, a*) it prints that share beside the fixed point's term for it
 (:mod:`robotraffic.loads.congestion.remeet`, weighted over the targets by the fixed point's decisions), the
 turns where they differ most first, and the totals over all decisions.
 

@@ -3,7 +3,8 @@
 :func:`predict_congestion` iterates, damped: congestion ξ of every pair for the current q
 (:mod:`.decisions`), the flows, the holds (hold-and-wait, spill-back), q per (arrival arc, section)
 from the occupancy laws (:mod:`.blocking`), diverted robots meeting their blocker again (:mod:`.remeet`),
-avoid-deadlocks' refusals (:mod:`.refusals`), fleet mode's empty trips (:mod:`.dispatch`), until q settles or a utilisation reaches 1 (docs/loads.md, "Predicted q").
+avoid-deadlocks' refusals (:mod:`.refusals`), fleet mode's empty trips (:mod:`.dispatch`), until q settles
+or a utilisation reaches 1 (docs/loads.md, "Predicted q").
 """
 
 from __future__ import annotations
@@ -669,9 +670,9 @@ def predict_congestion(
             for a in np.flatnonzero(lanes > 1):
                 law = _occupancy_law(int(lanes[a]), lam_arc[a] * hold[a], float(phi[a]))
                 room[a] = float(np.sum(law[int(lanes[a]) - 1:]))
+            in_hold = np.array([dec_wait[a + 1] if ad and limited[head[a]] else 0.0 for a in range(m)])
             got = remeet.probabilities(per_od, rates, {t: v[0] for t, v in q_t.items()}, q, lanes, hold, pre, travel,
-                                       node_time, lam_arc, opposite, room, node_wait,
-                                       np.array([dec_wait[a + 1] if ad and limited[head[a]] else 0.0 for a in range(m)]))
+                                       node_time, lam_arc, opposite, room, node_wait, in_hold)
             for t, new_p in got.items():
                 old_p = meet.get(t, np.zeros((m + 1, m)))
                 # in the exact test of convergence; with sampled pairs the noise test is on q and the refusals,

@@ -182,7 +182,8 @@ class _Remeet:
             kinds = []
             for t2 in targets:
                 if lam_t[t2][a1] > 0:
-                    w2 = wait_t[t2][0, a1] / wait_t[t2][1, a1] if wait_in_hold[a1] > 0 and wait_t[t2][1, a1] > 0 else 0.0
+                    w_sec, n_dec = wait_t[t2][:, a1]
+                    w2 = w_sec / n_dec if wait_in_hold[a1] > 0 and n_dec > 0 else 0.0
                     h2 = max(hold[a1] - wait_in_hold[a1] + w2, 1e-9)
                     kinds.append((t2, lam_t[t2][a1] * h2, h2))
             tot = sum(x[1] for x in kinds)
