@@ -48,7 +48,9 @@ MERGE_EDGES = [{"from": "y", "to": "m1", "oneway": True}, {"from": "m1", "to": "
                {"from": "x", "to": "T", "oneway": True}]
 
 
-def test_a_diverted_robot_meets_its_blocker_where_their_ways_merge():
+def test_a_diverted_robot_meets_its_blocker_where_their_ways_merge(monkeypatch):
+    from robotraffic.loads.congestion import remeet
+
     sc, net = _open(MERGE_NODES, MERGE_EDGES, [{"from": "y", "to": "T", "share": 1.0}], 0.01, 20_000,
                     crossing_time=0.0)
     fp = predict_congestion(sc, net, cache=SswCache(net))
@@ -61,8 +63,6 @@ def test_a_diverted_robot_meets_its_blocker_where_their_ways_merge():
     merges = [_arc(net, "m1", "x"), _arc(net, "m2", "x")]
     diverted = min(merges, key=lambda b: mq.n[b + 1, a])  # the way the plan does not take
     straight = max(merges, key=lambda b: mq.n[b + 1, a])
-    # H(x→T) / H(first section), to the damped iteration's convergence
-    assert fp.terms["meet"][t][diverted + 1, a] == pytest.approx(0.5, abs=1e-4)
     for b in (diverted, straight):
         n, sim_q = mq.n[b + 1, a], mq.q[b + 1, a]
         assert n > 1000
@@ -70,16 +70,27 @@ def test_a_diverted_robot_meets_its_blocker_where_their_ways_merge():
     # the independent streams alone (the others' time average) miss it by far
     n, sim_q = mq.n[diverted + 1, a], mq.q[diverted + 1, a]
     assert sim_q - fp.q[diverted + 1, a] > 20 * _sigma(sim_q, n)
+    # the closed form with the ways' times fixed (the waits' spread left out): H(x→T) / H(first section), to the
+    # damped iteration's convergence
+    monkeypatch.setattr(remeet, "MEET_SPREAD", False)
+    fixed_times = predict_congestion(sc, net, cache=SswCache(net))
+    assert fixed_times.terms["meet"][t][diverted + 1, a] == pytest.approx(0.5, abs=1e-4)
 
 
 def test_meet_probability_is_the_overlap_of_the_age_with_the_hold():
-    from robotraffic.loads.congestion.remeet import meet_probability
+    from robotraffic.loads.congestion.remeet import meet_probability, meet_spread
 
     rng = np.random.default_rng(3)
     for d0, age, hold in [(0.0, 10.0, 5.0), (-3.0, 10.0, 5.0), (4.0, 6.0, 5.0), (12.0, 10.0, 5.0), (-20.0, 10.0, 5.0)]:
         e = rng.uniform(0.0, age, 200_000)
         mc = float(np.mean((d0 + e >= 0) & (d0 + e < hold)))
         assert abs(meet_probability(d0, age, hold) - mc) <= 4 * _sigma(mc, e.size) + 1e-12, (d0, age, hold)
+        # with Δ0 normal around its mean (the waits of the two ways): 16-point quadrature of a piecewise-linear
+        # function, exact to far below the Monte Carlo's σ here
+        for sd in (1.0, 4.0):
+            d = d0 + sd * rng.standard_normal(e.size)
+            mc = float(np.mean((d + e >= 0) & (d + e < hold)))
+            assert abs(meet_spread(d0, sd, age, hold) - mc) <= 4 * _sigma(mc, e.size) + 2e-3, (d0, sd, age, hold)
 
 
 # --------------------------------------------------------------------------- the own stream behind a single lane

@@ -39,6 +39,8 @@ h's stream (one robot of it).
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from ...network import RoadNetwork
@@ -47,12 +49,29 @@ from ...shortest_ways import SswCache
 REMEET = True
 """Whether the fixed point counts diverted robots meeting their blocker again (:class:`_Remeet`)."""
 
+MEET_SPREAD = True
+"""Whether Δ0 is taken as uncertain by the waits along the two ways (normal, their variance: :func:`meet_spread`)
+rather than fixed at its mean: a mean Δ0 near an edge of the meeting window otherwise counts every meeting as sure
+(the one-lane 4 × 4 hall at 0.6 trips/s: node error 0.0172 → 0.0158, trip time +3.2 → +2.1 %)."""
+
 ALL_BUSY_FIRST = True
 """Whether the turns onto the first section a* after a wait for every candidate count as taking a* (not as
 diversions from another first section): the one-lane 4 × 4 hall at 0.6 trips/s 0.0185 → 0.0172."""
 
 REMEET_NEGLIGIBLE = 1e-9
 """Diverted robots per second below which a (turn, holder's target) is left out."""
+
+
+_GH_X, _GH_W = np.polynomial.hermite_e.hermegauss(16)
+_GH_W = _GH_W / _GH_W.sum()
+
+
+def meet_spread(delta0: float, sd: float, age_max: float, hold_a: float) -> float:
+    """:func:`meet_probability` with Δ0 itself uncertain, normal with standard deviation ``sd`` (seconds: the
+    waits along the two ways, which the means in Δ0 stand for), by Gauss–Hermite quadrature (16 points)."""
+    if sd <= 0:
+        return meet_probability(delta0, age_max, hold_a)
+    return float(sum(w * meet_probability(delta0 + sd * x, age_max, hold_a) for x, w in zip(_GH_X, _GH_W)))
 
 
 def meet_probability(delta0: float, age_max: float, hold_a: float) -> float:
@@ -115,7 +134,7 @@ class _Remeet:
     def probabilities(self, per_od: list, rates: list, q_first: dict, occupied: np.ndarray, lanes: np.ndarray,
                       hold: np.ndarray, pre: np.ndarray, travel: np.ndarray, node_time: np.ndarray,
                       lam_arc: np.ndarray, opposite: list, room: np.ndarray, start_wait: np.ndarray,
-                      wait_in_hold: np.ndarray) -> dict:
+                      wait_in_hold: np.ndarray, wait_var: np.ndarray | None = None) -> dict:
         """t → array (n_arcs + 1, n_arcs) of p_t(b, a): the chance that a robot bound for t deciding at the
         end of b finds its first section a held by a robot that blocked it earlier (module text).
 
@@ -125,7 +144,8 @@ class _Remeet:
         the chance that the other robots hold all but one of a's lanes (1 for one lane): meeting h on a makes a
         not free only then, ``start_wait[b]`` the mean wait at b's end for the node ahead (the diverted robot
         leaves the node after it; 0 at the origin), ``wait_in_hold[a]`` the all-occupied waits at a's end that
-        a's hold counts (pooled over the robots' targets; per target from the pairs' waits here)."""
+        a's hold counts (pooled over the robots' targets; per target from the pairs' waits here), ``wait_var[a]``
+        the variance of the wait at a's end (s²; the two ways' waits independent, Δ normal: :func:`meet_spread`)."""
         m = self.net.n_arcs
         idx = self.net.index
         lam_t: dict = {}
@@ -212,7 +232,11 @@ class _Remeet:
                     t_r = (start_wait[b1] if b1 >= 0 else 0.0) + node_time[b_r] + pre[b_r] + travel[b_r] \
                         + sum(hold[x] + node_time[x] for x in r_arcs[:-1])
                     t_h = h1 + sum(hold[x] + node_time[x] for x in h_arcs[1:])
-                    p = meet_probability(t_r - t_h, h1, hold[a]) * room[a]
+                    if wait_var is not None and MEET_SPREAD:
+                        var = sum(wait_var[x] for x in r_arcs[:-1]) + sum(wait_var[x] for x in h_arcs[1:])
+                        p = meet_spread(t_r - t_h, math.sqrt(var), h1, hold[a]) * room[a]
+                    else:
+                        p = meet_probability(t_r - t_h, h1, hold[a]) * room[a]
                     if p > 0:
                         acc[b_r + 1, a] += f * s * p
             for (b, a), v in dec_t[t].items():
