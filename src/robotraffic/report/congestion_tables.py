@@ -31,10 +31,10 @@ VALIDATED_UTILISATION = 0.5
 """The busiest predicted utilisation up to which docs/loads.md ("Measured") found the fixed point
 within its targets (node-visit error ≤ 0.02 and ≤ the paper's / 3, trip time within 5 %): they held
 up to a predicted 0.52 on every layout measured and fail beyond on some: a stranger's two-level layout
-(a 16 m single-lane bottleneck) at a predicted 0.57 (trip time +17.7 %, node error 0.0125 — 0.030 over
+(a 16 m single-lane bottleneck) at a predicted 0.57 (trip time +19.0 %, node error 0.0134 — 0.032 over
 the report's rows), the two-lane halls at 0.71–0.77 (trip time 7–10 % low), the warehouse at 0.70
-(−6.5 %). Since the sixth session's correlations most layouts hold to 0.6 (the warehouse at 0.60:
-0.011, −4.4 %, where it missed by 7 % before), but not all, so the line stays. Above it a
+(−7.4 %). Since the sixth session's correlations most layouts hold to 0.6 (the warehouse at 0.60:
+0.012, −4.7 %, where it missed by 7 % before), but not all, so the line stays. Above it a
 converged fixed point is outside the validated range and the summary and the terminal say so."""
 
 CONGESTION_COLUMNS = ["element_type", "element", "xi_paper", "xi_shortest", "xi_congestion", "utilisation",
