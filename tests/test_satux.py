@@ -224,6 +224,12 @@ def test_the_range_note_follows_the_validated_utilisation():
     assert congestion_warning(_pred(u=below)) is None
     assert "**outside the validated range**" in congestion_markdown(_pred(u=above), [], [], None)
     assert "outside the validated range" not in congestion_markdown(_pred(u=below), [], [], None)
+    # a busiest utilisation just above the line is not rounded onto it (a stranger read "0.60 … That is above 0.6")
+    near = VALIDATED_UTILISATION + 0.0004
+    text = congestion_markdown(_pred(u=near), [], [], None)
+    assert f"busiest utilisation {near:.4f}." in text and "That is above" in text
+    assert f"{near:.4f}" in congestion_warning(_pred(u=near))
+    assert f"busiest utilisation {below:.2f}." in congestion_markdown(_pred(u=below), [], [], None)
     assert "saturated" in congestion_warning(_pred("saturated", 1.3)) and "a->b" in congestion_warning(_pred("saturated", 1.3))
 
 

@@ -87,11 +87,11 @@ def point_errors(doc: dict, counts: list[dict], prediction=None) -> tuple[list[t
     st = Study(sc, net, runs=[SimpleNamespace(**c) for c in counts], congestion=prediction)
     st.loads = scenario_loads(sc, net, cache=LOADS_CACHE)
     _validate(st, LOADS_CACHE)
-    from .report.congestion_tables import VALIDATED_UTILISATION, outside_validated
+    from .report.congestion_tables import VALIDATED_UTILISATION, outside_validated, utilisation_text
 
     status = prediction.status
     if outside_validated(prediction):  # as run's warning: a converged fixed point past the validated range
-        status = (f"converged, outside the validated range (busiest {prediction.max_utilisation:.2f} > "
+        status = (f"converged, outside the validated range (busiest {utilisation_text(prediction.max_utilisation)} > "
                   f"{VALIDATED_UTILISATION:g})")
     return [(e.name, e.mae, e.max_error, e.noise, e.rows) for e in st.validation.model_errors()], status
 

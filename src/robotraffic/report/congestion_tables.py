@@ -131,6 +131,17 @@ CONGESTION_ROUTING = "shortest-unless-occupied"
 """The routing the congestion model describes."""
 
 
+def utilisation_text(u: float) -> str:
+    """A busiest utilisation in two decimals, or as many more as it takes not to round it onto the other side of
+    :data:`VALIDATED_UTILISATION` or of 1 (0.5004 read "0.50 … That is above 0.5")."""
+    for d in range(2, 7):
+        text = f"{u:.{d}f}"
+        r = float(text)
+        if (u > VALIDATED_UTILISATION) == (r > VALIDATED_UTILISATION) and (u >= 1) == (r >= 1):
+            return text
+    return f"{u:.6g}"
+
+
 def outside_validated(pred) -> bool:
     """A converged fixed point whose busiest utilisation exceeds :data:`VALIDATED_UTILISATION`."""
     return pred is not None and pred.status == "converged" and pred.max_utilisation > VALIDATED_UTILISATION
@@ -212,7 +223,8 @@ def congestion_warning(pred, routing: str | None = None, backlog: bool = False,
     if pred.status != "converged":
         return f"the congestion fixed point is {pred.status}{other}: read its figures as rough"
     if outside_validated(pred):
-        return (f"the congestion fixed point converged{other} at a busiest utilisation of {pred.max_utilisation:.2f}, "
+        return (f"the congestion fixed point converged{other} at a busiest utilisation of "
+                f"{utilisation_text(pred.max_utilisation)}, "
                 f"outside the range docs/loads.md validates (up to {VALIDATED_UTILISATION:g}): beyond it the fixed "
                 "point's trip times have come out more than 5 % short (the waits of heavy traffic under-predicted), "
                 "its utilisations off by a fifth or more either way, and it has converged where the fleet could not "
@@ -247,11 +259,11 @@ def congestion_markdown(pred, rows: list[tuple], pairs: list[tuple], note: str |
                   f"(its routing is `{routing}`): the figures below say what that routing would give at "
                   f"{_rate_words(pred)}, for comparison, not what this fleet does. The fixed point "
                   f"(docs/loads.md, \"Congestion loads\") {status}; busiest "
-                  f"utilisation {pred.max_utilisation:.2f}.", ""]
+                  f"utilisation {utilisation_text(pred.max_utilisation)}.", ""]
     else:
         lines += [f"Shortest-unless-occupied routing at {_rate_words(pred)}: the fixed point "
                   f"(docs/loads.md, \"Congestion loads\") {status}; busiest utilisation "
-                  + ("in its last iterate " if pred.status == "saturated" else "") + f"{pred.max_utilisation:.2f}.",
+                  + ("in its last iterate " if pred.status == "saturated" else "") + f"{utilisation_text(pred.max_utilisation)}.",
                   ""]
     if any(k != "trip" for k in getattr(pred, "kinds", [])):  # fleet mode: loaded and empty trips
         lines[-2] += FLEET_MODEL
