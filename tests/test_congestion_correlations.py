@@ -230,3 +230,32 @@ def test_the_other_candidates_see_the_refusal_given_a_held_as_often_as_a_was_hel
     pi = 0.2 / nf
     assert q_first[1, 0] == pytest.approx(nf, abs=1e-15)
     assert q_alt[1, 2] == pytest.approx(1 - 0.9 * (1 - (pi * 0.6 + (1 - pi) * 0.05)), abs=1e-15)
+
+
+# --------------------------------------------------------------------------- head-on on a single-lane corridor
+
+# Docks W and E joined by a corridor of two single-lane sections W–m (20 m) and m–E (8 m) through the crossing m
+# (capacity 1); half the trips W → E, half E → W. Avoid-deadlocks never lets two robots face each other on the
+# corridor (each would hold the slot the other needs next), so a robot reaching m from W never finds m–E held by
+# one coming the other way (those all go on into W–m); and the robot ahead of its own direction entered m–E at
+# least 21 s earlier and held it 9 s. So m–E is never found held; a Poisson observer would find the robots coming
+# the other way there 9 % of the time.
+CORRIDOR_NODES = [("W", 0, 0, "dock"), ("m", 20, 0), ("E", 28, 0, "dock")]
+CORRIDOR_EDGES = [{"from": "W", "to": "m", "single_lane": True}, {"from": "m", "to": "E", "single_lane": True}]
+
+
+def test_robots_coming_the_other_way_on_a_single_lane_corridor_are_not_met_head_on(monkeypatch):
+    sc, net = _open(CORRIDOR_NODES, CORRIDOR_EDGES, [{"from": "W", "to": "E", "share": 0.5},
+                                                     {"from": "E", "to": "W", "share": 0.5}], 0.02, 6_000,
+                    crossing_time=1.0)
+    assert net.capacity[net.index["m"]] == 1 and sc.simulation.traffic_control == "avoid-deadlocks"
+    mq = measured_q(net, simulate(sc, net))
+    b, a = _arc(net, "W", "m"), _arc(net, "m", "E")
+    n, k = mq.n[b + 1, a], mq.q[b + 1, a] * mq.n[b + 1, a]
+    assert n > 2500 and k == 0
+    fp = predict_congestion(sc, net, cache=SswCache(net))
+    assert fp.status == "converged"
+    assert fp.q[b + 1, a] * n < 0.1  # fewer than a tenth of a decision expected to find m–E held
+    monkeypatch.setattr(fixed_point, "HEAD_ON", False)
+    old = predict_congestion(sc, net, cache=SswCache(net))
+    assert old.q[b + 1, a] * n > 10  # ten or more where the simulation has none (P = e^{-10})

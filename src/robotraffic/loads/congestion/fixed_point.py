@@ -124,6 +124,10 @@ bound is kept (G ≥ the time to cross f, plus an exponential part): the atom of
 behind the one ahead (G exactly that time) over-predicted q on the two-lane halls (4 × 4 at 0.9 trips/s: node
 error 0.0108 without feeders, 0.0137 with the atom, 0.0101 without it), which is not understood (docs/loads.md)."""
 
+HEAD_ON = True
+"""Whether, under avoid-deadlocks, q of a single-lane section a seen from a single-lane arrival arc b leaves out
+the robots coming the other way on a that go on into b (the control never lets two robots face each other so)."""
+
 HELD_FIRST = True
 """Whether the other candidates' refusals are taken given a* held (:meth:`.refusals._Refusals.probabilities`'
 third table) with the probability that a* was held rather than refused."""
@@ -588,10 +592,19 @@ def predict_congestion(
                                                   hold[a])
                     lba_use = lba
                 c = int(lanes[a])
+                opp_load = 0.0
+                if opposite[a] >= 0:
+                    o_ = opposite[a]
+                    opp_load = lam_arc[o_] * hold[o_]
+                    if ad and HEAD_ON and b >= 0 and opposite[b] >= 0 and lam_arc[o_] > 0:
+                        # avoid-deadlocks never lets two robots face each other on consecutive single-lane sections
+                        # (each would hold the slot the other needs next): the robots coming the other way on a that
+                        # go on into b are not there while this one holds b
+                        opp_load *= max(0.0, 1.0 - turn.get((o_, opposite[b]), 0.0) / lam_arc[o_])
                 if c == 1:
                     others = slot_load[slot_of[a]] - lba_use * hold[a]
                     if opposite[a] >= 0:
-                        others = lam_arc[a] * hold[a] - lba_use * hold[a] + lam_arc[opposite[a]] * hold[opposite[a]]
+                        others = lam_arc[a] * hold[a] - lba_use * hold[a] + opp_load
                     val = others + own
                 else:
                     oth = _occupancy_law(c, max(lam_arc[a] - lba_use, 0.0) * hold[a], float(phi[a]))
@@ -606,7 +619,7 @@ def predict_congestion(
                         below = oth[c - 1]
                         val = tail_c + below * own
                     if opposite[a] >= 0:
-                        p_opp = 1 - math.exp(-lam_arc[opposite[a]] * hold[opposite[a]])
+                        p_opp = 1 - math.exp(-opp_load)
                         val = 1 - (1 - p_opp) * (1 - val)
                 q_new[b + 1, a] = min(1.0, max(0.0, val))
                 # found occupied: by the robot ahead on b (its remaining hold) or by another (the residual)
