@@ -138,17 +138,24 @@ def test_robots_from_a_one_lane_feeder_stay_spaced_on_a_section_of_two_lanes(lan
     edges = [dict(e) for e in FEED_EDGES]
     edges[-1]["lanes"] = lanes_a
     sc, net = _open(FEED_NODES, edges, [{"from": "S", "to": "T", "share": 1.0}], 0.05, 4_000, crossing_time=0.0)
+    _never_held(sc, net, _arc(net, "u", "v"), _arc(net, "v", "T"), 3000,
+                "FEEDER_SPACING" if lanes_a == 1 else None, monkeypatch)
+
+
+def _never_held(sc, net, b: int, a: int, min_decisions: int, term: str | None, monkeypatch) -> None:
+    """The simulation finds a never held at the decisions after b (more than ``min_decisions`` of them); the fixed
+    point converges and expects fewer than a tenth of one to; with its ``term`` (a flag of fixed_point) off, ten or
+    more (the simulation's none would then have probability e^{-10})."""
     mq = measured_q(net, simulate(sc, net))
-    b, a = _arc(net, "u", "v"), _arc(net, "v", "T")
     n, k = mq.n[b + 1, a], mq.q[b + 1, a] * mq.n[b + 1, a]
-    assert n > 3000 and k == 0
+    assert n > min_decisions and k == 0
     fp = predict_congestion(sc, net, cache=SswCache(net))
     assert fp.status == "converged"
-    assert fp.q[b + 1, a] * n < 0.1  # fewer than a tenth of a decision expected to find a held
-    if lanes_a == 1:
-        monkeypatch.setattr(fixed_point, "FEEDER_SPACING", False)
+    assert fp.q[b + 1, a] * n < 0.1
+    if term is not None:
+        monkeypatch.setattr(fixed_point, term, False)
         old = predict_congestion(sc, net, cache=SswCache(net))
-        assert old.q[b + 1, a] * n > 10  # ten or more expected where the simulation has none (P = e^{-10})
+        assert old.q[b + 1, a] * n > 10
 
 
 def test_a_sub_stream_without_robots_puts_nobody_ahead():
@@ -249,13 +256,4 @@ def test_robots_coming_the_other_way_on_a_single_lane_corridor_are_not_met_head_
                                                      {"from": "E", "to": "W", "share": 0.5}], 0.02, 6_000,
                     crossing_time=1.0)
     assert net.capacity[net.index["m"]] == 1 and sc.simulation.traffic_control == "avoid-deadlocks"
-    mq = measured_q(net, simulate(sc, net))
-    b, a = _arc(net, "W", "m"), _arc(net, "m", "E")
-    n, k = mq.n[b + 1, a], mq.q[b + 1, a] * mq.n[b + 1, a]
-    assert n > 2500 and k == 0
-    fp = predict_congestion(sc, net, cache=SswCache(net))
-    assert fp.status == "converged"
-    assert fp.q[b + 1, a] * n < 0.1  # fewer than a tenth of a decision expected to find m–E held
-    monkeypatch.setattr(fixed_point, "HEAD_ON", False)
-    old = predict_congestion(sc, net, cache=SswCache(net))
-    assert old.q[b + 1, a] * n > 10  # ten or more where the simulation has none (P = e^{-10})
+    _never_held(sc, net, _arc(net, "W", "m"), _arc(net, "m", "E"), 2500, "HEAD_ON", monkeypatch)
