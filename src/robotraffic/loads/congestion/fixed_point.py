@@ -685,7 +685,7 @@ def predict_congestion(
                 room[a] = float(np.sum(law[int(lanes[a]) - 1:]))
             in_hold = np.array([dec_wait[a + 1] if ad and limited[head[a]] else 0.0 for a in range(m)])
             got = remeet.probabilities(per_od, rates, {t: v[0] for t, v in q_t.items()}, q, lanes, hold, pre, travel,
-                                       node_time, lam_arc, opposite, room, node_wait, in_hold,
+                                       node_time, lam_arc, own_dir, room, node_wait, in_hold,
                                        np.where(qwait > 0, wpart**2 * (2 / np.maximum(qwait, 1e-12) - 1), 0.0))
             for t, new_p in got.items():
                 old_p = meet.get(t, np.zeros((m + 1, m)))

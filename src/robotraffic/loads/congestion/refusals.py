@@ -209,9 +209,7 @@ class _Refusals:
         self._mover: dict = {}  # (b, c, t) -> the plan's arcs beyond c
         self._old: dict = {}  # (b, t) -> slots of the plan a robot at the end of b bound for t had
         self._slot_arcs: dict = {}
-        self._mates: dict = {}
         self._first: dict = {}
-        self._by_slot: dict = {}
         self._lanes: list | None = None
         self._pass: dict | None = None  # slot -> (s, k) whose plans pass it
         self._live_passers: dict = {}  # slot -> the (s, k) of _pass_index with robots this iterate
@@ -307,11 +305,7 @@ class _Refusals:
 
     def _slot_mates(self, x: int) -> list[int]:
         """The other arcs of x's slot (the opposite direction of a single-lane section; none otherwise)."""
-        hit = self._mates.get(x)
-        if hit is None:
-            sl = self.slot_of[x]
-            hit = self._mates[x] = [a for a, s in enumerate(self.slot_of) if s == sl and a != x]
-        return hit
+        return [a for a in self._arcs_of(frozenset((self.slot_of[x],))) if a != x]
 
     def _pass_index(self) -> dict:
         """slot -> the (s, k) whose plan (a robot on s bound for ``targets[k]``) passes it, in order; the
@@ -374,7 +368,7 @@ class _Refusals:
         """P(none of the robots holding ``slot`` closes a cycle | the slot is full): its lanes' robots are there
         (one on a section of one lane — of either direction on a single-lane one —, all c on c lanes), each of
         the kinds on arc s with probability N̄_s / N̄_slot; ``held`` [(s, y)] as :meth:`_none_of`."""
-        arcs = self._slot_arcs_of(slot)
+        arcs = self._arcs_of(frozenset((slot,)))
         tot = sum(self._tot[a] for a in arcs)
         if tot <= 0:
             return 1.0
@@ -382,12 +376,6 @@ class _Refusals:
         if c <= 1:
             return max(0.0, 1.0 - sum(y for _, y in held) / tot)
         return max(0.0, 1.0 - sum(y for _, y in held) / tot) ** c
-
-    def _slot_arcs_of(self, slot: int) -> list[int]:
-        hit = self._by_slot.get(slot)
-        if hit is None:
-            hit = self._by_slot[slot] = [a for a, s in enumerate(self.slot_of) if s == slot]
-        return hit
 
     def _add(self, occ: list, nonzero: list, b: int, c: int, is_first: bool, out: dict,
              cond: dict | None = None) -> None:

@@ -133,13 +133,14 @@ class _Remeet:
 
     def probabilities(self, per_od: list, rates: list, q_first: dict, occupied: np.ndarray, lanes: np.ndarray,
                       hold: np.ndarray, pre: np.ndarray, travel: np.ndarray, node_time: np.ndarray,
-                      lam_arc: np.ndarray, opposite: list, room: np.ndarray, start_wait: np.ndarray,
+                      lam_arc: np.ndarray, own_dir: np.ndarray, room: np.ndarray, start_wait: np.ndarray,
                       wait_in_hold: np.ndarray, wait_var: np.ndarray | None = None) -> dict:
         """t → array (n_arcs + 1, n_arcs) of p_t(b, a): the chance that a robot bound for t deciding at the
         end of b finds its first section a held by a robot that blocked it earlier (module text).
 
         ``q_first[t]`` the not-free probabilities of a* the trips to t saw (occupied or refused),
-        ``occupied`` the occupied part q, ``lam_arc`` the flows per section direction (robots/s),
+        ``occupied`` the occupied part q, ``lam_arc`` the flows per section direction (robots/s), ``own_dir[a]``
+        a's direction's share of its slot's occupancy (1 unless single-lane),
         ``node_time[a]`` the time spent crossing a's tail node that is not in a's hold (seconds), ``room[a]``
         the chance that the other robots hold all but one of a's lanes (1 for one lane): meeting h on a makes a
         not free only then, ``start_wait[b]`` the mean wait at b's end for the node ahead (the diverted robot
@@ -217,10 +218,7 @@ class _Remeet:
                     continue
                 occ = occupied[b1 + 1, a1] / qt[b1 + 1, a1] if qt[b1 + 1, a1] > 0 else 0.0
                 # its one holder is of a1's direction (on a single-lane section: with its share of the slot)
-                o = opposite[a1]
-                mine, theirs = lam_arc[a1] * hold[a1], (lam_arc[o] * hold[o] if o >= 0 else 0.0)
-                holders = mine / (mine + theirs) if mine + theirs > 0 else 0.0
-                f = f * min(occ, 1.0) * holders
+                f = f * min(occ, 1.0) * own_dir[a1]
                 for t2, s, h1 in share_t.get(a1, ()):
                     if f * s < REMEET_NEGLIGIBLE:
                         continue
