@@ -17,6 +17,7 @@ from robotraffic.loads.congestion import (
     q_array,
     shortest_way_loads,
 )
+from robotraffic.loads.congestion.blocking import _spill_back
 from robotraffic.network import RoadNetwork
 from robotraffic.scenario import load_scenario, parse_scenario
 from robotraffic.sim import simulate
@@ -460,6 +461,87 @@ def test_spill_back_through_a_two_lane_section_is_the_md1_wait(lam):
     assert fp.trip_wait[0] == pytest.approx(max(fp.decision_wait[0], fp.decision_wait[b + 1]), rel=1e-9)
     assert fp.trip_wait[0] == pytest.approx(md1, rel=0.2)
     assert fp.max_utilisation < 1
+
+
+def _tandem_with_others(lam, tau, c, d, lam_o, d_o, n, seed):
+    """`_tandem` with a second Poisson stream (rate λ_o, service d_o) reaching the FIFO server directly.
+    Per robot of the lane stream: entry wait X, end wait Y had it entered at once (the server's workload
+    then, or its predecessor's start + d, whichever is later: it cannot pass it on the section), total."""
+    import bisect
+
+    rng = np.random.default_rng(seed)
+    a = np.cumsum(rng.exponential(1 / lam, n))
+    o = np.cumsum(rng.exponential(1 / lam_o, int(lam_o * a[-1] * 1.1) + 10))
+    s, x, y, tot = np.empty(n), np.zeros(n), np.zeros(n), np.zeros(n)
+    times, frees = [-np.inf], [-np.inf]  # arrivals at the server in order, its free time after each
+    k = 0
+
+    def arrive(t, service):
+        start = max(t, frees[-1])
+        times.append(t)
+        frees.append(start + service)
+        return start
+
+    for i in range(n):
+        x[i] = max((s[i - c] if i >= c else -np.inf) - a[i], 0.0)
+        end = a[i] + x[i] + tau
+        while o[k] < end:
+            arrive(o[k], d_o)
+            k += 1
+        t_h = a[i] + tau
+        y[i] = max(max(frees[bisect.bisect_left(times, t_h) - 1], s[i - 1] + d if i else -np.inf) - t_h, 0.0)
+        s[i] = arrive(end, d)
+        tot[i] = s[i] - a[i] - tau
+    return x, y, tot
+
+
+@pytest.mark.parametrize("lam, tau, d, lam_o", [(0.05, 10.0, 5.0, 0.06), (0.2, 6.0, 2.0, 0.1),
+                                                (0.15, 6.0, 2.0, 0.2), (0.1, 6.0, 2.0, 0.15)])
+def test_spill_back_overlap_less_the_other_streams_work(lam, tau, d, lam_o):
+    # A second stream reaching the server while a robot waits to enter the two-lane section queues ahead
+    # of it: the overlap X + Y − total is smaller than the tandem's min(E X, E Y). _spill_back takes
+    # (1 − ρ_o) of it; by brute force (100,000 robots, ρ_o = 0.2–0.4, ρ 0.5–0.7) that is closer to the
+    # overlap than the tandem's form (it is −17 … +13 % off, the tandem's form +26 … +62 %), by ≥ 4σ
+    # (σ of the overlap by 20 batch means, 2–3 % of it). Not on every set: where the lane's own stream
+    # carries most of a busy server (λ = 0.1, τ = 10, d = 5, ρ_o = 0.2 of ρ = 0.7) the two are −11 / +11 %.
+    x, y, tot = _tandem_with_others(lam, tau, 2, d, lam_o, d, 100_000, seed=5)
+    batches = [bx.mean() + by.mean() - bt.mean() for bx, by, bt in
+               zip(np.array_split(x, 20), np.array_split(y, 20), np.array_split(tot, 20))]
+    overlap, se = float(np.mean(batches)), float(np.std(batches, ddof=1) / math.sqrt(20))
+    tandem = float(_spill_back(np.array([x.mean()]), np.array([y.mean()]))[0])
+    got = float(_spill_back(np.array([x.mean()]), np.array([y.mean()]), np.array([lam_o * d]))[0])
+    assert got == pytest.approx((1 - lam_o * d) * tandem, rel=1e-12)
+    assert tandem > overlap + 4 * se  # the tandem's form counts the other streams' work as absorbed
+    assert abs(got - overlap) < abs(tandem - overlap) - 4 * se, (got, overlap, tandem, se)
+
+
+# s -> x on two lanes and s2 -> x on one, into x (capacity 1) -> t: the robots from s that find both lanes
+# held wait at s; the ones from s2 queue at s2 for its one lane, far longer
+MERGE2 = doc([("s", 0, 0, "dock"), ("x", 10, 0, "crossing"), ("t", 14, 0, "dock"), ("s2", 10, 10, "dock")],
+             [{"from": "s", "to": "x", "lanes": 2}, {"from": "x", "to": "t"}, {"from": "s2", "to": "x"}],
+             demand=[{"from": "s", "to": "t", "share": 0.6}, {"from": "s2", "to": "t", "share": 0.4}])
+MERGE2["network"]["nodes"][1]["capacity"] = 1
+
+
+def test_spill_back_entry_wait_is_the_one_at_the_robots_own_origin():
+    # The entry wait X of s -> x is the waits at s. The fixed point's row of origin decisions pools every
+    # origin, and took s2's dock queue (8 s simulated) for s's: the s-trips' predicted wait was 1.57 s against
+    # 3.39 s simulated (−54 %); from s's own waits 3.14 s. Simulated by 20 batch means (σ ≈ 0.08 s);
+    # the fixed point's approximation is asked to be within 15 % of it.
+    d = dict(MERGE2)
+    d["seed"] = 3
+    d["simulation"] = {"mode": "open", "arrival_rate": 0.12, "duration": 400_000, "warmup": 500,
+                       "crossing_time": 1.0, "routing": "shortest-unless-occupied"}
+    sc = parse_scenario(d)
+    net = RoadNetwork(sc)
+    s_ = net.index["s"]
+    trips = sorted((r for r in simulate(sc, net)[0].completed() if r.origin == s_), key=lambda r: r.depart)
+    means = np.array([b.mean() for b in np.array_split(np.array([r.wait for r in trips]), 20)])
+    sim, se = means.mean(), means.std(ddof=1) / math.sqrt(len(means))
+    fp = predict_congestion(sc, net, tol=1e-10)
+    assert fp.status == "converged"
+    k = next(i for i, od in enumerate(fp.per_od) if od.origin == "s")
+    assert abs(fp.trip_wait[k] - sim) < 0.15 * sim + 4 * se, (fp.trip_wait[k], sim, se)
 
 
 def test_measured_q_alt_estimates_refusals_from_the_candidates_asked():

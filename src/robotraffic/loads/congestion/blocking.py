@@ -248,9 +248,10 @@ def _own_residual(g: float, lam: float, pi0: float, tau: float) -> float:
     return pi0 * x + (1 - pi0) * tail
 
 
-def _spill_back(entry_wait: np.ndarray, end_wait: np.ndarray) -> np.ndarray:
+def _spill_back(entry_wait: np.ndarray, end_wait: np.ndarray, others_busy: np.ndarray | float = 0.0) -> np.ndarray:
     """Seconds per traversal of a section of several lanes by which the wait X to enter it and the
-    wait Y at its end overlap: E[X] + E[Y] − E[max(X, Y)] = E[min(X, Y)], taken as min(E[X], E[Y]).
+    wait Y at its end overlap: E[X] + E[Y] − E[max(X, Y)] = E[min(X, Y)], taken as min(E[X], E[Y]),
+    times 1 − ρ_o when other streams share the node ahead (ρ_o = ``others_busy``, their utilisation of it).
 
     A robot that waits X to enter section a (all c lanes held) and would wait Y at a's end had it
     entered at once waits max(X, Y) in all: the robots it waits behind move on meanwhile. For one
@@ -266,7 +267,20 @@ def _spill_back(entry_wait: np.ndarray, end_wait: np.ndarray) -> np.ndarray:
     the same exit (s_c the shares of a's flow by exit; 1 with one exit, the tandem).
     The entry wait X stays where it is spent (holding the section before a, hold-and-wait); the
     overlap is taken off the wait at a's end, so it is not held on a nor counted twice in the trip.
+    *Other streams* (ρ_o > 0: robots from other sections reach the node ahead, a single server, at rate
+    λ_o with service D_o, ρ_o = λ_o D_o). While the robot waits X to enter a, the node's workload V goes
+    down by X less the work that arrives meanwhile: the wait at a's end after the entry wait is
+    Y′ = V(t + X) = Y − X + W_o + I (t = the time it would have reached a's end, W_o the other streams'
+    work arriving in (t, t + X), I the node's idle time then), so the overlap Y − Y′ = X − W_o − I, and
+    E[W_o] = ρ_o E[X] (Poisson arrivals after X is fixed). The tandem's min(E[X], E[Y]) is E[X] − E[I];
+    the other streams also fill a share ρ_o of the idle time, which gives (1 − ρ_o) min(E[X], E[Y]).
+    Robots of a's own stream that reach the end inside the window are in Y already (their starts are
+    the ones X waits for), and so are the others that arrive before them: this takes off a little too
+    much — on a brute-force tandem with a second Poisson stream at the server, ρ_o 0.2–0.4, it is 1–21 %
+    below the overlap where the tandem's form is 11–38 % above
+    (``test_spill_back_overlap_less_the_other_streams_work``).
     Arrays over arcs, seconds (``entry_wait`` 0 on sections of one lane: there the robot behind is
     spaced by the section, and q's own-stream term carries it).
     """
-    return np.minimum(np.maximum(entry_wait, 0.0), np.maximum(end_wait, 0.0))
+    share = 1.0 - np.clip(others_busy, 0.0, 1.0)
+    return share * np.minimum(np.maximum(entry_wait, 0.0), np.maximum(end_wait, 0.0))

@@ -195,6 +195,9 @@ EMPTY_BY_DISPATCH = True
 # the spill-back overlap only between robots bound for the same exit (`_spill_back`); False: for every robot, as
 # before 2026-12-24 (kept for tests/test_congestion.py's comparison on a fork)
 SAME_EXIT = True
+# the overlap less the other streams' work arriving at the node ahead during the entry wait (`_spill_back`'s
+# others_busy); False: the overlap of the tandem, as before 2026-12-24 (seventh session)
+OTHERS_ARRIVE = True
 SATURATED_ITERATIONS = 3
 """A utilisation at or above 1 in this many consecutive iterates ends the iteration: ``saturated``."""
 
@@ -403,6 +406,7 @@ def predict_congestion(
         ab = np.zeros(m + 1)  # all-occupied decisions per second after arriving by b
         abw = np.zeros(m + 1)  # seconds waited per second at them
         blocked_first = np.zeros(m)  # robots per second that found their first section occupied
+        at_origin = np.zeros((n, 3))  # per origin: trips per second, all-occupied waits there per second, seconds
         for od, r in zip(per_od, rates):
             for k, v in od.turns.items():
                 turn[k] = turn.get(k, 0.0) + r * v
@@ -413,6 +417,9 @@ def predict_congestion(
             for b, (cnt, w) in od.waits.items():
                 ab[b + 1] += r * cnt
                 abw[b + 1] += r * w
+            o_node = net.index[od.origin]
+            cnt, w = od.waits.get(-1, (0.0, 0.0))
+            at_origin[o_node] += np.array([r, r * cnt, r * w])
         lam_node = np.zeros(n)
         for a in range(m):
             lam_node[head[a]] += lam_arc[a]
@@ -438,6 +445,12 @@ def predict_congestion(
             w_num = np.zeros(m)
             w_den = np.zeros(m)
             for (b, a), v in turn.items():
+                if b < 0:  # row 0 pools every origin: take the waits at a's own origin
+                    dec_o, cnt_o, w_o = at_origin[tail[a]]
+                    if dec_o > 0:
+                        w_num[a] += v * w_o / dec_o
+                        w_den[a] += v * cnt_o / dec_o
+                    continue
                 w_num[a] += v * dec_wait[b + 1]
                 w_den[a] += v * p_dec_wait[b + 1]
             x_bar = np.divide(w_num, w_den, out=np.zeros(m), where=w_den > 0)
@@ -485,7 +498,14 @@ def predict_congestion(
                 new_wait[a] = qx[a] * resid / (1 - rho)
             node_wait = new_wait
             end_wait = node_wait + (np.array([dec_wait[a + 1] if ad and limited[head[a]] else 0.0 for a in range(m)]))
-            absorbed = same_exit * _spill_back(entry_wait, end_wait)  # made up at a's end: not held on a
+            # the other streams' robots reaching the node ahead while a robot waits to enter a queue ahead of it
+            others_busy = np.zeros(m)
+            if OTHERS_ARRIVE:
+                for a in np.flatnonzero(multi):
+                    x = head[a]
+                    if limited[x] and node_cap[x] == 1:
+                        others_busy[a] = node_rho[x] - lam_arc[a] * node_hold[x]
+            absorbed = same_exit * _spill_back(entry_wait, end_wait, others_busy)  # made up at a's end: not held on a
             new_hold = pre + travel + end_wait - absorbed
             done = np.allclose(new_hold, hold, rtol=1e-9, atol=1e-9)
             hold = new_hold
