@@ -17,7 +17,7 @@ from robotraffic.loads.congestion import (
     q_array,
     shortest_way_loads,
 )
-from robotraffic.loads.congestion.blocking import _spill_back
+from robotraffic.loads.congestion.blocking import _residual_hold, _spill_back
 from robotraffic.network import RoadNetwork
 from robotraffic.scenario import load_scenario, parse_scenario
 from robotraffic.sim import simulate
@@ -461,6 +461,32 @@ def test_spill_back_through_a_two_lane_section_is_the_md1_wait(lam):
     assert fp.trip_wait[0] == pytest.approx(max(fp.decision_wait[0], fp.decision_wait[b + 1]), rel=1e-9)
     assert fp.trip_wait[0] == pytest.approx(md1, rel=0.2)
     assert fp.max_utilisation < 1
+
+
+def test_residual_hold_of_waits_in_turn_against_monte_carlo():
+    # H = F + W_1 + W_2, each W_k 0 with probability 1 − p_k, else exponential of mean w_k / p_k: the remaining
+    # hold a Poisson observer finds, E[H²] / 2E[H], by Monte Carlo (400,000 holds; σ of the ratio by the delta
+    # method). A short frequent wait (the node ahead) beside a long rare one (an exit) has a larger second
+    # moment than one wait of their summed mean with the probability of either (the lumped form): the residual
+    # here 3.76 s against 3.26 s.
+    rng = np.random.default_rng(2)
+    n = 400_000
+    fixed, waits = 4.0, [(0.6, 0.5), (0.9, 0.15)]
+    h = np.full(n, fixed)
+    for w, p in waits:
+        h += np.where(rng.random(n) < p, rng.exponential(w / p, n), 0.0)
+    m1, m2 = h.mean(), (h**2).mean()
+    want = m2 / (2 * m1)
+    cov = np.cov(h, h**2)
+    grad = np.array([-m2 / (2 * m1**2), 1 / (2 * m1)])
+    se = math.sqrt(grad @ cov @ grad / n)
+    got = float(_residual_hold(np.array([fixed]), [(np.array([w]), np.array([p])) for w, p in waits])[0])
+    assert abs(got - want) < 4 * se, (got, want, se)
+    p_any = 1 - (1 - 0.5) * (1 - 0.15)
+    lumped = float(_residual_hold(np.array([fixed]), [(np.array([1.5]), np.array([p_any]))])[0])
+    assert want - lumped > 0.25 and abs(lumped - want) > 40 * se
+    # no waits: a fixed hold's residual is half of it; an empty section none
+    assert _residual_hold(np.array([4.0, 0.0]), [(np.zeros(2), np.zeros(2))]) == pytest.approx([2.0, 0.0])
 
 
 def _tandem_with_others(lam, tau, c, d, lam_o, d_o, n, seed):

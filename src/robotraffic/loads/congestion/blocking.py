@@ -248,6 +248,31 @@ def _own_residual(g: float, lam: float, pi0: float, tau: float) -> float:
     return pi0 * x + (1 - pi0) * tail
 
 
+def _residual_hold(fixed: np.ndarray, waits: list) -> np.ndarray:
+    """Mean remaining hold of a section found occupied by a Poisson observer, E[H²] / (2 E[H]), seconds.
+
+    H = F + Σ_k W_k: a fixed part F (crossing and travel) and waits in turn at the section's end, W_k
+    independent, 0 with probability 1 − p_k and else exponential of mean w_k / p_k (so E[W_k] = w_k):
+    E[H²] = F² + 2 F Σ w_k + Σ_k 2 w_k² / p_k + 2 Σ_{j<k} w_j w_k. ``waits`` is a list of (w_k, p_k),
+    arrays over arcs; H = 0 gives 0. One part with p = P(any wait) is the lumped form the fixed point
+    used before 2026-12-24 (seventh session); two parts — the node ahead, then an exit of it — have the
+    larger second moment of a short frequent wait beside a long rare one.
+    """
+    fixed = np.asarray(fixed, dtype=float)
+    mean = fixed.copy()
+    second = fixed**2
+    total = np.zeros_like(fixed)
+    for w, p in waits:
+        w = np.maximum(np.asarray(w, dtype=float), 0.0)
+        p = np.asarray(p, dtype=float)
+        second = second + 2 * np.divide(w**2, p, out=np.zeros_like(w), where=p > 0)
+        second = second - w**2  # the cross terms come from (Σ w)² below
+        total = total + w
+    mean = mean + total
+    second = second + 2 * fixed * total + total**2
+    return np.divide(second, 2 * mean, out=np.zeros_like(mean), where=mean > 0)
+
+
 def _spill_back(entry_wait: np.ndarray, end_wait: np.ndarray, others_busy: np.ndarray | float = 0.0) -> np.ndarray:
     """Seconds per traversal of a section of several lanes by which the wait X to enter it and the
     wait Y at its end overlap: E[X] + E[Y] − E[max(X, Y)] = E[min(X, Y)], taken as min(E[X], E[Y]),

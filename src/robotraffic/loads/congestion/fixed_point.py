@@ -25,6 +25,7 @@ from .blocking import (
     _occupancy_tail,
     _own_mix,
     _p_within,
+    _residual_hold,
     _spill_back,
 )
 from .decisions import _Decisions, congestion_loads, shortest_way_loads
@@ -198,6 +199,7 @@ SAME_EXIT = True
 # the overlap less the other streams' work arriving at the node ahead during the entry wait (`_spill_back`'s
 # others_busy); False: the overlap of the tandem, as before 2026-12-24 (seventh session)
 OTHERS_ARRIVE = True
+END_WAIT_PARTS = True
 SATURATED_ITERATIONS = 3
 """A utilisation at or above 1 in this many consecutive iterates ends the iteration: ``saturated``."""
 
@@ -530,9 +532,17 @@ def predict_congestion(
         wpart_y = wpart + absorbed  # the wait at the end as if the robot had entered at once (Y, `_spill_back`)
         qwait = np.minimum(1.0, qx + np.array([p_dec_wait[a + 1] if ad and limited[head[a]] else 0.0
                                                for a in range(m)]))
-        resid = np.where(hold > 0, ((hold - wpart) ** 2 + 2 * (hold - wpart) * wpart
-                                    + 2 * np.where(qwait > 0, wpart**2 / np.maximum(qwait, 1e-12), 0.0))
-                         / (2 * np.maximum(hold, 1e-12)), 0.0)
+        if END_WAIT_PARTS:
+            # the wait at a's end is two waits in turn: for the node ahead (probability qx, mean node_wait) and
+            # then (avoid-deadlocks) for an exit of it (p_dec_wait, dec_wait), the overlap taken off both in
+            # proportion (`_residual_hold`)
+            p_b = np.array([p_dec_wait[a + 1] if ad and limited[head[a]] else 0.0 for a in range(m)])
+            part_b = np.array([dec_wait[a + 1] if ad and limited[head[a]] else 0.0 for a in range(m)])
+            scale = np.divide(wpart, end_wait, out=np.zeros(m), where=end_wait > 0)
+            parts = [(node_wait * scale, qx), (part_b * scale, p_b)]
+        else:
+            parts = [(wpart, qwait)]
+        resid = _residual_hold(hold - wpart, parts)
         # robots that found every candidate occupied queue for it: a robot that finds a busy waits
         # R + E[N_q | busy] H, E[N_q | busy] = λ_q E[w | busy] / P(busy) (Little), so
         # E[w | busy] = R / (1 − λ_q H / P(busy)) — Pollaczek–Khinchine when everyone queues
