@@ -25,7 +25,8 @@ table prints the node-visit mean absolute error against the simulated visit frac
 * ``fixed``    — the fixed point, no simulation;
 
 beside ``noise``, the MAE that binomial sampling alone gives a correct model
-(mean of sqrt(ξ(1−ξ)/n)·sqrt(2/π)), the simulated and predicted busiest utilisation and the
+(mean of sqrt(ξ(1−ξ)/n)·sqrt(2/π), with ξ of the measured-q model — of the fixed point with ``--fp-only``,
+so the two modes differ in its last digit), the simulated and predicted busiest utilisation and the
 simulated and predicted mean trip time; a second line per rate gives the simulation's share of
 decisions whose first section was not free, the share of the other candidates' admissions that
 avoid-deadlocks refused, sections and wait per trip (simulated / predicted). Targets: meas/t ≤ 0.012; fixed ≤ 0.02 and
@@ -47,6 +48,7 @@ from __future__ import annotations
 import argparse
 import math
 import os
+import sys
 import time
 
 import numpy as np
@@ -138,18 +140,33 @@ FP_ONLY = False
 
 
 def _simulated(sc, net, name: str, trips: int):
+    """The simulation of ``sc`` (its replications), or with ``--cache`` the one kept for it. The file is named by
+    layout, rate, trips and seed; beside it a ``.sha`` file holds a digest of the whole scenario, so a layout file
+    edited since (or another file of the same name) is simulated again instead of read back. Says on stderr which
+    it did (files kept before the digests were written are read back unchecked, and it says that)."""
     if not SIM_CACHE:
         return simulate(sc, net)
+    import hashlib
     import pickle
 
+    digest = hashlib.sha256(sc.model_dump_json().encode()).hexdigest()
     path = os.path.join(SIM_CACHE, f"{os.path.basename(name)}-{sc.simulation.arrival_rate:g}-{trips}-{sc.seed}.pkl")
     if os.path.exists(path):
-        with open(path, "rb") as f:
-            return pickle.load(f)
+        kept = open(path + ".sha").read().strip() if os.path.exists(path + ".sha") else None
+        if kept in (None, digest):
+            print(f"# {os.path.basename(name)} {sc.simulation.arrival_rate:g}: simulation read from {path}"
+                  + (" (kept before scenario digests: not checked against the scenario)" if kept is None else ""),
+                  file=sys.stderr, flush=True)
+            with open(path, "rb") as f:
+                return pickle.load(f)
+        print(f"# {os.path.basename(name)} {sc.simulation.arrival_rate:g}: the scenario changed since {path} was kept: "
+              "simulating again", file=sys.stderr, flush=True)
     res = simulate(sc, net)
     os.makedirs(SIM_CACHE, exist_ok=True)
     with open(path, "wb") as f:
         pickle.dump(res, f)
+    with open(path + ".sha", "w") as f:
+        f.write(digest + "\n")
     return res
 
 
@@ -221,15 +238,15 @@ def _verdict(row: dict) -> str:
 
 
 def _print_row(row: dict, fp, note: str = "") -> None:
-    print(f"{row['layout']:10s} {row['rate']:7.4f} {row['trips']:7d} {row['u_sim']:5.2f} {row['u_fp']:5.2f} "
+    print(f"{os.path.basename(row['layout']):10s} {row['rate']:7.4f} {row['trips']:7d} {row['u_sim']:5.2f} {row['u_fp']:5.2f} "
           f"{row['paper']:6.3f} {row['shortest']:6.3f} {row['measured']:7.4f} {row['measured_t']:7.4f} {row['fixed']:7.4f} "
           f"{row['noise']:6.4f} {row['t_sim']:7.1f} {row['t_fp']:7.1f} {row['t_fp'] / row['t_sim'] - 1:+6.1%} "
           f"{fp.status:10s} {fp.iterations:3d} {row['sec_sim']:6.0f} {row['sec_fp']:6.0f}  {row['verdict']}", flush=True)
-    print(f"#   {row['layout']} {row['rate']:g}: not free at a* {row['q_sim']:.4f}; other candidates refused "
+    print(f"#   {os.path.basename(row['layout'])} {row['rate']:g}: not free at a* {row['q_sim']:.4f}; other candidates refused "
           f"{row['refused']:.3f} of {row['tried']} asked; sections per trip {row['trav_sim']:.3f} sim / "
           f"{row['trav_fp']:.3f} fp; wait per trip {row['w_sim']:.2f} / {row['w_fp']:.2f} s; over the report's rows "
           f"(structural zeros left out, {row.get('rows_r', 0)} of {row['rows']}) fixed {row.get('fixed_r', math.nan):.4f}, "
-          f"paper {row.get('paper_r', math.nan):.4f}; fixed point "
+          f"paper {row.get('paper_r', math.nan):.4f} (the verdict judges the table's column); fixed point "
           f"{fp.status_text}" + (f"; {note}" if note else ""), flush=True)
 
 

@@ -245,6 +245,33 @@ def test_bench_congestion_draws_its_table_with_the_same_function(tmp_path, saved
     assert sorted(ln.get_linestyle() for ln in ax.get_lines() if to_rgba(ln.get_color()) == grey) == ["-", "--"]
 
 
+def test_bench_congestion_cache_simulates_again_when_the_scenario_changed(tmp_path, capsys):
+    # A stranger edited a layout file between runs and got the old simulations back (the cache was keyed by
+    # file name, rate, trips and seed alone): a digest of the scenario kept beside each file now decides
+    from robotraffic.generators import hall_document
+    from robotraffic.network import RoadNetwork
+    from robotraffic.scenario import parse_scenario
+
+    spec = importlib.util.spec_from_file_location("bench_congestion", ROOT / "benchmarks" / "bench_congestion.py")
+    bench = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(bench)
+    bench.SIM_CACHE = str(tmp_path / "cache")
+    doc = hall_document(2, 2, spur_docks=3)
+    sc = bench.open_mode(parse_scenario(doc), 0.05, duration=600.0)
+    net = RoadNetwork(sc)
+    first = bench._simulated(sc, net, "mine.yaml", 10)
+    assert "simulation read from" not in capsys.readouterr().err
+    again = bench._simulated(sc, net, "mine.yaml", 10)
+    assert "simulation read from" in capsys.readouterr().err
+    assert [r.arrive for r in again[0].completed()] == [r.arrive for r in first[0].completed()]
+    doc["network"]["edges"][0]["length"] = 9.0  # the same file name, another layout
+    sc2 = bench.open_mode(parse_scenario(doc), 0.05, duration=600.0)
+    bench._simulated(sc2, RoadNetwork(sc2), "mine.yaml", 10)
+    assert "the scenario changed" in capsys.readouterr().err
+    assert bench._simulated(sc2, RoadNetwork(sc2), "mine.yaml", 10)  # kept anew: read back
+    assert "simulation read from" in capsys.readouterr().err
+
+
 def test_a_saturated_fixed_point_has_no_row_and_the_summary_says_so(tmp_path):
     from robotraffic.report.sweep_report import write_sweep_report
     from robotraffic.scenario import load_scenario
