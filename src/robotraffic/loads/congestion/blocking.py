@@ -301,9 +301,10 @@ def _spill_back(entry_wait: np.ndarray, end_wait: np.ndarray, others_busy: np.nd
     the other streams also fill a share ρ_o of the idle time, which gives (1 − ρ_o) min(E[X], E[Y]).
     Robots of a's own stream that reach the end inside the window are in Y already (their starts are
     the ones X waits for), and so are the others that arrive before them: this takes off a little too
-    much — on a brute-force tandem with a second Poisson stream at the server, ρ_o 0.2–0.4, it is 1–21 %
-    below the overlap where the tandem's form is 11–38 % above
-    (``test_spill_back_overlap_less_the_other_streams_work``).
+    much — on a brute-force tandem with a second Poisson stream at the server (ρ_o 0.2–0.4, ρ 0.5–0.7,
+    ``test_spill_back_overlap_less_the_other_streams_work``) it is −17 … +13 % off the overlap where the
+    tandem's form is +26 … +62 % off; where the lane's own stream carries most of the server (ρ_o 0.2 of 0.7)
+    both are 11 % off.
     Arrays over arcs, seconds (``entry_wait`` 0 on sections of one lane: there the robot behind is
     spaced by the section, and q's own-stream term carries it).
     """

@@ -199,6 +199,8 @@ SAME_EXIT = True
 # the overlap less the other streams' work arriving at the node ahead during the entry wait (`_spill_back`'s
 # others_busy); False: the overlap of the tandem, as before 2026-12-24 (seventh session)
 OTHERS_ARRIVE = True
+# the remaining hold of an occupied section from its end wait as two waits in turn, for the node ahead and then for
+# an exit (`_residual_hold`); False: one wait with the probability of either, as before 2026-12-24 (seventh session)
 END_WAIT_PARTS = True
 SATURATED_ITERATIONS = 3
 """A utilisation at or above 1 in this many consecutive iterates ends the iteration: ``saturated``."""
@@ -430,6 +432,10 @@ def predict_congestion(
             lam_dec[b + 1] += v
         dec_wait = np.divide(abw, lam_dec, out=np.zeros(m + 1), where=lam_dec > 0)
         p_dec_wait = np.divide(ab, lam_dec, out=np.zeros(m + 1), where=lam_dec > 0)
+        # the wait for an exit at a's end, spent holding a (avoid-deadlocks takes the exit with the node ahead):
+        # mean per traversal and probability
+        exit_wait = np.array([dec_wait[a + 1] if ad and limited[head[a]] else 0.0 for a in range(m)])
+        p_exit_wait = np.array([p_dec_wait[a + 1] if ad and limited[head[a]] else 0.0 for a in range(m)])
         # holding times (inner iteration: the node waits and the holds depend on each other)
         pre = np.array([cross[tail[a]] if ad and limited[tail[a]] else 0.0 for a in range(m)])
         # least time between two robots' arrivals at the end of a section of several lanes: they pass the
@@ -499,7 +505,7 @@ def predict_congestion(
                 resid = (c_part**2 + 2 * c_part * w_part + 2 * w_part**2) / (2 * node_hold[x])
                 new_wait[a] = qx[a] * resid / (1 - rho)
             node_wait = new_wait
-            end_wait = node_wait + (np.array([dec_wait[a + 1] if ad and limited[head[a]] else 0.0 for a in range(m)]))
+            end_wait = node_wait + exit_wait
             # the other streams' robots reaching the node ahead while a robot waits to enter a queue ahead of it
             others_busy = np.zeros(m)
             if OTHERS_ARRIVE:
@@ -530,16 +536,13 @@ def predict_congestion(
         # residual times until an occupied section frees (release rates of "who frees first")
         wpart = hold - pre - travel
         wpart_y = wpart + absorbed  # the wait at the end as if the robot had entered at once (Y, `_spill_back`)
-        qwait = np.minimum(1.0, qx + np.array([p_dec_wait[a + 1] if ad and limited[head[a]] else 0.0
-                                               for a in range(m)]))
+        qwait = np.minimum(1.0, qx + p_exit_wait)
         if END_WAIT_PARTS:
             # the wait at a's end is two waits in turn: for the node ahead (probability qx, mean node_wait) and
             # then (avoid-deadlocks) for an exit of it (p_dec_wait, dec_wait), the overlap taken off both in
             # proportion (`_residual_hold`)
-            p_b = np.array([p_dec_wait[a + 1] if ad and limited[head[a]] else 0.0 for a in range(m)])
-            part_b = np.array([dec_wait[a + 1] if ad and limited[head[a]] else 0.0 for a in range(m)])
             scale = np.divide(wpart, end_wait, out=np.zeros(m), where=end_wait > 0)
-            parts = [(node_wait * scale, qx), (part_b * scale, p_b)]
+            parts = [(node_wait * scale, qx), (exit_wait * scale, p_exit_wait)]
         else:
             parts = [(wpart, qwait)]
         resid = _residual_hold(hold - wpart, parts)
@@ -713,7 +716,7 @@ def predict_congestion(
             for a in np.flatnonzero(lanes > 1):
                 law = _occupancy_law(int(lanes[a]), lam_arc[a] * hold[a], float(phi[a]))
                 room[a] = float(np.sum(law[int(lanes[a]) - 1:]))
-            in_hold = np.array([dec_wait[a + 1] if ad and limited[head[a]] else 0.0 for a in range(m)])
+            in_hold = exit_wait
             got = remeet.probabilities(per_od, rates, {t: v[0] for t, v in q_t.items()}, q, lanes, hold, pre, travel,
                                        node_time, lam_arc, own_dir, room, node_wait, in_hold,
                                        np.where(qwait > 0, wpart**2 * (2 / np.maximum(qwait, 1e-12) - 1), 0.0))
