@@ -202,6 +202,10 @@ OTHERS_ARRIVE = True
 # the remaining hold of an occupied section from its end wait as two waits in turn, for the node ahead and then for
 # an exit (`_residual_hold`); False: one wait with the probability of either, as before 2026-12-24 (seventh session)
 END_WAIT_PARTS = True
+# behind a section b of several lanes, q of a one-lane a counts the robot ahead still waiting at b's end for an exit
+# only as the own stream's share of a's holders (a is then held by another, already among the others); False: in full,
+# as before 2026-12-24 (seventh session) — that made a merge of two two-lane feeders fold at ρ = 0.65
+AHEAD_WAITING = True
 SATURATED_ITERATIONS = 3
 """A utilisation at or above 1 in this many consecutive iterates ends the iteration: ``saturated``."""
 
@@ -593,6 +597,7 @@ def predict_congestion(
                     continue
                 lba = turn.get((b, a), 0.0)
                 own_res = 0.0
+                own_waiting = 0.0
                 if b < 0:
                     own = 0.0
                     lba_use = 0.0
@@ -623,6 +628,14 @@ def predict_congestion(
                         streams = feeder_streams.get(b) or [(1.0, [(g, lam_b, p0)])]
                     own, own_res, mlaw = _own_mix(streams, int(lanes[a]), frac, hold[a] - wpart[a], q_end, w_end,
                                                   hold[a])
+                    if lanes[b] > 1 and lanes[a] == 1 and AHEAD_WAITING:
+                        # of it, the robot ahead still waiting at b's end for an exit (G < W, W the wait for an exit
+                        # there: every candidate not free, a among them): a is then held by another robot — counted
+                        # in `others` unless it is one of b's own robots further ahead. (Waiting for the crossing
+                        # before it, the robot ahead takes a before this one decides: it counts in full.)
+                        own_waiting = _own_mix(streams, 1, frac, 0.0, p_exit_wait[b], exit_wait[b], hold[a])[0]
+                    else:
+                        own_waiting = 0.0
                     lba_use = lba
                 c = int(lanes[a])
                 opp_load = 0.0
@@ -638,6 +651,12 @@ def predict_congestion(
                     others = slot_load[slot_of[a]] - lba_use * hold[a]
                     if opposite[a] >= 0:
                         others = lam_arc[a] * hold[a] - lba_use * hold[a] + opp_load
+                    if own_waiting > 0:
+                        # a robot ahead waiting for a finds it held by another: by one of b's own robots with their
+                        # share of a's occupancy (PASTA on one server: the own and the other holders add to ρ)
+                        mine = lba_use * hold[a]
+                        s_own = mine / (mine + max(others, 0.0)) if mine + others > 0 else 1.0
+                        own = own - min(own_waiting, own) * (1.0 - s_own)
                     val = others + own
                 else:
                     oth = _occupancy_law(c, max(lam_arc[a] - lba_use, 0.0) * hold[a], float(phi[a]))
