@@ -369,6 +369,14 @@ def test_own_law_is_continuous_in_the_hold_and_the_fixed_point_converges_with_it
     assert fp.status == "converged" and fp.iterations < 40, (fp.status, fp.iterations)
 
 
+def _toy_open(document: dict, lam: float, duration: float = 100_000.0):
+    """:func:`_open` for the queueing toys: seed 3, 500 s warm-up, crossing 1 s, shortest-unless-occupied;
+    (scenario, network)."""
+    sc = _open({**document, "seed": 3}, lam, duration=duration, warmup=500, crossing_time=1.0,
+               routing="shortest-unless-occupied")
+    return sc, RoadNetwork(sc)
+
+
 # s -> x on a two-lane section, x (capacity 1) -> t on one lane: robots reach x as a Poisson stream
 # (two lanes do not space them) and queue for x -> t, an M/D/1 server with D = crossing 1 s + 4 s
 CHAIN2 = doc([("s", 0, 0, "dock"), ("x", 10, 0, "crossing"), ("t", 14, 0, "dock")],
@@ -382,12 +390,7 @@ def test_fixed_point_behind_a_two_lane_section_sees_the_busy_fraction(lam):
     # ahead on the two-lane section may be right in front (no lane spacing), or still waiting
     # for x -> t: q(s->x, x->t) = P(G < W + H) ≈ ρ. (Spacing it by the section, as one lane
     # would, gave q = 0 here.) The simulation measures the same q.
-    d = dict(CHAIN2)
-    d["seed"] = 3
-    d["simulation"] = {"mode": "open", "arrival_rate": lam, "duration": 100_000, "warmup": 500,
-                       "crossing_time": 1.0, "routing": "shortest-unless-occupied"}
-    sc = parse_scenario(d)
-    net = RoadNetwork(sc)
+    sc, net = _toy_open(CHAIN2, lam)
     fp = predict_congestion(sc, net, tol=1e-10)
     assert fp.status == "converged"
     b, a = _arc(net, "s", "x"), _arc(net, "x", "t")
@@ -438,13 +441,7 @@ def test_spill_back_through_a_two_lane_section_is_the_md1_wait(lam):
     # CHAIN2: travel τ = 10 s on two lanes, then x -> t held D = 1 + 4 = 5 s (avoid-deadlocks takes the exit
     # with the node): τ ≤ 2D, so a robot's total wait is that of M/D/1, W = ρD / (2(1 − ρ)) (the tandem
     # identity above), whatever it waited at s. The simulation, by batch means (20 batches, 4σ):
-    d = dict(CHAIN2)
-    d["seed"] = 3
-    duration = 200_000.0
-    d["simulation"] = {"mode": "open", "arrival_rate": lam, "duration": duration, "warmup": 500,
-                       "crossing_time": 1.0, "routing": "shortest-unless-occupied"}
-    sc = parse_scenario(d)
-    net = RoadNetwork(sc)
+    sc, net = _toy_open(CHAIN2, lam, duration=200_000.0)
     rho = lam * 5.0
     md1 = rho * 5.0 / (2 * (1 - rho))
     trips = sorted(simulate(sc, net)[0].completed(), key=lambda r: r.depart)
@@ -555,12 +552,7 @@ def test_spill_back_entry_wait_is_the_one_at_the_robots_own_origin():
     # 3.39 s simulated (−54 %); from s's own waits 3.14 s, and 2.88 s with the robot ahead that waits counted as
     # the own stream's share of the holders (which makes q(s -> x, x -> t) right: 0.590 against 0.594 simulated).
     # Simulated by 20 batch means (σ ≈ 0.08 s); the fixed point's approximation is asked to be within 20 % of it.
-    d = dict(MERGE2)
-    d["seed"] = 3
-    d["simulation"] = {"mode": "open", "arrival_rate": 0.12, "duration": 400_000, "warmup": 500,
-                       "crossing_time": 1.0, "routing": "shortest-unless-occupied"}
-    sc = parse_scenario(d)
-    net = RoadNetwork(sc)
+    sc, net = _toy_open(MERGE2, 0.12, duration=400_000.0)
     s_ = net.index["s"]
     trips = sorted((r for r in simulate(sc, net)[0].completed() if r.origin == s_), key=lambda r: r.depart)
     means = np.array([b.mean() for b in np.array_split(np.array([r.wait for r in trips]), 20)])
@@ -588,12 +580,7 @@ def test_robot_ahead_waiting_is_no_second_holder_of_a_one_lane_section(lam):
     # of 153 s against M/D/1's 5.83 s). The robot ahead that waits counts only as the own stream's share of the
     # holders. Closed forms: q = ρ (to 0.02, the own term's approximation), the wait ρ D / (2 (1 − ρ)) to 10 %;
     # the simulation's q within 4 binomial σ of ρ.
-    d = dict(MERGE22)
-    d["seed"] = 3
-    d["simulation"] = {"mode": "open", "arrival_rate": lam, "duration": 100_000, "warmup": 500,
-                       "crossing_time": 1.0, "routing": "shortest-unless-occupied"}
-    sc = parse_scenario(d)
-    net = RoadNetwork(sc)
+    sc, net = _toy_open(MERGE22, lam)
     rho = lam * 5.0
     fp = predict_congestion(sc, net, tol=1e-10)
     assert fp.status == "converged"
