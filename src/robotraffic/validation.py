@@ -30,6 +30,7 @@ from typing import NamedTuple
 
 import numpy as np
 
+from .loads.congestion.measured import structural_zeros
 from .loads.result import LoadsResult, ODLoads, section_loads
 from .network import RoadNetwork
 from .scenario import Scenario
@@ -253,12 +254,9 @@ class Validation:
         if t is None or not len(t["trips"]):
             return np.zeros(0, dtype=bool)
         node = np.array([e == "node" for e in t["element_type"]], dtype=bool)
-        zero = node & (np.asarray(t["xi_empirical"], dtype=float) == 0.0)
-        for col in MODEL_COLUMNS.values():
-            xi = np.asarray(t[col], dtype=float)
-            if node.any() and np.isfinite(xi[node]).all():
-                zero &= xi == 0.0
-        return node & ~zero
+        present = [np.asarray(t[col], dtype=float) for col in MODEL_COLUMNS.values()]
+        present = [xi for xi in present if node.any() and np.isfinite(xi[node]).all()]
+        return node & ~structural_zeros(np.asarray(t["xi_empirical"], dtype=float), present)
 
     def model_errors(self) -> list[ModelError]:
         """Per model with a value in every compared row: mean and max |ξ − simulated|, the mean binomial

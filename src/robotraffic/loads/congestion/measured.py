@@ -114,6 +114,17 @@ def measured_q(net: RoadNetwork, results, by_target: bool = False) -> MeasuredQ:
     return MeasuredQ(q=q, q_alt=q_alt, n=n, n_alt=na, wait_weights=ww, targets=targets)
 
 
+def structural_zeros(simulated: np.ndarray, models: list) -> np.ndarray:
+    """Mask of the structural zeros among node rows: the simulation counted no visit and every model gives
+    ξ = 0 — nodes no trip of the pair can pass, such as the other docks or an unused spur. The one rule of the
+    reports' node errors (:meth:`robotraffic.validation.ValidationTable.compared_nodes`) and of
+    :func:`node_visit_mae` with ``zero_models``; arrays of one length (visit counts or fractions, node ξ)."""
+    zero = np.asarray(simulated, dtype=float) == 0.0
+    for xi in models:
+        zero &= np.asarray(xi, dtype=float) == 0.0
+    return zero
+
+
 def node_visit_mae(net: RoadNetwork, per_od: dict, results, min_trips: int = 30,
                    zero_models: list[dict] | None = None) -> tuple[float, int, float]:
     """Mean absolute error of node ξ against the simulated visit fractions.
@@ -140,11 +151,11 @@ def node_visit_mae(net: RoadNetwork, per_od: dict, results, min_trips: int = 30,
             continue
         xi = np.asarray(per_od[key])
         s, t = net.index[key[0]], net.index[key[1]]
+        skip = np.zeros(net.n_nodes, dtype=bool)
+        if zero_models is not None and all(key in z for z in zero_models):
+            skip = structural_zeros(nodes, [xi] + [z[key] for z in zero_models])
         for v in range(net.n_nodes):
-            if v in (s, t):
-                continue
-            if zero_models is not None and nodes[v] == 0 and xi[v] == 0 and all(
-                    key in z and z[key][v] == 0 for z in zero_models):
+            if v in (s, t) or skip[v]:
                 continue
             errs.append(abs(xi[v] - nodes[v] / trips))
             noise.append(math.sqrt(max(xi[v] * (1 - xi[v]), 0.0) / trips) * math.sqrt(2 / math.pi))
