@@ -634,8 +634,6 @@ def predict_congestion(
                         # in `others` unless it is one of b's own robots further ahead. (Waiting for the crossing
                         # before it, the robot ahead takes a before this one decides: it counts in full.)
                         own_waiting = _own_mix(streams, 1, frac, 0.0, p_exit_wait[b], exit_wait[b], hold[a])[0]
-                    else:
-                        own_waiting = 0.0
                     lba_use = lba
                 c = int(lanes[a])
                 opp_load = 0.0

@@ -373,8 +373,6 @@ class _Refusals:
         if tot <= 0:
             return 1.0
         c = self._lanes[arcs[0]] if self._lanes is not None else 1
-        if c <= 1:
-            return max(0.0, 1.0 - sum(y for _, y in held) / tot)
         return max(0.0, 1.0 - sum(y for _, y in held) / tot) ** c
 
     def _add(self, occ: list, nonzero: list, b: int, c: int, is_first: bool, out: dict,

@@ -161,22 +161,20 @@ class _Remeet:
                 div_t[t] = {}
                 wait_t[t] = np.zeros((2, m))
             lam_t[t] += r * od.arc_traversals
-            for (b, _a), v in od.decisions.items():
-                if b >= 0:
-                    wait_t[t][1, b] += r * v
             for b, (_cnt, sec) in od.waits.items():
                 if b >= 0:
                     wait_t[t][0, b] += r * sec
             qt = q_first[t]
             dec = dec_t[t]
-            firsts: dict = {}
+            firsts: dict = {}  # b -> [(a*, decisions that found it not free)]
+            dec_b: dict = {}  # b -> decisions after arriving by b
             for (b, a), v in od.decisions.items():
+                if b >= 0:
+                    wait_t[t][1, b] += r * v
                 dec[(b, a)] = dec.get((b, a), 0.0) + r * v
                 firsts.setdefault(b, []).append((a, v * qt[b + 1, a]))
-            div = div_t[t]
-            dec_b: dict = {}
-            for (b, a), v in od.decisions.items():
                 dec_b[b] = dec_b.get(b, 0.0) + v
+            div = div_t[t]
             for (b, c), v in od.turns.items():
                 fs = firsts.get(b)
                 if not fs:
