@@ -17,7 +17,7 @@ from robotraffic.loads.congestion import (
     q_array,
     shortest_way_loads,
 )
-from robotraffic.loads.congestion.blocking import _residual_hold, _spill_back
+from robotraffic.loads.congestion.blocking import _end_wait_variance, _residual_hold, _spill_back
 from robotraffic.network import RoadNetwork
 from robotraffic.scenario import load_scenario, parse_scenario
 from robotraffic.sim import simulate
@@ -484,6 +484,28 @@ def test_residual_hold_of_waits_in_turn_against_monte_carlo():
     assert want - lumped > 0.25 and abs(lumped - want) > 40 * se
     # no waits: a fixed hold's residual is half of it; an empty section none
     assert _residual_hold(np.array([4.0, 0.0]), [(np.zeros(2), np.zeros(2))]) == pytest.approx([2.0, 0.0])
+
+
+def test_end_wait_variance_of_waits_in_turn_against_monte_carlo():
+    # The spread of the wait at a section's end that the meeting term (remeet.meet_spread) takes for the ways'
+    # holds, Σ_k w_k² (2 / p_k − 1), is that of the same two waits in turn as the residual holds' (one law in
+    # one home): by Monte Carlo (400,000 draws; σ of a sample variance, √((μ4 − σ⁴) / n)). The lumped form the
+    # meeting term used before, one wait of the summed mean with the probability of either, is off by > 20 σ.
+    rng = np.random.default_rng(4)
+    n = 400_000
+    waits = [(0.6, 0.5), (0.9, 0.15)]
+    y = np.zeros(n)
+    for w, p in waits:
+        y += np.where(rng.random(n) < p, rng.exponential(w / p, n), 0.0)
+    want = y.var()
+    se = math.sqrt((np.mean((y - y.mean()) ** 4) - want**2) / n)
+    got = float(_end_wait_variance([(np.array([w]), np.array([p])) for w, p in waits])[0])
+    assert abs(got - want) < 4 * se, (got, want, se)
+    p_any = 1 - (1 - 0.5) * (1 - 0.15)
+    lumped = 1.5**2 * (2 / p_any - 1)
+    assert abs(lumped - want) > 20 * se, (lumped, want, se)
+    # a part that never happens adds nothing; no parts, no spread
+    assert _end_wait_variance([(np.array([0.0, 2.0]), np.array([0.0, 0.0]))]) == pytest.approx([0.0, 0.0])
 
 
 def _tandem_with_others(lam, tau, c, d, lam_o, d_o, n, seed):

@@ -248,28 +248,34 @@ def _own_residual(g: float, lam: float, pi0: float, tau: float) -> float:
     return pi0 * x + (1 - pi0) * tail
 
 
-def _residual_hold(fixed: np.ndarray, waits: list) -> np.ndarray:
-    """Mean remaining hold of a section found occupied by a Poisson observer, E[H²] / (2 E[H]), seconds.
+def _end_wait_variance(waits: list) -> np.ndarray:
+    """Variance of the waits at a section's end, seconds²: Σ_k w_k² (2 / p_k − 1).
 
-    H = F + Σ_k W_k: a fixed part F (crossing and travel) and waits in turn at the section's end, W_k
-    independent, 0 with probability 1 − p_k and else exponential of mean w_k / p_k (so E[W_k] = w_k):
-    E[H²] = F² + 2 F Σ w_k + Σ_k 2 w_k² / p_k + 2 Σ_{j<k} w_j w_k. ``waits`` is a list of (w_k, p_k),
-    arrays over arcs; H = 0 gives 0. One part with p = P(any wait) is the lumped form the fixed point
-    used before 2026-12-24 (seventh session); two parts — the node ahead, then an exit of it — have the
-    larger second moment of a short frequent wait beside a long rare one.
+    ``waits`` is a list of (w_k, p_k), arrays over arcs: waits in turn, independent, each 0 with
+    probability 1 − p_k and else exponential of mean w_k / p_k (so E[W_k] = w_k, E[W_k²] = 2 w_k² / p_k).
+    A part with p_k = 0 adds nothing. The one law of the end wait's spread: :func:`_residual_hold` takes its
+    second moment from it and the meeting term (:mod:`.remeet`) the spread of the ways' holds.
     """
-    fixed = np.asarray(fixed, dtype=float)
-    mean = fixed.copy()
-    second = fixed**2
-    total = np.zeros_like(fixed)
+    var = 0.0
     for w, p in waits:
         w = np.maximum(np.asarray(w, dtype=float), 0.0)
         p = np.asarray(p, dtype=float)
-        second = second + 2 * np.divide(w**2, p, out=np.zeros_like(w), where=p > 0)
-        second = second - w**2  # the cross terms come from (Σ w)² below
-        total = total + w
-    mean = mean + total
-    second = second + 2 * fixed * total + total**2
+        var = var + np.divide(w**2 * (2 - p), p, out=np.zeros_like(w), where=p > 0)
+    return np.asarray(var, dtype=float)
+
+
+def _residual_hold(fixed: np.ndarray, waits: list) -> np.ndarray:
+    """Mean remaining hold of a section found occupied by a Poisson observer, E[H²] / (2 E[H]), seconds.
+
+    H = F + Σ_k W_k: a fixed part F (crossing and travel) and waits in turn at the section's end (``waits``:
+    a list of (w_k, p_k) as :func:`_end_wait_variance` takes them), so E[H²] = (F + Σ_k w_k)² + Σ_k w_k²
+    (2 / p_k − 1); H = 0 gives 0. One part with p = P(any wait) is the lumped form the fixed point used
+    before 2026-12-24 (seventh session); two parts — the node ahead, then an exit of it — have the larger
+    second moment of a short frequent wait beside a long rare one.
+    """
+    fixed = np.asarray(fixed, dtype=float)
+    mean = fixed + sum((np.maximum(np.asarray(w, dtype=float), 0.0) for w, _ in waits), np.zeros_like(fixed))
+    second = mean**2 + _end_wait_variance(waits)
     return np.divide(second, 2 * mean, out=np.zeros_like(mean), where=mean > 0)
 
 

@@ -20,6 +20,7 @@ from . import blocking as _blocking_mod
 from . import refusals as _refusals_mod
 from . import remeet as _remeet_mod
 from .blocking import (
+    _end_wait_variance,
     _first_release,
     _occupancy_law,
     _occupancy_tail,
@@ -736,7 +737,7 @@ def predict_congestion(
             in_hold = exit_wait
             got = remeet.probabilities(per_od, rates, {t: v[0] for t, v in q_t.items()}, q, lanes, hold, pre, travel,
                                        node_time, lam_arc, own_dir, room, node_wait, in_hold,
-                                       np.where(qwait > 0, wpart**2 * (2 / np.maximum(qwait, 1e-12) - 1), 0.0))
+                                       _end_wait_variance(parts))
             for t, new_p in got.items():
                 old_p = meet.get(t, np.zeros((m + 1, m)))
                 # in the exact test of convergence; with sampled pairs the noise test is on q and the refusals,
