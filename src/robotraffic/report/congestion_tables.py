@@ -233,6 +233,28 @@ def congestion_warning(pred, routing: str | None = None, backlog: bool = False,
     return None
 
 
+def fluctuation_text(pred) -> str:
+    """A sentence on the trip times' average over the fleet's coherent fluctuation (``pred.fluctuation``,
+    :mod:`robotraffic.loads.congestion.fluctuation`), or "" when it was not looked at or is negligible."""
+    info = getattr(pred, "fluctuation", None) or {}
+    mean_field = getattr(pred, "fluctuation_mean_field", None)
+    if info.get("applied") and mean_field is not None:
+        rates = np.asarray(pred.rates, dtype=float)
+        more = float(np.dot(rates, pred.trip_time) / np.dot(rates, mean_field[0]) - 1)
+        text = (f" They are averaged over the slow, coherent fluctuation of the number of robots under way (σ "
+                f"{math.sqrt(info['variance']):.1f} robots beyond what each queue's own randomness gives; "
+                f"docs/loads.md, \"The fleet's size fluctuates\"): {more:+.1%} on the fixed point at the mean load.")
+        if info.get("beyond", 0.0) >= 0.01:
+            text += (f" For {info['beyond']:.0%} of the time the fleet is then at the network's capacity as the fixed "
+                     f"point finds it ({info['capacity']:.3g} {rate_unit(pred)}), robots queueing beyond it: the trip "
+                     "times depend on that capacity, which the fixed point can put too low on single-lane layouts.")
+        return text
+    if str(info.get("note", "")).startswith("within"):
+        return (" The fixed point stops converging within 2 % of this rate: the fleet's fluctuation has no steady "
+                "law there, and these trip times (the mean load's) are likely short.")
+    return ""
+
+
 def congestion_markdown(pred, rows: list[tuple], pairs: list[tuple], note: str | None,
                         routing: str | None = None, backlog: bool = False,
                         carried: bool | str | None = None) -> str:
@@ -278,8 +300,8 @@ def congestion_markdown(pred, rows: list[tuple], pairs: list[tuple], note: str |
     if outside_validated(pred):
         lines[-2] += (f" That is above {VALIDATED_UTILISATION:g}, the busiest utilisation up to which docs/loads.md "
                       "(\"Measured\") found the fixed point within its targets; beyond it its trip times have come "
-                      "out more than 5 % short (the waits of heavy traffic under-predicted; 7–10 % at a simulated "
-                      "busiest 0.75), its utilisations off by a fifth or more either way, and it has converged where "
+                      "out more than 5 % off (on the two-lane halls −2 % at a simulated busiest 0.75, −9 % at 0.84; "
+                      "+12 % on a single-lane hall at 0.61), its utilisations off by a fifth or more either way, and it has converged where "
                       "the fleet could not carry the traffic, so read the figures below as rough and simulate to know.")
     busiest = sorted((r for r in rows if r[0] == "section" and np.isfinite(r[5])), key=lambda r: -r[5])[:5]
     lines += table("| section | ξ paper | ξ shortest | ξ congestion | utilisation | P(found occupied) | wait [s] |",
@@ -295,6 +317,8 @@ def congestion_markdown(pred, rows: list[tuple], pairs: list[tuple], note: str |
         which = "loaded trips" if any(p[2] == "loaded" for p in pairs) else "trips"
         lines += ["", f"Predicted mean trip time of the {which}: {tt.mean():.1f} s (from {tt.min():.1f} to "
                   f"{tt.max():.1f} s)." if len(tt) else ""]
+        if len(tt):
+            lines[-1] += fluctuation_text(pred)
     elif pairs:
         lines += ["", f"No trip time is predicted: the fixed point {pred.status} (`congestion_pairs.csv` keeps the "
                   "last iterate's, with that status in every row; `congestion.csv` holds the last iterate too)."]

@@ -18,6 +18,7 @@ from ...network import RoadNetwork
 from ...shortest_ways import SswCache
 from . import blocking as _blocking_mod
 from . import refusals as _refusals_mod
+from . import fluctuation as _fluctuation_mod
 from . import remeet as _remeet_mod
 from .blocking import (
     _end_wait_variance,
@@ -29,7 +30,7 @@ from .blocking import (
     _residual_hold,
     _spill_back,
 )
-from .decisions import _Decisions, congestion_loads, shortest_way_loads
+from .decisions import StateBudgetExceeded, _Decisions, congestion_loads, shortest_way_loads
 from .dispatch import empty_trip_shares
 from .refusals import _admitted_rates, _refusal_holds, _Refusals
 from .remeet import _Remeet
@@ -87,6 +88,8 @@ class CongestionPrediction:
     terms: dict = field(default_factory=dict)  # intermediate arrays of the last iterate (diagnostics)
     noise: float = 0.0  # largest Monte Carlo standard error σ of q over the turns (0: every pair enumerated)
     within_noise: bool = False  # converged: the last change of q within the sampled pairs' noise, not below tol
+    fluctuation: dict = field(default_factory=dict)  # the coherent fluctuation's average (:mod:`.fluctuation`)
+    fluctuation_mean_field: tuple | None = None  # (trip_time, trip_wait) of the mean field, when averaged
 
     @property
     def status_text(self) -> str:
@@ -230,11 +233,55 @@ def predict_congestion(
     samples: int = 20_000,
     cache: SswCache | None = None,
     progress=None,
+    fluctuation: bool = True,
 ) -> CongestionPrediction:
     """Congestion ξ, blocking and waits of a scenario's fleet without simulating it.
 
+    The fixed point below (its mean field), then in open mode, when it converged, the pairs' trip
+    times and waits averaged over the coherent fluctuation of the fleet's size (``fluctuation``;
+    :mod:`.fluctuation`: the fixed point solved at a few more rates, the law of the number of robots
+    under way from their populations; ``prediction.fluctuation`` says what was done). The loads, q,
+    holds, utilisations and waits per section are the mean field's.
+
     ``progress(done, max_iter)``, optional, is called after every pair of every iterate with the
-    iterates done so far (fractional within an iterate); ``max_iter`` bounds the iterates.
+    iterates done so far (fractional within an iterate); ``max_iter`` bounds the iterates (the
+    fluctuation's fixed points report no progress of their own).
+    """
+    net = net or RoadNetwork(scenario)
+    cache = cache or SswCache(net)
+    kw = dict(damping=damping, tol=tol, max_iter=max_iter, eps=eps, max_states=max_states, samples=samples,
+              cache=cache)
+    fp = _mean_field(scenario, net, arrival_rate=arrival_rate, progress=progress, **kw)
+    if not (fluctuation and _fluctuation_mod.COHERENT_FLUCTUATION and scenario.simulation.mode == "open"
+            and fp.status == "converged"):
+        return fp
+    try:
+        info = _fluctuation_mod.coherent_average(
+            fp, net, lambda rate: _mean_field(scenario, net, arrival_rate=rate, progress=None, **kw))
+    except StateBudgetExceeded as exc:
+        info = {"applied": False, "note": f"the fluctuation's fixed points not computed: {exc}"}
+    if info.get("applied"):
+        fp.fluctuation_mean_field = (fp.trip_time, fp.trip_wait)
+        fp.trip_time, fp.trip_wait = info.pop("trip_time"), info.pop("trip_wait")
+    fp.fluctuation = info
+    return fp
+
+
+def _mean_field(
+    scenario,
+    net: RoadNetwork,
+    *,
+    arrival_rate: float | None,
+    damping: float,
+    tol: float,
+    max_iter: int,
+    eps: float,
+    max_states: int,
+    samples: int,
+    cache: SswCache,
+    progress,
+) -> CongestionPrediction:
+    """The fixed point of :func:`predict_congestion` at one rate (its mean field).
 
     The fixed point (docs/loads.md, "Congestion loads") iterates, damped:
 
@@ -281,9 +328,7 @@ def predict_congestion(
     tasks; the nearest-robot assignment is not modelled); dwell is spent at docks, which
     never block. Stops with ``saturated`` as soon as a utilisation reaches 1.
     """
-    net = net or RoadNetwork(scenario)
     cfg = scenario.simulation
-    cache = cache or SswCache(net)
     m, n = net.n_arcs, net.n_nodes
     ad = cfg.traffic_control == "avoid-deadlocks"
     first = "plan" if ad else "shortest"

@@ -1,0 +1,145 @@
+"""The coherent fluctuation of the fleet's size (loads/congestion/fluctuation.py; issue 11, heavy traffic)."""
+
+from __future__ import annotations
+
+import math
+import os
+import sys
+
+import numpy as np
+import pytest
+
+from robotraffic.loads.congestion import fluctuation as fl
+from robotraffic.loads.congestion import predict_congestion
+
+sys.path.insert(0, os.path.dirname(__file__))
+from test_congestion import MERGE22, ONE_SECTION, _open, _toy_open  # noqa: E402
+
+
+def _birth_death(lam: float, departures, n_max: int = 4000) -> tuple[float, float]:
+    """Mean and variance of the exact birth–death law π(N) ∝ Π_{k ≤ N} λ / d(k) (detailed balance)."""
+    n = np.arange(n_max)
+    logp = np.concatenate([[0.0], np.cumsum(np.log(lam / departures(n[1:])))])
+    p = np.exp(logp - logp.max())
+    p /= p.sum()
+    mean = float((n * p).sum())
+    return mean, float(((n - mean) ** 2 * p).sum())
+
+
+@pytest.mark.parametrize("t0, b, lam", [(30.0, 0.0, 3.0), (30.0, 0.3, 2.0), (30.0, 0.5, 1.5)])
+def test_population_law_is_the_birth_death_of_the_robots_under_way(t0, b, lam):
+    # Births λ, deaths d(N) = N / T(N) with T(N) = T0 + b N (each robot under way slows the others): at κ = 1
+    # the diffusion law must be the birth–death's. b = 0 is M/G/∞ (Poisson, variance = mean); with the
+    # feedback the variance is N* / (1 − ε), ε = b N* / T (2.5 and 4 times the mean here). The diffusion is a
+    # continuous law on a grid: its mean sits about half a robot above the integer law's (0.47 here), the
+    # variance within 0.3 %.
+    x = np.arange(0.025, 4000.0, 0.05)
+    p = fl.population_law(lam, x, x / (t0 + b * x), 1.0)
+    mean = float((x * p).sum())
+    var = float(((x - mean) ** 2 * p).sum())
+    want_mean, want_var = _birth_death(lam, lambda n: n / (t0 + b * n))
+    assert abs(mean - want_mean) < 0.6, (mean, want_mean)
+    assert var == pytest.approx(want_var, rel=0.01)
+    if b == 0:
+        assert want_var == pytest.approx(want_mean, rel=1e-9)  # the oracle itself: Poisson
+    else:
+        n_star = lam * t0 / (1 - b * lam)
+        eps = b * n_star / (t0 + b * n_star)
+        assert want_var == pytest.approx(n_star / (1 - eps), rel=0.02)  # the linear-noise approximation
+
+
+def test_population_law_spread_is_kappa_times_the_response():
+    # The coherent mode alone: the noise scaled by κ, so near N* the variance is κ λ / d'(N*) (the linear-noise
+    # approximation; d = N / T(N) with T = T0 + b N: d' = T0 / T²). Small κ makes the law Gaussian: within 1 %.
+    t0, b, lam = 30.0, 0.3, 2.0
+    n_star = lam * t0 / (1 - b * lam)
+    slope = t0 / (t0 + b * n_star) ** 2
+    for kappa in (0.05, 0.2):
+        x = np.arange(0.0025, 600.0, 0.005)
+        p = fl.population_law(lam, x, x / (t0 + b * x), kappa)
+        mean = float((x * p).sum())
+        var = float(((x - mean) ** 2 * p).sum())
+        assert var == pytest.approx(kappa * lam / slope, rel=0.01), kappa
+    with pytest.raises(ValueError):
+        fl.population_law(lam, x, x / t0, 0.0)
+
+
+def test_local_variance_is_the_response_of_one_queue_with_its_service_fixed():
+    # The part of λ dN*/dλ that a queue's own formula holds: Pollaczek–Khinchine, L = λ² E[S²] / (2 (1 − λ E[S]))
+    # robots waiting and λ E[S] served, responds to its arrival rate with λ ∂N/∂λ = N + L / (1 − ρ) — computed
+    # here by a centred difference of the closed form, against local_variance's algebra.
+    m1, m2 = 5.0, 40.0
+    for lam in (0.05, 0.1, 0.18):
+        def pop(r):
+            return r * m1 + r**2 * m2 / (2 * (1 - r * m1))
+        h = 1e-6 * lam
+        response = lam * (pop(lam + h) - pop(lam - h)) / (2 * h)
+        waiting = lam**2 * m2 / (2 * (1 - lam * m1))
+        assert fl.local_variance(pop(lam), [(waiting, lam * m1)]) == pytest.approx(response, rel=1e-6)
+    assert fl.local_variance(3.0, []) == 3.0  # robots travelling with fixed holds: M/G/∞, the mean
+
+
+def test_quadratic_through_three_points():
+    n3 = np.array([10.0, 12.0, 15.0])
+    x = np.array([0.0, 11.0, 20.0])
+    f = lambda v: 2.0 - 0.5 * v + 0.03 * v**2  # noqa: E731
+    got = fl.quadratic_through(n3, np.array([f(n3), 2 * f(n3)]), x)
+    assert np.allclose(got, [f(x), 2 * f(x)], rtol=0, atol=1e-12)
+
+
+@pytest.mark.parametrize("rho", [0.5, 0.8])
+def test_one_queue_has_no_coherent_fluctuation(rho):
+    # A dock feeding one section (M/D/1, D = 10 s): all of N's spread is the queue's own, which its formula
+    # holds, so V_local = λ dN*/dλ and the coherent part κ is 0 up to the finite difference's error — the
+    # trip time stays the closed form ρ D / (2 (1 − ρ)) + D. The same on two Poisson streams into one server
+    # (MERGE22, two-lane sections, ρ = 0.7).
+    sc = _open(ONE_SECTION, rho / 10.0)
+    fp = predict_congestion(sc, tol=1e-9)
+    info = fp.fluctuation
+    assert not info["applied"] and info["kappa"] < 0.01, info
+    assert info["v_resp"] == pytest.approx(info["v_local"], rel=0.01)
+    assert fp.trip_time[0] == pytest.approx(10.0 + rho * 10.0 / (2 * (1 - rho)), rel=1e-6)
+    sc, net = _toy_open(MERGE22, 0.14)
+    info = predict_congestion(sc, net, tol=1e-10).fluctuation
+    assert not info["applied"] and info["kappa"] * info["v_resp"] < fl.MIN_EXCESS_VARIANCE, info
+
+
+def test_fixed_point_without_the_fluctuation_is_the_mean_field():
+    # fluctuation=False returns the fixed point as it was; with it, where the coherent mode is negligible, the
+    # same numbers and a note saying why
+    sc = _open(ONE_SECTION, 0.05)
+    a = predict_congestion(sc, tol=1e-9, fluctuation=False)
+    b = predict_congestion(sc, tol=1e-9)
+    assert a.fluctuation == {} and a.fluctuation_mean_field is None
+    assert np.array_equal(a.trip_time, b.trip_time) and np.array_equal(a.q, b.q)
+    assert "negligible" in b.fluctuation["note"]
+
+
+@pytest.mark.slow
+def test_heavy_traffic_trip_time_with_the_fleets_fluctuation_against_the_simulation():
+    # The two-lane 4 × 4 hall of bench_congestion.py at 1.35 trips/s (simulated busiest utilisation 0.75): the
+    # number of robots under way drifts as a whole (variance about 4 times its mean, correlation time about
+    # 300 s), which the mean field leaves out — its trip time was 6 % short over six seeds. 100,000 simulated
+    # trips, σ of the mean trip time by 20 batch means (about 3,700 s each, ≫ the correlation time): the
+    # prediction within the issue's 5 % (plus 3 σ), and the mean field outside 3 σ of the simulation.
+    sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "benchmarks"))
+    import bench_congestion as bc
+
+    from robotraffic.network import RoadNetwork
+    from robotraffic.sim import simulate
+
+    sc0 = bc.layout("hall4x4-l2")
+    net = RoadNetwork(sc0)
+    sc = bc.open_mode(sc0, 1.35, duration=300.0 + 100_000 / 1.35)
+    fp = predict_congestion(sc, net, tol=1e-4, eps=bc.EPS, **bc.FP_BUDGET)
+    assert fp.status == "converged" and fp.fluctuation["applied"], fp.fluctuation
+    shares = {(a, b): s for a, b, s in sc.od_pairs()}
+    weights = np.array([shares[(od.origin, od.destination)] for od in fp.per_od])
+    predicted = float(weights @ fp.trip_time)
+    mean_field = float(weights @ fp.fluctuation_mean_field[0])
+    trips = sorted((r for r in simulate(sc, net)[0].completed() if r.depart >= sc.simulation.warmup),
+                   key=lambda r: r.depart)
+    batches = np.array([b.mean() for b in np.array_split(np.array([r.arrive - r.depart for r in trips]), 20)])
+    sim, se = float(batches.mean()), float(batches.std(ddof=1) / math.sqrt(len(batches)))
+    assert abs(predicted - sim) < 0.05 * sim + 3 * se, (predicted, sim, se)
+    assert abs(mean_field - sim) > 3 * se, (mean_field, sim, se)
