@@ -247,7 +247,20 @@ def _print_row(row: dict, fp, note: str = "") -> None:
           f"{row['trav_fp']:.3f} fp; wait per trip {row['w_sim']:.2f} / {row['w_fp']:.2f} s; over the report's rows "
           f"(structural zeros left out, {row.get('rows_r', 0)} of {row['rows']}) fixed {row.get('fixed_r', math.nan):.4f}, "
           f"paper {row.get('paper_r', math.nan):.4f} (the verdict judges the table's column); fixed point "
-          f"{fp.status_text}" + (f"; {note}" if note else ""), flush=True)
+          f"{fp.status_text}; {_fluctuation_words(fp, row)}" + (f"; {note}" if note else ""), flush=True)
+
+
+def _fluctuation_words(fp, row: dict) -> str:
+    """What the fleet's coherent fluctuation did to the fixed point's trip time (``Tfp``): the mean field's
+    beside it, or why it was not applied (loads/congestion/fluctuation.py)."""
+    info = getattr(fp, "fluctuation", None) or {}
+    if not info.get("applied") or fp.fluctuation_mean_field is None:
+        return f"trip times of the mean field ({info.get('note', 'fluctuation not looked at')})"
+    rates = np.asarray(fp.rates, dtype=float)
+    mean_field = float(np.dot(rates, fp.fluctuation_mean_field[0]) / rates.sum())
+    return (f"Tfp averaged over the fleet's coherent fluctuation (sigma {math.sqrt(info['variance']):.1f} robots, "
+            f"kappa {info['kappa']:.2f}, {info['beyond']:.0%} past the expansion's capacity {info['capacity']:.3g}/s); "
+            f"the mean field's {mean_field:.1f} s ({mean_field / row['t_sim'] - 1:+.1%})")
 
 
 def _row(name: str, sc, net, cache, first: str, fp, t_fp: float, trips: int, pp: dict, sw: dict, holdout: bool) -> dict:
