@@ -32,9 +32,10 @@ VALIDATED_UTILISATION = 0.5
 within its targets (node-visit error ≤ 0.02 and ≤ the paper's / 3, trip time within 5 %): they held
 up to a predicted 0.52 on every layout measured and fail beyond on some: a stranger's two-level layout
 (a 16 m single-lane bottleneck) at a predicted 0.57 (trip time +19.0 %, node error 0.0134 — 0.032 over
-the report's rows), the two-lane halls at 0.71–0.77 (trip time 7–10 % low), the warehouse at 0.70
-(−7.4 %). Since the sixth session's correlations most layouts hold to 0.6 (the warehouse at 0.60:
-0.012, −4.7 %, where it missed by 7 % before), but not all, so the line stays. Above it a
+the report's rows), the two-lane halls at 0.71–0.77 (trip time 7–10 % low; −2 % since the eighth
+session's coherent fluctuation, docs/loads.md), the warehouse at 0.70 (−7.3 %), a one-lane hall at 0.61
+(+12.5 % with the fluctuation, the mean field's fold). Since the sixth session's correlations most layouts hold
+to 0.6 (the warehouse at 0.60: 0.012, −4.2 %, where it missed by 7 % before), but not all, so the line stays. Above it a
 converged fixed point is outside the validated range and the summary and the terminal say so."""
 
 CONGESTION_COLUMNS = ["element_type", "element", "xi_paper", "xi_shortest", "xi_congestion", "utilisation",
@@ -226,7 +227,7 @@ def congestion_warning(pred, routing: str | None = None, backlog: bool = False,
         return (f"the congestion fixed point converged{other} at a busiest utilisation of "
                 f"{utilisation_text(pred.max_utilisation)}, "
                 f"outside the range docs/loads.md validates (up to {VALIDATED_UTILISATION:g}): beyond it the fixed "
-                "point's trip times have come out more than 5 % short (the waits of heavy traffic under-predicted), "
+                "point's trip times have come out up to 10 % off and more either way, "
                 "its utilisations off by a fifth or more either way, and it has converged where the fleet could not "
                 "carry the traffic, "
                 "so read its loads and trip times as rough and simulate to know")
@@ -300,8 +301,8 @@ def congestion_markdown(pred, rows: list[tuple], pairs: list[tuple], note: str |
     if outside_validated(pred):
         lines[-2] += (f" That is above {VALIDATED_UTILISATION:g}, the busiest utilisation up to which docs/loads.md "
                       "(\"Measured\") found the fixed point within its targets; beyond it its trip times have come "
-                      "out more than 5 % off (on the two-lane halls −2 % at a simulated busiest 0.75, −9 % at 0.84; "
-                      "+12 % on a single-lane hall at 0.61), its utilisations off by a fifth or more either way, and it has converged where "
+                      "out up to 10 % off and more (the two-lane halls −2 % at a simulated busiest 0.75 and −9 % at "
+                      "0.84, a single-lane hall +12 % at 0.61), its utilisations off by a fifth or more either way, and it has converged where "
                       "the fleet could not carry the traffic, so read the figures below as rough and simulate to know.")
     busiest = sorted((r for r in rows if r[0] == "section" and np.isfinite(r[5])), key=lambda r: -r[5])[:5]
     lines += table("| section | ξ paper | ξ shortest | ξ congestion | utilisation | P(found occupied) | wait [s] |",

@@ -139,17 +139,6 @@ def _population(fp) -> float:
     return float(np.dot(fp.rates, fp.trip_time))
 
 
-def expansion(n3: np.ndarray, y3: np.ndarray, x: np.ndarray, curved: bool = True) -> np.ndarray:
-    """:func:`quadratic_through` the three points, or with ``curved`` False the least-squares line through
-    them (one per row of ``y3``), at ``x``."""
-    if curved:
-        return quadratic_through(n3, y3, x)
-    y3 = np.asarray(y3, dtype=float)
-    dn = n3 - n3.mean()
-    slope = (y3 - y3.mean(axis=-1, keepdims=True)) @ dn / float(dn @ dn)
-    return np.asarray(np.multiply.outer(y3.mean(axis=-1), np.ones_like(x)) + np.multiply.outer(slope, x - n3.mean()))
-
-
 def coherent_average(base, net: RoadNetwork, solve: Callable[[float], object]) -> dict:
     """The pairs' trip times and waits averaged over the coherent fluctuation of the fleet's size (module
     text), from the converged fixed point ``base`` at its rate and ``solve(rate)`` — the fixed point at
@@ -175,18 +164,18 @@ def coherent_average(base, net: RoadNetwork, solve: Callable[[float], object]) -
         info["note"] = f"coherent fluctuation negligible (variance {kappa * v_resp:.2f} robots²)"
         return info
     t3 = n3 / np.array([f.arrival_rate for f in pts])  # the mean trip time, T = N* / λ
-    # the expansion: the quadratic through the three points where it is convex, else (a sampled fixed point's
-    # noise can bend three close points the other way) the least-squares line; never below the trip's travel
-    # and crossings (the mean field's trip time less its waits), nor, below a convex parabola's vertex, rising
-    # again towards N = 0 (the vertex's value there)
+    # the expansion: the quadratic through the three points, monotone — a convex one is not followed below its
+    # vertex (towards N = 0 it would rise again: the vertex's value there), a concave one (a sampled fixed
+    # point's noise can bend three close points so) not above its vertex (the value there beyond) — and never
+    # below the trip's travel and crossings (the mean field's trip time less its waits)
     a, b = np.polyfit(n3 - n0, t3, 2)[:2]
-    curved = bool(a > 0)
-    vertex = n0 - b / (2 * a) if curved else 0.0
+    vertex = n0 - b / (2 * a) if a != 0 else math.inf
+    lo_n, hi_n = (vertex, math.inf) if a > 0 else (-math.inf, vertex)
     free = float(np.dot(base.rates, base.trip_time - base.trip_wait)) / lam
     free_pairs = (base.trip_time - base.trip_wait)[:, None]
 
     def mean_time(xs: np.ndarray) -> np.ndarray:
-        return np.maximum(expansion(n3, t3, np.maximum(xs, vertex), curved), free)
+        return np.maximum(quadratic_through(n3, t3, np.clip(xs, lo_n, hi_n)), free)
 
     # d(N) = N / T(N) on a first grid to find the expansion's capacity (the maximum of d)
     coarse = np.arange(LAW_STEP / 2, 20 * n0 + 200, LAW_STEP)
@@ -203,13 +192,13 @@ def coherent_average(base, net: RoadNetwork, solve: Callable[[float], object]) -
     d = np.where(inside, x / mean_time(xi), capacity)
     p = population_law(lam, x, d, kappa)
     tp3 = np.stack([f.trip_time for f in pts], axis=-1)  # (pairs, 3)
-    t_pairs = np.maximum(expansion(n3, tp3, np.maximum(xi, vertex), curved), free_pairs)
+    t_pairs = np.maximum(quadratic_through(n3, tp3, np.clip(xi, lo_n, hi_n)), free_pairs)
     t_pairs = t_pairs * np.where(inside, 1.0, x / n_cap)  # (pairs, grid)
     t_avg = t_pairs @ p
     w_avg = base.trip_wait + (t_avg - base.trip_time)
     mean_n = float((x * p).sum())
     info.update(applied=True, variance=float(((x - mean_n) ** 2 * p).sum()), mean_n=mean_n, capacity=capacity,
-                curved=curved,
+                curved=bool(a > 0),
                 beyond=float(p[~inside].sum()), trip_time=np.asarray(t_avg, dtype=float),
                 trip_wait=np.asarray(w_avg, dtype=float),
                 note=f"trip times averaged over the fleet's coherent fluctuation (σ {math.sqrt(kappa * v_resp):.1f} robots)")
