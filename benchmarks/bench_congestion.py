@@ -335,6 +335,12 @@ def main() -> None:
     ap.add_argument("--seeds", default="", help="comma-separated seeds: each rate simulated with each, rows the means "
                     "(default: the layout's seed, one run)")
     args = ap.parse_args()
+    try:
+        rates = [float(x) for x in args.rates.split(",")] if args.rates else None
+    except ValueError:
+        ap.error(f"--rates {args.rates}: comma-separated numbers (trips per second)")
+    if rates is not None and not all(math.isfinite(r) and r > 0 for r in rates):
+        ap.error(f"--rates {args.rates}: every arrival rate must be a number greater than 0 (trips per second)")
     global SIM_CACHE, FP_ONLY
     SIM_CACHE, FP_ONLY = args.cache, args.fp_only
     FP_BUDGET.update(max_states=args.fp_max_states, samples=args.fp_samples)
@@ -343,7 +349,7 @@ def main() -> None:
           "status      it   sim_s   fp_s  misses")
     table = []
     for name in args.layouts.split(","):
-        table += run(name, args.trips, args.quick, [float(x) for x in args.rates.split(",")] if args.rates else None,
+        table += run(name, args.trips, args.quick, rates,
                      args.holdout, [int(x) for x in args.seeds.split(",")] if args.seeds else None)
     if args.figure:
         figure(args.figure, table)

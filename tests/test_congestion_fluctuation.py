@@ -143,3 +143,25 @@ def test_heavy_traffic_trip_time_with_the_fleets_fluctuation_against_the_simulat
     sim, se = float(batches.mean()), float(batches.std(ddof=1) / math.sqrt(len(batches)))
     assert abs(predicted - sim) < 0.05 * sim + 3 * se, (predicted, sim, se)
     assert abs(mean_field - sim) > 3 * se, (mean_field, sim, se)
+
+
+def test_summary_says_what_the_fluctuation_did_and_where_to_read_about_it():
+    # The paper's workspace in open mode at 0.2 trips/s (a predicted busiest 0.60): the summary's sentence gives the
+    # mean field's mean trip time over the pairs (the same mean as the summary's "Predicted mean trip time") and how
+    # much longer the averaged ones are, and names a section of docs/loads.md that exists (a stranger found the
+    # reference broken).
+    from robotraffic.report.congestion_tables import fluctuation_text
+    from robotraffic.scenario import load_scenario
+
+    root = os.path.join(os.path.dirname(__file__), "..")
+    sc0 = load_scenario(os.path.join(root, "scenarios", "paper-four-docks.yaml"))
+    sc = sc0.model_copy(update={"simulation": sc0.simulation.model_copy(update={"mode": "open", "arrival_rate": 0.2})})
+    fp = predict_congestion(sc)
+    assert fp.fluctuation["applied"], fp.fluctuation
+    mean_field = float(np.mean(fp.fluctuation_mean_field[0]))
+    longer = float(np.mean(fp.trip_time)) / mean_field - 1
+    assert longer > 0
+    text = fluctuation_text(fp)
+    assert f"alone gives {mean_field:.1f} s (these are {longer:.1%} longer)" in text, text
+    title = text.split('docs/loads.md, "')[1].split('"')[0]
+    assert f"**{title}**" in open(os.path.join(root, "docs", "loads.md"), encoding="utf-8").read(), title

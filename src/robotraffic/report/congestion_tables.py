@@ -240,11 +240,15 @@ def fluctuation_text(pred) -> str:
     info = getattr(pred, "fluctuation", None) or {}
     mean_field = getattr(pred, "fluctuation_mean_field", None)
     if info.get("applied") and mean_field is not None:
-        rates = np.asarray(pred.rates, dtype=float)
-        more = float(np.dot(rates, pred.trip_time) / np.dot(rates, mean_field[0]) - 1)
-        text = (f" They are averaged over the slow, coherent fluctuation of the number of robots under way (σ "
-                f"{math.sqrt(info['variance']):.1f} robots beyond what each queue's own randomness gives; "
-                f"docs/loads.md, \"The fleet's size fluctuates\"): {more:+.1%} on the fixed point at the mean load.")
+        # the same mean over the pairs as the sentence before it (open mode: every pair a trip)
+        mf = float(np.mean(mean_field[0]))
+        more = float(np.mean(pred.trip_time)) / mf - 1
+        text = (f" They are averaged over the slow swings of the number of robots under way (the fleet as a whole "
+                f"speeding up and slowing down, σ {math.sqrt(info['variance']):.1f} robots around "
+                f"{info['mean_n']:.1f}, a spread no single queue's formula contains; docs/loads.md, \"The fleet's "
+                f"size fluctuates coherently\"): the fixed point at the mean load alone gives "
+                f"{mf:.1f} s (these are {abs(more):.1%} "
+                f"{'longer' if more >= 0 else 'shorter'}).")
         if info.get("beyond", 0.0) >= 0.01:
             text += (f" For {info['beyond']:.0%} of the time the fleet is then at the network's capacity as the fixed "
                      f"point finds it ({info['capacity']:.3g} {rate_unit(pred)}), robots queueing beyond it: the trip "

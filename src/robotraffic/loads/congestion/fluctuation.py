@@ -197,9 +197,10 @@ def coherent_average(base, net: RoadNetwork, solve: Callable[[float], object]) -
     t_avg = t_pairs @ p
     w_avg = base.trip_wait + (t_avg - base.trip_time)
     mean_n = float((x * p).sum())
-    info.update(applied=True, variance=float(((x - mean_n) ** 2 * p).sum()), mean_n=mean_n, capacity=capacity,
+    info_var = float(((x - mean_n) ** 2 * p).sum())
+    info.update(applied=True, variance=info_var, mean_n=mean_n, capacity=capacity,
                 curved=bool(a > 0),
                 beyond=float(p[~inside].sum()), trip_time=np.asarray(t_avg, dtype=float),
                 trip_wait=np.asarray(w_avg, dtype=float),
-                note=f"trip times averaged over the fleet's coherent fluctuation (σ {math.sqrt(kappa * v_resp):.1f} robots)")
+                note=f"trip times averaged over the fleet's coherent fluctuation (σ {math.sqrt(info_var):.1f} robots)")
     return info
