@@ -238,21 +238,22 @@ def test_fixed_point_reports_saturation_past_rho_one():
 
 
 def test_fixed_point_converges_and_tends_to_the_shortest_way_at_light_traffic():
+    # the mean field's iteration: the fleet's fluctuation (tested apart) would only add two fixed points a call
     sc = parse_scenario(hall_document(3, 3))
     net = RoadNetwork(sc)
     light = predict_congestion(sc.model_copy(update={"simulation": sc.simulation.model_copy(
-        update={"mode": "open", "arrival_rate": 1e-6})}), net)
+        update={"mode": "open", "arrival_rate": 1e-6})}), net, fluctuation=False)
     assert light.status == "converged"
     for od in light.per_od:
         sw = shortest_way_loads(net, od.origin, od.destination, first="plan")
         assert np.max(np.abs(od.node_xi - sw.node_xi)) < 1e-4
     fp = predict_congestion(sc.model_copy(update={"simulation": sc.simulation.model_copy(
-        update={"mode": "open", "arrival_rate": 0.2})}), net, tol=1e-6)
+        update={"mode": "open", "arrival_rate": 0.2})}), net, tol=1e-6, fluctuation=False)
     assert fp.status == "converged" and fp.iterations < 100
     assert fp.history[-1][1] < 1e-6
     assert 0.1 < fp.max_utilisation < 0.5
     again = predict_congestion(sc.model_copy(update={"simulation": sc.simulation.model_copy(
-        update={"mode": "open", "arrival_rate": 0.2})}), net, tol=1e-6)
+        update={"mode": "open", "arrival_rate": 0.2})}), net, tol=1e-6, fluctuation=False)
     assert np.array_equal(again.q, fp.q)  # deterministic
 
 
@@ -846,12 +847,13 @@ def test_monte_carlo_sigma_of_q_is_the_spread_over_seeds():
     """`_mc_sigma_q` (the binomial standard error of the others' occupancy term of q from a sampled pair)
     against brute force: the spread of that term over 60 independent seeds. The sample SD of 60 draws has
     a relative standard error 1/sqrt(2·59) = 0.092; the pooled ratio over the turns is held to 4 of them."""
+    # the mean field's iteration: the fleet's fluctuation (tested apart) would only add two fixed points a call
     from robotraffic.loads.congestion.fixed_point import _mc_sigma_q
 
     sc = parse_scenario(hall_document(3, 3))
     net = RoadNetwork(sc)
     fp = predict_congestion(sc.model_copy(update={"simulation": sc.simulation.model_copy(
-        update={"mode": "open", "arrival_rate": 0.3})}))
+        update={"mode": "open", "arrival_rate": 0.3})}), fluctuation=False)
     o, d, _ = sc.od_pairs()[0]
     hold = np.ones(net.n_arcs)
     runs = [congestion_loads(net, o, d, fp.q, method="monte-carlo", samples=400, seed=k) for k in range(60)]
@@ -871,13 +873,14 @@ def test_fixed_point_with_sampled_pairs_stops_within_their_noise():
     """With every pair sampled the iteration stops once each change of q is within NOISE_Z κ σ (σ the
     sampled pairs' standard error of q): the status says so, and the answer is the exact enumeration's
     within that bound."""
+    # the mean field's iteration: the fleet's fluctuation (tested apart) would only add two fixed points a call
     from robotraffic.loads.congestion import fixed_point as C
 
     sc = parse_scenario(hall_document(3, 3))
     sc = sc.model_copy(update={"simulation": sc.simulation.model_copy(update={"mode": "open", "arrival_rate": 0.3})})
-    exact = predict_congestion(sc)
+    exact = predict_congestion(sc, fluctuation=False)
     assert exact.status == "converged" and exact.noise == 0.0 and not exact.within_noise
-    fp = predict_congestion(sc, max_states=1, samples=2000, max_iter=60)
+    fp = predict_congestion(sc, max_states=1, samples=2000, max_iter=60, fluctuation=False)
     assert fp.status == "converged" and fp.within_noise and fp.noise > 0
     assert fp.status_text.startswith("converged within the Monte Carlo noise σ = ")
     assert fp.iterations < 60
