@@ -165,3 +165,15 @@ def test_summary_says_what_the_fluctuation_did_and_where_to_read_about_it():
     assert f"alone gives {mean_field:.1f} s (these are {longer:.1%} longer)" in text, text
     title = text.split('docs/loads.md, "')[1].split('"')[0]
     assert f"**{title}**" in open(os.path.join(root, "docs", "loads.md"), encoding="utf-8").read(), title
+
+
+def test_summary_says_when_the_fixed_point_stops_converging_just_above_the_rate():
+    # the one reason not to average that a reader must hear of: the trip times are the mean load's, likely short
+    from types import SimpleNamespace
+
+    from robotraffic.report.congestion_tables import fluctuation_text
+
+    near = SimpleNamespace(fluctuation={"applied": False, "reason": fl.NEAR_CAPACITY}, fluctuation_mean_field=None)
+    assert f"stops converging within {fl.DERIVATIVE_STEP:.0%} of this rate" in fluctuation_text(near)
+    quiet = SimpleNamespace(fluctuation={"applied": False, "reason": fl.NEGLIGIBLE}, fluctuation_mean_field=None)
+    assert fluctuation_text(quiet) == ""

@@ -22,6 +22,7 @@ from pathlib import Path
 
 import numpy as np
 
+from ..loads.congestion.fluctuation import DERIVATIVE_STEP, NEAR_CAPACITY
 from ..loads.result import section_loads
 from ..network import RoadNetwork
 from .csvio import write_csv
@@ -254,9 +255,9 @@ def fluctuation_text(pred) -> str:
                      f"point finds it ({info['capacity']:.3g} {rate_unit(pred)}), robots queueing beyond it: the trip "
                      "times depend on that capacity, which the fixed point can put too low on single-lane layouts.")
         return text
-    if str(info.get("note", "")).startswith("within"):
-        return (" The fixed point stops converging within 2 % of this rate: the fleet's fluctuation has no steady "
-                "law there, and these trip times (the mean load's) are likely short.")
+    if info.get("reason") == NEAR_CAPACITY:
+        return (f" The fixed point stops converging within {DERIVATIVE_STEP:.0%} of this rate: the fleet's fluctuation "
+                "has no steady law there, and these trip times (the mean load's) are likely short.")
     return ""
 
 

@@ -259,7 +259,8 @@ def predict_congestion(
         info = _fluctuation_mod.coherent_average(
             fp, net, lambda rate: _mean_field(scenario, net, arrival_rate=rate, progress=None, **kw))
     except StateBudgetExceeded as exc:
-        info = {"applied": False, "note": f"the fluctuation's fixed points not computed: {exc}"}
+        info = {"applied": False, "reason": _fluctuation_mod.STATE_BUDGET,
+                "note": f"the fluctuation's fixed points not computed: {exc}"}
     if info.get("applied"):
         fp.fluctuation_mean_field = (fp.trip_time, fp.trip_wait)
         fp.trip_time, fp.trip_wait = info.pop("trip_time"), info.pop("trip_wait")

@@ -62,6 +62,11 @@ COHERENT_FLUCTUATION = True  # False: the mean field alone (as before 2026-12-24
 DERIVATIVE_STEP = 0.02  # relative step of the rate for V_resp = λ dN*/dλ (a centred difference)
 MIN_EXCESS_VARIANCE = 1.0  # robots²: a coherent mode of less than one robot's spread is left out
 LAW_STEP = 0.05  # robots: the grid of the law p(N)
+# why :func:`coherent_average` did not average (its ``reason``)
+NEAR_CAPACITY = "near capacity"  # the fixed point stops converging within DERIVATIVE_STEP of the rate
+NO_CAPACITY_ABOVE = "no capacity above"  # the mean field's expansion has no capacity above the rate
+NEGLIGIBLE = "negligible"  # the coherent part's variance below MIN_EXCESS_VARIANCE
+STATE_BUDGET = "state budget"  # its fixed points past the reports' state budget (set by predict_congestion)
 
 
 def local_variance(n_star: float, queues: list[tuple[float, float]]) -> float:
@@ -142,7 +147,9 @@ def _population(fp) -> float:
 def coherent_average(base, net: RoadNetwork, solve: Callable[[float], object]) -> dict:
     """The pairs' trip times and waits averaged over the coherent fluctuation of the fleet's size (module
     text), from the converged fixed point ``base`` at its rate and ``solve(rate)`` — the fixed point at
-    another rate. Returns a dict: ``applied`` (bool), ``note`` (why not, or what), ``n_star``, ``v_local``,
+    another rate. Returns a dict: ``applied`` (bool), ``note`` (why not, or what), ``reason`` when not applied
+    (:data:`NEAR_CAPACITY`, :data:`NO_CAPACITY_ABOVE`, :data:`NEGLIGIBLE`; :data:`STATE_BUDGET`
+    from :func:`~.fixed_point.predict_congestion`), ``n_star``, ``v_local``,
     ``v_resp``, ``kappa``, and when applied ``variance`` and ``mean_n`` (of the law p, robots), ``capacity``
     (trips per second, the expansion's), ``beyond`` (the mass of p past it), ``trip_time`` and ``trip_wait``
     (arrays per pair, seconds)."""
@@ -151,6 +158,7 @@ def coherent_average(base, net: RoadNetwork, solve: Callable[[float], object]) -
     info: dict = {"applied": False, "n_star": n0}
     lo, hi = solve(lam * (1 - DERIVATIVE_STEP)), solve(lam * (1 + DERIVATIVE_STEP))
     if hi.status != "converged" or lo.status != "converged":
+        info["reason"] = NEAR_CAPACITY
         info["note"] = (f"within {DERIVATIVE_STEP:.0%} of the rate at which the fixed point stops converging: "
                         "no steady law of the fleet's fluctuation (the mean field's trip times, likely short)")
         return info
@@ -161,6 +169,7 @@ def coherent_average(base, net: RoadNetwork, solve: Callable[[float], object]) -
     kappa = max(0.0, 1.0 - v_local / v_resp) if v_resp > 0 else 0.0
     info.update(v_local=float(v_local), v_resp=float(v_resp), kappa=float(kappa))
     if kappa * v_resp < MIN_EXCESS_VARIANCE:
+        info["reason"] = NEGLIGIBLE
         info["note"] = f"coherent fluctuation negligible (variance {kappa * v_resp:.2f} robots²)"
         return info
     t3 = n3 / np.array([f.arrival_rate for f in pts])  # the mean trip time, T = N* / λ
@@ -183,6 +192,7 @@ def coherent_average(base, net: RoadNetwork, solve: Callable[[float], object]) -
     i_cap = int(np.argmax(d_coarse))
     n_cap, capacity = float(coarse[i_cap]), float(d_coarse[i_cap])
     if not lam < capacity or n_cap <= n0:
+        info["reason"] = NO_CAPACITY_ABOVE
         info["note"] = (f"the mean field's expansion puts the capacity at {capacity:.4g}/s, not above the rate: "
                         "no steady law of the fleet's fluctuation (the mean field's trip times, likely short)")
         return info
@@ -199,7 +209,6 @@ def coherent_average(base, net: RoadNetwork, solve: Callable[[float], object]) -
     mean_n = float((x * p).sum())
     info_var = float(((x - mean_n) ** 2 * p).sum())
     info.update(applied=True, variance=info_var, mean_n=mean_n, capacity=capacity,
-                curved=bool(a > 0),
                 beyond=float(p[~inside].sum()), trip_time=np.asarray(t_avg, dtype=float),
                 trip_wait=np.asarray(w_avg, dtype=float),
                 note=f"trip times averaged over the fleet's coherent fluctuation (σ {math.sqrt(info_var):.1f} robots)")
