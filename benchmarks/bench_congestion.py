@@ -215,7 +215,7 @@ def run(name: str, trips: int, quick: bool, rates: list[float] | None = None, ho
         row = {k: (float(np.mean([r[k] for r in per_seed])) if isinstance(v, float) else v)
                for k, v in per_seed[0].items()}
         row["trips"] = sum(r["trips"] for r in per_seed)
-        row["halted"] = any(r["halted"] for r in per_seed)
+        row["halted"] = ", ".join(sorted({h for r in per_seed for h in r["halted"].split(", ") if h}))
         t_sd = float(np.std([r["t_sim"] for r in per_seed], ddof=1))
         row["seed"] = ",".join(str(r["seed"]) for r in per_seed)
         row["verdict"] = _verdict(row)
@@ -234,7 +234,7 @@ def _verdict(row: dict) -> str:
             and str(row.get("status", "converged")).startswith("converged"))
     ok_t = abs(row["t_fp"] / row["t_sim"] - 1) <= 0.05
     out = " ".join(k for k, ok in (("measured", ok_m), ("fixed", ok_f), ("time", ok_t)) if not ok) or "ok"
-    return out + (" (the simulation halted: gridlock)" if row["halted"] else "")
+    return out + (f" (the simulation halted: {row['halted']})" if row["halted"] else "")
 
 
 def _print_row(row: dict, fp, note: str = "") -> None:
@@ -294,7 +294,7 @@ def _row(name: str, sc, net, cache, first: str, fp, t_fp: float, trips: int, pp:
         "measured_t": node_visit_mae(net, cgt, res)[0] if cgt else math.nan,
         "fixed": node_visit_mae(net, fp.node_xi(), res)[0], "noise": noise, "rows": n_rows,
         "t_sim": tt_sim, "t_fp": tt_fp, "status": fp.status, "it": fp.iterations, "sec_sim": t_sim,
-        "sec_fp": t_fp, "halted": any(r.halted for r in res),
+        "sec_fp": t_fp, "halted": ", ".join(sorted({r.halt_reason for r in res if r.halted})),
         "q_sim": n_blk / max(n_dec, 1), "refused": n_ref / max(n_try, 1), "tried": n_try,
         "trav_sim": float(np.mean([len(r.path) - 1 for r in comp])),
         "trav_fp": float(sum(shares[(od.origin, od.destination)] * od.arc_traversals.sum() for od in fp.per_od)),
