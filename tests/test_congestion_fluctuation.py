@@ -168,12 +168,15 @@ def test_summary_says_what_the_fluctuation_did_and_where_to_read_about_it():
 
 
 def test_summary_says_when_the_fixed_point_stops_converging_just_above_the_rate():
-    # the one reason not to average that a reader must hear of: the trip times are the mean load's, likely short
+    # the two reasons not to average that a reader must hear of: the trip times are the mean load's, likely short
     from types import SimpleNamespace
 
     from robotraffic.report.congestion_tables import fluctuation_text
 
     near = SimpleNamespace(fluctuation={"applied": False, "reason": fl.NEAR_CAPACITY}, fluctuation_mean_field=None)
     assert f"stops converging within {fl.DERIVATIVE_STEP:.0%} of this rate" in fluctuation_text(near)
+    above = SimpleNamespace(fluctuation={"applied": False, "reason": fl.NO_CAPACITY_ABOVE, "capacity": 0.6473},
+                            fluctuation_mean_field=None, kinds=["trip"], arrival_rate=0.66)
+    assert "puts the network's capacity at 0.647 trips/s, not above this rate" in fluctuation_text(above)
     quiet = SimpleNamespace(fluctuation={"applied": False, "reason": fl.NEGLIGIBLE}, fluctuation_mean_field=None)
     assert fluctuation_text(quiet) == ""

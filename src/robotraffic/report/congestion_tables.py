@@ -22,7 +22,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ..loads.congestion.fluctuation import DERIVATIVE_STEP, NEAR_CAPACITY
+from ..loads.congestion.fluctuation import DERIVATIVE_STEP, NEAR_CAPACITY, NO_CAPACITY_ABOVE
 from ..loads.result import section_loads
 from ..network import RoadNetwork
 from .csvio import write_csv
@@ -258,6 +258,10 @@ def fluctuation_text(pred) -> str:
     if info.get("reason") == NEAR_CAPACITY:
         return (f" The fixed point stops converging within {DERIVATIVE_STEP:.0%} of this rate: the fleet's fluctuation "
                 "has no steady law there, and these trip times (the mean load's) are likely short.")
+    if info.get("reason") == NO_CAPACITY_ABOVE:
+        return (f" The fixed point's response to {DERIVATIVE_STEP:.0%} more or less traffic puts the network's capacity "
+                f"at {info['capacity']:.3g} {rate_unit(pred)}, not above this rate: the fleet's fluctuation has no "
+                "steady law there, and these trip times (the mean load's) are likely short.")
     return ""
 
 

@@ -150,8 +150,8 @@ def coherent_average(base, net: RoadNetwork, solve: Callable[[float], object]) -
     another rate. Returns a dict: ``applied`` (bool), ``note`` (why not, or what), ``reason`` when not applied
     (:data:`NEAR_CAPACITY`, :data:`NO_CAPACITY_ABOVE`, :data:`NEGLIGIBLE`; :data:`STATE_BUDGET`
     from :func:`~.fixed_point.predict_congestion`), ``n_star``, ``v_local``,
-    ``v_resp``, ``kappa``, and when applied ``variance`` and ``mean_n`` (of the law p, robots), ``capacity``
-    (trips per second, the expansion's), ``beyond`` (the mass of p past it), ``trip_time`` and ``trip_wait``
+    ``v_resp``, ``kappa``, ``capacity`` (trips per second, the expansion's; also with
+    :data:`NO_CAPACITY_ABOVE`), and when applied ``variance`` and ``mean_n`` (of the law p, robots), ``beyond`` (the mass of p past it), ``trip_time`` and ``trip_wait``
     (arrays per pair, seconds)."""
     lam = float(base.arrival_rate)
     n0 = _population(base)
@@ -193,6 +193,7 @@ def coherent_average(base, net: RoadNetwork, solve: Callable[[float], object]) -
     n_cap, capacity = float(coarse[i_cap]), float(d_coarse[i_cap])
     if not lam < capacity or n_cap <= n0:
         info["reason"] = NO_CAPACITY_ABOVE
+        info["capacity"] = capacity
         info["note"] = (f"the mean field's expansion puts the capacity at {capacity:.4g}/s, not above the rate: "
                         "no steady law of the fleet's fluctuation (the mean field's trip times, likely short)")
         return info
