@@ -5,7 +5,9 @@ Run with ``.venv/bin/python benchmarks/bench_congestion.py [--trips N] [--layout
 ``--cache DIR``: each simulation kept and reused, so that a change of the model is judged on the same trips;
 ``--fp-only``: the fixed point alone, without the measured-q loads;
 ``--holdout``: the measured q of each run also judged on a second, independent run — the next seed —
-since a q measured on the very trips it is compared with absorbs part of their sampling noise).
+since a q measured on the very trips it is compared with absorbs part of their sampling noise;
+``--seeds 0,1,...``: each rate simulated once per seed, the row the mean — its node errors over all the
+seeds' trips pooled, so six seeds of 20,000 trips are judged as issue 11's "about 100,000 simulated trips").
 
 For every layout, open mode (Poisson trips split by the demand shares), the routing and
 traffic control of the scenario (shortest-unless-occupied, avoid-deadlocks by default), at
@@ -173,7 +175,8 @@ def _simulated(sc, net, name: str, trips: int):
 def run(name: str, trips: int, quick: bool, rates: list[float] | None = None, holdout: bool = False,
         seeds: list[int] | None = None) -> list[dict]:
     """The table's rows of one layout; with several ``seeds`` each rate is simulated once per seed (the fixed point
-    once) and its row is the mean over them, judged on the means (the per-seed numbers printed as comments)."""
+    once) and its row is the mean over them — the node errors of paper, shortest and fixed (and the noise) over
+    the seeds' trips pooled, the rest the means — judged on those (the per-seed numbers printed as comments)."""
     sc0 = layout(name)
     net = RoadNetwork(sc0)
     cache = SswCache(net)
@@ -205,6 +208,7 @@ def run(name: str, trips: int, quick: bool, rates: list[float] | None = None, ho
         per_seed = [_row(name, sc.model_copy(update={"seed": s}) if s is not None else sc, net, cache, first, fp, t_fp,
                          trips, pp, sw, holdout) for s in (seeds or [None])]
         if len(per_seed) == 1:
+            per_seed[0].pop("_res")
             rows.append(per_seed[0])
             _print_row(per_seed[0], fp)
             continue
@@ -218,9 +222,22 @@ def run(name: str, trips: int, quick: bool, rates: list[float] | None = None, ho
         row["halted"] = ", ".join(sorted({h for r in per_seed for h in r["halted"].split(", ") if h}))
         t_sd = float(np.std([r["t_sim"] for r in per_seed], ddof=1))
         row["seed"] = ",".join(str(r["seed"]) for r in per_seed)
+        # the node errors against the visits of all the seeds' trips pooled (issue 11's "about 100,000 simulated
+        # trips"): the mean of per-seed errors carries each run's sampling noise, which does not average out of an
+        # absolute error and so inflates both the fixed point's error and the paper's
+        pooled = [x for r in per_seed for x in r.pop("_res")]
+        seeds_fixed, seeds_paper = row["fixed"], row["paper"]
+        row["fixed"], _, row["noise"] = node_visit_mae(net, fp.node_xi(), pooled)
+        row["paper"] = node_visit_mae(net, pp, pooled)[0]
+        row["shortest"] = node_visit_mae(net, sw, pooled)[0]
+        models = [pp, sw, fp.node_xi()]  # the report's rows (as _row, --fp-only: no measured-q model)
+        row["fixed_r"], row["rows_r"], _ = node_visit_mae(net, fp.node_xi(), pooled, zero_models=models)
+        row["paper_r"] = node_visit_mae(net, pp, pooled, zero_models=models)[0]
         row["verdict"] = _verdict(row)
         rows.append(row)
-        _print_row(row, fp, f"mean of {len(per_seed)} seeds ({row['seed']}); T sim sd between seeds {t_sd:.1f} s, "
+        _print_row(row, fp, f"mean of {len(per_seed)} seeds ({row['seed']}), the node errors (paper, short, fixed, "
+                             f"noise, the report's rows) over their {row['trips']} trips pooled (the mean of the seeds' own errors: fixed "
+                             f"{seeds_fixed:.4f}, paper {seeds_paper:.4f}); T sim sd between seeds {t_sd:.1f} s, "
                              f"its standard error {t_sd / math.sqrt(len(per_seed)):.1f} s")
     return rows
 
@@ -306,6 +323,7 @@ def _row(name: str, sc, net, cache, first: str, fp, t_fp: float, trips: int, pp:
     row["fixed_r"], row["rows_r"], _ = node_visit_mae(net, fp.node_xi(), res, zero_models=models)
     row["paper_r"] = node_visit_mae(net, pp, res, zero_models=models)[0]
     row["verdict"] = _verdict(row)
+    row["_res"] = res  # run() pools several seeds' visits
     if holdout:  # the measured q of this run judged on an independent run (another seed): no in-sample fit
         res2 = simulate(sc.model_copy(update={"seed": sc.seed + 1}), net)
         row["measured_out"] = node_visit_mae(net, cg, res2)[0]
@@ -333,7 +351,7 @@ def main() -> None:
     ap.add_argument("--cache", default="", help="keep each simulation in this folder and reuse it (same trips)")
     ap.add_argument("--fp-only", action="store_true", help="the fixed point only, no measured-q loads")
     ap.add_argument("--seeds", default="", help="comma-separated seeds: each rate simulated with each, rows the means "
-                    "(default: the layout's seed, one run)")
+                    "(node errors: over the seeds' trips pooled; default: the layout's seed, one run)")
     args = ap.parse_args()
     try:
         rates = [float(x) for x in args.rates.split(",")] if args.rates else None
