@@ -115,6 +115,33 @@ def test_fixed_point_without_the_fluctuation_is_the_mean_field():
     assert "negligible" in b.fluctuation["note"]
 
 
+def test_warm_started_fixed_point_is_the_cold_one_in_fewer_iterates():
+    # The fluctuation's fixed points at λ (1 ± 2 %) start from the one at λ (`_mean_field(start=...)`): the same
+    # fixed point to the tolerance, reached in fewer iterates; the start's own arrays are not changed. The paper's
+    # workspace in open mode at 0.2 trips/s (refusals and re-meetings in the state), a tolerance of 1e-9.
+    from robotraffic.loads.congestion import fixed_point as fpm
+    from robotraffic.network import RoadNetwork
+    from robotraffic.scenario import load_scenario
+    from robotraffic.sim.routing import SswCache
+
+    sc0 = load_scenario(os.path.join(os.path.dirname(__file__), "..", "scenarios", "paper-four-docks.yaml"))
+    sc = sc0.model_copy(update={"simulation": sc0.simulation.model_copy(update={"mode": "open", "arrival_rate": 0.2})})
+    net = RoadNetwork(sc)
+    kw = dict(damping=0.7, tol=1e-9, max_iter=400, eps=1e-9, max_states=200_000, samples=20_000, cache=SswCache(net),
+              progress=None)
+    base = fpm._mean_field(sc, net, arrival_rate=None, **kw)
+    kept_q, kept_meet = base.q.copy(), {t: v.copy() for t, v in base.terms["meet"].items()}
+    cold = fpm._mean_field(sc, net, arrival_rate=0.204, **kw)
+    warm = fpm._mean_field(sc, net, arrival_rate=0.204, start=base, **kw)
+    assert cold.status == warm.status == "converged"
+    assert warm.iterations < cold.iterations, (warm.iterations, cold.iterations)
+    assert np.allclose(warm.trip_time, cold.trip_time, rtol=1e-6), (warm.trip_time, cold.trip_time)
+    assert np.abs(warm.q - cold.q).max() < 1e-7
+    assert not np.allclose(warm.trip_time, base.trip_time, rtol=1e-3)  # a different rate: a different fixed point
+    assert np.array_equal(base.q, kept_q)
+    assert all(np.array_equal(base.terms["meet"][t], v) for t, v in kept_meet.items())
+
+
 @pytest.mark.slow
 def test_heavy_traffic_trip_time_with_the_fleets_fluctuation_against_the_simulation():
     # The two-lane 4 × 4 hall of bench_congestion.py at 1.35 trips/s (simulated busiest utilisation 0.75): the

@@ -257,7 +257,7 @@ def predict_congestion(
         return fp
     try:
         info = _fluctuation_mod.coherent_average(
-            fp, net, lambda rate: _mean_field(scenario, net, arrival_rate=rate, progress=None, **kw))
+            fp, net, lambda rate: _mean_field(scenario, net, arrival_rate=rate, progress=None, start=fp, **kw))
     except StateBudgetExceeded as exc:
         info = {"applied": False, "reason": _fluctuation_mod.STATE_BUDGET,
                 "note": f"the fluctuation's fixed points not computed: {exc}"}
@@ -281,8 +281,14 @@ def _mean_field(
     samples: int,
     cache: SswCache,
     progress,
+    start: CongestionPrediction | None = None,
 ) -> CongestionPrediction:
     """The fixed point of :func:`predict_congestion` at one rate (its mean field).
+
+    ``start``: a converged fixed point of the same scenario at a nearby rate whose damped state (q, the
+    release rates, the refusals and re-meetings, the holds) the iteration starts from instead of an empty
+    network — the fluctuation's fixed points at λ (1 ± 2 %) start from the one at λ and need fewer iterates
+    to the same tolerance (open mode only: fleet mode's dispatch state is not carried).
 
     The fixed point (docs/loads.md, "Congestion loads") iterates, damped:
 
@@ -416,6 +422,18 @@ def _mean_field(
             star[t] = np.array([-1] + [refusals.first_arc(b, t) for b in range(m)])
     remeet = _Remeet(net, SswCache(net)) if _remeet_mod.REMEET else None  # its own cache: see _Refusals
     meet: dict = {}  # t -> p_t(b, a), damped as q
+    if start is not None and cfg.mode == "open":  # warm start (copies: the loop replaces their entries)
+        st = start.terms
+        q = start.q.copy()
+        hold = start.hold.copy()
+        if st.get("wait_rate") is not None:
+            wait_rate = st["wait_rate"].copy()
+        meet = {t: v.copy() for t, v in st.get("meet", {}).items()}
+        for tab, key in ((ref, "refusal_first"), (ref_alt, "refusal"), (ref_held, "refusal_held"),
+                         (ref_hold, "refusal_hold")):
+            for t, v in st.get(key, {}).items():
+                if t in tab:
+                    tab[t] = v.copy()
     cycle = None  # fleet mode without a backlog: the mean task cycle of the last iterate (dispatch of empty trips)
     fleet_capped = False  # ... and whether the fleet serves fewer tasks than are offered
     placement: dict = {}  # the idle robots' placement weights, carried from iterate to iterate

@@ -30,8 +30,9 @@ which the queues are independent and κ = 0). On one queue — a dock feeding on
 of ``test_fixed_point_on_one_section_is_the_md1_queue`` — V_local = V_resp to the finite difference's
 error and nothing changes. What is left, κ V_resp, is the coherent part: the holds' response to the load.
 
-**Where it is evaluated.** The fixed point is solved at λ (1 ± :data:`DERIVATIVE_STEP`) besides λ: V_resp
-from the centred difference, and each pair's T_p(N) as the quadratic through its three (N*, T_p) — the
+**Where it is evaluated.** The fixed point is solved at λ (1 ± :data:`DERIVATIVE_STEP`) besides λ (each
+starting from the state of the one at λ: on the two-lane 4 × 4 hall at 1.35 trips/s 14 and 17 iterates instead
+of 19 and 22, the same fixed points to the tolerance): V_resp from the centred difference, and each pair's T_p(N) as the quadratic through its three (N*, T_p) — the
 mean field's second-order expansion at the operating point (the mean trip time T(N) is the share-weighted
 sum). d(N) = N / T(N) up to its maximum, the network's capacity in that expansion; past it the network
 serves at most that rate and a trip takes T_p(N_c) N / N_c (the robots beyond it queue: Little at the
