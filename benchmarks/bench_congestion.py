@@ -91,6 +91,16 @@ def layout(name: str):
     return load_scenario(name)
 
 
+def bench_scenario(name: str):
+    """The layout's scenario as the table uses it (the paper's ξ by Monte Carlo with at most PAPER_SAMPLES trips
+    where enumeration is out of reach); with :func:`open_mode` the scenario whose digest keys the kept
+    simulations (``--cache``)."""
+    sc = layout(name)
+    if sc.loads.samples > PAPER_SAMPLES:
+        sc = sc.model_copy(update={"loads": sc.loads.model_copy(update={"samples": PAPER_SAMPLES})})
+    return sc
+
+
 def open_mode(sc, rate: float, duration: float | None = None):
     upd = {"mode": "open", "arrival_rate": rate, "warmup": 300.0}
     if duration is not None:
@@ -177,13 +187,11 @@ def run(name: str, trips: int, quick: bool, rates: list[float] | None = None, ho
     """The table's rows of one layout; with several ``seeds`` each rate is simulated once per seed (the fixed point
     once) and its row is the mean over them — the node errors of paper, shortest and fixed (and the noise) over
     the seeds' trips pooled, the rest the means — judged on those (the per-seed numbers printed as comments)."""
-    sc0 = layout(name)
+    sc0 = bench_scenario(name)
     net = RoadNetwork(sc0)
     cache = SswCache(net)
     first = "plan" if sc0.simulation.traffic_control == "avoid-deadlocks" else "shortest"
     t0 = time.perf_counter()
-    if sc0.loads.samples > PAPER_SAMPLES:  # Monte Carlo ξ where enumeration is out of reach: fewer trips
-        sc0 = sc0.model_copy(update={"loads": sc0.loads.model_copy(update={"samples": PAPER_SAMPLES})})
     paper = analytic_loads(sc0, net)
     t_paper = time.perf_counter() - t0
     pp = {(o.origin, o.destination): o.node_xi for o in paper.per_od}
