@@ -31,10 +31,10 @@ of ``test_fixed_point_on_one_section_is_the_md1_queue`` — V_local = V_resp to 
 error and nothing changes. What is left, κ V_resp, is the coherent part: the holds' response to the load.
 
 **Where it is evaluated.** The fixed point is solved at λ (1 ± :data:`DERIVATIVE_STEP`) besides λ (each
-starting from the state of the one at λ: on the two-lane 4 × 4 hall at 1.35 trips/s 14 and 17 iterates instead
-of 19 and 22, the same fixed points to the tolerance): V_resp from the centred difference, and each pair's T_p(N) as the quadratic through its three (N*, T_p) — the
-mean field's second-order expansion at the operating point (the mean trip time T(N) is the share-weighted
-sum). d(N) = N / T(N) up to its maximum, the network's capacity in that expansion; past it the network
+starting from the state of the one at λ: on the two-lane 4 × 4 hall at 1.35 trips/s 14 and 17 iterates
+instead of 19 and 22, the same fixed points to the tolerance): V_resp from the centred difference, and each
+pair's T_p(N) as the quadratic through its three (N*, T_p) — the mean field's second-order expansion at the
+operating point (the mean trip time T(N) is the share-weighted sum). d(N) = N / T(N) up to its maximum, the network's capacity in that expansion; past it the network
 serves at most that rate and a trip takes T_p(N_c) N / N_c (the robots beyond it queue: Little at the
 capacity). A prediction is the mean over p (Poisson arrivals see its time law): the pairs' trip times and
 waits (the wait takes the trip time's change; the travel and crossings are the mean field's). The loads,
@@ -152,8 +152,8 @@ def coherent_average(base, net: RoadNetwork, solve: Callable[[float], object]) -
     (:data:`NEAR_CAPACITY`, :data:`NO_CAPACITY_ABOVE`, :data:`NEGLIGIBLE`; :data:`STATE_BUDGET`
     from :func:`~.fixed_point.predict_congestion`), ``n_star``, ``v_local``,
     ``v_resp``, ``kappa``, ``capacity`` (trips per second, the expansion's; also with
-    :data:`NO_CAPACITY_ABOVE`), and when applied ``variance`` and ``mean_n`` (of the law p, robots), ``beyond`` (the mass of p past it), ``trip_time`` and ``trip_wait``
-    (arrays per pair, seconds)."""
+    :data:`NO_CAPACITY_ABOVE`), and when applied ``variance`` and ``mean_n`` (of the law p, robots),
+    ``beyond`` (the mass of p past it), ``trip_time`` and ``trip_wait`` (arrays per pair, seconds)."""
     lam = float(base.arrival_rate)
     n0 = _population(base)
     info: dict = {"applied": False, "n_star": n0}
