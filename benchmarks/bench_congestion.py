@@ -42,7 +42,10 @@ one-lane aisles, crossings of capacity 1) with options ``-l2`` (aisles of two la
 point: the paper's four-dock workspace, ``hall3x3`` and ``hall3x3-l2``; not used:
 ``hall4x4``, ``hall4x4-l2`` and ``warehouse`` (docs/loads.md says which rates).
 ``--fp-max-states`` / ``--fp-samples`` bound the fixed point's enumeration per pair (Monte
-Carlo beyond; the warehouse past 0.2 trips/s needs it on a shared machine).
+Carlo beyond; the warehouse past 0.2 trips/s needs it on a shared machine). The fixed point runs with
+``tol`` 1e-4 and ``eps`` 1e-7, coarser than the reports' defaults (1e-5, 1e-9) and faster: near the capacity
+its trip times can differ from ``robotraffic loads``' by 1–2 % (a stranger's two-lane ring at a busiest 0.82:
+72.8 s here, 71.5 s in the report).
 """
 
 from __future__ import annotations
@@ -153,7 +156,7 @@ FP_ONLY = False
 
 def _simulated(sc, net, name: str, trips: int):
     """The simulation of ``sc`` (its replications), or with ``--cache`` the one kept for it. The file is named by
-    layout, rate, trips and seed; beside it a ``.sha`` file holds a digest of the whole scenario, so a layout file
+    layout (a scenario file's name and a digest of its path), rate, trips and seed; beside it a ``.sha`` file holds a digest of the whole scenario, so a layout file
     edited since (or another file of the same name) is simulated again instead of read back. Says on stderr which
     it did (files kept before the digests were written are read back unchecked, and it says that)."""
     if not SIM_CACHE:
@@ -162,7 +165,10 @@ def _simulated(sc, net, name: str, trips: int):
     import pickle
 
     digest = hashlib.sha256(sc.model_dump_json().encode()).hexdigest()
-    path = os.path.join(SIM_CACHE, f"{os.path.basename(name)}-{sc.simulation.arrival_rate:g}-{trips}-{sc.seed}.pkl")
+    key = os.path.basename(name)
+    if os.path.isfile(name):  # a scenario file: its folder in the name too, so two files of one name keep their own
+        key += "-" + hashlib.sha256(os.path.abspath(name).encode()).hexdigest()[:8]
+    path = os.path.join(SIM_CACHE, f"{key}-{sc.simulation.arrival_rate:g}-{trips}-{sc.seed}.pkl")
     if os.path.exists(path):
         kept = open(path + ".sha").read().strip() if os.path.exists(path + ".sha") else None
         if kept in (None, digest):
@@ -283,8 +289,11 @@ def _fluctuation_words(fp, row: dict) -> str:
         return f"trip times of the mean field ({info.get('note', 'fluctuation not looked at')})"
     rates = np.asarray(fp.rates, dtype=float)
     mean_field = float(np.dot(rates, fp.fluctuation_mean_field[0]) / rates.sum())
+    lo, hi = info.get("sensitivity") or (None, None)
+    at = "/".join(f"{np.dot(rates, t) / rates.sum():.1f}" if t is not None else "none" for t in (lo, hi))
     return (f"Tfp averaged over the fleet's coherent fluctuation (sigma {math.sqrt(info['variance']):.1f} robots, "
-            f"kappa {info['kappa']:.2f}, {info['beyond']:.0%} past the expansion's capacity {info['capacity']:.3g}/s); "
+            f"kappa {info['kappa']:.2f}, {info['beyond']:.0%} past the expansion's capacity {info['capacity']:.3g}/s; "
+            f"at 2 % less / more traffic {at} s" + (" — none: past the capacity" if lo is None or hi is None else "") + "); "
             f"the mean field's {mean_field:.1f} s ({mean_field / row['t_sim'] - 1:+.1%})")
 
 

@@ -190,6 +190,9 @@ def test_summary_says_what_the_fluctuation_did_and_where_to_read_about_it():
     assert longer > 0
     text = fluctuation_text(fp)
     assert f"alone gives {mean_field:.1f} s (these are {longer:.1%} longer)" in text, text
+    # the same expansion at 2 % less and more traffic: every pair's trip time between the two
+    lo, hi = fp.fluctuation["sensitivity"]
+    assert np.all(lo < fp.trip_time) and np.all(fp.trip_time < hi), (lo, fp.trip_time, hi)
     title = text.split('docs/loads.md, "')[1].split('"')[0]
     assert f"**{title}**" in open(os.path.join(root, "docs", "loads.md"), encoding="utf-8").read(), title
 
@@ -207,3 +210,24 @@ def test_summary_says_when_the_fixed_point_stops_converging_just_above_the_rate(
     assert "puts the network's capacity at 0.647 trips/s, not above this rate" in fluctuation_text(above)
     quiet = SimpleNamespace(fluctuation={"applied": False, "reason": fl.NEGLIGIBLE}, fluctuation_mean_field=None)
     assert fluctuation_text(quiet) == ""
+
+
+def test_summary_near_the_capacity_gives_the_trip_times_at_a_little_less_and_more_traffic():
+    # more than 1 % of the law past the expansion's capacity: the margin to it and the same model's mean trip time
+    # (over the pairs, as the summary's) at SENSITIVITY_STEP less and more traffic — or no steady state
+    from types import SimpleNamespace
+
+    from robotraffic.report.congestion_tables import fluctuation_text
+
+    info = {"applied": True, "variance": 400.0, "mean_n": 90.0, "beyond": 0.28, "capacity": 1.42,
+            "sensitivity": (np.array([55.0, 60.0]), np.array([100.0, 112.0]))}
+    pred = SimpleNamespace(fluctuation=info, fluctuation_mean_field=(np.array([55.0, 59.0]), None),
+                           trip_time=np.array([63.0, 67.0]), kinds=["trip", "trip"], arrival_rate=1.38)
+    text = fluctuation_text(pred)
+    assert "For 28% of the time the fleet is then at the network's capacity" in text, text
+    assert "(1.42 trips/s, 2.9% above this rate)" in text, text
+    assert f"at {fl.SENSITIVITY_STEP:.0%} less traffic the same model gives 57.5 s, at 2% more 106.0 s." in text, text
+    info["sensitivity"] = (np.array([55.0, 60.0]), None)
+    assert "at 2% more no steady state (past the capacity)." in fluctuation_text(pred)
+    info["beyond"] = 0.005
+    assert "capacity" not in fluctuation_text(pred)

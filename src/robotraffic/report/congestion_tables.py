@@ -22,7 +22,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ..loads.congestion.fluctuation import DERIVATIVE_STEP, NEAR_CAPACITY, NO_CAPACITY_ABOVE
+from ..loads.congestion.fluctuation import DERIVATIVE_STEP, NEAR_CAPACITY, NO_CAPACITY_ABOVE, SENSITIVITY_STEP
 from ..loads.result import section_loads
 from ..network import RoadNetwork
 from .csvio import write_csv
@@ -251,9 +251,17 @@ def fluctuation_text(pred) -> str:
                 f"{mf:.1f} s (these are {abs(more):.1%} "
                 f"{'longer' if more >= 0 else 'shorter'}).")
         if info.get("beyond", 0.0) >= 0.01:
+            lo, hi = info.get("sensitivity") or (None, None)
+            step = f"{SENSITIVITY_STEP:.0%}"
+            around = ""
+            if lo is not None:
+                around = (f": at {step} less traffic the same model gives {float(np.mean(lo)):.1f} s, at {step} more "
+                          + (f"{float(np.mean(hi)):.1f} s" if hi is not None else "no steady state (past the capacity)"))
             text += (f" For {info['beyond']:.0%} of the time the fleet is then at the network's capacity as the fixed "
-                     f"point finds it ({info['capacity']:.3g} {rate_unit(pred)}), robots queueing beyond it: the trip "
-                     "times depend on that capacity, which the fixed point can put too low on single-lane layouts.")
+                     f"point finds it ({info['capacity']:.3g} {rate_unit(pred)}, "
+                     f"{info['capacity'] / pred.arrival_rate - 1:.1%} above this rate), robots queueing beyond it, so "
+                     "the trip times hang on that margin, and the fixed point's capacity can be a few per cent off "
+                     "either way (more on single-lane layouts)" + around + ".")
         return text
     if info.get("reason") == NEAR_CAPACITY:
         return (f" The fixed point stops converging within {DERIVATIVE_STEP:.0%} of this rate: the fleet's fluctuation "

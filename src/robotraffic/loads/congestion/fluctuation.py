@@ -63,6 +63,7 @@ COHERENT_FLUCTUATION = True  # False: the mean field alone (as before 2026-12-24
 DERIVATIVE_STEP = 0.02  # relative step of the rate for V_resp = λ dN*/dλ (a centred difference)
 MIN_EXCESS_VARIANCE = 1.0  # robots²: a coherent mode of less than one robot's spread is left out
 LAW_STEP = 0.05  # robots: the grid of the law p(N)
+SENSITIVITY_STEP = 0.02  # relative change of the rate for the averaged trip times' sensitivity (``sensitivity``)
 # why :func:`coherent_average` did not average (its ``reason``)
 NEAR_CAPACITY = "near capacity"  # the fixed point stops converging within DERIVATIVE_STEP of the rate
 NO_CAPACITY_ABOVE = "no capacity above"  # the mean field's expansion has no capacity above the rate
@@ -153,7 +154,10 @@ def coherent_average(base, net: RoadNetwork, solve: Callable[[float], object]) -
     from :func:`~.fixed_point.predict_congestion`), ``n_star``, ``v_local``,
     ``v_resp``, ``kappa``, ``capacity`` (trips per second, the expansion's; also with
     :data:`NO_CAPACITY_ABOVE`), and when applied ``variance`` and ``mean_n`` (of the law p, robots),
-    ``beyond`` (the mass of p past it), ``trip_time`` and ``trip_wait`` (arrays per pair, seconds)."""
+    ``beyond`` (the mass of p past it), ``trip_time`` and ``trip_wait`` (arrays per pair, seconds) and
+    ``sensitivity``: the pairs' averaged trip times from the same expansion at :data:`SENSITIVITY_STEP` less
+    and more traffic (each an array, or None where that rate reaches the capacity) — near the capacity the law's
+    tail past it scales as κ (λ + c) / (2 (c − λ)), so they say how much the prediction hangs on the margin."""
     lam = float(base.arrival_rate)
     n0 = _population(base)
     info: dict = {"applied": False, "n_star": n0}
@@ -198,20 +202,30 @@ def coherent_average(base, net: RoadNetwork, solve: Callable[[float], object]) -
         info["note"] = (f"the mean field's expansion puts the capacity at {capacity:.4g}/s, not above the rate: "
                         "no steady law of the fleet's fluctuation (the mean field's trip times, likely short)")
         return info
-    x = law_grid(n0, n_cap, lam, capacity, kappa)
-    inside = x <= n_cap
-    xi = np.minimum(x, n_cap)  # past the capacity the robots queue
-    d = np.where(inside, x / mean_time(xi), capacity)
-    p = population_law(lam, x, d, kappa)
     tp3 = np.stack([f.trip_time for f in pts], axis=-1)  # (pairs, 3)
-    t_pairs = np.maximum(quadratic_through(n3, tp3, np.clip(xi, lo_n, hi_n)), free_pairs)
-    t_pairs = t_pairs * np.where(inside, 1.0, x / n_cap)  # (pairs, grid)
-    t_avg = t_pairs @ p
+
+    def averaged(rate: float):
+        """The pairs' trip times averaged over the law at ``rate`` (below the capacity), the grid, the law and
+        which of its points lie inside the capacity."""
+        x = law_grid(n0, n_cap, rate, capacity, kappa)
+        inside = x <= n_cap
+        xi = np.minimum(x, n_cap)  # past the capacity the robots queue
+        d = np.where(inside, x / mean_time(xi), capacity)
+        p = population_law(rate, x, d, kappa)
+        t_pairs = np.maximum(quadratic_through(n3, tp3, np.clip(xi, lo_n, hi_n)), free_pairs)
+        t_pairs = t_pairs * np.where(inside, 1.0, x / n_cap)  # (pairs, grid)
+        return np.asarray(t_pairs @ p, dtype=float), x, p, inside
+
+    t_avg, x, p, inside = averaged(lam)
     w_avg = base.trip_wait + (t_avg - base.trip_time)
     mean_n = float((x * p).sum())
     info_var = float(((x - mean_n) ** 2 * p).sum())
+    # how much they hang on the margin to the capacity: the same expansion at SENSITIVITY_STEP less and more
+    # traffic (None where that reaches the capacity: no steady law)
+    sensitivity = tuple(averaged(r)[0] if r < capacity else None
+                        for r in (lam * (1 - SENSITIVITY_STEP), lam * (1 + SENSITIVITY_STEP)))
     info.update(applied=True, variance=info_var, mean_n=mean_n, capacity=capacity,
-                beyond=float(p[~inside].sum()), trip_time=np.asarray(t_avg, dtype=float),
-                trip_wait=np.asarray(w_avg, dtype=float),
+                beyond=float(p[~inside].sum()), trip_time=t_avg, trip_wait=np.asarray(w_avg, dtype=float),
+                sensitivity=sensitivity,
                 note=f"trip times averaged over the fleet's coherent fluctuation (σ {math.sqrt(info_var):.1f} robots)")
     return info
