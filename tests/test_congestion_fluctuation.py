@@ -231,3 +231,35 @@ def test_summary_near_the_capacity_gives_the_trip_times_at_a_little_less_and_mor
     assert "at 2% more no steady state (past the capacity)." in fluctuation_text(pred)
     info["beyond"] = 0.005
     assert "capacity" not in fluctuation_text(pred)
+
+
+@pytest.mark.parametrize("rho", [0.3, 0.7])
+def test_where_the_predicted_wait_is_spent(rho):
+    # One dock feeding one 10 m section: every second of wait is at the origin, the M/D/1 queue's
+    # W = ρ D / (2 (1 − ρ)) (D = 10 s); nothing at a section's end or a way on, and no coherent part (one queue).
+    from robotraffic.report.congestion_tables import wait_parts, wait_text
+
+    fp = predict_congestion(_open(ONE_SECTION, rho / 10.0), tol=1e-9)
+    parts = wait_parts(fp)
+    want = rho * 10.0 / (2 * (1 - rho))
+    assert parts["origin"] == pytest.approx(want, rel=1e-6)
+    assert parts["ahead"] == parts["way_on"] == parts["overlap"] == parts["fleet"] == 0.0
+    assert f"{want:.1f} s on average is waiting: {want:.1f} s at its origin" in wait_text(fp)
+
+
+def test_wait_parts_add_up_to_the_predicted_wait_on_the_paper_workspace():
+    # the paper's workspace in open mode at 0.2 trips/s (crossings, refusals, the fleet's fluctuation): the parts,
+    # each from its own term of the fixed point, add up to the mean predicted wait of the pairs, and the coherent
+    # part is the averaged trip times less the mean field's
+    from robotraffic.report.congestion_tables import wait_parts
+    from robotraffic.scenario import load_scenario
+
+    sc0 = load_scenario(os.path.join(os.path.dirname(__file__), "..", "scenarios", "paper-four-docks.yaml"))
+    sc = sc0.model_copy(update={"simulation": sc0.simulation.model_copy(update={"mode": "open", "arrival_rate": 0.2})})
+    fp = predict_congestion(sc)
+    w = wait_parts(fp)
+    assert w["origin"] > 0 and w["ahead"] > 0 and w["way_on"] > 0 and w["overlap"] >= 0
+    own = w["origin"] + w["ahead"] + w["way_on"] - w["overlap"]
+    assert own + w["fleet"] == pytest.approx(float(np.mean(fp.trip_wait)), rel=1e-12)
+    assert w["fleet"] == pytest.approx(float(np.mean(fp.trip_time - fp.fluctuation_mean_field[0])), rel=1e-9)
+    assert own == pytest.approx(float(np.mean(fp.fluctuation_mean_field[1])), rel=1e-9)

@@ -273,6 +273,48 @@ def fluctuation_text(pred) -> str:
     return ""
 
 
+def wait_parts(pred) -> dict:
+    """Where a trip's predicted wait is spent, seconds, the unweighted mean over the pairs the summary's mean trip
+    time is over (every pair but fleet mode's empty trips): ``origin`` at the origin until the first section is
+    free (the all-occupied wait there), ``ahead`` at sections' ends for the crossing ahead (Σ traversals × node
+    wait), ``way_on`` at decisions where every way on was not free (occupied or refused), ``overlap`` the part of
+    those two that overlaps on sections of several lanes (Σ traversals × the spill-back overlap: a robot waiting to
+    enter while the queue ahead moves on), ``fleet`` what the fleet's coherent fluctuation adds (the averaged trip
+    times less the mean field's; 0 without it) and ``total``, the mean of ``trip_wait`` = origin + ahead + way_on
+    − overlap + fleet."""
+    keep = [i for i, k in enumerate(pred.kinds) if k != "empty"]
+    absorbed = (getattr(pred, "terms", None) or {}).get("absorbed")
+    absorbed = np.zeros(len(pred.node_wait)) if absorbed is None else np.asarray(absorbed, dtype=float)
+    origin = ahead = way_on = overlap = 0.0
+    for i in keep:
+        od = pred.per_od[i]
+        origin += float(od.waits.get(-1, (0.0, 0.0))[1])
+        way_on += float(sum(w for b, (_c, w) in od.waits.items() if b >= 0))
+        ahead += float(np.dot(od.arc_traversals, pred.node_wait))
+        overlap += float(np.dot(od.arc_traversals, absorbed))
+    n = max(len(keep), 1)
+    total = float(np.mean(np.asarray(pred.trip_wait, dtype=float)[keep])) if keep else 0.0
+    parts = {"origin": origin / n, "ahead": ahead / n, "way_on": way_on / n, "overlap": overlap / n}
+    own = parts["origin"] + parts["ahead"] + parts["way_on"] - parts["overlap"]
+    parts["fleet"] = total - own if getattr(pred, "fluctuation_mean_field", None) is not None else 0.0
+    parts["total"] = total
+    return parts
+
+
+def wait_text(pred) -> str:
+    """The summary's sentence on where the predicted wait of a trip is spent (:func:`wait_parts`)."""
+    w = wait_parts(pred)
+    if w["total"] <= 0:
+        return ""
+    overlap = (f", less {w['overlap']:.1f} s where the two overlap (a robot waiting to enter a section of several "
+               "lanes while the queue ahead of it moves on)") if w["overlap"] >= 0.05 else ""
+    fleet = f"; the fleet's fluctuation adds {w['fleet']:.1f} s" if w["fleet"] else ""
+    return (f" Of a trip's time, {w['total']:.1f} s on average is waiting: {w['origin']:.1f} s at its origin for the "
+            f"first section, {w['ahead']:.1f} s at sections' ends for the crossing ahead and {w['way_on']:.1f} s at "
+            f"crossings where every way on was taken or refused{overlap}{fleet} (waits per trip; the table's are per "
+            "pass of a section).")
+
+
 def congestion_markdown(pred, rows: list[tuple], pairs: list[tuple], note: str | None,
                         routing: str | None = None, backlog: bool = False,
                         carried: bool | str | None = None) -> str:
@@ -318,8 +360,8 @@ def congestion_markdown(pred, rows: list[tuple], pairs: list[tuple], note: str |
     if outside_validated(pred):
         lines[-2] += (f" That is above {VALIDATED_UTILISATION:g}, the busiest utilisation up to which docs/loads.md "
                       "(\"Measured\") found the fixed point within its targets; beyond it its trip times have come "
-                      "out up to 10 % off and more (the two-lane halls −2 % at a simulated busiest 0.75 and −9 % at "
-                      "0.84, a single-lane hall +12 % at 0.61), its utilisations off by a fifth or more either way, and it has converged where "
+                      "out up to 10 % off and more (the two-lane halls within 3 % up to a simulated busiest 0.78, 4–9 % "
+                      "short at 0.82–0.84, a single-lane hall +13 % at 0.61), its utilisations off by a fifth or more either way, and it has converged where "
                       "the fleet could not carry the traffic, so read the figures below as rough and simulate to know.")
     busiest = sorted((r for r in rows if r[0] == "section" and np.isfinite(r[5])), key=lambda r: -r[5])[:5]
     lines += table("| section | ξ paper | ξ shortest | ξ congestion | utilisation | P(found occupied) | wait [s] |",
@@ -336,7 +378,7 @@ def congestion_markdown(pred, rows: list[tuple], pairs: list[tuple], note: str |
         lines += ["", f"Predicted mean trip time of the {which}: {tt.mean():.1f} s (from {tt.min():.1f} to "
                   f"{tt.max():.1f} s)." if len(tt) else ""]
         if len(tt):
-            lines[-1] += fluctuation_text(pred)
+            lines[-1] += fluctuation_text(pred) + wait_text(pred)
     elif pairs:
         lines += ["", f"No trip time is predicted: the fixed point {pred.status} (`congestion_pairs.csv` keeps the "
                   "last iterate's, with that status in every row; `congestion.csv` holds the last iterate too)."]
