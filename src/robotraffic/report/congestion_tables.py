@@ -302,15 +302,21 @@ def wait_parts(pred) -> dict:
 
 
 def wait_text(pred) -> str:
-    """The summary's sentence on where the predicted wait of a trip is spent (:func:`wait_parts`)."""
+    """The summary's sentence on where the predicted wait of a trip is spent (:func:`wait_parts`; two decimals
+    below one second, so that small parts still add up to the total as printed, near enough)."""
     w = wait_parts(pred)
     if w["total"] <= 0:
         return ""
-    overlap = (f", less {w['overlap']:.1f} s where the two overlap (a robot waiting to enter a section of several "
+    d = 2 if w["total"] < 1 else 1
+
+    def s(x: float) -> str:
+        return f"{x:.{d}f} s"
+
+    overlap = (f", less {s(w['overlap'])} where the two overlap (a robot waiting to enter a section of several "
                "lanes while the queue ahead of it moves on)") if w["overlap"] >= 0.05 else ""
-    fleet = f"; the fleet's fluctuation adds {w['fleet']:.1f} s" if w["fleet"] else ""
-    return (f" Of a trip's time, {w['total']:.1f} s on average is waiting: {w['origin']:.1f} s at its origin for the "
-            f"first section, {w['ahead']:.1f} s at sections' ends for the crossing ahead and {w['way_on']:.1f} s at "
+    fleet = f"; the fleet's fluctuation adds {s(w['fleet'])}" if w["fleet"] else ""
+    return (f" Of a trip's time, {s(w['total'])} on average is waiting: {s(w['origin'])} at its origin for the "
+            f"first section, {s(w['ahead'])} at sections' ends for the crossing ahead and {s(w['way_on'])} at "
             f"crossings where every way on was taken or refused{overlap}{fleet} (waits per trip; the table's are per "
             "pass of a section).")
 
