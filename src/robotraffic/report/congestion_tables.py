@@ -375,7 +375,11 @@ def congestion_markdown(pred, rows: list[tuple], pairs: list[tuple], note: str |
                    [f"| {r[1]} | {r[2]:.3f} | {r[3]:.3f} | {r[4]:.3f} | {r[5]:.2f} | {r[6]:.3f} | {r[7]:.2f} |"
                     for r in busiest], "No section carries traffic.")
     if busiest:
-        lines += ["", "P(found occupied): the chance that a robot bound for the section finds it not free; wait: "
+        lines += ["", "Utilisation: robots per lane in the busier direction (on a single-lane section both directions "
+                  "together; the simulation's \"Busiest places\" "
+                  "divides a section's robots by its lanes summed over both directions, so there a two-way section "
+                  "of several lanes reads lower); P(found occupied): the chance that a robot bound for the section "
+                  "finds it not free; wait: "
                   "seconds per pass a robot waits at the section's end for the place ahead — the wait to enter a "
                   "section is spent at the end of the one before it, and counted there."]
     if pairs and pred.status == "converged":
