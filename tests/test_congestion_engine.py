@@ -175,15 +175,16 @@ def test_engines_take_the_first_sections_own_release_rates(monkeypatch, numba):
 
 
 def test_fixed_point_is_the_reference_fixed_point():
-    """predict_congestion with the engine and with the reference swapped in: the same iterates."""
+    """predict_congestion with the engine and with the reference swapped in: the same iterates (the mean field's:
+    the fleet's fluctuation repeats them at two more rates, through the same engine)."""
     sc = parse_scenario(hall_document(3, 3))
     sc = sc.model_copy(update={"simulation": sc.simulation.model_copy(update={"mode": "open", "arrival_rate": 0.3})})
     net = RoadNetwork(sc)
-    new = cg.predict_congestion(sc, net)
+    new = cg.predict_congestion(sc, net, fluctuation=False)
     saved = cg_fixed_point._Decisions, cg_fixed_point.congestion_loads
     cg_fixed_point._Decisions, cg_fixed_point.congestion_loads = ref._Decisions, ref.reference_congestion_loads
     try:
-        old = cg.predict_congestion(sc, net)
+        old = cg.predict_congestion(sc, net, fluctuation=False)
     finally:
         cg_fixed_point._Decisions, cg_fixed_point.congestion_loads = saved
     assert new.status == old.status == "converged" and new.iterations == old.iterations

@@ -408,7 +408,7 @@ def test_the_path_table_gives_each_period_and_says_the_default_robot(tmp_path, c
     doc["localization"]["paths"].append({"id": "trig", "control_points": [[0, 0], [40, 0]], "speed": 1.0,
                                          "period": 0.1, "trigger": True})
     doc["localization"]["tolerance"]["along"] = 0.01
-    code, _, err = run_cli(capsys, "uncertainty", write_yaml(tmp_path, doc), "--out", tmp_path / "u")
+    code, _, err = run_cli(capsys, "uncertainty", write_yaml(tmp_path, doc), "--out", tmp_path / "u", "--no-figures")
     assert code == 0, err
     text = (tmp_path / "u" / "summary.md").read_text()
     assert "| v50 | 40.0 | 0.5 | 1 | " in text and "| trig | 40.0 | 1 | 0.1 (triggered) | " in text, text
@@ -416,7 +416,8 @@ def test_the_path_table_gives_each_period_and_says_the_default_robot(tmp_path, c
     assert "A triggered path fixes as soon as σ across reaches the tolerance" in text
     assert "no `robot:` section" not in text
     doc.pop("robot")
-    code, _, err = run_cli(capsys, "uncertainty", write_yaml(tmp_path, doc, "b.yaml"), "--out", tmp_path / "b")
+    code, _, err = run_cli(capsys, "uncertainty", write_yaml(tmp_path, doc, "b.yaml"), "--out", tmp_path / "b",
+                           "--no-figures")
     assert code == 0, err
     assert "**The scenario has no `robot:` section**, so these are the default robot's errors" in \
         (tmp_path / "b" / "summary.md").read_text()
