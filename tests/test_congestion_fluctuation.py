@@ -204,7 +204,7 @@ def test_summary_says_when_the_fixed_point_stops_converging_just_above_the_rate(
     from robotraffic.report.congestion_tables import fluctuation_text
 
     near = SimpleNamespace(fluctuation={"applied": False, "reason": fl.NEAR_CAPACITY}, fluctuation_mean_field=None)
-    assert f"stops converging within {fl.DERIVATIVE_STEP:.0%} of this rate" in fluctuation_text(near)
+    assert f"stops converging at {fl.DERIVATIVE_STEP:.0%} more traffic than this" in fluctuation_text(near)
     above = SimpleNamespace(fluctuation={"applied": False, "reason": fl.NO_CAPACITY_ABOVE, "capacity": 0.6473},
                             fluctuation_mean_field=None, kinds=["trip"], arrival_rate=0.66)
     assert "puts the network's capacity at 0.647 trips/s, not above this rate" in fluctuation_text(above)
@@ -263,3 +263,30 @@ def test_wait_parts_add_up_to_the_predicted_wait_on_the_paper_workspace():
     assert own + w["fleet"] == pytest.approx(float(np.mean(fp.trip_wait)), rel=1e-12)
     assert w["fleet"] == pytest.approx(float(np.mean(fp.trip_time - fp.fluctuation_mean_field[0])), rel=1e-9)
     assert own == pytest.approx(float(np.mean(fp.fluctuation_mean_field[1])), rel=1e-9)
+
+
+def test_the_runs_own_trip_times_beside_the_predicted_ones():
+    # simulated_pair_times: per (origin, destination, kind) the completed trips after the warm-up (empty trips and
+    # warm-up trips left out); simulated_text: unweighted means over the pairs both have, the prediction's error
+    from types import SimpleNamespace
+
+    from robotraffic.report.congestion_tables import simulated_pair_times, simulated_text
+    from robotraffic.sim.records import TripRecord
+
+    net = SimpleNamespace(node_ids=["A", "B", "C"])
+
+    def trip(kind, o, d, depart, arrive, wait):
+        return TripRecord(0, 0, 0, kind, o, d, depart, arrive, 1.0, wait, 0, (o, d))
+
+    trips = [trip("loaded", 0, 1, 50.0, 90.0, 1.0),  # in the warm-up: left out
+             trip("loaded", 0, 1, 150.0, 190.0, 4.0), trip("loaded", 0, 1, 200.0, 260.0, 8.0),
+             trip("empty", 1, 0, 300.0, 320.0, 0.0), trip("loaded", 1, 2, 400.0, 430.0, 3.0)]
+    run = SimpleNamespace(warmup=100.0, completed=lambda: trips)
+    sim = simulated_pair_times(net, [run])
+    assert sim == {("A", "B", "loaded"): (50.0, 6.0, 2), ("B", "C", "loaded"): (30.0, 3.0, 1)}
+    pairs = [("A", "B", "loaded", 45.0, 5.0, "converged"), ("B", "C", "loaded", 33.0, 2.0, "converged"),
+             ("C", "A", "loaded", 99.0, 9.0, "converged")]  # no simulated trip: not in the comparison
+    text = simulated_text(pairs, sim)
+    assert "over the 2 pairs it completed trips of (3 trips after the warm-up): 40.0 s a trip, 4.5 s of it " \
+           "waiting, against 39.0 s and 3.5 s predicted for the same pairs (the prediction -2.5%)." in text, text
+    assert simulated_text(pairs, {}) == "" and simulated_text(pairs, None) == ""

@@ -517,7 +517,13 @@ def write_report(
                 loc_figs = write_loc_figures(tmp, scenario, studies)
             parts += [loc_markdown(scenario, studies, loc_figs, st.speed_caps, overlay=critical is not None), ""]
         if res is not None and (st.congestion is not None or st.congestion_note):
-            from .congestion_tables import congestion_markdown, congestion_rows, pair_rows, write_congestion_csvs
+            from .congestion_tables import (
+                congestion_markdown,
+                congestion_rows,
+                pair_rows,
+                simulated_pair_times,
+                write_congestion_csvs,
+            )
 
             rows = pairs = []
             if st.congestion is not None:
@@ -527,7 +533,8 @@ def write_report(
             parts += [congestion_markdown(st.congestion, rows, pairs, st.congestion_note,
                                           routing=scenario.simulation.routing,
                                           backlog=scenario.simulation.mode == "fleet" and scenario.simulation.fleet.backlog,
-                                          carried=run_carried(st)),
+                                          carried=run_carried(st),
+                                          simulated=simulated_pair_times(net, st.runs) if st.runs else None),
                       ""]
         from ..interchange.graphml import export_graphml
 

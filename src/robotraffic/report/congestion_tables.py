@@ -228,10 +228,9 @@ def congestion_warning(pred, routing: str | None = None, backlog: bool = False,
         return (f"the congestion fixed point converged{other} at a busiest utilisation of "
                 f"{utilisation_text(pred.max_utilisation)}, "
                 f"outside the range docs/loads.md validates (up to {VALIDATED_UTILISATION:g}): beyond it the fixed "
-                "point's trip times have come out up to 10 % off and more either way, "
-                "its utilisations off by a fifth or more either way, and it has converged where the fleet could not "
-                "carry the traffic, "
-                "so read its loads and trip times as rough and simulate to know")
+                "point's trip times have come out 10 % or more off either way on some layouts — several times too "
+                "short where the fleet saturates at a lower rate than the model does — and its utilisations off by "
+                "a fifth or more, so read its loads and trip times as rough and simulate to know")
     return None
 
 
@@ -258,18 +257,22 @@ def fluctuation_text(pred) -> str:
                 around = (f": at {step} less traffic the same model gives {float(np.mean(lo)):.1f} s, at {step} more "
                           + (f"{float(np.mean(hi)):.1f} s" if hi is not None else "no steady state (past the capacity)"))
             text += (f" For {info['beyond']:.0%} of the time the fleet is then at the network's capacity as the fixed "
-                     f"point finds it ({info['capacity']:.3g} {rate_unit(pred)}, "
+                     f"point's expansion around this rate puts it ({info['capacity']:.3g} {rate_unit(pred)}, "
                      f"{info['capacity'] / pred.arrival_rate - 1:.1%} above this rate), robots queueing beyond it, so "
-                     "the trip times hang on that margin, and the fixed point's capacity can be a few per cent off "
-                     "either way (more on single-lane layouts)" + around + ".")
+                     "the trip times hang on that margin, and the fixed point's capacity can be off either way, by a "
+                     "few per cent on two-lane layouts and far more on single-lane ones" + around + ".")
         return text
     if info.get("reason") == NEAR_CAPACITY:
-        return (f" The fixed point stops converging within {DERIVATIVE_STEP:.0%} of this rate: the fleet's fluctuation "
-                "has no steady law there, and these trip times (the mean load's) are likely short.")
+        where = " and ".join(info.get("failed") or ["more"])
+        return (f" The fixed point stops converging at {DERIVATIVE_STEP:.0%} {where} traffic than this: the network is "
+                "close to its capacity as the model finds it (the fleet's may be lower), the slow swings of the "
+                "number of robots under way cannot be averaged over, and these trip times, the mean load's alone, "
+                "can be far too short — simulate to know.")
     if info.get("reason") == NO_CAPACITY_ABOVE:
         return (f" The fixed point's response to {DERIVATIVE_STEP:.0%} more or less traffic puts the network's capacity "
-                f"at {info['capacity']:.3g} {rate_unit(pred)}, not above this rate: the fleet's fluctuation has no "
-                "steady law there, and these trip times (the mean load's) are likely short.")
+                f"at {info['capacity']:.3g} {rate_unit(pred)}, not above this rate: the slow swings of the number of "
+                "robots under way cannot be averaged over, and these trip times, the mean load's alone, can be far "
+                "too short — simulate to know.")
     return ""
 
 
@@ -301,7 +304,7 @@ def wait_parts(pred) -> dict:
     return parts
 
 
-def wait_text(pred) -> str:
+def wait_text(pred, noun: str = "trip") -> str:
     """The summary's sentence on where the predicted wait of a trip is spent (:func:`wait_parts`; two decimals
     below one second, so that small parts still add up to the total as printed, near enough)."""
     w = wait_parts(pred)
@@ -315,18 +318,53 @@ def wait_text(pred) -> str:
     overlap = (f", less {s(w['overlap'])} where the two overlap (a robot waiting to enter a section of several "
                "lanes while the queue ahead of it moves on)") if w["overlap"] >= 0.05 else ""
     fleet = f"; the fleet's fluctuation adds {s(w['fleet'])}" if w["fleet"] else ""
-    return (f" Of a trip's time, {s(w['total'])} on average is waiting: {s(w['origin'])} at its origin for the "
+    return (f" Of a {noun}'s time, {s(w['total'])} on average is waiting: {s(w['origin'])} at its origin for the "
             f"first section, {s(w['ahead'])} at sections' ends for the crossing ahead and {s(w['way_on'])} at "
-            f"crossings where every way on was taken or refused{overlap}{fleet} (waits per trip; the table's are per "
-            "pass of a section).")
+            "crossings where no next section was free ("
+            + ("occupied, or refused by the deadlock avoidance" if "refusal" in (getattr(pred, "terms", None) or {})
+               else "all occupied") + f"), waiting for one{overlap}{fleet} (waits per trip; the table's are per pass "
+            "of a section).")
+
+
+def simulated_pair_times(net: RoadNetwork, runs) -> dict:
+    """(origin id, destination id, kind) → (mean trip time, mean wait, trips), seconds, over the completed trips
+    of the runs that appeared after their warm-up (fleet mode's empty trips left out)."""
+    acc: dict = {}
+    for res in runs:
+        for r in res.completed():
+            if r.depart < res.warmup or r.kind == "empty":
+                continue
+            a = acc.setdefault((net.node_ids[r.origin], net.node_ids[r.destination], r.kind), [0.0, 0.0, 0])
+            a[0] += r.arrive - r.depart
+            a[1] += r.wait
+            a[2] += 1
+    return {k: (t / n, w / n, n) for k, (t, w, n) in acc.items()}
+
+
+def simulated_text(pairs: list[tuple], simulated: dict | None) -> str:
+    """The summary's sentence setting the predicted trip time and wait beside the run's own simulation: both as
+    unweighted means over the pairs the simulation completed trips of (the predicted mean of the sentence before
+    it is over every pair)."""
+    if not simulated:
+        return ""
+    both = [(p[3], p[4], simulated[(p[0], p[1], p[2])]) for p in pairs if (p[0], p[1], p[2]) in simulated]
+    if not both:
+        return ""
+    t_fp, w_fp = float(np.mean([b[0] for b in both])), float(np.mean([b[1] for b in both]))
+    t_sim, w_sim = float(np.mean([b[2][0] for b in both])), float(np.mean([b[2][1] for b in both]))
+    trips = sum(b[2][2] for b in both)
+    return (f" This run's simulation, over the {len(both)} pairs it completed trips of ({trips} trips after the "
+            f"warm-up): {t_sim:.1f} s a trip, {w_sim:.1f} s of it waiting, against {t_fp:.1f} s and {w_fp:.1f} s "
+            f"predicted for the same pairs (the prediction {t_fp / t_sim - 1:+.1%}).")
 
 
 def congestion_markdown(pred, rows: list[tuple], pairs: list[tuple], note: str | None,
                         routing: str | None = None, backlog: bool = False,
-                        carried: bool | str | None = None) -> str:
+                        carried: bool | str | None = None, simulated: dict | None = None) -> str:
     """The summary's "Loads under congestion" part, from the rows of the two CSVs (``routing``: the
     scenario's simulation routing; under another than shortest-unless-occupied the part says so;
-    ``carried``: as :func:`congestion_warning`'s, None without a simulation)."""
+    ``carried``: as :func:`congestion_warning`'s, None without a simulation; ``simulated``: the run's own trip
+    times per pair, :func:`simulated_pair_times`, set beside the predicted ones)."""
     lines = ["## Loads under congestion (predicted, before any simulation)", ""]
     if pred is None:
         lines += [f"The congestion fixed point was {note or 'not computed'}.", ""]
@@ -365,10 +403,11 @@ def congestion_markdown(pred, rows: list[tuple], pairs: list[tuple], note: str |
                           "others queue), and the figures are those of the tasks served.")
     if outside_validated(pred):
         lines[-2] += (f" That is above {VALIDATED_UTILISATION:g}, the busiest utilisation up to which docs/loads.md "
-                      "(\"Measured\") found the fixed point within its targets; beyond it its trip times have come "
-                      "out up to 10 % off and more (the two-lane halls within 3 % up to a simulated busiest 0.78, 4–9 % "
-                      "short at 0.82–0.84, a single-lane hall +13 % at 0.61), its utilisations off by a fifth or more either way, and it has converged where "
-                      "the fleet could not carry the traffic, so read the figures below as rough and simulate to know.")
+                      "(\"Measured\") found the fixed point within its targets on every layout measured; beyond it "
+                      "its trip times have come out within 3 % on some layouts and 10 % or more off either way on "
+                      "others — several times too short where the fleet saturates at a lower rate than the model "
+                      "does — and its utilisations off by a fifth or more either way, so read the figures below as "
+                      "rough and simulate to know.")
     busiest = sorted((r for r in rows if r[0] == "section" and np.isfinite(r[5])), key=lambda r: -r[5])[:5]
     lines += table("| section | ξ paper | ξ shortest | ξ congestion | utilisation | P(found occupied) | wait [s] |",
                    "|---|---:|---:|---:|---:|---:|---:|",
@@ -378,17 +417,21 @@ def congestion_markdown(pred, rows: list[tuple], pairs: list[tuple], note: str |
         lines += ["", "Utilisation: robots per lane in the busier direction (on a single-lane section both directions "
                   "together; the simulation's \"Busiest places\" "
                   "divides a section's robots by its lanes summed over both directions, so there a two-way section "
-                  "of several lanes reads lower); P(found occupied): the chance that a robot bound for the section "
-                  "finds it not free; wait: "
-                  "seconds per pass a robot waits at the section's end for the place ahead — the wait to enter a "
-                  "section is spent at the end of the one before it, and counted there."]
+                  "of several lanes reads lower" + ("; in a saturated fixed point's last iterate above 1: more is "
+                                                    "offered than the section can carry" if pred.status == "saturated"
+                                                    else "") + "); P(found occupied): the chance that a robot bound for "
+                  "the section finds it not free; wait: seconds per pass a robot waits at the section's end for the "
+                  "crossing ahead. A robot that finds its next section not free takes another free one or waits, at "
+                  "the end of the section it is on, for one of them to free — that wait is not in this column (the "
+                  "wait per trip below gives it)."]
     if pairs and pred.status == "converged":
         tt = np.array([p[3] for p in pairs if p[2] != "empty"])
         which = "loaded trips" if any(p[2] == "loaded" for p in pairs) else "trips"
-        lines += ["", f"Predicted mean trip time of the {which}: {tt.mean():.1f} s (from {tt.min():.1f} to "
+        lines += ["", f"Predicted mean trip time of the {which}: {tt.mean():.1f} s (by pair from {tt.min():.1f} to "
                   f"{tt.max():.1f} s)." if len(tt) else ""]
         if len(tt):
-            lines[-1] += fluctuation_text(pred) + wait_text(pred)
+            lines[-1] += (fluctuation_text(pred) + wait_text(pred, "loaded trip" if which == "loaded trips" else "trip")
+                          + simulated_text([p for p in pairs if p[2] != "empty"], simulated))
     elif pairs:
         lines += ["", f"No trip time is predicted: the fixed point {pred.status} (`congestion_pairs.csv` keeps the "
                   "last iterate's, with that status in every row; `congestion.csv` holds the last iterate too)."]

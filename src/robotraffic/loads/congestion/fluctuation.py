@@ -150,7 +150,8 @@ def coherent_average(base, net: RoadNetwork, solve: Callable[[float], object]) -
     """The pairs' trip times and waits averaged over the coherent fluctuation of the fleet's size (module
     text), from the converged fixed point ``base`` at its rate and ``solve(rate)`` — the fixed point at
     another rate. Returns a dict: ``applied`` (bool), ``note`` (why not, or what), ``reason`` when not applied
-    (:data:`NEAR_CAPACITY`, :data:`NO_CAPACITY_ABOVE`, :data:`NEGLIGIBLE`; :data:`STATE_BUDGET`
+    (:data:`NEAR_CAPACITY` — with ``failed``, ["more"] and/or ["less"]: at which of the two rates the fixed point
+    did not converge —, :data:`NO_CAPACITY_ABOVE`, :data:`NEGLIGIBLE`; :data:`STATE_BUDGET`
     from :func:`~.fixed_point.predict_congestion`), ``n_star``, ``v_local``,
     ``v_resp``, ``kappa``, ``capacity`` (trips per second, the expansion's; also with
     :data:`NO_CAPACITY_ABOVE`), and when applied ``variance`` and ``mean_n`` (of the law p, robots),
@@ -164,6 +165,7 @@ def coherent_average(base, net: RoadNetwork, solve: Callable[[float], object]) -
     lo, hi = solve(lam * (1 - DERIVATIVE_STEP)), solve(lam * (1 + DERIVATIVE_STEP))
     if hi.status != "converged" or lo.status != "converged":
         info["reason"] = NEAR_CAPACITY
+        info["failed"] = [w for w, f in (("less", lo), ("more", hi)) if f.status != "converged"]
         info["note"] = (f"within {DERIVATIVE_STEP:.0%} of the rate at which the fixed point stops converging: "
                         "no steady law of the fleet's fluctuation (the mean field's trip times, likely short)")
         return info
