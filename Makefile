@@ -22,11 +22,14 @@ demo: $(VENV)/.installed
 	$(BIN)/robotraffic run $(SCENARIO) --out reports/demo
 	@echo "report written to reports/demo/summary.md"
 
+# the suite's processes (pytest-xdist): TEST_WORKERS=0 runs it in one process, as before
+TEST_WORKERS ?= 2
+
 test: $(VENV)/.installed-test
-	$(BIN)/python -m pytest
+	$(BIN)/python -m pytest -n $(TEST_WORKERS)
 
 test-slow: $(VENV)/.installed-test
-	$(BIN)/python -m pytest -m slow
+	$(BIN)/python -m pytest -n $(TEST_WORKERS) -m slow
 
 bench: $(VENV)/.installed-test
 	$(BIN)/python benchmarks/bench_loads.py
