@@ -247,27 +247,43 @@ def test_where_the_predicted_wait_is_spent(rho):
     assert f"{want:.1f} s on average is waiting: {want:.1f} s at its origin" in wait_text(fp)
 
 
-def test_wait_parts_add_up_to_the_predicted_wait_on_the_paper_workspace():
-    # the paper's workspace in open mode at 0.2 trips/s (crossings, refusals, the fleet's fluctuation): the parts,
-    # each from its own term of the fixed point, add up to the mean predicted wait of the pairs, and the coherent
-    # part is the averaged trip times less the mean field's
-    from robotraffic.report.congestion_tables import wait_parts
+@pytest.mark.parametrize("name, rate", [("paper-four-docks", 0.2), ("paper-production", 0.1)])
+def test_wait_parts_add_up_to_the_predicted_wait_per_trip(name, rate):
+    # open mode on the paper's workspace at 0.2 trips/s (equal shares) and the production scenario at 0.1 (shares 6,
+    # 1 and 0.5: a mean over the pairs is not one per trip), with crossings, refusals and the fleet's fluctuation: the
+    # parts, each from its own term of the fixed point, add up to the mean predicted wait per trip (the pairs
+    # weighted by the scenario's demand shares), the coherent part is the averaged trip times less the mean field's,
+    # and the summary's predicted mean trip time is the per-trip one
+    from robotraffic.report.congestion_tables import congestion_markdown, pair_rows, wait_parts
     from robotraffic.scenario import load_scenario
 
-    sc0 = load_scenario(os.path.join(os.path.dirname(__file__), "..", "scenarios", "paper-four-docks.yaml"))
-    sc = sc0.model_copy(update={"simulation": sc0.simulation.model_copy(update={"mode": "open", "arrival_rate": 0.2})})
+    sc0 = load_scenario(os.path.join(os.path.dirname(__file__), "..", "scenarios", f"{name}.yaml"))
+    sc = sc0.model_copy(update={"simulation": sc0.simulation.model_copy(update={"mode": "open", "arrival_rate": rate})})
     fp = predict_congestion(sc)
+    assert fp.status == "converged" and fp.fluctuation_mean_field is not None
     w = wait_parts(fp)
     assert w["origin"] > 0 and w["ahead"] > 0 and w["way_on"] > 0 and w["overlap"] >= 0
     own = w["origin"] + w["ahead"] + w["way_on"] - w["overlap"]
-    assert own + w["fleet"] == pytest.approx(float(np.mean(fp.trip_wait)), rel=1e-12)
-    assert w["fleet"] == pytest.approx(float(np.mean(fp.trip_time - fp.fluctuation_mean_field[0])), rel=1e-9)
-    assert own == pytest.approx(float(np.mean(fp.fluctuation_mean_field[1])), rel=1e-9)
+    if sc.demand:
+        share = {(d.from_, d.to): d.share for d in sc.demand}
+        weights = [share[(od.origin, od.destination)] for od in fp.per_od]
+    else:  # every ordered pair of docks, equal shares
+        weights = [1.0] * len(fp.per_od)
+    assert own + w["fleet"] == pytest.approx(float(np.average(fp.trip_wait, weights=weights)), rel=1e-12)
+    assert w["fleet"] == pytest.approx(float(np.average(fp.trip_time - fp.fluctuation_mean_field[0],
+                                                        weights=weights)), rel=1e-9)
+    assert own == pytest.approx(float(np.average(fp.fluctuation_mean_field[1], weights=weights)), rel=1e-9)
+    per_trip = float(np.average(fp.trip_time, weights=weights))
+    if name == "paper-production":
+        assert abs(per_trip - float(np.mean(fp.trip_time))) > 0.1  # the case guards the weighting
+    text = congestion_markdown(fp, [], pair_rows(fp), None)
+    assert f"Predicted mean trip time of the trips: {per_trip:.1f} s (per trip" in text, text
 
 
 def test_the_runs_own_trip_times_beside_the_predicted_ones():
     # simulated_pair_times: per (origin, destination, kind) the completed trips after the warm-up (empty trips and
-    # warm-up trips left out); simulated_text: unweighted means over the pairs both have, the prediction's error
+    # warm-up trips left out); simulated_text: means per trip over the pairs both have (each pair weighted by its
+    # simulated trips, the prediction too), the prediction's error
     from types import SimpleNamespace
 
     from robotraffic.report.congestion_tables import simulated_pair_times, simulated_text
@@ -287,6 +303,8 @@ def test_the_runs_own_trip_times_beside_the_predicted_ones():
     pairs = [("A", "B", "loaded", 45.0, 5.0, "converged"), ("B", "C", "loaded", 33.0, 2.0, "converged"),
              ("C", "A", "loaded", 99.0, 9.0, "converged")]  # no simulated trip: not in the comparison
     text = simulated_text(pairs, sim)
-    assert "over the 2 pairs it completed trips of (3 trips after the warm-up): 40.0 s a trip, 4.5 s of it " \
-           "waiting, against 39.0 s and 3.5 s predicted for the same pairs (the prediction -2.5%)." in text, text
+    # simulated (2 × 50 + 30) / 3 = 43.3 s, (2 × 6 + 3) / 3 = 5.0 s; predicted (2 × 45 + 33) / 3 = 41.0 s,
+    # (2 × 5 + 2) / 3 = 4.0 s; 41 / 43.33 − 1 = −5.4 %
+    assert "over the 2 pairs it completed trips of (3 trips after the warm-up): 43.3 s a trip, 5.0 s of it " \
+           "waiting, against 41.0 s and 4.0 s predicted for the same trips (the prediction -5.4%)." in text, text
     assert simulated_text(pairs, {}) == "" and simulated_text(pairs, None) == ""

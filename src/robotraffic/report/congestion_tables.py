@@ -234,15 +234,34 @@ def congestion_warning(pred, routing: str | None = None, backlog: bool = False,
     return None
 
 
+def trip_weights(pred) -> tuple[list[int], np.ndarray]:
+    """The entries of ``pred`` the summary's per-trip means are over (every pair but fleet mode's empty trips) and
+    their weights, the pairs' rates over their sum (trips/s or tasks/s): a mean over them is the mean per trip the
+    traffic offered drives, as the simulation's mean trip time is (an unweighted mean over the pairs is not, where
+    the demand's shares differ)."""
+    keep = [i for i, k in enumerate(pred.kinds) if k != "empty"]
+    rates = getattr(pred, "rates", None)
+    w = np.asarray([float(rates[i]) for i in keep] if rates is not None else np.ones(len(keep)), dtype=float)
+    if not len(w) or w.sum() <= 0:
+        w = np.ones(len(keep))
+    return keep, w / max(w.sum(), 1e-300)
+
+
+def per_trip(pred, values) -> float:
+    """The per-trip mean of per-entry ``values`` (seconds) over :func:`trip_weights`."""
+    keep, w = trip_weights(pred)
+    return float(np.dot(w, np.asarray(values, dtype=float)[keep])) if keep else 0.0
+
+
 def fluctuation_text(pred) -> str:
     """A sentence on the trip times' average over the fleet's coherent fluctuation (``pred.fluctuation``,
     :mod:`robotraffic.loads.congestion.fluctuation`), or "" when it was not looked at or is negligible."""
     info = getattr(pred, "fluctuation", None) or {}
     mean_field = getattr(pred, "fluctuation_mean_field", None)
     if info.get("applied") and mean_field is not None:
-        # the same mean over the pairs as the sentence before it (open mode: every pair a trip)
-        mf = float(np.mean(mean_field[0]))
-        more = float(np.mean(pred.trip_time)) / mf - 1
+        # the same mean per trip as the sentence before it
+        mf = per_trip(pred, mean_field[0])
+        more = per_trip(pred, pred.trip_time) / mf - 1
         text = (f" They are averaged over the slow swings of the number of robots under way (the fleet as a whole "
                 f"speeding up and slowing down, σ {math.sqrt(info['variance']):.1f} robots around "
                 f"{info['mean_n']:.1f}, a spread no single queue's formula contains; docs/loads.md, \"The fleet's "
@@ -254,8 +273,8 @@ def fluctuation_text(pred) -> str:
             step = f"{SENSITIVITY_STEP:.0%}"
             around = ""
             if lo is not None:
-                around = (f": at {step} less traffic the same model gives {float(np.mean(lo)):.1f} s, at {step} more "
-                          + (f"{float(np.mean(hi)):.1f} s" if hi is not None else "no steady state (past the capacity)"))
+                around = (f": at {step} less traffic the same model gives {per_trip(pred, lo):.1f} s, at {step} more "
+                          + (f"{per_trip(pred, hi):.1f} s" if hi is not None else "no steady state (past the capacity)"))
             text += (f" For {info['beyond']:.0%} of the time the fleet is then at the network's capacity as the fixed "
                      f"point's expansion around this rate puts it ({info['capacity']:.3g} {rate_unit(pred)}, "
                      f"{info['capacity'] / pred.arrival_rate - 1:.1%} above this rate), robots queueing beyond it, so "
@@ -277,27 +296,26 @@ def fluctuation_text(pred) -> str:
 
 
 def wait_parts(pred) -> dict:
-    """Where a trip's predicted wait is spent, seconds, the unweighted mean over the pairs the summary's mean trip
-    time is over (every pair but fleet mode's empty trips): ``origin`` at the origin until the first section is
+    """Where a trip's predicted wait is spent, seconds, the mean per trip (:func:`trip_weights`: the pairs weighted
+    by their rates; fleet mode's empty trips left out), as the summary's mean trip time: ``origin`` at the origin until the first section is
     free (the all-occupied wait there), ``ahead`` at sections' ends for the crossing ahead (Σ traversals × node
     wait), ``way_on`` at decisions where every way on was not free (occupied or refused), ``overlap`` the part of
     those two that overlaps on sections of several lanes (Σ traversals × the spill-back overlap: a robot waiting to
     enter while the queue ahead moves on), ``fleet`` what the fleet's coherent fluctuation adds (the averaged trip
     times less the mean field's; 0 without it) and ``total``, the mean of ``trip_wait`` = origin + ahead + way_on
     − overlap + fleet."""
-    keep = [i for i, k in enumerate(pred.kinds) if k != "empty"]
+    keep, weights = trip_weights(pred)
     absorbed = (getattr(pred, "terms", None) or {}).get("absorbed")
     absorbed = np.zeros(len(pred.node_wait)) if absorbed is None else np.asarray(absorbed, dtype=float)
     origin = ahead = way_on = overlap = 0.0
-    for i in keep:
+    for i, share in zip(keep, weights):
         od = pred.per_od[i]
-        origin += float(od.waits.get(-1, (0.0, 0.0))[1])
-        way_on += float(sum(w for b, (_c, w) in od.waits.items() if b >= 0))
-        ahead += float(np.dot(od.arc_traversals, pred.node_wait))
-        overlap += float(np.dot(od.arc_traversals, absorbed))
-    n = max(len(keep), 1)
-    total = float(np.mean(np.asarray(pred.trip_wait, dtype=float)[keep])) if keep else 0.0
-    parts = {"origin": origin / n, "ahead": ahead / n, "way_on": way_on / n, "overlap": overlap / n}
+        origin += share * float(od.waits.get(-1, (0.0, 0.0))[1])
+        way_on += share * float(sum(w for b, (_c, w) in od.waits.items() if b >= 0))
+        ahead += share * float(np.dot(od.arc_traversals, pred.node_wait))
+        overlap += share * float(np.dot(od.arc_traversals, absorbed))
+    total = per_trip(pred, pred.trip_wait)
+    parts = {"origin": origin, "ahead": ahead, "way_on": way_on, "overlap": overlap}
     own = parts["origin"] + parts["ahead"] + parts["way_on"] - parts["overlap"]
     parts["fleet"] = total - own if getattr(pred, "fluctuation_mean_field", None) is not None else 0.0
     parts["total"] = total
@@ -342,20 +360,22 @@ def simulated_pair_times(net: RoadNetwork, runs) -> dict:
 
 
 def simulated_text(pairs: list[tuple], simulated: dict | None) -> str:
-    """The summary's sentence setting the predicted trip time and wait beside the run's own simulation: both as
-    unweighted means over the pairs the simulation completed trips of (the predicted mean of the sentence before
-    it is over every pair)."""
+    """The summary's sentence setting the predicted trip time and wait beside the run's own simulation, both per
+    trip over the trips the simulation completed after its warm-up: the simulated mean Σ n_p t_p / Σ n_p and the
+    prediction's for the same trips Σ n_p T_p / Σ n_p (n_p the pair's completed trips, t_p their mean, T_p its
+    predicted trip time), so that the demand the run happened to draw weighs both alike."""
     if not simulated:
         return ""
     both = [(p[3], p[4], simulated[(p[0], p[1], p[2])]) for p in pairs if (p[0], p[1], p[2]) in simulated]
     if not both:
         return ""
-    t_fp, w_fp = float(np.mean([b[0] for b in both])), float(np.mean([b[1] for b in both]))
-    t_sim, w_sim = float(np.mean([b[2][0] for b in both])), float(np.mean([b[2][1] for b in both]))
-    trips = sum(b[2][2] for b in both)
+    n = np.asarray([b[2][2] for b in both], dtype=float)
+    t_fp, w_fp = (float(np.dot(n, [b[k] for b in both]) / n.sum()) for k in (0, 1))
+    t_sim, w_sim = (float(np.dot(n, [b[2][k] for b in both]) / n.sum()) for k in (0, 1))
+    trips = int(n.sum())
     return (f" This run's simulation, over the {len(both)} pairs it completed trips of ({trips} trips after the "
             f"warm-up): {t_sim:.1f} s a trip, {w_sim:.1f} s of it waiting, against {t_fp:.1f} s and {w_fp:.1f} s "
-            f"predicted for the same pairs (the prediction {t_fp / t_sim - 1:+.1%}).")
+            f"predicted for the same trips (the prediction {t_fp / t_sim - 1:+.1%}).")
 
 
 def congestion_markdown(pred, rows: list[tuple], pairs: list[tuple], note: str | None,
@@ -427,7 +447,8 @@ def congestion_markdown(pred, rows: list[tuple], pairs: list[tuple], note: str |
     if pairs and pred.status == "converged":
         tt = np.array([p[3] for p in pairs if p[2] != "empty"])
         which = "loaded trips" if any(p[2] == "loaded" for p in pairs) else "trips"
-        lines += ["", f"Predicted mean trip time of the {which}: {tt.mean():.1f} s (by pair from {tt.min():.1f} to "
+        lines += ["", f"Predicted mean trip time of the {which}: {per_trip(pred, pred.trip_time):.1f} s (per trip, "
+                  f"the pairs weighted by their demand; by pair from {tt.min():.1f} to "
                   f"{tt.max():.1f} s)." if len(tt) else ""]
         if len(tt):
             lines[-1] += (fluctuation_text(pred) + wait_text(pred, "loaded trip" if which == "loaded trips" else "trip")
