@@ -167,7 +167,8 @@ def loc_markdown(scenario, studies: Studies, figures: dict[str, list[tuple[str, 
                        [f"| {sid} | {vmax_sec[sid]:.3f} | {caps[sid]:.2f}"
                         + (f" (below {MIN_USEFUL_SPEED:g} m/s: a landmark is the better remedy)"
                            if caps[sid] < MIN_USEFUL_SPEED else "") + " |" for sid in binding[:8]],
-                       "No section needs a speed cap: every section meets the tolerance at the speed driven there."
+                       ("No section needs a speed cap: every section's study (a pass from a fix-sized error at the speed "
+                        "driven there) meets the tolerance.")
                        if not hopeless else "No speed cap would help any other section: each either meets the "
                        "tolerance at the speed driven there or meets it at no speed (below).")
         if len(binding) > 8:

@@ -257,6 +257,28 @@ def unmeasured_line(scenario, results: list[SimResult]) -> str | None:
             f"{scenario.simulation.warmup:g} s), so no place was measured — see the warnings for why it ended")
 
 
+def fleet_over_tolerance(scenario, pe: list[tuple] | None, most: int = 5) -> str:
+    """The sentence naming the sections where a robot's σ across exceeded ``localization.tolerance.across`` (1σ,
+    metres) during a pass (``pe``: :func:`pooled_position_errors`' rows, column 4 the largest σ across), or "".
+
+    The section studies of the speed limits start each pass from a fix-sized covariance; a robot of the fleet
+    arrives with the error of its way there, so it can run over the tolerance where every study meets it."""
+    loc = getattr(scenario, "localization", None)
+    if loc is None or pe is None:
+        return ""
+    tol = float(loc.tolerance.across)
+    over = sorted((r for r in pe if r[0] == "section" and r[2] and not math.isnan(r[4]) and r[4] > tol),
+                  key=lambda r: (-r[4], r[1]))
+    if not over:
+        return ""
+    named = ", ".join(f"{r[1]} ({r[4]:.4f} m)" for r in over[:most]) + (
+        f" and {len(over) - most} more (`position_error.csv`)" if len(over) > most else "")
+    return (f"**Over the tolerance:** a robot's σ across exceeded `localization.tolerance.across` ({tol:g} m, 1σ) "
+            f"during a pass on {len(over)} section(s): {named}. The speed limits' section studies start each pass "
+            "from a fix-sized error, so they can miss it: the robots arrive with the error of their way there — a "
+            "landmark in view of these sections helps (`robotraffic plan-landmarks`).")
+
+
 def pooled_position_errors(results: list[SimResult]) -> list[tuple] | None:
     """Per-element error statistics pooled over replications (weighted by passes)."""
     stats = [r.position_errors for r in results if r.position_errors is not None]
@@ -465,6 +487,9 @@ def sim_markdown(scenario, net: RoadNetwork, results: list[SimResult], validatio
                        [f"| {r[1]} | {r[2]} | {r[3]:.4f} | {r[4]:.4f} | {'—' if math.isnan(r[5]) else f'{r[5]:.3f}'} |"
                         for r in secs[:8]],
                        "No section was driven, so there is no position error to report.")
+        over = fleet_over_tolerance(scenario, pe)
+        if over:
+            lines += ["", over]
         lines.append("")
     lines += [
         "## Validation: simulated against analytic loads",
