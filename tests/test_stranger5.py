@@ -12,12 +12,13 @@ from robotraffic.scenario import parse_scenario
 PAPER = SCENARIOS / "paper-four-docks.yaml"
 
 
-@pytest.mark.parametrize("value", ["0", "-2"])
-def test_a_bad_workers_value_is_named_with_what_was_given(capsys, tmp_path, value):
+@pytest.mark.parametrize("value, shown", [("0", "0"), ("-2", "-2"), ("two", "'two'")])
+def test_a_bad_workers_value_is_named_with_what_was_given(capsys, tmp_path, value, shown):
+    # a number as --replications' message gives it (got 0), text quoted (a stranger of 2026-12-25 read '0' as odd)
     code, _, err = run_cli(capsys, "sweep", PAPER, "--set", "simulation.arrival_rate=0.1,0.2", "--workers", value,
                            "--out", tmp_path / "s")
     assert code == 2
-    assert err.strip().endswith(f"(got '{value}')") and err.count("\n") == 1, err
+    assert err.strip().endswith(f"(got {shown})") and err.count("\n") == 1, err
     assert not (tmp_path / "s").exists()
 
 

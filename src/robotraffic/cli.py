@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import json
 import os
+import re
 import sys
 import time
 import traceback
@@ -84,6 +85,9 @@ def _override(sc: Scenario, scenario: Path, options: dict[str, tuple[tuple[str, 
         else:
             exc.message += " (after applying " + ", ".join(f"{o} {v}" for o, (_, v) in given.items()) + ")"
         raise
+
+
+_NUMBER_TEXT = re.compile(r"[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?")
 
 
 def _count(n: int, word: str, plural: str | None = None) -> str:
@@ -1099,8 +1103,8 @@ def _usage_line(exc, args: list[str]) -> str:
     if where and where.startswith("-") and "(got " not in line and type(exc).__name__ == "BadParameter":
         given = next((args[i + 1] for i, a in enumerate(args[:-1]) if a == where), None)
         given = given or next((a.split("=", 1)[1] for a in args if a.startswith(where + "=")), None)
-        if given is not None:
-            line += f" (got {given!r})"
+        if given is not None:  # a number as the option values' own messages give it (got 0), text quoted
+            line += f" (got {given})" if _NUMBER_TEXT.fullmatch(given.strip()) else f" (got {given!r})"
     return f"{file}: {where}: {line}" if where else f"{file}: {line}"
 
 

@@ -29,7 +29,7 @@ from pydantic import (
     field_validator, model_validator,
 )
 
-from .errors import ScenarioError
+from .errors import ScenarioError, format_path
 
 __all__ = [
     "Scenario",
@@ -703,9 +703,10 @@ def _pydantic_error(exc: ValidationError, file: str, data: Any = None) -> Scenar
         msg = (f"must be a mapping of settings (`key: value` lines under it), not {got!r}"
                if not isinstance(got, dict) else msg)
     msg += _element_hint(data, field_loc(err))
-    more = len({union_parent(e) for e in errors}) - 1
-    if more:
-        msg += f" (and {more} more problem{'s' if more > 1 else ''})"
+    others = list(dict.fromkeys(union_parent(e) for e in errors if union_parent(e) != first_parent))
+    if others:  # named by their fields, so that a second fix needs no second run to find it
+        shown = ", ".join(format_path(o) for o in others[:3]) + (", ..." if len(others) > 3 else "")
+        msg += f" (and {len(others)} more problem{'s' if len(others) > 1 else ''}: at {shown})"
     return ScenarioError(msg, path=field_loc(err), file=file)
 
 

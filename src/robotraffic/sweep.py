@@ -79,11 +79,12 @@ def _scalar(text: str) -> Any:
 def parse_set(text: str) -> tuple[str, list[Any]]:
     """``KEY=V1,V2`` → (key, [values]); values are read as YAML scalars (numbers, booleans, strings)."""
     if "=" not in text:
-        raise ScenarioError(f"--set {text!r}: expected KEY=V1,V2,...", ("--set",))
+        raise ScenarioError("expected KEY=V1,V2,... (no '=')", (f"--set {text}",))
     key, _, vals = text.partition("=")
     key = key.strip()
     if not key or not vals.strip():
-        raise ScenarioError(f"--set {text!r}: expected KEY=V1,V2,...", ("--set",))
+        raise ScenarioError("expected KEY=V1,V2,... (" + ("no key" if not key else "no value") + ")",
+                            (f"--set {text}",))
     if any(not v.strip() for v in vals.split(",")):
         raise ScenarioError(f"an empty value between commas in {vals.strip()!r}: give KEY=V1,V2,...", (f"--set {key}",))
     try:
@@ -135,7 +136,10 @@ def _set_error(exc: ScenarioError, key: str, value: Any, via: str = "--set") -> 
     for was, now in (("Input should be ", "must be "), ("Value error, ", "")):
         if msg.startswith(was):
             msg = now + msg[len(was):]
-    return ScenarioError(msg, file=_grid_words(via, key, value))
+    # a key the scenario does not know is wrong whatever its values: named without them
+    words = (f"--set {key}" if via == "--set" else f"grid[{key!r}]") if msg.startswith("unknown key") else \
+        _grid_words(via, key, value)
+    return ScenarioError(msg, file=f"{exc.file}: {words}" if exc.file else words)
 
 
 def sorted_values(values) -> list[Any]:
@@ -166,10 +170,10 @@ def _item(items: list, part: str, key: str, where: str) -> int:
             if isinstance(item, dict) and (item.get("id") == part or (
                     item.get("id") is None and f"{item.get('from')}-{item.get('to')}" == part)):
                 return j
-        raise ScenarioError(f"cannot set {key}: {where} has no item with id {part!r} (give an id or a list index, "
+        raise ScenarioError(f"{where} has no item with id {part!r} (give an id or a list index, "
                             f"0 to {len(items) - 1})", tuple(key.split("."))) from None
     if not -len(items) <= i < len(items):
-        raise ScenarioError(f"cannot set {key}: {where} has {len(items)} items, no index {i}", tuple(key.split(".")))
+        raise ScenarioError(f"{where} has {len(items)} items, no index {i}", tuple(key.split(".")))
     return i
 
 
@@ -186,14 +190,15 @@ def _apply(doc: dict, key: str, value: Any) -> None:
             node[part] = {}
         node = node[part]
         if not isinstance(node, (dict, list)):
-            raise ScenarioError(f"cannot set {key}: {'.'.join(parts[: i + 1])} is not a mapping", tuple(parts))
+            raise ScenarioError(f"{'.'.join(parts[: i + 1])} is not a mapping, so it has no key {parts[i + 1]!r}",
+                                tuple(parts))
     last = parts[-1]
     if isinstance(node, list):
         node[_item(node, last, key, ".".join(parts[:-1]))] = value
     else:
         if isinstance(node.get(last), dict) and not isinstance(value, dict):
             first = next(iter(node[last]), "KEY")
-            raise ScenarioError(f"cannot set {key}={value!r}: {key} is a section of settings, not one value; set one "
+            raise ScenarioError(f"cannot set it to {value!r}: {key} is a section of settings, not one value; set one "
                                 f"of its keys (such as {key}.{first}=...)", tuple(parts))
         node[last] = value
 

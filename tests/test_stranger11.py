@@ -1,0 +1,59 @@
+"""Defects found by a stranger-tester on a machining hall of their own (2026-12-25, tenth session: a two-lane main
+aisle, a one-way machine aisle at 0.5 m/s, a single-lane storage bypass used both ways, demand shares 3:2:1)."""
+
+from __future__ import annotations
+
+import math
+from types import SimpleNamespace
+
+from robotraffic.report.sim_tables import fleet_over_tolerance
+
+
+def _scenario(across):
+    return SimpleNamespace(localization=SimpleNamespace(tolerance=SimpleNamespace(across=across)))
+
+
+def test_the_fleets_sigma_over_the_tolerance_is_named():
+    # the fleet's robots ran to σ across 0.054 m on s2-s3 with a tolerance of 0.05 m, while the summary said every
+    # section meets the tolerance (the section studies start from a fix-sized error): pooled rows (type, element,
+    # passes, mean σ, max σ, p_violation, ...), column 4 the largest σ across of a pass
+    pe = [("section", "s2-s3", 29, 0.0403, 0.0540, 0.0, 0.0), ("section", "c2-n2", 47, 0.0397, 0.0440, 0.0, 0.0),
+          ("section", "main4", 44, 0.0429, 0.0501, 0.0, 0.0), ("node", "s2", 30, 0.05, 0.09, 0.0, 0.0),
+          ("section", "idle", 0, math.nan, math.nan, math.nan, math.nan)]
+    text = fleet_over_tolerance(_scenario(0.05), pe)
+    assert "exceeded `localization.tolerance.across` (0.05 m, 1σ) during a pass on 2 section(s): " \
+           "s2-s3 (0.0540 m), main4 (0.0501 m)." in text, text
+    assert "c2-n2" not in text and "s2 (" not in text  # below the tolerance; a node is no section
+    assert fleet_over_tolerance(_scenario(0.06), pe) == ""  # every pass within
+    assert fleet_over_tolerance(SimpleNamespace(localization=None), pe) == ""
+    assert fleet_over_tolerance(_scenario(0.05), None) == ""
+    many = [("section", f"e{i}", 5, 0.1, 0.2 + i / 100, 0.0, 0.0) for i in range(7)]
+    assert "on 7 section(s): e6 (0.2600 m), e5" in fleet_over_tolerance(_scenario(0.05), many)
+    assert "and 2 more (`position_error.csv`)" in fleet_over_tolerance(_scenario(0.05), many)
+
+
+def test_set_errors_name_the_file_once_and_the_key_once(tmp_path, capsys):
+    import yaml
+
+    from conftest import SCENARIOS
+    from helpers import run_cli
+
+    s = SCENARIOS / "paper-four-docks.yaml"
+    for arg, line in (
+            # an unknown key is wrong whatever its values: the file named, the values not
+            ("simulation.arival_rate=0.1,0.2",
+             f"{s}: --set simulation.arival_rate: unknown key (did you mean 'arrival_rate'?)"),
+            ("simulation.arrival_rate=0,0.1", f"{s}: --set simulation.arrival_rate=0: must be greater than 0"),
+            # the path once, then what is wrong
+            ("network.edges.XX.lanes=1,2", f"{s}: network.edges.XX.lanes: network.edges has no item with id 'XX'"),
+            ("simulation.arrival_rate", f"{s}: --set simulation.arrival_rate: expected KEY=V1,V2,... (no '=')"),
+            ("simulation.speed.x=1", f"{s}: simulation.speed.x: simulation.speed is not a mapping, so it has no "
+                                     "key 'x'")):
+        code, _, se = run_cli(capsys, "sweep", s, "--set", arg, "--out", tmp_path / "x")
+        assert code == 2 and se.count("\n") == 1 and line in se, (arg, se)
+        assert not (tmp_path / "x").exists()
+    # a file with two problems names the second one's field, not only that there is one
+    bad = tmp_path / "two.yaml"
+    bad.write_text(yaml.safe_dump({"name": "x", "network": {"nodes": [], "edges": []}}))
+    code, _, se = run_cli(capsys, "check", bad)
+    assert code == 2 and "network.nodes: " in se and "(and 1 more problem: at network.edges)" in se, se
