@@ -244,7 +244,7 @@ def test_python_api_grid_errors_name_the_grid_not_a_command_line_option():
     sc = load_scenario(os.path.join(os.path.dirname(os.path.dirname(__file__)), "scenarios", "paper-four-docks.yaml"))
     with pytest.raises(ScenarioError) as e:
         sweep(sc, {"simulation.arrival_rat": [0.1]}, replications=1)
-    assert e.value.one_line().startswith("grid['simulation.arrival_rat'] = 0.1: unknown key")
+    assert e.value.one_line().startswith("grid['simulation.arrival_rat']: unknown key")  # whatever its values
     with pytest.raises(ScenarioError) as e:
         sweep(sc, {"simulation.arrival_rate": [-1]}, replications=1)
     assert "grid['simulation.arrival_rate'] = -1: must be greater than 0" in e.value.one_line()

@@ -57,3 +57,35 @@ def test_set_errors_name_the_file_once_and_the_key_once(tmp_path, capsys):
     bad.write_text(yaml.safe_dump({"name": "x", "network": {"nodes": [], "edges": []}}))
     code, _, se = run_cli(capsys, "check", bad)
     assert code == 2 and "network.nodes: " in se and "(and 1 more problem: at network.edges)" in se, se
+
+
+def _paths_scenario(*paths):
+    from robotraffic.scenario import parse_scenario
+
+    return parse_scenario({
+        "name": "aisle",
+        "network": {"nodes": [{"id": "A", "x": 0, "y": 0, "kind": "dock"}, {"id": "B", "x": 10, "y": 0},
+                              {"id": "C", "x": 20, "y": 0, "kind": "dock"}],
+                    "edges": [{"from": "A", "to": "B", "speed_limit": 0.5}, {"from": "B", "to": "C"}],
+                    "landmarks": [{"id": "L1", "x": 5, "y": 3}, {"id": "L2", "x": 15, "y": 3}]},
+        "simulation": {"speed": 1.2},
+        "robot": {},
+        "localization": {"paths": list(paths)}})
+
+
+def test_a_path_studied_faster_than_its_sections_are_driven_is_named():
+    # a stranger studied the machine aisle at 1.5 m/s on sections limited to 0.5 m/s: nothing said so; and a path
+    # left at the default 1 m/s was studied where the robots drive 1.2 m/s. A section is driven at
+    # min(simulation.speed, speed_limit): A-B at 0.5, B-C at 1.2
+    from robotraffic.layout_checks import path_speed_notes
+
+    (fast,) = path_speed_notes(_paths_scenario({"id": "p", "nodes": ["C", "B", "A"], "speed": 1.5}))
+    assert fast.startswith("localization.paths.0: path 'p' is studied at 1.5 m/s, faster than the robots drive "
+                           "A-B, B-C (down to 0.5 m/s"), fast
+    (part,) = path_speed_notes(_paths_scenario({"id": "p", "nodes": ["A", "B", "C"], "speed": 1.0}))
+    assert "faster than the robots drive A-B (down to 0.5 m/s" in part  # B-C is driven at 1.2: slower on purpose
+    (default,) = path_speed_notes(_paths_scenario({"id": "q", "nodes": ["A", "B", "C"]}))
+    assert "studied at the default speed 1 m/s; the robots drive its sections at 0.5, 1.2 m/s" in default, default
+    # a speed given at or below every section's: a study on purpose (the paper's slowing down), not named
+    assert path_speed_notes(_paths_scenario({"id": "p", "nodes": ["A", "B", "C"], "speed": 0.5})) == []
+    assert path_speed_notes(_paths_scenario({"id": "s", "control_points": [[0, 1], [20, 1]], "speed": 3})) == []

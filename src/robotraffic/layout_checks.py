@@ -221,6 +221,8 @@ def localization_notes(scenario) -> list[str]:
                    "between its nodes — the simulation times the trips over the length, the position error follows "
                    "the nodes' positions, so the two disagree there (a longer length is a curve: fine)")
     loc = scenario.localization
+    if loc is not None:
+        out += path_speed_notes(scenario)
     if loc is not None and net.obstacles:
         from shapely.geometry import Point
 
@@ -237,6 +239,49 @@ def localization_notes(scenario) -> list[str]:
             if hit is not None:
                 out.append(f"localization.paths.{i}: path {spec.id!r} runs through obstacle {hit[2]} "
                            f"(network.obstacles.{hit[2]}) at ({hit[0]:.2f}, {hit[1]:.2f}): no robot can drive it")
+    return out
+
+
+def path_speed_notes(scenario) -> list[str]:
+    """Path studies through ``nodes`` at a speed the robots do not drive there, one sentence per path (no final
+    stop). A section is driven at min(``simulation.speed``, its ``speed_limit``) (m/s; DESIGN: travel time =
+    length / min(speed, speed_limit)); the error across grows with the distance driven between fixes, so a study
+    at another speed rates an error the fleet does not have. Named: a ``speed`` given above the speed driven on
+    some of the path's sections, and a ``speed`` left at its default (1 m/s) where the sections are driven at
+    another (a study faster or slower on purpose — the paper's slowing down — gives its speed and is not named
+    unless it exceeds a section's limit)."""
+    loc = scenario.localization
+    cfg = scenario.simulation
+    drive = float(cfg.speed) if cfg is not None else None
+    by_ends: dict = {}
+    for e in scenario.network.edges:
+        by_ends.setdefault((e.from_, e.to), e)
+        if not e.oneway:
+            by_ends.setdefault((e.to, e.from_), e)
+    out = []
+    for i, spec in enumerate(loc.paths):
+        if not spec.nodes:
+            continue
+        driven = []
+        for u, v in zip(spec.nodes, spec.nodes[1:]):
+            e = by_ends.get((u, v))
+            if e is None:
+                continue  # a path the study refuses is reported there
+            speeds = [x for x in (e.speed_limit, drive) if x is not None]
+            if speeds:
+                driven.append((float(min(speeds)), e.section_id))
+        given = "speed" in spec.model_fields_set
+        faster = sorted({sid for v, sid in driven if spec.speed > v * (1 + 1e-9)})
+        other = sorted({v for v, _ in driven if abs(spec.speed - v) > 1e-9 * v})
+        if given and faster:
+            low = min(v for v, sid in driven if sid in faster)
+            out.append(f"localization.paths.{i}: path {spec.id!r} is studied at {spec.speed:g} m/s, faster than the "
+                       f"robots drive {', '.join(faster[:5])}{', ...' if len(faster) > 5 else ''} (down to {low:g} "
+                       "m/s, min(simulation.speed, speed_limit)): its error there is not the fleet's")
+        elif not given and other:
+            out.append(f"localization.paths.{i}: path {spec.id!r} is studied at the default speed {spec.speed:g} "
+                       f"m/s; the robots drive its sections at {', '.join(f'{v:g}' for v in other[:4])} m/s "
+                       "(min(simulation.speed, speed_limit)): give the path `speed:` to study what they drive")
     return out
 
 

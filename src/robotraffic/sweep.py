@@ -139,7 +139,8 @@ def _set_error(exc: ScenarioError, key: str, value: Any, via: str = "--set") -> 
     # a key the scenario does not know is wrong whatever its values: named without them
     words = (f"--set {key}" if via == "--set" else f"grid[{key!r}]") if msg.startswith("unknown key") else \
         _grid_words(via, key, value)
-    return ScenarioError(msg, file=f"{exc.file}: {words}" if exc.file else words)
+    named = exc.file and exc.file != "<scenario>"  # the Python API's scenario object has no file
+    return ScenarioError(msg, file=f"{exc.file}: {words}" if named else words)
 
 
 def sorted_values(values) -> list[Any]:
