@@ -221,7 +221,8 @@ def write_fleet_size_report(dest: str | Path, scenario, result: SweepResult, tab
             f"(warm-up {cfg.warmup:g} s excluded), traffic control {cfg.traffic_control}; "
             f"{len(result.runs)} runs completed, {len(result.failures)} failed"
             + (" — **interrupted**: the finished runs are kept" if result.interrupted else "") + ".",
-            f"Executor {executor}, {workers} worker(s); wall clock {wall_seconds:.1f} s.",
+            f"Executor {executor}, {workers} worker(s); wall clock {wall_seconds:.1f} s up to the report (writing it "
+            "and its figures not counted).",
             "",
             "Tasks served are the loaded trips (a robot carrying a task to its destination) completed after the "
             "warm-up; the empty trips to a task's origin do not count. Tasks/h is their number per hour of "

@@ -516,7 +516,8 @@ def write_sweep_report(dest: str | Path, scenario, result: SweepResult, *, argv:
             + "."
             + ("" if not given_order else " The values are listed sorted; the points are numbered in the order given ("
                + "; ".join(f"{k}: {', '.join(_value_words(x) for x in v)}" for k, v in given_order) + ")."),
-            f"Executor {executor}, {workers} worker(s); wall clock {wall_seconds:.1f} s (timings in `sweep_timings.csv`).",
+            f"Executor {executor}, {workers} worker(s); wall clock {wall_seconds:.1f} s up to the report (writing it "
+            "and its figures not counted; timings in `sweep_timings.csv`).",
             "",
             "Replication r of every point uses the same random streams (common random numbers), spawned "
             "from the scenario seed, so the results do not depend on the order or the executor.",
