@@ -89,3 +89,35 @@ def test_a_path_studied_faster_than_its_sections_are_driven_is_named():
     # a speed given at or below every section's: a study on purpose (the paper's slowing down), not named
     assert path_speed_notes(_paths_scenario({"id": "p", "nodes": ["A", "B", "C"], "speed": 0.5})) == []
     assert path_speed_notes(_paths_scenario({"id": "s", "control_points": [[0, 1], [20, 1]], "speed": 3})) == []
+
+
+def test_a_landmark_inside_a_driving_corridor_is_named(tmp_path, capsys):
+    # a stranger's L6 stood 0.67 m from the centre line of a 1.5 m wide aisle (half width 0.75 m): check said nothing
+    import yaml
+
+    from helpers import run_cli
+    from robotraffic.layout_checks import landmarks_in_corridors
+    from robotraffic.scenario import parse_scenario
+
+    doc = {"name": "aisle",
+           "network": {"nodes": [{"id": "A", "x": 0, "y": 0, "kind": "dock"}, {"id": "B", "x": 10, "y": 0},
+                                 {"id": "C", "x": 10, "y": 10, "kind": "dock"}],
+                       "edges": [{"from": "A", "to": "B", "width": 1.5}, {"from": "B", "to": "C"}],
+                       "landmarks": [{"id": "L6", "x": 4, "y": 0.67},    # 0.67 m from A-B's centre line: inside
+                                     {"id": "L7", "x": 6, "y": -0.8},    # 0.80 m: beside the aisle
+                                     {"id": "L8", "x": 10.2, "y": 5},    # 0.2 m from B-C, which has no width
+                                     {"id": "L9", "x": 10.5, "y": 0.3}]}}  # past A-B's end: 0.58 m from B
+    found = landmarks_in_corridors(parse_scenario(doc).network)
+    assert [(lm, sec) for lm, sec, _, _ in found] == [("L6", "A-B"), ("L9", "A-B")]
+    assert math.isclose(found[0][2], 0.67, abs_tol=1e-12) and found[0][3] == 0.75
+    assert math.isclose(found[1][2], math.hypot(0.5, 0.3), abs_tol=1e-12)
+    path = tmp_path / "s.yaml"
+    path.write_text(yaml.safe_dump(doc))
+    code, so, se = run_cli(capsys, "check", path)
+    assert code == 0, se
+    assert "landmarks stand in a road section's driving corridor: L6 on A-B (0.67 m from its centre line, half " \
+           "its width 0.75 m), L9 on A-B (0.58 m" in so + se, so + se
+    doc["network"]["landmarks"] = [{"id": "L7", "x": 6, "y": -0.8}]
+    path.write_text(yaml.safe_dump(doc))
+    code, so, se = run_cli(capsys, "check", path)
+    assert code == 0 and "driving corridor" not in so + se

@@ -11,6 +11,9 @@ far more robots than the network has places to drive in, a speed no AGV drives.
 :func:`obstacle_findings`: obstacles (racks, walls) that a road section runs through, that hold a
 node or a landmark inside, or whose outline crosses itself — a robot would drive through a rack, a
 landmark inside one is seen by nobody (its walls block every line of sight).
+
+:func:`landmark_notes`: landmarks given twice, and landmarks standing inside a road section's driving corridor
+(:func:`landmarks_in_corridors`: closer to its centre line than half its ``width``).
 """
 
 from __future__ import annotations
@@ -19,7 +22,7 @@ import math
 
 __all__ = ["unjoined_crossings", "crossing_notes", "obstacle_findings", "obstacle_notes", "layout_notes",
            "simulation_notes", "network_places", "oversized_fleets", "landmark_notes", "localization_notes",
-           "obstacle_polygons"]
+           "obstacle_polygons", "landmarks_in_corridors"]
 
 
 def unjoined_crossings(network, limit: int = 50) -> list[tuple[str, str, float, float]]:
@@ -161,16 +164,48 @@ LANDMARK_SAME_PLACE = 0.05
 def landmark_notes(network) -> list[str]:
     """Landmarks at the same place (closer than :data:`LANDMARK_SAME_PLACE`): a fix takes each as an
     independent range, so a landmark given twice (a copy-paste slip) makes the fixes look better than one
-    landmark gives. One sentence (no final stop), or none."""
+    landmark gives; and landmarks inside a driving corridor (:func:`landmarks_in_corridors`). One sentence
+    (no final stop) per kind, or none."""
     lms = [(m.id, float(m.x), float(m.y)) for m in network.landmarks]
     same = [(a[0], b[0], ((a[1] - b[1]) ** 2 + (a[2] - b[2]) ** 2) ** 0.5)
             for i, a in enumerate(lms) for b in lms[i + 1:]
             if (a[1] - b[1]) ** 2 + (a[2] - b[2]) ** 2 < LANDMARK_SAME_PLACE ** 2]
-    if not same:
-        return []
-    pairs = ", ".join(f"{a} and {b} ({d:.2f} m apart)" for a, b, d in same[:5]) + (", ..." if len(same) > 5 else "")
-    return [f"landmarks at the same place: {pairs} — a fix takes each as an independent range, which overstates "
-            "what one landmark there gives; remove the copy"]
+    out = []
+    if same:
+        pairs = ", ".join(f"{a} and {b} ({d:.2f} m apart)" for a, b, d in same[:5]) + (", ..." if len(same) > 5 else "")
+        out.append(f"landmarks at the same place: {pairs} — a fix takes each as an independent range, which "
+                   "overstates what one landmark there gives; remove the copy")
+    inside = landmarks_in_corridors(network)
+    if inside:
+        where = ", ".join(f"{lm} on {sec} ({d:.2f} m from its centre line, half its width {hw:g} m)"
+                          for lm, sec, d, hw in inside[:5]) + (", ..." if len(inside) > 5 else "")
+        out.append(f"landmarks stand in a road section's driving corridor: {where} — a robot would drive into "
+                   "them; move them beside the aisle (`plan-landmarks` keeps its sites out of the corridors)")
+    return out
+
+
+def landmarks_in_corridors(network) -> list[tuple[str, str, float, float]]:
+    """Landmarks closer to a road section's centre line than half its ``width`` (metres; only sections with a
+    ``width``): a post or reflector there stands in the robots' way. Returns (landmark id, section id, distance
+    from the centre line, half width), the nearest such section per landmark, in the landmarks' order."""
+    nodes = {n.id: (float(n.x), float(n.y)) for n in network.nodes}
+    out = []
+    for lm in network.landmarks:
+        px, py = float(lm.x), float(lm.y)
+        best = None
+        for e in network.edges:
+            if e.width is None or e.from_ not in nodes or e.to not in nodes:
+                continue
+            (ax, ay), (bx, by) = nodes[e.from_], nodes[e.to]
+            dx, dy = bx - ax, by - ay
+            t = ((px - ax) * dx + (py - ay) * dy) / max(dx * dx + dy * dy, 1e-12)
+            t = min(1.0, max(0.0, t))
+            d = math.hypot(ax + t * dx - px, ay + t * dy - py)
+            if d < e.width / 2 - 1e-9 and (best is None or d < best[2]):
+                best = (lm.id, _sid(e), d, e.width / 2)
+        if best is not None:
+            out.append(best)
+    return out
 
 
 SHORT_LENGTH_TOLERANCE = 1e-3
