@@ -121,3 +121,24 @@ def test_a_landmark_inside_a_driving_corridor_is_named(tmp_path, capsys):
     path.write_text(yaml.safe_dump(doc))
     code, so, se = run_cli(capsys, "check", path)
     assert code == 0 and "driving corridor" not in so + se
+
+
+def test_the_sweeps_sigma_figure_draws_the_tolerance(tmp_path, monkeypatch):
+    # a stranger's σ-across figure had no line for localization.tolerance.across: nothing to read the points against
+    import matplotlib.axes
+    import pandas as pd
+
+    from robotraffic.report.sweep_report import _figure
+
+    drawn = []
+    real = matplotlib.axes.Axes.axhline
+    monkeypatch.setattr(matplotlib.axes.Axes, "axhline",
+                        lambda self, y=0, *a, **k: (drawn.append((y, k.get("label"))), real(self, y, *a, **k))[1])
+    summary = pd.DataFrame({"simulation.speed": [0.5, 1.0], "sigma_across_max_mean": [0.08, 0.15],
+                            "sigma_across_max_ci_low": [0.07, 0.14], "sigma_across_max_ci_high": [0.09, 0.16],
+                            "mean_wait_mean": [1.0, 2.0], "mean_wait_ci_low": [0.5, 1.5], "mean_wait_ci_high": [1.5, 2.5]})
+    _figure(tmp_path / "s.png", summary, ["simulation.speed"], "sigma_across_max", tolerance=0.05)
+    assert drawn == [(0.05, "tolerance across: 0.05 m (localization.tolerance.across)")]
+    _figure(tmp_path / "w.png", summary, ["simulation.speed"], "mean_wait", tolerance=0.05)  # not on other metrics
+    _figure(tmp_path / "n.png", summary, ["simulation.speed"], "sigma_across_max")  # no localization: no line
+    assert len(drawn) == 1 and (tmp_path / "s.png").stat().st_size > 0

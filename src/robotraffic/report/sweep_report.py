@@ -341,7 +341,10 @@ CUT_FACTOR = 3.0
 """A sweep figure's frame stops at this multiple of its largest mean when an interval reaches beyond it."""
 
 
-def _figure(path: Path, summary: pd.DataFrame, keys: list[str], metric: str, mode: str = "open") -> None:
+def _figure(path: Path, summary: pd.DataFrame, keys: list[str], metric: str, mode: str = "open",
+            tolerance: float | None = None) -> None:
+    """One metric's mean and interval per point against the first swept key (groups by the others); ``tolerance``
+    (metres) draws ``localization.tolerance.across`` as a line on the σ-across figure."""
     from .figures import plt
 
     x_key = keys[0]
@@ -382,6 +385,11 @@ def _figure(path: Path, summary: pd.DataFrame, keys: list[str], metric: str, mod
     if offered is not None:
         ax.plot(*offered, linestyle="--", color="0.45", linewidth=1.0,
                 label="offered (3600 × arrival rate): served = offered until saturation")
+    if tolerance is not None and metric == "sigma_across_max":
+        ax.axhline(tolerance, linestyle=":", color="tab:red", linewidth=1.2,
+                   label=f"tolerance across: {tolerance:g} m (localization.tolerance.across)")
+        highs.append(tolerance)
+        means.append(tolerance)
     if categorical:
         ax.set_xticks(range(len(cats)), cats)
         ax.set_xlim(-0.5, len(cats) - 0.5)
@@ -400,7 +408,7 @@ def _figure(path: Path, summary: pd.DataFrame, keys: list[str], metric: str, mod
         cut = f"\n(intervals cut at {CUT_FACTOR:g} × the largest mean: few replications)"
     ax.set_title(f"{what[0].upper()}{what[1:]} against {key_words(x_key, mode).split(' [')[0]}:\n"
                  f"mean and 95 % interval over replications (t on log scale){cut}", fontsize=10)
-    if len(keys) > 1 or offered is not None or marked:
+    if len(keys) > 1 or offered is not None or marked or (tolerance is not None and metric == "sigma_across_max"):
         ax.legend(fontsize=8)
     fig.tight_layout()
     fig.savefig(path)
@@ -603,7 +611,10 @@ def write_sweep_report(dest: str | Path, scenario, result: SweepResult, *, argv:
             for m in PLOTTED:
                 if result.summary[f"{m}_mean"].notna().any():
                     f = f"figures/sweep_{m}.png"
-                    _figure(tmp / f, result.summary, keys, m, scenario.simulation.mode)
+                    _figure(tmp / f, result.summary, keys, m, scenario.simulation.mode, tolerance=(
+                        scenario.localization.tolerance.across
+                        if scenario.localization is not None and "localization.tolerance.across" not in keys
+                        else None))
                     lines += ["", f"![{metric_words(m)}]({f})", "",
                               f"*{metric_words(m)} against {key_words(keys[0], scenario.simulation.mode)} "
                               f"(`{keys[0]}`), with 95 % "
