@@ -142,3 +142,60 @@ def test_the_sweeps_sigma_figure_draws_the_tolerance(tmp_path, monkeypatch):
     _figure(tmp_path / "w.png", summary, ["simulation.speed"], "mean_wait", tolerance=0.05)  # not on other metrics
     _figure(tmp_path / "n.png", summary, ["simulation.speed"], "sigma_across_max")  # no localization: no line
     assert len(drawn) == 1 and (tmp_path / "s.png").stat().st_size > 0
+
+
+def test_run_loads_and_check_take_set(tmp_path, capsys):
+    # a stranger had to copy and edit the file to run one other arrival rate: run had no --set (sweep has). The
+    # report of a changed scenario must say so: the summary under its title, the manifest's settings
+    import json
+
+    import yaml
+
+    from conftest import SCENARIOS
+    from helpers import run_cli
+
+    s = SCENARIOS / "paper-four-docks.yaml"
+    code, so, se = run_cli(capsys, "run", s, "--set", "simulation.arrival_rate=0.05", "--set",
+                           "simulation.duration=2000", "--no-figures", "--out", tmp_path / "r")
+    assert code == 0, se
+    text = (tmp_path / "r" / "summary.md").read_text()
+    assert "**Changed on the command line:** `simulation.arrival_rate` = 0.05 (the file: 0.02); " \
+           "`simulation.duration` = 2000 (the file: 144000)." in text, text[:600]
+    assert "open mode (arrival rate 0.05 trips/s)" in text and "2000 s simulated each" in text  # it ran so changed
+    man = json.loads((tmp_path / "r" / "manifest.json").read_text())
+    assert man["settings"] == {"simulation.arrival_rate": 0.05, "simulation.duration": 2000}
+    # the same run from a file edited by hand gives the same CSVs (the --set is the edit, nothing else)
+    doc = yaml.safe_load(s.read_text())
+    doc["simulation"].update(arrival_rate=0.05, duration=2000)
+    edited = tmp_path / "edited.yaml"
+    edited.write_text(yaml.safe_dump(doc))
+    code, _, se = run_cli(capsys, "run", edited, "--no-figures", "--out", tmp_path / "e")
+    assert code == 0, se
+    for f in ("node_loads.csv", "edge_loads.csv", "validation.csv", "congestion.csv"):
+        assert (tmp_path / "r" / f).read_bytes() == (tmp_path / "e" / f).read_bytes(), f
+    assert "settings" not in json.loads((tmp_path / "e" / "manifest.json").read_text())
+    # loads: a section's lanes by its id
+    code, _, se = run_cli(capsys, "loads", s, "--set", "network.edges.0.lanes=2", "--no-figures",
+                          "--out", tmp_path / "l")
+    assert code == 0, se
+    assert "`network.edges.0.lanes` = 2 (the file: 1)" in (tmp_path / "l" / "summary.md").read_text()
+    # check names them; bad values are bad input, and several values are a sweep's
+    code, so, _ = run_cli(capsys, "check", s, "--set", "simulation.warmup=100")
+    assert code == 0 and "with --set simulation.warmup=100 (the file: 0)" in so, so
+    for args, line in (
+            (["simulation.arrival_rate=0.1,0.2"], f"{s}: --set simulation.arrival_rate: run takes one value per key "
+                                                  "(got 2); `robotraffic sweep` runs several"),
+            (["simulation.arrival_rate=-1"], f"{s}: --set simulation.arrival_rate=-1: must be greater than 0"),
+            (["simulation.arival_rate=1"], f"{s}: --set simulation.arival_rate: unknown key"),
+            # a check across fields names the settings together
+            (["simulation.warmup=5000"], f"{s}: simulation.warmup: warmup must be shorter than duration (with --set "
+                                         "simulation.warmup=5000, simulation.duration=2000)"),
+            (["simulation.duration=2000", "simulation.duration=3000"], "set by two --set options")):
+        argv = ["run", s, "--no-figures", "--out", tmp_path / "bad"]
+        for a in args:
+            argv += ["--set", a]
+        if args == ["simulation.warmup=5000"]:
+            argv += ["--set", "simulation.duration=2000"]
+        code, _, se = run_cli(capsys, *argv)
+        assert code == 2 and se.count("\n") == 1 and line in se, (args, se)
+        assert not (tmp_path / "bad").exists()

@@ -48,12 +48,38 @@ class _ExitCode(Exception):
 ScenarioArg = Annotated[Path, typer.Argument(help="scenario YAML file")]
 OutOpt = Annotated[Optional[Path], typer.Option("--out", help="report folder (default reports/<name>)")]
 NoFiguresOpt = Annotated[bool, typer.Option("--no-figures", help="skip the PNG figures")]
+SetOpt = Annotated[Optional[list[str]], typer.Option(
+    "--set", metavar="KEY=VALUE", help="change one setting for this command (a dotted scenario key, as sweep's: "
+    "simulation.arrival_rate=0.2, network.edges.A-B.lanes=2); repeat for more; the summary names them")]
 
 
 def _load(path: Path) -> Scenario:
     from .scenario import load_scenario
 
     return load_scenario(path)
+
+
+def _settings(sc: Scenario, scenario: Path, texts: list[str] | None, command: str) -> tuple[Scenario, list]:
+    """The scenario with ``--set KEY=VALUE`` options applied (``sweep.apply_settings``), and the changes
+    (key, the file's value or None, the value) for the summary; one value per key (several are a sweep)."""
+    if not texts:
+        return sc, []
+    from .sweep import apply_settings, parse_grid
+
+    try:
+        grid = parse_grid(texts)
+    except ScenarioError as exc:
+        exc.file = exc.file or str(scenario)
+        raise
+    several = [k for k, v in grid.items() if len(v) > 1]
+    if several:
+        raise _BadInput(f"{scenario}: --set {several[0]}: {command} takes one value per key (got "
+                        f"{len(grid[several[0]])}); `robotraffic sweep` runs several")
+    try:
+        return apply_settings(sc, {k: v[0] for k, v in grid.items()}, file=str(scenario))
+    except ScenarioError as exc:
+        exc.file = exc.file or str(scenario)
+        raise
 
 
 def _override(sc: Scenario, scenario: Path, options: dict[str, tuple[tuple[str, ...], object]]) -> Scenario:
@@ -85,6 +111,14 @@ def _override(sc: Scenario, scenario: Path, options: dict[str, tuple[tuple[str, 
         else:
             exc.message += " (after applying " + ", ".join(f"{o} {v}" for o, (_, v) in given.items()) + ")"
         raise
+
+
+def _changes_words(changes: list) -> str:
+    """``--set simulation.arrival_rate=0.2 (the file: 0.1)``, joined: what ``check`` prints."""
+    from .sweep import setting_words
+
+    return ", ".join(f"--set {k}={setting_words(v)} (the file: {setting_words(was)})"
+                     for k, was, v in changes)
 
 
 _NUMBER_TEXT = re.compile(r"[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?")
@@ -412,13 +446,14 @@ def _print_loads_estimate(sc: Scenario) -> None:
 
 
 @app.command()
-def check(scenario: Annotated[Path, typer.Argument(help="scenario YAML file")]) -> None:
+def check(scenario: Annotated[Path, typer.Argument(help="scenario YAML file")], set_: SetOpt = None) -> None:
     """Validate a scenario file and print a summary."""
-    sc = _load(scenario)
+    sc, changes = _settings(_load(scenario), scenario, set_, "check")
     _refuse_study_budget(sc, scenario)
     net = sc.network
     docks = sum(1 for n in net.nodes if n.kind == "dock")
-    out.print(f"[bold]{scenario}[/bold]: valid scenario '{sc.name}' (seed {sc.seed})")
+    out.print(f"[bold]{scenario}[/bold]: valid scenario '{sc.name}' (seed {sc.seed})"
+              + (f" with {_changes_words(changes)}" if changes else ""), soft_wrap=True)
     out.print(f"  network: {_count(len(net.nodes), 'node')} ({_count(docks, 'dock')}), "
               f"{_count(len(net.edges), 'road section')}, {_count(len(net.obstacles), 'obstacle')}, "
               f"{_count(len(net.landmarks), 'landmark')}")
@@ -480,6 +515,7 @@ def loads(
     scenario: ScenarioArg,
     out_dir: OutOpt = None,
     no_figures: NoFiguresOpt = False,
+    set_: SetOpt = None,
 ) -> None:
     """Analytic loads ξ only: per-pair and demand-weighted node and section loads."""
     from .network import RoadNetwork
@@ -487,7 +523,7 @@ def loads(
     from .report.figure_worker import draft_loads_map, loads_map_early, overlapped
 
     with overlapped(not no_figures):  # matplotlib loads in a helper process while the loads are computed
-        sc = _load(scenario)
+        sc, changes = _settings(_load(scenario), scenario, set_, "loads")
         dest = _dest(scenario, out_dir or _default_out(sc))
         net = RoadNetwork(sc)
         if not no_figures:
@@ -501,7 +537,8 @@ def loads(
         with _progress() as prog:
             st = _study(sc, net, scenario, prog, simulation=False, localization=False, planning=False,
                         on_loads=None if no_figures else early_map)
-        write_report(dest, st, scenario_file=str(scenario), argv=sys.argv[1:], figures=not no_figures)
+        write_report(dest, st, scenario_file=str(scenario), argv=sys.argv[1:], figures=not no_figures,
+                     settings=changes)
         _warn_saturation(st)
     out.print(f"loads ({st.loads.rule}) for {_count(len(pairs), 'pair')} in {time.monotonic() - t0:.2f} s -> {dest}/summary.md")
 
@@ -511,12 +548,13 @@ def uncertainty(
     scenario: ScenarioArg,
     out_dir: OutOpt = None,
     no_figures: NoFiguresOpt = False,
+    set_: SetOpt = None,
 ) -> None:
     """Path studies of §3 only: σ along the paths, map matrices, speed limits."""
     from .network import RoadNetwork
     from .report import write_report
 
-    sc = _load(scenario)
+    sc, changes = _settings(_load(scenario), scenario, set_, "uncertainty")
     dest = _dest(scenario, out_dir or _default_out(sc))
     if sc.localization is None or not sc.localization.paths:
         raise _BadInput(f"{scenario}: localization.paths: no path studies in this scenario")
@@ -526,7 +564,7 @@ def uncertainty(
     with _progress() as prog:
         st = _study(sc, net, scenario, prog, loads=False, simulation=False, localization=True, planning=False)
     studies = st.studies
-    write_report(dest, st, scenario_file=str(scenario), argv=sys.argv[1:], figures=not no_figures)
+    write_report(dest, st, scenario_file=str(scenario), argv=sys.argv[1:], figures=not no_figures, settings=changes)
     _warn_studies(studies)
     out.print(f"{_count(len(studies.results), 'path study', 'path studies')} in {time.monotonic() - t0:.1f} s "
               f"-> {dest}/summary.md")
@@ -543,12 +581,13 @@ def run(
     replay: Annotated[bool, typer.Option("--replay", help="also hops.csv, replay.html and figures/replay.gif "
                                          "(docs/replay.md)")] = False,
     no_figures: NoFiguresOpt = False,
+    set_: SetOpt = None,
 ) -> None:
     """Analytic loads, the fleet simulation and the validation of one against the other."""
     from .network import RoadNetwork
     from .report import write_report
 
-    sc = _load(scenario)
+    sc, changes = _settings(_load(scenario), scenario, set_, "run")
     dest = _dest(scenario, out_dir or _default_out(sc))
     applied = None
     if overlay is not None:
@@ -572,7 +611,7 @@ def run(
     with _progress() as prog:
         st = _study(sc, net, scenario, prog, workers=workers)
     write_report(dest, st, scenario_file=str(scenario), argv=sys.argv[1:], figures=not no_figures, replay=replay,
-                 overlay=applied)
+                 overlay=applied, settings=changes)
     results, val, studies = st.runs, st.validation, st.studies
     _warn_replications(results)
     _warn_studies(studies)

@@ -42,7 +42,7 @@ from .errors import ScenarioError
 from .scenario import Scenario, _pydantic_error, parse_scenario
 
 __all__ = [
-    "sweep", "parse_set", "parse_grid", "sorted_values", "grid_points", "expand_grid", "run_point", "summarise", "t_interval", "positive_interval", "INTERVAL_METHOD", "mser5", "batch_means_interval",
+    "sweep", "parse_set", "parse_grid", "apply_settings", "sorted_values", "grid_points", "expand_grid", "run_point", "summarise", "t_interval", "positive_interval", "INTERVAL_METHOD", "mser5", "batch_means_interval",
     "SweepResult", "METRICS", "FLEET_KEY", "FLEET_SIZE_COLUMNS", "fleet_size_table", "knee_and_collapse", "served_share",
 ]
 
@@ -120,6 +120,16 @@ def _show(v: Any) -> str:
     if isinstance(v, bool):
         return "true" if v else "false"
     return "null" if v is None else str(v)
+
+
+def setting_words(value: Any) -> str:
+    """A scenario's value as a ``--set`` would give it: ``0.1``, ``144000`` (not ``144000.0``), ``true``; ``not
+    given`` for None."""
+    if value is None:
+        return "not given"
+    if isinstance(value, float) and value.is_integer() and abs(value) < 1e15:
+        return str(int(value))
+    return _show(value)
 
 
 def _grid_words(via: str, key: str, value: Any) -> str:
@@ -227,21 +237,8 @@ def expand_grid(scenario: Scenario, grid: dict[str, list[Any]], file: str = "<sc
     # (``--set simulation.arrival_rate=-0.1: must be greater than 0``); checks across fields (warm-up
     # against duration, ...) depend on the other swept values and are left to the points below
     for k in keys:
-        path = tuple(k.split("."))
         for v in grid[k]:
-            doc = yaml.safe_load(yaml.safe_dump(base))
-            try:
-                _apply(doc, k, v)
-            except ScenarioError:
-                raise
-            except (IndexError, ValueError, TypeError) as exc:
-                raise ScenarioError(f"cannot set {k}={v!r}: {exc}", path) from None
-            try:
-                Scenario.model_validate(doc)
-            except ValidationError as exc:
-                err = _pydantic_error(exc, file)
-                if tuple(str(p) for p in err.path[: len(path)]) == path:
-                    raise _set_error(err, k, v, via) from None
+            _check_value(base, k, v, file, via)
     points = []
     for params in grid_points(grid):
         doc = yaml.safe_load(yaml.safe_dump(base))  # a deep copy in plain types
@@ -260,6 +257,77 @@ def expand_grid(scenario: Scenario, grid: dict[str, list[Any]], file: str = "<sc
             raise
         points.append((params, doc))
     return points
+
+
+def _check_value(base: dict, key: str, value: Any, file: str, via: str) -> None:
+    """``key`` set to ``value`` alone in the scenario document ``base`` (not changed): a value its field refuses
+    is a :class:`ScenarioError` naming it as typed (:func:`_set_error`); a refusal elsewhere (a check across
+    fields) is left to the caller's validation of the whole."""
+    path = tuple(key.split("."))
+    doc = yaml.safe_load(yaml.safe_dump(base))
+    try:
+        _apply(doc, key, value)
+    except ScenarioError:
+        raise
+    except (IndexError, ValueError, TypeError) as exc:
+        raise ScenarioError(f"cannot set {key}={value!r}: {exc}", path) from None
+    try:
+        Scenario.model_validate(doc)
+    except ValidationError as exc:
+        err = _pydantic_error(exc, file)
+        if tuple(str(p) for p in err.path[: len(path)]) == path:
+            raise _set_error(err, key, value, via) from None
+
+
+def _lookup(doc: dict, key: str) -> Any:
+    """The value at the dotted ``key`` of a scenario document (list items by index or id, as :func:`_apply`), or
+    None where the document does not give it."""
+    node: Any = doc
+    for part in key.split("."):
+        if isinstance(node, list):
+            try:
+                node = node[_item(node, part, key, key)]
+            except ScenarioError:
+                return None
+        elif isinstance(node, dict):
+            node = node.get(part)
+        else:
+            return None
+        if node is None:
+            return None
+    return node
+
+
+def apply_settings(scenario: Scenario, settings: dict[str, Any],
+                   file: str = "<scenario>") -> tuple[Scenario, list[tuple[str, Any, Any]]]:
+    """The scenario with each dotted key of ``settings`` set to its value — one value each, the ``--set
+    KEY=VALUE`` of ``run``, ``loads``, ``uncertainty`` and ``check`` — validated like the file (a refused value
+    named as typed, ``FILE: --set KEY=VALUE: must be ...``).
+
+    Returns the new scenario and, per key in the order given, (key, the scenario's value before, or None where
+    it gave none, the value set)."""
+    from .scenario import parse_scenario
+
+    base = scenario.model_dump(by_alias=True, exclude_none=True)
+    for k, v in settings.items():
+        _check_value(base, k, v, file, "--set")
+    doc = yaml.safe_load(yaml.safe_dump(base))
+    changes = []
+    for k, v in settings.items():
+        was = _lookup(doc, k)
+        try:
+            _apply(doc, k, v)
+        except ScenarioError:
+            raise
+        except (IndexError, ValueError, TypeError) as exc:
+            raise ScenarioError(f"cannot set {k}={v!r}: {exc}", tuple(k.split("."))) from None
+        changes.append((k, was, v))
+    try:
+        new = parse_scenario(doc, file=file)
+    except ScenarioError as exc:  # each value passed alone: the combination is refused
+        exc.message += " (with --set " + ", ".join(f"{k}={_show(v)}" for k, v in settings.items()) + ")"
+        raise
+    return new, changes
 
 
 def mser5(values: np.ndarray) -> int:

@@ -24,8 +24,10 @@ __all__ = ["write_report", "write_loads_report", "atomic_folder", "manifest", "s
 _PACKAGES = ("robotraffic", "numpy", "scipy", "networkx", "pandas", "matplotlib", "pydantic", "simpy", "PyYAML")
 
 
-def manifest(scenario_file: str | None, scenario: Scenario, argv: list[str], timings: dict[str, float]) -> dict:
-    """What produced a report: scenario hash, seed, versions, command line, wall-clock timings."""
+def manifest(scenario_file: str | None, scenario: Scenario, argv: list[str], timings: dict[str, float],
+             settings: list[tuple[str, object, object]] | None = None) -> dict:
+    """What produced a report: scenario hash, seed, versions, command line, wall-clock timings; ``settings``
+    (the ``--set KEY=VALUE`` the command applied to the file) as ``{key: value}``."""
     sha = None
     if scenario_file is not None and Path(scenario_file).is_file():
         sha = hashlib.sha256(Path(scenario_file).read_bytes()).hexdigest()
@@ -43,6 +45,7 @@ def manifest(scenario_file: str | None, scenario: Scenario, argv: list[str], tim
         "python": platform.python_version(),
         "versions": versions,
         "command": argv,
+        **({"settings": {k: v for k, _, v in settings}} if settings else {}),
         "timings_seconds": {k: round(v, 4) for k, v in timings.items()},
     }
 
@@ -396,9 +399,13 @@ def write_report(
     figures: bool = True,
     replay: bool = False,
     overlay: tuple[str, dict[str, float]] | None = None,
+    settings: list[tuple[str, object, object]] | None = None,
 ) -> Path:
     """Write the report folder of a :class:`robotraffic.study.Study` atomically: the loads when it has
     them, the simulation and validation, path studies and critical points when it has them.
+
+    ``settings``: (key, the file's value or None, the value set) of the command's ``--set KEY=VALUE``
+    options (``sweep.apply_settings``): the summary names them under its title, the manifest keeps them.
 
     ``overlay``: (file, {section: m/s}) of a speed-limit overlay ``run --overlay`` applied: the summary
     says so, and the ``speed_limits_overlay.yaml`` it writes keeps those caps (the lower where the
@@ -445,6 +452,12 @@ def write_report(
                 validation_scatter(tmp / figs["validation"], validation.rows,
                                    f"{scenario.name}: simulated vs analytic ({scenario.simulation.routing})")
         parts = [f"# {scenario.name}", ""]
+        if settings:
+            from ..sweep import setting_words
+
+            parts += ["**Changed on the command line:** " + "; ".join(
+                f"`{k}` = {setting_words(v)} (the file: {setting_words(was)})"
+                for k, was, v in settings) + ". Everything below is of the scenario so changed.", ""]
         if sim_results is not None:
             from .sim_tables import frozen_markdown
 
@@ -553,7 +566,7 @@ def write_report(
         parts += ["## Reproduce", "", f"`{reproduce}` (seed {scenario.seed})", ""]
         (tmp / "summary.md").write_text("\n".join(parts), encoding="utf-8")
         (tmp / "manifest.json").write_text(
-            json.dumps(manifest(scenario_file, scenario, argv, timings), indent=2) + "\n", encoding="utf-8"
+            json.dumps(manifest(scenario_file, scenario, argv, timings, settings), indent=2) + "\n", encoding="utf-8"
         )
         if figures:
             from .figure_worker import finish
