@@ -190,7 +190,8 @@ def test_run_loads_and_check_take_set(tmp_path, capsys):
             # a check across fields names the settings together
             (["simulation.warmup=5000"], f"{s}: simulation.warmup: warmup must be shorter than duration (with --set "
                                          "simulation.warmup=5000, simulation.duration=2000)"),
-            (["simulation.duration=2000", "simulation.duration=3000"], "set by two --set options")):
+            (["simulation.duration=2000", "simulation.duration=3000"],
+             f"{s}: --set simulation.duration: the key is set by two --set options; give it once")):
         argv = ["run", s, "--no-figures", "--out", tmp_path / "bad"]
         for a in args:
             argv += ["--set", a]

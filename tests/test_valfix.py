@@ -83,7 +83,7 @@ def test_a_refused_sweep_value_is_named_on_one_line(tmp_path, capsys, values, li
     f = write_yaml(tmp_path, ladder(True, duration=200.0))
     code, out, err = run_cli(capsys, "sweep", f, "--set", f"simulation.arrival_rate={values}", "--out",
                              tmp_path / "s", "--no-figures")
-    assert code == 2 and err == f"robotraffic: error: {line}\n"  # one line, no blank line before it
+    assert code == 2 and err == f"robotraffic: error: {f}: {line}\n"  # one line, no blank line before it
     assert not (tmp_path / "s").exists()
 
 
@@ -91,7 +91,7 @@ def test_a_key_in_two_set_options_is_refused(tmp_path, capsys):
     f = write_yaml(tmp_path, ladder(True, duration=200.0))
     code, _, err = run_cli(capsys, "sweep", f, "--set", "simulation.arrival_rate=0.01", "--set",
                            "simulation.arrival_rate=0.02", "--out", tmp_path / "s", "--no-figures")
-    assert code == 2 and err.startswith("robotraffic: error: --set simulation.arrival_rate: ") and err.count("\n") == 1
+    assert code == 2 and err.startswith(f"robotraffic: error: {f}: --set simulation.arrival_rate: the key is set by two --set options") and err.count("\n") == 1
 
 
 def test_an_interrupted_sweep_without_runs_shows_the_grid(tmp_path):

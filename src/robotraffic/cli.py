@@ -59,6 +59,15 @@ def _load(path: Path) -> Scenario:
     return load_scenario(path)
 
 
+def _name_file(exc: ScenarioError, scenario: Path) -> None:
+    """An error of a ``--set`` option names the scenario file first, as every other error does
+    (``FILE: --set KEY=V1,V2: 0.05 is given twice``)."""
+    if not exc.file:
+        exc.file = str(scenario)
+    elif exc.file.startswith("--set"):
+        exc.file = f"{scenario}: {exc.file}"
+
+
 def _settings(sc: Scenario, scenario: Path, texts: list[str] | None, command: str) -> tuple[Scenario, list]:
     """The scenario with ``--set KEY=VALUE`` options applied (``sweep.apply_settings``), and the changes
     (key, the file's value or None, the value) for the summary; one value per key (several are a sweep)."""
@@ -69,7 +78,8 @@ def _settings(sc: Scenario, scenario: Path, texts: list[str] | None, command: st
     try:
         grid = parse_grid(texts)
     except ScenarioError as exc:
-        exc.file = exc.file or str(scenario)
+        _name_file(exc, scenario)
+        exc.message = exc.message.replace("give its values in one", "give it once")
         raise
     several = [k for k, v in grid.items() if len(v) > 1]
     if several:
@@ -78,7 +88,7 @@ def _settings(sc: Scenario, scenario: Path, texts: list[str] | None, command: st
     try:
         return apply_settings(sc, {k: v[0] for k, v in grid.items()}, file=str(scenario))
     except ScenarioError as exc:
-        exc.file = exc.file or str(scenario)
+        _name_file(exc, scenario)
         raise
 
 
@@ -328,7 +338,7 @@ def _expand(sc: Scenario, scenario: Path, grid: dict) -> list[tuple[dict, dict]]
     try:
         return expand_grid(sc, grid, file=str(scenario))
     except ScenarioError as exc:
-        exc.file = exc.file or str(scenario)
+        _name_file(exc, scenario)
         raise
 
 
@@ -717,7 +727,7 @@ def sweep_cmd(
     try:
         grid = parse_grid(set_)
     except ScenarioError as exc:
-        exc.file = exc.file or str(scenario)
+        _name_file(exc, scenario)
         raise
     points = _expand(sc, scenario, grid)
     _refuse_too_many_runs(sc, scenario, len(points))
