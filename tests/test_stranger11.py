@@ -200,3 +200,28 @@ def test_run_loads_and_check_take_set(tmp_path, capsys):
         code, _, se = run_cli(capsys, *argv)
         assert code == 2 and se.count("\n") == 1 and line in se, (args, se)
         assert not (tmp_path / "bad").exists()
+
+
+def test_the_occupancy_map_draws_a_dock_without_capacity_white_not_idle(tmp_path):
+    # a stranger read the docks as idle (the darkest colour, busy 0) where they have no capacity and so no fraction
+    import numpy as np
+    import pytest
+
+    from conftest import SCENARIOS
+    from robotraffic.network import RoadNetwork
+    from robotraffic.report.figures import loads_map, loads_map_draft, loads_map_finish
+    from robotraffic.scenario import load_scenario
+
+    sc = load_scenario(SCENARIOS / "paper-production.yaml")
+    net = RoadNetwork(sc)
+    dock = np.array([k == "dock" for k in net.kind])
+    node = np.where(dock, np.nan, 0.5)
+    draft = loads_map_draft(sc, net)
+    loads_map_finish(draft, tmp_path / "o.png", node, np.full(len(net.sections), 0.2), "t", "busy", scale=1.0,
+                     no_value="white: no capacity")
+    faces = draft["docks"].get_facecolors()
+    assert len(faces) == dock.sum() and np.allclose(faces[:, :3], 1.0)  # white
+    assert not np.allclose(draft["crossings"].get_facecolors()[:, :3], 1.0)  # the crossings keep their colour
+    assert "white: no capacity" in [t.get_text() for t in draft["ax"].get_legend().get_texts()]
+    with pytest.raises(ValueError, match="not finite"):  # without no_value a NaN is a bug, not a white marker
+        loads_map(tmp_path / "n.png", sc, net, node, np.full(len(net.sections), 0.2), "t")

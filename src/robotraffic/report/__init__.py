@@ -439,14 +439,17 @@ def write_report(
                 loads_map(tmp / figs["loads"], scenario, net, *loads_map_values(scenario, net, res))
             if sim_results is not None and _measured(scenario, sim_results):
                 occ_rows = {(r[0], r[1]): r[2] for r in occ}
-                node_busy = np.array([occ_rows.get(("node", nid), 0.0) for nid in net.node_ids])
-                node_busy = np.where(np.array([k == "crossing" for k in net.kind]), node_busy, 0.0)
+                node_busy = np.nan_to_num(np.array([occ_rows.get(("node", nid), 0.0) for nid in net.node_ids]))
+                # a node without a capacity (a dock, a waypoint, unless given one) has robots present but no
+                # fraction of a capacity: drawn hollow, not as idle
+                node_busy = np.where(np.array([c is not None for c in net.capacity]), node_busy, np.nan)
                 # a two-way section: its busier direction (a full direction is a queue, whatever the other does)
                 sec_busy = np.array([_busier_direction(occ_rows, sec.id) for sec in net.sections])
                 figs["occupancy"] = "figures/occupancy_map.png"
-                loads_map(tmp / figs["occupancy"], scenario, net, np.nan_to_num(node_busy), np.nan_to_num(sec_busy),
+                loads_map(tmp / figs["occupancy"], scenario, net, node_busy, np.nan_to_num(sec_busy),
                           f"{scenario.name}: occupancy ({scenario.simulation.routing})",
-                          label="busy fraction (robots present / capacity)", scale=1.0)
+                          label="busy fraction (robots present / capacity)", scale=1.0,
+                          no_value="white: no capacity, so no busy fraction (robots present: occupancy.csv)")
             if validation is not None and validation.rows:
                 figs["validation"] = "figures/validation_scatter.png"
                 validation_scatter(tmp / figs["validation"], validation.rows,

@@ -278,6 +278,7 @@ def loads_map(
     title: str,
     label: str = "load ξ (node: visit probability; section: passes per trip)",
     scale: float | None = None,
+    no_value: str | None = None,
 ) -> None:
     """The network with sections coloured and thickened by their load and nodes by ξ (Figs. 3-4).
 
@@ -295,8 +296,12 @@ def loads_map(
     scale : float, optional
         The value drawn as the top of the colour scale (the occupancy map: 1, always full); by
         default the largest value drawn.
+    no_value : str, optional
+        Allows NaN in ``node_xi``: such a node is drawn hollow (no colour) and the legend says why with this
+        text (the occupancy map: a dock or waypoint without a capacity has no busy fraction).
     """
-    loads_map_finish(loads_map_draft(scenario, net), path, node_xi, section_xi, title, label, scale=scale)
+    loads_map_finish(loads_map_draft(scenario, net), path, node_xi, section_xi, title, label, scale=scale,
+                     no_value=no_value)
 
 
 def loads_map_draft(scenario: Scenario, net: RoadNetwork) -> dict[str, Any]:
@@ -398,18 +403,21 @@ def loads_map_ahead(draft: dict[str, Any]) -> None:
 
 def loads_map_finish(draft: dict[str, Any], path: Path, node_xi: np.ndarray, section_xi: np.ndarray, title: str,
                      label: str = "load ξ (node: visit probability; section: passes per trip)",
-                     scale: float | None = None) -> None:
+                     scale: float | None = None, no_value: str | None = None) -> None:
     """Complete a :func:`loads_map_draft` with the values and save it (see :func:`loads_map`):
     ``vmax`` = ``scale``, by default the largest value (at least 1e-12); section colours ``cmap(ξ / vmax)`` and widths
     1 + 7 ξ / vmax pt; crossing markers (waypoints: diamonds) coloured by ξ on [0, vmax], of area
     40 + 260 ξ / vmax pt²; dock markers coloured by ξ; then the colour bar, the labels, the legend, the layout and the PNG."""
-    node_xi, section_xi = np.asarray(node_xi), np.asarray(section_xi)
-    if draft["n"] != (len(node_xi), len(section_xi)) or not (np.isfinite(node_xi).all()
+    node_xi, section_xi = np.asarray(node_xi, dtype=float), np.asarray(section_xi, dtype=float)
+    hollow = np.isnan(node_xi) if no_value is not None else np.zeros(len(node_xi), dtype=bool)
+    if draft["n"] != (len(node_xi), len(section_xi)) or not (np.isfinite(node_xi[~hollow]).all()
                                                             and np.isfinite(section_xi).all()):
         raise ValueError("loads_map_finish: the values do not fit the draft (or are not finite)")
+    # a node without a value: masked, so drawn in the colour map's 'bad' colour — none: an outline only
+    node_xi = np.ma.masked_array(np.where(hollow, 0.0, node_xi), mask=hollow)
     fig, ax, cmap, dock = draft["fig"], draft["ax"], draft["cmap"], draft["dock"]
-    vmax = scale if scale is not None else max(float(section_xi.max(initial=0.0)), float(node_xi.max(initial=0.0)),
-                                               1e-12)
+    vmax = scale if scale is not None else max(float(section_xi.max(initial=0.0)),
+                                               float(node_xi.filled(0.0).max(initial=0.0)), 1e-12)
     k = draft.get("marker_scale", 1.0)
     widths = (1.0 + 7.0 * section_xi / vmax) * max(k, 0.35)
     for sel, lc in draft["lines"]:
@@ -429,6 +437,17 @@ def loads_map_finish(draft: dict[str, Any], path: Path, node_xi: np.ndarray, sec
     sd.set_array(node_xi[dock])
     sd.set_clim(0, vmax)
     handles, labels = ax.get_legend_handles_labels()
+    if hollow.any():
+        from matplotlib.lines import Line2D
+
+        white = cmap.with_extremes(bad="white")  # a masked value: white inside the outline
+        for coll in (sc, draft["waypoints"], sd):
+            if coll is not None:
+                coll.set_cmap(white)
+        marker = "s" if hollow[dock].any() else "D"
+        handles.append(Line2D([], [], ls="none", marker=marker, markersize=9, markerfacecolor="white",
+                              markeredgecolor="k"))
+        labels.append(no_value)
     legend_kw: dict[str, Any] = {}
     if draft["lanes"]:
         from matplotlib.legend_handler import HandlerTuple
