@@ -634,7 +634,7 @@ def sigma_profile(path: Path, runs: list, labels: list[str], tolerance: float, t
     ax.set_xlabel("distance along the path s [m]")
     ax.set_ylabel("standard deviation [m]")
     ax.set_title(title, fontsize=10)
-    ax.legend(fontsize=7, loc="upper right", ncol=2)
+    ax.legend(fontsize=7, loc="best", ncol=2)  # upper right hid a σ that grows to the path's end
     save(fig, path)
 
 
