@@ -214,6 +214,16 @@ def _apply(doc: dict, key: str, value: Any) -> None:
         node[last] = value
 
 
+def _set(doc: dict, key: str, value: Any) -> None:
+    """:func:`_apply`, a slip of the key's shape (an index into a mapping, ...) a :class:`ScenarioError`."""
+    try:
+        _apply(doc, key, value)
+    except ScenarioError:
+        raise
+    except (IndexError, ValueError, TypeError) as exc:
+        raise ScenarioError(f"cannot set {key}={value!r}: {exc}", tuple(key.split("."))) from None
+
+
 def grid_points(grid: dict[str, list[Any]]) -> list[dict[str, Any]]:
     """The factorial grid's points, ``{key: value}`` each, numbered as the sweep numbers them (``point`` in
     sweep.csv): the product of the values in the order given, the last key fastest."""
@@ -243,12 +253,7 @@ def expand_grid(scenario: Scenario, grid: dict[str, list[Any]], file: str = "<sc
     for params in grid_points(grid):
         doc = yaml.safe_load(yaml.safe_dump(base))  # a deep copy in plain types
         for k, v in params.items():
-            try:
-                _apply(doc, k, v)
-            except ScenarioError:
-                raise
-            except (IndexError, ValueError, TypeError) as exc:
-                raise ScenarioError(f"cannot set {k}={v!r}: {exc}", tuple(k.split("."))) from None
+            _set(doc, k, v)
         try:
             parse_scenario(doc, file=file)  # validate now: a bad value is bad input, not a failed run
         except ScenarioError as exc:  # each value passed alone: the combination is refused
@@ -265,12 +270,7 @@ def _check_value(base: dict, key: str, value: Any, file: str, via: str) -> None:
     fields) is left to the caller's validation of the whole."""
     path = tuple(key.split("."))
     doc = yaml.safe_load(yaml.safe_dump(base))
-    try:
-        _apply(doc, key, value)
-    except ScenarioError:
-        raise
-    except (IndexError, ValueError, TypeError) as exc:
-        raise ScenarioError(f"cannot set {key}={value!r}: {exc}", path) from None
+    _set(doc, key, value)
     try:
         Scenario.model_validate(doc)
     except ValidationError as exc:
@@ -315,12 +315,7 @@ def apply_settings(scenario: Scenario, settings: dict[str, Any],
     changes = []
     for k, v in settings.items():
         was = _lookup(doc, k)
-        try:
-            _apply(doc, k, v)
-        except ScenarioError:
-            raise
-        except (IndexError, ValueError, TypeError) as exc:
-            raise ScenarioError(f"cannot set {k}={v!r}: {exc}", tuple(k.split("."))) from None
+        _set(doc, k, v)
         changes.append((k, was, v))
     try:
         new = parse_scenario(doc, file=file)
