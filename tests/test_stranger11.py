@@ -225,3 +225,57 @@ def test_the_occupancy_map_draws_a_dock_without_capacity_white_not_idle(tmp_path
     assert "white: no capacity" in [t.get_text() for t in draft["ax"].get_legend().get_texts()]
     with pytest.raises(ValueError, match="not finite"):  # without no_value a NaN is a bug, not a white marker
         loads_map(tmp_path / "n.png", sc, net, node, np.full(len(net.sections), 0.2), "t")
+
+
+def test_dock_backlogs_counts_by_hand():
+    from robotraffic.sim.records import DOCK_BACKLOG_LEAST, dock_backlogs
+
+    counts = {0: (100, 70, 25),   # 70 % delivered, 25 of the 30 short still at the dock: flagged
+              1: (100, 95, 3),    # 95 %: delivered
+              2: (100, 70, 10),   # 70 %, but 20 of the 30 short are under way: the network's, not the dock's
+              3: (DOCK_BACKLOG_LEAST - 1, 0, DOCK_BACKLOG_LEAST - 1),  # too few trips to judge
+              4: (40, 35, 5)}     # 87.5 % with its 5 short all waiting: flagged
+    assert dock_backlogs(counts, 0.9) == [(0, 100, 70, 25), (4, 40, 35, 5)]
+    assert dock_backlogs(counts, 0.8) == [(0, 100, 70, 25)]
+
+
+def test_a_dock_whose_queue_grows_is_named_while_the_network_delivers(tmp_path, capsys):
+    # a stranger's run at 0.16 trips/s said "the network carried the traffic" while 52 trips queued at one dock,
+    # its spur busy 97 % of the time (a 2-hour run: the network-wide share 96 %, the count in the system
+    # 22 -> 50 -> 79 just under its 4 sqrt(N) + 5 rule). Here dock D's spur is driven at 0.04 m/s: 5 m take 125 s
+    # a pass, and D sends 0.25 x 0.04 = 0.01 trips/s, so its first section's utilisation is 1.25 — no steady
+    # state: of its ~114 trips after the warm-up about 91 leave — while A, B and C (rho ~ 0.03) deliver theirs
+    import yaml
+
+    from helpers import run_cli
+    from robotraffic.report.sim_tables import SERVED_SHARE, offered_served
+    from robotraffic.scenario import load_scenario
+
+    doc = {"name": "slow-dock", "seed": 5,
+           "network": {"nodes": [{"id": "H", "x": 0, "y": 0},
+                                 {"id": "A", "x": -10, "y": 0, "kind": "dock"},
+                                 {"id": "B", "x": 10, "y": 0, "kind": "dock"},
+                                 {"id": "C", "x": 0, "y": 10, "kind": "dock"},
+                                 {"id": "D", "x": 0, "y": -5, "kind": "dock"}],
+                       "edges": [{"from": "A", "to": "H", "lanes": 2}, {"from": "B", "to": "H", "lanes": 2},
+                                 {"from": "C", "to": "H", "lanes": 2},
+                                 {"from": "D", "to": "H", "speed_limit": 0.04}]},
+           "demand": [{"from": "A", "to": "B", "share": 1}, {"from": "B", "to": "C", "share": 1},
+                      {"from": "C", "to": "A", "share": 1}, {"from": "D", "to": "A", "share": 1}],
+           "simulation": {"mode": "open", "arrival_rate": 0.04, "duration": 12000, "warmup": 600,
+                          "crossing_time": 0.5}}
+    path = tmp_path / "s.yaml"
+    path.write_text(yaml.safe_dump(doc))
+    code, _, se = run_cli(capsys, "run", path, "--no-figures", "--out", tmp_path / "r")
+    assert code == 0, se
+    from robotraffic.network import RoadNetwork
+    from robotraffic.sim import simulate
+
+    sc = load_scenario(path)
+    res = simulate(sc, RoadNetwork(sc))
+    offered, done, _, _ = offered_served(sc, res)
+    assert done >= SERVED_SHARE * offered and not res[0].growth()[3]  # the network-wide rules see nothing
+    assert "the simulation is saturated at a dock — D: " in se, se
+    text = (tmp_path / "r" / "summary.md").read_text()
+    assert "**Warning: The simulation is saturated at a dock — D: " in text
+    assert "A: " not in text.split("saturated at a dock")[1].split(".**")[0]  # the fast docks are not named

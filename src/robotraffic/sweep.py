@@ -214,6 +214,12 @@ def _apply(doc: dict, key: str, value: Any) -> None:
         node[last] = value
 
 
+def _served_share() -> float:
+    from .report.sim_tables import SERVED_SHARE
+
+    return SERVED_SHARE
+
+
 def _set(doc: dict, key: str, value: Any) -> None:
     """:func:`_apply`, a slip of the key's shape (an index into a mapping, ...) a :class:`ScenarioError`."""
     try:
@@ -447,8 +453,10 @@ def run_point(doc: dict, replication: int, warmup: str = "fixed", congestion: bo
         # — and after a freeze (the run halted) the tasks the arrival rate would still have brought
         "tasks_offered": (math.nan if cfg.mode == "fleet" and cfg.fleet.backlog
                           else sum(1 for a in res.arrivals if a[0] >= start) + cfg.arrival_rate * lost),
-        # open mode: 1 when the trips in the system grew steadily (SimResult.growth), 0 else
-        "growing": int(res.growth(start)[3]) if cfg.mode == "open" else 0,
+        # open mode: 1 when the trips in the system grew steadily (SimResult.growth) or an origin did not send
+        # out its trips (SimResult.dock_backlogs: its queue grows while the others deliver), 0 else
+        "growing": int(res.growth(start)[3] or bool(res.dock_backlogs(_served_share(), start)))
+        if cfg.mode == "open" else 0,
         # seconds: where the measured span starts (the scenario's warm-up, or MSER-5's cut when later)
         "measured_from": float(start),
         "_waits": waits,

@@ -58,9 +58,9 @@ def offered_served(scenario, results: list[SimResult]) -> tuple[int, int, int, i
 
 def saturation_line(scenario, results: list[SimResult]) -> str | None:
     """One sentence when the simulated network is saturated (open mode: trips completed < :data:`SERVED_SHARE`
-    × offered after the warm-up, or the trips in the system growing steadily, :meth:`SimResult.growth`;
-    fleet mode without a backlog: tasks served < that share of the tasks that arrived after the warm-up),
-    else None."""
+    × offered after the warm-up, or the trips in the system growing steadily, :meth:`SimResult.growth`, or one
+    origin's trips delivered below that share, :func:`dock_backlog_line`; fleet mode without a backlog: tasks
+    served < that share of the tasks that arrived after the warm-up), else None."""
     cfg = scenario.simulation
     froze = frozen_halts(results)
     if cfg.mode == "fleet":
@@ -85,6 +85,8 @@ def saturation_line(scenario, results: list[SimResult]) -> str | None:
                 f"at the end — {counts}), although {done} of the {offered} trips offered after the warm-up were "
                 f"delivered ({pct(done / offered)}): the queues have no steady state, a longer run delivers "
                 "a smaller share and the waits keep growing")
+    if (not offered or done >= SERVED_SHARE * offered) and not froze:
+        return dock_backlog_line(scenario, results)
     if not offered or done >= SERVED_SHARE * offered:
         return None
     if froze:
@@ -93,6 +95,41 @@ def saturation_line(scenario, results: list[SimResult]) -> str | None:
     return (f"the simulation is saturated: {offered} trips offered after the warm-up, {done} delivered in that time "
             f"({pct(done / offered)}); {unfinished} unfinished at the end (those of the warm-up included), "
             f"{queued} of them still waiting at their origin")
+
+
+def pooled_origin_counts(results: list[SimResult]) -> dict[int, tuple[int, int, int]]:
+    """:meth:`SimResult.origin_counts` summed over the replications."""
+    pooled: dict[int, list[int]] = {}
+    for res in results:
+        for o, c in res.origin_counts().items():
+            acc = pooled.setdefault(o, [0, 0, 0])
+            for i in range(3):
+                acc[i] += c[i]
+    return {o: (c[0], c[1], c[2]) for o, c in pooled.items()}
+
+
+def dock_backlog_line(scenario, results: list[SimResult], most: int = 3) -> str | None:
+    """Open mode: one sentence naming the origins whose trips were not sent out (``records.dock_backlogs`` of
+    the replications' counts pooled, :data:`SERVED_SHARE` per origin) while the network as a whole delivered
+    the traffic offered, else None."""
+    from ..sim.records import dock_backlogs
+
+    if scenario.simulation.mode != "open":
+        return None
+    counts = pooled_origin_counts(results)
+    backlogs = dock_backlogs(counts, SERVED_SHARE)
+    if not backlogs:
+        return None
+    ids = [n.id for n in scenario.network.nodes]
+    named = "; ".join(f"{ids[o]}: {d} of its {n} trips offered after the warm-up delivered ({pct(d / n)}), {q} "
+                      "still waiting there at the end" for o, n, d, q in backlogs[:most])
+    more = f" and {len(backlogs) - most} more" if len(backlogs) > most else ""
+    flagged = {o for o, *_ in backlogs}
+    rest = [d / n for o, (n, d, _) in counts.items() if o not in flagged and n]
+    others = (f"; the other origins delivered {pct(min(rest))} or more of theirs" if rest else "")
+    return (f"the simulation is saturated at {'a dock' if len(backlogs) == 1 else 'docks'} — {named}{more}"
+            f"{others}: a queue at the origin with no steady state at this rate (its trips wait there for their "
+            "first section), which the network-wide count of trips delivered hides; a longer run shows it there too")
 
 
 def frozen_halts(results: list[SimResult]) -> str:

@@ -12,7 +12,7 @@ from typing import NamedTuple
 
 __all__ = [
     "RETRY", "CLEARED", "Robot", "TripRecord", "DeadlockRecord", "SimResult", "TripState", "TRIP_COLUMNS",
-    "DEADLOCK_COLUMNS", "HopRecord", "HOP_COLUMNS",
+    "DEADLOCK_COLUMNS", "HopRecord", "HOP_COLUMNS", "dock_backlogs", "DOCK_BACKLOG_LEAST",
 ]
 
 TRIP_COLUMNS = [
@@ -35,6 +35,24 @@ class _Signal:
 
 RETRY = _Signal("RETRY")  # a wait ended without a grant: decide again
 CLEARED = _Signal("CLEARED")  # an operator moved the robot out of a gridlock: continue from robot.node
+
+
+DOCK_BACKLOG_LEAST = 20
+"""Trips offered at an origin after the warm-up below which :meth:`SimResult.dock_backlogs` does not judge it
+(a shortfall of one or two trips under way at the end is no queue)."""
+
+
+def dock_backlogs(counts: dict[int, tuple[int, int, int]], share: float,
+                  least: int = DOCK_BACKLOG_LEAST) -> list[tuple[int, int, int, int]]:
+    """Origins (open mode) that did not send out their trips: (origin, offered, delivered, waiting at the end)
+    of :meth:`SimResult.origin_counts` (or their sums over replications) for each origin with at least
+    ``least`` trips offered whose delivered trips fell below ``share`` × offered and whose queue at the end
+    holds at least half of the shortfall (the rest is under way). The network-wide count
+    (``sim_tables.saturation_line``) hides one dock whose first section cannot take its traffic while the
+    other docks deliver theirs; ``share`` is the same ``sim_tables.SERVED_SHARE`` applied per origin. Sorted
+    by shortfall, largest first."""
+    out = [(o, n, d, q) for o, (n, d, q) in counts.items() if n >= least and d < share * n and q >= (n - d) / 2]
+    return sorted(out, key=lambda x: (x[2] - x[1], x[0]))
 
 
 class TripRecord(NamedTuple):
@@ -259,6 +277,25 @@ class SimResult:
             return 0, 0, 0, False
         n0, nm, n1 = (self.in_system(t) for t in (t0, (t0 + t1) / 2, t1))
         return n0, nm, n1, min(n1 - nm, nm - n0) > 4 * math.sqrt(max(nm, 1)) + 5
+
+    def origin_counts(self, start: float | None = None) -> dict[int, tuple[int, int, int]]:
+        """Per origin (node index): (trips offered there after ``start`` — default the warm-up's end —, trips
+        from it delivered after it, whenever they appeared, trips still waiting there at the end)."""
+        t0 = self.warmup if start is None else start
+        counts: dict[int, list[int]] = {}
+        for t, o, _ in self.arrivals:
+            if t >= t0:
+                counts.setdefault(o, [0, 0, 0])[0] += 1
+        for r in self.trips:
+            if r.arrive is not None and r.arrive >= t0:
+                counts.setdefault(r.origin, [0, 0, 0])[1] += 1
+            elif r.arrive is None and len(r.path) == 1:
+                counts.setdefault(r.origin, [0, 0, 0])[2] += 1
+        return {o: (c[0], c[1], c[2]) for o, c in counts.items()}
+
+    def dock_backlogs(self, share: float, start: float | None = None) -> list[tuple[int, int, int, int]]:
+        """:func:`dock_backlogs` of this replication's :meth:`origin_counts`."""
+        return dock_backlogs(self.origin_counts(start), share)
 
     def delivered(self, start: float | None = None) -> list:
         """Trips that reached their destination at or after ``start`` (default: the warm-up's end),
