@@ -106,9 +106,13 @@ def test_a_landmark_inside_a_driving_corridor_is_named(tmp_path, capsys):
                        "landmarks": [{"id": "L6", "x": 4, "y": 0.67},    # 0.67 m from A-B's centre line: inside
                                      {"id": "L7", "x": 6, "y": -0.8},    # 0.80 m: beside the aisle
                                      {"id": "L8", "x": 10.2, "y": 5},    # 0.2 m from B-C, which has no width
+                                     {"id": "L10", "x": 9.4, "y": 5},    # 0.6 m from B-C: beside it
                                      {"id": "L9", "x": 10.5, "y": 0.3}]}}  # past A-B's end: 0.58 m from B
     found = landmarks_in_corridors(parse_scenario(doc).network)
-    assert [(lm, sec) for lm, sec, _, _ in found] == [("L6", "A-B"), ("L9", "A-B")]
+    # without a width, the clearance plan-landmarks keeps its sites at (0.5 m)
+    assert [(lm, sec) for lm, sec, _, _ in found] == [("L6", "A-B"), ("L8", "B-C"), ("L9", "A-B")]
+    assert math.isclose(found[1][2], 0.2, abs_tol=1e-12) and found[1][3] == 0.5
+    found = [f for f in found if f[0] != "L8"]
     assert math.isclose(found[0][2], 0.67, abs_tol=1e-12) and found[0][3] == 0.75
     assert math.isclose(found[1][2], math.hypot(0.5, 0.3), abs_tol=1e-12)
     path = tmp_path / "s.yaml"
@@ -116,7 +120,8 @@ def test_a_landmark_inside_a_driving_corridor_is_named(tmp_path, capsys):
     code, so, se = run_cli(capsys, "check", path)
     assert code == 0, se
     assert "landmarks stand in a road section's driving corridor: L6 on A-B (0.67 m from its centre line, half " \
-           "its width 0.75 m), L9 on A-B (0.58 m" in so + se, so + se
+           "its width 0.75 m), L8 on B-C (0.20 m from its centre line, which has no width: within 0.5 m of it), " \
+           "L9 on A-B (0.58 m" in so + se, so + se
     doc["network"]["landmarks"] = [{"id": "L7", "x": 6, "y": -0.8}]
     path.write_text(yaml.safe_dump(doc))
     code, so, se = run_cli(capsys, "check", path)

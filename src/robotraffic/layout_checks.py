@@ -13,7 +13,8 @@ node or a landmark inside, or whose outline crosses itself — a robot would dri
 landmark inside one is seen by nobody (its walls block every line of sight).
 
 :func:`landmark_notes`: landmarks given twice, and landmarks standing inside a road section's driving corridor
-(:func:`landmarks_in_corridors`: closer to its centre line than half its ``width``).
+(:func:`landmarks_in_corridors`: closer to its centre line than half its ``width``, or than
+:data:`SITE_CLEARANCE` without one).
 """
 
 from __future__ import annotations
@@ -22,7 +23,7 @@ import math
 
 __all__ = ["unjoined_crossings", "crossing_notes", "obstacle_findings", "obstacle_notes", "layout_notes",
            "simulation_notes", "network_places", "oversized_fleets", "landmark_notes", "localization_notes",
-           "obstacle_polygons", "landmarks_in_corridors"]
+           "obstacle_polygons", "landmarks_in_corridors", "SITE_CLEARANCE"]
 
 
 def unjoined_crossings(network, limit: int = 50) -> list[tuple[str, str, float, float]]:
@@ -177,32 +178,43 @@ def landmark_notes(network) -> list[str]:
                    "overstates what one landmark there gives; remove the copy")
     inside = landmarks_in_corridors(network)
     if inside:
-        where = ", ".join(f"{lm} on {sec} ({d:.2f} m from its centre line, half its width {hw:g} m)"
-                          for lm, sec, d, hw in inside[:5]) + (", ..." if len(inside) > 5 else "")
+        widths = {_sid(e): e.width for e in network.edges}
+        where = ", ".join(f"{lm} on {sec} ({d:.2f} m from its centre line, " + (
+            f"half its width {hw:g} m)" if widths.get(sec) is not None else
+            f"which has no width: within {hw:g} m of it)") for lm, sec, d, hw in inside[:5]) + (
+            ", ..." if len(inside) > 5 else "")
         out.append(f"landmarks stand in a road section's driving corridor: {where} — a robot would drive into "
                    "them; move them beside the aisle (`plan-landmarks` keeps its sites out of the corridors)")
     return out
 
 
+SITE_CLEARANCE = 0.5
+"""Metres a landmark keeps from the centre line of a section without a ``width`` (with one: half of it) — the
+candidate sites of ``plan-landmarks`` (``planning.candidate_sites``) and the landmarks ``check`` names
+(:func:`landmarks_in_corridors`)."""
+
+
 def landmarks_in_corridors(network) -> list[tuple[str, str, float, float]]:
-    """Landmarks closer to a road section's centre line than half its ``width`` (metres; only sections with a
-    ``width``): a post or reflector there stands in the robots' way. Returns (landmark id, section id, distance
-    from the centre line, half width), the nearest such section per landmark, in the landmarks' order."""
+    """Landmarks closer to a road section's centre line than half its ``width`` (metres), or than
+    :data:`SITE_CLEARANCE` where it has none: a post or reflector there stands in the robots' way. Returns
+    (landmark id, section id, distance from the centre line, the clearance it lacks: half the width or
+    :data:`SITE_CLEARANCE`), the nearest such section per landmark, in the landmarks' order."""
     nodes = {n.id: (float(n.x), float(n.y)) for n in network.nodes}
     out = []
     for lm in network.landmarks:
         px, py = float(lm.x), float(lm.y)
         best = None
         for e in network.edges:
-            if e.width is None or e.from_ not in nodes or e.to not in nodes:
+            if e.from_ not in nodes or e.to not in nodes:
                 continue
+            clear = e.width / 2 if e.width is not None else SITE_CLEARANCE
             (ax, ay), (bx, by) = nodes[e.from_], nodes[e.to]
             dx, dy = bx - ax, by - ay
             t = ((px - ax) * dx + (py - ay) * dy) / max(dx * dx + dy * dy, 1e-12)
             t = min(1.0, max(0.0, t))
             d = math.hypot(ax + t * dx - px, ay + t * dy - py)
-            if d < e.width / 2 - 1e-9 and (best is None or d < best[2]):
-                best = (lm.id, _sid(e), d, e.width / 2)
+            if d < clear - 1e-9 and (best is None or d < best[2]):
+                best = (lm.id, _sid(e), d, clear)
         if best is not None:
             out.append(best)
     return out

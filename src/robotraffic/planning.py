@@ -31,6 +31,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .layout_checks import SITE_CLEARANCE  # metres a candidate site keeps from a section without a width
 from .loads.result import LoadsResult, section_loads
 from .localization.paths import PathStudy, PlannedPath, speed_limit
 from .localization.landmarks import Visibility
@@ -285,8 +286,6 @@ def new_landmark_ids(scenario: Scenario, n: int, prefix: str = "P") -> list[str]
     return out
 
 
-SITE_CLEARANCE = 0.5
-"""Metres a candidate landmark site keeps from a section without a ``width`` (with one: half of it)."""
 
 
 def candidate_sites(scenario: Scenario, net: RoadNetwork, kinds: list[str], spacing: float = 5.0,
