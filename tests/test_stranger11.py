@@ -284,3 +284,26 @@ def test_a_dock_whose_queue_grows_is_named_while_the_network_delivers(tmp_path, 
     text = (tmp_path / "r" / "summary.md").read_text()
     assert "**Warning: The simulation is saturated at a dock — D: " in text
     assert "A: " not in text.split("saturated at a dock")[1].split(".**")[0]  # the fast docks are not named
+
+
+def test_places_outside_the_guarantee_for_one_reason_share_one_sentence():
+    # a stranger's check printed "a task destination 'Nk' has capacity 1 and a robot starts there, ..." seven times
+    from robotraffic.scenario import parse_scenario
+    from robotraffic.sim.control import guarantee_problems
+
+    def doc(n_dest):
+        nodes = [{"id": "H", "x": 0, "y": 0}, {"id": "S", "x": -5, "y": 0, "kind": "dock"}]
+        nodes += [{"id": f"N{i}", "x": 5, "y": 3 * i, "kind": "dock", "capacity": 1} for i in range(n_dest)]
+        edges = [{"from": "S", "to": "H"}] + [{"from": f"N{i}", "to": "H"} for i in range(n_dest)]
+        return parse_scenario({"name": "x", "network": {"nodes": nodes, "edges": edges},
+                               "demand": [{"from": "S", "to": f"N{i}", "share": 1} for i in range(n_dest)],
+                               "simulation": {"mode": "fleet", "fleet": {
+                                   "robots": n_dest, "start": [f"N{i}" for i in range(n_dest)]}}})
+
+    many = guarantee_problems(doc(3))
+    assert many == ["task destinations 'N0', 'N1' and 'N2' have capacity 1 and a robot starts at each, but no task "
+                    "starts from them: those robots may stay idle there while robots bound for them queue; start the "
+                    "fleet elsewhere (`simulation.fleet.start`)"], many
+    assert guarantee_problems(doc(1)) == [
+        "a task destination 'N0' has capacity 1 and a robot starts there, but no task starts from it: that robot may "
+        "stay idle there while robots bound for it queue; start the fleet elsewhere (`simulation.fleet.start`)"]

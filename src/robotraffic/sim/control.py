@@ -819,23 +819,47 @@ def guarantee_problems(scenario) -> list[str]:
         starts = list(sim.fleet.start)[: sim.fleet.robots]
     for x in starts:
         used.setdefault(x, "a start place")
-    out = []
-    for nid, why in used.items():
+    groups: dict[tuple, list[str]] = {}  # places of one kind of problem: one sentence each (a stranger's seven
+    for nid, why in used.items():         # capacity-1 destinations read the same sentence seven times)
         cap = nodes[nid].effective_capacity
         if cap is None:
             continue
         if why == "a start place" and nodes[nid].kind != "dock":
-            # e.g. an openTCS PARK_POSITION point: a robot holds it until its first task
-            out.append(f"{why} {nid!r} is a {nodes[nid].kind} with capacity {cap:g} (a robot starts there "
-                       "without an exit and stays until its first task; robots that must pass wait for it)")
+            groups.setdefault(("idle-start", why, nodes[nid].kind, cap), []).append(nid)
         elif nid in starts and nid not in origins:
+            groups.setdefault(("parked", why, None, cap), []).append(nid)
+        else:
+            groups.setdefault(("dwell", why, None, cap), []).append(nid)
+    out = []
+    for (what, why, kind, cap), nids in groups.items():
+        one = len(nids) == 1
+        places = _listed(nids)
+        whys = why if one else why.replace("a ", "", 1).replace("place", "places").replace("origin", "origins") \
+            .replace("destination", "destinations")
+        if what == "idle-start":
+            # e.g. an openTCS PARK_POSITION point: a robot holds it until its first task
+            out.append(f"{whys} {places} {'is a' if one else 'are'} {kind}{'' if one else 's'} with capacity {cap:g} "
+                       f"(a robot starts {'there' if one else 'at each'} without an exit and stays until its first "
+                       "task; robots that must pass wait for it)")
+        elif what == "parked":
             # a robot started there is sent away only by a task, and tasks go to the idle robot nearest their origin
-            out.append(f"{why} {nid!r} has capacity {cap:g} and a robot starts there, but no task starts from it: "
-                       "that robot may stay idle there while robots bound for it queue; start the fleet elsewhere "
+            out.append(f"{whys} {places} {'has' if one else 'have'} capacity {cap:g} and a robot starts "
+                       f"{'there' if one else 'at each'}, but no task starts from {'it' if one else 'them'}: "
+                       f"{'that robot' if one else 'those robots'} may stay idle there while robots bound for "
+                       f"{'it' if one else 'them'} queue; start the fleet elsewhere "
                        "(`simulation.fleet.start`)")  # a stranger's 40 robots froze at t = 194 s so
         else:
-            out.append(f"{why} {nid!r} has capacity {cap:g} (a robot dwelling or idle there can block)")
+            out.append(f"{whys} {places} {'has' if one else 'have'} capacity {cap:g} (a robot dwelling or idle "
+                       "there can block)")
     return sorted(out)
+
+
+def _listed(nids: list[str], most: int = 8) -> str:
+    """``'N1'``, ``'N1' and 'N2'``, ``'N1', 'N2' and 'N3'``; past ``most``: ``... and 4 more``."""
+    shown = [repr(n) for n in nids[:most]]
+    if len(nids) > most:
+        return ", ".join(shown) + f" and {len(nids) - most} more"
+    return shown[0] if len(shown) == 1 else ", ".join(shown[:-1]) + " and " + shown[-1]
 
 
 GUARANTEE_REMEDY = ("the remedy: give those places no capacity (a dock without `capacity` holds any number, so "
