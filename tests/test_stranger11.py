@@ -307,3 +307,35 @@ def test_places_outside_the_guarantee_for_one_reason_share_one_sentence():
     assert guarantee_problems(doc(1)) == [
         "a task destination 'N0' has capacity 1 and a robot starts there, but no task starts from it: that robot may "
         "stay idle there while robots bound for it queue; start the fleet elsewhere (`simulation.fleet.start`)"]
+
+
+def test_a_target_half_width_is_not_met_by_two_runs_that_agree():
+    # a stranger's two runs at 25 robots both served 191 tasks: the interval [208.36, 208.36] "reached" a ±5 target
+    # at 2 runs. Two equal values must not end the doubling: a point is judged from TARGET_LEAST replications on
+    import pandas as pd
+
+    from robotraffic.report.sweep_report import target_line
+    from robotraffic.sweep import TARGET_LEAST, SweepResult, _half_width
+
+    rows = {(0, 0): {"tasks_per_hour": 191.0}, (0, 1): {"tasks_per_hour": 191.0}}
+    assert _half_width(rows, 0, 2, "tasks_per_hour") == 0.0  # the interval itself is [x, x]
+    assert TARGET_LEAST == 5
+    res = SweepResult(runs=pd.DataFrame(), summary=pd.DataFrame(), failures=pd.DataFrame(), timings=pd.DataFrame(),
+                      keys=[], target={"metric": "tasks_per_hour", "halfwidth": 5.0, "max_replications": 4,
+                                       "missed": [(0, 4, 0.0)]})
+    assert "point 0 (± 0 after 4 replications, fewer than the 5 it takes to judge it)" in target_line(res)
+
+
+def test_the_sweep_doubles_past_two_agreeing_runs(tmp_path):
+    # the same through sweep(): deadlocks are 0 in every run of this light hall, so the interval is [0, 0] from
+    # the first two runs; the doubling goes on to 8 (>= 5) and then the target is met
+    from robotraffic.scenario import load_scenario
+    from robotraffic.sweep import sweep
+
+    from conftest import SCENARIOS
+
+    sc = load_scenario(SCENARIOS / "paper-four-docks.yaml")
+    res = sweep(sc, {"simulation.duration": [600.0]}, 2, target_halfwidth=1.0, target_metric="deadlocks",
+                max_replications=16, congestion=False)
+    assert res.summary.iloc[0]["replications"] == 8 and res.target["missed"] == []
+    assert set(res.runs["deadlocks"]) == {0}

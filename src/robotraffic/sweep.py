@@ -741,7 +741,8 @@ def sweep(
     warmup : {"fixed", "mser5"}
     target_halfwidth : float, optional
         Keep adding replications (doubling, up to ``max_replications``) to every point whose
-        95 % interval (log scale, :func:`positive_interval`) of ``target_metric`` is wider than ± this value.
+        95 % interval (log scale, :func:`positive_interval`) of ``target_metric`` is wider than ± this value,
+        or that has fewer than :data:`TARGET_LEAST` replications.
 
     A run that raises is recorded in ``failures`` with its parameters and replication; the
     others complete. On KeyboardInterrupt the finished runs are returned with
@@ -809,7 +810,8 @@ def sweep(
         while target_halfwidth is not None:
             more = []
             for p in range(len(points)):
-                if _half_width(rows, p, reps[p], target_metric) > target_halfwidth and reps[p] < max_replications:
+                wide = reps[p] < TARGET_LEAST or _half_width(rows, p, reps[p], target_metric) > target_halfwidth
+                if wide and reps[p] < max_replications:
                     new = min(max_replications, 2 * reps[p])
                     more += [(p, r) for r in range(reps[p], new)]
                     reps[p] = new
@@ -824,7 +826,7 @@ def sweep(
         for p in range(len(points)):
             done_p = [r for (pp, r) in rows if pp == p]
             hw = _half_width(rows, p, max(done_p, default=-1) + 1, target_metric)
-            if not hw <= target_halfwidth:
+            if not hw <= target_halfwidth or len(done_p) < TARGET_LEAST:
                 missed.append((p, len(done_p), hw))
         target = {"metric": target_metric, "halfwidth": target_halfwidth, "max_replications": max_replications,
                   "missed": missed}
@@ -842,6 +844,12 @@ def sweep(
 
         out.congestion_error, out.congestion_status = error_table(points, keys, payloads)
     return out
+
+
+TARGET_LEAST = 5
+"""Replications below which ``target_halfwidth`` is not judged met, however narrow the interval: two or three runs
+that happen to agree (a stranger's two runs both served 191 tasks: [208.36, 208.36]) say nothing of the spread; a
+point with fewer keeps doubling (up to ``max_replications``, else it is named as missed)."""
 
 
 def _half_width(rows: dict, p: int, n: int, metric: str) -> float:

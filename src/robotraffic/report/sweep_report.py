@@ -9,7 +9,8 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from ..sweep import INTERVAL_METHOD, METRICS, SweepResult, halted_by_saturation, served_share, sorted_values
+from ..sweep import (INTERVAL_METHOD, METRICS, TARGET_LEAST, SweepResult, halted_by_saturation, served_share,
+                     sorted_values)
 from .csvio import write_csv
 from .folder import atomic_folder
 
@@ -490,7 +491,8 @@ def target_line(result: SweepResult) -> str | None:
     what = f"the 95 % interval of {t['metric']} within ± {t['halfwidth']:g}"
     if not t["missed"]:
         return f"the target — {what} — was reached at every point"
-    where = "; ".join(f"point {p} (± {'—' if not math.isfinite(hw) else f'{hw:.3g}'} after {n} replications)"
+    where = "; ".join(f"point {p} (± {'—' if not math.isfinite(hw) else f'{hw:.3g}'} after {n} replications"
+                      + (f", fewer than the {TARGET_LEAST} it takes to judge it" if n < TARGET_LEAST else "") + ")"
                       for p, n, hw in t["missed"])
     return (f"the target — {what} — was not reached at {where}: `--max-replications` {t['max_replications']} "
             "stopped it; raise it, or run longer replications")
