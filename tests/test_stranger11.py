@@ -4,6 +4,7 @@ aisle, a one-way machine aisle at 0.5 m/s, a single-lane storage bypass used bot
 from __future__ import annotations
 
 import math
+from pathlib import Path
 from types import SimpleNamespace
 
 from robotraffic.report.sim_tables import fleet_over_tolerance
@@ -339,3 +340,46 @@ def test_the_sweep_doubles_past_two_agreeing_runs(tmp_path):
                 max_replications=16, congestion=False)
     assert res.summary.iloc[0]["replications"] == 8 and res.target["missed"] == []
     assert set(res.runs["deadlocks"]) == {0}
+
+
+def test_fleet_mode_critical_points_say_xi_leaves_out_the_empty_trips(tmp_path, capsys):
+    # a stranger's busiest section (m1-n1, 157 passes/h) ranked low by xi: 85 % of its passes were empty trips,
+    # which xi (the demand's loaded trips) does not count, and no summary said so. The shares are counted here
+    # from trips.csv and the scenario's sections, not by the report's code
+    import re
+
+    import pandas as pd
+    import yaml
+
+    from helpers import run_cli
+
+    doc = yaml.safe_load((Path(__file__).parent / "data" / "hall-hw.yaml").read_text())
+    doc["simulation"].update(duration=1500, traffic_control="avoid-deadlocks")
+    doc["simulation"]["fleet"]["robots"] = 8
+    path = tmp_path / "s.yaml"
+    path.write_text(yaml.safe_dump(doc))
+    code, _, se = run_cli(capsys, "run", path, "--no-figures", "--out", tmp_path / "r")
+    assert code == 0, se
+    trips = pd.read_csv(tmp_path / "r" / "trips.csv")
+    trips = trips[trips.depart >= doc["simulation"]["warmup"]]
+    sec = {}
+    for e in doc["network"]["edges"]:
+        sid = e.get("id", f"{e['from']}-{e['to']}")
+        sec[(e["from"], e["to"])] = sid
+        if not e.get("oneway"):
+            sec[(e["to"], e["from"])] = sid
+    passes = []
+    for kind, p in zip(trips.kind, trips.path):
+        nodes = p.split()
+        passes += [(sec[(u, v)], kind == "empty") for u, v in zip(nodes, nodes[1:])]
+    df = pd.DataFrame(passes, columns=["section", "is_empty"])
+    assert df.is_empty.any() and not df.is_empty.all()
+    by = df.groupby("section").is_empty.agg(["sum", "size"]).reset_index()
+    by = by.sort_values(["sum", "size", "section"], ascending=False)  # ties: the larger id, as the report
+    top, e, n = by.iloc[0]["section"], by.iloc[0]["sum"], by.iloc[0]["size"]
+    text = (tmp_path / "r" / "summary.md").read_text()
+    m = re.search(r"empty trips to each task's origin drove (\d+) % of the section passes simulated after the "
+                  r"warm-up — the most on (\S+), (\d+) % of its (\d+) passes", text)
+    assert m, text[text.find("## Critical"):][:800]
+    assert int(m.group(1)) == round(100 * df.is_empty.mean())
+    assert (m.group(2), int(m.group(3)), int(m.group(4))) == (top, round(100 * e / n), n)

@@ -564,7 +564,10 @@ def write_report(
             applied = overlay[1] if overlay is not None else None  # kept: the new overlay replaces the old one
             rules = speed_overlay_rules(critical, limits, applied)
             write_plan_files(tmp, critical, rules)
-            parts += [plan_markdown(critical, rules, default_robot=scenario.robot is None), ""]
+            from .sim_tables import empty_trips_line
+
+            parts += [plan_markdown(critical, rules, default_robot=scenario.robot is None,
+                                    empty_line=empty_trips_line(scenario, net, sim_results)), ""]
         reproduce = " ".join(["robotraffic", *argv]) if argv else "robotraffic loads SCENARIO"
         parts += ["## Reproduce", "", f"`{reproduce}` (seed {scenario.seed})", ""]
         (tmp / "summary.md").write_text("\n".join(parts), encoding="utf-8")

@@ -30,8 +30,9 @@ def write_plan_files(folder: Path, rows: list[tuple], rules: dict[str, tuple[flo
 
 
 def plan_markdown(rows: list[tuple], rules: dict[str, tuple[float, str]], k: int = 10,
-                  default_robot: bool = False) -> str:
-    """The summary's critical points and the overlay's caps by rule (``rules``: as :func:`write_plan_files`)."""
+                  default_robot: bool = False, empty_line: str = "") -> str:
+    """The summary's critical points and the overlay's caps by rule (``rules``: as :func:`write_plan_files`);
+    ``empty_line``: fleet mode's sentence on the empty trips ξ leaves out (``sim_tables.empty_trips_line``)."""
     lines = [
         "## Critical points and recommendations",
         "",
@@ -44,6 +45,8 @@ def plan_markdown(rows: list[tuple], rules: dict[str, tuple[float, str]], k: int
         "simulated passes, so the two agree where the robots enter as the study assumes.",
         "",
     ]
+    if empty_line:
+        lines += [empty_line, ""]
     if default_robot:
         lines += ["**The scenario has no `robot:` section**, so p_violation is that of the default robot "
                   "(`robotraffic schema` gives its wheel, encoder, odometry-noise and range-sensor values); "

@@ -132,6 +132,47 @@ def dock_backlog_line(scenario, results: list[SimResult], most: int = 3) -> str 
             "first section), which the network-wide count of trips delivered hides; a longer run shows it there too")
 
 
+def empty_passes(net: RoadNetwork, results: list[SimResult]) -> tuple[int, int, dict[str, tuple[int, int]]]:
+    """Fleet mode: section passes of the trips that appeared after the warm-up — (passes of empty trips, all
+    passes, per section id (empty, all)) — summed over the replications. A trip's path gives its passes (a
+    section driven twice counts twice)."""
+    arc_of: dict[tuple[int, int], int] = {}
+    for a in range(net.n_arcs):
+        arc_of.setdefault((int(net.tail[a]), int(net.head[a])), int(net.arc_section[a]))
+    per: dict[int, list[int]] = {}
+    empty = total = 0
+    for res in results:
+        for r in res.trips:
+            if r.depart < res.warmup:
+                continue
+            for u, v in zip(r.path, r.path[1:]):
+                k = arc_of.get((int(u), int(v)))
+                if k is None:
+                    continue
+                acc = per.setdefault(k, [0, 0])
+                acc[1] += 1
+                total += 1
+                if r.kind == "empty":
+                    acc[0] += 1
+                    empty += 1
+    return empty, total, {net.sections[k].id: (e, n) for k, (e, n) in per.items()}
+
+
+def empty_trips_line(scenario, net: RoadNetwork, results: list[SimResult] | None) -> str:
+    """Fleet mode with a simulation: the sentence saying that ξ (and what ranks by it) counts the loaded trips
+    only, with the share of the simulated passes the empty trips drove and the busiest section's; '' else."""
+    if not results or scenario.simulation.mode != "fleet":
+        return ""
+    empty, total, per = empty_passes(net, results)
+    if not total or not empty:
+        return ""
+    sec, (e, n) = max(per.items(), key=lambda kv: (kv[1][0], kv[1][1], kv[0]))
+    return (f"In fleet mode ξ counts the loaded trips (the demand) only: the robots' empty trips to each task's "
+            f"origin drove {pct(empty / total)} of the section passes simulated after the warm-up — the most on "
+            f"{sec}, {pct(e / n)} of its {n} passes — and are not in ξ nor in the score below; the fleet's columns "
+            "(`position_error.csv`, per pass the robots drove) count them.")
+
+
 def frozen_halts(results: list[SimResult]) -> str:
     """Which replications a freeze (deadlock or gridlock) halted, in words ("" when none): a halted run
     says nothing about the traffic the network or the fleet can carry."""
