@@ -383,3 +383,27 @@ def test_fleet_mode_critical_points_say_xi_leaves_out_the_empty_trips(tmp_path, 
     assert m, text[text.find("## Critical"):][:800]
     assert int(m.group(1)) == round(100 * df.is_empty.mean())
     assert (m.group(2), int(m.group(3)), int(m.group(4))) == (top, round(100 * e / n), n)
+
+
+def test_a_sweep_point_whose_runs_froze_is_not_called_saturated():
+    # a stranger's points whose runs all deadlocked read "simulation (11 % of the tasks served)" in the saturated
+    # column and "saturated ... offered more than served" on stderr; their waits (those before the freeze) looked
+    # better than the healthy points'
+    import pandas as pd
+
+    from robotraffic.report.sweep_report import FROZE_MARK, point_saturation, saturated_points
+    from robotraffic.sweep import SweepResult
+
+    def row(point, served, frozen):
+        return {"point": point, "replications": 2, "tasks_served_mean": served, "tasks_offered_mean": 100.0,
+                "frozen_runs": frozen, "saturated_runs": 0, "growing_mean": 0.0, "simulation.routing": "shortest"}
+
+    summary = pd.DataFrame([row(0, 11.0, 2), row(1, 50.0, 0), row(2, 99.0, 1)])
+    res = SweepResult(runs=pd.DataFrame(), summary=summary, failures=pd.DataFrame(), timings=pd.DataFrame(),
+                      keys=["simulation.routing"])
+    sc = SimpleNamespace(simulation=SimpleNamespace(mode="fleet", routing="shortest",
+                                                    fleet=SimpleNamespace(backlog=False)))
+    marks = {p: m for p, (_, m) in point_saturation(res, sc).items()}
+    assert marks == {0: FROZE_MARK, 1: "simulation (50 % of the tasks served)", 2: ""}
+    lines = saturated_points(res, sc)
+    assert len(lines) == 1 and lines[0].startswith("point 1 "), lines

@@ -61,13 +61,19 @@ def key_words(key: str, mode: str = "open") -> str:
     return key.split(".")[-1].replace("_", " ")
 
 
+FROZE_MARK = "unknown (runs froze)"
+"""The ``saturated`` mark of a point whose runs froze and delivered less than ``sim_tables.SERVED_SHARE``: whether
+the traffic would have been carried is not known from runs a freeze halted."""
+
+
 def point_saturation(result: SweepResult, scenario) -> dict[int, tuple[float, str]]:
     """Per point of the summary: (delivered share, mark). The delivered share is what reached its
     destination after the warm-up over what was offered after it (``tasks_served`` / ``tasks_offered``,
     means over the replications; NaN with a backlog, where nothing is offered in excess) — the same
     count as `run`'s saturation sentence. The mark names what saturated — ``simulation`` (that share
     below ``sim_tables.SERVED_SHARE``), ``fixed point`` (the point's congestion fixed point saturated,
-    arrival-rate sweeps under shortest-unless-occupied routing, the routing it models) — or is empty."""
+    arrival-rate sweeps under shortest-unless-occupied routing, the routing it models), :data:`FROZE_MARK` where
+    runs froze and the share is low for that — or is empty."""
     from .sim_tables import SERVED_SHARE, pct
 
     out: dict[int, tuple[float, str]] = {}
@@ -80,7 +86,12 @@ def point_saturation(result: SweepResult, scenario) -> dict[int, tuple[float, st
         marks = []
         halted = int(d.get("saturated_runs", 0) or 0)
         growing = float(d.get("growing_mean", 0) or 0) >= 0.5  # most runs' queues grew steadily
-        if open_mode and (share < SERVED_SHARE or halted or growing):
+        froze = int(d.get("frozen_runs", 0) or 0)
+        if froze and share < SERVED_SHARE and not halted:
+            # runs a deadlock or gridlock halted deliver less for that, not for want of capacity or robots (a
+            # stranger's frozen points read "simulation (11 % of the tasks served)", with waits that looked good)
+            marks.append(FROZE_MARK)
+        elif open_mode and (share < SERVED_SHARE or halted or growing):
             marks.append("simulation" + (f" ({halted} of {d['replications']} runs halted)" if halted
                                          else " (queues growing)" if growing and share >= SERVED_SHARE else ""))
         elif not open_mode and share < SERVED_SHARE:
@@ -241,7 +252,7 @@ def saturated_points(result: SweepResult, scenario) -> list[str]:
 
     lines = []
     for p, (share, mark) in point_saturation(result, scenario).items():
-        if not mark:
+        if not mark or mark.startswith(FROZE_MARK):  # the frozen points have their own warning lines
             continue
         row = _summary_row(result, p)
         where = point_words(result, row)
@@ -561,7 +572,7 @@ def write_sweep_report(dest: str | Path, scenario, result: SweepResult, *, argv:
                 return f"point {p} (" + point_words(result, _summary_row(result, p)) + ")"
 
             simulated = [p for p, (_, m) in sat.items() if "simulation" in m]
-            model_only = [p for p, (_, m) in sat.items() if m and "simulation" not in m]
+            model_only = [p for p, (_, m) in sat.items() if m and "simulation" not in m and not m.startswith(FROZE_MARK)]
             if simulated:
                 lines += ["**Warning: saturated at " + "; ".join(f"{where(p)}: {sat[p][1]}" for p in simulated)
                           + ".** The waits there are those of the trips that got through, not of the traffic offered "
@@ -595,7 +606,9 @@ def write_sweep_report(dest: str | Path, scenario, result: SweepResult, *, argv:
                       "mode) delivered after the warm-up over those offered after it, as `run` counts them (means "
                       "over the replications; — with a backlog, where nothing is offered in excess). Saturated: "
                       f"`simulation` where that share is below {100 * SERVED_SHARE:.0f} % (offered more than "
-                      "served), `fixed point` where the point's congestion fixed point saturated." + over_100(sat),
+                      f"served), `fixed point` where the point's congestion fixed point saturated, `{FROZE_MARK}` "
+                      "where runs froze (halted by a deadlock or a gridlock) and that share is low for that — its "
+                      "waits are those of the trips before the freeze." + over_100(sat),
                       "", INTERVAL_METHOD]
             few = int(result.summary["replications"].min()) if len(result.summary) else 0
             if 2 <= few <= 3:
