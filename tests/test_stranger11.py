@@ -407,3 +407,26 @@ def test_a_sweep_point_whose_runs_froze_is_not_called_saturated():
     assert marks == {0: FROZE_MARK, 1: "simulation (50 % of the tasks served)", 2: ""}
     lines = saturated_points(res, sc)
     assert len(lines) == 1 and lines[0].startswith("point 1 "), lines
+
+
+CROSSDOCK = Path(__file__).parent / "data" / "crossdock-stranger12.yaml"
+
+
+def test_the_strangers_crossdock_names_its_saturated_dock_and_the_fleet_sizes_that_help(tmp_path, capsys):
+    # the stranger's own file: open mode at 0.16 trips/s for 2 h — the network delivered 96 %, dock S4 79 % with
+    # 48 trips queued at the end (its spur busy 97 % of the time), and the summary had said the network carried it
+    from helpers import run_cli
+
+    code, _, se = run_cli(capsys, "run", CROSSDOCK, "--set", "simulation.mode=open", "--set",
+                          "simulation.arrival_rate=0.16", "--set", "simulation.duration=7200", "--no-figures",
+                          "--out", tmp_path / "r")
+    assert code == 0, se
+    assert "the simulation is saturated at a dock — S4: " in se, se
+    assert "so the model failed first, not the network" not in (tmp_path / "r" / "summary.md").read_text()
+    # fleet-size: 10 -> 25 robots raised tasks/h (174 -> 233), 40 served no more; "more robots do not help" was
+    # said of every size
+    code, so, se = run_cli(capsys, "fleet-size", CROSSDOCK, "--robots", "10,25,40", "--replications", "3",
+                           "--no-figures", "--out", tmp_path / "f")
+    assert code == 0, se
+    text = (tmp_path / "f" / "summary.md").read_text()
+    assert "— and more robots than 25 do not help (the larger fleets tried served no more)" in text, text[:800]

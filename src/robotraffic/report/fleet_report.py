@@ -197,7 +197,8 @@ def write_fleet_size_report(dest: str | Path, scenario, result: SweepResult, tab
             best = _best(table)
             if offered is not None:
                 lines += [f"**No fleet size tried serves the {offered:.1f} tasks/h offered**"
-                          + (" — and more robots do not help: congestion, not the number of robots, is the limit."
+                          + (f" — and more robots than {int(best['robots'])} do not help (the larger fleets tried "
+                             "served no more): past that, congestion, not the number of robots, is the limit."
                              if congestion_limited(table) else
                              " — and every fleet size tried froze: deadlocks or gridlocks, not the number of robots, "
                              "are the limit (see the layout's capacities and `robotraffic check`)."
