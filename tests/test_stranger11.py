@@ -430,3 +430,23 @@ def test_the_strangers_crossdock_names_its_saturated_dock_and_the_fleet_sizes_th
     assert code == 0, se
     text = (tmp_path / "f" / "summary.md").read_text()
     assert "— and more robots than 25 do not help (the larger fleets tried served no more)" in text, text[:800]
+
+
+def test_a_sweep_figure_of_zeros_starts_at_zero(tmp_path, monkeypatch):
+    # a stranger's sweep_deadlocks.png drew all-zero data on an axis from -0.04 to 0.04
+    import matplotlib.figure
+    import pandas as pd
+
+    from robotraffic.report.sweep_report import _figure
+
+    seen = []
+    real = matplotlib.figure.Figure.savefig
+    monkeypatch.setattr(matplotlib.figure.Figure, "savefig",
+                        lambda self, *a, **k: (seen.append(self.axes[0].get_ylim()), real(self, *a, **k))[1])
+    summary = pd.DataFrame({"simulation.speed": [0.5, 1.0], "deadlocks_mean": [0.0, 0.0],
+                            "deadlocks_ci_low": [0.0, 0.0], "deadlocks_ci_high": [0.0, 0.0]})
+    _figure(tmp_path / "d.png", summary, ["simulation.speed"], "deadlocks")
+    assert seen == [(0.0, 1.0)]
+    _figure(tmp_path / "e.png", summary.assign(deadlocks_mean=[0.0, 2.0], deadlocks_ci_high=[0.0, 3.0]),
+            ["simulation.speed"], "deadlocks")
+    assert seen[1][1] > 3.0 and seen[1][0] < 0.0  # data that is not all zero: matplotlib's own limits

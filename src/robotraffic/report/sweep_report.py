@@ -418,6 +418,8 @@ def _figure(path: Path, summary: pd.DataFrame, keys: list[str], metric: str, mod
         low = min((v for v in means if np.isfinite(v)), default=0.0)
         ax.set_ylim(bottom=0.0 if low >= 0 else 1.1 * low, top=CUT_FACTOR * top)  # a metric ≥ 0 starts at 0
         cut = f"\n(intervals cut at {CUT_FACTOR:g} × the largest mean: few replications)"
+    if not cut and all(v == 0 for v in means + highs if np.isfinite(v)):
+        ax.set_ylim(bottom=0.0, top=1.0)  # every value 0 (no deadlock anywhere): not an axis of ±0.04 around it
     ax.set_title(f"{what[0].upper()}{what[1:]} against {key_words(x_key, mode).split(' [')[0]}:\n"
                  f"mean and 95 % interval over replications (t on log scale){cut}", fontsize=10)
     if len(keys) > 1 or offered is not None or marked or (tolerance is not None and metric == "sigma_across_max"):
