@@ -450,3 +450,42 @@ def test_a_sweep_figure_of_zeros_starts_at_zero(tmp_path, monkeypatch):
     _figure(tmp_path / "e.png", summary.assign(deadlocks_mean=[0.0, 2.0], deadlocks_ci_high=[0.0, 3.0]),
             ["simulation.speed"], "deadlocks")
     assert seen[1][1] > 3.0 and seen[1][0] < 0.0  # data that is not all zero: matplotlib's own limits
+
+
+def test_detours_are_counted_against_the_shortest_way_in_metres(tmp_path, capsys):
+    # a stranger found 165 of 576 trips driving more than 1.5 x the shortest way (the worst 4.1 x) at light
+    # traffic, said nowhere. Counted here with networkx over the scenario's section lengths
+    import re
+
+    import networkx as nx
+    import pandas as pd
+
+    from helpers import run_cli
+    from robotraffic.scenario import load_scenario
+
+    code, _, se = run_cli(capsys, "run", CROSSDOCK, "--set", "simulation.mode=open", "--set",
+                          "simulation.arrival_rate=0.08", "--set", "simulation.duration=2400", "--no-figures",
+                          "--out", tmp_path / "r")
+    assert code == 0, se
+    sc = load_scenario(CROSSDOCK)
+    xy = {n.id: (n.x, n.y) for n in sc.network.nodes}
+    g = nx.DiGraph()
+    for e in sc.network.edges:
+        ln = e.length if e.length is not None else math.dist(xy[e.from_], xy[e.to])
+        for u, v in [(e.from_, e.to)] + ([] if e.oneway else [(e.to, e.from_)]):
+            if not g.has_edge(u, v) or g[u][v]["length"] > ln:
+                g.add_edge(u, v, length=ln)
+    trips = pd.read_csv(tmp_path / "r" / "trips.csv")
+    trips = trips[(trips.depart >= sc.simulation.warmup) & trips.arrive.notna()]
+    ratio = [ln / nx.shortest_path_length(g, o, d, weight="length")
+             for o, d, ln in zip(trips.origin, trips.destination, trips.length)]
+    over = [x for x in ratio if x > 1.5 + 1e-9]
+    assert over, "this layout's side aisles send trips round at 0.08 trips/s"
+    text = (tmp_path / "r" / "summary.md").read_text()
+    m = re.search(r"\*\*Detours:\*\* (\d+) of the (\d+) trips .* drove more than 1.5 × the shortest way between "
+                  r"their origin and destination(?:, (\d+) more than 3 ×)?; the longest \S+ → \S+, \d+ m against \d+ m "
+                  r"\(([\d.]+) ×", text)
+    assert m, text[text.find("## Simulation"):][:3000]
+    assert (int(m.group(1)), int(m.group(2))) == (len(over), len(ratio))
+    assert int(m.group(3) or 0) == sum(1 for x in over if x > 3.0)
+    assert float(m.group(4)) == round(max(ratio), 1)

@@ -136,9 +136,6 @@ def empty_passes(net: RoadNetwork, results: list[SimResult]) -> tuple[int, int, 
     """Fleet mode: section passes of the trips that appeared after the warm-up — (passes of empty trips, all
     passes, per section id (empty, all)) — summed over the replications. A trip's path gives its passes (a
     section driven twice counts twice)."""
-    arc_of: dict[tuple[int, int], int] = {}
-    for a in range(net.n_arcs):
-        arc_of.setdefault((int(net.tail[a]), int(net.head[a])), int(net.arc_section[a]))
     per: dict[int, list[int]] = {}
     empty = total = 0
     for res in results:
@@ -146,10 +143,10 @@ def empty_passes(net: RoadNetwork, results: list[SimResult]) -> tuple[int, int, 
             if r.depart < res.warmup:
                 continue
             for u, v in zip(r.path, r.path[1:]):
-                k = arc_of.get((int(u), int(v)))
-                if k is None:
+                a = net.arc_of.get((int(u), int(v)))
+                if a is None:
                     continue
-                acc = per.setdefault(k, [0, 0])
+                acc = per.setdefault(int(net.arc_section[a]), [0, 0])
                 acc[1] += 1
                 total += 1
                 if r.kind == "empty":
@@ -171,6 +168,59 @@ def empty_trips_line(scenario, net: RoadNetwork, results: list[SimResult] | None
             f"origin drove {pct(empty / total)} of the section passes simulated after the warm-up — the most on "
             f"{sec}, {pct(e / n)} of its {n} passes — and are not in ξ nor in the score below; the fleet's columns "
             "(`position_error.csv`, per pass the robots drove) count them.")
+
+
+DETOUR_RATIO = 1.5
+"""A trip that drove more than this times the shortest way between its origin and destination (metres) made a
+detour (:func:`detour_line`)."""
+
+
+def shortest_lengths(net: RoadNetwork, origins: set[int]) -> dict[int, np.ndarray]:
+    """Per origin (node index): the length in metres of the shortest way to every node, by section lengths
+    (not the routing weights), one-way sections in their direction."""
+    import scipy.sparse as sp
+    from scipy.sparse.csgraph import dijkstra
+
+    n = net.n_nodes
+    # parallel sections between the same nodes: the shorter counts (a sparse matrix would sum them)
+    best: dict[tuple[int, int], float] = {}
+    for a in range(net.n_arcs):
+        key = (int(net.tail[a]), int(net.head[a]))
+        best[key] = min(best.get(key, math.inf), float(net.length[a]))
+    rows, cols = zip(*best) if best else ((), ())
+    mat = sp.csr_matrix((list(best.values()), (rows, cols)), shape=(n, n))
+    return {o: dijkstra(mat, directed=True, indices=o) for o in origins}
+
+
+def detour_line(scenario, net: RoadNetwork, results: list[SimResult]) -> str:
+    """The trips that appeared after the warm-up, completed and drove more than :data:`DETOUR_RATIO` × the
+    shortest way between their docks (metres): how many, more than 3 ×, the longest, and why a routing does that.
+    One paragraph, or '' when none did."""
+    done = [r for res in results for r in res.trips if r.arrive is not None and r.depart >= res.warmup
+            and r.origin != r.destination]
+    if not done:
+        return ""
+    dist = shortest_lengths(net, {r.origin for r in done})
+    ratios = []
+    for r in done:
+        d = float(dist[r.origin][r.destination])
+        if d > 0 and math.isfinite(d):
+            ratios.append((r.length / d, r))
+    long_ = [x for x in ratios if x[0] > DETOUR_RATIO + 1e-9]
+    if not long_:
+        return ""
+    worst, r = max(long_, key=lambda x: (x[0], -x[1].trip))
+    ids = net.node_ids
+    very = sum(1 for x in long_ if x[0] > 3.0)
+    return (f"**Detours:** {len(long_)} of the {len(ratios)} trips that appeared after the warm-up and completed "
+            f"({pct(len(long_) / len(ratios))}) drove more than {DETOUR_RATIO:g} × the shortest way between their "
+            f"origin and destination" + (f", {very} more than 3 ×" if very else "") + f"; the longest {ids[r.origin]} → "
+            f"{ids[r.destination]}, {r.length:.0f} m against {float(dist[r.origin][r.destination]):.0f} m "
+            f"({worst:.1f} ×, trip {r.trip} of replication {r.replication} in `trips.csv`). A way is longer than the "
+            "shortest where the routing sends a robot round an occupied section (shortest-unless-occupied: it takes "
+            "another free section and goes on from where that leads), chooses at random "
+            "(statistical), or re-routes it out of a deadlock; a long way round is more driving and, without fixes "
+            "on it, more position error.")
 
 
 def frozen_halts(results: list[SimResult]) -> str:
@@ -482,6 +532,9 @@ def sim_markdown(scenario, net: RoadNetwork, results: list[SimResult], validatio
     if cfg.mode == "fleet":
         lines += ["Tasks are the loaded trips; the empty trips that bring a robot to a task's origin count among "
                   "the trips completed but not among the tasks served.", ""]
+    detours = detour_line(scenario, net, results)
+    if detours:
+        lines += [detours, ""]
     warnings = [w for res in results for w in res.warnings]
     if warnings:
         lines += ["**Warning:** " + "; ".join(warnings), ""]
