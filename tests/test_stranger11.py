@@ -489,3 +489,28 @@ def test_detours_are_counted_against_the_shortest_way_in_metres(tmp_path, capsys
     assert (int(m.group(1)), int(m.group(2))) == (len(over), len(ratio))
     assert int(m.group(3) or 0) == sum(1 for x in over if x > 3.0)
     assert float(m.group(4)) == round(max(ratio), 1)
+
+
+def test_no_congestion_skips_both_congestion_models(tmp_path, capsys):
+    # a stranger's fleet too small for its tasks: congestion 123 s of a 128 s run (the simulation 1.4 s), and no
+    # way to skip it
+    import csv
+    import json
+
+    from conftest import SCENARIOS
+    from helpers import run_cli
+
+    s = SCENARIOS / "paper-four-docks.yaml"
+    code, _, se = run_cli(capsys, "run", s, "--set", "simulation.arrival_rate=0.1", "--set",
+                          "simulation.duration=8000", "--no-congestion", "--no-figures", "--out", tmp_path / "r")
+    assert code == 0, se
+    folder = tmp_path / "r"
+    assert not (folder / "congestion.csv").exists() and not (folder / "congestion_pairs.csv").exists()
+    assert "The congestion fixed point was not computed: asked not to (`--no-congestion`" in \
+        (folder / "summary.md").read_text()
+    rows = list(csv.DictReader(open(folder / "validation.csv")))
+    assert rows and all(r["xi_congestion"] == "" and r["xi_congestion_measured"] == "" for r in rows)
+    assert all(r["xi_shortest"] != "" for r in rows)  # the shortest-way loads are no congestion model: kept
+    assert "congestion" not in json.loads((folder / "manifest.json").read_text())["timings_seconds"]
+    code, _, se = run_cli(capsys, "loads", s, "--no-congestion", "--no-figures", "--out", tmp_path / "l")
+    assert code == 0 and not (tmp_path / "l" / "congestion.csv").exists(), se

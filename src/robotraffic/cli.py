@@ -48,6 +48,9 @@ class _ExitCode(Exception):
 ScenarioArg = Annotated[Path, typer.Argument(help="scenario YAML file")]
 OutOpt = Annotated[Optional[Path], typer.Option("--out", help="report folder (default reports/<name>)")]
 NoFiguresOpt = Annotated[bool, typer.Option("--no-figures", help="skip the PNG figures")]
+NoCongestionOpt = Annotated[bool, typer.Option(
+    "--no-congestion", help="skip the congestion models (the fixed point's predicted loads, waits and trip times, "
+    "and the measured-q loads of validation.csv): minutes on some fleets where the simulation takes seconds")]
 SetOpt = Annotated[Optional[list[str]], typer.Option(
     "--set", metavar="KEY=VALUE", help="change one setting for this command (a dotted scenario key, as sweep's: "
     "simulation.arrival_rate=0.2, network.edges.A-B.lanes=2); repeat for more; the summary names them")]
@@ -526,6 +529,7 @@ def loads(
     out_dir: OutOpt = None,
     no_figures: NoFiguresOpt = False,
     set_: SetOpt = None,
+    no_congestion: NoCongestionOpt = False,
 ) -> None:
     """Analytic loads ξ only: per-pair and demand-weighted node and section loads."""
     from .network import RoadNetwork
@@ -546,7 +550,7 @@ def loads(
 
         with _progress() as prog:
             st = _study(sc, net, scenario, prog, simulation=False, localization=False, planning=False,
-                        on_loads=None if no_figures else early_map)
+                        on_loads=None if no_figures else early_map, congestion=not no_congestion)
         write_report(dest, st, scenario_file=str(scenario), argv=sys.argv[1:], figures=not no_figures,
                      settings=changes)
         _warn_saturation(st)
@@ -592,6 +596,7 @@ def run(
                                          "(docs/replay.md)")] = False,
     no_figures: NoFiguresOpt = False,
     set_: SetOpt = None,
+    no_congestion: NoCongestionOpt = False,
 ) -> None:
     """Analytic loads, the fleet simulation and the validation of one against the other."""
     from .network import RoadNetwork
@@ -619,7 +624,7 @@ def run(
     net = RoadNetwork(sc)
     t0 = time.monotonic()
     with _progress() as prog:
-        st = _study(sc, net, scenario, prog, workers=workers)
+        st = _study(sc, net, scenario, prog, workers=workers, congestion=not no_congestion)
     write_report(dest, st, scenario_file=str(scenario), argv=sys.argv[1:], figures=not no_figures, replay=replay,
                  overlay=applied, settings=changes)
     results, val, studies = st.runs, st.validation, st.studies

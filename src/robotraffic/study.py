@@ -368,6 +368,7 @@ def study(
     overlap: bool | None = None,
     notice: Callable[[str], None] | None = None,
     on_loads: Callable[[LoadsResult], None] | None = None,
+    congestion: bool = True,
 ) -> Study:
     """Compute what ``robotraffic run`` reports: loads, runs, validation, path studies, critical points.
 
@@ -395,6 +396,10 @@ def study(
         :data:`NOTICE_SECONDS` (not in the overlapped path, where the loads run beside the simulation).
     loads : bool
         False: no analytic loads (and so no validation, rule comparison or critical points).
+    congestion : bool
+        False: neither congestion model (the fixed point, the measured-q loads of validation.csv);
+        ``congestion_note`` says so (``run --no-congestion``: on a fleet too small for its tasks the
+        fixed point can take minutes where the simulation takes seconds).
     localization : bool, optional
         The path studies; default: when the scenario has ``localization``.
     planning : bool
@@ -450,6 +455,8 @@ def study(
     say = progress or (lambda stage, done, total: None)
     timings: dict[str, float] = {}
     out = Study(scenario, net, timings=timings)
+    if not congestion:
+        out.congestion_note = NO_CONGESTION
     if overlap is None:
         overlap = _overlap_default(scenario, net, simulation)
     if overlap and simulation and loads:  # the helper makes the estimate first; its refusal stops the simulation
@@ -498,6 +505,10 @@ network is not tried at all rather than tried up to the budget; the summary says
 ``robotraffic.loads.congestion.predict_congestion`` computes it on request."""
 
 
+NO_CONGESTION = "not computed: asked not to (`--no-congestion`; `study(congestion=False)`)"
+"""``Study.congestion_note`` when the congestion models were switched off."""
+
+
 def congestion_skipped(net: RoadNetwork) -> str | None:
     """Why the congestion models are not computed on ``net`` (too many road sections), or None."""
     if net.n_sections > CONGESTION_MAX_SECTIONS:
@@ -513,6 +524,8 @@ def _congestion(out: Study, say=None) -> None:
     from .loads.congestion import StateBudgetExceeded, predict_congestion, state_budget
 
     net = out.net
+    if out.congestion_note == NO_CONGESTION:
+        return
     out.congestion_note = congestion_skipped(net)
     if out.congestion_note:
         return
@@ -616,7 +629,7 @@ def _congestion_models(out: Study) -> dict | None:
     from .loads.congestion import StateBudgetExceeded, congestion_loads, measured_q, state_budget
 
     shortest = _shortest_ways(out)
-    if congestion_skipped(net) is not None:  # past the section limit: neither congestion model
+    if congestion_skipped(net) is not None or out.congestion_note == NO_CONGESTION:  # neither congestion model
         return {"shortest": shortest, "congestion": lambda o, d: None, "congestion (measured q)": lambda o, d: None}
     first = "plan" if scenario.simulation.traffic_control == "avoid-deadlocks" else "shortest"
     mq = measured_q(net, out.runs)
