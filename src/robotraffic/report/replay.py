@@ -274,7 +274,18 @@ def replay_gif(path: Path, scenario: Scenario, net: RoadNetwork, data: dict, fra
         for i, nid in enumerate(net.node_ids):
             ax.annotate(nid, net.xy[i], xytext=(4, 4), textcoords="offset points", fontsize=6, color="0.35")
     ax.set_title(f"{data['name']}: replay of replication {rep['replication']}", fontsize=9)
-    fig.tight_layout(rect=(0, 0.04, 1, 1))  # room at the bottom for the clock
+    # what the robots' colours mean (drawn by Pillow below, in these colours): a stranger found it only in the docs
+    from matplotlib.lines import Line2D
+
+    def robot(colour, label, ring=False):
+        return Line2D([], [], ls="none", marker="o", markersize=8 if ring else 5, label=label,
+                      markerfacecolor="none" if ring else colour, markeredgecolor=colour if ring else "k",
+                      markeredgewidth=1.5 if ring else 0.8)
+
+    fig.legend(handles=[robot("#1f77b4", "empty trip (open mode: a trip)"), robot("#ff7f0e", "loaded"),
+                        robot("#a0a0a0", "idle or dwelling"), robot("#d62728", "in a deadlock or gridlock", True)],
+               loc="lower right", ncol=2, fontsize=6, frameon=False, borderaxespad=0.2)
+    fig.tight_layout(rect=(0, 0.08, 1, 1))  # room at the bottom for the clock and the legend
     fig.canvas.draw()
     base = Image.fromarray(np.asarray(fig.canvas.buffer_rgba())[..., :3].copy())
     height = base.size[1]
