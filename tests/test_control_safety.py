@@ -177,7 +177,8 @@ def test_fleet_started_on_crossings_ends_reported(seed):
     d["simulation"]["fleet"] = {"robots": 9, "backlog": False, "start": crossings}
     d["simulation"]["arrival_rate"] = 0.01  # tasks are rare: robots idle where they started
     sc = parse_scenario(d)
-    assert len(guarantee_problems(sc)) == 9
+    problems = guarantee_problems(sc)  # the nine start places, named in one sentence
+    assert len(problems) == 1 and all(f"'{c}'" in problems[0] for c in crossings) and len(crossings) == 9
     sim = FleetSimulation(sc, RoadNetwork(sc))
     res = sim.run()
     timeout = sc.simulation.stall_timeout

@@ -608,9 +608,10 @@ def write_sweep_report(dest: str | Path, scenario, result: SweepResult, *, argv:
                       "mode) delivered after the warm-up over those offered after it, as `run` counts them (means "
                       "over the replications; — with a backlog, where nothing is offered in excess). Saturated: "
                       f"`simulation` where that share is below {100 * SERVED_SHARE:.0f} % (offered more than "
-                      f"served), `fixed point` where the point's congestion fixed point saturated, `{FROZE_MARK}` "
-                      "where runs froze (halted by a deadlock or a gridlock) and that share is low for that — its "
-                      "waits are those of the trips before the freeze." + over_100(sat),
+                      "served), `fixed point` where the point's congestion fixed point saturated"
+                      + (f", `{FROZE_MARK}` where runs froze (halted by a deadlock or a gridlock) and that share is "
+                         "low for that — its waits are those of the trips before the freeze"
+                         if any(m.startswith(FROZE_MARK) for _, m in sat.values()) else "") + "." + over_100(sat),
                       "", INTERVAL_METHOD]
             few = int(result.summary["replications"].min()) if len(result.summary) else 0
             if 2 <= few <= 3:

@@ -855,9 +855,9 @@ def guarantee_problems(scenario) -> list[str]:
 
 
 def _listed(nids: list[str], most: int = 8) -> str:
-    """``'N1'``, ``'N1' and 'N2'``, ``'N1', 'N2' and 'N3'``; past ``most``: ``... and 4 more``."""
-    shown = [repr(n) for n in nids[:most]]
-    if len(nids) > most:
+    """``'N1'``, ``'N1' and 'N2'``, ``'N1', 'N2' and 'N3'``; past ``most`` + 2: ``... and 4 more``."""
+    shown = [repr(n) for n in nids[:most]] if len(nids) > most + 2 else [repr(n) for n in nids]
+    if len(nids) > most + 2:
         return ", ".join(shown) + f" and {len(nids) - most} more"
     return shown[0] if len(shown) == 1 else ", ".join(shown[:-1]) + " and " + shown[-1]
 
