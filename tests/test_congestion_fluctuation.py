@@ -308,3 +308,39 @@ def test_the_runs_own_trip_times_beside_the_predicted_ones():
     assert "over the 2 pairs it completed trips of (3 trips after the warm-up): 43.3 s a trip, 5.0 s of it " \
            "waiting, against 41.0 s and 4.0 s predicted for the same trips (the prediction -5.4%)." in text, text
     assert simulated_text(pairs, {}) == "" and simulated_text(pairs, None) == ""
+
+
+def test_a_capacity_no_place_fills_is_a_fold_not_averaged_over():
+    # a stranger's cross-dock at 0.08 trips/s: busiest utilisation 0.49, the expansion's capacity 4.7 % above the
+    # rate, 69 % of the law past it: averaged 164.6 s against 86.0 s simulated (+89 %), the mean field 88.6 s.
+    # Three fixed points whose T rises steeply (a capacity close above) while the busiest place stays half busy
+    from types import SimpleNamespace
+
+    from robotraffic.report.congestion_tables import fluctuation_text
+
+    def fp(rate, t, u):
+        return SimpleNamespace(arrival_rate=rate, status="converged", rates=np.array([rate]),
+                               trip_time=np.array([t]), trip_wait=np.array([t - 40.0]), max_utilisation=u)
+
+    lam = 0.08
+    pts = {lam * 0.98: fp(lam * 0.98, 75.0, 0.48), lam: fp(lam, 88.6, 0.493), lam * 1.02: fp(lam * 1.02, 110.0, 0.504)}
+    base = pts[lam]
+    with_queues = SimpleNamespace()  # waiting_queues(base, net) reads the network: no queue of its own here
+    import robotraffic.loads.congestion.fluctuation as flm
+
+    real = flm.waiting_queues
+    flm.waiting_queues = lambda b, n: []
+    try:
+        info = flm.coherent_average(base, with_queues, lambda r: pts[min(pts, key=lambda k: abs(k - r))])
+        assert info.get("reason") == fl.FOLD and not info["applied"], info
+        assert 0.0838 < info["capacity"] < 0.0839  # 4.8 % above the rate, as the stranger's
+        assert info["utilisation_at_capacity"] < fl.FOLD_UTILISATION
+        # the same three points with the busiest place filling towards the capacity: averaged
+        pts2 = {r: fp(r, f.trip_time[0], u) for (r, f), u in zip(sorted(pts.items()), (0.80, 0.86, 0.93))}
+        info2 = flm.coherent_average(pts2[lam], with_queues, lambda r: pts2[min(pts2, key=lambda k: abs(k - r))])
+        assert info2["applied"] and info2["utilisation_at_capacity"] >= fl.FOLD_UTILISATION, info2
+    finally:
+        flm.waiting_queues = real
+    pred = SimpleNamespace(fluctuation=info, fluctuation_mean_field=None, kinds=["trip"], arrival_rate=lam)
+    text = fluctuation_text(pred)
+    assert "although no place would be busier than" in text and "a fold of the model" in text, text

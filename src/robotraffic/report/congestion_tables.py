@@ -22,7 +22,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ..loads.congestion.fluctuation import DERIVATIVE_STEP, NEAR_CAPACITY, NO_CAPACITY_ABOVE, SENSITIVITY_STEP
+from ..loads.congestion.fluctuation import DERIVATIVE_STEP, FOLD, NEAR_CAPACITY, NO_CAPACITY_ABOVE, SENSITIVITY_STEP
 from ..loads.result import section_loads
 from ..network import RoadNetwork
 from .csvio import write_csv
@@ -287,6 +287,13 @@ def fluctuation_text(pred) -> str:
                 "close to its capacity as the model finds it (the fleet's may be lower), the slow swings of the "
                 "number of robots under way cannot be averaged over, and these trip times, the mean load's alone, "
                 "can be far too short — simulate to know.")
+    if info.get("reason") == FOLD:
+        return (f" The fixed point's response to {DERIVATIVE_STEP:.0%} more or less traffic puts the network's capacity "
+                f"at {info['capacity']:.3g} {rate_unit(pred)}, {info['capacity'] / pred.arrival_rate - 1:.1%} above this "
+                f"rate, although no place would be busier than {info['utilisation_at_capacity']:.2f} there: a fold of "
+                "the model, not a place filling up (at a capacity some place is full), so these trip times are the "
+                "mean load's, not averaged over the slow swings of the number of robots under way: averaged, they "
+                "would hang on a capacity that is not there.")
     if info.get("reason") == NO_CAPACITY_ABOVE:
         return (f" The fixed point's response to {DERIVATIVE_STEP:.0%} more or less traffic puts the network's capacity "
                 f"at {info['capacity']:.3g} {rate_unit(pred)}, not above this rate: the slow swings of the number of "

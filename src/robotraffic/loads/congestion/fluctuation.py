@@ -69,6 +69,16 @@ NEAR_CAPACITY = "near capacity"  # the fixed point stops converging within DERIV
 NO_CAPACITY_ABOVE = "no capacity above"  # the mean field's expansion has no capacity above the rate
 NEGLIGIBLE = "negligible"  # the coherent part's variance below MIN_EXCESS_VARIANCE
 STATE_BUDGET = "state budget"  # its fixed points past the reports' state budget (set by predict_congestion)
+FOLD = "fold"  # the expansion's capacity is near, but no place would be busy there: the mean field folds
+FOLD_UTILISATION = 0.65
+"""Busiest utilisation that the fixed points' quadratic through λ (1 ± DERIVATIVE_STEP) must at least reach at the
+expansion's capacity for it to be a place filling up. At a network's capacity some place is full; below this the
+capacity is the mean field's fold (its iteration's feedback, not a bottleneck), and the law is not averaged over
+when more than 1 % of it lies past that capacity (:data:`FOLD`). Measured (the fixed points at the rate): 0.81-0.90
+on the two-lane halls and 0.98 on a stranger's two-lane ring, where averaging brought the trip time within 1-3 %
+of the simulated one; 0.75-0.79 on the one-lane halls (it overshoots there by 2-11 %, not guarded); 0.52 on a
+stranger's cross-dock at light traffic (busiest 0.49, the capacity found 4.7 % above the rate): averaged +89 %,
+the mean field -3 %."""
 
 
 def local_variance(n_star: float, queues: list[tuple[float, float]]) -> float:
@@ -151,10 +161,11 @@ def coherent_average(base, net: RoadNetwork, solve: Callable[[float], object]) -
     text), from the converged fixed point ``base`` at its rate and ``solve(rate)`` — the fixed point at
     another rate. Returns a dict: ``applied`` (bool), ``note`` (why not, or what), ``reason`` when not applied
     (:data:`NEAR_CAPACITY` — with ``failed``, ["more"] and/or ["less"]: at which of the two rates the fixed point
-    did not converge —, :data:`NO_CAPACITY_ABOVE`, :data:`NEGLIGIBLE`; :data:`STATE_BUDGET`
+    did not converge —, :data:`NO_CAPACITY_ABOVE`, :data:`NEGLIGIBLE`, :data:`FOLD`; :data:`STATE_BUDGET`
     from :func:`~.fixed_point.predict_congestion`), ``n_star``, ``v_local``,
     ``v_resp``, ``kappa``, ``capacity`` (trips per second, the expansion's; also with
-    :data:`NO_CAPACITY_ABOVE`), and when applied ``variance`` and ``mean_n`` (of the law p, robots),
+    :data:`NO_CAPACITY_ABOVE` and :data:`FOLD`), ``utilisation_at_capacity`` (the busiest utilisation's quadratic
+    through the three fixed points at the capacity, :data:`FOLD_UTILISATION`), and when applied ``variance`` and ``mean_n`` (of the law p, robots),
     ``beyond`` (the mass of p past it), ``trip_time`` and ``trip_wait`` (arrays per pair, seconds) and
     ``sensitivity``: the pairs' averaged trip times from the same expansion at :data:`SENSITIVITY_STEP` less
     and more traffic (each an array, or None where that rate reaches the capacity) — near the capacity the law's
@@ -219,6 +230,16 @@ def coherent_average(base, net: RoadNetwork, solve: Callable[[float], object]) -
         return np.asarray(t_pairs @ p, dtype=float), x, p, inside
 
     t_avg, x, p, inside = averaged(lam)
+    beyond = float(p[~inside].sum())
+    rates3 = np.array([f.arrival_rate for f in pts])
+    u_cap = float(np.polyval(np.polyfit(rates3, [f.max_utilisation for f in pts], 2), capacity))
+    info["utilisation_at_capacity"] = u_cap
+    if beyond >= 0.01 and u_cap < FOLD_UTILISATION:
+        info["reason"] = FOLD
+        info["capacity"] = capacity
+        info["note"] = (f"the mean field's expansion puts the capacity at {capacity:.4g}/s with no place busier than "
+                        f"{u_cap:.2f} there: a fold of the mean field, not a bottleneck (the mean field's trip times)")
+        return info
     w_avg = base.trip_wait + (t_avg - base.trip_time)
     mean_n = float((x * p).sum())
     info_var = float(((x - mean_n) ** 2 * p).sum())
@@ -227,7 +248,7 @@ def coherent_average(base, net: RoadNetwork, solve: Callable[[float], object]) -
     sensitivity = tuple(averaged(r)[0] if r < capacity else None
                         for r in (lam * (1 - SENSITIVITY_STEP), lam * (1 + SENSITIVITY_STEP)))
     info.update(applied=True, variance=info_var, mean_n=mean_n, capacity=capacity,
-                beyond=float(p[~inside].sum()), trip_time=t_avg, trip_wait=np.asarray(w_avg, dtype=float),
+                beyond=beyond, trip_time=t_avg, trip_wait=np.asarray(w_avg, dtype=float),
                 sensitivity=sensitivity,
                 note=f"trip times averaged over the fleet's coherent fluctuation (σ {math.sqrt(info_var):.1f} robots)")
     return info
