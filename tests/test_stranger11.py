@@ -514,3 +514,25 @@ def test_no_congestion_skips_both_congestion_models(tmp_path, capsys):
     assert "congestion" not in json.loads((folder / "manifest.json").read_text())["timings_seconds"]
     code, _, se = run_cli(capsys, "loads", s, "--no-congestion", "--no-figures", "--out", tmp_path / "l")
     assert code == 0 and not (tmp_path / "l" / "congestion.csv").exists(), se
+
+
+def test_a_fleet_slowed_by_the_overlay_is_not_said_to_lack_robots_alone(tmp_path, capsys):
+    # a stranger's run with the speed-limit overlay served 69 tasks/h against 231 without it, and the summary said
+    # only "the 25 robots cannot keep up with this arrival rate"
+    import yaml
+
+    from helpers import run_cli
+
+    doc = yaml.safe_load(CROSSDOCK.read_text())
+    doc["simulation"]["duration"] = 1500
+    path = tmp_path / "s.yaml"
+    path.write_text(yaml.safe_dump(doc))
+    ids = [e.get("id", f"{e['from']}-{e['to']}") for e in doc["network"]["edges"]]
+    overlay = tmp_path / "caps.yaml"
+    overlay.write_text(yaml.safe_dump({"speed_limits": {i: 0.1 for i in ids}}))
+    code, _, se = run_cli(capsys, "run", path, "--overlay", overlay, "--no-congestion", "--no-figures",
+                          "--out", tmp_path / "r")
+    assert code == 0, se
+    line = (f"cannot keep up with this arrival rate on the network as the speed-limit overlay caps it (on {len(ids)} "
+            "section(s)): a run without `--overlay` shows what the caps cost")
+    assert line in se and line in (tmp_path / "r" / "summary.md").read_text(), se

@@ -630,7 +630,7 @@ def run(
     results, val, studies = st.runs, st.validation, st.studies
     _warn_replications(results)
     _warn_studies(studies)
-    _warn_saturation(st)
+    _warn_saturation(st, capped=len(applied[1]) if applied is not None else 0)
     from .report import STILL_OVER, caps_still_over
 
     still = caps_still_over(st, applied)
@@ -654,11 +654,12 @@ def _warn(line: str) -> None:
     err.print(f"robotraffic: warning: {line}", markup=False, highlight=False, soft_wrap=True)
 
 
-def _warn_saturation(st) -> None:
-    """What saturated (the simulation, the congestion fixed point), on stderr; the summary opens with it too."""
+def _warn_saturation(st, capped: int = 0) -> None:
+    """What saturated (the simulation, the congestion fixed point), on stderr; the summary opens with it too.
+    ``capped``: sections a speed-limit overlay capped."""
     from .report import saturation_notes
 
-    for line in saturation_notes(st):
+    for line in saturation_notes(st, capped=capped):
         _warn(line)
 
 

@@ -302,7 +302,7 @@ def run_carried(st, line: str | None = ...) -> bool | str | None:
     return carried
 
 
-def saturation_notes(st) -> list[str]:
+def saturation_notes(st, capped: int = 0) -> list[str]:
     """What saturated, one sentence each (no final stop): the simulation (open mode: offered against
     served, the unfinished trips) and the congestion fixed point (``saturated`` and its places, not
     converged, or converged outside the validated range) when the scenario's routing is the one it
@@ -315,7 +315,7 @@ def saturation_notes(st) -> list[str]:
     if st.runs:
         from .sim_tables import saturation_line
 
-        line = saturation_line(st.scenario, st.runs)
+        line = saturation_line(st.scenario, st.runs, capped=capped)
         carried = run_carried(st, line)
         if line:
             out.append(line)
@@ -466,7 +466,7 @@ def write_report(
 
             for line in frozen_markdown(sim_results):
                 parts += [line, ""]  # a paragraph each: adjacent lines would merge into one
-        for n in saturation_notes(st):
+        for n in saturation_notes(st, capped=len(overlay[1]) if overlay is not None else 0):
             parts += [f"**Warning: {n[0].upper()}{n[1:]}.**", ""]
         from ..layout_checks import layout_notes
 

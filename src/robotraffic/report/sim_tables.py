@@ -56,11 +56,12 @@ def offered_served(scenario, results: list[SimResult]) -> tuple[int, int, int, i
     return offered, delivered, queued, unfinished
 
 
-def saturation_line(scenario, results: list[SimResult]) -> str | None:
+def saturation_line(scenario, results: list[SimResult], capped: int = 0) -> str | None:
     """One sentence when the simulated network is saturated (open mode: trips completed < :data:`SERVED_SHARE`
     × offered after the warm-up, or the trips in the system growing steadily, :meth:`SimResult.growth`, or one
     origin's trips delivered below that share, :func:`dock_backlog_line`; fleet mode without a backlog: tasks
-    served < that share of the tasks that arrived after the warm-up), else None."""
+    served < that share of the tasks that arrived after the warm-up), else None. ``capped``: the sections a
+    speed-limit overlay capped (``run --overlay``), named as a cause the fleet's sentence must not leave out."""
     cfg = scenario.simulation
     froze = frozen_halts(results)
     if cfg.mode == "fleet":
@@ -75,7 +76,8 @@ def saturation_line(scenario, results: list[SimResult]) -> str | None:
                     f"({pct(served / offered)}) — because {froze}, not for want of robots or capacity")
         return (f"the fleet is saturated: {offered} tasks arrived after the warm-up, {served} were delivered in that time "
                 f"({pct(served / offered)}); the {cfg.fleet.robots} robots cannot keep up with this "
-                "arrival rate")
+                "arrival rate" + (f" on the network as the speed-limit overlay caps it (on {capped} section(s)): "
+                                  "a run without `--overlay` shows what the caps cost" if capped else ""))
     offered, done, queued, unfinished = offered_served(scenario, results)
     growth = [(res.replication, *res.growth()) for res in results]
     grown = [g[:4] for g in growth if g[4]]
