@@ -488,7 +488,7 @@ def test_detours_are_counted_against_the_shortest_way_in_metres(tmp_path, capsys
     assert m, text[text.find("## Simulation"):][:3000]
     assert (int(m.group(1)), int(m.group(2))) == (len(over), len(ratio))
     assert int(m.group(3) or 0) == sum(1 for x in over if x > 3.0)
-    assert float(m.group(4)) == round(max(ratio), 1)
+    assert float(m.group(4)) == round(max(ratio), 1 if max(ratio) >= 2 else 2)  # 1.54 x is not "1.5 x"
 
 
 def test_no_congestion_skips_both_congestion_models(tmp_path, capsys):

@@ -218,7 +218,7 @@ def detour_line(scenario, net: RoadNetwork, results: list[SimResult]) -> str:
             f"({pct(len(long_) / len(ratios))}) drove more than {DETOUR_RATIO:g} × the shortest way between their "
             f"origin and destination" + (f", {very} more than 3 ×" if very else "") + f"; the longest {ids[r.origin]} → "
             f"{ids[r.destination]}, {r.length:.0f} m against {float(dist[r.origin][r.destination]):.0f} m "
-            f"({worst:.1f} ×, trip {r.trip} of replication {r.replication} in `trips.csv`). A way is longer than the "
+            f"({worst:.{1 if worst >= 2 else 2}f} ×, trip {r.trip} of replication {r.replication} in `trips.csv`). A way is longer than the "
             "shortest where the routing sends a robot round an occupied section (shortest-unless-occupied: it takes "
             "another free section and goes on from where that leads), chooses at random "
             "(statistical), or re-routes it out of a deadlock; a long way round is more driving and, without fixes "
