@@ -378,11 +378,11 @@ def test_fleet_mode_critical_points_say_xi_leaves_out_the_empty_trips(tmp_path, 
     by = by.sort_values(["sum", "size", "section"], ascending=False)  # ties: the larger id, as the report
     top, e, n = by.iloc[0]["section"], by.iloc[0]["sum"], by.iloc[0]["size"]
     text = (tmp_path / "r" / "summary.md").read_text()
-    m = re.search(r"empty trips to each task's origin drove (\d+) % of the section passes simulated after the "
-                  r"warm-up — the most on (\S+), (\d+) % of its (\d+) passes", text)
+    m = re.search(r"empty trips to each task's origin drove (\d+) % of the section passes of the trips that "
+                  r"appeared after the warm-up — (\d+) of the (\d+) on (\S+), the section they drove most", text)
     assert m, text[text.find("## Critical"):][:800]
     assert int(m.group(1)) == round(100 * df.is_empty.mean())
-    assert (m.group(2), int(m.group(3)), int(m.group(4))) == (top, round(100 * e / n), n)
+    assert (int(m.group(2)), int(m.group(3)), m.group(4)) == (e, n, top)
 
 
 def test_a_sweep_point_whose_runs_froze_is_not_called_saturated():
@@ -536,3 +536,62 @@ def test_a_fleet_slowed_by_the_overlay_is_not_said_to_lack_robots_alone(tmp_path
     line = (f"cannot keep up with this arrival rate on the network as the speed-limit overlay caps it (on {len(ids)} "
             "section(s)): a run without `--overlay` shows what the caps cost")
     assert line in se and line in (tmp_path / "r" / "summary.md").read_text(), se
+
+
+def test_one_setting_named_twice_or_by_an_option_too_is_refused(tmp_path, capsys):
+    # a stranger's --set network.edges.K4.lanes=2 --set network.edges.3.lanes=3 (K4 is item 3) ran, the summary
+    # naming both with a wrong "file" value; in a sweep the first key's column was ignored. --seed 11 --set seed=12
+    # ran seed 11 under a summary saying 12
+    from conftest import SCENARIOS
+    from helpers import run_cli
+    from robotraffic.scenario import load_scenario
+    from robotraffic.sweep import canonical_key
+
+    s = SCENARIOS / "paper-four-docks.yaml"
+    doc = load_scenario(s).model_dump(by_alias=True, exclude_none=True)
+    first = doc["network"]["edges"][0]
+    fid = first.get("id") or f"{first['from']}-{first['to']}"
+    n = len(doc["network"]["edges"])
+    assert canonical_key(doc, f"network.edges.{fid}.lanes") == "network.edges.0.lanes"
+    assert canonical_key(doc, "network.edges.-1.lanes") == f"network.edges.{n - 1}.lanes"
+    assert canonical_key(doc, "network.edges.nope.lanes") == "network.edges.nope.lanes"  # its error comes later
+    for cmd in (["run", s, "--no-figures"], ["sweep", s, "--no-figures"]):
+        vals = "2" if cmd[0] == "run" else "1,2"
+        code, _, se = run_cli(capsys, *cmd, "--set", f"network.edges.{fid}.lanes={vals}", "--set",
+                              f"network.edges.0.lanes={vals}", "--out", tmp_path / "x")
+        assert code == 2 and se.count("\n") == 1 and (
+            f"{s}: --set network.edges.0.lanes: the same setting as network.edges.{fid}.lanes "
+            "(network.edges.0.lanes); give it once") in se, se
+    code, _, se = run_cli(capsys, "run", s, "--seed", "3", "--set", "seed=4", "--out", tmp_path / "x")
+    assert code == 2 and f"{s}: --seed: --set seed sets it too; give one of them" in se, se
+    code, _, se = run_cli(capsys, "run", s, "--replications", "3", "--set", "simulation.replications=2",
+                          "--out", tmp_path / "x")
+    assert code == 2 and "--replications: --set simulation.replications sets it too" in se, se
+    assert not (tmp_path / "x").exists()
+    code, so, _ = run_cli(capsys, "check", s, "--set", "simulation.arrival_rate=0.02")  # the file's own value
+    assert code == 0 and "--set simulation.arrival_rate=0.02 (as in the file)" in so, so
+    for args, line in ((["simulation.arrival_rate"], "--set simulation.arrival_rate: expected KEY=VALUE (no '=')"),
+                       (["simulation.arrival_rate=0.1,0.1"], "--set simulation.arrival_rate: loads takes one value "
+                                                             "per key (got 2); `robotraffic sweep` runs several")):
+        code, _, se = run_cli(capsys, "loads", s, "--set", *args, "--out", tmp_path / "x")
+        assert code == 2 and f"{s}: {line}" in se, se
+
+
+def test_the_sweep_warns_of_growing_queues_as_such():
+    # a stranger's point 3 was warned "saturated: the simulation delivered 93 % of the trips offered (offered more
+    # than served)" — 93 % is above the 90 % share; what saturated it was its queues growing in 1 of 2 runs
+    import pandas as pd
+
+    from robotraffic.report.sweep_report import point_saturation, saturated_points
+    from robotraffic.sweep import SweepResult
+
+    summary = pd.DataFrame([{"point": 0, "replications": 2, "tasks_served_mean": 93.0, "tasks_offered_mean": 100.0,
+                             "frozen_runs": 0, "saturated_runs": 0, "growing_mean": 0.5,
+                             "simulation.arrival_rate": 0.1}])
+    res = SweepResult(runs=pd.DataFrame(), summary=summary, failures=pd.DataFrame(), timings=pd.DataFrame(),
+                      keys=["simulation.arrival_rate"])
+    sc = SimpleNamespace(simulation=SimpleNamespace(mode="open", routing="shortest",
+                                                    fleet=SimpleNamespace(backlog=False)))
+    assert point_saturation(res, sc)[0][1] == "simulation (queues growing)"
+    line = saturated_points(res, sc)[0]
+    assert "the queues grew in 1 of its 2 runs" in line and "offered more than served" not in line, line

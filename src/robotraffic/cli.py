@@ -78,6 +78,15 @@ def _settings(sc: Scenario, scenario: Path, texts: list[str] | None, command: st
         return sc, []
     from .sweep import apply_settings, parse_grid
 
+    for text in texts:  # one value each: the sweep's wording (KEY=V1,V2, "add replications") would mislead here
+        key, eq, vals = text.partition("=")
+        if not eq:
+            raise _BadInput(f"{scenario}: --set {text}: expected KEY=VALUE (no '=')")
+        n = len(vals.split(","))
+        if n > 1:
+            raise _BadInput(f"{scenario}: --set {key.strip()}: {command} takes one value per key (got {n}); "
+                            "`robotraffic sweep` runs several")
+
     try:
         grid = parse_grid(texts)
     except ScenarioError as exc:
@@ -130,8 +139,14 @@ def _changes_words(changes: list) -> str:
     """``--set simulation.arrival_rate=0.2 (the file: 0.1)``, joined: what ``check`` prints."""
     from .sweep import setting_words
 
-    return ", ".join(f"--set {k}={setting_words(v)} (the file: {setting_words(was)})"
-                     for k, was, v in changes)
+    return ", ".join(f"--set {k}={setting_words(v)} ({_was_words(was, v)})" for k, was, v in changes)
+
+
+def _was_words(was, value) -> str:
+    """``the file: 0.02``, or ``as in the file`` where the --set changed nothing."""
+    from .sweep import setting_words
+
+    return "as in the file" if setting_words(was) == setting_words(value) else f"the file: {setting_words(was)}"
 
 
 _NUMBER_TEXT = re.compile(r"[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?")
@@ -486,13 +501,13 @@ def check(scenario: Annotated[Path, typer.Argument(help="scenario YAML file")], 
     out.print(f"  simulation: {sim.mode} mode ({sim.traffic_words}), {stop}, routing {sim.routing}, "
               f"traffic control {sim.traffic_control}")
     if sim.traffic_control == "avoid-deadlocks":
-        from .sim.control import GUARANTEE_REMEDY, guarantee_problems
+        from .sim.control import guarantee_problems, guarantee_remedy
 
         problems = guarantee_problems(sc)
         if problems:
             out.print("  traffic control: avoid-deadlocks, [yellow]outside its guarantee[/yellow] (docs/simulation.md): "
                       + "; ".join(problems) + f"; the gridlock watchdog (stall_timeout {sim.stall_timeout:g} s, "
-                      f"on_gridlock {sim.on_gridlock}) stays the safety net; {GUARANTEE_REMEDY}", soft_wrap=True)
+                      f"on_gridlock {sim.on_gridlock}) stays the safety net; {guarantee_remedy(sim.on_gridlock)}", soft_wrap=True)
         else:
             out.print("  traffic control: avoid-deadlocks, inside its guarantee (no circular wait can form)",
                       soft_wrap=True)
@@ -573,6 +588,10 @@ def uncertainty(
     if sc.localization is None or not sc.localization.paths:
         raise _BadInput(f"{scenario}: localization.paths: no path studies in this scenario")
     _refuse_study_budget(sc, scenario)
+    from .layout_checks import layout_notes, localization_notes
+
+    for line in layout_notes(sc.network) + localization_notes(sc):  # as run warns them (and the summary says)
+        _warn(line)
     net = RoadNetwork(sc)
     t0 = time.monotonic()
     with _progress() as prog:
@@ -603,6 +622,9 @@ def run(
     from .report import write_report
 
     sc, changes = _settings(_load(scenario), scenario, set_, "run")
+    for opt, value, key in (("--seed", seed, "seed"), ("--replications", replications, "simulation.replications")):
+        if value is not None and any(k == key for k, _, _ in changes):  # the option would win, the summary say --set
+            raise _BadInput(f"{scenario}: {opt}: --set {key} sets it too; give one of them")
     dest = _dest(scenario, out_dir or _default_out(sc))
     applied = None
     if overlay is not None:

@@ -252,6 +252,7 @@ def expand_grid(scenario: Scenario, grid: dict[str, list[Any]], file: str = "<sc
     # each value alone first, by the field's own type and bounds, so a refused value is named
     # (``--set simulation.arrival_rate=-0.1: must be greater than 0``); checks across fields (warm-up
     # against duration, ...) depend on the other swept values and are left to the points below
+    _refuse_same_setting(base, keys, via)
     for k in keys:
         for v in grid[k]:
             _check_value(base, k, v, file, via)
@@ -285,6 +286,40 @@ def _check_value(base: dict, key: str, value: Any, file: str, via: str) -> None:
             raise _set_error(err, key, value, via) from None
 
 
+def canonical_key(doc: dict, key: str) -> str:
+    """``key`` with every list item named by its index (``network.edges.K4.lanes`` → ``network.edges.3.lanes``;
+    a negative index counted from the front), so that two spellings of one setting compare equal; a part that
+    names no item is left as written (setting it is the error)."""
+    parts = key.split(".")
+    node: Any = doc
+    out = []
+    for part in parts:
+        if isinstance(node, list):
+            try:
+                i = _item(node, part, key, key)
+            except ScenarioError:
+                return ".".join(out + parts[len(out):])
+            i = i % len(node)
+            out.append(str(i))
+            node = node[i]
+        else:
+            out.append(part)
+            node = node.get(part) if isinstance(node, dict) else None
+    return ".".join(out)
+
+
+def _refuse_same_setting(base: dict, keys: list[str], via: str = "--set") -> None:
+    """Two keys that name one setting (by an item's id and by its index, ``-1`` and the last index): a
+    :class:`ScenarioError` — the grid would run the second over the first, and a report name both."""
+    seen: dict[str, str] = {}
+    for k in keys:
+        c = canonical_key(base, k)
+        if c in seen:
+            words = f"--set {k}" if via == "--set" else f"grid[{k!r}]"
+            raise ScenarioError(f"the same setting as {seen[c]} ({c}); give it once", file=words)
+        seen[c] = k
+
+
 def _lookup(doc: dict, key: str) -> Any:
     """The value at the dotted ``key`` of a scenario document (list items by index or id, as :func:`_apply`), or
     None where the document does not give it."""
@@ -315,6 +350,7 @@ def apply_settings(scenario: Scenario, settings: dict[str, Any],
     from .scenario import parse_scenario
 
     base = scenario.model_dump(by_alias=True, exclude_none=True)
+    _refuse_same_setting(base, list(settings))
     for k, v in settings.items():
         _check_value(base, k, v, file, "--set")
     doc = yaml.safe_load(yaml.safe_dump(base))

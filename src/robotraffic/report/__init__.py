@@ -50,6 +50,15 @@ def manifest(scenario_file: str | None, scenario: Scenario, argv: list[str], tim
     }
 
 
+def _sentence_start(note: str) -> str:
+    """A note as a sentence: its first letter upper case, unless it opens with a field path
+    (``network.landmarks: ...``, ``localization.paths.3: ...``), which keeps its case."""
+    head = note.split(" ", 1)[0].rstrip(":")
+    if "." in head and head[:1].islower():
+        return note
+    return note[:1].upper() + note[1:]
+
+
 def demand_sentence(scenario: Scenario) -> str:
     """What the demand is, said outright when the file gives none (every ordered pair of docks)."""
     pairs = scenario.od_pairs()
@@ -459,7 +468,9 @@ def write_report(
             from ..sweep import setting_words
 
             parts += ["**Changed on the command line:** " + "; ".join(
-                f"`{k}` = {setting_words(v)} (the file: {setting_words(was)})"
+                f"`{k}` = {setting_words(v)} ("
+                + ("as in the file" if setting_words(was) == setting_words(v) else f"the file: {setting_words(was)}")
+                + ")"
                 for k, was, v in settings) + ". Everything below is of the scenario so changed.", ""]
         if sim_results is not None:
             from .sim_tables import frozen_markdown
@@ -468,7 +479,7 @@ def write_report(
                 parts += [line, ""]  # a paragraph each: adjacent lines would merge into one
         for n in saturation_notes(st, capped=len(overlay[1]) if overlay is not None else 0):
             parts += [f"**Warning: {n[0].upper()}{n[1:]}.**", ""]
-        from ..layout_checks import layout_notes
+        from ..layout_checks import layout_notes, localization_notes
 
         if overlay is not None:
             ofile, applied = overlay
@@ -495,7 +506,8 @@ def write_report(
             f"Network: {net.n_nodes} nodes ({sum(k == 'dock' for k in net.kind)} docks), "
             f"{net.n_sections} road sections; seed {scenario.seed}.",
             "",
-            *(f"**Layout: {n[0].upper()}{n[1:]}.**\n" for n in layout_notes(scenario.network)),
+            *(f"**Layout: {_sentence_start(n)}.**\n" for n in layout_notes(scenario.network)
+              + localization_notes(scenario)),
             demand_sentence(scenario),
             "",
         ]

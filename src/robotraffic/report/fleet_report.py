@@ -65,13 +65,13 @@ def guarantee_line(scenario, table: pd.DataFrame) -> str:
     outside and the remedy (check and run say the same); '' otherwise."""
     if scenario.simulation.traffic_control != "avoid-deadlocks" or not (table["halted_runs"] > 0).any():
         return ""
-    from ..sim.control import GUARANTEE_REMEDY, guarantee_problems
+    from ..sim.control import guarantee_problems, guarantee_remedy
 
     problems = guarantee_problems(scenario)
     if not problems:
         return ""
     return ("the layout is outside avoid-deadlocks' guarantee (" + "; ".join(problems) + f"), which is why runs "
-            f"can freeze; {GUARANTEE_REMEDY}")
+            f"can freeze; {guarantee_remedy(scenario.simulation.on_gridlock)}")
 
 
 def shortfall_reason(table: pd.DataFrame, robots: int) -> str:

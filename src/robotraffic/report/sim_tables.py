@@ -9,7 +9,7 @@ import numpy as np
 
 from ..localization.violation import DEFINITION
 from ..network import RoadNetwork
-from ..sim.records import DEADLOCK_COLUMNS, TRIP_COLUMNS, SimResult, halted_by
+from ..sim.records import DEADLOCK_COLUMNS, TRIP_COLUMNS, SimResult, dock_backlogs, halted_by
 from ..validation import ROUTING_MODEL, VALIDATION_COLUMNS, Validation
 from .markdown import table
 from .csvio import write_csv
@@ -94,9 +94,14 @@ def saturation_line(scenario, results: list[SimResult], capped: int = 0) -> str 
     if froze:
         return (f"{offered} trips offered after the warm-up, {done} delivered in that time "
                 f"({pct(done / offered)}) — because {froze}, not for want of capacity")
+    docks = dock_backlogs(pooled_origin_counts(results), SERVED_SHARE)
+    ids = [n.id for n in scenario.network.nodes]
+    where = ("; the origins that did not send out their trips: " + ", ".join(
+        f"{ids[o]} ({pct(d / n)} of its {n}, {q} waiting there)" for o, n, d, q in docks[:5])
+        + (f" and {len(docks) - 5} more" if len(docks) > 5 else "")) if docks else ""
     return (f"the simulation is saturated: {offered} trips offered after the warm-up, {done} delivered in that time "
             f"({pct(done / offered)}); {unfinished} unfinished at the end (those of the warm-up included), "
-            f"{queued} of them still waiting at their origin")
+            f"{queued} of them still waiting at their origin" + where)
 
 
 def pooled_origin_counts(results: list[SimResult]) -> dict[int, tuple[int, int, int]]:
@@ -114,8 +119,6 @@ def dock_backlog_line(scenario, results: list[SimResult], most: int = 3) -> str 
     """Open mode: one sentence naming the origins whose trips were not sent out (``records.dock_backlogs`` of
     the replications' counts pooled, :data:`SERVED_SHARE` per origin) while the network as a whole delivered
     the traffic offered, else None."""
-    from ..sim.records import dock_backlogs
-
     if scenario.simulation.mode != "open":
         return None
     counts = pooled_origin_counts(results)
@@ -167,8 +170,9 @@ def empty_trips_line(scenario, net: RoadNetwork, results: list[SimResult] | None
         return ""
     sec, (e, n) = max(per.items(), key=lambda kv: (kv[1][0], kv[1][1], kv[0]))
     return (f"In fleet mode ξ counts the loaded trips (the demand) only: the robots' empty trips to each task's "
-            f"origin drove {pct(empty / total)} of the section passes simulated after the warm-up — the most on "
-            f"{sec}, {pct(e / n)} of its {n} passes — and are not in ξ nor in the score below; the fleet's columns "
+            f"origin drove {pct(empty / total)} of the section passes of the trips that appeared after the warm-up "
+            f"— {e} of the {n} on {sec}, the section they drove most — and are not in ξ nor in the score below; the "
+            "fleet's columns "
             "(`position_error.csv`, per pass the robots drove) count them.")
 
 
@@ -449,11 +453,11 @@ def write_sim_csvs(folder: Path, net: RoadNetwork, results: list[SimResult], val
 def _control_sentence(scenario) -> str:
     cfg = scenario.simulation
     if cfg.traffic_control == "avoid-deadlocks":
-        from ..sim.control import GUARANTEE_REMEDY, guarantee_problems
+        from ..sim.control import guarantee_problems, guarantee_remedy
 
         problems = guarantee_problems(scenario)
         where = ("inside its guarantee: no circular wait can form" if not problems
-                 else "outside its guarantee (" + "; ".join(problems) + f"; {GUARANTEE_REMEDY})")
+                 else "outside its guarantee (" + "; ".join(problems) + f"; {guarantee_remedy(cfg.on_gridlock)})")
         text = f"Traffic control **avoid-deadlocks**, {where}"
     else:
         text = "Traffic control **hold-and-wait** (deadlocks detected when they close, then resolved)"
@@ -600,7 +604,8 @@ def sim_markdown(scenario, net: RoadNetwork, results: list[SimResult], validatio
         lines += [f"![Occupancy]({figures['occupancy']})", "",
                   "*Occupancy map: colour (dark purple at 0, idle, to yellow at 1, always full: a fixed scale) and "
                   "thickness both show the busy fraction of each crossing and section (a two-way section: its busier "
-                  "direction); docks and waypoints are not rated and drawn as idle. Queues form first where it is "
+                  "direction) and of a dock or waypoint with a capacity; one without a capacity has no fraction and is drawn "
+                  "white. Queues form first where it is "
                   "yellow and thick.*", ""]
     pe = position_errors if position_errors is not None else pooled_position_errors(results)
     if pe is not None:

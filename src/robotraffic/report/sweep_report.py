@@ -85,7 +85,7 @@ def point_saturation(result: SweepResult, scenario) -> dict[int, tuple[float, st
         share = _fleet_served_share(d)  # open mode: every trip is a task
         marks = []
         halted = int(d.get("saturated_runs", 0) or 0)
-        growing = float(d.get("growing_mean", 0) or 0) >= 0.5  # most runs' queues grew steadily
+        growing = float(d.get("growing_mean", 0) or 0) >= 0.5  # at least half the runs' queues grew steadily
         froze = int(d.get("frozen_runs", 0) or 0)
         if froze and share < SERVED_SHARE and not halted:
             # runs a deadlock or gridlock halted deliver less for that, not for want of capacity or robots (a
@@ -261,6 +261,11 @@ def saturated_points(result: SweepResult, scenario) -> list[str]:
             served = _fleet_served_share(row)
             what.append(f"the fleet served {pct(served)} of the tasks that arrived (offered more than served"
                         + ("; runs froze there: see below" if row.get("frozen_runs", 0) > 0 else "") + ")")
+        elif "queues growing" in mark:
+            grew = round(float(row.get("growing_mean", 0) or 0) * int(row["replications"]))
+            what.append(f"the queues grew in {grew} of its {int(row['replications'])} runs (the trips in the system "
+                        f"grew steadily, or an origin did not send out its trips), although {pct(share)} of the trips "
+                        "offered after the warm-up were delivered: no steady state, a longer run delivers less")
         elif "simulation" in mark:
             what.append(f"the simulation delivered {pct(share)} of the trips offered after the warm-up "
                         "(offered more than served" + ("; runs froze there: see below" if row.get("frozen_runs", 0) > 0

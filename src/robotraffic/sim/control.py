@@ -869,6 +869,15 @@ GUARANTEE_REMEDY = ("the remedy: give those places no capacity (a dock without `
 """What to do about :func:`guarantee_problems`, in words (check's line and the run summary)."""
 
 
+def guarantee_remedy(on_gridlock: str) -> str:
+    """:data:`GUARANTEE_REMEDY` for a scenario's ``simulation.on_gridlock``: with ``clear`` already set it does not
+    recommend setting it."""
+    if on_gridlock == "clear":
+        return GUARANTEE_REMEDY.replace("; `simulation.on_gridlock: clear` then moves one on, as an operator would",
+                                        " (this scenario's `on_gridlock: clear` moves one on, as an operator would)")
+    return GUARANTEE_REMEDY
+
+
 def escape_cycle(control: AvoidDeadlocks) -> list | None:
     """A cycle of the escape graph now (robots, first repeated at the end), or None: the state is safe.
 
