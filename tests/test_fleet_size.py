@@ -73,7 +73,9 @@ def test_fleet_size_end_to_end(tmp_path, capsys):
     best_at = int(table.loc[table["tasks_per_hour"].idxmax(), "robots"])
     dropped = [r for r, v in zip(table["robots"], table["tasks_per_hour"]) if r > best_at and v < 0.8 * best]
     frozen = table[(table["gridlocks"] > 0) | (table["halted_runs"] > 0)]
-    assert ("**Collapse:**" in text) == bool(dropped or len(frozen))
+    halted = table[table["halted_runs"] > 0]
+    assert ("**Collapse:**" in text) == bool(dropped or len(halted))  # gridlocks cleared by hand only: not a collapse
+    assert ("**Freezes cleared by hand:**" in text) == bool(not dropped and not len(halted) and len(frozen))
     png = out / "figures" / "fleet_size.png"
     assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and png.stat().st_size > 5000
     assert "figures/fleet_size.png" in text

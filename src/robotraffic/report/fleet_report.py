@@ -279,8 +279,11 @@ def write_fleet_size_report(dest: str | Path, scenario, result: SweepResult, tab
                     what.append(f"at {', '.join(map(str, halted))} robots runs halted by a freeze")
                 if cleared:
                     what.append(f"at {', '.join(map(str, cleared))} robots the traffic gridlocked and operator moves "
-                                "cleared it (on_gridlock: clear: the runs went on, with robots moved by hand)")
-            lines.append("**Collapse:** " + "; ".join(what) + ".")
+                                "cleared it (on_gridlock: clear: the runs went on, with robots moved by hand — their "
+                                "tasks/h are those of a fleet with an operator at hand)")
+            only_cleared = not verdict["collapse"] and all(
+                int(table.loc[table["robots"] == n, "halted_runs"].iloc[0]) == 0 for n in verdict["frozen"])
+            lines.append(("**Freezes cleared by hand:** " if only_cleared else "**Collapse:** ") + "; ".join(what) + ".")
         else:
             lines.append("No collapse: no fleet size after the best serves more than 20 % fewer tasks per hour, "
                          "and no run gridlocked or halted.")
