@@ -595,3 +595,21 @@ def test_the_sweep_warns_of_growing_queues_as_such():
     assert point_saturation(res, sc)[0][1] == "simulation (queues growing)"
     line = saturated_points(res, sc)[0]
     assert "the queues grew in 1 of its 2 runs" in line and "offered more than served" not in line, line
+
+
+def test_fleet_size_takes_set_too(tmp_path, capsys):
+    # a stranger's `fleet-size --set ...` answered "no such option"
+    import json
+
+    from helpers import run_cli
+
+    code, _, se = run_cli(capsys, "fleet-size", CROSSDOCK, "--robots", "4,8", "--replications", "1", "--set",
+                          "simulation.duration=1200", "--no-figures", "--out", tmp_path / "f")
+    assert code == 0, se
+    text = (tmp_path / "f" / "summary.md").read_text()
+    assert "**Changed on the command line:** `simulation.duration` = 1200 (the file: 3600)." in text
+    assert "1200 s simulated" in text
+    assert json.loads((tmp_path / "f" / "manifest.json").read_text())["settings"] == {"simulation.duration": 1200}
+    code, _, se = run_cli(capsys, "fleet-size", CROSSDOCK, "--robots", "4,8", "--set", "simulation.fleet.robots=6",
+                          "--out", tmp_path / "g")
+    assert code == 2 and "--set simulation.fleet.robots: --robots gives the fleet sizes" in se, se

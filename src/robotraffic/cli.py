@@ -840,12 +840,17 @@ def fleet_size_cmd(
     scheduler: Annotated[Optional[str], typer.Option("--scheduler", help="dask scheduler address, e.g. tcp://host:8786")] = None,
     out_dir: Annotated[Optional[Path], typer.Option("--out", help="report folder (default reports/<name>-fleet-size)")] = None,
     no_figures: NoFiguresOpt = False,
+    set_: SetOpt = None,
 ) -> None:
     """Tasks served per hour against fleet size (a sweep over simulation.fleet.robots): the knee and any collapse."""
     from .report.fleet_report import write_fleet_size_report
     from .sweep import FLEET_KEY, fleet_size_table, knee_and_collapse, sweep
 
-    sc = _load(scenario)
+    if any(t.partition("=")[0].strip() == FLEET_KEY for t in set_ or []):
+        raise _BadInput(f"{scenario}: --set {FLEET_KEY}: --robots gives the fleet sizes")
+    sc, changes = _settings(_load(scenario), scenario, set_, "fleet-size")
+    if replications is not None and any(k == "simulation.replications" for k, _, _ in changes):
+        raise _BadInput(f"{scenario}: --replications: --set simulation.replications sets it too; give one of them")
     dest = _dest(scenario, out_dir or Path("reports") / f"{sc.name}-fleet-size")
     if sc.simulation.mode != "fleet":
         raise ScenarioError("fleet-size needs mode: fleet", ("simulation", "mode"), file=str(scenario))
@@ -866,7 +871,8 @@ def fleet_size_cmd(
             raise
     table = fleet_size_table(res, sizes)
     write_fleet_size_report(dest, sc, res, table, argv=sys.argv[1:], figures=not no_figures,
-                            wall_seconds=time.monotonic() - t0, executor=executor, workers=_workers_used(workers, res))
+                            wall_seconds=time.monotonic() - t0, executor=executor, workers=_workers_used(workers, res),
+                            settings=changes)
     for f in res.failures.to_dict("records"):
         _warn("run failed: " + ", ".join(f"{k}={v}" for k, v in f.items()))
     for r in table.itertuples():

@@ -50,6 +50,16 @@ def manifest(scenario_file: str | None, scenario: Scenario, argv: list[str], tim
     }
 
 
+def settings_paragraph(settings: list) -> str:
+    """``**Changed on the command line:** `KEY` = VALUE (the file: WAS); ...``: a report's ``--set`` changes."""
+    from ..sweep import setting_words
+
+    return "**Changed on the command line:** " + "; ".join(
+        f"`{k}` = {setting_words(v)} ("
+        + ("as in the file" if setting_words(was) == setting_words(v) else f"the file: {setting_words(was)}") + ")"
+        for k, was, v in settings) + ". Everything below is of the scenario so changed."
+
+
 def _sentence_start(note: str) -> str:
     """A note as a sentence: its first letter upper case, unless it opens with a field path
     (``network.landmarks: ...``, ``localization.paths.3: ...``), which keeps its case."""
@@ -465,13 +475,7 @@ def write_report(
                                    f"{scenario.name}: simulated vs analytic ({scenario.simulation.routing})")
         parts = [f"# {scenario.name}", ""]
         if settings:
-            from ..sweep import setting_words
-
-            parts += ["**Changed on the command line:** " + "; ".join(
-                f"`{k}` = {setting_words(v)} ("
-                + ("as in the file" if setting_words(was) == setting_words(v) else f"the file: {setting_words(was)}")
-                + ")"
-                for k, was, v in settings) + ". Everything below is of the scenario so changed.", ""]
+            parts += [settings_paragraph(settings), ""]
         if sim_results is not None:
             from .sim_tables import frozen_markdown
 

@@ -166,8 +166,9 @@ def _beyond_knee(table: pd.DataFrame, verdict: dict) -> str:
 
 def write_fleet_size_report(dest: str | Path, scenario, result: SweepResult, table: pd.DataFrame, *,
                             argv: list[str], figures: bool = True, wall_seconds: float = 0.0,
-                            executor: str = "local", workers: int = 1) -> Path:
-    """Write the fleet-size report folder atomically."""
+                            executor: str = "local", workers: int = 1, settings: list | None = None) -> Path:
+    """Write the fleet-size report folder atomically; ``settings``: the command's ``--set`` changes (key, the
+    file's value, the value), named under the title and kept in the manifest."""
     dest = Path(dest)
     verdict = knee_and_collapse(table)
     cfg = scenario.simulation
@@ -176,6 +177,10 @@ def write_fleet_size_report(dest: str | Path, scenario, result: SweepResult, tab
         write_csv(tmp / "sweep.csv", list(result.runs.columns), _frame_rows(result.runs))
         write_csv(tmp / "sweep_failures.csv", list(result.failures.columns), _frame_rows(result.failures))
         lines = [f"# Fleet size of {scenario.name}", ""]
+        if settings:
+            from . import settings_paragraph
+
+            lines += [settings_paragraph(settings), ""]
         frozen = table[(table["gridlocks"] > 0) | (table["halted_runs"] > 0)]
         if len(frozen):
             lines += ["**Warning: the traffic froze at "
@@ -304,6 +309,7 @@ def write_fleet_size_report(dest: str | Path, scenario, result: SweepResult, tab
         (tmp / "summary.md").write_text("\n".join(lines), encoding="utf-8")
         (tmp / "manifest.json").write_text(json.dumps({
             "scenario": scenario.name, "seed": scenario.seed, "command": argv, "metrics": METRICS,
+            **({"settings": {k: v for k, _, v in settings}} if settings else {}),
             "knee": verdict["knee"], "collapse": verdict["collapse"], "frozen": verdict["frozen"],
             "timings_seconds": {"fleet_size": round(wall_seconds, 3)}, "executor": executor, "workers": workers,
         }, indent=2) + "\n", encoding="utf-8")
