@@ -613,3 +613,15 @@ def test_fleet_size_takes_set_too(tmp_path, capsys):
     code, _, se = run_cli(capsys, "fleet-size", CROSSDOCK, "--robots", "4,8", "--set", "simulation.fleet.robots=6",
                           "--out", tmp_path / "g")
     assert code == 2 and "--set simulation.fleet.robots: --robots gives the fleet sizes" in se, se
+
+
+def test_a_target_on_a_constant_column_is_refused(tmp_path, capsys):
+    # a stranger's --target-halfwidth with --metric measured_from (the warm-up, the same in every run) was accepted
+    from conftest import SCENARIOS
+    from helpers import run_cli
+
+    code, _, se = run_cli(capsys, "sweep", SCENARIOS / "paper-four-docks.yaml", "--set", "simulation.arrival_rate=0.02",
+                          "--target-halfwidth", "1", "--metric", "measured_from", "--out", tmp_path / "s")
+    assert code == 2 and se.count("\n") == 1 and "--metric: measured_from is the second the measured span starts" \
+        in se, se
+    assert not (tmp_path / "s").exists()

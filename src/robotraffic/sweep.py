@@ -53,6 +53,13 @@ METRICS = [
 ]
 
 
+NOT_TARGETS = {"measured_from": "the second the measured span starts (the warm-up, or MSER-5's cut)",
+               "halted": "a 0/1 flag per run", "growing": "a 0/1 flag per run",
+               "tasks_offered": "what the arrivals brought, not what the network did"}
+"""Columns of sweep.csv that ``target_halfwidth`` does not take as its metric (a stranger's ``--metric
+measured_from``, a constant, was accepted and 'reached')."""
+
+
 _NUMBER = re.compile(r"[-+]?(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?")
 
 
@@ -803,6 +810,10 @@ def sweep(
         raise ScenarioError(f"warmup must be fixed or mser5, not {warmup!r}", ("--warmup",))
     if target_metric not in METRICS:
         raise ScenarioError(f"unknown metric {target_metric!r}; one of {', '.join(METRICS)}", ("--metric",))
+    if target_metric in NOT_TARGETS:
+        raise ScenarioError(f"{target_metric} is {NOT_TARGETS[target_metric]}, not a measure whose interval a target "
+                            "can narrow; give one of " + ", ".join(m for m in METRICS if m not in NOT_TARGETS),
+                            ("--metric",))
     points = expand_grid(scenario, grid, file=file, via="grid")  # the command line checked its --set already
     keys = list(grid)
     if congestion is None:
