@@ -625,3 +625,14 @@ def test_a_target_on_a_constant_column_is_refused(tmp_path, capsys):
     assert code == 2 and se.count("\n") == 1 and "--metric: measured_from is the second the measured span starts" \
         in se, se
     assert not (tmp_path / "s").exists()
+
+
+def test_a_set_that_changes_nothing_in_this_mode_says_so(capsys):
+    # a stranger's open-mode --set simulation.fleet.robots=6 was accepted without a word
+    from conftest import SCENARIOS
+    from helpers import run_cli
+
+    code, _, se = run_cli(capsys, "check", SCENARIOS / "paper-four-docks.yaml", "--set", "simulation.fleet.robots=6")
+    assert code == 0 and "--set simulation.fleet.robots: open mode has no fleet, so this changes nothing" in se, se
+    code, _, se = run_cli(capsys, "check", SCENARIOS / "paper-four-docks.yaml", "--set", "simulation.arrival_rate=0.03")
+    assert code == 0 and "changes nothing" not in se, se

@@ -98,10 +98,18 @@ def _settings(sc: Scenario, scenario: Path, texts: list[str] | None, command: st
         raise _BadInput(f"{scenario}: --set {several[0]}: {command} takes one value per key (got "
                         f"{len(grid[several[0]])}); `robotraffic sweep` runs several")
     try:
-        return apply_settings(sc, {k: v[0] for k, v in grid.items()}, file=str(scenario))
+        new, changes = apply_settings(sc, {k: v[0] for k, v in grid.items()}, file=str(scenario))
     except ScenarioError as exc:
         _name_file(exc, scenario)
         raise
+    fleet = new.simulation.mode == "fleet"
+    for k, _, _ in changes:  # valid, but a stranger's open-mode --set simulation.fleet.robots went unsaid
+        if k.startswith("simulation.fleet.") and not fleet:
+            _warn(f"--set {k}: open mode has no fleet, so this changes nothing")
+        elif k == "simulation.arrival_rate" and fleet and new.simulation.fleet.backlog:
+            _warn(f"--set {k}: with simulation.fleet.backlog the robots draw their tasks as they free up, so the "
+                  "arrival rate changes nothing")
+    return new, changes
 
 
 def _override(sc: Scenario, scenario: Path, options: dict[str, tuple[tuple[str, ...], object]]) -> Scenario:
