@@ -636,3 +636,31 @@ def test_a_set_that_changes_nothing_in_this_mode_says_so(capsys):
     assert code == 0 and "--set simulation.fleet.robots: open mode has no fleet, so this changes nothing" in se, se
     code, _, se = run_cli(capsys, "check", SCENARIOS / "paper-four-docks.yaml", "--set", "simulation.arrival_rate=0.03")
     assert code == 0 and "changes nothing" not in se, se
+
+
+def test_the_sweep_names_the_dock_that_did_not_send_out_its_trips(tmp_path, capsys):
+    # the stranger's cross-dock at 0.16 trips/s in open mode (its crossdock-open16.yaml: no fleet, no dwell) as a
+    # sweep point: S4 saturates while the network delivers 95 %
+    import yaml
+
+    from helpers import run_cli
+
+    doc = yaml.safe_load(CROSSDOCK.read_text())
+    doc["simulation"].update(mode="open", duration=7200, arrival_rate=0.16)
+    for k in ("fleet", "dwell"):
+        doc["simulation"].pop(k, None)
+    path = tmp_path / "open16.yaml"
+    path.write_text(yaml.safe_dump(doc))
+    code, _, se = run_cli(capsys, "sweep", path, "--set", "simulation.arrival_rate=0.16", "--no-figures",
+                          "--out", tmp_path / "s")
+    assert code == 0, se
+    assert "origins that did not send out their trips: S4 (in 1 of 1 runs)" in se, se
+    text = (tmp_path / "s" / "summary.md").read_text()
+    assert "— origins that did not send out their trips: S4 (in 1 of 1 runs).**" in text, text[:1500]
+    # the same from the fleet-mode file with the mode swept to open: each point is judged in its own mode (the base
+    # scenario's fleet mode had made it "the simulation delivered the traffic offered")
+    code, _, se = run_cli(capsys, "sweep", CROSSDOCK, "--set", "simulation.mode=open", "--set",
+                          "simulation.arrival_rate=0.16", "--set", "simulation.duration=7200", "--no-figures",
+                          "--out", tmp_path / "m")
+    assert code == 0 and "saturated: the queues grew in 1 of its 1 runs" in se, se
+    assert "origins that did not send out their trips: S4" in se, se

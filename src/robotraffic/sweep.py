@@ -465,6 +465,8 @@ def run_point(doc: dict, replication: int, warmup: str = "fixed", congestion: bo
         cut = mser5(np.array([r[9] for r in done]))
         start = max(start, done[cut][6]) if cut < len(done) else start
     kept = [r for r in done if r[6] >= start]
+    # open mode: the origins that did not send out their trips (the summary names them where a point saturates)
+    backlogs = res.dock_backlogs(_served_share(), start) if cfg.mode == "open" else []
     waits = np.array([r[9] for r in kept])
     durations = np.array([r[7] - r[6] for r in kept])
     # a run halted by a deadlock or gridlock serves nothing after it: its rates count the whole shift
@@ -498,11 +500,11 @@ def run_point(doc: dict, replication: int, warmup: str = "fixed", congestion: bo
                           else sum(1 for a in res.arrivals if a[0] >= start) + cfg.arrival_rate * lost),
         # open mode: 1 when the trips in the system grew steadily (SimResult.growth) or an origin did not send
         # out its trips (SimResult.dock_backlogs: its queue grows while the others deliver), 0 else
-        "growing": int(res.growth(start)[3] or bool(res.dock_backlogs(_served_share(), start)))
-        if cfg.mode == "open" else 0,
+        "growing": int(res.growth(start)[3] or bool(backlogs)) if cfg.mode == "open" else 0,
         # seconds: where the measured span starts (the scenario's warm-up, or MSER-5's cut when later)
         "measured_from": float(start),
         "_waits": waits,
+        "_docks": [net.node_ids[o] for o, *_ in backlogs],
         "_seconds": time.perf_counter() - t0,
     }
     pe = res.position_errors
@@ -542,6 +544,8 @@ class SweepResult:
     # --target-halfwidth: {"metric", "halfwidth", "max_replications", "missed": [(point, replications, half-width)]}
     target: dict | None = None
     warmup: str = "fixed"  # "fixed" (the scenario's simulation.warmup) or "mser5" (cut per run, `measured_from`)
+    # open mode: point -> {dock id: runs in which that origin did not send out its trips (SimResult.dock_backlogs)}
+    docks: dict = field(default_factory=dict)
 
 
 def halted_by_saturation(grp: pd.DataFrame) -> pd.Series:
@@ -828,6 +832,7 @@ def sweep(
     waits: dict[tuple[int, int], np.ndarray] = {}
     interrupted = False
     done_count = [0]
+    docks: dict[tuple[int, int], list[str]] = {}
 
     def run_batch(wanted: list[tuple[int, int]]) -> None:
         tasks = [((p, r), run_point, (points[p][1], r, warmup, congestion)) for p, r in wanted]
@@ -841,6 +846,7 @@ def sweep(
                                  "error": f"{type(res).__name__}: {' '.join(str(res).split())}"})
             else:
                 waits[key] = res.pop("_waits")
+                docks[key] = res.pop("_docks", [])
                 if "_congestion" in res:
                     payloads[key] = res.pop("_congestion")
                 timings.append({"point": p, "replication": r, "seconds": res.pop("_seconds")})
@@ -883,9 +889,13 @@ def sweep(
     fail_df = fail_df.sort_values(["point", "replication"]).reset_index(drop=True) if len(fail_df) else fail_df
     time_df = pd.DataFrame(sorted(timings, key=lambda t: (t["point"], t["replication"])),
                            columns=["point", "replication", "seconds"])
+    by_point: dict[int, dict[str, int]] = {}
+    for (p, _r), ids in sorted(docks.items()):
+        for d in ids:
+            by_point.setdefault(p, {})[d] = by_point.get(p, {}).get(d, 0) + 1
     out = SweepResult(runs=runs, summary=summary, failures=fail_df, timings=time_df, keys=keys,
                       interrupted=interrupted, grid={k: list(v) for k, v in grid.items()}, target=target,
-                      warmup=warmup)
+                      warmup=warmup, docks=by_point)
     if congestion and payloads and not interrupted:
         from .congestion_error import error_table
 

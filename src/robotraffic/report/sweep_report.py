@@ -79,9 +79,10 @@ def point_saturation(result: SweepResult, scenario) -> dict[int, tuple[float, st
     out: dict[int, tuple[float, str]] = {}
     if not len(result.summary):
         return out
-    open_mode = scenario.simulation.mode == "open"
+    base_open = scenario.simulation.mode == "open"
     for d in result.summary.to_dict("records"):
         p = int(d["point"])
+        open_mode = d["simulation.mode"] == "open" if "simulation.mode" in d else base_open  # the mode may be swept
         share = _fleet_served_share(d)  # open mode: every trip is a task
         marks = []
         halted = int(d.get("saturated_runs", 0) or 0)
@@ -246,6 +247,18 @@ def frozen_points(result: SweepResult) -> list[str]:
             for d in result.summary.to_dict("records") if d["frozen_runs"] > 0]
 
 
+def docks_words(result: SweepResult, point: int, replications: int, most: int = 5) -> str:
+    """``origins that did not send out their trips: S4 (in 2 of 3 runs)``: the point's ``result.docks`` (open
+    mode, ``SimResult.dock_backlogs``), '' when none."""
+    at = (result.docks or {}).get(point)
+    if not at:
+        return ""
+    ranked = sorted(at.items(), key=lambda x: (-x[1], x[0]))
+    return "origins that did not send out their trips: " + ", ".join(
+        f"{d} (in {n} of {replications} runs)" for d, n in ranked[:most]) + (
+        f" and {len(ranked) - most} more" if len(ranked) > most else "")
+
+
 def saturated_points(result: SweepResult, scenario) -> list[str]:
     """The warnings of ``robotraffic sweep``: one line per point where something saturated."""
     from .sim_tables import pct
@@ -273,6 +286,9 @@ def saturated_points(result: SweepResult, scenario) -> list[str]:
             if row.get("saturated_runs", 0) > 0:
                 what.append(f"{int(row['saturated_runs'])} of {int(row['replications'])} runs halted by saturation "
                             "(more than limits.max_waiting trips in the system)")
+        docks = docks_words(result, p, int(row["replications"]))
+        if docks and "simulation" in mark:
+            what.append(docks)
         if "fixed point" in mark and "simulation" not in mark:
             lines.append(f"point {p} ({where}): the congestion fixed point saturated, but the simulation delivered the "
                          "traffic offered — the model failed first, not the network")
@@ -581,7 +597,9 @@ def write_sweep_report(dest: str | Path, scenario, result: SweepResult, *, argv:
             simulated = [p for p, (_, m) in sat.items() if "simulation" in m]
             model_only = [p for p, (_, m) in sat.items() if m and "simulation" not in m and not m.startswith(FROZE_MARK)]
             if simulated:
-                lines += ["**Warning: saturated at " + "; ".join(f"{where(p)}: {sat[p][1]}" for p in simulated)
+                lines += ["**Warning: saturated at " + "; ".join(
+                    f"{where(p)}: {sat[p][1]}" + (f" — {w}" if (w := docks_words(
+                        result, p, int(_summary_row(result, p)["replications"]))) else "") for p in simulated)
                           + ".** The waits there are those of the trips that got through, not of the traffic offered "
                           "(`saturated` column below).", ""]
             if model_only:
