@@ -133,8 +133,9 @@ def dock_backlog_line(scenario, results: list[SimResult], most: int = 3) -> str 
     rest = [d / n for o, (n, d, _) in counts.items() if o not in flagged and n]
     others = (f"; the other origins delivered {pct(min(rest))} or more of theirs" if rest else "")
     return (f"the simulation is saturated at {'a dock' if len(backlogs) == 1 else 'docks'} — {named}{more}"
-            f"{others}: a queue at the origin with no steady state at this rate (its trips wait there for their "
-            "first section), which the network-wide count of trips delivered hides; a longer run shows it there too")
+            f"{others}: a queue at {'the origin' if len(backlogs) == 1 else 'each'} with no steady state at this rate "
+            "(its trips wait there for their first section), which the network-wide count of trips delivered hides; "
+            "a longer run shows it there too")
 
 
 def empty_passes(net: RoadNetwork, results: list[SimResult]) -> tuple[int, int, dict[str, tuple[int, int]]]:
@@ -162,7 +163,7 @@ def empty_passes(net: RoadNetwork, results: list[SimResult]) -> tuple[int, int, 
 
 def empty_trips_line(scenario, net: RoadNetwork, results: list[SimResult] | None) -> str:
     """Fleet mode with a simulation: the sentence saying that ξ (and what ranks by it) counts the loaded trips
-    only, with the share of the simulated passes the empty trips drove and the busiest section's; '' else."""
+    only, with the share of the simulated passes the empty trips drove and the section they drove most; '' else."""
     if not results or scenario.simulation.mode != "fleet":
         return ""
     empty, total, per = empty_passes(net, results)
@@ -172,8 +173,7 @@ def empty_trips_line(scenario, net: RoadNetwork, results: list[SimResult] | None
     return (f"In fleet mode ξ counts the loaded trips (the demand) only: the robots' empty trips to each task's "
             f"origin drove {pct(empty / total)} of the section passes of the trips that appeared after the warm-up "
             f"— {e} of the {n} on {sec}, the section they drove most — and are not in ξ nor in the score below; the "
-            "fleet's columns "
-            "(`position_error.csv`, per pass the robots drove) count them.")
+            "fleet's columns (`position_error.csv`, per pass the robots drove) count them.")
 
 
 DETOUR_RATIO = 1.5
