@@ -71,11 +71,18 @@ def _name_file(exc: ScenarioError, scenario: Path) -> None:
         exc.file = f"{scenario}: {exc.file}"
 
 
-def _settings(sc: Scenario, scenario: Path, texts: list[str] | None, command: str) -> tuple[Scenario, list]:
+def _settings(sc: Scenario, scenario: Path, texts: list[str] | None, command: str,
+              options: dict[str, tuple[str, object]] | None = None) -> tuple[Scenario, list]:
     """The scenario with ``--set KEY=VALUE`` options applied (``sweep.apply_settings``), and the changes
-    (key, the file's value or None, the value) for the summary; one value per key (several are a sweep)."""
+    (key, the file's value or None, the value) for the summary; one value per key (several are a sweep).
+    ``options``: the command's own options that set a key too (``{"--seed": ("seed", value or None)}``): given
+    with a ``--set`` of that key they are refused (the option would win under a summary naming the --set)."""
     if not texts:
         return sc, []
+    keys = {t.partition("=")[0].strip() for t in texts}
+    for opt, (key, value) in (options or {}).items():
+        if value is not None and key in keys:
+            raise _BadInput(f"{scenario}: {opt}: --set {key} sets it too; give one of them")
     from .sweep import apply_settings, parse_grid
 
     for text in texts:  # one value each: the sweep's wording (KEY=V1,V2, "add replications") would mislead here
@@ -93,10 +100,6 @@ def _settings(sc: Scenario, scenario: Path, texts: list[str] | None, command: st
         _name_file(exc, scenario)
         exc.message = exc.message.replace("give its values in one", "give it once")
         raise
-    several = [k for k, v in grid.items() if len(v) > 1]
-    if several:
-        raise _BadInput(f"{scenario}: --set {several[0]}: {command} takes one value per key (got "
-                        f"{len(grid[several[0]])}); `robotraffic sweep` runs several")
     try:
         new, changes = apply_settings(sc, {k: v[0] for k, v in grid.items()}, file=str(scenario))
     except ScenarioError as exc:
@@ -145,16 +148,9 @@ def _override(sc: Scenario, scenario: Path, options: dict[str, tuple[tuple[str, 
 
 def _changes_words(changes: list) -> str:
     """``--set simulation.arrival_rate=0.2 (the file: 0.1)``, joined: what ``check`` prints."""
-    from .sweep import setting_words
+    from .sweep import setting_words, was_words
 
-    return ", ".join(f"--set {k}={setting_words(v)} ({_was_words(was, v)})" for k, was, v in changes)
-
-
-def _was_words(was, value) -> str:
-    """``the file: 0.02``, or ``as in the file`` where the --set changed nothing."""
-    from .sweep import setting_words
-
-    return "as in the file" if setting_words(was) == setting_words(value) else f"the file: {setting_words(was)}"
+    return ", ".join(f"--set {k}={setting_words(v)} ({was_words(was, v)})" for k, was, v in changes)
 
 
 _NUMBER_TEXT = re.compile(r"[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?")
@@ -629,10 +625,8 @@ def run(
     from .network import RoadNetwork
     from .report import write_report
 
-    sc, changes = _settings(_load(scenario), scenario, set_, "run")
-    for opt, value, key in (("--seed", seed, "seed"), ("--replications", replications, "simulation.replications")):
-        if value is not None and any(k == key for k, _, _ in changes):  # the option would win, the summary say --set
-            raise _BadInput(f"{scenario}: {opt}: --set {key} sets it too; give one of them")
+    sc, changes = _settings(_load(scenario), scenario, set_, "run", options={
+        "--seed": ("seed", seed), "--replications": ("simulation.replications", replications)})
     dest = _dest(scenario, out_dir or _default_out(sc))
     applied = None
     if overlay is not None:
@@ -856,9 +850,8 @@ def fleet_size_cmd(
 
     if any(t.partition("=")[0].strip() == FLEET_KEY for t in set_ or []):
         raise _BadInput(f"{scenario}: --set {FLEET_KEY}: --robots gives the fleet sizes")
-    sc, changes = _settings(_load(scenario), scenario, set_, "fleet-size")
-    if replications is not None and any(k == "simulation.replications" for k, _, _ in changes):
-        raise _BadInput(f"{scenario}: --replications: --set simulation.replications sets it too; give one of them")
+    sc, changes = _settings(_load(scenario), scenario, set_, "fleet-size",
+                            options={"--replications": ("simulation.replications", replications)})
     dest = _dest(scenario, out_dir or Path("reports") / f"{sc.name}-fleet-size")
     if sc.simulation.mode != "fleet":
         raise ScenarioError("fleet-size needs mode: fleet", ("simulation", "mode"), file=str(scenario))

@@ -139,6 +139,12 @@ def setting_words(value: Any) -> str:
     return _show(value)
 
 
+def was_words(was: Any, value: Any) -> str:
+    """What a ``--set`` changed, in words beside its value: ``the file: 0.02``, or ``as in the file`` where the
+    file already gave that value (``check``'s line and the reports' ``Changed on the command line``)."""
+    return "as in the file" if setting_words(was) == setting_words(value) else f"the file: {setting_words(was)}"
+
+
 def _grid_words(via: str, key: str, value: Any) -> str:
     """A grid value as its caller gave it: ``--set KEY=VALUE`` on the command line, ``grid['KEY'] = VALUE`` in
     the Python API (whose user typed no ``--set``)."""

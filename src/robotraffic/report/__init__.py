@@ -52,12 +52,11 @@ def manifest(scenario_file: str | None, scenario: Scenario, argv: list[str], tim
 
 def settings_paragraph(settings: list) -> str:
     """``**Changed on the command line:** `KEY` = VALUE (the file: WAS); ...``: a report's ``--set`` changes."""
-    from ..sweep import setting_words
+    from ..sweep import setting_words, was_words
 
     return "**Changed on the command line:** " + "; ".join(
-        f"`{k}` = {setting_words(v)} ("
-        + ("as in the file" if setting_words(was) == setting_words(v) else f"the file: {setting_words(was)}") + ")"
-        for k, was, v in settings) + ". Everything below is of the scenario so changed."
+        f"`{k}` = {setting_words(v)} ({was_words(was, v)})" for k, was, v in settings) + \
+        ". Everything below is of the scenario so changed."
 
 
 def _sentence_start(note: str) -> str:
